@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file LocalTriangulation.h
+ * @brief VTK-free core of the Series of Local Triangulations (SOLT), paper section 2.1,
+ * Algorithm 1.
+ *
+ * For each point p of an unoriented cloud, given its neighbourhood N(p) (ids sorted by
+ * increasing distance, p excluded):
+ *
+ *  1. **Tangent plane** (`ComputeTangentPlanes`): PCA of {p} u N(p) about its centroid
+ *     (Eigen's direct 3x3 solver); the normal is the eigenvector of the smallest eigenvalue.
+ *     A neighbourhood whose two largest eigenvalues differ by more than 1e6 (collinear) or
+ *     that holds fewer than 2 distinct points has no plane; such a point gets no fan.
+ *  2. **Tangent similarity filter** (`BuildFans`): q in N(p) is kept only when
+ *     |n_p . n_q| >= TangentThreshold (normals are unoriented). This removes points of
+ *     nearby sheets (thin plates, the other side of a blade) from the fan. The
+ *     characteristic length h(p) is the distance to the farthest kept neighbour
+ *     (output as `LocalLengthScale`).
+ *  3. **Projection and jitter**: kept neighbours are projected to p's tangent plane and
+ *     scaled by 1/h. With tol = DegeneracyTolerance: a neighbour within tol*h of p in 3D
+ *     (a duplicate of p) or whose projection falls within tol of p is dropped; of two
+ *     neighbours that coincide in 3D the larger id is dropped (consistently in every fan);
+ *     two that only coincide in projection are separated by a deterministic jitter of
+ *     2*tol (direction hashed from the id), so no fan triangle degenerates.
+ *  4. **Counter-clockwise sort and Delaunay fan**: neighbours are sorted by angle (a neighbour
+ *     straight behind a nearer one on the same ray is dropped), consecutive pairs form the fan triangles (p, q_i, q_i+1); a wedge wider than
+ *     `MaxWedgeAngle` (0.75 pi) is a boundary gap and stays open. The empty-circumcircle
+ *     criterion is then enforced by Lawson edge flips: flipping the spoke p-q_i of a
+ *     convex quad (p, q_i-1, q_i, q_i+1) removes q_i from p's star. The result is p's star
+ *     in the 2D Delaunay triangulation of its projected neighbourhood. Exactly co-circular
+ *     quads (|incircle| below 1e-10 of its scale, e.g. regular grids) are decided by a rule
+ *     that depends only on the quad's four global ids (keep the diagonal holding the
+ *     smallest id), so every fan that sees the quad picks the same diagonal and a flip is
+ *     never undone (no flip-flopping, no slivers from disagreeing fans).
+ *  5. **Merge**: every fan triangle is a proposal. Proposals are bucketed by their smallest
+ *     vertex id, sorted inside the bucket, and deduplicated by vertex triple; the number of
+ *     fans proposing a triangle is its multiplicity. Only triangles proposed by at least
+ *     `MinimumMultiplicity` fans are emitted (1 keeps the union, 2 or 3 keep triangles the
+ *     fans agree on, so overlapping fans do not double-count area). Output order: by
+ *     sorted vertex triple. A triangle's winding is that of its lowest-id proposer.
+ *  6. **Normal orientation** (`OrientNormals`, optional): per connected component of the
+ *     fan graph, the point farthest from the component centroid gets the normal pointing
+ *     away from it; the orientation is propagated along the fan edges, most parallel
+ *     normals first (Hoppe et al. 1992, with a bucketed priority queue). Triangles are
+ *     then wound to agree with their vertices' normals (`OrientTriangles`).
+ *
+ * Threading and determinism: every stage is a function of a point range [begin, end)
+ * that writes only the slots of those points (or uses relaxed atomic counters whose
+ * final values are order-independent); the caller may run ranges in parallel in any
+ * order. Buckets are sorted before use, so the output is identical for any thread count.
+ * `OrientNormals` is sequential.
+ *
+ * Complexity: O(n k^2) for the fans (k <= 64 neighbours), O(n k log k) for the merge.
+ * Memory: the neighbour ids are overwritten in place by the fan rings.
+ */
+#ifndef solt_LocalTriangulation_h
+#define solt_LocalTriangulation_h
+
+#include "SOLTCoreExport.h"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace solt
+{
+using Index = std::int32_t;
+
+/// Neighbourhoods in compressed rows: ids of point p are Ids[Offsets[p] .. Offsets[p+1]),
+/// sorted by increasing distance to p, p itself excluded, at most MaxNeighbors each.
+struct Neighborhoods
+{
+  std::vector<std::int64_t> Offsets; // size n + 1
+  std::vector<Index> Ids;
+};
+
+struct LocalTriangulationOptions
+{
+  /// Minimum |n_p . n_q| for q to stay in p's fan (0 keeps all, 1 only parallel planes).
+  double TangentThreshold = 0.5;
+  /// Relative tolerance (fraction of h) under which points count as coincident.
+  double DegeneracyTolerance = 1e-6;
+  /// Minimum number of fans that must propose a triangle for it to be emitted (1..3).
+  int MinimumMultiplicity = 1;
+};
+
+class SOLT_CORE_EXPORT LocalTriangulation
+{
+public:
+  static constexpr int MaxNeighbors = 64;
+  static constexpr double MaxWedgeAngle = 0.75 * 3.14159265358979323846;
+
+  /// points: 3n doubles, best translated near the origin by the caller; valid: n flags
+  /// (0 = skip this point: NaN/Inf input), may be null. The neighbourhoods are modified
+  /// in place (they become the fan rings) and must outlive this object.
+  LocalTriangulation(const double* points, const std::uint8_t* valid, Index n,
+    Neighborhoods& neighborhoods, const LocalTriangulationOptions& options);
+  ~LocalTriangulation();
+  LocalTriangulation(const LocalTriangulation&) = delete;
+  LocalTriangulation& operator=(const LocalTriangulation&) = delete;
+
+  Index GetNumberOfPoints() const { return this->N; }
+
+  ///@{
+  /// Stages, each over a point range; run each stage over all points before the next.
+  void ComputeTangentPlanes(Index begin, Index end);
+  void BuildFans(Index begin, Index end);
+  void CountProposals(Index begin, Index end);
+  void PrepareProposalBuckets(); // sequential
+  void FillProposals(Index begin, Index end);
+  void SortProposalBuckets(Index begin, Index end);
+  void PrepareTriangles(); // sequential
+  void EmitTriangles(Index begin, Index end);
+  void OrientNormals(); // sequential, optional
+  void OrientTriangles(std::int64_t begin, std::int64_t end); // optional, after OrientNormals
+  ///@}
+
+  /// Runs every stage sequentially (for tests and simple callers).
+  void Run(bool orientNormals);
+
+  ///@{
+  /// Results.
+  const std::vector<double>& GetNormals() const { return this->Normals; } // 3n, unit or 0
+  const std::vector<double>& GetLengthScales() const { return this->LengthScales; } // n
+  const std::vector<Index>& GetTriangles() const { return this->Triangles; } // 3T
+  const std::vector<std::uint8_t>& GetMultiplicity() const { return this->Multiplicity; }
+  std::int64_t GetNumberOfTriangles() const
+  {
+    return static_cast<std::int64_t>(this->Triangles.size() / 3);
+  }
+  std::int64_t GetNumberOfProposals() const { return this->NumberOfProposals; }
+  /// Points whose neighbourhood had no tangent plane (collinear or coincident).
+  Index GetNumberOfDegeneratePoints() const;
+  /// Fan ring of p (after BuildFans): the kept neighbours in counter-clockwise order.
+  Index GetRingSize(Index p) const { return this->RingSize[p]; }
+  const Index* GetRing(Index p) const { return this->Nbrs.Ids.data() + this->Nbrs.Offsets[p]; }
+  ///@}
+
+private:
+  struct Proposal
+  {
+    Index B, C, Center;
+    std::int32_t SameWinding; // 1 when (A,B,C) has the winding of the proposing fan
+  };
+  struct FanScratch;
+  void BuildFan(Index p, FanScratch& s);
+  void ForEachFanTriangle(Index p, Index* tri) const;
+
+  const double* Points;
+  const std::uint8_t* Valid;
+  Index N;
+  Neighborhoods& Nbrs;
+  LocalTriangulationOptions Options;
+
+  std::vector<double> Normals;
+  std::vector<std::uint8_t> HasPlane;
+  std::vector<double> LengthScales;
+  std::vector<std::uint8_t> RingSize;
+  std::vector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
+
+  std::unique_ptr<std::atomic<std::int32_t>[]> Counters; // per point, reused per stage
+  std::vector<std::int64_t> BucketOffsets;
+  std::vector<Proposal> Proposals;
+  std::int64_t NumberOfProposals = 0;
+  std::vector<std::int64_t> TriangleOffsets;
+
+  std::vector<Index> Triangles;
+  std::vector<std::uint8_t> Multiplicity;
+};
+} // namespace solt
+
+#endif

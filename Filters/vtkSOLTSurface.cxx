@@ -1,0 +1,514 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSOLTSurface.h"
+
+#include "Core/LocalTriangulation.h"
+
+#include "vtkAbstractPointLocator.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+vtkStandardNewMacro(vtkSOLTSurface);
+vtkCxxSetObjectMacro(vtkSOLTSurface, Locator, vtkAbstractPointLocator);
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+//------------------------------------------------------------------------------
+// Runs f(begin, end) over [0, n) with vtkSMPTools in a few sequential batches, so that
+// progress moves and an abort request is honoured between batches. Returns false when
+// aborted. Batching does not change results: every stage writes per-point slots.
+template <typename F>
+bool ForInBatches(vtkAlgorithm* self, vtkIdType n, double p0, double p1, bool parallel, F&& f)
+{
+  const vtkIdType batches = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 20000));
+  for (vtkIdType b = 0; b < batches; ++b)
+  {
+    const vtkIdType begin = n * b / batches, end = n * (b + 1) / batches;
+    if (parallel)
+    {
+      vtkSMPTools::For(begin, end, f);
+    }
+    else
+    {
+      f(begin, end);
+    }
+    self->UpdateProgress(p0 + (p1 - p0) * static_cast<double>(b + 1) / batches);
+    if (self->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkSOLTSurface::vtkSOLTSurface()
+{
+  this->Locator = vtkStaticPointLocator::New();
+}
+
+//------------------------------------------------------------------------------
+vtkSOLTSurface::~vtkSOLTSurface()
+{
+  this->SetLocator(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkSOLTSurface::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSOLTSurface::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->NeighborsTime = this->TangentPlaneTime = this->FanTime = this->MergeTime =
+    this->OrientationTime = this->EffectiveRadius = 0.0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("Missing input or output.");
+    return 0;
+  }
+
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  if (numPts <= 0 || !input->GetPoints())
+  {
+    vtkWarningMacro("Empty input: no points to triangulate.");
+    return 1;
+  }
+  if (numPts >= static_cast<vtkIdType>(std::numeric_limits<solt::Index>::max()))
+  {
+    vtkErrorMacro("Input has " << numPts << " points; at most "
+                               << std::numeric_limits<solt::Index>::max() - 1
+                               << " are supported.");
+    return 1;
+  }
+
+  // Same points, same ids, every input point array passed through.
+  output->SetPoints(input->GetPoints());
+  output->GetPointData()->PassData(input->GetPointData());
+
+  vtkNew<vtkFloatArray> normalsArray;
+  normalsArray->SetName("Normals");
+  normalsArray->SetNumberOfComponents(3);
+  normalsArray->SetNumberOfTuples(numPts);
+  normalsArray->Fill(0.0);
+  vtkNew<vtkFloatArray> lengthArray;
+  lengthArray->SetName("LocalLengthScale");
+  lengthArray->SetNumberOfTuples(numPts);
+  lengthArray->Fill(0.0);
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> multiplicityArray;
+  multiplicityArray->SetName("Multiplicity");
+  auto attach = [&]() {
+    output->SetPolys(polys);
+    output->GetPointData()->AddArray(lengthArray);
+    output->GetPointData()->SetNormals(normalsArray);
+    output->GetCellData()->AddArray(multiplicityArray);
+  };
+
+  // Finite points, translated to the bounding-box centre in double precision.
+  vtkPoints* inPts = input->GetPoints();
+  std::vector<vtkIdType> original; // compact id -> input id
+  original.reserve(numPts);
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+  for (vtkIdType i = 0; i < numPts; ++i)
+  {
+    double x[3];
+    inPts->GetPoint(i, x);
+    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+    {
+      original.push_back(i);
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], x[c]);
+        hi[c] = std::max(hi[c], x[c]);
+      }
+    }
+  }
+  const vtkIdType skipped = numPts - static_cast<vtkIdType>(original.size());
+  if (skipped > 0)
+  {
+    vtkWarningMacro(<< skipped << " of " << numPts
+                    << " points have NaN or Inf coordinates; they are skipped (no triangles, "
+                       "zero normal).");
+  }
+  const solt::Index n = static_cast<solt::Index>(original.size());
+  if (n < 3)
+  {
+    vtkWarningMacro("Only " << n << " valid point(s): at least 3 are needed for a triangle.");
+    attach();
+    return 1;
+  }
+  double center[3];
+  double extent = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    center[c] = 0.5 * (lo[c] + hi[c]);
+    extent = std::max(extent, hi[c] - lo[c]);
+  }
+  if (!std::isfinite(extent))
+  {
+    vtkErrorMacro("Coordinates span more than the double range; nothing done.");
+    attach();
+    return 1;
+  }
+  std::vector<double> xyz(3 * static_cast<std::size_t>(n));
+  for (solt::Index i = 0; i < n; ++i)
+  {
+    double x[3];
+    inPts->GetPoint(original[i], x);
+    for (int c = 0; c < 3; ++c)
+    {
+      xyz[3 * static_cast<std::size_t>(i) + c] = x[c] - center[c];
+    }
+  }
+
+  // Parameters, validated with a clear message.
+  int k = this->NumberOfNeighbors;
+  if (k < 3 || k > solt::LocalTriangulation::MaxNeighbors)
+  {
+    const int clamped = std::max(3, std::min(solt::LocalTriangulation::MaxNeighbors, k));
+    vtkWarningMacro("NumberOfNeighbors " << k << " is outside [3, "
+                                         << solt::LocalTriangulation::MaxNeighbors
+                                         << "]; using " << clamped << ".");
+    k = clamped;
+  }
+  if (this->NeighborhoodMode == K_NEAREST && k > n - 1)
+  {
+    vtkWarningMacro("NumberOfNeighbors " << k << " exceeds the " << n - 1
+                                         << " other valid points; using " << n - 1 << ".");
+    k = n - 1;
+  }
+  int minMult = this->MinimumMultiplicity;
+  if (minMult < 1 || minMult > 3)
+  {
+    const int clamped = std::max(1, std::min(3, minMult));
+    vtkWarningMacro("MinimumMultiplicity " << minMult << " is outside [1, 3]; using " << clamped
+                                           << ".");
+    minMult = clamped;
+  }
+  if (this->NeighborhoodMode == RADIUS && !(this->Radius >= 0.0))
+  {
+    vtkErrorMacro("Radius " << this->Radius
+                            << " is invalid in radius mode: use a positive radius, or 0 for "
+                               "automatic.");
+    attach();
+    return 1;
+  }
+
+  // Stage 1: neighbourhoods.
+  auto t0 = Clock::now();
+  vtkNew<vtkPoints> compactPoints;
+  compactPoints->SetDataTypeToDouble();
+  compactPoints->SetNumberOfPoints(n);
+  std::copy(xyz.begin(), xyz.end(),
+    static_cast<vtkDoubleArray*>(compactPoints->GetData())->GetPointer(0));
+  vtkNew<vtkPolyData> compact;
+  compact->SetPoints(compactPoints);
+  if (!this->Locator)
+  {
+    this->Locator = vtkStaticPointLocator::New();
+  }
+  this->Locator->SetDataSet(compact);
+  this->Locator->BuildLocator();
+  const bool parallelQueries = vtkStaticPointLocator::SafeDownCast(this->Locator) != nullptr;
+  vtkAbstractPointLocator* locator = this->Locator;
+  vtkSMPThreadLocalObject<vtkIdList> tlList;
+
+  solt::Neighborhoods nbrs;
+  nbrs.Offsets.resize(static_cast<std::size_t>(n) + 1);
+  bool ok = true;
+  if (this->NeighborhoodMode == K_NEAREST)
+  {
+    nbrs.Ids.resize(static_cast<std::size_t>(n) * k);
+    for (solt::Index i = 0; i <= n; ++i)
+    {
+      nbrs.Offsets[i] = static_cast<std::int64_t>(i) * k;
+    }
+    ok = ForInBatches(this, n, 0.0, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdList* list = tlList.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        locator->FindClosestNPoints(k + 1, xyz.data() + 3 * i, list);
+        solt::Index* out = nbrs.Ids.data() + i * k;
+        int count = 0;
+        for (vtkIdType j = 0; j < list->GetNumberOfIds() && count < k; ++j)
+        {
+          if (list->GetId(j) != i)
+          {
+            out[count++] = static_cast<solt::Index>(list->GetId(j));
+          }
+        }
+        // Fewer hits than asked (cannot happen with k < n) would leave self-references:
+        // fill with the last hit to keep the list valid; duplicates are harmless.
+        for (; count < k; ++count)
+        {
+          out[count] = count > 0 ? out[count - 1] : static_cast<solt::Index>((i + 1) % n);
+        }
+      }
+    });
+  }
+  else
+  {
+    double r = this->Radius;
+    if (r == 0.0)
+    {
+      std::vector<double> nearest(n, 0.0);
+      ok = ForInBatches(this, n, 0.0, 0.1, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
+        vtkIdList* list = tlList.Local();
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          locator->FindClosestNPoints(2, xyz.data() + 3 * i, list);
+          for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
+          {
+            const vtkIdType q = list->GetId(j);
+            if (q != i)
+            {
+              const double* a = xyz.data() + 3 * i;
+              const double* b = xyz.data() + 3 * q;
+              nearest[i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
+                (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+              break;
+            }
+          }
+        }
+      });
+      const double mean = std::accumulate(nearest.begin(), nearest.end(), 0.0) / n;
+      r = mean * this->RadiusFactor;
+      if (!(r > 0.0))
+      {
+        vtkWarningMacro("All points coincide: the automatic radius is 0, no triangles.");
+        attach();
+        return 1;
+      }
+    }
+    this->EffectiveRadius = r;
+    constexpr int cap = solt::LocalTriangulation::MaxNeighbors;
+    std::vector<solt::Index> slots(static_cast<std::size_t>(n) * cap);
+    std::vector<std::uint8_t> counts(n, 0);
+    std::vector<std::uint8_t> truncated(n, 0);
+    vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> tlHits;
+    ok = ok &&
+      ForInBatches(this, n, 0.1, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
+        vtkIdList* list = tlList.Local();
+        auto& hits = tlHits.Local();
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          const double* a = xyz.data() + 3 * i;
+          locator->FindPointsWithinRadius(r, a, list);
+          hits.clear();
+          for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
+          {
+            const vtkIdType q = list->GetId(j);
+            if (q != i)
+            {
+              const double* b = xyz.data() + 3 * q;
+              hits.emplace_back((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                  (a[2] - b[2]) * (a[2] - b[2]),
+                q);
+            }
+          }
+          const std::size_t keep = std::min<std::size_t>(hits.size(), cap);
+          std::partial_sort(hits.begin(), hits.begin() + keep, hits.end());
+          for (std::size_t j = 0; j < keep; ++j)
+          {
+            slots[i * cap + j] = static_cast<solt::Index>(hits[j].second);
+          }
+          counts[i] = static_cast<std::uint8_t>(keep);
+          truncated[i] = hits.size() > keep;
+        }
+      });
+    if (ok)
+    {
+      nbrs.Offsets[0] = 0;
+      vtkIdType numTruncated = 0;
+      for (solt::Index i = 0; i < n; ++i)
+      {
+        nbrs.Offsets[i + 1] = nbrs.Offsets[i] + counts[i];
+        numTruncated += truncated[i];
+      }
+      nbrs.Ids.resize(static_cast<std::size_t>(nbrs.Offsets[n]));
+      for (solt::Index i = 0; i < n; ++i)
+      {
+        std::copy(slots.begin() + static_cast<std::size_t>(i) * cap,
+          slots.begin() + static_cast<std::size_t>(i) * cap + counts[i],
+          nbrs.Ids.begin() + nbrs.Offsets[i]);
+      }
+      if (numTruncated > 0)
+      {
+        vtkWarningMacro(<< numTruncated << " neighbourhoods had more than " << cap
+                        << " points within radius " << r << "; the " << cap
+                        << " nearest were kept.");
+      }
+    }
+  }
+  this->Locator->SetDataSet(nullptr); // do not keep the compact copy alive
+  this->NeighborsTime = Seconds(t0);
+  if (!ok)
+  {
+    attach();
+    return 1;
+  }
+
+  // Stages 2-5.
+  solt::LocalTriangulationOptions options;
+  options.TangentThreshold = this->TangentThreshold;
+  options.DegeneracyTolerance = this->DegeneracyTolerance;
+  options.MinimumMultiplicity = minMult;
+  solt::LocalTriangulation solt(xyz.data(), nullptr, n, nbrs, options);
+
+  t0 = Clock::now();
+  ok = ForInBatches(this, n, 0.3, 0.4, true,
+    [&solt](vtkIdType b, vtkIdType e) { solt.ComputeTangentPlanes(b, e); });
+  this->TangentPlaneTime = Seconds(t0);
+  t0 = Clock::now();
+  ok = ok &&
+    ForInBatches(
+      this, n, 0.4, 0.7, true, [&solt](vtkIdType b, vtkIdType e) { solt.BuildFans(b, e); });
+  this->FanTime = Seconds(t0);
+  t0 = Clock::now();
+  ok = ok &&
+    ForInBatches(
+      this, n, 0.7, 0.75, true, [&solt](vtkIdType b, vtkIdType e) { solt.CountProposals(b, e); });
+  if (ok)
+  {
+    solt.PrepareProposalBuckets();
+  }
+  ok = ok &&
+    ForInBatches(
+      this, n, 0.75, 0.8, true, [&solt](vtkIdType b, vtkIdType e) { solt.FillProposals(b, e); });
+  ok = ok &&
+    ForInBatches(this, n, 0.8, 0.85, true,
+      [&solt](vtkIdType b, vtkIdType e) { solt.SortProposalBuckets(b, e); });
+  if (ok)
+  {
+    solt.PrepareTriangles();
+  }
+  ok = ok &&
+    ForInBatches(
+      this, n, 0.85, 0.9, true, [&solt](vtkIdType b, vtkIdType e) { solt.EmitTriangles(b, e); });
+  this->MergeTime = Seconds(t0);
+  if (ok && this->OrientNormals)
+  {
+    t0 = Clock::now();
+    solt.OrientNormals();
+    ok = ForInBatches(this, solt.GetNumberOfTriangles(), 0.9, 0.95, true,
+      [&solt](vtkIdType b, vtkIdType e) { solt.OrientTriangles(b, e); });
+    this->OrientationTime = Seconds(t0);
+  }
+  if (!ok)
+  {
+    attach();
+    return 1;
+  }
+
+  // Output arrays, in input ids.
+  const auto& normals = solt.GetNormals();
+  const auto& lengths = solt.GetLengthScales();
+  float* nOut = normalsArray->GetPointer(0);
+  float* lOut = lengthArray->GetPointer(0);
+  for (solt::Index i = 0; i < n; ++i)
+  {
+    const vtkIdType o = original[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      nOut[3 * o + c] = static_cast<float>(normals[3 * static_cast<std::size_t>(i) + c]);
+    }
+    lOut[o] = static_cast<float>(lengths[i]);
+  }
+  const std::int64_t numTris = solt.GetNumberOfTriangles();
+  const auto& tris = solt.GetTriangles();
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(numTris + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(3 * numTris);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  vtkSMPTools::For(0, numTris + 1, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
+    {
+      off[t] = 3 * t;
+    }
+  });
+  vtkSMPTools::For(0, 3 * numTris, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType t = b; t < e; ++t)
+    {
+      conn[t] = original[tris[t]];
+    }
+  });
+  polys->SetData(offsets, connectivity);
+  multiplicityArray->SetNumberOfTuples(numTris);
+  std::copy(solt.GetMultiplicity().begin(), solt.GetMultiplicity().end(),
+    multiplicityArray->GetPointer(0));
+  attach();
+
+  const solt::Index degenerate = solt.GetNumberOfDegeneratePoints();
+  if (numTris == 0)
+  {
+    vtkWarningMacro("No triangles: the points are coincident or collinear, or too sparse for "
+                    "the chosen neighbourhood.");
+  }
+  else if (degenerate > 0)
+  {
+    vtkWarningMacro(<< degenerate << " points have a collinear or coincident neighbourhood "
+                                     "and no tangent plane (zero normal).");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NeighborhoodMode: "
+     << (this->NeighborhoodMode == K_NEAREST ? "KNearest" : "Radius") << "\n";
+  os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "RadiusFactor: " << this->RadiusFactor << "\n";
+  os << indent << "TangentThreshold: " << this->TangentThreshold << "\n";
+  os << indent << "DegeneracyTolerance: " << this->DegeneracyTolerance << "\n";
+  os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
+  os << indent << "OrientNormals: " << (this->OrientNormals ? "On" : "Off") << "\n";
+  os << indent << "Locator: " << this->Locator << "\n";
+  os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
+  os << indent << "NeighborsTime: " << this->NeighborsTime << "\n";
+  os << indent << "TangentPlaneTime: " << this->TangentPlaneTime << "\n";
+  os << indent << "FanTime: " << this->FanTime << "\n";
+  os << indent << "MergeTime: " << this->MergeTime << "\n";
+  os << indent << "OrientationTime: " << this->OrientationTime << "\n";
+}

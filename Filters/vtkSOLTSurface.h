@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkSOLTSurface
+ * @brief   Triangulates an unoriented point cloud as a Series of Local Triangulations.
+ *
+ * vtkSOLTSurface builds, for every input point p, a small 2D Delaunay fan of its
+ * neighbourhood in p's PCA tangent plane, and merges all fans into one triangle set
+ * (paper section 2.1, Algorithm 1). No normals are needed on input. The result is a
+ * triangle soup on the input points that covers the sampled surface; it is the surface
+ * on which SOLT's resamplers draw new points. It is not guaranteed to be a manifold:
+ * fans of neighbouring points overlap, and the `Multiplicity` cell array (how many fans
+ * proposed each triangle) lets a consumer weigh or filter them (`MinimumMultiplicity`).
+ *
+ * Per point: (1) neighbourhood S(p): the `NumberOfNeighbors` nearest points (default 16,
+ * range 3..64), or in radius mode all points within `Radius` (0, the default, means
+ * `RadiusFactor` (default 2.5) times the mean nearest-neighbour spacing), at most 64;
+ * neighbours whose PCA normal deviates from p's, |n_p . n_q| < `TangentThreshold`
+ * (default 0.5), are dropped; (2) PCA tangent plane, characteristic length h(p) =
+ * distance to the farthest kept neighbour; (3) coincident or near-coincident points
+ * (closer than `DegeneracyTolerance` * h, default 1e-6) are dropped or deterministically
+ * jittered; (4) counter-clockwise sort and Delaunay fan by edge flips, with a
+ * co-circularity rule that is the same in every fan (regular grids give no slivers);
+ * (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
+ * for the exact rules.
+ *
+ * Output: the input points with the same ids and all input point arrays passed through;
+ * triangles; point arrays `Normals` (unit PCA normals, consistently oriented per
+ * connected component when `OrientNormals` is on, the default; (0,0,0) for points that
+ * were skipped or have no tangent plane) and `LocalLengthScale` (h(p), 0 when none);
+ * cell array `Multiplicity` (unsigned char). Existing input cells are ignored.
+ *
+ * Bad input never crashes: NaN/Inf points are skipped (counted in a warning), fewer than
+ * 3 valid points, coincident or collinear clouds give a warning and an output without
+ * triangles, out-of-range parameters are clamped with a warning. Coordinates are
+ * processed in double precision relative to the bounding-box centre, so clouds far from
+ * the origin (1e7 offsets) triangulate like clouds at the origin.
+ *
+ * Timings of the last run per stage are available (GetNeighborsTime() ...), in seconds.
+ *
+ * @warning This class is threaded with vtkSMPTools (neighbour search, PCA, fans and the
+ * merge; normal orientation is sequential). The output is identical for any number of
+ * threads: every stage writes per-point slots and the merge sorts its buckets. The
+ * default locator, vtkStaticPointLocator, is queried from several threads (it is
+ * thread safe); any other locator is queried from one thread.
+ *
+ * @sa vtkPCANormalEstimation vtkDelaunay2D vtkSurfaceReconstructionFilter
+ */
+#ifndef vtkSOLTSurface_h
+#define vtkSOLTSurface_h
+
+#include "SOLTFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkAbstractPointLocator;
+
+class SOLTFILTERS_EXPORT vtkSOLTSurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSOLTSurface* New();
+  vtkTypeMacro(vtkSOLTSurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum NeighborhoodModes
+  {
+    K_NEAREST = 0,
+    RADIUS = 1
+  };
+
+  ///@{
+  /// How S(p) is gathered: the k nearest points (default) or all points within a radius.
+  vtkSetClampMacro(NeighborhoodMode, int, K_NEAREST, RADIUS);
+  vtkGetMacro(NeighborhoodMode, int);
+  void SetNeighborhoodModeToKNearest() { this->SetNeighborhoodMode(K_NEAREST); }
+  void SetNeighborhoodModeToRadius() { this->SetNeighborhoodMode(RADIUS); }
+  ///@}
+
+  ///@{
+  /// k in k-nearest mode. Default 16, valid 3..64; values outside are clamped with a
+  /// warning at execution, and k is lowered (warning) when the cloud has fewer points.
+  vtkSetMacro(NumberOfNeighbors, int);
+  vtkGetMacro(NumberOfNeighbors, int);
+  ///@}
+
+  ///@{
+  /// Radius in radius mode, in data units. 0 (default) = automatic: RadiusFactor times
+  /// the mean nearest-neighbour spacing. A negative radius is an error. Neighbourhoods are
+  /// capped to the 64 nearest points inside the radius (a warning says how many were).
+  vtkSetMacro(Radius, double);
+  vtkGetMacro(Radius, double);
+  vtkSetClampMacro(RadiusFactor, double, 0.1, 100.0);
+  vtkGetMacro(RadiusFactor, double);
+  ///@}
+
+  ///@{
+  /// Tangent-plane similarity: q stays in p's fan when |n_p . n_q| >= TangentThreshold.
+  /// Default 0.5 (60 degrees); 0 keeps every neighbour.
+  vtkSetClampMacro(TangentThreshold, double, 0.0, 1.0);
+  vtkGetMacro(TangentThreshold, double);
+  ///@}
+
+  ///@{
+  /// Relative tolerance (fraction of h(p)) under which points count as coincident and are
+  /// dropped or jittered. Default 1e-6, range 0..0.1.
+  vtkSetClampMacro(DegeneracyTolerance, double, 0.0, 0.1);
+  vtkGetMacro(DegeneracyTolerance, double);
+  ///@}
+
+  ///@{
+  /// Consistency: emit only triangles proposed by at least this many fans. Default 1
+  /// (all); 2 or 3 keep the triangles neighbouring fans agree on. Clamped to 1..3 with a
+  /// warning at execution.
+  vtkSetMacro(MinimumMultiplicity, int);
+  vtkGetMacro(MinimumMultiplicity, int);
+  ///@}
+
+  ///@{
+  /// Orient normals consistently per connected component (outward for closed
+  /// surfaces) and wind triangles to match. Default on.
+  vtkSetMacro(OrientNormals, bool);
+  vtkGetMacro(OrientNormals, bool);
+  vtkBooleanMacro(OrientNormals, bool);
+  ///@}
+
+  ///@{
+  /// The locator for the neighbour queries; defaults to a vtkStaticPointLocator.
+  void SetLocator(vtkAbstractPointLocator* locator);
+  vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
+  ///@}
+
+  ///@{
+  /// Wall-clock seconds of the last execution, per stage.
+  vtkGetMacro(NeighborsTime, double);
+  vtkGetMacro(TangentPlaneTime, double);
+  vtkGetMacro(FanTime, double);
+  vtkGetMacro(MergeTime, double);
+  vtkGetMacro(OrientationTime, double);
+  ///@}
+
+  /// The radius used by the last execution in radius mode (after the automatic choice).
+  vtkGetMacro(EffectiveRadius, double);
+
+protected:
+  vtkSOLTSurface();
+  ~vtkSOLTSurface() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NeighborhoodMode = K_NEAREST;
+  int NumberOfNeighbors = 16;
+  double Radius = 0.0;
+  double RadiusFactor = 2.5;
+  double TangentThreshold = 0.5;
+  double DegeneracyTolerance = 1e-6;
+  int MinimumMultiplicity = 1;
+  bool OrientNormals = true;
+  vtkAbstractPointLocator* Locator = nullptr;
+
+  double NeighborsTime = 0.0;
+  double TangentPlaneTime = 0.0;
+  double FanTime = 0.0;
+  double MergeTime = 0.0;
+  double OrientationTime = 0.0;
+  double EffectiveRadius = 0.0;
+
+private:
+  vtkSOLTSurface(const vtkSOLTSurface&) = delete;
+  void operator=(const vtkSOLTSurface&) = delete;
+};
+
+#endif

@@ -1,0 +1,91 @@
+# SOLT's test harness (see README "Tests"):
+#  - GoogleTest suites run by ctest through gtest_discover_tests;
+#  - image regression (vtkTesting) under xvfb-run, with baselines in Data/Baseline;
+#  - metric regression against JSON baselines in Data/Baseline;
+#  - pvpython tests of the plugin (ParaView mode) / python3 tests of `solt` (VTK mode);
+#  - a downstream find_package(SOLT) build against an installed, relocated tree;
+#  - a layout check: Filters/Core includes no VTK header.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(SOLT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder of the shared benchmark/test data (files that may not be committed)")
+set(SOLT_TEST_OUTPUT_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${SOLT_TEST_OUTPUT_DIR}")
+
+find_program(XVFB_RUN xvfb-run REQUIRED)
+set(SOLT_XVFB "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+
+# Helpers shared by the C++ tests.
+add_library(SOLTTestSupport STATIC
+  Cxx/AnalyticShapes.cxx
+  Cxx/ImageRegression.cxx
+  Cxx/MetricBaseline.cxx
+  Cxx/TestData.cxx)
+target_include_directories(SOLTTestSupport PUBLIC Cxx)
+target_compile_definitions(SOLTTestSupport PRIVATE
+  SOLT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data"
+  SOLT_SHARED_DATA_DIR="${SOLT_SHARED_DATA_DIR}"
+  SOLT_TEST_OUTPUT_DIR="${SOLT_TEST_OUTPUT_DIR}")
+target_link_libraries(SOLTTestSupport PUBLIC
+  VTK::CommonCore VTK::CommonDataModel VTK::IOPLY VTK::IOImage VTK::RenderingCore
+  VTK::TestingRendering VTK::jsoncpp)
+set_target_properties(SOLTTestSupport PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Core tests: only the VTK-free core headers.
+add_executable(SOLTCoreTests Cxx/TestLocalTriangulation.cxx Cxx/AnalyticShapes.cxx)
+target_include_directories(SOLTCoreTests PRIVATE Cxx "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(SOLTCoreTests PRIVATE SOLT::Filters GTest::gtest_main)
+gtest_discover_tests(SOLTCoreTests PROPERTIES LABELS "cxx;core" DISCOVERY_TIMEOUT 60)
+
+# Filter tests.
+add_executable(SOLTFilterTests Cxx/TestSOLTSurface.cxx)
+target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLTTestSupport
+  VTK::FiltersCore GTest::gtest_main)
+gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
+
+# Image regression tests: need an X server, so each runs under xvfb-run.
+add_executable(SOLTImageTests Cxx/TestSOLTSurfaceImage.cxx)
+target_link_libraries(SOLTImageTests PRIVATE SOLT::Filters SOLTTestSupport
+  VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest_main)
+vtk_module_autoinit(TARGETS SOLTImageTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+foreach (image_test IN ITEMS SOLTSurfaceImage.Fandisk)
+  add_test(NAME "Image.${image_test}"
+    COMMAND ${SOLT_XVFB} $<TARGET_FILE:SOLTImageTests> --gtest_filter=${image_test})
+  set_tests_properties("Image.${image_test}" PROPERTIES LABELS "cxx;image")
+endforeach ()
+
+# Python.
+if (SOLT_MODE STREQUAL "ParaView")
+  find_program(PVPYTHON pvpython REQUIRED)
+  set(_solt_plugin "$<TARGET_FILE:SOLTPlugin>")
+  foreach (py_test IN ITEMS TestPluginSOLTSurface)
+    add_test(NAME "pvpython.${py_test}"
+      COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${py_test}.py"
+        "${_solt_plugin}" "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+    set_tests_properties("pvpython.${py_test}" PROPERTIES LABELS "python;paraview"
+      ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+  endforeach ()
+else ()
+  set(SOLT_PYTHON "/usr/bin/python3" CACHE FILEPATH "The python3 of Debian's python3-vtk9")
+  foreach (py_test IN ITEMS TestVTKPythonSOLTSurface)
+    add_test(NAME "python.${py_test}"
+      COMMAND "${SOLT_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${py_test}.py"
+        "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+    set_tests_properties("python.${py_test}" PROPERTIES LABELS "python;vtk"
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SOLT_PYTHON_DESTINATION}")
+  endforeach ()
+endif ()
+
+# Downstream: install, relocate, find_package(SOLT), build and run Examples/Cxx.
+if (NOT SOLT_ENABLE_SANITIZERS)
+  add_test(NAME Downstream.FindPackageSOLT
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/downstream.sh"
+      "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}" "${SOLT_TEST_OUTPUT_DIR}/downstream")
+  set_tests_properties(Downstream.FindPackageSOLT PROPERTIES LABELS "install" TIMEOUT 600)
+endif ()
+
+add_test(NAME Layout.CoreIsVTKFree
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/core-is-vtk-free.sh"
+    "${PROJECT_SOURCE_DIR}/Filters/Core")
+set_tests_properties(Layout.CoreIsVTKFree PROPERTIES LABELS "layout")

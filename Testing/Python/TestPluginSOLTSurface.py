@@ -1,0 +1,58 @@
+"""pvpython test of the SOLT ParaView plugin: load it by path, run PLY reader -> SOLT
+Surface on the bundled fandisk, check numbers and every documented property.
+
+    pvpython TestPluginSOLTSurface.py PLUGIN.so DATA_DIR
+"""
+import json
+import os
+import sys
+
+from paraview.simple import LoadPlugin, PLYReader, servermanager
+
+plugin, data = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, remote=False, ns=globals())  # defines SOLTSurface here
+
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+reader = PLYReader(FileNames=[os.path.join(data, "fandisk.ply")])
+solt = SOLTSurface(Input=reader)
+expected = {"NeighborhoodMode": "K Nearest", "NumberOfNeighbors": 16, "Radius": 0.0,
+            "RadiusFactor": 2.5, "TangentThreshold": 0.5, "DegeneracyTolerance": 1e-6,
+            "MinimumMultiplicity": 1, "OrientNormals": 1}
+for name, value in expected.items():
+    got = solt.GetPropertyValue(name)
+    check(got == value, "default %s = %r (got %r)" % (name, value, got))
+
+solt.UpdatePipeline()
+out = servermanager.Fetch(solt)
+check(out.GetNumberOfPoints() == 6475, "same points as the input")
+baseline = json.load(open(os.path.join(data, "Baseline", "SOLTSurfaceFandisk.json")))["metrics"]
+tris = out.GetNumberOfCells()
+check(tris == baseline["triangles"]["value"],
+      "plugin gives the C++ baseline's %d triangles (got %d)" % (baseline["triangles"]["value"], tris))
+check(out.GetCellData().GetArray("Multiplicity") is not None, "Multiplicity cell array")
+check(out.GetPointData().GetArray("LocalLengthScale") is not None, "LocalLengthScale point array")
+check(out.GetPointData().GetArray("Normals") is not None, "Normals point array")
+
+solt.MinimumMultiplicity = 2
+solt.UpdatePipeline()
+consistent = servermanager.Fetch(solt).GetNumberOfCells()
+check(0 < consistent < tris, "MinimumMultiplicity 2 keeps fewer triangles (%d < %d)" % (consistent, tris))
+
+solt.MinimumMultiplicity = 1
+solt.NeighborhoodMode = "Radius"
+solt.UpdatePipeline()
+radius = servermanager.Fetch(solt).GetNumberOfCells()
+check(radius > 6475, "radius mode triangulates (%d triangles)" % radius)
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")

@@ -1,0 +1,46 @@
+"""python3 test of the VTK-mode Python package `solt` (Debian's python3-vtk9).
+
+    PYTHONPATH=<build>/lib/python3.11/site-packages python3 TestVTKPythonSOLTSurface.py DATA_DIR
+"""
+import json
+import os
+import sys
+
+import solt
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkIOPLY import vtkPLYReader
+
+data = sys.argv[1]
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+reader = vtkPLYReader()
+reader.SetFileName(os.path.join(data, "fandisk.ply"))
+reader.Update()
+cloud = vtkPolyData()
+cloud.SetPoints(reader.GetOutput().GetPoints())
+
+f = solt.vtkSOLTSurface()
+check(f.GetNumberOfNeighbors() == 16 and f.GetOrientNormals(), "documented defaults")
+f.SetInputData(cloud)
+f.Update()
+out = f.GetOutput()
+baseline = json.load(open(os.path.join(data, "Baseline", "SOLTSurfaceFandisk.json")))["metrics"]
+check(out.GetNumberOfPoints() == 6475, "same points as the input")
+check(out.GetNumberOfCells() == baseline["triangles"]["value"],
+      "Python gives the C++ baseline's triangle count (%d)" % out.GetNumberOfCells())
+check(f.GetFanTime() >= 0.0 and f.GetNeighborsTime() > 0.0, "stage timings are reported")
+f.SetNeighborhoodModeToRadius()
+f.Update()
+check(f.GetEffectiveRadius() > 0.0, "automatic radius %g" % f.GetEffectiveRadius())
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")
