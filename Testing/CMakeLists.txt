@@ -53,6 +53,14 @@ foreach (image_test IN ITEMS SOLTSurfaceImage.Fandisk)
   add_test(NAME "Image.${image_test}"
     COMMAND ${SOLT_XVFB} $<TARGET_FILE:SOLTImageTests> --gtest_filter=${image_test})
   set_tests_properties("Image.${image_test}" PROPERTIES LABELS "cxx;image")
+  if (SOLT_ENABLE_SANITIZERS)
+    # Mesa/llvmpipe allocations reach LeakSanitizer with 2-frame stacks (the fast
+    # unwinder stops in the uninstrumented driver) that no suppression can match, and
+    # the slow unwinder takes many minutes there. ASan and UBSan stay on; leaks of our
+    # code are checked by every other C++ test.
+    set_tests_properties("Image.${image_test}" PROPERTIES
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif ()
 endforeach ()
 
 # Python.

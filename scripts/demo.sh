@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# README command (1): set up on a fresh Debian 12 machine and run SOLT's main job on the
+# bundled data, writing results and pictures to ./out/ (printed at the end).
+#   scripts/demo.sh          # VTK mode, or ParaView mode when ParaView is already installed
+#   scripts/demo.sh vtk|paraview
+# Steps: install the mode's packages, build (preset <mode>, tests not built), install SOLT
+# into build/<mode>-install, build Examples/Cxx against that installed tree with
+# find_package(SOLT), and run it on Testing/Data.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-}
+if [ -z "$mode" ]; then
+  if dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "ok installed"; then
+    mode=paraview
+  else
+    mode=vtk
+  fi
+fi
+bash scripts/install-deps.sh "$mode"
+cmake --preset "$mode" -DBUILD_TESTING=OFF > /dev/null
+cmake --build --preset "$mode"
+prefix="$PWD/build/$mode-install"
+cmake --install "build/$mode" --prefix "$prefix" > /dev/null
+cmake -S Examples/Cxx -B "build/$mode-examples" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DSOLT_DIR="$prefix/lib/cmake/SOLT" > /dev/null
+cmake --build "build/$mode-examples"
+mkdir -p out
+results=()
+for cloud in Testing/Data/kitten.ply Testing/Data/fandisk.ply; do
+  name=$(basename "$cloud" .ply)
+  xvfb-run -a -s "-screen 0 1280x1024x24" "build/$mode-examples/solt-surface" \
+    "$cloud" "out/$name-solt.vtp" "out/$name-solt.png"
+  results+=("out/$name-solt.vtp" "out/$name-solt.png")
+done
+echo
+echo "SOLT ($mode mode) results:"
+for r in "${results[@]}"; do echo "  $PWD/$r"; done

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# README command (2): the whole test suite, on a fresh Debian 12 machine.
+#   scripts/test.sh            # both modes: ParaView, then VTK (what .ci/run runs)
+#   scripts/test.sh paraview   # one mode only
+#   scripts/test.sh vtk
+# Per mode: install the mode's Debian packages (the two sets conflict, so the second
+# mode's install removes the first's), then the CMake workflow presets <mode> (configure,
+# build, all tests) and <mode>-asan (ASan+UBSan build, C++ tests). Fails if any fails.
+# Wall time of every phase is printed at the end.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+modes=("$@")
+[ ${#modes[@]} -gt 0 ] || modes=(paraview vtk)
+timings=()
+phase() {
+  local name=$1; shift
+  local t0=$SECONDS
+  echo "=== $name"
+  "$@"
+  timings+=("$(printf '%-28s %5ds' "$name" $((SECONDS - t0)))")
+}
+for mode in "${modes[@]}"; do
+  case "$mode" in paraview|vtk) ;; *) echo "unknown mode '$mode' (paraview|vtk)" >&2; exit 2 ;; esac
+  phase "install $mode" bash scripts/install-deps.sh "$mode"
+  phase "configure+build+test $mode" cmake --workflow --preset "$mode" --fresh
+  phase "configure+build+test $mode-asan" cmake --workflow --preset "$mode-asan" --fresh
+done
+echo "=== phase wall times"
+printf '%s\n' "${timings[@]}"
+echo "all tests passed in: ${modes[*]}"
