@@ -54,7 +54,7 @@ elseif (SOLT_MODE STREQUAL "VTK")
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath
     IOPLY IOXML FiltersCore FiltersSources RenderingCore RenderingOpenGL2
-    InteractionStyle TestingRendering Python WrappingPythonCore)
+    InteractionStyle TestingRendering IOImage jsoncpp Python WrappingPythonCore)
   set(SOLT_VTK_VERSION "${VTK_VERSION}")
 else ()
   message(FATAL_ERROR "SOLT_MODE must be auto, ParaView or VTK, not '${SOLT_MODE}'")
