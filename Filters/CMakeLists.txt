@@ -4,9 +4,11 @@ set(classes
   vtkSOLTSurface)
 
 set(core_sources
-  Core/LocalTriangulation.cxx)
+  Core/LocalTriangulation.cxx
+  Core/PointGrid.cxx)
 set(core_headers
   Core/LocalTriangulation.h
+  Core/PointGrid.h
   Core/SOLTCoreExport.h)
 
 vtk_module_add_module(SOLT::Filters

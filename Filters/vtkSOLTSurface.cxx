@@ -2,6 +2,7 @@
 #include "vtkSOLTSurface.h"
 
 #include "Core/LocalTriangulation.h"
+#include "Core/PointGrid.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkCellArray.h"
@@ -26,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -70,10 +72,7 @@ bool ForInBatches(vtkAlgorithm* self, vtkIdType n, double p0, double p1, bool pa
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkSOLTSurface::vtkSOLTSurface()
-{
-  this->Locator = vtkStaticPointLocator::New();
-}
+vtkSOLTSurface::vtkSOLTSurface() = default;
 
 //------------------------------------------------------------------------------
 vtkSOLTSurface::~vtkSOLTSurface()
@@ -230,24 +229,73 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
-  // Stage 1: neighbourhoods.
+  // Stage 1: neighbourhoods, from SOLT's bucket grid (default) or the user's locator.
   auto t0 = Clock::now();
-  vtkNew<vtkPoints> compactPoints;
-  compactPoints->SetDataTypeToDouble();
-  compactPoints->SetNumberOfPoints(n);
-  std::copy(xyz.begin(), xyz.end(),
-    static_cast<vtkDoubleArray*>(compactPoints->GetData())->GetPointer(0));
+  std::unique_ptr<solt::PointGrid> grid;
   vtkNew<vtkPolyData> compact;
-  compact->SetPoints(compactPoints);
-  if (!this->Locator)
-  {
-    this->Locator = vtkStaticPointLocator::New();
-  }
-  this->Locator->SetDataSet(compact);
-  this->Locator->BuildLocator();
-  const bool parallelQueries = vtkStaticPointLocator::SafeDownCast(this->Locator) != nullptr;
   vtkAbstractPointLocator* locator = this->Locator;
+  if (locator)
+  {
+    vtkNew<vtkPoints> compactPoints;
+    compactPoints->SetDataTypeToDouble();
+    compactPoints->SetNumberOfPoints(n);
+    std::copy(xyz.begin(), xyz.end(),
+      static_cast<vtkDoubleArray*>(compactPoints->GetData())->GetPointer(0));
+    compact->SetPoints(compactPoints);
+    locator->SetDataSet(compact);
+    locator->BuildLocator();
+  }
+  else
+  {
+    grid.reset(new solt::PointGrid(xyz.data(), n));
+  }
+  // Only SOLT's grid and vtkStaticPointLocator are documented thread safe for queries.
+  const bool parallelQueries = !locator || vtkStaticPointLocator::SafeDownCast(locator);
   vtkSMPThreadLocalObject<vtkIdList> tlList;
+  vtkSMPThreadLocal<std::vector<std::pair<double, solt::Index>>> tlHits;
+  // The `cap` nearest neighbours of point i within radius r (r < 0: no radius), i
+  // excluded, by increasing (distance, id). Returns the count; *truncated when more
+  // were inside the radius.
+  auto query = [&](vtkIdType i, int cap, double r, solt::Index* out, bool* truncated) -> int {
+    *truncated = false;
+    if (grid)
+    {
+      return r < 0.0 ? grid->FindKNearest(static_cast<solt::Index>(i), cap, out)
+                     : grid->FindWithinRadius(
+                         static_cast<solt::Index>(i), r, cap, out, truncated, tlHits.Local());
+    }
+    vtkIdList* list = tlList.Local();
+    auto& hits = tlHits.Local();
+    const double* a = xyz.data() + 3 * i;
+    if (r < 0.0)
+    {
+      locator->FindClosestNPoints(cap + 1, a, list);
+    }
+    else
+    {
+      locator->FindPointsWithinRadius(r, a, list);
+    }
+    hits.clear();
+    for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
+    {
+      const vtkIdType q = list->GetId(j);
+      if (q != i)
+      {
+        const double* b = xyz.data() + 3 * q;
+        hits.emplace_back((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+            (a[2] - b[2]) * (a[2] - b[2]),
+          static_cast<solt::Index>(q));
+      }
+    }
+    const std::size_t keep = std::min<std::size_t>(hits.size(), cap);
+    std::partial_sort(hits.begin(), hits.begin() + keep, hits.end());
+    for (std::size_t j = 0; j < keep; ++j)
+    {
+      out[j] = hits[j].second;
+    }
+    *truncated = r >= 0.0 && hits.size() > keep;
+    return static_cast<int>(keep);
+  };
 
   solt::Neighborhoods nbrs;
   nbrs.Offsets.resize(static_cast<std::size_t>(n) + 1);
@@ -260,21 +308,13 @@ int vtkSOLTSurface::RequestData(
       nbrs.Offsets[i] = static_cast<std::int64_t>(i) * k;
     }
     ok = ForInBatches(this, n, 0.0, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdList* list = tlList.Local();
       for (vtkIdType i = begin; i < end; ++i)
       {
-        locator->FindClosestNPoints(k + 1, xyz.data() + 3 * i, list);
         solt::Index* out = nbrs.Ids.data() + i * k;
-        int count = 0;
-        for (vtkIdType j = 0; j < list->GetNumberOfIds() && count < k; ++j)
-        {
-          if (list->GetId(j) != i)
-          {
-            out[count++] = static_cast<solt::Index>(list->GetId(j));
-          }
-        }
-        // Fewer hits than asked (cannot happen with k < n) would leave self-references:
-        // fill with the last hit to keep the list valid; duplicates are harmless.
+        bool truncated;
+        int count = query(i, k, -1.0, out, &truncated);
+        // Fewer hits than asked (only with a foreign locator) would leave the slots
+        // undefined: repeat the last hit; duplicated ids are harmless to the fans.
         for (; count < k; ++count)
         {
           out[count] = count > 0 ? out[count - 1] : static_cast<solt::Index>((i + 1) % n);
@@ -289,21 +329,16 @@ int vtkSOLTSurface::RequestData(
     {
       std::vector<double> nearest(n, 0.0);
       ok = ForInBatches(this, n, 0.0, 0.1, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
-        vtkIdList* list = tlList.Local();
         for (vtkIdType i = begin; i < end; ++i)
         {
-          locator->FindClosestNPoints(2, xyz.data() + 3 * i, list);
-          for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
+          solt::Index q;
+          bool truncated;
+          if (query(i, 1, -1.0, &q, &truncated) == 1)
           {
-            const vtkIdType q = list->GetId(j);
-            if (q != i)
-            {
-              const double* a = xyz.data() + 3 * i;
-              const double* b = xyz.data() + 3 * q;
-              nearest[i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
-                (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-              break;
-            }
+            const double* a = xyz.data() + 3 * i;
+            const double* b = xyz.data() + 3 * static_cast<std::size_t>(q);
+            nearest[i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+              (a[2] - b[2]) * (a[2] - b[2]));
           }
         }
       });
@@ -321,35 +356,13 @@ int vtkSOLTSurface::RequestData(
     std::vector<solt::Index> slots(static_cast<std::size_t>(n) * cap);
     std::vector<std::uint8_t> counts(n, 0);
     std::vector<std::uint8_t> truncated(n, 0);
-    vtkSMPThreadLocal<std::vector<std::pair<double, vtkIdType>>> tlHits;
     ok = ok &&
       ForInBatches(this, n, 0.1, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
-        vtkIdList* list = tlList.Local();
-        auto& hits = tlHits.Local();
         for (vtkIdType i = begin; i < end; ++i)
         {
-          const double* a = xyz.data() + 3 * i;
-          locator->FindPointsWithinRadius(r, a, list);
-          hits.clear();
-          for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
-          {
-            const vtkIdType q = list->GetId(j);
-            if (q != i)
-            {
-              const double* b = xyz.data() + 3 * q;
-              hits.emplace_back((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                  (a[2] - b[2]) * (a[2] - b[2]),
-                q);
-            }
-          }
-          const std::size_t keep = std::min<std::size_t>(hits.size(), cap);
-          std::partial_sort(hits.begin(), hits.begin() + keep, hits.end());
-          for (std::size_t j = 0; j < keep; ++j)
-          {
-            slots[i * cap + j] = static_cast<solt::Index>(hits[j].second);
-          }
-          counts[i] = static_cast<std::uint8_t>(keep);
-          truncated[i] = hits.size() > keep;
+          bool more;
+          counts[i] = static_cast<std::uint8_t>(query(i, cap, r, slots.data() + i * cap, &more));
+          truncated[i] = more;
         }
       });
     if (ok)
@@ -376,7 +389,11 @@ int vtkSOLTSurface::RequestData(
       }
     }
   }
-  this->Locator->SetDataSet(nullptr); // do not keep the compact copy alive
+  if (locator)
+  {
+    locator->SetDataSet(nullptr); // do not keep the compact copy alive
+  }
+  grid.reset();
   this->NeighborsTime = Seconds(t0);
   if (!ok)
   {

@@ -39,9 +39,9 @@
  *
  * @warning This class is threaded with vtkSMPTools (neighbour search, PCA, fans and the
  * merge; normal orientation is sequential). The output is identical for any number of
- * threads: every stage writes per-point slots and the merge sorts its buckets. The
- * default locator, vtkStaticPointLocator, is queried from several threads (it is
- * thread safe); any other locator is queried from one thread.
+ * threads: every stage writes per-point slots and the merge sorts its buckets.
+ * Neighbour queries run in parallel on SOLT's grid or a vtkStaticPointLocator, and
+ * sequentially on any other user-set locator.
  *
  * @sa vtkPCANormalEstimation vtkDelaunay2D vtkSurfaceReconstructionFilter
  */
@@ -122,7 +122,11 @@ public:
   ///@}
 
   ///@{
-  /// The locator for the neighbour queries; defaults to a vtkStaticPointLocator.
+  /// The locator for the neighbour queries. Default: none, SOLT's own bucket grid
+  /// (solt::PointGrid: exact, thread safe, several times faster than
+  /// vtkStaticPointLocator::FindClosestNPoints on clouds). Set a vtkAbstractPointLocator
+  /// (e.g. vtkStaticPointLocator, vtkOctreePointLocator) to use it instead; only a
+  /// vtkStaticPointLocator is queried from several threads.
   void SetLocator(vtkAbstractPointLocator* locator);
   vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
   ///@}

@@ -281,6 +281,28 @@ TEST(SOLTSurface, RadiusModeTriangulates)
   EXPECT_LE(gap, 1.5 * MeanSpacing(cloud));
 }
 
+TEST(SOLTSurface, AUserLocatorGivesTheSameSurface)
+{
+  auto cloud = solt_test::ReadPLY(solt_test::DataPath("kitten.ply"));
+  auto reference = vtkSmartPointer<vtkPolyData>::New();
+  reference->DeepCopy(RunSOLT(cloud));
+  vtkNew<vtkSOLTSurface> f;
+  vtkNew<vtkStaticPointLocator> locator;
+  f->SetLocator(locator);
+  auto other = RunSOLT(cloud, f);
+  ASSERT_EQ(other->GetNumberOfCells(), reference->GetNumberOfCells());
+  vtkIdType n1, n2;
+  const vtkIdType *p1, *p2;
+  int differ = 0;
+  for (vtkIdType c = 0; c < other->GetNumberOfCells(); ++c)
+  {
+    other->GetCellPoints(c, n1, p1);
+    reference->GetCellPoints(c, n2, p2);
+    differ += !(p1[0] == p2[0] && p1[1] == p2[1] && p1[2] == p2[2]);
+  }
+  EXPECT_EQ(differ, 0);
+}
+
 TEST(SOLTSurface, IdenticalForOneAndTwoThreads)
 {
   auto mesh = solt_test::ReadPLY(solt_test::DataPath("fandisk.ply"));

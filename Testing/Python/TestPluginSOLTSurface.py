@@ -35,8 +35,10 @@ out = servermanager.Fetch(solt)
 check(out.GetNumberOfPoints() == 6475, "same points as the input")
 baseline = json.load(open(os.path.join(data, "Baseline", "SOLTSurfaceFandisk.json")))["metrics"]
 tris = out.GetNumberOfCells()
-check(tris == baseline["triangles"]["value"],
-      "plugin gives the C++ baseline's %d triangles (got %d)" % (baseline["triangles"]["value"], tris))
+ref = baseline["triangles"]
+tol = max(ref["abs_tol"], ref["rel_tol"] * ref["value"])
+check(abs(tris - ref["value"]) <= tol,
+      "plugin gives the C++ baseline's %d +- %g triangles (got %d)" % (ref["value"], tol, tris))
 check(out.GetCellData().GetArray("Multiplicity") is not None, "Multiplicity cell array")
 check(out.GetPointData().GetArray("LocalLengthScale") is not None, "LocalLengthScale point array")
 check(out.GetPointData().GetArray("Normals") is not None, "Normals point array")

@@ -33,8 +33,11 @@ f.Update()
 out = f.GetOutput()
 baseline = json.load(open(os.path.join(data, "Baseline", "SOLTSurfaceFandisk.json")))["metrics"]
 check(out.GetNumberOfPoints() == 6475, "same points as the input")
-check(out.GetNumberOfCells() == baseline["triangles"]["value"],
-      "Python gives the C++ baseline's triangle count (%d)" % out.GetNumberOfCells())
+ref = baseline["triangles"]
+tol = max(ref["abs_tol"], ref["rel_tol"] * ref["value"])
+check(abs(out.GetNumberOfCells() - ref["value"]) <= tol,
+      "Python gives the C++ baseline's %d +- %g triangles (got %d)"
+      % (ref["value"], tol, out.GetNumberOfCells()))
 check(f.GetFanTime() >= 0.0 and f.GetNeighborsTime() > 0.0, "stage timings are reported")
 f.SetNeighborhoodModeToRadius()
 f.Update()

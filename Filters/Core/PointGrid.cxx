@@ -1,0 +1,280 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PointGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace solt
+{
+//------------------------------------------------------------------------------
+PointGrid::PointGrid(const double* points, Index n)
+  : Points(points)
+  , N(n)
+  , CellSize(1.0)
+{
+  double lo[3] = { 0.0, 0.0, 0.0 }, hi[3] = { 0.0, 0.0, 0.0 };
+  if (n > 0)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = hi[c] = points[c];
+    }
+  }
+  for (Index i = 1; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], points[3 * static_cast<std::size_t>(i) + c]);
+      hi[c] = std::max(hi[c], points[3 * static_cast<std::size_t>(i) + c]);
+    }
+  }
+  double ext[3];
+  double maxExt = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    ext[c] = hi[c] - lo[c];
+    maxExt = std::max(maxExt, ext[c]);
+  }
+  if (!(maxExt > 0.0))
+  {
+    maxExt = 1.0; // all points coincide: one cell
+  }
+  // About 2n cells over the box; dimensions below 1e-3 of the largest are flat.
+  const double target = 2.0 * std::max<Index>(n, 1);
+  int flatDims = 0;
+  double volume = 1.0;
+  for (double e : ext)
+  {
+    if (e > 1e-3 * maxExt)
+    {
+      volume *= e;
+    }
+    else
+    {
+      ++flatDims;
+    }
+  }
+  const int activeDims = 3 - flatDims;
+  this->CellSize = std::pow(volume / target, 1.0 / std::max(1, activeDims));
+  if (!(this->CellSize > 0.0) || !std::isfinite(this->CellSize))
+  {
+    this->CellSize = maxExt;
+  }
+  std::int64_t cells = 1;
+  for (int c = 0; c < 3; ++c)
+  {
+    const double d = std::floor(ext[c] / this->CellSize) + 1.0;
+    this->Dims[c] = static_cast<int>(std::min(d, 1024.0 * 1024.0));
+    cells *= this->Dims[c];
+    this->Origin[c] = lo[c];
+  }
+  while (cells > 8 * static_cast<std::int64_t>(target) + 64)
+  {
+    // Guard against rounding on elongated boxes: coarsen until the grid is small.
+    this->CellSize *= 1.25;
+    cells = 1;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Dims[c] = static_cast<int>(std::floor(ext[c] / this->CellSize) + 1.0);
+      cells *= this->Dims[c];
+    }
+  }
+
+  // Counting sort of the points into cells.
+  this->CellStart.assign(static_cast<std::size_t>(cells) + 1, 0);
+  std::vector<std::int32_t> cellOf(n);
+  for (Index i = 0; i < n; ++i)
+  {
+    int c[3];
+    this->CellOf(points + 3 * static_cast<std::size_t>(i), c);
+    cellOf[i] = (c[2] * this->Dims[1] + c[1]) * this->Dims[0] + c[0];
+    ++this->CellStart[cellOf[i] + 1];
+  }
+  for (std::int64_t c = 0; c < cells; ++c)
+  {
+    this->CellStart[c + 1] += this->CellStart[c];
+  }
+  this->Sorted.resize(3 * static_cast<std::size_t>(n));
+  this->SortedIds.resize(n);
+  std::vector<std::int32_t> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
+  for (Index i = 0; i < n; ++i)
+  {
+    const std::int32_t slot = cursor[cellOf[i]]++;
+    this->SortedIds[slot] = i;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Sorted[3 * static_cast<std::size_t>(slot) + c] =
+        points[3 * static_cast<std::size_t>(i) + c];
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void PointGrid::CellOf(const double* x, int c[3]) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    const int v = static_cast<int>((x[k] - this->Origin[k]) / this->CellSize);
+    c[k] = std::max(0, std::min(this->Dims[k] - 1, v));
+  }
+}
+
+//------------------------------------------------------------------------------
+int PointGrid::FindKNearest(Index i, int k, Index* ids, double* d2) const
+{
+  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
+  int c[3];
+  this->CellOf(x, c);
+  // Top-k by (squared distance, id), kept sorted by insertion (k <= 64 or so).
+  constexpr int MaxK = 128;
+  k = std::max(0, std::min(k, MaxK));
+  double bestD[MaxK];
+  Index bestI[MaxK];
+  int count = 0;
+  auto offer = [&](double d, Index id) {
+    if (count == k && !(d < bestD[k - 1] || (d == bestD[k - 1] && id < bestI[k - 1])))
+    {
+      return;
+    }
+    int pos = count < k ? count++ : k - 1;
+    while (pos > 0 && (d < bestD[pos - 1] || (d == bestD[pos - 1] && id < bestI[pos - 1])))
+    {
+      bestD[pos] = bestD[pos - 1];
+      bestI[pos] = bestI[pos - 1];
+      --pos;
+    }
+    bestD[pos] = d;
+    bestI[pos] = id;
+  };
+  auto scanCell = [&](int cx, int cy, int cz) {
+    const std::int32_t cell = (cz * this->Dims[1] + cy) * this->Dims[0] + cx;
+    for (std::int32_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
+    {
+      const Index id = this->SortedIds[s];
+      if (id == i)
+      {
+        continue;
+      }
+      const double* y = this->Sorted.data() + 3 * static_cast<std::size_t>(s);
+      const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
+      offer(dx * dx + dy * dy + dz * dz, id);
+    }
+  };
+  if (k == 0)
+  {
+    return 0;
+  }
+  const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
+  for (int r = 0; r <= maxR; ++r)
+  {
+    const int z0 = std::max(0, c[2] - r), z1 = std::min(this->Dims[2] - 1, c[2] + r);
+    const int y0 = std::max(0, c[1] - r), y1 = std::min(this->Dims[1] - 1, c[1] + r);
+    for (int cz = z0; cz <= z1; ++cz)
+    {
+      const bool zEdge = cz == c[2] - r || cz == c[2] + r;
+      for (int cy = y0; cy <= y1; ++cy)
+      {
+        const bool yEdge = cy == c[1] - r || cy == c[1] + r;
+        if (zEdge || yEdge)
+        {
+          const int x0 = std::max(0, c[0] - r), x1 = std::min(this->Dims[0] - 1, c[0] + r);
+          for (int cx = x0; cx <= x1; ++cx)
+          {
+            scanCell(cx, cy, cz);
+          }
+        }
+        else
+        {
+          if (c[0] - r >= 0)
+          {
+            scanCell(c[0] - r, cy, cz);
+          }
+          if (r > 0 && c[0] + r < this->Dims[0])
+          {
+            scanCell(c[0] + r, cy, cz);
+          }
+        }
+      }
+    }
+    // Everything closer than the distance from x to the faces of the visited block has
+    // been seen (sides at the grid border hold nothing beyond).
+    double bound = std::numeric_limits<double>::infinity();
+    bool covered = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (c[a] - r > 0)
+      {
+        bound = std::min(bound, x[a] - (this->Origin[a] + (c[a] - r) * this->CellSize));
+        covered = false;
+      }
+      if (c[a] + r < this->Dims[a] - 1)
+      {
+        bound = std::min(bound, this->Origin[a] + (c[a] + r + 1) * this->CellSize - x[a]);
+        covered = false;
+      }
+    }
+    if (covered || (count == k && bestD[k - 1] <= bound * bound))
+    {
+      break;
+    }
+  }
+  for (int j = 0; j < count; ++j)
+  {
+    ids[j] = bestI[j];
+    if (d2)
+    {
+      d2[j] = bestD[j];
+    }
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
+  std::vector<std::pair<double, Index>>& scratch) const
+{
+  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
+  const double r2 = r * r;
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::max(0, static_cast<int>(std::floor((x[a] - r - this->Origin[a]) / this->CellSize)));
+    hi[a] = std::min(this->Dims[a] - 1,
+      static_cast<int>(std::floor((x[a] + r - this->Origin[a]) / this->CellSize)));
+  }
+  scratch.clear();
+  for (int cz = lo[2]; cz <= hi[2]; ++cz)
+  {
+    for (int cy = lo[1]; cy <= hi[1]; ++cy)
+    {
+      for (int cx = lo[0]; cx <= hi[0]; ++cx)
+      {
+        const std::int32_t cell = (cz * this->Dims[1] + cy) * this->Dims[0] + cx;
+        for (std::int32_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
+        {
+          const Index id = this->SortedIds[s];
+          const double* y = this->Sorted.data() + 3 * static_cast<std::size_t>(s);
+          const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
+          const double d = dx * dx + dy * dy + dz * dz;
+          if (id != i && d <= r2)
+          {
+            scratch.emplace_back(d, id);
+          }
+        }
+      }
+    }
+  }
+  const std::size_t keep = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(cap));
+  std::partial_sort(scratch.begin(), scratch.begin() + keep, scratch.end());
+  for (std::size_t j = 0; j < keep; ++j)
+  {
+    ids[j] = scratch[j].second;
+  }
+  if (truncated)
+  {
+    *truncated = scratch.size() > keep;
+  }
+  return static_cast<int>(keep);
+}
+} // namespace solt

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file PointGrid.h
+ * @brief A uniform bucket grid over a point set for exact k-nearest and radius queries
+ * (the neighbourhood stage of SOLT, paper section 2.1 step 1), VTK-free.
+ *
+ * Points are counting-sorted into a dense grid of about 2n cells over their bounding box
+ * (flat boxes get a single layer), with the coordinates copied in cell order so a query
+ * scans contiguous memory. A k-nearest query visits shells of cells around the query's
+ * cell until the k-th distance is below the distance to the unvisited cells, so the
+ * result is exact. Ties are broken by id, so results do not depend on anything but the
+ * data. Queries are const and thread safe.
+ *
+ * Memory: 32 bytes per point (sorted coordinates and ids) plus 4 bytes per cell.
+ */
+#ifndef solt_PointGrid_h
+#define solt_PointGrid_h
+
+#include "SOLTCoreExport.h"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT PointGrid
+{
+public:
+  using Index = std::int32_t;
+
+  /// points: 3n finite doubles; they must outlive the grid.
+  PointGrid(const double* points, Index n);
+
+  /// Up to k nearest points of point i (i excluded) into ids, by increasing (distance,
+  /// id); squared distances into d2 when given. Returns how many were found (k unless the
+  /// set has fewer than k + 1 points).
+  int FindKNearest(Index i, int k, Index* ids, double* d2 = nullptr) const;
+
+  /// Points within radius r of point i (i excluded), the cap nearest by (distance, id)
+  /// into ids. Returns how many; *truncated tells whether more were inside. scratch is
+  /// reused storage (one per thread).
+  int FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
+    std::vector<std::pair<double, Index>>& scratch) const;
+
+  double GetCellSize() const { return this->CellSize; }
+
+private:
+  void CellOf(const double* x, int c[3]) const;
+
+  const double* Points;
+  Index N;
+  double Origin[3];
+  double CellSize;
+  int Dims[3];
+  std::vector<std::int32_t> CellStart; // size cells + 1
+  std::vector<double> Sorted;          // 3n coordinates in cell order
+  std::vector<Index> SortedIds;
+};
+} // namespace solt
+
+#endif

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// solt::PointGrid against brute force: exact k-nearest and radius queries, ties by id.
+#include "AnalyticShapes.h"
+#include "PointGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace
+{
+std::vector<std::pair<double, int>> Brute(const std::vector<double>& p, int i)
+{
+  std::vector<std::pair<double, int>> d;
+  const int n = static_cast<int>(p.size() / 3);
+  for (int j = 0; j < n; ++j)
+  {
+    if (j != i)
+    {
+      const double dx = p[3 * i] - p[3 * j], dy = p[3 * i + 1] - p[3 * j + 1],
+                   dz = p[3 * i + 2] - p[3 * j + 2];
+      d.emplace_back(dx * dx + dy * dy + dz * dz, j);
+    }
+  }
+  std::sort(d.begin(), d.end());
+  return d;
+}
+
+void ExpectExact(const std::vector<double>& pts, int k, double radius)
+{
+  const int n = static_cast<int>(pts.size() / 3);
+  solt::PointGrid grid(pts.data(), n);
+  std::vector<solt::PointGrid::Index> ids(200);
+  std::vector<std::pair<double, solt::PointGrid::Index>> scratch;
+  for (int i = 0; i < n; i += 7)
+  {
+    const auto ref = Brute(pts, i);
+    const int got = grid.FindKNearest(i, k, ids.data());
+    ASSERT_EQ(got, std::min<int>(k, n - 1));
+    for (int j = 0; j < got; ++j)
+    {
+      ASSERT_EQ(ids[j], ref[j].second) << "point " << i << " rank " << j;
+    }
+    bool truncated = false;
+    const int inside = grid.FindWithinRadius(i, radius, 200, ids.data(), &truncated, scratch);
+    const auto expected = std::count_if(
+      ref.begin(), ref.end(), [radius](const auto& e) { return e.first <= radius * radius; });
+    ASSERT_EQ(inside, std::min<long>(expected, 200));
+    EXPECT_EQ(truncated, expected > 200);
+    for (int j = 0; j < inside; ++j)
+    {
+      ASSERT_EQ(ids[j], ref[j].second);
+    }
+  }
+}
+}
+
+TEST(PointGrid, ExactOnASphere)
+{
+  ExpectExact(solt_test::FibonacciSphere(3000), 16, 0.1);
+}
+
+TEST(PointGrid, ExactWithTiesOnAFlatGrid)
+{
+  ExpectExact(solt_test::PlaneGrid(40, 1.0), 24, 2.5); // many equal distances
+}
+
+TEST(PointGrid, ExactOnClusteredRandomPoints)
+{
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> pts;
+  for (int i = 0; i < 2000; ++i)
+  {
+    const double s = (i % 10 == 0) ? 50.0 : 0.01; // a tight cluster and far outliers
+    pts.insert(pts.end(), { s * g(rng), s * g(rng), s * g(rng) });
+  }
+  ExpectExact(pts, 12, 0.02);
+}
+
+TEST(PointGrid, FewerPointsThanAsked)
+{
+  std::vector<double> pts = { 0, 0, 0, 1, 0, 0, 0, 2, 0 };
+  solt::PointGrid grid(pts.data(), 3);
+  solt::PointGrid::Index ids[8];
+  EXPECT_EQ(grid.FindKNearest(0, 8, ids), 2);
+  EXPECT_EQ(ids[0], 1);
+  EXPECT_EQ(ids[1], 2);
+}
