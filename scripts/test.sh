@@ -17,7 +17,7 @@ phase() {
   local t0=$SECONDS
   echo "=== $name"
   "$@"
-  timings+=("$(printf '%-28s %5ds' "$name" $((SECONDS - t0)))")
+  timings+=("$(printf '%-36s %5ds' "$name" $((SECONDS - t0)))")
 }
 for mode in "${modes[@]}"; do
   case "$mode" in paraview|vtk) ;; *) echo "unknown mode '$mode' (paraview|vtk)" >&2; exit 2 ;; esac

@@ -1,0 +1,4 @@
+# Benchmarks are programs that print figures (scripts/benchmark-solt.sh runs them with
+# the peers); they are built with the project but never registered as tests.
+add_executable(BenchmarkSOLTSurface BenchmarkSOLTSurface.cxx)
+target_link_libraries(BenchmarkSOLTSurface PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)
