@@ -4,9 +4,11 @@ set(classes
   vtkSOLTSurface)
 
 set(core_sources
+  Core/LargeAllocator.cxx
   Core/LocalTriangulation.cxx
   Core/PointGrid.cxx)
 set(core_headers
+  Core/LargeAllocator.h
   Core/LocalTriangulation.h
   Core/PointGrid.h
   Core/SOLTCoreExport.h)

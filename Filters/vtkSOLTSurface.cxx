@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSOLTSurface.h"
 
+#include "Core/LargeAllocator.h"
 #include "Core/LocalTriangulation.h"
 #include "Core/PointGrid.h"
 
@@ -21,6 +22,8 @@
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -29,6 +32,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkSOLTSurface);
@@ -68,6 +72,18 @@ bool ForInBatches(vtkAlgorithm* self, vtkIdType n, double p0, double p1, bool pa
     }
   }
   return true;
+}
+//------------------------------------------------------------------------------
+// Gives a VTK array storage from solt::AllocateLarge (huge pages for big buffers; see
+// Core/LargeAllocator.h), owned and freed by VTK.
+template <typename ArrayT>
+void AllocateLargeArray(ArrayT* array, vtkIdType tuples, int components)
+{
+  using T = typename ArrayT::ValueType;
+  const vtkIdType values = tuples * components;
+  T* storage = static_cast<T*>(solt::AllocateLarge(sizeof(T) * std::max<vtkIdType>(values, 1)));
+  array->SetNumberOfComponents(components);
+  array->SetArray(storage, values, 0, ArrayT::VTK_DATA_ARRAY_FREE);
 }
 } // namespace
 
@@ -121,12 +137,11 @@ int vtkSOLTSurface::RequestData(
 
   vtkNew<vtkFloatArray> normalsArray;
   normalsArray->SetName("Normals");
-  normalsArray->SetNumberOfComponents(3);
-  normalsArray->SetNumberOfTuples(numPts);
+  AllocateLargeArray(normalsArray.Get(), numPts, 3);
   normalsArray->Fill(0.0);
   vtkNew<vtkFloatArray> lengthArray;
   lengthArray->SetName("LocalLengthScale");
-  lengthArray->SetNumberOfTuples(numPts);
+  AllocateLargeArray(lengthArray.Get(), numPts, 1);
   lengthArray->Fill(0.0);
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkUnsignedCharArray> multiplicityArray;
@@ -185,7 +200,7 @@ int vtkSOLTSurface::RequestData(
     attach();
     return 1;
   }
-  std::vector<double> xyz(3 * static_cast<std::size_t>(n));
+  solt::LargeVector<double> xyz(3 * static_cast<std::size_t>(n));
   for (solt::Index i = 0; i < n; ++i)
   {
     double x[3];
@@ -353,7 +368,7 @@ int vtkSOLTSurface::RequestData(
     }
     this->EffectiveRadius = r;
     constexpr int cap = solt::LocalTriangulation::MaxNeighbors;
-    std::vector<solt::Index> slots(static_cast<std::size_t>(n) * cap);
+    solt::LargeVector<solt::Index> slots(static_cast<std::size_t>(n) * cap);
     std::vector<std::uint8_t> counts(n, 0);
     std::vector<std::uint8_t> truncated(n, 0);
     ok = ok &&
@@ -438,6 +453,10 @@ int vtkSOLTSurface::RequestData(
   ok = ok &&
     ForInBatches(
       this, n, 0.85, 0.9, true, [&solt](vtkIdType b, vtkIdType e) { solt.EmitTriangles(b, e); });
+  if (ok)
+  {
+    solt.ReleaseProposals();
+  }
   this->MergeTime = Seconds(t0);
   if (ok && this->OrientNormals)
   {
@@ -469,25 +488,35 @@ int vtkSOLTSurface::RequestData(
   }
   const std::int64_t numTris = solt.GetNumberOfTriangles();
   const auto& tris = solt.GetTriangles();
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(numTris + 1);
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfTuples(3 * numTris);
-  vtkIdType* off = offsets->GetPointer(0);
-  vtkIdType* conn = connectivity->GetPointer(0);
-  vtkSMPTools::For(0, numTris + 1, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType t = b; t < e; ++t)
-    {
-      off[t] = 3 * t;
-    }
-  });
-  vtkSMPTools::For(0, 3 * numTris, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType t = b; t < e; ++t)
-    {
-      conn[t] = original[tris[t]];
-    }
-  });
-  polys->SetData(offsets, connectivity);
+  // 32-bit cell storage when the connectivity fits (halves the output's largest array).
+  auto fillCells = [&](auto offsets, auto connectivity) {
+    using T = typename std::remove_reference<decltype(*offsets->GetPointer(0))>::type;
+    AllocateLargeArray(offsets.Get(), numTris + 1, 1);
+    AllocateLargeArray(connectivity.Get(), 3 * numTris, 1);
+    T* off = offsets->GetPointer(0);
+    T* conn = connectivity->GetPointer(0);
+    vtkSMPTools::For(0, numTris + 1, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        off[t] = static_cast<T>(3 * t);
+      }
+    });
+    vtkSMPTools::For(0, 3 * numTris, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        conn[t] = static_cast<T>(original[tris[t]]);
+      }
+    });
+    polys->SetData(offsets.Get(), connectivity.Get());
+  };
+  if (3 * numTris < static_cast<std::int64_t>(std::numeric_limits<std::int32_t>::max()))
+  {
+    fillCells(vtkSmartPointer<vtkTypeInt32Array>::New(), vtkSmartPointer<vtkTypeInt32Array>::New());
+  }
+  else
+  {
+    fillCells(vtkSmartPointer<vtkTypeInt64Array>::New(), vtkSmartPointer<vtkTypeInt64Array>::New());
+  }
   multiplicityArray->SetNumberOfTuples(numTris);
   std::copy(solt.GetMultiplicity().begin(), solt.GetMultiplicity().end(),
     multiplicityArray->GetPointer(0));

@@ -597,74 +597,76 @@ void LocalTriangulation::EmitTriangles(Index begin, Index end)
 void LocalTriangulation::OrientNormals()
 {
   const Index n = this->N;
-  // Relations between point normals, in one undirected adjacency:
-  //  - winding edges: two fans that propose the same triangle wind it counter-clockwise
-  //    about their own (PCA-signed) normals, so n_p and n_q lie on the same side of the
-  //    surface iff both fans give it the same winding. This holds across sharp creases,
-  //    where n_p . n_q is small or negative, so these edges are trusted first;
-  //  - ring edges (fallback for fans that share no triangle): the sign of n_p . n_q.
-  struct Edge
-  {
-    Index To;
-    std::uint8_t Winding; // 1: winding edge, 0: ring edge
-    std::uint8_t Differ;  // winding edge: the two fans wind the triangle differently
-    std::uint8_t Level;   // priority, higher first
-  };
-  constexpr int Levels = 64;
-  std::vector<std::int64_t> offsets(static_cast<std::size_t>(n) + 1, 0);
-  auto forEachRelation = [this](auto&& emit) {
-    for (Index a = 0; a < this->N; ++a)
-    {
-      const Proposal* first = this->Proposals.data() + this->BucketOffsets[a];
-      const Proposal* last = this->Proposals.data() + this->BucketOffsets[a + 1];
-      for (const Proposal* it = first; it + 1 < last; ++it)
-      {
-        if (it[1].B == it->B && it[1].C == it->C)
-        {
-          emit(it->Center, it[1].Center, true, it->SameWinding != it[1].SameWinding);
-        }
-      }
-    }
-    for (Index p = 0; p < this->N; ++p)
-    {
-      const Index* ring = this->GetRing(p);
-      for (int j = 0; j < this->RingSize[p]; ++j)
-      {
-        emit(p, ring[j], false, false);
-      }
-    }
-  };
-  forEachRelation([&offsets](Index a, Index c, bool, bool) {
-    ++offsets[a + 1];
-    ++offsets[c + 1];
-  });
-  for (Index p = 0; p < n; ++p)
-  {
-    offsets[p + 1] += offsets[p];
-  }
   double* normals = this->Normals.data();
   auto dot = [normals](Index a, Index c) {
     return Dot(normals + 3 * static_cast<std::size_t>(a), normals + 3 * static_cast<std::size_t>(c));
   };
-  std::vector<Edge> adj(static_cast<std::size_t>(offsets[n]));
-  {
-    std::vector<std::int64_t> cursor(offsets.begin(), offsets.end() - 1);
-    forEachRelation([&](Index a, Index c, bool winding, bool differ) {
-      const int w =
-        std::min(Levels / 2 - 1, static_cast<int>(std::fabs(dot(a, c)) * (Levels / 2)));
-      Edge e;
-      e.Winding = winding;
-      e.Differ = differ;
-      e.Level = static_cast<std::uint8_t>(winding ? Levels / 2 + w : w);
-      e.To = c;
-      adj[cursor[a]++] = e;
-      e.To = a;
-      adj[cursor[c]++] = e;
-    });
-  }
+  auto closed = [this](Index p, int j) {
+    return (this->ClosedWedges[p] >> j) & std::uint64_t(1);
+  };
+  // Relation between the PCA signs of n_p and n_q, q in p's ring, read from the two fans
+  // (no extra storage: the rings are the adjacency):
+  //  - winding relation: when both fans hold a common triangle, each winds it
+  //    counter-clockwise about its own normal, so the two normals lie on the same side of
+  //    the surface iff the windings agree. This holds across sharp creases, where
+  //    n_p . n_q is small or negative, so such relations are trusted first;
+  //  - otherwise the sign of n_p . n_q.
+  // Returns 1 (agree), -1 (differ) or 0 (no common triangle).
+  auto winding = [this, &closed](Index p, int j) -> int {
+    const int mp = this->RingSize[p];
+    const Index* rp = this->GetRing(p);
+    const Index q = rp[j];
+    const int mq = this->RingSize[q];
+    const Index* rq = this->GetRing(q);
+    int i = 0;
+    while (i < mq && rq[i] != p)
+    {
+      ++i;
+    }
+    if (i == mq)
+    {
+      return 0;
+    }
+    const Index qNext = rq[(i + 1) % mq], qPrev = rq[(i + mq - 1) % mq];
+    const bool qNextClosed = closed(q, i), qPrevClosed = closed(q, (i + mq - 1) % mq);
+    if (closed(p, j))
+    {
+      // (p, q, r) counter-clockwise about n_p; q's fan has (q, r, p) (same) or (q, p, r).
+      const Index r = rp[(j + 1) % mp];
+      if (qPrevClosed && qPrev == r)
+      {
+        return 1;
+      }
+      if (qNextClosed && qNext == r)
+      {
+        return -1;
+      }
+    }
+    const int jp = (j + mp - 1) % mp;
+    if (closed(p, jp))
+    {
+      // (p, r, q) about n_p; q's fan has (q, p, r) (same) or (q, r, p).
+      const Index r = rp[jp];
+      if (qNextClosed && qNext == r)
+      {
+        return 1;
+      }
+      if (qPrevClosed && qPrev == r)
+      {
+        return -1;
+      }
+    }
+    return 0;
+  };
 
-  std::array<std::vector<std::pair<Index, Edge>>, Levels> queue; // (from, edge) per level
-  std::vector<std::uint8_t> state(n, 0); // 1 = in the component, 2 = oriented
+  constexpr int Levels = 64;
+  struct Item
+  {
+    Index From, To;
+    std::int32_t Agree; // relation of the PCA signs: 1 agree, -1 differ, 0 by dot product
+  };
+  std::array<std::vector<Item>, Levels> queue;
+  std::vector<std::uint8_t> oriented(n, 0);
   std::vector<std::uint8_t> flipped(n, 0);
   std::vector<Index> component;
   auto flip = [normals, &flipped](Index p) {
@@ -674,30 +676,64 @@ void LocalTriangulation::OrientNormals()
     np[2] = -np[2];
     flipped[p] ^= 1;
   };
+  int top = -1;
+  auto push = [&](Index from) {
+    const Index* ring = this->GetRing(from);
+    for (int j = 0; j < this->RingSize[from]; ++j)
+    {
+      const Index q = ring[j];
+      if (oriented[q] || !this->HasPlane[q])
+      {
+        continue;
+      }
+      const int agree = winding(from, j);
+      const int w =
+        std::min(Levels / 2 - 1, static_cast<int>(std::fabs(dot(from, q)) * (Levels / 2)));
+      const int level = agree ? Levels / 2 + w : w;
+      queue[level].push_back({ from, q, agree });
+      top = std::max(top, level);
+    }
+  };
   for (Index seed = 0; seed < n; ++seed)
   {
-    if (state[seed] || !this->HasPlane[seed])
+    if (oriented[seed] || !this->HasPlane[seed])
     {
       continue;
     }
-    // Collect the component (breadth first) over points that have a plane.
+    // Propagate from the seed, most trusted relation first (Hoppe et al. 1992 with a
+    // bucketed priority queue), collecting the component.
     component.clear();
     component.push_back(seed);
-    state[seed] = 1;
-    for (std::size_t i = 0; i < component.size(); ++i)
+    oriented[seed] = 1;
+    push(seed);
+    while (top >= 0)
     {
-      const Index p = component[i];
-      for (std::int64_t k = offsets[p]; k < offsets[p + 1]; ++k)
+      if (queue[top].empty())
       {
-        const Index q = adj[k].To;
-        if (!state[q] && this->HasPlane[q])
-        {
-          state[q] = 1;
-          component.push_back(q);
-        }
+        --top;
+        continue;
       }
+      const Item item = queue[top].back();
+      queue[top].pop_back();
+      if (oriented[item.To])
+      {
+        continue;
+      }
+      oriented[item.To] = 1;
+      component.push_back(item.To);
+      // A winding relation refers to the PCA signs: flip q when they differ, unless
+      // 'from' was itself flipped (and vice versa).
+      const bool mustFlip = item.Agree != 0 ? ((item.Agree < 0) != (flipped[item.From] != 0))
+                                            : dot(item.From, item.To) < 0.0;
+      if (mustFlip)
+      {
+        flip(item.To);
+      }
+      push(item.To);
     }
-    // The point farthest from the component's centroid gets the outward normal.
+    // Global sign, by the divergence theorem: for outward normals the flux of (x - c)
+    // through the surface, sum_p n_p . (x_p - c) h_p^2, is 3x the enclosed volume > 0.
+    // (A farthest-point rule fails on thin parts, such as a blade's sharp edge.)
     double centroid[3] = { 0.0, 0.0, 0.0 };
     for (Index p : component)
     {
@@ -710,68 +746,30 @@ void LocalTriangulation::OrientNormals()
     {
       c /= static_cast<double>(component.size());
     }
-    Index root = seed;
-    double best = -1.0;
+    double flux = 0.0;
     for (Index p : component)
     {
       double d[3];
       Sub(this->Points + 3 * static_cast<std::size_t>(p), centroid, d);
-      const double dd = Dot(d, d);
-      if (dd > best)
-      {
-        best = dd;
-        root = p;
-      }
+      const double h = this->LengthScales[p];
+      flux += Dot(normals + 3 * static_cast<std::size_t>(p), d) * h * h;
     }
-    double away[3];
-    Sub(this->Points + 3 * static_cast<std::size_t>(root), centroid, away);
-    if (Dot(normals + 3 * static_cast<std::size_t>(root), away) < 0.0)
+    if (flux < 0.0)
     {
-      flip(root);
-    }
-    // Propagate, most trusted relation first.
-    int top = -1;
-    auto push = [&](Index from) {
-      for (std::int64_t k = offsets[from]; k < offsets[from + 1]; ++k)
+      for (Index p : component)
       {
-        const Edge& e = adj[k];
-        if (state[e.To] == 1)
-        {
-          queue[e.Level].emplace_back(from, e);
-          top = std::max(top, static_cast<int>(e.Level));
-        }
+        flip(p);
       }
-    };
-    state[root] = 2;
-    push(root);
-    while (top >= 0)
-    {
-      if (queue[top].empty())
-      {
-        --top;
-        continue;
-      }
-      const auto item = queue[top].back();
-      queue[top].pop_back();
-      const Index from = item.first;
-      const Index q = item.second.To;
-      if (state[q] != 1)
-      {
-        continue;
-      }
-      state[q] = 2;
-      // Winding edge: the fans' windings refer to the PCA signs, so q must be flipped
-      // when they differ, unless 'from' itself was flipped (and vice versa).
-      const bool mustFlip = item.second.Winding
-        ? ((item.second.Differ != 0) != (flipped[from] != 0))
-        : dot(from, q) < 0.0;
-      if (mustFlip)
-      {
-        flip(q);
-      }
-      push(q);
     }
   }
+}
+
+//------------------------------------------------------------------------------
+void LocalTriangulation::ReleaseProposals()
+{
+  LargeVector<Proposal>().swap(this->Proposals);
+  LargeVector<std::int64_t>().swap(this->BucketOffsets);
+  LargeVector<std::int64_t>().swap(this->TriangleOffsets);
 }
 
 void LocalTriangulation::OrientTriangles(std::int64_t begin, std::int64_t end)
@@ -811,6 +809,7 @@ void LocalTriangulation::Run(bool orientNormals)
   this->SortProposalBuckets(0, this->N);
   this->PrepareTriangles();
   this->EmitTriangles(0, this->N);
+  this->ReleaseProposals();
   if (orientNormals)
   {
     this->OrientNormals();

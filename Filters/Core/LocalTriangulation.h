@@ -39,10 +39,16 @@
  *     fans agree on, so overlapping fans do not double-count area). Output order: by
  *     sorted vertex triple. A triangle's winding is that of its lowest-id proposer.
  *  6. **Normal orientation** (`OrientNormals`, optional): per connected component of the
- *     fan graph, the point farthest from the component centroid gets the normal pointing
- *     away from it; the orientation is propagated along the fan edges, most parallel
- *     normals first (Hoppe et al. 1992, with a bucketed priority queue). Triangles are
- *     then wound to agree with their vertices' normals (`OrientTriangles`).
+ *     fan graph, orientation is propagated from the lowest id along the fan edges, most
+ *     trusted relation first (Hoppe et al. 1992, with a bucketed priority queue). Two fans
+ *     that hold a common triangle fix the relative sign of their normals by their
+ *     windings (valid across sharp creases, where normals may be nearly opposite); other
+ *     fan edges use the sign of n_p . n_q. The component is then flipped as a whole when
+ *     its flux sum_p n_p . (x_p - centroid) h_p^2 is negative (divergence theorem: the
+ *     flux of outward normals is 3x the enclosed volume), so closed surfaces get outward
+ *     normals. Triangles are finally
+ *     wound to agree with their vertices' normals (`OrientTriangles`). The rings are the
+ *     adjacency: no extra graph is stored.
  *
  * Threading and determinism: every stage is a function of a point range [begin, end)
  * that writes only the slots of those points (or uses relaxed atomic counters whose
@@ -56,6 +62,7 @@
 #ifndef solt_LocalTriangulation_h
 #define solt_LocalTriangulation_h
 
+#include "LargeAllocator.h"
 #include "SOLTCoreExport.h"
 
 #include <atomic>
@@ -71,8 +78,8 @@ using Index = std::int32_t;
 /// sorted by increasing distance to p, p itself excluded, at most MaxNeighbors each.
 struct Neighborhoods
 {
-  std::vector<std::int64_t> Offsets; // size n + 1
-  std::vector<Index> Ids;
+  LargeVector<std::int64_t> Offsets; // size n + 1
+  LargeVector<Index> Ids;
 };
 
 struct LocalTriangulationOptions
@@ -112,6 +119,7 @@ public:
   void SortProposalBuckets(Index begin, Index end);
   void PrepareTriangles(); // sequential
   void EmitTriangles(Index begin, Index end);
+  void ReleaseProposals(); // sequential: frees the merge buffers once triangles are out
   void OrientNormals(); // sequential, optional
   void OrientTriangles(std::int64_t begin, std::int64_t end); // optional, after OrientNormals
   ///@}
@@ -121,10 +129,10 @@ public:
 
   ///@{
   /// Results.
-  const std::vector<double>& GetNormals() const { return this->Normals; } // 3n, unit or 0
-  const std::vector<double>& GetLengthScales() const { return this->LengthScales; } // n
-  const std::vector<Index>& GetTriangles() const { return this->Triangles; } // 3T
-  const std::vector<std::uint8_t>& GetMultiplicity() const { return this->Multiplicity; }
+  const LargeVector<double>& GetNormals() const { return this->Normals; } // 3n, unit or 0
+  const LargeVector<double>& GetLengthScales() const { return this->LengthScales; } // n
+  const LargeVector<Index>& GetTriangles() const { return this->Triangles; } // 3T
+  const LargeVector<std::uint8_t>& GetMultiplicity() const { return this->Multiplicity; }
   std::int64_t GetNumberOfTriangles() const
   {
     return static_cast<std::int64_t>(this->Triangles.size() / 3);
@@ -153,20 +161,20 @@ private:
   Neighborhoods& Nbrs;
   LocalTriangulationOptions Options;
 
-  std::vector<double> Normals;
-  std::vector<std::uint8_t> HasPlane;
-  std::vector<double> LengthScales;
-  std::vector<std::uint8_t> RingSize;
-  std::vector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
+  LargeVector<double> Normals;
+  LargeVector<std::uint8_t> HasPlane;
+  LargeVector<double> LengthScales;
+  LargeVector<std::uint8_t> RingSize;
+  LargeVector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
 
   std::unique_ptr<std::atomic<std::int32_t>[]> Counters; // per point, reused per stage
-  std::vector<std::int64_t> BucketOffsets;
-  std::vector<Proposal> Proposals;
+  LargeVector<std::int64_t> BucketOffsets;
+  LargeVector<Proposal> Proposals;
   std::int64_t NumberOfProposals = 0;
-  std::vector<std::int64_t> TriangleOffsets;
+  LargeVector<std::int64_t> TriangleOffsets;
 
-  std::vector<Index> Triangles;
-  std::vector<std::uint8_t> Multiplicity;
+  LargeVector<Index> Triangles;
+  LargeVector<std::uint8_t> Multiplicity;
 };
 } // namespace solt
 

@@ -83,7 +83,7 @@ PointGrid::PointGrid(const double* points, Index n)
 
   // Counting sort of the points into cells.
   this->CellStart.assign(static_cast<std::size_t>(cells) + 1, 0);
-  std::vector<std::int32_t> cellOf(n);
+  LargeVector<std::int32_t> cellOf(n);
   for (Index i = 0; i < n; ++i)
   {
     int c[3];
@@ -97,7 +97,7 @@ PointGrid::PointGrid(const double* points, Index n)
   }
   this->Sorted.resize(3 * static_cast<std::size_t>(n));
   this->SortedIds.resize(n);
-  std::vector<std::int32_t> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
+  LargeVector<std::int32_t> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
   for (Index i = 0; i < n; ++i)
   {
     const std::int32_t slot = cursor[cellOf[i]]++;

@@ -16,6 +16,7 @@
 #ifndef solt_PointGrid_h
 #define solt_PointGrid_h
 
+#include "LargeAllocator.h"
 #include "SOLTCoreExport.h"
 
 #include <cstdint>
@@ -53,9 +54,9 @@ private:
   double Origin[3];
   double CellSize;
   int Dims[3];
-  std::vector<std::int32_t> CellStart; // size cells + 1
-  std::vector<double> Sorted;          // 3n coordinates in cell order
-  std::vector<Index> SortedIds;
+  LargeVector<std::int32_t> CellStart; // size cells + 1
+  LargeVector<double> Sorted;          // 3n coordinates in cell order
+  LargeVector<Index> SortedIds;
 };
 } // namespace solt
 

@@ -4,7 +4,8 @@
 //   BenchmarkSOLTSurface [--threads 1,2] [--repeat 3] FILE.ply...
 // Prints one line per (file, threads): median seconds of each stage over the repeats, and
 // the peak resident memory added by the SOLT stage (Linux VmHWM, reset before each run
-// through /proc/self/clear_refs) in bytes per input point. A program, not a test.
+// through /proc/self/clear_refs, minus VmRSS before the run; the largest over the
+// repeats) in bytes per input point. A program, not a test.
 #include "vtkSOLTSurface.h"
 
 #include "vtkNew.h"

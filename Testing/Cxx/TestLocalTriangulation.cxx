@@ -54,7 +54,7 @@ double TriangleArea(const std::vector<double>& p, const solt::Index* t)
   return 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
 }
 
-std::map<std::pair<int, int>, int> EdgeUse(const std::vector<solt::Index>& tris)
+std::map<std::pair<int, int>, int> EdgeUse(const solt::LargeVector<solt::Index>& tris)
 {
   std::map<std::pair<int, int>, int> use;
   for (std::size_t t = 0; t < tris.size(); t += 3)
