@@ -17,4 +17,9 @@ vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
   SOURCES         ${core_sources}
   PRIVATE_HEADERS ${core_headers})
+# Eigen is header-only and private; found here too so the module also builds when this
+# directory is reached from another project's vtk_module_build (remote-module role).
+if (NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif ()
 vtk_module_link(SOLT::Filters PRIVATE Eigen3::Eigen)

@@ -94,6 +94,15 @@ if (NOT SOLT_ENABLE_SANITIZERS)
   set_tests_properties(Downstream.FindPackageSOLT PROPERTIES LABELS "install" TIMEOUT 600)
 endif ()
 
+# The top-level vtk.module in its remote-module role (the repository as a module
+# directory of another project's vtk_module_build, as in VTK's Remote/ tree).
+if (NOT SOLT_ENABLE_SANITIZERS)
+  add_test(NAME RemoteModule.BuildAsVTKModule
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/remote-module.sh"
+      "${PROJECT_SOURCE_DIR}" "${SOLT_TEST_OUTPUT_DIR}/remote-module" "${SOLT_MODE}")
+  set_tests_properties(RemoteModule.BuildAsVTKModule PROPERTIES LABELS "install" TIMEOUT 600)
+endif ()
+
 add_test(NAME Layout.CoreIsVTKFree
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/core-is-vtk-free.sh"
     "${PROJECT_SOURCE_DIR}/Filters/Core")

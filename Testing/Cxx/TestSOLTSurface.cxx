@@ -25,6 +25,7 @@
 #include "vtkStaticCellLocator.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
 
@@ -267,6 +268,27 @@ TEST(SOLTSurface, OutputArraysAreComplete)
     EXPECT_GE(mult->GetTuple1(c), 1.0);
     EXPECT_LE(mult->GetTuple1(c), 3.0) << "a triangle has at most three proposing fans";
   }
+}
+
+TEST(SOLTSurface, AcceptsAnyPointSetAndIgnoresItsCells)
+{
+  auto mesh = solt_test::ReadPLY(solt_test::DataPath("fandisk.ply"));
+  vtkNew<vtkUnstructuredGrid> grid; // same points, and the mesh's cells, which are ignored
+  grid->SetPoints(mesh->GetPoints());
+  grid->Allocate(mesh->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    grid->InsertNextCell(VTK_TRIANGLE, ids);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(mesh->GetPoints());
+  vtkNew<vtkSOLTSurface> f;
+  f->SetInputData(grid);
+  f->Update();
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), RunSOLT(cloud)->GetNumberOfCells());
 }
 
 TEST(SOLTSurface, RadiusModeTriangulates)
