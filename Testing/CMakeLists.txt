@@ -99,7 +99,7 @@ endif ()
 if (NOT SOLT_ENABLE_SANITIZERS)
   add_test(NAME RemoteModule.BuildAsVTKModule
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/remote-module.sh"
-      "${PROJECT_SOURCE_DIR}" "${SOLT_TEST_OUTPUT_DIR}/remote-module" "${SOLT_MODE}")
+      "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/RemoteModuleCheck" "${SOLT_MODE}")
   set_tests_properties(RemoteModule.BuildAsVTKModule PROPERTIES LABELS "install" TIMEOUT 600)
 endif ()
 

@@ -325,18 +325,9 @@ TEST(SOLTSurface, AUserLocatorGivesTheSameSurface)
   EXPECT_EQ(differ, 0);
 }
 
-TEST(SOLTSurface, IdenticalForOneAndTwoThreads)
+void ExpectIdentical(vtkPolyData* one, vtkPolyData* two, const std::string& what)
 {
-  auto mesh = solt_test::ReadPLY(solt_test::DataPath("fandisk.ply"));
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(mesh->GetPoints());
-  vtkSMPTools::Initialize(1);
-  auto one = vtkSmartPointer<vtkPolyData>::New();
-  one->DeepCopy(RunSOLT(cloud));
-  vtkSMPTools::Initialize(2);
-  auto two = RunSOLT(cloud);
-  vtkSMPTools::Initialize(0);
-  ASSERT_EQ(one->GetNumberOfCells(), two->GetNumberOfCells());
+  ASSERT_EQ(one->GetNumberOfCells(), two->GetNumberOfCells()) << what;
   vtkIdType n1, n2;
   const vtkIdType *p1, *p2;
   for (vtkIdType c = 0; c < one->GetNumberOfCells(); ++c)
@@ -344,7 +335,7 @@ TEST(SOLTSurface, IdenticalForOneAndTwoThreads)
     one->GetCellPoints(c, n1, p1);
     two->GetCellPoints(c, n2, p2);
     ASSERT_EQ(n1, 3);
-    ASSERT_TRUE(p1[0] == p2[0] && p1[1] == p2[1] && p1[2] == p2[2]) << "cell " << c;
+    ASSERT_TRUE(p1[0] == p2[0] && p1[1] == p2[1] && p1[2] == p2[2]) << what << ", cell " << c;
   }
   for (const char* name : { "Normals", "LocalLengthScale" })
   {
@@ -352,15 +343,49 @@ TEST(SOLTSurface, IdenticalForOneAndTwoThreads)
     auto b = two->GetPointData()->GetArray(name);
     for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
     {
-      ASSERT_EQ(a->GetVariantValue(i).ToDouble(), b->GetVariantValue(i).ToDouble()) << name;
+      ASSERT_EQ(a->GetVariantValue(i).ToDouble(), b->GetVariantValue(i).ToDouble())
+        << what << ", " << name;
     }
   }
   auto m1 = one->GetCellData()->GetArray("Multiplicity");
   auto m2 = two->GetCellData()->GetArray("Multiplicity");
   for (vtkIdType c = 0; c < m1->GetNumberOfTuples(); ++c)
   {
-    ASSERT_EQ(m1->GetTuple1(c), m2->GetTuple1(c));
+    ASSERT_EQ(m1->GetTuple1(c), m2->GetTuple1(c)) << what;
   }
+}
+
+// Same output (point order, triangle order, every array) for 1 and 2 threads, with every
+// threaded SMP backend this VTK has (ParaView's VTK defaults to Sequential).
+TEST(SOLTSurface, IdenticalForOneAndTwoThreads)
+{
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(solt_test::ReadPLY(solt_test::DataPath("fandisk.ply"))->GetPoints());
+  const std::string initial = vtkSMPTools::GetBackend();
+  int backends = 0;
+  for (const char* backend : { "STDThread", "TBB", "OpenMP" })
+  {
+    if (!vtkSMPTools::SetBackend(backend))
+    {
+      continue;
+    }
+    ++backends;
+    for (int mode : { vtkSOLTSurface::K_NEAREST, vtkSOLTSurface::RADIUS })
+    {
+      vtkSMPTools::Initialize(1);
+      vtkNew<vtkSOLTSurface> f1;
+      f1->SetNeighborhoodMode(mode);
+      auto one = vtkSmartPointer<vtkPolyData>::New();
+      one->DeepCopy(RunSOLT(cloud, f1));
+      vtkSMPTools::Initialize(2);
+      vtkNew<vtkSOLTSurface> f2;
+      f2->SetNeighborhoodMode(mode);
+      ExpectIdentical(one, RunSOLT(cloud, f2), std::string(backend) + (mode ? " radius" : " knn"));
+    }
+  }
+  vtkSMPTools::SetBackend(initial.c_str());
+  vtkSMPTools::Initialize(0);
+  EXPECT_GE(backends, 1) << "no threaded SMP backend to compare with";
 }
 
 TEST(SOLTSurface, ReportsProgressAndHonoursAbort)

@@ -1,7 +1,8 @@
 # Remote-module check: builds SOLT::Filters the way VTK's own build treats a module in
-# its Remote/ tree -- vtk_module_scan on the repository's top-level vtk.module and
-# vtk_module_build from a project whose source directory is not the repository, so the
-# repository root is add_subdirectory()'d as the module's directory.
+# its Remote/ tree. Testing/Scripts/remote-module.sh lays out a source tree like VTK's,
+# this file at its root and Remote/SOLT -> the repository; vtk_module_scan reads the
+# repository's top-level vtk.module and vtk_module_build add_subdirectory()s
+# Remote/SOLT, i.e. the repository root, as the module's directory.
 cmake_minimum_required(VERSION 3.16...3.25)
 project(SOLTRemoteModuleCheck LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -13,7 +14,7 @@ else ()
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath)
 endif ()
 vtk_module_scan(
-  MODULE_FILES     "${SOLT_SOURCE_DIR}/vtk.module"
+  MODULE_FILES     "${CMAKE_SOURCE_DIR}/Remote/SOLT/vtk.module"
   REQUEST_MODULES  SOLT::Filters
   PROVIDES_MODULES modules
   ENABLE_TESTS     OFF)
