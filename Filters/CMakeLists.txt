@@ -1,16 +1,21 @@
 # The SOLT::Filters module: VTK pipeline classes (this folder) over a VTK-free
 # algorithm core (Core/, plain C++17 + Eigen, no VTK header: a test enforces it).
 set(classes
+  vtkResamplingMetrics
   vtkSOLTSurface)
 
 set(core_sources
   Core/LargeAllocator.cxx
   Core/LocalTriangulation.cxx
-  Core/PointGrid.cxx)
+  Core/PointGrid.cxx
+  Core/ResamplingMetrics.cxx
+  Core/TriangleGrid.cxx)
 set(core_headers
   Core/LargeAllocator.h
   Core/LocalTriangulation.h
   Core/PointGrid.h
+  Core/ResamplingMetrics.h
+  Core/TriangleGrid.h
   Core/SOLTCoreExport.h)
 
 vtk_module_add_module(SOLT::Filters

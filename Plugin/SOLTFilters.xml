@@ -92,5 +92,59 @@
         <ShowInMenu category="Point Cloud Resampling" />
       </Hints>
     </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="ResamplingMetrics" class="vtkResamplingMetrics" label="Resampling Metrics">
+      <Documentation
+        long_help="Measures a resampled point cloud (Result) against a reference cloud or surface: Chamfer, Hausdorff and 99th-percentile Hausdorff distances, exact point-to-surface distances, coverage (holes), uniformity, relative radius and compression ratio, in data units and in percent of the reference bounding-box diagonal. Output: one-row metrics table and a nearest-neighbour distance histogram."
+        short_help="Distances and uniformity of a resampled cloud.">
+        Compares the Result point cloud with the Reference (a point cloud, or a surface
+        whose triangles then give exact point-to-surface distances and a dense uniform
+        sampling for the coverage). The first output is a one-row table of named metrics
+        (open it in a spreadsheet view); the second is the histogram of the result's
+        nearest-neighbour distances. Threaded; results do not depend on the thread count.
+      </Documentation>
+      <InputProperty name="Reference" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The reference: a point cloud, or a surface (polygons are triangulated).</Documentation>
+      </InputProperty>
+      <InputProperty name="Result" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>The resampled point cloud to measure (its points only).</Documentation>
+      </InputProperty>
+      <IdTypeVectorProperty name="CoverageSamples" label="Coverage Samples"
+        command="SetCoverageSamples" number_of_elements="1" default_values="200000"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Number of uniform samples of the reference surface used to find the largest gap (Coverage).</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" />
+        <Documentation>Seed of the coverage sampling (results are deterministic for a seed).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfHistogramBins" label="Number Of Histogram Bins"
+        command="SetNumberOfHistogramBins" number_of_elements="1" default_values="50">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>Bins of the nearest-neighbour distance histogram (second output).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Metrics" index="0" />
+      <OutputPort name="Histogram" index="1" />
+      <Hints>
+        <ShowInMenu category="Point Cloud Resampling" />
+        <View type="SpreadSheetView" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

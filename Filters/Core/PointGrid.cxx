@@ -121,9 +121,8 @@ void PointGrid::CellOf(const double* x, int c[3]) const
 }
 
 //------------------------------------------------------------------------------
-int PointGrid::FindKNearest(Index i, int k, Index* ids, double* d2) const
+int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double* d2) const
 {
-  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
   int c[3];
   this->CellOf(x, c);
   // Top-k by (squared distance, id), kept sorted by insertion (k <= 64 or so).

@@ -36,7 +36,14 @@ public:
   /// Up to k nearest points of point i (i excluded) into ids, by increasing (distance,
   /// id); squared distances into d2 when given. Returns how many were found (k unless the
   /// set has fewer than k + 1 points).
-  int FindKNearest(Index i, int k, Index* ids, double* d2 = nullptr) const;
+  int FindKNearest(Index i, int k, Index* ids, double* d2 = nullptr) const
+  {
+    return this->FindKNearest(this->Points + 3 * static_cast<std::size_t>(i), i, k, ids, d2);
+  }
+
+  /// Up to k nearest points of an arbitrary position x, point `exclude` left out (-1:
+  /// none), by increasing (distance, id).
+  int FindKNearest(const double* x, Index exclude, int k, Index* ids, double* d2 = nullptr) const;
 
   /// Points within radius r of point i (i excluded), the cap nearest by (distance, id)
   /// into ids. Returns how many; *truncated tells whether more were inside. scratch is

@@ -10,7 +10,7 @@ import sys
 from paraview.simple import LoadPlugin, PLYReader, servermanager
 
 plugin, data = sys.argv[1], sys.argv[2]
-LoadPlugin(plugin, remote=False, ns=globals())  # defines SOLTSurface here
+LoadPlugin(plugin, remote=False, ns=globals())  # defines SOLTSurface, ResamplingMetrics
 
 failures = []
 
@@ -53,6 +53,16 @@ solt.NeighborhoodMode = "Radius"
 solt.UpdatePipeline()
 radius = servermanager.Fetch(solt).GetNumberOfCells()
 check(radius > 6475, "radius mode triangulates (%d triangles)" % radius)
+
+# Resampling Metrics: the fandisk mesh against its own vertices, then against the SOLT's.
+metrics = ResamplingMetrics(Reference=reader, Result=reader)
+metrics.UpdatePipeline()
+table = servermanager.Fetch(metrics)
+value = lambda t, name: t.GetColumnByName(name).GetValue(0)
+check(value(table, "ChamferDistance") == 0.0, "Resampling Metrics: a cloud against itself has Chamfer 0")
+check(abs(value(table, "PointToSurfaceMax")) < 1e-6, "its vertices lie on the mesh")
+check(0.0 < value(table, "Uniformity") < 100.0, "uniformity %.1f%%" % value(table, "Uniformity"))
+check(value(table, "CoveragePercent") < 5.0, "coverage %.2f%% of the diagonal" % value(table, "CoveragePercent"))
 
 if failures:
     print("%d check(s) failed" % len(failures))

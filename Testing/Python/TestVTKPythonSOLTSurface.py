@@ -43,6 +43,15 @@ f.SetNeighborhoodModeToRadius()
 f.Update()
 check(f.GetEffectiveRadius() > 0.0, "automatic radius %g" % f.GetEffectiveRadius())
 
+m = solt.vtkResamplingMetrics()
+m.SetReferenceData(reader.GetOutput())
+m.SetResultData(f.GetOutput())
+m.Update()
+table = m.GetOutputDataObject(0)
+check(table.GetColumnByName("ChamferDistance").GetValue(0) == 0.0,
+      "vtkResamplingMetrics: the SOLT keeps the input points (Chamfer 0)")
+check(m.GetOutputDataObject(1).GetNumberOfRows() == 50, "50-bin histogram")
+
 if failures:
     print("%d check(s) failed" % len(failures))
     sys.exit(1)

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ResamplingMetrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace solt
+{
+namespace
+{
+// Counter-based uniform in [0, 1): splitmix64 of (seed, i, stream).
+inline double Uniform(std::uint64_t seed, std::uint64_t i, std::uint64_t stream)
+{
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + i * 0xD1B54A32D192ED03ull + stream * 0x8CB92BA72F3D8DD7ull + 0x632BE59BD9B4E019ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) / static_cast<double>(1ull << 53);
+}
+
+double Percentile(LargeVector<double> v, double q)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  // Nearest rank: the smallest value with at least q of the data at or below it.
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(q * v.size()));
+  const std::size_t k = std::min(v.size() - 1, rank > 0 ? rank - 1 : 0);
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+double Mean(const LargeVector<double>& v)
+{
+  double s = 0.0;
+  for (double x : v)
+  {
+    s += x;
+  }
+  return v.empty() ? 0.0 : s / v.size();
+}
+
+double MeanSquare(const LargeVector<double>& v)
+{
+  double s = 0.0;
+  for (double x : v)
+  {
+    s += x * x;
+  }
+  return v.empty() ? 0.0 : s / v.size();
+}
+
+double Max(const LargeVector<double>& v)
+{
+  double m = 0.0;
+  for (double x : v)
+  {
+    m = std::max(m, x);
+  }
+  return m;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+ResamplingMetrics::ResamplingMetrics(const double* refPoints, Index nRef,
+  const Index* refTriangles, std::int64_t nRefTriangles, const double* resPoints, Index nRes,
+  std::int64_t coverageSamples, std::uint64_t seed)
+  : RefPoints(refPoints)
+  , NRef(nRef)
+  , RefTriangles(refTriangles)
+  , NTriangles(nRefTriangles)
+  , ResPoints(resPoints)
+  , NRes(nRes)
+  , NSamples(nRefTriangles > 0 ? std::max<std::int64_t>(coverageSamples, 1) : nRef)
+  , Seed(seed)
+{
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] = std::numeric_limits<double>::infinity();
+    hi[k] = -lo[k];
+  }
+  for (Index i = 0; i < nRef; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], refPoints[3 * static_cast<std::size_t>(i) + k]);
+      hi[k] = std::max(hi[k], refPoints[3 * static_cast<std::size_t>(i) + k]);
+    }
+  }
+  this->Diagonal = nRef > 0 ? std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+                                (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]))
+                            : 0.0;
+  this->RefGrid.reset(new PointGrid(refPoints, nRef));
+  this->ResGrid.reset(new PointGrid(resPoints, nRes));
+  if (nRefTriangles > 0)
+  {
+    this->Surface.reset(new TriangleGrid(refPoints, refTriangles, nRefTriangles));
+    this->TriangleCDF.resize(static_cast<std::size_t>(nRefTriangles));
+    double total = 0.0;
+    for (std::int64_t t = 0; t < nRefTriangles; ++t)
+    {
+      const double* a = refPoints + 3 * static_cast<std::size_t>(refTriangles[3 * t]);
+      const double* b = refPoints + 3 * static_cast<std::size_t>(refTriangles[3 * t + 1]);
+      const double* c = refPoints + 3 * static_cast<std::size_t>(refTriangles[3 * t + 2]);
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0] };
+      total += 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+      this->TriangleCDF[t] = total;
+    }
+    this->Area = total;
+  }
+  this->ResToRef.resize(nRes);
+  this->NNRes.resize(nRes);
+  this->P2S.resize(nRefTriangles > 0 ? nRes : 0);
+  this->RefToRes.resize(nRef);
+  this->SampleToRes.resize(static_cast<std::size_t>(this->NSamples));
+}
+
+ResamplingMetrics::~ResamplingMetrics() = default;
+
+//------------------------------------------------------------------------------
+void ResamplingMetrics::ResultDistances(Index begin, Index end)
+{
+  for (Index i = begin; i < end; ++i)
+  {
+    const double* x = this->ResPoints + 3 * static_cast<std::size_t>(i);
+    Index id;
+    double d2 = 0.0;
+    this->ResToRef[i] = this->RefGrid->FindKNearest(x, -1, 1, &id, &d2) ? std::sqrt(d2) : 0.0;
+    this->NNRes[i] = this->ResGrid->FindKNearest(i, 1, &id, &d2) ? std::sqrt(d2) : 0.0;
+    if (this->Surface)
+    {
+      this->P2S[i] = std::sqrt(this->Surface->Closest(x));
+    }
+  }
+}
+
+void ResamplingMetrics::ReferenceDistances(Index begin, Index end)
+{
+  for (Index i = begin; i < end; ++i)
+  {
+    Index id;
+    double d2 = 0.0;
+    this->RefToRes[i] =
+      this->ResGrid->FindKNearest(this->RefPoints + 3 * static_cast<std::size_t>(i), -1, 1, &id, &d2)
+      ? std::sqrt(d2)
+      : 0.0;
+  }
+}
+
+void ResamplingMetrics::CoverageSample(std::int64_t i, double* x) const
+{
+  if (!this->Surface)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = this->RefPoints[3 * static_cast<std::size_t>(i) + k];
+    }
+    return;
+  }
+  const double target = Uniform(this->Seed, i, 0) * this->Area;
+  const std::int64_t t = std::min<std::int64_t>(this->NTriangles - 1,
+    std::upper_bound(this->TriangleCDF.begin(), this->TriangleCDF.end(), target) -
+      this->TriangleCDF.begin());
+  const double r1 = std::sqrt(Uniform(this->Seed, i, 1)), r2 = Uniform(this->Seed, i, 2);
+  const double* a = this->RefPoints + 3 * static_cast<std::size_t>(this->RefTriangles[3 * t]);
+  const double* b = this->RefPoints + 3 * static_cast<std::size_t>(this->RefTriangles[3 * t + 1]);
+  const double* c = this->RefPoints + 3 * static_cast<std::size_t>(this->RefTriangles[3 * t + 2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    x[k] = (1.0 - r1) * a[k] + r1 * (1.0 - r2) * b[k] + r1 * r2 * c[k];
+  }
+}
+
+void ResamplingMetrics::CoverageDistances(std::int64_t begin, std::int64_t end)
+{
+  for (std::int64_t i = begin; i < end; ++i)
+  {
+    double x[3];
+    this->CoverageSample(i, x);
+    Index id;
+    double d2 = 0.0;
+    this->SampleToRes[i] = this->ResGrid->FindKNearest(x, -1, 1, &id, &d2) ? std::sqrt(d2) : 0.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+ResamplingMetricsValues ResamplingMetrics::Finish() const
+{
+  ResamplingMetricsValues m;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  m.Diagonal = this->Diagonal;
+  m.ChamferDistance = 0.5 * (Mean(this->ResToRef) + Mean(this->RefToRes));
+  const double D2 = this->Diagonal > 0.0 ? this->Diagonal * this->Diagonal : 1.0;
+  m.ChamferSquaredPaper = 100.0 * (MeanSquare(this->ResToRef) + MeanSquare(this->RefToRes)) / D2;
+  m.HausdorffDistance = std::max(Max(this->ResToRef), Max(this->RefToRes));
+  m.Hausdorff99Distance =
+    std::max(Percentile(this->ResToRef, 0.99), Percentile(this->RefToRes, 0.99));
+  m.PointToSurfaceMean = this->Surface ? Mean(this->P2S) : nan;
+  m.PointToSurfaceMax = this->Surface ? Max(this->P2S) : nan;
+  m.Coverage = Max(this->SampleToRes);
+  m.MeanNearestNeighbor = Mean(this->NNRes);
+  double var = 0.0;
+  double mn = std::numeric_limits<double>::infinity();
+  for (double d : this->NNRes)
+  {
+    var += (d - m.MeanNearestNeighbor) * (d - m.MeanNearestNeighbor);
+    mn = std::min(mn, d);
+  }
+  m.StdNearestNeighbor = this->NRes > 0 ? std::sqrt(var / this->NRes) : 0.0;
+  m.MinNearestNeighbor = this->NRes > 0 ? mn : 0.0;
+  m.Uniformity = m.MeanNearestNeighbor > 0.0
+    ? 100.0 * (1.0 - m.StdNearestNeighbor / m.MeanNearestNeighbor)
+    : 0.0;
+  m.SurfaceArea = this->Surface ? this->Area : nan;
+  m.RelativeRadius = (this->Surface && this->Area > 0.0 && this->NRes > 0)
+    ? m.MinNearestNeighbor / std::sqrt(2.0 * this->Area / (std::sqrt(3.0) * this->NRes))
+    : nan;
+  m.CompressionRatio = this->NRes > 0 ? static_cast<double>(this->NRef) / this->NRes : 0.0;
+  return m;
+}
+} // namespace solt

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ResamplingMetrics.h
+ * @brief The resampling metrics of the paper's section 3.1, made exact, VTK-free.
+ *
+ * Inputs: a reference (points, optionally triangles) and a result point cloud.
+ * Notation: d(x, S) = distance from x to the nearest point of S (exact, via PointGrid),
+ * D = diagonal of the reference's bounding box. Every distance is reported in data units
+ * and in percent of D.
+ *
+ *  - Chamfer: (mean_{r in Res} d(r, Ref) + mean_{q in Ref} d(q, Res)) / 2; and the paper's
+ *    form, 100 * (mean d(r, Ref)^2 + mean d(q, Ref)^2) computed on coordinates divided by
+ *    D (so it is scale free).
+ *  - Hausdorff: max of the two directed maxima; Hausdorff99: max of the two directed 99th
+ *    percentiles (nearest-rank).
+ *  - Point-to-surface (reference with triangles): mean and max over result points of the
+ *    exact point-triangle distance (TriangleGrid), not the nearest vertex.
+ *  - Coverage: max over a dense uniform sampling of the reference surface of the
+ *    distance to the result (finds holes). The sampling is area weighted with
+ *    `CoverageSamples` points drawn by a counter-based generator from `Seed` (sample i
+ *    depends only on i and the seed). Without triangles the reference points are the
+ *    samples.
+ *  - Uniformity: nearest-neighbour distances of the result within itself, mean mu and
+ *    standard deviation sigma: 100 * (1 - sigma / mu). Relative radius
+ *    rho = d_min / sqrt(2 A / (sqrt(3) N)) (A: reference surface area, N: result size;
+ *    the denominator is the spacing of a perfect hexagonal packing of N points on A).
+ *  - Compression ratio: reference points / result points.
+ *
+ * Stages are range functions (thread-safe, per-point slots); reductions are sequential in
+ * index order, so results do not depend on the thread count.
+ */
+#ifndef solt_ResamplingMetrics_h
+#define solt_ResamplingMetrics_h
+
+#include "LargeAllocator.h"
+#include "PointGrid.h"
+#include "SOLTCoreExport.h"
+#include "TriangleGrid.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace solt
+{
+struct ResamplingMetricsValues
+{
+  double Diagonal = 0.0;
+  double ChamferDistance = 0.0;        // data units
+  double ChamferSquaredPaper = 0.0;    // scale free, x100
+  double HausdorffDistance = 0.0;      // data units
+  double Hausdorff99Distance = 0.0;    // data units
+  double PointToSurfaceMean = 0.0;     // NaN without reference triangles
+  double PointToSurfaceMax = 0.0;      // NaN without reference triangles
+  double Coverage = 0.0;               // data units
+  double MeanNearestNeighbor = 0.0;    // within the result
+  double StdNearestNeighbor = 0.0;
+  double MinNearestNeighbor = 0.0;
+  double Uniformity = 0.0;             // percent
+  double SurfaceArea = 0.0;            // NaN without reference triangles
+  double RelativeRadius = 0.0;         // NaN without reference triangles
+  double CompressionRatio = 0.0;
+};
+
+class SOLT_CORE_EXPORT ResamplingMetrics
+{
+public:
+  using Index = std::int32_t;
+
+  /// Points are 3n doubles (best translated near the origin), triangles 3t reference
+  /// vertex ids (t may be 0). All must outlive this object. Needs nRef >= 1, nRes >= 2.
+  ResamplingMetrics(const double* refPoints, Index nRef, const Index* refTriangles,
+    std::int64_t nRefTriangles, const double* resPoints, Index nRes, std::int64_t coverageSamples,
+    std::uint64_t seed);
+  ~ResamplingMetrics();
+
+  ///@{
+  /// Stages over index ranges; run each over its whole range before Finish().
+  Index GetNumberOfResultPoints() const { return this->NRes; }
+  Index GetNumberOfReferencePoints() const { return this->NRef; }
+  std::int64_t GetNumberOfCoverageSamples() const { return this->NSamples; }
+  void ResultDistances(Index begin, Index end);      // d(r, Ref), d(r, Res \ r), p2s
+  void ReferenceDistances(Index begin, Index end);   // d(q, Res)
+  void CoverageDistances(std::int64_t begin, std::int64_t end);
+  ResamplingMetricsValues Finish() const;            // sequential reductions
+  ///@}
+
+  /// Nearest-neighbour distances of the result within itself (after ResultDistances).
+  const LargeVector<double>& GetNearestNeighborDistances() const { return this->NNRes; }
+
+  /// Sample i of the dense uniform sampling of the reference surface.
+  void CoverageSample(std::int64_t i, double* x) const;
+
+private:
+  const double* RefPoints;
+  Index NRef;
+  const Index* RefTriangles;
+  std::int64_t NTriangles;
+  const double* ResPoints;
+  Index NRes;
+  std::int64_t NSamples;
+  std::uint64_t Seed;
+  double Diagonal = 0.0;
+  double Area = 0.0;
+  std::unique_ptr<PointGrid> RefGrid, ResGrid;
+  std::unique_ptr<TriangleGrid> Surface;
+  LargeVector<double> TriangleCDF;
+  LargeVector<double> ResToRef, NNRes, P2S, RefToRes, SampleToRes;
+};
+} // namespace solt
+
+#endif

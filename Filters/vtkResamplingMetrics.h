@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkResamplingMetrics
+ * @brief   Measures a resampled point cloud against a reference cloud or surface.
+ *
+ * Input port 0 (Reference): any vtkPointSet; when it is a vtkPolyData with polygons, they
+ * are its surface (polygons with more than three points are fan-triangulated). Input
+ * port 1 (Result): any vtkPointSet, its points only. Output port 0: a vtkTable with one
+ * row and the named columns below; output port 1: a vtkTable with the histogram of the
+ * result's nearest-neighbour distances (`BinLower`, `BinUpper`, `BinCenter`, `Count`).
+ *
+ * Columns (distances in data units, and in percent of the reference bounding-box diagonal
+ * D in the `...Percent` column next to each): `ReferencePoints`, `ResultPoints`,
+ * `Diagonal`, `ChamferDistance` (mean of the two directed mean nearest-neighbour
+ * distances), `ChamferSquaredPaper` (the paper's form: 100 x the sum of the two directed
+ * mean squared distances, on coordinates divided by D), `HausdorffDistance` (max of the two
+ * directed maxima), `Hausdorff99Distance` (max of the two directed 99th percentiles),
+ * `PointToSurfaceMean` and `PointToSurfaceMax` (exact point-triangle distances; NaN
+ * without reference triangles), `Coverage` (max distance from `CoverageSamples` uniform
+ * samples of the reference surface -- or its points without triangles -- to the result:
+ * holes show here), `Uniformity` (100 x (1 - sigma/mu) of the result's nearest-neighbour
+ * distances), `MeanNearestNeighbor`, `StdNearestNeighbor`, `MinNearestNeighbor`,
+ * `SurfaceArea`, `RelativeRadius` (rho = d_min / sqrt(2A / (sqrt(3) N))), and
+ * `CompressionRatio` (reference points / result points). Exact formulas:
+ * Filters/Core/ResamplingMetrics.h.
+ *
+ * Not yet computed: the volume preservation error (see the README's status table).
+ *
+ * Bad input: an empty reference, a result with fewer than 2 points or a missing input is
+ * an error with empty output tables; NaN/Inf points are skipped with a warning.
+ *
+ * @warning Threaded with vtkSMPTools; the results do not depend on the thread count
+ * (per-point slots, sequential reductions, a counter-based sample generator).
+ *
+ * @sa vtkSOLTSurface
+ */
+#ifndef vtkResamplingMetrics_h
+#define vtkResamplingMetrics_h
+
+#include "SOLTFiltersModule.h" // For export macro
+#include "vtkTableAlgorithm.h"
+
+class SOLTFILTERS_EXPORT vtkResamplingMetrics : public vtkTableAlgorithm
+{
+public:
+  static vtkResamplingMetrics* New();
+  vtkTypeMacro(vtkResamplingMetrics, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Convenience: the reference (port 0) and the result (port 1).
+  void SetReferenceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void SetResultConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetReferenceData(vtkDataObject* data) { this->SetInputData(0, data); }
+  void SetResultData(vtkDataObject* data) { this->SetInputData(1, data); }
+  ///@}
+
+  ///@{
+  /// Number of uniform samples of the reference surface for `Coverage`. Default 200000.
+  vtkSetClampMacro(CoverageSamples, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(CoverageSamples, vtkIdType);
+  ///@}
+
+  ///@{
+  /// Seed of the coverage sampling. Default 0.
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /// Bins of the nearest-neighbour distance histogram (output port 1). Default 50.
+  vtkSetClampMacro(NumberOfHistogramBins, int, 1, 100000);
+  vtkGetMacro(NumberOfHistogramBins, int);
+  ///@}
+
+protected:
+  vtkResamplingMetrics();
+  ~vtkResamplingMetrics() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkIdType CoverageSamples = 200000;
+  int Seed = 0;
+  int NumberOfHistogramBins = 50;
+
+private:
+  vtkResamplingMetrics(const vtkResamplingMetrics&) = delete;
+  void operator=(const vtkResamplingMetrics&) = delete;
+};
+
+#endif

@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkResamplingMetrics on cases with known answers, against brute force, and bad input.
+#include "AnalyticShapes.h"
+#include "TriangleGrid.h"
+#include "vtkResamplingMetrics.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Cloud(const std::vector<double>& xyz)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+  {
+    pts->InsertNextPoint(&xyz[i]);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  return pd;
+}
+
+// A g x g grid on [0, 1]^2 (z = 0), triangulated.
+vtkSmartPointer<vtkPolyData> UnitSquareMesh(int g)
+{
+  auto pd = Cloud(solt_test::PlaneGrid(g, 1.0 / (g - 1)));
+  vtkNew<vtkCellArray> polys;
+  for (int i = 0; i + 1 < g; ++i)
+  {
+    for (int j = 0; j + 1 < g; ++j)
+    {
+      const vtkIdType a = i * g + j, b = (i + 1) * g + j, c = (i + 1) * g + j + 1, d = i * g + j + 1;
+      const vtkIdType t1[3] = { a, b, c }, t2[3] = { a, c, d };
+      polys->InsertNextCell(3, t1);
+      polys->InsertNextCell(3, t2);
+    }
+  }
+  pd->SetPolys(polys);
+  return pd;
+}
+
+struct MetricsRun
+{
+  vtkNew<vtkResamplingMetrics> Filter;
+  int Errors = 0, Warnings = 0;
+  vtkNew<vtkCallbackCommand> Counter;
+  MetricsRun(vtkDataObject* reference, vtkDataObject* result)
+  {
+    this->Counter->SetClientData(this);
+    this->Counter->SetCallback([](vtkObject*, unsigned long e, void* d, void*) {
+      auto self = static_cast<MetricsRun*>(d);
+      (e == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
+    });
+    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Counter);
+    this->Filter->AddObserver(vtkCommand::WarningEvent, this->Counter);
+    this->Filter->SetReferenceData(reference);
+    this->Filter->SetResultData(result);
+    this->Filter->Update();
+  }
+  double Get(const char* name)
+  {
+    vtkTable* t = vtkTable::SafeDownCast(this->Filter->GetOutputDataObject(0));
+    auto col = vtkDataArray::SafeDownCast(t->GetColumnByName(name));
+    EXPECT_NE(col, nullptr) << name;
+    return col ? col->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
+double BruteNN(const std::vector<double>& from, std::size_t i, const std::vector<double>& to,
+  bool skipSame)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < to.size(); j += 3)
+  {
+    if (skipSame && j == i)
+    {
+      continue;
+    }
+    const double dx = from[i] - to[j], dy = from[i + 1] - to[j + 1], dz = from[i + 2] - to[j + 2];
+    best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  return best;
+}
+}
+
+TEST(ResamplingMetrics, ConcentricSpheresHausdorffIsTheRadiusDifference)
+{
+  auto inner = solt_test::FibonacciSphere(500, 1.0);
+  auto outer = solt_test::FibonacciSphere(500, 1.1);
+  MetricsRun run(Cloud(inner), Cloud(outer));
+  EXPECT_NEAR(run.Get("HausdorffDistance"), 0.1, 1e-9);
+  EXPECT_NEAR(run.Get("ChamferDistance"), 0.1, 1e-9);
+  EXPECT_NEAR(run.Get("Hausdorff99Distance"), 0.1, 1e-9);
+  EXPECT_NEAR(run.Get("HausdorffDistancePercent"), 100.0 * 0.1 / run.Get("Diagonal"), 1e-9);
+  EXPECT_NEAR(run.Get("CompressionRatio"), 1.0, 1e-12);
+}
+
+TEST(ResamplingMetrics, PerfectLatticeIsPerfectlyUniform)
+{
+  auto lattice = solt_test::PlaneGrid(30, 0.5);
+  MetricsRun run(UnitSquareMesh(5), Cloud(lattice));
+  EXPECT_NEAR(run.Get("Uniformity"), 100.0, 1e-9);
+  EXPECT_NEAR(run.Get("MeanNearestNeighbor"), 0.5, 1e-12);
+  EXPECT_NEAR(run.Get("MinNearestNeighbor"), 0.5, 1e-12);
+}
+
+TEST(ResamplingMetrics, ACloudAgainstItselfHasZeroDistances)
+{
+  auto cloud = Cloud(solt_test::FibonacciSphere(2000));
+  MetricsRun run(cloud, cloud);
+  for (const char* name : { "ChamferDistance", "ChamferSquaredPaper", "HausdorffDistance",
+         "Hausdorff99Distance", "Coverage" })
+  {
+    EXPECT_EQ(run.Get(name), 0.0) << name;
+  }
+  EXPECT_TRUE(std::isnan(run.Get("PointToSurfaceMean"))) << "no reference triangles";
+  EXPECT_EQ(run.Errors, 0);
+}
+
+TEST(ResamplingMetrics, CoverageOfACutOutPatchIsItsInradius)
+{
+  const double R = 0.1;
+  std::vector<double> holed;
+  const int g = 201;
+  for (int i = 0; i < g; ++i)
+  {
+    for (int j = 0; j < g; ++j)
+    {
+      const double x = i / (g - 1.0), y = j / (g - 1.0);
+      if ((x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5) >= R * R)
+      {
+        holed.insert(holed.end(), { x, y, 0.0 });
+      }
+    }
+  }
+  MetricsRun run(UnitSquareMesh(11), Cloud(holed));
+  EXPECT_NEAR(run.Get("Coverage"), R, 0.005) << "the disc's centre is R from the result";
+  // Without the hole the coverage is about half a grid diagonal.
+  MetricsRun full(UnitSquareMesh(11), Cloud(solt_test::PlaneGrid(g, 1.0 / (g - 1))));
+  EXPECT_LE(full.Get("Coverage"), 0.5 * std::sqrt(2.0) / (g - 1) + 1e-9);
+  EXPECT_NEAR(full.Get("SurfaceArea"), 1.0, 1e-12);
+}
+
+TEST(ResamplingMetrics, PointToSurfaceIsExactNotNearestVertex)
+{
+  // One big triangle; result points 0.01 above its interior, far from its vertices.
+  auto tri = Cloud({ 0, 0, 0, 10, 0, 0, 0, 10, 0 });
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType ids[3] = { 0, 1, 2 };
+  polys->InsertNextCell(3, ids);
+  tri->SetPolys(polys);
+  MetricsRun run(tri, Cloud({ 2, 2, 0.01, 3, 2, -0.01, 2.5, 3, 0.01 }));
+  EXPECT_NEAR(run.Get("PointToSurfaceMean"), 0.01, 1e-12);
+  EXPECT_NEAR(run.Get("PointToSurfaceMax"), 0.01, 1e-12);
+}
+
+TEST(ResamplingMetrics, AgreesWithBruteForceOnRandomClouds)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial)
+  {
+    std::vector<double> a, b;
+    for (int i = 0; i < 300 + 50 * trial; ++i)
+    {
+      a.insert(a.end(), { u(rng), u(rng), 0.3 * u(rng) });
+    }
+    for (int i = 0; i < 200 + 70 * trial; ++i)
+    {
+      b.insert(b.end(), { u(rng), u(rng), 0.3 * u(rng) });
+    }
+    std::vector<double> ab, ba, bb;
+    for (std::size_t i = 0; i < b.size(); i += 3)
+    {
+      ba.push_back(BruteNN(b, i, a, false));
+      bb.push_back(BruteNN(b, i, b, true));
+    }
+    for (std::size_t i = 0; i < a.size(); i += 3)
+    {
+      ab.push_back(BruteNN(a, i, b, false));
+    }
+    auto mean = [](const std::vector<double>& v) {
+      double s = 0.0;
+      for (double x : v)
+      {
+        s += x;
+      }
+      return s / v.size();
+    };
+    auto pct99 = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[static_cast<std::size_t>(std::ceil(0.99 * v.size())) - 1];
+    };
+    MetricsRun run(Cloud(a), Cloud(b));
+    EXPECT_NEAR(run.Get("ChamferDistance"), 0.5 * (mean(ba) + mean(ab)), 1e-12);
+    EXPECT_NEAR(run.Get("HausdorffDistance"),
+      std::max(*std::max_element(ba.begin(), ba.end()), *std::max_element(ab.begin(), ab.end())),
+      1e-12);
+    EXPECT_NEAR(run.Get("Hausdorff99Distance"), std::max(pct99(ba), pct99(ab)), 1e-12);
+    const double mu = mean(bb);
+    double var = 0.0;
+    for (double d : bb)
+    {
+      var += (d - mu) * (d - mu);
+    }
+    EXPECT_NEAR(run.Get("Uniformity"), 100.0 * (1.0 - std::sqrt(var / bb.size()) / mu), 1e-9);
+    EXPECT_NEAR(run.Get("MinNearestNeighbor"), *std::min_element(bb.begin(), bb.end()), 1e-12);
+  }
+}
+
+TEST(ResamplingMetrics, TriangleDistanceAgreesWithBruteForce)
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> pts;
+  std::vector<std::int32_t> tris;
+  for (int t = 0; t < 200; ++t)
+  {
+    const double c[3] = { u(rng), u(rng), u(rng) };
+    for (int v = 0; v < 3; ++v)
+    {
+      pts.insert(pts.end(), { c[0] + 0.2 * u(rng), c[1] + 0.2 * u(rng), c[2] + 0.2 * u(rng) });
+      tris.push_back(3 * t + v);
+    }
+  }
+  solt::TriangleGrid grid(pts.data(), tris.data(), 200);
+  for (int q = 0; q < 300; ++q)
+  {
+    const double x[3] = { 1.5 * u(rng), 1.5 * u(rng), 1.5 * u(rng) };
+    double best = std::numeric_limits<double>::infinity();
+    for (int t = 0; t < 200; ++t)
+    {
+      best = std::min(best, solt::PointTriangleDistance2(x, &pts[9 * t], &pts[9 * t + 3], &pts[9 * t + 6]));
+    }
+    ASSERT_NEAR(grid.Closest(x), best, 1e-12);
+  }
+  // Closest point of a triangle to a point above an edge, a vertex and the interior.
+  const double a[3] = { 0, 0, 0 }, b[3] = { 1, 0, 0 }, c[3] = { 0, 1, 0 };
+  const double pe[3] = { 0.5, -1, 0 }, pv[3] = { 2, -1, 0 }, pi[3] = { 0.2, 0.2, 3 };
+  EXPECT_NEAR(solt::PointTriangleDistance2(pe, a, b, c), 1.0, 1e-15);
+  EXPECT_NEAR(solt::PointTriangleDistance2(pv, a, b, c), 2.0, 1e-15);
+  EXPECT_NEAR(solt::PointTriangleDistance2(pi, a, b, c), 9.0, 1e-15);
+}
+
+TEST(ResamplingMetrics, IdenticalForOneAndTwoThreads)
+{
+  auto ref = UnitSquareMesh(30);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> res;
+  for (int i = 0; i < 30000; ++i)
+  {
+    res.insert(res.end(), { u(rng), u(rng), 0.01 * u(rng) });
+  }
+  auto cloud = Cloud(res);
+  const char* names[] = { "ChamferDistance", "HausdorffDistance", "Hausdorff99Distance",
+    "PointToSurfaceMean", "PointToSurfaceMax", "Coverage", "Uniformity", "RelativeRadius" };
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(1);
+  MetricsRun one(ref, cloud);
+  vtkSMPTools::Initialize(2);
+  MetricsRun two(ref, cloud);
+  vtkSMPTools::Initialize(0);
+  for (const char* name : names)
+  {
+    EXPECT_EQ(one.Get(name), two.Get(name)) << name;
+  }
+}
+
+TEST(ResamplingMetricsBadInput, EmptyOrTinyInputsAreErrors)
+{
+  vtkNew<vtkPolyData> empty;
+  auto cloud = Cloud(solt_test::FibonacciSphere(100));
+  MetricsRun noRef(empty, cloud);
+  EXPECT_EQ(noRef.Errors, 1);
+  EXPECT_EQ(vtkTable::SafeDownCast(noRef.Filter->GetOutputDataObject(0))->GetNumberOfColumns(), 0);
+  MetricsRun oneResult(cloud, Cloud({ 0, 0, 0 }));
+  EXPECT_EQ(oneResult.Errors, 1);
+  vtkNew<vtkResamplingMetrics> missing;
+  missing->SetReferenceData(cloud);
+  missing->SetResultData(empty); // not a missing connection, but an empty result
+  missing->Update();
+  EXPECT_EQ(vtkTable::SafeDownCast(missing->GetOutputDataObject(0))->GetNumberOfColumns(), 0);
+}
+
+TEST(ResamplingMetricsBadInput, NaNPointsAreSkippedWithAWarning)
+{
+  auto xyz = solt_test::FibonacciSphere(300);
+  auto withNaN = xyz;
+  withNaN[5] = std::numeric_limits<double>::quiet_NaN();
+  withNaN[33] = std::numeric_limits<double>::infinity();
+  MetricsRun run(Cloud(xyz), Cloud(withNaN));
+  EXPECT_EQ(run.Warnings, 1);
+  EXPECT_EQ(run.Get("ResultPoints"), 298.0);
+  EXPECT_TRUE(std::isfinite(run.Get("ChamferDistance")));
+}
