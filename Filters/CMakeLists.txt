@@ -1,6 +1,7 @@
 # The SOLT::Filters module: VTK pipeline classes (this folder) over a VTK-free
 # algorithm core (Core/, plain C++17 + Eigen, no VTK header: a test enforces it).
 set(classes
+  vtkBlueNoiseResampler
   vtkResamplingMetrics
   vtkSOLTSurface)
 
@@ -9,12 +10,19 @@ set(core_sources
   Core/LocalTriangulation.cxx
   Core/PointGrid.cxx
   Core/ResamplingMetrics.cxx
+  Core/SampleElimination.cxx
+  Core/SurfaceRelaxation.cxx
+  Core/SurfaceSampler.cxx
   Core/TriangleGrid.cxx)
 set(core_headers
   Core/LargeAllocator.h
   Core/LocalTriangulation.h
   Core/PointGrid.h
+  Core/CounterRandom.h
   Core/ResamplingMetrics.h
+  Core/SampleElimination.h
+  Core/SurfaceRelaxation.h
+  Core/SurfaceSampler.h
   Core/TriangleGrid.h
   Core/SOLTCoreExport.h)
 

@@ -93,6 +93,87 @@
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
+    <SourceProxy name="BlueNoiseResampler" class="vtkBlueNoiseResampler" label="Blue Noise Resampler">
+      <Documentation
+        long_help="Resamples a triangle surface (typically SOLT Surface's output) into a random or blue-noise (Poisson-disk) point cloud with an exact number of points or a guaranteed minimum distance, up- or downsampling, optionally relaxed on the surface; point arrays are interpolated onto the new points."
+        short_help="Random or blue-noise points on a surface.">
+        Random: area-weighted random points. Blue Noise (Target Count): exactly the target
+        number of points, as far apart as the candidates allow (distance elimination at the
+        largest distance that keeps the target, then weighted sample elimination).
+        Blue Noise (Minimum Distance): no two points closer than the minimum distance.
+        Relaxation iterations move the points toward a hexagonal arrangement and keep them
+        on the surface. Output point arrays: Normals, every input point array
+        (interpolated; integer arrays from the nearest vertex), SourceTriangle.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A triangle surface, e.g. the output of SOLT Surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SamplingMode" label="Sampling Mode" command="SetSamplingMode"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Random" />
+          <Entry value="1" text="Blue Noise (Target Count)" />
+          <Entry value="2" text="Blue Noise (Minimum Distance)" />
+        </EnumerationDomain>
+        <Documentation>How points are placed: random, blue noise with an exact count, or blue noise with a minimum distance.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="TargetNumberOfPoints" label="Target Number Of Points"
+        command="SetTargetNumberOfPoints" number_of_elements="1" default_values="10000">
+        <IntRangeDomain name="range" min="1" max="100000000" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SamplingMode" values="0 1" />
+        </Hints>
+        <Documentation>Number of output points (Random and Target Count modes); more than the input upsamples.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="MinimumDistance" label="Minimum Distance"
+        command="SetMinimumDistance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="SamplingMode" value="2" />
+        </Hints>
+        <Documentation>Smallest allowed distance between output points, in data units (Minimum Distance mode).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ExactCount" label="Exact Count" command="SetExactCount"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Exactly the target count in Target Count mode (the elimination is exact either way).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RelaxationIterations" label="Relaxation Iterations"
+        command="SetRelaxationIterations" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Repulsion iterations on the surface toward hexagonal spacing (ignored in Minimum Distance mode).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1"
+        default_values="0">
+        <IntRangeDomain name="range" />
+        <Documentation>Random seed; the result is deterministic for a seed, whatever the thread count.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CandidateFactor" label="Candidate Factor"
+        command="SetCandidateFactor" number_of_elements="1" default_values="4"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="2" max="20" />
+        <Documentation>Random candidates per output point for blue noise: more is slower and more uniform.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseMultiplicityWeights" label="Use Multiplicity Weights"
+        command="SetUseMultiplicityWeights" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Weight triangles by the SOLT's Multiplicity / 3 so overlapping fans do not raise the density.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Point Cloud Resampling" />
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
     <SourceProxy name="ResamplingMetrics" class="vtkResamplingMetrics" label="Resampling Metrics">
       <Documentation
         long_help="Measures a resampled point cloud (Result) against a reference cloud or surface: Chamfer, Hausdorff and 99th-percentile Hausdorff distances, exact point-to-surface distances, coverage (holes), uniformity, relative radius and compression ratio, in data units and in percent of the reference bounding-box diagonal. Output: one-row metrics table and a nearest-neighbour distance histogram."

@@ -40,7 +40,8 @@ target_link_libraries(SOLTCoreTests PRIVATE SOLT::Filters GTest::gtest_main)
 gtest_discover_tests(SOLTCoreTests PROPERTIES LABELS "cxx;core" DISCOVERY_TIMEOUT 60)
 
 # Filter tests.
-add_executable(SOLTFilterTests Cxx/TestSOLTSurface.cxx Cxx/TestResamplingMetrics.cxx)
+add_executable(SOLTFilterTests
+  Cxx/TestSOLTSurface.cxx Cxx/TestResamplingMetrics.cxx Cxx/TestBlueNoiseResampler.cxx)
 target_include_directories(SOLTFilterTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLTTestSupport
   VTK::FiltersCore GTest::gtest_main)

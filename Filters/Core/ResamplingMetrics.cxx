@@ -9,16 +9,6 @@ namespace solt
 {
 namespace
 {
-// Counter-based uniform in [0, 1): splitmix64 of (seed, i, stream).
-inline double Uniform(std::uint64_t seed, std::uint64_t i, std::uint64_t stream)
-{
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + i * 0xD1B54A32D192ED03ull + stream * 0x8CB92BA72F3D8DD7ull + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) / static_cast<double>(1ull << 53);
-}
-
 double Percentile(LargeVector<double> v, double q)
 {
   if (v.empty())
@@ -98,21 +88,12 @@ ResamplingMetrics::ResamplingMetrics(const double* refPoints, Index nRef,
   if (nRefTriangles > 0)
   {
     this->Surface.reset(new TriangleGrid(refPoints, refTriangles, nRefTriangles));
-    this->TriangleCDF.resize(static_cast<std::size_t>(nRefTriangles));
-    double total = 0.0;
-    for (std::int64_t t = 0; t < nRefTriangles; ++t)
+    this->Sampler.reset(new SurfaceSampler(refPoints, refTriangles, nRefTriangles));
+    this->Area = this->Sampler->GetArea();
+    if (this->Sampler->GetNumberOfUsableTriangles() == 0)
     {
-      const double* a = refPoints + 3 * static_cast<std::size_t>(refTriangles[3 * t]);
-      const double* b = refPoints + 3 * static_cast<std::size_t>(refTriangles[3 * t + 1]);
-      const double* c = refPoints + 3 * static_cast<std::size_t>(refTriangles[3 * t + 2]);
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0] };
-      total += 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-      this->TriangleCDF[t] = total;
+      this->NSamples = nRef; // only degenerate triangles: sample the reference points
     }
-    this->Area = total;
   }
   this->ResToRef.resize(nRes);
   this->NNRes.resize(nRes);
@@ -155,7 +136,7 @@ void ResamplingMetrics::ReferenceDistances(Index begin, Index end)
 
 void ResamplingMetrics::CoverageSample(std::int64_t i, double* x) const
 {
-  if (!this->Surface)
+  if (!this->Sampler || this->Sampler->GetNumberOfUsableTriangles() == 0)
   {
     for (int k = 0; k < 3; ++k)
     {
@@ -163,18 +144,9 @@ void ResamplingMetrics::CoverageSample(std::int64_t i, double* x) const
     }
     return;
   }
-  const double target = Uniform(this->Seed, i, 0) * this->Area;
-  const std::int64_t t = std::min<std::int64_t>(this->NTriangles - 1,
-    std::upper_bound(this->TriangleCDF.begin(), this->TriangleCDF.end(), target) -
-      this->TriangleCDF.begin());
-  const double r1 = std::sqrt(Uniform(this->Seed, i, 1)), r2 = Uniform(this->Seed, i, 2);
-  const double* a = this->RefPoints + 3 * static_cast<std::size_t>(this->RefTriangles[3 * t]);
-  const double* b = this->RefPoints + 3 * static_cast<std::size_t>(this->RefTriangles[3 * t + 1]);
-  const double* c = this->RefPoints + 3 * static_cast<std::size_t>(this->RefTriangles[3 * t + 2]);
-  for (int k = 0; k < 3; ++k)
-  {
-    x[k] = (1.0 - r1) * a[k] + r1 * (1.0 - r2) * b[k] + r1 * r2 * c[k];
-  }
+  std::int64_t t;
+  double bary[3];
+  this->Sampler->Sample(this->Seed, i, &t, bary, x);
 }
 
 void ResamplingMetrics::CoverageDistances(std::int64_t begin, std::int64_t end)

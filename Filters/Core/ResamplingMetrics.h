@@ -35,6 +35,7 @@
 #include "LargeAllocator.h"
 #include "PointGrid.h"
 #include "SOLTCoreExport.h"
+#include "SurfaceSampler.h"
 #include "TriangleGrid.h"
 
 #include <cstdint>
@@ -104,7 +105,7 @@ private:
   double Area = 0.0;
   std::unique_ptr<PointGrid> RefGrid, ResGrid;
   std::unique_ptr<TriangleGrid> Surface;
-  LargeVector<double> TriangleCDF;
+  std::unique_ptr<SurfaceSampler> Sampler;
   LargeVector<double> ResToRef, NNRes, P2S, RefToRes, SampleToRes;
 };
 } // namespace solt

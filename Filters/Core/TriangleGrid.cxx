@@ -222,7 +222,7 @@ void TriangleGrid::CellOf(const double* x, int c[3]) const
 }
 
 //------------------------------------------------------------------------------
-double TriangleGrid::Closest(const double* x, std::int64_t* triangle) const
+double TriangleGrid::Closest(const double* x, std::int64_t* triangle, double* q) const
 {
   double best = std::numeric_limits<double>::infinity();
   std::int64_t bestId = -1;
@@ -304,6 +304,13 @@ double TriangleGrid::Closest(const double* x, std::int64_t* triangle) const
   if (triangle)
   {
     *triangle = bestId;
+  }
+  if (q && bestId >= 0)
+  {
+    const Index* v = this->Triangles + 3 * bestId;
+    PointTriangleDistance2(x, this->Points + 3 * static_cast<std::size_t>(v[0]),
+      this->Points + 3 * static_cast<std::size_t>(v[1]),
+      this->Points + 3 * static_cast<std::size_t>(v[2]), q);
   }
   return best;
 }

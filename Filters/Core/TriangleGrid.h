@@ -33,8 +33,8 @@ public:
   TriangleGrid(const double* points, const Index* triangles, std::int64_t numTriangles);
 
   /// Squared distance from x to the nearest triangle (infinity when there is none); the
-  /// triangle's id into *triangle when given.
-  double Closest(const double* x, std::int64_t* triangle = nullptr) const;
+  /// triangle's id into *triangle and the closest point into q when given.
+  double Closest(const double* x, std::int64_t* triangle = nullptr, double* q = nullptr) const;
 
 private:
   void CellOf(const double* x, int c[3]) const;

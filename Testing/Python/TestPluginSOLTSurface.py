@@ -10,7 +10,7 @@ import sys
 from paraview.simple import LoadPlugin, PLYReader, servermanager
 
 plugin, data = sys.argv[1], sys.argv[2]
-LoadPlugin(plugin, remote=False, ns=globals())  # defines SOLTSurface, ResamplingMetrics
+LoadPlugin(plugin, remote=False, ns=globals())  # SOLTSurface, BlueNoiseResampler, ResamplingMetrics
 
 failures = []
 
@@ -53,6 +53,24 @@ solt.NeighborhoodMode = "Radius"
 solt.UpdatePipeline()
 radius = servermanager.Fetch(solt).GetNumberOfCells()
 check(radius > 6475, "radius mode triangulates (%d triangles)" % radius)
+
+# Blue Noise Resampler on the SOLT, measured by Resampling Metrics against the mesh.
+solt.MinimumMultiplicity = 1
+solt.NeighborhoodMode = "K Nearest"
+resampler = BlueNoiseResampler(Input=solt, SamplingMode="Blue Noise (Target Count)",
+                               TargetNumberOfPoints=3000, RelaxationIterations=2, Seed=3)
+resampler.UpdatePipeline()
+cloud = servermanager.Fetch(resampler)
+check(cloud.GetNumberOfPoints() == 3000, "Blue Noise Resampler gives exactly 3000 points")
+check(cloud.GetPointData().GetArray("SourceTriangle") is not None, "SourceTriangle array")
+quality = ResamplingMetrics(Reference=reader, Result=resampler)
+quality.UpdatePipeline()
+qt = servermanager.Fetch(quality)
+check(qt.GetColumnByName("PointToSurfaceMeanPercent").GetValue(0) < 0.1,
+      "resampled points lie on the fandisk (%.4f%% of the diagonal)"
+      % qt.GetColumnByName("PointToSurfaceMeanPercent").GetValue(0))
+check(qt.GetColumnByName("Uniformity").GetValue(0) > 85.0,
+      "blue-noise uniformity %.1f%%" % qt.GetColumnByName("Uniformity").GetValue(0))
 
 # Resampling Metrics: the fandisk mesh against its own vertices, then against the SOLT's.
 metrics = ResamplingMetrics(Reference=reader, Result=reader)

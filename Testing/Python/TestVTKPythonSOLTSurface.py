@@ -43,6 +43,12 @@ f.SetNeighborhoodModeToRadius()
 f.Update()
 check(f.GetEffectiveRadius() > 0.0, "automatic radius %g" % f.GetEffectiveRadius())
 
+b = solt.vtkBlueNoiseResampler()
+b.SetInputConnection(f.GetOutputPort())
+b.SetTargetNumberOfPoints(2000)
+b.Update()
+check(b.GetOutput().GetNumberOfPoints() == 2000, "vtkBlueNoiseResampler: exactly 2000 points")
+
 m = solt.vtkResamplingMetrics()
 m.SetReferenceData(reader.GetOutput())
 m.SetResultData(f.GetOutput())

@@ -1,0 +1,327 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SampleElimination.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace solt
+{
+namespace
+{
+// Max-heap of candidates keyed by (Count, Weight), ties by larger index, with positions
+// for in-place key decreases.
+class IndexedHeap
+{
+public:
+  IndexedHeap(std::vector<double>& weight, std::vector<std::int32_t>& count)
+    : W(weight)
+    , C(count)
+    , Pos(weight.size())
+  {
+    const std::int32_t n = static_cast<std::int32_t>(weight.size());
+    this->H.resize(n);
+    for (std::int32_t i = 0; i < n; ++i)
+    {
+      this->H[i] = i;
+      this->Pos[i] = i;
+    }
+    for (std::int32_t i = n / 2 - 1; i >= 0; --i)
+    {
+      this->Down(i);
+    }
+  }
+  bool Empty() const { return this->H.empty(); }
+  std::int32_t Top() const { return this->H[0]; }
+  void Pop()
+  {
+    const std::int32_t last = this->H.back();
+    this->H.pop_back();
+    if (!this->H.empty())
+    {
+      this->H[0] = last;
+      this->Pos[last] = 0;
+      this->Down(0);
+    }
+  }
+  void Decreased(std::int32_t item) { this->Down(this->Pos[item]); }
+
+private:
+  bool Above(std::int32_t a, std::int32_t b) const
+  {
+    if (this->C[a] != this->C[b])
+    {
+      return this->C[a] > this->C[b];
+    }
+    if (this->W[a] != this->W[b])
+    {
+      return this->W[a] > this->W[b];
+    }
+    return a > b;
+  }
+  void Down(std::int32_t i)
+  {
+    const std::int32_t n = static_cast<std::int32_t>(this->H.size());
+    for (;;)
+    {
+      std::int32_t best = i;
+      const std::int32_t l = 2 * i + 1, r = 2 * i + 2;
+      if (l < n && this->Above(this->H[l], this->H[best]))
+      {
+        best = l;
+      }
+      if (r < n && this->Above(this->H[r], this->H[best]))
+      {
+        best = r;
+      }
+      if (best == i)
+      {
+        return;
+      }
+      std::swap(this->H[i], this->H[best]);
+      this->Pos[this->H[i]] = i;
+      this->Pos[this->H[best]] = best;
+      i = best;
+    }
+  }
+  std::vector<double>& W;
+  std::vector<std::int32_t>& C;
+  std::vector<std::int32_t> H, Pos;
+};
+
+inline double Pow8(double x)
+{
+  const double x2 = x * x, x4 = x2 * x2;
+  return x4 * x4;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+SampleElimination::SampleElimination(const double* candidates, Index m, double radius)
+  : Candidates(candidates)
+  , M(m)
+  , Radius(radius)
+  , Grid(new PointGrid(candidates, m))
+  , Offsets(static_cast<std::size_t>(m) + 1, 0)
+{
+}
+
+SampleElimination::~SampleElimination() = default;
+
+double SampleElimination::RadiusForCount(double area, std::int64_t n)
+{
+  return 2.0 * std::sqrt(area / (2.0 * std::sqrt(3.0) * static_cast<double>(std::max<std::int64_t>(n, 1))));
+}
+
+//------------------------------------------------------------------------------
+void SampleElimination::CountNeighbors(Index begin, Index end)
+{
+  std::vector<std::pair<double, Index>> scratch;
+  std::vector<Index> ids(1);
+  for (Index i = begin; i < end; ++i)
+  {
+    bool truncated;
+    // cap 0 keeps nothing but the scratch holds every hit: its size is the count.
+    this->Grid->FindWithinRadius(i, this->Radius, 0, ids.data(), &truncated, scratch);
+    this->Offsets[i + 1] = static_cast<std::int64_t>(scratch.size());
+  }
+}
+
+void SampleElimination::PrepareNeighbors()
+{
+  for (Index i = 0; i < this->M; ++i)
+  {
+    this->Offsets[i + 1] += this->Offsets[i];
+  }
+  this->Neighbors.resize(static_cast<std::size_t>(this->Offsets[this->M]));
+  this->Distances.resize(static_cast<std::size_t>(this->Offsets[this->M]));
+}
+
+void SampleElimination::FillNeighbors(Index begin, Index end)
+{
+  std::vector<std::pair<double, Index>> scratch;
+  for (Index i = begin; i < end; ++i)
+  {
+    const std::int64_t o = this->Offsets[i];
+    const int cap = static_cast<int>(this->Offsets[i + 1] - o);
+    bool truncated;
+    const int got = this->Grid->FindWithinRadius(
+      i, this->Radius, cap, this->Neighbors.data() + o, &truncated, scratch);
+    for (int j = 0; j < got; ++j)
+    {
+      this->Distances[o + j] = static_cast<float>(std::sqrt(scratch[j].first));
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<SampleElimination::Index> SampleElimination::EliminateToCount(
+  Index target, double twoRMax, const std::vector<std::uint8_t>* active) const
+{
+  const Index m = this->M;
+  Index available = m;
+  if (active)
+  {
+    available = static_cast<Index>(std::count(active->begin(), active->end(), 1));
+  }
+  target = std::max<Index>(0, std::min(target, available));
+  const double rMax = 0.5 * twoRMax;
+  const double ratio = available > 0 ? static_cast<double>(target) / available : 1.0;
+  const double rMin = rMax * (1.0 - std::pow(ratio, 1.5)) * 0.65;
+  auto w = [twoRMax, rMin](double d) {
+    const double dd = std::min(std::max(d, rMin), twoRMax);
+    return Pow8(1.0 - dd / twoRMax);
+  };
+  std::vector<std::uint8_t> removed(m, 0);
+  if (active)
+  {
+    for (Index i = 0; i < m; ++i)
+    {
+      removed[i] = !(*active)[i];
+    }
+  }
+  std::vector<double> weight(m, 0.0);
+  std::vector<std::int32_t> rank(m, 0); // inactive candidates sink below every active one
+  for (Index i = 0; i < m; ++i)
+  {
+    if (removed[i])
+    {
+      rank[i] = -1;
+      continue;
+    }
+    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    {
+      if (!removed[this->Neighbors[k]])
+      {
+        weight[i] += w(this->Distances[k]);
+      }
+    }
+  }
+  IndexedHeap heap(weight, rank);
+  for (Index left = available; left > target; --left)
+  {
+    const Index i = heap.Top();
+    heap.Pop();
+    removed[i] = 1;
+    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    {
+      const Index j = this->Neighbors[k];
+      if (!removed[j])
+      {
+        weight[j] -= w(this->Distances[k]);
+        heap.Decreased(j);
+      }
+    }
+  }
+  std::vector<Index> kept;
+  kept.reserve(target);
+  for (Index i = 0; i < m; ++i)
+  {
+    if (!removed[i])
+    {
+      kept.push_back(i);
+    }
+  }
+  return kept;
+}
+
+//------------------------------------------------------------------------------
+std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
+  Index target, double area, double* achieved) const
+{
+  const double hex = std::sqrt(2.0 * area / (std::sqrt(3.0) * std::max<Index>(target, 1)));
+  double d = std::min(0.75 * hex, this->Radius);
+  double bestD = 0.0;
+  std::vector<Index> best;
+  for (int iteration = 0; iteration < 5; ++iteration)
+  {
+    std::vector<Index> kept = this->EliminateToDistance(d);
+    const double count = static_cast<double>(kept.size());
+    if (kept.size() >= static_cast<std::size_t>(target) && d > bestD)
+    {
+      bestD = d;
+      best.swap(kept);
+      if (count <= 1.003 * target)
+      {
+        break; // close enough: the surplus is tiny
+      }
+    }
+    if (count <= 0.0)
+    {
+      d *= 0.5;
+      continue;
+    }
+    // count ~ 1/d^2: aim just above the target.
+    d = std::min(this->Radius, d * std::sqrt(count / (1.002 * target)));
+  }
+  if (best.empty())
+  {
+    *achieved = 0.0;
+    return this->EliminateToCount(target, std::min(this->Radius, RadiusForCount(area, target)));
+  }
+  *achieved = bestD;
+  if (best.size() == static_cast<std::size_t>(target))
+  {
+    return best;
+  }
+  std::vector<std::uint8_t> active(this->M, 0);
+  for (Index i : best)
+  {
+    active[i] = 1;
+  }
+  return this->EliminateToCount(target, std::min(this->Radius, RadiusForCount(area, target)), &active);
+}
+
+//------------------------------------------------------------------------------
+std::vector<SampleElimination::Index> SampleElimination::EliminateToDistance(double d) const
+{
+  const Index m = this->M;
+  const double d2 = d * d;
+  std::vector<double> weight(m, 0.0);
+  std::vector<std::int32_t> conflicts(m, 0);
+  // Exact test on the double coordinates, not on the stored float distances.
+  auto closer = [this, d2](Index a, Index b) {
+    const double* x = this->Candidates + 3 * static_cast<std::size_t>(a);
+    const double* y = this->Candidates + 3 * static_cast<std::size_t>(b);
+    const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
+    return dx * dx + dy * dy + dz * dz < d2;
+  };
+  for (Index i = 0; i < m; ++i)
+  {
+    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    {
+      if (closer(i, this->Neighbors[k]))
+      {
+        ++conflicts[i];
+        weight[i] += Pow8(1.0 - std::min(1.0, this->Distances[k] / d));
+      }
+    }
+  }
+  std::vector<std::uint8_t> removed(m, 0);
+  IndexedHeap heap(weight, conflicts);
+  while (!heap.Empty() && conflicts[heap.Top()] > 0)
+  {
+    const Index i = heap.Top();
+    heap.Pop();
+    removed[i] = 1;
+    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    {
+      const Index j = this->Neighbors[k];
+      if (!removed[j] && closer(i, j))
+      {
+        --conflicts[j];
+        weight[j] -= Pow8(1.0 - std::min(1.0, this->Distances[k] / d));
+        heap.Decreased(j);
+      }
+    }
+  }
+  std::vector<Index> kept;
+  for (Index i = 0; i < m; ++i)
+  {
+    if (!removed[i])
+    {
+      kept.push_back(i);
+    }
+  }
+  return kept;
+}
+} // namespace solt

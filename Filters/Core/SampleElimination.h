@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SampleElimination.h
+ * @brief Blue-noise subsets of a dense candidate set by weighted sample elimination
+ * (Yuksel 2015, "Sample Elimination for Generating Poisson Disk Sample Sets"), VTK-free.
+ *
+ * Why elimination rather than Bridson dart throwing (paper Algorithm 3): it reaches an
+ * exact target count (no radius search loop), it works directly on 3D surface samples
+ * with Euclidean distances, its elimination order adapts to any candidate density (so
+ * overlapping SOLT fans, which only change the candidate density, do not change the
+ * output density), and the result is deterministic for a given candidate set.
+ *
+ * Count mode (`EliminateToCountMaxMin`, used by the resampler): distance elimination at
+ * the largest distance that still keeps the target, then weighted elimination of the
+ * surplus (this raises the relative radius from ~0.62 for plain weighted elimination to
+ * ~0.75 on a sphere). Plain weighted elimination (`EliminateToCount`): with A the surface area, N the target and M the
+ * candidate count, r_max = sqrt(A / (2 sqrt 3 N)) (2D hexagonal packing radius); each
+ * candidate's weight is sum_j (1 - d_ij / (2 r_max))^8 over neighbours within 2 r_max,
+ * with d_ij clamped below at r_min = r_max (1 - (N / M)^1.5) 0.65. The heaviest candidate
+ * is removed and its neighbours' weights lowered until exactly N remain.
+ *
+ * Distance mode (`EliminateToDistance`): a candidate's key is (number of neighbours
+ * strictly closer than d, sum of (1 - d_ij / d)^8); the heaviest is removed while any
+ * candidate has a neighbour closer than d. The result never violates the minimum distance
+ * (exact integer test), and is maximal up to the candidate density.
+ *
+ * The neighbour lists are built by range functions (parallel); the elimination itself is
+ * a sequential indexed heap with ties broken by index. Memory: ~4 bytes per neighbour
+ * (about 15 per candidate at the default 4 candidates per output point) + 24 per candidate.
+ */
+#ifndef solt_SampleElimination_h
+#define solt_SampleElimination_h
+
+#include "LargeAllocator.h"
+#include "PointGrid.h"
+#include "SOLTCoreExport.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT SampleElimination
+{
+public:
+  using Index = std::int32_t;
+
+  /// candidates: 3m doubles (must outlive this). radius: the neighbour radius (2 r_max in
+  /// count mode, d in distance mode; see RadiusForCount).
+  SampleElimination(const double* candidates, Index m, double radius);
+  ~SampleElimination();
+
+  /// 2 r_max for a target of n points on area a.
+  static double RadiusForCount(double area, std::int64_t n);
+
+  ///@{
+  /// Neighbour lists: CountNeighbors over all candidates, PrepareNeighbors, then
+  /// FillNeighbors over all candidates.
+  void CountNeighbors(Index begin, Index end);
+  void PrepareNeighbors();
+  void FillNeighbors(Index begin, Index end);
+  ///@}
+
+  /// Keeps exactly `target` of the candidates flagged in `active` (all when null) by
+  /// weighted elimination with 2 r_max = twoRMax (<= the neighbour radius); returns their
+  /// ids in increasing order.
+  std::vector<Index> EliminateToCount(
+    Index target, double twoRMax, const std::vector<std::uint8_t>* active = nullptr) const;
+  /// Keeps a subset without pairs closer than d (<= the neighbour radius).
+  std::vector<Index> EliminateToDistance(double d) const;
+  /// Exactly `target` points with the largest minimum distance this finds: the distance d
+  /// is searched (from 0.75 of the hexagonal spacing, a few secant steps on
+  /// count ~ 1/d^2) for the largest d whose distance elimination keeps at least target
+  /// points, then the surplus is removed by weighted elimination. Falls back to plain
+  /// weighted elimination when no d keeps enough. *achieved receives d (0 on fallback).
+  std::vector<Index> EliminateToCountMaxMin(Index target, double area, double* achieved) const;
+
+private:
+  const double* Candidates;
+  Index M;
+  double Radius;
+  std::unique_ptr<PointGrid> Grid;
+  LargeVector<std::int64_t> Offsets;
+  LargeVector<Index> Neighbors;
+  LargeVector<float> Distances;
+};
+} // namespace solt
+
+#endif

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SurfaceSampler.h
+ * @brief Area-weighted random points on a triangle set (paper section 2.4, Algorithm 2),
+ * VTK-free.
+ *
+ * A triangle is chosen through the cumulative distribution of its weighted area, then a
+ * uniform point inside it from two uniforms (r1, r2): x = (1 - sqrt r1) a +
+ * sqrt r1 (1 - r2) b + sqrt r1 r2 c. The optional per-triangle weight lets a caller undo
+ * overlap: on a SOLT every surface point is covered by about three fan proposals, so
+ * weighting a triangle by multiplicity / 3 gives a density uniform over the surface
+ * rather than over the overlapping fans. Triangles with a non-finite vertex or zero area
+ * get no samples. Sample i depends only on (seed, i): draw in parallel, in any order.
+ */
+#ifndef solt_SurfaceSampler_h
+#define solt_SurfaceSampler_h
+
+#include "LargeAllocator.h"
+#include "SOLTCoreExport.h"
+
+#include <cstdint>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT SurfaceSampler
+{
+public:
+  using Index = std::int32_t;
+
+  /// weights: one multiplier per triangle, or null for 1. All arrays must outlive this.
+  SurfaceSampler(const double* points, const Index* triangles, std::int64_t numTriangles,
+    const double* weights = nullptr);
+
+  /// Total (unweighted) area of the usable triangles and their weighted area.
+  double GetArea() const { return this->Area; }
+  double GetWeightedArea() const { return this->WeightedArea; }
+  std::int64_t GetNumberOfUsableTriangles() const { return this->Usable; }
+
+  /// Sample i: its triangle, barycentric weights (of vertices 0, 1, 2) and position.
+  void Sample(std::uint64_t seed, std::int64_t i, std::int64_t* triangle, double bary[3],
+    double x[3]) const;
+
+private:
+  const double* Points;
+  const Index* Triangles;
+  std::int64_t NumTriangles;
+  LargeVector<double> CDF;
+  double Area = 0.0;
+  double WeightedArea = 0.0;
+  std::int64_t Usable = 0;
+};
+} // namespace solt
+
+#endif

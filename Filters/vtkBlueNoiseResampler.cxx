@@ -1,0 +1,503 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkBlueNoiseResampler.h"
+
+#include "Core/LargeAllocator.h"
+#include "Core/PointGrid.h"
+#include "Core/SampleElimination.h"
+#include "Core/SurfaceRelaxation.h"
+#include "Core/SurfaceSampler.h"
+#include "Core/TriangleGrid.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTypeInt64Array.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkBlueNoiseResampler);
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+template <typename F>
+bool ForInBatches(vtkAlgorithm* self, vtkIdType n, double p0, double p1, F&& f)
+{
+  const vtkIdType batches = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 20000));
+  for (vtkIdType b = 0; b < batches; ++b)
+  {
+    vtkSMPTools::For(n * b / batches, n * (b + 1) / batches, f);
+    self->UpdateProgress(p0 + (p1 - p0) * static_cast<double>(b + 1) / batches);
+    if (self->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Barycentric weights of q (on or near triangle a, b, c) by projection.
+void Barycentric(const double* q, const double* a, const double* b, const double* c, double* w)
+{
+  double v0[3], v1[3], v2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    v0[k] = b[k] - a[k];
+    v1[k] = c[k] - a[k];
+    v2[k] = q[k] - a[k];
+  }
+  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1);
+  const double d20 = dot(v2, v0), d21 = dot(v2, v1);
+  const double den = d00 * d11 - d01 * d01;
+  if (!(std::fabs(den) > 0.0))
+  {
+    w[0] = 1.0;
+    w[1] = w[2] = 0.0;
+    return;
+  }
+  w[1] = std::min(1.0, std::max(0.0, (d11 * d20 - d01 * d21) / den));
+  w[2] = std::min(1.0 - w[1], std::max(0.0, (d00 * d21 - d01 * d20) / den));
+  w[0] = 1.0 - w[1] - w[2];
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkBlueNoiseResampler::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBlueNoiseResampler::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->CandidateTime = this->EliminationTime = this->RelaxationTime = this->AttributeTime = 0.0;
+  if (!input || !output)
+  {
+    vtkErrorMacro("Missing input or output.");
+    return 0;
+  }
+  const vtkIdType maxPoints = GetMaximumNumberOfPoints();
+  const bool distanceMode = this->SamplingMode == BLUE_NOISE_DISTANCE;
+  if (!distanceMode && this->TargetNumberOfPoints <= 0)
+  {
+    vtkErrorMacro("TargetNumberOfPoints " << this->TargetNumberOfPoints << " must be positive.");
+    return 1;
+  }
+  if (!distanceMode && this->TargetNumberOfPoints > maxPoints)
+  {
+    vtkErrorMacro("TargetNumberOfPoints " << this->TargetNumberOfPoints << " exceeds the cap of "
+                                          << maxPoints << " points; nothing allocated.");
+    return 1;
+  }
+  if (distanceMode && !(this->MinimumDistance > 0.0))
+  {
+    vtkErrorMacro("MinimumDistance " << this->MinimumDistance
+                                     << " must be positive in BLUE_NOISE_DISTANCE mode.");
+    return 1;
+  }
+
+  // Surface: finite points translated to the bounding-box centre, triangles on them.
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  vtkCellArray* polys = input->GetPolys();
+  if (numPts == 0 || !polys || polys->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input has no polygons: resample a surface (run SOLT Surface on a cloud first).");
+    return 1;
+  }
+  solt::LargeVector<double> xyz(3 * static_cast<std::size_t>(numPts));
+  std::vector<std::uint8_t> finite(numPts, 0);
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+  for (vtkIdType i = 0; i < numPts; ++i)
+  {
+    double* x = xyz.data() + 3 * i;
+    input->GetPoint(i, x);
+    finite[i] = std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+    for (int k = 0; k < 3 && finite[i]; ++k)
+    {
+      lo[k] = std::min(lo[k], x[k]);
+      hi[k] = std::max(hi[k], x[k]);
+    }
+  }
+  double center[3] = { 0.0, 0.0, 0.0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    center[k] = lo[k] <= hi[k] ? 0.5 * (lo[k] + hi[k]) : 0.0;
+  }
+  for (vtkIdType i = 0; i < numPts; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      xyz[3 * i + k] = finite[i] ? xyz[3 * i + k] - center[k] : 0.0;
+    }
+  }
+  vtkDataArray* multiplicity =
+    this->UseMultiplicityWeights ? input->GetCellData()->GetArray("Multiplicity") : nullptr;
+  const vtkIdType cellOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  solt::LargeVector<solt::SurfaceSampler::Index> tris;
+  std::vector<vtkIdType> triCell;
+  std::vector<double> weights;
+  vtkIdType skipped = 0;
+  {
+    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
+    vtkIdType npts;
+    const vtkIdType* pts;
+    vtkIdType polyIndex = 0;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++polyIndex)
+    {
+      it->GetCurrentCell(npts, pts);
+      const double w = multiplicity ? multiplicity->GetTuple1(cellOffset + polyIndex) / 3.0 : 1.0;
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        if (!finite[pts[0]] || !finite[pts[k]] || !finite[pts[k + 1]])
+        {
+          ++skipped;
+          continue;
+        }
+        tris.insert(tris.end(), { static_cast<solt::SurfaceSampler::Index>(pts[0]),
+                                  static_cast<solt::SurfaceSampler::Index>(pts[k]),
+                                  static_cast<solt::SurfaceSampler::Index>(pts[k + 1]) });
+        triCell.push_back(cellOffset + polyIndex);
+        weights.push_back(w);
+      }
+    }
+  }
+  if (skipped > 0)
+  {
+    vtkWarningMacro(<< skipped << " triangles with NaN or Inf vertices are skipped.");
+  }
+  const std::int64_t numTris = static_cast<std::int64_t>(triCell.size());
+  solt::SurfaceSampler sampler(xyz.data(), tris.data(), numTris, weights.data());
+  if (sampler.GetNumberOfUsableTriangles() == 0)
+  {
+    vtkErrorMacro("The input's polygons all have zero area (or invalid vertices): nothing to sample.");
+    return 1;
+  }
+  const double area = sampler.GetArea();
+
+  // How many candidates, and how many points.
+  vtkIdType target = this->TargetNumberOfPoints;
+  double candidates = static_cast<double>(target);
+  if (distanceMode)
+  {
+    const double d = this->MinimumDistance;
+    const double hexCount = area / (0.5 * std::sqrt(3.0) * d * d); // hexagonal packing
+    candidates = std::max(1.0, this->CandidateFactor * hexCount);
+    if (hexCount < 1.0)
+    {
+      vtkWarningMacro("MinimumDistance " << d << " is larger than the surface (area " << area
+                                         << "): the result has very few points.");
+    }
+  }
+  else if (this->SamplingMode == BLUE_NOISE_COUNT)
+  {
+    candidates = this->CandidateFactor * static_cast<double>(target);
+  }
+  if (!(candidates <= static_cast<double>(maxPoints) * 20.0) ||
+    candidates > static_cast<double>(std::numeric_limits<std::int32_t>::max() - 1) ||
+    (distanceMode && candidates / this->CandidateFactor > static_cast<double>(maxPoints)))
+  {
+    vtkErrorMacro("The request implies " << candidates
+                                         << " candidate points, beyond the cap (at most "
+                                         << maxPoints << " output points); nothing allocated.");
+    return 1;
+  }
+  const solt::PointGrid::Index m = static_cast<solt::PointGrid::Index>(std::llround(candidates));
+  const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
+
+  // Candidates (or the random result itself).
+  auto t0 = Clock::now();
+  solt::LargeVector<double> cand(3 * static_cast<std::size_t>(m));
+  std::vector<std::int64_t> candTri(m);
+  std::vector<double> candBary(3 * static_cast<std::size_t>(m));
+  bool ok = ForInBatches(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
+    }
+  });
+  this->CandidateTime = Seconds(t0);
+  if (!ok)
+  {
+    return 1;
+  }
+
+  // Blue noise: weighted sample elimination.
+  std::vector<solt::PointGrid::Index> kept;
+  if (this->SamplingMode == RANDOM)
+  {
+    kept.resize(m);
+    for (solt::PointGrid::Index i = 0; i < m; ++i)
+    {
+      kept[i] = i;
+    }
+  }
+  else
+  {
+    t0 = Clock::now();
+    const double radius = distanceMode ? this->MinimumDistance
+                                       : solt::SampleElimination::RadiusForCount(area, target);
+    solt::SampleElimination elimination(cand.data(), m, radius);
+    ok = ForInBatches(this, m, 0.2, 0.35,
+      [&](vtkIdType b, vtkIdType e) { elimination.CountNeighbors(static_cast<int>(b), static_cast<int>(e)); });
+    if (ok)
+    {
+      elimination.PrepareNeighbors();
+    }
+    ok = ok &&
+      ForInBatches(this, m, 0.35, 0.5,
+        [&](vtkIdType b, vtkIdType e) { elimination.FillNeighbors(static_cast<int>(b), static_cast<int>(e)); });
+    if (!ok)
+    {
+      return 1;
+    }
+    double achieved = 0.0;
+    kept = distanceMode ? elimination.EliminateToDistance(this->MinimumDistance)
+                        : elimination.EliminateToCountMaxMin(static_cast<int>(target), area, &achieved);
+    this->UpdateProgress(0.6);
+    this->EliminationTime = Seconds(t0);
+  }
+  const vtkIdType n = static_cast<vtkIdType>(kept.size());
+  solt::LargeVector<double> pos(3 * static_cast<std::size_t>(n));
+  std::vector<std::int64_t> tri(n);
+  std::vector<double> bary(3 * static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const auto c = kept[i];
+    std::copy(&cand[3 * static_cast<std::size_t>(c)], &cand[3 * static_cast<std::size_t>(c)] + 3, &pos[3 * i]);
+    std::copy(&candBary[3 * static_cast<std::size_t>(c)], &candBary[3 * static_cast<std::size_t>(c)] + 3, &bary[3 * i]);
+    tri[i] = candTri[c];
+  }
+  solt::LargeVector<double>().swap(cand);
+
+  // Relaxation on the surface.
+  if (this->RelaxationIterations > 0 && distanceMode)
+  {
+    vtkWarningMacro("RelaxationIterations is ignored in BLUE_NOISE_DISTANCE mode: it could bring "
+                    "points closer than MinimumDistance.");
+  }
+  else if (this->RelaxationIterations > 0 && n > 1)
+  {
+    t0 = Clock::now();
+    solt::TriangleGrid surface(xyz.data(), tris.data(), numTris);
+    const double spacing = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
+    solt::SurfaceRelaxation relax(pos.data(), tri.data(), static_cast<int>(n), surface, spacing);
+    for (int it = 0; it < this->RelaxationIterations && ok; ++it)
+    {
+      relax.BeginIteration();
+      const double p0 = 0.6 + 0.3 * it / this->RelaxationIterations;
+      ok = ForInBatches(this, n, p0, p0 + 0.3 / this->RelaxationIterations,
+        [&](vtkIdType b, vtkIdType e) { relax.Move(static_cast<int>(b), static_cast<int>(e)); });
+      relax.EndIteration();
+    }
+    if (!ok)
+    {
+      return 1;
+    }
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        const auto* v = &tris[3 * tri[i]];
+        Barycentric(&pos[3 * i], &xyz[3 * static_cast<std::size_t>(v[0])],
+          &xyz[3 * static_cast<std::size_t>(v[1])], &xyz[3 * static_cast<std::size_t>(v[2])],
+          &bary[3 * i]);
+      }
+    });
+    this->RelaxationTime = Seconds(t0);
+  }
+
+  // Output: points (input precision), vertices, attributes.
+  t0 = Clock::now();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, pos[3 * i] + center[0], pos[3 * i + 1] + center[1], pos[3 * i + 2] + center[2]);
+  }
+  output->SetPoints(points);
+  {
+    vtkNew<vtkTypeInt64Array> offsets, connectivity;
+    offsets->SetNumberOfValues(n + 1);
+    connectivity->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      offsets->SetValue(i, i);
+      connectivity->SetValue(i, i);
+    }
+    offsets->SetValue(n, n);
+    vtkNew<vtkCellArray> verts;
+    verts->SetData(offsets, connectivity);
+    output->SetVerts(verts);
+  }
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  vtkDataArray* inNormals = inPD->GetNormals();
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* src = inPD->GetArray(a);
+    if (!src || src == inNormals)
+    {
+      continue;
+    }
+    auto dst = vtkSmartPointer<vtkDataArray>::Take(src->NewInstance());
+    dst->SetName(src->GetName());
+    dst->SetNumberOfComponents(src->GetNumberOfComponents());
+    dst->SetNumberOfTuples(n);
+    const bool categorical = !(src->GetDataType() == VTK_FLOAT || src->GetDataType() == VTK_DOUBLE);
+    const int comps = src->GetNumberOfComponents();
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      std::vector<double> va(comps), vb(comps), vc(comps), out(comps);
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        const auto* v = &tris[3 * tri[i]];
+        const double* w = &bary[3 * i];
+        if (categorical)
+        {
+          const int k = (w[0] >= w[1] && w[0] >= w[2]) ? 0 : (w[1] >= w[2] ? 1 : 2);
+          src->GetTuple(v[k], out.data());
+        }
+        else
+        {
+          src->GetTuple(v[0], va.data());
+          src->GetTuple(v[1], vb.data());
+          src->GetTuple(v[2], vc.data());
+          for (int c = 0; c < comps; ++c)
+          {
+            out[c] = w[0] * va[c] + w[1] * vb[c] + w[2] * vc[c];
+          }
+        }
+        dst->SetTuple(i, out.data());
+      }
+    });
+    outPD->AddArray(dst);
+  }
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      const auto* v = &tris[3 * tri[i]];
+      double nn[3] = { 0.0, 0.0, 0.0 };
+      if (inNormals && inNormals->GetNumberOfComponents() == 3)
+      {
+        const double* w = &bary[3 * i];
+        for (int k = 0; k < 3; ++k)
+        {
+          double t[3];
+          inNormals->GetTuple(v[k], t);
+          for (int c = 0; c < 3; ++c)
+          {
+            nn[c] += w[k] * t[c];
+          }
+        }
+      }
+      const double len0 = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      if (!(len0 > 1e-12))
+      {
+        const double* a = &xyz[3 * static_cast<std::size_t>(v[0])];
+        const double* bb = &xyz[3 * static_cast<std::size_t>(v[1])];
+        const double* c = &xyz[3 * static_cast<std::size_t>(v[2])];
+        const double u[3] = { bb[0] - a[0], bb[1] - a[1], bb[2] - a[2] };
+        const double w2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+        nn[0] = u[1] * w2[2] - u[2] * w2[1];
+        nn[1] = u[2] * w2[0] - u[0] * w2[2];
+        nn[2] = u[0] * w2[1] - u[1] * w2[0];
+      }
+      const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      const float s = len > 0.0 ? static_cast<float>(1.0 / len) : 0.0f;
+      normals->SetTypedTuple(i, std::array<float, 3>{ static_cast<float>(nn[0]) * s,
+                                  static_cast<float>(nn[1]) * s, static_cast<float>(nn[2]) * s }
+                                  .data());
+    }
+  });
+  outPD->SetNormals(normals);
+  vtkNew<vtkIdTypeArray> source;
+  source->SetName("SourceTriangle");
+  source->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    source->SetValue(i, triCell[tri[i]]);
+  }
+  outPD->AddArray(source);
+
+  // Field data: the achieved minimum distance, the request, the seed.
+  double minDist = 0.0;
+  if (n > 1)
+  {
+    solt::PointGrid grid(pos.data(), static_cast<int>(n));
+    std::vector<double> nearest(n, 0.0);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        solt::PointGrid::Index id;
+        double d2 = 0.0;
+        nearest[i] = grid.FindKNearest(static_cast<int>(i), 1, &id, &d2) ? std::sqrt(d2) : 0.0;
+      }
+    });
+    minDist = *std::min_element(nearest.begin(), nearest.end());
+  }
+  auto field = [output](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  field("MinimumDistance", minDist);
+  if (distanceMode)
+  {
+    field("RequestedMinimumDistance", this->MinimumDistance);
+  }
+  vtkNew<vtkIntArray> seedArray;
+  seedArray->SetName("Seed");
+  seedArray->InsertNextValue(this->Seed);
+  output->GetFieldData()->AddArray(seedArray);
+  this->AttributeTime = Seconds(t0);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SamplingMode: " << this->SamplingMode << "\n";
+  os << indent << "TargetNumberOfPoints: " << this->TargetNumberOfPoints << "\n";
+  os << indent << "MinimumDistance: " << this->MinimumDistance << "\n";
+  os << indent << "ExactCount: " << (this->ExactCount ? "On" : "Off") << "\n";
+  os << indent << "RelaxationIterations: " << this->RelaxationIterations << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "CandidateFactor: " << this->CandidateFactor << "\n";
+  os << indent << "UseMultiplicityWeights: " << (this->UseMultiplicityWeights ? "On" : "Off")
+     << "\n";
+}

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkBlueNoiseResampler
+ * @brief   Resamples a triangle surface (typically a SOLT) into a random or blue-noise
+ * point cloud, for upsampling and downsampling alike.
+ *
+ * The input is a vtkPolyData whose polygons are the surface (polygons with more than
+ * three points are fan-triangulated; vertices and lines are ignored). Modes
+ * (`SamplingMode`):
+ *  - RANDOM: `TargetNumberOfPoints` area-weighted random points (paper Algorithm 2).
+ *  - BLUE_NOISE_COUNT (default): exactly `TargetNumberOfPoints` Poisson-disk points from
+ *    `CandidateFactor` x target random candidates (default 4): distance elimination at
+ *    the largest minimum distance that keeps the target, then weighted sample
+ *    elimination (Yuksel 2015) of the surplus; see Filters/Core/SampleElimination.h for
+ *    why elimination and not dart throwing. `ExactCount` is kept for API completeness: elimination always
+ *    stops at exactly the target (on or off).
+ *  - BLUE_NOISE_DISTANCE: a maximal-up-to-candidates subset with no two points closer
+ *    than `MinimumDistance` (never violated), from CandidateFactor x A / (sqrt(3)/2 d^2)
+ *    candidates.
+ * Triangle weights: when the input has the SOLT's `Multiplicity` cell array and
+ * `UseMultiplicityWeights` is on (default), a triangle's weight is area x multiplicity / 3:
+ * every point of a SOLT is covered by about three fan proposals, so this makes the random
+ * density uniform over the surface, not over the overlapping fans (blue noise is
+ * insensitive to it anyway: elimination equalises density).
+ *
+ * `RelaxationIterations` (default 0) then moves samples by repulsion toward a hexagonal
+ * arrangement, projecting them back onto the input surface after every iteration
+ * (Filters/Core/SurfaceRelaxation.h). It is not applied in BLUE_NOISE_DISTANCE mode,
+ * where it could break the distance guarantee (a warning says so).
+ *
+ * Output: points with one vertex cell each; point arrays: `Normals` (the input's point
+ * normals interpolated and normalised, so consistently oriented when the input's are;
+ * the triangle's geometric normal when the input has none), every other input point
+ * array interpolated barycentrically (floating-point arrays) or taken from the nearest
+ * vertex (integer arrays: ids, labels, categories), and `SourceTriangle` (the input
+ * cell each point lies on). Field data: `MinimumDistance` (the smallest distance between
+ * two output points), `RequestedMinimumDistance` (distance mode), `Seed`.
+ *
+ * Determinism: samples come from a counter-based generator (sample i depends only on
+ * Seed and i) and the elimination is sequential with index tie-breaks, so the output is
+ * identical for any thread count.
+ *
+ * Bad input: no polygons, zero-area polygons only, a target <= 0, a minimum distance <= 0,
+ * or more than `MaximumNumberOfPoints` (100 million) requested or implied give an error
+ * and an empty output (nothing is allocated first); NaN vertices are skipped with a
+ * warning; a minimum distance larger than the surface gives a warning and one point.
+ *
+ * @warning Threaded with vtkSMPTools (candidates, neighbour lists, relaxation,
+ * attributes); the elimination heap is sequential.
+ *
+ * @sa vtkSOLTSurface vtkResamplingMetrics vtkPoissonDiskSampler
+ */
+#ifndef vtkBlueNoiseResampler_h
+#define vtkBlueNoiseResampler_h
+
+#include "SOLTFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class SOLTFILTERS_EXPORT vtkBlueNoiseResampler : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBlueNoiseResampler* New();
+  vtkTypeMacro(vtkBlueNoiseResampler, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SamplingModes
+  {
+    RANDOM = 0,
+    BLUE_NOISE_COUNT = 1,
+    BLUE_NOISE_DISTANCE = 2
+  };
+
+  /// Largest number of output points (and of candidates) the filter accepts: 100 million.
+  static vtkIdType GetMaximumNumberOfPoints() { return 100000000; }
+
+  ///@{
+  /// Sampling mode, default BLUE_NOISE_COUNT.
+  vtkSetClampMacro(SamplingMode, int, RANDOM, BLUE_NOISE_DISTANCE);
+  vtkGetMacro(SamplingMode, int);
+  void SetSamplingModeToRandom() { this->SetSamplingMode(RANDOM); }
+  void SetSamplingModeToBlueNoiseCount() { this->SetSamplingMode(BLUE_NOISE_COUNT); }
+  void SetSamplingModeToBlueNoiseDistance() { this->SetSamplingMode(BLUE_NOISE_DISTANCE); }
+  ///@}
+
+  ///@{
+  /// Number of output points in RANDOM and BLUE_NOISE_COUNT modes. Default 10000.
+  vtkSetMacro(TargetNumberOfPoints, vtkIdType);
+  vtkGetMacro(TargetNumberOfPoints, vtkIdType);
+  ///@}
+
+  ///@{
+  /// Minimum distance between output points in BLUE_NOISE_DISTANCE mode, data units.
+  /// Default 0 (must be set for that mode).
+  vtkSetMacro(MinimumDistance, double);
+  vtkGetMacro(MinimumDistance, double);
+  ///@}
+
+  ///@{
+  /// Exact target count in BLUE_NOISE_COUNT mode. Default on (elimination is exact either way).
+  vtkSetMacro(ExactCount, bool);
+  vtkGetMacro(ExactCount, bool);
+  vtkBooleanMacro(ExactCount, bool);
+  ///@}
+
+  ///@{
+  /// Repulsion relaxation iterations on the surface. Default 0, range 0..1000.
+  vtkSetClampMacro(RelaxationIterations, int, 0, 1000);
+  vtkGetMacro(RelaxationIterations, int);
+  ///@}
+
+  ///@{
+  /// Seed of the random candidates. Default 0.
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /// Candidates per output point for blue noise. Default 4, range 2..20.
+  vtkSetClampMacro(CandidateFactor, double, 2.0, 20.0);
+  vtkGetMacro(CandidateFactor, double);
+  ///@}
+
+  ///@{
+  /// Weight triangles by the input's `Multiplicity` / 3 when present. Default on.
+  vtkSetMacro(UseMultiplicityWeights, bool);
+  vtkGetMacro(UseMultiplicityWeights, bool);
+  vtkBooleanMacro(UseMultiplicityWeights, bool);
+  ///@}
+
+  ///@{
+  /// Wall-clock seconds of the last execution: candidates, elimination (neighbours and
+  /// heap), relaxation, attributes.
+  vtkGetMacro(CandidateTime, double);
+  vtkGetMacro(EliminationTime, double);
+  vtkGetMacro(RelaxationTime, double);
+  vtkGetMacro(AttributeTime, double);
+  ///@}
+
+protected:
+  vtkBlueNoiseResampler() = default;
+  ~vtkBlueNoiseResampler() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SamplingMode = BLUE_NOISE_COUNT;
+  vtkIdType TargetNumberOfPoints = 10000;
+  double MinimumDistance = 0.0;
+  bool ExactCount = true;
+  int RelaxationIterations = 0;
+  int Seed = 0;
+  double CandidateFactor = 4.0;
+  bool UseMultiplicityWeights = true;
+
+  double CandidateTime = 0.0;
+  double EliminationTime = 0.0;
+  double RelaxationTime = 0.0;
+  double AttributeTime = 0.0;
+
+private:
+  vtkBlueNoiseResampler(const vtkBlueNoiseResampler&) = delete;
+  void operator=(const vtkBlueNoiseResampler&) = delete;
+};
+
+#endif

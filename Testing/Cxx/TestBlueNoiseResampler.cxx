@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkBlueNoiseResampler: exact counts, the minimum distance, points on the surface,
+// attributes, determinism, density, bad input.
+#include "AnalyticShapes.h"
+#include "TriangleGrid.h"
+#include "vtkBlueNoiseResampler.h"
+#include "vtkSOLTSurface.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Surface(const std::vector<double>& xyz)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+  {
+    pts->InsertNextPoint(&xyz[i]);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(cloud);
+  solt->Update();
+  vtkSmartPointer<vtkPolyData> out = solt->GetOutput();
+  return out;
+}
+
+struct Resample
+{
+  vtkNew<vtkBlueNoiseResampler> Filter;
+  int Errors = 0, Warnings = 0;
+  vtkNew<vtkCallbackCommand> Counter;
+  Resample()
+  {
+    this->Counter->SetClientData(this);
+    this->Counter->SetCallback([](vtkObject*, unsigned long e, void* d, void*) {
+      auto self = static_cast<Resample*>(d);
+      (e == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
+    });
+    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Counter);
+    this->Filter->AddObserver(vtkCommand::WarningEvent, this->Counter);
+  }
+  vtkPolyData* Run(vtkPolyData* input)
+  {
+    this->Filter->SetInputData(input);
+    this->Filter->Update();
+    return this->Filter->GetOutput();
+  }
+};
+
+double MinPairDistance(vtkPolyData* pd)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double a[3];
+    pd->GetPoint(i, a);
+    for (vtkIdType j = i + 1; j < pd->GetNumberOfPoints(); ++j)
+    {
+      double b[3];
+      pd->GetPoint(j, b);
+      best = std::min(best, vtkMath::Distance2BetweenPoints(a, b));
+    }
+  }
+  return std::sqrt(best);
+}
+
+double MaxDistanceToSurface(vtkPolyData* surface, vtkPolyData* points)
+{
+  std::vector<double> xyz(3 * surface->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    surface->GetPoint(i, &xyz[3 * i]);
+  }
+  std::vector<std::int32_t> tris;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    surface->GetCellPoints(c, npts, ids);
+    tris.insert(tris.end(), { static_cast<std::int32_t>(ids[0]), static_cast<std::int32_t>(ids[1]),
+                              static_cast<std::int32_t>(ids[2]) });
+  }
+  solt::TriangleGrid grid(xyz.data(), tris.data(), static_cast<std::int64_t>(tris.size() / 3));
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    worst = std::max(worst, std::sqrt(grid.Closest(x)));
+  }
+  return worst;
+}
+}
+
+TEST(BlueNoiseResampler, ExactCountDownAndUp)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(3000));
+  for (vtkIdType target : { 1234, 3000, 9000 })
+  {
+    Resample r;
+    r.Filter->SetTargetNumberOfPoints(target);
+    auto out = r.Run(sphere);
+    EXPECT_EQ(out->GetNumberOfPoints(), target);
+    EXPECT_EQ(out->GetNumberOfVerts(), target);
+    EXPECT_EQ(r.Errors, 0);
+  }
+}
+
+TEST(BlueNoiseResampler, MinimumDistanceIsNeverViolated)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(2000));
+  Resample r;
+  r.Filter->SetSamplingModeToBlueNoiseDistance();
+  r.Filter->SetMinimumDistance(0.08);
+  auto out = r.Run(sphere);
+  ASSERT_GT(out->GetNumberOfPoints(), 1000) << "a near-maximal set";
+  EXPECT_GE(MinPairDistance(out), 0.08);
+  auto field = vtkDataArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("MinimumDistance"));
+  ASSERT_NE(field, nullptr);
+  EXPECT_GE(field->GetTuple1(0), 0.08);
+}
+
+TEST(BlueNoiseResampler, SamplesLieOnTheSurfaceWithAndWithoutRelaxation)
+{
+  auto torus = Surface(solt_test::Torus(80, 30));
+  for (int iterations : { 0, 5 })
+  {
+    Resample r;
+    r.Filter->SetTargetNumberOfPoints(3000);
+    r.Filter->SetRelaxationIterations(iterations);
+    auto out = r.Run(torus);
+    ASSERT_EQ(out->GetNumberOfPoints(), 3000);
+    EXPECT_LE(MaxDistanceToSurface(torus, out), 1e-9) << iterations << " iterations";
+  }
+}
+
+TEST(BlueNoiseResampler, RelaxationMakesSpacingMoreUniform)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(8000));
+  auto uniformity = [](vtkPolyData* pd) {
+    std::vector<double> nn(pd->GetNumberOfPoints(), std::numeric_limits<double>::infinity());
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    {
+      double a[3];
+      pd->GetPoint(i, a);
+      for (vtkIdType j = 0; j < pd->GetNumberOfPoints(); ++j)
+      {
+        double b[3];
+        pd->GetPoint(j, b);
+        if (i != j)
+        {
+          nn[i] = std::min(nn[i], std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
+        }
+      }
+    }
+    double mu = 0.0, var = 0.0;
+    for (double d : nn)
+    {
+      mu += d / nn.size();
+    }
+    for (double d : nn)
+    {
+      var += (d - mu) * (d - mu) / nn.size();
+    }
+    return 100.0 * (1.0 - std::sqrt(var) / mu);
+  };
+  Resample plain, relaxed;
+  plain.Filter->SetTargetNumberOfPoints(2000);
+  relaxed.Filter->SetTargetNumberOfPoints(2000);
+  relaxed.Filter->SetRelaxationIterations(20);
+  const double u0 = uniformity(plain.Run(sphere));
+  const double u1 = uniformity(relaxed.Run(sphere));
+  EXPECT_GE(u0, 90.0);
+  EXPECT_GT(u1, u0 + 1.0) << "plain " << u0 << "%, relaxed " << u1 << "%";
+}
+
+TEST(BlueNoiseResampler, LocalDensityIsUniformOnTheSphere)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(4000));
+  Resample r;
+  r.Filter->SetTargetNumberOfPoints(6000);
+  auto out = r.Run(sphere);
+  // Points per geodesic disc of radius 0.3 around 26 well spread centres.
+  const double cosR = std::cos(0.3);
+  const double expected = 6000 * (1.0 - cosR) / 2.0;
+  auto centres = solt_test::FibonacciSphere(26, 1.0, 0.123);
+  for (std::size_t c = 0; c < centres.size(); c += 3)
+  {
+    int count = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      out->GetPoint(i, x);
+      count += vtkMath::Dot(x, &centres[c]) / vtkMath::Norm(x) >= cosR;
+    }
+    EXPECT_NEAR(count, expected, 0.1 * expected) << "centre " << c / 3;
+  }
+}
+
+TEST(BlueNoiseResampler, AttributesAreInterpolated)
+{
+  auto plane = Surface(solt_test::PlaneGrid(15, 1.0));
+  vtkNew<vtkDoubleArray> height; // linear in x: exact under barycentric interpolation
+  height->SetName("Height");
+  vtkNew<vtkIntArray> label;
+  label->SetName("Label");
+  for (vtkIdType i = 0; i < plane->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    plane->GetPoint(i, x);
+    height->InsertNextValue(2.0 * x[0] + 1.0);
+    label->InsertNextValue(static_cast<int>(x[1]) % 3);
+  }
+  plane->GetPointData()->AddArray(height);
+  plane->GetPointData()->AddArray(label);
+  Resample r;
+  r.Filter->SetTargetNumberOfPoints(500); // upsampling from 225 points
+  auto out = r.Run(plane);
+  ASSERT_EQ(out->GetNumberOfPoints(), 500);
+  auto h = out->GetPointData()->GetArray("Height");
+  auto l = out->GetPointData()->GetArray("Label");
+  auto n = out->GetPointData()->GetNormals();
+  auto src = out->GetPointData()->GetArray("SourceTriangle");
+  ASSERT_TRUE(h && l && n && src);
+  EXPECT_EQ(l->GetDataType(), VTK_INT);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3], nn[3];
+    out->GetPoint(i, x);
+    EXPECT_NEAR(h->GetTuple1(i), 2.0 * x[0] + 1.0, 1e-9);
+    const double lab = l->GetTuple1(i);
+    EXPECT_TRUE(lab == 0 || lab == 1 || lab == 2) << "integer arrays take a vertex's value";
+    n->GetTuple(i, nn);
+    EXPECT_NEAR(std::fabs(nn[2]), 1.0, 1e-6);
+    EXPECT_GE(src->GetTuple1(i), 0);
+    EXPECT_LT(src->GetTuple1(i), plane->GetNumberOfCells());
+  }
+}
+
+TEST(BlueNoiseResampler, DeterministicForASeedWhateverTheThreads)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(3000));
+  auto run = [&](int threads, int seed) {
+    vtkSMPTools::Initialize(threads);
+    Resample r;
+    r.Filter->SetTargetNumberOfPoints(2500);
+    r.Filter->SetRelaxationIterations(3);
+    r.Filter->SetSeed(seed);
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(r.Run(sphere));
+    return copy;
+  };
+  vtkSMPTools::SetBackend("STDThread");
+  auto a = run(1, 7), b = run(2, 7), c = run(2, 8);
+  vtkSMPTools::Initialize(0);
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  int differ = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double x[3], y[3];
+    a->GetPoint(i, x);
+    b->GetPoint(i, y);
+    ASSERT_TRUE(x[0] == y[0] && x[1] == y[1] && x[2] == y[2]) << i;
+    c->GetPoint(i, y);
+    differ += !(x[0] == y[0] && x[1] == y[1] && x[2] == y[2]);
+  }
+  EXPECT_GT(differ, a->GetNumberOfPoints() / 2) << "another seed, another sample set";
+}
+
+TEST(BlueNoiseResamplerBadInput, NoTrianglesOrZeroArea)
+{
+  vtkNew<vtkPolyData> cloud;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  pts->InsertNextPoint(2, 0, 0);
+  cloud->SetPoints(pts);
+  Resample none;
+  EXPECT_EQ(none.Run(cloud)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(none.Errors, 1);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType collinear[3] = { 0, 1, 2 };
+  polys->InsertNextCell(3, collinear);
+  cloud->SetPolys(polys);
+  Resample flat;
+  EXPECT_EQ(flat.Run(cloud)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(flat.Errors, 1);
+}
+
+TEST(BlueNoiseResamplerBadInput, AbsurdTargetsAndDistances)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(500));
+  for (vtkIdType target : { vtkIdType(0), vtkIdType(-5), vtkIdType(1) << 40 })
+  {
+    Resample r;
+    r.Filter->SetTargetNumberOfPoints(target);
+    EXPECT_EQ(r.Run(sphere)->GetNumberOfPoints(), 0) << target;
+    EXPECT_EQ(r.Errors, 1) << target;
+  }
+  for (double d : { 0.0, -1.0, 1e-9 })
+  {
+    Resample r;
+    r.Filter->SetSamplingModeToBlueNoiseDistance();
+    r.Filter->SetMinimumDistance(d);
+    EXPECT_EQ(r.Run(sphere)->GetNumberOfPoints(), 0) << d;
+    EXPECT_EQ(r.Errors, 1) << d << ": non-positive, or implying too many candidates";
+  }
+  Resample huge;
+  huge.Filter->SetSamplingModeToBlueNoiseDistance();
+  huge.Filter->SetMinimumDistance(100.0);
+  auto out = huge.Run(sphere);
+  EXPECT_GE(huge.Warnings, 1);
+  EXPECT_EQ(out->GetNumberOfPoints(), 1) << "a distance beyond the surface leaves one point";
+}
+
+TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(800));
+  sphere->GetPoints()->SetPoint(5, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  Resample r;
+  r.Filter->SetTargetNumberOfPoints(400);
+  auto out = r.Run(sphere);
+  EXPECT_EQ(out->GetNumberOfPoints(), 400);
+  EXPECT_EQ(r.Warnings, 1);
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    out->GetPoint(i, x);
+    ASSERT_TRUE(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]));
+  }
+}
