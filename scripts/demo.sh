@@ -5,7 +5,8 @@
 #   scripts/demo.sh vtk|paraview
 # Steps: install the mode's packages, build (preset <mode>, tests not built), install SOLT
 # into build/<mode>-install, build Examples/Cxx against that installed tree with
-# find_package(SOLT), and run it on Testing/Data.
+# find_package(SOLT), and run it on Testing/Data: SOLT surface, blue-noise resampling to
+# the input's point count, metrics, and a picture of the resampled cloud.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-}
@@ -25,13 +26,9 @@ cmake -S Examples/Cxx -B "build/$mode-examples" -G Ninja -DCMAKE_BUILD_TYPE=Rele
   -DSOLT_DIR="$prefix/lib/cmake/SOLT" > /dev/null
 cmake --build "build/$mode-examples"
 mkdir -p out
-results=()
 for cloud in Testing/Data/kitten.ply Testing/Data/fandisk.ply; do
-  name=$(basename "$cloud" .ply)
-  xvfb-run -a -s "-screen 0 1280x1024x24" "build/$mode-examples/solt-surface" \
-    "$cloud" "out/$name-solt.vtp" "out/$name-solt.png"
-  results+=("out/$name-solt.vtp" "out/$name-solt.png")
+  xvfb-run -a -s "-screen 0 1280x1024x24" "build/$mode-examples/solt-pipeline" "$cloud" out
 done
 echo
-echo "SOLT ($mode mode) results:"
-for r in "${results[@]}"; do echo "  $PWD/$r"; done
+echo "SOLT ($mode mode) results in $PWD/out:"
+ls -1 "$PWD"/out/*-resampled.vtp "$PWD"/out/*-resampled.png "$PWD"/out/*-solt.vtp | sed 's/^/  /'

@@ -9,11 +9,11 @@ if (SOLT_MODE STREQUAL "VTK")
     IOPLY IOXML IOImage RenderingCore RenderingOpenGL2 InteractionStyle)
 endif () # in ParaView mode, find_package(SOLT) found ParaView and its VTK
 
-add_executable(solt-surface SOLTSurfaceExample.cxx)
-target_link_libraries(solt-surface PRIVATE
-  SOLT::Filters VTK::IOPLY VTK::IOXML VTK::IOImage VTK::RenderingCore
+add_executable(solt-pipeline SOLTPipelineExample.cxx)
+target_link_libraries(solt-pipeline PRIVATE
+  SOLT::Filters VTK::CommonDataModel VTK::IOPLY VTK::IOXML VTK::IOImage VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
-target_compile_features(solt-surface PRIVATE cxx_std_17)
-vtk_module_autoinit(TARGETS solt-surface
+target_compile_features(solt-pipeline PRIVATE cxx_std_17)
+vtk_module_autoinit(TARGETS solt-pipeline
   MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
-install(TARGETS solt-surface)
+install(TARGETS solt-pipeline)

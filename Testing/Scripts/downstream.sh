@@ -18,11 +18,12 @@ cmake -S "$src/Examples/Cxx" -B "$work/example" -DSOLT_DIR="$(dirname "$config")
   -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/example" > "$work/build.log" || { cat "$work/build.log"; exit 1; }
 # The library must be found through the installed tree's RPATH, not the build tree.
-"$work/example/solt-surface" "$src/Testing/Data/fandisk.ply" "$work/fandisk-solt.vtp"
+"$work/example/solt-pipeline" "$src/Testing/Data/fandisk.ply" "$work" 3000 --no-picture
 test -s "$work/fandisk-solt.vtp"
+test -s "$work/fandisk-resampled.vtp"
 if command -v ldd > /dev/null; then
-  lib=$(ldd "$work/example/solt-surface" | grep SOLTFilters | awk '{print $3}')
-  echo "solt-surface links $lib"
+  lib=$(ldd "$work/example/solt-pipeline" | grep SOLTFilters | awk '{print $3}')
+  echo "solt-pipeline links $lib"
   case "$lib" in "$work/prefix"/*) ;; *) echo "expected the installed library"; exit 1 ;; esac
 fi
 echo "downstream find_package(SOLT) build OK"
