@@ -201,7 +201,9 @@ int vtkBlueNoiseResampler::RequestData(
     vtkErrorMacro("The input's polygons all have zero area (or invalid vertices): nothing to sample.");
     return 1;
   }
-  const double area = sampler.GetArea();
+  // The weighted area: with multiplicity weights it discounts the overlap of the fans, so
+  // it estimates the true surface area (spacing estimates, candidate counts).
+  const double area = sampler.GetWeightedArea();
 
   // How many candidates, and how many points.
   vtkIdType target = this->TargetNumberOfPoints;

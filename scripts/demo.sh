@@ -3,8 +3,8 @@
 # bundled data, writing results and pictures to ./out/ (printed at the end).
 #   scripts/demo.sh          # VTK mode, or ParaView mode when ParaView is already installed
 #   scripts/demo.sh vtk|paraview
-# Steps: install the mode's packages, build (preset <mode>, tests not built), install SOLT
-# into build/<mode>-install, build Examples/Cxx against that installed tree with
+# Steps: install the mode's packages, build (preset <mode>'s settings in build/<mode>-demo,
+# tests not built), install SOLT into build/<mode>-install, build Examples/Cxx against that installed tree with
 # find_package(SOLT), and run it on Testing/Data: SOLT surface, blue-noise resampling to
 # the input's point count, metrics, and a picture of the resampled cloud.
 set -euo pipefail
@@ -18,10 +18,11 @@ if [ -z "$mode" ]; then
   fi
 fi
 bash scripts/install-deps.sh "$mode"
-cmake --preset "$mode" -DBUILD_TESTING=OFF > /dev/null
-cmake --build --preset "$mode"
+# Its own build tree (the preset's settings, tests off), so the test build is untouched.
+cmake --preset "$mode" -B "build/$mode-demo" -DBUILD_TESTING=OFF -DSOLT_BUILD_BENCHMARKS=OFF > /dev/null
+cmake --build "build/$mode-demo"
 prefix="$PWD/build/$mode-install"
-cmake --install "build/$mode" --prefix "$prefix" > /dev/null
+cmake --install "build/$mode-demo" --prefix "$prefix" > /dev/null
 cmake -S Examples/Cxx -B "build/$mode-examples" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DSOLT_DIR="$prefix/lib/cmake/SOLT" > /dev/null
 cmake --build "build/$mode-examples"

@@ -8,7 +8,7 @@
 namespace solt
 {
 //------------------------------------------------------------------------------
-PointGrid::PointGrid(const double* points, Index n)
+PointGrid::PointGrid(const double* points, Index n, double cellSize)
   : Points(points)
   , N(n)
   , CellSize(1.0)
@@ -57,6 +57,10 @@ PointGrid::PointGrid(const double* points, Index n)
   }
   const int activeDims = 3 - flatDims;
   this->CellSize = std::pow(volume / target, 1.0 / std::max(1, activeDims));
+  if (cellSize > 0.0 && std::isfinite(cellSize))
+  {
+    this->CellSize = std::max(cellSize, maxExt * 1e-6);
+  }
   if (!(this->CellSize > 0.0) || !std::isfinite(this->CellSize))
   {
     this->CellSize = maxExt;

@@ -30,8 +30,10 @@ class SOLT_CORE_EXPORT PointGrid
 public:
   using Index = std::int32_t;
 
-  /// points: 3n finite doubles; they must outlive the grid.
-  PointGrid(const double* points, Index n);
+  /// points: 3n finite doubles; they must outlive the grid. cellSize > 0 overrides the
+  /// automatic cell size (about 2n cells): radius queries of a known radius are fastest
+  /// with cells of about that radius.
+  PointGrid(const double* points, Index n, double cellSize = 0.0);
 
   /// Up to k nearest points of point i (i excluded) into ids, by increasing (distance,
   /// id); squared distances into d2 when given. Returns how many were found (k unless the
@@ -52,6 +54,9 @@ public:
     std::vector<std::pair<double, Index>>& scratch) const;
 
   double GetCellSize() const { return this->CellSize; }
+  /// The points in cell order: ids and coordinates (for callers that want locality).
+  const LargeVector<Index>& GetSortedIds() const { return this->SortedIds; }
+  const LargeVector<double>& GetSortedPoints() const { return this->Sorted; }
 
 private:
   void CellOf(const double* x, int c[3]) const;

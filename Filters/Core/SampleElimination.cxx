@@ -97,12 +97,47 @@ inline double Pow8(double x)
 
 //------------------------------------------------------------------------------
 SampleElimination::SampleElimination(const double* candidates, Index m, double radius)
-  : Candidates(candidates)
-  , M(m)
+  : M(m)
   , Radius(radius)
-  , Grid(new PointGrid(candidates, m))
   , Offsets(static_cast<std::size_t>(m) + 1, 0)
 {
+  {
+    PointGrid order(candidates, m, radius);
+    this->Local = order.GetSortedPoints();
+    this->Order = order.GetSortedIds();
+  }
+  this->Candidates = this->Local.data();
+  this->Grid.reset(new PointGrid(this->Candidates, m, radius));
+}
+
+std::vector<SampleElimination::Index> SampleElimination::ToInput(std::vector<Index> local) const
+{
+  for (Index& i : local)
+  {
+    i = this->Order[i];
+  }
+  std::sort(local.begin(), local.end());
+  return local;
+}
+
+std::vector<SampleElimination::Index> SampleElimination::EliminateToCount(
+  Index target, double twoRMax, const std::vector<std::uint8_t>* active) const
+{
+  if (!active)
+  {
+    return this->ToInput(this->CountLocal(target, twoRMax, nullptr));
+  }
+  std::vector<std::uint8_t> local(this->M, 0);
+  for (Index i = 0; i < this->M; ++i)
+  {
+    local[i] = (*active)[this->Order[i]];
+  }
+  return this->ToInput(this->CountLocal(target, twoRMax, &local));
+}
+
+std::vector<SampleElimination::Index> SampleElimination::EliminateToDistance(double d) const
+{
+  return this->ToInput(this->DistanceLocal(d));
 }
 
 SampleElimination::~SampleElimination() = default;
@@ -154,7 +189,7 @@ void SampleElimination::FillNeighbors(Index begin, Index end)
 }
 
 //------------------------------------------------------------------------------
-std::vector<SampleElimination::Index> SampleElimination::EliminateToCount(
+std::vector<SampleElimination::Index> SampleElimination::CountLocal(
   Index target, double twoRMax, const std::vector<std::uint8_t>* active) const
 {
   const Index m = this->M;
@@ -232,9 +267,10 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
   double d = std::min(0.75 * hex, this->Radius);
   double bestD = 0.0;
   std::vector<Index> best;
-  for (int iteration = 0; iteration < 5; ++iteration)
+  double lastD = 0.0, lastCount = 0.0;
+  for (int iteration = 0; iteration < 6; ++iteration)
   {
-    std::vector<Index> kept = this->EliminateToDistance(d);
+    std::vector<Index> kept = this->DistanceLocal(d);
     const double count = static_cast<double>(kept.size());
     if (kept.size() >= static_cast<std::size_t>(target) && d > bestD)
     {
@@ -250,41 +286,55 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
       d *= 0.5;
       continue;
     }
-    // count ~ 1/d^2: aim just above the target.
-    d = std::min(this->Radius, d * std::sqrt(count / (1.002 * target)));
+    // count ~ d^slope: slope -2 at first, then the secant of the last two steps (log-log).
+    double slope = -2.0;
+    if (lastCount > 0.0 && lastD != d && lastCount != count)
+    {
+      slope = std::log(count / lastCount) / std::log(d / lastD);
+      slope = std::min(-0.5, std::max(-8.0, slope));
+    }
+    lastD = d;
+    lastCount = count;
+    d = std::min(this->Radius, d * std::pow(1.002 * target / count, 1.0 / slope));
   }
   if (best.empty())
   {
     *achieved = 0.0;
-    return this->EliminateToCount(target, std::min(this->Radius, RadiusForCount(area, target)));
+    return this->ToInput(
+      this->CountLocal(target, std::min(this->Radius, RadiusForCount(area, target)), nullptr));
   }
   *achieved = bestD;
   if (best.size() == static_cast<std::size_t>(target))
   {
-    return best;
+    return this->ToInput(best);
   }
   std::vector<std::uint8_t> active(this->M, 0);
   for (Index i : best)
   {
     active[i] = 1;
   }
-  return this->EliminateToCount(target, std::min(this->Radius, RadiusForCount(area, target)), &active);
+  return this->ToInput(
+    this->CountLocal(target, std::min(this->Radius, RadiusForCount(area, target)), &active));
 }
 
 //------------------------------------------------------------------------------
-std::vector<SampleElimination::Index> SampleElimination::EliminateToDistance(double d) const
+std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d) const
 {
+  // Greedy: repeatedly remove the candidate with the most neighbours closer than d. The
+  // conflict counts are small integers, so a bucket queue (doubly linked lists per
+  // count) makes every step O(1); inside a bucket the most recently updated candidate
+  // goes first, and the initial order is by decreasing closeness weight, then index.
   const Index m = this->M;
   const double d2 = d * d;
-  std::vector<double> weight(m, 0.0);
-  std::vector<std::int32_t> conflicts(m, 0);
-  // Exact test on the double coordinates, not on the stored float distances.
   auto closer = [this, d2](Index a, Index b) {
     const double* x = this->Candidates + 3 * static_cast<std::size_t>(a);
     const double* y = this->Candidates + 3 * static_cast<std::size_t>(b);
     const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
     return dx * dx + dy * dy + dz * dz < d2;
   };
+  std::vector<std::int32_t> conflicts(m, 0);
+  std::vector<float> weight(m, 0.0f);
+  std::int32_t maxConflicts = 0;
   for (Index i = 0; i < m; ++i)
   {
     for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
@@ -292,25 +342,79 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToDistance(dou
       if (closer(i, this->Neighbors[k]))
       {
         ++conflicts[i];
-        weight[i] += Pow8(1.0 - std::min(1.0, this->Distances[k] / d));
+        weight[i] += static_cast<float>(Pow8(1.0 - std::min(1.0, this->Distances[k] / d)));
       }
+    }
+    maxConflicts = std::max(maxConflicts, conflicts[i]);
+  }
+  std::vector<Index> head(static_cast<std::size_t>(maxConflicts) + 1, -1);
+  std::vector<Index> next(m, -1), prev(m, -1);
+  auto link = [&](Index i) {
+    const std::int32_t c = conflicts[i];
+    prev[i] = -1;
+    next[i] = head[c];
+    if (head[c] >= 0)
+    {
+      prev[head[c]] = i;
+    }
+    head[c] = i;
+  };
+  auto unlink = [&](Index i) {
+    const std::int32_t c = conflicts[i];
+    if (prev[i] >= 0)
+    {
+      next[prev[i]] = next[i];
+    }
+    else
+    {
+      head[c] = next[i];
+    }
+    if (next[i] >= 0)
+    {
+      prev[next[i]] = prev[i];
+    }
+  };
+  {
+    std::vector<Index> order;
+    order.reserve(m);
+    for (Index i = 0; i < m; ++i)
+    {
+      if (conflicts[i] > 0)
+      {
+        order.push_back(i);
+      }
+    }
+    // Linked last = popped first: insert in increasing (weight, -index).
+    std::sort(order.begin(), order.end(), [&weight](Index a, Index b) {
+      return weight[a] < weight[b] || (weight[a] == weight[b] && a > b);
+    });
+    for (Index i : order)
+    {
+      link(i);
     }
   }
   std::vector<std::uint8_t> removed(m, 0);
-  IndexedHeap heap(weight, conflicts);
-  while (!heap.Empty() && conflicts[heap.Top()] > 0)
+  for (std::int32_t top = maxConflicts; top > 0;)
   {
-    const Index i = heap.Top();
-    heap.Pop();
+    const Index i = head[top];
+    if (i < 0)
+    {
+      --top;
+      continue;
+    }
+    unlink(i);
     removed[i] = 1;
     for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
     {
       const Index j = this->Neighbors[k];
       if (!removed[j] && closer(i, j))
       {
+        unlink(j);
         --conflicts[j];
-        weight[j] -= Pow8(1.0 - std::min(1.0, this->Distances[k] / d));
-        heap.Decreased(j);
+        if (conflicts[j] > 0)
+        {
+          link(j);
+        }
       }
     }
   }

@@ -25,7 +25,8 @@
  * (exact integer test), and is maximal up to the candidate density.
  *
  * The neighbour lists are built by range functions (parallel); the elimination itself is
- * a sequential indexed heap with ties broken by index. Memory: ~4 bytes per neighbour
+ * sequential (a bucket queue by conflict count for distance elimination, an indexed heap
+ * for weighted elimination) with ties broken by index. Memory: ~4 bytes per neighbour
  * (about 15 per candidate at the default 4 candidates per output point) + 24 per candidate.
  */
 #ifndef solt_SampleElimination_h
@@ -77,7 +78,15 @@ public:
   std::vector<Index> EliminateToCountMaxMin(Index target, double area, double* achieved) const;
 
 private:
-  const double* Candidates;
+  // Internally candidates are renumbered in grid-cell order (memory locality: the
+  // candidates arrive in random order); the public methods map ids back.
+  std::vector<Index> CountLocal(Index target, double twoRMax, const std::vector<std::uint8_t>* active) const;
+  std::vector<Index> DistanceLocal(double d) const;
+  std::vector<Index> ToInput(std::vector<Index> local) const;
+
+  LargeVector<double> Local; // candidates in cell order
+  LargeVector<Index> Order;  // local id -> input id
+  const double* Candidates;  // = Local
   Index M;
   double Radius;
   std::unique_ptr<PointGrid> Grid;
