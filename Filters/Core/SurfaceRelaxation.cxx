@@ -28,7 +28,7 @@ void SurfaceRelaxation::BeginIteration()
 void SurfaceRelaxation::Move(Index begin, Index end)
 {
   const double s = this->Spacing;
-  const double reach = 2.0 * s;
+  const double reach = 1.4 * s;
   constexpr int Cap = 64;
   Index ids[Cap];
   std::vector<std::pair<double, Index>> scratch;
