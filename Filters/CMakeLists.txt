@@ -19,6 +19,7 @@ set(core_headers
   Core/LocalTriangulation.h
   Core/PointGrid.h
   Core/CounterRandom.h
+  Core/GridShells.h
   Core/ResamplingMetrics.h
   Core/SampleElimination.h
   Core/SurfaceRelaxation.h
@@ -29,7 +30,7 @@ set(core_headers
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
   SOURCES         ${core_sources}
-  PRIVATE_HEADERS ${core_headers})
+  PRIVATE_HEADERS ${core_headers} SOLTBatchedFor.h)
 # Eigen is header-only and private; found here too so the module also builds when this
 # directory is reached from another project's vtk_module_build (remote-module role).
 if (NOT TARGET Eigen3::Eigen)

@@ -19,6 +19,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "SOLTBatchedFor.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -43,21 +44,6 @@ double Seconds(Clock::time_point t0)
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-template <typename F>
-bool ForInBatches(vtkAlgorithm* self, vtkIdType n, double p0, double p1, F&& f)
-{
-  const vtkIdType batches = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 20000));
-  for (vtkIdType b = 0; b < batches; ++b)
-  {
-    vtkSMPTools::For(n * b / batches, n * (b + 1) / batches, f);
-    self->UpdateProgress(p0 + (p1 - p0) * static_cast<double>(b + 1) / batches);
-    if (self->GetAbortExecute())
-    {
-      return false;
-    }
-  }
-  return true;
-}
 
 // Barycentric weights of q (on or near triangle a, b, c) by projection.
 void Barycentric(const double* q, const double* a, const double* b, const double* c, double* w)
@@ -240,7 +226,7 @@ int vtkBlueNoiseResampler::RequestData(
   solt::LargeVector<double> cand(3 * static_cast<std::size_t>(m));
   std::vector<std::int64_t> candTri(m);
   std::vector<double> candBary(3 * static_cast<std::size_t>(m));
-  bool ok = ForInBatches(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
+  bool ok = SOLTBatchedFor(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
       sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
@@ -268,14 +254,14 @@ int vtkBlueNoiseResampler::RequestData(
     const double radius = distanceMode ? this->MinimumDistance
                                        : solt::SampleElimination::RadiusForCount(area, target);
     solt::SampleElimination elimination(cand.data(), m, radius);
-    ok = ForInBatches(this, m, 0.2, 0.35,
+    ok = SOLTBatchedFor(this, m, 0.2, 0.35,
       [&](vtkIdType b, vtkIdType e) { elimination.CountNeighbors(static_cast<int>(b), static_cast<int>(e)); });
     if (ok)
     {
       elimination.PrepareNeighbors();
     }
     ok = ok &&
-      ForInBatches(this, m, 0.35, 0.5,
+      SOLTBatchedFor(this, m, 0.35, 0.5,
         [&](vtkIdType b, vtkIdType e) { elimination.FillNeighbors(static_cast<int>(b), static_cast<int>(e)); });
     if (!ok)
     {
@@ -316,7 +302,7 @@ int vtkBlueNoiseResampler::RequestData(
     {
       relax.BeginIteration();
       const double p0 = 0.6 + 0.3 * it / this->RelaxationIterations;
-      ok = ForInBatches(this, n, p0, p0 + 0.3 / this->RelaxationIterations,
+      ok = SOLTBatchedFor(this, n, p0, p0 + 0.3 / this->RelaxationIterations,
         [&](vtkIdType b, vtkIdType e) { relax.Move(static_cast<int>(b), static_cast<int>(e)); });
       relax.EndIteration();
     }

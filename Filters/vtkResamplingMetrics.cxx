@@ -10,6 +10,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "SOLTBatchedFor.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -57,21 +58,6 @@ vtkIdType FinitePoints(vtkPointSet* data, const double center[3], solt::LargeVec
   return n - kept;
 }
 
-template <typename F>
-bool ForInBatches(vtkAlgorithm* self, vtkIdType n, double p0, double p1, F&& f)
-{
-  const vtkIdType batches = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 20000));
-  for (vtkIdType b = 0; b < batches; ++b)
-  {
-    vtkSMPTools::For(n * b / batches, n * (b + 1) / batches, f);
-    self->UpdateProgress(p0 + (p1 - p0) * static_cast<double>(b + 1) / batches);
-    if (self->GetAbortExecute())
-    {
-      return false;
-    }
-  }
-  return true;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -163,11 +149,11 @@ int vtkResamplingMetrics::RequestData(
     tris.data(), nTris, res.data(), static_cast<solt::ResamplingMetrics::Index>(nRes),
     this->CoverageSamples, static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed)));
   this->UpdateProgress(0.1);
-  bool ok = ForInBatches(this, nRes, 0.1, 0.5,
+  bool ok = SOLTBatchedFor(this, nRes, 0.1, 0.5,
     [&](vtkIdType b, vtkIdType e) { metrics.ResultDistances(static_cast<int>(b), static_cast<int>(e)); });
-  ok = ok && ForInBatches(this, nRef, 0.5, 0.7,
+  ok = ok && SOLTBatchedFor(this, nRef, 0.5, 0.7,
     [&](vtkIdType b, vtkIdType e) { metrics.ReferenceDistances(static_cast<int>(b), static_cast<int>(e)); });
-  ok = ok && ForInBatches(this, metrics.GetNumberOfCoverageSamples(), 0.7, 0.95,
+  ok = ok && SOLTBatchedFor(this, metrics.GetNumberOfCoverageSamples(), 0.7, 0.95,
     [&](vtkIdType b, vtkIdType e) { metrics.CoverageDistances(b, e); });
   if (!ok)
   {

@@ -14,6 +14,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "SOLTBatchedFor.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -46,33 +47,6 @@ double Seconds(Clock::time_point t0)
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-//------------------------------------------------------------------------------
-// Runs f(begin, end) over [0, n) with vtkSMPTools in a few sequential batches, so that
-// progress moves and an abort request is honoured between batches. Returns false when
-// aborted. Batching does not change results: every stage writes per-point slots.
-template <typename F>
-bool ForInBatches(vtkAlgorithm* self, vtkIdType n, double p0, double p1, bool parallel, F&& f)
-{
-  const vtkIdType batches = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 20000));
-  for (vtkIdType b = 0; b < batches; ++b)
-  {
-    const vtkIdType begin = n * b / batches, end = n * (b + 1) / batches;
-    if (parallel)
-    {
-      vtkSMPTools::For(begin, end, f);
-    }
-    else
-    {
-      f(begin, end);
-    }
-    self->UpdateProgress(p0 + (p1 - p0) * static_cast<double>(b + 1) / batches);
-    if (self->GetAbortExecute())
-    {
-      return false;
-    }
-  }
-  return true;
-}
 //------------------------------------------------------------------------------
 // Gives a VTK array storage from solt::AllocateLarge (huge pages for big buffers; see
 // Core/LargeAllocator.h), owned and freed by VTK.
@@ -322,7 +296,7 @@ int vtkSOLTSurface::RequestData(
     {
       nbrs.Offsets[i] = static_cast<std::int64_t>(i) * k;
     }
-    ok = ForInBatches(this, n, 0.0, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
+    ok = SOLTBatchedFor(this, n, 0.0, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
         solt::Index* out = nbrs.Ids.data() + i * k;
@@ -343,7 +317,7 @@ int vtkSOLTSurface::RequestData(
     if (r == 0.0)
     {
       std::vector<double> nearest(n, 0.0);
-      ok = ForInBatches(this, n, 0.0, 0.1, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
+      ok = SOLTBatchedFor(this, n, 0.0, 0.1, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType i = begin; i < end; ++i)
         {
           solt::Index q;
@@ -372,7 +346,7 @@ int vtkSOLTSurface::RequestData(
     std::vector<std::uint8_t> counts(n, 0);
     std::vector<std::uint8_t> truncated(n, 0);
     ok = ok &&
-      ForInBatches(this, n, 0.1, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
+      SOLTBatchedFor(this, n, 0.1, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType i = begin; i < end; ++i)
         {
           bool more;
@@ -424,34 +398,34 @@ int vtkSOLTSurface::RequestData(
   solt::LocalTriangulation solt(xyz.data(), nullptr, n, nbrs, options);
 
   t0 = Clock::now();
-  ok = ForInBatches(this, n, 0.3, 0.4, true,
+  ok = SOLTBatchedFor(this, n, 0.3, 0.4, true,
     [&solt](vtkIdType b, vtkIdType e) { solt.ComputeTangentPlanes(b, e); });
   this->TangentPlaneTime = Seconds(t0);
   t0 = Clock::now();
   ok = ok &&
-    ForInBatches(
+    SOLTBatchedFor(
       this, n, 0.4, 0.7, true, [&solt](vtkIdType b, vtkIdType e) { solt.BuildFans(b, e); });
   this->FanTime = Seconds(t0);
   t0 = Clock::now();
   ok = ok &&
-    ForInBatches(
+    SOLTBatchedFor(
       this, n, 0.7, 0.75, true, [&solt](vtkIdType b, vtkIdType e) { solt.CountProposals(b, e); });
   if (ok)
   {
     solt.PrepareProposalBuckets();
   }
   ok = ok &&
-    ForInBatches(
+    SOLTBatchedFor(
       this, n, 0.75, 0.8, true, [&solt](vtkIdType b, vtkIdType e) { solt.FillProposals(b, e); });
   ok = ok &&
-    ForInBatches(this, n, 0.8, 0.85, true,
+    SOLTBatchedFor(this, n, 0.8, 0.85, true,
       [&solt](vtkIdType b, vtkIdType e) { solt.SortProposalBuckets(b, e); });
   if (ok)
   {
     solt.PrepareTriangles();
   }
   ok = ok &&
-    ForInBatches(
+    SOLTBatchedFor(
       this, n, 0.85, 0.9, true, [&solt](vtkIdType b, vtkIdType e) { solt.EmitTriangles(b, e); });
   if (ok)
   {
@@ -462,7 +436,7 @@ int vtkSOLTSurface::RequestData(
   {
     t0 = Clock::now();
     solt.OrientNormals();
-    ok = ForInBatches(this, solt.GetNumberOfTriangles(), 0.9, 0.95, true,
+    ok = SOLTBatchedFor(this, solt.GetNumberOfTriangles(), 0.9, 0.95, true,
       [&solt](vtkIdType b, vtkIdType e) { solt.OrientTriangles(b, e); });
     this->OrientationTime = Seconds(t0);
   }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PointGrid.h"
 
+#include "GridShells.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -171,52 +173,9 @@ int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double*
   const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
   for (int r = 0; r <= maxR; ++r)
   {
-    const int z0 = std::max(0, c[2] - r), z1 = std::min(this->Dims[2] - 1, c[2] + r);
-    const int y0 = std::max(0, c[1] - r), y1 = std::min(this->Dims[1] - 1, c[1] + r);
-    for (int cz = z0; cz <= z1; ++cz)
-    {
-      const bool zEdge = cz == c[2] - r || cz == c[2] + r;
-      for (int cy = y0; cy <= y1; ++cy)
-      {
-        const bool yEdge = cy == c[1] - r || cy == c[1] + r;
-        if (zEdge || yEdge)
-        {
-          const int x0 = std::max(0, c[0] - r), x1 = std::min(this->Dims[0] - 1, c[0] + r);
-          for (int cx = x0; cx <= x1; ++cx)
-          {
-            scanCell(cx, cy, cz);
-          }
-        }
-        else
-        {
-          if (c[0] - r >= 0)
-          {
-            scanCell(c[0] - r, cy, cz);
-          }
-          if (r > 0 && c[0] + r < this->Dims[0])
-          {
-            scanCell(c[0] + r, cy, cz);
-          }
-        }
-      }
-    }
-    // Everything closer than the distance from x to the faces of the visited block has
-    // been seen (sides at the grid border hold nothing beyond).
-    double bound = std::numeric_limits<double>::infinity();
-    bool covered = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      if (c[a] - r > 0)
-      {
-        bound = std::min(bound, x[a] - (this->Origin[a] + (c[a] - r) * this->CellSize));
-        covered = false;
-      }
-      if (c[a] + r < this->Dims[a] - 1)
-      {
-        bound = std::min(bound, this->Origin[a] + (c[a] + r + 1) * this->CellSize - x[a]);
-        covered = false;
-      }
-    }
+    ForEachShellCell(c, r, this->Dims, scanCell);
+    bool covered;
+    const double bound = ShellBound(x, c, r, this->Dims, this->Origin, this->CellSize, &covered);
     if (covered || (count == k && bestD[k - 1] <= bound * bound))
     {
       break;

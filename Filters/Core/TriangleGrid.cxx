@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TriangleGrid.h"
 
+#include "GridShells.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -255,48 +257,11 @@ double TriangleGrid::Closest(const double* x, std::int64_t* triangle, double* q)
   const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
   for (int r = 0; r <= maxR; ++r)
   {
-    for (int cz = std::max(0, c[2] - r); cz <= std::min(this->Dims[2] - 1, c[2] + r); ++cz)
-    {
-      for (int cy = std::max(0, c[1] - r); cy <= std::min(this->Dims[1] - 1, c[1] + r); ++cy)
-      {
-        const bool edge = cz == c[2] - r || cz == c[2] + r || cy == c[1] - r || cy == c[1] + r;
-        if (edge)
-        {
-          for (int cx = std::max(0, c[0] - r); cx <= std::min(this->Dims[0] - 1, c[0] + r); ++cx)
-          {
-            scan(cx, cy, cz);
-          }
-        }
-        else
-        {
-          if (c[0] - r >= 0)
-          {
-            scan(c[0] - r, cy, cz);
-          }
-          if (r > 0 && c[0] + r < this->Dims[0])
-          {
-            scan(c[0] + r, cy, cz);
-          }
-        }
-      }
-    }
+    ForEachShellCell(c, r, this->Dims, scan);
     // Triangles not yet scanned lie entirely in unvisited cells, beyond this bound.
-    double bound = std::numeric_limits<double>::infinity();
-    bool covered = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      if (c[k] - r > 0)
-      {
-        bound = std::min(bound, x[k] - (this->Origin[k] + (c[k] - r) * this->CellSize));
-        covered = false;
-      }
-      if (c[k] + r < this->Dims[k] - 1)
-      {
-        bound = std::min(bound, this->Origin[k] + (c[k] + r + 1) * this->CellSize - x[k]);
-        covered = false;
-      }
-    }
-    if (covered || (bestId >= 0 && best <= std::max(0.0, bound) * std::max(0.0, bound)))
+    bool covered;
+    const double bound = ShellBound(x, c, r, this->Dims, this->Origin, this->CellSize, &covered);
+    if (covered || (bestId >= 0 && best <= bound * bound))
     {
       break;
     }

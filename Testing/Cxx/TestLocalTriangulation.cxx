@@ -2,6 +2,7 @@
 // Tests of the VTK-free core (Filters/Core/LocalTriangulation), with a brute-force
 // k-nearest-neighbour search written here.
 #include "AnalyticShapes.h"
+#include "BruteForce.h"
 #include "LocalTriangulation.h"
 
 #include <gtest/gtest.h>
@@ -18,20 +19,9 @@ solt::Neighborhoods BruteForceKNN(const std::vector<double>& p, int k)
   const int n = static_cast<int>(p.size() / 3);
   solt::Neighborhoods nb;
   nb.Offsets.resize(n + 1);
-  std::vector<std::pair<double, int>> d;
   for (int i = 0; i < n; ++i)
   {
-    d.clear();
-    for (int j = 0; j < n; ++j)
-    {
-      if (j != i)
-      {
-        const double dx = p[3 * i] - p[3 * j], dy = p[3 * i + 1] - p[3 * j + 1],
-                     dz = p[3 * i + 2] - p[3 * j + 2];
-        d.emplace_back(dx * dx + dy * dy + dz * dz, j);
-      }
-    }
-    std::sort(d.begin(), d.end());
+    const auto d = solt_test::BruteForceNeighbors(p, i);
     nb.Offsets[i] = static_cast<std::int64_t>(i) * k;
     for (int j = 0; j < k; ++j)
     {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // solt::PointGrid against brute force: exact k-nearest and radius queries, ties by id.
 #include "AnalyticShapes.h"
+#include "BruteForce.h"
 #include "PointGrid.h"
 
 #include <gtest/gtest.h>
@@ -10,23 +11,6 @@
 
 namespace
 {
-std::vector<std::pair<double, int>> Brute(const std::vector<double>& p, int i)
-{
-  std::vector<std::pair<double, int>> d;
-  const int n = static_cast<int>(p.size() / 3);
-  for (int j = 0; j < n; ++j)
-  {
-    if (j != i)
-    {
-      const double dx = p[3 * i] - p[3 * j], dy = p[3 * i + 1] - p[3 * j + 1],
-                   dz = p[3 * i + 2] - p[3 * j + 2];
-      d.emplace_back(dx * dx + dy * dy + dz * dz, j);
-    }
-  }
-  std::sort(d.begin(), d.end());
-  return d;
-}
-
 void ExpectExact(const std::vector<double>& pts, int k, double radius)
 {
   const int n = static_cast<int>(pts.size() / 3);
@@ -35,7 +19,7 @@ void ExpectExact(const std::vector<double>& pts, int k, double radius)
   std::vector<std::pair<double, solt::PointGrid::Index>> scratch;
   for (int i = 0; i < n; i += 7)
   {
-    const auto ref = Brute(pts, i);
+    const auto ref = solt_test::BruteForceNeighbors(pts, i);
     const int got = grid.FindKNearest(i, k, ids.data());
     ASSERT_EQ(got, std::min<int>(k, n - 1));
     for (int j = 0; j < got; ++j)
