@@ -2,3 +2,6 @@
 # the peers); they are built with the project but never registered as tests.
 add_executable(BenchmarkSOLTSurface BenchmarkSOLTSurface.cxx)
 target_link_libraries(BenchmarkSOLTSurface PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)
+
+add_executable(BenchmarkBlueNoise BenchmarkBlueNoise.cxx)
+target_link_libraries(BenchmarkBlueNoise PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)
