@@ -24,6 +24,12 @@
  * candidate has a neighbour closer than d. The result never violates the minimum distance
  * (exact integer test), and is maximal up to the candidate density.
  *
+ * Tried and dropped: a candidate-swap refinement after the count search (each kept sample
+ * moving to the unkept candidate near it with the largest clearance, a candidate-restricted
+ * farthest-point optimisation) changed nothing measurable (bunny SOLT, 20k points:
+ * uniformity 90.7% vs 90.8%, relative radius 0.68 either way); more candidates do help
+ * (sphere: factor 4 -> 90.8% / 0.68, factor 10 -> 92.5% / 0.73) at linear cost.
+ *
  * The neighbour lists are built by range functions (parallel); the elimination itself is
  * sequential (a bucket queue by conflict count for distance elimination, an indexed heap
  * for weighted elimination) with ties broken by index. Memory: ~4 bytes per neighbour
