@@ -2,6 +2,7 @@
 // vtkBlueNoiseResampler: exact counts, the minimum distance, points on the surface,
 // attributes, determinism, density, bad input.
 #include "AnalyticShapes.h"
+#include "MessageCounter.h"
 #include "TriangleGrid.h"
 #include "vtkBlueNoiseResampler.h"
 #include "vtkSOLTSurface.h"
@@ -50,18 +51,9 @@ vtkSmartPointer<vtkPolyData> Surface(const std::vector<double>& xyz)
 struct Resample
 {
   vtkNew<vtkBlueNoiseResampler> Filter;
-  int Errors = 0, Warnings = 0;
-  vtkNew<vtkCallbackCommand> Counter;
-  Resample()
-  {
-    this->Counter->SetClientData(this);
-    this->Counter->SetCallback([](vtkObject*, unsigned long e, void* d, void*) {
-      auto self = static_cast<Resample*>(d);
-      (e == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
-    });
-    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Counter);
-    this->Filter->AddObserver(vtkCommand::WarningEvent, this->Counter);
-  }
+  solt_test::MessageCounter Messages{ Filter };
+  int& Errors = Messages.Errors;
+  int& Warnings = Messages.Warnings;
   vtkPolyData* Run(vtkPolyData* input)
   {
     this->Filter->SetInputData(input);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkResamplingMetrics on cases with known answers, against brute force, and bad input.
 #include "AnalyticShapes.h"
+#include "MessageCounter.h"
 #include "TriangleGrid.h"
 #include "vtkResamplingMetrics.h"
 
@@ -59,17 +60,11 @@ vtkSmartPointer<vtkPolyData> UnitSquareMesh(int g)
 struct MetricsRun
 {
   vtkNew<vtkResamplingMetrics> Filter;
-  int Errors = 0, Warnings = 0;
-  vtkNew<vtkCallbackCommand> Counter;
+  solt_test::MessageCounter Messages{ Filter };
+  int& Errors = Messages.Errors;
+  int& Warnings = Messages.Warnings;
   MetricsRun(vtkDataObject* reference, vtkDataObject* result)
   {
-    this->Counter->SetClientData(this);
-    this->Counter->SetCallback([](vtkObject*, unsigned long e, void* d, void*) {
-      auto self = static_cast<MetricsRun*>(d);
-      (e == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
-    });
-    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Counter);
-    this->Filter->AddObserver(vtkCommand::WarningEvent, this->Counter);
     this->Filter->SetReferenceData(reference);
     this->Filter->SetResultData(result);
     this->Filter->Update();

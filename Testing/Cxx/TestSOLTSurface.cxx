@@ -2,6 +2,7 @@
 // Tests of the vtkSOLTSurface filter: properties on analytic and real clouds, bad input,
 // determinism across thread counts, progress/abort, and a metric baseline.
 #include "AnalyticShapes.h"
+#include "MessageCounter.h"
 #include "MetricBaseline.h"
 #include "TestData.h"
 #include "vtkSOLTSurface.h"
@@ -51,23 +52,7 @@ vtkSmartPointer<vtkPolyData> MakeCloud(const std::vector<double>& xyz, double of
   return pd;
 }
 
-// Counts the warnings and errors an algorithm emits (and keeps them off the terminal).
-struct MessageCounter
-{
-  int Warnings = 0;
-  int Errors = 0;
-  vtkNew<vtkCallbackCommand> Command;
-  explicit MessageCounter(vtkObject* obj)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long event, void* data, void*) {
-      auto self = static_cast<MessageCounter*>(data);
-      (event == vtkCommand::WarningEvent ? self->Warnings : self->Errors)++;
-    });
-    obj->AddObserver(vtkCommand::WarningEvent, this->Command);
-    obj->AddObserver(vtkCommand::ErrorEvent, this->Command);
-  }
-};
+using solt_test::MessageCounter;
 
 vtkSmartPointer<vtkPolyData> RunSOLT(vtkPolyData* cloud, vtkSOLTSurface* filter = nullptr)
 {
