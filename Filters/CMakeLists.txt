@@ -30,7 +30,7 @@ set(core_headers
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
   SOURCES         ${core_sources}
-  PRIVATE_HEADERS ${core_headers} SOLTBatchedFor.h)
+  PRIVATE_HEADERS ${core_headers} SOLTBatchedFor.h SOLTFinitePoints.h)
 # Eigen is header-only and private; found here too so the module also builds when this
 # directory is reached from another project's vtk_module_build (remote-module role).
 if (NOT TARGET Eigen3::Eigen)

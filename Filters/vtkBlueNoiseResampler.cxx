@@ -20,6 +20,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "SOLTBatchedFor.h"
+#include "SOLTFinitePoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -118,33 +119,11 @@ int vtkBlueNoiseResampler::RequestData(
     vtkErrorMacro("The input has no polygons: resample a surface (run SOLT Surface on a cloud first).");
     return 1;
   }
-  solt::LargeVector<double> xyz(3 * static_cast<std::size_t>(numPts));
-  std::vector<std::uint8_t> finite(numPts, 0);
-  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
-  for (vtkIdType i = 0; i < numPts; ++i)
-  {
-    double* x = xyz.data() + 3 * i;
-    input->GetPoint(i, x);
-    finite[i] = std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
-    for (int k = 0; k < 3 && finite[i]; ++k)
-    {
-      lo[k] = std::min(lo[k], x[k]);
-      hi[k] = std::max(hi[k], x[k]);
-    }
-  }
-  double center[3] = { 0.0, 0.0, 0.0 };
-  for (int k = 0; k < 3; ++k)
-  {
-    center[k] = lo[k] <= hi[k] ? 0.5 * (lo[k] + hi[k]) : 0.0;
-  }
-  for (vtkIdType i = 0; i < numPts; ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      xyz[3 * i + k] = finite[i] ? xyz[3 * i + k] - center[k] : 0.0;
-    }
-  }
+  // Triangles refer to compact ids of the finite points; attributes to input ids.
+  SOLTFinitePoints finite;
+  finite.Gather(input->GetPoints());
+  const solt::LargeVector<double>& xyz = finite.XYZ;
+  const double* center = finite.Center;
   vtkDataArray* multiplicity =
     this->UseMultiplicityWeights ? input->GetCellData()->GetArray("Multiplicity") : nullptr;
   const vtkIdType cellOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
@@ -163,14 +142,16 @@ int vtkBlueNoiseResampler::RequestData(
       const double w = multiplicity ? multiplicity->GetTuple1(cellOffset + polyIndex) / 3.0 : 1.0;
       for (vtkIdType k = 1; k + 1 < npts; ++k)
       {
-        if (!finite[pts[0]] || !finite[pts[k]] || !finite[pts[k + 1]])
+        const vtkIdType a = finite.Compact[pts[0]], b = finite.Compact[pts[k]],
+                        c = finite.Compact[pts[k + 1]];
+        if (a < 0 || b < 0 || c < 0)
         {
           ++skipped;
           continue;
         }
-        tris.insert(tris.end(), { static_cast<solt::SurfaceSampler::Index>(pts[0]),
-                                  static_cast<solt::SurfaceSampler::Index>(pts[k]),
-                                  static_cast<solt::SurfaceSampler::Index>(pts[k + 1]) });
+        tris.insert(tris.end(), { static_cast<solt::SurfaceSampler::Index>(a),
+                                  static_cast<solt::SurfaceSampler::Index>(b),
+                                  static_cast<solt::SurfaceSampler::Index>(c) });
         triCell.push_back(cellOffset + polyIndex);
         weights.push_back(w);
       }
@@ -371,13 +352,13 @@ int vtkBlueNoiseResampler::RequestData(
         if (categorical)
         {
           const int k = (w[0] >= w[1] && w[0] >= w[2]) ? 0 : (w[1] >= w[2] ? 1 : 2);
-          src->GetTuple(v[k], out.data());
+          src->GetTuple(finite.Original[v[k]], out.data());
         }
         else
         {
-          src->GetTuple(v[0], va.data());
-          src->GetTuple(v[1], vb.data());
-          src->GetTuple(v[2], vc.data());
+          src->GetTuple(finite.Original[v[0]], va.data());
+          src->GetTuple(finite.Original[v[1]], vb.data());
+          src->GetTuple(finite.Original[v[2]], vc.data());
           for (int c = 0; c < comps; ++c)
           {
             out[c] = w[0] * va[c] + w[1] * vb[c] + w[2] * vc[c];
@@ -403,7 +384,7 @@ int vtkBlueNoiseResampler::RequestData(
         for (int k = 0; k < 3; ++k)
         {
           double t[3];
-          inNormals->GetTuple(v[k], t);
+          inNormals->GetTuple(finite.Original[v[k]], t);
           for (int c = 0; c < 3; ++c)
           {
             nn[c] += w[k] * t[c];

@@ -11,6 +11,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "SOLTBatchedFor.h"
+#include "SOLTFinitePoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -27,38 +28,6 @@
 
 vtkStandardNewMacro(vtkResamplingMetrics);
 
-namespace
-{
-// Finite points of a point set, translated by -center, with the map to input ids.
-vtkIdType FinitePoints(vtkPointSet* data, const double center[3], solt::LargeVector<double>& xyz,
-  std::vector<vtkIdType>* compactOf)
-{
-  const vtkIdType n = data->GetNumberOfPoints();
-  xyz.clear();
-  xyz.reserve(3 * static_cast<std::size_t>(n));
-  if (compactOf)
-  {
-    compactOf->assign(n, -1);
-  }
-  vtkIdType kept = 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double x[3];
-    data->GetPoint(i, x);
-    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
-    {
-      if (compactOf)
-      {
-        (*compactOf)[i] = kept;
-      }
-      ++kept;
-      xyz.insert(xyz.end(), { x[0] - center[0], x[1] - center[1], x[2] - center[2] });
-    }
-  }
-  return n - kept;
-}
-
-} // namespace
 
 //------------------------------------------------------------------------------
 vtkResamplingMetrics::vtkResamplingMetrics()
@@ -88,26 +57,20 @@ int vtkResamplingMetrics::RequestData(
     return 1;
   }
 
-  // Translate everything by the reference's bounding-box centre (precision far off).
-  double bounds[6];
-  reference->GetBounds(bounds);
-  double center[3] = { 0.0, 0.0, 0.0 };
-  for (int k = 0; k < 3; ++k)
+  // Finite points, everything translated by the reference's bounding-box centre.
+  SOLTFinitePoints refPoints, resPoints;
+  refPoints.Gather(reference->GetPoints());
+  resPoints.Gather(result->GetPoints(), refPoints.Center);
+  if (refPoints.Skipped + resPoints.Skipped > 0)
   {
-    const double c = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
-    center[k] = std::isfinite(c) ? c : 0.0;
-  }
-  solt::LargeVector<double> ref, res;
-  std::vector<vtkIdType> compactOf;
-  const vtkIdType badRef = FinitePoints(reference, center, ref, &compactOf);
-  const vtkIdType badRes = FinitePoints(result, center, res, nullptr);
-  if (badRef + badRes > 0)
-  {
-    vtkWarningMacro(<< badRef << " reference and " << badRes
+    vtkWarningMacro(<< refPoints.Skipped << " reference and " << resPoints.Skipped
                     << " result points have NaN or Inf coordinates; they are skipped.");
   }
-  const vtkIdType nRef = static_cast<vtkIdType>(ref.size() / 3);
-  const vtkIdType nRes = static_cast<vtkIdType>(res.size() / 3);
+  const solt::LargeVector<double>& ref = refPoints.XYZ;
+  const solt::LargeVector<double>& res = resPoints.XYZ;
+  const std::vector<vtkIdType>& compactOf = refPoints.Compact;
+  const vtkIdType nRef = refPoints.GetNumberOfPoints();
+  const vtkIdType nRes = resPoints.GetNumberOfPoints();
   if (nRef < 1 || nRes < 2)
   {
     vtkErrorMacro("The reference needs at least 1 valid point and the result at least 2 (got "

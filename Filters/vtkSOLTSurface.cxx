@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "SOLTBatchedFor.h"
+#include "SOLTFinitePoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -128,61 +129,28 @@ int vtkSOLTSurface::RequestData(
   };
 
   // Finite points, translated to the bounding-box centre in double precision.
-  vtkPoints* inPts = input->GetPoints();
-  std::vector<vtkIdType> original; // compact id -> input id
-  original.reserve(numPts);
-  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
-  for (vtkIdType i = 0; i < numPts; ++i)
+  SOLTFinitePoints finite;
+  finite.Gather(input->GetPoints());
+  const std::vector<vtkIdType>& original = finite.Original; // compact id -> input id
+  solt::LargeVector<double>& xyz = finite.XYZ;
+  if (finite.Skipped > 0)
   {
-    double x[3];
-    inPts->GetPoint(i, x);
-    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
-    {
-      original.push_back(i);
-      for (int c = 0; c < 3; ++c)
-      {
-        lo[c] = std::min(lo[c], x[c]);
-        hi[c] = std::max(hi[c], x[c]);
-      }
-    }
-  }
-  const vtkIdType skipped = numPts - static_cast<vtkIdType>(original.size());
-  if (skipped > 0)
-  {
-    vtkWarningMacro(<< skipped << " of " << numPts
+    vtkWarningMacro(<< finite.Skipped << " of " << numPts
                     << " points have NaN or Inf coordinates; they are skipped (no triangles, "
                        "zero normal).");
   }
-  const solt::Index n = static_cast<solt::Index>(original.size());
+  const solt::Index n = static_cast<solt::Index>(finite.GetNumberOfPoints());
   if (n < 3)
   {
     vtkWarningMacro("Only " << n << " valid point(s): at least 3 are needed for a triangle.");
     attach();
     return 1;
   }
-  double center[3];
-  double extent = 0.0;
-  for (int c = 0; c < 3; ++c)
-  {
-    center[c] = 0.5 * (lo[c] + hi[c]);
-    extent = std::max(extent, hi[c] - lo[c]);
-  }
-  if (!std::isfinite(extent))
+  if (!std::isfinite(finite.Extent))
   {
     vtkErrorMacro("Coordinates span more than the double range; nothing done.");
     attach();
     return 1;
-  }
-  solt::LargeVector<double> xyz(3 * static_cast<std::size_t>(n));
-  for (solt::Index i = 0; i < n; ++i)
-  {
-    double x[3];
-    inPts->GetPoint(original[i], x);
-    for (int c = 0; c < 3; ++c)
-    {
-      xyz[3 * static_cast<std::size_t>(i) + c] = x[c] - center[c];
-    }
   }
 
   // Parameters, validated with a clear message.

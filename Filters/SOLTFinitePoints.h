@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SOLTFinitePoints.h
+ * @brief (private) The finite points of a vtkPoints, compacted and translated in double
+ * precision, shared by the SOLT filters.
+ *
+ * NaN/Inf points are left out (the caller warns with `Skipped`). Coordinates are
+ * translated by the centre of the finite points' bounding box (or a given centre), so
+ * clouds far from the origin (1e7 offsets) keep their precision in the VTK-free core.
+ */
+#ifndef SOLTFinitePoints_h
+#define SOLTFinitePoints_h
+
+#include "Core/LargeAllocator.h"
+
+#include "vtkPoints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+struct SOLTFinitePoints
+{
+  solt::LargeVector<double> XYZ;   // 3 per finite point, minus Center, in compact order
+  std::vector<vtkIdType> Original; // compact id -> input id
+  std::vector<vtkIdType> Compact;  // input id -> compact id, -1 for a NaN/Inf point
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  double Extent = 0.0; // largest side of the finite points' bounding box (inf on overflow)
+  vtkIdType Skipped = 0;
+
+  vtkIdType GetNumberOfPoints() const { return static_cast<vtkIdType>(this->Original.size()); }
+
+  /// points may be null (no points). center: null for the finite points' own centre.
+  void Gather(vtkPoints* points, const double* center = nullptr)
+  {
+    const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+    this->Original.clear();
+    this->Original.reserve(n);
+    this->Compact.assign(n, -1);
+    double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+    double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double x[3];
+      points->GetPoint(i, x);
+      if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+      {
+        this->Compact[i] = static_cast<vtkIdType>(this->Original.size());
+        this->Original.push_back(i);
+        for (int c = 0; c < 3; ++c)
+        {
+          lo[c] = std::min(lo[c], x[c]);
+          hi[c] = std::max(hi[c], x[c]);
+        }
+      }
+    }
+    this->Skipped = n - this->GetNumberOfPoints();
+    this->Extent = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const bool any = lo[c] <= hi[c];
+      this->Center[c] = center ? center[c] : (any ? 0.5 * (lo[c] + hi[c]) : 0.0);
+      this->Extent = any ? std::max(this->Extent, hi[c] - lo[c]) : this->Extent;
+    }
+    this->XYZ.resize(3 * this->Original.size());
+    for (std::size_t i = 0; i < this->Original.size(); ++i)
+    {
+      double x[3];
+      points->GetPoint(this->Original[i], x);
+      for (int c = 0; c < 3; ++c)
+      {
+        this->XYZ[3 * i + c] = x[c] - this->Center[c];
+      }
+    }
+  }
+};
+
+#endif
