@@ -2,10 +2,14 @@
 # algorithm core (Core/, plain C++17 + Eigen, no VTK header: a test enforces it).
 set(classes
   vtkBlueNoiseResampler
+  vtkFeatureDistanceField
   vtkResamplingMetrics
   vtkSOLTSurface)
 
 set(core_sources
+  Core/AdaptiveElimination.cxx
+  Core/FeatureDetection.cxx
+  Core/FeatureDistanceField.cxx
   Core/LargeAllocator.cxx
   Core/LocalTriangulation.cxx
   Core/PointGrid.cxx
@@ -15,6 +19,9 @@ set(core_sources
   Core/SurfaceSampler.cxx
   Core/TriangleGrid.cxx)
 set(core_headers
+  Core/AdaptiveElimination.h
+  Core/FeatureDetection.h
+  Core/FeatureDistanceField.h
   Core/LargeAllocator.h
   Core/LocalTriangulation.h
   Core/PointGrid.h

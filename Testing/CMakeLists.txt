@@ -47,6 +47,13 @@ target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLTTestSupport
   VTK::FiltersCore GTest::gtest_main)
 gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
+# Feature detection, feature distance field, feature-aware resampling (issue 7).
+add_executable(SOLTFeatureTests
+  Cxx/TestFeatureDetection.cxx Cxx/TestFeatureDistanceField.cxx)
+target_include_directories(SOLTFeatureTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(SOLTFeatureTests PRIVATE SOLT::Filters SOLTTestSupport GTest::gtest_main)
+gtest_discover_tests(SOLTFeatureTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
+
 # Image regression tests: need an X server, so each runs under xvfb-run.
 add_executable(SOLTImageTests Cxx/TestSOLTSurfaceImage.cxx)
 target_link_libraries(SOLTImageTests PRIVATE SOLT::Filters SOLTTestSupport

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file AdaptiveElimination.h
+ * @brief Weighted sample elimination (Yuksel 2015) with fixed samples and a spatially
+ * varying spacing, for feature-aware blue noise (paper section 2.5, Algorithm 4),
+ * VTK-free.
+ *
+ * Input: F fixed samples (the samples on the feature polylines), M candidates, and a
+ * local spacing sigma_i for every sample and candidate (the hexagonal-packing spacing of
+ * the local target density; sigma = 2 r_max of Yuksel's formulation). Pairs interact
+ * within sigma_ij = min(sigma_i, sigma_j) (symmetric, so neighbour lists are found by
+ * radius sigma_i queries and agree both ways).
+ *
+ * 1. Exclusion: a candidate closer than `exclusion` x sigma_ij to a fixed sample is
+ *    removed first (the fixed samples' own Poisson disks).
+ * 2. Weighted elimination of the rest down to exactly `target` candidates: candidate i
+ *    weighs sum_j (1 - dhat_ij / sigma_ij)^8 over the remaining candidates and the fixed
+ *    samples j within sigma_ij, dhat_ij = max(d_ij, 0.65 (1 - (target / M)^1.5) sigma_ij / 2)
+ *    (Yuksel's r_min clamp); the heaviest is removed and its neighbours lightened.
+ *    Fixed samples weigh on candidates but are never removed, so the result respects
+ *    them and the density follows 1 / sigma^2 (elimination equalises sigma-scaled density:
+ *    a uniform sigma gives the plain blue noise of SampleElimination's weighted mode).
+ *
+ * `BuildNeighbors` is a range function over candidates (parallel, per-candidate slots);
+ * `Eliminate` is sequential (a lazy max-heap, ties by the larger index), so the result
+ * depends only on the inputs. Memory: 12 bytes per neighbour pair (about 10-15 per
+ * candidate at 4 candidates per output point).
+ */
+#ifndef solt_AdaptiveElimination_h
+#define solt_AdaptiveElimination_h
+
+#include "PointGrid.h"
+#include "SOLTCoreExport.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT AdaptiveElimination
+{
+public:
+  using Index = std::int32_t;
+
+  /// points: 3 (F + M) doubles, the F fixed samples first; sigma: F + M spacings > 0.
+  /// Both must outlive this.
+  AdaptiveElimination(const double* points, Index numFixed, Index numCandidates, const double* sigma);
+  ~AdaptiveElimination();
+
+  /// Neighbour lists of the candidates [begin, end) (0-based among candidates).
+  void BuildNeighbors(Index begin, Index end);
+
+  /// Keeps exactly min(target, candidates left after the exclusion) candidates; returns
+  /// their ids (0-based among candidates) in increasing order.
+  std::vector<Index> Eliminate(Index target, double exclusion) const;
+
+private:
+  const double* Points;
+  Index F;
+  Index M;
+  const double* Sigma;
+  std::unique_ptr<PointGrid> Grid;
+  std::vector<std::vector<std::pair<Index, float>>> Neighbors; // per candidate: (point id, d)
+};
+} // namespace solt
+
+#endif

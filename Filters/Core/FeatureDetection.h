@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FeatureDetection.h
+ * @brief Sharp-feature detection on a SOLT (or any triangle soup): a per-point feature
+ * score, feature points, and feature polylines (paper section 2.5), VTK-free.
+ *
+ * **Score.** For a point p, FeatureScore(p) is the largest angle, in degrees, between the
+ * unit normals of two triangles incident to p (oriented by their winding, which SOLT makes
+ * consistent when it orients normals). On a smooth surface sampled at spacing h with
+ * curvature radius R it is about 2h/R (a few degrees); on a crease point it is the
+ * crease's dihedral deviation (90 for a cube edge), on a corner the largest of its
+ * creases. Why incident fan normals and not the covariance of the neighbourhood: the
+ * covariance "surface variation" is high in a band as wide as the neighbourhood (every
+ * point whose k nearest neighbours straddle the crease), so thresholding it gives thick
+ * bands; a SOLT fan only holds triangles incident to its centre, and the Delaunay
+ * star of a point next to a crease holds the crease points, not the points beyond them,
+ * so the score is high exactly on the points that lie on the crease (the samples of a
+ * CAD part's scan include points on its edges; between edge samples the crease lies
+ * inside triangles and the nearest points carry the score). Triangles that are nearly
+ * degenerate (2 area / longest edge^2 < `SliverQuality`, 0.05) have no reliable normal and
+ * are ignored.
+ *
+ * **Feature points**: IsFeature(p) = FeatureScore(p) >= the feature angle (default 30,
+ * the usual "sharp edge" dihedral threshold).
+ *
+ * **Feature polylines.** A soup edge (a, b) between two feature points is a feature edge
+ * when two of the triangles holding that edge make an angle >= the feature angle (the
+ * edge is itself a crease, not a chord between two crease points). Shortcut edges
+ * (a, b) that a two-edge path a-c-b nearly straight at c (angle > 150 deg) replaces are
+ * dropped, so the graph follows the crease samples one by one. Polylines are the maximal
+ * chains of that graph between points of degree != 2 (ends, corners, junctions); closed
+ * loops start at their smallest id. All orders are by id: the result is deterministic.
+ *
+ * Threading: `ComputeScores` is a range function (parallel over points, each point
+ * writes its own slot); `Classify` and `ChainPolylines` are sequential and linear in the
+ * number of feature points. Complexity O(n t^2) for t incident triangles per point (about
+ * 18 on a SOLT). Memory: 8 bytes per triangle corner plus 5 bytes per point.
+ */
+#ifndef solt_FeatureDetection_h
+#define solt_FeatureDetection_h
+
+#include "SOLTCoreExport.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT FeatureDetection
+{
+public:
+  using Index = std::int32_t;
+
+  /// Below this 2 area / longest edge^2 a triangle is a sliver and has no normal.
+  static constexpr double SliverQuality = 0.05;
+
+  /// points: 3n doubles; triangles: 3 numTriangles ids in [0, n); both must outlive this.
+  /// multiplicity (optional, one per triangle: how many fans proposed it): triangles
+  /// below minMultiplicity are left out of the scores and of the crease test.
+  /// Builds the point-to-triangle incidence and the triangle normals (sequential, linear).
+  FeatureDetection(const double* points, Index n, const Index* triangles,
+    std::int64_t numTriangles, const std::uint8_t* multiplicity = nullptr, int minMultiplicity = 1);
+
+  /// FeatureScore of the points [begin, end) (degrees, 0 for points with fewer than two
+  /// usable incident triangles).
+  void ComputeScores(Index begin, Index end);
+
+  /// IsFeature = score >= angle (degrees); returns the number of feature points.
+  Index Classify(double angle);
+
+  /// Chains the feature points into polylines (call after Classify with the same angle).
+  void ChainPolylines(double angle);
+
+  const std::vector<float>& GetScores() const { return this->Scores; }
+  const std::vector<std::uint8_t>& GetIsFeature() const { return this->IsFeature; }
+  /// Each polyline as point ids; a closed loop repeats its first id at the end.
+  const std::vector<std::vector<Index>>& GetPolylines() const { return this->Polylines; }
+  /// A triangle holding the edge (a, b) (-1 if none): used to place samples on edges.
+  std::int64_t TriangleOfEdge(Index a, Index b) const;
+
+  /// Incident triangles of point p: [IncidentBegin(p), IncidentBegin(p + 1)) into
+  /// IncidentTriangles().
+  std::int64_t IncidentBegin(Index p) const { return this->Offsets[p]; }
+  const std::vector<std::int64_t>& IncidentTriangles() const { return this->Incident; }
+
+private:
+  const double* Points;
+  Index N;
+  const Index* Triangles;
+  std::int64_t NumTriangles;
+  std::vector<std::int64_t> Offsets;  // n + 1
+  std::vector<std::int64_t> Incident; // triangle ids per point
+  std::vector<float> TriangleNormals; // 3 per triangle, (0,0,0) for a sliver
+  std::vector<float> Scores;
+  std::vector<std::uint8_t> IsFeature;
+  std::vector<std::vector<Index>> Polylines;
+};
+} // namespace solt
+
+#endif

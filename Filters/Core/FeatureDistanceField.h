@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file FeatureDistanceField.h
+ * @brief D(x): the distance along a triangle soup (a SOLT) from every point to the
+ * nearest feature point (paper section 2.5, Algorithm 4), VTK-free.
+ *
+ * **Method: fast marching on the soup** (Kimmel and Sethian 1998, "Computing geodesic
+ * paths on manifolds"), with Dijkstra edge updates as the fallback. Points are accepted in
+ * increasing order of D (a binary heap, ties by id); when point a is accepted, every
+ * triangle (a, b, c) incident to a proposes for c: (1) the edge update D(a) + |ac|, and,
+ * when b is accepted too, (2) the plane-wave update: the unit gradient g in the
+ * triangle's plane with g . (b - a) = D(b) - D(a), pointing towards c, gives
+ * D(c) = D(a) + g . (c - a), used only when the characteristic through c enters the
+ * triangle through the edge ab (upwind causality) and D(c) >= max(D(a), D(b)).
+ * D(c) is the smallest proposal of any triangle.
+ *
+ * Why this and not the heat method / signed heat method (Crane et al. 2013, Feng and
+ * Crane 2024) that the paper uses: the heat method's cotangent Laplacian of a soup of
+ * overlapping, non-manifold fans double counts area and gets negative weights (it is
+ * indefinite), which needs multiplicity weights, clamping or an intrinsic retriangulation
+ * to stay solvable and still smooths the distance by the heat time t ~ h^2. Fast marching
+ * needs no global system: each triangle is a local, independent estimate, so overlapping
+ * or duplicated triangles only add proposals (the minimum is taken), non-manifold
+ * edges and isolated triangles are harmless, and the edge updates give an upper bound
+ * where a triangle is obtuse or degenerate. The result is exact for straight fronts in a
+ * plane (distance to a straight crease on a flat face), first-order accurate elsewhere
+ * (errors of a fraction of the spacing; where two fronts meet, the plane-wave update
+ * underestimates slightly), and 0 exactly on the sources. Measured on a jittered cube of
+ * side 2 at spacing 0.1 with the detected edges as sources (TestFeatureDistanceField):
+ * max error 0.037 (1.9% of the side) at points whose nearest edge points are detected,
+ * 0.092 next to one edge point the detection missed (D is then the distance to the next
+ * detected point). Points not connected to any source keep
+ * +infinity. Robustness to gaps in the soup (the signed heat method's strength) is not
+ * needed here: a SOLT is connected through its shared vertices.
+ *
+ * Complexity O((n + t) log n) time, sequential (the front order is inherently
+ * sequential); memory 8 bytes per triangle corner plus 16 per point. Deterministic.
+ */
+#ifndef solt_FeatureDistanceField_h
+#define solt_FeatureDistanceField_h
+
+#include "SOLTCoreExport.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT FeatureDistanceField
+{
+public:
+  using Index = std::int32_t;
+
+  /// points: 3n doubles; triangles: 3 numTriangles ids in [0, n); both must outlive this.
+  FeatureDistanceField(const double* points, Index n, const Index* triangles, std::int64_t numTriangles);
+
+  /// D for every point, 0 at the sources (flag != 0), +infinity where unreachable.
+  /// progress(fraction accepted) is called every few thousand accepted points and stops
+  /// the march (the rest stays +infinity) when it returns false; it may be empty.
+  std::vector<double> Compute(const std::vector<std::uint8_t>& sources,
+    const std::function<bool(double)>& progress = {}) const;
+
+  /// D at a point inside triangle t with barycentric weights w (of its vertices 0, 1, 2).
+  double Interpolate(const std::vector<double>& d, std::int64_t t, const double* w) const;
+
+private:
+  const double* Points;
+  Index N;
+  const Index* Triangles;
+  std::int64_t NumTriangles;
+  std::vector<std::int64_t> Offsets;
+  std::vector<std::int64_t> Incident;
+};
+} // namespace solt
+
+#endif

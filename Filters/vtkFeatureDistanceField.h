@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkFeatureDistanceField
+ * @brief   Detects the sharp features of a SOLT surface, chains them into polylines and
+ * computes the distance along the surface to the nearest feature.
+ *
+ * The input is a triangle surface, typically the output of vtkSOLTSurface (overlapping,
+ * non-manifold fans are expected; polygons with more than three points are
+ * fan-triangulated, vertices and lines are ignored). Paper section 2.5, Algorithm 4.
+ *
+ *  1. **Feature score** (point array `FeatureScore`, float, degrees): the largest angle
+ *     between the normals of two triangles incident to the point (slivers ignored).
+ *     Triangle normals follow the triangles' winding, which vtkSOLTSurface makes
+ *     consistent (OrientNormals on, its default). See Filters/Core/FeatureDetection.h for
+ *     why fan normals rather than neighbourhood covariance.
+ *  2. **Feature points** (point array `IsFeature`, unsigned char 0/1): FeatureScore >=
+ *     `FeatureAngle` (default 30 degrees, range 1..179).
+ *  3. **Feature polylines** (output port 1): the crease edges between feature points
+ *     chained into polylines between corners, ends and junctions (closed loops when a
+ *     crease closes); points are the input's points (same ids).
+ *  4. **Feature distance** (point array `FeatureDistance`, double, data units): the
+ *     geodesic distance along the surface to the nearest feature point, 0 on features,
+ *     by fast marching on the triangle soup (Filters/Core/FeatureDistanceField.h says why
+ *     not the heat method). Points that no feature can reach (other components, no
+ *     features at all) get -1. `ComputeDistance` (default on) turns it off.
+ *
+ * Output port 0: the input (shallow copy) with the three point arrays added.
+ *
+ * Bad input: no points or no polygons give an error and empty outputs; NaN/Inf points
+ * are skipped with a warning (score 0, not a feature, distance -1); a surface without
+ * features (a sphere) gives an all-zero `IsFeature`, no polylines and `FeatureDistance`
+ * -1 everywhere (with a warning only if ComputeDistance is on).
+ *
+ * Determinism: scores are per-point slots; chaining and marching are sequential with
+ * id-ordered ties, so the result is identical for any thread count. Cost on the 6,475
+ * points fandisk: a few milliseconds.
+ *
+ * @warning The scores are computed with vtkSMPTools; chaining and marching are sequential.
+ *
+ * @sa vtkSOLTSurface vtkBlueNoiseResampler vtkFeatureEdges
+ */
+#ifndef vtkFeatureDistanceField_h
+#define vtkFeatureDistanceField_h
+
+#include "SOLTFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class SOLTFILTERS_EXPORT vtkFeatureDistanceField : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFeatureDistanceField* New();
+  vtkTypeMacro(vtkFeatureDistanceField, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Feature threshold on FeatureScore, degrees. Default 30, range 1..179.
+  vtkSetClampMacro(FeatureAngle, double, 1.0, 179.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// Only triangles proposed by at least this many fans (the input's `Multiplicity` cell
+  /// array; ignored when absent) make the scores and the crease test. Default 2, range
+  /// 1..3: a triangle that only one fan proposes is often a fan reaching across a crease
+  /// (a "bent" triangle whose normal is between the two faces), which would flag the
+  /// points next to the crease; triangles on either face are proposed by 2 or 3 fans.
+  vtkSetClampMacro(MinimumMultiplicity, int, 1, 3);
+  vtkGetMacro(MinimumMultiplicity, int);
+  ///@}
+
+  ///@{
+  /// Compute the `FeatureDistance` array. Default on.
+  vtkSetMacro(ComputeDistance, bool);
+  vtkGetMacro(ComputeDistance, bool);
+  vtkBooleanMacro(ComputeDistance, bool);
+  ///@}
+
+  /// Number of feature points and of polylines found by the last execution.
+  vtkGetMacro(NumberOfFeaturePoints, vtkIdType);
+  vtkGetMacro(NumberOfPolylines, vtkIdType);
+
+protected:
+  vtkFeatureDistanceField();
+  ~vtkFeatureDistanceField() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double FeatureAngle = 30.0;
+  int MinimumMultiplicity = 2;
+  bool ComputeDistance = true;
+  vtkIdType NumberOfFeaturePoints = 0;
+  vtkIdType NumberOfPolylines = 0;
+
+private:
+  vtkFeatureDistanceField(const vtkFeatureDistanceField&) = delete;
+  void operator=(const vtkFeatureDistanceField&) = delete;
+};
+
+#endif
