@@ -189,20 +189,20 @@
           <Group name="sources" />
           <Group name="filters" />
         </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
           <DataType value="vtkPointSet" />
         </DataTypeDomain>
-        <Documentation>The reference: a point cloud, or a surface (polygons are triangulated).</Documentation>
+        <Documentation>The reference: a point cloud, or a surface (polygons are triangulated). Not a multiblock dataset: apply Merge Blocks (or Extract Block) first.</Documentation>
       </InputProperty>
       <InputProperty name="Result" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
           <Group name="filters" />
         </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
+        <DataTypeDomain name="input_type" composite_data_supported="0">
           <DataType value="vtkPointSet" />
         </DataTypeDomain>
-        <Documentation>The resampled point cloud to measure (its points only).</Documentation>
+        <Documentation>The resampled point cloud to measure (its points only). Not a multiblock dataset: apply Merge Blocks (or Extract Block) first.</Documentation>
       </InputProperty>
       <IdTypeVectorProperty name="CoverageSamples" label="Coverage Samples"
         command="SetCoverageSamples" number_of_elements="1" default_values="200000"
