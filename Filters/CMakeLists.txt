@@ -17,7 +17,8 @@ set(core_sources
   Core/SampleElimination.cxx
   Core/SurfaceRelaxation.cxx
   Core/SurfaceSampler.cxx
-  Core/TriangleGrid.cxx)
+  Core/TriangleGrid.cxx
+  Core/WindingNumberVolume.cxx)
 set(core_headers
   Core/AdaptiveElimination.h
   Core/FeatureDetection.h
@@ -32,6 +33,7 @@ set(core_headers
   Core/SurfaceRelaxation.h
   Core/SurfaceSampler.h
   Core/TriangleGrid.h
+  Core/WindingNumberVolume.h
   Core/SOLTCoreExport.h)
 
 vtk_module_add_module(SOLT::Filters

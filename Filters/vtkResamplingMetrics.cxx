@@ -3,9 +3,12 @@
 
 #include "Core/LargeAllocator.h"
 #include "Core/ResamplingMetrics.h"
+#include "Core/WindingNumberVolume.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -16,6 +19,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSOLTSurface.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
@@ -86,6 +90,7 @@ int vtkResamplingMetrics::RequestData(
 
   // Reference triangles (polygons fan-triangulated), on valid vertices only.
   solt::LargeVector<solt::ResamplingMetrics::Index> tris;
+  std::vector<vtkIdType> triCells; // the polygon each triangle came from
   if (auto pd = vtkPolyData::SafeDownCast(reference))
   {
     auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(pd->GetPolys()->NewIterator());
@@ -102,6 +107,7 @@ int vtkResamplingMetrics::RequestData(
           tris.insert(tris.end(), { static_cast<solt::ResamplingMetrics::Index>(a),
                                     static_cast<solt::ResamplingMetrics::Index>(b),
                                     static_cast<solt::ResamplingMetrics::Index>(c) });
+          triCells.push_back(pd->GetNumberOfVerts() + pd->GetNumberOfLines() + it->GetCurrentCellId());
         }
       }
     }
@@ -111,18 +117,63 @@ int vtkResamplingMetrics::RequestData(
   solt::ResamplingMetrics metrics(ref.data(), static_cast<solt::ResamplingMetrics::Index>(nRef),
     tris.data(), nTris, res.data(), static_cast<solt::ResamplingMetrics::Index>(nRes),
     this->CoverageSamples, static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed)));
-  this->UpdateProgress(0.1);
-  bool ok = SOLTBatchedFor(this, nRes, 0.1, 0.5,
+  this->UpdateProgress(0.05);
+  bool ok = SOLTBatchedFor(this, nRes, 0.05, 0.35,
     [&](vtkIdType b, vtkIdType e) { metrics.ResultDistances(static_cast<int>(b), static_cast<int>(e)); });
-  ok = ok && SOLTBatchedFor(this, nRef, 0.5, 0.7,
+  ok = ok && SOLTBatchedFor(this, nRef, 0.35, 0.5,
     [&](vtkIdType b, vtkIdType e) { metrics.ReferenceDistances(static_cast<int>(b), static_cast<int>(e)); });
-  ok = ok && SOLTBatchedFor(this, metrics.GetNumberOfCoverageSamples(), 0.7, 0.95,
+  ok = ok && SOLTBatchedFor(this, metrics.GetNumberOfCoverageSamples(), 0.5, 0.65,
     [&](vtkIdType b, vtkIdType e) { metrics.CoverageDistances(b, e); });
   if (!ok)
   {
     return 1;
   }
   const solt::ResamplingMetricsValues m = metrics.Finish();
+
+  // Volume preservation (Core/WindingNumberVolume.h): the reference's exact volume when it
+  // is a closed, consistently oriented mesh, else the winding-number volume of its
+  // triangles (weighted by Multiplicity / 3 when it has that array, as SOLT output does)
+  // or, without triangles, of its SOLT; the result's is always that of its SOLT.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  VolumeEstimate refVolume, resVolume;
+  if (this->ComputeVolume)
+  {
+    if (nTris > 0)
+    {
+      bool closed = false;
+      const double v = solt::SignedMeshVolume(ref.data(), tris.data(), nTris, &closed);
+      if (closed)
+      {
+        refVolume = { std::fabs(v), 0.0, true, true };
+      }
+      else
+      {
+        vtkDataArray* mult = reference->GetCellData()->GetArray("Multiplicity");
+        std::vector<double> weights;
+        if (mult && mult->GetNumberOfTuples() == reference->GetNumberOfCells())
+        {
+          weights.reserve(triCells.size());
+          for (vtkIdType cell : triCells)
+          {
+            weights.push_back(mult->GetComponent(cell, 0) / 3.0);
+          }
+        }
+        refVolume = this->SoupVolume(ref.data(), tris.data(), weights.empty() ? nullptr : weights.data(), nTris, 0.65, 0.75);
+      }
+    }
+    else
+    {
+      refVolume = this->ReconstructedVolume(ref.data(), nRef, 0.65, 0.8);
+    }
+    resVolume = this->ReconstructedVolume(res.data(), nRes, 0.8, 0.98);
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+  }
+  const double volumeError = refVolume.Valid && resVolume.Valid && refVolume.Volume > 0.0
+    ? 100.0 * std::fabs(resVolume.Volume - refVolume.Volume) / refVolume.Volume
+    : nan;
 
   const double D = m.Diagonal > 0.0 ? m.Diagonal : 1.0;
   auto column = [table](const std::string& name, double value) {
@@ -152,6 +203,12 @@ int vtkResamplingMetrics::RequestData(
   column("SurfaceArea", m.SurfaceArea);
   column("RelativeRadius", m.RelativeRadius);
   column("CompressionRatio", m.CompressionRatio);
+  column("ReferenceVolume", refVolume.Valid ? refVolume.Volume : nan);
+  column("ResultVolume", resVolume.Valid ? resVolume.Volume : nan);
+  column("VolumeError", volumeError);
+  column("VolumeAmbiguity",
+    refVolume.Valid && resVolume.Valid ? std::max(refVolume.Ambiguity, resVolume.Ambiguity) : nan);
+  column("ReferenceVolumeExact", refVolume.Valid ? (refVolume.Exact ? 1.0 : 0.0) : nan);
 
   // Histogram of the result's nearest-neighbour distances over [0, max].
   const auto& nn = metrics.GetNearestNeighborDistances();
@@ -194,4 +251,75 @@ void vtkResamplingMetrics::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CoverageSamples: " << this->CoverageSamples << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "NumberOfHistogramBins: " << this->NumberOfHistogramBins << "\n";
+  os << indent << "ComputeVolume: " << this->ComputeVolume << "\n";
+  os << indent << "VolumeResolution: " << this->VolumeResolution << "\n";
+  os << indent << "VolumeNeighbors: " << this->VolumeNeighbors << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::SoupVolume(const double* points,
+  const int* triangles, const double* weights, std::int64_t nTriangles, double p0, double p1)
+{
+  VolumeEstimate out;
+  if (nTriangles <= 0)
+  {
+    return out;
+  }
+  solt::WindingNumberVolume wn(points, triangles, weights, nTriangles, this->VolumeResolution);
+  if (wn.GetNumberOfCells() == 0)
+  {
+    return out; // no triangles or a degenerate box
+  }
+  if (!SOLTBatchedFor(this, wn.GetNumberOfCells(), p0, p1,
+        [&](vtkIdType b, vtkIdType e) { wn.Evaluate(b, e); }))
+  {
+    return out;
+  }
+  const solt::WindingNumberVolume::Estimate e = wn.Finish();
+  out = { e.Volume, e.Ambiguity, false, true };
+  return out;
+}
+
+//------------------------------------------------------------------------------
+vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
+  const double* points, vtkIdType n, double p0, double p1)
+{
+  if (n < 8)
+  {
+    return VolumeEstimate(); // too few points to enclose anything
+  }
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(n);
+  std::copy(points, points + 3 * n, static_cast<double*>(pts->GetVoidPointer(0)));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(cloud);
+  solt->SetNumberOfNeighbors(this->VolumeNeighbors);
+  solt->Update();
+  this->UpdateProgress(p0 + 0.5 * (p1 - p0));
+  vtkPolyData* surface = solt->GetOutput();
+  vtkDataArray* mult = surface->GetCellData()->GetArray("Multiplicity");
+  const vtkIdType nTris = surface->GetNumberOfPolys();
+  if (nTris == 0 || !mult || this->GetAbortExecute())
+  {
+    return VolumeEstimate();
+  }
+  std::vector<int> tris;
+  tris.reserve(3 * nTris);
+  std::vector<double> weights;
+  weights.reserve(nTris);
+  auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(surface->GetPolys()->NewIterator());
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkIdType cell = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  {
+    it->GetCurrentCell(npts, ids);
+    tris.insert(tris.end(), { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    weights.push_back(mult->GetComponent(cell, 0) / 3.0);
+  }
+  // SOLT keeps the input points in order, so its point ids index `points`.
+  return this->SoupVolume(points, tris.data(), weights.data(), nTris, p0 + 0.5 * (p1 - p0), p1);
 }

@@ -24,7 +24,19 @@
  * `CompressionRatio` (reference points / result points). Exact formulas:
  * Filters/Core/ResamplingMetrics.h.
  *
- * Not yet computed: the volume preservation error (see the README's status table).
+ * Volume preservation (`ComputeVolume`, default on): `ReferenceVolume` is exact (divergence
+ * theorem, `ReferenceVolumeExact` = 1) when the reference is a closed, consistently
+ * oriented triangle mesh; otherwise it is the generalized-winding-number volume of its
+ * triangles on a grid of `VolumeResolution` cells along the longest side (SOLT soups
+ * weighted by Multiplicity / 3), or, for a reference without triangles, of the SOLT of its
+ * points (`VolumeNeighbors` nearest). `ResultVolume` is the winding-number volume of the
+ * SOLT of the result (the "reconstruction of the result"). `VolumeError` = 100 x
+ * |ResultVolume - ReferenceVolume| / ReferenceVolume (percent). `VolumeAmbiguity` is the
+ * larger share (percent) of either inside volume made of cells with 1/4 < |w| < 3/4: a few
+ * percent for closed surfaces; large values mean a surface with big holes (or none
+ * enclosed), where the volume error means little. Method and accuracy:
+ * Filters/Core/WindingNumberVolume.h. The volume columns are NaN when it is off or cannot
+ * be computed (fewer than 8 result points, nothing enclosed).
  *
  * Bad input: an empty reference, a result with fewer than 2 points or a missing input is
  * an error with empty output tables; NaN/Inf points are skipped with a warning.
@@ -39,6 +51,8 @@
 
 #include "SOLTFiltersModule.h" // For export macro
 #include "vtkTableAlgorithm.h"
+
+#include <cstdint> // For std::int64_t
 
 class SOLTFILTERS_EXPORT vtkResamplingMetrics : public vtkTableAlgorithm
 {
@@ -73,6 +87,19 @@ public:
   vtkGetMacro(NumberOfHistogramBins, int);
   ///@}
 
+  ///@{
+  /// Volume preservation error (see above). ComputeVolume default on; VolumeResolution:
+  /// grid cells along the longest bounding-box side, default 64, range 8..512 (cost grows
+  /// with its cube); VolumeNeighbors: k of the SOLT reconstructions, default 16, 3..64.
+  vtkSetMacro(ComputeVolume, bool);
+  vtkGetMacro(ComputeVolume, bool);
+  vtkBooleanMacro(ComputeVolume, bool);
+  vtkSetClampMacro(VolumeResolution, int, 8, 512);
+  vtkGetMacro(VolumeResolution, int);
+  vtkSetClampMacro(VolumeNeighbors, int, 3, 64);
+  vtkGetMacro(VolumeNeighbors, int);
+  ///@}
+
 protected:
   vtkResamplingMetrics();
   ~vtkResamplingMetrics() override = default;
@@ -83,6 +110,20 @@ protected:
   vtkIdType CoverageSamples = 200000;
   int Seed = 0;
   int NumberOfHistogramBins = 50;
+  bool ComputeVolume = true;
+  int VolumeResolution = 64;
+  int VolumeNeighbors = 16;
+
+  struct VolumeEstimate
+  {
+    double Volume = 0.0;
+    double Ambiguity = 0.0;
+    bool Exact = false;
+    bool Valid = false;
+  };
+  VolumeEstimate SoupVolume(const double* points, const int* triangles, const double* weights,
+    std::int64_t nTriangles, double p0, double p1);
+  VolumeEstimate ReconstructedVolume(const double* points, vtkIdType n, double p0, double p1);
 
 private:
   vtkResamplingMetrics(const vtkResamplingMetrics&) = delete;

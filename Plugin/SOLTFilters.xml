@@ -220,6 +220,33 @@
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>Bins of the nearest-neighbour distance histogram (second output).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ComputeVolume" label="Compute Volume"
+        command="SetComputeVolume" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Volume preservation error: the reference's volume (exact for a closed,
+          consistently oriented mesh; else a generalized-winding-number estimate of its
+          triangles or of its SOLT) against the winding-number volume of the result's SOLT.
+          Columns ReferenceVolume, ResultVolume, VolumeError (percent), VolumeAmbiguity
+          (percent of the volume in cells with an unclear winding number: large for open
+          surfaces, where the volume means little), ReferenceVolumeExact.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VolumeResolution" label="Volume Resolution"
+        command="SetVolumeResolution" number_of_elements="1" default_values="64"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="8" max="512" />
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+          property="ComputeVolume" value="1" /></Hints>
+        <Documentation>Grid cells along the longest bounding-box side for the winding-number
+          volume (cost grows with its cube).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VolumeNeighbors" label="Volume Neighbors"
+        command="SetVolumeNeighbors" number_of_elements="1" default_values="16"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="3" max="64" />
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+          property="ComputeVolume" value="1" /></Hints>
+        <Documentation>Neighbours k of the SOLT reconstructions used for the volumes.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Metrics" index="0" />
       <OutputPort name="Histogram" index="1" />
       <Hints>

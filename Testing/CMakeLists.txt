@@ -34,7 +34,8 @@ set_target_properties(SOLTTestSupport PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Core tests: only the VTK-free core headers.
 add_executable(SOLTCoreTests
-  Cxx/TestLocalTriangulation.cxx Cxx/TestPointGrid.cxx Cxx/AnalyticShapes.cxx)
+  Cxx/TestLocalTriangulation.cxx Cxx/TestPointGrid.cxx Cxx/TestWindingNumberVolume.cxx
+  Cxx/AnalyticShapes.cxx)
 target_include_directories(SOLTCoreTests PRIVATE Cxx "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(SOLTCoreTests PRIVATE SOLT::Filters GTest::gtest_main)
 gtest_discover_tests(SOLTCoreTests PROPERTIES LABELS "cxx;core" DISCOVERY_TIMEOUT 60)

@@ -3,6 +3,7 @@
 #ifndef solt_AnalyticShapes_h
 #define solt_AnalyticShapes_h
 
+#include <cstdint>
 #include <vector>
 
 namespace solt_test
@@ -18,6 +19,18 @@ std::vector<double> CubeSurface(int g);
 std::vector<double> PlaneGrid(int g, double h = 1.0);
 /// Uniform random points on the same surfaces, for "no hole" checks.
 std::vector<double> RandomOnCube(int n, unsigned seed);
+
+/// A triangle mesh: 3n coordinates, 3t vertex ids.
+struct Mesh
+{
+  std::vector<double> Points;
+  std::vector<std::int32_t> Triangles;
+};
+/// A closed, outward-wound geodesic sphere: the octahedron subdivided `levels` times
+/// (8 x 4^levels triangles), vertices projected on the sphere of radius r.
+Mesh GeodesicSphere(int levels, double r = 1.0);
+/// The cube [-1, 1]^3 as 12 outward-wound triangles.
+Mesh CubeMesh();
 }
 
 #endif

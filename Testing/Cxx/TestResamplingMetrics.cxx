@@ -63,8 +63,10 @@ struct MetricsRun
   solt_test::MessageCounter Messages{ Filter };
   int& Errors = Messages.Errors;
   int& Warnings = Messages.Warnings;
-  MetricsRun(vtkDataObject* reference, vtkDataObject* result)
+  // The volume (a SOLT reconstruction per input) only where a test is about it.
+  MetricsRun(vtkDataObject* reference, vtkDataObject* result, bool volume = false)
   {
+    this->Filter->SetComputeVolume(volume);
     this->Filter->SetReferenceData(reference);
     this->Filter->SetResultData(result);
     this->Filter->Update();
@@ -266,17 +268,26 @@ TEST(ResamplingMetrics, IdenticalForOneAndTwoThreads)
   }
   auto cloud = Cloud(res);
   const char* names[] = { "ChamferDistance", "HausdorffDistance", "Hausdorff99Distance",
-    "PointToSurfaceMean", "PointToSurfaceMax", "Coverage", "Uniformity", "RelativeRadius" };
+    "PointToSurfaceMean", "PointToSurfaceMax", "Coverage", "Uniformity", "RelativeRadius",
+  };
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(1);
   MetricsRun one(ref, cloud);
   vtkSMPTools::Initialize(2);
   MetricsRun two(ref, cloud);
-  vtkSMPTools::Initialize(0);
   for (const char* name : names)
   {
     EXPECT_EQ(one.Get(name), two.Get(name)) << name;
   }
+  // The volume path on a closed shape (the open square's volume error is NaN).
+  auto sphere = Cloud(solt_test::FibonacciSphere(3000));
+  vtkSMPTools::Initialize(1);
+  MetricsRun vone(sphere, Cloud(solt_test::FibonacciSphere(2000, 1.0, 0.3)), true);
+  vtkSMPTools::Initialize(2);
+  MetricsRun vtwo(sphere, Cloud(solt_test::FibonacciSphere(2000, 1.0, 0.3)), true);
+  vtkSMPTools::Initialize(0);
+  EXPECT_TRUE(std::isfinite(vone.Get("VolumeError")));
+  EXPECT_EQ(vone.Get("VolumeError"), vtwo.Get("VolumeError"));
 }
 
 TEST(ResamplingMetricsBadInput, EmptyOrTinyInputsAreErrors)
@@ -305,4 +316,71 @@ TEST(ResamplingMetricsBadInput, NaNPointsAreSkippedWithAWarning)
   EXPECT_EQ(run.Warnings, 1);
   EXPECT_EQ(run.Get("ResultPoints"), 298.0);
   EXPECT_TRUE(std::isfinite(run.Get("ChamferDistance")));
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> MeshData(const solt_test::Mesh& m)
+{
+  auto pd = Cloud(m.Points);
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t t = 0; t < m.Triangles.size(); t += 3)
+  {
+    const vtkIdType ids[3] = { m.Triangles[t], m.Triangles[t + 1], m.Triangles[t + 2] };
+    polys->InsertNextCell(3, ids);
+  }
+  pd->SetPolys(polys);
+  return pd;
+}
+constexpr double kBall = 4.0 / 3.0 * 3.14159265358979323846;
+}
+
+TEST(ResamplingMetricsVolume, ClosedReferenceIsExactAndASphereCloudKeepsItsVolume)
+{
+  auto sphere = MeshData(solt_test::GeodesicSphere(5, 1.0));
+  MetricsRun run(sphere, Cloud(solt_test::FibonacciSphere(4000)), true);
+  EXPECT_EQ(run.Errors, 0);
+  EXPECT_EQ(run.Get("ReferenceVolumeExact"), 1.0);
+  EXPECT_NEAR(run.Get("ReferenceVolume"), kBall, 0.005 * kBall);
+  EXPECT_NEAR(run.Get("ResultVolume"), kBall, 0.02 * kBall);
+  EXPECT_LT(run.Get("VolumeError"), 2.0);
+  EXPECT_LT(run.Get("VolumeAmbiguity"), 10.0);
+}
+
+TEST(ResamplingMetricsVolume, AShrunkResultShowsItsVolumeLoss)
+{
+  // Radius 0.9: 27.1% less volume.
+  MetricsRun run(MeshData(solt_test::GeodesicSphere(5, 1.0)), Cloud(solt_test::FibonacciSphere(4000, 0.9)), true);
+  EXPECT_NEAR(run.Get("VolumeError"), 100.0 * (1.0 - 0.729), 2.0);
+}
+
+TEST(ResamplingMetricsVolume, CloudReferenceIsReconstructed)
+{
+  auto torusRef = Cloud(solt_test::Torus(120, 40, 1.0, 0.35));
+  auto torusRes = Cloud(solt_test::Torus(90, 30, 1.0, 0.35, 0.5));
+  MetricsRun run(torusRef, torusRes, true);
+  const double exact = 2.0 * 3.14159265358979323846 * 3.14159265358979323846 * 1.0 * 0.35 * 0.35;
+  EXPECT_EQ(run.Get("ReferenceVolumeExact"), 0.0);
+  EXPECT_NEAR(run.Get("ReferenceVolume"), exact, 0.03 * exact);
+  EXPECT_NEAR(run.Get("ResultVolume"), exact, 0.03 * exact);
+  EXPECT_LT(run.Get("VolumeError"), 3.0);
+}
+
+TEST(ResamplingMetricsVolume, OpenSurfacesAreFlaggedAndVolumeCanBeTurnedOff)
+{
+  auto square = UnitSquareMesh(30);
+  MetricsRun open(square, Cloud(solt_test::PlaneGrid(20, 1.0 / 19)), true);
+  EXPECT_EQ(open.Errors, 0);
+  EXPECT_EQ(open.Get("ReferenceVolumeExact"), 0.0);
+  const double ambiguity = open.Get("VolumeAmbiguity");
+  EXPECT_TRUE(std::isnan(ambiguity) || ambiguity > 50.0) << ambiguity;
+
+  vtkNew<vtkResamplingMetrics> off;
+  off->ComputeVolumeOff();
+  off->SetReferenceData(MeshData(solt_test::GeodesicSphere(3, 1.0)));
+  off->SetResultData(Cloud(solt_test::FibonacciSphere(500)));
+  off->Update();
+  auto t = vtkTable::SafeDownCast(off->GetOutputDataObject(0));
+  EXPECT_TRUE(std::isnan(vtkDataArray::SafeDownCast(t->GetColumnByName("VolumeError"))->GetTuple1(0)));
+  EXPECT_TRUE(std::isfinite(vtkDataArray::SafeDownCast(t->GetColumnByName("ChamferDistance"))->GetTuple1(0)));
 }

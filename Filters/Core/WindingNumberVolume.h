@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file WindingNumberVolume.h
+ * @brief Enclosed volume of a closed mesh (divergence theorem) or of a triangle soup
+ * (generalized winding number on a grid), VTK-free: the volume preservation metric.
+ *
+ * Closed, consistently oriented meshes (every undirected edge used by exactly two
+ * triangles, once in each direction): the signed volume sum_t (a . (b x c)) / 6 is exact.
+ *
+ * Everything else, in particular the SOLT's overlapping fans: the generalized winding
+ * number (Jacobson, Kavan and Sorkine-Hornung 2013)
+ *     w(x) = sum_t weight_t * Omega_t(x) / (4 pi),
+ * Omega_t the signed solid angle of triangle t seen from x (Van Oosterom and Strackee's
+ * closed form), is evaluated at the centres of a regular grid (`resolution` cells along the
+ * longest side of the bounding box, one padding cell around) and the volume is the number
+ * of cells with |w| >= 1/2 times the cell volume. For SOLT soups the weights are
+ * Multiplicity / 3: a triangle that all three of its vertices' fans proposed counts once,
+ * disagreeing overlaps count a third each, so the fans add up to about one layer of
+ * surface, the same weighting the resampler uses for area. w is robust to small holes and
+ * overlaps (it is harmonic away from the surface and jumps by one across it), so it is the
+ * field that survives SOLT's non-manifold output; |w| is used because the sign only
+ * reflects the global orientation.
+ *
+ * Far triangles are grouped: a binary tree over triangle centroids (median splits, leaves
+ * of 8) stores per node the weighted area vector sum w_t A_t n_t at the area-weighted
+ * centroid c, and the radius r of its vertices around c. A node seen from farther than
+ * 2 r contributes its dipole term (sum w A n) . (c - x) / (4 pi |c - x|^3) (Barill et al.
+ * 2018, first order: about 2% error in w, harmless for the 1/2 threshold); nearer nodes
+ * are opened; leaves are exact. Cost about
+ * O(cells log triangles).
+ *
+ * `Ambiguity` reports the share of the inside volume made of cells with 1/4 < |w| < 3/4:
+ * a few percent for a closed surface at this resolution (cells cut by the surface), large
+ * when the surface has big holes or is not closed at all, where the volume means little.
+ *
+ * Cells are independent slots (Evaluate over ranges from any thread); Finish sums in order.
+ */
+#ifndef solt_WindingNumberVolume_h
+#define solt_WindingNumberVolume_h
+
+#include "LargeAllocator.h"
+#include "SOLTCoreExport.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace solt
+{
+/// Signed volume sum (a . (b x c)) / 6 of the triangles (3 ids each into 3n doubles). Sets
+/// *closedAndOriented when every undirected edge has exactly two triangles traversing it
+/// in opposite directions.
+SOLT_CORE_EXPORT double SignedMeshVolume(
+  const double* points, const std::int32_t* triangles, std::int64_t nTriangles, bool* closedAndOriented);
+
+class SOLT_CORE_EXPORT WindingNumberVolume
+{
+public:
+  /// points: 3n doubles; triangles: 3t vertex ids; weights: t values or null (all 1).
+  /// All must outlive this object. resolution: cells along the longest bounding-box side.
+  WindingNumberVolume(const double* points, const std::int32_t* triangles, const double* weights,
+    std::int64_t nTriangles, int resolution);
+
+  std::int64_t GetNumberOfCells() const { return this->NCells; }
+  /// The winding number at the cell centres of [begin, end).
+  void Evaluate(std::int64_t begin, std::int64_t end);
+  /// The generalized winding number at x (thread safe).
+  double WindingNumber(const double x[3]) const;
+
+  struct Estimate
+  {
+    double Volume = 0.0;
+    double Ambiguity = 0.0; // percent of the inside volume with 1/4 < |w| < 3/4
+    double CellVolume = 0.0;
+  };
+  Estimate Finish() const;
+
+private:
+  struct Node
+  {
+    double Center[3];
+    double Dipole[3];
+    double Radius;
+    std::int64_t Begin, End; // range in Order
+    std::int32_t Left = -1, Right = -1;
+  };
+  std::int32_t Build(std::int64_t begin, std::int64_t end, std::vector<double>& centroids);
+  double Exact(std::int64_t t, const double x[3]) const;
+
+  const double* Points;
+  const std::int32_t* Triangles;
+  const double* Weights;
+  std::int64_t NTriangles;
+  std::vector<std::int64_t> Order;
+  std::vector<Node> Nodes;
+  std::array<std::int64_t, 3> Dims{ { 0, 0, 0 } };
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing = 0.0;
+  std::int64_t NCells = 0;
+  LargeVector<float> W;
+};
+} // namespace solt
+
+#endif

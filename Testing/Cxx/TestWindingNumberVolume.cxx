@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Core volume estimates: the exact closed-mesh volume, the winding number, the grid volume.
+#include "AnalyticShapes.h"
+#include "WindingNumberVolume.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(WindingNumberVolume, ClosedMeshVolumeIsExact)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(4, 1.0);
+  bool closed = false;
+  const double v = solt::SignedMeshVolume(sphere.Points.data(), sphere.Triangles.data(),
+    static_cast<std::int64_t>(sphere.Triangles.size() / 3), &closed);
+  EXPECT_TRUE(closed);
+  // An inscribed polyhedron: slightly below the ball, above 99%.
+  EXPECT_LT(v, 4.0 / 3.0 * kPi);
+  EXPECT_GT(v, 0.99 * 4.0 / 3.0 * kPi);
+
+  // The unit cube as 12 outward triangles: exactly 8 for [-1, 1]^3.
+  const solt_test::Mesh cube = solt_test::CubeMesh();
+  EXPECT_NEAR(solt::SignedMeshVolume(cube.Points.data(), cube.Triangles.data(), 12, &closed), 8.0, 1e-12);
+  EXPECT_TRUE(closed);
+}
+
+TEST(WindingNumberVolume, OpenOrInconsistentMeshesAreNotClosed)
+{
+  solt_test::Mesh cube = solt_test::CubeMesh();
+  bool closed = true;
+  solt::SignedMeshVolume(cube.Points.data(), cube.Triangles.data(), 11, &closed); // one missing
+  EXPECT_FALSE(closed);
+  std::swap(cube.Triangles[0], cube.Triangles[1]); // one flipped
+  closed = true;
+  solt::SignedMeshVolume(cube.Points.data(), cube.Triangles.data(), 12, &closed);
+  EXPECT_FALSE(closed);
+  solt::SignedMeshVolume(cube.Points.data(), cube.Triangles.data(), 0, &closed);
+  EXPECT_FALSE(closed);
+}
+
+TEST(WindingNumberVolume, WindingNumberIsOneInsideZeroOutside)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(3, 1.0);
+  solt::WindingNumberVolume wn(sphere.Points.data(), sphere.Triangles.data(), nullptr,
+    static_cast<std::int64_t>(sphere.Triangles.size() / 3), 16);
+  for (double r : { 0.0, 0.3, 0.8 })
+  {
+    const double x[3] = { r * 0.6, r * 0.0, r * 0.8 };
+    EXPECT_NEAR(wn.WindingNumber(x), 1.0, 0.03) << r; // first-order far field
+  }
+  for (double r : { 1.2, 2.0, 10.0 })
+  {
+    const double x[3] = { r * 0.6, r * 0.0, r * 0.8 };
+    EXPECT_NEAR(wn.WindingNumber(x), 0.0, 0.03) << r;
+  }
+  // Half weights: a doubled (twice listed, weight 1/2) surface is the same surface.
+  std::vector<std::int32_t> twice = sphere.Triangles;
+  twice.insert(twice.end(), sphere.Triangles.begin(), sphere.Triangles.end());
+  const std::vector<double> half(twice.size() / 3, 0.5);
+  solt::WindingNumberVolume wn2(sphere.Points.data(), twice.data(), half.data(),
+    static_cast<std::int64_t>(twice.size() / 3), 16);
+  const double c[3] = { 0.1, 0.2, 0.3 };
+  EXPECT_NEAR(wn2.WindingNumber(c), 1.0, 0.03);
+}
+
+TEST(WindingNumberVolume, GridVolumeOfSphereAndCube)
+{
+  for (int resolution : { 32, 64 })
+  {
+    const solt_test::Mesh sphere = solt_test::GeodesicSphere(4, 1.0);
+    const std::int64_t nt = static_cast<std::int64_t>(sphere.Triangles.size() / 3);
+    solt::WindingNumberVolume wn(sphere.Points.data(), sphere.Triangles.data(), nullptr, nt, resolution);
+    wn.Evaluate(0, wn.GetNumberOfCells());
+    const auto e = wn.Finish();
+    const double exact = solt::SignedMeshVolume(sphere.Points.data(), sphere.Triangles.data(), nt, nullptr);
+    EXPECT_NEAR(e.Volume / exact, 1.0, resolution == 32 ? 0.02 : 0.01) << resolution;
+    EXPECT_LT(e.Ambiguity, 5.0) << resolution;
+  }
+  const solt_test::Mesh cube = solt_test::CubeMesh();
+  solt::WindingNumberVolume wn(cube.Points.data(), cube.Triangles.data(), nullptr, 12, 40);
+  wn.Evaluate(0, wn.GetNumberOfCells());
+  EXPECT_NEAR(wn.Finish().Volume, 8.0, 1e-9); // cell faces fall on the cube's faces
+}
+
+TEST(WindingNumberVolume, OpenSurfaceIsAmbiguous)
+{
+  // A hemisphere (the sphere's z > 0 triangles): no enclosed volume to speak of.
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(3, 1.0);
+  std::vector<std::int32_t> cap;
+  for (std::size_t t = 0; t < sphere.Triangles.size(); t += 3)
+  {
+    double z = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      z += sphere.Points[3 * sphere.Triangles[t + k] + 2];
+    }
+    if (z > 0.0)
+    {
+      cap.insert(cap.end(), sphere.Triangles.begin() + t, sphere.Triangles.begin() + t + 3);
+    }
+  }
+  solt::WindingNumberVolume wn(sphere.Points.data(), cap.data(), nullptr,
+    static_cast<std::int64_t>(cap.size() / 3), 32);
+  wn.Evaluate(0, wn.GetNumberOfCells());
+  EXPECT_GT(wn.Finish().Ambiguity, 20.0);
+}
+
+TEST(WindingNumberVolume, EmptyAndDegenerateInput)
+{
+  const double pts[9] = { 0, 0, 0, 1, 0, 0, 2, 0, 0 };
+  const std::int32_t tri[3] = { 0, 1, 2 };
+  solt::WindingNumberVolume none(pts, tri, nullptr, 0, 32);
+  EXPECT_EQ(none.GetNumberOfCells(), 0);
+  EXPECT_EQ(none.Finish().Volume, 0.0);
+  solt::WindingNumberVolume flat(pts, tri, nullptr, 1, 32); // collinear: zero area
+  flat.Evaluate(0, flat.GetNumberOfCells());
+  EXPECT_EQ(flat.Finish().Volume, 0.0);
+  const double x[3] = { 1, 0, 0 };
+  EXPECT_TRUE(std::isfinite(flat.WindingNumber(x)));
+}
+} // namespace
