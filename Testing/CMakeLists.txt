@@ -121,6 +121,20 @@ if (NOT SOLT_ENABLE_SANITIZERS)
   set_tests_properties(RemoteModule.BuildAsVTKModule PROPERTIES LABELS "install" TIMEOUT 600)
 endif ()
 
+# The peer benchmark suite's smoke run (scripts/benchmark-suite.sh --quick on the bundled
+# kitten, ours and every peer at one ratio; checks report.json/.md and the plots), so the
+# suite breaks here when the benchmark does. ParaView mode runs it with pvpython, VTK mode
+# with /usr/bin/python3 (the script reads SOLT_MODE from this build's cache). Passive
+# OpenMP waiting keeps Open3D from spinning on a loaded 2-core CI machine.
+if (NOT SOLT_ENABLE_SANITIZERS)
+  find_program(SOLT_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  add_test(NAME Benchmark.SuiteSmoke
+    COMMAND "${SOLT_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/Suite/smoke_test.py"
+      "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${SOLT_TEST_OUTPUT_DIR}/benchmark-smoke")
+  set_tests_properties(Benchmark.SuiteSmoke PROPERTIES LABELS "benchmark" TIMEOUT 300
+    ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endif ()
+
 add_test(NAME Layout.CoreIsVTKFree
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/core-is-vtk-free.sh"
     "${PROJECT_SOURCE_DIR}/Filters/Core")
