@@ -53,7 +53,7 @@ if (SOLT_MODE STREQUAL "ParaView")
 elseif (SOLT_MODE STREQUAL "VTK")
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath
-    IOPLY IOXML FiltersCore FiltersSources RenderingCore RenderingOpenGL2
+    IOPLY IOXML IOGeometry FiltersCore FiltersSources RenderingCore RenderingOpenGL2
     InteractionStyle TestingRendering IOImage jsoncpp Python WrappingPythonCore)
   set(SOLT_VTK_VERSION "${VTK_VERSION}")
 else ()
@@ -147,6 +147,14 @@ install(FILES
   DESTINATION "${SOLT_CMAKE_DESTINATION}")
 
 install(DIRECTORY Examples DESTINATION "${CMAKE_INSTALL_DATADIR}/solt")
+
+# The command-line tool solt-resample and the example solt-pipeline (Examples/Cxx), built
+# and installed into <prefix>/bin; the same directory also builds standalone against an
+# installed SOLT (Testing/Scripts/downstream.sh).
+option(SOLT_BUILD_EXAMPLES "Build and install solt-resample and solt-pipeline (Examples/Cxx)" ON)
+if (SOLT_BUILD_EXAMPLES)
+  add_subdirectory(Examples/Cxx)
+endif ()
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

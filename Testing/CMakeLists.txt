@@ -104,6 +104,11 @@ else ()
   endforeach ()
 endif ()
 
+# CLI: solt-resample's readers, writers, options and error paths (Testing/Cli).
+if (TARGET solt-resample)
+  add_subdirectory(Cli)
+endif ()
+
 # Downstream: install, relocate, find_package(SOLT), build and run Examples/Cxx.
 if (NOT SOLT_ENABLE_SANITIZERS)
   add_test(NAME Downstream.FindPackageSOLT

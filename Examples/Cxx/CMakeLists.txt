@@ -1,19 +1,53 @@
-# A downstream VTK application of SOLT: configure it against an installed SOLT with
-#   cmake -S Examples/Cxx -B build-example -DSOLT_DIR=<prefix>/lib/cmake/SOLT
+# Examples/Cxx: the command-line tool solt-resample and the example application
+# solt-pipeline. Two ways to build it:
+#  - from SOLT's own build (SOLT_BUILD_EXAMPLES, default ON): add_subdirectory'd by the
+#    top-level CMakeLists.txt, linked against the SOLT::Filters target of that build,
+#    installed into <prefix>/bin;
+#  - standalone, as a downstream VTK application against an installed SOLT:
+#      cmake -S Examples/Cxx -B build-example -DSOLT_DIR=<prefix>/lib/cmake/SOLT
 cmake_minimum_required(VERSION 3.16...3.25)
-project(SOLTExamples LANGUAGES C CXX)
 
-find_package(SOLT REQUIRED)
-if (SOLT_MODE STREQUAL "VTK")
-  find_package(VTK REQUIRED COMPONENTS
-    IOPLY IOXML IOImage RenderingCore RenderingOpenGL2 InteractionStyle)
-endif () # in ParaView mode, find_package(SOLT) found ParaView and its VTK
+set(_solt_example_components
+  CommonCore CommonDataModel IOPLY IOXML IOGeometry IOImage RenderingCore RenderingOpenGL2
+  InteractionStyle)
+if (CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  project(SOLTExamples LANGUAGES C CXX)
+  include(GNUInstallDirs)
+  find_package(SOLT REQUIRED)
+  if (SOLT_MODE STREQUAL "VTK")
+    find_package(VTK REQUIRED COMPONENTS ${_solt_example_components})
+  endif () # in ParaView mode, find_package(SOLT) found ParaView and its VTK
+  set(_solt_example_version "${SOLT_VERSION}")
+else ()
+  set(_solt_example_version "${PROJECT_VERSION}")
+endif ()
+list(TRANSFORM _solt_example_components PREPEND "VTK::" OUTPUT_VARIABLE _solt_example_targets)
 
+# solt-resample: read, SOLT, resample, metrics, write (README "Command-line tool").
+add_executable(solt-resample
+  SOLTResample.cxx
+  ResampleOptions.cxx
+  PointCloudFiles.cxx
+  PointCloudTextReaders.cxx
+  VTKMessageCapture.cxx
+  CloudPicture.cxx)
+target_link_libraries(solt-resample PRIVATE SOLT::Filters ${_solt_example_targets})
+target_compile_features(solt-resample PRIVATE cxx_std_17)
+target_compile_definitions(solt-resample PRIVATE
+  SOLT_RESAMPLE_VERSION="${_solt_example_version}")
+vtk_module_autoinit(TARGETS solt-resample
+  MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
+# solt-pipeline: the smallest complete C++ pipeline (kept as the downstream example).
 add_executable(solt-pipeline SOLTPipelineExample.cxx)
-target_link_libraries(solt-pipeline PRIVATE
-  SOLT::Filters VTK::CommonDataModel VTK::IOPLY VTK::IOXML VTK::IOImage VTK::RenderingCore
-  VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_link_libraries(solt-pipeline PRIVATE SOLT::Filters ${_solt_example_targets})
 target_compile_features(solt-pipeline PRIVATE cxx_std_17)
 vtk_module_autoinit(TARGETS solt-pipeline
   MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
-install(TARGETS solt-pipeline)
+
+# Installed next to lib/: find libSOLTFilters through $ORIGIN/../lib, and VTK/ParaView
+# (outside the default linker path in ParaView mode) through the link directories.
+set_target_properties(solt-resample solt-pipeline PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_RPATH_USE_LINK_PATH ON)
+install(TARGETS solt-resample solt-pipeline RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

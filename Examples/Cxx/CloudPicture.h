@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   CloudPicture.h
+ * @brief  Renders a point cloud to a PNG (offscreen, 800 x 800, points as spheres).
+ *
+ * Needs an X display (VTK on Debian is GLX only): run under `xvfb-run -a` on a headless
+ * machine. Returns false when the PNG could not be written; VTK's messages go to the
+ * process's output window (VTKMessageCapture in solt-resample).
+ */
+#ifndef CloudPicture_h
+#define CloudPicture_h
+
+#include <string>
+
+class vtkPolyData;
+
+namespace solt_cli
+{
+bool WriteCloudPicture(vtkPolyData* cloud, const std::string& png);
+}
+
+#endif

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   PointCloudFiles.h
+ * @brief  Reading clouds and writing clouds/surfaces by file extension, for solt-resample.
+ *
+ * Reading (extension, case-insensitive): .ply (vtkPLYReader), .vtp (vtkXMLPolyDataReader),
+ * .obj (vtkOBJReader), .stl (vtkSTLReader, ASCII or binary; duplicate corners merged),
+ * whose vertices become the cloud (cells are kept in `Data` for the metrics: a mesh is
+ * the ground-truth surface), and .xyz, .pts, .pcd (PointCloudTextReaders.h).
+ * Writing: .ply (binary little endian, with `Normals` and `Colors` when present: the
+ * arrays vtkPLYWriter supports), .vtp (every array, compressed binary) and, for clouds,
+ * .xyz (`x y z nx ny nz` per line, no header; `x y z` without normals).
+ *
+ * Failures throw solt_cli::FileError with one line. VTK's own error messages are
+ * collected by VTKMessageCapture and turned into such an exception.
+ */
+#ifndef PointCloudFiles_h
+#define PointCloudFiles_h
+
+#include "PointCloudTextReaders.h"
+
+#include "vtkPointSet.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class VTKMessageCapture;
+
+namespace solt_cli
+{
+/// The lower-case extension without the dot ("" when none).
+std::string Extension(const std::string& path);
+
+/// Extensions accepted for input, for output clouds and for output surfaces.
+bool IsInputFormat(const std::string& ext);
+bool IsCloudOutputFormat(const std::string& ext);
+bool IsSurfaceOutputFormat(const std::string& ext);
+
+struct InputCloud
+{
+  vtkSmartPointer<vtkPointSet> Data;  ///< as read, cells included
+  vtkSmartPointer<vtkPolyData> Cloud; ///< its points and point arrays only
+  std::string Format;                 ///< lower-case extension
+  long long SkippedNonFinite = 0;     ///< rows dropped by the text readers
+};
+
+/// Reads `path`; errors (missing, unreadable, empty, malformed, no points) throw FileError.
+InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture);
+
+/// Writes `data` to `path` in the format of `ext` (.ply, .vtp or .xyz); throws FileError.
+void WritePolyData(vtkPolyData* data, const std::string& path, const std::string& ext,
+  VTKMessageCapture* capture);
+
+/// Fails early (FileError) when the folder `path` would be written to does not exist or
+/// is not writable, or when `path` itself is a directory.
+void CheckWritable(const std::string& path);
+
+/**
+ * Output files written under temporary names next to their targets and renamed only by
+ * Commit(), so a failed run leaves no output (and no half-written file) behind; the
+ * destructor removes the temporaries of an uncommitted set.
+ */
+class StagedOutputs
+{
+public:
+  StagedOutputs() = default;
+  StagedOutputs(const StagedOutputs&) = delete;
+  StagedOutputs& operator=(const StagedOutputs&) = delete;
+  ~StagedOutputs();
+
+  /// The temporary path to write `target` to (same directory, same extension).
+  std::string Stage(const std::string& target);
+  /// Renames every staged file to its target; throws FileError (and cleans up) on failure.
+  void Commit();
+
+private:
+  std::vector<std::pair<std::string, std::string>> Files; // temporary, target
+  bool Committed = false;
+};
+}
+
+#endif

@@ -1,0 +1,385 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ResampleOptions.h"
+
+#include "PointCloudFiles.h"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace solt_cli
+{
+namespace
+{
+//------------------------------------------------------------------------------
+[[noreturn]] void Usage(const std::string& what)
+{
+  throw UsageError(what);
+}
+
+template <typename T>
+bool ParseNumber(std::string s, T& value)
+{
+  if (!s.empty() && s.front() == '+')
+  {
+    s.erase(0, 1);
+  }
+  if (s.empty())
+  {
+    return false;
+  }
+  const char* end = s.data() + s.size();
+  const auto result = std::from_chars(s.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+long long Integer(const std::string& option, const std::string& text, long long lo, long long hi)
+{
+  long long v = 0;
+  if (!ParseNumber(text, v) || v < lo || v > hi)
+  {
+    Usage(option + " needs an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+      ", got '" + text + "'");
+  }
+  return v;
+}
+
+std::string Show(double v)
+{
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// lo/hi inclusive unless the matching *Open flag is set.
+double Real(const std::string& option, const std::string& text, double lo, double hi,
+  bool loOpen = false, const char* what = nullptr)
+{
+  double v = 0.0;
+  const bool parsed = ParseNumber(text, v) && std::isfinite(v);
+  const bool inRange = parsed && (loOpen ? v > lo : v >= lo) && v <= hi;
+  if (!inRange)
+  {
+    std::string range = what ? std::string(what)
+                             : (loOpen ? "> " + Show(lo) : Show(lo)) + ".." + Show(hi);
+    Usage(option + " needs a number " + range + ", got '" + text + "'");
+  }
+  return v;
+}
+
+bool OnOff(const std::string& option, const std::string& text)
+{
+  if (text == "on" || text == "true" || text == "1" || text == "yes")
+  {
+    return true;
+  }
+  if (text == "off" || text == "false" || text == "0" || text == "no")
+  {
+    return false;
+  }
+  Usage(option + " needs on or off, got '" + text + "'");
+}
+}
+
+//------------------------------------------------------------------------------
+std::string ResampleHelpText()
+{
+  return R"(usage: solt-resample [options] INPUT OUTPUT
+
+Reads a point cloud, builds its SOLT surface (vtkSOLTSurface: one Delaunay fan per point
+in its PCA tangent plane), resamples that surface (vtkBlueNoiseResampler) and writes the
+new cloud. Existing cells of a mesh input are ignored for the surface (its vertices are
+the cloud) but are the reference surface of --metrics.
+
+  INPUT    .ply .vtp .obj .stl .xyz .pts .pcd (by extension, any case)
+           .xyz: x y z [nx ny nz] per line, separators space/tab/comma, '#' comments
+           .pts: [count line] x y z [intensity] [r g b] per line
+           .pcd: PCL format, DATA ascii or binary (binary_compressed is refused)
+           Points with NaN/Inf coordinates in .xyz/.pts/.pcd are dropped (a warning
+           gives the count); in the other formats the filters skip them with a warning.
+  OUTPUT   .ply (binary, with Normals and Colors) | .vtp (every array) | .xyz (x y z nx ny nz)
+
+Outputs (written to temporary files and renamed at the end: nothing is written on failure):
+  --surface FILE       also write the SOLT surface (.ply or .vtp)
+  --metrics FILE.json  write the metrics (vtkResamplingMetrics against the input and
+                       against the SOLT surface), counts, parameters, timings as JSON
+  --picture FILE.png   render the resampled cloud (needs an X display, e.g. xvfb-run)
+  --quiet              print nothing on success (errors still go to stderr)
+
+Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude each other:
+  --mode random|blue-noise   sampling mode (default blue-noise)
+  --target N           number of output points, 1..100000000 (default: the input's count)
+  --ratio R            target = round(R x input count), R > 0 (0.25 = down, 4 = up)
+  --min-distance D     blue noise with no two points closer than D (data units, D > 0);
+                       the count follows from D (not with --mode random)
+  --exact-count on|off exact target count in blue-noise mode (default on)
+  --relax N            on-surface relaxation iterations, 0..1000 (default 0;
+                       not with --min-distance)
+  --seed S             seed of the random candidates, any int (default 0)
+  --candidate-factor F candidates per output point for blue noise, 2..20 (default 4)
+  --multiplicity-weights on|off  weigh SOLT triangles by Multiplicity/3 (default on)
+
+SOLT surface (vtkSOLTSurface):
+  --neighborhood knn|radius  how neighbourhoods are gathered (default knn)
+  --neighbors K        k nearest neighbours, 3..64 (default 16; knn only)
+  --radius R           neighbourhood radius (data units, >= 0; 0 = automatic);
+                       implies --neighborhood radius
+  --radius-factor F    automatic radius = F x mean spacing, 0.1..100 (default 2.5)
+  --tangent-threshold T  keep neighbours with |n_p . n_q| >= T, 0..1 (default 0.5)
+  --degeneracy-tolerance E  coincidence tolerance (fraction of h), 0..0.1 (default 1e-06)
+  --min-multiplicity M keep triangles proposed by at least M fans, 1..3 (default 1)
+  --orient-normals on|off    orient normals consistently (default on)
+
+Metrics (with --metrics):
+  --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)
+  --histogram-bins N   bins of the nearest-neighbour histogram, 1..100000 (default 50)
+
+Other:
+  --threads T          worker threads, 1..1024 (default: all hardware threads; switches
+                       ParaView's sequential VTK to the STDThread backend). Results are
+                       identical for any T.
+  -h, --help           this text
+  --version            the SOLT version
+
+Per-stage timings (read, SOLT, resample, metrics, write) are printed on stdout and
+stored in the JSON. Warnings go to stderr after a successful run.
+
+Exit codes: 0 success; 1 runtime failure (unreadable or malformed input, a filter error,
+an output that cannot be written); 2 usage error (unknown option, missing or invalid
+value, conflicting options, unsupported extension). A failure prints exactly one line
+on stderr.
+)";
+}
+
+//------------------------------------------------------------------------------
+ResampleOptions ParseResampleOptions(int argc, char* argv[])
+{
+  ResampleOptions o;
+  std::vector<std::string> positional;
+  std::set<std::string> given;
+  std::string neighborhood;
+
+  using Handler = std::function<void(const std::string&, const std::string&)>;
+  const std::map<std::string, Handler> valued = {
+    { "--surface", [&](const std::string&, const std::string& v) { o.Surface = v; } },
+    { "--metrics", [&](const std::string&, const std::string& v) { o.Metrics = v; } },
+    { "--picture", [&](const std::string&, const std::string& v) { o.Picture = v; } },
+    { "--mode",
+      [&](const std::string& n, const std::string& v) {
+        if (v != "random" && v != "blue-noise")
+        {
+          Usage(n + " needs random or blue-noise, got '" + v + "'");
+        }
+        o.RandomMode = v == "random";
+      } },
+    { "--target",
+      [&](const std::string& n, const std::string& v) { o.Target = Integer(n, v, 1, 100000000); } },
+    { "--ratio",
+      [&](const std::string& n, const std::string& v) {
+        o.Ratio = Real(n, v, 0.0, 1e6, true, "> 0");
+      } },
+    { "--min-distance",
+      [&](const std::string& n, const std::string& v) {
+        o.MinDistance = Real(n, v, 0.0, 1e300, true, "> 0");
+      } },
+    { "--exact-count", [&](const std::string& n, const std::string& v) { o.ExactCount = OnOff(n, v); } },
+    { "--relax",
+      [&](const std::string& n, const std::string& v) {
+        o.Relax = static_cast<int>(Integer(n, v, 0, 1000));
+      } },
+    { "--seed",
+      [&](const std::string& n, const std::string& v) {
+        o.Seed = static_cast<int>(Integer(n, v, -2147483647LL - 1, 2147483647LL));
+      } },
+    { "--candidate-factor",
+      [&](const std::string& n, const std::string& v) { o.CandidateFactor = Real(n, v, 2.0, 20.0); } },
+    { "--multiplicity-weights",
+      [&](const std::string& n, const std::string& v) { o.MultiplicityWeights = OnOff(n, v); } },
+    { "--neighborhood",
+      [&](const std::string& n, const std::string& v) {
+        if (v != "knn" && v != "radius")
+        {
+          Usage(n + " needs knn or radius, got '" + v + "'");
+        }
+        neighborhood = v;
+      } },
+    { "--neighbors",
+      [&](const std::string& n, const std::string& v) {
+        o.Neighbors = static_cast<int>(Integer(n, v, 3, 64));
+      } },
+    { "--radius",
+      [&](const std::string& n, const std::string& v) {
+        o.Radius = Real(n, v, 0.0, 1e300, false, ">= 0");
+      } },
+    { "--radius-factor",
+      [&](const std::string& n, const std::string& v) { o.RadiusFactor = Real(n, v, 0.1, 100.0); } },
+    { "--tangent-threshold",
+      [&](const std::string& n, const std::string& v) { o.TangentThreshold = Real(n, v, 0.0, 1.0); } },
+    { "--degeneracy-tolerance",
+      [&](const std::string& n, const std::string& v) {
+        o.DegeneracyTolerance = Real(n, v, 0.0, 0.1);
+      } },
+    { "--min-multiplicity",
+      [&](const std::string& n, const std::string& v) {
+        o.MinimumMultiplicity = static_cast<int>(Integer(n, v, 1, 3));
+      } },
+    { "--orient-normals",
+      [&](const std::string& n, const std::string& v) { o.OrientNormals = OnOff(n, v); } },
+    { "--coverage-samples",
+      [&](const std::string& n, const std::string& v) {
+        o.CoverageSamples = Integer(n, v, 1, 100000000);
+      } },
+    { "--histogram-bins",
+      [&](const std::string& n, const std::string& v) {
+        o.HistogramBins = static_cast<int>(Integer(n, v, 1, 100000));
+      } },
+    { "--threads",
+      [&](const std::string& n, const std::string& v) {
+        o.Threads = static_cast<int>(Integer(n, v, 1, 1024));
+      } },
+  };
+
+  bool optionsEnded = false;
+  for (int a = 1; a < argc; ++a)
+  {
+    std::string arg = argv[a];
+    if (optionsEnded || arg.size() < 2 || arg[0] != '-')
+    {
+      positional.push_back(arg);
+      continue;
+    }
+    if (arg == "--")
+    {
+      optionsEnded = true;
+      continue;
+    }
+    if (arg == "-h" || arg == "--help")
+    {
+      o.Help = true;
+      continue;
+    }
+    if (arg == "--version")
+    {
+      o.Version = true;
+      continue;
+    }
+    if (arg == "--quiet" || arg == "-q")
+    {
+      o.Quiet = true;
+      continue;
+    }
+    std::string value;
+    bool hasValue = false;
+    const size_t eq = arg.find('=');
+    if (arg.rfind("--", 0) == 0 && eq != std::string::npos)
+    {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      hasValue = true;
+    }
+    const auto handler = valued.find(arg);
+    if (handler == valued.end())
+    {
+      Usage("unknown option '" + arg + "' (see solt-resample --help)");
+    }
+    if (!hasValue)
+    {
+      if (a + 1 >= argc)
+      {
+        Usage("option " + arg + " needs a value");
+      }
+      value = argv[++a];
+    }
+    if (!given.insert(arg).second)
+    {
+      Usage("option " + arg + " is given twice");
+    }
+    handler->second(arg, value);
+  }
+  if (o.Help || o.Version)
+  {
+    return o;
+  }
+
+  // Conflicts.
+  auto has = [&](const char* name) { return given.count(name) > 0; };
+  const int countOptions = has("--target") + has("--ratio") + has("--min-distance");
+  if (countOptions > 1)
+  {
+    Usage("--target, --ratio and --min-distance exclude each other (give one)");
+  }
+  if (o.RandomMode && has("--min-distance"))
+  {
+    Usage("--min-distance needs --mode blue-noise (random sampling has no minimum distance)");
+  }
+  if (has("--min-distance") && has("--relax"))
+  {
+    Usage("--relax is not applied with --min-distance (it could break the distance guarantee)");
+  }
+  if (has("--min-distance") && has("--exact-count"))
+  {
+    Usage("--exact-count applies to a target count, not to --min-distance");
+  }
+  if (o.RandomMode && has("--candidate-factor"))
+  {
+    Usage("--candidate-factor applies to blue noise, not to --mode random");
+  }
+  if (neighborhood == "knn" && (has("--radius") || has("--radius-factor")))
+  {
+    Usage("--radius and --radius-factor need --neighborhood radius, not knn");
+  }
+  o.RadiusNeighborhood = neighborhood == "radius" || has("--radius") || has("--radius-factor");
+  if (o.RadiusNeighborhood && has("--neighbors"))
+  {
+    Usage("--neighbors applies to knn neighbourhoods, not to radius ones");
+  }
+
+  // Files.
+  if (positional.size() != 2)
+  {
+    Usage(positional.size() < 2 ? "INPUT and OUTPUT are required (see solt-resample --help)"
+                                : "too many arguments: '" + positional[2] +
+          "' (expected INPUT OUTPUT)");
+  }
+  o.Input = positional[0];
+  o.Output = positional[1];
+  if (!IsInputFormat(Extension(o.Input)))
+  {
+    Usage("unsupported input extension in '" + o.Input +
+      "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd)");
+  }
+  if (!IsCloudOutputFormat(Extension(o.Output)))
+  {
+    Usage("unsupported output extension in '" + o.Output + "' (writable: .ply .vtp .xyz)");
+  }
+  if (!o.Surface.empty() && !IsSurfaceOutputFormat(Extension(o.Surface)))
+  {
+    Usage("unsupported --surface extension in '" + o.Surface + "' (writable: .ply .vtp)");
+  }
+  if (!o.Metrics.empty() && Extension(o.Metrics) != "json")
+  {
+    Usage("--metrics needs a .json file, got '" + o.Metrics + "'");
+  }
+  if (!o.Picture.empty() && Extension(o.Picture) != "png")
+  {
+    Usage("--picture needs a .png file, got '" + o.Picture + "'");
+  }
+  std::set<std::string> outputs;
+  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+  {
+    if (!path->empty() && !outputs.insert(*path).second)
+    {
+      Usage("two outputs are the same file '" + *path + "'");
+    }
+  }
+  if (outputs.count(o.Input))
+  {
+    Usage("an output would overwrite the input '" + o.Input + "'");
+  }
+  return o;
+}
+}

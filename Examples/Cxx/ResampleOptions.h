@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   ResampleOptions.h
+ * @brief  The command line of solt-resample: every parameter of vtkSOLTSurface and
+ *         vtkBlueNoiseResampler, outputs, threads; strict parsing.
+ *
+ * ParseResampleOptions() accepts `--name value` and `--name=value`, and `--` to end the
+ * options. Unknown options, missing or malformed values, values outside a parameter's
+ * documented range (no silent clamping), conflicting options (`--target`, `--ratio`,
+ * `--min-distance` are mutually exclusive; `--mode random` with `--min-distance`;
+ * `--neighbors` with radius neighbourhoods) and unsupported file extensions throw
+ * UsageError, whose what() is the one line the tool prints before exiting with code 2.
+ */
+#ifndef ResampleOptions_h
+#define ResampleOptions_h
+
+#include <stdexcept>
+#include <string>
+
+namespace solt_cli
+{
+class UsageError : public std::invalid_argument
+{
+public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct ResampleOptions
+{
+  std::string Input, Output;           // positional
+  std::string Surface, Metrics, Picture; // optional outputs ("" = none)
+  bool Quiet = false;
+  bool Help = false;
+  bool Version = false;
+
+  // vtkSOLTSurface
+  bool RadiusNeighborhood = false; // --neighborhood knn|radius, or implied by --radius
+  int Neighbors = 16;
+  double Radius = 0.0; // 0 = automatic (RadiusFactor x mean spacing)
+  double RadiusFactor = 2.5;
+  double TangentThreshold = 0.5;
+  double DegeneracyTolerance = 1e-6;
+  int MinimumMultiplicity = 1;
+  bool OrientNormals = true;
+
+  // vtkBlueNoiseResampler
+  bool RandomMode = false;   // --mode random|blue-noise
+  long long Target = -1;     // --target N (-1: not given)
+  double Ratio = 0.0;        // --ratio R (0: not given)
+  double MinDistance = 0.0;  // --min-distance D (0: not given)
+  bool ExactCount = true;
+  int Relax = 0;
+  int Seed = 0;
+  double CandidateFactor = 4.0;
+  bool MultiplicityWeights = true;
+
+  // vtkResamplingMetrics
+  long long CoverageSamples = 200000;
+  int HistogramBins = 50;
+
+  int Threads = 0; // 0: not given (all hardware threads)
+};
+
+/// Parses argv; throws UsageError. With --help or --version, positionals are not required.
+ResampleOptions ParseResampleOptions(int argc, char* argv[]);
+
+/// The --help text (every option with its default, exit codes).
+std::string ResampleHelpText();
+}
+
+#endif

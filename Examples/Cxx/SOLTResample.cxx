@@ -1,0 +1,599 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// solt-resample: resample a point cloud through its SOLT surface from the command line.
+//   solt-resample [options] INPUT OUTPUT        (solt-resample --help lists every option)
+// Pipeline: read (PointCloudFiles.h) -> vtkSOLTSurface -> vtkBlueNoiseResampler ->
+// [vtkResamplingMetrics against the input and against the SOLT] -> write. Every output is
+// written under a temporary name and renamed once all of them are written, so a failed
+// run leaves nothing behind. Failures print one line on stderr; exit codes 0 (success),
+// 1 (runtime failure), 2 (usage error).
+#include "CloudPicture.h"
+#include "PointCloudFiles.h"
+#include "ResampleOptions.h"
+#include "VTKMessageCapture.h"
+
+#include "vtkBlueNoiseResampler.h"
+#include "vtkResamplingMetrics.h"
+#include "vtkSOLTSurface.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#ifndef SOLT_RESAMPLE_VERSION
+#define SOLT_RESAMPLE_VERSION "unknown"
+#endif
+
+namespace
+{
+using solt_cli::FileError;
+
+/// A failure after parsing: exit code 1 with this one line.
+class RuntimeFailure : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+//------------------------------------------------------------------------------
+class Stopwatch
+{
+public:
+  double Lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - this->Start).count();
+    this->Start = now;
+    return s;
+  }
+  double Elapsed() const
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+  }
+
+private:
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+
+//------------------------------------------------------------------------------
+// Minimal JSON emitter: objects and arrays in insertion order, finite numbers in their
+// shortest round-trip form, NaN/Inf as null.
+class Json
+{
+public:
+  static std::string String(const std::string& s)
+  {
+    std::string out = "\"";
+    for (unsigned char c : s)
+    {
+      switch (c)
+      {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        case '\r': out += "\\r"; break;
+        default:
+          if (c < 0x20)
+          {
+            char buf[8];
+            std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+            out += buf;
+          }
+          else
+          {
+            out += static_cast<char>(c);
+          }
+      }
+    }
+    return out + "\"";
+  }
+  static std::string Number(double v)
+  {
+    if (!std::isfinite(v))
+    {
+      return "null";
+    }
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.17g", v);
+    // Prefer the shortest representation that reads back identically.
+    for (int precision = 6; precision < 17; ++precision)
+    {
+      char shorter[32];
+      std::snprintf(shorter, sizeof(shorter), "%.*g", precision, v);
+      if (std::strtod(shorter, nullptr) == v)
+      {
+        return shorter;
+      }
+    }
+    return buf;
+  }
+  static std::string Bool(bool b) { return b ? "true" : "false"; }
+
+  /// An object built member by member; values are already-serialised JSON.
+  class Object
+  {
+  public:
+    Object& Add(const std::string& key, const std::string& json)
+    {
+      this->Members.emplace_back(key, json);
+      return *this;
+    }
+    Object& Add(const std::string& key, double v) { return this->Add(key, Number(v)); }
+    Object& AddString(const std::string& key, const std::string& s)
+    {
+      return this->Add(key, s.empty() ? std::string("null") : String(s));
+    }
+    std::string Str(int indent = 0) const
+    {
+      if (this->Members.empty())
+      {
+        return "{}";
+      }
+      const std::string pad(indent + 2, ' ');
+      std::string out = "{\n";
+      for (size_t m = 0; m < this->Members.size(); ++m)
+      {
+        out += pad + String(this->Members[m].first) + ": " + Indent(this->Members[m].second, indent + 2);
+        out += m + 1 < this->Members.size() ? ",\n" : "\n";
+      }
+      return out + std::string(indent, ' ') + "}";
+    }
+
+  private:
+    // Nested multi-line values are re-indented.
+    static std::string Indent(const std::string& json, int indent)
+    {
+      std::string out;
+      for (char c : json)
+      {
+        out += c;
+        if (c == '\n')
+        {
+          out += std::string(indent, ' ');
+        }
+      }
+      return out;
+    }
+    std::vector<std::pair<std::string, std::string>> Members;
+  };
+};
+
+//------------------------------------------------------------------------------
+std::string ArrayNames(vtkFieldData* data)
+{
+  std::string out = "[";
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = data->GetAbstractArray(a);
+    out += (a ? ", " : "") + Json::String(array && array->GetName() ? array->GetName() : "");
+  }
+  return out + "]";
+}
+
+//------------------------------------------------------------------------------
+// Every column of a one-row metrics table.
+Json::Object MetricsObject(vtkTable* table)
+{
+  Json::Object o;
+  for (vtkIdType c = 0; table && c < table->GetNumberOfColumns(); ++c)
+  {
+    const char* name = table->GetColumnName(c);
+    o.Add(name ? name : "", table->GetValue(0, c).ToDouble());
+  }
+  return o;
+}
+
+std::string HistogramArray(vtkTable* table)
+{
+  if (!table || table->GetNumberOfRows() == 0)
+  {
+    return "[]";
+  }
+  std::string out = "[";
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    out += r ? ",\n  " : "\n  ";
+    out += "{";
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+    {
+      out += (c ? ", " : "") + Json::String(table->GetColumnName(c)) + ": " +
+        Json::Number(table->GetValue(r, c).ToDouble());
+    }
+    out += "}";
+  }
+  return out + "\n]";
+}
+
+//------------------------------------------------------------------------------
+double Metric(vtkTable* table, const char* column)
+{
+  if (!table || !table->GetColumnByName(column) || table->GetNumberOfRows() == 0)
+  {
+    return std::nan("");
+  }
+  return table->GetValueByName(0, column).ToDouble();
+}
+
+//------------------------------------------------------------------------------
+// Fails the run with VTK's first error of a stage, if any.
+void CheckStage(VTKMessageCapture* capture, const std::string& stage)
+{
+  if (capture->HasErrors())
+  {
+    throw RuntimeFailure(stage + " failed: " + capture->GetErrors().front());
+  }
+}
+
+std::string LastWarning(VTKMessageCapture* capture)
+{
+  return capture->GetWarnings().empty() ? std::string()
+                                        : " (" + capture->GetWarnings().back() + ")";
+}
+
+//------------------------------------------------------------------------------
+int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
+{
+  Stopwatch total, lap;
+  if (!o.Picture.empty())
+  {
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display)
+    {
+      throw RuntimeFailure("--picture needs an X display (DISPLAY is not set; run under xvfb-run -a)");
+    }
+  }
+
+  // Outputs: fail before the work when a folder is missing or read-only.
+  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+  {
+    if (!path->empty())
+    {
+      solt_cli::CheckWritable(*path);
+    }
+  }
+
+  // Threads: ParaView's VTK defaults to the Sequential backend; any request for more than
+  // one thread switches it to STDThread (Debian's VTK 9.1 keeps its TBB default).
+  const unsigned hardware = std::thread::hardware_concurrency();
+  const int threads = o.Threads > 0 ? o.Threads : static_cast<int>(hardware > 0 ? hardware : 1);
+  if (threads > 1 && std::string(vtkSMPTools::GetBackend()) == "Sequential")
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
+  vtkSMPTools::Initialize(threads);
+  const std::string backend = vtkSMPTools::GetBackend();
+  const int threadsUsed = vtkSMPTools::GetEstimatedNumberOfThreads();
+
+  // Read.
+  solt_cli::InputCloud input = solt_cli::ReadPointCloud(o.Input, capture);
+  CheckStage(capture, "reading " + o.Input);
+  const vtkIdType n = input.Cloud->GetNumberOfPoints();
+  if (input.SkippedNonFinite > 0)
+  {
+    capture->DisplayWarningText((o.Input + ": " + std::to_string(input.SkippedNonFinite) +
+      " points with NaN/Inf coordinates were dropped").c_str());
+  }
+  if (n < 3)
+  {
+    throw FileError(o.Input + ": " + std::to_string(n) +
+      " valid point(s); SOLT needs at least 3");
+  }
+  const double readTime = lap.Lap();
+
+  // SOLT surface.
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(input.Cloud);
+  solt->SetNeighborhoodMode(o.RadiusNeighborhood ? vtkSOLTSurface::RADIUS : vtkSOLTSurface::K_NEAREST);
+  solt->SetNumberOfNeighbors(o.Neighbors);
+  solt->SetRadius(o.Radius);
+  solt->SetRadiusFactor(o.RadiusFactor);
+  solt->SetTangentThreshold(o.TangentThreshold);
+  solt->SetDegeneracyTolerance(o.DegeneracyTolerance);
+  solt->SetMinimumMultiplicity(o.MinimumMultiplicity);
+  solt->SetOrientNormals(o.OrientNormals);
+  solt->Update();
+  CheckStage(capture, "SOLT surface");
+  vtkPolyData* surface = solt->GetOutput();
+  if (surface->GetNumberOfPolys() == 0)
+  {
+    throw RuntimeFailure("the SOLT surface of " + o.Input + " has no triangles" +
+      LastWarning(capture));
+  }
+  const double soltTime = lap.Lap();
+
+  // Resampling.
+  vtkIdType target = n;
+  if (o.Target > 0)
+  {
+    target = static_cast<vtkIdType>(o.Target);
+  }
+  else if (o.Ratio > 0.0)
+  {
+    const double t = std::llround(o.Ratio * static_cast<double>(n));
+    if (t > static_cast<double>(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()))
+    {
+      throw RuntimeFailure("--ratio " + Json::Number(o.Ratio) + " x " + std::to_string(n) +
+        " points asks for more than " +
+        std::to_string(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()) + " points");
+    }
+    target = std::max<vtkIdType>(1, static_cast<vtkIdType>(t));
+  }
+  vtkNew<vtkBlueNoiseResampler> resampler;
+  resampler->SetInputConnection(solt->GetOutputPort());
+  const bool distanceMode = o.MinDistance > 0.0;
+  resampler->SetSamplingMode(o.RandomMode ? vtkBlueNoiseResampler::RANDOM
+      : distanceMode                      ? vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE
+                                          : vtkBlueNoiseResampler::BLUE_NOISE_COUNT);
+  resampler->SetTargetNumberOfPoints(target);
+  if (distanceMode)
+  {
+    resampler->SetMinimumDistance(o.MinDistance);
+  }
+  resampler->SetExactCount(o.ExactCount);
+  resampler->SetRelaxationIterations(o.Relax);
+  resampler->SetSeed(o.Seed);
+  resampler->SetCandidateFactor(o.CandidateFactor);
+  resampler->SetUseMultiplicityWeights(o.MultiplicityWeights);
+  resampler->Update();
+  CheckStage(capture, "resampling");
+  vtkPolyData* resampled = resampler->GetOutput();
+  if (resampled->GetNumberOfPoints() == 0)
+  {
+    throw RuntimeFailure("resampling produced no points" + LastWarning(capture));
+  }
+  const double resampleTime = lap.Lap();
+
+  // Metrics: against the input (its triangles when it is a mesh) and against the SOLT.
+  vtkSmartPointer<vtkTable> metricsInput, metricsSurface, histogram;
+  double metricsTime = 0.0;
+  if (!o.Metrics.empty())
+  {
+    auto measure = [&](vtkDataObject* reference, vtkSmartPointer<vtkTable>* hist) {
+      vtkNew<vtkResamplingMetrics> metrics;
+      metrics->SetReferenceData(reference);
+      metrics->SetResultData(resampled);
+      metrics->SetCoverageSamples(o.CoverageSamples);
+      metrics->SetNumberOfHistogramBins(o.HistogramBins);
+      metrics->SetSeed(o.Seed);
+      metrics->Update();
+      CheckStage(capture, "metrics");
+      if (hist)
+      {
+        *hist = vtkTable::SafeDownCast(metrics->GetOutputDataObject(1));
+      }
+      return vtkSmartPointer<vtkTable>(vtkTable::SafeDownCast(metrics->GetOutputDataObject(0)));
+    };
+    metricsInput = measure(input.Data, &histogram);
+    metricsSurface = measure(surface, nullptr);
+    metricsTime = lap.Lap();
+  }
+
+  // Write everything under temporary names; rename at the end.
+  solt_cli::StagedOutputs staged;
+  double pictureTime = 0.0;
+  if (!o.Picture.empty())
+  {
+    const std::string temp = staged.Stage(o.Picture);
+    const bool ok = solt_cli::WriteCloudPicture(resampled, temp);
+    CheckStage(capture, "picture " + o.Picture);
+    if (!ok)
+    {
+      throw RuntimeFailure(o.Picture + ": the picture could not be rendered or written");
+    }
+    pictureTime = lap.Lap();
+  }
+  solt_cli::WritePolyData(resampled, staged.Stage(o.Output), solt_cli::Extension(o.Output), capture);
+  if (!o.Surface.empty())
+  {
+    solt_cli::WritePolyData(surface, staged.Stage(o.Surface), solt_cli::Extension(o.Surface), capture);
+  }
+  const double writeTime = lap.Lap();
+
+  if (!o.Metrics.empty())
+  {
+    Json::Object inputJson;
+    inputJson.AddString("path", o.Input)
+      .AddString("format", input.Format)
+      .Add("points", static_cast<double>(n))
+      .Add("cells", static_cast<double>(input.Data->GetNumberOfCells()))
+      .Add("skipped_non_finite", static_cast<double>(input.SkippedNonFinite))
+      .Add("point_arrays", ArrayNames(input.Cloud->GetPointData()));
+    Json::Object outputJson;
+    outputJson.AddString("path", o.Output)
+      .AddString("format", solt_cli::Extension(o.Output))
+      .Add("points", static_cast<double>(resampled->GetNumberOfPoints()))
+      .Add("point_arrays", ArrayNames(resampled->GetPointData()));
+    Json::Object surfaceJson;
+    surfaceJson.AddString("path", o.Surface)
+      .Add("points", static_cast<double>(surface->GetNumberOfPoints()))
+      .Add("triangles", static_cast<double>(surface->GetNumberOfPolys()));
+    if (o.RadiusNeighborhood)
+    {
+      surfaceJson.Add("effective_radius", solt->GetEffectiveRadius());
+    }
+    Json::Object soltParams;
+    soltParams.AddString("neighborhood", o.RadiusNeighborhood ? "radius" : "knn")
+      .Add("neighbors", o.Neighbors)
+      .Add("radius", o.Radius)
+      .Add("radius_factor", o.RadiusFactor)
+      .Add("tangent_threshold", o.TangentThreshold)
+      .Add("degeneracy_tolerance", o.DegeneracyTolerance)
+      .Add("min_multiplicity", o.MinimumMultiplicity)
+      .Add("orient_normals", Json::Bool(o.OrientNormals));
+    Json::Object resamplerParams;
+    resamplerParams
+      .AddString("mode", o.RandomMode ? "random" : distanceMode ? "blue-noise-distance" : "blue-noise")
+      .Add("target", distanceMode ? std::string("null") : Json::Number(static_cast<double>(target)))
+      .Add("ratio", o.Ratio > 0.0 ? Json::Number(o.Ratio) : std::string("null"))
+      .Add("min_distance", distanceMode ? Json::Number(o.MinDistance) : std::string("null"))
+      .Add("exact_count", Json::Bool(o.ExactCount))
+      .Add("relax", o.Relax)
+      .Add("seed", o.Seed)
+      .Add("candidate_factor", o.CandidateFactor)
+      .Add("multiplicity_weights", Json::Bool(o.MultiplicityWeights));
+    Json::Object metricsParams;
+    metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
+      .Add("histogram_bins", o.HistogramBins);
+    Json::Object params;
+    params.Add("solt", soltParams.Str())
+      .Add("resampler", resamplerParams.Str())
+      .Add("metrics", metricsParams.Str())
+      .Add("threads", threadsUsed)
+      .AddString("smp_backend", backend);
+    Json::Object fieldData;
+    vtkFieldData* fd = resampled->GetFieldData();
+    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = fd->GetArray(a);
+      if (array && array->GetName() && array->GetNumberOfTuples() > 0)
+      {
+        fieldData.Add(array->GetName(), array->GetComponent(0, 0));
+      }
+    }
+    Json::Object soltStages;
+    soltStages.Add("neighbors", solt->GetNeighborsTime())
+      .Add("tangent_plane", solt->GetTangentPlaneTime())
+      .Add("fans", solt->GetFanTime())
+      .Add("merge", solt->GetMergeTime())
+      .Add("orientation", solt->GetOrientationTime());
+    Json::Object resampleStages;
+    resampleStages.Add("candidates", resampler->GetCandidateTime())
+      .Add("elimination", resampler->GetEliminationTime())
+      .Add("relaxation", resampler->GetRelaxationTime())
+      .Add("attributes", resampler->GetAttributeTime());
+    Json::Object timings;
+    timings.Add("read", readTime)
+      .Add("solt", soltTime)
+      .Add("solt_stages", soltStages.Str())
+      .Add("resample", resampleTime)
+      .Add("resample_stages", resampleStages.Str())
+      .Add("metrics", metricsTime)
+      .Add("picture", pictureTime)
+      .Add("write", writeTime)
+      .Add("total_before_json", total.Elapsed());
+    Json::Object root;
+    root.AddString("tool", "solt-resample")
+      .AddString("version", SOLT_RESAMPLE_VERSION)
+      .Add("input", inputJson.Str())
+      .Add("output", outputJson.Str())
+      .Add("surface", surfaceJson.Str())
+      .AddString("picture", o.Picture)
+      .Add("parameters", params.Str())
+      .Add("resampler_field_data", fieldData.Str())
+      .Add("metrics", MetricsObject(metricsInput).Str())
+      .Add("metrics_vs_surface", MetricsObject(metricsSurface).Str())
+      .Add("nearest_neighbor_histogram", HistogramArray(histogram))
+      .Add("timings_seconds", timings.Str())
+      .Add("warnings", [&] {
+        std::string w = "[";
+        for (size_t i = 0; i < capture->GetWarnings().size(); ++i)
+        {
+          w += (i ? ", " : "") + Json::String(capture->GetWarnings()[i]);
+        }
+        return w + "]";
+      }());
+    const std::string temp = staged.Stage(o.Metrics);
+    std::ofstream json(temp);
+    json << root.Str() << "\n";
+    json.close();
+    if (!json)
+    {
+      throw FileError(o.Metrics + ": cannot be written");
+    }
+  }
+  staged.Commit();
+  const double totalTime = total.Elapsed();
+
+  if (!o.Quiet)
+  {
+    for (const std::string& w : capture->GetWarnings())
+    {
+      std::cerr << "solt-resample: warning: " << w << "\n";
+    }
+    std::cout << "solt-resample: " << o.Input << ": " << n << " points -> SOLT "
+              << surface->GetNumberOfPolys() << " triangles -> "
+              << resampled->GetNumberOfPoints() << " "
+              << (o.RandomMode ? "random" : "blue-noise") << " points\n";
+    if (metricsInput)
+    {
+      std::cout << "  metrics vs input: uniformity " << Metric(metricsInput, "Uniformity")
+                << "%, Chamfer " << Metric(metricsInput, "ChamferDistancePercent")
+                << "%, Hausdorff " << Metric(metricsInput, "HausdorffDistancePercent")
+                << "% of the diagonal, relative radius " << Metric(metricsInput, "RelativeRadius")
+                << "\n";
+    }
+    std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, metrics %.3f, picture %.3f, "
+                "write %.3f, total %.3f (%d thread(s), %s)\n",
+      readTime, soltTime, resampleTime, metricsTime, pictureTime, writeTime, totalTime,
+      threadsUsed, backend.c_str());
+    std::fflush(stdout);
+    for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+    {
+      if (!path->empty())
+      {
+        std::cout << "  wrote " << *path << "\n";
+      }
+    }
+  }
+  return 0;
+}
+}
+
+//------------------------------------------------------------------------------
+int main(int argc, char* argv[])
+{
+  VTKMessageCapture* capture = VTKMessageCapture::Install();
+  solt_cli::ResampleOptions options;
+  try
+  {
+    options = solt_cli::ParseResampleOptions(argc, argv);
+  }
+  catch (const solt_cli::UsageError& e)
+  {
+    std::cerr << "solt-resample: error: " << e.what() << "\n";
+    return 2;
+  }
+  if (options.Help)
+  {
+    std::cout << solt_cli::ResampleHelpText();
+    return 0;
+  }
+  if (options.Version)
+  {
+    std::cout << "solt-resample " << SOLT_RESAMPLE_VERSION << "\n";
+    return 0;
+  }
+  try
+  {
+    return Run(options, capture);
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::cerr << "solt-resample: error: out of memory\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "solt-resample: error: " << e.what() << "\n";
+  }
+  return 1;
+}

@@ -1,0 +1,692 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
+"""CLI tests of solt-resample: every reader, every writer, the main options, every error path.
+
+    cli_test.py --list                      # the case names (ctest registers one test each)
+    cli_test.py TOOL WORK_DIR CASE          # run one case in WORK_DIR/CASE (fresh)
+
+Input files are generated here (numpy only, no VTK Python): a sphere cloud, an icosphere
+mesh, written as PLY, VTP, OBJ, STL (ASCII and binary), XYZ, PTS and PCD (ASCII and
+binary). Success cases check exit code 0, an empty stderr and the requested point count
+read back from the output. Error cases check the exit code, exactly one line on stderr
+and that the output directory holds no output (nor any temporary file) afterwards.
+"""
+import json
+import os
+import struct
+import subprocess
+import sys
+
+import numpy as np
+
+N = 800       # points of the generated clouds
+TARGET = 300  # the count most cases ask for
+
+
+# --------------------------------------------------------------------------- shapes
+def sphere_cloud(n=N, radius=1.0):
+    """Fibonacci sphere: deterministic, near uniform; normals are the positions."""
+    i = np.arange(n) + 0.5
+    phi = np.arccos(1.0 - 2.0 * i / n)
+    theta = np.pi * (1.0 + 5.0 ** 0.5) * i
+    p = np.stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)], axis=1)
+    return radius * p, p.copy()
+
+
+def icosphere(levels=3):
+    t = (1.0 + 5.0 ** 0.5) / 2.0
+    v = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t),
+         (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
+         (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
+         (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    verts = [np.array(x, float) / np.linalg.norm(x) for x in v]
+    for _ in range(levels):
+        mid = {}
+
+        def midpoint(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                m = verts[a] + verts[b]
+                verts.append(m / np.linalg.norm(m))
+                mid[key] = len(verts) - 1
+            return mid[key]
+        nf = []
+        for a, b, c in f:
+            ab, bc, ca = midpoint(a, b), midpoint(b, c), midpoint(c, a)
+            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        f = nf
+    return np.array(verts), np.array(f)
+
+
+# --------------------------------------------------------------------------- writers
+def write_ply(path, p, n=None, faces=None, binary=True):
+    props = ["x", "y", "z"] + (["nx", "ny", "nz"] if n is not None else [])
+    head = ["ply", "format %s 1.0" % ("binary_little_endian" if binary else "ascii"),
+            "element vertex %d" % len(p)] + ["property float %s" % q for q in props]
+    if faces is not None:
+        head += ["element face %d" % len(faces), "property list uchar int vertex_indices"]
+    head.append("end_header")
+    data = p if n is None else np.hstack([p, n])
+    with open(path, "wb") as out:
+        out.write(("\n".join(head) + "\n").encode())
+        if binary:
+            out.write(data.astype("<f4").tobytes())
+            for tri in faces if faces is not None else []:
+                out.write(struct.pack("<Biii", 3, *tri))
+        else:
+            for row in data:
+                out.write((" ".join("%.7g" % x for x in row) + "\n").encode())
+            for tri in faces if faces is not None else []:
+                out.write(("3 %d %d %d\n" % tuple(tri)).encode())
+
+
+def write_vtp(path, p):
+    coords = " ".join("%.7g" % x for x in p.ravel())
+    with open(path, "w") as out:
+        out.write('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="0.1" '
+                  'byte_order="LittleEndian">\n<PolyData>\n'
+                  '<Piece NumberOfPoints="%d" NumberOfVerts="0" NumberOfLines="0" '
+                  'NumberOfStrips="0" NumberOfPolys="0">\n<Points>\n'
+                  '<DataArray type="Float32" NumberOfComponents="3" format="ascii">%s'
+                  '</DataArray>\n</Points>\n</Piece>\n</PolyData>\n</VTKFile>\n' % (len(p), coords))
+
+
+def write_obj(path, p, faces=None):
+    with open(path, "w") as out:
+        out.write("# icosphere\n")
+        for v in p:
+            out.write("v %.7g %.7g %.7g\n" % tuple(v))
+        for tri in faces if faces is not None else []:
+            out.write("f %d %d %d\n" % tuple(t + 1 for t in tri))
+
+
+def write_stl(path, p, faces, binary):
+    tris = p[faces]
+    normals = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    if binary:
+        with open(path, "wb") as out:
+            out.write(b"binary STL from cli_test.py".ljust(80, b" "))
+            out.write(struct.pack("<I", len(faces)))
+            for nrm, tri in zip(normals, tris):
+                out.write(struct.pack("<12fH", *nrm, *tri.ravel(), 0))
+    else:
+        with open(path, "w") as out:
+            out.write("solid icosphere\n")
+            for nrm, tri in zip(normals, tris):
+                out.write(" facet normal %.7g %.7g %.7g\n  outer loop\n" % tuple(nrm))
+                for v in tri:
+                    out.write("   vertex %.7g %.7g %.7g\n" % tuple(v))
+                out.write("  endloop\n endfacet\n")
+            out.write("endsolid icosphere\n")
+
+
+def write_text(path, text):
+    with open(path, "w") as out:
+        out.write(text)
+
+
+def pcd_header(fields, sizes, types, counts, n, data, width=None, height=1):
+    width = n if width is None else width
+    return ("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
+            "FIELDS %s\nSIZE %s\nTYPE %s\nCOUNT %s\nWIDTH %d\nHEIGHT %d\n"
+            "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA %s\n" % (
+                " ".join(fields), " ".join(map(str, sizes)), " ".join(types),
+                " ".join(map(str, counts)), width, height, n, data))
+
+
+def packed_rgb(r, g, b):
+    return struct.unpack("<f", struct.pack("<I", (r << 16) | (g << 8) | b))[0]
+
+
+# --------------------------------------------------------------------------- checks
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Failure(message)
+
+
+class Runner:
+    def __init__(self, tool, work):
+        self.tool, self.work = tool, work
+
+    def path(self, name):
+        return os.path.join(self.work, name)
+
+    def run(self, *args):
+        proc = subprocess.run([self.tool] + [str(a) for a in args], cwd=self.work,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              timeout=120)
+        print("$ solt-resample " + " ".join(str(a) for a in args))
+        print("exit %d\nstdout:\n%sstderr:\n%s" % (proc.returncode, proc.stdout, proc.stderr))
+        return proc
+
+    def ok(self, *args):
+        proc = self.run(*args)
+        check(proc.returncode == 0, "expected exit 0, got %d" % proc.returncode)
+        check("error" not in proc.stderr, "unexpected error output")
+        return proc
+
+    def fails(self, code, *args, inputs=()):
+        """Runs a failing command: exit `code`, one stderr line, nothing new in the folder."""
+        before = set(os.listdir(self.work))
+        proc = self.run(*args)
+        check(proc.returncode == code, "expected exit %d, got %d" % (code, proc.returncode))
+        lines = proc.stderr.splitlines()
+        check(len(lines) == 1, "expected exactly one line on stderr, got %d" % len(lines))
+        check(lines[0].startswith("solt-resample: error: "), "the line must say it is an error")
+        after = set(os.listdir(self.work))
+        check(after <= before, "files were created on failure: %s" % sorted(after - before))
+        return lines[0]
+
+    def xyz_rows(self, name, columns=6):
+        rows = [l.split() for l in open(self.path(name)) if l.strip()]
+        check(all(len(r) == columns for r in rows), "XYZ output rows must have %d columns" % columns)
+        return np.array(rows, float)
+
+    def expect_count(self, name, count):
+        rows = self.xyz_rows(name)
+        check(len(rows) == count, "expected %d output points, got %d" % (count, len(rows)))
+        check(np.all(np.isfinite(rows)), "non-finite output values")
+        n = np.linalg.norm(rows[:, 3:6], axis=1)
+        check(np.all(np.abs(n - 1.0) < 1e-3), "output normals must be unit vectors")
+        return rows
+
+    def vtp_arrays(self, name):
+        text = open(self.path(name), "rb").read()
+        head = text[:text.find(b"<AppendedData")] if b"<AppendedData" in text else text
+        return head.decode(errors="replace")
+
+
+# --------------------------------------------------------------------------- cases
+CASES = {}
+
+
+def case(fn):
+    CASES[fn.__name__] = fn
+    return fn
+
+
+def on_sphere(rows, tolerance=0.05):
+    r = np.linalg.norm(rows[:, :3], axis=1)
+    check(np.all(np.abs(r - 1.0) < tolerance), "output points must lie near the unit sphere "
+          "(max deviation %.3g)" % np.max(np.abs(r - 1.0)))
+
+
+# Readers ---------------------------------------------------------------------
+@case
+def read_ply_binary(t):
+    p, n = sphere_cloud()
+    write_ply(t.path("in.ply"), p, n)
+    t.ok("in.ply", "out.xyz", "--target", TARGET)
+    on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+@case
+def read_ply_ascii_uppercase_extension(t):
+    p, _ = sphere_cloud()
+    write_ply(t.path("in.PLY"), p, binary=False)
+    t.ok("in.PLY", "out.xyz", "--target", TARGET)
+    t.expect_count("out.xyz", TARGET)
+
+
+@case
+def read_vtp(t):
+    p, _ = sphere_cloud()
+    write_vtp(t.path("in.vtp"), p)
+    t.ok("in.vtp", "out.xyz", "--target", TARGET)
+    on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+@case
+def read_obj_mesh(t):
+    v, f = icosphere(3)
+    write_obj(t.path("in.obj"), v, f)
+    t.ok("in.obj", "out.xyz", "--target", TARGET)
+    on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+@case
+def read_stl_ascii(t):
+    v, f = icosphere(3)
+    write_stl(t.path("in.stl"), v, f, binary=False)
+    t.ok("in.stl", "out.xyz", "--target", TARGET, "--metrics", "m.json", "--coverage-samples", 2000)
+    on_sphere(t.expect_count("out.xyz", TARGET))
+    m = json.load(open(t.path("m.json")))
+    check(m["input"]["points"] == len(v), "STL corners must be merged into %d vertices, got %d"
+          % (len(v), m["input"]["points"]))
+    check(m["input"]["cells"] == len(f), "the STL triangles must be kept for the metrics")
+
+
+@case
+def read_stl_binary(t):
+    v, f = icosphere(3)
+    write_stl(t.path("in.stl"), v, f, binary=True)
+    t.ok("in.stl", "out.xyz", "--target", TARGET)
+    on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+@case
+def read_xyz_plain(t):
+    p, _ = sphere_cloud()
+    write_text(t.path("in.xyz"), "".join("%.9g %.9g %.9g\n" % tuple(x) for x in p))
+    t.ok("in.xyz", "out.xyz", "--target", TARGET)
+    on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+@case
+def read_xyz_normals_commas_comments_nan(t):
+    p, n = sphere_cloud()
+    rows = ["# exported cloud: x, y, z, nx, ny, nz\n"]
+    rows += ["%.9g,%.9g,%.9g,\t%.6g,%.6g,%.6g  # point %d\r\n" % (tuple(a) + tuple(b) + (i,))
+             for i, (a, b) in enumerate(zip(p, n))]
+    rows.insert(10, "nan, 0, 0, 0, 0, 1\n")
+    rows.insert(20, "0, inf, 0, 0, 0, 1\n")
+    write_text(t.path("in.xyz"), "".join(rows))
+    proc = t.ok("in.xyz", "out.vtp", "--target", TARGET, "--metrics", "m.json",
+                "--coverage-samples", 2000)
+    check("2 points with NaN/Inf coordinates were dropped" in proc.stderr,
+          "the dropped rows must be reported in a warning")
+    m = json.load(open(t.path("m.json")))
+    check(m["input"]["points"] == N and m["input"]["skipped_non_finite"] == 2,
+          "expected %d points read and 2 skipped" % N)
+    check("Normals" in m["input"]["point_arrays"], "6-column XYZ must give Normals")
+    check(m["output"]["points"] == TARGET, "expected %d output points" % TARGET)
+
+
+@case
+def read_pts_count_intensity_rgb(t):
+    p, _ = sphere_cloud()
+    half = N // 2
+    rows = ["%d\n" % half]
+    for i, x in enumerate(p):
+        if i == half:
+            rows.append("%d\n" % (N - half))  # a second scan block
+        rows.append("%.6f %.6f %.6f %d %d %d %d\n" % (x[0], x[1], x[2], i % 2048 - 1024,
+                                                       i % 256, 255 - i % 256, 128))
+    write_text(t.path("in.pts"), "".join(rows))
+    t.ok("in.pts", "out.vtp", "--target", TARGET)
+    head = t.vtp_arrays("out.vtp")
+    check('NumberOfPoints="%d"' % TARGET in head, "expected %d points in the VTP" % TARGET)
+    for array in ("Intensity", "Colors"):
+        check('Name="%s"' % array in head, "the PTS %s must reach the output" % array)
+
+
+@case
+def read_pts_no_count(t):
+    p, _ = sphere_cloud()
+    write_text(t.path("in.pts"), "".join("%.6f %.6f %.6f\n" % tuple(x) for x in p))
+    t.ok("in.pts", "out.xyz", "--target", TARGET)
+    t.expect_count("out.xyz", TARGET)
+
+
+@case
+def read_pcd_ascii(t):
+    p, n = sphere_cloud()
+    rows = [pcd_header(["x", "y", "z", "normal_x", "normal_y", "normal_z", "intensity", "rgb"],
+                       [4] * 8, ["F"] * 8, [1] * 8, N, "ascii")]
+    for i, (a, b) in enumerate(zip(p, n)):
+        rows.append("%.7g %.7g %.7g %.6g %.6g %.6g %d %.9g\n" % (
+            tuple(a) + tuple(b) + (i, packed_rgb(i % 256, 20, 200))))
+    write_text(t.path("in.pcd"), "".join(rows))
+    t.ok("in.pcd", "out.vtp", "--target", TARGET)
+    head = t.vtp_arrays("out.vtp")
+    check('NumberOfPoints="%d"' % TARGET in head, "expected %d points" % TARGET)
+    for array in ("Intensity", "Colors", "Normals"):
+        check('Name="%s"' % array in head, "the PCD %s must reach the output" % array)
+
+
+@case
+def read_pcd_binary_organised_with_nan(t):
+    p, _ = sphere_cloud()
+    # An organised 40 x 21 cloud: the last 40 points are missing returns (NaN), and a
+    # padding field `_` sits between xyz and rgb, as PCL writes PointXYZRGB.
+    width, height = 40, 21
+    total = width * height
+    rows = []
+    for i in range(total):
+        x = p[i] if i < N else (float("nan"),) * 3
+        rows.append(struct.pack("<3f4xf", *x, packed_rgb(200, i % 256, 10)))
+    header = pcd_header(["x", "y", "z", "_", "rgb"], [4, 4, 4, 1, 4], ["F", "F", "F", "U", "F"],
+                        [1, 1, 1, 4, 1], total, "binary", width=width, height=height)
+    with open(t.path("in.pcd"), "wb") as out:
+        out.write(header.encode() + b"".join(rows))
+    proc = t.ok("in.pcd", "out.xyz", "--target", TARGET)
+    check("%d points with NaN/Inf coordinates were dropped" % (total - N) in proc.stderr,
+          "the NaN points must be reported")
+    on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+# Writers and options -----------------------------------------------------------
+def sphere_ply(t, name="in.ply"):
+    p, n = sphere_cloud()
+    write_ply(t.path(name), p, n)
+    return name
+
+
+@case
+def write_ply_and_surface(t):
+    t.ok(sphere_ply(t), "out.ply", "--target", TARGET, "--surface", "solt.ply")
+    head = open(t.path("out.ply"), "rb").read(400).decode(errors="replace")
+    check("format binary_little_endian" in head, "PLY output must be binary little endian")
+    check("element vertex %d" % TARGET in head, "expected %d vertices" % TARGET)
+    check("property float nx" in head, "PLY output must carry the normals")
+    surface = open(t.path("solt.ply"), "rb").read(400).decode(errors="replace")
+    check("element vertex %d" % N in surface, "the SOLT has the input's points")
+    check("element face" in surface, "the SOLT surface must have triangles")
+
+
+@case
+def write_vtp_and_surface(t):
+    t.ok(sphere_ply(t), "out.vtp", "--target", TARGET, "--surface", "solt.vtp")
+    head = t.vtp_arrays("out.vtp")
+    check('NumberOfPoints="%d"' % TARGET in head, "expected %d points" % TARGET)
+    for array in ("Normals", "SourceTriangle"):
+        check('Name="%s"' % array in head, "the VTP output must have %s" % array)
+    surface = t.vtp_arrays("solt.vtp")
+    check('NumberOfPoints="%d"' % N in surface, "the SOLT has the input's points")
+    check('Name="Multiplicity"' in surface, "the SOLT keeps its Multiplicity array")
+
+
+@case
+def metrics_json(t):
+    t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--metrics", "m.json",
+         "--coverage-samples", 2000, "--histogram-bins", 10)
+    m = json.load(open(t.path("m.json")))
+    check(m["output"]["points"] == TARGET, "JSON output count")
+    check(m["parameters"]["resampler"]["target"] == TARGET, "JSON parameters")
+    for key in ("ChamferDistance", "HausdorffDistance", "Uniformity", "ResultPoints"):
+        check(key in m["metrics"] and key in m["metrics_vs_surface"], "metric %s missing" % key)
+    check(m["metrics"]["ResultPoints"] == TARGET, "the metrics measured the written cloud")
+    check(m["metrics_vs_surface"]["PointToSurfaceMax"] is not None and
+          m["metrics_vs_surface"]["PointToSurfaceMax"] < 1e-6,
+          "resampled points lie on the SOLT surface")
+    check(len(m["nearest_neighbor_histogram"]) == 10, "10 histogram bins")
+    for stage in ("read", "solt", "resample", "metrics", "write"):
+        check(m["timings_seconds"][stage] >= 0, "timing %s missing" % stage)
+
+
+@case
+def ratio_up_and_down(t):
+    name = sphere_ply(t)
+    t.ok(name, "down.xyz", "--ratio", "0.25")
+    t.expect_count("down.xyz", N // 4)
+    t.ok(name, "up.xyz", "--ratio", "2.5", "--quiet")
+    t.expect_count("up.xyz", int(round(2.5 * N)))
+
+
+@case
+def default_target_is_input_count(t):
+    t.ok(sphere_ply(t), "out.xyz", "--quiet")
+    t.expect_count("out.xyz", N)
+
+
+@case
+def random_mode(t):
+    t.ok(sphere_ply(t), "out.xyz", "--mode", "random", "--target", 123, "--seed", 7)
+    on_sphere(t.expect_count("out.xyz", 123))
+
+
+@case
+def min_distance_mode(t):
+    d = 0.12
+    t.ok(sphere_ply(t), "out.xyz", "--min-distance", d)
+    rows = t.xyz_rows("out.xyz")
+    check(len(rows) > 50, "a minimum distance of %g leaves more than 50 points" % d)
+    p = rows[:, :3]
+    dist = np.linalg.norm(p[:, None, :] - p[None, :, :], axis=2)
+    np.fill_diagonal(dist, np.inf)
+    # XYZ output has 9 significant digits: allow a rounding tolerance.
+    check(dist.min() >= d * (1 - 1e-6), "points closer than %g: %g" % (d, dist.min()))
+
+
+@case
+def solt_options_and_relaxation(t):
+    t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--neighborhood", "radius",
+         "--radius-factor", "3", "--tangent-threshold", "0.3", "--min-multiplicity", 2,
+         "--orient-normals", "off", "--degeneracy-tolerance", "1e-5", "--relax", 3,
+         "--candidate-factor", 6, "--multiplicity-weights", "off", "--exact-count", "on")
+    on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+@case
+def threads_give_identical_output(t):
+    name = sphere_ply(t)
+    t.ok(name, "one.xyz", "--target", TARGET, "--threads", 1, "--relax", 2)
+    t.ok(name, "two.xyz", "--target", TARGET, "--threads", 2, "--relax", 2)
+    check(open(t.path("one.xyz")).read() == open(t.path("two.xyz")).read(),
+          "1 and 2 threads must give identical output")
+
+
+@case
+def help_lists_every_option(t):
+    proc = t.ok("--help")
+    for option in ("--surface", "--metrics", "--picture", "--quiet", "--mode", "--target",
+                   "--ratio", "--min-distance", "--exact-count", "--relax", "--seed",
+                   "--candidate-factor", "--multiplicity-weights", "--neighborhood",
+                   "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
+                   "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
+                   "--coverage-samples", "--histogram-bins", "--threads", "Exit codes"):
+        check(option in proc.stdout, "--help does not mention %s" % option)
+    check("(default" in proc.stdout, "--help states defaults")
+
+
+# Error paths --------------------------------------------------------------------
+@case
+def error_missing_file(t):
+    t.fails(1, "nothere.ply", "out.xyz")
+
+
+@case
+def error_unreadable_file(t):
+    if os.geteuid() == 0:
+        print("SKIP: running as root, chmod 000 does not stop reading")
+        return
+    name = sphere_ply(t)
+    os.chmod(t.path(name), 0)
+    try:
+        t.fails(1, name, "out.xyz")
+    finally:
+        os.chmod(t.path(name), 0o644)
+
+
+@case
+def error_empty_files(t):
+    for ext in ("ply", "xyz", "pcd", "stl", "obj", "vtp", "pts"):
+        write_text(t.path("empty." + ext), "")
+        t.fails(1, "empty." + ext, "out.xyz")
+
+
+@case
+def error_comments_only_xyz(t):
+    write_text(t.path("in.xyz"), "# nothing here\n\n# still nothing\n")
+    t.fails(1, "in.xyz", "out.xyz")
+
+
+@case
+def error_all_nan_xyz(t):
+    write_text(t.path("in.xyz"), "nan nan nan\n" * 10)
+    t.fails(1, "in.xyz", "out.xyz")
+
+
+@case
+def error_truncated_pcd_binary(t):
+    p, _ = sphere_cloud()
+    header = pcd_header(["x", "y", "z"], [4, 4, 4], ["F"] * 3, [1, 1, 1], N, "binary")
+    data = p.astype("<f4").tobytes()
+    with open(t.path("in.pcd"), "wb") as out:
+        out.write(header.encode() + data[: len(data) // 2 + 5])
+    line = t.fails(1, "in.pcd", "out.xyz")
+    check("truncated" in line, "the message must say the file is truncated")
+
+
+@case
+def error_truncated_pcd_ascii(t):
+    p, _ = sphere_cloud()
+    header = pcd_header(["x", "y", "z"], [4, 4, 4], ["F"] * 3, [1, 1, 1], N, "ascii")
+    write_text(t.path("in.pcd"), header + "".join("%g %g %g\n" % tuple(x) for x in p[:100]))
+    t.fails(1, "in.pcd", "out.xyz")
+
+
+@case
+def error_pcd_compressed_and_bad_headers(t):
+    header = pcd_header(["x", "y", "z"], [4, 4, 4], ["F"] * 3, [1, 1, 1], 3, "binary_compressed")
+    with open(t.path("c.pcd"), "wb") as out:
+        out.write(header.encode() + b"\0" * 64)
+    line = t.fails(1, "c.pcd", "out.xyz")
+    check("binary_compressed" in line, "the message must name binary_compressed")
+    write_text(t.path("noxyz.pcd"), pcd_header(["a", "b"], [4, 4], ["F", "F"], [1, 1], 1, "ascii")
+               + "1 2\n")
+    t.fails(1, "noxyz.pcd", "out.xyz")
+    write_text(t.path("lists.pcd"), pcd_header(["x", "y", "z"], [4, 4], ["F"] * 3, [1, 1, 1], 1,
+                                               "ascii") + "1 2 3\n")
+    t.fails(1, "lists.pcd", "out.xyz")
+    write_text(t.path("garbage.pcd"), "this is not a pcd file\n")
+    t.fails(1, "garbage.pcd", "out.xyz")
+
+
+@case
+def error_malformed_xyz(t):
+    write_text(t.path("word.xyz"), "0 0 0\n1 0 0\n0 1 abc\n1 1 0\n")
+    line = t.fails(1, "word.xyz", "out.xyz")
+    check(":3:" in line and "'abc'" in line, "the message must give the line and the token")
+    write_text(t.path("columns.xyz"), "0 0 0\n1 0 0 5\n")
+    t.fails(1, "columns.xyz", "out.xyz")
+    write_text(t.path("four.xyz"), "0 0 0 1\n1 0 0 1\n")
+    t.fails(1, "four.xyz", "out.xyz")
+
+
+@case
+def error_malformed_pts(t):
+    p, _ = sphere_cloud()
+    write_text(t.path("short.pts"), "%d\n" % N + "".join("%g %g %g\n" % tuple(x) for x in p[:500]))
+    line = t.fails(1, "short.pts", "out.xyz")
+    check("declares %d" % N in line, "the message must give the declared count")
+    write_text(t.path("long.pts"), "10\n" + "".join("%g %g %g\n" % tuple(x) for x in p[:20]))
+    t.fails(1, "long.pts", "out.xyz")
+    write_text(t.path("rgb.pts"), "0 0 0 1 2 300\n1 0 0 1 2 3\n")
+    t.fails(1, "rgb.pts", "out.xyz")
+
+
+@case
+def error_malformed_ply_stl_vtp(t):
+    write_text(t.path("bad.ply"), "not a ply file\n")
+    t.fails(1, "bad.ply", "out.xyz")
+    write_text(t.path("bad.vtp"), "<VTKFile type='Image'>\n")
+    t.fails(1, "bad.vtp", "out.xyz")
+    write_text(t.path("bad.stl"), "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0\n")
+    t.fails(1, "bad.stl", "out.xyz")
+
+
+@case
+def error_degenerate_cloud(t):
+    # Collinear points: no tangent plane, no triangle, nothing to resample (a filter error).
+    write_text(t.path("line.xyz"), "".join("%d 0 0\n" % i for i in range(50)))
+    t.fails(1, "line.xyz", "out.xyz")
+    write_text(t.path("two.xyz"), "0 0 0\n1 0 0\n")
+    t.fails(1, "two.xyz", "out.xyz")
+
+
+@case
+def error_unknown_extensions(t):
+    name = sphere_ply(t)
+    write_text(t.path("in.foo"), "0 0 0\n")
+    t.fails(2, "in.foo", "out.xyz")
+    t.fails(2, name, "out.obj")
+    t.fails(2, name, "out")
+    t.fails(2, name, "out.xyz", "--surface", "solt.xyz")
+    t.fails(2, name, "out.xyz", "--metrics", "m.txt")
+
+
+@case
+def error_unknown_option(t):
+    line = t.fails(2, sphere_ply(t), "out.xyz", "--frobnicate", "3")
+    check("--frobnicate" in line, "the message must name the option")
+
+
+@case
+def error_missing_option_value(t):
+    line = t.fails(2, sphere_ply(t), "out.xyz", "--target")
+    check("--target" in line, "the message must name the option")
+
+
+@case
+def error_impossible_values(t):
+    name = sphere_ply(t)
+    for args in (("--target", "-5"), ("--target", "0"), ("--target", "12x"),
+                 ("--ratio", "0"), ("--ratio", "-1"), ("--ratio", "nan"),
+                 ("--min-distance", "0"), ("--threads", "0"), ("--neighbors", "2"),
+                 ("--neighbors", "65"), ("--relax", "-1"), ("--tangent-threshold", "1.5"),
+                 ("--mode", "poisson"), ("--exact-count", "maybe"), ("--radius", "-1")):
+        t.fails(2, name, "out.xyz", *args)
+
+
+@case
+def error_conflicting_options(t):
+    name = sphere_ply(t)
+    t.fails(2, name, "out.xyz", "--target", 100, "--min-distance", 0.1)
+    t.fails(2, name, "out.xyz", "--target", 100, "--ratio", 2)
+    t.fails(2, name, "out.xyz", "--mode", "random", "--min-distance", 0.1)
+    t.fails(2, name, "out.xyz", "--neighborhood", "radius", "--neighbors", 8)
+    t.fails(2, name, "out.xyz", "--target", 100, "--target", 200)
+    t.fails(2, name, "out.xyz", "--surface", "out.xyz")
+    t.fails(2, name)
+
+
+@case
+def error_unwritable_output(t):
+    name = sphere_ply(t)
+    t.fails(1, name, "no-such-dir/out.xyz", "--surface", "solt.vtp", "--metrics", "m.json",
+            "--coverage-samples", 100)
+    check(not os.path.exists(t.path("solt.vtp")) and not os.path.exists(t.path("m.json")),
+          "no output may be written when one of them fails")
+    os.mkdir(t.path("adir.xyz"))
+    t.fails(1, name, "adir.xyz", "--surface", "solt.vtp")
+    check(not os.path.exists(t.path("solt.vtp")), "no surface written when the cloud fails")
+
+
+@case
+def error_picture_without_display(t):
+    env = dict(os.environ)
+    env.pop("DISPLAY", None)
+    before = set(os.listdir(t.work))
+    name = sphere_ply(t)
+    proc = subprocess.run([t.tool, name, "out.xyz", "--picture", "p.png"], cwd=t.work, env=env,
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    print(proc.stderr)
+    check(proc.returncode == 1 and len(proc.stderr.splitlines()) == 1, "exit 1, one line")
+    check(set(os.listdir(t.work)) <= before | {name}, "nothing written")
+
+
+# --------------------------------------------------------------------------- main
+def main():
+    if len(sys.argv) == 2 and sys.argv[1] == "--list":
+        print(";".join(CASES))
+        return 0
+    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
+        print("usage: cli_test.py --list | TOOL WORK_DIR CASE", file=sys.stderr)
+        return 2
+    tool, work, name = os.path.abspath(sys.argv[1]), sys.argv[2], sys.argv[3]
+    work = os.path.join(work, name)
+    if os.path.isdir(work):
+        for root, dirs, files in os.walk(work, topdown=False):
+            for f in files:
+                os.remove(os.path.join(root, f))
+            for d in dirs:
+                os.rmdir(os.path.join(root, d))
+    os.makedirs(work, exist_ok=True)
+    try:
+        CASES[name](Runner(tool, work))
+    except Failure as failure:
+        print("FAILED: %s" % failure)
+        return 1
+    print("PASSED: %s" % name)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
