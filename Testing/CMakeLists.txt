@@ -93,6 +93,23 @@ if (SOLT_MODE STREQUAL "ParaView")
     set_tests_properties("pvpython.${py_test}" PROPERTIES LABELS "python;paraview"
       ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
   endforeach ()
+  # Examples/Python/batch_resample.py: serially under pvpython, and on 2 MPI ranks.
+  find_program(PVBATCH pvbatch REQUIRED)
+  find_program(SOLT_MPIRUN mpirun REQUIRED)
+  foreach (batch_mode IN ITEMS serial mpi)
+    if (batch_mode STREQUAL "mpi")
+      set(_solt_batch_program "${PVBATCH}")
+    else ()
+      set(_solt_batch_program "${PVPYTHON}")
+    endif ()
+    add_test(NAME "pvpython.BatchResample.${batch_mode}"
+      COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBatchResample.py"
+        ${batch_mode} "${_solt_batch_program}" "${_solt_plugin}" "${PROJECT_SOURCE_DIR}"
+        "${SOLT_TEST_OUTPUT_DIR}/BatchResample-${batch_mode}")
+    set_tests_properties("pvpython.BatchResample.${batch_mode}" PROPERTIES
+      LABELS "python;paraview" TIMEOUT 300 ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+  endforeach ()
+  set_tests_properties("pvpython.BatchResample.mpi" PROPERTIES PROCESSORS 2)
 else ()
   set(SOLT_PYTHON "/usr/bin/python3" CACHE FILEPATH "The python3 of Debian's python3-vtk9")
   foreach (py_test IN ITEMS TestVTKPythonSOLTSurface)
