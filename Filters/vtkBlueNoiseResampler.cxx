@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBlueNoiseResampler.h"
 
+#include "Core/AdaptiveElimination.h"
+#include "Core/CounterRandom.h"
+#include "Core/FeatureDetection.h"
+#include "Core/FeatureDistanceField.h"
 #include "Core/LargeAllocator.h"
 #include "Core/PointGrid.h"
 #include "Core/SampleElimination.h"
@@ -28,6 +32,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,6 +45,11 @@ vtkStandardNewMacro(vtkBlueNoiseResampler);
 namespace
 {
 using Clock = std::chrono::steady_clock;
+// Feature-aware mode: free samples keep at least this fraction of the local spacing from
+// the feature samples (the nearest-neighbour distance of blue noise is about 0.7-0.8 of
+// the hexagonal spacing, so the full spacing would leave a visible empty band).
+constexpr double FeatureExclusion = 0.75;
+
 double Seconds(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -124,8 +134,9 @@ int vtkBlueNoiseResampler::RequestData(
   finite.Gather(input->GetPoints());
   const solt::LargeVector<double>& xyz = finite.XYZ;
   const double* center = finite.Center;
-  vtkDataArray* multiplicity =
-    this->UseMultiplicityWeights ? input->GetCellData()->GetArray("Multiplicity") : nullptr;
+  vtkDataArray* soltMultiplicity = input->GetCellData()->GetArray("Multiplicity");
+  vtkDataArray* multiplicity = this->UseMultiplicityWeights ? soltMultiplicity : nullptr;
+  std::vector<std::uint8_t> triMultiplicity; // for the feature detection
   const vtkIdType cellOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
   solt::LargeVector<solt::SurfaceSampler::Index> tris;
   std::vector<vtkIdType> triCell;
@@ -140,6 +151,8 @@ int vtkBlueNoiseResampler::RequestData(
     {
       it->GetCurrentCell(npts, pts);
       const double w = multiplicity ? multiplicity->GetTuple1(cellOffset + polyIndex) / 3.0 : 1.0;
+      const double mult =
+        soltMultiplicity ? soltMultiplicity->GetTuple1(cellOffset + polyIndex) : 255.0;
       for (vtkIdType k = 1; k + 1 < npts; ++k)
       {
         const vtkIdType a = finite.Compact[pts[0]], b = finite.Compact[pts[k]],
@@ -154,6 +167,7 @@ int vtkBlueNoiseResampler::RequestData(
                                   static_cast<solt::SurfaceSampler::Index>(c) });
         triCell.push_back(cellOffset + polyIndex);
         weights.push_back(w);
+        triMultiplicity.push_back(static_cast<std::uint8_t>(std::max(0.0, std::min(255.0, mult))));
       }
     }
   }
@@ -172,6 +186,249 @@ int vtkBlueNoiseResampler::RequestData(
   // it estimates the true surface area (spacing estimates, candidate counts).
   const double area = sampler.GetWeightedArea();
 
+  // Feature-aware blue noise (paper section 2.5, Algorithm 4): samples on the feature
+  // polylines first, then blue noise around them with the density raised near features.
+  const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
+  vtkIdType n = 0;
+  solt::LargeVector<double> pos;
+  std::vector<std::int64_t> tri;
+  std::vector<double> bary;
+  std::vector<std::uint8_t> onFeature; // per output point (feature mode)
+  std::vector<double> featureDistance; // D at the input's finite points (feature mode)
+  double featureSpacing = 0.0, surfaceSpacing = 0.0;
+  bool featureMode = false;
+  const vtkIdType goal = this->TargetNumberOfPoints;
+  bool ok = true;
+  auto t0 = Clock::now();
+  if (this->FeatureAware && this->SamplingMode != BLUE_NOISE_COUNT)
+  {
+    vtkWarningMacro("FeatureAware applies to the BLUE_NOISE_COUNT mode only; ignored.");
+  }
+  else if (this->FeatureAware)
+  {
+    double factor = this->FeatureDensityFactor, band = this->FeatureBandWidth;
+    if (!(factor >= 1.0 && factor <= 5.0))
+    {
+      const double c = std::isnan(factor) ? 1.0 : std::max(1.0, std::min(5.0, factor));
+      vtkWarningMacro("FeatureDensityFactor " << factor << " is outside [1, 5]; using " << c << ".");
+      factor = c;
+    }
+    if (!(band >= 0.5 && band <= 50.0))
+    {
+      const double c = std::isnan(band) ? 0.5 : std::max(0.5, std::min(50.0, band));
+      vtkWarningMacro("FeatureBandWidth " << band << " is outside [0.5, 50] spacings; using " << c << ".");
+      band = c;
+    }
+    const auto np = static_cast<solt::FeatureDetection::Index>(finite.GetNumberOfPoints());
+    solt::FeatureDetection detection(xyz.data(), np, tris.data(), numTris,
+      soltMultiplicity ? triMultiplicity.data() : nullptr, 2);
+    ok = SOLTBatchedFor(this, np, 0.0, 0.05, [&](vtkIdType b, vtkIdType e) {
+      detection.ComputeScores(static_cast<solt::FeatureDetection::Index>(b),
+        static_cast<solt::FeatureDetection::Index>(e));
+    });
+    if (!ok)
+    {
+      return 1;
+    }
+    const bool anyFeature = detection.Classify(this->FeatureAngle) > 0;
+    if (anyFeature)
+    {
+      detection.ChainPolylines(this->FeatureAngle);
+    }
+    featureMode = anyFeature && !detection.GetPolylines().empty();
+    // No feature (a sphere): the plain blue-noise path below, identical to FeatureAware off.
+    if (featureMode)
+    {
+      solt::FeatureDistanceField field(xyz.data(), np, tris.data(), numTris);
+      featureDistance = field.Compute(detection.GetIsFeature());
+      // Spacing function: sigma(x) = c rho(D(x)), rho = 1 / factor within the band,
+      // linear up to 1 at twice the band; c from the goal count and the area weighted
+      // by rho^-2 (the count of a hexagonal arrangement of local spacing sigma).
+      const double s0 = std::sqrt(2.0 * area / (std::sqrt(3.0) * static_cast<double>(goal)));
+      const double bandWidth = band * s0;
+      auto rho = [&](double d) {
+        if (!(d > bandWidth))
+        {
+          return 1.0 / factor;
+        }
+        if (d < 2.0 * bandWidth)
+        {
+          return 1.0 / factor + (1.0 - 1.0 / factor) * (d - bandWidth) / bandWidth;
+        }
+        return 1.0;
+      };
+      double integral = 0.0, weightedArea = 0.0;
+      for (std::int64_t t = 0; t < numTris; ++t)
+      {
+        const auto* v = &tris[3 * t];
+        const double* a = &xyz[3 * static_cast<std::size_t>(v[0])];
+        const double* b = &xyz[3 * static_cast<std::size_t>(v[1])];
+        const double* c = &xyz[3 * static_cast<std::size_t>(v[2])];
+        const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+        const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+        const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
+                     cz = u[0] * w[1] - u[1] * w[0];
+        const double tArea = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz) * weights[t];
+        if (!std::isfinite(tArea))
+        {
+          continue;
+        }
+        double inv2 = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double r = rho(featureDistance[v[k]]);
+          inv2 += 1.0 / (3.0 * r * r);
+        }
+        integral += tArea * inv2;
+        weightedArea += tArea;
+      }
+      const double scale = std::sqrt(2.0 * integral / (std::sqrt(3.0) * static_cast<double>(goal)));
+      featureSpacing = scale / factor;
+      surfaceSpacing = scale;
+
+      // 1. Fixed samples along every polyline at <= featureSpacing, ends shared.
+      std::vector<std::uint8_t> endTaken(np, 0);
+      for (const auto& line : detection.GetPolylines())
+      {
+        std::vector<double> arc(line.size(), 0.0);
+        for (std::size_t k = 1; k < line.size(); ++k)
+        {
+          const double* a = &xyz[3 * static_cast<std::size_t>(line[k - 1])];
+          const double* b = &xyz[3 * static_cast<std::size_t>(line[k])];
+          arc[k] = arc[k - 1] +
+            std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+              (a[2] - b[2]) * (a[2] - b[2]));
+        }
+        const double length = arc.back();
+        const std::int64_t segments =
+          std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(length / featureSpacing - 1e-9)));
+        std::size_t seg = 1;
+        for (std::int64_t k = 0; k <= segments; ++k)
+        {
+          const double at = length * static_cast<double>(k) / static_cast<double>(segments);
+          while (seg + 1 < line.size() && arc[seg] < at)
+          {
+            ++seg;
+          }
+          const auto a = line[seg - 1], b = line[seg];
+          const double span = arc[seg] - arc[seg - 1];
+          const double f = span > 0.0 ? std::max(0.0, std::min(1.0, (at - arc[seg - 1]) / span)) : 0.0;
+          // Polyline ends (and closed loops' start) are vertices shared with other
+          // polylines: placed once.
+          if (k == 0 || k == segments)
+          {
+            const auto vertex = (k == 0) ? line.front() : line.back();
+            if (endTaken[vertex])
+            {
+              continue;
+            }
+            endTaken[vertex] = 1;
+          }
+          const std::int64_t t = detection.TriangleOfEdge(a, b);
+          if (t < 0)
+          {
+            continue;
+          }
+          double w[3] = { 0.0, 0.0, 0.0 };
+          for (int c = 0; c < 3; ++c)
+          {
+            w[c] = tris[3 * t + c] == a ? 1.0 - f : (tris[3 * t + c] == b ? f : 0.0);
+          }
+          double x[3];
+          for (int c = 0; c < 3; ++c)
+          {
+            x[c] = (1.0 - f) * xyz[3 * static_cast<std::size_t>(a) + c] + f * xyz[3 * static_cast<std::size_t>(b) + c];
+          }
+          pos.insert(pos.end(), x, x + 3);
+          bary.insert(bary.end(), w, w + 3);
+          tri.push_back(t);
+        }
+      }
+      const auto numFixed = static_cast<solt::AdaptiveElimination::Index>(tri.size());
+      if (numFixed >= goal)
+      {
+        vtkWarningMacro("The " << numFixed << " feature samples reach the target of " << goal
+                               << " points: the output holds only them (raise the goal or "
+                                  "lower FeatureDensityFactor).");
+      }
+      else
+      {
+        // 2. Candidates with density proportional to rho^-2 (uniform ones thinned with
+        // probability (rho factor)^-2), CandidateFactor per output point everywhere.
+        const double meanInv2 = weightedArea > 0.0 ? integral / weightedArea : 1.0;
+        const double uniform =
+          this->CandidateFactor * static_cast<double>(goal) * factor * factor / meanInv2;
+        if (!(uniform <= static_cast<double>(maxPoints) * 20.0))
+        {
+          vtkErrorMacro("Feature-aware sampling needs " << uniform
+                                                        << " uniform candidates, beyond the cap; nothing allocated.");
+          return 1;
+        }
+        const auto mu = static_cast<vtkIdType>(std::llround(uniform));
+        std::vector<std::int64_t> uTri(mu);
+        std::vector<double> uBary(3 * static_cast<std::size_t>(mu)), uPos(3 * static_cast<std::size_t>(mu));
+        std::vector<std::uint8_t> keep(mu, 0);
+        ok = SOLTBatchedFor(this, mu, 0.05, 0.2, [&](vtkIdType b, vtkIdType e) {
+          for (vtkIdType i = b; i < e; ++i)
+          {
+            sampler.Sample(seed, i, &uTri[i], &uBary[3 * i], &uPos[3 * i]);
+            const double r = rho(field.Interpolate(featureDistance, uTri[i], &uBary[3 * i])) * factor;
+            keep[i] = solt::CounterUniform(seed, static_cast<std::uint64_t>(i), 7) < 1.0 / (r * r);
+          }
+        });
+        if (!ok)
+        {
+          return 1;
+        }
+        std::vector<vtkIdType> candIds;
+        for (vtkIdType i = 0; i < mu; ++i)
+        {
+          if (keep[i])
+          {
+            candIds.push_back(i);
+          }
+        }
+        const auto mk = static_cast<solt::AdaptiveElimination::Index>(candIds.size());
+        std::vector<double> all(pos.begin(), pos.end());
+        std::vector<double> sigma(numFixed, featureSpacing);
+        all.reserve(all.size() + 3 * candIds.size());
+        for (const vtkIdType i : candIds)
+        {
+          all.insert(all.end(), &uPos[3 * i], &uPos[3 * i] + 3);
+          sigma.push_back(scale * rho(field.Interpolate(featureDistance, uTri[i], &uBary[3 * i])));
+        }
+        this->CandidateTime = Seconds(t0);
+        t0 = Clock::now();
+        // 3. Elimination around the fixed samples to exactly goal points.
+        solt::AdaptiveElimination elimination(all.data(), numFixed, mk, sigma.data());
+        ok = SOLTBatchedFor(this, mk, 0.2, 0.5, [&](vtkIdType b, vtkIdType e) {
+          elimination.BuildNeighbors(static_cast<solt::AdaptiveElimination::Index>(b),
+            static_cast<solt::AdaptiveElimination::Index>(e));
+        });
+        if (!ok)
+        {
+          return 1;
+        }
+        const auto keptFree = elimination.Eliminate(
+          static_cast<solt::AdaptiveElimination::Index>(goal) - numFixed, FeatureExclusion);
+        for (const auto c : keptFree)
+        {
+          const vtkIdType i = candIds[c];
+          pos.insert(pos.end(), &uPos[3 * i], &uPos[3 * i] + 3);
+          bary.insert(bary.end(), &uBary[3 * i], &uBary[3 * i] + 3);
+          tri.push_back(uTri[i]);
+        }
+        this->UpdateProgress(0.6);
+        this->EliminationTime = Seconds(t0);
+      }
+      n = static_cast<vtkIdType>(tri.size());
+      onFeature.assign(n, 0);
+      std::fill(onFeature.begin(), onFeature.begin() + numFixed, 1);
+    }
+  }
+
+  if (!featureMode)
+  {
   // How many candidates, and how many points.
   vtkIdType target = this->TargetNumberOfPoints;
   double candidates = static_cast<double>(target);
@@ -200,14 +457,13 @@ int vtkBlueNoiseResampler::RequestData(
     return 1;
   }
   const solt::PointGrid::Index m = static_cast<solt::PointGrid::Index>(std::llround(candidates));
-  const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
 
   // Candidates (or the random result itself).
-  auto t0 = Clock::now();
+  t0 = Clock::now();
   solt::LargeVector<double> cand(3 * static_cast<std::size_t>(m));
   std::vector<std::int64_t> candTri(m);
   std::vector<double> candBary(3 * static_cast<std::size_t>(m));
-  bool ok = SOLTBatchedFor(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
+  ok = SOLTBatchedFor(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
       sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
@@ -254,10 +510,10 @@ int vtkBlueNoiseResampler::RequestData(
     this->UpdateProgress(0.6);
     this->EliminationTime = Seconds(t0);
   }
-  const vtkIdType n = static_cast<vtkIdType>(kept.size());
-  solt::LargeVector<double> pos(3 * static_cast<std::size_t>(n));
-  std::vector<std::int64_t> tri(n);
-  std::vector<double> bary(3 * static_cast<std::size_t>(n));
+  n = static_cast<vtkIdType>(kept.size());
+  pos.resize(3 * static_cast<std::size_t>(n));
+  tri.resize(n);
+  bary.resize(3 * static_cast<std::size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
     const auto c = kept[i];
@@ -266,12 +522,18 @@ int vtkBlueNoiseResampler::RequestData(
     tri[i] = candTri[c];
   }
   solt::LargeVector<double>().swap(cand);
+  } // plain path
 
   // Relaxation on the surface.
   if (this->RelaxationIterations > 0 && distanceMode)
   {
     vtkWarningMacro("RelaxationIterations is ignored in BLUE_NOISE_DISTANCE mode: it could bring "
                     "points closer than MinimumDistance.");
+  }
+  else if (this->RelaxationIterations > 0 && featureMode)
+  {
+    vtkWarningMacro("RelaxationIterations is ignored with FeatureAware: relaxation would move the "
+                    "feature samples and flatten the density raised near features.");
   }
   else if (this->RelaxationIterations > 0 && n > 1)
   {
@@ -419,6 +681,29 @@ int vtkBlueNoiseResampler::RequestData(
     source->SetValue(i, triCell[tri[i]]);
   }
   outPD->AddArray(source);
+  if (featureMode)
+  {
+    vtkNew<vtkUnsignedCharArray> isSample;
+    isSample->SetName("IsFeatureSample");
+    isSample->SetNumberOfTuples(n);
+    vtkNew<vtkDoubleArray> distance;
+    distance->SetName("FeatureDistance");
+    distance->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      isSample->SetValue(i, onFeature[i]);
+      const auto* v = &tris[3 * tri[i]];
+      double d = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double dk = featureDistance[v[k]];
+        d += bary[3 * i + k] * (std::isfinite(dk) ? dk : 0.0);
+      }
+      distance->SetValue(i, onFeature[i] ? 0.0 : d);
+    }
+    outPD->AddArray(isSample);
+    outPD->AddArray(distance);
+  }
 
   // Field data: the achieved minimum distance, the request, the seed.
   double minDist = 0.0;
@@ -447,6 +732,11 @@ int vtkBlueNoiseResampler::RequestData(
   {
     field("RequestedMinimumDistance", this->MinimumDistance);
   }
+  if (featureMode)
+  {
+    field("FeatureSpacing", featureSpacing);
+    field("SurfaceSpacing", surfaceSpacing);
+  }
   vtkNew<vtkIntArray> seedArray;
   seedArray->SetName("Seed");
   seedArray->InsertNextValue(this->Seed);
@@ -469,4 +759,8 @@ void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CandidateFactor: " << this->CandidateFactor << "\n";
   os << indent << "UseMultiplicityWeights: " << (this->UseMultiplicityWeights ? "On" : "Off")
      << "\n";
+  os << indent << "FeatureAware: " << (this->FeatureAware ? "On" : "Off") << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "FeatureDensityFactor: " << this->FeatureDensityFactor << "\n";
+  os << indent << "FeatureBandWidth: " << this->FeatureBandWidth << "\n";
 }

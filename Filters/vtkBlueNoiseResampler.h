@@ -23,6 +23,26 @@
  * density uniform over the surface, not over the overlapping fans (blue noise is
  * insensitive to it anyway: elimination equalises density).
  *
+ * **Feature-aware** (`FeatureAware`, BLUE_NOISE_COUNT mode; paper section 2.5, Algorithm
+ * 4): the input's sharp features are detected and chained into polylines as in
+ * vtkFeatureDistanceField (`FeatureAngle`), and D(x), the distance along the surface to
+ * them, is computed by fast marching. The local spacing is sigma(x) = c rho(D(x)) with
+ * rho = 1 / `FeatureDensityFactor` within `FeatureBandWidth` plain spacings of a feature,
+ * blending linearly to 1 at twice that; c follows from the target count and the area
+ * weighted by rho^-2. (1) Feature samples are placed exactly on every polyline at equal
+ * steps <= sigma(0) (polyline ends, corners and junctions once); (2) candidates are drawn
+ * with density proportional to sigma^-2 (uniform candidates thinned), CandidateFactor per
+ * output point everywhere; (3) candidates closer than 0.75 sigma to a feature sample are
+ * dropped, and weighted elimination with pairwise radius min(sigma_i, sigma_j), in which
+ * the feature samples weigh but are never removed, keeps exactly the target count
+ * (Filters/Core/AdaptiveElimination.h). Why a varying radius and not candidate weights:
+ * elimination equalises the density whatever the candidates' density, so only the radius
+ * can raise it. Relaxation is not applied in this mode (a warning says so). Extra
+ * output: point arrays `IsFeatureSample` (1 for the feature samples) and
+ * `FeatureDistance` (D interpolated), field data `FeatureSpacing` (sigma(0), the step
+ * along the features) and `SurfaceSpacing` (c). A surface without features (a sphere)
+ * gives the plain blue-noise result, identical to FeatureAware off.
+ *
  * `RelaxationIterations` (default 0) then moves samples by repulsion toward a hexagonal
  * arrangement, projecting them back onto the input surface after every iteration
  * (Filters/Core/SurfaceRelaxation.h). It is not applied in BLUE_NOISE_DISTANCE mode,
@@ -128,6 +148,39 @@ public:
   ///@}
 
   ///@{
+  /// Feature-aware blue noise (BLUE_NOISE_COUNT mode). Default off. See the class
+  /// description: feature samples on the crease polylines first, then blue noise that
+  /// keeps away from them, denser near the features.
+  vtkSetMacro(FeatureAware, bool);
+  vtkGetMacro(FeatureAware, bool);
+  vtkBooleanMacro(FeatureAware, bool);
+  ///@}
+
+  ///@{
+  /// Feature threshold (degrees) of the detection, as in vtkFeatureDistanceField.
+  /// Default 30, range 1..179.
+  vtkSetClampMacro(FeatureAngle, double, 1.0, 179.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// How much smaller the spacing is at the features than far from them (density x
+  /// factor^2). Default 2, valid 1..5 (values outside are clamped with a warning at
+  /// execution; 1 = uniform density with samples on the features).
+  vtkSetMacro(FeatureDensityFactor, double);
+  vtkGetMacro(FeatureDensityFactor, double);
+  ///@}
+
+  ///@{
+  /// Width of the denser band around features, in units of the plain spacing
+  /// sqrt(2 A / (sqrt(3) N)): the spacing is reduced within D(x) < band and blends
+  /// linearly back to the surface spacing up to 2 band. Default 2, valid 0.5..50
+  /// (clamped with a warning at execution).
+  vtkSetMacro(FeatureBandWidth, double);
+  vtkGetMacro(FeatureBandWidth, double);
+  ///@}
+
+  ///@{
   /// Wall-clock seconds of the last execution: candidates, elimination (neighbours and
   /// heap), relaxation, attributes.
   vtkGetMacro(CandidateTime, double);
@@ -151,6 +204,10 @@ protected:
   int Seed = 0;
   double CandidateFactor = 4.0;
   bool UseMultiplicityWeights = true;
+  bool FeatureAware = false;
+  double FeatureAngle = 30.0;
+  double FeatureDensityFactor = 2.0;
+  double FeatureBandWidth = 2.0;
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;

@@ -50,7 +50,7 @@ gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_T
 
 # Feature detection, feature distance field, feature-aware resampling (issue 7).
 add_executable(SOLTFeatureTests
-  Cxx/TestFeatureDetection.cxx Cxx/TestFeatureDistanceField.cxx)
+  Cxx/TestFeatureDetection.cxx Cxx/TestFeatureDistanceField.cxx Cxx/TestFeatureAwareResampling.cxx)
 target_include_directories(SOLTFeatureTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 target_link_libraries(SOLTFeatureTests PRIVATE SOLT::Filters SOLTTestSupport GTest::gtest_main)
 gtest_discover_tests(SOLTFeatureTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkBlueNoiseResampler with FeatureAware on: samples exactly on the creases with no gap
+// wider than 1.5 spacings, blue noise that keeps away from them and is denser near them,
+// the plain result on surfaces without features, clamped parameters, determinism.
+//
+// Gap along a crease: every point of a true sharp edge (sampled at 1/10 of each edge)
+// must have a feature sample within 0.75 x the feature spacing (field `FeatureSpacing`):
+// then no two consecutive samples along the crease are more than 1.5 spacings apart.
+#include "AnalyticShapes.h"
+#include "MessageCounter.h"
+#include "TestData.h"
+#include "TestFeatureGroundTruth.h"
+#include "vtkBlueNoiseResampler.h"
+#include "vtkSOLTSurface.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <limits>
+
+namespace
+{
+using namespace solt_test;
+
+vtkSmartPointer<vtkPolyData> Resample(vtkPolyData* cloud, vtkIdType target, bool featureAware,
+  double factor = 2.0, int* warnings = nullptr)
+{
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(cloud);
+  vtkNew<vtkBlueNoiseResampler> resampler;
+  MessageCounter messages(resampler);
+  resampler->SetInputConnection(solt->GetOutputPort());
+  resampler->SetTargetNumberOfPoints(target);
+  resampler->SetFeatureAware(featureAware);
+  resampler->SetFeatureDensityFactor(factor);
+  resampler->SetSeed(3);
+  resampler->Update();
+  if (warnings)
+  {
+    *warnings = messages.Warnings;
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(resampler->GetOutput());
+  return out;
+}
+
+struct CreaseCheck
+{
+  double WorstGap = 0.0;      // largest crease-point-to-nearest-feature-sample, / spacing
+  double WorstOffCrease = 0.0; // largest feature-sample-to-true-edge distance, / diagonal
+  double ClosestFree = 0.0;    // smallest free-to-feature-sample distance, / spacing
+  int FeatureSamples = 0;
+  double GapFreeFraction = 0.0; // crease points with a feature sample within 0.75 spacing
+  double OnCreaseFraction = 0.0; // feature samples within 0.1% of the diagonal of a crease
+};
+
+CreaseCheck CheckCreases(vtkPolyData* out, const std::vector<Segment>& edges, double diag)
+{
+  CreaseCheck r;
+  vtkDataArray* flag = out->GetPointData()->GetArray("IsFeatureSample");
+  vtkDataArray* spacingArray = out->GetFieldData()->GetArray("FeatureSpacing");
+  if (!flag || !spacingArray)
+  {
+    ADD_FAILURE() << "no IsFeatureSample / FeatureSpacing";
+    return r;
+  }
+  const double spacing = spacingArray->GetTuple1(0);
+  std::vector<std::array<double, 3>> fixed, free;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    std::array<double, 3> p;
+    out->GetPoint(i, p.data());
+    (flag->GetTuple1(i) != 0.0 ? fixed : free).push_back(p);
+  }
+  r.FeatureSamples = static_cast<int>(fixed.size());
+  int onCrease = 0, creasePoints = 0, covered = 0;
+  for (const auto& p : fixed)
+  {
+    const double d = EdgeDistance(p.data(), edges) / diag;
+    r.WorstOffCrease = std::max(r.WorstOffCrease, d);
+    onCrease += d <= 1e-3;
+  }
+  r.OnCreaseFraction = fixed.empty() ? 0.0 : static_cast<double>(onCrease) / fixed.size();
+  for (const auto& e : edges)
+  {
+    for (int k = 0; k <= 10; ++k)
+    {
+      double q[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        q[c] = e[c] + (e[3 + c] - e[c]) * k / 10.0;
+      }
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& p : fixed)
+      {
+        best = std::min(best, std::sqrt(vtkMath::Distance2BetweenPoints(q, p.data())));
+      }
+      r.WorstGap = std::max(r.WorstGap, 2.0 * best / spacing);
+      ++creasePoints;
+      covered += 2.0 * best <= 1.5 * spacing;
+    }
+  }
+  r.GapFreeFraction = creasePoints ? static_cast<double>(covered) / creasePoints : 0.0;
+  r.ClosestFree = std::numeric_limits<double>::infinity();
+  for (const auto& f : free)
+  {
+    for (const auto& p : fixed)
+    {
+      r.ClosestFree = std::min(r.ClosestFree, std::sqrt(vtkMath::Distance2BetweenPoints(f.data(), p.data())) / spacing);
+    }
+  }
+  std::cout << "feature samples " << r.FeatureSamples << " of " << out->GetNumberOfPoints()
+            << ", spacing " << spacing << ", worst gap " << r.WorstGap
+            << " spacings, worst off-crease " << r.WorstOffCrease
+            << " diagonals, closest free sample " << r.ClosestFree << " spacings; crease points "
+            << "without a gap " << r.GapFreeFraction << ", feature samples on a crease "
+            << r.OnCreaseFraction << "\n";
+  return r;
+}
+
+void ExpectCreasesKept(const CreaseCheck& r)
+{
+  EXPECT_GT(r.FeatureSamples, 0);
+  EXPECT_LE(r.WorstGap, 1.5);
+  EXPECT_LE(r.WorstOffCrease, 1e-3);
+  EXPECT_GE(r.ClosestFree, 0.75 * (1.0 - 1e-6));
+}
+} // namespace
+
+TEST(FeatureAwareResampling, Cube)
+{
+  const auto shape = JitteredCube(21, 3);
+  auto cloud = CloudOf(shape.Points);
+  auto out = Resample(cloud, 3000, true);
+  EXPECT_EQ(out->GetNumberOfPoints(), 3000);
+  ExpectCreasesKept(CheckCreases(out, shape.Edges, Diagonal(cloud)));
+}
+
+TEST(FeatureAwareResampling, Cylinder)
+{
+  const auto shape = ClosedCylinder(0.08, 5);
+  auto cloud = CloudOf(shape.Points);
+  auto out = Resample(cloud, 2000, true);
+  EXPECT_EQ(out->GetNumberOfPoints(), 2000);
+  ExpectCreasesKept(CheckCreases(out, shape.Edges, Diagonal(cloud)));
+}
+
+TEST(FeatureAwareResampling, Fandisk)
+{
+  auto mesh = ReadPLY(DataPath("fandisk.ply"));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(mesh->GetPoints());
+  auto out = Resample(cloud, 6000, true);
+  EXPECT_EQ(out->GetNumberOfPoints(), 6000);
+  // The fandisk's creases are sampled unevenly: where a crease's vertices are far apart
+  // and an off-crease vertex is close to it, detection flags that vertex (precision 97.7%)
+  // and misses 4 of the 712 crease vertices (recall 99.4%, TestFeatureDetection), so a few
+  // polyline pieces leave the crease or stop early. Asserted here: the fractions (all
+  // other shapes: every crease point and every feature sample).
+  const auto r = CheckCreases(out, SharpMeshEdges(mesh, 30.0), Diagonal(cloud));
+  EXPECT_GE(r.GapFreeFraction, 0.95); // measured 96.9%
+  EXPECT_GE(r.OnCreaseFraction, 0.95); // measured 97.8%
+  EXPECT_GE(r.ClosestFree, 0.75 * (1.0 - 1e-6));
+}
+
+TEST(FeatureAwareResampling, DenserNearFeatures)
+{
+  // Mean nearest-neighbour distance of the free samples near the features (D below one
+  // surface spacing) against far from them (D above three): about 1 / factor.
+  const auto shape = JitteredCube(21, 3);
+  auto out = Resample(CloudOf(shape.Points), 3000, true, 2.0);
+  vtkDataArray* d = out->GetPointData()->GetArray("FeatureDistance");
+  vtkDataArray* flag = out->GetPointData()->GetArray("IsFeatureSample");
+  ASSERT_NE(d, nullptr);
+  const double surface = out->GetFieldData()->GetArray("SurfaceSpacing")->GetTuple1(0);
+  double nearSum = 0.0, farSum = 0.0;
+  int nearCount = 0, farCount = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    if (flag->GetTuple1(i) != 0.0)
+    {
+      continue;
+    }
+    double p[3], best = std::numeric_limits<double>::infinity();
+    out->GetPoint(i, p);
+    for (vtkIdType j = 0; j < out->GetNumberOfPoints(); ++j)
+    {
+      double q[3];
+      out->GetPoint(j, q);
+      if (j != i)
+      {
+        best = std::min(best, vtkMath::Distance2BetweenPoints(p, q));
+      }
+    }
+    const double di = d->GetTuple1(i);
+    if (di < 1.0 * surface)
+    {
+      nearSum += std::sqrt(best);
+      ++nearCount;
+    }
+    else if (di > 3.0 * surface)
+    {
+      farSum += std::sqrt(best);
+      ++farCount;
+    }
+  }
+  ASSERT_GT(nearCount, 0);
+  ASSERT_GT(farCount, 0);
+  const double ratio = (nearSum / nearCount) / (farSum / farCount);
+  std::cout << "nearest-neighbour distance near / far features: " << ratio << "\n";
+  EXPECT_LT(ratio, 0.7);
+  EXPECT_GT(ratio, 0.35);
+}
+
+TEST(FeatureAwareResampling, SphereGivesPlainBlueNoise)
+{
+  auto cloud = CloudOf(FibonacciSphere(3000));
+  auto plain = Resample(cloud, 1500, false);
+  int warnings = -1;
+  auto aware = Resample(cloud, 1500, true, 2.0, &warnings);
+  EXPECT_EQ(warnings, 0);
+  ASSERT_EQ(plain->GetNumberOfPoints(), aware->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < plain->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    plain->GetPoint(i, a);
+    aware->GetPoint(i, b);
+    ASSERT_EQ(vtkMath::Distance2BetweenPoints(a, b), 0.0) << "point " << i;
+  }
+  EXPECT_EQ(aware->GetPointData()->GetArray("IsFeatureSample"), nullptr);
+}
+
+TEST(FeatureAwareResampling, TinyParametersAreClamped)
+{
+  const auto shape = JitteredCube(11, 4);
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(CloudOf(shape.Points));
+  vtkNew<vtkBlueNoiseResampler> resampler;
+  MessageCounter messages(resampler);
+  resampler->SetInputConnection(solt->GetOutputPort());
+  resampler->SetTargetNumberOfPoints(800);
+  resampler->FeatureAwareOn();
+  resampler->SetFeatureDensityFactor(0.01);
+  resampler->SetFeatureBandWidth(1e-6);
+  resampler->Update();
+  EXPECT_EQ(messages.Warnings, 2);
+  EXPECT_EQ(messages.Errors, 0);
+  EXPECT_EQ(resampler->GetOutput()->GetNumberOfPoints(), 800);
+  // Factor clamped to 1: the spacing along the features is the surface spacing.
+  vtkFieldData* fd = resampler->GetOutput()->GetFieldData();
+  EXPECT_DOUBLE_EQ(fd->GetArray("FeatureSpacing")->GetTuple1(0), fd->GetArray("SurfaceSpacing")->GetTuple1(0));
+}
+
+TEST(FeatureAwareResampling, SameForAnyThreadCount)
+{
+  auto mesh = ReadPLY(DataPath("fandisk.ply"));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(mesh->GetPoints());
+  std::vector<std::vector<double>> runs;
+  for (int threads : { 1, 2 })
+  {
+    vtkSMPTools::Initialize(threads);
+    auto out = Resample(cloud, 3000, true);
+    std::vector<double> xyz;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      out->GetPoint(i, p);
+      xyz.insert(xyz.end(), p, p + 3);
+    }
+    runs.push_back(xyz);
+  }
+  vtkSMPTools::Initialize(0);
+  EXPECT_EQ(runs[0], runs[1]);
+}
