@@ -169,6 +169,92 @@
         <BooleanDomain name="bool" />
         <Documentation>Weight triangles by the SOLT's Multiplicity / 3 so overlapping fans do not raise the density.</Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="FeatureAware" label="Feature Aware"
+        command="SetFeatureAware" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Keep sharp creases (Blue Noise (Target Count) mode): samples are placed exactly on the detected crease polylines first, at equal steps no longer than the spacing at the features, then the surface is filled by blue noise that keeps at least 0.75 spacing away from them and is denser near the features. Output arrays IsFeatureSample and FeatureDistance. Relaxation is not applied in this mode. A surface without features gives the plain blue-noise result.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="FeatureAngle" label="Feature Angle"
+        command="SetFeatureAngle" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="1" max="179" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="FeatureAware" value="1" />
+        </Hints>
+        <Documentation>A point is a feature when two of its incident triangles' normals differ by at least this angle (degrees, default 30).</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="FeatureDensityFactor" label="Feature Density Factor"
+        command="SetFeatureDensityFactor" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="1" max="5" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="FeatureAware" value="1" />
+        </Hints>
+        <Documentation>How many times smaller the spacing is near the features than far from them (1 to 5, default 2; the density rises by its square). Values outside are clamped with a warning.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="FeatureBandWidth" label="Feature Band Width"
+        command="SetFeatureBandWidth" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0.5" max="50" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="FeatureAware" value="1" />
+        </Hints>
+        <Documentation>Width of the denser band around features, in plain spacings (sqrt(2 area / (sqrt(3) target))): the spacing is reduced where the distance to the features is below the band and blends back over one more band width (0.5 to 50, default 2; clamped with a warning).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Point Cloud Resampling" />
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
+    <SourceProxy name="FeatureDistanceField" class="vtkFeatureDistanceField" label="Feature Distance Field">
+      <Documentation
+        long_help="Detects the sharp features of a SOLT surface (point arrays FeatureScore, IsFeature), chains them into crease polylines (second output), and computes FeatureDistance, the distance along the surface to the nearest feature."
+        short_help="Sharp features and the distance to them on a SOLT surface.">
+        FeatureScore is the largest angle (degrees) between the normals of two triangles
+        incident to a point (triangles proposed by fewer than Minimum Multiplicity fans and
+        slivers are ignored); IsFeature marks the points whose score reaches Feature Angle.
+        Crease edges between feature points are chained into polylines between corners and
+        ends (second output port, on the input's points). FeatureDistance is the geodesic
+        distance to the nearest feature point by fast marching on the triangles (0 on
+        features, -1 where no feature can be reached). Apply it to the output of SOLT
+        Surface.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>A triangle surface, typically the output of SOLT Surface.</Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="FeatureAngle" label="Feature Angle"
+        command="SetFeatureAngle" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="1" max="179" />
+        <Documentation>Feature threshold on FeatureScore, degrees (default 30).</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MinimumMultiplicity" label="Minimum Multiplicity"
+        command="SetMinimumMultiplicity" number_of_elements="1" default_values="2"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="3" />
+        <Documentation>Only triangles proposed by at least this many fans (the input's Multiplicity array) make the scores: a triangle only one fan proposes is often a fan reaching across a crease. Default 2.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ComputeDistance" label="Compute Distance"
+        command="SetComputeDistance" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Compute the FeatureDistance point array.</Documentation>
+      </IntVectorProperty>
+
+      <OutputPort name="Surface" index="0" />
+      <OutputPort name="Feature Polylines" index="1" />
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />
       </Hints>
