@@ -110,6 +110,15 @@ if (SOLT_MODE STREQUAL "ParaView")
       LABELS "python;paraview" TIMEOUT 300 ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
   endforeach ()
   set_tests_properties("pvpython.BatchResample.mpi" PROPERTIES PROCESSORS 2)
+  # GUI: the paraview application under Xvfb loads the plugin from PV_PLUGIN_PATH, builds
+  # reader -> SOLT Surface -> Blue Noise Resampler, and its screenshot matches a baseline.
+  find_program(PARAVIEW_GUI paraview REQUIRED)
+  add_test(NAME pvpython.TestGUIPipeline
+    COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestGUIPipeline.py"
+      "${PARAVIEW_GUI}" "${XVFB_RUN}" "$<TARGET_FILE_DIR:SOLTPlugin>"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Data" "${SOLT_TEST_OUTPUT_DIR}")
+  set_tests_properties(pvpython.TestGUIPipeline PROPERTIES LABELS "python;paraview;image;gui"
+    TIMEOUT 300)
 else ()
   set(SOLT_PYTHON "/usr/bin/python3" CACHE FILEPATH "The python3 of Debian's python3-vtk9")
   foreach (py_test IN ITEMS TestVTKPythonSOLTSurface)
