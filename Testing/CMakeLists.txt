@@ -56,11 +56,12 @@ target_link_libraries(SOLTFeatureTests PRIVATE SOLT::Filters SOLTTestSupport GTe
 gtest_discover_tests(SOLTFeatureTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
 # Image regression tests: need an X server, so each runs under xvfb-run.
-add_executable(SOLTImageTests Cxx/TestSOLTSurfaceImage.cxx)
+add_executable(SOLTImageTests Cxx/TestSOLTSurfaceImage.cxx Cxx/TestFeatureImage.cxx)
 target_link_libraries(SOLTImageTests PRIVATE SOLT::Filters SOLTTestSupport
   VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest_main)
 vtk_module_autoinit(TARGETS SOLTImageTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-foreach (image_test IN ITEMS SOLTSurfaceImage.Fandisk)
+foreach (image_test IN ITEMS SOLTSurfaceImage.Fandisk FeatureImage.FandiskPlain
+    FeatureImage.FandiskFeatureAware)
   add_test(NAME "Image.${image_test}"
     COMMAND ${SOLT_XVFB} $<TARGET_FILE:SOLTImageTests> --gtest_filter=${image_test})
   set_tests_properties("Image.${image_test}" PROPERTIES LABELS "cxx;image")
