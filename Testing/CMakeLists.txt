@@ -120,6 +120,14 @@ if (SOLT_MODE STREQUAL "ParaView")
       "${CMAKE_CURRENT_SOURCE_DIR}/Data" "${SOLT_TEST_OUTPUT_DIR}")
   set_tests_properties(pvpython.TestGUIPipeline PROPERTIES LABELS "python;paraview;image;gui"
     TIMEOUT 300)
+  # Examples/ParaView/solt-kitten.pvsm loads (plugin first) and its pipeline updates, from
+  # the repository root and relocated through LoadState's data_directory.
+  foreach (state_mode IN ITEMS root relocated)
+    add_test(NAME "pvpython.StateFile.${state_mode}"
+      COMMAND ${SOLT_XVFB} "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStateFile.py"
+        "${_solt_plugin}" "${PROJECT_SOURCE_DIR}" ${state_mode})
+    set_tests_properties("pvpython.StateFile.${state_mode}" PROPERTIES LABELS "python;paraview")
+  endforeach ()
 else ()
   set(SOLT_PYTHON "/usr/bin/python3" CACHE FILEPATH "The python3 of Debian's python3-vtk9")
   foreach (py_test IN ITEMS TestVTKPythonSOLTSurface)
