@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# README command (1): set up on a fresh Debian 12 machine and run SOLT's main job on the
-# bundled data, writing results and pictures to ./out/ (printed at the end).
+# README command (1): set up on a fresh Debian 12 machine and run SOLT's command-line tool
+# on the bundled data, writing results and pictures to ./out/ (printed at the end).
 #   scripts/demo.sh          # VTK mode, or ParaView mode when ParaView is already installed
 #   scripts/demo.sh vtk|paraview
 # Steps: install the mode's packages, build (preset <mode>'s settings in build/<mode>-demo,
-# tests not built), install SOLT into build/<mode>-install, build Examples/Cxx against that installed tree with
-# find_package(SOLT), and run it on Testing/Data: SOLT surface, blue-noise resampling to
-# the input's point count, metrics, and a picture of the resampled cloud.
+# tests not built), install SOLT into build/<mode>-install, and run the installed
+# `solt-resample` on Testing/Data/kitten.ply and Testing/Data/fandisk.ply: SOLT surface,
+# blue-noise resampling to the input's point count, metrics against the input (JSON) and
+# a picture of the resampled cloud (rendered under xvfb-run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-}
@@ -23,13 +24,15 @@ cmake --preset "$mode" -B "build/$mode-demo" -DBUILD_TESTING=OFF -DSOLT_BUILD_BE
 cmake --build "build/$mode-demo"
 prefix="$PWD/build/$mode-install"
 cmake --install "build/$mode-demo" --prefix "$prefix" > /dev/null
-cmake -S Examples/Cxx -B "build/$mode-examples" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DSOLT_DIR="$prefix/lib/cmake/SOLT" > /dev/null
-cmake --build "build/$mode-examples"
+tool="$prefix/bin/solt-resample"
 mkdir -p out
 for cloud in Testing/Data/kitten.ply Testing/Data/fandisk.ply; do
-  xvfb-run -a -s "-screen 0 1280x1024x24" "build/$mode-examples/solt-pipeline" "$cloud" out
+  name=$(basename "$cloud" .ply)
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$tool" "$cloud" "out/$name-resampled.vtp" \
+    --surface "out/$name-solt.vtp" --metrics "out/$name-metrics.json" \
+    --picture "out/$name-resampled.png"
 done
 echo
-echo "SOLT ($mode mode) results in $PWD/out:"
-ls -1 "$PWD"/out/*-resampled.vtp "$PWD"/out/*-resampled.png "$PWD"/out/*-solt.vtp | sed 's/^/  /'
+echo "SOLT ($mode mode) results in $PWD/out (made by $tool):"
+ls -1 "$PWD"/out/*-resampled.vtp "$PWD"/out/*-resampled.png "$PWD"/out/*-solt.vtp \
+  "$PWD"/out/*-metrics.json | sed 's/^/  /'

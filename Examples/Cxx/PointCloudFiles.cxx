@@ -14,7 +14,9 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -93,13 +95,148 @@ vtkSmartPointer<vtkPointSet> RunReader(
 }
 
 //------------------------------------------------------------------------------
-bool StartsWith(const std::string& path, const char* magic)
+// vtkPLYReader trusts the header: a header without end_header crashes it and short binary
+// data only gives warnings. Check the header and the size of the binary vertex data first.
+void CheckPLY(const std::string& path, long long size)
 {
   std::ifstream in(path, std::ios::binary);
-  std::string head(std::strlen(magic), '\0');
+  std::string head(static_cast<size_t>(std::min<long long>(size, 1 << 16)), '\0');
   in.read(&head[0], static_cast<std::streamsize>(head.size()));
-  return in && head == magic;
+  if (head.compare(0, 3, "ply") != 0)
+  {
+    Fail(path, "not a PLY file (it does not start with 'ply')");
+  }
+  const size_t end = head.find("end_header");
+  const size_t eol = end == std::string::npos ? end : head.find('\n', end);
+  if (eol == std::string::npos)
+  {
+    Fail(path, "PLY header has no end_header line (truncated or not a PLY file)");
+  }
+  std::istringstream lines(head.substr(0, end));
+  std::string line, format;
+  struct Element
+  {
+    std::string Name;
+    long long Count = 0;
+    long long RowBytes = 0; // -1 when a property is a list
+    bool X = false, Y = false, Z = false;
+  };
+  std::vector<Element> elements;
+  auto typeSize = [](const std::string& t) -> int {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+      return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+      return 2;
+    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
+      t == "float32")
+      return 4;
+    if (t == "double" || t == "float64")
+      return 8;
+    return 0;
+  };
+  while (std::getline(lines, line))
+  {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "format")
+    {
+      words >> format;
+    }
+    else if (key == "element")
+    {
+      Element e;
+      if (!(words >> e.Name >> e.Count) || e.Count < 0)
+      {
+        Fail(path, "malformed PLY header line '" + line + "'");
+      }
+      elements.push_back(e);
+    }
+    else if (key == "property")
+    {
+      std::string type, name;
+      words >> type;
+      if (elements.empty())
+      {
+        Fail(path, "PLY property before any element");
+      }
+      Element& e = elements.back();
+      if (type == "list")
+      {
+        e.RowBytes = -1;
+        continue;
+      }
+      words >> name;
+      if (typeSize(type) == 0)
+      {
+        Fail(path, "unknown PLY property type '" + type + "'");
+      }
+      if (e.RowBytes >= 0)
+      {
+        e.RowBytes += typeSize(type);
+      }
+      e.X = e.X || name == "x";
+      e.Y = e.Y || name == "y";
+      e.Z = e.Z || name == "z";
+    }
+  }
+  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+  {
+    Fail(path, "PLY header has no valid format line");
+  }
+  long long bytes = static_cast<long long>(eol + 1); // data needed up to the vertices
+  for (const Element& e : elements)
+  {
+    if (e.Name == "vertex")
+    {
+      if (!(e.X && e.Y && e.Z))
+      {
+        Fail(path, "the PLY vertex element lacks x, y or z");
+      }
+      if (format != "ascii" && e.RowBytes > 0 && bytes + e.Count * e.RowBytes > size)
+      {
+        Fail(path, "truncated PLY data: " + std::to_string(e.Count) + " vertices of " +
+            std::to_string(e.RowBytes) + " bytes declared, the file ends before");
+      }
+      return;
+    }
+    if (e.RowBytes < 0)
+    {
+      return; // a list element before the vertices: sizes are unknown, trust the reader
+    }
+    bytes += e.Count * e.RowBytes;
+  }
+  Fail(path, "PLY header has no vertex element");
 }
+
+//------------------------------------------------------------------------------
+// vtkSTLReader reads a short binary STL without complaint: check its triangle count.
+void CheckSTL(const std::string& path, long long size)
+{
+  std::ifstream in(path, std::ios::binary);
+  char header[84] = {};
+  in.read(header, 84);
+  const std::streamsize got = in.gcount();
+  std::string start(header, static_cast<size_t>(got));
+  const size_t first = start.find_first_not_of(" \t\r\n");
+  const bool solid = first != std::string::npos && start.compare(first, 5, "solid") == 0;
+  if (got == 84)
+  {
+    uint32_t count = 0;
+    std::memcpy(&count, header + 80, 4);
+    if (84 + 50 * static_cast<long long>(count) == size)
+    {
+      return; // binary, complete
+    }
+  }
+  if (!solid)
+  {
+    Fail(path, got < 84 ? "not an STL file (too short)"
+                        : "truncated or corrupt binary STL (its triangle count does not match "
+                          "the file size)");
+  }
+}
+
 }
 
 //------------------------------------------------------------------------------
@@ -145,7 +282,7 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
     Fail(path, "unknown input format '." + result.Format +
         "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd)");
   }
-  CheckReadable(path);
+  const long long size = CheckReadable(path);
   if (result.Format == "xyz" || result.Format == "pts" || result.Format == "pcd")
   {
     const std::string content = ReadAll(path);
@@ -156,13 +293,15 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   }
   if (result.Format == "ply")
   {
-    // vtkPLYReader reports a non-PLY file only through a generic warning.
-    if (!StartsWith(path, "ply"))
-    {
-      Fail(path, "not a PLY file (it does not start with 'ply')");
-    }
+    CheckPLY(path, size);
     vtkNew<vtkPLYReader> reader;
+    const size_t warnings = capture->GetWarnings().size();
     result.Data = RunReader(reader.GetPointer(), path, capture);
+    // vtkPLY reports short or corrupt data (after a valid header) as generic warnings.
+    if (capture->GetWarnings().size() > warnings)
+    {
+      Fail(path, "cannot be read: " + capture->GetWarnings()[warnings]);
+    }
   }
   else if (result.Format == "vtp")
   {
@@ -181,6 +320,7 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   }
   else
   {
+    CheckSTL(path, size);
     vtkNew<vtkSTLReader> reader;
     result.Data = RunReader(reader.GetPointer(), path, capture);
   }
@@ -245,7 +385,6 @@ void WritePolyData(
     {
       writer->SetArrayName("Colors"); // used when it is 3 or 4 unsigned chars
     }
-    writer->AddComment("written by solt-resample");
     written = writer->Write();
   }
   else

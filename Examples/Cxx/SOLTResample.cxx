@@ -526,9 +526,26 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
 
   if (!o.Quiet)
   {
+    // Each distinct warning once (the metrics' own reconstructions can repeat SOLT's).
+    std::vector<std::pair<std::string, int>> distinct;
     for (const std::string& w : capture->GetWarnings())
     {
-      std::cerr << "solt-resample: warning: " << w << "\n";
+      auto seen = std::find_if(distinct.begin(), distinct.end(),
+        [&w](const std::pair<std::string, int>& d) { return d.first == w; });
+      if (seen == distinct.end())
+      {
+        distinct.emplace_back(w, 1);
+      }
+      else
+      {
+        ++seen->second;
+      }
+    }
+    for (const auto& w : distinct)
+    {
+      std::cerr << "solt-resample: warning: " << w.first
+                << (w.second > 1 ? " (" + std::to_string(w.second) + " times)" : std::string())
+                << "\n";
     }
     std::cout << "solt-resample: " << o.Input << ": " << n << " points -> SOLT "
               << surface->GetNumberOfPolys() << " triangles -> "
@@ -539,8 +556,8 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       std::cout << "  metrics vs input: uniformity " << Metric(metricsInput, "Uniformity")
                 << "%, Chamfer " << Metric(metricsInput, "ChamferDistancePercent")
                 << "%, Hausdorff " << Metric(metricsInput, "HausdorffDistancePercent")
-                << "% of the diagonal, relative radius " << Metric(metricsInput, "RelativeRadius")
-                << "\n";
+                << "% of the diagonal; relative radius " << Metric(metricsSurface, "RelativeRadius")
+                << " on the SOLT\n";
     }
     std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, metrics %.3f, picture %.3f, "
                 "write %.3f, total %.3f (%d thread(s), %s)\n",

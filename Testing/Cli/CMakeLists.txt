@@ -12,8 +12,12 @@ endif ()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py")
 foreach (cli_case IN LISTS _solt_cli_cases)
+  set(_solt_cli_launcher)
+  if (cli_case MATCHES "^picture")
+    set(_solt_cli_launcher ${SOLT_XVFB}) # rendering needs an X server (TOOLCHAIN.md)
+  endif ()
   add_test(NAME "Cli.${cli_case}"
-    COMMAND "${SOLT_CLI_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py"
+    COMMAND ${_solt_cli_launcher} "${SOLT_CLI_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py"
       $<TARGET_FILE:solt-resample> "${SOLT_TEST_OUTPUT_DIR}/cli" "${cli_case}")
   set_tests_properties("Cli.${cli_case}" PROPERTIES LABELS "cli" TIMEOUT 120)
 endforeach ()

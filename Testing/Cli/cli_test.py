@@ -254,12 +254,11 @@ def read_obj_mesh(t):
 def read_stl_ascii(t):
     v, f = icosphere(3)
     write_stl(t.path("in.stl"), v, f, binary=False)
-    t.ok("in.stl", "out.xyz", "--target", TARGET, "--metrics", "m.json", "--coverage-samples", 2000)
+    t.ok("in.stl", "out.xyz", "--target", TARGET, "--surface", "solt.vtp")
     on_sphere(t.expect_count("out.xyz", TARGET))
-    m = json.load(open(t.path("m.json")))
-    check(m["input"]["points"] == len(v), "STL corners must be merged into %d vertices, got %d"
-          % (len(v), m["input"]["points"]))
-    check(m["input"]["cells"] == len(f), "the STL triangles must be kept for the metrics")
+    # The SOLT is built on the input points: the STL corners merged into the mesh vertices.
+    check('NumberOfPoints="%d"' % len(v) in t.vtp_arrays("solt.vtp"),
+          "STL corners must be merged into %d vertices" % len(v))
 
 
 @case
@@ -287,15 +286,15 @@ def read_xyz_normals_commas_comments_nan(t):
     rows.insert(10, "nan, 0, 0, 0, 0, 1\n")
     rows.insert(20, "0, inf, 0, 0, 0, 1\n")
     write_text(t.path("in.xyz"), "".join(rows))
-    proc = t.ok("in.xyz", "out.vtp", "--target", TARGET, "--metrics", "m.json",
-                "--coverage-samples", 2000)
+    proc = t.ok("in.xyz", "out.xyz", "--target", TARGET, "--metrics", "m.json",
+                "--coverage-samples", 1000)
     check("2 points with NaN/Inf coordinates were dropped" in proc.stderr,
           "the dropped rows must be reported in a warning")
+    on_sphere(t.expect_count("out.xyz", TARGET))
     m = json.load(open(t.path("m.json")))
     check(m["input"]["points"] == N and m["input"]["skipped_non_finite"] == 2,
           "expected %d points read and 2 skipped" % N)
     check("Normals" in m["input"]["point_arrays"], "6-column XYZ must give Normals")
-    check(m["output"]["points"] == TARGET, "expected %d output points" % TARGET)
 
 
 @case
@@ -580,6 +579,23 @@ def error_malformed_ply_stl_vtp(t):
     t.fails(1, "bad.vtp", "out.xyz")
     write_text(t.path("bad.stl"), "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0\n")
     t.fails(1, "bad.stl", "out.xyz")
+    # vtkPLYReader crashes on a header without end_header and only warns on short data;
+    # vtkSTLReader silently reads a short binary STL: the tool checks both itself.
+    write_text(t.path("header.ply"), "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n")
+    t.fails(1, "header.ply", "out.xyz")
+    p, n = sphere_cloud()
+    write_ply(t.path("full.ply"), p, n)
+    data = open(t.path("full.ply"), "rb").read()
+    with open(t.path("short.ply"), "wb") as out:
+        out.write(data[: len(data) - 100])
+    line = t.fails(1, "short.ply", "out.xyz")
+    check("truncated" in line, "the message must say the PLY is truncated")
+    v, f = icosphere(2)
+    write_stl(t.path("full.stl"), v, f, binary=True)
+    data = open(t.path("full.stl"), "rb").read()
+    with open(t.path("short.stl"), "wb") as out:
+        out.write(data[: len(data) - 75])
+    t.fails(1, "short.stl", "out.xyz")
 
 
 @case
@@ -660,6 +676,20 @@ def error_picture_without_display(t):
     print(proc.stderr)
     check(proc.returncode == 1 and len(proc.stderr.splitlines()) == 1, "exit 1, one line")
     check(set(os.listdir(t.work)) <= before | {name}, "nothing written")
+
+
+@case
+def picture_png(t):
+    """Registered under xvfb-run by Testing/Cli/CMakeLists.txt (needs an X display)."""
+    if not os.environ.get("DISPLAY"):
+        print("SKIP: no X display (ctest runs this case under xvfb-run)")
+        return
+    t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--picture", "p.png")
+    data = open(t.path("p.png"), "rb").read()
+    check(data[:8] == b"\x89PNG\r\n\x1a\n", "--picture must write a PNG")
+    width, height = struct.unpack(">II", data[16:24])
+    check((width, height) == (800, 800), "the picture is 800 x 800, got %d x %d" % (width, height))
+    t.expect_count("out.xyz", TARGET)
 
 
 # --------------------------------------------------------------------------- main
