@@ -128,6 +128,12 @@ if (SOLT_MODE STREQUAL "ParaView")
         "${_solt_plugin}" "${PROJECT_SOURCE_DIR}" ${state_mode})
     set_tests_properties("pvpython.StateFile.${state_mode}" PROPERTIES LABELS "python;paraview")
   endforeach ()
+  # Examples/Python/numpy_resample.py through the plugin (its VTK-mode twin is below).
+  add_test(NAME pvpython.NumpyResampleExample
+    COMMAND "${PVPYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_resample.py"
+      --plugin "${_solt_plugin}")
+  set_tests_properties(pvpython.NumpyResampleExample PROPERTIES LABELS "python;paraview"
+    FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback")
 else ()
   set(SOLT_PYTHON "/usr/bin/python3" CACHE FILEPATH "The python3 of Debian's python3-vtk9")
   foreach (py_test IN ITEMS TestVTKPythonSOLTSurface)
@@ -137,6 +143,12 @@ else ()
     set_tests_properties("python.${py_test}" PROPERTIES LABELS "python;vtk"
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SOLT_PYTHON_DESTINATION}")
   endforeach ()
+  # NumPy in, NumPy out with `import solt` (Examples/Python/numpy_resample.py).
+  add_test(NAME python.NumpyResampleExample
+    COMMAND "${SOLT_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_resample.py")
+  set_tests_properties(python.NumpyResampleExample PROPERTIES LABELS "python;vtk"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SOLT_PYTHON_DESTINATION}"
+    FAIL_REGULAR_EXPRESSION "ERROR:;Traceback")
 endif ()
 
 # CLI: solt-resample's readers, writers, options and error paths (Testing/Cli).
