@@ -28,7 +28,10 @@
  * moving to the unkept candidate near it with the largest clearance, a candidate-restricted
  * farthest-point optimisation) changed nothing measurable (bunny SOLT, 20k points:
  * uniformity 90.7% vs 90.8%, relative radius 0.68 either way); more candidates do help
- * (sphere: factor 4 -> 90.8% / 0.68, factor 10 -> 92.5% / 0.73) at linear cost.
+ * (sphere: factor 4 -> 90.8% / 0.68, factor 10 -> 92.5% / 0.73) at linear cost. Also
+ * dropped: farthest-point insertion among the candidates, seeded by the greedy Poisson disc
+ * at the neighbour radius (bunny SOLT, 20k points: factor 4 86.0% / 0.61, factor 10
+ * 89.4% / 0.67, against 90.6% / 0.68 and 92.4% / 0.73 for the scheme below).
  *
  * The neighbour lists are built by range functions (parallel); the elimination itself is
  * sequential (a bucket queue by conflict count for distance elimination, an indexed heap

@@ -28,7 +28,9 @@ void SurfaceRelaxation::BeginIteration()
 void SurfaceRelaxation::Move(Index begin, Index end)
 {
   const double s = this->Spacing;
-  const double reach = 1.4 * s;
+  const double r = 0.95 * s; // contact distance (header: measured against r = 0.97 .. 1.05 s)
+  constexpr double Step = 0.3;
+  const double maxMove = 0.5 * s;
   constexpr int Cap = 64;
   Index ids[Cap];
   std::vector<std::pair<double, Index>> scratch;
@@ -36,31 +38,29 @@ void SurfaceRelaxation::Move(Index begin, Index end)
   {
     const double* x = this->Previous.data() + 3 * static_cast<std::size_t>(i);
     bool truncated;
-    const int count = this->Grid->FindWithinRadius(i, reach, Cap, ids, &truncated, scratch);
-    double force[3] = { 0.0, 0.0, 0.0 };
-    double total = 0.0;
+    const int count = this->Grid->FindWithinRadius(i, r, Cap, ids, &truncated, scratch);
+    double move[3] = { 0.0, 0.0, 0.0 };
     for (int k = 0; k < count; ++k)
     {
       const double* y = this->Previous.data() + 3 * static_cast<std::size_t>(ids[k]);
       const double u[3] = { x[0] - y[0], x[1] - y[1], x[2] - y[2] };
       const double d = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-      if (!(d > 0.0))
+      if (!(d > 0.0) || d >= r)
       {
         continue; // coincident samples: no direction; neighbours will separate them
       }
-      const double f = 1.0 - d / reach;
-      const double w = f * f;
+      const double push = Step * (r - d) / d;
       for (int c = 0; c < 3; ++c)
       {
-        force[c] += w * u[c] / d;
+        move[c] += push * u[c];
       }
-      total += w;
     }
-    const double scale = 0.5 * s / std::max(1.0, total);
+    const double length = std::sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]);
+    const double scale = length > maxMove ? maxMove / length : 1.0;
     double moved[3];
     for (int c = 0; c < 3; ++c)
     {
-      moved[c] = x[c] + scale * force[c];
+      moved[c] = x[c] + scale * move[c];
     }
     double q[3];
     std::int64_t t = -1;

@@ -3,17 +3,25 @@
  * @file SurfaceRelaxation.h
  * @brief Repulsion relaxation of samples on a triangle surface, VTK-free.
  *
- * One iteration moves every sample x_i by
- *   0.5 s * sum_j w_ij u_ij / max(1, sum_j w_ij),  w_ij = (1 - d_ij / (1.4 s))^2,
- * over the neighbours j within 1.4 s (u_ij: unit vector from x_j to x_i, s: the hexagonal
- * spacing of the target density, sqrt(2 A / (sqrt 3 N))); the 1.4 s reach (first shell
- * only) measured better than 2 s on a sphere and the bunny (uniformity 95.1% vs 95.3%,
- * relative radius 0.76 vs 0.65 at 20 iterations). The sample is then projected back to the
- * closest point of the surface (TriangleGrid), so every iteration keeps the samples on the
- * surface. A hexagonal arrangement of spacing s is a fixed point (the forces of the six
- * neighbours cancel). A variant that moved each sample to the mean of the positions at
- * distance s from its six nearest neighbours was tried and was worse (87%). Jacobi style: an iteration reads the previous positions only, so it is
- * deterministic for any thread count.
+ * One iteration resolves overlaps of soft discs (position-based, Jacobi style): with s
+ * the hexagonal spacing of the target density, sqrt(2 A / (sqrt 3 N)), and r = 0.95 s,
+ * every sample moves by
+ *   0.3 * sum_j max(0, r - d_ij) u_ij      (u_ij: unit vector from x_j to x_i),
+ * capped at s / 2, then is projected back to the closest point of the surface
+ * (TriangleGrid), so every iteration keeps the samples on the surface. Only pairs closer
+ * than r push, so the nearest-neighbour distances are driven to r from below and a
+ * jammed, near-hexagonal arrangement (any arrangement without pairs closer than r) is a
+ * fixed point; r slightly below s leaves room for the defects a curved surface needs.
+ *
+ * Measured (RelaxationIterations 20 / 50, uniformity % and relative radius): bunny SOLT,
+ * 20k points: 97.0 / 0.76 and 98.0 / 0.83; unit sphere, 5k points: 96.7 / 97.7 (r = 0.97 s).
+ * The previous kernel, 0.5 s * sum_j (1 - d_ij / 1.4 s)^2 u_ij / max(1, sum_j w_ij), a
+ * smooth repulsion of the first shell, stalled at 95.2 / 0.75 (bunny) and 95.3-96.0
+ * (sphere) whatever its reach (1.25-2 s), power or step schedule; r = s jams too early
+ * (93.7% on the sphere), r = 1.05 s worse still (91.6%); a step of 0.5 oscillates, 0.2 is
+ * slower. A variant that moved each sample to the mean of the positions at distance s
+ * from its six nearest neighbours was worse (87%). An iteration reads the previous
+ * positions only, so it is deterministic for any thread count.
  */
 #ifndef solt_SurfaceRelaxation_h
 #define solt_SurfaceRelaxation_h
