@@ -294,8 +294,9 @@ def main(argv):
                 report["rows"].append(row)
         if not args.keep_outputs:
             shutil.rmtree(work_dir, ignore_errors=True)
-    report["wall_s"] = time.perf_counter() - started
-    written = write_report(report, args.out)
+        # Rewritten after every data set: a long run stopped midway keeps what it measured.
+        report["wall_s"] = time.perf_counter() - started
+        written = write_report(report, args.out)
     print("wrote " + ", ".join(written), flush=True)
     return 0
 
