@@ -151,7 +151,7 @@ stored in the JSON. Warnings go to stderr after a successful run.
 Exit codes: 0 success; 1 runtime failure (unreadable or malformed input, a filter error,
 an output that cannot be written); 2 usage error (unknown option, missing or invalid
 value, conflicting options, unsupported extension). A failure prints exactly one line
-on stderr.
+on stderr. Ctrl-C (SIGINT) or SIGTERM aborts the running filter and exits 1, writing nothing.
 )";
 }
 

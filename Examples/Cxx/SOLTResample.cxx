@@ -16,6 +16,8 @@
 #include "vtkSOLTSurface.h"
 
 #include "vtkAbstractArray.h"
+#include "vtkAlgorithm.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
@@ -28,6 +30,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -235,9 +238,45 @@ double Metric(vtkTable* table, const char* column)
 }
 
 //------------------------------------------------------------------------------
+// Ctrl-C / SIGTERM: the running filter is aborted at its next progress report (the
+// filters check AbortExecute between batches), the run fails and the staged outputs'
+// temporary files are removed, so an interrupted run leaves nothing behind either.
+volatile std::sig_atomic_t Interrupted = 0;
+
+extern "C" void OnInterrupt(int)
+{
+  Interrupted = 1;
+}
+
+class AbortOnInterrupt : public vtkCommand
+{
+public:
+  static AbortOnInterrupt* New() { return new AbortOnInterrupt; }
+  void Execute(vtkObject* caller, unsigned long, void*) override
+  {
+    if (Interrupted)
+    {
+      if (auto* algorithm = vtkAlgorithm::SafeDownCast(caller))
+      {
+        algorithm->AbortExecuteOn();
+      }
+    }
+  }
+};
+
+void CheckInterrupted()
+{
+  if (Interrupted)
+  {
+    throw std::runtime_error("interrupted; nothing was written");
+  }
+}
+
+//------------------------------------------------------------------------------
 // Fails the run with VTK's first error of a stage, if any.
 void CheckStage(VTKMessageCapture* capture, const std::string& stage)
 {
+  CheckInterrupted();
   if (capture->HasErrors())
   {
     throw RuntimeFailure(stage + " failed: " + capture->GetErrors().front());
@@ -254,6 +293,9 @@ std::string LastWarning(VTKMessageCapture* capture)
 int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
 {
   Stopwatch total, lap;
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  vtkNew<AbortOnInterrupt> abortOnInterrupt;
   if (!o.Picture.empty())
   {
     const char* display = std::getenv("DISPLAY");
@@ -302,6 +344,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
 
   // SOLT surface.
   vtkNew<vtkSOLTSurface> solt;
+  solt->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
   solt->SetInputData(input.Cloud);
   solt->SetNeighborhoodMode(o.RadiusNeighborhood ? vtkSOLTSurface::RADIUS : vtkSOLTSurface::K_NEAREST);
   solt->SetNumberOfNeighbors(o.Neighbors);
@@ -339,6 +382,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
     target = std::max<vtkIdType>(1, static_cast<vtkIdType>(t));
   }
   vtkNew<vtkBlueNoiseResampler> resampler;
+  resampler->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
   resampler->SetInputConnection(solt->GetOutputPort());
   const bool distanceMode = o.MinDistance > 0.0;
   resampler->SetSamplingMode(o.RandomMode ? vtkBlueNoiseResampler::RANDOM
@@ -370,6 +414,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   {
     auto measure = [&](vtkDataObject* reference, vtkSmartPointer<vtkTable>* hist) {
       vtkNew<vtkResamplingMetrics> metrics;
+      metrics->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
       metrics->SetReferenceData(reference);
       metrics->SetResultData(resampled);
       metrics->SetCoverageSamples(o.CoverageSamples);
@@ -521,6 +566,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       throw FileError(o.Metrics + ": cannot be written");
     }
   }
+  CheckInterrupted();
   staged.Commit();
   const double totalTime = total.Elapsed();
 

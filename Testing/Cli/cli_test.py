@@ -679,6 +679,25 @@ def error_picture_without_display(t):
 
 
 @case
+def interrupt_leaves_nothing(t):
+    """SIGINT during a long resampling: exit 1, one line, no output, no temporary file."""
+    import signal
+    import time
+    name = sphere_ply(t)
+    before = set(os.listdir(t.work))
+    proc = subprocess.Popen([t.tool, name, "out.xyz", "--ratio", "2500", "--relax", "20",
+                             "--surface", "solt.vtp"], cwd=t.work,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.0)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    print("exit %d\nstdout:\n%sstderr:\n%s" % (proc.returncode, out, err))
+    check(proc.returncode == 1, "an interrupted run exits 1, got %d" % proc.returncode)
+    check(len(err.splitlines()) == 1 and "interrupted" in err, "one line saying it was interrupted")
+    check(set(os.listdir(t.work)) <= before, "nothing may be written by an interrupted run")
+
+
+@case
 def picture_png(t):
     """Registered under xvfb-run by Testing/Cli/CMakeLists.txt (needs an X display)."""
     if not os.environ.get("DISPLAY"):
