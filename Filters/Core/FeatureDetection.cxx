@@ -34,6 +34,7 @@ FeatureDetection::FeatureDetection(const double* points, Index n, const Index* t
   , NumTriangles(numTriangles)
   , Offsets(static_cast<std::size_t>(n) + 1, 0)
   , TriangleNormals(3 * static_cast<std::size_t>(numTriangles), 0.0f)
+  , Agreed(static_cast<std::size_t>(numTriangles), 1)
   , Scores(n, 0.0f)
   , IsFeature(n, 0)
 {
@@ -60,8 +61,8 @@ FeatureDetection::FeatureDetection(const double* points, Index n, const Index* t
     const double longest = std::max({ u[0] * u[0] + u[1] * u[1] + u[2] * u[2],
       v[0] * v[0] + v[1] * v[1] + v[2] * v[2], w[0] * w[0] + w[1] * w[1] + w[2] * w[2] });
     // len = 2 area: quality 2 area / longest^2 (0.87 equilateral, 0.5 right isosceles).
-    const bool agreed = !multiplicity || multiplicity[t] >= minMultiplicity;
-    if (agreed && len > 0.0 && std::isfinite(len) && len >= SliverQuality * longest)
+    this->Agreed[t] = !multiplicity || multiplicity[t] >= minMultiplicity;
+    if (len > 0.0 && std::isfinite(len) && len >= SliverQuality * longest)
     {
       float* out = &this->TriangleNormals[3 * t];
       out[0] = static_cast<float>(nx / len);
@@ -85,26 +86,40 @@ FeatureDetection::FeatureDetection(const double* points, Index n, const Index* t
 }
 
 //------------------------------------------------------------------------------
-void FeatureDetection::ComputeScores(Index begin, Index end)
+void FeatureDetection::UsableNormals(Index p, std::vector<const float*>& out) const
 {
-  for (Index p = begin; p < end; ++p)
+  out.clear();
+  const std::int64_t b = this->Offsets[p], e = this->Offsets[p + 1];
+  // The agreed triangles; all of them when fewer than two are agreed (a point whose
+  // neighbours' fans disagree everywhere, e.g. an isolated crease sample).
+  for (int pass = 0; pass < 2 && out.size() < 2; ++pass)
   {
-    double best = 0.0;
-    const std::int64_t b = this->Offsets[p], e = this->Offsets[p + 1];
+    out.clear();
     for (std::int64_t i = b; i < e; ++i)
     {
-      const float* ni = &this->TriangleNormals[3 * this->Incident[i]];
-      if (!HasNormal(ni))
+      const std::int64_t t = this->Incident[i];
+      const float* n = &this->TriangleNormals[3 * t];
+      if (HasNormal(n) && (pass == 1 || this->Agreed[t]))
       {
-        continue;
+        out.push_back(n);
       }
-      for (std::int64_t j = i + 1; j < e; ++j)
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void FeatureDetection::ComputeScores(Index begin, Index end)
+{
+  std::vector<const float*> normals;
+  for (Index p = begin; p < end; ++p)
+  {
+    this->UsableNormals(p, normals);
+    double best = 0.0;
+    for (std::size_t i = 0; i < normals.size(); ++i)
+    {
+      for (std::size_t j = i + 1; j < normals.size(); ++j)
       {
-        const float* nj = &this->TriangleNormals[3 * this->Incident[j]];
-        if (HasNormal(nj))
-        {
-          best = std::max(best, AngleDeg(ni, nj));
-        }
+        best = std::max(best, AngleDeg(normals[i], normals[j]));
       }
     }
     this->Scores[p] = static_cast<float>(best);
@@ -150,8 +165,8 @@ void FeatureDetection::ChainPolylines(double angle)
     {
       continue;
     }
-    // b -> the normals of the triangles holding (a, b).
-    std::map<Index, std::vector<const float*>> holders;
+    // b -> the normals of the triangles holding (a, b): agreed ones first, others after.
+    std::map<Index, std::pair<std::vector<const float*>, std::vector<const float*>>> holders;
     for (std::int64_t i = this->Offsets[a]; i < this->Offsets[a + 1]; ++i)
     {
       const std::int64_t t = this->Incident[i];
@@ -161,22 +176,27 @@ void FeatureDetection::ChainPolylines(double angle)
         const Index b = this->Triangles[3 * t + k];
         if (b > a && this->IsFeature[b])
         {
-          auto& list = holders[b];
+          auto& lists = holders[b];
           if (HasNormal(nt))
           {
-            list.push_back(nt);
+            (this->Agreed[t] ? lists.first : lists.second).push_back(nt);
           }
         }
       }
     }
-    for (const auto& h : holders)
+    for (auto& h : holders)
     {
-      double best = 0.0;
-      for (std::size_t i = 0; i < h.second.size(); ++i)
+      std::vector<const float*>& list = h.second.first;
+      if (list.size() < 2)
       {
-        for (std::size_t j = i + 1; j < h.second.size(); ++j)
+        list.insert(list.end(), h.second.second.begin(), h.second.second.end());
+      }
+      double best = 0.0;
+      for (std::size_t i = 0; i < list.size(); ++i)
+      {
+        for (std::size_t j = i + 1; j < list.size(); ++j)
         {
-          best = std::max(best, AngleDeg(h.second[i], h.second[j]));
+          best = std::max(best, AngleDeg(list[i], list[j]));
         }
       }
       if (best >= angle)
@@ -230,6 +250,40 @@ void FeatureDetection::ChainPolylines(double angle)
     la.erase(std::lower_bound(la.begin(), la.end(), e.second));
     auto& lb = adj[e.second];
     lb.erase(std::lower_bound(lb.begin(), lb.end(), e.first));
+  }
+
+  // Spurs: a chain of at most two edges from a junction (degree >= 3) to an end
+  // (degree 1) is a detour to a point next to the crease, not a crease: removed (twice,
+  // so a junction left with two branches becomes a chain point).
+  for (int round = 0; round < 2; ++round)
+  {
+    for (Index e0 = 0; e0 < this->N; ++e0)
+    {
+      if (adj[e0].size() != 1)
+      {
+        continue;
+      }
+      std::vector<Index> path{ e0 };
+      Index prev = e0, cur = adj[e0][0];
+      while (adj[cur].size() == 2 && path.size() < 3)
+      {
+        path.push_back(cur);
+        const Index nxt = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
+        prev = cur;
+        cur = nxt;
+      }
+      if (adj[cur].size() >= 3 && path.size() <= 1)
+      {
+        path.push_back(cur);
+        for (std::size_t k = 0; k + 1 < path.size(); ++k)
+        {
+          auto& la = adj[path[k]];
+          la.erase(std::find(la.begin(), la.end(), path[k + 1]));
+          auto& lb = adj[path[k + 1]];
+          lb.erase(std::find(lb.begin(), lb.end(), path[k]));
+        }
+      }
+    }
   }
 
   // Chains between points of degree != 2, then the remaining loops.

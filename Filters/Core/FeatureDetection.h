@@ -18,16 +18,24 @@
  * CAD part's scan include points on its edges; between edge samples the crease lies
  * inside triangles and the nearest points carry the score). Triangles that are nearly
  * degenerate (2 area / longest edge^2 < `SliverQuality`, 0.05) have no reliable normal and
- * are ignored.
+ * are ignored. With a multiplicity array, only triangles proposed by at least
+ * `minMultiplicity` fans count (a triangle only one fan proposes is often that fan
+ * reaching across a crease, with a normal between the two faces, which would flag the
+ * points next to the crease); a point with fewer than two such triangles uses all of its
+ * triangles (an isolated crease sample whose neighbours' fans disagree).
  *
  * **Feature points**: IsFeature(p) = FeatureScore(p) >= the feature angle (default 30,
  * the usual "sharp edge" dihedral threshold).
  *
  * **Feature polylines.** A soup edge (a, b) between two feature points is a feature edge
- * when two of the triangles holding that edge make an angle >= the feature angle (the
- * edge is itself a crease, not a chord between two crease points). Shortcut edges
- * (a, b) that a two-edge path a-c-b nearly straight at c (angle > 150 deg) replaces are
- * dropped, so the graph follows the crease samples one by one. Polylines are the maximal
+ * when two of the triangles holding that edge (agreed ones, as above) make an angle >=
+ * the feature angle (the edge is itself a crease, not a chord between two crease
+ * points). Shortcut edges (a, b) that a two-edge path a-c-b nearly straight at c (angle >
+ * 150 deg) replaces are dropped, so the graph follows the crease samples one by one;
+ * single-edge spurs from a junction to a dead end (a detour to a point next to the
+ * crease) are dropped, twice. Measured on the fandisk's vertices (TestFeatureDetection):
+ * recall 99.4%, precision 97.5%, 96.7% of the polyline points on a true crease (the rest
+ * are the vertices next to creases where the mesh samples the crease sparsely). Polylines are the maximal
  * chains of that graph between points of degree != 2 (ends, corners, junctions); closed
  * loops start at their smallest id. All orders are by id: the result is deterministic.
  *
@@ -84,6 +92,8 @@ public:
   const std::vector<std::int64_t>& IncidentTriangles() const { return this->Incident; }
 
 private:
+  void UsableNormals(Index p, std::vector<const float*>& out) const;
+
   const double* Points;
   Index N;
   const Index* Triangles;
@@ -91,6 +101,7 @@ private:
   std::vector<std::int64_t> Offsets;  // n + 1
   std::vector<std::int64_t> Incident; // triangle ids per point
   std::vector<float> TriangleNormals; // 3 per triangle, (0,0,0) for a sliver
+  std::vector<std::uint8_t> Agreed;   // multiplicity >= the minimum
   std::vector<float> Scores;
   std::vector<std::uint8_t> IsFeature;
   std::vector<std::vector<Index>> Polylines;

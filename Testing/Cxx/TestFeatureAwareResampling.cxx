@@ -162,13 +162,14 @@ TEST(FeatureAwareResampling, Fandisk)
   auto out = Resample(cloud, 6000, true);
   EXPECT_EQ(out->GetNumberOfPoints(), 6000);
   // The fandisk's creases are sampled unevenly: where a crease's vertices are far apart
-  // and an off-crease vertex is close to it, detection flags that vertex (precision 97.7%)
+  // and an off-crease vertex is close to it, detection flags that vertex (precision 97.5%)
   // and misses 4 of the 712 crease vertices (recall 99.4%, TestFeatureDetection), so a few
   // polyline pieces leave the crease or stop early. Asserted here: the fractions (all
-  // other shapes: every crease point and every feature sample).
+  // other shapes: every crease point and every feature sample). Measured: 99.4% of the
+  // crease points without a gap, 96.3% of the feature samples on a crease.
   const auto r = CheckCreases(out, SharpMeshEdges(mesh, 30.0), Diagonal(cloud));
-  EXPECT_GE(r.GapFreeFraction, 0.95); // measured 96.9%
-  EXPECT_GE(r.OnCreaseFraction, 0.95); // measured 97.8%
+  EXPECT_GE(r.GapFreeFraction, 0.98);
+  EXPECT_GE(r.OnCreaseFraction, 0.95);
   EXPECT_GE(r.ClosestFree, 0.75 * (1.0 - 1e-6));
 }
 
