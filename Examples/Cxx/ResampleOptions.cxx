@@ -101,7 +101,8 @@ the cloud) but are the reference surface of --metrics.
            .pcd: PCL format, DATA ascii or binary (binary_compressed is refused)
            Points with NaN/Inf coordinates in .xyz/.pts/.pcd are dropped (a warning
            gives the count); in the other formats the filters skip them with a warning.
-  OUTPUT   .ply (binary, with Normals and Colors) | .vtp (every array) | .xyz (x y z nx ny nz)
+  OUTPUT   .ply (binary, with Normals and Colors), .vtp (every array) or
+           .xyz (x y z nx ny nz per line)
 
 Outputs (written to temporary files and renamed at the end: nothing is written on failure):
   --surface FILE       also write the SOLT surface (.ply or .vtp)
@@ -122,6 +123,11 @@ Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude
   --seed S             seed of the random candidates, any int (default 0)
   --candidate-factor F candidates per output point for blue noise, 2..20 (default 4)
   --multiplicity-weights on|off  weigh SOLT triangles by Multiplicity/3 (default on)
+  --feature-aware on|off     samples on the sharp creases first, denser blue noise near
+                       them (default off; blue-noise --target/--ratio only, no --relax)
+  --feature-angle A    crease threshold in degrees, 1..179 (default 30)
+  --feature-density F  spacing at the creases is 1/F of the plain one, 1..5 (default 2)
+  --feature-band B     width of the denser band, in plain spacings, 0.5..50 (default 2)
 
 SOLT surface (vtkSOLTSurface):
   --neighborhood knn|radius  how neighbourhoods are gathered (default knn)
@@ -137,6 +143,9 @@ SOLT surface (vtkSOLTSurface):
 Metrics (with --metrics):
   --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)
   --histogram-bins N   bins of the nearest-neighbour histogram, 1..100000 (default 50)
+  --volume on|off      volume preservation error (default on; the costliest metric)
+  --volume-resolution N  winding-number grid cells along the longest side, 8..512 (default 64)
+  --volume-neighbors K k of the metrics' SOLT reconstructions, 3..64 (default 16)
 
 Other:
   --threads T          worker threads, 1..1024 (default: all hardware threads; switches
@@ -151,7 +160,8 @@ stored in the JSON. Warnings go to stderr after a successful run.
 Exit codes: 0 success; 1 runtime failure (unreadable or malformed input, a filter error,
 an output that cannot be written); 2 usage error (unknown option, missing or invalid
 value, conflicting options, unsupported extension). A failure prints exactly one line
-on stderr. Ctrl-C (SIGINT) or SIGTERM aborts the running filter and exits 1, writing nothing.
+on stderr. Ctrl-C (SIGINT) or SIGTERM aborts the running filter and exits 1,
+writing nothing.
 )";
 }
 
@@ -199,6 +209,23 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       [&](const std::string& n, const std::string& v) { o.CandidateFactor = Real(n, v, 2.0, 20.0); } },
     { "--multiplicity-weights",
       [&](const std::string& n, const std::string& v) { o.MultiplicityWeights = OnOff(n, v); } },
+    { "--feature-aware",
+      [&](const std::string& n, const std::string& v) { o.FeatureAware = OnOff(n, v); } },
+    { "--feature-angle",
+      [&](const std::string& n, const std::string& v) { o.FeatureAngle = Real(n, v, 1.0, 179.0); } },
+    { "--feature-density",
+      [&](const std::string& n, const std::string& v) { o.FeatureDensity = Real(n, v, 1.0, 5.0); } },
+    { "--feature-band",
+      [&](const std::string& n, const std::string& v) { o.FeatureBand = Real(n, v, 0.5, 50.0); } },
+    { "--volume", [&](const std::string& n, const std::string& v) { o.Volume = OnOff(n, v); } },
+    { "--volume-resolution",
+      [&](const std::string& n, const std::string& v) {
+        o.VolumeResolution = static_cast<int>(Integer(n, v, 8, 512));
+      } },
+    { "--volume-neighbors",
+      [&](const std::string& n, const std::string& v) {
+        o.VolumeNeighbors = static_cast<int>(Integer(n, v, 3, 64));
+      } },
     { "--neighborhood",
       [&](const std::string& n, const std::string& v) {
         if (v != "knn" && v != "radius")
@@ -327,6 +354,20 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   if (o.RandomMode && has("--candidate-factor"))
   {
     Usage("--candidate-factor applies to blue noise, not to --mode random");
+  }
+  if (!o.FeatureAware &&
+    (has("--feature-angle") || has("--feature-density") || has("--feature-band")))
+  {
+    Usage("--feature-angle, --feature-density and --feature-band need --feature-aware on");
+  }
+  if (o.FeatureAware && (o.RandomMode || has("--min-distance") || has("--relax")))
+  {
+    Usage("--feature-aware works with blue-noise target counts only (not with --mode random, "
+          "--min-distance or --relax)");
+  }
+  if (!o.Volume && (has("--volume-resolution") || has("--volume-neighbors")))
+  {
+    Usage("--volume-resolution and --volume-neighbors need --volume on");
   }
   if (neighborhood == "knn" && (has("--radius") || has("--radius-factor")))
   {

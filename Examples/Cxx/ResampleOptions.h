@@ -8,7 +8,8 @@
  * options. Unknown options, missing or malformed values, values outside a parameter's
  * documented range (no silent clamping), conflicting options (`--target`, `--ratio`,
  * `--min-distance` are mutually exclusive; `--mode random` with `--min-distance`;
- * `--neighbors` with radius neighbourhoods) and unsupported file extensions throw
+ * `--neighbors` with radius neighbourhoods; `--feature-*` without `--feature-aware on`,
+ * or feature-aware sampling with `--mode random`, `--min-distance` or `--relax`) and unsupported file extensions throw
  * UsageError, whose what() is the one line the tool prints before exiting with code 2.
  */
 #ifndef ResampleOptions_h
@@ -53,10 +54,17 @@ struct ResampleOptions
   int Seed = 0;
   double CandidateFactor = 4.0;
   bool MultiplicityWeights = true;
+  bool FeatureAware = false;
+  double FeatureAngle = 30.0;
+  double FeatureDensity = 2.0;
+  double FeatureBand = 2.0;
 
   // vtkResamplingMetrics
   long long CoverageSamples = 200000;
   int HistogramBins = 50;
+  bool Volume = true;
+  int VolumeResolution = 64;
+  int VolumeNeighbors = 16;
 
   int Threads = 0; // 0: not given (all hardware threads)
 };

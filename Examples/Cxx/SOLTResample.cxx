@@ -398,6 +398,10 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   resampler->SetSeed(o.Seed);
   resampler->SetCandidateFactor(o.CandidateFactor);
   resampler->SetUseMultiplicityWeights(o.MultiplicityWeights);
+  resampler->SetFeatureAware(o.FeatureAware);
+  resampler->SetFeatureAngle(o.FeatureAngle);
+  resampler->SetFeatureDensityFactor(o.FeatureDensity);
+  resampler->SetFeatureBandWidth(o.FeatureBand);
   resampler->Update();
   CheckStage(capture, "resampling");
   vtkPolyData* resampled = resampler->GetOutput();
@@ -420,6 +424,9 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       metrics->SetCoverageSamples(o.CoverageSamples);
       metrics->SetNumberOfHistogramBins(o.HistogramBins);
       metrics->SetSeed(o.Seed);
+      metrics->SetComputeVolume(o.Volume);
+      metrics->SetVolumeResolution(o.VolumeResolution);
+      metrics->SetVolumeNeighbors(o.VolumeNeighbors);
       metrics->Update();
       CheckStage(capture, "metrics");
       if (hist)
@@ -495,10 +502,17 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       .Add("relax", o.Relax)
       .Add("seed", o.Seed)
       .Add("candidate_factor", o.CandidateFactor)
-      .Add("multiplicity_weights", Json::Bool(o.MultiplicityWeights));
+      .Add("multiplicity_weights", Json::Bool(o.MultiplicityWeights))
+      .Add("feature_aware", Json::Bool(o.FeatureAware))
+      .Add("feature_angle", o.FeatureAngle)
+      .Add("feature_density_factor", o.FeatureDensity)
+      .Add("feature_band_width", o.FeatureBand);
     Json::Object metricsParams;
     metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
-      .Add("histogram_bins", o.HistogramBins);
+      .Add("histogram_bins", o.HistogramBins)
+      .Add("volume", Json::Bool(o.Volume))
+      .Add("volume_resolution", o.VolumeResolution)
+      .Add("volume_neighbors", o.VolumeNeighbors);
     Json::Object params;
     params.Add("solt", soltParams.Str())
       .Add("resampler", resamplerParams.Str())

@@ -287,7 +287,7 @@ def read_xyz_normals_commas_comments_nan(t):
     rows.insert(20, "0, inf, 0, 0, 0, 1\n")
     write_text(t.path("in.xyz"), "".join(rows))
     proc = t.ok("in.xyz", "out.xyz", "--target", TARGET, "--metrics", "m.json",
-                "--coverage-samples", 1000)
+                "--coverage-samples", 1000, "--volume", "off")
     check("2 points with NaN/Inf coordinates were dropped" in proc.stderr,
           "the dropped rows must be reported in a warning")
     on_sphere(t.expect_count("out.xyz", TARGET))
@@ -398,7 +398,8 @@ def metrics_json(t):
     m = json.load(open(t.path("m.json")))
     check(m["output"]["points"] == TARGET, "JSON output count")
     check(m["parameters"]["resampler"]["target"] == TARGET, "JSON parameters")
-    for key in ("ChamferDistance", "HausdorffDistance", "Uniformity", "ResultPoints"):
+    for key in ("ChamferDistance", "HausdorffDistance", "Uniformity", "ResultPoints",
+                "VolumeError", "RelativeRadius", "Coverage"):
         check(key in m["metrics"] and key in m["metrics_vs_surface"], "metric %s missing" % key)
     check(m["metrics"]["ResultPoints"] == TARGET, "the metrics measured the written cloud")
     check(m["metrics_vs_surface"]["PointToSurfaceMax"] is not None and
@@ -444,6 +445,20 @@ def min_distance_mode(t):
 
 
 @case
+def feature_aware_on_fandisk(t):
+    fandisk = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "fandisk.ply")
+    t.ok(fandisk, "out.vtp", "--target", 2000, "--feature-aware", "on", "--feature-angle", 35,
+         "--feature-density", 2.5, "--feature-band", 3, "--metrics", "m.json", "--volume", "off",
+         "--coverage-samples", 1000)
+    m = json.load(open(t.path("m.json")))
+    check(m["output"]["points"] == 2000, "feature-aware blue noise keeps the exact target")
+    for array in ("IsFeatureSample", "FeatureDistance"):
+        check(array in m["output"]["point_arrays"], "feature-aware output has %s" % array)
+    check(m["parameters"]["resampler"]["feature_aware"] is True, "JSON records the mode")
+    check(m["metrics"]["VolumeError"] is None, "--volume off leaves the volume columns null")
+
+
+@case
 def solt_options_and_relaxation(t):
     t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--neighborhood", "radius",
          "--radius-factor", "3", "--tangent-threshold", "0.3", "--min-multiplicity", 2,
@@ -469,7 +484,9 @@ def help_lists_every_option(t):
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
-                   "--coverage-samples", "--histogram-bins", "--threads", "Exit codes"):
+                   "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
+                   "--volume-neighbors", "--feature-aware", "--feature-angle",
+                   "--feature-density", "--feature-band", "--threads", "Exit codes"):
         check(option in proc.stdout, "--help does not mention %s" % option)
     check("(default" in proc.stdout, "--help states defaults")
 
@@ -650,6 +667,10 @@ def error_conflicting_options(t):
     t.fails(2, name, "out.xyz", "--neighborhood", "radius", "--neighbors", 8)
     t.fails(2, name, "out.xyz", "--target", 100, "--target", 200)
     t.fails(2, name, "out.xyz", "--surface", "out.xyz")
+    t.fails(2, name, "out.xyz", "--feature-angle", 40)
+    t.fails(2, name, "out.xyz", "--feature-aware", "on", "--mode", "random")
+    t.fails(2, name, "out.xyz", "--feature-aware", "on", "--relax", 3)
+    t.fails(2, name, "out.xyz", "--volume", "off", "--volume-resolution", 32)
     t.fails(2, name)
 
 
