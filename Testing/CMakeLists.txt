@@ -119,14 +119,19 @@ if (SOLT_MODE STREQUAL "ParaView")
       "${PARAVIEW_GUI}" "${XVFB_RUN}" "$<TARGET_FILE_DIR:SOLTPlugin>"
       "${CMAKE_CURRENT_SOURCE_DIR}/Data" "${SOLT_TEST_OUTPUT_DIR}")
   set_tests_properties(pvpython.TestGUIPipeline PROPERTIES LABELS "python;paraview;image;gui"
-    TIMEOUT 300)
+    TIMEOUT 300 RESOURCE_LOCK xvfb)
   # Examples/ParaView/solt-kitten.pvsm loads (plugin first) and its pipeline updates, from
   # the repository root and relocated through LoadState's data_directory.
+  set(_solt_xvfb_server 80)
   foreach (state_mode IN ITEMS root relocated)
     add_test(NAME "pvpython.StateFile.${state_mode}"
-      COMMAND ${SOLT_XVFB} "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStateFile.py"
+      COMMAND "${XVFB_RUN}" -a -n ${_solt_xvfb_server} -s "-screen 0 1280x1024x24"
+        "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStateFile.py"
         "${_solt_plugin}" "${PROJECT_SOURCE_DIR}" ${state_mode})
-    set_tests_properties("pvpython.StateFile.${state_mode}" PROPERTIES LABELS "python;paraview")
+    # xvfb-run -a races when two start at once: distinct first display numbers and a lock.
+    set_tests_properties("pvpython.StateFile.${state_mode}" PROPERTIES LABELS "python;paraview"
+      RESOURCE_LOCK xvfb)
+    math(EXPR _solt_xvfb_server "${_solt_xvfb_server} + 10")
   endforeach ()
   # Examples/Python/numpy_resample.py through the plugin (its VTK-mode twin is below).
   add_test(NAME pvpython.NumpyResampleExample

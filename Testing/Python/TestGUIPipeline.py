@@ -38,7 +38,7 @@ def check(cond, what):
 env = dict(os.environ, PV_PLUGIN_PATH=plugin_dir, SOLT_DATA_DIR=data, SOLT_GUI_OUTPUT=shot)
 # pvpython's MPI singleton variables must not reach the GUI (it would join this job).
 env = {k: v for k, v in env.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-command = [xvfb_run, "-a", "-s", "-screen 0 1280x1024x24", paraview, "--dr",
+command = [xvfb_run, "-a", "-n", "70", "-s", "-screen 0 1280x1024x24", paraview, "--dr",
            "--script=" + os.path.join(here, "GUIPipelineScript.py"), "--exit"]
 print(" ".join(command), flush=True)
 run = subprocess.run(command, env=env, capture_output=True, text=True, timeout=240)
