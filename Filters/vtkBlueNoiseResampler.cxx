@@ -429,99 +429,99 @@ int vtkBlueNoiseResampler::RequestData(
 
   if (!featureMode)
   {
-  // How many candidates, and how many points.
-  vtkIdType target = this->TargetNumberOfPoints;
-  double candidates = static_cast<double>(target);
-  if (distanceMode)
-  {
-    const double d = this->MinimumDistance;
-    const double hexCount = area / (0.5 * std::sqrt(3.0) * d * d); // hexagonal packing
-    candidates = std::max(1.0, this->CandidateFactor * hexCount);
-    if (hexCount < 1.0)
+    // How many candidates, and how many points.
+    vtkIdType target = this->TargetNumberOfPoints;
+    double candidates = static_cast<double>(target);
+    if (distanceMode)
     {
-      vtkWarningMacro("MinimumDistance " << d << " is larger than the surface (area " << area
-                                         << "): the result has very few points.");
+      const double d = this->MinimumDistance;
+      const double hexCount = area / (0.5 * std::sqrt(3.0) * d * d); // hexagonal packing
+      candidates = std::max(1.0, this->CandidateFactor * hexCount);
+      if (hexCount < 1.0)
+      {
+        vtkWarningMacro("MinimumDistance " << d << " is larger than the surface (area " << area
+                                           << "): the result has very few points.");
+      }
     }
-  }
-  else if (this->SamplingMode == BLUE_NOISE_COUNT)
-  {
-    candidates = this->CandidateFactor * static_cast<double>(target);
-  }
-  if (!(candidates <= static_cast<double>(maxPoints) * 20.0) ||
-    candidates > static_cast<double>(std::numeric_limits<std::int32_t>::max() - 1) ||
-    (distanceMode && candidates / this->CandidateFactor > static_cast<double>(maxPoints)))
-  {
-    vtkErrorMacro("The request implies " << candidates
-                                         << " candidate points, beyond the cap (at most "
-                                         << maxPoints << " output points); nothing allocated.");
-    return 1;
-  }
-  const solt::PointGrid::Index m = static_cast<solt::PointGrid::Index>(std::llround(candidates));
+    else if (this->SamplingMode == BLUE_NOISE_COUNT)
+    {
+      candidates = this->CandidateFactor * static_cast<double>(target);
+    }
+    if (!(candidates <= static_cast<double>(maxPoints) * 20.0) ||
+      candidates > static_cast<double>(std::numeric_limits<std::int32_t>::max() - 1) ||
+      (distanceMode && candidates / this->CandidateFactor > static_cast<double>(maxPoints)))
+    {
+      vtkErrorMacro("The request implies " << candidates
+                                           << " candidate points, beyond the cap (at most "
+                                           << maxPoints << " output points); nothing allocated.");
+      return 1;
+    }
+    const solt::PointGrid::Index m = static_cast<solt::PointGrid::Index>(std::llround(candidates));
 
-  // Candidates (or the random result itself).
-  t0 = Clock::now();
-  solt::LargeVector<double> cand(3 * static_cast<std::size_t>(m));
-  std::vector<std::int64_t> candTri(m);
-  std::vector<double> candBary(3 * static_cast<std::size_t>(m));
-  ok = SOLTBatchedFor(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType i = b; i < e; ++i)
-    {
-      sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
-    }
-  });
-  this->CandidateTime = Seconds(t0);
-  if (!ok)
-  {
-    return 1;
-  }
-
-  // Blue noise: weighted sample elimination.
-  std::vector<solt::PointGrid::Index> kept;
-  if (this->SamplingMode == RANDOM)
-  {
-    kept.resize(m);
-    for (solt::PointGrid::Index i = 0; i < m; ++i)
-    {
-      kept[i] = i;
-    }
-  }
-  else
-  {
+    // Candidates (or the random result itself).
     t0 = Clock::now();
-    const double radius = distanceMode ? this->MinimumDistance
-                                       : solt::SampleElimination::RadiusForCount(area, target);
-    solt::SampleElimination elimination(cand.data(), m, radius);
-    ok = SOLTBatchedFor(this, m, 0.2, 0.35,
-      [&](vtkIdType b, vtkIdType e) { elimination.CountNeighbors(static_cast<int>(b), static_cast<int>(e)); });
-    if (ok)
-    {
-      elimination.PrepareNeighbors();
-    }
-    ok = ok &&
-      SOLTBatchedFor(this, m, 0.35, 0.5,
-        [&](vtkIdType b, vtkIdType e) { elimination.FillNeighbors(static_cast<int>(b), static_cast<int>(e)); });
+    solt::LargeVector<double> cand(3 * static_cast<std::size_t>(m));
+    std::vector<std::int64_t> candTri(m);
+    std::vector<double> candBary(3 * static_cast<std::size_t>(m));
+    ok = SOLTBatchedFor(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
+      }
+    });
+    this->CandidateTime = Seconds(t0);
     if (!ok)
     {
       return 1;
     }
-    double achieved = 0.0;
-    kept = distanceMode ? elimination.EliminateToDistance(this->MinimumDistance)
-                        : elimination.EliminateToCountMaxMin(static_cast<int>(target), area, &achieved);
-    this->UpdateProgress(0.6);
-    this->EliminationTime = Seconds(t0);
-  }
-  n = static_cast<vtkIdType>(kept.size());
-  pos.resize(3 * static_cast<std::size_t>(n));
-  tri.resize(n);
-  bary.resize(3 * static_cast<std::size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const auto c = kept[i];
-    std::copy(&cand[3 * static_cast<std::size_t>(c)], &cand[3 * static_cast<std::size_t>(c)] + 3, &pos[3 * i]);
-    std::copy(&candBary[3 * static_cast<std::size_t>(c)], &candBary[3 * static_cast<std::size_t>(c)] + 3, &bary[3 * i]);
-    tri[i] = candTri[c];
-  }
-  solt::LargeVector<double>().swap(cand);
+
+    // Blue noise: weighted sample elimination.
+    std::vector<solt::PointGrid::Index> kept;
+    if (this->SamplingMode == RANDOM)
+    {
+      kept.resize(m);
+      for (solt::PointGrid::Index i = 0; i < m; ++i)
+      {
+        kept[i] = i;
+      }
+    }
+    else
+    {
+      t0 = Clock::now();
+      const double radius = distanceMode ? this->MinimumDistance
+                                         : solt::SampleElimination::RadiusForCount(area, target);
+      solt::SampleElimination elimination(cand.data(), m, radius);
+      ok = SOLTBatchedFor(this, m, 0.2, 0.35,
+        [&](vtkIdType b, vtkIdType e) { elimination.CountNeighbors(static_cast<int>(b), static_cast<int>(e)); });
+      if (ok)
+      {
+        elimination.PrepareNeighbors();
+      }
+      ok = ok &&
+        SOLTBatchedFor(this, m, 0.35, 0.5,
+          [&](vtkIdType b, vtkIdType e) { elimination.FillNeighbors(static_cast<int>(b), static_cast<int>(e)); });
+      if (!ok)
+      {
+        return 1;
+      }
+      double achieved = 0.0;
+      kept = distanceMode ? elimination.EliminateToDistance(this->MinimumDistance)
+                          : elimination.EliminateToCountMaxMin(static_cast<int>(target), area, &achieved);
+      this->UpdateProgress(0.6);
+      this->EliminationTime = Seconds(t0);
+    }
+    n = static_cast<vtkIdType>(kept.size());
+    pos.resize(3 * static_cast<std::size_t>(n));
+    tri.resize(n);
+    bary.resize(3 * static_cast<std::size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const auto c = kept[i];
+      std::copy(&cand[3 * static_cast<std::size_t>(c)], &cand[3 * static_cast<std::size_t>(c)] + 3, &pos[3 * i]);
+      std::copy(&candBary[3 * static_cast<std::size_t>(c)], &candBary[3 * static_cast<std::size_t>(c)] + 3, &bary[3 * i]);
+      tri[i] = candTri[c];
+    }
+    solt::LargeVector<double>().swap(cand);
   } // plain path
 
   // Relaxation on the surface.
