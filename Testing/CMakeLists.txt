@@ -108,7 +108,8 @@ if (SOLT_MODE STREQUAL "ParaView")
         ${batch_mode} "${_solt_batch_program}" "${_solt_plugin}" "${PROJECT_SOURCE_DIR}"
         "${SOLT_TEST_OUTPUT_DIR}/BatchResample-${batch_mode}")
     set_tests_properties("pvpython.BatchResample.${batch_mode}" PROPERTIES
-      LABELS "python;paraview" TIMEOUT 300 ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
+      LABELS "python;paraview" TIMEOUT 300
+      ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;SOLT_MPIRUN=${SOLT_MPIRUN}")
   endforeach ()
   set_tests_properties("pvpython.BatchResample.mpi" PROPERTIES PROCESSORS 2)
   # GUI: the paraview application under Xvfb loads the plugin from PV_PLUGIN_PATH, builds

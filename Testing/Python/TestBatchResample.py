@@ -34,7 +34,7 @@ with open(os.path.join(inputs, "notes.txt"), "w") as out:  # not a cloud: ignore
 
 target = 3001
 if mode == "mpi":
-    command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", program,
+    command = [os.environ.get("SOLT_MPIRUN", "mpirun"), "--allow-run-as-root", "--oversubscribe", "-np", "2", program,
                script, inputs, outputs, "--plugin", plugin, "--target", str(target)]
     ranks = 2
 else:
