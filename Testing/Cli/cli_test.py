@@ -380,6 +380,22 @@ def write_ply_and_surface(t):
 
 
 @case
+def write_ply_colors(t):
+    p, _ = sphere_cloud()
+    write_text(t.path("in.pts"), "".join("%.6f %.6f %.6f 10 200 30\n" % tuple(x) for x in p))
+    t.ok("in.pts", "out.ply", "--target", TARGET)
+    head = open(t.path("out.ply"), "rb").read(600).decode(errors="replace")
+    for prop in ("property uchar red", "property uchar green", "property uchar blue"):
+        check(prop in head, "the PTS colours must reach the PLY output (%s)" % prop)
+    # Binary vertex rows: 6 floats + 3 uchars; every point keeps the single input colour.
+    body = open(t.path("out.ply"), "rb").read()
+    body = body[body.index(b"end_header\n") + len(b"end_header\n"):]
+    rows = np.frombuffer(body[: TARGET * 27], dtype=np.dtype([("f", "<f4", 6), ("c", "u1", 3)]))
+    check(np.all(rows["c"] == [10, 200, 30]),
+          "every output colour must be the input's (10, 200, 30)")
+
+
+@case
 def write_vtp_and_surface(t):
     t.ok(sphere_ply(t), "out.vtp", "--target", TARGET, "--surface", "solt.vtp")
     head = t.vtp_arrays("out.vtp")
