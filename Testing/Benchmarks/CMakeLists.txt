@@ -5,3 +5,6 @@ target_link_libraries(BenchmarkSOLTSurface PRIVATE SOLT::Filters VTK::IOPLY VTK:
 
 add_executable(BenchmarkBlueNoise BenchmarkBlueNoise.cxx)
 target_link_libraries(BenchmarkBlueNoise PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)
+
+add_executable(BenchmarkFeatures BenchmarkFeatures.cxx)
+target_link_libraries(BenchmarkFeatures PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)
