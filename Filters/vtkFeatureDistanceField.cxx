@@ -114,11 +114,14 @@ int vtkFeatureDistanceField::RequestData(
   vtkNew<vtkFloatArray> score;
   score->SetName("FeatureScore");
   score->SetNumberOfTuples(numInput);
-  score->Fill(0.0);
   vtkNew<vtkUnsignedCharArray> isFeature;
   isFeature->SetName("IsFeature");
   isFeature->SetNumberOfTuples(numInput);
-  isFeature->Fill(0);
+  for (vtkIdType i = 0; i < numInput; ++i)
+  {
+    score->SetValue(i, 0.0f);
+    isFeature->SetValue(i, 0);
+  }
   for (solt::FeatureDetection::Index p = 0; p < n; ++p)
   {
     score->SetValue(finite.Original[p], detection.GetScores()[p]);
@@ -162,7 +165,10 @@ int vtkFeatureDistanceField::RequestData(
     vtkNew<vtkDoubleArray> distance;
     distance->SetName("FeatureDistance");
     distance->SetNumberOfTuples(numInput);
-    distance->Fill(-1.0);
+    for (vtkIdType i = 0; i < numInput; ++i)
+    {
+      distance->SetValue(i, -1.0);
+    }
     for (solt::FeatureDetection::Index p = 0; p < n; ++p)
     {
       if (std::isfinite(d[p]))

@@ -1,0 +1,63 @@
+"""pvpython test of the plugin's feature filters (issue 7): Feature Distance Field on the
+fandisk's SOLT (arrays, the polylines port, defaults) and Blue Noise Resampler with
+Feature Aware on (samples on the creases, exact count).
+
+    pvpython TestPluginFeatures.py PLUGIN.so DATA_DIR
+"""
+import os
+import sys
+
+from paraview.simple import LoadPlugin, PLYReader, servermanager
+
+plugin, data = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, remote=False, ns=globals())
+
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+reader = PLYReader(FileNames=[os.path.join(data, "fandisk.ply")])
+solt = SOLTSurface(Input=reader)
+features = FeatureDistanceField(Input=solt)
+for name, value in {"FeatureAngle": 30.0, "MinimumMultiplicity": 2, "ComputeDistance": 1}.items():
+    got = features.GetPropertyValue(name)
+    check(got == value, "default %s = %r (got %r)" % (name, value, got))
+features.UpdatePipeline()
+out = servermanager.Fetch(features)
+pd = out.GetPointData()
+for name in ("FeatureScore", "IsFeature", "FeatureDistance"):
+    check(pd.GetArray(name) is not None, "point array %s" % name)
+flags = pd.GetArray("IsFeature")
+count = sum(1 for i in range(flags.GetNumberOfTuples()) if flags.GetValue(i))
+# The fandisk has 712 vertices on creases sharper than 30 degrees.
+check(650 <= count <= 800, "about 712 feature points (got %d)" % count)
+distance = pd.GetArray("FeatureDistance")
+check(distance.GetRange()[0] == 0.0 and distance.GetRange()[1] > 0.0,
+      "FeatureDistance from 0 upwards (range %r)" % (distance.GetRange(),))
+features.UpdatePipeline()
+polylines = servermanager.Fetch(features, idx=1)
+check(polylines.GetNumberOfLines() > 10, "polylines on port 1 (%d)" % polylines.GetNumberOfLines())
+
+resampler = BlueNoiseResampler(Input=solt, SamplingMode="Blue Noise (Target Count)",
+                               TargetNumberOfPoints=3000, FeatureAware=1, Seed=1)
+for name, value in {"FeatureAngle": 30.0, "FeatureDensityFactor": 2.0, "FeatureBandWidth": 2.0}.items():
+    got = resampler.GetPropertyValue(name)
+    check(got == value, "default %s = %r (got %r)" % (name, value, got))
+resampler.UpdatePipeline()
+samples = servermanager.Fetch(resampler)
+check(samples.GetNumberOfPoints() == 3000, "exactly 3000 points (got %d)" % samples.GetNumberOfPoints())
+flag = samples.GetPointData().GetArray("IsFeatureSample")
+check(flag is not None, "IsFeatureSample array")
+if flag is not None:
+    on = sum(1 for i in range(flag.GetNumberOfTuples()) if flag.GetValue(i))
+    check(on > 100, "samples placed on the creases (%d)" % on)
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")
