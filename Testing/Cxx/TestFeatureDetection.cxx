@@ -154,8 +154,12 @@ TEST(FeatureDetection, Fandisk)
 // on one side of the blade holds a single slice (no tangent plane across slices), one
 // large enough to span slices (k = 64, or radius 2-3) holds both sides, so the SOLT of
 // this cloud is not a surface and no detection on it can work (measured: recall 0 with
-// k = 16, k = 64, radius 2, 2.5, 3). Needs a SOLT that handles thin sheets (issue 7
-// follow-up); kept here so the measurement can be repeated.
+// k = 16, k = 64, radius 2, 2.5, 3). A dense scan of the blade (its vertices plus uniform
+// random points on its triangles) does better but not enough, and is too large for a
+// test: 0.1 apart (305k points, 3 s): recall 80%, precision 70%; 0.05 apart (1.2M
+// points, 19 s): recall 89%, precision 99.9% (the blade's tips are two sharp edges 0.02
+// apart, closer than the sampling). Needs a SOLT that handles thin sheets and
+// anisotropic sampling (issue 7 follow-up); kept so the measurement can be repeated.
 TEST(FeatureDetection, DISABLED_Blade)
 {
   auto mesh = ReadPLY(DataPath("blade.ply"));
