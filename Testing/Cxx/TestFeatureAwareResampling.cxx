@@ -267,6 +267,7 @@ TEST(FeatureAwareResampling, SameForAnyThreadCount)
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(mesh->GetPoints());
   std::vector<std::vector<double>> runs;
+  vtkSMPTools::SetBackend("STDThread"); // ParaView's VTK defaults to the sequential backend
   for (int threads : { 1, 2 })
   {
     vtkSMPTools::Initialize(threads);
@@ -277,6 +278,8 @@ TEST(FeatureAwareResampling, SameForAnyThreadCount)
       double p[3];
       out->GetPoint(i, p);
       xyz.insert(xyz.end(), p, p + 3);
+      xyz.push_back(out->GetPointData()->GetArray("IsFeatureSample")->GetTuple1(i));
+      xyz.push_back(out->GetPointData()->GetArray("FeatureDistance")->GetTuple1(i));
     }
     runs.push_back(xyz);
   }

@@ -232,6 +232,7 @@ TEST(FeatureDetection, SameForAnyThreadCount)
 {
   auto mesh = ReadPLY(DataPath("fandisk.ply"));
   std::vector<std::vector<double>> runs;
+  vtkSMPTools::SetBackend("STDThread"); // ParaView's VTK defaults to the sequential backend
   for (int threads : { 1, 2 })
   {
     vtkSMPTools::Initialize(threads);
