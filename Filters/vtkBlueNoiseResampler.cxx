@@ -240,7 +240,13 @@ int vtkBlueNoiseResampler::RequestData(
     if (featureMode)
     {
       solt::FeatureDistanceField field(xyz.data(), np, tris.data(), numTris);
-      featureDistance = field.Compute(detection.GetIsFeature());
+      featureDistance = field.Compute(detection.GetIsFeature(), [this](double) {
+        return !this->GetAbortExecute();
+      });
+      if (this->GetAbortExecute())
+      {
+        return 1;
+      }
       // Spacing function: sigma(x) = c rho(D(x)), rho = 1 / factor within the band,
       // linear up to 1 at twice the band; c from the goal count and the area weighted
       // by rho^-2 (the count of a hexagonal arrangement of local spacing sigma).

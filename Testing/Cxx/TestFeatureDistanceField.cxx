@@ -7,7 +7,9 @@
 #include "vtkFeatureDistanceField.h"
 #include "vtkSOLTSurface.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -117,4 +119,50 @@ TEST(FeatureDistanceField, CoreOnOverlappingSoup)
   {
     EXPECT_NEAR(d[p], xyz[3 * p], 1e-9) << "point " << p;
   }
+}
+
+TEST(FeatureDistanceField, ReportsProgressAndHonoursAbort)
+{
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(solt_test::CloudOf(solt_test::JitteredCube(101, 9).Points)); // 60k points
+  solt->Update();
+  vtkNew<vtkFeatureDistanceField> f;
+  f->SetInputConnection(solt->GetOutputPort());
+  struct State
+  {
+    int Events = 0;
+    double Last = 0.0;
+    bool Abort = false;
+    int EventsAfterAbort = -1;
+  } state;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&state);
+  cb->SetCallback([](vtkObject* caller, unsigned long, void* data, void* call) {
+    auto s = static_cast<State*>(data);
+    s->Events++;
+    s->Last = *static_cast<double*>(call);
+    if (s->EventsAfterAbort >= 0)
+    {
+      s->EventsAfterAbort++;
+    }
+    else if (s->Abort && s->Last > 0.55)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      s->EventsAfterAbort = 0;
+    }
+  });
+  f->AddObserver(vtkCommand::ProgressEvent, cb);
+  f->Update();
+  EXPECT_GE(state.Events, 5);
+  EXPECT_DOUBLE_EQ(state.Last, 1.0);
+  EXPECT_NE(f->GetOutput()->GetPointData()->GetArray("FeatureDistance"), nullptr);
+
+  state = State();
+  state.Abort = true;
+  f->Modified();
+  f->Update();
+  // At most the executive's own final event follows the one that saw the request.
+  EXPECT_GE(state.EventsAfterAbort, 0) << "the march reports progress";
+  EXPECT_LE(state.EventsAfterAbort, 1) << "execution stopped at the abort request";
+  EXPECT_EQ(f->GetOutput()->GetPointData()->GetArray("FeatureDistance"), nullptr);
 }
