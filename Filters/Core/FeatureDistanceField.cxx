@@ -138,7 +138,7 @@ std::vector<double> FeatureDistanceField::Compute(
           }
         }
         double dc = d[a] + dist(a, c);
-        if (b != a && b != c && accepted[b])
+        if (this->PlaneWaveUpdates && b != a && b != c && accepted[b])
         {
           dc = std::min(dc, PlaneWave(x(a), x(b), x(c), d[a], d[b]));
         }

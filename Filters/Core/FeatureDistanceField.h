@@ -29,7 +29,8 @@
  * side 2 at spacing 0.1 with the detected edges as sources (TestFeatureDistanceField):
  * max error 0.037 (1.9% of the side) at points whose nearest edge points are detected,
  * 0.092 next to one edge point the detection missed (D is then the distance to the next
- * detected point). Points not connected to any source keep
+ * detected point). Distance to a point (a corner of a unit square meshed with both
+ * diagonals, 41 x 41): max error 0.0077 against 0.090 for Dijkstra on the same edges. Points not connected to any source keep
  * +infinity. Robustness to gaps in the soup (the signed heat method's strength) is not
  * needed here: a SOLT is connected through its shared vertices.
  *
@@ -61,6 +62,11 @@ public:
   std::vector<double> Compute(const std::vector<std::uint8_t>& sources,
     const std::function<bool(double)>& progress = {}) const;
 
+  /// Plane-wave (fast marching) updates, on by default; off leaves the edge updates only
+  /// (Dijkstra on the soup's edges, which overestimates by up to ~8% off the mesh's edge
+  /// directions), kept for comparison.
+  void SetPlaneWaveUpdates(bool on) { this->PlaneWaveUpdates = on; }
+
   /// D at a point inside triangle t with barycentric weights w (of its vertices 0, 1, 2).
   double Interpolate(const std::vector<double>& d, std::int64_t t, const double* w) const;
 
@@ -71,6 +77,7 @@ private:
   std::int64_t NumTriangles;
   std::vector<std::int64_t> Offsets;
   std::vector<std::int64_t> Incident;
+  bool PlaneWaveUpdates = true;
 };
 } // namespace solt
 

@@ -166,3 +166,44 @@ TEST(FeatureDistanceField, ReportsProgressAndHonoursAbort)
   EXPECT_LE(state.EventsAfterAbort, 1) << "execution stopped at the abort request";
   EXPECT_EQ(f->GetOutput()->GetPointData()->GetArray("FeatureDistance"), nullptr);
 }
+
+TEST(FeatureDistanceField, PointSourceCloserThanDijkstra)
+{
+  // Distance to one corner of a unit square triangulated with both diagonals (an
+  // overlapping soup): fast marching against the edge-only (Dijkstra) distance.
+  const int g = 41;
+  std::vector<double> xyz;
+  for (int j = 0; j < g; ++j)
+  {
+    for (int i = 0; i < g; ++i)
+    {
+      xyz.insert(xyz.end(), { i / double(g - 1), j / double(g - 1), 0.0 });
+    }
+  }
+  std::vector<std::int32_t> tris;
+  for (int j = 0; j + 1 < g; ++j)
+  {
+    for (int i = 0; i + 1 < g; ++i)
+    {
+      const int a = j * g + i, b = a + 1, c = a + g, e = c + 1;
+      tris.insert(tris.end(), { a, b, e, a, e, c, a, b, c, b, e, c });
+    }
+  }
+  std::vector<std::uint8_t> sources(g * g, 0);
+  sources[0] = 1;
+  solt::FeatureDistanceField field(xyz.data(), g * g, tris.data(), tris.size() / 3);
+  double error[2] = { 0.0, 0.0 };
+  for (int mode = 0; mode < 2; ++mode)
+  {
+    field.SetPlaneWaveUpdates(mode == 0);
+    const auto d = field.Compute(sources);
+    for (int p = 0; p < g * g; ++p)
+    {
+      const double exact = std::hypot(xyz[3 * p], xyz[3 * p + 1]);
+      error[mode] = std::max(error[mode], std::fabs(d[p] - exact));
+    }
+  }
+  std::cout << "max error, side 1: fast marching " << error[0] << ", Dijkstra " << error[1] << "\n";
+  EXPECT_LT(error[0], 0.5 * error[1]);
+  EXPECT_LT(error[0], 0.03);
+}
