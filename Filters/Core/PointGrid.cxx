@@ -228,7 +228,14 @@ int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* tr
     }
   }
   const std::size_t keep = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(cap));
-  std::partial_sort(scratch.begin(), scratch.begin() + keep, scratch.end());
+  if (keep == scratch.size())
+  {
+    std::sort(scratch.begin(), scratch.end()); // same order, much faster than a heap
+  }
+  else if (keep > 0)
+  {
+    std::partial_sort(scratch.begin(), scratch.begin() + keep, scratch.end());
+  }
   for (std::size_t j = 0; j < keep; ++j)
   {
     ids[j] = scratch[j].second;

@@ -101,10 +101,54 @@ SampleElimination::SampleElimination(const double* candidates, Index m, double r
   , Radius(radius)
   , Offsets(static_cast<std::size_t>(m) + 1, 0)
 {
+  // Renumber the candidates along a Morton (Z-order) curve of cells of the neighbour
+  // radius: a candidate's neighbours then have nearby numbers in every direction (row-major
+  // cell order puts the cells above and below a whole slice away), which keeps the
+  // elimination passes' random accesses in cache.
   {
-    PointGrid order(candidates, m, radius);
-    this->Local = order.GetSortedPoints();
-    this->Order = order.GetSortedIds();
+    double lo[3] = { 0.0, 0.0, 0.0 };
+    for (int c = 0; c < 3 && m > 0; ++c)
+    {
+      lo[c] = candidates[c];
+    }
+    for (Index i = 1; i < m; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], candidates[3 * static_cast<std::size_t>(i) + c]);
+      }
+    }
+    auto spread = [](std::uint64_t v) {
+      v &= 0x1fffff; // 21 bits per axis
+      v = (v | v << 32) & 0x1f00000000ffffULL;
+      v = (v | v << 16) & 0x1f0000ff0000ffULL;
+      v = (v | v << 8) & 0x100f00f00f00f00fULL;
+      v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+      v = (v | v << 2) & 0x1249249249249249ULL;
+      return v;
+    };
+    const double inv = radius > 0.0 ? 1.0 / radius : 1.0;
+    std::vector<std::pair<std::uint64_t, Index>> keys(static_cast<std::size_t>(m));
+    for (Index i = 0; i < m; ++i)
+    {
+      const double* x = candidates + 3 * static_cast<std::size_t>(i);
+      std::uint64_t code = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double cell = std::min(2097151.0, std::max(0.0, std::floor((x[c] - lo[c]) * inv)));
+        code |= spread(static_cast<std::uint64_t>(cell)) << c;
+      }
+      keys[i] = { code, i };
+    }
+    std::sort(keys.begin(), keys.end());
+    this->Local.resize(3 * static_cast<std::size_t>(m));
+    this->Order.resize(static_cast<std::size_t>(m));
+    for (Index i = 0; i < m; ++i)
+    {
+      this->Order[i] = keys[i].second;
+      std::copy_n(candidates + 3 * static_cast<std::size_t>(keys[i].second), 3,
+        this->Local.data() + 3 * static_cast<std::size_t>(i));
+    }
   }
   this->Candidates = this->Local.data();
   this->Grid.reset(new PointGrid(this->Candidates, m, radius));
@@ -264,7 +308,12 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
   Index target, double area, double* achieved) const
 {
   const double hex = std::sqrt(2.0 * area / (std::sqrt(3.0) * std::max<Index>(target, 1)));
-  double d = std::min(0.75 * hex, this->Radius);
+  // First guess from measurements of the greedy pass (sphere, torus, bunny, dragon): it
+  // keeps the target at d = hex (0.761 - 0.32 / f), f = candidates per target point
+  // (0.681 at f = 4, 0.729 at f = 10); aimed 0.7% low so the first pass usually keeps a
+  // small surplus and is the only one.
+  const double factor = static_cast<double>(this->M) / std::max<Index>(target, 1);
+  double d = std::min(hex * std::max(0.3, 0.993 * (0.761 - 0.32 / std::max(1.0, factor))), this->Radius);
   double bestD = 0.0;
   std::vector<Index> best;
   double lastD = 0.0, lastCount = 0.0;
@@ -276,7 +325,7 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
     {
       bestD = d;
       best.swap(kept);
-      if (count <= 1.003 * target)
+      if (count <= 1.02 * target)
       {
         break; // close enough: the surplus is tiny
       }
@@ -326,9 +375,17 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
   // goes first, and the initial order is by decreasing closeness weight, then index.
   const Index m = this->M;
   const double d2 = d * d;
-  auto closer = [this, d2](Index a, Index b) {
+  // Neighbour k of a: the stored float distance decides unless it is within 1e-5 of d,
+  // where the exact double test does (so the minimum distance is never violated).
+  const float below = static_cast<float>(d * (1.0 - 1e-5)), above = static_cast<float>(d * (1.0 + 1e-5));
+  auto closer = [this, d2, below, above](Index a, std::int64_t k) {
+    const float dk = this->Distances[k];
+    if (dk < below || dk > above)
+    {
+      return dk < below;
+    }
     const double* x = this->Candidates + 3 * static_cast<std::size_t>(a);
-    const double* y = this->Candidates + 3 * static_cast<std::size_t>(b);
+    const double* y = this->Candidates + 3 * static_cast<std::size_t>(this->Neighbors[k]);
     const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
     return dx * dx + dy * dy + dz * dz < d2;
   };
@@ -337,9 +394,9 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
   std::int32_t maxConflicts = 0;
   for (Index i = 0; i < m; ++i)
   {
-    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1] && this->Distances[k] <= above; ++k)
     {
-      if (closer(i, this->Neighbors[k]))
+      if (closer(i, k))
       {
         ++conflicts[i];
         weight[i] += static_cast<float>(Pow8(1.0 - std::min(1.0, this->Distances[k] / d)));
@@ -404,10 +461,10 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
     }
     unlink(i);
     removed[i] = 1;
-    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1] && this->Distances[k] <= above; ++k)
     {
       const Index j = this->Neighbors[k];
-      if (!removed[j] && closer(i, j))
+      if (!removed[j] && closer(i, k))
       {
         unlink(j);
         --conflicts[j];
