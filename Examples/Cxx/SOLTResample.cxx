@@ -39,6 +39,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -342,6 +343,44 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   }
   const double readTime = lap.Lap();
 
+  // The target count, and a memory check before any work (an impossible request would
+  // otherwise end in the kernel's OOM killer, not in an error message).
+  vtkIdType target = n;
+  if (o.Target > 0)
+  {
+    target = static_cast<vtkIdType>(o.Target);
+  }
+  else if (o.Ratio > 0.0)
+  {
+    const double t = std::llround(o.Ratio * static_cast<double>(n));
+    if (t > static_cast<double>(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()))
+    {
+      throw RuntimeFailure("--ratio " + Json::Number(o.Ratio) + " x " + std::to_string(n) +
+        " points asks for more than " +
+        std::to_string(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()) + " points");
+    }
+    target = std::max<vtkIdType>(1, static_cast<vtkIdType>(t));
+  }
+  const bool distanceMode = o.MinDistance > 0.0;
+  if (!distanceMode)
+  {
+    // Measured peak (kitten, 0.1M..1.6M targets): about 1.25 kB per blue-noise output point
+    // with 4 candidates each (candidates, neighbour lists, heap), 0.3 kB per random point.
+    const double perPoint = o.RandomMode ? 300.0 : 1300.0 * o.CandidateFactor / 4.0;
+    const double needed = perPoint * static_cast<double>(target);
+    const double physical =
+      static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+    if (physical > 0.0 && needed > 0.8 * physical)
+    {
+      char msg[256];
+      std::snprintf(msg, sizeof(msg),
+        "resampling to %lld points needs about %.1f GB of memory, more than this machine's "
+        "%.1f GB allow; lower --target or --ratio",
+        static_cast<long long>(target), needed / 1e9, physical / 1e9);
+      throw RuntimeFailure(msg);
+    }
+  }
+
   // SOLT surface.
   vtkNew<vtkSOLTSurface> solt;
   solt->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
@@ -364,27 +403,9 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   }
   const double soltTime = lap.Lap();
 
-  // Resampling.
-  vtkIdType target = n;
-  if (o.Target > 0)
-  {
-    target = static_cast<vtkIdType>(o.Target);
-  }
-  else if (o.Ratio > 0.0)
-  {
-    const double t = std::llround(o.Ratio * static_cast<double>(n));
-    if (t > static_cast<double>(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()))
-    {
-      throw RuntimeFailure("--ratio " + Json::Number(o.Ratio) + " x " + std::to_string(n) +
-        " points asks for more than " +
-        std::to_string(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()) + " points");
-    }
-    target = std::max<vtkIdType>(1, static_cast<vtkIdType>(t));
-  }
   vtkNew<vtkBlueNoiseResampler> resampler;
   resampler->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
   resampler->SetInputConnection(solt->GetOutputPort());
-  const bool distanceMode = o.MinDistance > 0.0;
   resampler->SetSamplingMode(o.RandomMode ? vtkBlueNoiseResampler::RANDOM
       : distanceMode                      ? vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE
                                           : vtkBlueNoiseResampler::BLUE_NOISE_COUNT);

@@ -703,6 +703,17 @@ def error_unwritable_output(t):
 
 
 @case
+def error_target_beyond_memory(t):
+    """10^8 blue-noise points need ~130 GB: refused up front instead of an OOM kill."""
+    total_kb = int(next(l for l in open("/proc/meminfo") if l.startswith("MemTotal")).split()[1])
+    if total_kb > 100 * 1024 * 1024:
+        print("SKIP: this machine has more than 100 GB; the request could really run")
+        return
+    line = t.fails(1, sphere_ply(t), "out.xyz", "--target", 100000000)
+    check("memory" in line, "the message must say memory is the problem")
+
+
+@case
 def error_picture_without_display(t):
     env = dict(os.environ)
     env.pop("DISPLAY", None)
