@@ -13,7 +13,8 @@ Options: `--datasets a,b` (stems such as `bunny`, or PLY paths; default every
 `../shared/data`), `--out DIR` (default `out/benchmark`), `--quick`, `--no-peers`,
 `--peers LIST`, `--ratios` (default 0.25,0.5,2,4 of the input count), `--relaxation`
 (default 20 iterations), `--cap` (seconds per worker, default 300), `--poisson-depth`
-(default 9), `--coverage-samples` (default 200000), `--seed`, `--keep-outputs`.
+(default 9), `--coverage-samples` (default 200000), `--seed`, `--keep-outputs`, `--report-only` (rewrite report.md and
+the plots from an existing report.json).
 `--quick`: ratio 0.5 only, 5 relaxation iterations, Poisson depth 8, 20000 coverage
 samples, cap 120 s (the smoke test adds `--datasets Testing/Data/kitten.ply`).
 
@@ -51,6 +52,7 @@ import math
 import os
 import platform
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -94,6 +96,8 @@ def parse_args(argv):
     p.add_argument("--coverage-samples", type=int)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--keep-outputs", action="store_true", help="keep every row's PLY")
+    p.add_argument("--report-only", action="store_true",
+                   help="rewrite report.md and the plots from --out's report.json, run nothing")
     a = p.parse_args(argv)
     quick = {"ratios": "0.5", "relaxation": 5, "cap": 120.0, "poisson_depth": 8,
              "coverage_samples": 20000}
@@ -258,7 +262,13 @@ def machine_info(args):
 
 
 def main(argv):
+    # SIGTERM becomes SystemExit, on which subprocess.run kills the running worker.
+    signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))
     args = parse_args(argv)
+    if args.report_only:
+        with open(os.path.join(args.out, "report.json")) as f:
+            print("wrote " + ", ".join(write_report(json.load(f), args.out)), flush=True)
+        return 0
     datasets = find_datasets(args)
     backend = make_backend(args.backend, args.plugin)
     os.makedirs(args.out, exist_ok=True)

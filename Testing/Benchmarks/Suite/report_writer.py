@@ -60,6 +60,13 @@ def _stages(row):
     return " + ".join("%s %s" % (k, _fmt(v)) for k, v in top) or "-"
 
 
+def _above_base(row):
+    peak, base = row.get("peak_bytes"), row.get("base_bytes")
+    if peak is None or base is None:
+        return None
+    return max(peak - base, 1)
+
+
 def _ok(row):
     return row.get("status") == "ok"
 
@@ -116,10 +123,12 @@ def _markdown(report):
                 "%s (%s)" % (_fmt(peak / 1e6), _fmt(r.get("base_bytes", 0) / 1e6)) if peak else "-",
                 " | ".join(_fmt(metrics.get(c)) for c, _, _ in QUALITY)))
         out += ["", "### Ratios ours/peer (%s)" % d["name"], "",
-                "Time and memory: < 1 means ours is faster / smaller. Quality: for Chamfer, "
+                "Time and memory: < 1 means ours is faster / smaller; memory is the peak "
+                "above the worker's resident set before reading the input (the interpreter and "
+                "its libraries: the base in parentheses above). Quality: for Chamfer, "
                 "Hausdorff99, P2S and coverage < 1 means ours is closer; for uniformity and "
                 "rho > 1 means ours is more uniform.", "",
-                "| target | ours | peer | time | peak memory | " +
+                "| target | ours | peer | time | memory above base | " +
                 " | ".join(h for _, h, _ in QUALITY) + " |",
                 "|---:|---|---|---:|---:|" + "---:|" * len(QUALITY)]
         paired = 0
@@ -132,7 +141,7 @@ def _markdown(report):
                 else:
                     pm, om = peer.get("metrics", {}), ours.get("metrics", {})
                     cells = [_fmt(_ratio(ours["total_s"], peer["total_s"])),
-                             _fmt(_ratio(ours.get("peak_bytes"), peer.get("peak_bytes")))]
+                             _fmt(_ratio(_above_base(ours), _above_base(peer)))]
                     cells += [_fmt(_ratio(om.get(c), pm.get(c))) for c, _, _ in QUALITY]
                 paired += 1
                 out.append("| %d | %s | %s | %s |" % (peer["target"], ours["method"],
