@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark of the SOLT stage against Open3D's Poisson reconstruction, same machine, same
-# run (issue 3). Needs a configured build (preset vtk or paraview; default: whichever
-# build/ exists, VTK first) and ../shared/data (or $SOLT_SHARED_DATA).
+# run (issue 3). Needs a configured build (preset vtk or paraview; default: the build
+# of the installed mode) and ../shared/data (or $SOLT_SHARED_DATA).
 #   scripts/benchmark-solt.sh [--no-peer] [FILE.ply ...]
 # Prints the SOLT table (1 and 2 threads, per stage, peak bytes per point), the Open3D
 # figures (normal estimation + orientation + Poisson depth 9, capped at $SOLT_PEER_CAP
@@ -16,7 +16,10 @@ done
 data=${SOLT_SHARED_DATA:-$PWD/../shared/data}
 [ ${#files[@]} -gt 0 ] || files=("$data/meshes/dragon_437k.ply" "$data/clouds/table_scene_lms400.ply")
 build=""
-for b in build/vtk build/paraview; do [ -f "$b/CMakeCache.txt" ] && { build=$b; break; }; done
+# The build of the mode whose packages are installed (the two sets exclude each other).
+order="build/vtk build/paraview"
+dpkg-query -W -f='${Status}' python3-paraview 2> /dev/null | grep -q "ok installed" && order="build/paraview build/vtk"
+for b in $order; do [ -f "$b/CMakeCache.txt" ] && { build=$b; break; }; done
 [ -n "$build" ] || { echo "configure a build first: cmake --preset vtk (or paraview)"; exit 1; }
 cmake --build "$build" --target BenchmarkSOLTSurface > /dev/null
 bench=$(find "$build" -name BenchmarkSOLTSurface -type f -perm -u+x | head -1)
