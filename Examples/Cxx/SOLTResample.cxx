@@ -17,6 +17,8 @@
 
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -291,6 +293,57 @@ std::string LastWarning(VTKMessageCapture* capture)
 }
 
 //------------------------------------------------------------------------------
+// Refuses a resampling whose memory need exceeds 80% of the physical memory. Measured peak
+// (kitten, 0.1M..1.6M targets): about 1.25 kB per blue-noise output point with 4
+// candidates each (candidates, neighbour lists, heap), 0.3 kB per random point.
+void CheckMemory(double points, bool random, double candidateFactor, const char* hint)
+{
+  const double perPoint = random ? 300.0 : 1300.0 * candidateFactor / 4.0;
+  const double needed = perPoint * points;
+  const double physical =
+    static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  if (physical > 0.0 && needed > 0.8 * physical)
+  {
+    char msg[320];
+    std::snprintf(msg, sizeof(msg),
+      "resampling to %.4g points needs about %.1f GB of memory, more than this machine's "
+      "%.1f GB allow; %s",
+      points, needed / 1e9, physical / 1e9, hint);
+    throw RuntimeFailure(msg);
+  }
+}
+
+// The area vtkBlueNoiseResampler spreads its samples over: triangle areas weighted by
+// Multiplicity / 3 (the resampler's default weighting of SOLT triangles).
+double WeightedArea(vtkPolyData* surface, bool multiplicityWeights)
+{
+  vtkDataArray* multiplicity = surface->GetCellData()->GetArray("Multiplicity");
+  double area = 0.0;
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = surface->GetPolys();
+  polys->InitTraversal();
+  for (vtkIdType c = 0; polys->GetNextCell(npts, ids); ++c)
+  {
+    if (npts != 3)
+    {
+      continue;
+    }
+    double a[3], b[3], d[3];
+    surface->GetPoint(ids[0], a);
+    surface->GetPoint(ids[1], b);
+    surface->GetPoint(ids[2], d);
+    double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    double v[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+    double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const double t = 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const vtkIdType cell = surface->GetNumberOfVerts() + surface->GetNumberOfLines() + c;
+    area += (multiplicityWeights && multiplicity) ? t * multiplicity->GetComponent(cell, 0) / 3.0 : t;
+  }
+  return area;
+}
+
+//------------------------------------------------------------------------------
 int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
 {
   Stopwatch total, lap;
@@ -364,21 +417,8 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   const bool distanceMode = o.MinDistance > 0.0;
   if (!distanceMode)
   {
-    // Measured peak (kitten, 0.1M..1.6M targets): about 1.25 kB per blue-noise output point
-    // with 4 candidates each (candidates, neighbour lists, heap), 0.3 kB per random point.
-    const double perPoint = o.RandomMode ? 300.0 : 1300.0 * o.CandidateFactor / 4.0;
-    const double needed = perPoint * static_cast<double>(target);
-    const double physical =
-      static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-    if (physical > 0.0 && needed > 0.8 * physical)
-    {
-      char msg[256];
-      std::snprintf(msg, sizeof(msg),
-        "resampling to %lld points needs about %.1f GB of memory, more than this machine's "
-        "%.1f GB allow; lower --target or --ratio",
-        static_cast<long long>(target), needed / 1e9, physical / 1e9);
-      throw RuntimeFailure(msg);
-    }
+    CheckMemory(static_cast<double>(target), o.RandomMode, o.CandidateFactor,
+      "lower --target or --ratio");
   }
 
   // SOLT surface.
@@ -402,6 +442,16 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       LastWarning(capture));
   }
   const double soltTime = lap.Lap();
+  if (distanceMode)
+  {
+    // The count a minimum distance implies (hexagonal packing of the weighted area).
+    const double implied = WeightedArea(surface, o.MultiplicityWeights) /
+      (0.5 * std::sqrt(3.0) * o.MinDistance * o.MinDistance);
+    if (implied <= static_cast<double>(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()))
+    {
+      CheckMemory(implied, false, o.CandidateFactor, "raise --min-distance");
+    }
+  }
 
   vtkNew<vtkBlueNoiseResampler> resampler;
   resampler->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);

@@ -711,6 +711,9 @@ def error_target_beyond_memory(t):
         return
     line = t.fails(1, sphere_ply(t), "out.xyz", "--target", 100000000)
     check("memory" in line, "the message must say memory is the problem")
+    # A minimum distance implying ~6e7 points on the unit sphere (below the filter's cap).
+    line = t.fails(1, "in.ply", "out.xyz", "--min-distance", "5e-4")
+    check("memory" in line and "--min-distance" in line, "the message must say what to change")
 
 
 @case
