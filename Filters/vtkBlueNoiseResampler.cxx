@@ -233,7 +233,7 @@ int vtkBlueNoiseResampler::RequestData(
     const bool anyFeature = detection.Classify(this->FeatureAngle) > 0;
     if (anyFeature)
     {
-      detection.ChainPolylines(this->FeatureAngle);
+      detection.ChainPolylines(this->FeatureAngle, this->MinimumFeatureSize);
     }
     featureMode = anyFeature && !detection.GetPolylines().empty();
     // No feature (a sphere): the plain blue-noise path below, identical to FeatureAware off.
@@ -769,4 +769,5 @@ void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "FeatureDensityFactor: " << this->FeatureDensityFactor << "\n";
   os << indent << "FeatureBandWidth: " << this->FeatureBandWidth << "\n";
+  os << indent << "MinimumFeatureSize: " << this->MinimumFeatureSize << "\n";
 }

@@ -167,6 +167,13 @@ public:
   ///@}
 
   ///@{
+  /// Smallest connected crease (in points) that counts as a feature, as in
+  /// vtkFeatureDistanceField. Default 10, range 1..100000.
+  vtkSetClampMacro(MinimumFeatureSize, int, 1, 100000);
+  vtkGetMacro(MinimumFeatureSize, int);
+  ///@}
+
+  ///@{
   /// How much smaller the spacing is at the features than far from them (density x
   /// factor^2). Default 2, valid 1..5 (values outside are clamped with a warning at
   /// execution; 1 = uniform density with samples on the features).
@@ -211,6 +218,7 @@ protected:
   double FeatureAngle = 30.0;
   double FeatureDensityFactor = 2.0;
   double FeatureBandWidth = 2.0;
+  int MinimumFeatureSize = 10;
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;

@@ -107,7 +107,12 @@ int vtkFeatureDistanceField::RequestData(
     return 1;
   }
   this->NumberOfFeaturePoints = detection.Classify(this->FeatureAngle);
-  detection.ChainPolylines(this->FeatureAngle);
+  detection.ChainPolylines(this->FeatureAngle, this->MinimumFeatureSize);
+  this->NumberOfFeaturePoints = 0;
+  for (const auto f : detection.GetIsFeature())
+  {
+    this->NumberOfFeaturePoints += f;
+  }
   this->UpdateProgress(0.5);
 
   const vtkIdType numInput = input->GetNumberOfPoints();
@@ -188,6 +193,7 @@ void vtkFeatureDistanceField::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
+  os << indent << "MinimumFeatureSize: " << this->MinimumFeatureSize << "\n";
   os << indent << "ComputeDistance: " << (this->ComputeDistance ? "On" : "Off") << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfPolylines: " << this->NumberOfPolylines << "\n";

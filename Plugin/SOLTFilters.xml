@@ -205,6 +205,17 @@
         </Hints>
         <Documentation>Width of the denser band around features, in plain spacings (sqrt(2 area / (sqrt(3) target))): the spacing is reduced where the distance to the features is below the band and blends back over one more band width (0.5 to 50, default 2; clamped with a warning).</Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="MinimumFeatureSize" label="Minimum Feature Size"
+        command="SetMinimumFeatureSize" number_of_elements="1" default_values="10"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="FeatureAware" value="1" />
+        </Hints>
+        <Documentation>Connected creases with fewer points than this are not features (noise on scans, coarse smooth surfaces). Default 10.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />
       </Hints>
@@ -245,6 +256,13 @@
         panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="3" />
         <Documentation>Only triangles proposed by at least this many fans (the input's Multiplicity array) make the scores: a triangle only one fan proposes is often a fan reaching across a crease. Default 2.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MinimumFeatureSize" label="Minimum Feature Size"
+        command="SetMinimumFeatureSize" number_of_elements="1" default_values="10"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>Connected sets of crease edges with fewer points than this are not features (their points get IsFeature 0): noise on scans and coarse smooth surfaces make small clusters, creases make long chains. Default 10; 1 keeps every feature point.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="ComputeDistance" label="Compute Distance"

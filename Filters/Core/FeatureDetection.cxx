@@ -153,7 +153,7 @@ std::int64_t FeatureDetection::TriangleOfEdge(Index a, Index b) const
 }
 
 //------------------------------------------------------------------------------
-void FeatureDetection::ChainPolylines(double angle)
+void FeatureDetection::ChainPolylines(double angle, int minComponent)
 {
   this->Polylines.clear();
   // Feature edges (a < b), found from a's incident triangles.
@@ -281,6 +281,46 @@ void FeatureDetection::ChainPolylines(double angle)
           la.erase(std::find(la.begin(), la.end(), path[k + 1]));
           auto& lb = adj[path[k + 1]];
           lb.erase(std::find(lb.begin(), lb.end(), path[k]));
+        }
+      }
+    }
+  }
+
+  // Small components of the crease graph (fewer than minComponent points, e.g. noise on
+  // a scan or a coarse smooth surface) are not creases: their points stop being features.
+  if (minComponent > 1)
+  {
+    std::vector<std::int32_t> comp(this->N, -1);
+    std::vector<Index> stack, members;
+    for (Index s0 = 0; s0 < this->N; ++s0)
+    {
+      if (!this->IsFeature[s0] || comp[s0] >= 0)
+      {
+        continue;
+      }
+      members.clear();
+      stack.assign(1, s0);
+      comp[s0] = s0;
+      while (!stack.empty())
+      {
+        const Index v = stack.back();
+        stack.pop_back();
+        members.push_back(v);
+        for (const Index w : adj[v])
+        {
+          if (comp[w] < 0)
+          {
+            comp[w] = s0;
+            stack.push_back(w);
+          }
+        }
+      }
+      if (static_cast<int>(members.size()) < minComponent)
+      {
+        for (const Index v : members)
+        {
+          this->IsFeature[v] = 0;
+          adj[v].clear();
         }
       }
     }

@@ -34,7 +34,7 @@
  * 150 deg) replaces are dropped, so the graph follows the crease samples one by one;
  * single-edge spurs from a junction to a dead end (a detour to a point next to the
  * crease) are dropped, twice. Measured on the fandisk's vertices (TestFeatureDetection):
- * recall 99.4%, precision 97.5%, 96.7% of the polyline points on a true crease (the rest
+ * recall 99.3%, precision 97.9%, 96.7% of the polyline points on a true crease (the rest
  * are the vertices next to creases where the mesh samples the crease sparsely). Polylines are the maximal
  * chains of that graph between points of degree != 2 (ends, corners, junctions); closed
  * loops start at their smallest id. All orders are by id: the result is deterministic.
@@ -77,7 +77,9 @@ public:
   Index Classify(double angle);
 
   /// Chains the feature points into polylines (call after Classify with the same angle).
-  void ChainPolylines(double angle);
+  /// Connected sets of crease edges with fewer than minComponent points are dropped and
+  /// their points stop being features (1: nothing dropped).
+  void ChainPolylines(double angle, int minComponent = 1);
 
   const std::vector<float>& GetScores() const { return this->Scores; }
   const std::vector<std::uint8_t>& GetIsFeature() const { return this->IsFeature; }

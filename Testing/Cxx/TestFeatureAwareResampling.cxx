@@ -162,8 +162,8 @@ TEST(FeatureAwareResampling, Fandisk)
   auto out = Resample(cloud, 6000, true);
   EXPECT_EQ(out->GetNumberOfPoints(), 6000);
   // The fandisk's creases are sampled unevenly: where a crease's vertices are far apart
-  // and an off-crease vertex is close to it, detection flags that vertex (precision 97.5%)
-  // and misses 4 of the 712 crease vertices (recall 99.4%, TestFeatureDetection), so a few
+  // and an off-crease vertex is close to it, detection flags that vertex (precision 97.9%)
+  // and misses 5 of the 712 crease vertices (recall 99.3%, TestFeatureDetection), so a few
   // polyline pieces leave the crease or stop early. Asserted here: the fractions (all
   // other shapes: every crease point and every feature sample). Measured: 99.4% of the
   // crease points without a gap, 96.3% of the feature samples on a crease.

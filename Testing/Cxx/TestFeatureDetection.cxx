@@ -183,6 +183,26 @@ TEST(FeatureDetection, SphereHasNoFeatures)
   EXPECT_EQ(r.Polylines, 0);
 }
 
+TEST(FeatureDetection, SmoothScanHasFewFeatures)
+{
+  // The kitten is a smooth real scan: its noise makes some large triangle angles, in
+  // small clusters that MinimumFeatureSize removes (measured: 497 feature points with
+  // size 1, 73 of 5,210 with the default 10).
+  auto kitten = ReadPLY(DataPath("kitten.ply"));
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(MeshCloud(kitten));
+  vtkNew<vtkFeatureDistanceField> features;
+  features->SetInputConnection(solt->GetOutputPort());
+  features->Update();
+  const vtkIdType filtered = features->GetNumberOfFeaturePoints();
+  features->SetMinimumFeatureSize(1);
+  features->Update();
+  const vtkIdType all = features->GetNumberOfFeaturePoints();
+  std::cout << "kitten feature points: " << all << " (size 1), " << filtered << " (default)\n";
+  EXPECT_LT(filtered, all / 3);
+  EXPECT_LT(filtered, kitten->GetNumberOfPoints() * 3 / 100);
+}
+
 TEST(FeatureDetection, BadInput)
 {
   // No points, points without triangles: an error, empty outputs.
