@@ -3,8 +3,11 @@
 // attributes, determinism, density, bad input.
 #include "AnalyticShapes.h"
 #include "MessageCounter.h"
+#include "MetricBaseline.h"
+#include "TestData.h"
 #include "TriangleGrid.h"
 #include "vtkBlueNoiseResampler.h"
+#include "vtkResamplingMetrics.h"
 #include "vtkSOLTSurface.h"
 
 #include "vtkCallbackCommand.h"
@@ -22,12 +25,16 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkTable.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
+#include <map>
 #include <set>
+#include <string>
 
 namespace
 {
@@ -343,4 +350,138 @@ TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
     out->GetPoint(i, x);
     ASSERT_TRUE(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]));
   }
+}
+
+// Quality on real data (issue 4's targets, those the resampler meets; the README and the
+// header state the ones it does not).
+namespace
+{
+struct QualityRun
+{
+  std::map<std::string, double> Values;
+  QualityRun(vtkPolyData* reference, vtkPolyData* cloud, vtkIdType target, int relax, double factor)
+  {
+    vtkNew<vtkSOLTSurface> solt;
+    solt->SetInputData(cloud);
+    vtkNew<vtkBlueNoiseResampler> resampler;
+    resampler->SetInputConnection(solt->GetOutputPort());
+    resampler->SetTargetNumberOfPoints(target);
+    resampler->SetRelaxationIterations(relax);
+    resampler->SetCandidateFactor(factor);
+    resampler->SetSeed(1);
+    vtkNew<vtkResamplingMetrics> metrics;
+    metrics->SetReferenceData(reference);
+    metrics->SetResultConnection(resampler->GetOutputPort());
+    metrics->ComputeVolumeOff();
+    metrics->Update();
+    vtkTable* t = vtkTable::SafeDownCast(metrics->GetOutputDataObject(0));
+    for (vtkIdType c = 0; t && c < t->GetNumberOfColumns(); ++c)
+    {
+      if (auto a = vtkDataArray::SafeDownCast(t->GetColumn(c)))
+      {
+        this->Values[t->GetColumnName(c)] = a->GetTuple1(0);
+      }
+    }
+  }
+  double operator[](const char* name) const
+  {
+    auto it = this->Values.find(name);
+    return it == this->Values.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+  }
+};
+
+vtkSmartPointer<vtkPolyData> VerticesOf(vtkPolyData* mesh)
+{
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(mesh->GetPoints());
+  return cloud;
+}
+}
+
+TEST(BlueNoiseQuality, BunnyWithRelaxationMeetsTheTargets)
+{
+  const std::string path = solt_test::SharedDataPath("meshes/bunny.ply");
+  if (path.empty())
+  {
+    GTEST_SKIP() << "meshes/bunny.ply is not in ../shared/data (Stanford terms: not committed)";
+  }
+  auto mesh = solt_test::ReadPLY(path);
+  vtkSMPTools::SetBackend("STDThread");
+  const QualityRun q(mesh, VerticesOf(mesh), 20000, 20, 4.0);
+  EXPECT_EQ(q["ResultPoints"], 20000.0);
+  EXPECT_GE(q["Uniformity"], 97.0);
+  EXPECT_GE(q["RelativeRadius"], 0.75);
+  EXPECT_LE(q["PointToSurfaceMeanPercent"], 0.05);
+  EXPECT_LE(q["CoveragePercent"], 1.5);
+  EXPECT_LE(q["ChamferDistancePercent"], 0.25); // target 0.2: not met (README)
+}
+
+TEST(BlueNoiseQuality, BunnyWithoutRelaxation)
+{
+  const std::string path = solt_test::SharedDataPath("meshes/bunny.ply");
+  if (path.empty())
+  {
+    GTEST_SKIP() << "meshes/bunny.ply is not in ../shared/data (Stanford terms: not committed)";
+  }
+  auto mesh = solt_test::ReadPLY(path);
+  vtkSMPTools::SetBackend("STDThread");
+  // CandidateFactor 10 meets the uniformity target; the default 4 trades it for speed.
+  const QualityRun dense(mesh, VerticesOf(mesh), 20000, 0, 10.0);
+  EXPECT_GE(dense["Uniformity"], 92.0);
+  EXPECT_GE(dense["RelativeRadius"], 0.70); // target 0.75: not met (README)
+  EXPECT_LE(dense["PointToSurfaceMeanPercent"], 0.05);
+  EXPECT_LE(dense["CoveragePercent"], 1.5);
+  const QualityRun fast(mesh, VerticesOf(mesh), 20000, 0, 4.0);
+  EXPECT_GE(fast["Uniformity"], 90.0);
+  EXPECT_LE(fast["CoveragePercent"], 1.5);
+}
+
+TEST(BlueNoiseQuality, PUGANFandiskUpsampling)
+{
+  const std::string cloudPath = solt_test::SharedDataPath("clouds/pugan_fandisk_2048.ply");
+  const std::string meshPath = solt_test::SharedDataPath("meshes/pugan_fandisk.ply");
+  if (cloudPath.empty() || meshPath.empty())
+  {
+    GTEST_SKIP() << "the PU-GAN fandisk files are not in ../shared/data (research use: not committed)";
+  }
+  auto cloud = solt_test::ReadPLY(cloudPath);
+  auto mesh = solt_test::ReadPLY(meshPath);
+  vtkSMPTools::SetBackend("STDThread");
+  for (vtkIdType factor : { 4, 16 })
+  {
+    const QualityRun plain(mesh, VerticesOf(cloud), factor * 2048, 0, 10.0);
+    const QualityRun relaxed(mesh, VerticesOf(cloud), factor * 2048, 30, 4.0);
+    EXPECT_EQ(plain["ResultPoints"], factor * 2048.0);
+    EXPECT_GE(plain["Uniformity"], 92.0) << factor;
+    EXPECT_GE(relaxed["Uniformity"], 97.0) << factor; // 20 iterations: 97.1 / 96.98
+    // The sparse input's SOLT is the surface: samples stay within 0.15% of the true mesh.
+    EXPECT_LE(plain["PointToSurfaceMeanPercent"], 0.15) << factor;
+    EXPECT_LE(relaxed["PointToSurfaceMeanPercent"], 0.15) << factor;
+    std::cout << "PU-GAN fandisk " << factor << "x: chamfer " << plain["ChamferDistancePercent"]
+              << "% / " << relaxed["ChamferDistancePercent"] << "% (relaxed), p2s "
+              << plain["PointToSurfaceMeanPercent"] << "% / " << relaxed["PointToSurfaceMeanPercent"]
+              << "%, uniformity " << plain["Uniformity"] << "% / " << relaxed["Uniformity"] << "%\n";
+  }
+}
+
+TEST(BlueNoiseMetrics, KittenBaseline)
+{
+  auto kitten = solt_test::ReadPLY(solt_test::DataPath("kitten.ply"));
+  vtkSMPTools::SetBackend("STDThread");
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(VerticesOf(kitten));
+  solt->Update();
+  std::map<std::string, double> metrics;
+  for (int relax : { 0, 10 })
+  {
+    const QualityRun q(solt->GetOutput(), VerticesOf(kitten), 3000, relax, 4.0);
+    const std::string tag = relax ? "relaxed_" : "plain_";
+    for (const char* name : { "ResultPoints", "Uniformity", "RelativeRadius", "ChamferDistancePercent",
+           "PointToSurfaceMeanPercent", "CoveragePercent", "Hausdorff99DistancePercent" })
+    {
+      metrics[tag + name] = q[name];
+    }
+  }
+  const auto cmp = solt_test::CompareWithMetricBaseline(metrics, "BlueNoiseKitten");
+  EXPECT_TRUE(cmp.Passed) << cmp.Message;
 }
