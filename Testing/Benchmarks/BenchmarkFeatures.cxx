@@ -90,7 +90,7 @@ int main(int argc, char* argv[])
     features->SetInputConnection(solt->GetOutputPort());
     features->Update();
     const double featureTime = Since(t0);
-    double resampleTime[2];
+    double resampleTime[2], candidateTime[2], eliminationTime[2];
     for (int aware = 0; aware < 2; ++aware)
     {
       t0 = std::chrono::steady_clock::now();
@@ -100,11 +100,15 @@ int main(int argc, char* argv[])
       resampler->SetFeatureAware(aware == 1);
       resampler->Update();
       resampleTime[aware] = Since(t0);
+      candidateTime[aware] = resampler->GetCandidateTime();
+      eliminationTime[aware] = resampler->GetEliminationTime();
     }
     std::printf("threads %d: SOLT %.3f s; features %.3f s (%lld feature points, %lld polylines); "
-                "blue noise %.3f s, feature-aware %.3f s\n",
+                "blue noise %.3f s (candidates %.3f, elimination %.3f), feature-aware %.3f s "
+                "(detection, distance and candidates %.3f, elimination %.3f)\n",
       t, soltTime, featureTime, static_cast<long long>(features->GetNumberOfFeaturePoints()),
-      static_cast<long long>(features->GetNumberOfPolylines()), resampleTime[0], resampleTime[1]);
+      static_cast<long long>(features->GetNumberOfPolylines()), resampleTime[0], candidateTime[0],
+      eliminationTime[0], resampleTime[1], candidateTime[1], eliminationTime[1]);
   }
   return 0;
 }
