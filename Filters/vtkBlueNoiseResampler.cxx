@@ -31,6 +31,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -124,6 +125,13 @@ int vtkBlueNoiseResampler::RequestData(
   // Surface: finite points translated to the bounding-box centre, triangles on them.
   const vtkIdType numPts = input->GetNumberOfPoints();
   vtkCellArray* polys = input->GetPolys();
+  if (numPts == 0 &&
+    outputVector->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    vtkDebugMacro("Empty piece: nothing to resample."); // normal in a distributed run
+    return 1;
+  }
   if (numPts == 0 || !polys || polys->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("The input has no polygons: resample a surface (run SOLT Surface on a cloud first).");

@@ -65,7 +65,9 @@
  * Bad input: no polygons, zero-area polygons only, a target <= 0, a minimum distance <= 0,
  * or more than `MaximumNumberOfPoints` (100 million) requested or implied give an error
  * and an empty output (nothing is allocated first); NaN vertices are skipped with a
- * warning; a minimum distance larger than the surface gives a warning and one point.
+ * warning; a minimum distance larger than the surface gives a warning and one point. An
+ * empty input that is one piece of several (an MPI rank's empty piece) gives an empty
+ * output silently. The target count applies to each piece.
  *
  * @warning Threaded with vtkSMPTools (candidates, neighbour lists, relaxation,
  * attributes); the elimination heap is sequential.

@@ -23,6 +23,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
@@ -95,7 +96,16 @@ int vtkSOLTSurface::RequestData(
   const vtkIdType numPts = input->GetNumberOfPoints();
   if (numPts <= 0 || !input->GetPoints())
   {
-    vtkWarningMacro("Empty input: no points to triangulate.");
+    // An empty piece is normal in a distributed (MPI) run: no warning then.
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+    {
+      vtkDebugMacro("Empty piece: no points to triangulate.");
+    }
+    else
+    {
+      vtkWarningMacro("Empty input: no points to triangulate.");
+    }
     return 1;
   }
   if (numPts >= static_cast<vtkIdType>(std::numeric_limits<solt::Index>::max()))

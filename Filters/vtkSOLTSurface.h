@@ -33,7 +33,8 @@
  * 3 valid points, coincident or collinear clouds give a warning and an output without
  * triangles, out-of-range parameters are clamped with a warning. Coordinates are
  * processed in double precision relative to the bounding-box centre, so clouds far from
- * the origin (1e7 offsets) triangulate like clouds at the origin.
+ * the origin (1e7 offsets) triangulate like clouds at the origin. An empty input warns,
+ * except when it is one piece of several (a rank's empty piece in an MPI run is normal).
  *
  * Timings of the last run per stage are available (GetNeighborsTime() ...), in seconds.
  *

@@ -485,3 +485,23 @@ TEST(BlueNoiseMetrics, KittenBaseline)
   const auto cmp = solt_test::CompareWithMetricBaseline(metrics, "BlueNoiseKitten");
   EXPECT_TRUE(cmp.Passed) << cmp.Message;
 }
+
+TEST(BlueNoiseResamplerBadInput, EmptyPiecesOfADistributedRunAreSilent)
+{
+  // Under MPI a rank's piece may be empty: valid empty outputs, no warning or error. A
+  // single-piece empty input still warns (SOLT) or is an error (resampler).
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkSOLTSurface> solt;
+  solt_test::MessageCounter soltMessages{ solt };
+  solt->SetInputData(empty);
+  vtkNew<vtkBlueNoiseResampler> resampler;
+  solt_test::MessageCounter resamplerMessages{ resampler };
+  resampler->SetInputConnection(solt->GetOutputPort());
+  resampler->UpdatePiece(1, 2, 0);
+  EXPECT_EQ(soltMessages.Warnings + soltMessages.Errors, 0);
+  EXPECT_EQ(resamplerMessages.Warnings + resamplerMessages.Errors, 0);
+  EXPECT_EQ(resampler->GetOutput()->GetNumberOfPoints(), 0);
+  resampler->UpdatePiece(0, 1, 0);
+  EXPECT_EQ(soltMessages.Warnings, 1);
+  EXPECT_EQ(resamplerMessages.Errors, 1);
+}
