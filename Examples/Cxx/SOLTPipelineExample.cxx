@@ -65,6 +65,9 @@ bool Write(vtkPolyData* data, const std::string& path)
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
+  // Inline binary, not VTK's default appended raw data: Debian 12's patched expat (2.5.0
+  // +deb12u5, the 2.6 reparse deferral) makes VTK's readers reject appended files.
+  writer->SetDataModeToBinary();
   return writer->Write() == 1;
 }
 
