@@ -33,6 +33,21 @@ AdaptiveElimination::AdaptiveElimination(
   }
   // Cells of the smallest interaction radius: the dense (feature) regions dominate.
   this->Grid.reset(new PointGrid(points, numFixed + numCandidates, lo > 0.0 ? lo : 0.0));
+  this->Order.reserve(numCandidates);
+  for (const Index id : this->Grid->GetSortedIds())
+  {
+    if (id >= numFixed)
+    {
+      this->Order.push_back(id - numFixed);
+    }
+  }
+  this->Rank.assign(numCandidates, 0);
+  this->LocalSigma.resize(numCandidates);
+  for (Index l = 0; l < numCandidates; ++l)
+  {
+    this->Rank[this->Order[l]] = l;
+    this->LocalSigma[l] = sigma[numFixed + this->Order[l]];
+  }
 }
 
 AdaptiveElimination::~AdaptiveElimination() = default;
@@ -42,15 +57,15 @@ void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
 {
   std::vector<std::pair<double, Index>> scratch;
   std::vector<Index> ids;
-  for (Index c = begin; c < end; ++c)
+  for (Index l = begin; l < end; ++l)
   {
-    const Index i = this->F + c;
+    const Index i = this->F + this->Order[l];
     const double si = this->Sigma[i];
     ids.resize(static_cast<std::size_t>(this->F + this->M));
     bool truncated = false;
     const int found = this->Grid->FindWithinRadius(
       i, si, static_cast<int>(ids.size()), ids.data(), &truncated, scratch);
-    auto& list = this->Neighbors[c];
+    auto& list = this->Neighbors[l];
     list.clear();
     const double* x = this->Points + 3 * static_cast<std::size_t>(i);
     for (int k = 0; k < found; ++k)
@@ -61,7 +76,7 @@ void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
         (x[2] - y[2]) * (x[2] - y[2]));
       if (d < std::min(si, this->Sigma[j]))
       {
-        list.emplace_back(j, static_cast<float>(d));
+        list.emplace_back(j < this->F ? j : this->F + this->Rank[j - this->F], static_cast<float>(d));
       }
     }
     std::sort(list.begin(), list.end());
@@ -72,12 +87,13 @@ void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
 std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   Index target, double exclusion) const
 {
-  // alive: candidates (0-based) still in the set.
+  // In local (cell-order) ids. alive: candidates still in the set.
+  auto sigmaOf = [this](Index j) { return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F]; };
   std::vector<std::uint8_t> alive(this->M, 1);
   Index count = this->M;
   for (Index c = 0; c < this->M; ++c)
   {
-    const double si = this->Sigma[this->F + c];
+    const double si = this->LocalSigma[c];
     for (const auto& nb : this->Neighbors[c])
     {
       if (nb.first < this->F && nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
@@ -94,7 +110,7 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     const double ratio = this->M > 0 ? static_cast<double>(target) / this->M : 1.0;
     const double clampFactor = 0.5 * 0.65 * (1.0 - std::pow(std::min(1.0, ratio), 1.5));
     auto pairWeight = [&](Index c, Index j, float d) {
-      const double sij = std::min(this->Sigma[this->F + c], this->Sigma[j]);
+      const double sij = std::min(this->LocalSigma[c], sigmaOf(j));
       const double dh = std::max(static_cast<double>(d), clampFactor * sij);
       return Pow8(std::max(0.0, 1.0 - dh / sij));
     };
@@ -153,9 +169,10 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   {
     if (alive[c])
     {
-      kept.push_back(c);
+      kept.push_back(this->Order[c]);
     }
   }
+  std::sort(kept.begin(), kept.end());
   return kept;
 }
 } // namespace solt

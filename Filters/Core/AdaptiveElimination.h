@@ -48,7 +48,8 @@ public:
   AdaptiveElimination(const double* points, Index numFixed, Index numCandidates, const double* sigma);
   ~AdaptiveElimination();
 
-  /// Neighbour lists of the candidates [begin, end) (0-based among candidates).
+  /// Neighbour lists of the candidates [begin, end) of the internal (cell) order; call it
+  /// over [0, number of candidates).
   void BuildNeighbors(Index begin, Index end);
 
   /// Keeps exactly min(target, candidates left after the exclusion) candidates; returns
@@ -61,7 +62,12 @@ private:
   Index M;
   const double* Sigma;
   std::unique_ptr<PointGrid> Grid;
-  std::vector<std::vector<std::pair<Index, float>>> Neighbors; // per candidate: (point id, d)
+  // Candidates are processed in the grid's cell order (memory locality: they arrive in
+  // random order): local id l <-> candidate Order[l], Rank[c] = l.
+  std::vector<Index> Order, Rank;
+  std::vector<double> LocalSigma; // sigma of local candidate l
+  // Per local candidate: (neighbour, d), the neighbour as a fixed id (< F) or F + local id.
+  std::vector<std::vector<std::pair<Index, float>>> Neighbors;
 };
 } // namespace solt
 
