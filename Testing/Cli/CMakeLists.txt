@@ -11,6 +11,12 @@ if (NOT _solt_cli_result EQUAL 0 OR _solt_cli_cases STREQUAL "")
 endif ()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py")
+# In sanitizer builds the cases also carry the `cxx` label, so the *-asan presets run the
+# tool's parsers of untrusted files under ASan + UBSan (the driver passes the environment on).
+set(_solt_cli_labels cli)
+if (SOLT_ENABLE_SANITIZERS)
+  list(APPEND _solt_cli_labels cxx)
+endif ()
 foreach (cli_case IN LISTS _solt_cli_cases)
   set(_solt_cli_launcher)
   if (cli_case MATCHES "^picture")
@@ -19,5 +25,10 @@ foreach (cli_case IN LISTS _solt_cli_cases)
   add_test(NAME "Cli.${cli_case}"
     COMMAND ${_solt_cli_launcher} "${SOLT_CLI_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py"
       $<TARGET_FILE:solt-resample> "${SOLT_TEST_OUTPUT_DIR}/cli" "${cli_case}")
-  set_tests_properties("Cli.${cli_case}" PROPERTIES LABELS "cli" TIMEOUT 120)
+  set_tests_properties("Cli.${cli_case}" PROPERTIES LABELS "${_solt_cli_labels}" TIMEOUT 120)
+  if (SOLT_ENABLE_SANITIZERS AND cli_case MATCHES "^picture")
+    # Mesa/llvmpipe leaks cannot be suppressed (see the image tests); ASan/UBSan stay on.
+    set_tests_properties("Cli.${cli_case}" PROPERTIES
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif ()
 endforeach ()
