@@ -64,7 +64,8 @@ foreach (image_test IN ITEMS SOLTSurfaceImage.Fandisk FeatureImage.FandiskPlain
     FeatureImage.FandiskFeatureAware)
   add_test(NAME "Image.${image_test}"
     COMMAND ${SOLT_XVFB} $<TARGET_FILE:SOLTImageTests> --gtest_filter=${image_test})
-  set_tests_properties("Image.${image_test}" PROPERTIES LABELS "cxx;image")
+  # One X server at a time (xvfb-run -a picks a free display racily).
+  set_tests_properties("Image.${image_test}" PROPERTIES LABELS "cxx;image" RESOURCE_LOCK xvfb)
   if (SOLT_ENABLE_SANITIZERS)
     # Mesa/llvmpipe allocations reach LeakSanitizer with 2-frame stacks (the fast
     # unwinder stops in the uninstrumented driver) that no suppression can match, and
