@@ -241,6 +241,37 @@ double Metric(vtkTable* table, const char* column)
 }
 
 //------------------------------------------------------------------------------
+// Messages can quote bytes of a corrupt file: keep valid UTF-8, show anything else
+// (control characters, invalid sequences) as \xNN, so the one line stays one printable line.
+std::string Printable(const std::string& s)
+{
+  std::string out;
+  for (size_t i = 0; i < s.size();)
+  {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    bool valid = len > 0 && i + len <= s.size() && !(c < 0x20 || c == 0x7f);
+    for (size_t k = 1; valid && k < len; ++k)
+    {
+      valid = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
+    }
+    if (valid)
+    {
+      out.append(s, i, len);
+      i += len;
+    }
+    else
+    {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\x%02x", c);
+      out += buf;
+      ++i;
+    }
+  }
+  return out;
+}
+
+//------------------------------------------------------------------------------
 // Ctrl-C / SIGTERM: the running filter is aborted at its next progress report (the
 // filters check AbortExecute between batches), the run fails and the staged outputs'
 // temporary files are removed, so an interrupted run leaves nothing behind either.
@@ -638,7 +669,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
         std::string w = "[";
         for (size_t i = 0; i < capture->GetWarnings().size(); ++i)
         {
-          w += (i ? ", " : "") + Json::String(capture->GetWarnings()[i]);
+          w += (i ? ", " : "") + Json::String(Printable(capture->GetWarnings()[i]));
         }
         return w + "]";
       }());
@@ -674,7 +705,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
     }
     for (const auto& w : distinct)
     {
-      std::cerr << "solt-resample: warning: " << w.first
+      std::cerr << "solt-resample: warning: " << Printable(w.first)
                 << (w.second > 1 ? " (" + std::to_string(w.second) + " times)" : std::string())
                 << "\n";
     }
@@ -718,7 +749,7 @@ int main(int argc, char* argv[])
   }
   catch (const solt_cli::UsageError& e)
   {
-    std::cerr << "solt-resample: error: " << e.what() << "\n";
+    std::cerr << "solt-resample: error: " << Printable(e.what()) << "\n";
     return 2;
   }
   if (options.Help)
@@ -741,7 +772,7 @@ int main(int argc, char* argv[])
   }
   catch (const std::exception& e)
   {
-    std::cerr << "solt-resample: error: " << e.what() << "\n";
+    std::cerr << "solt-resample: error: " << Printable(e.what()) << "\n";
   }
   return 1;
 }

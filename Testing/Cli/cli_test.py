@@ -623,7 +623,27 @@ def error_malformed_ply_stl_vtp(t):
         out.write(data[: len(data) - 100])
     line = t.fails(1, "short.ply", "out.xyz")
     check("truncated" in line, "the message must say the PLY is truncated")
+    # Found by mutating valid files: each of these crashed or aborted inside vtkPLYReader.
     v, f = icosphere(2)
+    write_ply(t.path("mesh.ply"), v, None, f, binary=True)
+    data = bytearray(open(t.path("mesh.ply"), "rb").read())
+    body = data.index(b"end_header\n") + len(b"end_header\n") + 12 * len(v)
+    corrupt = bytearray(data)
+    corrupt[body + 1: body + 5] = struct.pack("<i", 10 ** 6)  # a face index out of range
+    open(t.path("index.ply"), "wb").write(corrupt)
+    check("refers to vertex" in t.fails(1, "index.ply", "out.xyz"), "bad index reported")
+    corrupt = bytearray(data)
+    corrupt[body] = 250  # a list length that runs past the end of the file
+    open(t.path("count.ply"), "wb").write(corrupt)
+    t.fails(1, "count.ply", "out.xyz")
+    open(t.path("noindices.ply"), "wb").write(bytes(data).replace(b"vertex_indices", b"vertex_indicex"))
+    t.fails(1, "noindices.ply", "out.xyz")
+    write_ply(t.path("ascii.ply"), v, None, f, binary=False)
+    text = open(t.path("ascii.ply")).read()
+    write_text(t.path("ascii-short.ply"), text[: len(text) - 40])  # ends inside the faces
+    check("truncated" in t.fails(1, "ascii-short.ply", "out.xyz"), "truncation reported")
+    write_text(t.path("ascii-word.ply"), text.replace("\n3 ", "\n3 x", 1))
+    t.fails(1, "ascii-word.ply", "out.xyz")
     write_stl(t.path("full.stl"), v, f, binary=True)
     data = open(t.path("full.stl"), "rb").read()
     with open(t.path("short.stl"), "wb") as out:
