@@ -18,8 +18,6 @@ import math
 import os
 import time
 
-SAMPLING_BLUE_NOISE_COUNT = 1  # vtkBlueNoiseResampler::BLUE_NOISE_COUNT
-
 
 def make_backend(kind, plugin=None):
     """kind: "paraview" (needs plugin, the SOLTPlugin.so path) or "vtk"."""
@@ -106,7 +104,7 @@ class VTKBackend:
             resampler = self._solt.vtkBlueNoiseResampler()
             resampler.SetInputConnection(handle["surface"].GetOutputPort())
             handle["resampler"] = resampler
-        resampler.SetSamplingMode(SAMPLING_BLUE_NOISE_COUNT)
+        resampler.SetSamplingModeToBlueNoiseCount()
         resampler.SetTargetNumberOfPoints(int(target))
         resampler.SetRelaxationIterations(int(relaxation))
         resampler.SetSeed(int(seed))
