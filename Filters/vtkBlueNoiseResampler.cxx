@@ -38,6 +38,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h> // sysconf: the memory check
+#endif
 #include <limits>
 #include <vector>
 
@@ -45,6 +48,17 @@ vtkStandardNewMacro(vtkBlueNoiseResampler);
 
 namespace
 {
+// Physical memory in bytes (0 when unknown).
+double PhysicalMemoryBytes()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+#else
+  return 0.0;
+#endif
+}
+
 using Clock = std::chrono::steady_clock;
 // Feature-aware mode: free samples keep at least this fraction of the local spacing from
 // the feature samples (the nearest-neighbour distance of blue noise is about 0.7-0.8 of
@@ -468,6 +482,21 @@ int vtkBlueNoiseResampler::RequestData(
       vtkErrorMacro("The request implies " << candidates
                                            << " candidate points, beyond the cap (at most "
                                            << maxPoints << " output points); nothing allocated.");
+      return 1;
+    }
+    // Memory: about 250 + 29 f bytes per candidate in the blue-noise modes (positions,
+    // triangles, barycentrics, the cell-ordered copy and grid, ~3.6 f neighbours of 8
+    // bytes, the elimination's per-candidate state; measured 1.3 kB per output point at
+    // f = 4), 200 per point in random mode. Refused above 80% of the physical memory.
+    const double bytes = this->SamplingMode == RANDOM
+      ? 200.0 * candidates
+      : candidates * (250.0 + 29.0 * this->CandidateFactor);
+    const double physical = PhysicalMemoryBytes();
+    if (physical > 0.0 && bytes > 0.8 * physical)
+    {
+      vtkErrorMacro("The request needs about " << bytes / 1e9 << " GB (" << candidates
+                                               << " candidate points), more than 80% of this machine's "
+                                               << physical / 1e9 << " GB; nothing allocated.");
       return 1;
     }
     const solt::PointGrid::Index m = static_cast<solt::PointGrid::Index>(std::llround(candidates));

@@ -63,8 +63,10 @@
  * identical for any thread count.
  *
  * Bad input: no polygons, zero-area polygons only, a target <= 0, a minimum distance <= 0,
- * or more than `MaximumNumberOfPoints` (100 million) requested or implied give an error
- * and an empty output (nothing is allocated first); NaN vertices are skipped with a
+ * or more than `MaximumNumberOfPoints` (100 million) requested or implied, or a request
+ * whose estimated memory (about 1.3 kB per blue-noise output point at CandidateFactor 4,
+ * 200 B per random point) exceeds 80% of the physical memory give an error and an empty
+ * output (nothing is allocated first); NaN vertices are skipped with a
  * warning; a minimum distance larger than the surface gives a warning and one point. An
  * empty input that is one piece of several (an MPI rank's empty piece) gives an empty
  * output silently. The target count applies to each piece.

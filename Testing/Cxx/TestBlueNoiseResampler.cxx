@@ -36,6 +36,8 @@
 #include <set>
 #include <string>
 
+#include <unistd.h>
+
 namespace
 {
 vtkSmartPointer<vtkPolyData> Surface(const std::vector<double>& xyz)
@@ -504,4 +506,20 @@ TEST(BlueNoiseResamplerBadInput, EmptyPiecesOfADistributedRunAreSilent)
   resampler->UpdatePiece(0, 1, 0);
   EXPECT_EQ(soltMessages.Warnings, 1);
   EXPECT_EQ(resamplerMessages.Errors, 1);
+}
+
+TEST(BlueNoiseResamplerBadInput, RequestsBeyondThePhysicalMemoryAreRefused)
+{
+  const double physical =
+    static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  if (physical > 100e9)
+  {
+    GTEST_SKIP() << "this machine has more than 100 GB: 90M points would fit";
+  }
+  auto surface = Surface(solt_test::FibonacciSphere(500));
+  Resample r;
+  r.Filter->SetTargetNumberOfPoints(90000000); // under the 100M cap, ~130 GB of work
+  vtkPolyData* out = r.Run(surface);
+  EXPECT_EQ(r.Errors, 1);
+  EXPECT_EQ(out->GetNumberOfPoints(), 0);
 }
