@@ -26,6 +26,10 @@ foreach (cli_case IN LISTS _solt_cli_cases)
     COMMAND ${_solt_cli_launcher} "${SOLT_CLI_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py"
       $<TARGET_FILE:solt-resample> "${SOLT_TEST_OUTPUT_DIR}/cli" "${cli_case}")
   set_tests_properties("Cli.${cli_case}" PROPERTIES LABELS "${_solt_cli_labels}" TIMEOUT 120)
+  if (cli_case MATCHES "^picture")
+    # xvfb-run -a picks a free display racily: one X server at a time (Testing/CMakeLists.txt).
+    set_tests_properties("Cli.${cli_case}" PROPERTIES RESOURCE_LOCK xvfb)
+  endif ()
   if (SOLT_ENABLE_SANITIZERS AND cli_case MATCHES "^picture")
     # Mesa/llvmpipe leaks cannot be suppressed (see the image tests); ASan/UBSan stay on.
     set_tests_properties("Cli.${cli_case}" PROPERTIES
