@@ -6,30 +6,22 @@
 // against the input and writes OUTPUT_DIR/<name>-solt.vtp (surface),
 // OUTPUT_DIR/<name>-resampled.vtp (cloud) and OUTPUT_DIR/<name>-resampled.png (picture;
 // needs an X display, e.g. xvfb-run). Exits non-zero with one line on any failure.
+#include "CloudPicture.h"
 #include "vtkBlueNoiseResampler.h"
 #include "vtkResamplingMetrics.h"
 #include "vtkSOLTSurface.h"
 
-#include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
-#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
-#include "vtkProperty.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -69,37 +61,6 @@ bool Write(vtkPolyData* data, const std::string& path)
   // +deb12u5, the 2.6 reparse deferral) makes VTK's readers reject appended files.
   writer->SetDataModeToBinary();
   return writer->Write() == 1;
-}
-
-bool Picture(vtkPolyData* cloud, const std::string& png)
-{
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(cloud);
-  mapper->ScalarVisibilityOff();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(0.85, 0.55, 0.25);
-  actor->GetProperty()->SetPointSize(4);
-  actor->GetProperty()->RenderPointsAsSpheresOn();
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
-  renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(800, 800);
-  window->AddRenderer(renderer);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30);
-  renderer->GetActiveCamera()->Elevation(25);
-  renderer->ResetCamera();
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(png.c_str());
-  writer->Write();
-  return std::ifstream(png).good();
 }
 
 double Seconds(std::chrono::steady_clock::time_point t0)
@@ -206,7 +167,7 @@ int main(int argc, char* argv[])
   std::cout << "wrote " << surfacePath << "\nwrote " << cloudPath << "\n";
   if (picture)
   {
-    if (!Picture(resampled, picturePath))
+    if (!solt_cli::WriteCloudPicture(resampled, picturePath))
     {
       std::cerr << "solt-pipeline: cannot write " << picturePath << "\n";
       return 1;
