@@ -7,8 +7,9 @@
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
-#include "vtkPLYWriter.h"
+#include "vtkCellArray.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPoints.h"
 #include "vtkSTLReader.h"
 #include "vtkXMLPolyDataReader.h"
@@ -543,6 +544,91 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   return result;
 }
 
+namespace
+{
+// Binary little-endian PLY of the points (float x y z, then float nx ny nz when the data has
+// 3-component Normals, then uchar red green blue when it has a 3- or 4-component unsigned
+// char Colors array) and of the polygons (uchar count, int ids). Our own writer: Debian's
+// VTK 9.1 vtkPLYWriter drops the normals and colours that ParaView's 9.2 one writes, so
+// the output would depend on the build mode.
+bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
+{
+  vtkDataArray* normals = data->GetPointData()->GetNormals();
+  if (normals && normals->GetNumberOfComponents() != 3)
+  {
+    normals = nullptr;
+  }
+  vtkDataArray* colors = data->GetPointData()->GetArray("Colors");
+  if (colors &&
+    !(colors->GetDataType() == VTK_UNSIGNED_CHAR &&
+      (colors->GetNumberOfComponents() == 3 || colors->GetNumberOfComponents() == 4)))
+  {
+    colors = nullptr;
+  }
+  const vtkIdType n = data->GetNumberOfPoints();
+  vtkCellArray* polys = data->GetPolys();
+  const vtkIdType faces = polys ? polys->GetNumberOfCells() : 0;
+  std::ofstream out(path, std::ios::binary);
+  if (!out)
+  {
+    return false;
+  }
+  out << "ply\nformat binary_little_endian 1.0\ncomment written by solt-resample\n"
+      << "element vertex " << n << "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (normals)
+  {
+    out << "property float nx\nproperty float ny\nproperty float nz\n";
+  }
+  if (colors)
+  {
+    out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  }
+  out << "element face " << faces << "\nproperty list uchar int vertex_indices\nend_header\n";
+  static_assert(sizeof(float) == 4 && sizeof(std::int32_t) == 4, "PLY float and int are 4 bytes");
+  auto put = [&out](const void* bytes, std::size_t size) {
+    // x86-64 and arm64 are little endian, as the header says.
+    out.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
+  };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    const float xyz[3] = { static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]) };
+    put(xyz, sizeof(xyz));
+    if (normals)
+    {
+      double v[3];
+      normals->GetTuple(i, v);
+      const float f[3] = { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
+      put(f, sizeof(f));
+    }
+    if (colors)
+    {
+      const unsigned char c[3] = { static_cast<unsigned char>(colors->GetComponent(i, 0)),
+        static_cast<unsigned char>(colors->GetComponent(i, 1)),
+        static_cast<unsigned char>(colors->GetComponent(i, 2)) };
+      put(c, sizeof(c));
+    }
+  }
+  if (polys)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+    {
+      const unsigned char count = static_cast<unsigned char>(std::min<vtkIdType>(npts, 255));
+      put(&count, 1);
+      for (vtkIdType k = 0; k < count; ++k)
+      {
+        const std::int32_t id = static_cast<std::int32_t>(ids[k]);
+        put(&id, sizeof(id));
+      }
+    }
+  }
+  return static_cast<bool>(out.flush());
+}
+}
+
 //------------------------------------------------------------------------------
 void WritePolyData(
   vtkPolyData* data, const std::string& path, const std::string& ext, VTKMessageCapture* capture)
@@ -585,16 +671,7 @@ void WritePolyData(
   int written = 0;
   if (ext == "ply")
   {
-    vtkNew<vtkPLYWriter> writer;
-    writer->SetInputData(data);
-    writer->SetFileName(path.c_str());
-    writer->SetFileTypeToBinary();
-    writer->SetDataByteOrderToLittleEndian();
-    if (data->GetPointData()->GetArray("Colors"))
-    {
-      writer->SetArrayName("Colors"); // used when it is 3 or 4 unsigned chars
-    }
-    written = writer->Write();
+    written = WriteBinaryPLY(data, path) ? 1 : 0;
   }
   else
   {

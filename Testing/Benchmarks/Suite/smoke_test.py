@@ -27,6 +27,14 @@ METHODS = ["solt", "solt+relax", "open3d-poisson", "open3d-poisson-disk",
            "open3d-ball-pivoting", "open3d-voxel", "vtk-poisson-disk", "vtk-voxel-grid"]
 SURFACE_ONLY = ("PointToSurface", "SurfaceArea", "RelativeRadius", "Volume")
 failures = []
+# Debian 12's VTK 9.1 (python3-vtk9, VTK mode) segfaults inside
+# vtkPoissonDiskSampler::RequestData on any cloud (ParaView's 9.2 does not): there the row
+# must say the peer failed (reported, not dropped) instead of being a finished row.
+vtk_version = subprocess.run(
+    ["/usr/bin/python3", "-c",
+     "from vtkmodules.vtkCommonCore import vtkVersion; print(vtkVersion.GetVTKVersion())"],
+    capture_output=True, text=True).stdout.strip()
+KNOWN_CRASHES = {"vtk-poisson-disk"} if vtk_version.startswith("9.1.") else set()
 
 
 def check(cond, what):
@@ -64,6 +72,10 @@ for method in METHODS:
     if not check(len(mine) == 1, "%s: one row (got %d)" % (method, len(mine))):
         continue
     r = mine[0]
+    if method in KNOWN_CRASHES:
+        check(str(r.get("status", "")).startswith("failed"),
+              "%s: reported as failed on VTK %s (got %r)" % (method, vtk_version, r.get("status")))
+        continue
     if not check(r.get("status") == "ok", "%s: status ok (got %r)" % (method, r.get("status"))):
         continue
     check(r["target"] == target, "%s: target %d" % (method, target))
@@ -94,7 +106,7 @@ try:
 except OSError:
     md = ""
 check("### Ratios ours/peer (kitten)" in md, "report.md has the ratio table")
-for peer in METHODS[2:]:
+for peer in (m for m in METHODS[2:] if m not in KNOWN_CRASHES):
     line = [l for l in md.splitlines() if l.startswith("| %d | solt | %s |" % (target, peer))]
     cells = line[0].split("|")[4].strip() if line else ""
     try:
