@@ -10,6 +10,7 @@
 # (2 threads, no relaxation; the SOLT stage excluded, as Open3D is given the mesh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/benchmark-common.sh
 peer=1
 file=""
 for a in "$@"; do
@@ -18,12 +19,7 @@ done
 data=${SOLT_SHARED_DATA:-$PWD/../shared/data}
 [ -n "$file" ] || file="$data/meshes/dragon_437k.ply"
 targets=${SOLT_TARGETS:-200000,1000000}
-build=""
-# The build of the mode whose packages are installed (the two sets exclude each other).
-order="build/vtk build/paraview"
-dpkg-query -W -f='${Status}' python3-paraview 2> /dev/null | grep -q "ok installed" && order="build/paraview build/vtk"
-for b in $order; do [ -f "$b/CMakeCache.txt" ] && { build=$b; break; }; done
-[ -n "$build" ] || { echo "configure a build first: cmake --preset vtk (or paraview)"; exit 1; }
+build=$(solt_benchmark_build)
 cmake -B "$build" -DSOLT_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$build" --target BenchmarkBlueNoise > /dev/null
 bench=$(find "$build" -name BenchmarkBlueNoise -type f -perm -u+x | head -1)
@@ -31,11 +27,7 @@ echo "== SOLT blue noise ($build), $(nproc) cores"
 out=$(mktemp)
 VTK_SMP_BACKEND_IN_USE=STDThread "$bench" --threads 1,2 --targets "$targets" --relax 0,5 "$file" | tee "$out"
 if [ "$peer" = 1 ]; then
-  if ! /usr/bin/python3 -c "import open3d" 2> /dev/null; then
-    echo "== installing the peer (Debian python3-open3d)"
-    sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends python3-open3d > /dev/null
-  fi
+  solt_ensure_open3d
   cap=${SOLT_PEER_CAP:-900}
   echo "== Open3D $(/usr/bin/python3 -c 'import open3d; print(open3d.__version__)' 2>/dev/null) sample_points_poisson_disk on the mesh, cap ${cap}s"
   for n in ${targets//,/ }; do

@@ -8,6 +8,7 @@
 # seconds, default 600), and the ratio Open3D / SOLT(2 threads) per file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/benchmark-common.sh
 peer=1
 files=()
 for a in "$@"; do
@@ -15,23 +16,14 @@ for a in "$@"; do
 done
 data=${SOLT_SHARED_DATA:-$PWD/../shared/data}
 [ ${#files[@]} -gt 0 ] || files=("$data/meshes/dragon_437k.ply" "$data/clouds/table_scene_lms400.ply")
-build=""
-# The build of the mode whose packages are installed (the two sets exclude each other).
-order="build/vtk build/paraview"
-dpkg-query -W -f='${Status}' python3-paraview 2> /dev/null | grep -q "ok installed" && order="build/paraview build/vtk"
-for b in $order; do [ -f "$b/CMakeCache.txt" ] && { build=$b; break; }; done
-[ -n "$build" ] || { echo "configure a build first: cmake --preset vtk (or paraview)"; exit 1; }
+build=$(solt_benchmark_build)
 cmake --build "$build" --target BenchmarkSOLTSurface > /dev/null
 bench=$(find "$build" -name BenchmarkSOLTSurface -type f -perm -u+x | head -1)
 echo "== SOLT ($build), $(nproc) cores"
 out=$(mktemp)
 "$bench" --threads 1,2 --repeat 3 "${files[@]}" | tee "$out"
 if [ "$peer" = 1 ]; then
-  if ! /usr/bin/python3 -c "import open3d" 2> /dev/null; then
-    echo "== installing the peer (Debian python3-open3d)"
-    sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends python3-open3d > /dev/null
-  fi
+  solt_ensure_open3d
   cap=${SOLT_PEER_CAP:-600}
   echo "== Open3D $(/usr/bin/python3 -c 'import open3d; print(open3d.__version__)' 2>/dev/null): estimate_normals(knn 16) + orient_normals_consistent_tangent_plane(16) + Poisson depth 9, cap ${cap}s"
   for f in "${files[@]}"; do
