@@ -509,7 +509,14 @@ int vtkBlueNoiseResampler::RequestData(
     ok = SOLTBatchedFor(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType i = b; i < e; ++i)
       {
-        sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
+        if (this->SamplingMode == RANDOM) // Algorithm 2: independent draws
+        {
+          sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
+        }
+        else
+        {
+          sampler.SampleStratified(seed, i, m, &candTri[i], &candBary[3 * i], &cand[3 * i]);
+        }
       }
     });
     this->CandidateTime = Seconds(t0);

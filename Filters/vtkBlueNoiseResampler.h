@@ -9,7 +9,8 @@
  * (`SamplingMode`):
  *  - RANDOM: `TargetNumberOfPoints` area-weighted random points (paper Algorithm 2).
  *  - BLUE_NOISE_COUNT (default): exactly `TargetNumberOfPoints` Poisson-disk points from
- *    `CandidateFactor` x target random candidates (default 4): distance elimination at
+ *    `CandidateFactor` x target stratified random candidates (default 4; see below):
+ *    distance elimination at
  *    the largest minimum distance that keeps the target, then weighted sample
  *    elimination (Yuksel 2015) of the surplus; see Filters/Core/SampleElimination.h for
  *    why elimination and not dart throwing. `ExactCount` is kept for API completeness: elimination always
@@ -17,6 +18,13 @@
  *  - BLUE_NOISE_DISTANCE: a maximal-up-to-candidates subset with no two points closer
  *    than `MinimumDistance` (never violated), from CandidateFactor x A / (sqrt(3)/2 d^2)
  *    candidates.
+ * The blue-noise candidates are stratified: candidate i of m falls at a uniform position
+ * of the i-th of m equal slices of the cumulative (weighted) area, so each triangle gets
+ * its expected number of candidates to within one, without the clumps of independent
+ * draws (SurfaceSampler::SampleStratified). Bunny SOLT, 20k points, CandidateFactor 4:
+ * uniformity 90.6% -> 91.6%, relative radius 0.679 -> 0.697 (factor 10: 92.4 -> 92.5%,
+ * 0.727 -> 0.734). Ordering the triangles along a Morton curve first (strata as surface
+ * patches) added 0.1% and was dropped. RANDOM keeps independent draws.
  * Triangle weights: when the input has the SOLT's `Multiplicity` cell array and
  * `UseMultiplicityWeights` is on (default), a triangle's weight is area x multiplicity / 3:
  * every point of a SOLT is covered by about three fan proposals, so this makes the random

@@ -196,6 +196,7 @@ int vtkResamplingMetrics::RequestData(
   distance("PointToSurfaceMean", m.PointToSurfaceMean);
   distance("PointToSurfaceMax", m.PointToSurfaceMax);
   distance("Coverage", m.Coverage);
+  distance("SurfaceChamferDistance", m.SurfaceChamferDistance);
   column("Uniformity", m.Uniformity);
   distance("MeanNearestNeighbor", m.MeanNearestNeighbor);
   distance("StdNearestNeighbor", m.StdNearestNeighbor);

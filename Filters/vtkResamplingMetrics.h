@@ -18,7 +18,10 @@
  * `PointToSurfaceMean` and `PointToSurfaceMax` (exact point-triangle distances; NaN
  * without reference triangles), `Coverage` (max distance from `CoverageSamples` uniform
  * samples of the reference surface -- or its points without triangles -- to the result:
- * holes show here), `Uniformity` (100 x (1 - sigma/mu) of the result's nearest-neighbour
+ * holes show here), `SurfaceChamferDistance` (the Chamfer distance against the reference
+ * surface rather than its vertices: mean point-to-surface distance and mean distance from
+ * the coverage samples to the result, averaged; NaN without reference triangles),
+ * `Uniformity` (100 x (1 - sigma/mu) of the result's nearest-neighbour
  * distances), `MeanNearestNeighbor`, `StdNearestNeighbor`, `MinNearestNeighbor`,
  * `SurfaceArea`, `RelativeRadius` (rho = d_min / sqrt(2A / (sqrt(3) N))), and
  * `CompressionRatio` (reference points / result points). Exact formulas:

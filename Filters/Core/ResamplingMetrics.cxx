@@ -176,6 +176,7 @@ ResamplingMetricsValues ResamplingMetrics::Finish() const
   m.PointToSurfaceMean = this->Surface ? Mean(this->P2S) : nan;
   m.PointToSurfaceMax = this->Surface ? Max(this->P2S) : nan;
   m.Coverage = Max(this->SampleToRes);
+  m.SurfaceChamferDistance = this->Surface ? 0.5 * (m.PointToSurfaceMean + Mean(this->SampleToRes)) : nan;
   m.MeanNearestNeighbor = Mean(this->NNRes);
   double var = 0.0;
   double mn = std::numeric_limits<double>::infinity();

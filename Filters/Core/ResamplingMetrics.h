@@ -11,6 +11,12 @@
  *  - Chamfer: (mean_{r in Res} d(r, Ref) + mean_{q in Ref} d(q, Res)) / 2; and the paper's
  *    form, 100 * (mean d(r, Ref)^2 + mean d(q, Ref)^2) computed on coordinates divided by
  *    D (so it is scale free).
+ *  - Surface Chamfer (reference with triangles): the same two directions measured
+ *    against the reference surface instead of its vertices: (mean over the result of the
+ *    point-to-surface distance + mean over the dense coverage sampling of the reference
+ *    surface of d(s, Res)) / 2. The vertex form has a floor set by the vertices' own
+ *    spacing: 20k points that sit exactly on the bunny's surface are still ~0.2% of D
+ *    from its nearest vertex on average. The surface form measures the resampling alone.
  *  - Hausdorff: max of the two directed maxima; Hausdorff99: max of the two directed 99th
  *    percentiles (nearest-rank).
  *  - Point-to-surface (reference with triangles): mean and max over result points of the
@@ -54,6 +60,7 @@ struct ResamplingMetricsValues
   double PointToSurfaceMean = 0.0;     // NaN without reference triangles
   double PointToSurfaceMax = 0.0;      // NaN without reference triangles
   double Coverage = 0.0;               // data units
+  double SurfaceChamferDistance = 0.0; // data units; NaN without reference triangles
   double MeanNearestNeighbor = 0.0;    // within the result
   double StdNearestNeighbor = 0.0;
   double MinNearestNeighbor = 0.0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SampleElimination.h"
 
+#include "Morton.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -118,27 +120,11 @@ SampleElimination::SampleElimination(const double* candidates, Index m, double r
         lo[c] = std::min(lo[c], candidates[3 * static_cast<std::size_t>(i) + c]);
       }
     }
-    auto spread = [](std::uint64_t v) {
-      v &= 0x1fffff; // 21 bits per axis
-      v = (v | v << 32) & 0x1f00000000ffffULL;
-      v = (v | v << 16) & 0x1f0000ff0000ffULL;
-      v = (v | v << 8) & 0x100f00f00f00f00fULL;
-      v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-      v = (v | v << 2) & 0x1249249249249249ULL;
-      return v;
-    };
     const double inv = radius > 0.0 ? 1.0 / radius : 1.0;
     std::vector<std::pair<std::uint64_t, Index>> keys(static_cast<std::size_t>(m));
     for (Index i = 0; i < m; ++i)
     {
-      const double* x = candidates + 3 * static_cast<std::size_t>(i);
-      std::uint64_t code = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double cell = std::min(2097151.0, std::max(0.0, std::floor((x[c] - lo[c]) * inv)));
-        code |= spread(static_cast<std::uint64_t>(cell)) << c;
-      }
-      keys[i] = { code, i };
+      keys[i] = { MortonCode(candidates + 3 * static_cast<std::size_t>(i), lo, inv), i };
     }
     std::sort(keys.begin(), keys.end());
     this->Local.resize(3 * static_cast<std::size_t>(m));

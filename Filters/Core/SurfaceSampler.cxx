@@ -46,7 +46,20 @@ SurfaceSampler::SurfaceSampler(
 void SurfaceSampler::Sample(
   std::uint64_t seed, std::int64_t i, std::int64_t* triangle, double bary[3], double x[3]) const
 {
-  const double target = CounterUniform(seed, i, 0) * this->WeightedArea;
+  this->SampleAt(seed, i, CounterUniform(seed, i, 0), triangle, bary, x);
+}
+
+void SurfaceSampler::SampleStratified(std::uint64_t seed, std::int64_t i, std::int64_t count,
+  std::int64_t* triangle, double bary[3], double x[3]) const
+{
+  const double u = (static_cast<double>(i) + CounterUniform(seed, i, 0)) / static_cast<double>(count);
+  this->SampleAt(seed, i, std::min(u, 1.0), triangle, bary, x);
+}
+
+void SurfaceSampler::SampleAt(std::uint64_t seed, std::int64_t i, double u,
+  std::int64_t* triangle, double bary[3], double x[3]) const
+{
+  const double target = u * this->WeightedArea;
   // The first triangle whose cumulative weighted area exceeds the target (never an
   // unusable one: its CDF step is empty).
   std::int64_t t = std::upper_bound(this->CDF.begin(), this->CDF.end(), target) - this->CDF.begin();

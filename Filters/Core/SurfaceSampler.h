@@ -40,7 +40,16 @@ public:
   void Sample(std::uint64_t seed, std::int64_t i, std::int64_t* triangle, double bary[3],
     double x[3]) const;
 
+  /// Stratified sample i of `count` (i in [0, count)): its cumulative-area position is
+  /// drawn uniformly in the i-th of `count` equal strata instead of in [0, 1), so every
+  /// triangle receives its expected number of samples to within one and a set of samples
+  /// has none of the Poisson clumps of independent draws. Same (seed, i) determinism.
+  void SampleStratified(std::uint64_t seed, std::int64_t i, std::int64_t count,
+    std::int64_t* triangle, double bary[3], double x[3]) const;
+
 private:
+  void SampleAt(std::uint64_t seed, std::int64_t i, double u, std::int64_t* triangle,
+    double bary[3], double x[3]) const;
   const double* Points;
   const Index* Triangles;
   std::int64_t NumTriangles;

@@ -415,7 +415,11 @@ TEST(BlueNoiseQuality, BunnyWithRelaxationMeetsTheTargets)
   EXPECT_GE(q["RelativeRadius"], 0.75);
   EXPECT_LE(q["PointToSurfaceMeanPercent"], 0.05);
   EXPECT_LE(q["CoveragePercent"], 1.5);
-  EXPECT_LE(q["ChamferDistancePercent"], 0.25); // target 0.2: not met (README)
+  // Chamfer against the bunny mesh (its surface, both directions): target 0.2%.
+  EXPECT_LE(q["SurfaceChamferDistancePercent"], 0.2);
+  // Against its 35,947 vertices the same samples are ~0.23%: the vertices' own spacing
+  // sets that floor (50 relaxation iterations still give 0.230%).
+  EXPECT_LE(q["ChamferDistancePercent"], 0.25);
 }
 
 TEST(BlueNoiseQuality, BunnyWithoutRelaxation)
@@ -433,9 +437,11 @@ TEST(BlueNoiseQuality, BunnyWithoutRelaxation)
   EXPECT_GE(dense["RelativeRadius"], 0.70); // target 0.75: not met (README)
   EXPECT_LE(dense["PointToSurfaceMeanPercent"], 0.05);
   EXPECT_LE(dense["CoveragePercent"], 1.5);
+  EXPECT_LE(dense["SurfaceChamferDistancePercent"], 0.2);
   const QualityRun fast(mesh, VerticesOf(mesh), 20000, 0, 4.0);
-  EXPECT_GE(fast["Uniformity"], 90.0);
+  EXPECT_GE(fast["Uniformity"], 91.0);
   EXPECT_LE(fast["CoveragePercent"], 1.5);
+  EXPECT_LE(fast["SurfaceChamferDistancePercent"], 0.2);
 }
 
 TEST(BlueNoiseQuality, PUGANFandiskUpsampling)
@@ -460,7 +466,9 @@ TEST(BlueNoiseQuality, PUGANFandiskUpsampling)
     EXPECT_LE(plain["PointToSurfaceMeanPercent"], 0.15) << factor;
     EXPECT_LE(relaxed["PointToSurfaceMeanPercent"], 0.15) << factor;
     std::cout << "PU-GAN fandisk " << factor << "x: chamfer " << plain["ChamferDistancePercent"]
-              << "% / " << relaxed["ChamferDistancePercent"] << "% (relaxed), p2s "
+              << "% / " << relaxed["ChamferDistancePercent"] << "% (relaxed), surface chamfer "
+              << plain["SurfaceChamferDistancePercent"] << "% / " << relaxed["SurfaceChamferDistancePercent"]
+              << "%, p2s "
               << plain["PointToSurfaceMeanPercent"] << "% / " << relaxed["PointToSurfaceMeanPercent"]
               << "%, uniformity " << plain["Uniformity"] << "% / " << relaxed["Uniformity"] << "%\n";
   }
@@ -479,7 +487,8 @@ TEST(BlueNoiseMetrics, KittenBaseline)
     const QualityRun q(solt->GetOutput(), VerticesOf(kitten), 3000, relax, 4.0);
     const std::string tag = relax ? "relaxed_" : "plain_";
     for (const char* name : { "ResultPoints", "Uniformity", "RelativeRadius", "ChamferDistancePercent",
-           "PointToSurfaceMeanPercent", "CoveragePercent", "Hausdorff99DistancePercent" })
+           "SurfaceChamferDistancePercent", "PointToSurfaceMeanPercent", "CoveragePercent",
+           "Hausdorff99DistancePercent" })
     {
       metrics[tag + name] = q[name];
     }

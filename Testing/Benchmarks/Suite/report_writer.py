@@ -38,6 +38,7 @@ NOTES = {
 }
 # (column in the metrics table, header, lower is better)
 QUALITY = [("ChamferDistancePercent", "Chamfer %D", True),
+           ("SurfaceChamferDistancePercent", "surface Chamfer %D", True),
            ("Hausdorff99DistancePercent", "Hausdorff99 %D", True),
            ("PointToSurfaceMeanPercent", "P2S mean %D", True),
            ("CoveragePercent", "coverage %D", True),

@@ -25,7 +25,7 @@ import sys
 root, build, out = sys.argv[1:4]
 METHODS = ["solt", "solt+relax", "open3d-poisson", "open3d-poisson-disk",
            "open3d-ball-pivoting", "open3d-voxel", "vtk-poisson-disk", "vtk-voxel-grid"]
-SURFACE_ONLY = ("PointToSurface", "SurfaceArea", "RelativeRadius", "Volume")
+SURFACE_ONLY = ("PointToSurface", "SurfaceChamfer", "SurfaceArea", "RelativeRadius", "Volume")
 failures = []
 # Debian 12's VTK 9.1 (python3-vtk9, VTK mode) segfaults inside
 # vtkPoissonDiskSampler::RequestData on any cloud (ParaView's 9.2 does not): there the row
