@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h> // sysconf: the memory check
 #endif
@@ -503,20 +504,26 @@ int vtkBlueNoiseResampler::RequestData(
 
     // Candidates (or the random result itself).
     t0 = Clock::now();
+    // Candidate i depends only on (seed, i): only positions are stored, and the kept
+    // candidates' triangles and barycentric weights are drawn again at the end (saves 32
+    // of 56 bytes per candidate, written and page-faulted in).
+    auto draw = [&](vtkIdType i, std::int64_t* t, double* w, double* x) {
+      if (this->SamplingMode == RANDOM) // Algorithm 2: independent draws
+      {
+        sampler.Sample(seed, i, t, w, x);
+      }
+      else
+      {
+        sampler.SampleStratified(seed, i, m, t, w, x);
+      }
+    };
     solt::LargeVector<double> cand(3 * static_cast<std::size_t>(m));
-    std::vector<std::int64_t> candTri(m);
-    std::vector<double> candBary(3 * static_cast<std::size_t>(m));
     ok = SOLTBatchedFor(this, m, 0.0, 0.2, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType i = b; i < e; ++i)
       {
-        if (this->SamplingMode == RANDOM) // Algorithm 2: independent draws
-        {
-          sampler.Sample(seed, i, &candTri[i], &candBary[3 * i], &cand[3 * i]);
-        }
-        else
-        {
-          sampler.SampleStratified(seed, i, m, &candTri[i], &candBary[3 * i], &cand[3 * i]);
-        }
+        std::int64_t t;
+        double w[3];
+        draw(i, &t, w, &cand[3 * i]);
       }
     });
     this->CandidateTime = Seconds(t0);
@@ -538,18 +545,19 @@ int vtkBlueNoiseResampler::RequestData(
     else
     {
       t0 = Clock::now();
-      const double radius = distanceMode ? this->MinimumDistance
-                                         : solt::SampleElimination::RadiusForCount(area, target);
-      solt::SampleElimination elimination(cand.data(), m, radius);
-      ok = SOLTBatchedFor(this, m, 0.2, 0.35,
-        [&](vtkIdType b, vtkIdType e) { elimination.CountNeighbors(static_cast<int>(b), static_cast<int>(e)); });
-      if (ok)
-      {
-        elimination.PrepareNeighbors();
-      }
-      ok = ok &&
-        SOLTBatchedFor(this, m, 0.35, 0.5,
-          [&](vtkIdType b, vtkIdType e) { elimination.FillNeighbors(static_cast<int>(b), static_cast<int>(e)); });
+      // Count mode: lists to 0.85 of the hexagonal spacing, beyond the ~0.70-0.76 the
+      // distance search reaches (the surplus elimination builds its own at 1.0).
+      const double radius = distanceMode
+        ? this->MinimumDistance
+        : 0.85 * solt::SampleElimination::RadiusForCount(area, target);
+      solt::SampleElimination elimination(cand.data(), m, radius,
+        [](solt::SampleElimination::Index n, const std::function<void(int, int)>& f) {
+          vtkSMPTools::For(0, n, [&f](vtkIdType b, vtkIdType e) { f(static_cast<int>(b), static_cast<int>(e)); });
+        });
+      solt::LargeVector<double>().swap(cand); // copied in cell order by the elimination
+      ok = SOLTBatchedFor(this, m, 0.2, 0.5, [&](vtkIdType b, vtkIdType e) {
+        elimination.CollectNeighbors(static_cast<int>(b), static_cast<int>(e));
+      });
       if (!ok)
       {
         return 1;
@@ -560,18 +568,19 @@ int vtkBlueNoiseResampler::RequestData(
       this->UpdateProgress(0.6);
       this->EliminationTime = Seconds(t0);
     }
+    solt::LargeVector<double>().swap(cand);
     n = static_cast<vtkIdType>(kept.size());
     pos.resize(3 * static_cast<std::size_t>(n));
     tri.resize(n);
     bary.resize(3 * static_cast<std::size_t>(n));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const auto c = kept[i];
-      std::copy(&cand[3 * static_cast<std::size_t>(c)], &cand[3 * static_cast<std::size_t>(c)] + 3, &pos[3 * i]);
-      std::copy(&candBary[3 * static_cast<std::size_t>(c)], &candBary[3 * static_cast<std::size_t>(c)] + 3, &bary[3 * i]);
-      tri[i] = candTri[c];
-    }
-    solt::LargeVector<double>().swap(cand);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        std::int64_t t;
+        draw(kept[i], &t, &bary[3 * i], &pos[3 * i]);
+        tri[i] = t;
+      }
+    });
   } // plain path
 
   // Relaxation on the surface.

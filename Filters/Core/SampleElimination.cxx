@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <utility>
 
 namespace solt
 {
@@ -90,6 +92,8 @@ private:
   std::vector<std::int32_t> H, Pos;
 };
 
+constexpr double MortonMaxCellD = 2097151.0;
+
 inline double Pow8(double x)
 {
   const double x2 = x * x, x4 = x2 * x2;
@@ -98,10 +102,14 @@ inline double Pow8(double x)
 } // namespace
 
 //------------------------------------------------------------------------------
-SampleElimination::SampleElimination(const double* candidates, Index m, double radius)
-  : M(m)
+SampleElimination::SampleElimination(
+  const double* candidates, Index m, double radius, ParallelFor parallelFor)
+  : For(parallelFor ? std::move(parallelFor) : [](Index n, const std::function<void(Index, Index)>& f) { f(0, n); })
+  , M(m)
   , Radius(radius)
-  , Offsets(static_cast<std::size_t>(m) + 1, 0)
+  , ListIds(static_cast<std::size_t>(m), nullptr)
+  , ListDistances(static_cast<std::size_t>(m), nullptr)
+  , ListSize(static_cast<std::size_t>(m), 0)
 {
   // Renumber the candidates along a Morton (Z-order) curve of cells of the neighbour
   // radius: a candidate's neighbours then have nearby numbers in every direction (row-major
@@ -121,23 +129,58 @@ SampleElimination::SampleElimination(const double* candidates, Index m, double r
       }
     }
     const double inv = radius > 0.0 ? 1.0 / radius : 1.0;
-    std::vector<std::pair<std::uint64_t, Index>> keys(static_cast<std::size_t>(m));
-    for (Index i = 0; i < m; ++i)
-    {
-      keys[i] = { MortonCode(candidates + 3 * static_cast<std::size_t>(i), lo, inv), i };
-    }
+    LargeVector<std::pair<std::uint64_t, Index>> keys(static_cast<std::size_t>(m));
+    this->For(m, [&](Index b, Index e) {
+      for (Index i = b; i < e; ++i)
+      {
+        keys[i] = { MortonCode(candidates + 3 * static_cast<std::size_t>(i), lo, inv), i };
+      }
+    });
     std::sort(keys.begin(), keys.end());
     this->Local.resize(3 * static_cast<std::size_t>(m));
     this->Order.resize(static_cast<std::size_t>(m));
+    this->CellOf.resize(static_cast<std::size_t>(m));
     for (Index i = 0; i < m; ++i)
     {
       this->Order[i] = keys[i].second;
-      std::copy_n(candidates + 3 * static_cast<std::size_t>(keys[i].second), 3,
-        this->Local.data() + 3 * static_cast<std::size_t>(i));
+      const double* x = candidates + 3 * static_cast<std::size_t>(keys[i].second);
+      std::copy_n(x, 3, this->Local.data() + 3 * static_cast<std::size_t>(i));
+      if (i == 0 || keys[i].first != keys[i - 1].first)
+      {
+        // A new cell: the candidates of a cell are contiguous in Morton order.
+        this->CellStart.push_back(i);
+        for (int c = 0; c < 3; ++c)
+        {
+          const double cell = std::floor((x[c] - lo[c]) * inv);
+          this->CellXYZ.push_back(static_cast<std::int32_t>(cell >= 0.0 ? std::min(MortonMaxCellD, cell) : 0.0));
+        }
+      }
+      this->CellOf[i] = static_cast<Index>(this->CellStart.size() - 1);
+    }
+    const std::size_t cells = this->CellStart.size();
+    this->CellStart.push_back(m);
+    // Occupied cells by Morton code: open addressing, at most half full.
+    int bits = 4;
+    while ((std::size_t(1) << bits) < 2 * cells + 16)
+    {
+      ++bits;
+    }
+    this->HashBits = bits;
+    this->HashCode.assign(std::size_t(1) << bits, 0);
+    this->HashCell.assign(std::size_t(1) << bits, -1);
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      const std::uint64_t code = keys[this->CellStart[c]].first;
+      std::size_t h = this->Hash(code);
+      while (this->HashCell[h] >= 0)
+      {
+        h = (h + 1) & ((std::size_t(1) << bits) - 1);
+      }
+      this->HashCode[h] = code;
+      this->HashCell[h] = static_cast<Index>(c);
     }
   }
   this->Candidates = this->Local.data();
-  this->Grid.reset(new PointGrid(this->Candidates, m, radius));
 }
 
 std::vector<SampleElimination::Index> SampleElimination::ToInput(std::vector<Index> local) const
@@ -178,44 +221,95 @@ double SampleElimination::RadiusForCount(double area, std::int64_t n)
 }
 
 //------------------------------------------------------------------------------
-void SampleElimination::CountNeighbors(Index begin, Index end)
+void SampleElimination::CollectNeighbors(Index begin, Index end)
 {
+  // One pass: this range's lists go to a block of their own, where they stay.
+  Block block;
   std::vector<std::pair<double, Index>> scratch;
-  std::vector<Index> ids(1);
+  const double r2 = this->Radius * this->Radius;
+  Index ranges[27][2];
+  int numRanges = 0;
+  Index lastCell = -1;
   for (Index i = begin; i < end; ++i)
   {
-    bool truncated;
-    // cap 0 keeps nothing but the scratch holds every hit: its size is the count.
-    this->Grid->FindWithinRadius(i, this->Radius, 0, ids.data(), &truncated, scratch);
-    this->Offsets[i + 1] = static_cast<std::int64_t>(scratch.size());
-  }
-}
-
-void SampleElimination::PrepareNeighbors()
-{
-  for (Index i = 0; i < this->M; ++i)
-  {
-    this->Offsets[i + 1] += this->Offsets[i];
-  }
-  this->Neighbors.resize(static_cast<std::size_t>(this->Offsets[this->M]));
-  this->Distances.resize(static_cast<std::size_t>(this->Offsets[this->M]));
-}
-
-void SampleElimination::FillNeighbors(Index begin, Index end)
-{
-  std::vector<std::pair<double, Index>> scratch;
-  for (Index i = begin; i < end; ++i)
-  {
-    const std::int64_t o = this->Offsets[i];
-    const int cap = static_cast<int>(this->Offsets[i + 1] - o);
-    bool truncated;
-    const int got = this->Grid->FindWithinRadius(
-      i, this->Radius, cap, this->Neighbors.data() + o, &truncated, scratch);
-    for (int j = 0; j < got; ++j)
+    if (i == begin + 64 && end - begin > 256)
     {
-      this->Distances[o + j] = static_cast<float>(std::sqrt(scratch[j].first));
+      // Reserve from the first lists (no regrowth copies; 25% margin).
+      const double perCandidate = static_cast<double>(block.Neighbors.size()) / 64.0;
+      const auto expected = static_cast<std::size_t>(1.25 * perCandidate * (end - begin)) + 64;
+      block.Neighbors.reserve(expected);
+      block.Distances.reserve(expected);
+    }
+    const Index cell = this->CellOf[i];
+    if (cell != lastCell)
+    {
+      // The occupied cells among the 27 around this one (cells are the list radius wide).
+      lastCell = cell;
+      numRanges = 0;
+      const std::int32_t* xyz = this->CellXYZ.data() + 3 * static_cast<std::size_t>(cell);
+      for (int dz = -1; dz <= 1; ++dz)
+      {
+        for (int dy = -1; dy <= 1; ++dy)
+        {
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            const std::int64_t q[3] = { xyz[0] + dx, xyz[1] + dy, xyz[2] + dz };
+            if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] > MortonMaxCell || q[1] > MortonMaxCell ||
+              q[2] > MortonMaxCell)
+            {
+              continue;
+            }
+            const Index other = this->FindCell(MortonSpread(static_cast<std::uint64_t>(q[0])) |
+              MortonSpread(static_cast<std::uint64_t>(q[1])) << 1 |
+              MortonSpread(static_cast<std::uint64_t>(q[2])) << 2);
+            if (other >= 0)
+            {
+              ranges[numRanges][0] = this->CellStart[other];
+              ranges[numRanges][1] = this->CellStart[other + 1];
+              ++numRanges;
+            }
+          }
+        }
+      }
+    }
+    scratch.clear();
+    const double* x = this->Candidates + 3 * static_cast<std::size_t>(i);
+    for (int r = 0; r < numRanges; ++r)
+    {
+      for (Index j = ranges[r][0]; j < ranges[r][1]; ++j)
+      {
+        const double* y = this->Candidates + 3 * static_cast<std::size_t>(j);
+        const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
+        const double dd = dx * dx + dy * dy + dz * dz;
+        if (dd <= r2 && j != i)
+        {
+          scratch.emplace_back(dd, j);
+        }
+      }
+    }
+    std::sort(scratch.begin(), scratch.end());
+    this->ListSize[i] = static_cast<std::int32_t>(scratch.size());
+    for (const auto& hit : scratch)
+    {
+      block.Neighbors.push_back(hit.second);
+      block.Distances.push_back(static_cast<float>(std::sqrt(hit.first)));
     }
   }
+  // The block's buffers are final (moving the block keeps them): point the lists in.
+  std::size_t o = 0;
+  for (Index i = begin; i < end; ++i)
+  {
+    this->ListIds[i] = block.Neighbors.data() + o;
+    this->ListDistances[i] = block.Distances.data() + o;
+    o += static_cast<std::size_t>(this->ListSize[i]);
+  }
+  std::lock_guard<std::mutex> lock(this->BlocksMutex);
+  this->Blocks.push_back(std::move(block));
+}
+
+void SampleElimination::BuildNeighbors()
+{
+  this->For(this->M, [this](Index b, Index e) { this->CollectNeighbors(b, e); });
 }
 
 //------------------------------------------------------------------------------
@@ -253,11 +347,13 @@ std::vector<SampleElimination::Index> SampleElimination::CountLocal(
       rank[i] = -1;
       continue;
     }
-    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    const Index* ids = this->ListIds[i];
+    const float* dist = this->ListDistances[i];
+    for (std::int32_t k = 0; k < this->ListSize[i]; ++k)
     {
-      if (!removed[this->Neighbors[k]])
+      if (!removed[ids[k]])
       {
-        weight[i] += w(this->Distances[k]);
+        weight[i] += w(dist[k]);
       }
     }
   }
@@ -267,12 +363,14 @@ std::vector<SampleElimination::Index> SampleElimination::CountLocal(
     const Index i = heap.Top();
     heap.Pop();
     removed[i] = 1;
-    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1]; ++k)
+    const Index* ids = this->ListIds[i];
+    const float* dist = this->ListDistances[i];
+    for (std::int32_t k = 0; k < this->ListSize[i]; ++k)
     {
-      const Index j = this->Neighbors[k];
+      const Index j = ids[k];
       if (!removed[j])
       {
-        weight[j] -= w(this->Distances[k]);
+        weight[j] -= w(dist[k]);
         heap.Decreased(j);
       }
     }
@@ -290,20 +388,17 @@ std::vector<SampleElimination::Index> SampleElimination::CountLocal(
 }
 
 //------------------------------------------------------------------------------
-std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
-  Index target, double area, double* achieved) const
+std::vector<SampleElimination::Index> SampleElimination::SearchDistance(
+  Index target, double d, double tolerance, int passes, double* found) const
 {
-  const double hex = std::sqrt(2.0 * area / (std::sqrt(3.0) * std::max<Index>(target, 1)));
-  // First guess from measurements of the greedy pass (sphere, torus, bunny, dragon): it
-  // keeps the target at d = hex (0.761 - 0.32 / f), f = candidates per target point
-  // (0.681 at f = 4, 0.729 at f = 10); aimed 0.7% low so the first pass usually keeps a
-  // small surplus and is the only one.
-  const double factor = static_cast<double>(this->M) / std::max<Index>(target, 1);
-  double d = std::min(hex * std::max(0.3, 0.993 * (0.761 - 0.32 / std::max(1.0, factor))), this->Radius);
+  // The largest d tried whose greedy pass keeps at least target, stopping early once a
+  // pass keeps at most tolerance x target; count ~ d^slope (slope -2 at first, then the
+  // secant of the last two passes in log-log), d never beyond the list radius.
+  d = std::min(d, this->Radius);
   double bestD = 0.0;
   std::vector<Index> best;
   double lastD = 0.0, lastCount = 0.0;
-  for (int iteration = 0; iteration < 6; ++iteration)
+  for (int pass = 0; pass < passes; ++pass)
   {
     std::vector<Index> kept = this->DistanceLocal(d);
     const double count = static_cast<double>(kept.size());
@@ -311,9 +406,9 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
     {
       bestD = d;
       best.swap(kept);
-      if (count <= 1.02 * target)
+      if (count <= tolerance * target || d >= this->Radius)
       {
-        break; // close enough: the surplus is tiny
+        break;
       }
     }
     if (count <= 0.0)
@@ -321,7 +416,6 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
       d *= 0.5;
       continue;
     }
-    // count ~ d^slope: slope -2 at first, then the secant of the last two steps (log-log).
     double slope = -2.0;
     if (lastCount > 0.0 && lastD != d && lastCount != count)
     {
@@ -332,143 +426,204 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
     lastCount = count;
     d = std::min(this->Radius, d * std::pow(1.002 * target / count, 1.0 / slope));
   }
-  if (best.empty())
+  *found = bestD;
+  return best;
+}
+
+//------------------------------------------------------------------------------
+std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
+  Index target, double area, double* achieved) const
+{
+  const double hex = std::sqrt(2.0 * area / (std::sqrt(3.0) * std::max<Index>(target, 1)));
+  // 1. One greedy pass over all candidates at a distance aimed a little low, so that it
+  // keeps a small surplus: the distance that keeps the target measured
+  // hex (0.752 - 0.207 / f) with stratified candidates, f = candidates per target point
+  // (bunny SOLT 0.695 at f = 4, 0.731 at 10, 0.734 at 20; dragon 0.709 at 4), aimed 2.5%
+  // low (a surplus of ~5-10%).
+  const double factor = static_cast<double>(this->M) / std::max<Index>(target, 1);
+  const double guess = hex * std::max(0.3, 0.975 * (0.752 - 0.207 / std::max(1.0, factor)));
+  double d1 = 0.0;
+  std::vector<Index> first = this->SearchDistance(target, guess, 1.5, 6, &d1);
+  if (first.empty())
   {
     *achieved = 0.0;
     return this->ToInput(
       this->CountLocal(target, std::min(this->Radius, RadiusForCount(area, target)), nullptr));
   }
-  *achieved = bestD;
-  if (best.size() == static_cast<std::size_t>(target))
+  if (first.size() == static_cast<std::size_t>(target))
   {
-    return this->ToInput(best);
+    *achieved = d1;
+    return this->ToInput(std::move(first));
   }
-  std::vector<std::uint8_t> active(this->M, 0);
-  for (Index i : best)
+  // 2. The kept candidates become a sub-problem with lists to 2 r_max = hex: there the
+  // distance search goes on (cheap passes: a few conflicts each) to the largest distance
+  // that still keeps the target, then weighted elimination (the same weights as full
+  // lists would give) removes the last surplus, at most 1%.
+  std::vector<double> subset(3 * first.size());
+  for (std::size_t k = 0; k < first.size(); ++k)
   {
-    active[i] = 1;
+    std::copy_n(this->Candidates + 3 * static_cast<std::size_t>(first[k]), 3, subset.data() + 3 * k);
   }
-  return this->ToInput(
-    this->CountLocal(target, std::min(this->Radius, RadiusForCount(area, target)), &active));
+  const double twoRMax = RadiusForCount(area, target);
+  SampleElimination sub(subset.data(), static_cast<Index>(first.size()), twoRMax, this->For);
+  sub.BuildNeighbors();
+  double d2 = 0.0;
+  const double start = d1 * std::sqrt(static_cast<double>(first.size()) / (1.005 * target));
+  std::vector<Index> second = sub.SearchDistance(target, std::max(d1, start), 1.01, 8, &d2);
+  if (second.empty() || d2 < d1)
+  {
+    second.clear();
+    for (Index k = 0; k < sub.M; ++k)
+    {
+      second.push_back(k);
+    }
+    d2 = d1;
+  }
+  *achieved = d2;
+  std::vector<std::uint8_t> active(sub.M, 0);
+  for (Index k : second)
+  {
+    active[k] = 1;
+  }
+  // Sub-problem local ids -> sub input ids -> this object's local ids.
+  std::vector<Index> kept = sub.ToInput(sub.CountLocal(target, twoRMax, &active));
+  for (Index& i : kept)
+  {
+    i = first[i];
+  }
+  return this->ToInput(std::move(kept));
 }
 
 //------------------------------------------------------------------------------
 std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d) const
 {
-  // Greedy: repeatedly remove the candidate with the most neighbours closer than d. The
-  // conflict counts are small integers, so a bucket queue (doubly linked lists per
-  // count) makes every step O(1); inside a bucket the most recently updated candidate
-  // goes first, and the initial order is by decreasing closeness weight, then index.
   const Index m = this->M;
   const double d2 = d * d;
+  const float below = static_cast<float>(d * (1.0 - 1e-5)), above = static_cast<float>(d * (1.0 + 1e-5));
   // Neighbour k of a: the stored float distance decides unless it is within 1e-5 of d,
   // where the exact double test does (so the minimum distance is never violated).
-  const float below = static_cast<float>(d * (1.0 - 1e-5)), above = static_cast<float>(d * (1.0 + 1e-5));
-  auto closer = [this, d2, below, above](Index a, std::int64_t k) {
-    const float dk = this->Distances[k];
+  auto closer = [this, d2, below, above](Index a, std::int32_t k) {
+    const float dk = this->ListDistances[a][k];
     if (dk < below || dk > above)
     {
       return dk < below;
     }
     const double* x = this->Candidates + 3 * static_cast<std::size_t>(a);
-    const double* y = this->Candidates + 3 * static_cast<std::size_t>(this->Neighbors[k]);
+    const double* y = this->Candidates + 3 * static_cast<std::size_t>(this->ListIds[a][k]);
     const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
     return dx * dx + dy * dy + dz * dz < d2;
   };
-  std::vector<std::int32_t> conflicts(m, 0);
-  std::vector<float> weight(m, 0.0f);
-  std::int32_t maxConflicts = 0;
-  for (Index i = 0; i < m; ++i)
-  {
-    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1] && this->Distances[k] <= above; ++k)
+  // Per candidate: the length of its list prefix that may be closer than d, its
+  // conflict count and its closeness weight.
+  LargeVector<std::int32_t> end(m);
+  LargeVector<std::int32_t> conflicts(m, 0);
+  LargeVector<float> weight(m, 0.0f);
+  this->For(m, [&](Index b, Index e) {
+    for (Index i = b; i < e; ++i)
     {
-      if (closer(i, k))
+      const float* dist = this->ListDistances[i];
+      std::int32_t k = 0;
+      for (; k < this->ListSize[i] && dist[k] <= above; ++k)
       {
-        ++conflicts[i];
-        weight[i] += static_cast<float>(Pow8(1.0 - std::min(1.0, this->Distances[k] / d)));
-      }
-    }
-    maxConflicts = std::max(maxConflicts, conflicts[i]);
-  }
-  std::vector<Index> head(static_cast<std::size_t>(maxConflicts) + 1, -1);
-  std::vector<Index> next(m, -1), prev(m, -1);
-  auto link = [&](Index i) {
-    const std::int32_t c = conflicts[i];
-    prev[i] = -1;
-    next[i] = head[c];
-    if (head[c] >= 0)
-    {
-      prev[head[c]] = i;
-    }
-    head[c] = i;
-  };
-  auto unlink = [&](Index i) {
-    const std::int32_t c = conflicts[i];
-    if (prev[i] >= 0)
-    {
-      next[prev[i]] = next[i];
-    }
-    else
-    {
-      head[c] = next[i];
-    }
-    if (next[i] >= 0)
-    {
-      prev[next[i]] = prev[i];
-    }
-  };
-  {
-    std::vector<Index> order;
-    order.reserve(m);
-    for (Index i = 0; i < m; ++i)
-    {
-      if (conflicts[i] > 0)
-      {
-        order.push_back(i);
-      }
-    }
-    // Linked last = popped first: insert in increasing (weight, -index).
-    std::sort(order.begin(), order.end(), [&weight](Index a, Index b) {
-      return weight[a] < weight[b] || (weight[a] == weight[b] && a > b);
-    });
-    for (Index i : order)
-    {
-      link(i);
-    }
-  }
-  std::vector<std::uint8_t> removed(m, 0);
-  for (std::int32_t top = maxConflicts; top > 0;)
-  {
-    const Index i = head[top];
-    if (i < 0)
-    {
-      --top;
-      continue;
-    }
-    unlink(i);
-    removed[i] = 1;
-    for (std::int64_t k = this->Offsets[i]; k < this->Offsets[i + 1] && this->Distances[k] <= above; ++k)
-    {
-      const Index j = this->Neighbors[k];
-      if (!removed[j] && closer(i, k))
-      {
-        unlink(j);
-        --conflicts[j];
-        if (conflicts[j] > 0)
+        if (closer(i, k))
         {
-          link(j);
+          ++conflicts[i];
+          weight[i] += static_cast<float>(Pow8(1.0 - std::min(1.0, dist[k] / d)));
         }
       }
+      end[i] = k;
     }
+  });
+  // a goes before b: more conflicts, then larger weight, then larger index.
+  auto first = [&](Index a, Index b) {
+    if (conflicts[a] != conflicts[b])
+    {
+      return conflicts[a] > conflicts[b];
+    }
+    if (weight[a] != weight[b])
+    {
+      return weight[a] > weight[b];
+    }
+    return a > b;
+  };
+  LargeVector<std::int32_t> removedIn(m, 0); // round of removal, 0 = kept so far
+  LargeVector<std::uint8_t> top(m, 0);
+  LargeVector<Index> active;
+  for (Index i = 0; i < m; ++i)
+  {
+    if (conflicts[i] > 0)
+    {
+      active.push_back(i);
+    }
+  }
+  int rounds_ = 0;
+  for (std::int32_t round = 1; !active.empty(); ++round)
+  {
+    ++rounds_;
+    const Index na = static_cast<Index>(active.size());
+    // 1. Local maxima of the order among the conflicting, not yet removed neighbours.
+    this->For(na, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = active[t];
+        bool isTop = true;
+        const Index* ids = this->ListIds[a];
+        for (std::int32_t k = 0; k < end[a] && isTop; ++k)
+        {
+          const Index j = ids[k];
+          isTop = removedIn[j] != 0 || !closer(a, k) || first(a, j);
+        }
+        top[a] = isTop;
+      }
+    });
+    // 2. They are pairwise non-adjacent: remove them all.
+    this->For(na, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        if (top[active[t]])
+        {
+          removedIn[active[t]] = round;
+        }
+      }
+    });
+    // 3. The others lose the conflicts with this round's removals.
+    this->For(na, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = active[t];
+        if (removedIn[a] != 0)
+        {
+          continue;
+        }
+        std::int32_t lost = 0;
+        const Index* ids = this->ListIds[a];
+        for (std::int32_t k = 0; k < end[a]; ++k)
+        {
+          lost += removedIn[ids[k]] == round && closer(a, k);
+        }
+        conflicts[a] -= lost;
+      }
+    });
+    Index w = 0;
+    for (Index t = 0; t < na; ++t)
+    {
+      const Index a = active[t];
+      if (removedIn[a] == 0 && conflicts[a] > 0)
+      {
+        active[w++] = a;
+      }
+    }
+    active.resize(w);
   }
   std::vector<Index> kept;
   for (Index i = 0; i < m; ++i)
   {
-    if (!removed[i])
+    if (removedIn[i] == 0)
     {
       kept.push_back(i);
     }
   }
   return kept;
 }
+
 } // namespace solt

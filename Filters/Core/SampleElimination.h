@@ -13,16 +13,33 @@
  * Count mode (`EliminateToCountMaxMin`, used by the resampler): distance elimination at
  * the largest distance that still keeps the target, then weighted elimination of the
  * surplus (this raises the relative radius from ~0.62 for plain weighted elimination to
- * ~0.75 on a sphere). Plain weighted elimination (`EliminateToCount`): with A the surface area, N the target and M the
+ * ~0.7-0.73). It runs in two stages: one distance pass over all candidates, aimed a
+ * little low (a surplus of ~5-10%), then, on the kept candidates only (a sub-problem with
+ * its own lists), the rest of the distance search (cheap passes: 2-3 conflicts each) and
+ * the weighted elimination of the last <= 1%. Before (session 2) every search pass ran
+ * over all candidates: the dragon needed two, 0.45 s each at 800k candidates. Plain
+ * weighted elimination (`EliminateToCount`): with A the surface area, N the target and M the
  * candidate count, r_max = sqrt(A / (2 sqrt 3 N)) (2D hexagonal packing radius); each
  * candidate's weight is sum_j (1 - d_ij / (2 r_max))^8 over neighbours within 2 r_max,
  * with d_ij clamped below at r_min = r_max (1 - (N / M)^1.5) 0.65. The heaviest candidate
  * is removed and its neighbours' weights lowered until exactly N remain.
  *
- * Distance mode (`EliminateToDistance`): a candidate's key is (number of neighbours
- * strictly closer than d, sum of (1 - d_ij / d)^8); the heaviest is removed while any
- * candidate has a neighbour closer than d. The result never violates the minimum distance
- * (exact integer test), and is maximal up to the candidate density.
+ * Distance elimination (`EliminateToDistance`, and the count search's passes): greedy in
+ * the strict order "more conflicts (neighbours closer than d), then larger closeness
+ * weight sum (1 - d_ij / d)^8 (fixed at the start), then larger index", until no
+ * candidate has a neighbour closer than d. It runs in synchronous rounds: every
+ * conflicting candidate that precedes all its conflicting neighbours is removed at once
+ * (such candidates are never adjacent), then the survivors' conflict counts drop. This is
+ * exactly the sequential greedy result: a round's local maxima are removed by the
+ * sequential greedy before any of their neighbours, with unchanged keys, because keys only
+ * decrease and every other candidate has a preceding neighbour -- so the result depends
+ * on neither the thread count nor the schedule. Rounds are parallel (the dragon's 4M
+ * candidates take 20 rounds). Against the previous sequential bucket queue (ties: most
+ * recently updated first), the same distance keeps 1-2% more candidates, and bunny SOLT at
+ * 20k points went from 91.5% / 0.692 to 91.7% / 0.694 (factor 4) and 92.6% / 0.726 to
+ * 92.9% / 0.725 (factor 10); the 4M-candidate pass went from 2.4 s to 1.1 s (2 threads).
+ * The result never violates the minimum distance (exact double test near d) and is maximal
+ * up to the candidate density.
  *
  * Tried and dropped: a candidate-swap refinement after the count search (each kept sample
  * moving to the unkept candidate near it with the largest clearance, a candidate-restricted
@@ -31,29 +48,32 @@
  * (sphere: factor 4 -> 90.8% / 0.68, factor 10 -> 92.5% / 0.73) at linear cost. Also
  * dropped: farthest-point insertion among the candidates, seeded by the greedy Poisson disc
  * at the neighbour radius (bunny SOLT, 20k points: factor 4 86.0% / 0.61, factor 10
- * 89.4% / 0.67, against 90.6% / 0.68 and 92.4% / 0.73 for the scheme below).
+ * 89.4% / 0.67, against 90.6% / 0.68 and 92.4% / 0.73 for the scheme of the time).
  *
- * Candidates are renumbered along a Morton curve of radius-sized cells (locality), and
- * neighbour lists are sorted by distance, so a pass at distance d reads only the prefix
- * closer than d, deciding by the stored float distance except within 1e-5 d of d, where the
- * exact double test decides. Torus, 800k candidates for 200k points, one thread: the count
- * search went from 1.36 s (3 passes from 0.75 hex, full lists, coordinates re-read) to
- * 0.54 s (one pass).
+ * Neighbour search: candidates are renumbered along a Morton curve of cells of the list
+ * radius; the occupied cells are runs of that order, found by Morton code in an
+ * open-addressing table whose slots keep 8^3-cell blocks together (a dense grid over the
+ * box of a surface needs (extent / radius)^3 cells: PointGrid coarsened its cells to ~2.5
+ * radii for the dragon's 4M candidates and spent 1.3 s building). Lists hold every
+ * candidate within the list radius, sorted by distance, so a pass at distance d reads only
+ * the prefix closer than d, deciding by the stored float distance except within 1e-5 d of
+ * d, where the exact double test decides. Each range of CollectNeighbors stores its lists
+ * in a block of its own that the lists then point into (one pass, no copy).
  *
- * The neighbour lists are built by range functions (parallel); the elimination itself is
- * sequential (a bucket queue by conflict count for distance elimination, an indexed heap
- * for weighted elimination) with ties broken by index. Memory: ~4 bytes per neighbour
- * (about 15 per candidate at the default 4 candidates per output point) + 24 per candidate.
+ * Memory: 8 bytes per neighbour (about 3.6 x f x (list radius / hex spacing)^2 per
+ * candidate: ~9 at the resampler's f = 4 and 0.85) + about 70 per candidate. The weighted
+ * elimination (an indexed heap) is sequential; ties are broken by index everywhere.
  */
 #ifndef solt_SampleElimination_h
 #define solt_SampleElimination_h
 
 #include "LargeAllocator.h"
-#include "PointGrid.h"
 #include "SOLTCoreExport.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace solt
@@ -63,25 +83,31 @@ class SOLT_CORE_EXPORT SampleElimination
 public:
   using Index = std::int32_t;
 
-  /// candidates: 3m doubles (must outlive this). radius: the neighbour radius (2 r_max in
-  /// count mode, d in distance mode; see RadiusForCount).
-  SampleElimination(const double* candidates, Index m, double radius);
+  /// parallelFor(n, f) must call f(begin, end) over disjoint ranges covering [0, n), in
+  /// any order and on any threads (the filter passes vtkSMPTools::For); empty: sequential.
+  using ParallelFor = std::function<void(Index, const std::function<void(Index, Index)>&)>;
+
+  /// candidates: 3m doubles (copied). radius: the neighbour-list radius: the largest
+  /// distance any pass may use (d in distance mode; in count mode at least the distance
+  /// the search reaches, ~0.70-0.76 of the hexagonal spacing, see EliminateToCountMaxMin).
+  SampleElimination(const double* candidates, Index m, double radius, ParallelFor parallelFor = {});
   ~SampleElimination();
 
   /// 2 r_max for a target of n points on area a.
   static double RadiusForCount(double area, std::int64_t n);
 
   ///@{
-  /// Neighbour lists: CountNeighbors over all candidates, PrepareNeighbors, then
-  /// FillNeighbors over all candidates.
-  void CountNeighbors(Index begin, Index end);
-  void PrepareNeighbors();
-  void FillNeighbors(Index begin, Index end);
+  /// Neighbour lists (all candidates within the list radius, by increasing distance),
+  /// built in one pass: CollectNeighbors over ranges covering all candidates, each once,
+  /// on any threads (a caller may batch them for progress); or BuildNeighbors, which
+  /// does that through the ParallelFor.
+  void CollectNeighbors(Index begin, Index end);
+  void BuildNeighbors();
   ///@}
 
   /// Keeps exactly `target` of the candidates flagged in `active` (all when null) by
-  /// weighted elimination with 2 r_max = twoRMax (<= the neighbour radius); returns their
-  /// ids in increasing order.
+  /// weighted elimination with 2 r_max = twoRMax (neighbours beyond the list radius are
+  /// not seen); returns their ids in increasing order.
   std::vector<Index> EliminateToCount(
     Index target, double twoRMax, const std::vector<std::uint8_t>* active = nullptr) const;
   /// Keeps a subset without pairs closer than d (<= the neighbour radius).
@@ -91,8 +117,10 @@ public:
   /// points (first guess from the candidate factor f = m / target, hex (0.761 - 0.32 / f)
   /// less 0.7%, which measured within 2% of the target in one pass on a sphere, a torus,
   /// the bunny and the dragon; else secant steps on count ~ d^slope), then the surplus
-  /// (at most 2%) is removed by weighted elimination. Falls back to plain weighted
-  /// elimination when no d keeps enough. *achieved receives d (0 on fallback).
+  /// (at most 2%) is removed by weighted elimination at 2 r_max = RadiusForCount (on a
+  /// sub-problem of the kept candidates with lists of that radius). d never exceeds the
+  /// list radius. Falls back to plain weighted elimination (2 r_max clamped to the list
+  /// radius) when no d keeps enough. *achieved receives d (0 on fallback).
   std::vector<Index> EliminateToCountMaxMin(Index target, double area, double* achieved) const;
 
 private:
@@ -100,17 +128,58 @@ private:
   // candidates arrive in random order); the public methods map ids back.
   std::vector<Index> CountLocal(Index target, double twoRMax, const std::vector<std::uint8_t>* active) const;
   std::vector<Index> DistanceLocal(double d) const;
+  std::vector<Index> SearchDistance(Index target, double d, double tolerance, int passes, double* found) const;
   std::vector<Index> ToInput(std::vector<Index> local) const;
 
+  struct Block
+  {
+    LargeVector<Index> Neighbors;
+    LargeVector<float> Distances;
+  };
+  ParallelFor For;
+  std::vector<Block> Blocks; // CollectNeighbors' output: the lists' storage
+  std::mutex BlocksMutex;
   LargeVector<double> Local; // candidates in cell order
   LargeVector<Index> Order;  // local id -> input id
   const double* Candidates;  // = Local
   Index M;
   double Radius;
-  std::unique_ptr<PointGrid> Grid;
-  LargeVector<std::int64_t> Offsets;
-  LargeVector<Index> Neighbors;
-  LargeVector<float> Distances;
+  // Sparse grid of cells of the list radius, in Morton order: candidates [CellStart[c],
+  // CellStart[c + 1]) are in cell c (integer coordinates CellXYZ); occupied cells are
+  // found by Morton code in an open-addressing table (dense grids over a surface's box
+  // need far too many cells at small radii).
+  static constexpr std::int64_t MortonMaxCell = 2097151;
+  // Blocks of 8^3 cells (the code's low 9 bits) take consecutive slots from a scrambled
+  // start: a cell's 27 neighbours fall in a few cached windows of the table.
+  std::size_t Hash(std::uint64_t code) const
+  {
+    const std::uint64_t start = ((code >> 9) * 0x9E3779B97F4A7C15ULL) >> (64 - this->HashBits);
+    return static_cast<std::size_t>((start + (code & 511)) & ((std::uint64_t(1) << this->HashBits) - 1));
+  }
+  Index FindCell(std::uint64_t code) const
+  {
+    std::size_t h = this->Hash(code);
+    const std::size_t mask = (std::size_t(1) << this->HashBits) - 1;
+    while (this->HashCell[h] >= 0)
+    {
+      if (this->HashCode[h] == code)
+      {
+        return this->HashCell[h];
+      }
+      h = (h + 1) & mask;
+    }
+    return -1;
+  }
+  LargeVector<Index> CellStart;
+  LargeVector<std::int32_t> CellXYZ;
+  LargeVector<Index> CellOf;
+  LargeVector<std::uint64_t> HashCode;
+  LargeVector<Index> HashCell;
+  int HashBits = 4;
+  // Candidate i's list: ListSize[i] ids and float distances, stored in a Block.
+  LargeVector<const Index*> ListIds;
+  LargeVector<const float*> ListDistances;
+  LargeVector<std::int32_t> ListSize;
 };
 } // namespace solt
 
