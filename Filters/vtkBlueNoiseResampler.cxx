@@ -555,8 +555,11 @@ int vtkBlueNoiseResampler::RequestData(
           vtkSMPTools::For(0, n, [&f](vtkIdType b, vtkIdType e) { f(static_cast<int>(b), static_cast<int>(e)); });
         });
       solt::LargeVector<double>().swap(cand); // copied in cell order by the elimination
-      ok = SOLTBatchedFor(this, m, 0.2, 0.5, [&](vtkIdType b, vtkIdType e) {
-        elimination.CollectNeighbors(static_cast<int>(b), static_cast<int>(e));
+      // One range (one list block) per thread and batch: large blocks sit on huge pages.
+      const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+      ok = SOLTBatchedFor(this, m, 0.2, 0.5, false, [&](vtkIdType b, vtkIdType e) {
+        vtkSMPTools::For(b, e, std::max<vtkIdType>(1, (e - b + threads - 1) / threads),
+          [&](vtkIdType bb, vtkIdType ee) { elimination.CollectNeighbors(static_cast<int>(bb), static_cast<int>(ee)); });
       });
       if (!ok)
       {

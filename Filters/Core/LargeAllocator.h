@@ -8,7 +8,8 @@
  * page fault; on the virtual machines this project runs on that costs ~12 us per page,
  * i.e. ~0.2 s per 64 MB -- as much as a whole SOLT stage. Buffers of at least
  * `HugePageThreshold` bytes are therefore allocated 2 MiB-aligned and marked
- * `madvise(MADV_HUGEPAGE)`, which Debian's default THP mode ("madvise") honours. The
+ * `madvise(MADV_HUGEPAGE)`, which Debian's default THP mode ("madvise") honours (1 MiB:
+ * a 1 MiB buffer then takes a whole 2 MiB page, which is cheaper than 256 faults). The
  * memory comes from std::aligned_alloc / std::malloc, so `std::free` releases it (VTK's
  * VTK_DATA_ARRAY_FREE can take ownership).
  */
@@ -22,7 +23,7 @@
 
 namespace solt
 {
-constexpr std::size_t HugePageThreshold = std::size_t(4) << 20;
+constexpr std::size_t HugePageThreshold = std::size_t(1) << 20;
 
 /// Allocates bytes (throws std::bad_alloc on failure); release with std::free.
 SOLT_CORE_EXPORT void* AllocateLarge(std::size_t bytes);

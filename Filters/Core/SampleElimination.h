@@ -48,7 +48,12 @@
  * (sphere: factor 4 -> 90.8% / 0.68, factor 10 -> 92.5% / 0.73) at linear cost. Also
  * dropped: farthest-point insertion among the candidates, seeded by the greedy Poisson disc
  * at the neighbour radius (bunny SOLT, 20k points: factor 4 86.0% / 0.61, factor 10
- * 89.4% / 0.67, against 90.6% / 0.68 and 92.4% / 0.73 for the scheme of the time).
+ * 89.4% / 0.67, against 90.6% / 0.68 and 92.4% / 0.73 for the scheme of the time). And
+ * dropped (session 3): a gap fill after the first distance pass -- g x N darts of a second
+ * stratified sampling, those farther than d from every kept candidate added by the same
+ * greedy -- on bunny SOLT at 20k points raised factor 4 from 91.7% / 0.694 to 92.1% / 0.702
+ * (g = 8) and 92.2% / 0.706 (g = 20), factor 10 from 92.9% / 0.725 to 93.1% / 0.729: the
+ * later distance search reopens gaps, and even 20 N darts left the set far from maximal.
  *
  * Neighbour search: candidates are renumbered along a Morton curve of cells of the list
  * radius; the occupied cells are runs of that order, found by Morton code in an
@@ -144,7 +149,7 @@ private:
   const double* Candidates;  // = Local
   Index M;
   double Radius;
-  // Sparse grid of cells of the list radius, in Morton order: candidates [CellStart[c],
+  // Sparse grid of cells of twice the list radius, in Morton order: candidates [CellStart[c],
   // CellStart[c + 1]) are in cell c (integer coordinates CellXYZ); occupied cells are
   // found by Morton code in an open-addressing table (dense grids over a surface's box
   // need far too many cells at small radii).
@@ -176,6 +181,8 @@ private:
   LargeVector<std::uint64_t> HashCode;
   LargeVector<Index> HashCell;
   int HashBits = 4;
+  double Lo[3] = { 0.0, 0.0, 0.0 }; // cell (0, 0, 0)'s corner
+  double Inv = 1.0;                  // 1 / cell size
   // Candidate i's list: ListSize[i] ids and float distances, stored in a Block.
   LargeVector<const Index*> ListIds;
   LargeVector<const float*> ListDistances;
