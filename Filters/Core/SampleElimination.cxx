@@ -4,7 +4,10 @@
 #include "Morton.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <mutex>
 #include <utility>
 
@@ -593,11 +596,22 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
       end[i] = k;
     }
   });
+  // The conflict counts, as atomics from here on (decremented by several threads).
+  std::unique_ptr<std::atomic<std::int32_t>[], void (*)(std::atomic<std::int32_t>*)> shared(
+    static_cast<std::atomic<std::int32_t>*>(AllocateLarge(sizeof(std::atomic<std::int32_t>) * std::max<Index>(m, 1))),
+    [](std::atomic<std::int32_t>* p) { std::free(p); });
+  for (Index i = 0; i < m; ++i)
+  {
+    new (&shared[i]) std::atomic<std::int32_t>(conflicts[i]);
+  }
+  LargeVector<std::int32_t>().swap(conflicts);
   // a goes before b: more conflicts, then larger weight, then larger index.
   auto first = [&](Index a, Index b) {
-    if (conflicts[a] != conflicts[b])
+    const std::int32_t ca = shared[a].load(std::memory_order_relaxed);
+    const std::int32_t cb = shared[b].load(std::memory_order_relaxed);
+    if (ca != cb)
     {
-      return conflicts[a] > conflicts[b];
+      return ca > cb;
     }
     if (weight[a] != weight[b])
     {
@@ -610,15 +624,13 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
   LargeVector<Index> active;
   for (Index i = 0; i < m; ++i)
   {
-    if (conflicts[i] > 0)
+    if (shared[i].load(std::memory_order_relaxed) > 0)
     {
       active.push_back(i);
     }
   }
-  int rounds_ = 0;
   for (std::int32_t round = 1; !active.empty(); ++round)
   {
-    ++rounds_;
     const Index na = static_cast<Index>(active.size());
     // 1. Local maxima of the order among the conflicting, not yet removed neighbours.
     this->For(na, [&](Index b, Index e) {
@@ -635,39 +647,34 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
         top[a] = isTop;
       }
     });
-    // 2. They are pairwise non-adjacent: remove them all.
-    this->For(na, [&](Index b, Index e) {
-      for (Index t = b; t < e; ++t)
-      {
-        if (top[active[t]])
-        {
-          removedIn[active[t]] = round;
-        }
-      }
-    });
-    // 3. The others lose the conflicts with this round's removals.
+    // 2. They are pairwise non-adjacent: remove them all, and take their conflicts off
+    // their neighbours (none of which is removed in this round, so reading removedIn[j]
+    // races with no write; the decrements are atomic and commute).
     this->For(na, [&](Index b, Index e) {
       for (Index t = b; t < e; ++t)
       {
         const Index a = active[t];
-        if (removedIn[a] != 0)
+        if (!top[a])
         {
           continue;
         }
-        std::int32_t lost = 0;
+        removedIn[a] = round;
         const Index* ids = this->ListIds[a];
         for (std::int32_t k = 0; k < end[a]; ++k)
         {
-          lost += removedIn[ids[k]] == round && closer(a, k);
+          const Index j = ids[k];
+          if (closer(a, k) && removedIn[j] == 0)
+          {
+            shared[j].fetch_sub(1, std::memory_order_relaxed);
+          }
         }
-        conflicts[a] -= lost;
       }
     });
     Index w = 0;
     for (Index t = 0; t < na; ++t)
     {
       const Index a = active[t];
-      if (removedIn[a] == 0 && conflicts[a] > 0)
+      if (removedIn[a] == 0 && shared[a].load(std::memory_order_relaxed) > 0)
       {
         active[w++] = a;
       }

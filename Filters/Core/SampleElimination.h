@@ -66,7 +66,7 @@
  * in a block of its own that the lists then point into (one pass, no copy).
  *
  * Memory: 8 bytes per neighbour (about 3.6 x f x (list radius / hex spacing)^2 per
- * candidate: ~9 at the resampler's f = 4 and 0.85) + about 70 per candidate. The weighted
+ * candidate: ~7.5 at the resampler's f = 4 and 0.75) + about 70 per candidate. The weighted
  * elimination (an indexed heap) is sequential; ties are broken by index everywhere.
  */
 #ifndef solt_SampleElimination_h
@@ -93,8 +93,9 @@ public:
   using ParallelFor = std::function<void(Index, const std::function<void(Index, Index)>&)>;
 
   /// candidates: 3m doubles (copied). radius: the neighbour-list radius: the largest
-  /// distance any pass may use (d in distance mode; in count mode at least the distance
-  /// the search reaches, ~0.70-0.76 of the hexagonal spacing, see EliminateToCountMaxMin).
+  /// distance a pass over all candidates may use (d in distance mode; in count mode best
+  /// a little above the first pass's ~0.68-0.72 of the hexagonal spacing: the search
+  /// beyond it runs on the sub-problem, see EliminateToCountMaxMin).
   SampleElimination(const double* candidates, Index m, double radius, ParallelFor parallelFor = {});
   ~SampleElimination();
 

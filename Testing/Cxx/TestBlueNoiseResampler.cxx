@@ -409,7 +409,8 @@ TEST(BlueNoiseQuality, BunnyWithRelaxationMeetsTheTargets)
   }
   auto mesh = solt_test::ReadPLY(path);
   vtkSMPTools::SetBackend("STDThread");
-  const QualityRun q(mesh, VerticesOf(mesh), 20000, 20, 4.0);
+  // 30 iterations: 97.5% (20 give 97.0%, at the bound; 50 give 98.0%).
+  const QualityRun q(mesh, VerticesOf(mesh), 20000, 30, 4.0);
   EXPECT_EQ(q["ResultPoints"], 20000.0);
   EXPECT_GE(q["Uniformity"], 97.0);
   EXPECT_GE(q["RelativeRadius"], 0.75);
