@@ -156,6 +156,7 @@ std::int64_t FeatureDetection::TriangleOfEdge(Index a, Index b) const
 void FeatureDetection::ChainPolylines(double angle, int minComponent)
 {
   this->Polylines.clear();
+  this->TracedGaps = 0;
   // Feature edges (a < b), found from a's incident triangles.
   std::vector<std::vector<Index>> adj(this->N);
   std::vector<std::pair<Index, Index>> edges;
@@ -252,6 +253,98 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
     lb.erase(std::lower_bound(lb.begin(), lb.end(), e.first));
   }
 
+  // Detours: three feature points joined pairwise (a triangle of the crease graph) are a
+  // crease a-b and a point c next to it that the score flagged, or two creases and a
+  // chord across their corner. The edges that do not continue a crease go (below).
+  // Fandisk: these made the small polylines beside its corners.
+  {
+    auto angleAt = [&](Index c, Index a, Index b) {
+      double u[3], v[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        u[k] = x(a)[k] - x(c)[k];
+        v[k] = x(b)[k] - x(c)[k];
+      }
+      const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+      const double lv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      return lu > 0.0 && lv > 0.0
+        ? std::acos(std::max(-1.0, std::min(1.0, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (lu * lv))))
+        : 0.0;
+    };
+    const double straight = 150.0 / RadToDeg;
+    std::vector<std::pair<Index, Index>> detour;
+    for (Index a = 0; a < this->N; ++a)
+    {
+      for (const Index b : adj[a])
+      {
+        if (b <= a)
+        {
+          continue;
+        }
+        for (const Index c : adj[b])
+        {
+          if (c <= b || !std::binary_search(adj[a].begin(), adj[a].end(), c))
+          {
+            continue;
+          }
+          // An edge of a crease goes on straight at one of its ends (another edge there
+          // within 30 degrees of straight); the edges of a detour, or a chord across a
+          // corner, do not. Unsupported edges go; when none is supported, the two edges
+          // of the vertex with the largest angle.
+          const Index tri[3] = { a, b, c };
+          bool support[3];
+          int supported = 0;
+          for (int k = 0; k < 3; ++k)
+          {
+            const Index u = tri[k], v = tri[(k + 1) % 3];
+            support[k] = false;
+            for (int side = 0; side < 2 && !support[k]; ++side)
+            {
+              const Index from = side ? v : u, to = side ? u : v;
+              for (const Index w : adj[from])
+              {
+                if (w != to && angleAt(from, to, w) > straight)
+                {
+                  support[k] = true;
+                  break;
+                }
+              }
+            }
+            supported += support[k];
+          }
+          if (supported > 0)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              if (!support[k])
+              {
+                const Index u = tri[k], v = tri[(k + 1) % 3];
+                detour.emplace_back(std::min(u, v), std::max(u, v));
+              }
+            }
+            continue;
+          }
+          const double ta = angleAt(a, b, c), tb = angleAt(b, a, c), tc = angleAt(c, a, b);
+          const Index v = (ta >= tb && ta >= tc) ? a : (tb >= tc ? b : c);
+          const Index p = v == a ? b : a, q = v == c ? b : c;
+          detour.emplace_back(std::min(v, p), std::max(v, p));
+          detour.emplace_back(std::min(v, q), std::max(v, q));
+        }
+      }
+    }
+    for (const auto& e : detour)
+    {
+      auto& la = adj[e.first];
+      auto ia = std::lower_bound(la.begin(), la.end(), e.second);
+      if (ia != la.end() && *ia == e.second)
+      {
+        la.erase(ia);
+        auto& lb = adj[e.second];
+        lb.erase(std::lower_bound(lb.begin(), lb.end(), e.first));
+      }
+    }
+  }
+
   // Spurs: a chain of at most two edges from a junction (degree >= 3) to an end
   // (degree 1) is a detour to a point next to the crease, not a crease: removed (twice,
   // so a junction left with two branches becomes a chain point).
@@ -322,6 +415,148 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
           this->IsFeature[v] = 0;
           adj[v].clear();
         }
+      }
+    }
+  }
+
+  // Gaps (after the small components are gone, so noise clusters are not joined into
+  // creases): a crease whose samples have no usable fan (slivers only: score 0) breaks
+  // its polyline. From each dangling end, trace on along the end's direction through soup
+  // neighbours (each step within 15 degrees of the direction so far, at most 3 times the
+  // end's edge length, at most 5 steps); when the trace reaches a point of another
+  // polyline, the traced points become feature points and the gap is closed. A trace that
+  // reaches nothing is dropped (a crease that really ends there). Fandisk: 5 gaps closed,
+  // of 1 to 4 missed points; the one false trace of 8 steps allowed (across a face to
+  // another crease) is ruled out by the 5-step bound. Gating the traced points by their
+  // score failed: a crease point next to slivers can score 2.6 degrees.
+  {
+    const double cosTrace = std::cos(15.0 / RadToDeg);
+    std::vector<Index> ends;
+    for (Index e0 = 0; e0 < this->N; ++e0)
+    {
+      if (adj[e0].size() == 1)
+      {
+        ends.push_back(e0);
+      }
+    }
+    auto sub = [&](Index a, Index b, double* v) {
+      double l2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        v[k] = x(a)[k] - x(b)[k];
+        l2 += v[k] * v[k];
+      }
+      return std::sqrt(l2);
+    };
+    // Direction of the end e0 (unit, from its neighbour) and its edge length.
+    auto direction = [&](Index e0, double* t) {
+      const double l0 = sub(e0, adj[e0][0], t);
+      for (int k = 0; l0 > 0.0 && k < 3; ++k)
+      {
+        t[k] /= l0;
+      }
+      return l0;
+    };
+    // The soup neighbour of cur best aligned with t (within 15 degrees, at most 3 l0
+    // away), not in path nor `from`; -1 if none.
+    auto step = [&](Index cur, const double* t, double l0, const std::vector<Index>& path, Index from) {
+      Index best = -1;
+      double bestCos = cosTrace;
+      for (std::int64_t i = this->Offsets[cur]; i < this->Offsets[cur + 1]; ++i)
+      {
+        const Index* tri = this->Triangles + 3 * this->Incident[i];
+        for (int k = 0; k < 3; ++k)
+        {
+          const Index c = tri[k];
+          if (c == cur || c == from || std::find(path.begin(), path.end(), c) != path.end())
+          {
+            continue;
+          }
+          double v[3];
+          const double l = sub(c, cur, v);
+          if (!(l > 0.0) || l > 3.0 * l0)
+          {
+            continue;
+          }
+          const double cs = (v[0] * t[0] + v[1] * t[1] + v[2] * t[2]) / l;
+          if (cs > bestCos || (cs == bestCos && best >= 0 && c < best))
+          {
+            bestCos = cs;
+            best = c;
+          }
+        }
+      }
+      return best;
+    };
+    auto link = [&](Index a, Index b) {
+      adj[a].insert(std::lower_bound(adj[a].begin(), adj[a].end(), b), b);
+      adj[b].insert(std::lower_bound(adj[b].begin(), adj[b].end(), a), a);
+    };
+    // A missed corner: two or more dangling ends whose first step is the same unflagged
+    // point meet there.
+    std::map<Index, std::vector<Index>> firstSteps;
+    for (const Index e0 : ends)
+    {
+      double t[3];
+      const double l0 = direction(e0, t);
+      const Index c = l0 > 0.0 ? step(e0, t, l0, { e0 }, adj[e0][0]) : -1;
+      if (c >= 0 && adj[c].empty())
+      {
+        firstSteps[c].push_back(e0);
+      }
+    }
+    for (const auto& corner : firstSteps)
+    {
+      if (corner.second.size() >= 2)
+      {
+        for (const Index e0 : corner.second)
+        {
+          link(e0, corner.first);
+        }
+        this->IsFeature[corner.first] = 1;
+        ++this->TracedGaps;
+      }
+    }
+    for (const Index e0 : ends)
+    {
+      if (adj[e0].size() != 1)
+      {
+        continue; // closed by an earlier trace or a corner
+      }
+      double t[3];
+      const double l0 = direction(e0, t);
+      if (!(l0 > 0.0))
+      {
+        continue;
+      }
+      const Index from = adj[e0][0];
+      std::vector<Index> path{ e0 };
+      bool joined = false;
+      for (int k = 0; k < 5 && !joined; ++k)
+      {
+        const Index cur = path.back();
+        const Index best = step(cur, t, l0, path, from);
+        if (best < 0)
+        {
+          break;
+        }
+        double v[3];
+        const double l = sub(best, cur, v);
+        for (int c = 0; c < 3; ++c)
+        {
+          t[c] = v[c] / l;
+        }
+        path.push_back(best);
+        joined = !adj[best].empty();
+      }
+      if (joined)
+      {
+        for (std::size_t k = 0; k + 1 < path.size(); ++k)
+        {
+          link(path[k], path[k + 1]);
+          this->IsFeature[path[k + 1]] = 1;
+        }
+        ++this->TracedGaps;
       }
     }
   }

@@ -31,13 +31,26 @@
  * when two of the triangles holding that edge (agreed ones, as above) make an angle >=
  * the feature angle (the edge is itself a crease, not a chord between two crease
  * points). Shortcut edges (a, b) that a two-edge path a-c-b nearly straight at c (angle >
- * 150 deg) replaces are dropped, so the graph follows the crease samples one by one;
- * single-edge spurs from a junction to a dead end (a detour to a point next to the
- * crease) are dropped, twice. Measured on the fandisk's vertices (TestFeatureDetection):
- * recall 99.3%, precision 97.9%, 96.7% of the polyline points on a true crease (the rest
- * are the vertices next to creases where the mesh samples the crease sparsely). Polylines are the maximal
- * chains of that graph between points of degree != 2 (ends, corners, junctions); closed
- * loops start at their smallest id. All orders are by id: the result is deterministic.
+ * 150 deg) replaces are dropped, so the graph follows the crease samples one by one.
+ * Triangles of the graph (a crease a-b plus a flagged point c beside it, or two creases
+ * plus a chord across their corner) lose the edges that do not go on straight (> 150
+ * deg) into another edge at either end. Single-edge spurs from a junction to a dead end
+ * (a detour to a point next to the crease) are dropped, twice. Components of fewer than
+ * `minComponent` points are dropped. Then gaps are closed: a crease whose samples have
+ * only sliver fans (score 0, or a low score beside slivers) breaks its polyline, so two or
+ * more dangling ends whose next point along their direction is the same unflagged point
+ * (a missed corner) are joined there, and every other dangling end is traced on along its
+ * direction through soup neighbours (within 15 deg per step, at most 3 times its last
+ * edge length per step, at most 5 steps) until it reaches another polyline; a trace that
+ * reaches none is dropped (a crease that really ends). Measured on the fandisk's
+ * vertices (TestFeatureDetection): recall 100%, precision 99.0%, 98.7% of the polyline
+ * points on a true crease (before the detour removal and the traces: 99.3%, 97.9%,
+ * 96.7%); 6 gaps closed; the one false trace the 5-step bound rules out had 8 steps
+ * (across a face to another crease). What remains off the creases: points beside a few
+ * corners where the mesh samples the crease sparsely, and one 6-point path of flagged
+ * points. Polylines are the maximal chains of that graph between points of degree != 2
+ * (ends, corners, junctions); closed loops start at their smallest id. All orders are by
+ * id: the result is deterministic.
  *
  * Threading: `ComputeScores` is a range function (parallel over points, each point
  * writes its own slot); `Classify` and `ChainPolylines` are sequential and linear in the
@@ -93,6 +106,9 @@ public:
   std::int64_t IncidentBegin(Index p) const { return this->Offsets[p]; }
   const std::vector<std::int64_t>& IncidentTriangles() const { return this->Incident; }
 
+  /// Gaps closed by tracing from dangling polyline ends (last ChainPolylines).
+  int GetNumberOfTracedGaps() const { return this->TracedGaps; }
+
 private:
   void UsableNormals(Index p, std::vector<const float*>& out) const;
 
@@ -107,6 +123,7 @@ private:
   std::vector<float> Scores;
   std::vector<std::uint8_t> IsFeature;
   std::vector<std::vector<Index>> Polylines;
+  int TracedGaps = 0;
 };
 } // namespace solt
 

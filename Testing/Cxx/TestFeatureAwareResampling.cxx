@@ -161,15 +161,16 @@ TEST(FeatureAwareResampling, Fandisk)
   cloud->SetPoints(mesh->GetPoints());
   auto out = Resample(cloud, 6000, true);
   EXPECT_EQ(out->GetNumberOfPoints(), 6000);
-  // The fandisk's creases are sampled unevenly: where a crease's vertices are far apart
-  // and an off-crease vertex is close to it, detection flags that vertex (precision 97.9%)
-  // and misses 5 of the 712 crease vertices (recall 99.3%, TestFeatureDetection), so a few
-  // polyline pieces leave the crease or stop early. Asserted here: the fractions (all
-  // other shapes: every crease point and every feature sample). Measured: 99.4% of the
-  // crease points without a gap, 96.3% of the feature samples on a crease.
+  // Every crease point has a feature sample within 0.75 spacing (worst gap measured 0.99
+  // spacings; 4.6 before the gap traces of FeatureDetection). The fandisk's creases are
+  // sampled unevenly: beside a few corners, vertices next to a crease are flagged
+  // (precision 99.0%, TestFeatureDetection) and one 6-point polyline runs off the crease,
+  // so not every feature sample is on a crease: measured 98.8% (96.3% before), asserted
+  // 98%, the rest up to 2.9% of the diagonal away. All other shapes: every one.
   const auto r = CheckCreases(out, SharpMeshEdges(mesh, 30.0), Diagonal(cloud));
-  EXPECT_GE(r.GapFreeFraction, 0.98);
-  EXPECT_GE(r.OnCreaseFraction, 0.95);
+  EXPECT_LE(r.WorstGap, 1.5);
+  EXPECT_GE(r.GapFreeFraction, 1.0);
+  EXPECT_GE(r.OnCreaseFraction, 0.98);
   EXPECT_GE(r.ClosestFree, 0.75 * (1.0 - 1e-6));
 }
 
