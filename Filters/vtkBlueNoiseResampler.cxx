@@ -49,6 +49,20 @@ vtkStandardNewMacro(vtkBlueNoiseResampler);
 
 namespace
 {
+// A VTK array of tuples x comps values on a large allocation (huge pages), which the
+// array frees (std::free) when it goes.
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> LargeArray(vtkIdType tuples, int comps)
+{
+  using T = typename ArrayT::ValueType;
+  const vtkIdType values = std::max<vtkIdType>(1, tuples * comps);
+  auto* p = static_cast<T*>(solt::AllocateLarge(sizeof(T) * static_cast<std::size_t>(values)));
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetNumberOfComponents(comps);
+  a->SetArray(p, tuples * comps, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return a;
+}
+
 // Physical memory in bytes (0 when unknown).
 double PhysicalMemoryBytes()
 {
@@ -213,6 +227,7 @@ int vtkBlueNoiseResampler::RequestData(
   // polylines first, then blue noise around them with the density raised near features.
   const std::uint64_t seed = static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed));
   vtkIdType n = 0;
+  double keptMinimumDistance = -1.0; // set by the plain blue-noise path
   solt::LargeVector<double> pos;
   std::vector<std::int64_t> tri;
   std::vector<double> bary;
@@ -568,6 +583,9 @@ int vtkBlueNoiseResampler::RequestData(
       double achieved = 0.0;
       kept = distanceMode ? elimination.EliminateToDistance(this->MinimumDistance)
                           : elimination.EliminateToCountMaxMin(static_cast<int>(target), area, &achieved);
+      // The result's smallest pair distance, from the lists (unknown, -1, when no two
+      // kept points are within the list radius).
+      keptMinimumDistance = elimination.MinimumDistance(kept);
       this->UpdateProgress(0.6);
       this->EliminationTime = Seconds(t0);
     }
@@ -600,6 +618,7 @@ int vtkBlueNoiseResampler::RequestData(
   else if (this->RelaxationIterations > 0 && n > 1)
   {
     t0 = Clock::now();
+    keptMinimumDistance = -1.0; // the points move
     solt::TriangleGrid surface(xyz.data(), tris.data(), numTris);
     const double spacing = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
     solt::SurfaceRelaxation relax(pos.data(), tri.data(), static_cast<int>(n), surface, spacing);
@@ -629,24 +648,55 @@ int vtkBlueNoiseResampler::RequestData(
 
   // Output: points (input precision), vertices, attributes.
   t0 = Clock::now();
+  // The output arrays are filled in parallel, on huge pages (LargeArray): at 1M points
+  // their page faults alone cost ~0.2 s.
   vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
-  points->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
+  if (input->GetPoints()->GetDataType() == VTK_DOUBLE)
   {
-    points->SetPoint(i, pos[3 * i] + center[0], pos[3 * i + 1] + center[1], pos[3 * i + 2] + center[2]);
+    auto xyzOut = LargeArray<vtkDoubleArray>(n, 3);
+    double* dst = xyzOut->GetPointer(0);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          dst[3 * i + c] = pos[3 * i + c] + center[c];
+        }
+      }
+    });
+    points->SetData(xyzOut);
+  }
+  else
+  {
+    auto xyzOut = LargeArray<vtkFloatArray>(n, 3);
+    float* dst = xyzOut->GetPointer(0);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          dst[3 * i + c] = static_cast<float>(pos[3 * i + c] + center[c]);
+        }
+      }
+    });
+    points->SetData(xyzOut);
   }
   output->SetPoints(points);
   {
-    vtkNew<vtkTypeInt64Array> offsets, connectivity;
-    offsets->SetNumberOfValues(n + 1);
-    connectivity->SetNumberOfValues(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      offsets->SetValue(i, i);
-      connectivity->SetValue(i, i);
-    }
-    offsets->SetValue(n, n);
+    auto offsets = LargeArray<vtkTypeInt64Array>(n + 1, 1);
+    auto connectivity = LargeArray<vtkTypeInt64Array>(n, 1);
+    vtkTypeInt64* o = offsets->GetPointer(0);
+    vtkTypeInt64* c = connectivity->GetPointer(0);
+    vtkSMPTools::For(0, n + 1, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        o[i] = i;
+        if (i < n)
+        {
+          c[i] = i;
+        }
+      }
+    });
     vtkNew<vtkCellArray> verts;
     verts->SetData(offsets, connectivity);
     output->SetVerts(verts);
@@ -693,10 +743,8 @@ int vtkBlueNoiseResampler::RequestData(
     });
     outPD->AddArray(dst);
   }
-  vtkNew<vtkFloatArray> normals;
+  auto normals = LargeArray<vtkFloatArray>(n, 3);
   normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(n);
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
@@ -735,13 +783,15 @@ int vtkBlueNoiseResampler::RequestData(
     }
   });
   outPD->SetNormals(normals);
-  vtkNew<vtkIdTypeArray> source;
+  auto source = LargeArray<vtkIdTypeArray>(n, 1);
   source->SetName("SourceTriangle");
-  source->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    source->SetValue(i, triCell[tri[i]]);
-  }
+  vtkIdType* sourceIds = source->GetPointer(0);
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      sourceIds[i] = triCell[tri[i]];
+    }
+  });
   outPD->AddArray(source);
   if (featureMode)
   {
@@ -769,7 +819,11 @@ int vtkBlueNoiseResampler::RequestData(
 
   // Field data: the achieved minimum distance, the request, the seed.
   double minDist = 0.0;
-  if (n > 1)
+  if (keptMinimumDistance >= 0.0)
+  {
+    minDist = keptMinimumDistance; // exact, from the elimination's lists
+  }
+  else if (n > 1)
   {
     solt::PointGrid grid(pos.data(), static_cast<int>(n));
     std::vector<double> nearest(n, 0.0);

@@ -253,6 +253,100 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToDistance(dou
 
 SampleElimination::~SampleElimination() = default;
 
+double SampleElimination::MinimumDistance(const std::vector<Index>& kept) const
+{
+  LargeVector<Index> local(this->M, 0);
+  this->For(this->M, [&](Index b, Index e) {
+    for (Index k = b; k < e; ++k)
+    {
+      local[this->Order[k]] = k;
+    }
+  });
+  LargeVector<std::uint8_t> isKept(this->M, 0);
+  for (Index i : kept)
+  {
+    isKept[local[i]] = 1;
+  }
+  // Per range: the first kept neighbour of each kept candidate is its nearest within the
+  // list radius (lists are sorted); the smallest exact distance over all of them.
+  std::mutex lock;
+  double best = HUGE_VAL;
+  this->For(this->M, [&](Index b, Index e) {
+    double mine = HUGE_VAL;
+    for (Index a = b; a < e; ++a)
+    {
+      if (!isKept[a])
+      {
+        continue;
+      }
+      for (std::int32_t q = 0; q < this->ListSize[a]; ++q)
+      {
+        const Index j = this->ListIds[a][q];
+        if (isKept[j])
+        {
+          const double* x = this->Candidates + 3 * static_cast<std::size_t>(a);
+          const double* y = this->Candidates + 3 * static_cast<std::size_t>(j);
+          const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
+          mine = std::min(mine, std::sqrt(dx * dx + dy * dy + dz * dz));
+          break;
+        }
+      }
+    }
+    std::lock_guard<std::mutex> guard(lock);
+    best = std::min(best, mine);
+  });
+  return best < HUGE_VAL ? best : -1.0;
+}
+
+SampleElimination::SampleElimination(const SampleElimination& parent, const std::vector<Index>& subset)
+  : For(parent.For)
+  , M(static_cast<Index>(subset.size()))
+  , Radius(parent.Radius)
+  , ListIds(subset.size(), nullptr)
+  , ListDistances(subset.size(), nullptr)
+  , ListSize(subset.size(), 0)
+{
+  // subset is increasing, so its order is the parent's (Morton) order and the filtered
+  // lists stay sorted by (distance, id).
+  this->Local.resize(3 * subset.size());
+  this->Order.resize(subset.size());
+  LargeVector<Index> toSub(parent.M, -1);
+  for (Index k = 0; k < this->M; ++k)
+  {
+    this->Order[k] = k;
+    toSub[subset[k]] = k;
+    std::copy_n(parent.Candidates + 3 * static_cast<std::size_t>(subset[k]), 3,
+      this->Local.data() + 3 * static_cast<std::size_t>(k));
+  }
+  this->Candidates = this->Local.data();
+  this->For(this->M, [&](Index begin, Index end) {
+    Block block;
+    for (Index k = begin; k < end; ++k)
+    {
+      const Index p = subset[k];
+      for (std::int32_t q = 0; q < parent.ListSize[p]; ++q)
+      {
+        const Index j = toSub[parent.ListIds[p][q]];
+        if (j >= 0)
+        {
+          block.Neighbors.push_back(j);
+          block.Distances.push_back(parent.ListDistances[p][q]);
+          ++this->ListSize[k];
+        }
+      }
+    }
+    std::size_t o = 0;
+    for (Index k = begin; k < end; ++k)
+    {
+      this->ListIds[k] = block.Neighbors.data() + o;
+      this->ListDistances[k] = block.Distances.data() + o;
+      o += static_cast<std::size_t>(this->ListSize[k]);
+    }
+    std::lock_guard<std::mutex> lock(this->BlocksMutex);
+    this->Blocks.push_back(std::move(block));
+  });
+}
+
 double SampleElimination::RadiusForCount(double area, std::int64_t n)
 {
   return 2.0 * std::sqrt(area / (2.0 * std::sqrt(3.0) * static_cast<double>(std::max<std::int64_t>(n, 1))));
@@ -517,18 +611,16 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
     *achieved = d1;
     return this->ToInput(std::move(first));
   }
-  // 2. The kept candidates become a sub-problem with lists to 2 r_max = hex: there the
-  // distance search goes on (cheap passes: a few conflicts each) to the largest distance
-  // that still keeps the target, then weighted elimination (the same weights as full
-  // lists would give) removes the last surplus, at most 1%.
-  std::vector<double> subset(3 * first.size());
-  for (std::size_t k = 0; k < first.size(); ++k)
-  {
-    std::copy_n(this->Candidates + 3 * static_cast<std::size_t>(first[k]), 3, subset.data() + 3 * k);
-  }
+  // 2. The kept candidates become a sub-problem, their lists this object's lists
+  // restricted to them: there the distance search goes on (cheap passes: a few conflicts
+  // each) to the largest distance that still keeps the target, then weighted elimination
+  // removes the last surplus, at most 1%, with weights over the neighbours within the list
+  // radius (0.75 hex in the resampler; the weight of a neighbour beyond it is below
+  // (1 - 0.75)^8 = 1.5e-5, against ~7e-5 for one at the ~0.7 hex the set then has). An
+  // earlier version searched the kept candidates again for lists to the full 2 r_max:
+  // 0.5 s more at 1M points, and the same figures on the bunny.
   const double twoRMax = RadiusForCount(area, target);
-  SampleElimination sub(subset.data(), static_cast<Index>(first.size()), twoRMax, this->For);
-  sub.BuildNeighbors();
+  const SampleElimination sub(*this, first);
   double d2 = 0.0;
   const double start = d1 * std::sqrt(static_cast<double>(first.size()) / (1.005 * target));
   std::vector<Index> second = sub.SearchDistance(target, std::max(d1, start), 1.01, 8, &d2);

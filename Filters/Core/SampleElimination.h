@@ -116,6 +116,9 @@ public:
   /// not seen); returns their ids in increasing order.
   std::vector<Index> EliminateToCount(
     Index target, double twoRMax, const std::vector<std::uint8_t>* active = nullptr) const;
+  /// The smallest distance between two of `kept` (input ids, as returned above), exact,
+  /// when two of them are within the list radius; -1 otherwise.
+  double MinimumDistance(const std::vector<Index>& kept) const;
   /// Keeps a subset without pairs closer than d (<= the neighbour radius).
   std::vector<Index> EliminateToDistance(double d) const;
   /// Exactly `target` points with the largest minimum distance this finds: the distance d
@@ -130,6 +133,10 @@ public:
   std::vector<Index> EliminateToCountMaxMin(Index target, double area, double* achieved) const;
 
 private:
+  // The candidates `subset` (increasing local ids of parent) with parent's lists
+  // restricted to them (no neighbour search, no cells: CollectNeighbors is not for it).
+  SampleElimination(const SampleElimination& parent, const std::vector<Index>& subset);
+
   // Internally candidates are renumbered in grid-cell order (memory locality: the
   // candidates arrive in random order); the public methods map ids back.
   std::vector<Index> CountLocal(Index target, double twoRMax, const std::vector<std::uint8_t>* active) const;

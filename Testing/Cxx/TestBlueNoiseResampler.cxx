@@ -144,6 +144,31 @@ TEST(BlueNoiseResampler, MinimumDistanceIsNeverViolated)
   EXPECT_GE(field->GetTuple1(0), 0.08);
 }
 
+TEST(BlueNoiseResampler, MinimumDistanceFieldIsTheResultsSmallestPairDistance)
+{
+  // Count and distance modes take it from the elimination's lists, relaxation and the
+  // feature path from a search of the result: the same value either way.
+  auto sphere = Surface(solt_test::FibonacciSphere(2000));
+  for (int mode = 0; mode < 4; ++mode)
+  {
+    Resample r;
+    if (mode == 1)
+    {
+      r.Filter->SetSamplingModeToBlueNoiseDistance();
+      r.Filter->SetMinimumDistance(0.08);
+    }
+    else
+    {
+      r.Filter->SetTargetNumberOfPoints(mode == 3 ? 40 : 1500);
+      r.Filter->SetRelaxationIterations(mode == 2 ? 5 : 0);
+    }
+    auto out = r.Run(sphere);
+    auto field = vtkDataArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("MinimumDistance"));
+    ASSERT_NE(field, nullptr) << mode;
+    EXPECT_NEAR(field->GetTuple1(0), MinPairDistance(out), 1e-12) << mode;
+  }
+}
+
 TEST(BlueNoiseResampler, SamplesLieOnTheSurfaceWithAndWithoutRelaxation)
 {
   auto torus = Surface(solt_test::Torus(80, 30));
