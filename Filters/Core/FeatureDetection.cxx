@@ -214,6 +214,20 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
   }
   // Shortcuts: (a, b) with a path a-c-b nearly straight at c.
   auto x = [this](Index i) { return this->Points + 3 * static_cast<std::size_t>(i); };
+  // Cosine of the angle a-c-b at c, in [-1, 1]; 1 when c coincides with a or b.
+  auto cosAt = [&x](Index c, Index a, Index b) {
+    double u[3], v[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = x(a)[k] - x(c)[k];
+      v[k] = x(b)[k] - x(c)[k];
+    }
+    const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    const double lv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return lu > 0.0 && lv > 0.0
+      ? std::max(-1.0, std::min(1.0, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (lu * lv)))
+      : 1.0;
+  };
   std::vector<std::pair<Index, Index>> dropped;
   const double cosStraight = std::cos(150.0 / RadToDeg);
   for (const auto& e : edges)
@@ -226,15 +240,7 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
       {
         continue;
       }
-      double u[3], v[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        u[k] = x(a)[k] - x(c)[k];
-        v[k] = x(b)[k] - x(c)[k];
-      }
-      const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-      const double lv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if (lu > 0.0 && lv > 0.0 && (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (lu * lv) < cosStraight)
+      if (cosAt(c, a, b) < cosStraight)
       {
         shortcut = true;
         break;
@@ -258,19 +264,7 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
   // chord across their corner. The edges that do not continue a crease go (below).
   // Fandisk: these made the small polylines beside its corners.
   {
-    auto angleAt = [&](Index c, Index a, Index b) {
-      double u[3], v[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        u[k] = x(a)[k] - x(c)[k];
-        v[k] = x(b)[k] - x(c)[k];
-      }
-      const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-      const double lv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      return lu > 0.0 && lv > 0.0
-        ? std::acos(std::max(-1.0, std::min(1.0, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (lu * lv))))
-        : 0.0;
-    };
+    auto angleAt = [&](Index c, Index a, Index b) { return std::acos(cosAt(c, a, b)); };
     const double straight = 150.0 / RadToDeg;
     std::vector<std::pair<Index, Index>> detour;
     for (Index a = 0; a < this->N; ++a)

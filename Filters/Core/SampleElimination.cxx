@@ -335,15 +335,7 @@ SampleElimination::SampleElimination(const SampleElimination& parent, const std:
         }
       }
     }
-    std::size_t o = 0;
-    for (Index k = begin; k < end; ++k)
-    {
-      this->ListIds[k] = block.Neighbors.data() + o;
-      this->ListDistances[k] = block.Distances.data() + o;
-      o += static_cast<std::size_t>(this->ListSize[k]);
-    }
-    std::lock_guard<std::mutex> lock(this->BlocksMutex);
-    this->Blocks.push_back(std::move(block));
+    this->AdoptBlock(begin, end, std::move(block));
   });
 }
 
@@ -451,7 +443,13 @@ void SampleElimination::CollectNeighbors(Index begin, Index end)
       block.Distances.push_back(static_cast<float>(std::sqrt(hit.first)));
     }
   }
-  // The block's buffers are final (moving the block keeps them): point the lists in.
+  this->AdoptBlock(begin, end, std::move(block));
+}
+
+void SampleElimination::AdoptBlock(Index begin, Index end, Block&& block)
+{
+  // The block's buffers are final (moving the block keeps them): point the lists of
+  // [begin, end) (ListSize set) into them, then keep the block.
   std::size_t o = 0;
   for (Index i = begin; i < end; ++i)
   {

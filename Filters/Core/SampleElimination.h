@@ -149,6 +149,7 @@ private:
     LargeVector<Index> Neighbors;
     LargeVector<float> Distances;
   };
+  void AdoptBlock(Index begin, Index end, Block&& block);
   ParallelFor For;
   std::vector<Block> Blocks; // CollectNeighbors' output: the lists' storage
   std::mutex BlocksMutex;
