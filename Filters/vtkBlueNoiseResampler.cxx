@@ -560,11 +560,10 @@ int vtkBlueNoiseResampler::RequestData(
     else
     {
       t0 = Clock::now();
-      // Count mode: lists to 0.75 of the hexagonal spacing, beyond the ~0.68-0.72 the first
-      // pass uses (the sub-problem of the kept candidates builds its own at 1.0).
+      // Count mode: lists 10% beyond the distance the search is expected to end at.
       const double radius = distanceMode
         ? this->MinimumDistance
-        : 0.75 * solt::SampleElimination::RadiusForCount(area, target);
+        : solt::SampleElimination::ListRadiusForCount(area, target, this->CandidateFactor);
       solt::SampleElimination elimination(cand.data(), m, radius,
         [](solt::SampleElimination::Index n, const std::function<void(int, int)>& f) {
           vtkSMPTools::For(0, n, [&f](vtkIdType b, vtkIdType e) { f(static_cast<int>(b), static_cast<int>(e)); });

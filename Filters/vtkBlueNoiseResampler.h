@@ -150,7 +150,9 @@ public:
   ///@}
 
   ///@{
-  /// Candidates per output point for blue noise. Default 4, range 2..20.
+  /// Candidates per output point for blue noise. Default 4, range 2..20. More candidates,
+  /// better spacing, linear cost: bunny SOLT at 20k points, uniformity / relative radius
+  /// 92.5% / 0.711 at 4, 94.2% / 0.752 at 8, 94.8% / 0.762 at 10, 95.7% / 0.779 at 20.
   vtkSetClampMacro(CandidateFactor, double, 2.0, 20.0);
   vtkGetMacro(CandidateFactor, double);
   ///@}

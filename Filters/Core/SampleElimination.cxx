@@ -339,6 +339,16 @@ SampleElimination::SampleElimination(const SampleElimination& parent, const std:
   });
 }
 
+double SampleElimination::ExpectedRelativeDistance(double factor)
+{
+  return 0.800 - 0.348 / std::max(1.0, factor);
+}
+
+double SampleElimination::ListRadiusForCount(double area, std::int64_t n, double factor)
+{
+  return RadiusForCount(area, n) * std::min(1.0, 1.1 * ExpectedRelativeDistance(factor));
+}
+
 double SampleElimination::RadiusForCount(double area, std::int64_t n)
 {
   return 2.0 * std::sqrt(area / (2.0 * std::sqrt(3.0) * static_cast<double>(std::max<std::int64_t>(n, 1))));
@@ -595,9 +605,9 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
   // (bunny SOLT 0.695 at f = 4, 0.731 at 10, 0.734 at 20; dragon 0.709 at 4), aimed 2.5%
   // low (a surplus of ~5-10%).
   const double factor = static_cast<double>(this->M) / std::max<Index>(target, 1);
-  const double guess = hex * std::max(0.3, 0.975 * (0.752 - 0.207 / std::max(1.0, factor)));
+  const double guess = hex * std::max(0.3, 0.99 * ExpectedRelativeDistance(factor));
   double d1 = 0.0;
-  std::vector<Index> first = this->SearchDistance(target, guess, 1.5, 6, &d1);
+  std::vector<Index> first = this->SearchDistance(target, guess, 1.07, 8, &d1);
   if (first.empty())
   {
     *achieved = 0.0;
@@ -613,10 +623,13 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
   // restricted to them: there the distance search goes on (cheap passes: a few conflicts
   // each) to the largest distance that still keeps the target, then weighted elimination
   // removes the last surplus, at most 1%, with weights over the neighbours within the list
-  // radius (0.75 hex in the resampler; the weight of a neighbour beyond it is below
-  // (1 - 0.75)^8 = 1.5e-5, against ~7e-5 for one at the ~0.7 hex the set then has). An
+  // radius (~0.78-0.86 hex in the resampler; a neighbour beyond it weighs below
+  // (1 - 0.78)^8 = 5e-6, against ~2e-5 for one at the ~0.72 hex the set then has). An
   // earlier version searched the kept candidates again for lists to the full 2 r_max:
-  // 0.5 s more at 1M points, and the same figures on the bunny.
+  // 0.5 s more at 1M points, and the same figures on the bunny. When the search cannot get
+  // within 2% (it stopped at the list radius), that search is done after all: weighted
+  // elimination of a large surplus over truncated lists would see many zero weights and
+  // remove by index order, i.e. cut holes.
   const double twoRMax = RadiusForCount(area, target);
   const SampleElimination sub(*this, first);
   double d2 = 0.0;
@@ -637,8 +650,27 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
   {
     active[k] = 1;
   }
-  // Sub-problem local ids -> sub input ids -> this object's local ids.
-  std::vector<Index> kept = sub.ToInput(sub.CountLocal(target, twoRMax, &active));
+  std::vector<Index> kept;
+  if (second.size() > static_cast<std::size_t>(1.02 * target))
+  {
+    std::vector<double> xyz(3 * second.size());
+    for (std::size_t k = 0; k < second.size(); ++k)
+    {
+      std::copy_n(sub.Candidates + 3 * static_cast<std::size_t>(second[k]), 3, xyz.data() + 3 * k);
+    }
+    SampleElimination full(xyz.data(), static_cast<Index>(second.size()), twoRMax, this->For);
+    full.BuildNeighbors();
+    kept = full.EliminateToCount(target, twoRMax); // ids into second, increasing
+    for (Index& i : kept)
+    {
+      i = second[i];
+    }
+  }
+  else
+  {
+    kept = sub.ToInput(sub.CountLocal(target, twoRMax, &active));
+  }
+  // Sub-problem ids -> this object's local ids -> input ids.
   for (Index& i : kept)
   {
     i = first[i];
@@ -652,8 +684,6 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
   const Index m = this->M;
   const double d2 = d * d;
   const float below = static_cast<float>(d * (1.0 - 1e-5)), above = static_cast<float>(d * (1.0 + 1e-5));
-  // Neighbour k of a: the stored float distance decides unless it is within 1e-5 of d,
-  // where the exact double test does (so the minimum distance is never violated).
   auto closer = [this, d2, below, above](Index a, std::int32_t k) {
     const float dk = this->ListDistances[a][k];
     if (dk < below || dk > above)
@@ -665,10 +695,7 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
     const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
     return dx * dx + dy * dy + dz * dz < d2;
   };
-  // Per candidate: the length of its list prefix that may be closer than d, its
-  // conflict count and its closeness weight.
-  LargeVector<std::int32_t> end(m);
-  LargeVector<std::int32_t> conflicts(m, 0);
+  LargeVector<std::int32_t> end(m), degree(m, 0);
   LargeVector<float> weight(m, 0.0f);
   this->For(m, [&](Index b, Index e) {
     for (Index i = b; i < e; ++i)
@@ -679,102 +706,122 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
       {
         if (closer(i, k))
         {
-          ++conflicts[i];
+          ++degree[i];
           weight[i] += static_cast<float>(Pow8(1.0 - std::min(1.0, dist[k] / d)));
         }
       }
       end[i] = k;
     }
   });
-  // The conflict counts, as atomics from here on (decremented by several threads).
-  std::unique_ptr<std::atomic<std::int32_t>[], void (*)(std::atomic<std::int32_t>*)> shared(
-    static_cast<std::atomic<std::int32_t>*>(AllocateLarge(sizeof(std::atomic<std::int32_t>) * std::max<Index>(m, 1))),
-    [](std::atomic<std::int32_t>* p) { std::free(p); });
-  for (Index i = 0; i < m; ++i)
-  {
-    new (&shared[i]) std::atomic<std::int32_t>(conflicts[i]);
-  }
-  LargeVector<std::int32_t>().swap(conflicts);
-  // a goes before b: more conflicts, then larger weight, then larger index.
-  auto first = [&](Index a, Index b) {
-    const std::int32_t ca = shared[a].load(std::memory_order_relaxed);
-    const std::int32_t cb = shared[b].load(std::memory_order_relaxed);
-    if (ca != cb)
+  // a is kept before b: fewer undecided conflicts, then smaller weight, then smaller id.
+  auto before = [&](Index a, Index b) {
+    if (degree[a] != degree[b])
     {
-      return ca > cb;
+      return degree[a] < degree[b];
     }
     if (weight[a] != weight[b])
     {
-      return weight[a] > weight[b];
+      return weight[a] < weight[b];
     }
-    return a > b;
+    return a < b;
   };
-  LargeVector<std::int32_t> removedIn(m, 0); // round of removal, 0 = kept so far
-  LargeVector<std::uint8_t> top(m, 0);
-  LargeVector<Index> active;
+  // 0 undecided, 1 kept, 2 removed; round stamps for this round's decisions.
+  LargeVector<std::uint8_t> state(m, 0);
+  LargeVector<std::int32_t> decidedIn(m, 0);
+  LargeVector<Index> undecided(m);
   for (Index i = 0; i < m; ++i)
   {
-    if (shared[i].load(std::memory_order_relaxed) > 0)
-    {
-      active.push_back(i);
-    }
+    undecided[i] = i;
   }
-  for (std::int32_t round = 1; !active.empty(); ++round)
+  for (std::int32_t round = 1; !undecided.empty(); ++round)
   {
-    const Index na = static_cast<Index>(active.size());
-    // 1. Local maxima of the order among the conflicting, not yet removed neighbours.
-    this->For(na, [&](Index b, Index e) {
+    const Index nu = static_cast<Index>(undecided.size());
+    // 1. Kept: the undecided that go before all their undecided conflicting neighbours.
+    LargeVector<std::uint8_t> keep(nu, 0);
+    this->For(nu, [&](Index b, Index e) {
       for (Index t = b; t < e; ++t)
       {
-        const Index a = active[t];
-        bool isTop = true;
-        const Index* ids = this->ListIds[a];
-        for (std::int32_t k = 0; k < end[a] && isTop; ++k)
+        const Index a = undecided[t];
+        bool first = true;
+        for (std::int32_t k = 0; k < end[a] && first; ++k)
         {
-          const Index j = ids[k];
-          isTop = removedIn[j] != 0 || !closer(a, k) || first(a, j);
+          const Index j = this->ListIds[a][k];
+          first = state[j] != 0 || !closer(a, k) || before(a, j);
         }
-        top[a] = isTop;
+        keep[t] = first;
       }
     });
-    // 2. They are pairwise non-adjacent: remove them all, and take their conflicts off
-    // their neighbours (none of which is removed in this round, so reading removedIn[j]
-    // races with no write; the decrements are atomic and commute).
-    this->For(na, [&](Index b, Index e) {
+    this->For(nu, [&](Index b, Index e) {
       for (Index t = b; t < e; ++t)
       {
-        const Index a = active[t];
-        if (!top[a])
+        if (keep[t])
+        {
+          state[undecided[t]] = 1;
+          decidedIn[undecided[t]] = round;
+        }
+      }
+    });
+    // 2. Their undecided conflicting neighbours are removed.
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        if (state[a] != 0)
         {
           continue;
         }
-        removedIn[a] = round;
-        const Index* ids = this->ListIds[a];
         for (std::int32_t k = 0; k < end[a]; ++k)
         {
-          const Index j = ids[k];
-          if (closer(a, k) && removedIn[j] == 0)
+          const Index j = this->ListIds[a][k];
+          if (state[j] == 1 && decidedIn[j] == round && closer(a, k))
           {
-            shared[j].fetch_sub(1, std::memory_order_relaxed);
+            decidedIn[a] = -round; // removed this round (state set below)
+            break;
           }
         }
       }
     });
-    Index w = 0;
-    for (Index t = 0; t < na; ++t)
-    {
-      const Index a = active[t];
-      if (removedIn[a] == 0 && shared[a].load(std::memory_order_relaxed) > 0)
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
       {
-        active[w++] = a;
+        if (decidedIn[undecided[t]] == -round)
+        {
+          state[undecided[t]] = 2;
+        }
+      }
+    });
+    // 3. The rest lose the conflicts with everything decided in this round.
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        if (state[a] != 0)
+        {
+          continue;
+        }
+        std::int32_t lost = 0;
+        for (std::int32_t k = 0; k < end[a]; ++k)
+        {
+          const Index j = this->ListIds[a][k];
+          lost += (decidedIn[j] == round || decidedIn[j] == -round) && closer(a, k);
+        }
+        degree[a] -= lost;
+      }
+    });
+    Index w = 0;
+    for (Index t = 0; t < nu; ++t)
+    {
+      if (state[undecided[t]] == 0)
+      {
+        undecided[w++] = undecided[t];
       }
     }
-    active.resize(w);
+    undecided.resize(w);
   }
   std::vector<Index> kept;
   for (Index i = 0; i < m; ++i)
   {
-    if (removedIn[i] == 0)
+    if (state[i] == 1)
     {
       kept.push_back(i);
     }

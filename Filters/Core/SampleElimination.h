@@ -12,34 +12,46 @@
  *
  * Count mode (`EliminateToCountMaxMin`, used by the resampler): distance elimination at
  * the largest distance that still keeps the target, then weighted elimination of the
- * surplus (this raises the relative radius from ~0.62 for plain weighted elimination to
- * ~0.7-0.73). It runs in two stages: one distance pass over all candidates, aimed a
- * little low (a surplus of ~5-10%), then, on the kept candidates only (a sub-problem with
- * its own lists), the rest of the distance search (cheap passes: 2-3 conflicts each) and
- * the weighted elimination of the last <= 1%. Before (session 2) every search pass ran
- * over all candidates: the dragon needed two, 0.45 s each at 800k candidates. Plain
+ * surplus. It runs in two stages: distance passes over all candidates until one keeps
+ * between the target and 7% more (the first guess, hex x 0.99 x ExpectedRelativeDistance,
+ * is usually that pass), then, on the kept candidates only (a sub-problem with this
+ * object's lists restricted to them), the rest of the distance search (cheap passes) and
+ * the weighted elimination of the last <= 1%. Plain
  * weighted elimination (`EliminateToCount`): with A the surface area, N the target and M the
  * candidate count, r_max = sqrt(A / (2 sqrt 3 N)) (2D hexagonal packing radius); each
  * candidate's weight is sum_j (1 - d_ij / (2 r_max))^8 over neighbours within 2 r_max,
  * with d_ij clamped below at r_min = r_max (1 - (N / M)^1.5) 0.65. The heaviest candidate
  * is removed and its neighbours' weights lowered until exactly N remain.
  *
- * Distance elimination (`EliminateToDistance`, and the count search's passes): greedy in
- * the strict order "more conflicts (neighbours closer than d), then larger closeness
- * weight sum (1 - d_ij / d)^8 (fixed at the start), then larger index", until no
- * candidate has a neighbour closer than d. It runs in synchronous rounds: every
- * conflicting candidate that precedes all its conflicting neighbours is removed at once
- * (such candidates are never adjacent), then the survivors' conflict counts drop. This is
- * exactly the sequential greedy result: a round's local maxima are removed by the
- * sequential greedy before any of their neighbours, with unchanged keys, because keys only
- * decrease and every other candidate has a preceding neighbour -- so the result depends
- * on neither the thread count nor the schedule. Rounds are parallel (the dragon's 4M
- * candidates take 20 rounds). Against the previous sequential bucket queue (ties: most
- * recently updated first), the same distance keeps 1-2% more candidates, and bunny SOLT at
- * 20k points went from 91.5% / 0.692 to 91.7% / 0.694 (factor 4) and 92.6% / 0.726 to
- * 92.9% / 0.725 (factor 10); the 4M-candidate pass went from 2.4 s to 1.1 s (2 threads).
- * The result never violates the minimum distance (exact double test near d) and is maximal
- * up to the candidate density.
+ * Distance elimination (`EliminateToDistance`, and the count search's passes): a
+ * min-degree greedy independent set of the "closer than d" graph, in synchronous rounds.
+ * In a round, every undecided candidate that goes before all its undecided conflicting
+ * neighbours in the order "fewer undecided conflicts, then smaller closeness weight
+ * sum (1 - d_ij / d)^8 (fixed at the start), then smaller index" is kept (two conflicting
+ * candidates cannot both go first), its undecided conflicting neighbours are removed,
+ * and the others' conflict counts drop by their decided neighbours. Every step of a
+ * round reads only what the previous step wrote, so the result depends on the candidates
+ * alone, not on threads or scheduling. The kept set has no pair closer than d (exact
+ * double test near d) and is maximal among the candidates (every removed candidate has a
+ * kept one closer than d).
+ *
+ * Why keeping (min-degree) and not removing (max-degree, Yuksel's direction): it keeps
+ * more candidates at the same distance, hence a larger distance at the same count. Bunny
+ * SOLT at 20k points, uniformity / relative radius by CandidateFactor:
+ *
+ * | factor | keep, this | remove most-conflicting (session 3 rounds) | remove, sequential bucket queue (session 2) |
+ * |---|---|---|---|
+ * | 4  | 92.5% / 0.711 | 91.7% / 0.694 | 90.6% / 0.679 (iid candidates) |
+ * | 8  | 94.2% / 0.752 | -             | - |
+ * | 10 | 94.8% / 0.762 | 92.9% / 0.725 | 92.4% / 0.727 (iid candidates) |
+ * | 20 | 95.7% / 0.779 | 92.8% / 0.730 | 92.5% / 0.734 (iid candidates) |
+ *
+ * (The remove direction's relative radius saturated: a maximal set it leaves has a
+ * packing fraction 0.9069 x 0.73^2 = 0.48, below random sequential adsorption's 0.547.)
+ * The search's stopping rule matters as much: stopping the passes over all candidates at
+ * a 5-10% surplus and finishing on the kept ones cost factor 10 0.762 -> 0.729 in the keep
+ * direction; hence the 7% bound and the calibrated first guess. The dragon's 4M candidates
+ * (1M points) take one pass over all candidates.
  *
  * Tried and dropped: a candidate-swap refinement after the count search (each kept sample
  * moving to the unkept candidate near it with the largest clearance, a candidate-restricted
@@ -66,8 +78,9 @@
  * in a block of its own that the lists then point into (one pass, no copy).
  *
  * Memory: 8 bytes per neighbour (about 3.6 x f x (list radius / hex spacing)^2 per
- * candidate: ~7.5 at the resampler's f = 4 and 0.75) + about 70 per candidate. The weighted
- * elimination (an indexed heap) is sequential; ties are broken by index everywhere.
+ * candidate: ~9 at the resampler's f = 4, list radius 0.78 hex) + about 70 per candidate.
+ * The weighted elimination (an indexed heap) is sequential; ties are broken by index
+ * everywhere.
  */
 #ifndef solt_SampleElimination_h
 #define solt_SampleElimination_h
@@ -99,6 +112,12 @@ public:
   SampleElimination(const double* candidates, Index m, double radius, ParallelFor parallelFor = {});
   ~SampleElimination();
 
+  /// The distance / hexagonal spacing at which the distance elimination keeps the target
+  /// from f candidates per target point, measured: 0.800 - 0.348 / f (bunny SOLT: 0.713 at
+  /// f = 4, 0.755 at 8, 0.766 at 10, 0.790 at 20; the dragon's is ~2% higher).
+  static double ExpectedRelativeDistance(double factor);
+  /// The count mode's list radius: 10% beyond that distance (at most the spacing).
+  static double ListRadiusForCount(double area, std::int64_t n, double factor);
   /// 2 r_max for a target of n points on area a.
   static double RadiusForCount(double area, std::int64_t n);
 

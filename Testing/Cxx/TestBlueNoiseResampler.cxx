@@ -434,7 +434,7 @@ TEST(BlueNoiseQuality, BunnyWithRelaxationMeetsTheTargets)
   }
   auto mesh = solt_test::ReadPLY(path);
   vtkSMPTools::SetBackend("STDThread");
-  // 30 iterations: 97.5% (20 give 97.0%, at the bound; 50 give 98.0%).
+  // 30 iterations: 97.7% and 0.82.
   const QualityRun q(mesh, VerticesOf(mesh), 20000, 30, 4.0);
   EXPECT_EQ(q["ResultPoints"], 20000.0);
   EXPECT_GE(q["Uniformity"], 97.0);
@@ -457,15 +457,19 @@ TEST(BlueNoiseQuality, BunnyWithoutRelaxation)
   }
   auto mesh = solt_test::ReadPLY(path);
   vtkSMPTools::SetBackend("STDThread");
-  // CandidateFactor 10 meets the uniformity target; the default 4 trades it for speed.
+  // CandidateFactor 10 meets every target (measured 94.8% / 0.762; factor 8: 94.2% /
+  // 0.752); the default 4 meets the uniformity one (92.5%) but not the relative radius
+  // (0.711).
   const QualityRun dense(mesh, VerticesOf(mesh), 20000, 0, 10.0);
   EXPECT_GE(dense["Uniformity"], 92.0);
-  EXPECT_GE(dense["RelativeRadius"], 0.70); // target 0.75: not met (README)
+  EXPECT_GE(dense["RelativeRadius"], 0.75);
   EXPECT_LE(dense["PointToSurfaceMeanPercent"], 0.05);
   EXPECT_LE(dense["CoveragePercent"], 1.5);
   EXPECT_LE(dense["SurfaceChamferDistancePercent"], 0.2);
   const QualityRun fast(mesh, VerticesOf(mesh), 20000, 0, 4.0);
-  EXPECT_GE(fast["Uniformity"], 91.0);
+  EXPECT_GE(fast["Uniformity"], 92.0);
+  EXPECT_GE(fast["RelativeRadius"], 0.70);
+  EXPECT_LE(fast["PointToSurfaceMeanPercent"], 0.05);
   EXPECT_LE(fast["CoveragePercent"], 1.5);
   EXPECT_LE(fast["SurfaceChamferDistancePercent"], 0.2);
 }
@@ -496,7 +500,8 @@ TEST(BlueNoiseQuality, PUGANFandiskUpsampling)
               << plain["SurfaceChamferDistancePercent"] << "% / " << relaxed["SurfaceChamferDistancePercent"]
               << "%, p2s "
               << plain["PointToSurfaceMeanPercent"] << "% / " << relaxed["PointToSurfaceMeanPercent"]
-              << "%, uniformity " << plain["Uniformity"] << "% / " << relaxed["Uniformity"] << "%\n";
+              << "%, uniformity " << plain["Uniformity"] << "% / " << relaxed["Uniformity"]
+              << "%, relative radius " << plain["RelativeRadius"] << " / " << relaxed["RelativeRadius"] << "\n";
   }
 }
 
