@@ -569,6 +569,16 @@ int vtkBlueNoiseResampler::RequestData(
           vtkSMPTools::For(0, n, [&f](vtkIdType b, vtkIdType e) { f(static_cast<int>(b), static_cast<int>(e)); });
         });
       solt::LargeVector<double>().swap(cand); // copied in cell order by the elimination
+      double shown = 0.5; // progress through the passes, never backwards
+      elimination.SetProgress([this, &shown](double f) {
+        if (this->GetAbortExecute())
+        {
+          return false; // already stopping: no more progress events
+        }
+        shown = std::max(shown, 0.5 + 0.1 * f);
+        this->UpdateProgress(shown);
+        return !this->GetAbortExecute();
+      });
       // One range (one list block) per thread and batch: large blocks sit on huge pages.
       const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
       ok = SOLTBatchedFor(this, m, 0.2, 0.5, false, [&](vtkIdType b, vtkIdType e) {
@@ -584,6 +594,10 @@ int vtkBlueNoiseResampler::RequestData(
                           : elimination.EliminateToCountMaxMin(static_cast<int>(target), area, &achieved);
       // The result's smallest pair distance, from the lists (unknown, -1, when no two
       // kept points are within the list radius).
+      if (this->GetAbortExecute())
+      {
+        return 1;
+      }
       keptMinimumDistance = elimination.MinimumDistance(kept);
       this->UpdateProgress(0.6);
       this->EliminationTime = Seconds(t0);

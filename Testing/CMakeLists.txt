@@ -63,7 +63,8 @@ vtk_module_autoinit(TARGETS SOLTImageTests MODULES VTK::RenderingOpenGL2 VTK::In
 foreach (image_test IN ITEMS SOLTSurfaceImage.Fandisk FeatureImage.FandiskPlain
     FeatureImage.FandiskFeatureAware)
   add_test(NAME "Image.${image_test}"
-    COMMAND ${SOLT_XVFB} $<TARGET_FILE:SOLTImageTests> --gtest_filter=${image_test})
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/xvfb_retry.sh" "${XVFB_RUN}" 99
+      $<TARGET_FILE:SOLTImageTests> --gtest_filter=${image_test})
   # One X server at a time (xvfb-run -a picks a free display racily).
   set_tests_properties("Image.${image_test}" PROPERTIES LABELS "cxx;image" RESOURCE_LOCK xvfb)
   if (SOLT_ENABLE_SANITIZERS)
@@ -127,10 +128,11 @@ if (SOLT_MODE STREQUAL "ParaView")
   set(_solt_xvfb_server 80)
   foreach (state_mode IN ITEMS root relocated)
     add_test(NAME "pvpython.StateFile.${state_mode}"
-      COMMAND "${XVFB_RUN}" -a -n ${_solt_xvfb_server} -s "-screen 0 1280x1024x24"
+      COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/xvfb_retry.sh" "${XVFB_RUN}" ${_solt_xvfb_server}
         "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStateFile.py"
         "${_solt_plugin}" "${PROJECT_SOURCE_DIR}" ${state_mode})
-    # xvfb-run -a races when two start at once: distinct first display numbers and a lock.
+    # xvfb-run -a races when two start at once: distinct first display numbers and a lock;
+    # xvfb_retry.sh retries once when the X connection itself failed.
     set_tests_properties("pvpython.StateFile.${state_mode}" PROPERTIES LABELS "python;paraview"
       RESOURCE_LOCK xvfb)
     math(EXPR _solt_xvfb_server "${_solt_xvfb_server} + 10")

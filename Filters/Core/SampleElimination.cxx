@@ -300,6 +300,7 @@ double SampleElimination::MinimumDistance(const std::vector<Index>& kept) const
 
 SampleElimination::SampleElimination(const SampleElimination& parent, const std::vector<Index>& subset)
   : For(parent.For)
+  , Progress(parent.Progress)
   , M(static_cast<Index>(subset.size()))
   , Radius(parent.Radius)
   , ListIds(subset.size(), nullptr)
@@ -565,6 +566,11 @@ std::vector<SampleElimination::Index> SampleElimination::SearchDistance(
   for (int pass = 0; pass < passes; ++pass)
   {
     std::vector<Index> kept = this->DistanceLocal(d);
+    if (!this->Continue(1.0))
+    {
+      *found = 0.0;
+      return {};
+    }
     const double count = static_cast<double>(kept.size());
     if (kept.size() >= static_cast<std::size_t>(target) && d > bestD)
     {
@@ -608,6 +614,11 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
   const double guess = hex * std::max(0.3, 0.99 * ExpectedRelativeDistance(factor));
   double d1 = 0.0;
   std::vector<Index> first = this->SearchDistance(target, guess, 1.07, 8, &d1);
+  if (!this->Continue(1.0))
+  {
+    *achieved = 0.0;
+    return {};
+  }
   if (first.empty())
   {
     *achieved = 0.0;
@@ -635,6 +646,11 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
   double d2 = 0.0;
   const double start = d1 * std::sqrt(static_cast<double>(first.size()) / (1.005 * target));
   std::vector<Index> second = sub.SearchDistance(target, std::max(d1, start), 1.01, 8, &d2);
+  if (!this->Continue(1.0))
+  {
+    *achieved = 0.0;
+    return {};
+  }
   if (second.empty() || d2 < d1)
   {
     second.clear();
@@ -659,6 +675,7 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
       std::copy_n(sub.Candidates + 3 * static_cast<std::size_t>(second[k]), 3, xyz.data() + 3 * k);
     }
     SampleElimination full(xyz.data(), static_cast<Index>(second.size()), twoRMax, this->For);
+    full.SetProgress(this->Progress);
     full.BuildNeighbors();
     kept = full.EliminateToCount(target, twoRMax); // ids into second, increasing
     for (Index& i : kept)
@@ -735,6 +752,10 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
   }
   for (std::int32_t round = 1; !undecided.empty(); ++round)
   {
+    if (!this->Continue(1.0 - static_cast<double>(undecided.size()) / std::max<Index>(m, 1)))
+    {
+      return {};
+    }
     const Index nu = static_cast<Index>(undecided.size());
     // 1. Kept: the undecided that go before all their undecided conflicting neighbours.
     LargeVector<std::uint8_t> keep(nu, 0);

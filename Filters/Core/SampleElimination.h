@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file SampleElimination.h
- * @brief Blue-noise subsets of a dense candidate set by weighted sample elimination
+ * @brief Blue-noise subsets of a dense candidate set: greedy distance elimination at the
+ * largest distance that keeps the target, then weighted sample elimination of the surplus
  * (Yuksel 2015, "Sample Elimination for Generating Poisson Disk Sample Sets"), VTK-free.
  *
  * Why elimination rather than Bridson dart throwing (paper Algorithm 3): it reaches an
@@ -67,8 +68,8 @@
  * (g = 8) and 92.2% / 0.706 (g = 20), factor 10 from 92.9% / 0.725 to 93.1% / 0.729: the
  * later distance search reopens gaps, and even 20 N darts left the set far from maximal.
  *
- * Neighbour search: candidates are renumbered along a Morton curve of cells of the list
- * radius; the occupied cells are runs of that order, found by Morton code in an
+ * Neighbour search: candidates are renumbered along a Morton curve of cells two list radii
+ * wide (a query scans the 2 x 2 x 2 cells on its side of its cell's centre); the occupied cells are runs of that order, found by Morton code in an
  * open-addressing table whose slots keep 8^3-cell blocks together (a dense grid over the
  * box of a surface needs (extent / radius)^3 cells: PointGrid coarsened its cells to ~2.5
  * radii for the dragon's 4M candidates and spent 1.3 s building). Lists hold every
@@ -106,9 +107,7 @@ public:
   using ParallelFor = std::function<void(Index, const std::function<void(Index, Index)>&)>;
 
   /// candidates: 3m doubles (copied). radius: the neighbour-list radius: the largest
-  /// distance a pass over all candidates may use (d in distance mode; in count mode best
-  /// a little above the first pass's ~0.68-0.72 of the hexagonal spacing: the search
-  /// beyond it runs on the sub-problem, see EliminateToCountMaxMin).
+  /// distance any pass may use (d in distance mode; in count mode ListRadiusForCount).
   SampleElimination(const double* candidates, Index m, double radius, ParallelFor parallelFor = {});
   ~SampleElimination();
 
@@ -135,6 +134,11 @@ public:
   /// not seen); returns their ids in increasing order.
   std::vector<Index> EliminateToCount(
     Index target, double twoRMax, const std::vector<std::uint8_t>* active = nullptr) const;
+  /// progress(f) is called between passes and rounds of the eliminations (f in [0, 1],
+  /// the share of the current pass's candidates decided) on the calling thread; when it
+  /// returns false the elimination stops and returns an empty set (abort).
+  void SetProgress(std::function<bool(double)> progress) { this->Progress = std::move(progress); }
+
   /// The smallest distance between two of `kept` (input ids, as returned above), exact,
   /// when two of them are within the list radius; -1 otherwise.
   double MinimumDistance(const std::vector<Index>& kept) const;
@@ -169,7 +173,9 @@ private:
     LargeVector<float> Distances;
   };
   void AdoptBlock(Index begin, Index end, Block&& block);
+  bool Continue(double f) const { return !this->Progress || this->Progress(f); }
   ParallelFor For;
+  std::function<bool(double)> Progress;
   std::vector<Block> Blocks; // CollectNeighbors' output: the lists' storage
   std::mutex BlocksMutex;
   LargeVector<double> Local; // candidates in cell order

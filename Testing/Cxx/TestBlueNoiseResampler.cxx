@@ -4,13 +4,13 @@
 #include "AnalyticShapes.h"
 #include "MessageCounter.h"
 #include "MetricBaseline.h"
+#include "ProgressRecorder.h"
 #include "TestData.h"
 #include "TriangleGrid.h"
 #include "vtkBlueNoiseResampler.h"
 #include "vtkResamplingMetrics.h"
 #include "vtkSOLTSurface.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -29,11 +29,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <set>
+#include <vector>
 #include <string>
 
 #include <unistd.h>
@@ -166,6 +168,36 @@ TEST(BlueNoiseResampler, MinimumDistanceFieldIsTheResultsSmallestPairDistance)
     auto field = vtkDataArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("MinimumDistance"));
     ASSERT_NE(field, nullptr) << mode;
     EXPECT_NEAR(field->GetTuple1(0), MinPairDistance(out), 1e-12) << mode;
+  }
+}
+
+TEST(BlueNoiseResampler, AbortDuringTheEliminationGivesAnEmptyOutput)
+{
+  // The elimination reports progress in [0.5, 0.6] between its passes and rounds and
+  // stops there when asked: an abort requested at the first of those reports ends the
+  // run with an empty output, and progress never went backwards.
+  auto torus = Surface(solt_test::Torus(80, 30));
+  for (bool abort : { false, true })
+  {
+    Resample r;
+    solt_test::ProgressRecorder progress(r.Filter);
+    progress.Arm(abort, 0.5, 0.6);
+    r.Filter->SetTargetNumberOfPoints(20000);
+    auto out = r.Run(torus);
+    EXPECT_EQ(out->GetNumberOfPoints(), abort ? 0 : 20000) << abort;
+    EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end())) << abort;
+    if (abort)
+    {
+      // At most the executive's own final event follows the one that saw the request.
+      EXPECT_GE(progress.EventsAfterAbort, 0) << "the elimination reports progress";
+      EXPECT_LE(progress.EventsAfterAbort, 1) << "stopped at the request";
+    }
+    else
+    {
+      const auto inside = std::count_if(progress.Values.begin(), progress.Values.end(),
+        [](double p) { return p > 0.5 && p < 0.6; });
+      EXPECT_GT(inside, 2) << "the elimination reports progress";
+    }
   }
 }
 

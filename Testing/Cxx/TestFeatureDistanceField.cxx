@@ -3,11 +3,11 @@
 // distance to them elsewhere (cube: compared with the exact distance to the face's
 // edges), with no local minimum away from the features.
 #include "FeatureDistanceField.h"
+#include "ProgressRecorder.h"
 #include "TestFeatureGroundTruth.h"
 #include "vtkFeatureDistanceField.h"
 #include "vtkSOLTSurface.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -128,42 +128,18 @@ TEST(FeatureDistanceField, ReportsProgressAndHonoursAbort)
   solt->Update();
   vtkNew<vtkFeatureDistanceField> f;
   f->SetInputConnection(solt->GetOutputPort());
-  struct State
-  {
-    int Events = 0;
-    double Last = 0.0;
-    bool Abort = false;
-    int EventsAfterAbort = -1;
-  } state;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetClientData(&state);
-  cb->SetCallback([](vtkObject* caller, unsigned long, void* data, void* call) {
-    auto s = static_cast<State*>(data);
-    s->Events++;
-    s->Last = *static_cast<double*>(call);
-    if (s->EventsAfterAbort >= 0)
-    {
-      s->EventsAfterAbort++;
-    }
-    else if (s->Abort && s->Last > 0.55)
-    {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-      s->EventsAfterAbort = 0;
-    }
-  });
-  f->AddObserver(vtkCommand::ProgressEvent, cb);
+  solt_test::ProgressRecorder progress(f);
   f->Update();
-  EXPECT_GE(state.Events, 5);
-  EXPECT_DOUBLE_EQ(state.Last, 1.0);
+  EXPECT_GE(progress.Events(), 5);
+  EXPECT_DOUBLE_EQ(progress.Last(), 1.0);
   EXPECT_NE(f->GetOutput()->GetPointData()->GetArray("FeatureDistance"), nullptr);
 
-  state = State();
-  state.Abort = true;
+  progress.Arm(true, 0.55);
   f->Modified();
   f->Update();
   // At most the executive's own final event follows the one that saw the request.
-  EXPECT_GE(state.EventsAfterAbort, 0) << "the march reports progress";
-  EXPECT_LE(state.EventsAfterAbort, 1) << "execution stopped at the abort request";
+  EXPECT_GE(progress.EventsAfterAbort, 0) << "the march reports progress";
+  EXPECT_LE(progress.EventsAfterAbort, 1) << "execution stopped at the abort request";
   EXPECT_EQ(f->GetOutput()->GetPointData()->GetArray("FeatureDistance"), nullptr);
 }
 

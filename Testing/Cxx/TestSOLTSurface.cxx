@@ -2,12 +2,12 @@
 // Tests of the vtkSOLTSurface filter: properties on analytic and real clouds, bad input,
 // determinism across thread counts, progress/abort, and a metric baseline.
 #include "AnalyticShapes.h"
+#include "ProgressRecorder.h"
 #include "MessageCounter.h"
 #include "MetricBaseline.h"
 #include "TestData.h"
 #include "vtkSOLTSurface.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -377,41 +377,17 @@ TEST(SOLTSurface, ReportsProgressAndHonoursAbort)
 {
   auto cloud = MakeCloud(solt_test::FibonacciSphere(60000));
   vtkNew<vtkSOLTSurface> f;
-  struct State
-  {
-    int Events = 0;
-    double Last = 0.0;
-    bool Abort = false;
-    int EventsAfterAbort = -1;
-  } state;
-  vtkNew<vtkCallbackCommand> cb;
-  cb->SetClientData(&state);
-  cb->SetCallback([](vtkObject* caller, unsigned long, void* data, void* call) {
-    auto s = static_cast<State*>(data);
-    s->Events++;
-    s->Last = *static_cast<double*>(call);
-    if (s->EventsAfterAbort >= 0)
-    {
-      s->EventsAfterAbort++;
-    }
-    else if (s->Abort && s->Last > 0.35)
-    {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-      s->EventsAfterAbort = 0;
-    }
-  });
-  f->AddObserver(vtkCommand::ProgressEvent, cb);
+  solt_test::ProgressRecorder progress(f);
   RunSOLT(cloud, f);
-  EXPECT_GE(state.Events, 10);
-  EXPECT_DOUBLE_EQ(state.Last, 1.0);
+  EXPECT_GE(progress.Events(), 10);
+  EXPECT_DOUBLE_EQ(progress.Last(), 1.0);
   EXPECT_GT(f->GetOutput()->GetNumberOfCells(), 0);
 
-  state = State();
-  state.Abort = true;
+  progress.Arm(true, 0.35);
   f->Modified();
   RunSOLT(cloud, f);
   // At most the executive's own final event follows the batch that saw the request.
-  EXPECT_LE(state.EventsAfterAbort, 1) << "execution stopped at the abort request";
+  EXPECT_LE(progress.EventsAfterAbort, 1) << "execution stopped at the abort request";
   EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), cloud->GetNumberOfPoints());
 }
