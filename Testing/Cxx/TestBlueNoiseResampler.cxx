@@ -411,8 +411,8 @@ TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
   }
 }
 
-// Quality on real data (issue 4's targets, those the resampler meets; the README and the
-// header state the ones it does not).
+// Quality on real data: issue 4's targets (the relative radius one at CandidateFactor 10;
+// the default 4 meets the others, see the README and vtkBlueNoiseResampler.h).
 namespace
 {
 struct QualityRun
