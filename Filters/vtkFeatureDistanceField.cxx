@@ -47,6 +47,7 @@ int vtkFeatureDistanceField::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* lines = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfFeaturePoints = this->NumberOfPolylines = 0;
+  this->NumberOfClosedGaps = 0;
   if (!input || !output || !lines)
   {
     vtkErrorMacro("Missing input or output.");
@@ -108,6 +109,7 @@ int vtkFeatureDistanceField::RequestData(
   }
   this->NumberOfFeaturePoints = detection.Classify(this->FeatureAngle);
   detection.ChainPolylines(this->FeatureAngle, this->MinimumFeatureSize);
+  this->NumberOfClosedGaps = detection.GetNumberOfTracedGaps();
   this->NumberOfFeaturePoints = 0;
   for (const auto f : detection.GetIsFeature())
   {
@@ -196,5 +198,6 @@ void vtkFeatureDistanceField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumFeatureSize: " << this->MinimumFeatureSize << "\n";
   os << indent << "ComputeDistance: " << (this->ComputeDistance ? "On" : "Off") << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
+  os << indent << "NumberOfClosedGaps: " << this->NumberOfClosedGaps << "\n";
   os << indent << "NumberOfPolylines: " << this->NumberOfPolylines << "\n";
 }

@@ -87,9 +87,12 @@ public:
   vtkBooleanMacro(ComputeDistance, bool);
   ///@}
 
-  /// Number of feature points and of polylines found by the last execution.
+  /// Number of feature points and of polylines found by the last execution, and of the
+  /// crease gaps it closed (traces from dangling polyline ends and missed corners,
+  /// Filters/Core/FeatureDetection.h).
   vtkGetMacro(NumberOfFeaturePoints, vtkIdType);
   vtkGetMacro(NumberOfPolylines, vtkIdType);
+  vtkGetMacro(NumberOfClosedGaps, int);
 
 protected:
   vtkFeatureDistanceField();
@@ -104,6 +107,7 @@ protected:
   bool ComputeDistance = true;
   vtkIdType NumberOfFeaturePoints = 0;
   vtkIdType NumberOfPolylines = 0;
+  int NumberOfClosedGaps = 0;
 
 private:
   vtkFeatureDistanceField(const vtkFeatureDistanceField&) = delete;

@@ -45,7 +45,7 @@
  * reaches none is dropped (a crease that really ends). Measured on the fandisk's
  * vertices (TestFeatureDetection): recall 100%, precision 99.0%, 98.7% of the polyline
  * points on a true crease (before the detour removal and the traces: 99.3%, 97.9%,
- * 96.7%); 6 gaps closed; the one false trace the 5-step bound rules out had 8 steps
+ * 96.7%); 7 gaps closed; the one false trace the 5-step bound rules out had 8 steps
  * (across a face to another crease). What remains off the creases: points beside a few
  * corners where the mesh samples the crease sparsely, and one 6-point path of flagged
  * points. Polylines are the maximal chains of that graph between points of degree != 2
@@ -106,7 +106,7 @@ public:
   std::int64_t IncidentBegin(Index p) const { return this->Offsets[p]; }
   const std::vector<std::int64_t>& IncidentTriangles() const { return this->Incident; }
 
-  /// Gaps closed by tracing from dangling polyline ends (last ChainPolylines).
+  /// Gaps closed by the last ChainPolylines (traces from dangling ends, missed corners).
   int GetNumberOfTracedGaps() const { return this->TracedGaps; }
 
 private:

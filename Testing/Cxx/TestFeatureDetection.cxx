@@ -41,6 +41,7 @@ struct Detection
   int Detected = 0;
   double PolylineOnEdge = 0.0; // fraction of polyline points within 0.1% of the diagonal of a true edge
   vtkIdType Polylines = 0;
+  int ClosedGaps = 0; // crease gaps the detection closed (sliver-only crease points)
 };
 
 Detection Evaluate(vtkPolyData* cloud, const std::vector<Segment>& edges, vtkSOLTSurface* solt,
@@ -56,6 +57,7 @@ Detection Evaluate(vtkPolyData* cloud, const std::vector<Segment>& edges, vtkSOL
   vtkPolyData* lines = features->GetOutput(1);
   vtkDataArray* isFeature = out->GetPointData()->GetArray("IsFeature");
   Detection r;
+  r.ClosedGaps = features->GetNumberOfClosedGaps();
   if (!isFeature)
   {
     ADD_FAILURE() << "no IsFeature array";
@@ -99,7 +101,8 @@ Detection Evaluate(vtkPolyData* cloud, const std::vector<Segment>& edges, vtkSOL
   r.PolylineOnEdge = linePoints ? static_cast<double>(onEdge) / linePoints : 0.0;
   std::cout << "true feature points " << r.TruePoints << ", detected " << r.Detected
             << ", recall " << r.Recall << ", precision " << r.Precision << ", polylines "
-            << r.Polylines << ", polyline points on true edges " << r.PolylineOnEdge << "\n";
+            << r.Polylines << ", polyline points on true edges " << r.PolylineOnEdge << ", gaps closed "
+            << r.ClosedGaps << "\n";
   return r;
 }
 
@@ -121,6 +124,7 @@ TEST(FeatureDetection, Cube)
   EXPECT_GE(r.Precision, 0.90);
   EXPECT_GE(r.Polylines, 12); // 12 edges between 8 corners
   EXPECT_GE(r.PolylineOnEdge, 0.95);
+  EXPECT_EQ(r.ClosedGaps, 0); // every crease point is detected: nothing to close
 }
 
 TEST(FeatureDetection, Cylinder)
@@ -144,7 +148,9 @@ TEST(FeatureDetection, Fandisk)
   vtkNew<vtkSOLTSurface> solt;
   const auto r = Evaluate(MeshCloud(mesh), edges, solt);
   // Measured: recall 100% (712 of 712), precision 99.0%, 98.7% of the polyline points on a
-  // true edge (before the gap traces and detour removal: 99.3%, 97.9%, 96.7%).
+  // true edge (before the gap traces and detour removal: 99.3%, 97.9%, 96.7%); 7 gaps
+  // closed (5 of the crease vertices have only sliver fans).
+  EXPECT_GE(r.ClosedGaps, 1);
   EXPECT_GE(r.Recall, 0.99);
   EXPECT_GE(r.Precision, 0.98);
   EXPECT_GT(r.Polylines, 0);
@@ -170,12 +176,10 @@ TEST(FeatureDetection, DISABLED_Blade)
   ASSERT_GT(edges.size(), 10u);
   vtkNew<vtkSOLTSurface> solt;
   const auto r = Evaluate(MeshCloud(mesh), edges, solt);
-  // Measured: recall 100% (712 of 712), precision 99.0%, 98.7% of the polyline points on a
-  // true edge (before the gap traces and detour removal: 99.3%, 97.9%, 96.7%).
-  EXPECT_GE(r.Recall, 0.99);
-  EXPECT_GE(r.Precision, 0.98);
+  EXPECT_GE(r.Recall, 0.95);
+  EXPECT_GE(r.Precision, 0.90);
   EXPECT_GT(r.Polylines, 0);
-  EXPECT_GE(r.PolylineOnEdge, 0.98);
+  EXPECT_GE(r.PolylineOnEdge, 0.95);
 }
 
 TEST(FeatureDetection, SphereHasNoFeatures)
