@@ -592,12 +592,12 @@ int vtkBlueNoiseResampler::RequestData(
       double achieved = 0.0;
       kept = distanceMode ? elimination.EliminateToDistance(this->MinimumDistance)
                           : elimination.EliminateToCountMaxMin(static_cast<int>(target), area, &achieved);
-      // The result's smallest pair distance, from the lists (unknown, -1, when no two
-      // kept points are within the list radius).
       if (this->GetAbortExecute())
       {
         return 1;
       }
+      // The result's smallest pair distance, from the lists (unknown, -1, when no two
+      // kept points are within the list radius).
       keptMinimumDistance = elimination.MinimumDistance(kept);
       this->UpdateProgress(0.6);
       this->EliminationTime = Seconds(t0);
@@ -659,7 +659,7 @@ int vtkBlueNoiseResampler::RequestData(
     this->RelaxationTime = Seconds(t0);
   }
 
-  // Output: points (input precision), vertices, attributes.
+  // Output: points (double for double input, float otherwise), vertices, attributes.
   t0 = Clock::now();
   // The output arrays are filled in parallel, on huge pages (LargeArray): at 1M points
   // their page faults alone cost ~0.2 s.
