@@ -25,18 +25,32 @@ inline std::uint64_t MortonSpread(std::uint64_t v)
   return v;
 }
 
-/// The Morton code of x on cells of size 1 / inv starting at lo (clamped to 21 bits per
-/// axis; non-finite coordinates go to cell 0).
+/// Largest cell coordinate per axis (21 bits).
+constexpr std::int64_t MortonMaxCell = 2097151;
+
+/// The cell coordinate of v on cells of size 1 / inv starting at lo, clamped to
+/// [0, MortonMaxCell] (a non-finite v goes to cell 0).
+inline std::int64_t MortonCell(double v, double lo, double inv)
+{
+  const double cell = std::floor((v - lo) * inv);
+  return cell >= 0.0 ? static_cast<std::int64_t>(std::min(static_cast<double>(MortonMaxCell), cell))
+                     : 0; // also sends NaN to 0
+}
+
+/// The Morton code of the cell (c[0], c[1], c[2]), each in [0, MortonMaxCell].
+inline std::uint64_t MortonCodeOfCell(const std::int64_t c[3])
+{
+  return MortonSpread(static_cast<std::uint64_t>(c[0])) |
+    MortonSpread(static_cast<std::uint64_t>(c[1])) << 1 |
+    MortonSpread(static_cast<std::uint64_t>(c[2])) << 2;
+}
+
+/// The Morton code of x on cells of size 1 / inv starting at lo.
 inline std::uint64_t MortonCode(const double x[3], const double lo[3], double inv)
 {
-  std::uint64_t code = 0;
-  for (int c = 0; c < 3; ++c)
-  {
-    double cell = std::floor((x[c] - lo[c]) * inv);
-    cell = cell >= 0.0 ? std::min(2097151.0, cell) : 0.0; // also sends NaN to 0
-    code |= MortonSpread(static_cast<std::uint64_t>(cell)) << c;
-  }
-  return code;
+  const std::int64_t c[3] = { MortonCell(x[0], lo[0], inv), MortonCell(x[1], lo[1], inv),
+    MortonCell(x[2], lo[2], inv) };
+  return MortonCodeOfCell(c);
 }
 } // namespace solt
 

@@ -95,8 +95,6 @@ private:
   std::vector<std::int32_t> H, Pos;
 };
 
-constexpr double MortonMaxCellD = 2097151.0;
-
 // Sorts (code, id) pairs by code, ties by id (they arrive by increasing id): an LSD
 // radix sort over the code's used bytes, stable, so the same order as std::sort on the
 // pairs (4M candidates: 0.27 s -> ~0.1 s).
@@ -189,8 +187,7 @@ SampleElimination::SampleElimination(
         this->CellStart.push_back(i);
         for (int c = 0; c < 3; ++c)
         {
-          const double cell = std::floor((x[c] - lo[c]) * inv);
-          this->CellXYZ.push_back(static_cast<std::int32_t>(cell >= 0.0 ? std::min(MortonMaxCellD, cell) : 0.0));
+          this->CellXYZ.push_back(static_cast<std::int32_t>(MortonCell(x[c], lo[c], inv)));
         }
       }
       this->CellOf[i] = static_cast<Index>(this->CellStart.size() - 1);
@@ -394,9 +391,7 @@ void SampleElimination::CollectNeighbors(Index begin, Index end)
             {
               continue;
             }
-            const Index other = this->FindCell(MortonSpread(static_cast<std::uint64_t>(q[0])) |
-              MortonSpread(static_cast<std::uint64_t>(q[1])) << 1 |
-              MortonSpread(static_cast<std::uint64_t>(q[2])) << 2);
+            const Index other = this->FindCell(MortonCodeOfCell(q));
             if (other >= 0)
             {
               ranges[r][0] = this->CellStart[other];

@@ -187,7 +187,6 @@ private:
   // CellStart[c + 1]) are in cell c (integer coordinates CellXYZ); occupied cells are
   // found by Morton code in an open-addressing table (dense grids over a surface's box
   // need far too many cells at small radii).
-  static constexpr std::int64_t MortonMaxCell = 2097151;
   // Blocks of 8^3 cells (the code's low 9 bits) take consecutive slots from a scrambled
   // start: a cell's 27 neighbours fall in a few cached windows of the table.
   std::size_t Hash(std::uint64_t code) const
