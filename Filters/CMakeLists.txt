@@ -28,6 +28,8 @@ set(core_headers
   Core/PointGrid.h
   Core/CounterRandom.h
   Core/GridShells.h
+  Core/IndexedHeap.h
+  Core/Morton.h
   Core/ResamplingMetrics.h
   Core/SampleElimination.h
   Core/SurfaceRelaxation.h

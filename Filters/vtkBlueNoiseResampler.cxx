@@ -444,7 +444,18 @@ int vtkBlueNoiseResampler::RequestData(
         this->CandidateTime = Seconds(t0);
         t0 = Clock::now();
         // 3. Elimination around the fixed samples to exactly goal points.
-        solt::AdaptiveElimination elimination(all.data(), numFixed, mk, sigma.data());
+        solt::AdaptiveElimination elimination(all.data(), numFixed, mk, sigma.data(),
+          [](solt::AdaptiveElimination::Index count, const std::function<void(int, int)>& f) {
+            vtkSMPTools::For(0, count, [&f](vtkIdType b, vtkIdType e) { f(static_cast<int>(b), static_cast<int>(e)); });
+          });
+        elimination.SetProgress([this](double f) {
+          if (this->GetAbortExecute())
+          {
+            return false;
+          }
+          this->UpdateProgress(0.5 + 0.1 * f);
+          return !this->GetAbortExecute();
+        });
         ok = SOLTBatchedFor(this, mk, 0.2, 0.5, [&](vtkIdType b, vtkIdType e) {
           elimination.BuildNeighbors(static_cast<solt::AdaptiveElimination::Index>(b),
             static_cast<solt::AdaptiveElimination::Index>(e));
@@ -455,6 +466,10 @@ int vtkBlueNoiseResampler::RequestData(
         }
         const auto keptFree = elimination.Eliminate(
           static_cast<solt::AdaptiveElimination::Index>(goal) - numFixed, FeatureExclusion);
+        if (this->GetAbortExecute())
+        {
+          return 1;
+        }
         for (const auto c : keptFree)
         {
           const vtkIdType i = candIds[c];

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "AdaptiveElimination.h"
 
+#include "IndexedHeap.h"
+
+
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #include <utility>
 
 namespace solt
@@ -19,11 +21,13 @@ inline double Pow8(double x)
 
 //------------------------------------------------------------------------------
 AdaptiveElimination::AdaptiveElimination(
-  const double* points, Index numFixed, Index numCandidates, const double* sigma)
+  const double* points, Index numFixed, Index numCandidates, const double* sigma,
+  SampleElimination::ParallelFor parallelFor)
   : Points(points)
   , F(numFixed)
   , M(numCandidates)
   , Sigma(sigma)
+  , For(std::move(parallelFor))
   , Neighbors(static_cast<std::size_t>(numCandidates))
 {
   double lo = 0.0;
@@ -87,25 +91,45 @@ void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
 std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   Index target, double exclusion) const
 {
+  auto parallel = [this](Index n, const std::function<void(Index, Index)>& f) {
+    if (this->For)
+    {
+      this->For(n, f);
+    }
+    else if (n > 0)
+    {
+      f(0, n);
+    }
+  };
   // In local (cell-order) ids. alive: candidates still in the set.
   auto sigmaOf = [this](Index j) { return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F]; };
   std::vector<std::uint8_t> alive(this->M, 1);
-  Index count = this->M;
+  parallel(this->M, [&](Index b, Index e) {
+    for (Index c = b; c < e; ++c)
+    {
+      const double si = this->LocalSigma[c];
+      for (const auto& nb : this->Neighbors[c])
+      {
+        if (nb.first < this->F && nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
+        {
+          alive[c] = 0;
+          break;
+        }
+      }
+    }
+  });
+  std::vector<Index> live; // the alive candidates, increasing
+  live.reserve(static_cast<std::size_t>(this->M));
   for (Index c = 0; c < this->M; ++c)
   {
-    const double si = this->LocalSigma[c];
-    for (const auto& nb : this->Neighbors[c])
+    if (alive[c])
     {
-      if (nb.first < this->F && nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
-      {
-        alive[c] = 0;
-        --count;
-        break;
-      }
+      live.push_back(c);
     }
   }
   target = std::max<Index>(0, target);
-  if (count > target)
+  const Index start = static_cast<Index>(live.size());
+  if (start > target)
   {
     const double ratio = this->M > 0 ? static_cast<double>(target) / this->M : 1.0;
     const double clampFactor = 0.5 * 0.65 * (1.0 - std::pow(std::min(1.0, ratio), 1.5));
@@ -115,62 +139,127 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
       return Pow8(std::max(0.0, 1.0 - dh / sij));
     };
     std::vector<double> weight(this->M, 0.0);
-    for (Index c = 0; c < this->M; ++c)
-    {
-      if (!alive[c])
+    parallel(start, [&](Index b, Index e) {
+      for (Index k = b; k < e; ++k)
       {
-        continue;
-      }
-      for (const auto& nb : this->Neighbors[c])
-      {
-        if (nb.first < this->F || alive[nb.first - this->F])
+        const Index c = live[k];
+        for (const auto& nb : this->Neighbors[c])
         {
-          weight[c] += pairWeight(c, nb.first, nb.second);
-        }
-      }
-    }
-    using Entry = std::pair<double, Index>;
-    std::priority_queue<Entry> heap; // max weight first, ties by the larger index
-    for (Index c = 0; c < this->M; ++c)
-    {
-      if (alive[c])
-      {
-        heap.emplace(weight[c], c);
-      }
-    }
-    while (count > target && !heap.empty())
-    {
-      const Entry top = heap.top();
-      heap.pop();
-      const Index c = top.second;
-      if (!alive[c] || top.first != weight[c])
-      {
-        continue;
-      }
-      alive[c] = 0;
-      --count;
-      for (const auto& nb : this->Neighbors[c])
-      {
-        if (nb.first >= this->F)
-        {
-          const Index o = nb.first - this->F;
-          if (alive[o])
+          if (nb.first < this->F || alive[nb.first - this->F])
           {
-            weight[o] -= pairWeight(o, this->F + c, nb.second);
-            heap.emplace(weight[o], o);
+            weight[c] += pairWeight(c, nb.first, nb.second);
           }
         }
+      }
+    });
+    auto above = [&weight](Index a, Index b) {
+      return weight[a] != weight[b] ? weight[a] > weight[b] : a > b;
+    };
+    // Rounds: every live candidate heavier than all its live neighbours (a local maximum
+    // of (weight, index); no two are neighbours) is removed at once, then the others'
+    // weights lose the removed neighbours' terms, each summed in its list's order; in the
+    // last round only the heaviest maxima go, down to exactly the target.
+    std::vector<std::uint8_t> removing(this->M, 0);
+    std::vector<Index> maxima;
+    while (static_cast<Index>(live.size()) > target)
+    {
+      const Index n = static_cast<Index>(live.size());
+      parallel(n, [&](Index b, Index e) {
+        for (Index k = b; k < e; ++k)
+        {
+          const Index c = live[k];
+          bool top = true;
+          for (const auto& nb : this->Neighbors[c])
+          {
+            if (nb.first >= this->F && alive[nb.first - this->F] && !above(c, nb.first - this->F))
+            {
+              top = false;
+              break;
+            }
+          }
+          removing[c] = top;
+        }
+      });
+      maxima.clear();
+      for (const Index c : live)
+      {
+        if (removing[c])
+        {
+          maxima.push_back(c);
+        }
+      }
+      const Index surplus = n - target;
+      if (static_cast<Index>(maxima.size()) * TailFactor > surplus)
+      {
+        // The tail: one at a time, the heaviest first (Yuksel's order), on an indexed heap.
+        std::vector<std::int32_t> rank(this->M, -1); // not live: below every live one
+        for (const Index c : live)
+        {
+          rank[c] = 0;
+        }
+        IndexedHeap heap(weight, rank);
+        for (Index left = surplus; left > 0; --left)
+        {
+          const Index c = heap.Top();
+          heap.Pop();
+          alive[c] = 0;
+          for (const auto& nb : this->Neighbors[c])
+          {
+            const Index o = nb.first - this->F;
+            if (nb.first >= this->F && alive[o])
+            {
+              weight[o] -= pairWeight(o, this->F + c, nb.second);
+              heap.Decreased(o);
+            }
+          }
+        }
+        for (const Index c : maxima)
+        {
+          removing[c] = 0;
+        }
+        live.erase(std::remove_if(live.begin(), live.end(), [&alive](Index c) { return !alive[c]; }),
+          live.end());
+        break;
+      }
+      for (const Index c : maxima)
+      {
+        alive[c] = 0;
+      }
+      parallel(n, [&](Index b, Index e) {
+        for (Index k = b; k < e; ++k)
+        {
+          const Index c = live[k];
+          if (!alive[c])
+          {
+            continue;
+          }
+          for (const auto& nb : this->Neighbors[c])
+          {
+            if (nb.first >= this->F && removing[nb.first - this->F])
+            {
+              weight[c] -= pairWeight(c, nb.first, nb.second);
+            }
+          }
+        }
+      });
+      for (const Index c : maxima)
+      {
+        removing[c] = 0;
+      }
+      live.erase(std::remove_if(live.begin(), live.end(), [&alive](Index c) { return !alive[c]; }),
+        live.end());
+      if (this->Progress &&
+        !this->Progress(static_cast<double>(start - static_cast<Index>(live.size())) / (start - target)))
+      {
+        return {};
       }
     }
   }
   std::vector<Index> kept;
-  kept.reserve(static_cast<std::size_t>(count));
-  for (Index c = 0; c < this->M; ++c)
+  kept.reserve(live.size());
+  for (const Index c : live)
   {
-    if (alive[c])
-    {
-      kept.push_back(this->Order[c]);
-    }
+    kept.push_back(this->Order[c]);
   }
   std::sort(kept.begin(), kept.end());
   return kept;

@@ -16,23 +16,39 @@
  * 2. Weighted elimination of the rest down to exactly `target` candidates: candidate i
  *    weighs sum_j (1 - dhat_ij / sigma_ij)^8 over the remaining candidates and the fixed
  *    samples j within sigma_ij, dhat_ij = max(d_ij, 0.65 (1 - (target / M)^1.5) sigma_ij / 2)
- *    (Yuksel's r_min clamp); the heaviest is removed and its neighbours lightened.
+ *    (Yuksel's r_min clamp); heavy candidates are removed and their neighbours lightened.
  *    Fixed samples weigh on candidates but are never removed, so the result respects
  *    them and the density follows 1 / sigma^2 (elimination equalises sigma-scaled density:
  *    a uniform sigma gives the plain blue noise of SampleElimination's weighted mode).
  *
+ * The removal order: Yuksel removes the heaviest candidate one at a time, which on a heap
+ * of millions of candidates is all cache misses (1M points on the fandisk, 3.5M
+ * candidates: 15 s of a 25 s elimination). Here the bulk goes in synchronous rounds:
+ * every live candidate heavier than all its live neighbours (a local maximum of (weight,
+ * index); two neighbours cannot both be) is removed at once, and the others' weights
+ * then lose the removed neighbours' terms, each summed in its list's order. Removing a
+ * local maximum is what the sequential order would do to that neighbourhood. Once a
+ * round's maxima reach a quarter of the surplus left, the tail is removed one at a
+ * time, heaviest first, on an indexed heap (`IndexedHeap.h`): ending in rounds left
+ * close pairs (fandisk, 6,000 points: smallest / mean nearest-neighbour distance of the
+ * half farthest from the features 0.17, against 0.64 sequentially; with the heap tail
+ * 0.63, uniformity 67.8% against 67.7%; 50,000 points: 0.52 and 84.1% against 0.48 and
+ * 83.0%). Every step reads only what the previous one wrote: the result depends only on
+ * the inputs, not on threads.
+ *
  * `BuildNeighbors` is a range function over candidates (parallel, per-candidate slots);
- * `Eliminate` is sequential (a lazy max-heap, ties by the larger index), so the result
- * depends only on the inputs. Memory: 12 bytes per neighbour pair (about 10-15 per
- * candidate at 4 candidates per output point).
+ * `Eliminate`'s rounds run through the ParallelFor, the tail is sequential. Memory: 12
+ * bytes per neighbour pair (about 10-15 per candidate at 4 candidates per output point).
  */
 #ifndef solt_AdaptiveElimination_h
 #define solt_AdaptiveElimination_h
 
 #include "PointGrid.h"
+#include "SampleElimination.h"
 #include "SOLTCoreExport.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -45,7 +61,9 @@ public:
 
   /// points: 3 (F + M) doubles, the F fixed samples first; sigma: F + M spacings > 0.
   /// Both must outlive this.
-  AdaptiveElimination(const double* points, Index numFixed, Index numCandidates, const double* sigma);
+  /// parallelFor: as SampleElimination's (empty: sequential).
+  AdaptiveElimination(const double* points, Index numFixed, Index numCandidates, const double* sigma,
+    SampleElimination::ParallelFor parallelFor = {});
   ~AdaptiveElimination();
 
   /// Neighbour lists of the candidates [begin, end) of the internal (cell) order; call it
@@ -54,13 +72,20 @@ public:
 
   /// Keeps exactly min(target, candidates left after the exclusion) candidates; returns
   /// their ids (0-based among candidates) in increasing order.
+  /// Empty when the progress callback (called between rounds with the share of the
+  /// surplus removed) returns false.
   std::vector<Index> Eliminate(Index target, double exclusion) const;
+  void SetProgress(std::function<bool(double)> progress) { this->Progress = std::move(progress); }
 
 private:
+  // The rounds stop when their maxima reach 1 / TailFactor of the surplus left.
+  static constexpr int TailFactor = 4;
   const double* Points;
   Index F;
   Index M;
   const double* Sigma;
+  SampleElimination::ParallelFor For;
+  std::function<bool(double)> Progress;
   std::unique_ptr<PointGrid> Grid;
   // Candidates are processed in the grid's cell order (memory locality: they arrive in
   // random order): local id l <-> candidate Order[l], Rank[c] = l.

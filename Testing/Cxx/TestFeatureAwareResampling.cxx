@@ -8,6 +8,7 @@
 // then no two consecutive samples along the crease are more than 1.5 spacings apart.
 #include "AnalyticShapes.h"
 #include "MessageCounter.h"
+#include "ProgressRecorder.h"
 #include "TestData.h"
 #include "TestFeatureGroundTruth.h"
 #include "vtkBlueNoiseResampler.h"
@@ -23,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -286,4 +288,36 @@ TEST(FeatureAwareResampling, SameForAnyThreadCount)
   }
   vtkSMPTools::Initialize(0);
   EXPECT_EQ(runs[0], runs[1]);
+}
+
+TEST(FeatureAwareResampling, ReportsProgressAndHonoursAbortDuringTheElimination)
+{
+  // The feature-aware elimination reports progress in [0.5, 0.6] between its rounds and
+  // stops there when asked: an empty output, progress never backwards.
+  const auto shape = JitteredCube(21, 3);
+  auto cloud = CloudOf(shape.Points);
+  for (bool abort : { false, true })
+  {
+    vtkNew<vtkSOLTSurface> solt;
+    solt->SetInputData(cloud);
+    vtkNew<vtkBlueNoiseResampler> resampler;
+    resampler->SetInputConnection(solt->GetOutputPort());
+    resampler->SetTargetNumberOfPoints(20000);
+    resampler->FeatureAwareOn();
+    ProgressRecorder progress(resampler);
+    progress.Arm(abort, 0.5, 0.6);
+    resampler->Update();
+    EXPECT_EQ(resampler->GetOutput()->GetNumberOfPoints(), abort ? 0 : 20000) << abort;
+    EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end())) << abort;
+    if (abort)
+    {
+      EXPECT_LE(progress.EventsAfterAbort, 1) << "stopped at the request";
+    }
+    else
+    {
+      const auto inside = std::count_if(progress.Values.begin(), progress.Values.end(),
+        [](double p) { return p > 0.5 && p < 0.6; });
+      EXPECT_GT(inside, 2) << "the elimination reports progress between rounds";
+    }
+  }
 }
