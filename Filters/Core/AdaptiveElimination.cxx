@@ -30,13 +30,15 @@ AdaptiveElimination::AdaptiveElimination(
   , For(std::move(parallelFor))
   , Neighbors(static_cast<std::size_t>(numCandidates))
 {
-  double lo = 0.0;
+  double hi = 0.0;
   for (Index i = 0; i < numFixed + numCandidates; ++i)
   {
-    lo = (i == 0) ? sigma[i] : std::min(lo, sigma[i]);
+    hi = std::max(hi, sigma[i]);
   }
-  // Cells of the smallest interaction radius: the dense (feature) regions dominate.
-  this->Grid.reset(new PointGrid(points, numFixed + numCandidates, lo > 0.0 ? lo : 0.0));
+  // Cells of the largest interaction radius: a query scans at most 3 x 3 x 3 cells (cells
+  // of the smallest radius, half of it at the default FeatureDensityFactor, made every
+  // query scan 5 x 5 x 5 cells, mostly empty).
+  this->Grid.reset(new PointGrid(points, numFixed + numCandidates, hi > 0.0 ? hi : 0.0));
   this->Order.reserve(numCandidates);
   for (const Index id : this->Grid->GetSortedIds())
   {
@@ -71,6 +73,7 @@ void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
       i, si, static_cast<int>(ids.size()), ids.data(), &truncated, scratch);
     auto& list = this->Neighbors[l];
     list.clear();
+    list.reserve(static_cast<std::size_t>(found)); // one allocation per list
     const double* x = this->Points + 3 * static_cast<std::size_t>(i);
     for (int k = 0; k < found; ++k)
     {
