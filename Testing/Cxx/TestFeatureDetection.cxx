@@ -168,6 +168,16 @@ TEST(FeatureDetection, Fandisk)
 // points, 19 s): recall 89%, precision 99.9% (the blade's tips are two sharp edges 0.02
 // apart, closer than the sampling). Needs a SOLT that handles thin sheets and
 // anisotropic sampling (issue 7 follow-up); kept so the measurement can be repeated.
+// Session 4, clouds sampled from the blade mesh (uniform area-weighted points, plus either
+// the mesh vertices or points on the sharp edges at the same spacing): the blade is a
+// 10 x 129 plate 0.64 thick whose two tips are each a 0.02-0.03 wide chamfer between two
+// sharp edges (45 + 63 and 37 + 72 degrees), below any practical sampling. 200k points
+// (spacing 0.11): recall 33-58%, precision 54%; the false features are the tip band
+// (thinner than a neighbourhood) and score-180 seams mid-chord, where normal orientation
+// propagated through the tips meets itself. A sheet-separating plane refit (neighbours
+// more than 20-30 deg off p's plane dropped when over 10% are) raised precision to 87-97%
+// but recall fell to 2-20% (the chamfer's two edges then see one side each); unoriented
+// scores did not help (recall 56%, precision 68%).
 TEST(FeatureDetection, DISABLED_Blade)
 {
   auto mesh = ReadPLY(DataPath("blade.ply"));
