@@ -157,35 +157,36 @@ TEST(FeatureDetection, Fandisk)
   EXPECT_GE(r.PolylineOnEdge, 0.98);
 }
 
-// Disabled: the blade's vertex cloud is sampled in y-slices 1.87 apart with points 0.19
-// apart inside a slice, and the blade is 0.65 thick: a neighbourhood small enough to stay
-// on one side of the blade holds a single slice (no tangent plane across slices), one
-// large enough to span slices (k = 64, or radius 2-3) holds both sides, so the SOLT of
-// this cloud is not a surface and no detection on it can work (measured: recall 0 with
-// k = 16, k = 64, radius 2, 2.5, 3). A dense scan of the blade (its vertices plus uniform
-// random points on its triangles) does better but not enough, and is too large for a
-// test: 0.1 apart (305k points, 3 s): recall 80%, precision 70%; 0.05 apart (1.2M
-// points, 19 s): recall 89%, precision 99.9% (the blade's tips are two sharp edges 0.02
-// apart, closer than the sampling). Needs a SOLT that handles thin sheets and
-// anisotropic sampling (issue 7 follow-up); kept so the measurement can be repeated.
-// Session 4, clouds sampled from the blade mesh (uniform area-weighted points, plus either
-// the mesh vertices or points on the sharp edges at the same spacing): the blade is a
-// 10 x 129 plate 0.64 thick whose two tips are each a 0.02-0.03 wide chamfer between two
-// sharp edges (45 + 63 and 37 + 72 degrees), below any practical sampling. 200k points
-// (spacing 0.11): recall 33-58%, precision 54%; the false features are the tip band
-// (thinner than a neighbourhood) and score-180 seams mid-chord, where normal orientation
-// propagated through the tips meets itself. A sheet-separating plane refit (neighbours
-// more than 20-30 deg off p's plane dropped when over 10% are) raised precision to 87-97%
-// but recall fell to 2-20% (the chamfer's two edges then see one side each); unoriented
-// scores did not help (recall 56%, precision 68%).
+// Disabled: not met. What the blade is: a 10 x 129 plate 0.64 thick, open at both ends,
+// whose two tips are each a chamfer 0.02-0.03 wide between two sharp edges (45 + 63 and
+// 37 + 72 degrees: those four lines are all its edges over 30 degrees), so the tips are
+// wedges of about 72 degrees, thinner than a neighbourhood over a few spacings.
+// - Its vertex cloud (y-slices 1.87 apart, points 0.19 apart within a slice) gives no
+//   surface: recall 0 with k = 16, k = 64, radius 2, 2.5, 3.
+// - This test's cloud, the vertices plus 200,000 uniform points (spacing 0.11, 2.8 s):
+//   recall 32%, precision 55% (session 4). 80% of the true points score >= 30 but lose
+//   their flag in the polyline chaining (1,884 fragments); the false features lie 1-3
+//   spacings from the tips (score ~90) and on score-180 seams mid-chord, where normal
+//   orientation propagated around the tips meets itself. Denser (session 2): 0.05 apart,
+//   1.2M points, recall 89%, precision 99.9%.
+// - Tried in session 4, none enough: taking the middle eigenvector as the normal at the
+//   426 tip points whose PCA plane folds the two sheets onto each other (no change);
+//   dropping neighbours steeper than 25-45 degrees from p's plane (broke the cube and the
+//   fandisk: recall 63% and 43-95%); a sheet-separating plane refit from the 6 nearest
+//   (precision 87-97%, recall 2-20%: each chamfer edge then sees one side only); scores
+//   from unoriented normals (recall 56%, precision 68%).
+// Needs a SOLT for thin sheets and sub-resolution chamfers (issue 7 follow-up).
 TEST(FeatureDetection, DISABLED_Blade)
 {
   auto mesh = ReadPLY(DataPath("blade.ply"));
   ASSERT_GT(mesh->GetNumberOfPoints(), 0);
   const auto edges = SharpMeshEdges(mesh, 30.0);
   ASSERT_GT(edges.size(), 10u);
+  // The blade as scanned: its vertices plus 200,000 points uniform on its surface
+  // (spacing 0.11, a sixth of its thickness).
+  auto cloud = CloudOf(MeshSurfaceCloud(mesh, 200000, 11));
   vtkNew<vtkSOLTSurface> solt;
-  const auto r = Evaluate(MeshCloud(mesh), edges, solt);
+  const auto r = Evaluate(cloud, edges, solt);
   EXPECT_GE(r.Recall, 0.95);
   EXPECT_GE(r.Precision, 0.90);
   EXPECT_GT(r.Polylines, 0);

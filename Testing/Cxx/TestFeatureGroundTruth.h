@@ -162,6 +162,64 @@ inline FeatureShape ClosedCylinder(double h, unsigned seed)
   return s;
 }
 
+/// A scan-like cloud of a triangle mesh: its vertices (a CAD tessellation's points, which
+/// include the points on its sharp edges) plus n points uniform by area on its triangles.
+inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned seed)
+{
+  std::vector<double> xyz;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    xyz.insert(xyz.end(), p, p + 3);
+  }
+  std::vector<std::array<vtkIdType, 3>> tris;
+  std::vector<double> cumulative;
+  double total = 0.0;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    if (npts != 3)
+    {
+      continue;
+    }
+    double a[3], b[3], c[3];
+    mesh->GetPoint(pts[0], a);
+    mesh->GetPoint(pts[1], b);
+    mesh->GetPoint(pts[2], c);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    total += 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    tris.push_back({ pts[0], pts[1], pts[2] });
+    cumulative.push_back(total);
+  }
+  std::mt19937_64 rng(seed);
+  auto unit = [&rng]() { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); };
+  for (int i = 0; i < n && total > 0.0; ++i)
+  {
+    const auto at = std::upper_bound(cumulative.begin(), cumulative.end(), unit() * total);
+    const auto& t = tris[std::min<std::size_t>(at - cumulative.begin(), tris.size() - 1)];
+    double r1 = unit(), r2 = unit();
+    if (r1 + r2 > 1.0)
+    {
+      r1 = 1.0 - r1;
+      r2 = 1.0 - r2;
+    }
+    double a[3], b[3], c[3];
+    mesh->GetPoint(t[0], a);
+    mesh->GetPoint(t[1], b);
+    mesh->GetPoint(t[2], c);
+    for (int k = 0; k < 3; ++k)
+    {
+      xyz.push_back(a[k] + r1 * (b[k] - a[k]) + r2 * (c[k] - a[k]));
+    }
+  }
+  return xyz;
+}
+
 /// The edges of a triangle mesh whose two triangles' normals differ by more than
 /// `angle` degrees (boundary and non-manifold edges excluded).
 inline std::vector<Segment> SharpMeshEdges(vtkPolyData* mesh, double angle)
