@@ -5,6 +5,7 @@
 #include "Core/ResamplingMetrics.h"
 #include "Core/WindingNumberVolume.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -298,7 +299,32 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
   vtkNew<vtkSOLTSurface> solt;
   solt->SetInputData(cloud);
   solt->SetNumberOfNeighbors(this->VolumeNeighbors);
+  // The inner SOLT's progress becomes this filter's, in [p0, (p0 + p1) / 2], and an abort
+  // requested of this filter (by an observer of that progress) stops the inner SOLT.
+  struct Forward
+  {
+    vtkResamplingMetrics* Self;
+    double From, To;
+  } forward{ this, p0, p0 + 0.5 * (p1 - p0) };
+  vtkNew<vtkCallbackCommand> relay;
+  relay->SetClientData(&forward);
+  relay->SetCallback([](vtkObject* caller, unsigned long, void* client, void* call) {
+    auto f = static_cast<Forward*>(client);
+    if (!f->Self->GetAbortExecute()) // stopping: no more progress events
+    {
+      f->Self->UpdateProgress(f->From + (f->To - f->From) * *static_cast<double*>(call));
+    }
+    if (f->Self->GetAbortExecute())
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  solt->AddObserver(vtkCommand::ProgressEvent, relay);
   solt->Update();
+  if (this->GetAbortExecute())
+  {
+    return VolumeEstimate();
+  }
   this->UpdateProgress(p0 + 0.5 * (p1 - p0));
   vtkPolyData* surface = solt->GetOutput();
   vtkDataArray* mult = surface->GetCellData()->GetArray("Multiplicity");

@@ -2,6 +2,7 @@
 // vtkResamplingMetrics on cases with known answers, against brute force, and bad input.
 #include "AnalyticShapes.h"
 #include "MessageCounter.h"
+#include "ProgressRecorder.h"
 #include "TriangleGrid.h"
 #include "vtkResamplingMetrics.h"
 
@@ -364,6 +365,37 @@ TEST(ResamplingMetricsVolume, CloudReferenceIsReconstructed)
   EXPECT_NEAR(run.Get("ReferenceVolume"), exact, 0.03 * exact);
   EXPECT_NEAR(run.Get("ResultVolume"), exact, 0.03 * exact);
   EXPECT_LT(run.Get("VolumeError"), 3.0);
+}
+
+TEST(ResamplingMetricsVolume, TheInnerSOLTReportsProgressAndHonoursAbort)
+{
+  // The result's volume step, [0.8, 0.98], runs a SOLT of the result: its progress shows in
+  // [0.8, 0.89], and an abort requested there stops it and the filter (empty table).
+  auto sphere = MeshData(solt_test::GeodesicSphere(5, 1.0));
+  auto cloud = Cloud(solt_test::FibonacciSphere(20000));
+  for (bool abort : { false, true })
+  {
+    vtkNew<vtkResamplingMetrics> metrics;
+    solt_test::ProgressRecorder progress(metrics);
+    progress.Arm(abort, 0.8, 0.89);
+    metrics->SetReferenceData(sphere);
+    metrics->SetResultData(cloud);
+    metrics->Update();
+    vtkTable* t = vtkTable::SafeDownCast(metrics->GetOutputDataObject(0));
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(t->GetNumberOfRows(), abort ? 0 : 1) << abort;
+    EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end())) << abort;
+    if (abort)
+    {
+      EXPECT_LE(progress.EventsAfterAbort, 1) << "stopped at the request";
+    }
+    else
+    {
+      const auto inside = std::count_if(progress.Values.begin(), progress.Values.end(),
+        [](double p) { return p > 0.8 && p < 0.89; });
+      EXPECT_GT(inside, 2) << "the inner SOLT's progress is forwarded";
+    }
+  }
 }
 
 TEST(ResamplingMetricsVolume, OpenSurfacesAreFlaggedAndVolumeCanBeTurnedOff)
