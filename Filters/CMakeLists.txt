@@ -26,6 +26,7 @@ set(core_headers
   Core/LargeAllocator.h
   Core/LocalTriangulation.h
   Core/PointGrid.h
+  Core/PointTriangles.h
   Core/CounterRandom.h
   Core/GridShells.h
   Core/IndexedHeap.h

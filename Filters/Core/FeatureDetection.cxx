@@ -32,7 +32,7 @@ FeatureDetection::FeatureDetection(const double* points, Index n, const Index* t
   , N(n)
   , Triangles(triangles)
   , NumTriangles(numTriangles)
-  , Offsets(static_cast<std::size_t>(n) + 1, 0)
+  , Rows(n, triangles, numTriangles)
   , TriangleNormals(3 * static_cast<std::size_t>(numTriangles), 0.0f)
   , Agreed(static_cast<std::size_t>(numTriangles), 1)
   , Scores(n, 0.0f)
@@ -40,10 +40,6 @@ FeatureDetection::FeatureDetection(const double* points, Index n, const Index* t
 {
   for (std::int64_t t = 0; t < numTriangles; ++t)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      ++this->Offsets[triangles[3 * t + k] + 1];
-    }
     const double* a = points + 3 * static_cast<std::size_t>(triangles[3 * t]);
     const double* b = points + 3 * static_cast<std::size_t>(triangles[3 * t + 1]);
     const double* c = points + 3 * static_cast<std::size_t>(triangles[3 * t + 2]);
@@ -70,26 +66,13 @@ FeatureDetection::FeatureDetection(const double* points, Index n, const Index* t
       out[2] = static_cast<float>(nz / len);
     }
   }
-  for (Index p = 0; p < n; ++p)
-  {
-    this->Offsets[p + 1] += this->Offsets[p];
-  }
-  this->Incident.resize(static_cast<std::size_t>(this->Offsets[n]));
-  std::vector<std::int64_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
-  for (std::int64_t t = 0; t < numTriangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Incident[fill[triangles[3 * t + k]]++] = t;
-    }
-  }
 }
 
 //------------------------------------------------------------------------------
 void FeatureDetection::UsableNormals(Index p, std::vector<const float*>& out) const
 {
   out.clear();
-  const std::int64_t b = this->Offsets[p], e = this->Offsets[p + 1];
+  const std::int64_t b = this->Rows.Offsets[p], e = this->Rows.Offsets[p + 1];
   // The agreed triangles; all of them when fewer than two are agreed (a point whose
   // neighbours' fans disagree everywhere, e.g. an isolated crease sample).
   for (int pass = 0; pass < 2 && out.size() < 2; ++pass)
@@ -97,7 +80,7 @@ void FeatureDetection::UsableNormals(Index p, std::vector<const float*>& out) co
     out.clear();
     for (std::int64_t i = b; i < e; ++i)
     {
-      const std::int64_t t = this->Incident[i];
+      const std::int64_t t = this->Rows.Incident[i];
       const float* n = &this->TriangleNormals[3 * t];
       if (HasNormal(n) && (pass == 1 || this->Agreed[t]))
       {
@@ -141,12 +124,12 @@ FeatureDetection::Index FeatureDetection::Classify(double angle)
 //------------------------------------------------------------------------------
 std::int64_t FeatureDetection::TriangleOfEdge(Index a, Index b) const
 {
-  for (std::int64_t i = this->Offsets[a]; i < this->Offsets[a + 1]; ++i)
+  for (std::int64_t i = this->Rows.Offsets[a]; i < this->Rows.Offsets[a + 1]; ++i)
   {
-    const Index* t = this->Triangles + 3 * this->Incident[i];
+    const Index* t = this->Triangles + 3 * this->Rows.Incident[i];
     if (t[0] == b || t[1] == b || t[2] == b)
     {
-      return this->Incident[i];
+      return this->Rows.Incident[i];
     }
   }
   return -1;
@@ -168,9 +151,9 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
     }
     // b -> the normals of the triangles holding (a, b): agreed ones first, others after.
     std::map<Index, std::pair<std::vector<const float*>, std::vector<const float*>>> holders;
-    for (std::int64_t i = this->Offsets[a]; i < this->Offsets[a + 1]; ++i)
+    for (std::int64_t i = this->Rows.Offsets[a]; i < this->Rows.Offsets[a + 1]; ++i)
     {
-      const std::int64_t t = this->Incident[i];
+      const std::int64_t t = this->Rows.Incident[i];
       const float* nt = &this->TriangleNormals[3 * t];
       for (int k = 0; k < 3; ++k)
       {
@@ -456,9 +439,9 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
     auto step = [&](Index cur, const double* t, double l0, const std::vector<Index>& path, Index from) {
       Index best = -1;
       double bestCos = cosTrace;
-      for (std::int64_t i = this->Offsets[cur]; i < this->Offsets[cur + 1]; ++i)
+      for (std::int64_t i = this->Rows.Offsets[cur]; i < this->Rows.Offsets[cur + 1]; ++i)
       {
-        const Index* tri = this->Triangles + 3 * this->Incident[i];
+        const Index* tri = this->Triangles + 3 * this->Rows.Incident[i];
         for (int k = 0; k < 3; ++k)
         {
           const Index c = tri[k];

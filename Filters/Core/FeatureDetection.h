@@ -60,6 +60,7 @@
 #ifndef solt_FeatureDetection_h
 #define solt_FeatureDetection_h
 
+#include "PointTriangles.h"
 #include "SOLTCoreExport.h"
 
 #include <cstdint>
@@ -103,8 +104,8 @@ public:
 
   /// Incident triangles of point p: [IncidentBegin(p), IncidentBegin(p + 1)) into
   /// IncidentTriangles().
-  std::int64_t IncidentBegin(Index p) const { return this->Offsets[p]; }
-  const std::vector<std::int64_t>& IncidentTriangles() const { return this->Incident; }
+  std::int64_t IncidentBegin(Index p) const { return this->Rows.Offsets[p]; }
+  const std::vector<std::int64_t>& IncidentTriangles() const { return this->Rows.Incident; }
 
   /// Gaps closed by the last ChainPolylines (traces from dangling ends, missed corners).
   int GetNumberOfTracedGaps() const { return this->TracedGaps; }
@@ -116,8 +117,7 @@ private:
   Index N;
   const Index* Triangles;
   std::int64_t NumTriangles;
-  std::vector<std::int64_t> Offsets;  // n + 1
-  std::vector<std::int64_t> Incident; // triangle ids per point
+  PointTriangles Rows;                // the incident triangles of each point
   std::vector<float> TriangleNormals; // 3 per triangle, (0,0,0) for a sliver
   std::vector<std::uint8_t> Agreed;   // multiplicity >= the minimum
   std::vector<float> Scores;

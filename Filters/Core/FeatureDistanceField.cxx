@@ -58,25 +58,8 @@ FeatureDistanceField::FeatureDistanceField(
   , N(n)
   , Triangles(triangles)
   , NumTriangles(numTriangles)
-  , Offsets(static_cast<std::size_t>(n) + 1, 0)
+  , Rows(n, triangles, numTriangles)
 {
-  for (std::int64_t t = 0; t < 3 * numTriangles; ++t)
-  {
-    ++this->Offsets[triangles[t] + 1];
-  }
-  for (Index p = 0; p < n; ++p)
-  {
-    this->Offsets[p + 1] += this->Offsets[p];
-  }
-  this->Incident.resize(static_cast<std::size_t>(this->Offsets[n]));
-  std::vector<std::int64_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
-  for (std::int64_t t = 0; t < numTriangles; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Incident[fill[triangles[3 * t + k]]++] = t;
-    }
-  }
 }
 
 //------------------------------------------------------------------------------
@@ -118,9 +101,9 @@ std::vector<double> FeatureDistanceField::Compute(
     {
       break;
     }
-    for (std::int64_t i = this->Offsets[a]; i < this->Offsets[a + 1]; ++i)
+    for (std::int64_t i = this->Rows.Offsets[a]; i < this->Rows.Offsets[a + 1]; ++i)
     {
-      const Index* t = this->Triangles + 3 * this->Incident[i];
+      const Index* t = this->Triangles + 3 * this->Rows.Incident[i];
       for (int k = 0; k < 3; ++k)
       {
         const Index c = t[k];

@@ -40,6 +40,7 @@
 #ifndef solt_FeatureDistanceField_h
 #define solt_FeatureDistanceField_h
 
+#include "PointTriangles.h"
 #include "SOLTCoreExport.h"
 
 #include <cstdint>
@@ -75,8 +76,7 @@ private:
   Index N;
   const Index* Triangles;
   std::int64_t NumTriangles;
-  std::vector<std::int64_t> Offsets;
-  std::vector<std::int64_t> Incident;
+  PointTriangles Rows;
   bool PlaneWaveUpdates = true;
 };
 } // namespace solt
