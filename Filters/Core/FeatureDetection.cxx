@@ -198,15 +198,19 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
   // Shortcuts: (a, b) with a path a-c-b nearly straight at c.
   auto x = [this](Index i) { return this->Points + 3 * static_cast<std::size_t>(i); };
   // Cosine of the angle a-c-b at c, in [-1, 1]; 1 when c coincides with a or b.
-  auto cosAt = [&x](Index c, Index a, Index b) {
-    double u[3], v[3];
+  // v = x(a) - x(b); returns |v|.
+  auto sub = [&x](Index a, Index b, double* v) {
+    double l2 = 0.0;
     for (int k = 0; k < 3; ++k)
     {
-      u[k] = x(a)[k] - x(c)[k];
-      v[k] = x(b)[k] - x(c)[k];
+      v[k] = x(a)[k] - x(b)[k];
+      l2 += v[k] * v[k];
     }
-    const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    const double lv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return std::sqrt(l2);
+  };
+  auto cosAt = [&sub](Index c, Index a, Index b) {
+    double u[3], v[3];
+    const double lu = sub(a, c, u), lv = sub(b, c, v);
     return lu > 0.0 && lv > 0.0
       ? std::max(-1.0, std::min(1.0, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (lu * lv)))
       : 1.0;
@@ -416,15 +420,6 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
         ends.push_back(e0);
       }
     }
-    auto sub = [&](Index a, Index b, double* v) {
-      double l2 = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        v[k] = x(a)[k] - x(b)[k];
-        l2 += v[k] * v[k];
-      }
-      return std::sqrt(l2);
-    };
     // Direction of the end e0 (unit, from its neighbour) and its edge length.
     auto direction = [&](Index e0, double* t) {
       const double l0 = sub(e0, adj[e0][0], t);
