@@ -2,9 +2,12 @@
 #include "ImageRegression.h"
 #include "TestData.h"
 
+#include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkProp.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkTesting.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -54,5 +57,24 @@ ImageComparison CompareWithBaseline(vtkRenderWindow* window, const std::string& 
   }
   result.Message = msg.str();
   return result;
+}
+
+ImageComparison CompareSceneWithBaseline(const std::vector<vtkProp*>& props, const std::string& name)
+{
+  vtkNew<vtkRenderer> renderer;
+  for (vtkProp* prop : props)
+  {
+    renderer->AddViewProp(prop);
+  }
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetSize(400, 400);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30);
+  renderer->GetActiveCamera()->Elevation(25);
+  renderer->ResetCamera();
+  return CompareWithBaseline(window, name);
 }
 }

@@ -14,7 +14,9 @@
 #define solt_ImageRegression_h
 
 #include <string>
+#include <vector>
 
+class vtkProp;
 class vtkRenderWindow;
 
 namespace solt_test
@@ -30,6 +32,11 @@ struct ImageComparison
 
 ImageComparison CompareWithBaseline(
   vtkRenderWindow* window, const std::string& name, double threshold = DefaultImageThreshold);
+
+/// The image tests' scene: the props on white in a 400 x 400 window without
+/// multisampling, the camera reset and turned 30 degrees in azimuth and 25 in elevation;
+/// compared with the baseline `name`.
+ImageComparison CompareSceneWithBaseline(const std::vector<vtkProp*>& props, const std::string& name);
 }
 
 #endif

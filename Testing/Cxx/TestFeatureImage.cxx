@@ -9,15 +9,12 @@
 #include "vtkSOLTSurface.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
@@ -73,19 +70,7 @@ void Render(bool featureAware, const char* baseline)
   vtkNew<vtkActor> surface;
   surface->SetMapper(surfaceMapper);
   surface->GetProperty()->SetColor(0.85, 0.85, 0.85);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(surface);
-  renderer->AddActor(points);
-  renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetMultiSamples(0);
-  window->SetSize(400, 400);
-  window->AddRenderer(renderer);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30);
-  renderer->GetActiveCamera()->Elevation(25);
-  renderer->ResetCamera();
-  const auto result = solt_test::CompareWithBaseline(window, baseline);
+  const auto result = solt_test::CompareSceneWithBaseline({ surface, points }, baseline);
   EXPECT_TRUE(result.Passed) << result.Message;
 }
 } // namespace

@@ -5,13 +5,10 @@
 #include "vtkSOLTSurface.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -29,17 +26,6 @@ TEST(SOLTSurfaceImage, Fandisk)
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(0.85, 0.75, 0.55);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
-  renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkNew<vtkRenderWindow> window;
-  window->SetMultiSamples(0);
-  window->SetSize(400, 400);
-  window->AddRenderer(renderer);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30);
-  renderer->GetActiveCamera()->Elevation(25);
-  renderer->ResetCamera();
-  const auto result = solt_test::CompareWithBaseline(window, "TestSOLTSurfaceFandisk");
+  const auto result = solt_test::CompareSceneWithBaseline({ actor }, "TestSOLTSurfaceFandisk");
   EXPECT_TRUE(result.Passed) << result.Message;
 }
