@@ -36,6 +36,12 @@
  * 83.0%). Every step reads only what the previous one wrote: the result depends only on
  * the inputs, not on threads.
  *
+ * Tried and dropped (session 4): building the lists with SampleElimination's sparse
+ * Morton cells at the largest sigma, then keeping the pairs within sigma_ij in compressed
+ * rows: the same result and time (fandisk, 1M points, 2 threads: elimination 9.1 s
+ * either way; 0.3 s instead of 1.15 s to sort the points into cells, but 1.25 s to filter
+ * lists twice as long), 26% more peak memory (2.33 GB against 1.85 GB).
+ *
  * `BuildNeighbors` is a range function over candidates (parallel, per-candidate slots);
  * `Eliminate`'s rounds run through the ParallelFor, the tail is sequential. Memory: 12
  * bytes per neighbour pair (about 10-15 per candidate at 4 candidates per output point).
