@@ -10,6 +10,9 @@
 #include "vtkCommand.h"
 #include "vtkNew.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <vector>
 
 namespace solt_test
@@ -51,6 +54,24 @@ struct ProgressRecorder
     this->EventsAfterAbort = -1;
   }
   int Events() const { return static_cast<int>(this->Values.size()); }
+  /// After a run armed with (abort, Above, Below): progress never went backwards; with
+  /// abort, at most the executive's own final event followed the one that requested it;
+  /// without, more than two events fell inside the window (the stage reports progress).
+  void ExpectWindowReportedOrStopped() const
+  {
+    EXPECT_TRUE(std::is_sorted(this->Values.begin(), this->Values.end())) << this->Abort;
+    if (this->Abort)
+    {
+      EXPECT_GE(this->EventsAfterAbort, 0) << "an event inside the window requested the abort";
+      EXPECT_LE(this->EventsAfterAbort, 1) << "stopped at the request";
+    }
+    else
+    {
+      const auto inside = std::count_if(this->Values.begin(), this->Values.end(),
+        [this](double p) { return p > this->Above && p < this->Below; });
+      EXPECT_GT(inside, 2) << "progress reported inside the window";
+    }
+  }
   double Last() const { return this->Values.empty() ? -1.0 : this->Values.back(); }
   ProgressRecorder(const ProgressRecorder&) = delete;
   ProgressRecorder& operator=(const ProgressRecorder&) = delete;

@@ -185,19 +185,7 @@ TEST(BlueNoiseResampler, AbortDuringTheEliminationGivesAnEmptyOutput)
     r.Filter->SetTargetNumberOfPoints(20000);
     auto out = r.Run(torus);
     EXPECT_EQ(out->GetNumberOfPoints(), abort ? 0 : 20000) << abort;
-    EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end())) << abort;
-    if (abort)
-    {
-      // At most the executive's own final event follows the one that saw the request.
-      EXPECT_GE(progress.EventsAfterAbort, 0) << "the elimination reports progress";
-      EXPECT_LE(progress.EventsAfterAbort, 1) << "stopped at the request";
-    }
-    else
-    {
-      const auto inside = std::count_if(progress.Values.begin(), progress.Values.end(),
-        [](double p) { return p > 0.5 && p < 0.6; });
-      EXPECT_GT(inside, 2) << "the elimination reports progress";
-    }
+    progress.ExpectWindowReportedOrStopped();
   }
 }
 

@@ -308,16 +308,6 @@ TEST(FeatureAwareResampling, ReportsProgressAndHonoursAbortDuringTheElimination)
     progress.Arm(abort, 0.5, 0.6);
     resampler->Update();
     EXPECT_EQ(resampler->GetOutput()->GetNumberOfPoints(), abort ? 0 : 20000) << abort;
-    EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end())) << abort;
-    if (abort)
-    {
-      EXPECT_LE(progress.EventsAfterAbort, 1) << "stopped at the request";
-    }
-    else
-    {
-      const auto inside = std::count_if(progress.Values.begin(), progress.Values.end(),
-        [](double p) { return p > 0.5 && p < 0.6; });
-      EXPECT_GT(inside, 2) << "the elimination reports progress between rounds";
-    }
+    progress.ExpectWindowReportedOrStopped();
   }
 }

@@ -162,6 +162,19 @@ inline FeatureShape ClosedCylinder(double h, unsigned seed)
   return s;
 }
 
+/// (b - a) x (c - a) for the triangle (a, b, c) of mesh points pts[0..2]: twice its area
+/// along its normal.
+inline std::array<double, 3> TriangleCross(vtkPolyData* mesh, const vtkIdType* pts)
+{
+  double a[3], b[3], c[3];
+  mesh->GetPoint(pts[0], a);
+  mesh->GetPoint(pts[1], b);
+  mesh->GetPoint(pts[2], c);
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  return { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+}
+
 /// A scan-like cloud of a triangle mesh: its vertices (a CAD tessellation's points, which
 /// include the points on its sharp edges) plus n points uniform by area on its triangles.
 inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned seed)
@@ -185,13 +198,7 @@ inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned s
     {
       continue;
     }
-    double a[3], b[3], c[3];
-    mesh->GetPoint(pts[0], a);
-    mesh->GetPoint(pts[1], b);
-    mesh->GetPoint(pts[2], c);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const auto w = TriangleCross(mesh, pts);
     total += 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
     tris.push_back({ pts[0], pts[1], pts[2] });
     cumulative.push_back(total);
@@ -234,14 +241,7 @@ inline std::vector<Segment> SharpMeshEdges(vtkPolyData* mesh, double angle)
     {
       continue;
     }
-    double a[3], b[3], c[3];
-    mesh->GetPoint(pts[0], a);
-    mesh->GetPoint(pts[1], b);
-    mesh->GetPoint(pts[2], c);
-    double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    std::array<double, 3> n = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
+    auto n = TriangleCross(mesh, pts);
     const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (!(l > 0.0))
     {

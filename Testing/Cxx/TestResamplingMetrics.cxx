@@ -384,17 +384,7 @@ TEST(ResamplingMetricsVolume, TheInnerSOLTReportsProgressAndHonoursAbort)
     vtkTable* t = vtkTable::SafeDownCast(metrics->GetOutputDataObject(0));
     ASSERT_NE(t, nullptr);
     EXPECT_EQ(t->GetNumberOfRows(), abort ? 0 : 1) << abort;
-    EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end())) << abort;
-    if (abort)
-    {
-      EXPECT_LE(progress.EventsAfterAbort, 1) << "stopped at the request";
-    }
-    else
-    {
-      const auto inside = std::count_if(progress.Values.begin(), progress.Values.end(),
-        [](double p) { return p > 0.8 && p < 0.89; });
-      EXPECT_GT(inside, 2) << "the inner SOLT's progress is forwarded";
-    }
+    progress.ExpectWindowReportedOrStopped();
   }
 }
 
