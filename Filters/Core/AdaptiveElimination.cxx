@@ -3,7 +3,6 @@
 
 #include "IndexedHeap.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -160,8 +159,8 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     };
     // Rounds: every live candidate heavier than all its live neighbours (a local maximum
     // of (weight, index); no two are neighbours) is removed at once, then the others'
-    // weights lose the removed neighbours' terms, each summed in its list's order; in the
-    // last round only the heaviest maxima go, down to exactly the target.
+    // weights lose the removed neighbours' terms, each summed in its list's order; once a
+    // round's maxima reach 1 / TailFactor of the surplus left, the rest goes one at a time.
     std::vector<std::uint8_t> removing(this->M, 0);
     std::vector<Index> maxima;
     while (static_cast<Index>(live.size()) > target)
