@@ -163,18 +163,20 @@ TEST(FeatureDetection, Fandisk)
 // wedges of about 72 degrees, thinner than a neighbourhood over a few spacings.
 // - Its vertex cloud (y-slices 1.87 apart, points 0.19 apart within a slice) gives no
 //   surface: recall 0 with k = 16, k = 64, radius 2, 2.5, 3.
-// - This test's cloud, the vertices plus 200,000 uniform points (spacing 0.11, 2.8 s):
-//   recall 32%, precision 55% (session 4). 80% of the true points score >= 30 but lose
-//   their flag in the polyline chaining (1,884 fragments); the false features lie 1-3
-//   spacings from the tips (score ~90) and on score-180 seams mid-chord, where normal
-//   orientation propagated around the tips meets itself. Denser (session 2): 0.05 apart,
-//   1.2M points, recall 89%, precision 99.9%.
-// - Tried in session 4, none enough: taking the middle eigenvector as the normal at the
-//   426 tip points whose PCA plane folds the two sheets onto each other (no change);
-//   dropping neighbours steeper than 25-45 degrees from p's plane (broke the cube and the
-//   fandisk: recall 63% and 43-95%); a sheet-separating plane refit from the 6 nearest
-//   (precision 87-97%, recall 2-20%: each chamfer edge then sees one side only); scores
-//   from unoriented normals (recall 56%, precision 68%).
+// - This test's cloud, the vertices plus 200,000 uniform points (spacing 0.11, 3 s):
+//   recall 35%, precision 58% (session 4), 1,923 polyline fragments. Most true points
+//   score >= 30 (80% in the unfolding run below) but lose their flag in the chaining; the
+//   false features lie 1-3 spacings from the tips (score ~90) and on score-180 seams
+//   mid-chord, where normal orientation propagated around the tips meets itself. Denser
+//   (session 2): 0.05 apart, 1.2M points, recall 89%, precision 99.9%.
+// - Tried in session 4, none enough: on this cloud, taking the middle eigenvector as the
+//   normal at the 426 tip points whose PCA plane folds the two sheets onto each other
+//   (recall 32%, precision 55%) and dropping neighbours steeper than 25-45 degrees from
+//   p's plane (broke the cube and the fandisk: recall 63% and 43-95%); on similar clouds
+//   (a script, 200k uniform points plus the vertices or points on the sharp edges), a
+//   sheet-separating plane refit from the 6 nearest (precision 87-97%, recall 2-20%: each
+//   chamfer edge then sees one side only) and scores from unoriented normals (recall
+//   33-56%, precision 58-68%).
 // Needs a SOLT for thin sheets and sub-resolution chamfers (issue 7 follow-up).
 TEST(FeatureDetection, DISABLED_Blade)
 {
