@@ -26,7 +26,7 @@ AdaptiveElimination::AdaptiveElimination(
   , F(numFixed)
   , M(numCandidates)
   , Sigma(sigma)
-  , For(std::move(parallelFor))
+  , For(SampleElimination::OrSequential(std::move(parallelFor)))
   , Neighbors(static_cast<std::size_t>(numCandidates))
 {
   double hi = 0.0;
@@ -93,20 +93,10 @@ void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
 std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   Index target, double exclusion) const
 {
-  auto parallel = [this](Index n, const std::function<void(Index, Index)>& f) {
-    if (this->For)
-    {
-      this->For(n, f);
-    }
-    else if (n > 0)
-    {
-      f(0, n);
-    }
-  };
   // In local (cell-order) ids. alive: candidates still in the set.
   auto sigmaOf = [this](Index j) { return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F]; };
   std::vector<std::uint8_t> alive(this->M, 1);
-  parallel(this->M, [&](Index b, Index e) {
+  this->For(this->M, [&](Index b, Index e) {
     for (Index c = b; c < e; ++c)
     {
       const double si = this->LocalSigma[c];
@@ -141,7 +131,7 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
       return Pow8(std::max(0.0, 1.0 - dh / sij));
     };
     std::vector<double> weight(this->M, 0.0);
-    parallel(start, [&](Index b, Index e) {
+    this->For(start, [&](Index b, Index e) {
       for (Index k = b; k < e; ++k)
       {
         const Index c = live[k];
@@ -166,7 +156,7 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     while (static_cast<Index>(live.size()) > target)
     {
       const Index n = static_cast<Index>(live.size());
-      parallel(n, [&](Index b, Index e) {
+      this->For(n, [&](Index b, Index e) {
         for (Index k = b; k < e; ++k)
         {
           const Index c = live[k];
@@ -227,7 +217,7 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
       {
         alive[c] = 0;
       }
-      parallel(n, [&](Index b, Index e) {
+      this->For(n, [&](Index b, Index e) {
         for (Index k = b; k < e; ++k)
         {
           const Index c = live[k];

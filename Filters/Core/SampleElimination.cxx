@@ -54,9 +54,19 @@ inline double Pow8(double x)
 } // namespace
 
 //------------------------------------------------------------------------------
+SampleElimination::ParallelFor SampleElimination::OrSequential(ParallelFor parallelFor)
+{
+  if (parallelFor)
+  {
+    return parallelFor;
+  }
+  return [](Index n, const std::function<void(Index, Index)>& f) { f(0, n); };
+}
+
+//------------------------------------------------------------------------------
 SampleElimination::SampleElimination(
   const double* candidates, Index m, double radius, ParallelFor parallelFor)
-  : For(parallelFor ? std::move(parallelFor) : [](Index n, const std::function<void(Index, Index)>& f) { f(0, n); })
+  : For(OrSequential(std::move(parallelFor)))
   , M(m)
   , Radius(radius)
   , ListIds(static_cast<std::size_t>(m), nullptr)

@@ -105,6 +105,8 @@ public:
   /// parallelFor(n, f) must call f(begin, end) over disjoint ranges covering [0, n), in
   /// any order and on any threads (the filter passes vtkSMPTools::For); empty: sequential.
   using ParallelFor = std::function<void(Index, const std::function<void(Index, Index)>&)>;
+  /// parallelFor itself, or one call f(0, n) on the calling thread when it is empty.
+  static ParallelFor OrSequential(ParallelFor parallelFor);
 
   /// candidates: 3m doubles (copied). radius: the neighbour-list radius: the largest
   /// distance any pass may use (d in distance mode; in count mode ListRadiusForCount).
