@@ -277,7 +277,7 @@ int vtkBlueNoiseResampler::RequestData(
     // No feature (a sphere): the plain blue-noise path below, identical to FeatureAware off.
     if (featureMode)
     {
-      solt::FeatureDistanceField field(xyz.data(), np, tris.data(), numTris);
+      solt::FeatureDistanceField field(xyz.data(), np, tris.data(), numTris, &detection.GetPointTriangles());
       featureDistance = field.Compute(detection.GetIsFeature(), [this](double) {
         return !this->GetAbortExecute();
       });

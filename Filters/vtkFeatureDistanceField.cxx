@@ -160,7 +160,7 @@ int vtkFeatureDistanceField::RequestData(
       vtkWarningMacro("No feature point found (FeatureAngle " << this->FeatureAngle
                                                               << "): FeatureDistance is -1.");
     }
-    solt::FeatureDistanceField field(finite.XYZ.data(), n, tris.data(), numTris);
+    solt::FeatureDistanceField field(finite.XYZ.data(), n, tris.data(), numTris, &detection.GetPointTriangles());
     const auto d = field.Compute(detection.GetIsFeature(), [this](double f) {
       this->UpdateProgress(0.5 + 0.5 * f);
       return !this->GetAbortExecute();

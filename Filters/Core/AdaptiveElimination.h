@@ -33,8 +33,8 @@
  * close pairs (fandisk, 6,000 points: smallest / mean nearest-neighbour distance of the
  * half farthest from the features 0.17, against 0.64 sequentially; with the heap tail
  * 0.63, uniformity 67.8% against 67.7%; 50,000 points: 0.52 and 84.1% against 0.48 and
- * 83.0%; `Testing/Benchmarks/feature_quality.py`). Every step reads only what the previous one wrote: the result depends only on
- * the inputs, not on threads.
+ * 83.0%; `Testing/Benchmarks/feature_quality.py`). Every step reads only what the
+ * previous one wrote: the result depends only on the inputs, not on threads.
  *
  * Tried and dropped (session 4): building the lists with SampleElimination's sparse
  * Morton cells at the largest sigma, then keeping the pairs within sigma_ij in compressed

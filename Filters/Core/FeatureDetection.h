@@ -106,6 +106,8 @@ public:
   /// IncidentTriangles().
   std::int64_t IncidentBegin(Index p) const { return this->Rows.Offsets[p]; }
   const std::vector<std::int64_t>& IncidentTriangles() const { return this->Rows.Incident; }
+  /// The incident-triangle rows themselves (for FeatureDistanceField on the same soup).
+  const PointTriangles& GetPointTriangles() const { return this->Rows; }
 
   /// Gaps closed by the last ChainPolylines (traces from dangling ends, missed corners).
   int GetNumberOfTracedGaps() const { return this->TracedGaps; }

@@ -52,13 +52,14 @@ double PlaneWave(const double* a, const double* b, const double* c, double da, d
 } // namespace
 
 //------------------------------------------------------------------------------
-FeatureDistanceField::FeatureDistanceField(
-  const double* points, Index n, const Index* triangles, std::int64_t numTriangles)
+FeatureDistanceField::FeatureDistanceField(const double* points, Index n, const Index* triangles,
+  std::int64_t numTriangles, const PointTriangles* rows)
   : Points(points)
   , N(n)
   , Triangles(triangles)
   , NumTriangles(numTriangles)
-  , Rows(n, triangles, numTriangles)
+  , OwnRows(rows ? nullptr : new PointTriangles(n, triangles, numTriangles))
+  , Rows(rows ? *rows : *OwnRows)
 {
 }
 

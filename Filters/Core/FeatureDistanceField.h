@@ -45,6 +45,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace solt
@@ -55,7 +56,10 @@ public:
   using Index = std::int32_t;
 
   /// points: 3n doubles; triangles: 3 numTriangles ids in [0, n); both must outlive this.
-  FeatureDistanceField(const double* points, Index n, const Index* triangles, std::int64_t numTriangles);
+  /// rows (optional): the point-to-triangle rows of these triangles already built (e.g.
+  /// FeatureDetection's), which must outlive this; else they are built here.
+  FeatureDistanceField(const double* points, Index n, const Index* triangles, std::int64_t numTriangles,
+    const PointTriangles* rows = nullptr);
 
   /// D for every point, 0 at the sources (flag != 0), +infinity where unreachable.
   /// progress(fraction accepted) is called every few thousand accepted points and stops
@@ -76,7 +80,8 @@ private:
   Index N;
   const Index* Triangles;
   std::int64_t NumTriangles;
-  PointTriangles Rows;
+  std::unique_ptr<PointTriangles> OwnRows; // when none were given
+  const PointTriangles& Rows;
   bool PlaneWaveUpdates = true;
 };
 } // namespace solt
