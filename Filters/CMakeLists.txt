@@ -12,6 +12,7 @@ set(core_sources
   Core/FeatureDistanceField.cxx
   Core/LargeAllocator.cxx
   Core/LocalTriangulation.cxx
+  Core/PlanePairScores.cxx
   Core/PointGrid.cxx
   Core/ResamplingMetrics.cxx
   Core/SampleElimination.cxx
@@ -25,6 +26,7 @@ set(core_headers
   Core/FeatureDistanceField.h
   Core/LargeAllocator.h
   Core/LocalTriangulation.h
+  Core/PlanePairScores.h
   Core/PointGrid.h
   Core/PointTriangles.h
   Core/CounterRandom.h
@@ -42,7 +44,7 @@ set(core_headers
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
   SOURCES         ${core_sources}
-  PRIVATE_HEADERS ${core_headers} SOLTBatchedFor.h SOLTFinitePoints.h)
+  PRIVATE_HEADERS ${core_headers} SOLTBatchedFor.h SOLTFeatureScores.h SOLTFinitePoints.h)
 # Eigen is header-only and private; found here too so the module also builds when this
 # directory is reached from another project's vtk_module_build (remote-module role).
 if (NOT TARGET Eigen3::Eigen)

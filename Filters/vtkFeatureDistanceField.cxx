@@ -4,7 +4,7 @@
 #include "Core/FeatureDetection.h"
 #include "Core/FeatureDistanceField.h"
 
-#include "SOLTBatchedFor.h"
+#include "SOLTFeatureScores.h"
 #include "SOLTFinitePoints.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -100,10 +100,7 @@ int vtkFeatureDistanceField::RequestData(
 
   solt::FeatureDetection detection(finite.XYZ.data(), n, tris.data(), numTris,
     multiplicity.data(), this->MinimumMultiplicity);
-  if (!SOLTBatchedFor(this, n, 0.0, 0.4, [&](vtkIdType b, vtkIdType e) {
-        detection.ComputeScores(static_cast<solt::FeatureDetection::Index>(b),
-          static_cast<solt::FeatureDetection::Index>(e));
-      }))
+  if (!SOLTFeatureScores(this, detection, finite.XYZ.data(), n, this->DetectionMethod, 0.0, 0.4))
   {
     return 1;
   }
@@ -195,6 +192,7 @@ void vtkFeatureDistanceField::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
+  os << indent << "DetectionMethod: " << this->DetectionMethod << "\n";
   os << indent << "MinimumFeatureSize: " << this->MinimumFeatureSize << "\n";
   os << indent << "ComputeDistance: " << (this->ComputeDistance ? "On" : "Off") << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";

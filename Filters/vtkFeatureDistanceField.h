@@ -53,6 +53,27 @@ public:
   vtkTypeMacro(vtkFeatureDistanceField, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How FeatureScore is computed (see the class comment).
+  enum DetectionMethods
+  {
+    /// The largest angle between two incident triangles' normals (default): for the
+    /// SOLT of CAD mesh vertices and clouds that sample each side of a crease with
+    /// fans of their own.
+    TRIANGLE_NORMALS = 0,
+    /// Plane pairs fitted to the point neighbourhoods (Filters/Core/PlanePairScores.h):
+    /// for scan-like clouds, thin sheets and chamfers narrower than the spacing, where
+    /// fans mix the two sides of a crease.
+    PLANE_PAIRS = 1
+  };
+
+  ///@{
+  /// The detection method, TRIANGLE_NORMALS (default) or PLANE_PAIRS.
+  vtkSetClampMacro(DetectionMethod, int, TRIANGLE_NORMALS, PLANE_PAIRS);
+  vtkGetMacro(DetectionMethod, int);
+  void SetDetectionMethodToTriangleNormals() { this->SetDetectionMethod(TRIANGLE_NORMALS); }
+  void SetDetectionMethodToPlanePairs() { this->SetDetectionMethod(PLANE_PAIRS); }
+  ///@}
+
   ///@{
   /// Feature threshold on FeatureScore, degrees. Default 30, range 1..179.
   vtkSetClampMacro(FeatureAngle, double, 1.0, 179.0);
@@ -103,6 +124,7 @@ protected:
 
   double FeatureAngle = 30.0;
   int MinimumMultiplicity = 2;
+  int DetectionMethod = TRIANGLE_NORMALS;
   int MinimumFeatureSize = 10;
   bool ComputeDistance = true;
   vtkIdType NumberOfFeaturePoints = 0;

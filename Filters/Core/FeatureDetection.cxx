@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FeatureDetection.h"
+#include "PointGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,11 @@ namespace solt
 namespace
 {
 constexpr double RadToDeg = 57.29577951308232;
+// Plane-pair chaining: the cover's slab, in mean spacings along the crease and in cover
+// radii across it (measured on the blade scan: a radius of 1 spacing left 2,037
+// polylines, 2 spacings 355; a slab 2 radii wide 4-6).
+constexpr double CoverRadius = 2.0;
+constexpr double CoverWidth = 2.0;
 
 double AngleDeg(const float* a, const float* b)
 {
@@ -110,6 +116,22 @@ void FeatureDetection::ComputeScores(Index begin, Index end)
 }
 
 //------------------------------------------------------------------------------
+void FeatureDetection::SetPlanePairScores(std::vector<float> scores, std::vector<float> directions,
+  std::vector<Index> neighbours, int k, double spacing)
+{
+  if (scores.size() == static_cast<std::size_t>(this->N) &&
+    directions.size() == 3 * static_cast<std::size_t>(this->N) &&
+    neighbours.size() == static_cast<std::size_t>(this->N) * k)
+  {
+    this->Scores = std::move(scores);
+    this->CreaseDirections = std::move(directions);
+    this->PairNeighbours = std::move(neighbours);
+    this->PairK = k;
+    this->PairSpacing = spacing;
+  }
+}
+
+//------------------------------------------------------------------------------
 FeatureDetection::Index FeatureDetection::Classify(double angle)
 {
   Index count = 0;
@@ -136,6 +158,169 @@ std::int64_t FeatureDetection::TriangleOfEdge(Index a, Index b) const
 }
 
 //------------------------------------------------------------------------------
+void FeatureDetection::LinkAlongCreases(
+  int minComponent, std::vector<std::pair<Index, Index>>& edges, std::vector<std::vector<Index>>& adj)
+{
+  const double cosAlong = std::cos(30.0 / RadToDeg);
+  const double rc = CoverRadius * this->PairSpacing;
+  auto x = [this](Index i) { return this->Points + 3 * static_cast<std::size_t>(i); };
+  auto direction = [this](Index i) { return &this->CreaseDirections[3 * static_cast<std::size_t>(i)]; };
+  // v = x(b) - x(a) split along the crease direction d and across it.
+  auto split = [&x](Index a, Index b, const float* d, double& along, double& across) {
+    const double v[3] = { x(b)[0] - x(a)[0], x(b)[1] - x(a)[1], x(b)[2] - x(a)[2] };
+    along = v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
+    across = std::sqrt(std::max(0.0, v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - along * along));
+  };
+
+  // 1. Components: each feature point linked to its nearest feature neighbours ahead and
+  // behind along its crease direction (within 30 degrees of it); components of fewer
+  // than minComponent points stop being features.
+  {
+    std::vector<Index> parent(this->N);
+    for (Index i = 0; i < this->N; ++i)
+    {
+      parent[i] = i;
+    }
+    auto root = [&parent](Index i) {
+      while (parent[i] != i)
+      {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+      }
+      return i;
+    };
+    for (Index a = 0; a < this->N; ++a)
+    {
+      if (!this->IsFeature[a])
+      {
+        continue;
+      }
+      bool ahead = false, behind = false;
+      const Index* nb = this->PairNeighbours.data() + static_cast<std::size_t>(a) * this->PairK;
+      for (int k = 0; k < this->PairK && nb[k] >= 0 && !(ahead && behind); ++k)
+      {
+        const Index b = nb[k];
+        double along, across;
+        split(a, b, direction(a), along, across);
+        bool& side = along > 0.0 ? ahead : behind;
+        if (!this->IsFeature[b] || side || std::abs(along) < cosAlong * std::hypot(along, across) ||
+          along == 0.0)
+        {
+          continue;
+        }
+        side = true;
+        const Index ra = root(a), rb = root(b);
+        parent[std::max(ra, rb)] = std::min(ra, rb);
+      }
+    }
+    std::vector<Index> size(this->N, 0);
+    for (Index i = 0; i < this->N; ++i)
+    {
+      size[root(i)] += this->IsFeature[i];
+    }
+    for (Index i = 0; i < this->N; ++i)
+    {
+      if (this->IsFeature[i] && size[root(i)] < minComponent)
+      {
+        this->IsFeature[i] = 0;
+      }
+    }
+  }
+
+  // 2. The polylines run through a cover of the feature points: by id, a point joins
+  // unless a cover point's slab (less than rc along its crease direction, 2 rc across)
+  // holds it, so a crease flagged as a band a few spacings wide gives one chain.
+  std::vector<Index> coverIds;
+  std::vector<double> coverXyz;
+  for (Index a = 0; a < this->N; ++a)
+  {
+    if (!this->IsFeature[a])
+    {
+      continue;
+    }
+    bool covered = false;
+    const Index* nb = this->PairNeighbours.data() + static_cast<std::size_t>(a) * this->PairK;
+    for (int k = 0; k < this->PairK && nb[k] >= 0 && !covered; ++k)
+    {
+      const Index b = nb[k];
+      if (b < a && this->IsFeature[b] && std::binary_search(coverIds.begin(), coverIds.end(), b))
+      {
+        double along, across;
+        split(b, a, direction(b), along, across);
+        covered = std::abs(along) < rc && across < CoverWidth * rc;
+      }
+    }
+    if (!covered)
+    {
+      coverIds.push_back(a);
+      coverXyz.insert(coverXyz.end(), x(a), x(a) + 3);
+    }
+  }
+  if (coverIds.size() < 2)
+  {
+    return;
+  }
+
+  // 3. Chains through the cover: candidate links (i, j) within 3 rc, running within 30
+  // degrees of i's crease direction or at least rc / 2 along it and at most 2 rc across
+  // (the band's width), accepted shortest first while each end has a free side (ahead or
+  // behind along its own direction). Every cover point gets at most one link ahead and
+  // one behind: chains, not a mesh.
+  const auto numCover = static_cast<Index>(coverIds.size());
+  const PointGrid grid(coverXyz.data(), numCover, 3.0 * rc);
+  struct Candidate
+  {
+    double Length;
+    Index A, B; // cover indices, A < B
+  };
+  std::vector<Candidate> candidates;
+  std::vector<Index> found(64);
+  std::vector<std::pair<double, Index>> scratch;
+  for (Index i = 0; i < numCover; ++i)
+  {
+    bool truncated = false;
+    const int m =
+      grid.FindWithinRadius(i, 3.0 * rc, static_cast<int>(found.size()), found.data(), &truncated, scratch);
+    for (int k = 0; k < m; ++k)
+    {
+      const Index j = found[k];
+      double along, across;
+      split(coverIds[i], coverIds[j], direction(coverIds[i]), along, across);
+      along = std::abs(along);
+      const double l = std::hypot(along, across);
+      if (l > 0.0 && (along >= cosAlong * l || (along >= 0.5 * rc && across <= CoverWidth * rc)))
+      {
+        candidates.push_back({ l, std::min(i, j), std::max(i, j) });
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& p, const Candidate& q) {
+    return p.Length != q.Length ? p.Length < q.Length : (p.A != q.A ? p.A < q.A : p.B < q.B);
+  });
+  // side[2 i + s]: the cover point linked on side s (0 ahead, 1 behind) of i, -1 if free.
+  std::vector<Index> side(2 * static_cast<std::size_t>(numCover), -1);
+  auto sideOf = [&](Index i, Index j) {
+    double along, across;
+    split(coverIds[i], coverIds[j], direction(coverIds[i]), along, across);
+    return along >= 0.0 ? 0 : 1;
+  };
+  for (const auto& c : candidates)
+  {
+    const int sa = sideOf(c.A, c.B), sb = sideOf(c.B, c.A);
+    if (side[2 * c.A + sa] >= 0 || side[2 * c.B + sb] >= 0 || side[2 * c.A + 1 - sa] == c.B)
+    {
+      continue;
+    }
+    side[2 * c.A + sa] = c.B;
+    side[2 * c.B + sb] = c.A;
+    const Index a = coverIds[c.A], b = coverIds[c.B];
+    edges.emplace_back(a, b);
+    adj[a].push_back(b);
+    adj[b].push_back(a);
+  }
+}
+
+//------------------------------------------------------------------------------
 void FeatureDetection::ChainPolylines(double angle, int minComponent)
 {
   this->Polylines.clear();
@@ -143,7 +328,12 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
   // Feature edges (a < b), found from a's incident triangles.
   std::vector<std::vector<Index>> adj(this->N);
   std::vector<std::pair<Index, Index>> edges;
-  for (Index a = 0; a < this->N; ++a)
+  if (!this->PairNeighbours.empty())
+  {
+    this->LinkAlongCreases(minComponent, edges, adj);
+    minComponent = 1; // done on all the feature points, not only the chained ones
+  }
+  for (Index a = 0; a < this->N && this->PairNeighbours.empty(); ++a)
   {
     if (!this->IsFeature[a])
     {
@@ -533,7 +723,32 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
     }
   }
 
-  // Chains between points of degree != 2, then the remaining loops.
+  // Corners of plane-pair chains: a chain point whose two links turn by more than 45
+  // degrees between crease directions more than 45 degrees apart (both: a zigzag across a
+  // band turns without changing direction) ends the polylines there.
+  std::vector<std::uint8_t> corner(this->N, 0);
+  if (!this->PairNeighbours.empty())
+  {
+    const double cos45 = std::cos(45.0 / RadToDeg);
+    for (Index c = 0; c < this->N; ++c)
+    {
+      if (adj[c].size() != 2)
+      {
+        continue;
+      }
+      const Index a = adj[c][0], b = adj[c][1];
+      double u[3], v[3];
+      const double lu = sub(c, a, u), lv = sub(b, c, v);
+      const float* da = &this->CreaseDirections[3 * static_cast<std::size_t>(a)];
+      const float* db = &this->CreaseDirections[3 * static_cast<std::size_t>(b)];
+      const double turn = lu > 0.0 && lv > 0.0 ? (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (lu * lv) : 1.0;
+      const double along = std::abs(static_cast<double>(da[0]) * db[0] +
+        static_cast<double>(da[1]) * db[1] + static_cast<double>(da[2]) * db[2]);
+      corner[c] = turn < cos45 && along < cos45;
+    }
+  }
+
+  // Chains between points of degree != 2 (and corners), then the remaining loops.
   std::map<std::pair<Index, Index>, bool> used;
   auto key = [](Index a, Index b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
   auto walk = [&](Index start, Index next) {
@@ -541,7 +756,7 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
     Index prev = start, cur = next;
     used[key(prev, cur)] = true;
     line.push_back(cur);
-    while (adj[cur].size() == 2 && cur != start)
+    while (adj[cur].size() == 2 && !corner[cur] && cur != start)
     {
       const Index nxt = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
       if (used[key(cur, nxt)])
@@ -557,7 +772,7 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
   };
   for (Index a = 0; a < this->N; ++a)
   {
-    if (!adj[a].empty() && adj[a].size() != 2)
+    if (!adj[a].empty() && (adj[a].size() != 2 || corner[a]))
     {
       for (const Index b : adj[a])
       {

@@ -64,6 +64,7 @@
 #include "SOLTCoreExport.h"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace solt
@@ -86,6 +87,14 @@ public:
   /// FeatureScore of the points [begin, end) (degrees, 0 for points with fewer than two
   /// usable incident triangles).
   void ComputeScores(Index begin, Index end);
+
+  /// The plane-pair scores (PlanePairScores.h) instead of ComputeScores: n scores, 3n
+  /// crease directions (0 where none) and k nearest neighbours per point (by increasing
+  /// distance, -1 past the end). ChainPolylines then links each feature point to its
+  /// nearest feature neighbour ahead and behind along its crease direction (within 30
+  /// degrees of it) instead of testing the triangles of the soup edges.
+  void SetPlanePairScores(std::vector<float> scores, std::vector<float> directions,
+    std::vector<Index> neighbours, int k, double spacing);
 
   /// IsFeature = score >= angle (degrees); returns the number of feature points.
   Index Classify(double angle);
@@ -114,6 +123,8 @@ public:
 
 private:
   void UsableNormals(Index p, std::vector<const float*>& out) const;
+  void LinkAlongCreases(
+    int minComponent, std::vector<std::pair<Index, Index>>& edges, std::vector<std::vector<Index>>& adj);
 
   const double* Points;
   Index N;
@@ -123,6 +134,10 @@ private:
   std::vector<float> TriangleNormals; // 3 per triangle, (0,0,0) for a sliver
   std::vector<std::uint8_t> Agreed;   // multiplicity >= the minimum
   std::vector<float> Scores;
+  std::vector<float> CreaseDirections; // 3 per point with plane-pair scores, else empty
+  std::vector<Index> PairNeighbours; // k per point with plane-pair scores, else empty
+  int PairK = 0;
+  double PairSpacing = 0.0;
   std::vector<std::uint8_t> IsFeature;
   std::vector<std::vector<Index>> Polylines;
   int TracedGaps = 0;

@@ -176,11 +176,12 @@ inline std::array<double, 3> TriangleCross(vtkPolyData* mesh, const vtkIdType* p
 }
 
 /// A scan-like cloud of a triangle mesh: its vertices (a CAD tessellation's points, which
-/// include the points on its sharp edges) plus n points uniform by area on its triangles.
-inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned seed)
+/// include the points on its sharp edges) unless `vertices` is false, plus n points
+/// uniform by area on its triangles.
+inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned seed, bool vertices = true)
 {
   std::vector<double> xyz;
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints() && vertices; ++i)
   {
     double p[3];
     mesh->GetPoint(i, p);
@@ -276,6 +277,60 @@ inline std::vector<Segment> SharpMeshEdges(vtkPolyData* mesh, double angle)
     }
   }
   return sharp;
+}
+
+/// Points along the segments, at most `spacing` apart: each segment from its first end
+/// on, and each segment's second end; points repeated exactly (shared ends) once.
+inline std::vector<double> EdgeSamples(const std::vector<Segment>& edges, double spacing)
+{
+  std::vector<std::array<double, 3>> pts;
+  for (const auto& e : edges)
+  {
+    const double l = std::sqrt((e[3] - e[0]) * (e[3] - e[0]) + (e[4] - e[1]) * (e[4] - e[1]) +
+      (e[5] - e[2]) * (e[5] - e[2]));
+    const int k = std::max(1, static_cast<int>(std::ceil(l / spacing)));
+    for (int i = 0; i <= k; ++i)
+    {
+      const double t = static_cast<double>(i) / k;
+      pts.push_back({ e[0] + t * (e[3] - e[0]), e[1] + t * (e[4] - e[1]), e[2] + t * (e[5] - e[2]) });
+    }
+  }
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  std::vector<double> xyz;
+  for (const auto& p : pts)
+  {
+    xyz.insert(xyz.end(), p.begin(), p.end());
+  }
+  return xyz;
+}
+
+/// The area of a mesh's triangles.
+inline double MeshArea(vtkPolyData* mesh)
+{
+  double total = 0.0;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    if (npts == 3)
+    {
+      const auto w = TriangleCross(mesh, pts);
+      total += 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    }
+  }
+  return total;
+}
+
+/// The blade as scanned (TestFeatureDetection's Blade test): 200,000 points uniform on
+/// the mesh and points along its sharp edges at the same spacing (sqrt(area / 200,000)).
+inline std::vector<double> BladeScan(vtkPolyData* mesh, const std::vector<Segment>& edges)
+{
+  auto xyz = MeshSurfaceCloud(mesh, 200000, 11, false);
+  const auto onEdges = EdgeSamples(edges, std::sqrt(MeshArea(mesh) / 200000));
+  xyz.insert(xyz.end(), onEdges.begin(), onEdges.end());
+  return xyz;
 }
 
 inline vtkSmartPointer<vtkPolyData> CloudOf(const std::vector<double>& xyz)

@@ -1,0 +1,348 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "PlanePairScores.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace solt
+{
+namespace
+{
+constexpr double RadToDeg = 57.29577951308232;
+constexpr int Hypothesis = 8;     // planes through p and two of its 8 nearest
+constexpr double InlierBand = 0.15; // inlier distance, mean spacings
+constexpr double Extremal = 0.5;  // allowed lead beyond p along the outer bisector, spacings
+constexpr int MinCluster = 3;
+
+Eigen::Vector3d At(const double* points, PlanePairScores::Index i)
+{
+  const double* x = points + 3 * static_cast<std::size_t>(i);
+  return Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+/// Least-squares plane of the points: centroid into c, unit normal into n. False when
+/// degenerate.
+template <typename Get>
+bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
+{
+  if (count < 3)
+  {
+    return false;
+  }
+  c.setZero();
+  for (int i = 0; i < count; ++i)
+  {
+    c += get(i);
+  }
+  c /= count;
+  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < count; ++i)
+  {
+    const Eigen::Vector3d d = get(i) - c;
+    s += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s);
+  if (eig.info() != Eigen::Success)
+  {
+    return false;
+  }
+  n = eig.eigenvectors().col(0);
+  return n.allFinite() && n.squaredNorm() > 0.5;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+PlanePairScores::PlanePairScores(const double* points, Index n)
+  : Points(points)
+  , N(n)
+  , Grid(points, n)
+  , Neighbours(static_cast<std::size_t>(n) * K, -1)
+  , NearestDistance(n, 0.0f)
+  , Normals(3 * static_cast<std::size_t>(n), 0.0)
+{
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::FindNeighbours(Index begin, Index end)
+{
+  double d2[K];
+  for (Index i = begin; i < end; ++i)
+  {
+    Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
+    const int found = this->Grid.FindKNearest(i, K, ids, d2);
+    std::fill(ids + found, ids + K, -1);
+    this->NearestDistance[i] = found > 0 ? static_cast<float>(std::sqrt(d2[0])) : 0.0f;
+  }
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::FinishNeighbours()
+{
+  double sum = 0.0;
+  std::int64_t count = 0;
+  for (Index i = 0; i < this->N; ++i)
+  {
+    if (this->NearestDistance[i] > 0.0f)
+    {
+      sum += this->NearestDistance[i];
+      ++count;
+    }
+  }
+  this->Spacing = count ? sum / static_cast<double>(count) : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::ComputeNormals(Index begin, Index end)
+{
+  const double band = InlierBand * this->Spacing;
+  Eigen::Vector3d q[K];
+  for (Index i = begin; i < end; ++i)
+  {
+    const Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
+    const Eigen::Vector3d p = At(this->Points, i);
+    int count = 0;
+    while (count < K && ids[count] >= 0)
+    {
+      q[count] = At(this->Points, ids[count]) - p;
+      ++count;
+    }
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    double bestScore = -1.0;
+    const int m = std::min(Hypothesis, count);
+    for (int a = 0; a < m && band > 0.0; ++a)
+    {
+      for (int b = a + 1; b < m; ++b)
+      {
+        Eigen::Vector3d h = q[a].cross(q[b]);
+        const double len = h.norm();
+        if (!(len > 0.3 * q[a].norm() * q[b].norm()))
+        {
+          continue;
+        }
+        h /= len;
+        double score = 0.0;
+        for (int k = 0; k < count; ++k)
+        {
+          const double r = h.dot(q[k]) / band;
+          score += std::max(0.0, 1.0 - r * r);
+        }
+        if (score > bestScore)
+        {
+          bestScore = score;
+          best = h;
+        }
+      }
+    }
+    Eigen::Vector3d c, n;
+    bool ok = false;
+    if (bestScore >= 0.0)
+    {
+      int inliers[K + 1];
+      int ni = 0;
+      for (int k = 0; k < count; ++k)
+      {
+        if (std::abs(best.dot(q[k])) < band)
+        {
+          inliers[ni++] = k;
+        }
+      }
+      // p itself (q = 0) is an inlier too.
+      const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+      ok = FitPlane(
+        ni + 1, [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; }, c, n);
+      if (!ok)
+      {
+        n = best;
+        ok = true;
+      }
+    }
+    else
+    {
+      ok = FitPlane(count, [&](int j) -> const Eigen::Vector3d& { return q[j]; }, c, n);
+    }
+    double* out = &this->Normals[3 * static_cast<std::size_t>(i)];
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = ok ? n[k] : 0.0;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::ComputeScores(Index begin, Index end, float* scores, float* directions) const
+{
+  const double cosCluster = std::cos(20.0 / RadToDeg);
+  const double sinParallel = std::sin(10.0 / RadToDeg);
+  const double lead = Extremal * this->Spacing;
+  constexpr int M = K + 1;
+  Index ids[M];
+  Eigen::Vector3d x[M], nrm[M];
+  bool agree[M][M];
+  int cluster[M];
+  for (Index i = begin; i < end; ++i)
+  {
+    scores[i] = 0.0f;
+    float* dir = directions + 3 * static_cast<std::size_t>(i);
+    dir[0] = dir[1] = dir[2] = 0.0f;
+    ids[0] = i;
+    int count = 1;
+    const Index* nb = &this->Neighbours[static_cast<std::size_t>(i) * K];
+    for (int k = 0; k < K && nb[k] >= 0; ++k)
+    {
+      ids[count++] = nb[k];
+    }
+    const Eigen::Vector3d p = At(this->Points, i);
+    for (int a = 0; a < count; ++a)
+    {
+      x[a] = At(this->Points, ids[a]) - p;
+      const double* n = &this->Normals[3 * static_cast<std::size_t>(ids[a])];
+      nrm[a] = Eigen::Vector3d(n[0], n[1], n[2]);
+    }
+    if (count < 2 * MinCluster || nrm[0].squaredNorm() == 0.0)
+    {
+      continue;
+    }
+    for (int a = 0; a < count; ++a)
+    {
+      for (int b = 0; b < count; ++b)
+      {
+        agree[a][b] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
+      }
+    }
+    // Clusters: p's own, then greedily the best-agreeing point of the rest and its
+    // agreeing points. cluster[a] = the cluster of a, -1 if none.
+    int numClusters = 0;
+    std::fill(cluster, cluster + count, -1);
+    for (int a = 0; a < count; ++a)
+    {
+      if (agree[0][a])
+      {
+        cluster[a] = 0;
+      }
+    }
+    numClusters = 1;
+    for (;;)
+    {
+      int seed = -1, seedCount = 0;
+      for (int a = 0; a < count; ++a)
+      {
+        if (cluster[a] >= 0)
+        {
+          continue;
+        }
+        int c = 0;
+        for (int b = 0; b < count; ++b)
+        {
+          c += cluster[b] < 0 && agree[a][b];
+        }
+        if (c > seedCount)
+        {
+          seed = a;
+          seedCount = c;
+        }
+      }
+      if (seed < 0 || seedCount < MinCluster)
+      {
+        break;
+      }
+      for (int b = 0; b < count; ++b)
+      {
+        if (cluster[b] < 0 && agree[seed][b])
+        {
+          cluster[b] = numClusters;
+        }
+      }
+      ++numClusters;
+    }
+    // Planes of the clusters with at least MinCluster points.
+    Eigen::Vector3d centre[M], normal[M];
+    bool valid[M];
+    for (int c = 0; c < numClusters; ++c)
+    {
+      int members[M];
+      int nm = 0;
+      for (int a = 0; a < count; ++a)
+      {
+        if (cluster[a] == c)
+        {
+          members[nm++] = a;
+        }
+      }
+      valid[c] = nm >= MinCluster &&
+        FitPlane(nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
+    }
+    double bestDeviation = 0.0;
+    Eigen::Vector3d bestLine = Eigen::Vector3d::Zero();
+    for (int ca = 0; ca < numClusters; ++ca)
+    {
+      for (int cb = ca + 1; cb < numClusters && valid[ca]; ++cb)
+      {
+        if (!valid[cb])
+        {
+          continue;
+        }
+        Eigen::Vector3d u = normal[ca].cross(normal[cb]);
+        const double lu = u.norm();
+        if (!(lu > sinParallel))
+        {
+          continue;
+        }
+        u /= lu;
+        // The point of L nearest to p (the origin of these coordinates).
+        Eigen::Matrix3d A;
+        A.row(0) = normal[ca].transpose();
+        A.row(1) = normal[cb].transpose();
+        A.row(2) = u.transpose();
+        const Eigen::Vector3d rhs(normal[ca].dot(centre[ca]), normal[cb].dot(centre[cb]), 0.0);
+        const Eigen::Vector3d x0 = A.colPivHouseholderQr().solve(rhs);
+        auto across = [&](const Eigen::Vector3d& v) {
+          Eigen::Vector3d d = v - x0;
+          d -= d.dot(u) * u;
+          const double l = d.norm();
+          return l > 0.0 ? Eigen::Vector3d(d / l) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+        };
+        const Eigen::Vector3d da = across(centre[ca]), db = across(centre[cb]);
+        if (da.squaredNorm() == 0.0 || db.squaredNorm() == 0.0)
+        {
+          continue;
+        }
+        const double deviation = 180.0 - std::acos(std::max(-1.0, std::min(1.0, da.dot(db)))) * RadToDeg;
+        if (deviation <= bestDeviation)
+        {
+          continue;
+        }
+        Eigen::Vector3d m = -(da + db);
+        const double lm = m.norm();
+        if (!(lm > 1e-9))
+        {
+          continue;
+        }
+        m /= lm;
+        bool extremal = true;
+        for (int a = 1; a < count && extremal; ++a)
+        {
+          if ((cluster[a] == ca || cluster[a] == cb) && m.dot(x[a]) > lead)
+          {
+            extremal = false;
+          }
+        }
+        if (extremal)
+        {
+          bestDeviation = deviation;
+          bestLine = u;
+        }
+      }
+    }
+    if (bestDeviation > 0.0 && bestLine.allFinite())
+    {
+      scores[i] = static_cast<float>(bestDeviation);
+      for (int k = 0; k < 3; ++k)
+      {
+        dir[k] = static_cast<float>(bestLine[k]);
+      }
+    }
+  }
+}
+} // namespace solt

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file PlanePairScores.h
+ * @brief The "plane pairs" feature score of FeatureDetection: from the points alone, for
+ * scan-like clouds, thin sheets and chamfers narrower than the spacing, VTK-free.
+ *
+ * **Why a second score.** FeatureDetection's fan score (the largest angle between two
+ * incident SOLT triangles) needs fans that stay on one side of a crease. Where a part is
+ * thinner than a neighbourhood, fans mix both sides: on the blade scanned at 200,000
+ * points (its tips are noses 0.1 thick, with a flat 0.03 wide between two sharp edges,
+ * under a spacing of 0.11) the fan score flags a band 2-10 spacings wide along each tip
+ * and, where the orientation propagated round a tip meets itself, seams in the middle of
+ * the plate (recall 57%, precision 57%). This score only looks at point positions.
+ *
+ * **Score of a point p**, from its K = 20 nearest neighbours N (p included):
+ *  1. *One-sided normals.* Every point gets the plane through it that most of its
+ *     neighbours lie on: hypotheses through p and two of its 8 nearest (28 planes, pairs
+ *     at less than 17 degrees to each other skipped), each scored by sum(max(0, 1 -
+ *     (d / (0.15 h))^2)) over the K neighbours' distances d (h: the mean nearest-neighbour
+ *     distance of the cloud); the best is refit by least squares to its inliers (d < 0.15
+ *     h). Unlike the PCA normal this picks one side at a crease instead of their average.
+ *  2. *Faces around p.* The neighbours are clustered by normal (unoriented, 20 degrees):
+ *     p's own cluster first, then greedily the point of the rest agreeing with most of
+ *     the rest and those agreeing with it. Clusters of 3 or more points get a
+ *     least-squares plane.
+ *  3. *Creases.* Each pair of those planes meets in a line L (pairs less than 10 degrees
+ *     apart skipped). Each cluster's centroid, projected across L, gives the direction
+ *     from L into that face: the two directions make the crease's deviation angle (180
+ *     minus the angle between them: 90 at a cube edge, 0 on a flat continuation).
+ *  4. *Extremality.* p is on that crease when no point of the two clusters lies more
+ *     than 0.5 h beyond p along m = -(the sum of the two directions), the crease's outer
+ *     bisector. A point on a face at distance s from the crease has the face points
+ *     between it and the crease ahead of it (by about s cos(deviation / 2)), so only a
+ *     band about one spacing wide passes; this also holds on a rounded nose, whose two
+ *     fitted planes meet outside it, so a test on the distance to L would fail there.
+ *  FeatureScore(p) = the largest deviation of a crease p is on (0 if none), and p's
+ *  crease direction is that crease's L (used by FeatureDetection's chaining instead of
+ *  the triangle test).
+ *
+ * Measured (a scratch prototype of the same steps): the blade's points with a sharp edge
+ * at the scan spacing: 98.8% of the edge points found, 99.1% of the found points within
+ * 0.1% of the diagonal of an edge, against 86% and 57% for the fan score before chaining.
+ * On the fandisk's vertex cloud (a CAD mesh: long slivers along the creases, neighbours
+ * strung along the crease) it is worse than the fan score (94%, 80%): hence a choice,
+ * not a replacement (vtkFeatureDistanceField::DetectionMethod).
+ *
+ * Threading: three range passes in order (FindNeighbours, ComputeNormals, ComputeScores),
+ * each point writing its own slots, with the mean spacing computed sequentially between
+ * the first two: deterministic for any thread count. Cost O(n K^2); memory 96 bytes per
+ * point plus the point grid's 36.
+ */
+#ifndef solt_PlanePairScores_h
+#define solt_PlanePairScores_h
+
+#include "PointGrid.h"
+#include "SOLTCoreExport.h"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT PlanePairScores
+{
+public:
+  using Index = std::int32_t;
+  static constexpr int K = 20;
+
+  /// points: 3n finite doubles that must outlive this. Builds the point grid (sequential).
+  PlanePairScores(const double* points, Index n);
+
+  /// Pass 1: the K nearest neighbours of the points [begin, end).
+  void FindNeighbours(Index begin, Index end);
+  /// Between passes 1 and 2 (sequential): the mean nearest-neighbour distance.
+  void FinishNeighbours();
+  /// Pass 2: the one-sided normals of [begin, end).
+  void ComputeNormals(Index begin, Index end);
+  /// Pass 3: scores (degrees) and crease directions (3 per point, 0 without a crease) of
+  /// [begin, end) into the caller's arrays.
+  void ComputeScores(Index begin, Index end, float* scores, float* directions) const;
+
+  double GetMeanSpacing() const { return this->Spacing; }
+  /// Hands over the K nearest neighbours per point (by increasing distance, -1 past the
+  /// end); call after the last pass.
+  std::vector<Index> TakeNeighbours() { return std::move(this->Neighbours); }
+
+private:
+  const double* Points;
+  Index N;
+  PointGrid Grid;
+  std::vector<Index> Neighbours; // K per point, -1 past the end
+  std::vector<float> NearestDistance;
+  std::vector<double> Normals; // 3 per point
+  double Spacing = 0.0;
+};
+} // namespace solt
+
+#endif
