@@ -43,15 +43,16 @@ inline bool SOLTFeatureScores(vtkAlgorithm* self, solt::FeatureDetection& detect
   {
     return false;
   }
-  std::vector<float> scores(n), directions(3 * static_cast<std::size_t>(n));
+  std::vector<float> scores(n), directions(3 * static_cast<std::size_t>(n)), leads(n);
   if (!SOLTBatchedFor(self, n, p0 + 2 * step, p1, [&](vtkIdType b, vtkIdType e) {
-        pairs.ComputeScores(static_cast<Index>(b), static_cast<Index>(e), scores.data(), directions.data());
+        pairs.ComputeScores(
+          static_cast<Index>(b), static_cast<Index>(e), scores.data(), directions.data(), leads.data());
       }))
   {
     return false;
   }
-  detection.SetPlanePairScores(
-    std::move(scores), std::move(directions), pairs.TakeNeighbours(), solt::PlanePairScores::K, pairs.GetMeanSpacing());
+  detection.SetPlanePairScores(std::move(scores), std::move(directions), std::move(leads),
+    pairs.TakeNeighbours(), solt::PlanePairScores::K, pairs.GetMeanSpacing());
   return true;
 }
 

@@ -24,6 +24,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "SOLTBatchedFor.h"
+#include "SOLTFeatureScores.h"
 #include "SOLTFinitePoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -260,10 +261,7 @@ int vtkBlueNoiseResampler::RequestData(
     const auto np = static_cast<solt::FeatureDetection::Index>(finite.GetNumberOfPoints());
     solt::FeatureDetection detection(xyz.data(), np, tris.data(), numTris,
       soltMultiplicity ? triMultiplicity.data() : nullptr, 2);
-    ok = SOLTBatchedFor(this, np, 0.0, 0.05, [&](vtkIdType b, vtkIdType e) {
-      detection.ComputeScores(static_cast<solt::FeatureDetection::Index>(b),
-        static_cast<solt::FeatureDetection::Index>(e));
-    });
+    ok = SOLTFeatureScores(this, detection, xyz.data(), np, this->FeatureDetectionMethod, 0.0, 0.05);
     if (!ok)
     {
       return 1;
@@ -368,15 +366,29 @@ int vtkBlueNoiseResampler::RequestData(
             }
             endTaken[vertex] = 1;
           }
-          const std::int64_t t = detection.TriangleOfEdge(a, b);
-          if (t < 0)
-          {
-            continue;
-          }
+          std::int64_t t = detection.TriangleOfEdge(a, b);
           double w[3] = { 0.0, 0.0, 0.0 };
-          for (int c = 0; c < 3; ++c)
+          if (t >= 0)
           {
-            w[c] = tris[3 * t + c] == a ? 1.0 - f : (tris[3 * t + c] == b ? f : 0.0);
+            for (int c = 0; c < 3; ++c)
+            {
+              w[c] = tris[3 * t + c] == a ? 1.0 - f : (tris[3 * t + c] == b ? f : 0.0);
+            }
+          }
+          else
+          {
+            // Not a soup edge (plane-pair chains link points along the crease): the
+            // attributes of the nearer end, from one of its triangles.
+            const auto v = f < 0.5 ? a : b;
+            if (detection.IncidentBegin(v) == detection.IncidentBegin(v + 1))
+            {
+              continue;
+            }
+            t = detection.IncidentTriangles()[detection.IncidentBegin(v)];
+            for (int c = 0; c < 3; ++c)
+            {
+              w[c] = tris[3 * t + c] == v ? 1.0 : 0.0;
+            }
           }
           double x[3];
           for (int c = 0; c < 3; ++c)
@@ -908,4 +920,5 @@ void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureDensityFactor: " << this->FeatureDensityFactor << "\n";
   os << indent << "FeatureBandWidth: " << this->FeatureBandWidth << "\n";
   os << indent << "MinimumFeatureSize: " << this->MinimumFeatureSize << "\n";
+  os << indent << "FeatureDetectionMethod: " << this->FeatureDetectionMethod << "\n";
 }

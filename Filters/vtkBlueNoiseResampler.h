@@ -181,6 +181,17 @@ public:
   ///@}
 
   ///@{
+  /// How the features are detected, as vtkFeatureDistanceField's DetectionMethod: 0
+  /// (default) the triangle normals of the SOLT fans, for CAD mesh vertices; 1 plane
+  /// pairs fitted to the point neighbourhoods, for scans, thin sheets and chamfers
+  /// narrower than the spacing.
+  vtkSetClampMacro(FeatureDetectionMethod, int, 0, 1);
+  vtkGetMacro(FeatureDetectionMethod, int);
+  void SetFeatureDetectionMethodToTriangleNormals() { this->SetFeatureDetectionMethod(0); }
+  void SetFeatureDetectionMethodToPlanePairs() { this->SetFeatureDetectionMethod(1); }
+  ///@}
+
+  ///@{
   /// Smallest connected crease (in points) that counts as a feature, as in
   /// vtkFeatureDistanceField. Default 10, range 1..100000.
   vtkSetClampMacro(MinimumFeatureSize, int, 1, 100000);
@@ -233,6 +244,7 @@ protected:
   double FeatureDensityFactor = 2.0;
   double FeatureBandWidth = 2.0;
   int MinimumFeatureSize = 10;
+  int FeatureDetectionMethod = 0;
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;

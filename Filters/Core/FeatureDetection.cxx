@@ -17,6 +17,11 @@ constexpr double RadToDeg = 57.29577951308232;
 // polylines, 2 spacings 355; a slab 2 radii wide 4-6).
 constexpr double CoverRadius = 2.0;
 constexpr double CoverWidth = 2.0;
+// Links of the plane-pair chains reach 5 cover radii along the crease direction (3 across
+// the band): a stretch of a crease the scores miss (the blade: 0.4 long, 7 spacings, at
+// one place) does not break its polyline.
+constexpr double LinkReach = 5.0;
+constexpr double BandReach = 3.0;
 
 double AngleDeg(const float* a, const float* b)
 {
@@ -117,15 +122,17 @@ void FeatureDetection::ComputeScores(Index begin, Index end)
 
 //------------------------------------------------------------------------------
 void FeatureDetection::SetPlanePairScores(std::vector<float> scores, std::vector<float> directions,
-  std::vector<Index> neighbours, int k, double spacing)
+  std::vector<float> leads, std::vector<Index> neighbours, int k, double spacing)
 {
   if (scores.size() == static_cast<std::size_t>(this->N) &&
     directions.size() == 3 * static_cast<std::size_t>(this->N) &&
+    leads.size() == static_cast<std::size_t>(this->N) &&
     neighbours.size() == static_cast<std::size_t>(this->N) * k)
   {
     this->Scores = std::move(scores);
     this->CreaseDirections = std::move(directions);
     this->PairNeighbours = std::move(neighbours);
+    this->PairLeads = std::move(leads);
     this->PairK = k;
     this->PairSpacing = spacing;
   }
@@ -227,30 +234,43 @@ void FeatureDetection::LinkAlongCreases(
     }
   }
 
-  // 2. The polylines run through a cover of the feature points: by id, a point joins
-  // unless a cover point's slab (less than rc along its crease direction, 2 rc across)
-  // holds it, so a crease flagged as a band a few spacings wide gives one chain.
-  std::vector<Index> coverIds;
-  std::vector<double> coverXyz;
+  // 2. The polylines run through a cover of the feature points: in order of lead (the
+  // points nearest the crease's apex first; ties by id), a point joins unless a cover
+  // point's slab (less than rc along its crease direction, 2 rc across) holds it, so a
+  // crease flagged as a band a few spacings wide gives one chain near its apex.
+  std::vector<Index> order;
   for (Index a = 0; a < this->N; ++a)
   {
-    if (!this->IsFeature[a])
+    if (this->IsFeature[a])
     {
-      continue;
+      order.push_back(a);
     }
+  }
+  std::sort(order.begin(), order.end(), [this](Index a, Index b) {
+    return this->PairLeads[a] != this->PairLeads[b] ? this->PairLeads[a] < this->PairLeads[b] : a < b;
+  });
+  std::vector<std::uint8_t> isCover(this->N, 0);
+  for (const Index a : order)
+  {
     bool covered = false;
     const Index* nb = this->PairNeighbours.data() + static_cast<std::size_t>(a) * this->PairK;
     for (int k = 0; k < this->PairK && nb[k] >= 0 && !covered; ++k)
     {
       const Index b = nb[k];
-      if (b < a && this->IsFeature[b] && std::binary_search(coverIds.begin(), coverIds.end(), b))
+      if (isCover[b])
       {
         double along, across;
         split(b, a, direction(b), along, across);
         covered = std::abs(along) < rc && across < CoverWidth * rc;
       }
     }
-    if (!covered)
+    isCover[a] = !covered;
+  }
+  std::vector<Index> coverIds;
+  std::vector<double> coverXyz;
+  for (Index a = 0; a < this->N; ++a)
+  {
+    if (isCover[a])
     {
       coverIds.push_back(a);
       coverXyz.insert(coverXyz.end(), x(a), x(a) + 3);
@@ -261,13 +281,13 @@ void FeatureDetection::LinkAlongCreases(
     return;
   }
 
-  // 3. Chains through the cover: candidate links (i, j) within 3 rc, running within 30
-  // degrees of i's crease direction or at least rc / 2 along it and at most 2 rc across
-  // (the band's width), accepted shortest first while each end has a free side (ahead or
+  // 3. Chains through the cover: candidate links (i, j) within 5 rc running within 30
+  // degrees of i's crease direction, or within 3 rc at least rc / 2 along it and at most
+  // 2 rc across (the band's width), accepted shortest first while each end has a free side (ahead or
   // behind along its own direction). Every cover point gets at most one link ahead and
   // one behind: chains, not a mesh.
   const auto numCover = static_cast<Index>(coverIds.size());
-  const PointGrid grid(coverXyz.data(), numCover, 3.0 * rc);
+  const PointGrid grid(coverXyz.data(), numCover, LinkReach * rc);
   struct Candidate
   {
     double Length;
@@ -280,7 +300,7 @@ void FeatureDetection::LinkAlongCreases(
   {
     bool truncated = false;
     const int m =
-      grid.FindWithinRadius(i, 3.0 * rc, static_cast<int>(found.size()), found.data(), &truncated, scratch);
+      grid.FindWithinRadius(i, LinkReach * rc, static_cast<int>(found.size()), found.data(), &truncated, scratch);
     for (int k = 0; k < m; ++k)
     {
       const Index j = found[k];
@@ -288,7 +308,8 @@ void FeatureDetection::LinkAlongCreases(
       split(coverIds[i], coverIds[j], direction(coverIds[i]), along, across);
       along = std::abs(along);
       const double l = std::hypot(along, across);
-      if (l > 0.0 && (along >= cosAlong * l || (along >= 0.5 * rc && across <= CoverWidth * rc)))
+      if (l > 0.0 &&
+        (along >= cosAlong * l || (l <= BandReach * rc && along >= 0.5 * rc && across <= CoverWidth * rc)))
       {
         candidates.push_back({ l, std::min(i, j), std::max(i, j) });
       }

@@ -94,7 +94,7 @@ public:
   /// nearest feature neighbour ahead and behind along its crease direction (within 30
   /// degrees of it) instead of testing the triangles of the soup edges.
   void SetPlanePairScores(std::vector<float> scores, std::vector<float> directions,
-    std::vector<Index> neighbours, int k, double spacing);
+    std::vector<float> leads, std::vector<Index> neighbours, int k, double spacing);
 
   /// IsFeature = score >= angle (degrees); returns the number of feature points.
   Index Classify(double angle);
@@ -136,6 +136,7 @@ private:
   std::vector<float> Scores;
   std::vector<float> CreaseDirections; // 3 per point with plane-pair scores, else empty
   std::vector<Index> PairNeighbours; // k per point with plane-pair scores, else empty
+  std::vector<float> PairLeads;      // 1 per point with plane-pair scores
   int PairK = 0;
   double PairSpacing = 0.0;
   std::vector<std::uint8_t> IsFeature;

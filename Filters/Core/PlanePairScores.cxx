@@ -171,7 +171,8 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
 }
 
 //------------------------------------------------------------------------------
-void PlanePairScores::ComputeScores(Index begin, Index end, float* scores, float* directions) const
+void PlanePairScores::ComputeScores(
+  Index begin, Index end, float* scores, float* directions, float* leads) const
 {
   const double cosCluster = std::cos(20.0 / RadToDeg);
   const double sinParallel = std::sin(10.0 / RadToDeg);
@@ -184,6 +185,7 @@ void PlanePairScores::ComputeScores(Index begin, Index end, float* scores, float
   for (Index i = begin; i < end; ++i)
   {
     scores[i] = 0.0f;
+    leads[i] = 0.0f;
     float* dir = directions + 3 * static_cast<std::size_t>(i);
     dir[0] = dir[1] = dir[2] = 0.0f;
     ids[0] = i;
@@ -273,7 +275,7 @@ void PlanePairScores::ComputeScores(Index begin, Index end, float* scores, float
       valid[c] = nm >= MinCluster &&
         FitPlane(nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
     }
-    double bestDeviation = 0.0;
+    double bestDeviation = 0.0, bestAhead = 0.0;
     Eigen::Vector3d bestLine = Eigen::Vector3d::Zero();
     for (int ca = 0; ca < numClusters; ++ca)
     {
@@ -320,24 +322,26 @@ void PlanePairScores::ComputeScores(Index begin, Index end, float* scores, float
           continue;
         }
         m /= lm;
-        bool extremal = true;
-        for (int a = 1; a < count && extremal; ++a)
+        double ahead = 0.0;
+        for (int a = 1; a < count && ahead <= lead; ++a)
         {
-          if ((cluster[a] == ca || cluster[a] == cb) && m.dot(x[a]) > lead)
+          if (cluster[a] == ca || cluster[a] == cb)
           {
-            extremal = false;
+            ahead = std::max(ahead, m.dot(x[a]));
           }
         }
-        if (extremal)
+        if (ahead <= lead)
         {
           bestDeviation = deviation;
           bestLine = u;
+          bestAhead = ahead;
         }
       }
     }
     if (bestDeviation > 0.0 && bestLine.allFinite())
     {
       scores[i] = static_cast<float>(bestDeviation);
+      leads[i] = static_cast<float>(bestAhead / this->Spacing);
       for (int k = 0; k < 3; ++k)
       {
         dir[k] = static_cast<float>(bestLine[k]);

@@ -76,9 +76,11 @@ public:
   void FinishNeighbours();
   /// Pass 2: the one-sided normals of [begin, end).
   void ComputeNormals(Index begin, Index end);
-  /// Pass 3: scores (degrees) and crease directions (3 per point, 0 without a crease) of
+  /// Pass 3: scores (degrees), crease directions (3 per point, 0 without a crease) and
+  /// leads (how far, in mean spacings, the farthest point of the crease's two clusters
+  /// lies beyond p along the outer bisector: 0 at the crease's apex, at most 0.5) of
   /// [begin, end) into the caller's arrays.
-  void ComputeScores(Index begin, Index end, float* scores, float* directions) const;
+  void ComputeScores(Index begin, Index end, float* scores, float* directions, float* leads) const;
 
   double GetMeanSpacing() const { return this->Spacing; }
   /// Hands over the K nearest neighbours per point (by increasing distance, -1 past the

@@ -34,7 +34,7 @@ namespace
 using namespace solt_test;
 
 vtkSmartPointer<vtkPolyData> Resample(vtkPolyData* cloud, vtkIdType target, bool featureAware,
-  double factor = 2.0, int* warnings = nullptr)
+  double factor = 2.0, int* warnings = nullptr, int method = 0)
 {
   vtkNew<vtkSOLTSurface> solt;
   solt->SetInputData(cloud);
@@ -44,6 +44,7 @@ vtkSmartPointer<vtkPolyData> Resample(vtkPolyData* cloud, vtkIdType target, bool
   resampler->SetTargetNumberOfPoints(target);
   resampler->SetFeatureAware(featureAware);
   resampler->SetFeatureDensityFactor(factor);
+  resampler->SetFeatureDetectionMethod(method);
   resampler->SetSeed(3);
   resampler->Update();
   if (warnings)
@@ -178,6 +179,22 @@ TEST(FeatureAwareResampling, Fandisk)
   EXPECT_LE(r.WorstGap, 1.5);
   EXPECT_GE(r.GapFreeFraction, 1.0);
   EXPECT_GE(r.OnCreaseFraction, 0.98);
+  EXPECT_GE(r.ClosestFree, 0.75 * (1.0 - 1e-6));
+}
+
+TEST(FeatureAwareResampling, BladeWithPlanePairs)
+{
+  // The blade scan of TestFeatureDetection (its tips are noses thinner than a
+  // neighbourhood: TRIANGLE_NORMALS does not find them there).
+  auto mesh = ReadPLY(DataPath("blade.ply"));
+  ASSERT_GT(mesh->GetNumberOfPoints(), 0);
+  const auto edges = SharpMeshEdges(mesh, 30.0);
+  auto cloud = CloudOf(BladeScan(mesh, edges));
+  auto out = Resample(cloud, 20000, true, 2.0, nullptr, 1);
+  EXPECT_EQ(out->GetNumberOfPoints(), 20000);
+  const auto r = CheckCreases(out, edges, Diagonal(cloud));
+  EXPECT_LE(r.WorstGap, 1.5);
+  EXPECT_GE(r.OnCreaseFraction, 1.0);
   EXPECT_GE(r.ClosestFree, 0.75 * (1.0 - 1e-6));
 }
 
