@@ -16,6 +16,13 @@ constexpr double InlierBand = 0.15; // inlier distance, mean spacings
 constexpr double Extremal = 0.5;  // allowed lead beyond p along the outer bisector, spacings
 constexpr int MinCluster = 3;
 
+struct Crease
+{
+  double Deviation = 0.0;
+  Eigen::Vector3d Line = Eigen::Vector3d::Zero();
+  double Ahead = 0.0;
+};
+
 Eigen::Vector3d At(const double* points, PlanePairScores::Index i)
 {
   const double* x = points + 3 * static_cast<std::size_t>(i);
@@ -170,18 +177,170 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
   }
 }
 
+namespace
+{
+/// The crease p lies on, from p (x[0] = 0) and its neighbours x[1..count) (relative
+/// positions) with their one-sided normals: the largest deviation (degrees, 0 if none)
+/// of a pair of neighbour planes whose crease p is extremal to, that crease's line, and
+/// how far ahead of p the two clusters reach (data units, at most lead).
+Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nrm, double lead)
+{
+  constexpr int M = PlanePairScores::K + 1;
+  const double cosCluster = std::cos(20.0 / RadToDeg);
+  const double sinParallel = std::sin(10.0 / RadToDeg);
+  bool agree[M][M];
+  int cluster[M];
+  for (int a = 0; a < count; ++a)
+  {
+    for (int b = 0; b < count; ++b)
+    {
+      agree[a][b] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
+    }
+  }
+  // Clusters: p's own, then greedily the best-agreeing point of the rest and its
+  // agreeing points. cluster[a] = the cluster of a, -1 if none.
+  int numClusters = 0;
+  std::fill(cluster, cluster + count, -1);
+  for (int a = 0; a < count; ++a)
+  {
+    if (agree[0][a])
+    {
+      cluster[a] = 0;
+    }
+  }
+  numClusters = 1;
+  for (;;)
+  {
+    int seed = -1, seedCount = 0;
+    for (int a = 0; a < count; ++a)
+    {
+      if (cluster[a] >= 0)
+      {
+        continue;
+      }
+      int c = 0;
+      for (int b = 0; b < count; ++b)
+      {
+        c += cluster[b] < 0 && agree[a][b];
+      }
+      if (c > seedCount)
+      {
+        seed = a;
+        seedCount = c;
+      }
+    }
+    if (seed < 0 || seedCount < MinCluster)
+    {
+      break;
+    }
+    for (int b = 0; b < count; ++b)
+    {
+      if (cluster[b] < 0 && agree[seed][b])
+      {
+        cluster[b] = numClusters;
+      }
+    }
+    ++numClusters;
+  }
+  // Planes of the clusters with at least MinCluster points.
+  Eigen::Vector3d centre[M], normal[M];
+  bool valid[M];
+  for (int c = 0; c < numClusters; ++c)
+  {
+    int members[M];
+    int nm = 0;
+    for (int a = 0; a < count; ++a)
+    {
+      if (cluster[a] == c)
+      {
+        members[nm++] = a;
+      }
+    }
+    valid[c] = nm >= MinCluster &&
+      FitPlane(nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
+  }
+  double bestDeviation = 0.0, bestAhead = 0.0;
+  Eigen::Vector3d bestLine = Eigen::Vector3d::Zero();
+  for (int ca = 0; ca < numClusters; ++ca)
+  {
+    for (int cb = ca + 1; cb < numClusters && valid[ca]; ++cb)
+    {
+      if (!valid[cb])
+      {
+        continue;
+      }
+      Eigen::Vector3d u = normal[ca].cross(normal[cb]);
+      const double lu = u.norm();
+      if (!(lu > sinParallel))
+      {
+        continue;
+      }
+      u /= lu;
+      // The point of L nearest to p (the origin of these coordinates).
+      Eigen::Matrix3d A;
+      A.row(0) = normal[ca].transpose();
+      A.row(1) = normal[cb].transpose();
+      A.row(2) = u.transpose();
+      const Eigen::Vector3d rhs(normal[ca].dot(centre[ca]), normal[cb].dot(centre[cb]), 0.0);
+      const Eigen::Vector3d x0 = A.colPivHouseholderQr().solve(rhs);
+      auto across = [&](const Eigen::Vector3d& v) {
+        Eigen::Vector3d d = v - x0;
+        d -= d.dot(u) * u;
+        const double l = d.norm();
+        return l > 0.0 ? Eigen::Vector3d(d / l) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+      };
+      const Eigen::Vector3d da = across(centre[ca]), db = across(centre[cb]);
+      if (da.squaredNorm() == 0.0 || db.squaredNorm() == 0.0)
+      {
+        continue;
+      }
+      const double deviation = 180.0 - std::acos(std::max(-1.0, std::min(1.0, da.dot(db)))) * RadToDeg;
+      if (deviation <= bestDeviation)
+      {
+        continue;
+      }
+      Eigen::Vector3d m = -(da + db);
+      const double lm = m.norm();
+      if (!(lm > 1e-9))
+      {
+        continue;
+      }
+      m /= lm;
+      double ahead = 0.0;
+      for (int a = 1; a < count && ahead <= lead; ++a)
+      {
+        if (cluster[a] == ca || cluster[a] == cb)
+        {
+          ahead = std::max(ahead, m.dot(x[a]));
+        }
+      }
+      if (ahead <= lead)
+      {
+        bestDeviation = deviation;
+        bestLine = u;
+        bestAhead = ahead;
+      }
+    }
+  }
+  Crease out;
+  if (bestDeviation > 0.0 && bestLine.allFinite())
+  {
+    out.Deviation = bestDeviation;
+    out.Line = bestLine;
+    out.Ahead = bestAhead;
+  }
+  return out;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 void PlanePairScores::ComputeScores(
   Index begin, Index end, float* scores, float* directions, float* leads) const
 {
-  const double cosCluster = std::cos(20.0 / RadToDeg);
-  const double sinParallel = std::sin(10.0 / RadToDeg);
   const double lead = Extremal * this->Spacing;
   constexpr int M = K + 1;
   Index ids[M];
   Eigen::Vector3d x[M], nrm[M];
-  bool agree[M][M];
-  int cluster[M];
   for (Index i = begin; i < end; ++i)
   {
     scores[i] = 0.0f;
@@ -206,146 +365,16 @@ void PlanePairScores::ComputeScores(
     {
       continue;
     }
-    for (int a = 0; a < count; ++a)
+    const Crease full = FindCrease(count, x, nrm, lead);
+    if (full.Deviation <= 0.0)
     {
-      for (int b = 0; b < count; ++b)
-      {
-        agree[a][b] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
-      }
+      continue;
     }
-    // Clusters: p's own, then greedily the best-agreeing point of the rest and its
-    // agreeing points. cluster[a] = the cluster of a, -1 if none.
-    int numClusters = 0;
-    std::fill(cluster, cluster + count, -1);
-    for (int a = 0; a < count; ++a)
+    scores[i] = static_cast<float>(full.Deviation);
+    leads[i] = static_cast<float>(full.Ahead / this->Spacing);
+    for (int k = 0; k < 3; ++k)
     {
-      if (agree[0][a])
-      {
-        cluster[a] = 0;
-      }
-    }
-    numClusters = 1;
-    for (;;)
-    {
-      int seed = -1, seedCount = 0;
-      for (int a = 0; a < count; ++a)
-      {
-        if (cluster[a] >= 0)
-        {
-          continue;
-        }
-        int c = 0;
-        for (int b = 0; b < count; ++b)
-        {
-          c += cluster[b] < 0 && agree[a][b];
-        }
-        if (c > seedCount)
-        {
-          seed = a;
-          seedCount = c;
-        }
-      }
-      if (seed < 0 || seedCount < MinCluster)
-      {
-        break;
-      }
-      for (int b = 0; b < count; ++b)
-      {
-        if (cluster[b] < 0 && agree[seed][b])
-        {
-          cluster[b] = numClusters;
-        }
-      }
-      ++numClusters;
-    }
-    // Planes of the clusters with at least MinCluster points.
-    Eigen::Vector3d centre[M], normal[M];
-    bool valid[M];
-    for (int c = 0; c < numClusters; ++c)
-    {
-      int members[M];
-      int nm = 0;
-      for (int a = 0; a < count; ++a)
-      {
-        if (cluster[a] == c)
-        {
-          members[nm++] = a;
-        }
-      }
-      valid[c] = nm >= MinCluster &&
-        FitPlane(nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
-    }
-    double bestDeviation = 0.0, bestAhead = 0.0;
-    Eigen::Vector3d bestLine = Eigen::Vector3d::Zero();
-    for (int ca = 0; ca < numClusters; ++ca)
-    {
-      for (int cb = ca + 1; cb < numClusters && valid[ca]; ++cb)
-      {
-        if (!valid[cb])
-        {
-          continue;
-        }
-        Eigen::Vector3d u = normal[ca].cross(normal[cb]);
-        const double lu = u.norm();
-        if (!(lu > sinParallel))
-        {
-          continue;
-        }
-        u /= lu;
-        // The point of L nearest to p (the origin of these coordinates).
-        Eigen::Matrix3d A;
-        A.row(0) = normal[ca].transpose();
-        A.row(1) = normal[cb].transpose();
-        A.row(2) = u.transpose();
-        const Eigen::Vector3d rhs(normal[ca].dot(centre[ca]), normal[cb].dot(centre[cb]), 0.0);
-        const Eigen::Vector3d x0 = A.colPivHouseholderQr().solve(rhs);
-        auto across = [&](const Eigen::Vector3d& v) {
-          Eigen::Vector3d d = v - x0;
-          d -= d.dot(u) * u;
-          const double l = d.norm();
-          return l > 0.0 ? Eigen::Vector3d(d / l) : Eigen::Vector3d(Eigen::Vector3d::Zero());
-        };
-        const Eigen::Vector3d da = across(centre[ca]), db = across(centre[cb]);
-        if (da.squaredNorm() == 0.0 || db.squaredNorm() == 0.0)
-        {
-          continue;
-        }
-        const double deviation = 180.0 - std::acos(std::max(-1.0, std::min(1.0, da.dot(db)))) * RadToDeg;
-        if (deviation <= bestDeviation)
-        {
-          continue;
-        }
-        Eigen::Vector3d m = -(da + db);
-        const double lm = m.norm();
-        if (!(lm > 1e-9))
-        {
-          continue;
-        }
-        m /= lm;
-        double ahead = 0.0;
-        for (int a = 1; a < count && ahead <= lead; ++a)
-        {
-          if (cluster[a] == ca || cluster[a] == cb)
-          {
-            ahead = std::max(ahead, m.dot(x[a]));
-          }
-        }
-        if (ahead <= lead)
-        {
-          bestDeviation = deviation;
-          bestLine = u;
-          bestAhead = ahead;
-        }
-      }
-    }
-    if (bestDeviation > 0.0 && bestLine.allFinite())
-    {
-      scores[i] = static_cast<float>(bestDeviation);
-      leads[i] = static_cast<float>(bestAhead / this->Spacing);
-      for (int k = 0; k < 3; ++k)
-      {
-        dir[k] = static_cast<float>(bestLine[k]);
-      }
+      dir[k] = static_cast<float>(full.Line[k]);
     }
   }
 }
