@@ -241,47 +241,117 @@ TEST(FeatureDetection, SmoothScanHasFewFeatures)
 
 TEST(FeatureDetection, BadInput)
 {
-  // No points, points without triangles: an error, empty outputs.
-  for (int c = 0; c < 2; ++c)
+  for (int method : { vtkFeatureDistanceField::TRIANGLE_NORMALS, vtkFeatureDistanceField::PLANE_PAIRS })
   {
-    auto cloud = CloudOf(c == 0 ? std::vector<double>{} : JitteredCube(5, 1).Points);
+    SCOPED_TRACE(method);
+    // No points, points without triangles: an error, empty outputs.
+    for (int c = 0; c < 2; ++c)
+    {
+      auto cloud = CloudOf(c == 0 ? std::vector<double>{} : JitteredCube(5, 1).Points);
+      vtkNew<vtkFeatureDistanceField> features;
+      features->SetDetectionMethod(method);
+      MessageCounter messages(features);
+      features->SetInputData(cloud);
+      features->Update();
+      EXPECT_EQ(messages.Errors, 1);
+      EXPECT_EQ(features->GetOutput(0)->GetNumberOfPoints(), 0);
+      EXPECT_EQ(features->GetOutput(1)->GetNumberOfCells(), 0);
+    }
+    // NaN points inside a SOLT: skipped with a warning, no feature, distance -1.
+    const auto shape = JitteredCube(11, 2);
+    vtkNew<vtkSOLTSurface> solt;
+    solt->SetInputData(CloudOf(shape.Points));
+    solt->Update();
+    vtkNew<vtkPolyData> surface;
+    surface->DeepCopy(solt->GetOutput());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    surface->GetPoints()->SetPoint(0, nan, nan, nan);
     vtkNew<vtkFeatureDistanceField> features;
+    features->SetDetectionMethod(method);
     MessageCounter messages(features);
-    features->SetInputData(cloud);
+    features->SetInputData(surface);
     features->Update();
-    EXPECT_EQ(messages.Errors, 1);
-    EXPECT_EQ(features->GetOutput(0)->GetNumberOfPoints(), 0);
-    EXPECT_EQ(features->GetOutput(1)->GetNumberOfCells(), 0);
+    EXPECT_EQ(messages.Errors, 0);
+    EXPECT_EQ(messages.Warnings, 1);
+    vtkPointData* pd = features->GetOutput()->GetPointData();
+    ASSERT_NE(pd->GetArray("IsFeature"), nullptr);
+    EXPECT_EQ(pd->GetArray("IsFeature")->GetTuple1(0), 0.0);
+    EXPECT_EQ(pd->GetArray("FeatureDistance")->GetTuple1(0), -1.0);
+    EXPECT_GT(features->GetNumberOfFeaturePoints(), 0);
+    // A surface without features: no feature, a warning, distance -1 everywhere.
+    vtkNew<vtkSOLTSurface> sphere;
+    sphere->SetInputData(CloudOf(FibonacciSphere(500)));
+    vtkNew<vtkFeatureDistanceField> none;
+    none->SetDetectionMethod(method);
+    MessageCounter noneMessages(none);
+    none->SetInputConnection(sphere->GetOutputPort());
+    none->Update();
+    EXPECT_EQ(noneMessages.Warnings, 1);
+    EXPECT_EQ(none->GetOutput()->GetPointData()->GetArray("FeatureDistance")->GetRange()[1], -1.0);
   }
-  // NaN points inside a SOLT: skipped with a warning, no feature, distance -1.
-  const auto shape = JitteredCube(11, 2);
-  vtkNew<vtkSOLTSurface> solt;
-  solt->SetInputData(CloudOf(shape.Points));
-  solt->Update();
-  vtkNew<vtkPolyData> surface;
-  surface->DeepCopy(solt->GetOutput());
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  surface->GetPoints()->SetPoint(0, nan, nan, nan);
-  vtkNew<vtkFeatureDistanceField> features;
-  MessageCounter messages(features);
-  features->SetInputData(surface);
-  features->Update();
-  EXPECT_EQ(messages.Errors, 0);
-  EXPECT_EQ(messages.Warnings, 1);
-  vtkPointData* pd = features->GetOutput()->GetPointData();
-  ASSERT_NE(pd->GetArray("IsFeature"), nullptr);
-  EXPECT_EQ(pd->GetArray("IsFeature")->GetTuple1(0), 0.0);
-  EXPECT_EQ(pd->GetArray("FeatureDistance")->GetTuple1(0), -1.0);
-  EXPECT_GT(features->GetNumberOfFeaturePoints(), 0);
-  // A surface without features: no feature, a warning, distance -1 everywhere.
-  vtkNew<vtkSOLTSurface> sphere;
-  sphere->SetInputData(CloudOf(FibonacciSphere(500)));
-  vtkNew<vtkFeatureDistanceField> none;
-  MessageCounter noneMessages(none);
-  none->SetInputConnection(sphere->GetOutputPort());
-  none->Update();
-  EXPECT_EQ(noneMessages.Warnings, 1);
-  EXPECT_EQ(none->GetOutput()->GetPointData()->GetArray("FeatureDistance")->GetRange()[1], -1.0);
+}
+
+// PLANE_PAIRS on degenerate triangle soups: all points coincident, a handful of points,
+// all on one plane, huge coordinates. Valid outputs, no features where there are none.
+TEST(FeatureDetection, PlanePairsDegenerateInput)
+{
+  auto run = [](const std::vector<double>& xyz, const std::vector<vtkIdType>& tris) {
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
+    {
+      pts->InsertNextPoint(&xyz[i]);
+    }
+    vtkNew<vtkCellArray> polys;
+    for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
+    {
+      polys->InsertNextCell(3, &tris[t]);
+    }
+    vtkNew<vtkPolyData> surface;
+    surface->SetPoints(pts);
+    surface->SetPolys(polys);
+    vtkNew<vtkFeatureDistanceField> features;
+    features->SetDetectionMethodToPlanePairs();
+    features->SetInputData(surface);
+    MessageCounter messages(features);
+    features->Update();
+    EXPECT_EQ(messages.Errors, 0);
+    EXPECT_EQ(features->GetOutput()->GetNumberOfPoints(), surface->GetNumberOfPoints());
+    return features->GetNumberOfFeaturePoints();
+  };
+  // 30 coincident points, fanned.
+  std::vector<double> same;
+  std::vector<vtkIdType> fan;
+  for (int i = 0; i < 30; ++i)
+  {
+    same.insert(same.end(), { 1.0, 2.0, 3.0 });
+    if (i >= 2)
+    {
+      fan.insert(fan.end(), { 0, i - 1, i });
+    }
+  }
+  EXPECT_EQ(run(same, fan), 0);
+  // 4 points (fewer than a neighbourhood).
+  EXPECT_EQ(run({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 }, { 0, 1, 2, 0, 1, 3, 0, 2, 3, 1, 2, 3 }), 0);
+  // A flat grid, at the origin and 1e12 away: no crease.
+  for (double offset : { 0.0, 1e12 })
+  {
+    std::vector<double> grid;
+    std::vector<vtkIdType> tris;
+    for (int j = 0; j < 20; ++j)
+    {
+      for (int i = 0; i < 20; ++i)
+      {
+        grid.insert(grid.end(), { offset + i, offset + j, offset });
+        if (i > 0 && j > 0)
+        {
+          const vtkIdType a = j * 20 + i;
+          tris.insert(tris.end(), { a - 21, a - 20, a, a - 21, a, a - 1 });
+        }
+      }
+    }
+    EXPECT_EQ(run(grid, tris), 0) << "offset " << offset;
+  }
 }
 
 TEST(FeatureDetection, SameForAnyThreadCount)

@@ -143,6 +143,28 @@ TEST(FeatureDistanceField, ReportsProgressAndHonoursAbort)
   EXPECT_EQ(f->GetOutput()->GetPointData()->GetArray("FeatureDistance"), nullptr);
 }
 
+TEST(FeatureDistanceField, PlanePairsReportProgressAndHonourAbort)
+{
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetInputData(solt_test::CloudOf(solt_test::JitteredCube(101, 9).Points)); // 60k points
+  solt->Update();
+  vtkNew<vtkFeatureDistanceField> f;
+  f->SetDetectionMethodToPlanePairs();
+  f->SetInputConnection(solt->GetOutputPort());
+  solt_test::ProgressRecorder progress(f);
+  progress.Arm(false, 0.0, 0.4); // the three passes' window
+  f->Update();
+  progress.ExpectWindowReportedOrStopped();
+  EXPECT_GT(f->GetNumberOfFeaturePoints(), 0);
+
+  // An abort requested in the plane-pair passes stops them.
+  progress.Arm(true, 0.05, 0.35);
+  f->Modified();
+  f->Update();
+  progress.ExpectWindowReportedOrStopped();
+  EXPECT_EQ(f->GetOutput()->GetPointData()->GetArray("FeatureScore"), nullptr);
+}
+
 TEST(FeatureDistanceField, PointSourceCloserThanDijkstra)
 {
   // Distance to one corner of a unit square triangulated with both diagonals (an
