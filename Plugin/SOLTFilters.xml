@@ -176,6 +176,19 @@
         <Documentation>Keep sharp creases (Blue Noise (Target Count) mode): samples are placed exactly on the detected crease polylines first, at equal steps no longer than the spacing at the features, then the surface is filled by blue noise that keeps at least 0.75 spacing away from them and is denser near the features. Output arrays IsFeatureSample and FeatureDistance. Relaxation is not applied in this mode. A surface without features gives the plain blue-noise result.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="FeatureDetectionMethod" label="Feature Detection Method"
+        command="SetFeatureDetectionMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Triangle Normals" />
+          <Entry value="1" text="Plane Pairs" />
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="FeatureAware" value="1" />
+        </Hints>
+        <Documentation>How creases are detected, as in Feature Distance Field: Triangle Normals (the SOLT fans' triangle normals: CAD mesh vertices) or Plane Pairs (planes fitted to the point neighbourhoods: scans, thin sheets, chamfers narrower than the spacing).</Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="FeatureAngle" label="Feature Angle"
         command="SetFeatureAngle" number_of_elements="1" default_values="30">
         <DoubleRangeDomain name="range" min="1" max="179" />
@@ -183,7 +196,7 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
             property="FeatureAware" value="1" />
         </Hints>
-        <Documentation>A point is a feature when two of its incident triangles' normals differ by at least this angle (degrees, default 30).</Documentation>
+        <Documentation>A point is a feature when its crease angle reaches this (degrees, default 30): the angle between two of its incident triangles' normals (Triangle Normals) or the deviation of the crease of two fitted planes it lies on (Plane Pairs).</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="FeatureDensityFactor" label="Feature Density Factor"
@@ -244,6 +257,15 @@
         </DataTypeDomain>
         <Documentation>A triangle surface, typically the output of SOLT Surface.</Documentation>
       </InputProperty>
+
+      <IntVectorProperty name="DetectionMethod" label="Detection Method"
+        command="SetDetectionMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Triangle Normals" />
+          <Entry value="1" text="Plane Pairs" />
+        </EnumerationDomain>
+        <Documentation>How FeatureScore is computed. Triangle Normals (default): the largest angle between two triangles incident to the point, for the SOLT of CAD mesh vertices. Plane Pairs: planes fitted to the point's neighbourhood, the point scoring the deviation of a crease it lies on; for scans of CAD parts, thin sheets and chamfers narrower than the spacing, where fans mix both sides of a crease. Plane Pairs also flags bends tighter than about 20 spacings on smooth organic scans.</Documentation>
+      </IntVectorProperty>
 
       <DoubleVectorProperty name="FeatureAngle" label="Feature Angle"
         command="SetFeatureAngle" number_of_elements="1" default_values="30">

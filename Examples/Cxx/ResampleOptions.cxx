@@ -128,6 +128,9 @@ Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude
   --feature-angle A    crease threshold in degrees, 1..179 (default 30)
   --feature-density F  spacing at the creases is 1/F of the plain one, 1..5 (default 2)
   --feature-band B     width of the denser band, in plain spacings, 0.5..50 (default 2)
+  --feature-method triangles|planes  crease detection: the SOLT fans' triangle normals
+                       (CAD mesh vertices) or planes fitted to the point neighbourhoods
+                       (scans, thin sheets, sub-spacing chamfers) (default triangles)
 
 SOLT surface (vtkSOLTSurface):
   --neighborhood knn|radius  how neighbourhoods are gathered (default knn)
@@ -217,6 +220,14 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       [&](const std::string& n, const std::string& v) { o.FeatureDensity = Real(n, v, 1.0, 5.0); } },
     { "--feature-band",
       [&](const std::string& n, const std::string& v) { o.FeatureBand = Real(n, v, 0.5, 50.0); } },
+    { "--feature-method",
+      [&](const std::string& n, const std::string& v) {
+        if (v != "triangles" && v != "planes")
+        {
+          Usage(n + " needs triangles or planes, got '" + v + "'");
+        }
+        o.FeaturePlanes = v == "planes";
+      } },
     { "--volume", [&](const std::string& n, const std::string& v) { o.Volume = OnOff(n, v); } },
     { "--volume-resolution",
       [&](const std::string& n, const std::string& v) {
@@ -355,10 +366,11 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage("--candidate-factor applies to blue noise, not to --mode random");
   }
-  if (!o.FeatureAware &&
-    (has("--feature-angle") || has("--feature-density") || has("--feature-band")))
+  if (!o.FeatureAware && (has("--feature-angle") || has("--feature-density") ||
+                           has("--feature-band") || has("--feature-method")))
   {
-    Usage("--feature-angle, --feature-density and --feature-band need --feature-aware on");
+    Usage("--feature-angle, --feature-density, --feature-band and --feature-method need "
+          "--feature-aware on");
   }
   if (o.FeatureAware && (o.RandomMode || has("--min-distance") || has("--relax")))
   {

@@ -58,6 +58,7 @@ struct ResampleOptions
   double FeatureAngle = 30.0;
   double FeatureDensity = 2.0;
   double FeatureBand = 2.0;
+  bool FeaturePlanes = false; // --feature-method planes
 
   // vtkResamplingMetrics
   long long CoverageSamples = 200000;

@@ -504,6 +504,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   resampler->SetFeatureAngle(o.FeatureAngle);
   resampler->SetFeatureDensityFactor(o.FeatureDensity);
   resampler->SetFeatureBandWidth(o.FeatureBand);
+  resampler->SetFeatureDetectionMethod(o.FeaturePlanes ? 1 : 0);
   resampler->Update();
   CheckStage(capture, "resampling");
   vtkPolyData* resampled = resampler->GetOutput();
@@ -608,7 +609,8 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       .Add("feature_aware", Json::Bool(o.FeatureAware))
       .Add("feature_angle", o.FeatureAngle)
       .Add("feature_density_factor", o.FeatureDensity)
-      .Add("feature_band_width", o.FeatureBand);
+      .Add("feature_band_width", o.FeatureBand)
+      .AddString("feature_method", o.FeaturePlanes ? "planes" : "triangles");
     Json::Object metricsParams;
     metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
       .Add("histogram_bins", o.HistogramBins)

@@ -472,6 +472,12 @@ def feature_aware_on_fandisk(t):
         check(array in m["output"]["point_arrays"], "feature-aware output has %s" % array)
     check(m["parameters"]["resampler"]["feature_aware"] is True, "JSON records the mode")
     check(m["metrics"]["VolumeError"] is None, "--volume off leaves the volume columns null")
+    check(m["parameters"]["resampler"]["feature_method"] == "triangles", "JSON records the method")
+    t.ok(fandisk, "planes.vtp", "--target", 2000, "--feature-aware", "on", "--feature-method",
+         "planes", "--metrics", "p.json", "--volume", "off", "--coverage-samples", 1000)
+    p = json.load(open(t.path("p.json")))
+    check(p["output"]["points"] == 2000, "plane-pair feature-aware blue noise keeps the target")
+    check(p["parameters"]["resampler"]["feature_method"] == "planes", "JSON records planes")
 
 
 @case
@@ -502,7 +508,8 @@ def help_lists_every_option(t):
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
                    "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
                    "--volume-neighbors", "--feature-aware", "--feature-angle",
-                   "--feature-density", "--feature-band", "--threads", "Exit codes"):
+                   "--feature-density", "--feature-band", "--feature-method", "--threads",
+                   "Exit codes"):
         check(option in proc.stdout, "--help does not mention %s" % option)
     check("(default" in proc.stdout, "--help states defaults")
 
@@ -704,6 +711,8 @@ def error_conflicting_options(t):
     t.fails(2, name, "out.xyz", "--target", 100, "--target", 200)
     t.fails(2, name, "out.xyz", "--surface", "out.xyz")
     t.fails(2, name, "out.xyz", "--feature-angle", 40)
+    t.fails(2, name, "out.xyz", "--feature-method", "planes")
+    t.fails(2, name, "out.xyz", "--feature-aware", "on", "--feature-method", "edges")
     t.fails(2, name, "out.xyz", "--feature-aware", "on", "--mode", "random")
     t.fails(2, name, "out.xyz", "--feature-aware", "on", "--relax", 3)
     t.fails(2, name, "out.xyz", "--volume", "off", "--volume-resolution", 32)

@@ -1,6 +1,6 @@
 """pvpython test of the plugin's feature filters (issue 7): Feature Distance Field on the
-fandisk's SOLT (arrays, the polylines port, defaults) and Blue Noise Resampler with
-Feature Aware on (samples on the creases, exact count).
+fandisk's SOLT (arrays, the polylines port, defaults, both detection methods) and Blue
+Noise Resampler with Feature Aware on (samples on the creases, exact count, both methods).
 
     pvpython TestPluginFeatures.py PLUGIN.so DATA_DIR
 """
@@ -42,6 +42,15 @@ check(distance.GetRange()[0] == 0.0 and distance.GetRange()[1] > 0.0,
 features.UpdatePipeline()
 polylines = servermanager.Fetch(features, idx=1)
 check(polylines.GetNumberOfLines() > 10, "polylines on port 1 (%d)" % polylines.GetNumberOfLines())
+check(features.DetectionMethod == "Triangle Normals",
+      "default DetectionMethod Triangle Normals (got %r)" % features.DetectionMethod)
+features.DetectionMethod = "Plane Pairs"
+features.UpdatePipeline()
+flags = servermanager.Fetch(features).GetPointData().GetArray("IsFeature")
+planes = sum(1 for i in range(flags.GetNumberOfTuples()) if flags.GetValue(i))
+# Plane pairs on the fandisk's vertex cloud (a CAD mesh, not its best case): 836 measured.
+check(500 <= planes <= 1200 and planes != count,
+      "Plane Pairs: another detection, about 836 feature points (got %d)" % planes)
 
 resampler = BlueNoiseResampler(Input=solt, SamplingMode="Blue Noise (Target Count)",
                                TargetNumberOfPoints=3000, FeatureAware=1, Seed=1)
@@ -56,6 +65,14 @@ check(flag is not None, "IsFeatureSample array")
 if flag is not None:
     on = sum(1 for i in range(flag.GetNumberOfTuples()) if flag.GetValue(i))
     check(on > 100, "samples placed on the creases (%d)" % on)
+
+check(resampler.FeatureDetectionMethod == "Triangle Normals",
+      "default FeatureDetectionMethod Triangle Normals (got %r)" % resampler.FeatureDetectionMethod)
+resampler.FeatureDetectionMethod = "Plane Pairs"
+resampler.UpdatePipeline()
+samples = servermanager.Fetch(resampler)
+check(samples.GetNumberOfPoints() == 3000,
+      "Plane Pairs: exactly 3000 points (got %d)" % samples.GetNumberOfPoints())
 
 if failures:
     print("%d check(s) failed" % len(failures))
