@@ -8,11 +8,22 @@
  * non-manifold fans are expected; polygons with more than three points are
  * fan-triangulated, vertices and lines are ignored). Paper section 2.5, Algorithm 4.
  *
- *  1. **Feature score** (point array `FeatureScore`, float, degrees): the largest angle
- *     between the normals of two triangles incident to the point (slivers ignored).
- *     Triangle normals follow the triangles' winding, which vtkSOLTSurface makes
- *     consistent (OrientNormals on, its default). See Filters/Core/FeatureDetection.h for
- *     why fan normals rather than neighbourhood covariance.
+ *  1. **Feature score** (point array `FeatureScore`, float, degrees), by
+ *     `DetectionMethod`:
+ *     - TRIANGLE_NORMALS (default): the largest angle between the normals of two
+ *       triangles incident to the point (slivers ignored). Triangle normals follow the
+ *       triangles' winding, which vtkSOLTSurface makes consistent (OrientNormals on, its
+ *       default). See Filters/Core/FeatureDetection.h for why fan normals rather than
+ *       neighbourhood covariance.
+ *     - PLANE_PAIRS: from the point positions only, the deviation of a crease between two
+ *       planes fitted to one-sided groups of the point's 20 nearest neighbours, when the
+ *       point lies on that crease's apex (Filters/Core/PlanePairScores.h). For scans of
+ *       CAD parts, thin sheets and chamfers narrower than the spacing, where SOLT fans mix
+ *       the two sides of a crease (the blade scan: recall 98.6% and precision 99.8%
+ *       against 57% and 61%). It also flags bends tighter than about 20 spacings on smooth
+ *       organic scans (kitten: 1,000 of 5,210 points against 73) and is worse on CAD mesh
+ *       vertices (fandisk: recall 94%, precision 81%): not the default. Its polylines are
+ *       chained through a cover of the flagged band (FeatureDetection.h).
  *  2. **Feature points** (point array `IsFeature`, unsigned char 0/1): FeatureScore >=
  *     `FeatureAngle` (default 30 degrees, range 1..179), and in a connected set of crease
  *     edges of at least `MinimumFeatureSize` points (default 10).
@@ -34,7 +45,9 @@
  *
  * Determinism: scores are per-point slots; chaining and marching are sequential with
  * id-ordered ties, so the result is identical for any thread count. Cost on the 6,475
- * points fandisk: a few milliseconds.
+ * points fandisk: a few milliseconds; on a 437,645-point scan (the dragon, 2 threads,
+ * Testing/Benchmarks/feature_methods.py) 0.34 s with TRIANGLE_NORMALS, 2.3 s with
+ * PLANE_PAIRS.
  *
  * @warning The scores are computed with vtkSMPTools; chaining and marching are sequential.
  *

@@ -52,6 +52,25 @@
  * (ends, corners, junctions); closed loops start at their smallest id. All orders are by
  * id: the result is deterministic.
  *
+ * **Plane-pair scores** (SetPlanePairScores, from PlanePairScores.h, instead of
+ * ComputeScores): the flagged points form a band about a spacing wide along each crease
+ * (on a sub-spacing chamfer, its two edges and the points between), and their crease
+ * directions are known, so the chaining differs. (1) Each feature point links to its
+ * nearest feature neighbours ahead and behind along its crease direction (within 30 deg);
+ * components of fewer than `minComponent` points stop being features. (2) A cover of the
+ * band: in order of lead (nearest the crease's apex first), a point joins unless a cover
+ * point's slab (2 mean spacings along its direction, 4 across) holds it. (3) Candidate
+ * links between cover points (within 10 spacings and 30 deg of the direction, or within 6
+ * spacings and 4 across) are accepted shortest first while both ends have a free side
+ * (ahead or behind): chains, not a ladder. (4) A chain point where the chain turns by more
+ * than 45 deg between crease directions more than 45 deg apart is a corner: polylines end
+ * there. The detour, spur and gap steps below then run as for the triangle scores. The
+ * other feature points keep IsFeature but are not on the polylines. Measured on the blade
+ * scan (TestFeatureDetection): a cover radius of 1 spacing gave 2,037 polylines, 2
+ * spacings 355, the slab 4 spacings wide 4-6, links reaching 10 spacings 2 (one per tip;
+ * the scores miss 0.4 of one tip). A polyline edge is then not always a soup edge
+ * (TriangleOfEdge -1).
+ *
  * Threading: `ComputeScores` is a range function (parallel over points, each point
  * writes its own slot); `Classify` and `ChainPolylines` are sequential and linear in the
  * number of feature points. Complexity O(n t^2) for t incident triangles per point (about

@@ -37,17 +37,30 @@
  *  crease direction is that crease's L (used by FeatureDetection's chaining instead of
  *  the triangle test).
  *
- * Measured (a scratch prototype of the same steps): the blade's points with a sharp edge
- * at the scan spacing: 98.8% of the edge points found, 99.1% of the found points within
- * 0.1% of the diagonal of an edge, against 86% and 57% for the fan score before chaining.
- * On the fandisk's vertex cloud (a CAD mesh: long slivers along the creases, neighbours
- * strung along the crease) it is worse than the fan score (94%, 80%): hence a choice,
- * not a replacement (vtkFeatureDistanceField::DetectionMethod).
+ * Measured (TestFeatureDetection.Blade, the blade scan: 200,000 uniform points plus its
+ * sharp edges at that spacing): recall 98.6%, precision 99.8% after chaining (scores >=
+ * 30 before chaining: 98.8%, 99.2%), against 57% and 61% for the fan score. The test's
+ * cube and cylinder: 100% and 100%, as the fan score. Where it is worse, hence a choice
+ * and not a replacement (vtkFeatureDistanceField::DetectionMethod):
+ *  - CAD mesh vertices (the fandisk: long slivers along the creases, a crease vertex's
+ *    neighbours strung along its crease): recall 94%, precision 81% (fan score 100%, 99%).
+ *  - Smooth organic scans: every point of a convex bend is extremal along its normal, so
+ *    bends tighter than about 20 spacings, where the neighbours' normals split into two
+ *    groups 30 degrees apart, score as creases (kitten: 1,000 of 5,210 points flagged,
+ *    fan score 73). Tried and dropped: requiring the deviation also among the 10 nearest
+ *    (a bend's deviation shrinks with the radius, a crease's does not) lost the cylinder's
+ *    rims (recall 0) and 40% of the blade's edges.
+ * Tried before this design (scratch prototypes on the blade scan): the distance from p to
+ * the two planes' line instead of the lead (recall 58-80%, precision 72-85%: the planes of
+ * a rounded nose meet outside it), the lead with only two groups (recall 65%: at a flat
+ * narrower than the spacing the edge points form a third group), PCA "surface variation"
+ * ridges (precision 21%).
  *
  * Threading: three range passes in order (FindNeighbours, ComputeNormals, ComputeScores),
  * each point writing its own slots, with the mean spacing computed sequentially between
- * the first two: deterministic for any thread count. Cost O(n K^2); memory 96 bytes per
- * point plus the point grid's 36.
+ * the first two: deterministic for any thread count. Cost O(n K^2) (2.3 s for 437,645
+ * points on 2 threads); memory 108 bytes per point plus the point grid's 36, and 16 more
+ * for the scores, directions and leads handed to FeatureDetection.
  */
 #ifndef solt_PlanePairScores_h
 #define solt_PlanePairScores_h
