@@ -108,7 +108,7 @@ public:
   /// points get IsFeature 0): noise on scans and coarse smooth surfaces make small
   /// clusters of large triangle angles, creases make long chains. Default 10, range
   /// 1..100000 (1 keeps every feature point, even isolated ones). Measured: the kitten
-  /// scan's 497 feature points at 1 drop to 73 at 10, the bunny's 2,376 to 765; the
+  /// scan's 504 feature points at 1 drop to 73 at 10, the bunny's 2,435 to 609; the
   /// fandisk's creases are unaffected.
   vtkSetClampMacro(MinimumFeatureSize, int, 1, 100000);
   vtkGetMacro(MinimumFeatureSize, int);

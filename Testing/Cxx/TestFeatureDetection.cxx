@@ -222,7 +222,7 @@ TEST(FeatureDetection, SphereHasNoFeatures)
 TEST(FeatureDetection, SmoothScanHasFewFeatures)
 {
   // The kitten is a smooth real scan: its noise makes some large triangle angles, in
-  // small clusters that MinimumFeatureSize removes (measured: 497 feature points with
+  // small clusters that MinimumFeatureSize removes (measured: 504 feature points with
   // size 1, 73 of 5,210 with the default 10).
   auto kitten = ReadPLY(DataPath("kitten.ply"));
   vtkNew<vtkSOLTSurface> solt;
