@@ -58,127 +58,7 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
   n = eig.eigenvectors().col(0);
   return n.allFinite() && n.squaredNorm() > 0.5;
 }
-} // namespace
 
-//------------------------------------------------------------------------------
-PlanePairScores::PlanePairScores(const double* points, Index n)
-  : Points(points)
-  , N(n)
-  , Grid(points, n)
-  , Neighbours(static_cast<std::size_t>(n) * K, -1)
-  , NearestDistance(n, 0.0f)
-  , Normals(3 * static_cast<std::size_t>(n), 0.0)
-{
-}
-
-//------------------------------------------------------------------------------
-void PlanePairScores::FindNeighbours(Index begin, Index end)
-{
-  double d2[K];
-  for (Index i = begin; i < end; ++i)
-  {
-    Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
-    const int found = this->Grid.FindKNearest(i, K, ids, d2);
-    std::fill(ids + found, ids + K, -1);
-    this->NearestDistance[i] = found > 0 ? static_cast<float>(std::sqrt(d2[0])) : 0.0f;
-  }
-}
-
-//------------------------------------------------------------------------------
-void PlanePairScores::FinishNeighbours()
-{
-  double sum = 0.0;
-  std::int64_t count = 0;
-  for (Index i = 0; i < this->N; ++i)
-  {
-    if (this->NearestDistance[i] > 0.0f)
-    {
-      sum += this->NearestDistance[i];
-      ++count;
-    }
-  }
-  this->Spacing = count ? sum / static_cast<double>(count) : 0.0;
-}
-
-//------------------------------------------------------------------------------
-void PlanePairScores::ComputeNormals(Index begin, Index end)
-{
-  const double band = InlierBand * this->Spacing;
-  Eigen::Vector3d q[K];
-  for (Index i = begin; i < end; ++i)
-  {
-    const Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
-    const Eigen::Vector3d p = At(this->Points, i);
-    int count = 0;
-    while (count < K && ids[count] >= 0)
-    {
-      q[count] = At(this->Points, ids[count]) - p;
-      ++count;
-    }
-    Eigen::Vector3d best = Eigen::Vector3d::Zero();
-    double bestScore = -1.0;
-    const int m = std::min(Hypothesis, count);
-    for (int a = 0; a < m && band > 0.0; ++a)
-    {
-      for (int b = a + 1; b < m; ++b)
-      {
-        Eigen::Vector3d h = q[a].cross(q[b]);
-        const double len = h.norm();
-        if (!(len > 0.3 * q[a].norm() * q[b].norm()))
-        {
-          continue;
-        }
-        h /= len;
-        double score = 0.0;
-        for (int k = 0; k < count; ++k)
-        {
-          const double r = h.dot(q[k]) / band;
-          score += std::max(0.0, 1.0 - r * r);
-        }
-        if (score > bestScore)
-        {
-          bestScore = score;
-          best = h;
-        }
-      }
-    }
-    Eigen::Vector3d c, n;
-    bool ok = false;
-    if (bestScore >= 0.0)
-    {
-      int inliers[K + 1];
-      int ni = 0;
-      for (int k = 0; k < count; ++k)
-      {
-        if (std::abs(best.dot(q[k])) < band)
-        {
-          inliers[ni++] = k;
-        }
-      }
-      // p itself (q = 0) is an inlier too.
-      const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-      ok = FitPlane(
-        ni + 1, [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; }, c, n);
-      if (!ok)
-      {
-        n = best;
-        ok = true;
-      }
-    }
-    else
-    {
-      ok = FitPlane(count, [&](int j) -> const Eigen::Vector3d& { return q[j]; }, c, n);
-    }
-    double* out = &this->Normals[3 * static_cast<std::size_t>(i)];
-    for (int k = 0; k < 3; ++k)
-    {
-      out[k] = ok ? n[k] : 0.0;
-    }
-  }
-}
-
-namespace
-{
 /// The crease p lies on, from p (x[0] = 0) and its neighbours x[1..count) (relative
 /// positions) with their one-sided normals: the largest deviation (degrees, 0 if none)
 /// of a pair of neighbour planes whose crease p is extremal to, that crease's line, and
@@ -332,6 +212,124 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
   return out;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+PlanePairScores::PlanePairScores(const double* points, Index n)
+  : Points(points)
+  , N(n)
+  , Grid(points, n)
+  , Neighbours(static_cast<std::size_t>(n) * K, -1)
+  , NearestDistance(n, 0.0f)
+  , Normals(3 * static_cast<std::size_t>(n), 0.0)
+{
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::FindNeighbours(Index begin, Index end)
+{
+  double d2[K];
+  for (Index i = begin; i < end; ++i)
+  {
+    Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
+    const int found = this->Grid.FindKNearest(i, K, ids, d2);
+    std::fill(ids + found, ids + K, -1);
+    this->NearestDistance[i] = found > 0 ? static_cast<float>(std::sqrt(d2[0])) : 0.0f;
+  }
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::FinishNeighbours()
+{
+  double sum = 0.0;
+  std::int64_t count = 0;
+  for (Index i = 0; i < this->N; ++i)
+  {
+    if (this->NearestDistance[i] > 0.0f)
+    {
+      sum += this->NearestDistance[i];
+      ++count;
+    }
+  }
+  this->Spacing = count ? sum / static_cast<double>(count) : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::ComputeNormals(Index begin, Index end)
+{
+  const double band = InlierBand * this->Spacing;
+  Eigen::Vector3d q[K];
+  for (Index i = begin; i < end; ++i)
+  {
+    const Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
+    const Eigen::Vector3d p = At(this->Points, i);
+    int count = 0;
+    while (count < K && ids[count] >= 0)
+    {
+      q[count] = At(this->Points, ids[count]) - p;
+      ++count;
+    }
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    double bestScore = -1.0;
+    const int m = std::min(Hypothesis, count);
+    for (int a = 0; a < m && band > 0.0; ++a)
+    {
+      for (int b = a + 1; b < m; ++b)
+      {
+        Eigen::Vector3d h = q[a].cross(q[b]);
+        const double len = h.norm();
+        if (!(len > 0.3 * q[a].norm() * q[b].norm()))
+        {
+          continue;
+        }
+        h /= len;
+        double score = 0.0;
+        for (int k = 0; k < count; ++k)
+        {
+          const double r = h.dot(q[k]) / band;
+          score += std::max(0.0, 1.0 - r * r);
+        }
+        if (score > bestScore)
+        {
+          bestScore = score;
+          best = h;
+        }
+      }
+    }
+    Eigen::Vector3d c, n;
+    bool ok = false;
+    if (bestScore >= 0.0)
+    {
+      int inliers[K + 1];
+      int ni = 0;
+      for (int k = 0; k < count; ++k)
+      {
+        if (std::abs(best.dot(q[k])) < band)
+        {
+          inliers[ni++] = k;
+        }
+      }
+      // p itself (q = 0) is an inlier too.
+      const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+      ok = FitPlane(
+        ni + 1, [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; }, c, n);
+      if (!ok)
+      {
+        n = best;
+        ok = true;
+      }
+    }
+    else
+    {
+      ok = FitPlane(count, [&](int j) -> const Eigen::Vector3d& { return q[j]; }, c, n);
+    }
+    double* out = &this->Normals[3 * static_cast<std::size_t>(i)];
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = ok ? n[k] : 0.0;
+    }
+  }
+}
+
 
 //------------------------------------------------------------------------------
 void PlanePairScores::ComputeScores(

@@ -166,7 +166,9 @@ TEST(FeatureDetection, Fandisk)
 //   sharp edges at that spacing. Not the mesh's vertices: they lie on y-slices 1.87 apart,
 //   0.011-0.03 apart across each nose, so a vertex's neighbours are its own slice (its
 //   plane is the slice's, whatever the surface); alone they give no surface (recall 0 with
-//   k = 16, k = 64, radius 2, 2.5, 3), added to the 200,000 points recall 35%.
+//   k = 16, k = 64, radius 2, 2.5, 3); added to 200,000 uniform points, they are the true
+//   points, and TRIANGLE_NORMALS finds 35% of them (precision 57%), PLANE_PAIRS 64%
+//   (precision 98%; an equivalent cloud built by a scratch script).
 // - TRIANGLE_NORMALS on this cloud: recall 57%, precision 61%, 5,037 polylines. The noses
 //   are thinner than a neighbourhood, so fans mix both sides: a band 2-10 spacings wide
 //   along each tip scores 30-180, and the orientation propagated round a tip meets itself
@@ -174,8 +176,8 @@ TEST(FeatureDetection, Fandisk)
 //   unfolding folded tips, dropping steep neighbours, a sheet-separating plane refit,
 //   unoriented scores; none above 56% recall.)
 // - PLANE_PAIRS (Filters/Core/PlanePairScores.h) only looks at positions: measured recall
-//   98.6%, precision 99.8%, 6 polylines (one or two per tip: 4,778 true points), 99.6% of
-//   the polyline points on a true edge, 1.9 s with the SOLT.
+//   98.6% (of 4,778 true points), precision 99.8%, 2 polylines (one per tip), 99.9% of
+//   the polyline points on a true edge, 1.9-2.3 s with the SOLT.
 TEST(FeatureDetection, Blade)
 {
   auto mesh = ReadPLY(DataPath("blade.ply"));
