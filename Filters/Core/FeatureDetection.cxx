@@ -283,9 +283,9 @@ void FeatureDetection::LinkAlongCreases(
 
   // 3. Chains through the cover: candidate links (i, j) within 5 rc running within 30
   // degrees of i's crease direction, or within 3 rc at least rc / 2 along it and at most
-  // 2 rc across (the band's width), accepted shortest first while each end has a free side (ahead or
-  // behind along its own direction). Every cover point gets at most one link ahead and
-  // one behind: chains, not a mesh.
+  // 2 rc across (the band's width), accepted shortest first while each end has a free
+  // side (ahead or behind along its own direction). Every cover point gets at most one
+  // link ahead and one behind: chains, not a mesh.
   const auto numCover = static_cast<Index>(coverIds.size());
   const PointGrid grid(coverXyz.data(), numCover, LinkReach * rc);
   struct Candidate

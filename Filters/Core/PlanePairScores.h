@@ -59,8 +59,8 @@
  * Threading: three range passes in order (FindNeighbours, ComputeNormals, ComputeScores),
  * each point writing its own slots, with the mean spacing computed sequentially between
  * the first two: deterministic for any thread count. Cost O(n K^2) (2.3 s for 437,645
- * points on 2 threads); memory 108 bytes per point plus the point grid's 36, and 16 more
- * for the scores, directions and leads handed to FeatureDetection.
+ * points on 2 threads); memory 108 bytes per point plus the point grid's (about 40), and
+ * 20 more for the scores, directions and leads handed to FeatureDetection.
  */
 #ifndef solt_PlanePairScores_h
 #define solt_PlanePairScores_h
