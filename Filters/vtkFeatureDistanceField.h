@@ -46,7 +46,7 @@
  * Determinism: scores are per-point slots; chaining and marching are sequential with
  * id-ordered ties, so the result is identical for any thread count. Cost on the 6,475
  * points fandisk: a few milliseconds; on a 437,645-point scan (the dragon, 2 threads,
- * Testing/Benchmarks/feature_methods.py) 0.34 s with TRIANGLE_NORMALS, 2.3 s with
+ * Testing/Benchmarks/feature_methods.py) 0.23-0.29 s with TRIANGLE_NORMALS, 1.9 s with
  * PLANE_PAIRS.
  *
  * @warning The scores are computed with vtkSMPTools; chaining and marching are sequential.

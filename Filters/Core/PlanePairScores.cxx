@@ -50,7 +50,8 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
     const Eigen::Vector3d d = get(i) - c;
     s += d * d.transpose();
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(s);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(s);
   if (eig.info() != Eigen::Success)
   {
     return false;
