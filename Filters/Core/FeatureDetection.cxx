@@ -121,6 +121,20 @@ void FeatureDetection::ComputeScores(Index begin, Index end)
 }
 
 //------------------------------------------------------------------------------
+double FeatureDetection::Sub(Index a, Index b, double* v) const
+{
+  const double* xa = this->Points + 3 * static_cast<std::size_t>(a);
+  const double* xb = this->Points + 3 * static_cast<std::size_t>(b);
+  double l2 = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    v[k] = xa[k] - xb[k];
+    l2 += v[k] * v[k];
+  }
+  return std::sqrt(l2);
+}
+
+//------------------------------------------------------------------------------
 void FeatureDetection::SetPlanePairScores(std::vector<float> scores, std::vector<float> directions,
   std::vector<float> leads, std::vector<Index> neighbours, int k, double spacing)
 {
@@ -173,8 +187,9 @@ void FeatureDetection::LinkAlongCreases(
   auto x = [this](Index i) { return this->Points + 3 * static_cast<std::size_t>(i); };
   auto direction = [this](Index i) { return &this->CreaseDirections[3 * static_cast<std::size_t>(i)]; };
   // v = x(b) - x(a) split along the crease direction d and across it.
-  auto split = [&x](Index a, Index b, const float* d, double& along, double& across) {
-    const double v[3] = { x(b)[0] - x(a)[0], x(b)[1] - x(a)[1], x(b)[2] - x(a)[2] };
+  auto split = [this](Index a, Index b, const float* d, double& along, double& across) {
+    double v[3];
+    this->Sub(b, a, v);
     along = v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
     across = std::sqrt(std::max(0.0, v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - along * along));
   };
@@ -328,7 +343,7 @@ void FeatureDetection::LinkAlongCreases(
   for (const auto& c : candidates)
   {
     const int sa = sideOf(c.A, c.B), sb = sideOf(c.B, c.A);
-    if (side[2 * c.A + sa] >= 0 || side[2 * c.B + sb] >= 0 || side[2 * c.A + 1 - sa] == c.B)
+    if (side[2 * c.A + sa] >= 0 || side[2 * c.B + sb] >= 0) // taken (or this pair again)
     {
       continue;
     }
@@ -407,18 +422,8 @@ void FeatureDetection::ChainPolylines(double angle, int minComponent)
     std::sort(list.begin(), list.end());
   }
   // Shortcuts: (a, b) with a path a-c-b nearly straight at c.
-  auto x = [this](Index i) { return this->Points + 3 * static_cast<std::size_t>(i); };
+  auto sub = [this](Index a, Index b, double* v) { return this->Sub(a, b, v); };
   // Cosine of the angle a-c-b at c, in [-1, 1]; 1 when c coincides with a or b.
-  // v = x(a) - x(b); returns |v|.
-  auto sub = [&x](Index a, Index b, double* v) {
-    double l2 = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      v[k] = x(a)[k] - x(b)[k];
-      l2 += v[k] * v[k];
-    }
-    return std::sqrt(l2);
-  };
   auto cosAt = [&sub](Index c, Index a, Index b) {
     double u[3], v[3];
     const double lu = sub(a, c, u), lv = sub(b, c, v);

@@ -142,6 +142,8 @@ public:
 
 private:
   void UsableNormals(Index p, std::vector<const float*>& out) const;
+  /// v = x(a) - x(b); returns |v|.
+  double Sub(Index a, Index b, double* v) const;
   void LinkAlongCreases(
     int minComponent, std::vector<std::pair<Index, Index>>& edges, std::vector<std::vector<Index>>& adj);
 

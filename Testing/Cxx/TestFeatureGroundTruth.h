@@ -175,20 +175,16 @@ inline std::array<double, 3> TriangleCross(vtkPolyData* mesh, const vtkIdType* p
   return { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
 }
 
-/// A scan-like cloud of a triangle mesh: its vertices (a CAD tessellation's points, which
-/// include the points on its sharp edges) unless `vertices` is false, plus n points
-/// uniform by area on its triangles.
-inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned seed, bool vertices = true)
+/// The triangles of a mesh and their running area total (Cumulative[i]: triangles 0..i).
+struct MeshTriangleAreas
 {
-  std::vector<double> xyz;
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints() && vertices; ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    xyz.insert(xyz.end(), p, p + 3);
-  }
-  std::vector<std::array<vtkIdType, 3>> tris;
-  std::vector<double> cumulative;
+  std::vector<std::array<vtkIdType, 3>> Ids;
+  std::vector<double> Cumulative;
+};
+
+inline MeshTriangleAreas MeshTriangles(vtkPolyData* mesh)
+{
+  MeshTriangleAreas out;
   double total = 0.0;
   vtkIdType npts;
   const vtkIdType* pts;
@@ -201,9 +197,28 @@ inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned s
     }
     const auto w = TriangleCross(mesh, pts);
     total += 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-    tris.push_back({ pts[0], pts[1], pts[2] });
-    cumulative.push_back(total);
+    out.Ids.push_back({ pts[0], pts[1], pts[2] });
+    out.Cumulative.push_back(total);
   }
+  return out;
+}
+
+/// A scan-like cloud of a triangle mesh: its vertices (a CAD tessellation's points, which
+/// include the points on its sharp edges) unless `vertices` is false, plus n points
+/// uniform by area on its triangles.
+inline std::vector<double> MeshSurfaceCloud(vtkPolyData* mesh, int n, unsigned seed, bool vertices = true)
+{
+  std::vector<double> xyz;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints() && vertices; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    xyz.insert(xyz.end(), p, p + 3);
+  }
+  const auto triangles = MeshTriangles(mesh);
+  const auto& tris = triangles.Ids;
+  const auto& cumulative = triangles.Cumulative;
+  const double total = cumulative.empty() ? 0.0 : cumulative.back();
   std::mt19937_64 rng(seed);
   auto unit = [&rng]() { return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0); };
   for (int i = 0; i < n && total > 0.0; ++i)
@@ -308,19 +323,8 @@ inline std::vector<double> EdgeSamples(const std::vector<Segment>& edges, double
 /// The area of a mesh's triangles.
 inline double MeshArea(vtkPolyData* mesh)
 {
-  double total = 0.0;
-  vtkIdType npts;
-  const vtkIdType* pts;
-  vtkCellArray* polys = mesh->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
-  {
-    if (npts == 3)
-    {
-      const auto w = TriangleCross(mesh, pts);
-      total += 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
-    }
-  }
-  return total;
+  const auto triangles = MeshTriangles(mesh);
+  return triangles.Cumulative.empty() ? 0.0 : triangles.Cumulative.back();
 }
 
 /// The blade as scanned (TestFeatureDetection's Blade test): 200,000 points uniform on
