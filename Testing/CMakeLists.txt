@@ -4,7 +4,8 @@
 #  - metric regression against JSON baselines in Data/Baseline;
 #  - pvpython tests of the plugin (ParaView mode) / python3 tests of `solt` (VTK mode);
 #  - a downstream find_package(SOLT) build against an installed, relocated tree;
-#  - a layout check: Filters/Core includes no VTK header.
+#  - layout checks: Filters/Core includes no VTK header, and it builds and passes its
+#    tests standalone with no VTK on the compile or link line.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -32,27 +33,21 @@ target_link_libraries(SOLTTestSupport PUBLIC
   VTK::TestingRendering VTK::jsoncpp)
 set_target_properties(SOLTTestSupport PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Core tests: only the VTK-free core headers.
-add_executable(SOLTCoreTests
-  Cxx/TestLocalTriangulation.cxx Cxx/TestPointGrid.cxx Cxx/TestWindingNumberVolume.cxx
-  Cxx/AnalyticShapes.cxx)
-target_include_directories(SOLTCoreTests PRIVATE Cxx "${PROJECT_SOURCE_DIR}/Filters/Core")
-target_link_libraries(SOLTCoreTests PRIVATE SOLT::Filters GTest::gtest_main)
-gtest_discover_tests(SOLTCoreTests PROPERTIES LABELS "cxx;core" DISCOVERY_TIMEOUT 60)
+# The core's tests link SOLT::Core only (Testing/Core).
+add_subdirectory(Core)
 
 # Filter tests.
 add_executable(SOLTFilterTests
   Cxx/TestSOLTSurface.cxx Cxx/TestResamplingMetrics.cxx Cxx/TestBlueNoiseResampler.cxx)
-target_include_directories(SOLTFilterTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
-target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLTTestSupport
+target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
   VTK::FiltersCore GTest::gtest_main)
 gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
-# Feature detection, feature distance field, feature-aware resampling (issue 7).
+# Feature detection, feature distance field, feature-aware resampling.
 add_executable(SOLTFeatureTests
   Cxx/TestFeatureDetection.cxx Cxx/TestFeatureDistanceField.cxx Cxx/TestFeatureAwareResampling.cxx)
-target_include_directories(SOLTFeatureTests PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
-target_link_libraries(SOLTFeatureTests PRIVATE SOLT::Filters SOLTTestSupport GTest::gtest_main)
+target_link_libraries(SOLTFeatureTests PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
+  GTest::gtest_main)
 gtest_discover_tests(SOLTFeatureTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
 # Image regression tests: need an X server, so each runs under xvfb-run.
@@ -200,3 +195,9 @@ add_test(NAME Layout.CoreIsVTKFree
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/core-is-vtk-free.sh"
     "${PROJECT_SOURCE_DIR}/Filters/Core")
 set_tests_properties(Layout.CoreIsVTKFree PROPERTIES LABELS "layout")
+if (NOT SOLT_ENABLE_SANITIZERS)
+  add_test(NAME Layout.CoreBuildsWithoutVTK
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Scripts/core-builds-without-vtk.sh"
+      "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/CoreWithoutVTK")
+  set_tests_properties(Layout.CoreBuildsWithoutVTK PROPERTIES LABELS "layout" TIMEOUT 900)
+endif ()

@@ -1,21 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file SOLTCoreExport.h
- * @brief Export macro of the VTK-free core. The core is compiled into the SOLT::Filters
- * library (target `Filters`, so CMake defines `Filters_EXPORTS` while building it) but
- * must not include the module's generated export header, which pulls in VTK headers.
+ * @brief SOLT_CORE_EXPORT: empty. SOLT::Core is a static library linked privately into
+ * the SOLT::Filters module (hidden visibility): nothing of it is exported from the module,
+ * and a program that uses the core links SOLT::Core itself.
  */
 #ifndef solt_SOLTCoreExport_h
 #define solt_SOLTCoreExport_h
 
-#if defined(_WIN32)
-#if defined(Filters_EXPORTS)
-#define SOLT_CORE_EXPORT __declspec(dllexport)
-#else
-#define SOLT_CORE_EXPORT __declspec(dllimport)
-#endif
-#else
-#define SOLT_CORE_EXPORT __attribute__((visibility("default")))
-#endif
+#define SOLT_CORE_EXPORT
 
 #endif
