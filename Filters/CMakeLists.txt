@@ -9,5 +9,6 @@ set(classes
 
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
-  PRIVATE_HEADERS SOLTBatchedFor.h SOLTFeatureScores.h SOLTFinitePoints.h)
+  PRIVATE_HEADERS SOLTBatchedFor.h SOLTExecution.h SOLTFeatureScores.h SOLTFinitePoints.h
+    SOLTPolyDataSoup.h)
 vtk_module_link(SOLT::Filters PRIVATE SOLT::Core)

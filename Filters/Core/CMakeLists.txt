@@ -25,6 +25,7 @@ endif ()
 
 add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
+  FeatureScores.cxx
   FeatureDetection.cxx
   FeatureDistanceField.cxx
   LargeAllocator.cxx
@@ -32,6 +33,7 @@ add_library(SOLTCore STATIC
   PlanePairScores.cxx
   PointGrid.cxx
   ResamplingMetrics.cxx
+  SamplingPlan.cxx
   SampleElimination.cxx
   SurfaceRelaxation.cxx
   SurfaceSampler.cxx

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SOLTPolyDataSoup.h
+ * @brief (private) A vtkPolyData's polygons as the core's TriangleSoup: the one place the
+ * SOLT filters gather a surface from VTK data.
+ *
+ * Points: the finite ones (SOLTFinitePoints: NaN/Inf left out, translated by the centre of
+ * their bounding box or a given centre). Triangles: every polygon fan-triangulated
+ * (vertices and lines are ignored); a triangle with a left-out vertex is skipped and
+ * counted. Per triangle: its source cell id (verts and lines come first in VTK's cell
+ * numbering), the `Multiplicity` cell array clamped to 0..255 (255 without it), and the
+ * sampling weight Multiplicity / 3 when `multiplicityWeights` is on and the array exists
+ * (1 otherwise).
+ */
+#ifndef SOLTPolyDataSoup_h
+#define SOLTPolyDataSoup_h
+
+#include "Core/TriangleSoup.h"
+#include "SOLTFinitePoints.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <vector>
+
+struct SOLTPolyDataSoup
+{
+  solt::TriangleSoup Soup;
+  std::vector<vtkIdType> Original; ///< soup point -> input point id
+  std::vector<vtkIdType> Compact;  ///< input point id -> soup point, -1 when left out
+  vtkIdType SkippedPoints = 0;     ///< NaN/Inf points
+  vtkIdType SkippedTriangles = 0;  ///< triangles on them
+  double Extent = 0.0;             ///< largest side of the finite points' bounding box
+
+  /// input may have no polygons (an empty soup). center: null for the points' own centre.
+  void Gather(vtkPolyData* input, bool multiplicityWeights, const double* center = nullptr)
+  {
+    SOLTFinitePoints finite;
+    finite.Gather(input->GetPoints(), center);
+    this->Soup = solt::TriangleSoup();
+    this->Soup.Points.swap(finite.XYZ);
+    std::copy_n(finite.Center, 3, this->Soup.Center);
+    this->Original.swap(finite.Original);
+    this->Compact.swap(finite.Compact);
+    this->SkippedPoints = finite.Skipped;
+    this->Extent = finite.Extent;
+    this->SkippedTriangles = 0;
+    vtkCellArray* polys = input->GetPolys();
+    if (!polys)
+    {
+      return;
+    }
+    vtkDataArray* multiplicity = input->GetCellData()->GetArray("Multiplicity");
+    vtkDataArray* weighting = multiplicityWeights ? multiplicity : nullptr;
+    this->Soup.HasMultiplicity = multiplicity != nullptr;
+    const vtkIdType cellOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
+    vtkIdType npts;
+    const vtkIdType* pts;
+    vtkIdType polyIndex = 0;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++polyIndex)
+    {
+      it->GetCurrentCell(npts, pts);
+      const vtkIdType cell = cellOffset + polyIndex;
+      const double w = weighting ? weighting->GetTuple1(cell) / 3.0 : 1.0;
+      const double mult = multiplicity ? multiplicity->GetTuple1(cell) : 255.0;
+      for (vtkIdType k = 1; k + 1 < npts; ++k)
+      {
+        const vtkIdType a = this->Compact[pts[0]], b = this->Compact[pts[k]],
+                        c = this->Compact[pts[k + 1]];
+        if (a < 0 || b < 0 || c < 0)
+        {
+          ++this->SkippedTriangles;
+          continue;
+        }
+        using Index = solt::TriangleSoup::Index;
+        this->Soup.Triangles.insert(this->Soup.Triangles.end(),
+          { static_cast<Index>(a), static_cast<Index>(b), static_cast<Index>(c) });
+        this->Soup.SourceCell.push_back(cell);
+        this->Soup.Weights.push_back(w);
+        this->Soup.Multiplicity.push_back(
+          static_cast<std::uint8_t>(std::max(0.0, std::min(255.0, mult))));
+      }
+    }
+  }
+};
+
+#endif
