@@ -12,6 +12,8 @@
 #include "vtkAlgorithm.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
+
 /// warn / fail: how the filter reports a message (vtkWarningMacro / vtkErrorMacro bodies
 /// cannot be written outside the class: the filter passes lambdas that call them).
 template <typename Warn, typename Fail>
@@ -36,6 +38,7 @@ solt::Execution SOLTExecution(vtkAlgorithm* self, Warn warn, Fail fail)
   e.AbortRequested = [self]() { return self->GetAbortExecute() != 0; };
   e.Warn = warn;
   e.Fail = fail;
+  e.Threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   return e;
 }
 

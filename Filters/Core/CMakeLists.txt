@@ -25,6 +25,9 @@ endif ()
 
 add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
+  EliminationSamplers.cxx
+  FarthestPointSampler.cxx
+  FeatureAwareSampler.cxx
   FeatureScores.cxx
   FeatureDetection.cxx
   FeatureDistanceField.cxx
@@ -33,6 +36,7 @@ add_library(SOLTCore STATIC
   PlanePairScores.cxx
   PointGrid.cxx
   ResamplingMetrics.cxx
+  Sampler.cxx
   SamplingPlan.cxx
   SampleElimination.cxx
   SurfaceRelaxation.cxx

@@ -28,6 +28,7 @@ struct Execution
   std::function<bool()> AbortRequested;        ///< true: stop as soon as possible
   std::function<void(const std::string&)> Warn; ///< a warning for the user
   std::function<void(const std::string&)> Fail; ///< an error for the user
+  int Threads = 1; ///< threads ParallelFor uses (a hint for how to split work)
 
   void For(std::int64_t begin, std::int64_t end, const Range& f, std::int64_t grain = 0) const
   {

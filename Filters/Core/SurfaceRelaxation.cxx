@@ -81,4 +81,63 @@ void SurfaceRelaxation::EndIteration()
   this->Grid.reset();
   LargeVector<double>().swap(this->Previous);
 }
+//------------------------------------------------------------------------------
+void ProjectedBarycentric(const double* q, const double* a, const double* b, const double* c,
+  double* w)
+{
+  double v0[3], v1[3], v2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    v0[k] = b[k] - a[k];
+    v1[k] = c[k] - a[k];
+    v2[k] = q[k] - a[k];
+  }
+  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  const double d00 = dot(v0, v0), d01 = dot(v0, v1), d11 = dot(v1, v1);
+  const double d20 = dot(v2, v0), d21 = dot(v2, v1);
+  const double den = d00 * d11 - d01 * d01;
+  if (!(std::fabs(den) > 0.0))
+  {
+    w[0] = 1.0;
+    w[1] = w[2] = 0.0;
+    return;
+  }
+  w[1] = std::min(1.0, std::max(0.0, (d11 * d20 - d01 * d21) / den));
+  w[2] = std::min(1.0 - w[1], std::max(0.0, (d00 * d21 - d01 * d20) / den));
+  w[0] = 1.0 - w[1] - w[2];
+}
+
+//------------------------------------------------------------------------------
+bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
+  const Execution& execution, SampleSet& samples)
+{
+  const std::int64_t n = samples.GetNumberOfSamples();
+  TriangleGrid surface(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
+  const double spacing = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
+  SurfaceRelaxation relax(samples.Positions.data(), samples.Triangle.data(),
+    static_cast<SurfaceRelaxation::Index>(n), surface, spacing);
+  bool ok = true;
+  for (int it = 0; it < iterations && ok; ++it)
+  {
+    relax.BeginIteration();
+    const double p0 = 0.6 + 0.3 * it / iterations;
+    ok = execution.BatchedFor(n, p0, p0 + 0.3 / iterations, [&](std::int64_t b, std::int64_t e) {
+      relax.Move(static_cast<SurfaceRelaxation::Index>(b), static_cast<SurfaceRelaxation::Index>(e));
+    });
+    relax.EndIteration();
+  }
+  if (!ok)
+  {
+    return false;
+  }
+  execution.For(0, n, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const auto* v = soup.Triangle(samples.Triangle[i]);
+      ProjectedBarycentric(&samples.Positions[3 * i], soup.Point(v[0]), soup.Point(v[1]),
+        soup.Point(v[2]), &samples.Barycentric[3 * i]);
+    }
+  });
+  return true;
+}
 } // namespace solt

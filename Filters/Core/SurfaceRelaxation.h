@@ -30,6 +30,8 @@
 #include "PointGrid.h"
 #include "SOLTCoreExport.h"
 #include "TriangleGrid.h"
+#include "Execution.h"
+#include "TriangleSoup.h"
 
 #include <cstdint>
 #include <memory>
@@ -60,6 +62,18 @@ private:
   LargeVector<double> Previous;
   std::unique_ptr<PointGrid> Grid;
 };
+
+/// The relaxation step of the resampler: `iterations` iterations of SurfaceRelaxation on
+/// `samples` (on `soup`, hexagonal spacing of their count on `area`), then their
+/// barycentric weights recomputed on their (new) triangles. Progress from 0.6 to 0.9.
+/// Returns false when an abort was requested (the samples are then to be discarded).
+bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
+  const Execution& execution, SampleSet& samples);
+
+/// Barycentric weights w of q (on or near triangle a, b, c) by projection, clamped to
+/// the triangle; (1, 0, 0) for a degenerate triangle.
+void ProjectedBarycentric(const double* q, const double* a, const double* b, const double* c,
+  double* w);
 } // namespace solt
 
 #endif

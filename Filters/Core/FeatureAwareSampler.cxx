@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// FeatureAwareSampler: feature samples on the crease polylines, then blue noise around
+// them whose spacing is lowered near the creases (paper section 2.5, Algorithm 4).
+#include "AdaptiveElimination.h"
+#include "CounterRandom.h"
+#include "FeatureDetection.h"
+#include "FeatureDistanceField.h"
+#include "FeatureScores.h"
+#include "Sampler.h"
+#include "Stopwatch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace solt
+{
+namespace
+{
+// Free samples keep at least this fraction of the local spacing from the feature samples
+// (the nearest-neighbour distance of blue noise is about 0.7-0.8 of the hexagonal
+// spacing, so the full spacing would leave a visible empty band).
+constexpr double FeatureExclusion = 0.75;
+
+//------------------------------------------------------------------------------
+// A parameter outside [lo, hi] (or NaN) is clamped with a warning.
+double Clamped(const char* name, double value, double lo, double hi, const char* unit,
+  const Execution& execution)
+{
+  if (value >= lo && value <= hi)
+  {
+    return value;
+  }
+  const double c = std::isnan(value) ? lo : std::max(lo, std::min(hi, value));
+  std::ostringstream s;
+  s << name << " " << value << " is outside [" << lo << ", " << hi << "]" << unit << "; using "
+    << c << ".";
+  execution.Warning(s.str());
+  return c;
+}
+
+//------------------------------------------------------------------------------
+// sigma(x) = c rho(D(x)): rho = 1 / factor within the band, linear up to 1 at twice the
+// band; c from the goal count and the area weighted by rho^-2 (the count of a hexagonal
+// arrangement of local spacing sigma).
+struct SpacingFunction
+{
+  double Factor = 1.0;
+  double Band = 0.0;    // data units
+  double Scale = 0.0;   // c
+  double MeanInv2 = 1.0; // the area-weighted mean of rho^-2
+
+  double Rho(double d) const
+  {
+    if (!(d > this->Band))
+    {
+      return 1.0 / this->Factor;
+    }
+    if (d < 2.0 * this->Band)
+    {
+      return 1.0 / this->Factor + (1.0 - 1.0 / this->Factor) * (d - this->Band) / this->Band;
+    }
+    return 1.0;
+  }
+
+  void Fit(const TriangleSoup& soup, const std::vector<double>& distance, double area,
+    std::int64_t goal, double bandSpacings)
+  {
+    const double s0 = std::sqrt(2.0 * area / (std::sqrt(3.0) * static_cast<double>(goal)));
+    this->Band = bandSpacings * s0;
+    double integral = 0.0, weightedArea = 0.0;
+    for (std::int64_t t = 0; t < soup.GetNumberOfTriangles(); ++t)
+    {
+      const auto* v = soup.Triangle(t);
+      const double *a = soup.Point(v[0]), *b = soup.Point(v[1]), *c = soup.Point(v[2]);
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
+                   cz = u[0] * w[1] - u[1] * w[0];
+      const double tArea = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz) * soup.Weights[t];
+      if (!std::isfinite(tArea))
+      {
+        continue;
+      }
+      double inv2 = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double r = this->Rho(distance[v[k]]);
+        inv2 += 1.0 / (3.0 * r * r);
+      }
+      integral += tArea * inv2;
+      weightedArea += tArea;
+    }
+    this->Scale = std::sqrt(2.0 * integral / (std::sqrt(3.0) * static_cast<double>(goal)));
+    this->MeanInv2 = weightedArea > 0.0 ? integral / weightedArea : 1.0;
+  }
+};
+
+//------------------------------------------------------------------------------
+// The barycentric weights of the sample at f along the polyline edge (a, b): on the soup
+// triangle of that edge, or (a plane-pair chain edge that is no soup edge) the nearer
+// end's, from one of its triangles. -1: the end has no triangle.
+std::int64_t EdgeSampleWeights(const TriangleSoup& soup, const FeatureDetection& detection,
+  FeatureDetection::Index a, FeatureDetection::Index b, double f, double w[3])
+{
+  std::int64_t t = detection.TriangleOfEdge(a, b);
+  if (t >= 0)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const auto v = soup.Triangle(t)[c];
+      w[c] = v == a ? 1.0 - f : (v == b ? f : 0.0);
+    }
+    return t;
+  }
+  const auto v = f < 0.5 ? a : b;
+  if (detection.IncidentBegin(v) == detection.IncidentBegin(v + 1))
+  {
+    return -1;
+  }
+  t = detection.IncidentTriangles()[detection.IncidentBegin(v)];
+  for (int c = 0; c < 3; ++c)
+  {
+    w[c] = soup.Triangle(t)[c] == v ? 1.0 : 0.0;
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+// Fixed samples along every polyline at <= step, polyline ends (shared vertices) once.
+void PlaceFeatureSamples(const TriangleSoup& soup, const FeatureDetection& detection,
+  double step, SampleSet& samples)
+{
+  std::vector<std::uint8_t> endTaken(soup.GetNumberOfPoints(), 0);
+  for (const auto& line : detection.GetPolylines())
+  {
+    std::vector<double> arc(line.size(), 0.0);
+    for (std::size_t k = 1; k < line.size(); ++k)
+    {
+      const double *a = soup.Point(line[k - 1]), *b = soup.Point(line[k]);
+      arc[k] = arc[k - 1] +
+        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+          (a[2] - b[2]) * (a[2] - b[2]));
+    }
+    const double length = arc.back();
+    const std::int64_t segments =
+      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(length / step - 1e-9)));
+    std::size_t seg = 1;
+    for (std::int64_t k = 0; k <= segments; ++k)
+    {
+      const double at = length * static_cast<double>(k) / static_cast<double>(segments);
+      while (seg + 1 < line.size() && arc[seg] < at)
+      {
+        ++seg;
+      }
+      const auto a = line[seg - 1], b = line[seg];
+      const double span = arc[seg] - arc[seg - 1];
+      const double f = span > 0.0 ? std::max(0.0, std::min(1.0, (at - arc[seg - 1]) / span)) : 0.0;
+      if (k == 0 || k == segments)
+      {
+        const auto vertex = (k == 0) ? line.front() : line.back();
+        if (endTaken[vertex])
+        {
+          continue;
+        }
+        endTaken[vertex] = 1;
+      }
+      double w[3] = { 0.0, 0.0, 0.0 };
+      const std::int64_t t = EdgeSampleWeights(soup, detection, a, b, f, w);
+      if (t < 0)
+      {
+        continue;
+      }
+      double x[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] = (1.0 - f) * soup.Point(a)[c] + f * soup.Point(b)[c];
+      }
+      samples.Append(x, t, w);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Candidates with density proportional to rho^-2 (uniform ones thinned with probability
+// (rho factor)^-2), CandidateFactor per output point everywhere; weighted elimination
+// around the fixed samples (pair radius min(sigma_i, sigma_j)) to exactly the goal.
+bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
+  const SpacingFunction& spacing, const std::vector<double>& distance, const Execution& execution,
+  SamplingResult& result, Stopwatch& clock)
+{
+  const SamplingParameters& p = input.Parameters;
+  SampleSet& samples = result.Samples;
+  const auto numFixed = static_cast<AdaptiveElimination::Index>(samples.GetNumberOfSamples());
+  const double factor = spacing.Factor;
+  const double uniform = p.CandidateFactor * static_cast<double>(p.Target) * factor * factor /
+    spacing.MeanInv2;
+  if (!(uniform <= static_cast<double>(MaximumNumberOfSamples) * 20.0))
+  {
+    std::ostringstream s;
+    s << "Feature-aware sampling needs " << uniform
+      << " uniform candidates, beyond the cap; nothing allocated.";
+    execution.Error(s.str());
+    return false;
+  }
+  const auto mu = static_cast<std::int64_t>(std::llround(uniform));
+  std::vector<std::int64_t> uTri(mu);
+  std::vector<double> uBary(3 * static_cast<std::size_t>(mu)), uPos(3 * static_cast<std::size_t>(mu));
+  std::vector<std::uint8_t> keep(mu, 0);
+  if (!execution.BatchedFor(mu, 0.05, 0.2, [&](std::int64_t b, std::int64_t e) {
+        for (std::int64_t i = b; i < e; ++i)
+        {
+          input.Surface.Sample(p.Seed, i, &uTri[i], &uBary[3 * i], &uPos[3 * i]);
+          const double r = spacing.Rho(field.Interpolate(distance, uTri[i], &uBary[3 * i])) * factor;
+          keep[i] = CounterUniform(p.Seed, static_cast<std::uint64_t>(i), 7) < 1.0 / (r * r);
+        }
+      }))
+  {
+    return false;
+  }
+  std::vector<std::int64_t> candIds;
+  for (std::int64_t i = 0; i < mu; ++i)
+  {
+    if (keep[i])
+    {
+      candIds.push_back(i);
+    }
+  }
+  const auto mk = static_cast<AdaptiveElimination::Index>(candIds.size());
+  std::vector<double> all(samples.Positions.begin(), samples.Positions.end());
+  std::vector<double> sigma(numFixed, result.FeatureSpacing);
+  all.reserve(all.size() + 3 * candIds.size());
+  for (const std::int64_t i : candIds)
+  {
+    all.insert(all.end(), &uPos[3 * i], &uPos[3 * i] + 3);
+    sigma.push_back(spacing.Scale * spacing.Rho(field.Interpolate(distance, uTri[i], &uBary[3 * i])));
+  }
+  result.CandidateSeconds = clock.Seconds();
+  clock.Restart();
+  using Index = AdaptiveElimination::Index;
+  AdaptiveElimination elimination(all.data(), numFixed, mk, sigma.data(),
+    [&execution](Index count, const std::function<void(int, int)>& f) {
+      execution.For(0, count, [&f](std::int64_t b, std::int64_t e) {
+        f(static_cast<int>(b), static_cast<int>(e));
+      });
+    });
+  elimination.SetProgress([&execution](double f) {
+    if (execution.Aborted())
+    {
+      return false;
+    }
+    execution.Report(0.5 + 0.1 * f);
+    return !execution.Aborted();
+  });
+  if (!execution.BatchedFor(mk, 0.2, 0.5, [&](std::int64_t b, std::int64_t e) {
+        elimination.BuildNeighbors(static_cast<Index>(b), static_cast<Index>(e));
+      }))
+  {
+    return false;
+  }
+  const auto keptFree = elimination.Eliminate(static_cast<Index>(p.Target) - numFixed, FeatureExclusion);
+  if (execution.Aborted())
+  {
+    return false;
+  }
+  for (const auto c : keptFree)
+  {
+    const std::int64_t i = candIds[c];
+    samples.Append(&uPos[3 * i], uTri[i], &uBary[3 * i]);
+  }
+  execution.Report(0.6);
+  result.EliminationSeconds = clock.Seconds();
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool FeatureAwareSampler::Run(
+  const SamplingInput& input, const Execution& execution, SamplingResult& result)
+{
+  const SamplingParameters& p = input.Parameters;
+  const TriangleSoup& soup = input.Soup;
+  SpacingFunction spacing;
+  spacing.Factor = Clamped("FeatureDensityFactor", p.FeatureDensityFactor, 1.0, 5.0, "", execution);
+  const double band = Clamped("FeatureBandWidth", p.FeatureBandWidth, 0.5, 50.0, " spacings", execution);
+  Stopwatch clock;
+  const auto np = static_cast<FeatureDetection::Index>(soup.GetNumberOfPoints());
+  FeatureDetection detection(soup.Points.data(), np, soup.Triangles.data(),
+    soup.GetNumberOfTriangles(), soup.HasMultiplicity ? soup.Multiplicity.data() : nullptr,
+    p.FeatureMinimumMultiplicity);
+  if (!ComputeFeatureScores(detection, soup.Points.data(), np, static_cast<int>(p.FeatureDetection),
+        execution, 0.0, 0.05))
+  {
+    return false;
+  }
+  if (detection.Classify(p.FeatureAngle) > 0)
+  {
+    detection.ChainPolylines(p.FeatureAngle, p.MinimumFeatureSize);
+  }
+  if (detection.GetPolylines().empty())
+  {
+    // No feature (a sphere): plain blue noise, identical to FeatureAware off.
+    return CountEliminationSampler().Run(input, execution, result);
+  }
+  result.FeatureMode = true;
+  FeatureDistanceField field(soup.Points.data(), np, soup.Triangles.data(),
+    soup.GetNumberOfTriangles(), &detection.GetPointTriangles());
+  result.FeatureDistance =
+    field.Compute(detection.GetIsFeature(), [&execution](double) { return !execution.Aborted(); });
+  if (execution.Aborted())
+  {
+    return false;
+  }
+  spacing.Fit(soup, result.FeatureDistance, input.Surface.GetWeightedArea(), p.Target, band);
+  result.FeatureSpacing = spacing.Scale / spacing.Factor;
+  result.SurfaceSpacing = spacing.Scale;
+  PlaceFeatureSamples(soup, detection, result.FeatureSpacing, result.Samples);
+  const std::int64_t numFixed = result.Samples.GetNumberOfSamples();
+  bool ok = true;
+  if (numFixed >= p.Target)
+  {
+    std::ostringstream s;
+    s << "The " << numFixed << " feature samples reach the target of " << p.Target
+      << " points: the output holds only them (raise the goal or lower FeatureDensityFactor).";
+    execution.Warning(s.str());
+  }
+  else
+  {
+    ok = FreeSamples(input, field, spacing, result.FeatureDistance, execution, result, clock);
+  }
+  result.Samples.Fixed.assign(result.Samples.GetNumberOfSamples(), 0);
+  std::fill(result.Samples.Fixed.begin(), result.Samples.Fixed.begin() + numFixed, 1);
+  return ok;
+}
+} // namespace solt
