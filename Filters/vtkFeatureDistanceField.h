@@ -19,11 +19,10 @@
  *       planes fitted to one-sided groups of the point's 20 nearest neighbours, when the
  *       point lies on that crease's apex (Filters/Core/PlanePairScores.h). For scans of
  *       CAD parts, thin sheets and chamfers narrower than the spacing, where SOLT fans mix
- *       the two sides of a crease (the blade scan: recall 98.6% and precision 99.8%
- *       against 57% and 61%). It also flags bends tighter than about 20 spacings on smooth
- *       organic scans (kitten: 1,000 of 5,210 points against 73) and is worse on CAD mesh
- *       vertices (fandisk: recall 94%, precision 81%): not the default. Its polylines are
- *       chained through a cover of the flagged band (FeatureDetection.h).
+ *       the two sides of a crease. It also flags bends tighter than about 20 spacings on
+ *       smooth organic scans and is less precise on CAD mesh vertices: not the default.
+ *       Its polylines are chained through a cover of the flagged band
+ *       (FeatureDetection.h).
  *  2. **Feature points** (point array `IsFeature`, unsigned char 0/1): FeatureScore >=
  *     `FeatureAngle` (default 30 degrees, range 1..179), and in a connected set of crease
  *     edges of at least `MinimumFeatureSize` points (default 10).
@@ -44,10 +43,12 @@
  * -1 everywhere (with a warning only if ComputeDistance is on).
  *
  * Determinism: scores are per-point slots; chaining and marching are sequential with
- * id-ordered ties, so the result is identical for any thread count. Cost on the 6,475
- * points fandisk: a few milliseconds; on a 437,645-point scan (the dragon, 2 threads,
- * Testing/Benchmarks/feature_methods.py) 0.23-0.29 s with TRIANGLE_NORMALS, 1.9 s with
- * PLANE_PAIRS.
+ * id-ordered ties, so the result is identical for any thread count. Cost: linear in the
+ * number of points for the scores (PLANE_PAIRS costs more than TRIANGLE_NORMALS),
+ * O((n + t) log n) for the distance.
+ *
+ * Design notes, measured recall and precision, timings: docs/design/features.md,
+ * docs/benchmarks.md.
  *
  * @warning The scores are computed with vtkSMPTools; chaining and marching are sequential.
  *
@@ -107,9 +108,7 @@ public:
   /// Connected sets of crease edges with fewer points than this are not features (their
   /// points get IsFeature 0): noise on scans and coarse smooth surfaces make small
   /// clusters of large triangle angles, creases make long chains. Default 10, range
-  /// 1..100000 (1 keeps every feature point, even isolated ones). Measured: the kitten
-  /// scan's 504 feature points at 1 drop to 73 at 10, the bunny's 2,435 to 609; the
-  /// fandisk's creases are unaffected.
+  /// 1..100000 (1 keeps every feature point, even isolated ones).
   vtkSetClampMacro(MinimumFeatureSize, int, 1, 100000);
   vtkGetMacro(MinimumFeatureSize, int);
   ///@}

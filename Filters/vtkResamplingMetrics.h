@@ -44,6 +44,8 @@
  * Bad input: an empty reference, a result with fewer than 2 points or a missing input is
  * an error with empty output tables; NaN/Inf points are skipped with a warning.
  *
+ * Design notes (the two Chamfer forms, the winding-number volume): docs/design/metrics.md.
+ *
  * @warning Threaded with vtkSMPTools; the results do not depend on the thread count
  * (per-point slots, sequential reductions, a counter-based sample generator).
  *
