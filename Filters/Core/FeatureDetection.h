@@ -9,16 +9,11 @@
  * consistent when it orients normals). On a smooth surface sampled at spacing h with
  * curvature radius R it is about 2h/R (a few degrees); on a crease point it is the
  * crease's dihedral deviation (90 for a cube edge), on a corner the largest of its
- * creases. Why incident fan normals and not the covariance of the neighbourhood: the
- * covariance "surface variation" is high in a band as wide as the neighbourhood (every
- * point whose k nearest neighbours straddle the crease), so thresholding it gives thick
- * bands; a SOLT fan only holds triangles incident to its centre, and the Delaunay
- * star of a point next to a crease holds the crease points, not the points beyond them,
- * so the score is high exactly on the points that lie on the crease (the samples of a
- * CAD part's scan include points on its edges; between edge samples the crease lies
- * inside triangles and the nearest points carry the score). Triangles that are nearly
- * degenerate (2 area / longest edge^2 < `SliverQuality`, 0.05) have no reliable normal and
- * are ignored. With a multiplicity array, only triangles proposed by at least
+ * creases. Incident fan normals rather than the neighbourhood covariance, which is high in
+ * a band as wide as the neighbourhood: a SOLT fan only holds triangles incident to its
+ * centre, so the score is high on the points that lie on the crease. Triangles that are
+ * nearly degenerate (2 area / longest edge^2 < `SliverQuality`, 0.05) have no reliable
+ * normal and are ignored. With a multiplicity array, only triangles proposed by at least
  * `minMultiplicity` fans count (a triangle only one fan proposes is often that fan
  * reaching across a crease, with a normal between the two faces, which would flag the
  * points next to the crease); a point with fewer than two such triangles uses all of its
@@ -42,15 +37,9 @@
  * (a missed corner) are joined there, and every other dangling end is traced on along its
  * direction through soup neighbours (within 15 deg per step, at most 3 times its last
  * edge length per step, at most 5 steps) until it reaches another polyline; a trace that
- * reaches none is dropped (a crease that really ends). Measured on the fandisk's
- * vertices (TestFeatureDetection): recall 100%, precision 99.0%, 98.7% of the polyline
- * points on a true crease (before the detour removal and the traces: 99.3%, 97.9%,
- * 96.7%); 7 gaps closed; the one false trace the 5-step bound rules out had 8 steps
- * (across a face to another crease). What remains off the creases: points beside a few
- * corners where the mesh samples the crease sparsely, and one 6-point path of flagged
- * points. Polylines are the maximal chains of that graph between points of degree != 2
- * (ends, corners, junctions); closed loops start at their smallest id. All orders are by
- * id: the result is deterministic.
+ * reaches none is dropped (a crease that really ends). Polylines are the maximal chains
+ * of that graph between points of degree != 2 (ends, corners, junctions); closed loops
+ * start at their smallest id. All orders are by id: the result is deterministic.
  *
  * **Plane-pair scores** (SetPlanePairScores, from PlanePairScores.h, instead of
  * ComputeScores): the flagged points form a band about a spacing wide along each crease
@@ -64,17 +53,16 @@
  * spacings and 4 across) are accepted shortest first while both ends have a free side
  * (ahead or behind): chains, not a ladder. (4) A chain point where the chain turns by more
  * than 45 deg between crease directions more than 45 deg apart is a corner: polylines end
- * there. The detour, spur and gap steps below then run as for the triangle scores. The
- * other feature points keep IsFeature but are not on the polylines. Measured on the blade
- * scan (TestFeatureDetection): a cover radius of 1 spacing gave 2,037 polylines, 2
- * spacings 355, the slab 4 spacings wide 4-6, links reaching 10 spacings 2 (one per tip;
- * the scores miss 0.4 of one tip). A polyline edge is then not always a soup edge
- * (TriangleOfEdge -1).
+ * there. The detour, spur and gap steps above then run as for the triangle scores. The
+ * other feature points keep IsFeature but are not on the polylines. A polyline edge is
+ * then not always a soup edge (TriangleOfEdge -1).
  *
  * Threading: `ComputeScores` is a range function (parallel over points, each point
  * writes its own slot); `Classify` and `ChainPolylines` are sequential and linear in the
  * number of feature points. Complexity O(n t^2) for t incident triangles per point (about
  * 18 on a SOLT). Memory: 8 bytes per triangle corner plus 5 bytes per point.
+ *
+ * Design notes and measured recall and precision: docs/design/features.md.
  */
 #ifndef solt_FeatureDetection_h
 #define solt_FeatureDetection_h

@@ -14,25 +14,16 @@
  * triangle through the edge ab (upwind causality) and D(c) >= max(D(a), D(b)).
  * D(c) is the smallest proposal of any triangle.
  *
- * Why this and not the heat method / signed heat method (Crane et al. 2013, Feng and
- * Crane 2024) that the paper uses: the heat method's cotangent Laplacian of a soup of
- * overlapping, non-manifold fans double counts area and gets negative weights (it is
- * indefinite), which needs multiplicity weights, clamping or an intrinsic retriangulation
- * to stay solvable and still smooths the distance by the heat time t ~ h^2. Fast marching
- * needs no global system: each triangle is a local, independent estimate, so overlapping
- * or duplicated triangles only add proposals (the minimum is taken), non-manifold
- * edges and isolated triangles are harmless, and the edge updates give an upper bound
- * where a triangle is obtuse or degenerate. The result is exact for straight fronts in a
- * plane (distance to a straight crease on a flat face), first-order accurate elsewhere
- * (errors of a fraction of the spacing; where two fronts meet, the plane-wave update
- * underestimates slightly), and 0 exactly on the sources. Measured on a jittered cube of
- * side 2 at spacing 0.1 with the detected edges as sources (TestFeatureDistanceField):
- * max error 0.037 (1.9% of the side) at points whose nearest edge points are detected,
- * 0.092 next to one edge point the detection missed (D is then the distance to the next
- * detected point). Distance to a point (a corner of a unit square meshed with both
- * diagonals, 41 x 41): max error 0.0077 against 0.090 for Dijkstra on the same edges. Points not connected to any source keep
- * +infinity. Robustness to gaps in the soup (the signed heat method's strength) is not
- * needed here: a SOLT is connected through its shared vertices.
+ * Fast marching rather than the heat method / signed heat method (Crane et al. 2013, Feng
+ * and Crane 2024) that the paper uses: the cotangent Laplacian of overlapping,
+ * non-manifold fans is indefinite, while fast marching needs no global system (each
+ * triangle is a local estimate, overlapping or duplicated triangles only add proposals,
+ * the minimum is taken). The result is exact for straight fronts in a plane (distance to
+ * a straight crease on a flat face), first-order accurate elsewhere (errors of a fraction
+ * of the spacing; where two fronts meet, the plane-wave update underestimates slightly),
+ * and 0 exactly on the sources. Points not connected to any source keep +infinity.
+ *
+ * Design notes and measured errors: docs/design/features.md.
  *
  * Complexity O((n + t) log n) time, sequential (the front order is inherently
  * sequential); memory 8 bytes per triangle corner plus 16 per point. Deterministic.
@@ -68,8 +59,8 @@ public:
     const std::function<bool(double)>& progress = {}) const;
 
   /// Plane-wave (fast marching) updates, on by default; off leaves the edge updates only
-  /// (Dijkstra on the soup's edges, which overestimates by up to ~8% off the mesh's edge
-  /// directions), kept for comparison.
+  /// (Dijkstra on the soup's edges, which overestimates off the mesh's edge directions),
+  /// kept for comparison.
   void SetPlaneWaveUpdates(bool on) { this->PlaneWaveUpdates = on; }
 
   /// D at a point inside triangle t with barycentric weights w (of its vertices 0, 1, 2).
