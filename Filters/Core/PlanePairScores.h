@@ -6,11 +6,8 @@
  *
  * **Why a second score.** FeatureDetection's fan score (the largest angle between two
  * incident SOLT triangles) needs fans that stay on one side of a crease. Where a part is
- * thinner than a neighbourhood, fans mix both sides: on the blade scanned at 200,000
- * points (its tips are noses 0.1 thick, with a flat 0.03 wide between two sharp edges,
- * under a spacing of 0.11) the fan score flags a band 2-10 spacings wide along each tip
- * and, where the orientation propagated round a tip meets itself, seams in the middle of
- * the plate (recall 57%, precision 57%). This score only looks at point positions.
+ * thinner than a neighbourhood, fans mix both sides and the fan score flags wide bands.
+ * This score only looks at point positions.
  *
  * **Score of a point p**, from its K = 20 nearest neighbours N (p included):
  *  1. *One-sided normals.* Every point gets the plane through it that most of its
@@ -37,33 +34,24 @@
  *  crease direction is that crease's L (used by FeatureDetection's chaining instead of
  *  the triangle test).
  *
- * Measured (TestFeatureDetection.Blade, the blade scan: 200,000 uniform points plus its
- * sharp edges at that spacing): recall 98.6%, precision 99.8% after chaining (scores >=
- * 30 before chaining: 98.8%, 99.2%), against 57% and 61% for the fan score. The test's
- * cube and cylinder: 100% and 100%, as the fan score. Where it is worse, hence a choice
- * and not a replacement (vtkFeatureDistanceField::DetectionMethod):
- *  - CAD mesh vertices (the fandisk: long slivers along the creases, a crease vertex's
- *    neighbours strung along its crease): recall 94%, precision 81% (fan score 100%, 99%).
+ * Where it is worse than the fan score, hence a choice and not a replacement
+ * (vtkFeatureDistanceField::DetectionMethod):
+ *  - CAD mesh vertices (long slivers along the creases, a crease vertex's neighbours
+ *    strung along its crease).
  *  - Smooth organic scans: every point of a convex bend is extremal along its normal, so
  *    bends tighter than about 20 spacings, where the neighbours' normals split into two
- *    groups 30 degrees apart, score as creases (kitten: 1,000 of 5,210 points flagged,
- *    fan score 73). Tried and dropped: requiring the deviation also among the 10 nearest
- *    (a bend's deviation shrinks with the radius, a crease's does not) lost the cylinder's
- *    rims (recall 0) and 40% of the blade's edges.
- * Tried before this design (scratch prototypes on the blade scan): the distance from p to
- * the two planes' line instead of the lead (recall 58-80%, precision 72-85%: the planes of
- * a rounded nose meet outside it), the lead with only two groups (recall 65%: at a flat
- * narrower than the spacing the edge points form a third group), PCA "surface variation"
- * ridges (precision 21%).
+ *    groups 30 degrees apart, score as creases.
  *
- * Plane fits use Eigen's closed-form 3 x 3 eigensolver (computeDirect): 13% faster on the
- * dragon than the iterative one, the same results on the blade, cube and cylinder.
+ * Plane fits use Eigen's closed-form 3 x 3 eigensolver (computeDirect).
  *
  * Threading: three range passes in order (FindNeighbours, ComputeNormals, ComputeScores),
  * each point writing its own slots, with the mean spacing computed sequentially between
- * the first two: deterministic for any thread count. Cost O(n K^2) (1.9 s for 437,645
- * points on 2 threads); memory 108 bytes per point plus the point grid's (about 40), and
- * 20 more for the scores, directions and leads handed to FeatureDetection.
+ * the first two: deterministic for any thread count. Cost O(n K^2); memory 108 bytes per
+ * point plus the point grid's (about 40), and 20 more for the scores, directions and
+ * leads handed to FeatureDetection.
+ *
+ * Design notes, measured recall and precision, variants measured and not kept:
+ * docs/design/features.md; timings: docs/benchmarks.md.
  */
 #ifndef solt_PlanePairScores_h
 #define solt_PlanePairScores_h
