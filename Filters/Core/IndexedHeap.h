@@ -4,9 +4,9 @@
  * @brief The max-heap of the weighted sample eliminations (SampleElimination,
  * AdaptiveElimination): items keyed by (count, weight), ties by the larger index, with
  * positions for in-place key decreases (a removal lowers its neighbours' weights), so
- * each item is in the heap once (a lazy heap of (weight, item) entries holds one entry
- * per decrease and spends its time in cache misses). The order is a strict total order
- * on the keys, so the sequence of tops does not depend on how the heap is laid out.
+ * each item is in the heap once. The order is a strict total order on the keys, so the
+ * sequence of tops does not depend on how the heap is laid out. Design notes:
+ * docs/design/resampling.md.
  */
 #ifndef solt_IndexedHeap_h
 #define solt_IndexedHeap_h

@@ -4,14 +4,12 @@
  * @brief Allocation of large per-point buffers on transparent huge pages (Linux).
  *
  * SOLT's stages allocate tens to hundreds of MB of fresh per-point buffers (neighbour
- * lists, proposals, triangles). With 4 KiB pages the first touch of every page is a
- * page fault; on the virtual machines this project runs on that costs ~12 us per page,
- * i.e. ~0.2 s per 64 MB -- as much as a whole SOLT stage. Buffers of at least
- * `HugePageThreshold` bytes are therefore allocated 2 MiB-aligned and marked
- * `madvise(MADV_HUGEPAGE)`, which Debian's default THP mode ("madvise") honours (1 MiB:
- * a 1 MiB buffer then takes a whole 2 MiB page, which is cheaper than 256 faults). The
- * memory comes from std::aligned_alloc / std::malloc, so `std::free` releases it (VTK's
- * VTK_DATA_ARRAY_FREE can take ownership).
+ * lists, proposals, triangles); with 4 KiB pages the first touch of every page is a page
+ * fault. Buffers of at least `HugePageThreshold` bytes (1 MiB) are therefore allocated
+ * 2 MiB-aligned and marked `madvise(MADV_HUGEPAGE)`, which Debian's default THP mode
+ * ("madvise") honours. The memory comes from std::aligned_alloc / std::malloc, so
+ * `std::free` releases it (VTK's VTK_DATA_ARRAY_FREE can take ownership). Measured cost
+ * of the page faults: docs/design/grids-and-memory.md.
  */
 #ifndef solt_LargeAllocator_h
 #define solt_LargeAllocator_h

@@ -15,8 +15,7 @@
  *    against the reference surface instead of its vertices: (mean over the result of the
  *    point-to-surface distance + mean over the dense coverage sampling of the reference
  *    surface of d(s, Res)) / 2. The vertex form has a floor set by the vertices' own
- *    spacing: 20k points that sit exactly on the bunny's surface are still ~0.2% of D
- *    from its nearest vertex on average. The surface form measures the resampling alone.
+ *    spacing; the surface form measures the resampling alone (docs/design/metrics.md).
  *  - Hausdorff: max of the two directed maxima; Hausdorff99: max of the two directed 99th
  *    percentiles (nearest-rank).
  *  - Point-to-surface (reference with triangles): mean and max over result points of the
@@ -34,6 +33,8 @@
  *
  * Stages are range functions (thread-safe, per-point slots); reductions are sequential in
  * index order, so results do not depend on the thread count.
+ *
+ * Design notes: docs/design/metrics.md.
  */
 #ifndef solt_ResamplingMetrics_h
 #define solt_ResamplingMetrics_h
