@@ -150,7 +150,7 @@
       <IntVectorProperty name="RelaxationIterations" label="Relaxation Iterations"
         command="SetRelaxationIterations" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Relaxation iterations on the surface: samples closer than 0.95 of the hexagonal spacing push each other apart and are projected back onto the surface (about 95% uniformity after 5 iterations, 97% after 20). Ignored in Minimum Distance mode.</Documentation>
+        <Documentation>Relaxation iterations on the surface: samples closer than 0.95 of the hexagonal spacing push each other apart and are projected back onto the surface, toward a near-hexagonal arrangement (more iterations, more uniform). Ignored in Minimum Distance mode and with Feature Aware.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed" label="Seed" command="SetSeed" number_of_elements="1"
         default_values="0">
@@ -161,7 +161,7 @@
         command="SetCandidateFactor" number_of_elements="1" default_values="4"
         panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="2" max="20" />
-        <Documentation>Random candidates per output point for blue noise: more is slower and more uniform (8 or more keeps the nearest pair above 0.75 of the hexagonal spacing on typical scans).</Documentation>
+        <Documentation>Random candidates per output point for blue noise (2 to 20, default 4): more is slower (linear cost) and more uniform, with a larger nearest-pair distance.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="UseMultiplicityWeights" label="Use Multiplicity Weights"
         command="SetUseMultiplicityWeights" number_of_elements="1" default_values="1"
