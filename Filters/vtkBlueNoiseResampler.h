@@ -1,94 +1,90 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBlueNoiseResampler
- * @brief   Resamples a triangle surface (typically a SOLT) into a random or blue-noise
- * point cloud, for upsampling and downsampling alike.
+ * @brief   Resamples a triangle surface (typically a SOLT) into a random, blue-noise or
+ * farthest-point cloud, for upsampling and downsampling alike.
  *
  * The input is a vtkPolyData whose polygons are the surface (polygons with more than
  * three points are fan-triangulated; vertices and lines are ignored). Modes
- * (`SamplingMode`):
+ * (`SamplingMode`; one core sampler each, Filters/Core/Sampler.h):
  *  - RANDOM: `TargetNumberOfPoints` area-weighted random points (paper Algorithm 2).
  *  - BLUE_NOISE_COUNT (default): exactly `TargetNumberOfPoints` Poisson-disk points from
- *    `CandidateFactor` x target stratified random candidates (default 4; see below):
- *    distance elimination at
- *    the largest minimum distance that keeps the target, then weighted sample
- *    elimination (Yuksel 2015) of the surplus; see Filters/Core/SampleElimination.h for
- *    why elimination and not dart throwing. `ExactCount` is kept for API completeness: elimination always
- *    stops at exactly the target (on or off).
- *  - BLUE_NOISE_DISTANCE: a maximal-up-to-candidates subset with no two points closer
- *    than `MinimumDistance` (never violated), from CandidateFactor x A / (sqrt(3)/2 d^2)
- *    candidates.
- * The blue-noise candidates are stratified: candidate i of m falls at a uniform position
- * of the i-th of m equal slices of the cumulative (weighted) area, so each triangle gets
- * its expected number of candidates to within one, without the clumps of independent
- * draws (SurfaceSampler::SampleStratified). Bunny SOLT, 20k points, CandidateFactor 4:
- * uniformity 90.6% -> 91.6%, relative radius 0.679 -> 0.697 (factor 10: 92.4 -> 92.5%,
- * 0.727 -> 0.734). Ordering the triangles along a Morton curve first (strata as surface
- * patches) added 0.1% and was dropped. RANDOM keeps independent draws.
- * Triangle weights: when the input has the SOLT's `Multiplicity` cell array and
- * `UseMultiplicityWeights` is on (default), a triangle's weight is area x multiplicity / 3:
- * every point of a SOLT is covered by about three fan proposals, so this makes the random
- * density uniform over the surface, not over the overlapping fans (blue noise is
- * insensitive to it anyway: elimination equalises density).
+ *    `CandidateFactor` x target stratified candidates: distance elimination at the largest
+ *    minimum distance that keeps the target, then weighted sample elimination (Yuksel
+ *    2015) of the surplus (Filters/Core/SampleElimination.h).
+ *  - BLUE_NOISE_DISTANCE: a maximal subset of CandidateFactor x A / (sqrt(3)/2 d^2)
+ *    candidates with no two points closer than `MinimumDistance` (never violated).
+ *  - FARTHEST_POINT: exactly `TargetNumberOfPoints` points chosen among CandidateFactor x
+ *    target stratified candidates, each the candidate farthest from those chosen before
+ *    (the farthest-point sampling of Open3D, PCL and PDAL, on the surface); the output is
+ *    in selection order, so its first k points are a farthest-point set of k.
+ * Stratified candidates: candidate i of m falls at a uniform position of the i-th of m
+ * equal slices of the cumulative (weighted) area, so each triangle gets its expected
+ * number of candidates to within one. Triangle weights: with the SOLT's `Multiplicity`
+ * cell array and `UseMultiplicityWeights` on (default), area x multiplicity / 3 (every
+ * point of a SOLT is covered by about three fan proposals).
  *
  * **Feature-aware** (`FeatureAware`, BLUE_NOISE_COUNT mode; paper section 2.5, Algorithm
- * 4): the input's sharp features are detected and chained into polylines as in
- * vtkFeatureDistanceField (`FeatureAngle`), and D(x), the distance along the surface to
- * them, is computed by fast marching. The local spacing is sigma(x) = c rho(D(x)) with
- * rho = 1 / `FeatureDensityFactor` within `FeatureBandWidth` plain spacings of a feature,
- * blending linearly to 1 at twice that; c follows from the target count and the area
- * weighted by rho^-2. (1) Feature samples are placed exactly on every polyline at equal
- * steps <= sigma(0) (polyline ends, corners and junctions once); (2) candidates are drawn
- * with density proportional to sigma^-2 (uniform candidates thinned), CandidateFactor per
- * output point everywhere; (3) candidates closer than 0.75 sigma to a feature sample are
- * dropped, and weighted elimination with pairwise radius min(sigma_i, sigma_j), in which
- * the feature samples weigh but are never removed, keeps exactly the target count
- * (Filters/Core/AdaptiveElimination.h). Why a varying radius and not candidate weights:
- * elimination equalises the density whatever the candidates' density, so only the radius
- * can raise it. Relaxation is not applied in this mode (a warning says so). Extra
- * output: point arrays `IsFeatureSample` (1 for the feature samples) and
- * `FeatureDistance` (D interpolated), field data `FeatureSpacing` (sigma(0), the step
- * along the features) and `SurfaceSpacing` (c). A surface without features (a sphere)
- * gives the plain blue-noise result, identical to FeatureAware off.
+ * 4): the input's creases are detected (`FeatureDetectionMethod`, `FeatureAngle`,
+ * `MinimumFeatureSize`, `FeatureMinimumMultiplicity`, as vtkFeatureDistanceField) and
+ * chained into polylines, and D(x), the distance along the surface to them, is computed
+ * by fast marching. The local spacing is sigma(x) = c rho(D(x)), rho = 1 /
+ * `FeatureDensityFactor` within `FeatureBandWidth` plain spacings of a crease, blending
+ * linearly to 1 at twice that; c follows from the target count. Feature samples are
+ * placed on every polyline at equal steps <= sigma(0); candidates of density ~ sigma^-2
+ * closer than 0.75 sigma to a feature sample are dropped, and weighted elimination with
+ * pair radius min(sigma_i, sigma_j), in which the feature samples weigh but are never
+ * removed, keeps exactly the target count (Filters/Core/AdaptiveElimination.h). Extra
+ * output: point arrays `IsFeatureSample`, `FeatureDistance`; field data `FeatureSpacing`
+ * (sigma(0)) and `SurfaceSpacing` (c). A surface without creases gives the plain
+ * BLUE_NOISE_COUNT result. Relaxation is not applied in this mode (a warning says so).
  *
  * `RelaxationIterations` (default 0) then pushes apart samples closer than 0.95 times the
- * hexagonal spacing (soft-disc overlap resolution) toward a jammed, near-hexagonal
- * arrangement, projecting them back onto the input surface after every iteration
- * (Filters/Core/SurfaceRelaxation.h; bunny, 20k points: uniformity 95.1% after 5
- * iterations, 97.0% after 20, 98.0% after 50). It is not applied in BLUE_NOISE_DISTANCE mode,
- * where it could break the distance guarantee (a warning says so).
+ * hexagonal spacing and projects them back onto the surface after every iteration
+ * (Filters/Core/SurfaceRelaxation.h); not in BLUE_NOISE_DISTANCE mode, where it could
+ * break the distance guarantee (a warning says so).
  *
- * Output: points with one vertex cell each; point arrays: `Normals` (the input's point
- * normals interpolated and normalised, so consistently oriented when the input's are;
- * the triangle's geometric normal when the input has none), every other input point
- * array interpolated barycentrically (floating-point arrays) or taken from the nearest
- * vertex (integer arrays: ids, labels, categories), and `SourceTriangle` (the input
- * cell each point lies on). Field data: `MinimumDistance` (the smallest distance between
- * two output points), `RequestedMinimumDistance` (distance mode), `Seed`.
+ * Output: points (double for double input, float otherwise) with one vertex cell each;
+ * point arrays `Normals` (the input's point normals interpolated and normalised; the
+ * triangle's geometric normal when the input has none), every other input point array
+ * (floating-point arrays interpolated barycentrically, integer arrays -- ids, labels,
+ * categories -- from the nearest vertex), `SourceTriangle` (the input cell of each point).
+ * Field data: `MinimumDistance` (the smallest distance between two output points),
+ * `RequestedMinimumDistance` (distance mode), `Seed`.
  *
- * Determinism: samples come from a counter-based generator (sample i depends only on
- * Seed and i) and the elimination is sequential with index tie-breaks, so the output is
- * identical for any thread count.
+ * Determinism: candidate i depends only on Seed and i, and every selection breaks ties
+ * by index: the output is identical for any thread count.
  *
  * Bad input: no polygons, zero-area polygons only, a target <= 0, a minimum distance <= 0,
- * or more than `MaximumNumberOfPoints` (100 million) requested or implied, or a request
- * whose estimated memory (about 1.3 kB per blue-noise output point at CandidateFactor 4,
- * 200 B per random point) exceeds 80% of the physical memory give an error and an empty
- * output (nothing is allocated first); NaN vertices are skipped with a
- * warning; a minimum distance larger than the surface gives a warning and one point. An
+ * more than GetMaximumNumberOfPoints() (100 million) points requested or implied, or a
+ * request whose estimated memory (EstimateMemory) exceeds 80% of the physical memory give
+ * an error and an empty output (nothing is allocated first); NaN vertices are skipped with
+ * a warning; a minimum distance larger than the surface gives a warning and one point. An
  * empty input that is one piece of several (an MPI rank's empty piece) gives an empty
  * output silently. The target count applies to each piece.
  *
- * @warning Threaded with vtkSMPTools (candidates, neighbour lists, relaxation,
- * attributes); the elimination heap is sequential.
+ * Design notes and measurements: docs/design/resampling.md.
  *
- * @sa vtkSOLTSurface vtkResamplingMetrics vtkPoissonDiskSampler
+ * @warning Threaded with vtkSMPTools (candidates, neighbour lists, elimination rounds,
+ * relaxation, attributes); the farthest-point selection and the elimination's heap tail
+ * are sequential.
+ *
+ * @sa vtkSOLTSurface vtkFeatureDistanceField vtkResamplingMetrics vtkPoissonDiskSampler
  */
 #ifndef vtkBlueNoiseResampler_h
 #define vtkBlueNoiseResampler_h
 
 #include "SOLTFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+
+namespace solt
+{
+struct Execution;
+struct SamplingParameters;
+struct SamplingResult;
+struct TriangleSoup;
+}
+struct SOLTPolyDataSoup;
 
 class SOLTFILTERS_EXPORT vtkBlueNoiseResampler : public vtkPolyDataAlgorithm
 {
@@ -101,7 +97,14 @@ public:
   {
     RANDOM = 0,
     BLUE_NOISE_COUNT = 1,
-    BLUE_NOISE_DISTANCE = 2
+    BLUE_NOISE_DISTANCE = 2,
+    FARTHEST_POINT = 3
+  };
+
+  enum FeatureDetectionMethods
+  {
+    TRIANGLE_NORMALS = 0, ///< the triangle normals of the SOLT fans (CAD mesh vertices)
+    PLANE_PAIRS = 1       ///< plane pairs fitted to the point neighbourhoods (scans, sheets)
   };
 
   /// Largest number of output points (and of candidates) the filter accepts: 100 million.
@@ -109,15 +112,17 @@ public:
 
   ///@{
   /// Sampling mode, default BLUE_NOISE_COUNT.
-  vtkSetClampMacro(SamplingMode, int, RANDOM, BLUE_NOISE_DISTANCE);
+  vtkSetClampMacro(SamplingMode, int, RANDOM, FARTHEST_POINT);
   vtkGetMacro(SamplingMode, int);
   void SetSamplingModeToRandom() { this->SetSamplingMode(RANDOM); }
   void SetSamplingModeToBlueNoiseCount() { this->SetSamplingMode(BLUE_NOISE_COUNT); }
   void SetSamplingModeToBlueNoiseDistance() { this->SetSamplingMode(BLUE_NOISE_DISTANCE); }
+  void SetSamplingModeToFarthestPoint() { this->SetSamplingMode(FARTHEST_POINT); }
   ///@}
 
   ///@{
-  /// Number of output points in RANDOM and BLUE_NOISE_COUNT modes. Default 10000.
+  /// Number of output points in RANDOM, BLUE_NOISE_COUNT and FARTHEST_POINT modes (exact).
+  /// Default 10000.
   vtkSetMacro(TargetNumberOfPoints, vtkIdType);
   vtkGetMacro(TargetNumberOfPoints, vtkIdType);
   ///@}
@@ -127,13 +132,6 @@ public:
   /// Default 0 (must be set for that mode).
   vtkSetMacro(MinimumDistance, double);
   vtkGetMacro(MinimumDistance, double);
-  ///@}
-
-  ///@{
-  /// Exact target count in BLUE_NOISE_COUNT mode. Default on (elimination is exact either way).
-  vtkSetMacro(ExactCount, bool);
-  vtkGetMacro(ExactCount, bool);
-  vtkBooleanMacro(ExactCount, bool);
   ///@}
 
   ///@{
@@ -150,9 +148,8 @@ public:
   ///@}
 
   ///@{
-  /// Candidates per output point for blue noise. Default 4, range 2..20. More candidates,
-  /// better spacing, linear cost: bunny SOLT at 20k points, uniformity / relative radius
-  /// 92.5% / 0.711 at 4, 94.2% / 0.752 at 8, 94.8% / 0.762 at 10, 95.7% / 0.779 at 20.
+  /// Candidates per output point for blue noise and farthest-point sampling. Default 4,
+  /// range 2..20: more candidates, better spacing, linear cost.
   vtkSetClampMacro(CandidateFactor, double, 2.0, 20.0);
   vtkGetMacro(CandidateFactor, double);
   ///@}
@@ -181,14 +178,12 @@ public:
   ///@}
 
   ///@{
-  /// How the features are detected, as vtkFeatureDistanceField's DetectionMethod: 0
-  /// (default) the triangle normals of the SOLT fans, for CAD mesh vertices; 1 plane
-  /// pairs fitted to the point neighbourhoods, for scans, thin sheets and chamfers
-  /// narrower than the spacing.
-  vtkSetClampMacro(FeatureDetectionMethod, int, 0, 1);
+  /// How the features are detected, as vtkFeatureDistanceField's DetectionMethod:
+  /// TRIANGLE_NORMALS (default) or PLANE_PAIRS.
+  vtkSetClampMacro(FeatureDetectionMethod, int, TRIANGLE_NORMALS, PLANE_PAIRS);
   vtkGetMacro(FeatureDetectionMethod, int);
-  void SetFeatureDetectionMethodToTriangleNormals() { this->SetFeatureDetectionMethod(0); }
-  void SetFeatureDetectionMethodToPlanePairs() { this->SetFeatureDetectionMethod(1); }
+  void SetFeatureDetectionMethodToTriangleNormals() { this->SetFeatureDetectionMethod(TRIANGLE_NORMALS); }
+  void SetFeatureDetectionMethodToPlanePairs() { this->SetFeatureDetectionMethod(PLANE_PAIRS); }
   ///@}
 
   ///@{
@@ -216,6 +211,19 @@ public:
   ///@}
 
   ///@{
+  /// Triangles of a SOLT proposed by fewer fans than this do not count for the feature
+  /// detection (vtkFeatureDistanceField's MinimumMultiplicity; inputs without the
+  /// `Multiplicity` array use every triangle). Default 2, range 1..255.
+  vtkSetClampMacro(FeatureMinimumMultiplicity, int, 1, 255);
+  vtkGetMacro(FeatureMinimumMultiplicity, int);
+  ///@}
+
+  /// Estimated peak memory in bytes of sampling `numberOfPoints` output points in mode
+  /// `samplingMode` with `candidateFactor` candidates each (the estimate the filter refuses
+  /// a request with, above 80% of the physical memory; for callers that check first).
+  static double EstimateMemory(int samplingMode, double numberOfPoints, double candidateFactor);
+
+  ///@{
   /// Wall-clock seconds of the last execution: candidates, elimination (neighbours and
   /// heap), relaxation, attributes.
   vtkGetMacro(CandidateTime, double);
@@ -234,7 +242,6 @@ protected:
   int SamplingMode = BLUE_NOISE_COUNT;
   vtkIdType TargetNumberOfPoints = 10000;
   double MinimumDistance = 0.0;
-  bool ExactCount = true;
   int RelaxationIterations = 0;
   int Seed = 0;
   double CandidateFactor = 4.0;
@@ -244,7 +251,8 @@ protected:
   double FeatureDensityFactor = 2.0;
   double FeatureBandWidth = 2.0;
   int MinimumFeatureSize = 10;
-  int FeatureDetectionMethod = 0;
+  int FeatureDetectionMethod = TRIANGLE_NORMALS;
+  int FeatureMinimumMultiplicity = 2;
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;
@@ -252,6 +260,13 @@ protected:
   double AttributeTime = 0.0;
 
 private:
+  bool ValidateParameters();
+  solt::SamplingParameters GetSamplingParameters();
+  bool Relax(const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
+    solt::SamplingResult& result);
+  void WriteOutput(vtkPolyData* input, const SOLTPolyDataSoup& gathered,
+    const solt::SamplingResult& result, vtkPolyData* output);
+
   vtkBlueNoiseResampler(const vtkBlueNoiseResampler&) = delete;
   void operator=(const vtkBlueNoiseResampler&) = delete;
 };

@@ -112,12 +112,12 @@ Outputs (written to temporary files and renamed at the end: nothing is written o
   --quiet              print nothing on success (errors still go to stderr)
 
 Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude each other:
-  --mode random|blue-noise   sampling mode (default blue-noise)
+  --mode random|blue-noise|farthest  sampling mode (default blue-noise; farthest:
+                       farthest-point sampling of the surface, an exact count)
   --target N           number of output points, 1..100000000 (default: the input's count)
   --ratio R            target = round(R x input count), R > 0 (0.25 = down, 4 = up)
   --min-distance D     blue noise with no two points closer than D (data units, D > 0);
                        the count follows from D (not with --mode random)
-  --exact-count on|off exact target count in blue-noise mode (default on)
   --relax N            on-surface relaxation iterations, 0..1000 (default 0;
                        not with --min-distance)
   --seed S             seed of the random candidates, any int (default 0)
@@ -131,6 +131,8 @@ Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude
   --feature-method triangles|planes  crease detection: the SOLT fans' triangle normals
                        (CAD mesh vertices) or planes fitted to the point neighbourhoods
                        (scans, thin sheets, sub-spacing chamfers) (default triangles)
+  --feature-min-multiplicity M  SOLT triangles proposed by fewer than M fans do not
+                       count for the crease detection, 1..255 (default 2)
 
 SOLT surface (vtkSOLTSurface):
   --neighborhood knn|radius  how neighbourhoods are gathered (default knn)
@@ -183,11 +185,12 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     { "--picture", [&](const std::string&, const std::string& v) { o.Picture = v; } },
     { "--mode",
       [&](const std::string& n, const std::string& v) {
-        if (v != "random" && v != "blue-noise")
+        if (v != "random" && v != "blue-noise" && v != "farthest")
         {
-          Usage(n + " needs random or blue-noise, got '" + v + "'");
+          Usage(n + " needs random, blue-noise or farthest, got '" + v + "'");
         }
         o.RandomMode = v == "random";
+        o.FarthestMode = v == "farthest";
       } },
     { "--target",
       [&](const std::string& n, const std::string& v) { o.Target = Integer(n, v, 1, 100000000); } },
@@ -199,7 +202,6 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       [&](const std::string& n, const std::string& v) {
         o.MinDistance = Real(n, v, 0.0, 1e300, true, "> 0");
       } },
-    { "--exact-count", [&](const std::string& n, const std::string& v) { o.ExactCount = OnOff(n, v); } },
     { "--relax",
       [&](const std::string& n, const std::string& v) {
         o.Relax = static_cast<int>(Integer(n, v, 0, 1000));
@@ -227,6 +229,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
           Usage(n + " needs triangles or planes, got '" + v + "'");
         }
         o.FeaturePlanes = v == "planes";
+      } },
+    { "--feature-min-multiplicity",
+      [&](const std::string& n, const std::string& v) {
+        o.FeatureMinMultiplicity = static_cast<int>(Integer(n, v, 1, 255));
       } },
     { "--volume", [&](const std::string& n, const std::string& v) { o.Volume = OnOff(n, v); } },
     { "--volume-resolution",
@@ -358,24 +364,25 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage("--relax is not applied with --min-distance (it could break the distance guarantee)");
   }
-  if (has("--min-distance") && has("--exact-count"))
+  if (o.FarthestMode && has("--min-distance"))
   {
-    Usage("--exact-count applies to a target count, not to --min-distance");
+    Usage("--min-distance needs --mode blue-noise (farthest-point sampling takes a count)");
   }
   if (o.RandomMode && has("--candidate-factor"))
   {
     Usage("--candidate-factor applies to blue noise, not to --mode random");
   }
   if (!o.FeatureAware && (has("--feature-angle") || has("--feature-density") ||
-                           has("--feature-band") || has("--feature-method")))
+                           has("--feature-band") || has("--feature-method") ||
+                           has("--feature-min-multiplicity")))
   {
-    Usage("--feature-angle, --feature-density, --feature-band and --feature-method need "
-          "--feature-aware on");
+    Usage("--feature-angle, --feature-density, --feature-band, --feature-method and "
+          "--feature-min-multiplicity need --feature-aware on");
   }
-  if (o.FeatureAware && (o.RandomMode || has("--min-distance") || has("--relax")))
+  if (o.FeatureAware && (o.RandomMode || o.FarthestMode || has("--min-distance") || has("--relax")))
   {
     Usage("--feature-aware works with blue-noise target counts only (not with --mode random, "
-          "--min-distance or --relax)");
+          "--mode farthest, --min-distance or --relax)");
   }
   if (!o.Volume && (has("--volume-resolution") || has("--volume-neighbors")))
   {

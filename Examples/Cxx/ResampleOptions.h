@@ -45,11 +45,11 @@ struct ResampleOptions
   bool OrientNormals = true;
 
   // vtkBlueNoiseResampler
-  bool RandomMode = false;   // --mode random|blue-noise
+  bool RandomMode = false;   // --mode random|blue-noise|farthest
+  bool FarthestMode = false;
   long long Target = -1;     // --target N (-1: not given)
   double Ratio = 0.0;        // --ratio R (0: not given)
   double MinDistance = 0.0;  // --min-distance D (0: not given)
-  bool ExactCount = true;
   int Relax = 0;
   int Seed = 0;
   double CandidateFactor = 4.0;
@@ -59,6 +59,7 @@ struct ResampleOptions
   double FeatureDensity = 2.0;
   double FeatureBand = 2.0;
   bool FeaturePlanes = false; // --feature-method planes
+  int FeatureMinMultiplicity = 2;
 
   // vtkResamplingMetrics
   long long CoverageSamples = 200000;

@@ -324,13 +324,11 @@ std::string LastWarning(VTKMessageCapture* capture)
 }
 
 //------------------------------------------------------------------------------
-// Refuses a resampling whose memory need exceeds 80% of the physical memory. Measured peak
-// (kitten, 0.1M..1.6M targets): about 1.25 kB per blue-noise output point with 4
-// candidates each (candidates, neighbour lists, heap), 0.3 kB per random point.
-void CheckMemory(double points, bool random, double candidateFactor, const char* hint)
+// Refuses a resampling whose memory need (vtkBlueNoiseResampler::EstimateMemory, the
+// estimate the filter itself refuses a request with) exceeds 80% of the physical memory.
+void CheckMemory(double points, int mode, double candidateFactor, const char* hint)
 {
-  const double perPoint = random ? 300.0 : 1300.0 * candidateFactor / 4.0;
-  const double needed = perPoint * points;
+  const double needed = vtkBlueNoiseResampler::EstimateMemory(mode, points, candidateFactor);
   const double physical =
     static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
   if (physical > 0.0 && needed > 0.8 * physical)
@@ -341,6 +339,22 @@ void CheckMemory(double points, bool random, double candidateFactor, const char*
       "%.1f GB allow; %s",
       points, needed / 1e9, physical / 1e9, hint);
     throw RuntimeFailure(msg);
+  }
+}
+
+// The metrics JSON's name of a vtkBlueNoiseResampler sampling mode.
+const char* ModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkBlueNoiseResampler::RANDOM:
+      return "random";
+    case vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE:
+      return "blue-noise-distance";
+    case vtkBlueNoiseResampler::FARTHEST_POINT:
+      return "farthest";
+    default:
+      return "blue-noise";
   }
 }
 
@@ -446,10 +460,13 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
     target = std::max<vtkIdType>(1, static_cast<vtkIdType>(t));
   }
   const bool distanceMode = o.MinDistance > 0.0;
+  const int mode = o.RandomMode ? vtkBlueNoiseResampler::RANDOM
+    : o.FarthestMode            ? vtkBlueNoiseResampler::FARTHEST_POINT
+    : distanceMode              ? vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE
+                                : vtkBlueNoiseResampler::BLUE_NOISE_COUNT;
   if (!distanceMode)
   {
-    CheckMemory(static_cast<double>(target), o.RandomMode, o.CandidateFactor,
-      "lower --target or --ratio");
+    CheckMemory(static_cast<double>(target), mode, o.CandidateFactor, "lower --target or --ratio");
   }
 
   // SOLT surface.
@@ -480,22 +497,19 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       (0.5 * std::sqrt(3.0) * o.MinDistance * o.MinDistance);
     if (implied <= static_cast<double>(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()))
     {
-      CheckMemory(implied, false, o.CandidateFactor, "raise --min-distance");
+      CheckMemory(implied, mode, o.CandidateFactor, "raise --min-distance");
     }
   }
 
   vtkNew<vtkBlueNoiseResampler> resampler;
   resampler->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
   resampler->SetInputConnection(solt->GetOutputPort());
-  resampler->SetSamplingMode(o.RandomMode ? vtkBlueNoiseResampler::RANDOM
-      : distanceMode                      ? vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE
-                                          : vtkBlueNoiseResampler::BLUE_NOISE_COUNT);
+  resampler->SetSamplingMode(mode);
   resampler->SetTargetNumberOfPoints(target);
   if (distanceMode)
   {
     resampler->SetMinimumDistance(o.MinDistance);
   }
-  resampler->SetExactCount(o.ExactCount);
   resampler->SetRelaxationIterations(o.Relax);
   resampler->SetSeed(o.Seed);
   resampler->SetCandidateFactor(o.CandidateFactor);
@@ -504,7 +518,9 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   resampler->SetFeatureAngle(o.FeatureAngle);
   resampler->SetFeatureDensityFactor(o.FeatureDensity);
   resampler->SetFeatureBandWidth(o.FeatureBand);
-  resampler->SetFeatureDetectionMethod(o.FeaturePlanes ? 1 : 0);
+  resampler->SetFeatureDetectionMethod(o.FeaturePlanes ? vtkBlueNoiseResampler::PLANE_PAIRS
+                                                       : vtkBlueNoiseResampler::TRIANGLE_NORMALS);
+  resampler->SetFeatureMinimumMultiplicity(o.FeatureMinMultiplicity);
   resampler->Update();
   CheckStage(capture, "resampling");
   vtkPolyData* resampled = resampler->GetOutput();
@@ -597,11 +613,10 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       .Add("orient_normals", Json::Bool(o.OrientNormals));
     Json::Object resamplerParams;
     resamplerParams
-      .AddString("mode", o.RandomMode ? "random" : distanceMode ? "blue-noise-distance" : "blue-noise")
+      .AddString("mode", ModeName(mode))
       .Add("target", distanceMode ? std::string("null") : Json::Number(static_cast<double>(target)))
       .Add("ratio", o.Ratio > 0.0 ? Json::Number(o.Ratio) : std::string("null"))
       .Add("min_distance", distanceMode ? Json::Number(o.MinDistance) : std::string("null"))
-      .Add("exact_count", Json::Bool(o.ExactCount))
       .Add("relax", o.Relax)
       .Add("seed", o.Seed)
       .Add("candidate_factor", o.CandidateFactor)
@@ -610,7 +625,8 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       .Add("feature_angle", o.FeatureAngle)
       .Add("feature_density_factor", o.FeatureDensity)
       .Add("feature_band_width", o.FeatureBand)
-      .AddString("feature_method", o.FeaturePlanes ? "planes" : "triangles");
+      .AddString("feature_method", o.FeaturePlanes ? "planes" : "triangles")
+      .Add("feature_min_multiplicity", o.FeatureMinMultiplicity);
     Json::Object metricsParams;
     metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
       .Add("histogram_bins", o.HistogramBins)
@@ -714,7 +730,8 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
     std::cout << "solt-resample: " << o.Input << ": " << n << " points -> SOLT "
               << surface->GetNumberOfPolys() << " triangles -> "
               << resampled->GetNumberOfPoints() << " "
-              << (o.RandomMode ? "random" : "blue-noise") << " points\n";
+              << (o.RandomMode ? "random" : o.FarthestMode ? "farthest-point" : "blue-noise")
+              << " points\n";
     if (metricsInput)
     {
       std::cout << "  metrics vs input: uniformity " << Metric(metricsInput, "Uniformity")
