@@ -101,7 +101,8 @@
         number of points, as far apart as the candidates allow (distance elimination at the
         largest distance that keeps the target, then weighted sample elimination).
         Blue Noise (Minimum Distance): no two points closer than the minimum distance.
-        Relaxation iterations move the points toward a hexagonal arrangement and keep them
+        Farthest Point: exactly the target number of points, each the candidate farthest
+        from those chosen before (in selection order). Relaxation iterations move the points toward a hexagonal arrangement and keep them
         on the surface. Output point arrays: Normals, every input point array
         (interpolated; integer arrays from the nearest vertex), SourceTriangle.
       </Documentation>
@@ -121,17 +122,18 @@
           <Entry value="0" text="Random" />
           <Entry value="1" text="Blue Noise (Target Count)" />
           <Entry value="2" text="Blue Noise (Minimum Distance)" />
+          <Entry value="3" text="Farthest Point" />
         </EnumerationDomain>
-        <Documentation>How points are placed: random, blue noise with an exact count, or blue noise with a minimum distance.</Documentation>
+        <Documentation>How points are placed: random, blue noise with an exact count, blue noise with a minimum distance, or farthest-point sampling (an exact count, deterministic for a seed).</Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="TargetNumberOfPoints" label="Target Number Of Points"
         command="SetTargetNumberOfPoints" number_of_elements="1" default_values="10000">
         <IntRangeDomain name="range" min="1" max="100000000" />
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-            property="SamplingMode" values="0 1" />
+            property="SamplingMode" values="0 1 3" />
         </Hints>
-        <Documentation>Number of output points (Random and Target Count modes); more than the input upsamples.</Documentation>
+        <Documentation>Number of output points (Random, Target Count and Farthest Point modes); more than the input upsamples.</Documentation>
       </IdTypeVectorProperty>
       <DoubleVectorProperty name="MinimumDistance" label="Minimum Distance"
         command="SetMinimumDistance" number_of_elements="1" default_values="0">
@@ -142,11 +144,6 @@
         </Hints>
         <Documentation>Smallest allowed distance between output points, in data units (Minimum Distance mode).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ExactCount" label="Exact Count" command="SetExactCount"
-        number_of_elements="1" default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Exactly the target count in Target Count mode (the elimination is exact either way).</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="RelaxationIterations" label="Relaxation Iterations"
         command="SetRelaxationIterations" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="1000" />
@@ -161,7 +158,7 @@
         command="SetCandidateFactor" number_of_elements="1" default_values="4"
         panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="2" max="20" />
-        <Documentation>Random candidates per output point for blue noise (2 to 20, default 4): more is slower (linear cost) and more uniform, with a larger nearest-pair distance.</Documentation>
+        <Documentation>Random candidates per output point for blue noise and farthest-point sampling (2 to 20, default 4): more is slower (linear cost) and more uniform, with a larger nearest-pair distance.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="UseMultiplicityWeights" label="Use Multiplicity Weights"
         command="SetUseMultiplicityWeights" number_of_elements="1" default_values="1"
@@ -228,6 +225,16 @@
             property="FeatureAware" value="1" />
         </Hints>
         <Documentation>Connected creases with fewer points than this are not features (noise on scans, coarse smooth surfaces). Default 10.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FeatureMinimumMultiplicity" label="Feature Minimum Multiplicity"
+        command="SetFeatureMinimumMultiplicity" number_of_elements="1" default_values="2"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="255" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="FeatureAware" value="1" />
+        </Hints>
+        <Documentation>SOLT triangles proposed by fewer fans than this do not count for the crease detection (as Feature Distance Field's Minimum Multiplicity; inputs without a Multiplicity array use every triangle). Default 2.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />

@@ -485,8 +485,23 @@ def solt_options_and_relaxation(t):
     t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--neighborhood", "radius",
          "--radius-factor", "3", "--tangent-threshold", "0.3", "--min-multiplicity", 2,
          "--orient-normals", "off", "--degeneracy-tolerance", "1e-5", "--relax", 3,
-         "--candidate-factor", 6, "--multiplicity-weights", "off", "--exact-count", "on")
+         "--candidate-factor", 6, "--multiplicity-weights", "off")
     on_sphere(t.expect_count("out.xyz", TARGET))
+
+
+@case
+def farthest_point_mode(t):
+    """--mode farthest: an exact count on the surface, recorded in the JSON, deterministic."""
+    name = sphere_ply(t)
+    t.ok(name, "fps.xyz", "--target", TARGET, "--mode", "farthest", "--metrics", "fps.json")
+    on_sphere(t.expect_count("fps.xyz", TARGET))
+    p = json.load(open(t.path("fps.json")))
+    check(p["parameters"]["resampler"]["mode"] == "farthest", "JSON records mode farthest")
+    t.ok(name, "fps2.xyz", "--target", TARGET, "--mode", "farthest", "--threads", 1)
+    check(open(t.path("fps.xyz")).read() == open(t.path("fps2.xyz")).read(),
+          "farthest-point output must not depend on the thread count")
+    t.fails(2, name, "out.xyz", "--mode", "farthest", "--min-distance", "0.1")
+    t.fails(2, name, "out.xyz", "--mode", "farthest", "--feature-aware", "on")
 
 
 @case
@@ -502,7 +517,7 @@ def threads_give_identical_output(t):
 def help_lists_every_option(t):
     proc = t.ok("--help")
     for option in ("--surface", "--metrics", "--picture", "--quiet", "--mode", "--target",
-                   "--ratio", "--min-distance", "--exact-count", "--relax", "--seed",
+                   "--ratio", "--min-distance", "--relax", "--seed", "--feature-min-multiplicity",
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
@@ -697,7 +712,8 @@ def error_impossible_values(t):
                  ("--ratio", "0"), ("--ratio", "-1"), ("--ratio", "nan"),
                  ("--min-distance", "0"), ("--threads", "0"), ("--neighbors", "2"),
                  ("--neighbors", "65"), ("--relax", "-1"), ("--tangent-threshold", "1.5"),
-                 ("--mode", "poisson"), ("--exact-count", "maybe"), ("--radius", "-1")):
+                 ("--mode", "poisson"), ("--exact-count", "on"), ("--radius", "-1"),
+                 ("--feature-aware", "on", "--feature-min-multiplicity", "0")):
         t.fails(2, name, "out.xyz", *args)
 
 

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The core's samplers called directly (no VTK): every mode through one interface, the
+// farthest-point sampler's promises, the plan's refusals.
+#include "AnalyticShapes.h"
+#include "Sampler.h"
+#include "SamplingPlan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace
+{
+solt::TriangleSoup SphereSoup()
+{
+  const solt_test::Mesh mesh = solt_test::GeodesicSphere(4);
+  solt::TriangleSoup soup;
+  soup.Points.assign(mesh.Points.begin(), mesh.Points.end());
+  soup.Triangles.assign(mesh.Triangles.begin(), mesh.Triangles.end());
+  const std::int64_t n = soup.GetNumberOfTriangles();
+  soup.Weights.assign(n, 1.0);
+  soup.Multiplicity.assign(n, 255);
+  for (std::int64_t t = 0; t < n; ++t)
+  {
+    soup.SourceCell.push_back(t);
+  }
+  return soup;
+}
+
+// An execution that splits every loop over `threads` std::threads.
+solt::Execution Threaded(int threads, std::vector<std::string>* errors = nullptr)
+{
+  solt::Execution e;
+  e.Threads = threads;
+  e.ParallelFor = [threads](std::int64_t b, std::int64_t en, std::int64_t,
+                    const solt::Execution::Range& f) {
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k)
+    {
+      const std::int64_t lo = b + (en - b) * k / threads, hi = b + (en - b) * (k + 1) / threads;
+      pool.emplace_back([&f, lo, hi]() {
+        if (hi > lo)
+        {
+          f(lo, hi);
+        }
+      });
+    }
+    for (auto& t : pool)
+    {
+      t.join();
+    }
+  };
+  if (errors)
+  {
+    e.Fail = [errors](const std::string& m) { errors->push_back(m); };
+  }
+  return e;
+}
+
+solt::SamplingResult Sample(const solt::TriangleSoup& soup, const solt::SamplingParameters& p,
+  const solt::Execution& execution, bool* ok = nullptr)
+{
+  const solt::SurfaceSampler surface(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
+  solt::SamplingResult result;
+  const bool done = solt::MakeSampler(p)->Run({ soup, surface, p }, execution, result);
+  if (ok)
+  {
+    *ok = done;
+  }
+  return result;
+}
+
+double SmallestPairDistance(const solt::SampleSet& s)
+{
+  double best = HUGE_VAL;
+  const std::int64_t n = s.GetNumberOfSamples();
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    for (std::int64_t j = i + 1; j < n; ++j)
+    {
+      double d2 = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double d = s.Positions[3 * i + c] - s.Positions[3 * j + c];
+        d2 += d * d;
+      }
+      best = std::min(best, d2);
+    }
+  }
+  return std::sqrt(best);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+TEST(Samplers, EveryModeThroughOneInterface)
+{
+  const solt::TriangleSoup soup = SphereSoup();
+  for (const auto mode : { solt::SamplingMode::Random, solt::SamplingMode::BlueNoiseCount,
+         solt::SamplingMode::FarthestPoint })
+  {
+    solt::SamplingParameters p;
+    p.Mode = mode;
+    p.Target = 800;
+    bool ok = false;
+    const solt::SamplingResult r = Sample(soup, p, solt::Execution(), &ok);
+    ASSERT_TRUE(ok) << static_cast<int>(mode);
+    EXPECT_EQ(r.Samples.GetNumberOfSamples(), 800) << "exact count, mode " << static_cast<int>(mode);
+    for (std::int64_t i = 0; i < r.Samples.GetNumberOfSamples(); ++i)
+    {
+      const double* x = &r.Samples.Positions[3 * i];
+      // On the geodesic sphere (chords lie inside the unit sphere by < 1%).
+      const double radius = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      ASSERT_GT(radius, 0.98);
+      ASSERT_LE(radius, 1.0 + 1e-9);
+    }
+  }
+  solt::SamplingParameters p;
+  p.Mode = solt::SamplingMode::BlueNoiseDistance;
+  p.MinimumDistance = 0.1;
+  const solt::SamplingResult r = Sample(soup, p, solt::Execution());
+  EXPECT_GT(r.Samples.GetNumberOfSamples(), 500);
+  EXPECT_GE(SmallestPairDistance(r.Samples), 0.1) << "the distance is never violated";
+}
+
+//------------------------------------------------------------------------------
+// Farthest-point selection among the same candidates keeps a smallest pair distance of
+// about 0.64 of the hexagonal spacing, where the count elimination (which searches for the
+// largest distance that keeps the target) reaches 0.71: the bound is 0.85 of blue noise's.
+TEST(Samplers, FarthestPointIsExactAndWellSpread)
+{
+  const solt::TriangleSoup soup = SphereSoup();
+  for (const std::int64_t target : { 1, 2, 500, 2000 })
+  {
+    solt::SamplingParameters p;
+    p.Target = target;
+    p.Mode = solt::SamplingMode::FarthestPoint;
+    const solt::SamplingResult fps = Sample(soup, p, solt::Execution());
+    ASSERT_EQ(fps.Samples.GetNumberOfSamples(), target);
+    if (target < 500)
+    {
+      continue;
+    }
+    p.Mode = solt::SamplingMode::BlueNoiseCount;
+    const solt::SamplingResult blue = Sample(soup, p, solt::Execution());
+    const double dFps = SmallestPairDistance(fps.Samples);
+    const double dBlue = SmallestPairDistance(blue.Samples);
+    const double hex = std::sqrt(8.0 * M_PI / (std::sqrt(3.0) * static_cast<double>(target)));
+    EXPECT_GE(dFps, 0.85 * dBlue) << target << " points";
+    EXPECT_GE(dFps, 0.6 * hex) << target << " points";
+    p.Mode = solt::SamplingMode::Random;
+    EXPECT_LT(SmallestPairDistance(Sample(soup, p, solt::Execution()).Samples), 0.3 * dFps)
+      << "random points clump; farthest-point ones do not";
+    EXPECT_NEAR(fps.MinimumDistance, dFps, 1e-12) << "the reported minimum distance is exact";
+  }
+}
+
+//------------------------------------------------------------------------------
+TEST(Samplers, SameResultForAnyThreadCount)
+{
+  const solt::TriangleSoup soup = SphereSoup();
+  for (const auto mode : { solt::SamplingMode::BlueNoiseCount, solt::SamplingMode::FarthestPoint })
+  {
+    solt::SamplingParameters p;
+    p.Mode = mode;
+    p.Target = 1500;
+    p.Seed = 7;
+    const solt::SamplingResult one = Sample(soup, p, solt::Execution());
+    const solt::SamplingResult two = Sample(soup, p, Threaded(2));
+    ASSERT_EQ(one.Samples.GetNumberOfSamples(), two.Samples.GetNumberOfSamples());
+    EXPECT_TRUE(std::equal(one.Samples.Positions.begin(), one.Samples.Positions.end(),
+      two.Samples.Positions.begin()))
+      << "mode " << static_cast<int>(mode);
+    EXPECT_EQ(one.Samples.Triangle, two.Samples.Triangle);
+    p.Seed = 8;
+    const solt::SamplingResult other = Sample(soup, p, solt::Execution());
+    EXPECT_FALSE(std::equal(one.Samples.Positions.begin(), one.Samples.Positions.end(),
+      other.Samples.Positions.begin()))
+      << "another seed, other points";
+  }
+}
+
+//------------------------------------------------------------------------------
+TEST(Samplers, PlanRefusesWhatCannotBeDone)
+{
+  solt::SamplingParameters p;
+  p.Target = 6 * solt::MaximumNumberOfSamples; // 2.4e9 candidates: beyond the cap
+  EXPECT_FALSE(solt::PlanSampling(p, 1.0, 0.0).Valid());
+  p.Target = 1000000;
+  EXPECT_TRUE(solt::PlanSampling(p, 1.0, 0.0).Valid());
+  EXPECT_FALSE(solt::PlanSampling(p, 1.0, 1e6).Valid()) << "1 MB of memory is not enough";
+  const solt::SamplingPlan plan = solt::PlanSampling(p, 1.0, 0.0);
+  EXPECT_DOUBLE_EQ(plan.Candidates, 4e6);
+  EXPECT_DOUBLE_EQ(plan.Bytes, solt::EstimateSamplingBytes(p.Mode, 1e6, 4.0));
+  p.Mode = solt::SamplingMode::BlueNoiseDistance;
+  p.MinimumDistance = 10.0;
+  EXPECT_FALSE(solt::PlanSampling(p, 1.0, 0.0).Warning.empty()) << "a distance beyond the surface";
+  // Through a sampler: the error is reported, nothing is produced.
+  std::vector<std::string> errors;
+  p.Mode = solt::SamplingMode::FarthestPoint;
+  p.Target = 6 * solt::MaximumNumberOfSamples;
+  bool ok = true;
+  const solt::SamplingResult r = Sample(SphereSoup(), p, Threaded(1, &errors), &ok);
+  EXPECT_FALSE(ok);
+  EXPECT_EQ(r.Samples.GetNumberOfSamples(), 0);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("beyond the cap"), std::string::npos) << errors[0];
+}
+
+//------------------------------------------------------------------------------
+TEST(Samplers, AbortStopsTheFarthestPointSelection)
+{
+  const solt::TriangleSoup soup = SphereSoup();
+  solt::SamplingParameters p;
+  p.Mode = solt::SamplingMode::FarthestPoint;
+  p.Target = 20000;
+  solt::Execution e;
+  int reports = 0;
+  e.Progress = [&reports](double) { ++reports; };
+  e.AbortRequested = [&reports]() { return reports > 2; };
+  bool ok = true;
+  Sample(soup, p, e, &ok);
+  EXPECT_FALSE(ok);
+}
