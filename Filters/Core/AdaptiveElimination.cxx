@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "AdaptiveElimination.h"
 
-#include "IndexedHeap.h"
+#include "WeightedElimination.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,15 +9,6 @@
 
 namespace solt
 {
-namespace
-{
-inline double Pow8(double x)
-{
-  const double x2 = x * x, x4 = x2 * x2;
-  return x4 * x4;
-}
-} // namespace
-
 //------------------------------------------------------------------------------
 AdaptiveElimination::AdaptiveElimination(
   const double* points, Index numFixed, Index numCandidates, const double* sigma,
@@ -119,132 +110,31 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
       live.push_back(c);
     }
   }
-  target = std::max<Index>(0, target);
-  const Index start = static_cast<Index>(live.size());
-  if (start > target)
+  // Pair radius min(sigma_c, sigma_j), the fixed samples weigh, rounds then the heap.
+  struct Lists
   {
-    const double ratio = this->M > 0 ? static_cast<double>(target) / this->M : 1.0;
-    const double clampFactor = 0.5 * 0.65 * (1.0 - std::pow(std::min(1.0, ratio), 1.5));
-    auto pairWeight = [&](Index c, Index j, float d) {
-      const double sij = std::min(this->LocalSigma[c], sigmaOf(j));
-      const double dh = std::max(static_cast<double>(d), clampFactor * sij);
-      return Pow8(std::max(0.0, 1.0 - dh / sij));
-    };
-    std::vector<double> weight(this->M, 0.0);
-    this->For(start, [&](Index b, Index e) {
-      for (Index k = b; k < e; ++k)
-      {
-        const Index c = live[k];
-        for (const auto& nb : this->Neighbors[c])
-        {
-          if (nb.first < this->F || alive[nb.first - this->F])
-          {
-            weight[c] += pairWeight(c, nb.first, nb.second);
-          }
-        }
-      }
-    });
-    auto above = [&weight](Index a, Index b) {
-      return weight[a] != weight[b] ? weight[a] > weight[b] : a > b;
-    };
-    // Rounds: every live candidate heavier than all its live neighbours (a local maximum
-    // of (weight, index); no two are neighbours) is removed at once, then the others'
-    // weights lose the removed neighbours' terms, each summed in its list's order; once a
-    // round's maxima reach 1 / TailFactor of the surplus left, the rest goes one at a time.
-    std::vector<std::uint8_t> removing(this->M, 0);
-    std::vector<Index> maxima;
-    while (static_cast<Index>(live.size()) > target)
+    const std::vector<std::vector<std::pair<Index, float>>>* N;
+    std::int32_t Size(Index c) const { return static_cast<std::int32_t>((*this->N)[c].size()); }
+    Index Id(Index c, std::int32_t k) const { return (*this->N)[c][k].first; }
+    float Distance(Index c, std::int32_t k) const { return (*this->N)[c][k].second; }
+  };
+  const double ratio = this->M > 0 ? static_cast<double>(std::max<Index>(0, target)) / this->M : 1.0;
+  const double clampFactor = WeightedElimination::ClampOfPairRadius(ratio);
+  const auto scale = [&](Index c, Index j) {
+    const double sij = std::min(this->LocalSigma[c], sigmaOf(j));
+    return std::make_pair(sij, clampFactor * sij);
+  };
+  if (!WeightedElimination::Eliminate(Lists{ &this->Neighbors }, this->F, this->M, alive, target,
+        scale, this->For, true, this->Progress))
+  {
+    return {};
+  }
+  live.clear();
+  for (Index c = 0; c < this->M; ++c)
+  {
+    if (alive[c])
     {
-      const Index n = static_cast<Index>(live.size());
-      this->For(n, [&](Index b, Index e) {
-        for (Index k = b; k < e; ++k)
-        {
-          const Index c = live[k];
-          bool top = true;
-          for (const auto& nb : this->Neighbors[c])
-          {
-            if (nb.first >= this->F && alive[nb.first - this->F] && !above(c, nb.first - this->F))
-            {
-              top = false;
-              break;
-            }
-          }
-          removing[c] = top;
-        }
-      });
-      maxima.clear();
-      for (const Index c : live)
-      {
-        if (removing[c])
-        {
-          maxima.push_back(c);
-        }
-      }
-      const Index surplus = n - target;
-      if (static_cast<Index>(maxima.size()) * TailFactor > surplus)
-      {
-        // The tail: one at a time, the heaviest first (Yuksel's order), on an indexed heap.
-        std::vector<std::int32_t> rank(this->M, -1); // not live: below every live one
-        for (const Index c : live)
-        {
-          rank[c] = 0;
-        }
-        IndexedHeap heap(weight, rank);
-        for (Index left = surplus; left > 0; --left)
-        {
-          const Index c = heap.Top();
-          heap.Pop();
-          alive[c] = 0;
-          for (const auto& nb : this->Neighbors[c])
-          {
-            const Index o = nb.first - this->F;
-            if (nb.first >= this->F && alive[o])
-            {
-              weight[o] -= pairWeight(o, this->F + c, nb.second);
-              heap.Decreased(o);
-            }
-          }
-        }
-        for (const Index c : maxima)
-        {
-          removing[c] = 0;
-        }
-        live.erase(std::remove_if(live.begin(), live.end(), [&alive](Index c) { return !alive[c]; }),
-          live.end());
-        break;
-      }
-      for (const Index c : maxima)
-      {
-        alive[c] = 0;
-      }
-      this->For(n, [&](Index b, Index e) {
-        for (Index k = b; k < e; ++k)
-        {
-          const Index c = live[k];
-          if (!alive[c])
-          {
-            continue;
-          }
-          for (const auto& nb : this->Neighbors[c])
-          {
-            if (nb.first >= this->F && removing[nb.first - this->F])
-            {
-              weight[c] -= pairWeight(c, nb.first, nb.second);
-            }
-          }
-        }
-      });
-      for (const Index c : maxima)
-      {
-        removing[c] = 0;
-      }
-      live.erase(std::remove_if(live.begin(), live.end(), [&alive](Index c) { return !alive[c]; }),
-        live.end());
-      if (this->Progress &&
-        !this->Progress(static_cast<double>(start - static_cast<Index>(live.size())) / (start - target)))
-      {
-        return {};
-      }
+      live.push_back(c);
     }
   }
   std::vector<Index> kept;

@@ -84,8 +84,6 @@ public:
   void SetProgress(std::function<bool(double)> progress) { this->Progress = std::move(progress); }
 
 private:
-  // The rounds stop when their maxima reach 1 / TailFactor of the surplus left.
-  static constexpr int TailFactor = 4;
   const double* Points;
   Index F;
   Index M;

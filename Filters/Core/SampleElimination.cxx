@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SampleElimination.h"
 
-#include "IndexedHeap.h"
+#include "WeightedElimination.h"
 #include "Morton.h"
 
 #include <algorithm>
@@ -46,11 +46,7 @@ void RadixSortByCode(LargeVector<std::pair<std::uint64_t, std::int32_t>>& keys)
   }
 }
 
-inline double Pow8(double x)
-{
-  const double x2 = x * x, x4 = x2 * x2;
-  return x4 * x4;
-}
+using WeightedElimination::Pow8;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -417,60 +413,29 @@ std::vector<SampleElimination::Index> SampleElimination::CountLocal(
   const double rMax = 0.5 * twoRMax;
   const double ratio = available > 0 ? static_cast<double>(target) / available : 1.0;
   const double rMin = rMax * (1.0 - std::pow(ratio, 1.5)) * 0.65;
-  auto w = [twoRMax, rMin](double d) {
-    const double dd = std::min(std::max(d, rMin), twoRMax);
-    return Pow8(1.0 - dd / twoRMax);
-  };
-  std::vector<std::uint8_t> removed(m, 0);
+  std::vector<std::uint8_t> alive(m, 1);
   if (active)
   {
     for (Index i = 0; i < m; ++i)
     {
-      removed[i] = !(*active)[i];
+      alive[i] = (*active)[i];
     }
   }
-  std::vector<double> weight(m, 0.0);
-  std::vector<std::int32_t> rank(m, 0); // inactive candidates sink below every active one
-  for (Index i = 0; i < m; ++i)
+  // A uniform pair radius, no fixed samples, one at a time (the heap).
+  struct Lists
   {
-    if (removed[i])
-    {
-      rank[i] = -1;
-      continue;
-    }
-    const Index* ids = this->ListIds[i];
-    const float* dist = this->ListDistances[i];
-    for (std::int32_t k = 0; k < this->ListSize[i]; ++k)
-    {
-      if (!removed[ids[k]])
-      {
-        weight[i] += w(dist[k]);
-      }
-    }
-  }
-  IndexedHeap heap(weight, rank);
-  for (Index left = available; left > target; --left)
-  {
-    const Index i = heap.Top();
-    heap.Pop();
-    removed[i] = 1;
-    const Index* ids = this->ListIds[i];
-    const float* dist = this->ListDistances[i];
-    for (std::int32_t k = 0; k < this->ListSize[i]; ++k)
-    {
-      const Index j = ids[k];
-      if (!removed[j])
-      {
-        weight[j] -= w(dist[k]);
-        heap.Decreased(j);
-      }
-    }
-  }
+    const SampleElimination* E;
+    std::int32_t Size(Index c) const { return this->E->ListSize[c]; }
+    Index Id(Index c, std::int32_t k) const { return this->E->ListIds[c][k]; }
+    float Distance(Index c, std::int32_t k) const { return this->E->ListDistances[c][k]; }
+  };
+  const auto scale = [twoRMax, rMin](Index, Index) { return std::make_pair(twoRMax, rMin); };
+  WeightedElimination::Eliminate(Lists{ this }, 0, m, alive, target, scale, this->For, false, {});
   std::vector<Index> kept;
   kept.reserve(target);
   for (Index i = 0; i < m; ++i)
   {
-    if (!removed[i])
+    if (alive[i])
     {
       kept.push_back(i);
     }
