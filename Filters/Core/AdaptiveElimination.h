@@ -6,45 +6,21 @@
  * VTK-free.
  *
  * Input: F fixed samples (the samples on the feature polylines), M candidates, and a
- * local spacing sigma_i for every sample and candidate (the hexagonal-packing spacing of
- * the local target density; sigma = 2 r_max of Yuksel's formulation). Pairs interact
- * within sigma_ij = min(sigma_i, sigma_j) (symmetric, so neighbour lists are found by
- * radius sigma_i queries and agree both ways).
- *
- * 1. Exclusion: a candidate closer than `exclusion` x sigma_ij to a fixed sample is
- *    removed first (the fixed samples' own Poisson disks).
- * 2. Weighted elimination of the rest down to exactly `target` candidates: candidate i
- *    weighs sum_j (1 - dhat_ij / sigma_ij)^8 over the remaining candidates and the fixed
- *    samples j within sigma_ij, dhat_ij = max(d_ij, 0.65 (1 - (target / M)^1.5) sigma_ij / 2)
- *    (Yuksel's r_min clamp); heavy candidates are removed and their neighbours lightened.
- *    Fixed samples weigh on candidates but are never removed, so the result respects
- *    them and the density follows 1 / sigma^2 (elimination equalises sigma-scaled density:
- *    a uniform sigma gives the plain blue noise of SampleElimination's weighted mode).
- *
- * The removal order: Yuksel removes the heaviest candidate one at a time, which on a heap
- * of millions of candidates is all cache misses (1M points on the fandisk, 3.5M
- * candidates: 15 s of a 25 s elimination). Here the bulk goes in synchronous rounds:
- * every live candidate heavier than all its live neighbours (a local maximum of (weight,
- * index); two neighbours cannot both be) is removed at once, and the others' weights
- * then lose the removed neighbours' terms, each summed in its list's order. Removing a
- * local maximum is what the sequential order would do to that neighbourhood. Once a
- * round's maxima reach a quarter of the surplus left, the tail is removed one at a
- * time, heaviest first, on an indexed heap (`IndexedHeap.h`): ending in rounds left
- * close pairs (fandisk, 6,000 points: smallest / mean nearest-neighbour distance of the
- * half farthest from the features 0.17, against 0.64 sequentially; with the heap tail
- * 0.63, uniformity 67.8% against 67.7%; 50,000 points: 0.52 and 84.1% against 0.48 and
- * 83.0%; `Testing/Benchmarks/feature_quality.py`). Every step reads only what the
- * previous one wrote: the result depends only on the inputs, not on threads.
- *
- * Tried and dropped (session 4): building the lists with SampleElimination's sparse
- * Morton cells at the largest sigma, then keeping the pairs within sigma_ij in compressed
- * rows: the same result and time (fandisk, 1M points, 2 threads: elimination 9.1 s
- * either way; 0.3 s instead of 1.15 s to sort the points into cells, but 1.25 s to filter
- * lists twice as long), 26% more peak memory (2.33 GB against 1.85 GB).
+ * local spacing sigma_i for every sample and candidate. Pairs interact within sigma_ij =
+ * min(sigma_i, sigma_j) (symmetric, so neighbour lists found by radius sigma_i queries
+ * agree both ways).
+ * 1. Exclusion: a candidate closer than `exclusion` x sigma_ij to a fixed sample goes.
+ * 2. Weighted elimination of the rest down to exactly `target` candidates
+ *    (WeightedElimination.h with pair radius sigma_ij, Yuksel's clamp scaled alike, the
+ *    fixed samples weighing but never removed; rounds of local maxima, then the heap).
+ *    Elimination equalises the sigma-scaled density, so the density follows 1 / sigma^2.
  *
  * `BuildNeighbors` is a range function over candidates (parallel, per-candidate slots);
  * `Eliminate`'s rounds run through the ParallelFor, the tail is sequential. Memory: 12
  * bytes per neighbour pair (about 10-15 per candidate at 4 candidates per output point).
+ * The result depends only on the inputs, not on threads.
+ *
+ * Design notes and measurements: docs/design/resampling.md ("Feature-aware blue noise").
  */
 #ifndef solt_AdaptiveElimination_h
 #define solt_AdaptiveElimination_h

@@ -5,83 +5,31 @@
  * largest distance that keeps the target, then weighted sample elimination of the surplus
  * (Yuksel 2015, "Sample Elimination for Generating Poisson Disk Sample Sets"), VTK-free.
  *
- * Why elimination rather than Bridson dart throwing (paper Algorithm 3): it reaches an
- * exact target count (no radius search loop), it works directly on 3D surface samples
- * with Euclidean distances, its elimination order adapts to any candidate density (so
- * overlapping SOLT fans, which only change the candidate density, do not change the
- * output density), and the result is deterministic for a given candidate set.
- *
- * Count mode (`EliminateToCountMaxMin`, used by the resampler): distance elimination at
- * the largest distance that still keeps the target, then weighted elimination of the
- * surplus. It runs in two stages: distance passes over all candidates until one keeps
- * between the target and 7% more (the first guess, hex x 0.99 x ExpectedRelativeDistance,
- * is usually that pass), then, on the kept candidates only (a sub-problem with this
- * object's lists restricted to them), the rest of the distance search (cheap passes) and
- * the weighted elimination of the last <= 1%. Plain
- * weighted elimination (`EliminateToCount`): with A the surface area, N the target and M the
- * candidate count, r_max = sqrt(A / (2 sqrt 3 N)) (2D hexagonal packing radius); each
- * candidate's weight is sum_j (1 - d_ij / (2 r_max))^8 over neighbours within 2 r_max,
- * with d_ij clamped below at r_min = r_max (1 - (N / M)^1.5) 0.65. The heaviest candidate
- * is removed and its neighbours' weights lowered until exactly N remain.
+ * Count mode (`EliminateToCountMaxMin`): distance passes over all candidates until one
+ * keeps between the target and 7% more (first guess hex x 0.99 x ExpectedRelativeDistance
+ * of the candidate factor), then, on the kept candidates only (a sub-problem with this
+ * object's lists restricted to them), the rest of the distance search and the weighted
+ * elimination of the last surplus (WeightedElimination.h, uniform pair radius 2 r_max,
+ * r_max = sqrt(A / (2 sqrt 3 N)), heap order).
  *
  * Distance elimination (`EliminateToDistance`, and the count search's passes): a
  * min-degree greedy independent set of the "closer than d" graph, in synchronous rounds.
  * In a round, every undecided candidate that goes before all its undecided conflicting
  * neighbours in the order "fewer undecided conflicts, then smaller closeness weight
- * sum (1 - d_ij / d)^8 (fixed at the start), then smaller index" is kept (two conflicting
- * candidates cannot both go first), its undecided conflicting neighbours are removed,
- * and the others' conflict counts drop by their decided neighbours. Every step of a
- * round reads only what the previous step wrote, so the result depends on the candidates
- * alone, not on threads or scheduling. The kept set has no pair closer than d (exact
- * double test near d) and is maximal among the candidates (every removed candidate has a
- * kept one closer than d).
- *
- * Why keeping (min-degree) and not removing (max-degree, Yuksel's direction): it keeps
- * more candidates at the same distance, hence a larger distance at the same count. Bunny
- * SOLT at 20k points, uniformity / relative radius by CandidateFactor:
- *
- * | factor | keep, this | remove most-conflicting (session 3 rounds) | remove, sequential bucket queue (session 2) |
- * |---|---|---|---|
- * | 4  | 92.5% / 0.711 | 91.7% / 0.694 | 90.6% / 0.679 (iid candidates) |
- * | 8  | 94.2% / 0.752 | -             | - |
- * | 10 | 94.8% / 0.762 | 92.9% / 0.725 | 92.4% / 0.727 (iid candidates) |
- * | 20 | 95.7% / 0.779 | 92.8% / 0.730 | 92.5% / 0.734 (iid candidates) |
- *
- * (The remove direction's relative radius saturated: a maximal set it leaves has a
- * packing fraction 0.9069 x 0.73^2 = 0.48, below random sequential adsorption's 0.547.)
- * The search's stopping rule matters as much: stopping the passes over all candidates at
- * a 5-10% surplus and finishing on the kept ones cost factor 10 0.762 -> 0.729 in the keep
- * direction; hence the 7% bound and the calibrated first guess. The dragon's 4M candidates
- * (1M points) take one pass over all candidates.
- *
- * Tried and dropped: a candidate-swap refinement after the count search (each kept sample
- * moving to the unkept candidate near it with the largest clearance, a candidate-restricted
- * farthest-point optimisation) changed nothing measurable (bunny SOLT, 20k points:
- * uniformity 90.7% vs 90.8%, relative radius 0.68 either way); more candidates do help
- * (sphere: factor 4 -> 90.8% / 0.68, factor 10 -> 92.5% / 0.73) at linear cost. Also
- * dropped: farthest-point insertion among the candidates, seeded by the greedy Poisson disc
- * at the neighbour radius (bunny SOLT, 20k points: factor 4 86.0% / 0.61, factor 10
- * 89.4% / 0.67, against 90.6% / 0.68 and 92.4% / 0.73 for the scheme of the time). And
- * dropped (session 3): a gap fill after the first distance pass -- g x N darts of a second
- * stratified sampling, those farther than d from every kept candidate added by the same
- * greedy -- on bunny SOLT at 20k points raised factor 4 from 91.7% / 0.694 to 92.1% / 0.702
- * (g = 8) and 92.2% / 0.706 (g = 20), factor 10 from 92.9% / 0.725 to 93.1% / 0.729: the
- * later distance search reopens gaps, and even 20 N darts left the set far from maximal.
+ * sum (1 - d_ij / d)^8 (fixed at the start), then smaller index" is kept, its undecided
+ * conflicting neighbours are removed, and the others' conflict counts drop. The kept set
+ * has no pair closer than d (exact double test near d) and is maximal among the
+ * candidates.
  *
  * Neighbour search: candidates are renumbered along a Morton curve of cells two list radii
- * wide (a query scans the 2 x 2 x 2 cells on its side of its cell's centre); the occupied cells are runs of that order, found by Morton code in an
- * open-addressing table whose slots keep 8^3-cell blocks together (a dense grid over the
- * box of a surface needs (extent / radius)^3 cells: PointGrid coarsened its cells to ~2.5
- * radii for the dragon's 4M candidates and spent 1.3 s building). Lists hold every
- * candidate within the list radius, sorted by distance, so a pass at distance d reads only
- * the prefix closer than d, deciding by the stored float distance except within 1e-5 d of
- * d, where the exact double test decides. Each range of CollectNeighbors stores its lists
- * in a block of its own that the lists then point into (one pass, no copy).
+ * wide; occupied cells are found by Morton code in an open-addressing table. Lists hold
+ * every candidate within the list radius, sorted by distance, so a pass at distance d
+ * reads only the prefix closer than d. Memory: 8 bytes per neighbour (about 9 per
+ * candidate at the resampler's 4 candidates per point) + about 70 per candidate.
+ * Every step reads only what the previous one wrote and ties are broken by index: the
+ * result does not depend on threads.
  *
- * Memory: 8 bytes per neighbour (about 3.6 x f x (list radius / hex spacing)^2 per
- * candidate: ~9 at the resampler's f = 4, list radius 0.78 hex) + about 70 per candidate.
- * The weighted elimination (an indexed heap) is sequential; ties are broken by index
- * everywhere.
+ * Design notes, the variants measured and dropped: docs/design/resampling.md.
  */
 #ifndef solt_SampleElimination_h
 #define solt_SampleElimination_h

@@ -9,19 +9,11 @@
  *   0.3 * sum_j max(0, r - d_ij) u_ij      (u_ij: unit vector from x_j to x_i),
  * capped at s / 2, then is projected back to the closest point of the surface
  * (TriangleGrid), so every iteration keeps the samples on the surface. Only pairs closer
- * than r push, so the nearest-neighbour distances are driven to r from below and a
- * jammed, near-hexagonal arrangement (any arrangement without pairs closer than r) is a
- * fixed point; r slightly below s leaves room for the defects a curved surface needs.
+ * than r push, so a jammed, near-hexagonal arrangement is a fixed point; r slightly
+ * below s leaves room for the defects a curved surface needs. An iteration reads the
+ * previous positions only: deterministic for any thread count.
  *
- * Measured (RelaxationIterations 20 / 50, uniformity % and relative radius): bunny SOLT,
- * 20k points: 97.0 / 0.76 and 98.0 / 0.83; unit sphere, 5k points: 96.7 / 97.7 (r = 0.97 s).
- * The previous kernel, 0.5 s * sum_j (1 - d_ij / 1.4 s)^2 u_ij / max(1, sum_j w_ij), a
- * smooth repulsion of the first shell, stalled at 95.2 / 0.75 (bunny) and 95.3-96.0
- * (sphere) whatever its reach (1.25-2 s), power or step schedule; r = s jams too early
- * (93.7% on the sphere), r = 1.05 s worse still (91.6%); a step of 0.5 oscillates, 0.2 is
- * slower. A variant that moved each sample to the mean of the positions at distance s
- * from its six nearest neighbours was worse (87%). An iteration reads the previous
- * positions only, so it is deterministic for any thread count.
+ * Design notes and measurements: docs/design/resampling.md ("Relaxation").
  */
 #ifndef solt_SurfaceRelaxation_h
 #define solt_SurfaceRelaxation_h

@@ -132,6 +132,40 @@ TEST(BlueNoiseResampler, ExactCountDownAndUp)
   }
 }
 
+TEST(BlueNoiseResampler, FarthestPointModeIsExactOnTheSurfaceAndThreadIndependent)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(3000));
+  auto run = [&](int threads) {
+    vtkSMPTools::Initialize(threads);
+    Resample r;
+    r.Filter->SetSamplingModeToFarthestPoint();
+    r.Filter->SetTargetNumberOfPoints(1500);
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(r.Run(sphere));
+    EXPECT_EQ(r.Errors, 0);
+    return copy;
+  };
+  vtkSMPTools::SetBackend("STDThread");
+  auto a = run(1), b = run(2);
+  vtkSMPTools::Initialize(0);
+  ASSERT_EQ(a->GetNumberOfPoints(), 1500);
+  ASSERT_EQ(b->GetNumberOfPoints(), 1500);
+  EXPECT_LT(MaxDistanceToSurface(sphere, a), 1e-9);
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double x[3], y[3];
+    a->GetPoint(i, x);
+    b->GetPoint(i, y);
+    ASSERT_TRUE(x[0] == y[0] && x[1] == y[1] && x[2] == y[2]) << i;
+  }
+  ASSERT_NE(a->GetPointData()->GetNormals(), nullptr);
+  ASSERT_NE(a->GetPointData()->GetArray("SourceTriangle"), nullptr);
+  // The reported smallest pair distance is the result's, and well spread (> 0.6 hex).
+  const double reported = a->GetFieldData()->GetArray("MinimumDistance")->GetTuple1(0);
+  EXPECT_NEAR(reported, MinPairDistance(a), 1e-6);
+  EXPECT_GT(reported, 0.6 * std::sqrt(8.0 * M_PI / (std::sqrt(3.0) * 1500.0)));
+}
+
 TEST(BlueNoiseResampler, MinimumDistanceIsNeverViolated)
 {
   auto sphere = Surface(solt_test::FibonacciSphere(2000));

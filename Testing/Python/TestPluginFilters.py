@@ -99,7 +99,8 @@ soltData = fetch(solt)
 resampler = BlueNoiseResampler(Input=solt, Seed=7)
 check(resampler.SamplingMode == "Blue Noise (Target Count)", "default Sampling Mode is Target Count")
 domain = resampler.GetProperty("SamplingMode").Available
-check(domain == ["Random", "Blue Noise (Target Count)", "Blue Noise (Minimum Distance)"],
+check(domain == ["Random", "Blue Noise (Target Count)", "Blue Noise (Minimum Distance)",
+                 "Farthest Point"],
       "Sampling Mode choices %s" % domain)
 diag = math.sqrt(sum((mesh.GetBounds()[2 * i + 1] - mesh.GetBounds()[2 * i]) ** 2 for i in range(3)))
 for mode in domain:
