@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Benchmark of blue-noise resampling against Open3D's sample_points_poisson_disk, same
-# machine, same run (issue 4). Needs a configured build (preset vtk or paraview; default:
+# machine, same run. Needs a configured build (preset vtk or paraview; default:
 # the build of the installed mode) and ../shared/data (or $SOLT_SHARED_DATA).
 #   scripts/benchmark-bluenoise.sh [--no-peer] [MESH.ply]
 # SOLT: the SOLT of the mesh's vertices, then vtkBlueNoiseResampler to 200k and 1M points,
@@ -26,6 +26,8 @@ bench=$(find "$build" -name BenchmarkBlueNoise -type f -perm -u+x | head -1)
 echo "== SOLT blue noise ($build), $(nproc) cores"
 out=$(mktemp)
 VTK_SMP_BACKEND_IN_USE=STDThread "$bench" --threads 1,2 --targets "$targets" --relax 0,5 "$file" | tee "$out"
+# Farthest-point sampling of the same surface, 2 threads (the selection is sequential).
+VTK_SMP_BACKEND_IN_USE=STDThread "$bench" --threads 2 --targets "$targets" --relax 0 --modes farthest "$file" | tail -n +3
 if [ "$peer" = 1 ]; then
   solt_ensure_open3d
   cap=${SOLT_PEER_CAP:-900}
@@ -35,7 +37,7 @@ if [ "$peer" = 1 ]; then
       echo "$line"
       o3d=$(echo "$line" | awk '{print $4}')
       # SOLT row: threads 2, this target, relaxation 0; column 4 = total seconds.
-      solt=$(awk -v n="$n" '$1 == 2 && $2 == n && $3 == 0 {print $4}' "$out")
+      solt=$(awk -v n="$n" '$1 == 2 && $2 == n && $3 == 0 && $NF == "count" {print $4}' "$out")
       [ -n "$solt" ] && awk -v a="$o3d" -v b="$solt" -v n="$n" \
         'BEGIN {printf "ratio %d points: Open3D %.2f s / SOLT(2 threads) %.3f s = %.1fx\n", n, a, b, a / b}'
     else

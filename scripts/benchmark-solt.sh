@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Benchmark of the SOLT stage against Open3D's Poisson reconstruction, same machine, same
-# run (issue 3). Needs a configured build (preset vtk or paraview; default: the build
+# run. Needs a configured build (preset vtk or paraview; default: the build
 # of the installed mode) and ../shared/data (or $SOLT_SHARED_DATA).
 #   scripts/benchmark-solt.sh [--no-peer] [FILE.ply ...]
 # Prints the SOLT table (1 and 2 threads, per stage, peak bytes per point), the Open3D

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SOLT's peer benchmark suite (issue 5): our pipeline and the peers Debian 12 has (Open3D
+# SOLT's peer benchmark suite: our pipeline and the peers Debian 12 has (Open3D
 # 0.16.1 Poisson, ball pivoting, sample_points_poisson_disk, voxel_down_sample; VTK's
 # vtkPoissonDiskSampler, vtkVoxelGrid) on every PLY of ../shared/data, same machine, same
 # run; writes report.md, report.json and PNG plots (default into out/benchmark).

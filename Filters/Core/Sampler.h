@@ -16,7 +16,8 @@
  *    (AdaptiveElimination.h). Without features it is CountEliminationSampler.
  *  - FarthestPointSampler: exactly Target points chosen from CandidateFactor x Target
  *    stratified candidates by farthest-point selection (each next point the candidate
- *    farthest from those chosen; ties to the larger index), starting at candidate 0; the
+ *    farthest from those chosen; ties in a fixed order of the candidates), starting at
+ *    candidate 0; the
  *    output is in selection order, so its first k points are a farthest-point set of k.
  *
  * Determinism: candidate i depends only on (Seed, i) and every selection breaks ties by

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark of vtkBlueNoiseResampler on the SOLT of a PLY file's vertices.
-//   BenchmarkBlueNoise [--threads 1,2] [--targets 200000,1000000] [--relax 0,5] FILE.ply
-// Prints one line per (threads, target, relaxation): seconds per stage (candidates,
-// elimination, relaxation, attributes), total, and the achieved point count. A program,
-// not a test.
+//   BenchmarkBlueNoise [--threads 1,2] [--targets 200000,1000000] [--relax 0,5]
+//                      [--modes count,farthest] FILE.ply
+// Prints one line per (threads, target, relaxation, mode): seconds per stage (candidates,
+// elimination or selection, relaxation, attributes), total, the achieved point count and
+// the mode (count: BLUE_NOISE_COUNT, farthest: FARTHEST_POINT). A program, not a test.
 #include "vtkBlueNoiseResampler.h"
 #include "vtkSOLTSurface.h"
 
@@ -37,6 +38,7 @@ std::vector<long long> List(const char* text)
 int main(int argc, char* argv[])
 {
   std::vector<long long> threads = { 1, 2 }, targets = { 200000, 1000000 }, relax = { 0, 5 };
+  std::vector<std::string> modes = { "count" };
   std::string file;
   for (int a = 1; a < argc; ++a)
   {
@@ -48,6 +50,20 @@ int main(int argc, char* argv[])
     else if (arg == "--targets" && a + 1 < argc)
     {
       targets = List(argv[++a]);
+    }
+    else if (arg == "--modes" && a + 1 < argc)
+    {
+      modes.clear();
+      std::stringstream in(argv[++a]);
+      for (std::string m; std::getline(in, m, ',');)
+      {
+        if (m != "count" && m != "farthest")
+        {
+          std::fprintf(stderr, "unknown mode '%s' (count|farthest)\n", m.c_str());
+          return 2;
+        }
+        modes.push_back(m);
+      }
     }
     else if (arg == "--relax" && a + 1 < argc)
     {
@@ -75,26 +91,29 @@ int main(int argc, char* argv[])
   std::printf("%s: %lld points, SOLT %lld triangles\n", file.c_str(),
     static_cast<long long>(cloud->GetNumberOfPoints()),
     static_cast<long long>(solt->GetOutput()->GetNumberOfCells()));
-  std::printf("%3s %9s %5s %8s %8s %8s %8s %8s %9s\n", "thr", "target", "relax", "total_s",
-    "cand_s", "elim_s", "relax_s", "attr_s", "points");
+  std::printf("%3s %9s %5s %8s %8s %8s %8s %8s %9s %s\n", "thr", "target", "relax", "total_s",
+    "cand_s", "elim_s", "relax_s", "attr_s", "points", "mode");
   for (long long t : threads)
   {
     vtkSMPTools::Initialize(static_cast<int>(t));
     for (long long n : targets)
     {
       for (long long r : relax)
+      for (const std::string& mode : modes)
       {
         vtkNew<vtkBlueNoiseResampler> resampler;
+        resampler->SetSamplingMode(mode == "farthest" ? vtkBlueNoiseResampler::FARTHEST_POINT
+                                                      : vtkBlueNoiseResampler::BLUE_NOISE_COUNT);
         resampler->SetInputConnection(solt->GetOutputPort());
         resampler->SetTargetNumberOfPoints(n);
         resampler->SetRelaxationIterations(static_cast<int>(r));
         const auto t0 = std::chrono::steady_clock::now();
         resampler->Update();
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("%3lld %9lld %5lld %8.3f %8.3f %8.3f %8.3f %8.3f %9lld\n", t, n, r, total,
+        std::printf("%3lld %9lld %5lld %8.3f %8.3f %8.3f %8.3f %8.3f %9lld %s\n", t, n, r, total,
           resampler->GetCandidateTime(), resampler->GetEliminationTime(),
           resampler->GetRelaxationTime(), resampler->GetAttributeTime(),
-          static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()));
+          static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()), mode.c_str());
         std::fflush(stdout);
       }
     }

@@ -1,4 +1,4 @@
-"""Blue-noise quality on one shape (issue 4's figures): SOLT of a cloud, then Blue Noise
+"""Blue-noise quality on one shape: SOLT of a cloud, then Blue Noise
 Resampler at a target count for several (CandidateFactor, RelaxationIterations) pairs, each
 measured by Resampling Metrics against a reference (the same file, or --reference MESH.ply).
 Run with pvpython and the plugin (ParaView mode):

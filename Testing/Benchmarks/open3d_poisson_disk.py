@@ -1,4 +1,4 @@
-"""Peer for the blue-noise benchmark (issue 4): Open3D's sample_points_poisson_disk
+"""Peer for the blue-noise benchmark: Open3D's sample_points_poisson_disk
 (Debian python3-open3d 0.16.1; Yuksel's sample elimination from an init_factor 5 uniform
 sampling) on the ground-truth mesh of the same shape. Open3D's blue noise needs a mesh; it
 gets the real one here (no reconstruction time counted), SOLT gets only the vertices.

@@ -433,7 +433,7 @@ TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
   }
 }
 
-// Quality on real data: issue 4's targets (the relative radius one at CandidateFactor 10;
+// Quality on real data: the targets (the relative radius one at CandidateFactor 10;
 // the default 4 meets the others, see the README and vtkBlueNoiseResampler.h).
 namespace
 {

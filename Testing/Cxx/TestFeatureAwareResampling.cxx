@@ -171,7 +171,7 @@ TEST(FeatureAwareResampling, Fandisk)
   // so not every feature sample is on a crease: measured 98.8% (96.3% before), asserted
   // 98%, the rest up to 2.9% of the diagonal away. All other shapes: every one. The 6-point
   // path lies on a flat face 1.3-3% of the diagonal beside a crease, on triangles that
-  // several fans agree on and that bridge the crease (scores 87-102). Tried (session 4):
+  // several fans agree on and that bridge the crease (scores 87-102). Tried:
   // ignoring triangles more than 30-60 degrees off all three of their vertices' SOLT
   // normals, in the scores or in the crease-edge test only: 99.4-99.9% of the samples on
   // a crease, but crease points lost (recall 97.6-99.4%) left gaps of 4.4-8.7 spacings.

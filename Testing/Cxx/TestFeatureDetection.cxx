@@ -168,11 +168,11 @@ TEST(FeatureDetection, Fandisk)
 //   plane is the slice's, whatever the surface); alone they give no surface (recall 0 with
 //   k = 16, k = 64, radius 2, 2.5, 3); added to 200,000 uniform points, they are the true
 //   points, and TRIANGLE_NORMALS finds 35% of them (precision 57%), PLANE_PAIRS 64%
-//   (precision 98%; an equivalent cloud built by a scratch script).
+//   (precision 98% on an equivalent cloud).
 // - TRIANGLE_NORMALS on this cloud: recall 57%, precision 61%, 5,037 polylines. The noses
 //   are thinner than a neighbourhood, so fans mix both sides: a band 2-10 spacings wide
 //   along each tip scores 30-180, and the orientation propagated round a tip meets itself
-//   in score-180 seams mid-plate. (Tried in session 4 and reverted, on the vertex cloud:
+//   in score-180 seams mid-plate. (Tried and reverted, on the vertex cloud:
 //   unfolding folded tips, dropping steep neighbours, a sheet-separating plane refit,
 //   unoriented scores; none above 56% recall.)
 // - PLANE_PAIRS (Filters/Core/PlanePairScores.h) only looks at positions: measured recall

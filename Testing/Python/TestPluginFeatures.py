@@ -1,4 +1,4 @@
-"""pvpython test of the plugin's feature filters (issue 7): Feature Distance Field on the
+"""pvpython test of the plugin's feature filters: Feature Distance Field on the
 fandisk's SOLT (arrays, the polylines port, defaults, both detection methods) and Blue
 Noise Resampler with Feature Aware on (samples on the creases, exact count, both methods).
 
