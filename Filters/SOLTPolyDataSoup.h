@@ -10,7 +10,10 @@
  * counted. Per triangle: its source cell id (verts and lines come first in VTK's cell
  * numbering), the `Multiplicity` cell array clamped to 0..255 (255 without it), and the
  * sampling weight Multiplicity / 3 when `multiplicityWeights` is on and the array exists
- * (1 otherwise).
+ * (1 otherwise). With `CellMultiplicityOnly` on, the array counts only when it has one
+ * tuple per cell (else as if absent) and is read as its first component.
+ *
+ * Any other vtkPointSet gives its points and no triangles.
  */
 #ifndef SOLTPolyDataSoup_h
 #define SOLTPolyDataSoup_h
@@ -22,6 +25,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -36,9 +40,12 @@ struct SOLTPolyDataSoup
   vtkIdType SkippedPoints = 0;     ///< NaN/Inf points
   vtkIdType SkippedTriangles = 0;  ///< triangles on them
   double Extent = 0.0;             ///< largest side of the finite points' bounding box
+  /// Option (default off): ignore a `Multiplicity` array without one tuple per cell, read
+  /// component 0 of one that has (the metrics' reading of a reference of any origin).
+  bool CellMultiplicityOnly = false;
 
   /// input may have no polygons (an empty soup). center: null for the points' own centre.
-  void Gather(vtkPolyData* input, bool multiplicityWeights, const double* center = nullptr)
+  void Gather(vtkPointSet* input, bool multiplicityWeights, const double* center = nullptr)
   {
     SOLTFinitePoints finite;
     finite.Gather(input->GetPoints(), center);
@@ -50,15 +57,24 @@ struct SOLTPolyDataSoup
     this->SkippedPoints = finite.Skipped;
     this->Extent = finite.Extent;
     this->SkippedTriangles = 0;
-    vtkCellArray* polys = input->GetPolys();
+    vtkPolyData* polyData = vtkPolyData::SafeDownCast(input);
+    vtkCellArray* polys = polyData ? polyData->GetPolys() : nullptr;
     if (!polys)
     {
       return;
     }
     vtkDataArray* multiplicity = input->GetCellData()->GetArray("Multiplicity");
+    const bool strict = this->CellMultiplicityOnly;
+    if (strict && multiplicity && multiplicity->GetNumberOfTuples() != input->GetNumberOfCells())
+    {
+      multiplicity = nullptr;
+    }
+    auto value = [strict](vtkDataArray* a, vtkIdType cell) {
+      return strict ? a->GetComponent(cell, 0) : a->GetTuple1(cell);
+    };
     vtkDataArray* weighting = multiplicityWeights ? multiplicity : nullptr;
     this->Soup.HasMultiplicity = multiplicity != nullptr;
-    const vtkIdType cellOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    const vtkIdType cellOffset = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines();
     auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
     vtkIdType npts;
     const vtkIdType* pts;
@@ -67,8 +83,8 @@ struct SOLTPolyDataSoup
     {
       it->GetCurrentCell(npts, pts);
       const vtkIdType cell = cellOffset + polyIndex;
-      const double w = weighting ? weighting->GetTuple1(cell) / 3.0 : 1.0;
-      const double mult = multiplicity ? multiplicity->GetTuple1(cell) : 255.0;
+      const double w = weighting ? value(weighting, cell) / 3.0 : 1.0;
+      const double mult = multiplicity ? value(multiplicity, cell) : 255.0;
       for (vtkIdType k = 1; k + 1 < npts; ++k)
       {
         const vtkIdType a = this->Compact[pts[0]], b = this->Compact[pts[k]],
