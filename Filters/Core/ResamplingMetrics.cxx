@@ -162,6 +162,39 @@ void ResamplingMetrics::CoverageDistances(std::int64_t begin, std::int64_t end)
 }
 
 //------------------------------------------------------------------------------
+bool ResamplingMetrics::Compute(const Execution& execution, const double progress[4])
+{
+  return execution.BatchedFor(this->NRes, progress[0], progress[1],
+           [this](std::int64_t b, std::int64_t e) {
+             this->ResultDistances(static_cast<Index>(b), static_cast<Index>(e));
+           }) &&
+    execution.BatchedFor(this->NRef, progress[1], progress[2],
+      [this](std::int64_t b, std::int64_t e) {
+        this->ReferenceDistances(static_cast<Index>(b), static_cast<Index>(e));
+      }) &&
+    execution.BatchedFor(this->NSamples, progress[2], progress[3],
+      [this](std::int64_t b, std::int64_t e) { this->CoverageDistances(b, e); });
+}
+
+//------------------------------------------------------------------------------
+DistanceHistogram ResamplingMetrics::GetNearestNeighborHistogram(int bins) const
+{
+  double top = 0.0;
+  for (double d : this->NNRes)
+  {
+    top = std::max(top, d);
+  }
+  DistanceHistogram h;
+  h.Width = top > 0.0 ? top / bins : 1.0;
+  h.Counts.assign(static_cast<std::size_t>(bins), 0.0);
+  for (double d : this->NNRes)
+  {
+    h.Counts[std::min(bins - 1, static_cast<int>(d / h.Width))] += 1.0;
+  }
+  return h;
+}
+
+//------------------------------------------------------------------------------
 ResamplingMetricsValues ResamplingMetrics::Finish() const
 {
   ResamplingMetricsValues m;

@@ -38,6 +38,7 @@
 #ifndef solt_ResamplingMetrics_h
 #define solt_ResamplingMetrics_h
 
+#include "Execution.h"
 #include "LargeAllocator.h"
 #include "PointGrid.h"
 #include "SOLTCoreExport.h"
@@ -70,6 +71,13 @@ struct ResamplingMetricsValues
   double CompressionRatio = 0.0;
 };
 
+/// A histogram over [0, max] in equal bins: bin b is [b Width, (b + 1) Width).
+struct DistanceHistogram
+{
+  double Width = 1.0;         ///< max / bins; 1 when every value is 0
+  std::vector<double> Counts; ///< per bin (the max falls in the last)
+};
+
 class SOLT_CORE_EXPORT ResamplingMetrics
 {
 public:
@@ -93,8 +101,15 @@ public:
   ResamplingMetricsValues Finish() const;            // sequential reductions
   ///@}
 
+  /// The three stages over their whole ranges by execution.BatchedFor, progress moving
+  /// from progress[0] to [1] (result), [2] (reference) and [3] (coverage). Returns false
+  /// when an abort was requested.
+  bool Compute(const Execution& execution, const double progress[4]);
+
   /// Nearest-neighbour distances of the result within itself (after ResultDistances).
   const LargeVector<double>& GetNearestNeighborDistances() const { return this->NNRes; }
+  /// Their histogram in `bins` bins (bins >= 1).
+  DistanceHistogram GetNearestNeighborHistogram(int bins) const;
 
   /// Sample i of the dense uniform sampling of the reference surface.
   void CoverageSample(std::int64_t i, double* x) const;

@@ -282,4 +282,59 @@ WindingNumberVolume::Estimate WindingNumberVolume::Finish() const
                            : (ambiguous > 0 ? 100.0 : 0.0);
   return e;
 }
+
+//------------------------------------------------------------------------------
+VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
+  double p0, double p1)
+{
+  VolumeEstimate out;
+  if (nTriangles <= 0)
+  {
+    return out;
+  }
+  WindingNumberVolume wn(points, triangles, weights, nTriangles, resolution);
+  if (wn.GetNumberOfCells() == 0)
+  {
+    return out; // a degenerate box
+  }
+  if (!execution.BatchedFor(wn.GetNumberOfCells(), p0, p1,
+        [&wn](std::int64_t b, std::int64_t e) { wn.Evaluate(b, e); }))
+  {
+    return out;
+  }
+  const WindingNumberVolume::Estimate e = wn.Finish();
+  out = { e.Volume, e.Ambiguity, false, true };
+  return out;
+}
+
+//------------------------------------------------------------------------------
+VolumeEstimate SurfaceVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
+  double p0, double p1)
+{
+  bool closed = false;
+  const double v = SignedMeshVolume(points, triangles, nTriangles, &closed);
+  if (closed)
+  {
+    return { std::fabs(v), 0.0, true, true };
+  }
+  return SoupVolume(points, triangles, weights, nTriangles, resolution, execution, p0, p1);
+}
+
+//------------------------------------------------------------------------------
+VolumePreservation CompareVolumes(const VolumeEstimate& reference, const VolumeEstimate& result)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool both = reference.Valid && result.Valid;
+  VolumePreservation p;
+  p.ReferenceVolume = reference.Valid ? reference.Volume : nan;
+  p.ResultVolume = result.Valid ? result.Volume : nan;
+  p.Error = both && reference.Volume > 0.0
+    ? 100.0 * std::fabs(result.Volume - reference.Volume) / reference.Volume
+    : nan;
+  p.Ambiguity = both ? std::max(reference.Ambiguity, result.Ambiguity) : nan;
+  p.ReferenceExact = reference.Valid ? (reference.Exact ? 1.0 : 0.0) : nan;
+  return p;
+}
 } // namespace solt

@@ -38,6 +38,7 @@
 #ifndef solt_WindingNumberVolume_h
 #define solt_WindingNumberVolume_h
 
+#include "Execution.h"
 #include "LargeAllocator.h"
 #include "SOLTCoreExport.h"
 
@@ -99,6 +100,40 @@ private:
   std::int64_t NCells = 0;
   LargeVector<float> W;
 };
+
+/// One volume of the volume preservation metric.
+struct VolumeEstimate
+{
+  double Volume = 0.0;
+  double Ambiguity = 0.0; ///< percent, as WindingNumberVolume::Estimate
+  bool Exact = false;     ///< by the divergence theorem (a closed, oriented mesh)
+  bool Valid = false;     ///< false: not computed, nothing to enclose, or aborted
+};
+
+/// The winding-number volume of a soup (arguments as WindingNumberVolume's), its cells
+/// evaluated by execution.BatchedFor with progress from p0 to p1. Invalid without
+/// triangles, for a degenerate bounding box, or when an abort was requested.
+SOLT_CORE_EXPORT VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
+  double p0, double p1);
+
+/// The volume a surface encloses: exact (SignedMeshVolume) when it is closed and
+/// consistently oriented, with no progress reported; else its SoupVolume.
+SOLT_CORE_EXPORT VolumeEstimate SurfaceVolume(const double* points,
+  const std::int32_t* triangles, const double* weights, std::int64_t nTriangles, int resolution,
+  const Execution& execution, double p0, double p1);
+
+/// A result's volume against its reference's; NaN where an estimate is invalid.
+struct VolumePreservation
+{
+  double ReferenceVolume = 0.0;
+  double ResultVolume = 0.0;
+  double Error = 0.0;          ///< 100 |result - reference| / reference; NaN unless reference > 0
+  double Ambiguity = 0.0;      ///< the larger of the two ambiguities
+  double ReferenceExact = 0.0; ///< 1 when the reference's volume is exact, else 0
+};
+SOLT_CORE_EXPORT VolumePreservation CompareVolumes(
+  const VolumeEstimate& reference, const VolumeEstimate& result);
 } // namespace solt
 
 #endif
