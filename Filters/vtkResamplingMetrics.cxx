@@ -1,181 +1,57 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkResamplingMetrics.h"
 
-#include "Core/LargeAllocator.h"
 #include "Core/ResamplingMetrics.h"
 #include "Core/WindingNumberVolume.h"
 
+#include "SOLTExecution.h"
+#include "SOLTFinitePoints.h"
+#include "SOLTPolyDataSoup.h"
 #include "vtkCallbackCommand.h"
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
-#include "vtkCellData.h"
-#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "SOLTBatchedFor.h"
-#include "SOLTFinitePoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSOLTSurface.h"
-#include "vtkSMPTools.h"
-#include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <string>
-#include <vector>
 
 vtkStandardNewMacro(vtkResamplingMetrics);
 
-
-//------------------------------------------------------------------------------
-vtkResamplingMetrics::vtkResamplingMetrics()
+namespace
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+// The core stages' execution: this filter's threads, progress, abort and messages.
+solt::Execution FilterExecution(vtkAlgorithm* self)
+{
+  return SOLTExecution(
+    self, [self](const std::string& text) { vtkWarningWithObjectMacro(self, << text); },
+    [self](const std::string& text) { vtkErrorWithObjectMacro(self, << text); });
 }
 
-//------------------------------------------------------------------------------
-int vtkResamplingMetrics::FillInputPortInformation(int, vtkInformation* info)
+// The filter's VolumeEstimate (a protected aggregate of the same fields) from the core's.
+template <typename Estimate>
+Estimate FromCore(const solt::VolumeEstimate& e)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
-  return 1;
+  return { e.Volume, e.Ambiguity, e.Exact, e.Valid };
 }
 
-//------------------------------------------------------------------------------
-int vtkResamplingMetrics::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// ... and back.
+template <typename Estimate>
+solt::VolumeEstimate ToCore(const Estimate& e)
 {
-  vtkPointSet* reference = vtkPointSet::GetData(inputVector[0]);
-  vtkPointSet* result = vtkPointSet::GetData(inputVector[1]);
-  vtkTable* table = vtkTable::GetData(outputVector, 0);
-  vtkTable* histogram = vtkTable::GetData(outputVector, 1);
-  if (!reference || !result)
-  {
-    vtkErrorMacro("Both a Reference (port 0) and a Result (port 1) point set are required.");
-    return 1;
-  }
+  return { e.Volume, e.Ambiguity, e.Exact, e.Valid };
+}
 
-  // Finite points, everything translated by the reference's bounding-box centre.
-  SOLTFinitePoints refPoints, resPoints;
-  refPoints.Gather(reference->GetPoints());
-  resPoints.Gather(result->GetPoints(), refPoints.Center);
-  if (refPoints.Skipped + resPoints.Skipped > 0)
-  {
-    vtkWarningMacro(<< refPoints.Skipped << " reference and " << resPoints.Skipped
-                    << " result points have NaN or Inf coordinates; they are skipped.");
-  }
-  const solt::LargeVector<double>& ref = refPoints.XYZ;
-  const solt::LargeVector<double>& res = resPoints.XYZ;
-  const std::vector<vtkIdType>& compactOf = refPoints.Compact;
-  const vtkIdType nRef = refPoints.GetNumberOfPoints();
-  const vtkIdType nRes = resPoints.GetNumberOfPoints();
-  if (nRef < 1 || nRes < 2)
-  {
-    vtkErrorMacro("The reference needs at least 1 valid point and the result at least 2 (got "
-      << nRef << " and " << nRes << "); no metrics.");
-    return 1;
-  }
-  const vtkIdType limit = std::numeric_limits<solt::ResamplingMetrics::Index>::max() - 1;
-  if (nRef > limit || nRes > limit)
-  {
-    vtkErrorMacro("At most " << limit << " points per input are supported.");
-    return 1;
-  }
-
-  // Reference triangles (polygons fan-triangulated), on valid vertices only.
-  solt::LargeVector<solt::ResamplingMetrics::Index> tris;
-  std::vector<vtkIdType> triCells; // the polygon each triangle came from
-  if (auto pd = vtkPolyData::SafeDownCast(reference))
-  {
-    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(pd->GetPolys()->NewIterator());
-    vtkIdType npts;
-    const vtkIdType* pts;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      it->GetCurrentCell(npts, pts);
-      for (vtkIdType k = 1; k + 1 < npts; ++k)
-      {
-        const vtkIdType a = compactOf[pts[0]], b = compactOf[pts[k]], c = compactOf[pts[k + 1]];
-        if (a >= 0 && b >= 0 && c >= 0)
-        {
-          tris.insert(tris.end(), { static_cast<solt::ResamplingMetrics::Index>(a),
-                                    static_cast<solt::ResamplingMetrics::Index>(b),
-                                    static_cast<solt::ResamplingMetrics::Index>(c) });
-          triCells.push_back(pd->GetNumberOfVerts() + pd->GetNumberOfLines() + it->GetCurrentCellId());
-        }
-      }
-    }
-  }
-  const std::int64_t nTris = static_cast<std::int64_t>(tris.size() / 3);
-
-  solt::ResamplingMetrics metrics(ref.data(), static_cast<solt::ResamplingMetrics::Index>(nRef),
-    tris.data(), nTris, res.data(), static_cast<solt::ResamplingMetrics::Index>(nRes),
-    this->CoverageSamples, static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed)));
-  this->UpdateProgress(0.05);
-  bool ok = SOLTBatchedFor(this, nRes, 0.05, 0.35,
-    [&](vtkIdType b, vtkIdType e) { metrics.ResultDistances(static_cast<int>(b), static_cast<int>(e)); });
-  ok = ok && SOLTBatchedFor(this, nRef, 0.35, 0.5,
-    [&](vtkIdType b, vtkIdType e) { metrics.ReferenceDistances(static_cast<int>(b), static_cast<int>(e)); });
-  ok = ok && SOLTBatchedFor(this, metrics.GetNumberOfCoverageSamples(), 0.5, 0.65,
-    [&](vtkIdType b, vtkIdType e) { metrics.CoverageDistances(b, e); });
-  if (!ok)
-  {
-    return 1;
-  }
-  const solt::ResamplingMetricsValues m = metrics.Finish();
-
-  // Volume preservation (Core/WindingNumberVolume.h): the reference's exact volume when it
-  // is a closed, consistently oriented mesh, else the winding-number volume of its
-  // triangles (weighted by Multiplicity / 3 when it has that array, as SOLT output does)
-  // or, without triangles, of its SOLT; the result's is always that of its SOLT.
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  VolumeEstimate refVolume, resVolume;
-  if (this->ComputeVolume)
-  {
-    if (nTris > 0)
-    {
-      bool closed = false;
-      const double v = solt::SignedMeshVolume(ref.data(), tris.data(), nTris, &closed);
-      if (closed)
-      {
-        refVolume = { std::fabs(v), 0.0, true, true };
-      }
-      else
-      {
-        vtkDataArray* mult = reference->GetCellData()->GetArray("Multiplicity");
-        std::vector<double> weights;
-        if (mult && mult->GetNumberOfTuples() == reference->GetNumberOfCells())
-        {
-          weights.reserve(triCells.size());
-          for (vtkIdType cell : triCells)
-          {
-            weights.push_back(mult->GetComponent(cell, 0) / 3.0);
-          }
-        }
-        refVolume = this->SoupVolume(ref.data(), tris.data(), weights.empty() ? nullptr : weights.data(), nTris, 0.65, 0.75);
-      }
-    }
-    else
-    {
-      refVolume = this->ReconstructedVolume(ref.data(), nRef, 0.65, 0.8);
-    }
-    resVolume = this->ReconstructedVolume(res.data(), nRes, 0.8, 0.98);
-    if (this->GetAbortExecute())
-    {
-      return 1;
-    }
-  }
-  const double volumeError = refVolume.Valid && resVolume.Valid && refVolume.Volume > 0.0
-    ? 100.0 * std::fabs(resVolume.Volume - refVolume.Volume) / refVolume.Volume
-    : nan;
-
+// Output port 0: one row, every metric a named column (distances also in percent of D).
+void AddMetricColumns(vtkTable* table, vtkIdType nRef, vtkIdType nRes,
+  const solt::ResamplingMetricsValues& m, const solt::VolumePreservation& v)
+{
   const double D = m.Diagonal > 0.0 ? m.Diagonal : 1.0;
   auto column = [table](const std::string& name, double value) {
     vtkNew<vtkDoubleArray> a;
@@ -205,43 +81,130 @@ int vtkResamplingMetrics::RequestData(
   column("SurfaceArea", m.SurfaceArea);
   column("RelativeRadius", m.RelativeRadius);
   column("CompressionRatio", m.CompressionRatio);
-  column("ReferenceVolume", refVolume.Valid ? refVolume.Volume : nan);
-  column("ResultVolume", resVolume.Valid ? resVolume.Volume : nan);
-  column("VolumeError", volumeError);
-  column("VolumeAmbiguity",
-    refVolume.Valid && resVolume.Valid ? std::max(refVolume.Ambiguity, resVolume.Ambiguity) : nan);
-  column("ReferenceVolumeExact", refVolume.Valid ? (refVolume.Exact ? 1.0 : 0.0) : nan);
+  column("ReferenceVolume", v.ReferenceVolume);
+  column("ResultVolume", v.ResultVolume);
+  column("VolumeError", v.Error);
+  column("VolumeAmbiguity", v.Ambiguity);
+  column("ReferenceVolumeExact", v.ReferenceExact);
+}
 
-  // Histogram of the result's nearest-neighbour distances over [0, max].
-  const auto& nn = metrics.GetNearestNeighborDistances();
-  const int bins = this->NumberOfHistogramBins;
-  double top = 0.0;
-  for (double d : nn)
-  {
-    top = std::max(top, d);
-  }
-  const double width = top > 0.0 ? top / bins : 1.0;
-  std::vector<double> counts(bins, 0.0);
-  for (double d : nn)
-  {
-    counts[std::min(bins - 1, static_cast<int>(d / width))] += 1.0;
-  }
+// Output port 1: the histogram's bins and counts.
+void AddHistogramColumns(vtkTable* histogram, const solt::DistanceHistogram& h)
+{
   vtkNew<vtkDoubleArray> lower, upper, mid, count;
   lower->SetName("BinLower");
   upper->SetName("BinUpper");
   mid->SetName("BinCenter");
   count->SetName("Count");
+  const double width = h.Width;
+  const int bins = static_cast<int>(h.Counts.size());
   for (int b = 0; b < bins; ++b)
   {
     lower->InsertNextValue(b * width);
     upper->InsertNextValue((b + 1) * width);
     mid->InsertNextValue((b + 0.5) * width);
-    count->InsertNextValue(counts[b]);
+    count->InsertNextValue(h.Counts[b]);
   }
   histogram->AddColumn(lower);
   histogram->AddColumn(upper);
   histogram->AddColumn(mid);
   histogram->AddColumn(count);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkResamplingMetrics::vtkResamplingMetrics()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkResamplingMetrics::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkResamplingMetrics::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* reference = vtkPointSet::GetData(inputVector[0]);
+  vtkPointSet* result = vtkPointSet::GetData(inputVector[1]);
+  vtkTable* table = vtkTable::GetData(outputVector, 0);
+  vtkTable* histogram = vtkTable::GetData(outputVector, 1);
+  if (!reference || !result)
+  {
+    vtkErrorMacro("Both a Reference (port 0) and a Result (port 1) point set are required.");
+    return 1;
+  }
+
+  // Finite points, everything translated by the reference's bounding-box centre; the
+  // reference's triangles (its polygons, fan-triangulated, on finite points), weighted by
+  // Multiplicity / 3 when it has that array (one value per cell), as SOLT output does.
+  SOLTPolyDataSoup refSurface;
+  refSurface.CellMultiplicityOnly = true;
+  refSurface.Gather(reference, true);
+  const solt::TriangleSoup& refSoup = refSurface.Soup;
+  SOLTFinitePoints resPoints;
+  resPoints.Gather(result->GetPoints(), refSoup.Center);
+  if (refSurface.SkippedPoints + resPoints.Skipped > 0)
+  {
+    vtkWarningMacro(<< refSurface.SkippedPoints << " reference and " << resPoints.Skipped
+                    << " result points have NaN or Inf coordinates; they are skipped.");
+  }
+  const vtkIdType nRef = refSoup.GetNumberOfPoints();
+  const vtkIdType nRes = resPoints.GetNumberOfPoints();
+  if (nRef < 1 || nRes < 2)
+  {
+    vtkErrorMacro("The reference needs at least 1 valid point and the result at least 2 (got "
+      << nRef << " and " << nRes << "); no metrics.");
+    return 1;
+  }
+  const vtkIdType limit = std::numeric_limits<solt::ResamplingMetrics::Index>::max() - 1;
+  if (nRef > limit || nRes > limit)
+  {
+    vtkErrorMacro("At most " << limit << " points per input are supported.");
+    return 1;
+  }
+  const double* ref = refSoup.Points.data();
+  const double* res = resPoints.XYZ.data();
+  const std::int64_t nTris = refSoup.GetNumberOfTriangles();
+
+  const solt::Execution execution = FilterExecution(this);
+  solt::ResamplingMetrics metrics(ref, static_cast<solt::ResamplingMetrics::Index>(nRef),
+    refSoup.Triangles.data(), nTris, res, static_cast<solt::ResamplingMetrics::Index>(nRes),
+    this->CoverageSamples, static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed)));
+  this->UpdateProgress(0.05);
+  const double stages[4] = { 0.05, 0.35, 0.5, 0.65 };
+  if (!metrics.Compute(execution, stages))
+  {
+    return 1;
+  }
+  const solt::ResamplingMetricsValues m = metrics.Finish();
+
+  // Volume preservation (Core/WindingNumberVolume.h): the reference's exact volume when it
+  // is a closed, consistently oriented mesh, else the winding-number volume of its
+  // triangles or, without triangles, of its SOLT; the result's is always that of its SOLT.
+  VolumeEstimate refVolume, resVolume;
+  if (this->ComputeVolume)
+  {
+    refVolume = nTris > 0
+      ? FromCore<VolumeEstimate>(solt::SurfaceVolume(ref, refSoup.Triangles.data(),
+          refSoup.HasMultiplicity ? refSoup.Weights.data() : nullptr, nTris,
+          this->VolumeResolution, execution, 0.65, 0.75))
+      : this->ReconstructedVolume(ref, nRef, 0.65, 0.8);
+    resVolume = this->ReconstructedVolume(res, nRes, 0.8, 0.98);
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+  }
+
+  AddMetricColumns(
+    table, nRef, nRes, m, solt::CompareVolumes(ToCore(refVolume), ToCore(resVolume)));
+  AddHistogramColumns(histogram, metrics.GetNearestNeighborHistogram(this->NumberOfHistogramBins));
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -262,24 +225,8 @@ void vtkResamplingMetrics::PrintSelf(ostream& os, vtkIndent indent)
 vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::SoupVolume(const double* points,
   const int* triangles, const double* weights, std::int64_t nTriangles, double p0, double p1)
 {
-  VolumeEstimate out;
-  if (nTriangles <= 0)
-  {
-    return out;
-  }
-  solt::WindingNumberVolume wn(points, triangles, weights, nTriangles, this->VolumeResolution);
-  if (wn.GetNumberOfCells() == 0)
-  {
-    return out; // no triangles or a degenerate box
-  }
-  if (!SOLTBatchedFor(this, wn.GetNumberOfCells(), p0, p1,
-        [&](vtkIdType b, vtkIdType e) { wn.Evaluate(b, e); }))
-  {
-    return out;
-  }
-  const solt::WindingNumberVolume::Estimate e = wn.Finish();
-  out = { e.Volume, e.Ambiguity, false, true };
-  return out;
+  return FromCore<VolumeEstimate>(solt::SoupVolume(points, triangles, weights, nTriangles,
+    this->VolumeResolution, FilterExecution(this), p0, p1));
 }
 
 //------------------------------------------------------------------------------
@@ -326,27 +273,20 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
     return VolumeEstimate();
   }
   this->UpdateProgress(p0 + 0.5 * (p1 - p0));
-  vtkPolyData* surface = solt->GetOutput();
-  vtkDataArray* mult = surface->GetCellData()->GetArray("Multiplicity");
-  const vtkIdType nTris = surface->GetNumberOfPolys();
-  if (nTris == 0 || !mult || this->GetAbortExecute())
+  if (this->GetAbortExecute())
   {
     return VolumeEstimate();
   }
-  std::vector<int> tris;
-  tris.reserve(3 * nTris);
-  std::vector<double> weights;
-  weights.reserve(nTris);
-  auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(surface->GetPolys()->NewIterator());
-  vtkIdType npts;
-  const vtkIdType* ids;
-  vtkIdType cell = 0;
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+  // The SOLT's own points (the finite `points`, untranslated), triangles and Multiplicity.
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  SOLTPolyDataSoup surface;
+  surface.CellMultiplicityOnly = true;
+  surface.Gather(solt->GetOutput(), true, origin);
+  const solt::TriangleSoup& soup = surface.Soup;
+  if (soup.GetNumberOfTriangles() == 0 || !soup.HasMultiplicity)
   {
-    it->GetCurrentCell(npts, ids);
-    tris.insert(tris.end(), { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-    weights.push_back(mult->GetComponent(cell, 0) / 3.0);
+    return VolumeEstimate();
   }
-  // SOLT keeps the input points in order, so its point ids index `points`.
-  return this->SoupVolume(points, tris.data(), weights.data(), nTris, p0 + 0.5 * (p1 - p0), p1);
+  return this->SoupVolume(soup.Points.data(), soup.Triangles.data(), soup.Weights.data(),
+    soup.GetNumberOfTriangles(), p0 + 0.5 * (p1 - p0), p1);
 }
