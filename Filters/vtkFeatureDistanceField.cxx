@@ -5,26 +5,64 @@
 #include "Core/FeatureDistanceField.h"
 
 #include "SOLTFeatureScores.h"
-#include "SOLTFinitePoints.h"
+#include "SOLTPolyDataSoup.h"
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
-#include "vtkCellData.h"
-#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
-#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 vtkStandardNewMacro(vtkFeatureDistanceField);
+
+namespace
+{
+// A point array of the input's size: values[p] at the finite point p, `fill` elsewhere.
+template <typename Array, typename Value>
+void AddPointArray(vtkPolyData* output, const char* name, const SOLTPolyDataSoup& surface,
+  typename Array::ValueType fill, const std::vector<Value>& values)
+{
+  const vtkIdType numInput = output->GetNumberOfPoints();
+  vtkNew<Array> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(numInput);
+  for (vtkIdType i = 0; i < numInput; ++i)
+  {
+    array->SetValue(i, fill);
+  }
+  for (std::size_t p = 0; p < surface.Original.size(); ++p)
+  {
+    array->SetValue(surface.Original[p], values[p]);
+  }
+  output->GetPointData()->AddArray(array);
+}
+
+// Port 1: the feature polylines on the input's points. Returns their number.
+vtkIdType SetPolylines(vtkPolyData* lines, vtkPoints* points, const SOLTPolyDataSoup& surface,
+  const solt::FeatureDetection& detection)
+{
+  vtkNew<vtkCellArray> cells;
+  for (const auto& line : detection.GetPolylines())
+  {
+    cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
+    for (const auto p : line)
+    {
+      cells->InsertCellPoint(surface.Original[p]);
+    }
+  }
+  lines->SetPoints(points);
+  lines->SetLines(cells);
+  return cells->GetNumberOfCells();
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkFeatureDistanceField::vtkFeatureDistanceField()
@@ -61,94 +99,34 @@ int vtkFeatureDistanceField::RequestData(
   }
   output->ShallowCopy(input);
 
-  // Finite points (compact ids) and triangles on them.
-  SOLTFinitePoints finite;
-  finite.Gather(input->GetPoints());
-  if (finite.Skipped > 0)
+  // Finite points (compact ids), triangles on them and their Multiplicity.
+  SOLTPolyDataSoup surface;
+  surface.Gather(input, false);
+  if (surface.SkippedPoints > 0)
   {
-    vtkWarningMacro(<< finite.Skipped << " NaN or Inf points are skipped (not features).");
+    vtkWarningMacro(<< surface.SkippedPoints << " NaN or Inf points are skipped (not features).");
   }
-  std::vector<solt::FeatureDetection::Index> tris;
-  std::vector<std::uint8_t> multiplicity;
-  vtkDataArray* multArray = input->GetCellData()->GetArray("Multiplicity");
-  const vtkIdType cellOffset = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  {
-    auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
-    vtkIdType npts;
-    const vtkIdType* pts;
-    vtkIdType polyIndex = 0;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++polyIndex)
-    {
-      it->GetCurrentCell(npts, pts);
-      const double mult = multArray ? multArray->GetTuple1(cellOffset + polyIndex) : 255.0;
-      for (vtkIdType k = 1; k + 1 < npts; ++k)
-      {
-        const vtkIdType a = finite.Compact[pts[0]], b = finite.Compact[pts[k]],
-                        c = finite.Compact[pts[k + 1]];
-        if (a >= 0 && b >= 0 && c >= 0)
-        {
-          tris.insert(tris.end(), { static_cast<solt::FeatureDetection::Index>(a),
-                                    static_cast<solt::FeatureDetection::Index>(b),
-                                    static_cast<solt::FeatureDetection::Index>(c) });
-          multiplicity.push_back(static_cast<std::uint8_t>(std::max(0.0, std::min(255.0, mult))));
-        }
-      }
-    }
-  }
-  const auto n = static_cast<solt::FeatureDetection::Index>(finite.GetNumberOfPoints());
-  const std::int64_t numTris = static_cast<std::int64_t>(tris.size() / 3);
+  const solt::TriangleSoup& soup = surface.Soup;
+  const auto n = static_cast<solt::FeatureDetection::Index>(soup.GetNumberOfPoints());
+  const std::int64_t numTris = soup.GetNumberOfTriangles();
 
-  solt::FeatureDetection detection(finite.XYZ.data(), n, tris.data(), numTris,
-    multiplicity.data(), this->MinimumMultiplicity);
-  if (!SOLTFeatureScores(this, detection, finite.XYZ.data(), n, this->DetectionMethod, 0.0, 0.4))
+  solt::FeatureDetection detection(soup.Points.data(), n, soup.Triangles.data(), numTris,
+    soup.Multiplicity.data(), this->MinimumMultiplicity);
+  if (!SOLTFeatureScores(this, detection, soup.Points.data(), n, this->DetectionMethod, 0.0, 0.4))
   {
     return 1;
   }
-  this->NumberOfFeaturePoints = detection.Classify(this->FeatureAngle);
+  detection.Classify(this->FeatureAngle);
   detection.ChainPolylines(this->FeatureAngle, this->MinimumFeatureSize);
   this->NumberOfClosedGaps = detection.GetNumberOfTracedGaps();
-  this->NumberOfFeaturePoints = 0;
-  for (const auto f : detection.GetIsFeature())
-  {
-    this->NumberOfFeaturePoints += f;
-  }
+  // Counted after the chaining, which drops the sets smaller than MinimumFeatureSize.
+  const std::vector<std::uint8_t>& isFeature = detection.GetIsFeature();
+  this->NumberOfFeaturePoints = std::accumulate(isFeature.begin(), isFeature.end(), vtkIdType(0));
   this->UpdateProgress(0.5);
 
-  const vtkIdType numInput = input->GetNumberOfPoints();
-  vtkNew<vtkFloatArray> score;
-  score->SetName("FeatureScore");
-  score->SetNumberOfTuples(numInput);
-  vtkNew<vtkUnsignedCharArray> isFeature;
-  isFeature->SetName("IsFeature");
-  isFeature->SetNumberOfTuples(numInput);
-  for (vtkIdType i = 0; i < numInput; ++i)
-  {
-    score->SetValue(i, 0.0f);
-    isFeature->SetValue(i, 0);
-  }
-  for (solt::FeatureDetection::Index p = 0; p < n; ++p)
-  {
-    score->SetValue(finite.Original[p], detection.GetScores()[p]);
-    isFeature->SetValue(finite.Original[p], detection.GetIsFeature()[p]);
-  }
-  output->GetPointData()->AddArray(score);
-  output->GetPointData()->AddArray(isFeature);
-
-  // Port 1: the polylines on the input's points.
-  {
-    vtkNew<vtkCellArray> cells;
-    for (const auto& line : detection.GetPolylines())
-    {
-      cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
-      for (const auto p : line)
-      {
-        cells->InsertCellPoint(finite.Original[p]);
-      }
-    }
-    lines->SetPoints(input->GetPoints());
-    lines->SetLines(cells);
-    this->NumberOfPolylines = cells->GetNumberOfCells();
-  }
+  AddPointArray<vtkFloatArray>(output, "FeatureScore", surface, 0.0f, detection.GetScores());
+  AddPointArray<vtkUnsignedCharArray>(output, "IsFeature", surface, 0, isFeature);
+  this->NumberOfPolylines = SetPolylines(lines, input->GetPoints(), surface, detection);
 
   if (this->ComputeDistance)
   {
@@ -157,8 +135,9 @@ int vtkFeatureDistanceField::RequestData(
       vtkWarningMacro("No feature point found (FeatureAngle " << this->FeatureAngle
                                                               << "): FeatureDistance is -1.");
     }
-    solt::FeatureDistanceField field(finite.XYZ.data(), n, tris.data(), numTris, &detection.GetPointTriangles());
-    const auto d = field.Compute(detection.GetIsFeature(), [this](double f) {
+    solt::FeatureDistanceField field(
+      soup.Points.data(), n, soup.Triangles.data(), numTris, &detection.GetPointTriangles());
+    std::vector<double> d = field.Compute(isFeature, [this](double f) {
       this->UpdateProgress(0.5 + 0.5 * f);
       return !this->GetAbortExecute();
     });
@@ -166,21 +145,11 @@ int vtkFeatureDistanceField::RequestData(
     {
       return 1;
     }
-    vtkNew<vtkDoubleArray> distance;
-    distance->SetName("FeatureDistance");
-    distance->SetNumberOfTuples(numInput);
-    for (vtkIdType i = 0; i < numInput; ++i)
+    for (double& x : d)
     {
-      distance->SetValue(i, -1.0);
+      x = std::isfinite(x) ? x : -1.0; // unreachable
     }
-    for (solt::FeatureDetection::Index p = 0; p < n; ++p)
-    {
-      if (std::isfinite(d[p]))
-      {
-        distance->SetValue(finite.Original[p], d[p]);
-      }
-    }
-    output->GetPointData()->AddArray(distance);
+    AddPointArray<vtkDoubleArray>(output, "FeatureDistance", surface, -1.0, d);
   }
   this->UpdateProgress(1.0);
   return 1;
