@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // FarthestPointSampler: exactly Target points chosen among CandidateFactor x Target
 // stratified candidates, each the candidate farthest from those chosen before.
+#include "IndexedHeap.h"
 #include "Sampler.h"
 #include "Stopwatch.h"
 
@@ -84,10 +85,9 @@ struct CandidateCells
     return (static_cast<std::size_t>(this->Coordinate(p[2], 2)) * this->Dims[1] +
              this->Coordinate(p[1], 1)) * this->Dims[0] + this->Coordinate(p[0], 0);
   }
-  /// f(i) for every entry i in the cells that meet the ball (p, r): the local id, or
-  /// Sorted[local id] when `sorted`.
+  /// f(cell, begin, end) for every cell that meets the cube around the ball (p, r).
   template <typename F>
-  void ForEachNear(const double* p, double r, bool sorted, F&& f) const
+  void ForEachCellNear(const double* p, double r, F&& f) const
   {
     int lo[3], hi[3];
     for (int c = 0; c < 3; ++c)
@@ -102,9 +102,9 @@ struct CandidateCells
         const std::size_t row = (static_cast<std::size_t>(z) * this->Dims[1] + y) * this->Dims[0];
         for (std::size_t c = row + lo[0]; c <= row + hi[0]; ++c)
         {
-          for (std::int32_t l = this->Start[c]; l < this->Start[c + 1]; ++l)
+          if (this->Start[c + 1] > this->Start[c])
           {
-            f(sorted ? this->Sorted[l] : l);
+            f(c, this->Start[c], this->Start[c + 1]);
           }
         }
       }
@@ -116,6 +116,130 @@ inline double Distance(const double* a, const double* b)
 {
   const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
   return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+//------------------------------------------------------------------------------
+// Farthest-point selection of n of the local candidates, `first` first: kept receives
+// local ids in selection order, last the distance of the last choice. Each occupied cell
+// keeps the largest distance of its unchosen candidates (ties to the larger local id) in
+// an indexed max-heap of cells (only ever decreased); a choice lowers the distances
+// within the current largest one of it and refreshes the cells it touched. The heap's
+// order (distance, then cell, whose local ids increase with it) is the candidates' order
+// (distance, then local id): exact farthest-point order.
+bool SelectFarthest(const std::vector<double>& local, const CandidateCells& cells,
+  const CandidateCells& coarse, std::int32_t first, std::int32_t n, const Execution& execution,
+  std::vector<std::int32_t>& kept, double& last)
+{
+  const auto m = static_cast<std::int32_t>(local.size() / 3);
+  const std::size_t numCells = cells.Start.size() - 1;
+  std::vector<std::int32_t> cellBegin, cellOf(m); // the occupied cells' ranges
+  for (std::size_t c = 0; c < numCells; ++c)
+  {
+    if (cells.Start[c + 1] > cells.Start[c])
+    {
+      cellBegin.push_back(cells.Start[c]);
+    }
+  }
+  const auto numOccupied = static_cast<std::int32_t>(cellBegin.size());
+  cellBegin.push_back(m);
+  for (std::int32_t o = 0; o < numOccupied; ++o)
+  {
+    std::fill(cellOf.begin() + cellBegin[o], cellOf.begin() + cellBegin[o + 1], o);
+  }
+  std::vector<double> d(m);
+  execution.For(0, m, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t l = b; l < e; ++l)
+    {
+      d[l] = Distance(&local[3 * l], &local[3 * static_cast<std::size_t>(first)]);
+    }
+  });
+  std::vector<std::uint8_t> chosen(m, 0);
+  chosen[first] = 1;
+  std::vector<double> best(numOccupied, -1.0);  // the cell's largest unchosen distance
+  std::vector<std::int32_t> arg(numOccupied, -1); // and its local id
+  auto refresh = [&](std::int32_t o) {
+    double b = -1.0;
+    std::int32_t a = -1;
+    for (std::int32_t l = cellBegin[o]; l < cellBegin[o + 1]; ++l)
+    {
+      if (!chosen[l] && d[l] >= b)
+      {
+        b = d[l];
+        a = l;
+      }
+    }
+    best[o] = b;
+    arg[o] = a;
+  };
+  for (std::int32_t o = 0; o < numOccupied; ++o)
+  {
+    refresh(o);
+  }
+  std::vector<std::int32_t> rank(numOccupied, 0);
+  IndexedHeap heap(best, rank);
+  std::vector<std::int32_t> stamp(numOccupied, -1), touched;
+  kept.assign(1, first);
+  kept.reserve(n);
+  for (std::int32_t k = 1; k < n; ++k)
+  {
+    const std::int32_t top = heap.Top();
+    const std::int32_t s = arg[top];
+    if (s < 0)
+    {
+      break; // no unchosen candidate left
+    }
+    chosen[s] = 1;
+    kept.push_back(s);
+    last = d[s];
+    const double* x = &local[3 * static_cast<std::size_t>(s)];
+    touched.assign(1, top);
+    stamp[top] = k;
+    auto lower = [&](std::int32_t j) {
+      const double dj = Distance(x, &local[3 * static_cast<std::size_t>(j)]);
+      if (dj < d[j])
+      {
+        d[j] = dj;
+        const std::int32_t o = cellOf[j];
+        if (stamp[o] != k)
+        {
+          stamp[o] = k;
+          touched.push_back(o);
+        }
+      }
+    };
+    // Only candidates closer to s than the current largest distance can change.
+    if (last > 4.0 * cells.Size)
+    {
+      coarse.ForEachCellNear(x, last, [&](std::size_t, std::int32_t b, std::int32_t e) {
+        for (std::int32_t q = b; q < e; ++q)
+        {
+          lower(coarse.Sorted[q]);
+        }
+      });
+    }
+    else
+    {
+      cells.ForEachCellNear(x, last, [&](std::size_t, std::int32_t b, std::int32_t e) {
+        for (std::int32_t l = b; l < e; ++l)
+        {
+          lower(l);
+        }
+      });
+    }
+    for (const std::int32_t o : touched)
+    {
+      refresh(o);
+      heap.Decreased(o);
+    }
+    if ((k & 4095) == 0)
+    {
+      execution.Report(0.2 + 0.4 * static_cast<double>(k) / n);
+      if (execution.Aborted())
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 } // namespace
 
@@ -149,8 +273,7 @@ bool FarthestPointSampler::Run(
   result.CandidateSeconds = clock.Seconds();
   clock.Restart();
   // The selection runs on the candidates in cell order (local ids; memory locality: they
-  // were drawn in random order). d[l]: the distance of l to the nearest chosen sample, in
-  // a max-heap of the unchosen ones.
+  // were drawn in random order).
   CandidateCells cells;
   cells.Build(cand.data(), m, std::sqrt(2.0 * area / (std::sqrt(3.0) * std::max(1, n))));
   std::vector<double> local(3 * static_cast<std::size_t>(m));
@@ -164,71 +287,15 @@ bool FarthestPointSampler::Run(
   // Far-reaching updates (the first choices) scan a coarse grid of the local ids instead.
   CandidateCells coarse;
   coarse.Build(local.data(), m, 8.0 * cells.Size, 8.0 * cells.Size);
-  std::vector<double> d(m);
-  execution.For(0, m, [&](std::int64_t b, std::int64_t e) {
-    for (std::int64_t l = b; l < e; ++l)
-    {
-      d[l] = Distance(&local[3 * l], &local[3 * static_cast<std::size_t>(first)]);
-    }
-  });
-  // A lazy max-heap of (distance, local id): an update only lowers d; an entry whose
-  // distance is no longer its candidate's goes back in with the current one when it
-  // reaches the top. The top's entry, once current, is the largest d (every other entry is
-  // at least its candidate's d): exact farthest-point order, ties to the larger local id.
-  std::vector<std::pair<double, std::int32_t>> heap;
-  heap.reserve(m);
-  for (std::int32_t l = 0; l < m; ++l)
-  {
-    if (l != first)
-    {
-      heap.emplace_back(d[l], l);
-    }
-  }
-  std::make_heap(heap.begin(), heap.end());
-  std::vector<std::uint8_t> chosen(m, 0);
-  chosen[first] = 1;
   std::vector<std::int32_t> kept;
-  kept.reserve(n);
-  kept.push_back(0);
   double last = -1.0;
-  for (std::int32_t k = 1; k < n && !heap.empty(); ++k)
+  if (!SelectFarthest(local, cells, coarse, first, n, execution, kept, last))
   {
-    std::pop_heap(heap.begin(), heap.end());
-    const auto top = heap.back();
-    heap.pop_back();
-    const std::int32_t s = top.second;
-    if (top.first != d[s])
-    {
-      heap.emplace_back(d[s], s);
-      std::push_heap(heap.begin(), heap.end());
-      --k;
-      continue;
-    }
-    chosen[s] = 1;
-    kept.push_back(cells.Sorted[s]);
-    last = d[s];
-    const double* x = &local[3 * static_cast<std::size_t>(s)];
-    // Only candidates closer to s than the current maximum can change.
-    auto update = [&](std::int32_t j) {
-      const double dj = Distance(x, &local[3 * static_cast<std::size_t>(j)]);
-      d[j] = std::min(d[j], dj);
-    };
-    if (last > 4.0 * cells.Size)
-    {
-      coarse.ForEachNear(x, last, true, update);
-    }
-    else
-    {
-      cells.ForEachNear(x, last, false, update);
-    }
-    if ((k & 4095) == 0)
-    {
-      execution.Report(0.2 + 0.4 * static_cast<double>(k) / n);
-      if (execution.Aborted())
-      {
-        return false;
-      }
-    }
+    return false;
+  }
+  for (std::int32_t& k : kept)
+  {
+    k = cells.Sorted[k]; // local id -> candidate
   }
   // The smallest pair distance of a farthest-point set is the last choice's distance.
   result.MinimumDistance = n > 1 ? last : -1.0;
