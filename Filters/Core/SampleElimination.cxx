@@ -587,55 +587,180 @@ std::vector<SampleElimination::Index> SampleElimination::EliminateToCountMaxMin(
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The distance elimination's state and steps (see the header): candidates' lists, each
+// candidate's conflicts (list prefix closer than d), the round-synchronous greedy.
+struct DistanceRounds
+{
+  using Index = SampleElimination::Index;
+  const Index* const* Ids;
+  const float* const* Distances;
+  const std::int32_t* Sizes;
+  const double* Candidates;
+  Index M;
+  const SampleElimination::ParallelFor& For;
+  double D;
+  double D2;
+  float Below, Above; // the float distances decide outside [Below, Above]
+  LargeVector<std::int32_t> End, Degree;
+  LargeVector<float> Weight;
+  LargeVector<std::uint8_t> State; // 0 undecided, 1 kept, 2 removed
+  LargeVector<std::int32_t> DecidedIn; // round of the decision (< 0: removed in it)
+
+  DistanceRounds(const Index* const* ids, const float* const* distances, const std::int32_t* sizes,
+    const double* candidates, Index m, const SampleElimination::ParallelFor& parallelFor, double d)
+    : Ids(ids), Distances(distances), Sizes(sizes), Candidates(candidates), M(m), For(parallelFor)
+    , D(d), D2(d * d), Below(static_cast<float>(d * (1.0 - 1e-5)))
+    , Above(static_cast<float>(d * (1.0 + 1e-5))), End(m), Degree(m, 0), Weight(m, 0.0f)
+    , State(m, 0), DecidedIn(m, 0)
+  {
+  }
+
+  // Is a's k-th neighbour closer than d (exact double test near d)?
+  bool Closer(Index a, std::int32_t k) const
+  {
+    const float dk = this->Distances[a][k];
+    if (dk < this->Below || dk > this->Above)
+    {
+      return dk < this->Below;
+    }
+    const double* x = this->Candidates + 3 * static_cast<std::size_t>(a);
+    const double* y = this->Candidates + 3 * static_cast<std::size_t>(this->Ids[a][k]);
+    const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
+    return dx * dx + dy * dy + dz * dz < this->D2;
+  }
+
+  // a is kept before b: fewer undecided conflicts, then smaller weight, then smaller id.
+  bool Before(Index a, Index b) const
+  {
+    if (this->Degree[a] != this->Degree[b])
+    {
+      return this->Degree[a] < this->Degree[b];
+    }
+    if (this->Weight[a] != this->Weight[b])
+    {
+      return this->Weight[a] < this->Weight[b];
+    }
+    return a < b;
+  }
+
+  void CountConflicts()
+  {
+    this->For(this->M, [&](Index b, Index e) {
+      for (Index i = b; i < e; ++i)
+      {
+        const float* dist = this->Distances[i];
+        std::int32_t k = 0;
+        for (; k < this->Sizes[i] && dist[k] <= this->Above; ++k)
+        {
+          if (this->Closer(i, k))
+          {
+            ++this->Degree[i];
+            this->Weight[i] += static_cast<float>(Pow8(1.0 - std::min(1.0, dist[k] / this->D)));
+          }
+        }
+        this->End[i] = k;
+      }
+    });
+  }
+
+  // 1. Kept: the undecided that go before all their undecided conflicting neighbours.
+  void Keep(const LargeVector<Index>& undecided, std::int32_t round)
+  {
+    const Index nu = static_cast<Index>(undecided.size());
+    LargeVector<std::uint8_t> keep(nu, 0);
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        bool first = true;
+        for (std::int32_t k = 0; k < this->End[a] && first; ++k)
+        {
+          const Index j = this->Ids[a][k];
+          first = this->State[j] != 0 || !this->Closer(a, k) || this->Before(a, j);
+        }
+        keep[t] = first;
+      }
+    });
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        if (keep[t])
+        {
+          this->State[undecided[t]] = 1;
+          this->DecidedIn[undecided[t]] = round;
+        }
+      }
+    });
+  }
+
+  // 2. Their undecided conflicting neighbours are removed.
+  void Remove(const LargeVector<Index>& undecided, std::int32_t round)
+  {
+    const Index nu = static_cast<Index>(undecided.size());
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        if (this->State[a] != 0)
+        {
+          continue;
+        }
+        for (std::int32_t k = 0; k < this->End[a]; ++k)
+        {
+          const Index j = this->Ids[a][k];
+          if (this->State[j] == 1 && this->DecidedIn[j] == round && this->Closer(a, k))
+          {
+            this->DecidedIn[a] = -round; // removed this round (state set below)
+            break;
+          }
+        }
+      }
+    });
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        if (this->DecidedIn[undecided[t]] == -round)
+        {
+          this->State[undecided[t]] = 2;
+        }
+      }
+    });
+  }
+
+  // 3. The rest lose the conflicts with everything decided in this round.
+  void Discount(const LargeVector<Index>& undecided, std::int32_t round)
+  {
+    const Index nu = static_cast<Index>(undecided.size());
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        if (this->State[a] != 0)
+        {
+          continue;
+        }
+        std::int32_t lost = 0;
+        for (std::int32_t k = 0; k < this->End[a]; ++k)
+        {
+          const Index j = this->Ids[a][k];
+          lost += (this->DecidedIn[j] == round || this->DecidedIn[j] == -round) && this->Closer(a, k);
+        }
+        this->Degree[a] -= lost;
+      }
+    });
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
 std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d) const
 {
   const Index m = this->M;
-  const double d2 = d * d;
-  const float below = static_cast<float>(d * (1.0 - 1e-5)), above = static_cast<float>(d * (1.0 + 1e-5));
-  auto closer = [this, d2, below, above](Index a, std::int32_t k) {
-    const float dk = this->ListDistances[a][k];
-    if (dk < below || dk > above)
-    {
-      return dk < below;
-    }
-    const double* x = this->Candidates + 3 * static_cast<std::size_t>(a);
-    const double* y = this->Candidates + 3 * static_cast<std::size_t>(this->ListIds[a][k]);
-    const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
-    return dx * dx + dy * dy + dz * dz < d2;
-  };
-  LargeVector<std::int32_t> end(m), degree(m, 0);
-  LargeVector<float> weight(m, 0.0f);
-  this->For(m, [&](Index b, Index e) {
-    for (Index i = b; i < e; ++i)
-    {
-      const float* dist = this->ListDistances[i];
-      std::int32_t k = 0;
-      for (; k < this->ListSize[i] && dist[k] <= above; ++k)
-      {
-        if (closer(i, k))
-        {
-          ++degree[i];
-          weight[i] += static_cast<float>(Pow8(1.0 - std::min(1.0, dist[k] / d)));
-        }
-      }
-      end[i] = k;
-    }
-  });
-  // a is kept before b: fewer undecided conflicts, then smaller weight, then smaller id.
-  auto before = [&](Index a, Index b) {
-    if (degree[a] != degree[b])
-    {
-      return degree[a] < degree[b];
-    }
-    if (weight[a] != weight[b])
-    {
-      return weight[a] < weight[b];
-    }
-    return a < b;
-  };
-  // 0 undecided, 1 kept, 2 removed; round stamps for this round's decisions.
-  LargeVector<std::uint8_t> state(m, 0);
-  LargeVector<std::int32_t> decidedIn(m, 0);
+  DistanceRounds rounds(this->ListIds.data(), this->ListDistances.data(), this->ListSize.data(),
+    this->Candidates, m, this->For, d);
+  rounds.CountConflicts();
   LargeVector<Index> undecided(m);
   for (Index i = 0; i < m; ++i)
   {
@@ -647,83 +772,13 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
     {
       return {};
     }
-    const Index nu = static_cast<Index>(undecided.size());
-    // 1. Kept: the undecided that go before all their undecided conflicting neighbours.
-    LargeVector<std::uint8_t> keep(nu, 0);
-    this->For(nu, [&](Index b, Index e) {
-      for (Index t = b; t < e; ++t)
-      {
-        const Index a = undecided[t];
-        bool first = true;
-        for (std::int32_t k = 0; k < end[a] && first; ++k)
-        {
-          const Index j = this->ListIds[a][k];
-          first = state[j] != 0 || !closer(a, k) || before(a, j);
-        }
-        keep[t] = first;
-      }
-    });
-    this->For(nu, [&](Index b, Index e) {
-      for (Index t = b; t < e; ++t)
-      {
-        if (keep[t])
-        {
-          state[undecided[t]] = 1;
-          decidedIn[undecided[t]] = round;
-        }
-      }
-    });
-    // 2. Their undecided conflicting neighbours are removed.
-    this->For(nu, [&](Index b, Index e) {
-      for (Index t = b; t < e; ++t)
-      {
-        const Index a = undecided[t];
-        if (state[a] != 0)
-        {
-          continue;
-        }
-        for (std::int32_t k = 0; k < end[a]; ++k)
-        {
-          const Index j = this->ListIds[a][k];
-          if (state[j] == 1 && decidedIn[j] == round && closer(a, k))
-          {
-            decidedIn[a] = -round; // removed this round (state set below)
-            break;
-          }
-        }
-      }
-    });
-    this->For(nu, [&](Index b, Index e) {
-      for (Index t = b; t < e; ++t)
-      {
-        if (decidedIn[undecided[t]] == -round)
-        {
-          state[undecided[t]] = 2;
-        }
-      }
-    });
-    // 3. The rest lose the conflicts with everything decided in this round.
-    this->For(nu, [&](Index b, Index e) {
-      for (Index t = b; t < e; ++t)
-      {
-        const Index a = undecided[t];
-        if (state[a] != 0)
-        {
-          continue;
-        }
-        std::int32_t lost = 0;
-        for (std::int32_t k = 0; k < end[a]; ++k)
-        {
-          const Index j = this->ListIds[a][k];
-          lost += (decidedIn[j] == round || decidedIn[j] == -round) && closer(a, k);
-        }
-        degree[a] -= lost;
-      }
-    });
+    rounds.Keep(undecided, round);
+    rounds.Remove(undecided, round);
+    rounds.Discount(undecided, round);
     Index w = 0;
-    for (Index t = 0; t < nu; ++t)
+    for (Index t = 0; t < static_cast<Index>(undecided.size()); ++t)
     {
-      if (state[undecided[t]] == 0)
+      if (rounds.State[undecided[t]] == 0)
       {
         undecided[w++] = undecided[t];
       }
@@ -733,7 +788,7 @@ std::vector<SampleElimination::Index> SampleElimination::DistanceLocal(double d)
   std::vector<Index> kept;
   for (Index i = 0; i < m; ++i)
   {
-    if (state[i] == 1)
+    if (rounds.State[i] == 1)
     {
       kept.push_back(i);
     }

@@ -67,6 +67,130 @@ inline double ClampOfPairRadius(double ratio)
   return 0.5 * 0.65 * (1.0 - std::pow(std::min(1.0, ratio), 1.5));
 }
 
+/// The weights and the removal steps shared by the two orders. weightOf(c, j, d): the pair
+/// weight of candidate c and neighbour j (fixed < F, else F + candidate) at distance d.
+template <typename Lists, typename WeightOf>
+struct Removal
+{
+  const Lists& L;
+  const WeightOf& PairWeight;
+  Index F;
+  std::vector<std::uint8_t>& Alive;
+  std::vector<double> Weight;
+
+  void Initialize(const std::vector<Index>& live, Index m, const ParallelFor& parallelFor)
+  {
+    this->Weight.assign(m, 0.0);
+    parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
+      for (Index k = b; k < e; ++k)
+      {
+        const Index c = live[k];
+        for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+        {
+          const Index j = this->L.Id(c, q);
+          if (j < this->F || this->Alive[j - this->F])
+          {
+            this->Weight[c] += this->PairWeight(c, j, this->L.Distance(c, q));
+          }
+        }
+      }
+    });
+  }
+
+  bool Above(Index a, Index b) const
+  {
+    return this->Weight[a] != this->Weight[b] ? this->Weight[a] > this->Weight[b] : a > b;
+  }
+
+  // One at a time, the heaviest first (Yuksel's order), on an indexed heap.
+  void ByHeap(const std::vector<Index>& live, Index surplus)
+  {
+    std::vector<std::int32_t> rank(this->Weight.size(), -1); // not live: below every live one
+    for (const Index c : live)
+    {
+      rank[c] = 0;
+    }
+    IndexedHeap heap(this->Weight, rank);
+    for (Index left = surplus; left > 0; --left)
+    {
+      const Index c = heap.Top();
+      heap.Pop();
+      this->Alive[c] = 0;
+      for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+      {
+        const Index j = this->L.Id(c, q);
+        if (j >= this->F && this->Alive[j - this->F])
+        {
+          this->Weight[j - this->F] -= this->PairWeight(j - this->F, this->F + c, this->L.Distance(c, q));
+          heap.Decreased(j - this->F);
+        }
+      }
+    }
+  }
+
+  // The live local maxima of (weight, index) into removing (1) and maxima.
+  void FindMaxima(const std::vector<Index>& live, const ParallelFor& parallelFor,
+    std::vector<std::uint8_t>& removing, std::vector<Index>& maxima) const
+  {
+    parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
+      for (Index k = b; k < e; ++k)
+      {
+        const Index c = live[k];
+        bool top = true;
+        for (std::int32_t q = 0; q < this->L.Size(c) && top; ++q)
+        {
+          const Index j = this->L.Id(c, q);
+          top = !(j >= this->F && this->Alive[j - this->F] && !this->Above(c, j - this->F));
+        }
+        removing[c] = top;
+      }
+    });
+    maxima.clear();
+    for (const Index c : live)
+    {
+      if (removing[c])
+      {
+        maxima.push_back(c);
+      }
+    }
+  }
+
+  // The maxima go; the others lose their terms, each summed in its list's order.
+  void RemoveMaxima(std::vector<Index>& live, const ParallelFor& parallelFor,
+    std::vector<std::uint8_t>& removing, const std::vector<Index>& maxima)
+  {
+    for (const Index c : maxima)
+    {
+      this->Alive[c] = 0;
+    }
+    parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
+      for (Index k = b; k < e; ++k)
+      {
+        const Index c = live[k];
+        if (!this->Alive[c])
+        {
+          continue;
+        }
+        for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+        {
+          const Index j = this->L.Id(c, q);
+          if (j >= this->F && removing[j - this->F])
+          {
+            this->Weight[c] -= this->PairWeight(c, j, this->L.Distance(c, q));
+          }
+        }
+      }
+    });
+    for (const Index c : maxima)
+    {
+      removing[c] = 0;
+    }
+    std::vector<std::uint8_t>& alive = this->Alive;
+    live.erase(std::remove_if(live.begin(), live.end(), [&alive](Index c) { return !alive[c]; }),
+      live.end());
+  }
+};
+
 /// Removes candidates (alive[c] = 0) until `target` of the alive ones are left.
 /// Returns false when progress (called after every round with the share of the surplus
 /// removed) returned false. scale(c, j) -> std::pair<double, double> (s, r_min).
@@ -75,8 +199,7 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
   Index target, const Scale& scale, const ParallelFor& parallelFor, bool rounds,
   const std::function<bool(double)>& progress)
 {
-  const Index F = numFixed;
-  auto weightOf = [&](Index c, Index j, float d) {
+  auto weightOf = [&scale](Index c, Index j, float d) {
     const auto sr = scale(c, j);
     return PairWeight(static_cast<double>(d), sr.first, sr.second);
   };
@@ -94,109 +217,25 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
   {
     return true;
   }
-  std::vector<double> weight(m, 0.0);
-  parallelFor(start, [&](Index b, Index e) {
-    for (Index k = b; k < e; ++k)
-    {
-      const Index c = live[k];
-      for (std::int32_t q = 0; q < lists.Size(c); ++q)
-      {
-        const Index j = lists.Id(c, q);
-        if (j < F || alive[j - F])
-        {
-          weight[c] += weightOf(c, j, lists.Distance(c, q));
-        }
-      }
-    }
-  });
-  auto above = [&weight](Index a, Index b) {
-    return weight[a] != weight[b] ? weight[a] > weight[b] : a > b;
-  };
+  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {} };
+  removal.Initialize(live, m, parallelFor);
   std::vector<std::uint8_t> removing(m, 0);
   std::vector<Index> maxima;
   while (static_cast<Index>(live.size()) > target)
   {
-    const Index n = static_cast<Index>(live.size());
-    maxima.clear();
+    const Index surplus = static_cast<Index>(live.size()) - target;
     if (rounds)
     {
-      parallelFor(n, [&](Index b, Index e) {
-        for (Index k = b; k < e; ++k)
-        {
-          const Index c = live[k];
-          bool top = true;
-          for (std::int32_t q = 0; q < lists.Size(c) && top; ++q)
-          {
-            const Index j = lists.Id(c, q);
-            top = !(j >= F && alive[j - F] && !above(c, j - F));
-          }
-          removing[c] = top;
-        }
-      });
-      for (const Index c : live)
-      {
-        if (removing[c])
-        {
-          maxima.push_back(c);
-        }
-      }
+      removal.FindMaxima(live, parallelFor, removing, maxima);
     }
-    const Index surplus = n - target;
     if (!rounds || static_cast<Index>(maxima.size()) * TailFactor > surplus)
     {
-      // The tail: one at a time, the heaviest first (Yuksel's order), on an indexed heap.
-      std::vector<std::int32_t> rank(m, -1); // not live: below every live one
-      for (const Index c : live)
-      {
-        rank[c] = 0;
-      }
-      IndexedHeap heap(weight, rank);
-      for (Index left = surplus; left > 0; --left)
-      {
-        const Index c = heap.Top();
-        heap.Pop();
-        alive[c] = 0;
-        for (std::int32_t q = 0; q < lists.Size(c); ++q)
-        {
-          const Index j = lists.Id(c, q);
-          if (j >= F && alive[j - F])
-          {
-            weight[j - F] -= weightOf(j - F, F + c, lists.Distance(c, q));
-            heap.Decreased(j - F);
-          }
-        }
-      }
+      removal.ByHeap(live, surplus);
       return true;
     }
-    for (const Index c : maxima)
-    {
-      alive[c] = 0;
-    }
-    parallelFor(n, [&](Index b, Index e) {
-      for (Index k = b; k < e; ++k)
-      {
-        const Index c = live[k];
-        if (!alive[c])
-        {
-          continue;
-        }
-        for (std::int32_t q = 0; q < lists.Size(c); ++q)
-        {
-          const Index j = lists.Id(c, q);
-          if (j >= F && removing[j - F])
-          {
-            weight[c] -= weightOf(c, j, lists.Distance(c, q));
-          }
-        }
-      }
-    });
-    for (const Index c : maxima)
-    {
-      removing[c] = 0;
-    }
-    live.erase(std::remove_if(live.begin(), live.end(), [&alive](Index c) { return !alive[c]; }),
-      live.end());
-    if (progress && !progress(static_cast<double>(start - static_cast<Index>(live.size())) / (start - target)))
+    removal.RemoveMaxima(live, parallelFor, removing, maxima);
+    if (progress &&
+      !progress(static_cast<double>(start - static_cast<Index>(live.size())) / (start - target)))
     {
       return false;
     }
