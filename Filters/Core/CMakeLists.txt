@@ -25,6 +25,7 @@ endif ()
 
 add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
+  FeatureChaining.cxx
   FeatureDetection.cxx
   FeatureDistanceField.cxx
   LargeAllocator.cxx

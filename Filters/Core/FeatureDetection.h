@@ -141,11 +141,32 @@ public:
   int GetNumberOfTracedGaps() const { return this->TracedGaps; }
 
 private:
+  /// The crease graph of ChainPolylines: each point's neighbours (sorted by id once the
+  /// graph is built); Edges: its edges (a, b) in the order they were linked.
+  using CreaseGraph = std::vector<std::vector<Index>>;
+  using Edges = std::vector<std::pair<Index, Index>>;
+
   void UsableNormals(Index p, std::vector<const float*>& out) const;
   /// v = x(a) - x(b); returns |v|.
   double Sub(Index a, Index b, double* v) const;
-  void LinkAlongCreases(
-    int minComponent, std::vector<std::pair<Index, Index>>& edges, std::vector<std::vector<Index>>& adj);
+  /// Cosine of the angle a-c-b at c, in [-1, 1]; 1 when c coincides with a or b.
+  double CosAt(Index c, Index a, Index b) const;
+
+  // The steps of ChainPolylines (FeatureChaining.cxx), in order.
+  /// Triangle scores: the soup edges between feature points whose triangles make a crease
+  /// (FeatureDetection.cxx, with the other uses of the triangle normals).
+  void LinkCreaseEdges(double angle, Edges& edges, CreaseGraph& adj) const;
+  /// Plane-pair scores: chains through a cover of the feature points.
+  void LinkAlongCreases(int minComponent, Edges& edges, CreaseGraph& adj);
+  void DropShortcuts(const Edges& edges, CreaseGraph& adj) const;
+  void DropDetours(CreaseGraph& adj) const;
+  void FindDetour(const CreaseGraph& adj, Index a, Index b, Index c, Edges& detour) const;
+  void DropSmallComponents(int minComponent, CreaseGraph& adj);
+  void CloseGaps(CreaseGraph& adj);
+  double EndDirection(const CreaseGraph& adj, Index e0, double* t) const;
+  Index TraceStep(Index cur, const double* t, double l0, const std::vector<Index>& path,
+    Index from) const;
+  std::vector<std::uint8_t> FindChainCorners(const CreaseGraph& adj) const;
 
   const double* Points;
   Index N;
