@@ -30,6 +30,7 @@ add_library(SOLTCore STATIC
   FeatureDistanceField.cxx
   LargeAllocator.cxx
   LocalTriangulation.cxx
+  PlanePairChaining.cxx
   PlanePairScores.cxx
   PointGrid.cxx
   ResamplingMetrics.cxx

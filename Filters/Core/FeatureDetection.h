@@ -156,7 +156,7 @@ private:
   /// Triangle scores: the soup edges between feature points whose triangles make a crease
   /// (FeatureDetection.cxx, with the other uses of the triangle normals).
   void LinkCreaseEdges(double angle, Edges& edges, CreaseGraph& adj) const;
-  /// Plane-pair scores: chains through a cover of the feature points.
+  /// Plane-pair scores: chains through a cover of the feature points (PlanePairChaining.cxx).
   void LinkAlongCreases(int minComponent, Edges& edges, CreaseGraph& adj);
   void DropShortcuts(const Edges& edges, CreaseGraph& adj) const;
   void DropDetours(CreaseGraph& adj) const;
@@ -167,6 +167,13 @@ private:
   Index TraceStep(Index cur, const double* t, double l0, const std::vector<Index>& path,
     Index from) const;
   std::vector<std::uint8_t> FindChainCorners(const CreaseGraph& adj) const;
+
+  // The steps of LinkAlongCreases (PlanePairChaining.cxx), in order.
+  void DropSmallPairComponents(int minComponent);
+  std::vector<Index> FindPairCover() const;
+  void LinkCover(const std::vector<Index>& coverIds, Edges& edges, CreaseGraph& adj) const;
+  /// x(b) - x(a) along a's crease direction and across it.
+  void SplitAlong(Index a, Index b, double& along, double& across) const;
 
   const double* Points;
   Index N;
