@@ -60,17 +60,15 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
   return n.allFinite() && n.squaredNorm() > 0.5;
 }
 
-/// The crease p lies on, from p (x[0] = 0) and its neighbours x[1..count) (relative
-/// positions) with their one-sided normals: the largest deviation (degrees, 0 if none)
-/// of a pair of neighbour planes whose crease p is extremal to, that crease's line, and
-/// how far ahead of p the two clusters reach (data units, at most lead).
-Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nrm, double lead)
+/// Clusters of p (index 0) and its neighbours by normal (within 20 degrees, either
+/// sign): p's own, then greedily the best-agreeing point of the rest and its agreeing
+/// points, while such a seed agrees with at least MinCluster of the rest. cluster[a] = the
+/// cluster of a, -1 if none; returns the number of clusters.
+int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
 {
   constexpr int M = PlanePairScores::K + 1;
   const double cosCluster = std::cos(20.0 / RadToDeg);
-  const double sinParallel = std::sin(10.0 / RadToDeg);
   bool agree[M][M];
-  int cluster[M];
   for (int a = 0; a < count; ++a)
   {
     for (int b = 0; b < count; ++b)
@@ -78,8 +76,6 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
       agree[a][b] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
     }
   }
-  // Clusters: p's own, then greedily the best-agreeing point of the rest and its
-  // agreeing points. cluster[a] = the cluster of a, -1 if none.
   int numClusters = 0;
   std::fill(cluster, cluster + count, -1);
   for (int a = 0; a < count; ++a)
@@ -123,6 +119,50 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
     }
     ++numClusters;
   }
+  return numClusters;
+}
+
+/// The line L where two planes (centre c, unit normal n) meet: its unit direction u and
+/// the unit directions da, db from L to each centre, across L. False when the planes are
+/// within 10 degrees of parallel or a centre lies on L.
+bool PlanesCrease(const Eigen::Vector3d& ca, const Eigen::Vector3d& na, const Eigen::Vector3d& cb,
+  const Eigen::Vector3d& nb, Eigen::Vector3d& u, Eigen::Vector3d& da, Eigen::Vector3d& db)
+{
+  const double sinParallel = std::sin(10.0 / RadToDeg);
+  u = na.cross(nb);
+  const double lu = u.norm();
+  if (!(lu > sinParallel))
+  {
+    return false;
+  }
+  u /= lu;
+  // The point of L nearest to p (the origin of these coordinates).
+  Eigen::Matrix3d A;
+  A.row(0) = na.transpose();
+  A.row(1) = nb.transpose();
+  A.row(2) = u.transpose();
+  const Eigen::Vector3d rhs(na.dot(ca), nb.dot(cb), 0.0);
+  const Eigen::Vector3d x0 = A.colPivHouseholderQr().solve(rhs);
+  auto across = [&](const Eigen::Vector3d& v) {
+    Eigen::Vector3d d = v - x0;
+    d -= d.dot(u) * u;
+    const double l = d.norm();
+    return l > 0.0 ? Eigen::Vector3d(d / l) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+  };
+  da = across(ca);
+  db = across(cb);
+  return da.squaredNorm() != 0.0 && db.squaredNorm() != 0.0;
+}
+
+/// The crease p lies on, from p (x[0] = 0) and its neighbours x[1..count) (relative
+/// positions) with their one-sided normals: the largest deviation (degrees, 0 if none)
+/// of a pair of neighbour planes whose crease p is extremal to, that crease's line, and
+/// how far ahead of p the two clusters reach (data units, at most lead).
+Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nrm, double lead)
+{
+  constexpr int M = PlanePairScores::K + 1;
+  int cluster[M];
+  const int numClusters = ClusterByNormal(count, nrm, cluster);
   // Planes of the clusters with at least MinCluster points.
   Eigen::Vector3d centre[M], normal[M];
   bool valid[M];
@@ -146,32 +186,8 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
   {
     for (int cb = ca + 1; cb < numClusters && valid[ca]; ++cb)
     {
-      if (!valid[cb])
-      {
-        continue;
-      }
-      Eigen::Vector3d u = normal[ca].cross(normal[cb]);
-      const double lu = u.norm();
-      if (!(lu > sinParallel))
-      {
-        continue;
-      }
-      u /= lu;
-      // The point of L nearest to p (the origin of these coordinates).
-      Eigen::Matrix3d A;
-      A.row(0) = normal[ca].transpose();
-      A.row(1) = normal[cb].transpose();
-      A.row(2) = u.transpose();
-      const Eigen::Vector3d rhs(normal[ca].dot(centre[ca]), normal[cb].dot(centre[cb]), 0.0);
-      const Eigen::Vector3d x0 = A.colPivHouseholderQr().solve(rhs);
-      auto across = [&](const Eigen::Vector3d& v) {
-        Eigen::Vector3d d = v - x0;
-        d -= d.dot(u) * u;
-        const double l = d.norm();
-        return l > 0.0 ? Eigen::Vector3d(d / l) : Eigen::Vector3d(Eigen::Vector3d::Zero());
-      };
-      const Eigen::Vector3d da = across(centre[ca]), db = across(centre[cb]);
-      if (da.squaredNorm() == 0.0 || db.squaredNorm() == 0.0)
+      Eigen::Vector3d u, da, db;
+      if (!valid[cb] || !PlanesCrease(centre[ca], normal[ca], centre[cb], normal[cb], u, da, db))
       {
         continue;
       }
