@@ -28,11 +28,13 @@ add_library(SOLTCore STATIC
   EliminationSamplers.cxx
   FarthestPointSampler.cxx
   FeatureAwareSampler.cxx
+  FeatureChaining.cxx
   FeatureScores.cxx
   FeatureDetection.cxx
   FeatureDistanceField.cxx
   LargeAllocator.cxx
   LocalTriangulation.cxx
+  PlanePairChaining.cxx
   PlanePairScores.cxx
   PointGrid.cxx
   ResamplingMetrics.cxx
