@@ -158,6 +158,7 @@ endif ()
 # CLI: solt-resample's readers, writers, options and error paths (Testing/Cli).
 if (TARGET solt-resample)
   add_subdirectory(Cli)
+  add_subdirectory(BadInput) # the bad-input catalogue (Testing/BadInput)
 endif ()
 
 # Downstream: install, relocate, find_package(SOLT), build and run Examples/Cxx.
