@@ -7,7 +7,7 @@
  * Points: the finite ones (SOLTFinitePoints: NaN/Inf left out, translated by the centre of
  * their bounding box or a given centre). Triangles: every polygon fan-triangulated
  * (vertices and lines are ignored); a triangle with a left-out vertex is skipped and
- * counted. Per triangle: its source cell id (verts and lines come first in VTK's cell
+ * counted, and so is a polygon naming a point id the input does not have (InvalidCells). Per triangle: its source cell id (verts and lines come first in VTK's cell
  * numbering), the `Multiplicity` cell array clamped to 0..255 (255 without it), and the
  * sampling weight Multiplicity / 3 when `multiplicityWeights` is on and the array exists
  * (1 otherwise). With `CellMultiplicityOnly` on, the array counts only when it has one
@@ -39,6 +39,7 @@ struct SOLTPolyDataSoup
   std::vector<vtkIdType> Compact;  ///< input point id -> soup point, -1 when left out
   vtkIdType SkippedPoints = 0;     ///< NaN/Inf points
   vtkIdType SkippedTriangles = 0;  ///< triangles on them
+  vtkIdType InvalidCells = 0;      ///< polygons naming a point the input does not have
   double Extent = 0.0;             ///< largest side of the finite points' bounding box
   /// Option (default off): ignore a `Multiplicity` array without one tuple per cell, read
   /// component 0 of one that has (the metrics' reading of a reference of any origin).
@@ -56,7 +57,7 @@ struct SOLTPolyDataSoup
     this->Compact.swap(finite.Compact);
     this->SkippedPoints = finite.Skipped;
     this->Extent = finite.Extent;
-    this->SkippedTriangles = 0;
+    this->SkippedTriangles = this->InvalidCells = 0;
     vtkPolyData* polyData = vtkPolyData::SafeDownCast(input);
     vtkCellArray* polys = polyData ? polyData->GetPolys() : nullptr;
     if (!polys)
@@ -65,10 +66,12 @@ struct SOLTPolyDataSoup
     }
     vtkDataArray* multiplicity = input->GetCellData()->GetArray("Multiplicity");
     const bool strict = this->CellMultiplicityOnly;
-    if (strict && multiplicity && multiplicity->GetNumberOfTuples() != input->GetNumberOfCells())
+    if (multiplicity && (strict ? multiplicity->GetNumberOfTuples() != input->GetNumberOfCells()
+                                : multiplicity->GetNumberOfTuples() < input->GetNumberOfCells()))
     {
-      multiplicity = nullptr;
+      multiplicity = nullptr; // not one value per cell: not the SOLT's array
     }
+    const auto numPoints = static_cast<vtkIdType>(this->Compact.size());
     auto value = [strict](vtkDataArray* a, vtkIdType cell) {
       return strict ? a->GetComponent(cell, 0) : a->GetTuple1(cell);
     };
@@ -82,6 +85,11 @@ struct SOLTPolyDataSoup
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++polyIndex)
     {
       it->GetCurrentCell(npts, pts);
+      if (std::any_of(pts, pts + npts, [numPoints](vtkIdType p) { return p < 0 || p >= numPoints; }))
+      {
+        ++this->InvalidCells;
+        continue;
+      }
       const vtkIdType cell = cellOffset + polyIndex;
       const double w = weighting ? value(weighting, cell) / 3.0 : 1.0;
       const double mult = multiplicity ? value(multiplicity, cell) : 255.0;

@@ -399,6 +399,11 @@ int vtkBlueNoiseResampler::RequestData(
   }
   SOLTPolyDataSoup gathered;
   gathered.Gather(input, this->UseMultiplicityWeights);
+  if (gathered.InvalidCells > 0)
+  {
+    vtkWarningMacro(<< gathered.InvalidCells
+                    << " polygons name points the input does not have; they are skipped.");
+  }
   if (gathered.SkippedTriangles > 0)
   {
     vtkWarningMacro(<< gathered.SkippedTriangles << " triangles with NaN or Inf vertices are skipped.");

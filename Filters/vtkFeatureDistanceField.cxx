@@ -102,6 +102,11 @@ int vtkFeatureDistanceField::RequestData(
   // Finite points (compact ids), triangles on them and their Multiplicity.
   SOLTPolyDataSoup surface;
   surface.Gather(input, false);
+  if (surface.InvalidCells > 0)
+  {
+    vtkWarningMacro(<< surface.InvalidCells
+                    << " polygons name points the input does not have; they are skipped.");
+  }
   if (surface.SkippedPoints > 0)
   {
     vtkWarningMacro(<< surface.SkippedPoints << " NaN or Inf points are skipped (not features).");

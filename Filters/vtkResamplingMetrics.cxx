@@ -146,6 +146,11 @@ int vtkResamplingMetrics::RequestData(
   SOLTPolyDataSoup refSurface;
   refSurface.CellMultiplicityOnly = true;
   refSurface.Gather(reference, true);
+  if (refSurface.InvalidCells > 0)
+  {
+    vtkWarningMacro(<< refSurface.InvalidCells
+                    << " reference polygons name points it does not have; they are skipped.");
+  }
   const solt::TriangleSoup& refSoup = refSurface.Soup;
   SOLTFinitePoints resPoints;
   resPoints.Gather(result->GetPoints(), refSoup.Center);

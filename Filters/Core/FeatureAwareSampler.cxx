@@ -182,6 +182,21 @@ void PlaceFeatureSamples(const TriangleSoup& soup, const FeatureDetection& detec
 }
 
 //------------------------------------------------------------------------------
+// Keeps exactly `count` samples, those at evenly spaced positions of their order (along
+// the polylines, so every crease keeps its share).
+void KeepEvenly(SampleSet& samples, std::int64_t count)
+{
+  const std::int64_t n = samples.GetNumberOfSamples();
+  SampleSet kept;
+  for (std::int64_t k = 0; k < count; ++k)
+  {
+    const std::int64_t i = k * n / count;
+    kept.Append(&samples.Positions[3 * i], samples.Triangle[i], &samples.Barycentric[3 * i]);
+  }
+  samples = std::move(kept);
+}
+
+//------------------------------------------------------------------------------
 // Candidates with density proportional to rho^-2 (uniform ones thinned with probability
 // (rho factor)^-2), CandidateFactor per output point everywhere; weighted elimination
 // around the fixed samples (pair radius min(sigma_i, sigma_j)) to exactly the goal.
@@ -315,14 +330,18 @@ bool FeatureAwareSampler::Run(
   result.FeatureSpacing = spacing.Scale / spacing.Factor;
   result.SurfaceSpacing = spacing.Scale;
   PlaceFeatureSamples(soup, detection, result.FeatureSpacing, result.Samples);
-  const std::int64_t numFixed = result.Samples.GetNumberOfSamples();
+  const std::int64_t placed = result.Samples.GetNumberOfSamples();
+  const std::int64_t numFixed = std::min<std::int64_t>(placed, p.Target);
   bool ok = true;
-  if (numFixed >= p.Target)
+  if (placed >= p.Target)
   {
     std::ostringstream s;
-    s << "The " << numFixed << " feature samples reach the target of " << p.Target
-      << " points: the output holds only them (raise the goal or lower FeatureDensityFactor).";
+    s << "The " << placed << " feature samples reach the target of " << p.Target
+      << " points: the output holds " << p.Target
+      << " of them, evenly spaced in placement order (raise the target or lower "
+         "FeatureDensityFactor).";
     execution.Warning(s.str());
+    KeepEvenly(result.Samples, p.Target);
   }
   else
   {

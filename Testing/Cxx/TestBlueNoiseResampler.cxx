@@ -8,10 +8,12 @@
 #include "TestData.h"
 #include "TriangleGrid.h"
 #include "vtkBlueNoiseResampler.h"
+#include "vtkFeatureDistanceField.h"
 #include "vtkResamplingMetrics.h"
 #include "vtkSOLTSurface.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -414,6 +416,62 @@ TEST(BlueNoiseResamplerBadInput, AbsurdTargetsAndDistances)
   auto out = huge.Run(sphere);
   EXPECT_GE(huge.Warnings, 1);
   EXPECT_EQ(out->GetNumberOfPoints(), 1) << "a distance beyond the surface leaves one point";
+}
+
+// Polygons naming points that do not exist (an OBJ or VTP written by a faulty tool): each
+// filter skips them with a warning and works on the rest; none reads out of bounds.
+TEST(BlueNoiseResamplerBadInput, PolygonsNamingMissingPointsAreSkipped)
+{
+  auto sphere = Surface(solt_test::FibonacciSphere(2000));
+  auto bad = vtkSmartPointer<vtkPolyData>::New();
+  bad->DeepCopy(sphere);
+  vtkNew<vtkCellArray> polys;
+  polys->DeepCopy(sphere->GetPolys());
+  const vtkIdType beyond[3] = { 0, 1, 999999 }, negative[3] = { -1, 2, 3 };
+  polys->InsertNextCell(3, beyond);
+  polys->InsertNextCell(3, negative);
+  bad->SetPolys(polys);
+  bad->GetCellData()->RemoveArray("Multiplicity"); // one value short now: not used
+  Resample r;
+  r.Filter->SetTargetNumberOfPoints(1000);
+  vtkPolyData* out = r.Run(bad);
+  EXPECT_EQ(r.Errors, 0);
+  EXPECT_GE(r.Warnings, 1);
+  EXPECT_EQ(out->GetNumberOfPoints(), 1000);
+  vtkNew<vtkFeatureDistanceField> field;
+  solt_test::MessageCounter fieldMessages{ field };
+  field->SetInputData(bad);
+  field->Update();
+  EXPECT_EQ(fieldMessages.Errors, 0);
+  EXPECT_GE(fieldMessages.Warnings, 1);
+  EXPECT_EQ(field->GetOutput()->GetNumberOfPoints(), bad->GetNumberOfPoints());
+  vtkNew<vtkResamplingMetrics> metrics;
+  solt_test::MessageCounter metricMessages{ metrics };
+  metrics->SetReferenceData(bad);
+  metrics->SetResultData(out);
+  metrics->SetComputeVolume(false);
+  metrics->Update();
+  EXPECT_EQ(metricMessages.Errors, 0);
+  EXPECT_GE(metricMessages.Warnings, 1);
+}
+
+// A target below the feature samples' count still gets exactly the target (with a warning).
+TEST(BlueNoiseResamplerBadInput, FeatureAwareTargetBelowTheFeatureSamplesIsExact)
+{
+  auto cube = Surface(solt_test::CubeSurface(20));
+  for (const vtkIdType target : { 1, 5 }) // the cube's 8 corners alone are more
+  {
+    Resample r;
+    r.Filter->SetFeatureAware(true);
+    r.Filter->SetTargetNumberOfPoints(target);
+    vtkPolyData* out = r.Run(cube);
+    EXPECT_EQ(r.Errors, 0);
+    EXPECT_EQ(out->GetNumberOfPoints(), target);
+    EXPECT_GE(r.Warnings, 1) << "the feature samples alone exceed " << target;
+    vtkDataArray* fixed = out->GetPointData()->GetArray("IsFeatureSample");
+    ASSERT_NE(fixed, nullptr);
+    EXPECT_EQ(fixed->GetRange()[0], 1.0) << "only feature samples";
+  }
 }
 
 TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
