@@ -68,12 +68,16 @@ struct Execution
     }
   }
 
-  /// f over [0, n) in up to 10 sequential batches (threaded unless parallel is false),
-  /// progress moving from p0 to p1 after each batch. Returns false when an abort was
-  /// requested (checked after every batch).
-  bool BatchedFor(std::int64_t n, double p0, double p1, bool parallel, const Range& f) const
+  /// f over [0, n) in sequential batches of at least itemsPerBatch items, at most
+  /// maxBatches of them (threaded unless parallel is false), progress moving from p0 to p1
+  /// after each batch. Returns false when an abort was requested (checked after every
+  /// batch). Expensive items (the volume's grid cells) take small batches, so an abort is
+  /// honoured within a fraction of a second.
+  bool BatchedFor(std::int64_t n, double p0, double p1, bool parallel, const Range& f,
+    std::int64_t itemsPerBatch = 20000, std::int64_t maxBatches = 10) const
   {
-    const std::int64_t batches = std::max<std::int64_t>(1, std::min<std::int64_t>(10, n / 20000));
+    const std::int64_t batches =
+      std::max<std::int64_t>(1, std::min<std::int64_t>(maxBatches, n / std::max<std::int64_t>(1, itemsPerBatch)));
     for (std::int64_t b = 0; b < batches; ++b)
     {
       const std::int64_t begin = n * b / batches, end = n * (b + 1) / batches;

@@ -298,8 +298,10 @@ VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
   {
     return out; // a degenerate box
   }
-  if (!execution.BatchedFor(wn.GetNumberOfCells(), p0, p1,
-        [&wn](std::int64_t b, std::int64_t e) { wn.Evaluate(b, e); }))
+  // A cell evaluates the winding number over the whole soup: batches of 2,048 cells keep
+  // an abort request waiting well under a second on large soups.
+  if (!execution.BatchedFor(wn.GetNumberOfCells(), p0, p1, true,
+        [&wn](std::int64_t b, std::int64_t e) { wn.Evaluate(b, e); }, 2048, 512))
   {
     return out;
   }
