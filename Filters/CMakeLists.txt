@@ -8,10 +8,13 @@ set(classes
 
 set(core_sources
   Core/AdaptiveElimination.cxx
+  Core/DelaunayFan.cxx
   Core/FeatureDetection.cxx
   Core/FeatureDistanceField.cxx
   Core/LargeAllocator.cxx
   Core/LocalTriangulation.cxx
+  Core/Neighborhoods.cxx
+  Core/NormalOrientation.cxx
   Core/PlanePairScores.cxx
   Core/PointGrid.cxx
   Core/ResamplingMetrics.cxx
@@ -22,10 +25,13 @@ set(core_sources
   Core/WindingNumberVolume.cxx)
 set(core_headers
   Core/AdaptiveElimination.h
+  Core/DelaunayFan.h
   Core/FeatureDetection.h
   Core/FeatureDistanceField.h
   Core/LargeAllocator.h
   Core/LocalTriangulation.h
+  Core/Neighborhoods.h
+  Core/NormalOrientation.h
   Core/PlanePairScores.h
   Core/PointGrid.h
   Core/PointTriangles.h
@@ -38,6 +44,7 @@ set(core_headers
   Core/SurfaceRelaxation.h
   Core/SurfaceSampler.h
   Core/TriangleGrid.h
+  Core/Vector3.h
   Core/WindingNumberVolume.h
   Core/SOLTCoreExport.h)
 

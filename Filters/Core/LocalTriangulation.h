@@ -17,38 +17,27 @@
  *     characteristic length h(p) is the distance to the farthest kept neighbour
  *     (output as `LocalLengthScale`).
  *  3. **Projection and jitter**: kept neighbours are projected to p's tangent plane and
- *     scaled by 1/h. With tol = DegeneracyTolerance: a neighbour within tol*h of p in 3D
- *     (a duplicate of p) or whose projection falls within tol of p is dropped; of two
- *     neighbours that coincide in 3D the larger id is dropped (consistently in every fan);
- *     two that only coincide in projection are separated by a deterministic jitter of
- *     2*tol (direction hashed from the id), so no fan triangle degenerates.
- *  4. **Counter-clockwise sort and Delaunay fan**: neighbours are sorted by angle (a neighbour
- *     straight behind a nearer one on the same ray is dropped), consecutive pairs form the fan triangles (p, q_i, q_i+1); a wedge wider than
- *     `MaxWedgeAngle` (0.75 pi) is a boundary gap and stays open. The empty-circumcircle
- *     criterion is then enforced by Lawson edge flips: flipping the spoke p-q_i of a
- *     convex quad (p, q_i-1, q_i, q_i+1) removes q_i from p's star. The result is p's star
- *     in the 2D Delaunay triangulation of its projected neighbourhood. Exactly co-circular
- *     quads (|incircle| below 1e-10 of its scale, e.g. regular grids) are decided by a rule
- *     that depends only on the quad's four global ids (keep the diagonal holding the
- *     smallest id), so every fan that sees the quad picks the same diagonal and a flip is
- *     never undone (no flip-flopping, no slivers from disagreeing fans).
+ *     scaled by 1/h; duplicates of p and of each other are dropped (the larger id, in
+ *     every fan alike) and neighbours that coincide only in projection are separated by
+ *     a deterministic jitter (DelaunayFan.h states the rules and tolerances).
+ *  4. **Counter-clockwise sort and Delaunay fan** (DelaunayFan.h): neighbours are sorted
+ *     by angle, consecutive pairs form the fan triangles (p, q_i, q_i+1); a wedge wider
+ *     than `MaxWedgeAngle` (0.75 pi) is a boundary gap and stays open. Lawson edge flips
+ *     then make the fan p's star in the 2D Delaunay triangulation of its projected
+ *     neighbourhood, with a co-circularity rule that depends only on global ids, so every
+ *     fan that sees a co-circular quad (regular grids) picks the same diagonal.
  *  5. **Merge**: every fan triangle is a proposal. Proposals are bucketed by their smallest
  *     vertex id, sorted inside the bucket, and deduplicated by vertex triple; the number of
  *     fans proposing a triangle is its multiplicity. Only triangles proposed by at least
  *     `MinimumMultiplicity` fans are emitted (1 keeps the union, 2 or 3 keep triangles the
  *     fans agree on, so overlapping fans do not double-count area). Output order: by
  *     sorted vertex triple. A triangle's winding is that of its lowest-id proposer.
- *  6. **Normal orientation** (`OrientNormals`, optional): per connected component of the
- *     fan graph, orientation is propagated from the lowest id along the fan edges, most
- *     trusted relation first (Hoppe et al. 1992, with a bucketed priority queue). Two fans
- *     that hold a common triangle fix the relative sign of their normals by their
- *     windings (valid across sharp creases, where normals may be nearly opposite); other
- *     fan edges use the sign of n_p . n_q. The component is then flipped as a whole when
- *     its flux sum_p n_p . (x_p - centroid) h_p^2 is negative (divergence theorem: the
- *     flux of outward normals is 3x the enclosed volume), so closed surfaces get outward
- *     normals. Triangles are finally
- *     wound to agree with their vertices' normals (`OrientTriangles`). The rings are the
- *     adjacency: no extra graph is stored.
+ *  6. **Normal orientation** (`OrientNormals`, optional; NormalOrientation.h): per
+ *     connected component of the fan graph, orientation is propagated from the lowest id
+ *     along the fan edges, most trusted relation first (Hoppe et al. 1992): shared
+ *     triangle windings, then the sign of n_p . n_q; each component is then flipped as a
+ *     whole so that closed surfaces get outward normals (divergence theorem). Triangles
+ *     are finally wound to agree with their vertices' normals (`OrientTriangles`).
  *
  * Threading and determinism: every stage is a function of a point range [begin, end)
  * that writes only the slots of those points (or uses relaxed atomic counters whose
@@ -63,6 +52,7 @@
 #define solt_LocalTriangulation_h
 
 #include "LargeAllocator.h"
+#include "Neighborhoods.h"
 #include "SOLTCoreExport.h"
 
 #include <atomic>
@@ -72,15 +62,7 @@
 
 namespace solt
 {
-using Index = std::int32_t;
-
-/// Neighbourhoods in compressed rows: ids of point p are Ids[Offsets[p] .. Offsets[p+1]),
-/// sorted by increasing distance to p, p itself excluded, at most MaxNeighbors each.
-struct Neighborhoods
-{
-  LargeVector<std::int64_t> Offsets; // size n + 1
-  LargeVector<Index> Ids;
-};
+class DelaunayFan;
 
 struct LocalTriangulationOptions
 {
@@ -151,9 +133,8 @@ private:
     Index B, C, Center;
     std::int32_t SameWinding; // 1 when (A,B,C) has the winding of the proposing fan
   };
-  struct FanScratch;
-  void BuildFan(Index p, FanScratch& s);
-  void ForEachFanTriangle(Index p, Index* tri) const;
+  double GatherSimilarNeighbors(Index p, DelaunayFan& fan) const;
+  void BuildFan(Index p, DelaunayFan& fan);
 
   const double* Points;
   const std::uint8_t* Valid;

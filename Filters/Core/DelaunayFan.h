@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file DelaunayFan.h
+ * @brief The fan of one point p: p's star in the 2D Delaunay triangulation of its
+ * neighbours projected to p's tangent plane (steps 3 and 4 of LocalTriangulation).
+ *
+ * Per point, in this order: `Clear`, `Add` every neighbour kept by the tangent similarity
+ * filter, then
+ *  - `Project` (step 3): the neighbours are projected to the tangent plane and scaled by
+ *    1/h. With tol the degeneracy tolerance, a neighbour within tol*h of p in 3D (a
+ *    duplicate of p) or whose projection falls within tol of p is dropped;
+ *  - `SeparateCoincident` (step 3): of two neighbours that coincide in 3D (within tol*h)
+ *    the larger id is dropped (consistently in every fan); two that only coincide in
+ *    projection (within tol) are separated by a deterministic jitter of 2*tol of the
+ *    larger id, in a direction hashed from that id, so no fan triangle degenerates;
+ *  - `SortCounterClockwise` (step 4): the neighbours are sorted by angle; one straight
+ *    behind a nearer one on the same ray (angles within 1e-9 rad) is dropped;
+ *  - `LinkRing` (step 4): consecutive neighbours form the fan triangles (p, q_i, q_i+1); a
+ *    wedge wider than the given maximum angle is a boundary gap and stays open;
+ *  - `FlipToDelaunay` (step 4): the empty-circumcircle criterion is enforced by Lawson
+ *    edge flips: flipping the spoke p-q_i of a convex quad (p, q_i-1, q_i, q_i+1) removes
+ *    q_i from p's star. The result is p's star in the 2D Delaunay triangulation of its
+ *    projected neighbourhood. Exactly co-circular quads (|incircle| below 1e-10 of its
+ *    scale, e.g. regular grids) are decided by a rule that depends only on the quad's
+ *    four global ids (keep the diagonal holding the smallest id), so every fan that sees
+ *    the quad picks the same diagonal and a flip is never undone (no flip-flopping, no
+ *    slivers from disagreeing fans);
+ *  - `WriteRing`: the ring, counter-clockwise from the lowest angle, and its closed wedges.
+ * `SortCounterClockwise` returns the ring size: with fewer than 2 there is no fan and the
+ * remaining steps are skipped.
+ *
+ * Complexity: O(k^2) for k neighbours (at most 64). Threading: an object holds the
+ * scratch storage of one fan, reused from point to point; use one per thread.
+ */
+#ifndef solt_DelaunayFan_h
+#define solt_DelaunayFan_h
+
+#include "Neighborhoods.h"
+#include "SOLTCoreExport.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace solt
+{
+class SOLT_CORE_EXPORT DelaunayFan
+{
+public:
+  /// Storage for k neighbours, to avoid reallocations from point to point.
+  void Reserve(int k) { this->C.reserve(k); }
+
+  /// Starts a new fan (no neighbour).
+  void Clear() { this->C.clear(); }
+
+  /// Adds neighbour `id`, at 3D distance `distance` from p.
+  void Add(Index id, double distance) { this->C.push_back({ 0.0, 0.0, 0.0, distance, id, false }); }
+
+  /// The neighbours added since Clear (dropped ones included).
+  std::size_t GetNumberOfNeighbors() const { return this->C.size(); }
+
+  /// Step 3: projection of the neighbours (coordinates in `points`, 3 per id) to the
+  /// plane through `center` with unit normal `normal`, scaled by 1/h; drops duplicates of
+  /// p. h > 0 is p's characteristic length, tol the relative degeneracy tolerance.
+  void Project(const double* points, const double* center, const double* normal, double h,
+    double tol);
+
+  /// Step 3: drops or jitters neighbours that coincide with another (see the file comment).
+  void SeparateCoincident(const double* points, double h, double tol);
+
+  /// Step 4: counter-clockwise order, neighbours hidden on a ray dropped. Returns the
+  /// number of ring points left.
+  int SortCounterClockwise();
+
+  /// Step 4: links the sorted ring and closes every wedge narrower than maxWedgeAngle.
+  void LinkRing(double maxWedgeAngle);
+
+  /// Step 4: Lawson flips until p's star is Delaunay; `center` is p's global id (for the
+  /// co-circularity rule).
+  void FlipToDelaunay(Index center);
+
+  /// Writes the ring's ids to ring[0 .. count) counter-clockwise from the lowest angle,
+  /// sets bit j of *closedWedges when the wedge ring[j] -> ring[j + 1] is a fan triangle,
+  /// and returns count.
+  int WriteRing(Index* ring, std::uint64_t* closedWedges) const;
+
+private:
+  struct Candidate
+  {
+    double X, Y, Angle, Dist;
+    Index Id;
+    bool Drop;
+  };
+  std::vector<Candidate> C;
+  std::vector<int> Order, Prev, Next, Stack;
+  std::vector<std::uint8_t> Alive, Closed;
+};
+} // namespace solt
+
+#endif
