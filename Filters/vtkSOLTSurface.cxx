@@ -3,6 +3,7 @@
 
 #include "Core/LargeAllocator.h"
 #include "Core/LocalTriangulation.h"
+#include "Core/Neighborhoods.h"
 #include "Core/PointGrid.h"
 
 #include "vtkAbstractPointLocator.h"
@@ -32,10 +33,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <numeric>
-#include <type_traits>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkSOLTSurface);
@@ -61,6 +63,442 @@ void AllocateLargeArray(ArrayT* array, vtkIdType tuples, int components)
   array->SetNumberOfComponents(components);
   array->SetArray(storage, values, 0, ArrayT::VTK_DATA_ARRAY_FREE);
 }
+
+//------------------------------------------------------------------------------
+// Stage 1's neighbour queries, on SOLT's bucket grid (default) or on the user's locator,
+// which is given a compact copy of the finite points. Queries may run from several
+// threads when IsThreadSafe().
+class NeighborQuery
+{
+public:
+  NeighborQuery(const solt::LargeVector<double>& xyz, solt::Index n,
+    vtkAbstractPointLocator* locator)
+    : XYZ(xyz.data())
+    , Locator(locator)
+  {
+    if (locator)
+    {
+      vtkNew<vtkPoints> compactPoints;
+      compactPoints->SetDataTypeToDouble();
+      compactPoints->SetNumberOfPoints(n);
+      std::copy(xyz.begin(), xyz.end(),
+        static_cast<vtkDoubleArray*>(compactPoints->GetData())->GetPointer(0));
+      this->Compact->SetPoints(compactPoints);
+      locator->SetDataSet(this->Compact);
+      locator->BuildLocator();
+    }
+    else
+    {
+      this->Grid.reset(new solt::PointGrid(xyz.data(), n));
+    }
+  }
+
+  // Only SOLT's grid and vtkStaticPointLocator are documented thread safe for queries.
+  bool IsThreadSafe() const
+  {
+    return !this->Locator || vtkStaticPointLocator::SafeDownCast(this->Locator);
+  }
+
+  // The `cap` nearest neighbours of point i within radius r (r < 0: no radius), i
+  // excluded, by increasing (distance, id). Returns the count; *truncated when more
+  // were inside the radius.
+  int Find(vtkIdType i, int cap, double r, solt::Index* out, bool* truncated)
+  {
+    *truncated = false;
+    if (this->Grid)
+    {
+      return r < 0.0
+        ? this->Grid->FindKNearest(static_cast<solt::Index>(i), cap, out)
+        : this->Grid->FindWithinRadius(
+            static_cast<solt::Index>(i), r, cap, out, truncated, this->Hits.Local());
+    }
+    return this->FindWithLocator(i, cap, r, out, truncated);
+  }
+
+  // Detaches the locator from the compact copy and frees the grid.
+  void Release()
+  {
+    if (this->Locator)
+    {
+      this->Locator->SetDataSet(nullptr); // do not keep the compact copy alive
+    }
+    this->Grid.reset();
+  }
+
+private:
+  int FindWithLocator(vtkIdType i, int cap, double r, solt::Index* out, bool* truncated)
+  {
+    vtkIdList* list = this->List.Local();
+    auto& hits = this->Hits.Local();
+    const double* a = this->XYZ + 3 * i;
+    if (r < 0.0)
+    {
+      this->Locator->FindClosestNPoints(cap + 1, a, list);
+    }
+    else
+    {
+      this->Locator->FindPointsWithinRadius(r, a, list);
+    }
+    hits.clear();
+    for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
+    {
+      const vtkIdType q = list->GetId(j);
+      if (q != i)
+      {
+        const double* b = this->XYZ + 3 * q;
+        hits.emplace_back((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+            (a[2] - b[2]) * (a[2] - b[2]),
+          static_cast<solt::Index>(q));
+      }
+    }
+    const std::size_t keep = std::min<std::size_t>(hits.size(), cap);
+    std::partial_sort(hits.begin(), hits.begin() + keep, hits.end());
+    for (std::size_t j = 0; j < keep; ++j)
+    {
+      out[j] = hits[j].second;
+    }
+    *truncated = r >= 0.0 && hits.size() > keep;
+    return static_cast<int>(keep);
+  }
+
+  const double* XYZ;
+  vtkAbstractPointLocator* Locator;
+  std::unique_ptr<solt::PointGrid> Grid;
+  vtkNew<vtkPolyData> Compact;
+  vtkSMPThreadLocalObject<vtkIdList> List;
+  vtkSMPThreadLocal<std::vector<std::pair<double, solt::Index>>> Hits;
+};
+
+//------------------------------------------------------------------------------
+// Stage 1, k-nearest mode: row i of a fixed-row layout gets i's k nearest points.
+struct KNearestFunctor
+{
+  NeighborQuery& Query;
+  solt::Neighborhoods& Rows;
+  solt::Index N;
+  int K;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      solt::Index* row = this->Rows.Ids.data() + i * this->K;
+      bool truncated;
+      const int found = this->Query.Find(i, this->K, -1.0, row, &truncated);
+      solt::PadRow(static_cast<solt::Index>(i), this->N, found, this->K, row);
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+// Stage 1, automatic radius: the distance from each point to its nearest neighbour.
+struct NearestDistanceFunctor
+{
+  NeighborQuery& Query;
+  const double* XYZ;
+  double* Nearest;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      solt::Index q;
+      bool truncated;
+      if (this->Query.Find(i, 1, -1.0, &q, &truncated) == 1)
+      {
+        const double* a = this->XYZ + 3 * i;
+        const double* b = this->XYZ + 3 * static_cast<std::size_t>(q);
+        this->Nearest[i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
+          (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      }
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+// Stage 1, radius mode: up to Cap neighbours of each point within R, in fixed slots.
+struct WithinRadiusFunctor
+{
+  NeighborQuery& Query;
+  double R;
+  int Cap;
+  solt::Index* Slots;
+  std::uint8_t* Counts;
+  std::uint8_t* Truncated;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      bool more;
+      const int found = this->Query.Find(i, this->Cap, this->R, this->Slots + i * this->Cap, &more);
+      this->Counts[i] = static_cast<std::uint8_t>(found);
+      this->Truncated[i] = more;
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+// Stage 1 in k-nearest mode, progress 0 to 0.3. Returns false on abort.
+bool FindKNearest(
+  vtkAlgorithm* self, NeighborQuery& query, solt::Index n, int k, solt::Neighborhoods& nbrs)
+{
+  nbrs.AllocateFixedRows(n, k);
+  KNearestFunctor functor{ query, nbrs, n, k };
+  return SOLTBatchedFor(self, n, 0.0, 0.3, query.IsThreadSafe(), functor);
+}
+
+//------------------------------------------------------------------------------
+// The automatic radius: the mean nearest-neighbour spacing, progress 0 to 0.1. Returns
+// false on abort (the mean then counts the points not reached as 0).
+bool FindMeanSpacing(vtkAlgorithm* self, NeighborQuery& query, const double* xyz, solt::Index n,
+  double* mean)
+{
+  std::vector<double> nearest(n, 0.0);
+  NearestDistanceFunctor functor{ query, xyz, nearest.data() };
+  const bool ok = SOLTBatchedFor(self, n, 0.0, 0.1, query.IsThreadSafe(), functor);
+  *mean = std::accumulate(nearest.begin(), nearest.end(), 0.0) / n;
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+// Stage 1 in radius mode, progress 0.1 to 0.3, capped to MaxNeighbors per point (with a
+// warning). Returns false on abort.
+bool FindWithinRadius(
+  vtkAlgorithm* self, NeighborQuery& query, solt::Index n, double r, solt::Neighborhoods& nbrs)
+{
+  constexpr int cap = solt::LocalTriangulation::MaxNeighbors;
+  solt::LargeVector<solt::Index> slots(static_cast<std::size_t>(n) * cap);
+  std::vector<std::uint8_t> counts(n, 0);
+  std::vector<std::uint8_t> truncated(n, 0);
+  WithinRadiusFunctor functor{ query, r, cap, slots.data(), counts.data(), truncated.data() };
+  if (!SOLTBatchedFor(self, n, 0.1, 0.3, query.IsThreadSafe(), functor))
+  {
+    return false;
+  }
+  nbrs.AssignFromSlots(n, cap, slots.data(), counts.data());
+  vtkIdType numTruncated = 0;
+  for (const std::uint8_t t : truncated)
+  {
+    numTruncated += t;
+  }
+  if (numTruncated > 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      << numTruncated << " neighbourhoods had more than " << cap << " points within radius "
+      << r << "; the " << cap << " nearest were kept.");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Stage 1 in radius mode, progress 0 to 0.3. radius 0: automatic, radiusFactor times the
+// mean nearest-neighbour spacing. *effectiveRadius gets the radius used; it stays 0 when
+// the automatic radius is 0 (all points coincide: a warning, no neighbourhood). Returns
+// false on abort or then.
+bool FindRadiusNeighborhoods(vtkAlgorithm* self, NeighborQuery& query, const double* xyz,
+  solt::Index n, double radius, double radiusFactor, solt::Neighborhoods& nbrs,
+  double* effectiveRadius)
+{
+  double r = radius;
+  bool ok = true;
+  if (r == 0.0)
+  {
+    double mean = 0.0;
+    ok = FindMeanSpacing(self, query, xyz, n, &mean);
+    r = mean * radiusFactor;
+    if (!(r > 0.0))
+    {
+      vtkWarningWithObjectMacro(
+        self, "All points coincide: the automatic radius is 0, no triangles.");
+      return false;
+    }
+  }
+  *effectiveRadius = r;
+  return ok && FindWithinRadius(self, query, n, r, nbrs);
+}
+
+//------------------------------------------------------------------------------
+// One LocalTriangulation stage over a range of points (or triangles), for SOLTBatchedFor.
+template <typename IndexT>
+struct StageFunctor
+{
+  solt::LocalTriangulation& Triangulation;
+  void (solt::LocalTriangulation::*Stage)(IndexT, IndexT);
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    (this->Triangulation.*this->Stage)(static_cast<IndexT>(begin), static_cast<IndexT>(end));
+  }
+};
+
+// Where stages 2-6 store their wall-clock seconds.
+struct StageTimes
+{
+  double* TangentPlanes;
+  double* Fans;
+  double* Merge;
+  double* Orientation;
+};
+
+//------------------------------------------------------------------------------
+// Stages 2-6 of the core with their progress windows (0.3 to 0.95). Returns false on
+// abort; the times of the stages not reached are left unchanged.
+bool RunLocalTriangulation(
+  vtkAlgorithm* self, solt::LocalTriangulation& lt, bool orientNormals, const StageTimes& times)
+{
+  using LT = solt::LocalTriangulation;
+  using PointStage = StageFunctor<solt::Index>;
+  const vtkIdType n = lt.GetNumberOfPoints();
+  auto t0 = Clock::now();
+  bool ok = SOLTBatchedFor(self, n, 0.3, 0.4, PointStage{ lt, &LT::ComputeTangentPlanes });
+  *times.TangentPlanes = Seconds(t0);
+  t0 = Clock::now();
+  ok = ok && SOLTBatchedFor(self, n, 0.4, 0.7, PointStage{ lt, &LT::BuildFans });
+  *times.Fans = Seconds(t0);
+  t0 = Clock::now();
+  ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
+  if (ok)
+  {
+    lt.PrepareProposalBuckets();
+  }
+  ok = ok && SOLTBatchedFor(self, n, 0.75, 0.8, PointStage{ lt, &LT::FillProposals });
+  ok = ok && SOLTBatchedFor(self, n, 0.8, 0.85, PointStage{ lt, &LT::SortProposalBuckets });
+  if (ok)
+  {
+    lt.PrepareTriangles();
+  }
+  ok = ok && SOLTBatchedFor(self, n, 0.85, 0.9, PointStage{ lt, &LT::EmitTriangles });
+  if (ok)
+  {
+    lt.ReleaseProposals();
+  }
+  *times.Merge = Seconds(t0);
+  if (ok && orientNormals)
+  {
+    t0 = Clock::now();
+    lt.OrientNormals();
+    ok = SOLTBatchedFor(self, lt.GetNumberOfTriangles(), 0.9, 0.95,
+      StageFunctor<std::int64_t>{ lt, &LT::OrientTriangles });
+    *times.Orientation = Seconds(t0);
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+// Cell offsets 0, 3, 6, ... of a triangles-only vtkCellArray.
+template <typename T>
+struct TriangleOffsetsFunctor
+{
+  T* Offsets;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      this->Offsets[t] = static_cast<T>(3 * t);
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+// Triangle connectivity, from compact ids to input ids.
+template <typename T>
+struct ConnectivityFunctor
+{
+  const solt::Index* Triangles;
+  const vtkIdType* Original;
+  T* Connectivity;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      this->Connectivity[t] = static_cast<T>(this->Original[this->Triangles[t]]);
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+// The triangles of lt as the cells of polys, in input ids, stored in ArrayT (32 or 64 bit).
+template <typename ArrayT>
+void SetTriangleCells(
+  vtkCellArray* polys, const solt::LocalTriangulation& lt, const std::vector<vtkIdType>& original)
+{
+  using T = typename ArrayT::ValueType;
+  const std::int64_t numTris = lt.GetNumberOfTriangles();
+  auto offsets = vtkSmartPointer<ArrayT>::New();
+  auto connectivity = vtkSmartPointer<ArrayT>::New();
+  AllocateLargeArray(offsets.Get(), numTris + 1, 1);
+  AllocateLargeArray(connectivity.Get(), 3 * numTris, 1);
+  TriangleOffsetsFunctor<T> offsetsFunctor{ offsets->GetPointer(0) };
+  vtkSMPTools::For(0, numTris + 1, offsetsFunctor);
+  ConnectivityFunctor<T> connectivityFunctor{ lt.GetTriangles().data(), original.data(),
+    connectivity->GetPointer(0) };
+  vtkSMPTools::For(0, 3 * numTris, connectivityFunctor);
+  polys->SetData(offsets.Get(), connectivity.Get());
+}
+
+//------------------------------------------------------------------------------
+// The arrays vtkSOLTSurface adds to its output. They are allocated (zero normals and
+// lengths, no cell) before any check, so that every early return still attaches them.
+struct SurfaceArrays
+{
+  vtkNew<vtkFloatArray> Normals;
+  vtkNew<vtkFloatArray> LengthScales;
+  vtkNew<vtkCellArray> Polys;
+  vtkNew<vtkUnsignedCharArray> Multiplicity;
+
+  explicit SurfaceArrays(vtkIdType numPts)
+  {
+    this->Normals->SetName("Normals");
+    AllocateLargeArray(this->Normals.Get(), numPts, 3);
+    this->Normals->Fill(0.0);
+    this->LengthScales->SetName("LocalLengthScale");
+    AllocateLargeArray(this->LengthScales.Get(), numPts, 1);
+    this->LengthScales->Fill(0.0);
+    this->Multiplicity->SetName("Multiplicity");
+  }
+
+  // The core's results, from compact ids to input ids.
+  void CopyResults(const solt::LocalTriangulation& lt, const std::vector<vtkIdType>& original)
+  {
+    const auto& normals = lt.GetNormals();
+    const auto& lengths = lt.GetLengthScales();
+    float* nOut = this->Normals->GetPointer(0);
+    float* lOut = this->LengthScales->GetPointer(0);
+    for (solt::Index i = 0; i < lt.GetNumberOfPoints(); ++i)
+    {
+      const vtkIdType o = original[i];
+      for (int c = 0; c < 3; ++c)
+      {
+        nOut[3 * o + c] = static_cast<float>(normals[3 * static_cast<std::size_t>(i) + c]);
+      }
+      lOut[o] = static_cast<float>(lengths[i]);
+    }
+    // 32-bit cell storage when the connectivity fits (halves the output's largest array).
+    const std::int64_t numTris = lt.GetNumberOfTriangles();
+    if (3 * numTris < static_cast<std::int64_t>(std::numeric_limits<std::int32_t>::max()))
+    {
+      SetTriangleCells<vtkTypeInt32Array>(this->Polys, lt, original);
+    }
+    else
+    {
+      SetTriangleCells<vtkTypeInt64Array>(this->Polys, lt, original);
+    }
+    this->Multiplicity->SetNumberOfTuples(numTris);
+    std::copy(lt.GetMultiplicity().begin(), lt.GetMultiplicity().end(),
+      this->Multiplicity->GetPointer(0));
+  }
+
+  void AttachTo(vtkPolyData* output)
+  {
+    output->SetPolys(this->Polys);
+    output->GetPointData()->AddArray(this->LengthScales);
+    output->GetPointData()->SetNormals(this->Normals);
+    output->GetCellData()->AddArray(this->Multiplicity);
+  }
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -77,6 +515,68 @@ int vtkSOLTSurface::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSOLTSurface::ValidatePoints(const SOLTFinitePoints& finite, vtkIdType numPts)
+{
+  if (finite.Skipped > 0)
+  {
+    vtkWarningMacro(<< finite.Skipped << " of " << numPts
+                    << " points have NaN or Inf coordinates; they are skipped (no triangles, "
+                       "zero normal).");
+  }
+  const vtkIdType n = finite.GetNumberOfPoints();
+  if (n < 3)
+  {
+    vtkWarningMacro("Only " << n << " valid point(s): at least 3 are needed for a triangle.");
+    return false;
+  }
+  if (!std::isfinite(finite.Extent))
+  {
+    vtkErrorMacro("Coordinates span more than the double range; nothing done.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSOLTSurface::ValidateParameters(vtkIdType n, int* numberOfNeighbors,
+  int* minimumMultiplicity)
+{
+  int k = this->NumberOfNeighbors;
+  if (k < 3 || k > solt::LocalTriangulation::MaxNeighbors)
+  {
+    const int clamped = std::max(3, std::min(solt::LocalTriangulation::MaxNeighbors, k));
+    vtkWarningMacro("NumberOfNeighbors " << k << " is outside [3, "
+                                         << solt::LocalTriangulation::MaxNeighbors
+                                         << "]; using " << clamped << ".");
+    k = clamped;
+  }
+  if (this->NeighborhoodMode == K_NEAREST && k > n - 1)
+  {
+    vtkWarningMacro("NumberOfNeighbors " << k << " exceeds the " << n - 1
+                                         << " other valid points; using " << n - 1 << ".");
+    k = static_cast<int>(n - 1);
+  }
+  int minMult = this->MinimumMultiplicity;
+  if (minMult < 1 || minMult > 3)
+  {
+    const int clamped = std::max(1, std::min(3, minMult));
+    vtkWarningMacro("MinimumMultiplicity " << minMult << " is outside [1, 3]; using " << clamped
+                                           << ".");
+    minMult = clamped;
+  }
+  *numberOfNeighbors = k;
+  *minimumMultiplicity = minMult;
+  if (this->NeighborhoodMode == RADIUS && !(this->Radius >= 0.0))
+  {
+    vtkErrorMacro("Radius " << this->Radius
+                            << " is invalid in radius mode: use a positive radius, or 0 for "
+                               "automatic.");
+    return false;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -119,363 +619,72 @@ int vtkSOLTSurface::RequestData(
   // Same points, same ids, every input point array passed through.
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());
-
-  vtkNew<vtkFloatArray> normalsArray;
-  normalsArray->SetName("Normals");
-  AllocateLargeArray(normalsArray.Get(), numPts, 3);
-  normalsArray->Fill(0.0);
-  vtkNew<vtkFloatArray> lengthArray;
-  lengthArray->SetName("LocalLengthScale");
-  AllocateLargeArray(lengthArray.Get(), numPts, 1);
-  lengthArray->Fill(0.0);
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkUnsignedCharArray> multiplicityArray;
-  multiplicityArray->SetName("Multiplicity");
-  auto attach = [&]() {
-    output->SetPolys(polys);
-    output->GetPointData()->AddArray(lengthArray);
-    output->GetPointData()->SetNormals(normalsArray);
-    output->GetCellData()->AddArray(multiplicityArray);
-  };
+  SurfaceArrays arrays(numPts);
 
   // Finite points, translated to the bounding-box centre in double precision.
   SOLTFinitePoints finite;
   finite.Gather(input->GetPoints());
-  const std::vector<vtkIdType>& original = finite.Original; // compact id -> input id
-  solt::LargeVector<double>& xyz = finite.XYZ;
-  if (finite.Skipped > 0)
+  if (!this->ValidatePoints(finite, numPts))
   {
-    vtkWarningMacro(<< finite.Skipped << " of " << numPts
-                    << " points have NaN or Inf coordinates; they are skipped (no triangles, "
-                       "zero normal).");
+    arrays.AttachTo(output);
+    return 1;
   }
   const solt::Index n = static_cast<solt::Index>(finite.GetNumberOfPoints());
-  if (n < 3)
+  int k = 0, minMult = 0;
+  if (!this->ValidateParameters(n, &k, &minMult))
   {
-    vtkWarningMacro("Only " << n << " valid point(s): at least 3 are needed for a triangle.");
-    attach();
-    return 1;
-  }
-  if (!std::isfinite(finite.Extent))
-  {
-    vtkErrorMacro("Coordinates span more than the double range; nothing done.");
-    attach();
-    return 1;
-  }
-
-  // Parameters, validated with a clear message.
-  int k = this->NumberOfNeighbors;
-  if (k < 3 || k > solt::LocalTriangulation::MaxNeighbors)
-  {
-    const int clamped = std::max(3, std::min(solt::LocalTriangulation::MaxNeighbors, k));
-    vtkWarningMacro("NumberOfNeighbors " << k << " is outside [3, "
-                                         << solt::LocalTriangulation::MaxNeighbors
-                                         << "]; using " << clamped << ".");
-    k = clamped;
-  }
-  if (this->NeighborhoodMode == K_NEAREST && k > n - 1)
-  {
-    vtkWarningMacro("NumberOfNeighbors " << k << " exceeds the " << n - 1
-                                         << " other valid points; using " << n - 1 << ".");
-    k = n - 1;
-  }
-  int minMult = this->MinimumMultiplicity;
-  if (minMult < 1 || minMult > 3)
-  {
-    const int clamped = std::max(1, std::min(3, minMult));
-    vtkWarningMacro("MinimumMultiplicity " << minMult << " is outside [1, 3]; using " << clamped
-                                           << ".");
-    minMult = clamped;
-  }
-  if (this->NeighborhoodMode == RADIUS && !(this->Radius >= 0.0))
-  {
-    vtkErrorMacro("Radius " << this->Radius
-                            << " is invalid in radius mode: use a positive radius, or 0 for "
-                               "automatic.");
-    attach();
+    arrays.AttachTo(output);
     return 1;
   }
 
   // Stage 1: neighbourhoods, from SOLT's bucket grid (default) or the user's locator.
   auto t0 = Clock::now();
-  std::unique_ptr<solt::PointGrid> grid;
-  vtkNew<vtkPolyData> compact;
-  vtkAbstractPointLocator* locator = this->Locator;
-  if (locator)
-  {
-    vtkNew<vtkPoints> compactPoints;
-    compactPoints->SetDataTypeToDouble();
-    compactPoints->SetNumberOfPoints(n);
-    std::copy(xyz.begin(), xyz.end(),
-      static_cast<vtkDoubleArray*>(compactPoints->GetData())->GetPointer(0));
-    compact->SetPoints(compactPoints);
-    locator->SetDataSet(compact);
-    locator->BuildLocator();
-  }
-  else
-  {
-    grid.reset(new solt::PointGrid(xyz.data(), n));
-  }
-  // Only SOLT's grid and vtkStaticPointLocator are documented thread safe for queries.
-  const bool parallelQueries = !locator || vtkStaticPointLocator::SafeDownCast(locator);
-  vtkSMPThreadLocalObject<vtkIdList> tlList;
-  vtkSMPThreadLocal<std::vector<std::pair<double, solt::Index>>> tlHits;
-  // The `cap` nearest neighbours of point i within radius r (r < 0: no radius), i
-  // excluded, by increasing (distance, id). Returns the count; *truncated when more
-  // were inside the radius.
-  auto query = [&](vtkIdType i, int cap, double r, solt::Index* out, bool* truncated) -> int {
-    *truncated = false;
-    if (grid)
-    {
-      return r < 0.0 ? grid->FindKNearest(static_cast<solt::Index>(i), cap, out)
-                     : grid->FindWithinRadius(
-                         static_cast<solt::Index>(i), r, cap, out, truncated, tlHits.Local());
-    }
-    vtkIdList* list = tlList.Local();
-    auto& hits = tlHits.Local();
-    const double* a = xyz.data() + 3 * i;
-    if (r < 0.0)
-    {
-      locator->FindClosestNPoints(cap + 1, a, list);
-    }
-    else
-    {
-      locator->FindPointsWithinRadius(r, a, list);
-    }
-    hits.clear();
-    for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
-    {
-      const vtkIdType q = list->GetId(j);
-      if (q != i)
-      {
-        const double* b = xyz.data() + 3 * q;
-        hits.emplace_back((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-            (a[2] - b[2]) * (a[2] - b[2]),
-          static_cast<solt::Index>(q));
-      }
-    }
-    const std::size_t keep = std::min<std::size_t>(hits.size(), cap);
-    std::partial_sort(hits.begin(), hits.begin() + keep, hits.end());
-    for (std::size_t j = 0; j < keep; ++j)
-    {
-      out[j] = hits[j].second;
-    }
-    *truncated = r >= 0.0 && hits.size() > keep;
-    return static_cast<int>(keep);
-  };
-
+  NeighborQuery query(finite.XYZ, n, this->Locator);
   solt::Neighborhoods nbrs;
-  nbrs.Offsets.resize(static_cast<std::size_t>(n) + 1);
   bool ok = true;
   if (this->NeighborhoodMode == K_NEAREST)
   {
-    nbrs.Ids.resize(static_cast<std::size_t>(n) * k);
-    for (solt::Index i = 0; i <= n; ++i)
-    {
-      nbrs.Offsets[i] = static_cast<std::int64_t>(i) * k;
-    }
-    ok = SOLTBatchedFor(this, n, 0.0, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        solt::Index* out = nbrs.Ids.data() + i * k;
-        bool truncated;
-        int count = query(i, k, -1.0, out, &truncated);
-        // Fewer hits than asked (only with a foreign locator) would leave the slots
-        // undefined: repeat the last hit; duplicated ids are harmless to the fans.
-        for (; count < k; ++count)
-        {
-          out[count] = count > 0 ? out[count - 1] : static_cast<solt::Index>((i + 1) % n);
-        }
-      }
-    });
+    ok = FindKNearest(this, query, n, k, nbrs);
   }
   else
   {
-    double r = this->Radius;
-    if (r == 0.0)
+    ok = FindRadiusNeighborhoods(this, query, finite.XYZ.data(), n, this->Radius,
+      this->RadiusFactor, nbrs, &this->EffectiveRadius);
+    if (!(this->EffectiveRadius > 0.0))
     {
-      std::vector<double> nearest(n, 0.0);
-      ok = SOLTBatchedFor(this, n, 0.0, 0.1, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          solt::Index q;
-          bool truncated;
-          if (query(i, 1, -1.0, &q, &truncated) == 1)
-          {
-            const double* a = xyz.data() + 3 * i;
-            const double* b = xyz.data() + 3 * static_cast<std::size_t>(q);
-            nearest[i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-              (a[2] - b[2]) * (a[2] - b[2]));
-          }
-        }
-      });
-      const double mean = std::accumulate(nearest.begin(), nearest.end(), 0.0) / n;
-      r = mean * this->RadiusFactor;
-      if (!(r > 0.0))
-      {
-        vtkWarningMacro("All points coincide: the automatic radius is 0, no triangles.");
-        attach();
-        return 1;
-      }
-    }
-    this->EffectiveRadius = r;
-    constexpr int cap = solt::LocalTriangulation::MaxNeighbors;
-    solt::LargeVector<solt::Index> slots(static_cast<std::size_t>(n) * cap);
-    std::vector<std::uint8_t> counts(n, 0);
-    std::vector<std::uint8_t> truncated(n, 0);
-    ok = ok &&
-      SOLTBatchedFor(this, n, 0.1, 0.3, parallelQueries, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          bool more;
-          counts[i] = static_cast<std::uint8_t>(query(i, cap, r, slots.data() + i * cap, &more));
-          truncated[i] = more;
-        }
-      });
-    if (ok)
-    {
-      nbrs.Offsets[0] = 0;
-      vtkIdType numTruncated = 0;
-      for (solt::Index i = 0; i < n; ++i)
-      {
-        nbrs.Offsets[i + 1] = nbrs.Offsets[i] + counts[i];
-        numTruncated += truncated[i];
-      }
-      nbrs.Ids.resize(static_cast<std::size_t>(nbrs.Offsets[n]));
-      for (solt::Index i = 0; i < n; ++i)
-      {
-        std::copy(slots.begin() + static_cast<std::size_t>(i) * cap,
-          slots.begin() + static_cast<std::size_t>(i) * cap + counts[i],
-          nbrs.Ids.begin() + nbrs.Offsets[i]);
-      }
-      if (numTruncated > 0)
-      {
-        vtkWarningMacro(<< numTruncated << " neighbourhoods had more than " << cap
-                        << " points within radius " << r << "; the " << cap
-                        << " nearest were kept.");
-      }
+      arrays.AttachTo(output); // all points coincide
+      return 1;
     }
   }
-  if (locator)
-  {
-    locator->SetDataSet(nullptr); // do not keep the compact copy alive
-  }
-  grid.reset();
+  query.Release();
   this->NeighborsTime = Seconds(t0);
   if (!ok)
   {
-    attach();
+    arrays.AttachTo(output);
     return 1;
   }
 
-  // Stages 2-5.
+  // Stages 2-6: the core.
   solt::LocalTriangulationOptions options;
   options.TangentThreshold = this->TangentThreshold;
   options.DegeneracyTolerance = this->DegeneracyTolerance;
   options.MinimumMultiplicity = minMult;
-  solt::LocalTriangulation solt(xyz.data(), nullptr, n, nbrs, options);
-
-  t0 = Clock::now();
-  ok = SOLTBatchedFor(this, n, 0.3, 0.4, true,
-    [&solt](vtkIdType b, vtkIdType e) { solt.ComputeTangentPlanes(b, e); });
-  this->TangentPlaneTime = Seconds(t0);
-  t0 = Clock::now();
-  ok = ok &&
-    SOLTBatchedFor(
-      this, n, 0.4, 0.7, true, [&solt](vtkIdType b, vtkIdType e) { solt.BuildFans(b, e); });
-  this->FanTime = Seconds(t0);
-  t0 = Clock::now();
-  ok = ok &&
-    SOLTBatchedFor(
-      this, n, 0.7, 0.75, true, [&solt](vtkIdType b, vtkIdType e) { solt.CountProposals(b, e); });
+  solt::LocalTriangulation solt(finite.XYZ.data(), nullptr, n, nbrs, options);
+  const StageTimes times{ &this->TangentPlaneTime, &this->FanTime, &this->MergeTime,
+    &this->OrientationTime };
+  ok = RunLocalTriangulation(this, solt, this->OrientNormals, times);
   if (ok)
   {
-    solt.PrepareProposalBuckets();
+    arrays.CopyResults(solt, finite.Original);
   }
-  ok = ok &&
-    SOLTBatchedFor(
-      this, n, 0.75, 0.8, true, [&solt](vtkIdType b, vtkIdType e) { solt.FillProposals(b, e); });
-  ok = ok &&
-    SOLTBatchedFor(this, n, 0.8, 0.85, true,
-      [&solt](vtkIdType b, vtkIdType e) { solt.SortProposalBuckets(b, e); });
-  if (ok)
-  {
-    solt.PrepareTriangles();
-  }
-  ok = ok &&
-    SOLTBatchedFor(
-      this, n, 0.85, 0.9, true, [&solt](vtkIdType b, vtkIdType e) { solt.EmitTriangles(b, e); });
-  if (ok)
-  {
-    solt.ReleaseProposals();
-  }
-  this->MergeTime = Seconds(t0);
-  if (ok && this->OrientNormals)
-  {
-    t0 = Clock::now();
-    solt.OrientNormals();
-    ok = SOLTBatchedFor(this, solt.GetNumberOfTriangles(), 0.9, 0.95, true,
-      [&solt](vtkIdType b, vtkIdType e) { solt.OrientTriangles(b, e); });
-    this->OrientationTime = Seconds(t0);
-  }
+  arrays.AttachTo(output);
   if (!ok)
   {
-    attach();
     return 1;
   }
 
-  // Output arrays, in input ids.
-  const auto& normals = solt.GetNormals();
-  const auto& lengths = solt.GetLengthScales();
-  float* nOut = normalsArray->GetPointer(0);
-  float* lOut = lengthArray->GetPointer(0);
-  for (solt::Index i = 0; i < n; ++i)
-  {
-    const vtkIdType o = original[i];
-    for (int c = 0; c < 3; ++c)
-    {
-      nOut[3 * o + c] = static_cast<float>(normals[3 * static_cast<std::size_t>(i) + c]);
-    }
-    lOut[o] = static_cast<float>(lengths[i]);
-  }
-  const std::int64_t numTris = solt.GetNumberOfTriangles();
-  const auto& tris = solt.GetTriangles();
-  // 32-bit cell storage when the connectivity fits (halves the output's largest array).
-  auto fillCells = [&](auto offsets, auto connectivity) {
-    using T = typename std::remove_reference<decltype(*offsets->GetPointer(0))>::type;
-    AllocateLargeArray(offsets.Get(), numTris + 1, 1);
-    AllocateLargeArray(connectivity.Get(), 3 * numTris, 1);
-    T* off = offsets->GetPointer(0);
-    T* conn = connectivity->GetPointer(0);
-    vtkSMPTools::For(0, numTris + 1, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType t = b; t < e; ++t)
-      {
-        off[t] = static_cast<T>(3 * t);
-      }
-    });
-    vtkSMPTools::For(0, 3 * numTris, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType t = b; t < e; ++t)
-      {
-        conn[t] = static_cast<T>(original[tris[t]]);
-      }
-    });
-    polys->SetData(offsets.Get(), connectivity.Get());
-  };
-  if (3 * numTris < static_cast<std::int64_t>(std::numeric_limits<std::int32_t>::max()))
-  {
-    fillCells(vtkSmartPointer<vtkTypeInt32Array>::New(), vtkSmartPointer<vtkTypeInt32Array>::New());
-  }
-  else
-  {
-    fillCells(vtkSmartPointer<vtkTypeInt64Array>::New(), vtkSmartPointer<vtkTypeInt64Array>::New());
-  }
-  multiplicityArray->SetNumberOfTuples(numTris);
-  std::copy(solt.GetMultiplicity().begin(), solt.GetMultiplicity().end(),
-    multiplicityArray->GetPointer(0));
-  attach();
-
   const solt::Index degenerate = solt.GetNumberOfDegeneratePoints();
-  if (numTris == 0)
+  if (solt.GetNumberOfTriangles() == 0)
   {
     vtkWarningMacro("No triangles: the points are coincident or collinear, or too sparse for "
                     "the chosen neighbourhood.");

@@ -53,6 +53,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkAbstractPointLocator;
+struct SOLTFinitePoints;
 
 class SOLTFILTERS_EXPORT vtkSOLTSurface : public vtkPolyDataAlgorithm
 {
@@ -169,6 +170,14 @@ protected:
   double EffectiveRadius = 0.0;
 
 private:
+  // Warns about skipped NaN/Inf points; false, with a warning or an error, when fewer than
+  // 3 finite points remain or their extent overflows.
+  bool ValidatePoints(const SOLTFinitePoints& finite, vtkIdType numPts);
+  // Clamps NumberOfNeighbors (to [3, 64] and below the n valid points) and
+  // MinimumMultiplicity (to [1, 3]) with a warning each; false, with an error, for a
+  // negative or NaN radius in radius mode.
+  bool ValidateParameters(vtkIdType n, int* numberOfNeighbors, int* minimumMultiplicity);
+
   vtkSOLTSurface(const vtkSOLTSurface&) = delete;
   void operator=(const vtkSOLTSurface&) = delete;
 };
