@@ -65,7 +65,7 @@ void AllocateLargeArray(ArrayT* array, vtkIdType tuples, int components)
 }
 
 //------------------------------------------------------------------------------
-// Stage 1's neighbour queries, on SOLT's bucket grid (default) or on the user's locator,
+// The neighbour queries, on SOLT's bucket grid (default) or on the user's locator,
 // which is given a compact copy of the finite points. Queries may run from several
 // threads when IsThreadSafe().
 class NeighborQuery
@@ -170,7 +170,7 @@ private:
 };
 
 //------------------------------------------------------------------------------
-// Stage 1, k-nearest mode: row i of a fixed-row layout gets i's k nearest points.
+// Neighbourhoods, k-nearest mode: row i of a fixed-row layout gets i's k nearest points.
 struct KNearestFunctor
 {
   NeighborQuery& Query;
@@ -191,7 +191,7 @@ struct KNearestFunctor
 };
 
 //------------------------------------------------------------------------------
-// Stage 1, automatic radius: the distance from each point to its nearest neighbour.
+// Neighbourhoods, automatic radius: the distance from each point to its nearest neighbour.
 struct NearestDistanceFunctor
 {
   NeighborQuery& Query;
@@ -216,7 +216,7 @@ struct NearestDistanceFunctor
 };
 
 //------------------------------------------------------------------------------
-// Stage 1, radius mode: up to Cap neighbours of each point within R, in fixed slots.
+// Neighbourhoods, radius mode: up to Cap neighbours of each point within R, in fixed slots.
 struct WithinRadiusFunctor
 {
   NeighborQuery& Query;
@@ -239,7 +239,7 @@ struct WithinRadiusFunctor
 };
 
 //------------------------------------------------------------------------------
-// Stage 1 in k-nearest mode, progress 0 to 0.3. Returns false on abort.
+// Neighbourhoods in k-nearest mode, progress 0 to 0.3. Returns false on abort.
 bool FindKNearest(
   vtkAlgorithm* self, NeighborQuery& query, solt::Index n, int k, solt::Neighborhoods& nbrs)
 {
@@ -262,7 +262,7 @@ bool FindMeanSpacing(vtkAlgorithm* self, NeighborQuery& query, const double* xyz
 }
 
 //------------------------------------------------------------------------------
-// Stage 1 in radius mode, progress 0.1 to 0.3, capped to MaxNeighbors per point (with a
+// Radius queries, progress 0.1 to 0.3, capped to MaxNeighbors per point (with a
 // warning). Returns false on abort.
 bool FindWithinRadius(
   vtkAlgorithm* self, NeighborQuery& query, solt::Index n, double r, solt::Neighborhoods& nbrs)
@@ -292,10 +292,10 @@ bool FindWithinRadius(
 }
 
 //------------------------------------------------------------------------------
-// Stage 1 in radius mode, progress 0 to 0.3. radius 0: automatic, radiusFactor times the
-// mean nearest-neighbour spacing. *effectiveRadius gets the radius used; it stays 0 when
-// the automatic radius is 0 (all points coincide: a warning, no neighbourhood). Returns
-// false on abort or then.
+// Neighbourhoods in radius mode, progress 0 to 0.3. radius 0: automatic, radiusFactor
+// times the mean nearest-neighbour spacing. *effectiveRadius gets the radius used; it
+// stays 0 when the automatic radius is 0 (all points coincide: a warning, no
+// neighbourhood). Returns false on abort or then.
 bool FindRadiusNeighborhoods(vtkAlgorithm* self, NeighborQuery& query, const double* xyz,
   solt::Index n, double radius, double radiusFactor, solt::Neighborhoods& nbrs,
   double* effectiveRadius)
@@ -332,7 +332,7 @@ struct StageFunctor
   }
 };
 
-// Where stages 2-6 store their wall-clock seconds.
+// Where the core's stages store their wall-clock seconds.
 struct StageTimes
 {
   double* TangentPlanes;
@@ -342,8 +342,8 @@ struct StageTimes
 };
 
 //------------------------------------------------------------------------------
-// Stages 2-6 of the core with their progress windows (0.3 to 0.95). Returns false on
-// abort; the times of the stages not reached are left unchanged.
+// The core's steps 1-6 (LocalTriangulation.h) with their progress windows (0.3 to 0.95).
+// Returns false on abort; the times of the stages not reached are left unchanged.
 bool RunLocalTriangulation(
   vtkAlgorithm* self, solt::LocalTriangulation& lt, bool orientNormals, const StageTimes& times)
 {
@@ -637,7 +637,7 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
-  // Stage 1: neighbourhoods, from SOLT's bucket grid (default) or the user's locator.
+  // Neighbourhoods, from SOLT's bucket grid (default) or the user's locator.
   auto t0 = Clock::now();
   NeighborQuery query(finite.XYZ, n, this->Locator);
   solt::Neighborhoods nbrs;
@@ -664,7 +664,7 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
-  // Stages 2-6: the core.
+  // The core: tangent planes, fans, merge, orientation.
   solt::LocalTriangulationOptions options;
   options.TangentThreshold = this->TangentThreshold;
   options.DegeneracyTolerance = this->DegeneracyTolerance;

@@ -36,10 +36,15 @@
  * the origin (1e7 offsets) triangulate like clouds at the origin. An empty input warns,
  * except when it is one piece of several (a rank's empty piece in an MPI run is normal).
  *
- * Timings of the last run per stage are available (GetNeighborsTime() ...), in seconds.
+ * Progress is reported between batches of every stage (at most 10 per stage); an abort
+ * request takes effect after the current batch and leaves the input points with zero
+ * `Normals` and `LocalLengthScale` and no triangles. Timings of the last run per stage
+ * are available (GetNeighborsTime() ...), in seconds. Design notes and measured figures:
+ * docs/design/solt-surface.md.
  *
- * @warning This class is threaded with vtkSMPTools (neighbour search, PCA, fans and the
- * merge; normal orientation is sequential). The output is identical for any number of
+ * @warning This class is threaded with vtkSMPTools (neighbour search, PCA, fans, the
+ * merge and the triangle winding; the propagation of the normal orientation is
+ * sequential). The output is identical for any number of
  * threads: every stage writes per-point slots and the merge sorts its buckets.
  * Neighbour queries run in parallel on SOLT's grid or a vtkStaticPointLocator, and
  * sequentially on any other user-set locator.
@@ -125,10 +130,10 @@ public:
 
   ///@{
   /// The locator for the neighbour queries. Default: none, SOLT's own bucket grid
-  /// (solt::PointGrid: exact, thread safe, several times faster than
-  /// vtkStaticPointLocator::FindClosestNPoints on clouds). Set a vtkAbstractPointLocator
-  /// (e.g. vtkStaticPointLocator, vtkOctreePointLocator) to use it instead; only a
-  /// vtkStaticPointLocator is queried from several threads.
+  /// (solt::PointGrid: exact, ties broken by id, thread safe). Set a
+  /// vtkAbstractPointLocator (e.g. vtkStaticPointLocator, vtkOctreePointLocator) to use it
+  /// instead; only a vtkStaticPointLocator is queried from several threads, any other
+  /// locator sequentially.
   void SetLocator(vtkAbstractPointLocator* locator);
   vtkGetObjectMacro(Locator, vtkAbstractPointLocator);
   ///@}
