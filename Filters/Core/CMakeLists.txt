@@ -25,6 +25,7 @@ endif ()
 
 add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
+  DelaunayFan.cxx
   EliminationSamplers.cxx
   FarthestPointSampler.cxx
   FeatureAwareSampler.cxx
@@ -34,6 +35,8 @@ add_library(SOLTCore STATIC
   FeatureDistanceField.cxx
   LargeAllocator.cxx
   LocalTriangulation.cxx
+  Neighborhoods.cxx
+  NormalOrientation.cxx
   PlanePairChaining.cxx
   PlanePairScores.cxx
   PointGrid.cxx
