@@ -9,6 +9,7 @@ set(classes
 
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
-  PRIVATE_HEADERS SOLTBatchedFor.h SOLTExecution.h SOLTFeatureScores.h SOLTFinitePoints.h
+  PRIVATE_HEADERS SOLTAttributeTransfer.h SOLTBatchedFor.h SOLTExecution.h SOLTFeatureScores.h
+    SOLTFinitePoints.h SOLTLargeArray.h
     SOLTPolyDataSoup.h)
 vtk_module_link(SOLT::Filters PRIVATE SOLT::Core)

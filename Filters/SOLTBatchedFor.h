@@ -1,18 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file SOLTBatchedFor.h
- * @brief (private) vtkSMPTools::For in a few sequential batches, so a SOLT filter reports
- * progress and honours an abort request between batches.
- *
- * Batching does not change results: every SOLT stage writes per-item slots.
+ * @brief (private) solt::Execution::BatchedFor for a filter: vtkSMPTools::For in a few
+ * sequential batches, so a SOLT filter reports progress and honours an abort request
+ * between batches. Batching does not change results: every SOLT stage writes per-item
+ * slots.
  */
 #ifndef SOLTBatchedFor_h
 #define SOLTBatchedFor_h
 
-#include "vtkAlgorithm.h"
-#include "vtkSMPTools.h"
+#include "SOLTExecution.h"
 
-#include <algorithm>
+#include <string>
 #include <utility>
 
 /// Runs f(begin, end) over [0, n) (threaded unless parallel is false), moving the
@@ -20,25 +19,10 @@
 template <typename F>
 bool SOLTBatchedFor(vtkAlgorithm* self, vtkIdType n, double p0, double p1, bool parallel, F&& f)
 {
-  const vtkIdType batches = std::max<vtkIdType>(1, std::min<vtkIdType>(10, n / 20000));
-  for (vtkIdType b = 0; b < batches; ++b)
-  {
-    const vtkIdType begin = n * b / batches, end = n * (b + 1) / batches;
-    if (parallel)
-    {
-      vtkSMPTools::For(begin, end, f);
-    }
-    else
-    {
-      f(begin, end);
-    }
-    self->UpdateProgress(p0 + (p1 - p0) * static_cast<double>(b + 1) / batches);
-    if (self->GetAbortExecute())
-    {
-      return false;
-    }
-  }
-  return true;
+  auto silent = [](const std::string&) {};
+  const solt::Execution execution = SOLTExecution(self, silent, silent);
+  return execution.BatchedFor(n, p0, p1, parallel,
+    [&f](std::int64_t b, std::int64_t e) { f(static_cast<vtkIdType>(b), static_cast<vtkIdType>(e)); });
 }
 
 /// The threaded form.

@@ -7,6 +7,7 @@
 
 #include "SOLTAttributeTransfer.h"
 #include "SOLTExecution.h"
+#include "SOLTLargeArray.h"
 #include "SOLTPolyDataSoup.h"
 
 #include "vtkCellArray.h"
@@ -27,7 +28,6 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
-#include "Core/LargeAllocator.h"
 #include "Core/PointGrid.h"
 
 #include <algorithm>
@@ -41,28 +41,13 @@ vtkStandardNewMacro(vtkBlueNoiseResampler);
 namespace
 {
 //------------------------------------------------------------------------------
-// A VTK array of tuples x comps values on a large allocation (huge pages: at 1M points
-// the page faults of ordinary arrays alone cost ~0.2 s), which the array frees.
-template <typename ArrayT>
-vtkSmartPointer<ArrayT> LargeArray(vtkIdType tuples, int comps)
-{
-  using T = typename ArrayT::ValueType;
-  const vtkIdType values = std::max<vtkIdType>(1, tuples * comps);
-  auto* p = static_cast<T*>(solt::AllocateLarge(sizeof(T) * static_cast<std::size_t>(values)));
-  auto a = vtkSmartPointer<ArrayT>::New();
-  a->SetNumberOfComponents(comps);
-  a->SetArray(p, tuples * comps, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
-  return a;
-}
-
-//------------------------------------------------------------------------------
 // The samples translated back by the soup's centre, in the input's precision.
 template <typename ArrayT>
 vtkSmartPointer<vtkPoints> MakePoints(const solt::SampleSet& samples, const double* center)
 {
   using T = typename ArrayT::ValueType;
   const vtkIdType n = samples.GetNumberOfSamples();
-  auto xyz = LargeArray<ArrayT>(n, 3);
+  auto xyz = SOLTLargeArray<ArrayT>(n, 3);
   T* dst = xyz->GetPointer(0);
   const double* pos = samples.Positions.data();
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
@@ -83,8 +68,8 @@ vtkSmartPointer<vtkPoints> MakePoints(const solt::SampleSet& samples, const doub
 // One vertex cell per point.
 vtkSmartPointer<vtkCellArray> MakeVertices(vtkIdType n)
 {
-  auto offsets = LargeArray<vtkTypeInt64Array>(n + 1, 1);
-  auto connectivity = LargeArray<vtkTypeInt64Array>(n, 1);
+  auto offsets = SOLTLargeArray<vtkTypeInt64Array>(n + 1, 1);
+  auto connectivity = SOLTLargeArray<vtkTypeInt64Array>(n, 1);
   vtkTypeInt64* o = offsets->GetPointer(0);
   vtkTypeInt64* c = connectivity->GetPointer(0);
   vtkSMPTools::For(0, n + 1, [&](vtkIdType b, vtkIdType e) {
@@ -109,7 +94,7 @@ vtkSmartPointer<vtkFloatArray> MakeNormals(
 {
   const solt::TriangleSoup& soup = gathered.Soup;
   const vtkIdType n = samples.GetNumberOfSamples();
-  auto normals = LargeArray<vtkFloatArray>(n, 3);
+  auto normals = SOLTLargeArray<vtkFloatArray>(n, 3);
   normals->SetName("Normals");
   const bool interpolate = inNormals && inNormals->GetNumberOfComponents() == 3;
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
@@ -156,7 +141,7 @@ vtkSmartPointer<vtkIdTypeArray> MakeSourceTriangles(
   const solt::TriangleSoup& soup, const solt::SampleSet& samples)
 {
   const vtkIdType n = samples.GetNumberOfSamples();
-  auto source = LargeArray<vtkIdTypeArray>(n, 1);
+  auto source = SOLTLargeArray<vtkIdTypeArray>(n, 1);
   source->SetName("SourceTriangle");
   vtkIdType* ids = source->GetPointer(0);
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {

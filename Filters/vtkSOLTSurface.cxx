@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSOLTSurface.h"
 
-#include "Core/LargeAllocator.h"
 #include "Core/LocalTriangulation.h"
 #include "Core/Neighborhoods.h"
 #include "Core/PointGrid.h"
+#include "Core/Stopwatch.h"
+
+#include "SOLTBatchedFor.h"
+#include "SOLTFinitePoints.h"
+#include "SOLTLargeArray.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkCellArray.h"
@@ -15,8 +19,6 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "SOLTBatchedFor.h"
-#include "SOLTFinitePoints.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -31,7 +33,6 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -45,25 +46,6 @@ vtkCxxSetObjectMacro(vtkSOLTSurface, Locator, vtkAbstractPointLocator);
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point t0)
-{
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-//------------------------------------------------------------------------------
-// Gives a VTK array storage from solt::AllocateLarge (huge pages for big buffers; see
-// Core/LargeAllocator.h), owned and freed by VTK.
-template <typename ArrayT>
-void AllocateLargeArray(ArrayT* array, vtkIdType tuples, int components)
-{
-  using T = typename ArrayT::ValueType;
-  const vtkIdType values = tuples * components;
-  T* storage = static_cast<T*>(solt::AllocateLarge(sizeof(T) * std::max<vtkIdType>(values, 1)));
-  array->SetNumberOfComponents(components);
-  array->SetArray(storage, values, 0, ArrayT::VTK_DATA_ARRAY_FREE);
-}
-
 //------------------------------------------------------------------------------
 // The neighbour queries, on SOLT's bucket grid (default) or on the user's locator,
 // which is given a compact copy of the finite points. Queries may run from several
@@ -350,13 +332,13 @@ bool RunLocalTriangulation(
   using LT = solt::LocalTriangulation;
   using PointStage = StageFunctor<solt::Index>;
   const vtkIdType n = lt.GetNumberOfPoints();
-  auto t0 = Clock::now();
+  solt::Stopwatch clock;
   bool ok = SOLTBatchedFor(self, n, 0.3, 0.4, PointStage{ lt, &LT::ComputeTangentPlanes });
-  *times.TangentPlanes = Seconds(t0);
-  t0 = Clock::now();
+  *times.TangentPlanes = clock.Seconds();
+  clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.4, 0.7, PointStage{ lt, &LT::BuildFans });
-  *times.Fans = Seconds(t0);
-  t0 = Clock::now();
+  *times.Fans = clock.Seconds();
+  clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
   if (ok)
   {
@@ -373,14 +355,14 @@ bool RunLocalTriangulation(
   {
     lt.ReleaseProposals();
   }
-  *times.Merge = Seconds(t0);
+  *times.Merge = clock.Seconds();
   if (ok && orientNormals)
   {
-    t0 = Clock::now();
+    clock.Restart();
     lt.OrientNormals();
     ok = SOLTBatchedFor(self, lt.GetNumberOfTriangles(), 0.9, 0.95,
       StageFunctor<std::int64_t>{ lt, &LT::OrientTriangles });
-    *times.Orientation = Seconds(t0);
+    *times.Orientation = clock.Seconds();
   }
   return ok;
 }
@@ -429,8 +411,8 @@ void SetTriangleCells(
   const std::int64_t numTris = lt.GetNumberOfTriangles();
   auto offsets = vtkSmartPointer<ArrayT>::New();
   auto connectivity = vtkSmartPointer<ArrayT>::New();
-  AllocateLargeArray(offsets.Get(), numTris + 1, 1);
-  AllocateLargeArray(connectivity.Get(), 3 * numTris, 1);
+  SOLTAllocateLarge(offsets.Get(), numTris + 1, 1);
+  SOLTAllocateLarge(connectivity.Get(), 3 * numTris, 1);
   TriangleOffsetsFunctor<T> offsetsFunctor{ offsets->GetPointer(0) };
   vtkSMPTools::For(0, numTris + 1, offsetsFunctor);
   ConnectivityFunctor<T> connectivityFunctor{ lt.GetTriangles().data(), original.data(),
@@ -452,10 +434,10 @@ struct SurfaceArrays
   explicit SurfaceArrays(vtkIdType numPts)
   {
     this->Normals->SetName("Normals");
-    AllocateLargeArray(this->Normals.Get(), numPts, 3);
+    SOLTAllocateLarge(this->Normals.Get(), numPts, 3);
     this->Normals->Fill(0.0);
     this->LengthScales->SetName("LocalLengthScale");
-    AllocateLargeArray(this->LengthScales.Get(), numPts, 1);
+    SOLTAllocateLarge(this->LengthScales.Get(), numPts, 1);
     this->LengthScales->Fill(0.0);
     this->Multiplicity->SetName("Multiplicity");
   }
@@ -638,7 +620,7 @@ int vtkSOLTSurface::RequestData(
   }
 
   // Neighbourhoods, from SOLT's bucket grid (default) or the user's locator.
-  auto t0 = Clock::now();
+  solt::Stopwatch clock;
   NeighborQuery query(finite.XYZ, n, this->Locator);
   solt::Neighborhoods nbrs;
   bool ok = true;
@@ -657,7 +639,7 @@ int vtkSOLTSurface::RequestData(
     }
   }
   query.Release();
-  this->NeighborsTime = Seconds(t0);
+  this->NeighborsTime = clock.Seconds();
   if (!ok)
   {
     arrays.AttachTo(output);

@@ -27,7 +27,6 @@
 
 #include "PointGrid.h"
 #include "SampleElimination.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 #include <functional>
@@ -36,7 +35,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT AdaptiveElimination
+class AdaptiveElimination
 {
 public:
   using Index = std::int32_t;

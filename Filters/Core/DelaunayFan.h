@@ -36,7 +36,6 @@
 #define solt_DelaunayFan_h
 
 #include "Neighborhoods.h"
-#include "SOLTCoreExport.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -44,7 +43,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT DelaunayFan
+class DelaunayFan
 {
 public:
   /// Storage for k neighbours, to avoid reallocations from point to point.

@@ -68,7 +68,6 @@
 #define solt_FeatureDetection_h
 
 #include "PointTriangles.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 #include <utility>
@@ -76,7 +75,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT FeatureDetection
+class FeatureDetection
 {
 public:
   using Index = std::int32_t;

@@ -32,7 +32,6 @@
 #define solt_FeatureDistanceField_h
 
 #include "PointTriangles.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 #include <functional>
@@ -41,7 +40,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT FeatureDistanceField
+class FeatureDistanceField
 {
 public:
   using Index = std::int32_t;

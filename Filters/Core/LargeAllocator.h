@@ -14,7 +14,6 @@
 #ifndef solt_LargeAllocator_h
 #define solt_LargeAllocator_h
 
-#include "SOLTCoreExport.h"
 
 #include <cstddef>
 #include <vector>
@@ -24,7 +23,7 @@ namespace solt
 constexpr std::size_t HugePageThreshold = std::size_t(1) << 20;
 
 /// Allocates bytes (throws std::bad_alloc on failure); release with std::free.
-SOLT_CORE_EXPORT void* AllocateLarge(std::size_t bytes);
+void* AllocateLarge(std::size_t bytes);
 
 template <typename T>
 struct LargeAllocator

@@ -53,7 +53,6 @@
 
 #include "LargeAllocator.h"
 #include "Neighborhoods.h"
-#include "SOLTCoreExport.h"
 
 #include <atomic>
 #include <cstdint>
@@ -74,7 +73,7 @@ struct LocalTriangulationOptions
   int MinimumMultiplicity = 1;
 };
 
-class SOLT_CORE_EXPORT LocalTriangulation
+class LocalTriangulation
 {
 public:
   static constexpr int MaxNeighbors = 64;
@@ -119,11 +118,9 @@ public:
   {
     return static_cast<std::int64_t>(this->Triangles.size() / 3);
   }
-  std::int64_t GetNumberOfProposals() const { return this->NumberOfProposals; }
   /// Points whose neighbourhood had no tangent plane (collinear or coincident).
   Index GetNumberOfDegeneratePoints() const;
   /// Fan ring of p (after BuildFans): the kept neighbours in counter-clockwise order.
-  Index GetRingSize(Index p) const { return this->RingSize[p]; }
   const Index* GetRing(Index p) const { return this->Nbrs.Ids.data() + this->Nbrs.Offsets[p]; }
   ///@}
 

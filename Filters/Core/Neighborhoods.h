@@ -12,7 +12,6 @@
 #define solt_Neighborhoods_h
 
 #include "LargeAllocator.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 
@@ -24,7 +23,7 @@ using Index = std::int32_t;
 /// Neighbourhoods in compressed rows: ids of point p are Ids[Offsets[p] .. Offsets[p+1]),
 /// sorted by increasing distance to p, p itself excluded, at most
 /// LocalTriangulation::MaxNeighbors each.
-struct SOLT_CORE_EXPORT Neighborhoods
+struct Neighborhoods
 {
   LargeVector<std::int64_t> Offsets; // size n + 1
   LargeVector<Index> Ids;

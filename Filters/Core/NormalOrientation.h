@@ -32,7 +32,6 @@
 #define solt_NormalOrientation_h
 
 #include "Neighborhoods.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 
@@ -59,12 +58,12 @@ struct FanRings
 
 /// Flips normals (3 per point, unit or 0) in place so that they are consistent per
 /// connected component of the fan graph, and outward on closed surfaces.
-SOLT_CORE_EXPORT void OrientNormalsPerComponent(const FanRings& fans, double* normals);
+void OrientNormalsPerComponent(const FanRings& fans, double* normals);
 
 /// Triangles [begin, end) of `triangles` (3 point ids each): swaps vertices 1 and 2 of a
 /// triangle whose geometric normal (b - a) x (c - a) points against the sum of its three
 /// vertices' normals.
-SOLT_CORE_EXPORT void WindTrianglesLikeNormals(const double* points, const double* normals,
+void WindTrianglesLikeNormals(const double* points, const double* normals,
   Index* triangles, std::int64_t begin, std::int64_t end);
 } // namespace solt
 

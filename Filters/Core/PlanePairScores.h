@@ -57,7 +57,6 @@
 #define solt_PlanePairScores_h
 
 #include "PointGrid.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 #include <utility>
@@ -65,7 +64,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT PlanePairScores
+class PlanePairScores
 {
 public:
   using Index = std::int32_t;

@@ -17,7 +17,6 @@
 #define solt_PointGrid_h
 
 #include "LargeAllocator.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 #include <utility>
@@ -25,7 +24,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT PointGrid
+class PointGrid
 {
 public:
   using Index = std::int32_t;

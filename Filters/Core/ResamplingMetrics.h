@@ -42,7 +42,6 @@
 #include "Execution.h"
 #include "LargeAllocator.h"
 #include "PointGrid.h"
-#include "SOLTCoreExport.h"
 #include "SurfaceSampler.h"
 #include "TriangleGrid.h"
 
@@ -79,7 +78,7 @@ struct DistanceHistogram
   std::vector<double> Counts; ///< per bin (the max falls in the last)
 };
 
-class SOLT_CORE_EXPORT ResamplingMetrics
+class ResamplingMetrics
 {
 public:
   using Index = std::int32_t;

@@ -35,7 +35,6 @@
 #define solt_SampleElimination_h
 
 #include "LargeAllocator.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 #include <functional>
@@ -45,7 +44,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT SampleElimination
+class SampleElimination
 {
 public:
   using Index = std::int32_t;

@@ -20,7 +20,6 @@
 
 #include "LargeAllocator.h"
 #include "PointGrid.h"
-#include "SOLTCoreExport.h"
 #include "TriangleGrid.h"
 #include "Execution.h"
 #include "TriangleSoup.h"
@@ -30,7 +29,7 @@
 
 namespace solt
 {
-class SOLT_CORE_EXPORT SurfaceRelaxation
+class SurfaceRelaxation
 {
 public:
   using Index = std::int32_t;

@@ -16,13 +16,12 @@
 #define solt_SurfaceSampler_h
 
 #include "LargeAllocator.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 
 namespace solt
 {
-class SOLT_CORE_EXPORT SurfaceSampler
+class SurfaceSampler
 {
 public:
   using Index = std::int32_t;

@@ -14,17 +14,16 @@
 #define solt_TriangleGrid_h
 
 #include "LargeAllocator.h"
-#include "SOLTCoreExport.h"
 
 #include <cstdint>
 
 namespace solt
 {
 /// Squared distance from p to triangle (a, b, c); the closest point into q when given.
-SOLT_CORE_EXPORT double PointTriangleDistance2(
+double PointTriangleDistance2(
   const double* p, const double* a, const double* b, const double* c, double* q = nullptr);
 
-class SOLT_CORE_EXPORT TriangleGrid
+class TriangleGrid
 {
 public:
   using Index = std::int32_t;

@@ -40,7 +40,6 @@
 
 #include "Execution.h"
 #include "LargeAllocator.h"
-#include "SOLTCoreExport.h"
 
 #include <array>
 #include <cstdint>
@@ -51,10 +50,10 @@ namespace solt
 /// Signed volume sum (a . (b x c)) / 6 of the triangles (3 ids each into 3n doubles). Sets
 /// *closedAndOriented when every undirected edge has exactly two triangles traversing it
 /// in opposite directions.
-SOLT_CORE_EXPORT double SignedMeshVolume(
+double SignedMeshVolume(
   const double* points, const std::int32_t* triangles, std::int64_t nTriangles, bool* closedAndOriented);
 
-class SOLT_CORE_EXPORT WindingNumberVolume
+class WindingNumberVolume
 {
 public:
   /// points: 3n doubles; triangles: 3t vertex ids; weights: t values or null (all 1).
@@ -113,13 +112,13 @@ struct VolumeEstimate
 /// The winding-number volume of a soup (arguments as WindingNumberVolume's), its cells
 /// evaluated by execution.BatchedFor with progress from p0 to p1. Invalid without
 /// triangles, for a degenerate bounding box, or when an abort was requested.
-SOLT_CORE_EXPORT VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
+VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
   double p0, double p1);
 
 /// The volume a surface encloses: exact (SignedMeshVolume) when it is closed and
 /// consistently oriented, with no progress reported; else its SoupVolume.
-SOLT_CORE_EXPORT VolumeEstimate SurfaceVolume(const double* points,
+VolumeEstimate SurfaceVolume(const double* points,
   const std::int32_t* triangles, const double* weights, std::int64_t nTriangles, int resolution,
   const Execution& execution, double p0, double p1);
 
@@ -132,7 +131,7 @@ struct VolumePreservation
   double Ambiguity = 0.0;      ///< the larger of the two ambiguities
   double ReferenceExact = 0.0; ///< 1 when the reference's volume is exact, else 0
 };
-SOLT_CORE_EXPORT VolumePreservation CompareVolumes(
+VolumePreservation CompareVolumes(
   const VolumeEstimate& reference, const VolumeEstimate& result);
 } // namespace solt
 
