@@ -7,6 +7,11 @@
  * NaN/Inf points are left out (the caller warns with `Skipped`). Coordinates are
  * translated by the centre of the finite points' bounding box (or a given centre), so
  * clouds far from the origin (1e7 offsets) keep their precision in the VTK-free core.
+ * When a few points lie so far from the rest that the box centre would cost the rest
+ * their precision (a stray point at 1e16 beside a unit object: every coordinate rounded
+ * to the box centre's ulp), the centre is the coordinate-wise median of the points
+ * instead (of an evenly strided sample of at most 65,536 of them): taken when the box
+ * centre is more than 1e4 interquartile widths from it.
  */
 #ifndef SOLTFinitePoints_h
 #define SOLTFinitePoints_h
@@ -21,6 +26,39 @@
 
 struct SOLTFinitePoints
 {
+  /// The coordinate-wise median (of a strided sample) replaces the box centre when the
+  /// box centre lies more than 1e4 interquartile widths from it (see the file comment).
+  void UseMedianCentreIfFarFromBox(vtkPoints* points)
+  {
+    const std::size_t n = this->Original.size();
+    if (n < 4)
+    {
+      return;
+    }
+    const std::size_t step = std::max<std::size_t>(1, n / 65536);
+    double median[3], width = 0.0, offset = 0.0;
+    std::vector<double> v;
+    for (int c = 0; c < 3; ++c)
+    {
+      v.clear();
+      for (std::size_t i = 0; i < n; i += step)
+      {
+        v.push_back(points->GetPoint(this->Original[i])[c]);
+      }
+      const std::size_t q1 = v.size() / 4, q2 = v.size() / 2, q3 = (3 * v.size()) / 4;
+      std::nth_element(v.begin(), v.begin() + q2, v.end());
+      median[c] = v[q2];
+      std::nth_element(v.begin(), v.begin() + q1, v.begin() + q2);
+      std::nth_element(v.begin() + q2, v.begin() + q3, v.end());
+      width = std::max(width, v[q3] - v[q1]);
+      offset = std::max(offset, std::fabs(this->Center[c] - median[c]));
+    }
+    if (offset > 1e4 * width && width > 0.0)
+    {
+      std::copy_n(median, 3, this->Center);
+    }
+  }
+
   solt::LargeVector<double> XYZ;   // 3 per finite point, minus Center, in compact order
   std::vector<vtkIdType> Original; // compact id -> input id
   std::vector<vtkIdType> Compact;  // input id -> compact id, -1 for a NaN/Inf point
@@ -61,6 +99,10 @@ struct SOLTFinitePoints
       const bool any = lo[c] <= hi[c];
       this->Center[c] = center ? center[c] : (any ? 0.5 * (lo[c] + hi[c]) : 0.0);
       this->Extent = any ? std::max(this->Extent, hi[c] - lo[c]) : this->Extent;
+    }
+    if (!center)
+    {
+      this->UseMedianCentreIfFarFromBox(points);
     }
     this->XYZ.resize(3 * this->Original.size());
     for (std::size_t i = 0; i < this->Original.size(); ++i)

@@ -40,6 +40,7 @@ add_library(SOLTCore STATIC
   PlanePairChaining.cxx
   PlanePairScores.cxx
   PointGrid.cxx
+  PointKdTree.cxx
   ResamplingMetrics.cxx
   Sampler.cxx
   SamplingPlan.cxx

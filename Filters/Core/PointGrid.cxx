@@ -2,6 +2,7 @@
 #include "PointGrid.h"
 
 #include "GridShells.h"
+#include "PointKdTree.h"
 
 #include <algorithm>
 #include <cmath>
@@ -101,6 +102,17 @@ PointGrid::PointGrid(const double* points, Index n, double cellSize)
   {
     this->CellStart[c + 1] += this->CellStart[c];
   }
+  // The mean load of a point's own cell, sum of count^2 / n: a few tens on a surface.
+  double load = 0.0;
+  for (std::int64_t c = 0; c < cells; ++c)
+  {
+    const double count = this->CellStart[c + 1] - this->CellStart[c];
+    load += count * count;
+  }
+  if (n > 0 && load / n > UnbalancedCellLoad)
+  {
+    this->Tree.reset(new PointKdTree(points, n));
+  }
   this->Sorted.resize(3 * static_cast<std::size_t>(n));
   this->SortedIds.resize(n);
   LargeVector<std::int32_t> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
@@ -129,6 +141,10 @@ void PointGrid::CellOf(const double* x, int c[3]) const
 //------------------------------------------------------------------------------
 int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double* d2) const
 {
+  if (this->Tree)
+  {
+    return this->Tree->FindKNearest(x, i, k, ids, d2);
+  }
   int c[3];
   this->CellOf(x, c);
   // Top-k by (squared distance, id), kept sorted by insertion (k <= 64 or so).
@@ -193,19 +209,18 @@ int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double*
 }
 
 //------------------------------------------------------------------------------
-int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
+void PointGrid::ScanWithinRadius(const double* x, Index i, double r,
   std::vector<std::pair<double, Index>>& scratch) const
 {
-  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
   const double r2 = r * r;
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
   {
-    lo[a] = std::max(0, static_cast<int>(std::floor((x[a] - r - this->Origin[a]) / this->CellSize)));
-    hi[a] = std::min(this->Dims[a] - 1,
-      static_cast<int>(std::floor((x[a] + r - this->Origin[a]) / this->CellSize)));
+    // Clamped in double first: a huge radius must not overflow the int conversion.
+    const double top = this->Dims[a] - 1;
+    lo[a] = static_cast<int>(std::max(0.0, std::min(top, std::floor((x[a] - r - this->Origin[a]) / this->CellSize))));
+    hi[a] = static_cast<int>(std::max(-1.0, std::min(top, std::floor((x[a] + r - this->Origin[a]) / this->CellSize))));
   }
-  scratch.clear();
   for (int cz = lo[2]; cz <= hi[2]; ++cz)
   {
     for (int cy = lo[1]; cy <= hi[1]; ++cy)
@@ -226,6 +241,23 @@ int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* tr
         }
       }
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
+  std::vector<std::pair<double, Index>>& scratch) const
+{
+  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
+  const double r2 = r * r;
+  scratch.clear();
+  if (this->Tree)
+  {
+    this->Tree->FindWithinRadius(x, i, r2, scratch);
+  }
+  else
+  {
+    this->ScanWithinRadius(x, i, r, scratch);
   }
   const std::size_t keep = std::min<std::size_t>(scratch.size(), static_cast<std::size_t>(cap));
   if (keep == scratch.size())

@@ -11,12 +11,22 @@
  * result is exact. Ties are broken by id, so results do not depend on anything but the
  * data. Queries are const and thread safe.
  *
- * Memory: 32 bytes per point (sorted coordinates and ids) plus 4 bytes per cell.
+ * When the cells are badly unbalanced (a point's cell holds, on average, more than
+ * UnbalancedCellLoad points: garbage values spread over many orders of magnitude, or a
+ * few points astronomically far from the rest), queries go through a k-d tree
+ * (PointKdTree.h) with the same exact results, so the cost stays O(log n + k) per query
+ * whatever the distribution.
+ *
+ * Memory: 32 bytes per point (sorted coordinates and ids) plus 4 bytes per cell (plus 16
+ * per point for the tree when it is built).
  */
 #ifndef solt_PointGrid_h
 #define solt_PointGrid_h
 
 #include "LargeAllocator.h"
+#include "PointKdTree.h"
+
+#include <memory>
 
 #include <cstdint>
 #include <utility>
@@ -53,12 +63,18 @@ public:
     std::vector<std::pair<double, Index>>& scratch) const;
 
   double GetCellSize() const { return this->CellSize; }
+  /// Whether queries go through the k-d tree (unbalanced cells).
+  bool UsesTree() const { return this->Tree != nullptr; }
+  /// The mean number of points in a point's own cell above which the tree is used.
+  static constexpr double UnbalancedCellLoad = 2048.0;
   /// The points in cell order: ids and coordinates (for callers that want locality).
   const LargeVector<Index>& GetSortedIds() const { return this->SortedIds; }
   const LargeVector<double>& GetSortedPoints() const { return this->Sorted; }
 
 private:
   void CellOf(const double* x, int c[3]) const;
+  void ScanWithinRadius(const double* x, Index i, double r,
+    std::vector<std::pair<double, Index>>& scratch) const;
 
   const double* Points;
   Index N;
@@ -68,6 +84,7 @@ private:
   LargeVector<std::int32_t> CellStart; // size cells + 1
   LargeVector<double> Sorted;          // 3n coordinates in cell order
   LargeVector<Index> SortedIds;
+  std::unique_ptr<PointKdTree> Tree;
 };
 } // namespace solt
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace
@@ -71,4 +72,34 @@ TEST(PointGrid, FewerPointsThanAsked)
   EXPECT_EQ(grid.FindKNearest(0, 8, ids), 2);
   EXPECT_EQ(ids[0], 1);
   EXPECT_EQ(ids[1], 2);
+}
+
+// Values over 76 orders of magnitude (a file read with the wrong record length), and
+// duplicates: the grid's cells are hopeless, its k-d tree answers exactly the same.
+TEST(PointGrid, ExactOnGarbageSpreadOverManyOrdersOfMagnitude)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> exponent(-38.0, 38.0), sign(-1.0, 1.0);
+  std::vector<double> pts;
+  for (int i = 0; i < 3000; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      pts.push_back((sign(rng) < 0 ? -1.0 : 1.0) * std::pow(10.0, exponent(rng)));
+    }
+  }
+  for (int i = 0; i < 300; ++i) // 300 copies of ten points: coincident leaves
+  {
+    pts.insert(pts.end(), pts.begin() + 3 * (i % 10), pts.begin() + 3 * (i % 10) + 3);
+  }
+  solt::PointGrid grid(pts.data(), static_cast<int>(pts.size() / 3));
+  EXPECT_TRUE(grid.UsesTree());
+  ExpectExact(pts, 16, 1e30);
+  ExpectExact(pts, 40, 0.0);
+}
+
+TEST(PointGrid, SurfacesKeepTheGrid)
+{
+  const auto sphere = solt_test::FibonacciSphere(20000);
+  EXPECT_FALSE(solt::PointGrid(sphere.data(), 20000).UsesTree());
 }
