@@ -22,28 +22,16 @@ bool EliminateCandidates(const SamplingInput& input, const Execution& execution,
 {
   const SamplingParameters& p = input.Parameters;
   const double area = input.Surface.GetWeightedArea();
-  const SamplingPlan plan = PlanSampling(p, area, PhysicalMemoryBytes());
-  if (!plan.Warning.empty())
+  SamplingPlan plan;
+  if (!CheckedPlan(input, execution, plan))
   {
-    execution.Warning(plan.Warning);
-  }
-  if (!plan.Valid())
-  {
-    execution.Error(plan.Error);
     return false;
   }
   using Index = SampleElimination::Index;
   const auto m = static_cast<Index>(std::llround(plan.Candidates));
   Stopwatch clock;
   LargeVector<double> cand(3 * static_cast<std::size_t>(m));
-  if (!execution.BatchedFor(m, 0.0, 0.2, [&](std::int64_t b, std::int64_t e) {
-        for (std::int64_t i = b; i < e; ++i)
-        {
-          std::int64_t t;
-          double w[3];
-          DrawCandidate(input, true, m, i, &t, w, &cand[3 * i]);
-        }
-      }))
+  if (!DrawCandidatePositions(input, m, execution, cand.data()))
   {
     return false;
   }

@@ -249,24 +249,16 @@ bool FarthestPointSampler::Run(
 {
   const SamplingParameters& p = input.Parameters;
   const double area = input.Surface.GetWeightedArea();
-  const SamplingPlan plan = PlanSampling(p, area, PhysicalMemoryBytes());
-  if (!plan.Valid())
+  SamplingPlan plan;
+  if (!CheckedPlan(input, execution, plan))
   {
-    execution.Error(plan.Error);
     return false;
   }
   Stopwatch clock;
   const auto m = static_cast<std::int32_t>(std::llround(plan.Candidates));
   const auto n = static_cast<std::int32_t>(std::min<std::int64_t>(p.Target, m));
   std::vector<double> cand(3 * static_cast<std::size_t>(m));
-  if (!execution.BatchedFor(m, 0.0, 0.2, [&](std::int64_t b, std::int64_t e) {
-        for (std::int64_t i = b; i < e; ++i)
-        {
-          std::int64_t t;
-          double w[3];
-          DrawCandidate(input, true, m, i, &t, w, &cand[3 * i]);
-        }
-      }))
+  if (!DrawCandidatePositions(input, m, execution, cand.data()))
   {
     return false;
   }

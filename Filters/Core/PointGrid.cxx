@@ -2,6 +2,7 @@
 #include "PointGrid.h"
 
 #include "GridShells.h"
+#include "NearestSet.h"
 #include "PointKdTree.h"
 
 #include <algorithm>
@@ -147,27 +148,8 @@ int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double*
   }
   int c[3];
   this->CellOf(x, c);
-  // Top-k by (squared distance, id), kept sorted by insertion (k <= 64 or so).
-  constexpr int MaxK = 128;
-  k = std::max(0, std::min(k, MaxK));
-  double bestD[MaxK];
-  Index bestI[MaxK];
-  int count = 0;
-  auto offer = [&](double d, Index id) {
-    if (count == k && !(d < bestD[k - 1] || (d == bestD[k - 1] && id < bestI[k - 1])))
-    {
-      return;
-    }
-    int pos = count < k ? count++ : k - 1;
-    while (pos > 0 && (d < bestD[pos - 1] || (d == bestD[pos - 1] && id < bestI[pos - 1])))
-    {
-      bestD[pos] = bestD[pos - 1];
-      bestI[pos] = bestI[pos - 1];
-      --pos;
-    }
-    bestD[pos] = d;
-    bestI[pos] = id;
-  };
+  NearestSet best(k); // top-k by (squared distance, id)
+  k = best.K;
   auto scanCell = [&](int cx, int cy, int cz) {
     const std::int32_t cell = (cz * this->Dims[1] + cy) * this->Dims[0] + cx;
     for (std::int32_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
@@ -179,7 +161,7 @@ int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double*
       }
       const double* y = this->Sorted.data() + 3 * static_cast<std::size_t>(s);
       const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
-      offer(dx * dx + dy * dy + dz * dz, id);
+      best.Offer(dx * dx + dy * dy + dz * dz, id);
     }
   };
   if (k == 0)
@@ -192,20 +174,12 @@ int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double*
     ForEachShellCell(c, r, this->Dims, scanCell);
     bool covered;
     const double bound = ShellBound(x, c, r, this->Dims, this->Origin, this->CellSize, &covered);
-    if (covered || (count == k && bestD[k - 1] <= bound * bound))
+    if (covered || (best.Full() && best.Worst() <= bound * bound))
     {
       break;
     }
   }
-  for (int j = 0; j < count; ++j)
-  {
-    ids[j] = bestI[j];
-    if (d2)
-    {
-      d2[j] = bestD[j];
-    }
-  }
-  return count;
+  return best.Write(ids, d2);
 }
 
 //------------------------------------------------------------------------------

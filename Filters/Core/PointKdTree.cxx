@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PointKdTree.h"
 
+#include "NearestSet.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +11,6 @@ namespace solt
 namespace
 {
 constexpr int LeafSize = 8;
-constexpr int MaxK = 128;
 
 // Squared distance from x to the box [lo, hi].
 inline double BoxDistance2(const double* x, const double* lo, const double* hi)
@@ -95,29 +96,12 @@ PointKdTree::Index PointKdTree::Build(Index begin, Index end, int depth)
 //------------------------------------------------------------------------------
 int PointKdTree::FindKNearest(const double* x, Index exclude, int k, Index* ids, double* d2) const
 {
-  k = std::max(0, std::min(k, MaxK));
+  NearestSet best(k); // top-k by (squared distance, id)
+  k = best.K;
   if (k == 0 || this->Nodes.empty())
   {
     return 0;
   }
-  double bestD[MaxK];
-  Index bestI[MaxK];
-  int count = 0;
-  auto offer = [&](double d, Index i) {
-    if (count == k && !(d < bestD[k - 1] || (d == bestD[k - 1] && i < bestI[k - 1])))
-    {
-      return;
-    }
-    int pos = count < k ? count++ : k - 1;
-    while (pos > 0 && (d < bestD[pos - 1] || (d == bestD[pos - 1] && i < bestI[pos - 1])))
-    {
-      bestD[pos] = bestD[pos - 1];
-      bestI[pos] = bestI[pos - 1];
-      --pos;
-    }
-    bestD[pos] = d;
-    bestI[pos] = i;
-  };
   // Depth-first, nearer child first; a node is skipped when it cannot hold a point at
   // most as far as the current k-th (ties by id may still enter).
   std::pair<double, Index> stack[2 * 64 + 4];
@@ -128,8 +112,8 @@ int PointKdTree::FindKNearest(const double* x, Index exclude, int k, Index* ids,
     const auto entry = stack[--top];
     const Node& node = this->Nodes[entry.second];
     // Nothing nearer than the k-th, nor as near with a smaller id, can be in the node.
-    if (count == k &&
-      (entry.first > bestD[k - 1] || (entry.first == bestD[k - 1] && node.MinId > bestI[k - 1])))
+    if (best.Full() &&
+      (entry.first > best.Worst() || (entry.first == best.Worst() && node.MinId > best.WorstId())))
     {
       continue;
     }
@@ -147,7 +131,7 @@ int PointKdTree::FindKNearest(const double* x, Index exclude, int k, Index* ids,
         }
         const double* y = this->Points + 3 * static_cast<std::size_t>(i);
         const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
-        offer(dx * dx + dy * dy + dz * dz, i);
+        best.Offer(dx * dx + dy * dy + dz * dz, i);
       }
       continue;
     }
@@ -166,15 +150,7 @@ int PointKdTree::FindKNearest(const double* x, Index exclude, int k, Index* ids,
       stack[top++] = { dr, node.Right };
     }
   }
-  for (int j = 0; j < count; ++j)
-  {
-    ids[j] = bestI[j];
-    if (d2)
-    {
-      d2[j] = bestD[j];
-    }
-  }
-  return count;
+  return best.Write(ids, d2);
 }
 
 //------------------------------------------------------------------------------

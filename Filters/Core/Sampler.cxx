@@ -43,6 +43,36 @@ void DrawCandidate(const SamplingInput& input, bool stratified, std::int64_t m, 
 }
 
 //------------------------------------------------------------------------------
+bool DrawCandidatePositions(const SamplingInput& input, std::int64_t m, const Execution& execution,
+  double* positions)
+{
+  return execution.BatchedFor(m, 0.0, 0.2, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      std::int64_t t;
+      double w[3];
+      DrawCandidate(input, true, m, i, &t, w, positions + 3 * i);
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+bool CheckedPlan(const SamplingInput& input, const Execution& execution, SamplingPlan& plan)
+{
+  plan = PlanSampling(input.Parameters, input.Surface.GetWeightedArea(), PhysicalMemoryBytes());
+  if (!plan.Warning.empty())
+  {
+    execution.Warning(plan.Warning);
+  }
+  if (!plan.Valid())
+  {
+    execution.Error(plan.Error);
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void RedrawCandidates(const SamplingInput& input, bool stratified, std::int64_t m,
   const std::vector<std::int32_t>& kept, const Execution& execution, SampleSet& samples)
 {
@@ -60,15 +90,9 @@ void RedrawCandidates(const SamplingInput& input, bool stratified, std::int64_t 
 //------------------------------------------------------------------------------
 bool RandomSampler::Run(const SamplingInput& input, const Execution& execution, SamplingResult& result)
 {
-  const SamplingPlan plan = PlanSampling(input.Parameters, input.Surface.GetWeightedArea(),
-    PhysicalMemoryBytes());
-  if (!plan.Warning.empty())
+  SamplingPlan plan;
+  if (!CheckedPlan(input, execution, plan))
   {
-    execution.Warning(plan.Warning);
-  }
-  if (!plan.Valid())
-  {
-    execution.Error(plan.Error);
     return false;
   }
   Stopwatch clock;

@@ -107,6 +107,15 @@ std::unique_ptr<Sampler> MakeSampler(const SamplingParameters& parameters);
 void DrawCandidate(const SamplingInput& input, bool stratified, std::int64_t m, std::int64_t i,
   std::int64_t* triangle, double bary[3], double x[3]);
 
+/// The positions of the m stratified candidates into 3m doubles, in batches (progress
+/// 0 to 0.2). Returns false on abort.
+bool DrawCandidatePositions(const SamplingInput& input, std::int64_t m, const Execution& execution,
+  double* positions);
+
+/// The plan of a plain request: its warning reported, and false (the error reported)
+/// when it is refused.
+bool CheckedPlan(const SamplingInput& input, const Execution& execution, SamplingPlan& plan);
+
 /// The samples `kept` (candidate ids) drawn again into result.Samples, in parallel.
 void RedrawCandidates(const SamplingInput& input, bool stratified, std::int64_t m,
   const std::vector<std::int32_t>& kept, const Execution& execution, SampleSet& samples);
