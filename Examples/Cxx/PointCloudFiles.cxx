@@ -546,7 +546,8 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
 
 namespace
 {
-// Binary little-endian PLY of the points (float x y z, then float nx ny nz when the data has
+// Binary little-endian PLY of the points (x y z: double when the points are double, float
+// when they are float, so no coordinate is rounded; then float nx ny nz when the data has
 // 3-component Normals, then uchar red green blue when it has a 3- or 4-component unsigned
 // char Colors array) and of the polygons (uchar count, int ids). Our own writer: Debian's
 // VTK 9.1 vtkPLYWriter drops the normals and colours that ParaView's 9.2 one writes, so
@@ -573,8 +574,13 @@ bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
   {
     return false;
   }
+  // float32 keeps 24 bits: at a 1e9 offset its step is 64 units, which would collapse a
+  // double cloud far from the origin onto a few points.
+  const bool doubles = data->GetPoints() && data->GetPoints()->GetDataType() == VTK_DOUBLE;
+  const char* xyzType = doubles ? "double" : "float";
   out << "ply\nformat binary_little_endian 1.0\ncomment written by solt-resample\n"
-      << "element vertex " << n << "\nproperty float x\nproperty float y\nproperty float z\n";
+      << "element vertex " << n << "\nproperty " << xyzType << " x\nproperty " << xyzType
+      << " y\nproperty " << xyzType << " z\n";
   if (normals)
   {
     out << "property float nx\nproperty float ny\nproperty float nz\n";
@@ -594,7 +600,14 @@ bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
     double p[3];
     data->GetPoint(i, p);
     const float xyz[3] = { static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]) };
-    put(xyz, sizeof(xyz));
+    if (doubles)
+    {
+      put(p, sizeof(p));
+    }
+    else
+    {
+      put(xyz, sizeof(xyz));
+    }
     if (normals)
     {
       double v[3];

@@ -102,7 +102,10 @@ the cloud) but are the reference surface of --metrics.
            Points with NaN/Inf coordinates in .xyz/.pts/.pcd are dropped (a warning
            gives the count); in the other formats the filters skip them with a warning.
   OUTPUT   .ply (binary, with Normals and Colors), .vtp (every array) or
-           .xyz (x y z nx ny nz per line)
+           .xyz (x y z nx ny nz per line). Coordinates keep the precision of the
+           points: .ply x y z are double when the points are double precision (text
+           inputs), float when they are float; .xyz writes 17 significant digits for
+           double points, 9 for float ones.
 
 Outputs (written to temporary files and renamed at the end: nothing is written on failure):
   --surface FILE       also write the SOLT surface (.ply or .vtp)

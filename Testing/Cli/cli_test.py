@@ -387,10 +387,13 @@ def write_ply_colors(t):
     head = open(t.path("out.ply"), "rb").read(600).decode(errors="replace")
     for prop in ("property uchar red", "property uchar green", "property uchar blue"):
         check(prop in head, "the PTS colours must reach the PLY output (%s)" % prop)
-    # Binary vertex rows: 6 floats + 3 uchars; every point keeps the single input colour.
+    # A PTS cloud is double precision: binary vertex rows of 3 doubles (x y z), 3 floats
+    # (normals) and 3 uchars; every point keeps the single input colour.
+    check("property double x" in head, "double-precision points are written as double")
     body = open(t.path("out.ply"), "rb").read()
     body = body[body.index(b"end_header\n") + len(b"end_header\n"):]
-    rows = np.frombuffer(body[: TARGET * 27], dtype=np.dtype([("f", "<f4", 6), ("c", "u1", 3)]))
+    rows = np.frombuffer(body[: TARGET * 39],
+                         dtype=np.dtype([("p", "<f8", 3), ("n", "<f4", 3), ("c", "u1", 3)]))
     check(np.all(rows["c"] == [10, 200, 30]),
           "every output colour must be the input's (10, 200, 30)")
 
