@@ -21,8 +21,9 @@ namespace
   throw UsageError(what);
 }
 
+// Parses the whole of `s`; `outOfRange` tells a well-formed number beyond T's range.
 template <typename T>
-bool ParseNumber(std::string s, T& value)
+bool ParseNumber(std::string s, T& value, bool* outOfRange = nullptr)
 {
   if (!s.empty() && s.front() == '+')
   {
@@ -34,16 +35,21 @@ bool ParseNumber(std::string s, T& value)
   }
   const char* end = s.data() + s.size();
   const auto result = std::from_chars(s.data(), end, value);
+  if (outOfRange)
+  {
+    *outOfRange = result.ec == std::errc::result_out_of_range && result.ptr == end;
+  }
   return result.ec == std::errc() && result.ptr == end;
 }
 
 long long Integer(const std::string& option, const std::string& text, long long lo, long long hi)
 {
   long long v = 0;
-  if (!ParseNumber(text, v) || v < lo || v > hi)
+  bool outOfRange = false;
+  if (!ParseNumber(text, v, &outOfRange) || v < lo || v > hi)
   {
     Usage(option + " needs an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
-      ", got '" + text + "'");
+      ", got '" + text + "'" + (outOfRange ? " (out of range for a 64-bit integer)" : ""));
   }
   return v;
 }
@@ -60,13 +66,15 @@ double Real(const std::string& option, const std::string& text, double lo, doubl
   bool loOpen = false, const char* what = nullptr)
 {
   double v = 0.0;
-  const bool parsed = ParseNumber(text, v) && std::isfinite(v);
+  bool outOfRange = false;
+  const bool parsed = ParseNumber(text, v, &outOfRange) && std::isfinite(v);
   const bool inRange = parsed && (loOpen ? v > lo : v >= lo) && v <= hi;
   if (!inRange)
   {
     std::string range = what ? std::string(what)
                              : (loOpen ? "> " + Show(lo) : Show(lo)) + ".." + Show(hi);
-    Usage(option + " needs a number " + range + ", got '" + text + "'");
+    Usage(option + " needs a number " + range + ", got '" + text + "'" +
+      (outOfRange ? ", which is out of range for a double" : ""));
   }
   return v;
 }
