@@ -64,16 +64,16 @@ long long CheckReadable(const std::string& path)
 }
 
 //------------------------------------------------------------------------------
-std::string ReadAll(const std::string& path)
+std::string ReadAll(const std::string& path, long long size)
 {
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (!in && !in.eof())
+  std::string content(static_cast<size_t>(size), '\0');
+  in.read(&content[0], static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size))
   {
-    Fail(path, "read error");
+    Fail(path, "read error (the file changed or could not be read to its end)");
   }
-  return content.str();
+  return content;
 }
 
 //------------------------------------------------------------------------------
@@ -420,6 +420,22 @@ void CheckPLY(const std::string& path, long long size)
 }
 
 //------------------------------------------------------------------------------
+// The text of a file we parse ourselves: a UTF-8 byte-order mark (some Windows editors
+// write one) is skipped; UTF-16 text is refused, it would read as garbage bytes.
+std::string_view WithoutByteOrderMark(const std::string& path, const std::string& content)
+{
+  if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  {
+    return std::string_view(content).substr(3);
+  }
+  if (content.compare(0, 2, "\xFF\xFE") == 0 || content.compare(0, 2, "\xFE\xFF") == 0)
+  {
+    Fail(path, "starts with a UTF-16 byte-order mark: save it as UTF-8 or ASCII text");
+  }
+  return content;
+}
+
+//------------------------------------------------------------------------------
 // vtkSTLReader reads a short binary STL without complaint: check its triangle count.
 void CheckSTL(const std::string& path, long long size)
 {
@@ -495,9 +511,9 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   const long long size = CheckReadable(path);
   if (result.Format == "xyz" || result.Format == "pts" || result.Format == "pcd")
   {
-    const std::string content = ReadAll(path);
+    const std::string content = ReadAll(path, size);
     auto parse = result.Format == "xyz" ? ParseXYZ : result.Format == "pts" ? ParsePTS : ParsePCD;
-    result.Cloud = parse(path, content, result.SkippedNonFinite);
+    result.Cloud = parse(path, WithoutByteOrderMark(path, content), result.SkippedNonFinite);
     result.Data = result.Cloud;
     return result;
   }

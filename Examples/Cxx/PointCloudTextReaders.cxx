@@ -6,9 +6,11 @@
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -20,8 +22,18 @@ namespace solt_cli
 namespace
 {
 //------------------------------------------------------------------------------
+// What a number token holds: a double, something else, or a number beyond the double range.
+enum class Number
+{
+  Ok,
+  NotANumber,
+  OutOfRange
+};
+
 // Locale-independent number parsing of a whole token ("+1.5", "1e-3", "nan", "inf").
-bool ParseDouble(std::string_view token, double& value)
+// Magnitudes below the smallest double become 0 or subnormal, as strtod rounds them;
+// magnitudes above the largest double are OutOfRange, never infinity.
+Number ParseNumber(std::string_view token, double& value)
 {
   if (!token.empty() && token.front() == '+')
   {
@@ -29,11 +41,31 @@ bool ParseDouble(std::string_view token, double& value)
   }
   if (token.empty())
   {
-    return false;
+    return Number::NotANumber;
   }
   const char* end = token.data() + token.size();
   const auto result = std::from_chars(token.data(), end, value);
-  return result.ec == std::errc() && result.ptr == end;
+  if (result.ptr != end)
+  {
+    return Number::NotANumber;
+  }
+  if (result.ec == std::errc::result_out_of_range)
+  {
+    const std::string text(token); // the program keeps the "C" locale: '.' is the point
+    const double v = std::strtod(text.c_str(), nullptr);
+    if (std::isinf(v))
+    {
+      return Number::OutOfRange;
+    }
+    value = v;
+    return Number::Ok;
+  }
+  return result.ec == std::errc() ? Number::Ok : Number::NotANumber;
+}
+
+bool ParseDouble(std::string_view token, double& value)
+{
+  return ParseNumber(token, value) == Number::Ok;
 }
 
 //------------------------------------------------------------------------------
@@ -88,6 +120,78 @@ void Tokenize(std::string_view line, bool commas, std::vector<std::string_view>&
 }
 
 //------------------------------------------------------------------------------
+// A number written with a decimal comma: digits, one comma, digits, an optional exponent.
+bool IsDecimalComma(std::string_view token)
+{
+  size_t i = !token.empty() && (token[0] == '+' || token[0] == '-') ? 1 : 0;
+  auto digits = [&]() {
+    const size_t start = i;
+    while (i < token.size() && token[i] >= '0' && token[i] <= '9')
+    {
+      ++i;
+    }
+    return i > start;
+  };
+  if (!digits() || i >= token.size() || token[i] != ',')
+  {
+    return false;
+  }
+  ++i;
+  if (!digits())
+  {
+    return false;
+  }
+  if (i < token.size() && (token[i] == 'e' || token[i] == 'E'))
+  {
+    ++i;
+    i += i < token.size() && (token[i] == '+' || token[i] == '-') ? 1 : 0;
+    if (!digits())
+    {
+      return false;
+    }
+  }
+  return i == token.size();
+}
+
+//------------------------------------------------------------------------------
+// An XYZ row such as `1,5 2,25 3,0` or `1,5;2,25;3,0`: at least two fields separated by
+// blanks or semicolons, each an integer or a decimal-comma number, one of them the latter.
+// Splitting it at the commas would silently read other coordinates.
+bool HasDecimalCommas(std::string_view line, std::vector<std::string_view>& fields)
+{
+  if (line.find(',') == std::string_view::npos)
+  {
+    return false;
+  }
+  Tokenize(line, false, fields);
+  std::vector<std::string_view> split;
+  for (std::string_view field : fields)
+  {
+    for (size_t start = 0; start <= field.size();)
+    {
+      const size_t semicolon = std::min(field.find(';', start), field.size());
+      if (semicolon > start)
+      {
+        split.push_back(field.substr(start, semicolon - start));
+      }
+      start = semicolon + 1;
+    }
+  }
+  bool comma = false;
+  for (std::string_view field : split)
+  {
+    long long integer = 0;
+    const bool decimalComma = IsDecimalComma(field);
+    if (!decimalComma && !ParseInteger(field, integer))
+    {
+      return false;
+    }
+    comma = comma || decimalComma;
+  }
+  return comma && split.size() >= 2;
+}
+
+//------------------------------------------------------------------------------
 // Iterates over the lines of a buffer, counting them from 1.
 class LineCursor
 {
@@ -120,10 +224,30 @@ private:
 };
 
 //------------------------------------------------------------------------------
+// A token for a message: its first 40 bytes, and its length when it is longer.
 std::string Quote(std::string_view token)
 {
   std::string t(token.substr(0, 40));
-  return "'" + t + (token.size() > 40 ? "...'" : "'");
+  if (token.size() <= 40)
+  {
+    return "'" + t + "'";
+  }
+  return "'" + t + "...' (" + std::to_string(token.size()) + " characters)";
+}
+
+// Why a token is not a usable number, for one line of message.
+std::string NumberProblem(std::string_view token)
+{
+  double v = 0.0;
+  if (ParseNumber(token, v) == Number::OutOfRange)
+  {
+    return Quote(token) + " is out of range for a double";
+  }
+  if (IsDecimalComma(token))
+  {
+    return Quote(token) + " is not a number (decimal commas are not supported; use '.')";
+  }
+  return Quote(token) + " is not a number";
 }
 
 [[noreturn]] void Fail(const std::string& name, long long line, const std::string& what)
@@ -218,7 +342,7 @@ void PushNormal(CloudBuilder& b, const double* n)
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolyData> ParseXYZ(
-  const std::string& name, const std::string& content, long long& skippedNonFinite)
+  const std::string& name, std::string_view content, long long& skippedNonFinite)
 {
   if (content.empty())
   {
@@ -231,6 +355,11 @@ vtkSmartPointer<vtkPolyData> ParseXYZ(
   size_t columns = 0;
   while (cursor.Next(line))
   {
+    if (HasDecimalCommas(line, tokens))
+    {
+      Fail(name, cursor.LineNumber(),
+        "decimal commas are not supported; use '.' (the row reads " + Quote(line) + ")");
+    }
     Tokenize(line, true, tokens);
     if (tokens.empty())
     {
@@ -258,7 +387,7 @@ vtkSmartPointer<vtkPolyData> ParseXYZ(
     {
       if (!ParseDouble(tokens[k], v[k]))
       {
-        Fail(name, cursor.LineNumber(), Quote(tokens[k]) + " is not a number");
+        Fail(name, cursor.LineNumber(), NumberProblem(tokens[k]));
       }
     }
     if (!CloudBuilder::Finite(v))
@@ -278,7 +407,7 @@ vtkSmartPointer<vtkPolyData> ParseXYZ(
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolyData> ParsePTS(
-  const std::string& name, const std::string& content, long long& skippedNonFinite)
+  const std::string& name, std::string_view content, long long& skippedNonFinite)
 {
   if (content.empty())
   {
@@ -308,6 +437,12 @@ vtkSmartPointer<vtkPolyData> ParsePTS(
       continue;
     }
     long long count = 0;
+    const bool digitsOnly = tokens.size() == 1 &&
+      tokens[0].find_first_not_of("+-0123456789") == std::string_view::npos;
+    if (digitsOnly && !ParseInteger(tokens[0], count))
+    {
+      Fail(name, cursor.LineNumber(), "point count " + Quote(tokens[0]) + " is out of range");
+    }
     if (tokens.size() == 1 && ParseInteger(tokens[0], count))
     {
       if (count < 0)
@@ -343,7 +478,7 @@ vtkSmartPointer<vtkPolyData> ParsePTS(
     {
       if (!ParseDouble(tokens[k], v[k]))
       {
-        Fail(name, cursor.LineNumber(), Quote(tokens[k]) + " is not a number");
+        Fail(name, cursor.LineNumber(), NumberProblem(tokens[k]));
       }
     }
     ++inBlock;
@@ -465,7 +600,7 @@ uint32_t PackedColour(const char* binary, std::string_view token, const PCDField
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolyData> ParsePCD(
-  const std::string& name, const std::string& content, long long& skippedNonFinite)
+  const std::string& name, std::string_view content, long long& skippedNonFinite)
 {
   if (content.empty())
   {
@@ -610,6 +745,14 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
   {
     height = 1;
   }
+  // WIDTH x HEIGHT in long double: 2^62 x 4 must not overflow into a small count.
+  const long double cells = static_cast<long double>(std::max(width, 0LL)) * height;
+  if (cells > static_cast<long double>(content.size()))
+  {
+    Fail(name, 0,
+      "PCD header: WIDTH x HEIGHT = " + std::to_string(width) + " x " + std::to_string(height) +
+        " points, more than the file's " + std::to_string(content.size()) + " bytes can hold");
+  }
   if (points < 0)
   {
     if (width < 0)
@@ -704,7 +847,7 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
       double v;
       if (!ParseDouble((*row)[f->Token], v))
       {
-        Fail(name, at, Quote((*row)[f->Token]) + " (field " + f->Name + ") is not a number");
+        Fail(name, at, NumberProblem((*row)[f->Token]) + " (field " + f->Name + ")");
       }
       return v;
     };
@@ -731,7 +874,7 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
         bytes ? std::string_view() : (*row)[rgb->Token], *rgb, ok);
       if (!ok)
       {
-        Fail(name, at, Quote((*row)[rgb->Token]) + " (field rgb) is not a number");
+        Fail(name, at, NumberProblem((*row)[rgb->Token]) + " (field rgb)");
       }
       b.Colors.push_back(static_cast<unsigned char>((c >> 16) & 0xff));
       b.Colors.push_back(static_cast<unsigned char>((c >> 8) & 0xff));
@@ -794,4 +937,5 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
   skippedNonFinite = b.Skipped;
   return b.Finish(name);
 }
+
 }

@@ -43,3 +43,190 @@ def expect_count(path, n):
     rows = read_xyz(path)
     assert len(rows) == n, "%s holds %d points, expected %d" % (path, len(rows), n)
     return rows
+
+
+# ----------------------------------------------------------------------------- readers
+# Makers of every input format (meshes, property types, byte orders) and readers of the
+# outputs (.ply binary, .vtp zlib-compressed binary, .xyz), numpy only.
+PLY_TYPES = {"char": "i1", "uchar": "u1", "short": "i2", "ushort": "u2", "int": "i4",
+             "uint": "u4", "float": "f4", "double": "f8"}
+
+
+def icosphere(levels=2):
+    """Unit icosphere: (vertices, triangles)."""
+    t = (1.0 + 5.0 ** 0.5) / 2.0
+    verts = [np.array(v, float) / np.linalg.norm(v) for v in (
+        (-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t),
+        (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1))]
+    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
+             (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
+             (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    for _ in range(levels):
+        mid, out = {}, []
+
+        def midpoint(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                m = verts[a] + verts[b]
+                verts.append(m / np.linalg.norm(m))
+                mid[key] = len(verts) - 1
+            return mid[key]
+        for a, b, c in faces:
+            ab, bc, ca = midpoint(a, b), midpoint(b, c), midpoint(c, a)
+            out += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = out
+    return np.array(verts), np.array(faces)
+
+
+def mesh_area(v, f):
+    t = v[f]
+    return 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1).sum()
+
+
+def ply_bytes(xyz, fmt="ascii", vtype="float", faces=None, ftype="int", ctype="uchar",
+              extra_header="", vertex_count=None, face_count=None, text_format="%.17g"):
+    """A PLY file as bytes: x y z of `vtype`, optional faces (list ctype ftype)."""
+    n = len(xyz) if vertex_count is None else vertex_count
+    head = "ply\nformat %s 1.0\n%selement vertex %d\n" % (fmt, extra_header, n)
+    head += "".join("property %s %s\n" % (vtype, c) for c in "xyz")
+    if faces is not None:
+        head += "element face %d\nproperty list %s %s vertex_indices\n" % (
+            len(faces) if face_count is None else face_count, ctype, ftype)
+    head += "end_header\n"
+    if fmt == "ascii":
+        body = "".join(" ".join(text_format % c for c in p) + "\n" for p in xyz)
+        body += "".join("%d %s\n" % (len(f), " ".join(str(i) for i in f))
+                        for f in (faces if faces is not None else []))
+        return head.encode() + body.encode()
+    order = "<" if fmt == "binary_little_endian" else ">"
+    body = np.asarray(xyz).astype(order + PLY_TYPES[vtype]).tobytes()
+    for f in faces if faces is not None else []:
+        body += np.array([len(f)], order + PLY_TYPES[ctype]).tobytes()
+        body += np.array(f).astype(order + PLY_TYPES[ftype]).tobytes()
+    return head.encode() + body
+
+
+def vtp_text(xyz, polys=None, lines=None, points_type="Float64", number_of_points=None,
+             offsets=None):
+    """An ASCII VTK XML PolyData file; polys/lines as lists of id lists."""
+    def cells(tag, cs):
+        if cs is None:
+            return ""
+        conn = " ".join(str(i) for c in cs for i in c)
+        offs = " ".join(str(o) for o in (offsets if offsets is not None
+                                         else np.cumsum([len(c) for c in cs])))
+        return ('<%s><DataArray type="Int64" Name="connectivity" format="ascii">%s</DataArray>'
+                '<DataArray type="Int64" Name="offsets" format="ascii">%s</DataArray></%s>\n'
+                % (tag, conn, offs, tag))
+    return ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="0.1" '
+            'byte_order="LittleEndian">\n<PolyData>\n<Piece NumberOfPoints="%d" '
+            'NumberOfVerts="0" NumberOfLines="%d" NumberOfStrips="0" NumberOfPolys="%d">\n'
+            '<Points>\n<DataArray type="%s" NumberOfComponents="3" format="ascii">%s'
+            '</DataArray>\n</Points>\n%s%s</Piece>\n</PolyData>\n</VTKFile>\n' % (
+                len(xyz) if number_of_points is None else number_of_points,
+                len(lines or []), len(polys or []), points_type,
+                " ".join("%.17g" % c for c in np.ravel(xyz)), cells("Lines", lines),
+                cells("Polys", polys)))
+
+
+def obj_text(xyz, faces=(), relative=False):
+    """Wavefront OBJ; `relative`: each face as soon as its vertices are defined, with
+    negative indices counting back from the last vertex defined so far."""
+    if not relative:
+        return "".join("v %.17g %.17g %.17g\n" % tuple(p) for p in xyz) + "".join(
+            "f %s\n" % " ".join(str(i + 1) for i in f) for f in faces)
+    out, defined = [], 0
+    for f in sorted(faces, key=max):
+        while defined <= max(f):
+            out.append("v %.17g %.17g %.17g\n" % tuple(xyz[defined]))
+            defined += 1
+        out.append("f %s\n" % " ".join(str(i - defined) for i in f))
+    out += ["v %.17g %.17g %.17g\n" % tuple(p) for p in xyz[defined:]]
+    return "".join(out)
+
+
+def stl_bytes(v, f, binary=True, count=None):
+    tris = v[f]
+    normals = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    if binary:
+        out = b"binary STL of the bad-input catalogue".ljust(80, b" ")
+        out += struct.pack("<I", len(f) if count is None else count)
+        for nrm, tri in zip(normals, tris):
+            out += struct.pack("<12fH", *nrm, *tri.ravel(), 0)
+        return out
+    text = "solid sphere\n"
+    for nrm, tri in zip(normals, tris):
+        text += " facet normal %.9g %.9g %.9g\n  outer loop\n" % tuple(nrm)
+        text += "".join("   vertex %.9g %.9g %.9g\n" % tuple(p) for p in tri)
+        text += "  endloop\n endfacet\n"
+    return (text + "endsolid sphere\n").encode()
+
+
+def pcd_bytes(xyz, data="ascii", size=4, points=None, width=None, height=1, fields=None,
+              text_format="%.17g"):
+    """A PCD v0.7 file of x y z (TYPE F, SIZE `size`)."""
+    n = len(xyz)
+    points = n if points is None else points
+    width = points if width is None else width
+    head = ("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE {s} {s} {s}\nTYPE F F F\n"
+            "COUNT 1 1 1\nWIDTH {w}\nHEIGHT {h}\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {p}\n"
+            "DATA {d}\n").format(s=size, w=width, h=height, p=points, d=data)
+    if data == "ascii":
+        return head.encode() + "".join(
+            " ".join(text_format % c for c in p) + "\n" for p in xyz).encode()
+    body = np.asarray(xyz).astype("<f%d" % size).tobytes()
+    if data == "binary_compressed":
+        body = struct.pack("<II", len(body), len(body)) + body  # stored, not LZF-packed
+    return head.encode() + body
+
+
+def write_bytes(path, data):
+    with open(path, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+    return os.path.basename(path)
+
+
+def read_ply_points(path):
+    """x y z of a binary little-endian PLY (solt-resample's writer), as float64."""
+    data = open(path, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:end].decode().splitlines()
+    n = int(next(l for l in header if l.startswith("element vertex")).split()[2])
+    props = [l.split() for l in header if l.startswith("property")]
+    dtype = []
+    for p in props:
+        if p[1] == "list":
+            break
+        dtype.append((p[2], "<" + PLY_TYPES[p[1]]))
+    rows = np.frombuffer(data[end:end + n * np.dtype(dtype).itemsize], dtype=dtype)
+    return np.stack([rows["x"], rows["y"], rows["z"]], axis=1).astype(float), header
+
+
+def read_vtp_points(path):
+    """The Points of a .vtp written by vtkXMLPolyDataWriter in binary mode (zlib or raw)."""
+    import base64
+    import re
+    import zlib
+    text = open(path).read()
+    head = re.search(r"<VTKFile[^>]*>", text).group(0)
+    header_type = "<u8" if 'header_type="UInt64"' in head else "<u4"
+    word = np.dtype(header_type).itemsize
+    compressed = "compressor=" in head
+    m = re.search(r"<Points>\s*<DataArray([^>]*)>\s*([^<]*)", text)
+    attrs, payload = m.group(1), "".join(m.group(2).split())
+    dtype = "<f8" if 'type="Float64"' in attrs else "<f4"
+    if not compressed:
+        raw = base64.b64decode(payload)
+        return np.frombuffer(raw[word:], dtype).reshape(-1, 3).astype(float)
+    first = np.frombuffer(base64.b64decode(payload[:4 * ((3 * word + 2) // 3 + 1)])[:word],
+                          header_type)[0]
+    header_bytes = word * (3 + int(first))
+    header_chars = 4 * ((header_bytes + 2) // 3)
+    header = np.frombuffer(base64.b64decode(payload[:header_chars])[:header_bytes], header_type)
+    blocks = base64.b64decode(payload[header_chars:])
+    raw, at = b"", 0
+    for size in header[3:]:
+        raw += zlib.decompress(blocks[at:at + int(size)])
+        at += int(size)
+    return np.frombuffer(raw, dtype).reshape(-1, 3).astype(float)
