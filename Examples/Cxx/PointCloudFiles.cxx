@@ -5,8 +5,6 @@
 
 #include "vtkDataArray.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkCellArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -99,327 +97,6 @@ vtkSmartPointer<vtkPointSet> RunReader(
 }
 
 //------------------------------------------------------------------------------
-// vtkPLYReader trusts the header: a header without end_header crashes it and short binary
-// data only gives warnings. Check the header and the size of the binary vertex data first.
-void CheckPLY(const std::string& path, long long size)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string head(static_cast<size_t>(std::min<long long>(size, 1 << 16)), '\0');
-  in.read(&head[0], static_cast<std::streamsize>(head.size()));
-  if (head.compare(0, 3, "ply") != 0)
-  {
-    Fail(path, "not a PLY file (it does not start with 'ply')");
-  }
-  const size_t end = head.find("end_header");
-  const size_t eol = end == std::string::npos ? end : head.find('\n', end);
-  if (eol == std::string::npos)
-  {
-    Fail(path, "PLY header has no end_header line (truncated or not a PLY file)");
-  }
-  std::istringstream lines(head.substr(0, end));
-  std::string line, format;
-  struct Element
-  {
-    std::string Name;
-    long long Count = 0;
-    long long RowBytes = 0; // -1 when a property is a list
-    bool X = false, Y = false, Z = false;
-    std::vector<bool> Lists; // per property: is it a list
-    struct Property
-    {
-      std::string Name, Type, CountType; // CountType empty for scalars
-    };
-    std::vector<Property> Properties;
-  };
-  std::vector<Element> elements;
-  auto typeSize = [](const std::string& t) -> int {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
-      return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-      return 2;
-    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
-      t == "float32")
-      return 4;
-    if (t == "double" || t == "float64")
-      return 8;
-    return 0;
-  };
-  while (std::getline(lines, line))
-  {
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "format")
-    {
-      words >> format;
-    }
-    else if (key == "element")
-    {
-      Element e;
-      if (!(words >> e.Name >> e.Count) || e.Count < 0)
-      {
-        Fail(path, "malformed PLY header line '" + line + "'");
-      }
-      elements.push_back(e);
-    }
-    else if (key == "property")
-    {
-      std::string type, name;
-      words >> type;
-      if (elements.empty())
-      {
-        Fail(path, "PLY property before any element");
-      }
-      Element& e = elements.back();
-      e.Lists.push_back(type == "list");
-      if (type == "list")
-      {
-        std::string countType, itemType, listName;
-        words >> countType >> itemType >> listName;
-        if (typeSize(countType) == 0 || typeSize(itemType) == 0)
-        {
-          Fail(path, "malformed PLY header line '" + line + "'");
-        }
-        e.Properties.push_back({ listName, itemType, countType });
-        e.RowBytes = -1;
-        continue;
-      }
-      words >> name;
-      if (typeSize(type) == 0)
-      {
-        Fail(path, "unknown PLY property type '" + type + "'");
-      }
-      e.Properties.push_back({ name, type, std::string() });
-      if (e.RowBytes >= 0)
-      {
-        e.RowBytes += typeSize(type);
-      }
-      e.X = e.X || name == "x";
-      e.Y = e.Y || name == "y";
-      e.Z = e.Z || name == "z";
-    }
-  }
-  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-  {
-    Fail(path, "PLY header has no valid format line");
-  }
-  bool hasVertices = false;
-  long long bytes = static_cast<long long>(eol + 1); // data needed up to the vertices
-  bool sized = true;                                 // no list element before them
-  for (const Element& e : elements)
-  {
-    if (e.Name == "vertex")
-    {
-      hasVertices = true;
-      if (!(e.X && e.Y && e.Z))
-      {
-        Fail(path, "the PLY vertex element lacks x, y or z");
-      }
-      if (format != "ascii" && sized && e.RowBytes > 0 && bytes + e.Count * e.RowBytes > size)
-      {
-        Fail(path, "truncated PLY data: " + std::to_string(e.Count) + " vertices of " +
-            std::to_string(e.RowBytes) + " bytes declared, the file ends before");
-      }
-      break;
-    }
-    sized = sized && e.RowBytes >= 0;
-    bytes += sized ? e.Count * e.RowBytes : 0;
-  }
-  if (!hasVertices)
-  {
-    Fail(path, "PLY header has no vertex element");
-  }
-  for (const Element& e : elements)
-  {
-    // vtkPLYReader dereferences the face list without checking it exists.
-    if (e.Name == "face" && e.Count > 0)
-    {
-      bool indices = false;
-      for (const auto& prop : e.Properties)
-      {
-        indices = indices || (!prop.CountType.empty() && prop.Name == "vertex_indices");
-      }
-      if (!indices)
-      {
-        Fail(path, "the PLY face element has no 'vertex_indices' list");
-      }
-    }
-  }
-  if (format != "ascii")
-  {
-    // Binary: vtkPLY trusts list counts and indices (a corrupt face list crashes it), so the
-    // body is walked here: every list count must keep the data inside the file, and every
-    // vertex index must name an existing vertex.
-    std::ifstream body(path, std::ios::binary);
-    body.seekg(static_cast<std::streamoff>(eol + 1));
-    std::string data((std::istreambuf_iterator<char>(body)), std::istreambuf_iterator<char>());
-    const bool swap = format == "binary_big_endian";
-    auto integer = [&](size_t at, const std::string& type) -> long long {
-      const int n = typeSize(type);
-      unsigned char b[8] = {};
-      std::memcpy(b, data.data() + at, n);
-      if (swap)
-      {
-        std::reverse(b, b + n);
-      }
-      const bool isSigned = type == "char" || type == "int8" || type == "short" ||
-        type == "int16" || type == "int" || type == "int32";
-      if (type == "float" || type == "float32" || type == "double" || type == "float64")
-      {
-        double v = 0.0;
-        if (n == 4)
-        {
-          float f;
-          std::memcpy(&f, b, 4);
-          v = f;
-        }
-        else
-        {
-          std::memcpy(&v, b, 8);
-        }
-        return std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e12 ? static_cast<long long>(v) : -1;
-      }
-      unsigned long long u = 0;
-      std::memcpy(&u, b, n); // little endian host
-      if (isSigned && n < 8 && (u >> (8 * n - 1)) & 1ULL)
-      {
-        return -static_cast<long long>((1ULL << (8 * n)) - u);
-      }
-      return static_cast<long long>(u);
-    };
-    long long vertices = 0;
-    for (const Element& e : elements)
-    {
-      if (e.Name == "vertex")
-      {
-        vertices = e.Count;
-      }
-    }
-    size_t at = 0;
-    auto need = [&](size_t bytesNeeded, const Element& e) {
-      if (at + bytesNeeded > data.size())
-      {
-        Fail(path, "truncated or corrupt PLY data in element '" + e.Name +
-            "' (the file ends before its declared content)");
-      }
-    };
-    for (const Element& e : elements)
-    {
-      if (e.RowBytes >= 0)
-      {
-        need(static_cast<size_t>(e.Count) * static_cast<size_t>(e.RowBytes), e);
-        at += static_cast<size_t>(e.Count) * static_cast<size_t>(e.RowBytes);
-        continue;
-      }
-      for (long long i = 0; i < e.Count; ++i)
-      {
-        for (const auto& prop : e.Properties)
-        {
-          if (prop.CountType.empty())
-          {
-            need(typeSize(prop.Type), e);
-            at += typeSize(prop.Type);
-            continue;
-          }
-          need(typeSize(prop.CountType), e);
-          const long long count = integer(at, prop.CountType);
-          at += typeSize(prop.CountType);
-          if (count < 0 || count > 1000000)
-          {
-            Fail(path, "corrupt PLY data: list '" + prop.Name + "' of element '" + e.Name +
-                "' has length " + std::to_string(count));
-          }
-          const size_t item = typeSize(prop.Type);
-          need(static_cast<size_t>(count) * item, e);
-          if (prop.Name == "vertex_indices" || prop.Name == "vertex_index")
-          {
-            for (long long k = 0; k < count; ++k)
-            {
-              const long long id = integer(at + k * item, prop.Type);
-              if (id < 0 || id >= vertices)
-              {
-                Fail(path, "corrupt PLY data: element '" + e.Name + "' " + std::to_string(i) +
-                    " refers to vertex " + std::to_string(id) + " of " + std::to_string(vertices));
-              }
-            }
-          }
-          at += static_cast<size_t>(count) * item;
-        }
-      }
-    }
-    return;
-  }
-  // ASCII: vtkPLY reads one element per line and asserts (aborts) or crashes on a short
-  // line or a missing one, so the whole body is checked here: per line, one word per
-  // scalar property, a count and that many words per list property, all numbers.
-  std::ifstream body(path, std::ios::binary);
-  body.seekg(static_cast<std::streamoff>(eol + 1));
-  std::string text((std::istreambuf_iterator<char>(body)), std::istreambuf_iterator<char>());
-  size_t pos = 0;
-  long long lineNumber = 0;
-  auto nextLine = [&](std::string& out) {
-    while (pos < text.size())
-    {
-      const size_t nl = text.find('\n', pos);
-      const size_t stop = nl == std::string::npos ? text.size() : nl;
-      out = text.substr(pos, stop - pos);
-      pos = stop + 1;
-      ++lineNumber;
-      if (out.find_first_not_of(" \t\r") != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
-  std::string row;
-  for (const Element& e : elements)
-  {
-    for (long long i = 0; i < e.Count; ++i)
-    {
-      if (!nextLine(row))
-      {
-        Fail(path, "truncated PLY data: the file ends in element '" + e.Name + "' (" +
-            std::to_string(i) + " of " + std::to_string(e.Count) + " read)");
-      }
-      std::istringstream words(row);
-      std::string word;
-      auto number = [&](double& v) {
-        if (!(words >> word))
-        {
-          Fail(path, "PLY data line " + std::to_string(lineNumber) + " of element '" + e.Name +
-              "' is too short");
-        }
-        char* endp = nullptr;
-        v = std::strtod(word.c_str(), &endp);
-        if (!endp || *endp != '\0')
-        {
-          Fail(path, "PLY data line " + std::to_string(lineNumber) + ": '" + word.substr(0, 40) +
-              "' is not a number");
-        }
-      };
-      for (bool list : e.Lists)
-      {
-        double v = 0.0;
-        number(v);
-        if (list)
-        {
-          if (!(v >= 0.0 && v <= 1e6 && v == std::floor(v)))
-          {
-            Fail(path, "PLY data line " + std::to_string(lineNumber) + ": bad list length '" +
-                word.substr(0, 40) + "'");
-          }
-          for (long long k = static_cast<long long>(v); k > 0; --k)
-          {
-            number(v);
-          }
-        }
-      }
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
 // The text of a file we parse ourselves: a UTF-8 byte-order mark (some Windows editors
 // write one) is skipped; UTF-16 text is refused, it would read as garbage bytes.
 std::string_view WithoutByteOrderMark(const std::string& path, const std::string& content)
@@ -509,27 +186,28 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
         "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd)");
   }
   const long long size = CheckReadable(path);
-  if (result.Format == "xyz" || result.Format == "pts" || result.Format == "pcd")
+  const std::string& f = result.Format;
+  if (f == "xyz" || f == "pts" || f == "pcd" || f == "ply" || f == "obj")
   {
     const std::string content = ReadAll(path, size);
-    auto parse = result.Format == "xyz" ? ParseXYZ : result.Format == "pts" ? ParsePTS : ParsePCD;
-    result.Cloud = parse(path, WithoutByteOrderMark(path, content), result.SkippedNonFinite);
-    result.Data = result.Cloud;
-    return result;
-  }
-  if (result.Format == "ply")
-  {
-    CheckPLY(path, size);
-    vtkNew<vtkPLYReader> reader;
-    const size_t warnings = capture->GetWarnings().size();
-    result.Data = RunReader(reader.GetPointer(), path, capture);
-    // vtkPLY reports short or corrupt data (after a valid header) as generic warnings.
-    if (capture->GetWarnings().size() > warnings)
+    const std::string_view text = WithoutByteOrderMark(path, content);
+    if (f == "ply" || f == "obj")
     {
-      Fail(path, "cannot be read: " + capture->GetWarnings()[warnings]);
+      long long skippedFaces = 0;
+      result.Data = (f == "ply" ? ParsePLY : ParseOBJ)(path, text, skippedFaces);
+      if (skippedFaces > 0 && capture)
+      {
+        capture->DisplayWarningText((path + ": " + std::to_string(skippedFaces) +
+          " faces with fewer than 3 corners were ignored").c_str());
+      }
+    }
+    else
+    {
+      auto parse = f == "xyz" ? ParseXYZ : f == "pts" ? ParsePTS : ParsePCD;
+      result.Data = parse(path, text, result.SkippedNonFinite);
     }
   }
-  else if (result.Format == "vtp")
+  else if (f == "vtp")
   {
     vtkNew<vtkXMLPolyDataReader> reader;
     if (!reader->CanReadFile(path.c_str()))
@@ -537,11 +215,6 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
       capture->Clear();
       Fail(path, "not a VTK XML PolyData (.vtp) file");
     }
-    result.Data = RunReader(reader.GetPointer(), path, capture);
-  }
-  else if (result.Format == "obj")
-  {
-    vtkNew<vtkOBJReader> reader;
     result.Data = RunReader(reader.GetPointer(), path, capture);
   }
   else
@@ -553,6 +226,11 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   if (!result.Data || result.Data->GetNumberOfPoints() == 0)
   {
     Fail(path, "contains no points (or is not a valid ." + result.Format + " file)");
+  }
+  if (f == "xyz" || f == "pts" || f == "pcd")
+  {
+    result.Cloud = vtkPolyData::SafeDownCast(result.Data); // points only already
+    return result;
   }
   result.Cloud = vtkSmartPointer<vtkPolyData>::New();
   result.Cloud->SetPoints(result.Data->GetPoints());

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PointCloudTextReaders.h"
 
+#include "vtkCellArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
@@ -12,6 +15,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <iomanip>
 #include <map>
 #include <sstream>
 #include <string_view>
@@ -938,4 +942,892 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
   return b.Finish(name);
 }
 
+//------------------------------------------------------------------------------
+// PLY: header, values of the body (ASCII or binary), vertex and face elements.
+namespace
+{
+enum class PLYType
+{
+  None,
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Float32,
+  Float64
+};
+
+// Both spellings of the format's types (char/int8, uchar/uint8, ..., float/float32).
+PLYType PLYTypeNamed(std::string_view t)
+{
+  static const std::pair<const char*, PLYType> names[] = { { "char", PLYType::Int8 },
+    { "int8", PLYType::Int8 }, { "uchar", PLYType::UInt8 }, { "uint8", PLYType::UInt8 },
+    { "short", PLYType::Int16 }, { "int16", PLYType::Int16 }, { "ushort", PLYType::UInt16 },
+    { "uint16", PLYType::UInt16 }, { "int", PLYType::Int32 }, { "int32", PLYType::Int32 },
+    { "uint", PLYType::UInt32 }, { "uint32", PLYType::UInt32 }, { "float", PLYType::Float32 },
+    { "float32", PLYType::Float32 }, { "double", PLYType::Float64 },
+    { "float64", PLYType::Float64 } };
+  for (const auto& n : names)
+  {
+    if (t == n.first)
+    {
+      return n.second;
+    }
+  }
+  return PLYType::None;
+}
+
+int PLYSize(PLYType t)
+{
+  switch (t)
+  {
+    case PLYType::Int8:
+    case PLYType::UInt8:
+      return 1;
+    case PLYType::Int16:
+    case PLYType::UInt16:
+      return 2;
+    case PLYType::Int32:
+    case PLYType::UInt32:
+    case PLYType::Float32:
+      return 4;
+    case PLYType::Float64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+bool PLYIsInteger(PLYType t)
+{
+  return t != PLYType::None && t != PLYType::Float32 && t != PLYType::Float64;
+}
+
+// The values an integer type holds (ASCII values are checked against them).
+void PLYRange(PLYType t, double& lo, double& hi)
+{
+  const int bits = 8 * PLYSize(t);
+  const bool isSigned = t == PLYType::Int8 || t == PLYType::Int16 || t == PLYType::Int32;
+  lo = isSigned ? -std::ldexp(1.0, bits - 1) : 0.0;
+  hi = isSigned ? std::ldexp(1.0, bits - 1) - 1.0 : std::ldexp(1.0, bits) - 1.0;
+}
+
+struct PLYProperty
+{
+  std::string Name;
+  PLYType Type = PLYType::None;  // the value's, or the list items'
+  PLYType Count = PLYType::None; // the list length's; None for a scalar property
+};
+
+struct PLYElement
+{
+  std::string Name;
+  long long Count = 0;
+  std::vector<PLYProperty> Properties;
+
+  int Find(const char* propertyName, bool list) const
+  {
+    for (size_t k = 0; k < this->Properties.size(); ++k)
+    {
+      const PLYProperty& p = this->Properties[k];
+      if (p.Name == propertyName && (p.Count != PLYType::None) == list)
+      {
+        return static_cast<int>(k);
+      }
+    }
+    return -1;
+  }
+};
+
+enum class PLYFormat
+{
+  Ascii,
+  LittleEndian,
+  BigEndian
+};
+
+struct PLYHeader
+{
+  PLYFormat Format = PLYFormat::Ascii;
+  std::vector<PLYElement> Elements;
+  size_t DataOffset = 0;  // the first byte after the end_header line
+  long long DataLine = 0; // the number of the end_header line
+  const PLYElement* Vertices = nullptr;
+};
+
+// Longer headers (thousands of comment lines) are accepted up to this size.
+constexpr size_t MaximumPLYHeader = size_t(16) << 20;
+
+//------------------------------------------------------------------------------
+// One "element" or "property" header line, appended to `header`.
+void ParsePLYDeclaration(const std::string& name, long long at,
+  const std::vector<std::string_view>& words, PLYHeader& header)
+{
+  if (words[0] == "element")
+  {
+    PLYElement e;
+    if (words.size() != 3 || !ParseInteger(words[2], e.Count) || e.Count < 0)
+    {
+      Fail(name, at,
+        "PLY element line needs a name and a count (a non-negative integer below 2^63)");
+    }
+    e.Name = std::string(words[1]);
+    for (const PLYElement& other : header.Elements)
+    {
+      if (other.Name == e.Name)
+      {
+        Fail(name, at, "PLY header declares element '" + e.Name + "' twice");
+      }
+    }
+    header.Elements.push_back(e);
+    return;
+  }
+  if (header.Elements.empty())
+  {
+    Fail(name, at, "PLY property before any element");
+  }
+  PLYProperty p;
+  const bool list = words.size() == 5 && words[1] == "list";
+  if (list)
+  {
+    p.Count = PLYTypeNamed(words[2]);
+    p.Type = PLYTypeNamed(words[3]);
+    if (!PLYIsInteger(p.Count) || p.Type == PLYType::None)
+    {
+      Fail(name, at, "PLY list property needs an integer count type and a known item type");
+    }
+  }
+  else if (words.size() == 3)
+  {
+    p.Type = PLYTypeNamed(words[1]);
+    if (p.Type == PLYType::None)
+    {
+      Fail(name, at, "unknown PLY property type " + Quote(words[1]));
+    }
+  }
+  else
+  {
+    Fail(name, at, "PLY property line needs a type and a name (or list, two types, a name)");
+  }
+  p.Name = std::string(words.back());
+  PLYElement& e = header.Elements.back();
+  for (const PLYProperty& other : e.Properties)
+  {
+    if (other.Name == p.Name)
+    {
+      Fail(name, at, "PLY element '" + e.Name + "' declares property '" + p.Name + "' twice");
+    }
+  }
+  e.Properties.push_back(p);
+}
+
+//------------------------------------------------------------------------------
+PLYHeader ParsePLYHeader(const std::string& name, std::string_view content)
+{
+  PLYHeader header;
+  LineCursor cursor(content);
+  std::string_view line;
+  std::vector<std::string_view> words;
+  if (cursor.Next(line))
+  {
+    Tokenize(line, false, words);
+  }
+  if (words.size() != 1 || words[0] != "ply")
+  {
+    Fail(name, 0, "not a PLY file (its first line is not 'ply')");
+  }
+  bool format = false;
+  while (true)
+  {
+    if (cursor.Offset() > MaximumPLYHeader)
+    {
+      Fail(name, 0, "PLY header has no end_header line in its first 16 MiB (the longest "
+                    "header accepted): truncated or not a PLY file");
+    }
+    if (!cursor.Next(line))
+    {
+      Fail(name, 0, "PLY header has no end_header line (truncated or not a PLY file)");
+    }
+    Tokenize(line, false, words);
+    const long long at = cursor.LineNumber();
+    if (words.empty() || words[0] == "comment" || words[0] == "obj_info")
+    {
+      continue;
+    }
+    if (words[0] == "end_header")
+    {
+      break;
+    }
+    if (words[0] == "format")
+    {
+      const std::string_view f = words.size() == 3 ? words[1] : std::string_view();
+      if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian")
+      {
+        Fail(name, at,
+          "PLY format line needs ascii, binary_little_endian or binary_big_endian and a version");
+      }
+      header.Format = f == "ascii"   ? PLYFormat::Ascii
+        : f == "binary_little_endian" ? PLYFormat::LittleEndian
+                                      : PLYFormat::BigEndian;
+      format = true;
+    }
+    else if (words[0] == "element" || words[0] == "property")
+    {
+      ParsePLYDeclaration(name, at, words, header);
+    }
+    else
+    {
+      Fail(name, at, "not a PLY header line (unknown keyword " + Quote(words[0]) + ")");
+    }
+  }
+  header.DataOffset = cursor.Offset();
+  header.DataLine = cursor.LineNumber();
+  if (!format)
+  {
+    Fail(name, 0, "PLY header has no format line");
+  }
+  for (const PLYElement& e : header.Elements)
+  {
+    header.Vertices = e.Name == "vertex" ? &e : header.Vertices;
+  }
+  const PLYElement* v = header.Vertices;
+  if (!v)
+  {
+    Fail(name, 0, "PLY header has no vertex element");
+  }
+  if (v->Find("x", false) < 0 || v->Find("y", false) < 0 || v->Find("z", false) < 0)
+  {
+    Fail(name, 0, "the PLY vertex element lacks the scalar properties x, y and z");
+  }
+  return header;
+}
+
+//------------------------------------------------------------------------------
+// Every declared count against the bytes after the header, without overflow: a binary row
+// takes at least its scalars' and list lengths' bytes, an ASCII row two bytes a property.
+void CheckPLYCounts(const std::string& name, const PLYHeader& header, size_t available)
+{
+  unsigned long long left = available;
+  for (const PLYElement& e : header.Elements)
+  {
+    unsigned long long row = 0;
+    for (const PLYProperty& p : e.Properties)
+    {
+      row += header.Format == PLYFormat::Ascii ? 2
+        : PLYSize(p.Count != PLYType::None ? p.Count : p.Type);
+    }
+    if (row == 0 || e.Count == 0)
+    {
+      continue;
+    }
+    const unsigned long long count = static_cast<unsigned long long>(e.Count);
+    if (count > (left + 1) / row)
+    {
+      Fail(name, 0,
+        "PLY header declares " + std::to_string(e.Count) + " '" + e.Name +
+          "' elements of at least " + std::to_string(row) + " bytes each, more than the " +
+          std::to_string(available) + " bytes after the header hold (truncated file or "
+                                      "corrupt count)");
+    }
+    left -= std::min(left, count * row);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The values of a PLY body in file order, from ASCII lines (one element a line) or
+// binary bytes (either byte order), each checked against its declared type.
+class PLYValues
+{
+public:
+  PLYValues(const std::string& name, const PLYHeader& header, std::string_view content)
+    : Name(name)
+    , Data(content)
+    , Position(header.DataOffset)
+    , Format(header.Format)
+    , Lines(content, header.DataOffset)
+    , LineOffset(header.DataLine)
+  {
+  }
+
+  /// Starts row `row` of `e` (ASCII: the next non-blank line).
+  void BeginRow(const PLYElement& e, long long row)
+  {
+    this->Element = &e;
+    this->Row = row;
+    if (this->Format != PLYFormat::Ascii)
+    {
+      return;
+    }
+    std::string_view line;
+    do
+    {
+      if (!this->Lines.Next(line))
+      {
+        this->Truncated();
+      }
+      Tokenize(line, false, this->Tokens);
+    } while (this->Tokens.empty());
+    this->Token = 0;
+  }
+
+  /// One value of `type`, for property `p` of the current element.
+  double Next(PLYType type, const PLYProperty& p)
+  {
+    return this->Format == PLYFormat::Ascii ? this->NextText(type, p) : this->NextBinary(type);
+  }
+
+  /// A list length: a non-negative integer.
+  long long NextCount(const PLYProperty& p)
+  {
+    const double count = this->Next(p.Count, p);
+    if (count < 0.0)
+    {
+      this->Fail("list '" + p.Name + "' has a negative length " + Show(count));
+    }
+    return static_cast<long long>(count);
+  }
+
+  /// Ends the row: an ASCII line must hold nothing more.
+  void EndRow()
+  {
+    if (this->Format == PLYFormat::Ascii && this->Token != this->Tokens.size())
+    {
+      this->Fail("the line holds " + std::to_string(this->Tokens.size()) +
+        " values, more than the properties of element '" + this->Element->Name + "' take");
+    }
+  }
+
+  /// Fails when data follows the declared elements (the header's counts are wrong).
+  void CheckEnd()
+  {
+    std::string_view rest = this->Data.substr(
+      this->Format == PLYFormat::Ascii ? this->Lines.Offset() : this->Position);
+    if (rest.find_first_not_of(" \t\r\n\v\f") == std::string_view::npos)
+    {
+      return;
+    }
+    solt_cli::Fail(this->Name, 0,
+      "PLY data continues after the declared elements (" + std::to_string(rest.size()) +
+        " more bytes): the header's element counts do not match the data");
+  }
+
+  [[noreturn]] void Fail(const std::string& what) const
+  {
+    const std::string where = "element '" + this->Element->Name + "' row " +
+      std::to_string(this->Row + 1) + " of " + std::to_string(this->Element->Count);
+    if (this->Format == PLYFormat::Ascii)
+    {
+      solt_cli::Fail(this->Name, this->LineOffset + this->Lines.LineNumber(),
+        "PLY " + where + ": " + what);
+    }
+    solt_cli::Fail(this->Name, 0,
+      "PLY " + where + " (byte " + std::to_string(this->Position) + "): " + what);
+  }
+
+private:
+  [[noreturn]] void Truncated() const
+  {
+    solt_cli::Fail(this->Name, 0,
+      "truncated PLY data: the file ends in element '" + this->Element->Name + "' (" +
+        std::to_string(this->Row) + " of " + std::to_string(this->Element->Count) + " read)");
+  }
+
+  static std::string Show(double v)
+  {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+
+  double NextText(PLYType type, const PLYProperty& p)
+  {
+    if (this->Token >= this->Tokens.size())
+    {
+      this->Fail("the line holds " + std::to_string(this->Tokens.size()) +
+        " values, too few for the properties of element '" + this->Element->Name + "'");
+    }
+    const std::string_view token = this->Tokens[this->Token++];
+    double v = 0.0;
+    if (ParseNumber(token, v) != Number::Ok)
+    {
+      this->Fail(NumberProblem(token) + " (property '" + p.Name + "')");
+    }
+    if (PLYIsInteger(type))
+    {
+      double lo, hi;
+      PLYRange(type, lo, hi);
+      if (!(v >= lo && v <= hi && v == std::floor(v)))
+      {
+        this->Fail(Quote(token) + " is not an integer in " + Show(lo) + ".." + Show(hi) +
+          " (property '" + p.Name + "')");
+      }
+    }
+    return v;
+  }
+
+  double NextBinary(PLYType type)
+  {
+    const size_t size = static_cast<size_t>(PLYSize(type));
+    if (this->Data.size() - this->Position < size)
+    {
+      this->Truncated();
+    }
+    unsigned char b[8] = {};
+    std::memcpy(b, this->Data.data() + this->Position, size);
+    this->Position += size;
+    if (this->Format == PLYFormat::BigEndian) // the host is little endian (x86-64, arm64)
+    {
+      std::reverse(b, b + size);
+    }
+    switch (type)
+    {
+      case PLYType::Int8:
+        return static_cast<double>(static_cast<int8_t>(b[0]));
+      case PLYType::UInt8:
+        return static_cast<double>(b[0]);
+      case PLYType::Int16:
+        return static_cast<double>(FromBytes<int16_t>(b));
+      case PLYType::UInt16:
+        return static_cast<double>(FromBytes<uint16_t>(b));
+      case PLYType::Int32:
+        return static_cast<double>(FromBytes<int32_t>(b));
+      case PLYType::UInt32:
+        return static_cast<double>(FromBytes<uint32_t>(b));
+      case PLYType::Float32:
+        return static_cast<double>(FromBytes<float>(b));
+      default:
+        return FromBytes<double>(b);
+    }
+  }
+
+  template <typename T>
+  static T FromBytes(const unsigned char* b)
+  {
+    T v;
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+  }
+
+  const std::string& Name;
+  std::string_view Data;
+  size_t Position; // binary: the next byte
+  PLYFormat Format;
+  LineCursor Lines; // ASCII: the next line
+  long long LineOffset;
+  std::vector<std::string_view> Tokens;
+  size_t Token = 0;
+  const PLYElement* Element = nullptr;
+  long long Row = 0;
+};
+
+//------------------------------------------------------------------------------
+// Where the vertex properties go: points, Normals, Colors, TCoords, other float arrays.
+struct PLYVertexLayout
+{
+  int Position[3] = { -1, -1, -1 };
+  int Normal[3] = { -1, -1, -1 };
+  int Color[4] = { -1, -1, -1, -1 };
+  int TCoord[2] = { -1, -1 };
+  std::vector<std::pair<int, std::string>> Extra; // property, array name
+  bool DoublePoints = true;
+
+  explicit PLYVertexLayout(const PLYHeader& header)
+  {
+    const PLYElement& e = *header.Vertices;
+    auto all = [&](int* slots, std::initializer_list<const char*> names) {
+      int k = 0;
+      for (const char* n : names)
+      {
+        slots[k++] = e.Find(n, false);
+      }
+      return std::all_of(slots, slots + names.size(), [](int s) { return s >= 0; });
+    };
+    all(this->Position, { "x", "y", "z" });
+    if (!all(this->Normal, { "nx", "ny", "nz" }))
+    {
+      std::fill(this->Normal, this->Normal + 3, -1);
+    }
+    const bool rgb = all(this->Color, { "red", "green", "blue", "alpha" }) ||
+      (this->Color[0] >= 0 && this->Color[1] >= 0 && this->Color[2] >= 0);
+    bool uchar = rgb;
+    for (int k = 0; k < 4 && uchar; ++k)
+    {
+      uchar = this->Color[k] < 0 || e.Properties[this->Color[k]].Type == PLYType::UInt8;
+    }
+    if (!uchar)
+    {
+      std::fill(this->Color, this->Color + 4, -1); // not 0..255 colours: plain arrays
+    }
+    if (!all(this->TCoord, { "u", "v" }) && !all(this->TCoord, { "s", "t" }) &&
+      !all(this->TCoord, { "texture_u", "texture_v" }))
+    {
+      std::fill(this->TCoord, this->TCoord + 2, -1);
+    }
+    this->DoublePoints = header.Format == PLYFormat::Ascii;
+    for (int c : this->Position)
+    {
+      const PLYType t = e.Properties[c].Type;
+      this->DoublePoints = this->DoublePoints || t == PLYType::Float64 ||
+        t == PLYType::Int32 || t == PLYType::UInt32;
+    }
+    for (int k = 0; k < static_cast<int>(e.Properties.size()); ++k)
+    {
+      auto used = [k](const int* slots, int n) {
+        return std::find(slots, slots + n, k) != slots + n;
+      };
+      const PLYProperty& p = e.Properties[k];
+      if (p.Count == PLYType::None && !used(this->Position, 3) && !used(this->Normal, 3) &&
+        !used(this->Color, 4) && !used(this->TCoord, 2))
+      {
+        this->Extra.emplace_back(k, p.Name == "intensity" ? std::string("Intensity") : p.Name);
+      }
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+// The vertices and faces read so far.
+struct PLYMesh
+{
+  std::vector<double> Points;
+  std::vector<float> Normals, TCoords;
+  std::vector<unsigned char> Colors;
+  std::vector<std::vector<float>> Extra;
+  std::vector<vtkIdType> Offsets{ 0 }, Connectivity;
+};
+
+//------------------------------------------------------------------------------
+void ReadPLYVertices(const PLYElement& e, const PLYVertexLayout& layout, PLYValues& values,
+  PLYMesh& mesh)
+{
+  const size_t n = static_cast<size_t>(e.Count); // CheckPLYCounts bounded it by the file size
+  const int colors = layout.Color[0] < 0 ? 0 : layout.Color[3] < 0 ? 3 : 4;
+  mesh.Points.reserve(3 * n);
+  mesh.Extra.assign(layout.Extra.size(), std::vector<float>());
+  std::vector<double> row(e.Properties.size());
+  for (long long i = 0; i < e.Count; ++i)
+  {
+    values.BeginRow(e, i);
+    for (size_t k = 0; k < e.Properties.size(); ++k)
+    {
+      const PLYProperty& p = e.Properties[k];
+      if (p.Count == PLYType::None)
+      {
+        row[k] = values.Next(p.Type, p);
+        continue;
+      }
+      for (long long c = values.NextCount(p); c > 0; --c) // a vertex list: not kept
+      {
+        values.Next(p.Type, p);
+      }
+    }
+    values.EndRow();
+    for (int c : layout.Position)
+    {
+      mesh.Points.push_back(row[c]);
+    }
+    for (int c = 0; c < 3 && layout.Normal[0] >= 0; ++c)
+    {
+      mesh.Normals.push_back(static_cast<float>(row[layout.Normal[c]]));
+    }
+    for (int c = 0; c < colors; ++c)
+    {
+      mesh.Colors.push_back(static_cast<unsigned char>(row[layout.Color[c]]));
+    }
+    for (int c = 0; c < 2 && layout.TCoord[0] >= 0; ++c)
+    {
+      mesh.TCoords.push_back(static_cast<float>(row[layout.TCoord[c]]));
+    }
+    for (size_t x = 0; x < layout.Extra.size(); ++x)
+    {
+      mesh.Extra[x].push_back(static_cast<float>(row[layout.Extra[x].first]));
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Face lists: every index names one of the `vertices` vertices; faces with fewer than 3
+// corners are not kept (counted in `skipped`); other face properties are read and dropped.
+void ReadPLYFaces(const std::string& name, const PLYElement& e, long long vertices,
+  PLYValues& values, PLYMesh& mesh, long long& skipped)
+{
+  int indices = e.Find("vertex_indices", true);
+  indices = indices >= 0 ? indices : e.Find("vertex_index", true);
+  if (indices < 0 && e.Count > 0)
+  {
+    solt_cli::Fail(name, 0, "the PLY face element has no 'vertex_indices' list");
+  }
+  for (long long i = 0; i < e.Count; ++i)
+  {
+    values.BeginRow(e, i);
+    for (size_t k = 0; k < e.Properties.size(); ++k)
+    {
+      const PLYProperty& p = e.Properties[k];
+      if (p.Count == PLYType::None)
+      {
+        values.Next(p.Type, p);
+        continue;
+      }
+      const long long count = values.NextCount(p);
+      for (long long c = 0; c < count; ++c)
+      {
+        const double id = values.Next(p.Type, p);
+        if (static_cast<int>(k) != indices)
+        {
+          continue;
+        }
+        if (!(id >= 0.0 && id < static_cast<double>(vertices) && id == std::floor(id)))
+        {
+          std::ostringstream shown;
+          shown << std::setprecision(17) << id;
+          values.Fail("refers to vertex " + shown.str() + "; the file has " +
+            std::to_string(vertices) + " vertices (0.." + std::to_string(vertices - 1) + ")");
+        }
+        mesh.Connectivity.push_back(static_cast<vtkIdType>(id));
+      }
+      if (static_cast<int>(k) == indices && count < 3)
+      {
+        mesh.Connectivity.resize(mesh.Connectivity.size() - count);
+        ++skipped;
+      }
+      else if (static_cast<int>(k) == indices)
+      {
+        mesh.Offsets.push_back(static_cast<vtkIdType>(mesh.Connectivity.size()));
+      }
+    }
+    values.EndRow();
+  }
+}
+
+//------------------------------------------------------------------------------
+void SkipPLYElement(const PLYElement& e, PLYValues& values)
+{
+  for (long long i = 0; i < e.Count && !e.Properties.empty(); ++i)
+  {
+    values.BeginRow(e, i);
+    for (const PLYProperty& p : e.Properties)
+    {
+      for (long long c = p.Count == PLYType::None ? 1 : values.NextCount(p); c > 0; --c)
+      {
+        values.Next(p.Type, p);
+      }
+    }
+    values.EndRow();
+  }
+}
+
+//------------------------------------------------------------------------------
+template <typename ArrayT, typename T>
+void AddPointArray(vtkPolyData* mesh, const char* name, int components, const std::vector<T>& v)
+{
+  if (v.empty())
+  {
+    return;
+  }
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size() / components));
+  std::copy(v.begin(), v.end(), a->GetPointer(0));
+  mesh->GetPointData()->AddArray(a);
+}
+
+// Points (float or double), point arrays and polygons as a vtkPolyData.
+vtkSmartPointer<vtkPolyData> MakeMesh(const PLYMesh& m, bool doublePoints,
+  const std::vector<std::pair<int, std::string>>& extraNames = {})
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(doublePoints ? VTK_DOUBLE : VTK_FLOAT);
+  const vtkIdType n = static_cast<vtkIdType>(m.Points.size() / 3);
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, m.Points.data() + 3 * i);
+  }
+  mesh->SetPoints(points);
+  AddPointArray<vtkFloatArray>(mesh, "Normals", 3, m.Normals);
+  const int colors = m.Colors.size() == 4 * static_cast<size_t>(n) ? 4 : 3;
+  AddPointArray<vtkUnsignedCharArray>(mesh, "Colors", colors, m.Colors);
+  AddPointArray<vtkFloatArray>(mesh, "TCoords", 2, m.TCoords);
+  for (size_t x = 0; x < extraNames.size(); ++x)
+  {
+    if (!mesh->GetPointData()->HasArray(extraNames[x].second.c_str()))
+    {
+      AddPointArray<vtkFloatArray>(mesh, extraNames[x].second.c_str(), 1, m.Extra[x]);
+    }
+  }
+  vtkPointData* pd = mesh->GetPointData();
+  pd->SetNormals(pd->GetArray("Normals"));
+  pd->SetScalars(pd->GetArray("Colors"));
+  pd->SetTCoords(pd->GetArray("TCoords"));
+  if (m.Offsets.size() > 1)
+  {
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->SetNumberOfValues(static_cast<vtkIdType>(m.Offsets.size()));
+    std::copy(m.Offsets.begin(), m.Offsets.end(), offsets->GetPointer(0));
+    connectivity->SetNumberOfValues(static_cast<vtkIdType>(m.Connectivity.size()));
+    std::copy(m.Connectivity.begin(), m.Connectivity.end(), connectivity->GetPointer(0));
+    vtkNew<vtkCellArray> polys;
+    polys->SetData(offsets, connectivity);
+    mesh->SetPolys(polys);
+  }
+  return mesh;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> ParsePLY(
+  const std::string& name, std::string_view content, long long& skippedFaces)
+{
+  if (content.empty())
+  {
+    Fail(name, 0, "is empty");
+  }
+  const PLYHeader header = ParsePLYHeader(name, content);
+  CheckPLYCounts(name, header, content.size() - header.DataOffset);
+  const PLYVertexLayout layout(header);
+  PLYValues values(name, header, content);
+  PLYMesh mesh;
+  skippedFaces = 0;
+  for (const PLYElement& e : header.Elements)
+  {
+    if (&e == header.Vertices)
+    {
+      ReadPLYVertices(e, layout, values, mesh);
+    }
+    else if (e.Name == "face")
+    {
+      ReadPLYFaces(name, e, header.Vertices->Count, values, mesh, skippedFaces);
+    }
+    else
+    {
+      SkipPLYElement(e, values);
+    }
+  }
+  values.CheckEnd();
+  if (mesh.Points.empty())
+  {
+    Fail(name, 0, "contains no points (its vertex element is empty)");
+  }
+  return MakeMesh(mesh, layout.DoublePoints, layout.Extra);
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// The vertex part of an OBJ face corner (`v`, `v/vt`, `v//vn`, `v/vt/vn`) as a 0-based
+// index; negative references count back from the `defined` vertices read so far. An
+// index beyond them is returned as is, for the caller to check against the final count.
+long long OBJCorner(
+  const std::string& name, long long line, std::string_view corner, long long defined)
+{
+  const std::string_view part = corner.substr(0, corner.find('/'));
+  long long index = 0;
+  if (!ParseInteger(part, index))
+  {
+    const bool digits = !part.empty() &&
+      part.find_first_not_of("+-0123456789") == std::string_view::npos;
+    Fail(name, line,
+      digits ? "vertex index " + Quote(part) + " is out of range"
+             : Quote(corner) + " is not a face corner (v, v/vt, v//vn or v/vt/vn)");
+  }
+  if (index == 0)
+  {
+    Fail(name, line, "vertex index 0 in " + Quote(corner) + " (OBJ indices start at 1)");
+  }
+  if (index < 0)
+  {
+    if (-index > defined)
+    {
+      Fail(name, line,
+        "relative vertex index " + std::to_string(index) + " reaches before the first vertex (" +
+          std::to_string(defined) + " vertices are defined before this line)");
+    }
+    return defined + index;
+  }
+  return index - 1;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> ParseOBJ(
+  const std::string& name, std::string_view content, long long& skippedFaces)
+{
+  if (content.empty())
+  {
+    Fail(name, 0, "is empty");
+  }
+  PLYMesh mesh;
+  std::vector<std::pair<long long, long long>> ahead; // line, index beyond the vertices so far
+  std::vector<std::string_view> tokens;
+  LineCursor cursor(content);
+  std::string_view line;
+  skippedFaces = 0;
+  while (cursor.Next(line))
+  {
+    Tokenize(line, false, tokens);
+    if (tokens.empty() || (tokens[0] != "v" && tokens[0] != "f"))
+    {
+      continue; // comments, vt, vn, g, o, s, usemtl, mtllib, l, p, ...
+    }
+    const long long at = cursor.LineNumber();
+    const long long defined = static_cast<long long>(mesh.Points.size() / 3);
+    if (tokens[0] == "v")
+    {
+      if (tokens.size() < 4 || tokens.size() > 8)
+      {
+        Fail(name, at,
+          "a vertex needs x y z (and at most 4 more values), found " +
+            std::to_string(tokens.size() - 1) + " values");
+      }
+      for (size_t k = 1; k < tokens.size(); ++k)
+      {
+        double v = 0.0;
+        if (ParseNumber(tokens[k], v) != Number::Ok)
+        {
+          Fail(name, at, NumberProblem(tokens[k]));
+        }
+        if (k <= 3)
+        {
+          mesh.Points.push_back(v);
+        }
+      }
+      continue;
+    }
+    for (size_t k = 1; k < tokens.size(); ++k)
+    {
+      const long long index = OBJCorner(name, at, tokens[k], defined);
+      if (index >= defined)
+      {
+        ahead.emplace_back(at, index);
+      }
+      mesh.Connectivity.push_back(static_cast<vtkIdType>(index));
+    }
+    if (tokens.size() < 4)
+    {
+      mesh.Connectivity.resize(mesh.Connectivity.size() - (tokens.size() - 1));
+      ++skippedFaces;
+      continue;
+    }
+    mesh.Offsets.push_back(static_cast<vtkIdType>(mesh.Connectivity.size()));
+  }
+  const long long vertices = static_cast<long long>(mesh.Points.size() / 3);
+  for (const auto& reference : ahead)
+  {
+    if (reference.second >= vertices)
+    {
+      Fail(name, reference.first,
+        "a face refers to vertex " + std::to_string(reference.second + 1) + "; the file has " +
+          std::to_string(vertices) + " vertices (1.." + std::to_string(vertices) + ")");
+    }
+  }
+  if (vertices == 0)
+  {
+    Fail(name, 0, "contains no points (no 'v' lines)");
+  }
+  return MakeMesh(mesh, true);
+}
 }

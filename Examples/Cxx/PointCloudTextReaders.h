@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   PointCloudTextReaders.h
- * @brief  Parsers for the point cloud formats VTK has no reader for: XYZ, PTS and PCD.
+ * @brief  The parsers solt-resample reads point clouds and meshes with: XYZ, PTS, PCD, PLY
+ *         and OBJ.
  *
  * Each parser takes the whole file content (already read, so a file is opened once; a
  * leading UTF-8 byte-order mark is the caller's to strip) and returns a vtkPolyData with
  * named point arrays, or throws solt_cli::FileError with one line that names the file
  * and, for text, the line number. Nothing is trusted: every count is checked against the
- * bytes present (without overflow), every number token whole ("1e309" is out of range
- * for a double, "1,5" is a decimal comma).
+ * bytes present (without overflow), every cell index against the vertex count, every
+ * number token whole ("1e309" is out of range for a double, "1,5" is a decimal comma).
  *
  *  - XYZ: ASCII rows of `x y z` or `x y z nx ny nz` (-> `Normals`); separators spaces,
  *    tabs, commas or semicolons; `#` starts a comment (whole line or end of line). Every
@@ -27,11 +28,29 @@
  *    other single-count field -> a float array of its name (`_` padding is skipped).
  *    Data shorter than POINTS declares is an error, as are header inconsistencies
  *    (list lengths, WIDTH x HEIGHT != POINTS, unknown TYPE/SIZE pairs).
+ *  - PLY (ascii, binary_little_endian, binary_big_endian; any element order): the
+ *    `vertex` element's x y z (any PLY type) are the points: float32 points when the
+ *    three are binary float or integers of at most 16 bits, double otherwise (double or
+ *    32-bit integer properties, and ASCII files, whose text may hold more digits than
+ *    the declared type). nx ny nz -> `Normals`; uchar red green blue [alpha] -> `Colors`;
+ *    u v, s t or texture_u texture_v -> `TCoords`; every other scalar vertex property
+ *    -> a float array of its name. The `face` element's `vertex_indices` (or
+ *    `vertex_index`) lists -> polygons; every index must name an existing vertex.
+ *    Headers up to 16 MiB; only the keywords of the format (ply, format, comment,
+ *    obj_info, element, property, end_header); data after the declared elements is an
+ *    error (the header's counts are wrong).
+ *  - OBJ (Wavefront): `v x y z [w]` -> points (double), `f` -> polygons (the vertex part
+ *    of `v`, `v/vt`, `v//vn`, `v/vt/vn`); negative indices count back from the last
+ *    vertex defined so far (the format's relative references); index 0, an index beyond
+ *    the vertices and a negative one reaching before the first vertex are errors. Other
+ *    statements (vt, vn, g, o, s, usemtl, mtllib, l, p, ...) are ignored.
  *
  * Rows whose x, y or z is NaN or Inf are dropped from XYZ, PTS and PCD (organised PCD
  * clouds mark missing returns that way) and counted in `skippedNonFinite`; NaN/Inf
- * normals become (0,0,0). Non-numeric tokens, wrong column counts and empty files (or
- * files with no data rows) are errors, never silently skipped.
+ * normals become (0,0,0). PLY and OBJ keep such vertices (their faces refer to them by
+ * index); the filters skip them. Faces with fewer than 3 corners cover no area: they are
+ * not kept, and counted in `skippedFaces`. Non-numeric tokens, wrong column counts and
+ * empty files (or files with no data rows) are errors, never silently skipped.
  */
 #ifndef PointCloudTextReaders_h
 #define PointCloudTextReaders_h
@@ -59,6 +78,10 @@ vtkSmartPointer<vtkPolyData> ParsePTS(
   const std::string& name, std::string_view content, long long& skippedNonFinite);
 vtkSmartPointer<vtkPolyData> ParsePCD(
   const std::string& name, std::string_view content, long long& skippedNonFinite);
+vtkSmartPointer<vtkPolyData> ParsePLY(
+  const std::string& name, std::string_view content, long long& skippedFaces);
+vtkSmartPointer<vtkPolyData> ParseOBJ(
+  const std::string& name, std::string_view content, long long& skippedFaces);
 }
 
 #endif

@@ -18,8 +18,8 @@ import os
 import numpy as np
 
 from catalogue import Case
-from inputs import (icosphere, pcd_bytes, ply_bytes, read_ply_points, read_vtp_points, read_xyz,
-                    sphere, stl_bytes, vtp_text, write_bytes)
+from inputs import (icosphere, mesh_area, obj_text, pcd_bytes, ply_bytes, read_ply_points,
+                    read_vtp_points, read_xyz, sphere, stl_bytes, vtp_text, write_bytes)
 
 HUGE = 2 ** 60 + 5  # overflows 64 bits once multiplied by a row size
 OUT = "out.xyz"
@@ -120,6 +120,244 @@ def _read_points(path):
     if ext == ".vtp":
         return read_vtp_points(path)
     return read_xyz(path)[:, :3]
+
+
+# ------------------------------------------------------------------------------- PLY
+def ply_cases():
+    v, f = icosphere(2)
+    p = sphere()
+    out = []
+    # Cell indices: out of range, negative, fractional; every encoding.
+    bad_index = [list(t) for t in f]
+    bad_index[5] = [0, 1, 99999]
+    negative = [list(t) for t in f]
+    negative[7] = [0, -7, 2]
+    for fmt, short in (("ascii", "ascii"), ("binary_little_endian", "le"),
+                       ("binary_big_endian", "be")):
+        out.append(_error("ply_%s_face_index_out_of_range" % short, "in.ply",
+                          lambda fmt=fmt: ply_bytes(v, fmt, faces=bad_index),
+                          "refers to vertex 99999"))
+        out.append(_error("ply_%s_face_index_negative" % short, "in.ply",
+                          lambda fmt=fmt: ply_bytes(v, fmt, faces=negative),
+                          "refers to vertex -7"))
+    fractional = [list(t) for t in f]
+    fractional[3] = [0, 1.5, 2]
+    out.append(_error("ply_float_face_index_fractional", "in.ply",
+                      lambda: ply_bytes(v, "binary_little_endian", faces=fractional,
+                                        ftype="float"), "refers to vertex 1.5"))
+    out.append(_error("ply_uint_face_index_beyond_int32", "in.ply",
+                      lambda: ply_bytes(v, "binary_big_endian", faces=[[0, 1, 2 ** 32 - 1]],
+                                        ftype="uint"), "refers to vertex 4294967295"))
+    # Counts: lying headers, overflowing counts, truncation, trailing data.
+    for fmt, short in (("ascii", "ascii"), ("binary_little_endian", "le")):
+        out.append(_error("ply_%s_vertex_count_2_60_plus_5" % short, "in.ply",
+                          lambda fmt=fmt: ply_bytes(p, fmt, vertex_count=HUGE),
+                          "declares %d 'vertex'" % HUGE))
+        out.append(_error("ply_%s_face_count_2_60_plus_5" % short, "in.ply",
+                          lambda fmt=fmt: ply_bytes(v, fmt, faces=f, face_count=HUGE),
+                          "declares %d 'face'" % HUGE))
+        out.append(_error("ply_%s_vertex_count_above_data" % short, "in.ply",
+                          lambda fmt=fmt: ply_bytes(p, fmt, vertex_count=len(p) + 7),
+                          "PLY"))
+        out.append(_error("ply_%s_vertex_count_below_data" % short, "in.ply",
+                          lambda fmt=fmt: ply_bytes(p, fmt, vertex_count=len(p) - 7),
+                          "counts do not match"))
+        out.append(_error("ply_%s_truncated_in_faces" % short, "in.ply",
+                          lambda fmt=fmt: ply_bytes(v, fmt, faces=f)[:-15], "truncated"))
+    out.append(_error("ply_be_double_truncated_in_vertices", "in.ply",
+                      lambda: ply_bytes(p, "binary_big_endian", "double")[:-100], "truncated"))
+    full = ply_bytes(v, "binary_little_endian", faces=f)
+    body = full.index(b"end_header\n") + len(b"end_header\n") + 12 * len(v)
+    out.append(_error("ply_le_list_length_past_end", "in.ply",
+                      lambda: full[:body] + b"\xfa" + full[body + 1:], "PLY"))
+    one = ply_bytes(v, "binary_little_endian", faces=[[0, 1, 2]], ctype="char")
+    count = one.index(b"end_header\n") + len(b"end_header\n") + 12 * len(v)
+    out.append(_error("ply_char_list_length_negative", "in.ply",
+                      lambda: one[:count] + b"\xff" + one[count + 1:], "negative length"))
+    # Tokens: long, out of range, decimal commas, wrong type, extra values.
+    out.append(_error("ply_ascii_4mb_token", "in.ply",
+                      lambda: _with_row(ply_bytes(p, "ascii"), "1" * (4 << 20) + " 0 0"),
+                      "(4194304 characters) is out of range for a double"))
+    out.append(_error("ply_ascii_1e309", "in.ply",
+                      lambda: _with_row(ply_bytes(p, "ascii"), "1e309 0 0", 17),
+                      "'1e309' is out of range for a double"))
+    out.append(_error("ply_ascii_decimal_commas", "in.ply",
+                      lambda: _with_rows(ply_bytes(p, "ascii"), _commas(p)),
+                      "decimal commas are not supported; use '.'"))
+    out.append(_error("ply_ascii_uchar_colour_300", "in.ply",
+                      lambda: b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                      b"property float y\nproperty float z\nproperty uchar red\nend_header\n"
+                      b"0 0 0 10\n1 0 0 300\n0 1 0 20\n", "not an integer in 0..255"))
+    out.append(_error("ply_ascii_extra_values", "in.ply",
+                      lambda: _with_row(ply_bytes(p, "ascii"), "0 0 1 7", 3),
+                      "more than the properties"))
+    # Headers: long (accepted), too long, broken.
+    out.append(_ok("ply_header_over_64kib_accepted", "in.ply",
+                   lambda: ply_bytes(p, "binary_little_endian", extra_header=(
+                       "comment %s\n" % ("x" * 70)) * 1500), ["out.xyz", "--target", "100"]
+                   + METRICS, check=_reads_points(len(p))))
+    out.append(_error("ply_header_over_16mib_refused", "in.ply",
+                      lambda: ply_bytes(p, "ascii", extra_header=(
+                          "comment %s\n" % ("x" * 1000)) * (17 * 1024)), "16 MiB"))
+    out.append(_error("ply_no_end_header", "in.ply",
+                      lambda: b"ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\n",
+                      "end_header"))
+    out.append(_error("ply_unknown_property_type", "in.ply",
+                      lambda: ply_bytes(p, "ascii").replace(b"property float x",
+                                                            b"property float128 x"),
+                      "unknown PLY property type"))
+    out.append(_error("ply_x_declared_as_list", "in.ply",
+                      lambda: ply_bytes(p, "ascii").replace(b"property float x",
+                                                            b"property list uchar float x"),
+                      "lacks the scalar properties x, y and z"))
+    out.append(_error("ply_no_format_line", "in.ply",
+                      lambda: ply_bytes(p, "ascii").replace(b"format ascii 1.0\n", b""),
+                      "format"))
+    out.append(_error("ply_garbage_after_magic", "in.ply",
+                      lambda: b"ply\n" + bytes(np.random.RandomState(3).randint(0, 256, 4096)
+                                               .astype(np.uint8)), None))
+    out.append(_error("ply_utf16_refused", "in.ply",
+                      lambda: "\ufeff".encode("utf-16-le") + ply_bytes(p, "ascii").decode()
+                      .encode("utf-16-le"), "UTF-16"))
+    out.append(_ok("ply_bom_accepted", "in.ply",
+                   lambda: b"\xef\xbb\xbf" + ply_bytes(p, "ascii"),
+                   ["out.xyz", "--target", "100"] + METRICS, check=_reads_points(len(p))))
+    # Degenerate faces, NaN vertices: warnings, not failures.
+    two = [list(t) for t in f] + [[0, 1]]
+    out.append(_ok("ply_two_corner_face_warned", "in.ply",
+                   lambda: ply_bytes(v, "ascii", faces=two), ["out.xyz", "--target", "100"],
+                   expect="warning",
+                   check=lambda w, e: None if "1 faces with fewer than 3 corners" in e else
+                   (_ for _ in ()).throw(AssertionError("no warning about the face: " + e))))
+    q = p.copy()
+    q[[4, 9]] = np.nan
+    out.append(_ok("ply_nan_vertices_skipped_with_warning", "in.ply",
+                   lambda: ply_bytes(q, "binary_little_endian", "double"),
+                   ["out.xyz", "--target", "100"], expect="warning",
+                   check=lambda w, e: _on_sphere(read_xyz(os.path.join(w, OUT))[:, :3], 0.0)))
+    return out
+
+
+# ---------------------------------------------------------- precision of coordinates
+def precision_cases():
+    """Double clouds far from the origin through every reader that holds doubles, and
+    through every output format: exact --surface, resampled points on the sphere."""
+    out = []
+    far = sphere(offset=1e9)
+    utm = sphere(offset=np.array([500000.25, 5000000.75, 100.5]))
+    v, f = icosphere(2)
+    inputs = {
+        "xyz": lambda c: "".join("%.17g %.17g %.17g\n" % tuple(x) for x in c),
+        "ply_ascii": lambda c: ply_bytes(c, "ascii", "float"),  # more digits than float
+        "ply_double_le": lambda c: ply_bytes(c, "binary_little_endian", "double"),
+        "ply_double_be": lambda c: ply_bytes(c, "binary_big_endian", "double"),
+        "vtp_float64": lambda c: vtp_text(c),
+        "obj": lambda c: obj_text(c),
+        "pcd_binary_f8": lambda c: pcd_bytes(c, "binary", size=8),
+        "pcd_ascii": lambda c: pcd_bytes(c, "ascii"),
+        "pts": lambda c: "%d\n" % len(c) + "".join("%.17g %.17g %.17g\n" % tuple(x) for x in c),
+    }
+    ext = {"xyz": "xyz", "pts": "pts", "obj": "obj"}
+
+    def roundtrip(cloud, output, surface):
+        def check(work, stderr):
+            src = np.asarray(cloud, float)
+            if surface:
+                _exact(_read_points(os.path.join(work, surface)), src, "the --surface " + surface)
+            _on_sphere(_read_points(os.path.join(work, output)), src.mean(axis=0))
+        return check
+
+    for name, make in inputs.items():
+        suffix = ext.get(name, name.split("_")[0])
+        file = "in." + suffix
+        for output in ("ply", "vtp", "xyz"):
+            surface = "s.ply" if output == "xyz" else "s." + output
+            out.append(_ok("precision_%s_1e9_offset_to_%s" % (name, output), file,
+                           lambda make=make: make(far),
+                           ["out." + output, "--target", "300", "--surface", surface],
+                           check=roundtrip(far, "out." + output, surface),
+                           outputs=["out." + output, surface]))
+    for output in ("ply", "vtp", "xyz"):
+        surface = "s.vtp" if output == "xyz" else "s." + output
+        out.append(_ok("precision_utm_xyz_to_%s" % output, "in.xyz",
+                       lambda: inputs["xyz"](utm),
+                       ["out." + output, "--target", "300", "--surface", surface],
+                       check=roundtrip(utm, "out." + output, surface),
+                       outputs=["out." + output, surface]))
+    # A float input keeps its float coordinates exactly (and a float PLY output).
+    flo = sphere(offset=1000.0).astype(np.float32)
+
+    def float_kept(work, stderr):
+        pts, header = read_ply_points(os.path.join(work, "s.ply"))
+        _exact(pts, flo.astype(float), "the float --surface")
+        if "property float x" not in header:
+            raise AssertionError("a float cloud is written with float x y z: %s" % header)
+    out.append(_ok("precision_float_ply_stays_float", "in.ply",
+                   lambda: ply_bytes(flo, "binary_little_endian", "float"),
+                   ["out.ply", "--target", "300", "--surface", "s.ply"], check=float_kept,
+                   outputs=["out.ply", "s.ply"]))
+    # Integer and short properties are coordinates too.
+    mm = np.round(sphere(offset=1e6) * 1000.0)  # millimetres, 1e9 from the origin
+
+    def int_kept(work, stderr):
+        pts = read_ply_points(os.path.join(work, "s.ply"))[0]
+        _exact(pts, mm, "the int32 --surface")
+    out.append(_ok("precision_int32_ply_read_exactly", "in.ply",
+                   lambda: ply_bytes(mm, "binary_big_endian", "int"),
+                   ["out.xyz", "--target", "300", "--surface", "s.ply"], check=int_kept,
+                   outputs=["out.xyz", "s.ply"]))
+    small = np.round(sphere() * 1000.0)
+    out.append(_ok("precision_short_ply_read", "in.ply",
+                   lambda: ply_bytes(small, "binary_little_endian", "short"),
+                   ["out.xyz", "--target", "300", "--surface", "s.ply"],
+                   check=lambda w, e: _exact(read_ply_points(os.path.join(w, "s.ply"))[0],
+                                             small, "the int16 --surface"),
+                   outputs=["out.xyz", "s.ply"]))
+    return out
+
+
+# ------------------------------------------------------------------------------- OBJ
+def obj_cases():
+    v, f = icosphere(2)
+    out = []
+
+    def area_is(expected):
+        def check(work, stderr):
+            m = _metrics(work)
+            if m["input"]["cells"] != len(f):
+                raise AssertionError("read %d faces, expected %d" % (m["input"]["cells"], len(f)))
+            area = m["metrics"]["SurfaceArea"]
+            if abs(area - expected) > 1e-9 * expected:
+                raise AssertionError("the faces' area is %r, the mesh's %r: relative indices "
+                                     "resolved wrongly" % (area, expected))
+        return check
+    out.append(_ok("obj_relative_indices_resolved", "in.obj",
+                   lambda: obj_text(v, f, relative=True), ["out.xyz", "--target", "100"] + METRICS,
+                   check=area_is(mesh_area(v, f))))
+    out.append(_error("obj_relative_index_before_first_vertex", "in.obj",
+                      lambda: obj_text(v, f) + "f -1 -2 -%d\n" % (len(v) + 1),
+                      "reaches before the first vertex"))
+    out.append(_error("obj_index_zero", "in.obj", lambda: obj_text(v, f) + "f 0 1 2\n",
+                      "vertex index 0"))
+    out.append(_error("obj_index_beyond_vertices", "in.obj",
+                      lambda: obj_text(v, f) + "f 1 2 999999\n", "refers to vertex 999999"))
+    out.append(_error("obj_index_beyond_64_bits", "in.obj",
+                      lambda: obj_text(v, f) + "f 1 2 99999999999999999999\n", "out of range"))
+    out.append(_error("obj_face_corner_not_a_number", "in.obj",
+                      lambda: obj_text(v, f) + "f 1 two 3\n", "'two' is not a face corner"))
+    out.append(_error("obj_decimal_commas", "in.obj",
+                      lambda: obj_text(v, f).replace("v 0.", "v 0,", 1),
+                      "decimal commas are not supported; use '.'"))
+    out.append(_error("obj_vertex_1e309", "in.obj", lambda: "v 1e309 0 0\n" + obj_text(v, f),
+                      "out of range for a double"))
+    out.append(_error("obj_vertex_two_values", "in.obj", lambda: "v 1 2\n" + obj_text(v, f),
+                      "needs x y z"))
+    out.append(_error("obj_garbage", "in.obj",
+                      lambda: bytes(np.random.RandomState(5).randint(0, 256, 8192)
+                                    .astype(np.uint8)), None))
+    out.append(_ok("obj_bom_accepted", "in.obj", lambda: b"\xef\xbb\xbf" + obj_text(v, f).encode(),
+                   ["out.xyz", "--target", "100"] + METRICS, check=_reads_points(len(v))))
+    return out
 
 
 # ------------------------------------------------------------------------- XYZ, PTS
@@ -240,4 +478,5 @@ def path_cases():
 
 
 def cases():
-    return text_cases() + pcd_cases() + path_cases()
+    return (ply_cases() + precision_cases() + obj_cases() + text_cases() + pcd_cases() +
+            path_cases())
