@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPoints.h"
@@ -113,6 +114,51 @@ std::string_view WithoutByteOrderMark(const std::string& path, const std::string
 }
 
 //------------------------------------------------------------------------------
+// Cells read by a VTK reader must name existing points (the filters and the metrics
+// index the points with them): the first bad index fails the read.
+void CheckCells(const std::string& path, vtkPointSet* data)
+{
+  vtkPolyData* poly = vtkPolyData::SafeDownCast(data);
+  if (!poly)
+  {
+    return;
+  }
+  const vtkIdType n = poly->GetNumberOfPoints();
+  const std::pair<vtkCellArray*, const char*> kinds[] = { { poly->GetVerts(), "vertex cell" },
+    { poly->GetLines(), "line" }, { poly->GetPolys(), "polygon" },
+    { poly->GetStrips(), "triangle strip" } };
+  for (const auto& kind : kinds)
+  {
+    vtkCellArray* cells = kind.first;
+    if (!cells || cells->GetNumberOfCells() == 0)
+    {
+      continue;
+    }
+    if (!cells->IsValid())
+    {
+      Fail(path, std::string("corrupt ") + kind.second +
+          " offsets (not increasing from 0 to the connectivity's length)");
+    }
+    vtkIdType npts = 0;
+    const vtkIdType* ids = nullptr;
+    auto iter = vtk::TakeSmartPointer(cells->NewIterator());
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+    {
+      iter->GetCurrentCell(npts, ids);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= n)
+        {
+          Fail(path, std::string(kind.second) + " " + std::to_string(iter->GetCurrentCellId()) +
+              " refers to point " + std::to_string(ids[k]) + "; the file has " +
+              std::to_string(n) + " points (0.." + std::to_string(n - 1) + ")");
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 // vtkSTLReader reads a short binary STL without complaint: check its triangle count.
 void CheckSTL(const std::string& path, long long size)
 {
@@ -131,6 +177,11 @@ void CheckSTL(const std::string& path, long long size)
     {
       return; // binary, complete
     }
+  }
+  if (start.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  {
+    Fail(path, "starts with a UTF-8 byte-order mark: remove it (an ASCII STL starts with "
+               "'solid', a binary one's triangle count matches its size)");
   }
   if (!solid)
   {
@@ -215,7 +266,16 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
       capture->Clear();
       Fail(path, "not a VTK XML PolyData (.vtp) file");
     }
-    result.Data = RunReader(reader.GetPointer(), path, capture);
+    try
+    {
+      result.Data = RunReader(reader.GetPointer(), path, capture);
+    }
+    catch (const std::bad_alloc&)
+    {
+      capture->Clear();
+      Fail(path, "cannot be read: it declares more points or cells than fit in memory");
+    }
+    CheckCells(path, result.Data);
   }
   else
   {

@@ -316,6 +316,42 @@ def precision_cases():
     return out
 
 
+# ------------------------------------------------------------------------------- VTP
+def vtp_cases():
+    p = sphere()
+    tris = [[i, i + 1, i + 2] for i in range(0, 597, 3)]
+    out = []
+    out.append(_error("vtp_polygon_index_999999", "in.vtp",
+                      lambda: vtp_text(p, polys=tris[:5] + [[0, 1, 999999]]),
+                      "polygon 5 refers to point 999999"))
+    out.append(_error("vtp_polygon_index_negative", "in.vtp",
+                      lambda: vtp_text(p, polys=tris[:5] + [[0, -3, 2]]),
+                      "refers to point -3"))
+    out.append(_error("vtp_line_index_out_of_range", "in.vtp",
+                      lambda: vtp_text(p, lines=[[0, 1], [1, 600]]), "line 1 refers to point 600"))
+    out.append(_error("vtp_offsets_decreasing", "in.vtp",
+                      lambda: vtp_text(p, polys=[[0, 1, 2], [1, 2, 3]], offsets=[3, 2]), None))
+    out.append(_error("vtp_offsets_beyond_connectivity", "in.vtp",
+                      lambda: vtp_text(p, polys=[[0, 1, 2], [1, 2, 3]], offsets=[3, 999]), None))
+    out.append(_error("vtp_number_of_points_2_60_plus_5", "in.vtp",
+                      lambda: vtp_text(p, number_of_points=HUGE), None))
+    out.append(_error("vtp_number_of_points_above_data", "in.vtp",
+                      lambda: vtp_text(p, number_of_points=len(p) + 10), None))
+    text = vtp_text(p)
+    out.append(_error("vtp_truncated", "in.vtp", lambda: text[: len(text) // 2], None))
+    out.append(_error("vtp_garbage", "in.vtp", lambda: bytes(range(256)) * 8, None))
+    out.append(_error("vtp_unstructured_grid", "in.vtp",
+                      lambda: text.replace('type="PolyData"', 'type="UnstructuredGrid"')
+                      .replace("PolyData>", "UnstructuredGrid>"), None))
+    out.append(_ok("vtp_bom_accepted", "in.vtp", lambda: b"\xef\xbb\xbf" + text.encode(),
+                   ["out.xyz", "--target", "100"] + METRICS, check=_reads_points(len(p))))
+    q = p.copy()
+    q[[3, 30]] = [np.nan, np.inf, 0.0]
+    out.append(_ok("vtp_nan_points_skipped_with_warning", "in.vtp", lambda: vtp_text(q),
+                   ["out.xyz", "--target", "100"], expect="warning"))
+    return out
+
+
 # ------------------------------------------------------------------------------- OBJ
 def obj_cases():
     v, f = icosphere(2)
@@ -357,6 +393,27 @@ def obj_cases():
                                     .astype(np.uint8)), None))
     out.append(_ok("obj_bom_accepted", "in.obj", lambda: b"\xef\xbb\xbf" + obj_text(v, f).encode(),
                    ["out.xyz", "--target", "100"] + METRICS, check=_reads_points(len(v))))
+    return out
+
+
+# ------------------------------------------------------------------------------- STL
+def stl_cases():
+    v, f = icosphere(2)
+    binary, text = stl_bytes(v, f, True), stl_bytes(v, f, False)
+    out = []
+    out.append(_error("stl_binary_truncated", "in.stl", lambda: binary[:-75], "truncated"))
+    out.append(_error("stl_binary_count_2_32_minus_1", "in.stl",
+                      lambda: stl_bytes(v, f, True, count=2 ** 32 - 1), None))
+    out.append(_error("stl_ascii_truncated", "in.stl", lambda: text[: len(text) // 2 - 7], None))
+    out.append(_error("stl_ascii_bom_refused", "in.stl", lambda: b"\xef\xbb\xbf" + text,
+                      "UTF-8 byte-order mark"))
+    out.append(_error("stl_ascii_word_for_number", "in.stl",
+                      lambda: text.replace(b"vertex ", b"vertex x", 1), None))
+    out.append(_error("stl_too_short", "in.stl", lambda: b"\x00" * 40, None))
+    tris = bytearray(binary)
+    tris[84 + 12: 84 + 16] = np.float32(np.nan).tobytes()
+    out.append(_ok("stl_binary_nan_vertex_skipped_with_warning", "in.stl", lambda: bytes(tris),
+                   ["out.xyz", "--target", "100"], expect="warning"))
     return out
 
 
@@ -478,5 +535,5 @@ def path_cases():
 
 
 def cases():
-    return (ply_cases() + precision_cases() + obj_cases() + text_cases() + pcd_cases() +
-            path_cases())
+    return (ply_cases() + precision_cases() + vtp_cases() + obj_cases() + stl_cases() +
+            text_cases() + pcd_cases() + path_cases())
