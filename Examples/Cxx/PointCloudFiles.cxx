@@ -159,6 +159,48 @@ void CheckCells(const std::string& path, vtkPointSet* data)
 }
 
 //------------------------------------------------------------------------------
+// Extents SOLT can work in: the bounding box's longest side must stay within
+// [1e-60, 1e60] (or be 0: coincident points, which the filters report). Beyond, the
+// squared areas of its triangles leave the double range.
+void CheckExtent(const std::string& path, vtkPoints* points)
+{
+  double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], p[c]);
+        hi[c] = std::max(hi[c], p[c]);
+      }
+    }
+  }
+  if (!(lo[0] <= hi[0]))
+  {
+    return; // no finite point: reported later
+  }
+  const double side = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  char shown[32];
+  std::snprintf(shown, sizeof(shown), "%.3g", side);
+  if (!(side <= 1e60))
+  {
+    Fail(path, std::string("coordinates span more than the double range allows: the bounding "
+                           "box's longest side is ") +
+        (std::isinf(side) ? "beyond the double range" : shown) +
+        ", above 1e+60 (squared triangle areas would overflow); rescale the cloud");
+  }
+  if (side > 0.0 && side < 1e-60)
+  {
+    Fail(path, std::string("coordinates span less than the double range allows: the bounding "
+                           "box's longest side is ") +
+        shown + ", below 1e-60 (squared triangle areas would underflow); rescale the cloud");
+  }
+}
+
+//------------------------------------------------------------------------------
 // vtkSTLReader reads a short binary STL without complaint: check its triangle count.
 void CheckSTL(const std::string& path, long long size)
 {
@@ -287,6 +329,7 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   {
     Fail(path, "contains no points (or is not a valid ." + result.Format + " file)");
   }
+  CheckExtent(path, result.Data->GetPoints());
   if (f == "xyz" || f == "pts" || f == "pcd")
   {
     result.Cloud = vtkPolyData::SafeDownCast(result.Data); // points only already

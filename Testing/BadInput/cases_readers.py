@@ -465,6 +465,26 @@ def text_cases():
     return out
 
 
+# ----------------------------------------------------------------- extents (CLI)
+def extent_cases():
+    """Extents SOLT cannot work in are refused by the reader with the reason."""
+    p = sphere()
+    rows = "".join("%.9g %.9g %.9g\n" % tuple(x) for x in p)
+    out = []
+    for scale, name in ((1e155, "1e155"), (1e100, "1e100")):
+        out.append(_error("xyz_extent_%s_beyond_double_range" % name, "in.xyz",
+                          lambda s=scale: "".join("%.17g %.17g %.17g\n" % tuple(x * s)
+                                                  for x in p),
+                          "coordinates span more than the double range"))
+    out.append(_error("xyz_extent_overflows", "in.xyz",
+                      lambda: rows + "1e308 -1e308 0\n-1e308 1e308 0\n",
+                      "coordinates span more than the double range"))
+    out.append(_error("xyz_extent_1e_minus_100", "in.xyz",
+                      lambda: "".join("%.17g %.17g %.17g\n" % tuple(x * 1e-100) for x in p),
+                      "coordinates span less than the double range"))
+    return out
+
+
 # ------------------------------------------------------------------------------- PCD
 def pcd_cases():
     p = sphere()
@@ -536,4 +556,4 @@ def path_cases():
 
 def cases():
     return (ply_cases() + precision_cases() + vtp_cases() + obj_cases() + stl_cases() +
-            text_cases() + pcd_cases() + path_cases())
+            text_cases() + extent_cases() + pcd_cases() + path_cases())
