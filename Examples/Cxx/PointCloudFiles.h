@@ -3,13 +3,19 @@
  * @file   PointCloudFiles.h
  * @brief  Reading clouds and writing clouds/surfaces by file extension, for solt-resample.
  *
- * Reading (extension, case-insensitive): .ply (vtkPLYReader), .vtp (vtkXMLPolyDataReader),
- * .obj (vtkOBJReader), .stl (vtkSTLReader, ASCII or binary; duplicate corners merged),
- * whose vertices become the cloud (cells are kept in `Data` for the metrics: a mesh is
- * the ground-truth surface), and .xyz, .pts, .pcd (PointCloudTextReaders.h).
- * Writing: .ply (binary little endian, with `Normals` and `Colors` when present: the
- * arrays vtkPLYWriter supports), .vtp (every array, compressed binary) and, for clouds,
- * .xyz (`x y z nx ny nz` per line, no header; `x y z` without normals).
+ * Reading (extension, case-insensitive): .ply, .obj, .xyz, .pts, .pcd by the parsers of
+ * PointCloudTextReaders.h (a leading UTF-8 byte-order mark skipped, UTF-16 refused),
+ * .vtp (vtkXMLPolyDataReader; every cell's ids then checked against the points), .stl
+ * (vtkSTLReader, ASCII or binary; duplicate corners merged; its size checked first).
+ * Mesh vertices become the cloud (cells are kept in `Data` for the metrics: a mesh is
+ * the ground-truth surface). A cloud whose finite bounding box has a longest side above
+ * 1e60 or below 1e-60 (but not 0) is refused: SOLT's squared areas leave the double
+ * range there.
+ * Writing: .ply (binary little endian; x y z double when the points are double, float
+ * when they are float; with `Normals` and `Colors` when present: the arrays vtkPLYWriter
+ * supports), .vtp (every array, compressed binary) and, for clouds, .xyz (`x y z nx ny
+ * nz` per line, no header; `x y z` without normals; 17 significant digits for double
+ * points, 9 for float ones).
  *
  * Failures throw solt_cli::FileError with one line. VTK's own error messages are
  * collected by VTKMessageCapture and turned into such an exception.

@@ -107,13 +107,18 @@ the cloud) but are the reference surface of --metrics.
            .xyz: x y z [nx ny nz] per line, separators space/tab/comma, '#' comments
            .pts: [count line] x y z [intensity] [r g b] per line
            .pcd: PCL format, DATA ascii or binary (binary_compressed is refused)
-           Points with NaN/Inf coordinates in .xyz/.pts/.pcd are dropped (a warning
-           gives the count); in the other formats the filters skip them with a warning.
+           .ply (ascii or binary, any property type) and .obj: double coordinates
+           stay double; a face naming a vertex that does not exist is an error
+           Numbers use '.' (decimal commas are refused); a UTF-8 byte-order mark is
+           skipped. Points with NaN/Inf coordinates in .xyz/.pts/.pcd are dropped (a
+           warning gives the count); in the other formats the filters skip them with
+           a warning.
   OUTPUT   .ply (binary, with Normals and Colors), .vtp (every array) or
            .xyz (x y z nx ny nz per line). Coordinates keep the precision of the
-           points: .ply x y z are double when the points are double precision (text
-           inputs), float when they are float; .xyz writes 17 significant digits for
-           double points, 9 for float ones.
+           points: .ply x y z are double when the points are double precision (.xyz
+           .pts .pcd .obj and ASCII or double .ply inputs, Float64 .vtp), float when
+           they are float (binary float .ply, .stl, Float32 .vtp); .xyz writes 17
+           significant digits for double points, 9 for float ones; .vtp keeps the type.
 
 Outputs (written to temporary files and renamed at the end: nothing is written on failure):
   --surface FILE       also write the SOLT surface (.ply or .vtp)
