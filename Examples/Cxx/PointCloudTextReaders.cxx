@@ -528,6 +528,7 @@ vtkSmartPointer<vtkPolyData> ParsePTS(
 }
 
 //------------------------------------------------------------------------------
+// PCD: header lines, the checked layout of the fields, the roles of the fields, rows.
 namespace
 {
 struct PCDField
@@ -538,6 +539,29 @@ struct PCDField
   int Count = 1;
   size_t Offset = 0; // byte offset in a binary row
   size_t Token = 0;  // first token in an ASCII row
+};
+
+// The header as written, keyword by keyword (-1: not given).
+struct PCDHeaderLines
+{
+  std::vector<std::string> Names;
+  std::vector<int> Sizes, Counts;
+  std::vector<char> Types;
+  long long Width = -1, Height = -1, Points = -1;
+  bool SawFields = false;
+  std::string Data;      // ascii, binary or binary_compressed
+  size_t DataOffset = 0; // the first byte after the DATA line
+};
+
+// The header checked: every field laid out in a row, the point count, the data kind.
+struct PCDHeader
+{
+  std::vector<PCDField> Fields;
+  long long Points = 0;
+  std::string Data;
+  size_t DataOffset = 0;
+  size_t RowBytes = 0, RowTokens = 0;
+  size_t PackedRowBytes = 0; // without the `_` padding fields (binary_compressed)
 };
 
 // One value of a field as double (binary data, little endian like the host x86).
@@ -600,26 +624,44 @@ uint32_t PackedColour(const char* binary, std::string_view token, const PCDField
   ok = ParseInteger(token, v);
   return static_cast<uint32_t>(v);
 }
+
+//------------------------------------------------------------------------------
+// SIZE and COUNT values: positive integers (a field of 2^20 values is plenty).
+void PCDIntegers(const std::string& name, long long at, const std::string& key,
+  const std::vector<std::string_view>& tokens, std::vector<int>& out)
+{
+  out.clear();
+  for (size_t k = 1; k < tokens.size(); ++k)
+  {
+    long long v = 0;
+    if (!ParseInteger(tokens[k], v) || v <= 0 || v > 1 << 20)
+    {
+      Fail(name, at, key + " value " + Quote(tokens[k]) + " is not a positive integer");
+    }
+    out.push_back(static_cast<int>(v));
+  }
+}
+
+// WIDTH, HEIGHT, POINTS: one non-negative integer.
+long long PCDCount(const std::string& name, long long at, const std::string& key,
+  const std::vector<std::string_view>& tokens)
+{
+  long long v = -1;
+  if (tokens.size() != 2 || !ParseInteger(tokens[1], v) || v < 0)
+  {
+    Fail(name, at, key + " needs one non-negative integer");
+  }
+  return v;
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPolyData> ParsePCD(
-  const std::string& name, std::string_view content, long long& skippedNonFinite)
+PCDHeaderLines ReadPCDHeaderLines(const std::string& name, std::string_view content)
 {
-  if (content.empty())
-  {
-    Fail(name, 0, "is empty");
-  }
-  std::vector<PCDField> fields;
-  std::vector<int> sizes, counts;
-  std::vector<char> types;
-  long long width = -1, height = -1, points = -1;
-  std::string data;
+  PCDHeaderLines h;
   LineCursor cursor(content);
   std::string_view line;
   std::vector<std::string_view> tokens;
-  bool sawFields = false;
-  while (data.empty() && cursor.Next(line))
+  while (h.Data.empty() && cursor.Next(line))
   {
     Tokenize(line, false, tokens);
     if (tokens.empty())
@@ -632,87 +674,42 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
       c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     }
     const long long at = cursor.LineNumber();
-    auto integers = [&](std::vector<int>& out) {
-      out.clear();
-      for (size_t k = 1; k < tokens.size(); ++k)
-      {
-        long long v = 0;
-        if (!ParseInteger(tokens[k], v) || v <= 0 || v > 1 << 20)
-        {
-          Fail(name, at, key + " value " + Quote(tokens[k]) + " is not a positive integer");
-        }
-        out.push_back(static_cast<int>(v));
-      }
-    };
-    auto single = [&](long long& out) {
-      if (tokens.size() != 2 || !ParseInteger(tokens[1], out) || out < 0)
-      {
-        Fail(name, at, key + " needs one non-negative integer");
-      }
-    };
     if (key == "VERSION" || key == "VIEWPOINT")
     {
       continue;
     }
     else if (key == "FIELDS" || key == "COLUMNS")
     {
-      fields.clear();
-      for (size_t k = 1; k < tokens.size(); ++k)
-      {
-        PCDField f;
-        f.Name = std::string(tokens[k]);
-        fields.push_back(f);
-      }
-      sawFields = true;
+      h.Names.assign(tokens.begin() + 1, tokens.end());
+      h.SawFields = true;
     }
-    else if (key == "SIZE")
+    else if (key == "SIZE" || key == "COUNT")
     {
-      integers(sizes);
-    }
-    else if (key == "COUNT")
-    {
-      integers(counts);
+      PCDIntegers(name, at, key, tokens, key == "SIZE" ? h.Sizes : h.Counts);
     }
     else if (key == "TYPE")
     {
-      types.clear();
+      h.Types.clear();
       for (size_t k = 1; k < tokens.size(); ++k)
       {
         if (tokens[k].size() != 1 || std::string("FIU").find(tokens[k][0]) == std::string::npos)
         {
           Fail(name, at, "TYPE " + Quote(tokens[k]) + " is not F, I or U");
         }
-        types.push_back(tokens[k][0]);
+        h.Types.push_back(tokens[k][0]);
       }
     }
-    else if (key == "WIDTH")
+    else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS")
     {
-      single(width);
-    }
-    else if (key == "HEIGHT")
-    {
-      single(height);
-    }
-    else if (key == "POINTS")
-    {
-      single(points);
+      (key == "WIDTH" ? h.Width : key == "HEIGHT" ? h.Height : h.Points) =
+        PCDCount(name, at, key, tokens);
     }
     else if (key == "DATA")
     {
-      if (tokens.size() != 2)
+      h.Data = tokens.size() == 2 ? std::string(tokens[1]) : std::string("?");
+      if (h.Data != "ascii" && h.Data != "binary" && h.Data != "binary_compressed")
       {
         Fail(name, at, "DATA needs one of ascii, binary, binary_compressed");
-      }
-      data = std::string(tokens[1]);
-      if (data == "binary_compressed")
-      {
-        Fail(name, at,
-          "DATA binary_compressed is not supported; convert it with PCL's "
-          "pcl_convert_pcd_ascii_binary (mode 1: binary) first");
-      }
-      if (data != "ascii" && data != "binary")
-      {
-        Fail(name, at, "DATA " + Quote(tokens[1]) + " is not ascii, binary or binary_compressed");
       }
     }
     else
@@ -721,64 +718,67 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
         "not a PCD header line (unknown keyword " + Quote(tokens[0]) + "); is this a PCD file?");
     }
   }
-  if (data.empty())
+  if (h.Data.empty())
   {
     Fail(name, 0, "PCD header has no DATA line (not a PCD file, or truncated header)");
   }
-  if (!sawFields || fields.empty())
+  h.DataOffset = cursor.Offset();
+  return h;
+}
+
+//------------------------------------------------------------------------------
+// The header's lists must agree, WIDTH x HEIGHT must be POINTS and fit in the file, every
+// TYPE/SIZE pair must be one PCD defines; the fields are then laid out in a row.
+PCDHeader MakePCDHeader(const std::string& name, const PCDHeaderLines& h, size_t fileSize)
+{
+  if (!h.SawFields || h.Names.empty())
   {
     Fail(name, 0, "PCD header has no FIELDS line");
   }
-  if (sizes.size() != fields.size() || types.size() != fields.size())
+  const size_t n = h.Names.size();
+  if (h.Sizes.size() != n || h.Types.size() != n)
   {
     Fail(name, 0,
-      "PCD header lists " + std::to_string(fields.size()) + " FIELDS but " +
-        std::to_string(sizes.size()) + " SIZE and " + std::to_string(types.size()) + " TYPE values");
+      "PCD header lists " + std::to_string(n) + " FIELDS but " + std::to_string(h.Sizes.size()) +
+        " SIZE and " + std::to_string(h.Types.size()) + " TYPE values");
   }
-  if (counts.empty())
-  {
-    counts.assign(fields.size(), 1);
-  }
-  if (counts.size() != fields.size())
+  if (!h.Counts.empty() && h.Counts.size() != n)
   {
     Fail(name, 0,
-      "PCD header lists " + std::to_string(fields.size()) + " FIELDS but " +
-        std::to_string(counts.size()) + " COUNT values");
+      "PCD header lists " + std::to_string(n) + " FIELDS but " +
+        std::to_string(h.Counts.size()) + " COUNT values");
   }
-  if (height < 0)
-  {
-    height = 1;
-  }
+  const long long height = h.Height < 0 ? 1 : h.Height;
   // WIDTH x HEIGHT in long double: 2^62 x 4 must not overflow into a small count.
-  const long double cells = static_cast<long double>(std::max(width, 0LL)) * height;
-  if (cells > static_cast<long double>(content.size()))
+  const long double cells = static_cast<long double>(std::max(h.Width, 0LL)) * height;
+  if (cells > static_cast<long double>(fileSize))
   {
     Fail(name, 0,
-      "PCD header: WIDTH x HEIGHT = " + std::to_string(width) + " x " + std::to_string(height) +
-        " points, more than the file's " + std::to_string(content.size()) + " bytes can hold");
+      "PCD header: WIDTH x HEIGHT = " + std::to_string(h.Width) + " x " +
+        std::to_string(height) + " points, more than the file's " + std::to_string(fileSize) +
+        " bytes can hold");
   }
-  if (points < 0)
+  if (h.Points < 0 && h.Width < 0)
   {
-    if (width < 0)
-    {
-      Fail(name, 0, "PCD header has neither POINTS nor WIDTH");
-    }
-    points = width * height;
+    Fail(name, 0, "PCD header has neither POINTS nor WIDTH");
   }
-  if (width >= 0 && width * height != points)
+  PCDHeader header;
+  header.Points = h.Points < 0 ? h.Width * height : h.Points;
+  if (h.Width >= 0 && h.Width * height != header.Points)
   {
     Fail(name, 0,
-      "PCD header: WIDTH x HEIGHT = " + std::to_string(width * height) + " but POINTS = " +
-        std::to_string(points));
+      "PCD header: WIDTH x HEIGHT = " + std::to_string(h.Width * height) + " but POINTS = " +
+        std::to_string(header.Points));
   }
-  size_t rowBytes = 0, rowTokens = 0;
-  std::map<std::string, size_t> byName;
-  for (size_t k = 0; k < fields.size(); ++k)
+  header.Data = h.Data;
+  header.DataOffset = h.DataOffset;
+  for (size_t k = 0; k < n; ++k)
   {
-    PCDField& f = fields[k];
-    f.Size = sizes[k];
-    f.Type = types[k];
-    f.Count = counts[k];
+    PCDField f;
+    f.Name = h.Names[k];
+    f.Size = h.Sizes[k];
+    f.Type = h.Types[k];
+    f.Count = h.Counts.empty() ? 1 : h.Counts[k];
     const bool valid = f.Type == 'F' ? (f.Size == 4 || f.Size == 8)
                                      : (f.Size == 1 || f.Size == 2 || f.Size == 4 || f.Size == 8);
     if (!valid)
@@ -787,155 +787,333 @@ vtkSmartPointer<vtkPolyData> ParsePCD(
         "PCD field " + f.Name + " has TYPE " + std::string(1, f.Type) + " with SIZE " +
           std::to_string(f.Size) + ", which PCD does not define");
     }
-    f.Offset = rowBytes;
-    f.Token = rowTokens;
-    rowBytes += static_cast<size_t>(f.Size) * f.Count;
-    rowTokens += f.Count;
-    byName.emplace(f.Name, k);
+    f.Offset = header.RowBytes;
+    f.Token = header.RowTokens;
+    header.RowBytes += static_cast<size_t>(f.Size) * f.Count;
+    header.PackedRowBytes += f.Name == "_" ? 0 : static_cast<size_t>(f.Size) * f.Count;
+    header.RowTokens += f.Count;
+    header.Fields.push_back(f);
   }
-  auto field = [&](const char* fieldName) -> const PCDField* {
-    auto it = byName.find(fieldName);
-    return it == byName.end() ? nullptr : &fields[it->second];
-  };
-  const PCDField* xyz[3] = { field("x"), field("y"), field("z") };
-  for (int k = 0; k < 3; ++k)
+  return header;
+}
+
+//------------------------------------------------------------------------------
+// What the fields are: positions (required), normals, intensity, packed colour, others.
+struct PCDRoles
+{
+  const PCDField* XYZ[3] = { nullptr, nullptr, nullptr };
+  const PCDField* Normal[3] = { nullptr, nullptr, nullptr };
+  bool HasNormals = false;
+  const PCDField* Intensity = nullptr;
+  const PCDField* RGB = nullptr;
+  std::vector<const PCDField*> Extras;
+
+  PCDRoles(const std::string& name, const PCDHeader& header)
   {
-    if (!xyz[k])
+    auto field = [&](const char* fieldName) -> const PCDField* {
+      for (const PCDField& f : header.Fields)
+      {
+        if (f.Name == fieldName)
+        {
+          return &f;
+        }
+      }
+      return nullptr;
+    };
+    const char* axes[3] = { "x", "y", "z" };
+    const char* normals[3] = { "normal_x", "normal_y", "normal_z" };
+    this->HasNormals = true;
+    for (int k = 0; k < 3; ++k)
     {
-      Fail(name, 0, "PCD FIELDS lack x, y or z: not a point cloud");
+      this->XYZ[k] = field(axes[k]);
+      if (!this->XYZ[k])
+      {
+        Fail(name, 0, "PCD FIELDS lack x, y or z: not a point cloud");
+      }
+      if (this->XYZ[k]->Count != 1)
+      {
+        Fail(name, 0, "PCD field " + this->XYZ[k]->Name + " must have COUNT 1");
+      }
+      this->Normal[k] = field(normals[k]);
+      this->HasNormals = this->HasNormals && this->Normal[k] && this->Normal[k]->Count == 1;
     }
-    if (xyz[k]->Count != 1)
+    this->Intensity = field("intensity");
+    this->Intensity = this->Intensity && this->Intensity->Count == 1 ? this->Intensity : nullptr;
+    this->RGB = field("rgb") ? field("rgb") : field("rgba");
+    if (this->RGB && (this->RGB->Size != 4 || this->RGB->Count != 1))
     {
-      Fail(name, 0, "PCD field " + xyz[k]->Name + " must have COUNT 1");
+      this->RGB = nullptr; // not PCL's packed colour
+    }
+    for (const PCDField& f : header.Fields)
+    {
+      auto in = [&f](const PCDField* const* slots) {
+        return &f == slots[0] || &f == slots[1] || &f == slots[2];
+      };
+      const bool known = in(this->XYZ) || &f == this->Intensity || &f == this->RGB ||
+        (this->HasNormals && in(this->Normal));
+      if (!known && f.Count == 1 && f.Name != "_")
+      {
+        this->Extras.push_back(&f);
+      }
     }
   }
-  const PCDField* normal[3] = { field("normal_x"), field("normal_y"), field("normal_z") };
-  const bool hasNormals = normal[0] && normal[1] && normal[2] && normal[0]->Count == 1 &&
-    normal[1]->Count == 1 && normal[2]->Count == 1;
-  const PCDField* intensity = field("intensity");
-  const PCDField* rgb = field("rgb") ? field("rgb") : field("rgba");
-  if (rgb && (rgb->Size != 4 || rgb->Count != 1))
+};
+
+//------------------------------------------------------------------------------
+// Adds one PCD row, from binary bytes or ASCII tokens, to a CloudBuilder.
+class PCDRows
+{
+public:
+  PCDRows(const std::string& name, const PCDRoles& roles, CloudBuilder& builder)
+    : Name(name)
+    , Roles(roles)
+    , Builder(builder)
   {
-    rgb = nullptr; // not PCL's packed colour
-  }
-  if (intensity && intensity->Count != 1)
-  {
-    intensity = nullptr;
-  }
-  std::vector<const PCDField*> extras;
-  for (const PCDField& f : fields)
-  {
-    const bool known = &f == xyz[0] || &f == xyz[1] || &f == xyz[2] || &f == intensity ||
-      &f == rgb || (hasNormals && (&f == normal[0] || &f == normal[1] || &f == normal[2]));
-    if (!known && f.Count == 1 && f.Name != "_")
+    builder.HasNormals = roles.HasNormals;
+    builder.HasIntensity = roles.Intensity != nullptr;
+    builder.HasColors = roles.RGB != nullptr;
+    for (const PCDField* f : roles.Extras)
     {
-      extras.push_back(&f);
+      builder.Extra.emplace_back(f->Name, std::vector<float>());
     }
   }
 
-  CloudBuilder b;
-  b.HasNormals = hasNormals;
-  b.HasIntensity = intensity != nullptr;
-  b.HasColors = rgb != nullptr;
-  for (const PCDField* f : extras)
+  /// `bytes`: a binary row; otherwise `tokens` of the ASCII row on line `line`.
+  void Add(const char* bytes, const std::vector<std::string_view>* tokens, long long line)
   {
-    b.Extra.emplace_back(f->Name, std::vector<float>());
-  }
-  // One row, from binary bytes or ASCII tokens, whatever the source.
-  auto addRow = [&](const char* bytes, const std::vector<std::string_view>* row, long long at) {
-    auto value = [&](const PCDField* f) {
-      if (bytes)
-      {
-        return ReadBinary(bytes + f->Offset, f->Type, f->Size);
-      }
-      double v;
-      if (!ParseDouble((*row)[f->Token], v))
-      {
-        Fail(name, at, NumberProblem((*row)[f->Token]) + " (field " + f->Name + ")");
-      }
-      return v;
-    };
-    const double p[3] = { value(xyz[0]), value(xyz[1]), value(xyz[2]) };
+    const PCDRoles& r = this->Roles;
+    CloudBuilder& b = this->Builder;
+    this->Bytes = bytes;
+    this->Tokens = tokens;
+    this->Line = line;
+    const double p[3] = { this->Value(r.XYZ[0]), this->Value(r.XYZ[1]), this->Value(r.XYZ[2]) };
     if (!CloudBuilder::Finite(p))
     {
       ++b.Skipped;
       return;
     }
     b.Points.insert(b.Points.end(), p, p + 3);
-    if (hasNormals)
+    if (r.HasNormals)
     {
-      const double n[3] = { value(normal[0]), value(normal[1]), value(normal[2]) };
+      const double n[3] = { this->Value(r.Normal[0]), this->Value(r.Normal[1]),
+        this->Value(r.Normal[2]) };
       PushNormal(b, n);
     }
-    if (intensity)
+    if (r.Intensity)
     {
-      b.Intensity.push_back(static_cast<float>(value(intensity)));
+      b.Intensity.push_back(static_cast<float>(this->Value(r.Intensity)));
     }
-    if (rgb)
+    if (r.RGB)
     {
       bool ok = true;
-      const uint32_t c = PackedColour(bytes ? bytes + rgb->Offset : nullptr,
-        bytes ? std::string_view() : (*row)[rgb->Token], *rgb, ok);
+      const uint32_t c = PackedColour(bytes ? bytes + r.RGB->Offset : nullptr,
+        bytes ? std::string_view() : (*tokens)[r.RGB->Token], *r.RGB, ok);
       if (!ok)
       {
-        Fail(name, at, NumberProblem((*row)[rgb->Token]) + " (field rgb)");
+        Fail(this->Name, line, NumberProblem((*tokens)[r.RGB->Token]) + " (field rgb)");
       }
       b.Colors.push_back(static_cast<unsigned char>((c >> 16) & 0xff));
       b.Colors.push_back(static_cast<unsigned char>((c >> 8) & 0xff));
       b.Colors.push_back(static_cast<unsigned char>(c & 0xff));
     }
-    for (size_t e = 0; e < extras.size(); ++e)
+    for (size_t e = 0; e < r.Extras.size(); ++e)
     {
-      b.Extra[e].second.push_back(static_cast<float>(value(extras[e])));
+      b.Extra[e].second.push_back(static_cast<float>(this->Value(r.Extras[e])));
     }
-  };
+  }
 
-  if (data == "binary")
+private:
+  double Value(const PCDField* f) const
   {
-    const size_t offset = cursor.Offset();
-    const size_t available = content.size() - offset;
-    const long double needed = static_cast<long double>(points) * rowBytes;
-    if (needed > available)
+    if (this->Bytes)
+    {
+      return ReadBinary(this->Bytes + f->Offset, f->Type, f->Size);
+    }
+    double v;
+    const std::string_view token = (*this->Tokens)[f->Token];
+    if (!ParseDouble(token, v))
+    {
+      Fail(this->Name, this->Line, NumberProblem(token) + " (field " + f->Name + ")");
+    }
+    return v;
+  }
+
+  const std::string& Name;
+  const PCDRoles& Roles;
+  CloudBuilder& Builder;
+  const char* Bytes = nullptr;
+  const std::vector<std::string_view>* Tokens = nullptr;
+  long long Line = 0;
+};
+
+//------------------------------------------------------------------------------
+// LZF (liblzf's format, which PCL's binary_compressed uses): literal runs (control byte
+// < 32: that many plus one bytes follow) and back references (length in the top 3 bits,
+// extended by a byte when 7; offset in the low 5 bits and the next byte). Returns false
+// when the stream reads or writes out of bounds, or does not fill `out` exactly.
+bool DecompressLZF(std::string_view in, std::vector<char>& out)
+{
+  size_t ip = 0, op = 0;
+  while (ip < in.size())
+  {
+    const unsigned ctrl = static_cast<unsigned char>(in[ip++]);
+    if (ctrl < 32)
+    {
+      const size_t len = ctrl + 1;
+      if (len > in.size() - ip || len > out.size() - op)
+      {
+        return false;
+      }
+      std::memcpy(out.data() + op, in.data() + ip, len);
+      ip += len;
+      op += len;
+      continue;
+    }
+    size_t len = ctrl >> 5;
+    if (len == 7)
+    {
+      if (ip >= in.size())
+      {
+        return false;
+      }
+      len += static_cast<unsigned char>(in[ip++]);
+    }
+    if (ip >= in.size())
+    {
+      return false;
+    }
+    const size_t back = ((ctrl & 0x1f) << 8) + static_cast<unsigned char>(in[ip++]) + 1;
+    len += 2;
+    if (back > op || len > out.size() - op)
+    {
+      return false;
+    }
+    for (size_t k = 0; k < len; ++k, ++op) // may overlap: byte by byte
+    {
+      out[op] = out[op - back];
+    }
+  }
+  return op == out.size();
+}
+
+// binary_compressed: uint32 compressed and uncompressed sizes, then LZF data holding each
+// non-padding field of every point in turn (x x x ... y y y ...); returned as binary rows.
+std::vector<char> UnpackPCD(const std::string& name, const PCDHeader& header,
+  std::string_view content)
+{
+  const std::string_view data = content.substr(header.DataOffset);
+  uint32_t sizes[2] = { 0, 0 };
+  if (data.size() < 8)
+  {
+    Fail(name, 0, "truncated binary_compressed data: the two sizes are missing");
+  }
+  std::memcpy(sizes, data.data(), 8);
+  const long double expected = static_cast<long double>(header.Points) * header.PackedRowBytes;
+  if (sizes[0] > data.size() - 8 || sizes[1] != expected)
+  {
+    Fail(name, 0,
+      "truncated or corrupt binary_compressed data: " + std::to_string(sizes[0]) +
+        " compressed bytes (" + std::to_string(data.size() - 8) + " present) for " +
+        std::to_string(sizes[1]) + " bytes, POINTS " + std::to_string(header.Points) +
+        " need " + std::to_string(header.Points * header.PackedRowBytes));
+  }
+  std::vector<char> packed(sizes[1]);
+  if (!DecompressLZF(data.substr(8, sizes[0]), packed))
+  {
+    Fail(name, 0, "corrupt binary_compressed data (the LZF stream does not decode to " +
+        std::to_string(sizes[1]) + " bytes)");
+  }
+  const size_t n = static_cast<size_t>(header.Points);
+  std::vector<char> rows(n * header.RowBytes, 0);
+  size_t column = 0; // where the current field's values start in `packed`
+  for (const PCDField& f : header.Fields)
+  {
+    const size_t bytes = static_cast<size_t>(f.Size) * f.Count;
+    if (f.Name == "_")
+    {
+      continue; // padding: not stored, zero in the rows
+    }
+    for (size_t i = 0; i < n; ++i)
+    {
+      std::memcpy(rows.data() + i * header.RowBytes + f.Offset, packed.data() + column + i * bytes,
+        bytes);
+    }
+    column += n * bytes;
+  }
+  return rows;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> ParsePCD(
+  const std::string& name, std::string_view content, long long& skippedNonFinite)
+{
+  if (content.empty())
+  {
+    Fail(name, 0, "is empty");
+  }
+  const PCDHeader header = MakePCDHeader(name, ReadPCDHeaderLines(name, content), content.size());
+  const PCDRoles roles(name, header);
+  CloudBuilder b;
+  PCDRows rows(name, roles, b);
+  if (header.Data == "binary" || header.Data == "binary_compressed")
+  {
+    std::vector<char> unpacked;
+    const char* data = content.data() + header.DataOffset;
+    if (header.Data == "binary_compressed")
+    {
+      unpacked = UnpackPCD(name, header, content);
+      data = unpacked.data();
+    }
+    const size_t available = content.size() - header.DataOffset;
+    const long double needed = static_cast<long double>(header.Points) * header.RowBytes;
+    if (header.Data == "binary" && needed > available)
     {
       Fail(name, 0,
-        "truncated binary data: POINTS " + std::to_string(points) + " x " +
-          std::to_string(rowBytes) + " bytes declared, " + std::to_string(available) +
+        "truncated binary data: POINTS " + std::to_string(header.Points) + " x " +
+          std::to_string(header.RowBytes) + " bytes declared, " + std::to_string(available) +
           " bytes present");
     }
-    b.Points.reserve(3 * points);
-    for (long long i = 0; i < points; ++i)
+    b.Points.reserve(3 * static_cast<size_t>(header.Points));
+    for (long long i = 0; i < header.Points; ++i)
     {
-      addRow(content.data() + offset + i * rowBytes, nullptr, 0);
+      rows.Add(data + i * header.RowBytes, nullptr, 0);
     }
   }
   else
   {
-    long long rows = 0;
+    LineCursor cursor(content, header.DataOffset);
+    const long long headerLines =
+      std::count(content.begin(), content.begin() + header.DataOffset, '\n');
+    std::string_view line;
+    std::vector<std::string_view> tokens;
+    long long count = 0;
     while (cursor.Next(line))
     {
       Tokenize(line, false, tokens);
+      const long long at = headerLines + cursor.LineNumber();
       if (tokens.empty())
       {
         continue;
       }
-      if (tokens.size() != rowTokens)
+      if (tokens.size() != header.RowTokens)
       {
-        Fail(name, cursor.LineNumber(),
+        Fail(name, at,
           std::to_string(tokens.size()) + " values, the header's FIELDS/COUNT give " +
-            std::to_string(rowTokens));
+            std::to_string(header.RowTokens));
       }
-      if (++rows > points)
+      if (++count > header.Points)
       {
-        Fail(name, cursor.LineNumber(),
-          "more rows than the POINTS " + std::to_string(points) + " the header declares");
+        Fail(name, at,
+          "more rows than the POINTS " + std::to_string(header.Points) + " the header declares");
       }
-      addRow(nullptr, &tokens, cursor.LineNumber());
+      rows.Add(nullptr, &tokens, at);
     }
-    if (rows < points)
+    if (count < header.Points)
     {
       Fail(name, 0,
-        "truncated ascii data: POINTS " + std::to_string(points) + " declared, " +
-          std::to_string(rows) + " rows present");
+        "truncated ascii data: POINTS " + std::to_string(header.Points) + " declared, " +
+          std::to_string(count) + " rows present");
     }
   }
   skippedNonFinite = b.Skipped;

@@ -21,8 +21,9 @@
  *    `Colors` (3 unsigned chars, values must be integers 0..255). A block with fewer or
  *    more rows than its count line declares is an error (truncated or corrupt file).
  *  - PCD (Point Cloud Library, versions 0.6/0.7): header VERSION FIELDS SIZE TYPE COUNT
- *    WIDTH HEIGHT VIEWPOINT POINTS DATA; DATA `ascii` or `binary` (little endian, the
- *    only byte order PCL writes); `binary_compressed` is refused with a clear message.
+ *    WIDTH HEIGHT VIEWPOINT POINTS DATA; DATA `ascii`, `binary` (little endian, the
+ *    only byte order PCL writes) or `binary_compressed` (PCL's LZF stream of each
+ *    non-padding field of every point in turn, checked to decode to exactly POINTS rows).
  *    Fields x y z are required; normal_x/normal_y/normal_z -> `Normals`,
  *    intensity -> `Intensity`, rgb/rgba (packed 0x00RRGGBB, F or U) -> `Colors`, every
  *    other single-count field -> a float array of its name (`_` padding is skipped).

@@ -106,7 +106,7 @@ the cloud) but are the reference surface of --metrics.
   INPUT    .ply .vtp .obj .stl .xyz .pts .pcd (by extension, any case)
            .xyz: x y z [nx ny nz] per line, separators space/tab/comma, '#' comments
            .pts: [count line] x y z [intensity] [r g b] per line
-           .pcd: PCL format, DATA ascii or binary (binary_compressed is refused)
+           .pcd: PCL format, DATA ascii, binary or binary_compressed
            .ply (ascii or binary, any property type) and .obj: double coordinates
            stay double; a face naming a vertex that does not exist is an error
            Numbers use '.' (decimal commas are refused); a UTF-8 byte-order mark is

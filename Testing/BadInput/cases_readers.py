@@ -18,8 +18,9 @@ import os
 import numpy as np
 
 from catalogue import Case
-from inputs import (icosphere, mesh_area, obj_text, pcd_bytes, ply_bytes, read_ply_points,
-                    read_vtp_points, read_xyz, sphere, stl_bytes, vtp_text, write_bytes)
+from inputs import (icosphere, lzf_compress, mesh_area, obj_text, pcd_bytes,
+                    pcd_compressed_bytes, ply_bytes, read_ply_points, read_vtp_points, read_xyz,
+                    sphere, stl_bytes, vtp_text, write_bytes)
 
 HUGE = 2 ** 60 + 5  # overflows 64 bits once multiplied by a row size
 OUT = "out.xyz"
@@ -111,6 +112,14 @@ def _with_row(data, row, index=0, marker=b"end_header\n"):
 
 def _commas(xyz):
     return [" ".join(("%.6f" % c).replace(".", ",") for c in x) for x in xyz]
+
+
+def _surface_is(cloud, surface):
+    """check: the --surface (the input's points) holds `cloud` exactly (as float32)."""
+    def check(work, stderr):
+        _exact(_read_points(os.path.join(work, surface)),
+               np.asarray(cloud).astype(np.float32).astype(float), "the --surface " + surface)
+    return check
 
 
 def _read_points(path):
@@ -255,6 +264,7 @@ def precision_cases():
         "obj": lambda c: obj_text(c),
         "pcd_binary_f8": lambda c: pcd_bytes(c, "binary", size=8),
         "pcd_ascii": lambda c: pcd_bytes(c, "ascii"),
+        "pcd_compressed_f8": lambda c: pcd_compressed_bytes(c, size=8),
         "pts": lambda c: "%d\n" % len(c) + "".join("%.17g %.17g %.17g\n" % tuple(x) for x in c),
     }
     ext = {"xyz": "xyz", "pts": "pts", "obj": "obj"}
@@ -497,7 +507,28 @@ def pcd_cases():
     out.append(_error("pcd_width_height_overflow", "in.pcd",
                       lambda: pcd_bytes(p, "binary", points=0, width=2 ** 62, height=4),
                       "WIDTH x HEIGHT"))
-    out.append(_error("pcd_binary_compressed_refused", "in.pcd",
+    # binary_compressed (LZF): read, with and without back references and padding fields.
+    coarse = np.round(p, 2)  # repeated bytes: the compressor finds back references
+    for name, make in (("literal_runs", lambda: pcd_compressed_bytes(
+                            p, lzf=lambda d: lzf_compress(d, references=False))),
+                       ("back_references", lambda: pcd_compressed_bytes(coarse)),
+                       ("padding_field", lambda: pcd_compressed_bytes(coarse, padding=4))):
+        out.append(_ok("pcd_binary_compressed_%s_read" % name, "in.pcd", make,
+                       ["out.xyz", "--target", "100", "--surface", "s.vtp"] + METRICS,
+                       check=_surface_is(coarse if name != "literal_runs" else p, "s.vtp"),
+                       outputs=[OUT, "s.vtp"]))
+    whole = pcd_compressed_bytes(coarse)
+    out.append(_error("pcd_binary_compressed_truncated", "in.pcd", lambda: whole[:-40],
+                      "truncated or corrupt binary_compressed data"))
+    out.append(_error("pcd_binary_compressed_size_lies", "in.pcd",
+                      lambda: pcd_compressed_bytes(coarse, sizes=(len(lzf_compress(
+                          coarse.astype("<f4").T.tobytes())), 12 * len(p) - 12)),
+                      "binary_compressed"))
+    out.append(_error("pcd_binary_compressed_reference_before_start", "in.pcd",
+                      lambda: pcd_compressed_bytes(coarse, lzf=lambda d: b"\x1f" + d[:32] +
+                                                   b"\x3f\xff" + lzf_compress(d[32:])),
+                      "corrupt binary_compressed data"))
+    out.append(_error("pcd_binary_compressed_not_lzf", "in.pcd",
                       lambda: pcd_bytes(p, "binary_compressed"), "binary_compressed"))
     out.append(_error("pcd_ascii_decimal_commas", "in.pcd",
                       lambda: _with_rows(pcd_bytes(p), _commas(p), b"DATA ascii\n"),

@@ -230,3 +230,54 @@ def read_vtp_points(path):
         raw += zlib.decompress(blocks[at:at + int(size)])
         at += int(size)
     return np.frombuffer(raw, dtype).reshape(-1, 3).astype(float)
+
+
+def lzf_compress(data, references=True):
+    """liblzf's format: literal runs (control byte n < 32, n + 1 bytes) and, when
+    `references`, back references to earlier output found by a greedy 3-byte match."""
+    out, literal, last, i = bytearray(), bytearray(), {}, 0
+
+    def flush():
+        for k in range(0, len(literal), 32):
+            chunk = literal[k:k + 32]
+            out.append(len(chunk) - 1)
+            out.extend(chunk)
+        literal.clear()
+    while i < len(data):
+        key = bytes(data[i:i + 3])
+        j = last.get(key) if references and len(key) == 3 else None
+        last[key] = i
+        if j is None or i - j > 8192:
+            literal.append(data[i])
+            i += 1
+            continue
+        length = 3
+        while i + length < len(data) and length < 264 and data[j + length] == data[i + length]:
+            length += 1
+        flush()
+        back, code = i - j - 1, length - 2
+        if code < 7:
+            out.append((code << 5) | (back >> 8))
+        else:
+            out += bytes([(7 << 5) | (back >> 8), code - 7])
+        out.append(back & 0xff)
+        i += length
+    flush()
+    return bytes(out)
+
+
+def pcd_compressed_bytes(xyz, size=4, padding=0, lzf=lzf_compress, sizes=None):
+    """DATA binary_compressed as PCL writes it: FIELDS x y z [_ (padding bytes)], the
+    padding not stored, each field of every point in turn, LZF-compressed."""
+    n = len(xyz)
+    fields, sizes_line, types, counts = "x y z", "%d %d %d" % (size, size, size), "F F F", "1 1 1"
+    if padding:
+        fields, sizes_line, types, counts = (fields + " _", sizes_line + " 1", types + " U",
+                                             counts + " %d" % padding)
+    head = ("VERSION 0.7\nFIELDS %s\nSIZE %s\nTYPE %s\nCOUNT %s\nWIDTH %d\nHEIGHT 1\n"
+            "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS %d\nDATA binary_compressed\n"
+            % (fields, sizes_line, types, counts, n, n))
+    raw = np.ascontiguousarray(np.asarray(xyz).astype("<f%d" % size).T).tobytes()
+    packed = lzf(raw)
+    declared = (len(packed), len(raw)) if sizes is None else sizes
+    return head.encode() + struct.pack("<II", *declared) + packed
