@@ -114,6 +114,40 @@ std::string_view WithoutByteOrderMark(const std::string& path, const std::string
 }
 
 //------------------------------------------------------------------------------
+// The counts a VTP's Piece elements declare, before vtkXMLPolyDataReader allocates them:
+// VTK's compressors shrink a 32 KiB block to no fewer than ~50 bytes (~650 to 1), and a
+// point or a cell takes at least 3 (resp. 1) bytes, so more than 1024 of them per byte
+// of file is a corrupt count (NumberOfPoints="1152921504606846981": a 2^60-point malloc).
+void CheckVTPCounts(const std::string& path, const std::string& content)
+{
+  const char* counts[] = { "NumberOfPoints", "NumberOfVerts", "NumberOfLines",
+    "NumberOfStrips", "NumberOfPolys" };
+  const long double limit = 1024.0L * static_cast<long double>(content.size());
+  for (size_t piece = content.find("<Piece"); piece != std::string::npos;
+       piece = content.find("<Piece", piece + 1))
+  {
+    const std::string tag = content.substr(piece, content.find('>', piece) - piece);
+    for (const char* count : counts)
+    {
+      const size_t at = tag.find(std::string(count) + "=\"");
+      if (at == std::string::npos)
+      {
+        continue;
+      }
+      const size_t start = at + std::strlen(count) + 2;
+      const size_t length = std::min<size_t>(40, tag.find('"', start) - start);
+      const std::string value = tag.substr(start, length);
+      if (!(std::strtold(value.c_str(), nullptr) <= limit))
+      {
+        Fail(path, std::string("declares ") + count + "=\"" + value + "\", more than its " +
+            std::to_string(content.size()) +
+            " bytes can hold even compressed (truncated or corrupt file)");
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 // Cells read by a VTK reader must name existing points (the filters and the metrics
 // index the points with them): the first bad index fails the read.
 void CheckCells(const std::string& path, vtkPointSet* data)
@@ -308,6 +342,7 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
       capture->Clear();
       Fail(path, "not a VTK XML PolyData (.vtp) file");
     }
+    CheckVTPCounts(path, ReadAll(path, size));
     try
     {
       result.Data = RunReader(reader.GetPointer(), path, capture);

@@ -344,7 +344,13 @@ def vtp_cases():
     out.append(_error("vtp_offsets_beyond_connectivity", "in.vtp",
                       lambda: vtp_text(p, polys=[[0, 1, 2], [1, 2, 3]], offsets=[3, 999]), None))
     out.append(_error("vtp_number_of_points_2_60_plus_5", "in.vtp",
-                      lambda: vtp_text(p, number_of_points=HUGE), None))
+                      lambda: vtp_text(p, number_of_points=HUGE), "bytes can hold"))
+    out.append(_error("vtp_number_of_points_1e7_above_data", "in.vtp",
+                      lambda: vtp_text(p, number_of_points=10 ** 7), None))
+    out.append(_error("vtp_number_of_polys_2_60_plus_5", "in.vtp",
+                      lambda: vtp_text(p, polys=tris).replace(
+                          'NumberOfPolys="%d"' % len(tris), 'NumberOfPolys="%d"' % HUGE),
+                      "NumberOfPolys"))
     out.append(_error("vtp_number_of_points_above_data", "in.vtp",
                       lambda: vtp_text(p, number_of_points=len(p) + 10), None))
     text = vtp_text(p)
