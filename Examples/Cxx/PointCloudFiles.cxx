@@ -5,9 +5,8 @@
 
 #include "vtkDataArray.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPoints.h"
@@ -64,16 +63,16 @@ long long CheckReadable(const std::string& path)
 }
 
 //------------------------------------------------------------------------------
-std::string ReadAll(const std::string& path)
+std::string ReadAll(const std::string& path, long long size)
 {
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (!in && !in.eof())
+  std::string content(static_cast<size_t>(size), '\0');
+  in.read(&content[0], static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size))
   {
-    Fail(path, "read error");
+    Fail(path, "read error (the file changed or could not be read to its end)");
   }
-  return content.str();
+  return content;
 }
 
 //------------------------------------------------------------------------------
@@ -99,323 +98,139 @@ vtkSmartPointer<vtkPointSet> RunReader(
 }
 
 //------------------------------------------------------------------------------
-// vtkPLYReader trusts the header: a header without end_header crashes it and short binary
-// data only gives warnings. Check the header and the size of the binary vertex data first.
-void CheckPLY(const std::string& path, long long size)
+// The text of a file we parse ourselves: a UTF-8 byte-order mark (some Windows editors
+// write one) is skipped; UTF-16 text is refused, it would read as garbage bytes.
+std::string_view WithoutByteOrderMark(const std::string& path, const std::string& content)
 {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(static_cast<size_t>(std::min<long long>(size, 1 << 16)), '\0');
-  in.read(&head[0], static_cast<std::streamsize>(head.size()));
-  if (head.compare(0, 3, "ply") != 0)
+  if (content.compare(0, 3, "\xEF\xBB\xBF") == 0)
   {
-    Fail(path, "not a PLY file (it does not start with 'ply')");
+    return std::string_view(content).substr(3);
   }
-  const size_t end = head.find("end_header");
-  const size_t eol = end == std::string::npos ? end : head.find('\n', end);
-  if (eol == std::string::npos)
+  if (content.compare(0, 2, "\xFF\xFE") == 0 || content.compare(0, 2, "\xFE\xFF") == 0)
   {
-    Fail(path, "PLY header has no end_header line (truncated or not a PLY file)");
+    Fail(path, "starts with a UTF-16 byte-order mark: save it as UTF-8 or ASCII text");
   }
-  std::istringstream lines(head.substr(0, end));
-  std::string line, format;
-  struct Element
+  return content;
+}
+
+//------------------------------------------------------------------------------
+// The counts a VTP's Piece elements declare, before vtkXMLPolyDataReader allocates them:
+// VTK's compressors shrink a 32 KiB block to no fewer than ~50 bytes (~650 to 1), and a
+// point or a cell takes at least 3 (resp. 1) bytes, so more than 1024 of them per byte
+// of file is a corrupt count (NumberOfPoints="1152921504606846981": a 2^60-point malloc).
+void CheckVTPCounts(const std::string& path, const std::string& content)
+{
+  const char* counts[] = { "NumberOfPoints", "NumberOfVerts", "NumberOfLines",
+    "NumberOfStrips", "NumberOfPolys" };
+  const long double limit = 1024.0L * static_cast<long double>(content.size());
+  for (size_t piece = content.find("<Piece"); piece != std::string::npos;
+       piece = content.find("<Piece", piece + 1))
   {
-    std::string Name;
-    long long Count = 0;
-    long long RowBytes = 0; // -1 when a property is a list
-    bool X = false, Y = false, Z = false;
-    std::vector<bool> Lists; // per property: is it a list
-    struct Property
+    const std::string tag = content.substr(piece, content.find('>', piece) - piece);
+    for (const char* count : counts)
     {
-      std::string Name, Type, CountType; // CountType empty for scalars
-    };
-    std::vector<Property> Properties;
-  };
-  std::vector<Element> elements;
-  auto typeSize = [](const std::string& t) -> int {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
-      return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-      return 2;
-    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
-      t == "float32")
-      return 4;
-    if (t == "double" || t == "float64")
-      return 8;
-    return 0;
-  };
-  while (std::getline(lines, line))
-  {
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "format")
-    {
-      words >> format;
-    }
-    else if (key == "element")
-    {
-      Element e;
-      if (!(words >> e.Name >> e.Count) || e.Count < 0)
+      const size_t at = tag.find(std::string(count) + "=\"");
+      if (at == std::string::npos)
       {
-        Fail(path, "malformed PLY header line '" + line + "'");
-      }
-      elements.push_back(e);
-    }
-    else if (key == "property")
-    {
-      std::string type, name;
-      words >> type;
-      if (elements.empty())
-      {
-        Fail(path, "PLY property before any element");
-      }
-      Element& e = elements.back();
-      e.Lists.push_back(type == "list");
-      if (type == "list")
-      {
-        std::string countType, itemType, listName;
-        words >> countType >> itemType >> listName;
-        if (typeSize(countType) == 0 || typeSize(itemType) == 0)
-        {
-          Fail(path, "malformed PLY header line '" + line + "'");
-        }
-        e.Properties.push_back({ listName, itemType, countType });
-        e.RowBytes = -1;
         continue;
       }
-      words >> name;
-      if (typeSize(type) == 0)
+      const size_t start = at + std::strlen(count) + 2;
+      const size_t length = std::min<size_t>(40, tag.find('"', start) - start);
+      const std::string value = tag.substr(start, length);
+      if (!(std::strtold(value.c_str(), nullptr) <= limit))
       {
-        Fail(path, "unknown PLY property type '" + type + "'");
-      }
-      e.Properties.push_back({ name, type, std::string() });
-      if (e.RowBytes >= 0)
-      {
-        e.RowBytes += typeSize(type);
-      }
-      e.X = e.X || name == "x";
-      e.Y = e.Y || name == "y";
-      e.Z = e.Z || name == "z";
-    }
-  }
-  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-  {
-    Fail(path, "PLY header has no valid format line");
-  }
-  bool hasVertices = false;
-  long long bytes = static_cast<long long>(eol + 1); // data needed up to the vertices
-  bool sized = true;                                 // no list element before them
-  for (const Element& e : elements)
-  {
-    if (e.Name == "vertex")
-    {
-      hasVertices = true;
-      if (!(e.X && e.Y && e.Z))
-      {
-        Fail(path, "the PLY vertex element lacks x, y or z");
-      }
-      if (format != "ascii" && sized && e.RowBytes > 0 && bytes + e.Count * e.RowBytes > size)
-      {
-        Fail(path, "truncated PLY data: " + std::to_string(e.Count) + " vertices of " +
-            std::to_string(e.RowBytes) + " bytes declared, the file ends before");
-      }
-      break;
-    }
-    sized = sized && e.RowBytes >= 0;
-    bytes += sized ? e.Count * e.RowBytes : 0;
-  }
-  if (!hasVertices)
-  {
-    Fail(path, "PLY header has no vertex element");
-  }
-  for (const Element& e : elements)
-  {
-    // vtkPLYReader dereferences the face list without checking it exists.
-    if (e.Name == "face" && e.Count > 0)
-    {
-      bool indices = false;
-      for (const auto& prop : e.Properties)
-      {
-        indices = indices || (!prop.CountType.empty() && prop.Name == "vertex_indices");
-      }
-      if (!indices)
-      {
-        Fail(path, "the PLY face element has no 'vertex_indices' list");
+        Fail(path, std::string("declares ") + count + "=\"" + value + "\", more than its " +
+            std::to_string(content.size()) +
+            " bytes can hold even compressed (truncated or corrupt file)");
       }
     }
   }
-  if (format != "ascii")
+}
+
+//------------------------------------------------------------------------------
+// Cells read by a VTK reader must name existing points (the filters and the metrics
+// index the points with them): the first bad index fails the read.
+void CheckCells(const std::string& path, vtkPointSet* data)
+{
+  vtkPolyData* poly = vtkPolyData::SafeDownCast(data);
+  if (!poly)
   {
-    // Binary: vtkPLY trusts list counts and indices (a corrupt face list crashes it), so the
-    // body is walked here: every list count must keep the data inside the file, and every
-    // vertex index must name an existing vertex.
-    std::ifstream body(path, std::ios::binary);
-    body.seekg(static_cast<std::streamoff>(eol + 1));
-    std::string data((std::istreambuf_iterator<char>(body)), std::istreambuf_iterator<char>());
-    const bool swap = format == "binary_big_endian";
-    auto integer = [&](size_t at, const std::string& type) -> long long {
-      const int n = typeSize(type);
-      unsigned char b[8] = {};
-      std::memcpy(b, data.data() + at, n);
-      if (swap)
-      {
-        std::reverse(b, b + n);
-      }
-      const bool isSigned = type == "char" || type == "int8" || type == "short" ||
-        type == "int16" || type == "int" || type == "int32";
-      if (type == "float" || type == "float32" || type == "double" || type == "float64")
-      {
-        double v = 0.0;
-        if (n == 4)
-        {
-          float f;
-          std::memcpy(&f, b, 4);
-          v = f;
-        }
-        else
-        {
-          std::memcpy(&v, b, 8);
-        }
-        return std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e12 ? static_cast<long long>(v) : -1;
-      }
-      unsigned long long u = 0;
-      std::memcpy(&u, b, n); // little endian host
-      if (isSigned && n < 8 && (u >> (8 * n - 1)) & 1ULL)
-      {
-        return -static_cast<long long>((1ULL << (8 * n)) - u);
-      }
-      return static_cast<long long>(u);
-    };
-    long long vertices = 0;
-    for (const Element& e : elements)
-    {
-      if (e.Name == "vertex")
-      {
-        vertices = e.Count;
-      }
-    }
-    size_t at = 0;
-    auto need = [&](size_t bytesNeeded, const Element& e) {
-      if (at + bytesNeeded > data.size())
-      {
-        Fail(path, "truncated or corrupt PLY data in element '" + e.Name +
-            "' (the file ends before its declared content)");
-      }
-    };
-    for (const Element& e : elements)
-    {
-      if (e.RowBytes >= 0)
-      {
-        need(static_cast<size_t>(e.Count) * static_cast<size_t>(e.RowBytes), e);
-        at += static_cast<size_t>(e.Count) * static_cast<size_t>(e.RowBytes);
-        continue;
-      }
-      for (long long i = 0; i < e.Count; ++i)
-      {
-        for (const auto& prop : e.Properties)
-        {
-          if (prop.CountType.empty())
-          {
-            need(typeSize(prop.Type), e);
-            at += typeSize(prop.Type);
-            continue;
-          }
-          need(typeSize(prop.CountType), e);
-          const long long count = integer(at, prop.CountType);
-          at += typeSize(prop.CountType);
-          if (count < 0 || count > 1000000)
-          {
-            Fail(path, "corrupt PLY data: list '" + prop.Name + "' of element '" + e.Name +
-                "' has length " + std::to_string(count));
-          }
-          const size_t item = typeSize(prop.Type);
-          need(static_cast<size_t>(count) * item, e);
-          if (prop.Name == "vertex_indices" || prop.Name == "vertex_index")
-          {
-            for (long long k = 0; k < count; ++k)
-            {
-              const long long id = integer(at + k * item, prop.Type);
-              if (id < 0 || id >= vertices)
-              {
-                Fail(path, "corrupt PLY data: element '" + e.Name + "' " + std::to_string(i) +
-                    " refers to vertex " + std::to_string(id) + " of " + std::to_string(vertices));
-              }
-            }
-          }
-          at += static_cast<size_t>(count) * item;
-        }
-      }
-    }
     return;
   }
-  // ASCII: vtkPLY reads one element per line and asserts (aborts) or crashes on a short
-  // line or a missing one, so the whole body is checked here: per line, one word per
-  // scalar property, a count and that many words per list property, all numbers.
-  std::ifstream body(path, std::ios::binary);
-  body.seekg(static_cast<std::streamoff>(eol + 1));
-  std::string text((std::istreambuf_iterator<char>(body)), std::istreambuf_iterator<char>());
-  size_t pos = 0;
-  long long lineNumber = 0;
-  auto nextLine = [&](std::string& out) {
-    while (pos < text.size())
-    {
-      const size_t nl = text.find('\n', pos);
-      const size_t stop = nl == std::string::npos ? text.size() : nl;
-      out = text.substr(pos, stop - pos);
-      pos = stop + 1;
-      ++lineNumber;
-      if (out.find_first_not_of(" \t\r") != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
-  std::string row;
-  for (const Element& e : elements)
+  const vtkIdType n = poly->GetNumberOfPoints();
+  const std::pair<vtkCellArray*, const char*> kinds[] = { { poly->GetVerts(), "vertex cell" },
+    { poly->GetLines(), "line" }, { poly->GetPolys(), "polygon" },
+    { poly->GetStrips(), "triangle strip" } };
+  for (const auto& kind : kinds)
   {
-    for (long long i = 0; i < e.Count; ++i)
+    vtkCellArray* cells = kind.first;
+    if (!cells || cells->GetNumberOfCells() == 0)
     {
-      if (!nextLine(row))
+      continue;
+    }
+    if (!cells->IsValid())
+    {
+      Fail(path, std::string("corrupt ") + kind.second +
+          " offsets (not increasing from 0 to the connectivity's length)");
+    }
+    vtkIdType npts = 0;
+    const vtkIdType* ids = nullptr;
+    auto iter = vtk::TakeSmartPointer(cells->NewIterator());
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+    {
+      iter->GetCurrentCell(npts, ids);
+      for (vtkIdType k = 0; k < npts; ++k)
       {
-        Fail(path, "truncated PLY data: the file ends in element '" + e.Name + "' (" +
-            std::to_string(i) + " of " + std::to_string(e.Count) + " read)");
-      }
-      std::istringstream words(row);
-      std::string word;
-      auto number = [&](double& v) {
-        if (!(words >> word))
+        if (ids[k] < 0 || ids[k] >= n)
         {
-          Fail(path, "PLY data line " + std::to_string(lineNumber) + " of element '" + e.Name +
-              "' is too short");
-        }
-        char* endp = nullptr;
-        v = std::strtod(word.c_str(), &endp);
-        if (!endp || *endp != '\0')
-        {
-          Fail(path, "PLY data line " + std::to_string(lineNumber) + ": '" + word.substr(0, 40) +
-              "' is not a number");
-        }
-      };
-      for (bool list : e.Lists)
-      {
-        double v = 0.0;
-        number(v);
-        if (list)
-        {
-          if (!(v >= 0.0 && v <= 1e6 && v == std::floor(v)))
-          {
-            Fail(path, "PLY data line " + std::to_string(lineNumber) + ": bad list length '" +
-                word.substr(0, 40) + "'");
-          }
-          for (long long k = static_cast<long long>(v); k > 0; --k)
-          {
-            number(v);
-          }
+          Fail(path, std::string(kind.second) + " " + std::to_string(iter->GetCurrentCellId()) +
+              " refers to point " + std::to_string(ids[k]) + "; the file has " +
+              std::to_string(n) + " points (0.." + std::to_string(n - 1) + ")");
         }
       }
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Extents SOLT can work in: the bounding box's longest side must stay within
+// [1e-60, 1e60] (or be 0: coincident points, which the filters report). Beyond, the
+// squared areas of its triangles leave the double range.
+void CheckExtent(const std::string& path, vtkPoints* points)
+{
+  double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], p[c]);
+        hi[c] = std::max(hi[c], p[c]);
+      }
+    }
+  }
+  if (!(lo[0] <= hi[0]))
+  {
+    return; // no finite point: reported later
+  }
+  const double side = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  char shown[32];
+  std::snprintf(shown, sizeof(shown), "%.3g", side);
+  if (!(side <= 1e60))
+  {
+    Fail(path, std::string("coordinates span more than the double range allows: the bounding "
+                           "box's longest side is ") +
+        (std::isinf(side) ? "beyond the double range" : shown) +
+        ", above 1e+60 (squared triangle areas would overflow); rescale the cloud");
+  }
+  if (side > 0.0 && side < 1e-60)
+  {
+    Fail(path, std::string("coordinates span less than the double range allows: the bounding "
+                           "box's longest side is ") +
+        shown + ", below 1e-60 (squared triangle areas would underflow); rescale the cloud");
   }
 }
 
@@ -438,6 +253,11 @@ void CheckSTL(const std::string& path, long long size)
     {
       return; // binary, complete
     }
+  }
+  if (start.compare(0, 3, "\xEF\xBB\xBF") == 0)
+  {
+    Fail(path, "starts with a UTF-8 byte-order mark: remove it (an ASCII STL starts with "
+               "'solid', a binary one's triangle count matches its size)");
   }
   if (!solid)
   {
@@ -493,27 +313,28 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
         "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd)");
   }
   const long long size = CheckReadable(path);
-  if (result.Format == "xyz" || result.Format == "pts" || result.Format == "pcd")
+  const std::string& f = result.Format;
+  if (f == "xyz" || f == "pts" || f == "pcd" || f == "ply" || f == "obj")
   {
-    const std::string content = ReadAll(path);
-    auto parse = result.Format == "xyz" ? ParseXYZ : result.Format == "pts" ? ParsePTS : ParsePCD;
-    result.Cloud = parse(path, content, result.SkippedNonFinite);
-    result.Data = result.Cloud;
-    return result;
-  }
-  if (result.Format == "ply")
-  {
-    CheckPLY(path, size);
-    vtkNew<vtkPLYReader> reader;
-    const size_t warnings = capture->GetWarnings().size();
-    result.Data = RunReader(reader.GetPointer(), path, capture);
-    // vtkPLY reports short or corrupt data (after a valid header) as generic warnings.
-    if (capture->GetWarnings().size() > warnings)
+    const std::string content = ReadAll(path, size);
+    const std::string_view text = WithoutByteOrderMark(path, content);
+    if (f == "ply" || f == "obj")
     {
-      Fail(path, "cannot be read: " + capture->GetWarnings()[warnings]);
+      long long skippedFaces = 0;
+      result.Data = (f == "ply" ? ParsePLY : ParseOBJ)(path, text, skippedFaces);
+      if (skippedFaces > 0 && capture)
+      {
+        capture->DisplayWarningText((path + ": " + std::to_string(skippedFaces) +
+          " faces with fewer than 3 corners were ignored").c_str());
+      }
+    }
+    else
+    {
+      auto parse = f == "xyz" ? ParseXYZ : f == "pts" ? ParsePTS : ParsePCD;
+      result.Data = parse(path, text, result.SkippedNonFinite);
     }
   }
-  else if (result.Format == "vtp")
+  else if (f == "vtp")
   {
     vtkNew<vtkXMLPolyDataReader> reader;
     if (!reader->CanReadFile(path.c_str()))
@@ -521,12 +342,17 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
       capture->Clear();
       Fail(path, "not a VTK XML PolyData (.vtp) file");
     }
-    result.Data = RunReader(reader.GetPointer(), path, capture);
-  }
-  else if (result.Format == "obj")
-  {
-    vtkNew<vtkOBJReader> reader;
-    result.Data = RunReader(reader.GetPointer(), path, capture);
+    CheckVTPCounts(path, ReadAll(path, size));
+    try
+    {
+      result.Data = RunReader(reader.GetPointer(), path, capture);
+    }
+    catch (const std::bad_alloc&)
+    {
+      capture->Clear();
+      Fail(path, "cannot be read: it declares more points or cells than fit in memory");
+    }
+    CheckCells(path, result.Data);
   }
   else
   {
@@ -538,6 +364,12 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   {
     Fail(path, "contains no points (or is not a valid ." + result.Format + " file)");
   }
+  CheckExtent(path, result.Data->GetPoints());
+  if (f == "xyz" || f == "pts" || f == "pcd")
+  {
+    result.Cloud = vtkPolyData::SafeDownCast(result.Data); // points only already
+    return result;
+  }
   result.Cloud = vtkSmartPointer<vtkPolyData>::New();
   result.Cloud->SetPoints(result.Data->GetPoints());
   result.Cloud->GetPointData()->PassData(result.Data->GetPointData());
@@ -546,7 +378,8 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
 
 namespace
 {
-// Binary little-endian PLY of the points (float x y z, then float nx ny nz when the data has
+// Binary little-endian PLY of the points (x y z: double when the points are double, float
+// when they are float, so no coordinate is rounded; then float nx ny nz when the data has
 // 3-component Normals, then uchar red green blue when it has a 3- or 4-component unsigned
 // char Colors array) and of the polygons (uchar count, int ids). Our own writer: Debian's
 // VTK 9.1 vtkPLYWriter drops the normals and colours that ParaView's 9.2 one writes, so
@@ -573,8 +406,13 @@ bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
   {
     return false;
   }
+  // float32 keeps 24 bits: at a 1e9 offset its step is 64 units, which would collapse a
+  // double cloud far from the origin onto a few points.
+  const bool doubles = data->GetPoints() && data->GetPoints()->GetDataType() == VTK_DOUBLE;
+  const char* xyzType = doubles ? "double" : "float";
   out << "ply\nformat binary_little_endian 1.0\ncomment written by solt-resample\n"
-      << "element vertex " << n << "\nproperty float x\nproperty float y\nproperty float z\n";
+      << "element vertex " << n << "\nproperty " << xyzType << " x\nproperty " << xyzType
+      << " y\nproperty " << xyzType << " z\n";
   if (normals)
   {
     out << "property float nx\nproperty float ny\nproperty float nz\n";
@@ -594,7 +432,14 @@ bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
     double p[3];
     data->GetPoint(i, p);
     const float xyz[3] = { static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]) };
-    put(xyz, sizeof(xyz));
+    if (doubles)
+    {
+      put(p, sizeof(p));
+    }
+    else
+    {
+      put(xyz, sizeof(xyz));
+    }
     if (normals)
     {
       double v[3];
