@@ -198,8 +198,32 @@ void CheckCells(const std::string& path, vtkPointSet* data)
 // squared areas of its triangles leave the double range.
 void CheckExtent(const std::string& path, vtkPoints* points)
 {
-  double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
-  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  // The box of the cloud's bulk: per axis from the 1st to the 99th percentile of an evenly
+  // strided sample (at most 65,536 points), so a few far strays (which the filters handle)
+  // do not make a sound cloud look out of range.
+  std::vector<double> v[3];
+  const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+  double full[3][2] = { { HUGE_VAL, -HUGE_VAL }, { HUGE_VAL, -HUGE_VAL }, { HUGE_VAL, -HUGE_VAL } };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    for (int c = 0; c < 3 && std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); ++c)
+    {
+      full[c][0] = std::min(full[c][0], p[c]);
+      full[c][1] = std::max(full[c][1], p[c]);
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    if (full[c][0] <= full[c][1] && !std::isfinite(full[c][1] - full[c][0]))
+    {
+      Fail(path, "coordinates span more than the double range allows: the bounding box's "
+                 "longest side is beyond the double range; rescale the cloud");
+    }
+  }
+  const vtkIdType step = std::max<vtkIdType>(1, n / 65536);
+  for (vtkIdType i = 0; i < n; i += step)
   {
     double p[3];
     points->GetPoint(i, p);
@@ -207,29 +231,37 @@ void CheckExtent(const std::string& path, vtkPoints* points)
     {
       for (int c = 0; c < 3; ++c)
       {
-        lo[c] = std::min(lo[c], p[c]);
-        hi[c] = std::max(hi[c], p[c]);
+        v[c].push_back(p[c]);
       }
     }
   }
-  if (!(lo[0] <= hi[0]))
+  if (v[0].empty())
   {
     return; // no finite point: reported later
+  }
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    const std::size_t m = v[c].size(), a = m / 100, b = m - 1 - m / 100;
+    std::nth_element(v[c].begin(), v[c].begin() + a, v[c].end());
+    lo[c] = v[c][a];
+    std::nth_element(v[c].begin(), v[c].begin() + b, v[c].end());
+    hi[c] = v[c][b];
   }
   const double side = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
   char shown[32];
   std::snprintf(shown, sizeof(shown), "%.3g", side);
   if (!(side <= 1e60))
   {
-    Fail(path, std::string("coordinates span more than the double range allows: the bounding "
-                           "box's longest side is ") +
+    Fail(path, std::string("coordinates span more than the double range allows: the longest "
+                           "side of the box holding 98% of the points is ") +
         (std::isinf(side) ? "beyond the double range" : shown) +
         ", above 1e+60 (squared triangle areas would overflow); rescale the cloud");
   }
   if (side > 0.0 && side < 1e-60)
   {
-    Fail(path, std::string("coordinates span less than the double range allows: the bounding "
-                           "box's longest side is ") +
+    Fail(path, std::string("coordinates span less than the double range allows: the longest "
+                           "side of the box holding 98% of the points is ") +
         shown + ", below 1e-60 (squared triangle areas would underflow); rescale the cloud");
   }
 }
