@@ -81,16 +81,68 @@ private:
 };
 
 //------------------------------------------------------------------------------
+// The length of the well-formed UTF-8 sequence at s[i], 0 when there is none there (a
+// stray continuation byte, a truncated sequence, an overlong form, a UTF-16 surrogate or
+// a code point above U+10FFFF): names from files and file names need not be UTF-8.
+size_t UTF8Length(const std::string& s, size_t i)
+{
+  const unsigned char lead = static_cast<unsigned char>(s[i]);
+  if (lead < 0x80)
+  {
+    return 1;
+  }
+  const size_t length = (lead >> 5) == 0x6 ? 2
+    : (lead >> 4) == 0xe                   ? 3
+    : (lead >> 3) == 0x1e                  ? 4
+                                           : 0;
+  if (length == 0 || i + length > s.size())
+  {
+    return 0;
+  }
+  unsigned long code = lead & (0x7f >> length);
+  for (size_t k = 1; k < length; ++k)
+  {
+    const unsigned char c = static_cast<unsigned char>(s[i + k]);
+    if ((c >> 6) != 0x2)
+    {
+      return 0;
+    }
+    code = (code << 6) | (c & 0x3f);
+  }
+  static const unsigned long smallest[5] = { 0, 0, 0x80, 0x800, 0x10000 };
+  if (code < smallest[length] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff))
+  {
+    return 0;
+  }
+  return length;
+}
+
+//------------------------------------------------------------------------------
 // Minimal JSON emitter: objects and arrays in insertion order, finite numbers in their
-// shortest round-trip form, NaN/Inf as null.
+// shortest round-trip form, NaN/Inf as null, strings as valid UTF-8 (a byte that is not
+// part of a well-formed sequence becomes U+FFFD, written \ufffd).
 class Json
 {
 public:
   static std::string String(const std::string& s)
   {
     std::string out = "\"";
-    for (unsigned char c : s)
+    for (size_t i = 0; i < s.size();)
     {
+      const size_t length = UTF8Length(s, i);
+      if (length == 0)
+      {
+        out += "\\ufffd";
+        ++i;
+        continue;
+      }
+      if (length > 1)
+      {
+        out.append(s, i, length);
+        i += length;
+        continue;
+      }
+      const unsigned char c = static_cast<unsigned char>(s[i++]);
       switch (c)
       {
         case '"': out += "\\\""; break;
@@ -249,16 +301,11 @@ std::string Printable(const std::string& s)
   for (size_t i = 0; i < s.size();)
   {
     const unsigned char c = static_cast<unsigned char>(s[i]);
-    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-    bool valid = len > 0 && i + len <= s.size() && !(c < 0x20 || c == 0x7f);
-    for (size_t k = 1; valid && k < len; ++k)
+    const size_t length = UTF8Length(s, i);
+    if (length > 0 && !(c < 0x20 || c == 0x7f))
     {
-      valid = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
-    }
-    if (valid)
-    {
-      out.append(s, i, len);
-      i += len;
+      out.append(s, i, length);
+      i += length;
     }
     else
     {
