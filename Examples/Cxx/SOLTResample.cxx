@@ -378,13 +378,14 @@ void CheckMemory(double points, int mode, double candidateFactor, const char* hi
   const double needed = vtkBlueNoiseResampler::EstimateMemory(mode, points, candidateFactor);
   const double physical =
     static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-  if (physical > 0.0 && needed > 0.8 * physical)
+  const double allowed = 0.8 * physical;
+  if (physical > 0.0 && needed > allowed)
   {
     char msg[320];
     std::snprintf(msg, sizeof(msg),
-      "resampling to %.4g points needs about %.1f GB of memory, more than this machine's "
-      "%.1f GB allow; %s",
-      points, needed / 1e9, physical / 1e9, hint);
+      "resampling to %.4g points needs about %.1f GB of memory, more than the %.1f GB "
+      "(80%% of this machine's %.1f GB) it may use; %s",
+      points, needed / 1e9, allowed / 1e9, physical / 1e9, hint);
     throw RuntimeFailure(msg);
   }
 }

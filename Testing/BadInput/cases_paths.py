@@ -574,4 +574,5 @@ def _json_cases():
 
 
 def cases():
-    return (_json_cases())
+    return (_message_cases() +
+            _json_cases())
