@@ -691,28 +691,6 @@ void WritePolyData(
 }
 
 //------------------------------------------------------------------------------
-void CheckWritable(const std::string& path)
-{
-  const size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? std::string(".")
-    : slash == 0                                     ? std::string("/")
-                                                     : path.substr(0, slash);
-  struct stat info;
-  if (::stat(dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
-  {
-    Fail(path, "cannot be written: the folder " + dir + " does not exist");
-  }
-  if (::access(dir.c_str(), W_OK) != 0)
-  {
-    Fail(path, "cannot be written: the folder " + dir + " is not writable");
-  }
-  if (::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
-  {
-    Fail(path, "is a directory");
-  }
-}
-
-//------------------------------------------------------------------------------
 StagedOutputs::~StagedOutputs()
 {
   if (!this->Committed)

@@ -53,10 +53,6 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture);
 void WritePolyData(vtkPolyData* data, const std::string& path, const std::string& ext,
   VTKMessageCapture* capture);
 
-/// Fails early (FileError) when the folder `path` would be written to does not exist or
-/// is not writable, or when `path` itself is a directory.
-void CheckWritable(const std::string& path);
-
 /**
  * Output files written under temporary names next to their targets and renamed only by
  * Commit(), so a failed run leaves no output (and no half-written file) behind; the

@@ -4,9 +4,11 @@
 // Pipeline: read (PointCloudFiles.h) -> vtkSOLTSurface -> vtkBlueNoiseResampler ->
 // [vtkResamplingMetrics against the input and against the SOLT] -> write. Every output is
 // written under a temporary name and renamed once all of them are written, so a failed
-// run leaves nothing behind. Failures print one line on stderr; exit codes 0 (success),
-// 1 (runtime failure), 2 (usage error).
+// run leaves nothing behind, and no output may be the input or another output under
+// another spelling (OutputPaths.h). Failures print one line on stderr; exit codes 0
+// (success), 1 (runtime failure), 2 (usage error).
 #include "CloudPicture.h"
+#include "OutputPaths.h"
 #include "PointCloudFiles.h"
 #include "ResampleOptions.h"
 #include "VTKMessageCapture.h"
@@ -813,6 +815,13 @@ int main(int argc, char* argv[])
   try
   {
     options = solt_cli::ParseResampleOptions(argc, argv);
+    if (!options.Help && !options.Version)
+    {
+      // An output spelled as another path to the input or to another output.
+      solt_cli::CheckDistinctFiles({ "the input", options.Input },
+        { { "OUTPUT", options.Output }, { "--surface", options.Surface },
+          { "--metrics", options.Metrics }, { "--picture", options.Picture } });
+    }
   }
   catch (const solt_cli::UsageError& e)
   {

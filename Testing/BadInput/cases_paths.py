@@ -574,5 +574,8 @@ def _json_cases():
 
 
 def cases():
-    return (_message_cases() +
+    return (_input_cases() +
+            _output_cases() +
+            _folder_cases() +
+            _message_cases() +
             _json_cases())
