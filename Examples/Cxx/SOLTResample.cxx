@@ -439,12 +439,10 @@ double WeightedArea(vtkPolyData* surface, bool multiplicityWeights)
 }
 
 //------------------------------------------------------------------------------
-int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
+// Before any work: a picture needs an X display, every output's folder exists and can be
+// written.
+void CheckBeforeWork(const solt_cli::ResampleOptions& o)
 {
-  Stopwatch total, lap;
-  std::signal(SIGINT, OnInterrupt);
-  std::signal(SIGTERM, OnInterrupt);
-  vtkNew<AbortOnInterrupt> abortOnInterrupt;
   if (!o.Picture.empty())
   {
     const char* display = std::getenv("DISPLAY");
@@ -453,8 +451,6 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       throw RuntimeFailure("--picture needs an X display (DISPLAY is not set; run under xvfb-run -a)");
     }
   }
-
-  // Outputs: fail before the work when a folder is missing or read-only.
   for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
   {
     if (!path->empty())
@@ -462,41 +458,66 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
       solt_cli::CheckWritable(*path);
     }
   }
+}
 
-  // Threads: ParaView's VTK defaults to the Sequential backend; any request for more than
-  // one thread switches it to STDThread (Debian's VTK 9.1 keeps its TBB default).
+//------------------------------------------------------------------------------
+// The SMP backend's threads: the request, or every hardware thread.
+struct ThreadSetting
+{
+  int Used = 1;
+  std::string Backend;
+};
+
+ThreadSetting ConfigureThreads(int requested)
+{
   const unsigned hardware = std::thread::hardware_concurrency();
-  const int threads = o.Threads > 0 ? o.Threads : static_cast<int>(hardware > 0 ? hardware : 1);
+  const int threads = requested > 0 ? requested : static_cast<int>(hardware > 0 ? hardware : 1);
+  // ParaView's VTK defaults to the Sequential backend; any request for more than one
+  // thread switches it to STDThread (Debian's VTK 9.1 keeps its TBB default).
   if (threads > 1 && std::string(vtkSMPTools::GetBackend()) == "Sequential")
   {
     vtkSMPTools::SetBackend("STDThread");
   }
   vtkSMPTools::Initialize(threads);
-  const std::string backend = vtkSMPTools::GetBackend();
-  const int threadsUsed = vtkSMPTools::GetEstimatedNumberOfThreads();
+  ThreadSetting setting;
+  setting.Backend = vtkSMPTools::GetBackend();
+  setting.Used = vtkSMPTools::GetEstimatedNumberOfThreads();
+  return setting;
+}
 
-  // Read.
-  solt_cli::InputCloud input = solt_cli::ReadPointCloud(o.Input, capture);
-  CheckStage(capture, "reading " + o.Input);
-  const vtkIdType n = input.Cloud->GetNumberOfPoints();
-  if (input.SkippedNonFinite > 0)
-  {
-    capture->DisplayWarningText((o.Input + ": " + std::to_string(input.SkippedNonFinite) +
-      " points with NaN/Inf coordinates were dropped").c_str());
-  }
-  if (n < 3)
-  {
-    throw FileError(o.Input + ": " + std::to_string(n) +
-      " valid point(s); SOLT needs at least 3");
-  }
-  const double readTime = lap.Lap();
+//------------------------------------------------------------------------------
+// Everything a run produced, for the writers, the metrics JSON and the summary.
+struct Timings
+{
+  double Read = 0.0, Solt = 0.0, Resample = 0.0, Metrics = 0.0, Picture = 0.0, Write = 0.0;
+};
 
-  // The target count, and a memory check before any work (an impossible request would
-  // otherwise end in the kernel's OOM killer, not in an error message).
-  vtkIdType target = n;
+struct RunResult
+{
+  solt_cli::InputCloud Input;
+  vtkIdType InputPoints = 0;
+  int Mode = vtkBlueNoiseResampler::BLUE_NOISE_COUNT;
+  vtkIdType Target = 0;
+  bool DistanceMode = false;
+  ThreadSetting Threads;
+  vtkSmartPointer<vtkSOLTSurface> Solt;
+  vtkSmartPointer<vtkBlueNoiseResampler> Resampler;
+  vtkPolyData* Surface = nullptr;
+  vtkPolyData* Resampled = nullptr;
+  vtkSmartPointer<vtkTable> MetricsInput, MetricsSurface, Histogram;
+  Timings Time;
+};
+
+//------------------------------------------------------------------------------
+// The target count, and a memory check before any work (an impossible request would
+// otherwise end in the kernel's OOM killer, not in an error message).
+void ChooseTarget(const solt_cli::ResampleOptions& o, RunResult& r)
+{
+  const vtkIdType n = r.InputPoints;
+  r.Target = n;
   if (o.Target > 0)
   {
-    target = static_cast<vtkIdType>(o.Target);
+    r.Target = static_cast<vtkIdType>(o.Target);
   }
   else if (o.Ratio > 0.0)
   {
@@ -507,23 +528,30 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
         " points asks for more than " +
         std::to_string(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()) + " points");
     }
-    target = std::max<vtkIdType>(1, static_cast<vtkIdType>(t));
+    r.Target = std::max<vtkIdType>(1, static_cast<vtkIdType>(t));
   }
-  const bool distanceMode = o.MinDistance > 0.0;
-  const int mode = o.RandomMode ? vtkBlueNoiseResampler::RANDOM
-    : o.FarthestMode            ? vtkBlueNoiseResampler::FARTHEST_POINT
-    : distanceMode              ? vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE
-                                : vtkBlueNoiseResampler::BLUE_NOISE_COUNT;
-  if (!distanceMode)
+  r.DistanceMode = o.MinDistance > 0.0;
+  r.Mode = o.RandomMode ? vtkBlueNoiseResampler::RANDOM
+    : o.FarthestMode    ? vtkBlueNoiseResampler::FARTHEST_POINT
+    : r.DistanceMode    ? vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE
+                        : vtkBlueNoiseResampler::BLUE_NOISE_COUNT;
+  if (!r.DistanceMode)
   {
-    CheckMemory(static_cast<double>(target), mode, o.CandidateFactor, "lower --target or --ratio");
+    CheckMemory(
+      static_cast<double>(r.Target), r.Mode, o.CandidateFactor, "lower --target or --ratio");
   }
+}
 
-  // SOLT surface.
-  vtkNew<vtkSOLTSurface> solt;
-  solt->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
-  solt->SetInputData(input.Cloud);
-  solt->SetNeighborhoodMode(o.RadiusNeighborhood ? vtkSOLTSurface::RADIUS : vtkSOLTSurface::K_NEAREST);
+//------------------------------------------------------------------------------
+void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* observer,
+  VTKMessageCapture* capture)
+{
+  r.Solt = vtkSmartPointer<vtkSOLTSurface>::New();
+  vtkSOLTSurface* solt = r.Solt;
+  solt->AddObserver(vtkCommand::ProgressEvent, observer);
+  solt->SetInputData(r.Input.Cloud);
+  solt->SetNeighborhoodMode(
+    o.RadiusNeighborhood ? vtkSOLTSurface::RADIUS : vtkSOLTSurface::K_NEAREST);
   solt->SetNumberOfNeighbors(o.Neighbors);
   solt->SetRadius(o.Radius);
   solt->SetRadiusFactor(o.RadiusFactor);
@@ -533,30 +561,35 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   solt->SetOrientNormals(o.OrientNormals);
   solt->Update();
   CheckStage(capture, "SOLT surface");
-  vtkPolyData* surface = solt->GetOutput();
-  if (surface->GetNumberOfPolys() == 0)
+  r.Surface = solt->GetOutput();
+  if (r.Surface->GetNumberOfPolys() == 0)
   {
     throw RuntimeFailure("the SOLT surface of " + o.Input + " has no triangles" +
       LastWarning(capture));
   }
-  const double soltTime = lap.Lap();
-  if (distanceMode)
+}
+
+//------------------------------------------------------------------------------
+void Resample(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* observer,
+  VTKMessageCapture* capture)
+{
+  if (r.DistanceMode)
   {
     // The count a minimum distance implies (hexagonal packing of the weighted area).
-    const double implied = WeightedArea(surface, o.MultiplicityWeights) /
+    const double implied = WeightedArea(r.Surface, o.MultiplicityWeights) /
       (0.5 * std::sqrt(3.0) * o.MinDistance * o.MinDistance);
     if (implied <= static_cast<double>(vtkBlueNoiseResampler::GetMaximumNumberOfPoints()))
     {
-      CheckMemory(implied, mode, o.CandidateFactor, "raise --min-distance");
+      CheckMemory(implied, r.Mode, o.CandidateFactor, "raise --min-distance");
     }
   }
-
-  vtkNew<vtkBlueNoiseResampler> resampler;
-  resampler->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
-  resampler->SetInputConnection(solt->GetOutputPort());
-  resampler->SetSamplingMode(mode);
-  resampler->SetTargetNumberOfPoints(target);
-  if (distanceMode)
+  r.Resampler = vtkSmartPointer<vtkBlueNoiseResampler>::New();
+  vtkBlueNoiseResampler* resampler = r.Resampler;
+  resampler->AddObserver(vtkCommand::ProgressEvent, observer);
+  resampler->SetInputConnection(r.Solt->GetOutputPort());
+  resampler->SetSamplingMode(r.Mode);
+  resampler->SetTargetNumberOfPoints(r.Target);
+  if (r.DistanceMode)
   {
     resampler->SetMinimumDistance(o.MinDistance);
   }
@@ -573,177 +606,202 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   resampler->SetFeatureMinimumMultiplicity(o.FeatureMinMultiplicity);
   resampler->Update();
   CheckStage(capture, "resampling");
-  vtkPolyData* resampled = resampler->GetOutput();
-  if (resampled->GetNumberOfPoints() == 0)
+  r.Resampled = resampler->GetOutput();
+  if (r.Resampled->GetNumberOfPoints() == 0)
   {
     throw RuntimeFailure("resampling produced no points" + LastWarning(capture));
   }
-  const double resampleTime = lap.Lap();
+}
 
-  // Metrics: against the input (its triangles when it is a mesh) and against the SOLT.
-  vtkSmartPointer<vtkTable> metricsInput, metricsSurface, histogram;
-  double metricsTime = 0.0;
-  if (!o.Metrics.empty())
+//------------------------------------------------------------------------------
+// Metrics: against the input (its triangles when it is a mesh) and against the SOLT.
+void Measure(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* observer,
+  VTKMessageCapture* capture)
+{
+  auto measure = [&](vtkDataObject* reference, vtkSmartPointer<vtkTable>* hist) {
+    vtkNew<vtkResamplingMetrics> metrics;
+    metrics->AddObserver(vtkCommand::ProgressEvent, observer);
+    metrics->SetReferenceData(reference);
+    metrics->SetResultData(r.Resampled);
+    metrics->SetCoverageSamples(o.CoverageSamples);
+    metrics->SetNumberOfHistogramBins(o.HistogramBins);
+    metrics->SetSeed(o.Seed);
+    metrics->SetComputeVolume(o.Volume);
+    metrics->SetVolumeResolution(o.VolumeResolution);
+    metrics->SetVolumeNeighbors(o.VolumeNeighbors);
+    metrics->Update();
+    CheckStage(capture, "metrics");
+    if (hist)
+    {
+      *hist = vtkTable::SafeDownCast(metrics->GetOutputDataObject(1));
+    }
+    return vtkSmartPointer<vtkTable>(vtkTable::SafeDownCast(metrics->GetOutputDataObject(0)));
+  };
+  r.MetricsInput = measure(r.Input.Data, &r.Histogram);
+  r.MetricsSurface = measure(r.Surface, nullptr);
+}
+
+//------------------------------------------------------------------------------
+// The "parameters" member of the metrics JSON: every option the run used.
+std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& r)
+{
+  Json::Object soltParams;
+  soltParams.AddString("neighborhood", o.RadiusNeighborhood ? "radius" : "knn")
+    .Add("neighbors", o.Neighbors)
+    .Add("radius", o.Radius)
+    .Add("radius_factor", o.RadiusFactor)
+    .Add("tangent_threshold", o.TangentThreshold)
+    .Add("degeneracy_tolerance", o.DegeneracyTolerance)
+    .Add("min_multiplicity", o.MinimumMultiplicity)
+    .Add("orient_normals", Json::Bool(o.OrientNormals));
+  Json::Object resamplerParams;
+  resamplerParams
+    .AddString("mode", ModeName(r.Mode))
+    .Add("target",
+      r.DistanceMode ? std::string("null") : Json::Number(static_cast<double>(r.Target)))
+    .Add("ratio", o.Ratio > 0.0 ? Json::Number(o.Ratio) : std::string("null"))
+    .Add("min_distance", r.DistanceMode ? Json::Number(o.MinDistance) : std::string("null"))
+    .Add("relax", o.Relax)
+    .Add("seed", o.Seed)
+    .Add("candidate_factor", o.CandidateFactor)
+    .Add("multiplicity_weights", Json::Bool(o.MultiplicityWeights))
+    .Add("feature_aware", Json::Bool(o.FeatureAware))
+    .Add("feature_angle", o.FeatureAngle)
+    .Add("feature_density_factor", o.FeatureDensity)
+    .Add("feature_band_width", o.FeatureBand)
+    .AddString("feature_method", o.FeaturePlanes ? "planes" : "triangles")
+    .Add("feature_min_multiplicity", o.FeatureMinMultiplicity);
+  Json::Object metricsParams;
+  metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
+    .Add("histogram_bins", o.HistogramBins)
+    .Add("volume", Json::Bool(o.Volume))
+    .Add("volume_resolution", o.VolumeResolution)
+    .Add("volume_neighbors", o.VolumeNeighbors);
+  Json::Object params;
+  params.Add("solt", soltParams.Str())
+    .Add("resampler", resamplerParams.Str())
+    .Add("metrics", metricsParams.Str())
+    .Add("threads", r.Threads.Used)
+    .AddString("smp_backend", r.Threads.Backend);
+  return params.Str();
+}
+
+//------------------------------------------------------------------------------
+// The "timings_seconds" member: per stage, and the filters' own stage timings.
+std::string TimingsJson(const RunResult& r, double totalBeforeJson)
+{
+  Json::Object soltStages;
+  soltStages.Add("neighbors", r.Solt->GetNeighborsTime())
+    .Add("tangent_plane", r.Solt->GetTangentPlaneTime())
+    .Add("fans", r.Solt->GetFanTime())
+    .Add("merge", r.Solt->GetMergeTime())
+    .Add("orientation", r.Solt->GetOrientationTime());
+  Json::Object resampleStages;
+  resampleStages.Add("candidates", r.Resampler->GetCandidateTime())
+    .Add("elimination", r.Resampler->GetEliminationTime())
+    .Add("relaxation", r.Resampler->GetRelaxationTime())
+    .Add("attributes", r.Resampler->GetAttributeTime());
+  Json::Object timings;
+  timings.Add("read", r.Time.Read)
+    .Add("solt", r.Time.Solt)
+    .Add("solt_stages", soltStages.Str())
+    .Add("resample", r.Time.Resample)
+    .Add("resample_stages", resampleStages.Str())
+    .Add("metrics", r.Time.Metrics)
+    .Add("picture", r.Time.Picture)
+    .Add("write", r.Time.Write)
+    .Add("total_before_json", totalBeforeJson);
+  return timings.Str();
+}
+
+//------------------------------------------------------------------------------
+// The --metrics file: input, outputs, parameters, metrics, timings, warnings.
+std::string MetricsDocument(const solt_cli::ResampleOptions& o, const RunResult& r,
+  VTKMessageCapture* capture, double totalBeforeJson)
+{
+  Json::Object inputJson;
+  inputJson.AddString("path", o.Input)
+    .AddString("format", r.Input.Format)
+    .Add("points", static_cast<double>(r.InputPoints))
+    .Add("cells", static_cast<double>(r.Input.Data->GetNumberOfCells()))
+    .Add("skipped_non_finite", static_cast<double>(r.Input.SkippedNonFinite))
+    .Add("point_arrays", ArrayNames(r.Input.Cloud->GetPointData()));
+  Json::Object outputJson;
+  outputJson.AddString("path", o.Output)
+    .AddString("format", solt_cli::Extension(o.Output))
+    .Add("points", static_cast<double>(r.Resampled->GetNumberOfPoints()))
+    .Add("point_arrays", ArrayNames(r.Resampled->GetPointData()));
+  Json::Object surfaceJson;
+  surfaceJson.AddString("path", o.Surface)
+    .Add("points", static_cast<double>(r.Surface->GetNumberOfPoints()))
+    .Add("triangles", static_cast<double>(r.Surface->GetNumberOfPolys()));
+  if (o.RadiusNeighborhood)
   {
-    auto measure = [&](vtkDataObject* reference, vtkSmartPointer<vtkTable>* hist) {
-      vtkNew<vtkResamplingMetrics> metrics;
-      metrics->AddObserver(vtkCommand::ProgressEvent, abortOnInterrupt);
-      metrics->SetReferenceData(reference);
-      metrics->SetResultData(resampled);
-      metrics->SetCoverageSamples(o.CoverageSamples);
-      metrics->SetNumberOfHistogramBins(o.HistogramBins);
-      metrics->SetSeed(o.Seed);
-      metrics->SetComputeVolume(o.Volume);
-      metrics->SetVolumeResolution(o.VolumeResolution);
-      metrics->SetVolumeNeighbors(o.VolumeNeighbors);
-      metrics->Update();
-      CheckStage(capture, "metrics");
-      if (hist)
-      {
-        *hist = vtkTable::SafeDownCast(metrics->GetOutputDataObject(1));
-      }
-      return vtkSmartPointer<vtkTable>(vtkTable::SafeDownCast(metrics->GetOutputDataObject(0)));
-    };
-    metricsInput = measure(input.Data, &histogram);
-    metricsSurface = measure(surface, nullptr);
-    metricsTime = lap.Lap();
+    surfaceJson.Add("effective_radius", r.Solt->GetEffectiveRadius());
   }
+  Json::Object fieldData;
+  vtkFieldData* fd = r.Resampled->GetFieldData();
+  for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = fd->GetArray(a);
+    if (array && array->GetName() && array->GetNumberOfTuples() > 0)
+    {
+      fieldData.Add(array->GetName(), array->GetComponent(0, 0));
+    }
+  }
+  std::string warnings = "[";
+  for (size_t i = 0; i < capture->GetWarnings().size(); ++i)
+  {
+    warnings += (i ? ", " : "") + Json::String(Printable(capture->GetWarnings()[i]));
+  }
+  Json::Object root;
+  root.AddString("tool", "solt-resample")
+    .AddString("version", SOLT_RESAMPLE_VERSION)
+    .Add("input", inputJson.Str())
+    .Add("output", outputJson.Str())
+    .Add("surface", surfaceJson.Str())
+    .AddString("picture", o.Picture)
+    .Add("parameters", ParametersJson(o, r))
+    .Add("resampler_field_data", fieldData.Str())
+    .Add("metrics", MetricsObject(r.MetricsInput).Str())
+    .Add("metrics_vs_surface", MetricsObject(r.MetricsSurface).Str())
+    .Add("nearest_neighbor_histogram", HistogramArray(r.Histogram))
+    .Add("timings_seconds", TimingsJson(r, totalBeforeJson))
+    .Add("warnings", warnings + "]");
+  return root.Str() + "\n";
+}
 
-  // Write everything under temporary names; rename at the end.
+//------------------------------------------------------------------------------
+// Every output under a temporary name; all renamed at the end.
+void WriteOutputs(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCapture* capture,
+  const Stopwatch& total)
+{
+  Stopwatch lap;
   solt_cli::StagedOutputs staged;
-  double pictureTime = 0.0;
   if (!o.Picture.empty())
   {
     const std::string temp = staged.Stage(o.Picture);
-    const bool ok = solt_cli::WriteCloudPicture(resampled, temp);
+    const bool ok = solt_cli::WriteCloudPicture(r.Resampled, temp);
     CheckStage(capture, "picture " + o.Picture);
     if (!ok)
     {
       throw RuntimeFailure(o.Picture + ": the picture could not be rendered or written");
     }
-    pictureTime = lap.Lap();
+    r.Time.Picture = lap.Lap();
   }
-  solt_cli::WritePolyData(resampled, staged.Stage(o.Output), solt_cli::Extension(o.Output), capture);
+  solt_cli::WritePolyData(
+    r.Resampled, staged.Stage(o.Output), solt_cli::Extension(o.Output), capture);
   if (!o.Surface.empty())
   {
-    solt_cli::WritePolyData(surface, staged.Stage(o.Surface), solt_cli::Extension(o.Surface), capture);
+    solt_cli::WritePolyData(
+      r.Surface, staged.Stage(o.Surface), solt_cli::Extension(o.Surface), capture);
   }
-  const double writeTime = lap.Lap();
-
+  r.Time.Write = lap.Lap();
   if (!o.Metrics.empty())
   {
-    Json::Object inputJson;
-    inputJson.AddString("path", o.Input)
-      .AddString("format", input.Format)
-      .Add("points", static_cast<double>(n))
-      .Add("cells", static_cast<double>(input.Data->GetNumberOfCells()))
-      .Add("skipped_non_finite", static_cast<double>(input.SkippedNonFinite))
-      .Add("point_arrays", ArrayNames(input.Cloud->GetPointData()));
-    Json::Object outputJson;
-    outputJson.AddString("path", o.Output)
-      .AddString("format", solt_cli::Extension(o.Output))
-      .Add("points", static_cast<double>(resampled->GetNumberOfPoints()))
-      .Add("point_arrays", ArrayNames(resampled->GetPointData()));
-    Json::Object surfaceJson;
-    surfaceJson.AddString("path", o.Surface)
-      .Add("points", static_cast<double>(surface->GetNumberOfPoints()))
-      .Add("triangles", static_cast<double>(surface->GetNumberOfPolys()));
-    if (o.RadiusNeighborhood)
-    {
-      surfaceJson.Add("effective_radius", solt->GetEffectiveRadius());
-    }
-    Json::Object soltParams;
-    soltParams.AddString("neighborhood", o.RadiusNeighborhood ? "radius" : "knn")
-      .Add("neighbors", o.Neighbors)
-      .Add("radius", o.Radius)
-      .Add("radius_factor", o.RadiusFactor)
-      .Add("tangent_threshold", o.TangentThreshold)
-      .Add("degeneracy_tolerance", o.DegeneracyTolerance)
-      .Add("min_multiplicity", o.MinimumMultiplicity)
-      .Add("orient_normals", Json::Bool(o.OrientNormals));
-    Json::Object resamplerParams;
-    resamplerParams
-      .AddString("mode", ModeName(mode))
-      .Add("target", distanceMode ? std::string("null") : Json::Number(static_cast<double>(target)))
-      .Add("ratio", o.Ratio > 0.0 ? Json::Number(o.Ratio) : std::string("null"))
-      .Add("min_distance", distanceMode ? Json::Number(o.MinDistance) : std::string("null"))
-      .Add("relax", o.Relax)
-      .Add("seed", o.Seed)
-      .Add("candidate_factor", o.CandidateFactor)
-      .Add("multiplicity_weights", Json::Bool(o.MultiplicityWeights))
-      .Add("feature_aware", Json::Bool(o.FeatureAware))
-      .Add("feature_angle", o.FeatureAngle)
-      .Add("feature_density_factor", o.FeatureDensity)
-      .Add("feature_band_width", o.FeatureBand)
-      .AddString("feature_method", o.FeaturePlanes ? "planes" : "triangles")
-      .Add("feature_min_multiplicity", o.FeatureMinMultiplicity);
-    Json::Object metricsParams;
-    metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
-      .Add("histogram_bins", o.HistogramBins)
-      .Add("volume", Json::Bool(o.Volume))
-      .Add("volume_resolution", o.VolumeResolution)
-      .Add("volume_neighbors", o.VolumeNeighbors);
-    Json::Object params;
-    params.Add("solt", soltParams.Str())
-      .Add("resampler", resamplerParams.Str())
-      .Add("metrics", metricsParams.Str())
-      .Add("threads", threadsUsed)
-      .AddString("smp_backend", backend);
-    Json::Object fieldData;
-    vtkFieldData* fd = resampled->GetFieldData();
-    for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* array = fd->GetArray(a);
-      if (array && array->GetName() && array->GetNumberOfTuples() > 0)
-      {
-        fieldData.Add(array->GetName(), array->GetComponent(0, 0));
-      }
-    }
-    Json::Object soltStages;
-    soltStages.Add("neighbors", solt->GetNeighborsTime())
-      .Add("tangent_plane", solt->GetTangentPlaneTime())
-      .Add("fans", solt->GetFanTime())
-      .Add("merge", solt->GetMergeTime())
-      .Add("orientation", solt->GetOrientationTime());
-    Json::Object resampleStages;
-    resampleStages.Add("candidates", resampler->GetCandidateTime())
-      .Add("elimination", resampler->GetEliminationTime())
-      .Add("relaxation", resampler->GetRelaxationTime())
-      .Add("attributes", resampler->GetAttributeTime());
-    Json::Object timings;
-    timings.Add("read", readTime)
-      .Add("solt", soltTime)
-      .Add("solt_stages", soltStages.Str())
-      .Add("resample", resampleTime)
-      .Add("resample_stages", resampleStages.Str())
-      .Add("metrics", metricsTime)
-      .Add("picture", pictureTime)
-      .Add("write", writeTime)
-      .Add("total_before_json", total.Elapsed());
-    Json::Object root;
-    root.AddString("tool", "solt-resample")
-      .AddString("version", SOLT_RESAMPLE_VERSION)
-      .Add("input", inputJson.Str())
-      .Add("output", outputJson.Str())
-      .Add("surface", surfaceJson.Str())
-      .AddString("picture", o.Picture)
-      .Add("parameters", params.Str())
-      .Add("resampler_field_data", fieldData.Str())
-      .Add("metrics", MetricsObject(metricsInput).Str())
-      .Add("metrics_vs_surface", MetricsObject(metricsSurface).Str())
-      .Add("nearest_neighbor_histogram", HistogramArray(histogram))
-      .Add("timings_seconds", timings.Str())
-      .Add("warnings", [&] {
-        std::string w = "[";
-        for (size_t i = 0; i < capture->GetWarnings().size(); ++i)
-        {
-          w += (i ? ", " : "") + Json::String(Printable(capture->GetWarnings()[i]));
-        }
-        return w + "]";
-      }());
     const std::string temp = staged.Stage(o.Metrics);
     std::ofstream json(temp);
-    json << root.Str() << "\n";
+    json << MetricsDocument(o, r, capture, total.Elapsed());
     json.close();
     if (!json)
     {
@@ -752,56 +810,102 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   }
   CheckInterrupted();
   staged.Commit();
-  const double totalTime = total.Elapsed();
+}
 
+//------------------------------------------------------------------------------
+void PrintSummary(const solt_cli::ResampleOptions& o, const RunResult& r,
+  VTKMessageCapture* capture, double totalTime)
+{
+  // Each distinct warning once (the metrics' own reconstructions can repeat SOLT's).
+  std::vector<std::pair<std::string, int>> distinct;
+  for (const std::string& w : capture->GetWarnings())
+  {
+    auto seen = std::find_if(distinct.begin(), distinct.end(),
+      [&w](const std::pair<std::string, int>& d) { return d.first == w; });
+    if (seen == distinct.end())
+    {
+      distinct.emplace_back(w, 1);
+    }
+    else
+    {
+      ++seen->second;
+    }
+  }
+  for (const auto& w : distinct)
+  {
+    std::cerr << "solt-resample: warning: " << Printable(w.first)
+              << (w.second > 1 ? " (" + std::to_string(w.second) + " times)" : std::string())
+              << "\n";
+  }
+  std::cout << "solt-resample: " << o.Input << ": " << r.InputPoints << " points -> SOLT "
+            << r.Surface->GetNumberOfPolys() << " triangles -> "
+            << r.Resampled->GetNumberOfPoints() << " "
+            << (o.RandomMode ? "random" : o.FarthestMode ? "farthest-point" : "blue-noise")
+            << " points\n";
+  if (r.MetricsInput)
+  {
+    std::cout << "  metrics vs input: uniformity " << Metric(r.MetricsInput, "Uniformity")
+              << "%, Chamfer " << Metric(r.MetricsInput, "ChamferDistancePercent")
+              << "%, Hausdorff " << Metric(r.MetricsInput, "HausdorffDistancePercent")
+              << "% of the diagonal; relative radius " << Metric(r.MetricsSurface, "RelativeRadius")
+              << " on the SOLT\n";
+  }
+  const Timings& t = r.Time;
+  std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, metrics %.3f, picture %.3f, "
+              "write %.3f, total %.3f (%d thread(s), %s)\n",
+    t.Read, t.Solt, t.Resample, t.Metrics, t.Picture, t.Write, totalTime, r.Threads.Used,
+    r.Threads.Backend.c_str());
+  std::fflush(stdout);
+  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+  {
+    if (!path->empty())
+    {
+      std::cout << "  wrote " << *path << "\n";
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
+{
+  Stopwatch total, lap;
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  vtkNew<AbortOnInterrupt> abortOnInterrupt;
+  CheckBeforeWork(o);
+  RunResult r;
+  r.Threads = ConfigureThreads(o.Threads);
+
+  // Read.
+  r.Input = solt_cli::ReadPointCloud(o.Input, capture);
+  CheckStage(capture, "reading " + o.Input);
+  r.InputPoints = r.Input.Cloud->GetNumberOfPoints();
+  if (r.Input.SkippedNonFinite > 0)
+  {
+    capture->DisplayWarningText((o.Input + ": " + std::to_string(r.Input.SkippedNonFinite) +
+      " points with NaN/Inf coordinates were dropped").c_str());
+  }
+  if (r.InputPoints < 3)
+  {
+    throw FileError(o.Input + ": " + std::to_string(r.InputPoints) +
+      " valid point(s); SOLT needs at least 3");
+  }
+  r.Time.Read = lap.Lap();
+
+  ChooseTarget(o, r);
+  BuildSurface(o, r, abortOnInterrupt, capture);
+  r.Time.Solt = lap.Lap();
+  Resample(o, r, abortOnInterrupt, capture);
+  r.Time.Resample = lap.Lap();
+  if (!o.Metrics.empty())
+  {
+    Measure(o, r, abortOnInterrupt, capture);
+    r.Time.Metrics = lap.Lap();
+  }
+  WriteOutputs(o, r, capture, total);
   if (!o.Quiet)
   {
-    // Each distinct warning once (the metrics' own reconstructions can repeat SOLT's).
-    std::vector<std::pair<std::string, int>> distinct;
-    for (const std::string& w : capture->GetWarnings())
-    {
-      auto seen = std::find_if(distinct.begin(), distinct.end(),
-        [&w](const std::pair<std::string, int>& d) { return d.first == w; });
-      if (seen == distinct.end())
-      {
-        distinct.emplace_back(w, 1);
-      }
-      else
-      {
-        ++seen->second;
-      }
-    }
-    for (const auto& w : distinct)
-    {
-      std::cerr << "solt-resample: warning: " << Printable(w.first)
-                << (w.second > 1 ? " (" + std::to_string(w.second) + " times)" : std::string())
-                << "\n";
-    }
-    std::cout << "solt-resample: " << o.Input << ": " << n << " points -> SOLT "
-              << surface->GetNumberOfPolys() << " triangles -> "
-              << resampled->GetNumberOfPoints() << " "
-              << (o.RandomMode ? "random" : o.FarthestMode ? "farthest-point" : "blue-noise")
-              << " points\n";
-    if (metricsInput)
-    {
-      std::cout << "  metrics vs input: uniformity " << Metric(metricsInput, "Uniformity")
-                << "%, Chamfer " << Metric(metricsInput, "ChamferDistancePercent")
-                << "%, Hausdorff " << Metric(metricsInput, "HausdorffDistancePercent")
-                << "% of the diagonal; relative radius " << Metric(metricsSurface, "RelativeRadius")
-                << " on the SOLT\n";
-    }
-    std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, metrics %.3f, picture %.3f, "
-                "write %.3f, total %.3f (%d thread(s), %s)\n",
-      readTime, soltTime, resampleTime, metricsTime, pictureTime, writeTime, totalTime,
-      threadsUsed, backend.c_str());
-    std::fflush(stdout);
-    for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
-    {
-      if (!path->empty())
-      {
-        std::cout << "  wrote " << *path << "\n";
-      }
-    }
+    PrintSummary(o, r, capture, total.Elapsed());
   }
   return 0;
 }
