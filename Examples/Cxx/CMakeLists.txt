@@ -31,7 +31,8 @@ add_executable(solt-resample
   PointCloudTextReaders.cxx
   VTKMessageCapture.cxx
   CloudPicture.cxx
-  OutputPaths.cxx)
+  OutputPaths.cxx
+  StagedOutputs.cxx)
 target_link_libraries(solt-resample PRIVATE SOLT::Filters ${_solt_example_targets})
 target_compile_features(solt-resample PRIVATE cxx_std_17)
 target_compile_definitions(solt-resample PRIVATE

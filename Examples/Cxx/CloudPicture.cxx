@@ -10,13 +10,15 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <fstream>
 
 namespace solt_cli
 {
-bool WriteCloudPicture(vtkPolyData* cloud, const std::string& png)
+//------------------------------------------------------------------------------
+std::string RenderCloudPicture(vtkPolyData* cloud)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(cloud);
@@ -42,9 +44,28 @@ bool WriteCloudPicture(vtkPolyData* cloud, const std::string& png)
   grab->SetInput(window);
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(png.c_str());
+  writer->WriteToMemoryOn();
   writer->Write();
-  std::ifstream check(png, std::ios::binary | std::ios::ate);
-  return check.good() && check.tellg() > 0;
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (!bytes || bytes->GetNumberOfValues() == 0)
+  {
+    return std::string();
+  }
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+    static_cast<size_t>(bytes->GetNumberOfValues()));
+}
+
+//------------------------------------------------------------------------------
+bool WriteCloudPicture(vtkPolyData* cloud, const std::string& png)
+{
+  const std::string bytes = RenderCloudPicture(cloud);
+  if (bytes.empty())
+  {
+    return false;
+  }
+  std::ofstream out(png, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  return static_cast<bool>(out);
 }
 }

@@ -4,8 +4,9 @@
  * @brief  Renders a point cloud to a PNG (offscreen, 800 x 800, points as spheres).
  *
  * Needs an X display (VTK on Debian is GLX only): run under `xvfb-run -a` on a headless
- * machine. Returns false when the PNG could not be written; VTK's messages go to the
- * process's output window (VTKMessageCapture in solt-resample).
+ * machine. The PNG is made in memory, so the caller writes it with its own checked
+ * writes. VTK's messages go to the process's output window (VTKMessageCapture in
+ * solt-resample).
  */
 #ifndef CloudPicture_h
 #define CloudPicture_h
@@ -16,6 +17,10 @@ class vtkPolyData;
 
 namespace solt_cli
 {
+/// Renders `cloud` and returns the PNG file's bytes ("" when rendering failed).
+std::string RenderCloudPicture(vtkPolyData* cloud);
+
+/// RenderCloudPicture() written to `png`; false when it could not be rendered or written.
 bool WriteCloudPicture(vtkPolyData* cloud, const std::string& png);
 }
 

@@ -551,7 +551,7 @@ namespace
 // char Colors array) and of the polygons (uchar count, int ids). Our own writer: Debian's
 // VTK 9.1 vtkPLYWriter drops the normals and colours that ParaView's 9.2 one writes, so
 // the output would depend on the build mode.
-bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
+void WriteBinaryPLY(vtkPolyData* data, StagedFile& out)
 {
   vtkDataArray* normals = data->GetPointData()->GetNormals();
   if (normals && normals->GetNumberOfComponents() != 3)
@@ -568,46 +568,40 @@ bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
   const vtkIdType n = data->GetNumberOfPoints();
   vtkCellArray* polys = data->GetPolys();
   const vtkIdType faces = polys ? polys->GetNumberOfCells() : 0;
-  std::ofstream out(path, std::ios::binary);
-  if (!out)
-  {
-    return false;
-  }
-  out << "ply\nformat binary_little_endian 1.0\ncomment written by solt-resample\n"
-      << "element vertex " << n << "\nproperty float x\nproperty float y\nproperty float z\n";
+  std::ostringstream header;
+  header << "ply\nformat binary_little_endian 1.0\ncomment written by solt-resample\n"
+         << "element vertex " << n << "\nproperty float x\nproperty float y\nproperty float z\n";
   if (normals)
   {
-    out << "property float nx\nproperty float ny\nproperty float nz\n";
+    header << "property float nx\nproperty float ny\nproperty float nz\n";
   }
   if (colors)
   {
-    out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    header << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   }
-  out << "element face " << faces << "\nproperty list uchar int vertex_indices\nend_header\n";
+  header << "element face " << faces << "\nproperty list uchar int vertex_indices\nend_header\n";
+  out.Write(header.str());
   static_assert(sizeof(float) == 4 && sizeof(std::int32_t) == 4, "PLY float and int are 4 bytes");
-  auto put = [&out](const void* bytes, std::size_t size) {
-    // x86-64 and arm64 are little endian, as the header says.
-    out.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
-  };
+  // x86-64 and arm64 are little endian, as the header says.
   for (vtkIdType i = 0; i < n; ++i)
   {
     double p[3];
     data->GetPoint(i, p);
     const float xyz[3] = { static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]) };
-    put(xyz, sizeof(xyz));
+    out.Write(xyz, sizeof(xyz));
     if (normals)
     {
       double v[3];
       normals->GetTuple(i, v);
       const float f[3] = { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
-      put(f, sizeof(f));
+      out.Write(f, sizeof(f));
     }
     if (colors)
     {
       const unsigned char c[3] = { static_cast<unsigned char>(colors->GetComponent(i, 0)),
         static_cast<unsigned char>(colors->GetComponent(i, 1)),
         static_cast<unsigned char>(colors->GetComponent(i, 2)) };
-      put(c, sizeof(c));
+      out.Write(c, sizeof(c));
     }
   }
   if (polys)
@@ -617,117 +611,80 @@ bool WriteBinaryPLY(vtkPolyData* data, const std::string& path)
     for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
     {
       const unsigned char count = static_cast<unsigned char>(std::min<vtkIdType>(npts, 255));
-      put(&count, 1);
+      out.Write(&count, 1);
       for (vtkIdType k = 0; k < count; ++k)
       {
         const std::int32_t id = static_cast<std::int32_t>(ids[k]);
-        put(&id, sizeof(id));
+        out.Write(&id, sizeof(id));
       }
     }
   }
-  return static_cast<bool>(out.flush());
+}
+
+//------------------------------------------------------------------------------
+// `x y z [nx ny nz]` rows: 17 significant digits for double points (they read back
+// identically), 9 for float ones, 7 for the normals.
+void WriteXYZ(vtkPolyData* data, StagedFile& out)
+{
+  vtkDataArray* normals = data->GetPointData()->GetNormals();
+  if (normals && normals->GetNumberOfComponents() != 3)
+  {
+    normals = nullptr;
+  }
+  const bool doubles = data->GetPoints() && data->GetPoints()->GetDataType() == VTK_DOUBLE;
+  const char* row = doubles ? "%.17g %.17g %.17g" : "%.9g %.9g %.9g";
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    char line[256];
+    double p[3];
+    data->GetPoint(i, p);
+    int length = std::snprintf(line, sizeof(line), row, p[0], p[1], p[2]);
+    if (normals)
+    {
+      double v[3];
+      normals->GetTuple(i, v);
+      length += std::snprintf(
+        line + length, sizeof(line) - length, " %.7g %.7g %.7g", v[0], v[1], v[2]);
+    }
+    line[length++] = '\n';
+    out.Write(line, static_cast<size_t>(length));
+  }
 }
 }
 
 //------------------------------------------------------------------------------
-void WritePolyData(
-  vtkPolyData* data, const std::string& path, const std::string& ext, VTKMessageCapture* capture)
+void WritePolyData(vtkPolyData* data, const std::string& target, const std::string& ext,
+  StagedOutputs& staged, VTKMessageCapture* capture)
 {
-  if (ext == "xyz")
+  if (ext == "vtp")
   {
-    FILE* out = std::fopen(path.c_str(), "w");
-    if (!out)
-    {
-      Fail(path, std::string("cannot write: ") + std::strerror(errno));
-    }
-    vtkDataArray* normals = data->GetPointData()->GetNormals();
-    if (normals && normals->GetNumberOfComponents() != 3)
-    {
-      normals = nullptr;
-    }
-    const bool doubles = data->GetPoints() && data->GetPoints()->GetDataType() == VTK_DOUBLE;
-    const char* row = doubles ? "%.17g %.17g %.17g" : "%.9g %.9g %.9g";
-    bool ok = true;
-    for (vtkIdType i = 0; i < data->GetNumberOfPoints() && ok; ++i)
-    {
-      double p[3];
-      data->GetPoint(i, p);
-      ok = std::fprintf(out, row, p[0], p[1], p[2]) > 0;
-      if (normals)
-      {
-        double n[3];
-        normals->GetTuple(i, n);
-        ok = ok && std::fprintf(out, " %.7g %.7g %.7g", n[0], n[1], n[2]) > 0;
-      }
-      ok = ok && std::fputc('\n', out) != EOF;
-    }
-    ok = std::fclose(out) == 0 && ok;
-    if (!ok)
-    {
-      Fail(path, std::string("write error: ") + std::strerror(errno));
-    }
-    return;
-  }
-  int written = 0;
-  if (ext == "ply")
-  {
-    written = WriteBinaryPLY(data, path) ? 1 : 0;
-  }
-  else
-  {
+    // VTK's XML writer crashes on a write error of its file (full disk, file-size limit):
+    // it writes to memory, StagedFile writes the bytes with checked calls.
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(data);
-    writer->SetFileName(path.c_str());
+    writer->WriteToOutputStringOn();
     // Inline binary, not VTK's default appended raw data: Debian 12's patched expat (2.5.0
     // +deb12u5, the 2.6 reparse deferral) makes VTK's readers reject appended files.
     writer->SetDataModeToBinary();
-    written = writer->Write();
-  }
-  ThrowCaptured(path, capture, "cannot be written");
-  if (written != 1)
-  {
-    Fail(path, "cannot be written");
-  }
-}
-
-//------------------------------------------------------------------------------
-StagedOutputs::~StagedOutputs()
-{
-  if (!this->Committed)
-  {
-    for (const auto& file : this->Files)
+    const int written = writer->Write();
+    ThrowCaptured(target, capture, "cannot be written");
+    if (written != 1)
     {
-      std::remove(file.first.c_str());
+      Fail(target, "cannot be written: VTK's XML writer failed");
     }
+    const std::string bytes = writer->GetOutputString();
+    staged.Write(target, bytes.data(), bytes.size());
+    return;
   }
-}
-
-std::string StagedOutputs::Stage(const std::string& target)
-{
-  const size_t slash = target.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? std::string() : target.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
-  const std::string ext = Extension(target);
-  const std::string temp = dir + "." + base + ".tmp" + std::to_string(::getpid()) +
-    (ext.empty() ? std::string() : "." + ext);
-  this->Files.emplace_back(temp, target);
-  return temp;
-}
-
-void StagedOutputs::Commit()
-{
-  for (size_t f = 0; f < this->Files.size(); ++f)
+  StagedFile& out = staged.Open(target);
+  if (ext == "ply")
   {
-    if (std::rename(this->Files[f].first.c_str(), this->Files[f].second.c_str()) != 0)
-    {
-      const std::string why = std::strerror(errno);
-      for (size_t done = 0; done < f; ++done)
-      {
-        std::remove(this->Files[done].second.c_str()); // all or nothing
-      }
-      Fail(this->Files[f].second, "cannot be created: " + why);
-    }
+    WriteBinaryPLY(data, out);
   }
-  this->Committed = true;
+  else
+  {
+    WriteXYZ(data, out);
+  }
+  out.Close();
 }
 }

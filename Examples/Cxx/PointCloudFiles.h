@@ -9,7 +9,8 @@
  * the ground-truth surface), and .xyz, .pts, .pcd (PointCloudTextReaders.h).
  * Writing: .ply (binary little endian, with `Normals` and `Colors` when present: the
  * arrays vtkPLYWriter supports), .vtp (every array, compressed binary) and, for clouds,
- * .xyz (`x y z nx ny nz` per line, no header; `x y z` without normals).
+ * .xyz (`x y z nx ny nz` per line, no header; `x y z` without normals), all through
+ * StagedOutputs (temporary files committed together, see StagedOutputs.h).
  *
  * Failures throw solt_cli::FileError with one line. VTK's own error messages are
  * collected by VTKMessageCapture and turned into such an exception.
@@ -18,6 +19,7 @@
 #define PointCloudFiles_h
 
 #include "PointCloudTextReaders.h"
+#include "StagedOutputs.h"
 
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
@@ -49,32 +51,11 @@ struct InputCloud
 /// Reads `path`; errors (missing, unreadable, empty, malformed, no points) throw FileError.
 InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture);
 
-/// Writes `data` to `path` in the format of `ext` (.ply, .vtp or .xyz); throws FileError.
-void WritePolyData(vtkPolyData* data, const std::string& path, const std::string& ext,
-  VTKMessageCapture* capture);
-
-/**
- * Output files written under temporary names next to their targets and renamed only by
- * Commit(), so a failed run leaves no output (and no half-written file) behind; the
- * destructor removes the temporaries of an uncommitted set.
- */
-class StagedOutputs
-{
-public:
-  StagedOutputs() = default;
-  StagedOutputs(const StagedOutputs&) = delete;
-  StagedOutputs& operator=(const StagedOutputs&) = delete;
-  ~StagedOutputs();
-
-  /// The temporary path to write `target` to (same directory, same extension).
-  std::string Stage(const std::string& target);
-  /// Renames every staged file to its target; throws FileError (and cleans up) on failure.
-  void Commit();
-
-private:
-  std::vector<std::pair<std::string, std::string>> Files; // temporary, target
-  bool Committed = false;
-};
+/// Writes `data` as the staged output `target` in the format of `ext` (.ply, .vtp or
+/// .xyz): VTK's XML writer writes to memory, every byte reaches the file through
+/// StagedFile's checked writes. Throws FileError naming `target`.
+void WritePolyData(vtkPolyData* data, const std::string& target, const std::string& ext,
+  StagedOutputs& staged, VTKMessageCapture* capture);
 }
 
 #endif

@@ -4,9 +4,9 @@
 // Pipeline: read (PointCloudFiles.h) -> vtkSOLTSurface -> vtkBlueNoiseResampler ->
 // [vtkResamplingMetrics against the input and against the SOLT] -> write. Every output is
 // written under a temporary name and renamed once all of them are written, so a failed
-// run leaves nothing behind, and no output may be the input or another output under
-// another spelling (OutputPaths.h). Failures print one line on stderr; exit codes 0
-// (success), 1 (runtime failure), 2 (usage error).
+// run leaves nothing behind (StagedOutputs.h), and no output may be the input or another
+// output under another spelling (OutputPaths.h). Failures print one line on stderr; exit
+// codes 0 (success), 1 (runtime failure), 2 (usage error).
 #include "CloudPicture.h"
 #include "OutputPaths.h"
 #include "PointCloudFiles.h"
@@ -38,7 +38,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -772,41 +771,37 @@ std::string MetricsDocument(const solt_cli::ResampleOptions& o, const RunResult&
 }
 
 //------------------------------------------------------------------------------
-// Every output under a temporary name; all renamed at the end.
+// Every output under a temporary name, then all renamed together (StagedOutputs.h).
 void WriteOutputs(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCapture* capture,
   const Stopwatch& total)
 {
   Stopwatch lap;
-  solt_cli::StagedOutputs staged;
+  std::string png;
   if (!o.Picture.empty())
   {
-    const std::string temp = staged.Stage(o.Picture);
-    const bool ok = solt_cli::WriteCloudPicture(r.Resampled, temp);
+    png = solt_cli::RenderCloudPicture(r.Resampled);
     CheckStage(capture, "picture " + o.Picture);
-    if (!ok)
+    if (png.empty())
     {
-      throw RuntimeFailure(o.Picture + ": the picture could not be rendered or written");
+      throw RuntimeFailure(o.Picture + ": the picture could not be rendered");
     }
     r.Time.Picture = lap.Lap();
   }
-  solt_cli::WritePolyData(
-    r.Resampled, staged.Stage(o.Output), solt_cli::Extension(o.Output), capture);
+  solt_cli::StagedOutputs staged;
+  if (!o.Picture.empty())
+  {
+    staged.Write(o.Picture, png.data(), png.size());
+  }
+  solt_cli::WritePolyData(r.Resampled, o.Output, solt_cli::Extension(o.Output), staged, capture);
   if (!o.Surface.empty())
   {
-    solt_cli::WritePolyData(
-      r.Surface, staged.Stage(o.Surface), solt_cli::Extension(o.Surface), capture);
+    solt_cli::WritePolyData(r.Surface, o.Surface, solt_cli::Extension(o.Surface), staged, capture);
   }
   r.Time.Write = lap.Lap();
   if (!o.Metrics.empty())
   {
-    const std::string temp = staged.Stage(o.Metrics);
-    std::ofstream json(temp);
-    json << MetricsDocument(o, r, capture, total.Elapsed());
-    json.close();
-    if (!json)
-    {
-      throw FileError(o.Metrics + ": cannot be written");
-    }
+    const std::string json = MetricsDocument(o, r, capture, total.Elapsed());
+    staged.Write(o.Metrics, json.data(), json.size());
   }
   CheckInterrupted();
   staged.Commit();
@@ -871,6 +866,9 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   Stopwatch total, lap;
   std::signal(SIGINT, OnInterrupt);
   std::signal(SIGTERM, OnInterrupt);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG and the run cleans up;
+  // the default action of SIGXFSZ would kill it and leave its temporary files behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   vtkNew<AbortOnInterrupt> abortOnInterrupt;
   CheckBeforeWork(o);
   RunResult r;

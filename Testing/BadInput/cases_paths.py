@@ -577,5 +577,7 @@ def cases():
     return (_input_cases() +
             _output_cases() +
             _folder_cases() +
+            _commit_cases() +
+            _write_failure_cases() +
             _message_cases() +
             _json_cases())
