@@ -13,10 +13,68 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <cstdlib>
+#include <dlfcn.h>
 #include <fstream>
 
 namespace solt_cli
 {
+//------------------------------------------------------------------------------
+std::string PictureDisplayProblem()
+{
+  vtkNew<vtkRenderWindow> probe; // the factory's window; it connects only when rendering
+  if (std::string(probe->GetClassName()) != "vtkXOpenGLRenderWindow")
+  {
+    return std::string(); // EGL, OSMesa, ...: no X display involved
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    return "--picture needs an X display (DISPLAY is not set; run under xvfb-run -a)";
+  }
+  // libX11 through dlopen: VTK has it loaded already, and the tool needs no X headers.
+  void* x11 = ::dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
+  if (!x11)
+  {
+    return std::string(); // cannot probe: leave it to VTK
+  }
+  using OpenDisplay = void* (*)(const char*);
+  using CloseDisplay = int (*)(void*);
+  using QueryExtension = int (*)(void*, const char*, int*, int*, int*);
+  auto open = reinterpret_cast<OpenDisplay>(::dlsym(x11, "XOpenDisplay"));
+  auto close = reinterpret_cast<CloseDisplay>(::dlsym(x11, "XCloseDisplay"));
+  auto query = reinterpret_cast<QueryExtension>(::dlsym(x11, "XQueryExtension"));
+  std::string problem;
+  if (open && close && query)
+  {
+    void* connection = open(display);
+    int opcode = 0, event = 0, error = 0;
+    if (!connection)
+    {
+      problem = "--picture: cannot open the X display '" + std::string(display) +
+        "' (DISPLAY); start an X server or run under xvfb-run -a";
+    }
+    else if (!query(connection, "GLX", &opcode, &event, &error))
+    {
+      problem = "--picture: the X display '" + std::string(display) +
+        "' has no GLX extension, VTK cannot render on it";
+    }
+    if (connection)
+    {
+      close(connection);
+    }
+  }
+  ::dlclose(x11);
+  // VTK renders on a context older than the OpenGL 3.2 it needs, and crashes.
+  probe->SetOffScreenRendering(1);
+  if (problem.empty() && !probe->SupportsOpenGL())
+  {
+    problem = "--picture: the X display '" + std::string(display) +
+      "' gives no OpenGL 3.2 context, VTK cannot render on it";
+  }
+  return problem;
+}
+
 //------------------------------------------------------------------------------
 std::string RenderCloudPicture(vtkPolyData* cloud)
 {

@@ -438,18 +438,10 @@ double WeightedArea(vtkPolyData* surface, bool multiplicityWeights)
 }
 
 //------------------------------------------------------------------------------
-// Before any work: a picture needs an X display, every output's folder exists and can be
-// written.
-void CheckBeforeWork(const solt_cli::ResampleOptions& o)
+// Before any work: every output's folder exists and can be written, and a picture can be
+// rendered (VTK aborts without a word when its X display cannot be opened).
+void CheckBeforeWork(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
 {
-  if (!o.Picture.empty())
-  {
-    const char* display = std::getenv("DISPLAY");
-    if (!display || !*display)
-    {
-      throw RuntimeFailure("--picture needs an X display (DISPLAY is not set; run under xvfb-run -a)");
-    }
-  }
   for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
   {
     if (!path->empty())
@@ -457,6 +449,45 @@ void CheckBeforeWork(const solt_cli::ResampleOptions& o)
       solt_cli::CheckWritable(*path);
     }
   }
+  if (!o.Picture.empty())
+  {
+    const std::string problem = solt_cli::PictureDisplayProblem();
+    if (!problem.empty())
+    {
+      throw RuntimeFailure(problem);
+    }
+    CheckStage(capture, "--picture: the OpenGL check");
+  }
+}
+
+//------------------------------------------------------------------------------
+// VTK aborts the process when its render window gets no OpenGL context (after an error
+// message it sends to the capture): say so in one line instead of dying silently.
+// Rendering happens before any output is staged, so no temporary file is left either.
+VTKMessageCapture* CaptureAtAbort = nullptr;
+
+extern "C" void OnAbort(int)
+{
+  static const char prefix[] = "solt-resample: error: --picture: rendering failed";
+  ssize_t ignored = ::write(2, prefix, sizeof(prefix) - 1);
+  if (CaptureAtAbort && CaptureAtAbort->HasErrors())
+  {
+    const std::string& why = CaptureAtAbort->GetErrors().back();
+    ignored = ::write(2, ": ", 2);
+    ignored = ::write(2, why.data(), why.size());
+  }
+  ignored = ::write(2, "\n", 1);
+  (void)ignored;
+  ::_exit(1);
+}
+
+std::string RenderPicture(vtkPolyData* cloud, VTKMessageCapture* capture)
+{
+  CaptureAtAbort = capture;
+  const auto previous = std::signal(SIGABRT, OnAbort);
+  const std::string png = solt_cli::RenderCloudPicture(cloud);
+  std::signal(SIGABRT, previous);
+  return png;
 }
 
 //------------------------------------------------------------------------------
@@ -779,7 +810,7 @@ void WriteOutputs(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCa
   std::string png;
   if (!o.Picture.empty())
   {
-    png = solt_cli::RenderCloudPicture(r.Resampled);
+    png = RenderPicture(r.Resampled, capture);
     CheckStage(capture, "picture " + o.Picture);
     if (png.empty())
     {
@@ -870,9 +901,10 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   // the default action of SIGXFSZ would kill it and leave its temporary files behind.
   std::signal(SIGXFSZ, SIG_IGN);
   vtkNew<AbortOnInterrupt> abortOnInterrupt;
-  CheckBeforeWork(o);
+  CheckBeforeWork(o, capture);
   RunResult r;
   r.Threads = ConfigureThreads(o.Threads);
+  lap.Lap();
 
   // Read.
   r.Input = solt_cli::ReadPointCloud(o.Input, capture);

@@ -579,5 +579,6 @@ def cases():
             _folder_cases() +
             _commit_cases() +
             _write_failure_cases() +
+            _display_cases() +
             _message_cases() +
             _json_cases())
