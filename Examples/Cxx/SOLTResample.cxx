@@ -41,6 +41,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <sched.h>
 #include <thread>
 #include <unistd.h>
 #include <utility>
@@ -491,17 +492,32 @@ std::string RenderPicture(vtkPolyData* cloud, VTKMessageCapture* capture)
 }
 
 //------------------------------------------------------------------------------
-// The SMP backend's threads: the request, or every hardware thread.
+// The SMP backend's threads: the request, or every hardware thread this process may run
+// on (its CPU affinity, a container's share), never more: TBB cannot give more (it prints
+// a warning and keeps its own count) and more would only oversubscribe the cores.
 struct ThreadSetting
 {
   int Used = 1;
   std::string Backend;
 };
 
-ThreadSetting ConfigureThreads(int requested)
+ThreadSetting ConfigureThreads(int requested, VTKMessageCapture* capture)
 {
-  const unsigned hardware = std::thread::hardware_concurrency();
-  const int threads = requested > 0 ? requested : static_cast<int>(hardware > 0 ? hardware : 1);
+  int available = static_cast<int>(std::thread::hardware_concurrency());
+  cpu_set_t cpus;
+  if (::sched_getaffinity(0, sizeof(cpus), &cpus) == 0)
+  {
+    available = CPU_COUNT(&cpus);
+  }
+  available = std::max(available, 1);
+  int threads = requested > 0 ? requested : available;
+  if (threads > available)
+  {
+    capture->DisplayWarningText(("--threads " + std::to_string(requested) + ": this machine " +
+      "gives the process " + std::to_string(available) + " hardware thread(s); using " +
+      std::to_string(available)).c_str());
+    threads = available;
+  }
   // ParaView's VTK defaults to the Sequential backend; any request for more than one
   // thread switches it to STDThread (Debian's VTK 9.1 keeps its TBB default).
   if (threads > 1 && std::string(vtkSMPTools::GetBackend()) == "Sequential")
@@ -511,7 +527,7 @@ ThreadSetting ConfigureThreads(int requested)
   vtkSMPTools::Initialize(threads);
   ThreadSetting setting;
   setting.Backend = vtkSMPTools::GetBackend();
-  setting.Used = vtkSMPTools::GetEstimatedNumberOfThreads();
+  setting.Used = std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), threads);
   return setting;
 }
 
@@ -903,7 +919,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   vtkNew<AbortOnInterrupt> abortOnInterrupt;
   CheckBeforeWork(o, capture);
   RunResult r;
-  r.Threads = ConfigureThreads(o.Threads);
+  r.Threads = ConfigureThreads(o.Threads, capture);
   lap.Lap();
 
   // Read.

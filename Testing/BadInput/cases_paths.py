@@ -574,11 +574,6 @@ def _json_cases():
 
 
 def cases():
-    return (_input_cases() +
-            _output_cases() +
-            _folder_cases() +
-            _commit_cases() +
-            _write_failure_cases() +
-            _display_cases() +
-            _message_cases() +
+    return (_input_cases() + _output_cases() + _folder_cases() + _commit_cases() +
+            _write_failure_cases() + _display_cases() + _message_cases() + _thread_cases() +
             _json_cases())
