@@ -60,6 +60,7 @@ else ()
   message(FATAL_ERROR "SOLT_MODE must be auto, ParaView or VTK, not '${SOLT_MODE}'")
 endif ()
 message(STATUS "SOLT: ${SOLT_MODE} mode, VTK ${SOLT_VTK_VERSION}")
+set(SOLT_RESOLVED_MODE "${SOLT_MODE}" CACHE INTERNAL "What SOLT_MODE resolved to: ParaView or VTK")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

@@ -31,7 +31,18 @@ fi
 build=$(cd "$build" 2>/dev/null && pwd || echo "$build")
 cache=$build/CMakeCache.txt
 [ -f "$cache" ] || { echo "benchmark-suite: no configured build in $build (cmake --preset paraview|vtk)" >&2; exit 1; }
-mode=$(sed -n 's/^SOLT_MODE:[A-Z]*=//p' "$cache")
+# The mode the build resolved to: SOLT_MODE holds what was asked for, possibly "auto".
+cached() { sed -n "s/^$1:[A-Z]*=//p" "$cache"; }
+mode=$(cached SOLT_RESOLVED_MODE)
+[ -n "$mode" ] || mode=$(cached SOLT_MODE)
+if [ "$mode" != ParaView ] && [ "$mode" != VTK ]; then
+  # Configured with auto before SOLT_RESOLVED_MODE was cached: auto picks ParaView when
+  # its find_package(ParaView) found it.
+  case "$(cached ParaView_DIR)" in
+    "" | *NOTFOUND) mode=VTK ;;
+    *) mode=ParaView ;;
+  esac
+fi
 driver=$root/Testing/Benchmarks/Suite/benchmark_suite.py
 /usr/bin/python3 -c 'import matplotlib, open3d' 2>/dev/null || {
   echo "benchmark-suite: needs python3-matplotlib and python3-open3d (scripts/install-deps.sh $( [ "$mode" = ParaView ] && echo paraview || echo vtk ))" >&2; exit 1; }
