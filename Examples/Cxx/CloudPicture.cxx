@@ -4,6 +4,7 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -16,67 +17,89 @@
 #include <cstdlib>
 #include <dlfcn.h>
 #include <fstream>
+#include <unistd.h>
 
 namespace solt_cli
 {
 //------------------------------------------------------------------------------
-std::string PictureDisplayProblem()
+PictureDisplay::PictureDisplay()
 {
-  vtkNew<vtkRenderWindow> probe; // the factory's window; it connects only when rendering
+  vtkNew<vtkRenderWindow> probe; // the factory's window; it connects only when asked to
   if (std::string(probe->GetClassName()) != "vtkXOpenGLRenderWindow")
   {
-    return std::string(); // EGL, OSMesa, ...: no X display involved
+    return; // EGL, OSMesa, ...: no X display involved
   }
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
-    return "--picture needs an X display (DISPLAY is not set; run under xvfb-run -a)";
+    this->Problem = "--picture needs an X display (DISPLAY is not set; run under xvfb-run -a)";
+    return;
   }
-  // libX11 through dlopen: VTK has it loaded already, and the tool needs no X headers.
-  void* x11 = ::dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
-  if (!x11)
+  this->Open(display);
+  auto* opengl = vtkOpenGLRenderWindow::SafeDownCast(probe);
+  if (this->Connection && opengl)
   {
-    return std::string(); // cannot probe: leave it to VTK
+    // An older context is reported as a VTK error by the initialisation.
+    opengl->SetDisplayId(this->Connection);
+    opengl->SetOffScreenRendering(1);
+    opengl->SetSize(8, 8);
+    opengl->Initialize();
   }
-  using OpenDisplay = void* (*)(const char*);
-  using CloseDisplay = int (*)(void*);
-  using QueryExtension = int (*)(void*, const char*, int*, int*, int*);
-  auto open = reinterpret_cast<OpenDisplay>(::dlsym(x11, "XOpenDisplay"));
-  auto close = reinterpret_cast<CloseDisplay>(::dlsym(x11, "XCloseDisplay"));
-  auto query = reinterpret_cast<QueryExtension>(::dlsym(x11, "XQueryExtension"));
-  std::string problem;
-  if (open && close && query)
-  {
-    void* connection = open(display);
-    int opcode = 0, event = 0, error = 0;
-    if (!connection)
-    {
-      problem = "--picture: cannot open the X display '" + std::string(display) +
-        "' (DISPLAY); start an X server or run under xvfb-run -a";
-    }
-    else if (!query(connection, "GLX", &opcode, &event, &error))
-    {
-      problem = "--picture: the X display '" + std::string(display) +
-        "' has no GLX extension, VTK cannot render on it";
-    }
-    if (connection)
-    {
-      close(connection);
-    }
-  }
-  ::dlclose(x11);
-  // VTK renders on a context older than the OpenGL 3.2 it needs, and crashes.
-  probe->SetOffScreenRendering(1);
-  if (problem.empty() && !probe->SupportsOpenGL())
-  {
-    problem = "--picture: the X display '" + std::string(display) +
-      "' gives no OpenGL 3.2 context, VTK cannot render on it";
-  }
-  return problem;
 }
 
 //------------------------------------------------------------------------------
-std::string RenderCloudPicture(vtkPolyData* cloud)
+void PictureDisplay::Open(const char* display)
+{
+  this->Library = ::dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
+  if (!this->Library)
+  {
+    return; // cannot check: leave it to VTK
+  }
+  using OpenDisplay = void* (*)(const char*);
+  using QueryExtension = int (*)(void*, const char*, int*, int*, int*);
+  auto open = reinterpret_cast<OpenDisplay>(::dlsym(this->Library, "XOpenDisplay"));
+  auto query = reinterpret_cast<QueryExtension>(::dlsym(this->Library, "XQueryExtension"));
+  this->Close = reinterpret_cast<int (*)(void*)>(::dlsym(this->Library, "XCloseDisplay"));
+  if (!open || !query || !this->Close)
+  {
+    return;
+  }
+  // A server resetting after its last client left refuses connections for a moment.
+  for (int attempt = 0; attempt < 5 && !this->Connection; ++attempt)
+  {
+    if (attempt > 0)
+    {
+      ::usleep(50000);
+    }
+    this->Connection = open(display);
+  }
+  int opcode = 0, event = 0, error = 0;
+  if (!this->Connection)
+  {
+    this->Problem = "--picture: cannot open the X display '" + std::string(display) +
+      "' (DISPLAY); start an X server or run under xvfb-run -a";
+  }
+  else if (!query(this->Connection, "GLX", &opcode, &event, &error))
+  {
+    this->Problem = "--picture: the X display '" + std::string(display) +
+      "' has no GLX extension, VTK cannot render on it";
+  }
+}
+
+PictureDisplay::~PictureDisplay()
+{
+  if (this->Connection && this->Close)
+  {
+    this->Close(this->Connection);
+  }
+  if (this->Library)
+  {
+    ::dlclose(this->Library);
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string RenderCloudPicture(vtkPolyData* cloud, const PictureDisplay* display)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(cloud);
@@ -90,6 +113,10 @@ std::string RenderCloudPicture(vtkPolyData* cloud)
   renderer->AddActor(actor);
   renderer->SetBackground(1.0, 1.0, 1.0);
   vtkNew<vtkRenderWindow> window;
+  if (display && display->GetConnection())
+  {
+    window->SetDisplayId(display->GetConnection());
+  }
   window->SetOffScreenRendering(1);
   window->SetSize(800, 800);
   window->AddRenderer(renderer);

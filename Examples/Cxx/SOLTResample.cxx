@@ -38,7 +38,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <sched.h>
@@ -439,38 +441,18 @@ double WeightedArea(vtkPolyData* surface, bool multiplicityWeights)
 }
 
 //------------------------------------------------------------------------------
-// Before any work: every output's folder exists and can be written, and a picture can be
-// rendered (VTK aborts without a word when its X display cannot be opened).
-void CheckBeforeWork(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
-{
-  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
-  {
-    if (!path->empty())
-    {
-      solt_cli::CheckWritable(*path);
-    }
-  }
-  if (!o.Picture.empty())
-  {
-    const std::string problem = solt_cli::PictureDisplayProblem();
-    if (!problem.empty())
-    {
-      throw RuntimeFailure(problem);
-    }
-    CheckStage(capture, "--picture: the OpenGL check");
-  }
-}
-
-//------------------------------------------------------------------------------
-// VTK aborts the process when its render window gets no OpenGL context (after an error
-// message it sends to the capture): say so in one line instead of dying silently.
-// Rendering happens before any output is staged, so no temporary file is left either.
+// VTK aborts the process when its X render window finds no visual, no frame buffer
+// configuration or no display (after an error message it sends to the capture): say so
+// in one line instead of dying silently. The guarded calls (the display check, the
+// rendering) come before any output is staged, so no temporary file is left either.
 VTKMessageCapture* CaptureAtAbort = nullptr;
+const char* StageAtAbort = "";
 
 extern "C" void OnAbort(int)
 {
-  static const char prefix[] = "solt-resample: error: --picture: rendering failed";
+  static const char prefix[] = "solt-resample: error: --picture: ";
   ssize_t ignored = ::write(2, prefix, sizeof(prefix) - 1);
+  ignored = ::write(2, StageAtAbort, std::strlen(StageAtAbort));
   if (CaptureAtAbort && CaptureAtAbort->HasErrors())
   {
     const std::string& why = CaptureAtAbort->GetErrors().back();
@@ -482,13 +464,50 @@ extern "C" void OnAbort(int)
   ::_exit(1);
 }
 
-std::string RenderPicture(vtkPolyData* cloud, VTKMessageCapture* capture)
+/// OnAbort handles SIGABRT while one exists.
+class AbortGuard
 {
-  CaptureAtAbort = capture;
-  const auto previous = std::signal(SIGABRT, OnAbort);
-  const std::string png = solt_cli::RenderCloudPicture(cloud);
-  std::signal(SIGABRT, previous);
-  return png;
+public:
+  AbortGuard(VTKMessageCapture* capture, const char* stage)
+  {
+    CaptureAtAbort = capture;
+    StageAtAbort = stage;
+    this->Previous = std::signal(SIGABRT, OnAbort);
+  }
+  ~AbortGuard() { std::signal(SIGABRT, this->Previous); }
+  AbortGuard(const AbortGuard&) = delete;
+  AbortGuard& operator=(const AbortGuard&) = delete;
+
+private:
+  void (*Previous)(int) = SIG_DFL;
+};
+
+//------------------------------------------------------------------------------
+// Before any work: every output's folder exists and can be written, and a picture can be
+// rendered (VTK aborts without a word when its X display cannot be opened); returns the
+// picture's display connection (null without --picture).
+std::unique_ptr<solt_cli::PictureDisplay> CheckBeforeWork(
+  const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
+{
+  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+  {
+    if (!path->empty())
+    {
+      solt_cli::CheckWritable(*path);
+    }
+  }
+  std::unique_ptr<solt_cli::PictureDisplay> display;
+  if (!o.Picture.empty())
+  {
+    AbortGuard guard(capture, "the display check failed");
+    display.reset(new solt_cli::PictureDisplay);
+    if (!display->GetProblem().empty())
+    {
+      throw RuntimeFailure(display->GetProblem());
+    }
+    CheckStage(capture, "--picture: the OpenGL check");
+  }
+  return display;
 }
 
 //------------------------------------------------------------------------------
@@ -552,6 +571,7 @@ struct RunResult
   vtkPolyData* Resampled = nullptr;
   vtkSmartPointer<vtkTable> MetricsInput, MetricsSurface, Histogram;
   Timings Time;
+  std::unique_ptr<solt_cli::PictureDisplay> Display; ///< with --picture
 };
 
 //------------------------------------------------------------------------------
@@ -826,7 +846,8 @@ void WriteOutputs(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCa
   std::string png;
   if (!o.Picture.empty())
   {
-    png = RenderPicture(r.Resampled, capture);
+    AbortGuard guard(capture, "rendering failed");
+    png = solt_cli::RenderCloudPicture(r.Resampled, r.Display.get());
     CheckStage(capture, "picture " + o.Picture);
     if (png.empty())
     {
@@ -917,8 +938,8 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   // the default action of SIGXFSZ would kill it and leave its temporary files behind.
   std::signal(SIGXFSZ, SIG_IGN);
   vtkNew<AbortOnInterrupt> abortOnInterrupt;
-  CheckBeforeWork(o, capture);
   RunResult r;
+  r.Display = CheckBeforeWork(o, capture);
   r.Threads = ConfigureThreads(o.Threads, capture);
   lap.Lap();
 
