@@ -169,7 +169,8 @@ Metrics (with --metrics):
   --volume-neighbors K k of the metrics' SOLT reconstructions, 3..64 (default 16)
 
 Other:
-  --threads T          worker threads, 1..1024 (default: all hardware threads; switches
+  --threads T          worker threads, 1..1024 (default: all hardware threads; more than
+                       the process may run on are capped, with a warning; switches
                        ParaView's sequential VTK to the STDThread backend). Results are
                        identical for any T.
   -h, --help           this text
