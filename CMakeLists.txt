@@ -36,6 +36,7 @@ include(CTest)
 set(SOLT_MODE "auto" CACHE STRING "Build against ParaView 5.11 (ParaView), VTK 9.1 (VTK) or whichever is found (auto)")
 set_property(CACHE SOLT_MODE PROPERTY STRINGS auto ParaView VTK)
 option(SOLT_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SOLT_ENABLE_FUZZING "Build the libFuzzer targets of Testing/Fuzz instead of the tests (clang only; ASan + UBSan + coverage on SOLT's code)" OFF)
 
 if (SOLT_MODE STREQUAL "auto")
   find_package(ParaView 5.11 QUIET)
@@ -63,9 +64,18 @@ message(STATUS "SOLT: ${SOLT_MODE} mode, VTK ${SOLT_VTK_VERSION}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-if (SOLT_ENABLE_SANITIZERS)
+if (SOLT_ENABLE_SANITIZERS OR SOLT_ENABLE_FUZZING)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif ()
+if (SOLT_ENABLE_FUZZING)
+  # libFuzzer's coverage instrumentation on every target of this build (the library, the
+  # core, the readers); the fuzz programs link the fuzzer runtime (Testing/Fuzz). VTK's own
+  # libraries stay the system's builds, linked as they are.
+  if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOLT_ENABLE_FUZZING needs clang++ (libFuzzer): use the 'fuzz' preset.")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif ()
 
 # Installed layout: relocatable, everything relative to the prefix.
@@ -100,7 +110,7 @@ vtk_module_build(
   ENABLE_WRAPPING     ON
   TEST_DIRECTORY_NAME NONE)
 
-if (SOLT_MODE STREQUAL "VTK")
+if (SOLT_MODE STREQUAL "VTK" AND NOT SOLT_ENABLE_FUZZING)
   # Python package `solt` for Debian's python3-vtk9 (/usr/bin/python3).
   set(SOLT_PYTHON_DESTINATION
     "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
@@ -156,7 +166,9 @@ if (SOLT_BUILD_EXAMPLES)
   add_subdirectory(Examples/Cxx)
 endif ()
 
-if (BUILD_TESTING)
+if (SOLT_ENABLE_FUZZING)
+  add_subdirectory(Testing/Fuzz) # instead of the test suite: instrumented fuzz programs only
+elseif (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
 option(SOLT_BUILD_BENCHMARKS "Build the benchmark programs of Testing/Benchmarks" ON)
