@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // FarthestPointSampler: exactly Target points chosen among CandidateFactor x Target
 // stratified candidates, each the candidate farthest from those chosen before.
+#include "GridShells.h"
 #include "IndexedHeap.h"
 #include "Sampler.h"
 #include "Stopwatch.h"
@@ -42,19 +43,29 @@ struct CandidateCells
         hi[c] = std::max(hi[c], x[3 * i + c]);
       }
     }
-    double volume = 1.0;
+    double volume = 1.0, sideRoots = 1.0, longest = 0.0;
     for (int c = 0; c < 3; ++c)
     {
-      volume *= std::max(hi[c] - this->Lo[c], spacing);
+      const double side = std::max(hi[c] - this->Lo[c], spacing);
+      volume *= side;
+      sideRoots *= std::cbrt(side);
+      longest = std::max(longest, hi[c] - this->Lo[c]);
     }
-    this->Size = std::max({ spacing, minimumCellSize, std::cbrt(volume / (4.0 * std::max(1, m))) });
+    const double perCell = 4.0 * std::max(1, m);
+    // The volume overflows for sides beyond ~1e100: its cube root from the sides' then.
+    const double root =
+      std::isfinite(volume) ? std::cbrt(volume / perCell) : sideRoots / std::cbrt(perCell);
+    this->Size = std::max({ spacing, minimumCellSize, root });
     if (!(this->Size > 0.0) || !std::isfinite(this->Size))
     {
       this->Size = 1.0;
     }
+    // A box long in one direction and thin in the others: at most maxDims cells a side.
+    const int maxDims = static_cast<int>(std::min(perCell + 64.0, 16777216.0));
+    this->Size = std::max(this->Size, longest / maxDims);
     for (int c = 0; c < 3; ++c)
     {
-      this->Dims[c] = 1 + static_cast<int>((hi[c] - this->Lo[c]) / this->Size);
+      this->Dims[c] = 1 + ClampedCell((hi[c] - this->Lo[c]) / this->Size, maxDims);
     }
     const std::size_t cells = static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
     this->Start.assign(cells + 1, 0);
@@ -77,8 +88,7 @@ struct CandidateCells
   }
   int Coordinate(double v, int c) const
   {
-    const int k = static_cast<int>(std::floor((v - this->Lo[c]) / this->Size));
-    return std::max(0, std::min(this->Dims[c] - 1, k));
+    return ClampedCell((v - this->Lo[c]) / this->Size, this->Dims[c]);
   }
   std::size_t Cell(const double* p) const
   {

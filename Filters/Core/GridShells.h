@@ -13,10 +13,20 @@
 #define solt_GridShells_h
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace solt
 {
+/// The cell of a coordinate `u` given in cells from the grid origin, clamped to
+/// [0, dims - 1] before the conversion to int: positions far outside the grid (or NaN,
+/// which gives 0) are valid queries, and a double beyond the int range must not be
+/// converted.
+inline int ClampedCell(double u, int dims)
+{
+  return u >= 1.0 ? static_cast<int>(std::min(std::floor(u), static_cast<double>(dims - 1))) : 0;
+}
+
 /// Calls visit(cx, cy, cz) for every cell of shell r around c in a grid of dims cells.
 template <typename Visit>
 void ForEachShellCell(const int c[3], int r, const int dims[3], Visit&& visit)

@@ -121,8 +121,7 @@ void PointGrid::CellOf(const double* x, int c[3]) const
 {
   for (int k = 0; k < 3; ++k)
   {
-    const int v = static_cast<int>((x[k] - this->Origin[k]) / this->CellSize);
-    c[k] = std::max(0, std::min(this->Dims[k] - 1, v));
+    c[k] = ClampedCell((x[k] - this->Origin[k]) / this->CellSize, this->Dims[k]);
   }
 }
 
@@ -201,9 +200,9 @@ int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* tr
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
   {
-    lo[a] = std::max(0, static_cast<int>(std::floor((x[a] - r - this->Origin[a]) / this->CellSize)));
-    hi[a] = std::min(this->Dims[a] - 1,
-      static_cast<int>(std::floor((x[a] + r - this->Origin[a]) / this->CellSize)));
+    // x lies in the grid, so the clamped range is the cells the ball meets.
+    lo[a] = ClampedCell((x[a] - r - this->Origin[a]) / this->CellSize, this->Dims[a]);
+    hi[a] = ClampedCell((x[a] + r - this->Origin[a]) / this->CellSize, this->Dims[a]);
   }
   scratch.clear();
   for (int cz = lo[2]; cz <= hi[2]; ++cz)

@@ -217,9 +217,7 @@ void TriangleGrid::CellOf(const double* x, int c[3]) const
 {
   for (int k = 0; k < 3; ++k)
   {
-    const double f = (x[k] - this->Origin[k]) / this->CellSize;
-    const int v = f < 0.0 ? 0 : (f > this->Dims[k] - 1 ? this->Dims[k] - 1 : static_cast<int>(f));
-    c[k] = v;
+    c[k] = ClampedCell((x[k] - this->Origin[k]) / this->CellSize, this->Dims[k]);
   }
 }
 
