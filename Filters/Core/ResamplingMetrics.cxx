@@ -189,7 +189,11 @@ DistanceHistogram ResamplingMetrics::GetNearestNeighborHistogram(int bins) const
   h.Counts.assign(static_cast<std::size_t>(bins), 0.0);
   for (double d : this->NNRes)
   {
-    h.Counts[std::min(bins - 1, static_cast<int>(d / h.Width))] += 1.0;
+    // Compared in double before the int conversion; an infinite distance (points beyond
+    // the double range apart) makes top and the width infinite, and inf / inf (NaN) is
+    // also the last bin.
+    const double u = d / h.Width;
+    h.Counts[u < bins - 1 ? static_cast<int>(u) : bins - 1] += 1.0;
   }
   return h;
 }

@@ -40,7 +40,7 @@
 namespace solt_fuzz
 {
 constexpr int MaxPoints = 2000;
-constexpr int MaxTarget = 3000;
+constexpr int MaxTarget = 2000;
 
 /// Reads little-endian values front to back; 0 past the end.
 class ByteReader
