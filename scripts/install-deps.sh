@@ -9,8 +9,11 @@ set -euo pipefail
 mode=${1:-}
 # python3-open3d and python3-matplotlib: the benchmark suite's Open3D peers and its plots;
 # both modes need them because its smoke test (ctest label "benchmark") runs in both.
+# clang, libclang-rt-14-dev (libFuzzer and the sanitizer runtimes) and llvm-14
+# (llvm-symbolizer-14): the fuzz preset (Testing/Fuzz, scripts/fuzz.sh).
 common=(cmake g++ make ninja-build pkg-config libeigen3-dev libgtest-dev googletest
-        xvfb xauth libgl1-mesa-dri python3 python3-numpy python3-open3d python3-matplotlib)
+        xvfb xauth libgl1-mesa-dri python3 python3-numpy python3-open3d python3-matplotlib
+        clang libclang-rt-14-dev llvm-14)
 paraview=(paraview paraview-dev python3-paraview qtbase5-dev qttools5-dev libqt5svg5-dev
           libqt5opengl5-dev libqt5x11extras5-dev libqt5xmlpatterns5-dev
           qtxmlpatterns5-dev-tools qtmultimedia5-dev libutfcpp-dev libdouble-conversion-dev

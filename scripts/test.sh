@@ -5,7 +5,9 @@
 #   scripts/test.sh vtk
 # Per mode: install the mode's Debian packages (the two sets conflict, so the second
 # mode's install removes the first's), then the CMake workflow presets <mode> (configure,
-# build, all tests) and <mode>-asan (ASan+UBSan build, C++ tests). Fails if any fails.
+# build, all tests) and <mode>-asan (ASan+UBSan build, C++ tests); in VTK mode then the
+# workflow preset fuzz (clang build of the libFuzzer targets, a short fixed-seed run of
+# each: ctest -L fuzz; the long run is scripts/fuzz.sh). Fails if any fails.
 # Wall time of every phase is printed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +26,9 @@ for mode in "${modes[@]}"; do
   phase "install $mode" bash scripts/install-deps.sh "$mode"
   phase "configure+build+test $mode" cmake --workflow --preset "$mode" --fresh
   phase "configure+build+test $mode-asan" cmake --workflow --preset "$mode-asan" --fresh
+  if [ "$mode" = vtk ]; then
+    phase "configure+build+fuzz" cmake --workflow --preset fuzz --fresh
+  fi
 done
 echo "=== phase wall times"
 printf '%s\n' "${timings[@]}"

@@ -10,6 +10,7 @@ an empty DIR/<target>/ per target (emptied unless --keep-work), where a run writ
 finds; --findings DIR is created for the crash, leak and timeout inputs. Plain Python.
 """
 import argparse
+import base64
 import math
 import os
 import random
@@ -108,6 +109,14 @@ def ply_seeds():
     seeds["negative_count"] = ply_header("ascii", -3, xyz)
     seeds["unknown_type"] = ply_header("ascii", 1, [("float", "x"), ("float", "y"), ("quad", "z")]) + b"0 0 0\n"
     seeds["not_ply"] = b"plx\nformat ascii 1.0\n"
+    # Findings kept as regression inputs (docs/testing.md "Fuzzing").
+    seeds["regression_ascii_nul"] = ply_header("ascii", 1, xyz).replace(b"comment SOLT fuzz seed\n", b"") + \
+        b"0 0\0 0\n"
+    seeds["regression_end_header_in_name"] = (
+        b"ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+        b"property float y\nproperty float zend_header\n" + b"\0" * 12)
+    seeds["regression_empty_face_list"] = ply_header("binary_little_endian", 4, xyz, faces=1) + \
+        b"".join(struct.pack("<3f", *p) for p in pts) + b"\0" * 4
     words = ["ply", "format", "ascii", "binary_little_endian", "binary_big_endian", "1.0",
              "comment", "obj_info", "element", "vertex", "face", "edge", "property", "list",
              "char", "uchar", "short", "ushort", "int", "uint", "float", "double", "int8",
@@ -227,7 +236,7 @@ def obj_seeds():
     seeds["negative_indices"] = (mesh + "f -1 -2 -3\nf -4 -3 -2\n").encode()
     seeds["lines_points"] = (mesh + "l 1 2 3\np 4\n").encode()
     seeds["index_out_of_range"] = (mesh + "f 1 2 9\n").encode()
-    seeds["zero_index"] = (mesh + "f 0 1 2\n").encode()
+    seeds["regression_zero_index"] = (mesh + "f 0 1 2\n").encode()  # a finding, kept
     seeds["two_coordinates"] = b"v 0 0\nv 1 1 1\n"
     seeds["garbage"] = b"v x y z\nf a b c\n"
     seeds["continuation"] = b"v 0 0 \\\n0\nv 1 1 1\nv 0 1 0\nf 1 2 \\\n3\n"
@@ -259,6 +268,8 @@ def stl_seeds():
     seeds["ascii_bad_vertex"] = b"solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0\nvertex 1 0 0\n" \
                                 b"vertex 0 1 0\nendloop\nendfacet\nendsolid t\n"
     seeds["tiny"] = b"so"
+    seeds["regression_ascii_memory"] = (b"solid t\nfacet normal 0 0 1\nouter loop\nve" + b"\x1c" * 10 +
+                                        b"\rtex 0\nendloop\nendfacet\nendsolid t")  # a finding, kept
     words = ["solid", "endsolid", "facet", "normal", "outer", "loop", "vertex", "endloop",
              "endfacet", "\n", "nan"]
     return seeds, words
@@ -314,7 +325,25 @@ def pipeline_seeds():
     seeds["raw_special_values"] = case(shape=0, body=raw)
     seeds["three_points"] = case(shape=2, count=3)
     seeds["empty"] = b""
+    # Findings kept as regression inputs (libFuzzer's crash files, base64).
+    for name, text in REGRESSIONS.items():
+        seeds["regression_" + name] = base64.b64decode(text)
     return seeds, []
+
+
+# Inputs that once crashed fuzz_filters or fuzz_core: a far query cell cast to int
+# (PointGrid::CellOf), the farthest-point candidate grid of a box with sides ~1e300, the
+# metrics histogram of an infinite nearest-neighbour distance.
+REGRESSIONS = {
+    "grid_cell_cast": "AisBAAEAAAAADAAQAAV9YAEAAcoAUAAAAAAAJAAoClAIAvMBEwANAbkAB/aRAAZ05AAA0YQAA3EFAASaqwACngsAA4EKAA"
+                      "IO7QAHl3IABLmEAAYssgAH2AgBApYoAQCQKgAAv3gAB0+eAASi6wAHIVQABwbjAAcH8wAB6CgABwtJAAPPvQAAFswA"
+                      "BfQFAQF0owABLxUBAXwEAAYXOgAAyU4ABHpbAAB6DQEDOzUAAonGAAYTzwAH7usABBMeAABl2gAExDQAAzo=",
+    "farthest_grid_overflow": "BccAAAEAAAD///////////////////////////////////////////////////8ADAARAAV9YAEAAc"
+                              "oAUAAAAAAAJAAoClAIAvMBEwANAQ==",
+    "histogram_infinite_distance": "AY8BAAEAAAAADAD7AAX/YP8AAQABAAAAAAwA+wAF/2D/AAEAAFADAAB6enp6egAAUAMAAHp6"
+                                   "enp6enp6hHp6enp6enp6enp6enp6enp6enp6enp6enp6enp6enp4enp6enp6enp6enp6evp6"
+                                   "enp6egAAAAEoCv//AvMBEwANYA==",
+}
 
 
 GENERATORS = {
