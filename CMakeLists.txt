@@ -71,11 +71,13 @@ endif ()
 if (SOLT_ENABLE_FUZZING)
   # libFuzzer's coverage instrumentation on every target of this build (the library, the
   # core, the readers); the fuzz programs link the fuzzer runtime (Testing/Fuzz). VTK's own
-  # libraries stay the system's builds, linked as they are.
+  # libraries stay the system's builds, linked as they are. Comparison tracing is left out
+  # here (it took 40% of the filter target's time, on numeric code it rarely guides) and
+  # put back for the readers' parsers (Testing/Fuzz/CMakeLists.txt).
   if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "SOLT_ENABLE_FUZZING needs clang++ (libFuzzer): use the 'fuzz' preset.")
   endif ()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link -fno-sanitize-coverage=trace-cmp)
 endif ()
 
 # Installed layout: relocatable, everything relative to the prefix.

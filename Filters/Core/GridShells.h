@@ -33,9 +33,20 @@ void ForEachShellCell(const int c[3], int r, const int dims[3], Visit&& visit)
 {
   const int z0 = std::max(0, c[2] - r), z1 = std::min(dims[2] - 1, c[2] + r);
   const int y0 = std::max(0, c[1] - r), y1 = std::min(dims[1] - 1, c[1] + r);
+  // Whether the shell's x ends (cx = c0 -+ r) and y rows (cy = c1 -+ r) lie in the grid.
+  // Where they do not, the rows and slabs between the faces hold no shell cell and are
+  // skipped: a grid one cell wide in x and y would otherwise take r steps per shell, r^2
+  // to reach a neighbour r cells away (isolated points of a cloud with far outliers).
+  const bool xEnds = c[0] - r >= 0 || c[0] + r < dims[0];
+  const bool yRows = c[1] - r >= 0 || c[1] + r < dims[1];
   for (int cz = z0; cz <= z1; ++cz)
   {
     const bool zEdge = cz == c[2] - r || cz == c[2] + r;
+    if (!zEdge && !xEnds && !yRows)
+    {
+      cz = std::max(cz, c[2] + r - 1); // on to the upper face
+      continue;
+    }
     for (int cy = y0; cy <= y1; ++cy)
     {
       const bool yEdge = cy == c[1] - r || cy == c[1] + r;
@@ -47,7 +58,7 @@ void ForEachShellCell(const int c[3], int r, const int dims[3], Visit&& visit)
           visit(cx, cy, cz);
         }
       }
-      else
+      else if (xEnds)
       {
         if (c[0] - r >= 0)
         {
@@ -57,6 +68,10 @@ void ForEachShellCell(const int c[3], int r, const int dims[3], Visit&& visit)
         {
           visit(c[0] + r, cy, cz);
         }
+      }
+      else
+      {
+        cy = std::max(cy, c[1] + r - 1); // on to the upper row
       }
     }
   }

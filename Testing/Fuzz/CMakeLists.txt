@@ -24,6 +24,9 @@ target_include_directories(SOLTFuzzReaders PUBLIC "${_solt_examples}")
 target_link_libraries(SOLTFuzzReaders PUBLIC
   VTK::CommonCore VTK::CommonDataModel VTK::IOPLY VTK::IOXML VTK::IOGeometry)
 target_compile_features(SOLTFuzzReaders PUBLIC cxx_std_17)
+# Comparison tracing (off for the rest of the build): it lets libFuzzer match keywords and
+# counts in the parsers.
+target_compile_options(SOLTFuzzReaders PUBLIC -fsanitize-coverage=trace-cmp)
 
 function (solt_add_fuzzer name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "DICTIONARY" "SEED" "SOURCES;LIBRARIES;DEFINITIONS")

@@ -280,7 +280,7 @@ def case(shape=1, count=400, noise=0, shape_seed=1, offset=0, scale=12, mode=0, 
          radius=0, radius_factor=5, tangent=125, degeneracy=96, min_mult=1, orient=0,
          sampling=1, target=200, distance=80, relax=0, seed=0, factor=36, flags=0, angle=40,
          feature_size=10, density=80, band=8, feature_mult=2, coverage=500, bins=20,
-         volume_resolution=0, volume_neighbours=13, metric_flags=1, body=b""):
+         volume_resolution=0, volume_neighbours=13, metric_flags=0, body=b""):
     """The 40-byte header of FuzzInput.h, then the body (edits or raw points)."""
     header = struct.pack("<BHBIBB", shape, count - 1, noise, shape_seed, offset, scale)
     header += struct.pack("<BbBBBBbB", mode, k, radius, radius_factor, tangent, degeneracy,
@@ -302,13 +302,13 @@ def pipeline_seeds():
     rng = random.Random(16)
     seeds = {}
     seeds["defaults_plane"] = case()
-    seeds["sphere_blue_noise"] = case(shape=2, count=600, noise=20)
-    seeds["cube_feature_aware"] = case(shape=3, count=1200, sampling=1, flags=2, target=400)
-    seeds["cube_plane_pairs"] = case(shape=3, count=900, flags=6, target=300, feature_mult=1)
+    seeds["sphere_blue_noise_volume"] = case(shape=2, count=300, noise=20, metric_flags=1)
+    seeds["cube_feature_aware"] = case(shape=3, count=600, sampling=1, flags=2, target=300)
+    seeds["cube_plane_pairs"] = case(shape=3, count=500, flags=6, target=200, feature_mult=1)
     seeds["sphere_farthest"] = case(shape=2, count=500, sampling=3, target=150, factor=60)
     seeds["sphere_random_relaxed"] = case(shape=2, count=500, sampling=0, target=300, relax=2)
     seeds["plane_distance"] = case(shape=1, count=400, sampling=2, distance=100)
-    seeds["sheets_radius_mode"] = case(shape=4, count=600, mode=1, radius=60, sampling=1)
+    seeds["sheets_radius_mode"] = case(shape=4, count=400, mode=1, radius=60, sampling=1)
     seeds["sphere_auto_radius"] = case(shape=2, count=400, mode=1, radius=0, radius_factor=4)
     seeds["line_collinear"] = case(shape=5, count=200)
     seeds["coincident"] = case(shape=6, count=50)
