@@ -36,6 +36,7 @@
 #include "vtkResamplingMetrics.h"
 #include "vtkSMPTools.h"
 #include "vtkSOLTSurface.h"
+#include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
 #include <algorithm>
@@ -255,35 +256,13 @@ void CheckFeatures(bool computeDistance, vtkPolyData* surface, vtkFeatureDistanc
     }
   }
 }
-}
 
-extern "C" int LLVMFuzzerInitialize(int*, char***)
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> RunSurface(const solt_fuzz::SurfaceParameters& s, vtkPolyData* cloud,
+  double extent, MessageObserver* messages)
 {
-  vtkSMPTools::SetBackend("Sequential");
-  const char* verbose = std::getenv("SOLT_FUZZ_VERBOSE");
-  Verbose = verbose && *verbose && *verbose != '0';
-  return 0;
-}
-
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
-{
-  const solt_fuzz::FuzzCase f = solt_fuzz::Decode(data, size);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(f.Points.size() / 3));
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-  {
-    points->SetPoint(i, &f.Points[3 * static_cast<std::size_t>(i)]);
-  }
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(points);
-  const double extent = FiniteExtent(f.Points);
-
-  // SOLT surface.
-  const solt_fuzz::SurfaceParameters& s = f.Surface;
   vtkNew<vtkSOLTSurface> solt;
-  vtkNew<MessageObserver> soltMessages;
-  soltMessages->Watch(solt);
+  messages->Watch(solt);
   solt->SetInputData(cloud);
   solt->SetNeighborhoodMode(s.NeighborhoodMode);
   solt->SetNumberOfNeighbors(s.NumberOfNeighbors);
@@ -294,17 +273,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   solt->SetMinimumMultiplicity(s.MinimumMultiplicity);
   solt->SetOrientNormals(s.OrientNormals);
   solt->Update();
-  vtkPolyData* surface = solt->GetOutput();
-  if (!soltMessages->Error)
+  vtkSmartPointer<vtkPolyData> surface = solt->GetOutput();
+  if (!messages->Error)
   {
     CheckSurface(cloud, surface);
   }
+  return surface;
+}
 
-  // Resampler.
-  const solt_fuzz::ResamplerParameters& r = f.Resampler;
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> RunResampler(const solt_fuzz::ResamplerParameters& r,
+  vtkPolyData* surface, double extent, MessageObserver* messages, double* minimumDistance)
+{
   vtkNew<vtkBlueNoiseResampler> resampler;
-  vtkNew<MessageObserver> resamplerMessages;
-  resamplerMessages->Watch(resampler);
+  messages->Watch(resampler);
   resampler->SetInputData(surface);
   resampler->SetSamplingMode(r.Mode);
   resampler->SetTargetNumberOfPoints(r.Target);
@@ -319,44 +301,37 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   resampler->SetFeatureDensityFactor(r.FeatureDensityFactor);
   resampler->SetFeatureBandWidth(r.FeatureBandWidth);
   resampler->SetFeatureMinimumMultiplicity(r.FeatureMinimumMultiplicity);
-  double minimumDistance = 0.0;
+  *minimumDistance = 0.0;
   if (r.DistanceExponent < 3.15) // larger codes: 0, the refused value
   {
     const double area = WeightedArea(surface, r.MultiplicityWeights);
     const double factor = resampler->GetCandidateFactor(); // clamped
     const double smallest = std::sqrt(factor * area / (0.5 * std::sqrt(3.0) * MaxDistanceCandidates));
-    minimumDistance = std::max((extent > 0.0 ? extent : 1.0) * std::pow(10.0, -r.DistanceExponent),
-      smallest);
+    *minimumDistance = std::max(
+      (extent > 0.0 ? extent : 1.0) * std::pow(10.0, -r.DistanceExponent), smallest);
   }
-  resampler->SetMinimumDistance(minimumDistance);
+  resampler->SetMinimumDistance(*minimumDistance);
   resampler->Update();
-  vtkPolyData* resampled = resampler->GetOutput();
-  if (Verbose)
-  {
-    std::fprintf(stderr,
-      "cloud %lld points -> SOLT %lld triangles%s%s -> mode %d target %lld distance %g -> %lld "
-      "points%s%s\n",
-      static_cast<long long>(cloud->GetNumberOfPoints()),
-      static_cast<long long>(surface->GetNumberOfPolys()), soltMessages->Error ? ", error: " : "",
-      soltMessages->FirstError.c_str(), r.Mode, r.Target, minimumDistance,
-      static_cast<long long>(resampled->GetNumberOfPoints()),
-      resamplerMessages->Error ? ", error: " : "", resamplerMessages->FirstError.c_str());
-  }
-  if (resamplerMessages->Error)
+  vtkSmartPointer<vtkPolyData> resampled = resampler->GetOutput();
+  if (messages->Error)
   {
     SOLT_FUZZ_CHECK(resampled->GetNumberOfPoints() == 0, "an error gives an empty output (%s)",
-      resamplerMessages->FirstError.c_str());
+      messages->FirstError.c_str());
   }
   else
   {
-    CheckResampled(r, minimumDistance, surface, resampled);
+    CheckResampled(r, *minimumDistance, surface, resampled);
   }
+  return resampled;
+}
 
-  // Metrics of the result against the SOLT.
-  const solt_fuzz::MetricsParameters& m = f.Metrics;
+//------------------------------------------------------------------------------
+void RunMetrics(const solt_fuzz::MetricsParameters& m, std::uint32_t seed, vtkPolyData* surface,
+  vtkPolyData* resampled)
+{
   vtkNew<vtkResamplingMetrics> metrics;
-  vtkNew<MessageObserver> metricsMessages;
-  metricsMessages->Watch(metrics);
+  vtkNew<MessageObserver> messages;
+  messages->Watch(metrics);
   metrics->SetReferenceData(surface);
   metrics->SetResultData(resampled);
   metrics->SetCoverageSamples(m.CoverageSamples);
@@ -364,28 +339,76 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   metrics->SetComputeVolume(m.ComputeVolume);
   metrics->SetVolumeResolution(m.VolumeResolution);
   metrics->SetVolumeNeighbors(m.VolumeNeighbors);
-  metrics->SetSeed(static_cast<int>(r.Seed));
+  metrics->SetSeed(static_cast<int>(seed));
   metrics->Update();
-  if (!metricsMessages->Error)
+  if (!messages->Error)
   {
     vtkTable* table = vtkTable::SafeDownCast(metrics->GetOutputDataObject(0));
     SOLT_FUZZ_CHECK(table && table->GetNumberOfRows() == 1, "the metrics table has one row");
   }
+}
 
-  // Feature distance field on the SOLT.
+//------------------------------------------------------------------------------
+void RunFeatures(const solt_fuzz::FuzzCase& f, vtkPolyData* surface)
+{
   vtkNew<vtkFeatureDistanceField> features;
-  vtkNew<MessageObserver> featureMessages;
-  featureMessages->Watch(features);
+  vtkNew<MessageObserver> messages;
+  messages->Watch(features);
   features->SetInputData(surface);
-  features->SetDetectionMethod(r.PlanePairs ? 1 : 0);
-  features->SetFeatureAngle(r.FeatureAngle);
-  features->SetMinimumMultiplicity(r.FeatureMinimumMultiplicity);
-  features->SetMinimumFeatureSize(r.MinimumFeatureSize);
-  features->SetComputeDistance(m.ComputeFeatureDistance);
+  features->SetDetectionMethod(f.Resampler.PlanePairs ? 1 : 0);
+  features->SetFeatureAngle(f.Resampler.FeatureAngle);
+  features->SetMinimumMultiplicity(f.Resampler.FeatureMinimumMultiplicity);
+  features->SetMinimumFeatureSize(f.Resampler.MinimumFeatureSize);
+  features->SetComputeDistance(f.Metrics.ComputeFeatureDistance);
   features->Update();
-  if (!featureMessages->Error)
+  if (!messages->Error)
   {
-    CheckFeatures(m.ComputeFeatureDistance, surface, features);
+    CheckFeatures(f.Metrics.ComputeFeatureDistance, surface, features);
   }
+}
+}
+
+//------------------------------------------------------------------------------
+extern "C" int LLVMFuzzerInitialize(int*, char***)
+{
+  vtkSMPTools::SetBackend("Sequential");
+  const char* verbose = std::getenv("SOLT_FUZZ_VERBOSE");
+  Verbose = verbose && *verbose && *verbose != '0';
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  const solt_fuzz::FuzzCase f = solt_fuzz::Decode(data, size);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(f.Points.size() / 3));
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, &f.Points[3 * static_cast<std::size_t>(i)]);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  const double extent = FiniteExtent(f.Points);
+
+  vtkNew<MessageObserver> soltMessages, resamplerMessages;
+  vtkSmartPointer<vtkPolyData> surface = RunSurface(f.Surface, cloud, extent, soltMessages);
+  double minimumDistance = 0.0;
+  vtkSmartPointer<vtkPolyData> resampled =
+    RunResampler(f.Resampler, surface, extent, resamplerMessages, &minimumDistance);
+  if (Verbose)
+  {
+    std::fprintf(stderr,
+      "cloud %lld points -> SOLT %lld triangles%s%s -> mode %d target %lld distance %g -> %lld "
+      "points%s%s\n",
+      static_cast<long long>(cloud->GetNumberOfPoints()),
+      static_cast<long long>(surface->GetNumberOfPolys()), soltMessages->Error ? ", error: " : "",
+      soltMessages->FirstError.c_str(), f.Resampler.Mode, f.Resampler.Target, minimumDistance,
+      static_cast<long long>(resampled->GetNumberOfPoints()),
+      resamplerMessages->Error ? ", error: " : "", resamplerMessages->FirstError.c_str());
+  }
+  RunMetrics(f.Metrics, f.Resampler.Seed, surface, resampled);
+  RunFeatures(f, surface);
   return 0;
 }
