@@ -15,8 +15,8 @@
  * (compared with a brute-force search for a few points), radius answers lie within the
  * radius; triangles name three distinct points, normals are unit or zero, multiplicities
  * at least the minimum; the samplers, when they report no error, give exactly the target
- * in the count modes (at least one point in distance mode, no pair closer than the
- * distance), finite positions on existing triangles, barycentric weights in [0, 1] that
+ * in the count modes (feature-aware: or only the feature samples, when they reach it; at
+ * least one point in distance mode, no pair closer than the distance), finite positions on existing triangles, barycentric weights in [0, 1] that
  * sum to 1.
  */
 #include "FuzzCheck.h"
@@ -188,9 +188,18 @@ void CheckSamples(const solt::SamplingParameters& p, const solt::TriangleSoup& s
   const solt::SampleSet& samples)
 {
   const std::int64_t n = samples.GetNumberOfSamples();
+  // Feature-aware: when the feature samples alone reach the target, they are the output
+  // (with a warning), however many they are.
+  const bool onlyFeatures = !samples.Fixed.empty() &&
+    std::all_of(samples.Fixed.begin(), samples.Fixed.end(), [](std::uint8_t f) { return f != 0; });
   if (p.Mode == solt::SamplingMode::BlueNoiseDistance)
   {
     SOLT_FUZZ_CHECK(n >= 1, "distance mode gives at least one point");
+  }
+  else if (onlyFeatures)
+  {
+    SOLT_FUZZ_CHECK(n >= p.Target, "%lld feature samples only, under the target %lld",
+      static_cast<long long>(n), static_cast<long long>(p.Target));
   }
   else
   {

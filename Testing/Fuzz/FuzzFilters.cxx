@@ -8,9 +8,10 @@
  * Promises checked (the filters' headers): no crash; the SOLT keeps the input's points,
  * its triangles name three distinct existing points and its normals are finite; the
  * resampler, when it reported no error, gives exactly the target count in the count modes
- * and at least one point with no pair closer than MinimumDistance in distance mode, all
- * points and normals finite and every SourceTriangle an input cell, and gives an empty
- * output when it reported one; the metrics give one row; the feature field's arrays have
+ * (feature-aware: or only the feature samples, when they reach it) and at least one point
+ * with no pair closer than MinimumDistance in distance mode, all points and normals
+ * finite and every SourceTriangle an input cell, and gives an empty output when it
+ * reported one; the metrics give one row; the feature field's arrays have
  * one value per point, IsFeature is 0/1 and FeatureDistance is -1 or >= 0.
  *
  * The requested minimum distance is bounded below so that a request implies at most
@@ -174,7 +175,20 @@ void CheckResampled(const solt_fuzz::ResamplerParameters& p, double minimumDista
   vtkPolyData* surface, vtkPolyData* out)
 {
   const vtkIdType n = out->GetNumberOfPoints();
-  if (p.Mode != vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE)
+  // Feature-aware: when the feature samples alone reach the target, they are the output
+  // (with a warning), however many they are.
+  vtkDataArray* isFeature = out->GetPointData()->GetArray("IsFeatureSample");
+  bool onlyFeatures = isFeature && n > 0;
+  for (vtkIdType i = 0; onlyFeatures && i < n; ++i)
+  {
+    onlyFeatures = isFeature->GetTuple1(i) != 0.0;
+  }
+  if (onlyFeatures)
+  {
+    SOLT_FUZZ_CHECK(n >= p.Target, "%lld feature samples only, under the target %lld",
+      static_cast<long long>(n), p.Target);
+  }
+  else if (p.Mode != vtkBlueNoiseResampler::BLUE_NOISE_DISTANCE)
   {
     SOLT_FUZZ_CHECK(n == p.Target, "mode %d: %lld points for a target of %lld", p.Mode,
       static_cast<long long>(n), p.Target);
