@@ -195,6 +195,7 @@ def xyz_seeds():
     seeds["not_number"] = b"0 0 0\n1 one 1\n"
     seeds["only_comments"] = b"# nothing\n\n   \n"
     seeds["hex_float"] = b"0x1p3 0 0\n1 1 1\n"
+    seeds["regression_normal_beyond_float"] = b"0 0 0 0 1e39 0\n"  # a finding, kept
     words = ["#", ",", ";", "\t", "\r\n", "nan", "inf", "-inf", "1e308", "-0", "0x1p-1074", "e+", "."]
     return seeds, words
 
@@ -235,7 +236,7 @@ def obj_seeds():
         "".join("f %d/1/1 %d/2/2 %d/3/3\n" % tuple(i + 1 for i in f) for f in faces)).encode()
     seeds["negative_indices"] = (mesh + "f -1 -2 -3\nf -4 -3 -2\n").encode()
     seeds["lines_points"] = (mesh + "l 1 2 3\np 4\n").encode()
-    seeds["index_out_of_range"] = (mesh + "f 1 2 9\n").encode()
+    seeds["regression_index_out_of_range"] = (mesh + "f 1 2 9\n").encode()  # a finding, kept
     seeds["regression_zero_index"] = (mesh + "f 0 1 2\n").encode()  # a finding, kept
     seeds["two_coordinates"] = b"v 0 0\nv 1 1 1\n"
     seeds["garbage"] = b"v x y z\nf a b c\n"
@@ -333,8 +334,11 @@ def pipeline_seeds():
 
 # Inputs that once crashed fuzz_filters or fuzz_core: a far query cell cast to int
 # (PointGrid::CellOf), the farthest-point candidate grid of a box with sides ~1e300, the
-# metrics histogram of an infinite nearest-neighbour distance.
+# metrics histogram of an infinite nearest-neighbour distance, a geometric normal of a
+# triangle with 1e31 coordinates (NaN once converted to float before its scaling).
 REGRESSIONS = {
+    "geometric_normal_overflow": "AAAMARAAQ28AAAAAAAAAAADAf+axYf/msWH/5rFh/wAAgD8BAAAAAACAPwAKAAjzARMADQAAAvMBEwANAAAoClA"
+                                 "IAvMBEwAAAAAIAvMBEwANAAAC8wETAA0AAAgC8wETAA0AAA==",
     "grid_cell_cast": "AisBAAEAAAAADAAQAAV9YAEAAcoAUAAAAAAAJAAoClAIAvMBEwANAbkAB/aRAAZ05AAA0YQAA3EFAASaqwACngsAA4EKAA"
                       "IO7QAHl3IABLmEAAYssgAH2AgBApYoAQCQKgAAv3gAB0+eAASi6wAHIVQABwbjAAcH8wAB6CgABwtJAAPPvQAAFswA"
                       "BfQFAQF0owABLxUBAXwEAAYXOgAAyU4ABHpbAAB6DQEDOzUAAonGAAYTzwAH7usABBMeAABl2gAExDQAAzo=",
