@@ -115,6 +115,8 @@ def ply_seeds():
     seeds["regression_end_header_in_name"] = (
         b"ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
         b"property float y\nproperty float zend_header\n" + b"\0" * 12)
+    seeds["regression_ascii_face_index"] = ply_header("ascii", 3, xyz, faces=1) + \
+        b"0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"
     seeds["regression_empty_face_list"] = ply_header("binary_little_endian", 4, xyz, faces=1) + \
         b"".join(struct.pack("<3f", *p) for p in pts) + b"\0" * 4
     words = ["ply", "format", "ascii", "binary_little_endian", "binary_big_endian", "1.0",
