@@ -26,6 +26,8 @@ python3 Testing/Fuzz/make_corpus.py --seeds "$dir/seeds" --work "$dir/long" --ke
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export ASAN_SYMBOLIZER_PATH=${ASAN_SYMBOLIZER_PATH:-/usr/bin/llvm-symbolizer-14}
+stamp="$dir/long/.run-start"
+touch "$stamp"
 failed=()
 summary=()
 for target in "${targets[@]}"; do
@@ -44,5 +46,5 @@ for target in "${targets[@]}"; do
   [ $status -eq 0 ] || failed+=("$target")
 done
 printf '%s\n' "${summary[@]}"
-ls "$dir/findings" 2>/dev/null | sed 's/^/finding: /' || true
+find "$dir/findings" -type f -newer "$stamp" 2>/dev/null | sed 's/^/finding of this run: /' || true
 [ ${#failed[@]} -eq 0 ]
