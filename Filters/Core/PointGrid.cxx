@@ -134,8 +134,7 @@ void PointGrid::CellOf(const double* x, int c[3]) const
 {
   for (int k = 0; k < 3; ++k)
   {
-    const int v = static_cast<int>((x[k] - this->Origin[k]) / this->CellSize);
-    c[k] = std::max(0, std::min(this->Dims[k] - 1, v));
+    c[k] = ClampedCell((x[k] - this->Origin[k]) / this->CellSize, this->Dims[k]);
   }
 }
 
@@ -190,10 +189,9 @@ void PointGrid::ScanWithinRadius(const double* x, Index i, double r,
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
   {
-    // Clamped in double first: a huge radius must not overflow the int conversion.
-    const double top = this->Dims[a] - 1;
-    lo[a] = static_cast<int>(std::max(0.0, std::min(top, std::floor((x[a] - r - this->Origin[a]) / this->CellSize))));
-    hi[a] = static_cast<int>(std::max(-1.0, std::min(top, std::floor((x[a] + r - this->Origin[a]) / this->CellSize))));
+    // x lies in the grid, so the clamped range is the cells the ball meets.
+    lo[a] = ClampedCell((x[a] - r - this->Origin[a]) / this->CellSize, this->Dims[a]);
+    hi[a] = ClampedCell((x[a] + r - this->Origin[a]) / this->CellSize, this->Dims[a]);
   }
   for (int cz = lo[2]; cz <= hi[2]; ++cz)
   {
