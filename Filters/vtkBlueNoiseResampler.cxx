@@ -116,7 +116,7 @@ vtkSmartPointer<vtkFloatArray> MakeNormals(
         }
       }
       const double len0 = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-      if (!(len0 > 1e-12))
+      if (!(len0 > 1e-12) || !std::isfinite(len0)) // none, or NaN/Inf input normals
       {
         const double *a = soup.Point(v[0]), *bb = soup.Point(v[1]), *c = soup.Point(v[2]);
         const double u[3] = { bb[0] - a[0], bb[1] - a[1], bb[2] - a[2] };
@@ -125,7 +125,19 @@ vtkSmartPointer<vtkFloatArray> MakeNormals(
         nn[1] = u[2] * w2[0] - u[0] * w2[2];
         nn[2] = u[0] * w2[1] - u[1] * w2[0];
       }
-      const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      if (!(len < 1e30))
+      {
+        // A huge cross product (coordinates near 1e31) would overflow float: scaled by its
+        // largest component in double first (an infinite or NaN one gives no normal).
+        const bool finite = std::isfinite(nn[0]) && std::isfinite(nn[1]) && std::isfinite(nn[2]);
+        const double big = std::max({ std::fabs(nn[0]), std::fabs(nn[1]), std::fabs(nn[2]) });
+        for (double& c : nn)
+        {
+          c = finite && big > 0.0 ? c / big : 0.0;
+        }
+        len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      }
       const float s = len > 0.0 ? static_cast<float>(1.0 / len) : 0.0f;
       normals->SetTypedTuple(i, std::array<float, 3>{ static_cast<float>(nn[0]) * s,
                                   static_cast<float>(nn[1]) * s, static_cast<float>(nn[2]) * s }

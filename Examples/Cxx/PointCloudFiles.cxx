@@ -297,6 +297,30 @@ void CheckSTL(const std::string& path, long long size)
                         : "truncated or corrupt binary STL (its triangle count does not match "
                           "the file size)");
   }
+  // ASCII: text only (printable, tab, newline, carriage return). vtkSTLReader takes a
+  // control byte inside a keyword for the start of an endless token and grows its buffers
+  // without bound, and it reads a file with a few other bytes as binary, trusting a
+  // triangle count made of text.
+  in.clear();
+  in.seekg(0);
+  char buffer[1 << 16];
+  long long offset = 0;
+  while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0)
+  {
+    const std::streamsize count = in.gcount();
+    for (std::streamsize k = 0; k < count; ++k)
+    {
+      const unsigned char c = static_cast<unsigned char>(buffer[k]);
+      if (!((c >= 0x20 && c < 0x7f) || c == '\t' || c == '\n' || c == '\r'))
+      {
+        char shown[96];
+        std::snprintf(shown, sizeof(shown),
+          "an ASCII STL holds a byte that is not text (0x%02x at offset %lld)", c, offset + k);
+        Fail(path, shown);
+      }
+    }
+    offset += count;
+  }
 }
 
 }

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string_view>
@@ -25,6 +26,39 @@ namespace solt_cli
 {
 namespace
 {
+//------------------------------------------------------------------------------
+// A double as float without undefined behaviour: beyond the float range, the largest
+// float of its sign (NaN stays NaN).
+float SaturatedFloat(double v)
+{
+  if (std::isnan(v))
+  {
+    return std::numeric_limits<float>::quiet_NaN();
+  }
+  const double top = std::numeric_limits<float>::max();
+  return static_cast<float>(std::max(-top, std::min(top, v)));
+}
+
+//------------------------------------------------------------------------------
+// A colour channel: clamped to 0..255, NaN as 0.
+unsigned char ColorChannel(double v)
+{
+  return v >= 255.0 ? 255 : (v > 0.0 ? static_cast<unsigned char>(v) : 0);
+}
+
+//------------------------------------------------------------------------------
+// A normal as floats: a direction, so one beyond the float range is scaled into it first;
+// NaN/Inf normals become (0, 0, 0).
+void PushFloatNormal(std::vector<float>& out, const double* n)
+{
+  const bool ok = std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]);
+  const double big = std::max({ std::fabs(n[0]), std::fabs(n[1]), std::fabs(n[2]) });
+  const double scale = ok && big > 1e30 ? 1.0 / big : 1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    out.push_back(ok ? static_cast<float>(n[k] * scale) : 0.0f);
+  }
+}
 //------------------------------------------------------------------------------
 // What a number token holds: a double, something else, or a number beyond the double range.
 enum class Number
@@ -336,11 +370,7 @@ struct CloudBuilder
 //------------------------------------------------------------------------------
 void PushNormal(CloudBuilder& b, const double* n)
 {
-  const bool ok = std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]);
-  for (int k = 0; k < 3; ++k)
-  {
-    b.Normals.push_back(ok ? static_cast<float>(n[k]) : 0.0f);
-  }
+  PushFloatNormal(b.Normals, n);
 }
 }
 
@@ -512,13 +542,13 @@ vtkSmartPointer<vtkPolyData> ParsePTS(
     b.Points.insert(b.Points.end(), v, v + 3);
     if (b.HasIntensity)
     {
-      b.Intensity.push_back(static_cast<float>(v[3]));
+      b.Intensity.push_back(SaturatedFloat(v[3]));
     }
     if (b.HasColors)
     {
       for (size_t k = rgb; k < rgb + 3; ++k)
       {
-        b.Colors.push_back(static_cast<unsigned char>(v[k]));
+        b.Colors.push_back(ColorChannel(v[k]));
       }
     }
   }
@@ -615,7 +645,7 @@ uint32_t PackedColour(const char* binary, std::string_view token, const PCDField
   {
     double d;
     ok = ParseDouble(token, d);
-    const float fl = static_cast<float>(d);
+    const float fl = SaturatedFloat(d);
     uint32_t bits = 0;
     std::memcpy(&bits, &fl, 4);
     return bits;
@@ -901,7 +931,7 @@ public:
     }
     if (r.Intensity)
     {
-      b.Intensity.push_back(static_cast<float>(this->Value(r.Intensity)));
+      b.Intensity.push_back(SaturatedFloat(this->Value(r.Intensity)));
     }
     if (r.RGB)
     {
@@ -918,7 +948,7 @@ public:
     }
     for (size_t e = 0; e < r.Extras.size(); ++e)
     {
-      b.Extra[e].second.push_back(static_cast<float>(this->Value(r.Extras[e])));
+      b.Extra[e].second.push_back(SaturatedFloat(this->Value(r.Extras[e])));
     }
   }
 
@@ -1706,21 +1736,22 @@ void ReadPLYVertices(const PLYElement& e, const PLYVertexLayout& layout, PLYValu
     {
       mesh.Points.push_back(row[c]);
     }
-    for (int c = 0; c < 3 && layout.Normal[0] >= 0; ++c)
+    if (layout.Normal[0] >= 0)
     {
-      mesh.Normals.push_back(static_cast<float>(row[layout.Normal[c]]));
+      const double n[3] = { row[layout.Normal[0]], row[layout.Normal[1]], row[layout.Normal[2]] };
+      PushFloatNormal(mesh.Normals, n);
     }
     for (int c = 0; c < colors; ++c)
     {
-      mesh.Colors.push_back(static_cast<unsigned char>(row[layout.Color[c]]));
+      mesh.Colors.push_back(ColorChannel(row[layout.Color[c]]));
     }
     for (int c = 0; c < 2 && layout.TCoord[0] >= 0; ++c)
     {
-      mesh.TCoords.push_back(static_cast<float>(row[layout.TCoord[c]]));
+      mesh.TCoords.push_back(SaturatedFloat(row[layout.TCoord[c]]));
     }
     for (size_t x = 0; x < layout.Extra.size(); ++x)
     {
-      mesh.Extra[x].push_back(static_cast<float>(row[layout.Extra[x].first]));
+      mesh.Extra[x].push_back(SaturatedFloat(row[layout.Extra[x].first]));
     }
   }
 }

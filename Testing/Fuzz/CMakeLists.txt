@@ -19,6 +19,7 @@ set(_solt_examples "${PROJECT_SOURCE_DIR}/Examples/Cxx")
 add_library(SOLTFuzzReaders STATIC
   "${_solt_examples}/PointCloudFiles.cxx"
   "${_solt_examples}/PointCloudTextReaders.cxx"
+  "${_solt_examples}/StagedOutputs.cxx"
   "${_solt_examples}/VTKMessageCapture.cxx")
 target_include_directories(SOLTFuzzReaders PUBLIC "${_solt_examples}")
 target_link_libraries(SOLTFuzzReaders PUBLIC
