@@ -2,6 +2,7 @@
 """Shared makers of the bad-input catalogue: valid clouds to start from (numpy only)."""
 import os
 import struct
+import sys
 
 import numpy as np
 
@@ -52,30 +53,9 @@ PLY_TYPES = {"char": "i1", "uchar": "u1", "short": "i2", "ushort": "u2", "int": 
              "uint": "u4", "float": "f4", "double": "f8"}
 
 
-def icosphere(levels=2):
-    """Unit icosphere: (vertices, triangles)."""
-    t = (1.0 + 5.0 ** 0.5) / 2.0
-    verts = [np.array(v, float) / np.linalg.norm(v) for v in (
-        (-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t),
-        (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1))]
-    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
-             (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8),
-             (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
-    for _ in range(levels):
-        mid, out = {}, []
-
-        def midpoint(a, b):
-            key = (min(a, b), max(a, b))
-            if key not in mid:
-                m = verts[a] + verts[b]
-                verts.append(m / np.linalg.norm(m))
-                mid[key] = len(verts) - 1
-            return mid[key]
-        for a, b, c in faces:
-            ab, bc, ca = midpoint(a, b), midpoint(b, c), midpoint(c, a)
-            out += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        faces = out
-    return np.array(verts), np.array(faces)
+# The CLI suite's icosphere (same vertices and faces), one maker for both suites.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Cli"))
+from cli_test import icosphere  # noqa: E402
 
 
 def mesh_area(v, f):
