@@ -95,7 +95,7 @@
     <!-- ================================================================== -->
     <SourceProxy name="BlueNoiseResampler" class="vtkBlueNoiseResampler" label="Blue Noise Resampler">
       <Documentation
-        long_help="Resamples a triangle surface (typically SOLT Surface's output) into a random or blue-noise (Poisson-disk) point cloud with an exact number of points or a guaranteed minimum distance, up- or downsampling, optionally relaxed on the surface; point arrays are interpolated onto the new points."
+        long_help="Resamples a triangle surface (a mesh itself, or SOLT Surface's output for a point cloud) into a random or blue-noise (Poisson-disk) point cloud with an exact number of points or a guaranteed minimum distance, up- or downsampling, optionally relaxed on the surface; point arrays are interpolated onto the new points."
         short_help="Random or blue-noise points on a surface.">
         Random: area-weighted random points. Blue Noise (Target Count): exactly the target
         number of points, as far apart as the candidates allow (distance elimination at the
@@ -105,6 +105,12 @@
         from those chosen before (in selection order). Relaxation iterations move the points toward a hexagonal arrangement and keep them
         on the surface. Output point arrays: Normals, every input point array
         (interpolated; integer arrays from the nearest vertex), SourceTriangle.
+        A mesh (STL, OBJ, PLY with faces): apply Blue Noise Resampler to it directly to
+        resample its own surface (polygons are fan-triangulated and triangle strips are
+        ignored: apply Triangulate first for non-convex polygons or strips). Its vertices
+        are a poor cloud (long thin triangles, vertices on edges and rings), so a SOLT
+        Surface of them is a worse surface than the mesh. SOLT Surface is for point
+        clouds, and to rebuild a broken mesh from its vertices.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -114,7 +120,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>A triangle surface, e.g. the output of SOLT Surface.</Documentation>
+        <Documentation>A triangle surface: a mesh itself, or the output of SOLT Surface for a point cloud.</Documentation>
       </InputProperty>
       <IntVectorProperty name="SamplingMode" label="Sampling Mode" command="SetSamplingMode"
         number_of_elements="1" default_values="1">

@@ -5,8 +5,9 @@
 #   scripts/demo.sh vtk|paraview
 # Steps: install the mode's packages, build (preset <mode>'s settings in build/<mode>-demo,
 # tests not built), install SOLT into build/<mode>-install, and run the installed
-# `solt-resample` on Testing/Data/kitten.ply and Testing/Data/fandisk.ply: SOLT surface,
-# blue-noise resampling to the input's point count, metrics against the input (JSON) and
+# `solt-resample` on Testing/Data/kitten.ply and Testing/Data/fandisk.ply: blue-noise
+# resampling of the surface (the kitten scan's SOLT, the fandisk mesh's own triangles) to
+# the input's point count, metrics against the input (JSON) and
 # a picture of the resampled cloud (rendered under xvfb-run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,10 +30,10 @@ mkdir -p out
 for cloud in Testing/Data/kitten.ply Testing/Data/fandisk.ply; do
   name=$(basename "$cloud" .ply)
   xvfb-run -a -s "-screen 0 1280x1024x24" "$tool" "$cloud" "out/$name-resampled.vtp" \
-    --surface "out/$name-solt.vtp" --metrics "out/$name-metrics.json" \
+    --surface "out/$name-surface.vtp" --metrics "out/$name-metrics.json" \
     --picture "out/$name-resampled.png"
 done
 echo
 echo "SOLT ($mode mode) results in $PWD/out (made by $tool):"
-ls -1 "$PWD"/out/*-resampled.vtp "$PWD"/out/*-resampled.png "$PWD"/out/*-solt.vtp \
+ls -1 "$PWD"/out/*-resampled.vtp "$PWD"/out/*-resampled.png "$PWD"/out/*-surface.vtp \
   "$PWD"/out/*-metrics.json | sed 's/^/  /'

@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.16...3.25)
 
 set(_solt_example_components
-  CommonCore CommonDataModel IOPLY IOXML IOGeometry IOImage RenderingCore RenderingOpenGL2
+  CommonCore CommonDataModel FiltersCore IOPLY IOXML IOGeometry IOImage RenderingCore RenderingOpenGL2
   InteractionStyle)
 if (CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   project(SOLTExamples LANGUAGES C CXX)
@@ -29,6 +29,7 @@ add_executable(solt-resample
   ResampleOptions.cxx
   PointCloudFiles.cxx
   PointCloudTextReaders.cxx
+  MeshTriangles.cxx
   VTKMessageCapture.cxx
   CloudPicture.cxx
   OutputPaths.cxx

@@ -117,8 +117,8 @@ void CheckDistinctFiles(const NamedPath& input, const std::vector<NamedPath>& ou
     const Identity id = Identify(output.Path);
     if (Same(id, in))
     {
-      throw UsageError(output.Role + " '" + output.Path + "' is the input '" + input.Path +
-        "' under another name; it would be overwritten");
+      throw UsageError(output.Role + " '" + output.Path + "' is " + input.Role + " '" +
+        input.Path + "' under another name; it would be overwritten");
     }
     for (const auto& other : seen)
     {

@@ -29,8 +29,9 @@ struct NamedPath
 /// Whether `a` and `b` name the same file (see the file comment).
 bool SameFile(const std::string& a, const std::string& b);
 
-/// Throws UsageError (one line naming both paths) when an output is the input or two
-/// outputs are one file; empty paths are skipped.
+/// Throws UsageError (one line naming both paths) when an output is the input (or
+/// another file read, e.g. { "the --reference file", path }) or two outputs are one
+/// file; empty paths are skipped.
 void CheckDistinctFiles(const NamedPath& input, const std::vector<NamedPath>& outputs);
 
 /// Fails early (FileError) when the folder `path` would be written to does not exist or

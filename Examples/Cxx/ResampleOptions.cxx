@@ -98,10 +98,10 @@ std::string ResampleHelpText()
 {
   return R"(usage: solt-resample [options] INPUT OUTPUT
 
-Reads a point cloud, builds its SOLT surface (vtkSOLTSurface: one Delaunay fan per point
-in its PCA tangent plane), resamples that surface (vtkBlueNoiseResampler) and writes the
-new cloud. Existing cells of a mesh input are ignored for the surface (its vertices are
-the cloud) but are the reference surface of --metrics.
+Reads a point cloud or a mesh, resamples a surface (vtkBlueNoiseResampler) and writes the
+new cloud. The surface is the input's own triangles when it has some (a mesh), or the
+SOLT surface of its points (vtkSOLTSurface: one Delaunay fan per point in its PCA
+tangent plane) for a cloud; --surface-from chooses.
 
   INPUT    .ply .vtp .obj .stl .xyz .pts .pcd (by extension, any case)
            .xyz: x y z [nx ny nz] per line, separators space/tab/comma, '#' comments
@@ -120,10 +120,21 @@ the cloud) but are the reference surface of --metrics.
            they are float (binary float .ply, .stl, Float32 .vtp); .xyz writes 17
            significant digits for double points, 9 for float ones; .vtp keeps the type.
 
+Surface:
+  --surface-from input|solt  the surface that is resampled: input = the input's own
+                       triangles (polygons and triangle strips, triangulated; the input
+                       has triangles when one of them has a nonzero area), solt = the
+                       SOLT surface of the input's points, its cells ignored (default:
+                       input when the input has triangles, solt otherwise; input on a
+                       file without triangles is an error; the SOLT options below need
+                       solt)
+
 Outputs (written to temporary files and renamed at the end: nothing is written on failure):
-  --surface FILE       also write the SOLT surface (.ply or .vtp)
-  --metrics FILE.json  write the metrics (vtkResamplingMetrics against the input and
-                       against the SOLT surface), counts, parameters, timings as JSON
+  --surface FILE       also write the surface that was resampled (.ply or .vtp): the
+                       SOLT, or the input's triangles
+  --metrics FILE.json  write the metrics (vtkResamplingMetrics against the input, or
+                       --reference, and against the SOLT surface when one was built),
+                       counts, parameters, timings as JSON
   --picture FILE.png   render the resampled cloud (needs an X display, e.g. xvfb-run)
   --quiet              print nothing on success (errors still go to stderr)
 
@@ -138,19 +149,22 @@ Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude
                        not with --min-distance)
   --seed S             seed of the random candidates, any int (default 0)
   --candidate-factor F candidates per output point for blue noise, 2..20 (default 4)
-  --multiplicity-weights on|off  weigh SOLT triangles by Multiplicity/3 (default on)
+  --multiplicity-weights on|off  weigh SOLT triangles by Multiplicity/3 (default on;
+                       a mesh's own triangles have no Multiplicity: weighed by area)
   --feature-aware on|off     samples on the sharp creases first, denser blue noise near
                        them (default off; blue-noise --target/--ratio only, no --relax)
   --feature-angle A    crease threshold in degrees, 1..179 (default 30)
   --feature-density F  spacing at the creases is 1/F of the plain one, 1..5 (default 2)
   --feature-band B     width of the denser band, in plain spacings, 0.5..50 (default 2)
-  --feature-method triangles|planes  crease detection: the SOLT fans' triangle normals
-                       (CAD mesh vertices) or planes fitted to the point neighbourhoods
-                       (scans, thin sheets, sub-spacing chamfers) (default triangles)
+  --feature-method triangles|planes  crease detection: the normals of the resampled
+                       surface's triangles (a mesh input's own, or the SOLT fans') or
+                       planes fitted to the point neighbourhoods (scans, thin sheets,
+                       sub-spacing chamfers) (default triangles)
   --feature-min-multiplicity M  SOLT triangles proposed by fewer than M fans do not
-                       count for the crease detection, 1..255 (default 2)
+                       count for the crease detection, 1..255 (default 2; no effect on a
+                       mesh's own triangles, which have no Multiplicity)
 
-SOLT surface (vtkSOLTSurface):
+SOLT surface (vtkSOLTSurface; with --surface-from solt, or a cloud input):
   --neighborhood knn|radius  how neighbourhoods are gathered (default knn)
   --neighbors K        k nearest neighbours, 3..64 (default 16; knn only)
   --radius R           neighbourhood radius (data units, >= 0; 0 = automatic);
@@ -162,6 +176,10 @@ SOLT surface (vtkSOLTSurface):
   --orient-normals on|off    orient normals consistently (default on)
 
 Metrics (with --metrics):
+  --reference FILE     the mesh the metrics measure against instead of the input (a
+                       clean CAD part, the ground truth of a noisy scan): any INPUT
+                       format, with triangles; read and checked like the input; no
+                       output may be it (needs --metrics)
   --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)
   --histogram-bins N   bins of the nearest-neighbour histogram, 1..100000 (default 50)
   --volume on|off      volume preservation error (default on; the costliest metric)
@@ -200,6 +218,16 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     { "--surface", [&](const std::string&, const std::string& v) { o.Surface = v; } },
     { "--metrics", [&](const std::string&, const std::string& v) { o.Metrics = v; } },
     { "--picture", [&](const std::string&, const std::string& v) { o.Picture = v; } },
+    { "--reference", [&](const std::string&, const std::string& v) { o.Reference = v; } },
+    { "--surface-from",
+      [&](const std::string& n, const std::string& v) {
+        if (v != "input" && v != "solt")
+        {
+          Usage(n + " needs input or solt, got '" + v + "'");
+        }
+        o.SurfaceFrom = v == "input" ? ResampleOptions::SurfaceSource::Input
+                                     : ResampleOptions::SurfaceSource::Solt;
+      } },
     { "--mode",
       [&](const std::string& n, const std::string& v) {
         if (v != "random" && v != "blue-noise" && v != "farthest")
@@ -410,6 +438,24 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     Usage("--radius and --radius-factor need --neighborhood radius, not knn");
   }
   o.RadiusNeighborhood = neighborhood == "radius" || has("--radius") || has("--radius-factor");
+  for (const char* solt : { "--neighborhood", "--neighbors", "--radius", "--radius-factor",
+         "--tangent-threshold", "--degeneracy-tolerance", "--min-multiplicity",
+         "--orient-normals" })
+  {
+    if (has(solt))
+    {
+      o.SoltOptionsGiven += (o.SoltOptionsGiven.empty() ? "" : " ") + std::string(solt);
+    }
+  }
+  if (o.SurfaceFrom == ResampleOptions::SurfaceSource::Input && !o.SoltOptionsGiven.empty())
+  {
+    Usage(o.SoltOptionsGiven + ": SOLT options need --surface-from solt (with input, the "
+          "input's own triangles are resampled)");
+  }
+  if (has("--reference") && !has("--metrics"))
+  {
+    Usage("--reference needs --metrics (it is the mesh the metrics measure against)");
+  }
   if (o.RadiusNeighborhood && has("--neighbors"))
   {
     Usage("--neighbors applies to knn neighbourhoods, not to radius ones");
@@ -428,6 +474,11 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage("unsupported input extension in '" + o.Input +
       "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd)");
+  }
+  if (!o.Reference.empty() && !IsInputFormat(Extension(o.Reference)))
+  {
+    Usage("unsupported --reference extension in '" + o.Reference +
+      "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd, with triangles)");
   }
   if (!IsCloudOutputFormat(Extension(o.Output)))
   {
@@ -456,6 +507,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   if (outputs.count(o.Input))
   {
     Usage("an output would overwrite the input '" + o.Input + "'");
+  }
+  if (!o.Reference.empty() && outputs.count(o.Reference))
+  {
+    Usage("an output would overwrite the --reference file '" + o.Reference + "'");
   }
   return o;
 }

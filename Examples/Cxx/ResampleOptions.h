@@ -9,7 +9,8 @@
  * documented range (no silent clamping), conflicting options (`--target`, `--ratio`,
  * `--min-distance` are mutually exclusive; `--mode random` with `--min-distance`;
  * `--neighbors` with radius neighbourhoods; `--feature-*` without `--feature-aware on`,
- * or feature-aware sampling with `--mode random`, `--min-distance` or `--relax`) and unsupported file extensions throw
+ * or feature-aware sampling with `--mode random`, `--min-distance` or `--relax`; SOLT
+ * options with `--surface-from input`) and unsupported file extensions throw
  * UsageError, whose what() is the one line the tool prints before exiting with code 2.
  */
 #ifndef ResampleOptions_h
@@ -30,9 +31,22 @@ struct ResampleOptions
 {
   std::string Input, Output;           // positional
   std::string Surface, Metrics, Picture; // optional outputs ("" = none)
+  std::string Reference;               // --reference FILE: the metrics' mesh ("" = the input)
   bool Quiet = false;
   bool Help = false;
   bool Version = false;
+
+  /// --surface-from: which surface is resampled. Automatic (not given): the input's own
+  /// triangles when it has any (MeshTriangles.h), else the SOLT of its points.
+  enum class SurfaceSource
+  {
+    Automatic,
+    Input,
+    Solt
+  };
+  SurfaceSource SurfaceFrom = SurfaceSource::Automatic;
+  /// The SOLT options given on the command line (they have no effect on the input path).
+  std::string SoltOptionsGiven;
 
   // vtkSOLTSurface
   bool RadiusNeighborhood = false; // --neighborhood knn|radius, or implied by --radius

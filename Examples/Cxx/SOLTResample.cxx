@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// solt-resample: resample a point cloud through its SOLT surface from the command line.
+// solt-resample: resample a mesh's own surface, or a point cloud through its SOLT surface,
+// from the command line.
 //   solt-resample [options] INPUT OUTPUT        (solt-resample --help lists every option)
-// Pipeline: read (PointCloudFiles.h) -> vtkSOLTSurface -> vtkBlueNoiseResampler ->
-// [vtkResamplingMetrics against the input and against the SOLT] -> write. Every output is
+// Pipeline: read (PointCloudFiles.h) -> the input's triangles (MeshTriangles.h) or
+// vtkSOLTSurface (--surface-from) -> vtkBlueNoiseResampler -> [vtkResamplingMetrics
+// against the input or --reference, and against the SOLT] -> write. Every output is
 // written under a temporary name and renamed once all of them are written, so a failed
 // run leaves nothing behind (StagedOutputs.h), and no output may be the input or another
 // output under another spelling (OutputPaths.h). Failures print one line on stderr; exit
 // codes 0 (success), 1 (runtime failure), 2 (usage error).
 #include "CloudPicture.h"
+#include "MeshTriangles.h"
 #include "OutputPaths.h"
 #include "PointCloudFiles.h"
 #include "ResampleOptions.h"
@@ -565,9 +568,12 @@ struct RunResult
   vtkIdType Target = 0;
   bool DistanceMode = false;
   ThreadSetting Threads;
-  vtkSmartPointer<vtkSOLTSurface> Solt;
+  bool FromInput = false; ///< the input's own triangles are resampled (no SOLT)
+  vtkSmartPointer<vtkPolyData> InputTriangles; ///< MeshTriangles(Input.Data) when used
+  vtkSmartPointer<vtkPolyData> Reference;      ///< the --reference mesh, or null
+  vtkSmartPointer<vtkSOLTSurface> Solt;        ///< null when FromInput
   vtkSmartPointer<vtkBlueNoiseResampler> Resampler;
-  vtkPolyData* Surface = nullptr;
+  vtkPolyData* Surface = nullptr; ///< the resampled surface: the SOLT or InputTriangles
   vtkPolyData* Resampled = nullptr;
   vtkSmartPointer<vtkTable> MetricsInput, MetricsSurface, Histogram;
   Timings Time;
@@ -609,9 +615,52 @@ void ChooseTarget(const solt_cli::ResampleOptions& o, RunResult& r)
 }
 
 //------------------------------------------------------------------------------
+// --surface-from: the input's own triangles (given, or by default when it has some) or
+// the SOLT of its points; and the --reference mesh. Part of the read stage.
+void ChooseSurface(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCapture* capture)
+{
+  using Source = solt_cli::ResampleOptions::SurfaceSource;
+  if (o.SurfaceFrom != Source::Solt)
+  {
+    r.InputTriangles = solt_cli::MeshTriangles(r.Input.Data);
+    CheckStage(capture, "triangulating " + o.Input);
+    if (!r.InputTriangles && o.SurfaceFrom == Source::Input)
+    {
+      throw RuntimeFailure("--surface-from input: " + o.Input +
+        " has no triangle of nonzero area (a point cloud); leave the option out or use "
+        "--surface-from solt to build its SOLT surface");
+    }
+  }
+  r.FromInput = r.InputTriangles != nullptr;
+  if (r.FromInput && !o.Quiet)
+  {
+    std::cout << "solt-resample: " << o.Input << ": resampling its own "
+              << r.InputTriangles->GetNumberOfPolys()
+              << " triangles (--surface-from solt resamples the SOLT of its vertices)"
+              << std::endl;
+  }
+  if (r.FromInput && !o.SoltOptionsGiven.empty())
+  {
+    capture->DisplayWarningText((o.SoltOptionsGiven + ": no effect, " + o.Input +
+      "'s own triangles are resampled (--surface-from solt builds a SOLT of its vertices)")
+                                  .c_str());
+  }
+  if (!o.Reference.empty())
+  {
+    r.Reference = solt_cli::ReadReferenceMesh(o.Reference, capture);
+    CheckStage(capture, "reading --reference " + o.Reference);
+  }
+}
+
+//------------------------------------------------------------------------------
 void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* observer,
   VTKMessageCapture* capture)
 {
+  if (r.FromInput)
+  {
+    r.Surface = r.InputTriangles;
+    return;
+  }
   r.Solt = vtkSmartPointer<vtkSOLTSurface>::New();
   vtkSOLTSurface* solt = r.Solt;
   solt->AddObserver(vtkCommand::ProgressEvent, observer);
@@ -652,7 +701,14 @@ void Resample(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obse
   r.Resampler = vtkSmartPointer<vtkBlueNoiseResampler>::New();
   vtkBlueNoiseResampler* resampler = r.Resampler;
   resampler->AddObserver(vtkCommand::ProgressEvent, observer);
-  resampler->SetInputConnection(r.Solt->GetOutputPort());
+  if (r.Solt)
+  {
+    resampler->SetInputConnection(r.Solt->GetOutputPort());
+  }
+  else
+  {
+    resampler->SetInputData(r.Surface);
+  }
   resampler->SetSamplingMode(r.Mode);
   resampler->SetTargetNumberOfPoints(r.Target);
   if (r.DistanceMode)
@@ -680,7 +736,9 @@ void Resample(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obse
 }
 
 //------------------------------------------------------------------------------
-// Metrics: against the input (its triangles when it is a mesh) and against the SOLT.
+// Metrics: against --reference, or else the input (its triangles when it is a mesh: the
+// ones resampled with FromInput), and against the resampled surface unless that is the
+// reference already (the input's own triangles without --reference).
 void Measure(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* observer,
   VTKMessageCapture* capture)
 {
@@ -703,8 +761,14 @@ void Measure(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obser
     }
     return vtkSmartPointer<vtkTable>(vtkTable::SafeDownCast(metrics->GetOutputDataObject(0)));
   };
-  r.MetricsInput = measure(r.Input.Data, &r.Histogram);
-  r.MetricsSurface = measure(r.Surface, nullptr);
+  vtkDataObject* reference = r.Reference ? r.Reference.Get()
+    : r.FromInput                         ? r.InputTriangles.Get()
+                                          : r.Input.Data.Get();
+  r.MetricsInput = measure(reference, &r.Histogram);
+  if (!r.FromInput || r.Reference)
+  {
+    r.MetricsSurface = measure(r.Surface, nullptr);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -744,7 +808,7 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("volume_resolution", o.VolumeResolution)
     .Add("volume_neighbors", o.VolumeNeighbors);
   Json::Object params;
-  params.Add("solt", soltParams.Str())
+  params.Add("solt", r.Solt ? soltParams.Str() : std::string("null"))
     .Add("resampler", resamplerParams.Str())
     .Add("metrics", metricsParams.Str())
     .Add("threads", r.Threads.Used)
@@ -757,11 +821,14 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
 std::string TimingsJson(const RunResult& r, double totalBeforeJson)
 {
   Json::Object soltStages;
-  soltStages.Add("neighbors", r.Solt->GetNeighborsTime())
-    .Add("tangent_plane", r.Solt->GetTangentPlaneTime())
-    .Add("fans", r.Solt->GetFanTime())
-    .Add("merge", r.Solt->GetMergeTime())
-    .Add("orientation", r.Solt->GetOrientationTime());
+  if (r.Solt)
+  {
+    soltStages.Add("neighbors", r.Solt->GetNeighborsTime())
+      .Add("tangent_plane", r.Solt->GetTangentPlaneTime())
+      .Add("fans", r.Solt->GetFanTime())
+      .Add("merge", r.Solt->GetMergeTime())
+      .Add("orientation", r.Solt->GetOrientationTime());
+  }
   Json::Object resampleStages;
   resampleStages.Add("candidates", r.Resampler->GetCandidateTime())
     .Add("elimination", r.Resampler->GetEliminationTime())
@@ -770,7 +837,7 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
   Json::Object timings;
   timings.Add("read", r.Time.Read)
     .Add("solt", r.Time.Solt)
-    .Add("solt_stages", soltStages.Str())
+    .Add("solt_stages", r.Solt ? soltStages.Str() : std::string("null"))
     .Add("resample", r.Time.Resample)
     .Add("resample_stages", resampleStages.Str())
     .Add("metrics", r.Time.Metrics)
@@ -799,9 +866,20 @@ std::string MetricsDocument(const solt_cli::ResampleOptions& o, const RunResult&
     .Add("point_arrays", ArrayNames(r.Resampled->GetPointData()));
   Json::Object surfaceJson;
   surfaceJson.AddString("path", o.Surface)
+    .AddString("from", r.FromInput ? "input" : "solt")
     .Add("points", static_cast<double>(r.Surface->GetNumberOfPoints()))
     .Add("triangles", static_cast<double>(r.Surface->GetNumberOfPolys()));
-  if (o.RadiusNeighborhood)
+  std::string referenceJson = "null";
+  if (r.Reference)
+  {
+    Json::Object reference;
+    reference.AddString("path", o.Reference)
+      .AddString("format", solt_cli::Extension(o.Reference))
+      .Add("points", static_cast<double>(r.Reference->GetNumberOfPoints()))
+      .Add("triangles", static_cast<double>(r.Reference->GetNumberOfPolys()));
+    referenceJson = reference.Str();
+  }
+  if (r.Solt && o.RadiusNeighborhood)
   {
     surfaceJson.Add("effective_radius", r.Solt->GetEffectiveRadius());
   }
@@ -825,12 +903,15 @@ std::string MetricsDocument(const solt_cli::ResampleOptions& o, const RunResult&
     .AddString("version", SOLT_RESAMPLE_VERSION)
     .Add("input", inputJson.Str())
     .Add("output", outputJson.Str())
+    .AddString("surface_from", r.FromInput ? "input" : "solt")
     .Add("surface", surfaceJson.Str())
+    .Add("reference", referenceJson)
     .AddString("picture", o.Picture)
     .Add("parameters", ParametersJson(o, r))
     .Add("resampler_field_data", fieldData.Str())
     .Add("metrics", MetricsObject(r.MetricsInput).Str())
-    .Add("metrics_vs_surface", MetricsObject(r.MetricsSurface).Str())
+    .Add("metrics_vs_surface",
+      r.MetricsSurface ? MetricsObject(r.MetricsSurface).Str() : std::string("null"))
     .Add("nearest_neighbor_histogram", HistogramArray(r.Histogram))
     .Add("timings_seconds", TimingsJson(r, totalBeforeJson))
     .Add("warnings", warnings + "]");
@@ -900,18 +981,21 @@ void PrintSummary(const solt_cli::ResampleOptions& o, const RunResult& r,
               << (w.second > 1 ? " (" + std::to_string(w.second) + " times)" : std::string())
               << "\n";
   }
-  std::cout << "solt-resample: " << o.Input << ": " << r.InputPoints << " points -> SOLT "
-            << r.Surface->GetNumberOfPolys() << " triangles -> "
+  std::cout << "solt-resample: " << o.Input << ": " << r.InputPoints << " points -> "
+            << (r.FromInput ? "its own " : "SOLT ") << r.Surface->GetNumberOfPolys()
+            << " triangles -> "
             << r.Resampled->GetNumberOfPoints() << " "
             << (o.RandomMode ? "random" : o.FarthestMode ? "farthest-point" : "blue-noise")
             << " points\n";
   if (r.MetricsInput)
   {
-    std::cout << "  metrics vs input: uniformity " << Metric(r.MetricsInput, "Uniformity")
-              << "%, Chamfer " << Metric(r.MetricsInput, "ChamferDistancePercent")
-              << "%, Hausdorff " << Metric(r.MetricsInput, "HausdorffDistancePercent")
-              << "% of the diagonal; relative radius " << Metric(r.MetricsSurface, "RelativeRadius")
-              << " on the SOLT\n";
+    std::cout << "  metrics vs " << (r.Reference ? "--reference" : "input") << ": uniformity "
+              << Metric(r.MetricsInput, "Uniformity") << "%, Chamfer "
+              << Metric(r.MetricsInput, "ChamferDistancePercent") << "%, Hausdorff "
+              << Metric(r.MetricsInput, "HausdorffDistancePercent")
+              << "% of the diagonal; relative radius "
+              << Metric(r.MetricsSurface ? r.MetricsSurface : r.MetricsInput, "RelativeRadius")
+              << (r.FromInput ? " on the input mesh\n" : " on the SOLT\n");
   }
   const Timings& t = r.Time;
   std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, metrics %.3f, picture %.3f, "
@@ -957,6 +1041,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
     throw FileError(o.Input + ": " + std::to_string(r.InputPoints) +
       " valid point(s); SOLT needs at least 3");
   }
+  ChooseSurface(o, r, capture);
   r.Time.Read = lap.Lap();
 
   ChooseTarget(o, r);
@@ -989,9 +1074,14 @@ int main(int argc, char* argv[])
     if (!options.Help && !options.Version)
     {
       // An output spelled as another path to the input or to another output.
-      solt_cli::CheckDistinctFiles({ "the input", options.Input },
-        { { "OUTPUT", options.Output }, { "--surface", options.Surface },
-          { "--metrics", options.Metrics }, { "--picture", options.Picture } });
+      const std::vector<solt_cli::NamedPath> outputs = { { "OUTPUT", options.Output },
+        { "--surface", options.Surface }, { "--metrics", options.Metrics },
+        { "--picture", options.Picture } };
+      solt_cli::CheckDistinctFiles({ "the input", options.Input }, outputs);
+      if (!options.Reference.empty())
+      {
+        solt_cli::CheckDistinctFiles({ "the --reference file", options.Reference }, outputs);
+      }
     }
   }
   catch (const solt_cli::UsageError& e)

@@ -1,12 +1,17 @@
-"""Resample every point cloud in a folder with SOLT (pvpython, pvbatch, mpirun pvbatch).
+"""Resample every point cloud or mesh in a folder with SOLT (pvpython, pvbatch, mpirun pvbatch).
 
-For each cloud (.ply .vtp .obj .stl .csv, sorted by name): SOLT Surface, then Blue Noise
-Resampler to a target count (or a ratio of the input count, or a minimum spacing); the new
-cloud is written as PLY and/or VTP next to a CSV of metrics (Resampling Metrics of the new
-cloud against the input: Chamfer, Hausdorff, coverage, uniformity, ...), one row per file,
-with one progress line per file on stdout.
+For each file (.ply .vtp .obj .stl .csv, sorted by name): the surface to resample is the
+file's own triangles when it has some (Triangulate: polygons and triangle strips, a mesh
+has triangles when their area is above zero), else the SOLT Surface of its points (a
+cloud); --surface-from input|solt forces one (input on a cloud fails that file). Blue
+Noise Resampler then resamples it to a target count (or a ratio of the input count, or a
+minimum spacing); the new cloud is written as PLY and/or VTP next to a CSV of metrics
+(Resampling Metrics of the new cloud against the input: Chamfer, Hausdorff, coverage,
+uniformity, ...), one row per file (`surface_from` says which surface), with one progress
+line per file on stdout.
 
     pvpython batch_resample.py IN_DIR OUT_DIR [--target N | --ratio R | --spacing D[%]]
+                               [--surface-from input|solt]
     mpirun -np 2 pvbatch batch_resample.py IN_DIR OUT_DIR ...
 
 The SOLT plugin is found by --plugin, or as SOLTPlugin.so under $PV_PLUGIN_PATH.
@@ -46,6 +51,9 @@ def parse_args():
                       "or in percent of the cloud's bounding-box diagonal with a %% suffix")
     parser.add_argument("--format", default="ply,vtp", help="ply, vtp or ply,vtp (default)")
     parser.add_argument("--csv", help="metrics CSV (default OUT_DIR/metrics.csv)")
+    parser.add_argument("--surface-from", choices=("input", "solt"),
+                        help="resample the file's own triangles (input) or the SOLT of its "
+                        "points (solt); default: input for a mesh, solt for a cloud")
     parser.add_argument("--neighbors", type=int, default=16, help="SOLT k nearest (default 16)")
     parser.add_argument("--relaxation", type=int, default=5, help="relaxation iterations (default 5)")
     parser.add_argument("--seed", type=int, default=1)
@@ -103,6 +111,29 @@ def open_cloud(path):
     return reader
 
 
+def has_triangles(proxy):
+    """Whether the proxy's polygons and strips have a nonzero total area (Integrate
+    Variables sums the unsigned areas of its 2D cells over every rank)."""
+    integrate = simple.IntegrateVariables(Input=proxy)
+    try:
+        integrate.UpdatePipeline()
+        area = integrate.GetCellDataInformation().GetArray("Area")
+        return area is not None and area.GetRange(0)[1] > 0.0
+    finally:
+        simple.Delete(integrate)
+
+
+def surface_source(source, choice):
+    """"input" or "solt" for the file (--surface-from, else by its triangles)."""
+    if choice == "solt":
+        return "solt"
+    if has_triangles(source):
+        return "input"
+    if choice == "input":
+        raise RuntimeError("--surface-from input: the file has no triangle of nonzero area")
+    return "solt"
+
+
 def write_cloud(cloud, path):
     from vtkmodules.vtkIOPLY import vtkPLYWriter
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
@@ -138,14 +169,22 @@ def resample(path, name, args, ranks, metrics_columns):
         bounds = info.GetBounds()
         diagonal = math.sqrt(sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)))
 
+        surface_from = surface_source(source, args.surface_from)
         cloud = source
-        if ranks > 1:
+        if ranks > 1 and surface_from == "input":
+            # One spatial piece of the triangles per rank (D3 gives an unstructured grid).
+            cloud = make(simple.D3(Input=cloud, BoundaryMode="Assign cells uniquely"))
+            cloud = make(simple.ExtractSurface(Input=cloud))
+        elif ranks > 1:
             # Vertex cells (D3 distributes cells), then one spatial piece per rank.
             cloud = make(simple.MaskPoints(Input=cloud, OnRatio=1, MaximumNumberofPoints=2 ** 31 - 1,
                                            ProportionallyDistributeMaximumNumberOfPoints=0,
                                            GenerateVertices=1, SingleVertexPerCell=1))
             cloud = make(simple.D3(Input=cloud, BoundaryMode="Assign cells uniquely"))
-        surface = make(simple.SOLTSurface(Input=cloud, NumberOfNeighbors=args.neighbors))
+        if surface_from == "input":
+            surface = make(simple.Triangulate(Input=cloud))
+        else:
+            surface = make(simple.SOLTSurface(Input=cloud, NumberOfNeighbors=args.neighbors))
         resampler = make(simple.BlueNoiseResampler(Input=surface, Seed=args.seed,
                                                    RelaxationIterations=args.relaxation))
         if args.spacing is not None:
@@ -176,7 +215,8 @@ def resample(path, name, args, ranks, metrics_columns):
             written.append(out)
 
         row = {"file": os.path.basename(path), "input_points": n_in, "output_points": n_out,
-               "ranks": ranks, "solt_triangles": triangles, "seconds": round(seconds, 3)}
+               "ranks": ranks, "surface_from": surface_from, "surface_triangles": triangles,
+               "seconds": round(seconds, 3)}
         if not args.no_metrics:
             # Measured on rank 0 alone, against the whole input: the metrics filter's own
             # VTK object runs locally on the gathered data.
@@ -237,11 +277,12 @@ def main():
         if "ChamferDistancePercent" in row:
             quality = "; Chamfer %.3f%% of the diagonal, uniformity %.1f%%" % (
                 row["ChamferDistancePercent"], row["Uniformity"])
-        print("%s: %d -> %d points on %d rank(s) in %.2f s%s -> %s" % (
-            label, row["input_points"], n_out, ranks, row["seconds"], quality,
+        print("%s: %d -> %d points (%s surface) on %d rank(s) in %.2f s%s -> %s" % (
+            label, row["input_points"], n_out, row["surface_from"], ranks, row["seconds"], quality,
             ", ".join(written)), flush=True)
 
-    fields = ["file", "input_points", "output_points", "ranks", "solt_triangles", "seconds"]
+    fields = ["file", "input_points", "output_points", "ranks", "surface_from",
+              "surface_triangles", "seconds"]
     fields += [c for c in columns if c not in fields]
     with open(csv_path, "w", newline="") as out:
         writer = csv.DictWriter(out, fieldnames=fields)

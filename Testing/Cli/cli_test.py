@@ -254,11 +254,13 @@ def read_obj_mesh(t):
 def read_stl_ascii(t):
     v, f = icosphere(3)
     write_stl(t.path("in.stl"), v, f, binary=False)
-    t.ok("in.stl", "out.xyz", "--target", TARGET, "--surface", "solt.vtp")
+    t.ok("in.stl", "out.xyz", "--target", TARGET, "--surface", "mesh.vtp")
     on_sphere(t.expect_count("out.xyz", TARGET))
-    # The SOLT is built on the input points: the STL corners merged into the mesh vertices.
-    check('NumberOfPoints="%d"' % len(v) in t.vtp_arrays("solt.vtp"),
+    # The resampled surface is the STL's triangles, its corners merged into the vertices.
+    check('NumberOfPoints="%d"' % len(v) in t.vtp_arrays("mesh.vtp"),
           "STL corners must be merged into %d vertices" % len(v))
+    check('NumberOfPolys="%d"' % len(f) in t.vtp_arrays("mesh.vtp"),
+          "the surface written is the STL's %d triangles" % len(f))
 
 
 @case
@@ -470,6 +472,7 @@ def feature_aware_on_fandisk(t):
          "--feature-density", 2.5, "--feature-band", 3, "--metrics", "m.json", "--volume", "off",
          "--coverage-samples", 1000)
     m = json.load(open(t.path("m.json")))
+    check(m["surface_from"] == "input", "the mesh's own triangles are resampled by default")
     check(m["output"]["points"] == 2000, "feature-aware blue noise keeps the exact target")
     for array in ("IsFeatureSample", "FeatureDistance"):
         check(array in m["output"]["point_arrays"], "feature-aware output has %s" % array)
@@ -481,6 +484,106 @@ def feature_aware_on_fandisk(t):
     p = json.load(open(t.path("p.json")))
     check(p["output"]["points"] == 2000, "plane-pair feature-aware blue noise keeps the target")
     check(p["parameters"]["resampler"]["feature_method"] == "planes", "JSON records planes")
+
+
+# Mesh inputs: --surface-from, --reference ------------------------------------------------
+BLADE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "blade.ply")
+QUICK_METRICS = ("--coverage-samples", 20000, "--volume", "off")
+
+
+@case
+def mesh_input_resamples_its_own_surface(t):
+    """A mesh is resampled on its own triangles: on them to float precision, and with a
+    better coverage than the SOLT of its vertices (the blade: long thin CAD triangles)."""
+    t.ok(BLADE, "own.xyz", "--target", 2000, "--metrics", "own.json", *QUICK_METRICS)
+    own = json.load(open(t.path("own.json")))
+    check(own["surface_from"] == "input" and own["surface"]["from"] == "input",
+          "the JSON says the input's surface was resampled")
+    check(own["metrics_vs_surface"] is None, "no second measure against the same mesh")
+    check(own["parameters"]["solt"] is None, "no SOLT parameters without a SOLT")
+    check(own["surface"]["triangles"] == own["input"]["cells"],
+          "the resampled surface is the input's %d triangles" % own["input"]["cells"])
+    diagonal = own["metrics"]["Diagonal"]
+    check(own["metrics"]["PointToSurfaceMax"] < 1e-6 * diagonal,
+          "output points lie on the input mesh (max distance %g, diagonal %g)"
+          % (own["metrics"]["PointToSurfaceMax"], diagonal))
+    t.expect_count("own.xyz", 2000)
+    t.ok(BLADE, "solt.xyz", "--target", 2000, "--metrics", "solt.json", "--surface-from",
+         "solt", *QUICK_METRICS)
+    solt = json.load(open(t.path("solt.json")))
+    check(solt["surface_from"] == "solt" and solt["metrics_vs_surface"] is not None,
+          "--surface-from solt measures against the input and the SOLT")
+    check(own["metrics"]["PointToSurfaceMean"] < solt["metrics"]["PointToSurfaceMean"],
+          "the SOLT of the vertices leaves the mesh, the input's own triangles do not")
+    check(own["metrics"]["Coverage"] < solt["metrics"]["Coverage"],
+          "the input's own surface covers the mesh better (coverage %g vs %g for the SOLT)"
+          % (own["metrics"]["Coverage"], solt["metrics"]["Coverage"]))
+
+
+@case
+def mesh_input_on_its_faces(t):
+    """Icosphere PLY: the default reports the input's triangles in one info line; every
+    output point lies on a face (inside the unit sphere, outside the faces' planes' nearest
+    approach to the centre)."""
+    v, f = icosphere(2)
+    write_ply(t.path("ico.ply"), v, faces=f)
+    proc = t.ok("ico.ply", "out.xyz", "--target", TARGET)
+    info = [l for l in proc.stdout.splitlines() if "resampling its own" in l]
+    check(len(info) == 1 and "%d triangles" % len(f) in info[0],
+          "one info line names the input's %d triangles" % len(f))
+    p = t.expect_count("out.xyz", TARGET)[:, :3]
+    r = np.linalg.norm(p, axis=1)
+    normals = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    planes = np.abs(np.sum(normals * v[f[:, 0]], axis=1)) / np.linalg.norm(normals, axis=1)
+    check(r.max() <= 1.0 + 1e-6 and r.min() >= planes.min() - 1e-6,
+          "points on the faces: radii %g..%g" % (r.min(), r.max()))
+    quiet = t.ok("ico.ply", "q.xyz", "--target", TARGET, "--quiet")
+    check(quiet.stdout == "", "--quiet prints nothing, not even the info line")
+    # SOLT options have no effect on the input's triangles: a warning says so.
+    warned = t.ok("ico.ply", "w.xyz", "--target", TARGET, "--neighbors", 12)
+    check("--neighbors: no effect" in warned.stderr, "the ignored SOLT option is warned about")
+    t.ok("ico.ply", "s.xyz", "--target", TARGET, "--neighbors", 12, "--surface-from", "solt")
+
+
+@case
+def surface_from_errors(t):
+    p, _ = sphere_cloud()
+    write_text(t.path("in.xyz"), "".join("%.9g %.9g %.9g\n" % tuple(x) for x in p))
+    line = t.fails(1, "in.xyz", "out.xyz", "--surface-from", "input")
+    check("no triangle" in line and "in.xyz" in line, "the error says the cloud has no triangles")
+    t.fails(2, "in.xyz", "out.xyz", "--surface-from", "mesh")
+    t.fails(2, "in.xyz", "out.xyz", "--surface-from", "input", "--neighbors", 8)
+    t.ok("in.xyz", "out.xyz", "--surface-from", "solt", "--target", TARGET)
+
+
+@case
+def reference_mesh_for_the_metrics(t):
+    """--reference: the metrics measure the cloud against that mesh instead of the input."""
+    p, n = sphere_cloud()
+    write_ply(t.path("cloud.ply"), p, n)
+    v, f = icosphere(3)
+    write_obj(t.path("ico.obj"), v, f)
+    write_text(t.path("points.xyz"), "".join("%.9g %.9g %.9g\n" % tuple(x) for x in v))
+    t.fails(1, "cloud.ply", "out.xyz", "--metrics", "m.json", "--reference", "missing.obj")
+    line = t.fails(1, "cloud.ply", "out.xyz", "--metrics", "m.json", "--reference", "points.xyz")
+    check("points.xyz" in line and "no triangle" in line, "a cloud cannot be the reference")
+    t.fails(2, "cloud.ply", "out.xyz", "--reference", "ico.obj")  # without --metrics
+    t.fails(2, "cloud.ply", "out.xyz", "--metrics", "m.json", "--reference", "ico.dat")
+    t.fails(2, "cloud.ply", "out.xyz", "--metrics", "m.json", "--reference", "out.xyz")
+    t.ok("cloud.ply", "plain.xyz", "--target", TARGET, "--metrics", "plain.json", *QUICK_METRICS)
+    t.ok("cloud.ply", "out.xyz", "--target", TARGET, "--metrics", "m.json", "--reference",
+         "ico.obj", *QUICK_METRICS)
+    plain, m = json.load(open(t.path("plain.json"))), json.load(open(t.path("m.json")))
+    check(m["reference"]["path"] == "ico.obj" and m["reference"]["triangles"] == len(f),
+          "the JSON records the reference and its %d triangles" % len(f))
+    check(plain["reference"] is None, "no reference: null")
+    check(m["metrics"]["ReferencePoints"] == len(v) and plain["metrics"]["ReferencePoints"] == N,
+          "the metrics' reference is the mesh's %d vertices, not the cloud's %d" % (len(v), N))
+    check(plain["metrics"]["PointToSurfaceMean"] is None and
+          0 < m["metrics"]["PointToSurfaceMean"] < 0.01,
+          "point-to-surface distances exist against the mesh only")
+    check(m["metrics_vs_surface"] == plain["metrics_vs_surface"],
+          "the SOLT measure does not depend on --reference")
 
 
 @case
@@ -520,6 +623,7 @@ def threads_give_identical_output(t):
 def help_lists_every_option(t):
     proc = t.ok("--help")
     for option in ("--surface", "--metrics", "--picture", "--quiet", "--mode", "--target",
+                   "--surface-from", "--reference",
                    "--ratio", "--min-distance", "--relax", "--seed", "--feature-min-multiplicity",
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
