@@ -36,6 +36,7 @@ OUT_OF_RANGE = [
     ("--volume", ["sometimes", "2"]),
     ("--neighborhood", ["ball"]),
     ("--feature-method", ["normals"]),
+    ("--surface-from", ["mesh", "INPUT", ""]),
 ]
 # Options that need another option.
 NEEDS = {"--feature-angle": ["--feature-aware", "on"], "--feature-density": ["--feature-aware", "on"],

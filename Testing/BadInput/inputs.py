@@ -87,8 +87,8 @@ def ply_bytes(xyz, fmt="ascii", vtype="float", faces=None, ftype="int", ctype="u
 
 
 def vtp_text(xyz, polys=None, lines=None, points_type="Float64", number_of_points=None,
-             offsets=None):
-    """An ASCII VTK XML PolyData file; polys/lines as lists of id lists."""
+             offsets=None, strips=None):
+    """An ASCII VTK XML PolyData file; polys/lines/strips as lists of id lists."""
     def cells(tag, cs):
         if cs is None:
             return ""
@@ -100,13 +100,13 @@ def vtp_text(xyz, polys=None, lines=None, points_type="Float64", number_of_point
                 % (tag, conn, offs, tag))
     return ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="0.1" '
             'byte_order="LittleEndian">\n<PolyData>\n<Piece NumberOfPoints="%d" '
-            'NumberOfVerts="0" NumberOfLines="%d" NumberOfStrips="0" NumberOfPolys="%d">\n'
+            'NumberOfVerts="0" NumberOfLines="%d" NumberOfStrips="%d" NumberOfPolys="%d">\n'
             '<Points>\n<DataArray type="%s" NumberOfComponents="3" format="ascii">%s'
-            '</DataArray>\n</Points>\n%s%s</Piece>\n</PolyData>\n</VTKFile>\n' % (
+            '</DataArray>\n</Points>\n%s%s%s</Piece>\n</PolyData>\n</VTKFile>\n' % (
                 len(xyz) if number_of_points is None else number_of_points,
-                len(lines or []), len(polys or []), points_type,
+                len(lines or []), len(strips or []), len(polys or []), points_type,
                 " ".join("%.17g" % c for c in np.ravel(xyz)), cells("Lines", lines),
-                cells("Polys", polys)))
+                cells("Strips", strips), cells("Polys", polys)))
 
 
 def obj_text(xyz, faces=(), relative=False):
