@@ -3,9 +3,14 @@
 
 #include "PointCloudFiles.h"
 
+#include "vtkBlueNoiseResampler.h"
+
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkTriangleFilter.h"
 
 #include <cmath>
@@ -70,6 +75,35 @@ vtkSmartPointer<vtkPolyData> MeshTriangles(vtkPointSet* data)
     return nullptr;
   }
   return triangles;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> DensifiedCloud(
+  vtkPolyData* vertices, vtkPolyData* triangles, vtkIdType extra, int seed, vtkCommand* observer)
+{
+  vtkNew<vtkBlueNoiseResampler> sampler;
+  sampler->AddObserver(vtkCommand::ProgressEvent, observer);
+  sampler->SetInputData(triangles);
+  sampler->SetSamplingMode(vtkBlueNoiseResampler::BLUE_NOISE_COUNT);
+  sampler->SetTargetNumberOfPoints(extra);
+  sampler->SetSeed(seed);
+  sampler->Update();
+  vtkPolyData* samples = sampler->GetOutput();
+  if (samples->GetNumberOfPoints() == 0)
+  {
+    return nullptr;
+  }
+  // Points only: the samples' vertex cells and their SourceTriangle are not the cloud's.
+  vtkNew<vtkPolyData> added;
+  added->SetPoints(samples->GetPoints());
+  added->GetPointData()->PassData(samples->GetPointData());
+  added->GetPointData()->RemoveArray("SourceTriangle");
+  vtkNew<vtkAppendPolyData> append; // keeps the point arrays that both inputs have
+  append->AddInputData(vertices);
+  append->AddInputData(added);
+  append->Update();
+  vtkSmartPointer<vtkPolyData> cloud = append->GetOutput();
+  return cloud;
 }
 
 //------------------------------------------------------------------------------

@@ -128,6 +128,10 @@ Surface:
                        input when the input has triangles, solt otherwise; input on a
                        file without triangles is an error; the SOLT options below need
                        solt)
+  --densify N          with --surface-from solt on a mesh: add N blue-noise points of
+                       its triangles to its vertices before the SOLT (long thin CAD
+                       triangles leave gaps the SOLT of the vertices bridges off the
+                       surface), 1..100000000 (default: none)
 
 Outputs (written to temporary files and renamed at the end: nothing is written on failure):
   --surface FILE       also write the surface that was resampled (.ply or .vtp): the
@@ -219,6 +223,8 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     { "--metrics", [&](const std::string&, const std::string& v) { o.Metrics = v; } },
     { "--picture", [&](const std::string&, const std::string& v) { o.Picture = v; } },
     { "--reference", [&](const std::string&, const std::string& v) { o.Reference = v; } },
+    { "--densify",
+      [&](const std::string& n, const std::string& v) { o.Densify = Integer(n, v, 1, 100000000); } },
     { "--surface-from",
       [&](const std::string& n, const std::string& v) {
         if (v != "input" && v != "solt")
@@ -451,6 +457,11 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage(o.SoltOptionsGiven + ": SOLT options need --surface-from solt (with input, the "
           "input's own triangles are resampled)");
+  }
+  if (has("--densify") && o.SurfaceFrom != ResampleOptions::SurfaceSource::Solt)
+  {
+    Usage("--densify needs --surface-from solt (it adds points to the vertices the SOLT is "
+          "built from)");
   }
   if (has("--reference") && !has("--metrics"))
   {

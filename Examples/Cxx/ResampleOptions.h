@@ -47,6 +47,7 @@ struct ResampleOptions
   SurfaceSource SurfaceFrom = SurfaceSource::Automatic;
   /// The SOLT options given on the command line (they have no effect on the input path).
   std::string SoltOptionsGiven;
+  long long Densify = 0; ///< --densify N: blue-noise points of a mesh added to its vertices
 
   // vtkSOLTSurface
   bool RadiusNeighborhood = false; // --neighborhood knn|radius, or implied by --radius

@@ -620,7 +620,7 @@ void ChooseTarget(const solt_cli::ResampleOptions& o, RunResult& r)
 void ChooseSurface(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCapture* capture)
 {
   using Source = solt_cli::ResampleOptions::SurfaceSource;
-  if (o.SurfaceFrom != Source::Solt)
+  if (o.SurfaceFrom != Source::Solt || o.Densify > 0)
   {
     r.InputTriangles = solt_cli::MeshTriangles(r.Input.Data);
     CheckStage(capture, "triangulating " + o.Input);
@@ -630,8 +630,13 @@ void ChooseSurface(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageC
         " has no triangle of nonzero area (a point cloud); leave the option out or use "
         "--surface-from solt to build its SOLT surface");
     }
+    if (!r.InputTriangles && o.Densify > 0)
+    {
+      throw RuntimeFailure("--densify: " + o.Input +
+        " has no triangle of nonzero area to sample (it densifies a mesh's vertices)");
+    }
   }
-  r.FromInput = r.InputTriangles != nullptr;
+  r.FromInput = r.InputTriangles != nullptr && o.SurfaceFrom != Source::Solt;
   if (r.FromInput && !o.Quiet)
   {
     std::cout << "solt-resample: " << o.Input << ": resampling its own "
@@ -661,10 +666,23 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
     r.Surface = r.InputTriangles;
     return;
   }
+  vtkSmartPointer<vtkPolyData> cloud = r.Input.Cloud;
+  if (o.Densify > 0)
+  {
+    CheckMemory(static_cast<double>(o.Densify), vtkBlueNoiseResampler::BLUE_NOISE_COUNT, 4.0,
+      "lower --densify");
+    cloud = solt_cli::DensifiedCloud(
+      r.Input.Cloud, r.InputTriangles, static_cast<vtkIdType>(o.Densify), o.Seed, observer);
+    CheckStage(capture, "--densify");
+    if (!cloud)
+    {
+      throw RuntimeFailure("--densify produced no points" + LastWarning(capture));
+    }
+  }
   r.Solt = vtkSmartPointer<vtkSOLTSurface>::New();
   vtkSOLTSurface* solt = r.Solt;
   solt->AddObserver(vtkCommand::ProgressEvent, observer);
-  solt->SetInputData(r.Input.Cloud);
+  solt->SetInputData(cloud);
   solt->SetNeighborhoodMode(
     o.RadiusNeighborhood ? vtkSOLTSurface::RADIUS : vtkSOLTSurface::K_NEAREST);
   solt->SetNumberOfNeighbors(o.Neighbors);
@@ -783,7 +801,8 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("tangent_threshold", o.TangentThreshold)
     .Add("degeneracy_tolerance", o.DegeneracyTolerance)
     .Add("min_multiplicity", o.MinimumMultiplicity)
-    .Add("orient_normals", Json::Bool(o.OrientNormals));
+    .Add("orient_normals", Json::Bool(o.OrientNormals))
+    .Add("densify", static_cast<double>(o.Densify));
   Json::Object resamplerParams;
   resamplerParams
     .AddString("mode", ModeName(r.Mode))
@@ -981,7 +1000,8 @@ void PrintSummary(const solt_cli::ResampleOptions& o, const RunResult& r,
               << (w.second > 1 ? " (" + std::to_string(w.second) + " times)" : std::string())
               << "\n";
   }
-  std::cout << "solt-resample: " << o.Input << ": " << r.InputPoints << " points -> "
+  std::cout << "solt-resample: " << o.Input << ": " << r.InputPoints << " points"
+            << (o.Densify > 0 ? " (+" + std::to_string(o.Densify) + " --densify)" : "") << " -> "
             << (r.FromInput ? "its own " : "SOLT ") << r.Surface->GetNumberOfPolys()
             << " triangles -> "
             << r.Resampled->GetNumberOfPoints() << " "

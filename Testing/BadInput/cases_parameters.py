@@ -37,11 +37,13 @@ OUT_OF_RANGE = [
     ("--neighborhood", ["ball"]),
     ("--feature-method", ["normals"]),
     ("--surface-from", ["mesh", "INPUT", ""]),
+    ("--densify", ["0", "-3", "1e5", "100000001"]),
 ]
 # Options that need another option.
 NEEDS = {"--feature-angle": ["--feature-aware", "on"], "--feature-density": ["--feature-aware", "on"],
          "--feature-band": ["--feature-aware", "on"],
          "--feature-min-multiplicity": ["--feature-aware", "on"],
+         "--densify": ["--surface-from", "solt"],
          "--coverage-samples": ["--metrics", "m.json"], "--histogram-bins": ["--metrics", "m.json"],
          "--volume-resolution": ["--metrics", "m.json"], "--volume-neighbors": ["--metrics", "m.json"]}
 

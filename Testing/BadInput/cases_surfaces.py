@@ -101,6 +101,10 @@ def _surface_cases():
                     outputs=["out.xyz"], protect=["in.xyz"], names="in.xyz",
                     check=_says("no triangle")))
     lines = _file("in.vtp", _polyline)
+    out.append(Case("densify_a_cloud",
+                    lambda w: [cloud(w), "out.xyz", "--surface-from", "solt", "--densify",
+                               "1000"] + SMALL, code=1, outputs=["out.xyz"],
+                    protect=["in.xyz"], names="--densify", check=_says("no triangle")))
     out.append(Case("surface_from_input_on_lines_only",
                     lambda w: [lines(w), "out.xyz", "--surface-from", "input"] + SMALL, code=1,
                     outputs=["out.xyz"], protect=["in.vtp"], names="in.vtp"))

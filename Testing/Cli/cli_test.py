@@ -546,6 +546,25 @@ def mesh_input_on_its_faces(t):
 
 
 @case
+def densify_mesh_vertices_for_the_solt(t):
+    """--densify N: the SOLT of the blade's vertices plus N blue-noise points of its
+    triangles stays closer to the mesh than the SOLT of its vertices alone."""
+    args = ("--target", 2000, "--surface-from", "solt") + QUICK_METRICS
+    t.ok(BLADE, "plain.xyz", "--metrics", "plain.json", *args)
+    t.ok(BLADE, "dense.xyz", "--metrics", "dense.json", "--densify", 30000, *args)
+    plain, dense = json.load(open(t.path("plain.json"))), json.load(open(t.path("dense.json")))
+    check(dense["parameters"]["solt"]["densify"] == 30000, "the JSON records --densify")
+    check(dense["surface"]["points"] == plain["surface"]["points"] + 30000,
+          "the SOLT is built on the vertices and the 30000 added points")
+    check(dense["metrics"]["PointToSurfaceMean"] < 0.5 * plain["metrics"]["PointToSurfaceMean"],
+          "densified: point-to-surface mean %g, vertices only %g"
+          % (dense["metrics"]["PointToSurfaceMean"], plain["metrics"]["PointToSurfaceMean"]))
+    t.expect_count("dense.xyz", 2000)
+    t.fails(2, BLADE, "out.xyz", "--densify", 1000)  # not without --surface-from solt
+    t.fails(2, BLADE, "out.xyz", "--densify", 0, "--surface-from", "solt")
+
+
+@case
 def surface_from_errors(t):
     p, _ = sphere_cloud()
     write_text(t.path("in.xyz"), "".join("%.9g %.9g %.9g\n" % tuple(x) for x in p))
@@ -554,6 +573,8 @@ def surface_from_errors(t):
     t.fails(2, "in.xyz", "out.xyz", "--surface-from", "mesh")
     t.fails(2, "in.xyz", "out.xyz", "--surface-from", "input", "--neighbors", 8)
     t.ok("in.xyz", "out.xyz", "--surface-from", "solt", "--target", TARGET)
+    line = t.fails(1, "in.xyz", "out.xyz", "--surface-from", "solt", "--densify", 100)
+    check("--densify" in line, "densifying a cloud is an error naming the option")
 
 
 @case
@@ -623,7 +644,7 @@ def threads_give_identical_output(t):
 def help_lists_every_option(t):
     proc = t.ok("--help")
     for option in ("--surface", "--metrics", "--picture", "--quiet", "--mode", "--target",
-                   "--surface-from", "--reference",
+                   "--surface-from", "--reference", "--densify",
                    "--ratio", "--min-distance", "--relax", "--seed", "--feature-min-multiplicity",
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
