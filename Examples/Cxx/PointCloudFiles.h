@@ -7,8 +7,9 @@
  * PointCloudTextReaders.h (a leading UTF-8 byte-order mark skipped, UTF-16 refused),
  * .vtp (vtkXMLPolyDataReader; every cell's ids then checked against the points), .stl
  * (vtkSTLReader, ASCII or binary; duplicate corners merged; its size checked first).
- * Mesh vertices become the cloud (cells are kept in `Data` for the metrics: a mesh is
- * the ground-truth surface). A cloud whose finite bounding box has a longest side above
+ * Mesh vertices become the cloud; the cells are kept in `Data` (a mesh's own triangles
+ * are what solt-resample resamples by default, MeshTriangles.h, and the ground-truth
+ * surface of the metrics). A cloud whose finite bounding box has a longest side above
  * 1e60 or below 1e-60 (but not 0) is refused: SOLT's squared areas leave the double
  * range there.
  * Writing: .ply (binary little endian; x y z double when the points are double, float
