@@ -22,7 +22,9 @@
  * equal slices of the cumulative (weighted) area, so each triangle gets its expected
  * number of candidates to within one. Triangle weights: with the SOLT's `Multiplicity`
  * cell array and `UseMultiplicityWeights` on (default), area x multiplicity / 3 (every
- * point of a SOLT is covered by about three fan proposals).
+ * point of a SOLT is covered by about three fan proposals). Any other triangle mesh (a
+ * CAD mesh's own triangles) has no `Multiplicity`: area weights, and every triangle
+ * counts for the feature detection whatever `FeatureMinimumMultiplicity`.
  *
  * **Feature-aware** (`FeatureAware`, BLUE_NOISE_COUNT mode; paper section 2.5, Algorithm
  * 4): the input's creases are detected (`FeatureDetectionMethod`, `FeatureAngle`,
