@@ -13,6 +13,7 @@
 # /usr/bin/python3 with the build's `solt` package on PYTHONPATH.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/benchmark-common.sh"
 build=""
 args=()
 while [ $# -gt 0 ]; do
@@ -29,33 +30,8 @@ if [ -z "$build" ]; then
   fi
 fi
 build=$(cd "$build" 2>/dev/null && pwd || echo "$build")
-cache=$build/CMakeCache.txt
-[ -f "$cache" ] || { echo "benchmark-suite: no configured build in $build (cmake --preset paraview|vtk)" >&2; exit 1; }
-# The mode the build resolved to: SOLT_MODE holds what was asked for, possibly "auto".
-cached() { sed -n "s/^$1:[A-Z]*=//p" "$cache"; }
-mode=$(cached SOLT_RESOLVED_MODE)
-[ -n "$mode" ] || mode=$(cached SOLT_MODE)
-if [ "$mode" != ParaView ] && [ "$mode" != VTK ]; then
-  # Configured with auto before SOLT_RESOLVED_MODE was cached: auto picks ParaView when
-  # its find_package(ParaView) found it.
-  case "$(cached ParaView_DIR)" in
-    "" | *NOTFOUND) mode=VTK ;;
-    *) mode=ParaView ;;
-  esac
-fi
-driver=$root/Testing/Benchmarks/Suite/benchmark_suite.py
 /usr/bin/python3 -c 'import matplotlib, open3d' 2>/dev/null || {
-  echo "benchmark-suite: needs python3-matplotlib and python3-open3d (scripts/install-deps.sh $( [ "$mode" = ParaView ] && echo paraview || echo vtk ))" >&2; exit 1; }
-if [ "$mode" = "ParaView" ]; then
-  plugin=$(find "$build/lib" -name SOLTPlugin.so -print -quit 2>/dev/null || true)
-  [ -n "$plugin" ] || { echo "benchmark-suite: SOLTPlugin.so not built in $build" >&2; exit 1; }
-  pvpython=$(command -v pvpython) || { echo "benchmark-suite: pvpython not found (python3-paraview)" >&2; exit 1; }
-  export VTK_SMP_BACKEND_IN_USE=${VTK_SMP_BACKEND_IN_USE:-STDThread}
-  exec "$pvpython" "$driver" --backend paraview --plugin "$plugin" --worker-python "$pvpython" "${args[@]}"
-else
-  site=$(find "$build/lib" -maxdepth 3 -type d -name site-packages -print -quit 2>/dev/null || true)
-  [ -n "$site" ] && [ -d "$site/solt" ] || { echo "benchmark-suite: the solt package is not built in $build" >&2; exit 1; }
-  export PYTHONPATH=$site${PYTHONPATH:+:$PYTHONPATH}
-  export VTK_SMP_BACKEND_IN_USE=${VTK_SMP_BACKEND_IN_USE:-STDThread}
-  exec /usr/bin/python3 "$driver" --backend vtk --worker-python /usr/bin/python3 "${args[@]}"
-fi
+  echo "benchmark-suite: needs python3-matplotlib and python3-open3d (scripts/install-deps.sh vtk|paraview)" >&2; exit 1; }
+solt_benchmark_python "$build" benchmark-suite
+exec "$solt_python" "$root/Testing/Benchmarks/Suite/benchmark_suite.py" "${solt_backend_args[@]}" \
+  --worker-python "$solt_python" "${args[@]}"

@@ -118,8 +118,9 @@ class VTKBackend:
                   "resample.attributes": resampler.GetAttributeTime()}
         return resampler.GetOutput(), stages
 
-    def metrics(self, reference_path, result_path, coverage_samples, bins, seed):
-        """Our metrics filter: (row dict, histogram dict, seconds)."""
+    def metrics(self, reference_path, result_path, coverage_samples, bins, seed, volume=True):
+        """Our metrics filter: (row dict, histogram dict, seconds); `volume` False skips the
+        volume columns (the costliest; NaN then)."""
         reference = self._reader(reference_path)
         result = self._reader(result_path)
         m = self._solt.vtkResamplingMetrics()
@@ -128,6 +129,7 @@ class VTKBackend:
         m.SetCoverageSamples(int(coverage_samples))
         m.SetNumberOfHistogramBins(int(bins))
         m.SetSeed(int(seed))
+        m.SetComputeVolume(bool(volume))
         t0 = time.perf_counter()
         m.Update()
         seconds = time.perf_counter() - t0
@@ -180,13 +182,14 @@ class ParaViewBackend:
         wall = time.perf_counter() - t0
         return self._sm.Fetch(resampler), {"resample": wall}
 
-    def metrics(self, reference_path, result_path, coverage_samples, bins, seed):
+    def metrics(self, reference_path, result_path, coverage_samples, bins, seed, volume=True):
         reference = self._reader(reference_path)
         result = self._reader(result_path)
         m = self._ns["ResamplingMetrics"](Reference=reference, Result=result)
         m.CoverageSamples = int(coverage_samples)
         m.NumberOfHistogramBins = int(bins)
         m.Seed = int(seed)
+        m.ComputeVolume = int(bool(volume))
         t0 = time.perf_counter()
         m.UpdatePipeline()
         seconds = time.perf_counter() - t0
