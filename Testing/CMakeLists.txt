@@ -155,10 +155,12 @@ else ()
     FAIL_REGULAR_EXPRESSION "ERROR:;Traceback")
 endif ()
 
-# CLI: solt-resample's readers, writers, options and error paths (Testing/Cli).
+# CLI: solt-resample's readers, writers, options and error paths (Testing/Cli); scan-like
+# stress clouds through it (Testing/Scans).
 if (TARGET solt-resample)
   add_subdirectory(Cli)
   add_subdirectory(BadInput) # the bad-input catalogue (Testing/BadInput)
+  add_subdirectory(Scans) # stress clouds and the CLI on them (Testing/Scans)
 endif ()
 
 # Downstream: install, relocate, find_package(SOLT), build and run Examples/Cxx.

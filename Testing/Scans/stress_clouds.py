@@ -15,7 +15,7 @@ Kinds (D = the bounding-box diagonal of those vertices, n = their count):
 - `box2`, `box10`: the vertices + round(2% / 10% of n) points uniform in the bounding box
   enlarged by 10% (5% of each side's extent on both ends).
 - `ghosts`: the vertices + round(3% of n) near-surface ghosts + round(1% of n) box
-  outliers (as `box2`). A ghost cluster is the patch of the 20-60 vertices nearest to a
+  outliers (as `box2`). A ghost cluster is the patch of the 10-40 vertices nearest to a
   random vertex, each moved along its vertex normal (area-weighted face normals) by one
   offset per cluster, uniform in 1%..5% of D with a random sign (the displaced copy of a
   patch that multipath or a misregistered pass leaves in a scan).
@@ -49,7 +49,7 @@ from ply_io import read_ply, write_points_ply  # noqa: E402
 KINDS = ["clean", "box2", "box10", "ghosts", "noise01", "noise03", "density20"]
 BOX_MARGIN = 0.05           # of each side's extent, on both ends: the box is 1.1x as large
 GHOST_SHARE, GHOST_BOX_SHARE = 0.03, 0.01
-GHOST_CLUSTER = (20, 60)    # points per ghost cluster
+GHOST_CLUSTER = (10, 40)    # points per ghost cluster
 GHOST_OFFSET = (0.01, 0.05)  # of D
 DENSITY_RATIO = 20.0
 

@@ -194,7 +194,8 @@ def detection(flagged, info):
     clean_flagged = len(flagged - injected)
     return {"flagged": len(flagged), "injected": len(injected), "detectable": len(far),
             "recall": 100.0 * len(flagged & far) / len(far) if far else None,
-            "precision": 100.0 * len(flagged & injected) / len(flagged) if flagged else None,
+            "precision": (100.0 * len(flagged & injected) / len(flagged)
+                          if flagged and injected else None),
             "clean_flagged_percent": 100.0 * clean_flagged / max(1, info["counts"]["clean"])}
 
 
