@@ -21,7 +21,6 @@ Shape: torus R = 1, r = 0.35 (D = 3.88), a 180 x 60 grid mesh (10,800 vertices, 
 """
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -29,6 +28,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_help import has_option, help_text, off_value  # noqa: E402
 from ply_io import read_ply, write_mesh_ply, write_points_ply  # noqa: E402
 from stress_clouds import make_stress_cloud, write_stress_cloud  # noqa: E402
 
@@ -88,7 +88,8 @@ def case_stress_clouds(tool, work, check):
         check(np.array_equal(cloud[:n], p), "%s: the clean points are the vertices" % kind)
     box = clouds["box10"][0][n:]
     lo, hi = p.min(axis=0), p.max(axis=0)
-    inside = np.all((box >= lo - 0.05 * (hi - lo) - 1e-12) & (box <= hi + 0.05 * (hi - lo) + 1e-12), axis=1)
+    margin = 0.05 * (hi - lo) + 1e-12
+    inside = np.all((box >= lo - margin) & (box <= hi + margin), axis=1)
     outside_bbox = np.any((box < lo) | (box > hi), axis=1)
     check(inside.all() and outside_bbox.any(),
           "box10: every box point in the box enlarged by 10%, some beyond the bounding box")
@@ -149,24 +150,6 @@ def check_files(work, p, t, check):
 
 
 # --------------------------------------------------------------------------- the CLI
-def cli_has(tool, option):
-    text = subprocess.run([tool, "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True).stdout
-    return text, re.search(r"^\s*%s\b" % re.escape(option), text, re.M) is not None
-
-
-def guard_off(help_text):
-    """The triangle guard's off value, when --help documents one (on|off, or 0 = off)."""
-    m = re.search(r"^\s*--triangle-guard\b(.*(?:\n\s{6,}[^-\s].*){0,2})", help_text, re.M)
-    if not m:
-        return []
-    if re.search(r"on\|off", m.group(1)):
-        return ["--triangle-guard", "off"]
-    if re.search(r"\b0\b[^.;]{0,20}\b(off|disables?|none)\b", m.group(1)):
-        return ["--triangle-guard", "0"]
-    return []
-
-
 def resample(tool, cloud, work, name, extra, diag):
     out = os.path.join(work, name + ".ply")
     done = subprocess.run([tool, cloud, out, "--target", str(TARGET), "--quiet"] + extra,
@@ -179,8 +162,8 @@ def resample(tool, cloud, work, name, extra, diag):
 
 def case_cli_kind(kind):
     def run(tool, work, check):
-        help_text, has = cli_has(tool, "--outliers")
-        if not has:
+        text = help_text(tool)
+        if not has_option(text, "--outliers"):
             print("SKIP: %s --help lists no --outliers (outlier rejection not built); this "
                   "case bites once it is" % os.path.basename(tool))
             return SKIP
@@ -198,7 +181,8 @@ def case_cli_kind(kind):
               % (d.max(), P2S_MAX))
         check(d.mean() <= P2S_MEAN, "defaults: point-to-surface mean %.5f%% <= %g%% of D"
               % (d.mean(), P2S_MEAN))
-        extra = ["--outliers", "off"] + guard_off(help_text)
+        guard = off_value(text, "--triangle-guard")
+        extra = ["--outliers", "off"] + (["--triangle-guard", guard] if guard else [])
         q_off, d_off = resample(tool, path, work, "off", extra, diag)
         check(q_off is not None, "%s: exit 0" % " ".join(extra))
         if q_off is not None:

@@ -54,6 +54,7 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "Suite"))
 sys.path.insert(0, os.path.join(ROOT, "Testing", "Scans"))
 from benchmark_suite import machine_info  # noqa: E402
+from cli_help import help_text, off_value  # noqa: E402
 from ply_io import read_ply, write_mesh_ply, write_points_ply  # noqa: E402
 from scans_report import write_docs, write_report  # noqa: E402
 from solt_backend import finite_or_none, make_backend  # noqa: E402
@@ -107,33 +108,12 @@ def parse_args(argv):
 
 
 # ----------------------------------------------------------------------------- the CLI
-def cli_help(cli):
-    return subprocess.run([cli, "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          text=True).stdout
-
-
-def off_value(help_text, option):
-    """The value that turns `option` off according to --help, or None (absent, or no off
-    value documented)."""
-    lines = help_text.splitlines()
-    for i, line in enumerate(lines):
-        if re.match(r"\s*%s\b" % re.escape(option), line):
-            block = " ".join([line] + [l for l in lines[i + 1:i + 3]
-                                       if l.startswith("      ") and not l.strip().startswith("-")])
-            if re.search(r"%s\s+on\|off" % re.escape(option), block):
-                return "off"
-            if re.search(r"\b0\b[^.;]{0,20}\b(off|disables?|none)\b", block):
-                return "0"
-            return None
-    return None
-
-
 def stages_from_stdout(stdout):
     """{"solt": s, "resample": s, ...} from the CLI's `timings (s):` line."""
     m = re.search(r"timings \(s\):([^(\n]*)", stdout)
     if not m:
         return {}
-    return {k: float(v) for k, v in re.findall(r"([a-z]+) ([0-9.eE+-]+)", m.group(1))}
+    return {k.lower(): float(v) for k, v in re.findall(r"([A-Za-z]+) ([0-9.eE+-]+)", m.group(1))}
 
 
 def run_cli(args, cloud, out, extra, surface=None):
@@ -163,8 +143,12 @@ def read_surface(path):
     polys = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()) if poly.GetNumberOfPolys() else []
     triangles = polys.reshape(-1, 3) if len(polys) else None
     data = poly.GetPointData()
-    arrays = {data.GetArrayName(i): vtk_to_numpy(data.GetArray(i))
-              for i in range(data.GetNumberOfArrays()) if data.GetArray(i) is not None}
+    arrays = {}
+    for i in range(data.GetNumberOfArrays()):
+        try:
+            arrays[data.GetArrayName(i)] = vtk_to_numpy(data.GetArray(i))
+        except (AttributeError, TypeError, ValueError):  # bit or string arrays: not needed
+            pass
     return points, triangles, arrays
 
 
@@ -395,8 +379,8 @@ def main(argv):
         with open(json_path) as f:
             report = json.load(f)
     else:
-        help_text = cli_help(args.cli)
-        options = {o: off_value(help_text, o) for o in NEW_STAGES}
+        text = help_text(args.cli)
+        options = {o: off_value(text, o) for o in NEW_STAGES}
         backend = make_backend(args.backend, args.plugin)
         os.makedirs(args.out, exist_ok=True)
         report = {"command": " ".join(["scans_benchmark.py"] + argv),

@@ -55,7 +55,7 @@ def _dataset_table(report, name):
 
 def _scans_table(report):
     out = ["| scan | run | options | status | points | triangles | SOLT s | triangles > "
-           "%g h | their area % | flagged outliers |" % report["settings"]["guard_factor"],
+           "%g h | their area %% | flagged outliers |" % report["settings"]["guard_factor"],
            "|---|---|---|---|---:|---:|---:|---:|---:|---:|"]
     for r in report.get("scans", []):
         g = r.get("guard") or {}
