@@ -14,6 +14,7 @@
 # The build: --build DIR, else the build of the installed mode (scripts/benchmark-common.sh).
 # The data: $SOLT_SHARED_DATA, else the build's SOLT_SHARED_DATA_DIR, else ../shared/data.
 set -euo pipefail
+export SOLT_SCANS_COMMAND="bash scripts/benchmark-scans.sh${*:+ $*}" # the report's command line
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source scripts/benchmark-common.sh

@@ -383,7 +383,8 @@ def main(argv):
         options = {o: off_value(text, o) for o in NEW_STAGES}
         backend = make_backend(args.backend, args.plugin)
         os.makedirs(args.out, exist_ok=True)
-        report = {"command": " ".join(["scans_benchmark.py"] + argv),
+        command = os.environ.get("SOLT_SCANS_COMMAND") or " ".join(["scans_benchmark.py"] + argv)
+        report = {"command": command,
                   "settings": {"target": args.target, "seed": args.seed, "cap_s": args.cap,
                                "coverage_samples": args.coverage_samples, "kinds": args.kinds,
                                "detectable_percent": DETECTABLE_PERCENT,

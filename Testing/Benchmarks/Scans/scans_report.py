@@ -36,7 +36,8 @@ def _fmt(value, digits=3):
 
 
 def _dataset_table(report, name):
-    rows = [r for r in report["rows"] if r["dataset"] == name]
+    rows = [r for r in report["rows"] if r["dataset"] == name
+            and not r["status"].startswith("not applicable")]
     out = ["| kind | method | status | n_out | time s | " +
            " | ".join(h for _, h in COLUMNS) + " | recall % | precision % | clean flagged % |",
            "|---|---|---|---:|---:|" + "---:|" * (len(COLUMNS) + 3)]
@@ -94,6 +95,10 @@ def markdown_body(report, level=2):
            "injected.", "", h + " Methods", ""]
     methods = [x for x in NOTES if any(r["method"] == x for r in report["rows"])]
     out += ["- `%s`: %s" % (x, NOTES[x]) for x in methods] + [""]
+    skipped = sorted({"`%s` (%s)" % (r["method"], r["status"]) for r in report["rows"]
+                      if r["status"].startswith("not applicable")})
+    if skipped:
+        out += ["Rows not run: %s." % ", ".join(skipped), ""]
     for d in report["datasets"]:
         out += ["%s %s (%d vertices, %d triangles)" % (h, d["name"], d["vertices"],
                                                        d["triangles"]), ""]
