@@ -24,6 +24,7 @@ Rows per data set and kind (every row starts from the same stress cloud, unorien
   1.0) upstream of the CLI with its defaults;
 - `open3d`: Open3D's remove_statistical_outlier(20, 2.0) + normals + orientation +
   Poisson depth 9 + sample_points_poisson_disk(T) (open3d_scan_peer.py), under the cap.
+The report's command line is $SOLT_SCANS_COMMAND when set (the script sets it).
 Time: wall-clock seconds without reading and writing (the CLI's own SOLT + resample
 timings; the VTK filter's Update(); Open3D's stages). Quality: our vtkResamplingMetrics
 with the clean mesh (the vertices used by its triangles) on port 0 (reference) and the
@@ -269,7 +270,8 @@ def method_row(args, backend, method, cloud, info, reference, work, options):
         row["status"] = "not applicable: the CLI has no --outliers"
         return row
     if method in ("solt", "solt-outliers-off"):
-        row["options"] = ["--outliers", "off"] if method == "solt-outliers-off" else []
+        row["options"] = (["--outliers", options["--outliers"]]
+                          if method == "solt-outliers-off" else [])
         row["status"], row["stages"], _ = run_cli(args, cloud, out, row["options"], surface)
         removed = surface_flags(surface, info["counts"]["total"]) if row["status"] == "ok" else None
     elif method == "vtk-sor+solt":
