@@ -10,6 +10,6 @@ set(classes
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
   PRIVATE_HEADERS SOLTAttributeTransfer.h SOLTBatchedFor.h SOLTExecution.h SOLTFeatureScores.h
-    SOLTFinitePoints.h SOLTLargeArray.h
+    SOLTFinitePoints.h SOLTLargeArray.h SOLTOutlierStage.h
     SOLTPolyDataSoup.h)
 vtk_module_link(SOLT::Filters PRIVATE SOLT::Core)

@@ -9,6 +9,7 @@
 #include "SOLTBatchedFor.h"
 #include "SOLTFinitePoints.h"
 #include "SOLTLargeArray.h"
+#include "SOLTOutlierStage.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkCellArray.h"
@@ -318,25 +319,33 @@ struct StageFunctor
 struct StageTimes
 {
   double* TangentPlanes;
+  double* Outliers;
   double* Fans;
   double* Merge;
   double* Orientation;
 };
 
 //------------------------------------------------------------------------------
-// The core's steps 1-6 (LocalTriangulation.h) with their progress windows (0.3 to 0.95).
+// The core's steps 1-6 (LocalTriangulation.h) with their progress windows (0.3 to 0.95),
+// the outlier stage between the planes and the fans, the triangle guard after the fans.
 // Returns false on abort; the times of the stages not reached are left unchanged.
-bool RunLocalTriangulation(
-  vtkAlgorithm* self, solt::LocalTriangulation& lt, bool orientNormals, const StageTimes& times)
+bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
+  solt::OutlierDetection& outliers, bool removeOutliers, bool orientNormals,
+  const StageTimes& times)
 {
   using LT = solt::LocalTriangulation;
   using PointStage = StageFunctor<solt::Index>;
   const vtkIdType n = lt.GetNumberOfPoints();
   solt::Stopwatch clock;
-  bool ok = SOLTBatchedFor(self, n, 0.3, 0.4, PointStage{ lt, &LT::ComputeTangentPlanes });
+  bool ok = SOLTBatchedFor(self, n, 0.3, 0.35, PointStage{ lt, &LT::ComputeTangentPlanes });
   *times.TangentPlanes = clock.Seconds();
   clock.Restart();
-  ok = ok && SOLTBatchedFor(self, n, 0.4, 0.7, PointStage{ lt, &LT::BuildFans });
+  ok = ok && SOLTRunOutlierStage(self, lt, outliers, removeOutliers, 0.35, 0.4);
+  *times.Outliers = clock.Seconds();
+  clock.Restart();
+  ok = ok && SOLTBatchedFor(self, n, 0.4, 0.65, PointStage{ lt, &LT::BuildFans });
+  ok = ok && SOLTBatchedFor(self, n, 0.65, 0.68, PointStage{ lt, &LT::ComputeGuardLengths });
+  ok = ok && SOLTBatchedFor(self, n, 0.68, 0.7, PointStage{ lt, &LT::GuardFans });
   *times.Fans = clock.Seconds();
   clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
@@ -356,6 +365,12 @@ bool RunLocalTriangulation(
     lt.ReleaseProposals();
   }
   *times.Merge = clock.Seconds();
+  if (ok && removeOutliers)
+  {
+    clock.Restart();
+    SOLTRemoveSmallComponents(lt, outliers);
+    *times.Outliers += clock.Seconds();
+  }
   if (ok && orientNormals)
   {
     clock.Restart();
@@ -430,8 +445,10 @@ struct SurfaceArrays
   vtkNew<vtkFloatArray> LengthScales;
   vtkNew<vtkCellArray> Polys;
   vtkNew<vtkUnsignedCharArray> Multiplicity;
+  SOLTOutlierArrays Outliers;
 
   explicit SurfaceArrays(vtkIdType numPts)
+    : Outliers(numPts)
   {
     this->Normals->SetName("Normals");
     SOLTAllocateLarge(this->Normals.Get(), numPts, 3);
@@ -479,6 +496,7 @@ struct SurfaceArrays
     output->GetPointData()->AddArray(this->LengthScales);
     output->GetPointData()->SetNormals(this->Normals);
     output->GetCellData()->AddArray(this->Multiplicity);
+    this->Outliers.AttachTo(output);
   }
 };
 } // namespace
@@ -569,6 +587,8 @@ int vtkSOLTSurface::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NeighborsTime = this->TangentPlaneTime = this->FanTime = this->MergeTime =
     this->OrientationTime = this->EffectiveRadius = 0.0;
+  this->OutlierTime = 0.0;
+  this->NumberOfOutliers = this->NumberOfRejectedTriangles = 0;
   if (!input || !output)
   {
     vtkErrorMacro("Missing input or output.");
@@ -651,13 +671,22 @@ int vtkSOLTSurface::RequestData(
   options.TangentThreshold = this->TangentThreshold;
   options.DegeneracyTolerance = this->DegeneracyTolerance;
   options.MinimumMultiplicity = minMult;
+  options.TriangleGuard = this->TriangleGuard;
   solt::LocalTriangulation solt(finite.XYZ.data(), nullptr, n, nbrs, options);
-  const StageTimes times{ &this->TangentPlaneTime, &this->FanTime, &this->MergeTime,
-    &this->OrientationTime };
-  ok = RunLocalTriangulation(this, solt, this->OrientNormals, times);
+  solt::OutlierDetectionOptions outlierOptions;
+  outlierOptions.Threshold = this->OutlierThreshold;
+  solt::OutlierDetection outliers(
+    finite.XYZ.data(), solt.GetNormals().data(), n, nbrs, outlierOptions);
+  const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
+    &this->MergeTime, &this->OrientationTime };
+  ok = RunLocalTriangulation(
+    this, solt, outliers, this->RemoveOutliers, this->OrientNormals, times);
   if (ok)
   {
     arrays.CopyResults(solt, finite.Original);
+    arrays.Outliers.CopyResults(outliers, finite.Original);
+    this->NumberOfOutliers = outliers.GetNumberOfOutliers();
+    this->NumberOfRejectedTriangles = solt.GetNumberOfRejectedTriangles();
   }
   arrays.AttachTo(output);
   if (!ok)
@@ -666,7 +695,12 @@ int vtkSOLTSurface::RequestData(
   }
 
   const solt::Index degenerate = solt.GetNumberOfDegeneratePoints();
-  if (solt.GetNumberOfTriangles() == 0)
+  this->WarnAboutOutliers(n);
+  if (this->RemoveOutliers && this->NumberOfOutliers == n)
+  {
+    // WarnAboutOutliers said why there is no triangle.
+  }
+  else if (solt.GetNumberOfTriangles() == 0)
   {
     vtkWarningMacro("No triangles: the points are coincident or collinear, or too sparse for "
                     "the chosen neighbourhood.");
@@ -693,6 +727,12 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DegeneracyTolerance: " << this->DegeneracyTolerance << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
   os << indent << "OrientNormals: " << (this->OrientNormals ? "On" : "Off") << "\n";
+  os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
+  os << indent << "OutlierThreshold: " << this->OutlierThreshold << "\n";
+  os << indent << "TriangleGuard: " << this->TriangleGuard << "\n";
+  os << indent << "NumberOfOutliers: " << this->NumberOfOutliers << "\n";
+  os << indent << "NumberOfRejectedTriangles: " << this->NumberOfRejectedTriangles << "\n";
+  os << indent << "OutlierTime: " << this->OutlierTime << "\n";
   os << indent << "Locator: " << this->Locator << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
   os << indent << "NeighborsTime: " << this->NeighborsTime << "\n";
@@ -700,4 +740,40 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FanTime: " << this->FanTime << "\n";
   os << indent << "MergeTime: " << this->MergeTime << "\n";
   os << indent << "OrientationTime: " << this->OrientationTime << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTSurface::SetTriangleGuard(double guard)
+{
+  double g = guard;
+  if (!(g == 0.0 || (g >= 1.0 && g <= 100.0)))
+  {
+    g = !(g > 0.0) ? 0.0 : std::max(1.0, std::min(100.0, g)); // NaN and negatives: off
+    vtkWarningMacro("TriangleGuard " << guard << " is neither 0 (off) nor in [1, 100]; using "
+                                     << g << ".");
+  }
+  if (this->TriangleGuard != g)
+  {
+    this->TriangleGuard = g;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTSurface::WarnAboutOutliers(vtkIdType n)
+{
+  const vtkIdType flagged = this->NumberOfOutliers;
+  const char* effect = this->RemoveOutliers ? "" : " (RemoveOutliers is off: they are kept)";
+  if (flagged == n)
+  {
+    vtkWarningMacro("All " << n << " points were flagged as outliers: the cloud shows no "
+                                   "surface"
+                           << (this->RemoveOutliers ? ", no triangles" : effect) << ".");
+  }
+  else if (flagged > 0.3 * static_cast<double>(n))
+  {
+    vtkWarningMacro(<< flagged << " of " << n << " points (more than 30%) were flagged as "
+                                                 "outliers"
+                    << effect << "; check the cloud or raise OutlierThreshold.");
+  }
 }

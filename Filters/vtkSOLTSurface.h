@@ -129,6 +129,40 @@ public:
   ///@}
 
   ///@{
+  /// Outlier rejection. Every point gets a score from its neighbourhood (point array
+  /// `OutlierScore`, computed whether or not the rejection is on): the larger of its
+  /// local distance ratio (its mean neighbour distance over the median of its
+  /// neighbours', divided by 3) and its plane residual (the median distance from p to
+  /// its neighbours' PCA tangent planes, in their mean neighbour distances); see
+  /// Filters/Core/OutlierDetection.h. A point is an outlier (point array `IsOutlier`,
+  /// 0/1) when its score exceeds `OutlierThreshold` (default 1, range 0.1..100; higher
+  /// flags fewer points). With `RemoveOutliers` on (the default) outliers get no plane,
+  /// no fan and a zero normal, are no vertex of any triangle, and are left out of their
+  /// neighbours' tangent planes; off, they are flagged only.
+  vtkSetMacro(RemoveOutliers, bool);
+  vtkGetMacro(RemoveOutliers, bool);
+  vtkBooleanMacro(RemoveOutliers, bool);
+  vtkSetClampMacro(OutlierThreshold, double, 0.1, 100.0);
+  vtkGetMacro(OutlierThreshold, double);
+  ///@}
+
+  ///@{
+  /// Triangle guard G: a fan triangle (p, q1, q2) whose longest edge exceeds G times the
+  /// smallest LocalLengthScale of its vertices is not proposed (a stray point joined to
+  /// far neighbours would put area, hence resampled points, in empty space). Default
+  /// 2.5; 0 = off; other values are clamped to [1, 100] with a warning.
+  void SetTriangleGuard(double guard);
+  vtkGetMacro(TriangleGuard, double);
+  ///@}
+
+  ///@{
+  /// Results of the last execution: points flagged as outliers (also when
+  /// RemoveOutliers is off), and fan triangles rejected by the triangle guard.
+  vtkGetMacro(NumberOfOutliers, vtkIdType);
+  vtkGetMacro(NumberOfRejectedTriangles, vtkIdType);
+  ///@}
+
+  ///@{
   /// The locator for the neighbour queries. Default: none, SOLT's own bucket grid
   /// (solt::PointGrid: exact, ties broken by id, thread safe). Set a
   /// vtkAbstractPointLocator (e.g. vtkStaticPointLocator, vtkOctreePointLocator) to use it
@@ -142,6 +176,7 @@ public:
   /// Wall-clock seconds of the last execution, per stage.
   vtkGetMacro(NeighborsTime, double);
   vtkGetMacro(TangentPlaneTime, double);
+  vtkGetMacro(OutlierTime, double);
   vtkGetMacro(FanTime, double);
   vtkGetMacro(MergeTime, double);
   vtkGetMacro(OrientationTime, double);
@@ -165,6 +200,9 @@ protected:
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
+  bool RemoveOutliers = true;
+  double OutlierThreshold = 1.0;
+  double TriangleGuard = 2.5;
   vtkAbstractPointLocator* Locator = nullptr;
 
   double NeighborsTime = 0.0;
@@ -173,6 +211,9 @@ protected:
   double MergeTime = 0.0;
   double OrientationTime = 0.0;
   double EffectiveRadius = 0.0;
+  double OutlierTime = 0.0;
+  vtkIdType NumberOfOutliers = 0;
+  vtkIdType NumberOfRejectedTriangles = 0;
 
 private:
   // Warns about skipped NaN/Inf points; false, with a warning or an error, when fewer than
@@ -182,6 +223,8 @@ private:
   // MinimumMultiplicity (to [1, 3]) with a warning each; false, with an error, for a
   // negative or NaN radius in radius mode.
   bool ValidateParameters(vtkIdType n, int* numberOfNeighbors, int* minimumMultiplicity);
+  // Warns when every point, or more than 30% of the n valid points, are outliers.
+  void WarnAboutOutliers(vtkIdType n);
 
   vtkSOLTSurface(const vtkSOLTSurface&) = delete;
   void operator=(const vtkSOLTSurface&) = delete;

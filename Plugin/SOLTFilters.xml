@@ -3,7 +3,7 @@
     <!-- ================================================================== -->
     <SourceProxy name="SOLTSurface" class="vtkSOLTSurface" label="SOLT Surface">
       <Documentation
-        long_help="Triangulates an unoriented point cloud as a Series of Local Triangulations: one 2D Delaunay fan per point in its PCA tangent plane, all fans merged without duplicates. No normals are needed. Output: the input points, triangles, point arrays Normals and LocalLengthScale, cell array Multiplicity."
+        long_help="Triangulates an unoriented point cloud as a Series of Local Triangulations: one 2D Delaunay fan per point in its PCA tangent plane, all fans merged without duplicates. No normals are needed. Output: the input points, triangles, point arrays Normals, LocalLengthScale, OutlierScore and IsOutlier, cell array Multiplicity."
         short_help="Triangulate a point cloud with local Delaunay fans.">
         For every point, SOLT Surface takes its neighbourhood (k nearest points, or a
         radius that defaults to RadiusFactor times the mean nearest-neighbour spacing),
@@ -87,6 +87,26 @@
         <BooleanDomain name="bool" />
         <Documentation>Orient the PCA normals consistently per connected component (outward on closed surfaces) and wind the triangles to match.</Documentation>
       </IntVectorProperty>
+
+      <IntVectorProperty name="RemoveOutliers" label="Remove Outliers"
+        command="SetRemoveOutliers" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Points whose neighbourhood says they are off the sampled surface (OutlierScore above Outlier Threshold) get no fan, are no vertex of any triangle and are left out of their neighbours' tangent planes. Off: the points are still scored and flagged (point arrays OutlierScore and IsOutlier) but kept.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="OutlierThreshold" label="Outlier Threshold"
+        command="SetOutlierThreshold" number_of_elements="1" default_values="1.0"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="100.0" />
+        <Documentation>A point is an outlier when its OutlierScore exceeds this (default 1). The score is the larger of the local distance ratio (the point's mean neighbour distance over the median of its neighbours', divided by 3) and the plane residual (the median distance to the neighbours' tangent planes, in their mean neighbour distances). Higher values flag fewer points.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="TriangleGuard" label="Triangle Guard"
+        command="SetTriangleGuard" number_of_elements="1" default_values="2.5"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="100.0" />
+        <Documentation>A fan triangle whose longest edge exceeds this factor times the smallest LocalLengthScale of its three vertices is not proposed, so a stray point cannot pull area into empty space. 0 turns the guard off; values between 0 and 1 are raised to 1 with a warning.</Documentation>
+      </DoubleVectorProperty>
 
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />

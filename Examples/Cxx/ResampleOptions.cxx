@@ -160,6 +160,11 @@ SOLT surface (vtkSOLTSurface):
   --degeneracy-tolerance E  coincidence tolerance (fraction of h), 0..0.1 (default 1e-06)
   --min-multiplicity M keep triangles proposed by at least M fans, 1..3 (default 1)
   --orient-normals on|off    orient normals consistently (default on)
+  --outliers on|off    points off the sampled surface (outlier score > threshold) get
+                       no triangle (default on; off: scored and counted only)
+  --outlier-threshold T  outlier score threshold, 0.1..100 (default 1; higher flags fewer)
+  --triangle-guard G   drop fan triangles longer than G x the smallest local length of
+                       their vertices, 0 (off) or 1..100 (default 2.5)
 
 Metrics (with --metrics):
   --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)
@@ -290,6 +295,20 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       } },
     { "--orient-normals",
       [&](const std::string& n, const std::string& v) { o.OrientNormals = OnOff(n, v); } },
+    { "--outliers",
+      [&](const std::string& n, const std::string& v) { o.RemoveOutliers = OnOff(n, v); } },
+    { "--outlier-threshold",
+      [&](const std::string& n, const std::string& v) {
+        o.OutlierThreshold = Real(n, v, 0.1, 100.0);
+      } },
+    { "--triangle-guard",
+      [&](const std::string& n, const std::string& v) {
+        o.TriangleGuard = Real(n, v, 0.0, 100.0, false, "0 (off) or 1..100");
+        if (o.TriangleGuard > 0.0 && o.TriangleGuard < 1.0)
+        {
+          Usage(n + " needs a number 0 (off) or 1..100, got '" + v + "'");
+        }
+      } },
     { "--coverage-samples",
       [&](const std::string& n, const std::string& v) {
         o.CoverageSamples = Integer(n, v, 1, 100000000);

@@ -43,6 +43,9 @@ struct ResampleOptions
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
+  bool RemoveOutliers = true;
+  double OutlierThreshold = 1.0;
+  double TriangleGuard = 2.5;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

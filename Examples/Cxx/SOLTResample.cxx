@@ -625,6 +625,9 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   solt->SetDegeneracyTolerance(o.DegeneracyTolerance);
   solt->SetMinimumMultiplicity(o.MinimumMultiplicity);
   solt->SetOrientNormals(o.OrientNormals);
+  solt->SetRemoveOutliers(o.RemoveOutliers);
+  solt->SetOutlierThreshold(o.OutlierThreshold);
+  solt->SetTriangleGuard(o.TriangleGuard);
   solt->Update();
   CheckStage(capture, "SOLT surface");
   r.Surface = solt->GetOutput();
@@ -719,7 +722,10 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("tangent_threshold", o.TangentThreshold)
     .Add("degeneracy_tolerance", o.DegeneracyTolerance)
     .Add("min_multiplicity", o.MinimumMultiplicity)
-    .Add("orient_normals", Json::Bool(o.OrientNormals));
+    .Add("orient_normals", Json::Bool(o.OrientNormals))
+    .Add("remove_outliers", Json::Bool(o.RemoveOutliers))
+    .Add("outlier_threshold", o.OutlierThreshold)
+    .Add("triangle_guard", o.TriangleGuard);
   Json::Object resamplerParams;
   resamplerParams
     .AddString("mode", ModeName(r.Mode))
@@ -759,6 +765,7 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
   Json::Object soltStages;
   soltStages.Add("neighbors", r.Solt->GetNeighborsTime())
     .Add("tangent_plane", r.Solt->GetTangentPlaneTime())
+    .Add("outliers", r.Solt->GetOutlierTime())
     .Add("fans", r.Solt->GetFanTime())
     .Add("merge", r.Solt->GetMergeTime())
     .Add("orientation", r.Solt->GetOrientationTime());
@@ -800,7 +807,9 @@ std::string MetricsDocument(const solt_cli::ResampleOptions& o, const RunResult&
   Json::Object surfaceJson;
   surfaceJson.AddString("path", o.Surface)
     .Add("points", static_cast<double>(r.Surface->GetNumberOfPoints()))
-    .Add("triangles", static_cast<double>(r.Surface->GetNumberOfPolys()));
+    .Add("triangles", static_cast<double>(r.Surface->GetNumberOfPolys()))
+    .Add("outliers", static_cast<double>(r.Solt->GetNumberOfOutliers()))
+    .Add("rejected_triangles", static_cast<double>(r.Solt->GetNumberOfRejectedTriangles()));
   if (o.RadiusNeighborhood)
   {
     surfaceJson.Add("effective_radius", r.Solt->GetEffectiveRadius());

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace solt
 {
@@ -32,6 +34,7 @@ LocalTriangulation::LocalTriangulation(const double* points, const std::uint8_t*
   , LengthScales(n, 0.0)
   , RingSize(n, 0)
   , ClosedWedges(n, 0)
+  , GuardLengths(options.TriangleGuard > 0.0 ? n : 0, 0.0)
   , Counters(new std::atomic<std::int32_t>[static_cast<std::size_t>(n) + 1])
 {
   this->Options.MinimumMultiplicity = std::max(1, std::min(3, this->Options.MinimumMultiplicity));
@@ -49,7 +52,7 @@ Index LocalTriangulation::GetNumberOfDegeneratePoints() const
   Index count = 0;
   for (Index p = 0; p < this->N; ++p)
   {
-    count += (!this->Valid || this->Valid[p]) && !this->HasPlane[p];
+    count += (!this->Valid || this->Valid[p]) && !this->IsExcluded(p) && !this->HasPlane[p];
   }
   return count;
 }
@@ -60,54 +63,97 @@ void LocalTriangulation::ComputeTangentPlanes(Index begin, Index end)
 {
   for (Index p = begin; p < end; ++p)
   {
-    double* normal = this->Normals.data() + 3 * static_cast<std::size_t>(p);
-    normal[0] = normal[1] = normal[2] = 0.0;
-    if (this->Valid && !this->Valid[p])
+    this->FitTangentPlane(p);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The PCA plane of one point, from its neighbours that are not excluded.
+void LocalTriangulation::FitTangentPlane(Index p)
+{
+  double* normal = this->Normals.data() + 3 * static_cast<std::size_t>(p);
+  normal[0] = normal[1] = normal[2] = 0.0;
+  this->HasPlane[p] = 0;
+  if ((this->Valid && !this->Valid[p]) || this->IsExcluded(p))
+  {
+    return;
+  }
+  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+  const double* x0 = this->Points + 3 * static_cast<std::size_t>(p);
+  // Accumulate about p (not the origin) to keep precision for far-off clouds.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
+  std::int64_t used = 0;
+  for (std::int64_t i = b; i < e; ++i)
+  {
+    const Index q = this->Nbrs.Ids[i];
+    if (this->IsExcluded(q))
     {
       continue;
     }
-    const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
-    if (e - b < 2)
+    const double* x = this->Points + 3 * static_cast<std::size_t>(q);
+    const Eigen::Vector3d d(x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]);
+    sum += d;
+    sq += d * d.transpose();
+    ++used;
+  }
+  if (used < 2)
+  {
+    return;
+  }
+  const double count = static_cast<double>(used + 1);
+  const Eigen::Vector3d mean = sum / count;
+  const Eigen::Matrix3d cov = sq / count - mean * mean.transpose();
+  const double scale = cov.trace();
+  if (!(scale > 0.0) || !std::isfinite(scale))
+  {
+    return; // all neighbours coincide with p
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(cov / scale);
+  const Eigen::Vector3d lambda = solver.eigenvalues(); // increasing
+  if (!(lambda(1) > 1e-6 * lambda(2)))
+  {
+    return; // collinear: no tangent plane
+  }
+  Eigen::Vector3d nrm = solver.eigenvectors().col(0);
+  const double len = nrm.norm();
+  if (!(len > 0.0) || !std::isfinite(len))
+  {
+    return;
+  }
+  nrm /= len;
+  normal[0] = nrm(0);
+  normal[1] = nrm(1);
+  normal[2] = nrm(2);
+  this->HasPlane[p] = 1;
+}
+
+//------------------------------------------------------------------------------
+// Outlier exclusion: excluded points lose their plane; the points that had an excluded
+// neighbour refit theirs without it.
+void LocalTriangulation::ExcludePoints(const std::uint8_t* excluded)
+{
+  this->Excluded = excluded;
+}
+
+void LocalTriangulation::RefitTangentPlanes(Index begin, Index end)
+{
+  if (!this->Excluded)
+  {
+    return;
+  }
+  for (Index p = begin; p < end; ++p)
+  {
+    bool refit = this->Excluded[p] != 0;
+    for (std::int64_t i = this->Nbrs.Offsets[p]; !refit && i < this->Nbrs.Offsets[p + 1]; ++i)
     {
-      continue;
+      refit = this->Excluded[this->Nbrs.Ids[i]] != 0;
     }
-    const double* x0 = this->Points + 3 * static_cast<std::size_t>(p);
-    // Accumulate about p (not the origin) to keep precision for far-off clouds.
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
-    const double count = static_cast<double>(e - b + 1);
-    for (std::int64_t i = b; i < e; ++i)
+    if (refit)
     {
-      const double* x = this->Points + 3 * static_cast<std::size_t>(this->Nbrs.Ids[i]);
-      const Eigen::Vector3d d(x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]);
-      sum += d;
-      sq += d * d.transpose();
+      this->FitTangentPlane(p);
     }
-    const Eigen::Vector3d mean = sum / count;
-    const Eigen::Matrix3d cov = sq / count - mean * mean.transpose();
-    const double scale = cov.trace();
-    if (!(scale > 0.0) || !std::isfinite(scale))
-    {
-      continue; // all neighbours coincide with p
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(cov / scale);
-    const Eigen::Vector3d lambda = solver.eigenvalues(); // increasing
-    if (!(lambda(1) > 1e-6 * lambda(2)))
-    {
-      continue; // collinear: no tangent plane
-    }
-    Eigen::Vector3d nrm = solver.eigenvectors().col(0);
-    const double len = nrm.norm();
-    if (!(len > 0.0) || !std::isfinite(len))
-    {
-      continue;
-    }
-    nrm /= len;
-    normal[0] = nrm(0);
-    normal[1] = nrm(1);
-    normal[2] = nrm(2);
-    this->HasPlane[p] = 1;
   }
 }
 
@@ -135,6 +181,10 @@ double LocalTriangulation::GatherSimilarNeighbors(Index p, DelaunayFan& fan) con
   for (std::int64_t i = b; i < e; ++i)
   {
     const Index q = this->Nbrs.Ids[i];
+    if (this->IsExcluded(q))
+    {
+      continue; // an outlier is no vertex of any fan
+    }
     if (!this->HasPlane[q])
     {
       // A neighbour without its own plane (e.g. an isolated or degenerate point) is
@@ -184,6 +234,80 @@ void LocalTriangulation::BuildFan(Index p, DelaunayFan& fan)
   fan.FlipToDelaunay(p);
   Index* ring = this->Nbrs.Ids.data() + this->Nbrs.Offsets[p];
   this->RingSize[p] = static_cast<std::uint8_t>(fan.WriteRing(ring, &this->ClosedWedges[p]));
+}
+
+//------------------------------------------------------------------------------
+// Triangle guard, first pass: the guard length g(p), the median distance from p to its
+// ring. Not h(p): a stray point in p's neighbourhood is also its farthest kept
+// neighbour, so it inflates h(p) of the very surface points it would be joined to,
+// while it is one ring vertex of several and leaves the median alone.
+void LocalTriangulation::ComputeGuardLengths(Index begin, Index end)
+{
+  if (!(this->Options.TriangleGuard > 0.0))
+  {
+    return;
+  }
+  double dist[MaxNeighbors];
+  for (Index p = begin; p < end; ++p)
+  {
+    const int m = this->RingSize[p];
+    const Index* ring = this->GetRing(p);
+    for (int j = 0; j < m; ++j)
+    {
+      double d[3];
+      Sub(this->Points + 3 * static_cast<std::size_t>(ring[j]),
+        this->Points + 3 * static_cast<std::size_t>(p), d);
+      dist[j] = std::sqrt(Dot(d, d));
+    }
+    std::nth_element(dist, dist + m / 2, dist + m);
+    this->GuardLengths[p] = m > 0 ? dist[m / 2] : 0.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+// Triangle guard, second pass, after every g is known: a fan triangle whose longest
+// edge exceeds TriangleGuard x the smallest positive g of its vertices spans empty
+// space (a stray point joined to far neighbours); its wedge is opened, so it is neither
+// proposed nor used by the orientation.
+void LocalTriangulation::GuardFans(Index begin, Index end)
+{
+  const double guard = this->Options.TriangleGuard;
+  if (!(guard > 0.0))
+  {
+    return;
+  }
+  std::int64_t rejected = 0;
+  for (Index p = begin; p < end; ++p)
+  {
+    const int m = this->RingSize[p];
+    const Index* ring = this->GetRing(p);
+    for (int j = 0; j < m; ++j)
+    {
+      const std::uint64_t bit = std::uint64_t(1) << j;
+      if (!(this->ClosedWedges[p] & bit))
+      {
+        continue;
+      }
+      const Index t[3] = { p, ring[j], ring[(j + 1) % m] };
+      double hMin = std::numeric_limits<double>::infinity();
+      double longest = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double h = this->GuardLengths[t[c]];
+        hMin = h > 0.0 ? std::min(hMin, h) : hMin;
+        double d[3];
+        Sub(this->Points + 3 * static_cast<std::size_t>(t[c]),
+          this->Points + 3 * static_cast<std::size_t>(t[(c + 1) % 3]), d);
+        longest = std::max(longest, Dot(d, d));
+      }
+      if (std::isfinite(hMin) && longest > guard * guard * hMin * hMin)
+      {
+        this->ClosedWedges[p] &= ~bit;
+        ++rejected;
+      }
+    }
+  }
+  this->RejectedTriangles.fetch_add(rejected, std::memory_order_relaxed);
 }
 
 //------------------------------------------------------------------------------
@@ -328,6 +452,62 @@ void LocalTriangulation::ReleaseProposals()
 }
 
 //------------------------------------------------------------------------------
+// Outlier rejection, last part: a connected piece of the triangle set with no more
+// vertices than one neighbourhood is no sampled surface at this k (it is a small group
+// of stray points that triangulated among themselves). Sequential union-find; roots
+// are the smallest id, so the result does not depend on anything but the triangles.
+std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices, std::uint8_t* dropped)
+{
+  const std::size_t numTris = this->Triangles.size() / 3;
+  std::vector<Index> parent(static_cast<std::size_t>(this->N));
+  for (Index p = 0; p < this->N; ++p)
+  {
+    parent[p] = p;
+  }
+  auto find = [&parent](Index a) {
+    while (parent[a] != a)
+    {
+      parent[a] = parent[parent[a]];
+      a = parent[a];
+    }
+    return a;
+  };
+  for (std::size_t t = 0; t < 3 * numTris; t += 3)
+  {
+    for (int c = 1; c < 3; ++c)
+    {
+      const Index a = find(this->Triangles[t]), b = find(this->Triangles[t + c]);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<std::int32_t> size(static_cast<std::size_t>(this->N), 0);
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(this->N), 0);
+  for (std::size_t i = 0; i < 3 * numTris; ++i)
+  {
+    const Index v = this->Triangles[i];
+    size[find(v)] += used[v] ? 0 : 1;
+    used[v] = 1;
+  }
+  std::size_t out = 0;
+  for (std::size_t t = 0; t < numTris; ++t)
+  {
+    const Index* tri = this->Triangles.data() + 3 * t;
+    if (size[find(tri[0])] > maxVertices)
+    {
+      std::copy(tri, tri + 3, this->Triangles.data() + 3 * out);
+      this->Multiplicity[out++] = this->Multiplicity[t];
+    }
+  }
+  for (Index p = 0; dropped && p < this->N; ++p)
+  {
+    dropped[p] |= (used[p] && size[find(p)] <= maxVertices) ? 1 : 0;
+  }
+  this->Triangles.resize(3 * out);
+  this->Multiplicity.resize(out);
+  return static_cast<std::int64_t>(numTris - out);
+}
+
+//------------------------------------------------------------------------------
 // Step 6: consistent normal orientation per connected component of the fan graph.
 void LocalTriangulation::OrientNormals()
 {
@@ -353,7 +533,10 @@ void LocalTriangulation::OrientTriangles(std::int64_t begin, std::int64_t end)
 void LocalTriangulation::Run(bool orientNormals)
 {
   this->ComputeTangentPlanes(0, this->N);
+  this->RefitTangentPlanes(0, this->N);
   this->BuildFans(0, this->N);
+  this->ComputeGuardLengths(0, this->N);
+  this->GuardFans(0, this->N);
   this->CountProposals(0, this->N);
   this->PrepareProposalBuckets();
   this->FillProposals(0, this->N);

@@ -71,6 +71,10 @@ struct LocalTriangulationOptions
   double DegeneracyTolerance = 1e-6;
   /// Minimum number of fans that must propose a triangle for it to be emitted (1..3).
   int MinimumMultiplicity = 1;
+  /// Triangle guard G: a fan triangle whose longest edge exceeds G x the smallest
+  /// positive guard length g of its three vertices (g(p): the median distance from p to
+  /// its fan ring) is not proposed. 0 (default here) = off.
+  double TriangleGuard = 0.0;
 };
 
 class LocalTriangulation
@@ -94,6 +98,8 @@ public:
   /// Stages, each over a point range; run each stage over all points before the next.
   void ComputeTangentPlanes(Index begin, Index end);
   void BuildFans(Index begin, Index end);
+  void ComputeGuardLengths(Index begin, Index end); // optional triangle guard: g(p)
+  void GuardFans(Index begin, Index end); // then the guard itself
   void CountProposals(Index begin, Index end);
   void PrepareProposalBuckets(); // sequential
   void FillProposals(Index begin, Index end);
@@ -103,6 +109,19 @@ public:
   void ReleaseProposals(); // sequential: frees the merge buffers once triangles are out
   void OrientNormals(); // sequential, optional
   void OrientTriangles(std::int64_t begin, std::int64_t end); // optional, after OrientNormals
+  ///@}
+
+  ///@{
+  /// Outlier exclusion (optional, OutlierDetection.h): flags (n, caller-owned, 1 =
+  /// excluded) set after ComputeTangentPlanes; RefitTangentPlanes then clears the planes
+  /// of the excluded points and refits those of their neighbours without them. Excluded
+  /// points get no plane and no fan, and are no vertex of any other fan.
+  void ExcludePoints(const std::uint8_t* excluded);
+  void RefitTangentPlanes(Index begin, Index end);
+  /// After EmitTriangles (sequential): removes the triangles of every connected piece
+  /// with at most maxVertices vertices, sets dropped[v] = 1 (n flags, may be null) for
+  /// their vertices; returns the number of triangles removed.
+  std::int64_t RemoveSmallComponents(int maxVertices, std::uint8_t* dropped);
   ///@}
 
   /// Runs every stage sequentially (for tests and simple callers).
@@ -118,6 +137,11 @@ public:
   {
     return static_cast<std::int64_t>(this->Triangles.size() / 3);
   }
+  /// Fan triangles the triangle guard rejected (after GuardFans).
+  std::int64_t GetNumberOfRejectedTriangles() const
+  {
+    return this->RejectedTriangles.load(std::memory_order_relaxed);
+  }
   /// Points whose neighbourhood had no tangent plane (collinear or coincident).
   Index GetNumberOfDegeneratePoints() const;
   /// Fan ring of p (after BuildFans): the kept neighbours in counter-clockwise order.
@@ -131,6 +155,8 @@ private:
     std::int32_t SameWinding; // 1 when (A,B,C) has the winding of the proposing fan
   };
   double GatherSimilarNeighbors(Index p, DelaunayFan& fan) const;
+  void FitTangentPlane(Index p);
+  bool IsExcluded(Index p) const { return this->Excluded && this->Excluded[p]; }
   void BuildFan(Index p, DelaunayFan& fan);
 
   const double* Points;
@@ -138,12 +164,15 @@ private:
   Index N;
   Neighborhoods& Nbrs;
   LocalTriangulationOptions Options;
+  const std::uint8_t* Excluded = nullptr;
+  std::atomic<std::int64_t> RejectedTriangles{ 0 };
 
   LargeVector<double> Normals;
   LargeVector<std::uint8_t> HasPlane;
   LargeVector<double> LengthScales;
   LargeVector<std::uint8_t> RingSize;
   LargeVector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
+  LargeVector<double> GuardLengths; // n when the triangle guard is on, else empty
 
   std::unique_ptr<std::atomic<std::int32_t>[]> Counters; // per point, reused per stage
   LargeVector<std::int64_t> BucketOffsets;

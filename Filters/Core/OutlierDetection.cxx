@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "OutlierDetection.h"
+
+#include "LocalTriangulation.h"
+#include "Vector3.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace solt
+{
+namespace
+{
+using vector3::Dot;
+using vector3::Sub;
+
+// The median of v[0..m) (m > 0), reordering v: the upper median for even m, which keeps
+// the statistic robust to a minority up to half the neighbourhood minus one.
+double Median(double* v, int m)
+{
+  std::nth_element(v, v + m / 2, v + m);
+  return v[m / 2];
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+OutlierDetection::OutlierDetection(const double* points, const double* normals, Index n,
+  const Neighborhoods& neighborhoods, const OutlierDetectionOptions& options)
+  : Points(points)
+  , Normals(normals)
+  , N(n)
+  , Nbrs(neighborhoods)
+  , Options(options)
+  , Spacings(n, 0.0)
+  , Scores(n, 0.0f)
+  , Flags(n, 0)
+{
+}
+
+//------------------------------------------------------------------------------
+// Pass 1: s(p), the mean distance to the neighbours.
+void OutlierDetection::ComputeSpacings(Index begin, Index end)
+{
+  for (Index p = begin; p < end; ++p)
+  {
+    const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+    const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
+    double sum = 0.0;
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      double d[3];
+      Sub(this->Points + 3 * static_cast<std::size_t>(this->Nbrs.Ids[i]), xp, d);
+      sum += std::sqrt(Dot(d, d));
+    }
+    this->Spacings[p] = e > b ? sum / static_cast<double>(e - b) : 0.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+// Pass 2: the median spacing of the cloud, the largest neighbourhood.
+void OutlierDetection::PrepareScores()
+{
+  std::vector<double> spacings(this->Spacings.begin(), this->Spacings.end());
+  this->MedianSpacing = spacings.empty()
+    ? 0.0
+    : Median(spacings.data(), static_cast<int>(spacings.size()));
+  std::int64_t largest = 0;
+  for (Index p = 0; p < this->N; ++p)
+  {
+    largest = std::max(largest, this->Nbrs.Offsets[p + 1] - this->Nbrs.Offsets[p]);
+  }
+  this->NeighborhoodSize = static_cast<int>(largest);
+}
+
+//------------------------------------------------------------------------------
+// R(p) = s(p) / median of the neighbours' s(q); infinite when the neighbours all
+// coincide with their own neighbours but p does not.
+double OutlierDetection::DistanceRatio(Index p, double* scratch) const
+{
+  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+  int m = 0;
+  for (std::int64_t i = b; i < e; ++i)
+  {
+    scratch[m++] = this->Spacings[this->Nbrs.Ids[i]];
+  }
+  const double median = Median(scratch, m);
+  const double sp = this->Spacings[p];
+  if (!(median > 0.0))
+  {
+    return sp > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+  }
+  return sp / median;
+}
+
+//------------------------------------------------------------------------------
+// C(p) = median over the neighbours with a plane of |n_q . (x_p - x_q)| / s(q); 0 when
+// no neighbour has a plane.
+double OutlierDetection::PlaneResidual(Index p, double* scratch) const
+{
+  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+  const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
+  int m = 0;
+  for (std::int64_t i = b; i < e; ++i)
+  {
+    const Index q = this->Nbrs.Ids[i];
+    const double* nq = this->Normals + 3 * static_cast<std::size_t>(q);
+    const double sq = this->Spacings[q];
+    if (Dot(nq, nq) == 0.0 || !(sq > 0.0))
+    {
+      continue;
+    }
+    double d[3];
+    Sub(xp, this->Points + 3 * static_cast<std::size_t>(q), d);
+    scratch[m++] = std::fabs(Dot(nq, d)) / sq;
+  }
+  return m > 0 ? Median(scratch, m) : 0.0;
+}
+
+//------------------------------------------------------------------------------
+// Pass 3: the score and the flag.
+void OutlierDetection::ComputeScores(Index begin, Index end)
+{
+  double scratch[LocalTriangulation::MaxNeighbors];
+  const double ratioLimit = this->Options.RatioLimit;
+  const double residualLimit = this->Options.ResidualLimit;
+  const double sparseSpacing = this->Options.SparseSpacingLimit * this->MedianSpacing;
+  const double sparseResidual = this->Options.SparseResidualLimit;
+  for (Index p = begin; p < end; ++p)
+  {
+    const std::int64_t count = this->Nbrs.Offsets[p + 1] - this->Nbrs.Offsets[p];
+    double score = std::numeric_limits<double>::infinity();
+    if (count > 0 && count <= LocalTriangulation::MaxNeighbors)
+    {
+      const double residual = this->PlaneResidual(p, scratch);
+      const double sparse = sparseSpacing > 0.0
+        ? std::min(this->Spacings[p] / sparseSpacing, residual / sparseResidual)
+        : 0.0;
+      score = std::max(
+        std::max(this->DistanceRatio(p, scratch) / ratioLimit, residual / residualLimit), sparse);
+    }
+    this->Scores[p] = static_cast<float>(std::min(score, 1e30));
+    this->Flags[p] = score > this->Options.Threshold ? 1 : 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+void OutlierDetection::Run()
+{
+  this->ComputeSpacings(0, this->N);
+  this->PrepareScores();
+  this->ComputeScores(0, this->N);
+}
+
+//------------------------------------------------------------------------------
+Index OutlierDetection::GetNumberOfOutliers() const
+{
+  Index count = 0;
+  for (Index p = 0; p < this->N; ++p)
+  {
+    count += this->Flags[p];
+  }
+  return count;
+}
+} // namespace solt

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file OutlierDetection.h
+ * @brief VTK-free scoring of the points of a cloud that do not lie on the sampled surface
+ * (isolated points in empty space, scanner ghosts off the surface), from their
+ * neighbourhoods and the neighbours' PCA tangent planes.
+ *
+ * Inputs: the points, their neighbourhoods N(p) (as for LocalTriangulation, p excluded)
+ * and a unit normal per point (the PCA tangent planes of
+ * LocalTriangulation::ComputeTangentPlanes; (0,0,0) = no plane). Two passes:
+ *
+ *  1. **Spacing** (`ComputeSpacings`): s(p), the mean distance from p to N(p).
+ *  2. **Median spacing** (`PrepareScores`, sequential): s_med, the median of s over the
+ *     cloud.
+ *  3. **Score** (`ComputeScores`): robust ratios, each normalised by its limit,
+ *     score(p) = max(R / RatioLimit, C / ResidualLimit,
+ *                    min(G / SparseSpacingLimit, C / SparseResidualLimit)):
+ *     - R(p) = s(p) / median_{q in N(p)} s(q), a local distance ratio in the spirit of
+ *       LOF (Breunig et al. 2000): a point in a sparser part of the cloud has sparse
+ *       neighbours too, so uneven sampling density keeps R near 1; an isolated point has
+ *       dense neighbours and a large R.
+ *     - C(p) = median_{q in N(p), q with a plane} |n_q . (x_p - x_q)| / s(q): how far p
+ *       lies from its neighbours' tangent planes, in their own spacings (plane
+ *       consensus). A point of the surface lies on (near) its neighbours' planes; a
+ *       ghost off the surface does not, even when a few other ghosts keep its own
+ *       neighbour distances small (a small cluster is a minority of N(p), the median
+ *       ignores it).
+ *     - G(p) = s(p) / s_med: points in empty space far from the surface have only other
+ *       such points as neighbours, so R is near 1 and their random planes give C of
+ *       about 0.3; what gives them away is their spacing, many times the cloud's. The
+ *       third term flags a point only when it is both sparse (G above its limit) and off
+ *       its neighbours' planes (C above a small limit), so a sparsely sampled but smooth
+ *       part of a surface stays in.
+ *     A point is an outlier when score(p) > Threshold (default 1: one term above its
+ *     limit). A point with no neighbour is an outlier; C is 0 when no neighbour has a
+ *     plane. The defaults were chosen on measured clouds (docs/design/solt-surface.md).
+ *
+ * Threading and determinism: each pass writes only the slots of its point range and
+ * reads only the previous pass, so ranges may run in parallel in any order; the result
+ * does not depend on the thread count. Complexity O(n k).
+ */
+#ifndef solt_OutlierDetection_h
+#define solt_OutlierDetection_h
+
+#include "LargeAllocator.h"
+#include "Neighborhoods.h"
+
+#include <cstdint>
+
+namespace solt
+{
+struct OutlierDetectionOptions
+{
+  /// Limit of the local distance ratio R (the score's first term is R / RatioLimit).
+  double RatioLimit = 3.0;
+  /// Limit of the plane residual C, in neighbour spacings.
+  double ResidualLimit = 2.5;
+  /// Limits of the sparse-and-off-plane term: G = s / median s, and C.
+  double SparseSpacingLimit = 4.0;
+  double SparseResidualLimit = 0.25;
+  /// A point is an outlier when its score exceeds this (> 0).
+  double Threshold = 1.0;
+};
+
+class OutlierDetection
+{
+public:
+  /// points: 3n doubles; normals: 3n doubles (unit, or 0 where there is no plane); both
+  /// and the neighbourhoods must outlive this object.
+  OutlierDetection(const double* points, const double* normals, Index n,
+    const Neighborhoods& neighborhoods, const OutlierDetectionOptions& options);
+
+  Index GetNumberOfPoints() const { return this->N; }
+
+  ///@{
+  /// Passes, each over a point range; run each over all points before the next.
+  void ComputeSpacings(Index begin, Index end);
+  void PrepareScores(); // sequential
+  void ComputeScores(Index begin, Index end);
+  ///@}
+
+  /// Runs both passes sequentially (for tests and simple callers).
+  void Run();
+
+  ///@{
+  /// Results (after ComputeScores).
+  const LargeVector<float>& GetScores() const { return this->Scores; } // n
+  const LargeVector<std::uint8_t>& GetOutlierFlags() const { return this->Flags; } // n, 0/1
+  Index GetNumberOfOutliers() const; // sequential count of the flags
+  /// The largest neighbourhood (after PrepareScores).
+  int GetNeighborhoodSize() const { return this->NeighborhoodSize; }
+  /// Flags the points of a dropped small component (LocalTriangulation::
+  /// RemoveSmallComponents) as outliers too; their scores are left as they are.
+  std::uint8_t* GetMutableOutlierFlags() { return this->Flags.data(); }
+  ///@}
+
+private:
+  double PlaneResidual(Index p, double* scratch) const;
+  double DistanceRatio(Index p, double* scratch) const;
+
+  const double* Points;
+  const double* Normals;
+  Index N;
+  const Neighborhoods& Nbrs;
+  OutlierDetectionOptions Options;
+
+  LargeVector<double> Spacings;
+  double MedianSpacing = 0.0;
+  int NeighborhoodSize = 0;
+  LargeVector<float> Scores;
+  LargeVector<std::uint8_t> Flags;
+};
+} // namespace solt
+
+#endif

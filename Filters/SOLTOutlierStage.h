@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SOLTOutlierStage.h
+ * @brief (private) vtkSOLTSurface's outlier stage: solt::OutlierDetection run in batches
+ * between the tangent planes and the fans, the exclusion of the flagged points from the
+ * local triangulation, and the `OutlierScore` / `IsOutlier` point arrays.
+ */
+#ifndef SOLTOutlierStage_h
+#define SOLTOutlierStage_h
+
+#include "Core/LocalTriangulation.h"
+#include "Core/OutlierDetection.h"
+
+#include "SOLTBatchedFor.h"
+#include "SOLTLargeArray.h"
+
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <vector>
+
+/// Scores every point of lt from its tangent planes (after ComputeTangentPlanes, before
+/// BuildFans), moving the progress from p0 to p1; when apply, the flagged points are
+/// excluded from lt and the planes next to them refitted. Returns false on abort.
+inline bool SOLTRunOutlierStage(vtkAlgorithm* self, solt::LocalTriangulation& lt,
+  solt::OutlierDetection& detection, bool apply, double p0, double p1)
+{
+  const vtkIdType n = lt.GetNumberOfPoints();
+  const double p01 = p0 + 0.4 * (p1 - p0), p02 = p0 + 0.8 * (p1 - p0);
+  bool ok = SOLTBatchedFor(self, n, p0, p01, [&detection](vtkIdType b, vtkIdType e) {
+    detection.ComputeSpacings(static_cast<solt::Index>(b), static_cast<solt::Index>(e));
+  });
+  if (ok)
+  {
+    detection.PrepareScores();
+  }
+  ok = ok && SOLTBatchedFor(self, n, p01, p02, [&detection](vtkIdType b, vtkIdType e) {
+    detection.ComputeScores(static_cast<solt::Index>(b), static_cast<solt::Index>(e));
+  });
+  if (!ok || !apply || detection.GetNumberOfOutliers() == 0)
+  {
+    return ok;
+  }
+  lt.ExcludePoints(detection.GetOutlierFlags().data());
+  return SOLTBatchedFor(self, n, p02, p1, [&lt](vtkIdType b, vtkIdType e) {
+    lt.RefitTangentPlanes(static_cast<solt::Index>(b), static_cast<solt::Index>(e));
+  });
+}
+
+/// After the merge: the pieces of the triangle set with no more vertices than one
+/// neighbourhood are removed, their vertices flagged as outliers.
+inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt, solt::OutlierDetection& detection)
+{
+  lt.RemoveSmallComponents(detection.GetNeighborhoodSize(), detection.GetMutableOutlierFlags());
+}
+
+/// The `OutlierScore` (float) and `IsOutlier` (unsigned char 0/1) point arrays, zero
+/// until CopyResults (skipped NaN/Inf points stay 0).
+struct SOLTOutlierArrays
+{
+  vtkNew<vtkFloatArray> Scores;
+  vtkNew<vtkUnsignedCharArray> Flags;
+
+  explicit SOLTOutlierArrays(vtkIdType numPts)
+  {
+    this->Scores->SetName("OutlierScore");
+    SOLTAllocateLarge(this->Scores.Get(), numPts, 1);
+    this->Scores->Fill(0.0);
+    this->Flags->SetName("IsOutlier");
+    SOLTAllocateLarge(this->Flags.Get(), numPts, 1);
+    this->Flags->Fill(0);
+  }
+
+  // The detection's results, from compact ids to input ids.
+  void CopyResults(const solt::OutlierDetection& detection, const std::vector<vtkIdType>& original)
+  {
+    const auto& scores = detection.GetScores();
+    const auto& flags = detection.GetOutlierFlags();
+    float* sOut = this->Scores->GetPointer(0);
+    unsigned char* fOut = this->Flags->GetPointer(0);
+    for (solt::Index i = 0; i < detection.GetNumberOfPoints(); ++i)
+    {
+      sOut[original[i]] = scores[i];
+      fOut[original[i]] = flags[i];
+    }
+  }
+
+  void AttachTo(vtkPolyData* output)
+  {
+    output->GetPointData()->AddArray(this->Scores);
+    output->GetPointData()->AddArray(this->Flags);
+  }
+};
+
+#endif
