@@ -51,10 +51,13 @@ inline bool SOLTRunOutlierStage(vtkAlgorithm* self, solt::LocalTriangulation& lt
 }
 
 /// After the merge: the pieces of the triangle set with no more vertices than one
-/// neighbourhood are removed, their vertices flagged as outliers.
+/// neighbourhood, at least half of them sparse (mean neighbour distance above twice the
+/// cloud's median), are removed and their vertices flagged as outliers.
 inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt, solt::OutlierDetection& detection)
 {
-  lt.RemoveSmallComponents(detection.GetNeighborhoodSize(), detection.GetMutableOutlierFlags());
+  const std::vector<std::uint8_t> sparse = detection.GetSparsePoints();
+  lt.RemoveSmallComponents(
+    detection.GetNeighborhoodSize(), sparse.data(), detection.GetMutableOutlierFlags());
 }
 
 /// The `OutlierScore` (float) and `IsOutlier` (unsigned char 0/1) point arrays, zero

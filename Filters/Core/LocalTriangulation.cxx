@@ -456,7 +456,8 @@ void LocalTriangulation::ReleaseProposals()
 // vertices than one neighbourhood is no sampled surface at this k (it is a small group
 // of stray points that triangulated among themselves). Sequential union-find; roots
 // are the smallest id, so the result does not depend on anything but the triangles.
-std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices, std::uint8_t* dropped)
+std::int64_t LocalTriangulation::RemoveSmallComponents(
+  int maxVertices, const std::uint8_t* suspects, std::uint8_t* dropped)
 {
   const std::size_t numTris = this->Triangles.size() / 3;
   std::vector<Index> parent(static_cast<std::size_t>(this->N));
@@ -481,12 +482,23 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices, std::uin
     }
   }
   std::vector<std::int32_t> size(static_cast<std::size_t>(this->N), 0);
+  std::vector<std::int32_t> suspect(static_cast<std::size_t>(this->N), 0);
   std::vector<std::uint8_t> used(static_cast<std::size_t>(this->N), 0);
   for (std::size_t i = 0; i < 3 * numTris; ++i)
   {
     const Index v = this->Triangles[i];
-    size[find(v)] += used[v] ? 0 : 1;
-    used[v] = 1;
+    if (!used[v])
+    {
+      const Index root = find(v);
+      size[root] += 1;
+      suspect[root] += (!suspects || suspects[v]) ? 1 : 0;
+      used[v] = 1;
+    }
+  }
+  // A piece is removed when it is small and at least half its vertices are suspects.
+  for (Index p = 0; p < this->N; ++p)
+  {
+    size[p] = (size[p] > maxVertices || 2 * suspect[p] < size[p]) ? maxVertices + 1 : size[p];
   }
   std::size_t out = 0;
   for (std::size_t t = 0; t < numTris; ++t)

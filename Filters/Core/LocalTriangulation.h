@@ -119,9 +119,11 @@ public:
   void ExcludePoints(const std::uint8_t* excluded);
   void RefitTangentPlanes(Index begin, Index end);
   /// After EmitTriangles (sequential): removes the triangles of every connected piece
-  /// with at most maxVertices vertices, sets dropped[v] = 1 (n flags, may be null) for
-  /// their vertices; returns the number of triangles removed.
-  std::int64_t RemoveSmallComponents(int maxVertices, std::uint8_t* dropped);
+  /// with at most maxVertices vertices of which at least half are suspects (n flags;
+  /// null: every point is), sets dropped[v] = 1 (n flags, may be null) for their
+  /// vertices; returns the number of triangles removed.
+  std::int64_t RemoveSmallComponents(
+    int maxVertices, const std::uint8_t* suspects, std::uint8_t* dropped);
   ///@}
 
   /// Runs every stage sequentially (for tests and simple callers).

@@ -135,9 +135,10 @@ void OutlierDetection::ComputeScores(Index begin, Index end)
     if (count > 0 && count <= LocalTriangulation::MaxNeighbors)
     {
       const double residual = this->PlaneResidual(p, scratch);
-      const double sparse = sparseSpacing > 0.0
-        ? std::min(this->Spacings[p] / sparseSpacing, residual / sparseResidual)
-        : 0.0;
+      // min(G / G0, G C / (G0 C0)): above 1 when G > G0 and G C > G0 C0, so the sparser
+      // a point, the less off-plane it must be to be flagged.
+      const double g = sparseSpacing > 0.0 ? this->Spacings[p] / sparseSpacing : 0.0;
+      const double sparse = std::min(g, g * residual / sparseResidual);
       score = std::max(
         std::max(this->DistanceRatio(p, scratch) / ratioLimit, residual / residualLimit), sparse);
     }
@@ -152,6 +153,17 @@ void OutlierDetection::Run()
   this->ComputeSpacings(0, this->N);
   this->PrepareScores();
   this->ComputeScores(0, this->N);
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::uint8_t> OutlierDetection::GetSparsePoints() const
+{
+  std::vector<std::uint8_t> sparse(static_cast<std::size_t>(this->N));
+  for (Index p = 0; p < this->N; ++p)
+  {
+    sparse[p] = this->Spacings[p] > 2.0 * this->MedianSpacing ? 1 : 0;
+  }
+  return sparse;
 }
 
 //------------------------------------------------------------------------------

@@ -14,7 +14,8 @@
  *     cloud.
  *  3. **Score** (`ComputeScores`): robust ratios, each normalised by its limit,
  *     score(p) = max(R / RatioLimit, C / ResidualLimit,
- *                    min(G / SparseSpacingLimit, C / SparseResidualLimit)):
+ *                    min(G / G0, G C / (G0 C0))), G0 = SparseSpacingLimit,
+ *     C0 = SparseResidualLimit:
  *     - R(p) = s(p) / median_{q in N(p)} s(q), a local distance ratio in the spirit of
  *       LOF (Breunig et al. 2000): a point in a sparser part of the cloud has sparse
  *       neighbours too, so uneven sampling density keeps R near 1; an isolated point has
@@ -28,9 +29,9 @@
  *     - G(p) = s(p) / s_med: points in empty space far from the surface have only other
  *       such points as neighbours, so R is near 1 and their random planes give C of
  *       about 0.3; what gives them away is their spacing, many times the cloud's. The
- *       third term flags a point only when it is both sparse (G above its limit) and off
- *       its neighbours' planes (C above a small limit), so a sparsely sampled but smooth
- *       part of a surface stays in.
+ *       third term flags a point only when it is both sparse (G above G0) and off its
+ *       neighbours' planes (C above C0 G0 / G: the sparser, the less off-plane it must
+ *       be), so a sparsely sampled but smooth part of a surface stays in.
  *     A point is an outlier when score(p) > Threshold (default 1: one term above its
  *     limit). A point with no neighbour is an outlier; C is 0 when no neighbour has a
  *     plane. The defaults were chosen on measured clouds (docs/design/solt-surface.md).
@@ -46,6 +47,7 @@
 #include "Neighborhoods.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace solt
 {
@@ -55,7 +57,7 @@ struct OutlierDetectionOptions
   double RatioLimit = 3.0;
   /// Limit of the plane residual C, in neighbour spacings.
   double ResidualLimit = 2.5;
-  /// Limits of the sparse-and-off-plane term: G = s / median s, and C.
+  /// Limits G0 and C0 of the sparse-and-off-plane term (G = s / median s).
   double SparseSpacingLimit = 4.0;
   double SparseResidualLimit = 0.25;
   /// A point is an outlier when its score exceeds this (> 0).
@@ -87,6 +89,9 @@ public:
   const LargeVector<float>& GetScores() const { return this->Scores; } // n
   const LargeVector<std::uint8_t>& GetOutlierFlags() const { return this->Flags; } // n, 0/1
   Index GetNumberOfOutliers() const; // sequential count of the flags
+  /// Sparse points (after PrepareScores): mean neighbour distance above twice the
+  /// cloud's median; n flags, the suspects of LocalTriangulation::RemoveSmallComponents.
+  std::vector<std::uint8_t> GetSparsePoints() const;
   /// The largest neighbourhood (after PrepareScores).
   int GetNeighborhoodSize() const { return this->NeighborhoodSize; }
   /// Flags the points of a dropped small component (LocalTriangulation::

@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests of the VTK-free outlier scoring (Filters/Core/OutlierDetection) and of its use by
+// LocalTriangulation (exclusion, triangle guard, small components).
+#include "AnalyticShapes.h"
+#include "LocalTriangulation.h"
+#include "OutlierDetection.h"
+#include "PointGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace
+{
+constexpr int K = 16;
+
+solt::Neighborhoods KNearest(const std::vector<double>& xyz)
+{
+  const solt::Index n = static_cast<solt::Index>(xyz.size() / 3);
+  solt::PointGrid grid(xyz.data(), n);
+  solt::Neighborhoods nbrs;
+  nbrs.AllocateFixedRows(n, K);
+  for (solt::Index i = 0; i < n; ++i)
+  {
+    solt::Index* row = nbrs.Ids.data() + static_cast<std::size_t>(i) * K;
+    solt::PadRow(i, n, grid.FindKNearest(i, K, row), K, row);
+  }
+  return nbrs;
+}
+
+// A unit sphere sample with `count` points uniform in [-1.6, 1.6]^3 appended, each at
+// least `gap` from the sphere.
+std::vector<double> SphereWithBoxOutliers(int sphere, int count, double gap, unsigned seed)
+{
+  std::vector<double> xyz = solt_test::FibonacciSphere(sphere);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1.6, 1.6);
+  for (int added = 0; added < count;)
+  {
+    const double p[3] = { uni(rng), uni(rng), uni(rng) };
+    if (std::fabs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0) > gap)
+    {
+      xyz.insert(xyz.end(), p, p + 3);
+      ++added;
+    }
+  }
+  return xyz;
+}
+
+// The full pipeline of vtkSOLTSurface on the core: planes, scores, exclusion, fans,
+// guard, merge, small components.
+struct Pipeline
+{
+  std::vector<double> XYZ;
+  solt::Neighborhoods Nbrs;
+  solt::LocalTriangulation LT;
+  solt::OutlierDetection Outliers;
+
+  Pipeline(std::vector<double> xyz, bool remove, double guard)
+    : XYZ(std::move(xyz))
+    , Nbrs(KNearest(this->XYZ))
+    , LT(this->XYZ.data(), nullptr, this->Size(), this->Nbrs, Options(guard))
+    , Outliers(this->XYZ.data(), this->LT.GetNormals().data(), this->Size(), this->Nbrs, {})
+  {
+    const solt::Index n = this->Size();
+    this->LT.ComputeTangentPlanes(0, n);
+    this->Outliers.Run();
+    if (remove)
+    {
+      this->LT.ExcludePoints(this->Outliers.GetOutlierFlags().data());
+      this->LT.RefitTangentPlanes(0, n);
+    }
+    this->LT.BuildFans(0, n);
+    this->LT.ComputeGuardLengths(0, n);
+    this->LT.GuardFans(0, n);
+    this->LT.CountProposals(0, n);
+    this->LT.PrepareProposalBuckets();
+    this->LT.FillProposals(0, n);
+    this->LT.SortProposalBuckets(0, n);
+    this->LT.PrepareTriangles();
+    this->LT.EmitTriangles(0, n);
+    this->LT.ReleaseProposals();
+    if (remove)
+    {
+      const auto sparse = this->Outliers.GetSparsePoints();
+      this->LT.RemoveSmallComponents(K, sparse.data(), this->Outliers.GetMutableOutlierFlags());
+    }
+  }
+
+  solt::Index Size() const { return static_cast<solt::Index>(this->XYZ.size() / 3); }
+  static solt::LocalTriangulationOptions Options(double guard)
+  {
+    solt::LocalTriangulationOptions o;
+    o.TriangleGuard = guard;
+    return o;
+  }
+  double Radius(solt::Index p) const
+  {
+    const double* x = &this->XYZ[3 * static_cast<std::size_t>(p)];
+    return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+TEST(OutlierDetection, BoxOutliersAroundASphereAreFlaggedAndNoTriangleUsesThem)
+{
+  const int sphere = 4000, injected = 80;
+  Pipeline run(SphereWithBoxOutliers(sphere, injected, 0.15, 7), true, 2.5);
+  const auto& flags = run.Outliers.GetOutlierFlags();
+  int flaggedInliers = 0, far = 0, flaggedFar = 0;
+  for (solt::Index p = 0; p < run.Size(); ++p)
+  {
+    // 0.3 is 5 spacings; the nearer ones are left to the guard (checked below).
+    const bool isFar = p >= sphere && std::fabs(run.Radius(p) - 1.0) > 0.3;
+    far += isFar;
+    flaggedFar += isFar && flags[p];
+    flaggedInliers += p < sphere && flags[p];
+  }
+  EXPECT_GT(far, injected / 2);
+  EXPECT_EQ(flaggedFar, far) << "every injected point 5 spacings or more off the sphere";
+  EXPECT_LT(flaggedInliers, sphere / 1000) << "fewer than 0.1% of the sphere's points";
+  const auto& tris = run.LT.GetTriangles();
+  ASSERT_GT(tris.size(), 0u);
+  double farthest = 0.0;
+  for (const solt::Index v : tris)
+  {
+    ASSERT_EQ(flags[v], 0) << "an outlier is a triangle vertex";
+    farthest = std::max(farthest, std::fabs(run.Radius(v) - 1.0));
+  }
+  EXPECT_LT(farthest, 1e-9) << "every triangle vertex lies on the sphere (the injected "
+                                "points not flagged are kept out by the triangle guard)";
+}
+
+// Sampling density that changes 3x across a plane is no reason to flag points (the
+// local distance ratio compares a point with its own neighbours).
+TEST(OutlierDetection, UnevenDensityIsNotFlagged)
+{
+  std::vector<double> xyz;
+  for (int i = 0; i < 40; ++i)
+  {
+    for (int j = 0; j < 40; ++j)
+    {
+      xyz.insert(xyz.end(), { i * 0.03, j * 0.03 + 0.0005 * (i % 3), 0.0 });
+      if (i < 20)
+      {
+        continue;
+      }
+      // the right half gets 8 extra points per cell (3x denser)
+      for (int a = 0; a < 3; ++a)
+      {
+        for (int b = 0; b < 3; ++b)
+        {
+          if (a || b)
+          {
+            xyz.insert(xyz.end(), { i * 0.03 + a * 0.01, j * 0.03 + b * 0.01, 0.0 });
+          }
+        }
+      }
+    }
+  }
+  Pipeline run(xyz, true, 2.5);
+  EXPECT_EQ(run.Outliers.GetNumberOfOutliers(), 0);
+}
+
+// Small clusters of ghosts 5 spacings above a plane: their mutual distances are small,
+// but most of their neighbours are plane points whose planes pass far from them.
+TEST(OutlierDetection, SmallGhostClustersAreFlagged)
+{
+  std::vector<double> xyz = solt_test::PlaneGrid(40, 0.025);
+  const solt::Index plane = static_cast<solt::Index>(xyz.size() / 3);
+  const double centres[3][2] = { { 0.3, 0.3 }, { 0.6, 0.5 }, { 0.4, 0.8 } };
+  for (const auto& c : centres)
+  {
+    for (int m = 0; m < 4; ++m)
+    {
+      xyz.insert(xyz.end(), { c[0] + 0.01 * (m % 2), c[1] + 0.01 * (m / 2), 0.125 });
+    }
+  }
+  Pipeline run(xyz, true, 2.5);
+  const auto& flags = run.Outliers.GetOutlierFlags();
+  for (solt::Index p = 0; p < run.Size(); ++p)
+  {
+    EXPECT_EQ(flags[p], p >= plane ? 1 : 0) << "point " << p;
+  }
+}
+
+// Without the rejection, the triangle guard alone keeps the long triangles of a stray
+// point out; off, they are there.
+TEST(OutlierDetection, TriangleGuardRejectsLongTriangles)
+{
+  std::vector<double> xyz = solt_test::PlaneGrid(30, 0.1);
+  xyz.insert(xyz.end(), { 1.45, 1.45, 0.3 }); // 3 spacings above the plane
+  const solt::Index stray = static_cast<solt::Index>(xyz.size() / 3 - 1);
+  auto longest = [](const Pipeline& run) {
+    double worst = 0.0;
+    const auto& t = run.LT.GetTriangles();
+    for (std::size_t i = 0; i < t.size(); i += 3)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double* a = &run.XYZ[3 * static_cast<std::size_t>(t[i + c])];
+        const double* b = &run.XYZ[3 * static_cast<std::size_t>(t[i + (c + 1) % 3])];
+        worst = std::max(worst, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+      }
+    }
+    return worst;
+  };
+  Pipeline off(xyz, false, 0.0);
+  Pipeline on(xyz, false, 2.5);
+  EXPECT_EQ(off.LT.GetNumberOfRejectedTriangles(), 0);
+  EXPECT_GT(longest(off), 0.29) << "the stray point is joined to the plane";
+  EXPECT_GT(on.LT.GetNumberOfRejectedTriangles(), 0);
+  EXPECT_LE(longest(on), 2.5 * 0.1 + 1e-9);
+  for (const solt::Index v : on.LT.GetTriangles())
+  {
+    EXPECT_NE(v, stray);
+  }
+}
+
+// A clean sphere loses nothing, with or without the guard, and the guard rejects
+// nothing there: the triangles are those of the plain triangulation.
+TEST(OutlierDetection, CleanSphereKeepsEveryTriangle)
+{
+  const auto xyz = solt_test::FibonacciSphere(3000);
+  Pipeline plain(xyz, false, 0.0);
+  Pipeline guarded(xyz, true, 2.5);
+  EXPECT_EQ(guarded.Outliers.GetNumberOfOutliers(), 0);
+  EXPECT_EQ(guarded.LT.GetNumberOfRejectedTriangles(), 0);
+  EXPECT_EQ(plain.LT.GetTriangles(), guarded.LT.GetTriangles());
+}
