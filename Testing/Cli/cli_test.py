@@ -493,6 +493,34 @@ def solt_options_and_relaxation(t):
 
 
 @case
+def outliers_and_triangle_guard(t):
+    """--outliers off keeps the flagged points (counted in the JSON), --triangle-guard 0
+    turns the guard off; out-of-range guards are refused."""
+    p = sphere_cloud()[0]
+    rng = np.random.default_rng(5)
+    box = rng.uniform(-1.6, 1.6, (40, 3))
+    box = box[np.abs(np.linalg.norm(box, axis=1) - 1.0) > 0.6]  # 5 spacings
+    write_ply(t.path("noisy.ply"), np.vstack([p, box]))
+    t.ok("noisy.ply", "on.xyz", "--target", TARGET, "--metrics", "on.json")
+    on = json.load(open(t.path("on.json")))
+    check(on["surface"]["outliers"] >= len(box), "every box point is flagged")
+    check(on["parameters"]["solt"]["remove_outliers"] is True, "JSON records --outliers")
+    check(on["parameters"]["solt"]["triangle_guard"] == 2.5, "JSON records the default guard")
+    check("outliers" in on["timings_seconds"]["solt_stages"], "outlier stage timed")
+    on_sphere(t.expect_count("on.xyz", TARGET))
+    t.ok("noisy.ply", "off.xyz", "--target", TARGET, "--metrics", "off.json",
+         "--outliers", "off", "--triangle-guard", 0)
+    off = json.load(open(t.path("off.json")))
+    check(off["surface"]["outliers"] == on["surface"]["outliers"], "still scored when off")
+    check(off["surface"]["rejected_triangles"] == 0, "guard 0 rejects nothing")
+    r = np.linalg.norm(t.expect_count("off.xyz", TARGET)[:, :3], axis=1)
+    check(np.max(np.abs(r - 1.0)) > 0.05, "without rejection, points land off the sphere")
+    for bad in ("0.5", "-1", "101", "nan"):
+        t.fails(2, "noisy.ply", "out.xyz", "--triangle-guard", bad)
+    t.fails(2, "noisy.ply", "out.xyz", "--outliers", "maybe")
+
+
+@case
 def farthest_point_mode(t):
     """--mode farthest: an exact count on the surface, recorded in the JSON, deterministic."""
     name = sphere_ply(t)
@@ -524,6 +552,7 @@ def help_lists_every_option(t):
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
+                   "--outliers", "--outlier-threshold", "--triangle-guard",
                    "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
                    "--volume-neighbors", "--feature-aware", "--feature-angle",
                    "--feature-density", "--feature-band", "--feature-method", "--threads",
