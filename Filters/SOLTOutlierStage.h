@@ -51,7 +51,7 @@ inline bool SOLTRunOutlierStage(vtkAlgorithm* self, solt::LocalTriangulation& lt
 }
 
 /// After the merge: the pieces of the triangle set with no more vertices than one
-/// neighbourhood, at least half of them sparse (mean neighbour distance above twice the
+/// neighbourhood, at least half of them sparse (mean neighbour distance above 3x the
 /// cloud's median), are removed and their vertices flagged as outliers.
 inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt, solt::OutlierDetection& detection)
 {

@@ -21,13 +21,23 @@
  * jittered; (4) counter-clockwise sort and Delaunay fan by edge flips, with a
  * co-circularity rule that is the same in every fan (regular grids give no slivers);
  * (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
- * for the exact rules.
+ * for the exact rules. Between (2) and the fans, every point is scored as an outlier
+ * (Filters/Core/OutlierDetection.h); with `RemoveOutliers` on (default) the outliers
+ * are left out of the fans and of their neighbours' planes, and after the merge the
+ * small pieces of sparse points that triangulated among themselves are removed. After
+ * the fans, the triangle guard (`TriangleGuard`, default 2.5) drops fan triangles much
+ * longer than the local spacing of their vertices.
  *
  * Output: the input points with the same ids and all input point arrays passed through;
  * triangles; point arrays `Normals` (unit PCA normals, consistently oriented per
  * connected component when `OrientNormals` is on, the default; (0,0,0) for points that
- * were skipped or have no tangent plane) and `LocalLengthScale` (h(p), 0 when none);
- * cell array `Multiplicity` (unsigned char). Existing input cells are ignored.
+ * were skipped or have no tangent plane) and `LocalLengthScale` (h(p), 0 when none),
+ * `OutlierScore` (float, > OutlierThreshold means outlier) and `IsOutlier` (unsigned
+ * char 0/1: the score is above the threshold, or the point was in a removed small
+ * piece), both computed whether or not RemoveOutliers is on, 0 for skipped points;
+ * cell array `Multiplicity` (unsigned char). Existing input cells are ignored. A
+ * warning says when more than 30% of the points are outliers; when all are, the
+ * output has no triangle.
  *
  * Bad input never crashes: NaN/Inf points are skipped (counted in a warning), fewer than
  * 3 valid points, coincident or collinear clouds give a warning and an output without

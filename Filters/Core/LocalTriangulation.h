@@ -32,6 +32,13 @@
  *     `MinimumMultiplicity` fans are emitted (1 keeps the union, 2 or 3 keep triangles the
  *     fans agree on, so overlapping fans do not double-count area). Output order: by
  *     sorted vertex triple. A triangle's winding is that of its lowest-id proposer.
+ *  Optional, between these steps (vtkSOLTSurface runs them): **outlier exclusion**
+ *  (`ExcludePoints`, `RefitTangentPlanes`, after step 1; the scores come from
+ *  OutlierDetection.h): excluded points get no plane and no fan and are dropped from
+ *  every fan; the **triangle guard** (`ComputeGuardLengths`, `GuardFans`, after step
+ *  4): a fan triangle whose longest edge exceeds TriangleGuard x the smallest guard
+ *  length g (the median distance from a vertex to its ring) of its vertices is not
+ *  proposed; **small pieces** (`RemoveSmallComponents`, after step 5).
  *  6. **Normal orientation** (`OrientNormals`, optional; NormalOrientation.h): per
  *     connected component of the fan graph, orientation is propagated from the lowest id
  *     along the fan edges, most trusted relation first (Hoppe et al. 1992): shared

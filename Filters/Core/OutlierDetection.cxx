@@ -161,7 +161,7 @@ std::vector<std::uint8_t> OutlierDetection::GetSparsePoints() const
   std::vector<std::uint8_t> sparse(static_cast<std::size_t>(this->N));
   for (Index p = 0; p < this->N; ++p)
   {
-    sparse[p] = this->Spacings[p] > 2.0 * this->MedianSpacing ? 1 : 0;
+    sparse[p] = this->Spacings[p] > 3.0 * this->MedianSpacing ? 1 : 0;
   }
   return sparse;
 }

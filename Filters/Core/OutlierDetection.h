@@ -89,7 +89,7 @@ public:
   const LargeVector<float>& GetScores() const { return this->Scores; } // n
   const LargeVector<std::uint8_t>& GetOutlierFlags() const { return this->Flags; } // n, 0/1
   Index GetNumberOfOutliers() const; // sequential count of the flags
-  /// Sparse points (after PrepareScores): mean neighbour distance above twice the
+  /// Sparse points (after PrepareScores): mean neighbour distance above 3x the
   /// cloud's median; n flags, the suspects of LocalTriangulation::RemoveSmallComponents.
   std::vector<std::uint8_t> GetSparsePoints() const;
   /// The largest neighbourhood (after PrepareScores).
