@@ -25,7 +25,7 @@
  * (Filters/Core/OutlierDetection.h); with `RemoveOutliers` on (default) the outliers
  * are left out of the fans and of their neighbours' planes, and after the merge the
  * small pieces of sparse points that triangulated among themselves are removed. After
- * the fans, the triangle guard (`TriangleGuard`, default 2.5) drops fan triangles much
+ * the fans, the triangle guard (`TriangleGuard`, default 3) drops fan triangles much
  * longer than the local spacing of their vertices.
  *
  * Output: the input points with the same ids and all input point arrays passed through;
@@ -160,7 +160,7 @@ public:
   /// Triangle guard G: a fan triangle (p, q1, q2) whose longest edge exceeds G times the
   /// smallest LocalLengthScale of its vertices is not proposed (a stray point joined to
   /// far neighbours would put area, hence resampled points, in empty space). Default
-  /// 2.5; 0 = off; other values are clamped to [1, 100] with a warning.
+  /// 3; 0 = off; other values are clamped to [1, 100] with a warning.
   void SetTriangleGuard(double guard);
   vtkGetMacro(TriangleGuard, double);
   ///@}
@@ -212,7 +212,7 @@ protected:
   bool OrientNormals = true;
   bool RemoveOutliers = true;
   double OutlierThreshold = 1.0;
-  double TriangleGuard = 2.5;
+  double TriangleGuard = 3.0;
   vtkAbstractPointLocator* Locator = nullptr;
 
   double NeighborsTime = 0.0;

@@ -102,7 +102,7 @@
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="TriangleGuard" label="Triangle Guard"
-        command="SetTriangleGuard" number_of_elements="1" default_values="2.5"
+        command="SetTriangleGuard" number_of_elements="1" default_values="3.0"
         panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="100.0" />
         <Documentation>A fan triangle whose longest edge exceeds this factor times the smallest LocalLengthScale of its three vertices is not proposed, so a stray point cannot pull area into empty space. 0 turns the guard off; values between 0 and 1 are raised to 1 with a warning.</Documentation>

@@ -164,7 +164,7 @@ SOLT surface (vtkSOLTSurface):
                        no triangle (default on; off: scored and counted only)
   --outlier-threshold T  outlier score threshold, 0.1..100 (default 1; higher flags fewer)
   --triangle-guard G   drop fan triangles longer than G x the smallest local length of
-                       their vertices, 0 (off) or 1..100 (default 2.5)
+                       their vertices, 0 (off) or 1..100 (default 3)
 
 Metrics (with --metrics):
   --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)

@@ -45,7 +45,7 @@ struct ResampleOptions
   bool OrientNormals = true;
   bool RemoveOutliers = true;
   double OutlierThreshold = 1.0;
-  double TriangleGuard = 2.5;
+  double TriangleGuard = 3.0;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

@@ -238,7 +238,7 @@ void LocalTriangulation::BuildFan(Index p, DelaunayFan& fan)
 
 //------------------------------------------------------------------------------
 // Triangle guard, first pass: the guard length g(p), the median distance from p to its
-// ring. Not h(p): a stray point in p's neighbourhood is also its farthest kept
+// ring (at least h(p) / 2). Not h(p) alone: a stray point in p's neighbourhood is also its farthest kept
 // neighbour, so it inflates h(p) of the very surface points it would be joined to,
 // while it is one ring vertex of several and leaves the median alone.
 void LocalTriangulation::ComputeGuardLengths(Index begin, Index end)
@@ -260,7 +260,9 @@ void LocalTriangulation::ComputeGuardLengths(Index begin, Index end)
       dist[j] = std::sqrt(Dot(d, d));
     }
     std::nth_element(dist, dist + m / 2, dist + m);
-    this->GuardLengths[p] = m > 0 ? dist[m / 2] : 0.0;
+    // Half of h as a floor: where the sampling is clumpy, a point with close neighbours
+    // has a short ring median although its fan's gaps are real.
+    this->GuardLengths[p] = m > 0 ? std::max(dist[m / 2], 0.5 * this->LengthScales[p]) : 0.0;
   }
 }
 

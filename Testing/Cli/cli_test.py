@@ -505,7 +505,7 @@ def outliers_and_triangle_guard(t):
     on = json.load(open(t.path("on.json")))
     check(on["surface"]["outliers"] >= len(box), "every box point is flagged")
     check(on["parameters"]["solt"]["remove_outliers"] is True, "JSON records --outliers")
-    check(on["parameters"]["solt"]["triangle_guard"] == 2.5, "JSON records the default guard")
+    check(on["parameters"]["solt"]["triangle_guard"] == 3.0, "JSON records the default guard")
     check("outliers" in on["timings_seconds"]["solt_stages"], "outlier stage timed")
     on_sphere(t.expect_count("on.xyz", TARGET))
     t.ok("noisy.ply", "off.xyz", "--target", TARGET, "--metrics", "off.json",

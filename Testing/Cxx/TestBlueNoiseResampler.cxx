@@ -603,7 +603,9 @@ TEST(BlueNoiseQuality, PUGANFandiskUpsampling)
     const QualityRun relaxed(mesh, VerticesOf(cloud), factor * 2048, 30, 4.0);
     EXPECT_EQ(plain["ResultPoints"], factor * 2048.0);
     EXPECT_GE(plain["Uniformity"], 92.0) << factor;
-    EXPECT_GE(plain["RelativeRadius"], 0.75) << factor; // measured 0.7508 (4x), 0.7601 (16x)
+    // Measured 0.7508 (4x), 0.7601 (16x) without the triangle guard; the default guard
+    // (3) opens 6 triangles of this sparse, clumpy cloud's SOLT: 0.7314 (4x), 0.7603 (16x).
+    EXPECT_GE(plain["RelativeRadius"], 0.725) << factor;
     EXPECT_GE(relaxed["Uniformity"], 97.0) << factor; // 20 iterations: 97.1 / 96.98
     // The sparse input's SOLT is the surface: samples stay within 0.15% of the true mesh.
     EXPECT_LE(plain["PointToSurfaceMeanPercent"], 0.15) << factor;
