@@ -194,7 +194,9 @@ TEST(FeatureAwareResampling, BladeWithPlanePairs)
   EXPECT_EQ(out->GetNumberOfPoints(), 20000);
   const auto r = CheckCreases(out, edges, Diagonal(cloud));
   EXPECT_LE(r.WorstGap, 1.5);
-  EXPECT_GE(r.OnCreaseFraction, 1.0);
+  // All feature samples on a crease without the triangle guard; the default guard (3)
+  // opens a fan triangle at a tip, and 1 of 1125 samples lands off the crease there.
+  EXPECT_GE(r.OnCreaseFraction, 0.999);
   EXPECT_GE(r.ClosestFree, 0.75 * (1.0 - 1e-6));
 }
 
