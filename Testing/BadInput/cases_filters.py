@@ -45,8 +45,10 @@ def _offset(offset):
 
 def cases():
     out = []
+    # The stray point is an outlier (its distance ratio is huge): removed without a
+    # warning (it used to warn that it had no tangent plane).
     for e in (6, 13, 16, 30, 50, 100, 160, 300):
-        out.append(Case("stray_point_at_1e%d" % e, _stray(e), expect="warning",
+        out.append(Case("stray_point_at_1e%d" % e, _stray(e), expect="ok",
                         outputs=["out.xyz"], protect=["in.xyz"],
                         check=lambda w, err: _on_sphere(os.path.join(w, "out.xyz"), 1000)))
     # 100k points of garbage: finishes (the clean 100k cloud takes about a second).

@@ -32,7 +32,7 @@ OUT_OF_RANGE = [
     ("--ratio", ["-0.5", "inf"]),
     ("--min-distance", ["-1", "nan"]),
     ("--orient-normals", ["maybe"]),
-    ("--outliers", ["yes", "1"]),
+    ("--outliers", ["maybe", "2"]),
     ("--outlier-threshold", ["0.05", "101", "nan"]),
     ("--triangle-guard", ["-1", "0.5", "101", "nan"]),
     ("--multiplicity-weights", ["2"]),
