@@ -21,13 +21,23 @@
  * jittered; (4) counter-clockwise sort and Delaunay fan by edge flips, with a
  * co-circularity rule that is the same in every fan (regular grids give no slivers);
  * (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
- * for the exact rules.
+ * for the exact rules. Between (2) and the fans, every point is scored as an outlier
+ * (Filters/Core/OutlierDetection.h); with `RemoveOutliers` on (default) the outliers
+ * are left out of the fans and of their neighbours' planes, and after the merge the
+ * small pieces of sparse points that triangulated among themselves are removed. After
+ * the fans, the triangle guard (`TriangleGuard`, default 3) drops fan triangles much
+ * longer than the local spacing of their vertices.
  *
  * Output: the input points with the same ids and all input point arrays passed through;
  * triangles; point arrays `Normals` (unit PCA normals, consistently oriented per
  * connected component when `OrientNormals` is on, the default; (0,0,0) for points that
- * were skipped or have no tangent plane) and `LocalLengthScale` (h(p), 0 when none);
- * cell array `Multiplicity` (unsigned char). Existing input cells are ignored.
+ * were skipped or have no tangent plane) and `LocalLengthScale` (h(p), 0 when none),
+ * `OutlierScore` (float, > OutlierThreshold means outlier) and `IsOutlier` (unsigned
+ * char 0/1: the score is above the threshold, or the point was in a removed small
+ * piece), both computed whether or not RemoveOutliers is on, 0 for skipped points;
+ * cell array `Multiplicity` (unsigned char). Existing input cells are ignored. A
+ * warning says when more than 30% of the points are outliers; when all are, the
+ * output has no triangle.
  *
  * Bad input never crashes: NaN/Inf points are skipped (counted in a warning), fewer than
  * 3 valid points, coincident or collinear clouds give a warning and an output without
@@ -129,6 +139,40 @@ public:
   ///@}
 
   ///@{
+  /// Outlier rejection. Every point gets a score from its neighbourhood (point array
+  /// `OutlierScore`, computed whether or not the rejection is on): the larger of its
+  /// local distance ratio (its mean neighbour distance over the median of its
+  /// neighbours', divided by 3) and its plane residual (the median distance from p to
+  /// its neighbours' PCA tangent planes, in their mean neighbour distances); see
+  /// Filters/Core/OutlierDetection.h. A point is an outlier (point array `IsOutlier`,
+  /// 0/1) when its score exceeds `OutlierThreshold` (default 1, range 0.1..100; higher
+  /// flags fewer points). With `RemoveOutliers` on (the default) outliers get no plane,
+  /// no fan and a zero normal, are no vertex of any triangle, and are left out of their
+  /// neighbours' tangent planes; off, they are flagged only.
+  vtkSetMacro(RemoveOutliers, bool);
+  vtkGetMacro(RemoveOutliers, bool);
+  vtkBooleanMacro(RemoveOutliers, bool);
+  vtkSetClampMacro(OutlierThreshold, double, 0.1, 100.0);
+  vtkGetMacro(OutlierThreshold, double);
+  ///@}
+
+  ///@{
+  /// Triangle guard G: a fan triangle (p, q1, q2) whose longest edge exceeds G times the
+  /// smallest LocalLengthScale of its vertices is not proposed (a stray point joined to
+  /// far neighbours would put area, hence resampled points, in empty space). Default
+  /// 3; 0 = off; other values are clamped to [1, 100] with a warning.
+  void SetTriangleGuard(double guard);
+  vtkGetMacro(TriangleGuard, double);
+  ///@}
+
+  ///@{
+  /// Results of the last execution: points flagged as outliers (also when
+  /// RemoveOutliers is off), and fan triangles rejected by the triangle guard.
+  vtkGetMacro(NumberOfOutliers, vtkIdType);
+  vtkGetMacro(NumberOfRejectedTriangles, vtkIdType);
+  ///@}
+
+  ///@{
   /// The locator for the neighbour queries. Default: none, SOLT's own bucket grid
   /// (solt::PointGrid: exact, ties broken by id, thread safe). Set a
   /// vtkAbstractPointLocator (e.g. vtkStaticPointLocator, vtkOctreePointLocator) to use it
@@ -142,6 +186,7 @@ public:
   /// Wall-clock seconds of the last execution, per stage.
   vtkGetMacro(NeighborsTime, double);
   vtkGetMacro(TangentPlaneTime, double);
+  vtkGetMacro(OutlierTime, double);
   vtkGetMacro(FanTime, double);
   vtkGetMacro(MergeTime, double);
   vtkGetMacro(OrientationTime, double);
@@ -165,6 +210,9 @@ protected:
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
+  bool RemoveOutliers = true;
+  double OutlierThreshold = 1.0;
+  double TriangleGuard = 3.0;
   vtkAbstractPointLocator* Locator = nullptr;
 
   double NeighborsTime = 0.0;
@@ -173,6 +221,9 @@ protected:
   double MergeTime = 0.0;
   double OrientationTime = 0.0;
   double EffectiveRadius = 0.0;
+  double OutlierTime = 0.0;
+  vtkIdType NumberOfOutliers = 0;
+  vtkIdType NumberOfRejectedTriangles = 0;
 
 private:
   // Warns about skipped NaN/Inf points; false, with a warning or an error, when fewer than
@@ -182,6 +233,8 @@ private:
   // MinimumMultiplicity (to [1, 3]) with a warning each; false, with an error, for a
   // negative or NaN radius in radius mode.
   bool ValidateParameters(vtkIdType n, int* numberOfNeighbors, int* minimumMultiplicity);
+  // Warns when every point, or more than 30% of the n valid points, are outliers.
+  void WarnAboutOutliers(vtkIdType n);
 
   vtkSOLTSurface(const vtkSOLTSurface&) = delete;
   void operator=(const vtkSOLTSurface&) = delete;

@@ -692,6 +692,9 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   solt->SetDegeneracyTolerance(o.DegeneracyTolerance);
   solt->SetMinimumMultiplicity(o.MinimumMultiplicity);
   solt->SetOrientNormals(o.OrientNormals);
+  solt->SetRemoveOutliers(o.RemoveOutliers);
+  solt->SetOutlierThreshold(o.OutlierThreshold);
+  solt->SetTriangleGuard(o.TriangleGuard);
   solt->Update();
   CheckStage(capture, "SOLT surface");
   r.Surface = solt->GetOutput();
@@ -802,7 +805,10 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("degeneracy_tolerance", o.DegeneracyTolerance)
     .Add("min_multiplicity", o.MinimumMultiplicity)
     .Add("orient_normals", Json::Bool(o.OrientNormals))
-    .Add("densify", static_cast<double>(o.Densify));
+    .Add("densify", static_cast<double>(o.Densify))
+    .Add("remove_outliers", Json::Bool(o.RemoveOutliers))
+    .Add("outlier_threshold", o.OutlierThreshold)
+    .Add("triangle_guard", o.TriangleGuard);
   Json::Object resamplerParams;
   resamplerParams
     .AddString("mode", ModeName(r.Mode))
@@ -844,6 +850,7 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
   {
     soltStages.Add("neighbors", r.Solt->GetNeighborsTime())
       .Add("tangent_plane", r.Solt->GetTangentPlaneTime())
+      .Add("outliers", r.Solt->GetOutlierTime())
       .Add("fans", r.Solt->GetFanTime())
       .Add("merge", r.Solt->GetMergeTime())
       .Add("orientation", r.Solt->GetOrientationTime());
@@ -888,6 +895,11 @@ std::string MetricsDocument(const solt_cli::ResampleOptions& o, const RunResult&
     .AddString("from", r.FromInput ? "input" : "solt")
     .Add("points", static_cast<double>(r.Surface->GetNumberOfPoints()))
     .Add("triangles", static_cast<double>(r.Surface->GetNumberOfPolys()));
+  if (r.Solt)
+  {
+    surfaceJson.Add("outliers", static_cast<double>(r.Solt->GetNumberOfOutliers()))
+      .Add("rejected_triangles", static_cast<double>(r.Solt->GetNumberOfRejectedTriangles()));
+  }
   std::string referenceJson = "null";
   if (r.Reference)
   {

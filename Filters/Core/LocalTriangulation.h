@@ -32,6 +32,13 @@
  *     `MinimumMultiplicity` fans are emitted (1 keeps the union, 2 or 3 keep triangles the
  *     fans agree on, so overlapping fans do not double-count area). Output order: by
  *     sorted vertex triple. A triangle's winding is that of its lowest-id proposer.
+ *  Optional, between these steps (vtkSOLTSurface runs them): **outlier exclusion**
+ *  (`ExcludePoints`, `RefitTangentPlanes`, after step 1; the scores come from
+ *  OutlierDetection.h): excluded points get no plane and no fan and are dropped from
+ *  every fan; the **triangle guard** (`ComputeGuardLengths`, `GuardFans`, after step
+ *  4): a fan triangle whose longest edge exceeds TriangleGuard x the smallest guard
+ *  length g (the median distance from a vertex to its ring) of its vertices is not
+ *  proposed; **small pieces** (`RemoveSmallComponents`, after step 5).
  *  6. **Normal orientation** (`OrientNormals`, optional; NormalOrientation.h): per
  *     connected component of the fan graph, orientation is propagated from the lowest id
  *     along the fan edges, most trusted relation first (Hoppe et al. 1992): shared
@@ -71,6 +78,10 @@ struct LocalTriangulationOptions
   double DegeneracyTolerance = 1e-6;
   /// Minimum number of fans that must propose a triangle for it to be emitted (1..3).
   int MinimumMultiplicity = 1;
+  /// Triangle guard G: a fan triangle whose longest edge exceeds G x the smallest
+  /// positive guard length g of its three vertices (g(p): the median distance from p to
+  /// its fan ring) is not proposed. 0 (default here) = off.
+  double TriangleGuard = 0.0;
 };
 
 class LocalTriangulation
@@ -94,6 +105,8 @@ public:
   /// Stages, each over a point range; run each stage over all points before the next.
   void ComputeTangentPlanes(Index begin, Index end);
   void BuildFans(Index begin, Index end);
+  void ComputeGuardLengths(Index begin, Index end); // optional triangle guard: g(p)
+  void GuardFans(Index begin, Index end); // then the guard itself
   void CountProposals(Index begin, Index end);
   void PrepareProposalBuckets(); // sequential
   void FillProposals(Index begin, Index end);
@@ -103,6 +116,21 @@ public:
   void ReleaseProposals(); // sequential: frees the merge buffers once triangles are out
   void OrientNormals(); // sequential, optional
   void OrientTriangles(std::int64_t begin, std::int64_t end); // optional, after OrientNormals
+  ///@}
+
+  ///@{
+  /// Outlier exclusion (optional, OutlierDetection.h): flags (n, caller-owned, 1 =
+  /// excluded) set after ComputeTangentPlanes; RefitTangentPlanes then clears the planes
+  /// of the excluded points and refits those of their neighbours without them. Excluded
+  /// points get no plane and no fan, and are no vertex of any other fan.
+  void ExcludePoints(const std::uint8_t* excluded);
+  void RefitTangentPlanes(Index begin, Index end);
+  /// After EmitTriangles (sequential): removes the triangles of every connected piece
+  /// with at most maxVertices vertices of which at least half are suspects (n flags;
+  /// null: every point is), sets dropped[v] = 1 (n flags, may be null) for their
+  /// vertices; returns the number of triangles removed.
+  std::int64_t RemoveSmallComponents(
+    int maxVertices, const std::uint8_t* suspects, std::uint8_t* dropped);
   ///@}
 
   /// Runs every stage sequentially (for tests and simple callers).
@@ -118,6 +146,11 @@ public:
   {
     return static_cast<std::int64_t>(this->Triangles.size() / 3);
   }
+  /// Fan triangles the triangle guard rejected (after GuardFans).
+  std::int64_t GetNumberOfRejectedTriangles() const
+  {
+    return this->RejectedTriangles.load(std::memory_order_relaxed);
+  }
   /// Points whose neighbourhood had no tangent plane (collinear or coincident).
   Index GetNumberOfDegeneratePoints() const;
   /// Fan ring of p (after BuildFans): the kept neighbours in counter-clockwise order.
@@ -131,6 +164,8 @@ private:
     std::int32_t SameWinding; // 1 when (A,B,C) has the winding of the proposing fan
   };
   double GatherSimilarNeighbors(Index p, DelaunayFan& fan) const;
+  void FitTangentPlane(Index p);
+  bool IsExcluded(Index p) const { return this->Excluded && this->Excluded[p]; }
   void BuildFan(Index p, DelaunayFan& fan);
 
   const double* Points;
@@ -138,12 +173,15 @@ private:
   Index N;
   Neighborhoods& Nbrs;
   LocalTriangulationOptions Options;
+  const std::uint8_t* Excluded = nullptr;
+  std::atomic<std::int64_t> RejectedTriangles{ 0 };
 
   LargeVector<double> Normals;
   LargeVector<std::uint8_t> HasPlane;
   LargeVector<double> LengthScales;
   LargeVector<std::uint8_t> RingSize;
   LargeVector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
+  LargeVector<double> GuardLengths; // n when the triangle guard is on, else empty
 
   std::unique_ptr<std::atomic<std::int32_t>[]> Counters; // per point, reused per stage
   LargeVector<std::int64_t> BucketOffsets;
