@@ -465,7 +465,7 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   o.RadiusNeighborhood = neighborhood == "radius" || has("--radius") || has("--radius-factor");
   for (const char* solt : { "--neighborhood", "--neighbors", "--radius", "--radius-factor",
          "--tangent-threshold", "--degeneracy-tolerance", "--min-multiplicity",
-         "--orient-normals" })
+         "--orient-normals", "--outliers", "--outlier-threshold", "--triangle-guard" })
   {
     if (has(solt))
     {
