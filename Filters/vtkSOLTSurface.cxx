@@ -9,6 +9,7 @@
 #include "SOLTBatchedFor.h"
 #include "SOLTFinitePoints.h"
 #include "SOLTLargeArray.h"
+#include "SOLTSurfaceDenoising.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkCellArray.h"
@@ -324,16 +325,17 @@ struct StageTimes
 };
 
 //------------------------------------------------------------------------------
-// The core's steps 1-6 (LocalTriangulation.h) with their progress windows (0.3 to 0.95).
-// Returns false on abort; the times of the stages not reached are left unchanged.
-bool RunLocalTriangulation(
-  vtkAlgorithm* self, solt::LocalTriangulation& lt, bool orientNormals, const StageTimes& times)
+// The core's steps 1-6 (LocalTriangulation.h) with their progress windows (start, 0.3
+// or 0.35 after denoising, to 0.95). Returns false on abort; the times of the stages not
+// reached are left unchanged.
+bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt, bool orientNormals,
+  const StageTimes& times, double start)
 {
   using LT = solt::LocalTriangulation;
   using PointStage = StageFunctor<solt::Index>;
   const vtkIdType n = lt.GetNumberOfPoints();
   solt::Stopwatch clock;
-  bool ok = SOLTBatchedFor(self, n, 0.3, 0.4, PointStage{ lt, &LT::ComputeTangentPlanes });
+  bool ok = SOLTBatchedFor(self, n, start, 0.4, PointStage{ lt, &LT::ComputeTangentPlanes });
   *times.TangentPlanes = clock.Seconds();
   clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.4, 0.7, PointStage{ lt, &LT::BuildFans });
@@ -562,13 +564,40 @@ bool vtkSOLTSurface::ValidateParameters(vtkIdType n, int* numberOfNeighbors,
 }
 
 //------------------------------------------------------------------------------
+bool vtkSOLTSurface::ValidateDenoiseParameters(double* strength, int* iterations)
+{
+  if (std::isnan(this->DenoiseStrength))
+  {
+    vtkErrorMacro("DenoiseStrength is NaN: use a value in [0, " << solt::Denoising::MaximumStrength
+                                                                << "] local spacings.");
+    return false;
+  }
+  *strength = std::max(0.0, std::min(solt::Denoising::MaximumStrength, this->DenoiseStrength));
+  if (*strength != this->DenoiseStrength)
+  {
+    vtkWarningMacro("DenoiseStrength " << this->DenoiseStrength << " is outside [0, "
+                                       << solt::Denoising::MaximumStrength << "]; using "
+                                       << *strength << ".");
+  }
+  *iterations =
+    std::max(1, std::min(solt::Denoising::MaximumIterations, this->DenoiseIterations));
+  if (*iterations != this->DenoiseIterations)
+  {
+    vtkWarningMacro("DenoiseIterations " << this->DenoiseIterations << " is outside [1, "
+                                         << solt::Denoising::MaximumIterations << "]; using "
+                                         << *iterations << ".");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkSOLTSurface::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NeighborsTime = this->TangentPlaneTime = this->FanTime = this->MergeTime =
-    this->OrientationTime = this->EffectiveRadius = 0.0;
+    this->OrientationTime = this->EffectiveRadius = this->DenoiseTime = 0.0;
   if (!input || !output)
   {
     vtkErrorMacro("Missing input or output.");
@@ -602,6 +631,7 @@ int vtkSOLTSurface::RequestData(
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());
   SurfaceArrays arrays(numPts);
+  SOLTSurfaceDenoising denoising(this->Denoise, output);
 
   // Finite points, translated to the bounding-box centre in double precision.
   SOLTFinitePoints finite;
@@ -646,18 +676,32 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
+  // Optional denoising (Core/Denoising.h), progress 0.3 to 0.35: the fans use the moved
+  // points; the neighbourhoods stay those of the input points (docs/design/denoising.md).
+  solt::DenoisingOptions denoiseOptions;
+  if (this->Denoise)
+  {
+    if (!this->ValidateDenoiseParameters(&denoiseOptions.Strength, &denoiseOptions.Iterations) ||
+      !denoising.Run(this, finite, nbrs, nullptr, denoiseOptions, 0.3, 0.35, &this->DenoiseTime))
+    {
+      arrays.AttachTo(output);
+      return 1;
+    }
+  }
+
   // The core: tangent planes, fans, merge, orientation.
   solt::LocalTriangulationOptions options;
   options.TangentThreshold = this->TangentThreshold;
   options.DegeneracyTolerance = this->DegeneracyTolerance;
   options.MinimumMultiplicity = minMult;
-  solt::LocalTriangulation solt(finite.XYZ.data(), nullptr, n, nbrs, options);
+  solt::LocalTriangulation solt(denoising.Positions(finite), nullptr, n, nbrs, options);
   const StageTimes times{ &this->TangentPlaneTime, &this->FanTime, &this->MergeTime,
     &this->OrientationTime };
-  ok = RunLocalTriangulation(this, solt, this->OrientNormals, times);
+  ok = RunLocalTriangulation(this, solt, this->OrientNormals, times, this->Denoise ? 0.35 : 0.3);
   if (ok)
   {
     arrays.CopyResults(solt, finite.Original);
+    denoising.SetOutputPoints(output, input->GetPoints(), finite);
   }
   arrays.AttachTo(output);
   if (!ok)
@@ -694,8 +738,12 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
   os << indent << "OrientNormals: " << (this->OrientNormals ? "On" : "Off") << "\n";
   os << indent << "Locator: " << this->Locator << "\n";
+  os << indent << "Denoise: " << (this->Denoise ? "On" : "Off") << "\n";
+  os << indent << "DenoiseStrength: " << this->DenoiseStrength << "\n";
+  os << indent << "DenoiseIterations: " << this->DenoiseIterations << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
   os << indent << "NeighborsTime: " << this->NeighborsTime << "\n";
+  os << indent << "DenoiseTime: " << this->DenoiseTime << "\n";
   os << indent << "TangentPlaneTime: " << this->TangentPlaneTime << "\n";
   os << indent << "FanTime: " << this->FanTime << "\n";
   os << indent << "MergeTime: " << this->MergeTime << "\n";

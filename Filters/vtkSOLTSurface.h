@@ -23,10 +23,20 @@
  * (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
  * for the exact rules.
  *
+ * Optional denoising (`Denoise`, default off; paper Algorithm 1, line 16): after the
+ * neighbourhoods are found and before the fans are built, every point is moved onto a
+ * robust local quadric fit of its neighbourhood, fitted one-sidedly at sharp creases so
+ * they are not rounded (Filters/Core/Denoising.h). The fans then use the denoised points
+ * and the neighbourhoods found on the input points.
+ *
  * Output: the input points with the same ids and all input point arrays passed through;
  * triangles; point arrays `Normals` (unit PCA normals, consistently oriented per
  * connected component when `OrientNormals` is on, the default; (0,0,0) for points that
  * were skipped or have no tangent plane) and `LocalLengthScale` (h(p), 0 when none);
+ * with `Denoise` on, the points are the denoised ones (a new vtkPoints in the input's
+ * precision; the input is not modified) and the float point array `DenoiseDisplacement`
+ * holds the length of each point's move (0 for skipped points, and for all points when
+ * the run stopped early);
  * cell array `Multiplicity` (unsigned char). Existing input cells are ignored.
  *
  * Bad input never crashes: NaN/Inf points are skipped (counted in a warning), fewer than
@@ -129,6 +139,30 @@ public:
   ///@}
 
   ///@{
+  /// Denoising before the fans: each point moves onto a robust local fit of its
+  /// neighbourhood, one-sided at sharp creases (see the class description). Default off;
+  /// off leaves the points bit-identical to the input.
+  vtkSetMacro(Denoise, bool);
+  vtkGetMacro(Denoise, bool);
+  vtkBooleanMacro(Denoise, bool);
+  ///@}
+
+  ///@{
+  /// The largest total move of a point when denoising, in local spacings (the side of
+  /// the area per point of its neighbourhood). Default 1.0, valid 0..10 (0 moves
+  /// nothing); values outside are clamped with a warning at execution, NaN is an error.
+  vtkSetMacro(DenoiseStrength, double);
+  vtkGetMacro(DenoiseStrength, double);
+  ///@}
+
+  ///@{
+  /// Fit passes of the denoising, each from the previous pass's positions. Default 2,
+  /// valid 1..10; values outside are clamped with a warning at execution.
+  vtkSetMacro(DenoiseIterations, int);
+  vtkGetMacro(DenoiseIterations, int);
+  ///@}
+
+  ///@{
   /// The locator for the neighbour queries. Default: none, SOLT's own bucket grid
   /// (solt::PointGrid: exact, ties broken by id, thread safe). Set a
   /// vtkAbstractPointLocator (e.g. vtkStaticPointLocator, vtkOctreePointLocator) to use it
@@ -141,6 +175,7 @@ public:
   ///@{
   /// Wall-clock seconds of the last execution, per stage.
   vtkGetMacro(NeighborsTime, double);
+  vtkGetMacro(DenoiseTime, double);
   vtkGetMacro(TangentPlaneTime, double);
   vtkGetMacro(FanTime, double);
   vtkGetMacro(MergeTime, double);
@@ -166,8 +201,12 @@ protected:
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
   vtkAbstractPointLocator* Locator = nullptr;
+  bool Denoise = false;
+  double DenoiseStrength = 1.0;
+  int DenoiseIterations = 2;
 
   double NeighborsTime = 0.0;
+  double DenoiseTime = 0.0;
   double TangentPlaneTime = 0.0;
   double FanTime = 0.0;
   double MergeTime = 0.0;
@@ -182,6 +221,10 @@ private:
   // MinimumMultiplicity (to [1, 3]) with a warning each; false, with an error, for a
   // negative or NaN radius in radius mode.
   bool ValidateParameters(vtkIdType n, int* numberOfNeighbors, int* minimumMultiplicity);
+
+  // The denoising options, clamped with a warning; false, with an error, for a NaN
+  // strength.
+  bool ValidateDenoiseParameters(double* strength, int* iterations);
 
   vtkSOLTSurface(const vtkSOLTSurface&) = delete;
   void operator=(const vtkSOLTSurface&) = delete;

@@ -88,6 +88,34 @@
         <Documentation>Orient the PCA normals consistently per connected component (outward on closed surfaces) and wind the triangles to match.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Denoise" label="Denoise"
+        command="SetDenoise" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Before the fans are built, move every point onto a robust local quadric fit of its neighbourhood, fitted only on the point's own side at sharp creases so they stay sharp. The output then holds the denoised points and the point array DenoiseDisplacement (length of each move); the input is not modified.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="DenoiseStrength" label="Denoise Strength"
+        command="SetDenoiseStrength" number_of_elements="1" default_values="1.0"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Denoise" value="1" />
+        </Hints>
+        <Documentation>The largest total move of a point when denoising, in local spacings (the side of the area per point of its neighbourhood); 0 moves nothing.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="DenoiseIterations" label="Denoise Iterations"
+        command="SetDenoiseIterations" number_of_elements="1" default_values="2"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="10" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="Denoise" value="1" />
+        </Hints>
+        <Documentation>Fit passes of the denoising, each from the previous pass's positions.</Documentation>
+      </IntVectorProperty>
+
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />
       </Hints>

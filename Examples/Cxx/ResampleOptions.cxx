@@ -160,6 +160,10 @@ SOLT surface (vtkSOLTSurface):
   --degeneracy-tolerance E  coincidence tolerance (fraction of h), 0..0.1 (default 1e-06)
   --min-multiplicity M keep triangles proposed by at least M fans, 1..3 (default 1)
   --orient-normals on|off    orient normals consistently (default on)
+  --denoise on|off     move the points onto robust local fits before the fans, sharp
+                       creases kept (default off)
+  --denoise-strength S largest move per point, in local spacings, 0..10 (default 1)
+  --denoise-iterations N  fit passes of the denoising, 1..10 (default 2)
 
 Metrics (with --metrics):
   --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)
@@ -290,6 +294,14 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       } },
     { "--orient-normals",
       [&](const std::string& n, const std::string& v) { o.OrientNormals = OnOff(n, v); } },
+    { "--denoise",
+      [&](const std::string& n, const std::string& v) { o.Denoise = OnOff(n, v); } },
+    { "--denoise-strength",
+      [&](const std::string& n, const std::string& v) { o.DenoiseStrength = Real(n, v, 0.0, 10.0); } },
+    { "--denoise-iterations",
+      [&](const std::string& n, const std::string& v) {
+        o.DenoiseIterations = static_cast<int>(Integer(n, v, 1, 10));
+      } },
     { "--coverage-samples",
       [&](const std::string& n, const std::string& v) {
         o.CoverageSamples = Integer(n, v, 1, 100000000);
@@ -395,6 +407,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage("--feature-angle, --feature-density, --feature-band, --feature-method and "
           "--feature-min-multiplicity need --feature-aware on");
+  }
+  if (!o.Denoise && (has("--denoise-strength") || has("--denoise-iterations")))
+  {
+    Usage("--denoise-strength and --denoise-iterations need --denoise on");
   }
   if (o.FeatureAware && (o.RandomMode || o.FarthestMode || has("--min-distance") || has("--relax")))
   {

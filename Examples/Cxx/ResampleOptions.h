@@ -43,6 +43,9 @@ struct ResampleOptions
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
+  bool Denoise = false;
+  double DenoiseStrength = 1.0;
+  int DenoiseIterations = 2;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

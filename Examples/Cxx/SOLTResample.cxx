@@ -625,6 +625,9 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   solt->SetDegeneracyTolerance(o.DegeneracyTolerance);
   solt->SetMinimumMultiplicity(o.MinimumMultiplicity);
   solt->SetOrientNormals(o.OrientNormals);
+  solt->SetDenoise(o.Denoise);
+  solt->SetDenoiseStrength(o.DenoiseStrength);
+  solt->SetDenoiseIterations(o.DenoiseIterations);
   solt->Update();
   CheckStage(capture, "SOLT surface");
   r.Surface = solt->GetOutput();
@@ -719,7 +722,10 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("tangent_threshold", o.TangentThreshold)
     .Add("degeneracy_tolerance", o.DegeneracyTolerance)
     .Add("min_multiplicity", o.MinimumMultiplicity)
-    .Add("orient_normals", Json::Bool(o.OrientNormals));
+    .Add("orient_normals", Json::Bool(o.OrientNormals))
+    .Add("denoise", Json::Bool(o.Denoise))
+    .Add("denoise_strength", o.DenoiseStrength)
+    .Add("denoise_iterations", o.DenoiseIterations);
   Json::Object resamplerParams;
   resamplerParams
     .AddString("mode", ModeName(r.Mode))
@@ -758,6 +764,7 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
 {
   Json::Object soltStages;
   soltStages.Add("neighbors", r.Solt->GetNeighborsTime())
+    .Add("denoise", r.Solt->GetDenoiseTime())
     .Add("tangent_plane", r.Solt->GetTangentPlaneTime())
     .Add("fans", r.Solt->GetFanTime())
     .Add("merge", r.Solt->GetMergeTime())

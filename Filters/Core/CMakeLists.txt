@@ -26,6 +26,7 @@ endif ()
 add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
   DelaunayFan.cxx
+  Denoising.cxx
   EliminationSamplers.cxx
   FarthestPointSampler.cxx
   FeatureAwareSampler.cxx

@@ -36,11 +36,15 @@ OUT_OF_RANGE = [
     ("--volume", ["sometimes", "2"]),
     ("--neighborhood", ["ball"]),
     ("--feature-method", ["normals"]),
+    ("--denoise", ["yes"]),
+    ("--denoise-strength", ["-0.5", "11", "nan", "inf"]),
+    ("--denoise-iterations", ["0", "11", "1.5"]),
 ]
 # Options that need another option.
 NEEDS = {"--feature-angle": ["--feature-aware", "on"], "--feature-density": ["--feature-aware", "on"],
          "--feature-band": ["--feature-aware", "on"],
          "--feature-min-multiplicity": ["--feature-aware", "on"],
+         "--denoise-strength": ["--denoise", "on"], "--denoise-iterations": ["--denoise", "on"],
          "--coverage-samples": ["--metrics", "m.json"], "--histogram-bins": ["--metrics", "m.json"],
          "--volume-resolution": ["--metrics", "m.json"], "--volume-neighbors": ["--metrics", "m.json"]}
 

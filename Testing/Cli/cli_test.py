@@ -493,6 +493,38 @@ def solt_options_and_relaxation(t):
 
 
 @case
+def denoise_moves_noisy_points_onto_the_surface(t):
+    """--denoise on: the SOLT surface has the moved points and DenoiseDisplacement, the
+    resampled points lie closer to the true sphere than without it; the JSON records the
+    options and the stage's time; the output does not depend on the thread count."""
+    rng = np.random.default_rng(4)
+    clean, _ = sphere_cloud(1500)
+    name = "noisy.xyz"
+    np.savetxt(t.path(name), clean + rng.normal(0.0, 0.01, clean.shape))
+    t.ok(name, "plain.xyz", "--target", 800, "--threads", 1)
+    t.ok(name, "den.xyz", "--target", 800, "--denoise", "on", "--denoise-strength", 2,
+         "--denoise-iterations", 2, "--surface", "den.vtp", "--metrics", "m.json",
+         "--volume", "off", "--coverage-samples", 1000, "--threads", 1)
+    t.ok(name, "den2.xyz", "--target", 800, "--denoise", "on", "--denoise-strength", 2,
+         "--denoise-iterations", 2, "--threads", 2)
+    check(open(t.path("den.xyz")).read() == open(t.path("den2.xyz")).read(),
+          "denoised output must not depend on the thread count")
+    plain = np.abs(np.linalg.norm(t.xyz_rows("plain.xyz")[:, :3], axis=1) - 1).mean()
+    den = np.abs(np.linalg.norm(t.xyz_rows("den.xyz")[:, :3], axis=1) - 1).mean()
+    check(den < 0.6 * plain, "denoising must bring the points closer to the sphere: "
+          "%g -> %g" % (plain, den))
+    m = json.load(open(t.path("m.json")))
+    check(m["parameters"]["solt"]["denoise"] is True, "JSON records --denoise")
+    check(m["parameters"]["solt"]["denoise_strength"] == 2, "JSON records the strength")
+    check(m["timings_seconds"]["solt_stages"]["denoise"] > 0, "JSON times the denoising")
+    check("DenoiseDisplacement" in t.vtp_arrays("den.vtp"),
+          "the SOLT surface carries DenoiseDisplacement")
+    t.fails(2, name, "out.xyz", "--denoise-strength", 1)
+    t.fails(2, name, "out.xyz", "--denoise", "on", "--denoise-strength", -1)
+    t.fails(2, name, "out.xyz", "--denoise", "on", "--denoise-iterations", 0)
+
+
+@case
 def farthest_point_mode(t):
     """--mode farthest: an exact count on the surface, recorded in the JSON, deterministic."""
     name = sphere_ply(t)
@@ -524,6 +556,7 @@ def help_lists_every_option(t):
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
+                   "--denoise", "--denoise-strength", "--denoise-iterations",
                    "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
                    "--volume-neighbors", "--feature-aware", "--feature-angle",
                    "--feature-density", "--feature-band", "--feature-method", "--threads",
