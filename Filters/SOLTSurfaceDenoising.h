@@ -67,8 +67,8 @@ public:
     return this->Core ? this->Core->GetPositions().data() : finite.XYZ.data();
   }
 
-  /// The denoised points replace the output's (NaN/Inf points keep their input values)
-  /// and the displacement array is filled.
+  /// The denoised points replace the output's (points that did not move, and NaN/Inf
+  /// points, keep their input coordinates exactly) and the displacement array is filled.
   void SetOutputPoints(vtkPolyData* output, vtkPoints* input, const SOLTFinitePoints& finite)
   {
     if (!this->Core)
@@ -83,6 +83,11 @@ public:
     for (vtkIdType i = 0; i < finite.GetNumberOfPoints(); ++i)
     {
       const double* x = xyz + 3 * i;
+      const double* x0 = finite.XYZ.data() + 3 * i;
+      if (x[0] == x0[0] && x[1] == x0[1] && x[2] == x0[2])
+      {
+        continue; // not moved: the input's coordinates, bit for bit
+      }
       points->SetPoint(finite.Original[i], x[0] + finite.Center[0], x[1] + finite.Center[1],
         x[2] + finite.Center[2]);
       displacement[finite.Original[i]] =
