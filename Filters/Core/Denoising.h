@@ -15,10 +15,10 @@
  *  2. **Noise scale** (`EstimateNoise`): sigma = the median roughness over the cloud.
  *  3. **Fit** (`FitPoints`): {p} u N(p), scaled by 1/r_k, is fitted in the frame
  *     (t1, t2, n_p) at p by a weighted least-squares height field: the quadric
- *     h = a0 + a1 u + a2 v + a3 u^2 + a4 uv + a5 v^2 (a jet of order 2) when an F test
- *     (95%) finds it significantly better than the plane h = a0 + a1 u + a2 v, else the
- *     plane (the quadric's height at p has 4 times the plane's variance, so it is kept
- *     only where curvature shows above the noise). Weights are Gaussian in the distance
+ *     h = a0 + a1 u + a2 v + a3 u^2 + a4 uv + a5 v^2 (a jet of order 2) when it
+ *     explains more than the plane h = a0 + a1 u + a2 v (F statistic of the three
+ *     quadratic terms above 1), else the plane: the quadric's height at p has about 4
+ *     times the plane's variance, the plane's is biased inwards on curved parts. Weights are Gaussian in the distance
  *     to p, then one Tukey-biweight refit on the residuals (cut at 4.685 x their MAD
  *     scale), so a stray neighbour does not pull the fit. p moves by a0 along n_p.
  *     **Creases**: a point is a crease candidate when the plain fit leaves residuals

@@ -36,7 +36,7 @@ OUT_OF_RANGE = [
     ("--volume", ["sometimes", "2"]),
     ("--neighborhood", ["ball"]),
     ("--feature-method", ["normals"]),
-    ("--denoise", ["yes"]),
+    ("--denoise", ["maybe"]),
     ("--denoise-strength", ["-0.5", "11", "nan", "inf"]),
     ("--denoise-iterations", ["0", "11", "1.5"]),
 ]

@@ -95,7 +95,7 @@ TEST(SOLTSurfaceDenoise, OnMovesTowardsTheSurface)
     const double before = MeanSphereResidual(cloud->GetPoints());
     const double after = MeanSphereResidual(out->GetPoints());
     std::cout << "sphere residual " << before << " -> " << after << "\n";
-    EXPECT_LT(after, 0.7 * before); // measured 0.0080 -> 0.0048
+    EXPECT_LT(after, 0.7 * before); // measured 0.0080 -> 0.0039
     // The input is untouched; the displacement array holds the length of each move.
     vtkDataArray* d = out->GetPointData()->GetArray("DenoiseDisplacement");
     ASSERT_NE(d, nullptr);
