@@ -25,7 +25,7 @@
  *
  * Optional denoising (`Denoise`, default off; paper Algorithm 1, line 16): after the
  * neighbourhoods are found and before the fans are built, every point is moved onto a
- * robust local quadric fit of its neighbourhood, fitted one-sidedly at sharp creases so
+ * robust local plane or quadric fit of its neighbourhood, one-sided at sharp creases so
  * they are not rounded (Filters/Core/Denoising.h). The fans then use the denoised points
  * and the neighbourhoods found on the input points.
  *

@@ -91,7 +91,7 @@
       <IntVectorProperty name="Denoise" label="Denoise"
         command="SetDenoise" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
-        <Documentation>Before the fans are built, move every point onto a robust local quadric fit of its neighbourhood, fitted only on the point's own side at sharp creases so they stay sharp. The output then holds the denoised points and the point array DenoiseDisplacement (length of each move); the input is not modified.</Documentation>
+        <Documentation>Before the fans are built, move every point onto a robust local plane or quadric fit of its neighbourhood, fitted only on the point's own side at sharp creases so they stay sharp. The output then holds the denoised points and the point array DenoiseDisplacement (length of each move); the input is not modified.</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="DenoiseStrength" label="Denoise Strength"
