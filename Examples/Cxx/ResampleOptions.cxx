@@ -297,7 +297,9 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     { "--denoise",
       [&](const std::string& n, const std::string& v) { o.Denoise = OnOff(n, v); } },
     { "--denoise-strength",
-      [&](const std::string& n, const std::string& v) { o.DenoiseStrength = Real(n, v, 0.0, 10.0); } },
+      [&](const std::string& n, const std::string& v) {
+        o.DenoiseStrength = Real(n, v, 0.0, 10.0);
+      } },
     { "--denoise-iterations",
       [&](const std::string& n, const std::string& v) {
         o.DenoiseIterations = static_cast<int>(Integer(n, v, 1, 10));

@@ -201,11 +201,10 @@ bool QuadricIsSignificant(int count, const double (*phi)[6], const double* h, co
 }
 
 //------------------------------------------------------------------------------
-// Weighted least-squares height field h = a0 + a1 u + a2 v (+ a3 u^2 + a4 uv + a5 v^2 for
-// the quadric; `order` is an Order) of the samples (weights w0, 0 = unused), in the frame
-// (t1, t2, n) at the origin, refitted with Tukey weights. Returns false when singular; *a0 gets the height at
-// the origin, *scale the residual scale of the plain (first) fit, *robustScale that of
-// the last.
+// Weighted least-squares height field h = a0 + a1 u + a2 v (+ a3 u^2 + a4 uv + a5 v^2 for the
+// quadric; `order` is an Order) of the samples (weights w0, 0 = unused), in the frame (t1, t2, n)
+// at the origin, refitted with Tukey weights. Returns false when singular; *a0 gets the height at
+// the origin, *scale the residual scale of the plain (first) fit, *robustScale that of the last.
 bool FitHeightField(const Local& L, const double* n, const double* w0, int order, double* a0,
   double* scale, double* robustScale)
 {

@@ -13,31 +13,30 @@
  *     also the local spacing s(p) = r_k sqrt(pi / k), r_k the distance to the farthest of
  *     the k neighbours used (the side of the area per point of the neighbourhood disc).
  *  2. **Noise scale** (`EstimateNoise`): sigma = the median roughness over the cloud.
- *  3. **Fit** (`FitPoints`): {p} u N(p), scaled by 1/r_k, is fitted in the frame
- *     (t1, t2, n_p) at p by a weighted least-squares height field: the quadric
- *     h = a0 + a1 u + a2 v + a3 u^2 + a4 uv + a5 v^2 (a jet of order 2) when it
- *     explains more than the plane h = a0 + a1 u + a2 v (F statistic of the three
- *     quadratic terms above 1), else the plane: the quadric's height at p has about 4
- *     times the plane's variance, the plane's is biased inwards on curved parts. Weights are Gaussian in the distance
- *     to p, then one Tukey-biweight refit on the residuals (cut at 4.685 x their MAD
- *     scale), so a stray neighbour does not pull the fit. p moves by a0 along n_p.
- *     **Creases**: a point is a crease candidate when the plain fit leaves residuals
- *     above 2 sigma and its neighbours' normals spread like two groups `CreaseAngle`
- *     apart. Its neighbours are then split in two groups (seeded by the two most
- *     different normals, reassigned three times to the nearer group plane); when both
- *     groups hold at least 4 neighbours, their robust planes differ by at least
- *     `CreaseAngle` and leave under 0.7 x the plain fit's residual scale, only p's side
- *     (the group whose plane leaves p the smaller residual) is fitted, by a robust plane
- *     in that plane's frame, so a cube's edge is not rounded. Doubtful fits (a candidate
- *     not resolved as a crease, e.g. a corner, or a one-sided fit) that leave a residual
- *     scale above 1.5 sigma do not move p.
+ *  3. **Fit** (`FitPoints`): {p} u N(p), scaled by 1/r_k, is fitted in the frame (t1, t2, n_p) at
+ *     p by a weighted least-squares height field: the quadric h = a0 + a1 u + a2 v + a3 u^2 + a4
+ *     uv + a5 v^2 (a jet of order 2) when it explains more than the plane h = a0 + a1 u + a2 v (F
+ *     statistic of the three quadratic terms above 1), else the plane: the quadric's height at p
+ *     has about 4 times the plane's variance, the plane's is biased inwards on curved parts.
+ *     Weights are Gaussian in the distance to p, then one Tukey-biweight refit on the residuals
+ *     (cut at 4.685 x their MAD scale), so a stray neighbour does not pull the fit. p moves by a0
+ *     along n_p. **Creases**: a point is a crease candidate when the plain fit leaves residuals
+ *     above 2 sigma and its neighbours' normals spread like two groups `CreaseAngle` apart. Its
+ *     neighbours are then split in two groups (seeded by the two most different normals,
+ *     reassigned three times to the nearer group plane); when both groups hold at least 4
+ *     neighbours, their robust planes differ by at least `CreaseAngle` and leave under 0.7 x the
+ *     plain fit's residual scale, only p's side (the group whose plane leaves p the smaller
+ *     residual) is fitted, by a robust plane in that plane's frame, so a cube's edge is not
+ *     rounded. Doubtful fits (a candidate not resolved as a crease, e.g. a corner, or a one-sided
+ *     fit) that leave a residual scale above 1.5 sigma do not move p.
  *
- * Threading and determinism: stage 1 writes only the normals (and spacings) of its range,
- * stage 2 only the next positions of its range, from the current positions; the caller
- * may run ranges in parallel in any order and `FinishIteration` (sequential, O(1)) swaps
- * the buffers. The result is identical for any thread count and batching.
+ * Threading and determinism: stage 1 writes only the normals, roughness (and spacings) of
+ * its range, the fit stage only the next positions and crease flags of its range, from the
+ * current positions; the caller may run ranges in parallel in any order, and
+ * `FinishIteration` (sequential, O(1)) swaps the buffers. The result is identical for any
+ * thread count and batching.
  *
- * Complexity: O(n k) per stage and iteration (k <= 64); memory 10 doubles per point.
+ * Complexity: O(n k) per stage and iteration (k <= 64); memory 12 doubles per point.
  */
 #ifndef solt_Denoising_h
 #define solt_Denoising_h

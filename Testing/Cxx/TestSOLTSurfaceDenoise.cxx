@@ -38,7 +38,8 @@ vtkSmartPointer<vtkPolyData> NoisySphere(int n, double sigma, int type = VTK_FLO
   pts->SetNumberOfPoints(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    pts->SetPoint(i, xyz[3 * i] + noise(rng), xyz[3 * i + 1] + noise(rng), xyz[3 * i + 2] + noise(rng));
+    const double x = xyz[3 * i] + noise(rng), y = xyz[3 * i + 1] + noise(rng);
+    pts->SetPoint(i, x, y, xyz[3 * i + 2] + noise(rng));
   }
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(pts);
