@@ -11,5 +11,5 @@ vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
   PRIVATE_HEADERS SOLTAttributeTransfer.h SOLTBatchedFor.h SOLTExecution.h SOLTFeatureScores.h
     SOLTFinitePoints.h SOLTLargeArray.h
-    SOLTPolyDataSoup.h)
+    SOLTPolyDataSoup.h SOLTSurfaceDenoising.h)
 vtk_module_link(SOLT::Filters PRIVATE SOLT::Core)
