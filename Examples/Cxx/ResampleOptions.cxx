@@ -183,6 +183,10 @@ SOLT surface (vtkSOLTSurface; with --surface-from solt, or a cloud input):
   --outlier-threshold T  outlier score threshold, 0.1..100 (default 1; higher flags fewer)
   --triangle-guard G   drop fan triangles longer than G x the smallest local length of
                        their vertices, 0 (off) or 1..100 (default 3)
+  --denoise on|off     move the points onto robust local fits before the fans, sharp
+                       creases kept (default off)
+  --denoise-strength S largest move per point, in local spacings, 0..10 (default 1)
+  --denoise-iterations N  fit passes of the denoising, 1..10 (default 2)
 
 Metrics (with --metrics):
   --reference FILE     the mesh the metrics measure against instead of the input (a
@@ -343,6 +347,16 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
           Usage(n + " needs a number 0 (off) or 1..100, got '" + v + "'");
         }
       } },
+    { "--denoise",
+      [&](const std::string& n, const std::string& v) { o.Denoise = OnOff(n, v); } },
+    { "--denoise-strength",
+      [&](const std::string& n, const std::string& v) {
+        o.DenoiseStrength = Real(n, v, 0.0, 10.0);
+      } },
+    { "--denoise-iterations",
+      [&](const std::string& n, const std::string& v) {
+        o.DenoiseIterations = static_cast<int>(Integer(n, v, 1, 10));
+      } },
     { "--coverage-samples",
       [&](const std::string& n, const std::string& v) {
         o.CoverageSamples = Integer(n, v, 1, 100000000);
@@ -448,6 +462,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage("--feature-angle, --feature-density, --feature-band, --feature-method and "
           "--feature-min-multiplicity need --feature-aware on");
+  }
+  if (!o.Denoise && (has("--denoise-strength") || has("--denoise-iterations")))
+  {
+    Usage("--denoise-strength and --denoise-iterations need --denoise on");
   }
   if (o.FeatureAware && (o.RandomMode || o.FarthestMode || has("--min-distance") || has("--relax")))
   {

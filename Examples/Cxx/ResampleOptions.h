@@ -61,6 +61,9 @@ struct ResampleOptions
   bool RemoveOutliers = true;
   double OutlierThreshold = 1.0;
   double TriangleGuard = 3.0;
+  bool Denoise = false;
+  double DenoiseStrength = 1.0;
+  int DenoiseIterations = 2;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

@@ -695,6 +695,9 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   solt->SetRemoveOutliers(o.RemoveOutliers);
   solt->SetOutlierThreshold(o.OutlierThreshold);
   solt->SetTriangleGuard(o.TriangleGuard);
+  solt->SetDenoise(o.Denoise);
+  solt->SetDenoiseStrength(o.DenoiseStrength);
+  solt->SetDenoiseIterations(o.DenoiseIterations);
   solt->Update();
   CheckStage(capture, "SOLT surface");
   r.Surface = solt->GetOutput();
@@ -808,7 +811,10 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("densify", static_cast<double>(o.Densify))
     .Add("remove_outliers", Json::Bool(o.RemoveOutliers))
     .Add("outlier_threshold", o.OutlierThreshold)
-    .Add("triangle_guard", o.TriangleGuard);
+    .Add("triangle_guard", o.TriangleGuard)
+    .Add("denoise", Json::Bool(o.Denoise))
+    .Add("denoise_strength", o.DenoiseStrength)
+    .Add("denoise_iterations", o.DenoiseIterations);
   Json::Object resamplerParams;
   resamplerParams
     .AddString("mode", ModeName(r.Mode))
@@ -849,6 +855,7 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
   if (r.Solt)
   {
     soltStages.Add("neighbors", r.Solt->GetNeighborsTime())
+      .Add("denoise", r.Solt->GetDenoiseTime())
       .Add("tangent_plane", r.Solt->GetTangentPlaneTime())
       .Add("outliers", r.Solt->GetOutlierTime())
       .Add("fans", r.Solt->GetFanTime())

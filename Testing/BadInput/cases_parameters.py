@@ -41,12 +41,16 @@ OUT_OF_RANGE = [
     ("--feature-method", ["normals"]),
     ("--surface-from", ["mesh", "INPUT", ""]),
     ("--densify", ["0", "-3", "1e5", "100000001"]),
+    ("--denoise", ["maybe"]),
+    ("--denoise-strength", ["-0.5", "11", "nan", "inf"]),
+    ("--denoise-iterations", ["0", "11", "1.5"]),
 ]
 # Options that need another option.
 NEEDS = {"--feature-angle": ["--feature-aware", "on"], "--feature-density": ["--feature-aware", "on"],
          "--feature-band": ["--feature-aware", "on"],
          "--feature-min-multiplicity": ["--feature-aware", "on"],
          "--densify": ["--surface-from", "solt"],
+         "--denoise-strength": ["--denoise", "on"], "--denoise-iterations": ["--denoise", "on"],
          "--coverage-samples": ["--metrics", "m.json"], "--histogram-bins": ["--metrics", "m.json"],
          "--volume-resolution": ["--metrics", "m.json"], "--volume-neighbors": ["--metrics", "m.json"]}
 
