@@ -10,6 +10,7 @@
 #include "SOLTFinitePoints.h"
 #include "SOLTLargeArray.h"
 #include "SOLTOutlierStage.h"
+#include "SOLTSurfaceDenoising.h"
 
 #include "vtkAbstractPointLocator.h"
 #include "vtkCellArray.h"
