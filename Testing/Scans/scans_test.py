@@ -41,7 +41,7 @@ TARGET = 4000
 # ghosts mean 0.095%, max 4.6%, 3.5% farther (ghost clusters
 # of 10-40 points look like surface to 16-point neighbourhoods; see
 # docs/design/solt-surface.md). The bounds are about 1.5x those figures: regressions
-# fail, and the issue-level targets (mean 0.005%, max 0.3%) are benchmark figures.
+# fail; the goals (mean 0.005%, max 0.3%) are tracked by scripts/benchmark-scans.sh.
 BOUNDS = {"box2": (0.06, 5.5, 0.03), "ghosts": (0.15, 7.0, 0.05)}
 FAR = 0.6
 OFF_FACTOR, OFF_MIN_MEAN = 5.0, 0.05   # --outliers off: mean >= 5x the defaults', >= 0.05% D
