@@ -326,8 +326,8 @@ struct StageTimes
 //------------------------------------------------------------------------------
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (0.3 to 0.95).
 // Returns false on abort; the times of the stages not reached are left unchanged.
-bool RunLocalTriangulation(
-  vtkAlgorithm* self, solt::LocalTriangulation& lt, bool orientNormals, const StageTimes& times)
+bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt, bool orientNormals,
+  bool parallelSearch, const StageTimes& times)
 {
   using LT = solt::LocalTriangulation;
   using PointStage = StageFunctor<solt::Index>;
@@ -336,7 +336,10 @@ bool RunLocalTriangulation(
   bool ok = SOLTBatchedFor(self, n, 0.3, 0.4, PointStage{ lt, &LT::ComputeTangentPlanes });
   *times.TangentPlanes = clock.Seconds();
   clock.Restart();
-  ok = ok && SOLTBatchedFor(self, n, 0.4, 0.7, PointStage{ lt, &LT::BuildFans });
+  ok = ok && SOLTBatchedFor(self, n, 0.4, 0.65, PointStage{ lt, &LT::BuildFans });
+  // Sector completion of the open fans (none without a candidate search).
+  ok = ok && SOLTBatchedFor(self, lt.CollectOpenFans(), 0.65, 0.7, parallelSearch,
+               PointStage{ lt, &LT::WidenOpenFans });
   *times.Fans = clock.Seconds();
   clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
@@ -638,10 +641,10 @@ int vtkSOLTSurface::RequestData(
       return 1;
     }
   }
-  query.Release();
   this->NeighborsTime = clock.Seconds();
   if (!ok)
   {
+    query.Release();
     arrays.AttachTo(output);
     return 1;
   }
@@ -651,10 +654,20 @@ int vtkSOLTSurface::RequestData(
   options.TangentThreshold = this->TangentThreshold;
   options.DegeneracyTolerance = this->DegeneracyTolerance;
   options.MinimumMultiplicity = minMult;
+  options.SheetSeparation = this->SheetSeparation;
   solt::LocalTriangulation solt(finite.XYZ.data(), nullptr, n, nbrs, options);
+  if (this->AdaptiveNeighborhoods)
+  {
+    // Sector completion queries the same grid or locator as the neighbourhoods.
+    solt.SetCandidateSearch([&query](solt::Index p, int count, solt::Index* ids) {
+      bool truncated;
+      return query.Find(p, count, -1.0, ids, &truncated);
+    });
+  }
   const StageTimes times{ &this->TangentPlaneTime, &this->FanTime, &this->MergeTime,
     &this->OrientationTime };
-  ok = RunLocalTriangulation(this, solt, this->OrientNormals, times);
+  ok = RunLocalTriangulation(this, solt, this->OrientNormals, query.IsThreadSafe(), times);
+  query.Release();
   if (ok)
   {
     arrays.CopyResults(solt, finite.Original);
@@ -693,6 +706,9 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DegeneracyTolerance: " << this->DegeneracyTolerance << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
   os << indent << "OrientNormals: " << (this->OrientNormals ? "On" : "Off") << "\n";
+  os << indent << "SheetSeparation: " << (this->SheetSeparation ? "On" : "Off") << "\n";
+  os << indent << "AdaptiveNeighborhoods: " << (this->AdaptiveNeighborhoods ? "On" : "Off")
+     << "\n";
   os << indent << "Locator: " << this->Locator << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
   os << indent << "NeighborsTime: " << this->NeighborsTime << "\n";

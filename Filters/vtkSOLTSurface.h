@@ -15,12 +15,18 @@
  * range 3..64), or in radius mode all points within `Radius` (0, the default, means
  * `RadiusFactor` (default 2.5) times the mean nearest-neighbour spacing), at most 64;
  * neighbours whose PCA normal deviates from p's, |n_p . n_q| < `TangentThreshold`
- * (default 0.5), are dropped; (2) PCA tangent plane, characteristic length h(p) =
- * distance to the farthest kept neighbour; (3) coincident or near-coincident points
+ * (default 0.5), are dropped, and so are, with `SheetSeparation` (default on), those on
+ * the other side of a thin sheet (their offsets along n_p are split from p's side by a
+ * gap of at least half the in-plane spacing; p's plane is then refitted to its side);
+ * (2) PCA tangent plane, characteristic length h(p) = distance to the farthest kept
+ * neighbour; (3) coincident or near-coincident points
  * (closer than `DegeneracyTolerance` * h, default 1e-6) are dropped or deterministically
  * jittered; (4) counter-clockwise sort and Delaunay fan by edge flips, with a
- * co-circularity rule that is the same in every fan (regular grids give no slivers);
- * (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
+ * co-circularity rule that is the same in every fan (regular grids give no slivers); with
+ * `AdaptiveNeighborhoods` (default on) a fan left with an open wedge is rebuilt from the
+ * 64 nearest points: S(p) plus, per empty 45-degree sector of the tangent plane, the
+ * nearest candidate in it within 3 h(p), kept when it closes wedges (density
+ * transitions, where the k nearest all lie on the dense side); (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
  * for the exact rules.
  *
  * Output: the input points with the same ids and all input point arrays passed through;
@@ -121,6 +127,30 @@ public:
   ///@}
 
   ///@{
+  /// Keep the other side of a thin wall or sheet out of each fan. Default on. A
+  /// neighbourhood's signed offsets along p's normal are split at their widest gap when it
+  /// is at least 0.5 x the in-plane point spacing, 3 x any other gap, and both sides have
+  /// 3 points; the far side leaves the fan and p's plane is refitted to its own side.
+  /// Walls down to about 1 point spacing thick are separated (measured figures:
+  /// docs/design/solt-surface.md). Off: the former behaviour, fans may bridge thin walls.
+  vtkSetMacro(SheetSeparation, bool);
+  vtkGetMacro(SheetSeparation, bool);
+  vtkBooleanMacro(SheetSeparation, bool);
+  ///@}
+
+  ///@{
+  /// Adapt the neighbourhoods of points whose fan has an open wedge (wider than 0.75 pi):
+  /// the fan is rebuilt from the 64 nearest points, S(p) plus, for each of 8 equal
+  /// sectors around p in its tangent plane that S(p) leaves empty, the nearest similar
+  /// point of that sector within 3 h(p); the new fan is kept when it has fewer open
+  /// wedges. Closes the holes of clouds whose density varies strongly. Default on. Costs
+  /// one 64-nearest query per open fan (boundaries, density transitions).
+  vtkSetMacro(AdaptiveNeighborhoods, bool);
+  vtkGetMacro(AdaptiveNeighborhoods, bool);
+  vtkBooleanMacro(AdaptiveNeighborhoods, bool);
+  ///@}
+
+  ///@{
   /// Orient normals consistently per connected component (outward for closed
   /// surfaces) and wind triangles to match. Default on.
   vtkSetMacro(OrientNormals, bool);
@@ -165,6 +195,8 @@ protected:
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
+  bool SheetSeparation = true;
+  bool AdaptiveNeighborhoods = true;
   vtkAbstractPointLocator* Locator = nullptr;
 
   double NeighborsTime = 0.0;

@@ -88,6 +88,20 @@
         <Documentation>Orient the PCA normals consistently per connected component (outward on closed surfaces) and wind the triangles to match.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="SheetSeparation" label="Sheet Separation"
+        command="SetSheetSeparation" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Keep the other side of a thin wall or sheet out of each fan: the neighbours' offsets along the point's normal are split at their widest gap when it is at least half the in-plane point spacing and three times any other gap; the far side is dropped and the tangent plane refitted to the point's side. Separates walls down to about one point spacing thick.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AdaptiveNeighborhoods" label="Adaptive Neighborhoods"
+        command="SetAdaptiveNeighborhoods" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Rebuild every fan left with an open wedge from the 64 nearest points: its neighbourhood plus, for each empty 45-degree sector around the point, the nearest point of that sector within 3 times the local length; kept when it closes wedges. Closes holes where the point density changes quickly.</Documentation>
+      </IntVectorProperty>
+
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />
       </Hints>

@@ -160,6 +160,8 @@ SOLT surface (vtkSOLTSurface):
   --degeneracy-tolerance E  coincidence tolerance (fraction of h), 0..0.1 (default 1e-06)
   --min-multiplicity M keep triangles proposed by at least M fans, 1..3 (default 1)
   --orient-normals on|off    orient normals consistently (default on)
+  --sheet-separation on|off  keep the far side of thin walls out of the fans (default on)
+  --adaptive-neighborhoods on|off  widen open fans to cover every sector (default on)
 
 Metrics (with --metrics):
   --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)
@@ -290,6 +292,12 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       } },
     { "--orient-normals",
       [&](const std::string& n, const std::string& v) { o.OrientNormals = OnOff(n, v); } },
+    { "--sheet-separation",
+      [&](const std::string& n, const std::string& v) { o.SheetSeparation = OnOff(n, v); } },
+    { "--adaptive-neighborhoods",
+      [&](const std::string& n, const std::string& v) {
+        o.AdaptiveNeighborhoods = OnOff(n, v);
+      } },
     { "--coverage-samples",
       [&](const std::string& n, const std::string& v) {
         o.CoverageSamples = Integer(n, v, 1, 100000000);

@@ -43,6 +43,8 @@ struct ResampleOptions
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
+  bool SheetSeparation = true;
+  bool AdaptiveNeighborhoods = true;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

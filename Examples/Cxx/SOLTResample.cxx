@@ -625,6 +625,8 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   solt->SetDegeneracyTolerance(o.DegeneracyTolerance);
   solt->SetMinimumMultiplicity(o.MinimumMultiplicity);
   solt->SetOrientNormals(o.OrientNormals);
+  solt->SetSheetSeparation(o.SheetSeparation);
+  solt->SetAdaptiveNeighborhoods(o.AdaptiveNeighborhoods);
   solt->Update();
   CheckStage(capture, "SOLT surface");
   r.Surface = solt->GetOutput();
@@ -719,7 +721,9 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("tangent_threshold", o.TangentThreshold)
     .Add("degeneracy_tolerance", o.DegeneracyTolerance)
     .Add("min_multiplicity", o.MinimumMultiplicity)
-    .Add("orient_normals", Json::Bool(o.OrientNormals));
+    .Add("orient_normals", Json::Bool(o.OrientNormals))
+    .Add("sheet_separation", Json::Bool(o.SheetSeparation))
+    .Add("adaptive_neighborhoods", Json::Bool(o.AdaptiveNeighborhoods));
   Json::Object resamplerParams;
   resamplerParams
     .AddString("mode", ModeName(r.Mode))

@@ -35,6 +35,7 @@ add_library(SOLTCore STATIC
   FeatureDistanceField.cxx
   LargeAllocator.cxx
   LocalTriangulation.cxx
+  NeighborSelection.cxx
   Neighborhoods.cxx
   NormalOrientation.cxx
   PlanePairChaining.cxx

@@ -11,9 +11,9 @@ namespace solt
 {
 namespace
 {
-using vector3::Cross;
 using vector3::Dot;
 using vector3::Sub;
+using vector3::TangentBasis;
 
 constexpr double Pi = 3.14159265358979323846;
 constexpr double TwoPi = 2.0 * Pi;
@@ -41,31 +41,6 @@ inline double WedgeAngle(double a, double b)
     w += TwoPi;
   }
   return w;
-}
-
-// Orthonormal tangent basis (u, v) of a unit normal n.
-inline void TangentBasis(const double* n, double* u, double* v)
-{
-  const double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
-  double e[3] = { 0.0, 0.0, 0.0 };
-  if (ax <= ay && ax <= az)
-  {
-    e[0] = 1.0;
-  }
-  else if (ay <= az)
-  {
-    e[1] = 1.0;
-  }
-  else
-  {
-    e[2] = 1.0;
-  }
-  Cross(n, e, u);
-  const double l = std::sqrt(Dot(u, u));
-  u[0] /= l;
-  u[1] /= l;
-  u[2] /= l;
-  Cross(n, u, v);
 }
 } // namespace
 

@@ -2,10 +2,9 @@
 #include "LocalTriangulation.h"
 
 #include "DelaunayFan.h"
+#include "NeighborSelection.h"
 #include "NormalOrientation.h"
 #include "Vector3.h"
-
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +16,22 @@ namespace
 {
 using vector3::Dot;
 using vector3::Sub;
+
+// Number of open wedges of a fan of m ring points (m wedges; no fan counts as 64).
+int OpenWedges(int m, std::uint64_t closed)
+{
+  if (m < 2)
+  {
+    return m == 0 ? 64 : 1;
+  }
+  const std::uint64_t all = m >= 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << m) - 1;
+  int open = 0;
+  for (std::uint64_t bits = all & ~closed; bits; bits &= bits - 1)
+  {
+    ++open;
+  }
+  return open;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -32,6 +47,8 @@ LocalTriangulation::LocalTriangulation(const double* points, const std::uint8_t*
   , LengthScales(n, 0.0)
   , RingSize(n, 0)
   , ClosedWedges(n, 0)
+  , OtherSheet(options.SheetSeparation ? n : 0, 0)
+  , SheetCuts(options.SheetSeparation ? n : 0, 0.0)
   , Counters(new std::atomic<std::int32_t>[static_cast<std::size_t>(n) + 1])
 {
   this->Options.MinimumMultiplicity = std::max(1, std::min(3, this->Options.MinimumMultiplicity));
@@ -72,43 +89,45 @@ void LocalTriangulation::ComputeTangentPlanes(Index begin, Index end)
       continue;
     }
     const double* x0 = this->Points + 3 * static_cast<std::size_t>(p);
-    // Accumulate about p (not the origin) to keep precision for far-off clouds.
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
-    const double count = static_cast<double>(e - b + 1);
-    for (std::int64_t i = b; i < e; ++i)
-    {
-      const double* x = this->Points + 3 * static_cast<std::size_t>(this->Nbrs.Ids[i]);
-      const Eigen::Vector3d d(x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]);
-      sum += d;
-      sq += d * d.transpose();
-    }
-    const Eigen::Vector3d mean = sum / count;
-    const Eigen::Matrix3d cov = sq / count - mean * mean.transpose();
-    const double scale = cov.trace();
-    if (!(scale > 0.0) || !std::isfinite(scale))
-    {
-      continue; // all neighbours coincide with p
-    }
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(cov / scale);
-    const Eigen::Vector3d lambda = solver.eigenvalues(); // increasing
-    if (!(lambda(1) > 1e-6 * lambda(2)))
-    {
-      continue; // collinear: no tangent plane
-    }
-    Eigen::Vector3d nrm = solver.eigenvectors().col(0);
-    const double len = nrm.norm();
-    if (!(len > 0.0) || !std::isfinite(len))
+    const Index* row = this->Nbrs.Ids.data() + b;
+    double spread = 0.0;
+    if (!FitPlaneNormal(this->Points, x0, row, e - b, 0, normal, &spread))
     {
       continue;
     }
-    nrm /= len;
-    normal[0] = nrm(0);
-    normal[1] = nrm(1);
-    normal[2] = nrm(2);
     this->HasPlane[p] = 1;
+    if (this->Options.SheetSeparation)
+    {
+      this->SeparateSheet(p, spread);
+    }
   }
+}
+
+//------------------------------------------------------------------------------
+// Step 1b: marks the neighbours across a thin sheet; SeparateSheets refits p's plane to
+// its own side (the first plane was fitted to both). Reads only p's row and coordinates,
+// writes only p's slots, so it runs inside the tangent-plane stage.
+void LocalTriangulation::SeparateSheet(Index p, double spread)
+{
+  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+  this->OtherSheet[p] = SeparateSheets(this->Points, this->Points + 3 * static_cast<std::size_t>(p),
+    this->Normals.data() + 3 * static_cast<std::size_t>(p), this->Nbrs.Ids.data() + b,
+    static_cast<int>(e - b), spread, &this->SheetCuts[p]);
+}
+
+//------------------------------------------------------------------------------
+// Step 1b made symmetric: whether p lies across q's own sheet split.
+bool LocalTriangulation::IsAcrossSheetOf(Index p, Index q) const
+{
+  if (!this->Options.SheetSeparation || this->SheetCuts[q] == 0.0)
+  {
+    return false;
+  }
+  double d[3];
+  Sub(this->Points + 3 * static_cast<std::size_t>(p),
+    this->Points + 3 * static_cast<std::size_t>(q), d);
+  return IsAcrossSheet(
+    Dot(this->Normals.data() + 3 * static_cast<std::size_t>(q), d), this->SheetCuts[q]);
 }
 
 //------------------------------------------------------------------------------
@@ -123,25 +142,31 @@ void LocalTriangulation::BuildFans(Index begin, Index end)
 }
 
 //------------------------------------------------------------------------------
-// Step 2 (tangent similarity) for one point: adds to the fan the neighbours whose plane
-// is similar to p's, and returns h(p), the distance to the farthest of them.
-double LocalTriangulation::GatherSimilarNeighbors(Index p, DelaunayFan& fan) const
+// Step 2 (tangent similarity): whether q's plane is similar to p's (normal np). A
+// neighbour without its own plane (e.g. an isolated or degenerate point) is still a valid
+// vertex of p's fan.
+bool LocalTriangulation::IsSimilar(const double* np, Index q) const
 {
-  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+  return !this->HasPlane[q] ||
+    std::fabs(Dot(np, this->Normals.data() + 3 * static_cast<std::size_t>(q))) >=
+    this->Options.TangentThreshold;
+}
+
+//------------------------------------------------------------------------------
+// Step 2 for one point: adds to the fan the neighbours ids[i] (i < count, bit i of `skip`
+// clear) whose plane is similar to p's, and returns h(p), the distance to the farthest.
+double LocalTriangulation::GatherSimilarNeighbors(
+  Index p, const Index* ids, std::int64_t count, std::uint64_t skip, DelaunayFan& fan) const
+{
   const double* np = this->Normals.data() + 3 * static_cast<std::size_t>(p);
   const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
   fan.Clear();
   double h = 0.0;
-  for (std::int64_t i = b; i < e; ++i)
+  for (std::int64_t i = 0; i < count; ++i)
   {
-    const Index q = this->Nbrs.Ids[i];
-    if (!this->HasPlane[q])
-    {
-      // A neighbour without its own plane (e.g. an isolated or degenerate point) is
-      // still a valid vertex of p's fan.
-    }
-    else if (std::fabs(Dot(np, this->Normals.data() + 3 * static_cast<std::size_t>(q))) <
-      this->Options.TangentThreshold)
+    const Index q = ids[i];
+    if ((i < 64 && (skip & (std::uint64_t(1) << i))) || !this->IsSimilar(np, q) ||
+      this->IsAcrossSheetOf(p, q))
     {
       continue;
     }
@@ -155,6 +180,31 @@ double LocalTriangulation::GatherSimilarNeighbors(Index p, DelaunayFan& fan) con
 }
 
 //------------------------------------------------------------------------------
+// Steps 3 and 4 for one point whose similar neighbours are in the fan: writes the ring to
+// ring[] and its closed wedges to *closed, returns the ring size (0: no fan).
+int LocalTriangulation::TriangulateFan(
+  Index p, DelaunayFan& fan, double h, Index* ring, std::uint64_t* closed)
+{
+  *closed = 0;
+  if (!(h > 0.0) || fan.GetNumberOfNeighbors() < 2)
+  {
+    return 0;
+  }
+  const double* np = this->Normals.data() + 3 * static_cast<std::size_t>(p);
+  const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
+  const double tol = this->Options.DegeneracyTolerance;
+  fan.Project(this->Points, xp, np, h, tol);
+  fan.SeparateCoincident(this->Points, h, tol);
+  if (fan.SortCounterClockwise() < 2)
+  {
+    return 0;
+  }
+  fan.LinkRing(MaxWedgeAngle);
+  fan.FlipToDelaunay(p);
+  return fan.WriteRing(ring, closed);
+}
+
+//------------------------------------------------------------------------------
 // Steps 2, 3 and 4 for one point; the ring replaces p's neighbour ids.
 void LocalTriangulation::BuildFan(Index p, DelaunayFan& fan)
 {
@@ -165,25 +215,97 @@ void LocalTriangulation::BuildFan(Index p, DelaunayFan& fan)
   {
     return;
   }
-  const double h = this->GatherSimilarNeighbors(p, fan);
+  Index* row = this->Nbrs.Ids.data() + this->Nbrs.Offsets[p];
+  const std::int64_t count = this->Nbrs.Offsets[p + 1] - this->Nbrs.Offsets[p];
+  const std::uint64_t skip = this->Options.SheetSeparation ? this->OtherSheet[p] : 0;
+  const double h = this->GatherSimilarNeighbors(p, row, count, skip, fan);
   this->LengthScales[p] = h;
-  if (!(h > 0.0) || fan.GetNumberOfNeighbors() < 2)
+  this->RingSize[p] =
+    static_cast<std::uint8_t>(this->TriangulateFan(p, fan, h, row, &this->ClosedWedges[p]));
+}
+
+//------------------------------------------------------------------------------
+// Step 4b: the points with a plane whose fan has an open wedge (or no fan).
+Index LocalTriangulation::CollectOpenFans()
+{
+  this->OpenFans.clear();
+  if (!this->Search)
+  {
+    return 0;
+  }
+  for (Index p = 0; p < this->N; ++p)
+  {
+    if (this->HasPlane[p] && OpenWedges(this->RingSize[p], this->ClosedWedges[p]) > 0)
+    {
+      this->OpenFans.push_back(p);
+    }
+  }
+  return static_cast<Index>(this->OpenFans.size());
+}
+
+void LocalTriangulation::WidenOpenFans(Index begin, Index end)
+{
+  DelaunayFan fan;
+  fan.Reserve(MaxNeighbors);
+  for (Index i = begin; i < end; ++i)
+  {
+    this->WidenFan(this->OpenFans[i], fan);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Step 4b for one point: p's fan rebuilt from its row's points plus the sector
+// completion of the 64 nearest candidates; kept when it has fewer open wedges and its
+// ring fits in p's row. Writes only p's slots.
+void LocalTriangulation::WidenFan(Index p, DelaunayFan& fan)
+{
+  const int keep = static_cast<int>(this->Nbrs.Offsets[p + 1] - this->Nbrs.Offsets[p]);
+  std::array<Index, MaxNeighbors> candidates, chosen, ring;
+  const int found = std::min(MaxNeighbors, this->Search(p, MaxNeighbors, candidates.data()));
+  if (found <= keep)
   {
     return;
   }
   const double* np = this->Normals.data() + 3 * static_cast<std::size_t>(p);
   const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
-  const double tol = this->Options.DegeneracyTolerance;
-  fan.Project(this->Points, xp, np, h, tol);
-  fan.SeparateCoincident(this->Points, h, tol);
-  if (fan.SortCounterClockwise() < 2)
+  std::uint64_t eligible = 0;
+  for (int i = 0; i < found; ++i)
+  {
+    const bool similar =
+      this->IsSimilar(np, candidates[i]) && !this->IsAcrossSheetOf(p, candidates[i]);
+    eligible |= similar ? std::uint64_t(1) << i : 0;
+  }
+  if (this->Options.SheetSeparation)
+  {
+    double n[3] = { np[0], np[1], np[2] }; // p's normal is read by other fans: a copy
+    double cut;
+    eligible &= ~SeparateSheets(this->Points, xp, n, candidates.data(), found, 1.0, &cut);
+  }
+  const std::uint64_t pick = CompleteSectors(this->Points, xp, np, candidates.data(), found,
+    keep, eligible, WideningReach * this->LengthScales[p]);
+  if (keep >= 64 || !(pick >> keep))
+  {
+    return; // no sector gained a point
+  }
+  int count = 0;
+  for (int i = 0; i < found; ++i)
+  {
+    if (pick & (std::uint64_t(1) << i))
+    {
+      chosen[count++] = candidates[i];
+    }
+  }
+  const double h = this->GatherSimilarNeighbors(p, chosen.data(), count, 0, fan);
+  std::uint64_t closed = 0;
+  const int m = this->TriangulateFan(p, fan, h, ring.data(), &closed);
+  if (m > keep ||
+    OpenWedges(m, closed) >= OpenWedges(this->RingSize[p], this->ClosedWedges[p]))
   {
     return;
   }
-  fan.LinkRing(MaxWedgeAngle);
-  fan.FlipToDelaunay(p);
-  Index* ring = this->Nbrs.Ids.data() + this->Nbrs.Offsets[p];
-  this->RingSize[p] = static_cast<std::uint8_t>(fan.WriteRing(ring, &this->ClosedWedges[p]));
+  std::copy(ring.begin(), ring.begin() + m, this->Nbrs.Ids.data() + this->Nbrs.Offsets[p]);
+  this->RingSize[p] = static_cast<std::uint8_t>(m);
+  this->ClosedWedges[p] = closed;
 }
 
 //------------------------------------------------------------------------------
@@ -354,6 +476,7 @@ void LocalTriangulation::Run(bool orientNormals)
 {
   this->ComputeTangentPlanes(0, this->N);
   this->BuildFans(0, this->N);
+  this->WidenOpenFans(0, this->CollectOpenFans());
   this->CountProposals(0, this->N);
   this->PrepareProposalBuckets();
   this->FillProposals(0, this->N);

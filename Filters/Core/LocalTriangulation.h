@@ -11,6 +11,10 @@
  *     (Eigen's direct 3x3 solver); the normal is the eigenvector of the smallest eigenvalue.
  *     A neighbourhood whose two largest eigenvalues differ by more than 1e6 (collinear) or
  *     that holds fewer than 2 distinct points has no plane; such a point gets no fan.
+ *     **Sheet separation** (optional, `SheetSeparation`, on by default): the neighbours'
+ *     signed offsets along the normal are split into p's side and the other side of a
+ *     thin sheet when they show a clear gap (NeighborSelection.h states the criterion);
+ *     the other side is kept out of p's fan, and p's plane is refitted to its own side.
  *  2. **Tangent similarity filter** (`BuildFans`): q in N(p) is kept only when
  *     |n_p . n_q| >= TangentThreshold (normals are unoriented). This removes points of
  *     nearby sheets (thin plates, the other side of a blade) from the fan. The
@@ -26,6 +30,13 @@
  *     then make the fan p's star in the 2D Delaunay triangulation of its projected
  *     neighbourhood, with a co-circularity rule that depends only on global ids, so every
  *     fan that sees a co-circular quad (regular grids) picks the same diagonal.
+ *     **Sector completion** (optional, with a `CandidateSearch`): a fan left with an
+ *     open wedge (`CollectOpenFans`) is rebuilt (`WidenOpenFans`) from the 64 nearest
+ *     candidates: p's neighbourhood plus, per empty angular sector of p's tangent plane,
+ *     the nearest similar candidate in it within `WideningReach` h(p)
+ *     (NeighborSelection.h). The new fan replaces the old one when it has fewer open
+ *     wedges and fits in p's row; h(p) is kept. This closes the fans of points whose
+ *     k nearest all lie on one side (a density transition).
  *  5. **Merge**: every fan triangle is a proposal. Proposals are bucketed by their smallest
  *     vertex id, sorted inside the bucket, and deduplicated by vertex triple; the number of
  *     fans proposing a triangle is its multiplicity. Only triangles proposed by at least
@@ -56,7 +67,9 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace solt
@@ -71,13 +84,22 @@ struct LocalTriangulationOptions
   double DegeneracyTolerance = 1e-6;
   /// Minimum number of fans that must propose a triangle for it to be emitted (1..3).
   int MinimumMultiplicity = 1;
+  /// Keep the other side of a thin sheet out of the fans (step 1b).
+  bool SheetSeparation = true;
 };
+
+/// Up to `count` nearest points of point p (p excluded) into ids, by increasing distance;
+/// returns how many. Called from several threads at once unless the caller runs
+/// WidenOpenFans sequentially.
+using CandidateSearch = std::function<int(Index p, int count, Index* ids)>;
 
 class LocalTriangulation
 {
 public:
   static constexpr int MaxNeighbors = 64;
   static constexpr double MaxWedgeAngle = 0.75 * 3.14159265358979323846;
+  /// Sector completion adds candidates closer than this many h(p) to p.
+  static constexpr double WideningReach = 3.0;
 
   /// points: 3n doubles, best translated near the origin by the caller; valid: n flags
   /// (0 = skip this point: NaN/Inf input), may be null. The neighbourhoods are modified
@@ -94,6 +116,12 @@ public:
   /// Stages, each over a point range; run each stage over all points before the next.
   void ComputeTangentPlanes(Index begin, Index end);
   void BuildFans(Index begin, Index end);
+  /// Sector completion (step 4b), when a candidate search is set: CollectOpenFans
+  /// (sequential) lists the points whose fan has an open wedge and returns their count c;
+  /// WidenOpenFans then runs over list positions [begin, end) of [0, c).
+  void SetCandidateSearch(CandidateSearch search) { this->Search = std::move(search); }
+  Index CollectOpenFans();
+  void WidenOpenFans(Index begin, Index end);
   void CountProposals(Index begin, Index end);
   void PrepareProposalBuckets(); // sequential
   void FillProposals(Index begin, Index end);
@@ -130,8 +158,14 @@ private:
     Index B, C, Center;
     std::int32_t SameWinding; // 1 when (A,B,C) has the winding of the proposing fan
   };
-  double GatherSimilarNeighbors(Index p, DelaunayFan& fan) const;
+  bool IsSimilar(const double* np, Index q) const;
+  double GatherSimilarNeighbors(
+    Index p, const Index* ids, std::int64_t count, std::uint64_t skip, DelaunayFan& fan) const;
+  int TriangulateFan(Index p, DelaunayFan& fan, double h, Index* ring, std::uint64_t* closed);
   void BuildFan(Index p, DelaunayFan& fan);
+  void SeparateSheet(Index p, double spread);
+  bool IsAcrossSheetOf(Index p, Index q) const;
+  void WidenFan(Index p, DelaunayFan& fan);
 
   const double* Points;
   const std::uint8_t* Valid;
@@ -144,6 +178,10 @@ private:
   LargeVector<double> LengthScales;
   LargeVector<std::uint8_t> RingSize;
   LargeVector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
+  LargeVector<std::uint64_t> OtherSheet; // bit i: neighbour i of p is across a sheet
+  LargeVector<double> SheetCuts;         // offset along n_p between p's sheet and the other
+  CandidateSearch Search;
+  LargeVector<Index> OpenFans;
 
   std::unique_ptr<std::atomic<std::int32_t>[]> Counters; // per point, reused per stage
   LargeVector<std::int64_t> BucketOffsets;

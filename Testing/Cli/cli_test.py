@@ -488,7 +488,8 @@ def solt_options_and_relaxation(t):
     t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--neighborhood", "radius",
          "--radius-factor", "3", "--tangent-threshold", "0.3", "--min-multiplicity", 2,
          "--orient-normals", "off", "--degeneracy-tolerance", "1e-5", "--relax", 3,
-         "--candidate-factor", 6, "--multiplicity-weights", "off")
+         "--candidate-factor", 6, "--multiplicity-weights", "off",
+         "--sheet-separation", "off", "--adaptive-neighborhoods", "off")
     on_sphere(t.expect_count("out.xyz", TARGET))
 
 
@@ -524,6 +525,7 @@ def help_lists_every_option(t):
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
+                   "--sheet-separation", "--adaptive-neighborhoods",
                    "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
                    "--volume-neighbors", "--feature-aware", "--feature-angle",
                    "--feature-density", "--feature-band", "--feature-method", "--threads",
