@@ -333,13 +333,15 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt, boo
   using PointStage = StageFunctor<solt::Index>;
   const vtkIdType n = lt.GetNumberOfPoints();
   solt::Stopwatch clock;
-  bool ok = SOLTBatchedFor(self, n, 0.3, 0.4, PointStage{ lt, &LT::ComputeTangentPlanes });
+  bool ok = SOLTBatchedFor(self, n, 0.3, 0.35, PointStage{ lt, &LT::ComputeTangentPlanes });
+  ok = ok && SOLTBatchedFor(self, n, 0.35, 0.4, PointStage{ lt, &LT::SeparateSheets });
   *times.TangentPlanes = clock.Seconds();
   clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.4, 0.65, PointStage{ lt, &LT::BuildFans });
   // Sector completion of the open fans (none without a candidate search).
   ok = ok && SOLTBatchedFor(self, lt.CollectOpenFans(), 0.65, 0.7, parallelSearch,
                PointStage{ lt, &LT::WidenOpenFans });
+  ok = ok && SOLTBatchedFor(self, n, 0.7, 0.7, PointStage{ lt, &LT::ApplySheetNormals });
   *times.Fans = clock.Seconds();
   clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });

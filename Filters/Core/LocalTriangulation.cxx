@@ -49,6 +49,8 @@ LocalTriangulation::LocalTriangulation(const double* points, const std::uint8_t*
   , ClosedWedges(n, 0)
   , OtherSheet(options.SheetSeparation ? n : 0, 0)
   , SheetCuts(options.SheetSeparation ? n : 0, 0.0)
+  , SheetNormals(options.SheetSeparation ? 3 * static_cast<std::size_t>(n) : 0, 0.0)
+  , Spreads(options.SheetSeparation ? n : 0, 0.0f)
   , Counters(new std::atomic<std::int32_t>[static_cast<std::size_t>(n) + 1])
 {
   this->Options.MinimumMultiplicity = std::max(1, std::min(3, this->Options.MinimumMultiplicity));
@@ -98,21 +100,65 @@ void LocalTriangulation::ComputeTangentPlanes(Index begin, Index end)
     this->HasPlane[p] = 1;
     if (this->Options.SheetSeparation)
     {
-      this->SeparateSheet(p, spread);
+      this->Spreads[p] = static_cast<float>(spread);
     }
   }
 }
 
 //------------------------------------------------------------------------------
 // Step 1b: marks the neighbours across a thin sheet; SeparateSheets refits p's plane to
-// its own side (the first plane was fitted to both). Reads only p's row and coordinates,
-// writes only p's slots, so it runs inside the tangent-plane stage.
-void LocalTriangulation::SeparateSheet(Index p, double spread)
+// its own side (the first plane was fitted to both) into SheetNormals, which become p's
+// normal after the fans (ApplySheetNormals): meanwhile the filter reads the PCA normals.
+void LocalTriangulation::SeparateSheets(Index begin, Index end)
 {
-  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
-  this->OtherSheet[p] = SeparateSheets(this->Points, this->Points + 3 * static_cast<std::size_t>(p),
-    this->Normals.data() + 3 * static_cast<std::size_t>(p), this->Nbrs.Ids.data() + b,
-    static_cast<int>(e - b), spread, &this->SheetCuts[p]);
+  if (!this->Options.SheetSeparation)
+  {
+    return;
+  }
+  for (Index p = begin; p < end; ++p)
+  {
+    this->OtherSheet[p] = 0;
+    this->SheetCuts[p] = 0.0;
+    if (!this->HasPlane[p])
+    {
+      continue;
+    }
+    const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+    const Index* row = this->Nbrs.Ids.data() + b;
+    const double* np = this->Normals.data() + 3 * static_cast<std::size_t>(p);
+    std::uint64_t similar = 0;
+    for (std::int64_t i = 0; i < std::min<std::int64_t>(e - b, 64); ++i)
+    {
+      similar |= this->IsSimilar(np, row[i]) ? std::uint64_t(1) << i : 0;
+    }
+    double* refit = this->SheetNormals.data() + 3 * static_cast<std::size_t>(p);
+    std::copy(np, np + 3, refit);
+    this->OtherSheet[p] = solt::SeparateSheets(this->Points,
+      this->Points + 3 * static_cast<std::size_t>(p), refit, row, static_cast<int>(e - b),
+      this->Spreads[p], similar, &this->SheetCuts[p]);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The plane p's fan is built in: refitted to p's side of a sheet, or the PCA plane.
+const double* LocalTriangulation::FanNormal(Index p) const
+{
+  const std::size_t o = 3 * static_cast<std::size_t>(p);
+  return this->Options.SheetSeparation && this->OtherSheet[p] ? this->SheetNormals.data() + o
+                                                              : this->Normals.data() + o;
+}
+
+//------------------------------------------------------------------------------
+void LocalTriangulation::ApplySheetNormals(Index begin, Index end)
+{
+  for (Index p = begin; this->Options.SheetSeparation && p < end; ++p)
+  {
+    if (this->OtherSheet[p])
+    {
+      const double* refit = this->SheetNormals.data() + 3 * static_cast<std::size_t>(p);
+      std::copy(refit, refit + 3, this->Normals.data() + 3 * static_cast<std::size_t>(p));
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -126,8 +172,7 @@ bool LocalTriangulation::IsAcrossSheetOf(Index p, Index q) const
   double d[3];
   Sub(this->Points + 3 * static_cast<std::size_t>(p),
     this->Points + 3 * static_cast<std::size_t>(q), d);
-  return IsAcrossSheet(
-    Dot(this->Normals.data() + 3 * static_cast<std::size_t>(q), d), this->SheetCuts[q]);
+  return IsAcrossSheet(Dot(this->FanNormal(q), d), this->SheetCuts[q]);
 }
 
 //------------------------------------------------------------------------------
@@ -190,7 +235,7 @@ int LocalTriangulation::TriangulateFan(
   {
     return 0;
   }
-  const double* np = this->Normals.data() + 3 * static_cast<std::size_t>(p);
+  const double* np = this->FanNormal(p);
   const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
   const double tol = this->Options.DegeneracyTolerance;
   fan.Project(this->Points, xp, np, h, tol);
@@ -275,13 +320,15 @@ void LocalTriangulation::WidenFan(Index p, DelaunayFan& fan)
       this->IsSimilar(np, candidates[i]) && !this->IsAcrossSheetOf(p, candidates[i]);
     eligible |= similar ? std::uint64_t(1) << i : 0;
   }
+  const double* fanNormal = this->FanNormal(p);
   if (this->Options.SheetSeparation)
   {
-    double n[3] = { np[0], np[1], np[2] }; // p's normal is read by other fans: a copy
+    double n[3] = { fanNormal[0], fanNormal[1], fanNormal[2] }; // p's normal stays
     double cut;
-    eligible &= ~SeparateSheets(this->Points, xp, n, candidates.data(), found, 1.0, &cut);
+    eligible &= ~solt::SeparateSheets(
+      this->Points, xp, n, candidates.data(), found, 1.0, eligible, &cut);
   }
-  const std::uint64_t pick = CompleteSectors(this->Points, xp, np, candidates.data(), found,
+  const std::uint64_t pick = CompleteSectors(this->Points, xp, fanNormal, candidates.data(), found,
     keep, eligible, WideningReach * this->LengthScales[p]);
   if (keep >= 64 || !(pick >> keep))
   {
@@ -475,8 +522,10 @@ void LocalTriangulation::OrientTriangles(std::int64_t begin, std::int64_t end)
 void LocalTriangulation::Run(bool orientNormals)
 {
   this->ComputeTangentPlanes(0, this->N);
+  this->SeparateSheets(0, this->N);
   this->BuildFans(0, this->N);
   this->WidenOpenFans(0, this->CollectOpenFans());
+  this->ApplySheetNormals(0, this->N);
   this->CountProposals(0, this->N);
   this->PrepareProposalBuckets();
   this->FillProposals(0, this->N);

@@ -115,6 +115,7 @@ public:
   ///@{
   /// Stages, each over a point range; run each stage over all points before the next.
   void ComputeTangentPlanes(Index begin, Index end);
+  void SeparateSheets(Index begin, Index end); // step 1b, when SheetSeparation is on
   void BuildFans(Index begin, Index end);
   /// Sector completion (step 4b), when a candidate search is set: CollectOpenFans
   /// (sequential) lists the points whose fan has an open wedge and returns their count c;
@@ -122,6 +123,9 @@ public:
   void SetCandidateSearch(CandidateSearch search) { this->Search = std::move(search); }
   Index CollectOpenFans();
   void WidenOpenFans(Index begin, Index end);
+  /// After the fans: the normals of the points split from a sheet become their refitted
+  /// planes' (until then the tangent similarity filter reads the PCA normals).
+  void ApplySheetNormals(Index begin, Index end);
   void CountProposals(Index begin, Index end);
   void PrepareProposalBuckets(); // sequential
   void FillProposals(Index begin, Index end);
@@ -163,7 +167,7 @@ private:
     Index p, const Index* ids, std::int64_t count, std::uint64_t skip, DelaunayFan& fan) const;
   int TriangulateFan(Index p, DelaunayFan& fan, double h, Index* ring, std::uint64_t* closed);
   void BuildFan(Index p, DelaunayFan& fan);
-  void SeparateSheet(Index p, double spread);
+  const double* FanNormal(Index p) const;
   bool IsAcrossSheetOf(Index p, Index q) const;
   void WidenFan(Index p, DelaunayFan& fan);
 
@@ -180,6 +184,8 @@ private:
   LargeVector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
   LargeVector<std::uint64_t> OtherSheet; // bit i: neighbour i of p is across a sheet
   LargeVector<double> SheetCuts;         // offset along n_p between p's sheet and the other
+  LargeVector<double> SheetNormals;      // 3n: p's plane refitted to its side of a sheet
+  LargeVector<float> Spreads;            // smallest PCA eigenvalue / trace
   CandidateSearch Search;
   LargeVector<Index> OpenFans;
 

@@ -20,6 +20,39 @@ using vector3::TangentBasis;
 
 constexpr double Pi = 3.14159265358979323846;
 
+// Whether the ids in `mask` (3 or more) project to p's tangent plane (normal n) along one
+// line: the smaller eigenvalue of their 2D covariance is below SheetRowRatio of the larger.
+bool IsRow(const double* points, const double* xp, const double* n, const Index* ids,
+  int count, std::uint64_t mask)
+{
+  double u[3], v[3];
+  TangentBasis(n, u, v);
+  double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0, m = 0.0;
+  for (int i = 0; i < count; ++i)
+  {
+    if (mask & (std::uint64_t(1) << i))
+    {
+      double d[3];
+      Sub(points + 3 * static_cast<std::size_t>(ids[i]), xp, d);
+      const double x = Dot(d, u), y = Dot(d, v);
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      syy += y * y;
+      sxy += x * y;
+      m += 1.0;
+    }
+  }
+  if (m < 3.0)
+  {
+    return false;
+  }
+  const double a = sxx / m - sx * sx / (m * m), c = syy / m - sy * sy / (m * m);
+  const double b = sxy / m - sx * sy / (m * m);
+  const double mean = 0.5 * (a + c), radius = std::sqrt(0.25 * (a - c) * (a - c) + b * b);
+  return !(mean - radius >= SheetRowRatio * (mean + radius));
+}
+
 // Signed offset along the normal and squared in-plane distance of one point; I = -1 is p.
 struct NormalOffset
 {
@@ -179,7 +212,7 @@ double SheetCut(const double* points, const double* xp, const double* n, const I
 
 //------------------------------------------------------------------------------
 std::uint64_t SeparateSheets(const double* points, const double* xp, double* np,
-  const Index* ids, int count, double spread, double* cut)
+  const Index* ids, int count, double spread, std::uint64_t similar, double* cut)
 {
   *cut = 0.0;
   if (count + 1 < MinOwnSheetPoints + MinOtherSheetPoints || count > 64 ||
@@ -207,6 +240,11 @@ std::uint64_t SeparateSheets(const double* points, const double* xp, double* np,
         !FitPlaneNormal(points, xp, ids, count, split.Other, refit, nullptr))
       {
         break;
+      }
+      if (split.Clear && (!(split.Other & similar) ||
+                           IsRow(points, xp, refit, ids, count, split.Other)))
+      {
+        return 0; // a crease: the other face is filtered out or seen as one row
       }
       if (split.Clear)
       {

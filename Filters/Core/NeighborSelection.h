@@ -22,7 +22,12 @@
  * p's side and the split retried, `SheetIterations` (3) times at most, first from p's
  * PCA plane, then from the planes of p and its `SheetNearestFit` (6), then 3, nearest
  * neighbours (near a sheet's edge the far side can tilt even the 6 nearest). After a clear
- * split the normal is that of p's side. The relation is made symmetric in the fans: q
+ * split the normal is that of p's side. A clear split is still rejected as a sharp
+ * crease (whose points must keep their planes) when none of the other side passes the
+ * tangent similarity filter (across a wall the normals are antiparallel and let the far
+ * side in), or when 3 or more other-side points project along one line (the smaller
+ * in-plane eigenvalue below `SheetRowRatio`, 5%, of the larger: the first row of the
+ * other face, where a wall's far side spreads under p). The relation is made symmetric in the fans: q
  * also leaves p's fan when p lies across q's own split (`IsAcrossSheet`). Only neighbourhoods that are not flat are
  * examined: the smallest PCA eigenvalue is at least `SheetSpreadGate` (1%) of the
  * trace (two sheets 0.5 spacing apart give about 5%; a clean smooth surface far less).
@@ -56,6 +61,7 @@ constexpr double SheetGapContrast = 3.0;
 constexpr double SheetSpreadGate = 0.01;
 constexpr int SheetIterations = 3;
 constexpr int SheetNearestFit = 6;
+constexpr double SheetRowRatio = 0.05;
 constexpr int NumberOfSectors = 8;
 
 /// PCA normal (unit, into normal) of x0 and the points ids[i], i < count, whose bit in
@@ -67,11 +73,12 @@ bool FitPlaneNormal(const double* points, const double* x0, const Index* ids,
 
 /// Sheet separation: bit i set when ids[i] (i < count <= 64) lies on the other side of a
 /// thin sheet from p (position xp, unit normal np, PCA spread `spread`); 0 when the
-/// offsets show no clear split. After a split, np is refitted to p's side and *cut is the
+/// offsets show no clear split or it looks like a crease (`similar`, bit i: ids[i] passes
+/// the tangent similarity filter). After a split, np is refitted to p's side and *cut is the
 /// offset along it midway between the two sides (0: no split), so that a point x is on
 /// the other side when t = np . (x - xp) is beyond the cut (IsAcrossSheet).
 std::uint64_t SeparateSheets(const double* points, const double* xp, double* np,
-  const Index* ids, int count, double spread, double* cut);
+  const Index* ids, int count, double spread, std::uint64_t similar, double* cut);
 
 /// Whether offset t (along the normal the cut was computed for) is beyond the cut.
 inline bool IsAcrossSheet(double t, double cut)
