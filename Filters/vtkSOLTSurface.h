@@ -23,9 +23,9 @@
  * (closer than `DegeneracyTolerance` * h, default 1e-6) are dropped or deterministically
  * jittered; (4) counter-clockwise sort and Delaunay fan by edge flips, with a
  * co-circularity rule that is the same in every fan (regular grids give no slivers); with
- * `AdaptiveNeighborhoods` (default on) a fan left with an open wedge is rebuilt from the
+ * `AdaptiveNeighborhoods` (default off) a fan left with an open wedge is rebuilt from the
  * 64 nearest points: S(p) plus, per empty 45-degree sector of the tangent plane, the
- * nearest candidate in it within 3 h(p), kept when it closes wedges (density
+ * nearest candidate in it within 2 h(p), kept when it closes wedges (density
  * transitions, where the k nearest all lie on the dense side); (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
  * for the exact rules.
  *
@@ -142,9 +142,11 @@ public:
   /// Adapt the neighbourhoods of points whose fan has an open wedge (wider than 0.75 pi):
   /// the fan is rebuilt from the 64 nearest points, S(p) plus, for each of 8 equal
   /// sectors around p in its tangent plane that S(p) leaves empty, the nearest similar
-  /// point of that sector within 3 h(p); the new fan is kept when it has fewer open
-  /// wedges. Closes the holes of clouds whose density varies strongly. Default on. Costs
-  /// one 64-nearest query per open fan (boundaries, density transitions).
+  /// point of that sector within 2 h(p); the new fan is kept when it has fewer open
+  /// wedges. Only fans none of whose neighbours was filtered out are widened (a filtered
+  /// side is a crease or another sheet). Reduces the holes of clouds whose density varies
+  /// strongly. Default off (it changes fans at the thin sharp edges of clean CAD meshes).
+  /// Costs one 64-nearest query per widened fan.
   vtkSetMacro(AdaptiveNeighborhoods, bool);
   vtkGetMacro(AdaptiveNeighborhoods, bool);
   vtkBooleanMacro(AdaptiveNeighborhoods, bool);
@@ -196,7 +198,7 @@ protected:
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
   bool SheetSeparation = true;
-  bool AdaptiveNeighborhoods = true;
+  bool AdaptiveNeighborhoods = false;
   vtkAbstractPointLocator* Locator = nullptr;
 
   double NeighborsTime = 0.0;

@@ -96,10 +96,10 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="AdaptiveNeighborhoods" label="Adaptive Neighborhoods"
-        command="SetAdaptiveNeighborhoods" number_of_elements="1" default_values="1"
+        command="SetAdaptiveNeighborhoods" number_of_elements="1" default_values="0"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Rebuild every fan left with an open wedge from the 64 nearest points: its neighbourhood plus, for each empty 45-degree sector around the point, the nearest point of that sector within 3 times the local length; kept when it closes wedges. Closes holes where the point density changes quickly.</Documentation>
+        <Documentation>Rebuild every fan left with an open wedge from the 64 nearest points: its neighbourhood plus, for each empty 45-degree sector around the point, the nearest point of that sector within 2 times the local length; kept when it closes wedges. Only fans whose neighbours all passed the filters are widened. Reduces holes where the point density changes quickly. Off by default.</Documentation>
       </IntVectorProperty>
 
       <Hints>

@@ -38,7 +38,8 @@ add_subdirectory(Core)
 
 # Filter tests.
 add_executable(SOLTFilterTests
-  Cxx/TestSOLTSurface.cxx Cxx/TestResamplingMetrics.cxx Cxx/TestBlueNoiseResampler.cxx)
+  Cxx/TestSOLTSurface.cxx Cxx/TestSOLTSurfaceNeighborhoods.cxx Cxx/TestResamplingMetrics.cxx
+  Cxx/TestBlueNoiseResampler.cxx)
 target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
   VTK::FiltersCore GTest::gtest_main)
 gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)

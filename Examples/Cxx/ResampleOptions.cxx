@@ -161,7 +161,7 @@ SOLT surface (vtkSOLTSurface):
   --min-multiplicity M keep triangles proposed by at least M fans, 1..3 (default 1)
   --orient-normals on|off    orient normals consistently (default on)
   --sheet-separation on|off  keep the far side of thin walls out of the fans (default on)
-  --adaptive-neighborhoods on|off  widen open fans to cover every sector (default on)
+  --adaptive-neighborhoods on|off  widen open fans to cover every sector (default off)
 
 Metrics (with --metrics):
   --coverage-samples N uniform samples of the reference for Coverage, >= 1 (default 200000)

@@ -44,7 +44,7 @@ struct ResampleOptions
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
   bool SheetSeparation = true;
-  bool AdaptiveNeighborhoods = true;
+  bool AdaptiveNeighborhoods = false;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

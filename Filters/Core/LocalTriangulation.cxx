@@ -47,6 +47,7 @@ LocalTriangulation::LocalTriangulation(const double* points, const std::uint8_t*
   , LengthScales(n, 0.0)
   , RingSize(n, 0)
   , ClosedWedges(n, 0)
+  , WholeRow(n, 0)
   , OtherSheet(options.SheetSeparation ? n : 0, 0)
   , SheetCuts(options.SheetSeparation ? n : 0, 0.0)
   , SheetNormals(options.SheetSeparation ? 3 * static_cast<std::size_t>(n) : 0, 0.0)
@@ -256,6 +257,7 @@ void LocalTriangulation::BuildFan(Index p, DelaunayFan& fan)
   this->RingSize[p] = 0;
   this->ClosedWedges[p] = 0;
   this->LengthScales[p] = 0.0;
+  this->WholeRow[p] = 0;
   if (!this->HasPlane[p])
   {
     return;
@@ -265,12 +267,15 @@ void LocalTriangulation::BuildFan(Index p, DelaunayFan& fan)
   const std::uint64_t skip = this->Options.SheetSeparation ? this->OtherSheet[p] : 0;
   const double h = this->GatherSimilarNeighbors(p, row, count, skip, fan);
   this->LengthScales[p] = h;
+  this->WholeRow[p] = static_cast<std::int64_t>(fan.GetNumberOfNeighbors()) == count;
   this->RingSize[p] =
     static_cast<std::uint8_t>(this->TriangulateFan(p, fan, h, row, &this->ClosedWedges[p]));
 }
 
 //------------------------------------------------------------------------------
-// Step 4b: the points with a plane whose fan has an open wedge (or no fan).
+// Step 4b: the points with a plane whose fan has an open wedge (or no fan) although
+// every neighbour passed the filters: one-sided sampling, not a crease or a sheet, whose
+// filtered side must stay open.
 Index LocalTriangulation::CollectOpenFans()
 {
   this->OpenFans.clear();
@@ -280,7 +285,8 @@ Index LocalTriangulation::CollectOpenFans()
   }
   for (Index p = 0; p < this->N; ++p)
   {
-    if (this->HasPlane[p] && OpenWedges(this->RingSize[p], this->ClosedWedges[p]) > 0)
+    if (this->HasPlane[p] && this->WholeRow[p] &&
+      OpenWedges(this->RingSize[p], this->ClosedWedges[p]) > 0)
     {
       this->OpenFans.push_back(p);
     }

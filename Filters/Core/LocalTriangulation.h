@@ -31,9 +31,10 @@
  *     neighbourhood, with a co-circularity rule that depends only on global ids, so every
  *     fan that sees a co-circular quad (regular grids) picks the same diagonal.
  *     **Sector completion** (optional, with a `CandidateSearch`): a fan left with an
- *     open wedge (`CollectOpenFans`) is rebuilt (`WidenOpenFans`) from the 64 nearest
+ *     open wedge although no neighbour was filtered out (`CollectOpenFans`; a filtered
+ *     side is a crease or another sheet and stays open) is rebuilt (`WidenOpenFans`) from the 64 nearest
  *     candidates: p's neighbourhood plus, per empty angular sector of p's tangent plane,
- *     the nearest similar candidate in it within `WideningReach` h(p)
+ *     the nearest similar candidate in it within `WideningReach` (2) h(p)
  *     (NeighborSelection.h). The new fan replaces the old one when it has fewer open
  *     wedges and fits in p's row; h(p) is kept. This closes the fans of points whose
  *     k nearest all lie on one side (a density transition).
@@ -99,7 +100,7 @@ public:
   static constexpr int MaxNeighbors = 64;
   static constexpr double MaxWedgeAngle = 0.75 * 3.14159265358979323846;
   /// Sector completion adds candidates closer than this many h(p) to p.
-  static constexpr double WideningReach = 3.0;
+  static constexpr double WideningReach = 2.0;
 
   /// points: 3n doubles, best translated near the origin by the caller; valid: n flags
   /// (0 = skip this point: NaN/Inf input), may be null. The neighbourhoods are modified
@@ -182,6 +183,7 @@ private:
   LargeVector<double> LengthScales;
   LargeVector<std::uint8_t> RingSize;
   LargeVector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
+  LargeVector<std::uint8_t> WholeRow; // every neighbour of p passed the filters
   LargeVector<std::uint64_t> OtherSheet; // bit i: neighbour i of p is across a sheet
   LargeVector<double> SheetCuts;         // offset along n_p between p's sheet and the other
   LargeVector<double> SheetNormals;      // 3n: p's plane refitted to its side of a sheet

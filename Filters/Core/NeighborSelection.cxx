@@ -173,8 +173,15 @@ SheetSplit SplitAtWidestGap(
       result.Other |= std::uint64_t(1) << o[j].I;
     }
   }
+  bool beneath = true;
+  for (int j = 0; j < m && m - result.Own < FewOtherSheetPoints; ++j)
+  {
+    beneath = beneath && ((j >= first && j < last) ||
+                           o[j].R2 <= SheetBeneathRatio * SheetBeneathRatio * o[j].T * o[j].T);
+  }
   const double spacing = std::sqrt(Pi * r2 / result.Own);
   result.Clear = result.Own >= MinOwnSheetPoints && m - result.Own >= MinOtherSheetPoints &&
+    beneath &&
     gap >= SheetGapContrast * inner && gap >= SheetGapFactor * spacing;
   return result;
 }

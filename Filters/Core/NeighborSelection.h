@@ -11,7 +11,10 @@
  * at their widest gap g into two clusters: p's side and the other side. The split is
  * clear when all of:
  *  - p's side has at least `MinOwnSheetPoints` (3, p included) points and the other side
- *    at least `MinOtherSheetPoints` (1);
+ *    at least `MinOtherSheetPoints` (1); with fewer than `FewOtherSheetPoints` (3), each
+ *    of them lies beneath p: its in-plane distance is at most `SheetBeneathRatio` (0.6)
+ *    x its offset (a far wall seen through the top of p's neighbourhood, not the first
+ *    points of a face beyond a crease);
  *  - g >= `SheetGapFactor` (0.5) x s, where s = sqrt(pi r^2 / m) is the in-plane spacing
  *    of p's side (m points including p, r the largest distance from p of their
  *    projections to p's tangent plane);
@@ -56,6 +59,8 @@ namespace solt
 {
 constexpr int MinOwnSheetPoints = 3;
 constexpr int MinOtherSheetPoints = 1;
+constexpr int FewOtherSheetPoints = 3;
+constexpr double SheetBeneathRatio = 0.6;
 constexpr double SheetGapFactor = 0.5;
 constexpr double SheetGapContrast = 3.0;
 constexpr double SheetSpreadGate = 0.01;

@@ -26,7 +26,7 @@ solt = SOLTSurface(Input=reader)
 expected = {"NeighborhoodMode": "K Nearest", "NumberOfNeighbors": 16, "Radius": 0.0,
             "RadiusFactor": 2.5, "TangentThreshold": 0.5, "DegeneracyTolerance": 1e-6,
             "MinimumMultiplicity": 1, "OrientNormals": 1, "SheetSeparation": 1,
-            "AdaptiveNeighborhoods": 1}
+            "AdaptiveNeighborhoods": 0}
 for name, value in expected.items():
     got = solt.GetPropertyValue(name)
     check(got == value, "default %s = %r (got %r)" % (name, value, got))
