@@ -32,7 +32,7 @@
  * in-plane eigenvalue below `SheetRowRatio`, 5%, of the larger: the first row of the
  * other face, where a wall's far side spreads under p). The relation is made symmetric in the fans: q
  * also leaves p's fan when p lies across q's own split (`IsAcrossSheet`). Only neighbourhoods that are not flat are
- * examined: the smallest PCA eigenvalue is at least `SheetSpreadGate` (1%) of the
+ * examined: the smallest PCA eigenvalue is at least `SheetSpreadGate` (3%) of the
  * trace (two sheets 0.5 spacing apart give about 5%; a clean smooth surface far less).
  * Measured figures (down to which thickness it works) are in docs/design/solt-surface.md.
  *
@@ -63,7 +63,7 @@ constexpr int FewOtherSheetPoints = 3;
 constexpr double SheetBeneathRatio = 0.6;
 constexpr double SheetGapFactor = 0.5;
 constexpr double SheetGapContrast = 3.0;
-constexpr double SheetSpreadGate = 0.01;
+constexpr double SheetSpreadGate = 0.03;
 constexpr int SheetIterations = 3;
 constexpr int SheetNearestFit = 6;
 constexpr double SheetRowRatio = 0.05;
