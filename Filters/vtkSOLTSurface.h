@@ -26,8 +26,9 @@
  * `AdaptiveNeighborhoods` (default off) a fan left with an open wedge is rebuilt from the
  * 64 nearest points: S(p) plus, per empty 45-degree sector of the tangent plane, the
  * nearest candidate in it within 2 h(p), kept when it closes wedges (density
- * transitions, where the k nearest all lie on the dense side); (5) merge with deduplication by vertex triple. See Filters/Core/LocalTriangulation.h
- * for the exact rules.
+ * transitions, where the k nearest all lie on the dense side); (5) merge with
+ * deduplication by vertex triple. See Filters/Core/LocalTriangulation.h for the exact
+ * rules.
  *
  * Output: the input points with the same ids and all input point arrays passed through;
  * triangles; point arrays `Normals` (unit PCA normals, consistently oriented per

@@ -32,10 +32,10 @@
  *     fan that sees a co-circular quad (regular grids) picks the same diagonal.
  *     **Sector completion** (optional, with a `CandidateSearch`): a fan left with an
  *     open wedge although no neighbour was filtered out (`CollectOpenFans`; a filtered
- *     side is a crease or another sheet and stays open) is rebuilt (`WidenOpenFans`) from the 64 nearest
- *     candidates: p's neighbourhood plus, per empty angular sector of p's tangent plane,
- *     the nearest similar candidate in it within `WideningReach` (2) h(p)
- *     (NeighborSelection.h). The new fan replaces the old one when it has fewer open
+ *     side is a crease or another sheet and stays open) is rebuilt (`WidenOpenFans`)
+ *     from the 64 nearest candidates: p's neighbourhood plus, per empty angular sector
+ *     of p's tangent plane, the nearest similar candidate in it within `WideningReach`
+ *     (2) h(p) (NeighborSelection.h). The new fan replaces the old one when it has fewer open
  *     wedges and fits in p's row; h(p) is kept. This closes the fans of points whose
  *     k nearest all lie on one side (a density transition).
  *  5. **Merge**: every fan triangle is a proposal. Proposals are bucketed by their smallest

@@ -22,8 +22,12 @@ constexpr double Pi = 3.14159265358979323846;
 
 // Whether the ids in `mask` (3 or more) project to p's tangent plane (normal n) along one
 // line: the smaller eigenvalue of their 2D covariance is below SheetRowRatio of the larger.
-bool IsRow(const double* points, const double* xp, const double* n, const Index* ids,
-  int count, std::uint64_t mask)
+bool IsRow(const double* points,
+           const double* xp,
+           const double* n,
+           const Index* ids,
+           int count,
+           std::uint64_t mask)
 {
   double u[3], v[3];
   TangentBasis(n, u, v);
@@ -62,8 +66,13 @@ struct NormalOffset
 } // namespace
 
 //------------------------------------------------------------------------------
-bool FitPlaneNormal(const double* points, const double* x0, const Index* ids, std::int64_t count,
-  std::uint64_t skip, double* normal, double* spread)
+bool FitPlaneNormal(const double* points,
+                    const double* x0,
+                    const Index* ids,
+                    std::int64_t count,
+                    std::uint64_t skip,
+                    double* normal,
+                    double* spread)
 {
   // Accumulate about x0 (not the origin) to keep precision for far-off clouds.
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -112,7 +121,6 @@ bool FitPlaneNormal(const double* points, const double* x0, const Index* ids, st
   return true;
 }
 
-
 //------------------------------------------------------------------------------
 namespace
 {
@@ -125,8 +133,11 @@ struct SheetSplit
   bool Clear = false;
 };
 
-SheetSplit SplitAtWidestGap(
-  const double* points, const double* xp, const double* n, const Index* ids, int count)
+SheetSplit SplitAtWidestGap(const double* points,
+                            const double* xp,
+                            const double* n,
+                            const Index* ids,
+                            int count)
 {
   std::array<NormalOffset, 65> o;
   o[0] = { 0.0, 0.0, -1 };
@@ -138,9 +149,10 @@ SheetSplit SplitAtWidestGap(
     o[i + 1] = { t, std::max(0.0, Dot(d, d) - t * t), i };
   }
   const int m = count + 1;
-  std::sort(o.begin(), o.begin() + m, [](const NormalOffset& a, const NormalOffset& b) {
-    return a.T < b.T || (a.T == b.T && a.I < b.I);
-  });
+  std::sort(o.begin(),
+            o.begin() + m,
+            [](const NormalOffset& a, const NormalOffset& b)
+            { return a.T < b.T || (a.T == b.T && a.I < b.I); });
   // The widest gap splits the sorted offsets into [0, split] and [split + 1, m).
   int split = 0, self = 0;
   double gap = -1.0;
@@ -177,19 +189,22 @@ SheetSplit SplitAtWidestGap(
   for (int j = 0; j < m && m - result.Own < FewOtherSheetPoints; ++j)
   {
     beneath = beneath && ((j >= first && j < last) ||
-                           o[j].R2 <= SheetBeneathRatio * SheetBeneathRatio * o[j].T * o[j].T);
+                          o[j].R2 <= SheetBeneathRatio * SheetBeneathRatio * o[j].T * o[j].T);
   }
   const double spacing = std::sqrt(Pi * r2 / result.Own);
   result.Clear = result.Own >= MinOwnSheetPoints && m - result.Own >= MinOtherSheetPoints &&
-    beneath &&
-    gap >= SheetGapContrast * inner && gap >= SheetGapFactor * spacing;
+                 beneath && gap >= SheetGapContrast * inner && gap >= SheetGapFactor * spacing;
   return result;
 }
 
 // The offset along n midway between p's side and the other side (0 when the refitted
 // plane no longer separates them: no cut).
-double SheetCut(const double* points, const double* xp, const double* n, const Index* ids,
-  int count, std::uint64_t other)
+double SheetCut(const double* points,
+                const double* xp,
+                const double* n,
+                const Index* ids,
+                int count,
+                std::uint64_t other)
 {
   double ownLo = 0.0, ownHi = 0.0;
   double otherLo = std::numeric_limits<double>::infinity(), otherHi = -otherLo;
@@ -218,12 +233,18 @@ double SheetCut(const double* points, const double* xp, const double* n, const I
 } // namespace
 
 //------------------------------------------------------------------------------
-std::uint64_t SeparateSheets(const double* points, const double* xp, double* np,
-  const Index* ids, int count, double spread, std::uint64_t similar, double* cut)
+std::uint64_t SeparateSheets(const double* points,
+                             const double* xp,
+                             double* np,
+                             const Index* ids,
+                             int count,
+                             double spread,
+                             std::uint64_t similar,
+                             double* cut)
 {
   *cut = 0.0;
   if (count + 1 < MinOwnSheetPoints + MinOtherSheetPoints || count > 64 ||
-    !(spread >= SheetSpreadGate))
+      !(spread >= SheetSpreadGate))
   {
     return 0;
   }
@@ -244,12 +265,12 @@ std::uint64_t SeparateSheets(const double* points, const double* xp, double* np,
       // guess (a plane fitted to both sides is tilted, which blurs the gap).
       double refit[3];
       if (split.Own < MinOwnSheetPoints ||
-        !FitPlaneNormal(points, xp, ids, count, split.Other, refit, nullptr))
+          !FitPlaneNormal(points, xp, ids, count, split.Other, refit, nullptr))
       {
         break;
       }
-      if (split.Clear && (!(split.Other & similar) ||
-                           IsRow(points, xp, refit, ids, count, split.Other)))
+      if (split.Clear &&
+          (!(split.Other & similar) || IsRow(points, xp, refit, ids, count, split.Other)))
       {
         return 0; // a crease: the other face is filtered out or seen as one row
       }
@@ -266,13 +287,20 @@ std::uint64_t SeparateSheets(const double* points, const double* xp, double* np,
 }
 
 //------------------------------------------------------------------------------
-std::uint64_t CompleteSectors(const double* points, const double* xp, const double* np,
-  const Index* ids, int count, int keep, std::uint64_t eligible, double reach)
+std::uint64_t CompleteSectors(const double* points,
+                              const double* xp,
+                              const double* np,
+                              const Index* ids,
+                              int count,
+                              int keep,
+                              std::uint64_t eligible,
+                              double reach)
 {
   double u[3], v[3];
   TangentBasis(np, u, v);
   // Sector of ids[i] in p's tangent plane, -1 when it projects onto p; its distance in *dist.
-  auto sectorOf = [&](int i, double* dist) {
+  auto sectorOf = [&](int i, double* dist)
+  {
     double d[3];
     Sub(points + 3 * static_cast<std::size_t>(ids[i]), xp, d);
     *dist = std::sqrt(Dot(d, d));
@@ -281,7 +309,8 @@ std::uint64_t CompleteSectors(const double* points, const double* xp, const doub
     {
       return -1;
     }
-    const int s = static_cast<int>(std::floor((std::atan2(y, x) + Pi) / (2.0 * Pi) * NumberOfSectors));
+    const int s =
+      static_cast<int>(std::floor((std::atan2(y, x) + Pi) / (2.0 * Pi) * NumberOfSectors));
     return std::max(0, std::min(NumberOfSectors - 1, s));
   };
   std::uint64_t chosen = 0;

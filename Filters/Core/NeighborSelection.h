@@ -24,16 +24,17 @@
  * blurs the gap; so when a split is not clear, the plane is refitted to the tentative
  * p's side and the split retried, `SheetIterations` (3) times at most, first from p's
  * PCA plane, then from the planes of p and its `SheetNearestFit` (6), then 3, nearest
- * neighbours (near a sheet's edge the far side can tilt even the 6 nearest). After a clear
- * split the normal is that of p's side. A clear split is still rejected as a sharp
+ * neighbours (near a sheet's edge the far side can tilt even the 6 nearest). After a
+ * clear split the normal is that of p's side. A clear split is still rejected as a sharp
  * crease (whose points must keep their planes) when none of the other side passes the
  * tangent similarity filter (across a wall the normals are antiparallel and let the far
  * side in), or when 3 or more other-side points project along one line (the smaller
  * in-plane eigenvalue below `SheetRowRatio`, 5%, of the larger: the first row of the
- * other face, where a wall's far side spreads under p). The relation is made symmetric in the fans: q
- * also leaves p's fan when p lies across q's own split (`IsAcrossSheet`). Only neighbourhoods that are not flat are
- * examined: the smallest PCA eigenvalue is at least `SheetSpreadGate` (3%) of the
- * trace (two sheets 0.5 spacing apart give about 5%; a clean smooth surface far less).
+ * other face, where a wall's far side spreads under p). The relation is made symmetric
+ * in the fans: q also leaves p's fan when p lies across q's own split (`IsAcrossSheet`).
+ * Only neighbourhoods that are not flat are examined: the smallest PCA eigenvalue is at
+ * least `SheetSpreadGate` (3%) of the trace (two sheets 0.5 spacing apart give about 5%;
+ * a clean smooth surface far less).
  * Measured figures (down to which thickness it works) are in docs/design/solt-surface.md.
  *
  * **Sector completion** (`CompleteSectors`). Where the density changes quickly a point's

@@ -111,8 +111,12 @@ std::vector<double> GradedPlane(int n, double length, double width, unsigned see
 // Points of a grid of step `step` inside the plane (a margin from its border) that no
 // triangle covers (the surface lies in z = 0, so covered means at distance 0), and the
 // largest distance from a grid point to the triangles into *worst.
-int CountUncovered(vtkPolyData* surface, double length, double width, double margin,
-  double step, double* worst)
+int CountUncovered(vtkPolyData* surface,
+                   double length,
+                   double width,
+                   double margin,
+                   double step,
+                   double* worst)
 {
   vtkNew<vtkStaticCellLocator> loc;
   loc->SetDataSet(surface);
@@ -147,9 +151,8 @@ TEST(SOLTSurfaceSheets, TwoPlanesOneAndAHalfSpacingsApartAreNotBridged)
   auto cloud = MakeCloud(xyz);
   auto separated = SOLTOf(cloud, true, false);
   ASSERT_GT(separated->GetNumberOfCells(), 2 * 2 * 29 * 29 * 0.9) << "both planes triangulated";
-  std::cout << "bridging triangles: " << CountBridging(separated, split, 30.0, -1.0)
-            << " (all), " << CountBridging(separated, split, 30.0, 2.0)
-            << " (2 spacings from the open border)\n";
+  std::cout << "bridging triangles: " << CountBridging(separated, split, 30.0, -1.0) << " (all), "
+            << CountBridging(separated, split, 30.0, 2.0) << " (2 spacings from the open border)\n";
   // The open border of two stacked squares (unlike a closed wall's rim) is excluded. A
   // neighbourhood whose split stays unclear can still bridge: at most 1 per mille.
   EXPECT_LE(CountBridging(separated, split, 30.0, 2.0), separated->GetNumberOfCells() / 1000)
@@ -211,7 +214,8 @@ TEST(SOLTSurfaceDensity, TwentyFoldGradedPlaneHasNoLargeHoles)
   double adaptiveWorst = 0.0, fixedWorst = 0.0;
   const int adaptive =
     CountUncovered(SOLTOf(cloud, true, true), length, width, 3.0, 0.25, &adaptiveWorst);
-  const int fixed = CountUncovered(SOLTOf(cloud, true, false), length, width, 3.0, 0.25, &fixedWorst);
+  const int fixed =
+    CountUncovered(SOLTOf(cloud, true, false), length, width, 3.0, 0.25, &fixedWorst);
   std::cout << "uncovered grid points " << adaptive << " (adaptive) vs " << fixed
             << "; largest distance " << adaptiveWorst << " vs " << fixedWorst << "\n";
   EXPECT_LE(adaptiveWorst, 0.7) << "a hole in the SOLT of the graded plane";
