@@ -32,6 +32,8 @@ OUT_OF_RANGE = [
     ("--ratio", ["-0.5", "inf"]),
     ("--min-distance", ["-1", "nan"]),
     ("--orient-normals", ["maybe"]),
+    ("--sheet-separation", ["maybe"]),
+    ("--adaptive-neighborhoods", ["2"]),
     ("--multiplicity-weights", ["2"]),
     ("--volume", ["sometimes", "2"]),
     ("--neighborhood", ["ball"]),
