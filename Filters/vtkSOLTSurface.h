@@ -15,7 +15,7 @@
  * range 3..64), or in radius mode all points within `Radius` (0, the default, means
  * `RadiusFactor` (default 2.5) times the mean nearest-neighbour spacing), at most 64;
  * neighbours whose PCA normal deviates from p's, |n_p . n_q| < `TangentThreshold`
- * (default 0.5), are dropped, and so are, with `SheetSeparation` (default on), those on
+ * (default 0.5), are dropped, and so are, with `SheetSeparation` (default off), those on
  * the other side of a thin sheet (their offsets along n_p are split from p's side by a
  * gap of at least half the in-plane spacing; p's plane is then refitted to its side);
  * (2) PCA tangent plane, characteristic length h(p) = distance to the farthest kept
@@ -128,12 +128,14 @@ public:
   ///@}
 
   ///@{
-  /// Keep the other side of a thin wall or sheet out of each fan. Default on. A
+  /// Keep the other side of a thin wall or sheet out of each fan. Default off. A
   /// neighbourhood's signed offsets along p's normal are split at their widest gap when it
   /// is at least 0.5 x the in-plane point spacing, 3 x any other gap, and both sides have
   /// 3 points; the far side leaves the fan and p's plane is refitted to its own side.
   /// Walls down to about 1 point spacing thick are separated (measured figures:
-  /// docs/design/solt-surface.md). Off: the former behaviour, fans may bridge thin walls.
+  /// docs/design/solt-surface.md). Default off: on sparse CAD clouds (a 2,048-point
+  /// fandisk) some sharp creases seen through a few points look like a wall and lose
+  /// triangles; turn it on for scans of thin-walled parts.
   vtkSetMacro(SheetSeparation, bool);
   vtkGetMacro(SheetSeparation, bool);
   vtkBooleanMacro(SheetSeparation, bool);
@@ -198,7 +200,7 @@ protected:
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
-  bool SheetSeparation = true;
+  bool SheetSeparation = false;
   bool AdaptiveNeighborhoods = false;
   vtkAbstractPointLocator* Locator = nullptr;
 

@@ -89,10 +89,10 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="SheetSeparation" label="Sheet Separation"
-        command="SetSheetSeparation" number_of_elements="1" default_values="1"
+        command="SetSheetSeparation" number_of_elements="1" default_values="0"
         panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Keep the other side of a thin wall or sheet out of each fan: the neighbours' offsets along the point's normal are split at their widest gap when it is at least half the in-plane point spacing and three times any other gap; the far side is dropped and the tangent plane refitted to the point's side. Separates walls down to about one point spacing thick.</Documentation>
+        <Documentation>Keep the other side of a thin wall or sheet out of each fan: the neighbours' offsets along the point's normal are split at their widest gap when it is at least half the in-plane point spacing and three times any other gap; the far side is dropped and the tangent plane refitted to the point's side. Separates walls down to about one point spacing thick. Off by default: on sparse CAD clouds some sharp creases look like walls.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="AdaptiveNeighborhoods" label="Adaptive Neighborhoods"

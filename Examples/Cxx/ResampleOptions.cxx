@@ -160,7 +160,7 @@ SOLT surface (vtkSOLTSurface):
   --degeneracy-tolerance E  coincidence tolerance (fraction of h), 0..0.1 (default 1e-06)
   --min-multiplicity M keep triangles proposed by at least M fans, 1..3 (default 1)
   --orient-normals on|off    orient normals consistently (default on)
-  --sheet-separation on|off  keep the far side of thin walls out of the fans (default on)
+  --sheet-separation on|off  keep the far side of thin walls out of the fans (default off)
   --adaptive-neighborhoods on|off  widen open fans to cover every sector (default off)
 
 Metrics (with --metrics):

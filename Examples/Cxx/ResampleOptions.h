@@ -43,7 +43,7 @@ struct ResampleOptions
   double DegeneracyTolerance = 1e-6;
   int MinimumMultiplicity = 1;
   bool OrientNormals = true;
-  bool SheetSeparation = true;
+  bool SheetSeparation = false;
   bool AdaptiveNeighborhoods = false;
 
   // vtkBlueNoiseResampler

@@ -489,7 +489,7 @@ def solt_options_and_relaxation(t):
          "--radius-factor", "3", "--tangent-threshold", "0.3", "--min-multiplicity", 2,
          "--orient-normals", "off", "--degeneracy-tolerance", "1e-5", "--relax", 3,
          "--candidate-factor", 6, "--multiplicity-weights", "off",
-         "--sheet-separation", "off", "--adaptive-neighborhoods", "on")
+         "--sheet-separation", "on", "--adaptive-neighborhoods", "on")
     on_sphere(t.expect_count("out.xyz", TARGET))
 
 

@@ -25,7 +25,7 @@ reader = PLYReader(FileNames=[os.path.join(data, "fandisk.ply")])
 solt = SOLTSurface(Input=reader)
 expected = {"NeighborhoodMode": "K Nearest", "NumberOfNeighbors": 16, "Radius": 0.0,
             "RadiusFactor": 2.5, "TangentThreshold": 0.5, "DegeneracyTolerance": 1e-6,
-            "MinimumMultiplicity": 1, "OrientNormals": 1, "SheetSeparation": 1,
+            "MinimumMultiplicity": 1, "OrientNormals": 1, "SheetSeparation": 0,
             "AdaptiveNeighborhoods": 0}
 for name, value in expected.items():
     got = solt.GetPropertyValue(name)

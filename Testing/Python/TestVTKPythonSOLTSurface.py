@@ -28,7 +28,7 @@ cloud.SetPoints(reader.GetOutput().GetPoints())
 
 f = solt.vtkSOLTSurface()
 check(f.GetNumberOfNeighbors() == 16 and f.GetOrientNormals(), "documented defaults")
-check(f.GetSheetSeparation() and not f.GetAdaptiveNeighborhoods(), "documented defaults")
+check(not f.GetSheetSeparation() and not f.GetAdaptiveNeighborhoods(), "documented defaults")
 f.SetInputData(cloud)
 f.Update()
 out = f.GetOutput()
