@@ -327,27 +327,43 @@ struct StageTimes
 };
 
 //------------------------------------------------------------------------------
-// The core's steps 1-6 (LocalTriangulation.h) with their progress windows (start: 0.3,
-// or 0.32 after denoising, to 0.95), the outlier stage between the planes and the fans,
-// the triangle guard after the fans. Returns false on abort; the times of the stages not
-// reached are left unchanged.
+// How RunLocalTriangulation runs the optional stages.
+struct StageOptions
+{
+  bool RemoveOutliers;
+  bool OrientNormals;
+  bool ParallelSearch; // the candidate search of the sector completion is thread safe
+  double Start;        // progress at the tangent planes: 0.3, or 0.32 after denoising
+};
+
+// The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
+// 0.95): the outlier stage and the sheet separation between the planes and the fans, the
+// sector completion and the triangle guard after the fans. Returns false on abort; the
+// times of the stages not reached are left unchanged.
 bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
-  solt::OutlierDetection& outliers, bool removeOutliers, bool orientNormals,
-  const StageTimes& times, double start)
+  solt::OutlierDetection& outliers, const StageOptions& stages, const StageTimes& times)
 {
   using LT = solt::LocalTriangulation;
   using PointStage = StageFunctor<solt::Index>;
   const vtkIdType n = lt.GetNumberOfPoints();
   solt::Stopwatch clock;
-  bool ok = SOLTBatchedFor(self, n, start, 0.35, PointStage{ lt, &LT::ComputeTangentPlanes });
+  bool ok =
+    SOLTBatchedFor(self, n, stages.Start, 0.35, PointStage{ lt, &LT::ComputeTangentPlanes });
   *times.TangentPlanes = clock.Seconds();
   clock.Restart();
-  ok = ok && SOLTRunOutlierStage(self, lt, outliers, removeOutliers, 0.35, 0.4);
+  ok = ok && SOLTRunOutlierStage(self, lt, outliers, stages.RemoveOutliers, 0.35, 0.4);
   *times.Outliers = clock.Seconds();
   clock.Restart();
-  ok = ok && SOLTBatchedFor(self, n, 0.4, 0.65, PointStage{ lt, &LT::BuildFans });
-  ok = ok && SOLTBatchedFor(self, n, 0.65, 0.68, PointStage{ lt, &LT::ComputeGuardLengths });
+  ok = ok && SOLTBatchedFor(self, n, 0.4, 0.42, PointStage{ lt, &LT::SeparateSheets });
+  *times.TangentPlanes += clock.Seconds();
+  clock.Restart();
+  ok = ok && SOLTBatchedFor(self, n, 0.42, 0.62, PointStage{ lt, &LT::BuildFans });
+  // Sector completion of the open fans (none without a candidate search).
+  ok = ok && SOLTBatchedFor(self, lt.CollectOpenFans(), 0.62, 0.66, stages.ParallelSearch,
+               PointStage{ lt, &LT::WidenOpenFans });
+  ok = ok && SOLTBatchedFor(self, n, 0.66, 0.68, PointStage{ lt, &LT::ComputeGuardLengths });
   ok = ok && SOLTBatchedFor(self, n, 0.68, 0.7, PointStage{ lt, &LT::GuardFans });
+  ok = ok && SOLTBatchedFor(self, n, 0.7, 0.7, PointStage{ lt, &LT::ApplySheetNormals });
   *times.Fans = clock.Seconds();
   clock.Restart();
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
@@ -367,13 +383,13 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
     lt.ReleaseProposals();
   }
   *times.Merge = clock.Seconds();
-  if (ok && removeOutliers)
+  if (ok && stages.RemoveOutliers)
   {
     clock.Restart();
     SOLTRemoveSmallComponents(lt, outliers);
     *times.Outliers += clock.Seconds();
   }
-  if (ok && orientNormals)
+  if (ok && stages.OrientNormals)
   {
     clock.Restart();
     lt.OrientNormals();
@@ -688,10 +704,10 @@ int vtkSOLTSurface::RequestData(
       return 1;
     }
   }
-  query.Release();
   this->NeighborsTime = clock.Seconds();
   if (!ok)
   {
+    query.Release();
     arrays.AttachTo(output);
     return 1;
   }
@@ -715,15 +731,27 @@ int vtkSOLTSurface::RequestData(
   options.DegeneracyTolerance = this->DegeneracyTolerance;
   options.MinimumMultiplicity = minMult;
   options.TriangleGuard = this->TriangleGuard;
+  options.SheetSeparation = this->SheetSeparation;
   solt::LocalTriangulation solt(denoising.Positions(finite), nullptr, n, nbrs, options);
+  if (this->AdaptiveNeighborhoods)
+  {
+    // Sector completion queries the same grid or locator as the neighbourhoods (built on
+    // the input positions, also when denoising moved them).
+    solt.SetCandidateSearch([&query](solt::Index p, int count, solt::Index* ids) {
+      bool truncated;
+      return query.Find(p, count, -1.0, ids, &truncated);
+    });
+  }
   solt::OutlierDetectionOptions outlierOptions;
   outlierOptions.Threshold = this->OutlierThreshold;
   solt::OutlierDetection outliers(
     denoising.Positions(finite), solt.GetNormals().data(), n, nbrs, outlierOptions);
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
     &this->MergeTime, &this->OrientationTime };
-  ok = RunLocalTriangulation(this, solt, outliers, this->RemoveOutliers, this->OrientNormals,
-    times, this->Denoise ? 0.32 : 0.3);
+  const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
+    this->Denoise ? 0.32 : 0.3 };
+  ok = RunLocalTriangulation(this, solt, outliers, stages, times);
+  query.Release();
   if (ok)
   {
     arrays.CopyResults(solt, finite.Original);
@@ -777,6 +805,9 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfOutliers: " << this->NumberOfOutliers << "\n";
   os << indent << "NumberOfRejectedTriangles: " << this->NumberOfRejectedTriangles << "\n";
   os << indent << "OutlierTime: " << this->OutlierTime << "\n";
+  os << indent << "SheetSeparation: " << (this->SheetSeparation ? "On" : "Off") << "\n";
+  os << indent << "AdaptiveNeighborhoods: " << (this->AdaptiveNeighborhoods ? "On" : "Off")
+     << "\n";
   os << indent << "Locator: " << this->Locator << "\n";
   os << indent << "Denoise: " << (this->Denoise ? "On" : "Off") << "\n";
   os << indent << "DenoiseStrength: " << this->DenoiseStrength << "\n";

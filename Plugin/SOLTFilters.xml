@@ -136,6 +136,20 @@
         <Documentation>Fit passes of the denoising, each from the previous pass's positions.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="SheetSeparation" label="Sheet Separation"
+        command="SetSheetSeparation" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Keep the other side of a thin wall or sheet out of each fan: the neighbours' offsets along the point's normal are split at their widest gap when it is at least half the in-plane point spacing and three times any other gap; the far side is dropped and the tangent plane refitted to the point's side. Separates walls down to about one point spacing thick. Off by default: on sparse CAD clouds some sharp creases look like walls.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AdaptiveNeighborhoods" label="Adaptive Neighborhoods"
+        command="SetAdaptiveNeighborhoods" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Rebuild every fan left with an open wedge from the 64 nearest points: its neighbourhood plus, for each empty 45-degree sector around the point, the nearest point of that sector within 2 times the local length; kept when it closes wedges. Only fans whose neighbours all passed the filters are widened. Reduces holes where the point density changes quickly. Off by default.</Documentation>
+      </IntVectorProperty>
+
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />
       </Hints>

@@ -187,6 +187,8 @@ SOLT surface (vtkSOLTSurface; with --surface-from solt, or a cloud input):
                        creases kept (default off)
   --denoise-strength S largest move per point, in local spacings, 0..10 (default 1)
   --denoise-iterations N  fit passes of the denoising, 1..10 (default 2)
+  --sheet-separation on|off  keep the far side of thin walls out of the fans (default off)
+  --adaptive-neighborhoods on|off  widen open fans to cover every sector (default off)
 
 Metrics (with --metrics):
   --reference FILE     the mesh the metrics measure against instead of the input (a
@@ -357,6 +359,12 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       [&](const std::string& n, const std::string& v) {
         o.DenoiseIterations = static_cast<int>(Integer(n, v, 1, 10));
       } },
+    { "--sheet-separation",
+      [&](const std::string& n, const std::string& v) { o.SheetSeparation = OnOff(n, v); } },
+    { "--adaptive-neighborhoods",
+      [&](const std::string& n, const std::string& v) {
+        o.AdaptiveNeighborhoods = OnOff(n, v);
+      } },
     { "--coverage-samples",
       [&](const std::string& n, const std::string& v) {
         o.CoverageSamples = Integer(n, v, 1, 100000000);
@@ -483,7 +491,9 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   o.RadiusNeighborhood = neighborhood == "radius" || has("--radius") || has("--radius-factor");
   for (const char* solt : { "--neighborhood", "--neighbors", "--radius", "--radius-factor",
          "--tangent-threshold", "--degeneracy-tolerance", "--min-multiplicity",
-         "--orient-normals", "--outliers", "--outlier-threshold", "--triangle-guard" })
+         "--orient-normals", "--outliers", "--outlier-threshold", "--triangle-guard",
+         "--denoise", "--denoise-strength", "--denoise-iterations", "--sheet-separation",
+         "--adaptive-neighborhoods" })
   {
     if (has(solt))
     {

@@ -64,6 +64,8 @@ struct ResampleOptions
   bool Denoise = false;
   double DenoiseStrength = 1.0;
   int DenoiseIterations = 2;
+  bool SheetSeparation = false;
+  bool AdaptiveNeighborhoods = false;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

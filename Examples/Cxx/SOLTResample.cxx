@@ -698,6 +698,8 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   solt->SetDenoise(o.Denoise);
   solt->SetDenoiseStrength(o.DenoiseStrength);
   solt->SetDenoiseIterations(o.DenoiseIterations);
+  solt->SetSheetSeparation(o.SheetSeparation);
+  solt->SetAdaptiveNeighborhoods(o.AdaptiveNeighborhoods);
   solt->Update();
   CheckStage(capture, "SOLT surface");
   r.Surface = solt->GetOutput();
@@ -814,7 +816,9 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("triangle_guard", o.TriangleGuard)
     .Add("denoise", Json::Bool(o.Denoise))
     .Add("denoise_strength", o.DenoiseStrength)
-    .Add("denoise_iterations", o.DenoiseIterations);
+    .Add("denoise_iterations", o.DenoiseIterations)
+    .Add("sheet_separation", Json::Bool(o.SheetSeparation))
+    .Add("adaptive_neighborhoods", Json::Bool(o.AdaptiveNeighborhoods));
   Json::Object resamplerParams;
   resamplerParams
     .AddString("mode", ModeName(r.Mode))

@@ -37,6 +37,7 @@ add_library(SOLTCore STATIC
   LargeAllocator.cxx
   LocalTriangulation.cxx
   OutlierDetection.cxx
+  NeighborSelection.cxx
   Neighborhoods.cxx
   NormalOrientation.cxx
   PlanePairChaining.cxx

@@ -35,6 +35,8 @@ OUT_OF_RANGE = [
     ("--outliers", ["maybe", "2"]),
     ("--outlier-threshold", ["0.05", "101", "nan"]),
     ("--triangle-guard", ["-1", "0.5", "101", "nan"]),
+    ("--sheet-separation", ["maybe"]),
+    ("--adaptive-neighborhoods", ["2"]),
     ("--multiplicity-weights", ["2"]),
     ("--volume", ["sometimes", "2"]),
     ("--neighborhood", ["ball"]),

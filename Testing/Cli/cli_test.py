@@ -612,7 +612,8 @@ def solt_options_and_relaxation(t):
     t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--neighborhood", "radius",
          "--radius-factor", "3", "--tangent-threshold", "0.3", "--min-multiplicity", 2,
          "--orient-normals", "off", "--degeneracy-tolerance", "1e-5", "--relax", 3,
-         "--candidate-factor", 6, "--multiplicity-weights", "off")
+         "--candidate-factor", 6, "--multiplicity-weights", "off",
+         "--sheet-separation", "on", "--adaptive-neighborhoods", "on")
     on_sphere(t.expect_count("out.xyz", TARGET))
 
 
@@ -711,6 +712,7 @@ def help_lists_every_option(t):
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
                    "--outliers", "--outlier-threshold", "--triangle-guard",
                    "--denoise", "--denoise-strength", "--denoise-iterations",
+                   "--sheet-separation", "--adaptive-neighborhoods",
                    "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
                    "--volume-neighbors", "--feature-aware", "--feature-angle",
                    "--feature-density", "--feature-band", "--feature-method", "--threads",

@@ -8,6 +8,7 @@ add_executable(SOLTCoreTests
   ${_solt_cxx}/TestDenoising.cxx
   ${_solt_cxx}/TestLocalTriangulation.cxx
   ${_solt_cxx}/TestOutlierDetection.cxx
+  ${_solt_cxx}/TestNeighborSelection.cxx
   ${_solt_cxx}/TestPointGrid.cxx
   ${_solt_cxx}/TestSamplers.cxx
   ${_solt_cxx}/TestWindingNumberVolume.cxx
