@@ -2,8 +2,8 @@
 
 For each file (.ply .vtp .obj .stl .csv, sorted by name): the surface to resample is the
 file's own triangles when it has some (Triangulate: polygons and triangle strips, a mesh
-has triangles when their area is above zero), else the SOLT Surface of its points (a
-cloud); --surface-from input|solt forces one (input on a cloud fails that file). Blue
+has triangles when their area is above zero) on one rank, else the SOLT Surface of its
+points (a cloud, or any file on several ranks); --surface-from input|solt forces one (input on a cloud fails that file). Blue
 Noise Resampler then resamples it to a target count (or a ratio of the input count, or a
 minimum spacing); the new cloud is written as PLY and/or VTP next to a CSV of metrics
 (Resampling Metrics of the new cloud against the input: Chamfer, Hausdorff, coverage,
@@ -20,8 +20,8 @@ Distributed runs (pvbatch on several MPI ranks): readers of single files load th
 cloud on rank 0, so each cloud is split into spatial pieces (vertex cells, then ParaView's
 D3 filter) and every rank runs SOLT and the resampler on its own piece; a --target count
 is shared evenly between the ranks (the total is ranks x round(N / ranks)). Pieces do not
-see each other: the surface and the blue noise are not seamless across piece borders (a
-later issue). The pieces are gathered on rank 0, which writes the files and measures the
+see each other: the surface and the blue noise are not seamless across piece borders
+(docs/design/distributed.md). The pieces are gathered on rank 0, which writes the files and measures the
 metrics against the whole input.
 """
 import argparse
@@ -53,7 +53,7 @@ def parse_args():
     parser.add_argument("--csv", help="metrics CSV (default OUT_DIR/metrics.csv)")
     parser.add_argument("--surface-from", choices=("input", "solt"),
                         help="resample the file's own triangles (input) or the SOLT of its "
-                        "points (solt); default: input for a mesh, solt for a cloud")
+                        "points (solt); default: input for a mesh on one rank, solt otherwise")
     parser.add_argument("--neighbors", type=int, default=16, help="SOLT k nearest (default 16)")
     parser.add_argument("--relaxation", type=int, default=5, help="relaxation iterations (default 5)")
     parser.add_argument("--seed", type=int, default=1)
@@ -123,12 +123,15 @@ def has_triangles(proxy):
         simple.Delete(integrate)
 
 
-def surface_source(source, choice):
-    """"input" or "solt" for the file (--surface-from, else by its triangles)."""
+def surface_source(source, choice, ranks):
+    """"input" or "solt" for the file (--surface-from, else by its triangles; on several
+    ranks a mesh defaults to solt: D3 balances the pieces by cells, and triangles of mixed
+    sizes give pieces of unequal area, so the even split of the target by rank would give
+    each piece its own density, measured 69.7% uniformity on the fandisk's two pieces)."""
     if choice == "solt":
         return "solt"
     if has_triangles(source):
-        return "input"
+        return "input" if choice == "input" or ranks == 1 else "solt"
     if choice == "input":
         raise RuntimeError("--surface-from input: the file has no triangle of nonzero area")
     return "solt"
@@ -169,7 +172,7 @@ def resample(path, name, args, ranks, metrics_columns):
         bounds = info.GetBounds()
         diagonal = math.sqrt(sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)))
 
-        surface_from = surface_source(source, args.surface_from)
+        surface_from = surface_source(source, args.surface_from, ranks)
         cloud = source
         if ranks > 1 and surface_from == "input":
             # One spatial piece of the triangles per rank (D3 gives an unstructured grid).

@@ -65,6 +65,10 @@ for row in rows:
     n = int(row["output_points"])
     check(int(row["input_points"]) == clouds[name], "%s: input count %s" % (name, row["input_points"]))
     check(int(row["ranks"]) == ranks, "%s: ran on %d rank(s)" % (name, ranks))
+    # A mesh resamples its own triangles on one rank, its SOLT on several (by default).
+    expected = "input" if name == "fandisk" and mode != "mpi" else "solt"
+    check(row["surface_from"] == expected, "%s: surface %s (%s expected)"
+          % (name, row["surface_from"], expected))
     if mode == "mpi":
         # Each rank resamples its own piece to round(target / 2) points.
         check(n == 2 * round(target / 2), "%s: both ranks resampled their piece (%d points)" % (name, n))
