@@ -641,25 +641,8 @@ int vtkSOLTSurface::RequestData(
   }
 
   const vtkIdType numPts = input->GetNumberOfPoints();
-  if (numPts <= 0 || !input->GetPoints())
+  if (!this->CheckInputSize(input, outputVector->GetInformationObject(0)))
   {
-    // An empty piece is normal in a distributed (MPI) run: no warning then.
-    vtkInformation* outInfo = outputVector->GetInformationObject(0);
-    if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
-    {
-      vtkDebugMacro("Empty piece: no points to triangulate.");
-    }
-    else
-    {
-      vtkWarningMacro("Empty input: no points to triangulate.");
-    }
-    return 1;
-  }
-  if (numPts >= static_cast<vtkIdType>(std::numeric_limits<solt::Index>::max()))
-  {
-    vtkErrorMacro("Input has " << numPts << " points; at most "
-                               << std::numeric_limits<solt::Index>::max() - 1
-                               << " are supported.");
     return 1;
   }
 
@@ -766,13 +749,48 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
-  const solt::Index degenerate = solt.GetNumberOfDegeneratePoints();
+  this->WarnAboutResult(solt, n);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSOLTSurface::CheckInputSize(vtkPointSet* input, vtkInformation* outInfo)
+{
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  if (numPts <= 0 || !input->GetPoints())
+  {
+    // An empty piece is normal in a distributed (MPI) run: no warning then.
+    if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+    {
+      vtkDebugMacro("Empty piece: no points to triangulate.");
+    }
+    else
+    {
+      vtkWarningMacro("Empty input: no points to triangulate.");
+    }
+    return false;
+  }
+  if (numPts >= static_cast<vtkIdType>(std::numeric_limits<solt::Index>::max()))
+  {
+    vtkErrorMacro("Input has " << numPts << " points; at most "
+                               << std::numeric_limits<solt::Index>::max() - 1
+                               << " are supported.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTSurface::WarnAboutResult(const solt::LocalTriangulation& lt, vtkIdType n)
+{
+  const solt::Index degenerate = lt.GetNumberOfDegeneratePoints();
   this->WarnAboutOutliers(n);
   if (this->RemoveOutliers && this->NumberOfOutliers == n)
   {
     // WarnAboutOutliers said why there is no triangle.
   }
-  else if (solt.GetNumberOfTriangles() == 0)
+  else if (lt.GetNumberOfTriangles() == 0)
   {
     vtkWarningMacro("No triangles: the points are coincident or collinear, or too sparse for "
                     "the chosen neighbourhood.");
@@ -782,8 +800,6 @@ int vtkSOLTSurface::RequestData(
     vtkWarningMacro(<< degenerate << " points have a collinear or coincident neighbourhood "
                                      "and no tangent plane (zero normal).");
   }
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -85,6 +85,10 @@
 
 class vtkAbstractPointLocator;
 struct SOLTFinitePoints;
+namespace solt
+{
+class LocalTriangulation;
+}
 
 class SOLTFILTERS_EXPORT vtkSOLTSurface : public vtkPolyDataAlgorithm
 {
@@ -310,6 +314,11 @@ private:
   bool ValidateParameters(vtkIdType n, int* numberOfNeighbors, int* minimumMultiplicity);
   // Warns when every point, or more than 30% of the n valid points, are outliers.
   void WarnAboutOutliers(vtkIdType n);
+  // False, with a warning (an empty input, or a debug message for an empty piece of
+  // several) or an error (more points than solt::Index holds), when there is nothing to do.
+  bool CheckInputSize(vtkPointSet* input, vtkInformation* outInfo);
+  // The warnings about the result: outliers, no triangle, points without a plane.
+  void WarnAboutResult(const solt::LocalTriangulation& lt, vtkIdType n);
 
   // The denoising options, clamped with a warning; false, with an error, for a NaN
   // strength.
