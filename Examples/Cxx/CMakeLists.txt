@@ -32,6 +32,7 @@ add_executable(solt-resample
   MeshTriangles.cxx
   VTKMessageCapture.cxx
   CloudPicture.cxx
+  CloudColoring.cxx
   OutputPaths.cxx
   StagedOutputs.cxx)
 target_link_libraries(solt-resample PRIVATE SOLT::Filters ${_solt_example_targets})
@@ -42,7 +43,7 @@ vtk_module_autoinit(TARGETS solt-resample
   MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 # solt-pipeline: the smallest complete C++ pipeline (kept as the downstream example).
-add_executable(solt-pipeline SOLTPipelineExample.cxx CloudPicture.cxx)
+add_executable(solt-pipeline SOLTPipelineExample.cxx CloudPicture.cxx CloudColoring.cxx)
 target_link_libraries(solt-pipeline PRIVATE SOLT::Filters ${_solt_example_targets})
 target_compile_features(solt-pipeline PRIVATE cxx_std_17)
 vtk_module_autoinit(TARGETS solt-pipeline

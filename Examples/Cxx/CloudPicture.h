@@ -1,7 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   CloudPicture.h
- * @brief  Renders a point cloud to a PNG (offscreen, 800 x 800, points as spheres).
+ * @brief  Renders a point cloud to a PNG (offscreen, 800 x 800, shaded, coloured).
+ *
+ * The picture: a parallel projection fitted to the points with a 3% margin, from a view
+ * chosen by the points' principal axes (ChoosePictureView); every point a square about
+ * 1.5 point spacings wide (1 to 24 pixels), so sparse and dense clouds both read as a
+ * surface; lit by its `Normals` (turned towards the camera: unoriented normals light
+ * alike) from one light above left of the camera, or, without normals, shaded by
+ * eye-dome lighting (vtkEDLShading); coloured by CloudColoring.h. The same cloud gives
+ * the same picture. Choices and figures: docs/pictures.md.
  *
  * Needs an X display (VTK on Debian is GLX only): run under `xvfb-run -a` on a headless
  * machine. The PNG is made in memory, so the caller writes it with its own checked
@@ -52,12 +60,36 @@ private:
   std::string Problem;
 };
 
-/// Renders `cloud` and returns the PNG file's bytes ("" when rendering failed), through
-/// `display`'s connection when one is given.
-std::string RenderCloudPicture(vtkPolyData* cloud, const PictureDisplay* display = nullptr);
+/// The camera of a cloud's picture. A flat scene (the smallest principal standard deviation
+/// under 0.15 times the largest: terrain, airborne LiDAR, a wall) is seen from 35 degrees
+/// above its plane, up its normal (pointing to +z when the normal has a z component),
+/// 60 degrees round from its long axis; an object from the mesh viewers' default (+z,
+/// +y up) turned 30 degrees round and raised 25 degrees. Signs of principal axes are fixed
+/// by their largest component, so the view is deterministic.
+struct PictureView
+{
+  bool Flat = false;
+  double Direction[3] = { 0, 0, 1 }; ///< from the focal point towards the camera, unit
+  double Up[3] = { 0, 1, 0 };
+  double Focal[3] = { 0, 0, 0 };
+  double Position[3] = { 0, 0, 1 };
+  double ParallelScale = 1.0; ///< half the height seen, in data units
+  double Spacing = 0.0;       ///< median nearest-neighbour distance (at most 2000 samples)
+  double PointSize = 1.0;     ///< pixels
+};
+
+/// The view of the finite points of `cloud` in a `pixels` x `pixels` picture.
+PictureView ChoosePictureView(vtkPolyData* cloud, int pixels);
+
+/// Renders `cloud` and returns the PNG file's bytes ("" when rendering failed or
+/// `colorBy` cannot colour it: check with ColorByProblem first), through `display`'s
+/// connection when one is given. `colorBy`: a name of CloudColoring.h, "" for
+/// DefaultColorBy.
+std::string RenderCloudPicture(
+  vtkPolyData* cloud, const PictureDisplay* display = nullptr, const std::string& colorBy = "");
 
 /// RenderCloudPicture() written to `png`; false when it could not be rendered or written.
-bool WriteCloudPicture(vtkPolyData* cloud, const std::string& png);
+bool WriteCloudPicture(vtkPolyData* cloud, const std::string& png, const std::string& colorBy = "");
 }
 
 #endif

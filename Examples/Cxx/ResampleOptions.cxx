@@ -140,6 +140,10 @@ Outputs (written to temporary files and renamed at the end: nothing is written o
                        --reference, and against the SOLT surface when one was built),
                        counts, parameters, timings as JSON
   --picture FILE.png   render the resampled cloud (needs an X display, e.g. xvfb-run)
+  --color-by NAME      the picture's colours: Colors (the cloud's RGB), Elevation,
+                       Classification, Intensity, Normals, any point array, or none
+                       (default: Colors when the cloud has them, else Elevation for a
+                       flat scene, none for an object)
   --quiet              print nothing on success (errors still go to stderr)
 
 Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude each other:
@@ -233,6 +237,14 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     { "--surface", [&](const std::string&, const std::string& v) { o.Surface = v; } },
     { "--metrics", [&](const std::string&, const std::string& v) { o.Metrics = v; } },
     { "--picture", [&](const std::string&, const std::string& v) { o.Picture = v; } },
+    { "--color-by",
+      [&](const std::string& n, const std::string& v) {
+        if (v.empty())
+        {
+          Usage(n + " needs an array name or none");
+        }
+        o.ColorBy = v;
+      } },
     { "--reference", [&](const std::string&, const std::string& v) { o.Reference = v; } },
     { "--densify",
       [&](const std::string& n, const std::string& v) { o.Densify = Integer(n, v, 1, 100000000); } },
@@ -549,6 +561,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   if (!o.Metrics.empty() && Extension(o.Metrics) != "json")
   {
     Usage("--metrics needs a .json file, got '" + o.Metrics + "'");
+  }
+  if (!o.ColorBy.empty() && o.Picture.empty())
+  {
+    Usage("--color-by needs --picture (it colours the picture)");
   }
   if (!o.Picture.empty() && Extension(o.Picture) != "png")
   {

@@ -8,7 +8,7 @@
  * options. Unknown options, missing or malformed values, values outside a parameter's
  * documented range (no silent clamping), conflicting options (`--target`, `--ratio`,
  * `--min-distance` are mutually exclusive; `--mode random` with `--min-distance`;
- * `--neighbors` with radius neighbourhoods; `--feature-*` without `--feature-aware on`,
+ * `--neighbors` with radius neighbourhoods; `--color-by` without `--picture`; `--feature-*` without `--feature-aware on`,
  * or feature-aware sampling with `--mode random`, `--min-distance` or `--relax`; SOLT
  * options with `--surface-from input`) and unsupported file extensions throw
  * UsageError, whose what() is the one line the tool prints before exiting with code 2.
@@ -32,6 +32,7 @@ struct ResampleOptions
   std::string Input, Output;           // positional
   std::string Surface, Metrics, Picture; // optional outputs ("" = none)
   std::string Reference;               // --reference FILE: the metrics' mesh ("" = the input)
+  std::string ColorBy;                 // --color-by NAME: the picture's colours (CloudColoring.h)
   bool Quiet = false;
   bool Help = false;
   bool Version = false;

@@ -9,6 +9,7 @@
 // run leaves nothing behind (StagedOutputs.h), and no output may be the input or another
 // output under another spelling (OutputPaths.h). Failures print one line on stderr; exit
 // codes 0 (success), 1 (runtime failure), 2 (usage error).
+#include "CloudColoring.h"
 #include "CloudPicture.h"
 #include "MeshTriangles.h"
 #include "OutputPaths.h"
@@ -44,6 +45,7 @@
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sched.h>
@@ -514,6 +516,23 @@ std::unique_ptr<solt_cli::PictureDisplay> CheckBeforeWork(
 }
 
 //------------------------------------------------------------------------------
+// --color-by names an array the input has, or one the resampler adds (vtkBlueNoiseResampler.h):
+// checked before the long work (and again on the resampled cloud at picture time).
+void CheckColorBy(const solt_cli::ResampleOptions& o, vtkPolyData* input)
+{
+  static const std::set<std::string> added = { "Normals", "SourceTriangle", "IsFeatureSample",
+    "FeatureDistance" };
+  if (!o.ColorBy.empty() && !added.count(o.ColorBy))
+  {
+    const std::string problem = solt_cli::ColorByProblem(input, o.ColorBy);
+    if (!problem.empty())
+    {
+      throw solt_cli::UsageError(problem);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 // The SMP backend's threads: the request, or every hardware thread this process may run
 // on (its CPU affinity, a container's share), never more: TBB cannot give more (it prints
 // a warning and keeps its own count) and more would only oversubscribe the cores.
@@ -970,7 +989,14 @@ void WriteOutputs(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCa
   if (!o.Picture.empty())
   {
     AbortGuard guard(capture, "rendering failed");
-    png = solt_cli::RenderCloudPicture(r.Resampled, r.Display.get());
+    const std::string problem = o.ColorBy.empty()
+      ? std::string()
+      : solt_cli::ColorByProblem(r.Resampled, o.ColorBy);
+    if (!problem.empty())
+    {
+      throw solt_cli::UsageError(problem);
+    }
+    png = solt_cli::RenderCloudPicture(r.Resampled, r.Display.get(), o.ColorBy);
     CheckStage(capture, "picture " + o.Picture);
     if (png.empty())
     {
@@ -1084,6 +1110,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
     throw FileError(o.Input + ": " + std::to_string(r.InputPoints) +
       " valid point(s); SOLT needs at least 3");
   }
+  CheckColorBy(o, r.Input.Cloud);
   ChooseSurface(o, r, capture);
   r.Time.Read = lap.Lap();
 
@@ -1145,6 +1172,11 @@ int main(int argc, char* argv[])
   try
   {
     return Run(options, capture);
+  }
+  catch (const solt_cli::UsageError& e) // an option the input cannot satisfy (--color-by)
+  {
+    std::cerr << "solt-resample: error: " << Printable(e.what()) << "\n";
+    return 2;
   }
   catch (const std::bad_alloc&)
   {
