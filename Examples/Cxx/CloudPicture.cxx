@@ -303,9 +303,10 @@ PictureView ChoosePictureView(vtkPolyData* cloud, int pixels)
   vtkMath::Normalize(v.Direction);
   FitToPoints(cloud, mean, v);
   v.Spacing = MedianSpacing(cloud);
-  // Squares 1.5 spacings wide cover a blue-noise surface without gaps; 1 to 24 pixels.
+  v.ParallelScale += v.Spacing; // room for the half-width of the squares on the rim
+  // Squares 2 spacings wide cover a blue-noise surface without gaps; 1 to 48 pixels.
   const double pixelsPerUnit = pixels / (2.0 * v.ParallelScale);
-  v.PointSize = std::min(24.0, std::max(1.0, 1.5 * v.Spacing * pixelsPerUnit));
+  v.PointSize = std::min(48.0, std::max(1.0, 2.0 * v.Spacing * pixelsPerUnit));
   return v;
 }
 

@@ -5,7 +5,7 @@
  *
  * The picture: a parallel projection fitted to the points with a 3% margin, from a view
  * chosen by the points' principal axes (ChoosePictureView); every point a square about
- * 1.5 point spacings wide (1 to 24 pixels), so sparse and dense clouds both read as a
+ * 2 point spacings wide (1 to 48 pixels), so sparse and dense clouds both read as a
  * surface; lit by its `Normals` (turned towards the camera: unoriented normals light
  * alike) from one light above left of the camera, or, without normals, shaded by
  * eye-dome lighting (vtkEDLShading); coloured by CloudColoring.h. The same cloud gives

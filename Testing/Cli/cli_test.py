@@ -92,6 +92,98 @@ def write_vtp(path, p):
                   '</DataArray>\n</Points>\n</Piece>\n</PolyData>\n</VTKFile>\n' % (len(p), coords))
 
 
+def write_vtp_arrays(path, p, arrays):
+    """A VTP cloud with point arrays: `arrays` maps a name to (VTK type name, values)."""
+    def data_array(name, kind, values):
+        values = np.asarray(values)
+        comps = 1 if values.ndim == 1 else values.shape[1]
+        text = " ".join(("%d" % x) if kind.startswith(("UInt", "Int")) else ("%.9g" % x)
+                        for x in values.ravel())
+        return ('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="ascii">%s'
+                '</DataArray>\n' % (kind, name, comps, text))
+    point_data = "".join(data_array(k, kind, v) for k, (kind, v) in arrays.items())
+    with open(path, "w") as out:
+        out.write('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="0.1" '
+                  'byte_order="LittleEndian">\n<PolyData>\n<Piece NumberOfPoints="%d">\n'
+                  '<PointData>\n%s</PointData>\n<Points>\n%s</Points>\n</Piece>\n'
+                  '</PolyData>\n</VTKFile>\n' % (len(p), point_data,
+                                                   data_array("Points", "Float32", p)))
+
+
+def read_png_rgb(path):
+    """A PNG as an (h, w, 3) uint8 array, top row first: VTK's vtkPNGReader when the vtk
+    module is there, else a zlib decoder of 8-bit RGB(A) non-interlaced PNGs."""
+    try:
+        from vtkmodules.vtkIOImage import vtkPNGReader
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+    except ImportError:
+        return decode_png_rgb(path)
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
+    return pixels.reshape(h, w, -1)[::-1, :, :3].astype(np.uint8)  # VTK's rows go up
+
+
+def decode_png_rgb(path):
+    import zlib
+    data = open(path, "rb").read()
+    check(data[:8] == b"\x89PNG\r\n\x1a\n", "%s is not a PNG" % path)
+    pos, idat, head = 8, b"", None
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        head = body if kind == b"IHDR" else head
+        idat += body if kind == b"IDAT" else b""
+        pos += 12 + length
+    width, height, depth, color = struct.unpack(">IIBB", head[:10])
+    check(depth == 8 and color in (2, 6), "expected an 8-bit RGB(A) PNG")
+    bpp, stride = (3 if color == 2 else 4), width * (3 if color == 2 else 4)
+    raw, rows, up = zlib.decompress(idat), [], [0] * stride
+    for y in range(height):
+        f, line = raw[y * (stride + 1)], raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)]
+        out = [0] * stride
+        for x in range(stride):
+            a = out[x - bpp] if x >= bpp else 0
+            b, c = up[x], (up[x - bpp] if x >= bpp else 0)
+            if f == 0:
+                pred = 0
+            elif f == 1:
+                pred = a
+            elif f == 2:
+                pred = b
+            elif f == 3:
+                pred = (a + b) // 2
+            else:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+            out[x] = (line[x] + pred) & 255
+        rows.append(out)
+        up = out
+    return np.array(rows, np.uint8).reshape(height, width, bpp)[:, :, :3]
+
+
+def object_pixels(rgb):
+    """The pixels that are not the white background, and their bounding box's fractions."""
+    mask = np.any(rgb < 250, axis=2)
+    ys, xs = np.nonzero(mask)
+    check(len(xs) > 0, "the picture is empty")
+    return rgb[mask].astype(float) / 255.0, ((xs.max() - xs.min() + 1) / rgb.shape[1],
+                                             (ys.max() - ys.min() + 1) / rgb.shape[0])
+
+
+def hue_saturation(pixels):
+    hi, lo = pixels.max(axis=1), pixels.min(axis=1)
+    chroma = hi - lo
+    safe = np.where(chroma > 0, chroma, 1.0)
+    r, g, b = pixels[:, 0], pixels[:, 1], pixels[:, 2]
+    hue = np.where(hi == r, ((g - b) / safe) % 6, np.where(hi == g, (b - r) / safe + 2,
+                                                           (r - g) / safe + 4)) * 60.0
+    return hue, np.where(hi > 0, chroma / np.where(hi > 0, hi, 1.0), 0.0)
+
+
 def write_obj(path, p, faces=None):
     with open(path, "w") as out:
         out.write("# icosphere\n")
@@ -997,6 +1089,90 @@ def picture_png(t):
     width, height = struct.unpack(">II", data[16:24])
     check((width, height) == (800, 800), "the picture is 800 x 800, got %d x %d" % (width, height))
     t.expect_count("out.xyz", TARGET)
+
+
+def labelled_sphere_vtp(t, name="labelled.vtp"):
+    """The sphere cloud with LAS-like arrays: Classification 2 (ground) below z = 0 and
+    9 (water) above, Intensity (UInt16) rising with z, Colors (UInt16 x3) pure red."""
+    p, n = sphere_cloud()
+    classes = np.where(p[:, 2] < 0.0, 2, 9)
+    intensity = np.round((p[:, 2] + 1.0) * 30000.0)
+    colors = np.tile([65535, 0, 0], (len(p), 1))
+    write_vtp_arrays(t.path(name), p, {"Normals": ("Float32", n),
+                                       "Classification": ("UInt8", classes),
+                                       "Intensity": ("UInt16", intensity),
+                                       "Colors": ("UInt16", colors)})
+    return name
+
+
+def needs_display():
+    if not os.environ.get("DISPLAY"):
+        print("SKIP: no X display (ctest runs this case under xvfb-run)")
+        return True
+    return False
+
+
+@case
+def picture_shaded_and_framed(t):
+    """The object is shaded (a spread of luminance, not one flat colour) and fills the frame."""
+    if needs_display():
+        return
+    t.ok(sphere_ply(t), "out.xyz", "--target", 2000, "--picture", "p.png")
+    pixels, (wide, high) = object_pixels(read_png_rgb(t.path("p.png")))
+    luminance = 255.0 * (pixels @ np.array([0.2126, 0.7152, 0.0722]))
+    print("object pixels %d, luminance sd %.1f, box %.2f x %.2f of the frame"
+          % (len(pixels), luminance.std(), wide, high))
+    check(luminance.std() > 15.0, "the sphere must be shaded: luminance sd %.1f <= 15"
+          % luminance.std())
+    check(max(wide, high) > 0.8, "the sphere must fill the frame (box %.2f x %.2f)" % (wide, high))
+    disc = np.pi / 4.0 * wide * high * 800 * 800
+    check(len(pixels) > 0.97 * disc, "the sphere must cover its disc (%d of %d pixels), not "
+          "scattered dots" % (len(pixels), disc))
+
+
+@case
+def picture_color_by_arrays(t):
+    """--color-by Classification gives two hues; Colors (16-bit) red; Intensity grey."""
+    if needs_display():
+        return
+    name = labelled_sphere_vtp(t)
+    hues = {}
+    for by in ("Classification", "Colors", "Intensity", "none"):
+        t.ok(name, "out.vtp", "--target", TARGET, "--picture", by + ".png", "--color-by", by)
+        hue, sat = hue_saturation(object_pixels(read_png_rgb(t.path(by + ".png")))[0])
+        hues[by] = (hue, sat)
+        print("%s: median saturation %.2f" % (by, np.median(sat)))
+    hue, sat = hues["Classification"]
+    coloured = hue[sat > 0.3]
+    brown = np.mean((coloured > 15) & (coloured < 50))   # class 2, ground
+    blue = np.mean((coloured > 195) & (coloured < 245))  # class 9, water
+    print("Classification: %.2f brown, %.2f blue of %d coloured pixels" % (brown, blue, len(coloured)))
+    check(len(coloured) > 0.5 * len(hue), "the classes must be coloured")
+    check(brown > 0.2 and blue > 0.2, "two classes must give two hues (%.2f brown, %.2f blue)"
+          % (brown, blue))
+    hue, sat = hues["Colors"]
+    check(np.mean(((hue < 10) | (hue > 350)) & (sat > 0.8)) > 0.8,
+          "16-bit Colors (65535, 0, 0) must be drawn red")
+    check(np.median(hues["Intensity"][1]) < 0.05, "Intensity is a grey ramp")
+    check(np.median(hues["none"][1]) < 0.25, "none is one neutral colour")
+
+
+@case
+def picture_color_by_unknown_array(t):
+    """An unknown name is an error naming the arrays there are, found before the SOLT."""
+    if needs_display():
+        return
+    name = labelled_sphere_vtp(t)
+    line = t.fails(2, name, "out.vtp", "--picture", "p.png", "--color-by", "Reflectance")
+    check("Reflectance" in line and "Classification" in line and "Intensity" in line
+          and "none" in line, "the message must name the missing array and the ones there are")
+
+
+@case
+def error_color_by_without_picture(t):
+    line = t.fails(2, sphere_ply(t), "out.xyz", "--color-by", "Elevation")
+    check("--picture" in line, "the message must say --color-by needs --picture")
+    t.fails(2, "in.ply", "out.xyz", "--picture", "p.png", "--color-by=")
 
 
 # --------------------------------------------------------------------------- main
