@@ -49,9 +49,24 @@ target_compile_features(solt-pipeline PRIVATE cxx_std_17)
 vtk_module_autoinit(TARGETS solt-pipeline
   MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
+# solt-picture: the picture of --picture for any input file (a scan before resampling).
+add_executable(solt-picture
+  SOLTPicture.cxx
+  CloudPicture.cxx
+  CloudColoring.cxx
+  PointCloudFiles.cxx
+  PointCloudTextReaders.cxx
+  MeshTriangles.cxx
+  VTKMessageCapture.cxx
+  StagedOutputs.cxx)
+target_link_libraries(solt-picture PRIVATE SOLT::Filters ${_solt_example_targets})
+target_compile_features(solt-picture PRIVATE cxx_std_17)
+vtk_module_autoinit(TARGETS solt-picture
+  MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
 # Installed next to lib/: find libSOLTFilters through $ORIGIN/../lib, and VTK/ParaView
 # (outside the default linker path in ParaView mode) through the link directories.
-set_target_properties(solt-resample solt-pipeline PROPERTIES
+set_target_properties(solt-resample solt-pipeline solt-picture PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}"
   INSTALL_RPATH_USE_LINK_PATH ON)
-install(TARGETS solt-resample solt-pipeline RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(TARGETS solt-resample solt-pipeline solt-picture RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
