@@ -54,7 +54,7 @@ if (SOLT_MODE STREQUAL "ParaView")
 elseif (SOLT_MODE STREQUAL "VTK")
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMath
-    IOPLY IOXML IOGeometry FiltersCore FiltersSources RenderingCore RenderingOpenGL2
+    IOPLY IOXML IOGeometry FiltersCore FiltersPoints FiltersSources RenderingCore RenderingOpenGL2
     InteractionStyle TestingRendering IOImage jsoncpp Python WrappingPythonCore)
   set(SOLT_VTK_VERSION "${VTK_VERSION}")
 else ()

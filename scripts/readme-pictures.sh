@@ -13,7 +13,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 kitten=Testing/Data/kitten.ply
 # The kitten scan with 2% points added uniformly in its bounding box (seed 1).
-"${PYTHON:-/usr/bin/python3}" Testing/Scans/stress_clouds.py "$kitten" box2 "$work/kitten-box2.ply" --seed 1
+"${PYTHON:-/usr/bin/python3}" Testing/Scans/stress_clouds.py "$kitten" box2 \
+  "$work/kitten-box2.ply" --seed 1
 "${x[@]}" "$bin/solt-resample" "$work/kitten-box2.ply" "$work/off.ply" --target 20000 \
   --outliers off --triangle-guard 0 --picture docs/images/kitten-outliers-off.png --quiet
 "${x[@]}" "$bin/solt-resample" "$work/kitten-box2.ply" "$work/on.ply" --target 20000 \

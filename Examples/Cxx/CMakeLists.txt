@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.16...3.25)
 
 set(_solt_example_components
-  CommonCore CommonDataModel FiltersCore IOPLY IOXML IOGeometry IOImage RenderingCore RenderingOpenGL2
+  CommonCore CommonDataModel FiltersCore FiltersPoints IOPLY IOXML IOGeometry IOImage RenderingCore RenderingOpenGL2
   InteractionStyle)
 if (CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
   project(SOLTExamples LANGUAGES C CXX)

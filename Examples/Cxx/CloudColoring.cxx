@@ -131,8 +131,8 @@ void OwnColors(vtkUnsignedCharArray* out, vtkDataArray* array)
     for (int k = 0; k < 3; ++k)
     {
       const double x = array->GetComponent(i, k) * scale;
-      out->SetValue(3 * i + k,
-        static_cast<unsigned char>(std::isfinite(x) ? std::lround(std::min(255.0, std::max(0.0, x))) : 0));
+      const double clamped = std::isfinite(x) ? std::min(255.0, std::max(0.0, x)) : 0.0;
+      out->SetValue(3 * i + k, static_cast<unsigned char>(std::lround(clamped)));
     }
   }
 }

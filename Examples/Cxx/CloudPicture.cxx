@@ -13,6 +13,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPCANormalEstimation.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -313,6 +314,36 @@ PictureView ChoosePictureView(vtkPolyData* cloud, int pixels)
 //------------------------------------------------------------------------------
 namespace
 {
+// Normals for the lighting of a cloud without them: the PCA plane of each point's 16
+// nearest neighbours, unoriented (PictureCloud turns them to the camera). Nullptr when a
+// coordinate is not finite (the locator needs finite bounds) or there are too few points.
+vtkSmartPointer<vtkDataArray> EstimateNormals(vtkPolyData* cloud)
+{
+  if (cloud->GetNumberOfPoints() < 3)
+  {
+    return nullptr;
+  }
+  for (vtkIdType i = 0; i < cloud->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cloud->GetPoint(i, p);
+    if (!Finite(p))
+    {
+      return nullptr;
+    }
+  }
+  vtkNew<vtkPolyData> points;
+  points->SetPoints(cloud->GetPoints());
+  vtkNew<vtkPCANormalEstimation> pca;
+  pca->SetInputData(points);
+  pca->SetSampleSize(16);
+  pca->SetNormalOrientationToAsComputed();
+  pca->Update();
+  vtkDataArray* normals = pca->GetOutput()->GetPointData()->GetArray("PCANormals");
+  return normals && normals->GetNumberOfTuples() == cloud->GetNumberOfPoints() ? normals
+                                                                                : nullptr;
+}
+
 // What is drawn: the points, one vertex each; the normals turned towards the camera
 // (a point is lit from its front: points have no back face); the colours.
 vtkSmartPointer<vtkPolyData> PictureCloud(
@@ -328,9 +359,13 @@ vtkSmartPointer<vtkPolyData> PictureCloud(
     verts->InsertNextCell(1, &i);
   }
   out->SetVerts(verts);
-  if (ColorByProblem(cloud, "Normals").empty())
+  vtkSmartPointer<vtkDataArray> normals = cloud->GetPointData()->GetArray("Normals");
+  if (!ColorByProblem(cloud, "Normals").empty())
   {
-    vtkDataArray* normals = cloud->GetPointData()->GetArray("Normals");
+    normals = EstimateNormals(cloud);
+  }
+  if (normals)
+  {
     vtkNew<vtkFloatArray> facing;
     facing->SetName("Normals");
     facing->SetNumberOfComponents(3);
@@ -397,7 +432,8 @@ std::string RenderCloudPicture(
   vtkNew<vtkEDLShading> edl;
   if (!lit)
   {
-    // Points without normals are not lit: eye-dome lighting shades them by depth.
+    // Points without normals (none could be estimated) are not lit: eye-dome lighting
+    // shades them by depth.
     edl->SetDelegatePass(steps);
     renderer->SetPass(edl);
   }

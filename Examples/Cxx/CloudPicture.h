@@ -6,10 +6,12 @@
  * The picture: a parallel projection fitted to the points with a 3% margin, from a view
  * chosen by the points' principal axes (ChoosePictureView); every point a square about
  * 2 point spacings wide (1 to 48 pixels), so sparse and dense clouds both read as a
- * surface; lit by its `Normals` (turned towards the camera: unoriented normals light
- * alike) from one light above left of the camera, or, without normals, shaded by
- * eye-dome lighting (vtkEDLShading); coloured by CloudColoring.h. The same cloud gives
- * the same picture. Choices and figures: docs/pictures.md.
+ * surface; lit from one light above left of the camera by its `Normals`, or without
+ * them by PCA normals of 16 neighbours (vtkPCANormalEstimation), turned towards the
+ * camera (unoriented normals light alike); shaded by eye-dome lighting (vtkEDLShading)
+ * when no normals can be estimated (a non-finite coordinate); coloured by
+ * CloudColoring.h. The same cloud gives the same picture. Choices and figures:
+ * docs/pictures.md.
  *
  * Needs an X display (VTK on Debian is GLX only): run under `xvfb-run -a` on a headless
  * machine. The PNG is made in memory, so the caller writes it with its own checked

@@ -1146,7 +1146,8 @@ def picture_color_by_arrays(t):
     coloured = hue[sat > 0.3]
     brown = np.mean((coloured > 15) & (coloured < 50))   # class 2, ground
     blue = np.mean((coloured > 195) & (coloured < 245))  # class 9, water
-    print("Classification: %.2f brown, %.2f blue of %d coloured pixels" % (brown, blue, len(coloured)))
+    print("Classification: %.2f brown, %.2f blue of %d coloured pixels"
+          % (brown, blue, len(coloured)))
     check(len(coloured) > 0.5 * len(hue), "the classes must be coloured")
     check(brown > 0.2 and blue > 0.2, "two classes must give two hues (%.2f brown, %.2f blue)"
           % (brown, blue))
@@ -1166,6 +1167,38 @@ def picture_color_by_unknown_array(t):
     line = t.fails(2, name, "out.vtp", "--picture", "p.png", "--color-by", "Reflectance")
     check("Reflectance" in line and "Classification" in line and "Intensity" in line
           and "none" in line, "the message must name the missing array and the ones there are")
+
+
+@case
+def picture_solt_picture_raw_clouds(t):
+    """solt-picture draws an input as it is: lit by its normals, by PCA normals without
+    them, shaded by eye-dome lighting when a NaN point leaves no normals to estimate (the
+    silhouette's dark rim: a flat disc has sd 0); a bad name or extension is exit 2."""
+    if needs_display():
+        return
+    tool = os.path.join(os.path.dirname(t.tool), "solt-picture")
+    p, n = sphere_cloud(5000)
+    write_ply(t.path("bare.ply"), p)
+    write_ply(t.path("normals.ply"), p, n)
+    write_ply(t.path("nan.ply"), np.vstack([p, [[np.nan, 0.0, 0.0]]]))
+    for name, least in (("bare", 15.0), ("normals", 15.0), ("nan", 8.0)):
+        proc = subprocess.run([tool, name + ".ply", name + ".png"], cwd=t.work,
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        print(proc.stderr)
+        check(proc.returncode == 0 and proc.stderr == "", "solt-picture must succeed silently")
+        pixels, (wide, high) = object_pixels(read_png_rgb(t.path(name + ".png")))
+        luminance = 255.0 * (pixels @ np.array([0.2126, 0.7152, 0.0722]))
+        print("%s: luminance sd %.1f, box %.2f x %.2f" % (name, luminance.std(), wide, high))
+        check(luminance.std() > least, "%s: the sphere must be shaded" % name)
+        check(max(wide, high) > 0.8, "%s: the sphere must fill the frame" % name)
+    before = set(os.listdir(t.work))
+    for args in (["bare.ply", "x.png", "--color-by", "Normals"], ["bare.ply", "x.jpg"]):
+        proc = subprocess.run([tool] + args, cwd=t.work, stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True)
+        print(proc.stderr)
+        check(proc.returncode == 2 and len(proc.stderr.splitlines()) == 1, "exit 2, one line")
+    check("Normals" in proc.stderr or "usage" in proc.stderr, "the message says why")
+    check(set(os.listdir(t.work)) == before, "nothing written on a usage error")
 
 
 @case
