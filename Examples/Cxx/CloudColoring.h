@@ -6,9 +6,9 @@
  *
  * Names (case-sensitive, as the arrays are named):
  * - `none`: one neutral clay colour; the shading alone shows the shape.
- * - `Elevation`: the height along the picture's up direction (the plane normal of a flat
- *   scene, pointing to +z; +y for an object) through a viridis-like perceptual map over
- *   the 2nd-98th percentile range.
+ * - `Elevation`: z when the picture's up is within 30 degrees of +z (a flat scene stored
+ *   z up: terrain, LiDAR), else the height along the picture's up (+y for an object),
+ *   through a viridis-like perceptual map over the 2nd-98th percentile range.
  * - `Colors`: the cloud's own RGB (the array `Colors`, else `RGB` as vtkPLYReader names
  *   it): unsigned char as is; other integer types as 16-bit when a value exceeds 255,
  *   else 8-bit; floating point in [0, 1] scaled to 255, else as the integer types.
@@ -45,7 +45,7 @@ std::string ColorByProblem(vtkPolyData* cloud, const std::string& name);
 std::string DefaultColorBy(vtkPolyData* cloud, bool flat);
 
 /// One RGB per point of `cloud` for `name` (nullptr for `none` or a name that cannot
-/// colour it); `up` is the picture's up direction (for `Elevation`).
+/// colour it); `up` is the direction of `Elevation` (unit).
 vtkSmartPointer<vtkUnsignedCharArray> ComputeCloudColors(
   vtkPolyData* cloud, const std::string& name, const double up[3]);
 

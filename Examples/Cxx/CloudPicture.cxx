@@ -379,7 +379,10 @@ vtkSmartPointer<vtkPolyData> PictureCloud(
     }
     out->GetPointData()->SetNormals(facing);
   }
-  if (auto colors = ComputeCloudColors(cloud, colorBy, view.Up))
+  // Elevation: z when the picture's up is within 30 degrees of it (LiDAR's heights).
+  const double z[3] = { 0.0, 0.0, 1.0 };
+  const bool zUp = view.Up[2] > std::cos(vtkMath::RadiansFromDegrees(30.0));
+  if (auto colors = ComputeCloudColors(cloud, colorBy, zUp ? z : view.Up))
   {
     out->GetPointData()->SetScalars(colors);
   }

@@ -1159,6 +1159,27 @@ def picture_color_by_arrays(t):
 
 
 @case
+def picture_flat_scene_elevation(t):
+    """A terrain-like cloud (4 x 2 rising 0.4 along x, a hill 0.2 high, z up) is a flat
+    scene: by default coloured by elevation (viridis: purple-blue low, green-yellow high)
+    and framed."""
+    if needs_display():
+        return
+    g = np.linspace(0.0, 1.0, 60)
+    x, y = np.meshgrid(4.0 * g, 2.0 * g[:30] / g[29])
+    z = 0.1 * x + 0.2 * np.exp(-((x - 2.5) ** 2 + (y - 1.0) ** 2) / 0.3)
+    write_ply(t.path("terrain.ply"), np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1))
+    t.ok("terrain.ply", "out.xyz", "--target", 3000, "--picture", "p.png")
+    pixels, (wide, high) = object_pixels(read_png_rgb(t.path("p.png")))
+    hue, sat = hue_saturation(pixels)
+    low = np.mean((hue > 200) & (hue < 290) & (sat > 0.3))
+    high_ = np.mean((hue > 50) & (hue < 160) & (sat > 0.3))
+    print("box %.2f x %.2f; %.2f blue-purple, %.2f green-yellow" % (wide, high, low, high_))
+    check(max(wide, high) > 0.8, "the terrain must fill the frame's width or height")
+    check(low > 0.1 and high_ > 0.1, "elevation colours must span low and high")
+
+
+@case
 def picture_color_by_unknown_array(t):
     """An unknown name is an error naming the arrays there are, found before the SOLT."""
     if needs_display():
