@@ -9,6 +9,7 @@
 #include "SOLTBatchedFor.h"
 #include "SOLTFinitePoints.h"
 #include "SOLTLargeArray.h"
+#include "SOLTNeighborQuery.h"
 #include "SOLTOutlierStage.h"
 #include "SOLTSurfaceDenoising.h"
 
@@ -48,260 +49,6 @@ vtkCxxSetObjectMacro(vtkSOLTSurface, Locator, vtkAbstractPointLocator);
 
 namespace
 {
-//------------------------------------------------------------------------------
-// The neighbour queries, on SOLT's bucket grid (default) or on the user's locator,
-// which is given a compact copy of the finite points. Queries may run from several
-// threads when IsThreadSafe().
-class NeighborQuery
-{
-public:
-  NeighborQuery(const solt::LargeVector<double>& xyz, solt::Index n,
-    vtkAbstractPointLocator* locator)
-    : XYZ(xyz.data())
-    , Locator(locator)
-  {
-    if (locator)
-    {
-      vtkNew<vtkPoints> compactPoints;
-      compactPoints->SetDataTypeToDouble();
-      compactPoints->SetNumberOfPoints(n);
-      std::copy(xyz.begin(), xyz.end(),
-        static_cast<vtkDoubleArray*>(compactPoints->GetData())->GetPointer(0));
-      this->Compact->SetPoints(compactPoints);
-      locator->SetDataSet(this->Compact);
-      locator->BuildLocator();
-    }
-    else
-    {
-      this->Grid.reset(new solt::PointGrid(xyz.data(), n));
-    }
-  }
-
-  // Only SOLT's grid and vtkStaticPointLocator are documented thread safe for queries.
-  bool IsThreadSafe() const
-  {
-    return !this->Locator || vtkStaticPointLocator::SafeDownCast(this->Locator);
-  }
-
-  // The `cap` nearest neighbours of point i within radius r (r < 0: no radius), i
-  // excluded, by increasing (distance, id). Returns the count; *truncated when more
-  // were inside the radius.
-  int Find(vtkIdType i, int cap, double r, solt::Index* out, bool* truncated)
-  {
-    *truncated = false;
-    if (this->Grid)
-    {
-      return r < 0.0
-        ? this->Grid->FindKNearest(static_cast<solt::Index>(i), cap, out)
-        : this->Grid->FindWithinRadius(
-            static_cast<solt::Index>(i), r, cap, out, truncated, this->Hits.Local());
-    }
-    return this->FindWithLocator(i, cap, r, out, truncated);
-  }
-
-  // Detaches the locator from the compact copy and frees the grid.
-  void Release()
-  {
-    if (this->Locator)
-    {
-      this->Locator->SetDataSet(nullptr); // do not keep the compact copy alive
-    }
-    this->Grid.reset();
-  }
-
-private:
-  int FindWithLocator(vtkIdType i, int cap, double r, solt::Index* out, bool* truncated)
-  {
-    vtkIdList* list = this->List.Local();
-    auto& hits = this->Hits.Local();
-    const double* a = this->XYZ + 3 * i;
-    if (r < 0.0)
-    {
-      this->Locator->FindClosestNPoints(cap + 1, a, list);
-    }
-    else
-    {
-      this->Locator->FindPointsWithinRadius(r, a, list);
-    }
-    hits.clear();
-    for (vtkIdType j = 0; j < list->GetNumberOfIds(); ++j)
-    {
-      const vtkIdType q = list->GetId(j);
-      if (q != i)
-      {
-        const double* b = this->XYZ + 3 * q;
-        hits.emplace_back((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-            (a[2] - b[2]) * (a[2] - b[2]),
-          static_cast<solt::Index>(q));
-      }
-    }
-    const std::size_t keep = std::min<std::size_t>(hits.size(), cap);
-    std::partial_sort(hits.begin(), hits.begin() + keep, hits.end());
-    for (std::size_t j = 0; j < keep; ++j)
-    {
-      out[j] = hits[j].second;
-    }
-    *truncated = r >= 0.0 && hits.size() > keep;
-    return static_cast<int>(keep);
-  }
-
-  const double* XYZ;
-  vtkAbstractPointLocator* Locator;
-  std::unique_ptr<solt::PointGrid> Grid;
-  vtkNew<vtkPolyData> Compact;
-  vtkSMPThreadLocalObject<vtkIdList> List;
-  vtkSMPThreadLocal<std::vector<std::pair<double, solt::Index>>> Hits;
-};
-
-//------------------------------------------------------------------------------
-// Neighbourhoods, k-nearest mode: row i of a fixed-row layout gets i's k nearest points.
-struct KNearestFunctor
-{
-  NeighborQuery& Query;
-  solt::Neighborhoods& Rows;
-  solt::Index N;
-  int K;
-
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      solt::Index* row = this->Rows.Ids.data() + i * this->K;
-      bool truncated;
-      const int found = this->Query.Find(i, this->K, -1.0, row, &truncated);
-      solt::PadRow(static_cast<solt::Index>(i), this->N, found, this->K, row);
-    }
-  }
-};
-
-//------------------------------------------------------------------------------
-// Neighbourhoods, automatic radius: the distance from each point to its nearest neighbour.
-struct NearestDistanceFunctor
-{
-  NeighborQuery& Query;
-  const double* XYZ;
-  double* Nearest;
-
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      solt::Index q;
-      bool truncated;
-      if (this->Query.Find(i, 1, -1.0, &q, &truncated) == 1)
-      {
-        const double* a = this->XYZ + 3 * i;
-        const double* b = this->XYZ + 3 * static_cast<std::size_t>(q);
-        this->Nearest[i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
-          (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-      }
-    }
-  }
-};
-
-//------------------------------------------------------------------------------
-// Neighbourhoods, radius mode: up to Cap neighbours of each point within R, in fixed slots.
-struct WithinRadiusFunctor
-{
-  NeighborQuery& Query;
-  double R;
-  int Cap;
-  solt::Index* Slots;
-  std::uint8_t* Counts;
-  std::uint8_t* Truncated;
-
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      bool more;
-      const int found = this->Query.Find(i, this->Cap, this->R, this->Slots + i * this->Cap, &more);
-      this->Counts[i] = static_cast<std::uint8_t>(found);
-      this->Truncated[i] = more;
-    }
-  }
-};
-
-//------------------------------------------------------------------------------
-// Neighbourhoods in k-nearest mode, progress 0 to 0.3. Returns false on abort.
-bool FindKNearest(
-  vtkAlgorithm* self, NeighborQuery& query, solt::Index n, int k, solt::Neighborhoods& nbrs)
-{
-  nbrs.AllocateFixedRows(n, k);
-  KNearestFunctor functor{ query, nbrs, n, k };
-  return SOLTBatchedFor(self, n, 0.0, 0.3, query.IsThreadSafe(), functor);
-}
-
-//------------------------------------------------------------------------------
-// The automatic radius: the mean nearest-neighbour spacing, progress 0 to 0.1. Returns
-// false on abort (the mean then counts the points not reached as 0).
-bool FindMeanSpacing(vtkAlgorithm* self, NeighborQuery& query, const double* xyz, solt::Index n,
-  double* mean)
-{
-  std::vector<double> nearest(n, 0.0);
-  NearestDistanceFunctor functor{ query, xyz, nearest.data() };
-  const bool ok = SOLTBatchedFor(self, n, 0.0, 0.1, query.IsThreadSafe(), functor);
-  *mean = std::accumulate(nearest.begin(), nearest.end(), 0.0) / n;
-  return ok;
-}
-
-//------------------------------------------------------------------------------
-// Radius queries, progress 0.1 to 0.3, capped to MaxNeighbors per point (with a
-// warning). Returns false on abort.
-bool FindWithinRadius(
-  vtkAlgorithm* self, NeighborQuery& query, solt::Index n, double r, solt::Neighborhoods& nbrs)
-{
-  constexpr int cap = solt::LocalTriangulation::MaxNeighbors;
-  solt::LargeVector<solt::Index> slots(static_cast<std::size_t>(n) * cap);
-  std::vector<std::uint8_t> counts(n, 0);
-  std::vector<std::uint8_t> truncated(n, 0);
-  WithinRadiusFunctor functor{ query, r, cap, slots.data(), counts.data(), truncated.data() };
-  if (!SOLTBatchedFor(self, n, 0.1, 0.3, query.IsThreadSafe(), functor))
-  {
-    return false;
-  }
-  nbrs.AssignFromSlots(n, cap, slots.data(), counts.data());
-  vtkIdType numTruncated = 0;
-  for (const std::uint8_t t : truncated)
-  {
-    numTruncated += t;
-  }
-  if (numTruncated > 0)
-  {
-    vtkWarningWithObjectMacro(self,
-      << numTruncated << " neighbourhoods had more than " << cap << " points within radius "
-      << r << "; the " << cap << " nearest were kept.");
-  }
-  return true;
-}
-
-//------------------------------------------------------------------------------
-// Neighbourhoods in radius mode, progress 0 to 0.3. radius 0: automatic, radiusFactor
-// times the mean nearest-neighbour spacing. *effectiveRadius gets the radius used; it
-// stays 0 when the automatic radius is 0 (all points coincide: a warning, no
-// neighbourhood). Returns false on abort or then.
-bool FindRadiusNeighborhoods(vtkAlgorithm* self, NeighborQuery& query, const double* xyz,
-  solt::Index n, double radius, double radiusFactor, solt::Neighborhoods& nbrs,
-  double* effectiveRadius)
-{
-  double r = radius;
-  bool ok = true;
-  if (r == 0.0)
-  {
-    double mean = 0.0;
-    ok = FindMeanSpacing(self, query, xyz, n, &mean);
-    r = mean * radiusFactor;
-    if (!(r > 0.0))
-    {
-      vtkWarningWithObjectMacro(
-        self, "All points coincide: the automatic radius is 0, no triangles.");
-      return false;
-    }
-  }
-  *effectiveRadius = r;
-  return ok && FindWithinRadius(self, query, n, r, nbrs);
-}
-
 //------------------------------------------------------------------------------
 // One LocalTriangulation stage over a range of points (or triangles), for SOLTBatchedFor.
 template <typename IndexT>
@@ -670,25 +417,11 @@ int vtkSOLTSurface::RequestData(
 
   // Neighbourhoods, from SOLT's bucket grid (default) or the user's locator.
   solt::Stopwatch clock;
-  NeighborQuery query(finite.XYZ, n, this->Locator);
+  SOLTNeighborQuery query(finite.XYZ, n, this->Locator);
   solt::Neighborhoods nbrs;
-  bool ok = true;
-  if (this->NeighborhoodMode == K_NEAREST)
-  {
-    ok = FindKNearest(this, query, n, k, nbrs);
-  }
-  else
-  {
-    ok = FindRadiusNeighborhoods(this, query, finite.XYZ.data(), n, this->Radius,
-      this->RadiusFactor, nbrs, &this->EffectiveRadius);
-    if (!(this->EffectiveRadius > 0.0))
-    {
-      arrays.AttachTo(output); // all points coincide
-      return 1;
-    }
-  }
+  const bool found = this->FindNeighborhoods(query, finite, k, nbrs);
   this->NeighborsTime = clock.Seconds();
-  if (!ok)
+  if (!found)
   {
     query.Release();
     arrays.AttachTo(output);
@@ -733,7 +466,7 @@ int vtkSOLTSurface::RequestData(
     &this->MergeTime, &this->OrientationTime };
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
     this->Denoise ? 0.32 : 0.3 };
-  ok = RunLocalTriangulation(this, solt, outliers, stages, times);
+  bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   query.Release();
   if (ok)
   {
@@ -752,6 +485,19 @@ int vtkSOLTSurface::RequestData(
   this->WarnAboutResult(solt, n);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSOLTSurface::FindNeighborhoods(SOLTNeighborQuery& query, const SOLTFinitePoints& finite,
+  int k, solt::Neighborhoods& nbrs)
+{
+  const solt::Index n = static_cast<solt::Index>(finite.GetNumberOfPoints());
+  if (this->NeighborhoodMode == K_NEAREST)
+  {
+    return SOLTFindKNearest(this, query, n, k, nbrs);
+  }
+  return SOLTFindRadiusNeighborhoods(this, query, finite.XYZ.data(), n, this->Radius,
+    this->RadiusFactor, nbrs, &this->EffectiveRadius);
 }
 
 //------------------------------------------------------------------------------

@@ -84,10 +84,12 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkAbstractPointLocator;
+class SOLTNeighborQuery;
 struct SOLTFinitePoints;
 namespace solt
 {
 class LocalTriangulation;
+struct Neighborhoods;
 }
 
 class SOLTFILTERS_EXPORT vtkSOLTSurface : public vtkPolyDataAlgorithm
@@ -319,6 +321,12 @@ private:
   bool CheckInputSize(vtkPointSet* input, vtkInformation* outInfo);
   // The warnings about the result: outliers, no triangle, points without a plane.
   void WarnAboutResult(const solt::LocalTriangulation& lt, vtkIdType n);
+
+  // The neighbourhoods of the mode (k nearest, or within the given or automatic radius,
+  // which sets EffectiveRadius), progress 0 to 0.3; false on abort or when the automatic
+  // radius is 0 (all points coincide, with a warning).
+  bool FindNeighborhoods(SOLTNeighborQuery& query, const SOLTFinitePoints& finite, int k,
+    solt::Neighborhoods& nbrs);
 
   // The denoising options, clamped with a warning; false, with an error, for a NaN
   // strength.

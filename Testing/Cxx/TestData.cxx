@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TestData.h"
 
+#include "vtkNew.h"
 #include "vtkPLYReader.h"
+#include "vtkPoints.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -37,5 +39,19 @@ vtkSmartPointer<vtkPolyData> ReadPLY(const std::string& path)
   reader->Update();
   vtkSmartPointer<vtkPolyData> result = reader->GetOutput();
   return result;
+}
+
+vtkSmartPointer<vtkPolyData> CloudOf(const std::vector<double>& xyz, double offset)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(xyz.size() / 3));
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    pts->SetPoint(i, xyz[3 * i] + offset, xyz[3 * i + 1] + offset, xyz[3 * i + 2] + offset);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  return pd;
 }
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Where the tests find their data, and a PLY reader returning a vtkPolyData.
+// Where the tests find their data, a PLY reader, and clouds made from coordinates.
 #ifndef solt_TestData_h
 #define solt_TestData_h
 
@@ -7,6 +7,7 @@
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <vector>
 
 namespace solt_test
 {
@@ -20,6 +21,8 @@ std::string BaselinePath(const std::string& file);
 std::string OutputPath(const std::string& file);
 /// Reads a PLY file (points, and triangles when present).
 vtkSmartPointer<vtkPolyData> ReadPLY(const std::string& path);
+/// A cloud of double points, no cells, from 3n coordinates, each shifted by `offset`.
+vtkSmartPointer<vtkPolyData> CloudOf(const std::vector<double>& xyz, double offset = 0.0);
 }
 
 #endif

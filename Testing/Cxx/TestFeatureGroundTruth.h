@@ -5,6 +5,8 @@
 #ifndef solt_TestFeatureGroundTruth_h
 #define solt_TestFeatureGroundTruth_h
 
+#include "TestData.h"
+
 #include "vtkCellArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -335,19 +337,6 @@ inline std::vector<double> BladeScan(vtkPolyData* mesh, const std::vector<Segmen
   const auto onEdges = EdgeSamples(edges, std::sqrt(MeshArea(mesh) / 200000));
   xyz.insert(xyz.end(), onEdges.begin(), onEdges.end());
   return xyz;
-}
-
-inline vtkSmartPointer<vtkPolyData> CloudOf(const std::vector<double>& xyz)
-{
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
-  {
-    pts->InsertNextPoint(&xyz[i]);
-  }
-  auto cloud = vtkSmartPointer<vtkPolyData>::New();
-  cloud->SetPoints(pts);
-  return cloud;
 }
 
 inline double Diagonal(vtkPolyData* pd)

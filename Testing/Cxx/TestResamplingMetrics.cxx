@@ -3,6 +3,7 @@
 #include "AnalyticShapes.h"
 #include "MessageCounter.h"
 #include "ProgressRecorder.h"
+#include "TestData.h"
 #include "TriangleGrid.h"
 #include "vtkResamplingMetrics.h"
 
@@ -26,23 +27,10 @@
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> Cloud(const std::vector<double>& xyz)
-{
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (std::size_t i = 0; i < xyz.size(); i += 3)
-  {
-    pts->InsertNextPoint(&xyz[i]);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  return pd;
-}
-
 // A g x g grid on [0, 1]^2 (z = 0), triangulated.
 vtkSmartPointer<vtkPolyData> UnitSquareMesh(int g)
 {
-  auto pd = Cloud(solt_test::PlaneGrid(g, 1.0 / (g - 1)));
+  auto pd = solt_test::CloudOf(solt_test::PlaneGrid(g, 1.0 / (g - 1)));
   vtkNew<vtkCellArray> polys;
   for (int i = 0; i + 1 < g; ++i)
   {
@@ -102,7 +90,7 @@ TEST(ResamplingMetrics, ConcentricSpheresHausdorffIsTheRadiusDifference)
 {
   auto inner = solt_test::FibonacciSphere(500, 1.0);
   auto outer = solt_test::FibonacciSphere(500, 1.1);
-  MetricsRun run(Cloud(inner), Cloud(outer));
+  MetricsRun run(solt_test::CloudOf(inner), solt_test::CloudOf(outer));
   EXPECT_NEAR(run.Get("HausdorffDistance"), 0.1, 1e-9);
   EXPECT_NEAR(run.Get("ChamferDistance"), 0.1, 1e-9);
   EXPECT_NEAR(run.Get("Hausdorff99Distance"), 0.1, 1e-9);
@@ -113,7 +101,7 @@ TEST(ResamplingMetrics, ConcentricSpheresHausdorffIsTheRadiusDifference)
 TEST(ResamplingMetrics, PerfectLatticeIsPerfectlyUniform)
 {
   auto lattice = solt_test::PlaneGrid(30, 0.5);
-  MetricsRun run(UnitSquareMesh(5), Cloud(lattice));
+  MetricsRun run(UnitSquareMesh(5), solt_test::CloudOf(lattice));
   EXPECT_NEAR(run.Get("Uniformity"), 100.0, 1e-9);
   EXPECT_NEAR(run.Get("MeanNearestNeighbor"), 0.5, 1e-12);
   EXPECT_NEAR(run.Get("MinNearestNeighbor"), 0.5, 1e-12);
@@ -121,7 +109,7 @@ TEST(ResamplingMetrics, PerfectLatticeIsPerfectlyUniform)
 
 TEST(ResamplingMetrics, ACloudAgainstItselfHasZeroDistances)
 {
-  auto cloud = Cloud(solt_test::FibonacciSphere(2000));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(2000));
   MetricsRun run(cloud, cloud);
   for (const char* name : { "ChamferDistance", "ChamferSquaredPaper", "HausdorffDistance",
          "Hausdorff99Distance", "Coverage" })
@@ -148,10 +136,10 @@ TEST(ResamplingMetrics, CoverageOfACutOutPatchIsItsInradius)
       }
     }
   }
-  MetricsRun run(UnitSquareMesh(11), Cloud(holed));
+  MetricsRun run(UnitSquareMesh(11), solt_test::CloudOf(holed));
   EXPECT_NEAR(run.Get("Coverage"), R, 0.005) << "the disc's centre is R from the result";
   // Without the hole the coverage is about half a grid diagonal.
-  MetricsRun full(UnitSquareMesh(11), Cloud(solt_test::PlaneGrid(g, 1.0 / (g - 1))));
+  MetricsRun full(UnitSquareMesh(11), solt_test::CloudOf(solt_test::PlaneGrid(g, 1.0 / (g - 1))));
   EXPECT_LE(full.Get("Coverage"), 0.5 * std::sqrt(2.0) / (g - 1) + 1e-9);
   EXPECT_NEAR(full.Get("SurfaceArea"), 1.0, 1e-12);
 }
@@ -159,12 +147,12 @@ TEST(ResamplingMetrics, CoverageOfACutOutPatchIsItsInradius)
 TEST(ResamplingMetrics, PointToSurfaceIsExactNotNearestVertex)
 {
   // One big triangle; result points 0.01 above its interior, far from its vertices.
-  auto tri = Cloud({ 0, 0, 0, 10, 0, 0, 0, 10, 0 });
+  auto tri = solt_test::CloudOf({ 0, 0, 0, 10, 0, 0, 0, 10, 0 });
   vtkNew<vtkCellArray> polys;
   const vtkIdType ids[3] = { 0, 1, 2 };
   polys->InsertNextCell(3, ids);
   tri->SetPolys(polys);
-  MetricsRun run(tri, Cloud({ 2, 2, 0.01, 3, 2, -0.01, 2.5, 3, 0.01 }));
+  MetricsRun run(tri, solt_test::CloudOf({ 2, 2, 0.01, 3, 2, -0.01, 2.5, 3, 0.01 }));
   EXPECT_NEAR(run.Get("PointToSurfaceMean"), 0.01, 1e-12);
   EXPECT_NEAR(run.Get("PointToSurfaceMax"), 0.01, 1e-12);
 }
@@ -206,7 +194,7 @@ TEST(ResamplingMetrics, AgreesWithBruteForceOnRandomClouds)
       std::sort(v.begin(), v.end());
       return v[static_cast<std::size_t>(std::ceil(0.99 * v.size())) - 1];
     };
-    MetricsRun run(Cloud(a), Cloud(b));
+    MetricsRun run(solt_test::CloudOf(a), solt_test::CloudOf(b));
     EXPECT_NEAR(run.Get("ChamferDistance"), 0.5 * (mean(ba) + mean(ab)), 1e-12);
     EXPECT_NEAR(run.Get("HausdorffDistance"),
       std::max(*std::max_element(ba.begin(), ba.end()), *std::max_element(ab.begin(), ab.end())),
@@ -267,7 +255,7 @@ TEST(ResamplingMetrics, IdenticalForOneAndTwoThreads)
   {
     res.insert(res.end(), { u(rng), u(rng), 0.01 * u(rng) });
   }
-  auto cloud = Cloud(res);
+  auto cloud = solt_test::CloudOf(res);
   const char* names[] = { "ChamferDistance", "HausdorffDistance", "Hausdorff99Distance",
     "PointToSurfaceMean", "PointToSurfaceMax", "Coverage", "Uniformity", "RelativeRadius",
   };
@@ -281,11 +269,11 @@ TEST(ResamplingMetrics, IdenticalForOneAndTwoThreads)
     EXPECT_EQ(one.Get(name), two.Get(name)) << name;
   }
   // The volume path on a closed shape (the open square's volume error is NaN).
-  auto sphere = Cloud(solt_test::FibonacciSphere(3000));
+  auto sphere = solt_test::CloudOf(solt_test::FibonacciSphere(3000));
   vtkSMPTools::Initialize(1);
-  MetricsRun vone(sphere, Cloud(solt_test::FibonacciSphere(2000, 1.0, 0.3)), true);
+  MetricsRun vone(sphere, solt_test::CloudOf(solt_test::FibonacciSphere(2000, 1.0, 0.3)), true);
   vtkSMPTools::Initialize(2);
-  MetricsRun vtwo(sphere, Cloud(solt_test::FibonacciSphere(2000, 1.0, 0.3)), true);
+  MetricsRun vtwo(sphere, solt_test::CloudOf(solt_test::FibonacciSphere(2000, 1.0, 0.3)), true);
   vtkSMPTools::Initialize(0);
   EXPECT_TRUE(std::isfinite(vone.Get("VolumeError")));
   EXPECT_EQ(vone.Get("VolumeError"), vtwo.Get("VolumeError"));
@@ -294,11 +282,11 @@ TEST(ResamplingMetrics, IdenticalForOneAndTwoThreads)
 TEST(ResamplingMetricsBadInput, EmptyOrTinyInputsAreErrors)
 {
   vtkNew<vtkPolyData> empty;
-  auto cloud = Cloud(solt_test::FibonacciSphere(100));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(100));
   MetricsRun noRef(empty, cloud);
   EXPECT_EQ(noRef.Errors, 1);
   EXPECT_EQ(vtkTable::SafeDownCast(noRef.Filter->GetOutputDataObject(0))->GetNumberOfColumns(), 0);
-  MetricsRun oneResult(cloud, Cloud({ 0, 0, 0 }));
+  MetricsRun oneResult(cloud, solt_test::CloudOf({ 0, 0, 0 }));
   EXPECT_EQ(oneResult.Errors, 1);
   vtkNew<vtkResamplingMetrics> missing;
   missing->SetReferenceData(cloud);
@@ -313,7 +301,7 @@ TEST(ResamplingMetricsBadInput, NaNPointsAreSkippedWithAWarning)
   auto withNaN = xyz;
   withNaN[5] = std::numeric_limits<double>::quiet_NaN();
   withNaN[33] = std::numeric_limits<double>::infinity();
-  MetricsRun run(Cloud(xyz), Cloud(withNaN));
+  MetricsRun run(solt_test::CloudOf(xyz), solt_test::CloudOf(withNaN));
   EXPECT_EQ(run.Warnings, 1);
   EXPECT_EQ(run.Get("ResultPoints"), 298.0);
   EXPECT_TRUE(std::isfinite(run.Get("ChamferDistance")));
@@ -323,7 +311,7 @@ namespace
 {
 vtkSmartPointer<vtkPolyData> MeshData(const solt_test::Mesh& m)
 {
-  auto pd = Cloud(m.Points);
+  auto pd = solt_test::CloudOf(m.Points);
   vtkNew<vtkCellArray> polys;
   for (std::size_t t = 0; t < m.Triangles.size(); t += 3)
   {
@@ -339,7 +327,7 @@ constexpr double kBall = 4.0 / 3.0 * 3.14159265358979323846;
 TEST(ResamplingMetricsVolume, ClosedReferenceIsExactAndASphereCloudKeepsItsVolume)
 {
   auto sphere = MeshData(solt_test::GeodesicSphere(5, 1.0));
-  MetricsRun run(sphere, Cloud(solt_test::FibonacciSphere(4000)), true);
+  MetricsRun run(sphere, solt_test::CloudOf(solt_test::FibonacciSphere(4000)), true);
   EXPECT_EQ(run.Errors, 0);
   EXPECT_EQ(run.Get("ReferenceVolumeExact"), 1.0);
   EXPECT_NEAR(run.Get("ReferenceVolume"), kBall, 0.005 * kBall);
@@ -351,14 +339,14 @@ TEST(ResamplingMetricsVolume, ClosedReferenceIsExactAndASphereCloudKeepsItsVolum
 TEST(ResamplingMetricsVolume, AShrunkResultShowsItsVolumeLoss)
 {
   // Radius 0.9: 27.1% less volume.
-  MetricsRun run(MeshData(solt_test::GeodesicSphere(5, 1.0)), Cloud(solt_test::FibonacciSphere(4000, 0.9)), true);
+  MetricsRun run(MeshData(solt_test::GeodesicSphere(5, 1.0)), solt_test::CloudOf(solt_test::FibonacciSphere(4000, 0.9)), true);
   EXPECT_NEAR(run.Get("VolumeError"), 100.0 * (1.0 - 0.729), 2.0);
 }
 
 TEST(ResamplingMetricsVolume, CloudReferenceIsReconstructed)
 {
-  auto torusRef = Cloud(solt_test::Torus(120, 40, 1.0, 0.35));
-  auto torusRes = Cloud(solt_test::Torus(90, 30, 1.0, 0.35, 0.5));
+  auto torusRef = solt_test::CloudOf(solt_test::Torus(120, 40, 1.0, 0.35));
+  auto torusRes = solt_test::CloudOf(solt_test::Torus(90, 30, 1.0, 0.35, 0.5));
   MetricsRun run(torusRef, torusRes, true);
   const double exact = 2.0 * 3.14159265358979323846 * 3.14159265358979323846 * 1.0 * 0.35 * 0.35;
   EXPECT_EQ(run.Get("ReferenceVolumeExact"), 0.0);
@@ -372,7 +360,7 @@ TEST(ResamplingMetricsVolume, TheInnerSOLTReportsProgressAndHonoursAbort)
   // The result's volume step, [0.8, 0.98], runs a SOLT of the result: its progress shows in
   // [0.8, 0.89], and an abort requested there stops it and the filter (empty table).
   auto sphere = MeshData(solt_test::GeodesicSphere(5, 1.0));
-  auto cloud = Cloud(solt_test::FibonacciSphere(20000));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(20000));
   for (bool abort : { false, true })
   {
     vtkNew<vtkResamplingMetrics> metrics;
@@ -391,7 +379,7 @@ TEST(ResamplingMetricsVolume, TheInnerSOLTReportsProgressAndHonoursAbort)
 TEST(ResamplingMetricsVolume, OpenSurfacesAreFlaggedAndVolumeCanBeTurnedOff)
 {
   auto square = UnitSquareMesh(30);
-  MetricsRun open(square, Cloud(solt_test::PlaneGrid(20, 1.0 / 19)), true);
+  MetricsRun open(square, solt_test::CloudOf(solt_test::PlaneGrid(20, 1.0 / 19)), true);
   EXPECT_EQ(open.Errors, 0);
   EXPECT_EQ(open.Get("ReferenceVolumeExact"), 0.0);
   const double ambiguity = open.Get("VolumeAmbiguity");
@@ -400,7 +388,7 @@ TEST(ResamplingMetricsVolume, OpenSurfacesAreFlaggedAndVolumeCanBeTurnedOff)
   vtkNew<vtkResamplingMetrics> off;
   off->ComputeVolumeOff();
   off->SetReferenceData(MeshData(solt_test::GeodesicSphere(3, 1.0)));
-  off->SetResultData(Cloud(solt_test::FibonacciSphere(500)));
+  off->SetResultData(solt_test::CloudOf(solt_test::FibonacciSphere(500)));
   off->Update();
   auto t = vtkTable::SafeDownCast(off->GetOutputDataObject(0));
   EXPECT_TRUE(std::isnan(vtkDataArray::SafeDownCast(t->GetColumnByName("VolumeError"))->GetTuple1(0)));

@@ -38,20 +38,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> MakeCloud(const std::vector<double>& xyz, double offset = 0.0)
-{
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(xyz.size() / 3));
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    pts->SetPoint(i, xyz[3 * i] + offset, xyz[3 * i + 1] + offset, xyz[3 * i + 2] + offset);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  return pd;
-}
-
 using solt_test::MessageCounter;
 
 vtkSmartPointer<vtkPolyData> RunSOLT(vtkPolyData* cloud, vtkSOLTSurface* filter = nullptr)
@@ -160,7 +146,7 @@ int CountUnusedPoints(vtkPolyData* surface)
 void ExpectSurfaceWithoutHoles(const std::vector<double>& cloudXYZ,
   const std::vector<double>& truth, const char* what)
 {
-  auto cloud = MakeCloud(cloudXYZ);
+  auto cloud = solt_test::CloudOf(cloudXYZ);
   auto surface = RunSOLT(cloud);
   ASSERT_GT(surface->GetNumberOfCells(), 0) << what;
   EXPECT_EQ(CountUnusedPoints(surface), 0) << what << ": every point is used by a triangle";
@@ -229,7 +215,7 @@ TEST(SOLTSurface, KittenScanIsCoveredAndPassesArrays)
 
 TEST(SOLTSurface, OutputArraysAreComplete)
 {
-  auto cloud = MakeCloud(solt_test::FibonacciSphere(800));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(800));
   auto surface = RunSOLT(cloud);
   auto normals = surface->GetPointData()->GetNormals();
   ASSERT_NE(normals, nullptr);
@@ -278,7 +264,7 @@ TEST(SOLTSurface, AcceptsAnyPointSetAndIgnoresItsCells)
 
 TEST(SOLTSurface, RadiusModeTriangulates)
 {
-  auto cloud = MakeCloud(solt_test::FibonacciSphere(2000));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(2000));
   vtkNew<vtkSOLTSurface> f;
   f->SetNeighborhoodModeToRadius();
   auto surface = RunSOLT(cloud, f);
@@ -375,7 +361,7 @@ TEST(SOLTSurface, IdenticalForOneAndTwoThreads)
 
 TEST(SOLTSurface, ReportsProgressAndHonoursAbort)
 {
-  auto cloud = MakeCloud(solt_test::FibonacciSphere(60000));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(60000));
   vtkNew<vtkSOLTSurface> f;
   solt_test::ProgressRecorder progress(f);
   RunSOLT(cloud, f);
@@ -413,7 +399,7 @@ TEST(SOLTSurfaceBadInput, OneTwoAndThreePoints)
     xyz.resize(3 * n);
     vtkNew<vtkSOLTSurface> f;
     MessageCounter msgs(f);
-    auto out = RunSOLT(MakeCloud(xyz), f);
+    auto out = RunSOLT(solt_test::CloudOf(xyz), f);
     EXPECT_EQ(out->GetNumberOfPoints(), n);
     EXPECT_EQ(out->GetNumberOfCells(), n == 3 ? 1 : 0) << n << " points";
     EXPECT_GE(msgs.Warnings, 1) << n << " points";
@@ -433,7 +419,7 @@ TEST(SOLTSurfaceBadInput, AllPointsCoincident)
     vtkNew<vtkSOLTSurface> f;
     f->SetNeighborhoodMode(mode);
     MessageCounter msgs(f);
-    auto out = RunSOLT(MakeCloud(xyz), f);
+    auto out = RunSOLT(solt_test::CloudOf(xyz), f);
     EXPECT_EQ(out->GetNumberOfPoints(), 100);
     EXPECT_EQ(out->GetNumberOfCells(), 0);
     EXPECT_GE(msgs.Warnings, 1);
@@ -449,14 +435,14 @@ TEST(SOLTSurfaceBadInput, CollinearPoints)
   }
   vtkNew<vtkSOLTSurface> f;
   MessageCounter msgs(f);
-  auto out = RunSOLT(MakeCloud(xyz), f);
+  auto out = RunSOLT(solt_test::CloudOf(xyz), f);
   EXPECT_EQ(out->GetNumberOfCells(), 0);
   EXPECT_GE(msgs.Warnings, 1);
 }
 
 TEST(SOLTSurfaceBadInput, ExactlyCoplanarGridGivesNoSlivers)
 {
-  auto out = RunSOLT(MakeCloud(solt_test::PlaneGrid(30, 0.5)));
+  auto out = RunSOLT(solt_test::CloudOf(solt_test::PlaneGrid(30, 0.5)));
   EXPECT_EQ(out->GetNumberOfCells(), 2 * 29 * 29);
   vtkIdType npts;
   const vtkIdType* ids;
@@ -479,7 +465,7 @@ TEST(SOLTSurfaceBadInput, DuplicatePoints)
   auto xyz = solt_test::FibonacciSphere(1000);
   const auto copy = xyz;
   xyz.insert(xyz.end(), copy.begin(), copy.begin() + 3 * 300);
-  auto out = RunSOLT(MakeCloud(xyz));
+  auto out = RunSOLT(solt_test::CloudOf(xyz));
   EXPECT_EQ(CountUnusedPoints(out), 0);
   EXPECT_GT(out->GetNumberOfCells(), 1800);
 }
@@ -495,7 +481,7 @@ TEST(SOLTSurfaceBadInput, NaNAndInfAreSkippedAndCounted)
   }
   vtkNew<vtkSOLTSurface> f;
   MessageCounter msgs(f);
-  auto out = RunSOLT(MakeCloud(xyz), f);
+  auto out = RunSOLT(solt_test::CloudOf(xyz), f);
   EXPECT_EQ(out->GetNumberOfPoints(), 1000);
   EXPECT_EQ(msgs.Warnings, 1);
   EXPECT_EQ(CountUnusedPoints(out), 30) << "exactly the invalid points are unused";
@@ -507,8 +493,8 @@ TEST(SOLTSurfaceBadInput, NaNAndInfAreSkippedAndCounted)
 TEST(SOLTSurfaceBadInput, HugeOffsetTriangulatesLikeTheOrigin)
 {
   const auto xyz = solt_test::FibonacciSphere(2000);
-  auto ref = RunSOLT(MakeCloud(xyz));
-  auto far = RunSOLT(MakeCloud(xyz, 1e7));
+  auto ref = RunSOLT(solt_test::CloudOf(xyz));
+  auto far = RunSOLT(solt_test::CloudOf(xyz, 1e7));
   EXPECT_EQ(CountUnusedPoints(far), 0);
   const double ratio = static_cast<double>(far->GetNumberOfCells()) / ref->GetNumberOfCells();
   EXPECT_NEAR(ratio, 1.0, 0.01);
@@ -516,7 +502,7 @@ TEST(SOLTSurfaceBadInput, HugeOffsetTriangulatesLikeTheOrigin)
 
 TEST(SOLTSurfaceBadInput, AbsurdNeighbourCountsAreClampedWithAWarning)
 {
-  auto cloud = MakeCloud(solt_test::FibonacciSphere(30));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(30));
   for (int k : { -5, 0, 2, 29, 500 })
   {
     vtkNew<vtkSOLTSurface> f;
@@ -530,7 +516,7 @@ TEST(SOLTSurfaceBadInput, AbsurdNeighbourCountsAreClampedWithAWarning)
 
 TEST(SOLTSurfaceBadInput, NegativeRadiusIsAnError)
 {
-  auto cloud = MakeCloud(solt_test::FibonacciSphere(300));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(300));
   vtkNew<vtkSOLTSurface> f;
   f->SetNeighborhoodModeToRadius();
   f->SetRadius(-1.0);
@@ -543,7 +529,7 @@ TEST(SOLTSurfaceBadInput, NegativeRadiusIsAnError)
 
 TEST(SOLTSurfaceBadInput, MinimumMultiplicityOutOfRange)
 {
-  auto cloud = MakeCloud(solt_test::FibonacciSphere(300));
+  auto cloud = solt_test::CloudOf(solt_test::FibonacciSphere(300));
   vtkNew<vtkSOLTSurface> f;
   f->SetMinimumMultiplicity(7);
   MessageCounter msgs(f);

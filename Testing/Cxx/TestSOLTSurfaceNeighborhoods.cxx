@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of vtkSOLTSurface's neighbourhood choices: sheet separation on thin walls and
 // sector completion (AdaptiveNeighborhoods) on clouds of uneven density.
+#include "TestData.h"
 #include "vtkSOLTSurface.h"
 
 #include "vtkCellArray.h"
@@ -24,20 +25,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> MakeCloud(const std::vector<double>& xyz)
-{
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(xyz.size() / 3));
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    pts->SetPoint(i, &xyz[3 * i]);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  return pd;
-}
-
 // An n x n jittered grid of pitch 1 (jitter up to 0.3) in the plane z.
 void AddJitteredPlane(int n, double z, std::mt19937& rng, std::vector<double>& xyz)
 {
@@ -150,7 +137,7 @@ TEST(SOLTSurfaceSheets, TwoPlanesOneAndAHalfSpacingsApartAreNotBridged)
   AddJitteredPlane(30, 0.0, rng, xyz);
   const vtkIdType split = static_cast<vtkIdType>(xyz.size() / 3);
   AddJitteredPlane(30, 1.5, rng, xyz);
-  auto cloud = MakeCloud(xyz);
+  auto cloud = solt_test::CloudOf(xyz);
   auto separated = SOLTOf(cloud, true, false);
   ASSERT_GT(separated->GetNumberOfCells(), 2 * 2 * 29 * 29 * 0.9) << "both planes triangulated";
   std::cout << "bridging triangles: " << CountBridging(separated, split, 30.0, -1.0) << " (all), "
@@ -174,7 +161,7 @@ TEST(SOLTSurfaceSheets, ASinglePlaneIsUnchanged)
   {
     xyz[i + 2] = 0.02 * (xyz[i] - 15.0) * (xyz[i] - 15.0) + noise(rng);
   }
-  auto cloud = MakeCloud(xyz);
+  auto cloud = solt_test::CloudOf(xyz);
   auto on = SOLTOf(cloud, true, false), off = SOLTOf(cloud, false, false);
   EXPECT_EQ(on->GetNumberOfCells(), off->GetNumberOfCells());
 }
@@ -185,7 +172,7 @@ TEST(SOLTSurfaceSheets, IdenticalForOneAndTwoThreads)
   std::vector<double> xyz;
   AddJitteredPlane(25, 0.0, rng, xyz);
   AddJitteredPlane(25, 1.0, rng, xyz);
-  auto cloud = MakeCloud(xyz);
+  auto cloud = solt_test::CloudOf(xyz);
   vtkSMPTools::Initialize(1);
   auto one = vtkSmartPointer<vtkPolyData>::New();
   one->DeepCopy(SOLTOf(cloud, true, true));
@@ -208,7 +195,7 @@ TEST(SOLTSurfaceSheets, IdenticalForOneAndTwoThreads)
 TEST(SOLTSurfaceDensity, TwentyFoldGradedPlaneHasNoLargeHoles)
 {
   const double length = 60.0, width = 30.0;
-  auto cloud = MakeCloud(GradedPlane(3000, length, width, 5));
+  auto cloud = solt_test::CloudOf(GradedPlane(3000, length, width, 5));
   // Mean spacing about 1.8 at the sparse end, 0.4 at the dense end; a margin of 3 leaves
   // the open border out. Fans of random points leave hairline slits between them even at
   // uniform density, so a hole is a grid point farther than 0.7 (0.4 sparse spacings)

@@ -3,6 +3,7 @@
 // counts, the switches, all-noise clouds, thread independence.
 #include "AnalyticShapes.h"
 #include "MessageCounter.h"
+#include "TestData.h"
 #include "vtkSOLTSurface.h"
 
 #include "vtkCellArray.h"
@@ -40,16 +41,7 @@ vtkSmartPointer<vtkPolyData> SphereWithBoxOutliers(int count, unsigned seed)
       ++added;
     }
   }
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(xyz.size() / 3));
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    pts->SetPoint(i, &xyz[3 * i]);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  return pd;
+  return solt_test::CloudOf(xyz);
 }
 
 vtkSmartPointer<vtkPolyData> RunFilter(vtkSOLTSurface* f, vtkPolyData* cloud)
