@@ -381,6 +381,8 @@ int vtkSOLTSurface::RequestData(
     this->OrientationTime = this->EffectiveRadius = this->DenoiseTime = 0.0;
   this->OutlierTime = 0.0;
   this->NumberOfOutliers = this->NumberOfRejectedTriangles = 0;
+  this->OutlierMedianSpread = 0.0;
+  this->CloudIsVolume = false;
   if (!input || !output)
   {
     vtkErrorMacro("Missing input or output.");
@@ -473,6 +475,8 @@ int vtkSOLTSurface::RequestData(
     arrays.CopyResults(solt, finite.Original);
     arrays.Outliers.CopyResults(outliers, finite.Original);
     this->NumberOfOutliers = outliers.GetNumberOfOutliers();
+    this->OutlierMedianSpread = outliers.GetMedianSpread();
+    this->CloudIsVolume = outliers.IsVolume();
     this->NumberOfRejectedTriangles = solt.GetNumberOfRejectedTriangles();
     denoising.SetOutputPoints(output, input->GetPoints(), finite);
   }
@@ -605,7 +609,15 @@ void vtkSOLTSurface::WarnAboutOutliers(vtkIdType n)
 {
   const vtkIdType flagged = this->NumberOfOutliers;
   const char* effect = this->RemoveOutliers ? "" : " (RemoveOutliers is off: they are kept)";
-  if (flagged == n)
+  if (flagged == n && this->CloudIsVolume)
+  {
+    vtkWarningMacro("All " << n << " points were flagged as outliers: the neighbourhoods "
+                    "fill a volume, not a surface (median spread along the normal "
+                    << this->OutlierMedianSpread << " of the scatter, a sampled surface "
+                    "gives below 0.05): noise larger than the spacing, or no surface"
+                    << (this->RemoveOutliers ? "; no triangles" : effect) << ".");
+  }
+  else if (flagged == n)
   {
     vtkWarningMacro("All " << n << " points were flagged as outliers: the cloud shows no "
                                    "surface"

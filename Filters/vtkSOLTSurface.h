@@ -31,7 +31,9 @@
  * rules. Between (2) and the fans, every point is scored as an outlier
  * (Filters/Core/OutlierDetection.h); with `RemoveOutliers` on (default) the outliers
  * are left out of the fans and of their neighbours' planes, and after the merge the
- * small pieces of sparse points that triangulated among themselves are removed. After
+ * small pieces of sparse points that triangulated among themselves are removed; a cloud
+ * of at least 100 points whose neighbourhoods fill a volume rather than a surface (volume
+ * noise, or noise several spacings wide) has every point flagged, with a warning. After
  * the fans, the triangle guard (`TriangleGuard`, default 3) drops fan triangles much
  * longer than the local spacing of their vertices.
  *
@@ -307,6 +309,10 @@ protected:
   vtkIdType NumberOfRejectedTriangles = 0;
 
 private:
+  // The outlier stage's verdict on the whole cloud, for the warnings.
+  double OutlierMedianSpread = 0.0;
+  bool CloudIsVolume = false;
+
   // Warns about skipped NaN/Inf points; false, with a warning or an error, when fewer than
   // 3 finite points remain or their extent overflows.
   bool ValidatePoints(const SOLTFinitePoints& finite, vtkIdType numPts);

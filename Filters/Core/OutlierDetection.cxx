@@ -4,6 +4,8 @@
 #include "LocalTriangulation.h"
 #include "Vector3.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -73,6 +75,89 @@ void OutlierDetection::PrepareScores()
     largest = std::max(largest, this->Nbrs.Offsets[p + 1] - this->Nbrs.Offsets[p]);
   }
   this->NeighborhoodSize = static_cast<int>(largest);
+  this->ComputeMedianSpread();
+}
+
+//------------------------------------------------------------------------------
+// The smallest PCA eigenvalue over the trace of the points ids[0..m) and p (0 on a plane,
+// 1/3 for an isotropic scatter); -1 when they coincide.
+double OutlierDetection::Spread(Index p, const Index* ids, std::size_t m) const
+{
+  const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const double* xq = this->Points + 3 * static_cast<std::size_t>(ids[i]);
+    const Eigen::Vector3d d(xq[0] - xp[0], xq[1] - xp[1], xq[2] - xp[2]);
+    mean += d;
+    scatter += d * d.transpose();
+  }
+  const double count = static_cast<double>(m + 1); // p itself at the origin
+  mean /= count;
+  const Eigen::Matrix3d cov = scatter / count - mean * mean.transpose();
+  const double trace = cov.trace();
+  if (!(trace > 0.0))
+  {
+    return -1.0;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(cov, Eigen::EigenvaluesOnly);
+  return std::max(0.0, eig.eigenvalues()(0)) / trace;
+}
+
+//------------------------------------------------------------------------------
+// S16 and S64 medians over every (n / 4096)-th point (a fixed subsample: deterministic).
+// The wide neighbourhood is N(p) and its neighbours' N(q), without repeats: about four
+// times as many points, twice the radius.
+void OutlierDetection::ComputeMedianSpread()
+{
+  this->MedianSpread = 0.0;
+  constexpr Index minimumPoints = 100, sampleSize = 4096;
+  if (this->N < minimumPoints || !(this->Options.VolumeSpreadLimit > 0.0))
+  {
+    return;
+  }
+  const Index stride = std::max<Index>(1, this->N / sampleSize);
+  std::vector<double> narrow, wide;
+  std::vector<Index> ring;
+  for (Index p = 0; p < this->N; p += stride)
+  {
+    const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+    if (e == b)
+    {
+      continue;
+    }
+    ring.assign(this->Nbrs.Ids.begin() + b, this->Nbrs.Ids.begin() + e);
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const Index q = this->Nbrs.Ids[i];
+      ring.insert(ring.end(), this->Nbrs.Ids.begin() + this->Nbrs.Offsets[q],
+        this->Nbrs.Ids.begin() + this->Nbrs.Offsets[q + 1]);
+    }
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    ring.erase(std::remove(ring.begin(), ring.end(), p), ring.end());
+    const double s16 = this->Spread(p, this->Nbrs.Ids.data() + b, static_cast<std::size_t>(e - b));
+    const double s64 = this->Spread(p, ring.data(), ring.size());
+    if (s16 >= 0.0 && s64 >= 0.0)
+    {
+      narrow.push_back(s16);
+      wide.push_back(s64);
+    }
+  }
+  if (!narrow.empty())
+  {
+    const int m = static_cast<int>(narrow.size());
+    this->MedianSpread = std::min(Median(narrow.data(), m), Median(wide.data(), m));
+  }
+}
+
+//------------------------------------------------------------------------------
+bool OutlierDetection::IsVolume() const
+{
+  return this->Options.VolumeSpreadLimit > 0.0 &&
+    this->MedianSpread > this->Options.VolumeSpreadLimit;
 }
 
 //------------------------------------------------------------------------------
@@ -128,6 +213,9 @@ void OutlierDetection::ComputeScores(Index begin, Index end)
   const double residualLimit = this->Options.ResidualLimit;
   const double sparseSpacing = this->Options.SparseSpacingLimit * this->MedianSpacing;
   const double sparseResidual = this->Options.SparseResidualLimit;
+  const double volume = this->Options.VolumeSpreadLimit > 0.0
+    ? this->MedianSpread / this->Options.VolumeSpreadLimit
+    : 0.0;
   for (Index p = begin; p < end; ++p)
   {
     const std::int64_t count = this->Nbrs.Offsets[p + 1] - this->Nbrs.Offsets[p];
@@ -140,7 +228,8 @@ void OutlierDetection::ComputeScores(Index begin, Index end)
       const double g = sparseSpacing > 0.0 ? this->Spacings[p] / sparseSpacing : 0.0;
       const double sparse = std::min(g, g * residual / sparseResidual);
       score = std::max(
-        std::max(this->DistanceRatio(p, scratch) / ratioLimit, residual / residualLimit), sparse);
+        std::max(this->DistanceRatio(p, scratch) / ratioLimit, residual / residualLimit),
+        std::max(sparse, volume));
     }
     this->Scores[p] = static_cast<float>(std::min(score, 1e30));
     this->Flags[p] = score > this->Options.Threshold ? 1 : 0;

@@ -11,10 +11,10 @@
  *
  *  1. **Spacing** (`ComputeSpacings`): s(p), the mean distance from p to N(p).
  *  2. **Median spacing** (`PrepareScores`, sequential): s_med, the median of s over the
- *     cloud.
+ *     cloud, and S_med (below).
  *  3. **Score** (`ComputeScores`): robust ratios, each normalised by its limit,
  *     score(p) = max(R / RatioLimit, C / ResidualLimit,
- *                    min(G / G0, G C / (G0 C0))), G0 = SparseSpacingLimit,
+ *                    min(G / G0, G C / (G0 C0)), V), G0 = SparseSpacingLimit,
  *     C0 = SparseResidualLimit:
  *     - R(p) = s(p) / median_{q in N(p)} s(q), a local distance ratio in the spirit of
  *       LOF (Breunig et al. 2000): a point in a sparser part of the cloud has sparse
@@ -32,6 +32,19 @@
  *       third term flags a point only when it is both sparse (G above G0) and off its
  *       neighbours' planes (C above C0 G0 / G: the sparser, the less off-plane it must
  *       be), so a sparsely sampled but smooth part of a surface stays in.
+ *     - V = S_med / VolumeSpreadLimit, one value for the whole cloud. S(p) is the
+ *       smallest PCA eigenvalue over the trace of p and N(p) (S16), and of p, N(p) and
+ *       their neighbourhoods (S64: about four times the points, twice the radius); S_med
+ *       = min(median S16, median S64) over a fixed subsample of at most 4,096 points.
+ *       Near 0 on a sampled surface, about 1/6 to 1/4 for points filling a volume; the
+ *       wide scale keeps two sheets a spacing or two apart, which fill a thin volume at
+ *       the narrow scale, from being taken for one. Measured with 16 neighbours (k-NN
+ *       at 16 and 64 points): clean meshes and the real scans of shared/data at most
+ *       0.035; a bunny with Gaussian noise of 0.3% / 0.5% / 1% of its diagonal 0.04 /
+ *       0.09 / 0.18 (at 1%, several spacings, its neighbourhoods are volumes); two
+ *       jittered planes 1.5 spacings apart 0.09; uniform and Gaussian volume noise
+ *       0.18-0.19. Above the limit (default 0.15) every point is flagged: the cloud shows
+ *       no surface at the scale of its neighbourhoods. 0 for fewer than 100 points.
  *     A point is an outlier when score(p) > Threshold (default 1: one term above its
  *     limit). A point with no neighbour is an outlier; C is 0 when no neighbour has a
  *     plane. The defaults were chosen on measured clouds (docs/design/solt-surface.md).
@@ -60,6 +73,9 @@ struct OutlierDetectionOptions
   /// Limits G0 and C0 of the sparse-and-off-plane term (G = s / median s).
   double SparseSpacingLimit = 4.0;
   double SparseResidualLimit = 0.25;
+  /// Limit of the cloud's median neighbourhood spread S_med (the score's term V); 0: no
+  /// such term.
+  double VolumeSpreadLimit = 0.15;
   /// A point is an outlier when its score exceeds this (> 0).
   double Threshold = 1.0;
 };
@@ -94,6 +110,11 @@ public:
   std::vector<std::uint8_t> GetSparsePoints() const;
   /// The largest neighbourhood (after PrepareScores).
   int GetNeighborhoodSize() const { return this->NeighborhoodSize; }
+  /// S_med, the cloud's median neighbourhood spread (after PrepareScores; 0 for fewer
+  /// than 100 points or when no sampled point has a plane).
+  double GetMedianSpread() const { return this->MedianSpread; }
+  /// True when S_med is above VolumeSpreadLimit: every point is flagged.
+  bool IsVolume() const;
   /// Flags the points of a dropped small component (LocalTriangulation::
   /// RemoveSmallComponents) as outliers too; their scores are left as they are.
   std::uint8_t* GetMutableOutlierFlags() { return this->Flags.data(); }
@@ -101,6 +122,8 @@ public:
 
 private:
   double PlaneResidual(Index p, double* scratch) const;
+  double Spread(Index p, const Index* ids, std::size_t m) const;
+  void ComputeMedianSpread();
   double DistanceRatio(Index p, double* scratch) const;
 
   const double* Points;
@@ -111,6 +134,7 @@ private:
 
   LargeVector<double> Spacings;
   double MedianSpacing = 0.0;
+  double MedianSpread = 0.0;
   int NeighborhoodSize = 0;
   LargeVector<float> Scores;
   LargeVector<std::uint8_t> Flags;

@@ -230,3 +230,80 @@ TEST(OutlierDetection, CleanSphereKeepsEveryTriangle)
   EXPECT_EQ(guarded.LT.GetNumberOfRejectedTriangles(), 0);
   EXPECT_EQ(plain.LT.GetTriangles(), guarded.LT.GetTriangles());
 }
+
+//------------------------------------------------------------------------------
+// The cloud-wide term: points filling a volume (uniform in a cube, Gaussian blob) are all
+// flagged; a sphere with Gaussian noise of 0.3 spacings and two jittered planes 1.5
+// spacings apart (a thin wall: its neighbourhoods straddle both sheets) are not.
+namespace
+{
+solt::OutlierDetection Scored(const std::vector<double>& xyz, solt::Neighborhoods& nbrs,
+  std::vector<double>& normals)
+{
+  const solt::Index n = static_cast<solt::Index>(xyz.size() / 3);
+  solt::LocalTriangulation lt(xyz.data(), nullptr, n, nbrs, {});
+  lt.ComputeTangentPlanes(0, n);
+  normals.assign(lt.GetNormals().begin(), lt.GetNormals().end());
+  solt::OutlierDetection d(xyz.data(), normals.data(), n, nbrs, {});
+  d.Run();
+  return d;
+}
+
+std::vector<double> TwoJitteredPlanes(int g, double gap, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<double> xyz;
+  for (const double z : { 0.0, gap })
+  {
+    for (int i = 0; i < g * g; ++i)
+    {
+      xyz.insert(xyz.end(), { i % g + jitter(rng), i / g + jitter(rng), z });
+    }
+  }
+  return xyz;
+}
+}
+
+TEST(OutlierDetection, VolumeNoiseIsFlaggedAsAWhole)
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<double> cube, blob;
+  for (int i = 0; i < 3 * 5000; ++i)
+  {
+    cube.push_back(uni(rng));
+    blob.push_back(gauss(rng));
+  }
+  for (const auto* xyz : { &cube, &blob })
+  {
+    auto nbrs = KNearest(*xyz);
+    std::vector<double> normals;
+    const auto d = Scored(*xyz, nbrs, normals);
+    EXPECT_GT(d.GetMedianSpread(), 0.15);
+    EXPECT_TRUE(d.IsVolume());
+    EXPECT_EQ(d.GetNumberOfOutliers(), d.GetNumberOfPoints());
+  }
+}
+
+TEST(OutlierDetection, NoisySurfacesAndThinWallsAreNotVolumes)
+{
+  // Fibonacci sphere of 4000 points: spacing about sqrt(4 pi / 4000) = 0.056.
+  std::vector<double> sphere = solt_test::FibonacciSphere(4000);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.3 * 0.056);
+  for (double& c : sphere)
+  {
+    c += noise(rng);
+  }
+  for (const auto& xyz : { sphere, TwoJitteredPlanes(30, 1.5, 2), TwoJitteredPlanes(30, 1.0, 2) })
+  {
+    auto nbrs = KNearest(xyz);
+    std::vector<double> normals;
+    const auto d = Scored(xyz, nbrs, normals);
+    EXPECT_LT(d.GetMedianSpread(), 0.12);
+    EXPECT_FALSE(d.IsVolume());
+    EXPECT_LT(d.GetNumberOfOutliers(), d.GetNumberOfPoints() / 100);
+  }
+}

@@ -187,6 +187,28 @@ TEST(SOLTSurfaceOutliers, AllPointsFlaggedGivesAWarningAndNoTriangles)
   EXPECT_EQ(messages.Warnings, 1);
 }
 
+// Volume noise with the default threshold: every point flagged by the cloud-wide term,
+// one warning that says the neighbourhoods fill a volume, no triangle.
+TEST(SOLTSurfaceOutliers, VolumeNoiseGivesAWarningAndNoTriangles)
+{
+  std::vector<double> xyz;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (int i = 0; i < 3 * 3000; ++i)
+  {
+    xyz.push_back(uni(rng));
+  }
+  vtkNew<vtkSOLTSurface> f;
+  solt_test::MessageCounter messages(f);
+  auto out = RunFilter(f, solt_test::CloudOf(xyz));
+  EXPECT_EQ(f->GetNumberOfOutliers(), 3000);
+  EXPECT_EQ(out->GetNumberOfPolys(), 0);
+  EXPECT_EQ(out->GetNumberOfPoints(), 3000);
+  EXPECT_EQ(messages.Warnings, 1);
+  EXPECT_NE(messages.LastWarning.find("fill a volume"), std::string::npos)
+    << messages.LastWarning;
+}
+
 TEST(SOLTSurfaceOutliers, IdenticalForOneAndTwoThreads)
 {
   auto cloud = SphereWithBoxOutliers(200, 9);
