@@ -3,6 +3,7 @@
 // counts, the switches, all-noise clouds, thread independence.
 #include "AnalyticShapes.h"
 #include "MessageCounter.h"
+#include "TestData.h"
 #include "vtkSOLTSurface.h"
 
 #include "vtkCellArray.h"
@@ -40,16 +41,7 @@ vtkSmartPointer<vtkPolyData> SphereWithBoxOutliers(int count, unsigned seed)
       ++added;
     }
   }
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(static_cast<vtkIdType>(xyz.size() / 3));
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    pts->SetPoint(i, &xyz[3 * i]);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  return pd;
+  return solt_test::CloudOf(xyz);
 }
 
 vtkSmartPointer<vtkPolyData> RunFilter(vtkSOLTSurface* f, vtkPolyData* cloud)
@@ -193,6 +185,28 @@ TEST(SOLTSurfaceOutliers, AllPointsFlaggedGivesAWarningAndNoTriangles)
   EXPECT_EQ(out->GetNumberOfPolys(), 0);
   EXPECT_EQ(out->GetNumberOfPoints(), 2000);
   EXPECT_EQ(messages.Warnings, 1);
+}
+
+// Volume noise with the default threshold: every point flagged by the cloud-wide term,
+// one warning that says the neighbourhoods fill a volume, no triangle.
+TEST(SOLTSurfaceOutliers, VolumeNoiseGivesAWarningAndNoTriangles)
+{
+  std::vector<double> xyz;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (int i = 0; i < 3 * 3000; ++i)
+  {
+    xyz.push_back(uni(rng));
+  }
+  vtkNew<vtkSOLTSurface> f;
+  solt_test::MessageCounter messages(f);
+  auto out = RunFilter(f, solt_test::CloudOf(xyz));
+  EXPECT_EQ(f->GetNumberOfOutliers(), 3000);
+  EXPECT_EQ(out->GetNumberOfPolys(), 0);
+  EXPECT_EQ(out->GetNumberOfPoints(), 3000);
+  EXPECT_EQ(messages.Warnings, 1);
+  EXPECT_NE(messages.LastWarning.find("fill a volume"), std::string::npos)
+    << messages.LastWarning;
 }
 
 TEST(SOLTSurfaceOutliers, IdenticalForOneAndTwoThreads)
