@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBlueNoiseResampler.h"
 
+#include "Core/AttributePolicy.h"
 #include "Core/Sampler.h"
 #include "Core/Stopwatch.h"
 #include "Core/SurfaceRelaxation.h"
@@ -25,6 +26,7 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -33,6 +35,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -145,6 +148,32 @@ vtkSmartPointer<vtkFloatArray> MakeNormals(
     }
   });
   return normals;
+}
+
+//------------------------------------------------------------------------------
+// The input's normals: the normals attribute, else a 3-component floating "Normals".
+vtkDataArray* InputNormals(vtkPointData* inPD)
+{
+  if (vtkDataArray* normals = inPD->GetNormals())
+  {
+    return normals;
+  }
+  vtkDataArray* named = inPD->GetArray("Normals");
+  return named && named->GetNumberOfComponents() == 3 &&
+      !SOLTIsIntegralType(named->GetDataType())
+    ? named
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::string JoinNames(const std::vector<std::string>& names)
+{
+  std::string joined;
+  for (const std::string& name : names)
+  {
+    joined += (joined.empty() ? "" : ", ") + name;
+  }
+  return joined.empty() ? "none" : joined;
 }
 
 //------------------------------------------------------------------------------
@@ -271,6 +300,51 @@ bool vtkBlueNoiseResampler::ValidateParameters()
 }
 
 //------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::ResolveAttributePolicy(
+  vtkPointData* inPD, std::vector<solt::AttributeKind>& kinds)
+{
+  const solt::AttributeOverrides overrides =
+    solt::AttributeOverrides::Parse(this->CategoricalArrays, this->ContinuousArrays);
+  const std::vector<std::string> both = overrides.Conflicts();
+  if (!both.empty())
+  {
+    vtkErrorMacro("Arrays listed both in CategoricalArrays and in ContinuousArrays: "
+      << JoinNames(both) << "; list each in one of them.");
+    return false;
+  }
+  std::vector<std::string> existing;
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+  {
+    const char* name = inPD->GetArrayName(a);
+    existing.emplace_back(name ? name : "");
+  }
+  const std::vector<std::string> missing = overrides.Missing(existing);
+  if (!missing.empty())
+  {
+    std::vector<std::string> named;
+    std::copy_if(existing.begin(), existing.end(), std::back_inserter(named),
+      [](const std::string& n) { return !n.empty(); });
+    vtkWarningMacro("The attribute policy names arrays the input does not have: "
+      << JoinNames(missing) << " (the input point arrays: " << JoinNames(named) << ").");
+  }
+  vtkDataArray* normals = InputNormals(inPD);
+  if (normals && normals->GetName() &&
+    std::count(overrides.Categorical.begin(), overrides.Categorical.end(), normals->GetName()))
+  {
+    vtkWarningMacro("CategoricalArrays names the normals '"
+      << normals->GetName() << "': normals are always blended and renormalised.");
+  }
+  kinds.clear();
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = inPD->GetArray(a);
+    const bool integral = array && SOLTIsIntegralType(array->GetDataType());
+    kinds.push_back(overrides.Kind(existing[a], integral));
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 solt::SamplingParameters vtkBlueNoiseResampler::GetSamplingParameters()
 {
   solt::SamplingParameters p;
@@ -323,7 +397,8 @@ bool vtkBlueNoiseResampler::Relax(const solt::TriangleSoup& soup, double area,
 
 //------------------------------------------------------------------------------
 void vtkBlueNoiseResampler::WriteOutput(vtkPolyData* input, const SOLTPolyDataSoup& gathered,
-  const solt::SamplingResult& result, vtkPolyData* output)
+  const solt::SamplingResult& result, const std::vector<solt::AttributeKind>& kinds,
+  vtkPolyData* output)
 {
   const solt::TriangleSoup& soup = gathered.Soup;
   const solt::SampleSet& samples = result.Samples;
@@ -334,14 +409,25 @@ void vtkBlueNoiseResampler::WriteOutput(vtkPolyData* input, const SOLTPolyDataSo
   output->SetVerts(MakeVertices(n));
   vtkPointData* inPD = input->GetPointData();
   vtkPointData* outPD = output->GetPointData();
-  vtkDataArray* inNormals = inPD->GetNormals();
+  vtkDataArray* inNormals = InputNormals(inPD);
+  const std::vector<vtkIdType> dominant = SOLTDominantSources(soup, gathered.Original, samples);
+  vtkNew<vtkStringArray> policy;
+  policy->SetName("AttributePolicy");
   for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* src = inPD->GetArray(a);
     if (src && src != inNormals)
     {
-      outPD->AddArray(SOLTTransferAttribute(src, soup, gathered.Original, samples));
+      outPD->AddArray(
+        SOLTTransferAttribute(src, kinds[a], soup, gathered.Original, samples, dominant));
+      policy->InsertNextValue(std::string(src->GetName() ? src->GetName() : "") + ":" +
+        solt::AttributeKindName(kinds[a]));
     }
+  }
+  if (inNormals)
+  {
+    policy->InsertNextValue(std::string(inNormals->GetName() ? inNormals->GetName() : "") +
+      ":" + solt::AttributeKindName(solt::AttributeKind::Continuous));
   }
   outPD->SetNormals(MakeNormals(gathered, inNormals, samples));
   outPD->AddArray(MakeSourceTriangles(soup, samples));
@@ -349,6 +435,8 @@ void vtkBlueNoiseResampler::WriteOutput(vtkPolyData* input, const SOLTPolyDataSo
   {
     AddFeatureArrays(soup, result, outPD);
   }
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  output->GetFieldData()->AddArray(policy);
   AddFieldValue(output, "MinimumDistance", SmallestPairDistance(result));
   if (this->SamplingMode == BLUE_NOISE_DISTANCE)
   {
@@ -394,6 +482,11 @@ int vtkBlueNoiseResampler::RequestData(
     vtkErrorMacro("The input has no polygons: resample a surface (run SOLT Surface on a cloud first).");
     return 1;
   }
+  std::vector<solt::AttributeKind> kinds;
+  if (!this->ResolveAttributePolicy(input->GetPointData(), kinds))
+  {
+    return 1;
+  }
   SOLTPolyDataSoup gathered;
   gathered.Gather(input, this->UseMultiplicityWeights);
   if (gathered.InvalidCells > 0)
@@ -430,10 +523,17 @@ int vtkBlueNoiseResampler::RequestData(
     return 1;
   }
   solt::Stopwatch clock;
-  this->WriteOutput(input, gathered, result, output);
+  this->WriteOutput(input, gathered, result, kinds, output);
   this->AttributeTime = clock.Seconds();
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkBlueNoiseResampler::~vtkBlueNoiseResampler()
+{
+  this->SetCategoricalArrays(nullptr);
+  this->SetContinuousArrays(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -455,4 +555,8 @@ void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumFeatureSize: " << this->MinimumFeatureSize << "\n";
   os << indent << "FeatureDetectionMethod: " << this->FeatureDetectionMethod << "\n";
   os << indent << "FeatureMinimumMultiplicity: " << this->FeatureMinimumMultiplicity << "\n";
+  os << indent << "CategoricalArrays: "
+     << (this->CategoricalArrays ? this->CategoricalArrays : "(none)") << "\n";
+  os << indent << "ContinuousArrays: "
+     << (this->ContinuousArrays ? this->ContinuousArrays : "(none)") << "\n";
 }

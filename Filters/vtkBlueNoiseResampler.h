@@ -47,12 +47,36 @@
  * break the distance guarantee (a warning says so).
  *
  * Output: points (double for double input, float otherwise) with one vertex cell each;
- * point arrays `Normals` (the input's point normals interpolated and normalised; the
- * triangle's geometric normal when the input has none), every other input point array
- * (floating-point arrays interpolated barycentrically, integer arrays -- ids, labels,
- * categories -- from the nearest vertex), `SourceTriangle` (the input cell of each point).
- * Field data: `MinimumDistance` (the smallest distance between two output points),
- * `RequestedMinimumDistance` (distance mode), `Seed`.
+ * point arrays `Normals` (the input's point normals -- the normals attribute, else a
+ * 3-component floating array named `Normals` -- interpolated and normalised; the
+ * triangle's geometric normal when the input has none), every other numeric input point
+ * array by its attribute policy (below), `SourceTriangle` (the input cell of each point).
+ * Field data: the input's field data (shallow copy), then the filter's own arrays, which
+ * replace input arrays of the same name: `MinimumDistance` (the smallest distance between
+ * two output points), `RequestedMinimumDistance` (distance mode), `Seed`,
+ * `AttributePolicy` (strings "name:categorical" or "name:continuous", one per
+ * transferred input point array, Normals included when the input has them).
+ *
+ * **Attribute policy** (Filters/Core/AttributePolicy.h, docs/attributes.md). Each input
+ * point array is CONTINUOUS (the barycentric blend of the sample's triangle's three
+ * vertices, in double; integer types rounded to nearest and clamped to their range) or
+ * CATEGORICAL (the value of one vertex: the largest barycentric weight, ties to the
+ * smallest input point id; the same vertex for every categorical array of a sample, so
+ * a ReturnNumber stays paired with its NumberOfReturns). Default rule, first match wins:
+ *  1. the name is listed in `CategoricalArrays` or `ContinuousArrays`;
+ *  2. CATEGORICAL for the known categorical names Classification, ReturnNumber,
+ *     NumberOfReturns, PointSourceId, UserData, ScannerChannel, ClassificationFlags,
+ *     ScanDirectionFlag, EdgeOfFlightLine, Class (any case) and for id and label names
+ *     (Id, Ids, Label, Labels; a name ending in Id, Ids, ID, IDs, Label, Labels after a
+ *     lower-case letter or digit, or in _id, _ids, _label, _labels), whatever the type;
+ *  3. CONTINUOUS for the default continuous names Intensity, Colors, Color, RGB, RGBA,
+ *     NIR, Red, Green, Blue, Infrared, ScanAngleRank (any case), whatever the type;
+ *  4. CATEGORICAL for any other integer array, CONTINUOUS for any other floating one.
+ * The normals are always blended and renormalised. Non-numeric arrays (strings) are not
+ * carried. A name in both lists is an error (empty output); a listed name that is not an
+ * input point array gives a warning naming it and the arrays that exist. The policy is
+ * the same in every mode, with feature-aware sampling and after relaxation (the
+ * attributes are transferred once, from each final sample's triangle and weights).
  *
  * Determinism: candidate i depends only on Seed and i, and every selection breaks ties
  * by index: the output is identical for any thread count.
@@ -79,8 +103,12 @@
 #include "SOLTFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <vector> // For the attribute kinds
+
+class vtkPointData;
 namespace solt
 {
+enum class AttributeKind;
 struct Execution;
 struct SamplingParameters;
 struct SamplingResult;
@@ -220,6 +248,17 @@ public:
   vtkGetMacro(FeatureMinimumMultiplicity, int);
   ///@}
 
+  ///@{
+  /// Attribute policy overrides (see the class description): names of input point arrays,
+  /// separated by ',' or ';' (blanks around a name are ignored), forced CATEGORICAL
+  /// (`CategoricalArrays`) or CONTINUOUS (`ContinuousArrays`). Default null (empty): the
+  /// default rule for every array. Names compare exactly (case-sensitive).
+  vtkSetStringMacro(CategoricalArrays);
+  vtkGetStringMacro(CategoricalArrays);
+  vtkSetStringMacro(ContinuousArrays);
+  vtkGetStringMacro(ContinuousArrays);
+  ///@}
+
   /// Estimated peak memory in bytes of sampling `numberOfPoints` output points in mode
   /// `samplingMode` with `candidateFactor` candidates each (the estimate the filter refuses
   /// a request with, above 80% of the physical memory; for callers that check first).
@@ -236,7 +275,7 @@ public:
 
 protected:
   vtkBlueNoiseResampler() = default;
-  ~vtkBlueNoiseResampler() override = default;
+  ~vtkBlueNoiseResampler() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -255,6 +294,8 @@ protected:
   int MinimumFeatureSize = 10;
   int FeatureDetectionMethod = TRIANGLE_NORMALS;
   int FeatureMinimumMultiplicity = 2;
+  char* CategoricalArrays = nullptr;
+  char* ContinuousArrays = nullptr;
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;
@@ -263,11 +304,13 @@ protected:
 
 private:
   bool ValidateParameters();
+  bool ResolveAttributePolicy(vtkPointData* inPD, std::vector<solt::AttributeKind>& kinds);
   solt::SamplingParameters GetSamplingParameters();
   bool Relax(const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
     solt::SamplingResult& result);
   void WriteOutput(vtkPolyData* input, const SOLTPolyDataSoup& gathered,
-    const solt::SamplingResult& result, vtkPolyData* output);
+    const solt::SamplingResult& result, const std::vector<solt::AttributeKind>& kinds,
+    vtkPolyData* output);
 
   vtkBlueNoiseResampler(const vtkBlueNoiseResampler&) = delete;
   void operator=(const vtkBlueNoiseResampler&) = delete;

@@ -22,6 +22,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -646,9 +647,10 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
-  // Same points, same ids, every input point array passed through.
+  // Same points, same ids, every input point array and the field data passed through.
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
   SurfaceArrays arrays(numPts);
   SOLTSurfaceDenoising denoising(this->Denoise, output);
 

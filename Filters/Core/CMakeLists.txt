@@ -25,6 +25,7 @@ endif ()
 
 add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
+  AttributePolicy.cxx
   DelaunayFan.cxx
   Denoising.cxx
   EliminationSamplers.cxx
