@@ -435,7 +435,8 @@ void vtkBlueNoiseResampler::WriteOutput(vtkPolyData* input, const SOLTPolyDataSo
   {
     AddFeatureArrays(soup, result, outPD);
   }
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  // The input's field data is in the output already (vtkDemandDrivenPipeline passes it
+  // before RequestData); AddArray replaces an input array of the same name.
   output->GetFieldData()->AddArray(policy);
   AddFieldValue(output, "MinimumDistance", SmallestPairDistance(result));
   if (this->SamplingMode == BLUE_NOISE_DISTANCE)

@@ -22,7 +22,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -647,10 +646,10 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
-  // Same points, same ids, every input point array and the field data passed through.
+  // Same points, same ids, every input point array passed through (the executive has
+  // passed the input's field data already: vtkDemandDrivenPipeline::ExecuteDataStart).
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());
-  output->GetFieldData()->ShallowCopy(input->GetFieldData());
   SurfaceArrays arrays(numPts);
   SOLTSurfaceDenoising denoising(this->Denoise, output);
 

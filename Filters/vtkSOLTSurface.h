@@ -52,7 +52,7 @@
  * precision; the input is not modified) and the float point array `DenoiseDisplacement`
  * holds the length of each point's move (0 for skipped points, and for all points when
  * the run stopped early); cell array `Multiplicity` (unsigned char); the input's field
- * data (shallow copy: a reader's georeferencing reaches the writer). Existing input
+ * data (passed by the VTK executive: a reader's georeferencing reaches the writer). Existing input
  * cells are ignored. A warning says when more than 30% of the points are outliers;
  * when all are, the output has no triangle.
  *
