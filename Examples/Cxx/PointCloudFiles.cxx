@@ -7,6 +7,7 @@
 #include "vtkNew.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkFieldData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPoints.h"
@@ -429,6 +430,7 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
   result.Cloud = vtkSmartPointer<vtkPolyData>::New();
   result.Cloud->SetPoints(result.Data->GetPoints());
   result.Cloud->GetPointData()->PassData(result.Data->GetPointData());
+  result.Cloud->GetFieldData()->PassData(result.Data->GetFieldData()); // georeferencing
   return result;
 }
 

@@ -50,7 +50,7 @@ bool IsSurfaceOutputFormat(const std::string& ext);
 struct InputCloud
 {
   vtkSmartPointer<vtkPointSet> Data;  ///< as read, cells included
-  vtkSmartPointer<vtkPolyData> Cloud; ///< its points and point arrays only
+  vtkSmartPointer<vtkPolyData> Cloud; ///< its points, point arrays and field data only
   std::string Format;                 ///< lower-case extension
   long long SkippedNonFinite = 0;     ///< rows dropped by the text readers
 };

@@ -3,6 +3,7 @@
 
 #include "PointCloudFiles.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -77,6 +78,39 @@ double Real(const std::string& option, const std::string& text, double lo, doubl
       (outOfRange ? ", which is out of range for a double" : ""));
   }
   return v;
+}
+
+// A list of point array names separated by commas (or semicolons), blanks around each
+// name trimmed; an empty list or an empty name is an error. Returns the names.
+std::vector<std::string> ArrayNames(const std::string& option, const std::string& text)
+{
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  while (begin <= text.size())
+  {
+    const std::size_t end = std::min(text.find_first_of(",;", begin), text.size());
+    std::string name = text.substr(begin, end - begin);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    if (name.empty())
+    {
+      Usage(option + " needs point array names separated by commas, got '" + text + "'" +
+        (text.find_first_not_of(" \t,;") == std::string::npos ? "" : " (an empty name)"));
+    }
+    names.push_back(name);
+    begin = end + 1;
+  }
+  return names;
+}
+
+std::string JoinNames(const std::vector<std::string>& names)
+{
+  std::string joined;
+  for (const std::string& name : names)
+  {
+    joined += (joined.empty() ? "" : ",") + name;
+  }
+  return joined;
 }
 
 bool OnOff(const std::string& option, const std::string& text)
@@ -167,6 +201,17 @@ Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude
   --feature-min-multiplicity M  SOLT triangles proposed by fewer than M fans do not
                        count for the crease detection, 1..255 (default 2; no effect on a
                        mesh's own triangles, which have no Multiplicity)
+
+Point arrays (vtkBlueNoiseResampler's attribute policy, docs/attributes.md): categorical
+arrays take the values of one source point (the same point for all of them), continuous
+ones are blended (integers rounded). Default: Classification, ReturnNumber,
+NumberOfReturns, PointSourceId, UserData, ScannerChannel, ClassificationFlags,
+ScanDirectionFlag, EdgeOfFlightLine, Class, id and label names and other integer arrays
+categorical; Intensity, Colors, Color, RGB, RGBA, NIR, Red, Green, Blue, Infrared,
+ScanAngleRank and floating-point arrays continuous.
+  --categorical NAMES  comma-separated point array names forced categorical
+  --continuous NAMES   comma-separated point array names forced continuous (a name in
+                       both lists is an error; a name the input lacks is a warning)
 
 SOLT surface (vtkSOLTSurface; with --surface-from solt, or a cloud input):
   --neighborhood knn|radius  how neighbourhoods are gathered (default knn)
@@ -295,6 +340,14 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     { "--feature-min-multiplicity",
       [&](const std::string& n, const std::string& v) {
         o.FeatureMinMultiplicity = static_cast<int>(Integer(n, v, 1, 255));
+      } },
+    { "--categorical",
+      [&](const std::string& n, const std::string& v) {
+        o.CategoricalArrays = JoinNames(ArrayNames(n, v));
+      } },
+    { "--continuous",
+      [&](const std::string& n, const std::string& v) {
+        o.ContinuousArrays = JoinNames(ArrayNames(n, v));
       } },
     { "--volume", [&](const std::string& n, const std::string& v) { o.Volume = OnOff(n, v); } },
     { "--volume-resolution",
@@ -479,6 +532,24 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage("--feature-aware works with blue-noise target counts only (not with --mode random, "
           "--mode farthest, --min-distance or --relax)");
+  }
+  if (has("--categorical") && has("--continuous"))
+  {
+    const std::vector<std::string> categorical = ArrayNames("--categorical", o.CategoricalArrays);
+    const std::vector<std::string> continuous = ArrayNames("--continuous", o.ContinuousArrays);
+    std::vector<std::string> both;
+    for (const std::string& name : categorical)
+    {
+      if (std::find(continuous.begin(), continuous.end(), name) != continuous.end())
+      {
+        both.push_back(name);
+      }
+    }
+    if (!both.empty())
+    {
+      Usage("--categorical and --continuous both name " + JoinNames(both) +
+        " (an array is one or the other)");
+    }
   }
   if (!o.Volume && (has("--volume-resolution") || has("--volume-neighbors")))
   {

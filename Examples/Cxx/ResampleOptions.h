@@ -9,6 +9,7 @@
  * documented range (no silent clamping), conflicting options (`--target`, `--ratio`,
  * `--min-distance` are mutually exclusive; `--mode random` with `--min-distance`;
  * `--neighbors` with radius neighbourhoods; `--feature-*` without `--feature-aware on`,
+ * an array name both in `--categorical` and in `--continuous`,
  * or feature-aware sampling with `--mode random`, `--min-distance` or `--relax`; SOLT
  * options with `--surface-from input`) and unsupported file extensions throw
  * UsageError, whose what() is the one line the tool prints before exiting with code 2.
@@ -83,6 +84,9 @@ struct ResampleOptions
   double FeatureBand = 2.0;
   bool FeaturePlanes = false; // --feature-method planes
   int FeatureMinMultiplicity = 2;
+  /// --categorical / --continuous NAMES: the attribute policy overrides, as
+  /// vtkBlueNoiseResampler's CategoricalArrays / ContinuousArrays ("" = not given).
+  std::string CategoricalArrays, ContinuousArrays;
 
   // vtkResamplingMetrics
   long long CoverageSamples = 200000;

@@ -752,6 +752,8 @@ void Resample(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obse
   resampler->SetFeatureDetectionMethod(o.FeaturePlanes ? vtkBlueNoiseResampler::PLANE_PAIRS
                                                        : vtkBlueNoiseResampler::TRIANGLE_NORMALS);
   resampler->SetFeatureMinimumMultiplicity(o.FeatureMinMultiplicity);
+  resampler->SetCategoricalArrays(o.CategoricalArrays.c_str());
+  resampler->SetContinuousArrays(o.ContinuousArrays.c_str());
   resampler->Update();
   CheckStage(capture, "resampling");
   r.Resampled = resampler->GetOutput();

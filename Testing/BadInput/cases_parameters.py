@@ -82,6 +82,23 @@ def cases():
         for value in values:
             out.append(Case(_name(option, value), _bad(option, value), code=2,
                             outputs=["out.xyz", "m.json"], protect=["in.xyz"], names=option))
+    # Attribute policy lists: empty, separators only, an empty name, a name in both.
+    for label, args in (("categorical_empty", ["--categorical", ""]),
+                        ("continuous_separators_only", ["--continuous", " ,; "]),
+                        ("categorical_empty_name", ["--categorical", "Classification,,Intensity"]),
+                        ("array_in_both_lists", ["--categorical", "Intensity",
+                                                 "--continuous", "GpsTime;Intensity"])):
+        out.append(Case("parameter_" + label, _cloud(sphere(400), *args), code=2,
+                        outputs=["out.xyz"], protect=["in.xyz"],
+                        names="Intensity" if label == "array_in_both_lists" else args[0]))
+    # A name the cloud does not have: a warning naming it and the arrays it has.
+
+    def names_the_arrays(w, err):
+        assert "NoSuchArray" in err and "Normals" in err, "the warning names the arrays"
+        expect_count(os.path.join(w, "out.xyz"), 300)
+    out.append(Case("parameter_categorical_unknown_array",
+                    _cloud(sphere(400), "--target", 300, "--categorical", "NoSuchArray"),
+                    expect="warning", outputs=["out.xyz"], check=names_the_arrays))
     # Too few points: the CLI needs three.
     for n in (1, 2):
         out.append(Case("cloud_of_%d_points" % n, _cloud(sphere(n)), code=1,

@@ -7,7 +7,8 @@
 
 Input files are generated here (numpy only, no VTK Python): a sphere cloud, an icosphere
 mesh, written as PLY, VTP, OBJ, STL (ASCII and binary), XYZ, PTS and PCD (ASCII and
-binary). Success cases check exit code 0, an empty stderr and the requested point count
+binary). One case, attribute_policy_on_vtp_arrays, writes and reads .vtp point arrays
+through VTK's Python modules (vtkmodules: python3-vtk9, or ParaView's), imported there. Success cases check exit code 0, an empty stderr and the requested point count
 read back from the output. Error cases check the exit code, exactly one line on stderr
 and that the output directory holds no output (nor any temporary file) afterwards.
 """
@@ -412,6 +413,108 @@ def write_vtp_and_surface(t):
     check('Name="Multiplicity"' in surface, "the SOLT keeps its Multiplicity array")
 
 
+def write_las_like_vtp(path):
+    """The sphere cloud with the point arrays of a LAS file (names and types of a LAS
+    reader), values varying from point to point, and LAS field data."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    p, _ = sphere_cloud()
+    rng = np.random.default_rng(7)
+    returns = rng.integers(1, 6, N)
+    arrays = {
+        "Classification": rng.choice([2, 3, 5, 6, 9], N).astype(np.uint8),
+        "NumberOfReturns": returns.astype(np.uint8),
+        "ReturnNumber": (1 + rng.integers(0, 5, N) % returns).astype(np.uint8),
+        "PointSourceId": rng.integers(100, 107, N).astype(np.uint16),
+        "Intensity": (30000 + 20000 * p[:, 0] + rng.integers(0, 997, N)).astype(np.uint16),
+        "Colors": rng.integers(0, 65536, (N, 3)).astype(np.uint16),
+        "GpsTime": 4.0e8 + 10.0 * p[:, 0],
+    }
+    pts = vtkPoints()
+    pts.SetData(numpy_to_vtk(np.ascontiguousarray(p), deep=1))
+    cloud = vtkPolyData()
+    cloud.SetPoints(pts)
+    for name, values in arrays.items():
+        a = numpy_to_vtk(np.ascontiguousarray(values), deep=1)
+        a.SetName(name)
+        cloud.GetPointData().AddArray(a)
+    origin = numpy_to_vtk(np.array([[500000.0, 4100000.0, 120.0]]), deep=1)
+    origin.SetName("LASOrigin")
+    cloud.GetFieldData().AddArray(origin)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(cloud)
+    writer.SetDataModeToBinary()
+    check(writer.Write() == 1, "cannot write %s" % path)
+
+
+def read_vtp_arrays(path):
+    """(points' triangles or None, {point array name: numpy}, {field array name: values})."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    pd = reader.GetOutput()
+    pda, fd = pd.GetPointData(), pd.GetFieldData()
+    arrays = {pda.GetArrayName(k): vtk_to_numpy(pda.GetArray(k))
+              for k in range(pda.GetNumberOfArrays()) if pda.GetArray(k)}
+    fields = {}
+    for k in range(fd.GetNumberOfArrays()):
+        a = fd.GetAbstractArray(k)
+        fields[a.GetName()] = vtk_to_numpy(a) if fd.GetArray(k) else \
+            [a.GetValue(i) for i in range(a.GetNumberOfValues())]
+    tris = None
+    if pd.GetNumberOfPolys() > 0:
+        tris = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return tris, arrays, fields
+
+
+@case
+def attribute_policy_on_vtp_arrays(t):
+    write_las_like_vtp(t.path("in.vtp"))
+    t.ok("in.vtp", "out.vtp", "--target", 1500, "--surface", "solt.vtp")
+    tris, src, _ = read_vtp_arrays(t.path("solt.vtp"))
+    _, out, fields = read_vtp_arrays(t.path("out.vtp"))
+    check(tris is not None, "the SOLT surface has triangles")
+    categorical = ["Classification", "ReturnNumber", "NumberOfReturns", "PointSourceId"]
+    for name in categorical + ["Intensity", "Colors", "GpsTime"]:
+        check(name in out, "the output keeps the point array %s" % name)
+        check(out[name].dtype == src[name].dtype, "%s keeps its type" % name)
+    vertices = tris[out["SourceTriangle"]]  # (samples, 3) input point ids
+    source = np.stack([src[name][vertices] for name in categorical], -1)  # (s, 3, arrays)
+    sample = np.stack([out[name] for name in categorical], -1)[:, None, :]
+    check(np.all(np.any(np.all(source == sample, -1), 1)),
+          "each sample's categorical tuple is the tuple of one vertex of its triangle")
+    check(set(np.unique(out["Classification"])) <= {2, 3, 5, 6, 9}, "no blended class")
+    intensity = src["Intensity"][vertices].astype(float)
+    value = out["Intensity"].astype(float)[:, None]
+    check(np.all((intensity.min(1, keepdims=True) <= value) &
+                 (value <= intensity.max(1, keepdims=True))), "Intensity within its triangle")
+    blended = np.mean(~np.any(intensity == value, 1))
+    check(blended > 0.5, "Intensity is blended (%.0f%% of samples not a vertex value)" % (100 * blended))
+    check("LASOrigin" in fields and
+          np.array_equal(fields["LASOrigin"].ravel(), [500000.0, 4100000.0, 120.0]),
+          "the input's field data (LASOrigin) reaches the output")
+    check("Intensity:continuous" in fields.get("AttributePolicy", []), "the policy is listed")
+    # The overrides flip the policy: Intensity from one vertex, Classification blended.
+    t.ok("in.vtp", "flip.vtp", "--target", 1500, "--categorical", "Intensity",
+         "--continuous", "Classification")
+    _, flip, fields = read_vtp_arrays(t.path("flip.vtp"))
+    vertices = tris[flip["SourceTriangle"]]
+    check(np.all(np.any(src["Intensity"][vertices] == flip["Intensity"][:, None], 1)),
+          "--categorical Intensity: every value is a vertex's")
+    check("Intensity:categorical" in fields["AttributePolicy"] and
+          "Classification:continuous" in fields["AttributePolicy"], "the policy lists the overrides")
+    # A name the input lacks: a warning naming it, the output still written.
+    proc = t.ok("in.vtp", "warn.vtp", "--target", 300, "--categorical", "Clasification")
+    check("Clasification" in proc.stderr and "Classification" in proc.stderr,
+          "the warning names the unknown array and the arrays that exist")
+    check(os.path.exists(t.path("warn.vtp")), "the output is written despite the warning")
+
+
 @case
 def metrics_json(t):
     t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--metrics", "m.json",
@@ -716,7 +819,7 @@ def help_lists_every_option(t):
                    "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
                    "--volume-neighbors", "--feature-aware", "--feature-angle",
                    "--feature-density", "--feature-band", "--feature-method", "--threads",
-                   "Exit codes"):
+                   "--categorical", "--continuous", "Exit codes"):
         check(option in proc.stdout, "--help does not mention %s" % option)
     check("(default" in proc.stdout, "--help states defaults")
 
@@ -905,7 +1008,8 @@ def error_impossible_values(t):
                  ("--min-distance", "0"), ("--threads", "0"), ("--neighbors", "2"),
                  ("--neighbors", "65"), ("--relax", "-1"), ("--tangent-threshold", "1.5"),
                  ("--mode", "poisson"), ("--exact-count", "on"), ("--radius", "-1"),
-                 ("--feature-aware", "on", "--feature-min-multiplicity", "0")):
+                 ("--feature-aware", "on", "--feature-min-multiplicity", "0"),
+                 ("--categorical", ""), ("--continuous", " , "), ("--categorical", "a,,b")):
         t.fails(2, name, "out.xyz", *args)
 
 
@@ -924,6 +1028,9 @@ def error_conflicting_options(t):
     t.fails(2, name, "out.xyz", "--feature-aware", "on", "--mode", "random")
     t.fails(2, name, "out.xyz", "--feature-aware", "on", "--relax", 3)
     t.fails(2, name, "out.xyz", "--volume", "off", "--volume-resolution", 32)
+    line = t.fails(2, name, "out.xyz", "--categorical", "Classification,Intensity",
+                   "--continuous", "Intensity")
+    check("Intensity" in line, "the message names the array in both lists")
     t.fails(2, name)
 
 
