@@ -304,6 +304,17 @@
         </Hints>
         <Documentation>SOLT triangles proposed by fewer fans than this do not count for the crease detection (as Feature Distance Field's Minimum Multiplicity; inputs without a Multiplicity array use every triangle). Default 2.</Documentation>
       </IntVectorProperty>
+
+      <StringVectorProperty name="CategoricalArrays" label="Categorical Arrays"
+        command="SetCategoricalArrays" number_of_elements="1" default_values=""
+        panel_visibility="advanced">
+        <Documentation>Point arrays, by name separated by commas or semicolons, that take the value of one source point (the triangle vertex of the largest barycentric weight, the same vertex for every categorical array of a sample), never a blend. Default empty: Classification, ReturnNumber, NumberOfReturns, PointSourceId, UserData, ScannerChannel, ClassificationFlags, ScanDirectionFlag, EdgeOfFlightLine, Class, id and label names (PointSourceId, SegmentLabel, ...) and every other integer array are categorical. A name listed here and in Continuous Arrays is an error; a name the input does not have gives a warning. The output field data AttributePolicy lists what each array got.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ContinuousArrays" label="Continuous Arrays"
+        command="SetContinuousArrays" number_of_elements="1" default_values=""
+        panel_visibility="advanced">
+        <Documentation>Point arrays, by name separated by commas or semicolons, blended barycentrically from the three vertices of the sample's triangle (in double; integer arrays rounded to nearest and clamped to their type's range). Default empty: floating-point arrays and Intensity, Colors, Color, RGB, RGBA, NIR, Red, Green, Blue, Infrared, ScanAngleRank (any type) are continuous. Normals are always blended and renormalised.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />
       </Hints>

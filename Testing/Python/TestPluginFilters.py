@@ -118,6 +118,24 @@ for mode in domain:
     check(out.GetPointData().GetArray("SourceTriangle") is not None, "%s: SourceTriangle array" % mode)
 resampler.SamplingMode = "Blue Noise (Target Count)"
 
+
+# --- Attribute policy: the defaults, then both overrides (advanced string properties). ---
+def policy_of(proxy):
+    entries = fetch(proxy).GetFieldData().GetAbstractArray("AttributePolicy")
+    return set(entries.GetValue(i) for i in range(entries.GetNumberOfValues())) if entries else set()
+
+
+policy = policy_of(resampler)
+check({"IsOutlier:categorical", "OutlierScore:continuous"} <= policy,
+      "default policy: integer IsOutlier categorical, float OutlierScore continuous %s" % policy)
+resampler.CategoricalArrays = "OutlierScore"
+resampler.ContinuousArrays = "IsOutlier"
+policy = policy_of(resampler)
+check({"IsOutlier:continuous", "OutlierScore:categorical"} <= policy,
+      "Categorical Arrays / Continuous Arrays flip the policy %s" % policy)
+resampler.CategoricalArrays = ""
+resampler.ContinuousArrays = ""
+
 # --- Resampling Metrics: a one-row table a user can read by column name. ----------------
 metrics = ResamplingMetrics(Reference=fandisk, Result=resampler)
 table = fetch(metrics)
