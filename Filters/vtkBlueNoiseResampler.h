@@ -52,8 +52,8 @@
  * triangle's geometric normal when the input has none), every other numeric input point
  * array by its attribute policy (below), `SourceTriangle` (the input cell of each point).
  * Field data: the input's field data (passed by the VTK executive), and the filter's own
- * arrays, which replace input arrays of the same name: `MinimumDistance` (the smallest distance between
- * two output points), `RequestedMinimumDistance` (distance mode), `Seed`,
+ * arrays, which replace input arrays of the same name: `MinimumDistance` (the smallest
+ * distance between two output points), `RequestedMinimumDistance` (distance mode), `Seed`,
  * `AttributePolicy` (strings "name:categorical" or "name:continuous", one per
  * transferred input point array, Normals included when the input has them).
  *

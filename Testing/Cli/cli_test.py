@@ -8,7 +8,8 @@
 Input files are generated here (numpy only, no VTK Python): a sphere cloud, an icosphere
 mesh, written as PLY, VTP, OBJ, STL (ASCII and binary), XYZ, PTS and PCD (ASCII and
 binary). One case, attribute_policy_on_vtp_arrays, writes and reads .vtp point arrays
-through VTK's Python modules (vtkmodules: python3-vtk9, or ParaView's), imported there. Success cases check exit code 0, an empty stderr and the requested point count
+through VTK's Python modules (vtkmodules: python3-vtk9, or ParaView's), imported
+there. Success cases check exit code 0, an empty stderr and the requested point count
 read back from the output. Error cases check the exit code, exactly one line on stderr
 and that the output directory holds no output (nor any temporary file) afterwards.
 """
@@ -494,7 +495,8 @@ def attribute_policy_on_vtp_arrays(t):
     check(np.all((intensity.min(1, keepdims=True) <= value) &
                  (value <= intensity.max(1, keepdims=True))), "Intensity within its triangle")
     blended = np.mean(~np.any(intensity == value, 1))
-    check(blended > 0.5, "Intensity is blended (%.0f%% of samples not a vertex value)" % (100 * blended))
+    check(blended > 0.5,
+          "Intensity is blended (%.0f%% of samples not a vertex value)" % (100 * blended))
     check("LASOrigin" in fields and
           np.array_equal(fields["LASOrigin"].ravel(), [500000.0, 4100000.0, 120.0]),
           "the input's field data (LASOrigin) reaches the output")
@@ -507,7 +509,8 @@ def attribute_policy_on_vtp_arrays(t):
     check(np.all(np.any(src["Intensity"][vertices] == flip["Intensity"][:, None], 1)),
           "--categorical Intensity: every value is a vertex's")
     check("Intensity:categorical" in fields["AttributePolicy"] and
-          "Classification:continuous" in fields["AttributePolicy"], "the policy lists the overrides")
+          "Classification:continuous" in fields["AttributePolicy"],
+          "the policy lists the overrides")
     # A name the input lacks: a warning naming it, the output still written.
     proc = t.ok("in.vtp", "warn.vtp", "--target", 300, "--categorical", "Clasification")
     check("Clasification" in proc.stderr and "Classification" in proc.stderr,

@@ -271,7 +271,8 @@ void ExpectDefaultPolicy(vtkPolyData* surface, vtkPolyData* out)
     ASSERT_EQ(classes.count(pd->GetArray("Classification")->GetTuple1(i)), 1u) << i;
     ASSERT_GE(MatchingVertex(surface, out, i, categorical), 0)
       << "sample " << i << ": the categorical tuple is no vertex's";
-    EXPECT_LE(pd->GetArray("ReturnNumber")->GetTuple1(i), pd->GetArray("NumberOfReturns")->GetTuple1(i));
+    EXPECT_LE(
+      pd->GetArray("ReturnNumber")->GetTuple1(i), pd->GetArray("NumberOfReturns")->GetTuple1(i));
     const auto v = SourceVertices(surface, out, i);
     for (const char* name : { "Intensity", "Colors", "NIR" })
     {
@@ -305,7 +306,8 @@ void ExpectDefaultPolicy(vtkPolyData* surface, vtkPolyData* out)
   EXPECT_GT(blendedIntensity, n / 2) << "Intensity is blended, not taken from a vertex";
   EXPECT_GT(blendedColor, n) << "Colors are blended (3 components per sample)";
   // The policy is listed, and the input's field data reached the output.
-  auto policy = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("AttributePolicy"));
+  auto policy =
+    vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("AttributePolicy"));
   ASSERT_NE(policy, nullptr);
   std::set<std::string> entries;
   for (vtkIdType k = 0; k < policy->GetNumberOfValues(); ++k)
@@ -396,7 +398,8 @@ TEST(AttributeTransfer, OverridesFlipThePolicy)
     bool isVertexValue = false;
     for (vtkIdType k : v)
     {
-      isVertexValue = isVertexValue || u == mesh->GetPointData()->GetArray("UserData")->GetTuple1(k);
+      isVertexValue =
+        isVertexValue || u == mesh->GetPointData()->GetArray("UserData")->GetTuple1(k);
     }
     blendedUser += !isVertexValue;
   }

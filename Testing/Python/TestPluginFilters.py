@@ -122,7 +122,9 @@ resampler.SamplingMode = "Blue Noise (Target Count)"
 # --- Attribute policy: the defaults, then both overrides (advanced string properties). ---
 def policy_of(proxy):
     entries = fetch(proxy).GetFieldData().GetAbstractArray("AttributePolicy")
-    return set(entries.GetValue(i) for i in range(entries.GetNumberOfValues())) if entries else set()
+    if not entries:
+        return set()
+    return set(entries.GetValue(i) for i in range(entries.GetNumberOfValues()))
 
 
 policy = policy_of(resampler)

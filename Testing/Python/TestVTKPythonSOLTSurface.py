@@ -49,12 +49,14 @@ b.SetInputConnection(f.GetOutputPort())
 b.SetTargetNumberOfPoints(2000)
 b.Update()
 check(b.GetOutput().GetNumberOfPoints() == 2000, "vtkBlueNoiseResampler: exactly 2000 points")
-check(b.GetCategoricalArrays() is None and b.GetContinuousArrays() is None, "no overrides by default")
+check(b.GetCategoricalArrays() is None and b.GetContinuousArrays() is None,
+      "no overrides by default")
 b.SetCategoricalArrays("OutlierScore")
 b.Update()
 entries = b.GetOutput().GetFieldData().GetAbstractArray("AttributePolicy")
 policy = set(entries.GetValue(i) for i in range(entries.GetNumberOfValues())) if entries else set()
-check({"OutlierScore:categorical", "IsOutlier:categorical", "LocalLengthScale:continuous"} <= policy,
+expected = {"OutlierScore:categorical", "IsOutlier:categorical", "LocalLengthScale:continuous"}
+check(expected <= policy,
       "SetCategoricalArrays from Python: %s" % sorted(policy))
 
 m = solt.vtkResamplingMetrics()
