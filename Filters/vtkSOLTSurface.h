@@ -52,8 +52,8 @@
  * precision; the input is not modified) and the float point array `DenoiseDisplacement`
  * holds the length of each point's move (0 for skipped points, and for all points when
  * the run stopped early); cell array `Multiplicity` (unsigned char); the input's field
- * data (passed by the VTK executive: a reader's georeferencing reaches the writer). Existing input
- * cells are ignored. A warning says when more than 30% of the points are outliers;
+ * data (passed by the VTK executive: a reader's georeferencing reaches the writer).
+ * Existing input cells are ignored. A warning says when more than 30% of the points are outliers;
  * when all are, the output has no triangle.
  *
  * Bad input never crashes: NaN/Inf points are skipped (counted in a warning), fewer than
