@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace solt_cli
@@ -78,10 +79,32 @@ vtkSmartPointer<vtkPolyData> MeshTriangles(vtkPointSet* data)
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPolyData> DensifiedCloud(
-  vtkPolyData* vertices, vtkPolyData* triangles, vtkIdType extra, int seed, vtkCommand* observer)
+// The names of a comma-separated list that are point arrays of `data`, comma-separated.
+std::string PointArraysOf(const std::string& list, vtkPolyData* data)
+{
+  std::string kept;
+  std::size_t begin = 0;
+  while (begin < list.size())
+  {
+    const std::size_t end = std::min(list.find(',', begin), list.size());
+    const std::string name = list.substr(begin, end - begin);
+    if (!name.empty() && data->GetPointData()->GetAbstractArray(name.c_str()))
+    {
+      kept += (kept.empty() ? "" : ",") + name;
+    }
+    begin = end + 1;
+  }
+  return kept;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> DensifiedCloud(vtkPolyData* vertices, vtkPolyData* triangles,
+  vtkIdType extra, int seed, vtkCommand* observer, const std::string& categorical,
+  const std::string& continuous)
 {
   vtkNew<vtkBlueNoiseResampler> sampler;
+  sampler->SetCategoricalArrays(PointArraysOf(categorical, triangles).c_str());
+  sampler->SetContinuousArrays(PointArraysOf(continuous, triangles).c_str());
   sampler->AddObserver(vtkCommand::ProgressEvent, observer);
   sampler->SetInputData(triangles);
   sampler->SetSamplingMode(vtkBlueNoiseResampler::BLUE_NOISE_COUNT);

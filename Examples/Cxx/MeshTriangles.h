@@ -37,10 +37,13 @@ vtkSmartPointer<vtkPolyData> MeshTriangles(vtkPointSet* data);
 
 /// The points of `vertices` followed by `extra` blue-noise points of `triangles`
 /// (vtkBlueNoiseResampler, target count, `seed`; `observer` gets its progress events);
-/// point arrays: those both have. Null when the resampler fails (its error is in VTK's
-/// messages).
-vtkSmartPointer<vtkPolyData> DensifiedCloud(
-  vtkPolyData* vertices, vtkPolyData* triangles, vtkIdType extra, int seed, vtkCommand* observer);
+/// point arrays: those both have, the added points' by the attribute policy with the
+/// comma-separated overrides `categorical` and `continuous` (--categorical/--continuous;
+/// names the mesh lacks are left to the main resampling's warning). Null when the
+/// resampler fails (its error is in VTK's messages).
+vtkSmartPointer<vtkPolyData> DensifiedCloud(vtkPolyData* vertices, vtkPolyData* triangles,
+  vtkIdType extra, int seed, vtkCommand* observer, const std::string& categorical = "",
+  const std::string& continuous = "");
 
 /// A --reference mesh: read like an input (PointCloudFiles.h), then its triangles;
 /// FileError naming `path` when it cannot be read or has no triangles.

@@ -671,8 +671,8 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   {
     CheckMemory(static_cast<double>(o.Densify), vtkBlueNoiseResampler::BLUE_NOISE_COUNT, 4.0,
       "lower --densify");
-    cloud = solt_cli::DensifiedCloud(
-      r.Input.Cloud, r.InputTriangles, static_cast<vtkIdType>(o.Densify), o.Seed, observer);
+    cloud = solt_cli::DensifiedCloud(r.Input.Cloud, r.InputTriangles,
+      static_cast<vtkIdType>(o.Densify), o.Seed, observer, o.CategoricalArrays, o.ContinuousArrays);
     CheckStage(capture, "--densify");
     if (!cloud)
     {

@@ -414,14 +414,15 @@ def write_vtp_and_surface(t):
     check('Name="Multiplicity"' in surface, "the SOLT keeps its Multiplicity array")
 
 
-def write_las_like_vtp(path):
-    """The sphere cloud with the point arrays of a LAS file (names and types of a LAS
-    reader), values varying from point to point, and LAS field data."""
-    from vtkmodules.util.numpy_support import numpy_to_vtk
+def write_las_like_vtp(path, mesh=False):
+    """The sphere cloud (or the icosphere mesh) with the point arrays of a LAS file (names
+    and types of a LAS reader), values varying from point to point, and LAS field data."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
     from vtkmodules.vtkCommonCore import vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-    p, _ = sphere_cloud()
+    p, faces = icosphere(3) if mesh else (sphere_cloud()[0], None)
+    N = len(p)
     rng = np.random.default_rng(7)
     returns = rng.integers(1, 6, N)
     arrays = {
@@ -437,6 +438,11 @@ def write_las_like_vtp(path):
     pts.SetData(numpy_to_vtk(np.ascontiguousarray(p), deep=1))
     cloud = vtkPolyData()
     cloud.SetPoints(pts)
+    if faces is not None:
+        polys = vtkCellArray()
+        polys.SetData(numpy_to_vtkIdTypeArray(np.arange(0, 3 * len(faces) + 1, 3), deep=1),
+                      numpy_to_vtkIdTypeArray(faces.astype(np.int64).ravel(), deep=1))
+        cloud.SetPolys(polys)
     for name, values in arrays.items():
         a = numpy_to_vtk(np.ascontiguousarray(values), deep=1)
         a.SetName(name)
@@ -516,6 +522,21 @@ def attribute_policy_on_vtp_arrays(t):
     check("Clasification" in proc.stderr and "Classification" in proc.stderr,
           "the warning names the unknown array and the arrays that exist")
     check(os.path.exists(t.path("warn.vtp")), "the output is written despite the warning")
+
+
+@case
+def attribute_policy_with_densify(t):
+    # --densify samples the mesh before the SOLT: the overrides apply there too, so a
+    # categorical Intensity holds input values only at the end.
+    write_las_like_vtp(t.path("mesh.vtp"), mesh=True)
+    t.ok("mesh.vtp", "out.vtp", "--target", 800, "--surface-from", "solt", "--densify", 2000,
+         "--categorical", "Intensity")
+    _, src, _ = read_vtp_arrays(t.path("mesh.vtp"))
+    _, out, fields = read_vtp_arrays(t.path("out.vtp"))
+    check("Intensity:categorical" in fields["AttributePolicy"], "the policy lists Intensity")
+    check(np.all(np.isin(out["Intensity"], src["Intensity"])),
+          "--categorical Intensity through --densify: every value is an input value")
+    check(np.all(np.isin(out["Classification"], src["Classification"])), "no blended class")
 
 
 @case
