@@ -837,7 +837,9 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("feature_density_factor", o.FeatureDensity)
     .Add("feature_band_width", o.FeatureBand)
     .AddString("feature_method", o.FeaturePlanes ? "planes" : "triangles")
-    .Add("feature_min_multiplicity", o.FeatureMinMultiplicity);
+    .Add("feature_min_multiplicity", o.FeatureMinMultiplicity)
+    .AddString("categorical_arrays", o.CategoricalArrays)
+    .AddString("continuous_arrays", o.ContinuousArrays);
   Json::Object metricsParams;
   metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
     .Add("histogram_bins", o.HistogramBins)

@@ -509,7 +509,11 @@ def attribute_policy_on_vtp_arrays(t):
     check("Intensity:continuous" in fields.get("AttributePolicy", []), "the policy is listed")
     # The overrides flip the policy: Intensity from one vertex, Classification blended.
     t.ok("in.vtp", "flip.vtp", "--target", 1500, "--categorical", "Intensity",
-         "--continuous", "Classification")
+         "--continuous", "Classification", "--metrics", "m.json", "--volume", "off",
+         "--coverage-samples", 1000)
+    resampler = json.load(open(t.path("m.json")))["parameters"]["resampler"]
+    check(resampler["categorical_arrays"] == "Intensity" and
+          resampler["continuous_arrays"] == "Classification", "JSON records the overrides")
     _, flip, fields = read_vtp_arrays(t.path("flip.vtp"))
     vertices = tris[flip["SourceTriangle"]]
     check(np.all(np.any(src["Intensity"][vertices] == flip["Intensity"][:, None], 1)),
