@@ -395,7 +395,8 @@ int vtkSOLTSurface::RequestData(
     return 1;
   }
 
-  // Same points, same ids, every input point array passed through.
+  // Same points, same ids, every input point array passed through (the executive has
+  // passed the input's field data already: vtkDemandDrivenPipeline::ExecuteDataStart).
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());
   SurfaceArrays arrays(numPts);

@@ -690,8 +690,8 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   {
     CheckMemory(static_cast<double>(o.Densify), vtkBlueNoiseResampler::BLUE_NOISE_COUNT, 4.0,
       "lower --densify");
-    cloud = solt_cli::DensifiedCloud(
-      r.Input.Cloud, r.InputTriangles, static_cast<vtkIdType>(o.Densify), o.Seed, observer);
+    cloud = solt_cli::DensifiedCloud(r.Input.Cloud, r.InputTriangles,
+      static_cast<vtkIdType>(o.Densify), o.Seed, observer, o.CategoricalArrays, o.ContinuousArrays);
     CheckStage(capture, "--densify");
     if (!cloud)
     {
@@ -771,6 +771,8 @@ void Resample(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obse
   resampler->SetFeatureDetectionMethod(o.FeaturePlanes ? vtkBlueNoiseResampler::PLANE_PAIRS
                                                        : vtkBlueNoiseResampler::TRIANGLE_NORMALS);
   resampler->SetFeatureMinimumMultiplicity(o.FeatureMinMultiplicity);
+  resampler->SetCategoricalArrays(o.CategoricalArrays.c_str());
+  resampler->SetContinuousArrays(o.ContinuousArrays.c_str());
   resampler->Update();
   CheckStage(capture, "resampling");
   r.Resampled = resampler->GetOutput();
@@ -854,7 +856,9 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
     .Add("feature_density_factor", o.FeatureDensity)
     .Add("feature_band_width", o.FeatureBand)
     .AddString("feature_method", o.FeaturePlanes ? "planes" : "triangles")
-    .Add("feature_min_multiplicity", o.FeatureMinMultiplicity);
+    .Add("feature_min_multiplicity", o.FeatureMinMultiplicity)
+    .AddString("categorical_arrays", o.CategoricalArrays)
+    .AddString("continuous_arrays", o.ContinuousArrays);
   Json::Object metricsParams;
   metricsParams.Add("coverage_samples", static_cast<double>(o.CoverageSamples))
     .Add("histogram_bins", o.HistogramBins)
