@@ -35,6 +35,8 @@ add_library(SOLTCore STATIC
   FeatureDetection.cxx
   FeatureDistanceField.cxx
   LargeAllocator.cxx
+  LASFormat.cxx
+  LASWriter.cxx
   LocalTriangulation.cxx
   OutlierDetection.cxx
   NeighborSelection.cxx

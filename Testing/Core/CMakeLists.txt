@@ -6,6 +6,7 @@ include(GoogleTest)
 set(_solt_cxx "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
 add_executable(SOLTCoreTests
   ${_solt_cxx}/TestDenoising.cxx
+  ${_solt_cxx}/TestLASFormat.cxx
   ${_solt_cxx}/TestLocalTriangulation.cxx
   ${_solt_cxx}/TestOutlierDetection.cxx
   ${_solt_cxx}/TestNeighborSelection.cxx
