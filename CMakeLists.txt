@@ -53,7 +53,7 @@ if (SOLT_MODE STREQUAL "ParaView")
   set(SOLT_VTK_VERSION "${VTK_VERSION}")
 elseif (SOLT_MODE STREQUAL "VTK")
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel CommonMath
+    CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore
     IOPLY IOXML IOGeometry FiltersCore FiltersSources RenderingCore RenderingOpenGL2
     InteractionStyle TestingRendering IOImage jsoncpp Python WrappingPythonCore)
   set(SOLT_VTK_VERSION "${VTK_VERSION}")

@@ -5,11 +5,13 @@ set(classes
   vtkBlueNoiseResampler
   vtkFeatureDistanceField
   vtkResamplingMetrics
+  vtkSOLTLASReader
+  vtkSOLTLASWriter
   vtkSOLTSurface)
 
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
   PRIVATE_HEADERS SOLTAttributeTransfer.h SOLTBatchedFor.h SOLTExecution.h SOLTFeatureScores.h
-    SOLTFinitePoints.h SOLTLargeArray.h SOLTOutlierStage.h
+    SOLTFinitePoints.h SOLTLargeArray.h SOLTLASArrays.h SOLTOutlierStage.h
     SOLTPolyDataSoup.h SOLTSurfaceDenoising.h)
 vtk_module_link(SOLT::Filters PRIVATE SOLT::Core)

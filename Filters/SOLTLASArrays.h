@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SOLTLASArrays.h
+ * @brief (private) What vtkSOLTLASReader and vtkSOLTLASWriter share: the names of the
+ * standard LAS point arrays and the VTK type of each LAS extra-bytes value type.
+ */
+#ifndef SOLTLASArrays_h
+#define SOLTLASArrays_h
+
+#include "Core/LASFormat.h"
+
+#include "vtkType.h"
+
+#include <set>
+#include <string>
+
+namespace solt_las
+{
+/// Point arrays the reader makes from the standard fields (never extra-bytes names).
+inline const std::set<std::string>& StandardNames()
+{
+  static const std::set<std::string> names = { "Intensity", "ReturnNumber",
+    "NumberOfReturns", "Classification", "ClassificationFlags", "ScanDirectionFlag",
+    "EdgeOfFlightLine", "UserData", "ScanAngle", "PointSourceId", "ScannerChannel", "GpsTime",
+    "Colors", "NIR", "WavePacketIndex", "WaveformOffset", "WaveformPacketSize",
+    "WaveformLocation", "WaveformXYZ" };
+  return names;
+}
+
+/// The VTK data type holding values of a LAS type.
+inline int VTKType(solt::LASValueType t)
+{
+  switch (t)
+  {
+    case solt::LASValueType::UInt8: return VTK_UNSIGNED_CHAR;
+    case solt::LASValueType::Int8: return VTK_SIGNED_CHAR;
+    case solt::LASValueType::UInt16: return VTK_UNSIGNED_SHORT;
+    case solt::LASValueType::Int16: return VTK_SHORT;
+    case solt::LASValueType::UInt32: return VTK_UNSIGNED_INT;
+    case solt::LASValueType::Int32: return VTK_INT;
+    case solt::LASValueType::UInt64: return VTK_TYPE_UINT64;
+    case solt::LASValueType::Int64: return VTK_TYPE_INT64;
+    case solt::LASValueType::Float: return VTK_FLOAT;
+    default: return VTK_DOUBLE;
+  }
+}
+
+/// The LAS type of a VTK numeric type (false for strings, bits, ids of other sizes...).
+inline bool LASType(int vtkType, int size, solt::LASValueType& t)
+{
+  const bool isSigned = !(vtkType == VTK_UNSIGNED_CHAR || vtkType == VTK_UNSIGNED_SHORT ||
+    vtkType == VTK_UNSIGNED_INT || vtkType == VTK_UNSIGNED_LONG ||
+    vtkType == VTK_UNSIGNED_LONG_LONG);
+  if (vtkType == VTK_FLOAT || vtkType == VTK_DOUBLE)
+  {
+    t = vtkType == VTK_FLOAT ? solt::LASValueType::Float : solt::LASValueType::Double;
+    return true;
+  }
+  if (vtkType == VTK_BIT || vtkType == VTK_STRING || vtkType == VTK_VARIANT || size < 1 ||
+    size > 8 || (size & (size - 1)) != 0)
+  {
+    return false;
+  }
+  const int log2 = size == 1 ? 0 : (size == 2 ? 1 : (size == 4 ? 2 : 3));
+  t = static_cast<solt::LASValueType>(1 + 2 * log2 + (isSigned ? 1 : 0));
+  return true;
+}
+}
+
+#endif

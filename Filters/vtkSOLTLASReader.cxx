@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSOLTLASReader.h"
+
+#include "SOLTLASArrays.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+
+#include <cstring>
+#include <vector>
+
+vtkStandardNewMacro(vtkSOLTLASReader);
+
+namespace
+{
+//------------------------------------------------------------------------------
+// A point array of the VTK type vtkType holding a copy of the column (components x n).
+template <typename T>
+void AddColumn(vtkPointData* pd, const char* name, int vtkType, const std::vector<T>& column,
+  int components = 1)
+{
+  if (column.empty())
+  {
+    return;
+  }
+  vtkSmartPointer<vtkDataArray> array =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkType));
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(column.size() / components));
+  std::memcpy(array->GetVoidPointer(0), column.data(), column.size() * sizeof(T));
+  pd->AddArray(array);
+}
+
+void AddTriple(vtkFieldData* fd, const char* name, const double* v)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->InsertNextTuple(v);
+  fd->AddArray(a);
+}
+
+void AddInts(vtkFieldData* fd, const char* name, std::initializer_list<int> values)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(static_cast<int>(values.size()));
+  a->SetNumberOfTuples(1);
+  int k = 0;
+  for (int v : values)
+  {
+    a->SetTypedComponent(0, k++, v);
+  }
+  fd->AddArray(a);
+}
+
+void AddString(vtkFieldData* fd, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+//------------------------------------------------------------------------------
+void FillOutput(const solt::LASFile& file, vtkPolyData* output)
+{
+  const solt::LASPoints& p = file.Points;
+  const vtkIdType n = static_cast<vtkIdType>(p.Count);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  std::memcpy(points->GetVoidPointer(0), p.XYZ.data(), p.XYZ.size() * sizeof(double));
+  output->SetPoints(points);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i <= n; ++i)
+  {
+    offsets->SetValue(i, i);
+    if (i < n)
+    {
+      connectivity->SetValue(i, i);
+    }
+  }
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
+  output->SetVerts(verts);
+
+  vtkPointData* pd = output->GetPointData();
+  AddColumn(pd, "Intensity", VTK_UNSIGNED_SHORT, p.Intensity);
+  AddColumn(pd, "ReturnNumber", VTK_UNSIGNED_CHAR, p.ReturnNumber);
+  AddColumn(pd, "NumberOfReturns", VTK_UNSIGNED_CHAR, p.NumberOfReturns);
+  AddColumn(pd, "Classification", VTK_UNSIGNED_CHAR, p.Classification);
+  AddColumn(pd, "ClassificationFlags", VTK_UNSIGNED_CHAR, p.ClassificationFlags);
+  AddColumn(pd, "ScanDirectionFlag", VTK_UNSIGNED_CHAR, p.ScanDirectionFlag);
+  AddColumn(pd, "EdgeOfFlightLine", VTK_UNSIGNED_CHAR, p.EdgeOfFlightLine);
+  AddColumn(pd, "UserData", VTK_UNSIGNED_CHAR, p.UserData);
+  AddColumn(pd, "ScanAngle", VTK_FLOAT, p.ScanAngle);
+  AddColumn(pd, "PointSourceId", VTK_UNSIGNED_SHORT, p.PointSourceId);
+  AddColumn(pd, "ScannerChannel", VTK_UNSIGNED_CHAR, p.ScannerChannel);
+  AddColumn(pd, "GpsTime", VTK_DOUBLE, p.GpsTime);
+  AddColumn(pd, "Colors", VTK_UNSIGNED_SHORT, p.Colors, 3);
+  AddColumn(pd, "NIR", VTK_UNSIGNED_SHORT, p.NIR);
+  AddColumn(pd, "WavePacketIndex", VTK_UNSIGNED_CHAR, p.WavePacketIndex);
+  AddColumn(pd, "WaveformOffset", VTK_TYPE_UINT64, p.WaveformOffset);
+  AddColumn(pd, "WaveformPacketSize", VTK_UNSIGNED_INT, p.WaveformSize);
+  AddColumn(pd, "WaveformLocation", VTK_FLOAT, p.WaveformLocation);
+  AddColumn(pd, "WaveformXYZ", VTK_FLOAT, p.WaveformXYZ, 3);
+  for (const solt::LASExtraColumn& c : p.Extra)
+  {
+    std::string name = c.Name();
+    while (solt_las::StandardNames().count(name) || pd->HasArray(name.c_str()))
+    {
+      name = "Extra" + name;
+    }
+    AddColumn(pd, name.c_str(), solt_las::VTKType(c.Type), c.Values, c.Components);
+  }
+
+  const solt::LASHeader& h = file.Header;
+  vtkFieldData* fd = output->GetFieldData();
+  AddTriple(fd, "LASOrigin", p.Origin);
+  AddTriple(fd, "LASScale", h.Scale);
+  AddTriple(fd, "LASOffset", h.Offset);
+  AddInts(fd, "LASVersion", { h.VersionMajor, h.VersionMinor });
+  AddInts(fd, "LASPointFormat", { h.PointFormat });
+  AddInts(fd, "LASGlobalEncoding", { h.GlobalEncoding });
+  AddInts(fd, "LASFileSourceId", { h.FileSourceId });
+  AddString(fd, "LASSystemIdentifier", h.SystemIdentifier);
+  AddString(fd, "LASGeneratingSoftware", h.GeneratingSoftware);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSOLTLASReader::vtkSOLTLASReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkSOLTLASReader::~vtkSOLTLASReader()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkSOLTLASReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!output)
+  {
+    vtkErrorMacro("Missing output.");
+    return 0;
+  }
+  output->Initialize();
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName: set the LAS file to read.");
+    return 1;
+  }
+  solt::LASReadOptions options;
+  options.Origin = this->OriginMode == BOUNDS_CENTER
+    ? solt::LASReadOptions::OriginMode::BoundsCenter
+    : solt::LASReadOptions::OriginMode::HeaderOffset;
+  options.Progress = [this](double f) { this->UpdateProgress(0.9 * f); };
+  options.AbortRequested = [this]() { return this->GetAbortExecute() != 0; };
+  options.Warn = [this](const std::string& m) { vtkWarningMacro(<< m << " (" << this->FileName << ")"); };
+  solt::LASFile file;
+  std::string error;
+  if (!solt::ReadLASFile(this->FileName, options, file, error))
+  {
+    if (error != "aborted")
+    {
+      vtkErrorMacro(<< this->FileName << ": " << error);
+    }
+    return 1;
+  }
+  FillOutput(file, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTLASReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "OriginMode: "
+     << (this->OriginMode == BOUNDS_CENTER ? "BOUNDS_CENTER" : "HEADER_OFFSET") << "\n";
+}

@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkSOLTLASWriter.h"
+
+#include "SOLTLASArrays.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+vtkStandardNewMacro(vtkSOLTLASWriter);
+
+namespace
+{
+//------------------------------------------------------------------------------
+// The field-data tuple `name` with `n` finite components, or false.
+bool FieldValues(vtkFieldData* fd, const char* name, int n, double* out)
+{
+  vtkDataArray* a = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+  if (!a || a->GetNumberOfTuples() < 1 || a->GetNumberOfComponents() * a->GetNumberOfTuples() < n)
+  {
+    return false;
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    out[k] = a->GetComponent(k / a->GetNumberOfComponents(), k % a->GetNumberOfComponents());
+    if (!std::isfinite(out[k]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Copies the point array `name` (components values per point) into column, converted to
+// T (rounded and clamped for integers); leaves column empty when there is no such array.
+template <typename T>
+void Column(vtkPointData* pd, const char* name, std::size_t n, std::vector<T>& column,
+  int components = 1)
+{
+  vtkDataArray* a = pd->GetArray(name);
+  column.clear();
+  if (!a || a->GetNumberOfComponents() != components || a->GetNumberOfTuples() != vtkIdType(n))
+  {
+    return;
+  }
+  column.resize(n * components);
+  const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
+  const double hi = static_cast<double>(std::numeric_limits<T>::max());
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < components; ++k)
+    {
+      double v = a->GetComponent(vtkIdType(i), k);
+      if (std::is_integral<T>::value)
+      {
+        v = std::isfinite(v) ? std::min(hi, std::max(lo, std::round(v))) : 0.0;
+      }
+      column[i * components + k] = static_cast<T>(v);
+    }
+  }
+}
+
+// Every other numeric point array of 1-3 components as an extra-bytes column.
+void ExtraColumns(vtkPointData* pd, std::size_t n, solt::LASPoints& p,
+  std::vector<std::string>& warnings)
+{
+  std::set<std::string> used;
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = pd->GetArray(i);
+    solt::LASValueType type;
+    if (!a || !a->GetName() || solt_las::StandardNames().count(a->GetName()) ||
+      a->GetNumberOfComponents() > 3 || a->GetNumberOfTuples() != vtkIdType(n) ||
+      !solt_las::LASType(a->GetDataType(), a->GetDataTypeSize(), type))
+    {
+      continue;
+    }
+    solt::LASExtraColumn c;
+    c.Descriptor.Name = a->GetName();
+    if (c.Descriptor.Name.size() > 32)
+    {
+      warnings.push_back("extra-bytes name \"" + c.Descriptor.Name + "\" truncated to 32 characters");
+      c.Descriptor.Name.resize(32);
+    }
+    if (c.Descriptor.Name.empty() || !used.insert(c.Descriptor.Name).second)
+    {
+      warnings.push_back("point array \"" + std::string(a->GetName()) +
+        "\" not written: its extra-bytes name is empty or already used");
+      continue;
+    }
+    c.Type = type;
+    c.Components = a->GetNumberOfComponents();
+    c.Values.resize(n * c.Components * solt::LASValueSize(type));
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      for (int k = 0; k < c.Components; ++k)
+      {
+        c.Set(t * c.Components + k, a->GetComponent(vtkIdType(t), k));
+      }
+    }
+    if (type == solt::LASValueType::UInt64 || type == solt::LASValueType::Int64)
+    {
+      // 64-bit integers: copied exactly (a double would round above 2^53).
+      std::memcpy(c.Values.data(), a->GetVoidPointer(0), c.Values.size());
+    }
+    p.Extra.push_back(std::move(c));
+  }
+}
+
+//------------------------------------------------------------------------------
+void GatherPoints(vtkPointSet* input, solt::LASPoints& p, std::vector<std::string>& warnings)
+{
+  const std::size_t n = static_cast<std::size_t>(input->GetNumberOfPoints());
+  p.Count = n;
+  FieldValues(input->GetFieldData(), "LASOrigin", 3, p.Origin);
+  p.XYZ.resize(3 * n);
+  vtkDataArray* xyz = input->GetPoints()->GetData();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      p.XYZ[3 * i + a] = xyz->GetComponent(vtkIdType(i), a);
+    }
+  }
+  vtkPointData* pd = input->GetPointData();
+  Column(pd, "Intensity", n, p.Intensity);
+  Column(pd, "ReturnNumber", n, p.ReturnNumber);
+  Column(pd, "NumberOfReturns", n, p.NumberOfReturns);
+  Column(pd, "Classification", n, p.Classification);
+  Column(pd, "ClassificationFlags", n, p.ClassificationFlags);
+  Column(pd, "ScanDirectionFlag", n, p.ScanDirectionFlag);
+  Column(pd, "EdgeOfFlightLine", n, p.EdgeOfFlightLine);
+  Column(pd, "UserData", n, p.UserData);
+  Column(pd, "ScanAngle", n, p.ScanAngle);
+  Column(pd, "PointSourceId", n, p.PointSourceId);
+  Column(pd, "ScannerChannel", n, p.ScannerChannel);
+  Column(pd, "GpsTime", n, p.GpsTime);
+  Column(pd, "Colors", n, p.Colors, 3);
+  Column(pd, "NIR", n, p.NIR);
+  Column(pd, "WavePacketIndex", n, p.WavePacketIndex);
+  Column(pd, "WaveformOffset", n, p.WaveformOffset);
+  Column(pd, "WaveformPacketSize", n, p.WaveformSize);
+  Column(pd, "WaveformLocation", n, p.WaveformLocation);
+  Column(pd, "WaveformXYZ", n, p.WaveformXYZ, 3);
+  vtkDataArray* offsets = pd->GetArray("WaveformOffset");
+  if (!p.WaveformOffset.empty() && offsets->GetDataType() == VTK_TYPE_UINT64)
+  {
+    std::memcpy(p.WaveformOffset.data(), offsets->GetVoidPointer(0), 8 * n);
+  }
+  ExtraColumns(pd, n, p, warnings);
+}
+
+int AutomaticFormat(vtkPointSet* input)
+{
+  double format = -1;
+  if (FieldValues(input->GetFieldData(), "LASPointFormat", 1, &format) && format >= 0 &&
+    format <= 10 && format == std::floor(format))
+  {
+    return static_cast<int>(format);
+  }
+  vtkPointData* pd = input->GetPointData();
+  vtkDataArray* colors = pd->GetArray("Colors");
+  const bool hasColors = colors && colors->GetNumberOfComponents() == 3;
+  return hasColors ? (pd->GetArray("NIR") ? 8 : 7) : 6;
+}
+
+void HeaderOptions(vtkPointSet* input, solt::LASWriteOptions& o)
+{
+  vtkFieldData* fd = input->GetFieldData();
+  double v[3];
+  if (FieldValues(fd, "LASScale", 3, v) && v[0] > 0 && v[1] > 0 && v[2] > 0)
+  {
+    std::copy(v, v + 3, o.Scale);
+  }
+  if (FieldValues(fd, "LASOffset", 3, v))
+  {
+    std::copy(v, v + 3, o.Offset);
+    o.HasOffset = true;
+  }
+  if (FieldValues(fd, "LASGlobalEncoding", 1, v) && v[0] >= 0 && v[0] < 65536)
+  {
+    o.GlobalEncoding = static_cast<std::uint16_t>(v[0]);
+  }
+  if (FieldValues(fd, "LASFileSourceId", 1, v) && v[0] >= 0 && v[0] < 65536)
+  {
+    o.FileSourceId = static_cast<std::uint16_t>(v[0]);
+  }
+  vtkStringArray* system =
+    fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("LASSystemIdentifier")) : nullptr;
+  if (system && system->GetNumberOfValues() > 0)
+  {
+    o.SystemIdentifier = system->GetValue(0).substr(0, 32);
+  }
+  o.GeneratingSoftware = "SOLT vtkSOLTLASWriter";
+}
+}
+
+//------------------------------------------------------------------------------
+vtkSOLTLASWriter::vtkSOLTLASWriter() = default;
+
+vtkSOLTLASWriter::~vtkSOLTLASWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+vtkPointSet* vtkSOLTLASWriter::GetInput()
+{
+  return vtkPointSet::SafeDownCast(this->Superclass::GetInput());
+}
+
+int vtkSOLTLASWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTLASWriter::WriteData()
+{
+  this->OutputString.clear();
+  this->WrittenPointFormat = -1;
+  vtkPointSet* input = this->GetInput();
+  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("No points to write: the input is empty.");
+    return;
+  }
+  if (!this->WriteToOutputString && (!this->FileName || !*this->FileName))
+  {
+    vtkErrorMacro("No FileName: set the LAS file to write (or WriteToOutputString).");
+    return;
+  }
+  solt::LASPoints points;
+  std::vector<std::string> warnings;
+  GatherPoints(input, points, warnings);
+  for (const std::string& w : warnings)
+  {
+    vtkWarningMacro(<< w);
+  }
+  solt::LASWriteOptions options;
+  options.VersionMinor = 4;
+  options.PointFormat = this->PointFormat >= 0 ? this->PointFormat : AutomaticFormat(input);
+  HeaderOptions(input, options);
+  solt::LASWriter writer;
+  std::string error;
+  if (!writer.Prepare(points, options, error))
+  {
+    vtkErrorMacro(<< error << "; nothing written.");
+    return;
+  }
+  const auto progress = [this](double f) { this->UpdateProgress(f); };
+  if (this->WriteToOutputString)
+  {
+    std::ostringstream out;
+    writer.Write(out, progress);
+    this->OutputString = out.str();
+  }
+  else
+  {
+    std::ofstream out(this->FileName, std::ios::binary | std::ios::trunc);
+    if (!out)
+    {
+      vtkErrorMacro("Cannot open " << this->FileName << " for writing; nothing written.");
+      return;
+    }
+    if (!writer.Write(out, progress))
+    {
+      out.close();
+      std::remove(this->FileName);
+      vtkErrorMacro("Writing " << this->FileName << " failed (disk full?); the file is removed.");
+      return;
+    }
+  }
+  this->WrittenPointFormat = options.PointFormat;
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTLASWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "PointFormat: " << this->PointFormat << "\n";
+  os << indent << "WriteToOutputString: " << (this->WriteToOutputString ? "On" : "Off") << "\n";
+  os << indent << "WrittenPointFormat: " << this->WrittenPointFormat << "\n";
+}
