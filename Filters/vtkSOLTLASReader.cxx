@@ -28,20 +28,25 @@ namespace
 {
 //------------------------------------------------------------------------------
 // A point array of the VTK type vtkType holding a copy of the column (components x n).
+// The column is released once copied (the output and the decoded file never both hold
+// all of it).
 template <typename T>
-void AddColumn(vtkPointData* pd, const char* name, int vtkType, const std::vector<T>& column,
+void AddColumn(vtkPointData* pd, const char* name, int vtkType, std::vector<T>& column,
   int components = 1)
 {
   if (column.empty())
   {
     return;
   }
+  const int bytes = vtkDataArray::GetDataTypeSize(vtkType);
+  const std::size_t tuples = column.size() * sizeof(T) / (std::size_t(bytes) * components);
   vtkSmartPointer<vtkDataArray> array =
     vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkType));
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(column.size() / components));
+  array->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
   std::memcpy(array->GetVoidPointer(0), column.data(), column.size() * sizeof(T));
+  std::vector<T>().swap(column);
   pd->AddArray(array);
 }
 
@@ -77,14 +82,15 @@ void AddString(vtkFieldData* fd, const char* name, const std::string& value)
 }
 
 //------------------------------------------------------------------------------
-void FillOutput(const solt::LASFile& file, vtkPolyData* output)
+void FillOutput(solt::LASFile& file, vtkPolyData* output)
 {
-  const solt::LASPoints& p = file.Points;
+  solt::LASPoints& p = file.Points;
   const vtkIdType n = static_cast<vtkIdType>(p.Count);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
   std::memcpy(points->GetVoidPointer(0), p.XYZ.data(), p.XYZ.size() * sizeof(double));
+  std::vector<double>().swap(p.XYZ);
   output->SetPoints(points);
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfValues(n + 1);
@@ -121,7 +127,7 @@ void FillOutput(const solt::LASFile& file, vtkPolyData* output)
   AddColumn(pd, "WaveformPacketSize", VTK_UNSIGNED_INT, p.WaveformSize);
   AddColumn(pd, "WaveformLocation", VTK_FLOAT, p.WaveformLocation);
   AddColumn(pd, "WaveformXYZ", VTK_FLOAT, p.WaveformXYZ, 3);
-  for (const solt::LASExtraColumn& c : p.Extra)
+  for (solt::LASExtraColumn& c : p.Extra)
   {
     std::string name = c.Name();
     while (solt_las::StandardNames().count(name) || pd->HasArray(name.c_str()))

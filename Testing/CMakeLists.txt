@@ -40,7 +40,7 @@ add_subdirectory(Core)
 add_executable(SOLTFilterTests
   Cxx/TestSOLTSurface.cxx Cxx/TestSOLTSurfaceOutliers.cxx Cxx/TestSOLTSurfaceDenoise.cxx
   Cxx/TestSOLTSurfaceNeighborhoods.cxx Cxx/TestResamplingMetrics.cxx
-  Cxx/TestBlueNoiseResampler.cxx)
+  Cxx/TestBlueNoiseResampler.cxx Cxx/TestLASReaderWriter.cxx)
 target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
   VTK::FiltersCore GTest::gtest_main)
 gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
