@@ -17,7 +17,7 @@ seconds=${1:-600}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_read_ply fuzz_read_pcd fuzz_read_xyz fuzz_read_pts
-                                     fuzz_read_obj fuzz_read_stl fuzz_filters fuzz_core)
+                                     fuzz_read_obj fuzz_read_stl fuzz_filters fuzz_core fuzz_read_las)
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
 dir=build/fuzz/Testing/Fuzz

@@ -71,3 +71,9 @@ if (_solt_core_standalone)
     add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../../Testing/Core" Testing)
   endif ()
 endif ()
+
+# In the fuzz build, comparison tracing on the LAS parser (off for the rest of the build)
+# lets libFuzzer match its signature, versions, formats and counts.
+if (SOLT_ENABLE_FUZZING)
+  set_source_files_properties(LASFormat.cxx PROPERTIES COMPILE_OPTIONS "-fsanitize-coverage=trace-cmp")
+endif ()

@@ -2,7 +2,8 @@
 #  - one per input format of solt-resample's reader front end (FuzzCloudFile.cxx);
 #  - the filters: SOLT surface -> blue-noise resampler -> metrics and feature distance
 #    field on a cloud and parameters decoded from the bytes (FuzzFilters.cxx);
-#  - the core alone, no VTK (FuzzCore.cxx).
+#  - the core alone, no VTK (FuzzCore.cxx);
+#  - the LAS reader, core and VTK class (FuzzLAS.cxx).
 # Every SOLT source is built with ASan + UBSan + coverage (top-level CMakeLists.txt); VTK is
 # the system's. Each target gets a short fixed-seed run as a ctest test (label `fuzz`) on
 # a seed corpus that make_corpus.py writes into this build folder; scripts/fuzz.sh runs
@@ -72,6 +73,12 @@ solt_add_fuzzer(fuzz_core
   SOURCES FuzzCore.cxx
   LIBRARIES SOLT::Core
   SEED 8)
+# The LAS reader: the core on the bytes in memory, vtkSOLTLASReader on them as a file.
+solt_add_fuzzer(fuzz_read_las
+  SOURCES FuzzLAS.cxx
+  LIBRARIES SOLT::Filters SOLT::Core VTK::CommonCore VTK::CommonDataModel
+  DICTIONARY
+  SEED 9)
 
 # The seed corpus (make_corpus.py, fixed seeds) and empty work folders, before the runs.
 add_test(NAME Fuzz.Corpus

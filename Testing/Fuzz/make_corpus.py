@@ -18,7 +18,7 @@ import shutil
 import struct
 
 READERS = ["ply", "pcd", "xyz", "pts", "obj", "stl"]
-TARGETS = ["fuzz_read_" + f for f in READERS] + ["fuzz_filters", "fuzz_core"]
+TARGETS = ["fuzz_read_" + f for f in READERS] + ["fuzz_filters", "fuzz_core", "fuzz_read_las"]
 
 
 # ---------------------------------------------------------------------------- clouds
@@ -333,6 +333,60 @@ def pipeline_seeds():
         seeds["regression_" + name] = base64.b64decode(text)
     return seeds, []
 
+# ---------------------------------------------------------------------------- LAS
+# Record lengths of LAS point formats 0-10 (ASPRS LAS 1.4 R15).
+LAS_LENGTHS = [20, 28, 26, 34, 57, 63, 30, 36, 38, 59, 67]
+
+
+def las_file(fmt_id, minor, n, seed, extra=None):
+    """A small valid LAS file: header of version 1.minor, an optional Extra Bytes VLR
+    (list of (data type, name)), n records with random fields."""
+    rng = random.Random(seed)
+    header_size = {2: 227, 3: 235, 4: 375}[minor]
+    extra = extra or []
+    sizes = {1: 1, 2: 1, 3: 2, 4: 2, 5: 4, 6: 4, 7: 8, 8: 8, 9: 4, 10: 8}
+    extra_bytes = sum(sizes[t] for t, _ in extra)
+    vlr = b""
+    if extra:
+        payload = b""
+        for t, name in extra:
+            d = bytearray(192)
+            d[2] = t
+            d[4:4 + len(name)] = name.encode()
+            payload += bytes(d)
+        vlr = struct.pack("<H16sHH32s", 0, b"LASF_Spec", 4, len(payload), b"Extra Bytes") + payload
+    length = LAS_LENGTHS[fmt_id] + extra_bytes
+    offset = header_size + len(vlr)
+    h = bytearray(header_size)
+    h[0:4] = b"LASF"
+    h[24], h[25] = 1, minor
+    h[26:30] = b"SOLT"
+    struct.pack_into("<HIIBHI", h, 94, header_size, offset, 1 if extra else 0, fmt_id, length,
+                     n if fmt_id < 6 else 0)
+    struct.pack_into("<3d3d", h, 131, 0.01, 0.01, 0.01, 1000.0, 2000.0, 0.0)
+    struct.pack_into("<6d", h, 179, 1010.0, 990.0, 2010.0, 1990.0, 10.0, -10.0)
+    if minor >= 4:
+        struct.pack_into("<Q", h, 247, n)
+    records = b"".join(bytes(rng.randrange(256) for _ in range(length)) for _ in range(n))
+    return bytes(h) + vlr + records
+
+
+def las_seeds():
+    seeds = {}
+    for f in range(11):
+        for minor in (2, 3, 4):
+            if (f >= 6 and minor < 4) or (f in (4, 5) and minor < 3):
+                continue
+            seeds["format%d_1%d.las" % (f, minor)] = las_file(f, minor, 3, 100 * f + minor)
+    seeds["extra_bytes.las"] = las_file(6, 4, 4, 7, [(3, "Amplitude"), (9, "Height"), (7, "Id")])
+    seeds["legacy_extra.las"] = las_file(3, 2, 2, 8, [(1, "Flag")])
+    seeds["empty_points.las"] = las_file(1, 2, 0, 9)
+    good = las_file(6, 4, 2, 10)
+    seeds["truncated.las"] = good[:-7]
+    seeds["laz_bit.las"] = good[:104] + bytes([6 | 0x80]) + good[105:]
+    words = ["LASF", "LASF_Spec", "LASF_Projection", "laszip encoded", "\x01\x04", "\x01\x02"]
+    return seeds, words
+
 
 # Inputs that once crashed fuzz_filters or fuzz_core: a far query cell cast to int
 # (PointGrid::CellOf), the farthest-point candidate grid of a box with sides ~1e300, the
@@ -355,7 +409,7 @@ REGRESSIONS = {
 GENERATORS = {
     "fuzz_read_ply": ply_seeds, "fuzz_read_pcd": pcd_seeds, "fuzz_read_xyz": xyz_seeds,
     "fuzz_read_pts": pts_seeds, "fuzz_read_obj": obj_seeds, "fuzz_read_stl": stl_seeds,
-    "fuzz_filters": pipeline_seeds, "fuzz_core": pipeline_seeds,
+    "fuzz_filters": pipeline_seeds, "fuzz_core": pipeline_seeds, "fuzz_read_las": las_seeds,
 }
 
 
