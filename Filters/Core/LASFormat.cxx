@@ -167,7 +167,7 @@ bool ParseHeader(const unsigned char* h, std::size_t n, std::uint64_t fileSize, 
     return false;
   }
   const int minimum = MinimumHeaderSize(head.VersionMinor);
-  if (head.HeaderSize < minimum || head.HeaderSize > fileSize || head.HeaderSize > n)
+  if (head.HeaderSize < minimum || head.HeaderSize > fileSize)
   {
     error = "bad LAS header size " + Number(head.HeaderSize) + " for version 1." +
       std::to_string(head.VersionMinor) + " (at least " + std::to_string(minimum) +

@@ -8,3 +8,6 @@ target_link_libraries(BenchmarkBlueNoise PRIVATE SOLT::Filters VTK::IOPLY VTK::C
 
 add_executable(BenchmarkFeatures BenchmarkFeatures.cxx)
 target_link_libraries(BenchmarkFeatures PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)
+
+add_executable(BenchmarkLAS BenchmarkLAS.cxx)
+target_link_libraries(BenchmarkLAS PRIVATE SOLT::Filters SOLT::Core VTK::CommonCore)

@@ -412,6 +412,24 @@ TEST(LASFormat, BadInputIsRefusedWithOneClearError)
   EXPECT_NE(error.find("laszip -i f.laz -o f.las"), std::string::npos) << error;
 }
 
+TEST(LASFormat, LargerHeadersAreRead)
+{
+  // A 1.4 header of 400 bytes (25 bytes past the specification's fields, before the
+  // points): the points are found through the offset to point data.
+  const Bytes good = ValidFile();
+  Bytes b(good.begin(), good.begin() + 375);
+  b.insert(b.end(), 25, 0);
+  b.insert(b.end(), good.begin() + 375, good.end());
+  SetField<std::uint16_t>(b, 94, 400);
+  SetField<std::uint32_t>(b, 96, Field<std::uint32_t>(good, 96) + 25);
+  solt::LASFile file, reference;
+  std::string error;
+  ASSERT_TRUE(Read(b, file, error)) << error;
+  ASSERT_TRUE(Read(good, reference, error)) << error;
+  EXPECT_EQ(file.Points.XYZ, reference.Points.XYZ);
+  EXPECT_EQ(file.Points.GpsTime, reference.Points.GpsTime);
+}
+
 TEST(LASFormat, NaNGpsTimesAreReportedWithTheirCount)
 {
   solt::LASPoints p = RandomPoints(6, 100, 4u, false);
