@@ -12,6 +12,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkStringArray.h"
+#include "vtkTypeTraits.h"
 
 #include <cmath>
 #include <cstdio>
@@ -58,6 +59,11 @@ void Column(vtkPointData* pd, const char* name, std::size_t n, std::vector<T>& c
     return;
   }
   column.resize(n * components);
+  if (a->HasStandardMemoryLayout() && a->GetDataType() == vtkTypeTraits<T>::VTK_TYPE_ID)
+  {
+    std::memcpy(column.data(), a->GetVoidPointer(0), column.size() * sizeof(T)); // same type
+    return;
+  }
   const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
   const double hi = static_cast<double>(std::numeric_limits<T>::max());
   for (std::size_t i = 0; i < n; ++i)
@@ -105,17 +111,20 @@ void ExtraColumns(vtkPointData* pd, std::size_t n, solt::LASPoints& p,
     c.Type = type;
     c.Components = a->GetNumberOfComponents();
     c.Values.resize(n * c.Components * solt::LASValueSize(type));
-    for (std::size_t t = 0; t < n; ++t)
+    if (a->HasStandardMemoryLayout())
     {
-      for (int k = 0; k < c.Components; ++k)
-      {
-        c.Set(t * c.Components + k, a->GetComponent(vtkIdType(t), k));
-      }
-    }
-    if (type == solt::LASValueType::UInt64 || type == solt::LASValueType::Int64)
-    {
-      // 64-bit integers: copied exactly (a double would round above 2^53).
+      // The values as they are (the type is the array's own; 64-bit integers stay exact).
       std::memcpy(c.Values.data(), a->GetVoidPointer(0), c.Values.size());
+    }
+    else
+    {
+      for (std::size_t t = 0; t < n; ++t)
+      {
+        for (int k = 0; k < c.Components; ++k)
+        {
+          c.Set(t * c.Components + k, a->GetComponent(vtkIdType(t), k));
+        }
+      }
     }
     p.Extra.push_back(std::move(c));
   }
@@ -129,11 +138,18 @@ void GatherPoints(vtkPointSet* input, solt::LASPoints& p, std::vector<std::strin
   FieldValues(input->GetFieldData(), "LASOrigin", 3, p.Origin);
   p.XYZ.resize(3 * n);
   vtkDataArray* xyz = input->GetPoints()->GetData();
-  for (std::size_t i = 0; i < n; ++i)
+  if (xyz->HasStandardMemoryLayout() && xyz->GetDataType() == VTK_DOUBLE)
   {
-    for (int a = 0; a < 3; ++a)
+    std::memcpy(p.XYZ.data(), xyz->GetVoidPointer(0), p.XYZ.size() * sizeof(double));
+  }
+  else
+  {
+    for (std::size_t i = 0; i < n; ++i)
     {
-      p.XYZ[3 * i + a] = xyz->GetComponent(vtkIdType(i), a);
+      for (int a = 0; a < 3; ++a)
+      {
+        p.XYZ[3 * i + a] = xyz->GetComponent(vtkIdType(i), a);
+      }
     }
   }
   vtkPointData* pd = input->GetPointData();
@@ -156,11 +172,6 @@ void GatherPoints(vtkPointSet* input, solt::LASPoints& p, std::vector<std::strin
   Column(pd, "WaveformPacketSize", n, p.WaveformSize);
   Column(pd, "WaveformLocation", n, p.WaveformLocation);
   Column(pd, "WaveformXYZ", n, p.WaveformXYZ, 3);
-  vtkDataArray* offsets = pd->GetArray("WaveformOffset");
-  if (!p.WaveformOffset.empty() && offsets->GetDataType() == VTK_TYPE_UINT64)
-  {
-    std::memcpy(p.WaveformOffset.data(), offsets->GetVoidPointer(0), 8 * n);
-  }
   ExtraColumns(pd, n, p, warnings);
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // LAS read and write speed: writes a synthetic cloud (every field of the point format
-// set) and times, best of R runs, on the warm page cache: fread of the whole file (the
+// set) and times the first and the best of R runs, on the warm page cache: fread of the whole file (the
 // I/O ceiling), the core reader (solt::ReadLASFile), vtkSOLTLASReader (core + VTK arrays),
 // the core writer and vtkSOLTLASWriter.
 //   BenchmarkLAS [points=500000] [format=7] [runs=5] [file=/tmp/solt-benchmark.las]
@@ -53,16 +53,31 @@ solt::LASPoints Cloud(std::size_t n, int format)
   return p;
 }
 
-double Best(int runs, const std::function<void()>& f)
+// First and best of runs: the first run pays the page faults of memory the process never
+// had (what reading one file costs), later ones may reuse the heap of the previous run.
+struct Timing
 {
-  double best = 1e300;
+  double First = 0, Best = 1e300;
+};
+
+Timing Time(int runs, const std::function<void()>& f)
+{
+  Timing t;
   for (int r = 0; r < runs; ++r)
   {
     solt::Stopwatch clock;
     f();
-    best = std::min(best, clock.Seconds());
+    const double s = clock.Seconds();
+    t.First = r == 0 ? s : t.First;
+    t.Best = std::min(t.Best, s);
   }
-  return best;
+  return t;
+}
+
+void Print(const char* what, const Timing& t, double mb, std::size_t n)
+{
+  std::printf("%-22s first %7.3f s %6.0f MB/s | best %7.3f s %6.0f MB/s %6.1f Mpoints/s\n",
+    what, t.First, mb / t.First, t.Best, mb / t.Best, double(n) / t.Best / 1e6);
 }
 }
 
@@ -82,14 +97,14 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  const double coreWrite = Best(runs, [&]() {
+  const Timing coreWrite = Time(runs, [&]() {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     writer.Write(out);
   });
   std::ifstream probe(path, std::ios::binary | std::ios::ate);
   const double mb = static_cast<double>(probe.tellg()) / 1e6;
   std::vector<char> buffer(static_cast<std::size_t>(mb * 1e6) + 1);
-  const double freadTime = Best(runs, [&]() {
+  const Timing freadTime = Time(runs, [&]() {
     FILE* f = std::fopen(path.c_str(), "rb");
     if (f)
     {
@@ -99,10 +114,15 @@ int main(int argc, char* argv[])
     }
   });
   solt::LASFile file;
-  const double coreRead = Best(runs, [&]() { solt::ReadLASFile(path, {}, file, error); });
+  const Timing coreRead = Time(runs, [&]() {
+    // The previous result is freed after the new read (as the VTK reader's output is).
+    solt::LASFile next;
+    solt::ReadLASFile(path, {}, next, error);
+    file = std::move(next);
+  });
   vtkIdType vtkPoints = 0;
   vtkSmartPointer<vtkPolyData> read;
-  const double vtkRead = Best(runs, [&]() {
+  const Timing vtkRead = Time(runs, [&]() {
     vtkNew<vtkSOLTLASReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();
@@ -110,22 +130,20 @@ int main(int argc, char* argv[])
     read = reader->GetOutput();
   });
   const std::string copy = path + ".copy.las";
-  const double vtkWrite = Best(runs, [&]() {
+  const Timing vtkWrite = Time(runs, [&]() {
     vtkNew<vtkSOLTLASWriter> w;
     w->SetInputData(read);
     w->SetFileName(copy.c_str());
     w->Write();
   });
   std::remove(copy.c_str());
-  std::printf("LAS format %d, %zu points, %.1f MB (%s), best of %d runs\n", format, n, mb,
-    path.c_str(), runs);
-  std::printf("%-28s %8.3f s %9.0f MB/s\n", "fread (I/O ceiling)", freadTime, mb / freadTime);
-  std::printf("%-28s %8.3f s %9.0f MB/s  %.1f Mpoints/s\n", "solt::ReadLASFile", coreRead,
-    mb / coreRead, n / coreRead / 1e6);
-  std::printf("%-28s %8.3f s %9.0f MB/s  %.1f Mpoints/s (%lld points)\n", "vtkSOLTLASReader",
-    vtkRead, mb / vtkRead, n / vtkRead / 1e6, static_cast<long long>(vtkPoints));
-  std::printf("%-28s %8.3f s %9.0f MB/s\n", "solt::LASWriter", coreWrite, mb / coreWrite);
-  std::printf("%-28s %8.3f s %9.0f MB/s\n", "vtkSOLTLASWriter", vtkWrite, mb / vtkWrite);
+  std::printf("LAS format %d, %zu points, %.1f MB (%s), %d runs, warm page cache\n", format,
+    n, mb, path.c_str(), runs);
+  Print("fread (I/O ceiling)", freadTime, mb, n);
+  Print("solt::ReadLASFile", coreRead, mb, n);
+  Print("vtkSOLTLASReader", vtkRead, mb, n);
+  Print("solt::LASWriter", coreWrite, mb, n);
+  Print("vtkSOLTLASWriter", vtkWrite, mb, n);
   std::remove(path.c_str());
   return vtkPoints == static_cast<vtkIdType>(n) ? 0 : 1;
 }
