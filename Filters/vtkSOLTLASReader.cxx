@@ -89,7 +89,10 @@ void FillOutput(solt::LASFile& file, vtkPolyData* output)
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  std::memcpy(points->GetVoidPointer(0), p.XYZ.data(), p.XYZ.size() * sizeof(double));
+  if (n > 0)
+  {
+    std::memcpy(points->GetVoidPointer(0), p.XYZ.data(), p.XYZ.size() * sizeof(double));
+  }
   std::vector<double>().swap(p.XYZ);
   output->SetPoints(points);
   vtkNew<vtkIdTypeArray> offsets, connectivity;
@@ -194,6 +197,10 @@ int vtkSOLTLASReader::RequestData(
       vtkErrorMacro(<< this->FileName << ": " << error);
     }
     return 1;
+  }
+  if (file.Points.Count == 0)
+  {
+    vtkWarningMacro(<< this->FileName << ": the LAS file has no points.");
   }
   FillOutput(file, output);
   this->UpdateProgress(1.0);
