@@ -54,12 +54,16 @@ void Column(vtkPointData* pd, const char* name, std::size_t n, std::vector<T>& c
 {
   vtkDataArray* a = pd->GetArray(name);
   column.clear();
-  if (!a || a->GetNumberOfComponents() != components || a->GetNumberOfTuples() != vtkIdType(n))
+  // Colors may come as RGBA (VTK's colour arrays): the first three components are used.
+  const bool enough = components == 3 ? a && a->GetNumberOfComponents() >= 3
+                                      : a && a->GetNumberOfComponents() == components;
+  if (!enough || a->GetNumberOfTuples() != vtkIdType(n))
   {
     return;
   }
   column.resize(n * components);
-  if (a->HasStandardMemoryLayout() && a->GetDataType() == vtkTypeTraits<T>::VTK_TYPE_ID)
+  if (a->HasStandardMemoryLayout() && a->GetDataType() == vtkTypeTraits<T>::VTK_TYPE_ID &&
+    a->GetNumberOfComponents() == components)
   {
     std::memcpy(column.data(), a->GetVoidPointer(0), column.size() * sizeof(T)); // same type
     return;
@@ -172,6 +176,22 @@ void GatherPoints(vtkPointSet* input, solt::LASPoints& p, std::vector<std::strin
   Column(pd, "WaveformPacketSize", n, p.WaveformSize);
   Column(pd, "WaveformLocation", n, p.WaveformLocation);
   Column(pd, "WaveformXYZ", n, p.WaveformXYZ, 3);
+  for (const std::string& name : solt_las::StandardNames())
+  {
+    vtkAbstractArray* a = pd->GetAbstractArray(name.c_str());
+    if (a && !vtkDataArray::SafeDownCast(pd->GetAbstractArray(name.c_str())))
+    {
+      warnings.push_back("point array " + name + " is not numeric: not written");
+    }
+    else if (a && (a->GetNumberOfTuples() != vtkIdType(n) ||
+                    (name == "Colors" || name == "WaveformXYZ" ? a->GetNumberOfComponents() < 3
+                                                               : a->GetNumberOfComponents() != 1)))
+    {
+      warnings.push_back("point array " + name + " has " +
+        std::to_string(a->GetNumberOfComponents()) +
+        " components or the wrong size for its LAS field: not written");
+    }
+  }
   ExtraColumns(pd, n, p, warnings);
 }
 
@@ -185,7 +205,7 @@ int AutomaticFormat(vtkPointSet* input)
   }
   vtkPointData* pd = input->GetPointData();
   vtkDataArray* colors = pd->GetArray("Colors");
-  const bool hasColors = colors && colors->GetNumberOfComponents() == 3;
+  const bool hasColors = colors && colors->GetNumberOfComponents() >= 3;
   return hasColors ? (pd->GetArray("NIR") ? 8 : 7) : 6;
 }
 

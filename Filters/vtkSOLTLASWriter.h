@@ -8,10 +8,12 @@
  * the scale and offset below. Known point arrays (the names vtkSOLTLASReader writes:
  * `Intensity`, `ReturnNumber`, `NumberOfReturns`, `Classification`, `ClassificationFlags`,
  * `ScanDirectionFlag`, `EdgeOfFlightLine`, `UserData`, `ScanAngle` in degrees,
- * `PointSourceId`, `ScannerChannel`, `GpsTime`, `Colors` (3 components), `NIR`,
+ * `PointSourceId`, `ScannerChannel`, `GpsTime`, `Colors` (3 components, or 4: RGBA, the
+ * first three are used; values are written as they are, 8-bit colours are not scaled), `NIR`,
  * `WavePacketIndex`, `WaveformOffset`, `WaveformPacketSize`, `WaveformLocation`,
  * `WaveformXYZ`) go into their fields (values converted, rounded and clamped to the
- * field's range); a field without its array is zero. Every other numeric point array of
+ * field's range); a field without its array is zero, and a known array with the wrong
+ * number of components or tuples is left out with a warning. Every other numeric point array of
  * 1-3 components becomes an extra-bytes dimension of its own type, described in an Extra
  * Bytes VLR (names longer than 32 characters are truncated, with a warning).
  *

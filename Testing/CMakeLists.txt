@@ -149,6 +149,12 @@ else ()
     set_tests_properties("python.${py_test}" PROPERTIES LABELS "python;vtk"
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SOLT_PYTHON_DESTINATION}")
   endforeach ()
+  # The LAS reader and writer from Python (bytes in memory, UTM coordinates).
+  add_test(NAME python.TestVTKPythonLAS
+    COMMAND "${SOLT_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestVTKPythonLAS.py"
+      "${SOLT_TEST_OUTPUT_DIR}/python-las")
+  set_tests_properties(python.TestVTKPythonLAS PROPERTIES LABELS "python;vtk"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SOLT_PYTHON_DESTINATION}")
   # NumPy in, NumPy out with `import solt` (Examples/Python/numpy_resample.py).
   add_test(NAME python.NumpyResampleExample
     COMMAND "${SOLT_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/Python/numpy_resample.py")

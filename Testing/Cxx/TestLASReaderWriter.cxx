@@ -388,6 +388,66 @@ TEST(LASReaderWriter, BadFilesGiveOneErrorAndAnEmptyOutput)
   EXPECT_EQ(errors, 1);
 }
 
+TEST(LASReaderWriter, AFileWithNoPointsIsAnEmptyOutputWithAWarning)
+{
+  Bytes b = WriteLAS(RandomCloud(10, 2u));
+  std::uint32_t offset = 0;
+  std::memcpy(&offset, &b[96], 4);
+  b.resize(offset);
+  SetField<std::uint64_t>(b, 247, 0);
+  for (int r = 0; r < 15; ++r)
+  {
+    SetField<std::uint64_t>(b, 255 + 8 * r, 0);
+  }
+  const std::string path = solt_test::OutputPath("las-no-points.las");
+  SaveBytes(path, b);
+  int errors = 0, warnings = 0;
+  EXPECT_EQ(ReadLAS(path, &errors, &warnings)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(errors, 0);
+  EXPECT_EQ(warnings, 1);
+}
+
+TEST(LASReaderWriter, RGBAColorsGiveTheirFirstThreeComponents)
+{
+  vtkSmartPointer<vtkPolyData> cloud = RandomCloud(50, 12u);
+  cloud->GetPointData()->RemoveArray("Colors");
+  vtkNew<vtkUnsignedCharArray> rgba;
+  rgba->SetName("Colors");
+  rgba->SetNumberOfComponents(4);
+  for (int i = 0; i < 50; ++i)
+  {
+    rgba->InsertNextTuple4(i, 2 * i, 3 * i, 255);
+  }
+  cloud->GetPointData()->AddArray(rgba);
+  vtkNew<vtkIntArray> wrong; // a known name with two components: left out, one warning
+  wrong->SetName("Intensity");
+  wrong->SetNumberOfComponents(2);
+  wrong->SetNumberOfTuples(50);
+  wrong->FillValue(7);
+  cloud->GetPointData()->RemoveArray("Intensity");
+  cloud->GetPointData()->AddArray(wrong);
+  vtkNew<vtkSOLTLASWriter> writer;
+  solt_test::MessageCounter messages(writer);
+  writer->SetInputData(cloud);
+  writer->WriteToOutputStringOn();
+  writer->Write();
+  EXPECT_EQ(messages.Errors, 0);
+  EXPECT_EQ(messages.Warnings, 1);
+  EXPECT_EQ(writer->GetWrittenPointFormat(), 8);
+  const std::string path = solt_test::OutputPath("las-rgba.las");
+  SaveBytes(path, writer->GetOutputString());
+  vtkSmartPointer<vtkPolyData> read = ReadLAS(path);
+  vtkDataArray* colors = read->GetPointData()->GetArray("Colors");
+  ASSERT_NE(colors, nullptr);
+  EXPECT_EQ(colors->GetNumberOfComponents(), 3);
+  for (int i = 0; i < 50; ++i)
+  {
+    ASSERT_EQ(colors->GetComponent(i, 0), i);
+    ASSERT_EQ(colors->GetComponent(i, 2), 3 * i);
+  }
+  EXPECT_EQ(read->GetPointData()->GetArray("Intensity")->GetRange()[1], 0.0);
+}
+
 TEST(LASReaderWriter, NaNGpsTimesAreOneWarning)
 {
   vtkSmartPointer<vtkPolyData> cloud = RandomCloud(100, 6u);
