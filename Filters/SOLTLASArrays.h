@@ -19,11 +19,25 @@ namespace solt_las
 /// Point arrays the reader makes from the standard fields (never extra-bytes names).
 inline const std::set<std::string>& StandardNames()
 {
-  static const std::set<std::string> names = { "Intensity", "ReturnNumber",
-    "NumberOfReturns", "Classification", "ClassificationFlags", "ScanDirectionFlag",
-    "EdgeOfFlightLine", "UserData", "ScanAngle", "PointSourceId", "ScannerChannel", "GpsTime",
-    "Colors", "NIR", "WavePacketIndex", "WaveformOffset", "WaveformPacketSize",
-    "WaveformLocation", "WaveformXYZ" };
+  static const std::set<std::string> names = { "Intensity",
+    "ReturnNumber",
+    "NumberOfReturns",
+    "Classification",
+    "ClassificationFlags",
+    "ScanDirectionFlag",
+    "EdgeOfFlightLine",
+    "UserData",
+    "ScanAngle",
+    "PointSourceId",
+    "ScannerChannel",
+    "GpsTime",
+    "Colors",
+    "NIR",
+    "WavePacketIndex",
+    "WaveformOffset",
+    "WaveformPacketSize",
+    "WaveformLocation",
+    "WaveformXYZ" };
   return names;
 }
 
@@ -32,16 +46,26 @@ inline int VTKType(solt::LASValueType t)
 {
   switch (t)
   {
-    case solt::LASValueType::UInt8: return VTK_UNSIGNED_CHAR;
-    case solt::LASValueType::Int8: return VTK_SIGNED_CHAR;
-    case solt::LASValueType::UInt16: return VTK_UNSIGNED_SHORT;
-    case solt::LASValueType::Int16: return VTK_SHORT;
-    case solt::LASValueType::UInt32: return VTK_UNSIGNED_INT;
-    case solt::LASValueType::Int32: return VTK_INT;
-    case solt::LASValueType::UInt64: return VTK_TYPE_UINT64;
-    case solt::LASValueType::Int64: return VTK_TYPE_INT64;
-    case solt::LASValueType::Float: return VTK_FLOAT;
-    default: return VTK_DOUBLE;
+    case solt::LASValueType::UInt8:
+      return VTK_UNSIGNED_CHAR;
+    case solt::LASValueType::Int8:
+      return VTK_SIGNED_CHAR;
+    case solt::LASValueType::UInt16:
+      return VTK_UNSIGNED_SHORT;
+    case solt::LASValueType::Int16:
+      return VTK_SHORT;
+    case solt::LASValueType::UInt32:
+      return VTK_UNSIGNED_INT;
+    case solt::LASValueType::Int32:
+      return VTK_INT;
+    case solt::LASValueType::UInt64:
+      return VTK_TYPE_UINT64;
+    case solt::LASValueType::Int64:
+      return VTK_TYPE_INT64;
+    case solt::LASValueType::Float:
+      return VTK_FLOAT;
+    default:
+      return VTK_DOUBLE;
   }
 }
 

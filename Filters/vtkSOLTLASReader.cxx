@@ -31,7 +31,10 @@ namespace
 // The column is released once copied (the output and the decoded file never both hold
 // all of it).
 template <typename T>
-void AddColumn(vtkPointData* pd, const char* name, int vtkType, std::vector<T>& column,
+void AddColumn(vtkPointData* pd,
+  const char* name,
+  int vtkType,
+  std::vector<T>& column,
   int components = 1)
 {
   if (column.empty())
@@ -166,8 +169,9 @@ vtkSOLTLASReader::~vtkSOLTLASReader()
 }
 
 //------------------------------------------------------------------------------
-int vtkSOLTLASReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSOLTLASReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!output)
@@ -187,7 +191,8 @@ int vtkSOLTLASReader::RequestData(
     : solt::LASReadOptions::OriginMode::HeaderOffset;
   options.Progress = [this](double f) { this->UpdateProgress(0.9 * f); };
   options.AbortRequested = [this]() { return this->GetAbortExecute() != 0; };
-  options.Warn = [this](const std::string& m) { vtkWarningMacro(<< m << " (" << this->FileName << ")"); };
+  options.Warn = [this](const std::string& m)
+  { vtkWarningMacro(<< m << " (" << this->FileName << ")"); };
   solt::LASFile file;
   std::string error;
   if (!solt::ReadLASFile(this->FileName, options, file, error))
@@ -212,6 +217,7 @@ void vtkSOLTLASReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "OriginMode: "
-     << (this->OriginMode == BOUNDS_CENTER ? "BOUNDS_CENTER" : "HEADER_OFFSET") << "\n";
+  os << indent
+     << "OriginMode: " << (this->OriginMode == BOUNDS_CENTER ? "BOUNDS_CENTER" : "HEADER_OFFSET")
+     << "\n";
 }

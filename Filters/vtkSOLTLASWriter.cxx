@@ -49,7 +49,10 @@ bool FieldValues(vtkFieldData* fd, const char* name, int n, double* out)
 // Copies the point array `name` (components values per point) into column, converted to
 // T (rounded and clamped for integers); leaves column empty when there is no such array.
 template <typename T>
-void Column(vtkPointData* pd, const char* name, std::size_t n, std::vector<T>& column,
+void Column(vtkPointData* pd,
+  const char* name,
+  std::size_t n,
+  std::vector<T>& column,
   int components = 1)
 {
   vtkDataArray* a = pd->GetArray(name);
@@ -85,7 +88,9 @@ void Column(vtkPointData* pd, const char* name, std::size_t n, std::vector<T>& c
 }
 
 // Every other numeric point array of 1-3 components as an extra-bytes column.
-void ExtraColumns(vtkPointData* pd, std::size_t n, solt::LASPoints& p,
+void ExtraColumns(vtkPointData* pd,
+  std::size_t n,
+  solt::LASPoints& p,
   std::vector<std::string>& warnings)
 {
   std::set<std::string> used;
@@ -103,7 +108,8 @@ void ExtraColumns(vtkPointData* pd, std::size_t n, solt::LASPoints& p,
     c.Descriptor.Name = a->GetName();
     if (c.Descriptor.Name.size() > 32)
     {
-      warnings.push_back("extra-bytes name \"" + c.Descriptor.Name + "\" truncated to 32 characters");
+      warnings.push_back(
+        "extra-bytes name \"" + c.Descriptor.Name + "\" truncated to 32 characters");
       c.Descriptor.Name.resize(32);
     }
     if (c.Descriptor.Name.empty() || !used.insert(c.Descriptor.Name).second)
@@ -183,9 +189,10 @@ void GatherPoints(vtkPointSet* input, solt::LASPoints& p, std::vector<std::strin
     {
       warnings.push_back("point array " + name + " is not numeric: not written");
     }
-    else if (a && (a->GetNumberOfTuples() != vtkIdType(n) ||
-                    (name == "Colors" || name == "WaveformXYZ" ? a->GetNumberOfComponents() < 3
-                                                               : a->GetNumberOfComponents() != 1)))
+    else if (a &&
+      (a->GetNumberOfTuples() != vtkIdType(n) ||
+        (name == "Colors" || name == "WaveformXYZ" ? a->GetNumberOfComponents() < 3
+                                                   : a->GetNumberOfComponents() != 1)))
     {
       warnings.push_back("point array " + name + " has " +
         std::to_string(a->GetNumberOfComponents()) +

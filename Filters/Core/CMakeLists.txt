@@ -35,6 +35,7 @@ add_library(SOLTCore STATIC
   FeatureDetection.cxx
   FeatureDistanceField.cxx
   LargeAllocator.cxx
+  LASExtraBytes.cxx
   LASFormat.cxx
   LASWriter.cxx
   LocalTriangulation.cxx

@@ -17,7 +17,9 @@ namespace solt
 {
 namespace
 {
+using las_bytes::FixedString;
 using las_bytes::Get;
+using las_bytes::ReadValue;
 
 //------------------------------------------------------------------------------
 // Where the bytes come from: a memory buffer or a file read on demand.
@@ -84,21 +86,6 @@ struct FileSource : ByteSource
   }
 };
 
-//------------------------------------------------------------------------------
-std::string FixedString(const unsigned char* p, std::size_t n)
-{
-  std::size_t len = 0;
-  while (len < n && p[len] != 0)
-  {
-    ++len;
-  }
-  while (len > 0 && p[len - 1] == ' ')
-  {
-    --len;
-  }
-  return std::string(reinterpret_cast<const char*>(p), len);
-}
-
 std::string Number(std::uint64_t v)
 {
   return std::to_string(v);
@@ -114,13 +101,15 @@ int MinimumHeaderSize(int minor)
 
 //------------------------------------------------------------------------------
 // The public header block (LAS 1.4 R15 table 3), byte offsets as in the specification.
-bool ParseHeader(const unsigned char* h, std::size_t n, std::uint64_t fileSize, LASHeader& head,
+bool ParseHeader(const unsigned char* h,
+  std::size_t n,
+  std::uint64_t fileSize,
+  LASHeader& head,
   std::string& error)
 {
   if (n < 227)
   {
-    error = "file too short for a LAS header: " + Number(fileSize) +
-      " bytes, at least 227 needed";
+    error = "file too short for a LAS header: " + Number(fileSize) + " bytes, at least 227 needed";
     return false;
   }
   if (std::memcmp(h, "LASF", 4) != 0)
@@ -203,8 +192,11 @@ bool ParseHeader(const unsigned char* h, std::size_t n, std::uint64_t fileSize, 
 
 //------------------------------------------------------------------------------
 // Checks of the header against the format and the file size.
-bool CheckHeader(const LASHeader& head, std::uint64_t fileSize, std::size_t maxPoints,
-  LASPointFormatInfo& info, std::string& error)
+bool CheckHeader(const LASHeader& head,
+  std::uint64_t fileSize,
+  std::size_t maxPoints,
+  LASPointFormatInfo& info,
+  std::string& error)
 {
   if (!LASFormatInfo(head.PointFormat, info))
   {
@@ -221,8 +213,7 @@ bool CheckHeader(const LASHeader& head, std::uint64_t fileSize, std::size_t maxP
   }
   for (int a = 0; a < 3; ++a)
   {
-    if (!(std::isfinite(head.Scale[a]) && head.Scale[a] != 0.0) ||
-      !std::isfinite(head.Offset[a]))
+    if (!(std::isfinite(head.Scale[a]) && head.Scale[a] != 0.0) || !std::isfinite(head.Offset[a]))
     {
       error = std::string("bad LAS scale factor or offset on ") + "XYZ"[a] + " (" +
         std::to_string(head.Scale[a]) + ", " + std::to_string(head.Offset[a]) +
@@ -247,8 +238,8 @@ bool CheckHeader(const LASHeader& head, std::uint64_t fileSize, std::size_t maxP
   if (end > fileSize)
   {
     error = "LAS header claims " + Number(head.PointCount) + " points of " +
-      Number(head.RecordLength) + " bytes from offset " + Number(head.OffsetToPointData) +
-      " (" + Number(end) + " bytes), but the file has " + Number(fileSize) + " bytes";
+      Number(head.RecordLength) + " bytes from offset " + Number(head.OffsetToPointData) + " (" +
+      Number(end) + " bytes), but the file has " + Number(fileSize) + " bytes";
     return false;
   }
   return true;
@@ -258,7 +249,9 @@ bool CheckHeader(const LASHeader& head, std::uint64_t fileSize, std::size_t maxP
 // VLRs (54-byte headers) between the header and the points; EVLRs (60-byte headers)
 // after them. A record that overruns its region ends the list with a warning. EVLR
 // payloads over 16 MB (waveform data) are not kept.
-void ReadRecords(ByteSource& src, const LASHeader& head, std::vector<LASVariableRecord>& out,
+void ReadRecords(ByteSource& src,
+  const LASHeader& head,
+  std::vector<LASVariableRecord>& out,
   const std::function<void(const std::string&)>& warn)
 {
   std::vector<unsigned char> region(head.OffsetToPointData - head.HeaderSize);
@@ -333,8 +326,11 @@ struct ExtraLayout
   std::vector<int> Offsets;
 };
 
-void SetupExtra(const LASFile& file, const LASPointFormatInfo& info, LASPoints& points,
-  ExtraLayout& layout, const std::function<void(const std::string&)>& warn)
+void SetupExtra(const LASFile& file,
+  const LASPointFormatInfo& info,
+  LASPoints& points,
+  ExtraLayout& layout,
+  const std::function<void(const std::string&)>& warn)
 {
   std::vector<LASExtraBytesDescriptor> descriptors;
   for (const LASVariableRecord& rec : file.Records)
@@ -357,8 +353,8 @@ void SetupExtra(const LASFile& file, const LASPointFormatInfo& info, LASPoints& 
     }
     if (d.DataType == 0 || d.Components() == 0)
     {
-      skipped += (skipped.empty() ? "" : ", ") + d.Name + " (data type " +
-        std::to_string(d.DataType) + ")";
+      skipped +=
+        (skipped.empty() ? "" : ", ") + d.Name + " (data type " + std::to_string(d.DataType) + ")";
     }
     else
     {
@@ -384,30 +380,6 @@ void SetupExtra(const LASFile& file, const LASPointFormatInfo& info, LASPoints& 
 }
 
 //------------------------------------------------------------------------------
-template <typename T>
-double ElementAt(const unsigned char* p)
-{
-  return static_cast<double>(Get<T>(p));
-}
-
-double ReadElement(LASValueType type, const unsigned char* p)
-{
-  switch (type)
-  {
-    case LASValueType::UInt8: return ElementAt<std::uint8_t>(p);
-    case LASValueType::Int8: return ElementAt<std::int8_t>(p);
-    case LASValueType::UInt16: return ElementAt<std::uint16_t>(p);
-    case LASValueType::Int16: return ElementAt<std::int16_t>(p);
-    case LASValueType::UInt32: return ElementAt<std::uint32_t>(p);
-    case LASValueType::Int32: return ElementAt<std::int32_t>(p);
-    case LASValueType::UInt64: return ElementAt<std::uint64_t>(p);
-    case LASValueType::Int64: return ElementAt<std::int64_t>(p);
-    case LASValueType::Float: return ElementAt<float>(p);
-    default: return ElementAt<double>(p);
-  }
-}
-
-//------------------------------------------------------------------------------
 // Decodes records [first, first + n) of the block (LAS 1.4 R15 tables 7-17).
 struct Decoder
 {
@@ -428,7 +400,7 @@ struct Decoder
       {
         for (int k = 0; k < c.Components; ++k)
         {
-          double v = ReadElement(c.Descriptor.ElementType(), src + k * esize);
+          double v = ReadValue(c.Descriptor.ElementType(), src + k * esize);
           if (c.Descriptor.Options & 0x08)
           {
             v *= c.Descriptor.Scale[k];
@@ -519,8 +491,12 @@ struct Decoder
 };
 
 //------------------------------------------------------------------------------
-bool HeaderAndRecords(ByteSource& src, LASFile& file, LASPointFormatInfo& info,
-  std::size_t maxPoints, const std::function<void(const std::string&)>& warn, std::string& error)
+bool HeaderAndRecords(ByteSource& src,
+  LASFile& file,
+  LASPointFormatInfo& info,
+  std::size_t maxPoints,
+  const std::function<void(const std::string&)>& warn,
+  std::string& error)
 {
   unsigned char h[375] = {};
   const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(375, src.Size()));
@@ -598,7 +574,8 @@ bool ReadFrom(ByteSource& src, const LASReadOptions& options, LASFile& file, std
   {
     const std::size_t n = std::min(perBlock, count - first);
     if (!src.Read(head.OffsetToPointData + std::uint64_t(first) * head.RecordLength,
-          n * head.RecordLength, block.data()))
+          n * head.RecordLength,
+          block.data()))
     {
       file = LASFile();
       error = "cannot read the LAS point records";
@@ -616,8 +593,8 @@ bool ReadFrom(ByteSource& src, const LASReadOptions& options, LASFile& file, std
       return false;
     }
   }
-  const std::size_t bad = static_cast<std::size_t>(std::count_if(points.GpsTime.begin(),
-    points.GpsTime.end(), [](double t) { return !std::isfinite(t); }));
+  const std::size_t bad = static_cast<std::size_t>(std::count_if(
+    points.GpsTime.begin(), points.GpsTime.end(), [](double t) { return !std::isfinite(t); }));
   if (bad > 0 && options.Warn)
   {
     options.Warn("LAS file has " + Number(bad) + " NaN/Inf GPS times (kept as they are)");
@@ -626,49 +603,20 @@ bool ReadFrom(ByteSource& src, const LASReadOptions& options, LASFile& file, std
 }
 }
 
-//------------------------------------------------------------------------------
-int LASValueSize(LASValueType type)
-{
-  static const int sizes[] = { 0, 1, 1, 2, 2, 4, 4, 8, 8, 4, 8 };
-  const int t = static_cast<int>(type);
-  return t >= 1 && t <= 10 ? sizes[t] : 0;
-}
-
-int LASExtraBytesDescriptor::Components() const
-{
-  return this->DataType == 0 ? 0 : (this->DataType <= 10 ? 1 : (this->DataType <= 20 ? 2 : (this->DataType <= 30 ? 3 : 0)));
-}
-
-LASValueType LASExtraBytesDescriptor::ElementType() const
-{
-  const int c = this->Components();
-  return static_cast<LASValueType>(c == 0 ? 1 : this->DataType - 10 * (c - 1));
-}
-
-int LASExtraBytesDescriptor::Size() const
-{
-  if (this->DataType == 0)
-  {
-    return this->Options;
-  }
-  return this->Components() * LASValueSize(this->ElementType());
-}
-
-double LASExtraColumn::Get(std::size_t i) const
-{
-  return ReadElement(this->Type, this->Values.data() + i * LASValueSize(this->Type));
-}
-
 bool LASFormatInfo(int format, LASPointFormatInfo& info)
 {
   // Record lengths and field offsets of LAS 1.4 R15 tables 7-17.
-  static const LASPointFormatInfo table[11] = {
-    { 20, -1, -1, -1, -1, false }, { 28, 20, -1, -1, -1, false },
-    { 26, -1, 20, -1, -1, false }, { 34, 20, 28, -1, -1, false },
-    { 57, 20, -1, -1, 28, false }, { 63, 20, 28, -1, 34, false },
-    { 30, 22, -1, -1, -1, true }, { 36, 22, 30, -1, -1, true }, { 38, 22, 30, 36, -1, true },
-    { 59, 22, -1, -1, 30, true }, { 67, 22, 30, 36, 38, true }
-  };
+  static const LASPointFormatInfo table[11] = { { 20, -1, -1, -1, -1, false },
+    { 28, 20, -1, -1, -1, false },
+    { 26, -1, 20, -1, -1, false },
+    { 34, 20, 28, -1, -1, false },
+    { 57, 20, -1, -1, 28, false },
+    { 63, 20, 28, -1, 34, false },
+    { 30, 22, -1, -1, -1, true },
+    { 36, 22, 30, -1, -1, true },
+    { 38, 22, 30, 36, -1, true },
+    { 59, 22, -1, -1, 30, true },
+    { 67, 22, 30, 36, 38, true } };
   if (format < 0 || format > 10)
   {
     return false;
@@ -689,8 +637,12 @@ void LASPoints::Resize(std::size_t count, int format)
   this->Count = count;
   this->XYZ.assign(3 * count, 0.0);
   this->Intensity.assign(count, 0);
-  for (auto* v : { &this->ReturnNumber, &this->NumberOfReturns, &this->ScanDirectionFlag,
-         &this->EdgeOfFlightLine, &this->Classification, &this->ClassificationFlags,
+  for (auto* v : { &this->ReturnNumber,
+         &this->NumberOfReturns,
+         &this->ScanDirectionFlag,
+         &this->EdgeOfFlightLine,
+         &this->Classification,
+         &this->ClassificationFlags,
          &this->UserData })
   {
     v->assign(count, 0);
@@ -710,34 +662,11 @@ void LASPoints::Resize(std::size_t count, int format)
 }
 
 //------------------------------------------------------------------------------
-std::vector<LASExtraBytesDescriptor> ParseExtraBytes(const std::vector<unsigned char>& data)
-{
-  // LAS 1.4 R15 table 24: 192-byte descriptors.
-  std::vector<LASExtraBytesDescriptor> out;
-  for (std::size_t pos = 0; pos + 192 <= data.size(); pos += 192)
-  {
-    const unsigned char* d = data.data() + pos;
-    LASExtraBytesDescriptor e;
-    e.DataType = d[2];
-    e.Options = d[3];
-    e.Name = FixedString(d + 4, 32);
-    std::memcpy(e.NoData, d + 40, 24);
-    std::memcpy(e.MinValue, d + 64, 24);
-    std::memcpy(e.MaxValue, d + 88, 24);
-    for (int k = 0; k < 3; ++k)
-    {
-      e.Scale[k] = (e.Options & 0x08) ? Get<double>(d + 112 + 8 * k) : 1.0;
-      e.Offset[k] = (e.Options & 0x10) ? Get<double>(d + 136 + 8 * k) : 0.0;
-    }
-    e.Description = FixedString(d + 160, 32);
-    out.push_back(e);
-  }
-  return out;
-}
-
-//------------------------------------------------------------------------------
-bool ReadLAS(const unsigned char* data, std::size_t size, const LASReadOptions& options,
-  LASFile& file, std::string& error)
+bool ReadLAS(const unsigned char* data,
+  std::size_t size,
+  const LASReadOptions& options,
+  LASFile& file,
+  std::string& error)
 {
   MemorySource src(data, size);
   return ReadFrom(src, options, file, error);
@@ -751,14 +680,17 @@ bool ReadLASHeader(const unsigned char* data, std::size_t size, LASFile& file, s
   return HeaderAndRecords(src, file, info, std::numeric_limits<std::size_t>::max(), {}, error);
 }
 
-bool ReadLASFile(const std::string& path, const LASReadOptions& options, LASFile& file,
+bool ReadLASFile(const std::string& path,
+  const LASReadOptions& options,
+  LASFile& file,
   std::string& error)
 {
   file = LASFile();
   if (path.size() >= 4)
   {
     std::string ext = path.substr(path.size() - 4);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(
+      ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext == ".laz")
     {
       error = LAZError;

@@ -112,7 +112,7 @@ struct LASExtraBytesDescriptor
   unsigned char NoData[24] = {}, MinValue[24] = {}, MaxValue[24] = {};
   double Scale[3] = { 1, 1, 1 };  ///< meaningful with option bit 3
   double Offset[3] = { 0, 0, 0 }; ///< meaningful with option bit 4
-  std::string Description; ///< up to 32 characters
+  std::string Description;        ///< up to 32 characters
   bool HasScaleOrOffset() const { return (this->Options & 0x18) != 0; }
   /// 1, 2 or 3 for types 1-30, 0 otherwise.
   int Components() const;
@@ -156,14 +156,14 @@ struct LASPoints
   std::vector<float> ScanAngle;             ///< degrees (rank, or 0.006 x the int16)
   std::vector<std::uint8_t> UserData;
   std::vector<std::uint16_t> PointSourceId;
-  std::vector<double> GpsTime;          ///< formats 1, 3-10
-  std::vector<std::uint16_t> Colors;    ///< 3 per point, formats 2, 3, 5, 7, 8, 10
-  std::vector<std::uint16_t> NIR;       ///< formats 8, 10
-  std::vector<std::uint8_t> WavePacketIndex;       ///< formats 4, 5, 9, 10
-  std::vector<std::uint64_t> WaveformOffset;       ///< byte offset to waveform data
-  std::vector<std::uint32_t> WaveformSize;         ///< waveform packet size in bytes
-  std::vector<float> WaveformLocation;             ///< return point waveform location
-  std::vector<float> WaveformXYZ;                  ///< 3 per point: X(t), Y(t), Z(t)
+  std::vector<double> GpsTime;               ///< formats 1, 3-10
+  std::vector<std::uint16_t> Colors;         ///< 3 per point, formats 2, 3, 5, 7, 8, 10
+  std::vector<std::uint16_t> NIR;            ///< formats 8, 10
+  std::vector<std::uint8_t> WavePacketIndex; ///< formats 4, 5, 9, 10
+  std::vector<std::uint64_t> WaveformOffset; ///< byte offset to waveform data
+  std::vector<std::uint32_t> WaveformSize;   ///< waveform packet size in bytes
+  std::vector<float> WaveformLocation;       ///< return point waveform location
+  std::vector<float> WaveformXYZ;            ///< 3 per point: X(t), Y(t), Z(t)
   std::vector<LASExtraColumn> Extra;
 
   /// Sizes every column a point format has (zeros), clears the others; Extra untouched.
@@ -173,8 +173,8 @@ struct LASPoints
 /// Fixed facts of a point format.
 struct LASPointFormatInfo
 {
-  int Length = 0;      ///< standard record length in bytes
-  int GpsOffset = -1;  ///< byte offsets in the record, -1 when absent
+  int Length = 0;     ///< standard record length in bytes
+  int GpsOffset = -1; ///< byte offsets in the record, -1 when absent
   int RgbOffset = -1;
   int NirOffset = -1;
   int WaveOffset = -1;
@@ -213,14 +213,18 @@ struct LASReadOptions
 
 /// Reads a LAS file held in memory. On failure returns false with one sentence in error;
 /// file is then left empty. An abort returns false with error "aborted".
-bool ReadLAS(const unsigned char* data, std::size_t size, const LASReadOptions& options,
-  LASFile& file, std::string& error);
+bool ReadLAS(const unsigned char* data,
+  std::size_t size,
+  const LASReadOptions& options,
+  LASFile& file,
+  std::string& error);
 /// Reads a LAS file from disk (header and records, then the points in blocks of ~4 MB).
-bool ReadLASFile(const std::string& path, const LASReadOptions& options, LASFile& file,
+bool ReadLASFile(const std::string& path,
+  const LASReadOptions& options,
+  LASFile& file,
   std::string& error);
 /// Only the header and the variable-length records (no points), for inspection.
-bool ReadLASHeader(const unsigned char* data, std::size_t size, LASFile& file,
-  std::string& error);
+bool ReadLASHeader(const unsigned char* data, std::size_t size, LASFile& file, std::string& error);
 
 /// Extra Bytes descriptors of an Extra Bytes VLR payload (192 bytes each).
 std::vector<LASExtraBytesDescriptor> ParseExtraBytes(const std::vector<unsigned char>& data);
@@ -242,7 +246,7 @@ struct LASWriteOptions
                                     ///< set for formats 6-10 as the specification requires
   std::string SystemIdentifier = "SOLT";
   std::string GeneratingSoftware = "SOLT LAS writer";
-  std::uint16_t CreationDay = 0;  ///< 0: not given (deterministic output)
+  std::uint16_t CreationDay = 0; ///< 0: not given (deterministic output)
   std::uint16_t CreationYear = 0;
 };
 
@@ -262,12 +266,14 @@ public:
   /// that do not fit int32 with the scale, an invalid version/format pair or scale, extra
   /// columns with empty or duplicate names all fail with one sentence in error.
   bool Prepare(const LASPoints& points, const LASWriteOptions& options, std::string& error);
+  /// (The points are referenced, not copied: they must outlive Write().)
   /// The header Prepare() computed.
   const LASHeader& Header() const { return this->Head; }
   /// Writes the whole file; false when the stream failed. Needs a successful Prepare().
   bool Write(std::ostream& out, const std::function<void(double)>& progress = {}) const;
 
 private:
+  bool RoundCoordinates(const LASPoints& points, std::string& error);
   void EncodeRecord(std::size_t i, unsigned char* record) const;
   const LASPoints* Points = nullptr;
   LASHeader Head;

@@ -16,43 +16,8 @@ namespace solt
 namespace
 {
 using las_bytes::Put;
-
-void PutString(unsigned char* p, const std::string& s, std::size_t n)
-{
-  std::memcpy(p, s.data(), std::min(n, s.size()));
-}
-
-template <typename T>
-void PutRounded(unsigned char* p, double v)
-{
-  if (std::is_floating_point<T>::value)
-  {
-    Put<T>(p, static_cast<T>(v));
-    return;
-  }
-  const double lo = static_cast<double>(std::numeric_limits<T>::lowest());
-  const double hi = static_cast<double>(std::numeric_limits<T>::max());
-  v = std::isfinite(v) ? std::round(v) : 0.0;
-  Put<T>(p, v <= lo ? std::numeric_limits<T>::lowest()
-                    : (v >= hi ? std::numeric_limits<T>::max() : static_cast<T>(v)));
-}
-
-void WriteElement(LASValueType type, unsigned char* p, double v)
-{
-  switch (type)
-  {
-    case LASValueType::UInt8: PutRounded<std::uint8_t>(p, v); break;
-    case LASValueType::Int8: PutRounded<std::int8_t>(p, v); break;
-    case LASValueType::UInt16: PutRounded<std::uint16_t>(p, v); break;
-    case LASValueType::Int16: PutRounded<std::int16_t>(p, v); break;
-    case LASValueType::UInt32: PutRounded<std::uint32_t>(p, v); break;
-    case LASValueType::Int32: PutRounded<std::int32_t>(p, v); break;
-    case LASValueType::UInt64: PutRounded<std::uint64_t>(p, v); break;
-    case LASValueType::Int64: PutRounded<std::int64_t>(p, v); break;
-    case LASValueType::Float: PutRounded<float>(p, v); break;
-    default: PutRounded<double>(p, v); break;
-  }
-}
+using las_bytes::PutString;
+using las_bytes::WriteValue;
 
 template <typename T>
 T At(const std::vector<T>& v, std::size_t i)
@@ -106,7 +71,8 @@ void EncodeHeader(const LASHeader& h, unsigned char* b)
   }
 }
 
-bool CheckExtraColumns(const LASPoints& p, std::vector<LASExtraBytesDescriptor>& out,
+bool CheckExtraColumns(const LASPoints& p,
+  std::vector<LASExtraBytesDescriptor>& out,
   std::string& error)
 {
   std::set<std::string> names;
@@ -140,11 +106,6 @@ bool CheckExtraColumns(const LASPoints& p, std::vector<LASExtraBytesDescriptor>&
 }
 
 //------------------------------------------------------------------------------
-void LASExtraColumn::Set(std::size_t i, double v)
-{
-  WriteElement(this->Type, this->Values.data() + i * LASValueSize(this->Type), v);
-}
-
 double LASChooseScale(double extent)
 {
   extent = std::isfinite(extent) ? std::max(extent, 0.0) : 0.0;
@@ -163,6 +124,41 @@ double LASChooseOffset(double minimum, double maximum, double scale)
   const double centre = 0.5 * (minimum + maximum);
   const double unit = std::max(1.0, scale);
   return std::round(centre / unit) * unit;
+}
+
+//------------------------------------------------------------------------------
+// The integer coordinates, and the header bounds as a reader reads them back (from the
+// integers, not the input doubles).
+bool LASWriter::RoundCoordinates(const LASPoints& p, std::string& error)
+{
+  LASHeader& h = this->Head;
+  this->Integer.assign(3 * p.Count, 0);
+  std::fill(h.Min, h.Min + 3, std::numeric_limits<double>::infinity());
+  std::fill(h.Max, h.Max + 3, -std::numeric_limits<double>::infinity());
+  for (int a = 0; a < 3; ++a)
+  {
+    const double shift = p.Origin[a] - h.Offset[a];
+    std::int32_t imin = std::numeric_limits<std::int32_t>::max(),
+                 imax = std::numeric_limits<std::int32_t>::min();
+    for (std::size_t i = 0; i < p.Count; ++i)
+    {
+      const double q = std::round((p.XYZ[3 * i + a] + shift) / h.Scale[a]);
+      if (!(q >= -2147483648.0 && q <= 2147483647.0))
+      {
+        error = std::string("LAS coordinates do not fit 32-bit integers on ") + "XYZ"[a] +
+          " with scale " + std::to_string(h.Scale[a]) + " and offset " +
+          std::to_string(h.Offset[a]);
+        return false;
+      }
+      const auto v = static_cast<std::int32_t>(q);
+      this->Integer[3 * i + a] = v;
+      imin = std::min(imin, v);
+      imax = std::max(imax, v);
+    }
+    h.Min[a] = imin * h.Scale[a] + h.Offset[a];
+    h.Max[a] = imax * h.Scale[a] + h.Offset[a];
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -221,34 +217,15 @@ bool LASWriter::Prepare(const LASPoints& p, const LASWriteOptions& o, std::strin
   h.PointFormat = static_cast<std::uint8_t>(format);
   for (int a = 0; a < 3; ++a)
   {
-    h.Scale[a] = o.Scale[a] > 0 && std::isfinite(o.Scale[a]) ? o.Scale[a] : LASChooseScale(hi[a] - lo[a]);
-    h.Offset[a] = o.HasOffset && std::isfinite(o.Offset[a]) ? o.Offset[a]
-                                                            : LASChooseOffset(lo[a], hi[a], h.Scale[a]);
+    h.Scale[a] =
+      o.Scale[a] > 0 && std::isfinite(o.Scale[a]) ? o.Scale[a] : LASChooseScale(hi[a] - lo[a]);
+    h.Offset[a] = o.HasOffset && std::isfinite(o.Offset[a])
+      ? o.Offset[a]
+      : LASChooseOffset(lo[a], hi[a], h.Scale[a]);
   }
-  // Integer coordinates; the bounds are those a reader reads back.
-  this->Integer.assign(3 * p.Count, 0);
-  std::fill(h.Min, h.Min + 3, std::numeric_limits<double>::infinity());
-  std::fill(h.Max, h.Max + 3, -std::numeric_limits<double>::infinity());
-  for (int a = 0; a < 3; ++a)
+  if (!this->RoundCoordinates(p, error))
   {
-    const double shift = p.Origin[a] - h.Offset[a];
-    std::int32_t imin = std::numeric_limits<std::int32_t>::max(), imax = std::numeric_limits<std::int32_t>::min();
-    for (std::size_t i = 0; i < p.Count; ++i)
-    {
-      const double q = std::round((p.XYZ[3 * i + a] + shift) / h.Scale[a]);
-      if (!(q >= -2147483648.0 && q <= 2147483647.0))
-      {
-        error = std::string("LAS coordinates do not fit 32-bit integers on ") + "XYZ"[a] +
-          " with scale " + std::to_string(h.Scale[a]) + " and offset " + std::to_string(h.Offset[a]);
-        return false;
-      }
-      const auto v = static_cast<std::int32_t>(q);
-      this->Integer[3 * i + a] = v;
-      imin = std::min(imin, v);
-      imax = std::max(imax, v);
-    }
-    h.Min[a] = imin * h.Scale[a] + h.Offset[a];
-    h.Max[a] = imax * h.Scale[a] + h.Offset[a];
+    return false;
   }
   const int maxReturns = this->Info.Extended ? 15 : 5;
   for (std::size_t i = 0; i < p.Count; ++i)
@@ -280,7 +257,8 @@ bool LASWriter::Prepare(const LASPoints& p, const LASWriteOptions& o, std::strin
   h.GeneratingSoftware = o.GeneratingSoftware;
   h.CreationDay = o.CreationDay;
   h.CreationYear = o.CreationYear;
-  h.HeaderSize = static_cast<std::uint16_t>(o.VersionMinor >= 4 ? 375 : (o.VersionMinor == 3 ? 235 : 227));
+  h.HeaderSize =
+    static_cast<std::uint16_t>(o.VersionMinor >= 4 ? 375 : (o.VersionMinor == 3 ? 235 : 227));
   this->ExtraOffsets.clear();
   int length = this->Info.Length;
   for (const LASExtraBytesDescriptor& d : this->ExtraDescriptors)
@@ -295,7 +273,8 @@ bool LASWriter::Prepare(const LASPoints& p, const LASWriteOptions& o, std::strin
   }
   h.RecordLength = static_cast<std::uint16_t>(length);
   h.NumberOfVLRs = this->ExtraDescriptors.empty() ? 0 : 1;
-  h.OffsetToPointData = h.HeaderSize + (h.NumberOfVLRs ? 54 + 192 * this->ExtraDescriptors.size() : 0);
+  h.OffsetToPointData =
+    h.HeaderSize + (h.NumberOfVLRs ? 54 + 192 * this->ExtraDescriptors.size() : 0);
   this->Points = &p;
   return true;
 }
@@ -314,20 +293,22 @@ void LASWriter::EncodeRecord(std::size_t i, unsigned char* r) const
   const float angle = At(p.ScanAngle, i);
   if (this->Info.Extended)
   {
-    r[14] = static_cast<std::uint8_t>((At(p.ReturnNumber, i) & 0x0f) | (At(p.NumberOfReturns, i) << 4));
+    r[14] =
+      static_cast<std::uint8_t>((At(p.ReturnNumber, i) & 0x0f) | (At(p.NumberOfReturns, i) << 4));
     r[15] = static_cast<std::uint8_t>((At(p.ClassificationFlags, i) & 0x0f) |
       ((At(p.ScannerChannel, i) & 0x03) << 4) | (scanDir << 6) | (edge << 7));
     r[16] = At(p.Classification, i);
     r[17] = At(p.UserData, i);
-    PutRounded<std::int16_t>(r + 18, std::isfinite(angle) ? angle / 0.006 : 0.0);
+    las_bytes::PutRounded<std::int16_t>(r + 18, std::isfinite(angle) ? angle / 0.006 : 0.0);
     Put<std::uint16_t>(r + 20, At(p.PointSourceId, i));
   }
   else
   {
     r[14] = static_cast<std::uint8_t>((At(p.ReturnNumber, i) & 0x07) |
       ((At(p.NumberOfReturns, i) & 0x07) << 3) | (scanDir << 6) | (edge << 7));
-    r[15] = static_cast<std::uint8_t>((At(p.Classification, i) & 0x1f) | ((At(p.ClassificationFlags, i) & 0x07) << 5));
-    PutRounded<std::int8_t>(r + 16, angle);
+    r[15] = static_cast<std::uint8_t>(
+      (At(p.Classification, i) & 0x1f) | ((At(p.ClassificationFlags, i) & 0x07) << 5));
+    las_bytes::PutRounded<std::int8_t>(r + 16, angle);
     r[17] = At(p.UserData, i);
     Put<std::uint16_t>(r + 18, At(p.PointSourceId, i));
   }
@@ -367,8 +348,9 @@ void LASWriter::EncodeRecord(std::size_t i, unsigned char* r) const
       if (d.HasScaleOrOffset())
       {
         double v = c.Get(flat);
-        v = (v - ((d.Options & 0x10) ? d.Offset[k] : 0.0)) / ((d.Options & 0x08) ? d.Scale[k] : 1.0);
-        WriteElement(d.ElementType(), dst + k * esize, v);
+        v =
+          (v - ((d.Options & 0x10) ? d.Offset[k] : 0.0)) / ((d.Options & 0x08) ? d.Scale[k] : 1.0);
+        WriteValue(d.ElementType(), dst + k * esize, v);
       }
       else if (d.ElementType() == c.Type)
       {
@@ -376,7 +358,7 @@ void LASWriter::EncodeRecord(std::size_t i, unsigned char* r) const
       }
       else
       {
-        WriteElement(d.ElementType(), dst + k * esize, c.Get(flat));
+        WriteValue(d.ElementType(), dst + k * esize, c.Get(flat));
       }
     }
   }
@@ -422,27 +404,4 @@ bool LASWriter::Write(std::ostream& out, const std::function<void(double)>& prog
   return static_cast<bool>(out);
 }
 
-//------------------------------------------------------------------------------
-std::vector<unsigned char> EncodeExtraBytes(const std::vector<LASExtraBytesDescriptor>& ds)
-{
-  std::vector<unsigned char> out(192 * ds.size(), 0);
-  for (std::size_t i = 0; i < ds.size(); ++i)
-  {
-    const LASExtraBytesDescriptor& e = ds[i];
-    unsigned char* d = out.data() + 192 * i;
-    d[2] = e.DataType;
-    d[3] = e.Options;
-    PutString(d + 4, e.Name, 32);
-    std::memcpy(d + 40, e.NoData, 24);
-    std::memcpy(d + 64, e.MinValue, 24);
-    std::memcpy(d + 88, e.MaxValue, 24);
-    for (int k = 0; k < 3; ++k)
-    {
-      Put<double>(d + 112 + 8 * k, (e.Options & 0x08) ? e.Scale[k] : 0.0);
-      Put<double>(d + 136 + 8 * k, (e.Options & 0x10) ? e.Offset[k] : 0.0);
-    }
-    PutString(d + 160, e.Description, 32);
-  }
-  return out;
-}
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // LAS read and write speed: writes a synthetic cloud (every field of the point format
-// set) and times the first and the best of R runs, on the warm page cache: fread of the whole file (the
-// I/O ceiling), the core reader (solt::ReadLASFile), vtkSOLTLASReader (core + VTK arrays),
-// the core writer and vtkSOLTLASWriter.
+// set) and times the first and the best of R runs, on the warm page cache: fread of the whole file
+// (the I/O ceiling), the core reader (solt::ReadLASFile), vtkSOLTLASReader (core + VTK arrays), the
+// core writer and vtkSOLTLASWriter.
 //   BenchmarkLAS [points=500000] [format=7] [runs=5] [file=/tmp/solt-benchmark.las]
 #include "LASFormat.h"
 #include "Stopwatch.h"
@@ -77,7 +77,12 @@ Timing Time(int runs, const std::function<void()>& f)
 void Print(const char* what, const Timing& t, double mb, std::size_t n)
 {
   std::printf("%-22s first %7.3f s %6.0f MB/s | best %7.3f s %6.0f MB/s %6.1f Mpoints/s\n",
-    what, t.First, mb / t.First, t.Best, mb / t.Best, double(n) / t.Best / 1e6);
+    what,
+    t.First,
+    mb / t.First,
+    t.Best,
+    mb / t.Best,
+    double(n) / t.Best / 1e6);
 }
 }
 
@@ -97,48 +102,62 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
-  const Timing coreWrite = Time(runs, [&]() {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    writer.Write(out);
-  });
+  const Timing coreWrite = Time(runs,
+    [&]()
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      writer.Write(out);
+    });
   std::ifstream probe(path, std::ios::binary | std::ios::ate);
   const double mb = static_cast<double>(probe.tellg()) / 1e6;
   std::vector<char> buffer(static_cast<std::size_t>(mb * 1e6) + 1);
-  const Timing freadTime = Time(runs, [&]() {
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (f)
+  const Timing freadTime = Time(runs,
+    [&]()
     {
-      const std::size_t got = std::fread(buffer.data(), 1, buffer.size(), f);
-      std::fclose(f);
-      (void)got;
-    }
-  });
+      FILE* f = std::fopen(path.c_str(), "rb");
+      if (f)
+      {
+        const std::size_t got = std::fread(buffer.data(), 1, buffer.size(), f);
+        std::fclose(f);
+        (void)got;
+      }
+    });
   solt::LASFile file;
-  const Timing coreRead = Time(runs, [&]() {
-    // The previous result is freed after the new read (as the VTK reader's output is).
-    solt::LASFile next;
-    solt::ReadLASFile(path, {}, next, error);
-    file = std::move(next);
-  });
+  const Timing coreRead = Time(runs,
+    [&]()
+    {
+      // The previous result is freed after the new read (as the VTK reader's output is).
+      solt::LASFile next;
+      solt::ReadLASFile(path, {}, next, error);
+      file = std::move(next);
+    });
   vtkIdType vtkPoints = 0;
   vtkSmartPointer<vtkPolyData> read;
-  const Timing vtkRead = Time(runs, [&]() {
-    vtkNew<vtkSOLTLASReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    vtkPoints = reader->GetOutput()->GetNumberOfPoints();
-    read = reader->GetOutput();
-  });
+  const Timing vtkRead = Time(runs,
+    [&]()
+    {
+      vtkNew<vtkSOLTLASReader> reader;
+      reader->SetFileName(path.c_str());
+      reader->Update();
+      vtkPoints = reader->GetOutput()->GetNumberOfPoints();
+      read = reader->GetOutput();
+    });
   const std::string copy = path + ".copy.las";
-  const Timing vtkWrite = Time(runs, [&]() {
-    vtkNew<vtkSOLTLASWriter> w;
-    w->SetInputData(read);
-    w->SetFileName(copy.c_str());
-    w->Write();
-  });
+  const Timing vtkWrite = Time(runs,
+    [&]()
+    {
+      vtkNew<vtkSOLTLASWriter> w;
+      w->SetInputData(read);
+      w->SetFileName(copy.c_str());
+      w->Write();
+    });
   std::remove(copy.c_str());
-  std::printf("LAS format %d, %zu points, %.1f MB (%s), %d runs, warm page cache\n", format,
-    n, mb, path.c_str(), runs);
+  std::printf("LAS format %d, %zu points, %.1f MB (%s), %d runs, warm page cache\n",
+    format,
+    n,
+    mb,
+    path.c_str(),
+    runs);
   Print("fread (I/O ceiling)", freadTime, mb, n);
   Print("solt::ReadLASFile", coreRead, mb, n);
   Print("vtkSOLTLASReader", vtkRead, mb, n);

@@ -140,11 +140,14 @@ Bytes Write(const solt::LASPoints& p, const solt::LASWriteOptions& o)
   return Bytes(s.begin(), s.end());
 }
 
-bool Read(const Bytes& b, solt::LASFile& file, std::string& error,
+bool Read(const Bytes& b,
+  solt::LASFile& file,
+  std::string& error,
   std::vector<std::string>* warnings = nullptr)
 {
   solt::LASReadOptions options;
-  options.Warn = [warnings](const std::string& w) {
+  options.Warn = [warnings](const std::string& w)
+  {
     if (warnings)
     {
       warnings->push_back(w);
@@ -240,7 +243,8 @@ std::vector<FormatVersion> AllFormatVersions()
   for (int f = 0; f <= 10; ++f)
   {
     for (int minor = solt::LASMinimumMinorVersion(f) < 2 ? 2 : solt::LASMinimumMinorVersion(f);
-         minor <= 4; ++minor)
+         minor <= 4;
+         ++minor)
     {
       all.push_back({ f, minor });
     }
@@ -248,10 +252,11 @@ std::vector<FormatVersion> AllFormatVersions()
   return all;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllFormats, LASRoundTrip, ::testing::ValuesIn(AllFormatVersions()),
+INSTANTIATE_TEST_SUITE_P(AllFormats,
+  LASRoundTrip,
+  ::testing::ValuesIn(AllFormatVersions()),
   [](const ::testing::TestParamInfo<FormatVersion>& info) {
-    return "Format" + std::to_string(info.param.Format) + "_1" +
-      std::to_string(info.param.Minor);
+    return "Format" + std::to_string(info.param.Format) + "_1" + std::to_string(info.param.Minor);
   });
 
 //------------------------------------------------------------------------------
@@ -313,10 +318,10 @@ TEST(LASFormat, HeaderBytesFollowTheSpecification)
 
 TEST(LASFormat, ChosenScaleKeepsResolutionAndFitsInt32)
 {
-  EXPECT_DOUBLE_EQ(solt::LASChooseScale(1000.0), 1e-4);  // 0.1 mm
-  EXPECT_DOUBLE_EQ(solt::LASChooseScale(1.0), 1e-7);     // 1e-7 of the extent
+  EXPECT_DOUBLE_EQ(solt::LASChooseScale(1000.0), 1e-4); // 0.1 mm
+  EXPECT_DOUBLE_EQ(solt::LASChooseScale(1.0), 1e-7);    // 1e-7 of the extent
   EXPECT_DOUBLE_EQ(solt::LASChooseScale(0.0), 1e-4);
-  EXPECT_DOUBLE_EQ(solt::LASChooseScale(1e7), 1e-2);     // coarser: must fit int32
+  EXPECT_DOUBLE_EQ(solt::LASChooseScale(1e7), 1e-2); // coarser: must fit int32
   for (double e : { 3e-3, 0.7, 42.0, 9e4, 5e5, 3e6, 1e9 })
   {
     const double s = solt::LASChooseScale(e);
@@ -337,7 +342,8 @@ TEST(LASFormat, ChosenScaleKeepsResolutionAndFitsInt32)
   {
     const double scale = file.Header.Scale[i % 3];
     ASSERT_LE(scale, 1e-4);
-    ASSERT_NEAR(p.XYZ[i] + p.Origin[i % 3], file.Points.XYZ[i] + file.Points.Origin[i % 3],
+    ASSERT_NEAR(p.XYZ[i] + p.Origin[i % 3],
+      file.Points.XYZ[i] + file.Points.Origin[i % 3],
       0.5 * scale * (1 + 1e-6));
   }
 }

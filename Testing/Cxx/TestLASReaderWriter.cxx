@@ -36,7 +36,8 @@ namespace
 {
 using Bytes = std::string;
 
-vtkSmartPointer<vtkPolyData> ReadLAS(const std::string& path, int* errors = nullptr,
+vtkSmartPointer<vtkPolyData> ReadLAS(const std::string& path,
+  int* errors = nullptr,
   int* warnings = nullptr)
 {
   vtkNew<vtkSOLTLASReader> reader;
@@ -117,13 +118,18 @@ vtkSmartPointer<vtkPolyData> RandomCloud(vtkIdType n, unsigned seed)
     int Type, Components, Lo, Hi;
   };
   const Spec specs[] = { { "Intensity", VTK_UNSIGNED_SHORT, 1, 0, 65535 },
-    { "ReturnNumber", VTK_UNSIGNED_CHAR, 1, 0, 15 }, { "NumberOfReturns", VTK_UNSIGNED_CHAR, 1, 0, 15 },
+    { "ReturnNumber", VTK_UNSIGNED_CHAR, 1, 0, 15 },
+    { "NumberOfReturns", VTK_UNSIGNED_CHAR, 1, 0, 15 },
     { "Classification", VTK_UNSIGNED_CHAR, 1, 0, 255 },
     { "ClassificationFlags", VTK_UNSIGNED_CHAR, 1, 0, 15 },
-    { "ScanDirectionFlag", VTK_UNSIGNED_CHAR, 1, 0, 1 }, { "EdgeOfFlightLine", VTK_UNSIGNED_CHAR, 1, 0, 1 },
-    { "UserData", VTK_UNSIGNED_CHAR, 1, 0, 255 }, { "PointSourceId", VTK_UNSIGNED_SHORT, 1, 0, 65535 },
-    { "ScannerChannel", VTK_UNSIGNED_CHAR, 1, 0, 3 }, { "Colors", VTK_UNSIGNED_SHORT, 3, 0, 65535 },
-    { "NIR", VTK_UNSIGNED_SHORT, 1, 0, 65535 }, { "Height", VTK_FLOAT, 1, -1000, 1000 },
+    { "ScanDirectionFlag", VTK_UNSIGNED_CHAR, 1, 0, 1 },
+    { "EdgeOfFlightLine", VTK_UNSIGNED_CHAR, 1, 0, 1 },
+    { "UserData", VTK_UNSIGNED_CHAR, 1, 0, 255 },
+    { "PointSourceId", VTK_UNSIGNED_SHORT, 1, 0, 65535 },
+    { "ScannerChannel", VTK_UNSIGNED_CHAR, 1, 0, 3 },
+    { "Colors", VTK_UNSIGNED_SHORT, 3, 0, 65535 },
+    { "NIR", VTK_UNSIGNED_SHORT, 1, 0, 65535 },
+    { "Height", VTK_FLOAT, 1, -1000, 1000 },
     { "Segment", VTK_INT, 1, -100000, 100000 } };
   for (const Spec& s : specs)
   {
@@ -235,9 +241,11 @@ TEST(LASReaderWriter, SharedSampleFiles)
       EXPECT_EQ(pd->GetArray("Flags")->GetNumberOfComponents(), 2);
       for (vtkIdType i = 0; i < e.Points; ++i)
       {
-        ASSERT_EQ(extraIntensity->GetComponent(i, 0), pd->GetArray("Intensity")->GetComponent(i, 0));
+        ASSERT_EQ(
+          extraIntensity->GetComponent(i, 0), pd->GetArray("Intensity")->GetComponent(i, 0));
         ASSERT_EQ(extraColors->GetComponent(i, 2), colors->GetComponent(i, 2));
-        ASSERT_EQ(time->GetComponent(i, 0), std::floor(pd->GetArray("GpsTime")->GetComponent(i, 0)));
+        ASSERT_EQ(
+          time->GetComponent(i, 0), std::floor(pd->GetArray("GpsTime")->GetComponent(i, 0)));
       }
     }
     // And back out: the written file reads back to the same arrays.
@@ -283,7 +291,8 @@ TEST(LASReaderWriter, PipelineRoundTripKeepsEveryArrayAndRewritesTheSameBytes)
     {
       for (int a = 0; a < 3; ++a)
       {
-        ASSERT_NEAR(cloud->GetPoint(i)[a], read->GetPoint(i)[a] + origin[a], 0.5 * scale[a] * 1.000001);
+        ASSERT_NEAR(
+          cloud->GetPoint(i)[a], read->GetPoint(i)[a] + origin[a], 0.5 * scale[a] * 1.000001);
       }
     }
     const Bytes second = WriteLAS(read); // write -> read -> write: the same bytes
@@ -464,7 +473,8 @@ TEST(LASReaderWriter, NaNGpsTimesAreOneWarning)
 TEST(LASReaderWriter, WriterRefusesBadInputAndWritesNothing)
 {
   const std::string path = solt_test::OutputPath("las-refused.las");
-  auto refuse = [&path](vtkPointSet* input) {
+  auto refuse = [&path](vtkPointSet* input)
+  {
     std::remove(path.c_str());
     vtkNew<vtkSOLTLASWriter> writer;
     solt_test::MessageCounter messages(writer);

@@ -42,18 +42,26 @@ void RemoveFile()
 template <typename T>
 void CheckSize(const std::vector<T>& column, std::size_t n, bool optional, const char* name)
 {
-  SOLT_FUZZ_CHECK(column.size() == n || (optional && column.empty()), "%s: %zu values for %zu",
-    name, column.size(), n);
+  SOLT_FUZZ_CHECK(column.size() == n || (optional && column.empty()),
+    "%s: %zu values for %zu",
+    name,
+    column.size(),
+    n);
 }
 
 void CheckCore(const solt::LASFile& file, std::size_t size)
 {
   const solt::LASPoints& p = file.Points;
   const std::size_t n = p.Count;
-  SOLT_FUZZ_CHECK(file.Header.PointCount == n, "header %llu vs %zu points",
-    static_cast<unsigned long long>(file.Header.PointCount), n);
+  SOLT_FUZZ_CHECK(file.Header.PointCount == n,
+    "header %llu vs %zu points",
+    static_cast<unsigned long long>(file.Header.PointCount),
+    n);
   SOLT_FUZZ_CHECK(file.Header.OffsetToPointData + n * file.Header.RecordLength <= size,
-    "%zu points of %u bytes do not fit %zu bytes", n, file.Header.RecordLength, size);
+    "%zu points of %u bytes do not fit %zu bytes",
+    n,
+    file.Header.RecordLength,
+    size);
   CheckSize(p.XYZ, 3 * n, false, "XYZ");
   CheckSize(p.Intensity, n, false, "Intensity");
   CheckSize(p.Classification, n, false, "Classification");
@@ -90,11 +98,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   else
   {
     SOLT_FUZZ_CHECK(!error.empty() && file.Points.Count == 0 && file.Points.XYZ.empty(),
-      "a failure has an error and no points ('%s')", error.c_str());
+      "a failure has an error and no points ('%s')",
+      error.c_str());
   }
   if (Verbose)
   {
-    std::fprintf(stderr, "%s\n", ok ? (std::to_string(file.Points.Count) + " points").c_str() : error.c_str());
+    std::fprintf(
+      stderr, "%s\n", ok ? (std::to_string(file.Points.Count) + " points").c_str() : error.c_str());
   }
   FILE* out = std::fopen(Path.c_str(), "wb");
   if (!out)
@@ -112,13 +122,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   vtkPolyData* cloud = reader->GetOutput();
   const vtkIdType n = cloud->GetNumberOfPoints();
   SOLT_FUZZ_CHECK(n == (ok ? static_cast<vtkIdType>(file.Points.Count) : 0),
-    "VTK reader %lld points, core %zu", static_cast<long long>(n), ok ? file.Points.Count : 0);
+    "VTK reader %lld points, core %zu",
+    static_cast<long long>(n),
+    ok ? file.Points.Count : 0);
   SOLT_FUZZ_CHECK(cloud->GetNumberOfVerts() == n, "one vertex per point");
   vtkPointData* pd = cloud->GetPointData();
   for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
   {
-    SOLT_FUZZ_CHECK(pd->GetArray(a)->GetNumberOfTuples() == n, "array %s: %lld tuples",
-      pd->GetArrayName(a), static_cast<long long>(pd->GetArray(a)->GetNumberOfTuples()));
+    SOLT_FUZZ_CHECK(pd->GetArray(a)->GetNumberOfTuples() == n,
+      "array %s: %lld tuples",
+      pd->GetArrayName(a),
+      static_cast<long long>(pd->GetArray(a)->GetNumberOfTuples()));
   }
   return 0;
 }
