@@ -47,6 +47,10 @@ struct MemorySource : ByteSource
     {
       return false;
     }
+    if (n == 0)
+    {
+      return true; // an empty record: dst and Data may be null
+    }
     std::memcpy(dst, this->Data + offset, n);
     return true;
   }
@@ -77,8 +81,15 @@ struct FileSource : ByteSource
   std::uint64_t Size() const override { return this->Length; }
   bool Read(std::uint64_t offset, std::size_t n, unsigned char* dst) override
   {
-    if (offset > this->Length || n > this->Length - offset ||
-      fseeko(this->File, static_cast<off_t>(offset), SEEK_SET) != 0)
+    if (offset > this->Length || n > this->Length - offset)
+    {
+      return false;
+    }
+    if (n == 0)
+    {
+      return true;
+    }
+    if (fseeko(this->File, static_cast<off_t>(offset), SEEK_SET) != 0)
     {
       return false;
     }

@@ -436,6 +436,49 @@ TEST(LASFormat, LargerHeadersAreRead)
   EXPECT_EQ(file.Points.GpsTime, reference.Points.GpsTime);
 }
 
+TEST(LASFormat, ExtraBytesDescriptorsInAnEVLRAreRead)
+{
+  // The Extra Bytes VLR moved after the points as an EVLR (LAS 1.4), behind an empty EVLR.
+  solt::LASPoints p = RandomPoints(6, 30, 6u, false);
+  solt::LASExtraColumn value;
+  value.Descriptor.Name = "value";
+  value.Type = solt::LASValueType::Int16;
+  value.Values.assign(30 * 2, 0);
+  for (std::size_t i = 0; i < 30; ++i)
+  {
+    value.Set(i, -100.0 * double(i));
+  }
+  p.Extra = { value };
+  const Bytes vlrFile = Write(p, solt::LASWriteOptions());
+  const std::size_t vlrStart = 375, vlrSize = 54 + 192;
+  const std::uint16_t length = Field<std::uint16_t>(vlrFile, 105);
+  Bytes b(vlrFile.begin(), vlrFile.begin() + vlrStart);
+  b.insert(b.end(), vlrFile.begin() + vlrStart + vlrSize, vlrFile.end()); // the points
+  SetField<std::uint32_t>(b, 96, 375);
+  SetField<std::uint32_t>(b, 100, 0);
+  SetField<std::uint64_t>(b, 235, 375 + 30u * length);
+  SetField<std::uint32_t>(b, 243, 2);
+  Bytes empty(60, 0);
+  std::memcpy(empty.data() + 2, "SOLT", 4);
+  b.insert(b.end(), empty.begin(), empty.end());
+  Bytes evlr(60, 0);
+  std::memcpy(evlr.data() + 2, "LASF_Spec", 9);
+  SetField<std::uint16_t>(evlr, 18, 4);
+  SetField<std::uint64_t>(evlr, 20, 192);
+  evlr.insert(evlr.end(), vlrFile.begin() + vlrStart + 54, vlrFile.begin() + vlrStart + vlrSize);
+  b.insert(b.end(), evlr.begin(), evlr.end());
+  solt::LASFile file;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(Read(b, file, error, &warnings)) << error;
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(file.Records.size(), 2u);
+  EXPECT_TRUE(file.Records[1].Extended);
+  ASSERT_EQ(file.Points.Extra.size(), 1u);
+  EXPECT_EQ(file.Points.Extra[0].Name(), "value");
+  EXPECT_EQ(file.Points.Extra[0].Get(29), -2900.0);
+}
+
 TEST(LASFormat, NaNGpsTimesAreReportedWithTheirCount)
 {
   solt::LASPoints p = RandomPoints(6, 100, 4u, false);

@@ -371,6 +371,27 @@ def las_file(fmt_id, minor, n, seed, extra=None):
     return bytes(h) + vlr + records
 
 
+# Inputs that once crashed fuzz_read_las: an EVLR of length 0 (memcpy of an empty payload
+# from a null pointer).
+LAS_REGRESSIONS = {
+    "evlr_empty_payload": ("TEFTRgAAAAAAAAAAAAAAAAAAAAAAAAAAAQRTT0xUAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"
+                           "AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAHcBdwEAAAAAAAAGHgAAAAAAAAAAAAAAAAAAAAAAAAD6AAAAAAB7"
+                           "FK5H4XqEP3sUrkfheoQ/exSuR+F6hD8AAAAAAAAAAABAj0AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"
+                           "AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAB3AXcBAAAAAAAABh4AAAAAAAAAAAAAAAAAAAAAAAAA"
+                           "ANjY2NjY2NjYAAAAAAAAAAAAAAAAAAAAAAAJAEhlaWdodAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAD"
+                           "AAAAAAAAAExBU0YAAAAAAAAAAAAAAAAAAAAAAAAAAAECU09MVAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"
+                           "AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAADjANkBAAABAAAAAyMAAgAAAAAAAAAAAAAAAAAAAAAA"
+                           "AAAAAAAAexSuR+F6hD97FK5H4XqEP3sUrkfheoQ/AAAAAABAj0AAAAAAAECfQAAAAAAAAAAAAAAAAACQj0AAAAAA"
+                           "APCOQAAAAAAAaJ9AAAAAAAAYn0AAAAAAAAAkQAAAAAAAACTAAABMQVNGX1NwZWMAAAAAAAAABADAAEV4dHJhIEJ5"
+                           "dGVzAAAAAAAAAAAAAAAAAAAAAAAAAAAABAABBAEAKkZsYWcAAAAAAExBU0YAAAAAAAAAAAAAAAAAAAAAAAAAAAEC"
+                           "U09MVAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAC4uLi4uLi4uLi4uLi4uLi4uLi4uLi4u"
+                           "Li4uLi4uLi4uQAAAAAAAACTAxfDRZWTLHNvi5xKmZ3n9Ys2GhoZ3hoaGhoaGhoaGhoaGhoaGhoaGhoaGhoaGhoaG"
+                           "hoaGhoaGhgAAAAAAAAAAAAAAARwAAwAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAIaGhoYAAAAAAAAAAAAAAMjIyMjI"
+                           "yMjIyMjIyMjIAAAAAAAAhoaGhoaGhoaGhoaGhoaGhoaGhoaGhkxBU09mZnNldIaGhoaGhoaGhoaGhoaGhpIAAABA"
+                           "n0AAAAAAAAAAAAAAXQAAFJCPQAAAhoaGhpevhg=="),
+}
+
+
 def las_seeds():
     seeds = {}
     for f in range(11):
@@ -384,6 +405,8 @@ def las_seeds():
     good = las_file(6, 4, 2, 10)
     seeds["truncated.las"] = good[:-7]
     seeds["laz_bit.las"] = good[:104] + bytes([6 | 0x80]) + good[105:]
+    for name, data in LAS_REGRESSIONS.items():
+        seeds["regression_%s.las" % name] = base64.b64decode(data)
     words = ["LASF", "LASF_Spec", "LASF_Projection", "laszip encoded", "\x01\x04", "\x01\x02"]
     return seeds, words
 
