@@ -4,6 +4,7 @@
 #include "VTKMessageCapture.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -11,6 +12,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPoints.h"
+#include "vtkSOLTLASReader.h"
+#include "vtkSOLTLASWriter.h"
 #include "vtkSTLReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -85,6 +88,36 @@ void ThrowCaptured(const std::string& path, VTKMessageCapture* capture, const ch
     capture->Clear();
     Fail(path, std::string(what) + ": " + first);
   }
+}
+
+//------------------------------------------------------------------------------
+// vtkSOLTLASReader: its first error ("vtkSOLTLASReader: <file>: <why>") becomes one line
+// naming the user's file once.
+vtkSmartPointer<vtkPointSet> RunLASReader(const std::string& path, VTKMessageCapture* capture)
+{
+  vtkNew<vtkSOLTLASReader> reader; // origin = the header's offset: exact, and kept on write
+  reader->SetFileName(path.c_str());
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    capture->Clear();
+    Fail(path, "cannot be read: not enough memory for its points");
+  }
+  if (capture && capture->HasErrors())
+  {
+    std::string first = capture->GetErrors().front();
+    capture->Clear();
+    const size_t named = first.find(path + ": ");
+    if (named != std::string::npos)
+    {
+      first = first.substr(named + path.size() + 2);
+    }
+    Fail(path, first);
+  }
+  return vtkSmartPointer<vtkPointSet>(reader->GetOutput());
 }
 
 //------------------------------------------------------------------------------
@@ -346,12 +379,19 @@ std::string Extension(const std::string& path)
 bool IsInputFormat(const std::string& ext)
 {
   return ext == "ply" || ext == "vtp" || ext == "obj" || ext == "stl" || ext == "xyz" ||
-    ext == "pts" || ext == "pcd";
+    ext == "pts" || ext == "pcd" || ext == "las";
 }
 
 bool IsCloudOutputFormat(const std::string& ext)
 {
-  return ext == "ply" || ext == "vtp" || ext == "xyz";
+  return ext == "ply" || ext == "vtp" || ext == "xyz" || ext == "las";
+}
+
+std::string FormatHint(const std::string& ext)
+{
+  return ext == "laz" ? "LAZ (compressed LAS) is not supported: decompress it to LAS first, "
+                        "e.g. with `laszip -i f.laz -o f.las` or `pdal translate f.laz f.las`"
+                      : std::string();
 }
 
 bool IsSurfaceOutputFormat(const std::string& ext)
@@ -364,10 +404,14 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
 {
   InputCloud result;
   result.Format = Extension(path);
+  if (!FormatHint(result.Format).empty())
+  {
+    Fail(path, FormatHint(result.Format));
+  }
   if (!IsInputFormat(result.Format))
   {
     Fail(path, "unknown input format '." + result.Format +
-        "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd)");
+        "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd .las)");
   }
   const long long size = CheckReadable(path);
   const std::string& f = result.Format;
@@ -410,6 +454,10 @@ InputCloud ReadPointCloud(const std::string& path, VTKMessageCapture* capture)
       Fail(path, "cannot be read: it declares more points or cells than fit in memory");
     }
     CheckCells(path, result.Data);
+  }
+  else if (f == "las")
+  {
+    result.Data = RunLASReader(path, capture);
   }
   else
   {
@@ -553,12 +601,70 @@ void WriteXYZ(vtkPolyData* data, StagedFile& out)
     out.Write(line, static_cast<size_t>(length));
   }
 }
+
+//------------------------------------------------------------------------------
+// The LASOrigin field data (vtkSOLTLASReader's points are relative to it), or null.
+vtkDataArray* LASOrigin(vtkPolyData* data)
+{
+  vtkDataArray* origin = data->GetFieldData()->GetArray("LASOrigin");
+  return origin && origin->GetNumberOfComponents() == 3 && origin->GetNumberOfTuples() == 1
+    ? origin
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+// For the formats without field data (.ply, .xyz): the points moved back to absolute
+// coordinates (point + LASOrigin, double), so the file is in the input's frame.
+vtkSmartPointer<vtkPolyData> Absolute(vtkPolyData* data)
+{
+  vtkDataArray* origin = LASOrigin(data);
+  double o[3] = { 0.0, 0.0, 0.0 };
+  if (origin)
+  {
+    origin->GetTuple(0, o);
+  }
+  if ((o[0] == 0.0 && o[1] == 0.0 && o[2] == 0.0) || !data->GetPoints())
+  {
+    return data;
+  }
+  auto shifted = vtkSmartPointer<vtkPolyData>::New();
+  shifted->ShallowCopy(data);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  const vtkIdType n = data->GetNumberOfPoints();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    points->SetPoint(i, p[0] + o[0], p[1] + o[1], p[2] + o[2]);
+  }
+  shifted->SetPoints(points);
+  return shifted;
+}
 }
 
 //------------------------------------------------------------------------------
 void WritePolyData(vtkPolyData* data, const std::string& target, const std::string& ext,
   StagedOutputs& staged, VTKMessageCapture* capture)
 {
+  if (ext == "las")
+  {
+    // In memory, like .vtp; point format, scale and offset from the input's LAS field data
+    // when it has some (vtkSOLTLASWriter), LASOrigin added back.
+    vtkNew<vtkSOLTLASWriter> writer;
+    writer->SetInputData(data);
+    writer->WriteToOutputStringOn();
+    const int written = writer->Write();
+    ThrowCaptured(target, capture, "cannot be written");
+    if (written != 1 || writer->GetOutputString().empty())
+    {
+      Fail(target, "cannot be written: the LAS writer failed");
+    }
+    const std::string& bytes = writer->GetOutputString();
+    staged.Write(target, bytes.data(), bytes.size());
+    return;
+  }
   if (ext == "vtp")
   {
     // VTK's XML writer crashes on a write error of its file (full disk, file-size limit):
@@ -579,14 +685,15 @@ void WritePolyData(vtkPolyData* data, const std::string& target, const std::stri
     staged.Write(target, bytes.data(), bytes.size());
     return;
   }
+  const vtkSmartPointer<vtkPolyData> absolute = Absolute(data);
   StagedFile& out = staged.Open(target);
   if (ext == "ply")
   {
-    WriteBinaryPLY(data, out);
+    WriteBinaryPLY(absolute, out);
   }
   else
   {
-    WriteXYZ(data, out);
+    WriteXYZ(absolute, out);
   }
   out.Close();
 }

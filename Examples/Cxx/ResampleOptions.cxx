@@ -137,18 +137,24 @@ new cloud. The surface is the input's own triangles when it has some (a mesh), o
 SOLT surface of its points (vtkSOLTSurface: one Delaunay fan per point in its PCA
 tangent plane) for a cloud; --surface-from chooses.
 
-  INPUT    .ply .vtp .obj .stl .xyz .pts .pcd (by extension, any case)
+  INPUT    .ply .vtp .obj .stl .xyz .pts .pcd .las (by extension, any case)
            .xyz: x y z [nx ny nz] per line, separators space/tab/comma, '#' comments
            .pts: [count line] x y z [intensity] [r g b] per line
            .pcd: PCL format, DATA ascii, binary or binary_compressed
+           .las: LAS 1.0-1.4, point formats 0-10, with its arrays (Classification,
+           Intensity, ...); .laz (compressed) is refused: decompress it first
            .ply (ascii or binary, any property type) and .obj: double coordinates
            stay double; a face naming a vertex that does not exist is an error
            Numbers use '.' (decimal commas are refused); a UTF-8 byte-order mark is
            skipped. Points with NaN/Inf coordinates in .xyz/.pts/.pcd are dropped (a
            warning gives the count); in the other formats the filters skip them with
            a warning.
-  OUTPUT   .ply (binary, with Normals and Colors), .vtp (every array) or
-           .xyz (x y z nx ny nz per line). Coordinates keep the precision of the
+  OUTPUT   .ply (binary, with Normals and Colors), .vtp (every array),
+           .xyz (x y z nx ny nz per line) or .las (LAS 1.4: a LAS input's point
+           format, scale and offset, else automatic; the other arrays as extra
+           bytes). .ply .xyz .las coordinates are absolute (a .las input's
+           LASOrigin added back; .vtp keeps points and LASOrigin field data as
+           the reader gives them). Coordinates keep the precision of the
            points: .ply x y z are double when the points are double precision (.xyz
            .pts .pcd .obj and ASCII or double .ply inputs, Float64 .vtp), float when
            they are float (binary float .ply, .stl, Float32 .vtp); .xyz writes 17
@@ -611,10 +617,17 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   }
   o.Input = positional[0];
   o.Output = positional[1];
+  for (const std::string* path : { &o.Input, &o.Reference, &o.Output, &o.Surface })
+  {
+    if (!FormatHint(Extension(*path)).empty())
+    {
+      Usage(*path + ": " + FormatHint(Extension(*path)));
+    }
+  }
   if (!IsInputFormat(Extension(o.Input)))
   {
     Usage("unsupported input extension in '" + o.Input +
-      "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd)");
+      "' (readable: .ply .vtp .obj .stl .xyz .pts .pcd .las)");
   }
   if (!o.Reference.empty() && !IsInputFormat(Extension(o.Reference)))
   {
@@ -623,7 +636,7 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   }
   if (!IsCloudOutputFormat(Extension(o.Output)))
   {
-    Usage("unsupported output extension in '" + o.Output + "' (writable: .ply .vtp .xyz)");
+    Usage("unsupported output extension in '" + o.Output + "' (writable: .ply .vtp .xyz .las)");
   }
   if (!o.Surface.empty() && !IsSurfaceOutputFormat(Extension(o.Surface)))
   {

@@ -30,6 +30,7 @@
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -634,6 +635,31 @@ void ChooseTarget(const solt_cli::ResampleOptions& o, RunResult& r)
 }
 
 //------------------------------------------------------------------------------
+// A LAS input's points are relative to its LASOrigin field data: the --reference mesh
+// (absolute coordinates) is moved by -LASOrigin into the same frame (new points, double).
+void MoveToInputFrame(vtkPolyData* input, vtkPolyData* mesh)
+{
+  vtkDataArray* origin = input->GetFieldData()->GetArray("LASOrigin");
+  if (!origin || origin->GetNumberOfComponents() != 3 || origin->GetNumberOfTuples() != 1 ||
+    !mesh || !mesh->GetPoints())
+  {
+    return;
+  }
+  double o[3];
+  origin->GetTuple(0, o);
+  vtkNew<vtkPoints> moved;
+  moved->SetDataTypeToDouble();
+  moved->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    moved->SetPoint(i, p[0] - o[0], p[1] - o[1], p[2] - o[2]);
+  }
+  mesh->SetPoints(moved);
+}
+
+//------------------------------------------------------------------------------
 // --surface-from: the input's own triangles (given, or by default when it has some) or
 // the SOLT of its points; and the --reference mesh. Part of the read stage.
 void ChooseSurface(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCapture* capture)
@@ -673,6 +699,7 @@ void ChooseSurface(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageC
   {
     r.Reference = solt_cli::ReadReferenceMesh(o.Reference, capture);
     CheckStage(capture, "reading --reference " + o.Reference);
+    MoveToInputFrame(r.Input.Cloud, r.Reference);
   }
 }
 
@@ -1016,7 +1043,19 @@ void WriteOutputs(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCa
   solt_cli::WritePolyData(r.Resampled, o.Output, solt_cli::Extension(o.Output), staged, capture);
   if (!o.Surface.empty())
   {
-    solt_cli::WritePolyData(r.Surface, o.Surface, solt_cli::Extension(o.Surface), staged, capture);
+    // The surface in the cloud's frame: a LAS input's points are relative to LASOrigin.
+    vtkSmartPointer<vtkPolyData> surface = r.Surface;
+    vtkAbstractArray* origin = r.Input.Cloud->GetFieldData()->GetAbstractArray("LASOrigin");
+    if (origin && !r.Surface->GetFieldData()->GetAbstractArray("LASOrigin"))
+    {
+      surface = vtkSmartPointer<vtkPolyData>::New();
+      surface->ShallowCopy(r.Surface);
+      vtkNew<vtkFieldData> fields;
+      fields->ShallowCopy(r.Surface->GetFieldData());
+      fields->AddArray(origin);
+      surface->SetFieldData(fields);
+    }
+    solt_cli::WritePolyData(surface, o.Surface, solt_cli::Extension(o.Surface), staged, capture);
   }
   r.Time.Write = lap.Lap();
   if (!o.Metrics.empty())

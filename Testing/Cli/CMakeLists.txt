@@ -25,7 +25,10 @@ foreach (cli_case IN LISTS _solt_cli_cases)
   add_test(NAME "Cli.${cli_case}"
     COMMAND ${_solt_cli_launcher} "${SOLT_CLI_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py"
       $<TARGET_FILE:solt-resample> "${SOLT_TEST_OUTPUT_DIR}/cli" "${cli_case}")
-  set_tests_properties("Cli.${cli_case}" PROPERTIES LABELS "${_solt_cli_labels}" TIMEOUT 120)
+  set_tests_properties("Cli.${cli_case}" PROPERTIES LABELS "${_solt_cli_labels}" TIMEOUT 120
+    SKIP_RETURN_CODE 77)
+  set_property(TEST "Cli.${cli_case}" APPEND PROPERTY
+    ENVIRONMENT "SOLT_SHARED_DATA_DIR=${SOLT_SHARED_DATA_DIR}")
   if (cli_case MATCHES "^picture")
     # xvfb-run -a picks a free display racily: one X server at a time (Testing/CMakeLists.txt).
     set_tests_properties("Cli.${cli_case}" PROPERTIES RESOURCE_LOCK xvfb)

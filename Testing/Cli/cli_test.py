@@ -21,6 +21,8 @@ import sys
 
 import numpy as np
 
+from las_bytes import las_bytes, read_las
+
 N = 800       # points of the generated clouds
 TARGET = 300  # the count most cases ask for
 
@@ -1362,6 +1364,122 @@ def error_color_by_without_picture(t):
     line = t.fails(2, sphere_ply(t), "out.xyz", "--color-by", "Elevation")
     check("--picture" in line, "the message must say --color-by needs --picture")
     t.fails(2, "in.ply", "out.xyz", "--picture", "p.png", "--color-by=")
+
+
+# LAS -------------------------------------------------------------------------
+SKIP = 77  # ctest SKIP_RETURN_CODE: the shared data is absent
+UTM = np.array([640000.0, 5100000.0, 0.0])
+
+
+def utm_plane(n=2000, seed=3):
+    """A tilted 100 m x 100 m plane at UTM coordinates: every point of any triangulation
+    of its points lies on it, so only rounding can move a resampled point off it."""
+    xy = np.random.default_rng(seed).random((n, 2)) * 100.0
+    return np.column_stack([xy, 100.0 + 0.3 * xy[:, 0] + 0.2 * xy[:, 1]]) + UTM
+
+
+def off_plane(xyz):
+    local = xyz - UTM
+    return np.abs(local[:, 2] - (100.0 + 0.3 * local[:, 0] + 0.2 * local[:, 1]))
+
+
+def read_ply_vertices(path):
+    """x y z of a binary little-endian PLY (any scalar vertex properties)."""
+    data = open(path, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    types = {"double": "<f8", "float": "<f4", "uchar": "u1", "int": "<i4", "uint": "<u4"}
+    fields, count, in_vertex = [], 0, False
+    for line in data[:end].decode().splitlines():
+        words = line.split()
+        if words[:2] == ["element", "vertex"]:
+            count, in_vertex = int(words[2]), True
+        elif words[:1] == ["element"]:
+            in_vertex = False
+        elif words[:1] == ["property"] and in_vertex:
+            fields.append((words[2], types[words[1]]))
+    rows = np.frombuffer(data, np.dtype(fields), count, end)
+    return np.column_stack([rows["x"], rows["y"], rows["z"]]).astype(float)
+
+
+def write_utm_las(t, name, scale, offset, fmt, minor, n=2000):
+    xyz = utm_plane(n)
+    classes = np.random.default_rng(5).choice([2, 5, 6], n)
+    with open(t.path(name), "wb") as out:
+        out.write(las_bytes(xyz, [scale] * 3, offset, fmt, minor, classes=classes))
+    return read_las(t.path(name))
+
+
+@case
+def las_shared_autzen_quarter(t):
+    source = os.path.join(os.environ.get("SOLT_SHARED_DATA_DIR", ""), "clouds/las/autzen-thin.las")
+    if not os.path.isfile(source):
+        print("SKIPPED: %s is absent (set SOLT_SHARED_DATA_DIR)" % source)
+        raise SystemExit(SKIP)
+    src = read_las(source)
+    proc = t.ok(source, "out.las", "--ratio", 0.25)
+    out = read_las(t.path("out.las"))  # checks count x record length = the file's size
+    print("autzen-thin.las %d -> %d points; %s" % (src["count"], out["count"],
+          [l.strip() for l in proc.stdout.splitlines() if "timings" in l]))
+    check(out["count"] == round(0.25 * src["count"]), "a quarter of the points")
+    check(out["format"] == src["format"] and np.array_equal(out["scale"], src["scale"]) and
+          np.array_equal(out["offset"], src["offset"]), "the input's format, scale, offset")
+    check(set(np.unique(out["classification"])) <= set(np.unique(src["classification"])),
+          "classes are the input's")
+    lo, hi = src["xyz"].min(0) - src["scale"], src["xyz"].max(0) + src["scale"]
+    check(np.all((out["xyz"] >= lo) & (out["xyz"] <= hi)), "points inside the input's box")
+    check(np.allclose(out["bounds_min"], out["xyz"].min(0)) and
+          np.allclose(out["bounds_max"], out["xyz"].max(0)), "header bounds are the points'")
+
+
+@case
+def las_to_ply_and_ply_to_las(t):
+    write_utm_las(t, "in.las", 0.001, UTM, 3, 2)
+    t.ok("in.las", "out.ply", "--target", TARGET)
+    ply = read_ply_vertices(t.path("out.ply"))
+    check(len(ply) == TARGET, "expected %d points" % TARGET)
+    print("LAS -> PLY: off the plane by at most %.3g m" % off_plane(ply).max())
+    check(off_plane(ply).max() < 1e-3, "PLY points are absolute and on the plane")
+    t.ok("out.ply", "back.las", "--target", 200)
+    back = read_las(t.path("back.las"))
+    print("PLY -> LAS: format %d, scale %s, offset %s, off the plane %.3g m" % (
+        back["format"], back["scale"], back["offset"], off_plane(back["xyz"]).max()))
+    check(back["count"] == 200 and back["version"] == (1, 4) and back["format"] == 6,
+          "LAS 1.4, automatic point format 6")
+    check(np.all(back["scale"] <= 1e-4) and off_plane(back["xyz"]).max() < 1e-3,
+          "automatic scale keeps the coordinates")
+
+
+@case
+def las_utm_keeps_precision(t):
+    for scale, offset, fmt, minor in ((0.001, UTM, 6, 4), (0.01, np.zeros(3), 3, 2)):
+        src = write_utm_las(t, "in.las", scale, offset, fmt, minor)
+        t.ok("in.las", "out.las", "--target", 500, "--surface", "solt.vtp")
+        out = read_las(t.path("out.las"))
+        worst = off_plane(out["xyz"]).max()
+        print("scale %g offset %s: off the plane by at most %.3g m" % (scale, offset, worst))
+        check(out["count"] == 500 and out["format"] == fmt and
+              np.array_equal(out["scale"], src["scale"]) and
+              np.array_equal(out["offset"], src["offset"]), "the input's frame and format")
+        # The input's integers are within s/2 per axis of the plane, the output's again: a
+        # point is off z = 0.3 x + 0.2 y by at most 2 x s/2 x (1 + 0.3 + 0.2) = 1.5 s (float
+        # coordinates at y ~ 5.1e6 would be off by up to 0.25 m).
+        check(worst <= 1.5 * scale + 1e-9,
+              "resampled UTM points within 1.5 x the scale (%g) of the plane" % scale)
+        check(set(np.unique(out["classification"])) <= {2, 5, 6}, "the input's classes")
+        os.remove(t.path("out.las"))
+
+
+@case
+def error_laz_and_las_usage(t):
+    write_text(t.path("in.laz"), "LASF")
+    line = t.fails(2, "in.laz", "out.xyz")
+    check("in.laz" in line and "laszip" in line, "LAZ refused with the fix")
+    sphere_ply(t)
+    check("laszip" in t.fails(2, "in.ply", "out.laz"), "LAZ output refused with the fix")
+    t.fails(2, "in.ply", "out.xyz", "--surface", "solt.las")
+    with open(t.path("packed.las"), "wb") as out:
+        out.write(las_bytes(utm_plane(50), [0.01] * 3, UTM, 3, 2, format_byte=3 | 0x80))
+    check("laszip" in t.fails(1, "packed.las", "out.xyz"), "compressed records refused")
 
 
 # --------------------------------------------------------------------------- main
