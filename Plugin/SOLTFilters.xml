@@ -467,4 +467,55 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="sources">
+    <!-- ================================================================== -->
+    <SourceProxy name="SOLTLASReader" class="vtkSOLTLASReader" label="LAS Reader (SOLT)">
+      <Documentation
+        long_help="Reads an ASPRS LAS 1.0-1.4 file (point formats 0-10, extra bytes; LAZ is refused). Output: one vertex per point, double points relative to the LASOrigin field data, point arrays Intensity, Classification, ReturnNumber, GpsTime, Colors, ... (docs/las.md)."
+        short_help="Read a LAS point cloud.">
+        Points are X * scale + offset - origin in double precision; the origin (field
+        data LASOrigin) is the header's offset or the centre of the header's bounds, so
+        UTM coordinates stay exact in float rendering.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
+        number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The LAS file to read.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="OriginMode" label="Origin" command="SetOriginMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Header Offset" />
+          <Entry value="1" text="Bounds Center" />
+        </EnumerationDomain>
+        <Documentation>The origin the points are relative to (field data LASOrigin).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="las" file_description="LAS Files (SOLT)" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+  <ProxyGroup name="writers">
+    <!-- ================================================================== -->
+    <WriterProxy name="SOLTLASWriter" class="vtkSOLTLASWriter" label="LAS Writer (SOLT)"
+      base_proxygroup="internal_writers" base_proxyname="DataWriterBase">
+      <Documentation
+        long_help="Writes a point set as an ASPRS LAS 1.4 file: point + LASOrigin, the input's LASScale/LASOffset/LASPointFormat field data when present, else automatic; the LAS arrays as fields, other numeric arrays as extra bytes."
+        short_help="Write a LAS point cloud." />
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="PointFormat" label="Point Format" command="SetPointFormat"
+        number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="10" />
+        <Documentation>LAS point format 0-10; -1: the input's LASPointFormat, else 8 with
+          Colors and NIR, 7 with Colors, else 6.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <WriterFactory extensions="las" file_description="LAS Files (SOLT)" />
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -85,8 +85,9 @@ if (SOLT_MODE STREQUAL "ParaView")
     set_tests_properties("pvpython.${py_test}" PROPERTIES LABELS "python;paraview"
       ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
   endforeach ()
-  # The plugin as a ParaView user meets it: menu, readers, every mode, multiblock, progress.
-  foreach (py_test IN ITEMS TestPluginFilters)
+  # The plugin as a ParaView user meets it: menu, readers, every mode, multiblock, progress;
+  # its LAS reader and writer (OpenDataFile, SaveData).
+  foreach (py_test IN ITEMS TestPluginFilters TestPluginLAS)
     add_test(NAME "pvpython.${py_test}"
       COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${py_test}.py"
         "${_solt_plugin}" "${CMAKE_CURRENT_SOURCE_DIR}/Data" "${SOLT_TEST_OUTPUT_DIR}/${py_test}")
