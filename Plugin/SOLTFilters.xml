@@ -497,8 +497,9 @@
   </ProxyGroup>
   <ProxyGroup name="writers">
     <!-- ================================================================== -->
-    <WriterProxy name="SOLTLASWriter" class="vtkSOLTLASWriter" label="LAS Writer (SOLT)"
-      base_proxygroup="internal_writers" base_proxyname="DataWriterBase">
+    <!-- No base proxy: internal_writers/DataWriterBase would push FileType, which a
+         LAS file does not have. -->
+    <WriterProxy name="SOLTLASWriter" class="vtkSOLTLASWriter" label="LAS Writer (SOLT)">
       <Documentation
         long_help="Writes a point set as an ASPRS LAS 1.4 file: point + LASOrigin, the input's LASScale/LASOffset/LASPointFormat field data when present, else automatic; the LAS arrays as fields, other numeric arrays as extra bytes."
         short_help="Write a LAS point cloud." />
@@ -507,6 +508,9 @@
           <DataType value="vtkPointSet" />
         </DataTypeDomain>
       </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The LAS file to write.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="PointFormat" label="Point Format" command="SetPointFormat"
         number_of_elements="1" default_values="-1">
         <IntRangeDomain name="range" min="-1" max="10" />
