@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file SOLTLASArrays.h
- * @brief (private) What vtkSOLTLASReader and vtkSOLTLASWriter share: the names of the
- * standard LAS point arrays and the VTK type of each LAS extra-bytes value type.
+ * @brief (private) What vtkSOLTLASReader and vtkSOLTLASWriter share: the standard LAS
+ * point arrays (names, types, fields) and the VTK type of each LAS extra-bytes value type.
  */
 #ifndef SOLTLASArrays_h
 #define SOLTLASArrays_h
@@ -16,28 +16,43 @@
 
 namespace solt_las
 {
+/// Calls f(name, vtkType, column, components) for every standard LAS field of p: the
+/// point arrays the reader makes and the writer reads back, with their names and types.
+template <typename Points, typename F>
+void ForEachStandardColumn(Points& p, F&& f)
+{
+  f("Intensity", VTK_UNSIGNED_SHORT, p.Intensity, 1);
+  f("ReturnNumber", VTK_UNSIGNED_CHAR, p.ReturnNumber, 1);
+  f("NumberOfReturns", VTK_UNSIGNED_CHAR, p.NumberOfReturns, 1);
+  f("Classification", VTK_UNSIGNED_CHAR, p.Classification, 1);
+  f("ClassificationFlags", VTK_UNSIGNED_CHAR, p.ClassificationFlags, 1);
+  f("ScanDirectionFlag", VTK_UNSIGNED_CHAR, p.ScanDirectionFlag, 1);
+  f("EdgeOfFlightLine", VTK_UNSIGNED_CHAR, p.EdgeOfFlightLine, 1);
+  f("UserData", VTK_UNSIGNED_CHAR, p.UserData, 1);
+  f("ScanAngle", VTK_FLOAT, p.ScanAngle, 1);
+  f("PointSourceId", VTK_UNSIGNED_SHORT, p.PointSourceId, 1);
+  f("ScannerChannel", VTK_UNSIGNED_CHAR, p.ScannerChannel, 1);
+  f("GpsTime", VTK_DOUBLE, p.GpsTime, 1);
+  f("Colors", VTK_UNSIGNED_SHORT, p.Colors, 3);
+  f("NIR", VTK_UNSIGNED_SHORT, p.NIR, 1);
+  f("WavePacketIndex", VTK_UNSIGNED_CHAR, p.WavePacketIndex, 1);
+  f("WaveformOffset", VTK_TYPE_UINT64, p.WaveformOffset, 1);
+  f("WaveformPacketSize", VTK_UNSIGNED_INT, p.WaveformSize, 1);
+  f("WaveformLocation", VTK_FLOAT, p.WaveformLocation, 1);
+  f("WaveformXYZ", VTK_FLOAT, p.WaveformXYZ, 3);
+}
+
 /// Point arrays the reader makes from the standard fields (never extra-bytes names).
 inline const std::set<std::string>& StandardNames()
 {
-  static const std::set<std::string> names = { "Intensity",
-    "ReturnNumber",
-    "NumberOfReturns",
-    "Classification",
-    "ClassificationFlags",
-    "ScanDirectionFlag",
-    "EdgeOfFlightLine",
-    "UserData",
-    "ScanAngle",
-    "PointSourceId",
-    "ScannerChannel",
-    "GpsTime",
-    "Colors",
-    "NIR",
-    "WavePacketIndex",
-    "WaveformOffset",
-    "WaveformPacketSize",
-    "WaveformLocation",
-    "WaveformXYZ" };
+  static const std::set<std::string> names = [] {
+    std::set<std::string> all;
+    solt::LASPoints none;
+    ForEachStandardColumn(none, [&all](const char* name, int, const auto&, int) {
+      all.insert(name);
+    });
+    return all;
+  }();
   return names;
 }
 

@@ -114,25 +114,9 @@ void FillOutput(solt::LASFile& file, vtkPolyData* output)
   output->SetVerts(verts);
 
   vtkPointData* pd = output->GetPointData();
-  AddColumn(pd, "Intensity", VTK_UNSIGNED_SHORT, p.Intensity);
-  AddColumn(pd, "ReturnNumber", VTK_UNSIGNED_CHAR, p.ReturnNumber);
-  AddColumn(pd, "NumberOfReturns", VTK_UNSIGNED_CHAR, p.NumberOfReturns);
-  AddColumn(pd, "Classification", VTK_UNSIGNED_CHAR, p.Classification);
-  AddColumn(pd, "ClassificationFlags", VTK_UNSIGNED_CHAR, p.ClassificationFlags);
-  AddColumn(pd, "ScanDirectionFlag", VTK_UNSIGNED_CHAR, p.ScanDirectionFlag);
-  AddColumn(pd, "EdgeOfFlightLine", VTK_UNSIGNED_CHAR, p.EdgeOfFlightLine);
-  AddColumn(pd, "UserData", VTK_UNSIGNED_CHAR, p.UserData);
-  AddColumn(pd, "ScanAngle", VTK_FLOAT, p.ScanAngle);
-  AddColumn(pd, "PointSourceId", VTK_UNSIGNED_SHORT, p.PointSourceId);
-  AddColumn(pd, "ScannerChannel", VTK_UNSIGNED_CHAR, p.ScannerChannel);
-  AddColumn(pd, "GpsTime", VTK_DOUBLE, p.GpsTime);
-  AddColumn(pd, "Colors", VTK_UNSIGNED_SHORT, p.Colors, 3);
-  AddColumn(pd, "NIR", VTK_UNSIGNED_SHORT, p.NIR);
-  AddColumn(pd, "WavePacketIndex", VTK_UNSIGNED_CHAR, p.WavePacketIndex);
-  AddColumn(pd, "WaveformOffset", VTK_TYPE_UINT64, p.WaveformOffset);
-  AddColumn(pd, "WaveformPacketSize", VTK_UNSIGNED_INT, p.WaveformSize);
-  AddColumn(pd, "WaveformLocation", VTK_FLOAT, p.WaveformLocation);
-  AddColumn(pd, "WaveformXYZ", VTK_FLOAT, p.WaveformXYZ, 3);
+  solt_las::ForEachStandardColumn(p, [pd](const char* name, int type, auto& column, int comps) {
+    AddColumn(pd, name, type, column, comps);
+  });
   for (solt::LASExtraColumn& c : p.Extra)
   {
     std::string name = c.Name();

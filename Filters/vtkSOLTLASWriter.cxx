@@ -163,25 +163,9 @@ void GatherPoints(vtkPointSet* input, solt::LASPoints& p, std::vector<std::strin
     }
   }
   vtkPointData* pd = input->GetPointData();
-  Column(pd, "Intensity", n, p.Intensity);
-  Column(pd, "ReturnNumber", n, p.ReturnNumber);
-  Column(pd, "NumberOfReturns", n, p.NumberOfReturns);
-  Column(pd, "Classification", n, p.Classification);
-  Column(pd, "ClassificationFlags", n, p.ClassificationFlags);
-  Column(pd, "ScanDirectionFlag", n, p.ScanDirectionFlag);
-  Column(pd, "EdgeOfFlightLine", n, p.EdgeOfFlightLine);
-  Column(pd, "UserData", n, p.UserData);
-  Column(pd, "ScanAngle", n, p.ScanAngle);
-  Column(pd, "PointSourceId", n, p.PointSourceId);
-  Column(pd, "ScannerChannel", n, p.ScannerChannel);
-  Column(pd, "GpsTime", n, p.GpsTime);
-  Column(pd, "Colors", n, p.Colors, 3);
-  Column(pd, "NIR", n, p.NIR);
-  Column(pd, "WavePacketIndex", n, p.WavePacketIndex);
-  Column(pd, "WaveformOffset", n, p.WaveformOffset);
-  Column(pd, "WaveformPacketSize", n, p.WaveformSize);
-  Column(pd, "WaveformLocation", n, p.WaveformLocation);
-  Column(pd, "WaveformXYZ", n, p.WaveformXYZ, 3);
+  solt_las::ForEachStandardColumn(p, [pd, n](const char* name, int, auto& column, int comps) {
+    Column(pd, name, n, column, comps);
+  });
   for (const std::string& name : solt_las::StandardNames())
   {
     vtkAbstractArray* a = pd->GetAbstractArray(name.c_str());
