@@ -23,8 +23,9 @@ add_library(SOLTFuzzReaders STATIC
   "${_solt_examples}/StagedOutputs.cxx"
   "${_solt_examples}/VTKMessageCapture.cxx")
 target_include_directories(SOLTFuzzReaders PUBLIC "${_solt_examples}")
+# SOLT::Filters: PointCloudFiles reads and writes .las through vtkSOLTLASReader/Writer.
 target_link_libraries(SOLTFuzzReaders PUBLIC
-  VTK::CommonCore VTK::CommonDataModel VTK::IOPLY VTK::IOXML VTK::IOGeometry)
+  SOLT::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOPLY VTK::IOXML VTK::IOGeometry)
 target_compile_features(SOLTFuzzReaders PUBLIC cxx_std_17)
 # Comparison tracing (off for the rest of the build): it lets libFuzzer match keywords and
 # counts in the parsers.
