@@ -1,5 +1,5 @@
-# Examples/Cxx: the command-line tool solt-resample and the example application
-# solt-pipeline. Two ways to build it:
+# Examples/Cxx: the command-line tools solt-resample and solt-picture and the example
+# application solt-pipeline. Two ways to build it:
 #  - from SOLT's own build (SOLT_BUILD_EXAMPLES, default ON): add_subdirectory'd by the
 #    top-level CMakeLists.txt, linked against the SOLT::Filters target of that build,
 #    installed into <prefix>/bin;
@@ -23,45 +23,35 @@ else ()
 endif ()
 list(TRANSFORM _solt_example_components PREPEND "VTK::" OUTPUT_VARIABLE _solt_example_targets)
 
-# solt-resample: read, SOLT, resample, metrics, write (README "Command-line tool").
-add_executable(solt-resample
-  SOLTResample.cxx
-  ResampleOptions.cxx
+# What the tools share (files, pictures, messages), compiled once.
+add_library(solt_cli_support STATIC
   PointCloudFiles.cxx
   PointCloudTextReaders.cxx
   MeshTriangles.cxx
   VTKMessageCapture.cxx
   CloudPicture.cxx
   CloudColoring.cxx
-  OutputPaths.cxx
   StagedOutputs.cxx)
-target_link_libraries(solt-resample PRIVATE SOLT::Filters ${_solt_example_targets})
-target_compile_features(solt-resample PRIVATE cxx_std_17)
+target_include_directories(solt_cli_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(solt_cli_support PUBLIC SOLT::Filters ${_solt_example_targets})
+target_compile_features(solt_cli_support PUBLIC cxx_std_17)
+
+# solt-resample: read, SOLT, resample, metrics, write (README "Command-line tool").
+add_executable(solt-resample SOLTResample.cxx ResampleOptions.cxx OutputPaths.cxx)
+target_link_libraries(solt-resample PRIVATE solt_cli_support)
 target_compile_definitions(solt-resample PRIVATE
   SOLT_RESAMPLE_VERSION="${_solt_example_version}")
-vtk_module_autoinit(TARGETS solt-resample
-  MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 # solt-pipeline: the smallest complete C++ pipeline (kept as the downstream example).
 add_executable(solt-pipeline SOLTPipelineExample.cxx CloudPicture.cxx CloudColoring.cxx)
 target_link_libraries(solt-pipeline PRIVATE SOLT::Filters ${_solt_example_targets})
 target_compile_features(solt-pipeline PRIVATE cxx_std_17)
-vtk_module_autoinit(TARGETS solt-pipeline
-  MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 # solt-picture: the picture of --picture for any input file (a scan before resampling).
-add_executable(solt-picture
-  SOLTPicture.cxx
-  CloudPicture.cxx
-  CloudColoring.cxx
-  PointCloudFiles.cxx
-  PointCloudTextReaders.cxx
-  MeshTriangles.cxx
-  VTKMessageCapture.cxx
-  StagedOutputs.cxx)
-target_link_libraries(solt-picture PRIVATE SOLT::Filters ${_solt_example_targets})
-target_compile_features(solt-picture PRIVATE cxx_std_17)
-vtk_module_autoinit(TARGETS solt-picture
+add_executable(solt-picture SOLTPicture.cxx)
+target_link_libraries(solt-picture PRIVATE solt_cli_support)
+
+vtk_module_autoinit(TARGETS solt_cli_support solt-resample solt-pipeline solt-picture
   MODULES SOLT::Filters VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 # Installed next to lib/: find libSOLTFilters through $ORIGIN/../lib, and VTK/ParaView
