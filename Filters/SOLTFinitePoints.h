@@ -12,11 +12,18 @@
  * to the box centre's ulp), the centre is the coordinate-wise median of the points
  * instead (of an evenly strided sample of at most 65,536 of them): taken when the box
  * centre is more than 1e4 interquartile widths from it.
+ *
+ * Optionally (`GatherInSpatialOrder`), the compact order is a spatial order that depends
+ * only on the coordinates (Core/SpatialOrder.h): a computation on the compact points then
+ * gives the same result for any order of the input points (up to exchanging exact
+ * duplicates), and runs with the locality of a Morton curve. The median centre is then
+ * sampled in that order too.
  */
 #ifndef SOLTFinitePoints_h
 #define SOLTFinitePoints_h
 
 #include "Core/LargeAllocator.h"
+#include "Core/SpatialOrder.h"
 
 #include "vtkPoints.h"
 
@@ -28,7 +35,8 @@ struct SOLTFinitePoints
 {
   /// The coordinate-wise median (of a strided sample) replaces the box centre when the
   /// box centre lies more than 1e4 interquartile widths from it (see the file comment).
-  void UseMedianCentreIfFarFromBox(vtkPoints* points)
+  /// (XYZ holds the raw coordinates in compact order.)
+  void UseMedianCentreIfFarFromBox()
   {
     const std::size_t n = this->Original.size();
     if (n < 4)
@@ -43,7 +51,7 @@ struct SOLTFinitePoints
       v.clear();
       for (std::size_t i = 0; i < n; i += step)
       {
-        v.push_back(points->GetPoint(this->Original[i])[c]);
+        v.push_back(this->XYZ[3 * i + c]);
       }
       const std::size_t q1 = v.size() / 4, q2 = v.size() / 2, q3 = (3 * v.size()) / 4;
       std::nth_element(v.begin(), v.begin() + q2, v.end());
@@ -71,27 +79,74 @@ struct SOLTFinitePoints
   /// points may be null (no points). center: null for the finite points' own centre.
   void Gather(vtkPoints* points, const double* center = nullptr)
   {
+    this->GatherInOrder(points, center, nullptr);
+  }
+
+  /// Gather with the compact points in spatial order (see the file comment); execution
+  /// runs the code pass of the sort.
+  void GatherInSpatialOrder(vtkPoints* points, const solt::Execution& execution)
+  {
+    this->GatherInOrder(points, nullptr, &execution);
+  }
+
+private:
+  // Original: the finite input ids in spatial order (execution given) or in input order;
+  // XYZ: their raw coordinates in that order.
+  void GatherFinite(vtkPoints* points, const solt::Execution* execution, double lo[3],
+    double hi[3])
+  {
     const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
     this->Original.clear();
     this->Original.reserve(n);
-    this->Compact.assign(n, -1);
-    double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-    double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+    this->XYZ.clear();
+    this->XYZ.reserve(3 * static_cast<std::size_t>(n));
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = VTK_DOUBLE_MAX;
+      hi[c] = VTK_DOUBLE_MIN;
+    }
     for (vtkIdType i = 0; i < n; ++i)
     {
       double x[3];
       points->GetPoint(i, x);
       if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
       {
-        this->Compact[i] = static_cast<vtkIdType>(this->Original.size());
         this->Original.push_back(i);
         for (int c = 0; c < 3; ++c)
         {
+          this->XYZ.push_back(x[c]);
           lo[c] = std::min(lo[c], x[c]);
           hi[c] = std::max(hi[c], x[c]);
         }
       }
     }
+    if (execution)
+    {
+      const std::size_t m = this->Original.size();
+      solt::LargeVector<std::int64_t> order;
+      solt::SpatialOrder(this->XYZ.data(), static_cast<std::int64_t>(m), order, *execution);
+      solt::LargeVector<double> sorted(3 * m);
+      std::vector<vtkIdType> original(m);
+      for (std::size_t r = 0; r < m; ++r)
+      {
+        original[r] = this->Original[order[r]];
+        std::copy_n(this->XYZ.data() + 3 * order[r], 3, sorted.data() + 3 * r);
+      }
+      this->Original.swap(original);
+      this->XYZ.swap(sorted);
+    }
+    this->Compact.assign(n, -1);
+    for (std::size_t r = 0; r < this->Original.size(); ++r)
+    {
+      this->Compact[this->Original[r]] = static_cast<vtkIdType>(r);
+    }
+  }
+
+  void GatherInOrder(vtkPoints* points, const double* center, const solt::Execution* execution)
+  {
+    const vtkIdType n = points ? points->GetNumberOfPoints() : 0;
+    double lo[3], hi[3];
+    this->GatherFinite(points, execution, lo, hi);
     this->Skipped = n - this->GetNumberOfPoints();
     this->Extent = 0.0;
     for (int c = 0; c < 3; ++c)
@@ -102,16 +157,13 @@ struct SOLTFinitePoints
     }
     if (!center)
     {
-      this->UseMedianCentreIfFarFromBox(points);
+      this->UseMedianCentreIfFarFromBox();
     }
-    this->XYZ.resize(3 * this->Original.size());
     for (std::size_t i = 0; i < this->Original.size(); ++i)
     {
-      double x[3];
-      points->GetPoint(this->Original[i], x);
       for (int c = 0; c < 3; ++c)
       {
-        this->XYZ[3 * i + c] = x[c] - this->Center[c];
+        this->XYZ[3 * i + c] -= this->Center[c];
       }
     }
   }

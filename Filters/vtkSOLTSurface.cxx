@@ -7,6 +7,7 @@
 #include "Core/Stopwatch.h"
 
 #include "SOLTBatchedFor.h"
+#include "SOLTExecution.h"
 #include "SOLTFinitePoints.h"
 #include "SOLTLargeArray.h"
 #include "SOLTNeighborQuery.h"
@@ -41,6 +42,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -378,7 +380,7 @@ int vtkSOLTSurface::RequestData(
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NeighborsTime = this->TangentPlaneTime = this->FanTime = this->MergeTime =
-    this->OrientationTime = this->EffectiveRadius = this->DenoiseTime = 0.0;
+    this->OrientationTime = this->EffectiveRadius = this->DenoiseTime = this->OrderTime = 0.0;
   this->OutlierTime = 0.0;
   this->NumberOfOutliers = this->NumberOfRejectedTriangles = 0;
   this->OutlierMedianSpread = 0.0;
@@ -402,9 +404,15 @@ int vtkSOLTSurface::RequestData(
   SurfaceArrays arrays(numPts);
   SOLTSurfaceDenoising denoising(this->Denoise, output);
 
-  // Finite points, translated to the bounding-box centre in double precision.
+  // Finite points, translated to the bounding-box centre in double precision, in a
+  // spatial order that depends only on the coordinates: every stage below works in that
+  // order (ties by rank, jitter seeded by rank, orientation from the lowest rank), so the
+  // result does not depend on the input order; the outputs are mapped back to input ids.
+  solt::Stopwatch clock;
   SOLTFinitePoints finite;
-  finite.Gather(input->GetPoints());
+  auto silent = [](const std::string&) {};
+  finite.GatherInSpatialOrder(input->GetPoints(), SOLTExecution(this, silent, silent));
+  this->OrderTime = clock.Seconds();
   if (!this->ValidatePoints(finite, numPts))
   {
     arrays.AttachTo(output);
@@ -419,7 +427,7 @@ int vtkSOLTSurface::RequestData(
   }
 
   // Neighbourhoods, from SOLT's bucket grid (default) or the user's locator.
-  solt::Stopwatch clock;
+  clock.Restart();
   SOLTNeighborQuery query(finite.XYZ, n, this->Locator);
   solt::Neighborhoods nbrs;
   const bool found = this->FindNeighborhoods(query, finite, k, nbrs);
@@ -580,6 +588,7 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DenoiseStrength: " << this->DenoiseStrength << "\n";
   os << indent << "DenoiseIterations: " << this->DenoiseIterations << "\n";
   os << indent << "EffectiveRadius: " << this->EffectiveRadius << "\n";
+  os << indent << "OrderTime: " << this->OrderTime << "\n";
   os << indent << "NeighborsTime: " << this->NeighborsTime << "\n";
   os << indent << "DenoiseTime: " << this->DenoiseTime << "\n";
   os << indent << "TangentPlaneTime: " << this->TangentPlaneTime << "\n";

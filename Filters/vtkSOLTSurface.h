@@ -74,7 +74,12 @@
  * @warning This class is threaded with vtkSMPTools (neighbour search, PCA, fans, the
  * merge and the triangle winding; the propagation of the normal orientation is
  * sequential). The output is identical for any number of
- * threads: every stage writes per-point slots and the merge sorts its buckets.
+ * threads: every stage writes per-point slots and the merge sorts its buckets. It does not
+ * depend on the order of the input points either: the points are processed in a spatial
+ * (Morton) order that is a function of their coordinates only, so a permuted cloud gives
+ * the same triangles (in the same cell order, with the same Multiplicity), normals and
+ * scores, in its own ids; exact duplicate points are interchangeable (their ids may be
+ * exchanged).
  * Neighbour queries run in parallel on SOLT's grid or a vtkStaticPointLocator, and
  * sequentially on any other user-set locator.
  *
@@ -260,7 +265,9 @@ public:
   ///@}
 
   ///@{
-  /// Wall-clock seconds of the last execution, per stage.
+  /// Wall-clock seconds of the last execution, per stage (OrderTime: gathering the
+  /// finite points in their spatial order).
+  vtkGetMacro(OrderTime, double);
   vtkGetMacro(NeighborsTime, double);
   vtkGetMacro(DenoiseTime, double);
   vtkGetMacro(TangentPlaneTime, double);
@@ -298,6 +305,7 @@ protected:
   double DenoiseStrength = 1.0;
   int DenoiseIterations = 2;
 
+  double OrderTime = 0.0;
   double NeighborsTime = 0.0;
   double DenoiseTime = 0.0;
   double TangentPlaneTime = 0.0;

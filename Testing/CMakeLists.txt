@@ -39,7 +39,7 @@ add_subdirectory(Core)
 # Filter tests.
 add_executable(SOLTFilterTests
   Cxx/TestSOLTSurface.cxx Cxx/TestSOLTSurfaceOutliers.cxx Cxx/TestSOLTSurfaceDenoise.cxx
-  Cxx/TestSOLTSurfaceNeighborhoods.cxx Cxx/TestResamplingMetrics.cxx
+  Cxx/TestSOLTSurfaceNeighborhoods.cxx Cxx/TestSOLTSurfaceOrder.cxx Cxx/TestResamplingMetrics.cxx
   Cxx/TestBlueNoiseResampler.cxx Cxx/TestAttributeTransfer.cxx Cxx/TestLASReaderWriter.cxx)
 target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
   VTK::FiltersCore GTest::gtest_main)

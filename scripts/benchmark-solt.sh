@@ -31,7 +31,7 @@ if [ "$peer" = 1 ]; then
     if line=$(timeout "$cap" /usr/bin/python3 Testing/Benchmarks/open3d_poisson.py "$f" 2>/dev/null | grep '^open3d_poisson'); then
       echo "$line"
       o3d=$(echo "$line" | awk '{print $7}')
-      solt=$(awk -v n="$name" '$1 == n && $3 == 2 {print $4}' "$out")
+      solt=$(awk -v n="$name" '$1 == n && $4 == 2 {print $5}' "$out")
       [ -n "$solt" ] && awk -v a="$o3d" -v b="$solt" -v n="$name" \
         'BEGIN {printf "ratio %s: Open3D %.2f s / SOLT(2 threads) %.3f s = %.1fx\n", n, a, b, a / b}'
     else

@@ -53,6 +53,7 @@ add_library(SOLTCore STATIC
   SamplingPlan.cxx
   SampleElimination.cxx
   SurfaceRelaxation.cxx
+  SpatialOrder.cxx
   SurfaceSampler.cxx
   TriangleGrid.cxx
   WindingNumberVolume.cxx)

@@ -13,6 +13,7 @@ add_executable(SOLTCoreTests
   ${_solt_cxx}/TestNeighborSelection.cxx
   ${_solt_cxx}/TestPointGrid.cxx
   ${_solt_cxx}/TestSamplers.cxx
+  ${_solt_cxx}/TestSpatialOrder.cxx
   ${_solt_cxx}/TestWindingNumberVolume.cxx
   ${_solt_cxx}/AnalyticShapes.cxx)
 target_include_directories(SOLTCoreTests PRIVATE "${_solt_cxx}")
