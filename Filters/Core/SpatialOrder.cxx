@@ -18,8 +18,7 @@ namespace
 {
 constexpr int DigitBits = 11;
 constexpr std::size_t Buckets = std::size_t(1) << DigitBits;
-// Ranges up to this size are sorted by comparisons (a radix pass costs ~3 x
-// 2^11).
+// Ranges up to this size are sorted by comparisons (a radix pass costs ~3 x 2^11).
 constexpr std::size_t ComparisonSortSize = 4096;
 // Points per task of the code and distribution passes.
 constexpr std::int64_t Chunk = 1 << 18;
@@ -39,10 +38,9 @@ struct Buffer
 };
 
 //------------------------------------------------------------------------------
-// MortonCode (Morton.h) without std::floor, which compilers call out of line
-// without SSE4.1: truncation is the floor of the non-negative cell coordinates,
-// and NaN and negative ones go to cell 0 as there. The same codes, about three
-// times faster.
+// MortonCode (Morton.h) without std::floor, which compilers call out of line without
+// SSE4.1: truncation is the floor of the non-negative cell coordinates, and NaN and
+// negative ones go to cell 0 as there. The same codes, about three times faster.
 inline std::uint64_t FastMortonCode(const double x[3], const double lo[3], double inv)
 {
   std::int64_t cell[3];
@@ -56,8 +54,8 @@ inline std::uint64_t FastMortonCode(const double x[3], const double lo[3], doubl
 }
 
 //------------------------------------------------------------------------------
-// The grid of the codes: the lowest corner and cells per unit (0: every point
-// in cell 0, for a box of zero or infinite size).
+// The grid of the codes: the lowest corner and cells per unit (0: every point in cell 0,
+// for a box of zero or infinite size).
 void CodeGrid(const double* xyz, std::int64_t n, double lo[3], double* inv)
 {
   double hi[3];
@@ -82,10 +80,9 @@ void CodeGrid(const double* xyz, std::int64_t n, double lo[3], double* inv)
 }
 
 //------------------------------------------------------------------------------
-// Sorts (codes, ids)[begin, end) by (code, id), which is the stable order by
-// code since the ids increase in the range; (codes2, ids2)[begin, end) is
-// scratch. Least-significant digit radix passes over the code bits [0, bits),
-// or a comparison sort for small ranges.
+// Sorts (codes, ids)[begin, end) by (code, id), which is the stable order by code since
+// the ids increase in the range; (codes2, ids2)[begin, end) is scratch. Least-significant
+// digit radix passes over the code bits [0, bits), or a comparison sort for small ranges.
 void SortRange(std::uint64_t* codes, std::uint32_t* ids, std::uint64_t* codes2, std::uint32_t* ids2,
   std::size_t begin, std::size_t end, int bits)
 {
@@ -134,8 +131,8 @@ void SortRange(std::uint64_t* codes, std::uint32_t* ids, std::uint64_t* codes2, 
 }
 
 //------------------------------------------------------------------------------
-// The codes of chunk c's points and the histogram of their digit at `shift`
-// (or, with shift < 0, the bits where they differ from codes[0], in differ[c]).
+// The points split into fixed chunks for the parallel distribution pass, with the
+// histogram of each chunk's digits (then its output cursors).
 struct Chunks
 {
   std::int64_t N;
@@ -146,10 +143,10 @@ struct Chunks
 };
 
 //------------------------------------------------------------------------------
-// Stable radix sort of (codes, ids) by code, ids starting as 0..n-1, result in
-// (codes2, ids2): one most-significant digit pass on the highest bits that
-// differ distributes the points (in parallel chunks, stably) into at most 2^11
-// spatial buckets, each then sorted in cache, in parallel.
+// Stable radix sort of (codes, ids) by code, ids starting as 0..n-1, result in (codes2,
+// ids2): one most-significant digit pass on the highest bits that differ distributes the
+// points (in parallel chunks, stably) into at most 2^11 spatial buckets, each then sorted
+// in cache, in parallel.
 void RadixSort(std::uint64_t* codes, std::uint32_t* ids, std::uint64_t* codes2, std::uint32_t* ids2,
   std::int64_t n, const Execution& execution)
 {
@@ -260,8 +257,8 @@ void SpatialOrder(
     Chunk);
   RadixSort(codes.Data, ids.Data, codes2.Data, ids2.Data, n, execution);
   std::copy(ids2.Data, ids2.Data + n, order.begin());
-  // Points sharing a cell: by coordinates; exact duplicates keep their input
-  // order (the radix sort is stable and started from the input order).
+  // Points sharing a cell: by coordinates; exact duplicates keep their input order (the
+  // radix sort is stable and started from the input order).
   for (std::size_t r = 0; r < size;)
   {
     std::size_t e = r + 1;

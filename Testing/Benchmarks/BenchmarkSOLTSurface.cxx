@@ -1,19 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Benchmark of the SOLT stage (vtkSOLTSurface): wall time per stage and peak
-// memory, for each thread count, on the vertices of PLY files given on the
-// command line.
+// Benchmark of the SOLT stage (vtkSOLTSurface): wall time per stage and peak memory, for
+// each thread count, on the vertices of PLY files given on the command line.
 //   BenchmarkSOLTSurface [--threads 1,2] [--repeat 3] [--order file,shuffled]
 //                        [--sample N] FILE.ply...
-// --order: the points in file order, and/or shuffled (a fixed random
-// permutation: the filter's result must not change, its time shows what the
-// spatial order saves).
-// --sample N: instead of the vertices, N points drawn uniformly on the file's
-// triangles (area-weighted, independent draws: a random order), fixed seed.
-// Prints one line per (file, threads): median seconds of each stage over the
-// repeats, and the peak resident memory added by the SOLT stage (Linux VmHWM,
-// reset before each run through /proc/self/clear_refs, minus VmRSS before the
-// run; the largest over the repeats) in bytes per input point. A program, not a
-// test.
+// --order: the points in file order and/or shuffled (a fixed random permutation: the
+// filter's result does not change, its time shows what the internal spatial order saves).
+// --sample N: instead of the vertices, N points drawn uniformly on the file's triangles
+// (area-weighted, independent draws: a random order), fixed seed.
+// Prints one line per (file, order, threads): median seconds of each stage over the
+// repeats, microseconds per point, and the peak resident memory added by the SOLT stage
+// (Linux VmHWM, reset before each run through /proc/self/clear_refs, minus VmRSS before
+// the run; the largest over the repeats) in bytes per input point. A program, not a test.
 #include "vtkSOLTSurface.h"
 
 #include "vtkCellArray.h"
@@ -197,13 +194,12 @@ int main(int argc, char* argv[])
       "[--order file,shuffled] [--sample N] FILE.ply...\n");
     return 2;
   }
-  // ParaView's VTK defaults to the sequential backend; use threads where
-  // available.
+  // ParaView's VTK defaults to the sequential backend; use threads where available.
   vtkSMPTools::SetBackend("STDThread");
   std::printf("backend %s\n", vtkSMPTools::GetBackend());
-  std::printf("%-28s %9s %-8s %3s %8s %8s %8s %8s %8s %8s %8s %9s %8s %8s\n", "file", "points",
-    "order", "thr", "total_s", "order_s", "nbrs_s", "pca_s", "fans_s", "merge_s", "orient_s",
-    "triangles", "us/pt", "peak_B/pt");
+  std::printf("%-28s %9s %-8s %3s %8s %8s %8s %8s %8s %8s %8s %8s %9s %8s %8s\n", "file", "points",
+    "order", "thr", "total_s", "order_s", "nbrs_s", "pca_s", "outl_s", "fans_s", "merge_s",
+    "orient_s", "triangles", "us/pt", "peak_B/pt");
   for (const auto& file : files)
   {
     vtkNew<vtkPLYReader> reader;
@@ -230,7 +226,7 @@ int main(int argc, char* argv[])
       for (int t : threads)
       {
         vtkSMPTools::Initialize(t);
-        std::vector<double> total, ord, nb, pca, fans, merge, orient, peak;
+        std::vector<double> total, ord, nb, pca, outl, fans, merge, orient, peak;
         vtkIdType tris = 0;
         for (int r = 0; r < repeat; ++r)
         {
@@ -246,6 +242,7 @@ int main(int argc, char* argv[])
           ord.push_back(solt->GetOrderTime());
           nb.push_back(solt->GetNeighborsTime());
           pca.push_back(solt->GetTangentPlaneTime());
+          outl.push_back(solt->GetOutlierTime());
           fans.push_back(solt->GetFanTime());
           merge.push_back(solt->GetMergeTime());
           orient.push_back(solt->GetOrientationTime());
@@ -255,7 +252,7 @@ int main(int argc, char* argv[])
                     "%8.3f %9lld %8.2f "
                     "%8.0f\n",
           name.c_str(), static_cast<long long>(n), orderName, t, Median(total), Median(ord),
-          Median(nb), Median(pca), Median(fans), Median(merge), Median(orient),
+          Median(nb), Median(pca), Median(outl), Median(fans), Median(merge), Median(orient),
           static_cast<long long>(tris), 1e6 * Median(total) / n, Median(peak));
         std::fflush(stdout);
       }

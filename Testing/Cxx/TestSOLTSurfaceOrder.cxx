@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkSOLTSurface and vtkBlueNoiseResampler do not depend on the order of the
-// input points: a permuted cloud gives the same triangles (in its own ids, cell
-// for cell, with the same Multiplicity), the same point arrays, and the same
-// resampled points for the same seed, for 1 and 2 threads. Exact duplicate
-// points are interchangeable, so ids are compared through their duplicate class
-// (the smallest id with the same coordinates).
+// vtkSOLTSurface and vtkBlueNoiseResampler do not depend on the order of the input
+// points: a permuted cloud gives the same triangles (in its own ids, cell for cell, with
+// the same Multiplicity), the same point arrays, and the same resampled points for the
+// same seed, for 1 and 2 threads. Exact duplicate points are interchangeable, so ids are
+// compared through their duplicate class (the smallest id with the same coordinates).
 #include "AnalyticShapes.h"
 #include "TestData.h"
 #include "vtkBlueNoiseResampler.h"
@@ -34,9 +33,8 @@ namespace
 {
 using Triple = std::array<vtkIdType, 3>;
 
-// A torus of staggered rows (co-circular quads: the Delaunay tie rule matters),
-// with exact duplicates of some points and near-coincident copies (1e-9 apart)
-// of others.
+// A torus of staggered rows (co-circular quads: the Delaunay tie rule matters), with exact
+// duplicates of some points and near-coincident copies (1e-9 apart) of others.
 std::vector<double> TorusWithDuplicates()
 {
   std::vector<double> xyz = solt_test::Torus(90, 36);
@@ -57,8 +55,7 @@ std::vector<double> TorusWithDuplicates()
   return xyz;
 }
 
-// perm[j]: the point of `cloud` that becomes point j of the result (point data
-// too).
+// perm[j]: the point of `cloud` that becomes point j of the result (point data too).
 vtkSmartPointer<vtkPolyData> Permuted(vtkPolyData* cloud, const std::vector<vtkIdType>& perm)
 {
   vtkNew<vtkPoints> points;
@@ -95,8 +92,7 @@ std::vector<vtkIdType> DuplicateClasses(vtkPolyData* cloud)
   return cls;
 }
 
-// The triangles of a SOLT output in cell order, each vertex id mapped through
-// `map`.
+// The triangles of a SOLT output in cell order, each vertex id mapped through `map`.
 std::vector<Triple> Triangles(vtkPolyData* surface, const std::vector<vtkIdType>& map)
 {
   std::vector<Triple> tris;
@@ -123,9 +119,8 @@ std::vector<double> Multiplicities(vtkPolyData* surface)
   return v;
 }
 
-// The tuples of a point array gathered per duplicate class (sorted within a
-// class), in class order: the same for both clouds when the array does not
-// depend on the order.
+// The tuples of a point array gathered per duplicate class (sorted within a class), in class order:
+// the same for both clouds when the array does not depend on the order.
 std::map<vtkIdType, std::vector<std::vector<double>>> PerClass(
   vtkPolyData* surface, const char* name, const std::vector<vtkIdType>& cls)
 {
@@ -197,9 +192,8 @@ vtkSmartPointer<vtkPolyData> Resample(vtkPolyData* surface, vtkIdType target, in
   return out;
 }
 
-// a: SOLT of cloud, b: SOLT of Permuted(cloud, perm). Same triangles cell for
-// cell, same Multiplicity, same point arrays per duplicate class, same
-// (denoised) points.
+// a: SOLT of cloud, b: SOLT of Permuted(cloud, perm). Same triangles cell for cell, same
+// Multiplicity, same point arrays per duplicate class, same (denoised) points.
 void ExpectSameSurface(vtkPolyData* cloud, const std::vector<vtkIdType>& perm, vtkPolyData* a,
   vtkPolyData* b, const std::string& what)
 {
@@ -229,8 +223,7 @@ void ExpectSameSurface(vtkPolyData* cloud, const std::vector<vtkIdType>& perm, v
   {
     EXPECT_TRUE(PerClass(a, name, cls) == PerClass(b, name, clsOfPermuted)) << what << " " << name;
   }
-  // Points (moved by the denoising when on) follow their ids; exact duplicates
-  // may be exchanged.
+  // Points (moved by the denoising when on) follow their ids; exact duplicates may be exchanged.
   std::vector<int> classSize(cls.size(), 0);
   for (const vtkIdType c : cls)
   {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// solt::SpatialOrder: a permutation, the same sequence of coordinates for any
-// input order, ties by coordinates, exact duplicates in input order, spatially
-// coherent, degenerate boxes.
+// solt::SpatialOrder: a permutation, the same sequence of coordinates for any input
+// order, ties by coordinates, exact duplicates in input order, spatially coherent,
+// degenerate boxes.
 #include "AnalyticShapes.h"
 #include "Morton.h"
 #include "SpatialOrder.h"
@@ -63,8 +63,7 @@ std::vector<double> Shuffled(const std::vector<double>& xyz, unsigned seed)
 TEST(SpatialOrder, SameCoordinateSequenceForAnyInputOrder)
 {
   std::vector<double> xyz = solt_test::RandomOnCube(5000, 3);
-  // Exact duplicates and points closer than a Morton cell (ties by
-  // coordinates).
+  // Exact duplicates and points closer than a Morton cell (ties by coordinates).
   for (std::size_t i = 0; i < 300; i += 3)
   {
     xyz.insert(xyz.end(), { xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] });
@@ -85,8 +84,8 @@ TEST(SpatialOrder, IsMortonOrderWithTiesByCoordinatesAndDuplicatesInInputOrder)
   const std::vector<double> xyz = { 0.5, 0.5, 0.5, 0, 0, 0, 1, 1, 1, 0.5, 0.5, 0.5, 0, 0, 1e-300,
     0.5, 0.5, 0.5 };
   const Order order = OrderOf(xyz);
-  // (0,0,0) and (0,0,1e-300) share cell 0: by coordinates; the three copies of
-  // the centre keep their input order (0, 3, 5); the far corner is last.
+  // (0,0,0) and (0,0,1e-300) share cell 0: by coordinates; the three copies of the centre keep
+  // their input order (0, 3, 5); the far corner is last.
   const std::vector<std::int64_t> expected = { 1, 4, 0, 3, 5, 2 };
   EXPECT_TRUE(std::equal(order.begin(), order.end(), expected.begin(), expected.end()));
 }
@@ -115,8 +114,7 @@ TEST(SpatialOrder, FollowsTheMortonCurve)
     ASSERT_LE(previous, code) << "rank " << r;
     previous = code;
   }
-  // Locality: consecutive points are close (a random order averages ~1.3
-  // apart).
+  // Locality: consecutive points are close (a random order averages ~1.3 apart).
   double sum = 0.0;
   for (std::size_t r = 1; r < order.size(); ++r)
   {
