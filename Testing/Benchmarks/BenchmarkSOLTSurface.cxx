@@ -248,9 +248,8 @@ int main(int argc, char* argv[])
           orient.push_back(solt->GetOrientationTime());
           tris = solt->GetOutput()->GetNumberOfCells();
         }
-        std::printf("%-28s %9lld %-8s %3d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f "
-                    "%8.3f %9lld %8.2f "
-                    "%8.0f\n",
+        std::printf("%-28s %9lld %-8s %3d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f "
+                    "%9lld %8.2f %8.0f\n",
           name.c_str(), static_cast<long long>(n), orderName, t, Median(total), Median(ord),
           Median(nb), Median(pca), Median(outl), Median(fans), Median(merge), Median(orient),
           static_cast<long long>(tris), 1e6 * Median(total) / n, Median(peak));
