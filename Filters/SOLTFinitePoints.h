@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 struct SOLTFinitePoints
@@ -125,21 +126,30 @@ private:
       const std::size_t m = this->Original.size();
       solt::LargeVector<std::int64_t> order;
       solt::SpatialOrder(this->XYZ.data(), static_cast<std::int64_t>(m), order, *execution);
+      // The input ids in rank order are written over `order` (a huge-page buffer; a fresh
+      // vector of 4 KiB pages would cost a page fault per 512 points), then copied back.
       solt::LargeVector<double> sorted(3 * m);
-      std::vector<vtkIdType> original(m);
-      for (std::size_t r = 0; r < m; ++r)
-      {
-        original[r] = this->Original[order[r]];
-        std::copy_n(this->XYZ.data() + 3 * order[r], 3, sorted.data() + 3 * r);
-      }
-      this->Original.swap(original);
+      execution->For(0, static_cast<std::int64_t>(m), [&](std::int64_t r0, std::int64_t r1) {
+        for (std::int64_t r = r0; r < r1; ++r)
+        {
+          std::copy_n(this->XYZ.data() + 3 * order[r], 3, sorted.data() + 3 * r);
+          order[r] = this->Original[order[r]];
+        }
+      });
+      std::copy(order.begin(), order.end(), this->Original.begin());
       this->XYZ.swap(sorted);
     }
     this->Compact.assign(n, -1);
-    for (std::size_t r = 0; r < this->Original.size(); ++r)
-    {
-      this->Compact[this->Original[r]] = static_cast<vtkIdType>(r);
-    }
+    const vtkIdType* original = this->Original.data();
+    vtkIdType* compact = this->Compact.data();
+    auto fill = [original, compact](std::int64_t r0, std::int64_t r1) {
+      for (std::int64_t r = r0; r < r1; ++r)
+      {
+        compact[original[r]] = static_cast<vtkIdType>(r); // distinct slots: any split
+      }
+    };
+    const auto m = static_cast<std::int64_t>(this->Original.size());
+    execution ? execution->For(0, m, fill) : fill(0, m);
   }
 
   void GatherInOrder(vtkPoints* points, const double* center, const solt::Execution* execution)
