@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 
 #include <gtest/gtest.h>
 
@@ -157,10 +158,12 @@ struct Options
   bool Adaptive = false;
   bool Sheets = false;
   bool Denoise = false;
+  bool Locator = false; // a vtkStaticPointLocator instead of SOLT's grid
   std::string Name() const
   {
     return std::string(Mode == vtkSOLTSurface::RADIUS ? "radius" : "knn") +
-      (Adaptive ? " adaptive" : "") + (Sheets ? " sheets" : "") + (Denoise ? " denoise" : "");
+      (Adaptive ? " adaptive" : "") + (Sheets ? " sheets" : "") + (Denoise ? " denoise" : "") +
+      (Locator ? " locator" : "");
   }
 };
 
@@ -172,6 +175,10 @@ vtkSmartPointer<vtkPolyData> RunSOLT(vtkPolyData* cloud, const Options& o, int t
   solt->SetAdaptiveNeighborhoods(o.Adaptive);
   solt->SetSheetSeparation(o.Sheets);
   solt->SetDenoise(o.Denoise);
+  if (o.Locator)
+  {
+    solt->SetLocator(vtkSmartPointer<vtkStaticPointLocator>::New());
+  }
   solt->SetInputData(cloud);
   solt->Update();
   auto out = vtkSmartPointer<vtkPolyData>::New();
@@ -248,7 +255,8 @@ TEST(SOLTSurfaceOrder, PermutedCloudGivesTheSameSurfaceAndResampling)
   const vtkIdType n = cloud->GetNumberOfPoints();
   const std::vector<vtkIdType> perm = RandomPermutation(n, 11);
   auto permuted = Permuted(cloud, perm);
-  for (const Options& o : { Options{}, Options{ vtkSOLTSurface::RADIUS, true, true, true } })
+  for (const Options& o : { Options{}, Options{ vtkSOLTSurface::RADIUS, true, true, true },
+         Options{ vtkSOLTSurface::K_NEAREST, false, false, false, true } })
   {
     for (int threads : { 1, 2 })
     {
