@@ -4,6 +4,7 @@
 #include "Core/AttributePolicy.h"
 #include "Core/Sampler.h"
 #include "Core/Stopwatch.h"
+#include "Core/SpacingRefinement.h"
 #include "Core/SurfaceRelaxation.h"
 
 #include "SOLTAttributeTransfer.h"
@@ -369,6 +370,25 @@ solt::SamplingParameters vtkBlueNoiseResampler::GetSamplingParameters()
 }
 
 //------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::Refine(const solt::TriangleSoup& soup, double area,
+  const solt::Execution& execution, solt::SamplingResult& result)
+{
+  // The count mode's own last step: the other modes' outputs keep their meaning, and the
+  // feature-aware result its feature samples and raised density.
+  if (this->RefinementIterations <= 0 || this->SamplingMode != BLUE_NOISE_COUNT ||
+    result.FeatureMode || result.Samples.GetNumberOfSamples() <= 1)
+  {
+    return true;
+  }
+  solt::Stopwatch clock;
+  result.MinimumDistance = -1.0; // the points move
+  const bool ok = solt::RefineSpacing(
+    soup, area, this->RefinementIterations, execution, result.Samples, 0.6, 0.7);
+  this->RefinementTime = clock.Seconds();
+  return ok;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBlueNoiseResampler::Relax(const solt::TriangleSoup& soup, double area,
   const solt::Execution& execution, solt::SamplingResult& result)
 {
@@ -390,7 +410,8 @@ bool vtkBlueNoiseResampler::Relax(const solt::TriangleSoup& soup, double area,
   }
   solt::Stopwatch clock;
   result.MinimumDistance = -1.0; // the points move
-  const bool ok = solt::RelaxSamples(soup, area, this->RelaxationIterations, execution, result.Samples);
+  const bool ok =
+    solt::RelaxSamples(soup, area, this->RelaxationIterations, execution, result.Samples, 0.7, 0.9);
   this->RelaxationTime = clock.Seconds();
   return ok;
 }
@@ -460,7 +481,8 @@ int vtkBlueNoiseResampler::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->CandidateTime = this->EliminationTime = this->RelaxationTime = this->AttributeTime = 0.0;
+  this->CandidateTime = this->EliminationTime = this->RefinementTime = this->RelaxationTime =
+    this->AttributeTime = 0.0;
   if (!input || !output)
   {
     vtkErrorMacro("Missing input or output.");
@@ -519,7 +541,8 @@ int vtkBlueNoiseResampler::RequestData(
   this->CandidateTime = result.CandidateSeconds;
   this->EliminationTime = result.EliminationSeconds;
   // The weighted area discounts the overlap of the fans: it estimates the true area.
-  if (!this->Relax(soup, surface.GetWeightedArea(), execution, result))
+  if (!this->Refine(soup, surface.GetWeightedArea(), execution, result) ||
+    !this->Relax(soup, surface.GetWeightedArea(), execution, result))
   {
     return 1;
   }
@@ -545,6 +568,7 @@ void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetNumberOfPoints: " << this->TargetNumberOfPoints << "\n";
   os << indent << "MinimumDistance: " << this->MinimumDistance << "\n";
   os << indent << "RelaxationIterations: " << this->RelaxationIterations << "\n";
+  os << indent << "RefinementIterations: " << this->RefinementIterations << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "CandidateFactor: " << this->CandidateFactor << "\n";
   os << indent << "UseMultiplicityWeights: " << (this->UseMultiplicityWeights ? "On" : "Off")

@@ -41,6 +41,18 @@
  * (sigma(0)) and `SurfaceSpacing` (c). A surface without creases gives the plain
  * BLUE_NOISE_COUNT result. Relaxation is not applied in this mode (a warning says so).
  *
+ * **Spacing refinement** (`RefinementIterations`, default 12; BLUE_NOISE_COUNT mode
+ * without creases in feature-aware mode): the eliminated samples are moved for a few
+ * iterations by a soft-disc repulsion with momentum within the surface (contact at 0.92
+ * of the hexagonal spacing s), the last min(4, iterations / 3) of them only pushing apart
+ * the pairs closer than 0.88 s, each sample walked back onto the surface along the
+ * triangles that share a vertex after every iteration (Filters/Core/SpacingRefinement.h).
+ * It raises the nearest-neighbour uniformity from about 92% to about 98% and the smallest
+ * pair distance from about 0.71 s to about 0.8 s, at a fraction of the elimination's time
+ * (figures per mesh: docs/design/resampling.md). The count stays exact; 0 gives the
+ * elimination's samples. RANDOM, BLUE_NOISE_DISTANCE and FARTHEST_POINT outputs and the
+ * feature-aware result are never refined (they keep their own meaning).
+ *
  * `RelaxationIterations` (default 0) then pushes apart samples closer than 0.95 times the
  * hexagonal spacing and projects them back onto the surface after every iteration
  * (Filters/Core/SurfaceRelaxation.h); not in BLUE_NOISE_DISTANCE mode, where it could
@@ -92,7 +104,7 @@
  * Design notes and measurements: docs/design/resampling.md.
  *
  * @warning Threaded with vtkSMPTools (candidates, neighbour lists, elimination rounds,
- * relaxation, attributes); the farthest-point selection and the elimination's heap tail
+ * spacing refinement, relaxation, attributes); the farthest-point selection and the elimination's heap tail
  * are sequential.
  *
  * @sa vtkSOLTSurface vtkFeatureDistanceField vtkResamplingMetrics vtkPoissonDiskSampler
@@ -169,6 +181,14 @@ public:
   /// Default 0, range 0..1000.
   vtkSetClampMacro(RelaxationIterations, int, 0, 1000);
   vtkGetMacro(RelaxationIterations, int);
+  ///@}
+
+  ///@{
+  /// Spacing refinement iterations after the elimination (BLUE_NOISE_COUNT mode, not the
+  /// feature-aware result; see the class description). Default 12, range 0..100; 0: the
+  /// elimination's samples unchanged.
+  vtkSetClampMacro(RefinementIterations, int, 0, 100);
+  vtkGetMacro(RefinementIterations, int);
   ///@}
 
   ///@{
@@ -266,9 +286,10 @@ public:
 
   ///@{
   /// Wall-clock seconds of the last execution: candidates, elimination (neighbours and
-  /// heap), relaxation, attributes.
+  /// heap), spacing refinement, relaxation, attributes.
   vtkGetMacro(CandidateTime, double);
   vtkGetMacro(EliminationTime, double);
+  vtkGetMacro(RefinementTime, double);
   vtkGetMacro(RelaxationTime, double);
   vtkGetMacro(AttributeTime, double);
   ///@}
@@ -284,6 +305,7 @@ protected:
   vtkIdType TargetNumberOfPoints = 10000;
   double MinimumDistance = 0.0;
   int RelaxationIterations = 0;
+  int RefinementIterations = 12;
   int Seed = 0;
   double CandidateFactor = 4.0;
   bool UseMultiplicityWeights = true;
@@ -299,6 +321,7 @@ protected:
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;
+  double RefinementTime = 0.0;
   double RelaxationTime = 0.0;
   double AttributeTime = 0.0;
 
@@ -306,6 +329,8 @@ private:
   bool ValidateParameters();
   bool ResolveAttributePolicy(vtkPointData* inPD, std::vector<solt::AttributeKind>& kinds);
   solt::SamplingParameters GetSamplingParameters();
+  bool Refine(const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
+    solt::SamplingResult& result);
   bool Relax(const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
     solt::SamplingResult& result);
   void WriteOutput(vtkPolyData* input, const SOLTPolyDataSoup& gathered,

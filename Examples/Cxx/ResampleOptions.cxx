@@ -193,6 +193,10 @@ Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude
   --ratio R            target = round(R x input count), R > 0 (0.25 = down, 4 = up)
   --min-distance D     blue noise with no two points closer than D (data units, D > 0);
                        the count follows from D (not with --mode random)
+  --refine N           spacing refinement iterations after the blue-noise elimination
+                       (repulsion within the surface, then a repair of the closest
+                       pairs), 0..100 (default 12; 0: the elimination's points;
+                       blue-noise --target/--ratio only)
   --relax N            on-surface relaxation iterations, 0..1000 (default 0;
                        not with --min-distance)
   --seed S             seed of the random candidates, any int (default 0)
@@ -326,6 +330,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     { "--min-distance",
       [&](const std::string& n, const std::string& v) {
         o.MinDistance = Real(n, v, 0.0, 1e300, true, "> 0");
+      } },
+    { "--refine",
+      [&](const std::string& n, const std::string& v) {
+        o.Refine = static_cast<int>(Integer(n, v, 0, 100));
       } },
     { "--relax",
       [&](const std::string& n, const std::string& v) {
@@ -526,6 +534,11 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   if (has("--min-distance") && has("--relax"))
   {
     Usage("--relax is not applied with --min-distance (it could break the distance guarantee)");
+  }
+  if (has("--refine") && (o.RandomMode || o.FarthestMode || has("--min-distance")))
+  {
+    Usage("--refine applies to blue-noise target counts (not to --mode random, --mode "
+          "farthest or --min-distance, whose points keep their meaning)");
   }
   if (o.FarthestMode && has("--min-distance"))
   {

@@ -787,6 +787,7 @@ void Resample(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obse
   {
     resampler->SetMinimumDistance(o.MinDistance);
   }
+  resampler->SetRefinementIterations(o.Refine);
   resampler->SetRelaxationIterations(o.Relax);
   resampler->SetSeed(o.Seed);
   resampler->SetCandidateFactor(o.CandidateFactor);
@@ -874,6 +875,7 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
       r.DistanceMode ? std::string("null") : Json::Number(static_cast<double>(r.Target)))
     .Add("ratio", o.Ratio > 0.0 ? Json::Number(o.Ratio) : std::string("null"))
     .Add("min_distance", r.DistanceMode ? Json::Number(o.MinDistance) : std::string("null"))
+    .Add("refine", o.Refine)
     .Add("relax", o.Relax)
     .Add("seed", o.Seed)
     .Add("candidate_factor", o.CandidateFactor)
@@ -919,6 +921,7 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
   Json::Object resampleStages;
   resampleStages.Add("candidates", r.Resampler->GetCandidateTime())
     .Add("elimination", r.Resampler->GetEliminationTime())
+    .Add("refinement", r.Resampler->GetRefinementTime())
     .Add("relaxation", r.Resampler->GetRelaxationTime())
     .Add("attributes", r.Resampler->GetAttributeTime());
   Json::Object timings;

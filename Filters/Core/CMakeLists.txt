@@ -52,6 +52,7 @@ add_library(SOLTCore STATIC
   Sampler.cxx
   SamplingPlan.cxx
   SampleElimination.cxx
+  SpacingRefinement.cxx
   SurfaceRelaxation.cxx
   SurfaceSampler.cxx
   TriangleGrid.cxx

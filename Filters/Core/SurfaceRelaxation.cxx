@@ -109,7 +109,7 @@ void ProjectedBarycentric(const double* q, const double* a, const double* b, con
 
 //------------------------------------------------------------------------------
 bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
-  const Execution& execution, SampleSet& samples)
+  const Execution& execution, SampleSet& samples, double p0, double p1)
 {
   const std::int64_t n = samples.GetNumberOfSamples();
   TriangleGrid surface(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
@@ -120,8 +120,8 @@ bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
   for (int it = 0; it < iterations && ok; ++it)
   {
     relax.BeginIteration();
-    const double p0 = 0.6 + 0.3 * it / iterations;
-    ok = execution.BatchedFor(n, p0, p0 + 0.3 / iterations, [&](std::int64_t b, std::int64_t e) {
+    const double from = p0 + (p1 - p0) * it / iterations;
+    ok = execution.BatchedFor(n, from, from + (p1 - p0) / iterations, [&](std::int64_t b, std::int64_t e) {
       relax.Move(static_cast<SurfaceRelaxation::Index>(b), static_cast<SurfaceRelaxation::Index>(e));
     });
     relax.EndIteration();

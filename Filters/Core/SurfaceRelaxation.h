@@ -56,10 +56,10 @@ private:
 
 /// The relaxation step of the resampler: `iterations` iterations of SurfaceRelaxation on
 /// `samples` (on `soup`, hexagonal spacing of their count on `area`), then their
-/// barycentric weights recomputed on their (new) triangles. Progress from 0.6 to 0.9.
+/// barycentric weights recomputed on their (new) triangles. Progress from p0 to p1.
 /// Returns false when an abort was requested (the samples are then to be discarded).
 bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
-  const Execution& execution, SampleSet& samples);
+  const Execution& execution, SampleSet& samples, double p0 = 0.6, double p1 = 0.9);
 
 /// Barycentric weights w of q (on or near triangle a, b, c) by projection, clamped to
 /// the triangle; (1, 0, 0) for a degenerate triangle.

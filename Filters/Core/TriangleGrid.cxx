@@ -277,4 +277,66 @@ double TriangleGrid::Closest(const double* x, std::int64_t* triangle, double* q)
   }
   return best;
 }
+//------------------------------------------------------------------------------
+double TriangleGrid::TriangleDistance2(const double* x, std::int64_t t, double* q) const
+{
+  const Index* v = this->Triangles + 3 * t;
+  return PointTriangleDistance2(x, this->Points + 3 * static_cast<std::size_t>(v[0]),
+    this->Points + 3 * static_cast<std::size_t>(v[1]),
+    this->Points + 3 * static_cast<std::size_t>(v[2]), q);
+}
+
+//------------------------------------------------------------------------------
+double TriangleGrid::ClosestNear(
+  const double* x, std::int64_t hint, std::int64_t* triangle, double* q) const
+{
+  if (hint < 0 || hint >= this->NumTriangles)
+  {
+    return this->Closest(x, triangle, q);
+  }
+  double best = this->TriangleDistance2(x, hint);
+  std::int64_t bestId = hint;
+  // A closer triangle has its closest point to x inside the box of half-width sqrt(best)
+  // around x, and that point lies in a cell the triangle is binned in: the cells of the
+  // box hold every candidate.
+  const double h = std::sqrt(best);
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] = x[k] - h;
+    hi[k] = x[k] + h;
+  }
+  int c0[3], c1[3];
+  this->CellOf(lo, c0);
+  this->CellOf(hi, c1);
+  for (int z = c0[2]; z <= c1[2]; ++z)
+  {
+    for (int y = c0[1]; y <= c1[1]; ++y)
+    {
+      for (int cx = c0[0]; cx <= c1[0]; ++cx)
+      {
+        const std::int64_t cell = (static_cast<std::int64_t>(z) * this->Dims[1] + y) * this->Dims[0] + cx;
+        for (std::int64_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
+        {
+          const std::int64_t t = this->CellTriangles[s];
+          const double d = this->TriangleDistance2(x, t);
+          if (d < best || (d == best && t < bestId))
+          {
+            best = d;
+            bestId = t;
+          }
+        }
+      }
+    }
+  }
+  if (triangle)
+  {
+    *triangle = bestId;
+  }
+  if (q)
+  {
+    this->TriangleDistance2(x, bestId, q);
+  }
+  return best;
+}
 } // namespace solt

@@ -35,8 +35,15 @@ public:
   /// triangle's id into *triangle and the closest point into q when given.
   double Closest(const double* x, std::int64_t* triangle = nullptr, double* q = nullptr) const;
 
+  /// The same answer as Closest (the same triangle, ties to the smaller id), faster when
+  /// x is near triangle `hint` (a valid id): only the cells within x's distance to the
+  /// hint are scanned, since the closest triangle cannot be farther.
+  double ClosestNear(const double* x, std::int64_t hint, std::int64_t* triangle = nullptr,
+    double* q = nullptr) const;
+
 private:
   void CellOf(const double* x, int c[3]) const;
+  double TriangleDistance2(const double* x, std::int64_t t, double* q = nullptr) const;
 
   const double* Points;
   const Index* Triangles;

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The core's samplers called directly (no VTK): every mode through one interface, the
-// farthest-point sampler's promises, the plan's refusals.
+// farthest-point sampler's promises, the plan's refusals, the count mode's spacing
+// refinement.
 #include "AnalyticShapes.h"
+#include "ResamplingMetrics.h"
 #include "Sampler.h"
 #include "SamplingPlan.h"
+#include "SpacingRefinement.h"
+#include "TriangleGrid.h"
 
 #include <gtest/gtest.h>
 
@@ -15,9 +19,9 @@
 
 namespace
 {
-solt::TriangleSoup SphereSoup()
+solt::TriangleSoup SphereSoup(int levels = 4)
 {
-  const solt_test::Mesh mesh = solt_test::GeodesicSphere(4);
+  const solt_test::Mesh mesh = solt_test::GeodesicSphere(levels);
   solt::TriangleSoup soup;
   soup.Points.assign(mesh.Points.begin(), mesh.Points.end());
   soup.Triangles.assign(mesh.Triangles.begin(), mesh.Triangles.end());
@@ -225,4 +229,124 @@ TEST(Samplers, AbortStopsTheFarthestPointSelection)
   bool ok = true;
   Sample(soup, p, e, &ok);
   EXPECT_FALSE(ok);
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Uniformity (%) and relative radius of samples on the soup (ResamplingMetrics).
+solt::ResamplingMetricsValues SpacingOf(const solt::TriangleSoup& soup, const solt::SampleSet& s)
+{
+  solt::ResamplingMetrics m(soup.Points.data(), soup.GetNumberOfPoints(), soup.Triangles.data(),
+    soup.GetNumberOfTriangles(), s.Positions.data(),
+    static_cast<solt::ResamplingMetrics::Index>(s.GetNumberOfSamples()), 1, 0);
+  m.ResultDistances(0, m.GetNumberOfResultPoints());
+  return m.Finish();
+}
+} // namespace
+
+TEST(SpacingRefinement, RaisesUniformityAndSmallestDistanceOnASphere)
+{
+  const solt::TriangleSoup soup = SphereSoup(5);
+  const solt::SurfaceSampler surface(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
+  solt::SamplingParameters p;
+  p.Target = 3000;
+  p.Seed = 3;
+  solt::SamplingResult r = Sample(soup, p, Threaded(2));
+  const solt::ResamplingMetricsValues before = SpacingOf(soup, r.Samples);
+  ASSERT_TRUE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, Threaded(2), r.Samples, 0.6, 0.7));
+  const solt::ResamplingMetricsValues after = SpacingOf(soup, r.Samples);
+  // Measured: 92.3% / 0.709 after the elimination, 97.9% / 0.843 after 12 iterations.
+  EXPECT_EQ(r.Samples.GetNumberOfSamples(), 3000);
+  EXPECT_LE(before.Uniformity, 94.0);
+  EXPECT_GE(after.Uniformity, 97.3);
+  EXPECT_GE(after.RelativeRadius, 0.80);
+  EXPECT_GT(after.RelativeRadius, before.RelativeRadius + 0.05);
+  // On the surface, on the triangle it names, with weights that give its position back.
+  const solt::TriangleGrid grid(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
+  for (std::int64_t i = 0; i < r.Samples.GetNumberOfSamples(); ++i)
+  {
+    const double* x = &r.Samples.Positions[3 * i];
+    const auto* v = soup.Triangle(r.Samples.Triangle[i]);
+    ASSERT_LE(solt::PointTriangleDistance2(x, soup.Point(v[0]), soup.Point(v[1]), soup.Point(v[2])), 1e-20)
+      << "sample " << i;
+    EXPECT_LE(grid.Closest(x), 1e-20);
+    for (int c = 0; c < 3; ++c)
+    {
+      const double* w = &r.Samples.Barycentric[3 * i];
+      EXPECT_NEAR(w[0] * soup.Point(v[0])[c] + w[1] * soup.Point(v[1])[c] + w[2] * soup.Point(v[2])[c],
+        x[c], 1e-12);
+    }
+  }
+}
+
+TEST(SpacingRefinement, SameResultForAnyThreadCount)
+{
+  const solt::TriangleSoup soup = SphereSoup(4);
+  const solt::SurfaceSampler surface(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
+  solt::SamplingParameters p;
+  p.Target = 2500;
+  solt::SamplingResult one = Sample(soup, p, solt::Execution());
+  solt::SamplingResult three = Sample(soup, p, Threaded(3));
+  ASSERT_TRUE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, solt::Execution(), one.Samples, 0, 1));
+  ASSERT_TRUE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, Threaded(3), three.Samples, 0, 1));
+  EXPECT_TRUE(std::equal(one.Samples.Positions.begin(), one.Samples.Positions.end(),
+    three.Samples.Positions.begin()));
+  EXPECT_EQ(one.Samples.Triangle, three.Samples.Triangle);
+  EXPECT_EQ(one.Samples.Barycentric, three.Samples.Barycentric);
+}
+
+TEST(SpacingRefinement, AbortStops)
+{
+  const solt::TriangleSoup soup = SphereSoup(4);
+  const solt::SurfaceSampler surface(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
+  solt::SamplingParameters p;
+  p.Target = 1000;
+  solt::SamplingResult r = Sample(soup, p, solt::Execution());
+  solt::Execution e;
+  int reports = 0;
+  e.Progress = [&reports](double) { ++reports; };
+  e.AbortRequested = [&reports]() { return reports >= 2; };
+  EXPECT_FALSE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, e, r.Samples, 0.6, 0.7));
+  EXPECT_EQ(reports, 2) << "stopped after the second iteration";
+}
+
+TEST(SpacingRefinement, WalkAndHintedQueryFindTheClosestPoint)
+{
+  // On a convex surface the local walk and the hinted grid query both find the global
+  // closest point of points near the surface.
+  const solt::TriangleSoup soup = SphereSoup(4);
+  const solt::TriangleGrid grid(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
+  const solt::SurfaceWalk walk(soup);
+  for (int k = 0; k < 500; ++k)
+  {
+    // A point up to about one triangle width from triangle t0's centroid, just outside.
+    const std::int64_t t0 = (37 * k) % soup.GetNumberOfTriangles();
+    const auto* v = soup.Triangle(t0);
+    double x[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] = (soup.Point(v[0])[c] + soup.Point(v[1])[c] + soup.Point(v[2])[c]) / 3.0;
+    }
+    const double shift[3] = { 0.02 * std::sin(k), 0.02 * std::cos(3.0 * k), 0.01 * std::sin(7.0 * k) };
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] += shift[c] * (1 + k % 5);
+    }
+    // Outside the (inscribed) polyhedron, where the closest point is unique and local.
+    const double scale = (1.0 + 0.002 * (1 + k % 3)) / std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    for (double& c : x)
+    {
+      c *= scale;
+    }
+    std::int64_t exact = -1, hinted = -1, walked = t0;
+    double q[3];
+    const double d = grid.Closest(x, &exact);
+    EXPECT_EQ(grid.ClosestNear(x, t0, &hinted), d);
+    EXPECT_EQ(hinted, exact);
+    EXPECT_NEAR(walk.Project(x, &walked, q), d, 1e-15) << "point " << k;
+  }
 }

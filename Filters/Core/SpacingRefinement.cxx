@@ -1,0 +1,315 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "SpacingRefinement.h"
+
+#include "PointGrid.h"
+#include "SurfaceRelaxation.h"
+#include "TriangleGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace solt
+{
+//------------------------------------------------------------------------------
+SurfaceWalk::SurfaceWalk(const TriangleSoup& soup)
+  : Soup(soup)
+{
+  const std::int64_t nt = soup.GetNumberOfTriangles();
+  this->Start.assign(static_cast<std::size_t>(soup.GetNumberOfPoints()) + 1, 0);
+  for (std::int64_t t = 0; t < 3 * nt; ++t)
+  {
+    ++this->Start[static_cast<std::size_t>(soup.Triangles[t]) + 1];
+  }
+  for (std::size_t p = 1; p < this->Start.size(); ++p)
+  {
+    this->Start[p] += this->Start[p - 1];
+  }
+  this->Incident.resize(static_cast<std::size_t>(3 * nt));
+  LargeVector<std::int64_t> cursor(this->Start.begin(), this->Start.end() - 1);
+  for (std::int64_t t = 0; t < 3 * nt; ++t)
+  {
+    this->Incident[cursor[soup.Triangles[t]]++] = t / 3;
+  }
+}
+
+namespace
+{
+// Barycentric weights of x's projection on the plane of (a, b, c), unclamped; false for a
+// degenerate triangle.
+bool PlaneBarycentric(const double* x, const double* a, const double* b, const double* c, double* w)
+{
+  const double e0[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e1[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double e2[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+  auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1);
+  const double d20 = dot(e2, e0), d21 = dot(e2, e1);
+  const double den = d00 * d11 - d01 * d01;
+  if (!(den > 0.0))
+  {
+    return false;
+  }
+  w[1] = (d11 * d20 - d01 * d21) / den;
+  w[2] = (d00 * d21 - d01 * d20) / den;
+  w[0] = 1.0 - w[1] - w[2];
+  return true;
+}
+} // namespace
+
+double SurfaceWalk::Project(const double* x, std::int64_t* triangle, double* q, int maxSteps) const
+{
+  const TriangleSoup& soup = this->Soup;
+  std::int64_t best = *triangle;
+  double bestD = 0.0;
+  for (int step = 0;; ++step)
+  {
+    const auto* v = soup.Triangle(best);
+    const double *a = soup.Point(v[0]), *b = soup.Point(v[1]), *c = soup.Point(v[2]);
+    double w[3];
+    const bool flat = PlaneBarycentric(x, a, b, c, w);
+    if (flat && w[0] >= 0.0 && w[1] >= 0.0 && w[2] >= 0.0)
+    {
+      // x projects inside the triangle: on a locally flat surface no triangle sharing a
+      // vertex is closer; keep it (the cheap common case).
+      bestD = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] = w[0] * a[k] + w[1] * b[k] + w[2] * c[k];
+        bestD += (x[k] - q[k]) * (x[k] - q[k]);
+      }
+      break;
+    }
+    bestD = PointTriangleDistance2(x, a, b, c, q);
+    if (step == maxSteps)
+    {
+      break;
+    }
+    // Beyond an edge (one negative weight) the closer triangles share one of its two
+    // vertices; beyond a vertex (two negative), that vertex.
+    const std::int64_t from = best;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (flat && w[k] < 0.0)
+      {
+        continue;
+      }
+      for (std::int64_t s = this->Start[v[k]]; s < this->Start[v[k] + 1]; ++s)
+      {
+        const std::int64_t t = this->Incident[s];
+        if (t == from)
+        {
+          continue;
+        }
+        const auto* u = soup.Triangle(t);
+        const double d = PointTriangleDistance2(x, soup.Point(u[0]), soup.Point(u[1]), soup.Point(u[2]));
+        if (d < bestD || (d == bestD && t < best))
+        {
+          bestD = d;
+          best = t;
+        }
+      }
+    }
+    if (best == from)
+    {
+      break;
+    }
+  }
+  *triangle = best;
+  return bestD;
+}
+
+namespace
+{
+constexpr int ListCap = 24;
+constexpr double ListRadius = 1.6; // x s: 1.35 lost pairs that came closer (bunny: 0.66)
+constexpr double Contact = 0.92;   // x s, repulsion iterations
+constexpr double RepairContact = 0.88;
+constexpr double Step = 0.5;
+constexpr double Momentum = 0.4;
+constexpr int MaxRepairs = 4;
+
+void UnitNormal(const TriangleSoup& soup, std::int64_t t, float* n)
+{
+  const auto* v = soup.Triangle(t);
+  const double *a = soup.Point(v[0]), *b = soup.Point(v[1]), *c = soup.Point(v[2]);
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double m[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+    u[0] * w[1] - u[1] * w[0] };
+  const double l = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    n[k] = l > 0.0 ? static_cast<float>(m[k] / l) : 0.0f;
+  }
+}
+
+struct Refinement
+{
+  const TriangleSoup& Soup;
+  SampleSet& Samples;
+  std::int64_t N;
+  double Spacing;
+  SurfaceWalk Walk;
+  LargeVector<PointGrid::Index> Neighbors; // ListCap per sample
+  std::vector<std::uint8_t> Count;
+  std::vector<float> Normal;
+  LargeVector<double> X, Previous, Next;
+
+  Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
+    : Soup(soup)
+    , Samples(samples)
+    , N(samples.GetNumberOfSamples())
+    , Spacing(spacing)
+    , Walk(soup)
+    , Neighbors(static_cast<std::size_t>(N) * ListCap)
+    , Count(static_cast<std::size_t>(N))
+    , Normal(3 * static_cast<std::size_t>(N))
+    , X(samples.Positions.begin(), samples.Positions.end())
+    , Previous(X)
+    , Next(X.size())
+  {
+  }
+
+  void CollectNeighbors(const PointGrid& grid, std::int64_t begin, std::int64_t end)
+  {
+    std::vector<std::pair<double, PointGrid::Index>> scratch;
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      bool truncated;
+      this->Count[i] = static_cast<std::uint8_t>(grid.FindWithinRadius(static_cast<PointGrid::Index>(i),
+        ListRadius * this->Spacing, ListCap, &this->Neighbors[i * ListCap], &truncated, scratch));
+      UnitNormal(this->Soup, this->Samples.Triangle[i], &this->Normal[3 * i]);
+    }
+  }
+
+  // One Jacobi step into Next (header, steps 2 and 3).
+  void Move(double r, double maxMove, std::int64_t begin, std::int64_t end)
+  {
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      const double* p = &this->X[3 * i];
+      const float* n = &this->Normal[3 * i];
+      double m[3] = { 0.0, 0.0, 0.0 };
+      int contacts = 0;
+      for (int k = 0; k < this->Count[i]; ++k)
+      {
+        const double* o = &this->X[3 * static_cast<std::size_t>(this->Neighbors[i * ListCap + k])];
+        const double u[3] = { p[0] - o[0], p[1] - o[1], p[2] - o[2] };
+        const double d2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        if (!(d2 > 0.0) || d2 >= r * r)
+        {
+          continue; // coincident samples: no direction; their other neighbours separate them
+        }
+        // The tangential move that brings the pair to distance r: u's normal part h
+        // stays, its tangential part t grows to sqrt(r^2 - h^2) (r - d along u on a
+        // flat surface; across a thin part, the sideways move that the distance needs).
+        const double h = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
+        const double ut[3] = { u[0] - h * n[0], u[1] - h * n[1], u[2] - h * n[2] };
+        const double t = std::sqrt(ut[0] * ut[0] + ut[1] * ut[1] + ut[2] * ut[2]);
+        if (!(t > 1e-9 * r))
+        {
+          continue; // straight across the surface: no sideways direction to choose
+        }
+        const double push = (std::sqrt(r * r - h * h) - t) / t;
+        for (int c = 0; c < 3; ++c)
+        {
+          m[c] += push * ut[c];
+        }
+        ++contacts;
+      }
+      const double scale = Step * (contacts > 1 ? std::sqrt(2.0 / contacts) : 1.0);
+      for (int c = 0; c < 3; ++c)
+      {
+        m[c] = scale * m[c] + Momentum * (p[c] - this->Previous[3 * i + c]);
+      }
+      const double dn = m[0] * n[0] + m[1] * n[1] + m[2] * n[2];
+      for (int c = 0; c < 3; ++c)
+      {
+        m[c] -= dn * n[c];
+      }
+      const double length = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+      const double cap = length > maxMove ? maxMove / length : 1.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Next[3 * i + c] = p[c] + cap * m[c];
+      }
+    }
+  }
+
+  // Next walked back onto the surface; X becomes Previous, Next the new X.
+  void Project(std::int64_t begin, std::int64_t end)
+  {
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      std::int64_t t = this->Samples.Triangle[i];
+      double q[3];
+      this->Walk.Project(&this->Next[3 * i], &t, q);
+      if (t != this->Samples.Triangle[i])
+      {
+        this->Samples.Triangle[i] = t;
+        UnitNormal(this->Soup, t, &this->Normal[3 * i]);
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Next[3 * i + c] = q[c];
+      }
+    }
+  }
+
+  void Finish(const Execution& execution)
+  {
+    execution.For(0, this->N, [this](std::int64_t b, std::int64_t e) {
+      for (std::int64_t i = b; i < e; ++i)
+      {
+        const auto* v = this->Soup.Triangle(this->Samples.Triangle[i]);
+        double* x = &this->Samples.Positions[3 * i];
+        for (int c = 0; c < 3; ++c)
+        {
+          x[c] = this->X[3 * i + c];
+        }
+        ProjectedBarycentric(x, this->Soup.Point(v[0]), this->Soup.Point(v[1]),
+          this->Soup.Point(v[2]), &this->Samples.Barycentric[3 * i]);
+      }
+    });
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
+  const Execution& execution, SampleSet& samples, double p0, double p1)
+{
+  const std::int64_t n = samples.GetNumberOfSamples();
+  if (iterations <= 0 || n < 2 || !(area > 0.0))
+  {
+    return true;
+  }
+  const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
+  Refinement refinement(soup, samples, s);
+  {
+    const PointGrid grid(refinement.X.data(), static_cast<PointGrid::Index>(n));
+    execution.For(0, n, [&](std::int64_t b, std::int64_t e) { refinement.CollectNeighbors(grid, b, e); });
+  }
+  const int repairs = std::min(MaxRepairs, iterations / 3);
+  for (int it = 0; it < iterations; ++it)
+  {
+    const bool repair = it >= iterations - repairs;
+    const double r = (repair ? RepairContact : Contact) * s;
+    const double maxMove = (repair ? 0.1 : 0.25) * s;
+    execution.For(0, n, [&](std::int64_t b, std::int64_t e) {
+      refinement.Move(r, maxMove, b, e);
+      refinement.Project(b, e);
+    });
+    refinement.Previous.swap(refinement.X); // Previous: the positions this step read
+    refinement.X.swap(refinement.Next);     // X: the new ones
+    execution.Report(p0 + (p1 - p0) * (it + 1) / iterations);
+    if (execution.Aborted())
+    {
+      return false;
+    }
+  }
+  refinement.Finish(execution);
+  return true;
+}
+} // namespace solt

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SpacingRefinement.h
+ * @brief The refinement that ends the blue-noise count mode: a few iterations of
+ * soft-disc repulsion with momentum, walked along the surface, then a repair of the
+ * closest pairs. VTK-free.
+ *
+ * With s the hexagonal spacing of the target density, sqrt(2 A / (sqrt 3 N)):
+ *  1. The neighbours of every sample within 1.6 s are listed once (at most 24, nearest
+ *     first), and a unit normal is kept per sample (its triangle's).
+ *  2. Repulsion iterations (Jacobi style: an iteration reads the previous positions
+ *     only): sample i moves by
+ *       m_i = 0.5 sqrt(2 / k_i) sum_j max(0, r - d_ij) u_ij + 0.4 (x_i - x_i^prev)
+ *     (r = 0.92 s, k_i the number of neighbours closer than r, u_ij the unit vector from
+ *     x_j to x_i, the second term the momentum of its last move), with the normal
+ *     component removed and the length capped at s / 4.
+ *  3. Repair iterations (the last min(4, iterations / 3)): the same with r = 0.88 s and a
+ *     cap of s / 10, which moves only the samples of the closest pairs: the smallest
+ *     pair distance is a minimum, one bad pair sets it.
+ *  After every iteration each sample is projected back onto the surface by a local walk
+ *  (SurfaceWalk): it stays on its triangle while its projection falls inside it, else it
+ *  moves to the closest of the triangles that share a vertex with its triangle, until
+ *  none is closer. The walk never jumps to another sheet of the surface (the other side
+ *  of a thin part), where a global closest-point query could create a close pair.
+ *  The samples keep their count; their triangles and barycentric weights are updated.
+ *
+ * Deterministic for any thread count: every step of an iteration reads only what the
+ * previous one wrote, and the walk breaks ties by the smaller triangle id. Cost: about 8
+ * neighbour distances and one walk step per sample and iteration, no global search.
+ *
+ * Design notes and measurements: docs/design/resampling.md ("Spacing refinement").
+ */
+#ifndef solt_SpacingRefinement_h
+#define solt_SpacingRefinement_h
+
+#include "Execution.h"
+#include "LargeAllocator.h"
+#include "TriangleSoup.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace solt
+{
+/// Local closest-point projection on a TriangleSoup, by walking over the triangles that
+/// share a vertex (the soup's vertex -> triangle incidence, built once).
+class SurfaceWalk
+{
+public:
+  explicit SurfaceWalk(const TriangleSoup& soup);
+
+  /// The closest point q of x on the surface near triangle *triangle (a valid id), which
+  /// is updated; returns the squared distance. At most `maxSteps` moves to another
+  /// triangle.
+  double Project(const double* x, std::int64_t* triangle, double* q, int maxSteps = 8) const;
+
+private:
+  const TriangleSoup& Soup;
+  LargeVector<std::int64_t> Start;     ///< per point + 1: offsets into Incident
+  LargeVector<std::int64_t> Incident;  ///< triangles of each point, ascending
+};
+
+/// Refines `samples` (on `soup`, hexagonal spacing of their count on `area`) by
+/// `iterations` iterations as described above, progress from p0 to p1. Returns false
+/// when an abort was requested (the samples are then to be discarded).
+bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
+  const Execution& execution, SampleSet& samples, double p0, double p1);
+} // namespace solt
+
+#endif
