@@ -381,9 +381,9 @@ bool vtkBlueNoiseResampler::Refine(const solt::TriangleSoup& soup, double area,
     return true;
   }
   solt::Stopwatch clock;
-  result.MinimumDistance = -1.0; // the points move
-  const bool ok = solt::RefineSpacing(
-    soup, area, this->RefinementIterations, execution, result.Samples, 0.6, 0.7);
+  // The points move: the smallest distance is the refinement's when it can prove it.
+  const bool ok = solt::RefineSpacing(soup, area, this->RefinementIterations, execution,
+    result.Samples, 0.6, 0.7, &result.MinimumDistance);
   this->RefinementTime = clock.Seconds();
   return ok;
 }

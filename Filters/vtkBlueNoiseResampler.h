@@ -44,8 +44,8 @@
  * **Spacing refinement** (`RefinementIterations`, default 12; BLUE_NOISE_COUNT mode
  * without creases in feature-aware mode): the eliminated samples are moved for a few
  * iterations by a soft-disc repulsion with momentum within the surface (contact at 0.92
- * of the hexagonal spacing s), the last min(4, iterations / 3) of them only pushing apart
- * the pairs closer than 0.88 s, each sample walked back onto the surface along the
+ * of the hexagonal spacing s), the second half of them only pushing apart the pairs
+ * closer than 0.88 s, each sample walked back onto the surface along the
  * triangles that share a vertex after every iteration (Filters/Core/SpacingRefinement.h).
  * It raises the nearest-neighbour uniformity from about 92% to about 98% and the smallest
  * pair distance from about 0.71 s to about 0.8 s, at a fraction of the elimination's time

@@ -127,7 +127,6 @@ constexpr double Contact = 0.92;   // x s, repulsion iterations
 constexpr double RepairContact = 0.88;
 constexpr double Step = 0.5;
 constexpr double Momentum = 0.4;
-constexpr int MaxRepairs = 4;
 
 void UnitNormal(const TriangleSoup& soup, std::int64_t t, float* n)
 {
@@ -153,7 +152,9 @@ struct Refinement
   SurfaceWalk Walk;
   LargeVector<PointGrid::Index> Neighbors; // ListCap per sample
   std::vector<std::uint8_t> Count;
+  std::vector<std::uint8_t> Truncated;
   std::vector<float> Normal;
+  std::vector<double> Travel; // per sample: the length of its moves so far
   LargeVector<double> X, Previous, Next;
 
   Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
@@ -164,7 +165,9 @@ struct Refinement
     , Walk(soup)
     , Neighbors(static_cast<std::size_t>(N) * ListCap)
     , Count(static_cast<std::size_t>(N))
+    , Truncated(static_cast<std::size_t>(N))
     , Normal(3 * static_cast<std::size_t>(N))
+    , Travel(static_cast<std::size_t>(N), 0.0)
     , X(samples.Positions.begin(), samples.Positions.end())
     , Previous(X)
     , Next(X.size())
@@ -179,6 +182,7 @@ struct Refinement
       bool truncated;
       this->Count[i] = static_cast<std::uint8_t>(grid.FindWithinRadius(static_cast<PointGrid::Index>(i),
         ListRadius * this->Spacing, ListCap, &this->Neighbors[i * ListCap], &truncated, scratch));
+      this->Truncated[i] = truncated ? 1 : 0;
       UnitNormal(this->Soup, this->Samples.Triangle[i], &this->Normal[3 * i]);
     }
   }
@@ -250,11 +254,40 @@ struct Refinement
         this->Samples.Triangle[i] = t;
         UnitNormal(this->Soup, t, &this->Normal[3 * i]);
       }
+      double moved = 0.0;
       for (int c = 0; c < 3; ++c)
       {
         this->Next[3 * i + c] = q[c];
+        moved += (q[c] - this->X[3 * i + c]) * (q[c] - this->X[3 * i + c]);
+      }
+      this->Travel[i] += std::sqrt(moved);
+    }
+  }
+
+  // The smallest pair distance, when the lists prove it: a pair that is in no list was
+  // farther than the list radius at the start and has come closer by at most the travel
+  // of its two samples. -1 when that bound does not rule such pairs out.
+  double SmallestDistance() const
+  {
+    double smallest2 = HUGE_VAL, travel = 0.0;
+    for (std::int64_t i = 0; i < this->N; ++i)
+    {
+      if (this->Truncated[i])
+      {
+        return -1.0;
+      }
+      travel = std::max(travel, this->Travel[i]);
+      const double* p = &this->X[3 * i];
+      for (int k = 0; k < this->Count[i]; ++k)
+      {
+        const double* o = &this->X[3 * static_cast<std::size_t>(this->Neighbors[i * ListCap + k])];
+        const double d2 = (p[0] - o[0]) * (p[0] - o[0]) + (p[1] - o[1]) * (p[1] - o[1]) +
+          (p[2] - o[2]) * (p[2] - o[2]);
+        smallest2 = std::min(smallest2, d2);
       }
     }
+    const double smallest = std::sqrt(smallest2);
+    return smallest < ListRadius * this->Spacing - 2.0 * travel ? smallest : -1.0;
   }
 
   void Finish(const Execution& execution)
@@ -278,8 +311,12 @@ struct Refinement
 
 //------------------------------------------------------------------------------
 bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
-  const Execution& execution, SampleSet& samples, double p0, double p1)
+  const Execution& execution, SampleSet& samples, double p0, double p1, double* smallest)
 {
+  if (smallest)
+  {
+    *smallest = -1.0;
+  }
   const std::int64_t n = samples.GetNumberOfSamples();
   if (iterations <= 0 || n < 2 || !(area > 0.0))
   {
@@ -288,10 +325,10 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
   Refinement refinement(soup, samples, s);
   {
-    const PointGrid grid(refinement.X.data(), static_cast<PointGrid::Index>(n));
+    const PointGrid grid(refinement.X.data(), static_cast<PointGrid::Index>(n), ListRadius * s);
     execution.For(0, n, [&](std::int64_t b, std::int64_t e) { refinement.CollectNeighbors(grid, b, e); });
   }
-  const int repairs = std::min(MaxRepairs, iterations / 3);
+  const int repairs = iterations / 2;
   for (int it = 0; it < iterations; ++it)
   {
     const bool repair = it >= iterations - repairs;
@@ -310,6 +347,10 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
     }
   }
   refinement.Finish(execution);
+  if (smallest)
+  {
+    *smallest = refinement.SmallestDistance();
+  }
   return true;
 }
 } // namespace solt

@@ -9,18 +9,20 @@
  *  1. The neighbours of every sample within 1.6 s are listed once (at most 24, nearest
  *     first), and a unit normal is kept per sample (its triangle's).
  *  2. Repulsion iterations (Jacobi style: an iteration reads the previous positions
- *     only): sample i moves by
- *       m_i = 0.5 sqrt(2 / k_i) sum_j max(0, r - d_ij) u_ij + 0.4 (x_i - x_i^prev)
- *     (r = 0.92 s, k_i the number of neighbours closer than r, u_ij the unit vector from
- *     x_j to x_i, the second term the momentum of its last move), with the normal
- *     component removed and the length capped at s / 4.
- *  3. Repair iterations (the last min(4, iterations / 3)): the same with r = 0.88 s and a
- *     cap of s / 10, which moves only the samples of the closest pairs: the smallest
- *     pair distance is a minimum, one bad pair sets it.
+ *     only): sample i moves within its tangent plane (normal n_i) by
+ *       m_i = 0.5 sqrt(2 / k_i) sum_j (sqrt(r^2 - h_ij^2) - t_ij) v_ij + 0.4 (x_i - x_i^prev)
+ *     over the k_i neighbours closer than r = 0.92 s, where x_i - x_j has the normal part
+ *     h_ij and the tangential part t_ij v_ij (v_ij a unit vector): the tangential move
+ *     that brings the pair to distance r, which is r - d_ij along the pair on a flat
+ *     surface and the sideways move a thin part needs; the last term is the momentum of
+ *     the sample's last move. The move is capped at s / 4.
+ *  3. Repair iterations (the second half, iterations / 2): the same with r = 0.88 s and a
+ *     cap of s / 10, which moves only the samples of the pairs closer than that: the
+ *     smallest pair distance is a minimum, one bad pair sets it.
  *  After every iteration each sample is projected back onto the surface by a local walk
  *  (SurfaceWalk): it stays on its triangle while its projection falls inside it, else it
  *  moves to the closest of the triangles that share a vertex with its triangle, until
- *  none is closer. The walk never jumps to another sheet of the surface (the other side
+ *  none is closer (at most 8 moves). The walk never jumps to another sheet of the surface (the other side
  *  of a thin part), where a global closest-point query could create a close pair.
  *  The samples keep their count; their triangles and barycentric weights are updated.
  *
@@ -61,10 +63,13 @@ private:
 };
 
 /// Refines `samples` (on `soup`, hexagonal spacing of their count on `area`) by
-/// `iterations` iterations as described above, progress from p0 to p1. Returns false
-/// when an abort was requested (the samples are then to be discarded).
+/// `iterations` iterations as described above, progress from p0 to p1. *smallest (when
+/// given): the exact smallest distance between two refined samples when the neighbour
+/// lists prove it (no unlisted pair can have come closer), else -1. Returns false when
+/// an abort was requested (the samples are then to be discarded).
 bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
-  const Execution& execution, SampleSet& samples, double p0, double p1);
+  const Execution& execution, SampleSet& samples, double p0, double p1,
+  double* smallest = nullptr);
 } // namespace solt
 
 #endif

@@ -184,10 +184,11 @@ TEST(BlueNoiseResampler, MinimumDistanceIsNeverViolated)
 
 TEST(BlueNoiseResampler, MinimumDistanceFieldIsTheResultsSmallestPairDistance)
 {
-  // Count and distance modes take it from the elimination's lists, relaxation and the
-  // feature path from a search of the result: the same value either way.
+  // Count and distance modes take it from the elimination's lists, the spacing
+  // refinement from its own lists, relaxation and the feature path from a search of the
+  // result: the same value either way.
   auto sphere = Surface(solt_test::FibonacciSphere(2000));
-  for (int mode = 0; mode < 4; ++mode)
+  for (int mode = 0; mode < 5; ++mode)
   {
     Resample r;
     if (mode == 1)
@@ -199,6 +200,7 @@ TEST(BlueNoiseResampler, MinimumDistanceFieldIsTheResultsSmallestPairDistance)
     {
       r.Filter->SetTargetNumberOfPoints(mode == 3 ? 40 : 1500);
       r.Filter->SetRelaxationIterations(mode == 2 ? 5 : 0);
+      r.Filter->SetRefinementIterations(mode == 4 ? 0 : 12);
     }
     auto out = r.Run(sphere);
     auto field = vtkDataArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("MinimumDistance"));
@@ -269,9 +271,12 @@ TEST(BlueNoiseResampler, RelaxationMakesSpacingMoreUniform)
     }
     return 100.0 * (1.0 - std::sqrt(var) / mu);
   };
+  // The relaxation against the elimination's own points (no spacing refinement).
   Resample plain, relaxed;
   plain.Filter->SetTargetNumberOfPoints(2000);
   relaxed.Filter->SetTargetNumberOfPoints(2000);
+  plain.Filter->SetRefinementIterations(0);
+  relaxed.Filter->SetRefinementIterations(0);
   relaxed.Filter->SetRelaxationIterations(20);
   const double u0 = uniformity(plain.Run(sphere));
   const double u1 = uniformity(relaxed.Run(sphere));
@@ -491,14 +496,16 @@ TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
   }
 }
 
-// Quality on real data: the targets (the relative radius one at CandidateFactor 10;
-// the default 4 meets the others, see the README and vtkBlueNoiseResampler.h).
+// Quality on real data: the defaults (spacing refinement included), and the elimination
+// and the relaxation alone (RefinementIterations 0).
 namespace
 {
 struct QualityRun
 {
   std::map<std::string, double> Values;
-  QualityRun(vtkPolyData* reference, vtkPolyData* cloud, vtkIdType target, int relax, double factor)
+  // refine < 0: the filter's default RefinementIterations.
+  QualityRun(vtkPolyData* reference, vtkPolyData* cloud, vtkIdType target, int relax,
+    double factor, int refine = -1)
   {
     vtkNew<vtkSOLTSurface> solt;
     solt->SetInputData(cloud);
@@ -507,6 +514,10 @@ struct QualityRun
     resampler->SetTargetNumberOfPoints(target);
     resampler->SetRelaxationIterations(relax);
     resampler->SetCandidateFactor(factor);
+    if (refine >= 0)
+    {
+      resampler->SetRefinementIterations(refine);
+    }
     resampler->SetSeed(1);
     vtkNew<vtkResamplingMetrics> metrics;
     metrics->SetReferenceData(reference);
@@ -547,7 +558,7 @@ TEST(BlueNoiseQuality, BunnyWithRelaxationMeetsTheTargets)
   auto mesh = solt_test::ReadPLY(path);
   vtkSMPTools::SetBackend("STDThread");
   // 30 iterations: 97.7% and 0.82.
-  const QualityRun q(mesh, VerticesOf(mesh), 20000, 30, 4.0);
+  const QualityRun q(mesh, VerticesOf(mesh), 20000, 30, 4.0, 0);
   EXPECT_EQ(q["ResultPoints"], 20000.0);
   EXPECT_GE(q["Uniformity"], 97.0);
   EXPECT_GE(q["RelativeRadius"], 0.75);
@@ -558,6 +569,29 @@ TEST(BlueNoiseQuality, BunnyWithRelaxationMeetsTheTargets)
   // Against its 35,947 vertices the same samples are ~0.23%: the vertices' own spacing
   // sets that floor (50 relaxation iterations still give 0.230%).
   EXPECT_LE(q["ChamferDistancePercent"], 0.25);
+}
+
+TEST(BlueNoiseQuality, BunnyWithTheDefaultsMeetsTheTargets)
+{
+  const std::string path = solt_test::SharedDataPath("meshes/bunny.ply");
+  if (path.empty())
+  {
+    GTEST_SKIP() << "meshes/bunny.ply is not in ../shared/data (Stanford terms: not committed)";
+  }
+  auto mesh = solt_test::ReadPLY(path);
+  vtkSMPTools::SetBackend("STDThread");
+  // Every resampler setting at its default (relaxation 0, CandidateFactor 4, refinement
+  // 12) but the seed (1), through the SOLT of the bunny's vertices: measured
+  // 97.84% / 0.825 (the elimination alone: 92.5% / 0.711).
+  const QualityRun q(mesh, VerticesOf(mesh), 20000, 0, 4.0);
+  EXPECT_EQ(q["ResultPoints"], 20000.0);
+  std::cout << "bunny 20k, defaults: uniformity " << q["Uniformity"] << "%, relative radius "
+            << q["RelativeRadius"] << "\n";
+  EXPECT_GE(q["Uniformity"], 97.5);
+  EXPECT_GE(q["RelativeRadius"], 0.81);
+  EXPECT_LE(q["PointToSurfaceMeanPercent"], 0.05);
+  EXPECT_LE(q["CoveragePercent"], 1.5);
+  EXPECT_LE(q["SurfaceChamferDistancePercent"], 0.2);
 }
 
 TEST(BlueNoiseQuality, BunnyWithoutRelaxation)
@@ -572,13 +606,13 @@ TEST(BlueNoiseQuality, BunnyWithoutRelaxation)
   // CandidateFactor 10 meets every target (measured 94.8% / 0.762; factor 8: 94.2% /
   // 0.752); the default 4 meets the uniformity one (92.5%) but not the relative radius
   // (0.711).
-  const QualityRun dense(mesh, VerticesOf(mesh), 20000, 0, 10.0);
+  const QualityRun dense(mesh, VerticesOf(mesh), 20000, 0, 10.0, 0);
   EXPECT_GE(dense["Uniformity"], 92.0);
   EXPECT_GE(dense["RelativeRadius"], 0.75);
   EXPECT_LE(dense["PointToSurfaceMeanPercent"], 0.05);
   EXPECT_LE(dense["CoveragePercent"], 1.5);
   EXPECT_LE(dense["SurfaceChamferDistancePercent"], 0.2);
-  const QualityRun fast(mesh, VerticesOf(mesh), 20000, 0, 4.0);
+  const QualityRun fast(mesh, VerticesOf(mesh), 20000, 0, 4.0, 0);
   EXPECT_GE(fast["Uniformity"], 92.0);
   EXPECT_GE(fast["RelativeRadius"], 0.70);
   EXPECT_LE(fast["PointToSurfaceMeanPercent"], 0.05);
@@ -599,8 +633,8 @@ TEST(BlueNoiseQuality, PUGANFandiskUpsampling)
   vtkSMPTools::SetBackend("STDThread");
   for (vtkIdType factor : { 4, 16 })
   {
-    const QualityRun plain(mesh, VerticesOf(cloud), factor * 2048, 0, 10.0);
-    const QualityRun relaxed(mesh, VerticesOf(cloud), factor * 2048, 30, 4.0);
+    const QualityRun plain(mesh, VerticesOf(cloud), factor * 2048, 0, 10.0, 0);
+    const QualityRun relaxed(mesh, VerticesOf(cloud), factor * 2048, 30, 4.0, 0);
     EXPECT_EQ(plain["ResultPoints"], factor * 2048.0);
     EXPECT_GE(plain["Uniformity"], 92.0) << factor;
     // Measured 0.7508 (4x), 0.7601 (16x) without the triangle guard; the default guard

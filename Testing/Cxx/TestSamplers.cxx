@@ -257,7 +257,7 @@ TEST(SpacingRefinement, RaisesUniformityAndSmallestDistanceOnASphere)
   const solt::ResamplingMetricsValues before = SpacingOf(soup, r.Samples);
   ASSERT_TRUE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, Threaded(2), r.Samples, 0.6, 0.7));
   const solt::ResamplingMetricsValues after = SpacingOf(soup, r.Samples);
-  // Measured: 92.3% / 0.709 after the elimination, 97.9% / 0.843 after 12 iterations.
+  // Measured: 92.3% / 0.709 after the elimination, 97.8% / 0.842 after 12 iterations.
   EXPECT_EQ(r.Samples.GetNumberOfSamples(), 3000);
   EXPECT_LE(before.Uniformity, 94.0);
   EXPECT_GE(after.Uniformity, 97.3);
