@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <utility>
 
 namespace solt
@@ -154,7 +155,6 @@ struct Refinement
   std::vector<std::uint8_t> Count;
   std::vector<std::uint8_t> Truncated;
   std::vector<float> Normal;
-  std::vector<double> Travel; // per sample: the length of its moves so far
   LargeVector<double> X, Previous, Next;
 
   Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
@@ -167,7 +167,6 @@ struct Refinement
     , Count(static_cast<std::size_t>(N))
     , Truncated(static_cast<std::size_t>(N))
     , Normal(3 * static_cast<std::size_t>(N))
-    , Travel(static_cast<std::size_t>(N), 0.0)
     , X(samples.Positions.begin(), samples.Positions.end())
     , Previous(X)
     , Next(X.size())
@@ -254,40 +253,55 @@ struct Refinement
         this->Samples.Triangle[i] = t;
         UnitNormal(this->Soup, t, &this->Normal[3 * i]);
       }
-      double moved = 0.0;
       for (int c = 0; c < 3; ++c)
       {
         this->Next[3 * i + c] = q[c];
-        moved += (q[c] - this->X[3 * i + c]) * (q[c] - this->X[3 * i + c]);
       }
-      this->Travel[i] += std::sqrt(moved);
     }
   }
 
-  // The smallest pair distance, when the lists prove it: a pair that is in no list was
-  // farther than the list radius at the start and has come closer by at most the travel
-  // of its two samples. -1 when that bound does not rule such pairs out.
+  // The exact smallest pair distance (before Finish: the samples still hold the
+  // positions the lists were built on). A pair in no list was farther than the list
+  // radius L at the start, so it is closer than the lists' smallest distance m now only
+  // if its two samples moved by more than L - m together, one of them by more than
+  // (L - m) / 2: those samples, and those whose list was truncated, are searched exactly.
   double SmallestDistance() const
   {
-    double smallest2 = HUGE_VAL, travel = 0.0;
+    auto distance2 = [](const double* a, const double* b) {
+      return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2]);
+    };
+    double smallest2 = HUGE_VAL;
+    std::vector<double> moved(static_cast<std::size_t>(this->N));
     for (std::int64_t i = 0; i < this->N; ++i)
     {
-      if (this->Truncated[i])
-      {
-        return -1.0;
-      }
-      travel = std::max(travel, this->Travel[i]);
       const double* p = &this->X[3 * i];
+      moved[i] = std::sqrt(distance2(p, &this->Samples.Positions[3 * i]));
       for (int k = 0; k < this->Count[i]; ++k)
       {
-        const double* o = &this->X[3 * static_cast<std::size_t>(this->Neighbors[i * ListCap + k])];
-        const double d2 = (p[0] - o[0]) * (p[0] - o[0]) + (p[1] - o[1]) * (p[1] - o[1]) +
-          (p[2] - o[2]) * (p[2] - o[2]);
-        smallest2 = std::min(smallest2, d2);
+        smallest2 = std::min(smallest2,
+          distance2(p, &this->X[3 * static_cast<std::size_t>(this->Neighbors[i * ListCap + k])]));
       }
     }
-    const double smallest = std::sqrt(smallest2);
-    return smallest < ListRadius * this->Spacing - 2.0 * travel ? smallest : -1.0;
+    const double limit = 0.5 * (ListRadius * this->Spacing - std::sqrt(smallest2));
+    std::unique_ptr<PointGrid> grid;
+    for (std::int64_t i = 0; i < this->N; ++i)
+    {
+      if (moved[i] > limit || this->Truncated[i])
+      {
+        if (!grid)
+        {
+          grid.reset(new PointGrid(this->X.data(), static_cast<PointGrid::Index>(this->N)));
+        }
+        PointGrid::Index id;
+        double d2 = 0.0;
+        if (grid->FindKNearest(static_cast<PointGrid::Index>(i), 1, &id, &d2))
+        {
+          smallest2 = std::min(smallest2, d2);
+        }
+      }
+    }
+    return std::sqrt(smallest2);
   }
 
   void Finish(const Execution& execution)
@@ -346,11 +360,11 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
       return false;
     }
   }
-  refinement.Finish(execution);
   if (smallest)
   {
     *smallest = refinement.SmallestDistance();
   }
+  refinement.Finish(execution);
   return true;
 }
 } // namespace solt

@@ -64,9 +64,9 @@ private:
 
 /// Refines `samples` (on `soup`, hexagonal spacing of their count on `area`) by
 /// `iterations` iterations as described above, progress from p0 to p1. *smallest (when
-/// given): the exact smallest distance between two refined samples when the neighbour
-/// lists prove it (no unlisted pair can have come closer), else -1. Returns false when
-/// an abort was requested (the samples are then to be discarded).
+/// given): the exact smallest distance between two refined samples (from the neighbour
+/// lists, and a search for the samples that moved far enough to meet unlisted ones).
+/// Returns false when an abort was requested (the samples are then to be discarded).
 bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   const Execution& execution, SampleSet& samples, double p0, double p1,
   double* smallest = nullptr);

@@ -657,6 +657,25 @@ def metrics_json(t):
 
 
 @case
+def refine_default_and_off(t):
+    """The count mode's spacing refinement is on by default (--refine 12): a more uniform
+    cloud than the elimination's (--refine 0), the same exact count, on the surface."""
+    name = sphere_ply(t)
+    t.ok(name, "plain.xyz", "--target", 1500, "--refine", 0, "--metrics", "plain.json",
+         "--volume", "off", "--coverage-samples", 2000)
+    t.ok(name, "refined.xyz", "--target", 1500, "--metrics", "refined.json", "--volume", "off",
+         "--coverage-samples", 2000)
+    plain, refined = json.load(open(t.path("plain.json"))), json.load(open(t.path("refined.json")))
+    check(refined["parameters"]["resampler"]["refine"] == 12 and
+          plain["parameters"]["resampler"]["refine"] == 0, "the JSON records --refine")
+    check(refined["output"]["points"] == plain["output"]["points"], "the count stays exact")
+    pu, ru = plain["metrics_vs_surface"]["Uniformity"], refined["metrics_vs_surface"]["Uniformity"]
+    check(ru > pu + 3.0, "uniformity %g%% refined, %g%% without" % (ru, pu))
+    check(refined["metrics_vs_surface"]["PointToSurfaceMax"] < 1e-6, "refined points on the SOLT")
+    check(refined["timings_seconds"]["resample_stages"]["refinement"] > 0, "the stage is timed")
+
+
+@case
 def ratio_up_and_down(t):
     name = sphere_ply(t)
     t.ok(name, "down.xyz", "--ratio", "0.25")
@@ -931,7 +950,8 @@ def help_lists_every_option(t):
     proc = t.ok("--help")
     for option in ("--surface", "--metrics", "--picture", "--quiet", "--mode", "--target",
                    "--surface-from", "--reference", "--densify",
-                   "--ratio", "--min-distance", "--relax", "--seed", "--feature-min-multiplicity",
+                   "--ratio", "--min-distance", "--refine", "--relax", "--seed",
+                   "--feature-min-multiplicity",
                    "--candidate-factor", "--multiplicity-weights", "--neighborhood",
                    "--neighbors", "--radius", "--radius-factor", "--tangent-threshold",
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
@@ -1128,7 +1148,8 @@ def error_impossible_values(t):
     for args in (("--target", "-5"), ("--target", "0"), ("--target", "12x"),
                  ("--ratio", "0"), ("--ratio", "-1"), ("--ratio", "nan"),
                  ("--min-distance", "0"), ("--threads", "0"), ("--neighbors", "2"),
-                 ("--neighbors", "65"), ("--relax", "-1"), ("--tangent-threshold", "1.5"),
+                 ("--neighbors", "65"), ("--relax", "-1"), ("--refine", "-1"),
+                 ("--refine", "101"), ("--tangent-threshold", "1.5"),
                  ("--mode", "poisson"), ("--exact-count", "on"), ("--radius", "-1"),
                  ("--feature-aware", "on", "--feature-min-multiplicity", "0"),
                  ("--categorical", ""), ("--continuous", " , "), ("--categorical", "a,,b")):
@@ -1149,6 +1170,9 @@ def error_conflicting_options(t):
     t.fails(2, name, "out.xyz", "--feature-aware", "on", "--feature-method", "edges")
     t.fails(2, name, "out.xyz", "--feature-aware", "on", "--mode", "random")
     t.fails(2, name, "out.xyz", "--feature-aware", "on", "--relax", 3)
+    t.fails(2, name, "out.xyz", "--mode", "random", "--refine", 3)
+    t.fails(2, name, "out.xyz", "--mode", "farthest", "--refine", 3)
+    t.fails(2, name, "out.xyz", "--min-distance", 0.1, "--refine", 3)
     t.fails(2, name, "out.xyz", "--volume", "off", "--volume-resolution", 32)
     line = t.fails(2, name, "out.xyz", "--categorical", "Classification,Intensity",
                    "--continuous", "Intensity")
