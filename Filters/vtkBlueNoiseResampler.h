@@ -104,8 +104,8 @@
  * Design notes and measurements: docs/design/resampling.md.
  *
  * @warning Threaded with vtkSMPTools (candidates, neighbour lists, elimination rounds,
- * spacing refinement, relaxation, attributes); the farthest-point selection and the elimination's heap tail
- * are sequential.
+ * spacing refinement, relaxation, attributes); the farthest-point selection and the
+ * elimination's heap tail are sequential.
  *
  * @sa vtkSOLTSurface vtkFeatureDistanceField vtkResamplingMetrics vtkPoissonDiskSampler
  */

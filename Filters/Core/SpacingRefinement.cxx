@@ -43,7 +43,9 @@ bool PlaneBarycentric(const double* x, const double* a, const double* b, const d
   const double e0[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double e1[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
   const double e2[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
-  auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  auto dot = [](const double* u, const double* v) {
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  };
   const double d00 = dot(e0, e0), d01 = dot(e0, e1), d11 = dot(e1, e1);
   const double d20 = dot(e2, e0), d21 = dot(e2, e1);
   const double den = d00 * d11 - d01 * d01;
@@ -103,7 +105,8 @@ double SurfaceWalk::Project(const double* x, std::int64_t* triangle, double* q, 
           continue;
         }
         const auto* u = soup.Triangle(t);
-        const double d = PointTriangleDistance2(x, soup.Point(u[0]), soup.Point(u[1]), soup.Point(u[2]));
+        const double d =
+          PointTriangleDistance2(x, soup.Point(u[0]), soup.Point(u[1]), soup.Point(u[2]));
         if (d < bestD || (d == bestD && t < best))
         {
           bestD = d;
@@ -179,8 +182,9 @@ struct Refinement
     for (std::int64_t i = begin; i < end; ++i)
     {
       bool truncated;
-      this->Count[i] = static_cast<std::uint8_t>(grid.FindWithinRadius(static_cast<PointGrid::Index>(i),
-        ListRadius * this->Spacing, ListCap, &this->Neighbors[i * ListCap], &truncated, scratch));
+      const int count = grid.FindWithinRadius(static_cast<PointGrid::Index>(i),
+        ListRadius * this->Spacing, ListCap, &this->Neighbors[i * ListCap], &truncated, scratch);
+      this->Count[i] = static_cast<std::uint8_t>(count);
       this->Truncated[i] = truncated ? 1 : 0;
       UnitNormal(this->Soup, this->Samples.Triangle[i], &this->Normal[3 * i]);
     }
@@ -340,7 +344,8 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   Refinement refinement(soup, samples, s);
   {
     const PointGrid grid(refinement.X.data(), static_cast<PointGrid::Index>(n), ListRadius * s);
-    execution.For(0, n, [&](std::int64_t b, std::int64_t e) { refinement.CollectNeighbors(grid, b, e); });
+    execution.For(
+      0, n, [&](std::int64_t b, std::int64_t e) { refinement.CollectNeighbors(grid, b, e); });
   }
   const int repairs = iterations / 2;
   for (int it = 0; it < iterations; ++it)

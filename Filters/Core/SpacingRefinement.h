@@ -22,9 +22,10 @@
  *  After every iteration each sample is projected back onto the surface by a local walk
  *  (SurfaceWalk): it stays on its triangle while its projection falls inside it, else it
  *  moves to the closest of the triangles that share a vertex with its triangle, until
- *  none is closer (at most 8 moves). The walk never jumps to another sheet of the surface (the other side
- *  of a thin part), where a global closest-point query could create a close pair.
- *  The samples keep their count; their triangles and barycentric weights are updated.
+ *  none is closer (at most 8 moves). Moving only between triangles that share a vertex,
+ *  a sample does not jump to another sheet of the surface (the other side of a thin
+ *  part) as a global closest-point query can, which would create a close pair. The
+ *  samples keep their count; their triangles and barycentric weights are updated.
  *
  * Deterministic for any thread count: every step of an iteration reads only what the
  * previous one wrote, and the walk breaks ties by the smaller triangle id. Cost: about 8

@@ -121,7 +121,8 @@ bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
   {
     relax.BeginIteration();
     const double from = p0 + (p1 - p0) * it / iterations;
-    ok = execution.BatchedFor(n, from, from + (p1 - p0) / iterations, [&](std::int64_t b, std::int64_t e) {
+    const double to = from + (p1 - p0) / iterations;
+    ok = execution.BatchedFor(n, from, to, [&](std::int64_t b, std::int64_t e) {
       relax.Move(static_cast<SurfaceRelaxation::Index>(b), static_cast<SurfaceRelaxation::Index>(e));
     });
     relax.EndIteration();

@@ -315,7 +315,8 @@ double TriangleGrid::ClosestNear(
     {
       for (int cx = c0[0]; cx <= c1[0]; ++cx)
       {
-        const std::int64_t cell = (static_cast<std::int64_t>(z) * this->Dims[1] + y) * this->Dims[0] + cx;
+        const std::int64_t cell =
+          (static_cast<std::int64_t>(z) * this->Dims[1] + y) * this->Dims[0] + cx;
         for (std::int64_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
         {
           const std::int64_t t = this->CellTriangles[s];

@@ -585,8 +585,8 @@ TEST(BlueNoiseQuality, BunnyWithTheDefaultsMeetsTheTargets)
   // 97.84% / 0.825 (the elimination alone: 92.5% / 0.711).
   const QualityRun q(mesh, VerticesOf(mesh), 20000, 0, 4.0);
   EXPECT_EQ(q["ResultPoints"], 20000.0);
-  std::cout << "bunny 20k, defaults: uniformity " << q["Uniformity"] << "%, relative radius "
-            << q["RelativeRadius"] << "\n";
+  std::cout << "bunny 20k, defaults: uniformity " << q["Uniformity"]
+            << "%, relative radius " << q["RelativeRadius"] << "\n";
   EXPECT_GE(q["Uniformity"], 97.5);
   EXPECT_GE(q["RelativeRadius"], 0.81);
   EXPECT_LE(q["PointToSurfaceMeanPercent"], 0.05);

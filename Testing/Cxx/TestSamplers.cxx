@@ -234,6 +234,13 @@ TEST(Samplers, AbortStopsTheFarthestPointSelection)
 //------------------------------------------------------------------------------
 namespace
 {
+double WeightedArea(const solt::TriangleSoup& soup)
+{
+  return solt::SurfaceSampler(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data())
+    .GetWeightedArea();
+}
+
 // Uniformity (%) and relative radius of samples on the soup (ResamplingMetrics).
 solt::ResamplingMetricsValues SpacingOf(const solt::TriangleSoup& soup, const solt::SampleSet& s)
 {
@@ -248,14 +255,13 @@ solt::ResamplingMetricsValues SpacingOf(const solt::TriangleSoup& soup, const so
 TEST(SpacingRefinement, RaisesUniformityAndSmallestDistanceOnASphere)
 {
   const solt::TriangleSoup soup = SphereSoup(5);
-  const solt::SurfaceSampler surface(
-    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
+  const double area = WeightedArea(soup);
   solt::SamplingParameters p;
   p.Target = 3000;
   p.Seed = 3;
   solt::SamplingResult r = Sample(soup, p, Threaded(2));
   const solt::ResamplingMetricsValues before = SpacingOf(soup, r.Samples);
-  ASSERT_TRUE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, Threaded(2), r.Samples, 0.6, 0.7));
+  ASSERT_TRUE(solt::RefineSpacing(soup, area, 12, Threaded(2), r.Samples, 0.6, 0.7));
   const solt::ResamplingMetricsValues after = SpacingOf(soup, r.Samples);
   // Measured: 92.3% / 0.709 after the elimination, 97.8% / 0.842 after 12 iterations.
   EXPECT_EQ(r.Samples.GetNumberOfSamples(), 3000);
@@ -264,19 +270,22 @@ TEST(SpacingRefinement, RaisesUniformityAndSmallestDistanceOnASphere)
   EXPECT_GE(after.RelativeRadius, 0.80);
   EXPECT_GT(after.RelativeRadius, before.RelativeRadius + 0.05);
   // On the surface, on the triangle it names, with weights that give its position back.
-  const solt::TriangleGrid grid(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
+  const solt::TriangleGrid grid(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
   for (std::int64_t i = 0; i < r.Samples.GetNumberOfSamples(); ++i)
   {
     const double* x = &r.Samples.Positions[3 * i];
     const auto* v = soup.Triangle(r.Samples.Triangle[i]);
-    ASSERT_LE(solt::PointTriangleDistance2(x, soup.Point(v[0]), soup.Point(v[1]), soup.Point(v[2])), 1e-20)
+    ASSERT_LE(
+      solt::PointTriangleDistance2(x, soup.Point(v[0]), soup.Point(v[1]), soup.Point(v[2])), 1e-20)
       << "sample " << i;
     EXPECT_LE(grid.Closest(x), 1e-20);
     for (int c = 0; c < 3; ++c)
     {
       const double* w = &r.Samples.Barycentric[3 * i];
-      EXPECT_NEAR(w[0] * soup.Point(v[0])[c] + w[1] * soup.Point(v[1])[c] + w[2] * soup.Point(v[2])[c],
-        x[c], 1e-12);
+      const double back =
+        w[0] * soup.Point(v[0])[c] + w[1] * soup.Point(v[1])[c] + w[2] * soup.Point(v[2])[c];
+      EXPECT_NEAR(back, x[c], 1e-12);
     }
   }
 }
@@ -284,14 +293,13 @@ TEST(SpacingRefinement, RaisesUniformityAndSmallestDistanceOnASphere)
 TEST(SpacingRefinement, SameResultForAnyThreadCount)
 {
   const solt::TriangleSoup soup = SphereSoup(4);
-  const solt::SurfaceSampler surface(
-    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
+  const double area = WeightedArea(soup);
   solt::SamplingParameters p;
   p.Target = 2500;
   solt::SamplingResult one = Sample(soup, p, solt::Execution());
   solt::SamplingResult three = Sample(soup, p, Threaded(3));
-  ASSERT_TRUE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, solt::Execution(), one.Samples, 0, 1));
-  ASSERT_TRUE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, Threaded(3), three.Samples, 0, 1));
+  ASSERT_TRUE(solt::RefineSpacing(soup, area, 12, solt::Execution(), one.Samples, 0, 1));
+  ASSERT_TRUE(solt::RefineSpacing(soup, area, 12, Threaded(3), three.Samples, 0, 1));
   EXPECT_TRUE(std::equal(one.Samples.Positions.begin(), one.Samples.Positions.end(),
     three.Samples.Positions.begin()));
   EXPECT_EQ(one.Samples.Triangle, three.Samples.Triangle);
@@ -301,8 +309,7 @@ TEST(SpacingRefinement, SameResultForAnyThreadCount)
 TEST(SpacingRefinement, AbortStops)
 {
   const solt::TriangleSoup soup = SphereSoup(4);
-  const solt::SurfaceSampler surface(
-    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
+  const double area = WeightedArea(soup);
   solt::SamplingParameters p;
   p.Target = 1000;
   solt::SamplingResult r = Sample(soup, p, solt::Execution());
@@ -310,7 +317,7 @@ TEST(SpacingRefinement, AbortStops)
   int reports = 0;
   e.Progress = [&reports](double) { ++reports; };
   e.AbortRequested = [&reports]() { return reports >= 2; };
-  EXPECT_FALSE(solt::RefineSpacing(soup, surface.GetWeightedArea(), 12, e, r.Samples, 0.6, 0.7));
+  EXPECT_FALSE(solt::RefineSpacing(soup, area, 12, e, r.Samples, 0.6, 0.7));
   EXPECT_EQ(reports, 2) << "stopped after the second iteration";
 }
 
@@ -319,7 +326,8 @@ TEST(SpacingRefinement, WalkAndHintedQueryFindTheClosestPoint)
   // On a convex surface the local walk and the hinted grid query both find the global
   // closest point of points near the surface.
   const solt::TriangleSoup soup = SphereSoup(4);
-  const solt::TriangleGrid grid(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
+  const solt::TriangleGrid grid(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
   const solt::SurfaceWalk walk(soup);
   for (int k = 0; k < 500; ++k)
   {
@@ -331,13 +339,15 @@ TEST(SpacingRefinement, WalkAndHintedQueryFindTheClosestPoint)
     {
       x[c] = (soup.Point(v[0])[c] + soup.Point(v[1])[c] + soup.Point(v[2])[c]) / 3.0;
     }
-    const double shift[3] = { 0.02 * std::sin(k), 0.02 * std::cos(3.0 * k), 0.01 * std::sin(7.0 * k) };
+    const double shift[3] = { 0.02 * std::sin(k), 0.02 * std::cos(3.0 * k),
+      0.01 * std::sin(7.0 * k) };
     for (int c = 0; c < 3; ++c)
     {
       x[c] += shift[c] * (1 + k % 5);
     }
     // Outside the (inscribed) polyhedron, where the closest point is unique and local.
-    const double scale = (1.0 + 0.002 * (1 + k % 3)) / std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    const double scale =
+      (1.0 + 0.002 * (1 + k % 3)) / std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
     for (double& c : x)
     {
       c *= scale;
