@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file SpacingRefinement.h
+ * @brief The refinement that ends the blue-noise count mode: a few iterations of
+ * soft-disc repulsion with momentum, walked along the surface, then a repair of the
+ * closest pairs. VTK-free.
+ *
+ * With s the hexagonal spacing of the target density, sqrt(2 A / (sqrt 3 N)):
+ *  1. The neighbours of every sample within 1.6 s are listed once (at most 24, nearest
+ *     first), and a unit normal is kept per sample (its triangle's).
+ *  2. Repulsion iterations (Jacobi style: an iteration reads the previous positions
+ *     only): sample i moves within its tangent plane (normal n_i) by
+ *       m_i = 0.5 sqrt(2 / k_i) sum_j (sqrt(r^2 - h_ij^2) - t_ij) v_ij + 0.4 (x_i - x_i^prev)
+ *     over the k_i neighbours closer than r = 0.92 s, where x_i - x_j has the normal part
+ *     h_ij and the tangential part t_ij v_ij (v_ij a unit vector): the tangential move
+ *     that brings the pair to distance r, which is r - d_ij along the pair on a flat
+ *     surface and the sideways move a thin part needs; the last term is the momentum of
+ *     the sample's last move. The move is capped at s / 4.
+ *  3. Repair iterations (the second half, iterations / 2): the same with r = 0.88 s and a
+ *     cap of s / 10, which moves only the samples of the pairs closer than that: the
+ *     smallest pair distance is a minimum, one bad pair sets it.
+ *  After every iteration each sample is projected back onto the surface by a local walk
+ *  (SurfaceWalk): it stays on its triangle while its projection falls inside it, else it
+ *  moves to the closest of the triangles that share a vertex with its triangle, until
+ *  none is closer (at most 8 moves). Moving only between triangles that share a vertex,
+ *  a sample does not jump to another sheet of the surface (the other side of a thin
+ *  part) as a global closest-point query can, which would create a close pair. The
+ *  samples keep their count; their triangles and barycentric weights are updated.
+ *
+ * Deterministic for any thread count: every step of an iteration reads only what the
+ * previous one wrote, and the walk breaks ties by the smaller triangle id. Cost: about 8
+ * neighbour distances and one walk step per sample and iteration, no global search.
+ *
+ * Design notes and measurements: docs/design/resampling.md ("Spacing refinement").
+ */
+#ifndef solt_SpacingRefinement_h
+#define solt_SpacingRefinement_h
+
+#include "Execution.h"
+#include "LargeAllocator.h"
+#include "TriangleSoup.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace solt
+{
+/// Local closest-point projection on a TriangleSoup, by walking over the triangles that
+/// share a vertex (the soup's vertex -> triangle incidence, built once).
+class SurfaceWalk
+{
+public:
+  explicit SurfaceWalk(const TriangleSoup& soup);
+
+  /// The closest point q of x on the surface near triangle *triangle (a valid id), which
+  /// is updated; returns the squared distance. At most `maxSteps` moves to another
+  /// triangle.
+  double Project(const double* x, std::int64_t* triangle, double* q, int maxSteps = 8) const;
+
+private:
+  const TriangleSoup& Soup;
+  LargeVector<std::int64_t> Start;     ///< per point + 1: offsets into Incident
+  LargeVector<std::int64_t> Incident;  ///< triangles of each point, ascending
+};
+
+/// Refines `samples` (on `soup`, hexagonal spacing of their count on `area`) by
+/// `iterations` iterations as described above, progress from p0 to p1. *smallest (when
+/// given): the exact smallest distance between two refined samples (from the neighbour
+/// lists, and a search for the samples that moved far enough to meet unlisted ones).
+/// Returns false when an abort was requested (the samples are then to be discarded).
+bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
+  const Execution& execution, SampleSet& samples, double p0, double p1,
+  double* smallest = nullptr);
+} // namespace solt
+
+#endif
