@@ -41,9 +41,8 @@
  * (sigma(0)) and `SurfaceSpacing` (c). A surface without creases gives the plain
  * BLUE_NOISE_COUNT result. Relaxation is not applied in this mode (a warning says so).
  *
- * **Spacing refinement** (`RefinementIterations`, default 0: off; 12 is the measured
- * setting; BLUE_NOISE_COUNT mode, not the feature-aware result with creases): the
- * eliminated samples are moved for a few
+ * **Spacing refinement** (`RefinementIterations`, default 12; BLUE_NOISE_COUNT mode
+ * without creases in feature-aware mode): the eliminated samples are moved for a few
  * iterations by a soft-disc repulsion with momentum within the surface (contact at 0.92
  * of the hexagonal spacing s), the second half of them only pushing apart the pairs
  * closer than 0.88 s, each sample walked back onto the surface along the
@@ -53,7 +52,6 @@
  * (figures per mesh: docs/design/resampling.md). The count stays exact; 0 gives the
  * elimination's samples. RANDOM, BLUE_NOISE_DISTANCE and FARTHEST_POINT outputs and the
  * feature-aware result are never refined (they keep their own meaning).
- * At 12 iterations it adds about a third to the count mode's time.
  *
  * `RelaxationIterations` (default 0) then pushes apart samples closer than 0.95 times the
  * hexagonal spacing and projects them back onto the surface after every iteration
@@ -187,8 +185,8 @@ public:
 
   ///@{
   /// Spacing refinement iterations after the elimination (BLUE_NOISE_COUNT mode, not the
-  /// feature-aware result; see the class description). Default 0 (the elimination's
-  /// samples unchanged), range 0..100; 12 is the measured setting.
+  /// feature-aware result; see the class description). Default 12, range 0..100; 0: the
+  /// elimination's samples unchanged.
   vtkSetClampMacro(RefinementIterations, int, 0, 100);
   vtkGetMacro(RefinementIterations, int);
   ///@}
@@ -307,7 +305,7 @@ protected:
   vtkIdType TargetNumberOfPoints = 10000;
   double MinimumDistance = 0.0;
   int RelaxationIterations = 0;
-  int RefinementIterations = 0;
+  int RefinementIterations = 12;
   int Seed = 0;
   double CandidateFactor = 4.0;
   bool UseMultiplicityWeights = true;

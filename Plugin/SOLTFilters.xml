@@ -161,8 +161,8 @@
         short_help="Random or blue-noise points on a surface.">
         Random: area-weighted random points. Blue Noise (Target Count): exactly the target
         number of points, as far apart as the candidates allow (distance elimination at the
-        largest distance that keeps the target, then weighted sample elimination; Refinement
-        Iterations then even out the spacing).
+        largest distance that keeps the target, then weighted sample elimination, then the
+        spacing refinement: Refinement Iterations).
         Blue Noise (Minimum Distance): no two points closer than the minimum distance.
         Farthest Point: exactly the target number of points, each the candidate farthest
         from those chosen before (in selection order). Relaxation iterations move the points toward a hexagonal arrangement and keep them
@@ -214,13 +214,13 @@
         <Documentation>Smallest allowed distance between output points, in data units (Minimum Distance mode).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="RefinementIterations" label="Refinement Iterations"
-        command="SetRefinementIterations" number_of_elements="1" default_values="0">
+        command="SetRefinementIterations" number_of_elements="1" default_values="12">
         <IntRangeDomain name="range" min="0" max="100" />
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
             property="SamplingMode" value="1" />
         </Hints>
-        <Documentation>Spacing refinement after the elimination (Blue Noise (Target Count) mode): the points push apart within the surface for a few iterations, the last ones only separating the closest pairs, and are walked back onto the surface after every iteration. 12 iterations raise the nearest-neighbour uniformity from about 92% to about 98% for about a third more time; the count stays exact. 0 (default) keeps the elimination's points. Not applied to the feature-aware result.</Documentation>
+        <Documentation>Spacing refinement after the elimination (Blue Noise (Target Count) mode): the points push apart within the surface for a few iterations, the last ones only separating the closest pairs, and are walked back onto the surface after every iteration. Raises the nearest-neighbour uniformity from about 92% to about 98% at a fraction of the elimination's time; the count stays exact. 0 keeps the elimination's points. Not applied to the feature-aware result.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RelaxationIterations" label="Relaxation Iterations"
         command="SetRelaxationIterations" number_of_elements="1" default_values="0">

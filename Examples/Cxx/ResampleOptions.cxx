@@ -195,8 +195,8 @@ Resampling (vtkBlueNoiseResampler); --target, --ratio and --min-distance exclude
                        the count follows from D (not with --mode random)
   --refine N           spacing refinement iterations after the blue-noise elimination
                        (repulsion within the surface, then a repair of the closest
-                       pairs), 0..100 (default 0: the elimination's points; 12:
-                       about 98% uniformity; blue-noise --target/--ratio only)
+                       pairs), 0..100 (default 12; 0: the elimination's points;
+                       blue-noise --target/--ratio only)
   --relax N            on-surface relaxation iterations, 0..1000 (default 0;
                        not with --min-distance)
   --seed S             seed of the random candidates, any int (default 0)

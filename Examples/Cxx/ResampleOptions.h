@@ -76,7 +76,7 @@ struct ResampleOptions
   long long Target = -1;     // --target N (-1: not given)
   double Ratio = 0.0;        // --ratio R (0: not given)
   double MinDistance = 0.0;  // --min-distance D (0: not given)
-  int Refine = 0; // --refine N: vtkBlueNoiseResampler's RefinementIterations
+  int Refine = 12; // --refine N: vtkBlueNoiseResampler's RefinementIterations
   int Relax = 0;
   int Seed = 0;
   double CandidateFactor = 4.0;

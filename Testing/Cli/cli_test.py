@@ -657,14 +657,14 @@ def metrics_json(t):
 
 
 @case
-def refine_raises_uniformity(t):
-    """The count mode's spacing refinement (--refine 12): a more uniform cloud than the
-    elimination's (the default, --refine 0), the same exact count, on the surface."""
+def refine_default_and_off(t):
+    """The count mode's spacing refinement is on by default (--refine 12): a more uniform
+    cloud than the elimination's (--refine 0), the same exact count, on the surface."""
     name = sphere_ply(t)
-    t.ok(name, "plain.xyz", "--target", 1500, "--metrics", "plain.json",
+    t.ok(name, "plain.xyz", "--target", 1500, "--refine", 0, "--metrics", "plain.json",
          "--volume", "off", "--coverage-samples", 2000)
-    t.ok(name, "refined.xyz", "--target", 1500, "--refine", 12, "--metrics", "refined.json",
-         "--volume", "off", "--coverage-samples", 2000)
+    t.ok(name, "refined.xyz", "--target", 1500, "--metrics", "refined.json", "--volume", "off",
+         "--coverage-samples", 2000)
     plain, refined = json.load(open(t.path("plain.json"))), json.load(open(t.path("refined.json")))
     check(refined["parameters"]["resampler"]["refine"] == 12 and
           plain["parameters"]["resampler"]["refine"] == 0, "the JSON records --refine")
@@ -673,7 +673,6 @@ def refine_raises_uniformity(t):
     check(ru > pu + 3.0, "uniformity %g%% refined, %g%% without" % (ru, pu))
     check(refined["metrics_vs_surface"]["PointToSurfaceMax"] < 1e-6, "refined points on the SOLT")
     check(refined["timings_seconds"]["resample_stages"]["refinement"] > 0, "the stage is timed")
-    check(plain["timings_seconds"]["resample_stages"]["refinement"] == 0, "off by default")
 
 
 @case

@@ -496,8 +496,8 @@ TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
   }
 }
 
-// Quality on real data: with the spacing refinement, and the elimination and the
-// relaxation alone (RefinementIterations 0).
+// Quality on real data: the defaults (spacing refinement included), and the elimination
+// and the relaxation alone (RefinementIterations 0).
 namespace
 {
 struct QualityRun
@@ -571,7 +571,7 @@ TEST(BlueNoiseQuality, BunnyWithRelaxationMeetsTheTargets)
   EXPECT_LE(q["ChamferDistancePercent"], 0.25);
 }
 
-TEST(BlueNoiseQuality, BunnyWithRefinementMeetsTheTargets)
+TEST(BlueNoiseQuality, BunnyWithTheDefaultsMeetsTheTargets)
 {
   const std::string path = solt_test::SharedDataPath("meshes/bunny.ply");
   if (path.empty())
@@ -580,12 +580,12 @@ TEST(BlueNoiseQuality, BunnyWithRefinementMeetsTheTargets)
   }
   auto mesh = solt_test::ReadPLY(path);
   vtkSMPTools::SetBackend("STDThread");
-  // 12 spacing refinement iterations, every other setting at its default (relaxation 0,
-  // CandidateFactor 4) but the seed (1), through the SOLT of the bunny's vertices:
-  // measured 97.84% / 0.825 (the elimination alone: 92.5% / 0.711).
-  const QualityRun q(mesh, VerticesOf(mesh), 20000, 0, 4.0, 12);
+  // Every resampler setting at its default (relaxation 0, CandidateFactor 4, refinement
+  // 12) but the seed (1), through the SOLT of the bunny's vertices: measured
+  // 97.84% / 0.825 (the elimination alone: 92.5% / 0.711).
+  const QualityRun q(mesh, VerticesOf(mesh), 20000, 0, 4.0);
   EXPECT_EQ(q["ResultPoints"], 20000.0);
-  std::cout << "bunny 20k, 12 refinement iterations: uniformity " << q["Uniformity"]
+  std::cout << "bunny 20k, defaults: uniformity " << q["Uniformity"]
             << "%, relative radius " << q["RelativeRadius"] << "\n";
   EXPECT_GE(q["Uniformity"], 97.5);
   EXPECT_GE(q["RelativeRadius"], 0.81);
