@@ -379,12 +379,7 @@ int vtkSOLTSurface::RequestData(
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->NeighborsTime = this->TangentPlaneTime = this->FanTime = this->MergeTime =
-    this->OrientationTime = this->EffectiveRadius = this->DenoiseTime = this->OrderTime = 0.0;
-  this->OutlierTime = 0.0;
-  this->NumberOfOutliers = this->NumberOfRejectedTriangles = 0;
-  this->OutlierMedianSpread = 0.0;
-  this->CloudIsVolume = false;
+  this->ResetResults();
   if (!input || !output)
   {
     vtkErrorMacro("Missing input or output.");
@@ -453,13 +448,8 @@ int vtkSOLTSurface::RequestData(
   }
 
   // The core: tangent planes, fans, merge, orientation.
-  solt::LocalTriangulationOptions options;
-  options.TangentThreshold = this->TangentThreshold;
-  options.DegeneracyTolerance = this->DegeneracyTolerance;
-  options.MinimumMultiplicity = minMult;
-  options.TriangleGuard = this->TriangleGuard;
-  options.SheetSeparation = this->SheetSeparation;
-  solt::LocalTriangulation solt(denoising.Positions(finite), nullptr, n, nbrs, options);
+  solt::LocalTriangulation solt(
+    denoising.Positions(finite), nullptr, n, nbrs, this->TriangulationOptions(minMult));
   if (this->AdaptiveNeighborhoods)
   {
     // Sector completion queries the same grid or locator as the neighbourhoods (built on
@@ -498,6 +488,29 @@ int vtkSOLTSurface::RequestData(
   this->WarnAboutResult(solt, n);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSOLTSurface::ResetResults()
+{
+  this->NeighborsTime = this->TangentPlaneTime = this->FanTime = this->MergeTime =
+    this->OrientationTime = this->EffectiveRadius = this->DenoiseTime = this->OrderTime = 0.0;
+  this->OutlierTime = 0.0;
+  this->NumberOfOutliers = this->NumberOfRejectedTriangles = 0;
+  this->OutlierMedianSpread = 0.0;
+  this->CloudIsVolume = false;
+}
+
+//------------------------------------------------------------------------------
+solt::LocalTriangulationOptions vtkSOLTSurface::TriangulationOptions(int minimumMultiplicity) const
+{
+  solt::LocalTriangulationOptions options;
+  options.TangentThreshold = this->TangentThreshold;
+  options.DegeneracyTolerance = this->DegeneracyTolerance;
+  options.MinimumMultiplicity = minimumMultiplicity;
+  options.TriangleGuard = this->TriangleGuard;
+  options.SheetSeparation = this->SheetSeparation;
+  return options;
 }
 
 //------------------------------------------------------------------------------

@@ -97,6 +97,7 @@ struct SOLTFinitePoints;
 namespace solt
 {
 class LocalTriangulation;
+struct LocalTriangulationOptions;
 struct Neighborhoods;
 }
 
@@ -336,6 +337,11 @@ private:
   bool CheckInputSize(vtkPointSet* input, vtkInformation* outInfo);
   // The warnings about the result: outliers, no triangle, points without a plane.
   void WarnAboutResult(const solt::LocalTriangulation& lt, vtkIdType n);
+
+  // Zeroes the timers, counters and the outlier verdict of the previous run.
+  void ResetResults();
+  // The core's options from the properties, with the clamped minimum multiplicity.
+  solt::LocalTriangulationOptions TriangulationOptions(int minimumMultiplicity) const;
 
   // The neighbourhoods of the mode (k nearest, or within the given or automatic radius,
   // which sets EffectiveRadius), progress 0 to 0.3; false on abort or when the automatic
