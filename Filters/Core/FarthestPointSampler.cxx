@@ -63,11 +63,14 @@ struct CandidateCells
     // A box long in one direction and thin in the others: at most maxDims cells a side.
     const int maxDims = static_cast<int>(std::min(perCell + 64.0, 16777216.0));
     this->Size = std::max(this->Size, longest / maxDims);
-    for (int c = 0; c < 3; ++c)
+    // A flat or thin box with a cell floor far below its thickness: the volume's root
+    // undercounts the cells of the two long sides; coarsen until at most ~8 per candidate.
+    std::size_t cells = this->SetDims(hi, maxDims);
+    while (cells > 8 * static_cast<std::size_t>(perCell) + 64)
     {
-      this->Dims[c] = 1 + ClampedCell((hi[c] - this->Lo[c]) / this->Size, maxDims);
+      this->Size *= 1.25;
+      cells = this->SetDims(hi, maxDims);
     }
-    const std::size_t cells = static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
     this->Start.assign(cells + 1, 0);
     std::vector<std::int32_t> cellOf(m);
     for (std::int32_t i = 0; i < m; ++i)
@@ -85,6 +88,14 @@ struct CandidateCells
     {
       this->Sorted[fill[cellOf[i]]++] = i;
     }
+  }
+  std::size_t SetDims(const double* hi, int maxDims)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Dims[c] = 1 + ClampedCell((hi[c] - this->Lo[c]) / this->Size, maxDims);
+    }
+    return static_cast<std::size_t>(this->Dims[0]) * this->Dims[1] * this->Dims[2];
   }
   int Coordinate(double v, int c) const
   {

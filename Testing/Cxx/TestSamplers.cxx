@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -161,6 +163,42 @@ TEST(Samplers, FarthestPointIsExactAndWellSpread)
       << "random points clump; farthest-point ones do not";
     EXPECT_NEAR(fps.MinimumDistance, dFps, 1e-12) << "the reported minimum distance is exact";
   }
+}
+
+//------------------------------------------------------------------------------
+// A flat square of slivers (area 5e-13 on a unit square): the candidates' spacing is
+// 1e-8 of the box, a grid of cells that size would need 1.5 billion cells. The selection
+// must coarsen its grid and finish with the exact count.
+TEST(Samplers, FarthestPointOnAFlatSliverSoupStaysSmall)
+{
+  solt::TriangleSoup soup;
+  for (int i = 0; i < 10; ++i)
+  {
+    for (int j = 0; j < 10; ++j)
+    {
+      const double x = 0.1 * i, y = 0.1 * j;
+      const double v[9] = { x, y, 0.0, x + 0.1, y, 0.0, x + 0.05, y + 1e-13, 0.0 };
+      const auto first = static_cast<std::int64_t>(soup.Points.size() / 3);
+      soup.Points.insert(soup.Points.end(), v, v + 9);
+      for (int k = 0; k < 3; ++k)
+      {
+        soup.Triangles.push_back(first + k);
+      }
+      soup.Weights.push_back(1.0);
+      soup.Multiplicity.push_back(255);
+      soup.SourceCell.push_back(10 * i + j);
+    }
+  }
+  solt::SamplingParameters p;
+  p.Mode = solt::SamplingMode::FarthestPoint;
+  p.Target = 20000;
+  bool ok = false;
+  const solt::SamplingResult r = Sample(soup, p, solt::Execution(), &ok);
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(r.Samples.GetNumberOfSamples(), 20000);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  EXPECT_LT(usage.ru_maxrss, 1000 * 1000) << "peak resident kB (a grid by the spacing: 11 GB)";
 }
 
 //------------------------------------------------------------------------------
