@@ -27,6 +27,7 @@ add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
   AttributePolicy.cxx
   DelaunayFan.cxx
+  DistributedPoints.cxx
   Denoising.cxx
   EliminationSamplers.cxx
   FarthestPointSampler.cxx

@@ -189,7 +189,8 @@ void PointGrid::ScanWithinRadius(const double* x, Index i, double r,
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
   {
-    // x lies in the grid, so the clamped range is the cells the ball meets.
+    // Clamping is monotonic: the clamped range holds every cell the ball meets, also
+    // for an x outside the grid.
     lo[a] = ClampedCell((x[a] - r - this->Origin[a]) / this->CellSize, this->Dims[a]);
     hi[a] = ClampedCell((x[a] + r - this->Origin[a]) / this->CellSize, this->Dims[a]);
   }
@@ -213,6 +214,24 @@ void PointGrid::ScanWithinRadius(const double* x, Index i, double r,
         }
       }
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+void PointGrid::CollectWithinRadius(
+  const double* x, Index exclude, double r, std::vector<std::pair<double, Index>>& out) const
+{
+  if (this->N == 0 || !(r >= 0.0))
+  {
+    return;
+  }
+  if (this->Tree)
+  {
+    this->Tree->FindWithinRadius(x, exclude, r * r, out);
+  }
+  else
+  {
+    this->ScanWithinRadius(x, exclude, r, out);
   }
 }
 

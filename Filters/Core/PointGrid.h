@@ -62,6 +62,11 @@ public:
   int FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
     std::vector<std::pair<double, Index>>& scratch) const;
 
+  /// Every point within radius r of an arbitrary position x (point `exclude` left out,
+  /// -1: none), appended to out as (squared distance, id) in no particular order.
+  void CollectWithinRadius(
+    const double* x, Index exclude, double r, std::vector<std::pair<double, Index>>& out) const;
+
   double GetCellSize() const { return this->CellSize; }
   /// Whether queries go through the k-d tree (unbalanced cells).
   bool UsesTree() const { return this->Tree != nullptr; }

@@ -56,27 +56,31 @@ inline std::uint64_t FastMortonCode(const double x[3], const double lo[3], doubl
 //------------------------------------------------------------------------------
 // The grid of the codes: the lowest corner and cells per unit (0: every point in cell 0,
 // for a box of zero or infinite size).
-void CodeGrid(const double* xyz, std::int64_t n, double lo[3], double* inv)
+void CodeGrid(const double* xyz, std::int64_t n, const double* box, double lo[3], double* inv)
 {
-  double hi[3];
-  for (int c = 0; c < 3; ++c)
+  double bounds[6];
+  if (box)
   {
-    lo[c] = hi[c] = xyz[c];
+    std::copy_n(box, 6, bounds);
   }
-  for (std::int64_t i = 1; i < n; ++i)
+  else
   {
     for (int c = 0; c < 3; ++c)
     {
-      lo[c] = std::min(lo[c], xyz[3 * i + c]);
-      hi[c] = std::max(hi[c], xyz[3 * i + c]);
+      bounds[c] = bounds[3 + c] = xyz[c];
+    }
+    for (std::int64_t i = 1; i < n; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        bounds[c] = std::min(bounds[c], xyz[3 * i + c]);
+        bounds[3 + c] = std::max(bounds[3 + c], xyz[3 * i + c]);
+      }
     }
   }
-  const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
-  *inv = extent > 0.0 ? static_cast<double>(MortonMaxCell + 1) / extent : 0.0;
-  if (!std::isfinite(*inv) || !std::isfinite(extent))
-  {
-    *inv = 0.0;
-  }
+  const SpatialGrid grid = SpatialGridOf(bounds);
+  std::copy_n(grid.Lo, 3, lo);
+  *inv = grid.Inv;
 }
 
 //------------------------------------------------------------------------------
@@ -224,8 +228,28 @@ void RadixSort(std::uint64_t* codes, std::uint32_t* ids, std::uint64_t* codes2, 
 } // namespace
 
 //------------------------------------------------------------------------------
-void SpatialOrder(
-  const double* xyz, std::int64_t n, LargeVector<std::int64_t>& order, const Execution& execution)
+SpatialGrid SpatialGridOf(const double box[6])
+{
+  SpatialGrid grid;
+  std::copy_n(box, 3, grid.Lo);
+  const double extent = std::max({ box[3] - box[0], box[4] - box[1], box[5] - box[2] });
+  grid.Inv = extent > 0.0 ? static_cast<double>(MortonMaxCell + 1) / extent : 0.0;
+  if (!std::isfinite(grid.Inv) || !std::isfinite(extent))
+  {
+    grid.Inv = 0.0;
+  }
+  return grid;
+}
+
+//------------------------------------------------------------------------------
+std::uint64_t SpatialCode(const double x[3], const SpatialGrid& grid)
+{
+  return FastMortonCode(x, grid.Lo, grid.Inv);
+}
+
+//------------------------------------------------------------------------------
+void SpatialOrder(const double* xyz, std::int64_t n, LargeVector<std::int64_t>& order,
+  const Execution& execution, const double* box)
 {
   order.resize(static_cast<std::size_t>(std::max<std::int64_t>(n, 0)));
   auto lexicographic = [xyz](std::int64_t a, std::int64_t b)
@@ -240,7 +264,7 @@ void SpatialOrder(
     return;
   }
   double lo[3], inv;
-  CodeGrid(xyz, n, lo, &inv);
+  CodeGrid(xyz, n, box, lo, &inv);
   const std::size_t size = static_cast<std::size_t>(n);
   Buffer<std::uint64_t> codes(size), codes2(size);
   Buffer<std::uint32_t> ids(size), ids2(size);

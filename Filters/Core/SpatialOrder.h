@@ -34,9 +34,23 @@ namespace solt
 {
 /// order (resized to n) gets the indices of the n points of xyz (3n doubles, no NaN) in
 /// spatial order: order[r] is the point of rank r. execution: how the parallel passes run
-/// (default: sequentially).
+/// (default: sequentially). box (xmin, ymin, zmin, xmax, ymax, zmax), optional: the codes'
+/// grid spans this box instead of the points' own bounding box (a subset of a larger
+/// cloud ordered with the whole cloud's box keeps the relative order it has there).
 void SpatialOrder(const double* xyz, std::int64_t n, LargeVector<std::int64_t>& order,
-  const Execution& execution = Execution());
+  const Execution& execution = Execution(), const double* box = nullptr);
+
+/// The grid of the codes over a box (xmin, ymin, zmin, xmax, ymax, zmax): its lowest
+/// corner and cells per unit length (0 for a box of zero or infinite size: one code).
+struct SpatialGrid
+{
+  double Lo[3] = { 0.0, 0.0, 0.0 };
+  double Inv = 0.0;
+};
+SpatialGrid SpatialGridOf(const double box[6]);
+
+/// The Morton code SpatialOrder ranks x by first (then by coordinates, then by index).
+std::uint64_t SpatialCode(const double x[3], const SpatialGrid& grid);
 } // namespace solt
 
 #endif

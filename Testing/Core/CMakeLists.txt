@@ -7,6 +7,7 @@ set(_solt_cxx "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
 add_executable(SOLTCoreTests
   ${_solt_cxx}/TestAttributePolicy.cxx
   ${_solt_cxx}/TestDenoising.cxx
+  ${_solt_cxx}/TestDistributedPoints.cxx
   ${_solt_cxx}/TestLASFormat.cxx
   ${_solt_cxx}/TestLocalTriangulation.cxx
   ${_solt_cxx}/TestOutlierDetection.cxx
