@@ -129,22 +129,19 @@ vtkSmartPointer<vtkFloatArray> MakeNormals(
         nn[1] = u[2] * w2[0] - u[0] * w2[2];
         nn[2] = u[0] * w2[1] - u[1] * w2[0];
       }
-      double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
-      if (!(len < 1e30))
+      // Scaled by its largest component first, in double: a cross product of tiny or huge
+      // edges (coordinates near 1e-30 or 1e31) neither underflows nor overflows (an
+      // infinite or NaN one gives no normal, (0, 0, 0)).
+      const bool finite = std::isfinite(nn[0]) && std::isfinite(nn[1]) && std::isfinite(nn[2]);
+      const double big = std::max({ std::fabs(nn[0]), std::fabs(nn[1]), std::fabs(nn[2]) });
+      for (double& c : nn)
       {
-        // A huge cross product (coordinates near 1e31) would overflow float: scaled by its
-        // largest component in double first (an infinite or NaN one gives no normal).
-        const bool finite = std::isfinite(nn[0]) && std::isfinite(nn[1]) && std::isfinite(nn[2]);
-        const double big = std::max({ std::fabs(nn[0]), std::fabs(nn[1]), std::fabs(nn[2]) });
-        for (double& c : nn)
-        {
-          c = finite && big > 0.0 ? c / big : 0.0;
-        }
-        len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        c = finite && big > 0.0 ? c / big : 0.0;
       }
-      const float s = len > 0.0 ? static_cast<float>(1.0 / len) : 0.0f;
-      normals->SetTypedTuple(i, std::array<float, 3>{ static_cast<float>(nn[0]) * s,
-                                  static_cast<float>(nn[1]) * s, static_cast<float>(nn[2]) * s }
+      const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+      const double s = len > 0.0 ? 1.0 / len : 0.0;
+      normals->SetTypedTuple(i, std::array<float, 3>{ static_cast<float>(nn[0] * s),
+                                  static_cast<float>(nn[1] * s), static_cast<float>(nn[2] * s) }
                                   .data());
     }
   });

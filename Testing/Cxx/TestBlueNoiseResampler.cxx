@@ -496,6 +496,41 @@ TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
   }
 }
 
+// Two triangles 1e-27 across and no input normals: the geometric normals' cross products
+// (1e-54) must come out as unit vectors, not NaN (1 / length overflows float).
+TEST(BlueNoiseResamplerBadInput, TinyTrianglesGetUnitNormals)
+{
+  for (double size : { 1e-27, 1e-150, 1e30 })
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    const double corners[4][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0.5 }, { 0, 1, 0.5 } };
+    for (const auto& c : corners)
+    {
+      points->InsertNextPoint(size * c[0], size * c[1], size * c[2]);
+    }
+    vtkNew<vtkCellArray> cells;
+    const vtkIdType t0[3] = { 0, 1, 2 }, t1[3] = { 0, 2, 3 };
+    cells->InsertNextCell(3, t0);
+    cells->InsertNextCell(3, t1);
+    vtkNew<vtkPolyData> mesh;
+    mesh->SetPoints(points);
+    mesh->SetPolys(cells);
+    Resample r;
+    r.Filter->SetTargetNumberOfPoints(50);
+    auto out = r.Run(mesh);
+    ASSERT_EQ(out->GetNumberOfPoints(), 50) << size;
+    vtkDataArray* normals = out->GetPointData()->GetNormals();
+    ASSERT_NE(normals, nullptr);
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double v[3];
+      normals->GetTuple(i, v);
+      ASSERT_NEAR(vtkMath::Norm(v), 1.0, 1e-6) << size << ": normal " << i;
+    }
+  }
+}
+
 // Quality on real data: the defaults (spacing refinement included), and the elimination
 // and the relaxation alone (RefinementIterations 0).
 namespace
