@@ -25,7 +25,10 @@ SurfaceSampler::SurfaceSampler(
     const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
       u[0] * v[1] - u[1] * v[0] };
-    double area = 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    // Tiny or huge triangles (edges near 1e-100 or 1e150): the squares under- or overflow,
+    // std::hypot does not.
+    double area = 0.5 * (w2 > 1e-280 && w2 < 1e280 ? std::sqrt(w2) : std::hypot(w[0], w[1], w[2]));
     double weight = weights ? weights[t] : 1.0;
     if (!std::isfinite(area) || !(area > 0.0) || !std::isfinite(weight) || !(weight > 0.0))
     {

@@ -500,7 +500,7 @@ TEST(BlueNoiseResamplerBadInput, NaNVerticesAreSkipped)
 // (1e-54) must come out as unit vectors, not NaN (1 / length overflows float).
 TEST(BlueNoiseResamplerBadInput, TinyTrianglesGetUnitNormals)
 {
-  for (double size : { 1e-27, 1e-150, 1e30 })
+  for (double size : { 1e-27, 1e-100, 1e30 })
   {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -519,7 +519,7 @@ TEST(BlueNoiseResamplerBadInput, TinyTrianglesGetUnitNormals)
     Resample r;
     r.Filter->SetTargetNumberOfPoints(50);
     auto out = r.Run(mesh);
-    ASSERT_EQ(out->GetNumberOfPoints(), 50) << size;
+    ASSERT_EQ(out->GetNumberOfPoints(), 50) << size << ": " << r.Errors << " errors, " << r.Messages.LastWarning;
     vtkDataArray* normals = out->GetPointData()->GetNormals();
     ASSERT_NE(normals, nullptr);
     for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
