@@ -53,9 +53,10 @@ if (SOLT_MODE STREQUAL "ParaView")
   set(SOLT_VTK_VERSION "${VTK_VERSION}")
 elseif (SOLT_MODE STREQUAL "VTK")
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore
+    CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore ParallelCore
     IOPLY IOXML IOGeometry FiltersCore FiltersPoints FiltersSources RenderingCore RenderingOpenGL2
-    InteractionStyle TestingRendering IOImage jsoncpp Python WrappingPythonCore)
+    InteractionStyle TestingRendering IOImage jsoncpp Python WrappingPythonCore
+    OPTIONAL_COMPONENTS ParallelMPI)
   set(SOLT_VTK_VERSION "${VTK_VERSION}")
 else ()
   message(FATAL_ERROR "SOLT_MODE must be auto, ParaView or VTK, not '${SOLT_MODE}'")

@@ -45,6 +45,30 @@ target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLT::Core SOLTTestS
   VTK::FiltersCore GTest::gtest_main)
 gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
+# The distributed stages over real MPI ranks (mpirun -np 1..4), where VTK has its MPI
+# module; the same stages run on in-process ranks in the core's tests.
+if (TARGET VTK::ParallelMPI)
+  find_program(SOLT_MPIEXEC NAMES mpiexec mpirun)
+endif ()
+if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
+  add_executable(SOLTDistributedMPITest Cxx/TestDistributedMPI.cxx)
+  target_include_directories(SOLTDistributedMPITest PRIVATE Cxx)
+  target_link_libraries(SOLTDistributedMPITest PRIVATE SOLT::Filters SOLT::Core
+    VTK::ParallelCore VTK::ParallelMPI)
+  foreach (ranks IN ITEMS 1 2 3 4)
+    add_test(NAME "MPI.Distributed.${ranks}"
+      COMMAND "${SOLT_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+        $<TARGET_FILE:SOLTDistributedMPITest>)
+    set_tests_properties("MPI.Distributed.${ranks}" PROPERTIES LABELS "cxx;mpi"
+      PROCESSORS ${ranks} TIMEOUT 180)
+    if (SOLT_ENABLE_SANITIZERS)
+      # Open MPI's own allocations outlive MPI_Finalize: no leak report for them.
+      set_tests_properties("MPI.Distributed.${ranks}" PROPERTIES
+        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    endif ()
+  endforeach ()
+endif ()
+
 # Feature detection, feature distance field, feature-aware resampling.
 add_executable(SOLTFeatureTests
   Cxx/TestFeatureDetection.cxx Cxx/TestFeatureDistanceField.cxx Cxx/TestFeatureAwareResampling.cxx)

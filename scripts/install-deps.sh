@@ -22,7 +22,7 @@ paraview=(paraview paraview-dev python3-paraview qtbase5-dev qttools5-dev libqt5
           liblz4-dev libjpeg-dev libhdf5-openmpi-dev libglew-dev libgl2ps-dev libgdal-dev
           libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
           libexpat1-dev libboost-dev libx11-dev libxt-dev libxcursor-dev)
-vtk=(libvtk9-dev python3-vtk9 python3-dev)
+vtk=(libvtk9-dev python3-vtk9 python3-dev mpi-default-bin)
 case "$mode" in
   paraview) want=("${common[@]}" "${paraview[@]}") ;;
   vtk) want=("${common[@]}" "${vtk[@]}") ;;

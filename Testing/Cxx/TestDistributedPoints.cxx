@@ -4,6 +4,7 @@
 // the input distribution; the halo holds the exact neighbourhoods of every ring.
 #include "DistributedPoints.h"
 #include "SpatialOrder.h"
+#include "DistributedTestCloud.h"
 #include "ThreadCommunicator.h"
 
 #include <gtest/gtest.h>
@@ -19,39 +20,6 @@
 
 namespace
 {
-// Points on a unit sphere, a denser patch, a few exact duplicates and far strays.
-std::vector<double> TestCloud(int n, unsigned seed)
-{
-  std::mt19937_64 random(seed);
-  std::normal_distribution<double> normal;
-  std::vector<double> xyz;
-  for (int i = 0; i < n; ++i)
-  {
-    double v[3] = { normal(random), normal(random), normal(random) };
-    const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    for (double& c : v)
-    {
-      c /= length;
-    }
-    if (i % 5 == 0)
-    {
-      v[0] = 0.05 * v[0] + 0.95; // the dense patch near (1, 0, 0)
-    }
-    xyz.insert(xyz.end(), v, v + 3);
-  }
-  for (int i = 0; i < 8 && n > 8; ++i)
-  {
-    const std::array<double, 3> copy = { xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
-    xyz.insert(xyz.end(), copy.begin(), copy.end()); // exact duplicates
-  }
-  if (n > 8)
-  {
-    const double strays[6] = { 40.0, 0.0, 0.0, -3.0, 25.0, 7.0 };
-    xyz.insert(xyz.end(), strays, strays + 6);
-  }
-  return xyz;
-}
-
 enum class Split
 {
   Blocks,     // contiguous blocks of the input
@@ -106,32 +74,6 @@ std::vector<RankResult> RunDistributed(const std::vector<double>& xyz, int size,
   return results;
 }
 
-// The k nearest of point p among all points (p excluded), by (distance, global rank).
-std::vector<std::int64_t> KNearest(const std::vector<double>& sorted, std::int64_t p, int k)
-{
-  const std::int64_t n = static_cast<std::int64_t>(sorted.size() / 3);
-  std::vector<std::pair<double, std::int64_t>> d;
-  for (std::int64_t q = 0; q < n; ++q)
-  {
-    if (q != p)
-    {
-      double d2 = 0.0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double e = sorted[3 * q + c] - sorted[3 * p + c];
-        d2 += e * e;
-      }
-      d.emplace_back(d2, q);
-    }
-  }
-  std::partial_sort(d.begin(), d.begin() + std::min<std::size_t>(k, d.size()), d.end());
-  std::vector<std::int64_t> ids;
-  for (std::size_t i = 0; i < std::min<std::size_t>(k, d.size()); ++i)
-  {
-    ids.push_back(d[i].second);
-  }
-  return ids;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -139,7 +81,7 @@ std::vector<std::int64_t> KNearest(const std::vector<double>& sorted, std::int64
 // coordinates rank by rank: exact duplicates are interchangeable), for every split.
 TEST(DistributedPoints, PartitionIsTheOneProcessOrderForAnySplit)
 {
-  const std::vector<double> xyz = TestCloud(3000, 7);
+  const std::vector<double> xyz = solt_test::DistributedTestCloud(3000, 7);
   const std::int64_t n = static_cast<std::int64_t>(xyz.size() / 3);
   solt::LargeVector<std::int64_t> order;
   solt::SpatialOrder(xyz.data(), n, order);
@@ -179,7 +121,7 @@ TEST(DistributedPoints, PartitionIsTheOneProcessOrderForAnySplit)
 // of their neighbours too (brute force over the whole cloud, ties by global rank).
 TEST(DistributedPoints, HaloHoldsTheNeighbourhoodsOfEveryRing)
 {
-  const std::vector<double> xyz = TestCloud(1500, 11);
+  const std::vector<double> xyz = solt_test::DistributedTestCloud(1500, 11);
   const std::int64_t n = static_cast<std::int64_t>(xyz.size() / 3);
   solt::LargeVector<std::int64_t> order;
   solt::SpatialOrder(xyz.data(), n, order);
@@ -194,7 +136,7 @@ TEST(DistributedPoints, HaloHoldsTheNeighbourhoodsOfEveryRing)
   std::vector<std::vector<std::int64_t>> knn(n);
   for (std::int64_t p = 0; p < n; ++p)
   {
-    knn[p] = KNearest(sorted, p, options.Neighbors);
+    knn[p] = solt_test::BruteKNearest(sorted, p, options.Neighbors);
   }
   for (int size : { 2, 3, 4 })
   {
@@ -278,7 +220,7 @@ TEST(DistributedPoints, EmptyAndTinyClouds)
 // A stop asked on one rank stops all of them (no rank waits forever for the others).
 TEST(DistributedPoints, AbortOnOneRankStopsAll)
 {
-  const std::vector<double> xyz = TestCloud(500, 3);
+  const std::vector<double> xyz = solt_test::DistributedTestCloud(500, 3);
   std::mutex mutex;
   std::vector<bool> returned;
   solt_test::RunRanks(3, [&](solt_test::ThreadCommunicator& comm) {

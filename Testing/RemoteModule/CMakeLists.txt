@@ -11,7 +11,7 @@ include(GNUInstallDirs)
 if (SOLT_MODE STREQUAL "ParaView")
   find_package(ParaView 5.11 REQUIRED)
 else ()
-  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath IOCore ParallelCore)
 endif ()
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_SOURCE_DIR}/Remote/SOLT/vtk.module"
