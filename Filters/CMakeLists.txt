@@ -7,6 +7,7 @@ set(classes
   vtkResamplingMetrics
   vtkSOLTLASReader
   vtkSOLTLASWriter
+  vtkSOLTRemesher
   vtkSOLTSurface)
 
 vtk_module_add_module(SOLT::Filters

@@ -27,6 +27,7 @@ list(TRANSFORM _solt_example_components PREPEND "VTK::" OUTPUT_VARIABLE _solt_ex
 add_library(solt_cli_support STATIC
   PointCloudFiles.cxx
   PointCloudTextReaders.cxx
+  MeshFiles.cxx
   MeshTriangles.cxx
   VTKMessageCapture.cxx
   CloudPicture.cxx

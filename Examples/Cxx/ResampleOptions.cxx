@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ResampleOptions.h"
 
+#include "MeshFiles.h"
 #include "PointCloudFiles.h"
 
 #include <algorithm>
@@ -176,6 +177,9 @@ Surface:
 Outputs (written to temporary files and renamed at the end: nothing is written on failure):
   --surface FILE       also write the surface that was resampled (.ply or .vtp): the
                        SOLT, or the input's triangles
+  --mesh FILE          also write a triangle mesh of the resampled points (.ply .vtp
+                       .stl .obj; vtkSOLTRemesher: manifold, consistently oriented,
+                       outward when closed, every point used; docs/remesh.md)
   --metrics FILE.json  write the metrics (vtkResamplingMetrics against the input, or
                        --reference, and against the SOLT surface when one was built),
                        counts, parameters, timings as JSON
@@ -290,6 +294,7 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   using Handler = std::function<void(const std::string&, const std::string&)>;
   const std::map<std::string, Handler> valued = {
     { "--surface", [&](const std::string&, const std::string& v) { o.Surface = v; } },
+    { "--mesh", [&](const std::string&, const std::string& v) { o.Mesh = v; } },
     { "--metrics", [&](const std::string&, const std::string& v) { o.Metrics = v; } },
     { "--picture", [&](const std::string&, const std::string& v) { o.Picture = v; } },
     { "--color-by",
@@ -630,7 +635,7 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   }
   o.Input = positional[0];
   o.Output = positional[1];
-  for (const std::string* path : { &o.Input, &o.Reference, &o.Output, &o.Surface })
+  for (const std::string* path : { &o.Input, &o.Reference, &o.Output, &o.Surface, &o.Mesh })
   {
     if (!FormatHint(Extension(*path)).empty())
     {
@@ -655,6 +660,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage("unsupported --surface extension in '" + o.Surface + "' (writable: .ply .vtp)");
   }
+  if (!o.Mesh.empty() && !IsMeshOutputFormat(Extension(o.Mesh)))
+  {
+    Usage("unsupported --mesh extension in '" + o.Mesh + "' (writable: .ply .vtp .stl .obj)");
+  }
   if (!o.Metrics.empty() && Extension(o.Metrics) != "json")
   {
     Usage("--metrics needs a .json file, got '" + o.Metrics + "'");
@@ -668,7 +677,7 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
     Usage("--picture needs a .png file, got '" + o.Picture + "'");
   }
   std::set<std::string> outputs;
-  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+  for (const std::string* path : { &o.Output, &o.Surface, &o.Mesh, &o.Metrics, &o.Picture })
   {
     if (!path->empty() && !outputs.insert(*path).second)
     {

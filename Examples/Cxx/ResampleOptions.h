@@ -33,6 +33,7 @@ struct ResampleOptions
 {
   std::string Input, Output;           // positional
   std::string Surface, Metrics, Picture; // optional outputs ("" = none)
+  std::string Mesh; // --mesh FILE: the remesh of the resampled points (vtkSOLTRemesher)
   std::string Reference;               // --reference FILE: the metrics' mesh ("" = the input)
   std::string ColorBy;                 // --color-by NAME: the picture's colours (CloudColoring.h)
   bool Quiet = false;

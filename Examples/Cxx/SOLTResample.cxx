@@ -11,6 +11,7 @@
 // codes 0 (success), 1 (runtime failure), 2 (usage error).
 #include "CloudColoring.h"
 #include "CloudPicture.h"
+#include "MeshFiles.h"
 #include "MeshTriangles.h"
 #include "OutputPaths.h"
 #include "PointCloudFiles.h"
@@ -495,7 +496,7 @@ private:
 std::unique_ptr<solt_cli::PictureDisplay> CheckBeforeWork(
   const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
 {
-  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+  for (const std::string* path : { &o.Output, &o.Surface, &o.Mesh, &o.Metrics, &o.Picture })
   {
     if (!path->empty())
     {
@@ -577,7 +578,8 @@ ThreadSetting ConfigureThreads(int requested, VTKMessageCapture* capture)
 // Everything a run produced, for the writers, the metrics JSON and the summary.
 struct Timings
 {
-  double Read = 0.0, Solt = 0.0, Resample = 0.0, Metrics = 0.0, Picture = 0.0, Write = 0.0;
+  double Read = 0.0, Solt = 0.0, Resample = 0.0, Metrics = 0.0, Picture = 0.0, Write = 0.0,
+         Remesh = 0.0;
 };
 
 struct RunResult
@@ -596,6 +598,7 @@ struct RunResult
   vtkPolyData* Surface = nullptr; ///< the resampled surface: the SOLT or InputTriangles
   vtkPolyData* Resampled = nullptr;
   vtkSmartPointer<vtkTable> MetricsInput, MetricsSurface, Histogram;
+  vtkSmartPointer<vtkPolyData> Mesh; ///< with --mesh: the remesh of Resampled
   Timings Time;
   std::unique_ptr<solt_cli::PictureDisplay> Display; ///< with --picture
 };
@@ -932,6 +935,7 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
     .Add("resample_stages", resampleStages.Str())
     .Add("metrics", r.Time.Metrics)
     .Add("picture", r.Time.Picture)
+    .Add("remesh", r.Time.Remesh)
     .Add("write", r.Time.Write)
     .Add("total_before_json", totalBeforeJson);
   return timings.Str();
@@ -1060,6 +1064,10 @@ void WriteOutputs(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCa
     }
     solt_cli::WritePolyData(surface, o.Surface, solt_cli::Extension(o.Surface), staged, capture);
   }
+  if (r.Mesh)
+  {
+    solt_cli::WriteMesh(r.Mesh, o.Mesh, solt_cli::Extension(o.Mesh), staged, capture);
+  }
   r.Time.Write = lap.Lap();
   if (!o.Metrics.empty())
   {
@@ -1113,12 +1121,16 @@ void PrintSummary(const solt_cli::ResampleOptions& o, const RunResult& r,
               << (r.FromInput ? " on the input mesh\n" : " on the SOLT\n");
   }
   const Timings& t = r.Time;
-  std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, metrics %.3f, picture %.3f, "
-              "write %.3f, total %.3f (%d thread(s), %s)\n",
-    t.Read, t.Solt, t.Resample, t.Metrics, t.Picture, t.Write, totalTime, r.Threads.Used,
+  if (r.Mesh)
+  {
+    std::cout << "  mesh: " << solt_cli::MeshSummary(r.Mesh) << "\n";
+  }
+  std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, remesh %.3f, metrics %.3f, "
+              "picture %.3f, write %.3f, total %.3f (%d thread(s), %s)\n",
+    t.Read, t.Solt, t.Resample, t.Remesh, t.Metrics, t.Picture, t.Write, totalTime, r.Threads.Used,
     r.Threads.Backend.c_str());
   std::fflush(stdout);
-  for (const std::string* path : { &o.Output, &o.Surface, &o.Metrics, &o.Picture })
+  for (const std::string* path : { &o.Output, &o.Surface, &o.Mesh, &o.Metrics, &o.Picture })
   {
     if (!path->empty())
     {
@@ -1165,6 +1177,12 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   r.Time.Solt = lap.Lap();
   Resample(o, r, abortOnInterrupt, capture);
   r.Time.Resample = lap.Lap();
+  if (!o.Mesh.empty())
+  {
+    r.Mesh = solt_cli::RemeshCloud(r.Resampled, abortOnInterrupt);
+    CheckStage(capture, "remeshing");
+    r.Time.Remesh = lap.Lap();
+  }
   if (!o.Metrics.empty())
   {
     Measure(o, r, abortOnInterrupt, capture);
@@ -1191,7 +1209,8 @@ int main(int argc, char* argv[])
     {
       // An output spelled as another path to the input or to another output.
       const std::vector<solt_cli::NamedPath> outputs = { { "OUTPUT", options.Output },
-        { "--surface", options.Surface }, { "--metrics", options.Metrics },
+        { "--surface", options.Surface }, { "--mesh", options.Mesh },
+        { "--metrics", options.Metrics },
         { "--picture", options.Picture } };
       solt_cli::CheckDistinctFiles({ "the input", options.Input }, outputs);
       if (!options.Reference.empty())

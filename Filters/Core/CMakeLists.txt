@@ -40,6 +40,7 @@ add_library(SOLTCore STATIC
   LASFormat.cxx
   LASWriter.cxx
   LocalTriangulation.cxx
+  OrientedMesh.cxx
   OutlierDetection.cxx
   NeighborSelection.cxx
   Neighborhoods.cxx
@@ -48,6 +49,8 @@ add_library(SOLTCore STATIC
   PlanePairScores.cxx
   PointGrid.cxx
   PointKdTree.cxx
+  Remesher.cxx
+  RemeshSteps.cxx
   ResamplingMetrics.cxx
   Sampler.cxx
   SamplingPlan.cxx

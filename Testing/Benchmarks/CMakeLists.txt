@@ -11,3 +11,6 @@ target_link_libraries(BenchmarkFeatures PRIVATE SOLT::Filters VTK::IOPLY VTK::Co
 
 add_executable(BenchmarkLAS BenchmarkLAS.cxx)
 target_link_libraries(BenchmarkLAS PRIVATE SOLT::Filters SOLT::Core VTK::CommonCore)
+
+add_executable(BenchmarkRemesh BenchmarkRemesh.cxx)
+target_link_libraries(BenchmarkRemesh PRIVATE SOLT::Filters SOLT::Core VTK::IOPLY VTK::CommonCore)

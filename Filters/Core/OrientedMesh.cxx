@@ -1,0 +1,364 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "OrientedMesh.h"
+
+#include <algorithm>
+#include <numeric>
+#include <utility>
+
+namespace solt
+{
+namespace
+{
+//------------------------------------------------------------------------------
+// Union-find with path halving over [0, n).
+struct DisjointSets
+{
+  std::vector<std::int64_t> Parent;
+  explicit DisjointSets(std::int64_t n)
+    : Parent(static_cast<std::size_t>(n))
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+  }
+  std::int64_t Find(std::int64_t x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  bool Unite(std::int64_t a, std::int64_t b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a == b)
+    {
+      return false;
+    }
+    this->Parent[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+};
+
+//------------------------------------------------------------------------------
+// The other two vertices of triangle t seen from v, in winding order (v, *b, *c).
+void Opposite(const Index* t, Index v, Index* b, Index* c)
+{
+  const int i = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+  *b = t[(i + 1) % 3];
+  *c = t[(i + 2) % 3];
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+OrientedMesh::OrientedMesh(const double* points, Index n)
+  : Points(points)
+  , N(n)
+  , VertexTris(static_cast<std::size_t>(n))
+{
+}
+
+//------------------------------------------------------------------------------
+bool OrientedMesh::CanAdd(Index a, Index b, Index c) const
+{
+  return a != b && b != c && c != a && this->EdgeOwner(a, b) < 0 && this->EdgeOwner(b, c) < 0 &&
+    this->EdgeOwner(c, a) < 0;
+}
+
+//------------------------------------------------------------------------------
+std::int64_t OrientedMesh::Add(Index a, Index b, Index c)
+{
+  const std::int64_t t = static_cast<std::int64_t>(this->Alive.size());
+  this->Tris.insert(this->Tris.end(), { a, b, c });
+  this->Alive.push_back(1);
+  this->HalfEdges[Key(a, b)] = t;
+  this->HalfEdges[Key(b, c)] = t;
+  this->HalfEdges[Key(c, a)] = t;
+  for (const Index v : { a, b, c })
+  {
+    this->VertexTris[v].push_back(t);
+  }
+  ++this->Count;
+  return t;
+}
+
+//------------------------------------------------------------------------------
+void OrientedMesh::Remove(std::int64_t t)
+{
+  if (!this->Alive[t])
+  {
+    return;
+  }
+  this->Alive[t] = 0;
+  --this->Count;
+  const Index* v = this->Triangle(t);
+  for (int k = 0; k < 3; ++k)
+  {
+    this->HalfEdges.erase(Key(v[k], v[(k + 1) % 3]));
+    auto& list = this->VertexTris[v[k]];
+    list.erase(std::find(list.begin(), list.end(), t));
+  }
+}
+
+//------------------------------------------------------------------------------
+int OrientedMesh::Fans(Index v, std::vector<int>& fan) const
+{
+  // Triangle (v, b, c) is followed around v by the triangle that holds v -> c (its
+  // (v, c, d)); directed edges are unique, so the umbrella splits into chains and at most
+  // one cycle per fan. Fans are the connected runs.
+  const auto& tris = this->VertexTris[v];
+  const int m = static_cast<int>(tris.size());
+  fan.assign(m, -1);
+  int fans = 0;
+  for (int i = 0; i < m; ++i)
+  {
+    if (fan[i] >= 0)
+    {
+      continue;
+    }
+    // Walk backwards to the start of the chain (or around the cycle), then forwards.
+    int start = i;
+    for (int steps = 0; steps < m; ++steps)
+    {
+      Index b, c;
+      Opposite(this->Triangle(tris[start]), v, &b, &c);
+      const std::int64_t prev = this->EdgeOwner(b, v); // (v, x, b) holds b -> v
+      if (prev < 0)
+      {
+        break;
+      }
+      const int j = static_cast<int>(std::find(tris.begin(), tris.end(), prev) - tris.begin());
+      if (j == i)
+      {
+        break;
+      }
+      start = j;
+    }
+    int cur = start;
+    while (cur >= 0 && fan[cur] < 0)
+    {
+      fan[cur] = fans;
+      Index b, c;
+      Opposite(this->Triangle(tris[cur]), v, &b, &c);
+      const std::int64_t next = this->EdgeOwner(v, c);
+      cur = next < 0 ? -1 : static_cast<int>(std::find(tris.begin(), tris.end(), next) - tris.begin());
+    }
+    ++fans;
+  }
+  return fans;
+}
+
+//------------------------------------------------------------------------------
+std::int64_t OrientedMesh::RepairVertices()
+{
+  std::int64_t removed = 0;
+  std::vector<Index> work(static_cast<std::size_t>(this->N));
+  std::iota(work.begin(), work.end(), 0);
+  std::vector<std::uint8_t> queued(static_cast<std::size_t>(this->N), 1);
+  std::vector<int> fan, size;
+  for (std::size_t w = 0; w < work.size(); ++w)
+  {
+    const Index v = work[w];
+    queued[v] = 0;
+    const int fans = this->Fans(v, fan);
+    if (fans <= 1)
+    {
+      continue;
+    }
+    size.assign(fans, 0);
+    for (const int f : fan)
+    {
+      ++size[f];
+    }
+    // Fans are numbered from the lowest slot position, so the first maximum is the tie rule.
+    const int keep = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+    std::vector<std::int64_t> drop;
+    const auto& tris = this->VertexTris[v];
+    for (std::size_t i = 0; i < tris.size(); ++i)
+    {
+      if (fan[i] != keep)
+      {
+        drop.push_back(tris[i]);
+      }
+    }
+    for (const std::int64_t t : drop)
+    {
+      const Index* tv = this->Triangle(t);
+      for (int k = 0; k < 3; ++k)
+      {
+        if (tv[k] != v && !queued[tv[k]])
+        {
+          queued[tv[k]] = 1;
+          work.push_back(tv[k]);
+        }
+      }
+      this->Remove(t);
+      ++removed;
+    }
+  }
+  return removed;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::vector<Index>> OrientedMesh::BoundaryLoops() const
+{
+  // next[a] = b for the boundary edge a -> b (one per vertex after RepairVertices).
+  std::vector<Index> next(static_cast<std::size_t>(this->N), -1);
+  for (std::int64_t t = 0; t < this->GetNumberOfSlots(); ++t)
+  {
+    if (!this->Alive[t])
+    {
+      continue;
+    }
+    const Index* v = this->Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      const Index a = v[k], b = v[(k + 1) % 3];
+      if (this->EdgeOwner(b, a) < 0)
+      {
+        next[a] = b;
+      }
+    }
+  }
+  std::vector<std::vector<Index>> loops;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(this->N), 0);
+  for (Index s = 0; s < this->N; ++s)
+  {
+    if (next[s] < 0 || seen[s])
+    {
+      continue;
+    }
+    std::vector<Index> loop;
+    Index v = s;
+    while (v >= 0 && !seen[v])
+    {
+      seen[v] = 1;
+      loop.push_back(v);
+      v = next[v];
+    }
+    if (v == s)
+    {
+      loops.push_back(std::move(loop));
+    }
+  }
+  return loops;
+}
+
+//------------------------------------------------------------------------------
+std::vector<Index> OrientedMesh::Compact() const
+{
+  std::vector<Index> out;
+  out.reserve(3 * static_cast<std::size_t>(this->Count));
+  for (std::int64_t t = 0; t < this->GetNumberOfSlots(); ++t)
+  {
+    if (this->Alive[t])
+    {
+      out.insert(out.end(), this->Tris.begin() + 3 * t, this->Tris.begin() + 3 * t + 3);
+    }
+  }
+  return out;
+}
+
+//------------------------------------------------------------------------------
+MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
+{
+  MeshTopology topo;
+  const std::int64_t numTris = static_cast<std::int64_t>(triangles.size() / 3);
+  topo.Triangles = numTris;
+  // Undirected edges (a < b) with their triangle counts.
+  std::vector<std::pair<std::uint64_t, std::int64_t>> edges;
+  edges.reserve(3 * static_cast<std::size_t>(numTris));
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Index a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      edges.emplace_back(OrientedMesh::Key(std::min(a, b), std::max(a, b)), t);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  DisjointSets vertices(n), boundary(n);
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(n), 0), onBoundary(n, 0),
+    onBadEdge(n, 0);
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j].first == edges[i].first)
+    {
+      ++j;
+    }
+    const Index a = static_cast<Index>(edges[i].first >> 32);
+    const Index b = static_cast<Index>(edges[i].first & 0xffffffffu);
+    ++topo.Edges;
+    vertices.Unite(a, b);
+    used[a] = used[b] = 1;
+    if (j - i == 1)
+    {
+      boundary.Unite(a, b);
+      onBoundary[a] = onBoundary[b] = 1;
+    }
+    else if (j - i > 2)
+    {
+      ++topo.NonManifoldEdges;
+      onBadEdge[a] = onBadEdge[b] = 1;
+    }
+    i = j;
+  }
+  // Vertex umbrellas: triangles around v joined when they share an edge v - x.
+  std::vector<std::vector<std::pair<Index, std::int64_t>>> around(static_cast<std::size_t>(n));
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Index v = triangles[3 * t + k];
+      around[v].emplace_back(triangles[3 * t + (k + 1) % 3], t);
+      around[v].emplace_back(triangles[3 * t + (k + 2) % 3], t);
+    }
+  }
+  for (Index v = 0; v < n; ++v)
+  {
+    if (!used[v])
+    {
+      continue;
+    }
+    ++topo.UsedPoints;
+    if (vertices.Find(v) == v)
+    {
+      ++topo.Components;
+    }
+    if (onBoundary[v] && boundary.Find(v) == v)
+    {
+      ++topo.BoundaryLoops;
+    }
+    auto& list = around[v];
+    std::sort(list.begin(), list.end());
+    std::vector<std::int64_t> tris;
+    for (const auto& e : list)
+    {
+      tris.push_back(e.second);
+    }
+    std::sort(tris.begin(), tris.end());
+    tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+    DisjointSets fans(static_cast<std::int64_t>(tris.size()));
+    std::int64_t groups = static_cast<std::int64_t>(tris.size());
+    auto local = [&tris](std::int64_t t) {
+      return std::lower_bound(tris.begin(), tris.end(), t) - tris.begin();
+    };
+    for (std::size_t i = 1; i < list.size(); ++i)
+    {
+      if (list[i].first == list[i - 1].first && fans.Unite(local(list[i].second), local(list[i - 1].second)))
+      {
+        --groups;
+      }
+    }
+    if (groups > 1 || onBadEdge[v])
+    {
+      ++topo.NonManifoldVertices;
+    }
+  }
+  const double chi = static_cast<double>(topo.UsedPoints - topo.Edges + numTris);
+  topo.Genus = (2.0 * topo.Components - topo.BoundaryLoops - chi) / 2.0;
+  return topo;
+}
+} // namespace solt

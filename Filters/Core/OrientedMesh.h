@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file OrientedMesh.h
+ * @brief A triangle mesh being edited under one invariant: every directed edge belongs to
+ * at most one triangle. Each edge then has at most two triangles, wound in opposite
+ * directions (edge-manifold and consistently oriented); the Remesher's steps
+ * (Remesher.h) add and remove triangles through it. VTK-free.
+ *
+ * Also: the fans of a vertex (its umbrella split into maximal runs of triangles that share
+ * edges), the repair that keeps only the largest fan of every vertex, boundary loops, and
+ * the topology counters of the final mesh.
+ *
+ * Memory: a hash map entry per directed edge and a per-vertex list of triangles.
+ * Sequential; deterministic (no iteration over the hash map decides anything).
+ */
+#ifndef solt_OrientedMesh_h
+#define solt_OrientedMesh_h
+
+#include "Neighborhoods.h"
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace solt
+{
+class OrientedMesh
+{
+public:
+  OrientedMesh(const double* points, Index n);
+
+  static std::uint64_t Key(Index a, Index b)
+  {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+      static_cast<std::uint32_t>(b);
+  }
+  /// The triangle that holds the directed edge a -> b, or -1.
+  std::int64_t EdgeOwner(Index a, Index b) const
+  {
+    const auto it = this->HalfEdges.find(Key(a, b));
+    return it == this->HalfEdges.end() ? -1 : it->second;
+  }
+  bool HasEdge(Index a, Index b) const
+  {
+    return this->EdgeOwner(a, b) >= 0 || this->EdgeOwner(b, a) >= 0;
+  }
+  /// a -> b is a boundary edge: it has a triangle, b -> a has none.
+  bool IsBoundary(Index a, Index b) const
+  {
+    return this->EdgeOwner(a, b) >= 0 && this->EdgeOwner(b, a) < 0;
+  }
+  /// Whether (a, b, c) can be added: distinct vertices, no directed edge used.
+  bool CanAdd(Index a, Index b, Index c) const;
+  /// Adds (a, b, c) (CanAdd must hold); returns its id.
+  std::int64_t Add(Index a, Index b, Index c);
+  void Remove(std::int64_t t);
+  bool IsAlive(std::int64_t t) const { return this->Alive[t] != 0; }
+  const Index* Triangle(std::int64_t t) const { return this->Tris.data() + 3 * t; }
+  std::int64_t GetNumberOfSlots() const { return static_cast<std::int64_t>(this->Alive.size()); }
+  std::int64_t GetNumberOfTriangles() const { return this->Count; }
+  const std::vector<std::int64_t>& TrianglesOf(Index v) const { return this->VertexTris[v]; }
+  Index GetNumberOfPoints() const { return this->N; }
+  const double* Point(Index v) const { return this->Points + 3 * static_cast<std::size_t>(v); }
+
+  /// The fans of v: fan[i] for each triangle TrianglesOf(v)[i]; returns the fan count.
+  int Fans(Index v, std::vector<int>& fan) const;
+  /// Keeps only the largest fan (most triangles; ties: the fan of the lowest triangle id)
+  /// of every vertex, repeating on the vertices it touches. Returns the triangles removed.
+  std::int64_t RepairVertices();
+  /// Boundary loops: each a list of vertices v0, v1, ... with boundary edges vi -> vi+1
+  /// (after RepairVertices, so a vertex has at most one outgoing boundary edge).
+  std::vector<std::vector<Index>> BoundaryLoops() const;
+  /// The live triangles, compacted, in slot order.
+  std::vector<Index> Compact() const;
+
+private:
+  const double* Points;
+  Index N;
+  std::vector<Index> Tris;
+  std::vector<std::uint8_t> Alive;
+  std::int64_t Count = 0;
+  std::unordered_map<std::uint64_t, std::int64_t> HalfEdges;
+  std::vector<std::vector<std::int64_t>> VertexTris;
+};
+
+struct MeshTopology
+{
+  std::int64_t NonManifoldEdges = 0, NonManifoldVertices = 0, BoundaryLoops = 0,
+               Components = 0, Edges = 0, UsedPoints = 0, Triangles = 0;
+  double Genus = 0.0;
+};
+/// Counts of any triangle list (3 ids per triangle, ids in [0, n)): edges with more than two
+/// triangles or used twice in one direction, vertices whose umbrella is not one fan (or that
+/// sit on a non-manifold edge), boundary loops (closed walks of boundary edges), connected
+/// components, and the genus by Euler's formula (2C - B - (V - E + F)) / 2.
+MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n);
+} // namespace solt
+
+#endif

@@ -1,0 +1,318 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Remesher.h"
+
+#include "LocalTriangulation.h"
+#include "OrientedMesh.h"
+#include "PointGrid.h"
+#include "RemeshSteps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace solt
+{
+namespace
+{
+//------------------------------------------------------------------------------
+// The smallest angle of triangle (a, b, c), in degrees (0 for a degenerate one).
+double MinimumAngle(const double* a, const double* b, const double* c)
+{
+  const double* v[3] = { a, b, c };
+  double best = 180.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* p = v[k];
+    const double* q = v[(k + 1) % 3];
+    const double* r = v[(k + 2) % 3];
+    double u[3], w[3];
+    for (int c2 = 0; c2 < 3; ++c2)
+    {
+      u[c2] = q[c2] - p[c2];
+      w[c2] = r[c2] - p[c2];
+    }
+    const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
+                 cz = u[0] * w[1] - u[1] * w[0];
+    const double dot = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+    const double angle = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot);
+    best = std::min(best, angle * 180.0 / 3.14159265358979323846);
+  }
+  return best;
+}
+
+//------------------------------------------------------------------------------
+// The fan triangles of every point (step 1): all multiplicities, wound like the oriented
+// normals. Progress 0 to 0.5. Returns false on abort.
+struct Candidates
+{
+  std::vector<Index> Triangles;
+  std::vector<std::uint8_t> Multiplicity;
+};
+
+bool ComputeCandidates(const double* points, Index n, const RemeshOptions& options,
+  const Execution& ex, const PointGrid& grid, Candidates& out)
+{
+  const int k = std::max(3, std::min({ options.NumberOfNeighbors, LocalTriangulation::MaxNeighbors,
+                              static_cast<int>(n) - 1 }));
+  Neighborhoods nbrs;
+  nbrs.AllocateFixedRows(n, k);
+  bool ok = ex.BatchedFor(n, 0.0, 0.15, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      Index* row = nbrs.Ids.data() + i * k;
+      PadRow(static_cast<Index>(i), n, grid.FindKNearest(static_cast<Index>(i), k, row), k, row);
+    }
+  });
+  LocalTriangulationOptions lto;
+  lto.TangentThreshold = options.TangentThreshold;
+  lto.MinimumMultiplicity = 1;
+  LocalTriangulation lt(points, nullptr, n, nbrs, lto);
+  lt.SetCandidateSearch(
+    [&grid](Index p, int count, Index* ids) { return grid.FindKNearest(p, count, ids); });
+  using LT = LocalTriangulation;
+  auto stage = [&](void (LT::*f)(Index, Index), double p0, double p1, std::int64_t count) {
+    ok = ok && ex.BatchedFor(count, p0, p1, [&](std::int64_t b, std::int64_t e) {
+      (lt.*f)(static_cast<Index>(b), static_cast<Index>(e));
+    });
+  };
+  stage(&LT::ComputeTangentPlanes, 0.15, 0.2, n);
+  stage(&LT::SeparateSheets, 0.2, 0.22, n);
+  stage(&LT::BuildFans, 0.22, 0.32, n);
+  if (ok)
+  {
+    stage(&LT::WidenOpenFans, 0.32, 0.35, lt.CollectOpenFans());
+  }
+  stage(&LT::ApplySheetNormals, 0.35, 0.35, n);
+  stage(&LT::CountProposals, 0.35, 0.37, n);
+  if (ok)
+  {
+    lt.PrepareProposalBuckets();
+  }
+  stage(&LT::FillProposals, 0.37, 0.4, n);
+  stage(&LT::SortProposalBuckets, 0.4, 0.43, n);
+  if (ok)
+  {
+    lt.PrepareTriangles();
+  }
+  stage(&LT::EmitTriangles, 0.43, 0.46, n);
+  if (!ok)
+  {
+    return false;
+  }
+  lt.ReleaseProposals();
+  lt.OrientNormals();
+  ex.For(0, lt.GetNumberOfTriangles(), [&](std::int64_t b, std::int64_t e) { lt.OrientTriangles(b, e); });
+  out.Triangles.assign(lt.GetTriangles().begin(), lt.GetTriangles().end());
+  out.Multiplicity.assign(lt.GetMultiplicity().begin(), lt.GetMultiplicity().end());
+  ex.Report(0.5);
+  return !ex.Aborted();
+}
+
+//------------------------------------------------------------------------------
+// Step 2: greedy consensus selection, then gap closing by the candidates below the
+// consensus (repeated while it adds triangles, at most 4 passes).
+void SelectTriangles(const double* points, const Candidates& cand, const RemeshOptions& options,
+  const Execution& ex, OrientedMesh& mesh, RemeshResult& result)
+{
+  const std::int64_t m = static_cast<std::int64_t>(cand.Multiplicity.size());
+  std::vector<float> quality(static_cast<std::size_t>(m));
+  ex.For(0, m, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t t = b; t < e; ++t)
+    {
+      const Index* v = cand.Triangles.data() + 3 * t;
+      quality[t] = static_cast<float>(MinimumAngle(points + 3 * static_cast<std::size_t>(v[0]),
+        points + 3 * static_cast<std::size_t>(v[1]), points + 3 * static_cast<std::size_t>(v[2])));
+    }
+  });
+  std::vector<std::int64_t> order(static_cast<std::size_t>(m));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
+    if (cand.Multiplicity[a] != cand.Multiplicity[b])
+    {
+      return cand.Multiplicity[a] > cand.Multiplicity[b];
+    }
+    return quality[a] != quality[b] ? quality[a] > quality[b] : a < b;
+  });
+  std::size_t first = 0;
+  for (; first < order.size(); ++first)
+  {
+    const std::int64_t t = order[first];
+    if (cand.Multiplicity[t] < options.MinimumMultiplicity)
+    {
+      break;
+    }
+    const Index* v = cand.Triangles.data() + 3 * t;
+    if (mesh.CanAdd(v[0], v[1], v[2]))
+    {
+      mesh.Add(v[0], v[1], v[2]);
+      ++result.ConsensusTriangles;
+    }
+  }
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    std::int64_t added = 0;
+    for (std::size_t i = first; i < order.size(); ++i)
+    {
+      const Index* v = cand.Triangles.data() + 3 * order[i];
+      if (!mesh.CanAdd(v[0], v[1], v[2]))
+      {
+        continue;
+      }
+      int closes = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        closes += mesh.EdgeOwner(v[(k + 1) % 3], v[k]) >= 0 ? 1 : 0;
+      }
+      if (closes >= options.GapEdges)
+      {
+        mesh.Add(v[0], v[1], v[2]);
+        ++added;
+      }
+    }
+    result.GapTriangles += added;
+    if (added == 0)
+    {
+      break;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Step 6: closed components to a positive signed volume, open ones to the input normals
+// (when given). Returns the triangles, compacted, with the flips applied.
+std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* points,
+  const double* normals, Index n, std::int64_t* flipped)
+{
+  std::vector<Index> tris = mesh.Compact();
+  const std::int64_t numTris = static_cast<std::int64_t>(tris.size() / 3);
+  std::vector<Index> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](Index x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    for (int k = 1; k < 3; ++k)
+    {
+      const Index a = find(tris[3 * t]), b = find(tris[3 * t + k]);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  // Per component root: open?, signed volume (about the origin: the points are centred),
+  // agreement with the normals.
+  std::vector<std::uint8_t> open(static_cast<std::size_t>(n), 0);
+  std::vector<double> volume(static_cast<std::size_t>(n), 0.0), agree(n, 0.0);
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    const Index* v = tris.data() + 3 * t;
+    const Index root = find(v[0]);
+    const double* a = points + 3 * static_cast<std::size_t>(v[0]);
+    const double* b = points + 3 * static_cast<std::size_t>(v[1]);
+    const double* c = points + 3 * static_cast<std::size_t>(v[2]);
+    double u[3], w[3], x[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      u[i] = b[i] - a[i];
+      w[i] = c[i] - a[i];
+    }
+    x[0] = u[1] * w[2] - u[2] * w[1];
+    x[1] = u[2] * w[0] - u[0] * w[2];
+    x[2] = u[0] * w[1] - u[1] * w[0];
+    volume[root] += (a[0] * x[0] + a[1] * x[1] + a[2] * x[2]) / 6.0;
+    for (int k = 0; k < 3 && normals; ++k)
+    {
+      const double* nv = normals + 3 * static_cast<std::size_t>(v[k]);
+      agree[root] += nv[0] * x[0] + nv[1] * x[1] + nv[2] * x[2];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      open[root] |= mesh.IsBoundary(v[k], v[(k + 1) % 3]) ? 1 : 0;
+    }
+  }
+  std::vector<std::uint8_t> flip(static_cast<std::size_t>(n), 0);
+  for (Index r = 0; r < n; ++r)
+  {
+    if (parent[r] == r)
+    {
+      flip[r] = open[r] ? (agree[r] < 0.0) : (volume[r] < 0.0);
+      *flipped += flip[r] && !mesh.TrianglesOf(r).empty() ? 1 : 0;
+    }
+  }
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    if (flip[find(tris[3 * t])])
+    {
+      std::swap(tris[3 * t + 1], tris[3 * t + 2]);
+    }
+  }
+  return tris;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool Remesher::Run(const double* points, const double* normals, Index n,
+  const RemeshOptions& options, const Execution& ex, RemeshResult& result)
+{
+  result = RemeshResult();
+  if (n < 3)
+  {
+    result.UnusedPoints = std::max<Index>(0, n);
+    return true;
+  }
+  PointGrid grid(points, n);
+  OrientedMesh mesh(points, n);
+  {
+    Candidates cand;
+    if (!ComputeCandidates(points, n, options, ex, grid, cand))
+    {
+      return false;
+    }
+    result.CandidateTriangles = static_cast<std::int64_t>(cand.Multiplicity.size());
+    SelectTriangles(points, cand, options, ex, mesh, result);
+  }
+  ex.Report(0.65);
+  result.NonManifoldVertexRepairs = mesh.RepairVertices();
+  if (ex.Aborted())
+  {
+    return false;
+  }
+  ex.Report(0.75);
+  if (options.MaximumHoleEdges >= 3)
+  {
+    const HoleFillingCounts holes = FillHoles(mesh, options.MaximumHoleEdges);
+    result.HolesFilled = holes.Filled;
+    result.HoleTriangles = holes.Triangles;
+    result.HolesLeftOpen = holes.LeftOpen;
+  }
+  if (ex.Aborted())
+  {
+    return false;
+  }
+  ex.Report(0.85);
+  if (options.InsertUnusedPoints)
+  {
+    result.InsertedPoints = InsertUnusedPoints(mesh, grid, 1e-6);
+  }
+  // Final check: nothing above may leave a vertex with two fans; if it did, those
+  // triangles go (counted, warned about by the caller).
+  result.RepairDroppedTriangles = mesh.RepairVertices();
+  result.NonManifoldVertexRepairs += result.RepairDroppedTriangles;
+  ex.Report(0.9);
+  result.Triangles = OrientComponents(mesh, points, normals, n, &result.FlippedComponents);
+  const MeshTopology topo = ComputeMeshTopology(result.Triangles, n);
+  result.NonManifoldEdges = topo.NonManifoldEdges;
+  result.NonManifoldVertices = topo.NonManifoldVertices;
+  result.BoundaryLoops = topo.BoundaryLoops;
+  result.Components = topo.Components;
+  result.Edges = topo.Edges;
+  result.UsedPoints = topo.UsedPoints;
+  result.UnusedPoints = n - topo.UsedPoints;
+  result.Genus = topo.Genus;
+  ex.Report(1.0);
+  return true;
+}
+} // namespace solt
