@@ -219,6 +219,7 @@ bool vtkSOLTRemesher::Remesh(
   options.NumberOfNeighbors = this->NumberOfNeighbors;
   options.MinimumMultiplicity = this->MinimumMultiplicity;
   options.GapEdges = this->GapEdges;
+  options.TriangleGuard = this->TriangleGuard;
   options.MaximumHoleEdges = this->MaximumHoleEdges;
   options.InsertUnusedPoints = this->InsertUnusedPoints;
   auto warn = [this](const std::string& text) { vtkWarningMacro(<< text); };
@@ -257,6 +258,7 @@ void vtkSOLTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfNeighbors: " << this->NumberOfNeighbors << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
   os << indent << "GapEdges: " << this->GapEdges << "\n";
+  os << indent << "TriangleGuard: " << this->TriangleGuard << "\n";
   os << indent << "MaximumHoleEdges: " << this->MaximumHoleEdges << "\n";
   os << indent << "InsertUnusedPoints: " << (this->InsertUnusedPoints ? "On" : "Off") << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";

@@ -7,12 +7,13 @@
  * vtkSOLTRemesher turns a point cloud, typically the blue-noise output of
  * vtkBlueNoiseResampler, into a triangle mesh whose vertices are the input points: the
  * Series of Local Triangulations of the cloud (`NumberOfNeighbors` nearest points, default
- * 16, range 3..64) proposes every fan triangle; triangles that at least
+ * 16, range 3..64) proposes every fan triangle but those longer than `TriangleGuard`
+ * (default 2) times the local spacing of their vertices; triangles that at least
  * `MinimumMultiplicity` fans agree on (default 2, range 1..3) are kept greedily (largest
  * minimum angle first) under the rule that no directed edge is used twice, then
  * triangles below the consensus close gaps when at least `GapEdges` (default 2, range
  * 1..3) of their edges border the mesh; a vertex whose umbrella splits into several fans
- * keeps its largest; boundary loops of at most `MaximumHoleEdges` edges (default 24, range
+ * keeps its largest; boundary loops of at most `MaximumHoleEdges` edges (default 12, range
  * 0..1000, 0: no hole filling) are filled by ear cutting unless they bound the surface from
  * outside (a flat disc keeps its rim); with `InsertUnusedPoints` (default on) each point
  * still in no triangle is inserted into the nearest triangle or joined to the nearest
@@ -83,6 +84,14 @@ public:
   ///@}
 
   ///@{
+  /// Triangle guard (default 2, range 0..100, 0: off): a fan triangle whose longest edge
+  /// exceeds this many guard lengths (median distance from a vertex to its fan ring) of
+  /// its vertices is no candidate, so fans do not bridge holes of the sampled surface.
+  vtkSetClampMacro(TriangleGuard, double, 0.0, 100.0);
+  vtkGetMacro(TriangleGuard, double);
+  ///@}
+
+  ///@{
   /// Edges of a triangle below the consensus that must border the mesh for it to be
   /// kept as a gap filler (default 2).
   vtkSetClampMacro(GapEdges, int, 1, 3);
@@ -90,7 +99,7 @@ public:
   ///@}
 
   ///@{
-  /// Longest boundary loop (in edges) that is filled as a hole (default 24; 0: none).
+  /// Longest boundary loop (in edges) that is filled as a hole (default 12; 0: none).
   vtkSetClampMacro(MaximumHoleEdges, int, 0, 1000);
   vtkGetMacro(MaximumHoleEdges, int);
   ///@}
@@ -125,7 +134,8 @@ protected:
   int NumberOfNeighbors = 16;
   int MinimumMultiplicity = 2;
   int GapEdges = 2;
-  int MaximumHoleEdges = 24;
+  double TriangleGuard = 2.0;
+  int MaximumHoleEdges = 12;
   bool InsertUnusedPoints = true;
 
   vtkIdType NumberOfNonManifoldEdges = 0;

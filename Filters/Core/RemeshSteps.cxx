@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace solt
 {
@@ -227,6 +228,7 @@ HoleFillingCounts FillHoles(OrientedMesh& mesh, int maxEdges)
     // of the triangles along the loop (otherwise the loop bounds the surface from outside).
     std::vector<Index> poly(loop.rbegin(), loop.rend());
     double fill[3] = { 0.0, 0.0, 0.0 }, around[3] = { 0.0, 0.0, 0.0 };
+    std::set<std::int64_t> owners;
     for (std::size_t i = 0; i < m; ++i)
     {
       const double* p = mesh.Point(poly[i]);
@@ -235,6 +237,7 @@ HoleFillingCounts FillHoles(OrientedMesh& mesh, int maxEdges)
       fill[1] += (p[2] - q[2]) * (p[0] + q[0]);
       fill[2] += (p[0] - q[0]) * (p[1] + q[1]);
       const std::int64_t owner = mesh.EdgeOwner(loop[i], loop[(i + 1) % m]);
+      owners.insert(owner);
       const Index* t = mesh.Triangle(owner);
       double tn[3];
       TriangleNormal(mesh.Point(t[0]), mesh.Point(t[1]), mesh.Point(t[2]), tn);
@@ -245,7 +248,10 @@ HoleFillingCounts FillHoles(OrientedMesh& mesh, int maxEdges)
       }
     }
     const double fillLength = std::sqrt(Dot(fill, fill));
-    if (!(fillLength > 0.0) || Dot(fill, around) <= 0.0)
+    // A loop of 3 or 4 edges is a hole unless it bounds a piece of 1 or 2 triangles; its
+    // neighbours' normals are no guide there (at a sharp corner they sum against it).
+    if (!(fillLength > 0.0) ||
+      (m <= 4 ? owners.size() < m - 1 : Dot(fill, around) <= 0.0))
     {
       ++counts.LeftOpen;
       continue;

@@ -66,6 +66,7 @@ bool ComputeCandidates(const double* points, Index n, const RemeshOptions& optio
   LocalTriangulationOptions lto;
   lto.TangentThreshold = options.TangentThreshold;
   lto.MinimumMultiplicity = 1;
+  lto.TriangleGuard = options.TriangleGuard;
   LocalTriangulation lt(points, nullptr, n, nbrs, lto);
   lt.SetCandidateSearch(
     [&grid](Index p, int count, Index* ids) { return grid.FindKNearest(p, count, ids); });
@@ -82,6 +83,8 @@ bool ComputeCandidates(const double* points, Index n, const RemeshOptions& optio
   {
     stage(&LT::WidenOpenFans, 0.32, 0.35, lt.CollectOpenFans());
   }
+  stage(&LT::ComputeGuardLengths, 0.35, 0.35, n);
+  stage(&LT::GuardFans, 0.35, 0.35, n);
   stage(&LT::ApplySheetNormals, 0.35, 0.35, n);
   stage(&LT::CountProposals, 0.35, 0.37, n);
   if (ok)

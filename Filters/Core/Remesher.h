@@ -8,9 +8,10 @@
  * Steps (`Remesher::Run`):
  *  1. **Candidates**: the k nearest neighbours (PointGrid) and the Series of Local
  *     Triangulations (LocalTriangulation.h, all fan triangles, MinimumMultiplicity 1, with
- *     sector completion and normal orientation): every fan triangle is a candidate with its
- *     multiplicity m (1..3 fans of its vertices proposed it), wound like the oriented
- *     normals.
+ *     sector completion, the triangle guard `TriangleGuard` and normal orientation): every fan
+ *     triangle is a candidate with its multiplicity m (1..3 fans of its vertices proposed
+ *     it), wound like the oriented normals. The guard drops fan triangles much longer than
+ *     the local spacing, so fans do not bridge true holes (the bunny's base).
  *  2. **Consensus selection** (greedy, deterministic): candidates by decreasing m, then by
  *     decreasing minimum angle, then by vertex ids; a candidate is kept when none of its
  *     three directed edges is used yet (so every edge has at most two triangles, wound in
@@ -22,9 +23,10 @@
  *  4. **Hole filling**: boundary loops of at most `MaximumHoleEdges` edges are triangulated
  *     by ear cutting (the ear of largest minimum angle among those that are convex about
  *     the loop's normal and hold no other loop vertex in the loop's plane, and whose new
- *     edge is not an edge of the mesh). A loop is left open when its reversed winding
- *     disagrees with the triangles around it (an outer boundary, not a hole: a flat disc
- *     stays a disc) or when no valid ear is left.
+ *     edge is not an edge of the mesh). A loop of more than 4 edges is left open when its
+ *     reversed winding disagrees with the triangles around it (an outer boundary, not a
+ *     hole: a flat disc stays a disc); one of 3 or 4 edges when it bounds a piece of 1 or 2
+ *     triangles; any loop when no valid ear is left.
  *  5. **Unused points**: a point in no triangle (its fans never reached consensus) is
  *     inserted in the nearest triangle (1-to-3 split) when it projects inside it, or joined
  *     to the nearest boundary edge; a point within the degeneracy tolerance of a used
@@ -57,9 +59,12 @@ struct RemeshOptions
   int NumberOfNeighbors = 16;   ///< k of the fans (3..64)
   int MinimumMultiplicity = 2;  ///< consensus: fans that must agree on a triangle (1..3)
   int GapEdges = 2;             ///< boundary edges a non-consensus candidate must close (1..3)
-  int MaximumHoleEdges = 24;    ///< longest boundary loop filled (0: no hole filling)
+  int MaximumHoleEdges = 12;    ///< longest boundary loop filled (0: no hole filling)
   bool InsertUnusedPoints = true; ///< step 5
   double TangentThreshold = 0.5;  ///< the fans' tangent similarity filter
+  /// LocalTriangulation's triangle guard: a fan triangle longer than this many guard
+  /// lengths of its vertices is no candidate (0: off), so fans do not bridge true holes.
+  double TriangleGuard = 2.0;
 };
 
 struct RemeshResult

@@ -2,7 +2,10 @@
 // Benchmark of vtkSOLTRemesher on blue-noise resamplings of meshes: topology of the input
 // mesh and of the remesh (genus, boundary loops, components, non-manifold edges and
 // vertices), points used, triangle quality, remesh wall time.
-//   BenchmarkRemesh [--points 20000] [--relax 10] [--seed 0] FILE.ply...
+//   BenchmarkRemesh [--points 20000] [--relax 10] [--seed 0] [--guard G] [--max-hole M]
+//                   [--min-mult M] [--gap-edges E] FILE.ply...
+// (the last four: vtkSOLTRemesher's TriangleGuard, MaximumHoleEdges, MinimumMultiplicity,
+// GapEdges; their defaults when not given)
 // Each FILE's triangles are resampled by vtkBlueNoiseResampler (the points and relaxation
 // given), then remeshed; the remesh is timed alone (median of 3 runs). Prints one
 // Markdown table row per file. A program, not a test.
@@ -53,7 +56,13 @@ double Field(vtkPolyData* mesh, const char* name)
   return a ? a->GetTuple1(0) : -1.0;
 }
 
-void Row(const std::string& path, vtkIdType points, int relax, int seed)
+struct Knobs
+{
+  double Guard = -1.0;
+  int MaxHole = -1, MinMult = -1, GapEdges = -1;
+};
+
+void Row(const std::string& path, vtkIdType points, int relax, int seed, const Knobs& knobs)
 {
   vtkNew<vtkPLYReader> reader;
   reader->SetFileName(path.c_str());
@@ -71,6 +80,22 @@ void Row(const std::string& path, vtkIdType points, int relax, int seed)
   std::vector<double> seconds;
   vtkNew<vtkSOLTRemesher> remesher;
   remesher->SetInputData(cloud);
+  if (knobs.Guard >= 0.0)
+  {
+    remesher->SetTriangleGuard(knobs.Guard);
+  }
+  if (knobs.MaxHole >= 0)
+  {
+    remesher->SetMaximumHoleEdges(knobs.MaxHole);
+  }
+  if (knobs.MinMult >= 0)
+  {
+    remesher->SetMinimumMultiplicity(knobs.MinMult);
+  }
+  if (knobs.GapEdges >= 0)
+  {
+    remesher->SetGapEdges(knobs.GapEdges);
+  }
   for (int run = 0; run < 3; ++run)
   {
     remesher->Modified();
@@ -114,10 +139,20 @@ int main(int argc, char* argv[])
   vtkIdType points = 20000;
   int relax = 10, seed = 0;
   std::vector<std::string> files;
+  Knobs knobs;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if ((arg == "--points" || arg == "--relax" || arg == "--seed") && i + 1 < argc)
+    if (arg == "--guard" && i + 1 < argc)
+    {
+      knobs.Guard = std::atof(argv[++i]);
+    }
+    else if ((arg == "--max-hole" || arg == "--min-mult" || arg == "--gap-edges") && i + 1 < argc)
+    {
+      const int v = std::atoi(argv[++i]);
+      (arg == "--max-hole" ? knobs.MaxHole : arg == "--min-mult" ? knobs.MinMult : knobs.GapEdges) = v;
+    }
+    else if ((arg == "--points" || arg == "--relax" || arg == "--seed") && i + 1 < argc)
     {
       const long long v = std::atoll(argv[++i]);
       if (arg == "--points")
@@ -144,7 +179,7 @@ int main(int argc, char* argv[])
               "%% above 20 deg | remesh s |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& f : files)
   {
-    Row(f, points, relax, seed);
+    Row(f, points, relax, seed, knobs);
   }
   return 0;
 }
