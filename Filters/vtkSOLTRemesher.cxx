@@ -157,6 +157,10 @@ int vtkSOLTRemesher::RequestData(
   this->NumberOfUnusedPoints = numPts - (ok ? result.UsedPoints : 0);
   this->NumberOfInsertedPoints = result.InsertedPoints;
   this->Genus = result.Genus;
+  this->CandidateTime = result.CandidateTime;
+  this->SelectionTime = result.SelectionTime;
+  this->RepairTime = result.RepairTime;
+  this->FinishTime = result.FinishTime;
   vtkFieldData* fd = output->GetFieldData();
   AddCount(fd, "NonManifoldEdges", this->NumberOfNonManifoldEdges);
   AddCount(fd, "NonManifoldVertices", this->NumberOfNonManifoldVertices);
@@ -270,4 +274,8 @@ void vtkSOLTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfUnusedPoints: " << this->NumberOfUnusedPoints << "\n";
   os << indent << "NumberOfInsertedPoints: " << this->NumberOfInsertedPoints << "\n";
   os << indent << "Genus: " << this->Genus << "\n";
+  os << indent << "CandidateTime: " << this->CandidateTime << "\n";
+  os << indent << "SelectionTime: " << this->SelectionTime << "\n";
+  os << indent << "RepairTime: " << this->RepairTime << "\n";
+  os << indent << "FinishTime: " << this->FinishTime << "\n";
 }

@@ -124,6 +124,16 @@ public:
   vtkGetMacro(Genus, double);
   ///@}
 
+  ///@{
+  /// Wall-clock seconds of the last run: the candidate fans (neighbours included), the
+  /// consensus selection, the repairs (vertex repair, hole filling, point insertion), and
+  /// the final check with the orientation and the counters.
+  vtkGetMacro(CandidateTime, double);
+  vtkGetMacro(SelectionTime, double);
+  vtkGetMacro(RepairTime, double);
+  vtkGetMacro(FinishTime, double);
+  ///@}
+
 protected:
   vtkSOLTRemesher();
   ~vtkSOLTRemesher() override;
@@ -147,6 +157,7 @@ protected:
   vtkIdType NumberOfUnusedPoints = 0;
   vtkIdType NumberOfInsertedPoints = 0;
   double Genus = 0.0;
+  double CandidateTime = 0.0, SelectionTime = 0.0, RepairTime = 0.0, FinishTime = 0.0;
 
 private:
   // Validates the input and runs the core; false when there is nothing to mesh (warned)

@@ -330,6 +330,75 @@
       </Hints>
     </SourceProxy>
     <!-- ================================================================== -->
+    <SourceProxy name="SOLTRemesher" class="vtkSOLTRemesher" label="SOLT Remesh">
+      <Documentation
+        long_help="Meshes a resampled point cloud (Blue Noise Resampler's output, with or without Normals): a manifold, consistently oriented triangle mesh on exactly its points, closed where the sampled surface is closed, outward on closed components. Output: the input points, triangles, cell arrays MinimumAngle and Area, field data NonManifoldEdges, NonManifoldVertices, NonManifoldRepairs, HolesFilled, BoundaryLoops, Components, UnusedPoints, InsertedPoints and Genus."
+        short_help="Mesh a resampled point cloud: manifold, oriented, watertight.">
+        The local Delaunay fans of the points (as in SOLT Surface) propose the triangles;
+        those enough fans agree on are kept greedily, best minimum angle first, so that no
+        edge is used twice in one direction (edge-manifold and consistently oriented);
+        triangles below the consensus close gaps; a vertex with several fans keeps its
+        largest; small boundary loops are filled by ear cutting unless they bound the
+        surface from outside; points left in no triangle are inserted. The output never
+        has a non-manifold edge or vertex. The genus and the boundary loops are those of
+        the sampled surface when the point spacing is well below its feature size and
+        thickness (docs/remesh.md).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>A point cloud (typically blue noise); its cells are ignored. Point normals named Normals, when present, orient open surfaces.</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="NumberOfNeighbors" label="Number Of Neighbors"
+        command="SetNumberOfNeighbors" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="3" max="64" />
+        <Documentation>k nearest points of each local fan (3 to 64).</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MinimumMultiplicity" label="Minimum Multiplicity"
+        command="SetMinimumMultiplicity" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="3" />
+        <Documentation>Fans that must propose a triangle for it to be kept by consensus (1 to 3); triangles below only close gaps.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GapEdges" label="Gap Edges"
+        command="SetGapEdges" number_of_elements="1" default_values="2"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="3" />
+        <Documentation>A triangle below the consensus is kept only when at least this many of its edges border the triangles kept so far (1 to 3).</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="TriangleGuard" label="Triangle Guard"
+        command="SetTriangleGuard" number_of_elements="1" default_values="2.0"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="100.0" />
+        <Documentation>A fan triangle whose longest edge exceeds this factor times the local spacing of its vertices is not proposed, so fans do not bridge holes of the sampled surface. 0 turns the guard off.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaximumHoleEdges" label="Maximum Hole Edges"
+        command="SetMaximumHoleEdges" number_of_elements="1" default_values="12">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Boundary loops of at most this many edges are filled as holes (0: none). Longer loops are taken as true boundaries of the surface.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="InsertUnusedPoints" label="Insert Unused Points"
+        command="SetInsertUnusedPoints" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Insert each point left in no triangle into the nearest triangle (split) or join it to the nearest boundary edge. Duplicates stay unused.</Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Point Cloud Resampling" />
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================== -->
     <SourceProxy name="FeatureDistanceField" class="vtkFeatureDistanceField" label="Feature Distance Field">
       <Documentation
         long_help="Detects the sharp features of a SOLT surface (point arrays FeatureScore, IsFeature), chains them into crease polylines (second output), and computes FeatureDistance, the distance along the surface to the nearest feature."

@@ -52,11 +52,93 @@ void Opposite(const Index* t, Index v, Index* b, Index* c)
 } // namespace
 
 //------------------------------------------------------------------------------
-OrientedMesh::OrientedMesh(const double* points, Index n)
+void HalfEdgeTable::Resize(std::size_t capacity)
+{
+  std::vector<Entry> old;
+  old.swap(this->Slots);
+  this->Slots.assign(capacity, Entry{ Empty, -1 });
+  this->Mask = capacity - 1;
+  this->Shift = 64;
+  for (std::size_t c = capacity; c > 1; c >>= 1)
+  {
+    --this->Shift;
+  }
+  this->Count = 0;
+  for (const Entry& e : old)
+  {
+    if (e.Key != Empty)
+    {
+      this->Insert(e.Key, e.Value);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void HalfEdgeTable::Reserve(std::size_t count)
+{
+  std::size_t capacity = this->Slots.size();
+  while (capacity < 2 * count)
+  {
+    capacity *= 2;
+  }
+  if (capacity != this->Slots.size())
+  {
+    this->Resize(capacity);
+  }
+}
+
+//------------------------------------------------------------------------------
+void HalfEdgeTable::Insert(std::uint64_t key, std::int64_t value)
+{
+  if (2 * (this->Count + 1) > this->Slots.size())
+  {
+    this->Resize(2 * this->Slots.size());
+  }
+  std::size_t i = this->Slot(key);
+  while (this->Slots[i].Key != Empty)
+  {
+    i = (i + 1) & this->Mask;
+  }
+  this->Slots[i] = Entry{ key, value };
+  ++this->Count;
+}
+
+//------------------------------------------------------------------------------
+void HalfEdgeTable::Erase(std::uint64_t key)
+{
+  std::size_t i = this->Slot(key);
+  while (this->Slots[i].Key != key)
+  {
+    if (this->Slots[i].Key == Empty)
+    {
+      return;
+    }
+    i = (i + 1) & this->Mask;
+  }
+  // Backward shift: move later entries of the probe run into the hole when their home
+  // slot does not lie cyclically in (hole, position].
+  for (std::size_t j = (i + 1) & this->Mask; this->Slots[j].Key != Empty; j = (j + 1) & this->Mask)
+  {
+    const std::size_t home = this->Slot(this->Slots[j].Key);
+    const bool stays = i <= j ? (home > i && home <= j) : (home > i || home <= j);
+    if (!stays)
+    {
+      this->Slots[i] = this->Slots[j];
+      i = j;
+    }
+  }
+  this->Slots[i] = Entry{ Empty, -1 };
+  --this->Count;
+}
+
+//------------------------------------------------------------------------------
+OrientedMesh::OrientedMesh(const double* points, Index n, std::int64_t expectedTriangles)
   : Points(points)
   , N(n)
   , VertexTris(static_cast<std::size_t>(n))
 {
+  this->HalfEdges.Reserve(3 * static_cast<std::size_t>(std::max<std::int64_t>(0, expectedTriangles)));
+  this->Tris.reserve(3 * static_cast<std::size_t>(std::max<std::int64_t>(0, expectedTriangles)));
 }
 
 //------------------------------------------------------------------------------
@@ -72,9 +154,9 @@ std::int64_t OrientedMesh::Add(Index a, Index b, Index c)
   const std::int64_t t = static_cast<std::int64_t>(this->Alive.size());
   this->Tris.insert(this->Tris.end(), { a, b, c });
   this->Alive.push_back(1);
-  this->HalfEdges[Key(a, b)] = t;
-  this->HalfEdges[Key(b, c)] = t;
-  this->HalfEdges[Key(c, a)] = t;
+  this->HalfEdges.Insert(Key(a, b), t);
+  this->HalfEdges.Insert(Key(b, c), t);
+  this->HalfEdges.Insert(Key(c, a), t);
   for (const Index v : { a, b, c })
   {
     this->VertexTris[v].push_back(t);
@@ -95,7 +177,7 @@ void OrientedMesh::Remove(std::int64_t t)
   const Index* v = this->Triangle(t);
   for (int k = 0; k < 3; ++k)
   {
-    this->HalfEdges.erase(Key(v[k], v[(k + 1) % 3]));
+    this->HalfEdges.Erase(Key(v[k], v[(k + 1) % 3]));
     auto& list = this->VertexTris[v[k]];
     list.erase(std::find(list.begin(), list.end(), t));
   }
@@ -305,17 +387,30 @@ MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
     }
     i = j;
   }
-  // Vertex umbrellas: triangles around v joined when they share an edge v - x.
-  std::vector<std::vector<std::pair<Index, std::int64_t>>> around(static_cast<std::size_t>(n));
+  // Vertex umbrellas, in compressed rows: (x, t) twice per corner of v (its two edges
+  // v - x); triangles around v are joined when they share an edge v - x.
+  std::vector<std::int64_t> offsets(static_cast<std::size_t>(n) + 1, 0);
+  for (std::int64_t c = 0; c < 3 * numTris; ++c)
+  {
+    offsets[triangles[c] + 1] += 2;
+  }
+  for (Index v = 0; v < n; ++v)
+  {
+    offsets[v + 1] += offsets[v];
+  }
+  std::vector<std::pair<Index, std::int64_t>> around(static_cast<std::size_t>(offsets[n]));
+  std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
   for (std::int64_t t = 0; t < numTris; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
       const Index v = triangles[3 * t + k];
-      around[v].emplace_back(triangles[3 * t + (k + 1) % 3], t);
-      around[v].emplace_back(triangles[3 * t + (k + 2) % 3], t);
+      around[fill[v]++] = { triangles[3 * t + (k + 1) % 3], t };
+      around[fill[v]++] = { triangles[3 * t + (k + 2) % 3], t };
     }
   }
+  std::vector<std::int64_t> tris;
+  std::vector<std::int64_t> parent;
   for (Index v = 0; v < n; ++v)
   {
     if (!used[v])
@@ -323,39 +418,43 @@ MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
       continue;
     }
     ++topo.UsedPoints;
-    if (vertices.Find(v) == v)
+    topo.Components += vertices.Find(v) == v ? 1 : 0;
+    topo.BoundaryLoops += onBoundary[v] && boundary.Find(v) == v ? 1 : 0;
+    const auto first = around.begin() + offsets[v], last = around.begin() + offsets[v + 1];
+    std::sort(first, last);
+    tris.clear();
+    for (auto it = first; it != last; ++it)
     {
-      ++topo.Components;
-    }
-    if (onBoundary[v] && boundary.Find(v) == v)
-    {
-      ++topo.BoundaryLoops;
-    }
-    auto& list = around[v];
-    std::sort(list.begin(), list.end());
-    std::vector<std::int64_t> tris;
-    for (const auto& e : list)
-    {
-      tris.push_back(e.second);
+      tris.push_back(it->second);
     }
     std::sort(tris.begin(), tris.end());
     tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
-    DisjointSets fans(static_cast<std::int64_t>(tris.size()));
-    std::int64_t groups = static_cast<std::int64_t>(tris.size());
+    parent.resize(tris.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto root = [&parent](std::int64_t x) {
+      while (parent[x] != x)
+      {
+        x = parent[x] = parent[parent[x]];
+      }
+      return x;
+    };
     auto local = [&tris](std::int64_t t) {
       return std::lower_bound(tris.begin(), tris.end(), t) - tris.begin();
     };
-    for (std::size_t i = 1; i < list.size(); ++i)
+    std::int64_t groups = static_cast<std::int64_t>(tris.size());
+    for (auto it = first + 1; it < last; ++it)
     {
-      if (list[i].first == list[i - 1].first && fans.Unite(local(list[i].second), local(list[i - 1].second)))
+      if (it->first == (it - 1)->first)
       {
-        --groups;
+        const std::int64_t a = root(local(it->second)), b = root(local((it - 1)->second));
+        if (a != b)
+        {
+          parent[std::max(a, b)] = std::min(a, b);
+          --groups;
+        }
       }
     }
-    if (groups > 1 || onBadEdge[v])
-    {
-      ++topo.NonManifoldVertices;
-    }
+    topo.NonManifoldVertices += groups > 1 || onBadEdge[v] ? 1 : 0;
   }
   const double chi = static_cast<double>(topo.UsedPoints - topo.Edges + numTris);
   topo.Genus = (2.0 * topo.Components - topo.BoundaryLoops - chi) / 2.0;

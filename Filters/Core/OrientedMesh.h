@@ -19,15 +19,57 @@
 #include "Neighborhoods.h"
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace solt
 {
+/// Directed edge -> triangle: open addressing with linear probing (Fibonacci hashing,
+/// at most half full) and backward-shift deletion, so lookups touch one or two cache lines.
+class HalfEdgeTable
+{
+public:
+  HalfEdgeTable() { this->Resize(1024); }
+  std::int64_t Find(std::uint64_t key) const
+  {
+    for (std::size_t i = this->Slot(key);; i = (i + 1) & this->Mask)
+    {
+      if (this->Slots[i].Key == key)
+      {
+        return this->Slots[i].Value;
+      }
+      if (this->Slots[i].Key == Empty)
+      {
+        return -1;
+      }
+    }
+  }
+  /// key must be absent.
+  void Insert(std::uint64_t key, std::int64_t value);
+  void Erase(std::uint64_t key);
+  void Reserve(std::size_t count);
+
+private:
+  static constexpr std::uint64_t Empty = ~std::uint64_t(0);
+  struct Entry
+  {
+    std::uint64_t Key;
+    std::int64_t Value;
+  };
+  std::size_t Slot(std::uint64_t key) const
+  {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> this->Shift);
+  }
+  void Resize(std::size_t capacity);
+  std::vector<Entry> Slots;
+  std::size_t Mask = 0, Count = 0;
+  int Shift = 64;
+};
+
 class OrientedMesh
 {
 public:
-  OrientedMesh(const double* points, Index n);
+  /// expectedTriangles: a capacity hint.
+  OrientedMesh(const double* points, Index n, std::int64_t expectedTriangles = 0);
 
   static std::uint64_t Key(Index a, Index b)
   {
@@ -37,8 +79,7 @@ public:
   /// The triangle that holds the directed edge a -> b, or -1.
   std::int64_t EdgeOwner(Index a, Index b) const
   {
-    const auto it = this->HalfEdges.find(Key(a, b));
-    return it == this->HalfEdges.end() ? -1 : it->second;
+    return this->HalfEdges.Find(Key(a, b));
   }
   bool HasEdge(Index a, Index b) const
   {
@@ -79,7 +120,7 @@ private:
   std::vector<Index> Tris;
   std::vector<std::uint8_t> Alive;
   std::int64_t Count = 0;
-  std::unordered_map<std::uint64_t, std::int64_t> HalfEdges;
+  HalfEdgeTable HalfEdges;
   std::vector<std::vector<std::int64_t>> VertexTris;
 };
 

@@ -5,6 +5,7 @@
 #include "OrientedMesh.h"
 #include "PointGrid.h"
 #include "RemeshSteps.h"
+#include "Stopwatch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -266,8 +267,9 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
     result.UnusedPoints = std::max<Index>(0, n);
     return true;
   }
+  Stopwatch clock;
   PointGrid grid(points, n);
-  OrientedMesh mesh(points, n);
+  OrientedMesh mesh(points, n, 2 * static_cast<std::int64_t>(n));
   {
     Candidates cand;
     if (!ComputeCandidates(points, n, options, ex, grid, cand))
@@ -275,7 +277,11 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
       return false;
     }
     result.CandidateTriangles = static_cast<std::int64_t>(cand.Multiplicity.size());
+    result.CandidateTime = clock.Seconds();
+    clock.Restart();
     SelectTriangles(points, cand, options, ex, mesh, result);
+    result.SelectionTime = clock.Seconds();
+    clock.Restart();
   }
   ex.Report(0.65);
   result.NonManifoldVertexRepairs = mesh.RepairVertices();
@@ -300,6 +306,8 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   {
     result.InsertedPoints = InsertUnusedPoints(mesh, grid, 1e-6);
   }
+  result.RepairTime = clock.Seconds();
+  clock.Restart();
   // Final check: nothing above may leave a vertex with two fans; if it did, those
   // triangles go (counted, warned about by the caller).
   result.RepairDroppedTriangles = mesh.RepairVertices();
@@ -315,6 +323,7 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   result.UsedPoints = topo.UsedPoints;
   result.UnusedPoints = n - topo.UsedPoints;
   result.Genus = topo.Genus;
+  result.FinishTime = clock.Seconds();
   ex.Report(1.0);
   return true;
 }

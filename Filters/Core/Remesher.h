@@ -85,6 +85,9 @@ struct RemeshResult
   std::int64_t NonManifoldEdges = 0, NonManifoldVertices = 0, BoundaryLoops = 0,
                Components = 0, Edges = 0, UsedPoints = 0;
   double Genus = 0.0; ///< (2C - B - (V - E + F)) / 2
+  /// Wall-clock seconds: the candidates (step 1), the selection (2), the repairs (3-5),
+  /// the final check, orientation and counters (6).
+  double CandidateTime = 0.0, SelectionTime = 0.0, RepairTime = 0.0, FinishTime = 0.0;
 };
 
 class Remesher

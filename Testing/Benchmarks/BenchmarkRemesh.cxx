@@ -105,6 +105,9 @@ void Row(const std::string& path, vtkIdType points, int relax, int seed, const K
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(seconds.begin(), seconds.end());
+  std::fprintf(stderr, "%s: last run: candidates %.3f s, selection %.3f s, repairs %.3f s, finish %.3f s\n",
+    path.c_str(), remesher->GetCandidateTime(), remesher->GetSelectionTime(),
+    remesher->GetRepairTime(), remesher->GetFinishTime());
   vtkPolyData* mesh = remesher->GetOutput();
   const solt::MeshTopology topo = TopologyOf(mesh);
   vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle");

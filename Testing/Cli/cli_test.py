@@ -508,6 +508,48 @@ def write_vtp_and_surface(t):
     check('Name="Multiplicity"' in surface, "the SOLT keeps its Multiplicity array")
 
 
+def closed_oriented(faces, points):
+    """Checks a triangle list is a closed, consistently and outward oriented manifold mesh
+    on all `points` vertices, of genus 0."""
+    directed = {}
+    for a, b, c in faces:
+        for e in ((a, b), (b, c), (c, a)):
+            check(e not in directed, "directed edge %s used twice" % (e,))
+            directed[e] = True
+    check(all((b, a) in directed for a, b in directed), "every edge must have its twin (closed)")
+    check(len({v for f in faces for v in f}) == points, "every point must be a vertex")
+    edges = len(directed) // 2
+    check(points - edges + len(faces) == 2, "Euler characteristic 2 (a sphere)")
+
+
+def signed_volume(xyz, faces):
+    a, b, c = xyz[faces[:, 0]], xyz[faces[:, 1]], xyz[faces[:, 2]]
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+
+
+@case
+def write_mesh_obj_stl_ply(t):
+    proc = t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--relax", 5, "--mesh", "mesh.obj")
+    check("mesh: " in proc.stdout and "genus 0" in proc.stdout, "the summary reports the mesh")
+    rows = [l.split() for l in open(t.path("mesh.obj")) if l.strip()]
+    xyz = np.array([r[1:] for r in rows if r[0] == "v"], float)
+    faces = np.array([r[1:] for r in rows if r[0] == "f"], int) - 1
+    check(len(xyz) == TARGET, "the OBJ mesh has the resampled points")
+    closed_oriented([tuple(f) for f in faces], TARGET)
+    check(signed_volume(xyz, faces) > 0.0, "the mesh is oriented outward")
+    t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--relax", 5, "--mesh", "mesh.stl")
+    data = open(t.path("mesh.stl"), "rb").read()
+    count = struct.unpack("<I", data[80:84])[0]
+    check(count == len(faces), "the STL has the OBJ's %d triangles" % len(faces))
+    check(len(data) == 84 + 50 * count, "binary STL size")
+    t.ok(sphere_ply(t), "out.xyz", "--target", TARGET, "--relax", 5, "--mesh", "mesh.ply")
+    head = open(t.path("mesh.ply"), "rb").read(400).decode(errors="replace")
+    check("element vertex %d" % TARGET in head and "element face %d" % count in head,
+          "the PLY mesh has the points and the triangles")
+    t.fails(2, "in.ply", "out.xyz", "--mesh", "mesh.xyz")     # not a mesh format
+    t.fails(2, "in.ply", "out.ply", "--mesh", "out.ply")      # the same file as the output
+
+
 def write_las_like_vtp(path, mesh=False):
     """The sphere cloud (or the icosphere mesh) with the point arrays of a LAS file (names
     and types of a LAS reader), values varying from point to point, and LAS field data."""
