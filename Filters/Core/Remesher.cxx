@@ -112,6 +112,10 @@ bool ComputeCandidates(const double* points, Index n, const RemeshOptions& optio
   return !ex.Aborted();
 }
 
+// Candidates flatter than this (degrees) are never kept: three nearly collinear points of
+// a boundary or a crease line, which a fan may join (0.0001 degrees on the bunny's rim).
+constexpr double MinimumCandidateAngle = 1.0;
+
 //------------------------------------------------------------------------------
 // Step 2: greedy consensus selection, then gap closing by the candidates below the
 // consensus (repeated while it adds triangles, at most 4 passes).
@@ -145,6 +149,10 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
     {
       break;
     }
+    if (quality[t] < MinimumCandidateAngle)
+    {
+      continue;
+    }
     const Index* v = cand.Triangles.data() + 3 * t;
     if (mesh.CanAdd(v[0], v[1], v[2]))
     {
@@ -158,7 +166,7 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
     for (std::size_t i = first; i < order.size(); ++i)
     {
       const Index* v = cand.Triangles.data() + 3 * order[i];
-      if (!mesh.CanAdd(v[0], v[1], v[2]))
+      if (quality[order[i]] < MinimumCandidateAngle || !mesh.CanAdd(v[0], v[1], v[2]))
       {
         continue;
       }

@@ -12,8 +12,9 @@
  *     triangle is a candidate with its multiplicity m (1..3 fans of its vertices proposed
  *     it), wound like the oriented normals. The guard drops fan triangles much longer than
  *     the local spacing, so fans do not bridge true holes (the bunny's base).
- *  2. **Consensus selection** (greedy, deterministic): candidates by decreasing m, then by
- *     decreasing minimum angle, then by vertex ids; a candidate is kept when none of its
+ *  2. **Consensus selection** (greedy, deterministic): candidates with a minimum angle of
+ *     at least 1 degree, by decreasing m, then by decreasing minimum angle, then by
+ *     their order (sorted vertex triples); a candidate is kept when none of its
  *     three directed edges is used yet (so every edge has at most two triangles, wound in
  *     opposite directions: edge-manifold and consistently oriented by construction). A
  *     candidate with m below `MinimumMultiplicity` is kept only when it also closes a gap:

@@ -12,6 +12,7 @@ add_executable(SOLTCoreTests
   ${_solt_cxx}/TestOutlierDetection.cxx
   ${_solt_cxx}/TestNeighborSelection.cxx
   ${_solt_cxx}/TestPointGrid.cxx
+  ${_solt_cxx}/TestRemesher.cxx
   ${_solt_cxx}/TestSamplers.cxx
   ${_solt_cxx}/TestSpatialOrder.cxx
   ${_solt_cxx}/TestWindingNumberVolume.cxx

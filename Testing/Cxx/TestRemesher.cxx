@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The remesher's core without VTK: the topology counters on known meshes, the half-edge
+// table, the vertex repair, and Remesher::Run on analytic clouds (closed, genus, abort).
+#include "AnalyticShapes.h"
+#include "OrientedMesh.h"
+#include "Remesher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <vector>
+
+namespace
+{
+std::vector<solt::Index> TrianglesOf(const solt_test::Mesh& mesh)
+{
+  return std::vector<solt::Index>(mesh.Triangles.begin(), mesh.Triangles.end());
+}
+}
+
+TEST(Remesher, TopologyOfKnownMeshes)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(3);
+  const solt::Index n = static_cast<solt::Index>(sphere.Points.size() / 3);
+  solt::MeshTopology t = solt::ComputeMeshTopology(TrianglesOf(sphere), n);
+  EXPECT_EQ(t.NonManifoldEdges, 0);
+  EXPECT_EQ(t.NonManifoldVertices, 0);
+  EXPECT_EQ(t.BoundaryLoops, 0);
+  EXPECT_EQ(t.Components, 1);
+  EXPECT_EQ(t.UsedPoints, n);
+  EXPECT_DOUBLE_EQ(t.Genus, 0.0);
+
+  // One triangle removed: one boundary loop, still genus 0.
+  std::vector<solt::Index> open = TrianglesOf(sphere);
+  open.resize(open.size() - 3);
+  t = solt::ComputeMeshTopology(open, n);
+  EXPECT_EQ(t.BoundaryLoops, 1);
+  EXPECT_DOUBLE_EQ(t.Genus, 0.0);
+
+  // Two cubes sharing one corner (vertex 0 of the second is vertex 0 of the first): one
+  // non-manifold vertex, one component.
+  const solt_test::Mesh cube = solt_test::CubeMesh();
+  std::vector<solt::Index> bowtie = TrianglesOf(cube);
+  for (const std::int32_t v : cube.Triangles)
+  {
+    bowtie.push_back(v == 0 ? 0 : v + 8);
+  }
+  t = solt::ComputeMeshTopology(bowtie, 16);
+  EXPECT_EQ(t.NonManifoldVertices, 1);
+  EXPECT_EQ(t.NonManifoldEdges, 0);
+  EXPECT_EQ(t.Components, 1);
+
+  // A fin: a third triangle on a cube edge makes that edge non-manifold.
+  std::vector<solt::Index> fin = TrianglesOf(cube);
+  fin.insert(fin.end(), { cube.Triangles[0], cube.Triangles[1], 8 });
+  t = solt::ComputeMeshTopology(fin, 9);
+  EXPECT_EQ(t.NonManifoldEdges, 1);
+  EXPECT_GE(t.NonManifoldVertices, 2);
+}
+
+TEST(Remesher, HalfEdgeTableMatchesAMap)
+{
+  solt::HalfEdgeTable table;
+  std::map<std::uint64_t, std::int64_t> reference;
+  std::mt19937_64 rng(5);
+  for (int step = 0; step < 200000; ++step)
+  {
+    const std::uint64_t key = rng() % 5000;
+    const auto it = reference.find(key);
+    if (it == reference.end())
+    {
+      table.Insert(key, step);
+      reference[key] = step;
+    }
+    else if (rng() % 2)
+    {
+      table.Erase(key);
+      reference.erase(it);
+    }
+    ASSERT_EQ(table.Find(key), reference.count(key) ? reference[key] : -1) << step;
+  }
+  for (std::uint64_t key = 0; key < 5000; ++key)
+  {
+    ASSERT_EQ(table.Find(key), reference.count(key) ? reference[key] : -1) << key;
+  }
+}
+
+TEST(Remesher, VertexRepairKeepsTheLargestFan)
+{
+  // Two fans around vertex 0: a square of 4 triangles and a single far triangle.
+  const std::vector<double> xyz = { 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0, 0, 0, 1,
+    1, 0, 1 };
+  solt::OrientedMesh mesh(xyz.data(), 7);
+  mesh.Add(0, 1, 2);
+  mesh.Add(0, 2, 3);
+  mesh.Add(0, 3, 4);
+  mesh.Add(0, 4, 1);
+  ASSERT_TRUE(mesh.CanAdd(0, 5, 6));
+  mesh.Add(0, 5, 6);
+  EXPECT_FALSE(mesh.CanAdd(1, 2, 5)) << "1 -> 2 is used";
+  std::vector<int> fan;
+  EXPECT_EQ(mesh.Fans(0, fan), 2);
+  EXPECT_EQ(mesh.RepairVertices(), 1);
+  EXPECT_EQ(mesh.GetNumberOfTriangles(), 4);
+  EXPECT_EQ(mesh.Fans(0, fan), 1);
+  EXPECT_EQ(mesh.BoundaryLoops().size(), 1u);
+}
+
+TEST(Remesher, RunClosesASphereAndATorus)
+{
+  const std::vector<double> sphere = solt_test::FibonacciSphere(3000);
+  const std::vector<double> torus = solt_test::Torus(120, 40);
+  for (const auto* cloud : { &sphere, &torus })
+  {
+    const solt::Index n = static_cast<solt::Index>(cloud->size() / 3);
+    solt::RemeshResult r;
+    ASSERT_TRUE(solt::Remesher::Run(cloud->data(), nullptr, n, solt::RemeshOptions(),
+      solt::Execution(), r));
+    EXPECT_EQ(r.NonManifoldEdges, 0);
+    EXPECT_EQ(r.NonManifoldVertices, 0);
+    EXPECT_EQ(r.BoundaryLoops, 0);
+    EXPECT_EQ(r.Components, 1);
+    EXPECT_EQ(r.UnusedPoints, 0);
+    EXPECT_DOUBLE_EQ(r.Genus, cloud == &sphere ? 0.0 : 1.0);
+    EXPECT_EQ(r.RepairDroppedTriangles, 0);
+    const solt::MeshTopology t = solt::ComputeMeshTopology(r.Triangles, n);
+    EXPECT_EQ(t.Triangles, 2 * n - (cloud == &sphere ? 4 : 0)) << "Euler: T = 2V - 4 + 4g";
+  }
+}
+
+TEST(Remesher, RunStopsOnAbort)
+{
+  const std::vector<double> sphere = solt_test::FibonacciSphere(20000);
+  solt::Execution ex;
+  int calls = 0;
+  ex.AbortRequested = [&calls]() { return ++calls > 2; };
+  solt::RemeshResult r;
+  EXPECT_FALSE(solt::Remesher::Run(sphere.data(), nullptr, 20000, solt::RemeshOptions(), ex, r));
+  EXPECT_TRUE(r.Triangles.empty());
+}
