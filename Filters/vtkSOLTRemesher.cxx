@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSOLTRemesher.h"
 
+#include "Core/OrientedMesh.h"
 #include "Core/Remesher.h"
 
 #include "SOLTExecution.h"
@@ -92,23 +93,7 @@ void SetTriangles(vtkPolyData* output, const std::vector<solt::Index>& tris,
     }
     polys->InsertNextCell(3, ids);
     area->SetValue(t, static_cast<float>(vtkTriangle::TriangleArea(x[0], x[1], x[2])));
-    double best = 180.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      double u[3], w[3];
-      for (int c = 0; c < 3; ++c)
-      {
-        u[c] = x[(k + 1) % 3][c] - x[k][c];
-        w[c] = x[(k + 2) % 3][c] - x[k][c];
-      }
-      const double cross[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-        u[0] * w[1] - u[1] * w[0] };
-      const double angle = std::atan2(std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] +
-                                        cross[2] * cross[2]),
-        u[0] * w[0] + u[1] * w[1] + u[2] * w[2]);
-      best = std::min(best, angle * 180.0 / 3.14159265358979323846);
-    }
-    minAngle->SetValue(t, static_cast<float>(best));
+    minAngle->SetValue(t, static_cast<float>(solt::MinimumAngleDegrees(x[0], x[1], x[2])));
   }
   output->SetPolys(polys);
   output->GetCellData()->AddArray(minAngle);

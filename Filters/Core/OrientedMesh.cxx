@@ -2,6 +2,7 @@
 #include "OrientedMesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <utility>
 
@@ -160,6 +161,7 @@ std::int64_t OrientedMesh::Add(Index a, Index b, Index c)
   for (const Index v : { a, b, c })
   {
     this->VertexTris[v].push_back(t);
+    this->Touched.push_back(v);
   }
   ++this->Count;
   return t;
@@ -180,6 +182,7 @@ void OrientedMesh::Remove(std::int64_t t)
     this->HalfEdges.Erase(Key(v[k], v[(k + 1) % 3]));
     auto& list = this->VertexTris[v[k]];
     list.erase(std::find(list.begin(), list.end(), t));
+    this->Touched.push_back(v[k]);
   }
 }
 
@@ -232,12 +235,30 @@ int OrientedMesh::Fans(Index v, std::vector<int>& fan) const
 }
 
 //------------------------------------------------------------------------------
-std::int64_t OrientedMesh::RepairVertices()
+std::int64_t OrientedMesh::RepairVertices(bool onlyTouched)
 {
   std::int64_t removed = 0;
-  std::vector<Index> work(static_cast<std::size_t>(this->N));
-  std::iota(work.begin(), work.end(), 0);
-  std::vector<std::uint8_t> queued(static_cast<std::size_t>(this->N), 1);
+  std::vector<Index> work;
+  std::vector<std::uint8_t> queued(static_cast<std::size_t>(this->N), 0);
+  if (onlyTouched)
+  {
+    for (const Index v : this->Touched)
+    {
+      if (!queued[v])
+      {
+        queued[v] = 1;
+        work.push_back(v);
+      }
+    }
+    std::sort(work.begin(), work.end());
+  }
+  else
+  {
+    work.resize(static_cast<std::size_t>(this->N));
+    std::iota(work.begin(), work.end(), 0);
+    std::fill(queued.begin(), queued.end(), 1);
+  }
+  this->Touched.clear();
   std::vector<int> fan, size;
   for (std::size_t w = 0; w < work.size(); ++w)
   {
@@ -279,6 +300,7 @@ std::int64_t OrientedMesh::RepairVertices()
       ++removed;
     }
   }
+  this->Touched.clear();
   return removed;
 }
 
@@ -340,6 +362,34 @@ std::vector<Index> OrientedMesh::Compact() const
     }
   }
   return out;
+}
+
+//------------------------------------------------------------------------------
+double MinimumAngleDegrees(const double* a, const double* b, const double* c)
+{
+  const double* v[3] = { a, b, c };
+  double len2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* p = v[(k + 1) % 3];
+    const double* q = v[(k + 2) % 3];
+    len2[k] = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+      (p[2] - q[2]) * (p[2] - q[2]);
+  }
+  // The vertex opposite the shortest edge holds the smallest angle.
+  const int k = static_cast<int>(std::min_element(len2, len2 + 3) - len2);
+  const double* p = v[k];
+  double u[3], w[3];
+  for (int c2 = 0; c2 < 3; ++c2)
+  {
+    u[c2] = v[(k + 1) % 3][c2] - p[c2];
+    w[c2] = v[(k + 2) % 3][c2] - p[c2];
+  }
+  const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
+               cz = u[0] * w[1] - u[1] * w[0];
+  const double angle =
+    std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), u[0] * w[0] + u[1] * w[1] + u[2] * w[2]);
+  return angle * 180.0 / 3.14159265358979323846;
 }
 
 //------------------------------------------------------------------------------

@@ -106,8 +106,9 @@ public:
   /// The fans of v: fan[i] for each triangle TrianglesOf(v)[i]; returns the fan count.
   int Fans(Index v, std::vector<int>& fan) const;
   /// Keeps only the largest fan (most triangles; ties: the fan of the lowest triangle id)
-  /// of every vertex, repeating on the vertices it touches. Returns the triangles removed.
-  std::int64_t RepairVertices();
+  /// of every vertex (onlyTouched: of the vertices of the triangles added or removed since
+  /// the last repair), repeating on the vertices it touches. Returns the triangles removed.
+  std::int64_t RepairVertices(bool onlyTouched = false);
   /// Boundary loops: each a list of vertices v0, v1, ... with boundary edges vi -> vi+1
   /// (after RepairVertices, so a vertex has at most one outgoing boundary edge).
   std::vector<std::vector<Index>> BoundaryLoops() const;
@@ -122,7 +123,12 @@ private:
   std::int64_t Count = 0;
   HalfEdgeTable HalfEdges;
   std::vector<std::vector<std::int64_t>> VertexTris;
+  std::vector<Index> Touched; // vertices of the triangles added or removed since a repair
 };
+
+/// The smallest angle of triangle (a, b, c) in degrees (the angle opposite its shortest
+/// edge; 0 for a degenerate triangle).
+double MinimumAngleDegrees(const double* a, const double* b, const double* c);
 
 struct MeshTopology
 {

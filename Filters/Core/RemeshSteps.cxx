@@ -38,23 +38,6 @@ void TriangleNormal(const double* a, const double* b, const double* c, double* o
 }
 
 //------------------------------------------------------------------------------
-// The smallest angle of (a, b, c) in radians.
-double MinAngle(const double* a, const double* b, const double* c)
-{
-  const double* v[3] = { a, b, c };
-  double best = 4.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    double u[3], w[3], x[3];
-    Sub(v[(k + 1) % 3], v[k], u);
-    Sub(v[(k + 2) % 3], v[k], w);
-    Cross(u, w, x);
-    best = std::min(best, std::atan2(std::sqrt(Dot(x, x)), Dot(u, w)));
-  }
-  return best;
-}
-
-//------------------------------------------------------------------------------
 // Ear cutting of one loop polygon P (counter-clockwise about normal `nrm`, fill winding):
 // adds the ears to the mesh; returns false (after removing what it added) when it gets
 // stuck. `added` receives the triangles.
@@ -108,7 +91,7 @@ bool CutEars(OrientedMesh& mesh, std::vector<Index> poly, const double* nrm,
         empty = !(orient2(pa, pb, px) >= 0.0 && orient2(pb, pc, px) >= 0.0 &&
           orient2(pc, pa, px) >= 0.0);
       }
-      const double score = MinAngle(mesh.Point(a), mesh.Point(b), mesh.Point(c));
+      const double score = MinimumAngleDegrees(mesh.Point(a), mesh.Point(b), mesh.Point(c));
       if (empty && score > bestScore)
       {
         bestScore = score;

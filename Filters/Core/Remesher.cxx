@@ -16,32 +16,6 @@ namespace solt
 namespace
 {
 //------------------------------------------------------------------------------
-// The smallest angle of triangle (a, b, c), in degrees (0 for a degenerate one).
-double MinimumAngle(const double* a, const double* b, const double* c)
-{
-  const double* v[3] = { a, b, c };
-  double best = 180.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    const double* p = v[k];
-    const double* q = v[(k + 1) % 3];
-    const double* r = v[(k + 2) % 3];
-    double u[3], w[3];
-    for (int c2 = 0; c2 < 3; ++c2)
-    {
-      u[c2] = q[c2] - p[c2];
-      w[c2] = r[c2] - p[c2];
-    }
-    const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
-                 cz = u[0] * w[1] - u[1] * w[0];
-    const double dot = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
-    const double angle = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot);
-    best = std::min(best, angle * 180.0 / 3.14159265358979323846);
-  }
-  return best;
-}
-
-//------------------------------------------------------------------------------
 // The fan triangles of every point (step 1): all multiplicities, wound like the oriented
 // normals. Progress 0 to 0.5. Returns false on abort.
 struct Candidates
@@ -128,7 +102,7 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
     for (std::int64_t t = b; t < e; ++t)
     {
       const Index* v = cand.Triangles.data() + 3 * t;
-      quality[t] = static_cast<float>(MinimumAngle(points + 3 * static_cast<std::size_t>(v[0]),
+      quality[t] = static_cast<float>(MinimumAngleDegrees(points + 3 * static_cast<std::size_t>(v[0]),
         points + 3 * static_cast<std::size_t>(v[1]), points + 3 * static_cast<std::size_t>(v[2])));
     }
   });
@@ -318,11 +292,21 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   clock.Restart();
   // Final check: nothing above may leave a vertex with two fans; if it did, those
   // triangles go (counted, warned about by the caller).
-  result.RepairDroppedTriangles = mesh.RepairVertices();
+  result.RepairDroppedTriangles = mesh.RepairVertices(true);
   result.NonManifoldVertexRepairs += result.RepairDroppedTriangles;
   ex.Report(0.9);
   result.Triangles = OrientComponents(mesh, points, normals, n, &result.FlippedComponents);
-  const MeshTopology topo = ComputeMeshTopology(result.Triangles, n);
+  MeshTopology topo = ComputeMeshTopology(result.Triangles, n);
+  if (topo.NonManifoldVertices > 0 || topo.NonManifoldEdges > 0)
+  {
+    // Not reachable by construction; should it happen, the full repair runs (the directed
+    // edges are unique, so edges are manifold; vertices are after a full repair).
+    const std::int64_t dropped = mesh.RepairVertices();
+    result.RepairDroppedTriangles += dropped;
+    result.NonManifoldVertexRepairs += dropped;
+    result.Triangles = OrientComponents(mesh, points, normals, n, &result.FlippedComponents);
+    topo = ComputeMeshTopology(result.Triangles, n);
+  }
   result.NonManifoldEdges = topo.NonManifoldEdges;
   result.NonManifoldVertices = topo.NonManifoldVertices;
   result.BoundaryLoops = topo.BoundaryLoops;
