@@ -148,7 +148,7 @@ if (SOLT_MODE STREQUAL "ParaView")
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback")
 else ()
   set(SOLT_PYTHON "/usr/bin/python3" CACHE FILEPATH "The python3 of Debian's python3-vtk9")
-  foreach (py_test IN ITEMS TestVTKPythonSOLTSurface)
+  foreach (py_test IN ITEMS TestVTKPythonSOLTSurface TestVTKPythonRemesher)
     add_test(NAME "python.${py_test}"
       COMMAND "${SOLT_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${py_test}.py"
         "${CMAKE_CURRENT_SOURCE_DIR}/Data")

@@ -20,6 +20,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
@@ -201,12 +202,8 @@ TEST(SOLTRemesher, TorusKeepsGenusOne)
 
 TEST(SOLTRemesher, EightKeepsGenusTwo)
 {
-  const std::string path = solt_test::SharedDataPath("meshes/eight.ply");
-  if (path.empty())
-  {
-    GTEST_SKIP() << "meshes/eight.ply is absent from the shared data";
-  }
-  auto eight = solt_test::ReadPLY(path);
+  auto eight = solt_test::ReadPLY(solt_test::DataPath("eight.ply"));
+  ASSERT_EQ(eight->GetNumberOfPoints(), 315);
   vtkNew<vtkBlueNoiseResampler> resampler;
   resampler->SetInputData(eight);
   resampler->SetTargetNumberOfPoints(4000);
@@ -216,18 +213,73 @@ TEST(SOLTRemesher, EightKeepsGenusTwo)
   ExpectClosedManifold(r.Run(resampler->GetOutput()), 4000, 2.0);
 }
 
-TEST(SOLTRemesher, DoesNotDependOnInputNormalsOrThreads)
+TEST(SOLTRemesher, FertilityKeepsGenusFour)
+{
+  const std::string path = solt_test::SharedDataPath("meshes/fertility.ply");
+  if (path.empty())
+  {
+    GTEST_SKIP() << "meshes/fertility.ply is absent from the shared data";
+  }
+  vtkNew<vtkBlueNoiseResampler> resampler;
+  resampler->SetInputData(solt_test::ReadPLY(path));
+  resampler->SetTargetNumberOfPoints(8000);
+  resampler->SetRelaxationIterations(5);
+  resampler->Update();
+  Remesh r;
+  ExpectClosedManifold(r.Run(resampler->GetOutput()), 8000, 4.0);
+}
+
+// The triangles as canonical rotations (smallest id first), sorted: the mesh as a set.
+std::vector<std::vector<vtkIdType>> TriangleSet(vtkPolyData* mesh, const std::vector<vtkIdType>& map)
+{
+  std::vector<std::vector<vtkIdType>> out;
+  vtkNew<vtkIdList> ids;
+  for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(ids);)
+  {
+    std::vector<vtkIdType> t = { map[ids->GetId(0)], map[ids->GetId(1)], map[ids->GetId(2)] };
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    out.push_back(t);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(SOLTRemesher, DoesNotDependOnNormalsThreadsOrPointOrder)
 {
   auto cloud = BlueNoise(solt_test::FibonacciSphere(3000), 2000);
+  const vtkIdType n = cloud->GetNumberOfPoints();
+  std::vector<vtkIdType> identity(n), reversed(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    identity[i] = i;
+    reversed[i] = n - 1 - i;
+  }
   Remesh with;
+  const auto reference = TriangleSet(with.Run(cloud), identity);
+  // Without input normals: the same mesh, outward, no warning.
   vtkNew<vtkPolyData> bare;
   bare->SetPoints(cloud->GetPoints());
   Remesh without;
-  const Topology a = Check(with.Run(cloud));
-  const Topology b = Check(without.Run(bare));
-  EXPECT_EQ(a.Triangles, b.Triangles);
-  EXPECT_GT(b.SignedVolume, 0.0) << "outward without input normals too";
+  vtkPolyData* bareMesh = without.Run(bare);
+  EXPECT_EQ(TriangleSet(bareMesh, identity), reference);
+  EXPECT_GT(Check(bareMesh).SignedVolume, 0.0) << "outward without input normals too";
   EXPECT_EQ(without.Messages.Warnings, 0) << "normals are optional";
+  // One thread: the same mesh.
+  vtkSMPTools::Initialize(1);
+  Remesh single;
+  EXPECT_EQ(TriangleSet(single.Run(cloud), identity), reference);
+  vtkSMPTools::Initialize(0);
+  // Points in reverse order: the same triangles on the same points.
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pts->InsertNextPoint(cloud->GetPoint(reversed[i]));
+  }
+  vtkNew<vtkPolyData> permuted;
+  permuted->SetPoints(pts);
+  Remesh perm;
+  EXPECT_EQ(TriangleSet(perm.Run(permuted), reversed), reference);
 }
 
 TEST(SOLTRemesher, FlatDiscKeepsItsRim)
