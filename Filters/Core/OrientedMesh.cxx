@@ -50,6 +50,48 @@ void Opposite(const Index* t, Index v, Index* b, Index* c)
   *b = t[(i + 1) % 3];
   *c = t[(i + 2) % 3];
 }
+//------------------------------------------------------------------------------
+// The fans of one vertex v: [first, last) holds (x, t) for each edge v - x of each
+// triangle t around v, sorted; triangles sharing an x are in one fan. tris and parent are
+// scratch storage.
+std::int64_t CountFans(const std::pair<Index, std::int64_t>* first,
+  const std::pair<Index, std::int64_t>* last, std::vector<std::int64_t>& tris,
+  std::vector<std::int64_t>& parent)
+{
+  tris.clear();
+  for (auto it = first; it != last; ++it)
+  {
+    tris.push_back(it->second);
+  }
+  std::sort(tris.begin(), tris.end());
+  tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
+  parent.resize(tris.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&parent](std::int64_t x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  auto local = [&tris](std::int64_t t) {
+    return std::lower_bound(tris.begin(), tris.end(), t) - tris.begin();
+  };
+  std::int64_t groups = static_cast<std::int64_t>(tris.size());
+  for (auto it = first + 1; it < last; ++it)
+  {
+    if (it->first == (it - 1)->first)
+    {
+      const std::int64_t a = root(local(it->second)), b = root(local((it - 1)->second));
+      if (a != b)
+      {
+        parent[std::max(a, b)] = std::min(a, b);
+        --groups;
+      }
+    }
+  }
+  return groups;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -138,8 +180,10 @@ OrientedMesh::OrientedMesh(const double* points, Index n, std::int64_t expectedT
   , N(n)
   , VertexTris(static_cast<std::size_t>(n))
 {
-  this->HalfEdges.Reserve(3 * static_cast<std::size_t>(std::max<std::int64_t>(0, expectedTriangles)));
-  this->Tris.reserve(3 * static_cast<std::size_t>(std::max<std::int64_t>(0, expectedTriangles)));
+  const std::size_t expected =
+    3 * static_cast<std::size_t>(std::max<std::int64_t>(0, expectedTriangles));
+  this->HalfEdges.Reserve(expected);
+  this->Tris.reserve(expected);
 }
 
 //------------------------------------------------------------------------------
@@ -227,7 +271,9 @@ int OrientedMesh::Fans(Index v, std::vector<int>& fan) const
       Index b, c;
       Opposite(this->Triangle(tris[cur]), v, &b, &c);
       const std::int64_t next = this->EdgeOwner(v, c);
-      cur = next < 0 ? -1 : static_cast<int>(std::find(tris.begin(), tris.end(), next) - tris.begin());
+      cur = next < 0
+        ? -1
+        : static_cast<int>(std::find(tris.begin(), tris.end(), next) - tris.begin());
     }
     ++fans;
   }
@@ -459,8 +505,7 @@ MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
       around[fill[v]++] = { triangles[3 * t + (k + 2) % 3], t };
     }
   }
-  std::vector<std::int64_t> tris;
-  std::vector<std::int64_t> parent;
+  std::vector<std::int64_t> tris, parent;
   for (Index v = 0; v < n; ++v)
   {
     if (!used[v])
@@ -472,38 +517,7 @@ MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
     topo.BoundaryLoops += onBoundary[v] && boundary.Find(v) == v ? 1 : 0;
     const auto first = around.begin() + offsets[v], last = around.begin() + offsets[v + 1];
     std::sort(first, last);
-    tris.clear();
-    for (auto it = first; it != last; ++it)
-    {
-      tris.push_back(it->second);
-    }
-    std::sort(tris.begin(), tris.end());
-    tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
-    parent.resize(tris.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    auto root = [&parent](std::int64_t x) {
-      while (parent[x] != x)
-      {
-        x = parent[x] = parent[parent[x]];
-      }
-      return x;
-    };
-    auto local = [&tris](std::int64_t t) {
-      return std::lower_bound(tris.begin(), tris.end(), t) - tris.begin();
-    };
-    std::int64_t groups = static_cast<std::int64_t>(tris.size());
-    for (auto it = first + 1; it < last; ++it)
-    {
-      if (it->first == (it - 1)->first)
-      {
-        const std::int64_t a = root(local(it->second)), b = root(local((it - 1)->second));
-        if (a != b)
-        {
-          parent[std::max(a, b)] = std::min(a, b);
-          --groups;
-        }
-      }
-    }
+    const std::int64_t groups = CountFans(&*first, &*first + (last - first), tris, parent);
     topo.NonManifoldVertices += groups > 1 || onBadEdge[v] ? 1 : 0;
   }
   const double chi = static_cast<double>(topo.UsedPoints - topo.Edges + numTris);

@@ -79,7 +79,8 @@ bool ComputeCandidates(const double* points, Index n, const RemeshOptions& optio
   }
   lt.ReleaseProposals();
   lt.OrientNormals();
-  ex.For(0, lt.GetNumberOfTriangles(), [&](std::int64_t b, std::int64_t e) { lt.OrientTriangles(b, e); });
+  ex.For(0, lt.GetNumberOfTriangles(),
+    [&](std::int64_t b, std::int64_t e) { lt.OrientTriangles(b, e); });
   out.Triangles.assign(lt.GetTriangles().begin(), lt.GetTriangles().end());
   out.Multiplicity.assign(lt.GetMultiplicity().begin(), lt.GetMultiplicity().end());
   ex.Report(0.5);
@@ -102,8 +103,9 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
     for (std::int64_t t = b; t < e; ++t)
     {
       const Index* v = cand.Triangles.data() + 3 * t;
-      quality[t] = static_cast<float>(MinimumAngleDegrees(points + 3 * static_cast<std::size_t>(v[0]),
-        points + 3 * static_cast<std::size_t>(v[1]), points + 3 * static_cast<std::size_t>(v[2])));
+      const std::size_t a = v[0], b2 = v[1], c = v[2];
+      quality[t] = static_cast<float>(
+        MinimumAngleDegrees(points + 3 * a, points + 3 * b2, points + 3 * c));
     }
   });
   std::vector<std::int64_t> order(static_cast<std::size_t>(m));

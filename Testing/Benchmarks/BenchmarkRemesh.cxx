@@ -105,7 +105,8 @@ void Row(const std::string& path, vtkIdType points, int relax, int seed, const K
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(seconds.begin(), seconds.end());
-  std::fprintf(stderr, "%s: last run: candidates %.3f s, selection %.3f s, repairs %.3f s, finish %.3f s\n",
+  std::fprintf(stderr,
+    "%s: last run: candidates %.3f s, selection %.3f s, repairs %.3f s, finish %.3f s\n",
     path.c_str(), remesher->GetCandidateTime(), remesher->GetSelectionTime(),
     remesher->GetRepairTime(), remesher->GetFinishTime());
   vtkPolyData* mesh = remesher->GetOutput();
@@ -153,7 +154,10 @@ int main(int argc, char* argv[])
     else if ((arg == "--max-hole" || arg == "--min-mult" || arg == "--gap-edges") && i + 1 < argc)
     {
       const int v = std::atoi(argv[++i]);
-      (arg == "--max-hole" ? knobs.MaxHole : arg == "--min-mult" ? knobs.MinMult : knobs.GapEdges) = v;
+      int& knob = arg == "--max-hole" ? knobs.MaxHole
+        : arg == "--min-mult"         ? knobs.MinMult
+                                      : knobs.GapEdges;
+      knob = v;
     }
     else if ((arg == "--points" || arg == "--relax" || arg == "--seed") && i + 1 < argc)
     {
@@ -174,7 +178,8 @@ int main(int argc, char* argv[])
   }
   if (files.empty())
   {
-    std::fprintf(stderr, "usage: BenchmarkRemesh [--points N] [--relax N] [--seed N] FILE.ply...\n");
+    std::fprintf(stderr, "usage: BenchmarkRemesh [--points N] [--relax N] [--seed N] [--guard G] "
+                         "[--max-hole M] [--min-mult M] [--gap-edges E] FILE.ply...\n");
     return 2;
   }
   std::printf("| mesh (genus / loops / components) | points | genus | loops | components | "

@@ -230,7 +230,8 @@ TEST(SOLTRemesher, FertilityKeepsGenusFour)
 }
 
 // The triangles as canonical rotations (smallest id first), sorted: the mesh as a set.
-std::vector<std::vector<vtkIdType>> TriangleSet(vtkPolyData* mesh, const std::vector<vtkIdType>& map)
+std::vector<std::vector<vtkIdType>> TriangleSet(
+  vtkPolyData* mesh, const std::vector<vtkIdType>& map)
 {
   std::vector<std::vector<vtkIdType>> out;
   vtkNew<vtkIdList> ids;
