@@ -12,7 +12,9 @@
  * with no pair closer than MinimumDistance in distance mode, all points and normals
  * finite and every SourceTriangle an input cell, and gives an empty output when it
  * reported one; the metrics give one row; the feature field's arrays have
- * one value per point, IsFeature is 0/1 and FeatureDistance is -1 or >= 0.
+ * one value per point, IsFeature is 0/1 and FeatureDistance is -1 or >= 0; vtkSOLTRemesher,
+ * on the cloud and on the resampled points, keeps the points and gives triangles whose
+ * directed edges are all distinct, with 0 non-manifold edges and vertices.
  *
  * The requested minimum distance is bounded below so that a request implies at most
  * MaxDistanceCandidates candidates (the filter would take minutes, not fail, on a smaller
@@ -36,6 +38,7 @@
 #include "vtkPolyData.h"
 #include "vtkResamplingMetrics.h"
 #include "vtkSMPTools.h"
+#include "vtkSOLTRemesher.h"
 #include "vtkSOLTSurface.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
@@ -45,6 +48,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <string>
 
 namespace
@@ -380,6 +384,46 @@ void RunFeatures(const solt_fuzz::FuzzCase& f, vtkPolyData* surface)
     CheckFeatures(f.Metrics.ComputeFeatureDistance, surface, features);
   }
 }
+
+//------------------------------------------------------------------------------
+// vtkSOLTRemesher on `cloud` (the fuzzed cloud itself, or the resampled one): the input's
+// points, triangles of three distinct existing points, every directed edge used once
+// (edge-manifold, consistently oriented), the counters saying 0 non-manifold edges and
+// vertices, one MinimumAngle per triangle.
+void RunRemesher(const solt_fuzz::SurfaceParameters& s, vtkPolyData* cloud)
+{
+  vtkNew<vtkSOLTRemesher> remesher;
+  vtkNew<MessageObserver> messages;
+  messages->Watch(remesher);
+  remesher->SetInputData(cloud);
+  remesher->SetNumberOfNeighbors(s.NumberOfNeighbors);
+  remesher->SetMinimumMultiplicity(s.MinimumMultiplicity);
+  remesher->Update();
+  vtkPolyData* mesh = remesher->GetOutput();
+  SOLT_FUZZ_CHECK(mesh->GetNumberOfPoints() == cloud->GetNumberOfPoints(),
+    "the remesh keeps the input's points");
+  std::set<std::pair<vtkIdType, vtkIdType>> directed;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    SOLT_FUZZ_CHECK(npts == 3, "the remesh has triangles only");
+    for (int k = 0; k < 3; ++k)
+    {
+      SOLT_FUZZ_CHECK(ids[k] >= 0 && ids[k] < mesh->GetNumberOfPoints(), "remesh ids in range");
+      SOLT_FUZZ_CHECK(ids[k] != ids[(k + 1) % 3], "remesh triangles have distinct corners");
+      SOLT_FUZZ_CHECK(directed.insert({ ids[k], ids[(k + 1) % 3] }).second,
+        "every directed edge of the remesh is used once");
+    }
+  }
+  SOLT_FUZZ_CHECK(remesher->GetNumberOfNonManifoldEdges() == 0 &&
+      remesher->GetNumberOfNonManifoldVertices() == 0,
+    "the remesh is manifold");
+  vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle");
+  SOLT_FUZZ_CHECK(angles && angles->GetNumberOfTuples() == mesh->GetNumberOfPolys(),
+    "one MinimumAngle per remesh triangle");
+}
 }
 
 //------------------------------------------------------------------------------
@@ -424,5 +468,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   RunMetrics(f.Metrics, f.Resampler.Seed, surface, resampled);
   RunFeatures(f, surface);
+  RunRemesher(f.Surface, cloud);
+  RunRemesher(f.Surface, resampled);
   return 0;
 }
