@@ -2,6 +2,7 @@
 #include "Remesher.h"
 
 #include "LocalTriangulation.h"
+#include "NormalOrientation.h"
 #include "OrientedMesh.h"
 #include "PointGrid.h"
 #include "RemeshSteps.h"
@@ -22,10 +23,11 @@ struct Candidates
 {
   std::vector<Index> Triangles;
   std::vector<std::uint8_t> Multiplicity;
+  std::vector<double> Normals; // the fans' oriented PCA normals, 3 per point
 };
 
-bool ComputeCandidates(const double* points, Index n, const RemeshOptions& options,
-  const Execution& ex, const PointGrid& grid, Candidates& out)
+bool ComputeCandidates(const double* points, const double* normals, Index n,
+  const RemeshOptions& options, const Execution& ex, const PointGrid& grid, Candidates& out)
 {
   const int k = std::max(3, std::min({ options.NumberOfNeighbors, LocalTriangulation::MaxNeighbors,
                               static_cast<int>(n) - 1 }));
@@ -83,8 +85,48 @@ bool ComputeCandidates(const double* points, Index n, const RemeshOptions& optio
     [&](std::int64_t b, std::int64_t e) { lt.OrientTriangles(b, e); });
   out.Triangles.assign(lt.GetTriangles().begin(), lt.GetTriangles().end());
   out.Multiplicity.assign(lt.GetMultiplicity().begin(), lt.GetMultiplicity().end());
+  out.Normals.assign(lt.GetNormals().begin(), lt.GetNormals().end());
+  if (normals)
+  {
+    // The input's normals (a resampled mesh's own) are the better guide: the candidates
+    // are wound like them, and judged by them (FacesLikeItsVertices).
+    std::copy(normals, normals + 3 * static_cast<std::size_t>(n), out.Normals.begin());
+    ex.For(0, static_cast<std::int64_t>(out.Multiplicity.size()),
+      [&](std::int64_t b, std::int64_t e) {
+        WindTrianglesLikeNormals(points, normals, out.Triangles.data(), b, e);
+      });
+  }
   ex.Report(0.5);
   return !ex.Aborted();
+}
+
+// Whether triangle v (3 ids) faces the side of each of its vertices' oriented normals
+// (a positive dot product with each; a vertex without a normal does not count). A
+// triangle that joins the two sides of a thin wall or of a knife edge lies across the
+// wall and faces away from one side's normals; a triangle across a sharp crease (less
+// than 180 degrees) faces both sides.
+constexpr double FacingCosine = -0.5;
+
+bool FacesLikeItsVertices(const double* points, const double* normals, const Index* v)
+{
+  const double* a = points + 3 * static_cast<std::size_t>(v[0]);
+  const double* b = points + 3 * static_cast<std::size_t>(v[1]);
+  const double* c = points + 3 * static_cast<std::size_t>(v[2]);
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double x[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+    u[0] * w[1] - u[1] * w[0] };
+  const double length = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* nv = normals + 3 * static_cast<std::size_t>(v[k]);
+    const double nl = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
+    if (nv[0] * x[0] + nv[1] * x[1] + nv[2] * x[2] < FacingCosine * length * nl)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 // Candidates flatter than this (degrees) are never kept: three nearly collinear points of
@@ -106,6 +148,10 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
       const std::size_t a = v[0], b2 = v[1], c = v[2];
       quality[t] = static_cast<float>(
         MinimumAngleDegrees(points + 3 * a, points + 3 * b2, points + 3 * c));
+      if (!FacesLikeItsVertices(points, cand.Normals.data(), v))
+      {
+        quality[t] = -1.0f; // never kept
+      }
     }
   });
   std::vector<std::int64_t> order(static_cast<std::size_t>(m));
@@ -163,6 +209,54 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
       break;
     }
   }
+}
+
+//------------------------------------------------------------------------------
+// Step 3b: removes the connected pieces of at most maxTriangles triangles that also hold
+// less than 1% of all triangles (fragments where the fans disagreed: along a knife edge,
+// a wall thinner than the spacing); their points are then inserted like unused points.
+// Returns the triangles removed.
+std::int64_t RemoveFragments(OrientedMesh& mesh, std::int64_t maxTriangles)
+{
+  const Index n = mesh.GetNumberOfPoints();
+  std::vector<Index> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](Index x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  for (std::int64_t t = 0; t < mesh.GetNumberOfSlots(); ++t)
+  {
+    if (mesh.IsAlive(t))
+    {
+      const Index* v = mesh.Triangle(t);
+      for (int k = 1; k < 3; ++k)
+      {
+        const Index a = find(v[0]), b = find(v[k]);
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<std::int64_t> size(static_cast<std::size_t>(n), 0);
+  for (std::int64_t t = 0; t < mesh.GetNumberOfSlots(); ++t)
+  {
+    size[find(mesh.Triangle(t)[0])] += mesh.IsAlive(t) ? 1 : 0;
+  }
+  const double total = static_cast<double>(mesh.GetNumberOfTriangles());
+  std::int64_t removed = 0;
+  for (std::int64_t t = 0; t < mesh.GetNumberOfSlots(); ++t)
+  {
+    const std::int64_t s = size[find(mesh.Triangle(t)[0])];
+    if (mesh.IsAlive(t) && s <= maxTriangles && static_cast<double>(s) < 0.01 * total)
+    {
+      mesh.Remove(t);
+      ++removed;
+    }
+  }
+  return removed;
 }
 
 //------------------------------------------------------------------------------
@@ -256,7 +350,7 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   OrientedMesh mesh(points, n, 2 * static_cast<std::int64_t>(n));
   {
     Candidates cand;
-    if (!ComputeCandidates(points, n, options, ex, grid, cand))
+    if (!ComputeCandidates(points, normals, n, options, ex, grid, cand))
     {
       return false;
     }
@@ -269,6 +363,7 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   }
   ex.Report(0.65);
   result.NonManifoldVertexRepairs = mesh.RepairVertices();
+  result.FragmentTriangles = RemoveFragments(mesh, 10);
   if (ex.Aborted())
   {
     return false;

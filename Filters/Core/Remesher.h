@@ -19,8 +19,14 @@
  *     opposite directions: edge-manifold and consistently oriented by construction). A
  *     candidate with m below `MinimumMultiplicity` is kept only when it also closes a gap:
  *     at least `GapEdges` of its edges are boundary edges of the triangles kept so far.
+ *     A candidate facing away from one of its vertices' normals (the input `normals` when
+ *     given, which then also wind the candidates; else the fans' oriented normals) by more
+ *     than 120 degrees is never kept: it joins the two sides of a wall or knife edge
+ *     thinner than the spacing.
  *  3. **Vertex repair**: a vertex whose umbrella is several fans keeps its largest fan; the
  *     triangles of the others are removed (repeated until every vertex has one fan).
+ *     **Fragments**: connected pieces of at most 10 triangles that hold less than 1% of
+ *     all triangles are removed (their points go to step 5).
  *  4. **Hole filling**: boundary loops of at most `MaximumHoleEdges` edges are triangulated
  *     by ear cutting (the ear of largest minimum angle among those that are convex about
  *     the loop's normal and hold no other loop vertex in the loop's plane, and whose new
@@ -76,6 +82,7 @@ struct RemeshResult
   std::int64_t GapTriangles = 0;         ///< kept below it, closing a gap
   std::int64_t NonManifoldVertexRepairs = 0; ///< triangles removed by the vertex repair
   std::int64_t RepairDroppedTriangles = 0;   ///< of those, removed by the final check
+  std::int64_t FragmentTriangles = 0;        ///< triangles of the fragments removed (3b)
   std::int64_t HolesFilled = 0;
   std::int64_t HoleTriangles = 0;
   std::int64_t HolesLeftOpen = 0;        ///< loops not filled (too long, outer, no ear)

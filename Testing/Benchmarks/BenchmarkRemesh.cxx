@@ -3,9 +3,10 @@
 // mesh and of the remesh (genus, boundary loops, components, non-manifold edges and
 // vertices), points used, triangle quality, remesh wall time.
 //   BenchmarkRemesh [--points 20000] [--relax 10] [--seed 0] [--guard G] [--max-hole M]
-//                   [--min-mult M] [--gap-edges E] FILE.ply...
+//                   [--min-mult M] [--gap-edges E] [--no-normals] FILE.ply...
 // (the last four: vtkSOLTRemesher's TriangleGuard, MaximumHoleEdges, MinimumMultiplicity,
-// GapEdges; their defaults when not given)
+// GapEdges; their defaults when not given; --no-normals: the resampled points without
+// their Normals)
 // Each FILE's triangles are resampled by vtkBlueNoiseResampler (the points and relaxation
 // given), then remeshed; the remesh is timed alone (median of 3 runs). Prints one
 // Markdown table row per file. A program, not a test.
@@ -60,6 +61,7 @@ struct Knobs
 {
   double Guard = -1.0;
   int MaxHole = -1, MinMult = -1, GapEdges = -1;
+  bool DropNormals = false; // --no-normals: remesh the points alone
 };
 
 void Row(const std::string& path, vtkIdType points, int relax, int seed, const Knobs& knobs)
@@ -77,6 +79,12 @@ void Row(const std::string& path, vtkIdType points, int relax, int seed, const K
   resampler->Update();
   vtkNew<vtkPolyData> cloud;
   cloud->ShallowCopy(resampler->GetOutput());
+  if (knobs.DropNormals)
+  {
+    vtkNew<vtkPolyData> bare;
+    bare->SetPoints(cloud->GetPoints());
+    cloud->ShallowCopy(bare);
+  }
   std::vector<double> seconds;
   vtkNew<vtkSOLTRemesher> remesher;
   remesher->SetInputData(cloud);
@@ -147,7 +155,11 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--guard" && i + 1 < argc)
+    if (arg == "--no-normals")
+    {
+      knobs.DropNormals = true;
+    }
+    else if (arg == "--guard" && i + 1 < argc)
     {
       knobs.Guard = std::atof(argv[++i]);
     }
@@ -179,7 +191,7 @@ int main(int argc, char* argv[])
   if (files.empty())
   {
     std::fprintf(stderr, "usage: BenchmarkRemesh [--points N] [--relax N] [--seed N] [--guard G] "
-                         "[--max-hole M] [--min-mult M] [--gap-edges E] FILE.ply...\n");
+                         "[--max-hole M] [--min-mult M] [--gap-edges E] [--no-normals] FILE.ply...\n");
     return 2;
   }
   std::printf("| mesh (genus / loops / components) | points | genus | loops | components | "

@@ -213,6 +213,27 @@ TEST(SOLTRemesher, EightKeepsGenusTwo)
   ExpectClosedManifold(r.Run(resampler->GetOutput()), 4000, 2.0);
 }
 
+TEST(SOLTRemesher, BladeKnifeEdgesAreNotGlued)
+{
+  // The turbine blade's trailing edge is thinner than the spacing: fans mix its two sides.
+  // The mesh's genus 0, 2 boundary loops and 1 component must come out (no handle across
+  // the edge), manifold and oriented.
+  auto blade = solt_test::ReadPLY(solt_test::DataPath("blade.ply"));
+  vtkNew<vtkBlueNoiseResampler> resampler;
+  resampler->SetInputData(blade);
+  resampler->SetTargetNumberOfPoints(5000);
+  resampler->SetRelaxationIterations(10);
+  resampler->Update();
+  Remesh r;
+  vtkPolyData* mesh = r.Run(resampler->GetOutput());
+  const Topology t = Check(mesh);
+  EXPECT_EQ(t.NonManifoldEdges + t.NonManifoldVertices + t.SameDirectionEdges, 0);
+  EXPECT_DOUBLE_EQ(FieldValue(mesh, "Genus"), 0.0);
+  EXPECT_EQ(FieldValue(mesh, "BoundaryLoops"), 2.0);
+  EXPECT_EQ(FieldValue(mesh, "Components"), 1.0);
+  EXPECT_EQ(t.UsedPoints, 5000);
+}
+
 TEST(SOLTRemesher, FertilityKeepsGenusFour)
 {
   const std::string path = solt_test::SharedDataPath("meshes/fertility.ply");
