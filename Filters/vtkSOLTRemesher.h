@@ -10,17 +10,21 @@
  * 16, range 3..64) proposes every fan triangle but those longer than `TriangleGuard`
  * (default 2) times the local spacing of their vertices; triangles that at least
  * `MinimumMultiplicity` fans agree on (default 2, range 1..3) are kept greedily (largest
- * minimum angle first) under the rule that no directed edge is used twice, then
- * triangles below the consensus close gaps when at least `GapEdges` (default 2, range
- * 1..3) of their edges border the mesh; a vertex whose umbrella splits into several fans
- * keeps its largest; boundary loops of at most `MaximumHoleEdges` edges (default 12, range
- * 0..1000, 0: no hole filling) are filled by ear cutting unless they bound the surface from
- * outside (a flat disc keeps its rim); with `InsertUnusedPoints` (default on) each point
- * still in no triangle is inserted into the nearest triangle or joined to the nearest
- * boundary edge; closed components are oriented outward (positive signed volume), open
- * ones like the input `Normals` when present (they are optional: the fans estimate and
- * orient PCA normals). Filters/Core/Remesher.h states the rules; docs/remesh.md the
- * method, its guarantees (spacing versus the local feature size) and measured figures.
+ * minimum angle first) under the rule that no directed edge is used twice and that no
+ * triangle faces away from a vertex's normal by more than 120 degrees (it would glue the
+ * two sides of a wall thinner than the spacing), then triangles below the consensus close
+ * gaps when at least `GapEdges` (default 2, range 1..3) of their edges border the mesh; a
+ * vertex whose umbrella splits into several fans keeps its largest; fragments (pieces of
+ * at most 10 triangles, under 1% of the mesh) are removed; boundary loops of at most
+ * `MaximumHoleEdges` edges (default 12, range 0..1000, 0: no hole filling) are filled by
+ * ear cutting unless they bound the surface from outside (a flat disc keeps its rim); with
+ * `InsertUnusedPoints` (default on) each point still in no triangle is inserted into the
+ * nearest triangle or joined to the nearest boundary edge; closed components are oriented
+ * outward (positive signed volume), open ones like the input `Normals` when present. The
+ * normals are optional (without them the fans' oriented PCA normals are used); a
+ * resampled mesh's own normals, when consistent, keep thin walls and knife edges apart
+ * better. Filters/Core/Remesher.h states the rules; docs/remesh.md the method, its
+ * guarantees (spacing versus the local feature size) and measured figures.
  *
  * Guarantees, whatever the input: the output is edge- and vertex-manifold and every edge
  * with two triangles is used once in each direction (consistent orientation). A final

@@ -147,32 +147,50 @@ bool Project(const double* x, const double* a, const double* b, const double* c,
 //------------------------------------------------------------------------------
 // Splits triangle t at point p: on its edge opposite the vertex of smallest barycentric
 // coordinate when that is below 0.15 (and the edge's other triangle too), else 1-to-3.
-void SplitAt(OrientedMesh& mesh, std::int64_t t, Index p, const double* bary)
+// Returns false (and changes nothing) when a new triangle would be flatter than 1 degree.
+bool SplitAt(OrientedMesh& mesh, std::int64_t t, Index p, const double* bary)
 {
   const Index v[3] = { mesh.Triangle(t)[0], mesh.Triangle(t)[1], mesh.Triangle(t)[2] };
   const int low = static_cast<int>(std::min_element(bary, bary + 3) - bary);
+  // No new triangle flatter than 1 degree (p next to a corner): p then stays unused.
+  auto fine = [&mesh, p](Index x, Index y) {
+    return MinimumAngleDegrees(mesh.Point(x), mesh.Point(y), mesh.Point(p)) >= 1.0;
+  };
   if (bary[low] < 0.15)
   {
     // Edge a -> b opposite v[low] = c; its twin (b, a, d) when there is one.
     const Index c = v[low], a = v[(low + 1) % 3], b = v[(low + 2) % 3];
     const std::int64_t twin = mesh.EdgeOwner(b, a);
+    Index d = -1;
+    if (twin >= 0)
+    {
+      const Index* w = mesh.Triangle(twin);
+      d = w[0] != a && w[0] != b ? w[0] : (w[1] != a && w[1] != b ? w[1] : w[2]);
+    }
+    if (!fine(a, c) || !fine(c, b) || (d >= 0 && (!fine(b, d) || !fine(d, a))))
+    {
+      return false;
+    }
     mesh.Remove(t);
     mesh.Add(a, p, c);
     mesh.Add(p, b, c);
     if (twin >= 0)
     {
-      const Index* w = mesh.Triangle(twin);
-      const Index d = w[0] != a && w[0] != b ? w[0] : (w[1] != a && w[1] != b ? w[1] : w[2]);
       mesh.Remove(twin);
       mesh.Add(b, p, d);
       mesh.Add(p, a, d);
     }
-    return;
+    return true;
+  }
+  if (!fine(v[0], v[1]) || !fine(v[1], v[2]) || !fine(v[2], v[0]))
+  {
+    return false;
   }
   mesh.Remove(t);
   mesh.Add(v[0], v[1], p);
   mesh.Add(v[1], v[2], p);
   mesh.Add(v[2], v[0], p);
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -186,7 +204,8 @@ bool JoinBoundary(OrientedMesh& mesh, Index a, Index b, Index c, Index p)
   Sub(mesh.Point(p), mesh.Point(a), ap);
   Sub(mesh.Point(c), mesh.Point(a), ac);
   Cross(ab, ap, s);
-  if (Dot(s, n) >= 0.0 || !mesh.CanAdd(b, a, p))
+  if (Dot(s, n) >= 0.0 || !mesh.CanAdd(b, a, p) ||
+    MinimumAngleDegrees(mesh.Point(b), mesh.Point(a), mesh.Point(p)) < 1.0)
   {
     return false;
   }
@@ -303,8 +322,7 @@ std::int64_t InsertUnusedPoints(OrientedMesh& mesh, const PointGrid& grid, doubl
     }
     if (bestTri >= 0 && bestDist < scale)
     {
-      SplitAt(mesh, bestTri, p, bestBary);
-      ++inserted;
+      inserted += SplitAt(mesh, bestTri, p, bestBary) ? 1 : 0;
       continue;
     }
     // Not over any triangle: the nearest used point's boundary edges.

@@ -190,8 +190,9 @@ int main(int argc, char* argv[])
   }
   if (files.empty())
   {
-    std::fprintf(stderr, "usage: BenchmarkRemesh [--points N] [--relax N] [--seed N] [--guard G] "
-                         "[--max-hole M] [--min-mult M] [--gap-edges E] [--no-normals] FILE.ply...\n");
+    std::fprintf(stderr,
+      "usage: BenchmarkRemesh [--points N] [--relax N] [--seed N] [--guard G] [--max-hole M] "
+      "[--min-mult M] [--gap-edges E] [--no-normals] FILE.ply...\n");
     return 2;
   }
   std::printf("| mesh (genus / loops / components) | points | genus | loops | components | "
