@@ -83,7 +83,7 @@ endforeach ()
 if (SOLT_MODE STREQUAL "ParaView")
   find_program(PVPYTHON pvpython REQUIRED)
   set(_solt_plugin "$<TARGET_FILE:SOLTPlugin>")
-  foreach (py_test IN ITEMS TestPluginSOLTSurface TestPluginFeatures)
+  foreach (py_test IN ITEMS TestPluginSOLTSurface TestPluginFeatures TestPluginRemesh)
     add_test(NAME "pvpython.${py_test}"
       COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${py_test}.py"
         "${_solt_plugin}" "${CMAKE_CURRENT_SOURCE_DIR}/Data")
