@@ -45,17 +45,17 @@ target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLT::Core SOLTTestS
   VTK::FiltersCore GTest::gtest_main)
 gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
-# The remesher (sphere, torus, eight.ply, bad input, abort).
-add_executable(SOLTRemeshTests Cxx/TestSOLTRemesher.cxx)
-target_link_libraries(SOLTRemeshTests PRIVATE SOLT::Filters SOLTTestSupport GTest::gtest_main)
-gtest_discover_tests(SOLTRemeshTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
-
 # Feature detection, feature distance field, feature-aware resampling.
 add_executable(SOLTFeatureTests
   Cxx/TestFeatureDetection.cxx Cxx/TestFeatureDistanceField.cxx Cxx/TestFeatureAwareResampling.cxx)
 target_link_libraries(SOLTFeatureTests PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
   GTest::gtest_main)
 gtest_discover_tests(SOLTFeatureTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
+
+# The remesher (sphere, torus, eight, blade, fertility, bad input, abort).
+add_executable(SOLTRemeshTests Cxx/TestSOLTRemesher.cxx)
+target_link_libraries(SOLTRemeshTests PRIVATE SOLT::Filters SOLTTestSupport GTest::gtest_main)
+gtest_discover_tests(SOLTRemeshTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
 # Image regression tests: need an X server, so each runs under xvfb-run.
 add_executable(SOLTImageTests Cxx/TestSOLTSurfaceImage.cxx Cxx/TestFeatureImage.cxx)
