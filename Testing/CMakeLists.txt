@@ -76,6 +76,11 @@ target_link_libraries(SOLTFeatureTests PRIVATE SOLT::Filters SOLT::Core SOLTTest
   GTest::gtest_main)
 gtest_discover_tests(SOLTFeatureTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
 
+# The remesher (sphere, torus, eight, blade, fertility, bad input, abort).
+add_executable(SOLTRemeshTests Cxx/TestSOLTRemesher.cxx)
+target_link_libraries(SOLTRemeshTests PRIVATE SOLT::Filters SOLTTestSupport GTest::gtest_main)
+gtest_discover_tests(SOLTRemeshTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)
+
 # Image regression tests: need an X server, so each runs under xvfb-run.
 add_executable(SOLTImageTests Cxx/TestSOLTSurfaceImage.cxx Cxx/TestFeatureImage.cxx)
 target_link_libraries(SOLTImageTests PRIVATE SOLT::Filters SOLTTestSupport
@@ -102,7 +107,7 @@ endforeach ()
 if (SOLT_MODE STREQUAL "ParaView")
   find_program(PVPYTHON pvpython REQUIRED)
   set(_solt_plugin "$<TARGET_FILE:SOLTPlugin>")
-  foreach (py_test IN ITEMS TestPluginSOLTSurface TestPluginFeatures)
+  foreach (py_test IN ITEMS TestPluginSOLTSurface TestPluginFeatures TestPluginRemesh)
     add_test(NAME "pvpython.${py_test}"
       COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${py_test}.py"
         "${_solt_plugin}" "${CMAKE_CURRENT_SOURCE_DIR}/Data")
@@ -167,7 +172,7 @@ if (SOLT_MODE STREQUAL "ParaView")
     FAIL_REGULAR_EXPRESSION "ERR\\|;Traceback")
 else ()
   set(SOLT_PYTHON "/usr/bin/python3" CACHE FILEPATH "The python3 of Debian's python3-vtk9")
-  foreach (py_test IN ITEMS TestVTKPythonSOLTSurface)
+  foreach (py_test IN ITEMS TestVTKPythonSOLTSurface TestVTKPythonRemesher)
     add_test(NAME "python.${py_test}"
       COMMAND "${SOLT_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${py_test}.py"
         "${CMAKE_CURRENT_SOURCE_DIR}/Data")

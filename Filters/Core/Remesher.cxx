@@ -1,0 +1,419 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Remesher.h"
+
+#include "LocalTriangulation.h"
+#include "NormalOrientation.h"
+#include "OrientedMesh.h"
+#include "PointGrid.h"
+#include "RemeshSteps.h"
+#include "Stopwatch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace solt
+{
+namespace
+{
+//------------------------------------------------------------------------------
+// The fan triangles of every point (step 1): all multiplicities, wound like the oriented
+// normals. Progress 0 to 0.5. Returns false on abort.
+struct Candidates
+{
+  std::vector<Index> Triangles;
+  std::vector<std::uint8_t> Multiplicity;
+  std::vector<double> Normals; // the fans' oriented PCA normals, 3 per point
+};
+
+bool ComputeCandidates(const double* points, const double* normals, Index n,
+  const RemeshOptions& options, const Execution& ex, const PointGrid& grid, Candidates& out)
+{
+  const int k = std::max(3, std::min({ options.NumberOfNeighbors, LocalTriangulation::MaxNeighbors,
+                              static_cast<int>(n) - 1 }));
+  Neighborhoods nbrs;
+  nbrs.AllocateFixedRows(n, k);
+  bool ok = ex.BatchedFor(n, 0.0, 0.15, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      Index* row = nbrs.Ids.data() + i * k;
+      PadRow(static_cast<Index>(i), n, grid.FindKNearest(static_cast<Index>(i), k, row), k, row);
+    }
+  });
+  LocalTriangulationOptions lto;
+  lto.TangentThreshold = options.TangentThreshold;
+  lto.MinimumMultiplicity = 1;
+  lto.TriangleGuard = options.TriangleGuard;
+  LocalTriangulation lt(points, nullptr, n, nbrs, lto);
+  lt.SetCandidateSearch(
+    [&grid](Index p, int count, Index* ids) { return grid.FindKNearest(p, count, ids); });
+  using LT = LocalTriangulation;
+  auto stage = [&](void (LT::*f)(Index, Index), double p0, double p1, std::int64_t count) {
+    ok = ok && ex.BatchedFor(count, p0, p1, [&](std::int64_t b, std::int64_t e) {
+      (lt.*f)(static_cast<Index>(b), static_cast<Index>(e));
+    });
+  };
+  stage(&LT::ComputeTangentPlanes, 0.15, 0.2, n);
+  stage(&LT::SeparateSheets, 0.2, 0.22, n);
+  stage(&LT::BuildFans, 0.22, 0.32, n);
+  if (ok)
+  {
+    stage(&LT::WidenOpenFans, 0.32, 0.35, lt.CollectOpenFans());
+  }
+  stage(&LT::ComputeGuardLengths, 0.35, 0.35, n);
+  stage(&LT::GuardFans, 0.35, 0.35, n);
+  stage(&LT::ApplySheetNormals, 0.35, 0.35, n);
+  stage(&LT::CountProposals, 0.35, 0.37, n);
+  if (ok)
+  {
+    lt.PrepareProposalBuckets();
+  }
+  stage(&LT::FillProposals, 0.37, 0.4, n);
+  stage(&LT::SortProposalBuckets, 0.4, 0.43, n);
+  if (ok)
+  {
+    lt.PrepareTriangles();
+  }
+  stage(&LT::EmitTriangles, 0.43, 0.46, n);
+  if (!ok)
+  {
+    return false;
+  }
+  lt.ReleaseProposals();
+  lt.OrientNormals();
+  ex.For(0, lt.GetNumberOfTriangles(),
+    [&](std::int64_t b, std::int64_t e) { lt.OrientTriangles(b, e); });
+  out.Triangles.assign(lt.GetTriangles().begin(), lt.GetTriangles().end());
+  out.Multiplicity.assign(lt.GetMultiplicity().begin(), lt.GetMultiplicity().end());
+  out.Normals.assign(lt.GetNormals().begin(), lt.GetNormals().end());
+  if (normals)
+  {
+    // The input's normals (a resampled mesh's own) are the better guide: the candidates
+    // are wound like them, and judged by them (FacesLikeItsVertices).
+    std::copy(normals, normals + 3 * static_cast<std::size_t>(n), out.Normals.begin());
+    ex.For(0, static_cast<std::int64_t>(out.Multiplicity.size()),
+      [&](std::int64_t b, std::int64_t e) {
+        WindTrianglesLikeNormals(points, normals, out.Triangles.data(), b, e);
+      });
+  }
+  ex.Report(0.5);
+  return !ex.Aborted();
+}
+
+// Whether triangle v (3 ids) faces the side of each of its vertices' oriented normals
+// (a positive dot product with each; a vertex without a normal does not count). A
+// triangle that joins the two sides of a thin wall or of a knife edge lies across the
+// wall and faces away from one side's normals; a triangle across a sharp crease (less
+// than 180 degrees) faces both sides.
+constexpr double FacingCosine = -0.5;
+
+bool FacesLikeItsVertices(const double* points, const double* normals, const Index* v)
+{
+  const double* a = points + 3 * static_cast<std::size_t>(v[0]);
+  const double* b = points + 3 * static_cast<std::size_t>(v[1]);
+  const double* c = points + 3 * static_cast<std::size_t>(v[2]);
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double x[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+    u[0] * w[1] - u[1] * w[0] };
+  const double length = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* nv = normals + 3 * static_cast<std::size_t>(v[k]);
+    const double nl = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
+    if (nv[0] * x[0] + nv[1] * x[1] + nv[2] * x[2] < FacingCosine * length * nl)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Candidates flatter than this (degrees) are never kept: three nearly collinear points of
+// a boundary or a crease line, which a fan may join (0.0001 degrees on the bunny's rim).
+constexpr double MinimumCandidateAngle = 1.0;
+
+//------------------------------------------------------------------------------
+// Step 2: greedy consensus selection, then gap closing by the candidates below the
+// consensus (repeated while it adds triangles, at most 4 passes).
+void SelectTriangles(const double* points, const Candidates& cand, const RemeshOptions& options,
+  const Execution& ex, OrientedMesh& mesh, RemeshResult& result)
+{
+  const std::int64_t m = static_cast<std::int64_t>(cand.Multiplicity.size());
+  std::vector<float> quality(static_cast<std::size_t>(m));
+  ex.For(0, m, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t t = b; t < e; ++t)
+    {
+      const Index* v = cand.Triangles.data() + 3 * t;
+      const std::size_t a = v[0], b2 = v[1], c = v[2];
+      quality[t] = static_cast<float>(
+        MinimumAngleDegrees(points + 3 * a, points + 3 * b2, points + 3 * c));
+      if (!FacesLikeItsVertices(points, cand.Normals.data(), v))
+      {
+        quality[t] = -1.0f; // never kept
+      }
+    }
+  });
+  std::vector<std::int64_t> order(static_cast<std::size_t>(m));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
+    if (cand.Multiplicity[a] != cand.Multiplicity[b])
+    {
+      return cand.Multiplicity[a] > cand.Multiplicity[b];
+    }
+    return quality[a] != quality[b] ? quality[a] > quality[b] : a < b;
+  });
+  std::size_t first = 0;
+  for (; first < order.size(); ++first)
+  {
+    const std::int64_t t = order[first];
+    if (cand.Multiplicity[t] < options.MinimumMultiplicity)
+    {
+      break;
+    }
+    if (quality[t] < MinimumCandidateAngle)
+    {
+      continue;
+    }
+    const Index* v = cand.Triangles.data() + 3 * t;
+    if (mesh.CanAdd(v[0], v[1], v[2]))
+    {
+      mesh.Add(v[0], v[1], v[2]);
+      ++result.ConsensusTriangles;
+    }
+  }
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    std::int64_t added = 0;
+    for (std::size_t i = first; i < order.size(); ++i)
+    {
+      const Index* v = cand.Triangles.data() + 3 * order[i];
+      if (quality[order[i]] < MinimumCandidateAngle || !mesh.CanAdd(v[0], v[1], v[2]))
+      {
+        continue;
+      }
+      int closes = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        closes += mesh.EdgeOwner(v[(k + 1) % 3], v[k]) >= 0 ? 1 : 0;
+      }
+      if (closes >= options.GapEdges)
+      {
+        mesh.Add(v[0], v[1], v[2]);
+        ++added;
+      }
+    }
+    result.GapTriangles += added;
+    if (added == 0)
+    {
+      break;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// Step 3b: removes the connected pieces of at most maxTriangles triangles that also hold
+// less than 1% of all triangles (fragments where the fans disagreed: along a knife edge,
+// a wall thinner than the spacing); their points are then inserted like unused points.
+// Returns the triangles removed.
+std::int64_t RemoveFragments(OrientedMesh& mesh, std::int64_t maxTriangles)
+{
+  const Index n = mesh.GetNumberOfPoints();
+  std::vector<Index> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](Index x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  for (std::int64_t t = 0; t < mesh.GetNumberOfSlots(); ++t)
+  {
+    if (mesh.IsAlive(t))
+    {
+      const Index* v = mesh.Triangle(t);
+      for (int k = 1; k < 3; ++k)
+      {
+        const Index a = find(v[0]), b = find(v[k]);
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<std::int64_t> size(static_cast<std::size_t>(n), 0);
+  for (std::int64_t t = 0; t < mesh.GetNumberOfSlots(); ++t)
+  {
+    size[find(mesh.Triangle(t)[0])] += mesh.IsAlive(t) ? 1 : 0;
+  }
+  const double total = static_cast<double>(mesh.GetNumberOfTriangles());
+  std::int64_t removed = 0;
+  for (std::int64_t t = 0; t < mesh.GetNumberOfSlots(); ++t)
+  {
+    const std::int64_t s = size[find(mesh.Triangle(t)[0])];
+    if (mesh.IsAlive(t) && s <= maxTriangles && static_cast<double>(s) < 0.01 * total)
+    {
+      mesh.Remove(t);
+      ++removed;
+    }
+  }
+  return removed;
+}
+
+//------------------------------------------------------------------------------
+// Step 6: closed components to a positive signed volume, open ones to the input normals
+// (when given). Returns the triangles, compacted, with the flips applied.
+std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* points,
+  const double* normals, Index n, std::int64_t* flipped)
+{
+  std::vector<Index> tris = mesh.Compact();
+  const std::int64_t numTris = static_cast<std::int64_t>(tris.size() / 3);
+  std::vector<Index> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](Index x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    for (int k = 1; k < 3; ++k)
+    {
+      const Index a = find(tris[3 * t]), b = find(tris[3 * t + k]);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  // Per component root: open?, signed volume (about the origin: the points are centred),
+  // agreement with the normals.
+  std::vector<std::uint8_t> open(static_cast<std::size_t>(n), 0);
+  std::vector<double> volume(static_cast<std::size_t>(n), 0.0), agree(n, 0.0);
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    const Index* v = tris.data() + 3 * t;
+    const Index root = find(v[0]);
+    const double* a = points + 3 * static_cast<std::size_t>(v[0]);
+    const double* b = points + 3 * static_cast<std::size_t>(v[1]);
+    const double* c = points + 3 * static_cast<std::size_t>(v[2]);
+    double u[3], w[3], x[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      u[i] = b[i] - a[i];
+      w[i] = c[i] - a[i];
+    }
+    x[0] = u[1] * w[2] - u[2] * w[1];
+    x[1] = u[2] * w[0] - u[0] * w[2];
+    x[2] = u[0] * w[1] - u[1] * w[0];
+    volume[root] += (a[0] * x[0] + a[1] * x[1] + a[2] * x[2]) / 6.0;
+    for (int k = 0; k < 3 && normals; ++k)
+    {
+      const double* nv = normals + 3 * static_cast<std::size_t>(v[k]);
+      agree[root] += nv[0] * x[0] + nv[1] * x[1] + nv[2] * x[2];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      open[root] |= mesh.IsBoundary(v[k], v[(k + 1) % 3]) ? 1 : 0;
+    }
+  }
+  std::vector<std::uint8_t> flip(static_cast<std::size_t>(n), 0);
+  for (Index r = 0; r < n; ++r)
+  {
+    if (parent[r] == r)
+    {
+      flip[r] = open[r] ? (agree[r] < 0.0) : (volume[r] < 0.0);
+      *flipped += flip[r] && !mesh.TrianglesOf(r).empty() ? 1 : 0;
+    }
+  }
+  for (std::int64_t t = 0; t < numTris; ++t)
+  {
+    if (flip[find(tris[3 * t])])
+    {
+      std::swap(tris[3 * t + 1], tris[3 * t + 2]);
+    }
+  }
+  return tris;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool Remesher::Run(const double* points, const double* normals, Index n,
+  const RemeshOptions& options, const Execution& ex, RemeshResult& result)
+{
+  result = RemeshResult();
+  if (n < 3)
+  {
+    result.UnusedPoints = std::max<Index>(0, n);
+    return true;
+  }
+  Stopwatch clock;
+  PointGrid grid(points, n);
+  OrientedMesh mesh(points, n, 2 * static_cast<std::int64_t>(n));
+  {
+    Candidates cand;
+    if (!ComputeCandidates(points, normals, n, options, ex, grid, cand))
+    {
+      return false;
+    }
+    result.CandidateTriangles = static_cast<std::int64_t>(cand.Multiplicity.size());
+    result.CandidateTime = clock.Seconds();
+    clock.Restart();
+    SelectTriangles(points, cand, options, ex, mesh, result);
+    result.SelectionTime = clock.Seconds();
+    clock.Restart();
+  }
+  ex.Report(0.65);
+  result.NonManifoldVertexRepairs = mesh.RepairVertices();
+  result.FragmentTriangles = RemoveFragments(mesh, 10);
+  if (ex.Aborted())
+  {
+    return false;
+  }
+  ex.Report(0.75);
+  if (options.MaximumHoleEdges >= 3)
+  {
+    const HoleFillingCounts holes = FillHoles(mesh, options.MaximumHoleEdges);
+    result.HolesFilled = holes.Filled;
+    result.HoleTriangles = holes.Triangles;
+    result.HolesLeftOpen = holes.LeftOpen;
+  }
+  if (ex.Aborted())
+  {
+    return false;
+  }
+  ex.Report(0.85);
+  if (options.InsertUnusedPoints)
+  {
+    result.InsertedPoints = InsertUnusedPoints(mesh, grid, 1e-6);
+  }
+  result.RepairTime = clock.Seconds();
+  clock.Restart();
+  // Final check: nothing above may leave a vertex with two fans; if it did, those
+  // triangles go (counted, warned about by the caller).
+  result.RepairDroppedTriangles = mesh.RepairVertices(true);
+  result.NonManifoldVertexRepairs += result.RepairDroppedTriangles;
+  ex.Report(0.9);
+  result.Triangles = OrientComponents(mesh, points, normals, n, &result.FlippedComponents);
+  MeshTopology topo = ComputeMeshTopology(result.Triangles, n);
+  if (topo.NonManifoldVertices > 0 || topo.NonManifoldEdges > 0)
+  {
+    // Not reachable by construction; should it happen, the full repair runs (the directed
+    // edges are unique, so edges are manifold; vertices are after a full repair).
+    const std::int64_t dropped = mesh.RepairVertices();
+    result.RepairDroppedTriangles += dropped;
+    result.NonManifoldVertexRepairs += dropped;
+    result.Triangles = OrientComponents(mesh, points, normals, n, &result.FlippedComponents);
+    topo = ComputeMeshTopology(result.Triangles, n);
+  }
+  result.NonManifoldEdges = topo.NonManifoldEdges;
+  result.NonManifoldVertices = topo.NonManifoldVertices;
+  result.BoundaryLoops = topo.BoundaryLoops;
+  result.Components = topo.Components;
+  result.Edges = topo.Edges;
+  result.UsedPoints = topo.UsedPoints;
+  result.UnusedPoints = n - topo.UsedPoints;
+  result.Genus = topo.Genus;
+  result.FinishTime = clock.Seconds();
+  ex.Report(1.0);
+  return true;
+}
+} // namespace solt
