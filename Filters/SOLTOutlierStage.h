@@ -20,6 +20,8 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
+#include <functional>
 #include <vector>
 
 /// Scores every point of lt from its tangent planes (after ComputeTangentPlanes, before
@@ -52,12 +54,26 @@ inline bool SOLTRunOutlierStage(vtkAlgorithm* self, solt::LocalTriangulation& lt
 
 /// After the merge: the pieces of the triangle set with no more vertices than one
 /// neighbourhood, at least half of them sparse (mean neighbour distance above 3x the
-/// cloud's median), are removed and their vertices flagged as outliers.
-inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt, solt::OutlierDetection& detection)
+/// cloud's median), and the isolated pieces (OutlierDetection::IsIsolatedPiece, with
+/// the k nearest of `search`) with at most min(4 k, n / 200, largest piece / 20)
+/// vertices, are removed and their vertices flagged as outliers.
+inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt,
+  solt::OutlierDetection& detection, const solt::CandidateSearch& search)
 {
   const std::vector<std::uint8_t> sparse = detection.GetSparsePoints();
+  const int k = detection.GetNeighborhoodSize();
+  const int isolatedLimit = static_cast<int>(
+    std::min<solt::Index>(4 * static_cast<solt::Index>(k), detection.GetNumberOfPoints() / 200));
+  solt::LocalTriangulation::PieceTest isolated;
+  if (search)
+  {
+    isolated = [&detection, &search](const solt::Index* members, std::size_t count,
+                 const std::function<bool(solt::Index)>& inLargerPiece) {
+      return detection.IsIsolatedPiece(members, count, search, inLargerPiece);
+    };
+  }
   lt.RemoveSmallComponents(
-    detection.GetNeighborhoodSize(), sparse.data(), detection.GetMutableOutlierFlags());
+    k, sparse.data(), detection.GetMutableOutlierFlags(), isolatedLimit, isolated);
 }
 
 /// The `OutlierScore` (float) and `IsOutlier` (unsigned char 0/1) point arrays, zero

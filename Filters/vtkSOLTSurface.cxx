@@ -83,6 +83,7 @@ struct StageOptions
   bool OrientNormals;
   bool ParallelSearch; // the candidate search of the sector completion is thread safe
   double Start;        // progress at the tangent planes: 0.3, or 0.32 after denoising
+  solt::CandidateSearch Search; // k nearest, for the isolated small pieces (sequential)
 };
 
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
@@ -135,7 +136,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   if (ok && stages.RemoveOutliers)
   {
     clock.Restart();
-    SOLTRemoveSmallComponents(lt, outliers);
+    SOLTRemoveSmallComponents(lt, outliers, stages.Search);
     *times.Outliers += clock.Seconds();
   }
   if (ok && stages.OrientNormals)
@@ -450,14 +451,15 @@ int vtkSOLTSurface::RequestData(
   // The core: tangent planes, fans, merge, orientation.
   solt::LocalTriangulation solt(
     denoising.Positions(finite), nullptr, n, nbrs, this->TriangulationOptions(minMult));
+  // Sector completion and the isolated small pieces query the same grid or locator as
+  // the neighbourhoods (built on the input positions, also when denoising moved them).
+  const solt::CandidateSearch search = [&query](solt::Index p, int count, solt::Index* ids) {
+    bool truncated;
+    return query.Find(p, count, -1.0, ids, &truncated);
+  };
   if (this->AdaptiveNeighborhoods)
   {
-    // Sector completion queries the same grid or locator as the neighbourhoods (built on
-    // the input positions, also when denoising moved them).
-    solt.SetCandidateSearch([&query](solt::Index p, int count, solt::Index* ids) {
-      bool truncated;
-      return query.Find(p, count, -1.0, ids, &truncated);
-    });
+    solt.SetCandidateSearch(search);
   }
   solt::OutlierDetectionOptions outlierOptions;
   outlierOptions.Threshold = this->OutlierThreshold;
@@ -466,7 +468,7 @@ int vtkSOLTSurface::RequestData(
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
     &this->MergeTime, &this->OrientationTime };
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
-    this->Denoise ? 0.32 : 0.3 };
+    this->Denoise ? 0.32 : 0.3, search };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   query.Release();
   if (ok)

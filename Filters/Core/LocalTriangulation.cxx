@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace solt
@@ -628,8 +629,8 @@ void LocalTriangulation::ReleaseProposals()
 // vertices than one neighbourhood is no sampled surface at this k (it is a small group
 // of stray points that triangulated among themselves). Sequential union-find; roots
 // are the smallest id, so the result does not depend on anything but the triangles.
-std::int64_t LocalTriangulation::RemoveSmallComponents(
-  int maxVertices, const std::uint8_t* suspects, std::uint8_t* dropped)
+std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
+  const std::uint8_t* suspects, std::uint8_t* dropped, int maxTested, const PieceTest& test)
 {
   const std::size_t numTris = this->Triangles.size() / 3;
   std::vector<Index> parent(static_cast<std::size_t>(this->N));
@@ -667,16 +668,45 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(
       used[v] = 1;
     }
   }
-  // A piece is removed when it is small and at least half its vertices are suspects.
+  // The pieces the test sees, as (root, vertex) sorted: one run per piece; at most
+  // maxTested vertices and at most a twentieth of the largest piece (a cloud of many
+  // small parts is not one surface with debris).
+  const std::int32_t largest =
+    this->N > 0 ? *std::max_element(size.begin(), size.end()) : std::int32_t(0);
+  maxTested = std::min(maxTested, static_cast<int>(largest / 20));
+  std::vector<std::pair<Index, Index>> tested;
+  for (Index v = 0; test && v < this->N; ++v)
+  {
+    if (used[v] && size[find(v)] <= maxTested)
+    {
+      tested.emplace_back(find(v), v);
+    }
+  }
+  std::sort(tested.begin(), tested.end());
+  std::vector<std::uint8_t> remove(static_cast<std::size_t>(this->N), 0);
+  const auto inLargerPiece = [&](Index q) { return used[q] && size[find(q)] > maxTested; };
+  std::vector<Index> members;
+  for (std::size_t i = 0; i < tested.size();)
+  {
+    std::size_t j = i;
+    members.clear();
+    for (; j < tested.size() && tested[j].first == tested[i].first; ++j)
+    {
+      members.push_back(tested[j].second);
+    }
+    remove[tested[i].first] = test(members.data(), members.size(), inLargerPiece) ? 1 : 0;
+    i = j;
+  }
+  // A piece is also removed when it is small and at least half its vertices are suspects.
   for (Index p = 0; p < this->N; ++p)
   {
-    size[p] = (size[p] > maxVertices || 2 * suspect[p] < size[p]) ? maxVertices + 1 : size[p];
+    remove[p] |= (size[p] > 0 && size[p] <= maxVertices && 2 * suspect[p] >= size[p]) ? 1 : 0;
   }
   std::size_t out = 0;
   for (std::size_t t = 0; t < numTris; ++t)
   {
     const Index* tri = this->Triangles.data() + 3 * t;
-    if (size[find(tri[0])] > maxVertices)
+    if (!remove[find(tri[0])])
     {
       std::copy(tri, tri + 3, this->Triangles.data() + 3 * out);
       this->Multiplicity[out++] = this->Multiplicity[t];
@@ -684,7 +714,7 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(
   }
   for (Index p = 0; dropped && p < this->N; ++p)
   {
-    dropped[p] |= (used[p] && size[find(p)] <= maxVertices) ? 1 : 0;
+    dropped[p] |= (used[p] && remove[find(p)]) ? 1 : 0;
   }
   this->Triangles.resize(3 * out);
   this->Multiplicity.resize(out);

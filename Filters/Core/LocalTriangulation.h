@@ -158,12 +158,17 @@ public:
   /// points get no plane and no fan, and are no vertex of any other fan.
   void ExcludePoints(const std::uint8_t* excluded);
   void RefitTangentPlanes(Index begin, Index end);
+  /// Whether a piece (its vertices, sorted) is to be removed; inLargerPiece(q) tells
+  /// whether q is a vertex of a piece with more than the test's vertex limit.
+  using PieceTest = std::function<bool(
+    const Index* members, std::size_t count, const std::function<bool(Index)>& inLargerPiece)>;
   /// After EmitTriangles (sequential): removes the triangles of every connected piece
   /// with at most maxVertices vertices of which at least half are suspects (n flags;
-  /// null: every point is), sets dropped[v] = 1 (n flags, may be null) for their
-  /// vertices; returns the number of triangles removed.
-  std::int64_t RemoveSmallComponents(
-    int maxVertices, const std::uint8_t* suspects, std::uint8_t* dropped);
+  /// null: every point is), and of every piece with at most min(maxTested, largest
+  /// piece / 20) vertices for which `test` (may be empty) returns true; sets dropped[v] = 1 (n flags, may be null) for
+  /// their vertices; returns the number of triangles removed.
+  std::int64_t RemoveSmallComponents(int maxVertices, const std::uint8_t* suspects,
+    std::uint8_t* dropped, int maxTested = 0, const PieceTest& test = {});
   ///@}
 
   /// Runs every stage sequentially (for tests and simple callers).

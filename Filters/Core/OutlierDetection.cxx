@@ -26,6 +26,11 @@ double Median(double* v, int m)
   std::nth_element(v, v + m / 2, v + m);
   return v[m / 2];
 }
+
+double Sq(double x)
+{
+  return x * x;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -37,6 +42,7 @@ OutlierDetection::OutlierDetection(const double* points, const double* normals, 
   , Nbrs(neighborhoods)
   , Options(options)
   , Spacings(n, 0.0)
+  , Radii(n, 0.0f)
   , Scores(n, 0.0f)
   , Flags(n, 0)
 {
@@ -50,14 +56,17 @@ void OutlierDetection::ComputeSpacings(Index begin, Index end)
   {
     const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
     const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
-    double sum = 0.0;
+    double sum = 0.0, farthest = 0.0;
     for (std::int64_t i = b; i < e; ++i)
     {
       double d[3];
       Sub(this->Points + 3 * static_cast<std::size_t>(this->Nbrs.Ids[i]), xp, d);
-      sum += std::sqrt(Dot(d, d));
+      const double dist = std::sqrt(Dot(d, d));
+      sum += dist;
+      farthest = std::max(farthest, dist);
     }
     this->Spacings[p] = e > b ? sum / static_cast<double>(e - b) : 0.0;
+    this->Radii[p] = static_cast<float>(farthest);
   }
 }
 
@@ -253,6 +262,39 @@ std::vector<std::uint8_t> OutlierDetection::GetSparsePoints() const
     sparse[p] = this->Spacings[p] > 3.0 * this->MedianSpacing ? 1 : 0;
   }
   return sparse;
+}
+
+//------------------------------------------------------------------------------
+bool OutlierDetection::IsIsolatedPiece(const Index* members, std::size_t m,
+  const std::function<int(Index, int, Index*)>& search,
+  const std::function<bool(Index)>& inLargerPiece) const
+{
+  const int k = std::min(this->NeighborhoodSize, LocalTriangulation::MaxNeighbors);
+  Index ids[LocalTriangulation::MaxNeighbors];
+  std::size_t mutual = 0;
+  for (std::size_t i = 0; i < m && k > 0; ++i)
+  {
+    const Index v = members[i];
+    const double* xv = this->Points + 3 * static_cast<std::size_t>(v);
+    const int found = search(v, k, ids);
+    for (int j = 0; j < found; ++j)
+    {
+      const Index q = ids[j];
+      if (!inLargerPiece(q))
+      {
+        continue;
+      }
+      double d[3];
+      Sub(this->Points + 3 * static_cast<std::size_t>(q), xv, d);
+      // Within q's radius (float, rounded up by a relative 1e-6): v is among q's nearest.
+      mutual += Dot(d, d) <= Sq(1.000001 * static_cast<double>(this->Radii[q])) ? 1 : 0;
+    }
+    if (8 * mutual > m)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

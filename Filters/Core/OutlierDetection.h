@@ -9,7 +9,8 @@
  * and a unit normal per point (the PCA tangent planes of
  * LocalTriangulation::ComputeTangentPlanes; (0,0,0) = no plane). Two passes:
  *
- *  1. **Spacing** (`ComputeSpacings`): s(p), the mean distance from p to N(p).
+ *  1. **Spacing** (`ComputeSpacings`): s(p), the mean distance from p to N(p), and the
+ *     neighbourhood radius (the farthest neighbour's distance, for `IsIsolatedPiece`).
  *  2. **Median spacing** (`PrepareScores`, sequential): s_med, the median of s over the
  *     cloud, and S_med (below).
  *  3. **Score** (`ComputeScores`): robust ratios, each normalised by its limit,
@@ -60,6 +61,7 @@
 #include "Neighborhoods.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace solt
@@ -108,6 +110,18 @@ public:
   /// Sparse points (after PrepareScores): mean neighbour distance above 3x the
   /// cloud's median; n flags, the suspects of LocalTriangulation::RemoveSmallComponents.
   std::vector<std::uint8_t> GetSparsePoints() const;
+  /// Whether a small piece of the triangle set (members[0..m), compact ids) is isolated
+  /// (after ComputeSpacings; the neighbourhoods may have become fan rings since): at most
+  /// m / 8 mutual nearest-neighbour pairs (v, q), v a member and q a point of a larger
+  /// piece (`inLargerPiece`), where q is one of v's k nearest (`search(v, k, ids)`, k =
+  /// GetNeighborhoodSize()) and v lies within q's own neighbourhood radius (its farthest
+  /// neighbour's distance). A scanner ghost, a displaced copy of a patch a few spacings
+  /// or more off the surface, is one: the surface points do not count it among their
+  /// nearest; a separate part of the object or a strip of a coarse vertex cloud has
+  /// mutual neighbours in its neighbouring pieces.
+  bool IsIsolatedPiece(const Index* members, std::size_t m,
+    const std::function<int(Index, int, Index*)>& search,
+    const std::function<bool(Index)>& inLargerPiece) const;
   /// The largest neighbourhood (after PrepareScores).
   int GetNeighborhoodSize() const { return this->NeighborhoodSize; }
   /// S_med, the cloud's median neighbourhood spread (after PrepareScores; 0 for fewer
@@ -133,6 +147,7 @@ private:
   OutlierDetectionOptions Options;
 
   LargeVector<double> Spacings;
+  LargeVector<float> Radii; // distance to the farthest neighbour
   double MedianSpacing = 0.0;
   double MedianSpread = 0.0;
   int NeighborhoodSize = 0;
