@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -625,88 +626,139 @@ void LocalTriangulation::ReleaseProposals()
 }
 
 //------------------------------------------------------------------------------
-// Outlier rejection, last part: a connected piece of the triangle set with no more
-// vertices than one neighbourhood is no sampled surface at this k (it is a small group
-// of stray points that triangulated among themselves). Sequential union-find; roots
-// are the smallest id, so the result does not depend on anything but the triangles.
-std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
-  const std::uint8_t* suspects, std::uint8_t* dropped, int maxTested, const PieceTest& test)
+namespace
 {
-  const std::size_t numTris = this->Triangles.size() / 3;
-  std::vector<Index> parent(static_cast<std::size_t>(this->N));
-  for (Index p = 0; p < this->N; ++p)
+// Triangles proposed by this many fans hold the tested pieces together.
+constexpr int StrongMultiplicity = 2;
+
+// Connected pieces of a triangle set, over the triangles proposed by at least
+// minMultiplicity fans (union-find, roots at the smallest id), with the number of used
+// vertices per root.
+struct TrianglePieces
+{
+  std::vector<Index> Parent;
+  std::vector<std::int32_t> Size;
+
+  TrianglePieces(const LargeVector<Index>& tris, const LargeVector<std::uint8_t>& mult,
+    int minMultiplicity, const std::vector<std::uint8_t>& used)
+    : Parent(used.size())
+    , Size(used.size(), 0)
   {
-    parent[p] = p;
-  }
-  auto find = [&parent](Index a) {
-    while (parent[a] != a)
+    for (std::size_t p = 0; p < used.size(); ++p)
     {
-      parent[a] = parent[parent[a]];
-      a = parent[a];
+      this->Parent[p] = static_cast<Index>(p);
+    }
+    for (std::size_t t = 0; t < tris.size(); t += 3)
+    {
+      for (int c = 1; c < 3 && mult[t / 3] >= minMultiplicity; ++c)
+      {
+        const Index a = this->Find(tris[t]), b = this->Find(tris[t + c]);
+        this->Parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+    for (std::size_t p = 0; p < used.size(); ++p)
+    {
+      this->Size[this->Find(static_cast<Index>(p))] += used[p];
+    }
+  }
+
+  Index Find(Index a)
+  {
+    while (this->Parent[a] != a)
+    {
+      this->Parent[a] = this->Parent[this->Parent[a]];
+      a = this->Parent[a];
     }
     return a;
-  };
-  for (std::size_t t = 0; t < 3 * numTris; t += 3)
-  {
-    for (int c = 1; c < 3; ++c)
-    {
-      const Index a = find(this->Triangles[t]), b = find(this->Triangles[t + c]);
-      parent[std::max(a, b)] = std::min(a, b);
-    }
   }
-  std::vector<std::int32_t> size(static_cast<std::size_t>(this->N), 0);
-  std::vector<std::int32_t> suspect(static_cast<std::size_t>(this->N), 0);
-  std::vector<std::uint8_t> used(static_cast<std::size_t>(this->N), 0);
-  for (std::size_t i = 0; i < 3 * numTris; ++i)
+};
+
+// Flags (per root of `pieces`) the pieces `test` removes among those with at most
+// maxTested used vertices, visited in root order with their vertices sorted.
+std::vector<std::uint8_t> TestPieces(TrianglePieces& pieces, const std::vector<std::uint8_t>& used,
+  int maxTested, const LocalTriangulation::PieceTest& test)
+{
+  std::vector<std::uint8_t> remove(used.size(), 0);
+  std::vector<std::pair<Index, Index>> tested; // (root, vertex)
+  for (std::size_t v = 0; test && v < used.size(); ++v)
   {
-    const Index v = this->Triangles[i];
-    if (!used[v])
+    const Index root = pieces.Find(static_cast<Index>(v));
+    if (used[v] && pieces.Size[root] <= maxTested)
     {
-      const Index root = find(v);
-      size[root] += 1;
-      suspect[root] += (!suspects || suspects[v]) ? 1 : 0;
-      used[v] = 1;
-    }
-  }
-  // The pieces the test sees, as (root, vertex) sorted: one run per piece; at most
-  // maxTested vertices and at most a twentieth of the largest piece (a cloud of many
-  // small parts is not one surface with debris).
-  const std::int32_t largest =
-    this->N > 0 ? *std::max_element(size.begin(), size.end()) : std::int32_t(0);
-  maxTested = std::min(maxTested, static_cast<int>(largest / 20));
-  std::vector<std::pair<Index, Index>> tested;
-  for (Index v = 0; test && v < this->N; ++v)
-  {
-    if (used[v] && size[find(v)] <= maxTested)
-    {
-      tested.emplace_back(find(v), v);
+      tested.emplace_back(root, static_cast<Index>(v));
     }
   }
   std::sort(tested.begin(), tested.end());
-  std::vector<std::uint8_t> remove(static_cast<std::size_t>(this->N), 0);
-  const auto inLargerPiece = [&](Index q) { return used[q] && size[find(q)] > maxTested; };
+  const std::function<bool(Index)> inLargerPiece = [&](Index q) {
+    return used[q] && pieces.Size[pieces.Find(q)] > maxTested;
+  };
   std::vector<Index> members;
-  for (std::size_t i = 0; i < tested.size();)
+  for (std::size_t i = 0, j = 0; i < tested.size(); i = j)
   {
-    std::size_t j = i;
     members.clear();
-    for (; j < tested.size() && tested[j].first == tested[i].first; ++j)
+    for (j = i; j < tested.size() && tested[j].first == tested[i].first; ++j)
     {
       members.push_back(tested[j].second);
     }
     remove[tested[i].first] = test(members.data(), members.size(), inLargerPiece) ? 1 : 0;
-    i = j;
   }
-  // A piece is also removed when it is small and at least half its vertices are suspects.
+  return remove;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+// Outlier rejection, last part: a connected piece of the triangle set with no more
+// vertices than one neighbourhood, mostly sparse, is no sampled surface at this k (a
+// small group of stray points that triangulated among themselves); a small piece the
+// caller's test finds isolated is none either (a scanner ghost). Sequential union-find;
+// roots are the smallest id, so the result depends on nothing but the triangles.
+std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
+  const std::uint8_t* suspects, std::uint8_t* dropped, int maxTested, const PieceTest& test)
+{
+  const std::size_t numTris = this->Triangles.size() / 3;
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(this->N), 0);
+  for (std::size_t i = 0; i < 3 * numTris; ++i)
+  {
+    used[this->Triangles[i]] = 1;
+  }
+  TrianglePieces pieces(this->Triangles, this->Multiplicity, 1, used);
+  std::vector<std::int32_t> suspect(static_cast<std::size_t>(this->N), 0);
+  for (Index v = 0; v < this->N; ++v)
+  {
+    suspect[pieces.Find(v)] += used[v] && (!suspects || suspects[v]) ? 1 : 0;
+  }
+  std::vector<std::uint8_t> remove(static_cast<std::size_t>(this->N), 0);
   for (Index p = 0; p < this->N; ++p)
   {
-    remove[p] |= (size[p] > 0 && size[p] <= maxVertices && 2 * suspect[p] >= size[p]) ? 1 : 0;
+    const std::int32_t size = pieces.Size[p];
+    remove[p] = size > 0 && size <= maxVertices && 2 * suspect[p] >= size ? 1 : 0;
   }
+  // The tested pieces hold together by triangles that two or more fans agree on (a ghost
+  // patch hangs on the surface by triangles of single fans); at most maxTested vertices
+  // and a twentieth of the largest piece (a cloud of many small parts is not one surface
+  // with debris).
+  std::vector<std::uint8_t> removeVertex(static_cast<std::size_t>(this->N), 0);
+  if (test)
+  {
+    TrianglePieces strong(this->Triangles, this->Multiplicity, StrongMultiplicity, used);
+    const std::int32_t largest = *std::max_element(pieces.Size.begin(), pieces.Size.end());
+    const std::vector<std::uint8_t> removeStrong =
+      TestPieces(strong, used, std::min(maxTested, largest / 20), test);
+    for (Index v = 0; v < this->N; ++v)
+    {
+      removeVertex[v] = removeStrong[strong.Find(v)];
+    }
+  }
+  for (Index v = 0; v < this->N; ++v)
+  {
+    removeVertex[v] = used[v] && (removeVertex[v] || remove[pieces.Find(v)]) ? 1 : 0;
+  }
+  remove.swap(removeVertex);
   std::size_t out = 0;
   for (std::size_t t = 0; t < numTris; ++t)
   {
     const Index* tri = this->Triangles.data() + 3 * t;
-    if (!remove[find(tri[0])])
+    if (!remove[tri[0]] && !remove[tri[1]] && !remove[tri[2]])
     {
       std::copy(tri, tri + 3, this->Triangles.data() + 3 * out);
       this->Multiplicity[out++] = this->Multiplicity[t];
@@ -714,7 +766,7 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
   }
   for (Index p = 0; dropped && p < this->N; ++p)
   {
-    dropped[p] |= (used[p] && remove[find(p)]) ? 1 : 0;
+    dropped[p] |= remove[p];
   }
   this->Triangles.resize(3 * out);
   this->Multiplicity.resize(out);
