@@ -628,34 +628,32 @@ void LocalTriangulation::ReleaseProposals()
 //------------------------------------------------------------------------------
 namespace
 {
-// Triangles proposed by this many fans hold the tested pieces together.
-constexpr int StrongMultiplicity = 2;
-
-// Connected pieces of a triangle set, over the triangles proposed by at least
-// minMultiplicity fans (union-find, roots at the smallest id), with the number of used
-// vertices per root.
-struct TrianglePieces
+// Connected pieces of a graph on the points (union-find, roots at the smallest id), with
+// the number of used vertices per root after CountUsed.
+struct PointPieces
 {
   std::vector<Index> Parent;
   std::vector<std::int32_t> Size;
 
-  TrianglePieces(const LargeVector<Index>& tris, const LargeVector<std::uint8_t>& mult,
-    int minMultiplicity, const std::vector<std::uint8_t>& used)
-    : Parent(used.size())
-    , Size(used.size(), 0)
+  explicit PointPieces(std::size_t n)
+    : Parent(n)
+    , Size(n, 0)
   {
-    for (std::size_t p = 0; p < used.size(); ++p)
+    for (std::size_t p = 0; p < n; ++p)
     {
       this->Parent[p] = static_cast<Index>(p);
     }
-    for (std::size_t t = 0; t < tris.size(); t += 3)
-    {
-      for (int c = 1; c < 3 && mult[t / 3] >= minMultiplicity; ++c)
-      {
-        const Index a = this->Find(tris[t]), b = this->Find(tris[t + c]);
-        this->Parent[std::max(a, b)] = std::min(a, b);
-      }
-    }
+  }
+
+  void Unite(Index a, Index b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    this->Parent[std::max(a, b)] = std::min(a, b);
+  }
+
+  void CountUsed(const std::vector<std::uint8_t>& used)
+  {
     for (std::size_t p = 0; p < used.size(); ++p)
     {
       this->Size[this->Find(static_cast<Index>(p))] += used[p];
@@ -675,7 +673,7 @@ struct TrianglePieces
 
 // Flags (per root of `pieces`) the pieces `test` removes among those with at most
 // maxTested used vertices, visited in root order with their vertices sorted.
-std::vector<std::uint8_t> TestPieces(TrianglePieces& pieces, const std::vector<std::uint8_t>& used,
+std::vector<std::uint8_t> TestPieces(PointPieces& pieces, const std::vector<std::uint8_t>& used,
   int maxTested, const LocalTriangulation::PieceTest& test)
 {
   std::vector<std::uint8_t> remove(used.size(), 0);
@@ -704,6 +702,29 @@ std::vector<std::uint8_t> TestPieces(TrianglePieces& pieces, const std::vector<s
   }
   return remove;
 }
+// The pieces of the graph of mutual fan edges (q in p's ring and p in q's) between used
+// points.
+PointPieces MutualRingPieces(
+  const Neighborhoods& rings, const LargeVector<std::uint8_t>& ringSize, const std::vector<std::uint8_t>& used)
+{
+  PointPieces pieces(used.size());
+  for (std::size_t p = 0; p < used.size(); ++p)
+  {
+    const Index* ring = rings.Ids.data() + rings.Offsets[p];
+    for (int j = 0; used[p] && j < ringSize[p]; ++j)
+    {
+      const Index q = ring[j];
+      const Index* back = rings.Ids.data() + rings.Offsets[q];
+      const Index* backEnd = back + ringSize[q];
+      if (q > static_cast<Index>(p) && used[q] && std::find(back, backEnd, static_cast<Index>(p)) != backEnd)
+      {
+        pieces.Unite(static_cast<Index>(p), q);
+      }
+    }
+  }
+  pieces.CountUsed(used);
+  return pieces;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -721,7 +742,13 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
   {
     used[this->Triangles[i]] = 1;
   }
-  TrianglePieces pieces(this->Triangles, this->Multiplicity, 1, used);
+  PointPieces pieces(used.size());
+  for (std::size_t t = 0; t < 3 * numTris; t += 3)
+  {
+    pieces.Unite(this->Triangles[t], this->Triangles[t + 1]);
+    pieces.Unite(this->Triangles[t], this->Triangles[t + 2]);
+  }
+  pieces.CountUsed(used);
   std::vector<std::int32_t> suspect(static_cast<std::size_t>(this->N), 0);
   for (Index v = 0; v < this->N; ++v)
   {
@@ -733,14 +760,14 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
     const std::int32_t size = pieces.Size[p];
     remove[p] = size > 0 && size <= maxVertices && 2 * suspect[p] >= size ? 1 : 0;
   }
-  // The tested pieces hold together by triangles that two or more fans agree on (a ghost
-  // patch hangs on the surface by triangles of single fans); at most maxTested vertices
+  // The tested pieces hold together by mutual fan edges, q in p's ring and p in q's (a
+  // ghost patch hangs on the surface by edges of its own fans only); at most maxTested vertices
   // and a twentieth of the largest piece (a cloud of many small parts is not one surface
   // with debris).
   std::vector<std::uint8_t> removeVertex(static_cast<std::size_t>(this->N), 0);
   if (test)
   {
-    TrianglePieces strong(this->Triangles, this->Multiplicity, StrongMultiplicity, used);
+    PointPieces strong = MutualRingPieces(this->Nbrs, this->RingSize, used);
     const std::int32_t largest = *std::max_element(pieces.Size.begin(), pieces.Size.end());
     const std::vector<std::uint8_t> removeStrong =
       TestPieces(strong, used, std::min(maxTested, largest / 20), test);
