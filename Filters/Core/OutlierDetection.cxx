@@ -276,7 +276,8 @@ bool OutlierDetection::IsIsolatedPiece(const Index* members, std::size_t m,
   {
     const Index v = members[i];
     const double* xv = this->Points + 3 * static_cast<std::size_t>(v);
-    const int found = search(v, k, ids);
+    const int found = search(v, LocalTriangulation::MaxNeighbors, ids);
+    bool nearest = true;
     for (int j = 0; j < found; ++j)
     {
       const Index q = ids[j];
@@ -286,8 +287,16 @@ bool OutlierDetection::IsIsolatedPiece(const Index* members, std::size_t m,
       }
       double d[3];
       Sub(this->Points + 3 * static_cast<std::size_t>(q), xv, d);
+      const double d2 = Dot(d, d);
+      // The gap: v's nearest point of a larger piece is farther than that point's mean
+      // neighbour distance (a fold of the surface, half a spacing off, is no ghost).
+      if (nearest && d2 <= Sq(this->Spacings[q]))
+      {
+        return false;
+      }
+      nearest = false;
       // Within q's radius (float, rounded up by a relative 1e-6): v is among q's nearest.
-      mutual += Dot(d, d) <= Sq(1.000001 * static_cast<double>(this->Radii[q])) ? 1 : 0;
+      mutual += j < k && d2 <= Sq(1.000001 * static_cast<double>(this->Radii[q])) ? 1 : 0;
     }
     if (8 * mutual > m)
     {

@@ -111,14 +111,16 @@ public:
   /// cloud's median; n flags, the suspects of LocalTriangulation::RemoveSmallComponents.
   std::vector<std::uint8_t> GetSparsePoints() const;
   /// Whether a small piece of the triangle set (members[0..m), compact ids) is isolated
-  /// (after ComputeSpacings; the neighbourhoods may have become fan rings since): at most
-  /// m / 8 mutual nearest-neighbour pairs (v, q), v a member and q a point of a larger
-  /// piece (`inLargerPiece`), where q is one of v's k nearest (`search(v, k, ids)`, k =
-  /// GetNeighborhoodSize()) and v lies within q's own neighbourhood radius (its farthest
-  /// neighbour's distance). A scanner ghost, a displaced copy of a patch a few spacings
-  /// or more off the surface, is one: the surface points do not count it among their
-  /// nearest; a separate part of the object or a strip of a coarse vertex cloud has
-  /// mutual neighbours in its neighbouring pieces.
+  /// (after ComputeSpacings; the neighbourhoods may have become fan rings since): no
+  /// member v is closer to its nearest point q of a larger piece (`inLargerPiece`)
+  /// among its 64 nearest (`search(v, 64, ids)`) than q's mean neighbour distance s(q),
+  /// and there are at most m / 8 mutual nearest-neighbour pairs (v, q'), q' of a larger
+  /// piece among v's k nearest (k = GetNeighborhoodSize()) with v within q''s own
+  /// neighbourhood radius (its farthest neighbour's distance). A scanner ghost, a
+  /// displaced copy of a patch a few spacings or more off the surface, is one: the
+  /// surface points do not count it among their nearest; a separate part of the object
+  /// or a strip of a coarse vertex cloud has mutual neighbours in its neighbouring
+  /// pieces, a fold of the surface half a spacing off has no gap.
   bool IsIsolatedPiece(const Index* members, std::size_t m,
     const std::function<int(Index, int, Index*)>& search,
     const std::function<bool(Index)>& inLargerPiece) const;
