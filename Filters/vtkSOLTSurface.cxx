@@ -136,7 +136,12 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   if (ok && stages.RemoveOutliers)
   {
     clock.Restart();
-    SOLTRemoveSmallComponents(lt, outliers, stages.Search);
+    lt.PrepareMutualEdges();
+    ok = SOLTBatchedFor(self, n, 0.9, 0.9, PointStage{ lt, &LT::MarkMutualEdges });
+    if (ok)
+    {
+      SOLTRemoveSmallComponents(lt, outliers, stages.Search);
+    }
     *times.Outliers += clock.Seconds();
   }
   if (ok && stages.OrientNormals)

@@ -626,6 +626,28 @@ void LocalTriangulation::ReleaseProposals()
 }
 
 //------------------------------------------------------------------------------
+// Bit j of MutualEdges[p]: ring[j] of p has p in its own ring (for RemoveSmallComponents).
+void LocalTriangulation::MarkMutualEdges(Index begin, Index end)
+{
+  if (this->MutualEdges.size() != static_cast<std::size_t>(this->N))
+  {
+    return;
+  }
+  for (Index p = begin; p < end; ++p)
+  {
+    const Index* ring = this->GetRing(p);
+    std::uint64_t bits = 0;
+    for (int j = 0; j < this->RingSize[p]; ++j)
+    {
+      const Index* back = this->GetRing(ring[j]);
+      const Index* backEnd = back + this->RingSize[ring[j]];
+      bits |= std::find(back, backEnd, p) != backEnd ? std::uint64_t(1) << j : 0;
+    }
+    this->MutualEdges[p] = bits;
+  }
+}
+
+//------------------------------------------------------------------------------
 namespace
 {
 // Connected pieces of a graph on the points (union-find, roots at the smallest id), with
@@ -702,10 +724,10 @@ std::vector<std::uint8_t> TestPieces(PointPieces& pieces, const std::vector<std:
   }
   return remove;
 }
-// The pieces of the graph of mutual fan edges (q in p's ring and p in q's) between used
-// points.
-PointPieces MutualRingPieces(
-  const Neighborhoods& rings, const LargeVector<std::uint8_t>& ringSize, const std::vector<std::uint8_t>& used)
+// The pieces of the graph of mutual fan edges (bit j of mutual[p]: ring[j] of p has p in
+// its own ring) between used points.
+PointPieces MutualRingPieces(const Neighborhoods& rings, const LargeVector<std::uint8_t>& ringSize,
+  const LargeVector<std::uint64_t>& mutual, const std::vector<std::uint8_t>& used)
 {
   PointPieces pieces(used.size());
   for (std::size_t p = 0; p < used.size(); ++p)
@@ -713,12 +735,9 @@ PointPieces MutualRingPieces(
     const Index* ring = rings.Ids.data() + rings.Offsets[p];
     for (int j = 0; used[p] && j < ringSize[p]; ++j)
     {
-      const Index q = ring[j];
-      const Index* back = rings.Ids.data() + rings.Offsets[q];
-      const Index* backEnd = back + ringSize[q];
-      if (q > static_cast<Index>(p) && used[q] && std::find(back, backEnd, static_cast<Index>(p)) != backEnd)
+      if ((mutual[p] >> j) & 1 && used[ring[j]])
       {
-        pieces.Unite(static_cast<Index>(p), q);
+        pieces.Unite(static_cast<Index>(p), ring[j]);
       }
     }
   }
@@ -767,7 +786,12 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
   std::vector<std::uint8_t> removeVertex(static_cast<std::size_t>(this->N), 0);
   if (test)
   {
-    PointPieces strong = MutualRingPieces(this->Nbrs, this->RingSize, used);
+    if (this->MutualEdges.size() != static_cast<std::size_t>(this->N))
+    {
+      this->PrepareMutualEdges();
+      this->MarkMutualEdges(0, this->N);
+    }
+    PointPieces strong = MutualRingPieces(this->Nbrs, this->RingSize, this->MutualEdges, used);
     const std::int32_t largest = *std::max_element(pieces.Size.begin(), pieces.Size.end());
     const std::vector<std::uint8_t> removeStrong =
       TestPieces(strong, used, std::min(maxTested, largest / 20), test);
@@ -797,6 +821,7 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
   }
   this->Triangles.resize(3 * out);
   this->Multiplicity.resize(out);
+  LargeVector<std::uint64_t>().swap(this->MutualEdges);
   return static_cast<std::int64_t>(numTris - out);
 }
 

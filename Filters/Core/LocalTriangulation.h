@@ -169,6 +169,12 @@ public:
   /// their vertices; returns the number of triangles removed.
   std::int64_t RemoveSmallComponents(int maxVertices, const std::uint8_t* suspects,
     std::uint8_t* dropped, int maxTested = 0, const PieceTest& test = {});
+  /// Optional, after the fans and before RemoveSmallComponents with a test, to run in
+  /// parallel: PrepareMutualEdges (sequential) allocates, MarkMutualEdges over point
+  /// ranges records which ring edges are mutual (q in p's ring and p in q's);
+  /// RemoveSmallComponents does it sequentially otherwise, and frees the marks.
+  void PrepareMutualEdges() { this->MutualEdges.assign(static_cast<std::size_t>(this->N), 0); }
+  void MarkMutualEdges(Index begin, Index end);
   ///@}
 
   /// Runs every stage sequentially (for tests and simple callers).
@@ -226,6 +232,7 @@ private:
   LargeVector<std::uint8_t> RingSize;
   LargeVector<std::uint64_t> ClosedWedges; // bit j: wedge ring[j] -> ring[j+1] closed
   LargeVector<double> GuardLengths; // n when the triangle guard is on, else empty
+  LargeVector<std::uint64_t> MutualEdges; // n after PrepareMutualEdges, else empty
   LargeVector<std::uint8_t> WholeRow; // every neighbour of p passed the filters
   LargeVector<std::uint64_t> OtherSheet; // bit i: neighbour i of p is across a sheet
   LargeVector<double> SheetCuts;         // offset along n_p between p's sheet and the other

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 namespace
@@ -57,7 +59,9 @@ struct Pipeline
   solt::LocalTriangulation LT;
   solt::OutlierDetection Outliers;
 
-  Pipeline(std::vector<double> xyz, bool remove, double guard)
+  // isolated: also the isolated small pieces (as vtkSOLTSurface: at most min(4k, n/200)
+  // vertices, the k nearest from a grid).
+  Pipeline(std::vector<double> xyz, bool remove, double guard, bool isolated = true)
     : XYZ(std::move(xyz))
     , Nbrs(KNearest(this->XYZ))
     , LT(this->XYZ.data(), nullptr, this->Size(), this->Nbrs, Options(guard))
@@ -84,7 +88,20 @@ struct Pipeline
     if (remove)
     {
       const auto sparse = this->Outliers.GetSparsePoints();
-      this->LT.RemoveSmallComponents(K, sparse.data(), this->Outliers.GetMutableOutlierFlags());
+      solt::PointGrid grid(this->XYZ.data(), n);
+      const solt::CandidateSearch search = [&grid](solt::Index p, int k, solt::Index* ids) {
+        return grid.FindKNearest(p, k, ids);
+      };
+      solt::LocalTriangulation::PieceTest test;
+      if (isolated)
+      {
+        test = [&](const solt::Index* members, std::size_t m,
+                 const std::function<bool(solt::Index)>& inLarger) {
+          return this->Outliers.IsIsolatedPiece(members, m, search, inLarger);
+        };
+      }
+      this->LT.RemoveSmallComponents(K, sparse.data(), this->Outliers.GetMutableOutlierFlags(),
+        std::min<int>(4 * K, static_cast<int>(n / 200)), test);
     }
   }
 
@@ -164,6 +181,76 @@ TEST(OutlierDetection, UnevenDensityIsNotFlagged)
   EXPECT_EQ(run.Outliers.GetNumberOfOutliers(), 0);
 }
 
+// Scanner ghosts: copies of 20-point patches of a sphere displaced 4-7 spacings along
+// the normal (out and in). Dense enough to look like surface to their own points, they
+// triangulate among themselves; the isolated-piece rule removes them, and only them.
+TEST(OutlierDetection, GhostPatchesAreIsolatedPiecesAndRemoved)
+{
+  constexpr int sphere = 6000, patches = 6, patchSize = 20; // spacing about 0.046
+  std::vector<double> xyz = solt_test::FibonacciSphere(sphere);
+  const solt::PointGrid grid(xyz.data(), sphere);
+  std::vector<double> ghosts;
+  std::mt19937 rng(7);
+  for (int g = 0; g < patches; ++g)
+  {
+    solt::Index ids[patchSize];
+    ids[0] = static_cast<solt::Index>(rng() % sphere);
+    grid.FindKNearest(ids[0], patchSize - 1, ids + 1);
+    const double scale = g % 2 ? 0.7 : 1.2 + 0.05 * g; // 4-7 spacings in or out
+    for (solt::Index id : ids)
+    {
+      const double* x = &xyz[3 * static_cast<std::size_t>(id)];
+      ghosts.insert(ghosts.end(), { scale * x[0], scale * x[1], scale * x[2] });
+    }
+  }
+  xyz.insert(xyz.end(), ghosts.begin(), ghosts.end());
+  auto ghostsInTriangles = [](const Pipeline& run) {
+    std::vector<std::uint8_t> seen(run.XYZ.size() / 3, 0);
+    int used = 0;
+    for (solt::Index v : run.LT.GetTriangles())
+    {
+      used += v >= sphere && !seen[v] ? 1 : 0;
+      seen[v] = 1;
+    }
+    return used;
+  };
+  Pipeline without(xyz, true, 3.0, false);
+  EXPECT_GT(ghostsInTriangles(without), patches * patchSize / 2)
+    << "without the isolated-piece rule the ghosts keep their triangles";
+  Pipeline run(xyz, true, 3.0);
+  EXPECT_EQ(ghostsInTriangles(run), 0);
+  const auto& flags = run.Outliers.GetOutlierFlags();
+  for (solt::Index p = 0; p < run.Size(); ++p)
+  {
+    EXPECT_EQ(flags[p], p >= sphere ? 1 : 0) << "point " << p;
+  }
+}
+
+// A cloud of many small separate parts (200 spheres of 30 points, each isolated and
+// below the vertex limit) is not one surface with debris: nothing is flagged.
+TEST(OutlierDetection, ManySmallPartsAreKept)
+{
+  std::vector<double> xyz;
+  const std::vector<double> ball = solt_test::FibonacciSphere(30, 0.2);
+  for (int part = 0; part < 200; ++part)
+  {
+    const double dx = 2.0 * (part % 20), dy = 2.0 * (part / 20);
+    for (std::size_t i = 0; i < ball.size(); i += 3)
+    {
+      xyz.insert(xyz.end(), { ball[i] + dx, ball[i + 1] + dy, ball[i + 2] });
+    }
+  }
+  Pipeline run(xyz, true, 3.0);
+  EXPECT_EQ(run.Outliers.GetNumberOfOutliers(), 0);
+  std::vector<std::uint8_t> used(run.XYZ.size() / 3, 0);
+  for (solt::Index v : run.LT.GetTriangles())
+  {
+    used[v] = 1;
+  }
+  EXPECT_EQ(std::count(used.begin(), used.end(), 1), static_cast<std::ptrdiff_t>(used.size()));
+}
+
+//------------------------------------------------------------------------------
 // Small clusters of ghosts 5 spacings above a plane: their mutual distances are small,
 // but most of their neighbours are plane points whose planes pass far from them.
 TEST(OutlierDetection, SmallGhostClustersAreFlagged)

@@ -37,12 +37,12 @@ R, RT = 1.0, 0.35
 TARGET = 4000
 # With outlier rejection on, per kind: point-to-surface mean and max (% of D), and the
 # share of output points farther than FAR (% of D) from the torus. Measured with the
-# defaults: box2 mean 0.039%, max 3.6%, 1.9% of the points farther than 0.6% of D;
-# ghosts mean 0.095%, max 4.6%, 3.5% farther (ghost clusters
-# of 10-40 points look like surface to 16-point neighbourhoods; see
+# defaults: box2 mean 0.025%, max 2.4%, 1.1% of the points farther than 0.6% of D;
+# ghosts mean 0.031%, max 3.8%, 1.35% farther (before the isolated-piece rule of the
+# outlier stage: box2 0.039% / 3.6% / 1.9%, ghosts 0.095% / 4.6% / 3.5%; see
 # docs/design/solt-surface.md). The bounds are about 1.5x those figures: regressions
 # fail; the goals (mean 0.005%, max 0.3%) are tracked by scripts/benchmark-scans.sh.
-BOUNDS = {"box2": (0.06, 5.5, 0.03), "ghosts": (0.15, 7.0, 0.05)}
+BOUNDS = {"box2": (0.04, 3.7, 0.017), "ghosts": (0.05, 5.8, 0.02)}
 FAR = 0.6
 OFF_FACTOR, OFF_MIN_MEAN = 5.0, 0.05   # --outliers off: mean >= 5x the defaults', >= 0.05% D
 
