@@ -51,6 +51,7 @@ add_library(SOLTCore STATIC
   ResamplingMetrics.cxx
   Sampler.cxx
   SamplingPlan.cxx
+  SmallPieces.cxx
   SampleElimination.cxx
   SpacingRefinement.cxx
   SurfaceRelaxation.cxx

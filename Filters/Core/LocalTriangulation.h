@@ -164,9 +164,10 @@ public:
     const Index* members, std::size_t count, const std::function<bool(Index)>& inLargerPiece)>;
   /// After EmitTriangles (sequential): removes the triangles of every connected piece
   /// with at most maxVertices vertices of which at least half are suspects (n flags;
-  /// null: every point is), and of every piece with at most min(maxTested, largest
-  /// piece / 20) vertices for which `test` (may be empty) returns true; sets dropped[v] = 1 (n flags, may be null) for
-  /// their vertices; returns the number of triangles removed.
+  /// null: every point is), and the triangles touching every piece of the mutual fan
+  /// edges (q in p's ring and p in q's) with at most min(maxTested, largest piece / 20)
+  /// vertices for which `test` (may be empty) returns true; sets dropped[v] = 1 (n
+  /// flags, may be null) for their vertices; returns the number of triangles removed.
   std::int64_t RemoveSmallComponents(int maxVertices, const std::uint8_t* suspects,
     std::uint8_t* dropped, int maxTested = 0, const PieceTest& test = {});
   /// Optional, after the fans and before RemoveSmallComponents with a test, to run in
