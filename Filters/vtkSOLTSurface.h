@@ -31,7 +31,10 @@
  * rules. Between (2) and the fans, every point is scored as an outlier
  * (Filters/Core/OutlierDetection.h); with `RemoveOutliers` on (default) the outliers
  * are left out of the fans and of their neighbours' planes, and after the merge the
- * small pieces of sparse points that triangulated among themselves are removed; a cloud
+ * small pieces of sparse points that triangulated among themselves are removed, and so
+ * are small isolated pieces (scanner ghosts: patches a few spacings off the surface,
+ * held to it by no mutual fan edge and no mutual nearest neighbours), their points
+ * flagged (Filters/Core/LocalTriangulation.h, RemoveSmallComponents); a cloud
  * of at least 100 points whose neighbourhoods fill a volume rather than a surface (volume
  * noise, or noise several spacings wide) has every point flagged, with a warning. After
  * the fans, the triangle guard (`TriangleGuard`, default 3) drops fan triangles much
