@@ -55,6 +55,7 @@ add_library(SOLTCore STATIC
   ResamplingMetrics.cxx
   Sampler.cxx
   SamplingPlan.cxx
+  SmallPieces.cxx
   SampleElimination.cxx
   SpacingRefinement.cxx
   SurfaceRelaxation.cxx
