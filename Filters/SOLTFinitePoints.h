@@ -44,15 +44,34 @@ struct SOLTFinitePoints
     {
       return;
     }
-    const std::size_t step = std::max<std::size_t>(1, n / 65536);
+    const std::size_t step = MedianSampleStep(n);
+    std::vector<double> sample;
+    for (std::size_t i = 0; i < n; i += step)
+    {
+      sample.insert(sample.end(), &this->XYZ[3 * i], &this->XYZ[3 * i] + 3);
+    }
+    ChooseCentre(sample, this->Center);
+  }
+
+  /// The stride of the median centre's sample among n points in spatial order.
+  static std::size_t MedianSampleStep(std::size_t n) { return std::max<std::size_t>(1, n / 65536); }
+
+  /// center: the box centre on entry, replaced by the coordinate-wise median of sample
+  /// (3 per point) when it lies more than 1e4 interquartile widths from it.
+  static void ChooseCentre(const std::vector<double>& sample, double center[3])
+  {
     double median[3], width = 0.0, offset = 0.0;
     std::vector<double> v;
     for (int c = 0; c < 3; ++c)
     {
       v.clear();
-      for (std::size_t i = 0; i < n; i += step)
+      for (std::size_t i = c; i < sample.size(); i += 3)
       {
-        v.push_back(this->XYZ[3 * i + c]);
+        v.push_back(sample[i]);
+      }
+      if (v.size() < 4)
+      {
+        return;
       }
       const std::size_t q1 = v.size() / 4, q2 = v.size() / 2, q3 = (3 * v.size()) / 4;
       std::nth_element(v.begin(), v.begin() + q2, v.end());
@@ -60,11 +79,11 @@ struct SOLTFinitePoints
       std::nth_element(v.begin(), v.begin() + q1, v.begin() + q2);
       std::nth_element(v.begin() + q2, v.begin() + q3, v.end());
       width = std::max(width, v[q3] - v[q1]);
-      offset = std::max(offset, std::fabs(this->Center[c] - median[c]));
+      offset = std::max(offset, std::fabs(center[c] - median[c]));
     }
     if (offset > 1e4 * width && width > 0.0)
     {
-      std::copy_n(median, 3, this->Center);
+      std::copy_n(median, 3, center);
     }
   }
 
@@ -84,13 +103,20 @@ struct SOLTFinitePoints
   }
 
   /// Gather with the compact points in spatial order (see the file comment); execution
-  /// runs the code pass of the sort.
-  void GatherInSpatialOrder(vtkPoints* points, const solt::Execution& execution)
+  /// runs the code pass of the sort. box (xmin, ymin, zmin, xmax, ymax, zmax) and center,
+  /// optional: a part of a larger cloud (a rank's points in a distributed run) ordered and
+  /// translated as in the whole cloud, whose box and centre these are.
+  void GatherInSpatialOrder(vtkPoints* points, const solt::Execution& execution,
+    const double* box = nullptr, const double* center = nullptr)
   {
-    this->GatherInOrder(points, nullptr, &execution);
+    this->Box = box;
+    this->GatherInOrder(points, center, &execution);
+    this->Box = nullptr;
   }
 
 private:
+  const double* Box = nullptr; // the spatial order's box, during GatherInSpatialOrder
+
   // Original: the finite input ids in spatial order (execution given) or in input order;
   // XYZ: their raw coordinates in that order.
   void GatherFinite(vtkPoints* points, const solt::Execution* execution, double lo[3],
@@ -125,7 +151,8 @@ private:
     {
       const std::size_t m = this->Original.size();
       solt::LargeVector<std::int64_t> order;
-      solt::SpatialOrder(this->XYZ.data(), static_cast<std::int64_t>(m), order, *execution);
+      solt::SpatialOrder(
+        this->XYZ.data(), static_cast<std::int64_t>(m), order, *execution, this->Box);
       // The input ids in rank order are written over `order` (a huge-page buffer; a fresh
       // vector of 4 KiB pages would cost a page fault per 512 points), then copied back.
       solt::LargeVector<double> sorted(3 * m);

@@ -12,6 +12,7 @@
 #include "SOLTLargeArray.h"
 #include "SOLTNeighborQuery.h"
 #include "SOLTOutlierStage.h"
+#include "SOLTSurfaceContext.h"
 #include "SOLTSurfaceDenoising.h"
 
 #include "vtkAbstractPointLocator.h"
@@ -23,6 +24,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -48,6 +50,7 @@
 
 vtkStandardNewMacro(vtkSOLTSurface);
 vtkCxxSetObjectMacro(vtkSOLTSurface, Locator, vtkAbstractPointLocator);
+vtkCxxSetObjectMacro(vtkSOLTSurface, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -269,12 +272,16 @@ struct SurfaceArrays
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkSOLTSurface::vtkSOLTSurface() = default;
+vtkSOLTSurface::vtkSOLTSurface()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
 
 //------------------------------------------------------------------------------
 vtkSOLTSurface::~vtkSOLTSurface()
 {
   this->SetLocator(nullptr);
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -385,9 +392,19 @@ int vtkSOLTSurface::RequestData(
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    return this->RequestDistributed(input, output, outputVector->GetInformationObject(0));
+  }
+  return this->RunPipeline(input, output, outputVector->GetInformationObject(0), nullptr);
+}
 
+//------------------------------------------------------------------------------
+int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInformation* outInfo,
+  const SOLTSurfaceContext* context)
+{
   const vtkIdType numPts = input->GetNumberOfPoints();
-  if (!this->CheckInputSize(input, outputVector->GetInformationObject(0)))
+  if (!this->CheckInputSize(input, outInfo))
   {
     return 1;
   }
@@ -406,7 +423,8 @@ int vtkSOLTSurface::RequestData(
   solt::Stopwatch clock;
   SOLTFinitePoints finite;
   auto silent = [](const std::string&) {};
-  finite.GatherInSpatialOrder(input->GetPoints(), SOLTExecution(this, silent, silent));
+  finite.GatherInSpatialOrder(input->GetPoints(), SOLTExecution(this, silent, silent),
+    context ? context->Box : nullptr, context ? context->Center : nullptr);
   this->OrderTime = clock.Seconds();
   if (!this->ValidatePoints(finite, numPts))
   {
@@ -415,7 +433,7 @@ int vtkSOLTSurface::RequestData(
   }
   const solt::Index n = static_cast<solt::Index>(finite.GetNumberOfPoints());
   int k = 0, minMult = 0;
-  if (!this->ValidateParameters(n, &k, &minMult))
+  if (!this->ValidateParameters(context ? context->CloudSize : n, &k, &minMult))
   {
     arrays.AttachTo(output);
     return 1;
@@ -425,7 +443,8 @@ int vtkSOLTSurface::RequestData(
   clock.Restart();
   SOLTNeighborQuery query(finite.XYZ, n, this->Locator);
   solt::Neighborhoods nbrs;
-  const bool found = this->FindNeighborhoods(query, finite, k, nbrs);
+  const bool found =
+    this->FindNeighborhoods(query, finite, k, context ? context->Radius : this->Radius, nbrs);
   this->NeighborsTime = clock.Seconds();
   if (!found)
   {
@@ -459,8 +478,21 @@ int vtkSOLTSurface::RequestData(
       return query.Find(p, count, -1.0, ids, &truncated);
     });
   }
+  std::vector<std::int64_t> hashIds;
   solt::OutlierDetectionOptions outlierOptions;
   outlierOptions.Threshold = this->OutlierThreshold;
+  if (context)
+  {
+    // The whole cloud's ranks for the jitter, its statistics for the outlier scores.
+    hashIds.resize(static_cast<std::size_t>(n));
+    for (solt::Index i = 0; i < n; ++i)
+    {
+      hashIds[i] = context->GlobalRanks[finite.Original[i]];
+    }
+    solt.SetHashIds(hashIds.data());
+    outlierOptions.CloudMedianSpacing = context->CloudMedianSpacing;
+    outlierOptions.CloudMedianSpread = context->CloudMedianSpread;
+  }
   solt::OutlierDetection outliers(
     denoising.Positions(finite), solt.GetNormals().data(), n, nbrs, outlierOptions);
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
@@ -515,15 +547,15 @@ solt::LocalTriangulationOptions vtkSOLTSurface::TriangulationOptions(int minimum
 
 //------------------------------------------------------------------------------
 bool vtkSOLTSurface::FindNeighborhoods(SOLTNeighborQuery& query, const SOLTFinitePoints& finite,
-  int k, solt::Neighborhoods& nbrs)
+  int k, double radius, solt::Neighborhoods& nbrs)
 {
   const solt::Index n = static_cast<solt::Index>(finite.GetNumberOfPoints());
   if (this->NeighborhoodMode == K_NEAREST)
   {
     return SOLTFindKNearest(this, query, n, k, nbrs);
   }
-  return SOLTFindRadiusNeighborhoods(this, query, finite.XYZ.data(), n, this->Radius,
-    this->RadiusFactor, nbrs, &this->EffectiveRadius);
+  return SOLTFindRadiusNeighborhoods(
+    this, query, finite.XYZ.data(), n, radius, this->RadiusFactor, nbrs, &this->EffectiveRadius);
 }
 
 //------------------------------------------------------------------------------
@@ -586,6 +618,7 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TangentThreshold: " << this->TangentThreshold << "\n";
   os << indent << "DegeneracyTolerance: " << this->DegeneracyTolerance << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "OrientNormals: " << (this->OrientNormals ? "On" : "Off") << "\n";
   os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
   os << indent << "OutlierThreshold: " << this->OutlierThreshold << "\n";

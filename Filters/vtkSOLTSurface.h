@@ -92,10 +92,15 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkAbstractPointLocator;
+class vtkMultiProcessController;
+struct SOLTSurfaceContext;
+struct SOLTRecordLayout;
 class SOLTNeighborQuery;
 struct SOLTFinitePoints;
 namespace solt
 {
+class Communicator;
+struct DistributedCloud;
 class LocalTriangulation;
 struct LocalTriangulationOptions;
 struct Neighborhoods;
@@ -281,6 +286,27 @@ public:
   /// The radius used by the last execution in radius mode (after the automatic choice).
   vtkGetMacro(EffectiveRadius, double);
 
+  ///@{
+  /// The controller of a distributed run (default: the global controller,
+  /// vtkMultiProcessController::GetGlobalController(), which pvbatch and ParaView's
+  /// server set). With more than one process, every rank's input is one piece of the
+  /// cloud, of any distribution (D3 pieces, scattered pieces, empty pieces, one rank
+  /// holding everything), and the ranks compute together the triangles of the whole
+  /// cloud: the points are ranked in one global spatial order, each rank takes a
+  /// contiguous range of it with a halo of ghost points from the others deep enough
+  /// for every stage, and the cloud-wide statistics are taken over all ranks
+  /// (Filters/Core/DistributedPoints.h; docs/design/distributed.md). Each rank then
+  /// outputs the points of its range (not its input piece) with their arrays, plus
+  /// ghost copies (vtkGhostType DUPLICATEPOINT) of the other ranks' points its triangles
+  /// use; `GlobalIds` is every point's rank in the global spatial order, which is the
+  /// same for every number of ranks. A triangle is output by the rank owning its vertex
+  /// of lowest global id. The triangles and per-point arrays equal those of a
+  /// one-process run on the whole cloud, except where docs/design/distributed.md says
+  /// otherwise. A user-set Locator is not used in a distributed run.
+  virtual void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkSOLTSurface();
   ~vtkSOLTSurface() override;
@@ -302,6 +328,7 @@ protected:
   bool SheetSeparation = false;
   bool AdaptiveNeighborhoods = false;
   vtkAbstractPointLocator* Locator = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
   bool Denoise = false;
   double DenoiseStrength = 1.0;
   int DenoiseIterations = 2;
@@ -338,16 +365,27 @@ private:
   // The warnings about the result: outliers, no triangle, points without a plane.
   void WarnAboutResult(const solt::LocalTriangulation& lt, vtkIdType n);
 
+  // The single-process pipeline on input; context (optional) makes input one rank's
+  // part of a distributed cloud (SOLTSurfaceContext.h).
+  int RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInformation* outInfo,
+    const SOLTSurfaceContext* context);
+  // The distributed run (vtkSOLTSurfaceDistributed.cxx), collective over Controller:
+  // the partition, then (RunDistributedPart) the halo, the cloud-wide statistics, the
+  // pipeline on the rank's part and the owned triangles.
+  int RequestDistributed(vtkPointSet* input, vtkPolyData* output, vtkInformation* outInfo);
+  int RunDistributedPart(solt::Communicator& comm, const solt::DistributedCloud& cloud,
+    const SOLTRecordLayout& layout, vtkPolyData* output, vtkInformation* outInfo);
+
   // Zeroes the timers, counters and the outlier verdict of the previous run.
   void ResetResults();
   // The core's options from the properties, with the clamped minimum multiplicity.
   solt::LocalTriangulationOptions TriangulationOptions(int minimumMultiplicity) const;
 
-  // The neighbourhoods of the mode (k nearest, or within the given or automatic radius,
-  // which sets EffectiveRadius), progress 0 to 0.3; false on abort or when the automatic
-  // radius is 0 (all points coincide, with a warning).
+  // The neighbourhoods of the mode (k nearest, or within radius, or the automatic radius
+  // for 0, which sets EffectiveRadius), progress 0 to 0.3; false on abort or when the
+  // automatic radius is 0 (all points coincide, with a warning).
   bool FindNeighborhoods(SOLTNeighborQuery& query, const SOLTFinitePoints& finite, int k,
-    solt::Neighborhoods& nbrs);
+    double radius, solt::Neighborhoods& nbrs);
 
   // The denoising options, clamped with a warning; false, with an error, for a NaN
   // strength.

@@ -55,6 +55,20 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   target_include_directories(SOLTDistributedMPITest PRIVATE Cxx)
   target_link_libraries(SOLTDistributedMPITest PRIVATE SOLT::Filters SOLT::Core
     VTK::ParallelCore VTK::ParallelMPI)
+  add_executable(SOLTSurfaceMPITest Cxx/TestSOLTSurfaceMPI.cxx)
+  target_link_libraries(SOLTSurfaceMPITest PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
+    VTK::ParallelCore VTK::ParallelMPI)
+  foreach (ranks IN ITEMS 2 3 4)
+    add_test(NAME "MPI.SOLTSurface.${ranks}"
+      COMMAND "${SOLT_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+        $<TARGET_FILE:SOLTSurfaceMPITest>)
+    set_tests_properties("MPI.SOLTSurface.${ranks}" PROPERTIES LABELS "cxx;mpi"
+      PROCESSORS ${ranks} TIMEOUT 300)
+    if (SOLT_ENABLE_SANITIZERS)
+      set_tests_properties("MPI.SOLTSurface.${ranks}" PROPERTIES
+        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    endif ()
+  endforeach ()
   foreach (ranks IN ITEMS 1 2 3 4)
     add_test(NAME "MPI.Distributed.${ranks}"
       COMMAND "${SOLT_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}

@@ -89,7 +89,10 @@ public:
     if (!this->Good || n > (this->Size - this->At) / sizeof(T))
     {
       this->Good = false;
-      std::memset(static_cast<void*>(values), 0, n * sizeof(T));
+      if (n > 0)
+      {
+        std::memset(static_cast<void*>(values), 0, n * sizeof(T));
+      }
       return false;
     }
     if (n > 0)

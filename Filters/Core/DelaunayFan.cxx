@@ -23,7 +23,7 @@ constexpr double CocircularTolerance = 1e-10;
 constexpr double SameAngle = 1e-9;
 
 // A deterministic direction from an id (splitmix64), for the jitter of step 3.
-inline double HashAngle(Index id)
+inline double HashAngle(std::int64_t id)
 {
   std::uint64_t z = static_cast<std::uint64_t>(id) + 0x9E3779B97F4A7C15ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -69,7 +69,8 @@ void DelaunayFan::Project(
 }
 
 //------------------------------------------------------------------------------
-void DelaunayFan::SeparateCoincident(const double* points, double h, double tol)
+void DelaunayFan::SeparateCoincident(
+  const double* points, double h, double tol, const std::int64_t* hashIds)
 {
   const std::size_t m0 = this->C.size();
   for (std::size_t i = 0; i < m0; ++i)
@@ -106,7 +107,7 @@ void DelaunayFan::SeparateCoincident(const double* points, double h, double tol)
       else
       {
         auto& moved = ci.Id < cj.Id ? cj : ci;
-        const double a = HashAngle(moved.Id);
+        const double a = HashAngle(hashIds ? hashIds[moved.Id] : moved.Id);
         moved.X += 2.0 * tol * std::cos(a);
         moved.Y += 2.0 * tol * std::sin(a);
       }

@@ -65,7 +65,10 @@ public:
     double tol);
 
   /// Step 3: drops or jitters neighbours that coincide with another (see the file comment).
-  void SeparateCoincident(const double* points, double h, double tol);
+  /// hashIds (optional, one per point id): the ids the jitter directions are hashed from
+  /// (the global ranks in a distributed run), instead of the point ids themselves.
+  void SeparateCoincident(
+    const double* points, double h, double tol, const std::int64_t* hashIds = nullptr);
 
   /// Step 4: counter-clockwise order, neighbours hidden on a ray dropped. Returns the
   /// number of ring points left.

@@ -26,7 +26,10 @@
  * rounding of coordinates; a ball is sent only to the ranks whose range's bounding box it
  * meets. A rank answers with its owned points inside the balls it got (each point once
  * per asking rank over all rings). After ring 1 the known points hold the exact k nearest
- * neighbours of every owned point; after ring r, those of every point within r - 1 hops.
+ * neighbours of every owned point (and, with ReverseNeighbors, every point that has an
+ * owned point among its k nearest: each rank pushes its owned points whose k-nearest
+ * ball meets another rank's box there); after ring r, the neighbours of every point
+ * within r - 1 hops.
  * A computation that reads, for a point, its neighbours' neighbours up to depth d is
  * exact on the owned points with d rings.
  *
@@ -57,19 +60,30 @@ struct DistributedCloud
   LargeVector<double> XYZ;      ///< 3 per owned point, global rank FirstRank + i
   std::vector<std::int32_t> SourceRank;  ///< the rank owned point i came from
   std::vector<std::int64_t> SourceIndex; ///< and its index in that rank's input
+  std::size_t RecordSize = 0;            ///< bytes of the record carried with each point
+  std::vector<std::uint8_t> Records;     ///< RecordSize per owned point
 
   std::int64_t GetNumberOfPoints() const { return static_cast<std::int64_t>(this->XYZ.size() / 3); }
 };
 
-/// xyz: this rank's n input points (3n finite doubles). Collective. Returns false when
-/// the transport failed or the run was aborted (cloud then empty).
+/// xyz: this rank's n input points (3n finite doubles). records (optional): recordSize
+/// bytes per point that travel with it (its attributes); recordSize must be the same on
+/// every rank (records may be null where n is 0). Collective. Returns false when the transport failed or the run was aborted
+/// (cloud then empty).
 bool PartitionInSpatialOrder(Communicator& communicator, const double* xyz, std::int64_t n,
-  DistributedCloud& cloud, const Execution& execution = Execution());
+  DistributedCloud& cloud, const Execution& execution = Execution(),
+  const std::uint8_t* records = nullptr, std::size_t recordSize = 0);
 
 struct HaloOptions
 {
   int Neighbors = 16; ///< k of the neighbourhoods the computation reads
   int Rings = 4;      ///< hops of neighbourhoods it reads beyond the owned points
+  /// > 0: the neighbourhoods are (at most 64 of) the points within this radius, and
+  /// the balls have this radius instead of the k-th distance.
+  double Radius = 0.0;
+  /// Ring 1 also holds the reverse neighbours: the other ranks' points that have an
+  /// owned point among their k nearest (whose fans, say, name an owned point).
+  bool ReverseNeighbors = false;
 };
 
 /// One rank's owned and ghost points, together in global spatial order.
@@ -79,10 +93,21 @@ struct HaloCloud
   std::vector<std::int64_t> GlobalRank;  ///< increasing
   std::vector<std::int32_t> Owner;       ///< the rank that owns the point
   std::vector<std::uint8_t> Ring;        ///< 0: owned here, r: reached at ring r
+  std::vector<std::uint8_t> Records;     ///< the cloud's RecordSize bytes per point
   std::int64_t NumberOfOwned = 0;
 
   std::int64_t GetNumberOfPoints() const { return static_cast<std::int64_t>(this->GlobalRank.size()); }
 };
+
+/// The k-th smallest (0-based) of the values of all ranks together (no NaN), exact: a
+/// radix selection on the values' order-preserving 64-bit keys, eight rounds of 256-bucket
+/// counts summed over the ranks. *result is NaN when the ranks hold k or fewer values.
+/// Collective. The median of the core (the element at m / 2 of m values) is k = m / 2.
+bool GlobalOrderStatistic(
+  Communicator& communicator, const std::vector<double>& values, std::int64_t k, double* result);
+
+/// The median (element m / 2 of the m values of all ranks, NaN for none). Collective.
+bool GlobalMedian(Communicator& communicator, const std::vector<double>& values, double* result);
 
 /// Collective. Returns false when the transport failed or the run was aborted.
 bool GatherHalo(Communicator& communicator, const DistributedCloud& cloud,

@@ -285,7 +285,7 @@ int LocalTriangulation::TriangulateFan(
   const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
   const double tol = this->Options.DegeneracyTolerance;
   fan.Project(this->Points, xp, np, h, tol);
-  fan.SeparateCoincident(this->Points, h, tol);
+  fan.SeparateCoincident(this->Points, h, tol, this->HashIds);
   if (fan.SortCounterClockwise() < 2)
   {
     return 0;

@@ -133,6 +133,10 @@ public:
   /// (sequential) lists the points whose fan has an open wedge and returns their count c;
   /// WidenOpenFans then runs over list positions [begin, end) of [0, c).
   void SetCandidateSearch(CandidateSearch search) { this->Search = std::move(search); }
+  /// Optional, n ids (caller-owned, increasing with the point ids): what the jitter of
+  /// step 3 hashes instead of the point ids. A distributed run passes the points' global
+  /// ranks, so that a rank's part of the cloud is jittered as in the whole cloud.
+  void SetHashIds(const std::int64_t* ids) { this->HashIds = ids; }
   Index CollectOpenFans();
   void WidenOpenFans(Index begin, Index end);
   void ComputeGuardLengths(Index begin, Index end); // optional triangle guard: g(p)
@@ -227,6 +231,7 @@ private:
   LargeVector<double> SheetNormals;      // 3n: p's plane refitted to its side of a sheet
   LargeVector<float> Spreads;            // smallest PCA eigenvalue / trace
   CandidateSearch Search;
+  const std::int64_t* HashIds = nullptr;
   LargeVector<Index> OpenFans;
 
   std::unique_ptr<std::atomic<std::int32_t>[]> Counters; // per point, reused per stage

@@ -65,10 +65,16 @@ void OutlierDetection::ComputeSpacings(Index begin, Index end)
 // Pass 2: the median spacing of the cloud, the largest neighbourhood.
 void OutlierDetection::PrepareScores()
 {
-  std::vector<double> spacings(this->Spacings.begin(), this->Spacings.end());
-  this->MedianSpacing = spacings.empty()
-    ? 0.0
-    : Median(spacings.data(), static_cast<int>(spacings.size()));
+  if (this->Options.CloudMedianSpacing >= 0.0)
+  {
+    this->MedianSpacing = this->Options.CloudMedianSpacing;
+  }
+  else
+  {
+    std::vector<double> spacings(this->Spacings.begin(), this->Spacings.end());
+    this->MedianSpacing =
+      spacings.empty() ? 0.0 : Median(spacings.data(), static_cast<int>(spacings.size()));
+  }
   std::int64_t largest = 0;
   for (Index p = 0; p < this->N; ++p)
   {
@@ -110,37 +116,51 @@ double OutlierDetection::Spread(Index p, const Index* ids, std::size_t m) const
 // S16 and S64 medians over every (n / 4096)-th point (a fixed subsample: deterministic).
 // The wide neighbourhood is N(p) and its neighbours' N(q), without repeats: about four
 // times as many points, twice the radius.
+bool OutlierDetection::SampleSpreads(Index p, double* narrow, double* wide) const
+{
+  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
+  if (e == b)
+  {
+    return false;
+  }
+  std::vector<Index> ring(this->Nbrs.Ids.begin() + b, this->Nbrs.Ids.begin() + e);
+  for (std::int64_t i = b; i < e; ++i)
+  {
+    const Index q = this->Nbrs.Ids[i];
+    ring.insert(ring.end(), this->Nbrs.Ids.begin() + this->Nbrs.Offsets[q],
+      this->Nbrs.Ids.begin() + this->Nbrs.Offsets[q + 1]);
+  }
+  std::sort(ring.begin(), ring.end());
+  ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+  ring.erase(std::remove(ring.begin(), ring.end(), p), ring.end());
+  *narrow = this->Spread(p, this->Nbrs.Ids.data() + b, static_cast<std::size_t>(e - b));
+  *wide = this->Spread(p, ring.data(), ring.size());
+  return *narrow >= 0.0 && *wide >= 0.0;
+}
+
+//------------------------------------------------------------------------------
 void OutlierDetection::ComputeMedianSpread()
 {
   this->MedianSpread = 0.0;
-  constexpr Index minimumPoints = 100, sampleSize = 4096;
-  if (this->N < minimumPoints || !(this->Options.VolumeSpreadLimit > 0.0))
+  if (!(this->Options.VolumeSpreadLimit > 0.0))
   {
     return;
   }
-  const Index stride = std::max<Index>(1, this->N / sampleSize);
+  if (this->Options.CloudMedianSpread >= 0.0)
+  {
+    this->MedianSpread = this->Options.CloudMedianSpread;
+    return;
+  }
+  if (this->N < SpreadMinimumPoints)
+  {
+    return;
+  }
+  const Index stride = std::max<Index>(1, this->N / SpreadSampleSize);
   std::vector<double> narrow, wide;
-  std::vector<Index> ring;
   for (Index p = 0; p < this->N; p += stride)
   {
-    const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
-    if (e == b)
-    {
-      continue;
-    }
-    ring.assign(this->Nbrs.Ids.begin() + b, this->Nbrs.Ids.begin() + e);
-    for (std::int64_t i = b; i < e; ++i)
-    {
-      const Index q = this->Nbrs.Ids[i];
-      ring.insert(ring.end(), this->Nbrs.Ids.begin() + this->Nbrs.Offsets[q],
-        this->Nbrs.Ids.begin() + this->Nbrs.Offsets[q + 1]);
-    }
-    std::sort(ring.begin(), ring.end());
-    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-    ring.erase(std::remove(ring.begin(), ring.end(), p), ring.end());
-    const double s16 = this->Spread(p, this->Nbrs.Ids.data() + b, static_cast<std::size_t>(e - b));
-    const double s64 = this->Spread(p, ring.data(), ring.size());
-    if (s16 >= 0.0 && s64 >= 0.0)
+    double s16, s64;
+    if (this->SampleSpreads(p, &s16, &s64))
     {
       narrow.push_back(s16);
       wide.push_back(s64);

@@ -78,6 +78,14 @@ struct OutlierDetectionOptions
   double VolumeSpreadLimit = 0.15;
   /// A point is an outlier when its score exceeds this (> 0).
   double Threshold = 1.0;
+  ///@{
+  /// Cloud-wide statistics taken by the caller over a larger cloud than these points (a
+  /// distributed run: over all ranks, each point counted on its owner only, the spreads
+  /// from SampleSpreads on the points a stride of the global ranks selects). >= 0
+  /// replaces s_med / S_med; negative (default): taken here.
+  double CloudMedianSpacing = -1.0;
+  double CloudMedianSpread = -1.0;
+  ///@}
 };
 
 class OutlierDetection
@@ -113,6 +121,15 @@ public:
   /// S_med, the cloud's median neighbourhood spread (after PrepareScores; 0 for fewer
   /// than 100 points or when no sampled point has a plane).
   double GetMedianSpread() const { return this->MedianSpread; }
+  /// S_med's subsample: at least SpreadMinimumPoints points, every max(1, n /
+  /// SpreadSampleSize)-th point (in the caller's order: the spatial order).
+  static constexpr Index SpreadMinimumPoints = 100;
+  static constexpr Index SpreadSampleSize = 4096;
+  /// The narrow (S16) and wide (S64) spreads of point p (after ComputeSpacings); false
+  /// when p's neighbourhood gives none (p is then left out of S_med).
+  bool SampleSpreads(Index p, double* narrow, double* wide) const;
+  /// The spacings s(p) (after ComputeSpacings).
+  const LargeVector<double>& GetSpacings() const { return this->Spacings; }
   /// True when S_med is above VolumeSpreadLimit: every point is flagged.
   bool IsVolume() const;
   /// Flags the points of a dropped small component (LocalTriangulation::

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <mutex>
 #include <random>
@@ -64,8 +65,11 @@ std::vector<RankResult> RunDistributed(const std::vector<double>& xyz, int size,
     {
       mine.insert(mine.end(), xyz.begin() + 3 * i, xyz.begin() + 3 * i + 3);
     }
+    // Each point's record: its index in the whole input.
+    const auto* records = reinterpret_cast<const std::uint8_t*>(result.InputIds.data());
     ASSERT_TRUE(solt::PartitionInSpatialOrder(comm, mine.data(),
-      static_cast<std::int64_t>(result.InputIds.size()), result.Cloud));
+      static_cast<std::int64_t>(result.InputIds.size()), result.Cloud, solt::Execution(), records,
+      sizeof(std::int64_t)));
     if (halo)
     {
       ASSERT_TRUE(solt::GatherHalo(comm, result.Cloud, *halo, result.Halo));
@@ -109,6 +113,9 @@ TEST(DistributedPoints, PartitionIsTheOneProcessOrderForAnySplit)
               << size << " ranks, global rank " << next;
             ASSERT_EQ(cloud.XYZ[3 * i + c], xyz[3 * source + c]);
           }
+          std::int64_t record;
+          std::memcpy(&record, &cloud.Records[sizeof record * i], sizeof record);
+          ASSERT_EQ(record, source) << "the record travels with its point";
         }
       }
       EXPECT_EQ(next, n) << "every point owned once";
@@ -133,6 +140,7 @@ TEST(DistributedPoints, HaloHoldsTheNeighbourhoodsOfEveryRing)
   solt::HaloOptions options;
   options.Neighbors = 10;
   options.Rings = 2;
+  options.ReverseNeighbors = true;
   std::vector<std::vector<std::int64_t>> knn(n);
   for (std::int64_t p = 0; p < n; ++p)
   {
@@ -157,6 +165,12 @@ TEST(DistributedPoints, HaloHoldsTheNeighbourhoodsOfEveryRing)
           ASSERT_EQ(halo.XYZ[3 * i + c], sorted[3 * g + c]) << "ghost coordinates";
         }
         EXPECT_EQ(halo.Ring[i] == 0, halo.Owner[i] == r);
+        std::int64_t record;
+        std::memcpy(&record, &halo.Records[sizeof record * i], sizeof record);
+        for (int c = 0; c < 3; ++c)
+        {
+          ASSERT_EQ(xyz[3 * record + c], sorted[3 * g + c]) << "a ghost's record";
+        }
         if (halo.Ring[i] == 0)
         {
           for (std::int64_t q : knn[g])
@@ -178,6 +192,26 @@ TEST(DistributedPoints, HaloHoldsTheNeighbourhoodsOfEveryRing)
       for (std::int64_t i = 0; i < halo.GetNumberOfPoints(); ++i)
       {
         needed.insert(halo.Ring[i] == 0 ? halo.GlobalRank[i] : -1);
+      }
+      // The reverse neighbours: every point with an owned point among its k nearest.
+      std::set<std::int64_t> owned;
+      for (std::int64_t i = 0; i < halo.GetNumberOfPoints(); ++i)
+      {
+        if (halo.Ring[i] == 0)
+        {
+          owned.insert(halo.GlobalRank[i]);
+        }
+      }
+      for (std::int64_t q = 0; q < n; ++q)
+      {
+        for (std::int64_t p : knn[q])
+        {
+          if (owned.count(p))
+          {
+            ASSERT_TRUE(known.count(q)) << size << " ranks: reverse neighbour " << q << " of " << p;
+            needed.insert(q);
+          }
+        }
       }
       ghosts += halo.GetNumberOfPoints() - halo.NumberOfOwned;
       necessary += static_cast<std::int64_t>(needed.size()) - 1 - halo.NumberOfOwned;
@@ -238,5 +272,51 @@ TEST(DistributedPoints, AbortOnOneRankStopsAll)
   for (bool ok : returned)
   {
     EXPECT_FALSE(ok);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The exact median and order statistics of values spread over the ranks (negative,
+// zero, -0, duplicates, huge), against nth_element on all of them.
+TEST(DistributedPoints, GlobalOrderStatisticsAreExact)
+{
+  std::mt19937_64 random(5);
+  std::vector<double> all;
+  for (int i = 0; i < 999; ++i)
+  {
+    const double v = std::ldexp(std::uniform_real_distribution<double>(-1.0, 1.0)(random),
+      static_cast<int>(random() % 200) - 100);
+    all.push_back(i % 7 == 0 ? 0.25 : v);
+  }
+  all.push_back(-0.0);
+  all.push_back(1e300);
+  for (int size : { 1, 2, 3, 4 })
+  {
+    for (std::int64_t k : { std::int64_t(0), std::int64_t(1), std::int64_t(500), std::int64_t(1000),
+           std::int64_t(1001) })
+    {
+      std::vector<double> results(size);
+      solt_test::RunRanks(size, [&](solt_test::ThreadCommunicator& comm) {
+        std::vector<double> mine;
+        for (std::size_t i = comm.GetRank(); i < all.size(); i += size)
+        {
+          mine.push_back(all[i]);
+        }
+        ASSERT_TRUE(solt::GlobalOrderStatistic(comm, mine, k, &results[comm.GetRank()]));
+      });
+      std::vector<double> sorted = all;
+      std::sort(sorted.begin(), sorted.end());
+      for (double r : results)
+      {
+        if (k < static_cast<std::int64_t>(sorted.size()))
+        {
+          EXPECT_EQ(r, sorted[k]) << size << " ranks, k " << k;
+        }
+        else
+        {
+          EXPECT_TRUE(std::isnan(r)) << "k beyond the values";
+        }
+      }
+    }
   }
 }

@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSOLTSurface on real MPI ranks (ctest runs it under mpirun -np 1..4): every rank holds
+// a scattered piece of the same clouds (every size-th point, so no piece is compact),
+// runs the filter with the world controller, and rank 0 compares the union of the
+// ranks' triangles (as global ids) and their owned points' arrays with a one-process run
+// on the whole cloud. Exit status 0 on every rank when every check passes on all ranks.
+#include "AnalyticShapes.h"
+#include "SOLTControllerCommunicator.h"
+#include "SpatialOrder.h"
+#include "vtkSOLTSurface.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMPIController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+int Failures = 0;
+
+void Check(bool ok, const std::string& what)
+{
+  if (!ok && ++Failures <= 20)
+  {
+    std::fprintf(stderr, "FAILED: %s\n", what.c_str());
+  }
+}
+
+struct Cloud
+{
+  std::string Name;
+  std::vector<double> XYZ;
+};
+
+// A torus with scanner-like faults (Gaussian noise, strays in its box, a ghost cluster)
+// and a cube's surface (sharp edges).
+std::vector<Cloud> Clouds()
+{
+  std::vector<Cloud> clouds;
+  Cloud torus{ "noisy torus", solt_test::Torus(80, 30) };
+  std::mt19937_64 random(3);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  std::uniform_real_distribution<double> box(-1.4, 1.4);
+  for (double& v : torus.XYZ)
+  {
+    v += noise(random);
+  }
+  for (int i = 0; i < 40; ++i)
+  {
+    torus.XYZ.insert(torus.XYZ.end(), { box(random), box(random), 0.4 * box(random) });
+  }
+  for (int i = 0; i < 15; ++i)
+  {
+    torus.XYZ.insert(torus.XYZ.end(), { 1.0 + 0.01 * noise(random) * 100, 0.5, 0.6 + 0.002 * i });
+  }
+  clouds.push_back(torus);
+  clouds.push_back({ "cube", solt_test::RandomOnCube(2500, 9) });
+  return clouds;
+}
+
+struct Settings
+{
+  std::string Name;
+  std::function<void(vtkSOLTSurface*)> Apply;
+};
+
+std::vector<Settings> AllSettings()
+{
+  return {
+    { "defaults", [](vtkSOLTSurface*) {} },
+    { "no outlier removal, no orientation",
+      [](vtkSOLTSurface* f) {
+        f->SetRemoveOutliers(false);
+        f->SetOrientNormals(false);
+      } },
+    { "radius mode", [](vtkSOLTSurface* f) { f->SetNeighborhoodMode(vtkSOLTSurface::RADIUS); } },
+    { "multiplicity 2, 10 neighbours",
+      [](vtkSOLTSurface* f) {
+        f->SetMinimumMultiplicity(2);
+        f->SetNumberOfNeighbors(10);
+      } },
+    { "adaptive neighbourhoods", [](vtkSOLTSurface* f) { f->SetAdaptiveNeighborhoods(true); } },
+  };
+}
+
+vtkSmartPointer<vtkPolyData> CloudData(const std::vector<double>& xyz, int size, int rank)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> tag; // travels with the points: the input index
+  tag->SetName("InputIndex");
+  const std::int64_t n = static_cast<std::int64_t>(xyz.size() / 3);
+  for (std::int64_t i = rank; i < n; i += size)
+  {
+    points->InsertNextPoint(&xyz[3 * i]);
+    tag->InsertNextValue(static_cast<double>(i));
+  }
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  cloud->SetPoints(points);
+  cloud->GetPointData()->AddArray(tag);
+  return cloud;
+}
+
+// The triangles as sorted triples of global ids (input ids mapped through rankOf).
+std::set<std::array<std::int64_t, 3>> Triples(vtkPolyData* pd, const std::vector<std::int64_t>& rankOf)
+{
+  std::set<std::array<std::int64_t, 3>> triples;
+  auto it = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType count;
+    const vtkIdType* v;
+    it->GetCurrentCell(count, v);
+    std::array<std::int64_t, 3> t = { rankOf[v[0]], rankOf[v[1]], rankOf[v[2]] };
+    std::sort(t.begin(), t.end());
+    triples.insert(t);
+  }
+  return triples;
+}
+
+void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* controller,
+  const Cloud& cloud, const Settings& settings)
+{
+  const int size = comm.GetSize(), me = comm.GetRank();
+  const std::string what = cloud.Name + ", " + settings.Name + ", " + std::to_string(size) + " ranks";
+  vtkNew<vtkSOLTSurface> distributed;
+  distributed->SetController(controller);
+  settings.Apply(distributed);
+  distributed->SetInputData(CloudData(cloud.XYZ, size, me));
+  distributed->Update();
+  vtkPolyData* out = distributed->GetOutput();
+  vtkIdTypeArray* ids = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetGlobalIds());
+  vtkUnsignedCharArray* ghosts = vtkUnsignedCharArray::SafeDownCast(
+    out->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  vtkDataArray* tag = out->GetPointData()->GetArray("InputIndex");
+  vtkDataArray* normals = out->GetPointData()->GetNormals();
+  Check(ids && ghosts && tag && normals, what + ": GlobalIds, vtkGhostType, InputIndex, Normals");
+  if (!ids || !ghosts || !tag || !normals)
+  {
+    return;
+  }
+  // Mine, as bytes: triangles (global ids), then owned points (global id, input index, normal).
+  solt::Bytes mine;
+  std::vector<std::int64_t> global(out->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    global[i] = ids->GetValue(i);
+  }
+  const auto triples = Triples(out, global);
+  const std::int64_t count = static_cast<std::int64_t>(triples.size());
+  solt::AppendBytes(mine, count);
+  for (const auto& t : triples)
+  {
+    solt::AppendBytes(mine, t.data(), 3);
+  }
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    if (ghosts->GetValue(i) == 0)
+    {
+      double row[5] = { static_cast<double>(global[i]), tag->GetTuple1(i), 0, 0, 0 };
+      normals->GetTuple(i, row + 2);
+      solt::AppendBytes(mine, row, 5);
+    }
+  }
+  std::vector<solt::Bytes> all;
+  comm.AllGather(mine, all);
+  if (me != 0)
+  {
+    return;
+  }
+  // The one-process run, its ids mapped to global ranks (the spatial order of the cloud).
+  vtkNew<vtkSOLTSurface> single;
+  single->SetController(nullptr);
+  settings.Apply(single);
+  single->SetInputData(CloudData(cloud.XYZ, 1, 0));
+  single->Update();
+  const std::int64_t n = static_cast<std::int64_t>(cloud.XYZ.size() / 3);
+  solt::LargeVector<std::int64_t> order;
+  solt::SpatialOrder(cloud.XYZ.data(), n, order);
+  std::vector<std::int64_t> rankOf(n);
+  for (std::int64_t r = 0; r < n; ++r)
+  {
+    rankOf[order[r]] = r;
+  }
+  const auto expected = Triples(single->GetOutput(), rankOf);
+  std::set<std::array<std::int64_t, 3>> got;
+  std::int64_t points = 0;
+  vtkDataArray* singleNormals = single->GetOutput()->GetPointData()->GetNormals();
+  std::int64_t flipped = 0;
+  for (const solt::Bytes& bytes : all)
+  {
+    solt::ByteReader reader(bytes);
+    const auto m = reader.Read<std::int64_t>();
+    for (std::int64_t t = 0; t < m; ++t)
+    {
+      std::array<std::int64_t, 3> tri;
+      reader.Read(tri.data(), 3);
+      Check(got.insert(tri).second, what + ": a triangle output by two ranks");
+    }
+    while (!reader.AtEnd() && reader.Ok())
+    {
+      double row[5];
+      reader.Read(row, 5);
+      ++points;
+      const auto input = static_cast<std::int64_t>(row[1]);
+      Check(rankOf[input] == static_cast<std::int64_t>(row[0]), what + ": GlobalIds of a point");
+      double v[3];
+      singleNormals->GetTuple(input, v);
+      const double dot = v[0] * row[2] + v[1] * row[3] + v[2] * row[4];
+      Check(std::fabs(std::fabs(dot) - (v[0] * v[0] + v[1] * v[1] + v[2] * v[2])) < 1e-5,
+        what + ": a normal's direction");
+      flipped += dot < 0.0 ? 1 : 0;
+    }
+  }
+  Check(points == n, what + ": every point owned once");
+  std::int64_t missing = 0, extra = 0;
+  for (const auto& t : expected)
+  {
+    missing += got.count(t) ? 0 : 1;
+  }
+  for (const auto& t : got)
+  {
+    extra += expected.count(t) ? 0 : 1;
+  }
+  std::printf("%s: %zu triangles (one process %zu), %lld missing, %lld extra, %lld normals flipped\n",
+    what.c_str(), got.size(), expected.size(), static_cast<long long>(missing),
+    static_cast<long long>(extra), static_cast<long long>(flipped));
+  Check(missing == 0 && extra == 0, what + ": the same triangles as one process");
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkMPIController> controller;
+  controller->Initialize(&argc, &argv);
+  {
+    SOLTControllerCommunicator comm(controller);
+    for (const Cloud& cloud : Clouds())
+    {
+      for (const Settings& settings : AllSettings())
+      {
+        CompareOne(comm, controller, cloud, settings);
+      }
+    }
+    std::int64_t failures = Failures;
+    comm.AllReduce(&failures, 1, solt::Reduction::Sum);
+    Failures = static_cast<int>(failures);
+  }
+  controller->Finalize();
+  return Failures == 0 ? 0 : 1;
+}
