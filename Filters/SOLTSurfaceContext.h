@@ -9,6 +9,7 @@
 #define SOLTSurfaceContext_h
 
 #include <cstdint>
+#include <vector>
 
 struct SOLTSurfaceContext
 {
@@ -19,6 +20,9 @@ struct SOLTSurfaceContext
   double CloudMedianSpread = -1.0;      ///< and its S_med
   double Radius = 0.0;                  ///< radius mode: the whole cloud's automatic radius
   std::int64_t CloudSize = 0;           ///< finite points of the whole cloud
+  /// Output (optional): per input point of the part, its component of the fan graph
+  /// (named by a point's input id; -1 without a plane), when OrientNormals is on.
+  std::vector<std::int64_t>* Components = nullptr;
 };
 
 #endif

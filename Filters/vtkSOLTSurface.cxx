@@ -86,6 +86,7 @@ struct StageOptions
   bool OrientNormals;
   bool ParallelSearch; // the candidate search of the sector completion is thread safe
   double Start;        // progress at the tangent planes: 0.3, or 0.32 after denoising
+  solt::Index* Components = nullptr; // optional: the fan graph's components (orientation)
 };
 
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
@@ -144,7 +145,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   if (ok && stages.OrientNormals)
   {
     clock.Restart();
-    lt.OrientNormals();
+    lt.OrientNormals(stages.Components);
     ok = SOLTBatchedFor(self, lt.GetNumberOfTriangles(), 0.9, 0.95,
       StageFunctor<std::int64_t>{ lt, &LT::OrientTriangles });
     *times.Orientation = clock.Seconds();
@@ -497,9 +498,20 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
     denoising.Positions(finite), solt.GetNormals().data(), n, nbrs, outlierOptions);
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
     &this->MergeTime, &this->OrientationTime };
+  std::vector<solt::Index> components(context && context->Components ? n : 0, -1);
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
-    this->Denoise ? 0.32 : 0.3 };
+    this->Denoise ? 0.32 : 0.3, components.empty() ? nullptr : components.data() };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
+  if (ok && !components.empty())
+  {
+    // Components named by the input id of their lowest (compact) point.
+    context->Components->assign(static_cast<std::size_t>(numPts), -1);
+    for (solt::Index i = 0; i < n; ++i)
+    {
+      (*context->Components)[finite.Original[i]] =
+        components[i] < 0 ? -1 : finite.Original[components[i]];
+    }
+  }
   query.Release();
   if (ok)
   {

@@ -693,7 +693,7 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(
 
 //------------------------------------------------------------------------------
 // Step 6: consistent normal orientation per connected component of the fan graph.
-void LocalTriangulation::OrientNormals()
+void LocalTriangulation::OrientNormals(Index* components)
 {
   FanRings fans;
   fans.NumberOfPoints = this->N;
@@ -703,7 +703,7 @@ void LocalTriangulation::OrientNormals()
   fans.ClosedWedges = this->ClosedWedges.data();
   fans.HasPlane = this->HasPlane.data();
   fans.LengthScales = this->LengthScales.data();
-  OrientNormalsPerComponent(fans, this->Normals.data());
+  OrientNormalsPerComponent(fans, this->Normals.data(), components);
 }
 
 //------------------------------------------------------------------------------

@@ -151,7 +151,9 @@ public:
   void PrepareTriangles(); // sequential
   void EmitTriangles(Index begin, Index end);
   void ReleaseProposals(); // sequential: frees the merge buffers once triangles are out
-  void OrientNormals(); // sequential, optional
+  /// Sequential, optional. components (optional, n): every point's component of the fan
+  /// graph, named by its lowest id (-1 for a point without a plane).
+  void OrientNormals(Index* components = nullptr);
   void OrientTriangles(std::int64_t begin, std::int64_t end); // optional, after OrientNormals
   ///@}
 

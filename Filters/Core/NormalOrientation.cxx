@@ -42,6 +42,13 @@ public:
       }
       this->Propagate(seed);
       this->FlipComponentIfInward();
+      for (Index p : this->Component)
+      {
+        if (this->Labels)
+        {
+          this->Labels[p] = seed;
+        }
+      }
     }
   }
 
@@ -88,6 +95,9 @@ private:
   std::vector<std::uint8_t> Oriented;
   std::vector<std::uint8_t> Flipped;
   std::vector<Index> Component;
+
+public:
+  Index* Labels = nullptr; // optional: every point's component (its seed), -1 for none
 };
 
 //------------------------------------------------------------------------------
@@ -241,9 +251,14 @@ void SignPropagation::FlipComponentIfInward()
 } // namespace
 
 //------------------------------------------------------------------------------
-void OrientNormalsPerComponent(const FanRings& fans, double* normals)
+void OrientNormalsPerComponent(const FanRings& fans, double* normals, Index* components)
 {
   SignPropagation propagation(fans, normals);
+  if (components)
+  {
+    std::fill(components, components + fans.NumberOfPoints, Index(-1));
+    propagation.Labels = components;
+  }
   propagation.Run();
 }
 

@@ -57,8 +57,10 @@ struct FanRings
 };
 
 /// Flips normals (3 per point, unit or 0) in place so that they are consistent per
-/// connected component of the fan graph, and outward on closed surfaces.
-void OrientNormalsPerComponent(const FanRings& fans, double* normals);
+/// connected component of the fan graph, and outward on closed surfaces. components
+/// (optional, n): every point's component, named by its lowest id (-1: no plane).
+void OrientNormalsPerComponent(
+  const FanRings& fans, double* normals, Index* components = nullptr);
 
 /// Triangles [begin, end) of `triangles` (3 point ids each): swaps vertices 1 and 2 of a
 /// triangle whose geometric normal (b - a) x (c - a) points against the sum of its three

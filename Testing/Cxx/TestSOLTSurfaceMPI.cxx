@@ -232,6 +232,49 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
     }
   }
   Check(points == n, what + ": every point owned once");
+  {
+    // Neighbours (sharing a triangle) with opposite normals, in each result.
+    std::vector<std::array<double, 3>> byGlobal(n), singleByGlobal(n);
+    for (const solt::Bytes& bytes : all)
+    {
+      solt::ByteReader reader(bytes);
+      const auto m = reader.Read<std::int64_t>();
+      std::vector<std::int64_t> skip(3 * m);
+      reader.Read(skip.data(), skip.size());
+      while (!reader.AtEnd() && reader.Ok())
+      {
+        double row[5];
+        reader.Read(row, 5);
+        byGlobal[static_cast<std::int64_t>(row[0])] = { row[2], row[3], row[4] };
+      }
+    }
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      double v[3];
+      singleNormals->GetTuple(i, v);
+      singleByGlobal[rankOf[i]] = { v[0], v[1], v[2] };
+    }
+    int oppositeDistributed = 0, oppositeSingle = 0;
+    for (const auto& t : expected)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        const auto a = t[e], b = t[(e + 1) % 3];
+        auto dot = [&](const std::vector<std::array<double, 3>>& nn) {
+          return nn[a][0] * nn[b][0] + nn[a][1] * nn[b][1] + nn[a][2] * nn[b][2];
+        };
+        oppositeDistributed += dot(byGlobal) < 0.0 ? 1 : 0;
+        oppositeSingle += dot(singleByGlobal) < 0.0 ? 1 : 0;
+      }
+    }
+    std::printf("%s: opposite neighbour normals: %d one process, %d distributed\n", what.c_str(),
+      oppositeSingle, oppositeDistributed);
+    // Where one process orients without conflict the signs must be the same; where its own
+    // propagation meets conflicts (pairs of neighbours with opposite normals), the result
+    // depends on the propagation's path, and the distributed one must not be much worse.
+    Check(oppositeSingle > 0 || flipped == 0, what + ": the same normals as one process");
+    Check(oppositeDistributed <= 2 * oppositeSingle, what + ": as few orientation conflicts");
+  }
   std::int64_t missing = 0, extra = 0;
   for (const auto& t : expected)
   {
