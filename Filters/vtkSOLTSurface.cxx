@@ -12,6 +12,7 @@
 #include "SOLTLargeArray.h"
 #include "SOLTNeighborQuery.h"
 #include "SOLTOutlierStage.h"
+#include "SOLTSurfaceContext.h"
 #include "SOLTSurfaceDenoising.h"
 
 #include "vtkAbstractPointLocator.h"
@@ -23,6 +24,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -48,6 +50,7 @@
 
 vtkStandardNewMacro(vtkSOLTSurface);
 vtkCxxSetObjectMacro(vtkSOLTSurface, Locator, vtkAbstractPointLocator);
+vtkCxxSetObjectMacro(vtkSOLTSurface, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -84,6 +87,7 @@ struct StageOptions
   bool ParallelSearch; // the candidate search of the sector completion is thread safe
   double Start;        // progress at the tangent planes: 0.3, or 0.32 after denoising
   solt::CandidateSearch Search; // k nearest, for the isolated small pieces (sequential)
+  solt::Index* Components = nullptr; // optional: the fan graph's components (orientation)
 };
 
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
@@ -147,7 +151,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   if (ok && stages.OrientNormals)
   {
     clock.Restart();
-    lt.OrientNormals();
+    lt.OrientNormals(stages.Components);
     ok = SOLTBatchedFor(self, lt.GetNumberOfTriangles(), 0.9, 0.95,
       StageFunctor<std::int64_t>{ lt, &LT::OrientTriangles });
     *times.Orientation = clock.Seconds();
@@ -275,12 +279,16 @@ struct SurfaceArrays
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkSOLTSurface::vtkSOLTSurface() = default;
+vtkSOLTSurface::vtkSOLTSurface()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
 
 //------------------------------------------------------------------------------
 vtkSOLTSurface::~vtkSOLTSurface()
 {
   this->SetLocator(nullptr);
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -391,9 +399,19 @@ int vtkSOLTSurface::RequestData(
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  {
+    return this->RequestDistributed(input, output, outputVector->GetInformationObject(0));
+  }
+  return this->RunPipeline(input, output, outputVector->GetInformationObject(0), nullptr);
+}
 
+//------------------------------------------------------------------------------
+int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInformation* outInfo,
+  const SOLTSurfaceContext* context)
+{
   const vtkIdType numPts = input->GetNumberOfPoints();
-  if (!this->CheckInputSize(input, outputVector->GetInformationObject(0)))
+  if (!this->CheckInputSize(input, outInfo))
   {
     return 1;
   }
@@ -412,7 +430,8 @@ int vtkSOLTSurface::RequestData(
   solt::Stopwatch clock;
   SOLTFinitePoints finite;
   auto silent = [](const std::string&) {};
-  finite.GatherInSpatialOrder(input->GetPoints(), SOLTExecution(this, silent, silent));
+  finite.GatherInSpatialOrder(input->GetPoints(), SOLTExecution(this, silent, silent),
+    context ? context->Box : nullptr, context ? context->Center : nullptr);
   this->OrderTime = clock.Seconds();
   if (!this->ValidatePoints(finite, numPts))
   {
@@ -421,7 +440,7 @@ int vtkSOLTSurface::RequestData(
   }
   const solt::Index n = static_cast<solt::Index>(finite.GetNumberOfPoints());
   int k = 0, minMult = 0;
-  if (!this->ValidateParameters(n, &k, &minMult))
+  if (!this->ValidateParameters(context ? context->CloudSize : n, &k, &minMult))
   {
     arrays.AttachTo(output);
     return 1;
@@ -431,7 +450,8 @@ int vtkSOLTSurface::RequestData(
   clock.Restart();
   SOLTNeighborQuery query(finite.XYZ, n, this->Locator);
   solt::Neighborhoods nbrs;
-  const bool found = this->FindNeighborhoods(query, finite, k, nbrs);
+  const bool found =
+    this->FindNeighborhoods(query, finite, k, context ? context->Radius : this->Radius, nbrs);
   this->NeighborsTime = clock.Seconds();
   if (!found)
   {
@@ -466,15 +486,39 @@ int vtkSOLTSurface::RequestData(
   {
     solt.SetCandidateSearch(search);
   }
+  std::vector<std::int64_t> hashIds;
   solt::OutlierDetectionOptions outlierOptions;
   outlierOptions.Threshold = this->OutlierThreshold;
+  if (context)
+  {
+    // The whole cloud's ranks for the jitter, its statistics for the outlier scores.
+    hashIds.resize(static_cast<std::size_t>(n));
+    for (solt::Index i = 0; i < n; ++i)
+    {
+      hashIds[i] = context->GlobalRanks[finite.Original[i]];
+    }
+    solt.SetHashIds(hashIds.data());
+    outlierOptions.CloudMedianSpacing = context->CloudMedianSpacing;
+    outlierOptions.CloudMedianSpread = context->CloudMedianSpread;
+  }
   solt::OutlierDetection outliers(
     denoising.Positions(finite), solt.GetNormals().data(), n, nbrs, outlierOptions);
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
     &this->MergeTime, &this->OrientationTime };
+  std::vector<solt::Index> components(context && context->Components ? n : 0, -1);
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
-    this->Denoise ? 0.32 : 0.3, search };
+    this->Denoise ? 0.32 : 0.3, search, components.empty() ? nullptr : components.data() };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
+  if (ok && !components.empty())
+  {
+    // Components named by the input id of their lowest (compact) point.
+    context->Components->assign(static_cast<std::size_t>(numPts), -1);
+    for (solt::Index i = 0; i < n; ++i)
+    {
+      (*context->Components)[finite.Original[i]] =
+        components[i] < 0 ? -1 : finite.Original[components[i]];
+    }
+  }
   query.Release();
   if (ok)
   {
@@ -522,15 +566,15 @@ solt::LocalTriangulationOptions vtkSOLTSurface::TriangulationOptions(int minimum
 
 //------------------------------------------------------------------------------
 bool vtkSOLTSurface::FindNeighborhoods(SOLTNeighborQuery& query, const SOLTFinitePoints& finite,
-  int k, solt::Neighborhoods& nbrs)
+  int k, double radius, solt::Neighborhoods& nbrs)
 {
   const solt::Index n = static_cast<solt::Index>(finite.GetNumberOfPoints());
   if (this->NeighborhoodMode == K_NEAREST)
   {
     return SOLTFindKNearest(this, query, n, k, nbrs);
   }
-  return SOLTFindRadiusNeighborhoods(this, query, finite.XYZ.data(), n, this->Radius,
-    this->RadiusFactor, nbrs, &this->EffectiveRadius);
+  return SOLTFindRadiusNeighborhoods(
+    this, query, finite.XYZ.data(), n, radius, this->RadiusFactor, nbrs, &this->EffectiveRadius);
 }
 
 //------------------------------------------------------------------------------
@@ -593,6 +637,7 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TangentThreshold: " << this->TangentThreshold << "\n";
   os << indent << "DegeneracyTolerance: " << this->DegeneracyTolerance << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "OrientNormals: " << (this->OrientNormals ? "On" : "Off") << "\n";
   os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
   os << indent << "OutlierThreshold: " << this->OutlierThreshold << "\n";

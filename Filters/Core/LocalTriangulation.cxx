@@ -285,7 +285,7 @@ int LocalTriangulation::TriangulateFan(
   const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
   const double tol = this->Options.DegeneracyTolerance;
   fan.Project(this->Points, xp, np, h, tol);
-  fan.SeparateCoincident(this->Points, h, tol);
+  fan.SeparateCoincident(this->Points, h, tol, this->HashIds);
   if (fan.SortCounterClockwise() < 2)
   {
     return 0;
@@ -625,7 +625,7 @@ void LocalTriangulation::ReleaseProposals()
 
 //------------------------------------------------------------------------------
 // Step 6: consistent normal orientation per connected component of the fan graph.
-void LocalTriangulation::OrientNormals()
+void LocalTriangulation::OrientNormals(Index* components)
 {
   FanRings fans;
   fans.NumberOfPoints = this->N;
@@ -635,7 +635,7 @@ void LocalTriangulation::OrientNormals()
   fans.ClosedWedges = this->ClosedWedges.data();
   fans.HasPlane = this->HasPlane.data();
   fans.LengthScales = this->LengthScales.data();
-  OrientNormalsPerComponent(fans, this->Normals.data());
+  OrientNormalsPerComponent(fans, this->Normals.data(), components);
 }
 
 //------------------------------------------------------------------------------
