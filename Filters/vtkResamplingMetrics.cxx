@@ -2,6 +2,7 @@
 #include "vtkResamplingMetrics.h"
 
 #include "Core/ResamplingMetrics.h"
+#include "Core/Stopwatch.h"
 #include "Core/WindingNumberVolume.h"
 
 #include "SOLTExecution.h"
@@ -134,6 +135,7 @@ int vtkResamplingMetrics::RequestData(
   vtkPointSet* result = vtkPointSet::GetData(inputVector[1]);
   vtkTable* table = vtkTable::GetData(outputVector, 0);
   vtkTable* histogram = vtkTable::GetData(outputVector, 1);
+  this->MetricsTime = this->VolumeTime = this->ReconstructionTime = 0.0;
   if (!reference || !result)
   {
     vtkErrorMacro("Both a Reference (port 0) and a Result (port 1) point set are required.");
@@ -178,6 +180,7 @@ int vtkResamplingMetrics::RequestData(
   const std::int64_t nTris = refSoup.GetNumberOfTriangles();
 
   const solt::Execution execution = FilterExecution(this);
+  solt::Stopwatch clock;
   solt::ResamplingMetrics metrics(ref, static_cast<solt::ResamplingMetrics::Index>(nRef),
     refSoup.Triangles.data(), nTris, res, static_cast<solt::ResamplingMetrics::Index>(nRes),
     this->CoverageSamples, static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed)));
@@ -188,6 +191,8 @@ int vtkResamplingMetrics::RequestData(
     return 1;
   }
   const solt::ResamplingMetricsValues m = metrics.Finish();
+  this->MetricsTime = clock.Seconds();
+  clock.Restart();
 
   // Volume preservation (Core/WindingNumberVolume.h): the reference's exact volume when it
   // is a closed, consistently oriented mesh, else the winding-number volume of its
@@ -201,6 +206,7 @@ int vtkResamplingMetrics::RequestData(
           this->VolumeResolution, execution, 0.65, 0.75))
       : this->ReconstructedVolume(ref, nRef, 0.65, 0.8);
     resVolume = this->ReconstructedVolume(res, nRes, 0.8, 0.98);
+    this->VolumeTime = clock.Seconds();
     if (this->GetAbortExecute())
     {
       return 1;
@@ -224,6 +230,9 @@ void vtkResamplingMetrics::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeVolume: " << this->ComputeVolume << "\n";
   os << indent << "VolumeResolution: " << this->VolumeResolution << "\n";
   os << indent << "VolumeNeighbors: " << this->VolumeNeighbors << "\n";
+  os << indent << "MetricsTime: " << this->MetricsTime << "\n";
+  os << indent << "VolumeTime: " << this->VolumeTime << "\n";
+  os << indent << "ReconstructionTime: " << this->ReconstructionTime << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -272,7 +281,9 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
     }
   });
   solt->AddObserver(vtkCommand::ProgressEvent, relay);
+  solt::Stopwatch clock;
   solt->Update();
+  this->ReconstructionTime += clock.Seconds();
   if (this->GetAbortExecute())
   {
     return VolumeEstimate();

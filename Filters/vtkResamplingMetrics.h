@@ -105,6 +105,16 @@ public:
   vtkGetMacro(VolumeNeighbors, int);
   ///@}
 
+  ///@{
+  /// Wall-clock seconds of the last execution: the distance and spacing metrics
+  /// (MetricsTime), the volume preservation step in all (VolumeTime: both volumes, 0 when
+  /// ComputeVolume is off) and, within it, the SOLT reconstructions of the clouds
+  /// (ReconstructionTime).
+  vtkGetMacro(MetricsTime, double);
+  vtkGetMacro(VolumeTime, double);
+  vtkGetMacro(ReconstructionTime, double);
+  ///@}
+
 protected:
   vtkResamplingMetrics();
   ~vtkResamplingMetrics() override = default;
@@ -118,6 +128,9 @@ protected:
   bool ComputeVolume = true;
   int VolumeResolution = 64;
   int VolumeNeighbors = 16;
+  double MetricsTime = 0.0;
+  double VolumeTime = 0.0;
+  double ReconstructionTime = 0.0;
 
   struct VolumeEstimate
   {
