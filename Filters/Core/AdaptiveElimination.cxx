@@ -51,29 +51,30 @@ AdaptiveElimination::~AdaptiveElimination() = default;
 //------------------------------------------------------------------------------
 void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
 {
+  // The grid's squared distances are those of (y - x), bit for bit those of (x - y).
   std::vector<std::pair<double, Index>> scratch;
-  std::vector<Index> ids;
   for (Index l = begin; l < end; ++l)
   {
     const Index i = this->F + this->Order[l];
     const double si = this->Sigma[i];
-    ids.resize(static_cast<std::size_t>(this->F + this->M));
-    bool truncated = false;
-    const int found = this->Grid->FindWithinRadius(
-      i, si, static_cast<int>(ids.size()), ids.data(), &truncated, scratch);
+    this->Grid->CollectWithinRadius(i, si, scratch);
     auto& list = this->Neighbors[l];
     list.clear();
-    list.reserve(static_cast<std::size_t>(found)); // one allocation per list
-    const double* x = this->Points + 3 * static_cast<std::size_t>(i);
-    for (int k = 0; k < found; ++k)
+    std::size_t inside = 0;
+    for (auto& q : scratch)
     {
-      const Index j = ids[k];
-      const double* y = this->Points + 3 * static_cast<std::size_t>(j);
-      const double d = std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-        (x[2] - y[2]) * (x[2] - y[2]));
-      if (d < std::min(si, this->Sigma[j]))
+      const double d = std::sqrt(q.first);
+      q.first = d;
+      inside += d < std::min(si, this->Sigma[q.second]) ? 1 : 0;
+    }
+    list.reserve(inside); // one allocation per list
+    for (const auto& q : scratch)
+    {
+      const Index j = q.second;
+      if (q.first < std::min(si, this->Sigma[j]))
       {
-        list.emplace_back(j < this->F ? j : this->F + this->Rank[j - this->F], static_cast<float>(d));
+        list.emplace_back(
+          j < this->F ? j : this->F + this->Rank[j - this->F], static_cast<float>(q.first));
       }
     }
     std::sort(list.begin(), list.end());
@@ -82,8 +83,21 @@ void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
 
 //------------------------------------------------------------------------------
 std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
-  Index target, double exclusion) const
+  Index target, double exclusion)
 {
+  // The lists, one contiguous array in local order (each list released as it is copied):
+  // the rounds below sweep them many times.
+  std::vector<std::int64_t> offsets(static_cast<std::size_t>(this->M) + 1, 0);
+  for (Index c = 0; c < this->M; ++c)
+  {
+    offsets[c + 1] = offsets[c] + static_cast<std::int64_t>(this->Neighbors[c].size());
+  }
+  std::vector<std::pair<Index, float>> flat(static_cast<std::size_t>(offsets[this->M]));
+  for (Index c = 0; c < this->M; ++c)
+  {
+    std::copy(this->Neighbors[c].begin(), this->Neighbors[c].end(), flat.begin() + offsets[c]);
+    std::vector<std::pair<Index, float>>().swap(this->Neighbors[c]);
+  }
   // In local (cell-order) ids. alive: candidates still in the set.
   auto sigmaOf = [this](Index j) { return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F]; };
   std::vector<std::uint8_t> alive(this->M, 1);
@@ -91,8 +105,9 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     for (Index c = b; c < e; ++c)
     {
       const double si = this->LocalSigma[c];
-      for (const auto& nb : this->Neighbors[c])
+      for (std::int64_t q = offsets[c]; q < offsets[c + 1]; ++q)
       {
+        const auto& nb = flat[q];
         if (nb.first < this->F && nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
         {
           alive[c] = 0;
@@ -113,10 +128,17 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   // Pair radius min(sigma_c, sigma_j), the fixed samples weigh, rounds then the heap.
   struct Lists
   {
-    const std::vector<std::vector<std::pair<Index, float>>>* N;
-    std::int32_t Size(Index c) const { return static_cast<std::int32_t>((*this->N)[c].size()); }
-    Index Id(Index c, std::int32_t k) const { return (*this->N)[c][k].first; }
-    float Distance(Index c, std::int32_t k) const { return (*this->N)[c][k].second; }
+    const std::int64_t* Offsets;
+    const std::pair<Index, float>* Flat;
+    std::int32_t Size(Index c) const
+    {
+      return static_cast<std::int32_t>(this->Offsets[c + 1] - this->Offsets[c]);
+    }
+    Index Id(Index c, std::int32_t k) const { return this->Flat[this->Offsets[c] + k].first; }
+    float Distance(Index c, std::int32_t k) const
+    {
+      return this->Flat[this->Offsets[c] + k].second;
+    }
   };
   const double ratio = this->M > 0 ? static_cast<double>(std::max<Index>(0, target)) / this->M : 1.0;
   const double clampFactor = WeightedElimination::ClampOfPairRadius(ratio);
@@ -124,8 +146,8 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     const double sij = std::min(this->LocalSigma[c], sigmaOf(j));
     return std::make_pair(sij, clampFactor * sij);
   };
-  if (!WeightedElimination::Eliminate(Lists{ &this->Neighbors }, this->F, this->M, alive, target,
-        scale, this->For, true, this->Progress))
+  if (!WeightedElimination::Eliminate(Lists{ offsets.data(), flat.data() }, this->F, this->M,
+        alive, target, scale, this->For, true, this->Progress))
   {
     return {};
   }

@@ -16,8 +16,10 @@
  *    Elimination equalises the sigma-scaled density, so the density follows 1 / sigma^2.
  *
  * `BuildNeighbors` is a range function over candidates (parallel, per-candidate slots);
- * `Eliminate`'s rounds run through the ParallelFor, the tail is sequential. Memory: 12
- * bytes per neighbour pair (about 10-15 per candidate at 4 candidates per output point).
+ * `Eliminate`'s rounds run through the ParallelFor, the tail is sequential. Memory: 8
+ * bytes per neighbour pair (about 10-15 per candidate at 4 candidates per output point)
+ * plus 24 per candidate for the lists BuildNeighbors fills; Eliminate moves them into one
+ * contiguous array (each list freed once copied), which its rounds sweep.
  * The result depends only on the inputs, not on threads.
  *
  * Design notes and measurements: docs/design/resampling.md ("Feature-aware blue noise").
@@ -54,8 +56,8 @@ public:
   /// Keeps exactly min(target, candidates left after the exclusion) candidates; returns
   /// their ids (0-based among candidates) in increasing order.
   /// Empty when the progress callback (called between rounds with the share of the
-  /// surplus removed) returns false.
-  std::vector<Index> Eliminate(Index target, double exclusion) const;
+  /// surplus removed) returns false. Call it once: it moves the lists into one array.
+  std::vector<Index> Eliminate(Index target, double exclusion);
   void SetProgress(std::function<bool(double)> progress) { this->Progress = std::move(progress); }
 
 private:

@@ -197,9 +197,97 @@ void KeepEvenly(SampleSet& samples, std::int64_t count)
 }
 
 //------------------------------------------------------------------------------
-// Candidates with density proportional to rho^-2 (uniform ones thinned with probability
-// (rho factor)^-2), CandidateFactor per output point everywhere; weighted elimination
-// around the fixed samples (pair radius min(sigma_i, sigma_j)) to exactly the goal.
+// Per triangle: its weight times the largest keep probability g = (rho factor)^-2 inside
+// it. rho grows with D and D is interpolated linearly, so that largest g is the one at
+// the vertex nearest to a feature; a vertex that no front reached makes it 1 (the bound
+// of g).
+std::vector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFunction& spacing,
+  const std::vector<double>& distance, const Execution& execution)
+{
+  std::vector<double> weights(static_cast<std::size_t>(soup.GetNumberOfTriangles()));
+  execution.For(0, soup.GetNumberOfTriangles(), [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t t = b; t < e; ++t)
+    {
+      const auto* v = soup.Triangle(t);
+      const double d = std::min({ distance[v[0]], distance[v[1]], distance[v[2]] });
+      const bool finite = std::isfinite(distance[v[0]]) && std::isfinite(distance[v[1]]) &&
+        std::isfinite(distance[v[2]]);
+      const double r = finite ? spacing.Rho(d) * spacing.Factor : 1.0;
+      weights[t] = soup.Weights[t] / (r * r);
+    }
+  });
+  return weights;
+}
+
+//------------------------------------------------------------------------------
+// Candidates with density proportional to rho^-2, CandidateFactor per output point
+// everywhere: independent samples of the area weighted by each triangle's bound of
+// g = (rho factor)^-2, kept with probability g(x) / that bound (rejection sampling: the
+// density of the kept ones is proportional to g, as with uniform samples thinned by g,
+// but with few rejected: uniform samples thinned by g drew factor^2 / mean(g) samples per
+// candidate, 3.6 on the dragon). Stratified samples (as the plain mode draws) were
+// measured and not kept: far-half uniformity 83.99% against 84.22% on the fandisk at
+// 50,000 points. Appends the kept candidates' positions to `all` and their spacings to
+// `sigma`; their triangles and weights go to tri and bary.
+bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& field,
+  const SpacingFunction& spacing, const std::vector<double>& distance, const Execution& execution,
+  std::vector<double>& all, std::vector<double>& sigma, std::vector<std::int64_t>& tri,
+  std::vector<double>& bary)
+{
+  const SamplingParameters& p = input.Parameters;
+  const TriangleSoup& soup = input.Soup;
+  const std::vector<double> bounded = BoundedWeights(soup, spacing, distance, execution);
+  const SurfaceSampler sampler(soup.Points.data(), soup.Triangles.data(),
+    soup.GetNumberOfTriangles(), bounded.data());
+  // Expected kept = count x (integral of g) / (integral of the bounds).
+  const double integral = spacing.MeanInv2 * input.Surface.GetWeightedArea() /
+    (spacing.Factor * spacing.Factor);
+  const double want = p.CandidateFactor * static_cast<double>(p.Target);
+  const double count = integral > 0.0 ? want * sampler.GetWeightedArea() / integral : 0.0;
+  if (!(count <= static_cast<double>(MaximumNumberOfSamples) * 20.0))
+  {
+    std::ostringstream s;
+    s << "Feature-aware sampling needs " << count
+      << " candidates before rejection, beyond the cap; nothing allocated.";
+    execution.Error(s.str());
+    return false;
+  }
+  const auto mu = static_cast<std::int64_t>(std::llround(count));
+  std::vector<std::int64_t> uTri(mu);
+  std::vector<double> uBary(3 * static_cast<std::size_t>(mu)), uPos(3 * static_cast<std::size_t>(mu));
+  std::vector<double> uSigma(mu, -1.0); // < 0: rejected
+  if (!execution.BatchedFor(mu, 0.05, 0.2, [&](std::int64_t b, std::int64_t e) {
+        for (std::int64_t i = b; i < e; ++i)
+        {
+          sampler.Sample(p.Seed, i, &uTri[i], &uBary[3 * i], &uPos[3 * i]);
+          const double rho = spacing.Rho(field.Interpolate(distance, uTri[i], &uBary[3 * i]));
+          const double r = rho * spacing.Factor;
+          const double bound = bounded[uTri[i]] / soup.Weights[uTri[i]];
+          if (CounterUniform(p.Seed, static_cast<std::uint64_t>(i), 7) * bound < 1.0 / (r * r))
+          {
+            uSigma[i] = spacing.Scale * rho;
+          }
+        }
+      }))
+  {
+    return false;
+  }
+  for (std::int64_t i = 0; i < mu; ++i)
+  {
+    if (uSigma[i] >= 0.0)
+    {
+      all.insert(all.end(), &uPos[3 * i], &uPos[3 * i] + 3);
+      sigma.push_back(uSigma[i]);
+      tri.push_back(uTri[i]);
+      bary.insert(bary.end(), &uBary[3 * i], &uBary[3 * i] + 3);
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Candidates (DrawCandidates); weighted elimination around the fixed samples (pair radius
+// min(sigma_i, sigma_j)) to exactly the goal.
 bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   const SpacingFunction& spacing, const std::vector<double>& distance, const Execution& execution,
   SamplingResult& result, Stopwatch& clock)
@@ -207,49 +295,15 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   const SamplingParameters& p = input.Parameters;
   SampleSet& samples = result.Samples;
   const auto numFixed = static_cast<AdaptiveElimination::Index>(samples.GetNumberOfSamples());
-  const double factor = spacing.Factor;
-  const double uniform = p.CandidateFactor * static_cast<double>(p.Target) * factor * factor /
-    spacing.MeanInv2;
-  if (!(uniform <= static_cast<double>(MaximumNumberOfSamples) * 20.0))
-  {
-    std::ostringstream s;
-    s << "Feature-aware sampling needs " << uniform
-      << " uniform candidates, beyond the cap; nothing allocated.";
-    execution.Error(s.str());
-    return false;
-  }
-  const auto mu = static_cast<std::int64_t>(std::llround(uniform));
-  std::vector<std::int64_t> uTri(mu);
-  std::vector<double> uBary(3 * static_cast<std::size_t>(mu)), uPos(3 * static_cast<std::size_t>(mu));
-  std::vector<std::uint8_t> keep(mu, 0);
-  if (!execution.BatchedFor(mu, 0.05, 0.2, [&](std::int64_t b, std::int64_t e) {
-        for (std::int64_t i = b; i < e; ++i)
-        {
-          input.Surface.Sample(p.Seed, i, &uTri[i], &uBary[3 * i], &uPos[3 * i]);
-          const double r = spacing.Rho(field.Interpolate(distance, uTri[i], &uBary[3 * i])) * factor;
-          keep[i] = CounterUniform(p.Seed, static_cast<std::uint64_t>(i), 7) < 1.0 / (r * r);
-        }
-      }))
-  {
-    return false;
-  }
-  std::vector<std::int64_t> candIds;
-  for (std::int64_t i = 0; i < mu; ++i)
-  {
-    if (keep[i])
-    {
-      candIds.push_back(i);
-    }
-  }
-  const auto mk = static_cast<AdaptiveElimination::Index>(candIds.size());
   std::vector<double> all(samples.Positions.begin(), samples.Positions.end());
   std::vector<double> sigma(numFixed, result.FeatureSpacing);
-  all.reserve(all.size() + 3 * candIds.size());
-  for (const std::int64_t i : candIds)
+  std::vector<std::int64_t> candTri;
+  std::vector<double> candBary;
+  if (!DrawCandidates(input, field, spacing, distance, execution, all, sigma, candTri, candBary))
   {
-    all.insert(all.end(), &uPos[3 * i], &uPos[3 * i] + 3);
-    sigma.push_back(spacing.Scale * spacing.Rho(field.Interpolate(distance, uTri[i], &uBary[3 * i])));
+    return false;
   }
+  const auto mk = static_cast<AdaptiveElimination::Index>(candTri.size());
   result.CandidateSeconds = clock.Seconds();
   clock.Restart();
   using Index = AdaptiveElimination::Index;
@@ -280,8 +334,9 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   }
   for (const auto c : keptFree)
   {
-    const std::int64_t i = candIds[c];
-    samples.Append(&uPos[3 * i], uTri[i], &uBary[3 * i]);
+    const std::size_t k = static_cast<std::size_t>(c);
+    samples.Append(
+      &all[3 * (static_cast<std::size_t>(numFixed) + k)], candTri[k], &candBary[3 * k]);
   }
   execution.Report(0.6);
   result.EliminationSeconds = clock.Seconds();

@@ -217,6 +217,22 @@ void PointGrid::ScanWithinRadius(const double* x, Index i, double r,
 }
 
 //------------------------------------------------------------------------------
+void PointGrid::CollectWithinRadius(
+  Index i, double r, std::vector<std::pair<double, Index>>& scratch) const
+{
+  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
+  scratch.clear();
+  if (this->Tree)
+  {
+    this->Tree->FindWithinRadius(x, i, r * r, scratch);
+  }
+  else
+  {
+    this->ScanWithinRadius(x, i, r, scratch);
+  }
+}
+
+//------------------------------------------------------------------------------
 int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
   std::vector<std::pair<double, Index>>& scratch) const
 {

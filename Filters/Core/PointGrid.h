@@ -62,6 +62,10 @@ public:
   int FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
     std::vector<std::pair<double, Index>>& scratch) const;
 
+  /// Every point within radius r of point i (i excluded) as (squared distance, id) into
+  /// scratch (cleared first), in no particular order: FindWithinRadius without its sort.
+  void CollectWithinRadius(Index i, double r, std::vector<std::pair<double, Index>>& scratch) const;
+
   double GetCellSize() const { return this->CellSize; }
   /// Whether queries go through the k-d tree (unbalanced cells).
   bool UsesTree() const { return this->Tree != nullptr; }

@@ -41,6 +41,51 @@ SurfaceSampler::SurfaceSampler(
     this->CDF[t] = total;
   }
   this->WeightedArea = total;
+  // Guide table (one bucket per 4 triangles): Guide[b] = the first triangle whose
+  // cumulative weighted area exceeds b / buckets of the total.
+  const std::int64_t buckets = std::max<std::int64_t>(1, numTriangles / 4);
+  if (numTriangles > 64 && total > 0.0 && std::isfinite(total))
+  {
+    this->Guide.resize(static_cast<std::size_t>(buckets) + 1);
+    std::int64_t t = 0;
+    for (std::int64_t b = 0; b <= buckets; ++b)
+    {
+      const double at = total * static_cast<double>(b) / static_cast<double>(buckets);
+      while (t < numTriangles && this->CDF[t] <= at)
+      {
+        ++t;
+      }
+      this->Guide[b] = t;
+    }
+  }
+}
+
+std::int64_t SurfaceSampler::FindTriangle(double target) const
+{
+  // The first triangle whose cumulative weighted area exceeds the target: searched
+  // between the guide entries around the target's bucket when they provably enclose it
+  // (a random access into the CDF touches two or three cache lines instead of about
+  // twenty), else in the whole CDF; the same triangle either way.
+  const auto begin = this->CDF.begin();
+  if (!this->Guide.empty())
+  {
+    const std::int64_t buckets = static_cast<std::int64_t>(this->Guide.size()) - 1;
+    const double f = target / this->WeightedArea * static_cast<double>(buckets);
+    if (f >= 0.0 && f < static_cast<double>(buckets))
+    {
+      const auto b = static_cast<std::int64_t>(f);
+      const std::int64_t lo = this->Guide[b > 0 ? b - 1 : 0];
+      const std::int64_t hi = this->Guide[std::min(b + 2, buckets)];
+      // upper_bound over [lo, hi) equals the global one when CDF[lo - 1] <= target
+      // (nothing before lo qualifies) and hi is past the answer (CDF[hi] > target).
+      if ((lo == 0 || this->CDF[lo - 1] <= target) && hi < this->NumTriangles &&
+        this->CDF[hi] > target)
+      {
+        return std::upper_bound(begin + lo, begin + hi + 1, target) - begin;
+      }
+    }
+  }
+  return std::upper_bound(begin, this->CDF.end(), target) - begin;
 }
 
 void SurfaceSampler::Sample(
@@ -62,7 +107,7 @@ void SurfaceSampler::SampleAt(std::uint64_t seed, std::int64_t i, double u,
   const double target = u * this->WeightedArea;
   // The first triangle whose cumulative weighted area exceeds the target (never an
   // unusable one: its CDF step is empty).
-  std::int64_t t = std::upper_bound(this->CDF.begin(), this->CDF.end(), target) - this->CDF.begin();
+  std::int64_t t = this->FindTriangle(target);
   t = std::min<std::int64_t>(t, this->NumTriangles - 1);
   while (t > 0 && this->CDF[t] == (t > 0 ? this->CDF[t - 1] : 0.0))
   {

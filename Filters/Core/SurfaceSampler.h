@@ -11,6 +11,10 @@
  * weighting a triangle by multiplicity / 3 gives a density uniform over the surface
  * rather than over the overlapping fans. Triangles with a non-finite vertex or zero area
  * get no samples. Sample i depends only on (seed, i): draw in parallel, in any order.
+ * The triangle search goes through a guide table (a bucket per 4 triangles: the first
+ * triangle past each bucket's start) that narrows the binary search to a few entries;
+ * the triangle found is the one the search of the whole CDF finds. Memory: 8 bytes per
+ * triangle for the CDF and 2 for the table.
  */
 #ifndef solt_SurfaceSampler_h
 #define solt_SurfaceSampler_h
@@ -49,10 +53,12 @@ public:
 private:
   void SampleAt(std::uint64_t seed, std::int64_t i, double u, std::int64_t* triangle,
     double bary[3], double x[3]) const;
+  std::int64_t FindTriangle(double target) const;
   const double* Points;
   const Index* Triangles;
   std::int64_t NumTriangles;
   LargeVector<double> CDF;
+  LargeVector<std::int64_t> Guide; // bucket -> first triangle past it (FindTriangle)
   double Area = 0.0;
   double WeightedArea = 0.0;
   std::int64_t Usable = 0;

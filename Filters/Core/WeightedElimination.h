@@ -77,6 +77,8 @@ struct Removal
   Index F;
   std::vector<std::uint8_t>& Alive;
   std::vector<double> Weight;
+  std::vector<std::uint8_t> Touched; // RemoveMaxima's scratch: in Affected
+  std::vector<Index> Affected;
 
   void Initialize(const std::vector<Index>& live, Index m, const ParallelFor& parallelFor)
   {
@@ -155,7 +157,9 @@ struct Removal
     }
   }
 
-  // The maxima go; the others lose their terms, each summed in its list's order.
+  // The maxima go; the others lose their terms, each summed in its list's order. Only
+  // the live neighbours of a maximum have terms to lose (the lists are symmetric): they
+  // are collected from the maxima's lists rather than found by a sweep of every live list.
   void RemoveMaxima(std::vector<Index>& live, const ParallelFor& parallelFor,
     std::vector<std::uint8_t>& removing, const std::vector<Index>& maxima)
   {
@@ -163,14 +167,24 @@ struct Removal
     {
       this->Alive[c] = 0;
     }
-    parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
+    this->Touched.resize(this->Alive.size(), 0);
+    this->Affected.clear();
+    for (const Index c : maxima)
+    {
+      for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+      {
+        const Index j = this->L.Id(c, q);
+        if (j >= this->F && this->Alive[j - this->F] && !this->Touched[j - this->F])
+        {
+          this->Touched[j - this->F] = 1;
+          this->Affected.push_back(j - this->F);
+        }
+      }
+    }
+    parallelFor(static_cast<Index>(this->Affected.size()), [&](Index b, Index e) {
       for (Index k = b; k < e; ++k)
       {
-        const Index c = live[k];
-        if (!this->Alive[c])
-        {
-          continue;
-        }
+        const Index c = this->Affected[k];
         for (std::int32_t q = 0; q < this->L.Size(c); ++q)
         {
           const Index j = this->L.Id(c, q);
@@ -181,6 +195,10 @@ struct Removal
         }
       }
     });
+    for (const Index c : this->Affected)
+    {
+      this->Touched[c] = 0;
+    }
     for (const Index c : maxima)
     {
       removing[c] = 0;
@@ -217,7 +235,7 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
   {
     return true;
   }
-  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {} };
+  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {}, {}, {} };
   removal.Initialize(live, m, parallelFor);
   std::vector<std::uint8_t> removing(m, 0);
   std::vector<Index> maxima;
