@@ -163,6 +163,10 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
   constexpr int M = PlanePairScores::K + 1;
   int cluster[M];
   const int numClusters = ClusterByNormal(count, nrm, cluster);
+  if (numClusters < 2)
+  {
+    return Crease(); // no pair of planes
+  }
   // Planes of the clusters with at least MinCluster points.
   Eigen::Vector3d centre[M], normal[M];
   bool valid[M];
@@ -228,6 +232,61 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
   }
   return out;
 }
+/// The one-sided normal's hypotheses of a point: the planes through p and two of its
+/// Hypothesis nearest neighbours q (relative positions), pairs at less than 17 degrees
+/// skipped, in pair order, each scored by sum(max(0, 1 - (d / band)^2)) over the
+/// neighbours' distances d. The scores are accumulated for all hypotheses at once, one
+/// neighbour after the other (independent lanes the compiler vectorises).
+struct Hypotheses
+{
+  static constexpr int Max = Hypothesis * (Hypothesis - 1) / 2;
+  int Count = 0;
+  double X[Max], Y[Max], Z[Max], Score[Max];
+
+  Hypotheses(const Eigen::Vector3d* q, int count, double band)
+  {
+    if (!(band > 0.0))
+    {
+      return;
+    }
+    const int m = std::min(Hypothesis, count);
+    double norms[Hypothesis];
+    for (int a = 0; a < m; ++a)
+    {
+      norms[a] = q[a].norm();
+    }
+    for (int a = 0; a < m; ++a)
+    {
+      for (int b = a + 1; b < m; ++b)
+      {
+        Eigen::Vector3d h = q[a].cross(q[b]);
+        const double len = h.norm();
+        if (!(len > 0.3 * norms[a] * norms[b]))
+        {
+          continue;
+        }
+        h /= len;
+        this->X[this->Count] = h[0];
+        this->Y[this->Count] = h[1];
+        this->Z[this->Count] = h[2];
+        this->Score[this->Count] = 0.0;
+        ++this->Count;
+      }
+    }
+    const double inv = 1.0 / band;
+    const int nh = this->Count;
+    for (int k = 0; k < count; ++k)
+    {
+      const double qx = q[k][0] * inv, qy = q[k][1] * inv, qz = q[k][2] * inv;
+      for (int h = 0; h < nh; ++h)
+      {
+        const double r = this->X[h] * qx + this->Y[h] * qy + this->Z[h] * qz;
+        this->Score[h] += std::max(0.0, 1.0 - r * r);
+      }
+    }
+  }
+};
+
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -285,31 +344,15 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
       q[count] = At(this->Points, ids[count]) - p;
       ++count;
     }
-    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    const Hypotheses hyp(q, count, band);
     double bestScore = -1.0;
-    const int m = std::min(Hypothesis, count);
-    for (int a = 0; a < m && band > 0.0; ++a)
+    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    for (int h = 0; h < hyp.Count; ++h)
     {
-      for (int b = a + 1; b < m; ++b)
+      if (hyp.Score[h] > bestScore)
       {
-        Eigen::Vector3d h = q[a].cross(q[b]);
-        const double len = h.norm();
-        if (!(len > 0.3 * q[a].norm() * q[b].norm()))
-        {
-          continue;
-        }
-        h /= len;
-        double score = 0.0;
-        for (int k = 0; k < count; ++k)
-        {
-          const double r = h.dot(q[k]) / band;
-          score += std::max(0.0, 1.0 - r * r);
-        }
-        if (score > bestScore)
-        {
-          bestScore = score;
-          best = h;
-        }
+        bestScore = hyp.Score[h];
+        best = Eigen::Vector3d(hyp.X[h], hyp.Y[h], hyp.Z[h]);
       }
     }
     Eigen::Vector3d c, n;
