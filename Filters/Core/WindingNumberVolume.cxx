@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 namespace solt
 {
@@ -13,10 +12,76 @@ namespace
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::int64_t kLeafSize = 8;
 constexpr double kOpenFactor = 2.0; // open a node seen from closer than 2 radii
+constexpr std::int64_t kTriData = 7;  // per triangle: centroid, weight x area vector, area
+constexpr int kParallelDepth = 4;     // 16 subtrees built in parallel
 
 inline const double* P(const double* points, std::int32_t i)
 {
   return points + 3 * static_cast<std::int64_t>(i);
+}
+
+// The number of nodes of the tree over m triangles (median splits, leaves of kLeafSize).
+std::int64_t SubtreeNodes(std::int64_t m)
+{
+  return m > kLeafSize ? 1 + SubtreeNodes(m / 2) + SubtreeNodes(m - m / 2) : 1;
+}
+
+//------------------------------------------------------------------------------
+// Every undirected edge used by exactly two triangles, once in each direction: every
+// directed edge (a, b) occurs once and so does (b, a). The directed edges are grouped by
+// their first vertex (a counting sort), each group sorted: a duplicate is a repeat in its
+// group, a missing reverse a failed search in the group of b. Stops at the first failure.
+bool ClosedAndOriented(const std::int32_t* triangles, std::int64_t nTriangles)
+{
+  std::int32_t n = 0;
+  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
+  {
+    if (triangles[i] < 0)
+    {
+      return false;
+    }
+    n = std::max(n, triangles[i] + 1);
+  }
+  std::vector<std::int64_t> start(static_cast<std::size_t>(n) + 1, 0);
+  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
+  {
+    ++start[triangles[i] + 1];
+  }
+  for (std::int32_t a = 0; a < n; ++a)
+  {
+    start[a + 1] += start[a];
+  }
+  std::vector<std::int32_t> to(static_cast<std::size_t>(3 * nTriangles));
+  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    const std::int32_t* v = triangles + 3 * t;
+    for (int k = 0; k < 3; ++k)
+    {
+      to[fill[v[k]]++] = v[(k + 1) % 3];
+    }
+  }
+  for (std::int32_t a = 0; a < n; ++a)
+  {
+    std::sort(to.begin() + start[a], to.begin() + start[a + 1]);
+    if (std::adjacent_find(to.begin() + start[a], to.begin() + start[a + 1]) !=
+      to.begin() + start[a + 1])
+    {
+      return false;
+    }
+  }
+  for (std::int32_t a = 0; a < n; ++a)
+  {
+    for (std::int64_t i = start[a]; i < start[a + 1]; ++i)
+    {
+      const std::int32_t b = to[i];
+      if (b == a || !std::binary_search(to.begin() + start[b], to.begin() + start[b + 1], a))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 } // namespace
 
@@ -24,10 +89,6 @@ inline const double* P(const double* points, std::int32_t i)
 double SignedMeshVolume(
   const double* points, const std::int32_t* triangles, std::int64_t nTriangles, bool* closedAndOriented)
 {
-  // Each directed edge (a, b) adds +1 to key (min, max) when a < b and -1 otherwise,
-  // and 1 to its use count: closed and oriented means count 2 and balance 0 everywhere.
-  std::unordered_map<std::uint64_t, std::pair<int, int>> edges;
-  edges.reserve(static_cast<std::size_t>(3 * nTriangles));
   double sixV = 0.0;
   for (std::int64_t t = 0; t < nTriangles; ++t)
   {
@@ -35,34 +96,17 @@ double SignedMeshVolume(
     const double *a = P(points, v[0]), *b = P(points, v[1]), *c = P(points, v[2]);
     sixV += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
       a[2] * (b[0] * c[1] - b[1] * c[0]);
-    if (closedAndOriented)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint32_t p = static_cast<std::uint32_t>(v[k]);
-        const std::uint32_t q = static_cast<std::uint32_t>(v[(k + 1) % 3]);
-        const std::uint64_t key = (static_cast<std::uint64_t>(std::min(p, q)) << 32) | std::max(p, q);
-        auto& e = edges[key];
-        e.first += 1;
-        e.second += p < q ? 1 : -1;
-      }
-    }
   }
   if (closedAndOriented)
   {
-    bool ok = nTriangles > 0;
-    for (const auto& e : edges)
-    {
-      ok = ok && e.second.first == 2 && e.second.second == 0;
-    }
-    *closedAndOriented = ok;
+    *closedAndOriented = nTriangles > 0 && ClosedAndOriented(triangles, nTriangles);
   }
   return sixV / 6.0;
 }
 
 //------------------------------------------------------------------------------
 WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_t* triangles,
-  const double* weights, std::int64_t nTriangles, int resolution)
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution* execution)
   : Points(points)
   , Triangles(triangles)
   , Weights(weights)
@@ -75,9 +119,11 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
   double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
   double hi[3] = { -lo[0], -lo[1], -lo[2] };
-  std::vector<double> centroids(static_cast<std::size_t>(3 * nTriangles));
+  // Per triangle, computed once for every node: centroid, weight x area vector, area.
+  std::vector<double> data(static_cast<std::size_t>(kTriData * nTriangles));
   for (std::int64_t t = 0; t < nTriangles; ++t)
   {
+    double* tri = &data[kTriData * t];
     for (int j = 0; j < 3; ++j)
     {
       double s = 0.0;
@@ -88,8 +134,20 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
         hi[j] = std::max(hi[j], x);
         s += x;
       }
-      centroids[3 * t + j] = s / 3.0;
+      tri[j] = s / 3.0;
     }
+    const std::int32_t* v = triangles + 3 * t;
+    const double *a = P(points, v[0]), *b = P(points, v[1]), *e = P(points, v[2]);
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
+    const double n[3] = { 0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]),
+      0.5 * (u[0] * w[1] - u[1] * w[0]) };
+    const double weight = weights ? weights[t] : 1.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      tri[3 + j] = weight * n[j];
+    }
+    tri[6] = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   }
   const double longest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
   if (!(longest > 0.0))
@@ -111,16 +169,46 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
   {
     this->Order[t] = t;
   }
-  this->Nodes.reserve(static_cast<std::size_t>(2 * (nTriangles / kLeafSize + 1)));
-  this->Build(0, nTriangles, centroids);
+  std::vector<double> centroids(static_cast<std::size_t>(3 * nTriangles)); // compact keys
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    std::copy(&data[kTriData * t], &data[kTriData * t] + 3, &centroids[3 * t]);
+  }
+  std::vector<std::pair<double, std::int64_t>> keys(static_cast<std::size_t>(nTriangles));
+  // Nodes in preorder (a node, its left subtree, its right subtree): the ids follow from
+  // the sizes alone, so the subtrees below the top levels are built in parallel into
+  // their own slots, the same tree as a sequential build.
+  this->Nodes.assign(static_cast<std::size_t>(SubtreeNodes(nTriangles)), Node());
+  const BuildData in{ &data, &centroids, &keys };
+  std::vector<Subtree> deferred;
+  this->Build({ 0, nTriangles, 0 }, in, execution ? kParallelDepth : -1,
+    execution ? &deferred : nullptr);
+  if (!deferred.empty())
+  {
+    execution->For(0, static_cast<std::int64_t>(deferred.size()),
+      [&](std::int64_t b, std::int64_t e) {
+        for (std::int64_t k = b; k < e; ++k)
+        {
+          this->Build(deferred[k], in, -1, nullptr);
+        }
+      },
+      1);
+  }
 }
 
 //------------------------------------------------------------------------------
-std::int32_t WindingNumberVolume::Build(
-  std::int64_t begin, std::int64_t end, std::vector<double>& centroids)
+void WindingNumberVolume::Build(
+  const Subtree& at, const BuildData& in, int depth, std::vector<Subtree>* deferred)
 {
-  const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
-  this->Nodes.emplace_back();
+  if (deferred && depth == 0)
+  {
+    deferred->push_back(at);
+    return;
+  }
+  const std::int64_t begin = at.Begin, end = at.End;
+  const std::vector<double>& data = *in.Data;
+  const std::vector<double>& centroids = *in.Centroids;
+  std::vector<std::pair<double, std::int64_t>>& keys = *in.Keys;
   Node node;
   node.Begin = begin;
   node.End = end;
@@ -131,20 +219,14 @@ std::int32_t WindingNumberVolume::Build(
   for (std::int64_t i = begin; i < end; ++i)
   {
     const std::int64_t t = this->Order[i];
-    const std::int32_t* v = this->Triangles + 3 * t;
-    const double *a = P(this->Points, v[0]), *b = P(this->Points, v[1]), *e = P(this->Points, v[2]);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
-    const double n[3] = { 0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]),
-      0.5 * (u[0] * w[1] - u[1] * w[0]) };
-    const double weight = this->Weights ? this->Weights[t] : 1.0;
-    const double area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double* tri = &data[kTriData * t]; // centroid, weighted area vector, area
+    const double area = tri[6];
     for (int j = 0; j < 3; ++j)
     {
-      d[j] += weight * n[j];
-      c[j] += area * centroids[3 * t + j];
-      lo[j] = std::min(lo[j], centroids[3 * t + j]);
-      hi[j] = std::max(hi[j], centroids[3 * t + j]);
+      d[j] += tri[3 + j];
+      c[j] += area * tri[j];
+      lo[j] = std::min(lo[j], tri[j]);
+      hi[j] = std::max(hi[j], tri[j]);
     }
     areaSum += area;
   }
@@ -176,17 +258,24 @@ std::int32_t WindingNumberVolume::Build(
       }
     }
     const std::int64_t mid = begin + (end - begin) / 2;
-    // Ties broken by triangle id, so the tree (and every sum) is deterministic.
-    std::nth_element(this->Order.begin() + begin, this->Order.begin() + mid,
-      this->Order.begin() + end, [&](std::int64_t s, std::int64_t t) {
-        const double cs = centroids[3 * s + axis], ct = centroids[3 * t + axis];
-        return cs < ct || (cs == ct && s < t);
-      });
-    node.Left = this->Build(begin, mid, centroids);
-    node.Right = this->Build(mid, end, centroids);
+    // Ties broken by triangle id, so the tree (and every sum) is deterministic. The
+    // split runs on (key, id) pairs in a contiguous buffer: comparisons that read the
+    // centroids through the ids were cache misses.
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      keys[i] = { centroids[3 * this->Order[i] + axis], this->Order[i] };
+    }
+    std::nth_element(keys.begin() + begin, keys.begin() + mid, keys.begin() + end);
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      this->Order[i] = keys[i].second;
+    }
+    node.Left = at.Id + 1;
+    node.Right = at.Id + 1 + static_cast<std::int32_t>(SubtreeNodes(mid - begin));
+    this->Build({ begin, mid, node.Left }, in, depth - 1, deferred);
+    this->Build({ mid, end, node.Right }, in, depth - 1, deferred);
   }
-  this->Nodes[id] = node;
-  return id;
+  this->Nodes[at.Id] = node;
 }
 
 //------------------------------------------------------------------------------
@@ -293,7 +382,7 @@ VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
   {
     return out;
   }
-  WindingNumberVolume wn(points, triangles, weights, nTriangles, resolution);
+  WindingNumberVolume wn(points, triangles, weights, nTriangles, resolution, &execution);
   if (wn.GetNumberOfCells() == 0)
   {
     return out; // a degenerate box

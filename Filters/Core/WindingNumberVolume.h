@@ -43,6 +43,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace solt
@@ -58,8 +59,10 @@ class WindingNumberVolume
 public:
   /// points: 3n doubles; triangles: 3t vertex ids; weights: t values or null (all 1).
   /// All must outlive this object. resolution: cells along the longest bounding-box side.
+  /// execution (optional): its For builds the tree's lower levels in parallel (the same
+  /// tree as without it).
   WindingNumberVolume(const double* points, const std::int32_t* triangles, const double* weights,
-    std::int64_t nTriangles, int resolution);
+    std::int64_t nTriangles, int resolution, const Execution* execution = nullptr);
 
   std::int64_t GetNumberOfCells() const { return this->NCells; }
   /// The winding number at the cell centres of [begin, end).
@@ -84,7 +87,20 @@ private:
     std::int64_t Begin, End; // range in Order
     std::int32_t Left = -1, Right = -1;
   };
-  std::int32_t Build(std::int64_t begin, std::int64_t end, std::vector<double>& centroids);
+  struct Subtree
+  {
+    std::int64_t Begin, End; // range in Order
+    std::int32_t Id;         // the root's slot in Nodes (preorder)
+  };
+  struct BuildData
+  {
+    const std::vector<double>* Data;      // per triangle: centroid, weighted area vector, area
+    const std::vector<double>* Centroids; // 3 per triangle
+    std::vector<std::pair<double, std::int64_t>>* Keys; // split scratch, one per triangle
+  };
+  /// Builds the subtree `at`; `depth` levels down, with `deferred`, the subtrees are
+  /// appended to it instead (negative: the whole subtree).
+  void Build(const Subtree& at, const BuildData& in, int depth, std::vector<Subtree>* deferred);
   double Exact(std::int64_t t, const double x[3]) const;
 
   const double* Points;
