@@ -303,9 +303,13 @@ PlanePairScores::PlanePairScores(const double* points, Index n)
 //------------------------------------------------------------------------------
 void PlanePairScores::FindNeighbours(Index begin, Index end)
 {
+  // Positions [begin, end) of the grid's cell order: consecutive queries scan the same
+  // cells (each point's own slots, so the order does not change the result).
+  const auto& order = this->Grid.GetSortedIds();
   double d2[K];
-  for (Index i = begin; i < end; ++i)
+  for (Index s = begin; s < end; ++s)
   {
+    const Index i = order[s];
     Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
     const int found = this->Grid.FindKNearest(i, K, ids, d2);
     std::fill(ids + found, ids + K, -1);

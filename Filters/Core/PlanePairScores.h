@@ -73,7 +73,8 @@ public:
   /// points: 3n finite doubles that must outlive this. Builds the point grid (sequential).
   PlanePairScores(const double* points, Index n);
 
-  /// Pass 1: the K nearest neighbours of the points [begin, end).
+  /// Pass 1: the K nearest neighbours of the points at positions [begin, end) of the
+  /// point grid's cell order (call it over [0, n)).
   void FindNeighbours(Index begin, Index end);
   /// Between passes 1 and 2 (sequential): the mean nearest-neighbour distance.
   void FinishNeighbours();
