@@ -236,6 +236,14 @@ void PointGrid::CollectWithinRadius(
 }
 
 //------------------------------------------------------------------------------
+void PointGrid::CollectWithinRadius(
+  Index i, double r, std::vector<std::pair<double, Index>>& scratch) const
+{
+  scratch.clear();
+  this->CollectWithinRadius(this->Points + 3 * static_cast<std::size_t>(i), i, r, scratch);
+}
+
+//------------------------------------------------------------------------------
 int PointGrid::FindWithinRadius(Index i, double r, int cap, Index* ids, bool* truncated,
   std::vector<std::pair<double, Index>>& scratch) const
 {

@@ -66,6 +66,9 @@ public:
   /// -1: none), appended to out as (squared distance, id) in no particular order.
   void CollectWithinRadius(
     const double* x, Index exclude, double r, std::vector<std::pair<double, Index>>& out) const;
+  /// Every point within radius r of point i (i excluded) as (squared distance, id) into
+  /// scratch (cleared first), in no particular order: FindWithinRadius without its sort.
+  void CollectWithinRadius(Index i, double r, std::vector<std::pair<double, Index>>& scratch) const;
 
   double GetCellSize() const { return this->CellSize; }
   /// Whether queries go through the k-d tree (unbalanced cells).
