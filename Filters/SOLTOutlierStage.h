@@ -56,14 +56,17 @@ inline bool SOLTRunOutlierStage(vtkAlgorithm* self, solt::LocalTriangulation& lt
 /// neighbourhood, at least half of them sparse (mean neighbour distance above 3x the
 /// cloud's median), and the isolated pieces (OutlierDetection::IsIsolatedPiece, with
 /// the k nearest of `search`) with at most min(4 k, n / 200, largest piece / 20)
-/// vertices, are removed and their vertices flagged as outliers.
+/// vertices, are removed and their vertices flagged as outliers. cloudSize: n of a
+/// larger cloud these points are part of (a distributed run), 0: these points.
 inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt,
-  solt::OutlierDetection& detection, const solt::CandidateSearch& search)
+  solt::OutlierDetection& detection, const solt::CandidateSearch& search,
+  std::int64_t cloudSize = 0)
 {
   const std::vector<std::uint8_t> sparse = detection.GetSparsePoints();
   const int k = detection.GetNeighborhoodSize();
-  const int isolatedLimit = static_cast<int>(
-    std::min<solt::Index>(4 * static_cast<solt::Index>(k), detection.GetNumberOfPoints() / 200));
+  const std::int64_t n = cloudSize > 0 ? cloudSize : detection.GetNumberOfPoints();
+  const int isolatedLimit =
+    static_cast<int>(std::min<std::int64_t>(4 * static_cast<std::int64_t>(k), n / 200));
   solt::LocalTriangulation::PieceTest isolated;
   if (search)
   {

@@ -88,6 +88,7 @@ struct StageOptions
   double Start;        // progress at the tangent planes: 0.3, or 0.32 after denoising
   solt::CandidateSearch Search; // k nearest, for the isolated small pieces (sequential)
   solt::Index* Components = nullptr; // optional: the fan graph's components (orientation)
+  std::int64_t CloudSize = 0;        // a distributed run's whole cloud (0: these points)
 };
 
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
@@ -144,7 +145,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
     ok = SOLTBatchedFor(self, n, 0.9, 0.9, PointStage{ lt, &LT::MarkMutualEdges });
     if (ok)
     {
-      SOLTRemoveSmallComponents(lt, outliers, stages.Search);
+      SOLTRemoveSmallComponents(lt, outliers, stages.Search, stages.CloudSize);
     }
     *times.Outliers += clock.Seconds();
   }
@@ -507,7 +508,8 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
     &this->MergeTime, &this->OrientationTime };
   std::vector<solt::Index> components(context && context->Components ? n : 0, -1);
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
-    this->Denoise ? 0.32 : 0.3, search, components.empty() ? nullptr : components.data() };
+    this->Denoise ? 0.32 : 0.3, search, components.empty() ? nullptr : components.data(),
+    context ? context->CloudSize : 0 };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   if (ok && !components.empty())
   {

@@ -81,6 +81,10 @@ struct Settings
 {
   std::string Name;
   std::function<void(vtkSOLTSurface*)> Apply;
+  // Triangles that may differ from one process, per thousand: the removal of isolated
+  // small pieces compares a piece with the largest piece the rank's part holds
+  // (docs/design/distributed.md); radius mode on the cube leaves it many small pieces.
+  int Tolerance = 0;
 };
 
 std::vector<Settings> AllSettings()
@@ -92,7 +96,8 @@ std::vector<Settings> AllSettings()
         f->SetRemoveOutliers(false);
         f->SetOrientNormals(false);
       } },
-    { "radius mode", [](vtkSOLTSurface* f) { f->SetNeighborhoodMode(vtkSOLTSurface::RADIUS); } },
+    { "radius mode", [](vtkSOLTSurface* f) { f->SetNeighborhoodMode(vtkSOLTSurface::RADIUS); },
+      10 },
     { "multiplicity 2, 10 neighbours",
       [](vtkSOLTSurface* f) {
         f->SetMinimumMultiplicity(2);
@@ -287,7 +292,8 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
   std::printf("%s: %zu triangles (one process %zu), %lld missing, %lld extra, %lld normals flipped\n",
     what.c_str(), got.size(), expected.size(), static_cast<long long>(missing),
     static_cast<long long>(extra), static_cast<long long>(flipped));
-  Check(missing == 0 && extra == 0, what + ": the same triangles as one process");
+  Check(1000 * (missing + extra) <= settings.Tolerance * static_cast<std::int64_t>(expected.size()),
+    what + ": the same triangles as one process");
 }
 } // namespace
 
