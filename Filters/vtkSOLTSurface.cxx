@@ -277,6 +277,30 @@ struct SurfaceArrays
     this->Outliers.AttachTo(output);
   }
 };
+//------------------------------------------------------------------------------
+// The global ranks of a distributed part's points in compact order (none without one).
+std::vector<std::int64_t> GlobalRanksOf(
+  const SOLTSurfaceContext* context, const SOLTFinitePoints& finite)
+{
+  std::vector<std::int64_t> ranks;
+  for (std::size_t i = 0; context && i < finite.Original.size(); ++i)
+  {
+    ranks.push_back(context->GlobalRanks[finite.Original[i]]);
+  }
+  return ranks;
+}
+
+// The fan graph's components from compact to input ids, each named by the input id of
+// its lowest (compact) point.
+void StoreComponents(const std::vector<solt::Index>& components, const SOLTFinitePoints& finite,
+  vtkIdType numPts, std::vector<std::int64_t>* out)
+{
+  out->assign(static_cast<std::size_t>(numPts), -1);
+  for (std::size_t i = 0; i < components.size(); ++i)
+  {
+    (*out)[finite.Original[i]] = components[i] < 0 ? -1 : finite.Original[components[i]];
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -487,21 +511,13 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   {
     solt.SetCandidateSearch(search);
   }
-  std::vector<std::int64_t> hashIds;
+  // A distributed part: the whole cloud's ranks for the jitter, its outlier statistics.
+  const std::vector<std::int64_t> hashIds = GlobalRanksOf(context, finite);
+  solt.SetHashIds(context ? hashIds.data() : nullptr);
   solt::OutlierDetectionOptions outlierOptions;
   outlierOptions.Threshold = this->OutlierThreshold;
-  if (context)
-  {
-    // The whole cloud's ranks for the jitter, its statistics for the outlier scores.
-    hashIds.resize(static_cast<std::size_t>(n));
-    for (solt::Index i = 0; i < n; ++i)
-    {
-      hashIds[i] = context->GlobalRanks[finite.Original[i]];
-    }
-    solt.SetHashIds(hashIds.data());
-    outlierOptions.CloudMedianSpacing = context->CloudMedianSpacing;
-    outlierOptions.CloudMedianSpread = context->CloudMedianSpread;
-  }
+  outlierOptions.CloudMedianSpacing = context ? context->CloudMedianSpacing : -1.0;
+  outlierOptions.CloudMedianSpread = context ? context->CloudMedianSpread : -1.0;
   solt::OutlierDetection outliers(
     denoising.Positions(finite), solt.GetNormals().data(), n, nbrs, outlierOptions);
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
@@ -513,13 +529,7 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   if (ok && !components.empty())
   {
-    // Components named by the input id of their lowest (compact) point.
-    context->Components->assign(static_cast<std::size_t>(numPts), -1);
-    for (solt::Index i = 0; i < n; ++i)
-    {
-      (*context->Components)[finite.Original[i]] =
-        components[i] < 0 ? -1 : finite.Original[components[i]];
-    }
+    StoreComponents(components, finite, numPts, context->Components);
   }
   query.Release();
   if (ok)
