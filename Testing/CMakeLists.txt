@@ -58,29 +58,23 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   add_executable(SOLTSurfaceMPITest Cxx/TestSOLTSurfaceMPI.cxx)
   target_link_libraries(SOLTSurfaceMPITest PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
     VTK::ParallelCore VTK::ParallelMPI)
-  foreach (ranks IN ITEMS 2 3 4)
-    add_test(NAME "MPI.SOLTSurface.${ranks}"
-      COMMAND "${SOLT_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
-        $<TARGET_FILE:SOLTSurfaceMPITest>)
-    set_tests_properties("MPI.SOLTSurface.${ranks}" PROPERTIES LABELS "cxx;mpi"
-      PROCESSORS ${ranks} TIMEOUT 300)
-    if (SOLT_ENABLE_SANITIZERS)
-      set_tests_properties("MPI.SOLTSurface.${ranks}" PROPERTIES
-        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-    endif ()
-  endforeach ()
-  foreach (ranks IN ITEMS 1 2 3 4)
-    add_test(NAME "MPI.Distributed.${ranks}"
-      COMMAND "${SOLT_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
-        $<TARGET_FILE:SOLTDistributedMPITest>)
-    set_tests_properties("MPI.Distributed.${ranks}" PROPERTIES LABELS "cxx;mpi"
-      PROCESSORS ${ranks} TIMEOUT 180)
-    if (SOLT_ENABLE_SANITIZERS)
-      # Open MPI's own allocations outlive MPI_Finalize: no leak report for them.
-      set_tests_properties("MPI.Distributed.${ranks}" PROPERTIES
-        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-    endif ()
-  endforeach ()
+  # MPI.<name>.<ranks>: the test program under mpirun -np <ranks>.
+  function (solt_add_mpi_tests name target)
+    foreach (ranks IN LISTS ARGN)
+      add_test(NAME "MPI.${name}.${ranks}"
+        COMMAND "${SOLT_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${ranks}
+          $<TARGET_FILE:${target}>)
+      set_tests_properties("MPI.${name}.${ranks}" PROPERTIES LABELS "cxx;mpi"
+        PROCESSORS ${ranks} TIMEOUT 300)
+      if (SOLT_ENABLE_SANITIZERS)
+        # Open MPI's own allocations outlive MPI_Finalize: no leak report for them.
+        set_tests_properties("MPI.${name}.${ranks}" PROPERTIES
+          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+      endif ()
+    endforeach ()
+  endfunction ()
+  solt_add_mpi_tests(SOLTSurface SOLTSurfaceMPITest 2 3 4)
+  solt_add_mpi_tests(Distributed SOLTDistributedMPITest 1 2 3 4)
 endif ()
 
 # Feature detection, feature distance field, feature-aware resampling.
