@@ -258,6 +258,7 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(pts);
   vtkNew<vtkSOLTSurface> solt;
+  solt->SetController(nullptr); // this rank's cloud alone, also in a distributed run
   solt->SetInputData(cloud);
   solt->SetNumberOfNeighbors(this->VolumeNeighbors);
   // The inner SOLT's progress becomes this filter's, in [p0, (p0 + p1) / 2], and an abort

@@ -424,11 +424,16 @@ int vtkSOLTSurface::RequestData(
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
-  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+  // Distributed when the ranks run this filter together: several processes, and the
+  // pipeline asks each for one piece of several (a filter run on one rank alone, say
+  // inside another filter, asks for the whole data: 1 piece).
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1 &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
   {
-    return this->RequestDistributed(input, output, outputVector->GetInformationObject(0));
+    return this->RequestDistributed(input, output, outInfo);
   }
-  return this->RunPipeline(input, output, outputVector->GetInformationObject(0), nullptr);
+  return this->RunPipeline(input, output, outInfo, nullptr);
 }
 
 //------------------------------------------------------------------------------

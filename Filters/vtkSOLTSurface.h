@@ -292,10 +292,12 @@ public:
   ///@{
   /// The controller of a distributed run (default: the global controller,
   /// vtkMultiProcessController::GetGlobalController(), which pvbatch and ParaView's
-  /// server set). With more than one process, every rank's input is one piece of the
-  /// cloud, of any distribution (D3 pieces, scattered pieces, empty pieces, one rank
-  /// holding everything), and the ranks compute together the triangles of the whole
-  /// cloud: the points are ranked in one global spatial order, each rank takes a
+  /// server set). With more than one process, and when the pipeline asks each rank for
+  /// one piece of several (UPDATE_NUMBER_OF_PIECES > 1: what ParaView and pvbatch do;
+  /// UpdatePiece(rank, ranks, 0) in a VTK application; a filter run on one rank alone
+  /// asks for 1 piece and runs alone), every rank's input is one piece of the cloud, of
+  /// any distribution (D3 pieces, scattered pieces, empty pieces, one rank holding
+  /// everything), and the ranks compute together the triangles of the whole cloud: the points are ranked in one global spatial order, each rank takes a
   /// contiguous range of it with a halo of ghost points from the others deep enough
   /// for every stage, and the cloud-wide statistics are taken over all ranks
   /// (Filters/Core/DistributedPoints.h; docs/design/distributed.md). Each rank then

@@ -151,7 +151,7 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
   distributed->SetController(controller);
   settings.Apply(distributed);
   distributed->SetInputData(CloudData(cloud.XYZ, size, me));
-  distributed->Update();
+  distributed->UpdatePiece(me, size, 0); // one piece of several: the ranks run together
   vtkPolyData* out = distributed->GetOutput();
   vtkIdTypeArray* ids = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetGlobalIds());
   vtkUnsignedCharArray* ghosts = vtkUnsignedCharArray::SafeDownCast(
@@ -303,6 +303,18 @@ int main(int argc, char* argv[])
   controller->Initialize(&argc, &argv);
   {
     SOLTControllerCommunicator comm(controller);
+    if (comm.GetRank() == 0)
+    {
+      // A filter run on one rank alone (inside another filter, or on data fetched to rank
+      // 0) asks for 1 piece: it must run alone, not wait for the other ranks.
+      vtkNew<vtkSOLTSurface> alone;
+      alone->SetController(controller);
+      alone->SetInputData(CloudData(Clouds()[1].XYZ, 1, 0));
+      alone->Update();
+      Check(alone->GetOutput()->GetNumberOfPolys() > 0 &&
+          !alone->GetOutput()->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()),
+        "a one-piece request on one rank runs alone");
+    }
     for (const Cloud& cloud : Clouds())
     {
       for (const Settings& settings : AllSettings())
