@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "OrientedMesh.h"
 
+#include "DisjointSets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,38 +12,6 @@ namespace solt
 {
 namespace
 {
-//------------------------------------------------------------------------------
-// Union-find with path halving over [0, n).
-struct DisjointSets
-{
-  std::vector<std::int64_t> Parent;
-  explicit DisjointSets(std::int64_t n)
-    : Parent(static_cast<std::size_t>(n))
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
-  }
-  std::int64_t Find(std::int64_t x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  bool Unite(std::int64_t a, std::int64_t b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    this->Parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-};
-
 //------------------------------------------------------------------------------
 // The other two vertices of triangle t seen from v, in winding order (v, *b, *c).
 void Opposite(const Index* t, Index v, Index* b, Index* c)
@@ -56,7 +26,7 @@ void Opposite(const Index* t, Index v, Index* b, Index* c)
 // scratch storage.
 std::int64_t CountFans(const std::pair<Index, std::int64_t>* first,
   const std::pair<Index, std::int64_t>* last, std::vector<std::int64_t>& tris,
-  std::vector<std::int64_t>& parent)
+  DisjointSets& parent)
 {
   tris.clear();
   for (auto it = first; it != last; ++it)
@@ -65,15 +35,7 @@ std::int64_t CountFans(const std::pair<Index, std::int64_t>* first,
   }
   std::sort(tris.begin(), tris.end());
   tris.erase(std::unique(tris.begin(), tris.end()), tris.end());
-  parent.resize(tris.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&parent](std::int64_t x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
+  parent.Reset(static_cast<std::int64_t>(tris.size()));
   auto local = [&tris](std::int64_t t) {
     return std::lower_bound(tris.begin(), tris.end(), t) - tris.begin();
   };
@@ -82,10 +44,8 @@ std::int64_t CountFans(const std::pair<Index, std::int64_t>* first,
   {
     if (it->first == (it - 1)->first)
     {
-      const std::int64_t a = root(local(it->second)), b = root(local((it - 1)->second));
-      if (a != b)
+      if (parent.Unite(local(it->second), local((it - 1)->second)))
       {
-        parent[std::max(a, b)] = std::min(a, b);
         --groups;
       }
     }
@@ -505,7 +465,8 @@ MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
       around[fill[v]++] = { triangles[3 * t + (k + 2) % 3], t };
     }
   }
-  std::vector<std::int64_t> tris, parent;
+  std::vector<std::int64_t> tris;
+  DisjointSets parent;
   for (Index v = 0; v < n; ++v)
   {
     if (!used[v])

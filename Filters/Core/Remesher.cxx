@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Remesher.h"
 
+#include "DisjointSets.h"
+
 #include "LocalTriangulation.h"
 #include "NormalOrientation.h"
 #include "OrientedMesh.h"
@@ -219,25 +221,15 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
 std::int64_t RemoveFragments(OrientedMesh& mesh, std::int64_t maxTriangles)
 {
   const Index n = mesh.GetNumberOfPoints();
-  std::vector<Index> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&parent](Index x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
+  DisjointSets sets(n);
+  auto find = [&sets](Index x) { return static_cast<Index>(sets.Find(x)); };
   for (std::int64_t t = 0; t < mesh.GetNumberOfSlots(); ++t)
   {
     if (mesh.IsAlive(t))
     {
       const Index* v = mesh.Triangle(t);
-      for (int k = 1; k < 3; ++k)
-      {
-        const Index a = find(v[0]), b = find(v[k]);
-        parent[std::max(a, b)] = std::min(a, b);
-      }
+      sets.Unite(v[0], v[1]);
+      sets.Unite(v[0], v[2]);
     }
   }
   std::vector<std::int64_t> size(static_cast<std::size_t>(n), 0);
@@ -267,22 +259,12 @@ std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* poin
 {
   std::vector<Index> tris = mesh.Compact();
   const std::int64_t numTris = static_cast<std::int64_t>(tris.size() / 3);
-  std::vector<Index> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&parent](Index x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
+  DisjointSets sets(n);
+  auto find = [&sets](Index x) { return static_cast<Index>(sets.Find(x)); };
   for (std::int64_t t = 0; t < numTris; ++t)
   {
-    for (int k = 1; k < 3; ++k)
-    {
-      const Index a = find(tris[3 * t]), b = find(tris[3 * t + k]);
-      parent[std::max(a, b)] = std::min(a, b);
-    }
+    sets.Unite(tris[3 * t], tris[3 * t + 1]);
+    sets.Unite(tris[3 * t], tris[3 * t + 2]);
   }
   // Per component root: open?, signed volume (about the origin: the points are centred),
   // agreement with the normals.
@@ -318,7 +300,7 @@ std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* poin
   std::vector<std::uint8_t> flip(static_cast<std::size_t>(n), 0);
   for (Index r = 0; r < n; ++r)
   {
-    if (parent[r] == r)
+    if (sets.Parent[r] == r)
     {
       flip[r] = open[r] ? (agree[r] < 0.0) : (volume[r] < 0.0);
       *flipped += flip[r] && !mesh.TrianglesOf(r).empty() ? 1 : 0;
