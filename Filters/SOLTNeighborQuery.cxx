@@ -89,9 +89,8 @@ struct WithinRadiusFunctor
 bool FindMeanSpacing(vtkAlgorithm* self, SOLTNeighborQuery& query, const double* xyz,
   solt::Index n, double* mean)
 {
-  std::vector<double> nearest(n, 0.0);
-  NearestDistanceFunctor functor{ query, xyz, nearest.data() };
-  const bool ok = SOLTBatchedFor(self, n, 0.0, 0.1, query.IsThreadSafe(), functor);
+  std::vector<double> nearest;
+  const bool ok = SOLTFindNearestDistances(self, query, xyz, n, nearest);
   *mean = std::accumulate(nearest.begin(), nearest.end(), 0.0) / n;
   return ok;
 }
@@ -126,6 +125,15 @@ bool FindWithinRadius(vtkAlgorithm* self, SOLTNeighborQuery& query, solt::Index 
   return true;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+bool SOLTFindNearestDistances(vtkAlgorithm* self, SOLTNeighborQuery& query, const double* xyz,
+  solt::Index n, std::vector<double>& nearest)
+{
+  nearest.assign(static_cast<std::size_t>(n), 0.0);
+  NearestDistanceFunctor functor{ query, xyz, nearest.data() };
+  return SOLTBatchedFor(self, n, 0.0, 0.1, query.IsThreadSafe(), functor);
+}
 
 //------------------------------------------------------------------------------
 // Neighbourhoods in k-nearest mode, progress 0 to 0.3. Returns false on abort.

@@ -134,6 +134,11 @@ private:
   vtkSMPThreadLocal<std::vector<std::pair<double, solt::Index>>> Hits;
 };
 
+/// Every point's distance to its nearest other point (0 when it has none), progress 0
+/// to 0.1. Returns false on abort (the points not reached keep 0).
+bool SOLTFindNearestDistances(vtkAlgorithm* self, SOLTNeighborQuery& query, const double* xyz,
+  solt::Index n, std::vector<double>& nearest);
+
 /// Neighbourhoods in k-nearest mode (row i: i's k nearest points, padded), progress 0 to
 /// 0.3. Returns false on abort.
 bool SOLTFindKNearest(vtkAlgorithm* self, SOLTNeighborQuery& query, solt::Index n, int k,

@@ -354,31 +354,21 @@ bool AutomaticRadius(vtkAlgorithm* self, solt::Communicator& comm,
   GatherPart(PartOf(halo, RecordLayout()), cloud, center, finite);
   const auto n = static_cast<solt::Index>(finite.GetNumberOfPoints());
   SOLTNeighborQuery query(finite.XYZ, n, nullptr);
-  std::vector<double> nearest;
+  std::vector<double> all, nearest; // every point's, then the owned points' (global order)
+  // (An abort leaves zeros; the ranks still sum together, and stop at the next agreement.)
+  SOLTFindNearestDistances(self, query, finite.XYZ.data(), n, all);
   for (solt::Index i = 0; i < n; ++i)
   {
-    solt::Index q;
-    bool truncated;
-    if (halo.Ring[finite.Original[i]] != 0)
+    if (halo.Ring[finite.Original[i]] == 0)
     {
-      continue;
+      nearest.push_back(all[i]);
     }
-    double d = 0.0;
-    if (query.Find(i, 1, -1.0, &q, &truncated) == 1)
-    {
-      const double* a = finite.XYZ.data() + 3 * static_cast<std::size_t>(i);
-      const double* b = finite.XYZ.data() + 3 * static_cast<std::size_t>(q);
-      d = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-        (a[2] - b[2]) * (a[2] - b[2]));
-    }
-    nearest.push_back(d);
   }
   double sum = 0.0;
   if (!OrderedSum(comm, nearest, &sum))
   {
     return false;
   }
-  (void)self;
   *radius = sum / static_cast<double>(cloud.GlobalCount) * factor;
   return true;
 }
