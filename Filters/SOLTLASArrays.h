@@ -11,11 +11,35 @@
 
 #include "vtkType.h"
 
+#include <cstdlib>
+#include <cstring>
 #include <set>
 #include <string>
 
 namespace solt_las
 {
+/// The field-data array holding the raw payload (unsigned char) of a coordinate-system
+/// record (a VLR or EVLR with user id "LASF_Projection": 2112 OGC WKT, 34735-34737 GeoTIFF
+/// keys, ...): "LASProjection" followed by its record id.
+inline std::string ProjectionArrayName(int recordId)
+{
+  return "LASProjection" + std::to_string(recordId);
+}
+
+/// The record id in a name made by ProjectionArrayName, or -1 for any other name.
+inline int ProjectionRecordId(const char* name)
+{
+  const char prefix[] = "LASProjection";
+  const std::size_t n = sizeof(prefix) - 1;
+  if (!name || std::strncmp(name, prefix, n) != 0 || name[n] < '0' || name[n] > '9')
+  {
+    return -1;
+  }
+  char* end = nullptr;
+  const long id = std::strtol(name + n, &end, 10);
+  return (*end == '\0' && id >= 0 && id <= 65535) ? static_cast<int>(id) : -1;
+}
+
 /// Calls f(name, vtkType, column, components) for every standard LAS field of p: the
 /// point arrays the reader makes and the writer reads back, with their names and types.
 template <typename Points, typename F>

@@ -18,7 +18,9 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -84,6 +86,30 @@ void AddString(vtkFieldData* fd, const char* name, const std::string& value)
   fd->AddArray(a);
 }
 
+// The coordinate-system records as field data (their raw payloads, which the writer
+// writes back), and the OGC WKT as a string for the user to read.
+void AddProjection(const std::vector<solt::LASVariableRecord>& records, vtkFieldData* fd)
+{
+  for (const solt::LASVariableRecord& r : records)
+  {
+    const std::string name = solt_las::ProjectionArrayName(r.RecordId);
+    if (r.UserId != "LASF_Projection" || fd->HasArray(name.c_str()))
+    {
+      continue;
+    }
+    vtkNew<vtkUnsignedCharArray> bytes;
+    bytes->SetName(name.c_str());
+    bytes->SetNumberOfValues(static_cast<vtkIdType>(r.Data.size()));
+    std::copy(r.Data.begin(), r.Data.end(), bytes->GetPointer(0));
+    fd->AddArray(bytes);
+    if (r.RecordId == 2112)
+    {
+      const auto end = std::find(r.Data.begin(), r.Data.end(), '\0');
+      AddString(fd, "LASCoordinateSystemWKT", std::string(r.Data.begin(), end));
+    }
+  }
+}
+
 //------------------------------------------------------------------------------
 void FillOutput(solt::LASFile& file, vtkPolyData* output)
 {
@@ -138,6 +164,7 @@ void FillOutput(solt::LASFile& file, vtkPolyData* output)
   AddInts(fd, "LASFileSourceId", { h.FileSourceId });
   AddString(fd, "LASSystemIdentifier", h.SystemIdentifier);
   AddString(fd, "LASGeneratingSoftware", h.GeneratingSoftware);
+  AddProjection(file.Records, fd);
 }
 }
 

@@ -21,13 +21,16 @@
  *    components, or double when the descriptor has a scale or offset (applied).
  * Field data: `LASOrigin`, `LASScale`, `LASOffset` (double x 3), `LASVersion` (int x 2:
  * major, minor), `LASPointFormat`, `LASGlobalEncoding`, `LASFileSourceId` (int), and the
- * strings `LASSystemIdentifier`, `LASGeneratingSoftware`. Absolute coordinates are point +
- * `LASOrigin`.
+ * strings `LASSystemIdentifier`, `LASGeneratingSoftware`; the coordinate system as read:
+ * one unsigned char array `LASProjection<record id>` per "LASF_Projection" VLR or EVLR
+ * (its raw payload: 2112 OGC WKT, 34735-34737 GeoTIFF keys; vtkSOLTLASWriter writes them
+ * back) and the string `LASCoordinateSystemWKT` when there is a WKT. Absolute coordinates
+ * are point + `LASOrigin`.
  *
  * Bad input (a truncated file, a count that disagrees with the file size, an unknown
- * version or point format, a short record length, a zero or NaN scale, LAZ, absurd
- * counts) is one vtkErrorMacro and an empty output. NaN/Inf GPS times and skipped extra
- * bytes (undocumented or unknown data types) are one warning each. Reports progress after
+ * version or point format, a short record length, a zero or NaN scale, NaN/Inf GPS
+ * times, LAZ, absurd counts) is one vtkErrorMacro and an empty output. Skipped extra
+ * bytes (undocumented or unknown data types) are one warning. Reports progress after
  * every block of about 4 MB and honours AbortExecute between blocks.
  *
  * Format details and the measured read speed: docs/las.md. Decoding: Filters/Core/LASFormat.h.

@@ -21,6 +21,8 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkSOLTLASWriter);
 
@@ -231,6 +233,43 @@ void HeaderOptions(vtkPointSet* input, solt::LASWriteOptions& o)
 }
 }
 
+// The input's coordinate-system records (field data LASProjection<id>, as the reader gives
+// them) as VLRs; a warning when only GeoTIFF keys describe it and the point format (6-10)
+// allows only a WKT.
+std::vector<solt::LASVariableRecord> ProjectionRecords(
+  vtkFieldData* fd, int pointFormat, std::string& warning)
+{
+  std::vector<solt::LASVariableRecord> records;
+  bool wkt = false, geoTiff = false;
+  for (int i = 0; fd && i < fd->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* a = fd->GetAbstractArray(i);
+    const int id = a ? solt_las::ProjectionRecordId(a->GetName()) : -1;
+    if (id < 0 || a->GetDataTypeSize() != 1 || !a->IsNumeric())
+    {
+      continue;
+    }
+    solt::LASVariableRecord r;
+    r.UserId = "LASF_Projection";
+    r.RecordId = static_cast<std::uint16_t>(id);
+    r.Description = id == 2112 ? "OGC COORDINATE SYSTEM WKT" : "SOLT: from the input";
+    const auto* bytes = static_cast<const unsigned char*>(a->GetVoidPointer(0));
+    r.Data.assign(bytes, bytes + a->GetNumberOfValues() * a->GetNumberOfComponents());
+    wkt = wkt || id == 2112;
+    geoTiff = geoTiff || (id >= 34735 && id <= 34737);
+    records.push_back(std::move(r));
+  }
+  if (geoTiff && !wkt && pointFormat >= 6)
+  {
+    warning = "the coordinate system is given as GeoTIFF keys, which LAS 1.4 does not allow "
+              "with point format " +
+      std::to_string(pointFormat) +
+      " (only a WKT): written, but readers may ignore it; choose a point format of 0-5 to "
+      "keep it valid";
+  }
+  return records;
+}
+
 //------------------------------------------------------------------------------
 vtkSOLTLASWriter::vtkSOLTLASWriter() = default;
 
@@ -277,6 +316,13 @@ void vtkSOLTLASWriter::WriteData()
   options.VersionMinor = 4;
   options.PointFormat = this->PointFormat >= 0 ? this->PointFormat : AutomaticFormat(input);
   HeaderOptions(input, options);
+  std::string projectionWarning;
+  options.Records =
+    ProjectionRecords(input->GetFieldData(), options.PointFormat, projectionWarning);
+  if (!projectionWarning.empty())
+  {
+    vtkWarningMacro(<< projectionWarning);
+  }
   solt::LASWriter writer;
   std::string error;
   if (!writer.Prepare(points, options, error))
@@ -285,11 +331,14 @@ void vtkSOLTLASWriter::WriteData()
     return;
   }
   const auto progress = [this](double f) { this->UpdateProgress(f); };
+  const auto aborted = [this]() { return this->GetAbortExecute() != 0; };
   if (this->WriteToOutputString)
   {
     std::ostringstream out;
-    writer.Write(out, progress);
-    this->OutputString = out.str();
+    if (writer.Write(out, progress, aborted))
+    {
+      this->OutputString = out.str();
+    }
   }
   else
   {
@@ -299,13 +348,21 @@ void vtkSOLTLASWriter::WriteData()
       vtkErrorMacro("Cannot open " << this->FileName << " for writing; nothing written.");
       return;
     }
-    if (!writer.Write(out, progress))
+    if (!writer.Write(out, progress, aborted))
     {
       out.close();
       std::remove(this->FileName);
-      vtkErrorMacro("Writing " << this->FileName << " failed (disk full?); the file is removed.");
+      if (!aborted())
+      {
+        vtkErrorMacro(
+          "Writing " << this->FileName << " failed (disk full?); the file is removed.");
+      }
       return;
     }
+  }
+  if (aborted())
+  {
+    return;
   }
   this->WrittenPointFormat = options.PointFormat;
 }

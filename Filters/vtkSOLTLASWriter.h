@@ -23,7 +23,11 @@
  * no coarser than min(0.1 mm, 1e-7 x the extent) that fits int32 (docs/las.md). Offset:
  * the input's `LASOffset` when present, otherwise the rounded bounding-box centre.
  * `LASGlobalEncoding` (GPS time type), `LASFileSourceId` and `LASSystemIdentifier` are
- * carried over. The output is deterministic (no creation date is written).
+ * carried over, and so is the coordinate system: every unsigned char field array
+ * `LASProjection<record id>` (what the reader makes of "LASF_Projection" records) is
+ * written as a VLR of that id (a WKT, 2112, sets the WKT bit of the global encoding; GeoTIFF
+ * keys alone with point formats 6-10, which the specification forbids, are written with a
+ * warning). The output is deterministic (no creation date is written).
  *
  * WriteToOutputString (off by default) keeps the bytes in memory (GetOutputString())
  * instead of writing FileName, like VTK's XML writers.
@@ -31,6 +35,8 @@
  * Errors (one vtkErrorMacro each, nothing written): no input points, NaN/Inf coordinates
  * (with their count), coordinates that do not fit int32 with the scale, a point format
  * outside 0-10, a file that cannot be opened or written (a partial file is removed).
+ * Reports progress after every block of about 4 MB of records and honours AbortExecute
+ * there: an aborted write leaves no file (and an empty output string), without an error.
  *
  * @sa vtkSOLTLASReader
  */

@@ -604,11 +604,18 @@ bool ReadFrom(ByteSource& src, const LASReadOptions& options, LASFile& file, std
       return false;
     }
   }
-  const std::size_t bad = static_cast<std::size_t>(std::count_if(
-    points.GpsTime.begin(), points.GpsTime.end(), [](double t) { return !std::isfinite(t); }));
-  if (bad > 0 && options.Warn)
+  const auto finite = [](double t) { return std::isfinite(t); };
+  const auto first = std::find_if_not(points.GpsTime.begin(), points.GpsTime.end(), finite);
+  if (first != points.GpsTime.end())
   {
-    options.Warn("LAS file has " + Number(bad) + " NaN/Inf GPS times (kept as they are)");
+    const std::size_t bad = static_cast<std::size_t>(
+      std::count_if(first, points.GpsTime.end(), [](double t) { return !std::isfinite(t); }));
+    error = "LAS file has " + Number(bad) + " NaN/Inf GPS times (the first at point " +
+      Number(static_cast<std::size_t>(first - points.GpsTime.begin())) +
+      "): a GPS time must be a finite number of seconds; set them to a number (0 when "
+      "unknown) with the tool that wrote the file";
+    file = LASFile();
+    return false;
   }
   return true;
 }

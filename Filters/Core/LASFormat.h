@@ -20,11 +20,11 @@
  * version or point format, a header size too small for its version, a record length
  * shorter than the point format needs, points that do not fit the file (offset + count x
  * record length > file size), more than 2^31 points or more than memory allows, a zero,
- * NaN or Inf scale factor, and LAZ (compressed) files. NaN/Inf GPS times are kept and
- * reported as one warning with their count (the geometry is still valid).
+ * NaN or Inf scale factor, NaN or Inf GPS times (the error counts them and names the
+ * first), and LAZ (compressed) files.
  *
  * Writing (LASWriter): versions 1.2-1.4 with any point format the version allows (the
- * lead's default is 1.4); the header (sizes 227/235/375, offset to point data, record
+ * default is 1.4); the header (sizes 227/235/375, offset to point data, record
  * length, legacy and 64-bit counts as the specification requires, counts by return, the
  * bounds of the integer-rounded coordinates), then the Extra Bytes VLR when there are
  * extra columns, then the records. Prepare() validates and rounds everything first, so a
@@ -208,7 +208,7 @@ struct LASReadOptions
   std::size_t MaxPoints = std::size_t(1) << 31; ///< more is refused
   std::function<void(double)> Progress;         ///< [0, 1], after every block
   std::function<bool()> AbortRequested;         ///< true: stop after the current block
-  std::function<void(const std::string&)> Warn; ///< warnings (skipped bytes, NaN times)
+  std::function<void(const std::string&)> Warn; ///< warnings (skipped VLR bytes)
 };
 
 /// Reads a LAS file held in memory. On failure returns false with one sentence in error;
@@ -248,6 +248,10 @@ struct LASWriteOptions
   std::string GeneratingSoftware = "SOLT LAS writer";
   std::uint16_t CreationDay = 0; ///< 0: not given (deterministic output)
   std::uint16_t CreationYear = 0;
+  /// Further VLRs, written after the Extra Bytes VLR in this order (the coordinate system:
+  /// user id "LASF_Projection"); Extended is ignored (all are VLRs). A payload of more than
+  /// 65535 bytes is refused. An OGC WKT record (LASF_Projection 2112) sets the WKT bit.
+  std::vector<LASVariableRecord> Records;
 };
 
 /// The scale for an axis of extent E: the power of
@@ -269,8 +273,11 @@ public:
   /// (The points are referenced, not copied: they must outlive Write().)
   /// The header Prepare() computed.
   const LASHeader& Header() const { return this->Head; }
-  /// Writes the whole file; false when the stream failed. Needs a successful Prepare().
-  bool Write(std::ostream& out, const std::function<void(double)>& progress = {}) const;
+  /// Writes the whole file; false when the stream failed or abortRequested returned true
+  /// (asked after every block of about 4 MB; the caller removes the partial file). Needs
+  /// a successful Prepare().
+  bool Write(std::ostream& out, const std::function<void(double)>& progress = {},
+    const std::function<bool()>& abortRequested = {}) const;
 
 private:
   bool RoundCoordinates(const LASPoints& points, std::string& error);
@@ -281,6 +288,7 @@ private:
   std::vector<std::int32_t> Integer; ///< 3 per point
   std::vector<LASExtraBytesDescriptor> ExtraDescriptors;
   std::vector<int> ExtraOffsets;
+  std::vector<LASVariableRecord> Records; ///< the options' further VLRs
 };
 }
 

@@ -249,7 +249,9 @@ bool LASWriter::Prepare(const LASPoints& p, const LASWriteOptions& o, std::strin
   {
     h.GlobalEncoding |= 0x0004; // waveform packets in an external file (none written here)
   }
-  if (format >= 6)
+  const bool hasWKT = std::any_of(o.Records.begin(), o.Records.end(),
+    [](const LASVariableRecord& r) { return r.UserId == "LASF_Projection" && r.RecordId == 2112; });
+  if (format >= 6 || hasWKT)
   {
     h.GlobalEncoding |= 0x0010; // WKT, required for formats 6-10
   }
@@ -272,9 +274,27 @@ bool LASWriter::Prepare(const LASPoints& p, const LASWriteOptions& o, std::strin
     return false;
   }
   h.RecordLength = static_cast<std::uint16_t>(length);
-  h.NumberOfVLRs = this->ExtraDescriptors.empty() ? 0 : 1;
-  h.OffsetToPointData =
-    h.HeaderSize + (h.NumberOfVLRs ? 54 + 192 * this->ExtraDescriptors.size() : 0);
+  std::uint64_t offset =
+    h.HeaderSize + (this->ExtraDescriptors.empty() ? 0 : 54 + 192 * this->ExtraDescriptors.size());
+  for (const LASVariableRecord& r : o.Records)
+  {
+    if (r.Data.size() > 65535)
+    {
+      error = "a LAS VLR (" + r.UserId + " " + std::to_string(r.RecordId) + ") of " +
+        std::to_string(r.Data.size()) + " bytes exceeds the 65535 a VLR can hold";
+      return false;
+    }
+    offset += 54 + r.Data.size();
+  }
+  if (offset > std::numeric_limits<std::uint32_t>::max())
+  {
+    error = "the LAS VLRs do not fit before the point records";
+    return false;
+  }
+  this->Records = o.Records;
+  h.NumberOfVLRs = static_cast<std::uint32_t>(
+    (this->ExtraDescriptors.empty() ? 0 : 1) + this->Records.size());
+  h.OffsetToPointData = static_cast<std::uint32_t>(offset);
   this->Points = &p;
   return true;
 }
@@ -364,7 +384,8 @@ void LASWriter::EncodeRecord(std::size_t i, unsigned char* r) const
   }
 }
 
-bool LASWriter::Write(std::ostream& out, const std::function<void(double)>& progress) const
+bool LASWriter::Write(std::ostream& out, const std::function<void(double)>& progress,
+  const std::function<bool()>& abortRequested) const
 {
   if (!this->Points)
   {
@@ -382,6 +403,20 @@ bool LASWriter::Write(std::ostream& out, const std::function<void(double)>& prog
     const std::vector<unsigned char> payload = EncodeExtraBytes(this->ExtraDescriptors);
     std::memcpy(v + 54, payload.data(), payload.size());
   }
+  unsigned char* v = head.data() + this->Head.HeaderSize +
+    (this->ExtraDescriptors.empty() ? 0 : 54 + 192 * this->ExtraDescriptors.size());
+  for (const LASVariableRecord& r : this->Records)
+  {
+    PutString(v + 2, r.UserId, 16);
+    Put<std::uint16_t>(v + 18, r.RecordId);
+    Put<std::uint16_t>(v + 20, static_cast<std::uint16_t>(r.Data.size()));
+    PutString(v + 22, r.Description, 32);
+    if (!r.Data.empty())
+    {
+      std::memcpy(v + 54, r.Data.data(), r.Data.size());
+    }
+    v += 54 + r.Data.size();
+  }
   out.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
   const std::size_t count = this->Points->Count;
   const std::size_t len = this->Head.RecordLength;
@@ -398,6 +433,10 @@ bool LASWriter::Write(std::ostream& out, const std::function<void(double)>& prog
     if (progress)
     {
       progress(double(first + n) / double(count));
+    }
+    if (abortRequested && abortRequested())
+    {
+      return false;
     }
   }
   out.flush();

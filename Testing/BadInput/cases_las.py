@@ -1,15 +1,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Catalogue cases of .las inputs (vtkSOLTLASReader through solt-resample, docs/las.md):
 each malformed file fails with exit 1 and one line naming it and saying why, nothing
-written; NaN GPS times are what the reader makes of them: a warning, the cloud used."""
+written (NaN/Inf GPS times included)."""
 import os
 import sys
 
 import numpy as np
 
 from catalogue import Case
-from cases_readers import _error, _ok
-from inputs import read_xyz
+from cases_readers import _error
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Cli"))
 from las_bytes import las_bytes  # noqa: E402
@@ -30,12 +29,6 @@ def cases():
     good = _las()()
     gps_nan = np.full(400, np.nan)
 
-    def used(work, stderr):
-        rows = read_xyz(os.path.join(work, "out.xyz"))
-        if len(rows) != 100:
-            raise AssertionError("expected 100 output points, got %d" % len(rows))
-        if "NaN/Inf GPS times" not in stderr:
-            raise AssertionError("the warning must count the NaN GPS times: %s" % stderr)
     return [
         _error("las_truncated", "cut.las", lambda: good[:len(good) - 17],
                says="but the file has"),
@@ -47,9 +40,9 @@ def cases():
         _error("las_compressed_bit", "packed.las", _las(format_byte=3 | 0x80), says="laszip"),
         _error("las_zero_scale", "scale0.las", _las(scale_override=[0.01, 0.0, 0.01]),
                says="scale"),
-        _ok("las_nan_gps_times_warn", "gps.las",
-            lambda: las_bytes(_plane(), [0.01] * 3, UTM, 3, 2, gps=gps_nan),
-            args=("out.xyz", "--target", "100"), check=used, expect="warning"),
+        _error("las_nan_gps_times", "gps.las",
+               lambda: las_bytes(_plane(), [0.01] * 3, UTM, 3, 2, gps=gps_nan),
+               says="400 NaN/Inf GPS times"),
         Case("las_laz_extension", _laz, code=2, outputs=["out.xyz"], protect=["in.laz"],
              names="in.laz"),
     ]

@@ -1536,6 +1536,23 @@ def las_utm_keeps_precision(t):
 
 
 @case
+def las_keeps_coordinate_system(t):
+    wkt = b'PROJCS["NAD83 / UTM zone 10N",GEOGCS["NAD83"]]\0'
+    keys = struct.pack("<8H", 1, 1, 0, 1, 3072, 0, 1, 26910)
+    for fmt, records in ((6, [("LASF_Projection", 2112, wkt)]),
+                         (3, [("LASF_Projection", 34735, keys)])):
+        with open(t.path("in.las"), "wb") as out:
+            out.write(las_bytes(utm_plane(2000), [0.001] * 3, UTM, fmt, 4, vlrs=records))
+        t.ok("in.las", "out.las", "--target", 300)
+        out = read_las(t.path("out.las"))
+        print("format %d: records %s" % (fmt, [(u, r, len(d)) for u, r, d in out["records"]]))
+        kept = [r for r in out["records"] if r[0] == "LASF_Projection"]
+        check(kept == records, "the coordinate-system records reach the output")
+        check(bool(out["global_encoding"] & 16) == (fmt >= 6), "the WKT bit")
+        os.remove(t.path("out.las"))
+
+
+@case
 def error_laz_and_las_usage(t):
     write_text(t.path("in.laz"), "LASF")
     line = t.fails(2, "in.laz", "out.xyz")

@@ -15,10 +15,11 @@ RECORD = {0: 20, 1: 28, 2: 26, 3: 34, 6: 30, 7: 36}
 
 
 def las_bytes(xyz, scale, offset, fmt=3, minor=2, classes=None, intensity=None, gps=None,
-              point_count=None, format_byte=None, scale_override=None):
+              point_count=None, format_byte=None, scale_override=None, vlrs=()):
     """LAS 1.`minor` (2 or 4) of format `fmt` (0-3, 6, 7). xyz: (n, 3) absolute coordinates,
-    stored as round((xyz - offset) / scale). point_count / format_byte / scale_override
-    write a header that lies (for the bad-input cases); the records are the true ones."""
+    stored as round((xyz - offset) / scale). vlrs: (user id, record id, payload bytes)
+    written after the header. point_count / format_byte / scale_override write a header
+    that lies (for the bad-input cases); the records are the true ones."""
     xyz = np.asarray(xyz, float)
     n = len(xyz)
     scale, offset = np.asarray(scale, float), np.asarray(offset, float)
@@ -39,7 +40,9 @@ def las_bytes(xyz, scale, offset, fmt=3, minor=2, classes=None, intensity=None, 
     struct.pack_into("<BB", h, 24, 1, minor)
     h[26:58] = b"solt cli test".ljust(32, b"\0")
     h[58:90] = b"las_bytes.py".ljust(32, b"\0")
-    struct.pack_into("<HIIBH", h, 94, header_size, header_size, 0,
+    records = b"".join(struct.pack("<H16sHH32s", 0, user.encode(), rid, len(data), b"")
+                       + data for user, rid, data in vlrs)
+    struct.pack_into("<HIIBH", h, 94, header_size, header_size + len(records), len(vlrs),
                      fmt if format_byte is None else format_byte, length)
     struct.pack_into("<I5I", h, 107, legacy if point_count is None else point_count,
                      *(counts if fmt <= 5 else [0] * 5))
@@ -62,11 +65,12 @@ def las_bytes(xyz, scale, offset, fmt=3, minor=2, classes=None, intensity=None, 
         rec[:, 14] = 1 | (1 << 4)
         rec[:, 16] = classes
         rec[:, 22:30] = gps.astype("<f8").view(np.uint8).reshape(n, 8)
-    return bytes(h) + rec.tobytes()
+    return bytes(h) + records + rec.tobytes()
 
 
 def read_las(source):
-    """The header fields, and per point the absolute coordinates and the classification;
+    """The header fields, the VLRs (user id, record id, payload), and per point the absolute
+    coordinates and the classification;
     raises ValueError when the point count disagrees with the file size."""
     data = source if isinstance(source, (bytes, bytearray)) else open(source, "rb").read()
     if data[:4] != b"LASF":
@@ -87,7 +91,12 @@ def read_las(source):
     rec = np.frombuffer(data, np.uint8, count * length, offset_points).reshape(count, length)
     ints = rec[:, 0:12].copy().view("<i4").reshape(count, 3)
     base = fmt & 0x3F
-    return {"version": (major, minor), "format": base, "record_length": length,
+    records, at = [], header_size
+    for _ in range(vlrs):
+        user, rid, size = struct.unpack_from("<16sHH", data, at + 2)
+        records.append((user.split(b"\0")[0].decode(), rid, data[at + 54:at + 54 + size]))
+        at += 54 + size
+    return {"records": records, "global_encoding": struct.unpack_from("<H", data, 6)[0],"version": (major, minor), "format": base, "record_length": length,
             "count": count, "scale": scale, "offset": offset, "vlrs": vlrs,
             "bounds_min": np.array([minx, miny, minz]), "bounds_max": np.array([maxx, maxy, maxz]),
             "xyz": ints * scale + offset, "ints": ints,

@@ -479,7 +479,7 @@ TEST(LASFormat, ExtraBytesDescriptorsInAnEVLRAreRead)
   EXPECT_EQ(file.Points.Extra[0].Get(29), -2900.0);
 }
 
-TEST(LASFormat, NaNGpsTimesAreReportedWithTheirCount)
+TEST(LASFormat, NaNGpsTimesAreAnErrorWithTheirCount)
 {
   solt::LASPoints p = RandomPoints(6, 100, 4u, false);
   p.GpsTime[3] = std::numeric_limits<double>::quiet_NaN();
@@ -489,10 +489,11 @@ TEST(LASFormat, NaNGpsTimesAreReportedWithTheirCount)
   solt::LASFile file;
   std::string error;
   std::vector<std::string> warnings;
-  ASSERT_TRUE(Read(b, file, error, &warnings)) << error;
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("2 NaN/Inf GPS times"), std::string::npos) << warnings[0];
-  EXPECT_EQ(file.Points.Count, 100u);
+  EXPECT_FALSE(Read(b, file, error, &warnings));
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_NE(error.find("2 NaN/Inf GPS times (the first at point 3)"), std::string::npos)
+    << error;
+  EXPECT_EQ(file.Points.Count, 0u);
 }
 
 TEST(LASFormat, WriterRefusesBadPoints)

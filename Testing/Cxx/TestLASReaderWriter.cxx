@@ -18,6 +18,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
@@ -31,6 +32,8 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -457,7 +460,7 @@ TEST(LASReaderWriter, RGBAColorsGiveTheirFirstThreeComponents)
   EXPECT_EQ(read->GetPointData()->GetArray("Intensity")->GetRange()[1], 0.0);
 }
 
-TEST(LASReaderWriter, NaNGpsTimesAreOneWarning)
+TEST(LASReaderWriter, NaNGpsTimesAreOneErrorAndAnEmptyOutput)
 {
   vtkSmartPointer<vtkPolyData> cloud = RandomCloud(100, 6u);
   vtkDataArray* time = cloud->GetPointData()->GetArray("GpsTime");
@@ -465,9 +468,9 @@ TEST(LASReaderWriter, NaNGpsTimesAreOneWarning)
   const std::string path = solt_test::OutputPath("las-nan-time.las");
   SaveBytes(path, WriteLAS(cloud));
   int errors = 0, warnings = 0;
-  EXPECT_EQ(ReadLAS(path, &errors, &warnings)->GetNumberOfPoints(), 100);
-  EXPECT_EQ(errors, 0);
-  EXPECT_EQ(warnings, 1);
+  EXPECT_EQ(ReadLAS(path, &errors, &warnings)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(warnings, 0);
 }
 
 TEST(LASReaderWriter, WriterRefusesBadInputAndWritesNothing)
@@ -523,5 +526,127 @@ TEST(LASReaderWriter, ReportsProgressAndHonoursAbort)
   reader->Update();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
   EXPECT_LE(progress.EventsAfterAbort, 1);
+}
+
+// The coordinate-system VLRs of a LAS file (record id, payload), read at the
+// specification's offsets.
+struct VLR
+{
+  std::string UserId;
+  int RecordId;
+  Bytes Data;
+};
+std::vector<VLR> ReadVLRs(const Bytes& b)
+{
+  auto u16 = [&b](std::size_t at) { return int(std::uint8_t(b[at])) | int(std::uint8_t(b[at + 1])) << 8; };
+  std::size_t at = static_cast<std::size_t>(u16(94));
+  const std::size_t count = static_cast<std::size_t>(u16(100)) | std::size_t(u16(102)) << 16;
+  std::vector<VLR> out;
+  for (std::size_t k = 0; k < count && at + 54 <= b.size(); ++k)
+  {
+    const std::size_t length = static_cast<std::size_t>(u16(at + 20));
+    const std::string id = b.substr(at + 2, 16);
+    if (id.substr(0, id.find('\0')) == "LASF_Projection")
+    {
+      out.push_back({ "LASF_Projection", u16(at + 18), b.substr(at + 54, length) });
+    }
+    at += 54 + length;
+  }
+  return out;
+}
+
+void AddBytes(vtkPolyData* cloud, const char* name, const Bytes& payload)
+{
+  vtkNew<vtkUnsignedCharArray> a;
+  a->SetName(name);
+  for (char c : payload)
+  {
+    a->InsertNextValue(static_cast<unsigned char>(c));
+  }
+  cloud->GetFieldData()->AddArray(a);
+}
+
+TEST(LASReaderWriter, CoordinateSystemRecordsSurviveARoundTrip)
+{
+  const std::string wkt = "PROJCS[\"WGS 84 / UTM zone 10N\",GEOGCS[\"WGS 84\"]]";
+  const Bytes keys("\x01\x00\x01\x00\x00\x00\x01\x00\x00\x04\x00\x00\x01\x00\x01\x00", 16);
+  vtkSmartPointer<vtkPolyData> cloud = RandomCloud(200, 12u);
+  AddBytes(cloud, "LASProjection34735", keys);
+  AddBytes(cloud, "LASProjection2112", wkt + std::string(1, '\0'));
+  int errors = 0;
+  const Bytes first = WriteLAS(cloud, &errors);
+  ASSERT_EQ(errors, 0);
+  const std::vector<VLR> vlrs = ReadVLRs(first);
+  ASSERT_EQ(vlrs.size(), 2u);
+  EXPECT_EQ(vlrs[0].RecordId, 34735);
+  EXPECT_EQ(vlrs[0].Data, keys);
+  EXPECT_EQ(vlrs[1].RecordId, 2112);
+  EXPECT_EQ(vlrs[1].Data, wkt + std::string(1, '\0'));
+  EXPECT_TRUE(std::uint8_t(first[6]) & 0x10) << "the WKT bit of the global encoding";
+
+  const std::string path = solt_test::OutputPath("las-crs.las");
+  SaveBytes(path, first);
+  vtkSmartPointer<vtkPolyData> read = ReadLAS(path, &errors);
+  ASSERT_EQ(errors, 0);
+  vtkFieldData* fd = read->GetFieldData();
+  auto* wktArray = vtkStringArray::SafeDownCast(fd->GetAbstractArray("LASCoordinateSystemWKT"));
+  ASSERT_NE(wktArray, nullptr);
+  EXPECT_EQ(wktArray->GetValue(0), wkt);
+  ASSERT_NE(fd->GetAbstractArray("LASProjection34735"), nullptr);
+  EXPECT_EQ(fd->GetAbstractArray("LASProjection34735")->GetNumberOfValues(), 16);
+  EXPECT_EQ(FirstDifference(WriteLAS(read), first), std::string::npos)
+    << "write -> read -> write gives the same bytes";
+}
+
+TEST(LASReaderWriter, GeoTiffKeysWithAnExtendedFormatAreAWarning)
+{
+  vtkSmartPointer<vtkPolyData> cloud = RandomCloud(100, 13u);
+  AddBytes(cloud, "LASProjection34735", Bytes("\x01\x00\x01\x00\x00\x00\x00\x00", 8));
+  AddBytes(cloud, "LASProjectionX", "ignored: not a record id");
+  for (const int format : { 6, 3 })
+  {
+    vtkNew<vtkSOLTLASWriter> writer;
+    solt_test::MessageCounter messages(writer);
+    writer->SetInputData(cloud);
+    writer->SetPointFormat(format);
+    writer->WriteToOutputStringOn();
+    writer->Write();
+    EXPECT_EQ(messages.Errors, 0) << format;
+    EXPECT_EQ(messages.Warnings, format >= 6 ? 1 : 0) << format;
+    const Bytes b = writer->GetOutputString();
+    ASSERT_EQ(ReadVLRs(b).size(), 1u) << format;
+    EXPECT_EQ(bool(std::uint8_t(b[6]) & 0x10), format >= 6) << format;
+  }
+}
+
+TEST(LASReaderWriter, WriterReportsProgressAndAnAbortLeavesNoFile)
+{
+  const std::string path = solt_test::OutputPath("las-write-abort.las");
+  vtkNew<vtkSOLTLASWriter> writer;
+  solt_test::MessageCounter messages(writer);
+  writer->SetInputData(RandomCloud(400000, 10u)); // ~ 16 MB: four blocks
+  writer->SetFileName(path.c_str());
+  solt_test::ProgressRecorder progress(writer);
+  for (const bool toString : { false, true })
+  {
+    std::remove(path.c_str());
+    writer->SetWriteToOutputString(toString);
+    progress.Arm(true, 0.1, 0.5);
+    writer->Modified();
+    writer->Write();
+    EXPECT_GE(progress.EventsAfterAbort, 0) << toString;
+    EXPECT_LE(progress.EventsAfterAbort, 1) << toString;
+    EXPECT_FALSE(std::ifstream(path).good()) << toString;
+    EXPECT_TRUE(writer->GetOutputString().empty()) << toString;
+    EXPECT_EQ(writer->GetWrittenPointFormat(), -1) << toString;
+    progress.Arm(false);
+    writer->Modified();
+    writer->Write();
+    EXPECT_GE(progress.Events(), 4) << toString;
+    EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end())) << toString;
+    EXPECT_EQ(std::ifstream(path).good(), !toString);
+    EXPECT_EQ(writer->GetOutputString().empty(), !toString);
+  }
+  EXPECT_EQ(messages.Errors, 0);
 }
 }
