@@ -5,6 +5,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkFieldData.h"
 #include "vtkCellArray.h"
 #include "vtkEDLShading.h"
 #include "vtkFloatArray.h"
@@ -291,6 +292,15 @@ PictureView ChoosePictureView(vtkPolyData* cloud, int pixels)
       v.Direction[k] = std::cos(elevation) * across + std::sin(elevation) * n[k];
       v.Up[k] = n[k];
     }
+  }
+  else if (cloud->GetFieldData() && cloud->GetFieldData()->GetAbstractArray("LASOrigin"))
+  {
+    // An object in a LAS frame (z is up by the specification): seen from the -y side,
+    // turned 30 degrees round and raised 25 degrees, +z up.
+    const double a = vtkMath::RadiansFromDegrees(30.0), e = vtkMath::RadiansFromDegrees(25.0);
+    const double d[3] = { std::sin(a) * std::cos(e), -std::cos(a) * std::cos(e), std::sin(e) };
+    std::copy(d, d + 3, v.Direction);
+    v.Up[0] = 0.0, v.Up[1] = 0.0, v.Up[2] = 1.0;
   }
   else
   {

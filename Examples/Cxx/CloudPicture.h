@@ -66,7 +66,8 @@ private:
 /// under 0.15 times the largest: terrain, airborne LiDAR, a wall) is seen from 35 degrees
 /// above its plane, up its normal (pointing to +z when the normal has a z component),
 /// 60 degrees round from its long axis; an object from the mesh viewers' default (+z,
-/// +y up) turned 30 degrees round and raised 25 degrees. Signs of principal axes are fixed
+/// +y up) turned 30 degrees round and raised 25 degrees, or, when the cloud is in a LAS
+/// frame (field data `LASOrigin`: z is up), from -y with +z up at the same angles. Signs of principal axes are fixed
 /// by their largest component, so the view is deterministic.
 struct PictureView
 {

@@ -1383,6 +1383,23 @@ def picture_flat_scene_elevation(t):
 
 
 @case
+def picture_las_object_stands_up(t):
+    """A tower in a LAS file (z up: a cylinder of radius 1, 4 high) is drawn standing: its
+    picture is much taller than wide (with +y up it would be seen from above, about round)."""
+    if needs_display():
+        return
+    rng = np.random.default_rng(3)
+    a, z = rng.random(6000) * 2.0 * np.pi, rng.random(6000) * 4.0
+    tower = np.column_stack([np.cos(a), np.sin(a), z]) + UTM
+    with open(t.path("tower.las"), "wb") as out:
+        out.write(las_bytes(tower, [0.001] * 3, UTM, 3, 2))
+    t.ok("tower.las", "out.las", "--target", 3000, "--picture", "p.png")
+    _, (wide, high) = object_pixels(read_png_rgb(t.path("p.png")))
+    print("tower: box %.2f x %.2f of the frame" % (wide, high))
+    check(high > 1.5 * wide, "the tower must stand up (box %.2f x %.2f)" % (wide, high))
+
+
+@case
 def picture_color_by_unknown_array(t):
     """An unknown name is an error naming the arrays there are, found before the SOLT."""
     if needs_display():
