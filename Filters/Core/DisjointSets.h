@@ -14,17 +14,19 @@
 
 namespace solt
 {
-struct DisjointSets
+/// Over indices of type I (a signed integer type wide enough for n).
+template <typename I>
+struct BasicDisjointSets
 {
-  std::vector<std::int64_t> Parent;
-  explicit DisjointSets(std::int64_t n = 0) { this->Reset(n); }
+  std::vector<I> Parent;
+  explicit BasicDisjointSets(I n = 0) { this->Reset(n); }
   /// n singletons.
-  void Reset(std::int64_t n)
+  void Reset(I n)
   {
     this->Parent.resize(static_cast<std::size_t>(n));
-    std::iota(this->Parent.begin(), this->Parent.end(), 0);
+    std::iota(this->Parent.begin(), this->Parent.end(), I(0));
   }
-  std::int64_t Find(std::int64_t x)
+  I Find(I x)
   {
     while (this->Parent[x] != x)
     {
@@ -34,7 +36,7 @@ struct DisjointSets
     return x;
   }
   /// False when a and b were in one set already.
-  bool Unite(std::int64_t a, std::int64_t b)
+  bool Unite(I a, I b)
   {
     a = this->Find(a);
     b = this->Find(b);
@@ -46,6 +48,8 @@ struct DisjointSets
     return true;
   }
 };
+
+using DisjointSets = BasicDisjointSets<std::int64_t>;
 } // namespace solt
 
 #endif

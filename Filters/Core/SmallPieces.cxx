@@ -3,6 +3,8 @@
 // pieces and the isolated ones (LocalTriangulation.h, RemoveSmallComponents).
 #include "LocalTriangulation.h"
 
+#include "DisjointSets.h"
+
 #include <algorithm>
 #include <functional>
 #include <utility>
@@ -37,26 +39,14 @@ namespace
 {
 // Connected pieces of a graph on the points (union-find, roots at the smallest id), with
 // the number of used vertices per root after CountUsed.
-struct PointPieces
+struct PointPieces : BasicDisjointSets<Index>
 {
-  std::vector<Index> Parent;
   std::vector<std::int32_t> Size;
 
   explicit PointPieces(std::size_t n)
-    : Parent(n)
+    : BasicDisjointSets<Index>(static_cast<Index>(n))
     , Size(n, 0)
   {
-    for (std::size_t p = 0; p < n; ++p)
-    {
-      this->Parent[p] = static_cast<Index>(p);
-    }
-  }
-
-  void Unite(Index a, Index b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    this->Parent[std::max(a, b)] = std::min(a, b);
   }
 
   void CountUsed(const std::vector<std::uint8_t>& used)
@@ -65,16 +55,6 @@ struct PointPieces
     {
       this->Size[this->Find(static_cast<Index>(p))] += used[p];
     }
-  }
-
-  Index Find(Index a)
-  {
-    while (this->Parent[a] != a)
-    {
-      this->Parent[a] = this->Parent[this->Parent[a]];
-      a = this->Parent[a];
-    }
-    return a;
   }
 };
 
