@@ -14,14 +14,8 @@ import sys
 mode, program, plugin, source, work = sys.argv[1:6]
 data = os.path.join(source, "Testing", "Data")
 script = os.path.join(source, "Examples", "Python", "batch_resample.py")
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 shutil.rmtree(work, ignore_errors=True)
 inputs, outputs = os.path.join(work, "clouds"), os.path.join(work, "resampled")
@@ -89,7 +83,4 @@ for row in rows:
     check('NumberOfPoints="%d"' % n in body and "appended" not in body.lower(),
           "%s: VTP with %d points, inline binary" % (name, n))
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

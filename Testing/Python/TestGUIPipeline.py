@@ -26,14 +26,8 @@ shot = os.path.join(output, "gui-" + name + ".png")
 for stale in (shot, os.path.splitext(shot)[0] + ".json"):
     if os.path.exists(stale):
         os.remove(stale)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 env = dict(os.environ, PV_PLUGIN_PATH=plugin_dir, SOLT_DATA_DIR=data, SOLT_GUI_OUTPUT=shot)
 # pvpython's MPI singleton variables must not reach the GUI (it would join this job).
@@ -76,7 +70,4 @@ if os.path.isfile(shot):
                   "; screenshot and difference image kept in %s (%s.png, %s.diff.png)"
                   % (output, name, name)))
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

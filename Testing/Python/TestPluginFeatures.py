@@ -12,14 +12,8 @@ from paraview.simple import LoadPlugin, PLYReader, servermanager
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
 
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 reader = PLYReader(FileNames=[os.path.join(data, "fandisk.ply")])
 solt = SOLTSurface(Input=reader)
@@ -74,7 +68,4 @@ samples = servermanager.Fetch(resampler)
 check(samples.GetNumberOfPoints() == 3000,
       "Plane Pairs: exactly 3000 points (got %d)" % samples.GetNumberOfPoints())
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

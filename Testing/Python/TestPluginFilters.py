@@ -16,13 +16,8 @@ plugin, data, scratch = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(scratch, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 
 def fetch(proxy):
@@ -230,7 +225,4 @@ check(aborted < soltData.GetNumberOfCells() and len(seen) < len(full),
 solt.NumberOfNeighbors = 16
 check(fetch(solt).GetNumberOfCells() == soltData.GetNumberOfCells(), "runs again after an abort")
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

@@ -18,14 +18,8 @@ from las_bytes import las_bytes, read_las  # noqa: E402
 
 os.makedirs(scratch, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 n = 3000
 utm = np.array([640000.0, 5100000.0, 0.0])
@@ -72,5 +66,4 @@ check(servermanager.Fetch(back).GetNumberOfPoints() == 800, "out.las reads back"
 for proxy in (back, resampler, solt, reader):
     Delete(proxy)
 
-print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+finish()

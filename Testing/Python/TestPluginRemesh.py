@@ -12,14 +12,8 @@ from paraview.simple import LoadPlugin, PLYReader, servermanager
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
 
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 reader = PLYReader(FileNames=[os.path.join(data, "fandisk.ply")])
 points = BlueNoiseResampler(Input=reader, TargetNumberOfPoints=5000, RelaxationIterations=5)
@@ -44,4 +38,4 @@ for name in ("MinimumAngle", "Area"):
     array = out.GetCellData().GetArray(name)
     check(array is not None and array.GetNumberOfTuples() == out.GetNumberOfPolys(),
           "cell array %s, one value per triangle" % name)
-sys.exit(1 if failures else 0)
+finish()

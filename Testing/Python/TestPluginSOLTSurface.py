@@ -12,14 +12,8 @@ from paraview.simple import LoadPlugin, PLYReader, servermanager
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())  # SOLTSurface, BlueNoiseResampler, ResamplingMetrics
 
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 reader = PLYReader(FileNames=[os.path.join(data, "fandisk.ply")])
 solt = SOLTSurface(Input=reader)
@@ -83,7 +77,4 @@ check(abs(value(table, "PointToSurfaceMax")) < 1e-6, "its vertices lie on the me
 check(0.0 < value(table, "Uniformity") < 100.0, "uniformity %.1f%%" % value(table, "Uniformity"))
 check(value(table, "CoveragePercent") < 5.0, "coverage %.2f%% of the diagonal" % value(table, "CoveragePercent"))
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

@@ -14,14 +14,8 @@ plugin, source, how = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
 state = os.path.join(source, "Examples", "ParaView", "solt-kitten.pvsm")
 data = os.path.join(source, "Testing", "Data")
 simple.LoadPlugin(plugin, remote=False, ns=vars(simple))
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 text = open(state).read()
 check(os.path.abspath(source) not in text and "/home/" not in text and "/tmp/" not in text,
@@ -51,7 +45,4 @@ if all(proxies.values()):
     views = [v.GetXMLName() for v in simple.GetViews()]
     check("RenderView" in views and "SpreadSheetView" in views, "render and spreadsheet views %s" % views)
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

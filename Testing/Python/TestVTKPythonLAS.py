@@ -18,14 +18,8 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 out_dir = sys.argv[1]
 os.makedirs(out_dir, exist_ok=True)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 check(hasattr(solt, "vtkSOLTLASReader") and hasattr(solt, "vtkSOLTLASWriter"),
       "import solt exports vtkSOLTLASReader and vtkSOLTLASWriter")
@@ -63,4 +57,4 @@ check(out.GetNumberOfPoints() == 1000, "1000 points read back")
 check(np.abs(read - xyz).max() <= 0.5e-4 * 1.001, "coordinates within half the 0.1 mm scale")
 check(np.array_equal(vtk_to_numpy(out.GetPointData().GetArray("Classification")), classes),
       "Classification read back")
-sys.exit(1 if failures else 0)
+finish()

@@ -9,14 +9,8 @@ import solt
 from vtkmodules.vtkIOPLY import vtkPLYReader
 
 data = sys.argv[1]
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 reader = vtkPLYReader()
 reader.SetFileName(os.path.join(data, "fandisk.ply"))
@@ -48,4 +42,4 @@ check(angles is not None and angles.GetNumberOfTuples() == mesh.GetNumberOfPolys
       angles.GetRange()[0] > 5.0, "MinimumAngle per triangle, no sliver")
 check(mesh.GetCellData().GetArray("Area") is not None, "Area per triangle")
 check(remesher.GetCandidateTime() > 0.0, "step timings are reported")
-sys.exit(1 if failures else 0)
+finish()

@@ -11,14 +11,8 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOPLY import vtkPLYReader
 
 data = sys.argv[1]
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
-
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
 
 reader = vtkPLYReader()
 reader.SetFileName(os.path.join(data, "fandisk.ply"))
@@ -68,7 +62,4 @@ check(table.GetColumnByName("ChamferDistance").GetValue(0) == 0.0,
       "vtkResamplingMetrics: the SOLT keeps the input points (Chamfer 0)")
 check(m.GetOutputDataObject(1).GetNumberOfRows() == 50, "50-bin histogram")
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()
