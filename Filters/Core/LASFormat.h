@@ -281,6 +281,7 @@ public:
 
 private:
   bool RoundCoordinates(const LASPoints& points, std::string& error);
+  bool LayOut(const LASWriteOptions& options, std::string& error);
   void EncodeRecord(std::size_t i, unsigned char* record) const;
   const LASPoints* Points = nullptr;
   LASHeader Head;

@@ -261,6 +261,19 @@ bool LASWriter::Prepare(const LASPoints& p, const LASWriteOptions& o, std::strin
   h.CreationYear = o.CreationYear;
   h.HeaderSize =
     static_cast<std::uint16_t>(o.VersionMinor >= 4 ? 375 : (o.VersionMinor == 3 ? 235 : 227));
+  if (!this->LayOut(o, error))
+  {
+    return false;
+  }
+  this->Points = &p;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The record length (the extra bytes' offsets), the VLRs, the offset to point data.
+bool LASWriter::LayOut(const LASWriteOptions& o, std::string& error)
+{
+  LASHeader& h = this->Head;
   this->ExtraOffsets.clear();
   int length = this->Info.Length;
   for (const LASExtraBytesDescriptor& d : this->ExtraDescriptors)
@@ -295,7 +308,6 @@ bool LASWriter::Prepare(const LASPoints& p, const LASWriteOptions& o, std::strin
   h.NumberOfVLRs = static_cast<std::uint32_t>(
     (this->ExtraDescriptors.empty() ? 0 : 1) + this->Records.size());
   h.OffsetToPointData = static_cast<std::uint32_t>(offset);
-  this->Points = &p;
   return true;
 }
 
