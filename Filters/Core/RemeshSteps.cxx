@@ -212,16 +212,47 @@ bool JoinBoundary(OrientedMesh& mesh, Index a, Index b, Index c, Index p)
   mesh.Add(b, a, p);
   return true;
 }
+
+//------------------------------------------------------------------------------
+// Whether the loop encloses an empty disc wider than the sampling leaves: the distance
+// from the loop's centroid to the nearest point of the cloud exceeds emptyRadius x the
+// loop vertices' mean nearest-neighbour distance. Blue noise of spacing h leaves no
+// point of the surface farther than about 0.6-0.8 h from every sample, so a loop around
+// such a disc lies around a part of the surface that was not sampled: a true hole (or the
+// rest of one the candidates bridged), not a gap where the fans disagreed.
+bool EnclosesEmptyDisc(const OrientedMesh& mesh, const std::vector<Index>& loop,
+  const PointGrid& grid, double emptyRadius)
+{
+  double centre[3] = { 0.0, 0.0, 0.0 }, spacing = 0.0;
+  Index id;
+  double d2;
+  for (const Index v : loop)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      centre[c] += mesh.Point(v)[c] / static_cast<double>(loop.size());
+    }
+    spacing += grid.FindKNearest(v, 1, &id, &d2) == 1 ? std::sqrt(d2) : 0.0;
+  }
+  spacing /= static_cast<double>(loop.size());
+  if (grid.FindKNearest(centre, -1, 1, &id, &d2) != 1)
+  {
+    return false;
+  }
+  return std::sqrt(d2) > emptyRadius * spacing;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
-HoleFillingCounts FillHoles(OrientedMesh& mesh, int maxEdges)
+HoleFillingCounts FillHoles(
+  OrientedMesh& mesh, int maxEdges, const PointGrid& grid, double emptyRadius)
 {
   HoleFillingCounts counts;
   for (const auto& loop : mesh.BoundaryLoops())
   {
     const std::size_t m = loop.size();
-    if (m < 3 || static_cast<int>(m) > maxEdges)
+    if (m < 3 || static_cast<int>(m) > maxEdges ||
+      (emptyRadius > 0.0 && EnclosesEmptyDisc(mesh, loop, grid, emptyRadius)))
     {
       ++counts.LeftOpen;
       continue;

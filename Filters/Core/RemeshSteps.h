@@ -21,7 +21,12 @@ struct HoleFillingCounts
 
 /// Step 4: fills every boundary loop of at most maxEdges edges that is a hole (see
 /// Remesher.h) by ear cutting; a loop that cannot be filled completely is left as it was.
-HoleFillingCounts FillHoles(OrientedMesh& mesh, int maxEdges);
+/// A loop whose centroid lies farther than emptyRadius x its vertices' mean
+/// nearest-neighbour distance from every point (grid: on the same points) encloses a part
+/// of the surface the sampling left empty, a true hole, and stays open (emptyRadius <= 0:
+/// no such test).
+HoleFillingCounts FillHoles(
+  OrientedMesh& mesh, int maxEdges, const PointGrid& grid, double emptyRadius);
 
 /// Step 5: inserts each point that is in no triangle into the nearest triangle or boundary
 /// edge found among the triangles of its k nearest points (grid: on the same points);

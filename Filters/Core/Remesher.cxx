@@ -353,7 +353,7 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   ex.Report(0.75);
   if (options.MaximumHoleEdges >= 3)
   {
-    const HoleFillingCounts holes = FillHoles(mesh, options.MaximumHoleEdges);
+    const HoleFillingCounts holes = FillHoles(mesh, options.MaximumHoleEdges, grid, options.HoleEmptyRadius);
     result.HolesFilled = holes.Filled;
     result.HoleTriangles = holes.Triangles;
     result.HolesLeftOpen = holes.LeftOpen;

@@ -33,7 +33,9 @@
  *     edge is not an edge of the mesh). A loop of more than 4 edges is left open when its
  *     reversed winding disagrees with the triangles around it (an outer boundary, not a
  *     hole: a flat disc stays a disc); one of 3 or 4 edges when it bounds a piece of 1 or 2
- *     triangles; any loop when no valid ear is left.
+ *     triangles; any loop whose centroid lies farther than `HoleEmptyRadius` (1)
+ *     spacings from every point (the sampling left a disc that wide empty: a true hole,
+ *     or the rest of one that the candidates bridged); any loop when no valid ear is left.
  *  5. **Unused points**: a point in no triangle (its fans never reached consensus) is
  *     inserted in the nearest triangle (1-to-3 split) when it projects inside it, or joined
  *     to the nearest boundary edge; a point within the degeneracy tolerance of a used
@@ -67,6 +69,9 @@ struct RemeshOptions
   int MinimumMultiplicity = 2;  ///< consensus: fans that must agree on a triangle (1..3)
   int GapEdges = 2;             ///< boundary edges a non-consensus candidate must close (1..3)
   int MaximumHoleEdges = 12;    ///< longest boundary loop filled (0: no hole filling)
+  /// A loop is a true hole, left open, when its centroid is farther than this many
+  /// spacings (its vertices' mean nearest-neighbour distance) from every point (0: off).
+  double HoleEmptyRadius = 1.0;
   bool InsertUnusedPoints = true; ///< step 5
   double TangentThreshold = 0.5;  ///< the fans' tangent similarity filter
   /// LocalTriangulation's triangle guard: a fan triangle longer than this many guard

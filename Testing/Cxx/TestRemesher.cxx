@@ -140,3 +140,46 @@ TEST(Remesher, RunStopsOnAbort)
   EXPECT_FALSE(solt::Remesher::Run(sphere.data(), nullptr, 20000, solt::RemeshOptions(), ex, r));
   EXPECT_TRUE(r.Triangles.empty());
 }
+
+TEST(Remesher, CapHoleStaysOpen)
+{
+  // A sphere of 3,000 points with a polar cap removed, its rim 10 to 24 x s around
+  // (s = sqrt(4 pi / 3000), about the spacing): the candidates bridge part of the smaller
+  // caps and leave loops of 3 to 11 edges, within MaximumHoleEdges; the hole is a true
+  // one (its centre lies more than a spacing from every point) and must stay open.
+  const std::vector<double> sphere = solt_test::FibonacciSphere(3000);
+  const double s = std::sqrt(4.0 * M_PI / 3000.0);
+  for (const double around : { 10.0, 14.0, 18.0, 24.0 })
+  {
+    const double r = around * s / (2.0 * M_PI);
+    const double z0 = std::sqrt(1.0 - r * r);
+    std::vector<double> cloud;
+    for (std::size_t i = 0; i < sphere.size(); i += 3)
+    {
+      if (sphere[i + 2] < z0)
+      {
+        cloud.insert(cloud.end(), sphere.begin() + i, sphere.begin() + i + 3);
+      }
+    }
+    const solt::Index n = static_cast<solt::Index>(cloud.size() / 3);
+    ASSERT_LT(n, 3000 - 4) << around;
+    solt::RemeshResult r1;
+    ASSERT_TRUE(solt::Remesher::Run(cloud.data(), nullptr, n, solt::RemeshOptions(),
+      solt::Execution(), r1));
+    EXPECT_EQ(r1.BoundaryLoops, 1) << around;
+    EXPECT_DOUBLE_EQ(r1.Genus, 0.0) << around;
+    EXPECT_EQ(r1.Components, 1) << around;
+    EXPECT_EQ(r1.UnusedPoints, 0) << around;
+    EXPECT_EQ(r1.NonManifoldEdges + r1.NonManifoldVertices, 0) << around;
+    // Without the empty-disc test the hole filling closes the smaller caps.
+    if (around <= 18.0)
+    {
+      solt::RemeshOptions off;
+      off.HoleEmptyRadius = 0.0;
+      solt::RemeshResult r0;
+      ASSERT_TRUE(solt::Remesher::Run(cloud.data(), nullptr, n, off, solt::Execution(), r0));
+      EXPECT_EQ(r0.BoundaryLoops, 0) << around;
+      EXPECT_GE(r0.HolesFilled, 1) << around;
+    }
+  }
+}
