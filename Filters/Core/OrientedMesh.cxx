@@ -144,6 +144,15 @@ OrientedMesh::OrientedMesh(const double* points, Index n, std::int64_t expectedT
     3 * static_cast<std::size_t>(std::max<std::int64_t>(0, expectedTriangles));
   this->HalfEdges.Reserve(expected);
   this->Tris.reserve(expected);
+  if (expectedTriangles > 0)
+  {
+    // A vertex of a closed mesh has 6 triangles on average, some more: one allocation
+    // each instead of four reallocations as its list grows.
+    for (auto& list : this->VertexTris)
+    {
+      list.reserve(8);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -404,47 +413,9 @@ MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
   MeshTopology topo;
   const std::int64_t numTris = static_cast<std::int64_t>(triangles.size() / 3);
   topo.Triangles = numTris;
-  // Undirected edges (a < b) with their triangle counts.
-  std::vector<std::pair<std::uint64_t, std::int64_t>> edges;
-  edges.reserve(3 * static_cast<std::size_t>(numTris));
-  for (std::int64_t t = 0; t < numTris; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const Index a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      edges.emplace_back(OrientedMesh::Key(std::min(a, b), std::max(a, b)), t);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  DisjointSets vertices(n), boundary(n);
-  std::vector<std::uint8_t> used(static_cast<std::size_t>(n), 0), onBoundary(n, 0),
-    onBadEdge(n, 0);
-  for (std::size_t i = 0; i < edges.size();)
-  {
-    std::size_t j = i;
-    while (j < edges.size() && edges[j].first == edges[i].first)
-    {
-      ++j;
-    }
-    const Index a = static_cast<Index>(edges[i].first >> 32);
-    const Index b = static_cast<Index>(edges[i].first & 0xffffffffu);
-    ++topo.Edges;
-    vertices.Unite(a, b);
-    used[a] = used[b] = 1;
-    if (j - i == 1)
-    {
-      boundary.Unite(a, b);
-      onBoundary[a] = onBoundary[b] = 1;
-    }
-    else if (j - i > 2)
-    {
-      ++topo.NonManifoldEdges;
-      onBadEdge[a] = onBadEdge[b] = 1;
-    }
-    i = j;
-  }
   // Vertex umbrellas, in compressed rows: (x, t) twice per corner of v (its two edges
-  // v - x); triangles around v are joined when they share an edge v - x.
+  // v - x), sorted. A run of one x in v's row counts the triangles on the edge v - x (a
+  // degenerate edge v - v appears twice per use); each edge is counted at its lower end.
   std::vector<std::int64_t> offsets(static_cast<std::size_t>(n) + 1, 0);
   for (std::int64_t c = 0; c < 3 * numTris; ++c)
   {
@@ -465,20 +436,53 @@ MeshTopology ComputeMeshTopology(const std::vector<Index>& triangles, Index n)
       around[fill[v]++] = { triangles[3 * t + (k + 2) % 3], t };
     }
   }
+  DisjointSets vertices(n), boundary(n);
+  std::vector<std::uint8_t> onBoundary(static_cast<std::size_t>(n), 0), onBadEdge(n, 0);
+  for (Index v = 0; v < n; ++v)
+  {
+    const auto first = around.begin() + offsets[v], last = around.begin() + offsets[v + 1];
+    std::sort(first, last);
+    for (auto it = first; it != last;)
+    {
+      auto end = it;
+      while (end != last && end->first == it->first)
+      {
+        ++end;
+      }
+      const Index x = it->first;
+      const std::int64_t count = x == v ? (end - it) / 2 : end - it;
+      it = end;
+      if (x < v)
+      {
+        continue;
+      }
+      ++topo.Edges;
+      vertices.Unite(v, x);
+      if (count == 1)
+      {
+        boundary.Unite(v, x);
+        onBoundary[v] = onBoundary[x] = 1;
+      }
+      else if (count > 2)
+      {
+        ++topo.NonManifoldEdges;
+        onBadEdge[v] = onBadEdge[x] = 1;
+      }
+    }
+  }
   std::vector<std::int64_t> tris;
   DisjointSets parent;
   for (Index v = 0; v < n; ++v)
   {
-    if (!used[v])
+    if (offsets[v] == offsets[v + 1])
     {
       continue;
     }
     ++topo.UsedPoints;
     topo.Components += vertices.Find(v) == v ? 1 : 0;
     topo.BoundaryLoops += onBoundary[v] && boundary.Find(v) == v ? 1 : 0;
-    const auto first = around.begin() + offsets[v], last = around.begin() + offsets[v + 1];
-    std::sort(first, last);
-    const std::int64_t groups = CountFans(&*first, &*first + (last - first), tris, parent);
+    const auto* first = around.data() + offsets[v];
+    const std::int64_t groups = CountFans(first, around.data() + offsets[v + 1], tris, parent);
     topo.NonManifoldVertices += groups > 1 || onBadEdge[v] ? 1 : 0;
   }
   const double chi = static_cast<double>(topo.UsedPoints - topo.Edges + numTris);

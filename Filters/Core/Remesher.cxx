@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 namespace solt
@@ -82,17 +83,24 @@ bool ComputeCandidates(const double* points, const double* normals, Index n,
     return false;
   }
   lt.ReleaseProposals();
-  lt.OrientNormals();
-  ex.For(0, lt.GetNumberOfTriangles(),
-    [&](std::int64_t b, std::int64_t e) { lt.OrientTriangles(b, e); });
+  if (!normals)
+  {
+    lt.OrientNormals();
+    ex.For(0, lt.GetNumberOfTriangles(),
+      [&](std::int64_t b, std::int64_t e) { lt.OrientTriangles(b, e); });
+  }
   out.Triangles.assign(lt.GetTriangles().begin(), lt.GetTriangles().end());
   out.Multiplicity.assign(lt.GetMultiplicity().begin(), lt.GetMultiplicity().end());
-  out.Normals.assign(lt.GetNormals().begin(), lt.GetNormals().end());
-  if (normals)
+  if (!normals)
+  {
+    out.Normals.assign(lt.GetNormals().begin(), lt.GetNormals().end());
+  }
+  else
   {
     // The input's normals (a resampled mesh's own) are the better guide: the candidates
-    // are wound like them, and judged by them (FacesLikeItsVertices).
-    std::copy(normals, normals + 3 * static_cast<std::size_t>(n), out.Normals.begin());
+    // are wound like them, and judged by them (FacesLikeItsVertices); the fans' normal
+    // orientation is then not needed.
+    out.Normals.assign(normals, normals + 3 * static_cast<std::size_t>(n));
     ex.For(0, static_cast<std::int64_t>(out.Multiplicity.size()),
       [&](std::int64_t b, std::int64_t e) {
         WindTrianglesLikeNormals(points, normals, out.Triangles.data(), b, e);
@@ -156,15 +164,29 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
       }
     }
   });
-  std::vector<std::int64_t> order(static_cast<std::size_t>(m));
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
-    if (cand.Multiplicity[a] != cand.Multiplicity[b])
+  // The order as one integer sort: keys (multiplicity, quality) complemented so that
+  // ascending keys run by decreasing multiplicity, then decreasing quality, ties by index.
+  // A non-negative float's bits order like its value; the rejected (negative) candidates
+  // are never kept, so their relative order does not matter (key 0 for all of them).
+  std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(static_cast<std::size_t>(m));
+  ex.For(0, m, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t t = b; t < e; ++t)
     {
-      return cand.Multiplicity[a] > cand.Multiplicity[b];
+      std::uint32_t bits = 0;
+      if (quality[t] > 0.0f)
+      {
+        std::memcpy(&bits, &quality[t], sizeof(bits));
+      }
+      keyed[t] = { ~((static_cast<std::uint64_t>(cand.Multiplicity[t]) << 32) | bits), t };
     }
-    return quality[a] != quality[b] ? quality[a] > quality[b] : a < b;
   });
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::int64_t> order(static_cast<std::size_t>(m));
+  for (std::int64_t i = 0; i < m; ++i)
+  {
+    order[i] = keyed[i].second;
+  }
+  std::vector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
   std::size_t first = 0;
   for (; first < order.size(); ++first)
   {
