@@ -387,7 +387,16 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   ex.Report(0.85);
   if (options.InsertUnusedPoints)
   {
-    result.InsertedPoints = InsertUnusedPoints(mesh, grid, 1e-6);
+    // Points whose neighbours were unused too may be reachable once those are in.
+    for (int pass = 0; pass < 16; ++pass)
+    {
+      const std::int64_t inserted = InsertUnusedPoints(mesh, grid, 1e-6);
+      result.InsertedPoints += inserted;
+      if (inserted == 0)
+      {
+        break;
+      }
+    }
   }
   result.RepairTime = clock.Seconds();
   clock.Restart();

@@ -38,8 +38,9 @@
  *     or the rest of one that the candidates bridged); any loop when no valid ear is left.
  *  5. **Unused points**: a point in no triangle (its fans never reached consensus) is
  *     inserted in the nearest triangle (1-to-3 split) when it projects inside it, or joined
- *     to the nearest boundary edge; a point within the degeneracy tolerance of a used
- *     vertex (a duplicate) stays unused.
+ *     to the nearest boundary edge, in passes while one inserts some (at most 16: a cluster
+ *     of unused points fills from its rim); a point within the degeneracy tolerance of a
+ *     used vertex (a duplicate) stays unused.
  *  6. **Final check and orientation**: the vertex repair runs again (any triangle it drops
  *     is counted in `RepairDroppedTriangles` and warned about); each closed component is
  *     flipped to a positive signed volume (outward); an open component is flipped to agree
