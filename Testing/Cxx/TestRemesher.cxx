@@ -183,3 +183,35 @@ TEST(Remesher, CapHoleStaysOpen)
     }
   }
 }
+
+TEST(Remesher, ClusterOfUnusedPointsIsInserted)
+{
+  // On a polar cap of 45 points every other point's normal is reversed (a resampled
+  // sheet whose normals disagree, as on a doubled input): most candidates there face
+  // away from a vertex, so the cap is a cluster of unused points, some of whose 12
+  // nearest points are all unused; one insertion pass leaves 4 of them, the repeated
+  // passes fill the cluster from its rim.
+  const std::vector<double> sphere = solt_test::FibonacciSphere(3000);
+  std::vector<double> normals(sphere);
+  int flipped = 0;
+  for (std::size_t i = 0; i < normals.size(); i += 3)
+  {
+    if (sphere[i + 2] > 0.97 && (i / 3) % 2 == 1)
+    {
+      ++flipped;
+      for (int c = 0; c < 3; ++c)
+      {
+        normals[i + c] = -normals[i + c];
+      }
+    }
+  }
+  ASSERT_GE(flipped, 15);
+  solt::RemeshResult r;
+  ASSERT_TRUE(solt::Remesher::Run(sphere.data(), normals.data(), 3000, solt::RemeshOptions(),
+    solt::Execution(), r));
+  EXPECT_GE(r.InsertedPoints, flipped);
+  EXPECT_EQ(r.UnusedPoints, 0);
+  EXPECT_EQ(r.NonManifoldEdges + r.NonManifoldVertices, 0);
+  EXPECT_EQ(r.Components, 1);
+  EXPECT_DOUBLE_EQ(r.Genus, 0.0);
+}
