@@ -241,6 +241,58 @@ bool EnclosesEmptyDisc(const OrientedMesh& mesh, const std::vector<Index>& loop,
   }
   return std::sqrt(d2) > emptyRadius * spacing;
 }
+
+//------------------------------------------------------------------------------
+// The rest of a true hole (a short loop around an empty disc) next to another boundary
+// loop is one part of a hole that the candidates split with a strip of triangles across
+// a waist narrower than the guard: the triangles with a vertex on the rest and one on
+// another loop are that strip; they are removed (then the vertex repair), so the two
+// parts become one loop again. Returns the triangles removed.
+std::int64_t RemoveBridges(OrientedMesh& mesh, const std::vector<std::vector<Index>>& rests)
+{
+  std::vector<std::int64_t> loopOf(static_cast<std::size_t>(mesh.GetNumberOfPoints()), -1);
+  const std::vector<std::vector<Index>> loops = mesh.BoundaryLoops();
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    for (const Index v : loops[l])
+    {
+      loopOf[v] = static_cast<std::int64_t>(l);
+    }
+  }
+  std::int64_t removed = 0;
+  for (const auto& rest : rests)
+  {
+    const std::int64_t own = loopOf[rest[0]];
+    std::vector<std::int64_t> strip;
+    for (const Index v : rest)
+    {
+      for (const std::int64_t t : mesh.TrianglesOf(v))
+      {
+        const Index* w = mesh.Triangle(t);
+        for (int k = 0; k < 3; ++k)
+        {
+          if (loopOf[w[k]] >= 0 && loopOf[w[k]] != own)
+          {
+            strip.push_back(t);
+            break;
+          }
+        }
+      }
+    }
+    std::sort(strip.begin(), strip.end());
+    strip.erase(std::unique(strip.begin(), strip.end()), strip.end());
+    for (const std::int64_t t : strip)
+    {
+      mesh.Remove(t);
+      ++removed;
+    }
+  }
+  if (removed > 0)
+  {
+    removed += mesh.RepairVertices(true);
+  }
+  return removed;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -248,11 +300,18 @@ HoleFillingCounts FillHoles(
   OrientedMesh& mesh, int maxEdges, const PointGrid& grid, double emptyRadius)
 {
   HoleFillingCounts counts;
+  std::vector<std::vector<Index>> holeRests;
   for (const auto& loop : mesh.BoundaryLoops())
   {
     const std::size_t m = loop.size();
-    if (m < 3 || static_cast<int>(m) > maxEdges ||
-      (emptyRadius > 0.0 && EnclosesEmptyDisc(mesh, loop, grid, emptyRadius)))
+    if (m >= 3 && static_cast<int>(m) <= maxEdges && emptyRadius > 0.0 &&
+      EnclosesEmptyDisc(mesh, loop, grid, emptyRadius))
+    {
+      holeRests.push_back(loop);
+      ++counts.LeftOpen;
+      continue;
+    }
+    if (m < 3 || static_cast<int>(m) > maxEdges)
     {
       ++counts.LeftOpen;
       continue;
@@ -303,6 +362,10 @@ HoleFillingCounts FillHoles(
     {
       ++counts.LeftOpen;
     }
+  }
+  if (!holeRests.empty())
+  {
+    counts.BridgeTriangles = RemoveBridges(mesh, holeRests);
   }
   return counts;
 }

@@ -17,6 +17,7 @@ namespace solt
 struct HoleFillingCounts
 {
   std::int64_t Filled = 0, Triangles = 0, LeftOpen = 0;
+  std::int64_t BridgeTriangles = 0; ///< removed to rejoin the parts of a split hole
 };
 
 /// Step 4: fills every boundary loop of at most maxEdges edges that is a hole (see

@@ -379,6 +379,7 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
     result.HolesFilled = holes.Filled;
     result.HoleTriangles = holes.Triangles;
     result.HolesLeftOpen = holes.LeftOpen;
+    result.BridgeTriangles = holes.BridgeTriangles;
   }
   if (ex.Aborted())
   {

@@ -35,7 +35,10 @@
  *     hole: a flat disc stays a disc); one of 3 or 4 edges when it bounds a piece of 1 or 2
  *     triangles; any loop whose centroid lies farther than `HoleEmptyRadius` (1)
  *     spacings from every point (the sampling left a disc that wide empty: a true hole,
- *     or the rest of one that the candidates bridged); any loop when no valid ear is left.
+ *     or the rest of one that the candidates bridged; when such a loop shares a triangle
+ *     with another boundary loop, the hole was split across a waist narrower than the guard
+ *     and the triangles joining the two loops are removed, then the vertex repair runs);
+ *     any loop when no valid ear is left.
  *  5. **Unused points**: a point in no triangle (its fans never reached consensus) is
  *     inserted in the nearest triangle (1-to-3 split) when it projects inside it, or joined
  *     to the nearest boundary edge, in passes while one inserts some (at most 16: a cluster
@@ -92,6 +95,7 @@ struct RemeshResult
   std::int64_t HolesFilled = 0;
   std::int64_t HoleTriangles = 0;
   std::int64_t HolesLeftOpen = 0;        ///< loops not filled (too long, outer, no ear)
+  std::int64_t BridgeTriangles = 0;      ///< removed to rejoin the parts of a split hole
   std::int64_t InsertedPoints = 0;
   std::int64_t UnusedPoints = 0;
   std::int64_t FlippedComponents = 0;

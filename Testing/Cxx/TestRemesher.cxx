@@ -215,3 +215,43 @@ TEST(Remesher, ClusterOfUnusedPointsIsInserted)
   EXPECT_EQ(r.Components, 1);
   EXPECT_DOUBLE_EQ(r.Genus, 0.0);
 }
+
+TEST(Remesher, HoleSplitAtItsWaistIsOneLoop)
+{
+  // A dumbbell-shaped hole in a 3,000-point sphere: two discs of radius 2.5-3 s (s about
+  // the spacing) whose centres are 7 s apart, joined by a channel 0.6-1.4 s wide. The
+  // candidates bridge the channel (narrower than the guard), splitting the hole in two
+  // loops; the shorter one encloses an empty disc and the strip between them is removed,
+  // so the hole is one loop again (two loops without that step).
+  const std::vector<double> sphere = solt_test::FibonacciSphere(3000);
+  const double s = std::sqrt(4.0 * M_PI / 3000.0);
+  const double cx = 3.5 * s;
+  for (const double rad : { 2.5, 3.0 })
+  {
+    for (const double width : { 0.6, 1.0, 1.4 })
+    {
+      std::vector<double> cloud;
+      for (std::size_t i = 0; i < sphere.size(); i += 3)
+      {
+        const double x = sphere[i], y = sphere[i + 1], z = sphere[i + 2];
+        const double r2 = rad * rad * s * s;
+        const bool inDisc =
+          z > 0 && ((x - cx) * (x - cx) + y * y < r2 || (x + cx) * (x + cx) + y * y < r2);
+        const bool inChannel = z > 0 && std::fabs(x) < cx && std::fabs(y) < 0.5 * width * s;
+        if (!inDisc && !inChannel)
+        {
+          cloud.insert(cloud.end(), sphere.begin() + i, sphere.begin() + i + 3);
+        }
+      }
+      const solt::Index n = static_cast<solt::Index>(cloud.size() / 3);
+      solt::RemeshResult r;
+      ASSERT_TRUE(solt::Remesher::Run(cloud.data(), nullptr, n, solt::RemeshOptions(),
+        solt::Execution(), r));
+      EXPECT_EQ(r.BoundaryLoops, 1) << rad << " " << width;
+      EXPECT_DOUBLE_EQ(r.Genus, 0.0) << rad << " " << width;
+      EXPECT_EQ(r.Components, 1) << rad << " " << width;
+      EXPECT_EQ(r.UnusedPoints, 0) << rad << " " << width;
+      EXPECT_EQ(r.NonManifoldEdges + r.NonManifoldVertices, 0) << rad << " " << width;
+    }
+  }
+}
