@@ -246,8 +246,10 @@ bool EnclosesEmptyDisc(const OrientedMesh& mesh, const std::vector<Index>& loop,
 // The rest of a true hole (a short loop around an empty disc) next to another boundary
 // loop is one part of a hole that the candidates split with a strip of triangles across
 // a waist narrower than the guard: the triangles with a vertex on the rest and one on
-// another loop are that strip; they are removed (then the vertex repair), so the two
-// parts become one loop again. Returns the triangles removed.
+// another loop are that strip (when there are none, the triangles on the shortest path
+// of two mesh edges to another loop: a strip two triangles wide); they are removed (then
+// the vertex repair), so the two parts become one loop again. Returns the triangles
+// removed.
 std::int64_t RemoveBridges(OrientedMesh& mesh, const std::vector<std::vector<Index>>& rests)
 {
   std::vector<std::int64_t> loopOf(static_cast<std::size_t>(mesh.GetNumberOfPoints()), -1);
@@ -275,6 +277,58 @@ std::int64_t RemoveBridges(OrientedMesh& mesh, const std::vector<std::vector<Ind
           {
             strip.push_back(t);
             break;
+          }
+        }
+      }
+    }
+    if (strip.empty())
+    {
+      // A strip two triangles wide: the shortest path rest vertex - v - other loop's
+      // vertex over two mesh edges; the triangles on its two edges go.
+      double best = std::numeric_limits<double>::infinity();
+      Index path[3] = { -1, -1, -1 };
+      auto length = [&mesh](Index a, Index b) {
+        double d[3];
+        Sub(mesh.Point(a), mesh.Point(b), d);
+        return std::sqrt(Dot(d, d));
+      };
+      for (const Index v0 : rest)
+      {
+        for (const std::int64_t t0 : mesh.TrianglesOf(v0))
+        {
+          for (int k0 = 0; k0 < 3; ++k0)
+          {
+            const Index v1 = mesh.Triangle(t0)[k0];
+            if (v1 == v0 || loopOf[v1] == own)
+            {
+              continue;
+            }
+            for (const std::int64_t t1 : mesh.TrianglesOf(v1))
+            {
+              for (int k1 = 0; k1 < 3; ++k1)
+              {
+                const Index u = mesh.Triangle(t1)[k1];
+                const double len = length(v0, v1) + length(v1, u);
+                if (loopOf[u] >= 0 && loopOf[u] != own && len < best)
+                {
+                  best = len;
+                  path[0] = v0;
+                  path[1] = v1;
+                  path[2] = u;
+                }
+              }
+            }
+          }
+        }
+      }
+      for (int e = 0; e < 2 && path[0] >= 0; ++e)
+      {
+        for (const std::int64_t t : mesh.TrianglesOf(path[e]))
+        {
+          const Index* w = mesh.Triangle(t);
+          if (w[0] == path[e + 1] || w[1] == path[e + 1] || w[2] == path[e + 1])
+          {
+            strip.push_back(t);
           }
         }
       }

@@ -36,8 +36,9 @@
  *     triangles; any loop whose centroid lies farther than `HoleEmptyRadius` (1)
  *     spacings from every point (the sampling left a disc that wide empty: a true hole,
  *     or the rest of one that the candidates bridged; when such a loop shares a triangle
- *     with another boundary loop, the hole was split across a waist narrower than the guard
- *     and the triangles joining the two loops are removed, then the vertex repair runs);
+ *     with another boundary loop, or is two mesh edges from one, the hole was split across
+ *     a waist narrower than the guard and the triangles joining the two loops (or on that
+ *     path) are removed, then the vertex repair runs);
  *     any loop when no valid ear is left.
  *  5. **Unused points**: a point in no triangle (its fans never reached consensus) is
  *     inserted in the nearest triangle (1-to-3 split) when it projects inside it, or joined
