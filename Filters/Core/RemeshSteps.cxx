@@ -212,15 +212,159 @@ bool JoinBoundary(OrientedMesh& mesh, Index a, Index b, Index c, Index p)
   mesh.Add(b, a, p);
   return true;
 }
+
+//------------------------------------------------------------------------------
+// Whether the loop encloses an empty disc wider than the sampling leaves: the distance
+// from the loop's centroid to the nearest point of the cloud exceeds emptyRadius x the
+// loop vertices' mean nearest-neighbour distance. Blue noise of spacing h leaves no
+// point of the surface farther than about 0.6-0.8 h from every sample, so a loop around
+// such a disc lies around a part of the surface that was not sampled: a true hole (or the
+// rest of one the candidates bridged), not a gap where the fans disagreed.
+bool EnclosesEmptyDisc(const OrientedMesh& mesh, const std::vector<Index>& loop,
+  const PointGrid& grid, double emptyRadius)
+{
+  double centre[3] = { 0.0, 0.0, 0.0 }, spacing = 0.0;
+  Index id;
+  double d2;
+  for (const Index v : loop)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      centre[c] += mesh.Point(v)[c] / static_cast<double>(loop.size());
+    }
+    spacing += grid.FindKNearest(v, 1, &id, &d2) == 1 ? std::sqrt(d2) : 0.0;
+  }
+  spacing /= static_cast<double>(loop.size());
+  if (grid.FindKNearest(centre, -1, 1, &id, &d2) != 1)
+  {
+    return false;
+  }
+  return std::sqrt(d2) > emptyRadius * spacing;
+}
+
+//------------------------------------------------------------------------------
+// The rest of a true hole (a short loop around an empty disc) next to another boundary
+// loop is one part of a hole that the candidates split with a strip of triangles across
+// a waist narrower than the guard: the triangles with a vertex on the rest and one on
+// another loop are that strip (when there are none, the triangles on the shortest path
+// of two mesh edges to another loop: a strip two triangles wide); they are removed (then
+// the vertex repair), so the two parts become one loop again. Returns the triangles
+// removed.
+std::int64_t RemoveBridges(OrientedMesh& mesh, const std::vector<std::vector<Index>>& rests)
+{
+  std::vector<std::int64_t> loopOf(static_cast<std::size_t>(mesh.GetNumberOfPoints()), -1);
+  const std::vector<std::vector<Index>> loops = mesh.BoundaryLoops();
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    for (const Index v : loops[l])
+    {
+      loopOf[v] = static_cast<std::int64_t>(l);
+    }
+  }
+  std::int64_t removed = 0;
+  for (const auto& rest : rests)
+  {
+    const std::int64_t own = loopOf[rest[0]];
+    std::vector<std::int64_t> strip;
+    for (const Index v : rest)
+    {
+      for (const std::int64_t t : mesh.TrianglesOf(v))
+      {
+        const Index* w = mesh.Triangle(t);
+        for (int k = 0; k < 3; ++k)
+        {
+          if (loopOf[w[k]] >= 0 && loopOf[w[k]] != own)
+          {
+            strip.push_back(t);
+            break;
+          }
+        }
+      }
+    }
+    if (strip.empty())
+    {
+      // A strip two triangles wide: the shortest path rest vertex - v - other loop's
+      // vertex over two mesh edges; the triangles on its two edges go.
+      double best = std::numeric_limits<double>::infinity();
+      Index path[3] = { -1, -1, -1 };
+      auto length = [&mesh](Index a, Index b) {
+        double d[3];
+        Sub(mesh.Point(a), mesh.Point(b), d);
+        return std::sqrt(Dot(d, d));
+      };
+      for (const Index v0 : rest)
+      {
+        for (const std::int64_t t0 : mesh.TrianglesOf(v0))
+        {
+          for (int k0 = 0; k0 < 3; ++k0)
+          {
+            const Index v1 = mesh.Triangle(t0)[k0];
+            if (v1 == v0 || loopOf[v1] == own)
+            {
+              continue;
+            }
+            for (const std::int64_t t1 : mesh.TrianglesOf(v1))
+            {
+              for (int k1 = 0; k1 < 3; ++k1)
+              {
+                const Index u = mesh.Triangle(t1)[k1];
+                const double len = length(v0, v1) + length(v1, u);
+                if (loopOf[u] >= 0 && loopOf[u] != own && len < best)
+                {
+                  best = len;
+                  path[0] = v0;
+                  path[1] = v1;
+                  path[2] = u;
+                }
+              }
+            }
+          }
+        }
+      }
+      for (int e = 0; e < 2 && path[0] >= 0; ++e)
+      {
+        for (const std::int64_t t : mesh.TrianglesOf(path[e]))
+        {
+          const Index* w = mesh.Triangle(t);
+          if (w[0] == path[e + 1] || w[1] == path[e + 1] || w[2] == path[e + 1])
+          {
+            strip.push_back(t);
+          }
+        }
+      }
+    }
+    std::sort(strip.begin(), strip.end());
+    strip.erase(std::unique(strip.begin(), strip.end()), strip.end());
+    for (const std::int64_t t : strip)
+    {
+      mesh.Remove(t);
+      ++removed;
+    }
+  }
+  if (removed > 0)
+  {
+    removed += mesh.RepairVertices(true);
+  }
+  return removed;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
-HoleFillingCounts FillHoles(OrientedMesh& mesh, int maxEdges)
+HoleFillingCounts FillHoles(
+  OrientedMesh& mesh, int maxEdges, const PointGrid& grid, double emptyRadius)
 {
   HoleFillingCounts counts;
+  std::vector<std::vector<Index>> holeRests;
   for (const auto& loop : mesh.BoundaryLoops())
   {
     const std::size_t m = loop.size();
+    if (m >= 3 && static_cast<int>(m) <= maxEdges && emptyRadius > 0.0 &&
+      EnclosesEmptyDisc(mesh, loop, grid, emptyRadius))
+    {
+      holeRests.push_back(loop);
+      ++counts.LeftOpen;
+      continue;
+    }
     if (m < 3 || static_cast<int>(m) > maxEdges)
     {
       ++counts.LeftOpen;
@@ -272,6 +416,10 @@ HoleFillingCounts FillHoles(OrientedMesh& mesh, int maxEdges)
     {
       ++counts.LeftOpen;
     }
+  }
+  if (!holeRests.empty())
+  {
+    counts.BridgeTriangles = RemoveBridges(mesh, holeRests);
   }
   return counts;
 }

@@ -33,11 +33,18 @@
  *     edge is not an edge of the mesh). A loop of more than 4 edges is left open when its
  *     reversed winding disagrees with the triangles around it (an outer boundary, not a
  *     hole: a flat disc stays a disc); one of 3 or 4 edges when it bounds a piece of 1 or 2
- *     triangles; any loop when no valid ear is left.
+ *     triangles; any loop whose centroid lies farther than `HoleEmptyRadius` (1)
+ *     spacings from every point (the sampling left a disc that wide empty: a true hole,
+ *     or the rest of one that the candidates bridged; when such a loop shares a triangle
+ *     with another boundary loop, or is two mesh edges from one, the hole was split across
+ *     a waist narrower than the guard and the triangles joining the two loops (or on that
+ *     path) are removed, then the vertex repair runs);
+ *     any loop when no valid ear is left.
  *  5. **Unused points**: a point in no triangle (its fans never reached consensus) is
  *     inserted in the nearest triangle (1-to-3 split) when it projects inside it, or joined
- *     to the nearest boundary edge; a point within the degeneracy tolerance of a used
- *     vertex (a duplicate) stays unused.
+ *     to the nearest boundary edge, in passes while one inserts some (at most 16: a cluster
+ *     of unused points fills from its rim); a point within the degeneracy tolerance of a
+ *     used vertex (a duplicate) stays unused.
  *  6. **Final check and orientation**: the vertex repair runs again (any triangle it drops
  *     is counted in `RepairDroppedTriangles` and warned about); each closed component is
  *     flipped to a positive signed volume (outward); an open component is flipped to agree
@@ -67,6 +74,9 @@ struct RemeshOptions
   int MinimumMultiplicity = 2;  ///< consensus: fans that must agree on a triangle (1..3)
   int GapEdges = 2;             ///< boundary edges a non-consensus candidate must close (1..3)
   int MaximumHoleEdges = 12;    ///< longest boundary loop filled (0: no hole filling)
+  /// A loop is a true hole, left open, when its centroid is farther than this many
+  /// spacings (its vertices' mean nearest-neighbour distance) from every point (0: off).
+  double HoleEmptyRadius = 1.0;
   bool InsertUnusedPoints = true; ///< step 5
   double TangentThreshold = 0.5;  ///< the fans' tangent similarity filter
   /// LocalTriangulation's triangle guard: a fan triangle longer than this many guard
@@ -86,6 +96,7 @@ struct RemeshResult
   std::int64_t HolesFilled = 0;
   std::int64_t HoleTriangles = 0;
   std::int64_t HolesLeftOpen = 0;        ///< loops not filled (too long, outer, no ear)
+  std::int64_t BridgeTriangles = 0;      ///< removed to rejoin the parts of a split hole
   std::int64_t InsertedPoints = 0;
   std::int64_t UnusedPoints = 0;
   std::int64_t FlippedComponents = 0;

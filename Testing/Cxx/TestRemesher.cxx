@@ -140,3 +140,118 @@ TEST(Remesher, RunStopsOnAbort)
   EXPECT_FALSE(solt::Remesher::Run(sphere.data(), nullptr, 20000, solt::RemeshOptions(), ex, r));
   EXPECT_TRUE(r.Triangles.empty());
 }
+
+TEST(Remesher, CapHoleStaysOpen)
+{
+  // A sphere of 3,000 points with a polar cap removed, its rim 10 to 24 x s around
+  // (s = sqrt(4 pi / 3000), about the spacing): the candidates bridge part of the smaller
+  // caps and leave loops of 3 to 11 edges, within MaximumHoleEdges; the hole is a true
+  // one (its centre lies more than a spacing from every point) and must stay open.
+  const std::vector<double> sphere = solt_test::FibonacciSphere(3000);
+  const double s = std::sqrt(4.0 * M_PI / 3000.0);
+  for (const double around : { 10.0, 14.0, 18.0, 24.0 })
+  {
+    const double r = around * s / (2.0 * M_PI);
+    const double z0 = std::sqrt(1.0 - r * r);
+    std::vector<double> cloud;
+    for (std::size_t i = 0; i < sphere.size(); i += 3)
+    {
+      if (sphere[i + 2] < z0)
+      {
+        cloud.insert(cloud.end(), sphere.begin() + i, sphere.begin() + i + 3);
+      }
+    }
+    const solt::Index n = static_cast<solt::Index>(cloud.size() / 3);
+    ASSERT_LT(n, 3000 - 4) << around;
+    solt::RemeshResult r1;
+    ASSERT_TRUE(solt::Remesher::Run(cloud.data(), nullptr, n, solt::RemeshOptions(),
+      solt::Execution(), r1));
+    EXPECT_EQ(r1.BoundaryLoops, 1) << around;
+    EXPECT_DOUBLE_EQ(r1.Genus, 0.0) << around;
+    EXPECT_EQ(r1.Components, 1) << around;
+    EXPECT_EQ(r1.UnusedPoints, 0) << around;
+    EXPECT_EQ(r1.NonManifoldEdges + r1.NonManifoldVertices, 0) << around;
+    // Without the empty-disc test the hole filling closes the smaller caps.
+    if (around <= 18.0)
+    {
+      solt::RemeshOptions off;
+      off.HoleEmptyRadius = 0.0;
+      solt::RemeshResult r0;
+      ASSERT_TRUE(solt::Remesher::Run(cloud.data(), nullptr, n, off, solt::Execution(), r0));
+      EXPECT_EQ(r0.BoundaryLoops, 0) << around;
+      EXPECT_GE(r0.HolesFilled, 1) << around;
+    }
+  }
+}
+
+TEST(Remesher, ClusterOfUnusedPointsIsInserted)
+{
+  // On a polar cap of 45 points every other point's normal is reversed (a resampled
+  // sheet whose normals disagree, as on a doubled input): most candidates there face
+  // away from a vertex, so the cap is a cluster of unused points, some of whose 12
+  // nearest points are all unused; one insertion pass leaves 4 of them, the repeated
+  // passes fill the cluster from its rim.
+  const std::vector<double> sphere = solt_test::FibonacciSphere(3000);
+  std::vector<double> normals(sphere);
+  int flipped = 0;
+  for (std::size_t i = 0; i < normals.size(); i += 3)
+  {
+    if (sphere[i + 2] > 0.97 && (i / 3) % 2 == 1)
+    {
+      ++flipped;
+      for (int c = 0; c < 3; ++c)
+      {
+        normals[i + c] = -normals[i + c];
+      }
+    }
+  }
+  ASSERT_GE(flipped, 15);
+  solt::RemeshResult r;
+  ASSERT_TRUE(solt::Remesher::Run(sphere.data(), normals.data(), 3000, solt::RemeshOptions(),
+    solt::Execution(), r));
+  EXPECT_GE(r.InsertedPoints, flipped);
+  EXPECT_EQ(r.UnusedPoints, 0);
+  EXPECT_EQ(r.NonManifoldEdges + r.NonManifoldVertices, 0);
+  EXPECT_EQ(r.Components, 1);
+  EXPECT_DOUBLE_EQ(r.Genus, 0.0);
+}
+
+TEST(Remesher, HoleSplitAtItsWaistIsOneLoop)
+{
+  // A dumbbell-shaped hole in a 3,000-point sphere: two discs of radius 2.5-3 s (s about
+  // the spacing) whose centres are 7 s apart, joined by a channel 0.6-1.4 s wide. The
+  // candidates bridge the channel (narrower than the guard), splitting the hole in two
+  // loops; the shorter one encloses an empty disc and the strip between them is removed,
+  // so the hole is one loop again (two loops without that step).
+  const std::vector<double> sphere = solt_test::FibonacciSphere(3000);
+  const double s = std::sqrt(4.0 * M_PI / 3000.0);
+  const double cx = 3.5 * s;
+  for (const double rad : { 2.5, 3.0 })
+  {
+    for (const double width : { 0.6, 1.0, 1.4 })
+    {
+      std::vector<double> cloud;
+      for (std::size_t i = 0; i < sphere.size(); i += 3)
+      {
+        const double x = sphere[i], y = sphere[i + 1], z = sphere[i + 2];
+        const double r2 = rad * rad * s * s;
+        const bool inDisc =
+          z > 0 && ((x - cx) * (x - cx) + y * y < r2 || (x + cx) * (x + cx) + y * y < r2);
+        const bool inChannel = z > 0 && std::fabs(x) < cx && std::fabs(y) < 0.5 * width * s;
+        if (!inDisc && !inChannel)
+        {
+          cloud.insert(cloud.end(), sphere.begin() + i, sphere.begin() + i + 3);
+        }
+      }
+      const solt::Index n = static_cast<solt::Index>(cloud.size() / 3);
+      solt::RemeshResult r;
+      ASSERT_TRUE(solt::Remesher::Run(cloud.data(), nullptr, n, solt::RemeshOptions(),
+        solt::Execution(), r));
+      EXPECT_EQ(r.BoundaryLoops, 1) << rad << " " << width;
+      EXPECT_DOUBLE_EQ(r.Genus, 0.0) << rad << " " << width;
+      EXPECT_EQ(r.Components, 1) << rad << " " << width;
+      EXPECT_EQ(r.UnusedPoints, 0) << rad << " " << width;
+      EXPECT_EQ(r.NonManifoldEdges + r.NonManifoldVertices, 0) << rad << " " << width;
+    }
+  }
+}
