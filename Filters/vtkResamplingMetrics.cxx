@@ -89,6 +89,63 @@ void AddMetricColumns(vtkTable* table, vtkIdType nRef, vtkIdType nRes,
   column("ReferenceVolumeExact", v.ReferenceExact);
 }
 
+// Output port 0's triangle-quality columns (NaN without triangles).
+void AddTriangleColumns(vtkTable* table, const solt::TriangleQuality& q)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool some = q.Triangles > 0;
+  auto column = [table](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    table->AddColumn(a);
+  };
+  column("ResultTriangles", static_cast<double>(q.Triangles));
+  column("MinimumAngle", some ? q.MinimumAngle : nan);
+  column("MeanMinimumAngle", some ? q.MeanMinimumAngle : nan);
+  column("MinimumAngleAbove20Percent", some ? q.Above20Percent : nan);
+  column("MinimumAngleAbove30Percent", some ? q.Above30Percent : nan);
+  column("MeanTriangleArea", some ? q.MeanArea : nan);
+}
+
+// Output port 2: the relative triangle-area histogram (no rows without triangles).
+void AddAreaHistogramColumns(vtkTable* histogram, const solt::TriangleQuality& q)
+{
+  vtkNew<vtkDoubleArray> lower, upper, mid, count, fraction;
+  lower->SetName("BinLower");
+  upper->SetName("BinUpper");
+  mid->SetName("BinCenter");
+  count->SetName("Count");
+  fraction->SetName("Fraction");
+  const int bins = q.Triangles > 0 ? static_cast<int>(q.AreaCounts.size()) : 0;
+  for (int b = 0; b < bins; ++b)
+  {
+    lower->InsertNextValue(b * q.BinWidth);
+    upper->InsertNextValue((b + 1) * q.BinWidth);
+    mid->InsertNextValue((b + 0.5) * q.BinWidth);
+    count->InsertNextValue(q.AreaCounts[b]);
+    fraction->InsertNextValue(q.AreaCounts[b] / static_cast<double>(q.Triangles));
+  }
+  for (vtkDoubleArray* a : { lower.Get(), upper.Get(), mid.Get(), count.Get(), fraction.Get() })
+  {
+    histogram->AddColumn(a);
+  }
+}
+
+// The result's triangles (its polygons, fan-triangulated, on finite points).
+solt::TriangleQuality ResultTriangleQuality(vtkPointSet* result, const double* center)
+{
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(result);
+  if (!mesh || mesh->GetNumberOfPolys() == 0)
+  {
+    return solt::TriangleQuality();
+  }
+  SOLTPolyDataSoup soup;
+  soup.Gather(mesh, false, center);
+  return solt::MeasureTriangles(soup.Soup.Points.data(), soup.Soup.Triangles.data(),
+    soup.Soup.GetNumberOfTriangles());
+}
+
 // Output port 1: the histogram's bins and counts.
 void AddHistogramColumns(vtkTable* histogram, const solt::DistanceHistogram& h)
 {
@@ -117,7 +174,7 @@ void AddHistogramColumns(vtkTable* histogram, const solt::DistanceHistogram& h)
 vtkResamplingMetrics::vtkResamplingMetrics()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 //------------------------------------------------------------------------------
@@ -135,6 +192,7 @@ int vtkResamplingMetrics::RequestData(
   vtkPointSet* result = vtkPointSet::GetData(inputVector[1]);
   vtkTable* table = vtkTable::GetData(outputVector, 0);
   vtkTable* histogram = vtkTable::GetData(outputVector, 1);
+  vtkTable* areaHistogram = vtkTable::GetData(outputVector, 2);
   this->MetricsTime = this->VolumeTime = this->ReconstructionTime = 0.0;
   if (!reference || !result)
   {
@@ -215,7 +273,10 @@ int vtkResamplingMetrics::RequestData(
 
   AddMetricColumns(
     table, nRef, nRes, m, solt::CompareVolumes(ToCore(refVolume), ToCore(resVolume)));
+  const solt::TriangleQuality quality = ResultTriangleQuality(result, refSoup.Center);
+  AddTriangleColumns(table, quality);
   AddHistogramColumns(histogram, metrics.GetNearestNeighborHistogram(this->NumberOfHistogramBins));
+  AddAreaHistogramColumns(areaHistogram, quality);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -7,7 +7,11 @@
  * are its surface (polygons with more than three points are fan-triangulated). Input
  * port 1 (Result): any vtkPointSet, its points only. Output port 0: a vtkTable with one
  * row and the named columns below; output port 1: a vtkTable with the histogram of the
- * result's nearest-neighbour distances (`BinLower`, `BinUpper`, `BinCenter`, `Count`).
+ * result's nearest-neighbour distances (`BinLower`, `BinUpper`, `BinCenter`, `Count`);
+ * output port 2: a vtkTable with the histogram of the result's triangle areas relative to
+ * their mean (the paper's Fig. 14: `BinLower`, `BinUpper`, `BinCenter` in units of the mean
+ * area, `Count`, `Fraction` of the triangles), 30 fixed bins of 0.1 from 0 to 3, the last
+ * also holding every larger ratio; no rows when the result has no triangles.
  *
  * Columns (distances in data units, and in percent of the reference bounding-box diagonal
  * D in the `...Percent` column next to each): `ReferencePoints`, `ResultPoints`,
@@ -26,6 +30,14 @@
  * `SurfaceArea`, `RelativeRadius` (rho = d_min / sqrt(2A / (sqrt(3) N))), and
  * `CompressionRatio` (reference points / result points). Exact formulas:
  * Filters/Core/ResamplingMetrics.h.
+ *
+ * Triangle quality, when the result is a vtkPolyData with polygons (a mesh, e.g. the
+ * output of vtkSOLTRemesher; polygons fan-triangulated, those on NaN/Inf points skipped):
+ * `ResultTriangles`, `MinimumAngle` (degrees, the smallest over all triangles),
+ * `MeanMinimumAngle`, `MinimumAngleAbove20Percent` and `MinimumAngleAbove30Percent` (share
+ * of triangles whose minimum angle exceeds 20 / 30 degrees) and `MeanTriangleArea`; a
+ * result without triangles has `ResultTriangles` 0 and NaN in the others. The point
+ * metrics use the result's points alone either way.
  *
  * Volume preservation (`ComputeVolume`, default on): `ReferenceVolume` is exact (divergence
  * theorem, `ReferenceVolumeExact` = 1) when the reference is a closed, consistently

@@ -23,8 +23,12 @@
 #include "vtkPolyData.h"
 #include "vtkTriangle.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -238,6 +242,96 @@ void vtkSOLTRemesher::WarnAboutResult(const solt::RemeshResult& result, vtkIdTyp
                     << " points are in no triangle (NaN/Inf, duplicates, or points the "
                        "surface could not reach).");
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkSOLTRemesher::ComputeTopology(vtkPolyData* mesh, vtkFieldData* counts)
+{
+  const vtkIdType numPts = mesh ? mesh->GetNumberOfPoints() : 0;
+  if (!counts || numPts >= static_cast<vtkIdType>(std::numeric_limits<solt::Index>::max()))
+  {
+    return false;
+  }
+  std::vector<solt::Index> tris;
+  std::set<std::array<vtkIdType, 3>> seen;
+  vtkIdType duplicates = 0, degenerate = 0;
+  vtkCellArray* polys = mesh ? mesh->GetPolys() : nullptr;
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  if (polys)
+  {
+    polys->InitTraversal();
+  }
+  while (polys && polys->GetNextCell(npts, ids))
+  {
+    if (std::any_of(ids, ids + npts, [numPts](vtkIdType p) { return p < 0 || p >= numPts; }))
+    {
+      continue;
+    }
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      std::array<vtkIdType, 3> key = { ids[0], ids[k], ids[k + 1] };
+      double x[3][3];
+      for (int c = 0; c < 3; ++c)
+      {
+        mesh->GetPoint(key[c], x[c]);
+      }
+      const bool flat = !(vtkTriangle::TriangleArea(x[0], x[1], x[2]) > 0.0);
+      std::sort(key.begin(), key.end());
+      if (key[0] == key[1] || key[1] == key[2] || flat)
+      {
+        ++degenerate;
+      }
+      duplicates += seen.insert(key).second ? 0 : 1;
+      if (key[0] != key[1] && key[1] != key[2])
+      {
+        for (vtkIdType v : { ids[0], ids[k], ids[k + 1] })
+        {
+          tris.push_back(static_cast<solt::Index>(v));
+        }
+      }
+    }
+  }
+  const solt::MeshTopology topo =
+    solt::ComputeMeshTopology(tris, static_cast<solt::Index>(numPts));
+  // Edges of exactly two triangles that run along it in the same direction (one of them
+  // flipped): (undirected edge, direction) sorted, then counted per edge.
+  std::vector<std::pair<std::pair<solt::Index, solt::Index>, int>> directed;
+  directed.reserve(tris.size());
+  for (std::size_t t = 0; t < tris.size(); t += 3)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const solt::Index a = tris[t + k], b = tris[t + (k + 1) % 3];
+      directed.push_back({ { std::min(a, b), std::max(a, b) }, a < b ? 1 : 0 });
+    }
+  }
+  std::sort(directed.begin(), directed.end());
+  vtkIdType inconsistent = 0;
+  for (std::size_t i = 0; i < directed.size();)
+  {
+    std::size_t j = i;
+    while (j < directed.size() && directed[j].first == directed[i].first)
+    {
+      ++j;
+    }
+    inconsistent += (j - i == 2 && directed[i].second == directed[i + 1].second) ? 1 : 0;
+    i = j;
+  }
+  AddCount(counts, "Triangles", static_cast<vtkIdType>(tris.size() / 3));
+  AddCount(counts, "NonManifoldEdges", topo.NonManifoldEdges);
+  AddCount(counts, "InconsistentEdges", inconsistent);
+  AddCount(counts, "NonManifoldVertices", topo.NonManifoldVertices);
+  AddCount(counts, "BoundaryLoops", topo.BoundaryLoops);
+  AddCount(counts, "Components", topo.Components);
+  AddCount(counts, "UnusedPoints", numPts - topo.UsedPoints);
+  AddCount(counts, "DuplicateTriangles", duplicates);
+  AddCount(counts, "DegenerateTriangles", degenerate);
+  vtkNew<vtkDoubleArray> genus;
+  genus->SetName("Genus");
+  genus->InsertNextValue(topo.Genus);
+  counts->AddArray(genus);
+  return true;
 }
 
 //------------------------------------------------------------------------------

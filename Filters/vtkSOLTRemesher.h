@@ -68,6 +68,8 @@ namespace solt
 struct RemeshResult;
 }
 
+class vtkFieldData;
+
 class SOLTFILTERS_EXPORT vtkSOLTRemesher : public vtkPolyDataAlgorithm
 {
 public:
@@ -127,6 +129,20 @@ public:
   vtkGetMacro(NumberOfInsertedPoints, vtkIdType);
   vtkGetMacro(Genus, double);
   ///@}
+
+  /**
+   * The topology counters of any mesh (its polygons, fan-triangulated; other cells and
+   * ids outside the points are ignored), added to `counts` as one-tuple arrays named like
+   * the output's field data: `NonManifoldEdges` (edges with more than two triangles),
+   * `InconsistentEdges` (edges of two triangles that run along it in the same direction:
+   * one of them is flipped), `NonManifoldVertices`,
+   * `BoundaryLoops`, `Components`, `UnusedPoints` (points in no triangle), `Genus` (a
+   * vtkDoubleArray), and `Triangles`, `DuplicateTriangles` (same three vertices as an
+   * earlier triangle, in any order) and `DegenerateTriangles` (a repeated vertex or zero
+   * area). Returns false (and adds nothing) for a mesh of more points than the remesher
+   * supports.
+   */
+  static bool ComputeTopology(vtkPolyData* mesh, vtkFieldData* counts);
 
   ///@{
   /// Wall-clock seconds of the last run: the candidate fans (neighbours included), the

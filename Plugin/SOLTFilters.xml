@@ -467,7 +467,7 @@
     <!-- ================================================================== -->
     <SourceProxy name="ResamplingMetrics" class="vtkResamplingMetrics" label="Resampling Metrics">
       <Documentation
-        long_help="Measures a resampled point cloud (Result) against a reference cloud or surface: Chamfer, Hausdorff and 99th-percentile Hausdorff distances, exact point-to-surface distances, coverage (holes), uniformity, relative radius and compression ratio, in data units and in percent of the reference bounding-box diagonal. Output: one-row metrics table and a nearest-neighbour distance histogram."
+        long_help="Measures a resampled point cloud (Result) against a reference cloud or surface: Chamfer, Hausdorff and 99th-percentile Hausdorff distances, exact point-to-surface distances, coverage (holes), uniformity, relative radius and compression ratio, in data units and in percent of the reference bounding-box diagonal. Output: one-row metrics table, a nearest-neighbour distance histogram, and, when the Result is a mesh (SOLT Remesh output), its triangle quality (MinimumAngle, MinimumAngleAbove20Percent, MinimumAngleAbove30Percent, MeanTriangleArea columns) and a histogram of triangle areas relative to their mean (30 bins of 0.1; the paper's Fig. 14)."
         short_help="Distances and uniformity of a resampled cloud.">
         Compares the Result point cloud with the Reference (a point cloud, or a surface
         whose triangles then give exact point-to-surface distances and a dense uniform
@@ -493,7 +493,7 @@
         <DataTypeDomain name="input_type" composite_data_supported="0">
           <DataType value="vtkPointSet" />
         </DataTypeDomain>
-        <Documentation>The resampled point cloud to measure (its points only). Not a multiblock dataset: apply Merge Blocks (or Extract Block) first.</Documentation>
+        <Documentation>The resampled point cloud to measure (its points; when it is a mesh, also its triangles' quality). Not a multiblock dataset: apply Merge Blocks (or Extract Block) first.</Documentation>
       </InputProperty>
       <IdTypeVectorProperty name="CoverageSamples" label="Coverage Samples"
         command="SetCoverageSamples" number_of_elements="1" default_values="200000"
@@ -540,6 +540,7 @@
       </IntVectorProperty>
       <OutputPort name="Metrics" index="0" />
       <OutputPort name="Histogram" index="1" />
+      <OutputPort name="Triangle Area Histogram" index="2" />
       <Hints>
         <ShowInMenu category="Point Cloud Resampling" />
         <View type="SpreadSheetView" />

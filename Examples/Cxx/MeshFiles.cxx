@@ -5,9 +5,12 @@
 #include "vtkSOLTRemesher.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 
@@ -16,6 +19,7 @@
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 namespace solt_cli
 {
@@ -127,9 +131,11 @@ bool IsMeshOutputFormat(const std::string& ext)
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkPolyData> RemeshCloud(vtkPolyData* cloud, vtkCommand* observer)
+vtkSmartPointer<vtkPolyData> RemeshCloud(
+  vtkPolyData* cloud, vtkCommand* observer, int maximumHoleEdges)
 {
   vtkNew<vtkSOLTRemesher> remesher;
+  remesher->SetMaximumHoleEdges(maximumHoleEdges);
   if (observer)
   {
     remesher->AddObserver(vtkCommand::ProgressEvent, observer);
@@ -138,6 +144,70 @@ vtkSmartPointer<vtkPolyData> RemeshCloud(vtkPolyData* cloud, vtkCommand* observe
   remesher->Update();
   vtkSmartPointer<vtkPolyData> mesh = remesher->GetOutput();
   return mesh;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> DropUnusedPoints(vtkPolyData* mesh)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<vtkIdType> newId(static_cast<std::size_t>(n), -1);
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      newId[ids[k]] = 0;
+    }
+  }
+  vtkIdType used = 0;
+  for (vtkIdType& id : newId)
+  {
+    id = id == 0 ? used++ : -1;
+  }
+  if (used == n)
+  {
+    return mesh;
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(mesh->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(used);
+  out->GetPointData()->CopyAllocate(mesh->GetPointData(), used);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (newId[i] >= 0)
+    {
+      points->SetPoint(newId[i], mesh->GetPoint(i));
+      out->GetPointData()->CopyData(mesh->GetPointData(), i, newId[i]);
+    }
+  }
+  out->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateEstimate(polys->GetNumberOfCells(), 3);
+  std::vector<vtkIdType> cell;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    cell.assign(ids, ids + npts);
+    for (vtkIdType& id : cell)
+    {
+      id = newId[id];
+    }
+    cells->InsertNextCell(npts, cell.data());
+  }
+  out->SetPolys(cells);
+  out->GetCellData()->ShallowCopy(mesh->GetCellData()); // the same cells in the same order
+  out->GetFieldData()->DeepCopy(mesh->GetFieldData());
+  for (const char* name : { "UnusedPoints", "DroppedPoints" })
+  {
+    vtkNew<vtkIdTypeArray> count;
+    count->SetName(name);
+    count->InsertNextValue(name[0] == 'U' ? 0 : n - used);
+    out->GetFieldData()->RemoveArray(name);
+    out->GetFieldData()->AddArray(count);
+  }
+  return out;
 }
 
 //------------------------------------------------------------------------------
@@ -160,7 +230,49 @@ std::string MeshSummary(vtkPolyData* mesh)
   std::ostringstream s;
   s << mesh->GetNumberOfPolys() << " triangles, genus " << Field(mesh, "Genus") << ", "
     << Field(mesh, "BoundaryLoops") << " boundary loop(s), " << Field(mesh, "Components")
-    << " component(s), " << Field(mesh, "UnusedPoints") << " unused point(s)";
+    << " component(s), " << Field(mesh, "UnusedPoints") << " unused point(s), "
+    << Field(mesh, "NonManifoldEdges") << " non-manifold edge(s) / "
+    << Field(mesh, "NonManifoldVertices") << " vertices";
+  vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle");
+  if (angles && angles->GetNumberOfTuples() > 0)
+  {
+    vtkIdType above20 = 0;
+    for (vtkIdType t = 0; t < angles->GetNumberOfTuples(); ++t)
+    {
+      above20 += angles->GetTuple1(t) > 20.0;
+    }
+    char quality[96];
+    std::snprintf(quality, sizeof(quality), ", minimum angle %.1f deg (%.1f%% above 20)",
+      angles->GetRange()[0], 100.0 * above20 / angles->GetNumberOfTuples());
+    s << quality;
+  }
+  return s.str();
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkFieldData> MeshCounters(vtkPolyData* mesh)
+{
+  auto counters = vtkSmartPointer<vtkFieldData>::New();
+  vtkSOLTRemesher::ComputeTopology(mesh, counters);
+  return counters;
+}
+
+//------------------------------------------------------------------------------
+std::string CountersSummary(vtkFieldData* counters)
+{
+  auto value = [counters](const char* name) {
+    vtkDataArray* a = counters ? counters->GetArray(name) : nullptr;
+    return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : 0.0;
+  };
+  std::ostringstream s;
+  s << value("Triangles") << " triangles, " << value("NonManifoldEdges")
+    << " non-manifold edge(s), " << value("InconsistentEdges")
+    << " inconsistently oriented edge(s), " << value("NonManifoldVertices")
+    << " non-manifold vertices, "
+    << value("BoundaryLoops") << " boundary loop(s), " << value("Components")
+    << " component(s), genus " << value("Genus") << ", " << value("DuplicateTriangles")
+    << " duplicate and " << value("DegenerateTriangles") << " degenerate triangle(s), "
+    << value("UnusedPoints") << " unused point(s)";
   return s.str();
 }
 }

@@ -173,6 +173,16 @@ Surface:
                        its triangles to its vertices before the SOLT (long thin CAD
                        triangles leave gaps the SOLT of the vertices bridges off the
                        surface), 1..100000000 (default: none)
+  --repair             a defective mesh (holes, flipped, duplicated or stray faces,
+                       non-manifold edges, self-intersections) in, a clean one out: the
+                       SOLT of its vertices (its faces ignored; implies --surface-from
+                       solt) is resampled and remeshed into --mesh FILE (needed), which
+                       is edge- and vertex-manifold and oriented; the input's defects
+                       and the mesh's counters are reported (docs/remesh.md, "Repairing
+                       a mesh")
+  --max-hole-edges N   with --mesh: boundary loops of at most N edges of the mesh are
+                       filled, 0..1000 (default 12, about 4 spacings across; 0: none);
+                       an outer boundary (a disc's rim) stays open
 
 Outputs (written to temporary files and renamed at the end: nothing is written on failure):
   --surface FILE       also write the surface that was resampled (.ply or .vtp): the
@@ -295,6 +305,10 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   const std::map<std::string, Handler> valued = {
     { "--surface", [&](const std::string&, const std::string& v) { o.Surface = v; } },
     { "--mesh", [&](const std::string&, const std::string& v) { o.Mesh = v; } },
+    { "--max-hole-edges",
+      [&](const std::string& n, const std::string& v) {
+        o.MaxHoleEdges = static_cast<int>(Integer(n, v, 0, 1000));
+      } },
     { "--metrics", [&](const std::string&, const std::string& v) { o.Metrics = v; } },
     { "--picture", [&](const std::string&, const std::string& v) { o.Picture = v; } },
     { "--color-by",
@@ -492,6 +506,15 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       o.Quiet = true;
       continue;
     }
+    if (arg == "--repair")
+    {
+      if (o.Repair)
+      {
+        Usage("option --repair is given twice");
+      }
+      o.Repair = true;
+      continue;
+    }
     std::string value;
     bool hasValue = false;
     const size_t eq = arg.find('=');
@@ -611,6 +634,23 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
   {
     Usage(o.SoltOptionsGiven + ": SOLT options need --surface-from solt (with input, the "
           "input's own triangles are resampled)");
+  }
+  if (o.Repair && o.SurfaceFrom == ResampleOptions::SurfaceSource::Input)
+  {
+    Usage("--repair builds the SOLT of the input's vertices: it excludes --surface-from input "
+          "(whose faces are the defects)");
+  }
+  if (has("--max-hole-edges") && !has("--mesh"))
+  {
+    Usage("--max-hole-edges needs --mesh (it is a parameter of the mesh)");
+  }
+  if (o.Repair && !has("--mesh"))
+  {
+    Usage("--repair needs --mesh FILE (the repaired mesh)");
+  }
+  if (o.Repair)
+  {
+    o.SurfaceFrom = ResampleOptions::SurfaceSource::Solt;
   }
   if (has("--densify") && o.SurfaceFrom != ResampleOptions::SurfaceSource::Solt)
   {

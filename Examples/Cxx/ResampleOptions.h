@@ -52,6 +52,10 @@ struct ResampleOptions
   /// The SOLT options given on the command line (they have no effect on the input path).
   std::string SoltOptionsGiven;
   long long Densify = 0; ///< --densify N: blue-noise points of a mesh added to its vertices
+  /// --repair: a defective mesh in, the --mesh of its SOLT's resampling out (implies
+  /// --surface-from solt, needs --mesh; the input's and the mesh's defects are reported).
+  bool Repair = false;
+  int MaxHoleEdges = 12; ///< --max-hole-edges N: the remesher's MaximumHoleEdges
 
   // vtkSOLTSurface
   bool RadiusNeighborhood = false; // --neighborhood knn|radius, or implied by --radius

@@ -598,7 +598,9 @@ struct RunResult
   vtkPolyData* Surface = nullptr; ///< the resampled surface: the SOLT or InputTriangles
   vtkPolyData* Resampled = nullptr;
   vtkSmartPointer<vtkTable> MetricsInput, MetricsSurface, Histogram;
+  vtkSmartPointer<vtkTable> AreaHistogram; ///< the --mesh triangles' relative areas
   vtkSmartPointer<vtkPolyData> Mesh; ///< with --mesh: the remesh of Resampled
+  vtkSmartPointer<vtkFieldData> InputCounters, MeshCounters; ///< --repair's report
   Timings Time;
   std::unique_ptr<solt_cli::PictureDisplay> Display; ///< with --picture
 };
@@ -668,10 +670,20 @@ void MoveToInputFrame(vtkPolyData* input, vtkPolyData* mesh)
 void ChooseSurface(const solt_cli::ResampleOptions& o, RunResult& r, VTKMessageCapture* capture)
 {
   using Source = solt_cli::ResampleOptions::SurfaceSource;
-  if (o.SurfaceFrom != Source::Solt || o.Densify > 0)
+  if (o.SurfaceFrom != Source::Solt || o.Densify > 0 || o.Repair)
   {
     r.InputTriangles = solt_cli::MeshTriangles(r.Input.Data);
     CheckStage(capture, "triangulating " + o.Input);
+    if (o.Repair && !r.InputTriangles)
+    {
+      throw RuntimeFailure("--repair: " + o.Input +
+        " has no triangle of nonzero area (a point cloud): nothing to repair; --mesh alone "
+        "meshes its resampling");
+    }
+    if (o.Repair)
+    {
+      r.InputCounters = solt_cli::MeshCounters(r.InputTriangles);
+    }
     if (!r.InputTriangles && o.SurfaceFrom == Source::Input)
     {
       throw RuntimeFailure("--surface-from input: " + o.Input +
@@ -816,15 +828,18 @@ void Resample(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obse
 //------------------------------------------------------------------------------
 // Metrics: against --reference, or else the input (its triangles when it is a mesh: the
 // ones resampled with FromInput), and against the resampled surface unless that is the
-// reference already (the input's own triangles without --reference).
+// reference already (the input's own triangles without --reference). With --mesh the
+// result is the remesh (the resampled points and their triangles: the triangle quality and
+// the relative-area histogram come with the point metrics).
 void Measure(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* observer,
   VTKMessageCapture* capture)
 {
-  auto measure = [&](vtkDataObject* reference, vtkSmartPointer<vtkTable>* hist) {
+  auto measure = [&](vtkDataObject* reference, vtkSmartPointer<vtkTable>* hist,
+                   vtkSmartPointer<vtkTable>* areas) {
     vtkNew<vtkResamplingMetrics> metrics;
     metrics->AddObserver(vtkCommand::ProgressEvent, observer);
     metrics->SetReferenceData(reference);
-    metrics->SetResultData(r.Resampled);
+    metrics->SetResultData(r.Mesh ? r.Mesh.Get() : r.Resampled);
     metrics->SetCoverageSamples(o.CoverageSamples);
     metrics->SetNumberOfHistogramBins(o.HistogramBins);
     metrics->SetSeed(o.Seed);
@@ -837,15 +852,19 @@ void Measure(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* obser
     {
       *hist = vtkTable::SafeDownCast(metrics->GetOutputDataObject(1));
     }
+    if (areas)
+    {
+      *areas = vtkTable::SafeDownCast(metrics->GetOutputDataObject(2));
+    }
     return vtkSmartPointer<vtkTable>(vtkTable::SafeDownCast(metrics->GetOutputDataObject(0)));
   };
   vtkDataObject* reference = r.Reference ? r.Reference.Get()
     : r.FromInput                         ? r.InputTriangles.Get()
                                           : r.Input.Data.Get();
-  r.MetricsInput = measure(reference, &r.Histogram);
+  r.MetricsInput = measure(reference, &r.Histogram, &r.AreaHistogram);
   if (!r.FromInput || r.Reference)
   {
-    r.MetricsSurface = measure(r.Surface, nullptr);
+    r.MetricsSurface = measure(r.Surface, nullptr, nullptr);
   }
 }
 
@@ -901,6 +920,7 @@ std::string ParametersJson(const solt_cli::ResampleOptions& o, const RunResult& 
   params.Add("solt", r.Solt ? soltParams.Str() : std::string("null"))
     .Add("resampler", resamplerParams.Str())
     .Add("metrics", metricsParams.Str())
+    .Add("repair", Json::Bool(o.Repair))
     .Add("threads", r.Threads.Used)
     .AddString("smp_backend", r.Threads.Backend);
   return params.Str();
@@ -939,6 +959,43 @@ std::string TimingsJson(const RunResult& r, double totalBeforeJson)
     .Add("write", r.Time.Write)
     .Add("total_before_json", totalBeforeJson);
   return timings.Str();
+}
+
+//------------------------------------------------------------------------------
+// One-tuple field-data arrays as a JSON object of numbers.
+std::string FieldDataJson(vtkFieldData* fd)
+{
+  Json::Object o;
+  for (int a = 0; fd && a < fd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = fd->GetArray(a);
+    if (array && array->GetName() && array->GetNumberOfTuples() > 0)
+    {
+      o.Add(array->GetName(), array->GetComponent(0, 0));
+    }
+  }
+  return o.Str();
+}
+
+// The resampled points --repair left out of the mesh (in no triangle).
+vtkIdType DroppedPoints(const RunResult& r)
+{
+  vtkDataArray* a = r.Mesh ? r.Mesh->GetFieldData()->GetArray("DroppedPoints") : nullptr;
+  return a && a->GetNumberOfTuples() > 0 ? static_cast<vtkIdType>(a->GetTuple1(0)) : 0;
+}
+
+// The "repair" member: the input's and the mesh's topology counters, or null.
+std::string RepairJson(const RunResult& r)
+{
+  if (!r.InputCounters || !r.MeshCounters)
+  {
+    return "null";
+  }
+  Json::Object o;
+  o.Add("input", FieldDataJson(r.InputCounters))
+    .Add("mesh", FieldDataJson(r.MeshCounters))
+    .Add("dropped_points", static_cast<double>(DroppedPoints(r)));
+  return o.Str();
 }
 
 //------------------------------------------------------------------------------
@@ -1012,6 +1069,8 @@ std::string MetricsDocument(const solt_cli::ResampleOptions& o, const RunResult&
     .Add("metrics_vs_surface",
       r.MetricsSurface ? MetricsObject(r.MetricsSurface).Str() : std::string("null"))
     .Add("nearest_neighbor_histogram", HistogramArray(r.Histogram))
+    .Add("triangle_area_histogram", HistogramArray(r.AreaHistogram))
+    .Add("repair", RepairJson(r))
     .Add("timings_seconds", TimingsJson(r, totalBeforeJson))
     .Add("warnings", warnings + "]");
   return root.Str() + "\n";
@@ -1125,6 +1184,12 @@ void PrintSummary(const solt_cli::ResampleOptions& o, const RunResult& r,
   {
     std::cout << "  mesh: " << solt_cli::MeshSummary(r.Mesh) << "\n";
   }
+  if (r.InputCounters && r.MeshCounters)
+  {
+    std::cout << "  repair: input " << solt_cli::CountersSummary(r.InputCounters)
+              << "\n  repair: mesh " << solt_cli::CountersSummary(r.MeshCounters) << "; "
+              << DroppedPoints(r) << " resampled point(s) off the surface dropped\n";
+  }
   std::printf("  timings (s): read %.3f, SOLT %.3f, resample %.3f, remesh %.3f, metrics %.3f, "
               "picture %.3f, write %.3f, total %.3f (%d thread(s), %s)\n",
     t.Read, t.Solt, t.Resample, t.Remesh, t.Metrics, t.Picture, t.Write, totalTime, r.Threads.Used,
@@ -1179,8 +1244,13 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   r.Time.Resample = lap.Lap();
   if (!o.Mesh.empty())
   {
-    r.Mesh = solt_cli::RemeshCloud(r.Resampled, abortOnInterrupt);
+    r.Mesh = solt_cli::RemeshCloud(r.Resampled, abortOnInterrupt, o.MaxHoleEdges);
     CheckStage(capture, "remeshing");
+    if (o.Repair)
+    {
+      r.Mesh = solt_cli::DropUnusedPoints(r.Mesh);
+      r.MeshCounters = solt_cli::MeshCounters(r.Mesh);
+    }
     r.Time.Remesh = lap.Lap();
   }
   if (!o.Metrics.empty())

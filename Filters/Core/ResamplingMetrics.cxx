@@ -42,6 +42,41 @@ double MeanSquare(const LargeVector<double>& v)
   return v.empty() ? 0.0 : s / v.size();
 }
 
+// The smallest angle of triangle (a, b, c) in degrees: the one opposite the shortest edge,
+// by atan2 of the cross and dot products of the two edges around it (accurate for slivers).
+double SmallestAngle(const double* a, const double* b, const double* c)
+{
+  const double* corner[3] = { a, b, c };
+  double len2[3]; // squared length of the edge opposite corner k
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* p = corner[(k + 1) % 3];
+    const double* q = corner[(k + 2) % 3];
+    len2[k] = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+      (p[2] - q[2]) * (p[2] - q[2]);
+  }
+  const int k = static_cast<int>(std::min_element(len2, len2 + 3) - len2);
+  const double* o = corner[k];
+  const double* p = corner[(k + 1) % 3];
+  const double* q = corner[(k + 2) % 3];
+  const double u[3] = { p[0] - o[0], p[1] - o[1], p[2] - o[2] };
+  const double v[3] = { q[0] - o[0], q[1] - o[1], q[2] - o[2] };
+  const double cross[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
+  const double sine = std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+  const double cosine = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  return sine > 0.0 ? std::atan2(sine, cosine) * 180.0 / 3.14159265358979323846 : 0.0;
+}
+
+double TriangleArea(const double* a, const double* b, const double* c)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
+               z = u[0] * v[1] - u[1] * v[0];
+  return 0.5 * std::sqrt(x * x + y * y + z * z);
+}
+
 double Max(const LargeVector<double>& v)
 {
   double m = 0.0;
@@ -233,5 +268,59 @@ ResamplingMetricsValues ResamplingMetrics::Finish() const
     : nan;
   m.CompressionRatio = this->NRes > 0 ? static_cast<double>(this->NRef) / this->NRes : 0.0;
   return m;
+}
+//------------------------------------------------------------------------------
+TriangleQuality MeasureTriangles(const double* points, const std::int32_t* triangles,
+  std::int64_t nTriangles, int bins, double binWidth)
+{
+  TriangleQuality q;
+  q.BinWidth = binWidth;
+  q.AreaCounts.assign(static_cast<std::size_t>(std::max(bins, 1)), 0.0);
+  std::vector<double> areas;
+  areas.reserve(static_cast<std::size_t>(std::max<std::int64_t>(nTriangles, 0)));
+  double angleSum = 0.0, areaSum = 0.0;
+  std::int64_t above20 = 0, above30 = 0;
+  q.MinimumAngle = std::numeric_limits<double>::infinity();
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    const double* x[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = points + 3 * static_cast<std::size_t>(triangles[3 * t + k]);
+    }
+    const double angle = SmallestAngle(x[0], x[1], x[2]);
+    const double area = TriangleArea(x[0], x[1], x[2]);
+    if (!std::isfinite(angle) || !std::isfinite(area))
+    {
+      continue;
+    }
+    q.MinimumAngle = std::min(q.MinimumAngle, angle);
+    angleSum += angle;
+    above20 += angle > 20.0;
+    above30 += angle > 30.0;
+    areaSum += area;
+    areas.push_back(area);
+  }
+  q.Triangles = static_cast<std::int64_t>(areas.size());
+  if (q.Triangles == 0)
+  {
+    q.MinimumAngle = 0.0;
+    return q;
+  }
+  const double n = static_cast<double>(q.Triangles);
+  q.MeanMinimumAngle = angleSum / n;
+  q.Above20Percent = 100.0 * static_cast<double>(above20) / n;
+  q.Above30Percent = 100.0 * static_cast<double>(above30) / n;
+  q.MeanArea = areaSum / n;
+  if (q.MeanArea > 0.0 && binWidth > 0.0)
+  {
+    const double last = static_cast<double>(q.AreaCounts.size() - 1);
+    for (double area : areas)
+    {
+      const double u = area / q.MeanArea / binWidth; // compared in double, then converted
+      q.AreaCounts[static_cast<std::size_t>(u < last ? u : last)] += 1.0;
+    }
+  }
+  return q;
 }
 } // namespace solt

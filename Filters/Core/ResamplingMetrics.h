@@ -30,6 +30,11 @@
  *    rho = d_min / sqrt(2 A / (sqrt(3) N)) (A: reference surface area, N: result size;
  *    the denominator is the spacing of a perfect hexagonal packing of N points on A).
  *  - Compression ratio: reference points / result points.
+ *  - Triangle quality of a result that is a mesh (MeasureTriangles, the paper's Fig. 14):
+ *    the minimum angle of each triangle (the angle opposite its shortest edge), their
+ *    minimum, mean and the share above 20 and 30 degrees; the triangle areas relative to
+ *    their mean in fixed bins of width 0.1 from 0 to 3 (the last bin also holds every
+ *    larger ratio), so histograms of different meshes and sizes compare bin by bin.
  *
  * Stages are range functions (thread-safe, per-point slots); reductions are sequential in
  * index order, so results do not depend on the thread count.
@@ -77,6 +82,25 @@ struct DistanceHistogram
   double Width = 1.0;         ///< max / bins; 1 when every value is 0
   std::vector<double> Counts; ///< per bin (the max falls in the last)
 };
+
+/// Triangle quality of a mesh (MeasureTriangles). Angles in degrees.
+struct TriangleQuality
+{
+  std::int64_t Triangles = 0;        ///< measured (finite corners)
+  double MinimumAngle = 0.0;         ///< smallest minimum angle (0 without triangles)
+  double MeanMinimumAngle = 0.0;     ///< mean of the triangles' minimum angles
+  double Above20Percent = 0.0;       ///< share of triangles whose minimum angle is > 20
+  double Above30Percent = 0.0;       ///< ... > 30
+  double MeanArea = 0.0;             ///< mean triangle area
+  double BinWidth = 0.1;             ///< of the relative-area bins
+  std::vector<double> AreaCounts;    ///< triangles per bin of area / MeanArea
+};
+
+/// The quality of triangles (3 point ids each, in [0, n) of the 3n doubles `points`);
+/// `bins` bins of `binWidth` (defaults: 30 bins of 0.1, so 0 to 3 times the mean area, the
+/// last bin also holding every larger ratio; all zero when every triangle is degenerate).
+TriangleQuality MeasureTriangles(const double* points, const std::int32_t* triangles,
+  std::int64_t nTriangles, int bins = 30, double binWidth = 0.1);
 
 class ResamplingMetrics
 {

@@ -550,6 +550,187 @@ def write_mesh_obj_stl_ply(t):
     t.fails(2, "in.ply", "out.ply", "--mesh", "out.ply")      # the same file as the output
 
 
+def mesh_topology(faces, points):
+    """Counters of a triangle list on `points` vertices, computed here independently of
+    the tool: non-manifold edges (more than two triangles, or a direction used twice),
+    non-manifold vertices (an umbrella that is not one fan), boundary edges, components,
+    unused points and the Euler characteristic V - E + F of the used vertices."""
+    directed, undirected = {}, {}
+    for t, (a, b, c) in enumerate(faces):
+        for e in ((a, b), (b, c), (c, a)):
+            directed[e] = directed.get(e, 0) + 1
+            undirected.setdefault((min(e), max(e)), []).append(t)
+    bad_edges = {e for e, ts in undirected.items() if len(ts) > 2 or
+                 directed.get(e, 0) > 1 or directed.get((e[1], e[0]), 0) > 1}
+    around = {}
+    for t, f in enumerate(faces):
+        for v in f:
+            around.setdefault(v, []).append(t)
+    bad_vertices = 0
+    for v, ts in around.items():
+        # The fans of v: its triangles joined through the edges at v they share.
+        parent = {t: t for t in ts}
+
+        def find(x):
+            while parent[x] != x:
+                parent[x] = parent[parent[x]]
+                x = parent[x]
+            return x
+        for t in ts:
+            for w in faces[t]:
+                if w != v:
+                    for u in undirected[(min(v, w), max(v, w))]:
+                        parent[find(u)] = find(t)
+        bad_vertices += len({find(t) for t in ts}) > 1 or any(
+            (min(v, w), max(v, w)) in bad_edges for t in ts for w in faces[t] if w != v)
+    parent = list(range(points))
+
+    def root(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    for a, b, c in faces:
+        parent[root(a)] = root(b)
+        parent[root(b)] = root(c)
+    used = {v for f in faces for v in f}
+    return {"non_manifold_edges": len(bad_edges), "non_manifold_vertices": bad_vertices,
+            "boundary_edges": sum(1 for ts in undirected.values() if len(ts) == 1),
+            "components": len({root(v) for v in used}), "unused": points - len(used),
+            "euler": len(used) - len(undirected) + len(faces)}
+
+
+def defective_sphere(levels=3, cap=0.97):
+    """An icosphere made defective the ways real meshes are: a hole (a cap of vertices and
+    their faces removed), every 7th face flipped, every 11th duplicated, a non-manifold fin
+    (a third triangle on an edge, its apex off the sphere) and a self-intersecting face
+    (three far-apart vertices joined through the inside)."""
+    v, f = icosphere(levels)
+    keep = v[:, 2] < cap                                    # the cap above z = cap goes
+    new_id = np.cumsum(keep) - 1
+    f = [tuple(new_id[list(t)]) for t in f if keep[list(t)].all()]
+    v = v[keep]
+    f = [(a, c, b) if i % 7 == 0 else (a, b, c) for i, (a, b, c) in enumerate(f)]
+    f += [f[i] for i in range(0, len(f), 11)]
+    a, b = f[100][0], f[100][1]
+    v = np.vstack([v, 1.25 * (v[a] + v[b]) / 2.0])          # the fin's apex
+    f.append((a, b, len(v) - 1))
+    far = [int(np.argmax(v[:-1, k])) for k in range(3)]
+    f.append(tuple(far))                                    # through the inside
+    return v, np.array(f)
+
+
+@case
+def repair_a_defective_mesh(t):
+    v, f = defective_sphere()
+    write_ply(t.path("bad.ply"), v, None, f)
+    before = mesh_topology([tuple(x) for x in f], len(v))
+    print("input: %s" % before)
+    check(before["non_manifold_edges"] > 0 and before["boundary_edges"] > 0,
+          "the test mesh is defective (non-manifold edges and a hole)")
+    proc = t.ok("bad.ply", "out.xyz", "--repair", "--target", 1500, "--mesh", "fixed.obj",
+                "--metrics", "m.json", "--coverage-samples", 5000, "--volume", "off")
+    check("repair: input" in proc.stdout and "repair: mesh" in proc.stdout,
+          "the summary reports the input's defects and the mesh's counters")
+    rows = [l.split() for l in open(t.path("fixed.obj")) if l.strip()]
+    xyz = np.array([r[1:] for r in rows if r[0] == "v"], float)
+    faces = [tuple(int(x) - 1 for x in r[1:]) for r in rows if r[0] == "f"]
+    after = mesh_topology(faces, len(xyz))
+    print("repaired: %s" % after)
+    dropped = json.load(open(t.path("m.json")))["repair"]["dropped_points"]
+    check(len(xyz) + dropped == 1500 and dropped <= 3,
+          "the mesh is on the 1500 resampled points but the %d off the surface" % dropped)
+    check(after["non_manifold_edges"] == 0 and after["non_manifold_vertices"] == 0,
+          "no non-manifold edge or vertex")
+    check(after["boundary_edges"] == 0, "closed: the hole is filled")
+    check(after["components"] == 1 and after["euler"] == 2, "one component of genus 0")
+    check(after["unused"] == 0, "every resampled point is a vertex")
+    check(signed_volume(xyz, np.array(faces)) > 0.0, "oriented outward")
+    # The face through the inside leaves nothing (faces are ignored); the fin's apex is a
+    # vertex like any other, which the SOLT joins to the sphere: a small tent there.
+    off = np.abs(np.linalg.norm(xyz, axis=1) - 1.0) > 0.05
+    near_fin = np.linalg.norm(xyz - v[-1], axis=1) < 0.3
+    check(np.all(near_fin[off]) and off.sum() <= 10,
+          "only a few points near the fin's apex are off the sphere (%d)" % off.sum())
+    m = json.load(open(t.path("m.json")))
+    rep = m["repair"]
+    check(m["parameters"]["repair"] is True and m["surface_from"] == "solt",
+          "--repair resamples the SOLT of the vertices")
+    check(rep["input"]["NonManifoldEdges"] + rep["input"]["InconsistentEdges"] ==
+          before["non_manifold_edges"], "the tool's count of the input's bad edges (more than "
+          "two triangles, or one direction twice) is this test's (%s + %s vs %d)"
+          % (rep["input"]["NonManifoldEdges"], rep["input"]["InconsistentEdges"],
+             before["non_manifold_edges"]))
+    check(rep["input"]["InconsistentEdges"] > 0, "the flipped faces are counted")
+    seen, duplicates = set(), 0
+    for tri in f:
+        duplicates += tuple(sorted(tri)) in seen
+        seen.add(tuple(sorted(tri)))
+    check(duplicates > 0 and rep["input"]["DuplicateTriangles"] == duplicates,
+          "the %d duplicated faces are counted" % duplicates)
+    check(rep["input"]["BoundaryLoops"] >= 1, "the hole is counted")
+    for key in ("NonManifoldEdges", "InconsistentEdges", "NonManifoldVertices", "BoundaryLoops",
+                "UnusedPoints", "DuplicateTriangles", "DegenerateTriangles"):
+        check(rep["mesh"][key] == 0, "the repaired mesh has no %s" % key)
+    check(rep["mesh"]["Genus"] == 0 and rep["mesh"]["Components"] == 1, "genus 0, 1 component")
+    quality = m["metrics"]
+    check(quality["ResultTriangles"] == len(faces), "the metrics measured the mesh's triangles")
+    check(quality["MinimumAngleAbove30Percent"] <= quality["MinimumAngleAbove20Percent"],
+          "a share above 30 degrees is part of the share above 20")
+    check(quality["MinimumAngle"] > 0 and quality["MinimumAngleAbove20Percent"] > 95,
+          "the repaired mesh's triangles are well shaped (%.1f%% above 20 degrees)"
+          % quality["MinimumAngleAbove20Percent"])
+    hist = m["triangle_area_histogram"]
+    check(len(hist) == 30 and sum(b["Count"] for b in hist) == len(faces),
+          "30 relative-area bins holding every triangle")
+    check(sum(b["Count"] for b in hist if 0.5 <= b["BinLower"] < 1.5) > 0.9 * len(faces),
+          "blue-noise triangles: 90% within half the mean area of it")
+
+
+@case
+def repair_errors(t):
+    v, f = defective_sphere()
+    write_ply(t.path("bad.ply"), v, None, f)
+    check("--mesh" in t.fails(2, "bad.ply", "out.xyz", "--repair"), "--repair needs --mesh")
+    check("--surface-from input" in t.fails(2, "bad.ply", "out.xyz", "--repair", "--mesh",
+                                            "m.ply", "--surface-from", "input"),
+          "--repair excludes --surface-from input")
+    t.fails(2, "bad.ply", "out.xyz", "--repair", "--repair", "--mesh", "m.ply")
+    sphere_ply(t, "cloud.ply")                        # a point cloud: nothing to repair
+    check("nothing to repair" in t.fails(1, "cloud.ply", "out.xyz", "--repair", "--mesh",
+                                         "m.ply"), "a cloud has no faces to repair")
+    flat = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0.0]])
+    write_ply(t.path("flat.ply"), flat, None, np.array([[0, 1, 2], [1, 2, 3]]))
+    t.fails(1, "flat.ply", "out.xyz", "--repair", "--mesh", "m.ply")  # only zero-area faces
+    # Without --mesh no repair is reported; with it but without --repair, none either.
+    proc = t.ok("bad.ply", "out.xyz", "--target", 300, "--mesh", "m.ply", "--metrics", "m.json",
+                "--coverage-samples", 2000, "--volume", "off")
+    check("repair:" not in proc.stdout and json.load(open(t.path("m.json")))["repair"] is None,
+          "no repair report without --repair")
+    for bad in ("-1", "1001", "x"):
+        t.fails(2, "bad.ply", "out.xyz", "--mesh", "m.ply", "--max-hole-edges", bad)
+    check("--mesh" in t.fails(2, "bad.ply", "out.xyz", "--max-hole-edges", 20),
+          "--max-hole-edges needs --mesh")
+
+
+@case
+def repair_a_large_hole_with_max_hole_edges(t):
+    """A hole wider than 12 mesh edges stays open by default (it could be a true boundary)
+    and is filled with --max-hole-edges."""
+    v, f = defective_sphere(cap=0.85)
+    write_ply(t.path("bad.ply"), v, None, f)
+    loops = []
+    for extra in ([], ["--max-hole-edges", 100]):
+        t.ok("bad.ply", "out.xyz", "--repair", "--target", 1500, "--mesh", "fixed.ply",
+             "--metrics", "m.json", "--coverage-samples", 2000, "--volume", "off", *extra)
+        mesh = json.load(open(t.path("m.json")))["repair"]["mesh"]
+        check(mesh["NonManifoldEdges"] == 0 and mesh["NonManifoldVertices"] == 0 and
+              mesh["InconsistentEdges"] == 0, "manifold and oriented either way")
+        loops.append(mesh["BoundaryLoops"])
+    check(loops == [1, 0], "the hole stays open by default and is filled with "
+          "--max-hole-edges 100 (boundary loops %s)" % loops)
+
+
 def write_las_like_vtp(path, mesh=False):
     """The sphere cloud (or the icosphere mesh) with the point arrays of a LAS file (names
     and types of a LAS reader), values varying from point to point, and LAS field data."""

@@ -394,3 +394,140 @@ TEST(ResamplingMetricsVolume, OpenSurfacesAreFlaggedAndVolumeCanBeTurnedOff)
   EXPECT_TRUE(std::isnan(vtkDataArray::SafeDownCast(t->GetColumnByName("VolumeError"))->GetTuple1(0)));
   EXPECT_TRUE(std::isfinite(vtkDataArray::SafeDownCast(t->GetColumnByName("ChamferDistance"))->GetTuple1(0)));
 }
+
+namespace
+{
+// A mesh of the given points (x, y, z) and triangles.
+vtkSmartPointer<vtkPolyData> TriangleMesh(
+  const std::vector<double>& xyz, const std::vector<vtkIdType>& triangles)
+{
+  auto pd = solt_test::CloudOf(xyz);
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t t = 0; t < triangles.size(); t += 3)
+  {
+    polys->InsertNextCell(3, triangles.data() + t);
+  }
+  pd->SetPolys(polys);
+  return pd;
+}
+
+vtkTable* AreaHistogram(MetricsRun& run)
+{
+  return vtkTable::SafeDownCast(run.Filter->GetOutputDataObject(2));
+}
+
+double Column(vtkTable* t, const char* name, vtkIdType row)
+{
+  auto col = vtkDataArray::SafeDownCast(t->GetColumnByName(name));
+  EXPECT_NE(col, nullptr) << name;
+  return col ? col->GetTuple1(row) : std::numeric_limits<double>::quiet_NaN();
+}
+}
+
+TEST(ResamplingMetricsTriangles, ARightTriangleGridHas45DegreesAndEqualAreas)
+{
+  auto grid = UnitSquareMesh(11);
+  MetricsRun run(grid, grid);
+  EXPECT_EQ(run.Errors + run.Warnings, 0);
+  EXPECT_EQ(run.Get("ResultTriangles"), 200.0);
+  EXPECT_NEAR(run.Get("MinimumAngle"), 45.0, 1e-9);
+  EXPECT_NEAR(run.Get("MeanMinimumAngle"), 45.0, 1e-9);
+  EXPECT_EQ(run.Get("MinimumAngleAbove20Percent"), 100.0);
+  EXPECT_EQ(run.Get("MinimumAngleAbove30Percent"), 100.0);
+  EXPECT_NEAR(run.Get("MeanTriangleArea"), 0.5 * 0.1 * 0.1, 1e-12);
+  vtkTable* h = AreaHistogram(run);
+  ASSERT_EQ(h->GetNumberOfRows(), 30);
+  double total = 0.0;
+  for (vtkIdType b = 0; b < 30; ++b)
+  {
+    total += Column(h, "Count", b);
+    EXPECT_NEAR(Column(h, "BinLower", b), 0.1 * b, 1e-12);
+  }
+  EXPECT_EQ(total, 200.0);
+  // Every area is the mean (a ratio of 1 to rounding): bin [0.9, 1) or [1, 1.1).
+  EXPECT_EQ(Column(h, "Count", 9) + Column(h, "Count", 10), 200.0);
+  EXPECT_NEAR(Column(h, "Fraction", 9) + Column(h, "Fraction", 10), 1.0, 1e-12);
+}
+
+TEST(ResamplingMetricsTriangles, KnownAreasAndAnglesFillTheirBins)
+{
+  // Areas 0.55 and 1.45 (mean 1: ratios in bins 5 and 14), minimum angles atan(1 / 1.1)
+  // and atan(1 / 2.9); a third triangle 100x the others lands in the last bin.
+  const double pi = 3.14159265358979323846;
+  auto two = TriangleMesh({ 0, 0, 0, 1.1, 0, 0, 0, 1, 0, 3, 0, 0, 5.9, 0, 0, 3, 1, 0 },
+    { 0, 1, 2, 3, 4, 5 });
+  MetricsRun run(two, two);
+  EXPECT_EQ(run.Get("ResultTriangles"), 2.0);
+  EXPECT_NEAR(run.Get("MinimumAngle"), std::atan(1.0 / 2.9) * 180.0 / pi, 1e-9);
+  EXPECT_NEAR(run.Get("MeanMinimumAngle"),
+    0.5 * (std::atan(1.0 / 1.1) + std::atan(1.0 / 2.9)) * 180.0 / pi, 1e-9);
+  EXPECT_EQ(run.Get("MinimumAngleAbove20Percent"), 50.0);
+  EXPECT_EQ(run.Get("MinimumAngleAbove30Percent"), 50.0);
+  EXPECT_NEAR(run.Get("MeanTriangleArea"), 1.0, 1e-12);
+  vtkTable* h = AreaHistogram(run);
+  for (vtkIdType b = 0; b < h->GetNumberOfRows(); ++b)
+  {
+    EXPECT_EQ(Column(h, "Count", b), (b == 5 || b == 14) ? 1.0 : 0.0) << "bin " << b;
+  }
+  auto three = TriangleMesh({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 100, 0, 1, 0, 2, 1 },
+    { 0, 1, 2, 3, 4, 5 }); // areas 0.5 and 100: ratios 0.01 and 1.99
+  auto skewed = TriangleMesh({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 2,
+                               1, 0, 2, 0, 1, 2, 0, 0, 3, 1000, 0, 3, 0, 1, 3 },
+    { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11 }); // 0.5, 0.5, 0.5, 500: mean 125.375
+  MetricsRun runSkewed(skewed, skewed);
+  vtkTable* hs = AreaHistogram(runSkewed);
+  ASSERT_EQ(hs->GetNumberOfRows(), 30);
+  EXPECT_EQ(Column(hs, "Count", 0), 3.0);  // 0.004 of the mean
+  EXPECT_EQ(Column(hs, "Count", 29), 1.0); // 3.99 of the mean: the last bin holds it
+  MetricsRun runThree(three, three);
+  EXPECT_EQ(Column(AreaHistogram(runThree), "Count", 0), 1.0);
+  EXPECT_EQ(Column(AreaHistogram(runThree), "Count", 19), 1.0);
+}
+
+TEST(ResamplingMetricsTriangles, ACloudResultHasNoTriangleQuality)
+{
+  auto grid = UnitSquareMesh(6);
+  MetricsRun run(grid, solt_test::CloudOf(solt_test::PlaneGrid(6, 0.2)));
+  EXPECT_EQ(run.Errors, 0);
+  EXPECT_EQ(run.Get("ResultTriangles"), 0.0);
+  EXPECT_TRUE(std::isnan(run.Get("MinimumAngle")));
+  EXPECT_TRUE(std::isnan(run.Get("MinimumAngleAbove20Percent")));
+  EXPECT_TRUE(std::isnan(run.Get("MeanTriangleArea")));
+  EXPECT_EQ(AreaHistogram(run)->GetNumberOfRows(), 0);
+  // The point metrics do not depend on whether the result carries triangles.
+  MetricsRun meshRun(grid, grid);
+  MetricsRun cloudRun(grid, solt_test::CloudOf(solt_test::PlaneGrid(6, 0.2)));
+  EXPECT_EQ(meshRun.Get("ResultPoints"), cloudRun.Get("ResultPoints"));
+  EXPECT_NEAR(meshRun.Get("ChamferDistance"), cloudRun.Get("ChamferDistance"), 1e-12);
+}
+
+TEST(ResamplingMetricsBadInput, DegenerateAndNaNTrianglesOfAMeshResult)
+{
+  // A flat (collinear) triangle counts with a minimum angle of 0; a triangle on a NaN
+  // point is left out with the point's warning.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto mesh = TriangleMesh({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 2, 0, 0, nan, 0, 0 },
+    { 0, 1, 2, 0, 1, 3, 0, 2, 4 });
+  auto reference = UnitSquareMesh(4);
+  MetricsRun run(reference, mesh);
+  EXPECT_EQ(run.Errors, 0);
+  EXPECT_EQ(run.Warnings, 1);
+  EXPECT_EQ(run.Get("ResultTriangles"), 2.0);
+  EXPECT_EQ(run.Get("MinimumAngle"), 0.0);
+  EXPECT_EQ(run.Get("MinimumAngleAbove20Percent"), 50.0);
+  vtkTable* h = AreaHistogram(run);
+  EXPECT_EQ(Column(h, "Count", 0), 1.0);  // the flat triangle: area 0
+  // 0.5 of a mean of 0.25: a ratio of 2, on the edge of bins 19 and 20 to rounding.
+  EXPECT_EQ(Column(h, "Count", 19) + Column(h, "Count", 20), 1.0);
+  // Only degenerate triangles: a mean area of 0, every bin empty, no division by zero.
+  auto flat = TriangleMesh({ 0, 0, 0, 1, 0, 0, 2, 0, 0 }, { 0, 1, 2 });
+  MetricsRun flatRun(reference, flat);
+  EXPECT_EQ(flatRun.Get("ResultTriangles"), 1.0);
+  EXPECT_EQ(flatRun.Get("MeanTriangleArea"), 0.0);
+  double total = 0.0;
+  for (vtkIdType b = 0; b < AreaHistogram(flatRun)->GetNumberOfRows(); ++b)
+  {
+    total += Column(AreaHistogram(flatRun), "Count", b);
+  }
+  EXPECT_EQ(total, 0.0);
+}

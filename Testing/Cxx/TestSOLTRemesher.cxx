@@ -398,3 +398,85 @@ TEST(SOLTRemesher, ReportsProgressAndHonoursAbort)
   EXPECT_EQ(r.Filter->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(r.Filter->GetOutput()->GetNumberOfPoints(), cloud->GetNumberOfPoints());
 }
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> PolyOf(
+  const std::vector<double>& xyz, const std::vector<vtkIdType>& tris)
+{
+  auto pd = solt_test::CloudOf(xyz);
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t t = 0; t + 2 < tris.size(); t += 3)
+  {
+    polys->InsertNextCell(3, tris.data() + t);
+  }
+  pd->SetPolys(polys);
+  return pd;
+}
+
+double Count(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* a = fd->GetArray(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a ? a->GetTuple1(0) : -1.0;
+}
+}
+
+TEST(SOLTRemesherTopology, CountsTheDefectsOfAnyMesh)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(2);
+  std::vector<vtkIdType> tris(sphere.Triangles.begin(), sphere.Triangles.end());
+  vtkNew<vtkFieldData> clean;
+  ASSERT_TRUE(vtkSOLTRemesher::ComputeTopology(PolyOf(sphere.Points, tris), clean));
+  for (const char* name : { "NonManifoldEdges", "InconsistentEdges", "NonManifoldVertices",
+         "BoundaryLoops", "UnusedPoints", "DuplicateTriangles", "DegenerateTriangles" })
+  {
+    EXPECT_EQ(Count(clean, name), 0.0) << name;
+  }
+  EXPECT_EQ(Count(clean, "Genus"), 0.0);
+  EXPECT_EQ(Count(clean, "Components"), 1.0);
+  EXPECT_EQ(Count(clean, "Triangles"), static_cast<double>(tris.size() / 3));
+
+  // One face flipped: its three edges run the same way as their neighbours'.
+  auto flipped = tris;
+  std::swap(flipped[1], flipped[2]);
+  vtkNew<vtkFieldData> f;
+  vtkSOLTRemesher::ComputeTopology(PolyOf(sphere.Points, flipped), f);
+  EXPECT_EQ(Count(f, "InconsistentEdges"), 3.0);
+  EXPECT_EQ(Count(f, "NonManifoldEdges"), 0.0);
+
+  // One face duplicated (reversed), the last removed (a hole on the octahedron's opposite
+  // face, away from the duplicate), one degenerate, one stray point.
+  auto defects = tris;
+  defects.insert(defects.end(), { tris[5], tris[4], tris[3] });
+  defects.erase(defects.begin() + static_cast<std::ptrdiff_t>(tris.size()) - 3,
+    defects.begin() + static_cast<std::ptrdiff_t>(tris.size())); // the last: far from the first
+  defects.insert(defects.end(), { tris[9], tris[9], tris[10] });
+  auto points = sphere.Points;
+  points.insert(points.end(), { 5.0, 5.0, 5.0 });
+  vtkNew<vtkFieldData> d;
+  vtkSOLTRemesher::ComputeTopology(PolyOf(points, defects), d);
+  EXPECT_EQ(Count(d, "DuplicateTriangles"), 1.0);
+  EXPECT_EQ(Count(d, "NonManifoldEdges"), 3.0); // the duplicate's edges have 3 triangles
+  EXPECT_EQ(Count(d, "DegenerateTriangles"), 1.0);
+  EXPECT_EQ(Count(d, "UnusedPoints"), 1.0);
+  EXPECT_GE(Count(d, "BoundaryLoops"), 1.0);
+}
+
+TEST(SOLTRemesherBadInput, TopologyOfEmptyOrInvalidMeshes)
+{
+  vtkNew<vtkFieldData> none;
+  EXPECT_FALSE(vtkSOLTRemesher::ComputeTopology(nullptr, nullptr));
+  EXPECT_TRUE(vtkSOLTRemesher::ComputeTopology(nullptr, none)); // no mesh: all zero
+  EXPECT_EQ(Count(none, "Triangles"), 0.0);
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkFieldData> e;
+  EXPECT_TRUE(vtkSOLTRemesher::ComputeTopology(empty, e));
+  EXPECT_EQ(Count(e, "Components"), 0.0);
+  // Ids outside the points are skipped, not read.
+  vtkNew<vtkFieldData> bad;
+  EXPECT_TRUE(vtkSOLTRemesher::ComputeTopology(
+    PolyOf({ 0, 0, 0, 1, 0, 0, 0, 1, 0 }, { 0, 1, 2, 0, 1, 7, -1, 0, 1 }), bad));
+  EXPECT_EQ(Count(bad, "Triangles"), 1.0);
+  EXPECT_EQ(Count(bad, "BoundaryLoops"), 1.0);
+}
