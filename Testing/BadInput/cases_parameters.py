@@ -46,6 +46,7 @@ OUT_OF_RANGE = [
     ("--denoise", ["maybe"]),
     ("--denoise-strength", ["-0.5", "11", "nan", "inf"]),
     ("--denoise-iterations", ["0", "11", "1.5"]),
+    ("--max-hole-edges", ["-1", "1001", "1.5", "x"]),
 ]
 # Options that need another option.
 NEEDS = {"--feature-angle": ["--feature-aware", "on"], "--feature-density": ["--feature-aware", "on"],
@@ -54,7 +55,8 @@ NEEDS = {"--feature-angle": ["--feature-aware", "on"], "--feature-density": ["--
          "--densify": ["--surface-from", "solt"],
          "--denoise-strength": ["--denoise", "on"], "--denoise-iterations": ["--denoise", "on"],
          "--coverage-samples": ["--metrics", "m.json"], "--histogram-bins": ["--metrics", "m.json"],
-         "--volume-resolution": ["--metrics", "m.json"], "--volume-neighbors": ["--metrics", "m.json"]}
+         "--volume-resolution": ["--metrics", "m.json"], "--volume-neighbors": ["--metrics", "m.json"],
+         "--max-hole-edges": ["--mesh", "m.obj"]}
 
 
 def _name(option, value):
