@@ -48,4 +48,37 @@ check(angles is not None and angles.GetNumberOfTuples() == mesh.GetNumberOfPolys
       angles.GetRange()[0] > 5.0, "MinimumAngle per triangle, no sliver")
 check(mesh.GetCellData().GetArray("Area") is not None, "Area per triangle")
 check(remesher.GetCandidateTime() > 0.0, "step timings are reported")
+
+# The static topology counters, on the remesh and on the input mesh (fandisk is closed).
+from vtkmodules.vtkCommonDataModel import vtkFieldData  # noqa: E402
+counts = vtkFieldData()
+check(solt.vtkSOLTRemesher.ComputeTopology(mesh, counts), "ComputeTopology from Python")
+check(counts.GetArray("NonManifoldEdges").GetValue(0) == 0 and
+      counts.GetArray("InconsistentEdges").GetValue(0) == 0 and
+      counts.GetArray("Triangles").GetValue(0) == mesh.GetNumberOfPolys(),
+      "the remesh's own counters: manifold, oriented, every triangle")
+reader.Update()
+input_counts = vtkFieldData()
+solt.vtkSOLTRemesher.ComputeTopology(reader.GetOutput(), input_counts)
+check(input_counts.GetArray("Genus").GetValue(0) == 0.0 and
+      input_counts.GetArray("BoundaryLoops").GetValue(0) == 0, "fandisk.ply: genus 0, closed")
+
+# The metrics of the remesh: its triangle quality and the relative-area histogram.
+metrics = solt.vtkResamplingMetrics()
+metrics.SetReferenceConnection(reader.GetOutputPort())
+metrics.SetResultData(mesh)
+metrics.SetComputeVolume(False)
+metrics.SetCoverageSamples(5000)
+metrics.Update()
+table = metrics.GetOutputDataObject(0)
+column = lambda name: table.GetColumnByName(name).GetValue(0)  # noqa: E731
+check(column("ResultTriangles") == mesh.GetNumberOfPolys(), "the metrics see the triangles")
+check(abs(column("MinimumAngle") - angles.GetRange()[0]) < 1e-3,
+      "the metrics' minimum angle is the remesher's MinimumAngle minimum")
+check(column("MinimumAngleAbove30Percent") <= column("MinimumAngleAbove20Percent") <= 100.0,
+      "angle shares ordered")
+areas = metrics.GetOutputDataObject(2)
+total = sum(areas.GetColumnByName("Count").GetValue(b) for b in range(areas.GetNumberOfRows()))
+check(areas.GetNumberOfRows() == 30 and total == mesh.GetNumberOfPolys(),
+      "30 relative-area bins holding every triangle")
 sys.exit(1 if failures else 0)
