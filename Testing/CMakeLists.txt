@@ -238,6 +238,15 @@ if (NOT SOLT_ENABLE_SANITIZERS)
       "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${SOLT_TEST_OUTPUT_DIR}/benchmark-smoke")
   set_tests_properties(Benchmark.SuiteSmoke PROPERTIES LABELS "benchmark" TIMEOUT 300
     ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  # The remesh benchmark (scripts/benchmark-remesh.sh) on the bundled eight.ply, 2,000
+  # points: ours, Open3D ball pivoting and Poisson, the report and the generated docs.
+  if (SOLT_BUILD_BENCHMARKS)
+    add_test(NAME Benchmark.RemeshSmoke
+      COMMAND "${SOLT_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/Remesh/smoke_test.py"
+        "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${SOLT_TEST_OUTPUT_DIR}/remesh-smoke")
+    set_tests_properties(Benchmark.RemeshSmoke PROPERTIES LABELS "benchmark" TIMEOUT 300
+      ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  endif ()
 endif ()
 
 add_test(NAME Layout.CoreIsVTKFree

@@ -57,6 +57,10 @@ std::vector<solt::Index> TriangleList(vtkPolyData* mesh)
 {
   std::vector<solt::Index> tris;
   vtkCellArray* polys = mesh->GetPolys();
+  if (!polys) // an unreadable or empty peer mesh
+  {
+    return tris;
+  }
   vtkIdType npts;
   const vtkIdType* ids;
   for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
@@ -275,13 +279,18 @@ void AppendJson(const std::string& file, const std::string& dataset, const std::
     return;
   }
   std::ofstream out(file, std::ios::app);
+  auto number = [](double v) { // JSON has no infinity (a peer's empty mesh) nor NaN
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.6g", v);
+    return std::isfinite(v) ? std::string(text) : std::string("null");
+  };
   char line[1024];
   std::snprintf(line, sizeof(line),
     "{\"dataset\": \"%s\", \"method\": \"%s\", \"points\": %lld, \"spacing\": %.9g, "
     "\"seconds\": %.6f, \"truth\": {\"genus\": %g, \"loops\": %lld, \"components\": %lld}, "
     "\"triangles\": %lld, \"genus\": %g, \"loops\": %lld, \"components\": %lld, "
     "\"non_manifold_edges\": %lld, \"non_manifold_vertices\": %lld, \"unused\": %lld, "
-    "\"hausdorff_h\": %.6g, \"hausdorff_to_mesh_h\": %.6g, \"hausdorff_from_mesh_h\": %.6g, "
+    "\"hausdorff_h\": %s, \"hausdorff_to_mesh_h\": %s, \"hausdorff_from_mesh_h\": %s, "
     "\"min_angle\": %.4g, \"above20\": %.4g, \"above30\": %.4g}\n",
     dataset.c_str(), method.c_str(), static_cast<long long>(points), h, seconds, truth.Genus,
     static_cast<long long>(truth.BoundaryLoops), static_cast<long long>(truth.Components),
@@ -290,8 +299,9 @@ void AppendJson(const std::string& file, const std::string& dataset, const std::
     static_cast<long long>(m.Topology.NonManifoldEdges),
     static_cast<long long>(m.Topology.NonManifoldVertices),
     static_cast<long long>(points - m.Topology.UsedPoints),
-    std::max(m.HausdorffToMesh, m.HausdorffFromMesh) / h, m.HausdorffToMesh / h,
-    m.HausdorffFromMesh / h, m.MinAngle, m.Above20, m.Above30);
+    number(std::max(m.HausdorffToMesh, m.HausdorffFromMesh) / h).c_str(),
+    number(m.HausdorffToMesh / h).c_str(), number(m.HausdorffFromMesh / h).c_str(), m.MinAngle,
+    m.Above20, m.Above30);
   out << line;
 }
 

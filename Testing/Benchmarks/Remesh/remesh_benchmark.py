@@ -85,6 +85,14 @@ def read_rows(path):
         return [json.loads(line) for line in f if line.strip()]
 
 
+def write_mesh(o3d, path, mesh):
+    """A peer's mesh; an empty one (Open3D writes none) is measured as absent: 0 triangles."""
+    if os.path.exists(path):
+        os.remove(path)  # never measure a previous run's file
+    if len(mesh.triangles) > 0:
+        o3d.io.write_triangle_mesh(path, mesh)
+
+
 def open3d_peers(args, name, work, measure):
     """Ball pivoting and Poisson on NAME-points.ply; each mesh measured."""
     import numpy as np
@@ -100,7 +108,7 @@ def open3d_peers(args, name, work, measure):
         pcd, o3d.utility.DoubleVector([1.5 * spacing, 3.0 * spacing]))
     seconds = time.perf_counter() - t0
     out = os.path.join(work, name + "-open3d-bpa.ply")
-    o3d.io.write_triangle_mesh(out, bpa)
+    write_mesh(o3d, out, bpa)
     measure(out, "open3d-bpa", seconds)
     for depth in args.depth_list:
         t0 = time.perf_counter()
@@ -110,7 +118,7 @@ def open3d_peers(args, name, work, measure):
         mesh.remove_vertices_by_mask(density < np.quantile(density, 0.01))
         seconds = time.perf_counter() - t0
         out = os.path.join(work, "%s-open3d-poisson-d%d.ply" % (name, depth))
-        o3d.io.write_triangle_mesh(out, mesh)
+        write_mesh(o3d, out, mesh)
         measure(out, "open3d-poisson-d%d" % depth, seconds)
 
 
