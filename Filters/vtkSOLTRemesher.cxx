@@ -214,6 +214,7 @@ bool vtkSOLTRemesher::Remesh(
   options.GapEdges = this->GapEdges;
   options.TriangleGuard = this->TriangleGuard;
   options.MaximumHoleEdges = this->MaximumHoleEdges;
+  options.HoleEmptyRadius = this->HoleEmptyRadius;
   options.InsertUnusedPoints = this->InsertUnusedPoints;
   auto warn = [this](const std::string& text) { vtkWarningMacro(<< text); };
   auto fail = [this](const std::string& text) { vtkErrorMacro(<< text); };
@@ -343,6 +344,7 @@ void vtkSOLTRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GapEdges: " << this->GapEdges << "\n";
   os << indent << "TriangleGuard: " << this->TriangleGuard << "\n";
   os << indent << "MaximumHoleEdges: " << this->MaximumHoleEdges << "\n";
+  os << indent << "HoleEmptyRadius: " << this->HoleEmptyRadius << "\n";
   os << indent << "InsertUnusedPoints: " << (this->InsertUnusedPoints ? "On" : "Off") << "\n";
   os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "NumberOfNonManifoldVertices: " << this->NumberOfNonManifoldVertices << "\n";

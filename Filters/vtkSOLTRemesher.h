@@ -17,7 +17,10 @@
  * vertex whose umbrella splits into several fans keeps its largest; fragments (pieces of
  * at most 10 triangles, under 1% of the mesh) are removed; boundary loops of at most
  * `MaximumHoleEdges` edges (default 12, range 0..1000, 0: no hole filling) are filled by
- * ear cutting unless they bound the surface from outside (a flat disc keeps its rim); with
+ * ear cutting unless they bound the surface from outside (a flat disc keeps its rim) or
+ * enclose an empty disc: a loop whose centroid is farther than `HoleEmptyRadius` (default
+ * 1, range 0..1000, 0: off) spacings from every point is a true hole of the sampled
+ * surface, since blue noise leaves no gap that wide; with
  * `InsertUnusedPoints` (default on) each point still in no triangle is inserted into the
  * nearest triangle or joined to the nearest boundary edge; closed components are oriented
  * outward (positive signed volume), open ones like the input `Normals` when present. The
@@ -111,6 +114,14 @@ public:
   ///@}
 
   ///@{
+  /// A boundary loop whose centroid lies farther than this many spacings (its vertices'
+  /// mean nearest-neighbour distance) from every point is a true hole and stays open
+  /// (default 1; 0: every loop up to MaximumHoleEdges is filled, as a repair wants).
+  vtkSetClampMacro(HoleEmptyRadius, double, 0.0, 1000.0);
+  vtkGetMacro(HoleEmptyRadius, double);
+  ///@}
+
+  ///@{
   /// Insert the points left in no triangle into the mesh (default on).
   vtkSetMacro(InsertUnusedPoints, bool);
   vtkGetMacro(InsertUnusedPoints, bool);
@@ -166,6 +177,7 @@ protected:
   int GapEdges = 2;
   double TriangleGuard = 2.0;
   int MaximumHoleEdges = 12;
+  double HoleEmptyRadius = 1.0;
   bool InsertUnusedPoints = true;
 
   vtkIdType NumberOfNonManifoldEdges = 0;

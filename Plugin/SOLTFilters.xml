@@ -387,6 +387,13 @@
         <Documentation>Boundary loops of at most this many edges are filled as holes (0: none). Longer loops are taken as true boundaries of the surface.</Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="HoleEmptyRadius" label="Hole Empty Radius"
+        command="SetHoleEmptyRadius" number_of_elements="1" default_values="1.0"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="1000.0" />
+        <Documentation>A boundary loop whose centroid is farther than this many spacings from every point encloses an empty disc, a true hole of the sampled surface, and stays open. 0 fills every loop up to Maximum Hole Edges (a repair).</Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="InsertUnusedPoints" label="Insert Unused Points"
         command="SetInsertUnusedPoints" number_of_elements="1" default_values="1"
         panel_visibility="advanced">

@@ -132,10 +132,14 @@ bool IsMeshOutputFormat(const std::string& ext)
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolyData> RemeshCloud(
-  vtkPolyData* cloud, vtkCommand* observer, int maximumHoleEdges)
+  vtkPolyData* cloud, vtkCommand* observer, int maximumHoleEdges, bool repair)
 {
   vtkNew<vtkSOLTRemesher> remesher;
   remesher->SetMaximumHoleEdges(maximumHoleEdges);
+  if (repair)
+  {
+    remesher->SetHoleEmptyRadius(0.0);
+  }
   if (observer)
   {
     remesher->AddObserver(vtkCommand::ProgressEvent, observer);

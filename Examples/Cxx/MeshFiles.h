@@ -32,10 +32,11 @@ namespace solt_cli
 /// Extensions `--mesh` accepts.
 bool IsMeshOutputFormat(const std::string& ext);
 
-/// The vtkSOLTRemesher of `cloud` (default parameters but MaximumHoleEdges, default 12;
-/// `observer` gets its progress events, and may abort it).
+/// The vtkSOLTRemesher of `cloud` (default parameters but MaximumHoleEdges, default 12,
+/// and, for a repair, HoleEmptyRadius 0: every hole up to that size is closed; `observer`
+/// gets its progress events, and may abort it).
 vtkSmartPointer<vtkPolyData> RemeshCloud(
-  vtkPolyData* cloud, vtkCommand* observer, int maximumHoleEdges = 12);
+  vtkPolyData* cloud, vtkCommand* observer, int maximumHoleEdges = 12, bool repair = false);
 
 /// `mesh` without the points in no triangle (--repair: stray points off the surface, a
 /// fin's tip); point and cell data follow, field data is kept with `UnusedPoints` 0 and

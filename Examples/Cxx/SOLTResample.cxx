@@ -1244,7 +1244,7 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
   r.Time.Resample = lap.Lap();
   if (!o.Mesh.empty())
   {
-    r.Mesh = solt_cli::RemeshCloud(r.Resampled, abortOnInterrupt, o.MaxHoleEdges);
+    r.Mesh = solt_cli::RemeshCloud(r.Resampled, abortOnInterrupt, o.MaxHoleEdges, o.Repair);
     CheckStage(capture, "remeshing");
     if (o.Repair)
     {
