@@ -26,6 +26,8 @@ root, build, out = sys.argv[1:4]
 METHODS = ["solt", "solt+relax", "open3d-poisson", "open3d-poisson-disk",
            "open3d-ball-pivoting", "open3d-voxel", "vtk-poisson-disk", "vtk-voxel-grid"]
 SURFACE_ONLY = ("PointToSurface", "SurfaceChamfer", "SurfaceArea", "RelativeRadius", "Volume")
+# Triangle quality of the result: NaN (or null) by contract when the result is a cloud.
+TRIANGLES_ONLY = ("MinimumAngle", "MeanMinimumAngle", "MeanTriangleArea")
 failures = []
 # Debian 12's VTK 9.1 (python3-vtk9, VTK mode) segfaults inside
 # vtkPoissonDiskSampler::RequestData on any cloud (ParaView's 9.2 does not): there the row
@@ -86,8 +88,10 @@ for method in METHODS:
     check(isinstance(r.get("peak_bytes"), int) and r["peak_bytes"] > 0,
           "%s: peak memory %r bytes" % (method, r.get("peak_bytes")))
     metrics = r.get("metrics") or {}
+    no_triangles = not metrics.get("ResultTriangles")
     bad = [k for k, v in metrics.items() if not (isinstance(v, (int, float)) and math.isfinite(v))
-           and not (v is None and r["kind"] == "cloud" and k.startswith(SURFACE_ONLY))]
+           and not (v is None and r["kind"] == "cloud" and k.startswith(SURFACE_ONLY))
+           and not (no_triangles and k.startswith(TRIANGLES_ONLY))]
     check(len(metrics) >= 10 and not bad,
           "%s: %d finite metrics (bad: %s)" % (method, len(metrics), ", ".join(bad) or "none"))
     for key in ("ChamferDistance", "Hausdorff99Distance", "Coverage", "Uniformity"):
