@@ -427,6 +427,19 @@ void PlanePairScores::ComputeScores(
     {
       continue;
     }
+    // A second cluster needs MinCluster points whose normals disagree with p's (the
+    // clustering's first step gives p's cluster every agreeing point): most points of
+    // smooth parts have fewer and no crease, without building the agreement table.
+    const double cosCluster = std::cos(20.0 / RadToDeg);
+    int disagreeing = 0;
+    for (int a = 1; a < count && disagreeing < MinCluster; ++a)
+    {
+      disagreeing += !(std::abs(nrm[0].dot(nrm[a])) > cosCluster);
+    }
+    if (disagreeing < MinCluster)
+    {
+      continue;
+    }
     const Crease full = FindCrease(count, x, nrm, lead);
     if (full.Deviation <= 0.0)
     {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "Morton.h"
+
 namespace solt
 {
 namespace
@@ -13,17 +15,18 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr std::int64_t kLeafSize = 8;
 constexpr double kOpenFactor = 2.0; // open a node seen from closer than 2 radii
 constexpr std::int64_t kTriData = 7;  // per triangle: centroid, weight x area vector, area
-constexpr int kParallelDepth = 4;     // 16 subtrees built in parallel
+constexpr std::int64_t kBlock = 2;    // EvaluateAll's coarse blocks: 2^3 cells
 
 inline const double* P(const double* points, std::int32_t i)
 {
   return points + 3 * static_cast<std::int64_t>(i);
 }
 
-// The number of nodes of the tree over m triangles (median splits, leaves of kLeafSize).
-std::int64_t SubtreeNodes(std::int64_t m)
+// The class of a winding number for EvaluateAll's fill: 0 |w| < 0.15, 1 w > 0.85, 2 w <
+// -0.85, 3 otherwise (a margin of 0.1 from Finish's ambiguity bounds 1/4 and 3/4).
+int WindingClass(double w)
 {
-  return m > kLeafSize ? 1 + SubtreeNodes(m / 2) + SubtreeNodes(m - m / 2) : 1;
+  return std::fabs(w) < 0.15 ? 0 : (w > 0.85 ? 1 : (w < -0.85 ? 2 : 3));
 }
 
 //------------------------------------------------------------------------------
@@ -116,38 +119,49 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
   {
     return;
   }
+  // Per triangle, computed once for every node: centroid, weight x area vector, area.
+  std::vector<double> data(static_cast<std::size_t>(kTriData * nTriangles));
+  auto triangleData = [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t t = begin; t < end; ++t)
+    {
+      double* tri = &data[kTriData * t];
+      const std::int32_t* v = triangles + 3 * t;
+      const double *a = P(points, v[0]), *b = P(points, v[1]), *e = P(points, v[2]);
+      for (int j = 0; j < 3; ++j)
+      {
+        tri[j] = (a[j] + b[j] + e[j]) / 3.0;
+      }
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
+      const double n[3] = { 0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]),
+        0.5 * (u[0] * w[1] - u[1] * w[0]) };
+      const double weight = weights ? weights[t] : 1.0;
+      for (int j = 0; j < 3; ++j)
+      {
+        tri[3 + j] = weight * n[j];
+      }
+      tri[6] = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    }
+  };
+  if (execution)
+  {
+    execution->For(0, nTriangles, triangleData);
+  }
+  else
+  {
+    triangleData(0, nTriangles);
+  }
   double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
   double hi[3] = { -lo[0], -lo[1], -lo[2] };
-  // Per triangle, computed once for every node: centroid, weight x area vector, area.
-  std::vector<double> data(static_cast<std::size_t>(kTriData * nTriangles));
-  for (std::int64_t t = 0; t < nTriangles; ++t)
+  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
   {
-    double* tri = &data[kTriData * t];
+    const double* x = P(points, triangles[i]);
     for (int j = 0; j < 3; ++j)
     {
-      double s = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const double x = P(points, triangles[3 * t + k])[j];
-        lo[j] = std::min(lo[j], x);
-        hi[j] = std::max(hi[j], x);
-        s += x;
-      }
-      tri[j] = s / 3.0;
+      lo[j] = std::min(lo[j], x[j]);
+      hi[j] = std::max(hi[j], x[j]);
     }
-    const std::int32_t* v = triangles + 3 * t;
-    const double *a = P(points, v[0]), *b = P(points, v[1]), *e = P(points, v[2]);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
-    const double n[3] = { 0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]),
-      0.5 * (u[0] * w[1] - u[1] * w[0]) };
-    const double weight = weights ? weights[t] : 1.0;
-    for (int j = 0; j < 3; ++j)
-    {
-      tri[3 + j] = weight * n[j];
-    }
-    tri[6] = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   }
   const double longest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
   if (!(longest > 0.0))
@@ -164,118 +178,150 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
   this->NCells = this->Dims[0] * this->Dims[1] * this->Dims[2];
   this->W.assign(static_cast<std::size_t>(this->NCells), 0.0f);
 
+  // The triangles in the Morton order of their centroids, ties by id (deterministic).
+  const double inv = static_cast<double>(MortonMaxCell) / longest;
+  std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(static_cast<std::size_t>(nTriangles));
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    keyed[t] = { MortonCode(&data[kTriData * t], lo, inv), t };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint64_t> codes(static_cast<std::size_t>(nTriangles));
   this->Order.resize(static_cast<std::size_t>(nTriangles));
-  for (std::int64_t t = 0; t < nTriangles; ++t)
+  for (std::int64_t i = 0; i < nTriangles; ++i)
   {
-    this->Order[t] = t;
+    codes[i] = keyed[i].first;
+    this->Order[i] = keyed[i].second;
   }
-  std::vector<double> centroids(static_cast<std::size_t>(3 * nTriangles)); // compact keys
-  for (std::int64_t t = 0; t < nTriangles; ++t)
-  {
-    std::copy(&data[kTriData * t], &data[kTriData * t] + 3, &centroids[3 * t]);
-  }
-  std::vector<std::pair<double, std::int64_t>> keys(static_cast<std::size_t>(nTriangles));
-  // Nodes in preorder (a node, its left subtree, its right subtree): the ids follow from
-  // the sizes alone, so the subtrees below the top levels are built in parallel into
-  // their own slots, the same tree as a sequential build.
-  this->Nodes.assign(static_cast<std::size_t>(SubtreeNodes(nTriangles)), Node());
-  const BuildData in{ &data, &centroids, &keys };
-  std::vector<Subtree> deferred;
-  this->Build({ 0, nTriangles, 0 }, in, execution ? kParallelDepth : -1,
-    execution ? &deferred : nullptr);
-  if (!deferred.empty())
-  {
-    execution->For(0, static_cast<std::int64_t>(deferred.size()),
-      [&](std::int64_t b, std::int64_t e) {
-        for (std::int64_t k = b; k < e; ++k)
-        {
-          this->Build(deferred[k], in, -1, nullptr);
-        }
-      },
-      1);
-  }
+  std::vector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
+  this->Nodes.reserve(static_cast<std::size_t>(4 * (nTriangles / kLeafSize + 1)));
+  std::vector<double> boxes; // 6 per node: the box of its vertices
+  boxes.reserve(6 * this->Nodes.capacity());
+  this->Build(0, nTriangles, codes, data, boxes);
 }
 
 //------------------------------------------------------------------------------
-void WindingNumberVolume::Build(
-  const Subtree& at, const BuildData& in, int depth, std::vector<Subtree>* deferred)
+std::int32_t WindingNumberVolume::Build(std::int64_t begin, std::int64_t end,
+  const std::vector<std::uint64_t>& codes, const std::vector<double>& data,
+  std::vector<double>& boxes)
 {
-  if (deferred && depth == 0)
-  {
-    deferred->push_back(at);
-    return;
-  }
-  const std::int64_t begin = at.Begin, end = at.End;
-  const std::vector<double>& data = *in.Data;
-  const std::vector<double>& centroids = *in.Centroids;
-  std::vector<std::pair<double, std::int64_t>>& keys = *in.Keys;
+  const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
+  this->Nodes.emplace_back();
+  boxes.resize(boxes.size() + 6);
   Node node;
   node.Begin = begin;
   node.End = end;
+  double* box = &boxes[6 * static_cast<std::size_t>(id)]; // min x, max x, min y, ...
   double c[3] = { 0, 0, 0 }, areaSum = 0.0, d[3] = { 0, 0, 0 };
-  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-    std::numeric_limits<double>::max() };
-  double hi[3] = { -lo[0], -lo[1], -lo[2] };
-  for (std::int64_t i = begin; i < end; ++i)
-  {
-    const std::int64_t t = this->Order[i];
-    const double* tri = &data[kTriData * t]; // centroid, weighted area vector, area
-    const double area = tri[6];
-    for (int j = 0; j < 3; ++j)
-    {
-      d[j] += tri[3 + j];
-      c[j] += area * tri[j];
-      lo[j] = std::min(lo[j], tri[j]);
-      hi[j] = std::max(hi[j], tri[j]);
-    }
-    areaSum += area;
-  }
-  for (int j = 0; j < 3; ++j)
-  {
-    node.Center[j] = areaSum > 0.0 ? c[j] / areaSum : 0.5 * (lo[j] + hi[j]);
-    node.Dipole[j] = d[j];
-  }
-  double r2 = 0.0;
-  for (std::int64_t i = begin; i < end; ++i)
-  {
-    const std::int32_t* v = this->Triangles + 3 * this->Order[i];
-    for (int k = 0; k < 3; ++k)
-    {
-      const double* x = P(this->Points, v[k]);
-      const double dx = x[0] - node.Center[0], dy = x[1] - node.Center[1], dz = x[2] - node.Center[2];
-      r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
-    }
-  }
-  node.Radius = std::sqrt(r2);
+  double childBound = 0.0; // the children's radii plus their centres' distances
   if (end - begin > kLeafSize)
   {
-    int axis = 0;
-    for (int j = 1; j < 3; ++j)
+    // Split at the highest bit the range's codes differ in (they are sorted, so the
+    // range's first code with that bit set starts the right half); equal codes split in
+    // the middle.
+    std::int64_t split = begin + (end - begin) / 2;
+    const std::uint64_t diff = codes[begin] ^ codes[end - 1];
+    if (diff != 0)
     {
-      if (hi[j] - lo[j] > hi[axis] - lo[axis])
+      int bit = 63;
+      while (!((diff >> bit) & 1u))
       {
-        axis = j;
+        --bit;
+      }
+      split = std::partition_point(codes.begin() + begin, codes.begin() + end,
+                [bit](std::uint64_t code) { return !((code >> bit) & 1u); }) -
+        codes.begin();
+    }
+    node.Left = this->Build(begin, split, codes, data, boxes);
+    node.Right = this->Build(split, end, codes, data, boxes);
+    box = &boxes[6 * static_cast<std::size_t>(id)]; // boxes grew
+    const Node* kids[2] = { &this->Nodes[node.Left], &this->Nodes[node.Right] };
+    const double* kidBoxes[2] = { &boxes[6 * static_cast<std::size_t>(node.Left)],
+      &boxes[6 * static_cast<std::size_t>(node.Right)] };
+    for (int j = 0; j < 3; ++j)
+    {
+      box[2 * j] = std::min(kidBoxes[0][2 * j], kidBoxes[1][2 * j]);
+      box[2 * j + 1] = std::max(kidBoxes[0][2 * j + 1], kidBoxes[1][2 * j + 1]);
+    }
+    for (const Node* kid : kids)
+    {
+      areaSum += kid->Area;
+      for (int j = 0; j < 3; ++j)
+      {
+        d[j] += kid->Dipole[j];
+        c[j] += kid->Area * kid->Center[j];
       }
     }
-    const std::int64_t mid = begin + (end - begin) / 2;
-    // Ties broken by triangle id, so the tree (and every sum) is deterministic. The
-    // split runs on (key, id) pairs in a contiguous buffer: comparisons that read the
-    // centroids through the ids were cache misses.
-    for (std::int64_t i = begin; i < end; ++i)
+    for (int j = 0; j < 3; ++j)
     {
-      keys[i] = { centroids[3 * this->Order[i] + axis], this->Order[i] };
+      node.Center[j] = areaSum > 0.0 ? c[j] / areaSum : 0.5 * (box[2 * j] + box[2 * j + 1]);
     }
-    std::nth_element(keys.begin() + begin, keys.begin() + mid, keys.begin() + end);
-    for (std::int64_t i = begin; i < end; ++i)
+    for (const Node* kid : kids)
     {
-      this->Order[i] = keys[i].second;
+      const double dx = kid->Center[0] - node.Center[0], dy = kid->Center[1] - node.Center[1],
+                   dz = kid->Center[2] - node.Center[2];
+      childBound = std::max(childBound, std::sqrt(dx * dx + dy * dy + dz * dz) + kid->Radius);
     }
-    node.Left = at.Id + 1;
-    node.Right = at.Id + 1 + static_cast<std::int32_t>(SubtreeNodes(mid - begin));
-    this->Build({ begin, mid, node.Left }, in, depth - 1, deferred);
-    this->Build({ mid, end, node.Right }, in, depth - 1, deferred);
   }
-  this->Nodes[at.Id] = node;
+  else
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      box[2 * j] = std::numeric_limits<double>::max();
+      box[2 * j + 1] = -std::numeric_limits<double>::max();
+    }
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      const std::int64_t t = this->Order[i];
+      const double* tri = &data[kTriData * t]; // centroid, weighted area vector, area
+      for (int j = 0; j < 3; ++j)
+      {
+        d[j] += tri[3 + j];
+        c[j] += tri[6] * tri[j];
+      }
+      areaSum += tri[6];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* x = P(this->Points, this->Triangles[3 * t + k]);
+        for (int j = 0; j < 3; ++j)
+        {
+          box[2 * j] = std::min(box[2 * j], x[j]);
+          box[2 * j + 1] = std::max(box[2 * j + 1], x[j]);
+        }
+      }
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      node.Center[j] = areaSum > 0.0 ? c[j] / areaSum : 0.5 * (box[2 * j] + box[2 * j + 1]);
+    }
+    double r2 = 0.0;
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      const std::int32_t* v = this->Triangles + 3 * this->Order[i];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* x = P(this->Points, v[k]);
+        const double dx = x[0] - node.Center[0], dy = x[1] - node.Center[1],
+                     dz = x[2] - node.Center[2];
+        r2 = std::max(r2, dx * dx + dy * dy + dz * dz);
+      }
+    }
+    childBound = std::sqrt(r2); // exact
+  }
+  double corner2 = 0.0; // the box's farthest corner from the centre
+  for (int j = 0; j < 3; ++j)
+  {
+    const double e = std::max(node.Center[j] - box[2 * j], box[2 * j + 1] - node.Center[j]);
+    corner2 += e * e;
+  }
+  node.Radius = std::min(childBound, std::sqrt(corner2));
+  node.Area = areaSum;
+  for (int j = 0; j < 3; ++j)
+  {
+    node.Dipole[j] = d[j];
+  }
+  this->Nodes[id] = node;
+  return id;
 }
 
 //------------------------------------------------------------------------------
@@ -310,7 +356,7 @@ double WindingNumberVolume::WindingNumber(const double x[3]) const
     return 0.0;
   }
   double omega = 0.0;
-  std::int32_t stack[128];
+  std::int32_t stack[256]; // depth at most 64 code bits plus log2 of equal codes
   int top = 0;
   stack[top++] = 0;
   while (top > 0)
@@ -355,6 +401,165 @@ void WindingNumberVolume::Evaluate(std::int64_t begin, std::int64_t end)
 }
 
 //------------------------------------------------------------------------------
+bool WindingNumberVolume::EvaluateAll(const Execution& execution, double p0, double p1)
+{
+  this->EvaluatedCells = 0;
+  if (this->NCells == 0)
+  {
+    return true;
+  }
+  const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+  const std::int64_t bx = (nx + kBlock - 1) / kBlock, by = (ny + kBlock - 1) / kBlock,
+                     bz = (nz + kBlock - 1) / kBlock;
+  const std::int64_t blocks = bx * by * bz;
+  // Blocks a triangle's box, grown by one cell, meets. A budget guards against soups of
+  // huge triangles: past it every block counts as near (every cell evaluated).
+  std::vector<std::uint8_t> nearBlock(static_cast<std::size_t>(blocks), 0);
+  std::int64_t budget = 64 * (blocks + this->NTriangles);
+  const double inv = 1.0 / this->Spacing;
+  for (std::int64_t t = 0; t < this->NTriangles && budget >= 0; ++t)
+  {
+    std::int64_t lo[3], hi[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      double a = std::numeric_limits<double>::max(), b = -a;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double x = P(this->Points, this->Triangles[3 * t + k])[j];
+        a = std::min(a, x);
+        b = std::max(b, x);
+      }
+      const std::int64_t blocksAlong = j == 0 ? bx : (j == 1 ? by : bz);
+      const double c0 = std::floor((a - this->Origin[j]) * inv) - 1.0;
+      const double c1 = std::floor((b - this->Origin[j]) * inv) + 1.0;
+      lo[j] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::max(0.0, c0)) / kBlock);
+      hi[j] = std::min<std::int64_t>(blocksAlong - 1,
+        static_cast<std::int64_t>(std::max(0.0, std::min(c1, 1e15))) / kBlock);
+    }
+    for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+    {
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+      {
+        for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+        {
+          nearBlock[(k * by + j) * bx + i] = 1;
+          --budget;
+        }
+      }
+    }
+  }
+  if (budget < 0)
+  {
+    std::fill(nearBlock.begin(), nearBlock.end(), 1);
+  }
+  // w at the block corners (a lattice of (bx + 1)(by + 1)(bz + 1) points, corners on cell
+  // centres where they fall inside the grid).
+  const std::int64_t cx = bx + 1, cy = by + 1, cz = bz + 1;
+  std::vector<float> corner(static_cast<std::size_t>(cx * cy * cz), 0.0f);
+  std::vector<std::int64_t> lattice; // corner points some far block needs
+  {
+    std::vector<std::uint8_t> needed(corner.size(), 0);
+    for (std::int64_t k = 0; k < bz; ++k)
+    {
+      for (std::int64_t j = 0; j < by; ++j)
+      {
+        for (std::int64_t i = 0; i < bx; ++i)
+        {
+          if (nearBlock[(k * by + j) * bx + i])
+          {
+            continue;
+          }
+          for (int c = 0; c < 8; ++c)
+          {
+            needed[((k + (c >> 2)) * cy + (j + ((c >> 1) & 1))) * cx + i + (c & 1)] = 1;
+          }
+        }
+      }
+    }
+    for (std::int64_t c = 0; c < static_cast<std::int64_t>(needed.size()); ++c)
+    {
+      if (needed[c])
+      {
+        lattice.push_back(c);
+      }
+    }
+  }
+  auto cornerPoint = [&](std::int64_t c, double x[3]) {
+    const std::int64_t at[3] = { c % cx, (c / cx) % cy, c / (cx * cy) };
+    const std::int64_t dims[3] = { nx, ny, nz };
+    for (int j = 0; j < 3; ++j)
+    {
+      // The block's first cell centre, or its last for the far corner of the grid.
+      const std::int64_t cell = std::min(at[j] * kBlock, dims[j] - 1);
+      x[j] = this->Origin[j] + (static_cast<double>(cell) + 0.5) * this->Spacing;
+    }
+  };
+  const double pm = p0 + 0.15 * (p1 - p0);
+  if (!execution.BatchedFor(static_cast<std::int64_t>(lattice.size()), p0, pm, true,
+        [&](std::int64_t b, std::int64_t e) {
+          for (std::int64_t q = b; q < e; ++q)
+          {
+            double x[3];
+            cornerPoint(lattice[q], x);
+            corner[lattice[q]] = static_cast<float>(this->WindingNumber(x));
+          }
+        },
+        2048, 512))
+  {
+    return false;
+  }
+  // Far blocks whose corners agree are filled; the cells of the others are evaluated.
+  std::vector<std::int64_t> cells;
+  for (std::int64_t k = 0; k < bz; ++k)
+  {
+    for (std::int64_t j = 0; j < by; ++j)
+    {
+      for (std::int64_t i = 0; i < bx; ++i)
+      {
+        bool fill = !nearBlock[(k * by + j) * bx + i];
+        double mean = 0.0;
+        int cls = -1;
+        for (int c = 0; c < 8 && fill; ++c)
+        {
+          const float w = corner[((k + (c >> 2)) * cy + (j + ((c >> 1) & 1))) * cx + i + (c & 1)];
+          const int wc = WindingClass(w);
+          fill = wc != 3 && (cls < 0 || wc == cls);
+          cls = wc;
+          mean += w / 8.0;
+        }
+        for (std::int64_t z = k * kBlock; z < std::min(nz, (k + 1) * kBlock); ++z)
+        {
+          for (std::int64_t y = j * kBlock; y < std::min(ny, (j + 1) * kBlock); ++y)
+          {
+            for (std::int64_t x = i * kBlock; x < std::min(nx, (i + 1) * kBlock); ++x)
+            {
+              const std::int64_t cell = (z * ny + y) * nx + x;
+              if (fill)
+              {
+                this->W[cell] = static_cast<float>(mean);
+              }
+              else
+              {
+                cells.push_back(cell);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  this->EvaluatedCells = static_cast<std::int64_t>(cells.size());
+  return execution.BatchedFor(this->EvaluatedCells, pm, p1, true,
+    [&](std::int64_t b, std::int64_t e) {
+      for (std::int64_t q = b; q < e; ++q)
+      {
+        this->Evaluate(cells[q], cells[q] + 1);
+      }
+    },
+    2048, 512);
+}
+
+//------------------------------------------------------------------------------
 WindingNumberVolume::Estimate WindingNumberVolume::Finish() const
 {
   Estimate e;
@@ -389,8 +594,7 @@ VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
   }
   // A cell evaluates the winding number over the whole soup: batches of 2,048 cells keep
   // an abort request waiting well under a second on large soups.
-  if (!execution.BatchedFor(wn.GetNumberOfCells(), p0, p1, true,
-        [&wn](std::int64_t b, std::int64_t e) { wn.Evaluate(b, e); }, 2048, 512))
+  if (!wn.EvaluateAll(execution, p0, p1))
   {
     return out;
   }

@@ -26,8 +26,13 @@
  * centroid c, and the radius r of its vertices around c. A node seen from farther than
  * 2 r contributes its dipole term (sum w A n) . (c - x) / (4 pi |c - x|^3) (Barill et al.
  * 2018, first order: about 2% error in w, harmless for the 1/2 threshold); nearer nodes
- * are opened; leaves are exact. Cost about
- * O(cells log triangles).
+ * are opened; leaves are exact. The tree is built over the triangles sorted by the Morton
+ * code of their centroids, each node split at the highest bit its codes differ in (a
+ * radix tree: no per-level median search), its sums taken from its children and its
+ * radius the smaller of two bounds (its box's farthest corner from c, and the children's
+ * radii plus their centres' distance to c; exact at the leaves). Cost O(t log t) for the
+ * sort, O(t) for the tree, about O(cells log t) for the evaluation, which EvaluateAll
+ * cuts to the cells near the surface plus a coarse lattice.
  *
  * `Ambiguity` reports the share of the inside volume made of cells with 1/4 < |w| < 3/4:
  * a few percent for a closed surface at this resolution (cells cut by the surface), large
@@ -59,7 +64,7 @@ class WindingNumberVolume
 public:
   /// points: 3n doubles; triangles: 3t vertex ids; weights: t values or null (all 1).
   /// All must outlive this object. resolution: cells along the longest bounding-box side.
-  /// execution (optional): its For builds the tree's lower levels in parallel (the same
+  /// execution (optional): its For computes the per-triangle data in parallel (the same
   /// tree as without it).
   WindingNumberVolume(const double* points, const std::int32_t* triangles, const double* weights,
     std::int64_t nTriangles, int resolution, const Execution* execution = nullptr);
@@ -67,6 +72,15 @@ public:
   std::int64_t GetNumberOfCells() const { return this->NCells; }
   /// The winding number at the cell centres of [begin, end).
   void Evaluate(std::int64_t begin, std::int64_t end);
+  /// Every cell's winding number, coarse to fine: w at the corners of blocks of 4^3
+  /// cells; a block no triangle's box comes within a cell of, whose 8 corners all fall in
+  /// one class (|w| < 0.15, w > 0.85 or w < -0.85), takes their mean in every cell (w is
+  /// harmonic there, so it stays on that side of Finish's bounds 1/4, 1/2 and 3/4);
+  /// every other cell is evaluated. Batches
+  /// through execution.BatchedFor with progress from p0 to p1; false when aborted.
+  bool EvaluateAll(const Execution& execution, double p0, double p1);
+  /// Cells evaluated one by one by the last EvaluateAll (the rest were filled).
+  std::int64_t GetNumberOfEvaluatedCells() const { return this->EvaluatedCells; }
   /// The generalized winding number at x (thread safe).
   double WindingNumber(const double x[3]) const;
 
@@ -84,23 +98,15 @@ private:
     double Center[3];
     double Dipole[3];
     double Radius;
+    double Area; // sum of the triangles' areas (the centre's weights)
     std::int64_t Begin, End; // range in Order
     std::int32_t Left = -1, Right = -1;
   };
-  struct Subtree
-  {
-    std::int64_t Begin, End; // range in Order
-    std::int32_t Id;         // the root's slot in Nodes (preorder)
-  };
-  struct BuildData
-  {
-    const std::vector<double>* Data;      // per triangle: centroid, weighted area vector, area
-    const std::vector<double>* Centroids; // 3 per triangle
-    std::vector<std::pair<double, std::int64_t>>* Keys; // split scratch, one per triangle
-  };
-  /// Builds the subtree `at`; `depth` levels down, with `deferred`, the subtrees are
-  /// appended to it instead (negative: the whole subtree).
-  void Build(const Subtree& at, const BuildData& in, int depth, std::vector<Subtree>* deferred);
+  /// Builds the subtree of Order[begin, end) (sorted by Morton code) in preorder from
+  /// slot Nodes.size(); returns its slot. data: per triangle centroid, weighted area
+  /// vector, area.
+  std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& codes,
+    const std::vector<double>& data, std::vector<double>& boxes);
   double Exact(std::int64_t t, const double x[3]) const;
 
   const double* Points;
@@ -113,6 +119,7 @@ private:
   double Origin[3] = { 0, 0, 0 };
   double Spacing = 0.0;
   std::int64_t NCells = 0;
+  std::int64_t EvaluatedCells = 0;
   LargeVector<float> W;
 };
 

@@ -87,6 +87,58 @@ TEST(WindingNumberVolume, GridVolumeOfSphereAndCube)
   EXPECT_NEAR(wn.Finish().Volume, 8.0, 1e-9); // cell faces fall on the cube's faces
 }
 
+// EvaluateAll fills the far blocks whose corners agree and evaluates the other cells: the
+// same inside count and ambiguity as evaluating every cell, on a closed sphere, on an
+// open hemisphere (w changes through its opening, away from the surface) and on two
+// nested spheres, with fewer cells evaluated on the sphere.
+TEST(WindingNumberVolume, CoarseToFineEqualsEveryCell)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(4, 1.0);
+  std::vector<std::int32_t> cap, nested = sphere.Triangles;
+  std::vector<double> points = sphere.Points;
+  for (std::size_t t = 0; t < sphere.Triangles.size(); t += 3)
+  {
+    double z = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      z += sphere.Points[3 * sphere.Triangles[t + k] + 2];
+    }
+    if (z > 0.0)
+    {
+      cap.insert(cap.end(), sphere.Triangles.begin() + t, sphere.Triangles.begin() + t + 3);
+    }
+  }
+  const std::int32_t n = static_cast<std::int32_t>(sphere.Points.size() / 3);
+  for (std::size_t i = 0; i < sphere.Points.size(); ++i)
+  {
+    points.push_back(0.4 * sphere.Points[i]); // an inner sphere, wound the other way
+  }
+  for (std::size_t t = 0; t < sphere.Triangles.size(); t += 3)
+  {
+    nested.insert(nested.end(), { n + sphere.Triangles[t], n + sphere.Triangles[t + 2],
+                                  n + sphere.Triangles[t + 1] });
+  }
+  const solt::Execution execution;
+  const std::vector<std::int32_t>* soups[3] = { &sphere.Triangles, &cap, &nested };
+  for (int s = 0; s < 3; ++s)
+  {
+    for (int resolution : { 32, 64 })
+    {
+      const std::int64_t nt = static_cast<std::int64_t>(soups[s]->size() / 3);
+      solt::WindingNumberVolume all(points.data(), soups[s]->data(), nullptr, nt, resolution);
+      all.Evaluate(0, all.GetNumberOfCells());
+      solt::WindingNumberVolume coarse(points.data(), soups[s]->data(), nullptr, nt, resolution);
+      ASSERT_TRUE(coarse.EvaluateAll(execution, 0.0, 1.0));
+      EXPECT_EQ(coarse.Finish().Volume, all.Finish().Volume) << s << " " << resolution;
+      EXPECT_EQ(coarse.Finish().Ambiguity, all.Finish().Ambiguity) << s << " " << resolution;
+      if (s == 0)
+      {
+        EXPECT_LT(coarse.GetNumberOfEvaluatedCells(), 0.7 * all.GetNumberOfCells()) << resolution;
+      }
+    }
+  }
+}
+
 TEST(WindingNumberVolume, OpenSurfaceIsAmbiguous)
 {
   // A hemisphere (the sphere's z > 0 triangles): no enclosed volume to speak of.
