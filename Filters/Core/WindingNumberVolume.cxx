@@ -14,7 +14,6 @@ namespace
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::int64_t kLeafSize = 8;
 constexpr double kOpenFactor = 2.0; // open a node seen from closer than 2 radii
-constexpr std::int64_t kTriData = 7;  // per triangle: centroid, weight x area vector, area
 constexpr std::int64_t kBlock = 2;    // EvaluateAll's coarse blocks: 2^3 cells
 
 inline const double* P(const double* points, std::int32_t i)
@@ -119,38 +118,6 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
   {
     return;
   }
-  // Per triangle, computed once for every node: centroid, weight x area vector, area.
-  std::vector<double> data(static_cast<std::size_t>(kTriData * nTriangles));
-  auto triangleData = [&](std::int64_t begin, std::int64_t end) {
-    for (std::int64_t t = begin; t < end; ++t)
-    {
-      double* tri = &data[kTriData * t];
-      const std::int32_t* v = triangles + 3 * t;
-      const double *a = P(points, v[0]), *b = P(points, v[1]), *e = P(points, v[2]);
-      for (int j = 0; j < 3; ++j)
-      {
-        tri[j] = (a[j] + b[j] + e[j]) / 3.0;
-      }
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
-      const double n[3] = { 0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]),
-        0.5 * (u[0] * w[1] - u[1] * w[0]) };
-      const double weight = weights ? weights[t] : 1.0;
-      for (int j = 0; j < 3; ++j)
-      {
-        tri[3 + j] = weight * n[j];
-      }
-      tri[6] = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    }
-  };
-  if (execution)
-  {
-    execution->For(0, nTriangles, triangleData);
-  }
-  else
-  {
-    triangleData(0, nTriangles);
-  }
   double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
   double hi[3] = { -lo[0], -lo[1], -lo[2] };
@@ -181,9 +148,23 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
   // The triangles in the Morton order of their centroids, ties by id (deterministic).
   const double inv = static_cast<double>(MortonMaxCell) / longest;
   std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(static_cast<std::size_t>(nTriangles));
-  for (std::int64_t t = 0; t < nTriangles; ++t)
+  auto code = [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t t = begin; t < end; ++t)
+    {
+      const std::int32_t* v = triangles + 3 * t;
+      const double *a = P(points, v[0]), *b = P(points, v[1]), *e = P(points, v[2]);
+      const double c[3] = { (a[0] + b[0] + e[0]) / 3.0, (a[1] + b[1] + e[1]) / 3.0,
+        (a[2] + b[2] + e[2]) / 3.0 };
+      keyed[t] = { MortonCode(c, lo, inv), t };
+    }
+  };
+  if (execution)
   {
-    keyed[t] = { MortonCode(&data[kTriData * t], lo, inv), t };
+    execution->For(0, nTriangles, code);
+  }
+  else
+  {
+    code(0, nTriangles);
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<std::uint64_t> codes(static_cast<std::size_t>(nTriangles));
@@ -197,13 +178,12 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
   this->Nodes.reserve(static_cast<std::size_t>(4 * (nTriangles / kLeafSize + 1)));
   std::vector<double> boxes; // 6 per node: the box of its vertices
   boxes.reserve(6 * this->Nodes.capacity());
-  this->Build(0, nTriangles, codes, data, boxes);
+  this->Build(0, nTriangles, codes, boxes);
 }
 
 //------------------------------------------------------------------------------
 std::int32_t WindingNumberVolume::Build(std::int64_t begin, std::int64_t end,
-  const std::vector<std::uint64_t>& codes, const std::vector<double>& data,
-  std::vector<double>& boxes)
+  const std::vector<std::uint64_t>& codes, std::vector<double>& boxes)
 {
   const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
   this->Nodes.emplace_back();
@@ -211,6 +191,7 @@ std::int32_t WindingNumberVolume::Build(std::int64_t begin, std::int64_t end,
   Node node;
   node.Begin = begin;
   node.End = end;
+  node.Left = node.Right = -1;
   double* box = &boxes[6 * static_cast<std::size_t>(id)]; // min x, max x, min y, ...
   double c[3] = { 0, 0, 0 }, areaSum = 0.0, d[3] = { 0, 0, 0 };
   double childBound = 0.0; // the children's radii plus their centres' distances
@@ -232,8 +213,8 @@ std::int32_t WindingNumberVolume::Build(std::int64_t begin, std::int64_t end,
                 [bit](std::uint64_t code) { return !((code >> bit) & 1u); }) -
         codes.begin();
     }
-    node.Left = this->Build(begin, split, codes, data, boxes);
-    node.Right = this->Build(split, end, codes, data, boxes);
+    node.Left = this->Build(begin, split, codes, boxes);
+    node.Right = this->Build(split, end, codes, boxes);
     box = &boxes[6 * static_cast<std::size_t>(id)]; // boxes grew
     const Node* kids[2] = { &this->Nodes[node.Left], &this->Nodes[node.Right] };
     const double* kidBoxes[2] = { &boxes[6 * static_cast<std::size_t>(node.Left)],
@@ -272,23 +253,25 @@ std::int32_t WindingNumberVolume::Build(std::int64_t begin, std::int64_t end,
     }
     for (std::int64_t i = begin; i < end; ++i)
     {
+      // Centroid, weight x area vector and area, from the vertices.
       const std::int64_t t = this->Order[i];
-      const double* tri = &data[kTriData * t]; // centroid, weighted area vector, area
+      const std::int32_t* v = this->Triangles + 3 * t;
+      const double *a = P(this->Points, v[0]), *b = P(this->Points, v[1]),
+                   *e = P(this->Points, v[2]);
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
+      const double n[3] = { 0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]),
+        0.5 * (u[0] * w[1] - u[1] * w[0]) };
+      const double area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      const double weight = this->Weights ? this->Weights[t] : 1.0;
       for (int j = 0; j < 3; ++j)
       {
-        d[j] += tri[3 + j];
-        c[j] += tri[6] * tri[j];
+        d[j] += weight * n[j];
+        c[j] += area * (a[j] + b[j] + e[j]) / 3.0;
+        box[2 * j] = std::min({ box[2 * j], a[j], b[j], e[j] });
+        box[2 * j + 1] = std::max({ box[2 * j + 1], a[j], b[j], e[j] });
       }
-      areaSum += tri[6];
-      for (int k = 0; k < 3; ++k)
-      {
-        const double* x = P(this->Points, this->Triangles[3 * t + k]);
-        for (int j = 0; j < 3; ++j)
-        {
-          box[2 * j] = std::min(box[2 * j], x[j]);
-          box[2 * j + 1] = std::max(box[2 * j + 1], x[j]);
-        }
-      }
+      areaSum += area;
     }
     for (int j = 0; j < 3; ++j)
     {

@@ -64,7 +64,7 @@ class WindingNumberVolume
 public:
   /// points: 3n doubles; triangles: 3t vertex ids; weights: t values or null (all 1).
   /// All must outlive this object. resolution: cells along the longest bounding-box side.
-  /// execution (optional): its For computes the per-triangle data in parallel (the same
+  /// execution (optional): its For computes the triangles' Morton codes in parallel (the same
   /// tree as without it).
   WindingNumberVolume(const double* points, const std::int32_t* triangles, const double* weights,
     std::int64_t nTriangles, int resolution, const Execution* execution = nullptr);
@@ -100,13 +100,12 @@ private:
     double Radius;
     double Area; // sum of the triangles' areas (the centre's weights)
     std::int64_t Begin, End; // range in Order
-    std::int32_t Left = -1, Right = -1;
+    std::int32_t Left, Right; // children, -1 at a leaf
   };
   /// Builds the subtree of Order[begin, end) (sorted by Morton code) in preorder from
-  /// slot Nodes.size(); returns its slot. data: per triangle centroid, weighted area
-  /// vector, area.
+  /// slot Nodes.size(); returns its slot. boxes: 6 per node, the box of its vertices.
   std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& codes,
-    const std::vector<double>& data, std::vector<double>& boxes);
+    std::vector<double>& boxes);
   double Exact(std::int64_t t, const double x[3]) const;
 
   const double* Points;
