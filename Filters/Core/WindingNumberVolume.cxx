@@ -14,6 +14,7 @@ namespace
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::int64_t kLeafSize = 8;
 constexpr double kOpenFactor = 2.0; // open a node seen from closer than 2 radii
+constexpr int kParallelDepth = 4;     // 16 subtrees built in parallel
 constexpr std::int64_t kBlock = 2;    // EvaluateAll's coarse blocks: 2^3 cells
 
 inline const double* P(const double* points, std::int32_t i)
@@ -84,6 +85,40 @@ bool ClosedAndOriented(const std::int32_t* triangles, std::int64_t nTriangles)
     }
   }
   return true;
+}
+
+// Where a node over the sorted codes [begin, end) splits: at the highest bit they differ
+// in (the range's first code with that bit set starts the right half); equal codes split
+// in the middle.
+std::int64_t SplitOf(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& codes)
+{
+  const std::uint64_t diff = codes[begin] ^ codes[end - 1];
+  if (diff == 0)
+  {
+    return begin + (end - begin) / 2;
+  }
+  int bit = 63;
+  while (!((diff >> bit) & 1u))
+  {
+    --bit;
+  }
+  return std::partition_point(codes.begin() + begin, codes.begin() + end,
+           [bit](std::uint64_t code) { return !((code >> bit) & 1u); }) -
+    codes.begin();
+}
+
+// The ranges of the subtrees `depth` levels down (or leaves above), in preorder.
+void SubtreeRanges(std::int64_t begin, std::int64_t end, int depth,
+  const std::vector<std::uint64_t>& codes, std::vector<std::pair<std::int64_t, std::int64_t>>& out)
+{
+  if (depth == 0 || end - begin <= kLeafSize)
+  {
+    out.emplace_back(begin, end);
+    return;
+  }
+  const std::int64_t split = SplitOf(begin, end, codes);
+  SubtreeRanges(begin, split, depth - 1, codes, out);
+  SubtreeRanges(split, end, depth - 1, codes, out);
 }
 } // namespace
 
@@ -175,50 +210,81 @@ WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_
     this->Order[i] = keyed[i].second;
   }
   std::vector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
-  this->Nodes.reserve(static_cast<std::size_t>(4 * (nTriangles / kLeafSize + 1)));
-  std::vector<double> boxes; // 6 per node: the box of its vertices
-  boxes.reserve(6 * this->Nodes.capacity());
-  this->Build(0, nTriangles, codes, boxes);
+  // The subtrees kParallelDepth levels down are built in parallel, each from its own slot
+  // 0, then the top levels sequentially, appending them in preorder: the same tree as a
+  // sequential build.
+  std::vector<std::pair<std::int64_t, std::int64_t>> ranges;
+  const int depth = execution ? kParallelDepth : 0;
+  SubtreeRanges(0, nTriangles, depth, codes, ranges);
+  std::vector<Forest> built(ranges.size());
+  auto buildRanges = [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t k = b; k < e; ++k)
+    {
+      const std::int64_t m = ranges[k].second - ranges[k].first;
+      built[k].Nodes.reserve(static_cast<std::size_t>(4 * (m / kLeafSize + 1)));
+      built[k].Boxes.reserve(6 * built[k].Nodes.capacity());
+      this->Build(ranges[k].first, ranges[k].second, codes, built[k], -1, nullptr, nullptr);
+    }
+  };
+  if (execution)
+  {
+    execution->For(0, static_cast<std::int64_t>(ranges.size()), buildRanges, 1);
+  }
+  else
+  {
+    buildRanges(0, static_cast<std::int64_t>(ranges.size()));
+  }
+  Forest tree;
+  std::size_t total = 0;
+  for (const Forest& sub : built)
+  {
+    total += sub.Nodes.size();
+  }
+  tree.Nodes.reserve(total + ranges.size());
+  tree.Boxes.reserve(6 * (total + ranges.size()));
+  std::size_t next = 0;
+  this->Build(0, nTriangles, codes, tree, depth, &built, &next);
+  this->Nodes = std::move(tree.Nodes);
 }
 
 //------------------------------------------------------------------------------
 std::int32_t WindingNumberVolume::Build(std::int64_t begin, std::int64_t end,
-  const std::vector<std::uint64_t>& codes, std::vector<double>& boxes)
+  const std::vector<std::uint64_t>& codes, Forest& f, int depth, std::vector<Forest>* built,
+  std::size_t* next)
 {
-  const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
-  this->Nodes.emplace_back();
-  boxes.resize(boxes.size() + 6);
+  if (built && (depth == 0 || end - begin <= kLeafSize))
+  {
+    // A subtree built beforehand (on its own, from slot 0): appended, its links shifted.
+    const Forest& sub = (*built)[(*next)++];
+    const std::int32_t offset = static_cast<std::int32_t>(f.Nodes.size());
+    for (Node node : sub.Nodes)
+    {
+      node.Left = node.Left < 0 ? -1 : node.Left + offset;
+      node.Right = node.Right < 0 ? -1 : node.Right + offset;
+      f.Nodes.push_back(node);
+    }
+    f.Boxes.insert(f.Boxes.end(), sub.Boxes.begin(), sub.Boxes.end());
+    return offset;
+  }
+  const std::int32_t id = static_cast<std::int32_t>(f.Nodes.size());
+  f.Nodes.emplace_back();
+  f.Boxes.resize(f.Boxes.size() + 6);
   Node node;
   node.Begin = begin;
   node.End = end;
   node.Left = node.Right = -1;
-  double* box = &boxes[6 * static_cast<std::size_t>(id)]; // min x, max x, min y, ...
+  double* box = &f.Boxes[6 * static_cast<std::size_t>(id)]; // min x, max x, min y, ...
   double c[3] = { 0, 0, 0 }, areaSum = 0.0, d[3] = { 0, 0, 0 };
   double childBound = 0.0; // the children's radii plus their centres' distances
   if (end - begin > kLeafSize)
   {
-    // Split at the highest bit the range's codes differ in (they are sorted, so the
-    // range's first code with that bit set starts the right half); equal codes split in
-    // the middle.
-    std::int64_t split = begin + (end - begin) / 2;
-    const std::uint64_t diff = codes[begin] ^ codes[end - 1];
-    if (diff != 0)
-    {
-      int bit = 63;
-      while (!((diff >> bit) & 1u))
-      {
-        --bit;
-      }
-      split = std::partition_point(codes.begin() + begin, codes.begin() + end,
-                [bit](std::uint64_t code) { return !((code >> bit) & 1u); }) -
-        codes.begin();
-    }
-    node.Left = this->Build(begin, split, codes, boxes);
-    node.Right = this->Build(split, end, codes, boxes);
-    box = &boxes[6 * static_cast<std::size_t>(id)]; // boxes grew
-    const Node* kids[2] = { &this->Nodes[node.Left], &this->Nodes[node.Right] };
-    const double* kidBoxes[2] = { &boxes[6 * static_cast<std::size_t>(node.Left)],
-      &boxes[6 * static_cast<std::size_t>(node.Right)] };
+    const std::int64_t split = SplitOf(begin, end, codes);
+    node.Left = this->Build(begin, split, codes, f, depth - 1, built, next);
+    node.Right = this->Build(split, end, codes, f, depth - 1, built, next);
+    box = &f.Boxes[6 * static_cast<std::size_t>(id)]; // f.Boxes grew
+    const Node* kids[2] = { &f.Nodes[node.Left], &f.Nodes[node.Right] };
+    const double* kidBoxes[2] = { &f.Boxes[6 * static_cast<std::size_t>(node.Left)],
+      &f.Boxes[6 * static_cast<std::size_t>(node.Right)] };
     for (int j = 0; j < 3; ++j)
     {
       box[2 * j] = std::min(kidBoxes[0][2 * j], kidBoxes[1][2 * j]);
@@ -303,7 +369,7 @@ std::int32_t WindingNumberVolume::Build(std::int64_t begin, std::int64_t end,
   {
     node.Dipole[j] = d[j];
   }
-  this->Nodes[id] = node;
+  f.Nodes[id] = node;
   return id;
 }
 

@@ -64,8 +64,8 @@ class WindingNumberVolume
 public:
   /// points: 3n doubles; triangles: 3t vertex ids; weights: t values or null (all 1).
   /// All must outlive this object. resolution: cells along the longest bounding-box side.
-  /// execution (optional): its For computes the triangles' Morton codes in parallel (the same
-  /// tree as without it).
+  /// execution (optional): its For computes the triangles' Morton codes and builds the
+  /// subtrees below the top four levels in parallel (the same tree as without it).
   WindingNumberVolume(const double* points, const std::int32_t* triangles, const double* weights,
     std::int64_t nTriangles, int resolution, const Execution* execution = nullptr);
 
@@ -102,10 +102,16 @@ private:
     std::int64_t Begin, End; // range in Order
     std::int32_t Left, Right; // children, -1 at a leaf
   };
-  /// Builds the subtree of Order[begin, end) (sorted by Morton code) in preorder from
-  /// slot Nodes.size(); returns its slot. boxes: 6 per node, the box of its vertices.
+  struct Forest
+  {
+    std::vector<Node> Nodes;
+    std::vector<double> Boxes; // 6 per node: the box of its vertices
+  };
+  /// Builds the subtree of Order[begin, end) (sorted by Morton code) in preorder into f
+  /// from slot f.Nodes.size(); returns its slot. With built, the subtrees `depth` levels
+  /// down (or leaves above) are taken from it in preorder (*next counts them).
   std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& codes,
-    std::vector<double>& boxes);
+    Forest& f, int depth, std::vector<Forest>* built, std::size_t* next);
   double Exact(std::int64_t t, const double x[3]) const;
 
   const double* Points;

@@ -135,6 +135,24 @@ TEST(WindingNumberVolume, CoarseToFineEqualsEveryCell)
       {
         EXPECT_LT(coarse.GetNumberOfEvaluatedCells(), 0.7 * all.GetNumberOfCells()) << resolution;
       }
+      // The tree's subtrees built through a ParallelFor, here in reverse order of single
+      // items: the same tree, so bit for bit the same winding numbers.
+      solt::Execution reversed;
+      reversed.Threads = 2;
+      reversed.ParallelFor = [](std::int64_t b, std::int64_t e, std::int64_t,
+                               const solt::Execution::Range& f) {
+        for (std::int64_t i = e; i-- > b;)
+        {
+          f(i, i + 1);
+        }
+      };
+      solt::WindingNumberVolume parallel(
+        points.data(), soups[s]->data(), nullptr, nt, resolution, &reversed);
+      for (const double x : { 0.0, 0.3, 0.7, 0.99, 1.01, 1.5 })
+      {
+        const double q[3] = { x, 0.5 * x, 0.1 };
+        EXPECT_EQ(parallel.WindingNumber(q), all.WindingNumber(q)) << s << " " << x;
+      }
     }
   }
 }
