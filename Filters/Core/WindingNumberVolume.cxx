@@ -450,16 +450,9 @@ void WindingNumberVolume::Evaluate(std::int64_t begin, std::int64_t end)
 }
 
 //------------------------------------------------------------------------------
-bool WindingNumberVolume::EvaluateAll(const Execution& execution, double p0, double p1)
+std::vector<std::uint8_t> WindingNumberVolume::NearBlocks(
+  std::int64_t bx, std::int64_t by, std::int64_t bz) const
 {
-  this->EvaluatedCells = 0;
-  if (this->NCells == 0)
-  {
-    return true;
-  }
-  const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
-  const std::int64_t bx = (nx + kBlock - 1) / kBlock, by = (ny + kBlock - 1) / kBlock,
-                     bz = (nz + kBlock - 1) / kBlock;
   const std::int64_t blocks = bx * by * bz;
   // Blocks a triangle's box, grown by one cell, meets. A budget guards against soups of
   // huge triangles: past it every block counts as near (every cell evaluated).
@@ -501,6 +494,21 @@ bool WindingNumberVolume::EvaluateAll(const Execution& execution, double p0, dou
   {
     std::fill(nearBlock.begin(), nearBlock.end(), 1);
   }
+  return nearBlock;
+}
+
+//------------------------------------------------------------------------------
+bool WindingNumberVolume::EvaluateAll(const Execution& execution, double p0, double p1)
+{
+  this->EvaluatedCells = 0;
+  if (this->NCells == 0)
+  {
+    return true;
+  }
+  const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+  const std::int64_t bx = (nx + kBlock - 1) / kBlock, by = (ny + kBlock - 1) / kBlock,
+                     bz = (nz + kBlock - 1) / kBlock;
+  const std::vector<std::uint8_t> nearBlock = this->NearBlocks(bx, by, bz);
   // w at the block corners (a lattice of (bx + 1)(by + 1)(bz + 1) points, corners on cell
   // centres where they fall inside the grid).
   const std::int64_t cx = bx + 1, cy = by + 1, cz = bz + 1;

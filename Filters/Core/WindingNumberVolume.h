@@ -113,6 +113,9 @@ private:
   std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& codes,
     Forest& f, int depth, std::vector<Forest>* built, std::size_t* next);
   double Exact(std::int64_t t, const double x[3]) const;
+  /// Per block of kBlock^3 cells (bx by bz of them, x fastest): 1 when a triangle's box,
+  /// grown by one cell, meets it (all 1 past a work budget: soups of huge triangles).
+  std::vector<std::uint8_t> NearBlocks(std::int64_t bx, std::int64_t by, std::int64_t bz) const;
 
   const double* Points;
   const std::int32_t* Triangles;
