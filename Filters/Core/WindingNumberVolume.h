@@ -26,8 +26,13 @@
  * centroid c, and the radius r of its vertices around c. A node seen from farther than
  * 2 r contributes its dipole term (sum w A n) . (c - x) / (4 pi |c - x|^3) (Barill et al.
  * 2018, first order: about 2% error in w, harmless for the 1/2 threshold); nearer nodes
- * are opened; leaves are exact. Cost about
- * O(cells log triangles).
+ * are opened; leaves are exact. The tree is built over the triangles sorted by the Morton
+ * code of their centroids, each node split at the highest bit its codes differ in (a
+ * radix tree: no per-level median search), its sums taken from its children and its
+ * radius the smaller of two bounds (its box's farthest corner from c, and the children's
+ * radii plus their centres' distance to c; exact at the leaves). Cost O(t log t) for the
+ * sort, O(t) for the tree, about O(cells log t) for the evaluation, which EvaluateAll
+ * cuts to the cells near the surface plus a coarse lattice.
  *
  * `Ambiguity` reports the share of the inside volume made of cells with 1/4 < |w| < 3/4:
  * a few percent for a closed surface at this resolution (cells cut by the surface), large
@@ -59,14 +64,23 @@ class WindingNumberVolume
 public:
   /// points: 3n doubles; triangles: 3t vertex ids; weights: t values or null (all 1).
   /// All must outlive this object. resolution: cells along the longest bounding-box side.
-  /// execution (optional): its For builds the tree's lower levels in parallel (the same
-  /// tree as without it).
+  /// execution (optional): its For computes the triangles' Morton codes and builds the
+  /// subtrees below the top four levels in parallel (the same tree as without it).
   WindingNumberVolume(const double* points, const std::int32_t* triangles, const double* weights,
     std::int64_t nTriangles, int resolution, const Execution* execution = nullptr);
 
   std::int64_t GetNumberOfCells() const { return this->NCells; }
   /// The winding number at the cell centres of [begin, end).
   void Evaluate(std::int64_t begin, std::int64_t end);
+  /// Every cell's winding number, coarse to fine: w at the corners of blocks of 4^3
+  /// cells; a block no triangle's box comes within a cell of, whose 8 corners all fall in
+  /// one class (|w| < 0.15, w > 0.85 or w < -0.85), takes their mean in every cell (w is
+  /// harmonic there, so it stays on that side of Finish's bounds 1/4, 1/2 and 3/4);
+  /// every other cell is evaluated. Batches
+  /// through execution.BatchedFor with progress from p0 to p1; false when aborted.
+  bool EvaluateAll(const Execution& execution, double p0, double p1);
+  /// Cells evaluated one by one by the last EvaluateAll (the rest were filled).
+  std::int64_t GetNumberOfEvaluatedCells() const { return this->EvaluatedCells; }
   /// The generalized winding number at x (thread safe).
   double WindingNumber(const double x[3]) const;
 
@@ -84,24 +98,24 @@ private:
     double Center[3];
     double Dipole[3];
     double Radius;
+    double Area; // sum of the triangles' areas (the centre's weights)
     std::int64_t Begin, End; // range in Order
-    std::int32_t Left = -1, Right = -1;
+    std::int32_t Left, Right; // children, -1 at a leaf
   };
-  struct Subtree
+  struct Forest
   {
-    std::int64_t Begin, End; // range in Order
-    std::int32_t Id;         // the root's slot in Nodes (preorder)
+    std::vector<Node> Nodes;
+    std::vector<double> Boxes; // 6 per node: the box of its vertices
   };
-  struct BuildData
-  {
-    const std::vector<double>* Data;      // per triangle: centroid, weighted area vector, area
-    const std::vector<double>* Centroids; // 3 per triangle
-    std::vector<std::pair<double, std::int64_t>>* Keys; // split scratch, one per triangle
-  };
-  /// Builds the subtree `at`; `depth` levels down, with `deferred`, the subtrees are
-  /// appended to it instead (negative: the whole subtree).
-  void Build(const Subtree& at, const BuildData& in, int depth, std::vector<Subtree>* deferred);
+  /// Builds the subtree of Order[begin, end) (sorted by Morton code) in preorder into f
+  /// from slot f.Nodes.size(); returns its slot. With built, the subtrees `depth` levels
+  /// down (or leaves above) are taken from it in preorder (*next counts them).
+  std::int32_t Build(std::int64_t begin, std::int64_t end, const std::vector<std::uint64_t>& codes,
+    Forest& f, int depth, std::vector<Forest>* built, std::size_t* next);
   double Exact(std::int64_t t, const double x[3]) const;
+  /// Per block of kBlock^3 cells (bx by bz of them, x fastest): 1 when a triangle's box,
+  /// grown by one cell, meets it (all 1 past a work budget: soups of huge triangles).
+  std::vector<std::uint8_t> NearBlocks(std::int64_t bx, std::int64_t by, std::int64_t bz) const;
 
   const double* Points;
   const std::int32_t* Triangles;
@@ -113,6 +127,7 @@ private:
   double Origin[3] = { 0, 0, 0 };
   double Spacing = 0.0;
   std::int64_t NCells = 0;
+  std::int64_t EvaluatedCells = 0;
   LargeVector<float> W;
 };
 
