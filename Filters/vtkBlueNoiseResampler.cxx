@@ -20,6 +20,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -41,6 +42,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkBlueNoiseResampler);
+vtkCxxSetObjectMacro(vtkBlueNoiseResampler, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -434,7 +436,12 @@ void vtkBlueNoiseResampler::WriteOutput(vtkPolyData* input, const SOLTPolyDataSo
   for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* src = inPD->GetArray(a);
-    if (src && src != inNormals)
+    // A distributed SOLT's piece marks the other ranks' points (vtkGhostType) and numbers
+    // its points (GlobalIds): neither describes a sample, which is owned by its rank.
+    const bool pieceBookkeeping = src &&
+      (src == inPD->GetGlobalIds() ||
+        (src->GetName() && std::string(src->GetName()) == vtkDataSetAttributes::GhostArrayName()));
+    if (src && src != inNormals && !pieceBookkeeping)
     {
       outPD->AddArray(
         SOLTTransferAttribute(src, kinds[a], soup, gathered.Original, samples, dominant));
@@ -488,6 +495,14 @@ int vtkBlueNoiseResampler::RequestData(
   if (!this->ValidateParameters())
   {
     return 1;
+  }
+  // Distributed when the ranks run this filter together: several processes, and the
+  // pipeline asks this rank for one piece of several (a run on one rank alone asks for one).
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1 &&
+    outputVector->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    return this->RequestDistributed(input, output);
   }
   vtkCellArray* polys = input->GetPolys();
   if (input->GetNumberOfPoints() == 0 &&
@@ -551,8 +566,15 @@ int vtkBlueNoiseResampler::RequestData(
 }
 
 //------------------------------------------------------------------------------
+vtkBlueNoiseResampler::vtkBlueNoiseResampler()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
 vtkBlueNoiseResampler::~vtkBlueNoiseResampler()
 {
+  this->SetController(nullptr);
   this->SetCategoricalArrays(nullptr);
   this->SetContinuousArrays(nullptr);
 }
@@ -581,4 +603,5 @@ void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
      << (this->CategoricalArrays ? this->CategoricalArrays : "(none)") << "\n";
   os << indent << "ContinuousArrays: "
      << (this->ContinuousArrays ? this->ContinuousArrays : "(none)") << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
 }

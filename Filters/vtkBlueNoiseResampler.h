@@ -99,7 +99,19 @@
  * an error and an empty output (nothing is allocated first); NaN vertices are skipped with
  * a warning; a minimum distance larger than the surface gives a warning and one point. An
  * empty input that is one piece of several (an MPI rank's empty piece) gives an empty
- * output silently. The target count applies to each piece.
+ * output silently.
+ *
+ * **Distributed runs** (`Controller`, default the global controller): with more than one
+ * process and a request for one piece of several (UPDATE_NUMBER_OF_PIECES > 1, as
+ * vtkSOLTSurface), the ranks sample the whole surface together, each its own piece's
+ * triangles (the distributed SOLT's owned triangles), and each outputs its own samples:
+ * the target is split by weighted area (global sums), the count mode's distance search,
+ * elimination and spacing refinement and the distance mode's elimination read a halo of
+ * the other ranks' candidates and samples through the controller, so that the count is
+ * exact and no pair across a piece border is closer than the elimination allows. RANDOM
+ * mode splits the count by area; FARTHEST_POINT and FeatureAware sample each piece on its
+ * own with its area's share of the target (a warning says so); relaxation is not applied.
+ * `MinimumDistance` is the whole output's. Design and figures: docs/design/distributed.md.
  *
  * Design notes and measurements: docs/design/resampling.md.
  *
@@ -117,11 +129,15 @@
 
 #include <vector> // For the attribute kinds
 
+class vtkMultiProcessController;
 class vtkPointData;
 namespace solt
 {
+class Communicator;
+class SurfaceSampler;
 enum class AttributeKind;
 struct Execution;
+struct SampleSet;
 struct SamplingParameters;
 struct SamplingResult;
 struct TriangleSoup;
@@ -279,6 +295,13 @@ public:
   vtkGetStringMacro(ContinuousArrays);
   ///@}
 
+  ///@{
+  /// The controller of a distributed run (see the class description). Default: the
+  /// global controller, vtkMultiProcessController::GetGlobalController(); null: one process.
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /// Estimated peak memory in bytes of sampling `numberOfPoints` output points in mode
   /// `samplingMode` with `candidateFactor` candidates each (the estimate the filter refuses
   /// a request with, above 80% of the physical memory; for callers that check first).
@@ -295,7 +318,7 @@ public:
   ///@}
 
 protected:
-  vtkBlueNoiseResampler() = default;
+  vtkBlueNoiseResampler();
   ~vtkBlueNoiseResampler() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
@@ -318,6 +341,7 @@ protected:
   int FeatureMinimumMultiplicity = 2;
   char* CategoricalArrays = nullptr;
   char* ContinuousArrays = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;
@@ -333,6 +357,16 @@ private:
     solt::SamplingResult& result);
   bool Relax(const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
     solt::SamplingResult& result);
+  // The distributed run (vtkBlueNoiseResamplerDistributed.cxx).
+  int RequestDistributed(vtkPolyData* input, vtkPolyData* output);
+  bool SampleCountDistributed(solt::Communicator& comm, const SOLTPolyDataSoup& gathered,
+    const solt::SurfaceSampler* surface, const std::vector<double>& areas,
+    const solt::Execution& execution, solt::SamplingResult& result);
+  bool SampleDistanceDistributed(solt::Communicator& comm, const SOLTPolyDataSoup& gathered,
+    const solt::SurfaceSampler* surface, const std::vector<double>& areas,
+    const solt::Execution& execution, solt::SamplingResult& result);
+  bool RefineDistributed(solt::Communicator& comm, const solt::TriangleSoup& soup, double area,
+    const solt::Execution& execution, solt::SampleSet& samples);
   void WriteOutput(vtkPolyData* input, const SOLTPolyDataSoup& gathered,
     const solt::SamplingResult& result, const std::vector<solt::AttributeKind>& kinds,
     vtkPolyData* output);

@@ -58,6 +58,9 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   add_executable(SOLTSurfaceMPITest Cxx/TestSOLTSurfaceMPI.cxx)
   target_link_libraries(SOLTSurfaceMPITest PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
     VTK::ParallelCore VTK::ParallelMPI)
+  add_executable(SOLTBlueNoiseMPITest Cxx/TestBlueNoiseResamplerMPI.cxx)
+  target_link_libraries(SOLTBlueNoiseMPITest PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
+    VTK::ParallelCore VTK::ParallelMPI VTK::IOPLY)
   # MPI.<name>.<ranks>: the test program under mpirun -np <ranks>.
   function (solt_add_mpi_tests name target)
     foreach (ranks IN LISTS ARGN)
@@ -75,6 +78,7 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   endfunction ()
   solt_add_mpi_tests(SOLTSurface SOLTSurfaceMPITest 2 3 4)
   solt_add_mpi_tests(Distributed SOLTDistributedMPITest 1 2 3 4)
+  solt_add_mpi_tests(BlueNoiseResampler SOLTBlueNoiseMPITest 2 3 4)
 endif ()
 
 # Feature detection, feature distance field, feature-aware resampling.

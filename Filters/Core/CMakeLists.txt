@@ -28,6 +28,7 @@ add_library(SOLTCore STATIC
   AttributePolicy.cxx
   DelaunayFan.cxx
   DistributedPoints.cxx
+  DistributedSampling.cxx
   Denoising.cxx
   EliminationSamplers.cxx
   FarthestPointSampler.cxx

@@ -152,6 +152,7 @@ struct Refinement
   const TriangleSoup& Soup;
   SampleSet& Samples;
   std::int64_t N;
+  std::int64_t Owned; // the samples that move: [0, Owned); the others are ghosts
   double Spacing;
   SurfaceWalk Walk;
   LargeVector<PointGrid::Index> Neighbors; // ListCap per sample
@@ -164,6 +165,7 @@ struct Refinement
     : Soup(soup)
     , Samples(samples)
     , N(samples.GetNumberOfSamples())
+    , Owned(N)
     , Spacing(spacing)
     , Walk(soup)
     , Neighbors(static_cast<std::size_t>(N) * ListCap)
@@ -310,7 +312,7 @@ struct Refinement
 
   void Finish(const Execution& execution)
   {
-    execution.For(0, this->N, [this](std::int64_t b, std::int64_t e) {
+    execution.For(0, this->Owned, [this](std::int64_t b, std::int64_t e) {
       for (std::int64_t i = b; i < e; ++i)
       {
         const auto* v = this->Soup.Triangle(this->Samples.Triangle[i]);
@@ -370,6 +372,61 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
     *smallest = refinement.SmallestDistance();
   }
   refinement.Finish(execution);
+  return true;
+}
+} // namespace solt
+
+namespace solt
+{
+//------------------------------------------------------------------------------
+bool RefineSpacingWithGhosts(const TriangleSoup& soup, double spacing, int iterations,
+  const Execution& execution, SampleSet& samples, const LargeVector<double>& ghosts,
+  const std::function<bool(double*)>& refresh, double p0, double p1)
+{
+  const std::int64_t owned = samples.GetNumberOfSamples();
+  const std::int64_t n = owned + static_cast<std::int64_t>(ghosts.size() / 3);
+  if (iterations <= 0 || !(spacing > 0.0))
+  {
+    return true;
+  }
+  SampleSet all = samples;
+  all.Positions.insert(all.Positions.end(), ghosts.begin(), ghosts.end());
+  all.Triangle.resize(static_cast<std::size_t>(n), 0);
+  all.Barycentric.resize(3 * static_cast<std::size_t>(n), 0.0);
+  Refinement refinement(soup, all, spacing);
+  refinement.Owned = owned;
+  {
+    const PointGrid grid(refinement.X.data(), static_cast<PointGrid::Index>(n), ListRadius * spacing);
+    execution.For(
+      0, owned, [&](std::int64_t b, std::int64_t e) { refinement.CollectNeighbors(grid, b, e); });
+  }
+  const int repairs = iterations / 2;
+  for (int it = 0; it < iterations; ++it)
+  {
+    const bool repair = it >= iterations - repairs;
+    const double r = (repair ? RepairContact : Contact) * spacing;
+    const double maxMove = (repair ? 0.1 : 0.25) * spacing;
+    execution.For(0, owned, [&](std::int64_t b, std::int64_t e) {
+      refinement.Move(r, maxMove, b, e);
+      refinement.Project(b, e);
+    });
+    std::copy(refinement.X.begin() + 3 * owned, refinement.X.end(), refinement.Next.begin() + 3 * owned);
+    const bool ok = refresh(refinement.Next.data()); // collective: reached on every iteration
+    refinement.Previous.swap(refinement.X);
+    refinement.X.swap(refinement.Next);
+    execution.Report(p0 + (p1 - p0) * (it + 1) / iterations);
+    if (!ok)
+    {
+      return false;
+    }
+  }
+  refinement.Finish(execution);
+  for (std::int64_t i = 0; i < owned; ++i)
+  {
+    std::copy_n(&all.Positions[3 * i], 3, &samples.Positions[3 * i]);
+    samples.Triangle[i] = all.Triangle[i];
+    std::copy_n(&all.Barycentric[3 * i], 3, &samples.Barycentric[3 * i]);
+  }
   return true;
 }
 } // namespace solt

@@ -41,6 +41,7 @@
 #include "TriangleSoup.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace solt
@@ -71,6 +72,16 @@ private:
 bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   const Execution& execution, SampleSet& samples, double p0, double p1,
   double* smallest = nullptr);
+/// The refinement of one rank's `samples` among `ghosts` (the positions, 3 each in the
+/// soup's frame, of the other ranks' samples within 1.6 spacing of them), with the
+/// spacing of the whole surface's target given: the same iterations, the owned samples
+/// move and are walked on `soup` (this rank's triangles), and after every iteration
+/// refresh(positions) (owned first, then the ghosts, 3 doubles each) must overwrite the
+/// ghosts' positions with their owners' new ones; it is called on every iteration and
+/// returns false when the transport failed. Returns false on that or on an abort.
+bool RefineSpacingWithGhosts(const TriangleSoup& soup, double spacing, int iterations,
+  const Execution& execution, SampleSet& samples, const LargeVector<double>& ghosts,
+  const std::function<bool(double*)>& refresh, double p0, double p1);
 } // namespace solt
 
 #endif

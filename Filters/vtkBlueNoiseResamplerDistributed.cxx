@@ -1,0 +1,381 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkBlueNoiseResampler's distributed run: the ranks sample the whole surface together,
+// each on its own piece's triangles (docs/design/distributed.md, "Blue Noise Resampler").
+// Every collective call below is reached by every rank, an empty piece's too: local
+// failures are agreed on by a reduction before anyone leaves.
+#include "vtkBlueNoiseResampler.h"
+
+#include "Core/AttributePolicy.h"
+#include "Core/DistributedSampling.h"
+#include "Core/SampleElimination.h"
+#include "Core/Sampler.h"
+#include "Core/SpacingRefinement.h"
+#include "Core/Stopwatch.h"
+
+#include "SOLTControllerCommunicator.h"
+#include "SOLTExecution.h"
+#include "SOLTPolyDataSoup.h"
+
+#include "vtkCellArray.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+//------------------------------------------------------------------------------
+// The 3n positions of `samples` in the frame of all ranks (the soup's centre added back).
+std::vector<double> GlobalPositions(const double* xyz, std::int64_t n, const double* center)
+{
+  std::vector<double> out(xyz, xyz + 3 * n);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[3 * i + c] += center[c];
+    }
+  }
+  return out;
+}
+
+//------------------------------------------------------------------------------
+// m stratified candidates on this rank's surface (none without one), and their positions
+// in the frame of all ranks.
+std::vector<double> DrawCandidates(const solt::SamplingInput* input, std::int64_t m)
+{
+  std::vector<double> xyz(3 * static_cast<std::size_t>(m));
+  for (std::int64_t i = 0; input && i < m; ++i)
+  {
+    std::int64_t t;
+    double w[3];
+    solt::DrawCandidate(*input, true, m, i, &t, w, &xyz[3 * i]);
+  }
+  return input ? GlobalPositions(xyz.data(), m, input->Soup.Center) : xyz;
+}
+
+//------------------------------------------------------------------------------
+// The owned candidates kept, drawn again as samples.
+void KeptSamples(const solt::SamplingInput* input, std::int64_t m, const solt::SampleHalo& halo,
+  const std::vector<std::uint8_t>& kept, const solt::Execution& execution,
+  solt::SampleSet& samples)
+{
+  std::vector<std::int32_t> ids;
+  for (std::int64_t i = 0; i < m; ++i)
+  {
+    if (kept[halo.OwnedIndex[i]])
+    {
+      ids.push_back(static_cast<std::int32_t>(i));
+    }
+  }
+  samples = solt::SampleSet();
+  if (input && !ids.empty())
+  {
+    solt::RedrawCandidates(*input, true, m, ids, execution, samples);
+  }
+}
+
+//------------------------------------------------------------------------------
+// All ranks agree: true when `ok` holds on every rank.
+bool Agree(solt::Communicator& comm, bool ok)
+{
+  std::int64_t failed = ok ? 0 : 1;
+  return comm.AllReduce(&failed, 1, solt::Reduction::Max) && failed == 0;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::SampleCountDistributed(solt::Communicator& comm,
+  const SOLTPolyDataSoup& gathered, const solt::SurfaceSampler* surface,
+  const std::vector<double>& areas, const solt::Execution& execution,
+  solt::SamplingResult& result)
+{
+  double area = 0.0;
+  for (double a : areas)
+  {
+    area += a; // in rank order on every rank: the same sum everywhere
+  }
+  const std::int64_t target = this->TargetNumberOfPoints;
+  const double factor = this->CandidateFactor;
+  const auto all = static_cast<std::int64_t>(std::ceil(factor * static_cast<double>(target)));
+  const std::int64_t m = solt::SplitByWeight(all, areas)[comm.GetRank()];
+  const solt::SamplingParameters parameters = this->GetSamplingParameters();
+  std::unique_ptr<solt::SamplingInput> input;
+  if (surface)
+  {
+    input.reset(new solt::SamplingInput{ gathered.Soup, *surface, parameters });
+  }
+  solt::Stopwatch clock;
+  const std::vector<double> candidates = DrawCandidates(input.get(), m);
+  solt::SampleHalo halo;
+  const double radius = solt::SampleElimination::ListRadiusForCount(area, target, factor);
+  if (!solt::BuildSampleHalo(comm, candidates.data(), m, radius, true, halo, execution))
+  {
+    return false;
+  }
+  this->CandidateTime = clock.Seconds();
+  execution.Report(0.2);
+  clock = solt::Stopwatch();
+  std::vector<std::uint8_t> kept;
+  double achieved = 0.0;
+  if (!solt::DistributedCountElimination(comm, halo, target, area, kept, &achieved, execution))
+  {
+    return false;
+  }
+  KeptSamples(input.get(), m, halo, kept, execution, result.Samples);
+  this->EliminationTime = clock.Seconds();
+  execution.Report(0.6);
+  if (this->RefinementIterations <= 0)
+  {
+    return true;
+  }
+  clock = solt::Stopwatch();
+  const bool ok = this->RefineDistributed(comm, gathered.Soup, area, execution, result.Samples);
+  this->RefinementTime = clock.Seconds();
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::SampleDistanceDistributed(solt::Communicator& comm,
+  const SOLTPolyDataSoup& gathered, const solt::SurfaceSampler* surface,
+  const std::vector<double>& areas, const solt::Execution& execution,
+  solt::SamplingResult& result)
+{
+  double area = 0.0;
+  for (double a : areas)
+  {
+    area += a;
+  }
+  const double d = this->MinimumDistance;
+  const double hexCount = area / (0.5 * std::sqrt(3.0) * d * d);
+  const double candidates = std::max(1.0, this->CandidateFactor * hexCount);
+  if (!(hexCount <= static_cast<double>(GetMaximumNumberOfPoints())))
+  {
+    if (comm.GetRank() == 0)
+    {
+      vtkErrorMacro("MinimumDistance " << d << " implies about " << hexCount
+                                       << " points over all pieces, beyond the cap of "
+                                       << GetMaximumNumberOfPoints() << "; nothing allocated.");
+    }
+    return false;
+  }
+  if (hexCount < 1.0 && comm.GetRank() == 0)
+  {
+    vtkWarningMacro("MinimumDistance " << d << " is larger than the surface (area " << area
+                                       << "): the result has very few points.");
+  }
+  const std::int64_t m = solt::SplitByWeight(
+    static_cast<std::int64_t>(std::ceil(candidates)), areas)[comm.GetRank()];
+  const solt::SamplingParameters parameters = this->GetSamplingParameters();
+  std::unique_ptr<solt::SamplingInput> input;
+  if (surface)
+  {
+    input.reset(new solt::SamplingInput{ gathered.Soup, *surface, parameters });
+  }
+  solt::Stopwatch clock;
+  const std::vector<double> xyz = DrawCandidates(input.get(), m);
+  solt::SampleHalo halo;
+  if (!solt::BuildSampleHalo(comm, xyz.data(), m, d, true, halo, execution))
+  {
+    return false;
+  }
+  this->CandidateTime = clock.Seconds();
+  clock = solt::Stopwatch();
+  std::vector<std::uint8_t> kept;
+  std::int64_t count = 0;
+  if (!solt::DistributedDistanceElimination(comm, halo, d, nullptr, kept, &count, execution))
+  {
+    return false;
+  }
+  KeptSamples(input.get(), m, halo, kept, execution, result.Samples);
+  this->EliminationTime = clock.Seconds();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::RefineDistributed(solt::Communicator& comm,
+  const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
+  solt::SampleSet& samples)
+{
+  std::int64_t total = samples.GetNumberOfSamples();
+  if (!comm.AllReduce(&total, 1, solt::Reduction::Sum))
+  {
+    return false;
+  }
+  if (total < 2 || !(area > 0.0))
+  {
+    return true;
+  }
+  // The spacing of the whole target; ghosts: the other ranks' samples within the
+  // refinement's list radius (1.6 spacings) of the owned ones.
+  const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * static_cast<double>(total)));
+  const std::int64_t n = samples.GetNumberOfSamples();
+  const std::vector<double> xyz = GlobalPositions(samples.Positions.data(), n, soup.Center);
+  solt::SampleHalo halo;
+  if (!solt::BuildSampleHalo(comm, xyz.data(), n, 1.6 * s * (1.0 + 1e-6), false, halo))
+  {
+    return false;
+  }
+  std::vector<std::int64_t> ghostIndex; // halo index of ghost k
+  solt::LargeVector<double> ghosts;
+  for (std::int64_t h = 0; h < halo.GetNumberOfPoints(); ++h)
+  {
+    if (!halo.IsOwned(h))
+    {
+      ghostIndex.push_back(h);
+      for (int c = 0; c < 3; ++c)
+      {
+        ghosts.push_back(halo.Halo.XYZ[3 * h + c] - soup.Center[c]);
+      }
+    }
+  }
+  std::vector<double> byHalo(3 * static_cast<std::size_t>(halo.GetNumberOfPoints()));
+  auto refresh = [&](double* positions) {
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        byHalo[3 * halo.OwnedIndex[i] + c] = positions[3 * i + c] + soup.Center[c];
+      }
+    }
+    if (!halo.Ghosts.Refresh(comm, byHalo.data(), 3))
+    {
+      return false;
+    }
+    for (std::size_t k = 0; k < ghostIndex.size(); ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        positions[3 * (n + k) + c] = byHalo[3 * ghostIndex[k] + c] - soup.Center[c];
+      }
+    }
+    return true;
+  };
+  return solt::RefineSpacingWithGhosts(soup, s, this->RefinementIterations, execution, samples,
+    ghosts, refresh, 0.6, 0.7);
+}
+
+//------------------------------------------------------------------------------
+int vtkBlueNoiseResampler::RequestDistributed(vtkPolyData* input, vtkPolyData* output)
+{
+  SOLTControllerCommunicator comm(this->Controller);
+  const int me = comm.GetRank();
+  const solt::Execution execution = SOLTExecution(
+    this, [this](const std::string& m) { vtkWarningMacro(<< m); },
+    [this](const std::string& m) { vtkErrorMacro(<< m); });
+  // 1. This piece's triangles (an empty piece has none: it takes part all the same).
+  const solt::AttributeOverrides overrides =
+    solt::AttributeOverrides::Parse(this->CategoricalArrays, this->ContinuousArrays);
+  std::vector<solt::AttributeKind> kinds;
+  vtkCellArray* polys = input->GetPolys();
+  const bool hasPolys = input->GetNumberOfPoints() > 0 && polys && polys->GetNumberOfCells() > 0;
+  if (!overrides.Conflicts().empty())
+  {
+    this->ResolveAttributePolicy(input->GetPointData(), kinds); // the error, on every rank
+    return 1; // parameters only: every rank returns here alike
+  }
+  if (hasPolys)
+  {
+    this->ResolveAttributePolicy(input->GetPointData(), kinds); // true: no conflicts
+  }
+  SOLTPolyDataSoup gathered;
+  std::unique_ptr<solt::SurfaceSampler> surface;
+  if (hasPolys)
+  {
+    gathered.Gather(input, this->UseMultiplicityWeights);
+    if (gathered.SkippedTriangles > 0)
+    {
+      vtkWarningMacro(<< gathered.SkippedTriangles << " triangles with NaN or Inf vertices are skipped.");
+    }
+    const solt::TriangleSoup& soup = gathered.Soup;
+    surface.reset(new solt::SurfaceSampler(
+      soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data()));
+    if (surface->GetNumberOfUsableTriangles() == 0)
+    {
+      surface.reset();
+    }
+  }
+  // 2. The pieces' weighted areas, the same list on every rank.
+  solt::Bytes mine;
+  solt::AppendBytes(mine, surface ? surface->GetWeightedArea() : 0.0);
+  std::vector<solt::Bytes> all;
+  if (!comm.AllGather(mine, all))
+  {
+    vtkErrorMacro("The exchange between the ranks failed.");
+    return 1;
+  }
+  std::vector<double> areas;
+  double area = 0.0;
+  for (const solt::Bytes& b : all)
+  {
+    areas.push_back(solt::ByteReader(b).Read<double>());
+    area += areas.back();
+  }
+  if (!(area > 0.0) || !std::isfinite(area))
+  {
+    if (me == 0)
+    {
+      vtkErrorMacro("No piece has polygons with an area: nothing to sample (run SOLT Surface on a cloud first).");
+    }
+    return 1;
+  }
+  // 3. The samples of this piece.
+  solt::SamplingResult result;
+  const solt::SamplingParameters parameters = this->GetSamplingParameters();
+  const bool together = !parameters.FeatureAware &&
+    (this->SamplingMode == BLUE_NOISE_COUNT || this->SamplingMode == BLUE_NOISE_DISTANCE);
+  bool ok = true;
+  if (this->SamplingMode == BLUE_NOISE_COUNT && together)
+  {
+    ok = this->SampleCountDistributed(comm, gathered, surface.get(), areas, execution, result);
+  }
+  else if (this->SamplingMode == BLUE_NOISE_DISTANCE)
+  {
+    ok = this->SampleDistanceDistributed(comm, gathered, surface.get(), areas, execution, result);
+  }
+  else
+  {
+    if (!together && this->SamplingMode != RANDOM && me == 0)
+    {
+      vtkWarningMacro("FARTHEST_POINT and FeatureAware sampling are not piece-aware: each piece is "
+                      "sampled on its own with its area's share of the target.");
+    }
+    solt::SamplingParameters p = parameters;
+    p.Target = solt::SplitByWeight(this->TargetNumberOfPoints, areas)[me];
+    p.Seed += 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(me); // one stream per piece
+    if (surface && p.Target > 0)
+    {
+      ok = solt::MakeSampler(p)->Run({ gathered.Soup, *surface, p }, execution, result);
+    }
+  }
+  if (!Agree(comm, ok))
+  {
+    return 1;
+  }
+  if (this->RelaxationIterations > 0 && me == 0)
+  {
+    vtkWarningMacro("RelaxationIterations is not applied in a distributed run.");
+  }
+  // 4. The smallest distance of the whole output, then this piece's points.
+  const std::int64_t n = result.Samples.GetNumberOfSamples();
+  const std::vector<double> xyz =
+    GlobalPositions(result.Samples.Positions.data(), n, gathered.Soup.Center);
+  double smallest = HUGE_VAL;
+  const double guess = std::sqrt(area / std::max<double>(1.0, this->TargetNumberOfPoints));
+  if (!solt::DistributedSmallestDistance(comm, xyz.data(), n, guess, &smallest))
+  {
+    vtkErrorMacro("The exchange between the ranks failed.");
+    return 1;
+  }
+  result.MinimumDistance = std::isfinite(smallest) ? smallest : 0.0;
+  if (surface && n > 0)
+  {
+    solt::Stopwatch clock;
+    this->WriteOutput(input, gathered, result, kinds, output);
+    this->AttributeTime = clock.Seconds();
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
