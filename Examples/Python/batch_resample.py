@@ -18,10 +18,9 @@ The SOLT plugin is found by --plugin, or as SOLTPlugin.so under $PV_PLUGIN_PATH.
 
 Distributed runs (pvbatch on several MPI ranks): readers of single files load the whole
 cloud on rank 0, so each cloud is split into spatial pieces (vertex cells, then ParaView's
-D3 filter) and every rank runs SOLT and the resampler on its own piece; a --target count
-is shared evenly between the ranks (the total is ranks x round(N / ranks)). Pieces do not
-see each other: the surface and the blue noise are not seamless across piece borders
-(docs/design/distributed.md). The pieces are gathered on rank 0, which writes the files and measures the
+D3 filter); SOLT Surface and Blue Noise Resampler are piece-aware: the ranks compute one
+surface and one blue noise together (a halo across the piece borders), and a --target
+count is the whole cloud's, split by surface area (docs/design/distributed.md). The pieces are gathered on rank 0, which writes the files and measures the
 metrics against the whole input.
 """
 import argparse
@@ -199,7 +198,7 @@ def resample(path, name, args, ranks, metrics_columns):
         else:
             target = args.target if args.target is not None else max(1, round(args.ratio * n_in))
             resampler.SamplingMode = "Blue Noise (Target Count)"
-            resampler.TargetNumberOfPoints = max(1, round(target / ranks))
+            resampler.TargetNumberOfPoints = target  # the whole cloud's: the ranks share it
         start = time.time()
         resampler.UpdatePipeline()
         seconds = time.time() - start

@@ -1,7 +1,7 @@
 """Runs Examples/Python/batch_resample.py on a folder of bundled clouds and checks what it
 promises: exit status 0, a PLY and a VTP per cloud, a metrics CSV row per cloud, no VTK
-error in the log. `mpi` runs it under `mpirun -np 2 pvbatch` (each rank resamples its own
-piece to half the target); `serial` under pvpython with a spacing instead of a count.
+error in the log. `mpi` runs it under `mpirun -np 2 pvbatch` (the ranks resample the
+cloud together to the exact target); `serial` under pvpython with a spacing instead of a count.
 
     python3 TestBatchResample.py mpi|serial PVBATCH_OR_PVPYTHON PLUGIN.so SOURCE_DIR WORK_DIR
 """
@@ -70,8 +70,8 @@ for row in rows:
     check(row["surface_from"] == expected, "%s: surface %s (%s expected)"
           % (name, row["surface_from"], expected))
     if mode == "mpi":
-        # Each rank resamples its own piece to round(target / 2) points.
-        check(n == 2 * round(target / 2), "%s: both ranks resampled their piece (%d points)" % (name, n))
+        # The piece-aware resampler: the whole cloud's target, exactly.
+        check(n == target, "%s: the ranks resampled the cloud to the target (%d points)" % (name, n))
     else:
         check(300 < n < 3000, "%s: %d points at 2%% spacing" % (name, n))
         check(float(row["MinNearestNeighborPercent"]) >= 2.0 * 0.999,
