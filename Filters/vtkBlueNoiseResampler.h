@@ -84,8 +84,9 @@
  *  3. CONTINUOUS for the default continuous names Intensity, Colors, Color, RGB, RGBA,
  *     NIR, Red, Green, Blue, Infrared, ScanAngleRank (any case), whatever the type;
  *  4. CATEGORICAL for any other integer array, CONTINUOUS for any other floating one.
- * The normals are always blended and renormalised. Non-numeric arrays (strings) are not
- * carried. A name in both lists is an error (empty output); a listed name that is not an
+ * The normals are always blended and renormalised. Non-numeric arrays (strings), the
+ * GlobalIds attribute and `vtkGhostType` (the input points' bookkeeping in a distributed
+ * run) are not carried. A name in both lists is an error (empty output); a listed name that is not an
  * input point array gives a warning naming it and the arrays that exist. The policy is
  * the same in every mode, with feature-aware sampling and after relaxation (the
  * attributes are transferred once, from each final sample's triangle and weights).
@@ -359,6 +360,9 @@ private:
     solt::SamplingResult& result);
   // The distributed run (vtkBlueNoiseResamplerDistributed.cxx).
   int RequestDistributed(vtkPolyData* input, vtkPolyData* output);
+  bool SampleDistributed(solt::Communicator& comm, const SOLTPolyDataSoup& gathered,
+    const solt::SurfaceSampler* surface, const std::vector<double>& areas,
+    const solt::Execution& execution, solt::SamplingResult& result);
   bool SampleCountDistributed(solt::Communicator& comm, const SOLTPolyDataSoup& gathered,
     const solt::SurfaceSampler* surface, const std::vector<double>& areas,
     const solt::Execution& execution, solt::SamplingResult& result);

@@ -258,6 +258,43 @@ bool vtkBlueNoiseResampler::RefineDistributed(solt::Communicator& comm,
 }
 
 //------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::SampleDistributed(solt::Communicator& comm,
+  const SOLTPolyDataSoup& gathered, const solt::SurfaceSampler* surface,
+  const std::vector<double>& areas, const solt::Execution& execution,
+  solt::SamplingResult& result)
+{
+  const solt::SamplingParameters parameters = this->GetSamplingParameters();
+  const bool together = !parameters.FeatureAware &&
+    (this->SamplingMode == BLUE_NOISE_COUNT || this->SamplingMode == BLUE_NOISE_DISTANCE);
+  const int me = comm.GetRank();
+  bool ok = true;
+  if (this->SamplingMode == BLUE_NOISE_COUNT && together)
+  {
+    ok = this->SampleCountDistributed(comm, gathered, surface, areas, execution, result);
+  }
+  else if (this->SamplingMode == BLUE_NOISE_DISTANCE)
+  {
+    ok = this->SampleDistanceDistributed(comm, gathered, surface, areas, execution, result);
+  }
+  else
+  {
+    if (!together && this->SamplingMode != RANDOM && me == 0)
+    {
+      vtkWarningMacro("FARTHEST_POINT and FeatureAware sampling are not piece-aware: each piece is "
+                      "sampled on its own with its area's share of the target.");
+    }
+    solt::SamplingParameters p = parameters;
+    p.Target = solt::SplitByWeight(this->TargetNumberOfPoints, areas)[me];
+    p.Seed += 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(me); // one stream per piece
+    if (surface && p.Target > 0)
+    {
+      ok = solt::MakeSampler(p)->Run({ gathered.Soup, *surface, p }, execution, result);
+    }
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
 int vtkBlueNoiseResampler::RequestDistributed(vtkPolyData* input, vtkPolyData* output)
 {
   SOLTControllerCommunicator comm(this->Controller);
@@ -323,33 +360,8 @@ int vtkBlueNoiseResampler::RequestDistributed(vtkPolyData* input, vtkPolyData* o
   }
   // 3. The samples of this piece.
   solt::SamplingResult result;
-  const solt::SamplingParameters parameters = this->GetSamplingParameters();
-  const bool together = !parameters.FeatureAware &&
-    (this->SamplingMode == BLUE_NOISE_COUNT || this->SamplingMode == BLUE_NOISE_DISTANCE);
-  bool ok = true;
-  if (this->SamplingMode == BLUE_NOISE_COUNT && together)
-  {
-    ok = this->SampleCountDistributed(comm, gathered, surface.get(), areas, execution, result);
-  }
-  else if (this->SamplingMode == BLUE_NOISE_DISTANCE)
-  {
-    ok = this->SampleDistanceDistributed(comm, gathered, surface.get(), areas, execution, result);
-  }
-  else
-  {
-    if (!together && this->SamplingMode != RANDOM && me == 0)
-    {
-      vtkWarningMacro("FARTHEST_POINT and FeatureAware sampling are not piece-aware: each piece is "
-                      "sampled on its own with its area's share of the target.");
-    }
-    solt::SamplingParameters p = parameters;
-    p.Target = solt::SplitByWeight(this->TargetNumberOfPoints, areas)[me];
-    p.Seed += 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(me); // one stream per piece
-    if (surface && p.Target > 0)
-    {
-      ok = solt::MakeSampler(p)->Run({ gathered.Soup, *surface, p }, execution, result);
-    }
-  }
+  const bool ok =
+    this->SampleDistributed(comm, gathered, surface.get(), areas, execution, result);
   if (!Agree(comm, ok))
   {
     return 1;
