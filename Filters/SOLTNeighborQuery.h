@@ -39,6 +39,7 @@ public:
   SOLTNeighborQuery(const solt::LargeVector<double>& xyz, solt::Index n,
     vtkAbstractPointLocator* locator)
     : XYZ(xyz.data())
+    , N(n)
     , Locator(locator)
   {
     if (locator)
@@ -78,6 +79,24 @@ public:
             static_cast<solt::Index>(i), r, cap, out, truncated, this->Hits.Local());
     }
     return this->FindWithLocator(i, cap, r, out, truncated);
+  }
+
+  // Frees SOLT's grid (about 38 bytes per point) while no query runs, e.g. during the
+  // merge, the peak of vtkSOLTSurface's memory; Resume rebuilds the same grid from the
+  // same points. A user's locator is kept. Not thread safe.
+  void Suspend()
+  {
+    if (!this->Locator)
+    {
+      this->Grid.reset();
+    }
+  }
+  void Resume()
+  {
+    if (!this->Locator && !this->Grid)
+    {
+      this->Grid.reset(new solt::PointGrid(this->XYZ, this->N));
+    }
   }
 
   // Detaches the locator from the compact copy and frees the grid.
@@ -127,6 +146,7 @@ private:
   }
 
   const double* XYZ;
+  solt::Index N;
   vtkAbstractPointLocator* Locator;
   std::unique_ptr<solt::PointGrid> Grid;
   vtkNew<vtkPolyData> Compact;

@@ -78,6 +78,18 @@ struct SOLTPolyDataSoup
     vtkDataArray* weighting = multiplicityWeights ? multiplicity : nullptr;
     this->Soup.HasMultiplicity = multiplicity != nullptr;
     const vtkIdType cellOffset = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines();
+    // The fan triangulation's count (exact when every polygon has 3 points or more), so
+    // that the per-triangle arrays do not grow by doubling (up to 2x their size, and 3x
+    // while one is copied).
+    const vtkIdType triangles = polys->GetNumberOfConnectivityIds() - 2 * polys->GetNumberOfCells();
+    if (triangles > 0)
+    {
+      const auto count = static_cast<std::size_t>(triangles);
+      this->Soup.Triangles.reserve(3 * count);
+      this->Soup.SourceCell.reserve(count);
+      this->Soup.Weights.reserve(count);
+      this->Soup.Multiplicity.reserve(count);
+    }
     auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
     vtkIdType npts;
     const vtkIdType* pts;

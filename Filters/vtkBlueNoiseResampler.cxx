@@ -509,6 +509,7 @@ int vtkBlueNoiseResampler::RequestData(
   }
   SOLTPolyDataSoup gathered;
   gathered.Gather(input, this->UseMultiplicityWeights);
+  std::vector<vtkIdType>().swap(gathered.Compact); // input id -> soup point: not used past here
   if (gathered.InvalidCells > 0)
   {
     vtkWarningMacro(<< gathered.InvalidCells

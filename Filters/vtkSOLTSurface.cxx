@@ -87,6 +87,7 @@ struct StageOptions
   bool ParallelSearch; // the candidate search of the sector completion is thread safe
   double Start;        // progress at the tangent planes: 0.3, or 0.32 after denoising
   solt::CandidateSearch Search; // k nearest, for the isolated small pieces (sequential)
+  SOLTNeighborQuery* Query;     // Search's grid, suspended during the merge
   solt::Index* Components = nullptr; // optional: the fan graph's components (orientation)
   std::int64_t CloudSize = 0;        // a distributed run's whole cloud (0: these points)
 };
@@ -121,6 +122,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.7, PointStage{ lt, &LT::ApplySheetNormals });
   *times.Fans = clock.Seconds();
   clock.Restart();
+  stages.Query->Suspend(); // no query until the small pieces
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
   if (ok)
   {
@@ -145,6 +147,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
     ok = SOLTBatchedFor(self, n, 0.9, 0.9, PointStage{ lt, &LT::MarkMutualEdges });
     if (ok)
     {
+      stages.Query->Resume();
       SOLTRemoveSmallComponents(lt, outliers, stages.Search, stages.CloudSize);
     }
     *times.Outliers += clock.Seconds();
@@ -215,31 +218,50 @@ void SetTriangleCells(
 }
 
 //------------------------------------------------------------------------------
-// The arrays vtkSOLTSurface adds to its output. They are allocated (zero normals and
-// lengths, no cell) before any check, so that every early return still attaches them.
+// The arrays vtkSOLTSurface adds to its output. Their point arrays (zero normals and
+// lengths, no cell) are allocated when the results are copied or, on an early return,
+// when they are attached, so that every return attaches them and the merge, the peak of
+// the filter's memory, does not hold them yet.
 struct SurfaceArrays
 {
   vtkNew<vtkFloatArray> Normals;
   vtkNew<vtkFloatArray> LengthScales;
   vtkNew<vtkCellArray> Polys;
   vtkNew<vtkUnsignedCharArray> Multiplicity;
-  SOLTOutlierArrays Outliers;
+  std::unique_ptr<SOLTOutlierArrays> Outliers;
+  vtkIdType NumberOfPoints;
 
   explicit SurfaceArrays(vtkIdType numPts)
-    : Outliers(numPts)
+    : NumberOfPoints(numPts)
   {
     this->Normals->SetName("Normals");
-    SOLTAllocateLarge(this->Normals.Get(), numPts, 3);
-    this->Normals->Fill(0.0);
     this->LengthScales->SetName("LocalLengthScale");
-    SOLTAllocateLarge(this->LengthScales.Get(), numPts, 1);
-    this->LengthScales->Fill(0.0);
     this->Multiplicity->SetName("Multiplicity");
+  }
+
+  void Allocate()
+  {
+    if (this->Outliers)
+    {
+      return;
+    }
+    this->Outliers.reset(new SOLTOutlierArrays(this->NumberOfPoints));
+    SOLTAllocateLarge(this->Normals.Get(), this->NumberOfPoints, 3);
+    this->Normals->Fill(0.0);
+    SOLTAllocateLarge(this->LengthScales.Get(), this->NumberOfPoints, 1);
+    this->LengthScales->Fill(0.0);
+  }
+
+  void CopyOutliers(const solt::OutlierDetection& outliers, const std::vector<vtkIdType>& original)
+  {
+    this->Allocate();
+    this->Outliers->CopyResults(outliers, original);
   }
 
   // The core's results, from compact ids to input ids.
   void CopyResults(const solt::LocalTriangulation& lt, const std::vector<vtkIdType>& original)
   {
+    this->Allocate();
     const auto& normals = lt.GetNormals();
     const auto& lengths = lt.GetLengthScales();
     float* nOut = this->Normals->GetPointer(0);
@@ -270,11 +292,12 @@ struct SurfaceArrays
 
   void AttachTo(vtkPolyData* output)
   {
+    this->Allocate();
     output->SetPolys(this->Polys);
     output->GetPointData()->AddArray(this->LengthScales);
     output->GetPointData()->SetNormals(this->Normals);
     output->GetCellData()->AddArray(this->Multiplicity);
-    this->Outliers.AttachTo(output);
+    this->Outliers->AttachTo(output);
   }
 };
 //------------------------------------------------------------------------------
@@ -463,6 +486,7 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   finite.GatherInSpatialOrder(input->GetPoints(), SOLTExecution(this, silent, silent),
     context ? context->Box : nullptr, context ? context->Center : nullptr);
   this->OrderTime = clock.Seconds();
+  std::vector<vtkIdType>().swap(finite.Compact); // input id -> compact id: not used here
   if (!this->ValidatePoints(finite, numPts))
   {
     arrays.AttachTo(output);
@@ -529,7 +553,7 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
     &this->MergeTime, &this->OrientationTime };
   std::vector<solt::Index> components(context && context->Components ? n : 0, -1);
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
-    this->Denoise ? 0.32 : 0.3, search, components.empty() ? nullptr : components.data(),
+    this->Denoise ? 0.32 : 0.3, search, &query, components.empty() ? nullptr : components.data(),
     context ? context->CloudSize : 0 };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   if (ok && !components.empty())
@@ -540,7 +564,7 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   if (ok)
   {
     arrays.CopyResults(solt, finite.Original);
-    arrays.Outliers.CopyResults(outliers, finite.Original);
+    arrays.CopyOutliers(outliers, finite.Original);
     this->NumberOfOutliers = outliers.GetNumberOfOutliers();
     this->OutlierMedianSpread = outliers.GetMedianSpread();
     this->CloudIsVolume = outliers.IsVolume();

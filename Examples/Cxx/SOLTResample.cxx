@@ -46,6 +46,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <malloc.h>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -1200,6 +1201,12 @@ int Run(const solt_cli::ResampleOptions& o, VTKMessageCapture* capture)
 //------------------------------------------------------------------------------
 int main(int argc, char* argv[])
 {
+  // Buffers of 1 MiB or more are mapped and unmapped (freed memory goes back to the
+  // system) for the whole run: glibc otherwise raises this threshold to the size of each
+  // freed mapping (up to 32 MiB), and the later buffers below it stay resident after
+  // their stage; at a million points that kept the resampling stage 80 MB above the
+  // memory it uses (docs/design/grids-and-memory.md).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   VTKMessageCapture* capture = VTKMessageCapture::Install();
   solt_cli::ResampleOptions options;
   try

@@ -484,6 +484,25 @@ void LocalTriangulation::GuardFans(Index begin, Index end)
 
 //------------------------------------------------------------------------------
 // Step 5: merge. Proposals are bucketed by their smallest vertex id.
+namespace
+{
+// The second and third vertex of a proposal, in the proposing fan's winding.
+inline std::uint64_t ProposalX(std::uint64_t p)
+{
+  return p >> 33;
+}
+inline std::uint64_t ProposalY(std::uint64_t p)
+{
+  return (p >> 2) & ((std::uint64_t(1) << 31) - 1);
+}
+// The same triangle (the same vertex pair, in either winding).
+inline bool SameTriangle(std::uint64_t p, std::uint64_t q)
+{
+  const std::uint64_t px = ProposalX(p), py = ProposalY(p), qx = ProposalX(q), qy = ProposalY(q);
+  return (px == qx && py == qy) || (px == qy && py == qx);
+}
+}
+
 void LocalTriangulation::CountProposals(Index begin, Index end)
 {
   for (Index p = begin; p < end; ++p)
@@ -529,17 +548,14 @@ void LocalTriangulation::FillProposals(Index begin, Index end)
         continue;
       }
       // Fan triangle (p, q1, q2) is counter-clockwise about n_p. Rotate it so that its
-      // smallest id comes first; the rotation keeps the winding, then compare the
-      // remaining two with the sorted order.
+      // smallest id comes first; the rotation keeps the winding. The proposer's role: p is
+      // t[0], or the smaller or the larger of t[1], t[2].
       std::array<Index, 3> t = { p, ring[j], ring[(j + 1) % m] };
       const int k = (t[0] < t[1]) ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
       std::rotate(t.begin(), t.begin() + k, t.end());
-      const bool same = t[1] < t[2];
-      Proposal prop;
-      prop.B = same ? t[1] : t[2];
-      prop.C = same ? t[2] : t[1];
-      prop.Center = p;
-      prop.SameWinding = same ? 1 : 0;
+      const std::uint64_t role = p == t[0] ? 0 : (p == std::min(t[1], t[2]) ? 1 : 2);
+      const Proposal prop = (static_cast<std::uint64_t>(t[1]) << 33) |
+        (static_cast<std::uint64_t>(t[2]) << 2) | role;
       const std::int64_t slot =
         this->BucketOffsets[t[0]] + this->Counters[t[0]].fetch_add(1, std::memory_order_relaxed);
       this->Proposals[slot] = prop;
@@ -554,14 +570,28 @@ void LocalTriangulation::SortProposalBuckets(Index begin, Index end)
   {
     Proposal* first = this->Proposals.data() + this->BucketOffsets[a];
     Proposal* last = this->Proposals.data() + this->BucketOffsets[a + 1];
-    std::sort(first, last, [](const Proposal& x, const Proposal& y) {
-      return x.B < y.B || (x.B == y.B && (x.C < y.C || (x.C == y.C && x.Center < y.Center)));
+    // By (B, C, proposer) with B < C the sorted pair, as the proposers' ids order; the
+    // whole key breaks the remaining ties (one fan proposing a triangle twice).
+    std::sort(first, last, [](Proposal x, Proposal y) {
+      const std::uint64_t bx = std::min(ProposalX(x), ProposalY(x));
+      const std::uint64_t by = std::min(ProposalX(y), ProposalY(y));
+      if (bx != by)
+      {
+        return bx < by;
+      }
+      const std::uint64_t cx = std::max(ProposalX(x), ProposalY(x));
+      const std::uint64_t cy = std::max(ProposalX(y), ProposalY(y));
+      if (cx != cy)
+      {
+        return cx < cy;
+      }
+      return (x & 3) != (y & 3) ? (x & 3) < (y & 3) : x < y;
     });
     std::int32_t unique = 0;
     for (Proposal* it = first; it != last;)
     {
       Proposal* run = it;
-      while (run != last && run->B == it->B && run->C == it->C)
+      while (run != last && SameTriangle(*run, *it))
       {
         ++run;
       }
@@ -596,7 +626,7 @@ void LocalTriangulation::EmitTriangles(Index begin, Index end)
     for (const Proposal* it = first; it != last;)
     {
       const Proposal* run = it;
-      while (run != last && run->B == it->B && run->C == it->C)
+      while (run != last && SameTriangle(*run, *it))
       {
         ++run;
       }
@@ -605,8 +635,8 @@ void LocalTriangulation::EmitTriangles(Index begin, Index end)
       {
         Index* tri = this->Triangles.data() + 3 * out;
         tri[0] = a;
-        tri[1] = it->SameWinding ? it->B : it->C;
-        tri[2] = it->SameWinding ? it->C : it->B;
+        tri[1] = static_cast<Index>(ProposalX(*it));
+        tri[2] = static_cast<Index>(ProposalY(*it));
         this->Multiplicity[out] = static_cast<std::uint8_t>(std::min<std::int64_t>(mult, 255));
         ++out;
       }

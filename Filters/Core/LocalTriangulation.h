@@ -209,11 +209,11 @@ public:
   ///@}
 
 private:
-  struct Proposal
-  {
-    Index B, C, Center;
-    std::int32_t SameWinding; // 1 when (A,B,C) has the winding of the proposing fan
-  };
+  // A proposal of bucket A (its smallest vertex) in 8 bytes: the other two vertices X, Y
+  // in the proposing fan's winding (A, X, Y) (31 bits each: ids are below 2^31) and the
+  // proposer's role, 0 when it is A, 1 when it is min(X, Y), 2 when it is max(X, Y); the
+  // role orders proposers as their ids do (A < min < max).
+  using Proposal = std::uint64_t;
   void FitTangentPlane(Index p);
   bool IsExcluded(Index p) const { return this->Excluded && this->Excluded[p]; }
   bool IsSimilar(const double* np, Index q) const;
