@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <utility>
 
@@ -26,11 +27,20 @@ SurfaceWalk::SurfaceWalk(const TriangleSoup& soup)
   {
     this->Start[p] += this->Start[p - 1];
   }
-  this->Incident.resize(static_cast<std::size_t>(3 * nt));
   LargeVector<std::int64_t> cursor(this->Start.begin(), this->Start.end() - 1);
+  if (nt <= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+  {
+    this->Incident32.resize(static_cast<std::size_t>(3 * nt));
+    for (std::int64_t t = 0; t < 3 * nt; ++t)
+    {
+      this->Incident32[cursor[soup.Triangles[t]]++] = static_cast<std::uint32_t>(t / 3);
+    }
+    return;
+  }
+  this->Incident64.resize(static_cast<std::size_t>(3 * nt));
   for (std::int64_t t = 0; t < 3 * nt; ++t)
   {
-    this->Incident[cursor[soup.Triangles[t]]++] = t / 3;
+    this->Incident64[cursor[soup.Triangles[t]]++] = t / 3;
   }
 }
 
@@ -99,7 +109,7 @@ double SurfaceWalk::Project(const double* x, std::int64_t* triangle, double* q, 
       }
       for (std::int64_t s = this->Start[v[k]]; s < this->Start[v[k] + 1]; ++s)
       {
-        const std::int64_t t = this->Incident[s];
+        const std::int64_t t = this->IncidentTriangle(s);
         if (t == from)
         {
           continue;

@@ -60,7 +60,15 @@ public:
 private:
   const TriangleSoup& Soup;
   LargeVector<std::int64_t> Start;     ///< per point + 1: offsets into Incident
-  LargeVector<std::int64_t> Incident;  ///< triangles of each point, ascending
+  /// Triangles of each point, ascending: 32-bit ids below 2^32 triangles (12 bytes per
+  /// triangle less, the refinement's largest buffer), else 64-bit ones.
+  LargeVector<std::uint32_t> Incident32;
+  LargeVector<std::int64_t> Incident64;
+  std::int64_t IncidentTriangle(std::int64_t s) const
+  {
+    return this->Incident64.empty() ? static_cast<std::int64_t>(this->Incident32[s])
+                                    : this->Incident64[s];
+  }
 };
 
 /// Refines `samples` (on `soup`, hexagonal spacing of their count on `area`) by
