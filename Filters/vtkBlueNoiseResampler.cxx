@@ -37,6 +37,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -520,9 +521,9 @@ int vtkBlueNoiseResampler::RequestData(
     vtkWarningMacro(<< gathered.SkippedTriangles << " triangles with NaN or Inf vertices are skipped.");
   }
   const solt::TriangleSoup& soup = gathered.Soup;
-  const solt::SurfaceSampler surface(
-    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data());
-  if (surface.GetNumberOfUsableTriangles() == 0)
+  auto surface = std::unique_ptr<const solt::SurfaceSampler>(new solt::SurfaceSampler(
+    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data()));
+  if (surface->GetNumberOfUsableTriangles() == 0)
   {
     vtkErrorMacro("The input's polygons all have zero area (or invalid vertices): nothing to sample.");
     return 1;
@@ -532,15 +533,20 @@ int vtkBlueNoiseResampler::RequestData(
     this, [this](const std::string& m) { vtkWarningMacro(<< m); },
     [this](const std::string& m) { vtkErrorMacro(<< m); });
   solt::SamplingResult result;
-  if (!solt::MakeSampler(parameters)->Run({ soup, surface, parameters }, execution, result))
+  if (!solt::MakeSampler(parameters)->Run({ soup, *surface, parameters }, execution, result))
   {
     return 1;
   }
+  // The area CDF and the triangle weights serve the sampling only: freed before the
+  // refinement, the peak of this filter's memory (about 35 bytes per SOLT point).
+  const double weightedArea = surface->GetWeightedArea();
+  surface.reset();
+  std::vector<double>().swap(gathered.Soup.Weights);
   this->CandidateTime = result.CandidateSeconds;
   this->EliminationTime = result.EliminationSeconds;
   // The weighted area discounts the overlap of the fans: it estimates the true area.
-  if (!this->Refine(soup, surface.GetWeightedArea(), execution, result) ||
-    !this->Relax(soup, surface.GetWeightedArea(), execution, result))
+  if (!this->Refine(soup, weightedArea, execution, result) ||
+    !this->Relax(soup, weightedArea, execution, result))
   {
     return 1;
   }

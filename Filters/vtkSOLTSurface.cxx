@@ -123,6 +123,10 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   *times.Fans = clock.Seconds();
   clock.Restart();
   stages.Query->Suspend(); // no query until the small pieces
+  if (ok)
+  {
+    lt.ReleaseFanBuffers();
+  }
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
   if (ok)
   {

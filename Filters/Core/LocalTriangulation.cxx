@@ -646,6 +646,17 @@ void LocalTriangulation::EmitTriangles(Index begin, Index end)
 }
 
 //------------------------------------------------------------------------------
+void LocalTriangulation::ReleaseFanBuffers()
+{
+  LargeVector<double>().swap(this->GuardLengths);
+  LargeVector<std::uint8_t>().swap(this->WholeRow);
+  LargeVector<std::uint64_t>().swap(this->OtherSheet);
+  LargeVector<double>().swap(this->SheetCuts);
+  LargeVector<double>().swap(this->SheetNormals);
+  LargeVector<float>().swap(this->Spreads);
+}
+
+//------------------------------------------------------------------------------
 void LocalTriangulation::ReleaseProposals()
 {
   LargeVector<Proposal>().swap(this->Proposals);
@@ -686,6 +697,7 @@ void LocalTriangulation::Run(bool orientNormals)
   this->ComputeGuardLengths(0, this->N);
   this->GuardFans(0, this->N);
   this->ApplySheetNormals(0, this->N);
+  this->ReleaseFanBuffers();
   this->CountProposals(0, this->N);
   this->PrepareProposalBuckets();
   this->FillProposals(0, this->N);

@@ -144,6 +144,9 @@ public:
   /// After the fans: the normals of the points split from a sheet become their refitted
   /// planes' (until then the tangent similarity filter reads the PCA normals).
   void ApplySheetNormals(Index begin, Index end);
+  /// Sequential, after the fans (ApplySheetNormals): frees the buffers only the fans read
+  /// (guard lengths, row and sheet flags, sheet planes), before the merge.
+  void ReleaseFanBuffers();
   void CountProposals(Index begin, Index end);
   void PrepareProposalBuckets(); // sequential
   void FillProposals(Index begin, Index end);
