@@ -1204,8 +1204,8 @@ int main(int argc, char* argv[])
   // Buffers of 1 MiB or more are mapped and unmapped (freed memory goes back to the
   // system) for the whole run: glibc otherwise raises this threshold to the size of each
   // freed mapping (up to 32 MiB), and the later buffers below it stay resident after
-  // their stage; at a million points that kept the resampling stage 80 MB above the
-  // memory it uses (docs/design/grids-and-memory.md).
+  // their stage (at a million points most stage buffers are 8 to 25 MB;
+  // docs/design/grids-and-memory.md).
   mallopt(M_MMAP_THRESHOLD, 1 << 20);
   VTKMessageCapture* capture = VTKMessageCapture::Install();
   solt_cli::ResampleOptions options;
