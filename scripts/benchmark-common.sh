@@ -1,16 +1,33 @@
 # Shared by the scripts/benchmark-*.sh scripts (sourced, not run).
 
-# Prints the configured build tree of the mode whose packages are installed (the VTK and
-# ParaView package sets exclude each other); exits with a message when there is none.
+# Prints the configured build tree (an absolute path) of the mode whose packages are
+# installed (the VTK and ParaView package sets exclude each other); exits with a message
+# when there is none.
 solt_benchmark_build() {
-  local order="build/vtk build/paraview" b
+  local top order="vtk paraview" b
+  top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
   dpkg-query -W -f='${Status}' python3-paraview 2> /dev/null | grep -q "ok installed" &&
-    order="build/paraview build/vtk"
+    order="paraview vtk"
   for b in $order; do
-    [ -f "$b/CMakeCache.txt" ] && { echo "$b"; return 0; }
+    [ -f "$top/build/$b/CMakeCache.txt" ] && { echo "$top/build/$b"; return 0; }
   done
   echo "configure a build first: cmake --preset vtk (or paraview)" >&2
   exit 1
+}
+
+# The arguments of a benchmark script: sets build (--build DIR, else solt_benchmark_build;
+# made absolute) and the array args (every other argument, for the script's driver).
+solt_benchmark_args() {
+  build=""
+  args=()
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --build) build=$2; shift 2 ;;
+      *) args+=("$1"); shift ;;
+    esac
+  done
+  [ -n "$build" ] || build=$(solt_benchmark_build)
+  build=$(cd "$build" 2> /dev/null && pwd || echo "$build")
 }
 
 # Installs the Open3D peer (Debian python3-open3d) when /usr/bin/python3 lacks it

@@ -19,16 +19,7 @@ export SOLT_REMESH_COMMAND="bash scripts/benchmark-remesh.sh${*:+ $*}" # the rep
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source scripts/benchmark-common.sh
-build=""
-args=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --build) build=$2; shift 2 ;;
-    *) args+=("$1"); shift ;;
-  esac
-done
-[ -n "$build" ] || build=$(solt_benchmark_build)
-build=$(cd "$build" 2>/dev/null && pwd || echo "$build")
+solt_benchmark_args "$@"
 [ -f "$build/CMakeCache.txt" ] || { echo "benchmark-remesh: no configured build in $build" >&2; exit 1; }
 data=$(sed -n "s/^SOLT_SHARED_DATA_DIR:[A-Z]*=//p" "$build/CMakeCache.txt")
 export SOLT_SHARED_DATA=${SOLT_SHARED_DATA:-${data:-$root/../shared/data}}

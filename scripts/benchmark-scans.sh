@@ -18,16 +18,7 @@ export SOLT_SCANS_COMMAND="bash scripts/benchmark-scans.sh${*:+ $*}" # the repor
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 source scripts/benchmark-common.sh
-build=""
-args=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --build) build=$2; shift 2 ;;
-    *) args+=("$1"); shift ;;
-  esac
-done
-[ -n "$build" ] || build=$(solt_benchmark_build)
-build=$(cd "$build" 2>/dev/null && pwd || echo "$build")
+solt_benchmark_args "$@"
 solt_benchmark_python "$build" benchmark-scans
 # The data: $SOLT_SHARED_DATA, else the build's SOLT_SHARED_DATA_DIR, else ../shared/data.
 data=$(sed -n "s/^SOLT_SHARED_DATA_DIR:[A-Z]*=//p" "$build/CMakeCache.txt")

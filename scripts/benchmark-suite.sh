@@ -14,22 +14,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/benchmark-common.sh"
-build=""
-args=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --build) build=$2; shift 2 ;;
-    *) args+=("$1"); shift ;;
-  esac
-done
-if [ -z "$build" ]; then
-  if dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q 'install ok installed'; then
-    build=$root/build/paraview
-  else
-    build=$root/build/vtk
-  fi
-fi
-build=$(cd "$build" 2>/dev/null && pwd || echo "$build")
+solt_benchmark_args "$@"
 /usr/bin/python3 -c 'import matplotlib, open3d' 2>/dev/null || {
   echo "benchmark-suite: needs python3-matplotlib and python3-open3d (scripts/install-deps.sh vtk|paraview)" >&2; exit 1; }
 solt_benchmark_python "$build" benchmark-suite

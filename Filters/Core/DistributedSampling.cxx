@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "DistributedSampling.h"
 
+#include "CountRadiusSearch.h"
 #include "PointGrid.h"
 #include "SampleElimination.h"
 
@@ -312,7 +313,8 @@ bool SearchDistance(Communicator& communicator, const SampleHalo& points, std::i
   const Execution& execution)
 {
   d = std::min(d, points.Radius);
-  double bestD = 0.0, lastD = 0.0, lastCount = 0.0;
+  double bestD = 0.0;
+  CountRadiusSearch search{ points.Radius };
   best.clear();
   *bestCount = 0;
   for (int pass = 0; pass < 8; ++pass)
@@ -339,15 +341,7 @@ bool SearchDistance(Communicator& communicator, const SampleHalo& points, std::i
       d *= 0.5;
       continue;
     }
-    double slope = -2.0;
-    if (lastCount > 0.0 && lastD != d && lastCount != count)
-    {
-      slope = std::log(count / lastCount) / std::log(d / lastD);
-      slope = std::min(-0.5, std::max(-8.0, slope));
-    }
-    lastD = d;
-    lastCount = count;
-    d = std::min(points.Radius, d * std::pow(1.002 * target / count, 1.0 / slope));
+    d = search.Next(d, count, static_cast<double>(target));
   }
   *found = bestD;
   return true;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SampleElimination.h"
 
+#include "CountRadiusSearch.h"
 #include "WeightedElimination.h"
 #include "Morton.h"
 
@@ -453,7 +454,7 @@ std::vector<SampleElimination::Index> SampleElimination::SearchDistance(
   d = std::min(d, this->Radius);
   double bestD = 0.0;
   std::vector<Index> best;
-  double lastD = 0.0, lastCount = 0.0;
+  CountRadiusSearch search{ this->Radius };
   for (int pass = 0; pass < passes; ++pass)
   {
     std::vector<Index> kept = this->DistanceLocal(d);
@@ -477,15 +478,7 @@ std::vector<SampleElimination::Index> SampleElimination::SearchDistance(
       d *= 0.5;
       continue;
     }
-    double slope = -2.0;
-    if (lastCount > 0.0 && lastD != d && lastCount != count)
-    {
-      slope = std::log(count / lastCount) / std::log(d / lastD);
-      slope = std::min(-0.5, std::max(-8.0, slope));
-    }
-    lastD = d;
-    lastCount = count;
-    d = std::min(this->Radius, d * std::pow(1.002 * target / count, 1.0 / slope));
+    d = search.Next(d, count, static_cast<double>(target));
   }
   *found = bestD;
   return best;
