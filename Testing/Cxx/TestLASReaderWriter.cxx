@@ -639,6 +639,9 @@ TEST(LASReaderWriter, WriterReportsProgressAndAnAbortLeavesNoFile)
     EXPECT_FALSE(std::ifstream(path).good()) << toString;
     EXPECT_TRUE(writer->GetOutputString().empty()) << toString;
     EXPECT_EQ(writer->GetWrittenPointFormat(), -1) << toString;
+    // VTK 9.1's executive clears the flag when a run starts; ParaView 5.11's VTK leaves
+    // that to whoever set it.
+    writer->SetAbortExecute(0);
     progress.Arm(false);
     writer->Modified();
     writer->Write();
