@@ -42,6 +42,15 @@ std::vector<double> GlobalPositions(const double* xyz, std::int64_t n, const dou
 }
 
 //------------------------------------------------------------------------------
+// This rank's sampling input (it refers to its arguments), none without a surface.
+std::unique_ptr<solt::SamplingInput> RankInput(const SOLTPolyDataSoup& gathered,
+  const solt::SurfaceSampler* surface, const solt::SamplingParameters& parameters)
+{
+  return std::unique_ptr<solt::SamplingInput>(
+    surface ? new solt::SamplingInput{ gathered.Soup, *surface, parameters } : nullptr);
+}
+
+//------------------------------------------------------------------------------
 // m stratified candidates on this rank's surface (none without one), and their positions
 // in the frame of all ranks.
 std::vector<double> DrawCandidates(const solt::SamplingInput* input, std::int64_t m)
@@ -102,11 +111,7 @@ bool vtkBlueNoiseResampler::SampleCountDistributed(solt::Communicator& comm,
   const auto all = static_cast<std::int64_t>(std::ceil(factor * static_cast<double>(target)));
   const std::int64_t m = solt::SplitByWeight(all, areas)[comm.GetRank()];
   const solt::SamplingParameters parameters = this->GetSamplingParameters();
-  std::unique_ptr<solt::SamplingInput> input;
-  if (surface)
-  {
-    input.reset(new solt::SamplingInput{ gathered.Soup, *surface, parameters });
-  }
+  const std::unique_ptr<solt::SamplingInput> input = RankInput(gathered, surface, parameters);
   solt::Stopwatch clock;
   const std::vector<double> candidates = DrawCandidates(input.get(), m);
   solt::SampleHalo halo;
@@ -169,11 +174,7 @@ bool vtkBlueNoiseResampler::SampleDistanceDistributed(solt::Communicator& comm,
   const std::int64_t m = solt::SplitByWeight(
     static_cast<std::int64_t>(std::ceil(candidates)), areas)[comm.GetRank()];
   const solt::SamplingParameters parameters = this->GetSamplingParameters();
-  std::unique_ptr<solt::SamplingInput> input;
-  if (surface)
-  {
-    input.reset(new solt::SamplingInput{ gathered.Soup, *surface, parameters });
-  }
+  const std::unique_ptr<solt::SamplingInput> input = RankInput(gathered, surface, parameters);
   solt::Stopwatch clock;
   const std::vector<double> xyz = DrawCandidates(input.get(), m);
   solt::SampleHalo halo;

@@ -87,6 +87,25 @@ TEST(WindingNumberVolume, GridVolumeOfSphereAndCube)
   EXPECT_NEAR(wn.Finish().Volume, 8.0, 1e-9); // cell faces fall on the cube's faces
 }
 
+// The triangles of mesh whose centroid lies above z = 0 (an open hemisphere of a sphere).
+std::vector<std::int32_t> UpperHalf(const solt_test::Mesh& mesh)
+{
+  std::vector<std::int32_t> cap;
+  for (std::size_t t = 0; t < mesh.Triangles.size(); t += 3)
+  {
+    double z = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      z += mesh.Points[3 * mesh.Triangles[t + k] + 2];
+    }
+    if (z > 0.0)
+    {
+      cap.insert(cap.end(), mesh.Triangles.begin() + t, mesh.Triangles.begin() + t + 3);
+    }
+  }
+  return cap;
+}
+
 // EvaluateAll fills the far blocks whose corners agree and evaluates the other cells: the
 // same inside count and ambiguity as evaluating every cell, on a closed sphere, on an
 // open hemisphere (w changes through its opening, away from the surface) and on two
@@ -94,20 +113,9 @@ TEST(WindingNumberVolume, GridVolumeOfSphereAndCube)
 TEST(WindingNumberVolume, CoarseToFineEqualsEveryCell)
 {
   const solt_test::Mesh sphere = solt_test::GeodesicSphere(4, 1.0);
-  std::vector<std::int32_t> cap, nested = sphere.Triangles;
+  const std::vector<std::int32_t> cap = UpperHalf(sphere);
+  std::vector<std::int32_t> nested = sphere.Triangles;
   std::vector<double> points = sphere.Points;
-  for (std::size_t t = 0; t < sphere.Triangles.size(); t += 3)
-  {
-    double z = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      z += sphere.Points[3 * sphere.Triangles[t + k] + 2];
-    }
-    if (z > 0.0)
-    {
-      cap.insert(cap.end(), sphere.Triangles.begin() + t, sphere.Triangles.begin() + t + 3);
-    }
-  }
   const std::int32_t n = static_cast<std::int32_t>(sphere.Points.size() / 3);
   for (std::size_t i = 0; i < sphere.Points.size(); ++i)
   {
@@ -161,19 +169,7 @@ TEST(WindingNumberVolume, OpenSurfaceIsAmbiguous)
 {
   // A hemisphere (the sphere's z > 0 triangles): no enclosed volume to speak of.
   const solt_test::Mesh sphere = solt_test::GeodesicSphere(3, 1.0);
-  std::vector<std::int32_t> cap;
-  for (std::size_t t = 0; t < sphere.Triangles.size(); t += 3)
-  {
-    double z = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      z += sphere.Points[3 * sphere.Triangles[t + k] + 2];
-    }
-    if (z > 0.0)
-    {
-      cap.insert(cap.end(), sphere.Triangles.begin() + t, sphere.Triangles.begin() + t + 3);
-    }
-  }
+  const std::vector<std::int32_t> cap = UpperHalf(sphere);
   solt::WindingNumberVolume wn(sphere.Points.data(), cap.data(), nullptr,
     static_cast<std::int64_t>(cap.size() / 3), 32);
   wn.Evaluate(0, wn.GetNumberOfCells());
