@@ -2,7 +2,7 @@
 # Quality by default and speed at scale, with the Open3D peers in the same run: writes the
 # table of docs/performance.md (Testing/Benchmarks/defaults_benchmark.py says what each
 # row measures). Needs a configured build (default: the build of the installed mode) and
-# ../shared/data (or $SOLT_SHARED_DATA); takes about 15 minutes on 2 idle cores.
+# ../shared/data (or $SOLT_SHARED_DATA); takes about 7 minutes on 2 idle cores.
 #   scripts/benchmark-defaults.sh [--docs docs/performance.md] [--repeat N] [--quick]
 #                                 [--no-peers] [--cap SECONDS] [--json FILE]
 set -euo pipefail
