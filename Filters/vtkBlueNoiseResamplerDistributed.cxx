@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -101,11 +102,8 @@ bool vtkBlueNoiseResampler::SampleCountDistributed(solt::Communicator& comm,
   const std::vector<double>& areas, const solt::Execution& execution,
   solt::SamplingResult& result)
 {
-  double area = 0.0;
-  for (double a : areas)
-  {
-    area += a; // in rank order on every rank: the same sum everywhere
-  }
+  // In rank order on every rank: the same sum everywhere (the caller's).
+  const double area = std::accumulate(areas.begin(), areas.end(), 0.0);
   const std::int64_t target = this->TargetNumberOfPoints;
   const double factor = this->CandidateFactor;
   const auto all = static_cast<std::int64_t>(std::ceil(factor * static_cast<double>(target)));
@@ -148,11 +146,8 @@ bool vtkBlueNoiseResampler::SampleDistanceDistributed(solt::Communicator& comm,
   const std::vector<double>& areas, const solt::Execution& execution,
   solt::SamplingResult& result)
 {
-  double area = 0.0;
-  for (double a : areas)
-  {
-    area += a;
-  }
+  // In rank order on every rank: the same sum everywhere (the caller's).
+  const double area = std::accumulate(areas.begin(), areas.end(), 0.0);
   const double d = this->MinimumDistance;
   const double hexCount = area / (0.5 * std::sqrt(3.0) * d * d);
   const double candidates = std::max(1.0, this->CandidateFactor * hexCount);
