@@ -393,6 +393,9 @@ TEST(LASFormat, BadInputIsRefusedWithOneClearError)
   SetField<double>(b, 147, std::numeric_limits<double>::quiet_NaN());
   ExpectRefused(b, "scale");
   b = good;
+  SetField<double>(b, 163, std::numeric_limits<double>::infinity()); // the Y offset
+  ExpectRefused(b, "or offset on Y");
+  b = good;
   SetField<std::uint64_t>(b, 247, (std::uint64_t(1) << 31) + 1);
   ExpectRefused(b, "more than the");
   b = good;
