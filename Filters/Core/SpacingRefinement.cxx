@@ -170,6 +170,7 @@ struct Refinement
   std::vector<std::uint8_t> Truncated;
   std::vector<float> Normal;
   LargeVector<double> X, Previous, Next;
+  LargeVector<double> Anchor; // the positions the neighbour lists were built on
 
   Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
     : Soup(soup)
@@ -185,7 +186,37 @@ struct Refinement
     , X(samples.Positions.begin(), samples.Positions.end())
     , Previous(X)
     , Next(X.size())
+    , Anchor(X)
   {
+  }
+
+  // The neighbour lists of the owned samples, found among all N at their current
+  // positions, which become the anchors.
+  void BuildLists(const Execution& execution)
+  {
+    const PointGrid grid(this->X.data(), static_cast<PointGrid::Index>(this->N),
+      ListRadius * this->Spacing);
+    execution.For(0, this->Owned,
+      [&](std::int64_t b, std::int64_t e) { this->CollectNeighbors(grid, b, e); });
+    std::copy(this->X.begin(), this->X.end(), this->Anchor.begin());
+  }
+
+  // Whether a pair missing from the lists can be in contact now: such a pair was farther
+  // apart than the list radius L at the anchors, so it is closer than the contact radius
+  // c only if its two samples moved by L - c together. The lists are rebuilt before that
+  // (without it, samples drifting over a long refinement met unlisted neighbours: on the
+  // dragon at 219k points, 48 iterations left a flat pair at 0.70 s).
+  bool ListsStale() const
+  {
+    double moved = 0.0;
+    for (std::int64_t i = 0; i < this->N; ++i)
+    {
+      const double* p = &this->X[3 * i];
+      const double* a = &this->Anchor[3 * i];
+      moved = std::max(moved,
+        (p[0] - a[0]) * (p[0] - a[0]) + (p[1] - a[1]) * (p[1] - a[1]) + (p[2] - a[2]) * (p[2] - a[2]));
+    }
+    return 2.0 * std::sqrt(moved) >= (ListRadius - Contact) * this->Spacing;
   }
 
   void CollectNeighbors(const PointGrid& grid, std::int64_t begin, std::int64_t end)
@@ -292,7 +323,7 @@ struct Refinement
     for (std::int64_t i = 0; i < this->N; ++i)
     {
       const double* p = &this->X[3 * i];
-      moved[i] = std::sqrt(distance2(p, &this->Samples.Positions[3 * i]));
+      moved[i] = std::sqrt(distance2(p, &this->Anchor[3 * i]));
       for (int k = 0; k < this->Count[i]; ++k)
       {
         smallest2 = std::min(smallest2,
@@ -354,14 +385,14 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   }
   const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
   Refinement refinement(soup, samples, s);
-  {
-    const PointGrid grid(refinement.X.data(), static_cast<PointGrid::Index>(n), ListRadius * s);
-    execution.For(
-      0, n, [&](std::int64_t b, std::int64_t e) { refinement.CollectNeighbors(grid, b, e); });
-  }
+  refinement.BuildLists(execution);
   const int repairs = iterations / 2;
   for (int it = 0; it < iterations; ++it)
   {
+    if (it > 0 && refinement.ListsStale())
+    {
+      refinement.BuildLists(execution);
+    }
     const bool repair = it >= iterations - repairs;
     const double r = (repair ? RepairContact : Contact) * s;
     const double maxMove = (repair ? 0.1 : 0.25) * s;
@@ -405,14 +436,14 @@ bool RefineSpacingWithGhosts(const TriangleSoup& soup, double spacing, int itera
   all.Barycentric.resize(3 * static_cast<std::size_t>(n), 0.0);
   Refinement refinement(soup, all, spacing);
   refinement.Owned = owned;
-  {
-    const PointGrid grid(refinement.X.data(), static_cast<PointGrid::Index>(n), ListRadius * spacing);
-    execution.For(
-      0, owned, [&](std::int64_t b, std::int64_t e) { refinement.CollectNeighbors(grid, b, e); });
-  }
+  refinement.BuildLists(execution);
   const int repairs = iterations / 2;
   for (int it = 0; it < iterations; ++it)
   {
+    if (it > 0 && refinement.ListsStale()) // local: needs no other rank
+    {
+      refinement.BuildLists(execution);
+    }
     const bool repair = it >= iterations - repairs;
     const double r = (repair ? RepairContact : Contact) * spacing;
     const double maxMove = (repair ? 0.1 : 0.25) * spacing;

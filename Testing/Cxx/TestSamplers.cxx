@@ -328,6 +328,39 @@ TEST(SpacingRefinement, RaisesUniformityAndSmallestDistanceOnASphere)
   }
 }
 
+TEST(SpacingRefinement, LongRefinementKeepsItsNeighbourListsCurrent)
+{
+  // Over many iterations samples drift farther than the margin of their neighbour lists;
+  // a pair that was not listed must still repel, and the smallest distance reported must
+  // be the exact one.
+  const solt::TriangleSoup soup = SphereSoup(5);
+  const double area = WeightedArea(soup);
+  solt::SamplingParameters p;
+  p.Target = 3000;
+  p.Seed = 5;
+  solt::SamplingResult shortRun = Sample(soup, p, Threaded(2));
+  solt::SamplingResult longRun = shortRun;
+  ASSERT_TRUE(solt::RefineSpacing(soup, area, 12, Threaded(2), shortRun.Samples, 0, 1));
+  double smallest = -1.0;
+  ASSERT_TRUE(solt::RefineSpacing(soup, area, 100, Threaded(2), longRun.Samples, 0, 1, &smallest));
+  const solt::ResamplingMetricsValues a = SpacingOf(soup, shortRun.Samples);
+  const solt::ResamplingMetricsValues b = SpacingOf(soup, longRun.Samples);
+  EXPECT_GE(b.RelativeRadius, a.RelativeRadius - 0.01);
+  EXPECT_GE(b.Uniformity, a.Uniformity - 0.2);
+  double brute = HUGE_VAL;
+  const auto& x = longRun.Samples.Positions;
+  for (std::size_t i = 0; i < x.size() / 3; ++i)
+  {
+    for (std::size_t j = i + 1; j < x.size() / 3; ++j)
+    {
+      const double d[3] = { x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1],
+        x[3 * i + 2] - x[3 * j + 2] };
+      brute = std::min(brute, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    }
+  }
+  EXPECT_NEAR(smallest, std::sqrt(brute), 1e-12);
+}
+
 TEST(SpacingRefinement, SameResultForAnyThreadCount)
 {
   const solt::TriangleSoup soup = SphereSoup(4);
