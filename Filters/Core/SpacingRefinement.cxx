@@ -307,6 +307,23 @@ struct Refinement
     }
   }
 
+  // Iteration `it` of `iterations` into Next for the owned samples (the lists rebuilt
+  // first when stale; the second half are repair iterations, header step 3).
+  void Iterate(const Execution& execution, int it, int iterations)
+  {
+    if (it > 0 && this->ListsStale()) // local: needs no other rank
+    {
+      this->BuildLists(execution);
+    }
+    const bool repair = it >= iterations - iterations / 2;
+    const double r = (repair ? RepairContact : Contact) * this->Spacing;
+    const double maxMove = (repair ? 0.1 : 0.25) * this->Spacing;
+    execution.For(0, this->Owned, [&](std::int64_t b, std::int64_t e) {
+      this->Move(r, maxMove, b, e);
+      this->Project(b, e);
+    });
+  }
+
   // The exact smallest pair distance (before Finish: the samples still hold the
   // positions the lists were built on). A pair in no list was farther than the list
   // radius L at the start, so it is closer than the lists' smallest distance m now only
@@ -386,20 +403,9 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
   Refinement refinement(soup, samples, s);
   refinement.BuildLists(execution);
-  const int repairs = iterations / 2;
   for (int it = 0; it < iterations; ++it)
   {
-    if (it > 0 && refinement.ListsStale())
-    {
-      refinement.BuildLists(execution);
-    }
-    const bool repair = it >= iterations - repairs;
-    const double r = (repair ? RepairContact : Contact) * s;
-    const double maxMove = (repair ? 0.1 : 0.25) * s;
-    execution.For(0, n, [&](std::int64_t b, std::int64_t e) {
-      refinement.Move(r, maxMove, b, e);
-      refinement.Project(b, e);
-    });
+    refinement.Iterate(execution, it, iterations);
     refinement.Previous.swap(refinement.X); // Previous: the positions this step read
     refinement.X.swap(refinement.Next);     // X: the new ones
     execution.Report(p0 + (p1 - p0) * (it + 1) / iterations);
@@ -437,20 +443,9 @@ bool RefineSpacingWithGhosts(const TriangleSoup& soup, double spacing, int itera
   Refinement refinement(soup, all, spacing);
   refinement.Owned = owned;
   refinement.BuildLists(execution);
-  const int repairs = iterations / 2;
   for (int it = 0; it < iterations; ++it)
   {
-    if (it > 0 && refinement.ListsStale()) // local: needs no other rank
-    {
-      refinement.BuildLists(execution);
-    }
-    const bool repair = it >= iterations - repairs;
-    const double r = (repair ? RepairContact : Contact) * spacing;
-    const double maxMove = (repair ? 0.1 : 0.25) * spacing;
-    execution.For(0, owned, [&](std::int64_t b, std::int64_t e) {
-      refinement.Move(r, maxMove, b, e);
-      refinement.Project(b, e);
-    });
+    refinement.Iterate(execution, it, iterations);
     std::copy(refinement.X.begin() + 3 * owned, refinement.X.end(), refinement.Next.begin() + 3 * owned);
     const bool ok = refresh(refinement.Next.data()); // collective: reached on every iteration
     refinement.Previous.swap(refinement.X);
