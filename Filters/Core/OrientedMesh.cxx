@@ -21,6 +21,86 @@ void Opposite(const Index* t, Index v, Index* b, Index* c)
   *c = t[(i + 2) % 3];
 }
 //------------------------------------------------------------------------------
+// The umbrella of one vertex v: triangle i = (v, B[i], C[i]) in winding order. Directed
+// edges are unique, so triangle i is followed around v by the triangle that holds v -> C[i],
+// the one j with B[j] = C[i], and preceded by the one that holds B[i] -> v (C[j] = B[i]):
+// the umbrella splits into chains and at most one cycle per fan. The ids are matched in
+// these few entries rather than looked up in the edge table.
+struct Umbrella
+{
+  static constexpr int Local = 32;
+  int M;
+  Index LocalIds[2 * Local];
+  std::vector<Index> Wide;
+  Index* B;
+  Index* C;
+  explicit Umbrella(int m)
+    : M(m)
+  {
+    B = this->LocalIds;
+    if (m > Local)
+    {
+      this->Wide.resize(2 * static_cast<std::size_t>(m));
+      B = this->Wide.data();
+    }
+    C = B + std::max(m, static_cast<int>(Local));
+  }
+  int Previous(int i) const
+  {
+    for (int j = 0; j < this->M; ++j)
+    {
+      if (this->C[j] == this->B[i])
+      {
+        return j;
+      }
+    }
+    return -1;
+  }
+  int Next(int i) const
+  {
+    for (int j = 0; j < this->M; ++j)
+    {
+      if (this->B[j] == this->C[i])
+      {
+        return j;
+      }
+    }
+    return -1;
+  }
+  // fan[i] (M entries) for each triangle: the connected runs, numbered in the order of
+  // their lowest position. Returns the fan count.
+  int LabelFans(int* fan) const
+  {
+    std::fill(fan, fan + this->M, -1);
+    int fans = 0;
+    for (int i = 0; i < this->M; ++i)
+    {
+      if (fan[i] >= 0)
+      {
+        continue;
+      }
+      // Walk backwards to the start of the chain (or around the cycle), then forwards.
+      int start = i;
+      for (int steps = 0; steps < this->M; ++steps)
+      {
+        const int j = this->Previous(start);
+        if (j < 0 || j == i)
+        {
+          break;
+        }
+        start = j;
+      }
+      for (int cur = start; cur >= 0 && fan[cur] < 0; cur = this->Next(cur))
+      {
+        fan[cur] = fans;
+      }
+      ++fans;
+    }
+    return fans;
+  }
+};
+
+//------------------------------------------------------------------------------
 // The fans of one vertex v: [first, last) holds (x, t) for each edge v - x of each
 // triangle t around v, sorted; triangles sharing an x are in one fan. tris and parent are
 // scratch storage.
@@ -202,51 +282,84 @@ void OrientedMesh::Remove(std::int64_t t)
 //------------------------------------------------------------------------------
 int OrientedMesh::Fans(Index v, std::vector<int>& fan) const
 {
-  // Triangle (v, b, c) is followed around v by the triangle that holds v -> c (its
-  // (v, c, d)); directed edges are unique, so the umbrella splits into chains and at most
-  // one cycle per fan. Fans are the connected runs.
   const auto& tris = this->VertexTris[v];
   const int m = static_cast<int>(tris.size());
   fan.assign(m, -1);
-  int fans = 0;
+  Umbrella u(m);
   for (int i = 0; i < m; ++i)
   {
-    if (fan[i] >= 0)
+    Opposite(this->Triangle(tris[i]), v, u.B + i, u.C + i);
+  }
+  return u.LabelFans(fan.data());
+}
+
+//------------------------------------------------------------------------------
+MeshTopology OrientedMesh::Topology(std::vector<std::uint8_t>* boundaryVertices) const
+{
+  // Per vertex v, from its umbrella alone: the edge v - b_i has a second triangle when
+  // triangle i has a predecessor, the edge v - c_i when it has a successor (then it is the
+  // successor's v - b_j); each edge is counted at its lower end.
+  MeshTopology topo;
+  topo.Triangles = this->Count;
+  const Index n = this->N;
+  BasicDisjointSets<Index> vertices(n), boundary(n);
+  std::vector<std::uint8_t> onBoundary(static_cast<std::size_t>(n), 0);
+  std::vector<int> fan;
+  for (Index v = 0; v < n; ++v)
+  {
+    const auto& tris = this->VertexTris[v];
+    const int m = static_cast<int>(tris.size());
+    if (m == 0)
     {
       continue;
     }
-    // Walk backwards to the start of the chain (or around the cycle), then forwards.
-    int start = i;
-    for (int steps = 0; steps < m; ++steps)
+    ++topo.UsedPoints;
+    Umbrella u(m);
+    for (int i = 0; i < m; ++i)
     {
-      Index b, c;
-      Opposite(this->Triangle(tris[start]), v, &b, &c);
-      const std::int64_t prev = this->EdgeOwner(b, v); // (v, x, b) holds b -> v
-      if (prev < 0)
-      {
-        break;
-      }
-      const int j = static_cast<int>(std::find(tris.begin(), tris.end(), prev) - tris.begin());
-      if (j == i)
-      {
-        break;
-      }
-      start = j;
+      Opposite(this->Triangle(tris[i]), v, u.B + i, u.C + i);
     }
-    int cur = start;
-    while (cur >= 0 && fan[cur] < 0)
+    for (int i = 0; i < m; ++i)
     {
-      fan[cur] = fans;
-      Index b, c;
-      Opposite(this->Triangle(tris[cur]), v, &b, &c);
-      const std::int64_t next = this->EdgeOwner(v, c);
-      cur = next < 0
-        ? -1
-        : static_cast<int>(std::find(tris.begin(), tris.end(), next) - tris.begin());
+      const Index b = u.B[i], c = u.C[i];
+      vertices.Unite(v, b);
+      const bool openB = u.Previous(i) < 0, openC = u.Next(i) < 0;
+      onBoundary[v] |= openB || openC ? 1 : 0;
+      if (v < b)
+      {
+        ++topo.Edges;
+      }
+      if (v < c && openC)
+      {
+        ++topo.Edges;
+      }
+      if (openB)
+      {
+        boundary.Unite(v, b);
+      }
+      if (openC)
+      {
+        boundary.Unite(v, c);
+      }
     }
-    ++fans;
+    fan.resize(static_cast<std::size_t>(m));
+    topo.NonManifoldVertices += u.LabelFans(fan.data()) > 1 ? 1 : 0;
   }
-  return fans;
+  for (Index v = 0; v < n; ++v)
+  {
+    if (!this->VertexTris[v].empty())
+    {
+      topo.Components += vertices.Find(v) == v ? 1 : 0;
+      topo.BoundaryLoops += onBoundary[v] && boundary.Find(v) == v ? 1 : 0;
+    }
+  }
+  const double chi = static_cast<double>(topo.UsedPoints - topo.Edges + topo.Triangles);
+  topo.Genus = (2.0 * topo.Components - topo.BoundaryLoops - chi) / 2.0;
+  if (boundaryVertices)
+  {
+    boundaryVertices->swap(onBoundary);
+  }
+  return topo;
 }
 
 //------------------------------------------------------------------------------

@@ -65,6 +65,13 @@ private:
   int Shift = 64;
 };
 
+struct MeshTopology
+{
+  std::int64_t NonManifoldEdges = 0, NonManifoldVertices = 0, BoundaryLoops = 0,
+               Components = 0, Edges = 0, UsedPoints = 0, Triangles = 0;
+  double Genus = 0.0;
+};
+
 class OrientedMesh
 {
 public:
@@ -112,6 +119,10 @@ public:
   /// Boundary loops: each a list of vertices v0, v1, ... with boundary edges vi -> vi+1
   /// (after RepairVertices, so a vertex has at most one outgoing boundary edge).
   std::vector<std::vector<Index>> BoundaryLoops() const;
+  /// The topology counters of the live triangles (ComputeMeshTopology's, found from the
+  /// umbrellas without sorting; NonManifoldEdges is 0 by the invariant). boundaryVertices
+  /// (optional): n flags, 1 for a vertex on a boundary edge.
+  MeshTopology Topology(std::vector<std::uint8_t>* boundaryVertices = nullptr) const;
   /// The live triangles, compacted, in slot order.
   std::vector<Index> Compact() const;
 
@@ -130,12 +141,6 @@ private:
 /// edge; 0 for a degenerate triangle).
 double MinimumAngleDegrees(const double* a, const double* b, const double* c);
 
-struct MeshTopology
-{
-  std::int64_t NonManifoldEdges = 0, NonManifoldVertices = 0, BoundaryLoops = 0,
-               Components = 0, Edges = 0, UsedPoints = 0, Triangles = 0;
-  double Genus = 0.0;
-};
 /// Counts of any triangle list (3 ids per triangle, ids in [0, n)): edges with more than two
 /// triangles or used twice in one direction, vertices whose umbrella is not one fan (or that
 /// sit on a non-manifold edge), boundary loops (closed walks of boundary edges), connected

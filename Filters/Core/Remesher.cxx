@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <numeric>
 
 namespace solt
@@ -29,20 +30,229 @@ struct Candidates
   std::vector<double> Normals; // the fans' oriented PCA normals, 3 per point
 };
 
-bool ComputeCandidates(const double* points, const double* normals, Index n,
-  const RemeshOptions& options, const Execution& ex, const PointGrid& grid, Candidates& out)
+// The radius within which most points have their k nearest: 1.1 x the 90th percentile of
+// the k-th nearest distance over 256 evenly spread points (exact queries), 0 when it is
+// not positive (coincident points).
+double NeighborRadius(const PointGrid& grid, Index n, int k)
 {
-  const int k = std::max(3, std::min({ options.NumberOfNeighbors, LocalTriangulation::MaxNeighbors,
-                              static_cast<int>(n) - 1 }));
-  Neighborhoods nbrs;
+  const Index samples = std::min<Index>(n, 256);
+  std::vector<double> kth;
+  std::vector<Index> ids(static_cast<std::size_t>(k));
+  std::vector<double> d2(static_cast<std::size_t>(k));
+  for (Index s = 0; s < samples; ++s)
+  {
+    const Index p = static_cast<Index>(static_cast<std::int64_t>(s) * n / samples);
+    if (grid.FindKNearest(p, k, ids.data(), d2.data()) == k)
+    {
+      kth.push_back(d2[k - 1]);
+    }
+  }
+  if (kth.empty())
+  {
+    return 0.0;
+  }
+  auto q = kth.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(kth.size() - 1));
+  std::nth_element(kth.begin(), q, kth.end());
+  const double r = 1.1 * std::sqrt(*q);
+  return std::isfinite(r) && r > 0.0 ? r : 0.0;
+}
+
+// Points counting-sorted into cubic cells of a given size over their bounding box (the
+// coordinates copied in cell order), for the neighbour search below.
+struct CellGrid
+{
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Size = 0.0;
+  std::int64_t Dims[3] = { 1, 1, 1 };
+  std::vector<std::int32_t> Start; // cells + 1
+  std::vector<Index> Ids;          // in cell order
+  std::vector<double> XYZ;         // in cell order
+
+  // False when the grid would need more than maxCells cells.
+  bool Build(const double* points, Index n, double size, std::int64_t maxCells)
+  {
+    double hi[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Origin[c] = hi[c] = points[c];
+    }
+    for (std::size_t i = 1; i < static_cast<std::size_t>(n); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Origin[c] = std::min(this->Origin[c], points[3 * i + c]);
+        hi[c] = std::max(hi[c], points[3 * i + c]);
+      }
+    }
+    this->Size = size;
+    std::int64_t cells = 1;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = std::floor((hi[c] - this->Origin[c]) / size) + 1.0;
+      if (!(d <= static_cast<double>(maxCells)))
+      {
+        return false;
+      }
+      this->Dims[c] = static_cast<std::int64_t>(d);
+      cells *= this->Dims[c];
+      if (cells > maxCells)
+      {
+        return false;
+      }
+    }
+    this->Start.assign(static_cast<std::size_t>(cells) + 1, 0);
+    std::vector<std::int64_t> cellOf(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+    {
+      cellOf[i] = this->CellOf(points + 3 * i);
+      ++this->Start[cellOf[i] + 1];
+    }
+    for (std::int64_t c = 0; c < cells; ++c)
+    {
+      this->Start[c + 1] += this->Start[c];
+    }
+    std::vector<std::int32_t> cursor(this->Start.begin(), this->Start.end() - 1);
+    this->Ids.resize(static_cast<std::size_t>(n));
+    this->XYZ.resize(3 * static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
+    {
+      const std::size_t slot = static_cast<std::size_t>(cursor[cellOf[i]]++);
+      this->Ids[slot] = static_cast<Index>(i);
+      std::copy_n(points + 3 * i, 3, this->XYZ.data() + 3 * slot);
+    }
+    return true;
+  }
+  std::int64_t Axis(double x, int c) const
+  {
+    const double f = std::floor((x - this->Origin[c]) / this->Size);
+    return std::max<std::int64_t>(0, std::min<std::int64_t>(this->Dims[c] - 1,
+      f > 0.0 ? static_cast<std::int64_t>(f) : 0));
+  }
+  std::int64_t CellOf(const double* x) const
+  {
+    return (this->Axis(x[2], 2) * this->Dims[1] + this->Axis(x[1], 1)) * this->Dims[0] +
+      this->Axis(x[0], 0);
+  }
+};
+
+// The k nearest of every point of the cells [c0, c1) of grid (its cells at least `radius`
+// wide) into their rows, by increasing (squared distance, id) like
+// PointGrid::FindKNearest: the points of the 27 cells around a cell hold everything within
+// the radius of its points, gathered once per cell; a point with fewer than k of them
+// within the radius is searched in `exact` instead.
+void NearestInCells(const CellGrid& grid, const PointGrid& exact, Index n, double radius,
+  int k, std::int64_t c0, std::int64_t c1, Neighborhoods& nbrs)
+{
+  const double r2 = radius * radius;
+  std::vector<double> near;  // candidates' coordinates, 3 per candidate
+  std::vector<Index> nearIds;
+  std::vector<double> d2;
+  std::vector<std::pair<double, Index>> within;
+  const std::int64_t nx = grid.Dims[0], ny = grid.Dims[1], nz = grid.Dims[2];
+  for (std::int64_t cell = c0; cell < c1; ++cell)
+  {
+    if (grid.Start[cell] == grid.Start[cell + 1])
+    {
+      continue;
+    }
+    const std::int64_t cx = cell % nx, cy = (cell / nx) % ny, cz = cell / (nx * ny);
+    near.clear();
+    nearIds.clear();
+    for (std::int64_t z = std::max<std::int64_t>(0, cz - 1); z <= std::min(nz - 1, cz + 1); ++z)
+    {
+      for (std::int64_t y = std::max<std::int64_t>(0, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
+      {
+        const std::int64_t row = (z * ny + y) * nx;
+        const std::int32_t b = grid.Start[row + std::max<std::int64_t>(0, cx - 1)];
+        const std::int32_t e = grid.Start[row + std::min(nx - 1, cx + 1) + 1];
+        near.insert(near.end(), grid.XYZ.begin() + 3 * static_cast<std::size_t>(b),
+          grid.XYZ.begin() + 3 * static_cast<std::size_t>(e));
+        nearIds.insert(nearIds.end(), grid.Ids.begin() + b, grid.Ids.begin() + e);
+      }
+    }
+    const std::size_t m = nearIds.size();
+    for (std::int32_t s = grid.Start[cell]; s < grid.Start[cell + 1]; ++s)
+    {
+      const Index p = grid.Ids[s];
+      const double* x = grid.XYZ.data() + 3 * static_cast<std::size_t>(s);
+      // The distances first (a loop without branches), then those within the radius.
+      d2.resize(m);
+      for (std::size_t j = 0; j < m; ++j)
+      {
+        const double* y = near.data() + 3 * j;
+        const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
+        d2[j] = dx * dx + dy * dy + dz * dz;
+      }
+      within.clear();
+      for (std::size_t j = 0; j < m; ++j)
+      {
+        if (d2[j] <= r2 && nearIds[j] != p)
+        {
+          within.emplace_back(d2[j], nearIds[j]);
+        }
+      }
+      Index* out = nbrs.Ids.data() + static_cast<std::size_t>(p) * k;
+      if (within.size() < static_cast<std::size_t>(k))
+      {
+        PadRow(p, n, exact.FindKNearest(p, k, out), k, out);
+        continue;
+      }
+      if (within.size() > static_cast<std::size_t>(k))
+      {
+        std::nth_element(within.begin(), within.begin() + (k - 1), within.end());
+      }
+      std::sort(within.begin(), within.begin() + k);
+      for (int j = 0; j < k; ++j)
+      {
+        out[j] = within[j].second;
+      }
+    }
+  }
+}
+
+// The k nearest of every point (rows of nbrs, as PointGrid::FindKNearest gives them: by
+// increasing (distance, id)). A blue-noise sample has its k nearest within about the same
+// radius everywhere (NeighborRadius), so a grid of cells that wide finds them among the
+// points of the 27 cells around each point's; a point with fewer than k within the radius
+// falls back to the exact search of grid, so the rows are the same. Progress p0 to p1.
+// Returns false on abort.
+bool FindNeighbors(const PointGrid& grid, const double* points, Index n, int k,
+  const Execution& ex, double p0, double p1, Neighborhoods& nbrs)
+{
   nbrs.AllocateFixedRows(n, k);
-  bool ok = ex.BatchedFor(n, 0.0, 0.15, [&](std::int64_t b, std::int64_t e) {
+  const double radius = NeighborRadius(grid, n, k);
+  CellGrid cells;
+  // Cells of the radius, wider when that would make more than 8 per point (a large
+  // cloud in a large box): the 27 around a point's still hold its ball.
+  double size = radius;
+  const std::int64_t maxCells = 8 * static_cast<std::int64_t>(n) + 64;
+  while (radius > 0.0 && size < 4.0 * radius && !cells.Build(points, n, size, maxCells))
+  {
+    size *= 1.25;
+  }
+  if (radius > 0.0 && !cells.Ids.empty())
+  {
+    const std::int64_t count = static_cast<std::int64_t>(cells.Start.size()) - 1;
+    return ex.BatchedFor(count, p0, p1, [&](std::int64_t b, std::int64_t e) {
+      NearestInCells(cells, grid, n, radius, k, b, e, nbrs);
+    });
+  }
+  return ex.BatchedFor(n, p0, p1, [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t i = b; i < e; ++i)
     {
       Index* row = nbrs.Ids.data() + i * k;
       PadRow(static_cast<Index>(i), n, grid.FindKNearest(static_cast<Index>(i), k, row), k, row);
     }
   });
+}
+
+bool ComputeCandidates(const double* points, const double* normals, Index n,
+  const RemeshOptions& options, const Execution& ex, const PointGrid& grid, Candidates& out)
+{
+  const int k = std::max(3, std::min({ options.NumberOfNeighbors, LocalTriangulation::MaxNeighbors,
+                              static_cast<int>(n) - 1 }));
+  Neighborhoods nbrs;
+  bool ok = FindNeighbors(grid, points, n, k, ex, 0.0, 0.15, nbrs);
   LocalTriangulationOptions lto;
   lto.TangentThreshold = options.TangentThreshold;
   lto.MinimumMultiplicity = 1;
@@ -277,7 +487,8 @@ std::int64_t RemoveFragments(OrientedMesh& mesh, std::int64_t maxTriangles)
 // Step 6: closed components to a positive signed volume, open ones to the input normals
 // (when given). Returns the triangles, compacted, with the flips applied.
 std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* points,
-  const double* normals, Index n, std::int64_t* flipped)
+  const double* normals, Index n, const std::vector<std::uint8_t>& onBoundary,
+  std::int64_t* flipped)
 {
   std::vector<Index> tris = mesh.Compact();
   const std::int64_t numTris = static_cast<std::int64_t>(tris.size() / 3);
@@ -314,10 +525,7 @@ std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* poin
       const double* nv = normals + 3 * static_cast<std::size_t>(v[k]);
       agree[root] += nv[0] * x[0] + nv[1] * x[1] + nv[2] * x[2];
     }
-    for (int k = 0; k < 3; ++k)
-    {
-      open[root] |= mesh.IsBoundary(v[k], v[(k + 1) % 3]) ? 1 : 0;
-    }
+    open[root] |= onBoundary[v[0]] | onBoundary[v[1]] | onBoundary[v[2]];
   }
   std::vector<std::uint8_t> flip(static_cast<std::size_t>(n), 0);
   for (Index r = 0; r < n; ++r)
@@ -406,8 +614,9 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   result.RepairDroppedTriangles = mesh.RepairVertices(true);
   result.NonManifoldVertexRepairs += result.RepairDroppedTriangles;
   ex.Report(0.9);
-  result.Triangles = OrientComponents(mesh, points, normals, n, &result.FlippedComponents);
-  MeshTopology topo = ComputeMeshTopology(result.Triangles, n);
+  // The counters from the umbrellas (the flips below change no count).
+  std::vector<std::uint8_t> onBoundary;
+  MeshTopology topo = mesh.Topology(&onBoundary);
   if (topo.NonManifoldVertices > 0 || topo.NonManifoldEdges > 0)
   {
     // Not reachable by construction; should it happen, the full repair runs (the directed
@@ -415,9 +624,10 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
     const std::int64_t dropped = mesh.RepairVertices();
     result.RepairDroppedTriangles += dropped;
     result.NonManifoldVertexRepairs += dropped;
-    result.Triangles = OrientComponents(mesh, points, normals, n, &result.FlippedComponents);
-    topo = ComputeMeshTopology(result.Triangles, n);
+    topo = mesh.Topology(&onBoundary);
   }
+  result.Triangles =
+    OrientComponents(mesh, points, normals, n, onBoundary, &result.FlippedComponents);
   result.NonManifoldEdges = topo.NonManifoldEdges;
   result.NonManifoldVertices = topo.NonManifoldVertices;
   result.BoundaryLoops = topo.BoundaryLoops;

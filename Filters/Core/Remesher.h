@@ -6,7 +6,9 @@
  * guarantees hold).
  *
  * Steps (`Remesher::Run`):
- *  1. **Candidates**: the k nearest neighbours (PointGrid) and the Series of Local
+ *  1. **Candidates**: the k nearest neighbours (exact: a grid of cells as wide as the
+ *     radius that holds the k nearest of 90% of 256 sampled points, x 1.1, serves every
+ *     point with k neighbours within it; PointGrid the others) and the Series of Local
  *     Triangulations (LocalTriangulation.h, all fan triangles, MinimumMultiplicity 1, with
  *     sector completion, the triangle guard `TriangleGuard` and normal orientation): every fan
  *     triangle is a candidate with its multiplicity m (1..3 fans of its vertices proposed
@@ -46,7 +48,8 @@
  *     of unused points fills from its rim); a point within the degeneracy tolerance of a
  *     used vertex (a duplicate) stays unused.
  *  6. **Final check and orientation**: the vertex repair runs again (any triangle it drops
- *     is counted in `RepairDroppedTriangles` and warned about); each closed component is
+ *     is counted in `RepairDroppedTriangles` and warned about); the counters come from
+ *     the vertices' umbrellas (OrientedMesh::Topology); each closed component is
  *     flipped to a positive signed volume (outward); an open component is flipped to agree
  *     with the input normals when given.
  * The output is edge- and vertex-manifold and consistently oriented in every case; the
@@ -56,6 +59,8 @@
  * Threading: steps 1 run through the Execution's parallel loop; steps 2-6 are sequential.
  * Deterministic: the result depends only on the points (in the given order) and options.
  * Complexity: O(n k^2) for the fans, O(T log T) for the selection (T candidates).
+ * Memory: besides the candidates, the neighbour grid (28 bytes per point and 4 per cell,
+ * at most 8 cells per point) while the neighbours are searched.
  */
 #ifndef solt_Remesher_h
 #define solt_Remesher_h

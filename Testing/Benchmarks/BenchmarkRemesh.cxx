@@ -3,12 +3,15 @@
 // mesh and of the remesh (genus, boundary loops, components, non-manifold edges and
 // vertices), points used, triangle quality, remesh wall time.
 //   BenchmarkRemesh [--points 20000] [--relax 10] [--seed 0] [--guard G] [--max-hole M]
-//                   [--min-mult M] [--gap-edges E] [--no-normals] FILE.ply...
-// (the last four: vtkSOLTRemesher's TriangleGuard, MaximumHoleEdges, MinimumMultiplicity,
-// GapEdges; their defaults when not given; --no-normals: the resampled points without
-// their Normals)
+//                   [--min-mult M] [--gap-edges E] [--neighbors K] [--no-normals] [--cpu]
+//                   [--runs R] FILE.ply...
+// (the last five: vtkSOLTRemesher's TriangleGuard, MaximumHoleEdges, MinimumMultiplicity,
+// GapEdges, NumberOfNeighbors; their defaults when not given; --no-normals: the resampled points without
+// their Normals; --cpu: a last column with the remesh's process CPU seconds, all threads,
+// median of the runs; --runs R: R timed runs instead of 3)
 // Each FILE's triangles are resampled by vtkBlueNoiseResampler (the points and relaxation
-// given), then remeshed; the remesh is timed alone (median of 3 runs). Prints one
+// given), then remeshed; the remesh is timed alone (median of 3 runs; stderr also gives
+// the fastest). Prints one
 // Markdown table row per file, with the two-sided Hausdorff distance between the remesh
 // and FILE in output spacings h (the resampled points' mean nearest-neighbour distance):
 // the largest distance from either surface (its vertices and 100,000 stratified
@@ -45,6 +48,7 @@
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -52,6 +56,21 @@
 
 namespace
 {
+// The process's CPU time (all threads), seconds.
+double CpuSeconds()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+std::string Fixed(double x)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3f", x);
+  return text;
+}
+
 // A vtkPolyData's polygons as a triangle list (fans of polygons), and its points.
 std::vector<solt::Index> TriangleList(vtkPolyData* mesh)
 {
@@ -308,8 +327,10 @@ void AppendJson(const std::string& file, const std::string& dataset, const std::
 struct Knobs
 {
   double Guard = -1.0;
-  int MaxHole = -1, MinMult = -1, GapEdges = -1;
+  int MaxHole = -1, MinMult = -1, GapEdges = -1, Neighbors = -1;
   bool DropNormals = false; // --no-normals: remesh the points alone
+  bool Cpu = false;          // --cpu: also the remesh's process CPU time (all threads)
+  int Runs = 3;              // --runs R: remesh runs timed (the median is reported)
   std::string SaveDir, JsonFile;
 };
 
@@ -330,6 +351,10 @@ void Configure(vtkSOLTRemesher* remesher, const Knobs& knobs)
   if (knobs.GapEdges >= 0)
   {
     remesher->SetGapEdges(knobs.GapEdges);
+  }
+  if (knobs.Neighbors >= 0)
+  {
+    remesher->SetNumberOfNeighbors(knobs.Neighbors);
   }
 }
 
@@ -356,19 +381,25 @@ void Row(const std::string& path, vtkIdType points, int relax, int seed, const K
     bare->SetPoints(cloud->GetPoints());
     cloud->ShallowCopy(bare);
   }
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu;
   vtkNew<vtkSOLTRemesher> remesher;
   remesher->SetInputData(cloud);
   Configure(remesher, knobs);
-  for (int run = 0; run < 3; ++run)
+  for (int run = 0; run < knobs.Runs; ++run)
   {
     remesher->Modified();
+    const double c0 = CpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     remesher->Update();
     seconds.push_back(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(CpuSeconds() - c0);
   }
   std::sort(seconds.begin(), seconds.end());
+  std::sort(cpu.begin(), cpu.end());
+  const double wall = seconds[seconds.size() / 2], cpuMedian = cpu[cpu.size() / 2];
+  std::fprintf(stderr, "%s: remesh wall min %.4f median %.4f s, CPU min %.4f median %.4f s\n",
+    path.c_str(), seconds.front(), wall, cpu.front(), cpuMedian);
   std::fprintf(stderr,
     "%s: last run: candidates %.3f s, selection %.3f s, repairs %.3f s, finish %.3f s\n",
     path.c_str(), remesher->GetCandidateTime(), remesher->GetSelectionTime(),
@@ -382,7 +413,7 @@ void Row(const std::string& path, vtkIdType points, int relax, int seed, const K
   const double h = MeanSpacing(cloud);
   const solt::MeshTopology& topo = m.Topology;
   std::printf("| %s | %g / %lld / %lld | %lld | %g | %lld | %lld | %lld / %lld | %lld | %lld | "
-              "%lld | %.2f | %.1f | %.1f | %.1f | %.3f |\n",
+              "%lld | %.2f | %.1f | %.1f | %.1f | %.3f |%s\n",
     path.substr(path.find_last_of('/') + 1).c_str(), truth.Genus,
     static_cast<long long>(truth.BoundaryLoops), static_cast<long long>(truth.Components),
     static_cast<long long>(cloud->GetNumberOfPoints()), topo.Genus,
@@ -392,9 +423,9 @@ void Row(const std::string& path, vtkIdType points, int relax, int seed, const K
     static_cast<long long>(Field(mesh, "HolesFilled")),
     static_cast<long long>(Field(mesh, "InsertedPoints")),
     std::max(m.HausdorffToMesh, m.HausdorffFromMesh) / h, m.MinAngle, m.Above20, m.Above30,
-    seconds[1]);
+    wall, knobs.Cpu ? (" " + Fixed(cpuMedian) + " |").c_str() : "");
   std::fflush(stdout);
-  AppendJson(knobs.JsonFile, name, "ours", cloud->GetNumberOfPoints(), h, seconds[1], truth, m);
+  AppendJson(knobs.JsonFile, name, "ours", cloud->GetNumberOfPoints(), h, wall, truth, m);
 }
 
 // --measure: the same figures for a peer's mesh.
@@ -438,15 +469,26 @@ int main(int argc, char* argv[])
     {
       knobs.DropNormals = true;
     }
+    else if (arg == "--cpu")
+    {
+      knobs.Cpu = true;
+    }
+    else if (arg == "--runs" && i + 1 < argc)
+    {
+      knobs.Runs = std::max(1, std::atoi(argv[++i]));
+    }
     else if (arg == "--guard" && i + 1 < argc)
     {
       knobs.Guard = std::atof(argv[++i]);
     }
-    else if ((arg == "--max-hole" || arg == "--min-mult" || arg == "--gap-edges") && i + 1 < argc)
+    else if ((arg == "--max-hole" || arg == "--min-mult" || arg == "--gap-edges" ||
+               arg == "--neighbors") &&
+      i + 1 < argc)
     {
       const int v = std::atoi(argv[++i]);
       int& knob = arg == "--max-hole" ? knobs.MaxHole
         : arg == "--min-mult"         ? knobs.MinMult
+        : arg == "--neighbors"        ? knobs.Neighbors
                                       : knobs.GapEdges;
       knob = v;
     }
@@ -488,15 +530,18 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr,
       "usage: BenchmarkRemesh [--points N] [--relax N] [--seed N] [--guard G] [--max-hole M] "
-      "[--min-mult M] [--gap-edges E] [--no-normals] [--save DIR] [--json FILE] FILE.ply...\n"
+      "[--min-mult M] [--gap-edges E] [--neighbors K] [--no-normals] [--cpu] "
+      "[--runs R] [--save DIR] "
+      "[--json FILE] FILE.ply...\n"
       "       BenchmarkRemesh --measure REFERENCE.ply MESH.ply POINTS.ply [--method NAME] "
       "[--seconds S] [--json FILE]\n");
     return 2;
   }
   std::printf("| mesh (genus / loops / components) | points | genus | loops | components | "
               "non-manifold edges / vertices | unused | holes filled | inserted | Hausdorff h | "
-              "min angle | %% above 20 deg | %% above 30 deg | remesh s |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "min angle | %% above 20 deg | %% above 30 deg | remesh s |%s\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n",
+    knobs.Cpu ? " remesh CPU s |" : "", knobs.Cpu ? "---|" : "");
   for (const std::string& f : files)
   {
     Row(f, points, relax, seed, knobs);

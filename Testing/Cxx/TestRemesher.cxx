@@ -60,6 +60,62 @@ TEST(Remesher, TopologyOfKnownMeshes)
   EXPECT_GE(t.NonManifoldVertices, 2);
 }
 
+// The umbrella counters of an OrientedMesh (what Remesher::Run reports) against the
+// sorted counters of its triangle list, on meshes that keep the directed-edge invariant:
+// closed, open (one and several loops), two components, a non-manifold vertex.
+TEST(Remesher, MeshTopologyFromUmbrellasMatchesTheTriangleList)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(3);
+  const solt_test::Mesh cube = solt_test::CubeMesh();
+  const solt::Index n = static_cast<solt::Index>(sphere.Points.size() / 3);
+  std::vector<std::pair<std::vector<solt::Index>, solt::Index>> cases;
+  cases.push_back({ TrianglesOf(sphere), n });
+  std::vector<solt::Index> holes;
+  for (std::size_t t = 0; t < sphere.Triangles.size() / 3; ++t)
+  {
+    if (t % 7 != 3) // scattered holes, some adjacent (loops sharing vertices)
+    {
+      holes.insert(holes.end(), sphere.Triangles.begin() + 3 * t,
+        sphere.Triangles.begin() + 3 * t + 3);
+    }
+  }
+  cases.push_back({ holes, n });
+  std::vector<solt::Index> bowtie = TrianglesOf(cube), apart = TrianglesOf(cube);
+  for (const std::int32_t v : cube.Triangles)
+  {
+    bowtie.push_back(v == 0 ? 0 : v + 8);
+    apart.push_back(v + 8);
+  }
+  cases.push_back({ bowtie, 16 });
+  cases.push_back({ apart, 17 }); // two cubes and an unused point
+  for (const auto& c : cases)
+  {
+    solt::OrientedMesh mesh(nullptr, c.second);
+    for (std::size_t t = 0; t < c.first.size(); t += 3)
+    {
+      ASSERT_TRUE(mesh.CanAdd(c.first[t], c.first[t + 1], c.first[t + 2]));
+      mesh.Add(c.first[t], c.first[t + 1], c.first[t + 2]);
+    }
+    std::vector<std::uint8_t> onBoundary;
+    const solt::MeshTopology a = mesh.Topology(&onBoundary);
+    const solt::MeshTopology b = solt::ComputeMeshTopology(c.first, c.second);
+    EXPECT_EQ(a.NonManifoldEdges, b.NonManifoldEdges);
+    EXPECT_EQ(a.NonManifoldVertices, b.NonManifoldVertices);
+    EXPECT_EQ(a.BoundaryLoops, b.BoundaryLoops);
+    EXPECT_EQ(a.Components, b.Components);
+    EXPECT_EQ(a.Edges, b.Edges);
+    EXPECT_EQ(a.UsedPoints, b.UsedPoints);
+    EXPECT_EQ(a.Triangles, b.Triangles);
+    EXPECT_DOUBLE_EQ(a.Genus, b.Genus);
+    std::int64_t flagged = 0;
+    for (const std::uint8_t f : onBoundary)
+    {
+      flagged += f;
+    }
+    EXPECT_EQ(flagged > 0, b.BoundaryLoops > 0);
+  }
+}
+
 TEST(Remesher, HalfEdgeTableMatchesAMap)
 {
   solt::HalfEdgeTable table;
