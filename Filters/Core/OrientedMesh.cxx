@@ -137,7 +137,7 @@ std::int64_t CountFans(const std::pair<Index, std::int64_t>* first,
 //------------------------------------------------------------------------------
 void HalfEdgeTable::Resize(std::size_t capacity)
 {
-  std::vector<Entry> old;
+  LargeVector<Entry> old;
   old.swap(this->Slots);
   this->Slots.assign(capacity, Entry{ Empty, -1 });
   this->Mask = capacity - 1;
@@ -294,7 +294,8 @@ int OrientedMesh::Fans(Index v, std::vector<int>& fan) const
 }
 
 //------------------------------------------------------------------------------
-MeshTopology OrientedMesh::Topology(std::vector<std::uint8_t>* boundaryVertices) const
+MeshTopology OrientedMesh::Topology(
+  std::vector<std::uint8_t>* boundaryVertices, std::vector<Index>* components) const
 {
   // Per vertex v, from its umbrella alone: the edge v - b_i has a second triangle when
   // triangle i has a predecessor, the edge v - c_i when it has a successor (then it is the
@@ -358,6 +359,14 @@ MeshTopology OrientedMesh::Topology(std::vector<std::uint8_t>* boundaryVertices)
   if (boundaryVertices)
   {
     boundaryVertices->swap(onBoundary);
+  }
+  if (components)
+  {
+    components->resize(static_cast<std::size_t>(n));
+    for (Index v = 0; v < n; ++v)
+    {
+      (*components)[v] = vertices.Find(v);
+    }
   }
   return topo;
 }

@@ -16,6 +16,7 @@
 #ifndef solt_OrientedMesh_h
 #define solt_OrientedMesh_h
 
+#include "LargeAllocator.h"
 #include "Neighborhoods.h"
 
 #include <cstdint>
@@ -60,7 +61,7 @@ private:
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> this->Shift);
   }
   void Resize(std::size_t capacity);
-  std::vector<Entry> Slots;
+  LargeVector<Entry> Slots; // on huge pages: a few MB, filled at once
   std::size_t Mask = 0, Count = 0;
   int Shift = 64;
 };
@@ -120,9 +121,11 @@ public:
   /// (after RepairVertices, so a vertex has at most one outgoing boundary edge).
   std::vector<std::vector<Index>> BoundaryLoops() const;
   /// The topology counters of the live triangles (ComputeMeshTopology's, found from the
-  /// umbrellas without sorting; NonManifoldEdges is 0 by the invariant). boundaryVertices
-  /// (optional): n flags, 1 for a vertex on a boundary edge.
-  MeshTopology Topology(std::vector<std::uint8_t>* boundaryVertices = nullptr) const;
+  /// umbrellas without sorting; NonManifoldEdges is 0 by the invariant). Optional:
+  /// boundaryVertices, n flags (1 for a vertex on a boundary edge); components, n ids
+  /// (each vertex's component named by its smallest vertex; an unused vertex names itself).
+  MeshTopology Topology(std::vector<std::uint8_t>* boundaryVertices = nullptr,
+    std::vector<Index>* components = nullptr) const;
   /// The live triangles, compacted, in slot order.
   std::vector<Index> Compact() const;
 

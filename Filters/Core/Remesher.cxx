@@ -25,9 +25,9 @@ namespace
 // normals. Progress 0 to 0.5. Returns false on abort.
 struct Candidates
 {
-  std::vector<Index> Triangles;
-  std::vector<std::uint8_t> Multiplicity;
-  std::vector<double> Normals; // the fans' oriented PCA normals, 3 per point
+  LargeVector<Index> Triangles;
+  LargeVector<std::uint8_t> Multiplicity;
+  LargeVector<double> Normals; // the fans' oriented PCA normals, 3 per point
 };
 
 // The radius within which most points have their k nearest: 1.1 x the 90th percentile of
@@ -183,23 +183,23 @@ void NearestInCells(const CellGrid& grid, const PointGrid& exact, Index n, doubl
         const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
         d2[j] = dx * dx + dy * dy + dz * dz;
       }
-      within.clear();
+      // Compacted without branches (about a third of the candidates are kept).
+      within.resize(m);
+      std::size_t count = 0;
       for (std::size_t j = 0; j < m; ++j)
       {
-        if (d2[j] <= r2 && nearIds[j] != p)
-        {
-          within.emplace_back(d2[j], nearIds[j]);
-        }
+        within[count] = { d2[j], nearIds[j] };
+        count += static_cast<std::size_t>((d2[j] <= r2) & (nearIds[j] != p));
       }
       Index* out = nbrs.Ids.data() + static_cast<std::size_t>(p) * k;
-      if (within.size() < static_cast<std::size_t>(k))
+      if (count < static_cast<std::size_t>(k))
       {
         PadRow(p, n, exact.FindKNearest(p, k, out), k, out);
         continue;
       }
-      if (within.size() > static_cast<std::size_t>(k))
+      if (count > static_cast<std::size_t>(k))
       {
-        std::nth_element(within.begin(), within.begin() + (k - 1), within.end());
+        std::nth_element(within.begin(), within.begin() + (k - 1), within.begin() + count);
       }
       std::sort(within.begin(), within.begin() + k);
       for (int j = 0; j < k; ++j)
@@ -360,7 +360,7 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
   const Execution& ex, OrientedMesh& mesh, RemeshResult& result)
 {
   const std::int64_t m = static_cast<std::int64_t>(cand.Multiplicity.size());
-  std::vector<float> quality(static_cast<std::size_t>(m));
+  LargeVector<float> quality(static_cast<std::size_t>(m));
   ex.For(0, m, [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t t = b; t < e; ++t)
     {
@@ -378,7 +378,7 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
   // ascending keys run by decreasing multiplicity, then decreasing quality, ties by index.
   // A non-negative float's bits order like its value; the rejected (negative) candidates
   // are never kept, so their relative order does not matter (key 0 for all of them).
-  std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(static_cast<std::size_t>(m));
+  LargeVector<std::pair<std::uint64_t, std::int64_t>> keyed(static_cast<std::size_t>(m));
   ex.For(0, m, [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t t = b; t < e; ++t)
     {
@@ -391,12 +391,12 @@ void SelectTriangles(const double* points, const Candidates& cand, const RemeshO
     }
   });
   std::sort(keyed.begin(), keyed.end());
-  std::vector<std::int64_t> order(static_cast<std::size_t>(m));
+  LargeVector<std::int64_t> order(static_cast<std::size_t>(m));
   for (std::int64_t i = 0; i < m; ++i)
   {
     order[i] = keyed[i].second;
   }
-  std::vector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
+  LargeVector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
   std::size_t first = 0;
   for (; first < order.size(); ++first)
   {
@@ -488,17 +488,11 @@ std::int64_t RemoveFragments(OrientedMesh& mesh, std::int64_t maxTriangles)
 // (when given). Returns the triangles, compacted, with the flips applied.
 std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* points,
   const double* normals, Index n, const std::vector<std::uint8_t>& onBoundary,
-  std::int64_t* flipped)
+  const std::vector<Index>& component, std::int64_t* flipped)
 {
   std::vector<Index> tris = mesh.Compact();
   const std::int64_t numTris = static_cast<std::int64_t>(tris.size() / 3);
-  DisjointSets sets(n);
-  auto find = [&sets](Index x) { return static_cast<Index>(sets.Find(x)); };
-  for (std::int64_t t = 0; t < numTris; ++t)
-  {
-    sets.Unite(tris[3 * t], tris[3 * t + 1]);
-    sets.Unite(tris[3 * t], tris[3 * t + 2]);
-  }
+  auto find = [&component](Index x) { return component[x]; };
   // Per component root: open?, signed volume (about the origin: the points are centred),
   // agreement with the normals.
   std::vector<std::uint8_t> open(static_cast<std::size_t>(n), 0);
@@ -530,7 +524,7 @@ std::vector<Index> OrientComponents(const OrientedMesh& mesh, const double* poin
   std::vector<std::uint8_t> flip(static_cast<std::size_t>(n), 0);
   for (Index r = 0; r < n; ++r)
   {
-    if (sets.Parent[r] == r)
+    if (component[r] == r)
     {
       flip[r] = open[r] ? (agree[r] < 0.0) : (volume[r] < 0.0);
       *flipped += flip[r] && !mesh.TrianglesOf(r).empty() ? 1 : 0;
@@ -616,7 +610,8 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
   ex.Report(0.9);
   // The counters from the umbrellas (the flips below change no count).
   std::vector<std::uint8_t> onBoundary;
-  MeshTopology topo = mesh.Topology(&onBoundary);
+  std::vector<Index> component;
+  MeshTopology topo = mesh.Topology(&onBoundary, &component);
   if (topo.NonManifoldVertices > 0 || topo.NonManifoldEdges > 0)
   {
     // Not reachable by construction; should it happen, the full repair runs (the directed
@@ -624,10 +619,10 @@ bool Remesher::Run(const double* points, const double* normals, Index n,
     const std::int64_t dropped = mesh.RepairVertices();
     result.RepairDroppedTriangles += dropped;
     result.NonManifoldVertexRepairs += dropped;
-    topo = mesh.Topology(&onBoundary);
+    topo = mesh.Topology(&onBoundary, &component);
   }
-  result.Triangles =
-    OrientComponents(mesh, points, normals, n, onBoundary, &result.FlippedComponents);
+  result.Triangles = OrientComponents(
+    mesh, points, normals, n, onBoundary, component, &result.FlippedComponents);
   result.NonManifoldEdges = topo.NonManifoldEdges;
   result.NonManifoldVertices = topo.NonManifoldVertices;
   result.BoundaryLoops = topo.BoundaryLoops;
