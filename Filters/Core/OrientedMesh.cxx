@@ -31,42 +31,50 @@ struct Umbrella
   static constexpr int Local = 32;
   int M;
   Index LocalIds[2 * Local];
-  std::vector<Index> Wide;
+  int LocalLinks[2 * Local];
+  std::vector<Index> WideIds;
+  std::vector<int> WideLinks;
   Index* B;
   Index* C;
-  explicit Umbrella(int m)
-    : M(m)
+  int* Prev; // the triangle before i around v, or -1
+  int* Next; // the triangle after i, or -1
+  // The umbrella of v in mesh: its triangles' other vertices, then their links.
+  Umbrella(const OrientedMesh& mesh, Index v)
+    : M(static_cast<int>(mesh.TrianglesOf(v).size()))
   {
+    const int m = this->M;
     B = this->LocalIds;
+    Prev = this->LocalLinks;
     if (m > Local)
     {
-      this->Wide.resize(2 * static_cast<std::size_t>(m));
-      B = this->Wide.data();
+      this->WideIds.resize(2 * static_cast<std::size_t>(m));
+      this->WideLinks.resize(2 * static_cast<std::size_t>(m));
+      B = this->WideIds.data();
+      Prev = this->WideLinks.data();
     }
     C = B + std::max(m, static_cast<int>(Local));
-  }
-  int Previous(int i) const
-  {
-    for (int j = 0; j < this->M; ++j)
+    Next = Prev + std::max(m, static_cast<int>(Local));
+    const auto& tris = mesh.TrianglesOf(v);
+    for (int i = 0; i < m; ++i)
     {
-      if (this->C[j] == this->B[i])
+      Opposite(mesh.Triangle(tris[i]), v, B + i, C + i);
+      Prev[i] = Next[i] = -1;
+    }
+    for (int i = 0; i < m; ++i)
+    {
+      for (int j = 0; j < m; ++j)
       {
-        return j;
+        if (C[j] == B[i])
+        {
+          Prev[i] = j;
+          Next[j] = i;
+          break;
+        }
       }
     }
-    return -1;
   }
-  int Next(int i) const
-  {
-    for (int j = 0; j < this->M; ++j)
-    {
-      if (this->B[j] == this->C[i])
-      {
-        return j;
-      }
-    }
-    return -1;
-  }
+  Umbrella(const Umbrella&) = delete;
+  Umbrella& operator=(const Umbrella&) = delete;
   // fan[i] (M entries) for each triangle: the connected runs, numbered in the order of
   // their lowest position. Returns the fan count.
   int LabelFans(int* fan) const
@@ -83,14 +91,14 @@ struct Umbrella
       int start = i;
       for (int steps = 0; steps < this->M; ++steps)
       {
-        const int j = this->Previous(start);
+        const int j = this->Prev[start];
         if (j < 0 || j == i)
         {
           break;
         }
         start = j;
       }
-      for (int cur = start; cur >= 0 && fan[cur] < 0; cur = this->Next(cur))
+      for (int cur = start; cur >= 0 && fan[cur] < 0; cur = this->Next[cur])
       {
         fan[cur] = fans;
       }
@@ -282,14 +290,8 @@ void OrientedMesh::Remove(std::int64_t t)
 //------------------------------------------------------------------------------
 int OrientedMesh::Fans(Index v, std::vector<int>& fan) const
 {
-  const auto& tris = this->VertexTris[v];
-  const int m = static_cast<int>(tris.size());
-  fan.assign(m, -1);
-  Umbrella u(m);
-  for (int i = 0; i < m; ++i)
-  {
-    Opposite(this->Triangle(tris[i]), v, u.B + i, u.C + i);
-  }
+  const Umbrella u(*this, v);
+  fan.assign(u.M, -1);
   return u.LabelFans(fan.data());
 }
 
@@ -308,23 +310,18 @@ MeshTopology OrientedMesh::Topology(
   std::vector<int> fan;
   for (Index v = 0; v < n; ++v)
   {
-    const auto& tris = this->VertexTris[v];
-    const int m = static_cast<int>(tris.size());
+    const int m = static_cast<int>(this->VertexTris[v].size());
     if (m == 0)
     {
       continue;
     }
     ++topo.UsedPoints;
-    Umbrella u(m);
-    for (int i = 0; i < m; ++i)
-    {
-      Opposite(this->Triangle(tris[i]), v, u.B + i, u.C + i);
-    }
+    const Umbrella u(*this, v);
     for (int i = 0; i < m; ++i)
     {
       const Index b = u.B[i], c = u.C[i];
       vertices.Unite(v, b);
-      const bool openB = u.Previous(i) < 0, openC = u.Next(i) < 0;
+      const bool openB = u.Prev[i] < 0, openC = u.Next[i] < 0;
       onBoundary[v] |= openB || openC ? 1 : 0;
       if (v < b)
       {
@@ -444,21 +441,23 @@ std::int64_t OrientedMesh::RepairVertices(bool onlyTouched)
 //------------------------------------------------------------------------------
 std::vector<std::vector<Index>> OrientedMesh::BoundaryLoops() const
 {
-  // next[a] = b for the boundary edge a -> b (one per vertex after RepairVertices).
+  // next[a] = b for the boundary edge a -> b (one per vertex after RepairVertices; else
+  // that of the latest triangle): triangle i of a's umbrella holds a -> B[i], whose twin
+  // B[i] -> a is its predecessor's.
   std::vector<Index> next(static_cast<std::size_t>(this->N), -1);
-  for (std::int64_t t = 0; t < this->GetNumberOfSlots(); ++t)
+  for (Index a = 0; a < this->N; ++a)
   {
-    if (!this->Alive[t])
+    if (this->VertexTris[a].empty())
     {
       continue;
     }
-    const Index* v = this->Triangle(t);
-    for (int k = 0; k < 3; ++k)
+    const Umbrella u(*this, a);
+    for (int i = u.M - 1; i >= 0; --i)
     {
-      const Index a = v[k], b = v[(k + 1) % 3];
-      if (this->EdgeOwner(b, a) < 0)
+      if (u.Prev[i] < 0)
       {
-        next[a] = b;
+        next[a] = u.B[i];
+        break;
       }
     }
   }
