@@ -21,6 +21,94 @@ void Opposite(const Index* t, Index v, Index* b, Index* c)
   *c = t[(i + 2) % 3];
 }
 //------------------------------------------------------------------------------
+// The umbrella of one vertex v: triangle i = (v, B[i], C[i]) in winding order. Directed
+// edges are unique, so triangle i is followed around v by the triangle that holds v -> C[i],
+// the one j with B[j] = C[i], and preceded by the one that holds B[i] -> v (C[j] = B[i]):
+// the umbrella splits into chains and at most one cycle per fan. The ids are matched in
+// these few entries rather than looked up in the edge table.
+struct Umbrella
+{
+  static constexpr int Local = 32;
+  int M;
+  Index LocalIds[2 * Local];
+  int LocalLinks[2 * Local];
+  std::vector<Index> WideIds;
+  std::vector<int> WideLinks;
+  Index* B;
+  Index* C;
+  int* Prev; // the triangle before i around v, or -1
+  int* Next; // the triangle after i, or -1
+  // The umbrella of v in mesh: its triangles' other vertices, then their links.
+  Umbrella(const OrientedMesh& mesh, Index v)
+    : M(static_cast<int>(mesh.TrianglesOf(v).size()))
+  {
+    const int m = this->M;
+    B = this->LocalIds;
+    Prev = this->LocalLinks;
+    if (m > Local)
+    {
+      this->WideIds.resize(2 * static_cast<std::size_t>(m));
+      this->WideLinks.resize(2 * static_cast<std::size_t>(m));
+      B = this->WideIds.data();
+      Prev = this->WideLinks.data();
+    }
+    C = B + std::max(m, static_cast<int>(Local));
+    Next = Prev + std::max(m, static_cast<int>(Local));
+    const auto& tris = mesh.TrianglesOf(v);
+    for (int i = 0; i < m; ++i)
+    {
+      Opposite(mesh.Triangle(tris[i]), v, B + i, C + i);
+      Prev[i] = Next[i] = -1;
+    }
+    for (int i = 0; i < m; ++i)
+    {
+      for (int j = 0; j < m; ++j)
+      {
+        if (C[j] == B[i])
+        {
+          Prev[i] = j;
+          Next[j] = i;
+          break;
+        }
+      }
+    }
+  }
+  Umbrella(const Umbrella&) = delete;
+  Umbrella& operator=(const Umbrella&) = delete;
+  // fan[i] (M entries) for each triangle: the connected runs, numbered in the order of
+  // their lowest position. Returns the fan count.
+  int LabelFans(int* fan) const
+  {
+    std::fill(fan, fan + this->M, -1);
+    int fans = 0;
+    for (int i = 0; i < this->M; ++i)
+    {
+      if (fan[i] >= 0)
+      {
+        continue;
+      }
+      // Walk backwards to the start of the chain (or around the cycle), then forwards.
+      int start = i;
+      for (int steps = 0; steps < this->M; ++steps)
+      {
+        const int j = this->Prev[start];
+        if (j < 0 || j == i)
+        {
+          break;
+        }
+        start = j;
+      }
+      for (int cur = start; cur >= 0 && fan[cur] < 0; cur = this->Next[cur])
+      {
+        fan[cur] = fans;
+      }
+      ++fans;
+    }
+    return fans;
+  }
+};
+
+//------------------------------------------------------------------------------
 // The fans of one vertex v: [first, last) holds (x, t) for each edge v - x of each
 // triangle t around v, sorted; triangles sharing an x are in one fan. tris and parent are
 // scratch storage.
@@ -57,7 +145,7 @@ std::int64_t CountFans(const std::pair<Index, std::int64_t>* first,
 //------------------------------------------------------------------------------
 void HalfEdgeTable::Resize(std::size_t capacity)
 {
-  std::vector<Entry> old;
+  LargeVector<Entry> old;
   old.swap(this->Slots);
   this->Slots.assign(capacity, Entry{ Empty, -1 });
   this->Mask = capacity - 1;
@@ -202,51 +290,82 @@ void OrientedMesh::Remove(std::int64_t t)
 //------------------------------------------------------------------------------
 int OrientedMesh::Fans(Index v, std::vector<int>& fan) const
 {
-  // Triangle (v, b, c) is followed around v by the triangle that holds v -> c (its
-  // (v, c, d)); directed edges are unique, so the umbrella splits into chains and at most
-  // one cycle per fan. Fans are the connected runs.
-  const auto& tris = this->VertexTris[v];
-  const int m = static_cast<int>(tris.size());
-  fan.assign(m, -1);
-  int fans = 0;
-  for (int i = 0; i < m; ++i)
+  const Umbrella u(*this, v);
+  fan.assign(u.M, -1);
+  return u.LabelFans(fan.data());
+}
+
+//------------------------------------------------------------------------------
+MeshTopology OrientedMesh::Topology(
+  std::vector<std::uint8_t>* boundaryVertices, std::vector<Index>* components) const
+{
+  // Per vertex v, from its umbrella alone: the edge v - b_i has a second triangle when
+  // triangle i has a predecessor, the edge v - c_i when it has a successor (then it is the
+  // successor's v - b_j); each edge is counted at its lower end.
+  MeshTopology topo;
+  topo.Triangles = this->Count;
+  const Index n = this->N;
+  BasicDisjointSets<Index> vertices(n), boundary(n);
+  std::vector<std::uint8_t> onBoundary(static_cast<std::size_t>(n), 0);
+  std::vector<int> fan;
+  for (Index v = 0; v < n; ++v)
   {
-    if (fan[i] >= 0)
+    const int m = static_cast<int>(this->VertexTris[v].size());
+    if (m == 0)
     {
       continue;
     }
-    // Walk backwards to the start of the chain (or around the cycle), then forwards.
-    int start = i;
-    for (int steps = 0; steps < m; ++steps)
+    ++topo.UsedPoints;
+    const Umbrella u(*this, v);
+    for (int i = 0; i < m; ++i)
     {
-      Index b, c;
-      Opposite(this->Triangle(tris[start]), v, &b, &c);
-      const std::int64_t prev = this->EdgeOwner(b, v); // (v, x, b) holds b -> v
-      if (prev < 0)
+      const Index b = u.B[i], c = u.C[i];
+      vertices.Unite(v, b);
+      const bool openB = u.Prev[i] < 0, openC = u.Next[i] < 0;
+      onBoundary[v] |= openB || openC ? 1 : 0;
+      if (v < b)
       {
-        break;
+        ++topo.Edges;
       }
-      const int j = static_cast<int>(std::find(tris.begin(), tris.end(), prev) - tris.begin());
-      if (j == i)
+      if (v < c && openC)
       {
-        break;
+        ++topo.Edges;
       }
-      start = j;
+      if (openB)
+      {
+        boundary.Unite(v, b);
+      }
+      if (openC)
+      {
+        boundary.Unite(v, c);
+      }
     }
-    int cur = start;
-    while (cur >= 0 && fan[cur] < 0)
-    {
-      fan[cur] = fans;
-      Index b, c;
-      Opposite(this->Triangle(tris[cur]), v, &b, &c);
-      const std::int64_t next = this->EdgeOwner(v, c);
-      cur = next < 0
-        ? -1
-        : static_cast<int>(std::find(tris.begin(), tris.end(), next) - tris.begin());
-    }
-    ++fans;
+    fan.resize(static_cast<std::size_t>(m));
+    topo.NonManifoldVertices += u.LabelFans(fan.data()) > 1 ? 1 : 0;
   }
-  return fans;
+  for (Index v = 0; v < n; ++v)
+  {
+    if (!this->VertexTris[v].empty())
+    {
+      topo.Components += vertices.Find(v) == v ? 1 : 0;
+      topo.BoundaryLoops += onBoundary[v] && boundary.Find(v) == v ? 1 : 0;
+    }
+  }
+  const double chi = static_cast<double>(topo.UsedPoints - topo.Edges + topo.Triangles);
+  topo.Genus = (2.0 * topo.Components - topo.BoundaryLoops - chi) / 2.0;
+  if (boundaryVertices)
+  {
+    boundaryVertices->swap(onBoundary);
+  }
+  if (components)
+  {
+    components->resize(static_cast<std::size_t>(n));
+    for (Index v = 0; v < n; ++v)
+    {
+      (*components)[v] = vertices.Find(v);
+    }
+  }
+  return topo;
 }
 
 //------------------------------------------------------------------------------
@@ -322,21 +441,23 @@ std::int64_t OrientedMesh::RepairVertices(bool onlyTouched)
 //------------------------------------------------------------------------------
 std::vector<std::vector<Index>> OrientedMesh::BoundaryLoops() const
 {
-  // next[a] = b for the boundary edge a -> b (one per vertex after RepairVertices).
+  // next[a] = b for the boundary edge a -> b (one per vertex after RepairVertices; else
+  // that of the latest triangle): triangle i of a's umbrella holds a -> B[i], whose twin
+  // B[i] -> a is its predecessor's.
   std::vector<Index> next(static_cast<std::size_t>(this->N), -1);
-  for (std::int64_t t = 0; t < this->GetNumberOfSlots(); ++t)
+  for (Index a = 0; a < this->N; ++a)
   {
-    if (!this->Alive[t])
+    if (this->VertexTris[a].empty())
     {
       continue;
     }
-    const Index* v = this->Triangle(t);
-    for (int k = 0; k < 3; ++k)
+    const Umbrella u(*this, a);
+    for (int i = u.M - 1; i >= 0; --i)
     {
-      const Index a = v[k], b = v[(k + 1) % 3];
-      if (this->EdgeOwner(b, a) < 0)
+      if (u.Prev[i] < 0)
       {
-        next[a] = b;
+        next[a] = u.B[i];
+        break;
       }
     }
   }

@@ -16,6 +16,7 @@
 #ifndef solt_OrientedMesh_h
 #define solt_OrientedMesh_h
 
+#include "LargeAllocator.h"
 #include "Neighborhoods.h"
 
 #include <cstdint>
@@ -60,9 +61,16 @@ private:
     return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> this->Shift);
   }
   void Resize(std::size_t capacity);
-  std::vector<Entry> Slots;
+  LargeVector<Entry> Slots; // on huge pages: a few MB, filled at once
   std::size_t Mask = 0, Count = 0;
   int Shift = 64;
+};
+
+struct MeshTopology
+{
+  std::int64_t NonManifoldEdges = 0, NonManifoldVertices = 0, BoundaryLoops = 0,
+               Components = 0, Edges = 0, UsedPoints = 0, Triangles = 0;
+  double Genus = 0.0;
 };
 
 class OrientedMesh
@@ -112,6 +120,12 @@ public:
   /// Boundary loops: each a list of vertices v0, v1, ... with boundary edges vi -> vi+1
   /// (after RepairVertices, so a vertex has at most one outgoing boundary edge).
   std::vector<std::vector<Index>> BoundaryLoops() const;
+  /// The topology counters of the live triangles (ComputeMeshTopology's, found from the
+  /// umbrellas without sorting; NonManifoldEdges is 0 by the invariant). Optional:
+  /// boundaryVertices, n flags (1 for a vertex on a boundary edge); components, n ids
+  /// (each vertex's component named by its smallest vertex; an unused vertex names itself).
+  MeshTopology Topology(std::vector<std::uint8_t>* boundaryVertices = nullptr,
+    std::vector<Index>* components = nullptr) const;
   /// The live triangles, compacted, in slot order.
   std::vector<Index> Compact() const;
 
@@ -130,12 +144,6 @@ private:
 /// edge; 0 for a degenerate triangle).
 double MinimumAngleDegrees(const double* a, const double* b, const double* c);
 
-struct MeshTopology
-{
-  std::int64_t NonManifoldEdges = 0, NonManifoldVertices = 0, BoundaryLoops = 0,
-               Components = 0, Edges = 0, UsedPoints = 0, Triangles = 0;
-  double Genus = 0.0;
-};
 /// Counts of any triangle list (3 ids per triangle, ids in [0, n)): edges with more than two
 /// triangles or used twice in one direction, vertices whose umbrella is not one fan (or that
 /// sit on a non-manifold edge), boundary loops (closed walks of boundary edges), connected
