@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "DisjointSets.h"
 #include "Morton.h"
 
 namespace solt
@@ -30,11 +31,15 @@ int WindingClass(double w)
 }
 
 //------------------------------------------------------------------------------
-// Every undirected edge used by exactly two triangles, once in each direction: every
-// directed edge (a, b) occurs once and so does (b, a). The directed edges are grouped by
-// their first vertex (a counting sort), each group sorted: a duplicate is a repeat in its
-// group, a missing reverse a failed search in the group of b. Stops at the first failure.
-bool ClosedAndOriented(const std::int32_t* triangles, std::int64_t nTriangles)
+// Consistent orientation: no directed edge (a, b) occurs twice, none is degenerate (a ==
+// b), no id is negative. The directed edges are grouped by their first vertex (a counting
+// sort), each group sorted: a duplicate is a repeat in its group. When consistent, the
+// directed edges whose reverse (b, a) no triangle has (a failed search in the group of b)
+// go to *boundary in the order of (a, b), unless stopAtBoundary (then the first one ends
+// the search with false: the closed test). Every undirected edge used by exactly two
+// triangles, once in each direction, is consistent with no boundary.
+bool OrientedBoundary(const std::int32_t* triangles, std::int64_t nTriangles, bool stopAtBoundary,
+  std::vector<std::pair<std::int32_t, std::int32_t>>* boundary)
 {
   std::int32_t n = 0;
   for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
@@ -78,13 +83,42 @@ bool ClosedAndOriented(const std::int32_t* triangles, std::int64_t nTriangles)
     for (std::int64_t i = start[a]; i < start[a + 1]; ++i)
     {
       const std::int32_t b = to[i];
-      if (b == a || !std::binary_search(to.begin() + start[b], to.begin() + start[b + 1], a))
+      if (b == a)
       {
         return false;
+      }
+      if (!std::binary_search(to.begin() + start[b], to.begin() + start[b + 1], a))
+      {
+        if (stopAtBoundary)
+        {
+          return false;
+        }
+        boundary->emplace_back(a, b);
       }
     }
   }
   return true;
+}
+
+// Every undirected edge used by exactly two triangles, once in each direction.
+bool ClosedAndOriented(const std::int32_t* triangles, std::int64_t nTriangles)
+{
+  return OrientedBoundary(triangles, nTriangles, true, nullptr);
+}
+
+double TriangleArea(const double* a, const double* b, const double* c)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+    u[0] * w[1] - u[1] * w[0] };
+  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+double SixTimesTetra(const double* a, const double* b, const double* c)
+{
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+    a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
 // Where a node over the sorted codes [begin, end) splits: at the highest bit they differ
@@ -130,15 +164,78 @@ double SignedMeshVolume(
   for (std::int64_t t = 0; t < nTriangles; ++t)
   {
     const std::int32_t* v = triangles + 3 * t;
-    const double *a = P(points, v[0]), *b = P(points, v[1]), *c = P(points, v[2]);
-    sixV += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
+    sixV += SixTimesTetra(P(points, v[0]), P(points, v[1]), P(points, v[2]));
   }
   if (closedAndOriented)
   {
     *closedAndOriented = nTriangles > 0 && ClosedAndOriented(triangles, nTriangles);
   }
   return sixV / 6.0;
+}
+
+//------------------------------------------------------------------------------
+ClosedUpVolume ClosedUpMeshVolume(
+  const double* points, const std::int32_t* triangles, std::int64_t nTriangles)
+{
+  ClosedUpVolume out;
+  std::vector<std::pair<std::int32_t, std::int32_t>> boundary;
+  if (nTriangles <= 0 || !OrientedBoundary(triangles, nTriangles, false, &boundary))
+  {
+    return out;
+  }
+  out.Oriented = true;
+  out.BoundaryEdges = static_cast<std::int64_t>(boundary.size());
+  double sixV = 0.0, area = 0.0;
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    const std::int32_t* v = triangles + 3 * t;
+    const double *a = P(points, v[0]), *b = P(points, v[1]), *c = P(points, v[2]);
+    sixV += SixTimesTetra(a, b, c);
+    area += TriangleArea(a, b, c);
+  }
+  // The boundary's components (edges sharing a vertex), each closed by the fan (b, a, c)
+  // of its edges (a, b) around the centroid c of its edges' first vertices: every closing
+  // edge then has its reverse (the boundary is a cycle: as many edges leave a vertex as
+  // enter it), so the closed-up mesh is closed and oriented.
+  std::vector<std::int32_t> vertices;
+  vertices.reserve(boundary.size());
+  for (const auto& e : boundary)
+  {
+    vertices.push_back(e.first);
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  auto slot = [&vertices](std::int32_t v) {
+    return std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin();
+  };
+  DisjointSets sets(static_cast<std::int64_t>(vertices.size()));
+  for (const auto& e : boundary)
+  {
+    sets.Unite(slot(e.first), slot(e.second));
+  }
+  std::vector<double> centre(3 * vertices.size(), 0.0);
+  std::vector<std::int64_t> count(vertices.size(), 0);
+  for (const auto& e : boundary)
+  {
+    const std::int64_t root = sets.Find(slot(e.first));
+    for (int j = 0; j < 3; ++j)
+    {
+      centre[3 * root + j] += P(points, e.first)[j];
+    }
+    ++count[root];
+  }
+  double addedArea = 0.0;
+  for (const auto& e : boundary)
+  {
+    const std::int64_t root = sets.Find(slot(e.first));
+    const double c[3] = { centre[3 * root] / count[root], centre[3 * root + 1] / count[root],
+      centre[3 * root + 2] / count[root] };
+    sixV += SixTimesTetra(P(points, e.second), P(points, e.first), c);
+    addedArea += TriangleArea(P(points, e.second), P(points, e.first), c);
+  }
+  out.Volume = sixV / 6.0;
+  out.AddedAreaPercent = area > 0.0 ? 100.0 * addedArea / area : 0.0;
+  return out;
 }
 
 //------------------------------------------------------------------------------
@@ -665,11 +762,21 @@ VolumeEstimate SurfaceVolume(const double* points, const std::int32_t* triangles
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
   double p0, double p1)
 {
-  bool closed = false;
-  const double v = SignedMeshVolume(points, triangles, nTriangles, &closed);
-  if (closed)
+  const ClosedUpVolume closedUp = ClosedUpMeshVolume(points, triangles, nTriangles);
+  if (closedUp.Oriented && closedUp.BoundaryEdges == 0)
   {
-    return { std::fabs(v), 0.0, true, true };
+    return { std::fabs(closedUp.Volume), 0.0, true, true };
+  }
+  // Weights other than 1 make a soup (SOLT fans, whose overlaps count by weight): left to
+  // the winding number, as are large holes.
+  bool unweighted = true;
+  for (std::int64_t t = 0; weights && unweighted && t < nTriangles; ++t)
+  {
+    unweighted = weights[t] == 1.0;
+  }
+  if (unweighted && closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
+  {
+    return { std::fabs(closedUp.Volume), closedUp.AddedAreaPercent, false, true };
   }
   return SoupVolume(points, triangles, weights, nTriangles, resolution, execution, p0, p1);
 }

@@ -6,6 +6,12 @@
  *
  * Closed, consistently oriented meshes (every undirected edge used by exactly two
  * triangles, once in each direction): the signed volume sum_t (a . (b x c)) / 6 is exact.
+ * Consistently oriented meshes with small holes (scans: the dragon's 407 holes, the
+ * bunny's base): the same sum over the mesh closed up, each boundary component closed by
+ * a fan from its centroid (ClosedUpMeshVolume), when the fans add at most
+ * MaximumClosingAreaPercent of the mesh's area. This is exact for the closed-up surface
+ * and costs O(t log t) for the edge check; the winding number's grid below quantises the
+ * volume to cells.
  *
  * Everything else, in particular the SOLT's overlapping fans: the generalized winding
  * number (Jacobson, Kavan and Sorkine-Hornung 2013)
@@ -58,6 +64,25 @@ namespace solt
 /// in opposite directions.
 double SignedMeshVolume(
   const double* points, const std::int32_t* triangles, std::int64_t nTriangles, bool* closedAndOriented);
+
+/// A mesh closed up (see the file comment). Oriented false: a directed edge used twice, a
+/// degenerate edge or a negative id (not consistently oriented), or no triangles; then the
+/// rest is 0. BoundaryEdges: the directed edges whose reverse no triangle has (0: closed,
+/// Volume is then SignedMeshVolume's). AddedAreaPercent: the closing fans' area in percent
+/// of the mesh's.
+struct ClosedUpVolume
+{
+  bool Oriented = false;
+  std::int64_t BoundaryEdges = 0;
+  double Volume = 0.0;
+  double AddedAreaPercent = 0.0;
+};
+ClosedUpVolume ClosedUpMeshVolume(
+  const double* points, const std::int32_t* triangles, std::int64_t nTriangles);
+
+/// SurfaceVolume closes up a consistently oriented mesh whose closing fans add at most this
+/// share of its area (percent); larger holes are left to the winding number.
+constexpr double MaximumClosingAreaPercent = 5.0;
 
 class WindingNumberVolume
 {
@@ -147,8 +172,11 @@ VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
   double p0, double p1);
 
-/// The volume a surface encloses: exact (SignedMeshVolume) when it is closed and
-/// consistently oriented, with no progress reported; else its SoupVolume.
+/// The volume a surface encloses, with no progress reported unless it is a soup: exact
+/// (SignedMeshVolume) when it is closed and consistently oriented; the closed-up volume
+/// (ClosedUpMeshVolume, Exact false, Ambiguity the closing fans' share of the area in
+/// percent) when it is consistently oriented, unweighted (weights null or all 1) and the
+/// fans add at most MaximumClosingAreaPercent; else its SoupVolume.
 VolumeEstimate SurfaceVolume(const double* points,
   const std::int32_t* triangles, const double* weights, std::int64_t nTriangles, int resolution,
   const Execution& execution, double p0, double p1);
