@@ -300,8 +300,8 @@ void vtkResamplingMetrics::PrintSelf(ostream& os, vtkIndent indent)
 vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::SoupVolume(const double* points,
   const int* triangles, const double* weights, std::int64_t nTriangles, double p0, double p1)
 {
-  return FromCore<VolumeEstimate>(solt::SoupVolume(points, triangles, weights, nTriangles,
-    this->VolumeResolution, FilterExecution(this), p0, p1));
+  return FromCore<VolumeEstimate>(solt::ReconstructionVolume(points, triangles, weights,
+    nTriangles, this->VolumeResolution, FilterExecution(this), p0, p1));
 }
 
 //------------------------------------------------------------------------------

@@ -121,6 +121,147 @@ double SixTimesTetra(const double* a, const double* b, const double* c)
     a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
+// A boundary edge (A, B) of a weighted chain of triangles, with its net weight.
+struct BoundaryEdge
+{
+  std::int32_t A, B;
+  double Weight;
+};
+
+// The boundary of the weighted chain sum_t weight_t t: per undirected edge, the weights of
+// the triangles traversing it one way minus those traversing it the other way; the edges
+// whose net weight exceeds 1e-9 of the largest weight in size, in the order of their
+// smaller vertex then the other, oriented to make the weight positive. The edges are
+// grouped by their smaller vertex (a counting sort), each group sorted by the other.
+// False for a negative id or a degenerate edge.
+bool WeightedBoundary(const std::int32_t* triangles, const double* weights,
+  std::int64_t nTriangles, std::vector<BoundaryEdge>* boundary)
+{
+  std::int32_t n = 0;
+  double largest = 0.0;
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    largest = std::max(largest, std::fabs(weights ? weights[t] : 1.0));
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      if (a < 0 || a == b)
+      {
+        return false;
+      }
+      n = std::max(n, a + 1);
+    }
+  }
+  std::vector<std::int64_t> start(static_cast<std::size_t>(n) + 1, 0);
+  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
+  {
+    const std::int32_t a = triangles[i], b = triangles[i - i % 3 + (i % 3 + 1) % 3];
+    ++start[std::min(a, b) + 1];
+  }
+  for (std::int32_t a = 0; a < n; ++a)
+  {
+    start[a + 1] += start[a];
+  }
+  std::vector<std::pair<std::int32_t, double>> to(static_cast<std::size_t>(3 * nTriangles));
+  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    const double w = weights ? weights[t] : 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      to[fill[std::min(a, b)]++] = { std::max(a, b), a < b ? w : -w };
+    }
+  }
+  const double tolerance = 1e-9 * largest;
+  for (std::int32_t a = 0; a < n; ++a)
+  {
+    // Sorted by the other vertex, then weight: equal sums in any input order of a group.
+    std::sort(to.begin() + start[a], to.begin() + start[a + 1]);
+    for (std::int64_t i = start[a]; i < start[a + 1];)
+    {
+      const std::int32_t b = to[i].first;
+      double net = 0.0;
+      for (; i < start[a + 1] && to[i].first == b; ++i)
+      {
+        net += to[i].second;
+      }
+      if (net > tolerance)
+      {
+        boundary->push_back({ a, b, net });
+      }
+      else if (net < -tolerance)
+      {
+        boundary->push_back({ b, a, -net });
+      }
+    }
+  }
+  return true;
+}
+
+// The weighted chain's volume sum_t weight_t (a . (b x c)) / 6 once closed up: the
+// boundary's components (edges sharing a vertex), each closed by the fans (B, A, c) of its
+// edges (A, B), with the edge's weight, around the centroid c of its edges' first vertices.
+// The boundary of a chain is a cycle (at every vertex the weights leaving and entering
+// agree), so the closing spokes A-c cancel and the closed-up chain has no boundary: the
+// sum is then the integral of its winding number, independent of the origin.
+ClosedUpVolume CloseUp(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, const std::vector<BoundaryEdge>& boundary)
+{
+  ClosedUpVolume out;
+  out.Oriented = true;
+  out.BoundaryEdges = static_cast<std::int64_t>(boundary.size());
+  double sixV = 0.0, area = 0.0;
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    const std::int32_t* v = triangles + 3 * t;
+    const double *a = P(points, v[0]), *b = P(points, v[1]), *c = P(points, v[2]);
+    const double w = weights ? weights[t] : 1.0;
+    sixV += w * SixTimesTetra(a, b, c);
+    area += std::fabs(w) * TriangleArea(a, b, c);
+  }
+  std::vector<std::int32_t> vertices;
+  vertices.reserve(2 * boundary.size());
+  for (const BoundaryEdge& e : boundary)
+  {
+    vertices.push_back(e.A);
+    vertices.push_back(e.B);
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  auto slot = [&vertices](std::int32_t v) {
+    return std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin();
+  };
+  DisjointSets sets(static_cast<std::int64_t>(vertices.size()));
+  for (const BoundaryEdge& e : boundary)
+  {
+    sets.Unite(slot(e.A), slot(e.B));
+  }
+  std::vector<double> centre(3 * vertices.size(), 0.0);
+  std::vector<std::int64_t> count(vertices.size(), 0);
+  for (const BoundaryEdge& e : boundary)
+  {
+    const std::int64_t root = sets.Find(slot(e.A));
+    for (int j = 0; j < 3; ++j)
+    {
+      centre[3 * root + j] += P(points, e.A)[j];
+    }
+    ++count[root];
+  }
+  double addedArea = 0.0;
+  for (const BoundaryEdge& e : boundary)
+  {
+    const std::int64_t root = sets.Find(slot(e.A));
+    const double c[3] = { centre[3 * root] / count[root], centre[3 * root + 1] / count[root],
+      centre[3 * root + 2] / count[root] };
+    sixV += e.Weight * SixTimesTetra(P(points, e.B), P(points, e.A), c);
+    addedArea += e.Weight * TriangleArea(P(points, e.B), P(points, e.A), c);
+  }
+  out.Volume = sixV / 6.0;
+  out.AddedAreaPercent = area > 0.0 ? 100.0 * addedArea / area : 0.0;
+  return out;
+}
+
 // Where a node over the sorted codes [begin, end) splits: at the highest bit they differ
 // in (the range's first code with that bit set starts the right half); equal codes split
 // in the middle.
@@ -183,59 +324,25 @@ ClosedUpVolume ClosedUpMeshVolume(
   {
     return out;
   }
-  out.Oriented = true;
-  out.BoundaryEdges = static_cast<std::int64_t>(boundary.size());
-  double sixV = 0.0, area = 0.0;
-  for (std::int64_t t = 0; t < nTriangles; ++t)
-  {
-    const std::int32_t* v = triangles + 3 * t;
-    const double *a = P(points, v[0]), *b = P(points, v[1]), *c = P(points, v[2]);
-    sixV += SixTimesTetra(a, b, c);
-    area += TriangleArea(a, b, c);
-  }
-  // The boundary's components (edges sharing a vertex), each closed by the fan (b, a, c)
-  // of its edges (a, b) around the centroid c of its edges' first vertices: every closing
-  // edge then has its reverse (the boundary is a cycle: as many edges leave a vertex as
-  // enter it), so the closed-up mesh is closed and oriented.
-  std::vector<std::int32_t> vertices;
-  vertices.reserve(boundary.size());
+  std::vector<BoundaryEdge> edges;
+  edges.reserve(boundary.size());
   for (const auto& e : boundary)
   {
-    vertices.push_back(e.first);
+    edges.push_back({ e.first, e.second, 1.0 });
   }
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  auto slot = [&vertices](std::int32_t v) {
-    return std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin();
-  };
-  DisjointSets sets(static_cast<std::int64_t>(vertices.size()));
-  for (const auto& e : boundary)
+  return CloseUp(points, triangles, nullptr, nTriangles, edges);
+}
+
+//------------------------------------------------------------------------------
+ClosedUpVolume ClosedUpSoupVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles)
+{
+  std::vector<BoundaryEdge> edges;
+  if (nTriangles <= 0 || !WeightedBoundary(triangles, weights, nTriangles, &edges))
   {
-    sets.Unite(slot(e.first), slot(e.second));
+    return ClosedUpVolume();
   }
-  std::vector<double> centre(3 * vertices.size(), 0.0);
-  std::vector<std::int64_t> count(vertices.size(), 0);
-  for (const auto& e : boundary)
-  {
-    const std::int64_t root = sets.Find(slot(e.first));
-    for (int j = 0; j < 3; ++j)
-    {
-      centre[3 * root + j] += P(points, e.first)[j];
-    }
-    ++count[root];
-  }
-  double addedArea = 0.0;
-  for (const auto& e : boundary)
-  {
-    const std::int64_t root = sets.Find(slot(e.first));
-    const double c[3] = { centre[3 * root] / count[root], centre[3 * root + 1] / count[root],
-      centre[3 * root + 2] / count[root] };
-    sixV += SixTimesTetra(P(points, e.second), P(points, e.first), c);
-    addedArea += TriangleArea(P(points, e.second), P(points, e.first), c);
-  }
-  out.Volume = sixV / 6.0;
-  out.AddedAreaPercent = area > 0.0 ? 100.0 * addedArea / area : 0.0;
-  return out;
+  return CloseUp(points, triangles, weights, nTriangles, edges);
 }
 
 //------------------------------------------------------------------------------
@@ -775,6 +882,19 @@ VolumeEstimate SurfaceVolume(const double* points, const std::int32_t* triangles
     unweighted = weights[t] == 1.0;
   }
   if (unweighted && closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
+  {
+    return { std::fabs(closedUp.Volume), closedUp.AddedAreaPercent, false, true };
+  }
+  return SoupVolume(points, triangles, weights, nTriangles, resolution, execution, p0, p1);
+}
+
+//------------------------------------------------------------------------------
+VolumeEstimate ReconstructionVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
+  double p0, double p1)
+{
+  const ClosedUpVolume closedUp = ClosedUpSoupVolume(points, triangles, weights, nTriangles);
+  if (closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
   {
     return { std::fabs(closedUp.Volume), closedUp.AddedAreaPercent, false, true };
   }

@@ -80,6 +80,16 @@ struct ClosedUpVolume
 ClosedUpVolume ClosedUpMeshVolume(
   const double* points, const std::int32_t* triangles, std::int64_t nTriangles);
 
+/// The same for a weighted soup (weights null: all 1), e.g. a SOLT's fans weighted by
+/// Multiplicity / 3: its boundary is that of the chain sum_t weight_t t (per undirected
+/// edge, the weights traversing it one way minus the other way; edges with a net weight
+/// are closed by fans carrying it), so overlapping fans that agree cancel and only where
+/// they disagree, and at real holes, is anything added. Volume is then the integral of the
+/// closed-up soup's winding number. Oriented false only for a negative id, a degenerate
+/// edge or no triangles.
+ClosedUpVolume ClosedUpSoupVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles);
+
 /// SurfaceVolume closes up a consistently oriented mesh whose closing fans add at most this
 /// share of its area (percent); larger holes are left to the winding number.
 constexpr double MaximumClosingAreaPercent = 5.0;
@@ -180,6 +190,16 @@ VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
 VolumeEstimate SurfaceVolume(const double* points,
   const std::int32_t* triangles, const double* weights, std::int64_t nTriangles, int resolution,
   const Execution& execution, double p0, double p1);
+
+/// The volume of a reconstruction (a SOLT soup, weighted by Multiplicity / 3): the
+/// integral of its winding number once closed up (ClosedUpSoupVolume; Exact false,
+/// Ambiguity the closing fans' share of the weighted area in percent) when the closing
+/// adds at most MaximumClosingAreaPercent, with no progress reported; else its SoupVolume.
+/// Nested components count as often as they are nested (the integral of w, where the grid
+/// counts |w| >= 1/2 once).
+VolumeEstimate ReconstructionVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
+  double p0, double p1);
 
 /// A result's volume against its reference's; NaN where an estimate is invalid.
 struct VolumePreservation

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -231,6 +232,77 @@ TEST(WindingNumberVolume, SmallHolesAreClosedUp)
   std::swap(flipped[0], flipped[1]);
   EXPECT_FALSE(solt::ClosedUpMeshVolume(sphere.Points.data(), flipped.data(), nh).Oriented);
   EXPECT_FALSE(solt::ClosedUpMeshVolume(sphere.Points.data(), holed.data(), 0).Oriented);
+}
+
+// Weighted soups: a sphere listed twice at weight 1/2 (two fans that agree) is closed, its
+// volume the mesh's; where the fans disagree (the two diagonals of quads at weight 1/2,
+// the soup SOLT's merge gives) the quads' boundaries are closed by fans that lie in the
+// quads' planes (a flat quad: no volume added). A hemisphere is left to the grid.
+TEST(WindingNumberVolume, WeightedSoupsAreClosedUp)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(4, 1.0);
+  const std::int64_t nt = static_cast<std::int64_t>(sphere.Triangles.size() / 3);
+  const double exact = solt::SignedMeshVolume(sphere.Points.data(), sphere.Triangles.data(), nt, nullptr);
+  std::vector<std::int32_t> twice = sphere.Triangles;
+  twice.insert(twice.end(), sphere.Triangles.begin(), sphere.Triangles.end());
+  const std::vector<double> half(twice.size() / 3, 0.5);
+  const solt::ClosedUpVolume doubled =
+    solt::ClosedUpSoupVolume(sphere.Points.data(), twice.data(), half.data(), 2 * nt);
+  EXPECT_TRUE(doubled.Oriented);
+  EXPECT_EQ(doubled.BoundaryEdges, 0);
+  EXPECT_NEAR(doubled.Volume, exact, 1e-12 * exact);
+
+  // The cube [-1, 1]^3 whose top face q0 q1 q2 q3 (counter-clockwise from above) has
+  // fans that disagree: q0 and q2 split it along q0 q2, q1 and q3 along q1 q3, so each of
+  // the four triangles has multiplicity 2 (weight 2/3). Net boundary: 1/3 of the square's
+  // edges, closed by a flat fan: the volume stays 8.
+  const solt_test::Mesh cube = solt_test::CubeMesh();
+  std::vector<std::int32_t> soup, q;
+  std::vector<double> weights;
+  for (std::size_t t = 0; t < cube.Triangles.size(); t += 3)
+  {
+    bool onTop = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      onTop = onTop && cube.Points[3 * cube.Triangles[t + k] + 2] > 0.5;
+    }
+    if (!onTop)
+    {
+      soup.insert(soup.end(), cube.Triangles.begin() + t, cube.Triangles.begin() + t + 3);
+      weights.push_back(1.0);
+    }
+  }
+  for (std::int32_t v = 0; v < static_cast<std::int32_t>(cube.Points.size() / 3); ++v)
+  {
+    if (cube.Points[3 * v + 2] > 0.5)
+    {
+      q.push_back(v);
+    }
+  }
+  ASSERT_EQ(q.size(), 4u);
+  std::sort(q.begin(), q.end(), [&cube](std::int32_t a, std::int32_t b) {
+    return std::atan2(cube.Points[3 * a + 1], cube.Points[3 * a]) <
+      std::atan2(cube.Points[3 * b + 1], cube.Points[3 * b]);
+  });
+  soup.insert(soup.end(), { q[0], q[1], q[2], q[0], q[2], q[3], q[0], q[1], q[3], q[1], q[2], q[3] });
+  weights.insert(weights.end(), 4, 2.0 / 3.0);
+  const solt::ClosedUpVolume cubeUp = solt::ClosedUpSoupVolume(
+    cube.Points.data(), soup.data(), weights.data(), static_cast<std::int64_t>(weights.size()));
+  EXPECT_TRUE(cubeUp.Oriented);
+  EXPECT_EQ(cubeUp.BoundaryEdges, 4);
+  EXPECT_NEAR(cubeUp.Volume, 8.0, 1e-12);
+  EXPECT_GT(cubeUp.AddedAreaPercent, 0.0);
+
+  const std::vector<std::int32_t> cap = UpperHalf(sphere);
+  const std::int64_t nc = static_cast<std::int64_t>(cap.size() / 3);
+  const solt::Execution execution;
+  const solt::VolumeEstimate capVolume = solt::ReconstructionVolume(
+    sphere.Points.data(), cap.data(), nullptr, nc, 32, execution, 0.0, 1.0);
+  EXPECT_GT(capVolume.Ambiguity, 20.0); // the grid's: the opening adds half the area
+  const solt::VolumeEstimate sphereVolume = solt::ReconstructionVolume(
+    sphere.Points.data(), twice.data(), half.data(), 2 * nt, 32, execution, 0.0, 1.0);
+  EXPECT_NEAR(sphereVolume.Volume, exact, 1e-12 * exact);
+  EXPECT_EQ(sphereVolume.Ambiguity, 0.0);
 }
 
 TEST(WindingNumberVolume, EmptyAndDegenerateInput)
