@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkResamplingMetrics.h"
 
+#include "Core/LocalTriangulation.h"
 #include "Core/ResamplingMetrics.h"
 #include "Core/Stopwatch.h"
 #include "Core/WindingNumberVolume.h"
 
+#include "SOLTBatchedFor.h"
 #include "SOLTExecution.h"
 #include "SOLTFinitePoints.h"
+#include "SOLTNeighborQuery.h"
 #include "SOLTPolyDataSoup.h"
 #include "vtkCallbackCommand.h"
 #include "vtkDoubleArray.h"
@@ -47,6 +50,103 @@ template <typename Estimate>
 solt::VolumeEstimate ToCore(const Estimate& e)
 {
   return { e.Volume, e.Ambiguity, e.Exact, e.Valid };
+}
+
+// A SOLT reconstruction as a weighted soup: compact points (translated), triangles on
+// them, weights Multiplicity / 3.
+struct ReconstructionSoup
+{
+  SOLTFinitePoints Points;
+  std::vector<std::int32_t> Triangles;
+  std::vector<double> Weights;
+};
+
+// The stages of vtkSOLTSurface (RunLocalTriangulation) with `solt`'s settings, minus the
+// outlier stage (its scores, exclusion and small pieces) and the output arrays: the fans
+// of vtkSOLTSurface with RemoveOutliers off, in the same spatial order, so the same
+// triangles and multiplicities. `solt` is never executed: its progress (0 to 0.95, relayed
+// by the caller's observer) and abort flag are the batches'. False on abort or when there
+// is nothing to triangulate.
+bool Reconstruct(vtkSOLTSurface* solt, vtkPoints* points, ReconstructionSoup* out)
+{
+  auto silent = [](const std::string&) {};
+  out->Points.GatherInSpatialOrder(points, SOLTExecution(solt, silent, silent));
+  const solt::Index n = static_cast<solt::Index>(out->Points.GetNumberOfPoints());
+  const int k = std::min<int>(solt->GetNumberOfNeighbors(), n - 1);
+  if (k < 3)
+  {
+    return false;
+  }
+  SOLTNeighborQuery query(out->Points.XYZ, n, nullptr);
+  solt::Neighborhoods nbrs;
+  if (!SOLTFindKNearest(solt, query, n, k, nbrs))
+  {
+    return false;
+  }
+  solt::LocalTriangulationOptions options;
+  options.TangentThreshold = solt->GetTangentThreshold();
+  options.DegeneracyTolerance = solt->GetDegeneracyTolerance();
+  options.MinimumMultiplicity = std::max(1, std::min(3, solt->GetMinimumMultiplicity()));
+  options.TriangleGuard = solt->GetTriangleGuard();
+  options.SheetSeparation = solt->GetSheetSeparation();
+  using LT = solt::LocalTriangulation;
+  LT lt(out->Points.XYZ.data(), nullptr, n, nbrs, options);
+  if (solt->GetAdaptiveNeighborhoods())
+  {
+    lt.SetCandidateSearch([&query](solt::Index p, int count, solt::Index* ids) {
+      bool truncated;
+      return query.Find(p, count, -1.0, ids, &truncated);
+    });
+  }
+  auto stage = [&lt](void (LT::*f)(solt::Index, solt::Index)) {
+    return [&lt, f](vtkIdType b, vtkIdType e) {
+      (lt.*f)(static_cast<solt::Index>(b), static_cast<solt::Index>(e));
+    };
+  };
+  bool ok = SOLTBatchedFor(solt, n, 0.3, 0.4, stage(&LT::ComputeTangentPlanes)) &&
+    SOLTBatchedFor(solt, n, 0.4, 0.42, stage(&LT::SeparateSheets)) &&
+    SOLTBatchedFor(solt, n, 0.42, 0.62, stage(&LT::BuildFans)) &&
+    SOLTBatchedFor(solt, lt.CollectOpenFans(), 0.62, 0.66, query.IsThreadSafe(),
+      stage(&LT::WidenOpenFans)) &&
+    SOLTBatchedFor(solt, n, 0.66, 0.68, stage(&LT::ComputeGuardLengths)) &&
+    SOLTBatchedFor(solt, n, 0.68, 0.7, stage(&LT::GuardFans)) &&
+    SOLTBatchedFor(solt, n, 0.7, 0.7, stage(&LT::ApplySheetNormals));
+  query.Release();
+  if (!ok)
+  {
+    return false;
+  }
+  lt.ReleaseFanBuffers();
+  ok = SOLTBatchedFor(solt, n, 0.7, 0.75, stage(&LT::CountProposals));
+  if (ok)
+  {
+    lt.PrepareProposalBuckets();
+  }
+  ok = ok && SOLTBatchedFor(solt, n, 0.75, 0.8, stage(&LT::FillProposals)) &&
+    SOLTBatchedFor(solt, n, 0.8, 0.85, stage(&LT::SortProposalBuckets));
+  if (ok)
+  {
+    lt.PrepareTriangles();
+  }
+  ok = ok && SOLTBatchedFor(solt, n, 0.85, 0.9, stage(&LT::EmitTriangles));
+  if (!ok)
+  {
+    return false;
+  }
+  lt.ReleaseProposals();
+  if (solt->GetOrientNormals())
+  {
+    lt.OrientNormals();
+    ok = SOLTBatchedFor(solt, lt.GetNumberOfTriangles(), 0.9, 0.95,
+      [&lt](vtkIdType b, vtkIdType e) { lt.OrientTriangles(b, e); });
+  }
+  const auto& triangles = lt.GetTriangles();
+  const auto& multiplicity = lt.GetMultiplicity();
+  out->Triangles.assign(triangles.begin(), triangles.end());
+  out->Weights.resize(multiplicity.size());
+  std::transform(multiplicity.begin(), multiplicity.end(), out->Weights.begin(),
+    [](std::uint8_t m) { return m / 3.0; });
+  return ok;
 }
 
 // Output port 0: one row, every metric a named column (distances also in percent of D).
@@ -316,14 +416,11 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(n);
   std::copy(points, points + 3 * n, static_cast<double*>(pts->GetVoidPointer(0)));
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(pts);
+  // A default vtkSOLTSurface's settings, k = VolumeNeighbors (Reconstruct: its stages
+  // without the outlier stage). Its progress becomes this filter's, in [p0, (p0 + p1) / 2],
+  // and an abort requested of this filter (by an observer of that progress) stops it.
   vtkNew<vtkSOLTSurface> solt;
-  solt->SetController(nullptr); // this rank's cloud alone, also in a distributed run
-  solt->SetInputData(cloud);
   solt->SetNumberOfNeighbors(this->VolumeNeighbors);
-  // The inner SOLT's progress becomes this filter's, in [p0, (p0 + p1) / 2], and an abort
-  // requested of this filter (by an observer of that progress) stops the inner SOLT.
   struct Forward
   {
     vtkResamplingMetrics* Self;
@@ -344,9 +441,10 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
   });
   solt->AddObserver(vtkCommand::ProgressEvent, relay);
   solt::Stopwatch clock;
-  solt->Update();
+  ReconstructionSoup soup;
+  const bool built = Reconstruct(solt, pts, &soup);
   this->ReconstructionTime += clock.Seconds();
-  if (this->GetAbortExecute())
+  if (this->GetAbortExecute() || !built || soup.Weights.empty())
   {
     return VolumeEstimate();
   }
@@ -355,16 +453,6 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
   {
     return VolumeEstimate();
   }
-  // The SOLT's own points (the finite `points`, untranslated), triangles and Multiplicity.
-  const double origin[3] = { 0.0, 0.0, 0.0 };
-  SOLTPolyDataSoup surface;
-  surface.CellMultiplicityOnly = true;
-  surface.Gather(solt->GetOutput(), true, origin);
-  const solt::TriangleSoup& soup = surface.Soup;
-  if (soup.GetNumberOfTriangles() == 0 || !soup.HasMultiplicity)
-  {
-    return VolumeEstimate();
-  }
-  return this->SoupVolume(soup.Points.data(), soup.Triangles.data(), soup.Weights.data(),
-    soup.GetNumberOfTriangles(), p0 + 0.5 * (p1 - p0), p1);
+  return this->SoupVolume(soup.Points.XYZ.data(), soup.Triangles.data(), soup.Weights.data(),
+    static_cast<std::int64_t>(soup.Weights.size()), p0 + 0.5 * (p1 - p0), p1);
 }

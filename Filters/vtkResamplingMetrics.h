@@ -41,17 +41,22 @@
  *
  * Volume preservation (`ComputeVolume`, default on): `ReferenceVolume` is exact (divergence
  * theorem, `ReferenceVolumeExact` = 1) when the reference is a closed, consistently
- * oriented triangle mesh; otherwise it is the generalized-winding-number volume of its
- * triangles on a grid of `VolumeResolution` cells along the longest side (SOLT soups
- * weighted by Multiplicity / 3), or, for a reference without triangles, of the SOLT of its
- * points (`VolumeNeighbors` nearest). `ResultVolume` is the winding-number volume of the
- * SOLT of the result (the "reconstruction of the result"). `VolumeError` = 100 x
- * |ResultVolume - ReferenceVolume| / ReferenceVolume (percent). `VolumeAmbiguity` is the
- * larger share (percent) of either inside volume made of cells with 1/4 < |w| < 3/4: a few
- * percent for closed surfaces; large values mean a surface with big holes (or none
- * enclosed), where the volume error means little. Method and accuracy:
- * Filters/Core/WindingNumberVolume.h. The volume columns are NaN when it is off or cannot
- * be computed (fewer than 8 result points, nothing enclosed).
+ * oriented triangle mesh; a consistently oriented mesh with small holes (closing them
+ * adds at most 5% of its area) gets the same sum with its holes closed by fans; otherwise
+ * it is the generalized-winding-number volume of its triangles on a grid of
+ * `VolumeResolution` cells along the longest side (SOLT soups weighted by Multiplicity /
+ * 3), or, for a reference without triangles, that of the SOLT of its points
+ * (`VolumeNeighbors` nearest). `ResultVolume` is the volume of the SOLT of the result (the
+ * "reconstruction of the result"): the integral of its winding number with the fans'
+ * disagreements and holes closed when that adds at most 5% of its area, else the grid
+ * volume. `VolumeError` = 100 x |ResultVolume - ReferenceVolume| / ReferenceVolume
+ * (percent). `VolumeAmbiguity` is the larger of the two volumes' ambiguities (percent): for
+ * a grid volume the share of the inside volume made of cells with 1/4 < |w| < 3/4, for a
+ * closed-up one the share of the area the closing added; a few percent for closed surfaces,
+ * large values mean a surface with big holes (or none enclosed), where the volume error
+ * means little. Method and accuracy: Filters/Core/WindingNumberVolume.h. The volume
+ * columns are NaN when it is off or cannot be computed (fewer than 8 result points,
+ * nothing enclosed).
  *
  * Bad input: an empty reference, a result with fewer than 2 points or a missing input is
  * an error with empty output tables; NaN/Inf points are skipped with a warning.

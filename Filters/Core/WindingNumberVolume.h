@@ -40,6 +40,11 @@
  * sort, O(t) for the tree, about O(cells log t) for the evaluation, which EvaluateAll
  * cuts to the cells near the surface plus a coarse lattice.
  *
+ * SOLT soups closed up (ClosedUpSoupVolume, ReconstructionVolume): where the fans agree
+ * their weights add up to one layer and the chain sum_t weight_t t has no boundary; where
+ * they disagree (two diagonals of a quad) and at holes its boundary is closed by fans, and
+ * sum_t weight_t (a . (b x c)) / 6 is the integral of the closed-up soup's winding number.
+ *
  * `Ambiguity` reports the share of the inside volume made of cells with 1/4 < |w| < 3/4:
  * a few percent for a closed surface at this resolution (cells cut by the surface), large
  * when the surface has big holes or is not closed at all, where the volume means little.

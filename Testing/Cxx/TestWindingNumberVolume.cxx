@@ -186,13 +186,15 @@ TEST(WindingNumberVolume, SmallHolesAreClosedUp)
 {
   const solt_test::Mesh sphere = solt_test::GeodesicSphere(5, 1.0);
   const std::int64_t nt = static_cast<std::int64_t>(sphere.Triangles.size() / 3);
-  const double exact = solt::SignedMeshVolume(sphere.Points.data(), sphere.Triangles.data(), nt, nullptr);
+  const double exact =
+    solt::SignedMeshVolume(sphere.Points.data(), sphere.Triangles.data(), nt, nullptr);
   std::vector<std::int32_t> holed;
   for (std::int64_t t = 0; t < nt; ++t)
   {
     if (t % 97 != 5)
     {
-      holed.insert(holed.end(), sphere.Triangles.begin() + 3 * t, sphere.Triangles.begin() + 3 * t + 3);
+      holed.insert(
+        holed.end(), sphere.Triangles.begin() + 3 * t, sphere.Triangles.begin() + 3 * t + 3);
     }
   }
   const std::int64_t nh = static_cast<std::int64_t>(holed.size() / 3);
@@ -242,7 +244,8 @@ TEST(WindingNumberVolume, WeightedSoupsAreClosedUp)
 {
   const solt_test::Mesh sphere = solt_test::GeodesicSphere(4, 1.0);
   const std::int64_t nt = static_cast<std::int64_t>(sphere.Triangles.size() / 3);
-  const double exact = solt::SignedMeshVolume(sphere.Points.data(), sphere.Triangles.data(), nt, nullptr);
+  const double exact =
+    solt::SignedMeshVolume(sphere.Points.data(), sphere.Triangles.data(), nt, nullptr);
   std::vector<std::int32_t> twice = sphere.Triangles;
   twice.insert(twice.end(), sphere.Triangles.begin(), sphere.Triangles.end());
   const std::vector<double> half(twice.size() / 3, 0.5);
@@ -284,7 +287,8 @@ TEST(WindingNumberVolume, WeightedSoupsAreClosedUp)
     return std::atan2(cube.Points[3 * a + 1], cube.Points[3 * a]) <
       std::atan2(cube.Points[3 * b + 1], cube.Points[3 * b]);
   });
-  soup.insert(soup.end(), { q[0], q[1], q[2], q[0], q[2], q[3], q[0], q[1], q[3], q[1], q[2], q[3] });
+  soup.insert(
+    soup.end(), { q[0], q[1], q[2], q[0], q[2], q[3], q[0], q[1], q[3], q[1], q[2], q[3] });
   weights.insert(weights.end(), 4, 2.0 / 3.0);
   const solt::ClosedUpVolume cubeUp = solt::ClosedUpSoupVolume(
     cube.Points.data(), soup.data(), weights.data(), static_cast<std::int64_t>(weights.size()));
