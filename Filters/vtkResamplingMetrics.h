@@ -45,15 +45,16 @@
  * adds at most 5% of its area) gets the same sum with its holes closed by fans; otherwise
  * it is the generalized-winding-number volume of its triangles on a grid of
  * `VolumeResolution` cells along the longest side (SOLT soups weighted by Multiplicity /
- * 3), or, for a reference without triangles, that of the SOLT of its points
- * (`VolumeNeighbors` nearest). `ResultVolume` is the volume of the SOLT of the result (the
- * "reconstruction of the result"): the integral of its winding number with the fans'
- * disagreements and holes closed when that adds at most 5% of its area, else the grid
- * volume. `VolumeError` = 100 x |ResultVolume - ReferenceVolume| / ReferenceVolume
- * (percent). `VolumeAmbiguity` is the larger of the two volumes' ambiguities (percent): for
- * a grid volume the share of the inside volume made of cells with 1/4 < |w| < 3/4, for a
- * closed-up one the share of the area the closing added; a few percent for closed surfaces,
- * large values mean a surface with big holes (or none enclosed), where the volume error
+ * 3). `ResultVolume`, and `ReferenceVolume` for a reference without triangles, is the
+ * volume of the SOLT of those points (the "reconstruction of the result": vtkSOLTSurface's
+ * stages with its defaults and `VolumeNeighbors` nearest, without its outlier stage): the
+ * integral of its winding number with the fans' disagreements and holes closed when that
+ * adds at most 5% of its area, else the grid volume. `VolumeError` = 100 x |ResultVolume -
+ * ReferenceVolume| / ReferenceVolume (percent). `VolumeAmbiguity` is the larger of the two
+ * volumes' ambiguities (percent): for a grid volume the share of the inside volume made of
+ * cells with 1/4 < |w| < 3/4, for a closed-up one the share of the area the closing added;
+ * a few percent for closed surfaces, large values mean a surface with big holes (or none
+ * enclosed), where the volume error
  * means little. Method and accuracy: Filters/Core/WindingNumberVolume.h. The volume
  * columns are NaN when it is off or cannot be computed (fewer than 8 result points,
  * nothing enclosed).
