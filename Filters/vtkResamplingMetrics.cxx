@@ -23,8 +23,10 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkResamplingMetrics);
 
@@ -73,9 +75,9 @@ bool Reconstruct(vtkSOLTSurface* solt, vtkPoints* points, ReconstructionSoup* ou
   out->Points.GatherInSpatialOrder(points, SOLTExecution(solt, silent, silent));
   const solt::Index n = static_cast<solt::Index>(out->Points.GetNumberOfPoints());
   const int k = std::min<int>(solt->GetNumberOfNeighbors(), n - 1);
-  if (k < 3)
+  if (k < 3 || !std::isfinite(out->Points.Extent))
   {
-    return false;
+    return false; // too few points, or a span beyond the double range (no grid)
   }
   SOLTNeighborQuery query(out->Points.XYZ, n, nullptr);
   solt::Neighborhoods nbrs;
@@ -147,6 +149,28 @@ bool Reconstruct(vtkSOLTSurface* solt, vtkPoints* points, ReconstructionSoup* ou
   std::transform(multiplicity.begin(), multiplicity.end(), out->Weights.begin(),
     [](std::uint8_t m) { return m / 3.0; });
   return ok;
+}
+
+// Whether the two point sets together span less than the double range on every axis (the
+// grids of the metrics need a finite extent).
+bool FiniteSpan(const double* a, vtkIdType na, const double* b, vtkIdType nb)
+{
+  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  double hi[3] = { -lo[0], -lo[1], -lo[2] };
+  for (const auto& set : { std::make_pair(a, na), std::make_pair(b, nb) })
+  {
+    for (vtkIdType i = 0; i < set.second; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        lo[j] = std::min(lo[j], set.first[3 * i + j]);
+        hi[j] = std::max(hi[j], set.first[3 * i + j]);
+      }
+    }
+  }
+  return std::isfinite(hi[0] - lo[0]) && std::isfinite(hi[1] - lo[1]) &&
+    std::isfinite(hi[2] - lo[2]);
 }
 
 // Output port 0: one row, every metric a named column (distances also in percent of D).
@@ -335,6 +359,11 @@ int vtkResamplingMetrics::RequestData(
   }
   const double* ref = refSoup.Points.data();
   const double* res = resPoints.XYZ.data();
+  if (!FiniteSpan(ref, nRef, res, nRes))
+  {
+    vtkErrorMacro("The coordinates span more than the double range; no metrics.");
+    return 1;
+  }
   const std::int64_t nTris = refSoup.GetNumberOfTriangles();
 
   const solt::Execution execution = FilterExecution(this);

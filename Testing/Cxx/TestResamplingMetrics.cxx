@@ -295,6 +295,18 @@ TEST(ResamplingMetricsBadInput, EmptyOrTinyInputsAreErrors)
   EXPECT_EQ(vtkTable::SafeDownCast(missing->GetOutputDataObject(0))->GetNumberOfColumns(), 0);
 }
 
+TEST(ResamplingMetricsBadInput, CoordinatesBeyondTheDoubleRangeAreAnError)
+{
+  // Two points at -1e308 and 1e308: finite, but their span overflows (no grid can hold it).
+  auto xyz = solt_test::FibonacciSphere(300);
+  xyz.insert(xyz.end(), { 1e308, 1e308, 1e308, -1e308, -1e308, -1e308 });
+  MetricsRun run(solt_test::CloudOf(xyz), solt_test::CloudOf(xyz));
+  EXPECT_EQ(run.Errors, 1);
+  EXPECT_EQ(vtkTable::SafeDownCast(run.Filter->GetOutputDataObject(0))->GetNumberOfColumns(), 0);
+  MetricsRun mixed(solt_test::CloudOf(solt_test::FibonacciSphere(300)), solt_test::CloudOf(xyz));
+  EXPECT_EQ(mixed.Errors, 1);
+}
+
 TEST(ResamplingMetricsBadInput, NaNPointsAreSkippedWithAWarning)
 {
   auto xyz = solt_test::FibonacciSphere(300);
