@@ -26,6 +26,7 @@ endif ()
 add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
   AttributePolicy.cxx
+  ClosedVolume.cxx
   DelaunayFan.cxx
   DistributedPoints.cxx
   DistributedSampling.cxx

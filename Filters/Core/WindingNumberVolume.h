@@ -8,7 +8,7 @@
  * triangles, once in each direction): the signed volume sum_t (a . (b x c)) / 6 is exact.
  * Consistently oriented meshes with small holes (scans: the dragon's 407 holes, the
  * bunny's base): the same sum over the mesh closed up, each boundary component closed by
- * a fan from its centroid (ClosedUpMeshVolume), when the fans add at most
+ * a fan from its centroid (ClosedVolume.h), when the fans add at most
  * MaximumClosingAreaPercent of the mesh's area. This is exact for the closed-up surface
  * and costs O(t log t) for the edge check; the winding number's grid below quantises the
  * volume to cells.
@@ -54,6 +54,7 @@
 #ifndef solt_WindingNumberVolume_h
 #define solt_WindingNumberVolume_h
 
+#include "ClosedVolume.h"
 #include "Execution.h"
 #include "LargeAllocator.h"
 
@@ -64,41 +65,6 @@
 
 namespace solt
 {
-/// Signed volume sum (a . (b x c)) / 6 of the triangles (3 ids each into 3n doubles). Sets
-/// *closedAndOriented when every undirected edge has exactly two triangles traversing it
-/// in opposite directions.
-double SignedMeshVolume(
-  const double* points, const std::int32_t* triangles, std::int64_t nTriangles, bool* closedAndOriented);
-
-/// A mesh closed up (see the file comment). Oriented false: a directed edge used twice, a
-/// degenerate edge or a negative id (not consistently oriented), or no triangles; then the
-/// rest is 0. BoundaryEdges: the directed edges whose reverse no triangle has (0: closed,
-/// Volume is then SignedMeshVolume's). AddedAreaPercent: the closing fans' area in percent
-/// of the mesh's.
-struct ClosedUpVolume
-{
-  bool Oriented = false;
-  std::int64_t BoundaryEdges = 0;
-  double Volume = 0.0;
-  double AddedAreaPercent = 0.0;
-};
-ClosedUpVolume ClosedUpMeshVolume(
-  const double* points, const std::int32_t* triangles, std::int64_t nTriangles);
-
-/// The same for a weighted soup (weights null: all 1), e.g. a SOLT's fans weighted by
-/// Multiplicity / 3: its boundary is that of the chain sum_t weight_t t (per undirected
-/// edge, the weights traversing it one way minus the other way; edges with a net weight
-/// are closed by fans carrying it), so overlapping fans that agree cancel and only where
-/// they disagree, and at real holes, is anything added. Volume is then the integral of the
-/// closed-up soup's winding number. Oriented false only for a negative id, a degenerate
-/// edge or no triangles.
-ClosedUpVolume ClosedUpSoupVolume(const double* points, const std::int32_t* triangles,
-  const double* weights, std::int64_t nTriangles);
-
-/// SurfaceVolume closes up a consistently oriented mesh whose closing fans add at most this
-/// share of its area (percent); larger holes are left to the winding number.
-constexpr double MaximumClosingAreaPercent = 5.0;
-
 class WindingNumberVolume
 {
 public:
