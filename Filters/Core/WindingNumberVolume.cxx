@@ -29,64 +29,6 @@ int WindingClass(double w)
   return std::fabs(w) < 0.15 ? 0 : (w > 0.85 ? 1 : (w < -0.85 ? 2 : 3));
 }
 
-//------------------------------------------------------------------------------
-// Every undirected edge used by exactly two triangles, once in each direction: every
-// directed edge (a, b) occurs once and so does (b, a). The directed edges are grouped by
-// their first vertex (a counting sort), each group sorted: a duplicate is a repeat in its
-// group, a missing reverse a failed search in the group of b. Stops at the first failure.
-bool ClosedAndOriented(const std::int32_t* triangles, std::int64_t nTriangles)
-{
-  std::int32_t n = 0;
-  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
-  {
-    if (triangles[i] < 0)
-    {
-      return false;
-    }
-    n = std::max(n, triangles[i] + 1);
-  }
-  std::vector<std::int64_t> start(static_cast<std::size_t>(n) + 1, 0);
-  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
-  {
-    ++start[triangles[i] + 1];
-  }
-  for (std::int32_t a = 0; a < n; ++a)
-  {
-    start[a + 1] += start[a];
-  }
-  std::vector<std::int32_t> to(static_cast<std::size_t>(3 * nTriangles));
-  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
-  for (std::int64_t t = 0; t < nTriangles; ++t)
-  {
-    const std::int32_t* v = triangles + 3 * t;
-    for (int k = 0; k < 3; ++k)
-    {
-      to[fill[v[k]]++] = v[(k + 1) % 3];
-    }
-  }
-  for (std::int32_t a = 0; a < n; ++a)
-  {
-    std::sort(to.begin() + start[a], to.begin() + start[a + 1]);
-    if (std::adjacent_find(to.begin() + start[a], to.begin() + start[a + 1]) !=
-      to.begin() + start[a + 1])
-    {
-      return false;
-    }
-  }
-  for (std::int32_t a = 0; a < n; ++a)
-  {
-    for (std::int64_t i = start[a]; i < start[a + 1]; ++i)
-    {
-      const std::int32_t b = to[i];
-      if (b == a || !std::binary_search(to.begin() + start[b], to.begin() + start[b + 1], a))
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
 // Where a node over the sorted codes [begin, end) splits: at the highest bit they differ
 // in (the range's first code with that bit set starts the right half); equal codes split
 // in the middle.
@@ -121,25 +63,6 @@ void SubtreeRanges(std::int64_t begin, std::int64_t end, int depth,
   SubtreeRanges(split, end, depth - 1, codes, out);
 }
 } // namespace
-
-//------------------------------------------------------------------------------
-double SignedMeshVolume(
-  const double* points, const std::int32_t* triangles, std::int64_t nTriangles, bool* closedAndOriented)
-{
-  double sixV = 0.0;
-  for (std::int64_t t = 0; t < nTriangles; ++t)
-  {
-    const std::int32_t* v = triangles + 3 * t;
-    const double *a = P(points, v[0]), *b = P(points, v[1]), *c = P(points, v[2]);
-    sixV += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
-  }
-  if (closedAndOriented)
-  {
-    *closedAndOriented = nTriangles > 0 && ClosedAndOriented(triangles, nTriangles);
-  }
-  return sixV / 6.0;
-}
 
 //------------------------------------------------------------------------------
 WindingNumberVolume::WindingNumberVolume(const double* points, const std::int32_t* triangles,
@@ -665,11 +588,34 @@ VolumeEstimate SurfaceVolume(const double* points, const std::int32_t* triangles
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
   double p0, double p1)
 {
-  bool closed = false;
-  const double v = SignedMeshVolume(points, triangles, nTriangles, &closed);
-  if (closed)
+  const ClosedUpVolume closedUp = ClosedUpMeshVolume(points, triangles, nTriangles);
+  if (closedUp.Oriented && closedUp.BoundaryEdges == 0)
   {
-    return { std::fabs(v), 0.0, true, true };
+    return { std::fabs(closedUp.Volume), 0.0, true, true };
+  }
+  // Weights other than 1 make a soup (SOLT fans, whose overlaps count by weight): left to
+  // the winding number, as are large holes.
+  bool unweighted = true;
+  for (std::int64_t t = 0; weights && unweighted && t < nTriangles; ++t)
+  {
+    unweighted = weights[t] == 1.0;
+  }
+  if (unweighted && closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
+  {
+    return { std::fabs(closedUp.Volume), closedUp.AddedAreaPercent, false, true };
+  }
+  return SoupVolume(points, triangles, weights, nTriangles, resolution, execution, p0, p1);
+}
+
+//------------------------------------------------------------------------------
+VolumeEstimate ReconstructionVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
+  double p0, double p1)
+{
+  const ClosedUpVolume closedUp = ClosedUpSoupVolume(points, triangles, weights, nTriangles);
+  if (closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
+  {
+    return { std::fabs(closedUp.Volume), closedUp.AddedAreaPercent, false, true };
   }
   return SoupVolume(points, triangles, weights, nTriangles, resolution, execution, p0, p1);
 }

@@ -6,6 +6,12 @@
  *
  * Closed, consistently oriented meshes (every undirected edge used by exactly two
  * triangles, once in each direction): the signed volume sum_t (a . (b x c)) / 6 is exact.
+ * Consistently oriented meshes with small holes (scans: the dragon's 407 holes, the
+ * bunny's base): the same sum over the mesh closed up, each boundary component closed by
+ * a fan from its centroid (ClosedVolume.h), when the fans add at most
+ * MaximumClosingAreaPercent of the mesh's area. This is exact for the closed-up surface
+ * and costs O(t log t) for the edge check; the winding number's grid below quantises the
+ * volume to cells.
  *
  * Everything else, in particular the SOLT's overlapping fans: the generalized winding
  * number (Jacobson, Kavan and Sorkine-Hornung 2013)
@@ -34,6 +40,11 @@
  * sort, O(t) for the tree, about O(cells log t) for the evaluation, which EvaluateAll
  * cuts to the cells near the surface plus a coarse lattice.
  *
+ * SOLT soups closed up (ClosedUpSoupVolume, ReconstructionVolume): where the fans agree
+ * their weights add up to one layer and the chain sum_t weight_t t has no boundary; where
+ * they disagree (two diagonals of a quad) and at holes its boundary is closed by fans, and
+ * sum_t weight_t (a . (b x c)) / 6 is the integral of the closed-up soup's winding number.
+ *
  * `Ambiguity` reports the share of the inside volume made of cells with 1/4 < |w| < 3/4:
  * a few percent for a closed surface at this resolution (cells cut by the surface), large
  * when the surface has big holes or is not closed at all, where the volume means little.
@@ -43,6 +54,7 @@
 #ifndef solt_WindingNumberVolume_h
 #define solt_WindingNumberVolume_h
 
+#include "ClosedVolume.h"
 #include "Execution.h"
 #include "LargeAllocator.h"
 
@@ -53,12 +65,6 @@
 
 namespace solt
 {
-/// Signed volume sum (a . (b x c)) / 6 of the triangles (3 ids each into 3n doubles). Sets
-/// *closedAndOriented when every undirected edge has exactly two triangles traversing it
-/// in opposite directions.
-double SignedMeshVolume(
-  const double* points, const std::int32_t* triangles, std::int64_t nTriangles, bool* closedAndOriented);
-
 class WindingNumberVolume
 {
 public:
@@ -147,11 +153,24 @@ VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
   double p0, double p1);
 
-/// The volume a surface encloses: exact (SignedMeshVolume) when it is closed and
-/// consistently oriented, with no progress reported; else its SoupVolume.
+/// The volume a surface encloses, with no progress reported unless it is a soup: exact
+/// (SignedMeshVolume) when it is closed and consistently oriented; the closed-up volume
+/// (ClosedUpMeshVolume, Exact false, Ambiguity the closing fans' share of the area in
+/// percent) when it is consistently oriented, unweighted (weights null or all 1) and the
+/// fans add at most MaximumClosingAreaPercent; else its SoupVolume.
 VolumeEstimate SurfaceVolume(const double* points,
   const std::int32_t* triangles, const double* weights, std::int64_t nTriangles, int resolution,
   const Execution& execution, double p0, double p1);
+
+/// The volume of a reconstruction (a SOLT soup, weighted by Multiplicity / 3): the
+/// integral of its winding number once closed up (ClosedUpSoupVolume; Exact false,
+/// Ambiguity the closing fans' share of the weighted area in percent) when the closing
+/// adds at most MaximumClosingAreaPercent, with no progress reported; else its SoupVolume.
+/// Nested components count as often as they are nested (the integral of w, where the grid
+/// counts |w| >= 1/2 once).
+VolumeEstimate ReconstructionVolume(const double* points, const std::int32_t* triangles,
+  const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
+  double p0, double p1);
 
 /// A result's volume against its reference's; NaN where an estimate is invalid.
 struct VolumePreservation
