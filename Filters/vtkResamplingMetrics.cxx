@@ -44,14 +44,14 @@ solt::Execution FilterExecution(vtkAlgorithm* self)
 template <typename Estimate>
 Estimate FromCore(const solt::VolumeEstimate& e)
 {
-  return { e.Volume, e.Ambiguity, e.Exact, e.Valid };
+  return { e.Volume, e.Ambiguity, e.Exact, e.Valid, e.OnGrid };
 }
 
 // ... and back.
 template <typename Estimate>
 solt::VolumeEstimate ToCore(const Estimate& e)
 {
-  return { e.Volume, e.Ambiguity, e.Exact, e.Valid };
+  return { e.Volume, e.Ambiguity, e.Exact, e.Valid, e.OnGrid };
 }
 
 // A SOLT reconstruction as a weighted soup: compact points (translated), triangles on
@@ -392,7 +392,9 @@ int vtkResamplingMetrics::RequestData(
           refSoup.HasMultiplicity ? refSoup.Weights.data() : nullptr, nTris,
           this->VolumeResolution, execution, 0.65, 0.75))
       : this->ReconstructedVolume(ref, nRef, 0.65, 0.8);
-    resVolume = this->ReconstructedVolume(res, nRes, 0.8, 0.98);
+    // Like with like: a reference volume from the grid (which the cells the surface cuts
+    // bias by about 0.1%) is compared with the result's on the grid too.
+    resVolume = this->ReconstructedVolume(res, nRes, 0.8, 0.98, !refVolume.OnGrid);
     this->VolumeTime = clock.Seconds();
     if (this->GetAbortExecute())
     {
@@ -427,15 +429,16 @@ void vtkResamplingMetrics::PrintSelf(ostream& os, vtkIndent indent)
 
 //------------------------------------------------------------------------------
 vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::SoupVolume(const double* points,
-  const int* triangles, const double* weights, std::int64_t nTriangles, double p0, double p1)
+  const int* triangles, const double* weights, std::int64_t nTriangles, double p0, double p1,
+  bool closeUp)
 {
   return FromCore<VolumeEstimate>(solt::ReconstructionVolume(points, triangles, weights,
-    nTriangles, this->VolumeResolution, FilterExecution(this), p0, p1));
+    nTriangles, this->VolumeResolution, FilterExecution(this), p0, p1, closeUp));
 }
 
 //------------------------------------------------------------------------------
 vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
-  const double* points, vtkIdType n, double p0, double p1)
+  const double* points, vtkIdType n, double p0, double p1, bool closeUp)
 {
   if (n < 8)
   {
@@ -483,5 +486,5 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
     return VolumeEstimate();
   }
   return this->SoupVolume(soup.Points.XYZ.data(), soup.Triangles.data(), soup.Weights.data(),
-    static_cast<std::int64_t>(soup.Weights.size()), p0 + 0.5 * (p1 - p0), p1);
+    static_cast<std::int64_t>(soup.Weights.size()), p0 + 0.5 * (p1 - p0), p1, closeUp);
 }

@@ -49,7 +49,9 @@
  * volume of the SOLT of those points (the "reconstruction of the result": vtkSOLTSurface's
  * stages with its defaults and `VolumeNeighbors` nearest, without its outlier stage): the
  * integral of its winding number with the fans' disagreements and holes closed when that
- * adds at most 5% of its area, else the grid volume. `VolumeError` = 100 x |ResultVolume -
+ * adds at most 5% of its area, else the grid volume; when the reference's volume came from
+ * the grid, the result's does too (like with like: the grid's cells cut by the surface
+ * bias both alike, by about 0.1%). `VolumeError` = 100 x |ResultVolume -
  * ReferenceVolume| / ReferenceVolume (percent). `VolumeAmbiguity` is the larger of the two
  * volumes' ambiguities (percent): for a grid volume the share of the inside volume made of
  * cells with 1/4 < |w| < 3/4, for a closed-up one the share of the area the closing added;
@@ -156,10 +158,14 @@ protected:
     double Ambiguity = 0.0;
     bool Exact = false;
     bool Valid = false;
+    bool OnGrid = false; // read off the winding-number grid
   };
+  /// closeUp false: the grid's volume even where the closed-up soup's would do (to compare
+  /// like with like against a reference volume from the grid).
   VolumeEstimate SoupVolume(const double* points, const int* triangles, const double* weights,
-    std::int64_t nTriangles, double p0, double p1);
-  VolumeEstimate ReconstructedVolume(const double* points, vtkIdType n, double p0, double p1);
+    std::int64_t nTriangles, double p0, double p1, bool closeUp = true);
+  VolumeEstimate ReconstructedVolume(
+    const double* points, vtkIdType n, double p0, double p1, bool closeUp = true);
 
 private:
   vtkResamplingMetrics(const vtkResamplingMetrics&) = delete;

@@ -579,7 +579,7 @@ VolumeEstimate SoupVolume(const double* points, const std::int32_t* triangles,
     return out;
   }
   const WindingNumberVolume::Estimate e = wn.Finish();
-  out = { e.Volume, e.Ambiguity, false, true };
+  out = { e.Volume, e.Ambiguity, false, true, true };
   return out;
 }
 
@@ -610,10 +610,11 @@ VolumeEstimate SurfaceVolume(const double* points, const std::int32_t* triangles
 //------------------------------------------------------------------------------
 VolumeEstimate ReconstructionVolume(const double* points, const std::int32_t* triangles,
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
-  double p0, double p1)
+  double p0, double p1, bool closeUp)
 {
-  const ClosedUpVolume closedUp = ClosedUpSoupVolume(points, triangles, weights, nTriangles);
-  if (closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
+  const ClosedUpVolume closedUp =
+    closeUp ? ClosedUpSoupVolume(points, triangles, weights, nTriangles) : ClosedUpVolume();
+  if (closeUp && closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
   {
     return { std::fabs(closedUp.Volume), closedUp.AddedAreaPercent, false, true };
   }

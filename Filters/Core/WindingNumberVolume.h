@@ -144,6 +144,7 @@ struct VolumeEstimate
   double Ambiguity = 0.0; ///< percent, as WindingNumberVolume::Estimate
   bool Exact = false;     ///< by the divergence theorem (a closed, oriented mesh)
   bool Valid = false;     ///< false: not computed, nothing to enclose, or aborted
+  bool OnGrid = false;    ///< read off the winding-number grid (SoupVolume)
 };
 
 /// The winding-number volume of a soup (arguments as WindingNumberVolume's), its cells
@@ -167,10 +168,12 @@ VolumeEstimate SurfaceVolume(const double* points,
 /// Ambiguity the closing fans' share of the weighted area in percent) when the closing
 /// adds at most MaximumClosingAreaPercent, with no progress reported; else its SoupVolume.
 /// Nested components count as often as they are nested (the integral of w, where the grid
-/// counts |w| >= 1/2 once).
+/// counts |w| >= 1/2 once). closeUp false: always its SoupVolume (to compare like with
+/// like against a volume that had to come from the grid, whose cells cut by the surface
+/// bias it by about 0.1%).
 VolumeEstimate ReconstructionVolume(const double* points, const std::int32_t* triangles,
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
-  double p0, double p1);
+  double p0, double p1, bool closeUp = true);
 
 /// A result's volume against its reference's; NaN where an estimate is invalid.
 struct VolumePreservation

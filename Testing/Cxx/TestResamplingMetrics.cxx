@@ -348,6 +348,21 @@ TEST(ResamplingMetricsVolume, ClosedReferenceIsExactAndASphereCloudKeepsItsVolum
   EXPECT_LT(run.Get("VolumeAmbiguity"), 10.0);
 }
 
+TEST(ResamplingMetricsVolume, AReferenceFromTheGridIsComparedWithAResultFromTheGrid)
+{
+  // A sphere mesh with one triangle repeated has edges of three triangles, so its volume
+  // comes from the winding-number grid, whose cells cut by the surface bias it. The
+  // result, the mesh's own vertices, is then measured on the grid too, so the bias cancels
+  // instead of showing as a volume error.
+  solt_test::Mesh mesh = solt_test::GeodesicSphere(5, 1.0);
+  mesh.Triangles.insert(mesh.Triangles.end(), mesh.Triangles.begin(), mesh.Triangles.begin() + 3);
+  MetricsRun run(MeshData(mesh), solt_test::CloudOf(mesh.Points), true);
+  EXPECT_EQ(run.Errors, 0);
+  EXPECT_EQ(run.Get("ReferenceVolumeExact"), 0.0);
+  EXPECT_NEAR(run.Get("ReferenceVolume"), kBall, 0.01 * kBall);
+  EXPECT_LT(run.Get("VolumeError"), 0.03) << "measured 0.058 with the result's volume closed up";
+}
+
 TEST(ResamplingMetricsVolume, AShrunkResultShowsItsVolumeLoss)
 {
   // Radius 0.9: 27.1% less volume.
