@@ -11,6 +11,17 @@
 
 namespace solt
 {
+namespace
+{
+// The 26 cells around a cell: the 6 sharing a face, the 12 sharing an edge, the 8
+// sharing a corner.
+constexpr int NeighborCellsNearestFirst[26][3] = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, -1, 0 },
+  { 0, 1, 0 }, { 0, 0, -1 }, { 0, 0, 1 }, { -1, -1, 0 }, { 1, -1, 0 }, { -1, 1, 0 },
+  { 1, 1, 0 }, { -1, 0, -1 }, { 1, 0, -1 }, { -1, 0, 1 }, { 1, 0, 1 }, { 0, -1, -1 },
+  { 0, 1, -1 }, { 0, -1, 1 }, { 0, 1, 1 }, { -1, -1, -1 }, { 1, -1, -1 }, { -1, 1, -1 },
+  { 1, 1, -1 }, { -1, -1, 1 }, { 1, -1, 1 }, { -1, 1, 1 }, { 1, 1, 1 } };
+} // namespace
+
 //------------------------------------------------------------------------------
 PointGrid::PointGrid(const double* points, Index n, double cellSize)
   : Points(points)
@@ -139,6 +150,47 @@ void PointGrid::CellOf(const double* x, int c[3]) const
 }
 
 //------------------------------------------------------------------------------
+// How much the cell of a point may differ from its box through the rounding of
+// (x - Origin) / CellSize and of Origin + c CellSize: far more than a few ulps of the
+// magnitudes involved.
+double PointGrid::RoundingMargin(const double* x) const
+{
+  double scale = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    scale = std::max(scale,
+      std::fabs(this->Origin[a]) + this->Dims[a] * this->CellSize + std::fabs(x[a]));
+  }
+  return 1e-12 * scale;
+}
+
+//------------------------------------------------------------------------------
+// A lower bound of the squared distance from x to every point of cell c: the gap to the
+// cell's box, less the rounding margin on each axis. The border cells are open outwards
+// (they hold the points that the clamping of ClampedCell put there).
+double PointGrid::CellGap2(const double* x, int cx, int cy, int cz, double margin) const
+{
+  const int c[3] = { cx, cy, cz };
+  double gap2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = this->Origin[a] + c[a] * this->CellSize;
+    double gap = 0.0;
+    if (c[a] > 0 && x[a] < lo)
+    {
+      gap = lo - x[a];
+    }
+    else if (c[a] + 1 < this->Dims[a] && x[a] > lo + this->CellSize)
+    {
+      gap = x[a] - (lo + this->CellSize);
+    }
+    gap = std::max(0.0, gap - margin);
+    gap2 += gap * gap;
+  }
+  return gap2;
+}
+
+//------------------------------------------------------------------------------
 int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double* d2) const
 {
   if (this->Tree)
@@ -149,9 +201,17 @@ int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double*
   this->CellOf(x, c);
   NearestSet best(k); // top-k by (squared distance, id)
   k = best.K;
-  auto scanCell = [&](int cx, int cy, int cz) {
+  const double margin = this->RoundingMargin(x);
+  // Scans a cell unless it is farther (gap2: a lower bound of its squared distance)
+  // than the k-th distance found so far: it then holds no better point.
+  auto scanCellAt = [&](int cx, int cy, int cz, double gap2) {
     const std::int32_t cell = (cz * this->Dims[1] + cy) * this->Dims[0] + cx;
-    for (std::int32_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
+    const std::int32_t first = this->CellStart[cell], last = this->CellStart[cell + 1];
+    if (first == last || (best.Full() && gap2 > best.Worst()))
+    {
+      return;
+    }
+    for (std::int32_t s = first; s < last; ++s)
     {
       const Index id = this->SortedIds[s];
       if (id == i)
@@ -163,14 +223,44 @@ int PointGrid::FindKNearest(const double* x, Index i, int k, Index* ids, double*
       best.Offer(dx * dx + dy * dy + dz * dz, id);
     }
   };
+  auto scanCell = [&](int cx, int cy, int cz) {
+    scanCellAt(cx, cy, cz, best.Full() ? this->CellGap2(x, cx, cy, cz, margin) : 0.0);
+  };
   if (k == 0)
   {
     return 0;
   }
-  const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
-  for (int r = 0; r <= maxR; ++r)
+  // Shells 0 and 1 nearest first: the own cell, then the face, edge and corner
+  // neighbours, so that most of them are skipped on a surface. gap[a][o + 1]: the
+  // squared distance from x to the face of its cell towards offset o on axis a (x is
+  // inside its cell but for the rounding margin; a clamped x has no neighbour there).
+  double gap[3][3];
+  for (int a = 0; a < 3; ++a)
   {
-    ForEachShellCell(c, r, this->Dims, scanCell);
+    const double lo = this->Origin[a] + c[a] * this->CellSize;
+    const double below = std::max(0.0, x[a] - lo - margin);
+    const double above = std::max(0.0, lo + this->CellSize - x[a] - margin);
+    gap[a][0] = below * below;
+    gap[a][1] = 0.0;
+    gap[a][2] = above * above;
+  }
+  scanCellAt(c[0], c[1], c[2], 0.0);
+  for (const auto& o : NeighborCellsNearestFirst)
+  {
+    const int cx = c[0] + o[0], cy = c[1] + o[1], cz = c[2] + o[2];
+    if (cx >= 0 && cy >= 0 && cz >= 0 && cx < this->Dims[0] && cy < this->Dims[1] &&
+      cz < this->Dims[2])
+    {
+      scanCellAt(cx, cy, cz, gap[0][o[0] + 1] + gap[1][o[1] + 1] + gap[2][o[2] + 1]);
+    }
+  }
+  const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
+  for (int r = 1; r <= maxR; ++r)
+  {
+    if (r > 1)
+    {
+      ForEachShellCell(c, r, this->Dims, scanCell);
+    }
     bool covered;
     const double bound = ShellBound(x, c, r, this->Dims, this->Origin, this->CellSize, &covered);
     if (covered || (best.Full() && best.Worst() <= bound * bound))

@@ -81,6 +81,8 @@ public:
 
 private:
   void CellOf(const double* x, int c[3]) const;
+  double RoundingMargin(const double* x) const;
+  double CellGap2(const double* x, int cx, int cy, int cz, double margin) const;
   void ScanWithinRadius(const double* x, Index i, double r,
     std::vector<std::pair<double, Index>>& scratch) const;
 
