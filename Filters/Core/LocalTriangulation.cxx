@@ -4,6 +4,7 @@
 #include "DelaunayFan.h"
 #include "NeighborSelection.h"
 #include "NormalOrientation.h"
+#include "SmallMedian.h"
 #include "Vector3.h"
 
 #include <algorithm>
@@ -429,10 +430,10 @@ void LocalTriangulation::ComputeGuardLengths(Index begin, Index end)
         this->Points + 3 * static_cast<std::size_t>(p), d);
       dist[j] = std::sqrt(Dot(d, d));
     }
-    std::nth_element(dist, dist + m / 2, dist + m);
     // Half of h as a floor: where the sampling is clumpy, a point with close neighbours
     // has a short ring median although its fan's gaps are real.
-    this->GuardLengths[p] = m > 0 ? std::max(dist[m / 2], 0.5 * this->LengthScales[p]) : 0.0;
+    this->GuardLengths[p] =
+      m > 0 ? std::max(SmallMedian(dist, m), 0.5 * this->LengthScales[p]) : 0.0;
   }
 }
 

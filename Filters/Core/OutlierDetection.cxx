@@ -2,6 +2,7 @@
 #include "OutlierDetection.h"
 
 #include "LocalTriangulation.h"
+#include "SmallMedian.h"
 #include "Vector3.h"
 
 #include <Eigen/Eigenvalues>
@@ -19,31 +20,11 @@ namespace
 using vector3::Dot;
 using vector3::Sub;
 
-// The median of v[0..m) (m > 0), reordering v: the upper median for even m, which keeps
-// the statistic robust to a minority up to half the neighbourhood minus one.
+// The median of v[0..m) (m > 0): the upper median for even m, which keeps the statistic
+// robust to a minority up to half the neighbourhood minus one.
 double Median(double* v, int m)
 {
-  if (m <= 32)
-  {
-    // A neighbourhood's values: the one of rank m / 2 by (value, position), found by
-    // counting (branch-free, about 3x faster than std::nth_element on 16 values); the
-    // same value as the selection below.
-    for (int i = 0; i < m; ++i)
-    {
-      int rank = 0;
-      for (int j = 0; j < m; ++j)
-      {
-        rank += (v[j] < v[i]) | ((v[j] == v[i]) & (j < i));
-      }
-      if (rank == m / 2)
-      {
-        return v[i];
-      }
-    }
-  }
-  // Larger arrays, and values that do not compare (NaN).
-  std::nth_element(v, v + m / 2, v + m);
-  return v[m / 2];
+  return SmallMedian(v, m);
 }
 
 double Sq(double x)
