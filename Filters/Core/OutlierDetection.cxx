@@ -2,6 +2,7 @@
 #include "OutlierDetection.h"
 
 #include "LocalTriangulation.h"
+#include "SmallMedian.h"
 #include "Vector3.h"
 
 #include <Eigen/Eigenvalues>
@@ -19,12 +20,11 @@ namespace
 using vector3::Dot;
 using vector3::Sub;
 
-// The median of v[0..m) (m > 0), reordering v: the upper median for even m, which keeps
-// the statistic robust to a minority up to half the neighbourhood minus one.
+// The median of v[0..m) (m > 0): the upper median for even m, which keeps the statistic
+// robust to a minority up to half the neighbourhood minus one.
 double Median(double* v, int m)
 {
-  std::nth_element(v, v + m / 2, v + m);
-  return v[m / 2];
+  return SmallMedian(v, m);
 }
 
 double Sq(double x)
