@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <utility>
 
 namespace solt
@@ -11,13 +10,6 @@ namespace solt
 namespace
 {
 constexpr double RadToDeg = 57.29577951308232;
-
-double AngleDeg(const float* a, const float* b)
-{
-  const double d = static_cast<double>(a[0]) * b[0] + static_cast<double>(a[1]) * b[1] +
-    static_cast<double>(a[2]) * b[2];
-  return std::acos(std::max(-1.0, std::min(1.0, d))) * RadToDeg;
-}
 
 bool HasNormal(const float* n)
 {
@@ -32,39 +24,46 @@ FeatureDetection::FeatureDetection(const double* points, Index n, const Index* t
   , N(n)
   , Triangles(triangles)
   , NumTriangles(numTriangles)
+  , Multiplicity(multiplicity)
+  , MinMultiplicity(minMultiplicity)
   , Rows(n, triangles, numTriangles)
   , TriangleNormals(3 * static_cast<std::size_t>(numTriangles), 0.0f)
   , Agreed(static_cast<std::size_t>(numTriangles), 1)
   , Scores(n, 0.0f)
   , IsFeature(n, 0)
 {
-  for (std::int64_t t = 0; t < numTriangles; ++t)
+}
+
+//------------------------------------------------------------------------------
+void FeatureDetection::ComputeTriangleNormals(std::int64_t begin, std::int64_t end)
+{
+  const double* points = this->Points;
+  for (std::int64_t t = begin; t < end; ++t)
   {
-    const double* a = points + 3 * static_cast<std::size_t>(triangles[3 * t]);
-    const double* b = points + 3 * static_cast<std::size_t>(triangles[3 * t + 1]);
-    const double* c = points + 3 * static_cast<std::size_t>(triangles[3 * t + 2]);
-    double u[3], v[3], w[3];
+    const Index* v = this->Triangles + 3 * t;
+    const double* a = points + 3 * static_cast<std::size_t>(v[0]);
+    const double* b = points + 3 * static_cast<std::size_t>(v[1]);
+    const double* c = points + 3 * static_cast<std::size_t>(v[2]);
+    double u[3], w[3], e[3];
     for (int k = 0; k < 3; ++k)
     {
       u[k] = b[k] - a[k];
-      v[k] = c[k] - a[k];
-      w[k] = c[k] - b[k];
+      w[k] = c[k] - a[k];
+      e[k] = c[k] - b[k];
     }
-    const double nx = u[1] * v[2] - u[2] * v[1];
-    const double ny = u[2] * v[0] - u[0] * v[2];
-    const double nz = u[0] * v[1] - u[1] * v[0];
+    const double nx = u[1] * w[2] - u[2] * w[1];
+    const double ny = u[2] * w[0] - u[0] * w[2];
+    const double nz = u[0] * w[1] - u[1] * w[0];
     const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
     const double longest = std::max({ u[0] * u[0] + u[1] * u[1] + u[2] * u[2],
-      v[0] * v[0] + v[1] * v[1] + v[2] * v[2], w[0] * w[0] + w[1] * w[1] + w[2] * w[2] });
+      w[0] * w[0] + w[1] * w[1] + w[2] * w[2], e[0] * e[0] + e[1] * e[1] + e[2] * e[2] });
     // len = 2 area: quality 2 area / longest^2 (0.87 equilateral, 0.5 right isosceles).
-    this->Agreed[t] = !multiplicity || multiplicity[t] >= minMultiplicity;
-    if (len > 0.0 && std::isfinite(len) && len >= SliverQuality * longest)
-    {
-      float* out = &this->TriangleNormals[3 * t];
-      out[0] = static_cast<float>(nx / len);
-      out[1] = static_cast<float>(ny / len);
-      out[2] = static_cast<float>(nz / len);
-    }
+    this->Agreed[t] = !this->Multiplicity || this->Multiplicity[t] >= this->MinMultiplicity;
+    float* out = &this->TriangleNormals[3 * t];
+    const bool ok = len > 0.0 && std::isfinite(len) && len >= SliverQuality * longest;
+    out[0] = ok ? static_cast<float>(nx / len) : 0.0f;
+    out[1] = ok ? static_cast<float>(ny / len) : 0.0f;
+    out[2] = ok ? static_cast<float>(nz / len) : 0.0f;
   }
 }
 
@@ -91,21 +90,37 @@ void FeatureDetection::UsableNormals(Index p, std::vector<const float*>& out) co
 }
 
 //------------------------------------------------------------------------------
+double FeatureDetection::LargestAngle(const std::vector<const float*>& normals)
+{
+  // acos is decreasing: the largest angle is that of the smallest cosine, one acos per
+  // list instead of one per pair (the same value).
+  if (normals.size() < 2)
+  {
+    return 0.0;
+  }
+  double smallest = 2.0;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+  {
+    const float* a = normals[i];
+    for (std::size_t j = i + 1; j < normals.size(); ++j)
+    {
+      const float* b = normals[j];
+      const double d = static_cast<double>(a[0]) * b[0] + static_cast<double>(a[1]) * b[1] +
+        static_cast<double>(a[2]) * b[2];
+      smallest = std::min(smallest, d);
+    }
+  }
+  return std::acos(std::max(-1.0, std::min(1.0, smallest))) * RadToDeg;
+}
+
+//------------------------------------------------------------------------------
 void FeatureDetection::ComputeScores(Index begin, Index end)
 {
   std::vector<const float*> normals;
   for (Index p = begin; p < end; ++p)
   {
     this->UsableNormals(p, normals);
-    double best = 0.0;
-    for (std::size_t i = 0; i < normals.size(); ++i)
-    {
-      for (std::size_t j = i + 1; j < normals.size(); ++j)
-      {
-        best = std::max(best, AngleDeg(normals[i], normals[j]));
-      }
-    }
-    this->Scores[p] = static_cast<float>(best);
+    this->Scores[p] = static_cast<float>(LargestAngle(normals));
   }
 }
 
@@ -125,7 +140,7 @@ double FeatureDetection::Sub(Index a, Index b, double* v) const
 
 //------------------------------------------------------------------------------
 void FeatureDetection::SetPlanePairScores(std::vector<float> scores, std::vector<float> directions,
-  std::vector<float> leads, std::vector<Index> neighbours, int k, double spacing)
+  std::vector<float> leads, LargeVector<Index> neighbours, int k, double spacing)
 {
   if (scores.size() == static_cast<std::size_t>(this->N) &&
     directions.size() == 3 * static_cast<std::size_t>(this->N) &&
@@ -170,52 +185,54 @@ std::int64_t FeatureDetection::TriangleOfEdge(Index a, Index b) const
 //------------------------------------------------------------------------------
 void FeatureDetection::LinkCreaseEdges(double angle, Edges& edges, CreaseGraph& adj) const
 {
-  // Feature edges (a < b), found from a's incident triangles.
+  // Feature edges (a < b), found from a's incident triangles: (b, triangle) pairs sorted
+  // by b (then by triangle, the row's order), one group per soup edge (a, b).
+  std::vector<std::pair<Index, std::int64_t>> holders;
+  std::vector<const float*> list, others;
   for (Index a = 0; a < this->N; ++a)
   {
     if (!this->IsFeature[a])
     {
       continue;
     }
-    // b -> the normals of the triangles holding (a, b): agreed ones first, others after.
-    std::map<Index, std::pair<std::vector<const float*>, std::vector<const float*>>> holders;
+    holders.clear();
     for (std::int64_t i = this->Rows.Offsets[a]; i < this->Rows.Offsets[a + 1]; ++i)
     {
       const std::int64_t t = this->Rows.Incident[i];
-      const float* nt = &this->TriangleNormals[3 * t];
       for (int k = 0; k < 3; ++k)
       {
         const Index b = this->Triangles[3 * t + k];
         if (b > a && this->IsFeature[b])
         {
-          auto& lists = holders[b];
-          if (HasNormal(nt))
-          {
-            (this->Agreed[t] ? lists.first : lists.second).push_back(nt);
-          }
+          holders.emplace_back(b, t);
         }
       }
     }
-    for (auto& h : holders)
+    std::sort(holders.begin(), holders.end());
+    for (std::size_t g = 0; g < holders.size();)
     {
-      std::vector<const float*>& list = h.second.first;
-      if (list.size() < 2)
+      const Index b = holders[g].first;
+      // The normals of the triangles holding (a, b): agreed ones, others when fewer than 2.
+      list.clear();
+      others.clear();
+      for (; g < holders.size() && holders[g].first == b; ++g)
       {
-        list.insert(list.end(), h.second.second.begin(), h.second.second.end());
-      }
-      double best = 0.0;
-      for (std::size_t i = 0; i < list.size(); ++i)
-      {
-        for (std::size_t j = i + 1; j < list.size(); ++j)
+        const std::int64_t t = holders[g].second;
+        const float* nt = &this->TriangleNormals[3 * t];
+        if (HasNormal(nt))
         {
-          best = std::max(best, AngleDeg(list[i], list[j]));
+          (this->Agreed[t] ? list : others).push_back(nt);
         }
       }
-      if (best >= angle)
+      if (list.size() < 2)
       {
-        edges.emplace_back(a, h.first);
-        adj[a].push_back(h.first);
-        adj[h.first].push_back(a);
+        list.insert(list.end(), others.begin(), others.end());
+      }
+      if (LargestAngle(list) >= angle)
+      {
+        edges.emplace_back(a, b);
+        adj[a].push_back(b);
+        adj[b].push_back(a);
       }
     }
   }

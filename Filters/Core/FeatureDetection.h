@@ -57,10 +57,11 @@
  * other feature points keep IsFeature but are not on the polylines. A polyline edge is
  * then not always a soup edge (TriangleOfEdge -1).
  *
- * Threading: `ComputeScores` is a range function (parallel over points, each point
- * writes its own slot); `Classify` and `ChainPolylines` are sequential and linear in the
- * number of feature points. Complexity O(n t^2) for t incident triangles per point (about
- * 18 on a SOLT). Memory: 8 bytes per triangle corner plus 5 bytes per point.
+ * Threading: `ComputeTriangleNormals` (parallel over triangles) and `ComputeScores`
+ * (parallel over points) are range functions, each item writing its own slots;
+ * `Classify` and `ChainPolylines` are sequential and linear in the number of feature
+ * points. Complexity O(n t^2) for t incident triangles per point (about 6 on a SOLT).
+ * Memory: 8 bytes per triangle corner, 13 per triangle, 5 per point.
  *
  * Design notes and measured recall and precision: docs/design/features.md.
  */
@@ -86,12 +87,19 @@ public:
   /// points: 3n doubles; triangles: 3 numTriangles ids in [0, n); both must outlive this.
   /// multiplicity (optional, one per triangle: how many fans proposed it): triangles
   /// below minMultiplicity are left out of the scores and of the crease test.
-  /// Builds the point-to-triangle incidence and the triangle normals (sequential, linear).
+  /// Builds the point-to-triangle incidence (sequential, linear); the triangle normals
+  /// come from ComputeTriangleNormals (only the triangle scores and their crease test use
+  /// them).
   FeatureDetection(const double* points, Index n, const Index* triangles,
     std::int64_t numTriangles, const std::uint8_t* multiplicity = nullptr, int minMultiplicity = 1);
 
+  /// Unit normals (0 for a sliver) and agreement of the triangles [begin, end); call over
+  /// [0, GetNumberOfTriangles()) before ComputeScores.
+  void ComputeTriangleNormals(std::int64_t begin, std::int64_t end);
+  std::int64_t GetNumberOfTriangles() const { return this->NumTriangles; }
+
   /// FeatureScore of the points [begin, end) (degrees, 0 for points with fewer than two
-  /// usable incident triangles).
+  /// usable incident triangles), from the triangle normals.
   void ComputeScores(Index begin, Index end);
 
   /// The plane-pair scores (PlanePairScores.h) instead of ComputeScores: n scores, 3n
@@ -100,7 +108,7 @@ public:
   /// nearest feature neighbour ahead and behind along its crease direction (within 30
   /// degrees of it) instead of testing the triangles of the soup edges.
   void SetPlanePairScores(std::vector<float> scores, std::vector<float> directions,
-    std::vector<float> leads, std::vector<Index> neighbours, int k, double spacing);
+    std::vector<float> leads, LargeVector<Index> neighbours, int k, double spacing);
 
   /// IsFeature = score >= angle (degrees); returns the number of feature points.
   Index Classify(double angle);
@@ -120,7 +128,7 @@ public:
   /// Incident triangles of point p: [IncidentBegin(p), IncidentBegin(p + 1)) into
   /// IncidentTriangles().
   std::int64_t IncidentBegin(Index p) const { return this->Rows.Offsets[p]; }
-  const std::vector<std::int64_t>& IncidentTriangles() const { return this->Rows.Incident; }
+  const LargeVector<std::int64_t>& IncidentTriangles() const { return this->Rows.Incident; }
   /// The incident-triangle rows themselves (for FeatureDistanceField on the same soup).
   const PointTriangles& GetPointTriangles() const { return this->Rows; }
 
@@ -133,6 +141,8 @@ private:
   using CreaseGraph = std::vector<std::vector<Index>>;
   using Edges = std::vector<std::pair<Index, Index>>;
 
+  /// The largest angle (degrees) between two of the normals, 0 with fewer than two.
+  static double LargestAngle(const std::vector<const float*>& normals);
   void UsableNormals(Index p, std::vector<const float*>& out) const;
   /// v = x(a) - x(b); returns |v|.
   double Sub(Index a, Index b, double* v) const;
@@ -166,12 +176,14 @@ private:
   Index N;
   const Index* Triangles;
   std::int64_t NumTriangles;
-  PointTriangles Rows;                // the incident triangles of each point
-  std::vector<float> TriangleNormals; // 3 per triangle, (0,0,0) for a sliver
-  std::vector<std::uint8_t> Agreed;   // multiplicity >= the minimum
+  const std::uint8_t* Multiplicity;
+  int MinMultiplicity;
+  PointTriangles Rows;                 // the incident triangles of each point
+  LargeVector<float> TriangleNormals;  // 3 per triangle, (0,0,0) for a sliver
+  LargeVector<std::uint8_t> Agreed;    // multiplicity >= the minimum
   std::vector<float> Scores;
   std::vector<float> CreaseDirections; // 3 per point with plane-pair scores, else empty
-  std::vector<Index> PairNeighbours; // k per point with plane-pair scores, else empty
+  LargeVector<Index> PairNeighbours; // k per point with plane-pair scores, else empty
   std::vector<float> PairLeads;      // 1 per point with plane-pair scores
   int PairK = 0;
   double PairSpacing = 0.0;

@@ -15,6 +15,8 @@ bool ComputeFeatureScores(FeatureDetection& detection, const double* xyz,
   using Index = FeatureDetection::Index;
   if (method == 0)
   {
+    execution.For(0, detection.GetNumberOfTriangles(),
+      [&](std::int64_t b, std::int64_t e) { detection.ComputeTriangleNormals(b, e); });
     return execution.BatchedFor(n, p0, p1, [&](std::int64_t b, std::int64_t e) {
       detection.ComputeScores(static_cast<Index>(b), static_cast<Index>(e));
     });

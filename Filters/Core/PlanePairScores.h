@@ -56,6 +56,7 @@
 #ifndef solt_PlanePairScores_h
 #define solt_PlanePairScores_h
 
+#include "LargeAllocator.h"
 #include "PointGrid.h"
 
 #include <cstdint>
@@ -89,15 +90,15 @@ public:
   double GetMeanSpacing() const { return this->Spacing; }
   /// Hands over the K nearest neighbours per point (by increasing distance, -1 past the
   /// end); call after the last pass.
-  std::vector<Index> TakeNeighbours() { return std::move(this->Neighbours); }
+  LargeVector<Index> TakeNeighbours() { return std::move(this->Neighbours); }
 
 private:
   const double* Points;
   Index N;
   PointGrid Grid;
-  std::vector<Index> Neighbours; // K per point, -1 past the end
-  std::vector<float> NearestDistance;
-  std::vector<double> Normals; // 3 per point
+  LargeVector<Index> Neighbours; // K per point, -1 past the end
+  LargeVector<float> NearestDistance;
+  LargeVector<double> Normals; // 3 per point
   double Spacing = 0.0;
 };
 } // namespace solt

@@ -4,10 +4,13 @@
  * @brief The triangles incident to each point of a triangle soup, in compressed rows
  * (a counting sort of the corners: linear, sequential, increasing triangle ids within a
  * row, so deterministic), shared by FeatureDetection and FeatureDistanceField.
- * Memory: 8 bytes per triangle corner plus 8 per point.
+ * Memory: 8 bytes per triangle corner plus 8 per point, in huge-page-backed arrays
+ * (LargeAllocator.h: first touching tens of MB of 4 KB pages costs more than the sort).
  */
 #ifndef solt_PointTriangles_h
 #define solt_PointTriangles_h
+
+#include "LargeAllocator.h"
 
 #include <cstdint>
 #include <vector>
@@ -29,7 +32,7 @@ struct PointTriangles
       this->Offsets[p + 1] += this->Offsets[p];
     }
     this->Incident.resize(static_cast<std::size_t>(this->Offsets[n]));
-    std::vector<std::int64_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+    LargeVector<std::int64_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
     for (std::int64_t t = 0; t < numTriangles; ++t)
     {
       for (int k = 0; k < 3; ++k)
@@ -39,8 +42,8 @@ struct PointTriangles
     }
   }
   /// The triangles of point p: Incident[Offsets[p] .. Offsets[p + 1]).
-  std::vector<std::int64_t> Offsets;
-  std::vector<std::int64_t> Incident;
+  LargeVector<std::int64_t> Offsets;
+  LargeVector<std::int64_t> Incident;
 };
 } // namespace solt
 
