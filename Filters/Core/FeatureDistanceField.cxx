@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FeatureDistanceField.h"
 
+#include "LargeAllocator.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <utility>
 
 namespace solt
@@ -49,6 +50,101 @@ double PlaneWave(const double* a, const double* b, const double* c, double da, d
   const double dc = da + gx * cx + gy * cy;
   return dc >= std::max(da, db) ? dc : std::numeric_limits<double>::infinity();
 }
+/// The front of the march: a binary min-heap of (D, id) with each point's position, so a
+/// point is in it once and a lower D moves it up in place (the lazy alternative, a
+/// std::priority_queue that keeps the stale entries, grows with every update). The order
+/// (D, then id) is total: the sequence of accepted points does not depend on the layout.
+class FrontHeap
+{
+public:
+  using Index = FeatureDistanceField::Index;
+  explicit FrontHeap(Index n)
+    : Pos(n, -1)
+  {
+  }
+  bool Empty() const { return this->Keys.empty(); }
+  Index Top() const { return this->Ids[0]; }
+  /// Inserts i with key v, or lowers its key to v.
+  void Update(Index i, double v)
+  {
+    Index at = this->Pos[i];
+    if (at < 0)
+    {
+      at = static_cast<Index>(this->Keys.size());
+      this->Keys.push_back(v);
+      this->Ids.push_back(i);
+    }
+    this->Up(at, v, i);
+  }
+  /// Removes and returns the smallest (D, id).
+  Index Pop()
+  {
+    const Index top = this->Ids[0];
+    this->Pos[top] = -1;
+    const double v = this->Keys.back();
+    const Index i = this->Ids.back();
+    this->Keys.pop_back();
+    this->Ids.pop_back();
+    if (!this->Keys.empty())
+    {
+      this->Down(0, v, i);
+    }
+    return top;
+  }
+
+private:
+  static bool Less(double va, Index a, double vb, Index b)
+  {
+    return va < vb || (va == vb && a < b);
+  }
+  void Place(Index at, double v, Index i)
+  {
+    this->Keys[at] = v;
+    this->Ids[at] = i;
+    this->Pos[i] = at;
+  }
+  void Up(Index at, double v, Index i)
+  {
+    while (at > 0)
+    {
+      const Index parent = (at - 1) / 2;
+      if (!Less(v, i, this->Keys[parent], this->Ids[parent]))
+      {
+        break;
+      }
+      this->Place(at, this->Keys[parent], this->Ids[parent]);
+      at = parent;
+    }
+    this->Place(at, v, i);
+  }
+  void Down(Index at, double v, Index i)
+  {
+    const auto n = static_cast<Index>(this->Keys.size());
+    for (;;)
+    {
+      Index child = 2 * at + 1;
+      if (child >= n)
+      {
+        break;
+      }
+      if (child + 1 < n &&
+        Less(this->Keys[child + 1], this->Ids[child + 1], this->Keys[child], this->Ids[child]))
+      {
+        ++child;
+      }
+      if (!Less(this->Keys[child], this->Ids[child], v, i))
+      {
+        break;
+      }
+      this->Place(at, this->Keys[child], this->Ids[child]);
+      at = child;
+    }
+    this->Place(at, v, i);
+  }
+  std::vector<double> Keys;
+  std::vector<Index> Ids;
+  std::vector<Index> Pos; // position in the heap, -1 when out
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -70,41 +166,52 @@ std::vector<double> FeatureDistanceField::Compute(
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(this->N, inf);
   std::vector<std::uint8_t> accepted(this->N, 0);
-  using Entry = std::pair<double, Index>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  FrontHeap heap(this->N);
   for (Index p = 0; p < this->N && p < static_cast<Index>(sources.size()); ++p)
   {
     if (sources[p])
     {
       d[p] = 0.0;
-      heap.emplace(0.0, p);
+      heap.Update(p, 0.0);
     }
   }
-  auto x = [this](Index i) { return this->Points + 3 * static_cast<std::size_t>(i); };
-  auto dist = [&](Index i, Index j) {
-    const double* a = x(i);
-    const double* b = x(j);
-    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-      (a[2] - b[2]) * (a[2] - b[2]));
-  };
-  Index done = 0;
-  while (!heap.empty())
+  // Each point's incident triangles copied in row order, contiguous: the march then
+  // reads one run per accepted point instead of a triangle id, then the triangle, per
+  // incident triangle (dependent cache misses, most of its time on 871k triangles).
+  LargeVector<Index> fans(3 * this->Rows.Incident.size());
+  for (std::size_t i = 0; i < this->Rows.Incident.size(); ++i)
   {
-    const Entry top = heap.top();
-    heap.pop();
-    const Index a = top.second;
-    if (accepted[a] || top.first > d[a])
-    {
-      continue;
-    }
+    const Index* t = this->Triangles + 3 * this->Rows.Incident[i];
+    fans[3 * i] = t[0];
+    fans[3 * i + 1] = t[1];
+    fans[3 * i + 2] = t[2];
+  }
+  auto x = [this](Index i) { return this->Points + 3 * static_cast<std::size_t>(i); };
+  Index done = 0;
+  while (!heap.Empty())
+  {
+    const Index a = heap.Pop();
     accepted[a] = 1;
+    if (!heap.Empty())
+    {
+      // The next point to accept is most often the heap's top now: start loading its row.
+      const Index next = heap.Top();
+#if defined(__GNUC__)
+      const Index* row = fans.data() + 3 * this->Rows.Offsets[next];
+      __builtin_prefetch(row);
+      __builtin_prefetch(row + 16);
+      __builtin_prefetch(x(next));
+#endif
+    }
     if (progress && (++done % 4096) == 0 && !progress(static_cast<double>(done) / this->N))
     {
       break;
     }
+    const double da = d[a];
+    const double* xa = x(a);
     for (std::int64_t i = this->Rows.Offsets[a]; i < this->Rows.Offsets[a + 1]; ++i)
     {
-      const Index* t = this->Triangles + 3 * this->Rows.Incident[i];
+      const Index* t = fans.data() + 3 * i;
       for (int k = 0; k < 3; ++k)
       {
         const Index c = t[k];
@@ -121,15 +228,18 @@ std::vector<double> FeatureDistanceField::Compute(
             b = t[j];
           }
         }
-        double dc = d[a] + dist(a, c);
+        const double* xc = x(c);
+        double dc = da +
+          std::sqrt((xa[0] - xc[0]) * (xa[0] - xc[0]) + (xa[1] - xc[1]) * (xa[1] - xc[1]) +
+            (xa[2] - xc[2]) * (xa[2] - xc[2]));
         if (this->PlaneWaveUpdates && b != a && b != c && accepted[b])
         {
-          dc = std::min(dc, PlaneWave(x(a), x(b), x(c), d[a], d[b]));
+          dc = std::min(dc, PlaneWave(xa, x(b), xc, da, d[b]));
         }
         if (dc < d[c])
         {
           d[c] = dc;
-          heap.emplace(dc, c);
+          heap.Update(c, dc);
         }
       }
     }

@@ -26,7 +26,9 @@
  * Design notes and measured errors: docs/design/features.md.
  *
  * Complexity O((n + t) log n) time, sequential (the front order is inherently
- * sequential); memory 8 bytes per triangle corner plus 16 per point. Deterministic.
+ * sequential): an indexed heap (each point in it once), each point's triangles copied
+ * contiguously, the next point's row prefetched. Memory 12 bytes per triangle corner
+ * (plus the rows' 8 when they are built here) plus 25 per point. Deterministic.
  */
 #ifndef solt_FeatureDistanceField_h
 #define solt_FeatureDistanceField_h
