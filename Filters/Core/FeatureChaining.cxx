@@ -19,7 +19,7 @@ constexpr double RadToDeg = 57.29577951308232;
 /// Spurs: a chain of at most two edges from a junction (degree >= 3) to an end (degree
 /// 1) is a detour to a point next to the crease, not a crease: removed (twice, so a
 /// junction left with two branches becomes a chain point).
-void DropSpurs(std::vector<std::vector<Index>>& adj)
+void DropSpurs(LargeVector<std::vector<Index>>& adj)
 {
   const auto n = static_cast<Index>(adj.size());
   for (int round = 0; round < 2; ++round)
@@ -55,7 +55,7 @@ void DropSpurs(std::vector<std::vector<Index>>& adj)
 }
 
 /// Adds the edge (a, b) to the sorted neighbour lists.
-void Link(std::vector<std::vector<Index>>& adj, Index a, Index b)
+void Link(LargeVector<std::vector<Index>>& adj, Index a, Index b)
 {
   adj[a].insert(std::lower_bound(adj[a].begin(), adj[a].end(), b), b);
   adj[b].insert(std::lower_bound(adj[b].begin(), adj[b].end(), a), a);
@@ -63,8 +63,8 @@ void Link(std::vector<std::vector<Index>>& adj, Index a, Index b)
 
 /// The polylines: chains between points of degree != 2 (and corners), then the
 /// remaining loops, each started at its smallest id.
-void WalkChains(const std::vector<std::vector<Index>>& adj,
-  const std::vector<std::uint8_t>& corner, std::vector<std::vector<Index>>& polylines)
+void WalkChains(const LargeVector<std::vector<Index>>& adj,
+  const LargeVector<std::uint8_t>& corner, std::vector<std::vector<Index>>& polylines)
 {
   const auto n = static_cast<Index>(adj.size());
   std::map<std::pair<Index, Index>, bool> used;
@@ -284,7 +284,7 @@ void FeatureDetection::DropSmallComponents(int minComponent, CreaseGraph& adj)
 {
   // Small components of the crease graph (fewer than minComponent points, e.g. noise on
   // a scan or a coarse smooth surface) are not creases: their points stop being features.
-  std::vector<std::int32_t> comp(this->N, -1);
+  LargeVector<std::int32_t> comp(this->N, -1);
   std::vector<Index> stack, members;
   for (Index s0 = 0; s0 < this->N; ++s0)
   {
@@ -459,12 +459,12 @@ void FeatureDetection::CloseGaps(CreaseGraph& adj)
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::uint8_t> FeatureDetection::FindChainCorners(const CreaseGraph& adj) const
+LargeVector<std::uint8_t> FeatureDetection::FindChainCorners(const CreaseGraph& adj) const
 {
   // Corners of plane-pair chains: a chain point whose two links turn by more than 45
   // degrees between crease directions more than 45 degrees apart (both: a zigzag across a
   // band turns without changing direction) ends the polylines there.
-  std::vector<std::uint8_t> corner(this->N, 0);
+  LargeVector<std::uint8_t> corner(this->N, 0);
   if (this->PairNeighbours.empty())
   {
     return corner;

@@ -137,8 +137,9 @@ public:
 
 private:
   /// The crease graph of ChainPolylines: each point's neighbours (sorted by id once the
-  /// graph is built); Edges: its edges (a, b) in the order they were linked.
-  using CreaseGraph = std::vector<std::vector<Index>>;
+  /// graph is built); Edges: its edges (a, b) in the order they were linked. Huge-page
+  /// backed, as the other per-point arrays of the chaining: n list headers.
+  using CreaseGraph = LargeVector<std::vector<Index>>;
   using Edges = std::vector<std::pair<Index, Index>>;
 
   /// The largest angle (degrees) between two of the normals, 0 with fewer than two.
@@ -163,7 +164,7 @@ private:
   double EndDirection(const CreaseGraph& adj, Index e0, double* t) const;
   Index TraceStep(Index cur, const double* t, double l0, const std::vector<Index>& path,
     Index from) const;
-  std::vector<std::uint8_t> FindChainCorners(const CreaseGraph& adj) const;
+  LargeVector<std::uint8_t> FindChainCorners(const CreaseGraph& adj) const;
 
   // The steps of LinkAlongCreases (PlanePairChaining.cxx), in order.
   void DropSmallPairComponents(int minComponent);

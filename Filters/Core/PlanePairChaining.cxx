@@ -62,7 +62,7 @@ void FeatureDetection::DropSmallPairComponents(int minComponent)
   // behind along its crease direction (within 30 degrees of it); components of fewer
   // than minComponent points stop being features.
   const double cosAlong = std::cos(30.0 / RadToDeg);
-  std::vector<Index> parent(this->N);
+  LargeVector<Index> parent(this->N);
   for (Index i = 0; i < this->N; ++i)
   {
     parent[i] = i;
@@ -99,7 +99,7 @@ void FeatureDetection::DropSmallPairComponents(int minComponent)
       parent[std::max(ra, rb)] = std::min(ra, rb);
     }
   }
-  std::vector<Index> size(this->N, 0);
+  LargeVector<Index> size(this->N, 0);
   for (Index i = 0; i < this->N; ++i)
   {
     size[root(i)] += this->IsFeature[i];
@@ -133,7 +133,7 @@ std::vector<FeatureDetection::Index> FeatureDetection::FindPairCover() const
     return this->PairLeads[a] != this->PairLeads[b] ? this->PairLeads[a] < this->PairLeads[b]
                                                     : a < b;
   });
-  std::vector<std::uint8_t> isCover(this->N, 0);
+  LargeVector<std::uint8_t> isCover(this->N, 0);
   for (const Index a : order)
   {
     bool covered = false;
