@@ -273,15 +273,33 @@ struct Hypotheses
         ++this->Count;
       }
     }
+    double qs[3 * PlanePairScores::K];
     const double inv = 1.0 / band;
-    const int nh = this->Count;
     for (int k = 0; k < count; ++k)
     {
-      const double qx = q[k][0] * inv, qy = q[k][1] * inv, qz = q[k][2] * inv;
+      qs[3 * k] = q[k][0] * inv;
+      qs[3 * k + 1] = q[k][1] * inv;
+      qs[3 * k + 2] = q[k][2] * inv;
+    }
+    ScoreHypotheses(this->Count, this->X, this->Y, this->Z, count, qs, this->Score);
+  }
+
+  /// Score[h] += max(0, 1 - (h . q)^2) for each scaled neighbour q, in neighbour order.
+  /// Built for AVX2 too where the processor has it (4 hypotheses per instruction instead
+  /// of 2): without FMA, so the same operations in the same order, the same values.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+  __attribute__((target_clones("avx2", "default")))
+#endif
+  static void ScoreHypotheses(int nh, const double* hx, const double* hy, const double* hz,
+    int count, const double* qs, double* score)
+  {
+    for (int k = 0; k < count; ++k)
+    {
+      const double qx = qs[3 * k], qy = qs[3 * k + 1], qz = qs[3 * k + 2];
       for (int h = 0; h < nh; ++h)
       {
-        const double r = this->X[h] * qx + this->Y[h] * qy + this->Z[h] * qz;
-        this->Score[h] += std::max(0.0, 1.0 - r * r);
+        const double r = hx[h] * qx + hy[h] * qy + hz[h] * qz;
+        score[h] += std::max(0.0, 1.0 - r * r);
       }
     }
   }
