@@ -60,8 +60,9 @@
  * Threading: `ComputeTriangleNormals` (parallel over triangles) and `ComputeScores`
  * (parallel over points) are range functions, each item writing its own slots;
  * `Classify` and `ChainPolylines` are sequential and linear in the number of feature
- * points. Complexity O(n t^2) for t incident triangles per point (about 6 on a SOLT).
- * Memory: 8 bytes per triangle corner, 13 per triangle, 5 per point.
+ * points. Complexity O(n t^2) for t incident triangles per point (6 on the dragon's SOLT).
+ * Memory (huge-page backed where large): 8 bytes per triangle corner, 13 per triangle and
+ * 13 per point.
  *
  * Design notes and measured recall and precision: docs/design/features.md.
  */
