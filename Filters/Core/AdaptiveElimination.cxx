@@ -18,7 +18,8 @@ AdaptiveElimination::AdaptiveElimination(
   , M(numCandidates)
   , Sigma(sigma)
   , For(SampleElimination::OrSequential(std::move(parallelFor)))
-  , Neighbors(static_cast<std::size_t>(numCandidates))
+  , List(static_cast<std::size_t>(numCandidates), nullptr)
+  , ListSize(static_cast<std::size_t>(numCandidates), 0)
 {
   double hi = 0.0;
   for (Index i = 0; i < numFixed + numCandidates; ++i)
@@ -52,52 +53,71 @@ AdaptiveElimination::~AdaptiveElimination() = default;
 void AdaptiveElimination::BuildNeighbors(Index begin, Index end)
 {
   // The grid's squared distances are those of (y - x), bit for bit those of (x - y).
+  // A list is ordered by neighbour id. The grid scans its cells by increasing index and
+  // each cell in its sorted order, and local ids follow that order, so the candidates
+  // arrive sorted; only the few fixed samples (ids < F, before every candidate) need a
+  // sort (a k-d tree fallback scans in another order: then the list is sorted whole).
+  LargeVector<Pair> block;
   std::vector<std::pair<double, Index>> scratch;
+  std::vector<Pair> fixed;
   for (Index l = begin; l < end; ++l)
   {
+    if (l == begin + 64 && end - begin > 256)
+    {
+      // Reserve from the first lists (no regrowth copies; 25% margin).
+      const double perCandidate = static_cast<double>(block.size()) / 64.0;
+      block.reserve(static_cast<std::size_t>(1.25 * perCandidate * (end - begin)) + 64);
+    }
     const Index i = this->F + this->Order[l];
     const double si = this->Sigma[i];
     this->Grid->CollectWithinRadius(i, si, scratch);
-    auto& list = this->Neighbors[l];
-    list.clear();
-    std::size_t inside = 0;
-    for (auto& q : scratch)
-    {
-      const double d = std::sqrt(q.first);
-      q.first = d;
-      inside += d < std::min(si, this->Sigma[q.second]) ? 1 : 0;
-    }
-    list.reserve(inside); // one allocation per list
+    const std::size_t first = block.size();
+    fixed.clear();
+    bool sorted = true;
     for (const auto& q : scratch)
     {
+      const double d = std::sqrt(q.first);
       const Index j = q.second;
-      if (q.first < std::min(si, this->Sigma[j]))
+      if (d < std::min(si, this->Sigma[j]))
       {
-        list.emplace_back(
-          j < this->F ? j : this->F + this->Rank[j - this->F], static_cast<float>(q.first));
+        if (j < this->F)
+        {
+          fixed.emplace_back(j, static_cast<float>(d));
+        }
+        else
+        {
+          const Index id = this->F + this->Rank[j - this->F];
+          sorted = sorted && (block.size() == first || block.back().first < id);
+          block.emplace_back(id, static_cast<float>(d));
+        }
       }
     }
-    std::sort(list.begin(), list.end());
+    if (!sorted)
+    {
+      std::sort(block.begin() + static_cast<std::ptrdiff_t>(first), block.end());
+    }
+    if (!fixed.empty())
+    {
+      std::sort(fixed.begin(), fixed.end());
+      block.insert(block.begin() + static_cast<std::ptrdiff_t>(first), fixed.begin(), fixed.end());
+    }
+    this->ListSize[l] = static_cast<std::int32_t>(block.size() - first);
   }
+  // The block's buffer is final (moving the vector keeps it).
+  std::size_t o = 0;
+  for (Index l = begin; l < end; ++l)
+  {
+    this->List[l] = block.data() + o;
+    o += static_cast<std::size_t>(this->ListSize[l]);
+  }
+  std::lock_guard<std::mutex> lock(this->BlocksMutex);
+  this->Blocks.push_back(std::move(block));
 }
 
 //------------------------------------------------------------------------------
 std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   Index target, double exclusion)
 {
-  // The lists, one contiguous array in local order (each list released as it is copied):
-  // the rounds below sweep them many times.
-  std::vector<std::int64_t> offsets(static_cast<std::size_t>(this->M) + 1, 0);
-  for (Index c = 0; c < this->M; ++c)
-  {
-    offsets[c + 1] = offsets[c] + static_cast<std::int64_t>(this->Neighbors[c].size());
-  }
-  std::vector<std::pair<Index, float>> flat(static_cast<std::size_t>(offsets[this->M]));
-  for (Index c = 0; c < this->M; ++c)
-  {
-    std::copy(this->Neighbors[c].begin(), this->Neighbors[c].end(), flat.begin() + offsets[c]);
-    std::vector<std::pair<Index, float>>().swap(this->Neighbors[c]);
-  }
   // In local (cell-order) ids. alive: candidates still in the set.
   auto sigmaOf = [this](Index j) { return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F]; };
   std::vector<std::uint8_t> alive(this->M, 1);
@@ -105,9 +125,9 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     for (Index c = b; c < e; ++c)
     {
       const double si = this->LocalSigma[c];
-      for (std::int64_t q = offsets[c]; q < offsets[c + 1]; ++q)
+      for (std::int32_t q = 0; q < this->ListSize[c]; ++q)
       {
-        const auto& nb = flat[q];
+        const Pair& nb = this->List[c][q];
         if (nb.first < this->F && nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
         {
           alive[c] = 0;
@@ -128,17 +148,11 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   // Pair radius min(sigma_c, sigma_j), the fixed samples weigh, rounds then the heap.
   struct Lists
   {
-    const std::int64_t* Offsets;
-    const std::pair<Index, float>* Flat;
-    std::int32_t Size(Index c) const
-    {
-      return static_cast<std::int32_t>(this->Offsets[c + 1] - this->Offsets[c]);
-    }
-    Index Id(Index c, std::int32_t k) const { return this->Flat[this->Offsets[c] + k].first; }
-    float Distance(Index c, std::int32_t k) const
-    {
-      return this->Flat[this->Offsets[c] + k].second;
-    }
+    const Pair* const* List;
+    const std::int32_t* ListSize;
+    std::int32_t Size(Index c) const { return this->ListSize[c]; }
+    Index Id(Index c, std::int32_t k) const { return this->List[c][k].first; }
+    float Distance(Index c, std::int32_t k) const { return this->List[c][k].second; }
   };
   const double ratio = this->M > 0 ? static_cast<double>(std::max<Index>(0, target)) / this->M : 1.0;
   const double clampFactor = WeightedElimination::ClampOfPairRadius(ratio);
@@ -146,7 +160,7 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     const double sij = std::min(this->LocalSigma[c], sigmaOf(j));
     return std::make_pair(sij, clampFactor * sij);
   };
-  if (!WeightedElimination::Eliminate(Lists{ offsets.data(), flat.data() }, this->F, this->M,
+  if (!WeightedElimination::Eliminate(Lists{ this->List.data(), this->ListSize.data() }, this->F, this->M,
         alive, target, scale, this->For, true, this->Progress))
   {
     return {};

@@ -18,8 +18,8 @@
  * `BuildNeighbors` is a range function over candidates (parallel, per-candidate slots);
  * `Eliminate`'s rounds run through the ParallelFor, the tail is sequential. Memory: 8
  * bytes per neighbour pair (about 10-15 per candidate at 4 candidates per output point)
- * plus 24 per candidate for the lists BuildNeighbors fills; Eliminate moves them into one
- * contiguous array (each list freed once copied), which its rounds sweep.
+ * plus 12 per candidate; the lists of one BuildNeighbors range are contiguous in one block
+ * (in cell order), which Eliminate's rounds sweep in place.
  * The result depends only on the inputs, not on threads.
  *
  * Design notes and measurements: docs/design/resampling.md ("Feature-aware blue noise").
@@ -27,12 +27,15 @@
 #ifndef solt_AdaptiveElimination_h
 #define solt_AdaptiveElimination_h
 
+#include "LargeAllocator.h"
 #include "PointGrid.h"
 #include "SampleElimination.h"
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 namespace solt
@@ -56,7 +59,7 @@ public:
   /// Keeps exactly min(target, candidates left after the exclusion) candidates; returns
   /// their ids (0-based among candidates) in increasing order.
   /// Empty when the progress callback (called between rounds with the share of the
-  /// surplus removed) returns false. Call it once: it moves the lists into one array.
+  /// surplus removed) returns false. Call it once.
   std::vector<Index> Eliminate(Index target, double exclusion);
   void SetProgress(std::function<bool(double)> progress) { this->Progress = std::move(progress); }
 
@@ -72,8 +75,14 @@ private:
   // random order): local id l <-> candidate Order[l], Rank[c] = l.
   std::vector<Index> Order, Rank;
   std::vector<double> LocalSigma; // sigma of local candidate l
-  // Per local candidate: (neighbour, d), the neighbour as a fixed id (< F) or F + local id.
-  std::vector<std::vector<std::pair<Index, float>>> Neighbors;
+  // Per local candidate l: ListSize[l] pairs (neighbour, d) at List[l], by increasing
+  // neighbour, the neighbour as a fixed id (< F) or F + local id. The pairs of one
+  // BuildNeighbors range are contiguous in a block of their own (no list is copied).
+  using Pair = std::pair<Index, float>;
+  std::vector<const Pair*> List;
+  std::vector<std::int32_t> ListSize;
+  std::vector<LargeVector<Pair>> Blocks;
+  std::mutex BlocksMutex;
 };
 } // namespace solt
 

@@ -18,12 +18,16 @@
  * candidate heavier than all its live neighbours (a local maximum of (weight, index); two
  * neighbours cannot both be) is removed at once and the others lose those neighbours'
  * terms, each summed in its list's order; once a round's maxima reach a quarter of the
- * surplus left, the rest goes one at a time on the heap. Every step reads only what the
- * previous one wrote: the result depends on the inputs only, not on threads.
+ * surplus left, the rest goes one at a time, heaviest first, on a heap whose keys may be
+ * stale (a stale top is pushed back with its current key): the same order as the indexed
+ * heap with fewer heap moves. Every step reads only what the previous one wrote: the
+ * result depends on the inputs only, not on threads.
  *
  * Lists: `Size(c)`, `Id(c, k)` (a fixed sample < numFixed, else numFixed + candidate) and
  * `Distance(c, k)` (float) of candidate c's neighbours, symmetric (j in c's list iff c in
- * j's, same distance).
+ * j's, same distance); with `rounds` on, also by increasing id (a round subtracts the
+ * removed maxima's terms going through the maxima in increasing order, which is then
+ * each list's order).
  */
 #ifndef solt_WeightedElimination_h
 #define solt_WeightedElimination_h
@@ -77,8 +81,7 @@ struct Removal
   Index F;
   std::vector<std::uint8_t>& Alive;
   std::vector<double> Weight;
-  std::vector<std::uint8_t> Touched; // RemoveMaxima's scratch: in Affected
-  std::vector<Index> Affected;
+  std::vector<Index> Dominator; // FindMaxima's: a live neighbour above, or -1
 
   void Initialize(const std::vector<Index>& live, Index m, const ParallelFor& parallelFor)
   {
@@ -130,19 +133,69 @@ struct Removal
     }
   }
 
-  // The live local maxima of (weight, index) into removing (1) and maxima.
-  void FindMaxima(const std::vector<Index>& live, const ParallelFor& parallelFor,
-    std::vector<std::uint8_t>& removing, std::vector<Index>& maxima) const
+  // The same order on a heap of (weight, index) keys that may be stale: a removal only
+  // lowers its neighbours' weights, so a key is never below its candidate's (weight,
+  // index) and a top whose key is current is the heaviest; a stale top is pushed back
+  // with its current key. Fewer heap moves than one sift per lowered neighbour.
+  void ByLazyHeap(const std::vector<Index>& live, Index surplus)
   {
+    std::vector<std::pair<double, Index>> heap;
+    heap.reserve(live.size());
+    for (const Index c : live)
+    {
+      heap.emplace_back(this->Weight[c], c);
+    }
+    std::make_heap(heap.begin(), heap.end());
+    for (Index left = surplus; left > 0;)
+    {
+      std::pop_heap(heap.begin(), heap.end());
+      const Index c = heap.back().second;
+      if (heap.back().first != this->Weight[c])
+      {
+        heap.back().first = this->Weight[c];
+        std::push_heap(heap.begin(), heap.end());
+        continue;
+      }
+      heap.pop_back();
+      --left;
+      this->Alive[c] = 0;
+      for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+      {
+        const Index j = this->L.Id(c, q);
+        if (j >= this->F && this->Alive[j - this->F])
+        {
+          this->Weight[j - this->F] -= this->PairWeight(j - this->F, this->F + c, this->L.Distance(c, q));
+        }
+      }
+    }
+  }
+
+  // The live local maxima of (weight, index) into removing (1) and maxima. A candidate
+  // that is not one remembers the live neighbour found above it (Dominator): while that
+  // neighbour is alive and still above it, it is not one either, without its list.
+  void FindMaxima(const std::vector<Index>& live, const ParallelFor& parallelFor,
+    std::vector<std::uint8_t>& removing, std::vector<Index>& maxima)
+  {
+    this->Dominator.resize(this->Alive.size(), -1);
     parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
       for (Index k = b; k < e; ++k)
       {
         const Index c = live[k];
+        const Index d = this->Dominator[c];
+        if (d >= 0 && this->Alive[d] && this->Above(d, c))
+        {
+          removing[c] = 0;
+          continue;
+        }
         bool top = true;
         for (std::int32_t q = 0; q < this->L.Size(c) && top; ++q)
         {
           const Index j = this->L.Id(c, q);
           top = !(j >= this->F && this->Alive[j - this->F] && !this->Above(c, j - this->F));
+          if (!top)
+          {
+            this->Dominator[c] = j - this->F;
+          }
         }
         removing[c] = top;
       }
@@ -157,47 +210,28 @@ struct Removal
     }
   }
 
-  // The maxima go; the others lose their terms, each summed in its list's order. Only
-  // the live neighbours of a maximum have terms to lose (the lists are symmetric): they
-  // are collected from the maxima's lists rather than found by a sweep of every live list.
-  void RemoveMaxima(std::vector<Index>& live, const ParallelFor& parallelFor,
-    std::vector<std::uint8_t>& removing, const std::vector<Index>& maxima)
+  // The maxima go; their live neighbours lose their terms. The lists are symmetric (same
+  // distance both ways) and ordered by neighbour, so going through the maxima in
+  // increasing order subtracts each neighbour's terms in its own list's order: the sums
+  // are those of a sweep of every live list, from the maxima's lists alone.
+  void RemoveMaxima(std::vector<Index>& live, std::vector<std::uint8_t>& removing,
+    const std::vector<Index>& maxima)
   {
     for (const Index c : maxima)
     {
       this->Alive[c] = 0;
     }
-    this->Touched.resize(this->Alive.size(), 0);
-    this->Affected.clear();
     for (const Index c : maxima)
     {
       for (std::int32_t q = 0; q < this->L.Size(c); ++q)
       {
         const Index j = this->L.Id(c, q);
-        if (j >= this->F && this->Alive[j - this->F] && !this->Touched[j - this->F])
+        if (j >= this->F && this->Alive[j - this->F])
         {
-          this->Touched[j - this->F] = 1;
-          this->Affected.push_back(j - this->F);
+          this->Weight[j - this->F] -=
+            this->PairWeight(j - this->F, this->F + c, this->L.Distance(c, q));
         }
       }
-    }
-    parallelFor(static_cast<Index>(this->Affected.size()), [&](Index b, Index e) {
-      for (Index k = b; k < e; ++k)
-      {
-        const Index c = this->Affected[k];
-        for (std::int32_t q = 0; q < this->L.Size(c); ++q)
-        {
-          const Index j = this->L.Id(c, q);
-          if (j >= this->F && removing[j - this->F])
-          {
-            this->Weight[c] -= this->PairWeight(c, j, this->L.Distance(c, q));
-          }
-        }
-      }
-    });
-    for (const Index c : this->Affected)
-    {
-      this->Touched[c] = 0;
     }
     for (const Index c : maxima)
     {
@@ -235,7 +269,7 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
   {
     return true;
   }
-  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {}, {}, {} };
+  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {}, {} };
   removal.Initialize(live, m, parallelFor);
   std::vector<std::uint8_t> removing(m, 0);
   std::vector<Index> maxima;
@@ -248,10 +282,17 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
     }
     if (!rounds || static_cast<Index>(maxima.size()) * TailFactor > surplus)
     {
-      removal.ByHeap(live, surplus);
+      if (rounds)
+      {
+        removal.ByLazyHeap(live, surplus);
+      }
+      else
+      {
+        removal.ByHeap(live, surplus);
+      }
       return true;
     }
-    removal.RemoveMaxima(live, parallelFor, removing, maxima);
+    removal.RemoveMaxima(live, removing, maxima);
     if (progress &&
       !progress(static_cast<double>(start - static_cast<Index>(live.size())) / (start - target)))
     {
