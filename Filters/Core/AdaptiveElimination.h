@@ -70,7 +70,14 @@ private:
   const double* Sigma;
   SampleElimination::ParallelFor For;
   std::function<bool(double)> Progress;
+  // The points counting-sorted into cells of the largest sigma (PointGrid's cells and
+  // order), with coordinates, sigma and list id in that order, so a query reads them in
+  // sequence; the PointGrid itself only when its cells are unbalanced (k-d tree queries).
+  struct Cells;
+  std::unique_ptr<Cells> Sorted;
   std::unique_ptr<PointGrid> Grid;
+  void BuildFromCells(Index begin, Index end, LargeVector<std::pair<Index, float>>& block);
+  void BuildFromGrid(Index begin, Index end, LargeVector<std::pair<Index, float>>& block);
   // Candidates are processed in the grid's cell order (memory locality: they arrive in
   // random order): local id l <-> candidate Order[l], Rank[c] = l.
   std::vector<Index> Order, Rank;

@@ -6,6 +6,7 @@
 #include "FeatureDetection.h"
 #include "FeatureDistanceField.h"
 #include "FeatureScores.h"
+#include "LargeAllocator.h"
 #include "Sampler.h"
 #include "Stopwatch.h"
 
@@ -231,8 +232,8 @@ std::vector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFuncti
 // `sigma`; their triangles and weights go to tri and bary.
 bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& field,
   const SpacingFunction& spacing, const std::vector<double>& distance, const Execution& execution,
-  std::vector<double>& all, std::vector<double>& sigma, std::vector<std::int64_t>& tri,
-  std::vector<double>& bary)
+  LargeVector<double>& all, LargeVector<double>& sigma, LargeVector<std::int64_t>& tri,
+  LargeVector<double>& bary)
 {
   const SamplingParameters& p = input.Parameters;
   const TriangleSoup& soup = input.Soup;
@@ -253,9 +254,11 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
     return false;
   }
   const auto mu = static_cast<std::int64_t>(std::llround(count));
-  std::vector<std::int64_t> uTri(mu);
-  std::vector<double> uBary(3 * static_cast<std::size_t>(mu)), uPos(3 * static_cast<std::size_t>(mu));
-  std::vector<double> uSigma(mu, -1.0); // < 0: rejected
+  // Large allocations (huge pages: the first touch of 4 KiB pages cost more than the
+  // copies into them).
+  LargeVector<std::int64_t> uTri(mu);
+  LargeVector<double> uBary(3 * static_cast<std::size_t>(mu)), uPos(3 * static_cast<std::size_t>(mu));
+  LargeVector<double> uSigma(mu, -1.0); // < 0: rejected
   if (!execution.BatchedFor(mu, 0.05, 0.2, [&](std::int64_t b, std::int64_t e) {
         for (std::int64_t i = b; i < e; ++i)
         {
@@ -272,16 +275,33 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
   {
     return false;
   }
+  // The kept ones in draw order: the destination of each, then copied in parallel (one
+  // growing append per array took longer than the draws).
+  LargeVector<std::int64_t> slot(static_cast<std::size_t>(mu));
+  std::int64_t kept = 0;
   for (std::int64_t i = 0; i < mu; ++i)
   {
-    if (uSigma[i] >= 0.0)
-    {
-      all.insert(all.end(), &uPos[3 * i], &uPos[3 * i] + 3);
-      sigma.push_back(uSigma[i]);
-      tri.push_back(uTri[i]);
-      bary.insert(bary.end(), &uBary[3 * i], &uBary[3 * i] + 3);
-    }
+    slot[i] = kept;
+    kept += uSigma[i] >= 0.0 ? 1 : 0;
   }
+  const std::size_t base = sigma.size();
+  all.resize(3 * (base + static_cast<std::size_t>(kept)));
+  sigma.resize(base + static_cast<std::size_t>(kept));
+  tri.resize(static_cast<std::size_t>(kept));
+  bary.resize(3 * static_cast<std::size_t>(kept));
+  execution.For(0, mu, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      if (uSigma[i] >= 0.0)
+      {
+        const std::size_t k = static_cast<std::size_t>(slot[i]);
+        std::copy_n(&uPos[3 * i], 3, &all[3 * (base + k)]);
+        sigma[base + k] = uSigma[i];
+        tri[k] = uTri[i];
+        std::copy_n(&uBary[3 * i], 3, &bary[3 * k]);
+      }
+    }
+  });
   return true;
 }
 
@@ -295,10 +315,10 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   const SamplingParameters& p = input.Parameters;
   SampleSet& samples = result.Samples;
   const auto numFixed = static_cast<AdaptiveElimination::Index>(samples.GetNumberOfSamples());
-  std::vector<double> all(samples.Positions.begin(), samples.Positions.end());
-  std::vector<double> sigma(numFixed, result.FeatureSpacing);
-  std::vector<std::int64_t> candTri;
-  std::vector<double> candBary;
+  LargeVector<double> all(samples.Positions.begin(), samples.Positions.end());
+  LargeVector<double> sigma(numFixed, result.FeatureSpacing);
+  LargeVector<std::int64_t> candTri;
+  LargeVector<double> candBary;
   if (!DrawCandidates(input, field, spacing, distance, execution, all, sigma, candTri, candBary))
   {
     return false;

@@ -33,6 +33,7 @@
 #define solt_WeightedElimination_h
 
 #include "IndexedHeap.h"
+#include "LargeAllocator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -81,7 +82,7 @@ struct Removal
   Index F;
   std::vector<std::uint8_t>& Alive;
   std::vector<double> Weight;
-  std::vector<Index> Dominator; // FindMaxima's: a live neighbour above, or -1
+  LargeVector<Index> Dominator; // FindMaxima's: a live neighbour above, or -1
 
   void Initialize(const std::vector<Index>& live, Index m, const ParallelFor& parallelFor)
   {
