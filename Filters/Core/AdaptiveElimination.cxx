@@ -366,11 +366,12 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   this->For(this->M, [&](Index b, Index e) {
     for (Index c = b; c < e; ++c)
     {
+      // The fixed samples come first in a list (ids < F).
       const double si = this->LocalSigma[c];
-      for (std::int32_t q = 0; q < this->ListSize[c]; ++q)
+      for (std::int32_t q = 0; q < this->ListSize[c] && this->List[c][q].first < this->F; ++q)
       {
         const Pair& nb = this->List[c][q];
-        if (nb.first < this->F && nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
+        if (nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
         {
           alive[c] = 0;
           break;
@@ -378,15 +379,6 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
       }
     }
   });
-  std::vector<Index> live; // the alive candidates, increasing
-  live.reserve(static_cast<std::size_t>(this->M));
-  for (Index c = 0; c < this->M; ++c)
-  {
-    if (alive[c])
-    {
-      live.push_back(c);
-    }
-  }
   // Pair radius min(sigma_c, sigma_j), the fixed samples weigh, rounds then the heap.
   struct Lists
   {
@@ -407,19 +399,13 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   {
     return {};
   }
-  live.clear();
+  std::vector<Index> kept; // input ids of the candidates left
   for (Index c = 0; c < this->M; ++c)
   {
     if (alive[c])
     {
-      live.push_back(c);
+      kept.push_back(this->Order[c]);
     }
-  }
-  std::vector<Index> kept;
-  kept.reserve(live.size());
-  for (const Index c : live)
-  {
-    kept.push_back(this->Order[c]);
   }
   std::sort(kept.begin(), kept.end());
   return kept;

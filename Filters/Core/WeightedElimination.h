@@ -211,29 +211,62 @@ struct Removal
     }
   }
 
+  // The widest id distance from a candidate to a candidate in its list.
+  Index Window(Index m, const ParallelFor& parallelFor) const
+  {
+    std::vector<Index> widest(static_cast<std::size_t>(m), 0);
+    parallelFor(m, [&](Index b, Index e) {
+      for (Index c = b; c < e; ++c)
+      {
+        for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+        {
+          const Index j = this->L.Id(c, q) - this->F;
+          widest[c] = std::max(widest[c], j >= 0 ? (j > c ? j - c : c - j) : 0);
+        }
+      }
+    });
+    return widest.empty() ? 0 : *std::max_element(widest.begin(), widest.end());
+  }
+
   // The maxima go; their live neighbours lose their terms. The lists are symmetric (same
   // distance both ways) and ordered by neighbour, so going through the maxima in
   // increasing order subtracts each neighbour's terms in its own list's order: the sums
-  // are those of a sweep of every live list, from the maxima's lists alone.
+  // are those of a sweep of every live list, from the maxima's lists alone. In parallel
+  // over ranges of the neighbours: a range [b, e) goes through the maxima within `window`
+  // ids of it (the widest id distance in a list), in increasing order, and lowers only its
+  // own candidates.
   void RemoveMaxima(std::vector<Index>& live, std::vector<std::uint8_t>& removing,
-    const std::vector<Index>& maxima)
+    const std::vector<Index>& maxima, Index window, const ParallelFor& parallelFor)
   {
     for (const Index c : maxima)
     {
       this->Alive[c] = 0;
     }
-    for (const Index c : maxima)
-    {
-      for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+    // Ranges of at least 4 windows, so that at most a third of the maxima read is read
+    // twice.
+    const std::int64_t m = static_cast<std::int64_t>(this->Alive.size());
+    const std::int64_t size = std::max<std::int64_t>(65536, 4 * static_cast<std::int64_t>(window));
+    const auto ranges = static_cast<Index>((m + size - 1) / size);
+    parallelFor(ranges, [&](Index r0, Index r1) {
+      for (Index r = r0; r < r1; ++r)
       {
-        const Index j = this->L.Id(c, q);
-        if (j >= this->F && this->Alive[j - this->F])
+        const std::int64_t b = r * size, e = std::min(m, b + size);
+        auto k = std::lower_bound(maxima.begin(), maxima.end(), b - window);
+        const auto k1 = std::upper_bound(k, maxima.end(), e - 1 + window);
+        for (; k != k1; ++k)
         {
-          this->Weight[j - this->F] -=
-            this->PairWeight(j - this->F, this->F + c, this->L.Distance(c, q));
+          const Index c = *k;
+          for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+          {
+            const Index j = this->L.Id(c, q) - this->F;
+            if (j >= b && j < e && this->Alive[j])
+            {
+              this->Weight[j] -= this->PairWeight(j, this->F + c, this->L.Distance(c, q));
+            }
+          }
         }
       }
-    }
+    });
     for (const Index c : maxima)
     {
       removing[c] = 0;
@@ -274,6 +307,7 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
   removal.Initialize(live, m, parallelFor);
   std::vector<std::uint8_t> removing(m, 0);
   std::vector<Index> maxima;
+  const Index window = rounds ? removal.Window(m, parallelFor) : 0;
   while (static_cast<Index>(live.size()) > target)
   {
     const Index surplus = static_cast<Index>(live.size()) - target;
@@ -293,7 +327,7 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
       }
       return true;
     }
-    removal.RemoveMaxima(live, removing, maxima);
+    removal.RemoveMaxima(live, removing, maxima, window, parallelFor);
     if (progress &&
       !progress(static_cast<double>(start - static_cast<Index>(live.size())) / (start - target)))
     {
