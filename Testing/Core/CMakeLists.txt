@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 include(GoogleTest)
 set(_solt_cxx "${CMAKE_CURRENT_SOURCE_DIR}/../Cxx")
 add_executable(SOLTCoreTests
+  ${_solt_cxx}/TestAdaptiveElimination.cxx
   ${_solt_cxx}/TestAttributePolicy.cxx
   ${_solt_cxx}/TestDenoising.cxx
   ${_solt_cxx}/TestDistributedPoints.cxx

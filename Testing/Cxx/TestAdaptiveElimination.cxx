@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// solt::AdaptiveElimination (feature-aware weighted elimination): exactly the target,
+// no candidate kept within the exclusion of a fixed sample, pairs of kept candidates not
+// closer than a share of their spacing, and the same set whatever the ranges the lists
+// and the rounds are split into, on which threads, on the grid's cells and on the k-d
+// tree fallback (unbalanced cells).
+#include "AdaptiveElimination.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <thread>
+#include <vector>
+
+namespace
+{
+using Index = solt::AdaptiveElimination::Index;
+using ParallelFor = solt::SampleElimination::ParallelFor;
+
+// A unit square with fixed samples along y = 0.5 every 0.01 and random candidates;
+// sigma 0.02 within 0.05 of that line, 0.04 beyond. `outlier`: one more fixed sample
+// 1e7 away, which makes the grid's cells so coarse that the k-d tree is used.
+struct Problem
+{
+  std::vector<double> Points, Sigma;
+  Index F = 0, M = 0;
+
+  Problem(Index m, bool outlier)
+  {
+    for (int k = 0; k <= 100; ++k)
+    {
+      this->Points.insert(this->Points.end(), { 0.01 * k, 0.5, 0.0 });
+      this->Sigma.push_back(0.02);
+    }
+    if (outlier)
+    {
+      this->Points.insert(this->Points.end(), { 1e7, 0.5, 0.0 });
+      this->Sigma.push_back(0.02);
+    }
+    this->F = static_cast<Index>(this->Sigma.size());
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (Index i = 0; i < m; ++i)
+    {
+      const double x = u(random), y = u(random);
+      this->Points.insert(this->Points.end(), { x, y, 0.0 });
+      this->Sigma.push_back(std::abs(y - 0.5) < 0.05 ? 0.02 : 0.04);
+    }
+    this->M = m;
+  }
+
+  const double* Candidate(Index c) const { return &this->Points[3 * static_cast<std::size_t>(this->F + c)]; }
+};
+
+double Distance(const double* a, const double* b)
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Ranges of `chunk` items, the last first, on the calling thread.
+ParallelFor Reversed(Index chunk)
+{
+  return [chunk](Index n, const std::function<void(Index, Index)>& f) {
+    for (Index b = (n - 1) / chunk * chunk; b >= 0; b -= chunk)
+    {
+      f(b, std::min(n, b + chunk));
+    }
+  };
+}
+
+// Two halves on two threads.
+void TwoThreads(Index n, const std::function<void(Index, Index)>& f)
+{
+  std::thread other([&] { f(n / 2, n); });
+  f(0, n / 2);
+  other.join();
+}
+
+std::vector<Index> Run(const Problem& p, Index target, const ParallelFor& parallelFor, Index listChunk)
+{
+  solt::AdaptiveElimination elimination(p.Points.data(), p.F, p.M, p.Sigma.data(), parallelFor);
+  for (Index b = (p.M - 1) / listChunk * listChunk; b >= 0; b -= listChunk)
+  {
+    elimination.BuildNeighbors(b, std::min(p.M, b + listChunk));
+  }
+  return elimination.Eliminate(target, 0.75);
+}
+
+void ExpectContract(const Problem& p, Index target, const std::vector<Index>& kept)
+{
+  ASSERT_EQ(static_cast<Index>(kept.size()), target);
+  EXPECT_TRUE(std::is_sorted(kept.begin(), kept.end()));
+  double closestFixed = HUGE_VAL, closestPair = HUGE_VAL;
+  for (std::size_t k = 0; k < kept.size(); ++k)
+  {
+    const Index c = kept[k];
+    const double sc = p.Sigma[p.F + c];
+    for (Index f = 0; f < p.F; ++f)
+    {
+      const double d = Distance(p.Candidate(c), &p.Points[3 * static_cast<std::size_t>(f)]);
+      closestFixed = std::min(closestFixed, d / std::min(sc, p.Sigma[f]));
+    }
+    for (std::size_t l = k + 1; l < kept.size(); ++l)
+    {
+      const Index o = kept[l];
+      const double d = Distance(p.Candidate(c), p.Candidate(o));
+      closestPair = std::min(closestPair, d / std::min(sc, p.Sigma[p.F + o]));
+    }
+  }
+  EXPECT_GE(closestFixed, 0.75);
+  EXPECT_GT(closestPair, 0.35);
+  std::cout << "closest kept candidate to a fixed sample " << closestFixed
+            << " sigma, closest kept pair " << closestPair << " sigma\n";
+}
+
+void ExpectSameForAnySplit(bool outlier)
+{
+  const Problem p(12000, outlier);
+  const Index target = 1500;
+  const auto reference = Run(p, target, {}, p.M);
+  ExpectContract(p, target, reference);
+  EXPECT_EQ(Run(p, target, Reversed(13), 997), reference);
+  EXPECT_EQ(Run(p, target, Reversed(1000), 1), reference);
+  EXPECT_EQ(Run(p, target, TwoThreads, 5000), reference);
+}
+} // namespace
+
+TEST(AdaptiveElimination, SameForAnyRangesAndThreads)
+{
+  ExpectSameForAnySplit(false);
+}
+
+TEST(AdaptiveElimination, UnbalancedCellsGoThroughTheTreeWithTheSameContract)
+{
+  ExpectSameForAnySplit(true);
+}
