@@ -19,7 +19,8 @@
  * `Eliminate`'s rounds run through the ParallelFor, the tail is sequential. Memory: 8
  * bytes per neighbour pair (about 10-15 per candidate at 4 candidates per output point)
  * plus 12 per candidate; the lists of one BuildNeighbors range are contiguous in one block
- * (in cell order), which Eliminate's rounds sweep in place.
+ * (in cell order), which Eliminate's rounds sweep in place. The points are copied into
+ * cells of the largest sigma (44 bytes per point, 4 per cell) for the queries.
  * The result depends only on the inputs, not on threads.
  *
  * Design notes and measurements: docs/design/resampling.md ("Feature-aware blue noise").
