@@ -69,7 +69,8 @@ struct AdaptiveElimination::Cells
     std::int64_t cells = 1;
     for (int c = 0; c < 3; ++c)
     {
-      this->Dims[c] = static_cast<int>(std::min(std::floor(ext[c] / this->Size) + 1.0, 1024.0 * 1024.0));
+      const double d = std::floor(ext[c] / this->Size) + 1.0;
+      this->Dims[c] = static_cast<int>(std::min(d, 1024.0 * 1024.0));
       cells *= this->Dims[c];
     }
     while (cells > 8 * static_cast<std::int64_t>(target) + 64)
@@ -166,7 +167,8 @@ AdaptiveElimination::AdaptiveElimination(
       for (Index s = b; s < e; ++s)
       {
         const Index id = cells.Ids[s];
-        std::copy_n(points + 3 * static_cast<std::size_t>(id), 3, &cells.XYZ[3 * static_cast<std::size_t>(s)]);
+        std::copy_n(points + 3 * static_cast<std::size_t>(id), 3,
+          &cells.XYZ[3 * static_cast<std::size_t>(s)]);
         cells.Sigma[s] = sigma[id];
         if (id < numFixed)
         {
@@ -237,7 +239,8 @@ struct ListWriter
       this->Fixed.emplace_back(id, static_cast<float>(d));
       return;
     }
-    this->InOrder = this->InOrder && (this->Block.size() == this->First || this->Block.back().first < id);
+    this->InOrder =
+      this->InOrder && (this->Block.size() == this->First || this->Block.back().first < id);
     this->Block.emplace_back(id, static_cast<float>(d));
   }
   std::int32_t End()
@@ -361,7 +364,9 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   Index target, double exclusion)
 {
   // In local (cell-order) ids. alive: candidates still in the set.
-  auto sigmaOf = [this](Index j) { return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F]; };
+  auto sigmaOf = [this](Index j) {
+    return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F];
+  };
   std::vector<std::uint8_t> alive(this->M, 1);
   this->For(this->M, [&](Index b, Index e) {
     for (Index c = b; c < e; ++c)
@@ -388,14 +393,15 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     Index Id(Index c, std::int32_t k) const { return this->List[c][k].first; }
     float Distance(Index c, std::int32_t k) const { return this->List[c][k].second; }
   };
-  const double ratio = this->M > 0 ? static_cast<double>(std::max<Index>(0, target)) / this->M : 1.0;
+  const double ratio =
+    this->M > 0 ? static_cast<double>(std::max<Index>(0, target)) / this->M : 1.0;
   const double clampFactor = WeightedElimination::ClampOfPairRadius(ratio);
   const auto scale = [&](Index c, Index j) {
     const double sij = std::min(this->LocalSigma[c], sigmaOf(j));
     return std::make_pair(sij, clampFactor * sij);
   };
-  if (!WeightedElimination::Eliminate(Lists{ this->List.data(), this->ListSize.data() }, this->F, this->M,
-        alive, target, scale, this->For, true, this->Progress))
+  if (!WeightedElimination::Eliminate(Lists{ this->List.data(), this->ListSize.data() }, this->F,
+        this->M, alive, target, scale, this->For, true, this->Progress))
   {
     return {};
   }

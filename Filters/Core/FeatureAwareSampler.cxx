@@ -257,7 +257,8 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
   // Large allocations (huge pages: the first touch of 4 KiB pages cost more than the
   // copies into them).
   LargeVector<std::int64_t> uTri(mu);
-  LargeVector<double> uBary(3 * static_cast<std::size_t>(mu)), uPos(3 * static_cast<std::size_t>(mu));
+  LargeVector<double> uBary(3 * static_cast<std::size_t>(mu));
+  LargeVector<double> uPos(3 * static_cast<std::size_t>(mu));
   LargeVector<double> uSigma(mu, -1.0); // < 0: rejected
   if (!execution.BatchedFor(mu, 0.05, 0.2, [&](std::int64_t b, std::int64_t e) {
         for (std::int64_t i = b; i < e; ++i)

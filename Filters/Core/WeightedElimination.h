@@ -165,7 +165,8 @@ struct Removal
         const Index j = this->L.Id(c, q);
         if (j >= this->F && this->Alive[j - this->F])
         {
-          this->Weight[j - this->F] -= this->PairWeight(j - this->F, this->F + c, this->L.Distance(c, q));
+          this->Weight[j - this->F] -=
+            this->PairWeight(j - this->F, this->F + c, this->L.Distance(c, q));
         }
       }
     }

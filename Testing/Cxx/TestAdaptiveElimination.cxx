@@ -53,12 +53,16 @@ struct Problem
     this->M = m;
   }
 
-  const double* Candidate(Index c) const { return &this->Points[3 * static_cast<std::size_t>(this->F + c)]; }
+  const double* Candidate(Index c) const
+  {
+    return &this->Points[3 * static_cast<std::size_t>(this->F + c)];
+  }
 };
 
 double Distance(const double* a, const double* b)
 {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 // Ranges of `chunk` items, the last first, on the calling thread.
@@ -80,7 +84,8 @@ void TwoThreads(Index n, const std::function<void(Index, Index)>& f)
   other.join();
 }
 
-std::vector<Index> Run(const Problem& p, Index target, const ParallelFor& parallelFor, Index listChunk)
+std::vector<Index> Run(
+  const Problem& p, Index target, const ParallelFor& parallelFor, Index listChunk)
 {
   solt::AdaptiveElimination elimination(p.Points.data(), p.F, p.M, p.Sigma.data(), parallelFor);
   for (Index b = (p.M - 1) / listChunk * listChunk; b >= 0; b -= listChunk)
