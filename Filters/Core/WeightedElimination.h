@@ -18,17 +18,22 @@
  * candidate heavier than all its live neighbours (a local maximum of (weight, index); two
  * neighbours cannot both be) is removed at once and the others lose those neighbours'
  * terms, each summed in its list's order; once a round's maxima reach a quarter of the
- * surplus left, the rest goes one at a time on the heap. Every step reads only what the
- * previous one wrote: the result depends on the inputs only, not on threads.
+ * surplus left, the rest goes one at a time, heaviest first, on a heap whose keys may be
+ * stale (a stale top is pushed back with its current key): the same order as the indexed
+ * heap with fewer heap moves. Every step reads only what the previous one wrote: the
+ * result depends on the inputs only, not on threads.
  *
  * Lists: `Size(c)`, `Id(c, k)` (a fixed sample < numFixed, else numFixed + candidate) and
  * `Distance(c, k)` (float) of candidate c's neighbours, symmetric (j in c's list iff c in
- * j's, same distance).
+ * j's, same distance); with `rounds` on, also by increasing id (a round subtracts the
+ * removed maxima's terms going through the maxima in increasing order, which is then
+ * each list's order).
  */
 #ifndef solt_WeightedElimination_h
 #define solt_WeightedElimination_h
 
 #include "IndexedHeap.h"
+#include "LargeAllocator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -77,8 +82,7 @@ struct Removal
   Index F;
   std::vector<std::uint8_t>& Alive;
   std::vector<double> Weight;
-  std::vector<std::uint8_t> Touched; // RemoveMaxima's scratch: in Affected
-  std::vector<Index> Affected;
+  LargeVector<Index> Dominator; // FindMaxima's: a live neighbour above, or -1
 
   void Initialize(const std::vector<Index>& live, Index m, const ParallelFor& parallelFor)
   {
@@ -130,19 +134,70 @@ struct Removal
     }
   }
 
-  // The live local maxima of (weight, index) into removing (1) and maxima.
-  void FindMaxima(const std::vector<Index>& live, const ParallelFor& parallelFor,
-    std::vector<std::uint8_t>& removing, std::vector<Index>& maxima) const
+  // The same order on a heap of (weight, index) keys that may be stale: a removal only
+  // lowers its neighbours' weights, so a key is never below its candidate's (weight,
+  // index) and a top whose key is current is the heaviest; a stale top is pushed back
+  // with its current key. Fewer heap moves than one sift per lowered neighbour.
+  void ByLazyHeap(const std::vector<Index>& live, Index surplus)
   {
+    std::vector<std::pair<double, Index>> heap;
+    heap.reserve(live.size());
+    for (const Index c : live)
+    {
+      heap.emplace_back(this->Weight[c], c);
+    }
+    std::make_heap(heap.begin(), heap.end());
+    for (Index left = surplus; left > 0;)
+    {
+      std::pop_heap(heap.begin(), heap.end());
+      const Index c = heap.back().second;
+      if (heap.back().first != this->Weight[c])
+      {
+        heap.back().first = this->Weight[c];
+        std::push_heap(heap.begin(), heap.end());
+        continue;
+      }
+      heap.pop_back();
+      --left;
+      this->Alive[c] = 0;
+      for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+      {
+        const Index j = this->L.Id(c, q);
+        if (j >= this->F && this->Alive[j - this->F])
+        {
+          this->Weight[j - this->F] -=
+            this->PairWeight(j - this->F, this->F + c, this->L.Distance(c, q));
+        }
+      }
+    }
+  }
+
+  // The live local maxima of (weight, index) into removing (1) and maxima. A candidate
+  // that is not one remembers the live neighbour found above it (Dominator): while that
+  // neighbour is alive and still above it, it is not one either, without its list.
+  void FindMaxima(const std::vector<Index>& live, const ParallelFor& parallelFor,
+    std::vector<std::uint8_t>& removing, std::vector<Index>& maxima)
+  {
+    this->Dominator.resize(this->Alive.size(), -1);
     parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
       for (Index k = b; k < e; ++k)
       {
         const Index c = live[k];
+        const Index d = this->Dominator[c];
+        if (d >= 0 && this->Alive[d] && this->Above(d, c))
+        {
+          removing[c] = 0;
+          continue;
+        }
         bool top = true;
         for (std::int32_t q = 0; q < this->L.Size(c) && top; ++q)
         {
           const Index j = this->L.Id(c, q);
           top = !(j >= this->F && this->Alive[j - this->F] && !this->Above(c, j - this->F));
+          if (!top)
+          {
+            this->Dominator[c] = j - this->F;
+          }
         }
         removing[c] = top;
       }
@@ -157,48 +212,62 @@ struct Removal
     }
   }
 
-  // The maxima go; the others lose their terms, each summed in its list's order. Only
-  // the live neighbours of a maximum have terms to lose (the lists are symmetric): they
-  // are collected from the maxima's lists rather than found by a sweep of every live list.
-  void RemoveMaxima(std::vector<Index>& live, const ParallelFor& parallelFor,
-    std::vector<std::uint8_t>& removing, const std::vector<Index>& maxima)
+  // The widest id distance from a candidate to a candidate in its list.
+  Index Window(Index m, const ParallelFor& parallelFor) const
+  {
+    std::vector<Index> widest(static_cast<std::size_t>(m), 0);
+    parallelFor(m, [&](Index b, Index e) {
+      for (Index c = b; c < e; ++c)
+      {
+        for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+        {
+          const Index j = this->L.Id(c, q) - this->F;
+          widest[c] = std::max(widest[c], j >= 0 ? (j > c ? j - c : c - j) : 0);
+        }
+      }
+    });
+    return widest.empty() ? 0 : *std::max_element(widest.begin(), widest.end());
+  }
+
+  // The maxima go; their live neighbours lose their terms. The lists are symmetric (same
+  // distance both ways) and ordered by neighbour, so going through the maxima in
+  // increasing order subtracts each neighbour's terms in its own list's order: the sums
+  // are those of a sweep of every live list, from the maxima's lists alone. In parallel
+  // over ranges of the neighbours: a range [b, e) goes through the maxima within `window`
+  // ids of it (the widest id distance in a list), in increasing order, and lowers only its
+  // own candidates.
+  void RemoveMaxima(std::vector<Index>& live, std::vector<std::uint8_t>& removing,
+    const std::vector<Index>& maxima, Index window, const ParallelFor& parallelFor)
   {
     for (const Index c : maxima)
     {
       this->Alive[c] = 0;
     }
-    this->Touched.resize(this->Alive.size(), 0);
-    this->Affected.clear();
-    for (const Index c : maxima)
-    {
-      for (std::int32_t q = 0; q < this->L.Size(c); ++q)
+    // Ranges of at least 4 windows, so that at most a third of the maxima read is read
+    // twice.
+    const std::int64_t m = static_cast<std::int64_t>(this->Alive.size());
+    const std::int64_t size = std::max<std::int64_t>(65536, 4 * static_cast<std::int64_t>(window));
+    const auto ranges = static_cast<Index>((m + size - 1) / size);
+    parallelFor(ranges, [&](Index r0, Index r1) {
+      for (Index r = r0; r < r1; ++r)
       {
-        const Index j = this->L.Id(c, q);
-        if (j >= this->F && this->Alive[j - this->F] && !this->Touched[j - this->F])
+        const std::int64_t b = r * size, e = std::min(m, b + size);
+        auto k = std::lower_bound(maxima.begin(), maxima.end(), b - window);
+        const auto k1 = std::upper_bound(k, maxima.end(), e - 1 + window);
+        for (; k != k1; ++k)
         {
-          this->Touched[j - this->F] = 1;
-          this->Affected.push_back(j - this->F);
-        }
-      }
-    }
-    parallelFor(static_cast<Index>(this->Affected.size()), [&](Index b, Index e) {
-      for (Index k = b; k < e; ++k)
-      {
-        const Index c = this->Affected[k];
-        for (std::int32_t q = 0; q < this->L.Size(c); ++q)
-        {
-          const Index j = this->L.Id(c, q);
-          if (j >= this->F && removing[j - this->F])
+          const Index c = *k;
+          for (std::int32_t q = 0; q < this->L.Size(c); ++q)
           {
-            this->Weight[c] -= this->PairWeight(c, j, this->L.Distance(c, q));
+            const Index j = this->L.Id(c, q) - this->F;
+            if (j >= b && j < e && this->Alive[j])
+            {
+              this->Weight[j] -= this->PairWeight(j, this->F + c, this->L.Distance(c, q));
+            }
           }
         }
       }
     });
-    for (const Index c : this->Affected)
-    {
-      this->Touched[c] = 0;
-    }
     for (const Index c : maxima)
     {
       removing[c] = 0;
@@ -235,10 +304,11 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
   {
     return true;
   }
-  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {}, {}, {} };
+  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {}, {} };
   removal.Initialize(live, m, parallelFor);
   std::vector<std::uint8_t> removing(m, 0);
   std::vector<Index> maxima;
+  const Index window = rounds ? removal.Window(m, parallelFor) : 0;
   while (static_cast<Index>(live.size()) > target)
   {
     const Index surplus = static_cast<Index>(live.size()) - target;
@@ -248,10 +318,17 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
     }
     if (!rounds || static_cast<Index>(maxima.size()) * TailFactor > surplus)
     {
-      removal.ByHeap(live, surplus);
+      if (rounds)
+      {
+        removal.ByLazyHeap(live, surplus);
+      }
+      else
+      {
+        removal.ByHeap(live, surplus);
+      }
       return true;
     }
-    removal.RemoveMaxima(live, parallelFor, removing, maxima);
+    removal.RemoveMaxima(live, removing, maxima, window, parallelFor);
     if (progress &&
       !progress(static_cast<double>(start - static_cast<Index>(live.size())) / (start - target)))
     {
