@@ -171,6 +171,7 @@ struct Refinement
   std::vector<float> Normal;
   LargeVector<double> X, Previous, Next;
   LargeVector<double> Anchor; // the positions the neighbour lists were built on
+  std::unique_ptr<PointGrid> AnchorGrid;
 
   Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
     : Soup(soup)
@@ -191,32 +192,87 @@ struct Refinement
   }
 
   // The neighbour lists of the owned samples, found among all N at their current
-  // positions, which become the anchors.
+  // positions, which become the anchors (kept in a grid for CoverFarMoves).
   void BuildLists(const Execution& execution)
   {
-    const PointGrid grid(this->X.data(), static_cast<PointGrid::Index>(this->N),
-      ListRadius * this->Spacing);
-    execution.For(0, this->Owned,
-      [&](std::int64_t b, std::int64_t e) { this->CollectNeighbors(grid, b, e); });
     std::copy(this->X.begin(), this->X.end(), this->Anchor.begin());
+    this->AnchorGrid.reset(new PointGrid(
+      this->Anchor.data(), static_cast<PointGrid::Index>(this->N), ListRadius * this->Spacing));
+    execution.For(0, this->Owned,
+      [&](std::int64_t b, std::int64_t e) { this->CollectNeighbors(*this->AnchorGrid, b, e); });
   }
 
-  // Whether a pair missing from the lists can be in contact now: such a pair was farther
-  // apart than the list radius L at the anchors, so it is closer than the contact radius
-  // c only if its two samples moved by L - c together. The lists are rebuilt before that
-  // (without it, samples drifting over a long refinement met unlisted neighbours: on the
-  // dragon at 219k points, 48 iterations left a flat pair at 0.70 s).
-  bool ListsStale() const
+  // Keeps every pair in contact listed by both its samples (owned ones). A pair missing
+  // from the lists was farther apart than the list radius L at the anchors, so it is
+  // closer than the contact radius c now only if its samples moved by L - c together:
+  // only the samples that moved at least L - c - (the largest move) can be in one. Those
+  // few (3 of 200,000 on the dragon when it first happens) are searched in the anchors'
+  // grid; when one is in contact with a sample that the lists of the pair lack, or they
+  // are many, the lists are rebuilt. Without it, samples drifting over a long refinement met
+  // unlisted neighbours (the dragon at 219k points, 48 iterations: a flat pair at 0.70 s).
+  // Sequential: deterministic.
+  void CoverFarMoves(const Execution& execution)
   {
-    double moved = 0.0;
+    const double c = Contact * this->Spacing, margin = (ListRadius - Contact) * this->Spacing;
+    std::vector<double> moved(static_cast<std::size_t>(this->N));
+    double largest = 0.0;
     for (std::int64_t i = 0; i < this->N; ++i)
     {
       const double* p = &this->X[3 * i];
       const double* a = &this->Anchor[3 * i];
-      moved = std::max(moved,
+      moved[i] = std::sqrt(
         (p[0] - a[0]) * (p[0] - a[0]) + (p[1] - a[1]) * (p[1] - a[1]) + (p[2] - a[2]) * (p[2] - a[2]));
+      largest = std::max(largest, moved[i]);
     }
-    return 2.0 * std::sqrt(moved) >= (ListRadius - Contact) * this->Spacing;
+    if (2.0 * largest < margin)
+    {
+      return;
+    }
+    std::vector<std::int64_t> far;
+    for (std::int64_t i = 0; i < this->N && far.size() * 16 <= static_cast<std::size_t>(this->N); ++i)
+    {
+      if (moved[i] + largest >= margin)
+      {
+        far.push_back(i);
+      }
+    }
+    if (far.size() * 16 > static_cast<std::size_t>(this->N))
+    {
+      this->BuildLists(execution);
+      return;
+    }
+    std::vector<std::pair<double, PointGrid::Index>> near;
+    for (const std::int64_t f : far)
+    {
+      // A sample now within c of f has its anchor within c + largest of f.
+      near.clear();
+      this->AnchorGrid->CollectWithinRadius(
+        &this->X[3 * f], static_cast<PointGrid::Index>(f), c + largest, near);
+      for (const auto& hit : near)
+      {
+        const std::int64_t j = hit.second;
+        const double* p = &this->X[3 * f];
+        const double* q = &this->X[3 * j];
+        const double d2 =
+          (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+        if (d2 < c * c && !(this->List(f, j) && this->List(j, f)))
+        {
+          this->BuildLists(execution); // an addition could overflow a list: start afresh
+          return;
+        }
+      }
+    }
+  }
+
+  // Whether sample a's list holds b (always true for a ghost a: ghosts have no list).
+  bool List(std::int64_t a, std::int64_t b) const
+  {
+    if (a >= this->Owned)
+    {
+      return true;
+    }
+    const PointGrid::Index* row = &this->Neighbors[a * ListCap];
+    return std::find(row, row + this->Count[a], static_cast<PointGrid::Index>(b)) != row + this->Count[a];
   }
 
   void CollectNeighbors(const PointGrid& grid, std::int64_t begin, std::int64_t end)
@@ -311,9 +367,9 @@ struct Refinement
   // first when stale; the second half are repair iterations, header step 3).
   void Iterate(const Execution& execution, int it, int iterations)
   {
-    if (it > 0 && this->ListsStale()) // local: needs no other rank
+    if (it > 0)
     {
-      this->BuildLists(execution);
+      this->CoverFarMoves(execution); // local: needs no other rank
     }
     const bool repair = it >= iterations - iterations / 2;
     const double r = (repair ? RepairContact : Contact) * this->Spacing;
