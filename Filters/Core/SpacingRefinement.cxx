@@ -172,6 +172,7 @@ struct Refinement
   LargeVector<double> X, Previous, Next;
   LargeVector<double> Anchor; // the positions the neighbour lists were built on
   std::unique_ptr<PointGrid> AnchorGrid;
+  std::vector<float> Moved; // CoverFarMoves' scratch: each sample's distance from its anchor
 
   Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
     : Soup(soup)
@@ -204,26 +205,33 @@ struct Refinement
 
   // Keeps every pair in contact listed by both its samples (owned ones). A pair missing
   // from the lists was farther apart than the list radius L at the anchors, so it is
-  // closer than the contact radius c now only if its samples moved by L - c together:
-  // only the samples that moved at least L - c - (the largest move) can be in one. Those
-  // few (3 of 200,000 on the dragon when it first happens) are searched in the anchors'
-  // grid; when one is in contact with a sample that the lists of the pair lack, or they
-  // are many, the lists are rebuilt. Without it, samples drifting over a long refinement met
+  // closer than the contact radius c now only if its samples moved by L - c together,
+  // one of them by (L - c) / 2 at least. Those few (a handful of 200,000 on the dragon)
+  // are searched in the anchors' grid; when one is in contact with a sample that the
+  // lists of the pair lack, or they are many, the lists are rebuilt. Without it, samples drifting over a long refinement met
   // unlisted neighbours (the dragon at 219k points, 48 iterations: a flat pair at 0.70 s).
   // Sequential: deterministic.
   void CoverFarMoves(const Execution& execution)
   {
     const double c = Contact * this->Spacing, margin = (ListRadius - Contact) * this->Spacing;
-    std::vector<double> moved(static_cast<std::size_t>(this->N));
-    double largest = 0.0;
-    for (std::int64_t i = 0; i < this->N; ++i)
+    if (this->N == 0)
     {
-      const double* p = &this->X[3 * i];
-      const double* a = &this->Anchor[3 * i];
-      moved[i] = std::sqrt(
-        (p[0] - a[0]) * (p[0] - a[0]) + (p[1] - a[1]) * (p[1] - a[1]) + (p[2] - a[2]) * (p[2] - a[2]));
-      largest = std::max(largest, moved[i]);
+      return; // a rank without samples or ghosts
     }
+    std::vector<float>& moved = this->Moved;
+    moved.resize(static_cast<std::size_t>(this->N));
+    execution.For(0, this->N, [this, &moved](std::int64_t b, std::int64_t e) {
+      for (std::int64_t i = b; i < e; ++i)
+      {
+        const double* p = &this->X[3 * i];
+        const double* a = &this->Anchor[3 * i];
+        // Rounded up: the bounds below stay bounds.
+        moved[i] = std::nextafter(static_cast<float>(std::sqrt((p[0] - a[0]) * (p[0] - a[0]) +
+                                    (p[1] - a[1]) * (p[1] - a[1]) + (p[2] - a[2]) * (p[2] - a[2]))),
+          HUGE_VALF);
+      }
+    });
+    const double largest = *std::max_element(moved.begin(), moved.end());
     if (2.0 * largest < margin)
     {
       return;
@@ -231,7 +239,7 @@ struct Refinement
     std::vector<std::int64_t> far;
     for (std::int64_t i = 0; i < this->N && far.size() * 16 <= static_cast<std::size_t>(this->N); ++i)
     {
-      if (moved[i] + largest >= margin)
+      if (2.0 * moved[i] >= margin)
       {
         far.push_back(i);
       }
