@@ -522,11 +522,14 @@
         command="SetComputeVolume" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Volume preservation error: the reference's volume (exact for a closed,
-          consistently oriented mesh; else a generalized-winding-number estimate of its
-          triangles or of its SOLT) against the winding-number volume of the result's SOLT.
-          Columns ReferenceVolume, ResultVolume, VolumeError (percent), VolumeAmbiguity
-          (percent of the volume in cells with an unclear winding number: large for open
-          surfaces, where the volume means little), ReferenceVolumeExact.</Documentation>
+          consistently oriented mesh, also with small holes closed by fans; else a
+          generalized-winding-number estimate of its triangles or of its SOLT) against the
+          volume of the result's SOLT (its winding number's integral once closed up, or the
+          grid estimate when the closing adds more than 5% of its area or the reference's
+          volume came from the grid). Columns ReferenceVolume, ResultVolume, VolumeError
+          (percent), VolumeAmbiguity (percent: of the volume in cells with an unclear winding
+          number, or of the area a closing added; large for open surfaces, where the volume
+          means little), ReferenceVolumeExact.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="VolumeResolution" label="Volume Resolution"
         command="SetVolumeResolution" number_of_elements="1" default_values="64"
