@@ -208,8 +208,9 @@ struct Refinement
   // closer than the contact radius c now only if its samples moved by L - c together,
   // one of them by (L - c) / 2 at least. Those few (a handful of 200,000 on the dragon)
   // are searched in the anchors' grid; when one is in contact with a sample that the
-  // lists of the pair lack, or they are many, the lists are rebuilt. Without it, samples drifting over a long refinement met
-  // unlisted neighbours (the dragon at 219k points, 48 iterations: a flat pair at 0.70 s).
+  // lists of the pair lack, or they are many, the lists are rebuilt. Without it, samples
+  // drifting over a long refinement met unlisted neighbours (the dragon at 219k points,
+  // 48 iterations: a flat pair at 0.70 s).
   // Sequential: deterministic.
   void CoverFarMoves(const Execution& execution)
   {
@@ -265,7 +266,7 @@ struct Refinement
           (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
         if (d2 < c * c && !(this->List(f, j) && this->List(j, f)))
         {
-          this->BuildLists(execution); // an addition could overflow a list: start afresh
+          this->BuildLists(execution);
           return;
         }
       }
@@ -388,11 +389,11 @@ struct Refinement
     });
   }
 
-  // The exact smallest pair distance (before Finish: the samples still hold the
-  // positions the lists were built on). A pair in no list was farther than the list
-  // radius L at the start, so it is closer than the lists' smallest distance m now only
-  // if its two samples moved by more than L - m together, one of them by more than
-  // (L - m) / 2: those samples, and those whose list was truncated, are searched exactly.
+  // The exact smallest pair distance (before Finish). A pair in no list was farther than
+  // the list radius L at the anchors (the positions the lists were built on), so it is
+  // closer than the lists' smallest distance m now only if its two samples moved by more
+  // than L - m together, one of them by more than (L - m) / 2: those samples, and those
+  // whose list was truncated, are searched exactly.
   double SmallestDistance() const
   {
     auto distance2 = [](const double* a, const double* b) {

@@ -6,8 +6,11 @@
  * closest pairs. VTK-free.
  *
  * With s the hexagonal spacing of the target density, sqrt(2 A / (sqrt 3 N)):
- *  1. The neighbours of every sample within 1.6 s are listed once (at most 24, nearest
- *     first), and a unit normal is kept per sample (its triangle's).
+ *  1. The neighbours of every sample within 1.6 s are listed (at most 24, nearest
+ *     first), and a unit normal is kept per sample (its triangle's). Before each later
+ *     iteration, the samples that moved at least 0.34 s since the lists (one of any
+ *     unlisted pair that came within 0.92 s must have) are checked against the others;
+ *     the lists are built again when such a pair exists, so no contact goes unseen.
  *  2. Repulsion iterations (Jacobi style: an iteration reads the previous positions
  *     only): sample i moves within its tangent plane (normal n_i) by
  *       m_i = 0.5 sqrt(2 / k_i) sum_j (sqrt(r^2 - h_ij^2) - t_ij) v_ij + 0.4 (x_i - x_i^prev)
