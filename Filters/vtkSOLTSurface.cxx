@@ -591,7 +591,8 @@ void vtkSOLTSurface::ResetResults()
 {
   this->NeighborsTime = this->TangentPlaneTime = this->FanTime = this->MergeTime =
     this->OrientationTime = this->EffectiveRadius = this->DenoiseTime = this->OrderTime = 0.0;
-  this->OutlierTime = 0.0;
+  this->OutlierTime = this->PartitionTime = this->HaloTime = 0.0;
+  this->NumberOfOwnedPoints = this->NumberOfHaloPoints = 0;
   this->NumberOfOutliers = this->NumberOfRejectedTriangles = 0;
   this->OutlierMedianSpread = 0.0;
   this->CloudIsVolume = false;

@@ -286,6 +286,18 @@ public:
   vtkGetMacro(OrientationTime, double);
   ///@}
 
+  ///@{
+  /// Figures of the last distributed run on this rank (0 otherwise): PartitionTime moves
+  /// the points to their ranks in the global spatial order, HaloTime gathers the ghost
+  /// points of every stage's reach (both wall-clock seconds, collective waits included),
+  /// NumberOfHaloPoints is how many ghost copies of other ranks' points the rank's part
+  /// holds besides its NumberOfOwnedPoints.
+  vtkGetMacro(PartitionTime, double);
+  vtkGetMacro(HaloTime, double);
+  vtkGetMacro(NumberOfOwnedPoints, vtkIdType);
+  vtkGetMacro(NumberOfHaloPoints, vtkIdType);
+  ///@}
+
   /// The radius used by the last execution in radius mode (after the automatic choice).
   vtkGetMacro(EffectiveRadius, double);
 
@@ -347,6 +359,10 @@ protected:
   double OrientationTime = 0.0;
   double EffectiveRadius = 0.0;
   double OutlierTime = 0.0;
+  double PartitionTime = 0.0;
+  double HaloTime = 0.0;
+  vtkIdType NumberOfOwnedPoints = 0;
+  vtkIdType NumberOfHaloPoints = 0;
   vtkIdType NumberOfOutliers = 0;
   vtkIdType NumberOfRejectedTriangles = 0;
 

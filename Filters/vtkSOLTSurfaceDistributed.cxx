@@ -8,6 +8,7 @@
 #include "Core/DistributedPoints.h"
 #include "Core/LocalTriangulation.h"
 #include "Core/OutlierDetection.h"
+#include "Core/Stopwatch.h"
 
 #include "SOLTControllerCommunicator.h"
 #include "SOLTDistributedOrientation.h"
@@ -318,8 +319,11 @@ int vtkSOLTSurface::RequestDistributed(
   const std::vector<std::uint8_t> records = PackRecords(input->GetPointData(), layout, ids);
 
   // 2. One global spatial order, a range of it per rank.
-  if (!solt::PartitionInSpatialOrder(comm, xyz.data(), static_cast<std::int64_t>(ids.size()),
-        cloud, execution, records.data(), layout.Size))
+  solt::Stopwatch clock;
+  const bool partitioned = solt::PartitionInSpatialOrder(comm, xyz.data(), static_cast<std::int64_t>(ids.size()),
+        cloud, execution, records.data(), layout.Size);
+  this->PartitionTime = clock.Seconds();
+  if (!partitioned)
   {
     vtkErrorMacro("The distributed partition of the points failed or was aborted.");
     return 1;
@@ -554,7 +558,12 @@ int vtkSOLTSurface::RunDistributedPart(solt::Communicator& comm,
   options.Radius = radiusMode ? radius : 0.0;
   options.ReverseNeighbors = true; // their fans name owned points
   solt::HaloCloud halo;
-  if (!solt::GatherHalo(comm, cloud, options, halo))
+  solt::Stopwatch clock;
+  const bool gathered = solt::GatherHalo(comm, cloud, options, halo);
+  this->HaloTime = clock.Seconds();
+  this->NumberOfOwnedPoints = static_cast<vtkIdType>(halo.NumberOfOwned);
+  this->NumberOfHaloPoints = static_cast<vtkIdType>(halo.GetNumberOfPoints() - halo.NumberOfOwned);
+  if (!gathered)
   {
     vtkErrorMacro("The exchange of the ghost points failed or was aborted.");
     return 1;

@@ -79,6 +79,16 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   solt_add_mpi_tests(SOLTSurface SOLTSurfaceMPITest 2 3 4)
   solt_add_mpi_tests(Distributed SOLTDistributedMPITest 1 2 3 4)
   solt_add_mpi_tests(BlueNoiseResampler SOLTBlueNoiseMPITest 2 3 4)
+  # The distributed benchmark (scripts/benchmark-distributed.sh) on the bundled kitten:
+  # its table has the one-rank rows, identical to one process, and the two-rank row.
+  if (NOT SOLT_ENABLE_SANITIZERS)
+    add_test(NAME Benchmark.DistributedSmoke
+      COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/benchmark-distributed.sh" --repeat 1
+        --target 2000 --build "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/Data/kitten.ply")
+    set_tests_properties(Benchmark.DistributedSmoke PROPERTIES LABELS "benchmark;mpi"
+      PROCESSORS 2 TIMEOUT 300 PASS_REGULAR_EXPRESSION
+      "\\| 1 x 1 \\|[^\n]*\\| 2000 of 2000 \\|[^\n]*\n\\| 2 x 1 \\| [0-9.]+ \\| [0-9.]+ \\|[^\n]* of 2000 \\|")
+  endif ()
 endif ()
 
 # Feature detection, feature distance field, feature-aware resampling.

@@ -7,9 +7,9 @@
 // borders too) against the one-process one, uniformity and coverage. Exit status 0 on
 // every rank when every check passes.
 //
-// With arguments `cloud.ply target` it measures instead (no checks): SOLT Surface and the
-// resampler on the cloud split over the ranks, against one process on rank 0, and prints
-// the figures of docs/design/distributed.md.
+// With arguments `cloud.ply target [threads per rank]` it measures instead (no checks):
+// SOLT Surface and the resampler on the cloud split over the ranks, against one process on
+// rank 0, and prints the figures of docs/design/distributed.md.
 #include "AnalyticShapes.h"
 #include "SOLTControllerCommunicator.h"
 #include "Stopwatch.h"
@@ -28,6 +28,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
@@ -349,7 +350,29 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
   CompareOne(comm, controller, single, mine, "distributed SOLT of a torus", modes[0], 4000);
 }
 
-// The figures on a real cloud (docs/design/distributed.md).
+// This process's peak resident memory (VmHWM), in MB; 0 where /proc is not readable.
+double PeakMegabytes()
+{
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  char line[256];
+  double kb = 0.0;
+  while (f && std::fgets(line, sizeof(line), f))
+  {
+    if (std::sscanf(line, "VmHWM: %lf", &kb) == 1)
+    {
+      break;
+    }
+  }
+  if (f)
+  {
+    std::fclose(f);
+  }
+  return kb / 1024.0;
+}
+
+// The figures on a real cloud (docs/design/distributed.md, scripts/benchmark-distributed.sh):
+// every rank keeps every size-th point, SOLT Surface and the resampler run over all ranks,
+// then rank 0 runs both alone for the comparison. Times are the slowest rank's.
 void MeasureCloud(SOLTControllerCommunicator& comm, vtkMultiProcessController* controller,
   const char* file, vtkIdType target)
 {
@@ -358,12 +381,37 @@ void MeasureCloud(SOLTControllerCommunicator& comm, vtkMultiProcessController* c
   reader->SetFileName(file);
   reader->Update();
   vtkPoints* all = reader->GetOutput()->GetPoints();
+  if (!all || all->GetNumberOfPoints() == 0)
+  {
+    Check(false, std::string("no points in ") + file);
+    return;
+  }
+  auto cloud = CloudPiece(all, size, me);
+  double together = 0.0; // the ranks start the clock together
+  comm.AllReduce(&together, 1, solt::Reduction::Max);
   solt::Stopwatch clock;
-  auto surface = Surface(controller, CloudPiece(all, size, me), me, size);
+  vtkNew<vtkSOLTSurface> solt;
+  solt->SetController(controller);
+  solt->SetInputData(cloud);
+  solt->UpdatePiece(me, size, 0);
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->ShallowCopy(solt->GetOutput());
   const double soltSeconds = clock.Seconds();
   clock = solt::Stopwatch();
-  auto out = Run(controller, surface, Modes(0.0)[0], target, me, size);
+  vtkNew<vtkBlueNoiseResampler> resampler;
+  resampler->SetController(controller);
+  resampler->SetTargetNumberOfPoints(target);
+  resampler->SetInputData(surface);
+  resampler->UpdatePiece(me, size, 0);
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(resampler->GetOutput());
   const double resampleSeconds = clock.Seconds();
+  double slowest[] = { soltSeconds, solt->GetPartitionTime(), solt->GetHaloTime(),
+    resampleSeconds, resampler->GetCandidateTime(), resampler->GetEliminationTime(),
+    resampler->GetRefinementTime(), PeakMegabytes() };
+  std::int64_t counts[] = { solt->GetNumberOfOwnedPoints(), solt->GetNumberOfHaloPoints() };
+  comm.AllReduce(slowest, 8, solt::Reduction::Max);
+  comm.AllReduce(counts, 2, solt::Reduction::Sum);
   Figures got = Gather(comm, out);
   if (me != 0)
   {
@@ -383,6 +431,14 @@ void MeasureCloud(SOLTControllerCommunicator& comm, vtkMultiProcessController* c
     size, got.Points.size(), one.Points.size(), common.size(), got.Smallest, one.Smallest,
     got.Uniformity, one.Uniformity, got.Coverage, one.Coverage, got.Reported,
     static_cast<long long>(got.Duplicates), soltSeconds, resampleSeconds);
+  // One line for scripts/benchmark-distributed.sh (the slowest rank's figures).
+  std::printf("figures ranks=%d solt_s=%.3f partition_s=%.3f halo_s=%.3f owned=%lld "
+              "halo_points=%lld resample_s=%.3f candidates_s=%.3f elimination_s=%.3f "
+              "refinement_s=%.3f peak_mb=%.0f identical=%zu points=%zu uniformity=%.2f "
+              "uniformity_one=%.2f\n",
+    size, slowest[0], slowest[1], slowest[2], static_cast<long long>(counts[0]),
+    static_cast<long long>(counts[1]), slowest[3], slowest[4], slowest[5], slowest[6],
+    slowest[7], common.size(), got.Points.size(), got.Uniformity, one.Uniformity);
 }
 } // namespace
 
@@ -394,6 +450,10 @@ int main(int argc, char* argv[])
     SOLTControllerCommunicator comm(controller);
     if (argc >= 3)
     {
+      if (argc >= 4)
+      {
+        vtkSMPTools::Initialize(std::atoi(argv[3])); // threads per rank
+      }
       MeasureCloud(comm, controller, argv[1], std::atoll(argv[2]));
     }
     else
