@@ -109,9 +109,10 @@
  * the target is split by weighted area (global sums), the count mode's distance search,
  * elimination and spacing refinement and the distance mode's elimination read a halo of
  * the other ranks' candidates and samples through the controller, so that the count is
- * exact and no pair across a piece border is closer than the elimination allows. RANDOM
- * mode splits the count by area; FARTHEST_POINT and FeatureAware sample each piece on its
- * own with its area's share of the target (a warning says so); relaxation is not applied.
+ * exact and no pair across a piece border is closer than the elimination allows; the
+ * relaxation pushes each rank's samples with the other ranks' nearby samples as ghosts.
+ * RANDOM mode splits the count by area; FARTHEST_POINT and FeatureAware sample each piece
+ * on its own with its area's share of the target (a warning says so).
  * `MinimumDistance` is the whole output's. Design and figures: docs/design/distributed.md.
  *
  * Design notes and measurements: docs/design/resampling.md.
@@ -371,6 +372,8 @@ private:
     const solt::Execution& execution, solt::SamplingResult& result);
   bool RefineDistributed(solt::Communicator& comm, const solt::TriangleSoup& soup, double area,
     const solt::Execution& execution, solt::SampleSet& samples);
+  bool RelaxDistributed(solt::Communicator& comm, const solt::TriangleSoup& soup, double area,
+    const solt::Execution& execution, solt::SamplingResult& result);
   void WriteOutput(vtkPolyData* input, const SOLTPolyDataSoup& gathered,
     const solt::SamplingResult& result, const std::vector<solt::AttributeKind>& kinds,
     vtkPolyData* output);

@@ -10,6 +10,7 @@
 #include "Core/SampleElimination.h"
 #include "Core/Sampler.h"
 #include "Core/SpacingRefinement.h"
+#include "Core/SurfaceRelaxation.h"
 #include "Core/Stopwatch.h"
 
 #include "SOLTControllerCommunicator.h"
@@ -191,66 +192,147 @@ bool vtkBlueNoiseResampler::SampleDistanceDistributed(solt::Communicator& comm,
 }
 
 //------------------------------------------------------------------------------
-bool vtkBlueNoiseResampler::RefineDistributed(solt::Communicator& comm,
-  const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
-  solt::SampleSet& samples)
+namespace
+{
+// The ghost copies of the other ranks' samples within a radius of this rank's, and their
+// refresh after the samples moved (both collective).
+class SampleGhosts
+{
+public:
+  /// The ghosts of the n `samples` (the soup's frame, centre `center`) within `radius`.
+  bool Build(solt::Communicator& comm, const solt::SampleSet& samples, const double* center,
+    double radius)
+  {
+    this->N = samples.GetNumberOfSamples();
+    this->Center = center;
+    const std::vector<double> xyz = GlobalPositions(samples.Positions.data(), this->N, center);
+    if (!solt::BuildSampleHalo(comm, xyz.data(), this->N, radius, false, this->Halo))
+    {
+      return false;
+    }
+    for (std::int64_t h = 0; h < this->Halo.GetNumberOfPoints(); ++h)
+    {
+      if (!this->Halo.IsOwned(h))
+      {
+        this->Index.push_back(h);
+        for (int c = 0; c < 3; ++c)
+        {
+          this->Positions.push_back(this->Halo.Halo.XYZ[3 * h + c] - center[c]);
+        }
+      }
+    }
+    this->ByHalo.resize(3 * static_cast<std::size_t>(this->Halo.GetNumberOfPoints()));
+    return true;
+  }
+
+  /// positions: the owned samples' new positions, then the ghosts' (overwritten with their
+  /// owners' new ones).
+  bool Refresh(solt::Communicator& comm, double* positions)
+  {
+    for (std::int64_t i = 0; i < this->N; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->ByHalo[3 * this->Halo.OwnedIndex[i] + c] = positions[3 * i + c] + this->Center[c];
+      }
+    }
+    if (!this->Halo.Ghosts.Refresh(comm, this->ByHalo.data(), 3))
+    {
+      return false;
+    }
+    for (std::size_t k = 0; k < this->Index.size(); ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        positions[3 * (this->N + k) + c] = this->ByHalo[3 * this->Index[k] + c] - this->Center[c];
+      }
+    }
+    return true;
+  }
+
+  solt::LargeVector<double> Positions; ///< the ghosts' positions, in the soup's frame
+
+private:
+  std::int64_t N = 0;
+  const double* Center = nullptr;
+  solt::SampleHalo Halo;
+  std::vector<std::int64_t> Index; // halo index of ghost k
+  std::vector<double> ByHalo;
+};
+
+// The hexagonal spacing of all ranks' samples on the whole area (0: fewer than 2 or no
+// area); false when the reduction failed.
+bool WholeSpacing(solt::Communicator& comm, const solt::SampleSet& samples, double area, double* s)
 {
   std::int64_t total = samples.GetNumberOfSamples();
   if (!comm.AllReduce(&total, 1, solt::Reduction::Sum))
   {
     return false;
   }
-  if (total < 2 || !(area > 0.0))
-  {
-    return true;
-  }
+  *s = total < 2 || !(area > 0.0)
+    ? 0.0
+    : std::sqrt(2.0 * area / (std::sqrt(3.0) * static_cast<double>(total)));
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::RefineDistributed(solt::Communicator& comm,
+  const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
+  solt::SampleSet& samples)
+{
   // The spacing of the whole target; ghosts: the other ranks' samples within the
   // refinement's list radius (1.6 spacings) of the owned ones.
-  const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * static_cast<double>(total)));
-  const std::int64_t n = samples.GetNumberOfSamples();
-  const std::vector<double> xyz = GlobalPositions(samples.Positions.data(), n, soup.Center);
-  solt::SampleHalo halo;
-  if (!solt::BuildSampleHalo(comm, xyz.data(), n, 1.6 * s * (1.0 + 1e-6), false, halo))
+  double s = 0.0;
+  SampleGhosts ghosts;
+  if (!WholeSpacing(comm, samples, area, &s))
   {
     return false;
   }
-  std::vector<std::int64_t> ghostIndex; // halo index of ghost k
-  solt::LargeVector<double> ghosts;
-  for (std::int64_t h = 0; h < halo.GetNumberOfPoints(); ++h)
+  if (!(s > 0.0))
   {
-    if (!halo.IsOwned(h))
-    {
-      ghostIndex.push_back(h);
-      for (int c = 0; c < 3; ++c)
-      {
-        ghosts.push_back(halo.Halo.XYZ[3 * h + c] - soup.Center[c]);
-      }
-    }
-  }
-  std::vector<double> byHalo(3 * static_cast<std::size_t>(halo.GetNumberOfPoints()));
-  auto refresh = [&](double* positions) {
-    for (std::int64_t i = 0; i < n; ++i)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        byHalo[3 * halo.OwnedIndex[i] + c] = positions[3 * i + c] + soup.Center[c];
-      }
-    }
-    if (!halo.Ghosts.Refresh(comm, byHalo.data(), 3))
-    {
-      return false;
-    }
-    for (std::size_t k = 0; k < ghostIndex.size(); ++k)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        positions[3 * (n + k) + c] = byHalo[3 * ghostIndex[k] + c] - soup.Center[c];
-      }
-    }
     return true;
-  };
+  }
+  if (!ghosts.Build(comm, samples, soup.Center, 1.6 * s * (1.0 + 1e-6)))
+  {
+    return false;
+  }
   return solt::RefineSpacingWithGhosts(soup, s, this->RefinementIterations, execution, samples,
-    ghosts, refresh, 0.6, 0.7);
+    ghosts.Positions, [&](double* positions) { return ghosts.Refresh(comm, positions); }, 0.6, 0.7);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::RelaxDistributed(solt::Communicator& comm,
+  const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
+  solt::SamplingResult& result)
+{
+  // As one process: not in distance mode (it could break the distance) nor with features.
+  const bool relax = this->RelaxationIterations > 0 &&
+    this->SamplingMode != BLUE_NOISE_DISTANCE && !this->GetSamplingParameters().FeatureAware;
+  if (this->RelaxationIterations > 0 && !relax && comm.GetRank() == 0)
+  {
+    vtkWarningMacro("RelaxationIterations is ignored in BLUE_NOISE_DISTANCE mode and with "
+                    "FeatureAware.");
+  }
+  double s = 0.0;
+  if (!relax)
+  {
+    return true;
+  }
+  solt::Stopwatch clock;
+  // Ghosts within 1.6 spacings: the contact distance (0.95) plus what the samples move.
+  SampleGhosts ghosts;
+  if (!WholeSpacing(comm, result.Samples, area, &s) ||
+    (s > 0.0 && !ghosts.Build(comm, result.Samples, soup.Center, 1.6 * s)))
+  {
+    return false;
+  }
+  const bool ok = !(s > 0.0) ||
+    solt::RelaxSamplesWithGhosts(soup, s, this->RelaxationIterations, execution, result.Samples,
+      ghosts.Positions, [&](double* positions) { return ghosts.Refresh(comm, positions); }, 0.7,
+      0.9);
+  this->RelaxationTime = clock.Seconds();
+  return ok;
 }
 
 //------------------------------------------------------------------------------
@@ -358,13 +440,10 @@ int vtkBlueNoiseResampler::RequestDistributed(vtkPolyData* input, vtkPolyData* o
   solt::SamplingResult result;
   const bool ok =
     this->SampleDistributed(comm, gathered, surface.get(), areas, execution, result);
-  if (!Agree(comm, ok))
+  if (!Agree(comm, ok) ||
+    !Agree(comm, this->RelaxDistributed(comm, gathered.Soup, area, execution, result)))
   {
     return 1;
-  }
-  if (this->RelaxationIterations > 0 && me == 0)
-  {
-    vtkWarningMacro("RelaxationIterations is not applied in a distributed run.");
   }
   // 4. The smallest distance of the whole output, then this piece's points.
   const std::int64_t n = result.Samples.GetNumberOfSamples();

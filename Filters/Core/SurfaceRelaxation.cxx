@@ -17,6 +17,11 @@ SurfaceRelaxation::SurfaceRelaxation(double* samples, std::int64_t* triangle, In
 {
 }
 
+void SurfaceRelaxation::SetNumberOfMovedSamples(Index moved)
+{
+  this->Moved = std::min(moved, this->N);
+}
+
 SurfaceRelaxation::~SurfaceRelaxation() = default;
 
 void SurfaceRelaxation::BeginIteration()
@@ -34,7 +39,7 @@ void SurfaceRelaxation::Move(Index begin, Index end)
   constexpr int Cap = 64;
   Index ids[Cap];
   std::vector<std::pair<double, Index>> scratch;
-  for (Index i = begin; i < end; ++i)
+  for (Index i = begin; i < std::min(end, this->Moved); ++i)
   {
     const double* x = this->Previous.data() + 3 * static_cast<std::size_t>(i);
     bool truncated;
@@ -108,6 +113,62 @@ void ProjectedBarycentric(const double* q, const double* a, const double* b, con
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The samples' barycentric weights on their (new) triangles.
+void Reweigh(const TriangleSoup& soup, const Execution& execution, SampleSet& samples)
+{
+  execution.For(0, samples.GetNumberOfSamples(), [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const auto* v = soup.Triangle(samples.Triangle[i]);
+      ProjectedBarycentric(&samples.Positions[3 * i], soup.Point(v[0]), soup.Point(v[1]),
+        soup.Point(v[2]), &samples.Barycentric[3 * i]);
+    }
+  });
+}
+} // namespace
+
+bool RelaxSamplesWithGhosts(const TriangleSoup& soup, double spacing, int iterations,
+  const Execution& execution, SampleSet& samples, const LargeVector<double>& ghosts,
+  const std::function<bool(double*)>& refresh, double p0, double p1)
+{
+  const std::int64_t owned = samples.GetNumberOfSamples();
+  const std::int64_t n = owned + static_cast<std::int64_t>(ghosts.size() / 3);
+  if (iterations <= 0 || !(spacing > 0.0))
+  {
+    return true;
+  }
+  LargeVector<double> positions(samples.Positions.begin(), samples.Positions.end());
+  positions.insert(positions.end(), ghosts.begin(), ghosts.end());
+  std::vector<std::int64_t> triangle(samples.Triangle.begin(), samples.Triangle.end());
+  triangle.resize(static_cast<std::size_t>(n), -1);
+  TriangleGrid surface(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
+  SurfaceRelaxation relax(positions.data(), triangle.data(),
+    static_cast<SurfaceRelaxation::Index>(n), surface, spacing);
+  relax.SetNumberOfMovedSamples(static_cast<SurfaceRelaxation::Index>(owned));
+  bool ok = true;
+  for (int it = 0; it < iterations; ++it)
+  {
+    relax.BeginIteration();
+    // No abort inside: every rank must reach every refresh (a collective call).
+    execution.For(0, owned, [&](std::int64_t b, std::int64_t e) {
+      relax.Move(static_cast<SurfaceRelaxation::Index>(b), static_cast<SurfaceRelaxation::Index>(e));
+    });
+    relax.EndIteration();
+    ok = refresh(positions.data()) && ok;
+    execution.Report(p0 + (p1 - p0) * (it + 1) / iterations);
+  }
+  if (!ok)
+  {
+    return false;
+  }
+  std::copy_n(positions.begin(), 3 * owned, samples.Positions.begin());
+  std::copy_n(triangle.begin(), owned, samples.Triangle.begin());
+  Reweigh(soup, execution, samples);
+  return true;
+}
+
 bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
   const Execution& execution, SampleSet& samples, double p0, double p1)
 {
@@ -131,14 +192,7 @@ bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
   {
     return false;
   }
-  execution.For(0, n, [&](std::int64_t b, std::int64_t e) {
-    for (std::int64_t i = b; i < e; ++i)
-    {
-      const auto* v = soup.Triangle(samples.Triangle[i]);
-      ProjectedBarycentric(&samples.Positions[3 * i], soup.Point(v[0]), soup.Point(v[1]),
-        soup.Point(v[2]), &samples.Barycentric[3 * i]);
-    }
-  });
+  Reweigh(soup, execution, samples);
   return true;
 }
 } // namespace solt

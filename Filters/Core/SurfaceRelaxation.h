@@ -25,6 +25,7 @@
 #include "TriangleSoup.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 namespace solt
@@ -35,9 +36,14 @@ public:
   using Index = std::int32_t;
 
   /// samples: 3n positions, updated in place; triangle: n source-triangle ids, updated.
+  /// Move(begin, end) moves samples of [0, moved) only (default: all n); the others (the
+  /// ghost copies of another rank's samples) push but stay where they are.
   SurfaceRelaxation(double* samples, std::int64_t* triangle, Index n, const TriangleGrid& surface,
     double spacing);
   ~SurfaceRelaxation();
+
+  /// Only samples [0, moved) move (the default: all); see the constructor.
+  void SetNumberOfMovedSamples(Index moved);
 
   /// One iteration: BeginIteration (sequential), Move over all samples, EndIteration.
   void BeginIteration();
@@ -50,6 +56,7 @@ private:
   Index N;
   const TriangleGrid& Surface;
   double Spacing;
+  Index Moved = N;
   LargeVector<double> Previous;
   std::unique_ptr<PointGrid> Grid;
 };
@@ -60,6 +67,17 @@ private:
 /// Returns false when an abort was requested (the samples are then to be discarded).
 bool RelaxSamples(const TriangleSoup& soup, double area, int iterations,
   const Execution& execution, SampleSet& samples, double p0 = 0.6, double p1 = 0.9);
+
+/// RelaxSamples on one rank's samples among the ghost copies of the other ranks' samples
+/// near them (3 doubles each, in the soup's frame; the rank of a distributed run): the
+/// owned samples move, on this rank's triangles; after every iteration
+/// refresh(positions) (owned first, then the ghosts) must overwrite the ghosts' positions
+/// with their owners' new ones (collective: called on every iteration; false when the
+/// transport failed). `spacing` is the whole output's hexagonal spacing. Returns false on a
+/// failed refresh.
+bool RelaxSamplesWithGhosts(const TriangleSoup& soup, double spacing, int iterations,
+  const Execution& execution, SampleSet& samples, const LargeVector<double>& ghosts,
+  const std::function<bool(double*)>& refresh, double p0, double p1);
 
 /// Barycentric weights w of q (on or near triangle a, b, c) by projection, clamped to
 /// the triangle; (1, 0, 0) for a degenerate triangle.

@@ -200,6 +200,7 @@ std::vector<Mode> Modes(double distance)
       },
       false, distance },
     { "random", [](vtkBlueNoiseResampler* f) { f->SetSamplingModeToRandom(); }, true },
+    { "count, relaxed", [](vtkBlueNoiseResampler* f) { f->SetRelaxationIterations(10); }, true },
   };
 }
 
@@ -250,7 +251,8 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
   // The refinement walks a sample on its rank's triangles only: on compact pieces the
   // closest pair is within 3% of one process's (measured 1-2%), the elimination's within
   // 0.5%; pieces of scattered triangles hold the samples back more (docs/design/distributed.md).
-  const bool refined = mode.Name == "count";
+  // Relaxation moves the samples with the other ranks' samples as ghosts, as refinement.
+  const bool refined = mode.Name == "count" || mode.Name == "count, relaxed";
   const double pair = !compact ? 0.85 : refined ? 0.97 : 0.995;
   Check(got.Smallest >= pair * single.Smallest, what + ": no pair much closer than one process's");
   // Without the refinement the distance elimination's uniformity follows the candidates,
@@ -318,6 +320,16 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
   for (const Mode& mode : modes)
   {
     CompareOne(comm, controller, whole, sectors, "sphere in sectors", mode, target);
+  }
+  {
+    // The relaxation runs distributed: it moves the samples of every rank.
+    Figures plain = Gather(comm, Run(controller, sectors, modes[0], target, me, size));
+    Figures relaxed = Gather(comm, Run(controller, sectors, modes[4], target, me, size));
+    std::vector<std::array<double, 3>> a(plain.Points), b(relaxed.Points), common;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+    Check(common.size() < a.size() / 10, "the relaxation moves the samples of a distributed run");
   }
   auto scattered = Piece(sphere, [&](int t) { return t % size == me; });
   CompareOne(comm, controller, whole, scattered, "scattered triangles", modes[0], target, false);
