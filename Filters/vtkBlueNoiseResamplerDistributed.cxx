@@ -20,7 +20,9 @@
 #include "vtkCellArray.h"
 #include "vtkPolyData.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -86,6 +88,36 @@ void KeptSamples(const solt::SamplingInput* input, std::int64_t m, const solt::S
   {
     solt::RedrawCandidates(*input, true, m, ids, execution, samples);
   }
+}
+
+//------------------------------------------------------------------------------
+// The centre of the box of all ranks' finite points (input: null for a piece without
+// triangles), the frame every rank's soup uses. Collective.
+bool WholeBoxCentre(solt::Communicator& comm, vtkPolyData* input, double center[3])
+{
+  double box[6] = { HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL }; // lo, -hi
+  for (vtkIdType i = 0; input && i < input->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        box[c] = std::min(box[c], x[c]);
+        box[3 + c] = std::min(box[3 + c], -x[c]);
+      }
+    }
+  }
+  if (!comm.AllReduce(box, 6, solt::Reduction::Min))
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    center[c] = std::isfinite(box[c]) ? 0.5 * box[c] - 0.5 * box[3 + c] : 0.0;
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -260,6 +292,156 @@ private:
   std::vector<double> ByHalo;
 };
 
+// This rank's triangles and, after them, the other ranks' triangles within a band of
+// them (ghost triangles), so that a sample pushed across a piece border moves onto the
+// neighbour's triangles instead of stopping at the border; HandOver then gives each
+// sample that ended on a ghost triangle to that triangle's owner. The ranks' soups share
+// one centre (the whole surface's box centre), so a vertex two pieces share has the same
+// coordinates on both and the ghost triangles join the own ones at their shared vertices.
+class BorderTriangles
+{
+public:
+  /// soup: this rank's triangles (the frame shared by all ranks). Collective.
+  bool Build(solt::Communicator& comm, const solt::TriangleSoup& soup, double band)
+  {
+    this->Soup = soup;
+    this->Own = soup.GetNumberOfTriangles();
+    std::vector<double> centroids(3 * static_cast<std::size_t>(this->Own));
+    double reach = 0.0; // the largest centroid-vertex distance of all ranks' triangles
+    for (std::int64_t t = 0; t < this->Own; ++t)
+    {
+      const auto* v = soup.Triangle(t);
+      for (int c = 0; c < 3; ++c)
+      {
+        centroids[3 * t + c] =
+          (soup.Point(v[0])[c] + soup.Point(v[1])[c] + soup.Point(v[2])[c]) / 3.0 + soup.Center[c];
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        double d2 = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double d = soup.Point(v[k])[c] + soup.Center[c] - centroids[3 * t + c];
+          d2 += d * d;
+        }
+        reach = std::max(reach, std::sqrt(d2));
+      }
+    }
+    solt::SampleHalo halo;
+    if (!comm.AllReduce(&reach, 1, solt::Reduction::Max) ||
+      !solt::BuildSampleHalo(comm, centroids.data(), this->Own, band + 2.0 * reach, false, halo))
+    {
+      return false;
+    }
+    // The owners' vertices and local triangle ids, copied to their ghosts.
+    const std::int64_t nh = halo.GetNumberOfPoints();
+    std::vector<double> corners(9 * static_cast<std::size_t>(nh), 0.0);
+    std::vector<std::int64_t> local(static_cast<std::size_t>(nh), -1);
+    for (std::int64_t t = 0; t < this->Own; ++t)
+    {
+      const auto* v = soup.Triangle(t);
+      const std::int64_t h = halo.OwnedIndex[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        std::copy_n(soup.Point(v[k]), 3, &corners[9 * h + 3 * k]);
+      }
+      local[h] = t;
+    }
+    if (!halo.Ghosts.Refresh(comm, corners.data(), 9) || !halo.Ghosts.Refresh(comm, local.data()))
+    {
+      return false;
+    }
+    this->Join(halo, corners, local);
+    return true;
+  }
+
+  const solt::TriangleSoup& GetSoup() const { return this->Soup; }
+
+  /// Samples on a ghost triangle go to its owner, which appends them (in rank order) on
+  /// its own triangle. Collective.
+  bool HandOver(solt::Communicator& comm, solt::SampleSet& samples) const
+  {
+    std::vector<solt::Bytes> send(static_cast<std::size_t>(comm.GetSize())), received;
+    solt::SampleSet kept;
+    for (std::int64_t i = 0; i < samples.GetNumberOfSamples(); ++i)
+    {
+      const std::int64_t t = samples.Triangle[i];
+      if (t < this->Own)
+      {
+        kept.Append(&samples.Positions[3 * i], t, &samples.Barycentric[3 * i]);
+        continue;
+      }
+      const std::size_t g = static_cast<std::size_t>(t - this->Own);
+      solt::AppendBytes(send[this->GhostOwner[g]], this->GhostLocal[g]);
+      solt::AppendBytes(send[this->GhostOwner[g]], &samples.Positions[3 * i], 3);
+    }
+    if (!comm.Exchange(send, received))
+    {
+      return false;
+    }
+    for (const solt::Bytes& bytes : received)
+    {
+      solt::ByteReader reader(bytes);
+      for (std::size_t at = 0; at < bytes.size(); at += sizeof(std::int64_t) + 3 * sizeof(double))
+      {
+        const auto t = reader.Read<std::int64_t>();
+        double x[3], w[3];
+        for (double& c : x)
+        {
+          c = reader.Read<double>();
+        }
+        const auto* v = this->Soup.Triangle(t);
+        solt::ProjectedBarycentric(
+          x, this->Soup.Point(v[0]), this->Soup.Point(v[1]), this->Soup.Point(v[2]), w);
+        kept.Append(x, t, w);
+      }
+    }
+    samples = std::move(kept);
+    return true;
+  }
+
+private:
+  // Appends the ghost triangles, joined to the own ones at bit-identical vertices.
+  void Join(const solt::SampleHalo& halo, const std::vector<double>& corners,
+    const std::vector<std::int64_t>& local)
+  {
+    std::map<std::array<double, 3>, solt::TriangleSoup::Index> index;
+    for (solt::TriangleSoup::Index p = 0; p < this->Soup.GetNumberOfPoints(); ++p)
+    {
+      const double* x = this->Soup.Point(p);
+      index.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, p);
+    }
+    for (std::int64_t h = 0; h < halo.GetNumberOfPoints(); ++h)
+    {
+      if (halo.IsOwned(h))
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* x = &corners[9 * h + 3 * k];
+        const auto at = index.emplace(std::array<double, 3>{ x[0], x[1], x[2] },
+          this->Soup.GetNumberOfPoints());
+        if (at.second)
+        {
+          this->Soup.Points.insert(this->Soup.Points.end(), x, x + 3);
+        }
+        this->Soup.Triangles.push_back(at.first->second);
+      }
+      this->Soup.Weights.push_back(0.0);
+      this->Soup.Multiplicity.push_back(255);
+      this->Soup.SourceCell.push_back(-1);
+      this->GhostOwner.push_back(halo.Halo.Owner[h]);
+      this->GhostLocal.push_back(local[h]);
+    }
+  }
+
+  solt::TriangleSoup Soup;
+  std::int64_t Own = 0;
+  std::vector<std::int32_t> GhostOwner;
+  std::vector<std::int64_t> GhostLocal;
+};
+
 // The hexagonal spacing of all ranks' samples on the whole area (0: fewer than 2 or no
 // area); false when the reduction failed.
 bool WholeSpacing(solt::Communicator& comm, const solt::SampleSet& samples, double area, double* s)
@@ -293,12 +475,17 @@ bool vtkBlueNoiseResampler::RefineDistributed(solt::Communicator& comm,
   {
     return true;
   }
-  if (!ghosts.Build(comm, samples, soup.Center, 1.6 * s * (1.0 + 1e-6)))
+  // The samples walk onto the neighbours' triangles within 2 spacings of the border.
+  BorderTriangles border;
+  if (!ghosts.Build(comm, samples, soup.Center, 1.6 * s * (1.0 + 1e-6)) ||
+    !border.Build(comm, soup, 2.0 * s))
   {
     return false;
   }
-  return solt::RefineSpacingWithGhosts(soup, s, this->RefinementIterations, execution, samples,
-    ghosts.Positions, [&](double* positions) { return ghosts.Refresh(comm, positions); }, 0.6, 0.7);
+  const bool ok = solt::RefineSpacingWithGhosts(border.GetSoup(), s, this->RefinementIterations,
+    execution, samples, ghosts.Positions,
+    [&](double* positions) { return ghosts.Refresh(comm, positions); }, 0.6, 0.7);
+  return Agree(comm, ok) && border.HandOver(comm, samples);
 }
 
 //------------------------------------------------------------------------------
@@ -322,15 +509,20 @@ bool vtkBlueNoiseResampler::RelaxDistributed(solt::Communicator& comm,
   solt::Stopwatch clock;
   // Ghosts within 1.6 spacings: the contact distance (0.95) plus what the samples move.
   SampleGhosts ghosts;
+  BorderTriangles border;
   if (!WholeSpacing(comm, result.Samples, area, &s) ||
-    (s > 0.0 && !ghosts.Build(comm, result.Samples, soup.Center, 1.6 * s)))
+    (s > 0.0 &&
+      (!ghosts.Build(comm, result.Samples, soup.Center, 1.6 * s) ||
+        !border.Build(comm, soup, 2.0 * s))))
   {
     return false;
   }
   const bool ok = !(s > 0.0) ||
-    solt::RelaxSamplesWithGhosts(soup, s, this->RelaxationIterations, execution, result.Samples,
-      ghosts.Positions, [&](double* positions) { return ghosts.Refresh(comm, positions); }, 0.7,
-      0.9);
+    (Agree(comm,
+       solt::RelaxSamplesWithGhosts(border.GetSoup(), s, this->RelaxationIterations, execution,
+         result.Samples, ghosts.Positions,
+         [&](double* positions) { return ghosts.Refresh(comm, positions); }, 0.7, 0.9)) &&
+      border.HandOver(comm, result.Samples));
   this->RelaxationTime = clock.Seconds();
   return ok;
 }
@@ -397,9 +589,15 @@ int vtkBlueNoiseResampler::RequestDistributed(vtkPolyData* input, vtkPolyData* o
   }
   SOLTPolyDataSoup gathered;
   std::unique_ptr<solt::SurfaceSampler> surface;
+  double center[3];
+  if (!WholeBoxCentre(comm, hasPolys ? input : nullptr, center))
+  {
+    vtkErrorMacro("The exchange between the ranks failed.");
+    return 1;
+  }
   if (hasPolys)
   {
-    gathered.Gather(input, this->UseMultiplicityWeights);
+    gathered.Gather(input, this->UseMultiplicityWeights, center);
     if (gathered.SkippedTriangles > 0)
     {
       vtkWarningMacro(<< gathered.SkippedTriangles << " triangles with NaN or Inf vertices are skipped.");

@@ -11,6 +11,7 @@
 // SOLT Surface and the resampler on the cloud split over the ranks, against one process on
 // rank 0, and prints the figures of docs/design/distributed.md.
 #include "AnalyticShapes.h"
+#include "TestData.h"
 #include "SOLTControllerCommunicator.h"
 #include "Stopwatch.h"
 #include "vtkBlueNoiseResampler.h"
@@ -220,7 +221,7 @@ vtkSmartPointer<vtkPolyData> Run(vtkMultiProcessController* controller, vtkPolyD
 
 void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* controller,
   vtkPolyData* whole, vtkPolyData* piece, const std::string& split, const Mode& mode,
-  vtkIdType target, bool compact = true)
+  vtkIdType target, double pairFactor = 0.97)
 {
   const int size = comm.GetSize(), me = comm.GetRank();
   const std::string what = split + ", " + mode.Name + ", " + std::to_string(size) + " ranks";
@@ -248,17 +249,17 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
     return; // independent draws: no spacing to compare
   }
   Check(got.Smallest >= mode.Distance * (1.0 - 1e-12), what + ": no pair closer than the distance");
-  // The refinement walks a sample on its rank's triangles only: on compact pieces the
-  // closest pair is within 3% of one process's (measured 1-2%), the elimination's within
-  // 0.5%; pieces of scattered triangles hold the samples back more (docs/design/distributed.md).
-  // Relaxation moves the samples with the other ranks' samples as ghosts, as refinement.
+  // The refinement and the relaxation move the samples with the other ranks' samples as
+  // ghosts, across the piece borders onto the neighbours' triangles: the closest pair
+  // within 3% of one process's (measured 0-1.3%, scattered triangles included), the
+  // elimination's within 0.5% (docs/design/distributed.md).
   const bool refined = mode.Name == "count" || mode.Name == "count, relaxed";
-  const double pair = !compact ? 0.85 : refined ? 0.97 : 0.995;
+  const double pair = refined ? pairFactor : 0.995;
   Check(got.Smallest >= pair * single.Smallest, what + ": no pair much closer than one process's");
   // Without the refinement the distance elimination's uniformity follows the candidates,
   // which each rank draws over its own piece (measured up to 0.37 points lower).
-  Check(got.Uniformity >= single.Uniformity - (!compact ? 1.0 : refined ? 0.3 : 0.5),
-    what + ": uniformity within 0.3 points (0.5 unrefined, 1 for scattered pieces)");
+  Check(got.Uniformity >= single.Uniformity - (refined ? 0.3 : 0.5),
+    what + ": uniformity within 0.3 points (0.5 unrefined)");
   Check(got.Coverage <= 1.1 * single.Coverage, what + ": coverage within 10%");
 }
 } // namespace
@@ -332,8 +333,8 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
     Check(common.size() < a.size() / 10, "the relaxation moves the samples of a distributed run");
   }
   auto scattered = Piece(sphere, [&](int t) { return t % size == me; });
-  CompareOne(comm, controller, whole, scattered, "scattered triangles", modes[0], target, false);
-  CompareOne(comm, controller, whole, scattered, "scattered triangles", modes[2], target, false);
+  CompareOne(comm, controller, whole, scattered, "scattered triangles", modes[0], target);
+  CompareOne(comm, controller, whole, scattered, "scattered triangles", modes[2], target);
   CompareOne(comm, controller, whole, me == 0 ? whole : Piece(sphere, [](int) { return false; }),
     "all on rank 0", modes[0], target);
   auto skipOne = Piece(sphere, [&](int t) {
@@ -360,6 +361,28 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
   auto mine = Surface(controller, CloudPiece(torus, size, me), me, size);
   auto single = me == 0 ? Surface(nullptr, CloudPiece(torus, 1, 0), 0, 1) : mine;
   CompareOne(comm, controller, single, mine, "distributed SOLT of a torus", modes[0], 4000);
+  // The bundled scans' vertices, through the distributed SOLT: count, distance (1.2% of
+  // the diagonal) and relaxed count modes.
+  for (const char* name : { "kitten", "fandisk" })
+  {
+    vtkSmartPointer<vtkPolyData> mesh =
+      solt_test::ReadPLY(solt_test::DataPath(std::string(name) + ".ply"));
+    Check(mesh && mesh->GetNumberOfPoints() > 0, std::string("read ") + name);
+    if (!mesh || mesh->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    const std::vector<Mode> scan = Modes(0.012 * mesh->GetLength());
+    auto piece = Surface(controller, CloudPiece(mesh->GetPoints(), size, me), me, size);
+    auto one = me == 0 ? Surface(nullptr, CloudPiece(mesh->GetPoints(), 1, 0), 0, 1) : piece;
+    for (int m : { 0, 2, 4 })
+    {
+      // One process's own closest pair varies by 4% with the seed on these clouds (fandisk,
+      // 3000 points, seeds 1-6: 0.02317-0.02411): a 5% bound after refinement.
+      CompareOne(comm, controller, one, piece, std::string("distributed SOLT of ") + name,
+        scan[m], 3000, 0.95);
+    }
+  }
 }
 
 // This process's peak resident memory (VmHWM), in MB; 0 where /proc is not readable.

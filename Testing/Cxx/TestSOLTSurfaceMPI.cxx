@@ -5,6 +5,7 @@
 // ranks' triangles (as global ids) and their owned points' arrays with a one-process run
 // on the whole cloud. Exit status 0 on every rank when every check passes on all ranks.
 #include "AnalyticShapes.h"
+#include "TestData.h"
 #include "SOLTControllerCommunicator.h"
 #include "SpatialOrder.h"
 #include "vtkSOLTSurface.h"
@@ -51,8 +52,8 @@ struct Cloud
   std::vector<double> XYZ;
 };
 
-// A torus with scanner-like faults (Gaussian noise, strays in its box, a ghost cluster)
-// and a cube's surface (sharp edges).
+// A torus with scanner-like faults (Gaussian noise, strays in its box, a ghost cluster),
+// a cube's surface (sharp edges), the kitten and fandisk of Testing/Data.
 std::vector<Cloud> Clouds()
 {
   std::vector<Cloud> clouds;
@@ -74,6 +75,20 @@ std::vector<Cloud> Clouds()
   }
   clouds.push_back(torus);
   clouds.push_back({ "cube", solt_test::RandomOnCube(2500, 9) });
+  // The bundled scans' vertices: a smooth closed shape and a CAD part with sharp creases.
+  for (const char* name : { "kitten", "fandisk" })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = solt_test::ReadPLY(solt_test::DataPath(std::string(name) + ".ply"));
+    Cloud c{ name, {} };
+    for (vtkIdType i = 0; mesh && i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      mesh->GetPoint(i, x);
+      c.XYZ.insert(c.XYZ.end(), x, x + 3);
+    }
+    Check(!c.XYZ.empty(), std::string("read ") + name);
+    clouds.push_back(c);
+  }
   return clouds;
 }
 
