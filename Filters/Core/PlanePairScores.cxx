@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PlanePairScores.h"
 
+#include "GridShells.h"
+#include "NearestSet.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace solt
 {
@@ -44,12 +48,23 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
     c += get(i);
   }
   c /= count;
-  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+  // The scatter matrix s += d d^T, element by element in scalars (each element the same
+  // products and sums in the same order as the matrix expression: the same values; the
+  // expression went through the stack with stalled store forwarding).
+  double sxx = 0.0, sxy = 0.0, sxz = 0.0, syy = 0.0, syz = 0.0, szz = 0.0;
   for (int i = 0; i < count; ++i)
   {
-    const Eigen::Vector3d d = get(i) - c;
-    s += d * d.transpose();
+    const Eigen::Vector3d& q = get(i);
+    const double dx = q[0] - c[0], dy = q[1] - c[1], dz = q[2] - c[2];
+    sxx += dx * dx;
+    sxy += dx * dy;
+    sxz += dx * dz;
+    syy += dy * dy;
+    syz += dy * dz;
+    szz += dz * dz;
   }
+  Eigen::Matrix3d s;
+  s << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
   eig.computeDirect(s);
   if (eig.info() != Eigen::Success)
@@ -311,25 +326,260 @@ struct Hypotheses
 PlanePairScores::PlanePairScores(const double* points, Index n)
   : Points(points)
   , N(n)
-  , Grid(points, n)
   , Neighbours(static_cast<std::size_t>(n) * K, -1)
   , NearestDistance(n, 0.0f)
   , Normals(3 * static_cast<std::size_t>(n), 0.0)
 {
+  this->BuildGrid();
+}
+
+//------------------------------------------------------------------------------
+PlanePairScores::~PlanePairScores() = default;
+
+//------------------------------------------------------------------------------
+void PlanePairScores::BuildGrid()
+{
+  const Index n = this->N;
+  const double* points = this->Points;
+  double lo[3] = { 0.0, 0.0, 0.0 }, hi[3] = { 0.0, 0.0, 0.0 };
+  for (Index i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = points[3 * static_cast<std::size_t>(i) + c];
+      lo[c] = i == 0 ? v : std::min(lo[c], v);
+      hi[c] = i == 0 ? v : std::max(hi[c], v);
+    }
+  }
+  double ext[3], maxExt = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    ext[c] = hi[c] - lo[c];
+    maxExt = std::max(maxExt, ext[c]);
+    this->Origin[c] = lo[c];
+  }
+  maxExt = maxExt > 0.0 ? maxExt : 1.0; // all points coincide: one cell
+  // About 2n cells over the box; extents below 1e-3 of the largest are flat.
+  const double target = 2.0 * std::max<Index>(n, 1);
+  double volume = 1.0;
+  int active = 0;
+  for (const double e : ext)
+  {
+    if (e > 1e-3 * maxExt)
+    {
+      volume *= e;
+      ++active;
+    }
+  }
+  double cell = std::pow(volume / target, 1.0 / std::max(1, active));
+  cell = cell > 0.0 && std::isfinite(cell) ? cell : maxExt;
+  std::int64_t cells = 0;
+  do
+  {
+    cells = 1;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Dims[c] = static_cast<int>(std::min(std::floor(ext[c] / cell) + 1.0, 1048576.0));
+      cells *= this->Dims[c];
+    }
+    cell *= cells > 8 * static_cast<std::int64_t>(target) + 64 ? 1.25 : 1.0;
+  } while (cells > 8 * static_cast<std::int64_t>(target) + 64);
+  this->CellSize = cell;
+
+  // Counting sort into the cells (by id within a cell).
+  this->CellStart.assign(static_cast<std::size_t>(cells) + 1, 0);
+  LargeVector<std::int32_t> cellOf(n);
+  for (Index i = 0; i < n; ++i)
+  {
+    const double* x = points + 3 * static_cast<std::size_t>(i);
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = ClampedCell((x[a] - this->Origin[a]) / cell, this->Dims[a]);
+    }
+    cellOf[i] = (c[2] * this->Dims[1] + c[1]) * this->Dims[0] + c[0];
+    ++this->CellStart[cellOf[i] + 1];
+  }
+  double load = 0.0; // the mean load of a point's own cell: a few tens on a surface
+  for (std::int64_t c = 0; c < cells; ++c)
+  {
+    const double count = this->CellStart[c + 1];
+    load += count * count;
+    this->CellStart[c + 1] += this->CellStart[c];
+  }
+  if (n > 0 && load / n > 2048.0) // as PointGrid::UnbalancedCellLoad
+  {
+    this->Tree.reset(new PointKdTree(points, n));
+  }
+  this->Sorted.resize(3 * static_cast<std::size_t>(n));
+  this->SortedIds.resize(n);
+  this->SortedCell.resize(n);
+  LargeVector<std::int32_t> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
+  for (Index i = 0; i < n; ++i)
+  {
+    const std::int32_t slot = cursor[cellOf[i]]++;
+    this->SortedIds[slot] = i;
+    this->SortedCell[slot] = cellOf[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Sorted[3 * static_cast<std::size_t>(slot) + c] = points[3 * static_cast<std::size_t>(i) + c];
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::CellCoordinates(std::int32_t cell, int c[3]) const
+{
+  c[0] = cell % this->Dims[0];
+  c[1] = (cell / this->Dims[0]) % this->Dims[1];
+  c[2] = cell / (this->Dims[0] * this->Dims[1]);
+}
+
+//------------------------------------------------------------------------------
+double PlanePairScores::OutsideBound(const double* x, const int c[3], int r, bool* covered) const
+{
+  // A point's cell can differ from its box by the rounding of (x - Origin) / CellSize
+  // and of Origin + c CellSize: far less than this margin.
+  double scale = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    scale = std::max(
+      scale, std::fabs(this->Origin[a]) + this->Dims[a] * this->CellSize + std::fabs(x[a]));
+  }
+  const double bound = ShellBound(x, c, r, this->Dims, this->Origin, this->CellSize, covered);
+  return std::max(0.0, bound - 1e-10 * scale);
+}
+
+//------------------------------------------------------------------------------
+int PlanePairScores::ShellSearch(Index i, const int c[3], Index* ids, double* d2) const
+{
+  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
+  NearestSet best(K);
+  auto scanCell = [&](int cx, int cy, int cz) {
+    const std::int32_t cell = (cz * this->Dims[1] + cy) * this->Dims[0] + cx;
+    for (std::int32_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
+    {
+      const double* y = this->Sorted.data() + 3 * static_cast<std::size_t>(s);
+      const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
+      if (this->SortedIds[s] != i)
+      {
+        best.Offer(dx * dx + dy * dy + dz * dz, this->SortedIds[s]);
+      }
+    }
+  };
+  const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
+  for (int r = 0; r <= maxR; ++r)
+  {
+    ForEachShellCell(c, r, this->Dims, scanCell);
+    bool covered;
+    const double bound = this->OutsideBound(x, c, r, &covered);
+    if (covered || (best.Full() && best.Worst() < bound * bound))
+    {
+      break;
+    }
+  }
+  return best.Write(ids, d2);
 }
 
 //------------------------------------------------------------------------------
 void PlanePairScores::FindNeighbours(Index begin, Index end)
 {
-  // Positions [begin, end) of the grid's cell order: consecutive queries scan the same
-  // cells (each point's own slots, so the order does not change the result).
-  const auto& order = this->Grid.GetSortedIds();
+  // Positions [begin, end) of the grid's cell order. The points of a cell share their
+  // candidates, the points of the 3 x 3 x 3 cells around it (SoA copies). The squared
+  // distances to all of them are computed at once, in the same operations as a point
+  // grid's query (the same values); a radius holding more than K of them (a guess from
+  // the previous query's K-th distance, else all) leaves a few to sort by (distance, id).
+  // The result is the K nearest of the whole cloud when the K-th distance is below the
+  // distance to the cells outside the block (nearly always); otherwise the query scans
+  // shells of cells until it is. Each point writes its own slots: exact for any order.
+  std::vector<double> cx, cy, cz, dist;
+  std::vector<Index> cid;
+  std::int32_t current = -1;
+  int c[3] = { 0, 0, 0 };
+  double previousWorst = -1.0;
   double d2[K];
   for (Index s = begin; s < end; ++s)
   {
-    const Index i = order[s];
+    const Index i = this->SortedIds[s];
+    const double* x = this->Points + 3 * static_cast<std::size_t>(i);
     Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
-    const int found = this->Grid.FindKNearest(i, K, ids, d2);
+    int found = 0;
+    if (this->Tree)
+    {
+      found = this->Tree->FindKNearest(x, i, K, ids, d2);
+    }
+    else
+    {
+      if (this->SortedCell[s] != current)
+      {
+        current = this->SortedCell[s];
+        this->CellCoordinates(current, c);
+        cx.clear();
+        cy.clear();
+        cz.clear();
+        cid.clear();
+        const int x0 = std::max(0, c[0] - 1), x1 = std::min(this->Dims[0] - 1, c[0] + 1);
+        for (int z = std::max(0, c[2] - 1); z <= std::min(this->Dims[2] - 1, c[2] + 1); ++z)
+        {
+          for (int y = std::max(0, c[1] - 1); y <= std::min(this->Dims[1] - 1, c[1] + 1); ++y)
+          {
+            const std::int32_t row = (z * this->Dims[1] + y) * this->Dims[0];
+            for (std::int32_t t = this->CellStart[row + x0]; t < this->CellStart[row + x1 + 1]; ++t)
+            {
+              const double* p = this->Sorted.data() + 3 * static_cast<std::size_t>(t);
+              cx.push_back(p[0]);
+              cy.push_back(p[1]);
+              cz.push_back(p[2]);
+              cid.push_back(this->SortedIds[t]);
+            }
+          }
+        }
+        dist.resize(cid.size());
+      }
+      const int m = static_cast<int>(cid.size());
+      const double qx = x[0], qy = x[1], qz = x[2];
+      for (int j = 0; j < m; ++j)
+      {
+        const double dx = cx[j] - qx, dy = cy[j] - qy, dz = cz[j] - qz;
+        dist[j] = dx * dx + dy * dy + dz * dz;
+      }
+      // A radius with more than K candidates inside (the point itself is one of them):
+      // then the K nearest candidates are inside too.
+      double limit = std::numeric_limits<double>::infinity();
+      for (const double grow : { 1.21, 1.69 })
+      {
+        const double guess = previousWorst * grow;
+        int inside = 0;
+        for (int j = 0; j < m; ++j)
+        {
+          inside += dist[j] <= guess;
+        }
+        if (inside > K)
+        {
+          limit = guess;
+          break;
+        }
+      }
+      NearestSet best(K);
+      for (int j = 0; j < m; ++j)
+      {
+        if (dist[j] <= limit && cid[j] != i)
+        {
+          best.Offer(dist[j], cid[j]);
+        }
+      }
+      bool covered;
+      const double bound = this->OutsideBound(x, c, 1, &covered);
+      if (covered || (best.Full() && best.Worst() < bound * bound))
+      {
+        found = best.Write(ids, d2);
+        previousWorst = best.Full() ? best.Worst() : previousWorst;
+      }
+      else
+      {
+        found = this->ShellSearch(i, c, ids, d2);
+      }
+    }
     std::fill(ids + found, ids + K, -1);
     this->NearestDistance[i] = found > 0 ? static_cast<float>(std::sqrt(d2[0])) : 0.0f;
   }

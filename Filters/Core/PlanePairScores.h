@@ -57,9 +57,10 @@
 #define solt_PlanePairScores_h
 
 #include "LargeAllocator.h"
-#include "PointGrid.h"
+#include "PointKdTree.h"
 
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -73,6 +74,7 @@ public:
 
   /// points: 3n finite doubles that must outlive this. Builds the point grid (sequential).
   PlanePairScores(const double* points, Index n);
+  ~PlanePairScores();
 
   /// Pass 1: the K nearest neighbours of the points at positions [begin, end) of the
   /// point grid's cell order (call it over [0, n)).
@@ -93,9 +95,26 @@ public:
   LargeVector<Index> TakeNeighbours() { return std::move(this->Neighbours); }
 
 private:
+  /// The grid of the neighbour search: about 2n cells over the bounding box (flat axes
+  /// get one layer), points counting-sorted into them, coordinates copied in cell order.
+  void BuildGrid();
+  void CellCoordinates(std::int32_t cell, int c[3]) const;
+  /// Lower bound of the distance from x (in cell c) to every point outside the cells
+  /// within r of c (cell rounding included); *covered when those cells are the grid.
+  double OutsideBound(const double* x, const int c[3], int r, bool* covered) const;
+  /// The exact K nearest of point i by scanning shells of cells (the general case).
+  int ShellSearch(Index i, const int c[3], Index* ids, double* d2) const;
+
   const double* Points;
   Index N;
-  PointGrid Grid;
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double CellSize = 1.0;
+  int Dims[3] = { 1, 1, 1 };
+  LargeVector<std::int32_t> CellStart; // cells + 1
+  LargeVector<double> Sorted;          // 3n coordinates in cell order
+  LargeVector<Index> SortedIds;
+  LargeVector<std::int32_t> SortedCell; // the cell of each sorted slot
+  std::unique_ptr<PointKdTree> Tree;    // badly unbalanced cells: queries through the tree
   LargeVector<Index> Neighbours; // K per point, -1 past the end
   LargeVector<float> NearestDistance;
   LargeVector<double> Normals; // 3 per point
