@@ -15,9 +15,9 @@ namespace solt
 namespace
 {
 constexpr double RadToDeg = 57.29577951308232;
-constexpr int Hypothesis = 8;     // planes through p and two of its 8 nearest
+constexpr int Hypothesis = 8;       // planes through p and two of its 8 nearest
 constexpr double InlierBand = 0.15; // inlier distance, mean spacings
-constexpr double Extremal = 0.5;  // allowed lead beyond p along the outer bisector, spacings
+constexpr double Extremal = 0.5;    // allowed lead beyond p along the outer bisector, spacings
 constexpr int MinCluster = 3;
 
 struct Crease
@@ -86,9 +86,9 @@ int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
   bool agree[M][M];
   for (int a = 0; a < count; ++a)
   {
-    for (int b = 0; b < count; ++b)
+    for (int b = a; b < count; ++b) // symmetric: a.b and b.a are the same products and sums
     {
-      agree[a][b] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
+      agree[a][b] = agree[b][a] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
     }
   }
   int numClusters = 0;
@@ -140,8 +140,13 @@ int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
 /// The line L where two planes (centre c, unit normal n) meet: its unit direction u and
 /// the unit directions da, db from L to each centre, across L. False when the planes are
 /// within 10 degrees of parallel or a centre lies on L.
-bool PlanesCrease(const Eigen::Vector3d& ca, const Eigen::Vector3d& na, const Eigen::Vector3d& cb,
-  const Eigen::Vector3d& nb, Eigen::Vector3d& u, Eigen::Vector3d& da, Eigen::Vector3d& db)
+bool PlanesCrease(const Eigen::Vector3d& ca,
+  const Eigen::Vector3d& na,
+  const Eigen::Vector3d& cb,
+  const Eigen::Vector3d& nb,
+  Eigen::Vector3d& u,
+  Eigen::Vector3d& da,
+  Eigen::Vector3d& db)
 {
   const double sinParallel = std::sin(10.0 / RadToDeg);
   u = na.cross(nb);
@@ -167,6 +172,35 @@ bool PlanesCrease(const Eigen::Vector3d& ca, const Eigen::Vector3d& na, const Ei
   da = across(ca);
   db = across(cb);
   return da.squaredNorm() != 0.0 && db.squaredNorm() != 0.0;
+}
+
+/// Whether ClusterByNormal can make a second cluster: its first step gives p's cluster (index 0)
+/// every point agreeing with p, and a further cluster needs a seed among the rest agreeing with at
+/// least MinCluster of the rest (itself included). Most points of smooth parts have no such seed,
+/// and then no crease: the same answer as the clustering without its 21 x 21 agreement table.
+bool MaySplit(int count, const Eigen::Vector3d* nrm)
+{
+  const double cosCluster = std::cos(20.0 / RadToDeg);
+  int rest[PlanePairScores::K + 1];
+  int numRest = 0;
+  for (int a = 1; a < count; ++a)
+  {
+    rest[numRest] = a;
+    numRest += !(std::abs(nrm[0].dot(nrm[a])) > cosCluster);
+  }
+  for (int u = 0; u < numRest && numRest >= MinCluster; ++u)
+  {
+    int agreeing = 0;
+    for (int v = 0; v < numRest; ++v)
+    {
+      agreeing += std::abs(nrm[rest[u]].dot(nrm[rest[v]])) > cosCluster;
+    }
+    if (agreeing >= MinCluster)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 /// The crease p lies on, from p (x[0] = 0) and its neighbours x[1..count) (relative
@@ -197,7 +231,8 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
       }
     }
     valid[c] = nm >= MinCluster &&
-      FitPlane(nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
+      FitPlane(
+        nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
   }
   double bestDeviation = 0.0, bestAhead = 0.0;
   Eigen::Vector3d bestLine = Eigen::Vector3d::Zero();
@@ -210,7 +245,8 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
       {
         continue;
       }
-      const double deviation = 180.0 - std::acos(std::max(-1.0, std::min(1.0, da.dot(db)))) * RadToDeg;
+      const double deviation =
+        180.0 - std::acos(std::max(-1.0, std::min(1.0, da.dot(db)))) * RadToDeg;
       if (deviation <= bestDeviation)
       {
         continue;
@@ -305,8 +341,14 @@ struct Hypotheses
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
   __attribute__((target_clones("avx2", "default")))
 #endif
-  static void ScoreHypotheses(int nh, const double* hx, const double* hy, const double* hz,
-    int count, const double* qs, double* score)
+  static void
+  ScoreHypotheses(int nh,
+    const double* hx,
+    const double* hy,
+    const double* hz,
+    int count,
+    const double* qs,
+    double* score)
   {
     for (int k = 0; k < count; ++k)
     {
@@ -320,6 +362,44 @@ struct Hypotheses
   }
 };
 
+/// Squared distances dd[j] from x to the candidates (px, py, pz)[j], in the operations of a point
+/// grid's query (the same values), and a squared radius holding more than K of them (x itself is
+/// one): a guess from the previous query's K-th squared distance `previous` (negative: none),
+/// infinity if no guess holds enough. Built for AVX2 too where the processor has it, without FMA:
+/// the same values.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+double
+CandidateDistances(int m,
+  const double* px,
+  const double* py,
+  const double* pz,
+  const double* x,
+  double previous,
+  double* dd)
+{
+  const double qx = x[0], qy = x[1], qz = x[2];
+  for (int j = 0; j < m; ++j)
+  {
+    const double dx = px[j] - qx, dy = py[j] - qy, dz = pz[j] - qz;
+    dd[j] = dx * dx + dy * dy + dz * dz;
+  }
+  for (const double grow : { 1.1, 1.3, 1.69 })
+  {
+    const double guess = previous * grow;
+    std::int64_t count = 0; // 64-bit lanes like the doubles'
+    for (int j = 0; j < m; ++j)
+    {
+      count += dd[j] <= guess ? 1 : 0;
+    }
+    if (count > PlanePairScores::K)
+    {
+      return guess;
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -422,7 +502,8 @@ void PlanePairScores::BuildGrid()
     this->SortedCell[slot] = cellOf[i];
     for (int c = 0; c < 3; ++c)
     {
-      this->Sorted[3 * static_cast<std::size_t>(slot) + c] = points[3 * static_cast<std::size_t>(i) + c];
+      this->Sorted[3 * static_cast<std::size_t>(slot) + c] =
+        points[3 * static_cast<std::size_t>(i) + c];
     }
   }
 }
@@ -494,6 +575,7 @@ void PlanePairScores::FindNeighbours(Index begin, Index end)
   // shells of cells until it is. Each point writes its own slots: exact for any order.
   std::vector<double> cx, cy, cz, dist;
   std::vector<Index> cid;
+  std::vector<int> insideList;
   std::int32_t current = -1;
   int c[3] = { 0, 0, 0 };
   double previousWorst = -1.0;
@@ -535,38 +617,24 @@ void PlanePairScores::FindNeighbours(Index begin, Index end)
           }
         }
         dist.resize(cid.size());
+        insideList.resize(cid.size());
       }
+      int* inside = insideList.data();
       const int m = static_cast<int>(cid.size());
-      const double qx = x[0], qy = x[1], qz = x[2];
+      double* dd = dist.data();
+      const double limit =
+        CandidateDistances(m, cx.data(), cy.data(), cz.data(), x, previousWorst, dd);
+      // The candidates inside (but the point itself), sorted by (distance, id).
+      int numInside = 0;
       for (int j = 0; j < m; ++j)
       {
-        const double dx = cx[j] - qx, dy = cy[j] - qy, dz = cz[j] - qz;
-        dist[j] = dx * dx + dy * dy + dz * dz;
-      }
-      // A radius with more than K candidates inside (the point itself is one of them):
-      // then the K nearest candidates are inside too.
-      double limit = std::numeric_limits<double>::infinity();
-      for (const double grow : { 1.21, 1.69 })
-      {
-        const double guess = previousWorst * grow;
-        int inside = 0;
-        for (int j = 0; j < m; ++j)
-        {
-          inside += dist[j] <= guess;
-        }
-        if (inside > K)
-        {
-          limit = guess;
-          break;
-        }
+        inside[numInside] = j;
+        numInside += dd[j] <= limit && cid[j] != i;
       }
       NearestSet best(K);
-      for (int j = 0; j < m; ++j)
+      for (int k = 0; k < numInside; ++k)
       {
-        if (dist[j] <= limit && cid[j] != i)
-        {
-          best.Offer(dist[j], cid[j]);
-        }
+        best.Offer(dd[inside[k]], cid[inside[k]]);
       }
       bool covered;
       const double bound = this->OutsideBound(x, c, 1, &covered);
@@ -643,7 +711,10 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
       // p itself (q = 0) is an inlier too.
       const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
       ok = FitPlane(
-        ni + 1, [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; }, c, n);
+        ni + 1,
+        [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; },
+        c,
+        n);
       if (!ok)
       {
         n = best;
@@ -652,7 +723,8 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
     }
     else
     {
-      ok = FitPlane(count, [&](int j) -> const Eigen::Vector3d& { return q[j]; }, c, n);
+      ok = FitPlane(
+        count, [&](int j) -> const Eigen::Vector3d& { return q[j]; }, c, n);
     }
     double* out = &this->Normals[3 * static_cast<std::size_t>(i)];
     for (int k = 0; k < 3; ++k)
@@ -662,10 +734,12 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
   }
 }
 
-
 //------------------------------------------------------------------------------
-void PlanePairScores::ComputeScores(
-  Index begin, Index end, float* scores, float* directions, float* leads) const
+void PlanePairScores::ComputeScores(Index begin,
+  Index end,
+  float* scores,
+  float* directions,
+  float* leads) const
 {
   const double lead = Extremal * this->Spacing;
   constexpr int M = K + 1;
@@ -684,29 +758,19 @@ void PlanePairScores::ComputeScores(
     {
       ids[count++] = nb[k];
     }
+    for (int a = 0; a < count; ++a)
+    {
+      const double* n = &this->Normals[3 * static_cast<std::size_t>(ids[a])];
+      nrm[a] = Eigen::Vector3d(n[0], n[1], n[2]);
+    }
+    if (count < 2 * MinCluster || nrm[0].squaredNorm() == 0.0 || !MaySplit(count, nrm))
+    {
+      continue;
+    }
     const Eigen::Vector3d p = At(this->Points, i);
     for (int a = 0; a < count; ++a)
     {
       x[a] = At(this->Points, ids[a]) - p;
-      const double* n = &this->Normals[3 * static_cast<std::size_t>(ids[a])];
-      nrm[a] = Eigen::Vector3d(n[0], n[1], n[2]);
-    }
-    if (count < 2 * MinCluster || nrm[0].squaredNorm() == 0.0)
-    {
-      continue;
-    }
-    // A second cluster needs MinCluster points whose normals disagree with p's (the
-    // clustering's first step gives p's cluster every agreeing point): most points of
-    // smooth parts have fewer and no crease, without building the agreement table.
-    const double cosCluster = std::cos(20.0 / RadToDeg);
-    int disagreeing = 0;
-    for (int a = 1; a < count && disagreeing < MinCluster; ++a)
-    {
-      disagreeing += !(std::abs(nrm[0].dot(nrm[a])) > cosCluster);
-    }
-    if (disagreeing < MinCluster)
-    {
-      continue;
     }
     const Crease full = FindCrease(count, x, nrm, lead);
     if (full.Deviation <= 0.0)

@@ -44,11 +44,18 @@
  *
  * Plane fits use Eigen's closed-form 3 x 3 eigensolver (computeDirect).
  *
+ * **Neighbours.** The exact K nearest by (squared distance, id), as PointGrid's
+ * FindKNearest gives them, from the class's own grid (about 2n cells): the points of a
+ * cell share the candidates of the 3 x 3 x 3 cells around it; a query proven by the
+ * distance to the cells outside that block (98% on a scan) sorts only the candidates
+ * inside a radius holding K of them, the others scan shells of cells; badly unbalanced
+ * cells go through a PointKdTree. The same neighbours, so the same scores.
+ *
  * Threading: three range passes in order (FindNeighbours, ComputeNormals, ComputeScores),
  * each point writing its own slots, with the mean spacing computed sequentially between
  * the first two: deterministic for any thread count. Cost O(n K^2); memory 108 bytes per
- * point plus the point grid's (about 40), and 20 more for the scores, directions and
- * leads handed to FeatureDetection.
+ * point plus the grid's (about 40), and 20 more for the scores, directions and leads
+ * handed to FeatureDetection.
  *
  * Design notes, measured recall and precision, variants measured and not kept:
  * docs/design/features.md; timings: docs/benchmarks.md.
