@@ -140,13 +140,8 @@ int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
 /// The line L where two planes (centre c, unit normal n) meet: its unit direction u and
 /// the unit directions da, db from L to each centre, across L. False when the planes are
 /// within 10 degrees of parallel or a centre lies on L.
-bool PlanesCrease(const Eigen::Vector3d& ca,
-  const Eigen::Vector3d& na,
-  const Eigen::Vector3d& cb,
-  const Eigen::Vector3d& nb,
-  Eigen::Vector3d& u,
-  Eigen::Vector3d& da,
-  Eigen::Vector3d& db)
+bool PlanesCrease(const Eigen::Vector3d& ca, const Eigen::Vector3d& na, const Eigen::Vector3d& cb,
+  const Eigen::Vector3d& nb, Eigen::Vector3d& u, Eigen::Vector3d& da, Eigen::Vector3d& db)
 {
   const double sinParallel = std::sin(10.0 / RadToDeg);
   u = na.cross(nb);
@@ -370,14 +365,8 @@ struct Hypotheses
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-double
-CandidateDistances(int m,
-  const double* px,
-  const double* py,
-  const double* pz,
-  const double* x,
-  double previous,
-  double* dd)
+double CandidateDistances(int m, const double* px, const double* py, const double* pz,
+  const double* x, double previous, double* dd)
 {
   const double qx = x[0], qy = x[1], qz = x[2];
   for (int j = 0; j < m; ++j)
@@ -710,11 +699,8 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
       }
       // p itself (q = 0) is an inlier too.
       const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-      ok = FitPlane(
-        ni + 1,
-        [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; },
-        c,
-        n);
+      ok = FitPlane(ni + 1,
+        [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; }, c, n);
       if (!ok)
       {
         n = best;
@@ -723,8 +709,7 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
     }
     else
     {
-      ok = FitPlane(
-        count, [&](int j) -> const Eigen::Vector3d& { return q[j]; }, c, n);
+      ok = FitPlane(count, [&](int j) -> const Eigen::Vector3d& { return q[j]; }, c, n);
     }
     double* out = &this->Normals[3 * static_cast<std::size_t>(i)];
     for (int k = 0; k < 3; ++k)
@@ -735,11 +720,8 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
 }
 
 //------------------------------------------------------------------------------
-void PlanePairScores::ComputeScores(Index begin,
-  Index end,
-  float* scores,
-  float* directions,
-  float* leads) const
+void PlanePairScores::ComputeScores(
+  Index begin, Index end, float* scores, float* directions, float* leads) const
 {
   const double lead = Extremal * this->Spacing;
   constexpr int M = K + 1;
