@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PlanePairScores.h"
 
+#include "GridShells.h"
+#include "NearestSet.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace solt
 {
 namespace
 {
 constexpr double RadToDeg = 57.29577951308232;
-constexpr int Hypothesis = 8;     // planes through p and two of its 8 nearest
+constexpr int Hypothesis = 8;       // planes through p and two of its 8 nearest
 constexpr double InlierBand = 0.15; // inlier distance, mean spacings
-constexpr double Extremal = 0.5;  // allowed lead beyond p along the outer bisector, spacings
+constexpr double Extremal = 0.5;    // allowed lead beyond p along the outer bisector, spacings
 constexpr int MinCluster = 3;
 
 struct Crease
@@ -44,12 +48,23 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
     c += get(i);
   }
   c /= count;
-  Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+  // The scatter matrix s += d d^T, element by element in scalars (each element the same
+  // products and sums in the same order as the matrix expression: the same values; the
+  // expression went through the stack with stalled store forwarding).
+  double sxx = 0.0, sxy = 0.0, sxz = 0.0, syy = 0.0, syz = 0.0, szz = 0.0;
   for (int i = 0; i < count; ++i)
   {
-    const Eigen::Vector3d d = get(i) - c;
-    s += d * d.transpose();
+    const Eigen::Vector3d& q = get(i);
+    const double dx = q[0] - c[0], dy = q[1] - c[1], dz = q[2] - c[2];
+    sxx += dx * dx;
+    sxy += dx * dy;
+    sxz += dx * dz;
+    syy += dy * dy;
+    syz += dy * dz;
+    szz += dz * dz;
   }
+  Eigen::Matrix3d s;
+  s << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
   eig.computeDirect(s);
   if (eig.info() != Eigen::Success)
@@ -71,9 +86,9 @@ int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
   bool agree[M][M];
   for (int a = 0; a < count; ++a)
   {
-    for (int b = 0; b < count; ++b)
+    for (int b = a; b < count; ++b) // symmetric: a.b and b.a are the same products and sums
     {
-      agree[a][b] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
+      agree[a][b] = agree[b][a] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
     }
   }
   int numClusters = 0;
@@ -154,6 +169,35 @@ bool PlanesCrease(const Eigen::Vector3d& ca, const Eigen::Vector3d& na, const Ei
   return da.squaredNorm() != 0.0 && db.squaredNorm() != 0.0;
 }
 
+/// Whether ClusterByNormal can make a second cluster: its first step gives p's cluster (index 0)
+/// every point agreeing with p, and a further cluster needs a seed among the rest agreeing with at
+/// least MinCluster of the rest (itself included). Most points of smooth parts have no such seed,
+/// and then no crease: the same answer as the clustering without its 21 x 21 agreement table.
+bool MaySplit(int count, const Eigen::Vector3d* nrm)
+{
+  const double cosCluster = std::cos(20.0 / RadToDeg);
+  int rest[PlanePairScores::K + 1];
+  int numRest = 0;
+  for (int a = 1; a < count; ++a)
+  {
+    rest[numRest] = a;
+    numRest += !(std::abs(nrm[0].dot(nrm[a])) > cosCluster);
+  }
+  for (int u = 0; u < numRest && numRest >= MinCluster; ++u)
+  {
+    int agreeing = 0;
+    for (int v = 0; v < numRest; ++v)
+    {
+      agreeing += std::abs(nrm[rest[u]].dot(nrm[rest[v]])) > cosCluster;
+    }
+    if (agreeing >= MinCluster)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// The crease p lies on, from p (x[0] = 0) and its neighbours x[1..count) (relative
 /// positions) with their one-sided normals: the largest deviation (degrees, 0 if none)
 /// of a pair of neighbour planes whose crease p is extremal to, that crease's line, and
@@ -182,7 +226,8 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
       }
     }
     valid[c] = nm >= MinCluster &&
-      FitPlane(nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
+      FitPlane(
+        nm, [&](int j) -> const Eigen::Vector3d& { return x[members[j]]; }, centre[c], normal[c]);
   }
   double bestDeviation = 0.0, bestAhead = 0.0;
   Eigen::Vector3d bestLine = Eigen::Vector3d::Zero();
@@ -195,7 +240,8 @@ Crease FindCrease(int count, const Eigen::Vector3d* x, const Eigen::Vector3d* nr
       {
         continue;
       }
-      const double deviation = 180.0 - std::acos(std::max(-1.0, std::min(1.0, da.dot(db)))) * RadToDeg;
+      const double deviation =
+        180.0 - std::acos(std::max(-1.0, std::min(1.0, da.dot(db)))) * RadToDeg;
       if (deviation <= bestDeviation)
       {
         continue;
@@ -290,8 +336,14 @@ struct Hypotheses
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
   __attribute__((target_clones("avx2", "default")))
 #endif
-  static void ScoreHypotheses(int nh, const double* hx, const double* hy, const double* hz,
-    int count, const double* qs, double* score)
+  static void
+  ScoreHypotheses(int nh,
+    const double* hx,
+    const double* hy,
+    const double* hz,
+    int count,
+    const double* qs,
+    double* score)
   {
     for (int k = 0; k < count; ++k)
     {
@@ -305,31 +357,286 @@ struct Hypotheses
   }
 };
 
+/// Squared distances dd[j] from x to the candidates (px, py, pz)[j], in the operations of a point
+/// grid's query (the same values), and a squared radius holding more than K of them (x itself is
+/// one): a guess from the previous query's K-th squared distance `previous` (negative: none),
+/// infinity if no guess holds enough. Built for AVX2 too where the processor has it, without FMA:
+/// the same values.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+double CandidateDistances(int m, const double* px, const double* py, const double* pz,
+  const double* x, double previous, double* dd)
+{
+  const double qx = x[0], qy = x[1], qz = x[2];
+  for (int j = 0; j < m; ++j)
+  {
+    const double dx = px[j] - qx, dy = py[j] - qy, dz = pz[j] - qz;
+    dd[j] = dx * dx + dy * dy + dz * dz;
+  }
+  for (const double grow : { 1.1, 1.3, 1.69 })
+  {
+    const double guess = previous * grow;
+    std::int64_t count = 0; // 64-bit lanes like the doubles'
+    for (int j = 0; j < m; ++j)
+    {
+      count += dd[j] <= guess ? 1 : 0;
+    }
+    if (count > PlanePairScores::K)
+    {
+      return guess;
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
 } // namespace
 
 //------------------------------------------------------------------------------
 PlanePairScores::PlanePairScores(const double* points, Index n)
   : Points(points)
   , N(n)
-  , Grid(points, n)
   , Neighbours(static_cast<std::size_t>(n) * K, -1)
   , NearestDistance(n, 0.0f)
   , Normals(3 * static_cast<std::size_t>(n), 0.0)
 {
+  this->BuildGrid();
+}
+
+//------------------------------------------------------------------------------
+PlanePairScores::~PlanePairScores() = default;
+
+//------------------------------------------------------------------------------
+void PlanePairScores::BuildGrid()
+{
+  const Index n = this->N;
+  const double* points = this->Points;
+  double lo[3] = { 0.0, 0.0, 0.0 }, hi[3] = { 0.0, 0.0, 0.0 };
+  for (Index i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = points[3 * static_cast<std::size_t>(i) + c];
+      lo[c] = i == 0 ? v : std::min(lo[c], v);
+      hi[c] = i == 0 ? v : std::max(hi[c], v);
+    }
+  }
+  double ext[3], maxExt = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    ext[c] = hi[c] - lo[c];
+    maxExt = std::max(maxExt, ext[c]);
+    this->Origin[c] = lo[c];
+  }
+  maxExt = maxExt > 0.0 ? maxExt : 1.0; // all points coincide: one cell
+  // About 2n cells over the box; extents below 1e-3 of the largest are flat.
+  const double target = 2.0 * std::max<Index>(n, 1);
+  double volume = 1.0;
+  int active = 0;
+  for (const double e : ext)
+  {
+    if (e > 1e-3 * maxExt)
+    {
+      volume *= e;
+      ++active;
+    }
+  }
+  double cell = std::pow(volume / target, 1.0 / std::max(1, active));
+  cell = cell > 0.0 && std::isfinite(cell) ? cell : maxExt;
+  std::int64_t cells = 0;
+  do
+  {
+    cells = 1;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Dims[c] = static_cast<int>(std::min(std::floor(ext[c] / cell) + 1.0, 1048576.0));
+      cells *= this->Dims[c];
+    }
+    cell *= cells > 8 * static_cast<std::int64_t>(target) + 64 ? 1.25 : 1.0;
+  } while (cells > 8 * static_cast<std::int64_t>(target) + 64);
+  this->CellSize = cell;
+
+  // Counting sort into the cells (by id within a cell).
+  this->CellStart.assign(static_cast<std::size_t>(cells) + 1, 0);
+  LargeVector<std::int32_t> cellOf(n);
+  for (Index i = 0; i < n; ++i)
+  {
+    const double* x = points + 3 * static_cast<std::size_t>(i);
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = ClampedCell((x[a] - this->Origin[a]) / cell, this->Dims[a]);
+    }
+    cellOf[i] = (c[2] * this->Dims[1] + c[1]) * this->Dims[0] + c[0];
+    ++this->CellStart[cellOf[i] + 1];
+  }
+  double load = 0.0; // the mean load of a point's own cell: a few tens on a surface
+  for (std::int64_t c = 0; c < cells; ++c)
+  {
+    const double count = this->CellStart[c + 1];
+    load += count * count;
+    this->CellStart[c + 1] += this->CellStart[c];
+  }
+  if (n > 0 && load / n > 2048.0) // as PointGrid::UnbalancedCellLoad
+  {
+    this->Tree.reset(new PointKdTree(points, n));
+  }
+  this->Sorted.resize(3 * static_cast<std::size_t>(n));
+  this->SortedIds.resize(n);
+  this->SortedCell.resize(n);
+  LargeVector<std::int32_t> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
+  for (Index i = 0; i < n; ++i)
+  {
+    const std::int32_t slot = cursor[cellOf[i]]++;
+    this->SortedIds[slot] = i;
+    this->SortedCell[slot] = cellOf[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Sorted[3 * static_cast<std::size_t>(slot) + c] =
+        points[3 * static_cast<std::size_t>(i) + c];
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void PlanePairScores::CellCoordinates(std::int32_t cell, int c[3]) const
+{
+  c[0] = cell % this->Dims[0];
+  c[1] = (cell / this->Dims[0]) % this->Dims[1];
+  c[2] = cell / (this->Dims[0] * this->Dims[1]);
+}
+
+//------------------------------------------------------------------------------
+double PlanePairScores::OutsideBound(const double* x, const int c[3], int r, bool* covered) const
+{
+  // A point's cell can differ from its box by the rounding of (x - Origin) / CellSize
+  // and of Origin + c CellSize: far less than this margin.
+  double scale = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    scale = std::max(
+      scale, std::fabs(this->Origin[a]) + this->Dims[a] * this->CellSize + std::fabs(x[a]));
+  }
+  const double bound = ShellBound(x, c, r, this->Dims, this->Origin, this->CellSize, covered);
+  return std::max(0.0, bound - 1e-10 * scale);
+}
+
+//------------------------------------------------------------------------------
+int PlanePairScores::ShellSearch(Index i, const int c[3], Index* ids, double* d2) const
+{
+  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
+  NearestSet best(K);
+  auto scanCell = [&](int cx, int cy, int cz) {
+    const std::int32_t cell = (cz * this->Dims[1] + cy) * this->Dims[0] + cx;
+    for (std::int32_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
+    {
+      const double* y = this->Sorted.data() + 3 * static_cast<std::size_t>(s);
+      const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
+      if (this->SortedIds[s] != i)
+      {
+        best.Offer(dx * dx + dy * dy + dz * dz, this->SortedIds[s]);
+      }
+    }
+  };
+  const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
+  for (int r = 0; r <= maxR; ++r)
+  {
+    ForEachShellCell(c, r, this->Dims, scanCell);
+    bool covered;
+    const double bound = this->OutsideBound(x, c, r, &covered);
+    if (covered || (best.Full() && best.Worst() < bound * bound))
+    {
+      break;
+    }
+  }
+  return best.Write(ids, d2);
 }
 
 //------------------------------------------------------------------------------
 void PlanePairScores::FindNeighbours(Index begin, Index end)
 {
-  // Positions [begin, end) of the grid's cell order: consecutive queries scan the same
-  // cells (each point's own slots, so the order does not change the result).
-  const auto& order = this->Grid.GetSortedIds();
+  // Positions [begin, end) of the grid's cell order. The points of a cell share their
+  // candidates, the points of the 3 x 3 x 3 cells around it (SoA copies). The squared
+  // distances to all of them are computed at once, in the same operations as a point
+  // grid's query (the same values); a radius holding more than K of them (a guess from
+  // the previous query's K-th distance, else all) leaves a few to sort by (distance, id).
+  // The result is the K nearest of the whole cloud when the K-th distance is below the
+  // distance to the cells outside the block (nearly always); otherwise the query scans
+  // shells of cells until it is. Each point writes its own slots: exact for any order.
+  std::vector<double> cx, cy, cz, dist;
+  std::vector<Index> cid;
+  std::vector<int> insideList;
+  std::int32_t current = -1;
+  int c[3] = { 0, 0, 0 };
+  double previousWorst = -1.0;
   double d2[K];
   for (Index s = begin; s < end; ++s)
   {
-    const Index i = order[s];
+    const Index i = this->SortedIds[s];
+    const double* x = this->Points + 3 * static_cast<std::size_t>(i);
     Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
-    const int found = this->Grid.FindKNearest(i, K, ids, d2);
+    int found = 0;
+    if (this->Tree)
+    {
+      found = this->Tree->FindKNearest(x, i, K, ids, d2);
+    }
+    else
+    {
+      if (this->SortedCell[s] != current)
+      {
+        current = this->SortedCell[s];
+        this->CellCoordinates(current, c);
+        cx.clear();
+        cy.clear();
+        cz.clear();
+        cid.clear();
+        const int x0 = std::max(0, c[0] - 1), x1 = std::min(this->Dims[0] - 1, c[0] + 1);
+        for (int z = std::max(0, c[2] - 1); z <= std::min(this->Dims[2] - 1, c[2] + 1); ++z)
+        {
+          for (int y = std::max(0, c[1] - 1); y <= std::min(this->Dims[1] - 1, c[1] + 1); ++y)
+          {
+            const std::int32_t row = (z * this->Dims[1] + y) * this->Dims[0];
+            for (std::int32_t t = this->CellStart[row + x0]; t < this->CellStart[row + x1 + 1]; ++t)
+            {
+              const double* p = this->Sorted.data() + 3 * static_cast<std::size_t>(t);
+              cx.push_back(p[0]);
+              cy.push_back(p[1]);
+              cz.push_back(p[2]);
+              cid.push_back(this->SortedIds[t]);
+            }
+          }
+        }
+        dist.resize(cid.size());
+        insideList.resize(cid.size());
+      }
+      int* inside = insideList.data();
+      const int m = static_cast<int>(cid.size());
+      double* dd = dist.data();
+      const double limit =
+        CandidateDistances(m, cx.data(), cy.data(), cz.data(), x, previousWorst, dd);
+      // The candidates inside (but the point itself), sorted by (distance, id).
+      int numInside = 0;
+      for (int j = 0; j < m; ++j)
+      {
+        inside[numInside] = j;
+        numInside += dd[j] <= limit && cid[j] != i;
+      }
+      NearestSet best(K);
+      for (int k = 0; k < numInside; ++k)
+      {
+        best.Offer(dd[inside[k]], cid[inside[k]]);
+      }
+      bool covered;
+      const double bound = this->OutsideBound(x, c, 1, &covered);
+      if (covered || (best.Full() && best.Worst() < bound * bound))
+      {
+        found = best.Write(ids, d2);
+        previousWorst = best.Full() ? best.Worst() : previousWorst;
+      }
+      else
+      {
+        found = this->ShellSearch(i, c, ids, d2);
+      }
+    }
     std::fill(ids + found, ids + K, -1);
     this->NearestDistance[i] = found > 0 ? static_cast<float>(std::sqrt(d2[0])) : 0.0f;
   }
@@ -392,8 +699,8 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
       }
       // p itself (q = 0) is an inlier too.
       const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-      ok = FitPlane(
-        ni + 1, [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; }, c, n);
+      ok = FitPlane(ni + 1,
+        [&](int j) -> const Eigen::Vector3d& { return j < ni ? q[inliers[j]] : zero; }, c, n);
       if (!ok)
       {
         n = best;
@@ -411,7 +718,6 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
     }
   }
 }
-
 
 //------------------------------------------------------------------------------
 void PlanePairScores::ComputeScores(
@@ -434,29 +740,19 @@ void PlanePairScores::ComputeScores(
     {
       ids[count++] = nb[k];
     }
+    for (int a = 0; a < count; ++a)
+    {
+      const double* n = &this->Normals[3 * static_cast<std::size_t>(ids[a])];
+      nrm[a] = Eigen::Vector3d(n[0], n[1], n[2]);
+    }
+    if (count < 2 * MinCluster || nrm[0].squaredNorm() == 0.0 || !MaySplit(count, nrm))
+    {
+      continue;
+    }
     const Eigen::Vector3d p = At(this->Points, i);
     for (int a = 0; a < count; ++a)
     {
       x[a] = At(this->Points, ids[a]) - p;
-      const double* n = &this->Normals[3 * static_cast<std::size_t>(ids[a])];
-      nrm[a] = Eigen::Vector3d(n[0], n[1], n[2]);
-    }
-    if (count < 2 * MinCluster || nrm[0].squaredNorm() == 0.0)
-    {
-      continue;
-    }
-    // A second cluster needs MinCluster points whose normals disagree with p's (the
-    // clustering's first step gives p's cluster every agreeing point): most points of
-    // smooth parts have fewer and no crease, without building the agreement table.
-    const double cosCluster = std::cos(20.0 / RadToDeg);
-    int disagreeing = 0;
-    for (int a = 1; a < count && disagreeing < MinCluster; ++a)
-    {
-      disagreeing += !(std::abs(nrm[0].dot(nrm[a])) > cosCluster);
-    }
-    if (disagreeing < MinCluster)
-    {
-      continue;
     }
     const Crease full = FindCrease(count, x, nrm, lead);
     if (full.Deviation <= 0.0)
