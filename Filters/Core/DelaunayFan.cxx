@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace solt
 {
@@ -45,6 +44,27 @@ inline double WedgeAngle(double a, double b)
 } // namespace
 
 //------------------------------------------------------------------------------
+void DelaunayFan::Reserve(int k)
+{
+  this->C.reserve(k);
+  const std::size_t n = static_cast<std::size_t>(std::max(k, 1));
+  if (this->RX.size() >= n)
+  {
+    return;
+  }
+  this->Order.resize(n);
+  this->RX.resize(n);
+  this->RY.resize(n);
+  this->RAngle.resize(n);
+  this->RId.resize(n);
+  this->Prev.resize(n);
+  this->Next.resize(n);
+  this->Alive.resize(n);
+  this->Closed.resize(n);
+  this->Stack.resize(3 * n);
+}
+
+//------------------------------------------------------------------------------
 void DelaunayFan::Project(
   const double* points, const double* center, const double* normal, double h, double tol)
 {
@@ -69,10 +89,44 @@ void DelaunayFan::Project(
 }
 
 //------------------------------------------------------------------------------
+// Whether two candidates not dropped may be closer than tol in projection (NaN counts as
+// close): a branch-free scan of all pairs, so that the jitter loop below only runs for
+// the few fans that need it (it does nothing when no pair is that close).
+bool DelaunayFan::AnyCoincidentPair(double tol)
+{
+  const std::size_t m = this->C.size();
+  double* x = this->RX.data();
+  double* y = this->RY.data();
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    // A dropped candidate is moved far from all others (projections lie within ~1).
+    x[i] = this->C[i].Drop ? 1e6 * static_cast<double>(i + 1) : this->C[i].X;
+    y[i] = this->C[i].Drop ? 0.0 : this->C[i].Y;
+  }
+  const double tt = tol * tol;
+  bool close = false;
+  for (std::size_t i = 0; i + 1 < m; ++i)
+  {
+    const double xi = x[i], yi = y[i];
+    for (std::size_t j = i + 1; j < m; ++j)
+    {
+      const double dx = xi - x[j], dy = yi - y[j];
+      close |= !(dx * dx + dy * dy > tt);
+    }
+  }
+  return close;
+}
+
+//------------------------------------------------------------------------------
 void DelaunayFan::SeparateCoincident(
   const double* points, double h, double tol, const std::int64_t* hashIds)
 {
   const std::size_t m0 = this->C.size();
+  this->Reserve(static_cast<int>(m0));
+  if (!this->AnyCoincidentPair(tol))
+  {
+    return;
+  }
   for (std::size_t i = 0; i < m0; ++i)
   {
     if (this->C[i].Drop)
@@ -120,29 +174,47 @@ int DelaunayFan::SortCounterClockwise()
 {
   // Counter-clockwise order, ties by distance.
   const std::size_t m0 = this->C.size();
-  auto& order = this->Order;
-  order.clear();
+  this->Reserve(static_cast<int>(m0));
+  Sorted* order = this->Order.data();
+  std::size_t count = 0;
   for (std::size_t i = 0; i < m0; ++i)
   {
-    if (!this->C[i].Drop)
+    const Candidate& c = this->C[i];
+    if (!c.Drop)
     {
-      this->C[i].Angle = std::atan2(this->C[i].Y, this->C[i].X);
-      order.push_back(static_cast<int>(i));
+      order[count++] = { std::atan2(c.Y, c.X), c.Dist, static_cast<int>(i) };
     }
   }
-  const auto& c = this->C;
-  std::sort(order.begin(), order.end(), [&c](int a, int b) {
-    return c[a].Angle < c[b].Angle || (c[a].Angle == c[b].Angle && c[a].Dist < c[b].Dist);
-  });
+  const auto before = [](const Sorted& a, const Sorted& b) {
+    return a.Angle < b.Angle || (a.Angle == b.Angle && a.Dist < b.Dist);
+  };
+  if (count <= 16)
+  {
+    // Insertion sort (stable), as std::sort does for so few.
+    for (std::size_t i = 1; i < count; ++i)
+    {
+      const Sorted v = order[i];
+      std::size_t j = i;
+      for (; j > 0 && before(v, order[j - 1]); --j)
+      {
+        order[j] = order[j - 1];
+      }
+      order[j] = v;
+    }
+  }
+  else
+  {
+    std::sort(order, order + count, before);
+  }
   // A neighbour straight behind a nearer one (same angle, e.g. two grid points on one
   // ray) cannot be a Delaunay neighbour of p: the nearer one hides it. Drop it.
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < order.size(); ++i)
+  for (std::size_t i = 0; i < count; ++i)
   {
-    if (kept > 0 && c[order[i]].Angle - c[order[kept - 1]].Angle <= SameAngle)
+    if (kept > 0 && order[i].Angle - order[kept - 1].Angle <= SameAngle)
     {
       // atan2 may order two points of one ray either way by an ulp: keep the nearer.
-      if (c[order[i]].Dist < c[order[kept - 1]].Dist)
+      if (order[i].Dist < order[kept - 1].Dist)
       {
         order[kept - 1] = order[i];
       }
@@ -150,37 +222,52 @@ int DelaunayFan::SortCounterClockwise()
     }
     order[kept++] = order[i];
   }
-  order.resize(kept);
-  if (kept > 1 && c[order[0]].Angle + TwoPi - c[order[kept - 1]].Angle <= SameAngle)
+  std::size_t first = 0;
+  if (kept > 1 && order[0].Angle + TwoPi - order[kept - 1].Angle <= SameAngle)
   {
     // The same ray across the -pi/pi cut: drop the farther of the two.
-    if (c[order[0]].Dist < c[order[kept - 1]].Dist)
+    if (order[0].Dist < order[kept - 1].Dist)
     {
-      order.pop_back();
+      --kept;
     }
     else
     {
-      order.erase(order.begin());
+      first = 1;
     }
   }
-  return static_cast<int>(order.size());
+  const int m = static_cast<int>(kept - first);
+  for (int i = 0; i < m; ++i)
+  {
+    const Sorted& o = order[first + i];
+    const Candidate& c = this->C[o.Candidate];
+    this->RX[i] = c.X;
+    this->RY[i] = c.Y;
+    this->RAngle[i] = o.Angle;
+    this->RId[i] = c.Id;
+  }
+  this->M = m;
+  return m;
 }
 
 //------------------------------------------------------------------------------
 void DelaunayFan::LinkRing(double maxWedgeAngle)
 {
-  const int m = static_cast<int>(this->Order.size());
-  this->Prev.resize(m);
-  this->Next.resize(m);
-  this->Alive.assign(m, 1);
-  this->Closed.resize(m);
+  const int m = this->M;
+  int* prev = this->Prev.data();
+  int* next = this->Next.data();
+  std::uint8_t* closed = this->Closed.data();
+  const double* angle = this->RAngle.data();
   for (int i = 0; i < m; ++i)
   {
-    this->Prev[i] = (i + m - 1) % m;
-    this->Next[i] = (i + 1) % m;
-    const auto& a = this->C[this->Order[i]];
-    const auto& c = this->C[this->Order[this->Next[i]]];
-    this->Closed[i] = WedgeAngle(a.Angle, c.Angle) < maxWedgeAngle;
+    prev[i] = i - 1;
+    next[i] = i + 1;
+    this->Alive[i] = 1;
+  }
+  prev[0] = m - 1;
+  next[m - 1] = 0;
+  for (int i = 0; i < m; ++i)
+  {
+    closed[i] = WedgeAngle(angle[i], angle[next[i]]) < maxWedgeAngle;
   }
   // With two ring points at most one wedge is closed (both together span 2 pi).
 }
@@ -191,33 +278,43 @@ void DelaunayFan::LinkRing(double maxWedgeAngle)
 // circumcircle of (p, a, j).
 void DelaunayFan::FlipToDelaunay(Index center)
 {
-  const int m = static_cast<int>(this->Order.size());
+  const int m = this->M;
   int alive = m;
-  this->Stack.resize(m);
-  std::iota(this->Stack.begin(), this->Stack.end(), 0);
-  while (!this->Stack.empty() && alive > 2)
+  const double* x = this->RX.data();
+  const double* y = this->RY.data();
+  const double* angle = this->RAngle.data();
+  const Index* id = this->RId.data();
+  int* prev = this->Prev.data();
+  int* next = this->Next.data();
+  std::uint8_t* live = this->Alive.data();
+  std::uint8_t* closed = this->Closed.data();
+  // Each flip pops one entry and pushes two, and there are fewer than m flips.
+  int* stack = this->Stack.data();
+  int top = m;
+  for (int i = 0; i < m; ++i)
   {
-    const int j = this->Stack.back();
-    this->Stack.pop_back();
-    if (!this->Alive[j])
+    stack[i] = i;
+  }
+  while (top > 0 && alive > 2)
+  {
+    const int j = stack[--top];
+    if (!live[j])
     {
       continue;
     }
-    const int ia = this->Prev[j], ic = this->Next[j];
-    if (!this->Closed[ia] || !this->Closed[j] || ia == ic)
+    const int ia = prev[j], ic = next[j];
+    if (!closed[ia] || !closed[j] || ia == ic)
     {
       continue;
     }
-    const auto& A = this->C[this->Order[ia]];
-    const auto& B = this->C[this->Order[j]];
-    const auto& Cc = this->C[this->Order[ic]];
     // Convex at p: the merged wedge a -> c is below pi.
-    if (WedgeAngle(A.Angle, Cc.Angle) >= Pi)
+    if (WedgeAngle(angle[ia], angle[ic]) >= Pi)
     {
       continue;
     }
+    const double ax = x[ia], ay = y[ia], bx = x[j], by = y[j], cx = x[ic], cy = y[ic];
     // Convex at j: j lies beyond the chord a-c (orient(a, j, c) > 0).
-    const double orient = (B.X - A.X) * (Cc.Y - A.Y) - (B.Y - A.Y) * (Cc.X - A.X);
+    const double orient = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
     if (!(orient > 0.0))
     {
       continue;
@@ -225,17 +322,17 @@ void DelaunayFan::FlipToDelaunay(Index center)
     // incircle(a, j, c; p) with p at the origin: > 0 when p is inside circle(a, j, c),
     // i.e. the diagonal a-c is illegal and the spoke p-j is Delaunay. When p is outside,
     // c lies inside circle(p, a, j): the spoke p-j is not locally Delaunay, flip it.
-    const double la = A.X * A.X + A.Y * A.Y;
-    const double lb = B.X * B.X + B.Y * B.Y;
-    const double lc = Cc.X * Cc.X + Cc.Y * Cc.Y;
-    const double det = A.X * (B.Y * lc - lb * Cc.Y) - A.Y * (B.X * lc - lb * Cc.X) +
-      la * (B.X * Cc.Y - B.Y * Cc.X);
+    const double la = ax * ax + ay * ay;
+    const double lb = bx * bx + by * by;
+    const double lc = cx * cx + cy * cy;
+    const double det =
+      ax * (by * lc - lb * cy) - ay * (bx * lc - lb * cx) + la * (bx * cy - by * cx);
     const double l = std::max(la, std::max(lb, lc));
     bool flip;
     if (std::fabs(det) <= CocircularTolerance * l * l)
     {
       // Co-circular: keep the diagonal holding the smallest of the four ids.
-      flip = std::min(A.Id, Cc.Id) < std::min(center, B.Id);
+      flip = std::min(id[ia], id[ic]) < std::min(center, id[j]);
     }
     else
     {
@@ -245,13 +342,13 @@ void DelaunayFan::FlipToDelaunay(Index center)
     {
       continue;
     }
-    this->Alive[j] = 0;
+    live[j] = 0;
     --alive;
-    this->Next[ia] = ic;
-    this->Prev[ic] = ia;
-    this->Closed[ia] = 1; // the merged wedge is the Delaunay triangle (p, a, c)
-    this->Stack.push_back(ia);
-    this->Stack.push_back(ic);
+    next[ia] = ic;
+    prev[ic] = ia;
+    closed[ia] = 1; // the merged wedge is the Delaunay triangle (p, a, c)
+    stack[top++] = ia;
+    stack[top++] = ic;
   }
 }
 
@@ -268,7 +365,7 @@ int DelaunayFan::WriteRing(Index* ring, std::uint64_t* closedWedges) const
   int i = first;
   do
   {
-    ring[count] = this->C[this->Order[i]].Id;
+    ring[count] = this->RId[i];
     if (this->Closed[i])
     {
       closed |= (std::uint64_t(1) << count);

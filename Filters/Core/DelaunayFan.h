@@ -29,8 +29,11 @@
  * `SortCounterClockwise` returns the ring size: with fewer than 2 there is no fan and the
  * remaining steps are skipped.
  *
- * Complexity: O(k^2) for k neighbours (at most 64). Threading: an object holds the
- * scratch storage of one fan, reused from point to point; use one per thread.
+ * Complexity: O(k^2) for k neighbours (at most 64): the pair test of SeparateCoincident
+ * (a branch-free scan first, the jitter loop only when some pair is that close) and the
+ * flips; the sort is O(k log k) (an insertion sort up to 16 ring points). Threading: an
+ * object holds the scratch storage of one fan, reused from point to point; use one per
+ * thread.
  */
 #ifndef solt_DelaunayFan_h
 #define solt_DelaunayFan_h
@@ -46,14 +49,15 @@ namespace solt
 class DelaunayFan
 {
 public:
-  /// Storage for k neighbours, to avoid reallocations from point to point.
-  void Reserve(int k) { this->C.reserve(k); }
+  /// Storage for k neighbours, to avoid reallocations from point to point (the steps
+  /// grow it as needed).
+  void Reserve(int k);
 
   /// Starts a new fan (no neighbour).
   void Clear() { this->C.clear(); }
 
   /// Adds neighbour `id`, at 3D distance `distance` from p.
-  void Add(Index id, double distance) { this->C.push_back({ 0.0, 0.0, 0.0, distance, id, false }); }
+  void Add(Index id, double distance) { this->C.push_back({ 0.0, 0.0, distance, id, false }); }
 
   /// The neighbours added since Clear (dropped ones included).
   std::size_t GetNumberOfNeighbors() const { return this->C.size(); }
@@ -87,15 +91,28 @@ public:
   int WriteRing(Index* ring, std::uint64_t* closedWedges) const;
 
 private:
+  bool AnyCoincidentPair(double tol);
+
   struct Candidate
   {
-    double X, Y, Angle, Dist;
+    double X, Y, Dist;
     Index Id;
     bool Drop;
   };
+  // A kept neighbour in the angular sort: its angle, distance and candidate index.
+  struct Sorted
+  {
+    double Angle, Dist;
+    int Candidate;
+  };
   std::vector<Candidate> C;
-  std::vector<int> Order, Prev, Next, Stack;
+  std::vector<Sorted> Order;
+  // The ring after the sort, counter-clockwise: coordinates, angles and ids.
+  std::vector<double> RX, RY, RAngle;
+  std::vector<Index> RId;
+  std::vector<int> Prev, Next, Stack;
   std::vector<std::uint8_t> Alive, Closed;
+  int M = 0; // ring size
 };
 } // namespace solt
 

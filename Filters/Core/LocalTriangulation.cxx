@@ -502,6 +502,49 @@ inline bool SameTriangle(std::uint64_t p, std::uint64_t q)
   const std::uint64_t px = ProposalX(p), py = ProposalY(p), qx = ProposalX(q), qy = ProposalY(q);
   return (px == qx && py == qy) || (px == qy && py == qx);
 }
+
+// A bucket's order: by (B, C, proposer) with B < C the sorted pair, as the proposers' ids
+// order; the whole proposal breaks the remaining ties (one fan proposing a triangle
+// twice). Key: B (31 bits), C (31 bits), the role (2 bits); a run of equal Key >> 2 is
+// one triangle.
+inline std::uint64_t BucketKey(std::uint64_t p)
+{
+  const std::uint64_t x = ProposalX(p), y = ProposalY(p);
+  return (std::min(x, y) << 33) | (std::max(x, y) << 2) | (p & 3);
+}
+
+struct KeyedProposal
+{
+  std::uint64_t Key, Value;
+  bool operator<(const KeyedProposal& o) const
+  {
+    return this->Key < o.Key || (this->Key == o.Key && this->Value < o.Value);
+  }
+};
+
+// Buckets hold about 6 proposals; up to this many are sorted on the stack.
+constexpr std::int64_t SmallBucket = 64;
+
+// Insertion sort for the usual few proposals, std::sort beyond (the order is total:
+// equal elements are identical, so any sort gives the same bucket).
+void SortKeyed(KeyedProposal* a, std::int64_t count)
+{
+  if (count > 24)
+  {
+    std::sort(a, a + count);
+    return;
+  }
+  for (std::int64_t i = 1; i < count; ++i)
+  {
+    const KeyedProposal v = a[i];
+    std::int64_t j = i;
+    for (; j > 0 && v < a[j - 1]; --j)
+    {
+      a[j] = a[j - 1];
+    }
+    a[j] = v;
+  }
+}
 }
 
 void LocalTriangulation::CountProposals(Index begin, Index end)
@@ -567,37 +610,37 @@ void LocalTriangulation::FillProposals(Index begin, Index end)
 void LocalTriangulation::SortProposalBuckets(Index begin, Index end)
 {
   const int minMult = this->Options.MinimumMultiplicity;
+  std::vector<KeyedProposal> large;
   for (Index a = begin; a < end; ++a)
   {
     Proposal* first = this->Proposals.data() + this->BucketOffsets[a];
-    Proposal* last = this->Proposals.data() + this->BucketOffsets[a + 1];
-    // By (B, C, proposer) with B < C the sorted pair, as the proposers' ids order; the
-    // whole key breaks the remaining ties (one fan proposing a triangle twice).
-    std::sort(first, last, [](Proposal x, Proposal y) {
-      const std::uint64_t bx = std::min(ProposalX(x), ProposalY(x));
-      const std::uint64_t by = std::min(ProposalX(y), ProposalY(y));
-      if (bx != by)
-      {
-        return bx < by;
-      }
-      const std::uint64_t cx = std::max(ProposalX(x), ProposalY(x));
-      const std::uint64_t cy = std::max(ProposalX(y), ProposalY(y));
-      if (cx != cy)
-      {
-        return cx < cy;
-      }
-      return (x & 3) != (y & 3) ? (x & 3) < (y & 3) : x < y;
-    });
-    std::int32_t unique = 0;
-    for (Proposal* it = first; it != last;)
+    const std::int64_t count = this->BucketOffsets[a + 1] - this->BucketOffsets[a];
+    std::array<KeyedProposal, SmallBucket> small;
+    KeyedProposal* keyed = small.data();
+    if (count > SmallBucket)
     {
-      Proposal* run = it;
-      while (run != last && SameTriangle(*run, *it))
+      large.resize(static_cast<std::size_t>(count));
+      keyed = large.data();
+    }
+    for (std::int64_t i = 0; i < count; ++i)
+    {
+      keyed[i] = { BucketKey(first[i]), first[i] };
+    }
+    SortKeyed(keyed, count);
+    std::int32_t unique = 0;
+    for (std::int64_t i = 0; i < count;)
+    {
+      std::int64_t run = i + 1;
+      while (run < count && (keyed[run].Key >> 2) == (keyed[i].Key >> 2))
       {
         ++run;
       }
-      unique += (run - it) >= minMult;
-      it = run;
+      unique += (run - i) >= minMult;
+      i = run;
+    }
+    for (std::int64_t i = 0; i < count; ++i)
+    {
+      first[i] = keyed[i].Value;
     }
     this->Counters[a].store(unique, std::memory_order_relaxed);
   }
