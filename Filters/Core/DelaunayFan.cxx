@@ -31,6 +31,31 @@ inline double HashAngle(std::int64_t id)
   return TwoPi * static_cast<double>(z >> 11) / static_cast<double>(1ull << 53);
 }
 
+// Decisions on approximate angles closer than this to their threshold use atan2's.
+constexpr double AngleMargin = 1e-6;
+
+// atan2(y, x) within 4e-8 rad (an odd polynomial for atan on [0, 1], fitted on its
+// Chebyshev nodes and checked on 2e6 points), with atan2's signs and quadrants.
+inline double ApproxAngle(double y, double x)
+{
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const bool steep = ay > ax;
+  const double t = steep ? ax / ay : ay / ax;
+  const double s = t * t;
+  double r = -0.004068771415771902;
+  r = r * s + 0.021926782409416645;
+  r = r * s - 0.05602809662577847;
+  r = r * s + 0.09653043340306602;
+  r = r * s - 0.13914189271917562;
+  r = r * s + 0.1994807879365729;
+  r = r * s - 0.33330053156621564;
+  r = r * s + 0.9999994152967538;
+  r *= t;
+  r = steep ? 0.5 * Pi - r : r;
+  r = x < 0.0 ? Pi - r : r;
+  return std::signbit(y) ? -r : r;
+}
+
 // Counter-clockwise angle from a to b in (0, 2pi].
 inline double WedgeAngle(double a, double b)
 {
@@ -42,6 +67,32 @@ inline double WedgeAngle(double a, double b)
   return w;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+// By (angle, distance, index): std::sort's order for distinct keys; an insertion sort
+// for the usual few.
+void DelaunayFan::SortSorted(Sorted* a, std::size_t count)
+{
+  const auto before = [](const Sorted& u, const Sorted& v) {
+    return u.Angle < v.Angle ||
+      (u.Angle == v.Angle && (u.Dist < v.Dist || (u.Dist == v.Dist && u.Candidate < v.Candidate)));
+  };
+  if (count > 16)
+  {
+    std::sort(a, a + count, before);
+    return;
+  }
+  for (std::size_t i = 1; i < count; ++i)
+  {
+    const Sorted v = a[i];
+    std::size_t j = i;
+    for (; j > 0 && before(v, a[j - 1]); --j)
+    {
+      a[j] = a[j - 1];
+    }
+    a[j] = v;
+  }
+}
 
 //------------------------------------------------------------------------------
 void DelaunayFan::Reserve(int k)
@@ -56,6 +107,7 @@ void DelaunayFan::Reserve(int k)
   this->RX.resize(n);
   this->RY.resize(n);
   this->RAngle.resize(n);
+  this->RExact.resize(n);
   this->RId.resize(n);
   this->Prev.resize(n);
   this->Next.resize(n);
@@ -170,44 +222,59 @@ void DelaunayFan::SeparateCoincident(
 }
 
 //------------------------------------------------------------------------------
+// The angles of step 4 are those of std::atan2. Most decisions are far from their
+// thresholds, so they are taken on a cheaper angle (ApproxAngle, within 4e-8 rad of
+// atan2) and atan2 is only evaluated where an approximate angle is within AngleMargin of
+// a decision: neighbours whose approximate angles are that close to each other (their
+// order, the same-ray test), and wedges that close to a threshold (the gap, convexity)
+// or to 0 or 2 pi. Every decision is therefore the one the atan2 angles give.
 int DelaunayFan::SortCounterClockwise()
 {
-  // Counter-clockwise order, ties by distance.
   const std::size_t m0 = this->C.size();
   this->Reserve(static_cast<int>(m0));
   Sorted* order = this->Order.data();
   std::size_t count = 0;
+  bool finite = true;
   for (std::size_t i = 0; i < m0; ++i)
   {
     const Candidate& c = this->C[i];
     if (!c.Drop)
     {
-      order[count++] = { std::atan2(c.Y, c.X), c.Dist, static_cast<int>(i) };
+      const double a = ApproxAngle(c.Y, c.X);
+      finite = finite && a == a;
+      order[count++] = { a, c.Dist, static_cast<int>(i), false };
     }
   }
-  const auto before = [](const Sorted& a, const Sorted& b) {
-    return a.Angle < b.Angle || (a.Angle == b.Angle && a.Dist < b.Dist);
-  };
-  if (count <= 16)
+  if (!finite)
   {
-    // Insertion sort (stable), as std::sort does for so few.
-    for (std::size_t i = 1; i < count; ++i)
+    for (std::size_t i = 0; i < count; ++i)
     {
-      const Sorted v = order[i];
-      std::size_t j = i;
-      for (; j > 0 && before(v, order[j - 1]); --j)
-      {
-        order[j] = order[j - 1];
-      }
-      order[j] = v;
+      this->MakeExact(order[i]);
     }
   }
-  else
+  // Counter-clockwise order (ties by distance, then by index).
+  SortSorted(order, count);
+  // Runs of neighbours closer than the margin in approximate angle: their atan2 order.
+  for (std::size_t i = 0; i < count;)
   {
-    std::sort(order, order + count, before);
+    std::size_t r = i + 1;
+    while (r < count && order[r].Angle - order[r - 1].Angle <= AngleMargin)
+    {
+      ++r;
+    }
+    if (r - i > 1)
+    {
+      for (std::size_t k = i; k < r; ++k)
+      {
+        this->MakeExact(order[k]);
+      }
+      SortSorted(order + i, r - i);
+    }
+    i = r;
   }
   // A neighbour straight behind a nearer one (same angle, e.g. two grid points on one
-  // ray) cannot be a Delaunay neighbour of p: the nearer one hides it. Drop it.
+  // ray) cannot be a Delaunay neighbour of p: the nearer one hides it. Drop it. (Two
+  // neighbours within SameAngle are in one run above: their angles are atan2's.)
   std::size_t kept = 0;
   for (std::size_t i = 0; i < count; ++i)
   {
@@ -223,6 +290,11 @@ int DelaunayFan::SortCounterClockwise()
     order[kept++] = order[i];
   }
   std::size_t first = 0;
+  if (kept > 1 && order[0].Angle + TwoPi - order[kept - 1].Angle <= AngleMargin)
+  {
+    this->MakeExact(order[0]);
+    this->MakeExact(order[kept - 1]);
+  }
   if (kept > 1 && order[0].Angle + TwoPi - order[kept - 1].Angle <= SameAngle)
   {
     // The same ray across the -pi/pi cut: drop the farther of the two.
@@ -243,10 +315,43 @@ int DelaunayFan::SortCounterClockwise()
     this->RX[i] = c.X;
     this->RY[i] = c.Y;
     this->RAngle[i] = o.Angle;
+    this->RExact[i] = o.Exact;
     this->RId[i] = c.Id;
   }
   this->M = m;
   return m;
+}
+
+//------------------------------------------------------------------------------
+void DelaunayFan::MakeExact(Sorted& s) const
+{
+  if (!s.Exact)
+  {
+    const Candidate& c = this->C[s.Candidate];
+    s.Angle = std::atan2(c.Y, c.X);
+    s.Exact = true;
+  }
+}
+
+//------------------------------------------------------------------------------
+// WedgeAngle(angle a, angle b) < limit for ring points a, b, as with their atan2 angles.
+bool DelaunayFan::WedgeBelow(int a, int b, double limit)
+{
+  double w = WedgeAngle(this->RAngle[a], this->RAngle[b]);
+  if (!(this->RExact[a] && this->RExact[b]) &&
+    (std::fabs(w - limit) <= AngleMargin || w <= AngleMargin || w >= TwoPi - AngleMargin))
+  {
+    for (int i : { a, b })
+    {
+      if (!this->RExact[i])
+      {
+        this->RAngle[i] = std::atan2(this->RY[i], this->RX[i]);
+        this->RExact[i] = 1;
+      }
+    }
+    w = WedgeAngle(this->RAngle[a], this->RAngle[b]);
+  }
+  return w < limit;
 }
 
 //------------------------------------------------------------------------------
@@ -255,8 +360,6 @@ void DelaunayFan::LinkRing(double maxWedgeAngle)
   const int m = this->M;
   int* prev = this->Prev.data();
   int* next = this->Next.data();
-  std::uint8_t* closed = this->Closed.data();
-  const double* angle = this->RAngle.data();
   for (int i = 0; i < m; ++i)
   {
     prev[i] = i - 1;
@@ -267,7 +370,7 @@ void DelaunayFan::LinkRing(double maxWedgeAngle)
   next[m - 1] = 0;
   for (int i = 0; i < m; ++i)
   {
-    closed[i] = WedgeAngle(angle[i], angle[next[i]]) < maxWedgeAngle;
+    this->Closed[i] = this->WedgeBelow(i, next[i], maxWedgeAngle);
   }
   // With two ring points at most one wedge is closed (both together span 2 pi).
 }
@@ -282,7 +385,6 @@ void DelaunayFan::FlipToDelaunay(Index center)
   int alive = m;
   const double* x = this->RX.data();
   const double* y = this->RY.data();
-  const double* angle = this->RAngle.data();
   const Index* id = this->RId.data();
   int* prev = this->Prev.data();
   int* next = this->Next.data();
@@ -308,7 +410,7 @@ void DelaunayFan::FlipToDelaunay(Index center)
       continue;
     }
     // Convex at p: the merged wedge a -> c is below pi.
-    if (WedgeAngle(angle[ia], angle[ic]) >= Pi)
+    if (!this->WedgeBelow(ia, ic, Pi))
     {
       continue;
     }

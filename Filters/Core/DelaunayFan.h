@@ -92,6 +92,10 @@ public:
 
 private:
   bool AnyCoincidentPair(double tol);
+  struct Sorted;
+  static void SortSorted(Sorted* a, std::size_t count);
+  void MakeExact(Sorted& s) const;
+  bool WedgeBelow(int a, int b, double limit);
 
   struct Candidate
   {
@@ -104,12 +108,14 @@ private:
   {
     double Angle, Dist;
     int Candidate;
+    bool Exact; // Angle is atan2's (else within 4e-8 rad of it)
   };
   std::vector<Candidate> C;
   std::vector<Sorted> Order;
   // The ring after the sort, counter-clockwise: coordinates, angles and ids.
   std::vector<double> RX, RY, RAngle;
   std::vector<Index> RId;
+  std::vector<std::uint8_t> RExact;
   std::vector<int> Prev, Next, Stack;
   std::vector<std::uint8_t> Alive, Closed;
   int M = 0; // ring size
