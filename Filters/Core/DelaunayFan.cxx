@@ -38,9 +38,15 @@ constexpr double AngleMargin = 1e-6;
 // Chebyshev nodes and checked on 2e6 points), with atan2's signs and quadrants.
 inline double ApproxAngle(double y, double x)
 {
+  // Branch-free (the octant is random from one neighbour to the next): selections by
+  // table look-up, exact (r * -1 + c is c - r).
+  static constexpr double Sign[2] = { 1.0, -1.0 };
+  static constexpr double Steep[2] = { 0.0, 0.5 * Pi };
+  static constexpr double Left[2] = { 0.0, Pi };
   const double ax = std::fabs(x), ay = std::fabs(y);
-  const bool steep = ay > ax;
-  const double t = steep ? ax / ay : ay / ax;
+  const int steep = ay > ax;
+  const int left = x < 0.0;
+  const double t = std::min(ax, ay) / std::max(ax, ay);
   const double s = t * t;
   double r = -0.004068771415771902;
   r = r * s + 0.021926782409416645;
@@ -51,9 +57,9 @@ inline double ApproxAngle(double y, double x)
   r = r * s - 0.33330053156621564;
   r = r * s + 0.9999994152967538;
   r *= t;
-  r = steep ? 0.5 * Pi - r : r;
-  r = x < 0.0 ? Pi - r : r;
-  return std::signbit(y) ? -r : r;
+  r = r * Sign[steep] + Steep[steep];
+  r = r * Sign[left] + Left[left];
+  return std::copysign(r, y);
 }
 
 // Counter-clockwise angle from a to b in (0, 2pi].
@@ -67,6 +73,33 @@ inline double WedgeAngle(double a, double b)
   return w;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+// By approximate angle, then by index (what SortSorted gives unless two angles and
+// distances are equal, which the runs then sort): each entry's rank counted branch-free.
+void DelaunayFan::RankByAngle(Sorted* a, std::size_t count, Sorted* scratch)
+{
+  double angle[16];
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    angle[i] = a[i].Angle;
+    scratch[i] = a[i];
+  }
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const double ai = angle[i];
+    std::size_t rank = 0;
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      rank += angle[j] <= ai;
+    }
+    for (std::size_t j = i + 1; j < count; ++j)
+    {
+      rank += angle[j] < ai;
+    }
+    a[rank] = scratch[i];
+  }
+}
 
 //------------------------------------------------------------------------------
 // By (angle, distance, index): std::sort's order for distinct keys; an insertion sort
@@ -104,6 +137,7 @@ void DelaunayFan::Reserve(int k)
     return;
   }
   this->Order.resize(n);
+  this->Scratch.resize(n);
   this->RX.resize(n);
   this->RY.resize(n);
   this->RAngle.resize(n);
@@ -241,7 +275,7 @@ int DelaunayFan::SortCounterClockwise()
     if (!c.Drop)
     {
       const double a = ApproxAngle(c.Y, c.X);
-      finite = finite && a == a;
+      finite = finite && std::isfinite(c.X) && std::isfinite(c.Y);
       order[count++] = { a, c.Dist, static_cast<int>(i), false };
     }
   }
@@ -253,7 +287,14 @@ int DelaunayFan::SortCounterClockwise()
     }
   }
   // Counter-clockwise order (ties by distance, then by index).
-  SortSorted(order, count);
+  if (finite && count <= 16)
+  {
+    RankByAngle(order, count, this->Scratch.data());
+  }
+  else
+  {
+    SortSorted(order, count);
+  }
   // Runs of neighbours closer than the margin in approximate angle: their atan2 order.
   for (std::size_t i = 0; i < count;)
   {
@@ -335,23 +376,27 @@ void DelaunayFan::MakeExact(Sorted& s) const
 
 //------------------------------------------------------------------------------
 // WedgeAngle(angle a, angle b) < limit for ring points a, b, as with their atan2 angles.
-bool DelaunayFan::WedgeBelow(int a, int b, double limit)
+inline bool DelaunayFan::WedgeBelow(int a, int b, double limit)
 {
-  double w = WedgeAngle(this->RAngle[a], this->RAngle[b]);
-  if (!(this->RExact[a] && this->RExact[b]) &&
-    (std::fabs(w - limit) <= AngleMargin || w <= AngleMargin || w >= TwoPi - AngleMargin))
+  const double w = WedgeAngle(this->RAngle[a], this->RAngle[b]);
+  if (w > AngleMargin && w < TwoPi - AngleMargin && std::fabs(w - limit) > AngleMargin)
   {
-    for (int i : { a, b })
-    {
-      if (!this->RExact[i])
-      {
-        this->RAngle[i] = std::atan2(this->RY[i], this->RX[i]);
-        this->RExact[i] = 1;
-      }
-    }
-    w = WedgeAngle(this->RAngle[a], this->RAngle[b]);
+    return w < limit;
   }
-  return w < limit;
+  return this->ExactWedgeBelow(a, b, limit);
+}
+
+bool DelaunayFan::ExactWedgeBelow(int a, int b, double limit)
+{
+  for (int i : { a, b })
+  {
+    if (!this->RExact[i])
+    {
+      this->RAngle[i] = std::atan2(this->RY[i], this->RX[i]);
+      this->RExact[i] = 1;
+    }
+  }
+  return WedgeAngle(this->RAngle[a], this->RAngle[b]) < limit;
 }
 
 //------------------------------------------------------------------------------
@@ -399,28 +444,24 @@ void DelaunayFan::FlipToDelaunay(Index center)
   }
   while (top > 0 && alive > 2)
   {
+    // The tests below are combined into one branch (their outcomes are as good as
+    // random): every quantity is computed, also for a spoke that is no candidate (its
+    // links are stale but in range), and only the rare wedge near a threshold branches.
     const int j = stack[--top];
-    if (!live[j])
-    {
-      continue;
-    }
     const int ia = prev[j], ic = next[j];
-    if (!closed[ia] || !closed[j] || ia == ic)
-    {
-      continue;
-    }
+    // Spoke p-j is a candidate when it is alive and both wedges beside it are closed.
+    const bool candidate = live[j] & closed[ia] & closed[j] & (ia != ic);
     // Convex at p: the merged wedge a -> c is below pi.
-    if (!this->WedgeBelow(ia, ic, Pi))
+    const double w = WedgeAngle(this->RAngle[ia], this->RAngle[ic]);
+    const bool sure = w > AngleMargin && w < TwoPi - AngleMargin && std::fabs(w - Pi) > AngleMargin;
+    bool convex = w < Pi;
+    if (candidate && !sure)
     {
-      continue;
+      convex = this->ExactWedgeBelow(ia, ic, Pi);
     }
     const double ax = x[ia], ay = y[ia], bx = x[j], by = y[j], cx = x[ic], cy = y[ic];
     // Convex at j: j lies beyond the chord a-c (orient(a, j, c) > 0).
     const double orient = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-    if (!(orient > 0.0))
-    {
-      continue;
-    }
     // incircle(a, j, c; p) with p at the origin: > 0 when p is inside circle(a, j, c),
     // i.e. the diagonal a-c is illegal and the spoke p-j is Delaunay. When p is outside,
     // c lies inside circle(p, a, j): the spoke p-j is not locally Delaunay, flip it.
@@ -430,16 +471,11 @@ void DelaunayFan::FlipToDelaunay(Index center)
     const double det =
       ax * (by * lc - lb * cy) - ay * (bx * lc - lb * cx) + la * (bx * cy - by * cx);
     const double l = std::max(la, std::max(lb, lc));
-    bool flip;
-    if (std::fabs(det) <= CocircularTolerance * l * l)
-    {
-      // Co-circular: keep the diagonal holding the smallest of the four ids.
-      flip = std::min(id[ia], id[ic]) < std::min(center, id[j]);
-    }
-    else
-    {
-      flip = det < 0.0;
-    }
+    // Co-circular: keep the diagonal holding the smallest of the four ids.
+    const bool cocircular = std::fabs(det) <= CocircularTolerance * l * l;
+    const bool byIds = std::min(id[ia], id[ic]) < std::min(center, id[j]);
+    const bool flip = candidate & convex & (orient > 0.0) &
+      ((cocircular & byIds) | (!cocircular & (det < 0.0)));
     if (!flip)
     {
       continue;

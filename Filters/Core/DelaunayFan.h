@@ -94,8 +94,10 @@ private:
   bool AnyCoincidentPair(double tol);
   struct Sorted;
   static void SortSorted(Sorted* a, std::size_t count);
+  static void RankByAngle(Sorted* a, std::size_t count, Sorted* scratch);
   void MakeExact(Sorted& s) const;
   bool WedgeBelow(int a, int b, double limit);
+  bool ExactWedgeBelow(int a, int b, double limit);
 
   struct Candidate
   {
@@ -111,7 +113,7 @@ private:
     bool Exact; // Angle is atan2's (else within 4e-8 rad of it)
   };
   std::vector<Candidate> C;
-  std::vector<Sorted> Order;
+  std::vector<Sorted> Order, Scratch;
   // The ring after the sort, counter-clockwise: coordinates, angles and ids.
   std::vector<double> RX, RY, RAngle;
   std::vector<Index> RId;
