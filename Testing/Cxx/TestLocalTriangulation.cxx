@@ -3,14 +3,18 @@
 // k-nearest-neighbour search written here.
 #include "AnalyticShapes.h"
 #include "BruteForce.h"
+#include "DelaunayFan.h"
 #include "LocalTriangulation.h"
+#include "Vector3.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
+#include <vector>
 
 namespace
 {
@@ -166,4 +170,232 @@ TEST(LocalTriangulation, CollinearPointsGiveNoTriangles)
   lt.Run(true);
   EXPECT_EQ(lt.GetNumberOfTriangles(), 0);
   EXPECT_EQ(lt.GetNumberOfDegeneratePoints(), 50);
+}
+
+namespace
+{
+// The fan of steps 3-4 written plainly, with std::atan2 for every angle: what DelaunayFan
+// must reproduce exactly (its angles are atan2's only near a decision). No two
+// neighbours coincide in these tests, so SeparateCoincident does nothing.
+int ReferenceFan(const std::vector<double>& pts, const std::vector<int>& ids,
+  const double* normal, double h, solt::Index center, solt::Index* ring, std::uint64_t* closedOut)
+{
+  struct C
+  {
+    double X, Y, A, D;
+    int Id;
+  };
+  const double pi = 3.14159265358979323846;
+  double u[3], v[3];
+  solt::vector3::TangentBasis(normal, u, v);
+  const double* xp = &pts[3 * static_cast<std::size_t>(center)];
+  std::vector<C> c;
+  for (int id : ids)
+  {
+    double d[3];
+    solt::vector3::Sub(&pts[3 * static_cast<std::size_t>(id)], xp, d);
+    const double x = solt::vector3::Dot(d, u) / h, y = solt::vector3::Dot(d, v) / h;
+    c.push_back({ x, y, std::atan2(y, x), std::sqrt(solt::vector3::Dot(d, d)), id });
+  }
+  std::stable_sort(c.begin(), c.end(),
+    [](const C& a, const C& b) { return a.A < b.A || (a.A == b.A && a.D < b.D); });
+  std::vector<C> o;
+  for (const C& e : c)
+  {
+    if (!o.empty() && e.A - o.back().A <= 1e-9)
+    {
+      if (e.D < o.back().D)
+      {
+        o.back() = e;
+      }
+      continue;
+    }
+    o.push_back(e);
+  }
+  if (o.size() > 1 && o[0].A + 2 * pi - o.back().A <= 1e-9)
+  {
+    o[0].D < o.back().D ? o.pop_back() : (void)o.erase(o.begin());
+  }
+  const int m = static_cast<int>(o.size());
+  if (m < 2)
+  {
+    return 0;
+  }
+  auto wedge = [pi](double a, double b) {
+    double w = b - a;
+    while (w <= 0.0)
+    {
+      w += 2 * pi;
+    }
+    return w;
+  };
+  std::vector<int> prev(m), next(m), stack(m);
+  std::vector<char> alive(m, 1), closed(m);
+  for (int i = 0; i < m; ++i)
+  {
+    prev[i] = (i + m - 1) % m;
+    next[i] = (i + 1) % m;
+    closed[i] = wedge(o[i].A, o[next[i]].A) < solt::LocalTriangulation::MaxWedgeAngle;
+    stack[i] = i;
+  }
+  int live = m;
+  while (!stack.empty() && live > 2)
+  {
+    const int j = stack.back();
+    stack.pop_back();
+    const int ia = prev[j], ic = next[j];
+    if (!alive[j] || !closed[ia] || !closed[j] || ia == ic || wedge(o[ia].A, o[ic].A) >= pi)
+    {
+      continue;
+    }
+    const C &A = o[ia], &B = o[j], &Cc = o[ic];
+    if (!((B.X - A.X) * (Cc.Y - A.Y) - (B.Y - A.Y) * (Cc.X - A.X) > 0.0))
+    {
+      continue;
+    }
+    const double la = A.X * A.X + A.Y * A.Y, lb = B.X * B.X + B.Y * B.Y,
+                 lc = Cc.X * Cc.X + Cc.Y * Cc.Y;
+    const double det = A.X * (B.Y * lc - lb * Cc.Y) - A.Y * (B.X * lc - lb * Cc.X) +
+      la * (B.X * Cc.Y - B.Y * Cc.X);
+    const double l = std::max(la, std::max(lb, lc));
+    const bool flip = std::fabs(det) <= 1e-10 * l * l
+      ? std::min(A.Id, Cc.Id) < std::min<int>(center, B.Id)
+      : det < 0.0;
+    if (flip)
+    {
+      alive[j] = 0;
+      --live;
+      next[ia] = ic;
+      prev[ic] = ia;
+      closed[ia] = 1;
+      stack.push_back(ia);
+      stack.push_back(ic);
+    }
+  }
+  int first = 0;
+  while (!alive[first])
+  {
+    ++first;
+  }
+  int count = 0;
+  std::uint64_t bits = 0;
+  for (int i = first;;)
+  {
+    ring[count] = o[i].Id;
+    bits |= closed[i] ? std::uint64_t(1) << count : 0;
+    ++count;
+    i = next[i];
+    if (i == first)
+    {
+      break;
+    }
+  }
+  *closedOut = bits;
+  return count;
+}
+}
+
+// DelaunayFan decides on approximate angles and falls back to atan2 near every
+// threshold: on fans made to sit on those thresholds (wedges of exactly 3/4 pi and pi
+// give or take 1e-12 .. 1e-7 rad, neighbours on one ray or 1e-10 .. 1e-6 rad apart,
+// neighbours across the -pi/pi cut, grids, up to 40 neighbours) its rings and closed
+// wedges must be exactly those of the plain atan2 fan.
+TEST(DelaunayFan, SameRingsAsWithAtan2Everywhere)
+{
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double pi = 3.14159265358979323846;
+  const double normal[3] = { 0.0, 0.0, 1.0 };
+  double u[3], v[3];
+  solt::vector3::TangentBasis(normal, u, v);
+  const double nearThreshold[] = { 0.75 * pi, pi, 0.0, -pi, 0.5 * pi };
+  const double offsets[] = { 0.0, 1e-12, -1e-12, 1e-9, -1e-9, 2e-9, 1e-7, -1e-7, 1e-6, 3e-6 };
+  solt::DelaunayFan fan;
+  int fans = 0, differences = 0;
+  for (int trial = 0; trial < 4000; ++trial)
+  {
+    const int k = trial % 10 == 0 ? 40 : 3 + static_cast<int>(unit(rng) * 14);
+    std::vector<double> angles;
+    for (int i = 0; i < k; ++i)
+    {
+      const double kind = unit(rng);
+      double a;
+      if (kind < 0.3 && !angles.empty())
+      {
+        // At a threshold from an earlier neighbour, or on its ray.
+        const double base = angles[static_cast<std::size_t>(unit(rng) * angles.size())];
+        a = base + nearThreshold[static_cast<int>(unit(rng) * 5)] +
+          offsets[static_cast<int>(unit(rng) * 10)];
+      }
+      else if (kind < 0.4)
+      {
+        a = pi + offsets[static_cast<int>(unit(rng) * 10)]; // across the cut
+      }
+      else if (kind < 0.5)
+      {
+        a = 0.25 * pi * static_cast<int>(unit(rng) * 8); // a grid's directions
+      }
+      else
+      {
+        a = 2 * pi * unit(rng);
+      }
+      angles.push_back(a);
+    }
+    // Points at these angles (distances 0.2 .. 1, some on a grid), ids in random order.
+    std::vector<double> pts = { 0.0, 0.0, 0.0 };
+    std::vector<int> ids;
+    for (int i = 0; i < k; ++i)
+    {
+      const double r = trial % 7 == 0 ? 0.5 * (1 + i % 2) : 0.2 + 0.8 * unit(rng);
+      const double x = r * std::cos(angles[i]), y = r * std::sin(angles[i]);
+      for (int c = 0; c < 3; ++c)
+      {
+        pts.push_back(x * u[c] + y * v[c]);
+      }
+      ids.push_back(i + 1);
+    }
+    std::shuffle(ids.begin(), ids.end(), rng);
+    // Same ray and same distance would be a duplicate: keep the inputs apart.
+    bool apart = true;
+    for (int i = 1; apart && i <= k; ++i)
+    {
+      for (int j = i + 1; apart && j <= k; ++j)
+      {
+        double d[3];
+        solt::vector3::Sub(&pts[3 * i], &pts[3 * j], d);
+        apart = solt::vector3::Dot(d, d) > 1e-8;
+      }
+    }
+    if (!apart)
+    {
+      continue;
+    }
+    double h = 0.0;
+    fan.Clear();
+    for (int id : ids)
+    {
+      double d[3];
+      solt::vector3::Sub(&pts[3 * id], &pts[0], d);
+      fan.Add(id, std::sqrt(solt::vector3::Dot(d, d)));
+      h = std::max(h, std::sqrt(solt::vector3::Dot(d, d)));
+    }
+    solt::Index ring[64], expected[64];
+    std::uint64_t closed = 0, expectedClosed = 0;
+    int m = 0;
+    fan.Project(pts.data(), pts.data(), normal, h, 1e-6);
+    fan.SeparateCoincident(pts.data(), h, 1e-6);
+    if (fan.SortCounterClockwise() >= 2)
+    {
+      fan.LinkRing(solt::LocalTriangulation::MaxWedgeAngle);
+      fan.FlipToDelaunay(0);
+      m = fan.WriteRing(ring, &closed);
+    }
+    const int me = ReferenceFan(pts, ids, normal, h, 0, expected, &expectedClosed);
+    ++fans;
+    const bool same = m == me && closed == expectedClosed && std::equal(ring, ring + m, expected);
+    differences += !same;
+    EXPECT_TRUE(same) << "trial " << trial << ": ring of " << m << " vs " << me;
+  }
+  EXPECT_GT(fans, 3000);
+  EXPECT_EQ(differences, 0);
 }
