@@ -29,11 +29,16 @@
  * `SortCounterClockwise` returns the ring size: with fewer than 2 there is no fan and the
  * remaining steps are skipped.
  *
+ * Angles are std::atan2's: every decision of step 4 that reads one (the order, the same
+ * ray, the wedge gap, the convexity at p) is the one atan2's angles give. Angles within
+ * 1e-6 rad of a decision are evaluated with atan2, the others approximated within 4e-8
+ * rad (docs/design/solt-surface.md). Neighbours with equal angle and distance are
+ * ordered by their position in the neighbourhood.
+ *
  * Complexity: O(k^2) for k neighbours (at most 64): the pair test of SeparateCoincident
- * (a branch-free scan first, the jitter loop only when some pair is that close) and the
- * flips; the sort is O(k log k) (an insertion sort up to 16 ring points). Threading: an
- * object holds the scratch storage of one fan, reused from point to point; use one per
- * thread.
+ * (a branch-free scan first, the jitter loop only when some pair is that close), the
+ * rank sort of up to 16 angles (std::sort beyond) and the flips. Threading: an object
+ * holds the scratch storage of one fan, reused from point to point; use one per thread.
  */
 #ifndef solt_DelaunayFan_h
 #define solt_DelaunayFan_h
