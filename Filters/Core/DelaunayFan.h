@@ -29,8 +29,16 @@
  * `SortCounterClockwise` returns the ring size: with fewer than 2 there is no fan and the
  * remaining steps are skipped.
  *
- * Complexity: O(k^2) for k neighbours (at most 64). Threading: an object holds the
- * scratch storage of one fan, reused from point to point; use one per thread.
+ * Angles are std::atan2's: every decision of step 4 that reads one (the order, the same
+ * ray, the wedge gap, the convexity at p) is the one atan2's angles give. Angles within
+ * 1e-6 rad of a decision are evaluated with atan2, the others approximated within 4e-8
+ * rad (docs/design/solt-surface.md). Neighbours with equal angle and distance are
+ * ordered by their position in the neighbourhood.
+ *
+ * Complexity: O(k^2) for k neighbours (at most 64): the pair test of SeparateCoincident
+ * (a branch-free scan first, the jitter loop only when some pair is that close), the
+ * rank sort of up to 16 angles (std::sort beyond) and the flips. Threading: an object
+ * holds the scratch storage of one fan, reused from point to point; use one per thread.
  */
 #ifndef solt_DelaunayFan_h
 #define solt_DelaunayFan_h
@@ -46,14 +54,15 @@ namespace solt
 class DelaunayFan
 {
 public:
-  /// Storage for k neighbours, to avoid reallocations from point to point.
-  void Reserve(int k) { this->C.reserve(k); }
+  /// Storage for k neighbours, to avoid reallocations from point to point (the steps
+  /// grow it as needed).
+  void Reserve(int k);
 
   /// Starts a new fan (no neighbour).
   void Clear() { this->C.clear(); }
 
   /// Adds neighbour `id`, at 3D distance `distance` from p.
-  void Add(Index id, double distance) { this->C.push_back({ 0.0, 0.0, 0.0, distance, id, false }); }
+  void Add(Index id, double distance) { this->C.push_back({ 0.0, 0.0, distance, id, false }); }
 
   /// The neighbours added since Clear (dropped ones included).
   std::size_t GetNumberOfNeighbors() const { return this->C.size(); }
@@ -87,15 +96,36 @@ public:
   int WriteRing(Index* ring, std::uint64_t* closedWedges) const;
 
 private:
+  bool AnyCoincidentPair(double tol);
+  struct Sorted;
+  static void SortSorted(Sorted* a, std::size_t count);
+  static void RankByAngle(Sorted* a, std::size_t count, Sorted* scratch);
+  void MakeExact(Sorted& s) const;
+  bool WedgeBelow(int a, int b, double limit);
+  bool ExactWedgeBelow(int a, int b, double limit);
+
   struct Candidate
   {
-    double X, Y, Angle, Dist;
+    double X, Y, Dist;
     Index Id;
     bool Drop;
   };
+  // A kept neighbour in the angular sort: its angle, distance and candidate index.
+  struct Sorted
+  {
+    double Angle, Dist;
+    int Candidate;
+    bool Exact; // Angle is atan2's (else within 4e-8 rad of it)
+  };
   std::vector<Candidate> C;
-  std::vector<int> Order, Prev, Next, Stack;
+  std::vector<Sorted> Order, Scratch;
+  // The ring after the sort, counter-clockwise: coordinates, angles and ids.
+  std::vector<double> RX, RY, RAngle;
+  std::vector<Index> RId;
+  std::vector<std::uint8_t> RExact;
+  std::vector<int> Prev, Next, Stack;
   std::vector<std::uint8_t> Alive, Closed;
+  int M = 0; // ring size
 };
 } // namespace solt
 
