@@ -567,13 +567,19 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   query.Release();
   if (ok)
   {
+    denoising.SetOutputPoints(output, input->GetPoints(), finite);
+    // The rows, the compact points and the spacings have no reader left: freed before
+    // the output arrays are allocated (about 108 bytes per point at k = 16), so that
+    // the copy of the results does not hold them on top of the merge's state.
+    nbrs.Release();
+    solt::LargeVector<double>().swap(finite.XYZ);
+    outliers.ReleaseSpacings();
     arrays.CopyResults(solt, finite.Original);
     arrays.CopyOutliers(outliers, finite.Original);
     this->NumberOfOutliers = outliers.GetNumberOfOutliers();
     this->OutlierMedianSpread = outliers.GetMedianSpread();
     this->CloudIsVolume = outliers.IsVolume();
     this->NumberOfRejectedTriangles = solt.GetNumberOfRejectedTriangles();
-    denoising.SetOutputPoints(output, input->GetPoints(), finite);
   }
   arrays.AttachTo(output);
   if (!ok)

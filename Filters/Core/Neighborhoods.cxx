@@ -34,4 +34,10 @@ void Neighborhoods::AssignFromSlots(
     std::copy(row, row + counts[i], this->Ids.begin() + this->Offsets[i]);
   }
 }
+//------------------------------------------------------------------------------
+void Neighborhoods::Release()
+{
+  LargeVector<std::int64_t>().swap(this->Offsets);
+  LargeVector<Index>().swap(this->Ids);
+}
 } // namespace solt

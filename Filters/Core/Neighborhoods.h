@@ -35,6 +35,9 @@ struct Neighborhoods
   /// Radius layout: row p is the first counts[p] ids of slots[p cap .. (p + 1) cap), the
   /// fixed-capacity rows a parallel search filled.
   void AssignFromSlots(Index n, int cap, const Index* slots, const std::uint8_t* counts);
+
+  /// Frees both arrays (no row left), for a caller whose last reader of the rows is done.
+  void Release();
 };
 
 /// Completes row p of a k-nearest layout that a search filled only up to `found` (< k,

@@ -190,54 +190,51 @@ bool OutlierDetection::IsVolume() const
 }
 
 //------------------------------------------------------------------------------
-// R(p) = s(p) / median of the neighbours' s(q); infinite when the neighbours all
-// coincide with their own neighbours but p does not.
-double OutlierDetection::DistanceRatio(Index p, double* scratch) const
-{
-  const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
-  int m = 0;
-  for (std::int64_t i = b; i < e; ++i)
-  {
-    scratch[m++] = this->Spacings[this->Nbrs.Ids[i]];
-  }
-  const double median = Median(scratch, m);
-  const double sp = this->Spacings[p];
-  if (!(median > 0.0))
-  {
-    return sp > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
-  }
-  return sp / median;
-}
-
-//------------------------------------------------------------------------------
-// C(p) = median over the neighbours with a plane of |n_q . (x_p - x_q)| / s(q); 0 when
-// no neighbour has a plane.
-double OutlierDetection::PlaneResidual(Index p, double* scratch) const
+// One pass over p's row for both neighbour statistics (each neighbour's spacing, normal
+// and position read once):
+//  - R(p) = s(p) / median of the neighbours' s(q), into *ratio; infinite when the
+//    neighbours all coincide with their own neighbours but p does not;
+//  - C(p) = median over the neighbours with a plane of |n_q . (x_p - x_q)| / s(q), the
+//    return value; 0 when no neighbour has a plane.
+// spacings and residuals: scratch of LocalTriangulation::MaxNeighbors values each.
+double OutlierDetection::NeighborStatistics(
+  Index p, double* spacings, double* residuals, double* ratio) const
 {
   const std::int64_t b = this->Nbrs.Offsets[p], e = this->Nbrs.Offsets[p + 1];
   const double* xp = this->Points + 3 * static_cast<std::size_t>(p);
-  int m = 0;
+  int m = 0, planes = 0;
   for (std::int64_t i = b; i < e; ++i)
   {
     const Index q = this->Nbrs.Ids[i];
-    const double* nq = this->Normals + 3 * static_cast<std::size_t>(q);
     const double sq = this->Spacings[q];
+    spacings[m++] = sq;
+    const double* nq = this->Normals + 3 * static_cast<std::size_t>(q);
     if (Dot(nq, nq) == 0.0 || !(sq > 0.0))
     {
       continue;
     }
     double d[3];
     Sub(xp, this->Points + 3 * static_cast<std::size_t>(q), d);
-    scratch[m++] = std::fabs(Dot(nq, d)) / sq;
+    residuals[planes++] = std::fabs(Dot(nq, d)) / sq;
   }
-  return m > 0 ? Median(scratch, m) : 0.0;
+  const double median = Median(spacings, m);
+  const double sp = this->Spacings[p];
+  if (!(median > 0.0))
+  {
+    *ratio = sp > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+  }
+  else
+  {
+    *ratio = sp / median;
+  }
+  return planes > 0 ? Median(residuals, planes) : 0.0;
 }
 
 //------------------------------------------------------------------------------
 // Pass 3: the score and the flag.
 void OutlierDetection::ComputeScores(Index begin, Index end)
 {
-  double scratch[LocalTriangulation::MaxNeighbors];
+  double spacings[LocalTriangulation::MaxNeighbors], residuals[LocalTriangulation::MaxNeighbors];
   const double ratioLimit = this->Options.RatioLimit;
   const double residualLimit = this->Options.ResidualLimit;
   const double sparseSpacing = this->Options.SparseSpacingLimit * this->MedianSpacing;
@@ -251,13 +248,14 @@ void OutlierDetection::ComputeScores(Index begin, Index end)
     double score = std::numeric_limits<double>::infinity();
     if (count > 0 && count <= LocalTriangulation::MaxNeighbors)
     {
-      const double residual = this->PlaneResidual(p, scratch);
+      double ratio;
+      const double residual = this->NeighborStatistics(p, spacings, residuals, &ratio);
       // min(G / G0, G C / (G0 C0)): above 1 when G > G0 and G C > G0 C0, so the sparser
       // a point, the less off-plane it must be to be flagged.
       const double g = sparseSpacing > 0.0 ? this->Spacings[p] / sparseSpacing : 0.0;
       const double sparse = std::min(g, g * residual / sparseResidual);
       score = std::max(
-        std::max(this->DistanceRatio(p, scratch) / ratioLimit, residual / residualLimit),
+        std::max(ratio / ratioLimit, residual / residualLimit),
         std::max(sparse, volume));
     }
     this->Scores[p] = static_cast<float>(std::min(score, 1e30));
@@ -324,6 +322,13 @@ bool OutlierDetection::IsIsolatedPiece(const Index* members, std::size_t m,
     }
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void OutlierDetection::ReleaseSpacings()
+{
+  LargeVector<double>().swap(this->Spacings);
+  LargeVector<float>().swap(this->Radii);
 }
 
 //------------------------------------------------------------------------------

@@ -151,13 +151,16 @@ public:
   /// Flags the points of a dropped small component (LocalTriangulation::
   /// RemoveSmallComponents) as outliers too; their scores are left as they are.
   std::uint8_t* GetMutableOutlierFlags() { return this->Flags.data(); }
+  /// Frees the spacings and neighbourhood radii (12 bytes per point) once no method that
+  /// reads them (GetSparsePoints, IsIsolatedPiece, GetSpacings) is called any more; the
+  /// scores, flags and statistics stay.
+  void ReleaseSpacings();
   ///@}
 
 private:
-  double PlaneResidual(Index p, double* scratch) const;
+  double NeighborStatistics(Index p, double* spacings, double* residuals, double* ratio) const;
   double Spread(Index p, const Index* ids, std::size_t m) const;
   void ComputeMedianSpread();
-  double DistanceRatio(Index p, double* scratch) const;
 
   const double* Points;
   const double* Normals;
