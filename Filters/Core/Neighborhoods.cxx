@@ -35,6 +35,32 @@ void Neighborhoods::AssignFromSlots(
   }
 }
 //------------------------------------------------------------------------------
+void Neighborhoods::CompactRows(const std::uint8_t* sizes)
+{
+  if (this->Offsets.empty())
+  {
+    return;
+  }
+  const std::size_t n = this->Offsets.size() - 1;
+  std::int64_t kept = 0;
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    // Row p starts at or after `kept`: moving down never overwrites a later row.
+    const std::int64_t b = this->Offsets[p], e = this->Offsets[p + 1];
+    const std::int64_t m = std::min<std::int64_t>(sizes[p], e - b);
+    if (kept != b)
+    {
+      std::copy(this->Ids.begin() + b, this->Ids.begin() + b + m, this->Ids.begin() + kept);
+    }
+    this->Offsets[p] = kept;
+    kept += m;
+  }
+  this->Offsets[n] = kept;
+  LargeVector<Index> ids(this->Ids.begin(), this->Ids.begin() + kept);
+  this->Ids.swap(ids);
+}
+
+//------------------------------------------------------------------------------
 void Neighborhoods::Release()
 {
   LargeVector<std::int64_t>().swap(this->Offsets);

@@ -36,6 +36,12 @@ struct Neighborhoods
   /// fixed-capacity rows a parallel search filled.
   void AssignFromSlots(Index n, int cap, const Index* slots, const std::uint8_t* counts);
 
+  /// Keeps only the first min(sizes[p], row length) ids of each row p (e.g. the fan
+  /// rings LocalTriangulation writes at the start of the rows), in the same order; the
+  /// ids move down in place and Ids is then reallocated to the kept count (until then
+  /// the kept ids are held twice). Sequential, O(n + kept).
+  void CompactRows(const std::uint8_t* sizes);
+
   /// Frees both arrays (no row left), for a caller whose last reader of the rows is done.
   void Release();
 };

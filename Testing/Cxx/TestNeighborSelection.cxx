@@ -135,3 +135,24 @@ TEST(NeighborSelection, CompleteSectorsAddsTheNearestPointOfEachEmptySector)
   EXPECT_EQ(solt::CompleteSectors(xyz.data(), xyz.data(), n, ids.data(), count, 6, all, 1.5), 63u)
     << "nothing within reach";
 }
+
+// Rows cut to given sizes keep their first ids in order, with offsets that follow; a
+// size beyond a row's length keeps the whole row, and 0 empties it.
+TEST(Neighborhoods, CompactRowsKeepsTheFirstIdsOfEachRow)
+{
+  solt::Neighborhoods nb;
+  nb.AllocateFixedRows(4, 5);
+  for (std::size_t i = 0; i < nb.Ids.size(); ++i)
+  {
+    nb.Ids[i] = static_cast<solt::Index>(100 + i);
+  }
+  const std::uint8_t sizes[4] = { 2, 0, 9, 3 };
+  nb.CompactRows(sizes);
+  const std::vector<std::int64_t> offsets(nb.Offsets.begin(), nb.Offsets.end());
+  EXPECT_EQ(offsets, (std::vector<std::int64_t>{ 0, 2, 2, 7, 10 }));
+  const std::vector<solt::Index> ids(nb.Ids.begin(), nb.Ids.end());
+  EXPECT_EQ(ids, (std::vector<solt::Index>{ 100, 101, 110, 111, 112, 113, 114, 115, 116,
+                   117 }));
+  nb.Release();
+  EXPECT_TRUE(nb.Ids.empty() && nb.Offsets.empty());
+}
