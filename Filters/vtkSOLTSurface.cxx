@@ -126,6 +126,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   if (ok)
   {
     lt.ReleaseFanBuffers();
+    lt.CompactNeighborRows(); // the merge's peak: only the rings are read from here on
   }
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
   if (ok)

@@ -701,6 +701,12 @@ void LocalTriangulation::ReleaseFanBuffers()
 }
 
 //------------------------------------------------------------------------------
+void LocalTriangulation::CompactNeighborRows()
+{
+  this->Nbrs.CompactRows(this->RingSize.data());
+}
+
+//------------------------------------------------------------------------------
 void LocalTriangulation::ReleaseProposals()
 {
   LargeVector<Proposal>().swap(this->Proposals);

@@ -147,6 +147,10 @@ public:
   /// Sequential, after the fans (ApplySheetNormals): frees the buffers only the fans read
   /// (guard lengths, row and sheet flags, sheet planes), before the merge.
   void ReleaseFanBuffers();
+  /// Keeps only each point's fan ring in the neighbour rows (Neighborhoods::CompactRows),
+  /// after ReleaseFanBuffers: the later steps (proposals, mutual edges, orientation) read
+  /// nothing else. For a caller that does not read the full rows afterwards.
+  void CompactNeighborRows();
   void CountProposals(Index begin, Index end);
   void PrepareProposalBuckets(); // sequential
   void FillProposals(Index begin, Index end);
