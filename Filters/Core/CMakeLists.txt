@@ -28,6 +28,7 @@ add_library(SOLTCore STATIC
   AttributePolicy.cxx
   ClosedVolume.cxx
   DelaunayFan.cxx
+  DistributedMetrics.cxx
   DistributedPoints.cxx
   DistributedSampling.cxx
   Denoising.cxx

@@ -22,24 +22,25 @@ double Percentile(LargeVector<double> v, double q)
   return v[k];
 }
 
+// Exact sums (ExactSum.h): the same bits in any order and on any split over ranks.
 double Mean(const LargeVector<double>& v)
 {
-  double s = 0.0;
+  ExactSum s;
   for (double x : v)
   {
-    s += x;
+    s.Add(x);
   }
-  return v.empty() ? 0.0 : s / v.size();
+  return v.empty() ? 0.0 : s.Value() / static_cast<double>(v.size());
 }
 
 double MeanSquare(const LargeVector<double>& v)
 {
-  double s = 0.0;
+  ExactSum s;
   for (double x : v)
   {
-    s += x * x;
+    s.Add(x * x);
   }
-  return v.empty() ? 0.0 : s / v.size();
+  return v.empty() ? 0.0 : s.Value() / static_cast<double>(v.size());
 }
 
 // The smallest angle of triangle (a, b, c) in degrees: the one opposite the shortest edge,
@@ -250,14 +251,14 @@ ResamplingMetricsValues ResamplingMetrics::Finish() const
   m.Coverage = Max(this->SampleToRes);
   m.SurfaceChamferDistance = this->Surface ? 0.5 * (m.PointToSurfaceMean + Mean(this->SampleToRes)) : nan;
   m.MeanNearestNeighbor = Mean(this->NNRes);
-  double var = 0.0;
+  ExactSum var;
   double mn = std::numeric_limits<double>::infinity();
   for (double d : this->NNRes)
   {
-    var += (d - m.MeanNearestNeighbor) * (d - m.MeanNearestNeighbor);
+    var.Add((d - m.MeanNearestNeighbor) * (d - m.MeanNearestNeighbor));
     mn = std::min(mn, d);
   }
-  m.StdNearestNeighbor = this->NRes > 0 ? std::sqrt(var / this->NRes) : 0.0;
+  m.StdNearestNeighbor = this->NRes > 0 ? std::sqrt(var.Value() / this->NRes) : 0.0;
   m.MinNearestNeighbor = this->NRes > 0 ? mn : 0.0;
   m.Uniformity = m.MeanNearestNeighbor > 0.0
     ? 100.0 * (1.0 - m.StdNearestNeighbor / m.MeanNearestNeighbor)
@@ -270,16 +271,11 @@ ResamplingMetricsValues ResamplingMetrics::Finish() const
   return m;
 }
 //------------------------------------------------------------------------------
-TriangleQuality MeasureTriangles(const double* points, const std::int32_t* triangles,
-  std::int64_t nTriangles, int bins, double binWidth)
+TriangleQualityParts MeasureTriangleParts(
+  const double* points, const std::int32_t* triangles, std::int64_t nTriangles)
 {
-  TriangleQuality q;
-  q.BinWidth = binWidth;
-  q.AreaCounts.assign(static_cast<std::size_t>(std::max(bins, 1)), 0.0);
-  std::vector<double> areas;
-  areas.reserve(static_cast<std::size_t>(std::max<std::int64_t>(nTriangles, 0)));
-  double angleSum = 0.0, areaSum = 0.0;
-  std::int64_t above20 = 0, above30 = 0;
+  TriangleQualityParts q;
+  q.Areas.reserve(static_cast<std::size_t>(std::max<std::int64_t>(nTriangles, 0)));
   q.MinimumAngle = std::numeric_limits<double>::infinity();
   for (std::int64_t t = 0; t < nTriangles; ++t)
   {
@@ -295,32 +291,59 @@ TriangleQuality MeasureTriangles(const double* points, const std::int32_t* trian
       continue;
     }
     q.MinimumAngle = std::min(q.MinimumAngle, angle);
-    angleSum += angle;
-    above20 += angle > 20.0;
-    above30 += angle > 30.0;
-    areaSum += area;
-    areas.push_back(area);
+    q.AngleSum.Add(angle);
+    q.Above20 += angle > 20.0;
+    q.Above30 += angle > 30.0;
+    q.AreaSum.Add(area);
+    q.Areas.push_back(area);
   }
-  q.Triangles = static_cast<std::int64_t>(areas.size());
+  q.Triangles = static_cast<std::int64_t>(q.Areas.size());
+  return q;
+}
+
+//------------------------------------------------------------------------------
+TriangleQuality TriangleQualityOf(const TriangleQualityParts& merged, int bins, double binWidth)
+{
+  TriangleQuality q;
+  q.BinWidth = binWidth;
+  q.AreaCounts.assign(static_cast<std::size_t>(std::max(bins, 1)), 0.0);
+  q.Triangles = merged.Triangles;
   if (q.Triangles == 0)
   {
-    q.MinimumAngle = 0.0;
     return q;
   }
   const double n = static_cast<double>(q.Triangles);
-  q.MeanMinimumAngle = angleSum / n;
-  q.Above20Percent = 100.0 * static_cast<double>(above20) / n;
-  q.Above30Percent = 100.0 * static_cast<double>(above30) / n;
-  q.MeanArea = areaSum / n;
-  if (q.MeanArea > 0.0 && binWidth > 0.0)
+  q.MinimumAngle = merged.MinimumAngle;
+  q.MeanMinimumAngle = merged.AngleSum.Value() / n;
+  q.Above20Percent = 100.0 * static_cast<double>(merged.Above20) / n;
+  q.Above30Percent = 100.0 * static_cast<double>(merged.Above30) / n;
+  q.MeanArea = merged.AreaSum.Value() / n;
+  return q;
+}
+
+//------------------------------------------------------------------------------
+void CountRelativeAreas(
+  const std::vector<double>& areas, const TriangleQuality& quality, std::vector<double>& counts)
+{
+  if (!(quality.MeanArea > 0.0) || !(quality.BinWidth > 0.0) || counts.empty())
   {
-    const double last = static_cast<double>(q.AreaCounts.size() - 1);
-    for (double area : areas)
-    {
-      const double u = area / q.MeanArea / binWidth; // compared in double, then converted
-      q.AreaCounts[static_cast<std::size_t>(u < last ? u : last)] += 1.0;
-    }
+    return;
   }
+  const double last = static_cast<double>(counts.size() - 1);
+  for (double area : areas)
+  {
+    const double u = area / quality.MeanArea / quality.BinWidth; // compared in double
+    counts[static_cast<std::size_t>(u < last ? u : last)] += 1.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+TriangleQuality MeasureTriangles(const double* points, const std::int32_t* triangles,
+  std::int64_t nTriangles, int bins, double binWidth)
+{
+  const TriangleQualityParts parts = MeasureTriangleParts(points, triangles, nTriangles);
+  TriangleQuality q = TriangleQualityOf(parts, bins, binWidth);
+  CountRelativeAreas(parts.Areas, q, q.AreaCounts);
   return q;
 }
 } // namespace solt

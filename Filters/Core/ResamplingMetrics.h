@@ -36,14 +36,16 @@
  *    their mean in fixed bins of width 0.1 from 0 to 3 (the last bin also holds every
  *    larger ratio), so histograms of different meshes and sizes compare bin by bin.
  *
- * Stages are range functions (thread-safe, per-point slots); reductions are sequential in
- * index order, so results do not depend on the thread count.
+ * Stages are range functions (thread-safe, per-point slots); sums are exact (ExactSum.h),
+ * so results depend neither on the thread count nor on the order of the points, and the
+ * distributed metrics (DistributedMetrics.h) give the same bits on any split.
  *
  * Design notes: docs/design/metrics.md.
  */
 #ifndef solt_ResamplingMetrics_h
 #define solt_ResamplingMetrics_h
 
+#include "ExactSum.h"
 #include "Execution.h"
 #include "LargeAllocator.h"
 #include "PointGrid.h"
@@ -101,6 +103,25 @@ struct TriangleQuality
 /// last bin also holding every larger ratio; all zero when every triangle is degenerate).
 TriangleQuality MeasureTriangles(const double* points, const std::int32_t* triangles,
   std::int64_t nTriangles, int bins = 30, double binWidth = 0.1);
+
+/// MeasureTriangles in parts, for triangles spread over ranks: the per-triangle figures of
+/// a set (exact sums, counts, minimum, the areas), merged over the sets, then the
+/// relative-area counts of each set against the mean area of all of them.
+struct TriangleQualityParts
+{
+  std::int64_t Triangles = 0;
+  ExactSum AngleSum, AreaSum;
+  std::int64_t Above20 = 0, Above30 = 0;
+  double MinimumAngle = 0.0; ///< +inf without triangles
+  std::vector<double> Areas;
+};
+TriangleQualityParts MeasureTriangleParts(
+  const double* points, const std::int32_t* triangles, std::int64_t nTriangles);
+/// The quality from the merged parts' figures (Areas unused), AreaCounts zero.
+TriangleQuality TriangleQualityOf(const TriangleQualityParts& merged, int bins, double binWidth);
+/// Adds to counts (quality.AreaCounts' size) the bins of `areas` relative to quality.MeanArea.
+void CountRelativeAreas(
+  const std::vector<double>& areas, const TriangleQuality& quality, std::vector<double>& counts);
 
 class ResamplingMetrics
 {
