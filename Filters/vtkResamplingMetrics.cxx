@@ -15,11 +15,13 @@
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSOLTSurface.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 
 #include <algorithm>
@@ -29,6 +31,7 @@
 #include <utility>
 
 vtkStandardNewMacro(vtkResamplingMetrics);
+vtkCxxSetObjectMacro(vtkResamplingMetrics, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -299,6 +302,26 @@ vtkResamplingMetrics::vtkResamplingMetrics()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
+vtkResamplingMetrics::~vtkResamplingMetrics()
+{
+  this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkResamplingMetrics::WriteTables(vtkTable* table, vtkTable* histogram,
+  vtkTable* areaHistogram, vtkIdType nRef, vtkIdType nRes, const solt::ResamplingMetricsValues& m,
+  const VolumeEstimate& refVolume, const VolumeEstimate& resVolume,
+  const solt::TriangleQuality& quality, const solt::DistanceHistogram& distances)
+{
+  AddMetricColumns(
+    table, nRef, nRes, m, solt::CompareVolumes(ToCore(refVolume), ToCore(resVolume)));
+  AddTriangleColumns(table, quality);
+  AddHistogramColumns(histogram, distances);
+  AddAreaHistogramColumns(areaHistogram, quality);
 }
 
 //------------------------------------------------------------------------------
@@ -322,6 +345,14 @@ int vtkResamplingMetrics::RequestData(
   {
     vtkErrorMacro("Both a Reference (port 0) and a Result (port 1) point set are required.");
     return 1;
+  }
+  // Distributed when the ranks run this filter together: several processes, and the
+  // pipeline asks this rank for one piece of several (a run on one rank alone asks for one).
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1 &&
+    outputVector->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    return this->RequestDistributed(reference, result, table, histogram, areaHistogram);
   }
 
   // Finite points, everything translated by the reference's bounding-box centre; the
@@ -388,9 +419,8 @@ int vtkResamplingMetrics::RequestData(
   if (this->ComputeVolume)
   {
     refVolume = nTris > 0
-      ? FromCore<VolumeEstimate>(solt::SurfaceVolume(ref, refSoup.Triangles.data(),
-          refSoup.HasMultiplicity ? refSoup.Weights.data() : nullptr, nTris,
-          this->VolumeResolution, execution, 0.65, 0.75))
+      ? this->SurfaceVolumeOf(ref, refSoup.Triangles.data(),
+          refSoup.HasMultiplicity ? refSoup.Weights.data() : nullptr, nTris, 0.65, 0.75)
       : this->ReconstructedVolume(ref, nRef, 0.65, 0.8);
     // Like with like: a reference volume from the grid (which the cells the surface cuts
     // bias by about 0.1%) is compared with the result's on the grid too.
@@ -402,12 +432,9 @@ int vtkResamplingMetrics::RequestData(
     }
   }
 
-  AddMetricColumns(
-    table, nRef, nRes, m, solt::CompareVolumes(ToCore(refVolume), ToCore(resVolume)));
-  const solt::TriangleQuality quality = ResultTriangleQuality(result, refSoup.Center);
-  AddTriangleColumns(table, quality);
-  AddHistogramColumns(histogram, metrics.GetNearestNeighborHistogram(this->NumberOfHistogramBins));
-  AddAreaHistogramColumns(areaHistogram, quality);
+  this->WriteTables(table, histogram, areaHistogram, nRef, nRes, m, refVolume, resVolume,
+    ResultTriangleQuality(result, refSoup.Center),
+    metrics.GetNearestNeighborHistogram(this->NumberOfHistogramBins));
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -425,6 +452,15 @@ void vtkResamplingMetrics::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MetricsTime: " << this->MetricsTime << "\n";
   os << indent << "VolumeTime: " << this->VolumeTime << "\n";
   os << indent << "ReconstructionTime: " << this->ReconstructionTime << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::SurfaceVolumeOf(const double* points,
+  const int* triangles, const double* weights, std::int64_t nTriangles, double p0, double p1)
+{
+  return FromCore<VolumeEstimate>(solt::SurfaceVolume(points, triangles, weights, nTriangles,
+    this->VolumeResolution, FilterExecution(this), p0, p1));
 }
 
 //------------------------------------------------------------------------------

@@ -64,10 +64,24 @@
  * Bad input: an empty reference, a result with fewer than 2 points or a missing input is
  * an error with empty output tables; NaN/Inf points are skipped with a warning.
  *
+ * **Distributed runs** (`Controller`, default the global controller): with more than one
+ * process and a request for one piece of several (UPDATE_NUMBER_OF_PIECES > 1, as
+ * `mpirun pvbatch` and ParaView's server make), each rank passes its piece of the
+ * reference and of the result (points marked vtkGhostType DUPLICATEPOINT are left to the
+ * rank that owns them), and every rank outputs the same tables: the metrics of the union
+ * of the pieces (appended in rank order), bit-identical to one process on that union,
+ * computed by reductions (nearest distances across piece borders by exact queries to the
+ * ranks within reach, exact sums, maxima, global order statistics). The volume step
+ * gathers the result's points and the reference's triangles (or points) on rank 0, with a
+ * warning. The bad-input checks apply to the union; an empty piece is normal. A run on
+ * one rank with a one-piece request makes no collective call. Design:
+ * docs/design/distributed.md ("Resampling Metrics").
+ *
  * Design notes (the two Chamfer forms, the winding-number volume): docs/design/metrics.md.
  *
  * @warning Threaded with vtkSMPTools; the results do not depend on the thread count
- * (per-point slots, sequential reductions, a counter-based sample generator).
+ * (per-point slots, exact sums, a counter-based sample generator) nor on the split over
+ * MPI ranks.
  *
  * @sa vtkSOLTSurface
  */
@@ -78,6 +92,16 @@
 #include "vtkTableAlgorithm.h"
 
 #include <cstdint> // For std::int64_t
+
+class vtkMultiProcessController;
+class vtkPointSet;
+class vtkTable;
+namespace solt
+{
+struct DistanceHistogram;
+struct ResamplingMetricsValues;
+struct TriangleQuality;
+}
 
 class SOLTFILTERS_EXPORT vtkResamplingMetrics : public vtkTableAlgorithm
 {
@@ -135,9 +159,16 @@ public:
   vtkGetMacro(ReconstructionTime, double);
   ///@}
 
+  ///@{
+  /// The processes that compute together in a distributed run (see above). Default: the
+  /// global controller, vtkMultiProcessController::GetGlobalController(); null: one process.
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkResamplingMetrics();
-  ~vtkResamplingMetrics() override = default;
+  ~vtkResamplingMetrics() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -151,6 +182,7 @@ protected:
   double MetricsTime = 0.0;
   double VolumeTime = 0.0;
   double ReconstructionTime = 0.0;
+  vtkMultiProcessController* Controller = nullptr;
 
   struct VolumeEstimate
   {
@@ -166,6 +198,19 @@ protected:
     std::int64_t nTriangles, double p0, double p1, bool closeUp = true);
   VolumeEstimate ReconstructedVolume(
     const double* points, vtkIdType n, double p0, double p1, bool closeUp = true);
+  /// The reference's volume from its triangles (Core/WindingNumberVolume.h SurfaceVolume).
+  VolumeEstimate SurfaceVolumeOf(const double* points, const int* triangles,
+    const double* weights, std::int64_t nTriangles, double p0, double p1);
+
+  /// The three output tables (both runs).
+  void WriteTables(vtkTable* table, vtkTable* histogram, vtkTable* areaHistogram, vtkIdType nRef,
+    vtkIdType nRes, const solt::ResamplingMetricsValues& m, const VolumeEstimate& refVolume,
+    const VolumeEstimate& resVolume, const solt::TriangleQuality& quality,
+    const solt::DistanceHistogram& distances);
+
+  // The distributed run (vtkResamplingMetricsDistributed.cxx).
+  int RequestDistributed(vtkPointSet* reference, vtkPointSet* result, vtkTable* table,
+    vtkTable* histogram, vtkTable* areaHistogram);
 
 private:
   vtkResamplingMetrics(const vtkResamplingMetrics&) = delete;

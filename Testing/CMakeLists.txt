@@ -61,6 +61,9 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   add_executable(SOLTBlueNoiseMPITest Cxx/TestBlueNoiseResamplerMPI.cxx)
   target_link_libraries(SOLTBlueNoiseMPITest PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
     VTK::ParallelCore VTK::ParallelMPI VTK::IOPLY)
+  add_executable(SOLTResamplingMetricsMPITest Cxx/TestResamplingMetricsMPI.cxx)
+  target_link_libraries(SOLTResamplingMetricsMPITest PRIVATE SOLT::Filters SOLT::Core
+    SOLTTestSupport VTK::ParallelCore VTK::ParallelMPI)
   # MPI.<name>.<ranks>: the test program under mpirun -np <ranks>.
   function (solt_add_mpi_tests name target)
     foreach (ranks IN LISTS ARGN)
@@ -79,6 +82,7 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   solt_add_mpi_tests(SOLTSurface SOLTSurfaceMPITest 2 3 4)
   solt_add_mpi_tests(Distributed SOLTDistributedMPITest 1 2 3 4)
   solt_add_mpi_tests(BlueNoiseResampler SOLTBlueNoiseMPITest 2 3 4)
+  solt_add_mpi_tests(ResamplingMetrics SOLTResamplingMetricsMPITest 2 3)
 endif ()
 
 # Feature detection, feature distance field, feature-aware resampling.
