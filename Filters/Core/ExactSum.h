@@ -5,7 +5,7 @@
  * range), so its value does not depend on the order of the terms nor on how they are
  * split between threads or MPI ranks. VTK-free.
  *
- * Every finite double is m 2^e with |m| < 2^53 and -1127 <= e <= 971; the accumulator
+ * Every finite double is m 2^e with |m| < 2^53 and -1074 <= e <= 971; the accumulator
  * holds sum m 2^e as 70 signed 64-bit digits of weight 2^(32 k - 1127). Add splits m over
  * three digits (each gains less than 2^32, so 2^30 additions are safe between two carry
  * passes, which Add runs by itself); Merge adds two accumulators digit by digit (the MPI
@@ -15,13 +15,14 @@
  * for the same terms in any order. Non-finite terms are summed apart (inf, NaN), so they
  * give the value IEEE addition gives them in any order.
  *
- * Cost: about 5 ns per term; 568 bytes.
+ * Cost: a few ns per term (its bits read directly); 568 bytes.
  */
 #ifndef solt_ExactSum_h
 #define solt_ExactSum_h
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace solt
 {
@@ -29,7 +30,7 @@ class ExactSum
 {
 public:
   static constexpr int Digits = 70;
-  static constexpr int Bias = 1127; // -(smallest exponent of m 2^e)
+  static constexpr int Bias = 1127; // digit 0 has weight 2^-Bias (the smallest term: 2^-1074)
 
   void Add(double x)
   {
@@ -42,12 +43,15 @@ public:
     {
       return;
     }
-    int exponent;
-    const double f = std::frexp(x, &exponent); // x = f 2^exponent, 0.5 <= |f| < 1
-    const std::int64_t m = static_cast<std::int64_t>(std::ldexp(f, 53)); // exact
-    const int p = exponent - 53 + Bias;                                   // >= 0
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const int biased = static_cast<int>((bits >> 52) & 0x7FF);
+    const std::uint64_t fraction = bits & ((std::uint64_t(1) << 52) - 1);
+    // x = +-a 2^e: a the 53-bit significand (52 bits for a subnormal), e = biased - 1075.
+    const std::uint64_t a = biased ? fraction | (std::uint64_t(1) << 52) : fraction;
+    const int p = (biased ? biased : 1) - 1075 + Bias; // >= 53
+    const bool negative = (bits >> 63) != 0;
     const int k = p / 32, shift = p % 32;
-    const std::uint64_t a = static_cast<std::uint64_t>(m < 0 ? -m : m);
     const std::uint64_t mask = 0xFFFFFFFFull;
     const std::uint64_t low = (a & ((std::uint64_t(1) << (32 - shift)) - 1)) << shift;
     const std::uint64_t rest = a >> (32 - shift);
@@ -55,7 +59,7 @@ public:
       static_cast<std::int64_t>(rest & mask), static_cast<std::int64_t>(rest >> 32) };
     for (int j = 0; j < 3; ++j)
     {
-      this->Digit[k + j] += m < 0 ? -d[j] : d[j];
+      this->Digit[k + j] += negative ? -d[j] : d[j];
     }
     if (++this->Pending >= (std::int64_t(1) << 30))
     {
