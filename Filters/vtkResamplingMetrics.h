@@ -92,12 +92,14 @@
 #include "vtkTableAlgorithm.h"
 
 #include <cstdint> // For std::int64_t
+#include <vector>  // For std::vector
 
 class vtkMultiProcessController;
 class vtkPointSet;
 class vtkTable;
 namespace solt
 {
+class Communicator;
 struct DistanceHistogram;
 struct ResamplingMetricsValues;
 struct TriangleQuality;
@@ -211,6 +213,10 @@ protected:
   // The distributed run (vtkResamplingMetricsDistributed.cxx).
   int RequestDistributed(vtkPointSet* reference, vtkPointSet* result, vtkTable* table,
     vtkTable* histogram, vtkTable* areaHistogram);
+  /// Collective: the ranks' packed volume inputs go to rank 0, which computes both volumes
+  /// and sends them to every rank. False when the transport failed.
+  bool VolumesOnRankZero(
+    solt::Communicator& comm, const std::vector<std::uint8_t>& input, VolumeEstimate volumes[2]);
 
 private:
   vtkResamplingMetrics(const vtkResamplingMetrics&) = delete;

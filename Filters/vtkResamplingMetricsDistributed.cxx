@@ -200,7 +200,8 @@ VolumeInput UnpackVolumeInputs(const std::vector<solt::Bytes>& all)
     {
       if (p.Owned[s])
       {
-        const std::array<double, 3> x = { p.Points[3 * s], p.Points[3 * s + 1], p.Points[3 * s + 2] };
+        const std::array<double, 3> x = { p.Points[3 * s], p.Points[3 * s + 1],
+          p.Points[3 * s + 2] };
         p.Map[s] = static_cast<Index>(in.Reference.size() / 3);
         at.emplace(x, p.Map[s]);
         in.Reference.insert(in.Reference.end(), x.begin(), x.end());
@@ -218,7 +219,8 @@ VolumeInput UnpackVolumeInputs(const std::vector<solt::Bytes>& all)
       }
       if (p.Map[v] < 0)
       {
-        const std::array<double, 3> x = { p.Points[3 * v], p.Points[3 * v + 1], p.Points[3 * v + 2] };
+        const std::array<double, 3> x = { p.Points[3 * v], p.Points[3 * v + 1],
+          p.Points[3 * v + 2] };
         const auto found = at.find(x);
         if (found != at.end())
         {
@@ -265,8 +267,8 @@ int vtkResamplingMetrics::RequestDistributed(vtkPointSet* reference, vtkPointSet
   refSurface.CellMultiplicityOnly = true;
   refSurface.Gather(reference, true, centre);
   std::vector<char> refOwned;
-  const std::vector<double> ref =
-    OwnedPoints(refSurface.Soup.Points.data(), refSurface.Original, GhostFlags(reference), &refOwned);
+  const std::vector<double> ref = OwnedPoints(
+    refSurface.Soup.Points.data(), refSurface.Original, GhostFlags(reference), &refOwned);
   SOLTFinitePoints resPoints;
   resPoints.Gather(result->GetPoints(), centre);
   const std::vector<double> res =
@@ -283,7 +285,8 @@ int vtkResamplingMetrics::RequestDistributed(vtkPointSet* reference, vtkPointSet
   }
   if (me == 0 && counts[2] > 0)
   {
-    vtkWarningMacro(<< counts[2] << " reference polygons name points it does not have; they are skipped.");
+    vtkWarningMacro(<< counts[2]
+                    << " reference polygons name points it does not have; they are skipped.");
   }
   if (me == 0 && counts[0] + counts[1] > 0)
   {
@@ -344,34 +347,10 @@ int vtkResamplingMetrics::RequestDistributed(vtkPointSet* reference, vtkPointSet
   if (this->ComputeVolume)
   {
     clock.Restart();
-    std::vector<solt::Bytes> send(comm.GetSize()), received;
-    send[0] = PackVolumeInput(res, refSurface, refOwned);
-    if (!comm.Exchange(send, received))
+    if (!this->VolumesOnRankZero(comm, PackVolumeInput(res, refSurface, refOwned), volumes))
     {
       return failed();
     }
-    solt::Bytes answer;
-    if (me == 0)
-    {
-      vtkWarningMacro("Volume preservation gathers the result's points and the reference's "
-                      "(triangles or points) on rank 0: its reconstructions need the whole "
-                      "surface (ComputeVolume off avoids it).");
-      const VolumeInput in = UnpackVolumeInputs(received);
-      const auto nTris = static_cast<std::int64_t>(in.Triangles.size() / 3);
-      volumes[0] = nTris > 0
-        ? this->SurfaceVolumeOf(in.Points.data(), in.Triangles.data(),
-            in.HasMultiplicity ? in.Weights.data() : nullptr, nTris, 0.65, 0.75)
-        : this->ReconstructedVolume(in.Reference.data(), in.Reference.size() / 3, 0.65, 0.8);
-      volumes[1] = this->ReconstructedVolume(
-        in.Result.data(), in.Result.size() / 3, 0.8, 0.98, !volumes[0].OnGrid);
-      solt::AppendBytes(answer, volumes, 2);
-    }
-    std::vector<solt::Bytes> all;
-    if (!comm.AllGather(answer, all))
-    {
-      return failed();
-    }
-    solt::ByteReader(all[0]).Read(volumes, 2);
     this->VolumeTime = clock.Seconds();
   }
   // 5. The result's triangles (each rank its own, on its points and ghosts).
@@ -392,4 +371,40 @@ int vtkResamplingMetrics::RequestDistributed(vtkPointSet* reference, vtkPointSet
     metrics.ResultPoints, metrics.Values, volumes[0], volumes[1], quality, metrics.Histogram);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkResamplingMetrics::VolumesOnRankZero(
+  solt::Communicator& comm, const std::vector<std::uint8_t>& input, VolumeEstimate volumes[2])
+{
+  const int me = comm.GetRank();
+  std::vector<solt::Bytes> send(comm.GetSize()), received;
+  send[0] = input;
+  if (!comm.Exchange(send, received))
+  {
+    return false;
+  }
+  solt::Bytes answer;
+  if (me == 0)
+  {
+    vtkWarningMacro("Volume preservation gathers the result's points and the reference's "
+                    "(triangles or points) on rank 0: its reconstructions need the whole "
+                    "surface (ComputeVolume off avoids it).");
+    const VolumeInput in = UnpackVolumeInputs(received);
+    const auto nTris = static_cast<std::int64_t>(in.Triangles.size() / 3);
+    volumes[0] = nTris > 0
+      ? this->SurfaceVolumeOf(in.Points.data(), in.Triangles.data(),
+          in.HasMultiplicity ? in.Weights.data() : nullptr, nTris, 0.65, 0.75)
+      : this->ReconstructedVolume(in.Reference.data(), in.Reference.size() / 3, 0.65, 0.8);
+    volumes[1] = this->ReconstructedVolume(
+      in.Result.data(), in.Result.size() / 3, 0.8, 0.98, !volumes[0].OnGrid);
+    solt::AppendBytes(answer, volumes, 2);
+  }
+  std::vector<solt::Bytes> all;
+  if (!comm.AllGather(answer, all))
+  {
+    return false;
+  }
+  solt::ByteReader(all[0]).Read(volumes, 2);
+  return true;
 }

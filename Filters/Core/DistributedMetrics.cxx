@@ -388,11 +388,13 @@ bool ComputeDistances(Communicator& comm, const MetricsPiece& piece, bool surfac
   std::vector<double> queries(piece.ResultPoints, piece.ResultPoints + 3 * nRes);
   queries.insert(queries.end(), piece.ReferencePoints, piece.ReferencePoints + 3 * nRef);
   queries.insert(queries.end(), samples.begin(), samples.end());
-  std::vector<double> toRes = LocalNearest(resGrid.get(), piece.ResultPoints, nRes, true, execution);
+  std::vector<double> toRes =
+    LocalNearest(resGrid.get(), piece.ResultPoints, nRes, true, execution);
   for (const auto& set : { std::make_pair(piece.ReferencePoints, nRef),
          std::make_pair(samples.data(), nSamples) })
   {
-    const std::vector<double> more = LocalNearest(resGrid.get(), set.first, set.second, false, execution);
+    const std::vector<double> more =
+      LocalNearest(resGrid.get(), set.first, set.second, false, execution);
     toRes.insert(toRes.end(), more.begin(), more.end());
   }
   BoxOf(piece.ResultPoints, nRes, box);
@@ -441,6 +443,25 @@ double MaxOf(const std::vector<double>& v)
     m = std::max(m, x);
   }
   return m;
+}
+// The histogram of the nearest-neighbour distances of all ranks on the bins of their
+// global maximum `top` (integer counts summed over the ranks).
+bool NearestHistogram(Communicator& comm, const std::vector<double>& nn, double top, int bins,
+  DistanceHistogram& h)
+{
+  h.Width = top > 0.0 ? top / bins : 1.0;
+  std::vector<std::int64_t> counts(static_cast<std::size_t>(bins), 0);
+  for (double x : nn)
+  {
+    const double u = x / h.Width; // compared in double, then converted
+    ++counts[u < bins - 1 ? static_cast<int>(u) : bins - 1];
+  }
+  if (!comm.AllReduce(counts.data(), bins, Reduction::Sum))
+  {
+    return false;
+  }
+  h.Counts.assign(counts.begin(), counts.end());
+  return true;
 }
 } // namespace
 
@@ -579,8 +600,8 @@ bool ComputeDistributedMetrics(Communicator& comm, const MetricsPiece& piece,
   m.PointToSurfaceMean = surface ? mean(sums[P2S], nRes) : nan;
   m.PointToSurfaceMax = surface ? maxima[2] : nan;
   m.Coverage = maxima[3];
-  m.SurfaceChamferDistance =
-    surface ? 0.5 * (m.PointToSurfaceMean + mean(sums[Sample], static_cast<double>(nSamples))) : nan;
+  const double sampleMean = mean(sums[Sample], static_cast<double>(nSamples));
+  m.SurfaceChamferDistance = surface ? 0.5 * (m.PointToSurfaceMean + sampleMean) : nan;
   m.MeanNearestNeighbor = mean(sums[NN], nRes);
   ExactSum var;
   for (double x : d.NNRes)
@@ -602,22 +623,7 @@ bool ComputeDistributedMetrics(Communicator& comm, const MetricsPiece& piece,
     ? m.MinNearestNeighbor / std::sqrt(2.0 * area / (std::sqrt(3.0) * nRes))
     : nan;
   m.CompressionRatio = nRes > 0.0 ? nRef / nRes : 0.0;
-  // The histogram of the nearest-neighbour distances on the global maximum's bins.
-  const double top = maxima[4];
-  DistanceHistogram& h = result.Histogram;
-  h.Width = top > 0.0 ? top / bins : 1.0;
-  std::vector<std::int64_t> counts(static_cast<std::size_t>(bins), 0);
-  for (double x : d.NNRes)
-  {
-    const double u = x / h.Width;
-    ++counts[u < bins - 1 ? static_cast<int>(u) : bins - 1];
-  }
-  if (!comm.AllReduce(counts.data(), bins, Reduction::Sum))
-  {
-    return false;
-  }
-  h.Counts.assign(counts.begin(), counts.end());
-  return true;
+  return NearestHistogram(comm, d.NNRes, maxima[4], bins, result.Histogram);
 }
 
 //------------------------------------------------------------------------------

@@ -11,8 +11,8 @@
  * passes, which Add runs by itself); Merge adds two accumulators digit by digit (the MPI
  * reduction is an exact integer sum of the digits). Value() carries the digits into the
  * canonical form (digits 0..68 in [0, 2^32), the sign in the top one), which is unique for
- * a given exact sum, and converts it to the nearest-ish double (within 2 ulps of the exact sum): the same bits
- * for the same terms in any order. Non-finite terms are summed apart (inf, NaN), so they
+ * a given exact sum, and converts it to a double within 2 ulps of the exact sum: the
+ * same bits for the same terms in any order. Non-finite terms are summed apart (inf, NaN), so they
  * give the value IEEE addition gives them in any order.
  *
  * Cost: a few ns per term (its bits read directly); 568 bytes.

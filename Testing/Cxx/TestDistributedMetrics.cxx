@@ -296,7 +296,8 @@ TEST(ExactSum, OrderAndSplitDoNotChangeTheBits)
     halves[i % 2].Add(v[i]);
   }
   std::vector<double> sorted = v;
-  std::sort(sorted.begin(), sorted.end(), [](double a, double b) { return std::fabs(a) < std::fabs(b); });
+  std::sort(sorted.begin(), sorted.end(),
+    [](double a, double b) { return std::fabs(a) < std::fabs(b); });
   for (double x : sorted)
   {
     reference += x;

@@ -269,7 +269,8 @@ void Compare(const Tables& one, const Tables& got, const std::string& what)
       vtkDataArray* x = vtkDataArray::SafeDownCast(a->GetColumn(c));
       vtkDataArray* y = vtkDataArray::SafeDownCast(b->GetColumnByName(name));
       Check(x && y, what + ": column " + name);
-      for (vtkIdType row = 0; x && y && row < x->GetNumberOfTuples() && row < y->GetNumberOfTuples(); ++row)
+      const vtkIdType rows = x && y ? std::min(x->GetNumberOfTuples(), y->GetNumberOfTuples()) : 0;
+      for (vtkIdType row = 0; row < rows; ++row)
       {
         const double u = x->GetTuple1(row), v = y->GetTuple1(row);
         const bool same = std::memcmp(&u, &v, sizeof u) == 0 || (std::isnan(u) && std::isnan(v));
@@ -286,8 +287,8 @@ void Case(SOLTControllerCommunicator& comm, vtkMultiProcessController* controlle
   const std::string& name, const Shape& reference, const Shape& result, Split split)
 {
   const int size = comm.GetSize(), me = comm.GetRank();
-  const std::string what =
-    name + ", split " + std::to_string(static_cast<int>(split)) + ", " + std::to_string(size) + " ranks";
+  const std::string what = name + ", split " + std::to_string(static_cast<int>(split)) + ", " +
+    std::to_string(size) + " ranks";
   std::vector<vtkIdType> ids;
   std::vector<char> ghost;
   auto ref = PieceOf(reference, size, me, split, true, ids, ghost);
@@ -302,7 +303,8 @@ void Case(SOLTControllerCommunicator& comm, vtkMultiProcessController* controlle
     Run(controller, UnionOf(reference, size, split), UnionOf(result, size, split), 0, 1);
   Check(one.Out[0]->GetNumberOfRows() == 1, what + ": one process has metrics");
   Compare(one, got, what);
-  vtkDataArray* chamfer = vtkDataArray::SafeDownCast(got.Out[0]->GetColumnByName("ChamferDistance"));
+  vtkDataArray* chamfer =
+    vtkDataArray::SafeDownCast(got.Out[0]->GetColumnByName("ChamferDistance"));
   vtkDataArray* volume = vtkDataArray::SafeDownCast(got.Out[0]->GetColumnByName("VolumeError"));
   vtkDataArray* points = vtkDataArray::SafeDownCast(got.Out[0]->GetColumnByName("ResultPoints"));
   std::printf("%s: %g result points, Chamfer %.6g, volume error %.4g%%\n", what.c_str(),
@@ -373,6 +375,23 @@ int main(int argc, char* argv[])
     {
       Case(comm, controller, "kitten cloud", kitten, kittenResult, split);
       Case(comm, controller, "fandisk mesh", fandisk, fandiskCloud, split);
+    }
+    // Too few result points over all ranks (one, on the last rank): the one-process error
+    // on rank 0 and empty tables on every rank, which all return (none waits).
+    {
+      const int me = comm.GetRank(), size = comm.GetSize();
+      std::vector<vtkIdType> ids;
+      std::vector<char> ghost;
+      auto ref = PieceOf(kitten, size, me, Split::RoundRobin, false, ids, ghost);
+      Shape lonely;
+      if (me == size - 1)
+      {
+        lonely.Points = { 0.0, 0.0, 0.0 };
+      }
+      auto res = PieceOf(lonely, 1, 0, Split::RoundRobin, false, ids, ghost);
+      const Tables none = Run(controller, ref, res, me, size);
+      Check(none.Out[0]->GetNumberOfRows() == 0 && none.Out[1]->GetNumberOfRows() == 0,
+        "one result point over all ranks: empty tables on rank " + std::to_string(me));
     }
     // The result as a mesh: its triangle quality from every rank's triangles.
     Case(comm, controller, "fandisk mesh result", fandiskCloud, fandisk, Split::RoundRobin);
