@@ -536,17 +536,17 @@ int vtkBlueNoiseResampler::RequestData(
     vtkWarningMacro(<< gathered.SkippedTriangles << " triangles with NaN or Inf vertices are skipped.");
   }
   const solt::TriangleSoup& soup = gathered.Soup;
-  auto surface = std::unique_ptr<const solt::SurfaceSampler>(new solt::SurfaceSampler(
-    soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data()));
+  const solt::Execution execution = SOLTExecution(
+    this, [this](const std::string& m) { vtkWarningMacro(<< m); },
+    [this](const std::string& m) { vtkErrorMacro(<< m); });
+  auto surface = std::unique_ptr<const solt::SurfaceSampler>(new solt::SurfaceSampler(soup.Points.data(),
+    soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data(), &execution));
   if (surface->GetNumberOfUsableTriangles() == 0)
   {
     vtkErrorMacro("The input's polygons all have zero area (or invalid vertices): nothing to sample.");
     return 1;
   }
   const solt::SamplingParameters parameters = this->GetSamplingParameters();
-  const solt::Execution execution = SOLTExecution(
-    this, [this](const std::string& m) { vtkWarningMacro(<< m); },
-    [this](const std::string& m) { vtkErrorMacro(<< m); });
   solt::SamplingResult result;
   if (!solt::MakeSampler(parameters)->Run({ soup, *surface, parameters }, execution, result))
   {

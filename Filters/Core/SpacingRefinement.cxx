@@ -6,6 +6,7 @@
 #include "TriangleGrid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -14,11 +15,36 @@
 namespace solt
 {
 //------------------------------------------------------------------------------
-SurfaceWalk::SurfaceWalk(const TriangleSoup& soup)
+SurfaceWalk::SurfaceWalk(const TriangleSoup& soup, const Execution* execution)
   : Soup(soup)
 {
   const std::int64_t nt = soup.GetNumberOfTriangles();
-  this->Start.assign(static_cast<std::size_t>(soup.GetNumberOfPoints()) + 1, 0);
+  const std::int64_t np = soup.GetNumberOfPoints();
+  const bool narrow = nt <= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max());
+  if (narrow)
+  {
+    this->Incident32.resize(static_cast<std::size_t>(3 * nt));
+  }
+  else
+  {
+    this->Incident64.resize(static_cast<std::size_t>(3 * nt));
+  }
+  auto put = [this, narrow](std::int64_t slot, std::int64_t t) {
+    if (narrow)
+    {
+      this->Incident32[slot] = static_cast<std::uint32_t>(t);
+    }
+    else
+    {
+      this->Incident64[slot] = t;
+    }
+  };
+  this->Start.assign(static_cast<std::size_t>(np) + 1, 0);
+  if (execution && execution->Threads > 1 && nt > 65536)
+  {
+    this->BuildParallel(*execution, put);
+    return;
+  }
   for (std::int64_t t = 0; t < 3 * nt; ++t)
   {
     ++this->Start[static_cast<std::size_t>(soup.Triangles[t]) + 1];
@@ -28,20 +54,57 @@ SurfaceWalk::SurfaceWalk(const TriangleSoup& soup)
     this->Start[p] += this->Start[p - 1];
   }
   LargeVector<std::int64_t> cursor(this->Start.begin(), this->Start.end() - 1);
-  if (nt <= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
-  {
-    this->Incident32.resize(static_cast<std::size_t>(3 * nt));
-    for (std::int64_t t = 0; t < 3 * nt; ++t)
-    {
-      this->Incident32[cursor[soup.Triangles[t]]++] = static_cast<std::uint32_t>(t / 3);
-    }
-    return;
-  }
-  this->Incident64.resize(static_cast<std::size_t>(3 * nt));
   for (std::int64_t t = 0; t < 3 * nt; ++t)
   {
-    this->Incident64[cursor[soup.Triangles[t]]++] = t / 3;
+    put(cursor[soup.Triangles[t]]++, t / 3);
   }
+}
+
+template <typename Put>
+void SurfaceWalk::BuildParallel(const Execution& execution, const Put& put)
+{
+  // The same lists as the sequential build: counted and filled through atomic cursors
+  // (any order), then each point's list sorted, which makes it ascending again.
+  const TriangleSoup& soup = this->Soup;
+  const std::int64_t entries = 3 * soup.GetNumberOfTriangles();
+  const std::int64_t np = soup.GetNumberOfPoints();
+  std::unique_ptr<std::atomic<std::int64_t>[]> cursor(new std::atomic<std::int64_t>[np]);
+  execution.For(0, np, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t p = b; p < e; ++p)
+    {
+      cursor[p].store(0, std::memory_order_relaxed);
+    }
+  });
+  execution.For(0, entries, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t s = b; s < e; ++s)
+    {
+      cursor[soup.Triangles[s]].fetch_add(1, std::memory_order_relaxed);
+    }
+  });
+  for (std::int64_t p = 0; p < np; ++p)
+  {
+    this->Start[p + 1] = this->Start[p] + cursor[p].load(std::memory_order_relaxed);
+    cursor[p].store(this->Start[p], std::memory_order_relaxed);
+  }
+  execution.For(0, entries, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t s = b; s < e; ++s)
+    {
+      put(cursor[soup.Triangles[s]].fetch_add(1, std::memory_order_relaxed), s / 3);
+    }
+  });
+  execution.For(0, np, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t p = b; p < e; ++p)
+    {
+      if (this->Incident64.empty())
+      {
+        std::sort(this->Incident32.begin() + this->Start[p], this->Incident32.begin() + this->Start[p + 1]);
+      }
+      else
+      {
+        std::sort(this->Incident64.begin() + this->Start[p], this->Incident64.begin() + this->Start[p + 1]);
+      }
+    }
+  });
 }
 
 namespace
@@ -133,6 +196,26 @@ double SurfaceWalk::Project(const double* x, std::int64_t* triangle, double* q, 
   return bestD;
 }
 
+double SurfaceWalk::ProjectFrom(const double* x, const double* corners, std::int64_t* triangle,
+  double* q, int maxSteps) const
+{
+  // Project's first step on the given copy of the triangle's vertices: when x projects
+  // inside, the answer is Project's (the same arithmetic on the same values).
+  double w[3];
+  if (PlaneBarycentric(x, corners, corners + 3, corners + 6, w) && w[0] >= 0.0 && w[1] >= 0.0 &&
+    w[2] >= 0.0)
+  {
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      q[k] = w[0] * corners[k] + w[1] * corners[3 + k] + w[2] * corners[6 + k];
+      d += (x[k] - q[k]) * (x[k] - q[k]);
+    }
+    return d;
+  }
+  return this->Project(x, triangle, q, maxSteps);
+}
+
 namespace
 {
 constexpr int ListCap = 24;
@@ -171,16 +254,22 @@ struct Refinement
   std::vector<float> Normal;
   LargeVector<double> X, Previous, Next;
   LargeVector<double> Anchor; // the positions the neighbour lists were built on
+  // The vertices of each owned sample's triangle (9 doubles): the walk's common case, a
+  // sample that stays on its triangle, reads them in sample order instead of four random
+  // reads of the soup (on a large SOLT in random point order, the refinement's cost).
+  LargeVector<double> Corners;
   std::unique_ptr<PointGrid> AnchorGrid;
   std::vector<float> Moved; // CoverFarMoves' scratch: each sample's distance from its anchor
 
-  Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
+  // owned: the samples that move, the first of `samples` (the others are ghosts).
+  Refinement(const TriangleSoup& soup, SampleSet& samples, std::int64_t owned, double spacing,
+    const Execution& execution)
     : Soup(soup)
     , Samples(samples)
     , N(samples.GetNumberOfSamples())
-    , Owned(N)
+    , Owned(owned)
     , Spacing(spacing)
-    , Walk(soup)
+    , Walk(soup, &execution)
     , Neighbors(static_cast<std::size_t>(N) * ListCap)
     , Count(static_cast<std::size_t>(N))
     , Truncated(static_cast<std::size_t>(N))
@@ -189,7 +278,23 @@ struct Refinement
     , Previous(X)
     , Next(X.size())
     , Anchor(X)
+    , Corners(9 * static_cast<std::size_t>(Owned))
   {
+    execution.For(0, this->Owned, [this](std::int64_t b, std::int64_t e) {
+      for (std::int64_t i = b; i < e; ++i)
+      {
+        this->CopyCorners(i);
+      }
+    });
+  }
+
+  void CopyCorners(std::int64_t i)
+  {
+    const auto* v = this->Soup.Triangle(this->Samples.Triangle[i]);
+    for (int k = 0; k < 3; ++k)
+    {
+      std::copy_n(this->Soup.Point(v[k]), 3, &this->Corners[9 * i + 3 * k]);
+    }
   }
 
   // The neighbour lists of the owned samples, found among all N at their current
@@ -359,11 +464,12 @@ struct Refinement
     {
       std::int64_t t = this->Samples.Triangle[i];
       double q[3];
-      this->Walk.Project(&this->Next[3 * i], &t, q);
+      this->Walk.ProjectFrom(&this->Next[3 * i], &this->Corners[9 * i], &t, q);
       if (t != this->Samples.Triangle[i])
       {
         this->Samples.Triangle[i] = t;
         UnitNormal(this->Soup, t, &this->Normal[3 * i]);
+        this->CopyCorners(i);
       }
       for (int c = 0; c < 3; ++c)
       {
@@ -466,7 +572,7 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
     return true;
   }
   const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
-  Refinement refinement(soup, samples, s);
+  Refinement refinement(soup, samples, n, s, execution);
   refinement.BuildLists(execution);
   for (int it = 0; it < iterations; ++it)
   {
@@ -505,8 +611,7 @@ bool RefineSpacingWithGhosts(const TriangleSoup& soup, double spacing, int itera
   all.Positions.insert(all.Positions.end(), ghosts.begin(), ghosts.end());
   all.Triangle.resize(static_cast<std::size_t>(n), 0);
   all.Barycentric.resize(3 * static_cast<std::size_t>(n), 0.0);
-  Refinement refinement(soup, all, spacing);
-  refinement.Owned = owned;
+  Refinement refinement(soup, all, owned, spacing, execution);
   refinement.BuildLists(execution);
   for (int it = 0; it < iterations; ++it)
   {

@@ -54,14 +54,22 @@ namespace solt
 class SurfaceWalk
 {
 public:
-  explicit SurfaceWalk(const TriangleSoup& soup);
+  /// execution: its parallel loop builds the incidence when it has several threads (null:
+  /// sequential); the same lists either way.
+  explicit SurfaceWalk(const TriangleSoup& soup, const Execution* execution = nullptr);
 
   /// The closest point q of x on the surface near triangle *triangle (a valid id), which
   /// is updated; returns the squared distance. At most `maxSteps` moves to another
   /// triangle.
   double Project(const double* x, std::int64_t* triangle, double* q, int maxSteps = 8) const;
+  /// Project, given a copy of the vertices of *triangle (9 doubles: a, b, c): the same
+  /// answer, without reading the soup when x projects inside that triangle.
+  double ProjectFrom(const double* x, const double* corners, std::int64_t* triangle, double* q,
+    int maxSteps = 8) const;
 
 private:
+  template <typename Put>
+  void BuildParallel(const Execution& execution, const Put& put);
   const TriangleSoup& Soup;
   LargeVector<std::int64_t> Start;     ///< per point + 1: offsets into Incident
   /// Triangles of each point, ascending: 32-bit ids below 2^32 triangles (12 bytes per

@@ -8,58 +8,74 @@
 
 namespace solt
 {
-SurfaceSampler::SurfaceSampler(
-  const double* points, const Index* triangles, std::int64_t numTriangles, const double* weights)
+SurfaceSampler::SurfaceSampler(const double* points, const Index* triangles,
+  std::int64_t numTriangles, const double* weights, const Execution* execution)
   : Points(points)
   , Triangles(triangles)
   , NumTriangles(numTriangles)
   , CDF(static_cast<std::size_t>(numTriangles))
 {
+  const Execution sequential;
+  const Execution& run = execution ? *execution : sequential;
+  // 1. Each usable triangle's area into CDF (0 for an unusable one), in parallel: the
+  // vertex reads are random, the cost of this constructor on a large soup.
+  run.For(0, numTriangles, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t t = begin; t < end; ++t)
+    {
+      const double* a = points + 3 * static_cast<std::size_t>(triangles[3 * t]);
+      const double* b = points + 3 * static_cast<std::size_t>(triangles[3 * t + 1]);
+      const double* c = points + 3 * static_cast<std::size_t>(triangles[3 * t + 2]);
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0] };
+      const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+      // Tiny or huge triangles (edges near 1e-100 or 1e150): the squares under- or
+      // overflow, std::hypot does not.
+      const double area =
+        0.5 * (w2 > 1e-280 && w2 < 1e280 ? std::sqrt(w2) : std::hypot(w[0], w[1], w[2]));
+      const double weight = weights ? weights[t] : 1.0;
+      const bool usable =
+        std::isfinite(area) && area > 0.0 && std::isfinite(weight) && weight > 0.0;
+      this->CDF[t] = usable ? area : 0.0;
+    }
+  });
+  // 2. The running sums in triangle order (one thread: the same sums for any threads).
   double total = 0.0;
   for (std::int64_t t = 0; t < numTriangles; ++t)
   {
-    const double* a = points + 3 * static_cast<std::size_t>(triangles[3 * t]);
-    const double* b = points + 3 * static_cast<std::size_t>(triangles[3 * t + 1]);
-    const double* c = points + 3 * static_cast<std::size_t>(triangles[3 * t + 2]);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-      u[0] * v[1] - u[1] * v[0] };
-    const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-    // Tiny or huge triangles (edges near 1e-100 or 1e150): the squares under- or overflow,
-    // std::hypot does not.
-    double area = 0.5 * (w2 > 1e-280 && w2 < 1e280 ? std::sqrt(w2) : std::hypot(w[0], w[1], w[2]));
-    double weight = weights ? weights[t] : 1.0;
-    if (!std::isfinite(area) || !(area > 0.0) || !std::isfinite(weight) || !(weight > 0.0))
-    {
-      area = 0.0;
-      weight = 0.0;
-    }
-    else
+    const double area = this->CDF[t];
+    if (area > 0.0)
     {
       ++this->Usable;
       this->Area += area;
+      total += area * (weights ? weights[t] : 1.0);
     }
-    total += area * weight;
     this->CDF[t] = total;
   }
   this->WeightedArea = total;
-  // Guide table (one bucket per 4 triangles): Guide[b] = the first triangle whose
-  // cumulative weighted area exceeds b / buckets of the total.
+  // 3. Guide table (one bucket per 4 triangles): Guide[b] = the first triangle whose
+  // cumulative weighted area exceeds b / buckets of the total; a range of buckets starts
+  // from a binary search, then walks (the CDF never decreases).
   const std::int64_t buckets = std::max<std::int64_t>(1, numTriangles / 4);
   if (numTriangles > 64 && total > 0.0 && std::isfinite(total))
   {
     this->Guide.resize(static_cast<std::size_t>(buckets) + 1);
-    std::int64_t t = 0;
-    for (std::int64_t b = 0; b <= buckets; ++b)
-    {
-      const double at = total * static_cast<double>(b) / static_cast<double>(buckets);
-      while (t < numTriangles && this->CDF[t] <= at)
+    const auto at = [total, buckets](std::int64_t b) {
+      return total * static_cast<double>(b) / static_cast<double>(buckets);
+    };
+    run.For(0, buckets + 1, [&](std::int64_t begin, std::int64_t end) {
+      std::int64_t t = std::upper_bound(this->CDF.begin(), this->CDF.end(), at(begin)) -
+        this->CDF.begin();
+      for (std::int64_t b = begin; b < end; ++b)
       {
-        ++t;
+        while (t < numTriangles && this->CDF[t] <= at(b))
+        {
+          ++t;
+        }
+        this->Guide[b] = t;
       }
-      this->Guide[b] = t;
-    }
+    });
   }
 }
 

@@ -14,11 +14,15 @@
  * The triangle search goes through a guide table (a bucket per 4 triangles: the first
  * triangle past each bucket's start) that narrows the binary search to a few entries;
  * the triangle found is the one the search of the whole CDF finds. Memory: 8 bytes per
- * triangle for the CDF and 2 for the table.
+ * triangle for the CDF and 2 for the table. Construction: the areas (random reads of the
+ * points) and the guide table are computed through the execution's parallel loop when
+ * one is given, the running sum in triangle order on the calling thread, so the CDF is
+ * the same for any thread count.
  */
 #ifndef solt_SurfaceSampler_h
 #define solt_SurfaceSampler_h
 
+#include "Execution.h"
 #include "LargeAllocator.h"
 
 #include <cstdint>
@@ -31,8 +35,9 @@ public:
   using Index = std::int32_t;
 
   /// weights: one multiplier per triangle, or null for 1. All arrays must outlive this.
+  /// execution: its parallel loop builds the tables (null: sequential); same result.
   SurfaceSampler(const double* points, const Index* triangles, std::int64_t numTriangles,
-    const double* weights = nullptr);
+    const double* weights = nullptr, const Execution* execution = nullptr);
 
   /// Total (unweighted) area of the usable triangles and their weighted area.
   double GetArea() const { return this->Area; }

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Benchmark of vtkBlueNoiseResampler on the SOLT of a PLY file's vertices.
+// Benchmark of vtkBlueNoiseResampler on the SOLT of a PLY file's vertices, or on a surface
+// saved as .vtp (solt-resample --surface FILE.vtp: a large SOLT built once).
 //   BenchmarkBlueNoise [--threads 1,2] [--targets 200000,1000000] [--relax 0,5]
-//                      [--modes count,farthest] FILE.ply
+//                      [--refine I,..] [--modes count,farthest] FILE.ply|FILE.vtp
 // Prints one line per (threads, target, relaxation, mode): seconds per stage (candidates,
-// elimination or selection, relaxation, attributes), total, the achieved point count and
-// the mode (count: BLUE_NOISE_COUNT, farthest: FARTHEST_POINT). A program, not a test.
+// elimination or selection, refinement, relaxation, attributes), setup (the rest of the
+// filter's time: gathering the soup, the area CDF), total, the process CPU seconds of the
+// run (all threads), the achieved point count and the mode (count: BLUE_NOISE_COUNT,
+// farthest: FARTHEST_POINT). A program, not a test.
 #include "vtkBlueNoiseResampler.h"
 #include "vtkSOLTSurface.h"
 
@@ -12,8 +15,10 @@
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkXMLPolyDataReader.h"
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -33,11 +38,19 @@ std::vector<long long> List(const char* text)
   }
   return v;
 }
+
+double CpuSeconds()
+{
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 }
 
 int main(int argc, char* argv[])
 {
   std::vector<long long> threads = { 1, 2 }, targets = { 200000, 1000000 }, relax = { 0, 5 };
+  std::vector<long long> refine = { -1 }; // -1: the filter's default
   std::vector<std::string> modes = { "count" };
   std::string file;
   for (int a = 1; a < argc; ++a)
@@ -65,6 +78,10 @@ int main(int argc, char* argv[])
         modes.push_back(m);
       }
     }
+    else if (arg == "--refine" && a + 1 < argc)
+    {
+      refine = List(argv[++a]);
+    }
     else if (arg == "--relax" && a + 1 < argc)
     {
       relax = List(argv[++a]);
@@ -80,39 +97,65 @@ int main(int argc, char* argv[])
     return 2;
   }
   vtkSMPTools::SetBackend("STDThread");
-  vtkNew<vtkPLYReader> reader;
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(reader->GetOutput()->GetPoints());
-  vtkNew<vtkSOLTSurface> solt;
-  solt->SetInputData(cloud);
-  solt->Update();
-  std::printf("%s: %lld points, SOLT %lld triangles\n", file.c_str(),
-    static_cast<long long>(cloud->GetNumberOfPoints()),
-    static_cast<long long>(solt->GetOutput()->GetNumberOfCells()));
-  std::printf("%3s %9s %5s %8s %8s %8s %8s %8s %9s %s\n", "thr", "target", "relax", "total_s",
-    "cand_s", "elim_s", "relax_s", "attr_s", "points", "mode");
+  const bool saved = file.size() > 4 && file.compare(file.size() - 4, 4, ".vtp") == 0;
+  vtkNew<vtkPolyData> surface;
+  if (saved)
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    surface->ShallowCopy(reader->GetOutput());
+  }
+  else
+  {
+    vtkNew<vtkPLYReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkNew<vtkPolyData> cloud;
+    cloud->SetPoints(reader->GetOutput()->GetPoints());
+    vtkNew<vtkSOLTSurface> solt;
+    solt->SetInputData(cloud);
+    solt->Update();
+    surface->ShallowCopy(solt->GetOutput());
+  }
+  std::printf("%s: %lld points, %s %lld triangles\n", file.c_str(),
+    static_cast<long long>(surface->GetNumberOfPoints()), saved ? "surface" : "SOLT",
+    static_cast<long long>(surface->GetNumberOfCells()));
+  std::printf("%3s %9s %5s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s %s\n", "thr", "target",
+    "relax", "refine", "total_s", "cpu_s", "setup_s", "cand_s", "elim_s", "refine_s", "relax_s",
+    "attr_s", "points", "mode");
   for (long long t : threads)
   {
     vtkSMPTools::Initialize(static_cast<int>(t));
     for (long long n : targets)
     {
       for (long long r : relax)
+      for (long long f : refine)
       for (const std::string& mode : modes)
       {
         vtkNew<vtkBlueNoiseResampler> resampler;
         resampler->SetSamplingMode(mode == "farthest" ? vtkBlueNoiseResampler::FARTHEST_POINT
                                                       : vtkBlueNoiseResampler::BLUE_NOISE_COUNT);
-        resampler->SetInputConnection(solt->GetOutputPort());
+        resampler->SetInputData(surface);
         resampler->SetTargetNumberOfPoints(n);
         resampler->SetRelaxationIterations(static_cast<int>(r));
+        if (f >= 0)
+        {
+          resampler->SetRefinementIterations(static_cast<int>(f));
+        }
+        const double c0 = CpuSeconds();
         const auto t0 = std::chrono::steady_clock::now();
         resampler->Update();
         const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("%3lld %9lld %5lld %8.3f %8.3f %8.3f %8.3f %8.3f %9lld %s\n", t, n, r, total,
+        const double cpu = CpuSeconds() - c0;
+        const double stages = resampler->GetCandidateTime() + resampler->GetEliminationTime() +
+          resampler->GetRefinementTime() + resampler->GetRelaxationTime() +
+          resampler->GetAttributeTime();
+        std::printf("%3lld %9lld %5lld %6d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9lld %s\n",
+          t, n, r, resampler->GetRefinementIterations(), total, cpu, total - stages,
           resampler->GetCandidateTime(), resampler->GetEliminationTime(),
-          resampler->GetRelaxationTime(), resampler->GetAttributeTime(),
+          resampler->GetRefinementTime(), resampler->GetRelaxationTime(),
+          resampler->GetAttributeTime(),
           static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()), mode.c_str());
         std::fflush(stdout);
       }
