@@ -431,3 +431,80 @@ TEST(SpacingRefinement, WalkAndHintedQueryFindTheClosestPoint)
     EXPECT_NEAR(walk.Project(x, &walked, q), d, 1e-15) << "point " << k;
   }
 }
+
+//------------------------------------------------------------------------------
+TEST(Samplers, AreaTablesAreTheSameForAnyThreadCount)
+{
+  // The CDF's areas and guide table built through a parallel loop: the same sums (the
+  // running sum stays sequential), so the same samples, bit for bit.
+  solt::TriangleSoup soup = SphereSoup(5);
+  for (std::size_t t = 0; t < soup.Weights.size(); ++t)
+  {
+    soup.Weights[t] = t % 7 == 0 ? 0.0 : 1.0 + 0.5 * std::sin(static_cast<double>(t));
+  }
+  const std::int64_t nt = soup.GetNumberOfTriangles();
+  const solt::SurfaceSampler one(soup.Points.data(), soup.Triangles.data(), nt, soup.Weights.data());
+  const solt::Execution threaded = Threaded(3);
+  const solt::SurfaceSampler three(
+    soup.Points.data(), soup.Triangles.data(), nt, soup.Weights.data(), &threaded);
+  ASSERT_GT(one.GetNumberOfUsableTriangles(), 0);
+  EXPECT_LT(one.GetNumberOfUsableTriangles(), nt) << "the zero weights make triangles unusable";
+  EXPECT_EQ(three.GetNumberOfUsableTriangles(), one.GetNumberOfUsableTriangles());
+  EXPECT_EQ(three.GetArea(), one.GetArea());
+  EXPECT_EQ(three.GetWeightedArea(), one.GetWeightedArea());
+  for (std::int64_t i = 0; i < 20000; ++i)
+  {
+    std::int64_t t1, t3;
+    double w1[3], w3[3], x1[3], x3[3];
+    one.SampleStratified(5, i, 20000, &t1, w1, x1);
+    three.SampleStratified(5, i, 20000, &t3, w3, x3);
+    ASSERT_EQ(t3, t1) << "sample " << i;
+    ASSERT_NE(soup.Weights[t1], 0.0) << "never an unusable triangle";
+    for (int c = 0; c < 3; ++c)
+    {
+      ASSERT_EQ(x3[c], x1[c]);
+    }
+  }
+}
+
+TEST(SpacingRefinement, ParallelIncidenceAndVertexCopiesGiveTheSameWalk)
+{
+  // More than 65536 triangles: the incidence is built through the parallel loop. Its
+  // walks and those started from a copy of the triangle's vertices (ProjectFrom) are the
+  // sequential incidence's walks, bit for bit.
+  const solt::TriangleSoup soup = SphereSoup(7);
+  ASSERT_GT(soup.GetNumberOfTriangles(), 65536);
+  const solt::Execution threaded = Threaded(2);
+  const solt::SurfaceWalk sequential(soup), parallel(soup, &threaded);
+  int moved = 0;
+  for (int k = 0; k < 2000; ++k)
+  {
+    const std::int64_t t0 = (7919 * static_cast<std::int64_t>(k)) % soup.GetNumberOfTriangles();
+    const auto* v = soup.Triangle(t0);
+    double x[3], corners[9];
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] = (soup.Point(v[0])[c] + soup.Point(v[1])[c] + soup.Point(v[2])[c]) / 3.0 +
+        0.01 * std::sin(k * (c + 1.0)) * (k % 4);
+      for (int p = 0; p < 3; ++p)
+      {
+        corners[3 * p + c] = soup.Point(v[p])[c];
+      }
+    }
+    std::int64_t a = t0, b = t0, f = t0;
+    double qa[3], qb[3], qf[3];
+    const double da = sequential.Project(x, &a, qa);
+    ASSERT_EQ(parallel.Project(x, &b, qb), da) << "point " << k;
+    ASSERT_EQ(parallel.ProjectFrom(x, corners, &f, qf), da) << "point " << k;
+    EXPECT_EQ(b, a);
+    EXPECT_EQ(f, a);
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(qb[c], qa[c]);
+      EXPECT_EQ(qf[c], qa[c]);
+    }
+    moved += a != t0;
+  }
+  EXPECT_GT(moved, 100) << "walks that leave their first triangle are tested too";
+  EXPECT_LT(moved, 1900) << "and walks that stay on it";
+}
