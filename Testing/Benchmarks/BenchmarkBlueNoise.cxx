@@ -7,8 +7,14 @@
 // elimination or selection, refinement, relaxation, attributes), setup (the rest of the
 // filter's time: gathering the soup, the area CDF), total, the process CPU seconds of the
 // run (all threads), the achieved point count and the mode (count: BLUE_NOISE_COUNT,
-// farthest: FARTHEST_POINT). A program, not a test.
+// farthest: FARTHEST_POINT). A second line per run splits the CPU seconds at the filter's
+// progress marks (0.2 after the candidates, 0.6 after the elimination, 0.7 after the
+// refinement): setup + candidates, elimination (neighbour lists included), refinement,
+// the rest (relaxation, attributes, output); on a loaded machine these are the figures
+// to compare. A program, not a test.
 #include "vtkBlueNoiseResampler.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkSOLTSurface.h"
 
 #include "vtkNew.h"
@@ -45,6 +51,25 @@ double CpuSeconds()
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+// The process CPU time when the filter's progress first reached each mark.
+struct ProgressMarks
+{
+  double Marks[3] = { 0.2, 0.6, 0.7 };
+  double Cpu[3] = { -1.0, -1.0, -1.0 };
+  static void Record(vtkObject*, unsigned long, void* self, void* data)
+  {
+    auto* marks = static_cast<ProgressMarks*>(self);
+    const double progress = *static_cast<double*>(data);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (marks->Cpu[k] < 0.0 && progress >= marks->Marks[k])
+      {
+        marks->Cpu[k] = CpuSeconds();
+      }
+    }
+  }
+};
 }
 
 int main(int argc, char* argv[])
@@ -143,6 +168,11 @@ int main(int argc, char* argv[])
         {
           resampler->SetRefinementIterations(static_cast<int>(f));
         }
+        ProgressMarks marks;
+        vtkNew<vtkCallbackCommand> observer;
+        observer->SetClientData(&marks);
+        observer->SetCallback(&ProgressMarks::Record);
+        resampler->AddObserver(vtkCommand::ProgressEvent, observer);
         const double c0 = CpuSeconds();
         const auto t0 = std::chrono::steady_clock::now();
         resampler->Update();
@@ -157,6 +187,13 @@ int main(int argc, char* argv[])
           resampler->GetRefinementTime(), resampler->GetRelaxationTime(),
           resampler->GetAttributeTime(),
           static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()), mode.c_str());
+        double at[5] = { c0, marks.Cpu[0], marks.Cpu[1], marks.Cpu[2], c0 + cpu };
+        for (int k = 3; k > 0; --k)
+        {
+          at[k] = at[k] < 0.0 ? at[k + 1] : at[k]; // a mark not reached (e.g. no refinement)
+        }
+        std::printf("    cpu_s: setup+candidates %.3f, elimination %.3f, refinement %.3f, rest %.3f\n",
+          at[1] - at[0], at[2] - at[1], at[3] - at[2], at[4] - at[3]);
         std::fflush(stdout);
       }
     }
