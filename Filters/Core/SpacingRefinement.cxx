@@ -6,7 +6,6 @@
 #include "TriangleGrid.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -63,45 +62,45 @@ SurfaceWalk::SurfaceWalk(const TriangleSoup& soup, const Execution* execution)
 template <typename Put>
 void SurfaceWalk::BuildParallel(const Execution& execution, const Put& put)
 {
-  // The same lists as the sequential build: counted and filled through atomic cursors
-  // (any order), then each point's list sorted, which makes it ascending again.
+  // The sequential build's lists: each thread owns a range of points and scans all the
+  // triangles in order, counting then filling only its points' lists (no atomics, no
+  // sort: a list fills in triangle order, as in the sequential build). The scans read
+  // the triangles once per thread, in order; the writes, the random part, are shared.
   const TriangleSoup& soup = this->Soup;
   const std::int64_t entries = 3 * soup.GetNumberOfTriangles();
   const std::int64_t np = soup.GetNumberOfPoints();
-  std::unique_ptr<std::atomic<std::int64_t>[]> cursor(new std::atomic<std::int64_t>[np]);
-  execution.For(0, np, [&](std::int64_t b, std::int64_t e) {
-    for (std::int64_t p = b; p < e; ++p)
+  const std::int64_t parts = std::max(1, execution.Threads);
+  const auto* ids = soup.Triangles.data();
+  auto eachPart = [&](const auto& body) {
+    execution.For(0, parts, [&](std::int64_t b, std::int64_t e) {
+      for (std::int64_t k = b; k < e; ++k)
+      {
+        body(np * k / parts, np * (k + 1) / parts);
+      }
+    }, 1);
+  };
+  eachPart([&](std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t s = 0; s < entries; ++s)
     {
-      cursor[p].store(0, std::memory_order_relaxed);
-    }
-  });
-  execution.For(0, entries, [&](std::int64_t b, std::int64_t e) {
-    for (std::int64_t s = b; s < e; ++s)
-    {
-      cursor[soup.Triangles[s]].fetch_add(1, std::memory_order_relaxed);
+      const std::int64_t p = ids[s];
+      if (p >= lo && p < hi)
+      {
+        ++this->Start[p + 1];
+      }
     }
   });
   for (std::int64_t p = 0; p < np; ++p)
   {
-    this->Start[p + 1] = this->Start[p] + cursor[p].load(std::memory_order_relaxed);
-    cursor[p].store(this->Start[p], std::memory_order_relaxed);
+    this->Start[p + 1] += this->Start[p];
   }
-  execution.For(0, entries, [&](std::int64_t b, std::int64_t e) {
-    for (std::int64_t s = b; s < e; ++s)
+  LargeVector<std::int64_t> cursor(this->Start.begin(), this->Start.end() - 1);
+  eachPart([&](std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t s = 0; s < entries; ++s)
     {
-      put(cursor[soup.Triangles[s]].fetch_add(1, std::memory_order_relaxed), s / 3);
-    }
-  });
-  execution.For(0, np, [&](std::int64_t b, std::int64_t e) {
-    for (std::int64_t p = b; p < e; ++p)
-    {
-      if (this->Incident64.empty())
+      const std::int64_t p = ids[s];
+      if (p >= lo && p < hi)
       {
-        std::sort(this->Incident32.begin() + this->Start[p], this->Incident32.begin() + this->Start[p + 1]);
-      }
-      else
-      {
-        std::sort(this->Incident64.begin() + this->Start[p], this->Incident64.begin() + this->Start[p + 1]);
+        put(cursor[p]++, s / 3);
       }
     }
   });

@@ -54,7 +54,7 @@ namespace solt
 class SurfaceWalk
 {
 public:
-  /// execution: its parallel loop builds the incidence when it has several threads (null:
+  /// execution: with several threads, each builds the lists of a range of points (null:
   /// sequential); the same lists either way.
   explicit SurfaceWalk(const TriangleSoup& soup, const Execution* execution = nullptr);
 
