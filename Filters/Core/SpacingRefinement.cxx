@@ -14,36 +14,11 @@
 namespace solt
 {
 //------------------------------------------------------------------------------
-SurfaceWalk::SurfaceWalk(const TriangleSoup& soup, const Execution* execution)
+SurfaceWalk::SurfaceWalk(const TriangleSoup& soup)
   : Soup(soup)
 {
   const std::int64_t nt = soup.GetNumberOfTriangles();
-  const std::int64_t np = soup.GetNumberOfPoints();
-  const bool narrow = nt <= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max());
-  if (narrow)
-  {
-    this->Incident32.resize(static_cast<std::size_t>(3 * nt));
-  }
-  else
-  {
-    this->Incident64.resize(static_cast<std::size_t>(3 * nt));
-  }
-  auto put = [this, narrow](std::int64_t slot, std::int64_t t) {
-    if (narrow)
-    {
-      this->Incident32[slot] = static_cast<std::uint32_t>(t);
-    }
-    else
-    {
-      this->Incident64[slot] = t;
-    }
-  };
-  this->Start.assign(static_cast<std::size_t>(np) + 1, 0);
-  if (execution && execution->Threads > 1 && nt > 65536)
-  {
-    this->BuildParallel(*execution, put);
-    return;
-  }
+  this->Start.assign(static_cast<std::size_t>(soup.GetNumberOfPoints()) + 1, 0);
   for (std::int64_t t = 0; t < 3 * nt; ++t)
   {
     ++this->Start[static_cast<std::size_t>(soup.Triangles[t]) + 1];
@@ -53,57 +28,20 @@ SurfaceWalk::SurfaceWalk(const TriangleSoup& soup, const Execution* execution)
     this->Start[p] += this->Start[p - 1];
   }
   LargeVector<std::int64_t> cursor(this->Start.begin(), this->Start.end() - 1);
+  if (nt <= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+  {
+    this->Incident32.resize(static_cast<std::size_t>(3 * nt));
+    for (std::int64_t t = 0; t < 3 * nt; ++t)
+    {
+      this->Incident32[cursor[soup.Triangles[t]]++] = static_cast<std::uint32_t>(t / 3);
+    }
+    return;
+  }
+  this->Incident64.resize(static_cast<std::size_t>(3 * nt));
   for (std::int64_t t = 0; t < 3 * nt; ++t)
   {
-    put(cursor[soup.Triangles[t]]++, t / 3);
+    this->Incident64[cursor[soup.Triangles[t]]++] = t / 3;
   }
-}
-
-template <typename Put>
-void SurfaceWalk::BuildParallel(const Execution& execution, const Put& put)
-{
-  // The sequential build's lists: each thread owns a range of points and scans all the
-  // triangles in order, counting then filling only its points' lists (no atomics, no
-  // sort: a list fills in triangle order, as in the sequential build). The scans read
-  // the triangles once per thread, in order; the writes, the random part, are shared.
-  const TriangleSoup& soup = this->Soup;
-  const std::int64_t entries = 3 * soup.GetNumberOfTriangles();
-  const std::int64_t np = soup.GetNumberOfPoints();
-  const std::int64_t parts = std::max(1, execution.Threads);
-  const auto* ids = soup.Triangles.data();
-  auto eachPart = [&](const auto& body) {
-    execution.For(0, parts, [&](std::int64_t b, std::int64_t e) {
-      for (std::int64_t k = b; k < e; ++k)
-      {
-        body(np * k / parts, np * (k + 1) / parts);
-      }
-    }, 1);
-  };
-  eachPart([&](std::int64_t lo, std::int64_t hi) {
-    for (std::int64_t s = 0; s < entries; ++s)
-    {
-      const std::int64_t p = ids[s];
-      if (p >= lo && p < hi)
-      {
-        ++this->Start[p + 1];
-      }
-    }
-  });
-  for (std::int64_t p = 0; p < np; ++p)
-  {
-    this->Start[p + 1] += this->Start[p];
-  }
-  LargeVector<std::int64_t> cursor(this->Start.begin(), this->Start.end() - 1);
-  eachPart([&](std::int64_t lo, std::int64_t hi) {
-    for (std::int64_t s = 0; s < entries; ++s)
-    {
-      const std::int64_t p = ids[s];
-      if (p >= lo && p < hi)
-      {
-        put(cursor[p]++, s / 3);
-      }
-    }
-  });
 }
 
 namespace
@@ -268,7 +206,7 @@ struct Refinement
     , N(samples.GetNumberOfSamples())
     , Owned(owned)
     , Spacing(spacing)
-    , Walk(soup, &execution)
+    , Walk(soup)
     , Neighbors(static_cast<std::size_t>(N) * ListCap)
     , Count(static_cast<std::size_t>(N))
     , Truncated(static_cast<std::size_t>(N))

@@ -54,9 +54,7 @@ namespace solt
 class SurfaceWalk
 {
 public:
-  /// execution: with several threads, each builds the lists of a range of points (null:
-  /// sequential); the same lists either way.
-  explicit SurfaceWalk(const TriangleSoup& soup, const Execution* execution = nullptr);
+  explicit SurfaceWalk(const TriangleSoup& soup);
 
   /// The closest point q of x on the surface near triangle *triangle (a valid id), which
   /// is updated; returns the squared distance. At most `maxSteps` moves to another
@@ -68,8 +66,6 @@ public:
     int maxSteps = 8) const;
 
 private:
-  template <typename Put>
-  void BuildParallel(const Execution& execution, const Put& put);
   const TriangleSoup& Soup;
   LargeVector<std::int64_t> Start;     ///< per point + 1: offsets into Incident
   /// Triangles of each point, ascending: 32-bit ids below 2^32 triangles (12 bytes per

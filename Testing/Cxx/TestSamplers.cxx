@@ -467,15 +467,13 @@ TEST(Samplers, AreaTablesAreTheSameForAnyThreadCount)
   }
 }
 
-TEST(SpacingRefinement, ParallelIncidenceAndVertexCopiesGiveTheSameWalk)
+TEST(SpacingRefinement, WalksFromACopyOfTheVerticesAreTheWalksFromTheSoup)
 {
-  // More than 65536 triangles: the incidence is built through the parallel loop. Its
-  // walks and those started from a copy of the triangle's vertices (ProjectFrom) are the
-  // sequential incidence's walks, bit for bit.
-  const solt::TriangleSoup soup = SphereSoup(7);
-  ASSERT_GT(soup.GetNumberOfTriangles(), 65536);
-  const solt::Execution threaded = Threaded(2);
-  const solt::SurfaceWalk sequential(soup), parallel(soup, &threaded);
+  // The refinement's walks start from a copy of the triangle's vertices (ProjectFrom):
+  // the same triangle, point and distance as Project's, bit for bit, whether the point
+  // projects inside its first triangle or walks away from it.
+  const solt::TriangleSoup soup = SphereSoup(5);
+  const solt::SurfaceWalk walk(soup);
   int moved = 0;
   for (int k = 0; k < 2000; ++k)
   {
@@ -491,16 +489,13 @@ TEST(SpacingRefinement, ParallelIncidenceAndVertexCopiesGiveTheSameWalk)
         corners[3 * p + c] = soup.Point(v[p])[c];
       }
     }
-    std::int64_t a = t0, b = t0, f = t0;
-    double qa[3], qb[3], qf[3];
-    const double da = sequential.Project(x, &a, qa);
-    ASSERT_EQ(parallel.Project(x, &b, qb), da) << "point " << k;
-    ASSERT_EQ(parallel.ProjectFrom(x, corners, &f, qf), da) << "point " << k;
-    EXPECT_EQ(b, a);
+    std::int64_t a = t0, f = t0;
+    double qa[3], qf[3];
+    const double da = walk.Project(x, &a, qa);
+    ASSERT_EQ(walk.ProjectFrom(x, corners, &f, qf), da) << "point " << k;
     EXPECT_EQ(f, a);
     for (int c = 0; c < 3; ++c)
     {
-      EXPECT_EQ(qb[c], qa[c]);
       EXPECT_EQ(qf[c], qa[c]);
     }
     moved += a != t0;
