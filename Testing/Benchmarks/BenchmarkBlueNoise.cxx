@@ -146,9 +146,10 @@ int main(int argc, char* argv[])
   std::printf("%s: %lld points, %s %lld triangles\n", file.c_str(),
     static_cast<long long>(surface->GetNumberOfPoints()), saved ? "surface" : "SOLT",
     static_cast<long long>(surface->GetNumberOfCells()));
-  std::printf("%3s %9s %5s %6s %8s %8s %8s %8s %8s %8s %8s %8s %9s %s\n", "thr", "target",
-    "relax", "refine", "total_s", "cpu_s", "setup_s", "cand_s", "elim_s", "refine_s", "relax_s",
-    "attr_s", "points", "mode");
+  // total_s stays the 4th column (scripts/benchmark-bluenoise.sh reads it).
+  std::printf("%3s %9s %5s %8s %8s %8s %8s %8s %8s %8s %8s %6s %9s %s\n", "thr", "target",
+    "relax", "total_s", "cpu_s", "setup_s", "cand_s", "elim_s", "refine_s", "relax_s", "attr_s",
+    "refine", "points", "mode");
   for (long long t : threads)
   {
     vtkSMPTools::Initialize(static_cast<int>(t));
@@ -181,12 +182,11 @@ int main(int argc, char* argv[])
         const double stages = resampler->GetCandidateTime() + resampler->GetEliminationTime() +
           resampler->GetRefinementTime() + resampler->GetRelaxationTime() +
           resampler->GetAttributeTime();
-        std::printf("%3lld %9lld %5lld %6d %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %9lld %s\n",
-          t, n, r, resampler->GetRefinementIterations(), total, cpu, total - stages,
-          resampler->GetCandidateTime(), resampler->GetEliminationTime(),
-          resampler->GetRefinementTime(), resampler->GetRelaxationTime(),
-          resampler->GetAttributeTime(),
-          static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()), mode.c_str());
+        std::printf("%3lld %9lld %5lld %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %6d %9lld %s\n",
+          t, n, r, total, cpu, total - stages, resampler->GetCandidateTime(),
+          resampler->GetEliminationTime(), resampler->GetRefinementTime(),
+          resampler->GetRelaxationTime(), resampler->GetAttributeTime(),
+          resampler->GetRefinementIterations(), static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()), mode.c_str());
         double at[5] = { c0, marks.Cpu[0], marks.Cpu[1], marks.Cpu[2], c0 + cpu };
         for (int k = 3; k > 0; --k)
         {
