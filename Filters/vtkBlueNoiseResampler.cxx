@@ -539,8 +539,9 @@ int vtkBlueNoiseResampler::RequestData(
   const solt::Execution execution = SOLTExecution(
     this, [this](const std::string& m) { vtkWarningMacro(<< m); },
     [this](const std::string& m) { vtkErrorMacro(<< m); });
-  auto surface = std::unique_ptr<const solt::SurfaceSampler>(new solt::SurfaceSampler(soup.Points.data(),
-    soup.Triangles.data(), soup.GetNumberOfTriangles(), soup.Weights.data(), &execution));
+  auto surface = std::unique_ptr<const solt::SurfaceSampler>(
+    new solt::SurfaceSampler(soup.Points.data(), soup.Triangles.data(),
+      soup.GetNumberOfTriangles(), soup.Weights.data(), &execution));
   if (surface->GetNumberOfUsableTriangles() == 0)
   {
     vtkErrorMacro("The input's polygons all have zero area (or invalid vertices): nothing to sample.");

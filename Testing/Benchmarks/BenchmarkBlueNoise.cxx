@@ -182,17 +182,20 @@ int main(int argc, char* argv[])
         const double stages = resampler->GetCandidateTime() + resampler->GetEliminationTime() +
           resampler->GetRefinementTime() + resampler->GetRelaxationTime() +
           resampler->GetAttributeTime();
-        std::printf("%3lld %9lld %5lld %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %6d %9lld %s\n",
+        std::printf("%3lld %9lld %5lld %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %8.3f %6d "
+                    "%9lld %s\n",
           t, n, r, total, cpu, total - stages, resampler->GetCandidateTime(),
           resampler->GetEliminationTime(), resampler->GetRefinementTime(),
           resampler->GetRelaxationTime(), resampler->GetAttributeTime(),
-          resampler->GetRefinementIterations(), static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()), mode.c_str());
+          resampler->GetRefinementIterations(),
+          static_cast<long long>(resampler->GetOutput()->GetNumberOfPoints()), mode.c_str());
         double at[5] = { c0, marks.Cpu[0], marks.Cpu[1], marks.Cpu[2], c0 + cpu };
         for (int k = 3; k > 0; --k)
         {
           at[k] = at[k] < 0.0 ? at[k + 1] : at[k]; // a mark not reached (e.g. no refinement)
         }
-        std::printf("    cpu_s: setup+candidates %.3f, elimination %.3f, refinement %.3f, rest %.3f\n",
+        std::printf(
+          "    cpu_s: setup+candidates %.3f, elimination %.3f, refinement %.3f, rest %.3f\n",
           at[1] - at[0], at[2] - at[1], at[3] - at[2], at[4] - at[3]);
         std::fflush(stdout);
       }

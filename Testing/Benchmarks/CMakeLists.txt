@@ -4,7 +4,8 @@ add_executable(BenchmarkSOLTSurface BenchmarkSOLTSurface.cxx)
 target_link_libraries(BenchmarkSOLTSurface PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)
 
 add_executable(BenchmarkBlueNoise BenchmarkBlueNoise.cxx)
-target_link_libraries(BenchmarkBlueNoise PRIVATE SOLT::Filters VTK::IOPLY VTK::IOXML VTK::CommonCore)
+target_link_libraries(BenchmarkBlueNoise PRIVATE
+  SOLT::Filters VTK::IOPLY VTK::IOXML VTK::CommonCore)
 
 add_executable(BenchmarkFeatures BenchmarkFeatures.cxx)
 target_link_libraries(BenchmarkFeatures PRIVATE SOLT::Filters VTK::IOPLY VTK::CommonCore)

@@ -443,7 +443,8 @@ TEST(Samplers, AreaTablesAreTheSameForAnyThreadCount)
     soup.Weights[t] = t % 7 == 0 ? 0.0 : 1.0 + 0.5 * std::sin(static_cast<double>(t));
   }
   const std::int64_t nt = soup.GetNumberOfTriangles();
-  const solt::SurfaceSampler one(soup.Points.data(), soup.Triangles.data(), nt, soup.Weights.data());
+  const solt::SurfaceSampler one(
+    soup.Points.data(), soup.Triangles.data(), nt, soup.Weights.data());
   const solt::Execution threaded = Threaded(3);
   const solt::SurfaceSampler three(
     soup.Points.data(), soup.Triangles.data(), nt, soup.Weights.data(), &threaded);
