@@ -133,6 +133,26 @@ double SurfaceWalk::Project(const double* x, std::int64_t* triangle, double* q, 
   return bestD;
 }
 
+double SurfaceWalk::ProjectFrom(const double* x, const double* corners, std::int64_t* triangle,
+  double* q, int maxSteps) const
+{
+  // Project's first step on the given copy of the triangle's vertices: when x projects
+  // inside, the answer is Project's (the same arithmetic on the same values).
+  double w[3];
+  if (PlaneBarycentric(x, corners, corners + 3, corners + 6, w) && w[0] >= 0.0 && w[1] >= 0.0 &&
+    w[2] >= 0.0)
+  {
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      q[k] = w[0] * corners[k] + w[1] * corners[3 + k] + w[2] * corners[6 + k];
+      d += (x[k] - q[k]) * (x[k] - q[k]);
+    }
+    return d;
+  }
+  return this->Project(x, triangle, q, maxSteps);
+}
+
 namespace
 {
 constexpr int ListCap = 24;
@@ -171,14 +191,20 @@ struct Refinement
   std::vector<float> Normal;
   LargeVector<double> X, Previous, Next;
   LargeVector<double> Anchor; // the positions the neighbour lists were built on
+  // The vertices of each owned sample's triangle (9 doubles): the walk's common case, a
+  // sample that stays on its triangle, reads them in sample order instead of four random
+  // reads of the soup (on a large SOLT in random point order, the refinement's cost).
+  LargeVector<double> Corners;
   std::unique_ptr<PointGrid> AnchorGrid;
   std::vector<float> Moved; // CoverFarMoves' scratch: each sample's distance from its anchor
 
-  Refinement(const TriangleSoup& soup, SampleSet& samples, double spacing)
+  // owned: the samples that move, the first of `samples` (the others are ghosts).
+  Refinement(const TriangleSoup& soup, SampleSet& samples, std::int64_t owned, double spacing,
+    const Execution& execution)
     : Soup(soup)
     , Samples(samples)
     , N(samples.GetNumberOfSamples())
-    , Owned(N)
+    , Owned(owned)
     , Spacing(spacing)
     , Walk(soup)
     , Neighbors(static_cast<std::size_t>(N) * ListCap)
@@ -189,7 +215,23 @@ struct Refinement
     , Previous(X)
     , Next(X.size())
     , Anchor(X)
+    , Corners(9 * static_cast<std::size_t>(Owned))
   {
+    execution.For(0, this->Owned, [this](std::int64_t b, std::int64_t e) {
+      for (std::int64_t i = b; i < e; ++i)
+      {
+        this->CopyCorners(i);
+      }
+    });
+  }
+
+  void CopyCorners(std::int64_t i)
+  {
+    const auto* v = this->Soup.Triangle(this->Samples.Triangle[i]);
+    for (int k = 0; k < 3; ++k)
+    {
+      std::copy_n(this->Soup.Point(v[k]), 3, &this->Corners[9 * i + 3 * k]);
+    }
   }
 
   // The neighbour lists of the owned samples, found among all N at their current
@@ -359,11 +401,12 @@ struct Refinement
     {
       std::int64_t t = this->Samples.Triangle[i];
       double q[3];
-      this->Walk.Project(&this->Next[3 * i], &t, q);
+      this->Walk.ProjectFrom(&this->Next[3 * i], &this->Corners[9 * i], &t, q);
       if (t != this->Samples.Triangle[i])
       {
         this->Samples.Triangle[i] = t;
         UnitNormal(this->Soup, t, &this->Normal[3 * i]);
+        this->CopyCorners(i);
       }
       for (int c = 0; c < 3; ++c)
       {
@@ -466,7 +509,7 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
     return true;
   }
   const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
-  Refinement refinement(soup, samples, s);
+  Refinement refinement(soup, samples, n, s, execution);
   refinement.BuildLists(execution);
   for (int it = 0; it < iterations; ++it)
   {
@@ -505,8 +548,7 @@ bool RefineSpacingWithGhosts(const TriangleSoup& soup, double spacing, int itera
   all.Positions.insert(all.Positions.end(), ghosts.begin(), ghosts.end());
   all.Triangle.resize(static_cast<std::size_t>(n), 0);
   all.Barycentric.resize(3 * static_cast<std::size_t>(n), 0.0);
-  Refinement refinement(soup, all, spacing);
-  refinement.Owned = owned;
+  Refinement refinement(soup, all, owned, spacing, execution);
   refinement.BuildLists(execution);
   for (int it = 0; it < iterations; ++it)
   {

@@ -60,6 +60,10 @@ public:
   /// is updated; returns the squared distance. At most `maxSteps` moves to another
   /// triangle.
   double Project(const double* x, std::int64_t* triangle, double* q, int maxSteps = 8) const;
+  /// Project, given a copy of the vertices of *triangle (9 doubles: a, b, c): the same
+  /// answer, without reading the soup when x projects inside that triangle.
+  double ProjectFrom(const double* x, const double* corners, std::int64_t* triangle, double* q,
+    int maxSteps = 8) const;
 
 private:
   const TriangleSoup& Soup;
