@@ -48,7 +48,7 @@ for run in "${runs[@]}"; do
   n=${run%%:*}
   t=${run##*:}
   for _ in $(seq "$repeat"); do
-    VTK_SMP_BACKEND_IN_USE=${VTK_SMP_BACKEND_IN_USE:-STDThread} mpirun --allow-run-as-root \
+    VTK_SMP_BACKEND_IN_USE=${VTK_SMP_BACKEND_IN_USE:-STDThread} mpirun --allow-run-as-root --bind-to none \
       --oversubscribe -np "$n" "$bench" "$file" "$target" "$t" 2> /dev/null |
       sed -n "s/^figures /threads=$t /p" >> "$out"
   done
