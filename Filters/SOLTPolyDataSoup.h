@@ -27,9 +27,12 @@
 #include "vtkDataArray.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <vector>
 
 struct SOLTPolyDataSoup
@@ -78,6 +81,11 @@ struct SOLTPolyDataSoup
     vtkDataArray* weighting = multiplicityWeights ? multiplicity : nullptr;
     this->Soup.HasMultiplicity = multiplicity != nullptr;
     const vtkIdType cellOffset = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines();
+    if ((!multiplicity || multiplicity->GetNumberOfComponents() == 1) &&
+      this->GatherTriangles(polys, multiplicity, weighting, cellOffset))
+    {
+      return;
+    }
     // The fan triangulation's count (exact when every polygon has 3 points or more), so
     // that the per-triangle arrays do not grow by doubling (up to 2x their size, and 3x
     // while one is copied).
@@ -123,6 +131,58 @@ struct SOLTPolyDataSoup
           static_cast<std::uint8_t>(std::max(0.0, std::min(255.0, mult))));
       }
     }
+  }
+
+private:
+  // The common case in parallel: every polygon a triangle on finite, valid points (a
+  // SOLT or a triangulated mesh), the same soup as the general loop. False, with the
+  // soup's triangles untouched, when one is not (the general loop then counts them).
+  // Single-component arrays only: GetComponent(cell, 0) is then GetTuple1, and thread safe.
+  bool GatherTriangles(
+    vtkCellArray* polys, vtkDataArray* multiplicity, vtkDataArray* weighting, vtkIdType cellOffset)
+  {
+    const vtkIdType n = polys->GetNumberOfCells();
+    if (polys->GetNumberOfConnectivityIds() != 3 * n || n > (vtkIdType(1) << 40))
+    {
+      return false;
+    }
+    const auto count = static_cast<std::size_t>(n);
+    solt::LargeVector<solt::TriangleSoup::Index> triangles(3 * count);
+    std::vector<std::int64_t> source(count);
+    std::vector<double> weights(count);
+    std::vector<std::uint8_t> multiplicities(count);
+    std::atomic<bool> regular(true);
+    const vtkIdType numPoints = static_cast<vtkIdType>(this->Compact.size());
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(polys->NewIterator());
+      vtkIdType npts;
+      const vtkIdType* pts;
+      for (vtkIdType c = begin; c < end && regular.load(std::memory_order_relaxed); ++c)
+      {
+        it->GetCellAtId(c, npts, pts);
+        for (vtkIdType k = 0; k < 3 && npts == 3; ++k)
+        {
+          const vtkIdType id = pts[k] >= 0 && pts[k] < numPoints ? this->Compact[pts[k]] : -1;
+          regular.store(regular.load(std::memory_order_relaxed) && id >= 0, std::memory_order_relaxed);
+          triangles[3 * c + k] = static_cast<solt::TriangleSoup::Index>(id);
+        }
+        regular.store(regular.load(std::memory_order_relaxed) && npts == 3, std::memory_order_relaxed);
+        const vtkIdType cell = cellOffset + c;
+        source[c] = cell;
+        weights[c] = weighting ? weighting->GetComponent(cell, 0) / 3.0 : 1.0;
+        const double mult = multiplicity ? multiplicity->GetComponent(cell, 0) : 255.0;
+        multiplicities[c] = static_cast<std::uint8_t>(std::max(0.0, std::min(255.0, mult)));
+      }
+    });
+    if (!regular)
+    {
+      return false;
+    }
+    this->Soup.Triangles.swap(triangles);
+    this->Soup.SourceCell.swap(source);
+    this->Soup.Weights.swap(weights);
+    this->Soup.Multiplicity.swap(multiplicities);
+    return true;
   }
 };
 
