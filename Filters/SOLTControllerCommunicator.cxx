@@ -3,8 +3,11 @@
 
 #include "vtkCommunicator.h"
 #include "vtkMultiProcessController.h"
+#include "vtkPoints.h"
+#include "vtkType.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace
@@ -192,6 +195,36 @@ bool SOLTControllerCommunicator::Exchange(
     {
       return false;
     }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool SOLTGlobalBoxCentre(solt::Communicator& comm, vtkPoints* points, double centre[3])
+{
+  double box[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }; // lows, then negated highs
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    points->GetPoint(i, x);
+    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        box[c] = std::min(box[c], x[c]);
+        box[3 + c] = std::min(box[3 + c], -x[c]);
+      }
+    }
+  }
+  if (!comm.AllReduce(box, 6, solt::Reduction::Min))
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    const double hi = -box[3 + c];
+    centre[c] = box[c] <= hi ? 0.5 * (box[c] + hi) : 0.0;
   }
   return true;
 }

@@ -18,6 +18,7 @@
 #include "Core/Communicator.h"
 
 class vtkMultiProcessController;
+class vtkPoints;
 
 class SOLTControllerCommunicator : public solt::Communicator
 {
@@ -42,5 +43,10 @@ private:
 
   vtkMultiProcessController* Controller;
 };
+
+/// The centre of the box of every rank's finite points (NaN/Inf left out; `points` may be
+/// null or empty), the frame the distributed filters share; (0, 0, 0) when no rank has a
+/// finite point. Collective.
+bool SOLTGlobalBoxCentre(solt::Communicator& comm, vtkPoints* points, double centre[3]);
 
 #endif

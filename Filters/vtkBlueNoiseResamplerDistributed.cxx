@@ -91,36 +91,6 @@ void KeptSamples(const solt::SamplingInput* input, std::int64_t m, const solt::S
 }
 
 //------------------------------------------------------------------------------
-// The centre of the box of all ranks' finite points (input: null for a piece without
-// triangles), the frame every rank's soup uses. Collective.
-bool WholeBoxCentre(solt::Communicator& comm, vtkPolyData* input, double center[3])
-{
-  double box[6] = { HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL }; // lo, -hi
-  for (vtkIdType i = 0; input && i < input->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    input->GetPoint(i, x);
-    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        box[c] = std::min(box[c], x[c]);
-        box[3 + c] = std::min(box[3 + c], -x[c]);
-      }
-    }
-  }
-  if (!comm.AllReduce(box, 6, solt::Reduction::Min))
-  {
-    return false;
-  }
-  for (int c = 0; c < 3; ++c)
-  {
-    center[c] = std::isfinite(box[c]) ? 0.5 * box[c] - 0.5 * box[3 + c] : 0.0;
-  }
-  return true;
-}
-
-//------------------------------------------------------------------------------
 // All ranks agree: true when `ok` holds on every rank.
 bool Agree(solt::Communicator& comm, bool ok)
 {
@@ -590,7 +560,9 @@ int vtkBlueNoiseResampler::RequestDistributed(vtkPolyData* input, vtkPolyData* o
   SOLTPolyDataSoup gathered;
   std::unique_ptr<solt::SurfaceSampler> surface;
   double center[3];
-  if (!WholeBoxCentre(comm, hasPolys ? input : nullptr, center))
+  // Every rank's soup in the frame of the whole surface's box centre (step 6 joins the
+  // ranks' triangles at bit-identical shared vertices).
+  if (!SOLTGlobalBoxCentre(comm, hasPolys ? input->GetPoints() : nullptr, center))
   {
     vtkErrorMacro("The exchange between the ranks failed.");
     return 1;

@@ -74,37 +74,6 @@ std::vector<double> OwnedPoints(const double* xyz, const std::vector<vtkIdType>&
   return out;
 }
 
-// The centre of the finite points' box over all ranks (the one-process translation).
-bool GlobalCentre(solt::Communicator& comm, vtkPointSet* reference, double centre[3])
-{
-  double box[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }; // lows, then negated highs
-  vtkPoints* points = reference->GetPoints();
-  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    points->GetPoint(i, x);
-    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        box[c] = std::min(box[c], x[c]);
-        box[3 + c] = std::min(box[3 + c], -x[c]);
-      }
-    }
-  }
-  if (!comm.AllReduce(box, 6, solt::Reduction::Min))
-  {
-    return false;
-  }
-  for (int c = 0; c < 3; ++c)
-  {
-    const double hi = -box[3 + c];
-    centre[c] = box[c] <= hi ? 0.5 * (box[c] + hi) : 0.0;
-  }
-  return true;
-}
-
 // Whether the points of all ranks span less than the double range on every axis.
 bool GlobalFiniteSpan(solt::Communicator& comm, const std::vector<double>& a,
   const std::vector<double>& b, bool* finite)
@@ -259,7 +228,8 @@ int vtkResamplingMetrics::RequestDistributed(vtkPointSet* reference, vtkPointSet
   // 1. This piece, translated by the centre of all ranks' reference box (as one process
   // translates the union); ghost copies of other ranks' points are left to their owners.
   double centre[3];
-  if (!GlobalCentre(comm, reference, centre))
+  // The finite points' box centre over all ranks: the one-process translation.
+  if (!SOLTGlobalBoxCentre(comm, reference->GetPoints(), centre))
   {
     return failed();
   }

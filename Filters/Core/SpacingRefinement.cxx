@@ -534,20 +534,27 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
 namespace solt
 {
 //------------------------------------------------------------------------------
+SampleSet AppendGhosts(const SampleSet& samples, const LargeVector<double>& ghosts)
+{
+  const std::size_t n = samples.Triangle.size() + ghosts.size() / 3;
+  SampleSet all = samples;
+  all.Positions.insert(all.Positions.end(), ghosts.begin(), ghosts.end());
+  all.Triangle.resize(n, 0);
+  all.Barycentric.resize(3 * n, 0.0);
+  return all;
+}
+
+//------------------------------------------------------------------------------
 bool RefineSpacingWithGhosts(const TriangleSoup& soup, double spacing, int iterations,
   const Execution& execution, SampleSet& samples, const LargeVector<double>& ghosts,
   const std::function<bool(double*)>& refresh, double p0, double p1)
 {
   const std::int64_t owned = samples.GetNumberOfSamples();
-  const std::int64_t n = owned + static_cast<std::int64_t>(ghosts.size() / 3);
   if (iterations <= 0 || !(spacing > 0.0))
   {
     return true;
   }
-  SampleSet all = samples;
-  all.Positions.insert(all.Positions.end(), ghosts.begin(), ghosts.end());
-  all.Triangle.resize(static_cast<std::size_t>(n), 0);
-  all.Barycentric.resize(3 * static_cast<std::size_t>(n), 0.0);
+  SampleSet all = AppendGhosts(samples, ghosts);
   Refinement refinement(soup, all, owned, spacing, execution);
   refinement.BuildLists(execution);
   for (int it = 0; it < iterations; ++it)

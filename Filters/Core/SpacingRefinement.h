@@ -79,6 +79,11 @@ private:
   }
 };
 
+/// `samples` followed by `ghosts` (3 doubles each, in the soup's frame; triangle 0,
+/// weights 0): the set in which a rank of a distributed run moves its own samples among
+/// the other ranks' (RefineSpacingWithGhosts, RelaxSamplesWithGhosts).
+SampleSet AppendGhosts(const SampleSet& samples, const LargeVector<double>& ghosts);
+
 /// Refines `samples` (on `soup`, hexagonal spacing of their count on `area`) by
 /// `iterations` iterations as described above, progress from p0 to p1. *smallest (when
 /// given): the exact smallest distance between two refined samples (from the neighbour

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SurfaceRelaxation.h"
 
+#include "SpacingRefinement.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -134,15 +136,14 @@ bool RelaxSamplesWithGhosts(const TriangleSoup& soup, double spacing, int iterat
   const std::function<bool(double*)>& refresh, double p0, double p1)
 {
   const std::int64_t owned = samples.GetNumberOfSamples();
-  const std::int64_t n = owned + static_cast<std::int64_t>(ghosts.size() / 3);
   if (iterations <= 0 || !(spacing > 0.0))
   {
     return true;
   }
-  LargeVector<double> positions(samples.Positions.begin(), samples.Positions.end());
-  positions.insert(positions.end(), ghosts.begin(), ghosts.end());
-  std::vector<std::int64_t> triangle(samples.Triangle.begin(), samples.Triangle.end());
-  triangle.resize(static_cast<std::size_t>(n), -1);
+  SampleSet all = AppendGhosts(samples, ghosts);
+  const std::int64_t n = all.GetNumberOfSamples();
+  LargeVector<double>& positions = all.Positions;
+  std::vector<std::int64_t>& triangle = all.Triangle;
   TriangleGrid surface(soup.Points.data(), soup.Triangles.data(), soup.GetNumberOfTriangles());
   SurfaceRelaxation relax(positions.data(), triangle.data(),
     static_cast<SurfaceRelaxation::Index>(n), surface, spacing);
