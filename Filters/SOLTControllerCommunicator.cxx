@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SOLTControllerCommunicator.h"
 
+#include "Core/DistributedPoints.h"
+
 #include "vtkCommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPoints.h"
-#include "vtkType.h"
 
 #include <algorithm>
 #include <cmath>
@@ -202,8 +203,8 @@ bool SOLTControllerCommunicator::Exchange(
 //------------------------------------------------------------------------------
 bool SOLTGlobalBoxCentre(solt::Communicator& comm, vtkPoints* points, double centre[3])
 {
-  double box[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }; // lows, then negated highs
+  double box[6];
+  solt::BoundsOf(nullptr, 0, box); // inverted: no point yet
   for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
   {
     double x[3];
@@ -213,18 +214,17 @@ bool SOLTGlobalBoxCentre(solt::Communicator& comm, vtkPoints* points, double cen
       for (int c = 0; c < 3; ++c)
       {
         box[c] = std::min(box[c], x[c]);
-        box[3 + c] = std::min(box[3 + c], -x[c]);
+        box[3 + c] = std::max(box[3 + c], x[c]);
       }
     }
   }
-  if (!comm.AllReduce(box, 6, solt::Reduction::Min))
+  if (!solt::ReduceBounds(comm, box))
   {
     return false;
   }
   for (int c = 0; c < 3; ++c)
   {
-    const double hi = -box[3 + c];
-    centre[c] = box[c] <= hi ? 0.5 * (box[c] + hi) : 0.0;
+    centre[c] = box[c] <= box[3 + c] ? 0.5 * (box[c] + box[3 + c]) : 0.0;
   }
   return true;
 }

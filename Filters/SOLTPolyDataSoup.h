@@ -160,13 +160,17 @@ private:
       for (vtkIdType c = begin; c < end && regular.load(std::memory_order_relaxed); ++c)
       {
         it->GetCellAtId(c, npts, pts);
-        for (vtkIdType k = 0; k < 3 && npts == 3; ++k)
+        bool valid = npts == 3;
+        for (vtkIdType k = 0; k < 3 && valid; ++k)
         {
           const vtkIdType id = pts[k] >= 0 && pts[k] < numPoints ? this->Compact[pts[k]] : -1;
-          regular.store(regular.load(std::memory_order_relaxed) && id >= 0, std::memory_order_relaxed);
+          valid = id >= 0;
           triangles[3 * c + k] = static_cast<solt::TriangleSoup::Index>(id);
         }
-        regular.store(regular.load(std::memory_order_relaxed) && npts == 3, std::memory_order_relaxed);
+        if (!valid)
+        {
+          regular.store(false, std::memory_order_relaxed);
+        }
         const vtkIdType cell = cellOffset + c;
         source[c] = cell;
         weights[c] = weighting ? weighting->GetComponent(cell, 0) / 3.0 : 1.0;

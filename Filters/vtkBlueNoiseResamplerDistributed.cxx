@@ -371,15 +371,32 @@ public:
   }
 
 private:
-  // Appends the ghost triangles, joined to the own ones at bit-identical vertices.
+  // Appends the ghost triangles, joined to the own ones at bit-identical vertices (the
+  // first own point with those coordinates; a new point otherwise, once).
   void Join(const solt::SampleHalo& halo, const std::vector<double>& corners,
     const std::vector<std::int64_t>& local)
   {
-    std::map<std::array<double, 3>, solt::TriangleSoup::Index> index;
-    for (solt::TriangleSoup::Index p = 0; p < this->Soup.GetNumberOfPoints(); ++p)
+    using Index = solt::TriangleSoup::Index;
+    std::map<std::array<double, 3>, Index> index; // the ghosts' corners only: few
+    auto corner = [&](std::int64_t h, int k) {
+      const double* x = &corners[9 * h + 3 * k];
+      return std::array<double, 3>{ x[0], x[1], x[2] };
+    };
+    for (std::int64_t h = 0; h < halo.GetNumberOfPoints(); ++h)
+    {
+      for (int k = 0; k < 3 && !halo.IsOwned(h); ++k)
+      {
+        index.emplace(corner(h, k), -1);
+      }
+    }
+    for (Index p = 0; p < this->Soup.GetNumberOfPoints() && !index.empty(); ++p)
     {
       const double* x = this->Soup.Point(p);
-      index.emplace(std::array<double, 3>{ x[0], x[1], x[2] }, p);
+      const auto at = index.find(std::array<double, 3>{ x[0], x[1], x[2] });
+      if (at != index.end() && at->second < 0)
+      {
+        at->second = p;
+      }
     }
     for (std::int64_t h = 0; h < halo.GetNumberOfPoints(); ++h)
     {
@@ -389,14 +406,14 @@ private:
       }
       for (int k = 0; k < 3; ++k)
       {
-        const double* x = &corners[9 * h + 3 * k];
-        const auto at = index.emplace(std::array<double, 3>{ x[0], x[1], x[2] },
-          this->Soup.GetNumberOfPoints());
-        if (at.second)
+        Index& id = index[corner(h, k)];
+        if (id < 0)
         {
-          this->Soup.Points.insert(this->Soup.Points.end(), x, x + 3);
+          id = this->Soup.GetNumberOfPoints();
+          this->Soup.Points.insert(this->Soup.Points.end(), &corners[9 * h + 3 * k],
+            &corners[9 * h + 3 * k] + 3);
         }
-        this->Soup.Triangles.push_back(at.first->second);
+        this->Soup.Triangles.push_back(id);
       }
       this->Soup.Weights.push_back(0.0);
       this->Soup.Multiplicity.push_back(255);

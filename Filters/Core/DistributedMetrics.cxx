@@ -4,6 +4,7 @@
 #include "CounterRandom.h"
 #include "DistributedPoints.h"
 #include "PointGrid.h"
+#include "SurfaceSampler.h"
 #include "TriangleGrid.h"
 
 #include <algorithm>
@@ -20,33 +21,9 @@ namespace
 using Index = std::int32_t;
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-bool GoOn(Communicator& comm, const Execution& execution)
-{
-  std::int64_t stop = execution.Aborted() ? 1 : 0;
-  return comm.AllReduce(&stop, 1, Reduction::Max) && stop == 0;
-}
-
-// Bounds of points (or of the points the triangles name); inverted when there are none.
-void BoxOf(const double* xyz, std::int64_t n, double box[6])
-{
-  for (int c = 0; c < 3; ++c)
-  {
-    box[c] = Infinity;
-    box[3 + c] = -Infinity;
-  }
-  for (std::int64_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      box[c] = std::min(box[c], xyz[3 * i + c]);
-      box[3 + c] = std::max(box[3 + c], xyz[3 * i + c]);
-    }
-  }
-}
-
 void TriangleBox(const MetricsPiece& piece, double box[6])
 {
-  BoxOf(nullptr, 0, box);
+  BoundsOf(nullptr, 0, box);
   for (std::int64_t k = 0; k < 3 * piece.NumberOfTriangles; ++k)
   {
     const double* x = piece.SurfacePoints + 3 * static_cast<std::size_t>(piece.Triangles[k]);
@@ -56,21 +33,6 @@ void TriangleBox(const MetricsPiece& piece, double box[6])
       box[3 + c] = std::max(box[3 + c], x[c]);
     }
   }
-}
-
-// The box of all ranks (min of lows and negated highs: exact).
-bool GlobalBox(Communicator& comm, double box[6])
-{
-  for (int c = 3; c < 6; ++c)
-  {
-    box[c] = -box[c];
-  }
-  const bool ok = comm.AllReduce(box, 6, Reduction::Min);
-  for (int c = 3; c < 6; ++c)
-  {
-    box[c] = -box[c];
-  }
-  return ok;
 }
 
 double BoxDistance2(const double* x, const double* box)
@@ -170,21 +132,6 @@ bool NearestOverRanks(Communicator& comm, const double* xyz, std::int64_t n,
   return true;
 }
 
-//------------------------------------------------------------------------------
-// The area of a triangle exactly as SurfaceSampler computes it (0 when unusable), so the
-// chained CDF below holds the one-process sampler's values.
-double SamplerArea(const double* a, const double* b, const double* c)
-{
-  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-    u[0] * v[1] - u[1] * v[0] };
-  const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-  const double area =
-    0.5 * (w2 > 1e-280 && w2 < 1e280 ? std::sqrt(w2) : std::hypot(w[0], w[1], w[2]));
-  return std::isfinite(area) && area > 0.0 ? area : 0.0;
-}
-
 // This rank's stretch of the CDF of the triangles of all ranks in rank order.
 struct ChainedCDF
 {
@@ -207,7 +154,7 @@ bool ChainCDF(Communicator& comm, const MetricsPiece& piece, ChainedCDF& chain)
   for (std::int64_t t = 0; t < piece.NumberOfTriangles; ++t)
   {
     const Index* v = piece.Triangles + 3 * t;
-    area[t] = SamplerArea(piece.SurfacePoints + 3 * static_cast<std::size_t>(v[0]),
+    area[t] = SamplingArea(piece.SurfacePoints + 3 * static_cast<std::size_t>(v[0]),
       piece.SurfacePoints + 3 * static_cast<std::size_t>(v[1]),
       piece.SurfacePoints + 3 * static_cast<std::size_t>(v[2]));
     usable += area[t] > 0.0;
@@ -377,10 +324,10 @@ bool ComputeDistances(Communicator& comm, const MetricsPiece& piece, bool surfac
   double box[6];
   // Result points to the reference points.
   d.ResToRef = LocalNearest(refGrid.get(), piece.ResultPoints, nRes, false, execution);
-  BoxOf(piece.ReferencePoints, nRef, box);
+  BoundsOf(piece.ReferencePoints, nRef, box);
   if (!NearestOverRanks(comm, piece.ResultPoints, nRes, d.ResToRef, box,
         PointTarget(refGrid.get()), execution) ||
-    !GoOn(comm, execution))
+    !AgreeToGoOn(comm, execution))
   {
     return false;
   }
@@ -397,10 +344,10 @@ bool ComputeDistances(Communicator& comm, const MetricsPiece& piece, bool surfac
       LocalNearest(resGrid.get(), set.first, set.second, false, execution);
     toRes.insert(toRes.end(), more.begin(), more.end());
   }
-  BoxOf(piece.ResultPoints, nRes, box);
+  BoundsOf(piece.ResultPoints, nRes, box);
   if (!NearestOverRanks(comm, queries.data(), nRes + nRef + nSamples, toRes, box,
         PointTarget(resGrid.get()), execution) ||
-    !GoOn(comm, execution))
+    !AgreeToGoOn(comm, execution))
   {
     return false;
   }
@@ -521,8 +468,8 @@ bool ComputeDistributedMetrics(Communicator& comm, const MetricsPiece& piece,
   const bool surface = result.Triangles > 0;
   // The diagonal of the reference's global box.
   double box[6];
-  BoxOf(piece.ReferencePoints, piece.NumberOfReferencePoints, box);
-  if (!GlobalBox(comm, box))
+  BoundsOf(piece.ReferencePoints, piece.NumberOfReferencePoints, box);
+  if (!ReduceBounds(comm, box))
   {
     return false;
   }
@@ -542,7 +489,7 @@ bool ComputeDistributedMetrics(Communicator& comm, const MetricsPiece& piece,
     ? OwnedSamples(comm, piece, chain, std::max<std::int64_t>(coverageSamples, 1), seed)
     : std::vector<double>();
   Distances d;
-  if (!GoOn(comm, execution) || !ComputeDistances(comm, piece, surface, samples, d, execution))
+  if (!AgreeToGoOn(comm, execution) || !ComputeDistances(comm, piece, surface, samples, d, execution))
   {
     return false;
   }

@@ -46,50 +46,11 @@ bool Before(const OrderKey& a, const OrderKey& b)
   return a.Rank != b.Rank ? a.Rank < b.Rank : a.Index < b.Index;
 }
 
-//------------------------------------------------------------------------------
-// Every rank agrees to go on unless one of them was asked to stop (a rank alone leaving
-// a collective sequence would leave the others waiting).
-bool AgreeToGoOn(Communicator& communicator, const Execution& execution)
-{
-  std::int64_t stop = execution.Aborted() ? 1 : 0;
-  return communicator.AllReduce(&stop, 1, Reduction::Max) && stop == 0;
-}
-
-//------------------------------------------------------------------------------
-void BoundsOf(const double* xyz, std::int64_t n, double box[6])
-{
-  for (int c = 0; c < 3; ++c)
-  {
-    box[c] = HUGE_VAL;
-    box[3 + c] = -HUGE_VAL;
-  }
-  for (std::int64_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      box[c] = std::min(box[c], xyz[3 * i + c]);
-      box[3 + c] = std::max(box[3 + c], xyz[3 * i + c]);
-    }
-  }
-}
-
-// The box over all ranks: one minimum of (lows, negated highs), which is exact.
+// The box of n points over all ranks.
 bool GlobalBounds(Communicator& communicator, const double* xyz, std::int64_t n, double box[6])
 {
   BoundsOf(xyz, n, box);
-  for (int c = 3; c < 6; ++c)
-  {
-    box[c] = -box[c];
-  }
-  if (!communicator.AllReduce(box, 6, Reduction::Min))
-  {
-    return false;
-  }
-  for (int c = 3; c < 6; ++c)
-  {
-    box[c] = -box[c];
-  }
-  return true;
+  return ReduceBounds(communicator, box);
 }
 
 //------------------------------------------------------------------------------
@@ -606,5 +567,44 @@ bool GlobalMedian(Communicator& communicator, const std::vector<double>& values,
   std::int64_t total = static_cast<std::int64_t>(values.size());
   return communicator.AllReduce(&total, 1, Reduction::Sum) &&
     GlobalOrderStatistic(communicator, values, total / 2, result);
+}
+//------------------------------------------------------------------------------
+bool AgreeToGoOn(Communicator& communicator, const Execution& execution)
+{
+  std::int64_t stop = execution.Aborted() ? 1 : 0;
+  return communicator.AllReduce(&stop, 1, Reduction::Max) && stop == 0;
+}
+
+//------------------------------------------------------------------------------
+void BoundsOf(const double* xyz, std::int64_t n, double box[6])
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    box[c] = HUGE_VAL;
+    box[3 + c] = -HUGE_VAL;
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      box[c] = std::min(box[c], xyz[3 * i + c]);
+      box[3 + c] = std::max(box[3 + c], xyz[3 * i + c]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool ReduceBounds(Communicator& communicator, double box[6])
+{
+  for (int c = 3; c < 6; ++c)
+  {
+    box[c] = -box[c];
+  }
+  const bool ok = communicator.AllReduce(box, 6, Reduction::Min);
+  for (int c = 3; c < 6; ++c)
+  {
+    box[c] = -box[c];
+  }
+  return ok;
 }
 } // namespace solt

@@ -109,6 +109,18 @@ bool GlobalOrderStatistic(
 /// The median (element m / 2 of the m values of all ranks, NaN for none). Collective.
 bool GlobalMedian(Communicator& communicator, const std::vector<double>& values, double* result);
 
+/// Every rank agrees to go on unless one of them was asked to stop (a rank alone leaving
+/// a collective sequence would leave the others waiting). Collective.
+bool AgreeToGoOn(Communicator& communicator, const Execution& execution);
+
+/// The bounds (lows, then highs) of n points (3n doubles); inverted (+inf lows, -inf
+/// highs) for none.
+void BoundsOf(const double* xyz, std::int64_t n, double box[6]);
+
+/// box (this rank's bounds, inverted for none) becomes the bounds over all ranks: one
+/// minimum of (lows, negated highs), which is exact. Collective.
+bool ReduceBounds(Communicator& communicator, double box[6]);
+
 /// Collective. Returns false when the transport failed or the run was aborted.
 bool GatherHalo(Communicator& communicator, const DistributedCloud& cloud,
   const HaloOptions& options, HaloCloud& halo, const Execution& execution = Execution());

@@ -8,6 +8,21 @@
 
 namespace solt
 {
+//------------------------------------------------------------------------------
+double SamplingArea(const double* a, const double* b, const double* c)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
+  const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+  // Tiny or huge triangles (edges near 1e-100 or 1e150): the squares under- or overflow,
+  // std::hypot does not.
+  const double area =
+    0.5 * (w2 > 1e-280 && w2 < 1e280 ? std::sqrt(w2) : std::hypot(w[0], w[1], w[2]));
+  return std::isfinite(area) && area > 0.0 ? area : 0.0;
+}
+
 SurfaceSampler::SurfaceSampler(const double* points, const Index* triangles,
   std::int64_t numTriangles, const double* weights, const Execution* execution)
   : Points(points)
@@ -25,18 +40,9 @@ SurfaceSampler::SurfaceSampler(const double* points, const Index* triangles,
       const double* a = points + 3 * static_cast<std::size_t>(triangles[3 * t]);
       const double* b = points + 3 * static_cast<std::size_t>(triangles[3 * t + 1]);
       const double* c = points + 3 * static_cast<std::size_t>(triangles[3 * t + 2]);
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0] };
-      const double w2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-      // Tiny or huge triangles (edges near 1e-100 or 1e150): the squares under- or
-      // overflow, std::hypot does not.
-      const double area =
-        0.5 * (w2 > 1e-280 && w2 < 1e280 ? std::sqrt(w2) : std::hypot(w[0], w[1], w[2]));
+      const double area = SamplingArea(a, b, c);
       const double weight = weights ? weights[t] : 1.0;
-      const bool usable =
-        std::isfinite(area) && area > 0.0 && std::isfinite(weight) && weight > 0.0;
+      const bool usable = area > 0.0 && std::isfinite(weight) && weight > 0.0;
       this->CDF[t] = usable ? area : 0.0;
     }
   });

@@ -29,6 +29,10 @@
 
 namespace solt
 {
+/// The area SurfaceSampler gives the triangle (a, b, c): exact for tiny and huge
+/// triangles (no under- or overflow), 0 when it is not finite and positive.
+double SamplingArea(const double* a, const double* b, const double* c);
+
 class SurfaceSampler
 {
 public:
