@@ -185,7 +185,7 @@ if (SOLT_MODE STREQUAL "ParaView")
         "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestStateFile.py"
         "${_solt_plugin}" "${PROJECT_SOURCE_DIR}" ${state_mode})
     # xvfb-run -a races when two start at once: distinct first display numbers and a lock;
-    # xvfb_retry.sh retries once when the X connection itself failed.
+    # xvfb_retry.sh tries twice more when the X connection itself failed.
     set_tests_properties("pvpython.StateFile.${state_mode}" PROPERTIES LABELS "python;paraview"
       RESOURCE_LOCK xvfb)
     math(EXPR _solt_xvfb_server "${_solt_xvfb_server} + 10")

@@ -12,6 +12,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkTestingRendering import vtkTesting
@@ -32,10 +33,20 @@ from checks import check, finish  # noqa: E402
 env = dict(os.environ, PV_PLUGIN_PATH=plugin_dir, SOLT_DATA_DIR=data, SOLT_GUI_OUTPUT=shot)
 # pvpython's MPI singleton variables must not reach the GUI (it would join this job).
 env = {k: v for k, v in env.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_"))}
-command = [xvfb_run, "-a", "-n", "70", "-s", "-screen 0 1280x1024x24", paraview, "--dr",
-           "--script=" + os.path.join(here, "GUIPipelineScript.py"), "--exit"]
-print(" ".join(command), flush=True)
-run = subprocess.run(command, env=env, capture_output=True, text=True, timeout=240)
+# Tried up to three times, from displays :70, :75, :80 after pauses of 0, 5 and 15 s, when
+# the X connection itself failed (as Scripts/xvfb_retry.sh does for the other X tests).
+for attempt, pause in enumerate((0, 5, 15)):
+    time.sleep(pause)
+    command = [xvfb_run, "-a", "-n", str(70 + 5 * attempt), "-s", "-screen 0 1280x1024x24",
+               paraview, "--dr", "--script=" + os.path.join(here, "GUIPipelineScript.py"),
+               "--exit"]
+    print(" ".join(command), flush=True)
+    run = subprocess.run(command, env=env, capture_output=True, text=True, timeout=240)
+    if run.returncode == 0 or not any(
+            sign in run.stdout + run.stderr
+            for sign in ("bad X server connection", "annot open display", "Xvfb failed to start")):
+        break
+    print("the X connection failed on display :%d (attempt %d of 3)" % (70 + 5 * attempt, attempt + 1))
 check(run.returncode == 0, "paraview exits with 0 (got %d)" % run.returncode)
 status_file = os.path.splitext(shot)[0] + ".json"
 status = json.load(open(status_file)) if os.path.isfile(status_file) else {}
