@@ -167,6 +167,14 @@ if (SOLT_MODE STREQUAL "ParaView")
       ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread;SOLT_MPIRUN=${SOLT_MPIRUN}")
   endforeach ()
   set_tests_properties("pvpython.BatchResample.mpi" PROPERTIES PROCESSORS 2)
+  # The piece-aware filters under mpirun -np 1, 2, 3 pvbatch: the 2- and 3-rank results
+  # against the 1-rank one (SOLT identity, the resampler's bounds, the metrics' values).
+  add_test(NAME pvpython.DistributedPipeline
+    COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestDistributedPipeline.py"
+      "${PVBATCH}" "${SOLT_MPIRUN}" "${_solt_plugin}" "${PROJECT_SOURCE_DIR}"
+      "${SOLT_TEST_OUTPUT_DIR}/DistributedPipeline")
+  set_tests_properties(pvpython.DistributedPipeline PROPERTIES LABELS "python;paraview;mpi"
+    TIMEOUT 900 PROCESSORS 2 ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
   # GUI: the paraview application under Xvfb loads the plugin from PV_PLUGIN_PATH, builds
   # reader -> SOLT Surface -> Blue Noise Resampler, and its screenshot matches a baseline.
   find_program(PARAVIEW_GUI paraview REQUIRED)
