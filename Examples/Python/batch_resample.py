@@ -20,8 +20,9 @@ Distributed runs (pvbatch on several MPI ranks): readers of single files load th
 cloud on rank 0, so each cloud is split into spatial pieces (vertex cells, then ParaView's
 D3 filter); SOLT Surface and Blue Noise Resampler are piece-aware: the ranks compute one
 surface and one blue noise together (a halo across the piece borders), and a --target
-count is the whole cloud's, split by surface area (docs/design/distributed.md). The pieces are gathered on rank 0, which writes the files and measures the
-metrics against the whole input.
+count is the whole cloud's, split by surface area (docs/design/distributed.md). The
+pieces are gathered on rank 0, which writes the files; Resampling Metrics runs over all
+ranks against the whole input (the same values as one process).
 """
 import argparse
 import csv
@@ -220,15 +221,10 @@ def resample(path, name, args, ranks, metrics_columns):
                "ranks": ranks, "surface_from": surface_from, "surface_triangles": triangles,
                "seconds": round(seconds, 3)}
         if not args.no_metrics:
-            # Measured on rank 0 alone, against the whole input: the metrics filter's own
-            # VTK object runs locally on the gathered data.
-            reference = servermanager.Fetch(source)
+            # Over every rank (the metrics are piece-aware: the whole cloud's values by
+            # reductions), against the whole input as read, polygons included.
             metrics = make(simple.ResamplingMetrics(Reference=source, Result=resampler))
-            algorithm = metrics.GetClientSideObject()
-            algorithm.SetInputData(0, reference)
-            algorithm.SetInputData(1, result)
-            algorithm.Update()
-            table = algorithm.GetOutputDataObject(0)
+            table = servermanager.Fetch(metrics)
             for i in range(table.GetNumberOfColumns()):
                 column = table.GetColumn(i)
                 if column.GetName() not in metrics_columns:
