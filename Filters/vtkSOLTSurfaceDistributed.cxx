@@ -141,14 +141,21 @@ bool AgreeOnLayout(solt::Communicator& comm, vtkPointData* pd, vtkIdType numPoin
   return true;
 }
 
-// The records of the given input points (layout's fields, tuple bytes as in memory).
+// The records of the given input points (layout's fields, tuple bytes as in memory). A
+// piece without points has none, whatever arrays it lacks: an empty rank's arrays do not
+// count in the layout (ParaView's serial readers give the other ranks an empty piece
+// without points or arrays).
 std::vector<std::uint8_t> PackRecords(
   vtkPointData* pd, const RecordLayout& layout, const std::vector<vtkIdType>& ids)
 {
   std::vector<std::uint8_t> records(layout.Size * ids.size());
   for (const auto& f : layout.Fields)
   {
-    vtkDataArray* array = pd->GetArray(f.Name.c_str());
+    vtkDataArray* array = ids.empty() ? nullptr : pd->GetArray(f.Name.c_str());
+    if (!array)
+    {
+      continue;
+    }
     const auto* data = static_cast<const std::uint8_t*>(array->GetVoidPointer(0));
     for (std::size_t i = 0; i < ids.size(); ++i)
     {

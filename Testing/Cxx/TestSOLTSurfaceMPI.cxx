@@ -310,6 +310,34 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
   Check(1000 * (missing + extra) <= settings.Tolerance * static_cast<std::int64_t>(expected.size()),
     what + ": the same triangles as one process");
 }
+// All the points (and their array) on rank 0, an empty vtkPolyData without points or
+// arrays on the others, as ParaView's serial readers give the other ranks: the same
+// number of triangles as one process, and every rank returns (no crash, no hang).
+void AllOnRankZero(SOLTControllerCommunicator& comm, vtkMultiProcessController* controller)
+{
+  const int size = comm.GetSize(), me = comm.GetRank();
+  const Cloud cloud = Clouds()[1];
+  vtkNew<vtkSOLTSurface> distributed;
+  distributed->SetController(controller);
+  distributed->SetInputData(me == 0 ? CloudData(cloud.XYZ, 1, 0) : vtkSmartPointer<vtkPolyData>::New());
+  distributed->UpdatePiece(me, size, 0);
+  std::int64_t triangles = distributed->GetOutput()->GetNumberOfPolys();
+  comm.AllReduce(&triangles, 1, solt::Reduction::Sum);
+  if (me == 0)
+  {
+    vtkNew<vtkSOLTSurface> single;
+    single->SetInputData(CloudData(cloud.XYZ, 1, 0));
+    single->Update();
+    const std::int64_t expected = single->GetOutput()->GetNumberOfPolys();
+    std::printf("%s, all on rank 0, %d ranks: %lld triangles (one process %lld)\n",
+      cloud.Name.c_str(), size, static_cast<long long>(triangles),
+      static_cast<long long>(expected));
+    Check(expected > 0 && triangles == expected,
+      cloud.Name + ", all on rank 0: the triangles of one process");
+    Check(distributed->GetOutput()->GetPointData()->GetArray("InputIndex") != nullptr,
+      cloud.Name + ", all on rank 0: the points' array travels");
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -330,6 +358,7 @@ int main(int argc, char* argv[])
           !alone->GetOutput()->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()),
         "a one-piece request on one rank runs alone");
     }
+    AllOnRankZero(comm, controller);
     for (const Cloud& cloud : Clouds())
     {
       for (const Settings& settings : AllSettings())
