@@ -5,7 +5,8 @@ kitten and fandisk, split by D3 or held whole by rank 0. Checks against the 1-ra
 - SOLT Surface: the same oriented triangles and the same normals;
 - Blue Noise Resampler, target count: the exact count, no point twice, the closest pair
   no closer than 0.95 of the 1-rank one, uniformity within 0.3 points, coverage within
-  10%; minimum distance: no pair closer than the distance, the count within 5%;
+  10%; minimum distance: no pair closer than the distance, the count within 5%,
+  uniformity within 0.3 points, coverage within 20%;
 - Resampling Metrics over the ranks: every value equal (relative 1e-9) to the metrics
   of the same gathered result computed by one process.
 
@@ -150,8 +151,13 @@ for ranks in (2, 3):
                     check(abs(n - n1) <= n1 / 20, "%s: %d points, 1 rank %d" % (label, n, n1))
                 check(got["Uniformity"] >= ref["Uniformity"] - 0.3,
                       "%s: uniformity %.2f%%, 1 rank %.2f%%" % (label, got["Uniformity"], ref["Uniformity"]))
-                check(got["Coverage"] <= 1.1 * ref["Coverage"],
-                      "%s: coverage %.6g, 1 rank %.6g" % (label, got["Coverage"], ref["Coverage"]))
+                # Coverage (the largest distance from the reference to the result) is one
+                # far point: one process's own, in minimum-distance mode on fandisk, moves
+                # 15% with the seed (seeds 1-8: 0.0200-0.0230), hence 20% there.
+                bound = 1.1 if mode == "count" else 1.2
+                check(got["Coverage"] <= bound * ref["Coverage"],
+                      "%s: coverage %.6g, 1 rank %.6g (bound %.0f%% above)" % (
+                          label, got["Coverage"], ref["Coverage"], 100 * (bound - 1)))
                 local = one_process_metrics(split, name, result_path)
                 differ = sorted(k for k in got if k not in local or not same(got[k], local[k]))
                 check(local and not differ, "%s: Resampling Metrics over the ranks equal one "
