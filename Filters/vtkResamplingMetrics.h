@@ -68,8 +68,10 @@
  * process and a request for one piece of several (UPDATE_NUMBER_OF_PIECES > 1, as
  * `mpirun pvbatch` and ParaView's server make), each rank passes its piece of the
  * reference and of the result (points marked vtkGhostType DUPLICATEPOINT are left to the
- * rank that owns them), and every rank outputs the same tables: the metrics of the union
- * of the pieces (appended in rank order), bit-identical to one process on that union,
+ * rank that owns them), and rank 0 outputs the tables (the other ranks the same columns
+ * with no rows, so that views and Fetch, which append every rank's rows, show them once):
+ * the metrics of the union of the pieces (appended in rank order), bit-identical to one
+ * process on that union,
  * computed by reductions (nearest distances across piece borders by exact queries to the
  * ranks within reach, exact sums, maxima, global order statistics). The volume step
  * gathers the result's points and the reference's triangles (or points) on rank 0, with a

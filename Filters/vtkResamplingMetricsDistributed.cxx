@@ -15,6 +15,7 @@
 #include "SOLTFinitePoints.h"
 #include "SOLTPolyDataSoup.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -339,6 +340,19 @@ int vtkResamplingMetrics::RequestDistributed(vtkPointSet* reference, vtkPointSet
   }
   this->WriteTables(table, histogram, areaHistogram, metrics.ReferencePoints,
     metrics.ResultPoints, metrics.Values, volumes[0], volumes[1], quality, metrics.Histogram);
+  if (me != 0)
+  {
+    // The whole cloud's tables are rank 0's; the others keep the columns with no rows, so
+    // that ParaView's views and Fetch, which append every rank's rows, show them once (as
+    // Integrate Variables leaves its result on rank 0).
+    for (vtkTable* t : { table, histogram, areaHistogram })
+    {
+      for (vtkIdType c = 0; c < t->GetNumberOfColumns(); ++c)
+      {
+        t->GetColumn(c)->SetNumberOfValues(0);
+      }
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -296,6 +296,11 @@ void Case(SOLTControllerCommunicator& comm, vtkMultiProcessController* controlle
   const Tables got = Run(controller, ref, res, me, size);
   if (me != 0)
   {
+    // Rank 0 holds the tables; the others the same columns without rows (views and Fetch
+    // append every rank's rows).
+    Check(got.Out[0]->GetNumberOfColumns() > 10 && got.Out[0]->GetNumberOfRows() == 0 &&
+        got.Out[1]->GetNumberOfRows() == 0 && got.Out[2]->GetNumberOfRows() == 0,
+      what + ": rank " + std::to_string(me) + " has the columns and no rows");
     return;
   }
   // Rank 0 alone, a one-piece request with the world controller: no collective call.

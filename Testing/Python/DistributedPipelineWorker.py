@@ -36,8 +36,12 @@ def write(proxy, path):
 
 
 def table_rows(proxy):
-    """Every row of the proxy's metrics table, gathered on rank 0, as dicts."""
-    table = servermanager.Fetch(proxy)
+    """The rows of the proxy's metrics table as a view sees them: every rank's rows appended
+    on rank 0 (vtkPVMergeTables, as the spreadsheet view gathers a table), as dicts."""
+    reducer = servermanager.filters.ReductionFilter(Input=proxy)
+    reducer.PostGatherHelperName = "vtkPVMergeTables"
+    table = servermanager.Fetch(reducer)
+    simple.Delete(reducer)
     return [{table.GetColumn(c).GetName(): table.GetColumn(c).GetValue(r)
              for c in range(table.GetNumberOfColumns())} for r in range(table.GetNumberOfRows())]
 

@@ -7,8 +7,9 @@ kitten and fandisk, split by D3 or held whole by rank 0. Checks against the 1-ra
   no closer than 0.95 of the 1-rank one, uniformity within 0.3 points, coverage within
   10%; minimum distance: no pair closer than the distance, the count within 5%,
   uniformity within 0.3 points, coverage within 20%;
-- Resampling Metrics over the ranks: every value equal (relative 1e-9) to the metrics
-  of the same gathered result computed by one process.
+- Resampling Metrics over the ranks: one row in what a view gathers (every rank's rows
+  appended), every value equal (relative 1e-9) to the metrics of the same gathered
+  result computed by one process.
 
     pvpython TestDistributedPipeline.py PVBATCH MPIRUN PLUGIN.so SOURCE_DIR WORK_DIR
 """
@@ -133,8 +134,8 @@ for ranks in (2, 3):
                 if not (entry and single and entry["metrics"] and single["metrics"]):
                     continue
                 got, ref = entry["metrics"][0], single["metrics"][0]
-                check(all(row == got for row in entry["metrics"]),
-                      "%s: every rank's metrics row is the same" % label)
+                check(len(entry["metrics"]) == 1,
+                      "%s: one metrics row over all ranks (%d)" % (label, len(entry["metrics"])))
                 result_path = os.path.join(out, "%s-%s.vtp" % (key, mode))
                 duplicates = duplicates_of(read(result_path))
                 check(duplicates == 0, "%s: no point twice (%d)" % (label, duplicates))
