@@ -6,7 +6,9 @@
 #include "vtkBlueNoiseResampler.h"
 
 #include "Core/AttributePolicy.h"
+#include "Core/DistributedFeatures.h"
 #include "Core/DistributedSampling.h"
+#include "Core/DistributedTriangles.h"
 #include "Core/SampleElimination.h"
 #include "Core/Sampler.h"
 #include "Core/SpacingRefinement.h"
@@ -18,6 +20,9 @@
 #include "SOLTPolyDataSoup.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 
 #include <array>
@@ -96,6 +101,50 @@ bool Agree(solt::Communicator& comm, bool ok)
 {
   std::int64_t failed = ok ? 0 : 1;
   return comm.AllReduce(&failed, 1, solt::Reduction::Max) && failed == 0;
+}
+
+//------------------------------------------------------------------------------
+// The global keys of this rank's soup points and triangles (the ids one process gives
+// them): the input's GlobalIds (points; cells for the triangles) when it has them, else
+// the ranks' ids in rank order. A polygon's fan triangles follow its key. Collective.
+bool GlobalKeys(solt::Communicator& comm, vtkPolyData* input, const SOLTPolyDataSoup& gathered,
+  std::vector<std::int64_t>& points, std::vector<std::int64_t>& triangles)
+{
+  std::int64_t counts[2] = { input->GetNumberOfPoints(), input->GetNumberOfCells() };
+  solt::Bytes mine;
+  solt::AppendBytes(mine, counts, 2);
+  std::vector<solt::Bytes> all;
+  if (!comm.AllGather(mine, all))
+  {
+    return false;
+  }
+  std::int64_t offset[2] = { 0, 0 };
+  for (int r = 0; r < comm.GetRank(); ++r)
+  {
+    solt::ByteReader reader(all[r]);
+    offset[0] += reader.Read<std::int64_t>();
+    offset[1] += reader.Read<std::int64_t>();
+  }
+  vtkDataArray* pointIds = input->GetPointData()->GetGlobalIds();
+  vtkDataArray* cellIds = input->GetCellData()->GetGlobalIds();
+  const solt::TriangleSoup& soup = gathered.Soup;
+  points.resize(static_cast<std::size_t>(soup.GetNumberOfPoints()));
+  for (std::size_t p = 0; p < points.size(); ++p)
+  {
+    const vtkIdType id = gathered.Original[p];
+    points[p] = pointIds ? static_cast<std::int64_t>(pointIds->GetTuple1(id)) : offset[0] + id;
+  }
+  triangles.resize(static_cast<std::size_t>(soup.GetNumberOfTriangles()));
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const std::int64_t cell = soup.SourceCell[t];
+    const std::int64_t key =
+      cellIds ? static_cast<std::int64_t>(cellIds->GetTuple1(cell)) : offset[1] + cell;
+    const std::int64_t fan = t > 0 && soup.SourceCell[t - 1] == cell
+      ? (triangles[t - 1] & 63) + 1 : 0;
+    triangles[t] = key * 64 + std::min<std::int64_t>(fan, 63);
+  }
+  return true;
 }
 } // namespace
 
@@ -262,173 +311,6 @@ private:
   std::vector<double> ByHalo;
 };
 
-// This rank's triangles and, after them, the other ranks' triangles within a band of
-// them (ghost triangles), so that a sample pushed across a piece border moves onto the
-// neighbour's triangles instead of stopping at the border; HandOver then gives each
-// sample that ended on a ghost triangle to that triangle's owner. The ranks' soups share
-// one centre (the whole surface's box centre), so a vertex two pieces share has the same
-// coordinates on both and the ghost triangles join the own ones at their shared vertices.
-class BorderTriangles
-{
-public:
-  /// soup: this rank's triangles (the frame shared by all ranks). Collective.
-  bool Build(solt::Communicator& comm, const solt::TriangleSoup& soup, double band)
-  {
-    this->Soup = soup;
-    this->Own = soup.GetNumberOfTriangles();
-    std::vector<double> centroids(3 * static_cast<std::size_t>(this->Own));
-    double reach = 0.0; // the largest centroid-vertex distance of all ranks' triangles
-    for (std::int64_t t = 0; t < this->Own; ++t)
-    {
-      const auto* v = soup.Triangle(t);
-      for (int c = 0; c < 3; ++c)
-      {
-        centroids[3 * t + c] =
-          (soup.Point(v[0])[c] + soup.Point(v[1])[c] + soup.Point(v[2])[c]) / 3.0 + soup.Center[c];
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        double d2 = 0.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          const double d = soup.Point(v[k])[c] + soup.Center[c] - centroids[3 * t + c];
-          d2 += d * d;
-        }
-        reach = std::max(reach, std::sqrt(d2));
-      }
-    }
-    solt::SampleHalo halo;
-    if (!comm.AllReduce(&reach, 1, solt::Reduction::Max) ||
-      !solt::BuildSampleHalo(comm, centroids.data(), this->Own, band + 2.0 * reach, false, halo))
-    {
-      return false;
-    }
-    // The owners' vertices and local triangle ids, copied to their ghosts.
-    const std::int64_t nh = halo.GetNumberOfPoints();
-    std::vector<double> corners(9 * static_cast<std::size_t>(nh), 0.0);
-    std::vector<std::int64_t> local(static_cast<std::size_t>(nh), -1);
-    for (std::int64_t t = 0; t < this->Own; ++t)
-    {
-      const auto* v = soup.Triangle(t);
-      const std::int64_t h = halo.OwnedIndex[t];
-      for (int k = 0; k < 3; ++k)
-      {
-        std::copy_n(soup.Point(v[k]), 3, &corners[9 * h + 3 * k]);
-      }
-      local[h] = t;
-    }
-    if (!halo.Ghosts.Refresh(comm, corners.data(), 9) || !halo.Ghosts.Refresh(comm, local.data()))
-    {
-      return false;
-    }
-    this->Join(halo, corners, local);
-    return true;
-  }
-
-  const solt::TriangleSoup& GetSoup() const { return this->Soup; }
-
-  /// Samples on a ghost triangle go to its owner, which appends them (in rank order) on
-  /// its own triangle. Collective.
-  bool HandOver(solt::Communicator& comm, solt::SampleSet& samples) const
-  {
-    std::vector<solt::Bytes> send(static_cast<std::size_t>(comm.GetSize())), received;
-    solt::SampleSet kept;
-    for (std::int64_t i = 0; i < samples.GetNumberOfSamples(); ++i)
-    {
-      const std::int64_t t = samples.Triangle[i];
-      if (t < this->Own)
-      {
-        kept.Append(&samples.Positions[3 * i], t, &samples.Barycentric[3 * i]);
-        continue;
-      }
-      const std::size_t g = static_cast<std::size_t>(t - this->Own);
-      solt::AppendBytes(send[this->GhostOwner[g]], this->GhostLocal[g]);
-      solt::AppendBytes(send[this->GhostOwner[g]], &samples.Positions[3 * i], 3);
-    }
-    if (!comm.Exchange(send, received))
-    {
-      return false;
-    }
-    for (const solt::Bytes& bytes : received)
-    {
-      solt::ByteReader reader(bytes);
-      for (std::size_t at = 0; at < bytes.size(); at += sizeof(std::int64_t) + 3 * sizeof(double))
-      {
-        const auto t = reader.Read<std::int64_t>();
-        double x[3], w[3];
-        for (double& c : x)
-        {
-          c = reader.Read<double>();
-        }
-        const auto* v = this->Soup.Triangle(t);
-        solt::ProjectedBarycentric(
-          x, this->Soup.Point(v[0]), this->Soup.Point(v[1]), this->Soup.Point(v[2]), w);
-        kept.Append(x, t, w);
-      }
-    }
-    samples = std::move(kept);
-    return true;
-  }
-
-private:
-  // Appends the ghost triangles, joined to the own ones at bit-identical vertices (the
-  // first own point with those coordinates; a new point otherwise, once).
-  void Join(const solt::SampleHalo& halo, const std::vector<double>& corners,
-    const std::vector<std::int64_t>& local)
-  {
-    using Index = solt::TriangleSoup::Index;
-    std::map<std::array<double, 3>, Index> index; // the ghosts' corners only: few
-    auto corner = [&](std::int64_t h, int k) {
-      const double* x = &corners[9 * h + 3 * k];
-      return std::array<double, 3>{ x[0], x[1], x[2] };
-    };
-    for (std::int64_t h = 0; h < halo.GetNumberOfPoints(); ++h)
-    {
-      for (int k = 0; k < 3 && !halo.IsOwned(h); ++k)
-      {
-        index.emplace(corner(h, k), -1);
-      }
-    }
-    for (Index p = 0; p < this->Soup.GetNumberOfPoints() && !index.empty(); ++p)
-    {
-      const double* x = this->Soup.Point(p);
-      const auto at = index.find(std::array<double, 3>{ x[0], x[1], x[2] });
-      if (at != index.end() && at->second < 0)
-      {
-        at->second = p;
-      }
-    }
-    for (std::int64_t h = 0; h < halo.GetNumberOfPoints(); ++h)
-    {
-      if (halo.IsOwned(h))
-      {
-        continue;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        Index& id = index[corner(h, k)];
-        if (id < 0)
-        {
-          id = this->Soup.GetNumberOfPoints();
-          this->Soup.Points.insert(this->Soup.Points.end(), &corners[9 * h + 3 * k],
-            &corners[9 * h + 3 * k] + 3);
-        }
-        this->Soup.Triangles.push_back(id);
-      }
-      this->Soup.Weights.push_back(0.0);
-      this->Soup.Multiplicity.push_back(255);
-      this->Soup.SourceCell.push_back(-1);
-      this->GhostOwner.push_back(halo.Halo.Owner[h]);
-      this->GhostLocal.push_back(local[h]);
-    }
-  }
-
-  solt::TriangleSoup Soup;
-  std::int64_t Own = 0;
-  std::vector<std::int32_t> GhostOwner;
-  std::vector<std::int64_t> GhostLocal;
-};
-
 // The hexagonal spacing of all ranks' samples on the whole area (0: fewer than 2 or no
 // area); false when the reduction failed.
 bool WholeSpacing(solt::Communicator& comm, const solt::SampleSet& samples, double area, double* s)
@@ -463,7 +345,7 @@ bool vtkBlueNoiseResampler::RefineDistributed(solt::Communicator& comm,
     return true;
   }
   // The samples walk onto the neighbours' triangles within 2 spacings of the border.
-  BorderTriangles border;
+  solt::BorderTriangles border;
   if (!ghosts.Build(comm, samples, soup.Center, 1.6 * s * (1.0 + 1e-6)) ||
     !border.Build(comm, soup, 2.0 * s))
   {
@@ -496,7 +378,7 @@ bool vtkBlueNoiseResampler::RelaxDistributed(solt::Communicator& comm,
   solt::Stopwatch clock;
   // Ghosts within 1.6 spacings: the contact distance (0.95) plus what the samples move.
   SampleGhosts ghosts;
-  BorderTriangles border;
+  solt::BorderTriangles border;
   if (!WholeSpacing(comm, result.Samples, area, &s) ||
     (s > 0.0 &&
       (!ghosts.Build(comm, result.Samples, soup.Center, 1.6 * s) ||
@@ -537,8 +419,8 @@ bool vtkBlueNoiseResampler::SampleDistributed(solt::Communicator& comm,
   {
     if (!together && this->SamplingMode != RANDOM && me == 0)
     {
-      vtkWarningMacro("FARTHEST_POINT and FeatureAware sampling are not piece-aware: each piece is "
-                      "sampled on its own with its area's share of the target.");
+      vtkWarningMacro("FARTHEST_POINT sampling is not piece-aware: each piece is sampled on its "
+                      "own with its area's share of the target.");
     }
     solt::SamplingParameters p = parameters;
     p.Target = solt::SplitByWeight(this->TargetNumberOfPoints, areas)[me];
@@ -625,8 +507,26 @@ int vtkBlueNoiseResampler::RequestDistributed(vtkPolyData* input, vtkPolyData* o
   }
   // 3. The samples of this piece.
   solt::SamplingResult result;
-  const bool ok =
-    this->SampleDistributed(comm, gathered, surface.get(), areas, execution, result);
+  bool ok = true, plain = true;
+  solt::SamplingParameters parameters = this->GetSamplingParameters();
+  if (parameters.FeatureAware && this->SamplingMode == BLUE_NOISE_COUNT)
+  {
+    // Feature-aware blue noise of the whole surface (without features: the plain count
+    // mode, as one process).
+    std::vector<std::int64_t> pointKeys, triangleKeys;
+    parameters.Target = this->TargetNumberOfPoints;
+    ok = GlobalKeys(comm, input, gathered, pointKeys, triangleKeys) &&
+      solt::DistributedFeatureSampling(comm, gathered.Soup, pointKeys.data(),
+        triangleKeys.data(), area, parameters, execution, result, &plain);
+    if (ok && plain)
+    {
+      ok = this->SampleCountDistributed(comm, gathered, surface.get(), areas, execution, result);
+    }
+  }
+  else
+  {
+    ok = this->SampleDistributed(comm, gathered, surface.get(), areas, execution, result);
+  }
   if (!Agree(comm, ok) ||
     !Agree(comm, this->RelaxDistributed(comm, gathered.Soup, area, execution, result)))
   {

@@ -61,6 +61,9 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   add_executable(SOLTBlueNoiseMPITest Cxx/TestBlueNoiseResamplerMPI.cxx)
   target_link_libraries(SOLTBlueNoiseMPITest PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
     VTK::ParallelCore VTK::ParallelMPI VTK::IOPLY)
+  add_executable(SOLTFeatureAwareMPITest Cxx/TestFeatureAwareMPI.cxx)
+  target_link_libraries(SOLTFeatureAwareMPITest PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
+    VTK::ParallelCore VTK::ParallelMPI)
   add_executable(SOLTResamplingMetricsMPITest Cxx/TestResamplingMetricsMPI.cxx)
   target_link_libraries(SOLTResamplingMetricsMPITest PRIVATE SOLT::Filters SOLT::Core
     SOLTTestSupport VTK::ParallelCore VTK::ParallelMPI)
@@ -83,6 +86,7 @@ if (TARGET VTK::ParallelMPI AND SOLT_MPIEXEC)
   solt_add_mpi_tests(Distributed SOLTDistributedMPITest 1 2 3 4)
   solt_add_mpi_tests(BlueNoiseResampler SOLTBlueNoiseMPITest 2 3 4)
   solt_add_mpi_tests(ResamplingMetrics SOLTResamplingMetricsMPITest 2 3)
+  solt_add_mpi_tests(FeatureAware SOLTFeatureAwareMPITest 2 3)
   # The distributed benchmark (scripts/benchmark-distributed.sh) on the bundled kitten:
   # its table has the one-rank rows, identical to one process, and the two-rank row.
   if (NOT SOLT_ENABLE_SANITIZERS)

@@ -31,6 +31,10 @@ add_library(SOLTCore STATIC
   DistributedMetrics.cxx
   DistributedPoints.cxx
   DistributedSampling.cxx
+  DistributedTriangles.cxx
+  DistributedFeatures.cxx
+  DistributedFeatureSampler.cxx
+  DistributedAdaptive.cxx
   Denoising.cxx
   EliminationSamplers.cxx
   FarthestPointSampler.cxx
