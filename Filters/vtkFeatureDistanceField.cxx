@@ -11,10 +11,12 @@
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
@@ -22,6 +24,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkFeatureDistanceField);
+vtkCxxSetObjectMacro(vtkFeatureDistanceField, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -68,6 +71,13 @@ vtkIdType SetPolylines(vtkPolyData* lines, vtkPoints* points, const SOLTPolyData
 vtkFeatureDistanceField::vtkFeatureDistanceField()
 {
   this->SetNumberOfOutputPorts(2);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
+vtkFeatureDistanceField::~vtkFeatureDistanceField()
+{
+  this->SetController(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -90,6 +100,14 @@ int vtkFeatureDistanceField::RequestData(
   {
     vtkErrorMacro("Missing input or output.");
     return 0;
+  }
+  // Distributed when the ranks run this filter together: several processes, and the
+  // pipeline asks this rank for one piece of several.
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1 &&
+    outputVector->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    return this->RequestDistributed(input, output, lines);
   }
   vtkCellArray* polys = input->GetPolys();
   if (input->GetNumberOfPoints() == 0 || !polys || polys->GetNumberOfCells() == 0)
@@ -169,6 +187,8 @@ void vtkFeatureDistanceField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DetectionMethod: " << this->DetectionMethod << "\n";
   os << indent << "MinimumFeatureSize: " << this->MinimumFeatureSize << "\n";
   os << indent << "ComputeDistance: " << (this->ComputeDistance ? "On" : "Off") << "\n";
+  os << indent << "DistanceBand: " << this->DistanceBand << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "NumberOfFeaturePoints: " << this->NumberOfFeaturePoints << "\n";
   os << indent << "NumberOfClosedGaps: " << this->NumberOfClosedGaps << "\n";
   os << indent << "NumberOfPolylines: " << this->NumberOfPolylines << "\n";

@@ -42,6 +42,16 @@
  * features (a sphere) gives an all-zero `IsFeature`, no polylines and `FeatureDistance`
  * -1 everywhere (with a warning only if ComputeDistance is on).
  *
+ * **Distributed runs** (`Controller`, default the global controller): with more than one
+ * process and a request for one piece of several, each rank's input is its piece of the
+ * surface and the ranks detect the whole surface's features together
+ * (vtkFeatureDistanceFieldDistributed.cxx, docs/design/distributed.md): FeatureScore and
+ * IsFeature of every point are one process's, the polylines are one process's (each
+ * output once, by the rank owning the triangle of its first edge, on port 1's own points
+ * with their `GlobalIds`), `FeatureDistance` is one process's up to `DistanceBand` and an
+ * upper bound beyond. Point and cell `GlobalIds` of the input, when present, give the
+ * global order (else the ranks' points and cells in rank order).
+ *
  * Determinism: scores are per-point slots; chaining and marching are sequential with
  * id-ordered ties, so the result is identical for any thread count. Cost: linear in the
  * number of points for the scores (PLANE_PAIRS costs more than TRIANGLE_NORMALS),
@@ -59,6 +69,8 @@
 
 #include "SOLTFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkMultiProcessController;
 
 class SOLTFILTERS_EXPORT vtkFeatureDistanceField : public vtkPolyDataAlgorithm
 {
@@ -120,7 +132,24 @@ public:
   vtkBooleanMacro(ComputeDistance, bool);
   ///@}
 
-  /// Number of feature points and of polylines found by the last execution, and of the
+  ///@{
+  /// Distributed runs: the width (data units) of the band of the other ranks' triangles
+  /// each rank marches on; FeatureDistance of its points is one process's up to it (an
+  /// upper bound beyond). 0 (default): a tenth of the whole surface's bounding-box
+  /// diagonal.
+  vtkSetClampMacro(DistanceBand, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DistanceBand, double);
+  ///@}
+
+  ///@{
+  /// The controller of distributed runs (default the global controller; null: one
+  /// process).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  /// Number of feature points and of polylines found by the last execution (over all
+  /// ranks in a distributed run), and of the
   /// crease gaps it closed (traces from dangling polyline ends and missed corners,
   /// Filters/Core/FeatureDetection.h).
   vtkGetMacro(NumberOfFeaturePoints, vtkIdType);
@@ -129,16 +158,20 @@ public:
 
 protected:
   vtkFeatureDistanceField();
-  ~vtkFeatureDistanceField() override = default;
+  ~vtkFeatureDistanceField() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // The distributed run (vtkFeatureDistanceFieldDistributed.cxx).
+  int RequestDistributed(vtkPolyData* input, vtkPolyData* output, vtkPolyData* lines);
 
   double FeatureAngle = 30.0;
   int MinimumMultiplicity = 2;
   int DetectionMethod = TRIANGLE_NORMALS;
   int MinimumFeatureSize = 10;
   bool ComputeDistance = true;
+  double DistanceBand = 0.0;
+  vtkMultiProcessController* Controller = nullptr;
   vtkIdType NumberOfFeaturePoints = 0;
   vtkIdType NumberOfPolylines = 0;
   int NumberOfClosedGaps = 0;

@@ -159,16 +159,18 @@ bool DistributedAdaptiveElimination(Communicator& communicator, const SampleHalo
   const std::int64_t initial = std::max<std::int64_t>(1, surplus);
   while (surplus > 0)
   {
-    if (!AgreeToGoOn(communicator, execution) || !rounds.Weigh())
+    if (!rounds.Weigh())
     {
       return false;
     }
     std::vector<std::int64_t> peaks = rounds.Peaks();
-    std::int64_t total = static_cast<std::int64_t>(peaks.size());
-    if (!communicator.AllReduce(&total, 1, Reduction::Sum))
+    // The peaks of all ranks, and whether some rank was asked to stop (every rank leaves).
+    std::int64_t sums[2] = { static_cast<std::int64_t>(peaks.size()), execution.Aborted() ? 1 : 0 };
+    if (!communicator.AllReduce(sums, 2, Reduction::Sum) || sums[1] > 0)
     {
       return false;
     }
+    std::int64_t total = sums[0];
     const std::int64_t cap = std::max<std::int64_t>(1, (surplus + 3) / 4);
     if (total > cap)
     {

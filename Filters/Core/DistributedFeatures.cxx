@@ -80,7 +80,8 @@ double Distance(const double* a, const double* b)
 // The flagged points of this rank's own triangles, scored with complete fans, and the
 // longest edge of an own triangle at one of them.
 bool FlaggedPoints(Communicator& comm, const TriangleSoup& soup, const FeatureOptions& options,
-  double reach, const Execution& execution, std::vector<double>& flagged, double* longest)
+  double reach, const Execution& execution, std::vector<double>& flagged, double* longest,
+  std::vector<float>& scores)
 {
   BorderTriangles ring;
   const double band = (options.Method == 0 ? 0.05 : 8.0) * reach;
@@ -103,7 +104,10 @@ bool FlaggedPoints(Communicator& comm, const TriangleSoup& soup, const FeatureOp
   if (e.GetNumberOfTriangles() > 0)
   {
     detection.Classify(options.Angle);
+    scores.assign(detection.GetScores().begin(),
+      detection.GetScores().begin() + soup.GetNumberOfPoints());
   }
+  scores.resize(static_cast<std::size_t>(soup.GetNumberOfPoints()), 0.0f);
   std::vector<std::uint8_t> taken(static_cast<std::size_t>(np), 0);
   *longest = 0.0;
   for (std::int64_t t = 0; t < soup.GetNumberOfTriangles(); ++t)
@@ -154,7 +158,7 @@ bool GlobalFeatures::Build(Communicator& comm, const TriangleSoup& soup,
   double reach = 0.0, longest = 0.0;
   std::vector<double> mine;
   if (!GlobalTriangleReach(comm, soup, &reach) ||
-    !FlaggedPoints(comm, soup, options, reach, execution, mine, &longest))
+    !FlaggedPoints(comm, soup, options, reach, execution, mine, &longest, this->OwnScores))
   {
     return false;
   }

@@ -68,6 +68,8 @@ public:
   std::int64_t GetLocal(std::int64_t t) const { return this->Local[t]; }
   /// Feature-soup point p's global key.
   std::int64_t GetPointKey(std::int64_t p) const { return this->Keys[p]; }
+  /// The feature scores of Build's soup points (complete fans: one process's scores).
+  const std::vector<float>& GetOwnScores() const { return this->OwnScores; }
   /// Triangles of the feature soup per rank (what the replication costs).
   std::int64_t GetNumberOfTriangles() const { return this->Soup.GetNumberOfTriangles(); }
 
@@ -88,6 +90,7 @@ private:
   std::vector<std::int32_t> Owner;
   std::vector<std::int64_t> Local;
   std::vector<std::int64_t> Keys;
+  std::vector<float> OwnScores;
 };
 
 /// Feature-aware blue noise (FeatureAwareSampler's) of the whole surface, each rank

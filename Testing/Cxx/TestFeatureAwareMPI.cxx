@@ -6,11 +6,14 @@
 // the exact count, no point twice, the closest pair within 5%, uniformity within 0.3
 // points, the share of samples within the feature band within 10%, and the feature
 // samples' count. Bad input: no triangles on any rank, a Multiplicity array on one rank
-// only. Exit status 0 on every rank when every check passes.
+// only. With an argument, the threads per rank (the printed checksums must not depend on
+// it). vtkFeatureDistanceField on the same pieces: every point's FeatureScore, IsFeature
+// and (within DistanceBand) FeatureDistance, and the polylines, as one process. Exit status 0 on every rank when every check passes.
 #include "TestData.h"
 #include "SOLTControllerCommunicator.h"
 #include "Stopwatch.h"
 #include "vtkBlueNoiseResampler.h"
+#include "vtkFeatureDistanceField.h"
 #include "vtkResamplingMetrics.h"
 #include "vtkSOLTSurface.h"
 
@@ -24,6 +27,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
@@ -32,6 +36,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <string>
@@ -233,6 +238,14 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
   Figures single = Unpack({ Pack(ref, seconds) });
   Measure(whole, got);
   Measure(whole, single);
+  std::vector<std::array<double, 3>> sorted(got.Points);
+  std::sort(sorted.begin(), sorted.end());
+  double checksum = 0.0;
+  for (std::size_t i = 0; i < sorted.size(); ++i)
+  {
+    checksum += (1.0 + 1e-3 * static_cast<double>(i % 1000)) * (sorted[i][0] + 2.0 * sorted[i][1] + 3.0 * sorted[i][2]);
+  }
+  std::printf("%s: checksum %.17g\n", what.c_str(), checksum);
   std::printf("%s: %zu points (one process %zu), feature samples %lld (%lld), smallest pair "
               "%.5g (%.5g), uniformity %.2f (%.2f), feature-band share %.4f (%.4f), %.2f s "
               "(%.2f s)\n",
@@ -249,6 +262,142 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
   Check(got.Uniformity >= single.Uniformity - 0.3, what + ": uniformity within 0.3 points");
   Check(std::fabs(got.BandShare() - single.BandShare()) <= 0.1 * single.BandShare(),
     what + ": feature-band share within 10%");
+}
+
+
+// vtkFeatureDistanceField on this rank's piece: per point (global id) its IsFeature,
+// FeatureScore and FeatureDistance; the polylines as global ids.
+struct FieldFigures
+{
+  std::map<std::int64_t, std::array<double, 3>> Points; // id -> (feature, score, distance)
+  std::vector<std::vector<std::int64_t>> Lines;
+  bool Conflicts = false; // one id with two different values on two ranks
+};
+
+solt::Bytes PackField(vtkMultiProcessController* controller, vtkPolyData* input, int piece,
+  int pieces, double band)
+{
+  vtkNew<vtkFeatureDistanceField> f;
+  f->SetController(controller);
+  f->SetDistanceBand(band);
+  f->SetInputData(input);
+  f->UpdatePiece(piece, pieces, 0);
+  vtkPolyData* out = f->GetOutput(0);
+  vtkPolyData* lines = f->GetOutput(1);
+  vtkDataArray* ids = out->GetPointData()->GetGlobalIds();
+  vtkDataArray* feature = out->GetPointData()->GetArray("IsFeature");
+  vtkDataArray* score = out->GetPointData()->GetArray("FeatureScore");
+  vtkDataArray* distance = out->GetPointData()->GetArray("FeatureDistance");
+  solt::Bytes mine;
+  const std::int64_t n = ids && feature && score && distance ? out->GetNumberOfPoints() : 0;
+  solt::AppendBytes(mine, n);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const double v[4] = { ids->GetTuple1(i), feature->GetTuple1(i), score->GetTuple1(i),
+      distance->GetTuple1(i) };
+    solt::AppendBytes(mine, v, 4);
+  }
+  // Port 1's lines: on the input's points (one process) or their own with GlobalIds.
+  vtkDataArray* lineIds = lines->GetPointData()->GetGlobalIds();
+  vtkDataArray* map = lineIds ? lineIds : ids;
+  vtkCellArray* cells = lines->GetLines();
+  cells->InitTraversal();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  while (map && cells->GetNextCell(npts, pts))
+  {
+    solt::AppendBytes(mine, static_cast<std::int64_t>(npts));
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      solt::AppendBytes(mine, static_cast<std::int64_t>(map->GetTuple1(pts[k])));
+    }
+  }
+  return mine;
+}
+
+FieldFigures UnpackField(const std::vector<solt::Bytes>& all)
+{
+  FieldFigures f;
+  for (const solt::Bytes& b : all)
+  {
+    solt::ByteReader reader(b);
+    const auto n = reader.Read<std::int64_t>();
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      double v[4];
+      reader.Read(v, 4);
+      // Beyond DistanceBand each rank's FeatureDistance is its own upper bound: the
+      // smaller one is kept; IsFeature and FeatureScore must agree exactly.
+      const std::array<double, 3> value{ v[1], v[2], v[3] };
+      const auto at = f.Points.emplace(static_cast<std::int64_t>(v[0]), value);
+      std::array<double, 3>& kept = at.first->second;
+      f.Conflicts = f.Conflicts || kept[0] != value[0] || kept[1] != value[1];
+      kept[2] = std::min(kept[2], value[2]);
+    }
+    while (!reader.AtEnd() && reader.Ok())
+    {
+      std::vector<std::int64_t> line(static_cast<std::size_t>(reader.Read<std::int64_t>()));
+      reader.Read(line.data(), line.size());
+      f.Lines.push_back(line);
+    }
+  }
+  std::sort(f.Lines.begin(), f.Lines.end());
+  return f;
+}
+
+void CompareField(SOLTControllerCommunicator& comm, vtkMultiProcessController* controller,
+  vtkPolyData* whole, vtkPolyData* piece, const std::string& split)
+{
+  const int size = comm.GetSize(), me = comm.GetRank();
+  const std::string what = "feature distance field, " + split + ", " + std::to_string(size) + " ranks";
+  const double band = 0.1 * whole->GetLength();
+  std::vector<solt::Bytes> all;
+  comm.AllGather(PackField(controller, piece, me, size, band), all);
+  if (me != 0)
+  {
+    return;
+  }
+  const FieldFigures got = UnpackField(all);
+  const FieldFigures one = UnpackField({ PackField(nullptr, whole, 0, 1, band) });
+  std::int64_t features = 0, scores = 0, inBand = 0, beyond = 0, far = 0, below = 0;
+  double worst = 0.0;
+  for (const auto& entry : one.Points)
+  {
+    const auto at = got.Points.find(entry.first);
+    if (at == got.Points.end())
+    {
+      continue; // a point no triangle uses is in no piece
+    }
+    const std::array<double, 3>& a = entry.second;
+    const std::array<double, 3>& b = at->second;
+    features += a[0] != b[0] ? 1 : 0;
+    scores += a[1] != b[1] ? 1 : 0;
+    if (a[2] >= 0.0 && a[2] <= band)
+    {
+      ++inBand;
+      worst = std::max(worst, std::fabs(a[2] - b[2]));
+    }
+    else
+    {
+      ++beyond;
+      far += b[2] != a[2] ? 1 : 0;
+      below += b[2] < a[2] - 1e-9 * band && a[2] >= 0.0 ? 1 : 0;
+    }
+  }
+  std::printf("%s: %zu points (one process %zu), IsFeature differs at %lld, FeatureScore at "
+              "%lld, %zu polylines (%zu), same polylines: %s; FeatureDistance within the band "
+              "(%lld points) largest difference %.3g; beyond it (%lld points) %lld differ, %lld "
+              "below one process's\n",
+    what.c_str(), got.Points.size(), one.Points.size(), static_cast<long long>(features),
+    static_cast<long long>(scores), got.Lines.size(), one.Lines.size(),
+    got.Lines == one.Lines ? "yes" : "no", static_cast<long long>(inBand), worst,
+    static_cast<long long>(beyond), static_cast<long long>(far), static_cast<long long>(below));
+  Check(!got.Conflicts, what + ": a point shared by two pieces gets the same IsFeature and score");
+  Check(got.Points.size() == one.Points.size(), what + ": every point in some piece");
+  Check(features == 0 && scores == 0, what + ": IsFeature and FeatureScore of one process");
+  Check(!one.Lines.empty() && got.Lines == one.Lines, what + ": the polylines of one process");
+  Check(worst <= 1e-9 * whole->GetLength(), what + ": FeatureDistance of one process in the band");
+  Check(below == 0, what + ": FeatureDistance beyond the band is an upper bound");
 }
 
 vtkSmartPointer<vtkPolyData> CloudPiece(vtkPoints* all, int size, int rank)
@@ -310,7 +459,20 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
   {
     return;
   }
-  auto whole = Piece(mesh, [](vtkIdType) { return true; });
+  // The whole mesh with its own ids as global ids (one process's order).
+  auto whole = vtkSmartPointer<vtkPolyData>::New();
+  whole->ShallowCopy(mesh);
+  vtkNew<vtkIdTypeArray> identity, cellIdentity;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    identity->InsertNextValue(i);
+  }
+  for (vtkIdType i = 0; i < mesh->GetNumberOfCells(); ++i)
+  {
+    cellIdentity->InsertNextValue(i);
+  }
+  whole->GetPointData()->SetGlobalIds(identity);
+  whole->GetCellData()->SetGlobalIds(cellIdentity);
   double bounds[6];
   mesh->GetBounds(bounds);
   const vtkIdType nt = mesh->GetNumberOfCells();
@@ -327,6 +489,10 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
     const double f = (c[0] - bounds[0]) / (bounds[1] - bounds[0]);
     return std::min(pieces - 1, static_cast<int>(f * pieces));
   };
+  CompareField(comm, controller, whole,
+    Piece(mesh, [&](vtkIdType t) { return slab(t, size) == me; }), "fandisk mesh, slabs of x");
+  CompareField(comm, controller, whole, Piece(mesh, [&](vtkIdType t) { return t % size == me; }),
+    "fandisk mesh, scattered triangles");
   CompareOne(comm, controller, whole, Piece(mesh, [&](vtkIdType t) { return slab(t, size) == me; }),
     "fandisk mesh, slabs of x", 3000);
   CompareOne(comm, controller, whole, Piece(mesh, [&](vtkIdType t) { return t % size == me; }),
@@ -349,6 +515,10 @@ int main(int argc, char* argv[])
   controller->Initialize(&argc, &argv);
   {
     SOLTControllerCommunicator comm(controller);
+    if (argc >= 2)
+    {
+      vtkSMPTools::Initialize(std::atoi(argv[1])); // threads per rank
+    }
     Checks(comm, controller);
     std::int64_t failures = Failures;
     comm.AllReduce(&failures, 1, solt::Reduction::Sum);
