@@ -145,6 +145,51 @@ struct Record
   std::int32_t Owner;
   std::uint8_t Multiplicity;
 };
+
+// The triangles of all ranks with a vertex within `radius` of a flagged point, in rank
+// order (each rank sends its own to every rank). Collective.
+bool GatherNear(Communicator& comm, const TriangleSoup& soup, const std::int64_t* pointKeys,
+  const std::int64_t* triangleKeys, const std::vector<double>& flagged, double radius,
+  std::vector<Record>& tris)
+{
+  const PointCells cells(flagged, radius);
+  Bytes records;
+  for (std::int64_t t = 0; t < soup.GetNumberOfTriangles() && !flagged.empty(); ++t)
+  {
+    const auto* v = soup.Triangle(t);
+    if (!cells.Near(soup.Point(v[0]), radius) && !cells.Near(soup.Point(v[1]), radius) &&
+      !cells.Near(soup.Point(v[2]), radius))
+    {
+      continue;
+    }
+    Record r{};
+    for (int k = 0; k < 3; ++k)
+    {
+      r.PointKey[k] = pointKeys[v[k]];
+      std::copy_n(soup.Point(v[k]), 3, &r.XYZ[3 * k]);
+    }
+    r.Weight = soup.Weights[t];
+    r.TriangleKey = triangleKeys[t];
+    r.Local = t;
+    r.Owner = comm.GetRank();
+    r.Multiplicity = soup.Multiplicity[t];
+    AppendBytes(records, r);
+  }
+  std::vector<Bytes> all;
+  if (!comm.AllGather(records, all))
+  {
+    return false;
+  }
+  for (const Bytes& b : all)
+  {
+    ByteReader reader(b);
+    for (std::size_t k = 0; k < b.size() / sizeof(Record); ++k)
+    {
+      tris.push_back(reader.Read<Record>());
+    }
+  }
+  return true;
+}
 } // namespace
 
 GlobalFeatures::GlobalFeatures() = default;
@@ -179,42 +224,12 @@ bool GlobalFeatures::Build(Communicator& comm, const TriangleSoup& soup,
   }
   // This rank's triangles within R of a flagged point, to every rank.
   const double radius = 16.0 * longest + 4.0 * reach;
-  const PointCells cells(flagged, radius);
-  Bytes records;
-  for (std::int64_t t = 0; t < soup.GetNumberOfTriangles() && !flagged.empty(); ++t)
-  {
-    const auto* v = soup.Triangle(t);
-    if (!cells.Near(soup.Point(v[0]), radius) && !cells.Near(soup.Point(v[1]), radius) &&
-      !cells.Near(soup.Point(v[2]), radius))
-    {
-      continue;
-    }
-    Record r{};
-    for (int k = 0; k < 3; ++k)
-    {
-      r.PointKey[k] = pointKeys[v[k]];
-      std::copy_n(soup.Point(v[k]), 3, &r.XYZ[3 * k]);
-    }
-    r.Weight = soup.Weights[t];
-    r.TriangleKey = triangleKeys[t];
-    r.Local = t;
-    r.Owner = comm.GetRank();
-    r.Multiplicity = soup.Multiplicity[t];
-    AppendBytes(records, r);
-  }
+  std::vector<Record> tris;
   std::int64_t multiplicity = soup.HasMultiplicity ? 1 : 0;
-  if (!comm.AllGather(records, all) || !comm.AllReduce(&multiplicity, 1, Reduction::Max))
+  if (!GatherNear(comm, soup, pointKeys, triangleKeys, flagged, radius, tris) ||
+    !comm.AllReduce(&multiplicity, 1, Reduction::Max))
   {
     return false;
-  }
-  std::vector<Record> tris;
-  for (const Bytes& b : all)
-  {
-    ByteReader reader(b);
-    for (std::size_t k = 0; k < b.size() / sizeof(Record); ++k)
-    {
-      tris.push_back(reader.Read<Record>());
-    }
   }
   std::stable_sort(tris.begin(), tris.end(),
     [](const Record& a, const Record& b) { return a.TriangleKey < b.TriangleKey; });

@@ -113,6 +113,7 @@ struct Figures
 {
   std::vector<std::array<double, 3>> Points;
   std::vector<double> Distance; // FeatureDistance of each sample
+  std::vector<std::array<double, 3>> Fixed; // the feature samples, sorted
   std::int64_t FeatureSamples = 0;
   double Band = 0.0; // FeatureBandWidth (2) x SurfaceSpacing
   double Smallest = 0.0, Uniformity = 0.0, Seconds = 0.0;
@@ -174,10 +175,38 @@ Figures Unpack(const std::vector<solt::Bytes>& all)
       reader.Read(x, 4);
       f.Points.push_back({ x[0], x[1], x[2] });
       f.Distance.push_back(x[3]);
-      f.FeatureSamples += reader.Read<std::uint8_t>();
+      if (reader.Read<std::uint8_t>())
+      {
+        ++f.FeatureSamples;
+        f.Fixed.push_back({ x[0], x[1], x[2] });
+      }
     }
   }
+  std::sort(f.Fixed.begin(), f.Fixed.end());
   return f;
+}
+
+// The largest distance from a feature sample of `a` to the nearest of `b` (both sorted;
+// HUGE_VAL when the counts differ).
+double FixedDeviation(const Figures& a, const Figures& b)
+{
+  if (a.Fixed.size() != b.Fixed.size())
+  {
+    return HUGE_VAL;
+  }
+  double worst = 0.0;
+  for (const auto& x : a.Fixed)
+  {
+    double best = HUGE_VAL;
+    for (const auto& y : b.Fixed)
+    {
+      best = std::min(best,
+        std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+          (x[2] - y[2]) * (x[2] - y[2])));
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
 }
 
 vtkSmartPointer<vtkPolyData> Run(vtkMultiProcessController* controller, vtkPolyData* input,
@@ -256,8 +285,9 @@ void CompareOne(SOLTControllerCommunicator& comm, vtkMultiProcessController* con
   Check(static_cast<vtkIdType>(got.Points.size()) == target, what + ": the exact global count");
   Check(!got.Duplicates, what + ": no point twice");
   Check(single.FeatureSamples > 0, what + ": one process finds features");
-  Check(std::llabs(got.FeatureSamples - single.FeatureSamples) <= single.FeatureSamples / 100,
-    what + ": the feature samples of one process (within 1%)");
+  const double deviation = FixedDeviation(got, single);
+  std::printf("%s: feature samples at most %.3g from one process's\n", what.c_str(), deviation);
+  Check(deviation <= 1e-9 * whole->GetLength(), what + ": the feature samples of one process");
   Check(got.Smallest >= 0.95 * single.Smallest, what + ": closest pair within 5%");
   Check(got.Uniformity >= single.Uniformity - 0.3, what + ": uniformity within 0.3 points");
   Check(std::fabs(got.BandShare() - single.BandShare()) <= 0.1 * single.BandShare(),
@@ -460,8 +490,13 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
     return;
   }
   // The whole mesh with its own ids as global ids (one process's order).
+  // Double points, as the pieces' (the outputs follow the input's precision).
   auto whole = vtkSmartPointer<vtkPolyData>::New();
   whole->ShallowCopy(mesh);
+  vtkNew<vtkPoints> exact;
+  exact->SetDataTypeToDouble();
+  exact->DeepCopy(mesh->GetPoints());
+  whole->SetPoints(exact);
   vtkNew<vtkIdTypeArray> identity, cellIdentity;
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
