@@ -84,7 +84,7 @@ bool FlaggedPoints(Communicator& comm, const TriangleSoup& soup, const FeatureOp
   std::vector<float>& scores)
 {
   BorderTriangles ring;
-  const double band = (options.Method == 0 ? 0.05 : 8.0) * reach;
+  const double band = (options.Method == 0 ? 0.05 : 16.0) * reach;
   if (!ring.Build(comm, soup, band, true))
   {
     return false;

@@ -305,11 +305,12 @@ struct FieldFigures
 };
 
 solt::Bytes PackField(vtkMultiProcessController* controller, vtkPolyData* input, int piece,
-  int pieces, double band)
+  int pieces, double band, int method)
 {
   vtkNew<vtkFeatureDistanceField> f;
   f->SetController(controller);
   f->SetDistanceBand(band);
+  f->SetDetectionMethod(method);
   f->SetInputData(input);
   f->UpdatePiece(piece, pieces, 0);
   vtkPolyData* out = f->GetOutput(0);
@@ -376,21 +377,22 @@ FieldFigures UnpackField(const std::vector<solt::Bytes>& all)
 }
 
 void CompareField(SOLTControllerCommunicator& comm, vtkMultiProcessController* controller,
-  vtkPolyData* whole, vtkPolyData* piece, const std::string& split)
+  vtkPolyData* whole, vtkPolyData* piece, const std::string& split,
+  int method = vtkFeatureDistanceField::TRIANGLE_NORMALS)
 {
   const int size = comm.GetSize(), me = comm.GetRank();
   const std::string what = "feature distance field, " + split + ", " + std::to_string(size) + " ranks";
   const double band = 0.1 * whole->GetLength();
   std::vector<solt::Bytes> all;
-  comm.AllGather(PackField(controller, piece, me, size, band), all);
+  comm.AllGather(PackField(controller, piece, me, size, band, method), all);
   if (me != 0)
   {
     return;
   }
   const FieldFigures got = UnpackField(all);
-  const FieldFigures one = UnpackField({ PackField(nullptr, whole, 0, 1, band) });
+  const FieldFigures one = UnpackField({ PackField(nullptr, whole, 0, 1, band, method) });
   std::int64_t features = 0, scores = 0, inBand = 0, beyond = 0, far = 0, below = 0;
-  double worst = 0.0;
+  double worst = 0.0, scoreGap = 0.0;
   for (const auto& entry : one.Points)
   {
     const auto at = got.Points.find(entry.first);
@@ -402,6 +404,7 @@ void CompareField(SOLTControllerCommunicator& comm, vtkMultiProcessController* c
     const std::array<double, 3>& b = at->second;
     features += a[0] != b[0] ? 1 : 0;
     scores += a[1] != b[1] ? 1 : 0;
+    scoreGap = std::max(scoreGap, std::fabs(a[1] - b[1]));
     if (a[2] >= 0.0 && a[2] <= band)
     {
       ++inBand;
@@ -415,16 +418,21 @@ void CompareField(SOLTControllerCommunicator& comm, vtkMultiProcessController* c
     }
   }
   std::printf("%s: %zu points (one process %zu), IsFeature differs at %lld, FeatureScore at "
-              "%lld, %zu polylines (%zu), same polylines: %s; FeatureDistance within the band "
+              "%lld (by up to %.3g deg), %zu polylines (%zu), same polylines: %s; FeatureDistance within the band "
               "(%lld points) largest difference %.3g; beyond it (%lld points) %lld differ, %lld "
               "below one process's\n",
     what.c_str(), got.Points.size(), one.Points.size(), static_cast<long long>(features),
-    static_cast<long long>(scores), got.Lines.size(), one.Lines.size(),
+    static_cast<long long>(scores), scoreGap, got.Lines.size(), one.Lines.size(),
     got.Lines == one.Lines ? "yes" : "no", static_cast<long long>(inBand), worst,
     static_cast<long long>(beyond), static_cast<long long>(far), static_cast<long long>(below));
   Check(!got.Conflicts, what + ": a point shared by two pieces gets the same IsFeature and score");
   Check(got.Points.size() == one.Points.size(), what + ": every point in some piece");
-  Check(features == 0 && scores == 0, what + ": IsFeature and FeatureScore of one process");
+  // Plane-pair scores read each point's 20 nearest neighbours, whose ties the ids break:
+  // a few scores may differ (measured: 2 of 6,475 on 3 ranks), never IsFeature.
+  const bool planePairs = method == vtkFeatureDistanceField::PLANE_PAIRS;
+  Check(features == 0, what + ": IsFeature of one process");
+  Check(planePairs ? scores <= static_cast<std::int64_t>(one.Points.size() / 1000) : scores == 0,
+    what + ": FeatureScore of one process (plane pairs: but at 0.1% of the points)");
   Check(!one.Lines.empty() && got.Lines == one.Lines, what + ": the polylines of one process");
   Check(worst <= 1e-9 * whole->GetLength(), what + ": FeatureDistance of one process in the band");
   Check(below == 0, what + ": FeatureDistance beyond the band is an upper bound");
@@ -528,6 +536,9 @@ void Checks(SOLTControllerCommunicator& comm, vtkMultiProcessController* control
     Piece(mesh, [&](vtkIdType t) { return slab(t, size) == me; }), "fandisk mesh, slabs of x");
   CompareField(comm, controller, whole, Piece(mesh, [&](vtkIdType t) { return t % size == me; }),
     "fandisk mesh, scattered triangles");
+  CompareField(comm, controller, whole,
+    Piece(mesh, [&](vtkIdType t) { return slab(t, size) == me; }),
+    "fandisk mesh, slabs of x, plane pairs", vtkFeatureDistanceField::PLANE_PAIRS);
   CompareOne(comm, controller, whole, Piece(mesh, [&](vtkIdType t) { return slab(t, size) == me; }),
     "fandisk mesh, slabs of x", 3000);
   CompareOne(comm, controller, whole, Piece(mesh, [&](vtkIdType t) { return t % size == me; }),
