@@ -472,6 +472,15 @@ void BadInput(SOLTControllerCommunicator& comm, vtkMultiProcessController* contr
   auto none = Piece(mesh, [](vtkIdType) { return false; });
   auto out = Run(controller, none, 1000, me, size, &seconds);
   Check(out->GetNumberOfPoints() == 0, "all pieces empty: empty output");
+  {
+    vtkNew<vtkFeatureDistanceField> field;
+    field->SetController(controller);
+    field->SetInputData(none);
+    field->UpdatePiece(me, size, 0);
+    Check(field->GetOutput(0)->GetNumberOfPoints() == 0 &&
+        field->GetOutput(1)->GetNumberOfCells() == 0,
+      "feature distance field, all pieces empty: empty outputs");
+  }
   // A Multiplicity array on rank 0's piece only (mismatched arrays): the exact count.
   auto piece = Piece(mesh, [&](vtkIdType t) { return t % size == me; });
   if (me == 0)
