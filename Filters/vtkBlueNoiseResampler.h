@@ -111,8 +111,10 @@
  * the other ranks' candidates and samples through the controller, so that the count is
  * exact and no pair across a piece border is closer than the elimination allows; the
  * relaxation pushes each rank's samples with the other ranks' nearby samples as ghosts.
- * RANDOM mode splits the count by area; FARTHEST_POINT and FeatureAware sample each piece
- * on its own with its area's share of the target (a warning says so).
+ * FeatureAware finds the whole surface's features together (the same polylines and
+ * feature samples as one process) and eliminates over all ranks to the exact count.
+ * RANDOM mode splits the count by area; FARTHEST_POINT samples each piece on its own with
+ * its area's share of the target (a warning says so).
  * `MinimumDistance` is the whole output's. Design and figures: docs/design/distributed.md.
  *
  * Design notes and measurements: docs/design/resampling.md.
