@@ -465,6 +465,13 @@
         <Documentation>Compute the FeatureDistance point array.</Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="DistanceBand" label="Distance Band"
+        command="SetDistanceBand" number_of_elements="1" default_values="0"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Distributed runs (several MPI ranks): the width of the band of the other ranks' triangles each rank computes FeatureDistance on; within it the values are those of one process, beyond it upper bounds. 0 (default): a tenth of the whole surface's bounding-box diagonal. Ignored in one process.</Documentation>
+      </DoubleVectorProperty>
+
       <OutputPort name="Surface" index="0" />
       <OutputPort name="Feature Polylines" index="1" />
       <Hints>

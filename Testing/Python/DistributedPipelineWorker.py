@@ -1,8 +1,8 @@
 """One run of the distributed pipeline, for TestDistributedPipeline.py: under
 `mpirun -np N pvbatch`, each bundled cloud is read on rank 0, split into spatial pieces
 (vertex cells, then D3) or left whole on rank 0 ("all on rank 0"), and goes through
-SOLT Surface, Blue Noise Resampler (target count, minimum distance) and Resampling
-Metrics, all piece-aware. Rank 0 writes what the ranks made together: the SOLT (a .vtp),
+SOLT Surface, Blue Noise Resampler (target count, minimum distance; feature-aware on
+fandisk) and Resampling Metrics, all piece-aware. Rank 0 writes what the ranks made together: the SOLT (a .vtp),
 every resampled cloud (a .vtp) and the metrics tables (one JSON file).
 
     pvbatch DistributedPipelineWorker.py PLUGIN.so DATA_DIR OUT_DIR
@@ -66,6 +66,9 @@ for name in ("kitten", "fandisk"):
         if split == "d3":
             modes.append(("distance", {"SamplingMode": "Blue Noise (Minimum Distance)",
                                        "MinimumDistance": 0.012 * diagonal}))
+        if split == "d3" and name == "fandisk":
+            modes.append(("feature", {"SamplingMode": "Blue Noise (Target Count)",
+                                      "TargetNumberOfPoints": 3000, "FeatureAware": 1}))
         for mode, settings in modes:
             resampler = simple.BlueNoiseResampler(Input=surface, Seed=7, **settings)
             resampler.UpdatePipeline()

@@ -6,7 +6,9 @@ kitten and fandisk, split by D3 or held whole by rank 0. Checks against the 1-ra
 - Blue Noise Resampler, target count: the exact count, no point twice, the closest pair
   no closer than 0.95 of the 1-rank one, uniformity within 0.3 points, coverage within
   10%; minimum distance: no pair closer than the distance, the count within 5%,
-  uniformity within 0.3 points, coverage within 20%;
+  uniformity within 0.3 points, coverage within 20%; feature-aware (fandisk): the exact
+  count, the 1-rank feature samples (positions within 1e-6 of the diagonal: float output),
+  the closest pair no closer than 0.95 of the 1-rank one, uniformity within 1 point;
 - Resampling Metrics over the ranks: one row in what a view gathers (every rank's rows
   appended), every value equal (relative 1e-9) to the metrics of the same gathered
   result computed by one process.
@@ -105,6 +107,13 @@ def one_process_metrics(reference_split, name, result_path):
     return row
 
 
+def feature_samples(cloud):
+    """The sorted positions of the samples placed on the creases (IsFeatureSample 1)."""
+    flags = cloud.GetPointData().GetArray("IsFeatureSample")
+    return sorted(tuple(cloud.GetPoint(i)) for i in range(cloud.GetNumberOfPoints())
+                  if flags and flags.GetTuple1(i) > 0)
+
+
 def same(a, b):
     if a != a and b != b:  # both NaN
         return True
@@ -126,7 +135,10 @@ for ranks in (2, 3):
                   "%s: SOLT Surface gives the 1-rank triangles (%d vs %d, %d in common)"
                   % (what, len(many[0]), len(one[0]), len(many[0] & one[0])))
             check(many[1] == one[1], "%s: the same normals at the same points" % what)
-            for mode in ("count", "distance") if split == "d3" else ("count",):
+            modes = ("count", "distance") if split == "d3" else ("count",)
+            if split == "d3" and name == "fandisk":
+                modes += ("feature",)
+            for mode in modes:
                 label = "%s, %s mode" % (what, mode)
                 entry, single = report.get(key + "-" + mode), base.get(key + "-" + mode)
                 check(entry is not None and single is not None and entry["metrics"]
@@ -140,7 +152,22 @@ for ranks in (2, 3):
                 duplicates = duplicates_of(read(result_path))
                 check(duplicates == 0, "%s: no point twice (%d)" % (label, duplicates))
                 n, n1 = entry["points"], single["points"]
-                if mode == "count":
+                if mode == "feature":
+                    check(n == 3000, "%s: the exact global count (%d)" % (label, n))
+                    mine, theirs = (feature_samples(read(os.path.join(d, "%s-%s.vtp" % (key, mode))))
+                                    for d in (out, base_dir))
+                    # The output points are floats (as the input's): one process's doubles
+                    # and the ranks' (equal to 1e-16) may round to neighbouring floats.
+                    apart = max((min(max(abs(u - v) for u, v in zip(a, b)) for b in theirs)
+                                 for a in mine), default=float("inf"))
+                    check(len(theirs) > 100 and len(mine) == len(theirs) and
+                          apart <= 1e-6 * entry["diagonal"],
+                          "%s: the 1-rank feature samples (%d, 1 rank %d; farthest %.3g from its twin)"
+                          % (label, len(mine), len(theirs), apart))
+                    check(got["MinNearestNeighbor"] >= 0.95 * ref["MinNearestNeighbor"],
+                          "%s: closest pair %.6g, 1 rank %.6g" % (
+                              label, got["MinNearestNeighbor"], ref["MinNearestNeighbor"]))
+                elif mode == "count":
                     check(n == 3000, "%s: the exact global count (%d)" % (label, n))
                     check(got["MinNearestNeighbor"] >= 0.95 * ref["MinNearestNeighbor"],
                           "%s: closest pair %.6g, 1 rank %.6g" % (
@@ -150,7 +177,9 @@ for ranks in (2, 3):
                           "%s: closest pair %.6g, not below the distance %.6g" % (
                               label, got["MinNearestNeighbor"], entry["spacing"]))
                     check(abs(n - n1) <= n1 / 20, "%s: %d points, 1 rank %d" % (label, n, n1))
-                check(got["Uniformity"] >= ref["Uniformity"] - 0.3,
+                # Feature-aware: the free samples' density follows the feature distance,
+                # and the ranks' elimination differs from one process's (documented).
+                check(got["Uniformity"] >= ref["Uniformity"] - (1.0 if mode == "feature" else 0.3),
                       "%s: uniformity %.2f%%, 1 rank %.2f%%" % (label, got["Uniformity"], ref["Uniformity"]))
                 # Coverage (the largest distance from the reference to the result) is one
                 # far point: one process's own, in minimum-distance mode on fandisk, moves
