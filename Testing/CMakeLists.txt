@@ -40,7 +40,8 @@ add_subdirectory(Core)
 add_executable(SOLTFilterTests
   Cxx/TestSOLTSurface.cxx Cxx/TestSOLTSurfaceOutliers.cxx Cxx/TestSOLTSurfaceDenoise.cxx
   Cxx/TestSOLTSurfaceNeighborhoods.cxx Cxx/TestSOLTSurfaceOrder.cxx Cxx/TestResamplingMetrics.cxx
-  Cxx/TestBlueNoiseResampler.cxx Cxx/TestAttributeTransfer.cxx Cxx/TestLASReaderWriter.cxx)
+  Cxx/TestBlueNoiseResampler.cxx Cxx/TestBlueNoiseQuality.cxx Cxx/TestAttributeTransfer.cxx
+  Cxx/TestLASReaderWriter.cxx)
 target_link_libraries(SOLTFilterTests PRIVATE SOLT::Filters SOLT::Core SOLTTestSupport
   VTK::FiltersCore GTest::gtest_main)
 gtest_discover_tests(SOLTFilterTests PROPERTIES LABELS "cxx;filters" DISCOVERY_TIMEOUT 60)

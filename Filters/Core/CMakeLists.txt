@@ -27,6 +27,7 @@ add_library(SOLTCore STATIC
   AdaptiveElimination.cxx
   AttributePolicy.cxx
   ClosedVolume.cxx
+  ClosePairReseat.cxx
   DelaunayFan.cxx
   DistributedMetrics.cxx
   DistributedPoints.cxx

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SpacingRefinement.h"
 
+#include "ClosePairReseat.h"
 #include "PointGrid.h"
 #include "SurfaceRelaxation.h"
 #include "TriangleGrid.h"
@@ -493,6 +494,156 @@ struct Refinement
     });
   }
 };
+
+// The close-pair repair that ends RefineSpacing (ClosePairReseat.h): rounds of moving one
+// sample of each pair closer than ReseatBound s into a hole, each followed by
+// ReseatIterations repair iterations of the samples within ReseatRegion s of a move
+// (the others push but stay), until no pair is that close or after ReseatRounds rounds;
+// the samples end as in the round with the largest smallest distance.
+constexpr double ReseatBound = 0.80; // x s
+constexpr int ReseatRounds = 8;
+constexpr int ReseatIterations = 16;
+constexpr double ReseatRegion = 4.0; // x s
+
+// The samples that may have a neighbour closer than d: one listed that close, or moved
+// too far from its anchor (or with a truncated list) for its list to tell (see
+// SmallestDistance). Increasing ids.
+std::vector<std::int64_t> ListedSuspects(const Refinement& r, double d, const Execution& execution)
+{
+  auto Distance2 = [](const double* a, const double* b) {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+      (a[2] - b[2]) * (a[2] - b[2]);
+  };
+  std::vector<std::uint8_t> flag(static_cast<std::size_t>(r.N), 0);
+  const double far = 0.5 * (ListRadius * r.Spacing - d);
+  execution.For(0, r.N, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const double* p = &r.X[3 * i];
+      bool suspect = r.Truncated[i] || Distance2(p, &r.Anchor[3 * i]) > far * far;
+      for (int k = 0; k < r.Count[i] && !suspect; ++k)
+      {
+        const auto j = static_cast<std::size_t>(r.Neighbors[i * ListCap + k]);
+        suspect = Distance2(p, &r.X[3 * j]) < d * d;
+      }
+      flag[i] = suspect ? 1 : 0;
+    }
+  });
+  std::vector<std::int64_t> suspects;
+  for (std::int64_t i = 0; i < r.N; ++i)
+  {
+    if (flag[i])
+    {
+      suspects.push_back(i);
+    }
+  }
+  return suspects;
+}
+
+// The samples within ReseatRegion s of the moved samples' old and new positions (grid:
+// over the new ones), with lists built again where they are now (their new anchors).
+std::vector<std::int64_t> RelaxedRegion(Refinement& r, const PointGrid& grid,
+  const std::vector<double>& places)
+{
+  std::vector<std::uint8_t> in(static_cast<std::size_t>(r.N), 0);
+  std::vector<std::pair<double, PointGrid::Index>> hits;
+  for (std::size_t k = 0; k < places.size(); k += 3)
+  {
+    hits.clear();
+    grid.CollectWithinRadius(&places[k], -1, ReseatRegion * r.Spacing, hits);
+    for (const auto& h : hits)
+    {
+      in[h.second] = 1;
+    }
+  }
+  std::vector<std::int64_t> region;
+  for (std::int64_t i = 0; i < r.N; ++i)
+  {
+    if (in[i])
+    {
+      region.push_back(i);
+      std::copy_n(&r.X[3 * i], 3, &r.Anchor[3 * i]);
+      r.CollectNeighbors(grid, i, i + 1);
+    }
+  }
+  return region;
+}
+
+bool ReseatClosePairs(Refinement& r, const Execution& execution, double* smallest)
+{
+  const double bound = ReseatBound;
+  std::vector<std::int64_t> suspects = ListedSuspects(r, bound * r.Spacing, execution);
+  double best = -1.0; // the best round's smallest distance, exact when below the bound
+  LargeVector<double> bestX;
+  std::vector<std::int64_t> bestTriangle;
+  for (int round = 0; !suspects.empty(); ++round)
+  {
+    double now = HUGE_VAL;
+    std::vector<std::int64_t> out;
+    const PointGrid before(r.X.data(), static_cast<PointGrid::Index>(r.N));
+    const std::vector<Reseat> moves = FindReseats(r.X.data(), r.Normal.data(),
+      r.Samples.Triangle.data(), r.N, before, suspects, r.Walk, r.Spacing, bound, execution,
+      &now, &out);
+    if (now >= bound * r.Spacing)
+    {
+      break; // no pair that close: these samples (their lists prove their smallest distance)
+    }
+    if (now > best)
+    {
+      best = now;
+      bestX.assign(r.X.begin(), r.X.end());
+      bestTriangle = r.Samples.Triangle;
+    }
+    if (moves.empty() || round == ReseatRounds)
+    {
+      std::copy(bestX.begin(), bestX.end(), r.X.begin());
+      r.Samples.Triangle = bestTriangle;
+      *smallest = best;
+      return true;
+    }
+    std::vector<double> places;
+    for (const std::int64_t i : out)
+    {
+      places.insert(places.end(), &r.X[3 * i], &r.X[3 * i] + 3);
+    }
+    for (const Reseat& m : moves)
+    {
+      std::copy_n(m.Position, 3, &r.X[3 * m.Sample]);
+      std::copy_n(m.Position, 3, &r.Previous[3 * m.Sample]); // no momentum
+      places.insert(places.end(), m.Position, m.Position + 3);
+      r.Samples.Triangle[m.Sample] = m.Triangle;
+      r.CopyCorners(m.Sample);
+    }
+    const PointGrid after(r.X.data(), static_cast<PointGrid::Index>(r.N), ListRadius * r.Spacing);
+    suspects = RelaxedRegion(r, after, places);
+    const auto count = static_cast<std::int64_t>(suspects.size());
+    for (int it = 0; it < ReseatIterations; ++it)
+    {
+      // Repair iterations of the region only (Jacobi: all moves first, then applied).
+      execution.For(0, count, [&](std::int64_t b, std::int64_t e) {
+        for (std::int64_t k = b; k < e; ++k)
+        {
+          r.Move(RepairContact * r.Spacing, 0.1 * r.Spacing, suspects[k], suspects[k] + 1);
+          r.Project(suspects[k], suspects[k] + 1);
+        }
+      });
+      for (const std::int64_t i : suspects)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          r.Previous[3 * i + c] = r.X[3 * i + c];
+          r.X[3 * i + c] = r.Next[3 * i + c];
+        }
+      }
+      if (execution.Aborted())
+      {
+        return false;
+      }
+    }
+  }
+  *smallest = r.SmallestDistance();
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -522,9 +673,14 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
       return false;
     }
   }
+  double least = -1.0;
+  if (!ReseatClosePairs(refinement, execution, &least))
+  {
+    return false;
+  }
   if (smallest)
   {
-    *smallest = refinement.SmallestDistance();
+    *smallest = least;
   }
   refinement.Finish(execution);
   return true;

@@ -22,6 +22,13 @@
  *  3. Repair iterations (the second half, iterations / 2): the same with r = 0.88 s and a
  *     cap of s / 10, which moves only the samples of the pairs closer than that: the
  *     smallest pair distance is a minimum, one bad pair sets it.
+ *  4. Close-pair repair (RefineSpacing only, ClosePairReseat.h): when a pair is still
+ *     closer than 0.80 s (where the surface comes within a spacing of itself: thin
+ *     plates, folds, seams of duplicated vertices the walk cannot cross), one sample of
+ *     each such pair moves into one of the largest holes and the samples within 4 s of
+ *     the moves get 16 repair iterations (the others stay); up to 8 rounds, the samples
+ *     end as in the round with the largest smallest distance. Without such a pair, this
+ *     is one scan of the lists and changes nothing.
  *  After every iteration each sample is projected back onto the surface by a local walk
  *  (SurfaceWalk): it stays on its triangle while its projection falls inside it, else it
  *  moves to the closest of the triangles that share a vertex with its triangle, until
