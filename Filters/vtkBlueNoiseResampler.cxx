@@ -381,9 +381,10 @@ bool vtkBlueNoiseResampler::Refine(const solt::TriangleSoup& soup, double area,
     return true;
   }
   solt::Stopwatch clock;
-  // The points move: the smallest distance is the refinement's when it can prove it.
+  // The points move: the smallest distance is the refinement's when it can prove it. A
+  // relaxation moves every sample afterwards: no close-pair repair before it.
   const bool ok = solt::RefineSpacing(soup, area, this->RefinementIterations, execution,
-    result.Samples, 0.6, 0.7, &result.MinimumDistance);
+    result.Samples, 0.6, 0.7, &result.MinimumDistance, this->RelaxationIterations <= 0);
   this->RefinementTime = clock.Seconds();
   return ok;
 }

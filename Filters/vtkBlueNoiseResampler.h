@@ -47,6 +47,9 @@
  * of the hexagonal spacing s), the second half of them only pushing apart the pairs
  * closer than 0.88 s, each sample walked back onto the surface along the
  * triangles that share a vertex after every iteration (Filters/Core/SpacingRefinement.h).
+ * Without relaxation, pairs still closer than 0.80 s (where the surface comes within a
+ * spacing of itself: thin plates, folds, seams) then have one sample moved into a hole
+ * of the sample set, in a few rounds (Filters/Core/ClosePairReseat.h).
  * It raises the nearest-neighbour uniformity from about 92% to about 98% and the smallest
  * pair distance from about 0.71 s to about 0.8 s, at a fraction of the elimination's time
  * (figures per mesh: docs/design/resampling.md). The count stays exact; 0 gives the

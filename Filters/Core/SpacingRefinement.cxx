@@ -648,7 +648,8 @@ bool ReseatClosePairs(Refinement& r, const Execution& execution, double* smalles
 
 //------------------------------------------------------------------------------
 bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
-  const Execution& execution, SampleSet& samples, double p0, double p1, double* smallest)
+  const Execution& execution, SampleSet& samples, double p0, double p1, double* smallest,
+  bool repairClosePairs)
 {
   if (smallest)
   {
@@ -674,7 +675,11 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
     }
   }
   double least = -1.0;
-  if (!ReseatClosePairs(refinement, execution, &least))
+  if (!repairClosePairs)
+  {
+    least = refinement.SmallestDistance();
+  }
+  else if (!ReseatClosePairs(refinement, execution, &least))
   {
     return false;
   }

@@ -22,7 +22,8 @@
  *  3. Repair iterations (the second half, iterations / 2): the same with r = 0.88 s and a
  *     cap of s / 10, which moves only the samples of the pairs closer than that: the
  *     smallest pair distance is a minimum, one bad pair sets it.
- *  4. Close-pair repair (RefineSpacing only, ClosePairReseat.h): when a pair is still
+ *  4. Close-pair repair (RefineSpacing with repairClosePairs, ClosePairReseat.h; the
+ *     resampler turns it off when RelaxationIterations > 0): when a pair is still
  *     closer than 0.80 s (where the surface comes within a spacing of itself: thin
  *     plates, folds, seams of duplicated vertices the walk cannot cross), one sample of
  *     each such pair moves into one of the largest holes and the samples within 4 s of
@@ -96,9 +97,10 @@ SampleSet AppendGhosts(const SampleSet& samples, const LargeVector<double>& ghos
 /// given): the exact smallest distance between two refined samples (from the neighbour
 /// lists, and a search for the samples that moved far enough to meet unlisted ones).
 /// Returns false when an abort was requested (the samples are then to be discarded).
+/// repairClosePairs: run step 4 (off when a relaxation moves every sample afterwards).
 bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   const Execution& execution, SampleSet& samples, double p0, double p1,
-  double* smallest = nullptr);
+  double* smallest = nullptr, bool repairClosePairs = true);
 /// The refinement of one rank's `samples` among `ghosts` (the positions, 3 each in the
 /// soup's frame, of the other ranks' samples within 1.6 spacing of them), with the
 /// spacing of the whole surface's target given: the same iterations, the owned samples
