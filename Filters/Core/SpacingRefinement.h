@@ -22,6 +22,14 @@
  *  3. Repair iterations (the second half, iterations / 2): the same with r = 0.88 s and a
  *     cap of s / 10, which moves only the samples of the pairs closer than that: the
  *     smallest pair distance is a minimum, one bad pair sets it.
+ *  4. Close-pair repair (RefineSpacing with repairClosePairs, ClosePairReseat.h; the
+ *     resampler turns it off when RelaxationIterations > 0): when a pair is still
+ *     closer than 0.80 s (where the surface comes within a spacing of itself: thin
+ *     plates, folds, seams of duplicated vertices the walk cannot cross), one sample of
+ *     each such pair moves into one of the largest holes and the samples within 4 s of
+ *     the moves get 16 repair iterations (the others stay); up to 8 rounds, the samples
+ *     end as in the round with the largest smallest distance. Without such a pair, this
+ *     is one scan of the lists and changes nothing.
  *  After every iteration each sample is projected back onto the surface by a local walk
  *  (SurfaceWalk): it stays on its triangle while its projection falls inside it, else it
  *  moves to the closest of the triangles that share a vertex with its triangle, until
@@ -89,9 +97,10 @@ SampleSet AppendGhosts(const SampleSet& samples, const LargeVector<double>& ghos
 /// given): the exact smallest distance between two refined samples (from the neighbour
 /// lists, and a search for the samples that moved far enough to meet unlisted ones).
 /// Returns false when an abort was requested (the samples are then to be discarded).
+/// repairClosePairs: run step 4 (off when a relaxation moves every sample afterwards).
 bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   const Execution& execution, SampleSet& samples, double p0, double p1,
-  double* smallest = nullptr);
+  double* smallest = nullptr, bool repairClosePairs = true);
 /// The refinement of one rank's `samples` among `ghosts` (the positions, 3 each in the
 /// soup's frame, of the other ranks' samples within 1.6 spacing of them), with the
 /// spacing of the whole surface's target given: the same iterations, the owned samples
