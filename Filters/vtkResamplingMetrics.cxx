@@ -62,8 +62,8 @@ solt::VolumeEstimate ToCore(const Estimate& e)
 struct ReconstructionSoup
 {
   SOLTFinitePoints Points;
-  std::vector<std::int32_t> Triangles;
-  std::vector<double> Weights;
+  solt::LargeVector<std::int32_t> Triangles; // huge pages: no fault per 4 KiB page
+  solt::LargeVector<double> Weights;
 };
 
 // The stages of vtkSOLTSurface (RunLocalTriangulation) with `solt`'s settings, minus the

@@ -2,8 +2,10 @@
 #include "ClosedVolume.h"
 
 #include "DisjointSets.h"
+#include "LargeAllocator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -18,79 +20,170 @@ inline const double* P(const double* points, std::int32_t i)
 }
 
 //------------------------------------------------------------------------------
-// Consistent orientation: no directed edge (a, b) occurs twice, none is degenerate (a ==
-// b), no id is negative. The directed edges are grouped by their first vertex (a counting
-// sort), each group sorted: a duplicate is a repeat in its group. When consistent, the
-// directed edges whose reverse (b, a) no triangle has (a failed search in the group of b)
-// go to *boundary in the order of (a, b), unless stopAtBoundary (then the first one ends
-// the search with false: the closed test). Every undirected edge used by exactly two
-// triangles, once in each direction, is consistent with no boundary.
-bool OrientedBoundary(const std::int32_t* triangles, std::int64_t nTriangles, bool stopAtBoundary,
-  std::vector<std::pair<std::int32_t, std::int32_t>>* boundary)
+// Vertices per block of the per-vertex passes: fixed, so that the blocks' outputs,
+// concatenated in block order, do not depend on the thread count.
+constexpr std::int64_t kVertexBlock = 4096;
+
+// f(begin, end) over the vertex blocks of [0, n) through execution (sequential without).
+template <typename F>
+void ForVertexBlocks(const Execution* execution, std::int64_t n, const F& f)
 {
-  std::int32_t n = 0;
-  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
-  {
-    if (triangles[i] < 0)
+  const std::int64_t blocks = (n + kVertexBlock - 1) / kVertexBlock;
+  auto range = [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t b = b0; b < b1; ++b)
     {
-      return false;
+      f(b, b * kVertexBlock, std::min(n, (b + 1) * kVertexBlock));
     }
-    n = std::max(n, triangles[i] + 1);
-  }
-  std::vector<std::int64_t> start(static_cast<std::size_t>(n) + 1, 0);
-  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
+  };
+  if (execution)
   {
-    ++start[triangles[i] + 1];
+    execution->For(0, blocks, range, 1);
   }
-  for (std::int32_t a = 0; a < n; ++a)
+  else
   {
-    start[a + 1] += start[a];
+    range(0, blocks);
   }
-  std::vector<std::int32_t> to(static_cast<std::size_t>(3 * nTriangles));
-  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
+}
+
+// The 3t directed edges' entries grouped by a key vertex (a counting sort): start (n + 1
+// offsets) and the entries to[start[a] .. start[a + 1]) of the group of a, make(t, k)
+// giving the key and the entry of edge k of triangle t. The counts are sequential; the
+// scatter runs through execution with atomic slots (the order within a group then
+// depends on the threads: callers sort every group).
+template <typename Entry, typename Make>
+void GroupEdges(const Execution* execution, std::int64_t nTriangles, std::int32_t n,
+  const Make& make, LargeVector<std::int64_t>* start, LargeVector<Entry>* to)
+{
+  start->assign(static_cast<std::size_t>(n) + 1, 0);
   for (std::int64_t t = 0; t < nTriangles; ++t)
   {
-    const std::int32_t* v = triangles + 3 * t;
     for (int k = 0; k < 3; ++k)
     {
-      to[fill[v[k]]++] = v[(k + 1) % 3];
+      ++(*start)[make(t, k).first + 1];
     }
   }
   for (std::int32_t a = 0; a < n; ++a)
   {
-    std::sort(to.begin() + start[a], to.begin() + start[a + 1]);
-    if (std::adjacent_find(to.begin() + start[a], to.begin() + start[a + 1]) !=
-      to.begin() + start[a + 1])
-    {
-      return false;
-    }
+    (*start)[a + 1] += (*start)[a];
   }
+  to->resize(static_cast<std::size_t>(3 * nTriangles));
+  if (!execution || !execution->ParallelFor || nTriangles < 65536)
+  {
+    LargeVector<std::int64_t> fill(start->begin(), start->end() - 1);
+    for (std::int64_t t = 0; t < nTriangles; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto e = make(t, k);
+        (*to)[fill[e.first]++] = e.second;
+      }
+    }
+    return;
+  }
+  LargeVector<std::atomic<std::int64_t>> fill(static_cast<std::size_t>(n));
   for (std::int32_t a = 0; a < n; ++a)
   {
-    for (std::int64_t i = start[a]; i < start[a + 1]; ++i)
+    fill[a].store((*start)[a], std::memory_order_relaxed);
+  }
+  execution->For(0, nTriangles, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t t = b; t < e; ++t)
     {
-      const std::int32_t b = to[i];
-      if (b == a)
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto entry = make(t, k);
+        (*to)[fill[entry.first].fetch_add(1, std::memory_order_relaxed)] = entry.second;
+      }
+    }
+  });
+}
+
+// Consistent orientation: no directed edge (a, b) occurs twice, none is degenerate (a ==
+// b), no id is negative. The directed edges are grouped by their smaller vertex (a
+// counting sort), each entry the other vertex and the direction, 2 max + (a > b); each
+// group sorted: a duplicate is a repeat in its group, and an entry alone with its other
+// vertex is an edge whose reverse no triangle has. When consistent, those edges go to
+// *boundary in the order of (a, b), unless stopAtBoundary (then any makes it false: the
+// closed test). Every undirected edge used by exactly two triangles, once in each
+// direction, is consistent with no boundary. The grouping and the per-vertex pass run
+// through execution (may be null); the output is the same for any thread count.
+bool OrientedBoundary(const std::int32_t* triangles, std::int64_t nTriangles, bool stopAtBoundary,
+  std::vector<std::pair<std::int32_t, std::int32_t>>* boundary, const Execution* execution)
+{
+  std::int32_t n = 0;
+  for (std::int64_t t = 0; t < nTriangles; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      if (a < 0 || a == b)
       {
         return false;
       }
-      if (!std::binary_search(to.begin() + start[b], to.begin() + start[b + 1], a))
-      {
-        if (stopAtBoundary)
-        {
-          return false;
-        }
-        boundary->emplace_back(a, b);
-      }
+      n = std::max(n, a + 1);
     }
   }
+  LargeVector<std::int64_t> start;
+  LargeVector<std::uint32_t> to;
+  GroupEdges(execution, nTriangles, n,
+    [triangles](std::int64_t t, int k) {
+      const std::int32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
+      return std::make_pair(std::min(a, b),
+        (static_cast<std::uint32_t>(std::max(a, b)) << 1) | (a > b ? 1u : 0u));
+    },
+    &start, &to);
+  const std::int64_t blocks = (n + kVertexBlock - 1) / kVertexBlock;
+  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> found(
+    static_cast<std::size_t>(blocks));
+  std::atomic<bool> inconsistent{ false };
+  ForVertexBlocks(execution, n, [&](std::int64_t block, std::int64_t a0, std::int64_t a1) {
+    for (std::int64_t a = a0; a < a1; ++a)
+    {
+      const auto first = to.begin() + start[a], last = to.begin() + start[a + 1];
+      std::sort(first, last);
+      if (std::adjacent_find(first, last) != last)
+      {
+        inconsistent.store(true, std::memory_order_relaxed);
+        return;
+      }
+      for (auto i = first; i != last; ++i)
+      {
+        const std::uint32_t other = *i >> 1;
+        if ((i + 1 != last && (i[1] >> 1) == other))
+        {
+          ++i; // both directions: an inner edge
+          continue;
+        }
+        const auto v = static_cast<std::int32_t>(a), w = static_cast<std::int32_t>(other);
+        found[block].push_back(*i & 1u ? std::make_pair(w, v) : std::make_pair(v, w));
+      }
+    }
+  });
+  if (inconsistent.load())
+  {
+    return false;
+  }
+  std::size_t open = 0;
+  for (const auto& part : found)
+  {
+    open += part.size();
+  }
+  if (stopAtBoundary)
+  {
+    return open == 0;
+  }
+  boundary->reserve(boundary->size() + open);
+  for (const auto& part : found)
+  {
+    boundary->insert(boundary->end(), part.begin(), part.end());
+  }
+  std::sort(boundary->begin(), boundary->end()); // by (a, b), whatever the grouping
   return true;
 }
 
 // Every undirected edge used by exactly two triangles, once in each direction.
 bool ClosedAndOriented(const std::int32_t* triangles, std::int64_t nTriangles)
 {
-  return OrientedBoundary(triangles, nTriangles, true, nullptr);
+  return OrientedBoundary(triangles, nTriangles, true, nullptr, nullptr);
 }
 
 double TriangleArea(const double* a, const double* b, const double* c)
@@ -119,10 +212,11 @@ struct BoundaryEdge
 // the triangles traversing it one way minus those traversing it the other way; the edges
 // whose net weight exceeds 1e-9 of the largest weight in size, in the order of their
 // smaller vertex then the other, oriented to make the weight positive. The edges are
-// grouped by their smaller vertex (a counting sort), each group sorted by the other.
-// False for a negative id or a degenerate edge.
+// grouped by their smaller vertex (a counting sort), each group sorted by the other; the
+// grouping and the per-vertex sums run through execution (may be null), with the same
+// output for any thread count. False for a negative id or a degenerate edge.
 bool WeightedBoundary(const std::int32_t* triangles, const double* weights,
-  std::int64_t nTriangles, std::vector<BoundaryEdge>* boundary)
+  std::int64_t nTriangles, std::vector<BoundaryEdge>* boundary, const Execution* execution)
 {
   std::int32_t n = 0;
   double largest = 0.0;
@@ -139,49 +233,45 @@ bool WeightedBoundary(const std::int32_t* triangles, const double* weights,
       n = std::max(n, a + 1);
     }
   }
-  std::vector<std::int64_t> start(static_cast<std::size_t>(n) + 1, 0);
-  for (std::int64_t i = 0; i < 3 * nTriangles; ++i)
-  {
-    const std::int32_t a = triangles[i], b = triangles[i - i % 3 + (i % 3 + 1) % 3];
-    ++start[std::min(a, b) + 1];
-  }
-  for (std::int32_t a = 0; a < n; ++a)
-  {
-    start[a + 1] += start[a];
-  }
-  std::vector<std::pair<std::int32_t, double>> to(static_cast<std::size_t>(3 * nTriangles));
-  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
-  for (std::int64_t t = 0; t < nTriangles; ++t)
-  {
-    const double w = weights ? weights[t] : 1.0;
-    for (int k = 0; k < 3; ++k)
-    {
+  LargeVector<std::int64_t> start;
+  LargeVector<std::pair<std::int32_t, double>> to;
+  GroupEdges(execution, nTriangles, n,
+    [triangles, weights](std::int64_t t, int k) {
+      const double w = weights ? weights[t] : 1.0;
       const std::int32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-      to[fill[std::min(a, b)]++] = { std::max(a, b), a < b ? w : -w };
-    }
-  }
+      return std::make_pair(std::min(a, b), std::make_pair(std::max(a, b), a < b ? w : -w));
+    },
+    &start, &to);
   const double tolerance = 1e-9 * largest;
-  for (std::int32_t a = 0; a < n; ++a)
-  {
-    // Sorted by the other vertex, then weight: equal sums in any input order of a group.
-    std::sort(to.begin() + start[a], to.begin() + start[a + 1]);
-    for (std::int64_t i = start[a]; i < start[a + 1];)
+  const std::int64_t blocks = (n + kVertexBlock - 1) / kVertexBlock;
+  std::vector<std::vector<BoundaryEdge>> found(static_cast<std::size_t>(blocks));
+  ForVertexBlocks(execution, n, [&](std::int64_t block, std::int64_t a0, std::int64_t a1) {
+    for (std::int64_t a = a0; a < a1; ++a)
     {
-      const std::int32_t b = to[i].first;
-      double net = 0.0;
-      for (; i < start[a + 1] && to[i].first == b; ++i)
+      // Sorted by the other vertex, then weight: equal sums in any input order of a group.
+      std::sort(to.begin() + start[a], to.begin() + start[a + 1]);
+      for (std::int64_t i = start[a]; i < start[a + 1];)
       {
-        net += to[i].second;
-      }
-      if (net > tolerance)
-      {
-        boundary->push_back({ a, b, net });
-      }
-      else if (net < -tolerance)
-      {
-        boundary->push_back({ b, a, -net });
+        const std::int32_t b = to[i].first;
+        double net = 0.0;
+        for (; i < start[a + 1] && to[i].first == b; ++i)
+        {
+          net += to[i].second;
+        }
+        if (net > tolerance)
+        {
+          found[block].push_back({ static_cast<std::int32_t>(a), b, net });
+        }
+        else if (net < -tolerance)
+        {
+          found[block].push_back({ b, static_cast<std::int32_t>(a), -net });
+        }
       }
     }
+  });
+  for (const auto& part : found)
+  {
+    boundary->insert(boundary->end(), part.begin(), part.end());
   }
   return true;
 }
@@ -268,12 +358,12 @@ double SignedMeshVolume(
 }
 
 //------------------------------------------------------------------------------
-ClosedUpVolume ClosedUpMeshVolume(
-  const double* points, const std::int32_t* triangles, std::int64_t nTriangles)
+ClosedUpVolume ClosedUpMeshVolume(const double* points, const std::int32_t* triangles,
+  std::int64_t nTriangles, const Execution* execution)
 {
   ClosedUpVolume out;
   std::vector<std::pair<std::int32_t, std::int32_t>> boundary;
-  if (nTriangles <= 0 || !OrientedBoundary(triangles, nTriangles, false, &boundary))
+  if (nTriangles <= 0 || !OrientedBoundary(triangles, nTriangles, false, &boundary, execution))
   {
     return out;
   }
@@ -288,10 +378,10 @@ ClosedUpVolume ClosedUpMeshVolume(
 
 //------------------------------------------------------------------------------
 ClosedUpVolume ClosedUpSoupVolume(const double* points, const std::int32_t* triangles,
-  const double* weights, std::int64_t nTriangles)
+  const double* weights, std::int64_t nTriangles, const Execution* execution)
 {
   std::vector<BoundaryEdge> edges;
-  if (nTriangles <= 0 || !WeightedBoundary(triangles, weights, nTriangles, &edges))
+  if (nTriangles <= 0 || !WeightedBoundary(triangles, weights, nTriangles, &edges, execution))
   {
     return ClosedUpVolume();
   }

@@ -19,11 +19,16 @@
  * boundary; fans that disagree (a quad split along both diagonals: four triangles of
  * weight 2/3) leave a third of the quad's edges, closed by a fan in the quad.
  *
- * Cost O(t log k) (edges grouped by vertex with a counting sort, each group sorted),
- * sequential: the same sums for any thread count.
+ * Cost O(t log k) (edges grouped by vertex with a counting sort, each group sorted). With
+ * an Execution the scatter of the edges into their groups and the per-vertex passes (the
+ * groups' sorts, the reverse-edge searches, the net weights) run in parallel, the boundary
+ * gathered in fixed blocks of vertices in order; the volume and area sums stay sequential:
+ * the same bits for any thread count, and as without an Execution.
  */
 #ifndef solt_ClosedVolume_h
 #define solt_ClosedVolume_h
+
+#include "Execution.h"
 
 #include <cstdint>
 
@@ -47,8 +52,8 @@ struct ClosedUpVolume
   double Volume = 0.0;
   double AddedAreaPercent = 0.0;
 };
-ClosedUpVolume ClosedUpMeshVolume(
-  const double* points, const std::int32_t* triangles, std::int64_t nTriangles);
+ClosedUpVolume ClosedUpMeshVolume(const double* points, const std::int32_t* triangles,
+  std::int64_t nTriangles, const Execution* execution = nullptr);
 
 /// The same for a weighted soup (weights null: all 1), e.g. a SOLT's fans weighted by
 /// Multiplicity / 3: its boundary is that of the chain sum_t weight_t t (per undirected
@@ -58,7 +63,7 @@ ClosedUpVolume ClosedUpMeshVolume(
 /// closed-up soup's winding number. Oriented false only for a negative id, a degenerate
 /// edge or no triangles.
 ClosedUpVolume ClosedUpSoupVolume(const double* points, const std::int32_t* triangles,
-  const double* weights, std::int64_t nTriangles);
+  const double* weights, std::int64_t nTriangles, const Execution* execution = nullptr);
 
 /// SurfaceVolume closes up a consistently oriented mesh whose closing fans add at most this
 /// share of its area (percent); larger holes are left to the winding number.

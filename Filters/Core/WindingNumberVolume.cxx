@@ -588,7 +588,7 @@ VolumeEstimate SurfaceVolume(const double* points, const std::int32_t* triangles
   const double* weights, std::int64_t nTriangles, int resolution, const Execution& execution,
   double p0, double p1)
 {
-  const ClosedUpVolume closedUp = ClosedUpMeshVolume(points, triangles, nTriangles);
+  const ClosedUpVolume closedUp = ClosedUpMeshVolume(points, triangles, nTriangles, &execution);
   if (closedUp.Oriented && closedUp.BoundaryEdges == 0)
   {
     return { std::fabs(closedUp.Volume), 0.0, true, true };
@@ -613,7 +613,7 @@ VolumeEstimate ReconstructionVolume(const double* points, const std::int32_t* tr
   double p0, double p1, bool closeUp)
 {
   const ClosedUpVolume closedUp =
-    closeUp ? ClosedUpSoupVolume(points, triangles, weights, nTriangles) : ClosedUpVolume();
+    closeUp ? ClosedUpSoupVolume(points, triangles, weights, nTriangles, &execution) : ClosedUpVolume();
   if (closeUp && closedUp.Oriented && closedUp.AddedAreaPercent <= MaximumClosingAreaPercent)
   {
     return { std::fabs(closedUp.Volume), closedUp.AddedAreaPercent, false, true };

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 namespace
@@ -307,6 +308,73 @@ TEST(WindingNumberVolume, WeightedSoupsAreClosedUp)
     sphere.Points.data(), twice.data(), half.data(), 2 * nt, 32, execution, 0.0, 1.0);
   EXPECT_NEAR(sphereVolume.Volume, exact, 1e-12 * exact);
   EXPECT_EQ(sphereVolume.Ambiguity, 0.0);
+}
+
+// The closed-up volumes with an Execution (the edges scattered into their groups, the
+// groups sorted and searched through its For) equal the sequential ones bit for bit,
+// whatever the split: ranges of single items in reverse order, and two threads. A mesh
+// large enough for the parallel scatter (81,920 triangles), with holes; the same as a
+// soup at weight 1/2 with a disagreeing half; and a flipped triangle (not oriented).
+TEST(WindingNumberVolume, ParallelClosingEqualsSequential)
+{
+  const solt_test::Mesh sphere = solt_test::GeodesicSphere(6, 1.0);
+  const std::int64_t nt = static_cast<std::int64_t>(sphere.Triangles.size() / 3);
+  std::vector<std::int32_t> holed;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    if (t % 89 != 7)
+    {
+      holed.insert(
+        holed.end(), sphere.Triangles.begin() + 3 * t, sphere.Triangles.begin() + 3 * t + 3);
+    }
+  }
+  const std::int64_t nh = static_cast<std::int64_t>(holed.size() / 3);
+  std::vector<std::int32_t> soup = holed;
+  soup.insert(soup.end(), sphere.Triangles.begin(), sphere.Triangles.end());
+  std::vector<double> weights(static_cast<std::size_t>(nh), 0.5);
+  weights.resize(static_cast<std::size_t>(nh + nt), 0.5);
+  std::vector<std::int32_t> flipped = holed;
+  std::swap(flipped[3 * (nh / 2)], flipped[3 * (nh / 2) + 1]);
+
+  solt::Execution reversed, twoThreads;
+  reversed.Threads = twoThreads.Threads = 2;
+  reversed.ParallelFor = [](std::int64_t b, std::int64_t e, std::int64_t,
+                           const solt::Execution::Range& f) {
+    for (std::int64_t i = e; i-- > b;)
+    {
+      f(i, i + 1);
+    }
+  };
+  twoThreads.ParallelFor = [](std::int64_t b, std::int64_t e, std::int64_t,
+                             const solt::Execution::Range& f) {
+    const std::int64_t m = b + (e - b) / 2;
+    std::thread other([&] { f(m, e); });
+    f(b, m);
+    other.join();
+  };
+  const double* x = sphere.Points.data();
+  const solt::ClosedUpVolume mesh = solt::ClosedUpMeshVolume(x, holed.data(), nh);
+  const solt::ClosedUpVolume weighted =
+    solt::ClosedUpSoupVolume(x, soup.data(), weights.data(), nh + nt);
+  ASSERT_TRUE(mesh.Oriented);
+  ASSERT_TRUE(weighted.Oriented);
+  EXPECT_GT(mesh.BoundaryEdges, 0);
+  EXPECT_GT(weighted.BoundaryEdges, 0);
+  for (const solt::Execution* execution : { &reversed, &twoThreads })
+  {
+    const solt::ClosedUpVolume m = solt::ClosedUpMeshVolume(x, holed.data(), nh, execution);
+    EXPECT_TRUE(m.Oriented);
+    EXPECT_EQ(m.BoundaryEdges, mesh.BoundaryEdges);
+    EXPECT_EQ(m.Volume, mesh.Volume);
+    EXPECT_EQ(m.AddedAreaPercent, mesh.AddedAreaPercent);
+    const solt::ClosedUpVolume w =
+      solt::ClosedUpSoupVolume(x, soup.data(), weights.data(), nh + nt, execution);
+    EXPECT_TRUE(w.Oriented);
+    EXPECT_EQ(w.BoundaryEdges, weighted.BoundaryEdges);
+    EXPECT_EQ(w.Volume, weighted.Volume);
+    EXPECT_EQ(w.AddedAreaPercent, weighted.AddedAreaPercent);
+    EXPECT_FALSE(solt::ClosedUpMeshVolume(x, flipped.data(), nh, execution).Oriented);
+  }
 }
 
 TEST(WindingNumberVolume, EmptyAndDegenerateInput)
