@@ -480,10 +480,12 @@ vtkResamplingMetrics::VolumeEstimate vtkResamplingMetrics::ReconstructedVolume(
   {
     return VolumeEstimate(); // too few points to enclose anything
   }
+  // The points as they are (no copy): the gather below reads them once, in spatial order.
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetArray(const_cast<double*>(points), 3 * n, 1);
   vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(n);
-  std::copy(points, points + 3 * n, static_cast<double*>(pts->GetVoidPointer(0)));
+  pts->SetData(xyz);
   // A default vtkSOLTSurface's settings, k = VolumeNeighbors (Reconstruct: its stages
   // without the outlier stage). Its progress becomes this filter's, in [p0, (p0 + p1) / 2],
   // and an abort requested of this filter (by an observer of that progress) stops it.
