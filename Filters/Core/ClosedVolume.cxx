@@ -47,12 +47,12 @@ void ForVertexBlocks(const Execution* execution, std::int64_t n, const F& f)
 
 // The 3t directed edges' entries grouped by a key vertex (a counting sort): start (n + 1
 // offsets) and the entries to[start[a] .. start[a + 1]) of the group of a, make(t, k)
-// giving the key and the entry of edge k of triangle t. The counts are sequential; the
-// scatter runs through execution with atomic slots (the order within a group then
-// depends on the threads: callers sort every group).
+// giving the key and the entry of edge k of triangle t. Sequential: a scatter through
+// atomic slots cost more CPU than it saved on two threads (the dragon's 871k triangles:
+// 0.053 against 0.042 s, while the groups' passes split freely).
 template <typename Entry, typename Make>
-void GroupEdges(const Execution* execution, std::int64_t nTriangles, std::int32_t n,
-  const Make& make, LargeVector<std::int64_t>* start, LargeVector<Entry>* to)
+void GroupEdges(std::int64_t nTriangles, std::int32_t n, const Make& make,
+  LargeVector<std::int64_t>* start, LargeVector<Entry>* to)
 {
   start->assign(static_cast<std::size_t>(n) + 1, 0);
   for (std::int64_t t = 0; t < nTriangles; ++t)
@@ -67,34 +67,15 @@ void GroupEdges(const Execution* execution, std::int64_t nTriangles, std::int32_
     (*start)[a + 1] += (*start)[a];
   }
   to->resize(static_cast<std::size_t>(3 * nTriangles));
-  if (!execution || !execution->ParallelFor || nTriangles < 65536)
+  LargeVector<std::int64_t> fill(start->begin(), start->end() - 1);
+  for (std::int64_t t = 0; t < nTriangles; ++t)
   {
-    LargeVector<std::int64_t> fill(start->begin(), start->end() - 1);
-    for (std::int64_t t = 0; t < nTriangles; ++t)
+    for (int k = 0; k < 3; ++k)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        const auto e = make(t, k);
-        (*to)[fill[e.first]++] = e.second;
-      }
+      const auto e = make(t, k);
+      (*to)[fill[e.first]++] = e.second;
     }
-    return;
   }
-  LargeVector<std::atomic<std::int64_t>> fill(static_cast<std::size_t>(n));
-  for (std::int32_t a = 0; a < n; ++a)
-  {
-    fill[a].store((*start)[a], std::memory_order_relaxed);
-  }
-  execution->For(0, nTriangles, [&](std::int64_t b, std::int64_t e) {
-    for (std::int64_t t = b; t < e; ++t)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const auto entry = make(t, k);
-        (*to)[fill[entry.first].fetch_add(1, std::memory_order_relaxed)] = entry.second;
-      }
-    }
-  });
 }
 
 // Consistent orientation: no directed edge (a, b) occurs twice, none is degenerate (a ==
@@ -104,8 +85,8 @@ void GroupEdges(const Execution* execution, std::int64_t nTriangles, std::int32_
 // vertex is an edge whose reverse no triangle has. When consistent, those edges go to
 // *boundary in the order of (a, b), unless stopAtBoundary (then any makes it false: the
 // closed test). Every undirected edge used by exactly two triangles, once in each
-// direction, is consistent with no boundary. The grouping and the per-vertex pass run
-// through execution (may be null); the output is the same for any thread count.
+// direction, is consistent with no boundary. The per-vertex pass runs through execution
+// (may be null); the output is the same for any thread count.
 bool OrientedBoundary(const std::int32_t* triangles, std::int64_t nTriangles, bool stopAtBoundary,
   std::vector<std::pair<std::int32_t, std::int32_t>>* boundary, const Execution* execution)
 {
@@ -124,7 +105,7 @@ bool OrientedBoundary(const std::int32_t* triangles, std::int64_t nTriangles, bo
   }
   LargeVector<std::int64_t> start;
   LargeVector<std::uint32_t> to;
-  GroupEdges(execution, nTriangles, n,
+  GroupEdges(nTriangles, n,
     [triangles](std::int64_t t, int k) {
       const std::int32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
       return std::make_pair(std::min(a, b),
@@ -213,8 +194,8 @@ struct BoundaryEdge
 // whose net weight exceeds 1e-9 of the largest weight in size, in the order of their
 // smaller vertex then the other, oriented to make the weight positive. The edges are
 // grouped by their smaller vertex (a counting sort), each group sorted by the other; the
-// grouping and the per-vertex sums run through execution (may be null), with the same
-// output for any thread count. False for a negative id or a degenerate edge.
+// per-vertex sums run through execution (may be null), with the same output for any
+// thread count. False for a negative id or a degenerate edge.
 bool WeightedBoundary(const std::int32_t* triangles, const double* weights,
   std::int64_t nTriangles, std::vector<BoundaryEdge>* boundary, const Execution* execution)
 {
@@ -235,7 +216,7 @@ bool WeightedBoundary(const std::int32_t* triangles, const double* weights,
   }
   LargeVector<std::int64_t> start;
   LargeVector<std::pair<std::int32_t, double>> to;
-  GroupEdges(execution, nTriangles, n,
+  GroupEdges(nTriangles, n,
     [triangles, weights](std::int64_t t, int k) {
       const double w = weights ? weights[t] : 1.0;
       const std::int32_t a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];

@@ -19,11 +19,11 @@
  * boundary; fans that disagree (a quad split along both diagonals: four triangles of
  * weight 2/3) leave a third of the quad's edges, closed by a fan in the quad.
  *
- * Cost O(t log k) (edges grouped by vertex with a counting sort, each group sorted). With
- * an Execution the scatter of the edges into their groups and the per-vertex passes (the
- * groups' sorts, the reverse-edge searches, the net weights) run in parallel, the boundary
- * gathered in fixed blocks of vertices in order; the volume and area sums stay sequential:
- * the same bits for any thread count, and as without an Execution.
+ * Cost O(t log k) (edges grouped by vertex with a counting sort, each group sorted, on
+ * huge pages). With an Execution the per-vertex passes (the groups' sorts, the boundary
+ * and net weights) run in parallel over fixed blocks of vertices whose boundary edges are
+ * concatenated in order; the grouping and the volume and area sums stay sequential: the
+ * same bits for any thread count, and as without an Execution.
  */
 #ifndef solt_ClosedVolume_h
 #define solt_ClosedVolume_h

@@ -310,11 +310,11 @@ TEST(WindingNumberVolume, WeightedSoupsAreClosedUp)
   EXPECT_EQ(sphereVolume.Ambiguity, 0.0);
 }
 
-// The closed-up volumes with an Execution (the edges scattered into their groups, the
-// groups sorted and searched through its For) equal the sequential ones bit for bit,
-// whatever the split: ranges of single items in reverse order, and two threads. A mesh
-// large enough for the parallel scatter (81,920 triangles), with holes; the same as a
-// soup at weight 1/2 with a disagreeing half; and a flipped triangle (not oriented).
+// The closed-up volumes with an Execution (the edge groups sorted, their boundary and net
+// weights found in blocks of vertices through its For) equal the sequential ones bit for
+// bit, whatever the split: ranges of single items in reverse order, and two threads. A
+// mesh of 81,920 triangles (20 blocks of vertices) with holes; the same as a soup at
+// weight 1/2 with a disagreeing half; and a flipped triangle (not oriented).
 TEST(WindingNumberVolume, ParallelClosingEqualsSequential)
 {
   const solt_test::Mesh sphere = solt_test::GeodesicSphere(6, 1.0);
