@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace solt
@@ -121,11 +122,13 @@ AdaptiveElimination::AdaptiveElimination(
   , ListSize(static_cast<std::size_t>(numCandidates), 0)
 {
   const Index n = numFixed + numCandidates;
-  double hi = 0.0;
+  double hi = 0.0, lo = n > 0 ? sigma[0] : 0.0;
   for (Index i = 0; i < n; ++i)
   {
     hi = std::max(hi, sigma[i]);
+    lo = std::min(lo, sigma[i]);
   }
+  this->SmallestSigma = lo;
   // Cells of the largest interaction radius: a query scans at most 3 x 3 x 3 cells (cells
   // of the smallest radius, half of it at the default FeatureDensityFactor, made every
   // query scan 5 x 5 x 5 cells, mostly empty).
@@ -405,6 +408,7 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   {
     return {};
   }
+  this->Left = alive;
   std::vector<Index> kept; // input ids of the candidates left
   for (Index c = 0; c < this->M; ++c)
   {
@@ -415,5 +419,70 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   }
   std::sort(kept.begin(), kept.end());
   return kept;
+}
+
+//------------------------------------------------------------------------------
+double AdaptiveElimination::MinimumDistance() const
+{
+  if (this->Left.size() != static_cast<std::size_t>(this->M))
+  {
+    return -1.0;
+  }
+  auto at = [this](Index j) {
+    return this->Points +
+      3 * static_cast<std::size_t>(j < this->F ? j : this->F + this->Order[j - this->F]);
+  };
+  // The listed pairs of the candidates left: the smallest float distance first, the exact
+  // double distance of those at or below it (rounding to float keeps the order).
+  std::mutex mutex;
+  double best = std::numeric_limits<double>::infinity();
+  this->For(this->M, [&](Index b, Index e) {
+    float smallest = std::numeric_limits<float>::infinity();
+    double exact = std::numeric_limits<double>::infinity();
+    for (Index c = b; c < e; ++c)
+    {
+      if (!this->Left[c])
+      {
+        continue;
+      }
+      const double* x = at(this->F + c);
+      for (std::int32_t q = 0; q < this->ListSize[c]; ++q)
+      {
+        const Index j = this->List[c][q].first;
+        const float d = this->List[c][q].second;
+        if (d > smallest || (j >= this->F && !this->Left[j - this->F]))
+        {
+          continue;
+        }
+        smallest = d;
+        const double* y = at(j);
+        const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
+        exact = std::min(exact, std::sqrt(dx * dx + dy * dy + dz * dz));
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    best = std::min(best, exact);
+  });
+  // The fixed samples among themselves (not listed).
+  double fixedBest = std::numeric_limits<double>::infinity();
+  if (this->F >= 2)
+  {
+    const PointGrid grid(this->Points, this->F);
+    std::vector<double> nearest(static_cast<std::size_t>(this->F), fixedBest);
+    this->For(this->F, [&](Index b, Index e) {
+      for (Index i = b; i < e; ++i)
+      {
+        PointGrid::Index id;
+        double d2 = 0.0;
+        if (grid.FindKNearest(i, 1, &id, &d2))
+        {
+          nearest[i] = std::sqrt(d2);
+        }
+      }
+    });
+    fixedBest = *std::min_element(nearest.begin(), nearest.end());
+  }
+  const double found = std::min(best, fixedBest);
+  return found < this->SmallestSigma ? found : -1.0;
 }
 } // namespace solt

@@ -64,6 +64,14 @@ public:
   std::vector<Index> Eliminate(Index target, double exclusion);
   void SetProgress(std::function<bool(double)> progress) { this->Progress = std::move(progress); }
 
+  /// After Eliminate: the smallest distance between two of the samples left (the fixed
+  /// ones and the kept candidates), exact (the double distance of their coordinates, as a
+  /// search of the result would find it), or -1 when the lists cannot prove it. A pair
+  /// that involves a candidate and is not listed is at least min sigma apart, so the
+  /// smallest listed distance below that is the smallest of those pairs; the fixed
+  /// samples' own smallest distance comes from a grid of them alone.
+  double MinimumDistance() const;
+
 private:
   const double* Points;
   Index F;
@@ -91,6 +99,8 @@ private:
   std::vector<std::int32_t> ListSize;
   std::vector<LargeVector<Pair>> Blocks;
   std::mutex BlocksMutex;
+  double SmallestSigma = 0.0;
+  std::vector<std::uint8_t> Left; // Eliminate's result per local candidate
 };
 } // namespace solt
 

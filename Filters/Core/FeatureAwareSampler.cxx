@@ -221,6 +221,41 @@ std::vector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFuncti
 }
 
 //------------------------------------------------------------------------------
+// The draws 0..count-1 by increasing bucket of their cumulative-area position
+// (SurfaceSampler::Sample's u = CounterUniform(seed, i, 0)), in id order within a bucket
+// (a stable counting sort): in that order consecutive draws fall on neighbouring
+// triangles, so the triangle search, the vertices and their distances are read in
+// sequence instead of at random (each draw still writes its own slots: same result).
+LargeVector<std::int32_t> DrawOrder(std::uint64_t seed, std::int64_t count, const Execution& execution)
+{
+  const std::int64_t buckets = std::max<std::int64_t>(1, count / 4);
+  LargeVector<std::int32_t> bucket(static_cast<std::size_t>(count));
+  execution.For(0, count, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const double u = CounterUniform(seed, static_cast<std::uint64_t>(i), 0);
+      bucket[i] = static_cast<std::int32_t>(
+        std::min<std::int64_t>(buckets - 1, static_cast<std::int64_t>(u * buckets)));
+    }
+  });
+  std::vector<std::int32_t> start(static_cast<std::size_t>(buckets) + 1, 0);
+  for (std::int64_t i = 0; i < count; ++i)
+  {
+    ++start[bucket[i] + 1];
+  }
+  for (std::int64_t c = 0; c < buckets; ++c)
+  {
+    start[c + 1] += start[c];
+  }
+  LargeVector<std::int32_t> order(static_cast<std::size_t>(count));
+  for (std::int64_t i = 0; i < count; ++i)
+  {
+    order[start[bucket[i]]++] = static_cast<std::int32_t>(i);
+  }
+  return order;
+}
+
+//------------------------------------------------------------------------------
 // Candidates with density proportional to rho^-2, CandidateFactor per output point
 // everywhere: independent samples of the area weighted by each triangle's bound of
 // g = (rho factor)^-2, kept with probability g(x) / that bound (rejection sampling: the
@@ -260,9 +295,11 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
   LargeVector<double> uBary(3 * static_cast<std::size_t>(mu));
   LargeVector<double> uPos(3 * static_cast<std::size_t>(mu));
   LargeVector<double> uSigma(mu, -1.0); // < 0: rejected
+  const LargeVector<std::int32_t> order = DrawOrder(p.Seed, mu, execution);
   if (!execution.BatchedFor(mu, 0.05, 0.2, [&](std::int64_t b, std::int64_t e) {
-        for (std::int64_t i = b; i < e; ++i)
+        for (std::int64_t k = b; k < e; ++k)
         {
+          const std::int64_t i = order[k];
           sampler.Sample(p.Seed, i, &uTri[i], &uBary[3 * i], &uPos[3 * i]);
           const double rho = spacing.Rho(field.Interpolate(distance, uTri[i], &uBary[3 * i]));
           const double r = rho * spacing.Factor;
@@ -353,6 +390,9 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   {
     return false;
   }
+  // The result's exact smallest pair distance from the lists when they prove it (else -1:
+  // the filter searches the result).
+  result.MinimumDistance = elimination.MinimumDistance();
   for (const auto c : keptFree)
   {
     const std::size_t k = static_cast<std::size_t>(c);

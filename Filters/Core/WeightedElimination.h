@@ -136,28 +136,72 @@ struct Removal
 
   // The same order on a heap of (weight, index) keys that may be stale: a removal only
   // lowers its neighbours' weights, so a key is never below its candidate's (weight,
-  // index) and a top whose key is current is the heaviest; a stale top is pushed back
-  // with its current key. Fewer heap moves than one sift per lowered neighbour.
+  // index) and a top whose key is current is the heaviest; a stale top takes its current
+  // key and sinks in place. Fewer heap moves than one sift per lowered neighbour; four
+  // children per node (a cache line of keys) halve a binary heap's depth. The order of
+  // (weight, index) is total, so the removals do not depend on the heap's layout.
   void ByLazyHeap(const std::vector<Index>& live, Index surplus)
   {
-    std::vector<std::pair<double, Index>> heap;
-    heap.reserve(live.size());
-    for (const Index c : live)
+    struct Key
     {
-      heap.emplace_back(this->Weight[c], c);
-    }
-    std::make_heap(heap.begin(), heap.end());
-    for (Index left = surplus; left > 0;)
-    {
-      std::pop_heap(heap.begin(), heap.end());
-      const Index c = heap.back().second;
-      if (heap.back().first != this->Weight[c])
+      double Weight;
+      Index Id;
+      bool operator<(const Key& o) const
       {
-        heap.back().first = this->Weight[c];
-        std::push_heap(heap.begin(), heap.end());
+        return this->Weight != o.Weight ? this->Weight < o.Weight : this->Id < o.Id;
+      }
+    };
+    std::vector<Key> heap(live.size());
+    for (std::size_t k = 0; k < live.size(); ++k)
+    {
+      heap[k] = { this->Weight[live[k]], live[k] };
+    }
+    const std::size_t n0 = heap.size();
+    auto sink = [&heap](std::size_t at, const Key key) {
+      const std::size_t n = heap.size();
+      for (;;)
+      {
+        const std::size_t first = 4 * at + 1;
+        if (first >= n)
+        {
+          break;
+        }
+        std::size_t child = first;
+        const std::size_t last = std::min(first + 4, n);
+        for (std::size_t c = first + 1; c < last; ++c)
+        {
+          if (heap[child] < heap[c])
+          {
+            child = c;
+          }
+        }
+        if (!(key < heap[child]))
+        {
+          break;
+        }
+        heap[at] = heap[child];
+        at = child;
+      }
+      heap[at] = key;
+    };
+    for (std::size_t at = n0 > 1 ? (n0 - 2) / 4 + 1 : 0; at-- > 0;)
+    {
+      sink(at, heap[at]);
+    }
+    for (Index left = surplus; left > 0 && !heap.empty();)
+    {
+      const Index c = heap[0].Id;
+      if (heap[0].Weight != this->Weight[c])
+      {
+        sink(0, { this->Weight[c], c });
         continue;
       }
+      const Key last = heap.back();
       heap.pop_back();
+      if (!heap.empty())
+      {
+        sink(0, last);
+      }
       --left;
       this->Alive[c] = 0;
       for (std::int32_t q = 0; q < this->L.Size(c); ++q)
