@@ -100,12 +100,15 @@ struct AdaptiveElimination::Cells
       this->Start[c + 1] += this->Start[c];
     }
     this->Load /= std::max<Index>(n, 1);
+    // The stable scatter with Start[c] as cell c's cursor (no copy of the cells' array):
+    // it ends at cell c + 1's start; the shift by one entry restores the starts.
     this->Ids.resize(static_cast<std::size_t>(n));
-    LargeVector<std::int32_t> cursor(this->Start.begin(), this->Start.end() - 1);
     for (Index i = 0; i < n; ++i)
     {
-      this->Ids[cursor[cellOf[i]]++] = i;
+      this->Ids[this->Start[cellOf[i]]++] = i;
     }
+    std::copy_backward(this->Start.begin(), this->Start.end() - 1, this->Start.end());
+    this->Start[0] = 0;
   }
 };
 
@@ -154,11 +157,13 @@ AdaptiveElimination::AdaptiveElimination(
   }
   this->Rank.assign(numCandidates, 0);
   this->LocalSigma.resize(numCandidates);
-  for (Index l = 0; l < numCandidates; ++l)
-  {
-    this->Rank[this->Order[l]] = l;
-    this->LocalSigma[l] = sigma[numFixed + this->Order[l]];
-  }
+  this->For(numCandidates, [&](Index b, Index e) {
+    for (Index l = b; l < e; ++l)
+    {
+      this->Rank[this->Order[l]] = l;
+      this->LocalSigma[l] = sigma[numFixed + this->Order[l]];
+    }
+  });
   if (this->Sorted)
   {
     Cells& cells = *this->Sorted;
@@ -370,7 +375,7 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   auto sigmaOf = [this](Index j) {
     return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F];
   };
-  std::vector<std::uint8_t> alive(this->M, 1);
+  LargeVector<std::uint8_t> alive(this->M, 1);
   this->For(this->M, [&](Index b, Index e) {
     for (Index c = b; c < e; ++c)
     {

@@ -89,18 +89,18 @@ private:
   void BuildFromGrid(Index begin, Index end, LargeVector<std::pair<Index, float>>& block);
   // Candidates are processed in the grid's cell order (memory locality: they arrive in
   // random order): local id l <-> candidate Order[l], Rank[c] = l.
-  std::vector<Index> Order, Rank;
-  std::vector<double> LocalSigma; // sigma of local candidate l
+  LargeVector<Index> Order, Rank;
+  LargeVector<double> LocalSigma; // sigma of local candidate l
   // Per local candidate l: ListSize[l] pairs (neighbour, d) at List[l], by increasing
   // neighbour, the neighbour as a fixed id (< F) or F + local id. The pairs of one
   // BuildNeighbors range are contiguous in a block of their own (no list is copied).
   using Pair = std::pair<Index, float>;
-  std::vector<const Pair*> List;
-  std::vector<std::int32_t> ListSize;
+  LargeVector<const Pair*> List;
+  LargeVector<std::int32_t> ListSize;
   std::vector<LargeVector<Pair>> Blocks;
   std::mutex BlocksMutex;
   double SmallestSigma = 0.0;
-  std::vector<std::uint8_t> Left; // Eliminate's result per local candidate
+  LargeVector<std::uint8_t> Left; // Eliminate's result per local candidate
 };
 } // namespace solt
 

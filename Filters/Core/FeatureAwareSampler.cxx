@@ -202,10 +202,10 @@ void KeepEvenly(SampleSet& samples, std::int64_t count)
 // it. rho grows with D and D is interpolated linearly, so that largest g is the one at
 // the vertex nearest to a feature; a vertex that no front reached makes it 1 (the bound
 // of g).
-std::vector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFunction& spacing,
+LargeVector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFunction& spacing,
   const std::vector<double>& distance, const Execution& execution)
 {
-  std::vector<double> weights(static_cast<std::size_t>(soup.GetNumberOfTriangles()));
+  LargeVector<double> weights(static_cast<std::size_t>(soup.GetNumberOfTriangles()));
   execution.For(0, soup.GetNumberOfTriangles(), [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t t = b; t < e; ++t)
     {
@@ -272,7 +272,7 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
 {
   const SamplingParameters& p = input.Parameters;
   const TriangleSoup& soup = input.Soup;
-  const std::vector<double> bounded = BoundedWeights(soup, spacing, distance, execution);
+  const LargeVector<double> bounded = BoundedWeights(soup, spacing, distance, execution);
   const SurfaceSampler sampler(soup.Points.data(), soup.Triangles.data(),
     soup.GetNumberOfTriangles(), bounded.data());
   // Expected kept = count x (integral of g) / (integral of the bounds).

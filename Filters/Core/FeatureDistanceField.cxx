@@ -50,12 +50,10 @@ double PlaneWave(const double* a, const double* b, const double* c, double da, d
   const double dc = da + gx * cx + gy * cy;
   return dc >= std::max(da, db) ? dc : std::numeric_limits<double>::infinity();
 }
-/// The front of the march: a 4-ary min-heap of (D, id) entries with each point's
-/// position, so a point is in it once and a lower D moves it up in place (the lazy
-/// alternative, a std::priority_queue that keeps the stale entries, grows with every
-/// update). Four children per node (one cache line of entries) halve the depth of a
-/// binary heap's sift-down. The order (D, then id) is total: the sequence of accepted
-/// points does not depend on the heap's layout.
+/// The front of the march: a binary min-heap of (D, id) with each point's position, so a
+/// point is in it once and a lower D moves it up in place (the lazy alternative, a
+/// std::priority_queue that keeps the stale entries, grows with every update). The order
+/// (D, then id) is total: the sequence of accepted points does not depend on the layout.
 class FrontHeap
 {
 public:
@@ -64,92 +62,87 @@ public:
     : Pos(n, -1)
   {
   }
-  bool Empty() const { return this->Entries.empty(); }
-  Index Top() const { return this->Entries[0].Id; }
+  bool Empty() const { return this->Keys.empty(); }
+  Index Top() const { return this->Ids[0]; }
   /// Inserts i with key v, or lowers its key to v.
   void Update(Index i, double v)
   {
     Index at = this->Pos[i];
     if (at < 0)
     {
-      at = static_cast<Index>(this->Entries.size());
-      this->Entries.push_back({ v, i });
+      at = static_cast<Index>(this->Keys.size());
+      this->Keys.push_back(v);
+      this->Ids.push_back(i);
     }
-    this->Up(at, { v, i });
+    this->Up(at, v, i);
   }
   /// Removes and returns the smallest (D, id).
   Index Pop()
   {
-    const Index top = this->Entries[0].Id;
+    const Index top = this->Ids[0];
     this->Pos[top] = -1;
-    const Entry last = this->Entries.back();
-    this->Entries.pop_back();
-    if (!this->Entries.empty())
+    const double v = this->Keys.back();
+    const Index i = this->Ids.back();
+    this->Keys.pop_back();
+    this->Ids.pop_back();
+    if (!this->Keys.empty())
     {
-      this->Down(last);
+      this->Down(0, v, i);
     }
     return top;
   }
 
 private:
-  struct Entry
+  static bool Less(double va, Index a, double vb, Index b)
   {
-    double Key;
-    Index Id;
-  };
-  static bool Less(const Entry& a, const Entry& b)
-  {
-    return a.Key < b.Key || (a.Key == b.Key && a.Id < b.Id);
+    return va < vb || (va == vb && a < b);
   }
-  void Place(Index at, const Entry& e)
+  void Place(Index at, double v, Index i)
   {
-    this->Entries[at] = e;
-    this->Pos[e.Id] = at;
+    this->Keys[at] = v;
+    this->Ids[at] = i;
+    this->Pos[i] = at;
   }
-  void Up(Index at, const Entry& e)
+  void Up(Index at, double v, Index i)
   {
     while (at > 0)
     {
-      const Index parent = (at - 1) / 4;
-      if (!Less(e, this->Entries[parent]))
+      const Index parent = (at - 1) / 2;
+      if (!Less(v, i, this->Keys[parent], this->Ids[parent]))
       {
         break;
       }
-      this->Place(at, this->Entries[parent]);
+      this->Place(at, this->Keys[parent], this->Ids[parent]);
       at = parent;
     }
-    this->Place(at, e);
+    this->Place(at, v, i);
   }
-  void Down(const Entry& e)
+  void Down(Index at, double v, Index i)
   {
-    const auto n = static_cast<Index>(this->Entries.size());
-    Index at = 0;
+    const auto n = static_cast<Index>(this->Keys.size());
     for (;;)
     {
-      const Index first = 4 * at + 1;
-      if (first >= n)
+      Index child = 2 * at + 1;
+      if (child >= n)
       {
         break;
       }
-      Index child = first;
-      const Index last = std::min(first + 4, n);
-      for (Index c = first + 1; c < last; ++c)
+      if (child + 1 < n &&
+        Less(this->Keys[child + 1], this->Ids[child + 1], this->Keys[child], this->Ids[child]))
       {
-        if (Less(this->Entries[c], this->Entries[child]))
-        {
-          child = c;
-        }
+        ++child;
       }
-      if (!Less(this->Entries[child], e))
+      if (!Less(this->Keys[child], this->Ids[child], v, i))
       {
         break;
       }
-      this->Place(at, this->Entries[child]);
+      this->Place(at, this->Keys[child], this->Ids[child]);
       at = child;
     }
-    this->Place(at, e);
+    this->Place(at, v, i);
   }
-  std::vector<Entry> Entries;
+  std::vector<double> Keys;
+  std::vector<Index> Ids;
   std::vector<Index> Pos; // position in the heap, -1 when out
 };
 } // namespace

@@ -74,17 +74,17 @@ inline double ClampOfPairRadius(double ratio)
 
 /// The weights and the removal steps shared by the two orders. weightOf(c, j, d): the pair
 /// weight of candidate c and neighbour j (fixed < F, else F + candidate) at distance d.
-template <typename Lists, typename WeightOf>
+template <typename Lists, typename WeightOf, typename Flags>
 struct Removal
 {
   const Lists& L;
   const WeightOf& PairWeight;
   Index F;
-  std::vector<std::uint8_t>& Alive;
+  Flags& Alive;
   std::vector<double> Weight;
   LargeVector<Index> Dominator; // FindMaxima's: a live neighbour above, or -1
 
-  void Initialize(const std::vector<Index>& live, Index m, const ParallelFor& parallelFor)
+  void Initialize(const LargeVector<Index>& live, Index m, const ParallelFor& parallelFor)
   {
     this->Weight.assign(m, 0.0);
     parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
@@ -109,7 +109,7 @@ struct Removal
   }
 
   // One at a time, the heaviest first (Yuksel's order), on an indexed heap.
-  void ByHeap(const std::vector<Index>& live, Index surplus)
+  void ByHeap(const LargeVector<Index>& live, Index surplus)
   {
     std::vector<std::int32_t> rank(this->Weight.size(), -1); // not live: below every live one
     for (const Index c : live)
@@ -140,7 +140,7 @@ struct Removal
   // key and sinks in place. Fewer heap moves than one sift per lowered neighbour; four
   // children per node (a cache line of keys) halve a binary heap's depth. The order of
   // (weight, index) is total, so the removals do not depend on the heap's layout.
-  void ByLazyHeap(const std::vector<Index>& live, Index surplus)
+  void ByLazyHeap(const LargeVector<Index>& live, Index surplus)
   {
     struct Key
     {
@@ -151,7 +151,7 @@ struct Removal
         return this->Weight != o.Weight ? this->Weight < o.Weight : this->Id < o.Id;
       }
     };
-    std::vector<Key> heap(live.size());
+    LargeVector<Key> heap(live.size());
     for (std::size_t k = 0; k < live.size(); ++k)
     {
       heap[k] = { this->Weight[live[k]], live[k] };
@@ -219,8 +219,8 @@ struct Removal
   // The live local maxima of (weight, index) into removing (1) and maxima. A candidate
   // that is not one remembers the live neighbour found above it (Dominator): while that
   // neighbour is alive and still above it, it is not one either, without its list.
-  void FindMaxima(const std::vector<Index>& live, const ParallelFor& parallelFor,
-    std::vector<std::uint8_t>& removing, std::vector<Index>& maxima)
+  void FindMaxima(const LargeVector<Index>& live, const ParallelFor& parallelFor,
+    LargeVector<std::uint8_t>& removing, LargeVector<Index>& maxima)
   {
     this->Dominator.resize(this->Alive.size(), -1);
     parallelFor(static_cast<Index>(live.size()), [&](Index b, Index e) {
@@ -259,7 +259,7 @@ struct Removal
   // The widest id distance from a candidate to a candidate in its list.
   Index Window(Index m, const ParallelFor& parallelFor) const
   {
-    std::vector<Index> widest(static_cast<std::size_t>(m), 0);
+    LargeVector<Index> widest(static_cast<std::size_t>(m), 0);
     parallelFor(m, [&](Index b, Index e) {
       for (Index c = b; c < e; ++c)
       {
@@ -280,8 +280,8 @@ struct Removal
   // over ranges of the neighbours: a range [b, e) goes through the maxima within `window`
   // ids of it (the widest id distance in a list), in increasing order, and lowers only its
   // own candidates.
-  void RemoveMaxima(std::vector<Index>& live, std::vector<std::uint8_t>& removing,
-    const std::vector<Index>& maxima, Index window, const ParallelFor& parallelFor)
+  void RemoveMaxima(LargeVector<Index>& live, LargeVector<std::uint8_t>& removing,
+    const LargeVector<Index>& maxima, Index window, const ParallelFor& parallelFor)
   {
     for (const Index c : maxima)
     {
@@ -316,17 +316,18 @@ struct Removal
     {
       removing[c] = 0;
     }
-    std::vector<std::uint8_t>& alive = this->Alive;
+    Flags& alive = this->Alive;
     live.erase(std::remove_if(live.begin(), live.end(), [&alive](Index c) { return !alive[c]; }),
       live.end());
   }
 };
 
-/// Removes candidates (alive[c] = 0) until `target` of the alive ones are left.
+/// Removes candidates (alive[c] = 0) until `target` of the alive ones are left; alive is
+/// a vector of m byte flags (std::vector or LargeVector).
 /// Returns false when progress (called after every round with the share of the surplus
 /// removed) returned false. scale(c, j) -> std::pair<double, double> (s, r_min).
-template <typename Lists, typename Scale>
-bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uint8_t>& alive,
+template <typename Lists, typename Scale, typename Flags>
+bool Eliminate(const Lists& lists, Index numFixed, Index m, Flags& alive,
   Index target, const Scale& scale, const ParallelFor& parallelFor, bool rounds,
   const std::function<bool(double)>& progress)
 {
@@ -334,7 +335,7 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
     const auto sr = scale(c, j);
     return PairWeight(static_cast<double>(d), sr.first, sr.second);
   };
-  std::vector<Index> live; // the alive candidates, increasing
+  LargeVector<Index> live; // the alive candidates, increasing
   for (Index c = 0; c < m; ++c)
   {
     if (alive[c])
@@ -348,10 +349,10 @@ bool Eliminate(const Lists& lists, Index numFixed, Index m, std::vector<std::uin
   {
     return true;
   }
-  Removal<Lists, decltype(weightOf)> removal{ lists, weightOf, numFixed, alive, {}, {} };
+  Removal<Lists, decltype(weightOf), Flags> removal{ lists, weightOf, numFixed, alive, {}, {} };
   removal.Initialize(live, m, parallelFor);
-  std::vector<std::uint8_t> removing(m, 0);
-  std::vector<Index> maxima;
+  LargeVector<std::uint8_t> removing(m, 0);
+  LargeVector<Index> maxima;
   const Index window = rounds ? removal.Window(m, parallelFor) : 0;
   while (static_cast<Index>(live.size()) > target)
   {
