@@ -393,12 +393,20 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   // The result's exact smallest pair distance from the lists when they prove it (else -1:
   // the filter searches the result).
   result.MinimumDistance = elimination.MinimumDistance();
-  for (const auto c : keptFree)
-  {
-    const std::size_t k = static_cast<std::size_t>(c);
-    samples.Append(
-      &all[3 * (static_cast<std::size_t>(numFixed) + k)], candTri[k], &candBary[3 * k]);
-  }
+  // The kept candidates after the fixed samples, in increasing id, filled in parallel
+  // (one append at a time grew and copied the arrays).
+  const auto numKept = static_cast<std::int64_t>(keptFree.size());
+  samples.Resize(numFixed + numKept);
+  execution.For(0, numKept, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const auto k = static_cast<std::size_t>(keptFree[i]);
+      const auto to = static_cast<std::size_t>(numFixed + i);
+      std::copy_n(&all[3 * (static_cast<std::size_t>(numFixed) + k)], 3, &samples.Positions[3 * to]);
+      samples.Triangle[to] = candTri[k];
+      std::copy_n(&candBary[3 * k], 3, &samples.Barycentric[3 * to]);
+    }
+  });
   execution.Report(0.6);
   result.EliminationSeconds = clock.Seconds();
   return true;
