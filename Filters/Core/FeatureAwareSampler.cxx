@@ -226,7 +226,8 @@ LargeVector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFuncti
 // (a stable counting sort): in that order consecutive draws fall on neighbouring
 // triangles, so the triangle search, the vertices and their distances are read in
 // sequence instead of at random (each draw still writes its own slots: same result).
-LargeVector<std::int32_t> DrawOrder(std::uint64_t seed, std::int64_t count, const Execution& execution)
+LargeVector<std::int32_t> DrawOrder(
+  std::uint64_t seed, std::int64_t count, const Execution& execution)
 {
   const std::int64_t buckets = std::max<std::int64_t>(1, count / 4);
   LargeVector<std::int32_t> bucket(static_cast<std::size_t>(count));
@@ -402,7 +403,8 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
     {
       const auto k = static_cast<std::size_t>(keptFree[i]);
       const auto to = static_cast<std::size_t>(numFixed + i);
-      std::copy_n(&all[3 * (static_cast<std::size_t>(numFixed) + k)], 3, &samples.Positions[3 * to]);
+      const double* x = &all[3 * (static_cast<std::size_t>(numFixed) + k)];
+      std::copy_n(x, 3, &samples.Positions[3 * to]);
       samples.Triangle[to] = candTri[k];
       std::copy_n(&candBary[3 * k], 3, &samples.Barycentric[3 * to]);
     }
