@@ -3,7 +3,8 @@
 // no candidate kept within the exclusion of a fixed sample, pairs of kept candidates not
 // closer than a share of their spacing, and the same set whatever the ranges the lists
 // and the rounds are split into, on which threads, on the grid's cells and on the k-d
-// tree fallback (unbalanced cells).
+// tree fallback (unbalanced cells); MinimumDistance is the result's exact smallest pair
+// distance.
 #include "AdaptiveElimination.h"
 
 #include <gtest/gtest.h>
@@ -21,19 +22,20 @@ namespace
 using Index = solt::AdaptiveElimination::Index;
 using ParallelFor = solt::SampleElimination::ParallelFor;
 
-// A unit square with fixed samples along y = 0.5 every 0.01 and random candidates;
-// sigma 0.02 within 0.05 of that line, 0.04 beyond. `outlier`: one more fixed sample
-// 1e7 away, which makes the grid's cells so coarse that the k-d tree is used.
+// A unit square with fixed samples along y = 0.5 every `step` (default 0.01) and random
+// candidates; sigma 0.02 within 0.05 of that line, 0.04 beyond. `outlier`: one more fixed
+// sample 1e7 away, which makes the grid's cells so coarse that the k-d tree is used.
 struct Problem
 {
   std::vector<double> Points, Sigma;
   Index F = 0, M = 0;
 
-  Problem(Index m, bool outlier)
+  Problem(Index m, bool outlier, double step = 0.01)
   {
-    for (int k = 0; k <= 100; ++k)
+    const int steps = static_cast<int>(std::lround(1.0 / step));
+    for (int k = 0; k <= steps; ++k)
     {
-      this->Points.insert(this->Points.end(), { 0.01 * k, 0.5, 0.0 });
+      this->Points.insert(this->Points.end(), { step * k, 0.5, 0.0 });
       this->Sigma.push_back(0.02);
     }
     if (outlier)
@@ -132,6 +134,33 @@ void ExpectSameForAnySplit(bool outlier)
   EXPECT_EQ(Run(p, target, Reversed(1000), 1), reference);
   EXPECT_EQ(Run(p, target, TwoThreads, 5000), reference);
 }
+// The smallest distance between two of the fixed samples and the kept candidates, by
+// brute force, against MinimumDistance (which must prove it here: -1 fails).
+void ExpectExactMinimumDistance(const Problem& p, Index target)
+{
+  solt::AdaptiveElimination elimination(p.Points.data(), p.F, p.M, p.Sigma.data(), TwoThreads);
+  elimination.BuildNeighbors(0, p.M);
+  const auto kept = elimination.Eliminate(target, 0.75);
+  std::vector<const double*> left;
+  for (Index f = 0; f < p.F; ++f)
+  {
+    left.push_back(&p.Points[3 * static_cast<std::size_t>(f)]);
+  }
+  for (const Index c : kept)
+  {
+    left.push_back(p.Candidate(c));
+  }
+  double smallest = HUGE_VAL;
+  for (std::size_t a = 0; a < left.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < left.size(); ++b)
+    {
+      smallest = std::min(smallest, Distance(left[b], left[a]));
+    }
+  }
+  EXPECT_EQ(elimination.MinimumDistance(), smallest);
+  std::cout << "smallest pair distance " << smallest << "\n";
+}
 } // namespace
 
 TEST(AdaptiveElimination, SameForAnyRangesAndThreads)
@@ -142,4 +171,14 @@ TEST(AdaptiveElimination, SameForAnyRangesAndThreads)
 TEST(AdaptiveElimination, UnbalancedCellsGoThroughTheTreeWithTheSameContract)
 {
   ExpectSameForAnySplit(true);
+}
+
+TEST(AdaptiveElimination, MinimumDistanceIsTheExactSmallestPairDistance)
+{
+  // The closest pair is two kept candidates (0.0093): with fixed samples 0.01 apart and
+  // 0.03 apart (beyond every sigma: only the lists can prove it); with fixed samples
+  // 0.005 apart it is two of those (their own grid proves it).
+  ExpectExactMinimumDistance(Problem(12000, false), 1500);
+  ExpectExactMinimumDistance(Problem(12000, false, 0.03), 1500);
+  ExpectExactMinimumDistance(Problem(12000, false, 0.005), 1500);
 }
