@@ -202,10 +202,10 @@ void KeepEvenly(SampleSet& samples, std::int64_t count)
 // it. rho grows with D and D is interpolated linearly, so that largest g is the one at
 // the vertex nearest to a feature; a vertex that no front reached makes it 1 (the bound
 // of g).
-std::vector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFunction& spacing,
+LargeVector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFunction& spacing,
   const std::vector<double>& distance, const Execution& execution)
 {
-  std::vector<double> weights(static_cast<std::size_t>(soup.GetNumberOfTriangles()));
+  LargeVector<double> weights(static_cast<std::size_t>(soup.GetNumberOfTriangles()));
   execution.For(0, soup.GetNumberOfTriangles(), [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t t = b; t < e; ++t)
     {
@@ -218,6 +218,42 @@ std::vector<double> BoundedWeights(const TriangleSoup& soup, const SpacingFuncti
     }
   });
   return weights;
+}
+
+//------------------------------------------------------------------------------
+// The draws 0..count-1 by increasing bucket of their cumulative-area position
+// (SurfaceSampler::Sample's u = CounterUniform(seed, i, 0)), in id order within a bucket
+// (a stable counting sort): in that order consecutive draws fall on neighbouring
+// triangles, so the triangle search, the vertices and their distances are read in
+// sequence instead of at random (each draw still writes its own slots: same result).
+LargeVector<std::int32_t> DrawOrder(
+  std::uint64_t seed, std::int64_t count, const Execution& execution)
+{
+  const std::int64_t buckets = std::max<std::int64_t>(1, count / 4);
+  LargeVector<std::int32_t> bucket(static_cast<std::size_t>(count));
+  execution.For(0, count, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const double u = CounterUniform(seed, static_cast<std::uint64_t>(i), 0);
+      bucket[i] = static_cast<std::int32_t>(
+        std::min<std::int64_t>(buckets - 1, static_cast<std::int64_t>(u * buckets)));
+    }
+  });
+  std::vector<std::int32_t> start(static_cast<std::size_t>(buckets) + 1, 0);
+  for (std::int64_t i = 0; i < count; ++i)
+  {
+    ++start[bucket[i] + 1];
+  }
+  for (std::int64_t c = 0; c < buckets; ++c)
+  {
+    start[c + 1] += start[c];
+  }
+  LargeVector<std::int32_t> order(static_cast<std::size_t>(count));
+  for (std::int64_t i = 0; i < count; ++i)
+  {
+    order[start[bucket[i]]++] = static_cast<std::int32_t>(i);
+  }
+  return order;
 }
 
 //------------------------------------------------------------------------------
@@ -237,7 +273,7 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
 {
   const SamplingParameters& p = input.Parameters;
   const TriangleSoup& soup = input.Soup;
-  const std::vector<double> bounded = BoundedWeights(soup, spacing, distance, execution);
+  const LargeVector<double> bounded = BoundedWeights(soup, spacing, distance, execution);
   const SurfaceSampler sampler(soup.Points.data(), soup.Triangles.data(),
     soup.GetNumberOfTriangles(), bounded.data());
   // Expected kept = count x (integral of g) / (integral of the bounds).
@@ -260,9 +296,11 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
   LargeVector<double> uBary(3 * static_cast<std::size_t>(mu));
   LargeVector<double> uPos(3 * static_cast<std::size_t>(mu));
   LargeVector<double> uSigma(mu, -1.0); // < 0: rejected
+  const LargeVector<std::int32_t> order = DrawOrder(p.Seed, mu, execution);
   if (!execution.BatchedFor(mu, 0.05, 0.2, [&](std::int64_t b, std::int64_t e) {
-        for (std::int64_t i = b; i < e; ++i)
+        for (std::int64_t k = b; k < e; ++k)
         {
+          const std::int64_t i = order[k];
           sampler.Sample(p.Seed, i, &uTri[i], &uBary[3 * i], &uPos[3 * i]);
           const double rho = spacing.Rho(field.Interpolate(distance, uTri[i], &uBary[3 * i]));
           const double r = rho * spacing.Factor;
@@ -353,12 +391,24 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   {
     return false;
   }
-  for (const auto c : keptFree)
-  {
-    const std::size_t k = static_cast<std::size_t>(c);
-    samples.Append(
-      &all[3 * (static_cast<std::size_t>(numFixed) + k)], candTri[k], &candBary[3 * k]);
-  }
+  // The result's exact smallest pair distance from the lists when they prove it (else -1:
+  // the filter searches the result).
+  result.MinimumDistance = elimination.MinimumDistance();
+  // The kept candidates after the fixed samples, in increasing id, filled in parallel
+  // (one append at a time grew and copied the arrays).
+  const auto numKept = static_cast<std::int64_t>(keptFree.size());
+  samples.Resize(numFixed + numKept);
+  execution.For(0, numKept, [&](std::int64_t b, std::int64_t e) {
+    for (std::int64_t i = b; i < e; ++i)
+    {
+      const auto k = static_cast<std::size_t>(keptFree[i]);
+      const auto to = static_cast<std::size_t>(numFixed + i);
+      const double* x = &all[3 * (static_cast<std::size_t>(numFixed) + k)];
+      std::copy_n(x, 3, &samples.Positions[3 * to]);
+      samples.Triangle[to] = candTri[k];
+      std::copy_n(&candBary[3 * k], 3, &samples.Barycentric[3 * to]);
+    }
+  });
   execution.Report(0.6);
   result.EliminationSeconds = clock.Seconds();
   return true;
