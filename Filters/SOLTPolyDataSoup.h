@@ -11,7 +11,11 @@
  * numbering), the `Multiplicity` cell array clamped to 0..255 (255 without it), and the
  * sampling weight Multiplicity / 3 when `multiplicityWeights` is on and the array exists
  * (1 otherwise). With `CellMultiplicityOnly` on, the array counts only when it has one
- * tuple per cell (else as if absent) and is read as its first component.
+ * tuple per cell (else as if absent) and is read as its first component. With
+ * `ImplicitSourceCells` on, a surface of triangles only (every polygon a triangle on
+ * finite, valid points: a SOLT or a triangulated mesh) leaves Soup.SourceCell empty, since
+ * triangle t is then cell FirstSourceCell + t (8 bytes per triangle less); SourceCellOf
+ * reads either form.
  *
  * Any other vtkPointSet gives its points and no triangles.
  */
@@ -47,6 +51,18 @@ struct SOLTPolyDataSoup
   /// Option (default off): ignore a `Multiplicity` array without one tuple per cell, read
   /// component 0 of one that has (the metrics' reading of a reference of any origin).
   bool CellMultiplicityOnly = false;
+  /// Option (default off): no Soup.SourceCell when it would be FirstSourceCell + t for
+  /// every triangle t. For a caller that reads the source cells through SourceCellOf only
+  /// and appends no triangle to the soup.
+  bool ImplicitSourceCells = false;
+  vtkIdType FirstSourceCell = 0; ///< with an empty Soup.SourceCell: triangle t's cell - t
+
+  /// The input cell triangle t comes from.
+  vtkIdType SourceCellOf(std::int64_t t) const
+  {
+    return this->Soup.SourceCell.empty() ? this->FirstSourceCell + static_cast<vtkIdType>(t)
+                                         : static_cast<vtkIdType>(this->Soup.SourceCell[t]);
+  }
 
   /// input may have no polygons (an empty soup). center: null for the points' own centre.
   void Gather(vtkPointSet* input, bool multiplicityWeights, const double* center = nullptr)
@@ -61,6 +77,7 @@ struct SOLTPolyDataSoup
     this->SkippedPoints = finite.Skipped;
     this->Extent = finite.Extent;
     this->SkippedTriangles = this->InvalidCells = 0;
+    this->FirstSourceCell = 0;
     vtkPolyData* polyData = vtkPolyData::SafeDownCast(input);
     vtkCellArray* polys = polyData ? polyData->GetPolys() : nullptr;
     if (!polys)
@@ -148,7 +165,8 @@ private:
     }
     const auto count = static_cast<std::size_t>(n);
     solt::LargeVector<solt::TriangleSoup::Index> triangles(3 * count);
-    std::vector<std::int64_t> source(count);
+    const bool implicit = this->ImplicitSourceCells;
+    std::vector<std::int64_t> source(implicit ? 0 : count);
     std::vector<double> weights(count);
     std::vector<std::uint8_t> multiplicities(count);
     std::atomic<bool> regular(true);
@@ -172,7 +190,10 @@ private:
           regular.store(false, std::memory_order_relaxed);
         }
         const vtkIdType cell = cellOffset + c;
-        source[c] = cell;
+        if (!implicit)
+        {
+          source[c] = cell;
+        }
         weights[c] = weighting ? weighting->GetComponent(cell, 0) / 3.0 : 1.0;
         const double mult = multiplicity ? multiplicity->GetComponent(cell, 0) : 255.0;
         multiplicities[c] = static_cast<std::uint8_t>(std::max(0.0, std::min(255.0, mult)));
@@ -184,6 +205,7 @@ private:
     }
     this->Soup.Triangles.swap(triangles);
     this->Soup.SourceCell.swap(source);
+    this->FirstSourceCell = cellOffset;
     this->Soup.Weights.swap(weights);
     this->Soup.Multiplicity.swap(multiplicities);
     return true;

@@ -39,6 +39,7 @@
 #include <cmath>
 #include <iterator>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -180,7 +181,7 @@ std::string JoinNames(const std::vector<std::string>& names)
 //------------------------------------------------------------------------------
 // The input cell of each sample.
 vtkSmartPointer<vtkIdTypeArray> MakeSourceTriangles(
-  const solt::TriangleSoup& soup, const solt::SampleSet& samples)
+  const SOLTPolyDataSoup& gathered, const solt::SampleSet& samples)
 {
   const vtkIdType n = samples.GetNumberOfSamples();
   auto source = SOLTLargeArray<vtkIdTypeArray>(n, 1);
@@ -189,7 +190,7 @@ vtkSmartPointer<vtkIdTypeArray> MakeSourceTriangles(
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
-      ids[i] = soup.SourceCell[samples.Triangle[i]];
+      ids[i] = gathered.SourceCellOf(samples.Triangle[i]);
     }
   });
   return source;
@@ -456,7 +457,7 @@ void vtkBlueNoiseResampler::WriteOutput(vtkPolyData* input, const SOLTPolyDataSo
       ":" + solt::AttributeKindName(solt::AttributeKind::Continuous));
   }
   outPD->SetNormals(MakeNormals(gathered, inNormals, samples));
-  outPD->AddArray(MakeSourceTriangles(soup, samples));
+  outPD->AddArray(MakeSourceTriangles(gathered, samples));
   if (result.FeatureMode)
   {
     AddFeatureArrays(soup, result, outPD);
@@ -524,8 +525,17 @@ int vtkBlueNoiseResampler::RequestData(
     return 1;
   }
   SOLTPolyDataSoup gathered;
+  gathered.ImplicitSourceCells = true; // read through SourceCellOf only
   gathered.Gather(input, this->UseMultiplicityWeights);
   std::vector<vtkIdType>().swap(gathered.Compact); // input id -> soup point: not used past here
+  // Without a left-out point, soup point i is input point i: the map is rebuilt for the
+  // output arrays instead of being held through the sampling and the refinement.
+  const bool identity = gathered.SkippedPoints == 0;
+  const std::size_t numSoupPoints = gathered.Original.size();
+  if (identity)
+  {
+    std::vector<vtkIdType>().swap(gathered.Original);
+  }
   if (gathered.InvalidCells > 0)
   {
     vtkWarningMacro(<< gathered.InvalidCells
@@ -548,13 +558,20 @@ int vtkBlueNoiseResampler::RequestData(
     return 1;
   }
   const solt::SamplingParameters parameters = this->GetSamplingParameters();
+  if (!parameters.FeatureAware)
+  {
+    // The triangle weights are in the area CDF already; only the feature-aware sampler
+    // reads them (and the multiplicities) again: 9 bytes per triangle less from here.
+    std::vector<double>().swap(gathered.Soup.Weights);
+    std::vector<std::uint8_t>().swap(gathered.Soup.Multiplicity);
+  }
   solt::SamplingResult result;
   if (!solt::MakeSampler(parameters)->Run({ soup, *surface, parameters }, execution, result))
   {
     return 1;
   }
-  // The area CDF and the triangle weights serve the sampling only: freed before the
-  // refinement, the peak of this filter's memory (about 35 bytes per SOLT point).
+  // The area CDF (and the feature-aware sampler's triangle weights) serve the sampling
+  // only: freed before the refinement.
   const double weightedArea = surface->GetWeightedArea();
   surface.reset();
   std::vector<double>().swap(gathered.Soup.Weights);
@@ -567,6 +584,11 @@ int vtkBlueNoiseResampler::RequestData(
     return 1;
   }
   solt::Stopwatch clock;
+  if (identity)
+  {
+    gathered.Original.resize(numSoupPoints);
+    std::iota(gathered.Original.begin(), gathered.Original.end(), vtkIdType(0));
+  }
   this->WriteOutput(input, gathered, result, kinds, output);
   this->AttributeTime = clock.Seconds();
   this->UpdateProgress(1.0);

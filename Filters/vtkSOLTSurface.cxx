@@ -79,6 +79,49 @@ struct StageTimes
 };
 
 //------------------------------------------------------------------------------
+// The compact points (XYZ of a SOLTFinitePoints) while the merge runs: nothing reads them
+// then, and the fans' planes, the outlier detection and the grid hold their address, so
+// their pages go back to the system (about 24 bytes per point off the merge's peak) and
+// the same values are computed again from the input points after it.
+struct SOLTMergeTimePoints
+{
+  vtkPoints* Input;
+  SOLTFinitePoints* Finite;
+  bool Released = false;
+
+  void Release()
+  {
+    solt::LargeVector<double>& xyz = this->Finite->XYZ;
+    solt::ReleasePages(xyz.data(), xyz.size() * sizeof(double));
+    this->Released = true;
+  }
+
+  void Restore()
+  {
+    if (!this->Released)
+    {
+      return;
+    }
+    this->Released = false;
+    vtkDataArray* in = this->Input->GetData();
+    double* xyz = this->Finite->XYZ.data();
+    const vtkIdType* original = this->Finite->Original.data();
+    const double* center = this->Finite->Center;
+    vtkSMPTools::For(0, this->Finite->GetNumberOfPoints(), [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        double x[3];
+        in->GetTuple(original[i], x); // as SOLTFinitePoints read it, then the same shift
+        for (int c = 0; c < 3; ++c)
+        {
+          xyz[3 * i + c] = x[c] - center[c];
+        }
+      }
+    });
+  }
+};
+
+//------------------------------------------------------------------------------
 // How RunLocalTriangulation runs the optional stages.
 struct StageOptions
 {
@@ -87,9 +130,10 @@ struct StageOptions
   bool ParallelSearch; // the candidate search of the sector completion is thread safe
   double Start;        // progress at the tangent planes: 0.3, or 0.32 after denoising
   solt::CandidateSearch Search; // k nearest, for the isolated small pieces (sequential)
-  SOLTNeighborQuery* Query;     // Search's grid, suspended during the merge
+  SOLTNeighborQuery* Query;     // Search's grid, suspended but for the searches
   solt::Index* Components = nullptr; // optional: the fan graph's components (orientation)
   std::int64_t CloudSize = 0;        // a distributed run's whole cloud (0: these points)
+  SOLTMergeTimePoints* Points = nullptr; // optional: the compact points, unread by the merge
 };
 
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
@@ -127,6 +171,10 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   {
     lt.ReleaseFanBuffers();
     lt.CompactNeighborRows(); // the merge's peak: only the rings are read from here on
+    if (stages.Points)
+    {
+      stages.Points->Release();
+    }
   }
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
   if (ok)
@@ -144,6 +192,10 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   {
     lt.ReleaseProposals();
   }
+  if (stages.Points)
+  {
+    stages.Points->Restore();
+  }
   *times.Merge = clock.Seconds();
   if (ok && stages.RemoveOutliers)
   {
@@ -154,6 +206,10 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
     {
       stages.Query->Resume();
       SOLTRemoveSmallComponents(lt, outliers, stages.Search, stages.CloudSize);
+      // Nothing past the small pieces queries the grid or reads the spacings: both freed
+      // before the orientation (about 40 bytes per point).
+      stages.Query->Suspend();
+      outliers.ReleaseSpacings();
     }
     *times.Outliers += clock.Seconds();
   }
@@ -518,6 +574,12 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
     arrays.AttachTo(output);
     return 1;
   }
+  if (!this->AdaptiveNeighborhoods)
+  {
+    // Without the sector completion nothing queries the grid before the small pieces
+    // (which resume it): freed through the planes, the fans and the merge.
+    query.Suspend();
+  }
 
   // Optional denoising (Core/Denoising.h), progress 0.3 to 0.32: the fans use the moved
   // points; the neighbourhoods stay those of the input points (docs/design/denoising.md).
@@ -557,9 +619,10 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
     &this->MergeTime, &this->OrientationTime };
   std::vector<solt::Index> components(context && context->Components ? n : 0, -1);
+  SOLTMergeTimePoints mergeTimePoints{ input->GetPoints(), &finite };
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
     this->Denoise ? 0.32 : 0.3, search, &query, components.empty() ? nullptr : components.data(),
-    context ? context->CloudSize : 0 };
+    context ? context->CloudSize : 0, &mergeTimePoints };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   if (ok && !components.empty())
   {

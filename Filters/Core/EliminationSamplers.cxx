@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 
 namespace solt
 {
@@ -37,12 +38,13 @@ bool EliminateCandidates(const SamplingInput& input, const Execution& execution,
   }
   result.CandidateSeconds = clock.Seconds();
   clock.Restart();
-  SampleElimination elimination(cand.data(), m, plan.ListRadius,
-    [&execution](Index n, const std::function<void(Index, Index)>& f) {
+  auto owned = std::unique_ptr<SampleElimination>(new SampleElimination(cand.data(), m,
+    plan.ListRadius, [&execution](Index n, const std::function<void(Index, Index)>& f) {
       execution.For(0, n, [&f](std::int64_t b, std::int64_t e) {
         f(static_cast<Index>(b), static_cast<Index>(e));
       });
-    });
+    }));
+  SampleElimination& elimination = *owned;
   LargeVector<double>().swap(cand); // copied in cell order by the elimination
   double shown = 0.5;               // progress through the passes, never backwards
   elimination.SetProgress([&execution, &shown](double f) {
@@ -76,6 +78,7 @@ bool EliminateCandidates(const SamplingInput& input, const Execution& execution,
   result.MinimumDistance = elimination.MinimumDistance(kept);
   execution.Report(0.6);
   result.EliminationSeconds = clock.Seconds();
+  owned.reset(); // the lists and the cells, before the kept candidates are drawn again
   RedrawCandidates(input, true, m, kept, execution, result.Samples);
   return true;
 }

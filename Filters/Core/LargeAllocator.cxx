@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LargeAllocator.h"
 
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -32,5 +33,21 @@ void* AllocateLarge(std::size_t bytes)
     throw std::bad_alloc();
   }
   return p;
+}
+
+void ReleasePages(void* p, std::size_t bytes)
+{
+#if defined(__linux__)
+  const std::size_t page = 4096; // a multiple of it is a multiple of any smaller page
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / page * page;
+  if (p && end > begin)
+  {
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+  }
+#else
+  (void)p;
+  (void)bytes;
+#endif
 }
 } // namespace solt

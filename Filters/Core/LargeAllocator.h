@@ -25,6 +25,12 @@ constexpr std::size_t HugePageThreshold = std::size_t(1) << 20;
 /// Allocates bytes (throws std::bad_alloc on failure); release with std::free.
 void* AllocateLarge(std::size_t bytes);
 
+/// Gives the whole pages inside [p, p + bytes) back to the system (Linux; elsewhere it
+/// does nothing) while the allocation and its address stay: their contents are undefined
+/// until the caller writes the whole range again (a page comes back zero-filled on its
+/// first touch). For a buffer that others point to and that a stage does not read.
+void ReleasePages(void* p, std::size_t bytes);
+
 template <typename T>
 struct LargeAllocator
 {

@@ -14,33 +14,51 @@
 namespace solt
 {
 //------------------------------------------------------------------------------
+namespace
+{
+// The offsets (points + 1) and the incident triangles of every point, ascending, with no
+// second offset array: the counts are summed in place into each point's range end, then
+// a backward pass over the corners moves every end down to its range's start.
+template <typename OffsetT, typename IdT>
+void BuildIncidence(
+  const TriangleSoup& soup, LargeVector<OffsetT>& start, LargeVector<IdT>& incident)
+{
+  const std::int64_t corners = 3 * soup.GetNumberOfTriangles();
+  const auto n = static_cast<std::size_t>(soup.GetNumberOfPoints());
+  start.assign(n + 1, 0);
+  for (std::int64_t t = 0; t < corners; ++t)
+  {
+    ++start[static_cast<std::size_t>(soup.Triangles[t])];
+  }
+  for (std::size_t p = 1; p < n; ++p)
+  {
+    start[p] += start[p - 1];
+  }
+  start[n] = static_cast<OffsetT>(corners);
+  incident.resize(static_cast<std::size_t>(corners));
+  for (std::int64_t t = corners; t-- > 0;)
+  {
+    incident[--start[static_cast<std::size_t>(soup.Triangles[t])]] = static_cast<IdT>(t / 3);
+  }
+}
+} // namespace
+
 SurfaceWalk::SurfaceWalk(const TriangleSoup& soup)
   : Soup(soup)
 {
   const std::int64_t nt = soup.GetNumberOfTriangles();
-  this->Start.assign(static_cast<std::size_t>(soup.GetNumberOfPoints()) + 1, 0);
-  for (std::int64_t t = 0; t < 3 * nt; ++t)
+  const auto limit = static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max());
+  if (3 * nt <= limit)
   {
-    ++this->Start[static_cast<std::size_t>(soup.Triangles[t]) + 1];
+    BuildIncidence(soup, this->Start32, this->Incident32);
   }
-  for (std::size_t p = 1; p < this->Start.size(); ++p)
+  else if (nt <= limit)
   {
-    this->Start[p] += this->Start[p - 1];
+    BuildIncidence(soup, this->Start64, this->Incident32);
   }
-  LargeVector<std::int64_t> cursor(this->Start.begin(), this->Start.end() - 1);
-  if (nt <= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+  else
   {
-    this->Incident32.resize(static_cast<std::size_t>(3 * nt));
-    for (std::int64_t t = 0; t < 3 * nt; ++t)
-    {
-      this->Incident32[cursor[soup.Triangles[t]]++] = static_cast<std::uint32_t>(t / 3);
-    }
-    return;
-  }
-  this->Incident64.resize(static_cast<std::size_t>(3 * nt));
-  for (std::int64_t t = 0; t < 3 * nt; ++t)
-  {
-    this->Incident64[cursor[soup.Triangles[t]]++] = t / 3;
+    BuildIncidence(soup, this->Start64, this->Incident64);
   }
 }
 
@@ -107,7 +125,7 @@ double SurfaceWalk::Project(const double* x, std::int64_t* triangle, double* q, 
       {
         continue;
       }
-      for (std::int64_t s = this->Start[v[k]]; s < this->Start[v[k] + 1]; ++s)
+      for (std::int64_t s = this->StartOf(v[k]); s < this->StartOf(v[k] + 1); ++s)
       {
         const std::int64_t t = this->IncidentTriangle(s);
         if (t == from)

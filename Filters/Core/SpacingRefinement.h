@@ -67,11 +67,18 @@ public:
 
 private:
   const TriangleSoup& Soup;
-  LargeVector<std::int64_t> Start;     ///< per point + 1: offsets into Incident
+  /// Per point + 1: offsets into Incident, 32-bit below 2^32 corners, else 64-bit (one of
+  /// the two is filled).
+  LargeVector<std::uint32_t> Start32;
+  LargeVector<std::int64_t> Start64;
   /// Triangles of each point, ascending: 32-bit ids below 2^32 triangles (12 bytes per
   /// triangle less, the refinement's largest buffer), else 64-bit ones.
   LargeVector<std::uint32_t> Incident32;
   LargeVector<std::int64_t> Incident64;
+  std::int64_t StartOf(std::int64_t p) const
+  {
+    return this->Start64.empty() ? static_cast<std::int64_t>(this->Start32[p]) : this->Start64[p];
+  }
   std::int64_t IncidentTriangle(std::int64_t s) const
   {
     return this->Incident64.empty() ? static_cast<std::int64_t>(this->Incident32[s])

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace solt
 {
@@ -66,7 +67,9 @@ SurfaceSampler::SurfaceSampler(const double* points, const Index* triangles,
   const std::int64_t buckets = std::max<std::int64_t>(1, numTriangles / 4);
   if (numTriangles > 64 && total > 0.0 && std::isfinite(total))
   {
-    this->Guide.resize(static_cast<std::size_t>(buckets) + 1);
+    const bool narrow = numTriangles <= std::numeric_limits<std::int32_t>::max();
+    (narrow ? this->Guide32.resize(static_cast<std::size_t>(buckets) + 1)
+            : this->Guide64.resize(static_cast<std::size_t>(buckets) + 1));
     const auto at = [total, buckets](std::int64_t b) {
       return total * static_cast<double>(b) / static_cast<double>(buckets);
     };
@@ -79,7 +82,14 @@ SurfaceSampler::SurfaceSampler(const double* points, const Index* triangles,
         {
           ++t;
         }
-        this->Guide[b] = t;
+        if (narrow)
+        {
+          this->Guide32[b] = static_cast<std::int32_t>(t);
+        }
+        else
+        {
+          this->Guide64[b] = t;
+        }
       }
     });
   }
@@ -92,15 +102,15 @@ std::int64_t SurfaceSampler::FindTriangle(double target) const
   // (a random access into the CDF touches two or three cache lines instead of about
   // twenty), else in the whole CDF; the same triangle either way.
   const auto begin = this->CDF.begin();
-  if (!this->Guide.empty())
+  if (this->GuideEntries() > 0)
   {
-    const std::int64_t buckets = static_cast<std::int64_t>(this->Guide.size()) - 1;
+    const std::int64_t buckets = this->GuideEntries() - 1;
     const double f = target / this->WeightedArea * static_cast<double>(buckets);
     if (f >= 0.0 && f < static_cast<double>(buckets))
     {
       const auto b = static_cast<std::int64_t>(f);
-      const std::int64_t lo = this->Guide[b > 0 ? b - 1 : 0];
-      const std::int64_t hi = this->Guide[std::min(b + 2, buckets)];
+      const std::int64_t lo = this->GuideEntry(b > 0 ? b - 1 : 0);
+      const std::int64_t hi = this->GuideEntry(std::min(b + 2, buckets));
       // upper_bound over [lo, hi) equals the global one when CDF[lo - 1] <= target
       // (nothing before lo qualifies) and hi is past the answer (CDF[hi] > target).
       if ((lo == 0 || this->CDF[lo - 1] <= target) && hi < this->NumTriangles &&

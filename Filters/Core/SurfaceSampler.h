@@ -14,10 +14,10 @@
  * The triangle search goes through a guide table (a bucket per 4 triangles: the first
  * triangle past each bucket's start) that narrows the binary search to a few entries;
  * the triangle found is the one the search of the whole CDF finds. Memory: 8 bytes per
- * triangle for the CDF and 2 for the table. Construction: the areas (random reads of the
- * points) and the guide table are computed through the execution's parallel loop when
- * one is given, the running sum in triangle order on the calling thread, so the CDF is
- * the same for any thread count.
+ * triangle for the CDF and 1 for the table (2 from 2^31 triangles). Construction: the
+ * areas (random reads of the points) and the guide table are computed through the
+ * execution's parallel loop when one is given, the running sum in triangle order on the
+ * calling thread, so the CDF is the same for any thread count.
  */
 #ifndef solt_SurfaceSampler_h
 #define solt_SurfaceSampler_h
@@ -67,7 +67,19 @@ private:
   const Index* Triangles;
   std::int64_t NumTriangles;
   LargeVector<double> CDF;
-  LargeVector<std::int64_t> Guide; // bucket -> first triangle past it (FindTriangle)
+  // Bucket -> first triangle past it (FindTriangle): 32-bit entries below 2^31
+  // triangles, else 64-bit ones (one of the two is empty).
+  LargeVector<std::int32_t> Guide32;
+  LargeVector<std::int64_t> Guide64;
+  std::int64_t GuideEntries() const
+  {
+    return static_cast<std::int64_t>(
+      this->Guide32.empty() ? this->Guide64.size() : this->Guide32.size());
+  }
+  std::int64_t GuideEntry(std::int64_t b) const
+  {
+    return this->Guide32.empty() ? this->Guide64[b] : this->Guide32[b];
+  }
   double Area = 0.0;
   double WeightedArea = 0.0;
   std::int64_t Usable = 0;
