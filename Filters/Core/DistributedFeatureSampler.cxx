@@ -7,6 +7,7 @@
 #include "DistributedAdaptive.h"
 #include "DistributedFeatures.h"
 #include "DistributedTriangles.h"
+#include "Sampler.h"
 
 #include "CounterRandom.h"
 #include "SurfaceRelaxation.h"
@@ -148,58 +149,7 @@ void GlobalFeatures::PlaceSamples(const TriangleSoup& soup, int rank, double ste
   const FeatureDetection& detection = *this->Detection;
   const TriangleSoup& fs = this->Soup;
   SampleSet all;
-  std::vector<std::uint8_t> endTaken(static_cast<std::size_t>(fs.GetNumberOfPoints()), 0);
-  for (const auto& line : detection.GetPolylines())
-  {
-    std::vector<double> arc(line.size(), 0.0);
-    for (std::size_t k = 1; k < line.size(); ++k)
-    {
-      const double *a = fs.Point(line[k - 1]), *b = fs.Point(line[k]);
-      arc[k] = arc[k - 1] +
-        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-          (a[2] - b[2]) * (a[2] - b[2]));
-    }
-    const double length = arc.back();
-    const std::int64_t segments =
-      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(length / step - 1e-9)));
-    std::size_t seg = 1;
-    for (std::int64_t k = 0; k <= segments; ++k)
-    {
-      const double at = length * static_cast<double>(k) / static_cast<double>(segments);
-      while (seg + 1 < line.size() && arc[seg] < at)
-      {
-        ++seg;
-      }
-      const Index a = line[seg - 1], b = line[seg];
-      const double span = arc[seg] - arc[seg - 1];
-      const double f = span > 0.0 ? Clamp((at - arc[seg - 1]) / span, 0.0, 1.0) : 0.0;
-      if (k == 0 || k == segments)
-      {
-        const Index vertex = (k == 0) ? line.front() : line.back();
-        if (endTaken[vertex])
-        {
-          continue;
-        }
-        endTaken[vertex] = 1;
-      }
-      std::int64_t t = detection.TriangleOfEdge(a, b);
-      if (t < 0)
-      {
-        const Index v = f < 0.5 ? a : b;
-        if (detection.IncidentBegin(v) == detection.IncidentBegin(v + 1))
-        {
-          continue;
-        }
-        t = detection.IncidentTriangles()[detection.IncidentBegin(v)];
-      }
-      double x[3], w[3] = { 0.0, 0.0, 0.0 };
-      for (int c = 0; c < 3; ++c)
-      {
-        x[c] = (1.0 - f) * fs.Point(a)[c] + f * fs.Point(b)[c];
-      }
-      all.Append(x, t, w);
-    }
-  }
+  PlaceFeatureSamples(fs, detection, step, all);
   const std::int64_t n = all.GetNumberOfSamples();
   const std::int64_t keep = std::min(n, target);
   *total = keep;

@@ -127,8 +127,9 @@ std::int64_t EdgeSampleWeights(const TriangleSoup& soup, const FeatureDetection&
   return t;
 }
 
+} // namespace
+
 //------------------------------------------------------------------------------
-// Fixed samples along every polyline at <= step, polyline ends (shared vertices) once.
 void PlaceFeatureSamples(const TriangleSoup& soup, const FeatureDetection& detection,
   double step, SampleSet& samples)
 {
@@ -182,6 +183,8 @@ void PlaceFeatureSamples(const TriangleSoup& soup, const FeatureDetection& detec
   }
 }
 
+namespace
+{
 //------------------------------------------------------------------------------
 // Keeps exactly `count` samples, those at evenly spaced positions of their order (along
 // the polylines, so every crease keeps its share).

@@ -93,6 +93,16 @@ public:
   bool Run(const SamplingInput& input, const Execution& execution, SamplingResult& result) override;
 };
 
+class FeatureDetection;
+
+/// FeatureAwareSampler's fixed samples, appended to `samples`: along every polyline of
+/// `detection` (whose points are `soup`'s) at equal steps no longer than `step`, the
+/// polyline ends (vertices shared by polylines) once; each on the triangle of its edge
+/// (else one incident to its nearer end) with its barycentric weights there. Sequential,
+/// in polyline order.
+void PlaceFeatureSamples(const TriangleSoup& soup, const FeatureDetection& detection,
+  double step, SampleSet& samples);
+
 class FarthestPointSampler : public Sampler
 {
 public:
