@@ -99,36 +99,8 @@ struct AdaptiveRounds
   // Keeps the `cap` heaviest of all ranks' peaks.
   bool Heaviest(std::vector<std::int64_t>& peaks, std::int64_t cap) const
   {
-    Bytes mine;
-    for (std::int64_t a : peaks)
-    {
-      AppendBytes(mine, this->Weight[a]);
-      AppendBytes(mine, this->P.Halo.GlobalRank[a]);
-    }
-    std::vector<Bytes> all;
-    if (!this->Comm.AllGather(mine, all))
-    {
-      return false;
-    }
-    std::vector<std::pair<double, std::int64_t>> keys;
-    for (const Bytes& b : all)
-    {
-      ByteReader reader(b);
-      while (!reader.AtEnd() && reader.Ok())
-      {
-        const double w = reader.Read<double>();
-        keys.emplace_back(w, reader.Read<std::int64_t>());
-      }
-    }
-    std::nth_element(keys.begin(), keys.begin() + (cap - 1), keys.end(),
-      [](const auto& a, const auto& b) { return a > b; });
-    const auto threshold = keys[static_cast<std::size_t>(cap - 1)];
-    peaks.erase(std::remove_if(peaks.begin(), peaks.end(),
-                  [&](std::int64_t a) {
-                    return std::make_pair(this->Weight[a], this->P.Halo.GlobalRank[a]) < threshold;
-                  }),
-      peaks.end());
-    return true;
+    return KeepHeaviestPeaks(
+      this->Comm, this->Weight.data(), this->P.Halo.GlobalRank.data(), cap, peaks);
   }
 };
 } // namespace

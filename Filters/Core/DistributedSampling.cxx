@@ -407,35 +407,10 @@ bool RemoveSurplus(Communicator& communicator, const SampleHalo& points, std::in
     if (total > cap)
     {
       // Only the `cap` heaviest peaks of all ranks: the threshold from all of them.
-      Bytes mine;
-      for (std::int64_t a : peaks)
-      {
-        AppendBytes(mine, weight[a]);
-        AppendBytes(mine, points.Halo.GlobalRank[a]);
-      }
-      std::vector<Bytes> all;
-      if (!communicator.AllGather(mine, all))
+      if (!KeepHeaviestPeaks(communicator, weight.data(), points.Halo.GlobalRank.data(), cap, peaks))
       {
         return false;
       }
-      std::vector<std::pair<double, std::int64_t>> keys;
-      for (const Bytes& b : all)
-      {
-        ByteReader reader(b);
-        while (!reader.AtEnd() && reader.Ok())
-        {
-          const double w = reader.Read<double>();
-          keys.emplace_back(w, reader.Read<std::int64_t>());
-        }
-      }
-      std::nth_element(keys.begin(), keys.begin() + (cap - 1), keys.end(),
-        [](const auto& a, const auto& b) { return a > b; });
-      const auto threshold = keys[static_cast<std::size_t>(cap - 1)];
-      peaks.erase(std::remove_if(peaks.begin(), peaks.end(),
-                    [&](std::int64_t a) {
-                      return std::make_pair(weight[a], points.Halo.GlobalRank[a]) < threshold;
-                    }),
-        peaks.end());
       total = cap;
     }
     for (std::int64_t a : peaks)
@@ -451,6 +426,40 @@ bool RemoveSurplus(Communicator& communicator, const SampleHalo& points, std::in
   return true;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+bool KeepHeaviestPeaks(Communicator& communicator, const double* weight,
+  const std::int64_t* globalRank, std::int64_t cap, std::vector<std::int64_t>& peaks)
+{
+  Bytes mine;
+  for (std::int64_t a : peaks)
+  {
+    AppendBytes(mine, weight[a]);
+    AppendBytes(mine, globalRank[a]);
+  }
+  std::vector<Bytes> all;
+  if (!communicator.AllGather(mine, all))
+  {
+    return false;
+  }
+  std::vector<std::pair<double, std::int64_t>> keys;
+  for (const Bytes& b : all)
+  {
+    ByteReader reader(b);
+    while (!reader.AtEnd() && reader.Ok())
+    {
+      const double w = reader.Read<double>();
+      keys.emplace_back(w, reader.Read<std::int64_t>());
+    }
+  }
+  std::nth_element(keys.begin(), keys.begin() + (cap - 1), keys.end(),
+    [](const auto& a, const auto& b) { return a > b; });
+  const auto threshold = keys[static_cast<std::size_t>(cap - 1)];
+  peaks.erase(std::remove_if(peaks.begin(), peaks.end(),
+                [&](std::int64_t a) { return std::make_pair(weight[a], globalRank[a]) < threshold; }),
+    peaks.end());
+  return true;
+}
 
 //------------------------------------------------------------------------------
 bool DistributedCountElimination(Communicator& communicator, const SampleHalo& points,

@@ -126,6 +126,12 @@ bool DistributedCountElimination(Communicator& communicator, const SampleHalo& p
   std::int64_t target, double area, std::vector<std::uint8_t>& kept, double* achieved,
   const Execution& execution = Execution());
 
+/// Keeps of this rank's `peaks` (indices into weight and globalRank) those among the `cap`
+/// heaviest peaks of all ranks (by weight, then by global rank; cap >= 1 and at most the
+/// ranks' total). Collective: every rank calls it with the same cap.
+bool KeepHeaviestPeaks(Communicator& communicator, const double* weight,
+  const std::int64_t* globalRank, std::int64_t cap, std::vector<std::int64_t>& peaks);
+
 /// The smallest distance between two of the points of all ranks (xyz: this rank's n, in
 /// one frame on all ranks); HUGE_VAL for fewer than two. Collective.
 bool DistributedSmallestDistance(Communicator& communicator, const double* xyz, std::int64_t n,
