@@ -100,6 +100,33 @@ struct Hole
   double X[3] = { 0.0, 0.0, 0.0 };
 };
 
+// An orthonormal basis (u, v) of the plane of unit normal nf: u = nf x (the axis of nf's
+// smallest component), normalised; v = nf x u. False when nf is zero or not finite.
+bool TangentBasis(const float* nf, double u[3], double v[3])
+{
+  const double n[3] = { nf[0], nf[1], nf[2] };
+  const int axis = std::fabs(n[0]) < std::fabs(n[1])
+    ? (std::fabs(n[0]) < std::fabs(n[2]) ? 0 : 2)
+    : (std::fabs(n[1]) < std::fabs(n[2]) ? 1 : 2);
+  double e1[3] = { 0.0, 0.0, 0.0 };
+  e1[axis] = 1.0;
+  const double c0[3] = { n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2],
+    n[0] * e1[1] - n[1] * e1[0] };
+  const double l = std::sqrt(c0[0] * c0[0] + c0[1] * c0[1] + c0[2] * c0[2]);
+  if (!(l > 0.0))
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    u[c] = c0[c] / l;
+  }
+  v[0] = n[1] * u[2] - n[2] * u[1];
+  v[1] = n[2] * u[0] - n[0] * u[2];
+  v[2] = n[0] * u[1] - n[1] * u[0];
+  return true;
+}
+
 // Step 2's tangent-plane hole of sample `host` at p (unit normal nf) among the 2D
 // offsets of its neighbours.
 Hole LargestEmptyCircle(std::int64_t host, const double* p, const float* nf,
@@ -113,23 +140,11 @@ Hole LargestEmptyCircle(std::int64_t host, const double* p, const float* nf,
     angle[k] = { std::atan2(q[k].second, q[k].first), k };
   }
   std::sort(angle.begin(), angle.end());
-  const double n[3] = { nf[0], nf[1], nf[2] };
-  // The tangent basis below must be the one the offsets were taken in.
-  const int axis = std::fabs(n[0]) < std::fabs(n[1])
-    ? (std::fabs(n[0]) < std::fabs(n[2]) ? 0 : 2)
-    : (std::fabs(n[1]) < std::fabs(n[2]) ? 1 : 2);
-  double e1[3] = { 0.0, 0.0, 0.0 };
-  e1[axis] = 1.0;
-  const double c0[3] = { n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2],
-    n[0] * e1[1] - n[1] * e1[0] };
-  const double l = std::sqrt(c0[0] * c0[0] + c0[1] * c0[1] + c0[2] * c0[2]);
-  if (!(l > 0.0) || q.size() < 2)
+  double u[3], v[3]; // the basis the offsets were taken in (TangentOffsets)
+  if (!TangentBasis(nf, u, v) || q.size() < 2)
   {
     return best;
   }
-  const double u[3] = { c0[0] / l, c0[1] / l, c0[2] / l };
-  const double v[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
-    n[0] * u[1] - n[1] * u[0] };
   for (std::size_t k = 0; k < angle.size(); ++k)
   {
     const auto& a = q[angle[k].second];
@@ -174,23 +189,12 @@ Hole LargestEmptyCircle(std::int64_t host, const double* p, const float* nf,
 void TangentOffsets(const double* p, const float* nf, const double* others,
   const PointGrid::Index* ids, int count, std::vector<std::pair<double, double>>& q)
 {
-  const double n[3] = { nf[0], nf[1], nf[2] };
-  const int axis = std::fabs(n[0]) < std::fabs(n[1])
-    ? (std::fabs(n[0]) < std::fabs(n[2]) ? 0 : 2)
-    : (std::fabs(n[1]) < std::fabs(n[2]) ? 1 : 2);
-  double e1[3] = { 0.0, 0.0, 0.0 };
-  e1[axis] = 1.0;
-  const double c0[3] = { n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2],
-    n[0] * e1[1] - n[1] * e1[0] };
-  const double l = std::sqrt(c0[0] * c0[0] + c0[1] * c0[1] + c0[2] * c0[2]);
   q.clear();
-  if (!(l > 0.0))
+  double u[3], v[3];
+  if (!TangentBasis(nf, u, v))
   {
     return;
   }
-  const double u[3] = { c0[0] / l, c0[1] / l, c0[2] / l };
-  const double v[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
-    n[0] * u[1] - n[1] * u[0] };
   for (int k = 0; k < count; ++k)
   {
     const double* o = others + 3 * static_cast<std::size_t>(ids[k]);
