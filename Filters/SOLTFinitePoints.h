@@ -25,7 +25,9 @@
 #include "Core/LargeAllocator.h"
 #include "Core/SpatialOrder.h"
 
+#include "vtkDataArray.h"
 #include "vtkPoints.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -114,8 +116,43 @@ struct SOLTFinitePoints
     this->Box = nullptr;
   }
 
+  /// Returns XYZ's pages to the system while nothing reads it (same buffer and address;
+  /// its values are lost until RestoreXYZ).
+  void ReleaseXYZ()
+  {
+    solt::ReleasePages(this->XYZ.data(), this->XYZ.size() * sizeof(double));
+    this->XYZReleased = true;
+  }
+
+  /// After ReleaseXYZ: XYZ computed again, as the gather did, from the points it was
+  /// gathered from (the same values). Does nothing otherwise.
+  void RestoreXYZ(vtkPoints* points)
+  {
+    if (!this->XYZReleased)
+    {
+      return;
+    }
+    this->XYZReleased = false;
+    vtkDataArray* in = points->GetData();
+    double* xyz = this->XYZ.data();
+    const vtkIdType* original = this->Original.data();
+    const double* center = this->Center;
+    vtkSMPTools::For(0, this->GetNumberOfPoints(), [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        double x[3];
+        in->GetTuple(original[i], x); // as the gather read it, then the same shift
+        for (int c = 0; c < 3; ++c)
+        {
+          xyz[3 * i + c] = x[c] - center[c];
+        }
+      }
+    });
+  }
+
 private:
   const double* Box = nullptr; // the spatial order's box, during GatherInSpatialOrder
+  bool XYZReleased = false;
 
   // Original: the finite input ids in spatial order (execution given) or in input order;
   // XYZ: their raw coordinates in that order.

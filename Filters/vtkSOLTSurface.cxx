@@ -79,49 +79,6 @@ struct StageTimes
 };
 
 //------------------------------------------------------------------------------
-// The compact points (XYZ of a SOLTFinitePoints) while the merge runs: nothing reads them
-// then, and the fans' planes, the outlier detection and the grid hold their address, so
-// their pages go back to the system (about 24 bytes per point off the merge's peak) and
-// the same values are computed again from the input points after it.
-struct SOLTMergeTimePoints
-{
-  vtkPoints* Input;
-  SOLTFinitePoints* Finite;
-  bool Released = false;
-
-  void Release()
-  {
-    solt::LargeVector<double>& xyz = this->Finite->XYZ;
-    solt::ReleasePages(xyz.data(), xyz.size() * sizeof(double));
-    this->Released = true;
-  }
-
-  void Restore()
-  {
-    if (!this->Released)
-    {
-      return;
-    }
-    this->Released = false;
-    vtkDataArray* in = this->Input->GetData();
-    double* xyz = this->Finite->XYZ.data();
-    const vtkIdType* original = this->Finite->Original.data();
-    const double* center = this->Finite->Center;
-    vtkSMPTools::For(0, this->Finite->GetNumberOfPoints(), [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        double x[3];
-        in->GetTuple(original[i], x); // as SOLTFinitePoints read it, then the same shift
-        for (int c = 0; c < 3; ++c)
-        {
-          xyz[3 * i + c] = x[c] - center[c];
-        }
-      }
-    });
-  }
-};
-
-//------------------------------------------------------------------------------
 // How RunLocalTriangulation runs the optional stages.
 struct StageOptions
 {
@@ -133,7 +90,11 @@ struct StageOptions
   SOLTNeighborQuery* Query;     // Search's grid, suspended but for the searches
   solt::Index* Components = nullptr; // optional: the fan graph's components (orientation)
   std::int64_t CloudSize = 0;        // a distributed run's whole cloud (0: these points)
-  SOLTMergeTimePoints* Points = nullptr; // optional: the compact points, unread by the merge
+  // Optional: the compact points, whose pages go back to the system while the merge runs
+  // (nothing reads them then: about 24 bytes per point off its peak), and the input points
+  // they are computed again from after it.
+  SOLTFinitePoints* Finite = nullptr;
+  vtkPoints* Input = nullptr;
 };
 
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
@@ -171,9 +132,9 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   {
     lt.ReleaseFanBuffers();
     lt.CompactNeighborRows(); // the merge's peak: only the rings are read from here on
-    if (stages.Points)
+    if (stages.Finite)
     {
-      stages.Points->Release();
+      stages.Finite->ReleaseXYZ();
     }
   }
   ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
@@ -192,9 +153,9 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   {
     lt.ReleaseProposals();
   }
-  if (stages.Points)
+  if (stages.Finite)
   {
-    stages.Points->Restore();
+    stages.Finite->RestoreXYZ(stages.Input);
   }
   *times.Merge = clock.Seconds();
   if (ok && stages.RemoveOutliers)
@@ -619,10 +580,9 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   const StageTimes times{ &this->TangentPlaneTime, &this->OutlierTime, &this->FanTime,
     &this->MergeTime, &this->OrientationTime };
   std::vector<solt::Index> components(context && context->Components ? n : 0, -1);
-  SOLTMergeTimePoints mergeTimePoints{ input->GetPoints(), &finite };
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
     this->Denoise ? 0.32 : 0.3, search, &query, components.empty() ? nullptr : components.data(),
-    context ? context->CloudSize : 0, &mergeTimePoints };
+    context ? context->CloudSize : 0, &finite, input->GetPoints() };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   if (ok && !components.empty())
   {
