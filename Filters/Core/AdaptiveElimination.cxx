@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "AdaptiveElimination.h"
 
+#include "CountRadiusSearch.h"
 #include "GridShells.h"
 #include "WeightedElimination.h"
 
@@ -115,12 +116,13 @@ struct AdaptiveElimination::Cells
 //------------------------------------------------------------------------------
 AdaptiveElimination::AdaptiveElimination(
   const double* points, Index numFixed, Index numCandidates, const double* sigma,
-  SampleElimination::ParallelFor parallelFor)
+  SampleElimination::ParallelFor parallelFor, double listFactor)
   : Points(points)
   , F(numFixed)
   , M(numCandidates)
   , Sigma(sigma)
   , For(SampleElimination::OrSequential(std::move(parallelFor)))
+  , ListFactor(std::isnan(listFactor) ? 1.0 : std::max(0.5, std::min(1.0, listFactor)))
   , List(static_cast<std::size_t>(numCandidates), nullptr)
   , ListSize(static_cast<std::size_t>(numCandidates), 0)
 {
@@ -156,12 +158,10 @@ AdaptiveElimination::AdaptiveElimination(
     }
   }
   this->Rank.assign(numCandidates, 0);
-  this->LocalSigma.resize(numCandidates);
   this->For(numCandidates, [&](Index b, Index e) {
     for (Index l = b; l < e; ++l)
     {
       this->Rank[this->Order[l]] = l;
-      this->LocalSigma[l] = sigma[numFixed + this->Order[l]];
     }
   });
   if (this->Sorted)
@@ -293,12 +293,12 @@ void AdaptiveElimination::BuildFromCells(Index begin, Index end, LargeVector<Pai
     ReserveFromFirst(block, l - begin, end - begin);
     const std::int32_t s = g.Slot[l];
     const double* x = &g.XYZ[3 * static_cast<std::size_t>(s)];
-    const double si = g.Sigma[s], r2 = si * si;
+    const double si = g.Sigma[s], ri = this->ListFactor * si, r2 = ri * ri;
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
-      lo[a] = g.CellOf(x[a] - si, a);
-      hi[a] = g.CellOf(x[a] + si, a);
+      lo[a] = g.CellOf(x[a] - ri, a);
+      hi[a] = g.CellOf(x[a] + ri, a);
     }
     writer.Begin();
     for (int cz = lo[2]; cz <= hi[2]; ++cz)
@@ -328,10 +328,10 @@ void AdaptiveElimination::BuildFromCells(Index begin, Index end, LargeVector<Pai
           const double dd = dx * dx + dy * dy + dz * dz;
           if (dd <= r2 && t != s)
           {
-            const double d = std::sqrt(dd);
-            if (d < std::min(si, g.Sigma[t]))
+            const double d = std::sqrt(dd), sij = std::min(si, g.Sigma[t]);
+            if (d < this->ListFactor * sij)
             {
-              writer.Add(g.Key[t], d);
+              writer.Add(g.Key[t], d / sij);
             }
           }
         }
@@ -352,39 +352,315 @@ void AdaptiveElimination::BuildFromGrid(Index begin, Index end, LargeVector<Pair
     ReserveFromFirst(block, l - begin, end - begin);
     const Index i = this->F + this->Order[l];
     const double si = this->Sigma[i];
-    this->Grid->CollectWithinRadius(i, si, scratch);
+    this->Grid->CollectWithinRadius(i, this->ListFactor * si, scratch);
     writer.Begin();
     for (const auto& q : scratch)
     {
       const double d = std::sqrt(q.first);
       const Index j = q.second;
-      if (d < std::min(si, this->Sigma[j]))
+      const double sij = std::min(si, this->Sigma[j]);
+      if (d < this->ListFactor * sij)
       {
-        writer.Add(j < this->F ? j : this->F + this->Rank[j - this->F], d);
+        writer.Add(j < this->F ? j : this->F + this->Rank[j - this->F], d / sij);
       }
     }
     this->ListSize[l] = writer.End();
   }
 }
 
+namespace
+{
+//------------------------------------------------------------------------------
+// One distance pass at relative distance alpha over the lists (neighbour, d / sigma_ij):
+// SampleElimination's min-degree greedy in synchronous rounds for the conflict rule
+// d_ij < alpha sigma_ij. In a round, every undecided candidate that goes before all its
+// undecided conflicting neighbours in the order "fewer undecided conflicts, then smaller
+// closeness weight sum (1 - q_ij / alpha)^8 (fixed at the start), then smaller index" is
+// kept, its undecided conflicting neighbours are removed, and the others' conflict counts
+// drop. Each step reads only what the previous one wrote: the same set on any threads.
+struct VaryingRadiusPass
+{
+  using Index = std::int32_t;
+  using Pair = std::pair<Index, float>;
+  const Pair* const* List;
+  const std::int32_t* Size;
+  Index F, M;
+  const SampleElimination::ParallelFor& For;
+  float Alpha = 0.0f;
+  LargeVector<std::int32_t> Degree, DecidedIn; // DecidedIn: round kept (< 0: removed in)
+  LargeVector<float> Weight;
+  LargeVector<std::uint8_t> State; // 0 undecided, 1 kept, 2 removed or not in the set
+
+  bool Before(Index a, Index b) const
+  {
+    if (this->Degree[a] != this->Degree[b])
+    {
+      return this->Degree[a] < this->Degree[b];
+    }
+    if (this->Weight[a] != this->Weight[b])
+    {
+      return this->Weight[a] < this->Weight[b];
+    }
+    return a < b;
+  }
+
+  // The undecided candidates: those flagged in `in` and not within alpha of a fixed sample
+  // (the fixed samples come first in a list); their conflicts among themselves.
+  LargeVector<Index> Start(const LargeVector<std::uint8_t>& in)
+  {
+    this->Degree.assign(this->M, 0);
+    this->DecidedIn.assign(this->M, 0);
+    this->Weight.assign(this->M, 0.0f);
+    this->State.assign(this->M, 2);
+    this->For(this->M, [&](Index b, Index e) {
+      for (Index c = b; c < e; ++c)
+      {
+        bool free = in[c] != 0;
+        for (std::int32_t q = 0; free && q < this->Size[c] && this->List[c][q].first < this->F; ++q)
+        {
+          free = !(this->List[c][q].second < this->Alpha);
+        }
+        this->State[c] = free ? 0 : 2;
+      }
+    });
+    this->For(this->M, [&](Index b, Index e) {
+      for (Index c = b; c < e; ++c)
+      {
+        if (this->State[c] != 0)
+        {
+          continue;
+        }
+        for (std::int32_t q = 0; q < this->Size[c]; ++q)
+        {
+          const Pair& nb = this->List[c][q];
+          if (nb.first >= this->F && nb.second < this->Alpha && this->State[nb.first - this->F] == 0)
+          {
+            ++this->Degree[c];
+            const double w = WeightedElimination::Pow8(1.0 - nb.second / this->Alpha);
+            this->Weight[c] += static_cast<float>(w);
+          }
+        }
+      }
+    });
+    LargeVector<Index> undecided;
+    for (Index c = 0; c < this->M; ++c)
+    {
+      if (this->State[c] == 0)
+      {
+        undecided.push_back(c);
+      }
+    }
+    return undecided;
+  }
+
+  // Calls f(a, j) for a's conflicting candidate neighbours j (local ids) while it returns true.
+  template <typename Visit>
+  void Conflicts(Index a, const Visit& f) const
+  {
+    for (std::int32_t q = 0; q < this->Size[a]; ++q)
+    {
+      const Pair& nb = this->List[a][q];
+      if (nb.first >= this->F && nb.second < this->Alpha && !f(nb.first - this->F))
+      {
+        return;
+      }
+    }
+  }
+
+  void Round(LargeVector<Index>& undecided, std::int32_t round)
+  {
+    const Index nu = static_cast<Index>(undecided.size());
+    LargeVector<std::uint8_t> flag(nu, 0);
+    // 1. Kept: the undecided that go before all their undecided conflicting neighbours.
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        bool first = true;
+        this->Conflicts(a, [&](Index j) {
+          first = this->State[j] != 0 || this->Before(a, j);
+          return first;
+        });
+        flag[t] = first;
+      }
+    });
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        if (flag[t])
+        {
+          this->State[undecided[t]] = 1;
+          this->DecidedIn[undecided[t]] = round;
+        }
+      }
+    });
+    // 2. Their undecided conflicting neighbours are removed.
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        bool removed = false;
+        if (this->State[a] == 0)
+        {
+          this->Conflicts(a, [&](Index j) {
+            removed = this->State[j] == 1 && this->DecidedIn[j] == round;
+            return !removed;
+          });
+        }
+        flag[t] = removed;
+      }
+    });
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        if (flag[t])
+        {
+          this->State[undecided[t]] = 2;
+          this->DecidedIn[undecided[t]] = -round;
+        }
+      }
+    });
+    // 3. The rest lose their conflicts with the candidates removed in this round.
+    this->For(nu, [&](Index b, Index e) {
+      for (Index t = b; t < e; ++t)
+      {
+        const Index a = undecided[t];
+        if (this->State[a] != 0)
+        {
+          continue;
+        }
+        std::int32_t lost = 0;
+        this->Conflicts(a, [&](Index j) {
+          lost += this->DecidedIn[j] == -round;
+          return true;
+        });
+        this->Degree[a] -= lost;
+      }
+    });
+    Index w = 0;
+    for (Index t = 0; t < nu; ++t)
+    {
+      if (this->State[undecided[t]] == 0)
+      {
+        undecided[w++] = undecided[t];
+      }
+    }
+    undecided.resize(w);
+  }
+
+  // The pass at alpha: kept[c] = 1 for the kept candidates; returns their number.
+  Index Run(float alpha, const LargeVector<std::uint8_t>& in, LargeVector<std::uint8_t>& kept)
+  {
+    this->Alpha = alpha;
+    LargeVector<Index> undecided = this->Start(in);
+    for (std::int32_t round = 1; !undecided.empty(); ++round)
+    {
+      this->Round(undecided, round);
+    }
+    kept.assign(this->M, 0);
+    Index count = 0;
+    for (Index c = 0; c < this->M; ++c)
+    {
+      kept[c] = this->State[c] == 1;
+      count += kept[c];
+    }
+    return count;
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+double AdaptiveElimination::ListFactorFor(double factor, double exclusion)
+{
+  return std::max(exclusion, std::min(1.0, 1.1 * SampleElimination::ExpectedRelativeDistance(factor)));
+}
+
+//------------------------------------------------------------------------------
+bool AdaptiveElimination::DistancePasses(Index target, LargeVector<std::uint8_t>& alive)
+{
+  const Index available = static_cast<Index>(std::count(alive.begin(), alive.end(), 1));
+  if (available <= target || target <= 0)
+  {
+    return true;
+  }
+  VaryingRadiusPass pass{ this->List.data(), this->ListSize.data(), this->F, this->M, this->For };
+  int done = 0; // passes run, for the progress share
+  // The largest alpha tried whose pass keeps at least target, stopping early once a pass
+  // keeps at most tolerance x target (SampleElimination::SearchDistance's steps).
+  auto search = [&](const LargeVector<std::uint8_t>& in, double alpha, double tolerance,
+                  LargeVector<std::uint8_t>& best, Index& bestCount) {
+    double bestAlpha = 0.0;
+    bestCount = 0;
+    CountRadiusSearch step{ this->ListFactor };
+    LargeVector<std::uint8_t> kept;
+    alpha = std::min(alpha, this->ListFactor);
+    for (int k = 0; k < 8; ++k)
+    {
+      const Index count = pass.Run(static_cast<float>(alpha), in, kept);
+      ++done;
+      if (this->Progress && !this->Progress(0.25 * done / (done + 4.0)))
+      {
+        return -1.0;
+      }
+      if (count >= target && alpha > bestAlpha)
+      {
+        bestAlpha = alpha;
+        best.swap(kept);
+        bestCount = count;
+        if (count <= tolerance * target || alpha >= this->ListFactor)
+        {
+          break;
+        }
+      }
+      if (count <= 0)
+      {
+        alpha *= 0.5;
+        continue;
+      }
+      alpha = step.Next(alpha, static_cast<double>(count), static_cast<double>(target));
+    }
+    return bestAlpha;
+  };
+  // 1. Over all the candidates left by the exclusion, aimed a little low (a surplus of a
+  // few percent).
+  const double factor = static_cast<double>(available) / target;
+  const double guess = std::max(0.3, 0.99 * SampleElimination::ExpectedRelativeDistance(factor));
+  LargeVector<std::uint8_t> first, second;
+  Index firstCount = 0, secondCount = 0;
+  const double a1 = search(alive, guess, 1.07, first, firstCount);
+  if (a1 < 0.0)
+  {
+    return false;
+  }
+  if (a1 == 0.0)
+  {
+    return true; // no pass kept the target: the weighted elimination removes it all
+  }
+  // 2. Among those, on to the largest alpha that still keeps the target (cheap passes: a
+  // few conflicts each), then the weighted elimination of at most about 1%.
+  const double start = a1 * std::sqrt(static_cast<double>(firstCount) / (1.005 * target));
+  const double a2 = firstCount <= 1.01 * target ? 0.0 : search(first, std::max(a1, start), 1.01, second, secondCount);
+  if (a2 < 0.0)
+  {
+    return false;
+  }
+  alive.swap(a2 > a1 ? second : first);
+  return true;
+}
+
 //------------------------------------------------------------------------------
 std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
   Index target, double exclusion)
 {
-  // In local (cell-order) ids. alive: candidates still in the set.
-  auto sigmaOf = [this](Index j) {
-    return j < this->F ? this->Sigma[j] : this->LocalSigma[j - this->F];
-  };
+  // In local (cell-order) ids. alive: candidates still in the set. The fixed samples come
+  // first in a list (ids < F); the lists hold relative distances d / sigma_ij.
   LargeVector<std::uint8_t> alive(this->M, 1);
   this->For(this->M, [&](Index b, Index e) {
     for (Index c = b; c < e; ++c)
     {
-      // The fixed samples come first in a list (ids < F).
-      const double si = this->LocalSigma[c];
       for (std::int32_t q = 0; q < this->ListSize[c] && this->List[c][q].first < this->F; ++q)
       {
-        const Pair& nb = this->List[c][q];
-        if (nb.second < exclusion * std::min(si, this->Sigma[nb.first]))
+        if (this->List[c][q].second < exclusion)
         {
           alive[c] = 0;
           break;
@@ -392,7 +668,13 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
       }
     }
   });
-  // Pair radius min(sigma_c, sigma_j), the fixed samples weigh, rounds then the heap.
+  target = std::max<Index>(0, target);
+  if (this->Passes && !this->DistancePasses(target, alive))
+  {
+    return {};
+  }
+  // Pair radius sigma_ij (1 in the lists' relative distances), the fixed samples weigh,
+  // rounds then the heap; Yuksel's clamp from the share of the candidates kept.
   struct Lists
   {
     const Pair* const* List;
@@ -401,15 +683,19 @@ std::vector<AdaptiveElimination::Index> AdaptiveElimination::Eliminate(
     Index Id(Index c, std::int32_t k) const { return this->List[c][k].first; }
     float Distance(Index c, std::int32_t k) const { return this->List[c][k].second; }
   };
-  const double ratio =
-    this->M > 0 ? static_cast<double>(std::max<Index>(0, target)) / this->M : 1.0;
-  const double clampFactor = WeightedElimination::ClampOfPairRadius(ratio);
-  const auto scale = [&](Index c, Index j) {
-    const double sij = std::min(this->LocalSigma[c], sigmaOf(j));
-    return std::make_pair(sij, clampFactor * sij);
+  const Index entering = static_cast<Index>(std::count(alive.begin(), alive.end(), 1));
+  const double ratio = entering > 0 ? static_cast<double>(target) / entering : 1.0;
+  const auto scale = [clamp = WeightedElimination::ClampOfPairRadius(ratio)](Index, Index) {
+    return std::make_pair(1.0, clamp);
   };
+  const double passShare = this->Passes ? 0.25 : 0.0;
+  std::function<bool(double)> progress;
+  if (this->Progress)
+  {
+    progress = [this, passShare](double f) { return this->Progress(passShare + (1.0 - passShare) * f); };
+  }
   if (!WeightedElimination::Eliminate(Lists{ this->List.data(), this->ListSize.data() }, this->F,
-        this->M, alive, target, scale, this->For, true, this->Progress))
+        this->M, alive, target, scale, this->For, true, progress))
   {
     return {};
   }
@@ -437,12 +723,11 @@ double AdaptiveElimination::MinimumDistance() const
     return this->Points +
       3 * static_cast<std::size_t>(j < this->F ? j : this->F + this->Order[j - this->F]);
   };
-  // The listed pairs of the candidates left: the smallest float distance first, the exact
-  // double distance of those at or below it (rounding to float keeps the order).
+  // The listed pairs of the candidates left (relative distances in the lists: every such
+  // pair's exact double distance).
   std::mutex mutex;
   double best = std::numeric_limits<double>::infinity();
   this->For(this->M, [&](Index b, Index e) {
-    float smallest = std::numeric_limits<float>::infinity();
     double exact = std::numeric_limits<double>::infinity();
     for (Index c = b; c < e; ++c)
     {
@@ -454,12 +739,10 @@ double AdaptiveElimination::MinimumDistance() const
       for (std::int32_t q = 0; q < this->ListSize[c]; ++q)
       {
         const Index j = this->List[c][q].first;
-        const float d = this->List[c][q].second;
-        if (d > smallest || (j >= this->F && !this->Left[j - this->F]))
+        if (j >= this->F && !this->Left[j - this->F])
         {
           continue;
         }
-        smallest = d;
         const double* y = at(j);
         const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
         exact = std::min(exact, std::sqrt(dx * dx + dy * dy + dz * dz));
@@ -488,6 +771,6 @@ double AdaptiveElimination::MinimumDistance() const
     fixedBest = *std::min_element(nearest.begin(), nearest.end());
   }
   const double found = std::min(best, fixedBest);
-  return found < this->SmallestSigma ? found : -1.0;
+  return found < this->ListFactor * this->SmallestSigma ? found : -1.0;
 }
 } // namespace solt

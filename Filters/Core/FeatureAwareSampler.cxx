@@ -369,12 +369,16 @@ bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   result.CandidateSeconds = clock.Seconds();
   clock.Restart();
   using Index = AdaptiveElimination::Index;
+  // Lists to 10% beyond the distance passes' expected reach (the pair weights beyond it,
+  // below (1 - 0.78)^8 = 5e-6 at 4 candidates per point, are left out).
+  const double perPoint = static_cast<double>(mk) / std::max<std::int64_t>(1, p.Target - numFixed);
   AdaptiveElimination elimination(all.data(), numFixed, mk, sigma.data(),
     [&execution](Index count, const std::function<void(int, int)>& f) {
       execution.For(0, count, [&f](std::int64_t b, std::int64_t e) {
         f(static_cast<int>(b), static_cast<int>(e));
       });
-    });
+    },
+    AdaptiveElimination::ListFactorFor(perPoint, FeatureExclusion));
   elimination.SetProgress([&execution](double f) {
     if (execution.Aborted())
     {
