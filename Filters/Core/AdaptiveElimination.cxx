@@ -645,6 +645,7 @@ bool AdaptiveElimination::DistancePasses(Index target, LargeVector<std::uint8_t>
     return false;
   }
   alive.swap(a2 > a1 ? second : first);
+  this->PassDistance = std::max(a1, a2);
   return true;
 }
 

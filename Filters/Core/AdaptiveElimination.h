@@ -87,6 +87,12 @@ public:
   std::vector<Index> Eliminate(Index target, double exclusion);
   void SetProgress(std::function<bool(double)> progress) { this->Progress = std::move(progress); }
 
+  /// After Eliminate: the alpha of the distance pass whose set the weighted elimination
+  /// reduced (no two kept candidates, and no kept candidate and fixed sample, are closer
+  /// than alpha sigma_ij, up to float rounding of the relative distances), 0 when no pass
+  /// ran or none kept the target.
+  double GetPassDistance() const { return this->PassDistance; }
+
   /// After Eliminate: the smallest distance between two of the samples left (the fixed
   /// ones and the kept candidates), exact (the double distance of their coordinates, as a
   /// search of the result would find it), or -1 when the lists cannot prove it. A pair
@@ -104,6 +110,7 @@ private:
   std::function<bool(double)> Progress;
   double ListFactor = 1.0;
   bool Passes = true;
+  double PassDistance = 0.0;
   // The passes' search for alpha (step 2), on the candidates flagged in `alive`, which
   // receives the chosen pass's set. False: aborted.
   bool DistancePasses(Index target, LargeVector<std::uint8_t>& alive);

@@ -8,9 +8,13 @@
  * (DistributedSampling.h) whose list radius is at least the largest spacing sigma of all
  * ranks, so that every pair within sigma_ij = min(sigma_i, sigma_j) is in the lists, on
  * both sides of a border. As AdaptiveElimination: (1) a candidate closer than
- * `exclusion` x sigma_ij to a fixed sample goes; (2) Yuksel's weights with pair radius
- * sigma_ij and the clamp ClampOfPairRadius(target / candidates) x sigma_ij, the fixed
- * samples weighing but never removed; the surplus goes in synchronous rounds: among the
+ * `exclusion` x sigma_ij to a fixed sample goes; (2) distance passes at alpha (conflict
+ * d_ij < alpha sigma_ij, DistributedDistanceElimination's rounds, ties to the smaller
+ * global id, the fixed samples kept from the start), alpha searched over the count of all
+ * ranks to keep between the target and 7% more, then 1% more among those; (3) Yuksel's
+ * weights with pair radius sigma_ij and the clamp ClampOfPairRadius(target / candidates
+ * left) x sigma_ij, the fixed samples weighing but never removed; the surplus goes in
+ * synchronous rounds: among the
  * live candidates heavier than every live candidate within sigma_ij (ties to the larger
  * global id), the heaviest of all ranks (at most a quarter of the surplus left, a global
  * selection) are removed together and the weights recomputed, until exactly `target`

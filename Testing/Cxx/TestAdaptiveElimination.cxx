@@ -86,20 +86,35 @@ void TwoThreads(Index n, const std::function<void(Index, Index)>& f)
   other.join();
 }
 
-std::vector<Index> Run(
-  const Problem& p, Index target, const ParallelFor& parallelFor, Index listChunk)
+std::vector<Index> Run(const Problem& p, Index target, const ParallelFor& parallelFor,
+  Index listChunk, double listFactor = 1.0, bool passes = true, double* alpha = nullptr)
 {
-  solt::AdaptiveElimination elimination(p.Points.data(), p.F, p.M, p.Sigma.data(), parallelFor);
+  solt::AdaptiveElimination elimination(
+    p.Points.data(), p.F, p.M, p.Sigma.data(), parallelFor, listFactor);
+  elimination.SetDistancePasses(passes);
   for (Index b = (p.M - 1) / listChunk * listChunk; b >= 0; b -= listChunk)
   {
     elimination.BuildNeighbors(b, std::min(p.M, b + listChunk));
   }
-  return elimination.Eliminate(target, 0.75);
+  auto kept = elimination.Eliminate(target, 0.75);
+  if (alpha)
+  {
+    *alpha = elimination.GetPassDistance();
+  }
+  return kept;
 }
 
-void ExpectContract(const Problem& p, Index target, const std::vector<Index>& kept)
+struct Spacing
 {
-  ASSERT_EQ(static_cast<Index>(kept.size()), target);
+  double ClosestPair = HUGE_VAL; // of kept candidates, in sigma_ij
+  double Uniformity = 0.0;       // 1 - std / mean of the kept candidates' nearest d / sigma_ij
+};
+
+Spacing ExpectContract(const Problem& p, Index target, const std::vector<Index>& kept)
+{
+  Spacing spacing;
+  std::vector<double> nearest(kept.size(), HUGE_VAL);
+  EXPECT_EQ(static_cast<Index>(kept.size()), target);
   EXPECT_TRUE(std::is_sorted(kept.begin(), kept.end()));
   double closestFixed = HUGE_VAL, closestPair = HUGE_VAL;
   for (std::size_t k = 0; k < kept.size(); ++k)
@@ -110,29 +125,49 @@ void ExpectContract(const Problem& p, Index target, const std::vector<Index>& ke
     {
       const double d = Distance(p.Candidate(c), &p.Points[3 * static_cast<std::size_t>(f)]);
       closestFixed = std::min(closestFixed, d / std::min(sc, p.Sigma[f]));
+      nearest[k] = std::min(nearest[k], d / std::min(sc, p.Sigma[f]));
     }
-    for (std::size_t l = k + 1; l < kept.size(); ++l)
+    for (std::size_t l = 0; l < kept.size(); ++l)
     {
       const Index o = kept[l];
-      const double d = Distance(p.Candidate(c), p.Candidate(o));
-      closestPair = std::min(closestPair, d / std::min(sc, p.Sigma[p.F + o]));
+      const double q = Distance(p.Candidate(c), p.Candidate(o)) / std::min(sc, p.Sigma[p.F + o]);
+      if (l != k)
+      {
+        nearest[k] = std::min(nearest[k], q);
+      }
+      if (l > k)
+      {
+        closestPair = std::min(closestPair, q);
+      }
     }
   }
   EXPECT_GE(closestFixed, 0.75);
   EXPECT_GT(closestPair, 0.35);
+  double sum = 0.0, sum2 = 0.0;
+  for (const double d : nearest)
+  {
+    sum += d;
+    sum2 += d * d;
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(nearest.size()));
+  const double mean = sum / n;
+  spacing.ClosestPair = closestPair;
+  spacing.Uniformity = 1.0 - std::sqrt(std::max(0.0, sum2 / n - mean * mean)) / mean;
   std::cout << "closest kept candidate to a fixed sample " << closestFixed
-            << " sigma, closest kept pair " << closestPair << " sigma\n";
+            << " sigma, closest kept pair " << closestPair << " sigma, uniformity "
+            << spacing.Uniformity << "\n";
+  return spacing;
 }
 
-void ExpectSameForAnySplit(bool outlier)
+void ExpectSameForAnySplit(bool outlier, double listFactor = 1.0, bool passes = true)
 {
   const Problem p(12000, outlier);
   const Index target = 1500;
-  const auto reference = Run(p, target, {}, p.M);
+  const auto reference = Run(p, target, {}, p.M, listFactor, passes);
   ExpectContract(p, target, reference);
-  EXPECT_EQ(Run(p, target, Reversed(13), 997), reference);
-  EXPECT_EQ(Run(p, target, Reversed(1000), 1), reference);
-  EXPECT_EQ(Run(p, target, TwoThreads, 5000), reference);
+  EXPECT_EQ(Run(p, target, Reversed(13), 997, listFactor, passes), reference);
+  EXPECT_EQ(Run(p, target, Reversed(1000), 1, listFactor, passes), reference);
+  EXPECT_EQ(Run(p, target, TwoThreads, 5000, listFactor, passes), reference);
 }
 // The smallest distance between two of the fixed samples and the kept candidates, by
 // brute force, against MinimumDistance (which must prove it here: -1 fails).
@@ -173,11 +208,43 @@ TEST(AdaptiveElimination, UnbalancedCellsGoThroughTheTreeWithTheSameContract)
   ExpectSameForAnySplit(true);
 }
 
+TEST(AdaptiveElimination, SameForAnySplitWithShortListsAndWithoutPasses)
+{
+  // The resampler's lists (ListFactorFor 8 candidates per point, 0.79 sigma_ij), on the
+  // cells and on the tree; and the weighted elimination alone.
+  const double listFactor = solt::AdaptiveElimination::ListFactorFor(8.0, 0.75);
+  EXPECT_NEAR(listFactor, 1.1 * (0.800 - 0.348 / 8.0), 1e-12);
+  ExpectSameForAnySplit(false, listFactor);
+  ExpectSameForAnySplit(true, listFactor);
+  ExpectSameForAnySplit(false, 1.0, false);
+}
+
+TEST(AdaptiveElimination, DistancePassesRaiseTheClosestPairAndTheUniformity)
+{
+  // A pass keeps no pair closer than its alpha and the weighted elimination after it only
+  // removes: the closest pair of the result is at least that, where the weighted
+  // elimination of the whole surplus leaves closer pairs and a less even spacing.
+  const Problem p(12000, false);
+  const Index target = 1500;
+  const double listFactor = solt::AdaptiveElimination::ListFactorFor(8.0, 0.75);
+  double alpha = 0.0, none = -1.0;
+  const Spacing with =
+    ExpectContract(p, target, ::Run(p, target, TwoThreads, 4000, listFactor, true, &alpha));
+  const Spacing without =
+    ExpectContract(p, target, ::Run(p, target, TwoThreads, 4000, 1.0, false, &none));
+  std::cout << "pass distance " << alpha << " sigma\n";
+  EXPECT_GT(alpha, 0.5);
+  EXPECT_EQ(none, 0.0);
+  EXPECT_GE(with.ClosestPair, alpha * (1.0 - 1e-6));
+  EXPECT_GT(with.ClosestPair, without.ClosestPair);
+  EXPECT_GT(with.Uniformity, without.Uniformity);
+}
+
 TEST(AdaptiveElimination, MinimumDistanceIsTheExactSmallestPairDistance)
 {
-  // The closest pair is two kept candidates (0.0093): with fixed samples 0.01 apart and
-  // 0.03 apart (beyond every sigma: only the lists can prove it); with fixed samples
-  // 0.005 apart it is two of those (their own grid proves it).
+  // With fixed samples 0.03 apart the closest pair is two kept candidates (0.0117: only
+  // the lists can prove it); with fixed samples 0.01 and 0.005 apart it is two of those
+  // (their own grid proves it).
   ExpectExactMinimumDistance(Problem(12000, false), 1500);
   ExpectExactMinimumDistance(Problem(12000, false, 0.03), 1500);
   ExpectExactMinimumDistance(Problem(12000, false, 0.005), 1500);
