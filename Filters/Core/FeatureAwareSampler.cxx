@@ -348,8 +348,8 @@ bool DrawCandidates(const SamplingInput& input, const FeatureDistanceField& fiel
 }
 
 //------------------------------------------------------------------------------
-// Candidates (DrawCandidates); weighted elimination around the fixed samples (pair radius
-// min(sigma_i, sigma_j)) to exactly the goal.
+// Candidates (DrawCandidates); distance passes and weighted elimination around the fixed
+// samples (pair radius min(sigma_i, sigma_j), AdaptiveElimination) to exactly the goal.
 bool FreeSamples(const SamplingInput& input, const FeatureDistanceField& field,
   const SpacingFunction& spacing, const std::vector<double>& distance, const Execution& execution,
   SamplingResult& result, Stopwatch& clock)
