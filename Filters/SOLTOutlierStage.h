@@ -56,8 +56,10 @@ inline bool SOLTRunOutlierStage(vtkAlgorithm* self, solt::LocalTriangulation& lt
 /// neighbourhood, at least half of them sparse (mean neighbour distance above 3x the
 /// cloud's median), and the isolated pieces (OutlierDetection::IsIsolatedPiece, with
 /// the k nearest of `search`) with at most min(4 k, n / 200, largest piece / 20)
-/// vertices, are removed and their vertices flagged as outliers. cloudSize: n of a
-/// larger cloud these points are part of (a distributed run), 0: these points.
+/// vertices, are removed and their vertices flagged as outliers; then the spike apexes
+/// (OutlierDetection::FlagSpikeApexes) are flagged and their triangles removed.
+/// cloudSize: n of a larger cloud these points are part of (a distributed run), 0: these
+/// points.
 inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt,
   solt::OutlierDetection& detection, const solt::CandidateSearch& search,
   std::int64_t cloudSize = 0)
@@ -77,6 +79,18 @@ inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt,
   }
   lt.RemoveSmallComponents(
     k, sparse.data(), detection.GetMutableOutlierFlags(), isolatedLimit, isolated);
+  std::vector<std::uint8_t> apexes(static_cast<std::size_t>(detection.GetNumberOfPoints()), 0);
+  if (detection.FlagSpikeApexes(lt.GetTriangles().data(),
+        static_cast<std::size_t>(lt.GetNumberOfTriangles()), lt.GetNormals().data(),
+        lt.GetLengthScales().data(), apexes.data()) > 0)
+  {
+    lt.RemoveTrianglesOf(apexes.data());
+    std::uint8_t* flags = detection.GetMutableOutlierFlags();
+    for (std::size_t p = 0; p < apexes.size(); ++p)
+    {
+      flags[p] |= apexes[p];
+    }
+  }
 }
 
 /// The `OutlierScore` (float) and `IsOutlier` (unsigned char 0/1) point arrays, zero

@@ -325,6 +325,60 @@ bool OutlierDetection::IsIsolatedPiece(const Index* members, std::size_t m,
 }
 
 //------------------------------------------------------------------------------
+// Per triangle corner v: whether v stands off both other vertices' planes (steeply and
+// by more than SpikeHeight h); per point, the counts of its corners and of those fins.
+Index OutlierDetection::FlagSpikeApexes(const Index* triangles, std::size_t numTriangles,
+  const double* normals, const double* lengthScales, std::uint8_t* apexes) const
+{
+  const double minScore = this->Options.SpikeScore;
+  if (!(minScore > 0.0) || this->Scores.empty())
+  {
+    return 0;
+  }
+  const double elevation = this->Options.SpikeElevation;
+  const double height = this->Options.SpikeHeight;
+  const std::int32_t minTriangles = std::max(1, this->Options.SpikeTriangles);
+  std::vector<std::int32_t> corners(static_cast<std::size_t>(this->N), 0);
+  std::vector<std::int32_t> fins(static_cast<std::size_t>(this->N), 0);
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const Index* tri = triangles + 3 * t;
+    for (int c = 0; c < 3; ++c)
+    {
+      const Index v = tri[c];
+      ++corners[v];
+      if (!(this->Scores[v] > minScore))
+      {
+        continue;
+      }
+      bool fin = true;
+      for (int o = 1; o < 3 && fin; ++o)
+      {
+        const Index u = tri[(c + o) % 3];
+        const double* nu = normals + 3 * static_cast<std::size_t>(u);
+        double d[3];
+        Sub(this->Points + 3 * static_cast<std::size_t>(v),
+          this->Points + 3 * static_cast<std::size_t>(u), d);
+        const double off = std::fabs(Dot(nu, d));
+        fin = Dot(nu, nu) > 0.0 && lengthScales[u] > 0.0 &&
+          off > elevation * std::sqrt(Dot(d, d)) && off > height * lengthScales[u];
+      }
+      fins[v] += fin ? 1 : 0;
+    }
+  }
+  Index flagged = 0;
+  for (Index p = 0; p < this->N; ++p)
+  {
+    if (corners[p] >= minTriangles && fins[p] == corners[p] && !apexes[p])
+    {
+      apexes[p] = 1;
+      ++flagged;
+    }
+  }
+  return flagged;
+}
+
+//------------------------------------------------------------------------------
 void OutlierDetection::ReleaseSpacings()
 {
   LargeVector<double>().swap(this->Spacings);

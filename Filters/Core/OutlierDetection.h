@@ -81,6 +81,16 @@ struct OutlierDetectionOptions
   /// A point is an outlier when its score exceeds this (> 0).
   double Threshold = 1.0;
   ///@{
+  /// Spike apexes (FlagSpikeApexes): a point of at least SpikeTriangles triangles, each
+  /// of which rises above both other vertices' tangent planes at more than
+  /// asin(SpikeElevation) and by more than SpikeHeight x their LocalLengthScale h, with
+  /// a score above SpikeScore. SpikeScore <= 0: no such test.
+  int SpikeTriangles = 5;
+  double SpikeElevation = 0.6;
+  double SpikeHeight = 0.5;
+  double SpikeScore = 0.4;
+  ///@}
+  ///@{
   /// Cloud-wide statistics taken by the caller over a larger cloud than these points (a
   /// distributed run: over all ranks, each point counted on its owner only, the spreads
   /// from SampleSpreads on the points a stride of the global ranks selects). >= 0
@@ -132,6 +142,19 @@ public:
   bool IsIsolatedPiece(const Index* members, std::size_t m,
     const std::function<int(Index, int, Index*)>& search,
     const std::function<bool(Index)>& inLargerPiece) const;
+  /// Spike apexes (after ComputeScores, on the merged triangles: 3 numTriangles vertex
+  /// ids; normals: 3n, unit or 0 where there is no plane; lengthScales: n, h(p)): sets
+  /// apexes[p] = 1 (n flags, caller-owned, other entries left alone) for every point
+  /// with a score above SpikeScore and at least SpikeTriangles triangles, in each of
+  /// which p lies off the tangent planes of both other vertices u, |n_u . (x_p - x_u)|
+  /// above SpikeElevation |x_p - x_u| and above SpikeHeight h(u). A stray point a few
+  /// spacings off the surface that the score leaves in (its plane residual below the
+  /// limit) is joined to the surface by such triangles only, fins standing on it; a
+  /// point of the surface has triangles in its neighbours' planes (a crease vertex in
+  /// either face's). Returns the number of points newly flagged. Sequential,
+  /// O(numTriangles), deterministic.
+  Index FlagSpikeApexes(const Index* triangles, std::size_t numTriangles,
+    const double* normals, const double* lengthScales, std::uint8_t* apexes) const;
   /// The largest neighbourhood (after PrepareScores).
   int GetNeighborhoodSize() const { return this->NeighborhoodSize; }
   /// S_med, the cloud's median neighbourhood spread (after PrepareScores; 0 for fewer
