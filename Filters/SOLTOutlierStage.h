@@ -56,8 +56,10 @@ inline bool SOLTRunOutlierStage(vtkAlgorithm* self, solt::LocalTriangulation& lt
 /// neighbourhood, at least half of them sparse (mean neighbour distance above 3x the
 /// cloud's median), and the isolated pieces (OutlierDetection::IsIsolatedPiece, with
 /// the k nearest of `search`) with at most min(4 k, n / 200, largest piece / 20)
-/// vertices, are removed and their vertices flagged as outliers; then the spike apexes
-/// (OutlierDetection::FlagSpikeApexes) are flagged and their triangles removed.
+/// vertices, are removed and their vertices flagged as outliers; then the pieces of at
+/// most that many vertices bridged to a larger one by steep edges only
+/// (OutlierDetection::FlagSteepBridgedPieces) and the spike apexes (FlagSpikeApexes) are
+/// flagged and their triangles removed.
 /// cloudSize: n of a larger cloud these points are part of (a distributed run), 0: these
 /// points.
 inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt,
@@ -79,17 +81,27 @@ inline void SOLTRemoveSmallComponents(solt::LocalTriangulation& lt,
   }
   lt.RemoveSmallComponents(
     k, sparse.data(), detection.GetMutableOutlierFlags(), isolatedLimit, isolated);
-  std::vector<std::uint8_t> apexes(static_cast<std::size_t>(detection.GetNumberOfPoints()), 0);
-  if (detection.FlagSpikeApexes(lt.GetTriangles().data(),
-        static_cast<std::size_t>(lt.GetNumberOfTriangles()), lt.GetNormals().data(),
-        lt.GetLengthScales().data(), apexes.data()) > 0)
+  // Then the ghost patches bridged to the surface by steep edges only, and the spike
+  // apexes, on what is left.
+  std::vector<std::uint8_t> drop(static_cast<std::size_t>(detection.GetNumberOfPoints()), 0);
+  const double* normals = lt.GetNormals().data();
+  const double* scales = lt.GetLengthScales().data();
+  for (int pass = 0; pass < 2; ++pass)
   {
-    lt.RemoveTrianglesOf(apexes.data());
-    std::uint8_t* flags = detection.GetMutableOutlierFlags();
-    for (std::size_t p = 0; p < apexes.size(); ++p)
+    const solt::Index* tris = lt.GetTriangles().data();
+    const std::size_t numTris = static_cast<std::size_t>(lt.GetNumberOfTriangles());
+    const solt::Index found = pass == 0
+      ? detection.FlagSteepBridgedPieces(tris, numTris, normals, scales, isolatedLimit, drop.data())
+      : detection.FlagSpikeApexes(tris, numTris, normals, scales, drop.data());
+    if (found > 0)
     {
-      flags[p] |= apexes[p];
+      lt.RemoveTrianglesOf(drop.data());
     }
+  }
+  std::uint8_t* flags = detection.GetMutableOutlierFlags();
+  for (std::size_t p = 0; p < drop.size(); ++p)
+  {
+    flags[p] |= drop[p];
   }
 }
 

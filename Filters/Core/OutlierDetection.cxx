@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "OutlierDetection.h"
 
+#include "DisjointSets.h"
 #include "LocalTriangulation.h"
 #include "SmallMedian.h"
 #include "Vector3.h"
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace solt
@@ -372,6 +374,100 @@ Index OutlierDetection::FlagSpikeApexes(const Index* triangles, std::size_t numT
     if (corners[p] >= minTriangles && fins[p] == corners[p] && !apexes[p])
     {
       apexes[p] = 1;
+      ++flagged;
+    }
+  }
+  return flagged;
+}
+
+//------------------------------------------------------------------------------
+// Whether x stands steeply on w's plane (BridgeElevation, BridgeHeight).
+namespace
+{
+bool SteepFrom(const double* points, const double* normals, const double* lengthScales,
+  Index w, Index x, double elevation, double height)
+{
+  const double* nw = normals + 3 * static_cast<std::size_t>(w);
+  double d[3];
+  Sub(points + 3 * static_cast<std::size_t>(x), points + 3 * static_cast<std::size_t>(w), d);
+  const double off = std::fabs(Dot(nw, d));
+  return Dot(nw, nw) > 0.0 && lengthScales[w] > 0.0 && off > elevation * std::sqrt(Dot(d, d)) &&
+    off > height * lengthScales[w];
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+Index OutlierDetection::FlagSteepBridgedPieces(const Index* triangles, std::size_t numTriangles,
+  const double* normals, const double* lengthScales, int maxVertices,
+  std::uint8_t* apexes) const
+{
+  const double elevation = this->Options.BridgeElevation;
+  const double height = this->Options.BridgeHeight;
+  if (!(elevation > 0.0) || maxVertices < 1)
+  {
+    return 0;
+  }
+  // Steep edges, one bit per triangle edge (edge c: corner c to corner c + 1).
+  std::vector<std::uint8_t> steep(numTriangles, 0);
+  std::vector<std::uint8_t> used(static_cast<std::size_t>(this->N), 0);
+  BasicDisjointSets<Index> pieces(this->N);
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const Index* tri = triangles + 3 * t;
+    for (int c = 0; c < 3; ++c)
+    {
+      const Index a = tri[c], b = tri[(c + 1) % 3];
+      used[a] = 1;
+      if (SteepFrom(this->Points, normals, lengthScales, a, b, elevation, height) ||
+        SteepFrom(this->Points, normals, lengthScales, b, a, elevation, height))
+      {
+        steep[t] |= static_cast<std::uint8_t>(1 << c);
+      }
+      else
+      {
+        pieces.Unite(a, b);
+      }
+    }
+  }
+  std::vector<std::int32_t> size(static_cast<std::size_t>(this->N), 0);
+  for (Index v = 0; v < this->N; ++v)
+  {
+    size[pieces.Find(v)] += used[v];
+  }
+  // The distinct steep edges from small pieces to large ones, counted per small piece.
+  std::vector<std::pair<Index, Index>> bridges;
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const Index* tri = triangles + 3 * t;
+    for (int c = 0; c < 3 && steep[t]; ++c)
+    {
+      const Index a = tri[c], b = tri[(c + 1) % 3];
+      const Index ra = pieces.Find(a), rb = pieces.Find(b);
+      const bool small = size[ra] <= maxVertices, otherSmall = size[rb] <= maxVertices;
+      if ((steep[t] >> c) & 1 && small != otherSmall)
+      {
+        bridges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+  std::sort(bridges.begin(), bridges.end());
+  bridges.erase(std::unique(bridges.begin(), bridges.end()), bridges.end());
+  std::vector<std::int32_t> count(static_cast<std::size_t>(this->N), 0);
+  for (const auto& e : bridges)
+  {
+    const Index ra = pieces.Find(e.first), rb = pieces.Find(e.second);
+    ++count[size[ra] <= maxVertices ? ra : rb];
+  }
+  const std::int32_t minVertices = std::max(1, this->Options.BridgeMinimumVertices);
+  const double ratio = this->Options.BridgeRatio;
+  Index flagged = 0;
+  for (Index v = 0; v < this->N; ++v)
+  {
+    const Index r = pieces.Find(v);
+    if (used[v] && size[r] >= minVertices && size[r] <= maxVertices &&
+      count[r] >= ratio * size[r] && !apexes[v])
+    {
+      apexes[v] = 1;
       ++flagged;
     }
   }

@@ -91,6 +91,17 @@ struct OutlierDetectionOptions
   double SpikeScore = 0.4;
   ///@}
   ///@{
+  /// Steep-bridged pieces (FlagSteepBridgedPieces): an edge is steep when one end w
+  /// sees the other x at |n_w . (x - x_w)| above BridgeElevation |x - x_w| and above
+  /// BridgeHeight h(w); a piece of the triangles without their steep edges with at
+  /// least BridgeMinimumVertices vertices and at least BridgeRatio distinct steep edges
+  /// per vertex to larger pieces. BridgeElevation <= 0: no such test.
+  double BridgeElevation = 0.6;
+  double BridgeHeight = 0.5;
+  double BridgeRatio = 1.5;
+  int BridgeMinimumVertices = 4;
+  ///@}
+  ///@{
   /// Cloud-wide statistics taken by the caller over a larger cloud than these points (a
   /// distributed run: over all ranks, each point counted on its owner only, the spreads
   /// from SampleSpreads on the points a stride of the global ranks selects). >= 0
@@ -155,6 +166,21 @@ public:
   /// O(numTriangles), deterministic.
   Index FlagSpikeApexes(const Index* triangles, std::size_t numTriangles,
     const double* normals, const double* lengthScales, std::uint8_t* apexes) const;
+  /// Steep-bridged pieces (on the merged triangles, arguments as for FlagSpikeApexes):
+  /// the vertices are split into pieces by the triangle edges that are not steep (see
+  /// BridgeElevation); every piece of BridgeMinimumVertices to maxVertices vertices
+  /// joined to pieces of more than maxVertices by at least BridgeRatio distinct steep
+  /// edges per vertex is flagged (apexes[p] = 1 for its vertices). A ghost patch, a copy
+  /// of the surface displaced by a few spacings along its normal, lies over the surface
+  /// and is joined to the points under it by triangles whose edges stand steeply on the
+  /// surface points' planes (the ghost points' own planes, fitted to both sheets, are
+  /// tilted): 3-4 such edges per ghost point on the bunny stress clouds; a part of the
+  /// surface cut off by creases or depth steps (a real scan's small objects) meets its
+  /// neighbours along its rim only, at most about 0.5 per vertex. Returns the number of
+  /// points newly flagged. Sequential, O(n + numTriangles), deterministic.
+  Index FlagSteepBridgedPieces(const Index* triangles, std::size_t numTriangles,
+    const double* normals, const double* lengthScales, int maxVertices,
+    std::uint8_t* apexes) const;
   /// The largest neighbourhood (after PrepareScores).
   int GetNeighborhoodSize() const { return this->NeighborhoodSize; }
   /// S_med, the cloud's median neighbourhood spread (after PrepareScores; 0 for fewer
