@@ -29,7 +29,9 @@ Time: wall-clock seconds without reading and writing (the CLI's own SOLT + resam
 timings; the VTK filter's Update(); Open3D's stages). Quality: our vtkResamplingMetrics
 with the clean mesh (the vertices used by its triangles) on port 0 (reference) and the
 row's points on port 1 (result): point-to-surface mean and max, Hausdorff, coverage (all
-% of the clean mesh's diagonal), uniformity; no volume. Outlier detection, where a row
+% of the clean mesh's diagonal), uniformity; no volume. Plus the 99.9th percentile of the
+point-to-surface distances (vtkStaticCellLocator, numpy): the bunny's max is set by a few
+triangles over the holes of its base, which SOLT closes and the clean mesh leaves open. Outlier detection, where a row
 tells which input points it rejects (the SOLT surface's `IsOutlier` point array, the
 points a peer's outlier removal dropped): recall over the injected points farther than
 0.5% of the diagonal from every clean vertex, precision over every flagged point (any
@@ -252,11 +254,43 @@ def run_open3d(args, cloud, out, work):
 
 
 # ----------------------------------------------------------------------------- rows
+def p2s_percentile(reference, output, q=99.9):
+    """The q-th percentile of the distances from the output's points to the reference
+    mesh, % of the mesh's bounding-box diagonal."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    from vtkmodules.vtkCommonCore import reference as vtk_ref, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkStaticCellLocator
+    mesh_points, triangles = read_ply(reference)
+    mesh_points = np.ascontiguousarray(mesh_points, dtype=np.float64)
+    diagonal = float(np.linalg.norm(mesh_points.max(axis=0) - mesh_points.min(axis=0)))
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(mesh_points, deep=True))
+    cells = vtkCellArray()
+    cells.SetData(3, numpy_to_vtkIdTypeArray(
+        np.ascontiguousarray(triangles, dtype=np.int64).ravel(), deep=True))
+    mesh = vtkPolyData()
+    mesh.SetPoints(points)
+    mesh.SetPolys(cells)
+    locator = vtkStaticCellLocator()
+    locator.SetDataSet(mesh)
+    locator.BuildLocator()
+    closest, cell, sub, d2 = [0.0, 0.0, 0.0], vtk_ref(0), vtk_ref(0), vtk_ref(0.0)
+    distances = []
+    for x in np.asarray(read_ply(output)[0], dtype=np.float64):
+        locator.FindClosestPoint(x, closest, cell, sub, d2)
+        distances.append(d2.get())
+    if not distances or not diagonal > 0:
+        return None
+    return 100.0 * float(np.sqrt(np.percentile(distances, q))) / diagonal
+
+
 def measure(backend, args, reference, output):
     values, _, seconds = backend.metrics(reference, output, args.coverage_samples, 50,
                                          args.seed, volume=False)
     metrics = {key: finite_or_none(values.get(column)) for column, key in METRICS.items()}
     metrics["n_out"] = int(values.get("ResultPoints", 0))
+    metrics["p2s_p999"] = p2s_percentile(reference, output)
     return metrics, seconds
 
 
@@ -328,7 +362,8 @@ def run_dataset(args, backend, options, name, report):
             m = row.get("metrics") or {}
             print("  %-18s %-10s %s" % (method, row["status"][:10], " ".join(
                 "%s %s" % (k, "-" if m.get(k) is None else "%.4g" % m[k])
-                for k in ("p2s_mean", "p2s_max", "hausdorff", "coverage", "uniformity"))),
+                for k in ("p2s_mean", "p2s_max", "p2s_p999", "hausdorff", "coverage",
+                          "uniformity"))),
                 flush=True)
             report["rows"].append(row)
         if not args.keep_outputs:

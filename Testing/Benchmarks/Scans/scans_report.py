@@ -21,7 +21,8 @@ NOTES = {
               "orientation.**",
 }
 COLUMNS = [("p2s_mean", "P2S mean %D"), ("p2s_max", "P2S max %D"),
-           ("hausdorff", "Hausdorff %D"), ("coverage", "coverage %D"),
+           ("p2s_p999", "P2S 99.9% %D"), ("hausdorff", "Hausdorff %D"),
+           ("coverage", "coverage %D"),
            ("uniformity", "uniformity %")]
 
 
@@ -89,7 +90,10 @@ def markdown_body(report, level=2):
                                       "switchable off") for k, v in options.items())), "",
            "Distances in % of the clean mesh's bounding-box diagonal D, measured by "
            "vtkResamplingMetrics against the clean mesh (reference, port 0) from the row's "
-           "points (result, port 1). Times: wall-clock seconds without file reading and "
+           "points (result, port 1); the 99.9th percentile of the point-to-surface distances "
+           "from a cell locator (on the bunny the max is set by a few triangles over the "
+           "holes of its base, which SOLT closes and the clean mesh leaves open: "
+           "docs/design/solt-surface.md). Times: wall-clock seconds without file reading and "
            "writing. Recall/precision are blank where a row does not say which input points "
            "it rejects (the SOLT surface has no `IsOutlier` array yet) or nothing was "
            "injected.", "", h + " Methods", ""]
