@@ -34,7 +34,9 @@
  * small pieces of sparse points that triangulated among themselves are removed, and so
  * are small isolated pieces (scanner ghosts: patches a few spacings off the surface,
  * held to it by no mutual fan edge and no mutual nearest neighbours), their points
- * flagged (Filters/Core/LocalTriangulation.h, RemoveSmallComponents); a cloud
+ * flagged (Filters/Core/LocalTriangulation.h, RemoveSmallComponents), then the small
+ * patches held to the surface by steep edges only and the apexes of spikes
+ * (OutlierDetection::FlagSteepBridgedPieces, FlagSpikeApexes); a cloud
  * of at least 100 points whose neighbourhoods fill a volume rather than a surface (volume
  * noise, or noise several spacings wide) has every point flagged, with a warning. After
  * the fans, the triangle guard (`TriangleGuard`, default 3) drops fan triangles much
@@ -52,7 +54,7 @@
  * were skipped or have no tangent plane) and `LocalLengthScale` (h(p), 0 when none),
  * `OutlierScore` (float, > OutlierThreshold means outlier) and `IsOutlier` (unsigned
  * char 0/1: the score is above the threshold, or the point was in a removed small
- * piece), both computed whether or not RemoveOutliers is on, 0 for skipped points;
+ * piece or bridged patch, or a spike apex), both computed whether or not RemoveOutliers is on, 0 for skipped points;
  * with `Denoise` on, the points are the denoised ones (a new vtkPoints in the input's
  * precision; the input is not modified) and the float point array `DenoiseDisplacement`
  * holds the length of each point's move (0 for skipped points, and for all points when

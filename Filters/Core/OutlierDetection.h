@@ -96,7 +96,7 @@ struct OutlierDetectionOptions
   /// BridgeHeight h(w); a piece of the triangles without their steep edges with at
   /// least BridgeMinimumVertices vertices and at least BridgeRatio distinct steep edges
   /// per vertex to larger pieces. BridgeElevation <= 0: no such test.
-  double BridgeElevation = 0.6;
+  double BridgeElevation = 0.5;
   double BridgeHeight = 0.5;
   double BridgeRatio = 1.5;
   int BridgeMinimumVertices = 4;
