@@ -60,8 +60,10 @@ struct Pipeline
   solt::OutlierDetection Outliers;
 
   // isolated: also the isolated small pieces (as vtkSOLTSurface: at most min(4k, n/200)
-  // vertices, the k nearest from a grid).
-  Pipeline(std::vector<double> xyz, bool remove, double guard, bool isolated = true)
+  // vertices, the k nearest from a grid); steep: then the pieces bridged by steep edges
+  // and the spike apexes (as SOLTRemoveSmallComponents).
+  Pipeline(
+    std::vector<double> xyz, bool remove, double guard, bool isolated = true, bool steep = true)
     : XYZ(std::move(xyz))
     , Nbrs(KNearest(this->XYZ))
     , LT(this->XYZ.data(), nullptr, this->Size(), this->Nbrs, Options(guard))
@@ -100,10 +102,35 @@ struct Pipeline
           return this->Outliers.IsIsolatedPiece(members, m, search, inLarger);
         };
       }
-      this->LT.RemoveSmallComponents(K, sparse.data(), this->Outliers.GetMutableOutlierFlags(),
-        std::min<int>(4 * K, static_cast<int>(n / 200)), test);
+      const int limit = std::min<int>(4 * K, static_cast<int>(n / 200));
+      this->LT.RemoveSmallComponents(
+        K, sparse.data(), this->Outliers.GetMutableOutlierFlags(), limit, test);
+      if (steep)
+      {
+        this->RemoveSteep(limit);
+      }
     }
   }
+
+  // FlagSteepBridgedPieces, then FlagSpikeApexes, each followed by RemoveTrianglesOf.
+  void RemoveSteep(int limit)
+  {
+    std::vector<std::uint8_t> drop(static_cast<std::size_t>(this->Size()), 0);
+    const double* normals = this->LT.GetNormals().data();
+    const double* scales = this->LT.GetLengthScales().data();
+    auto count = [this] { return static_cast<std::size_t>(this->LT.GetNumberOfTriangles()); };
+    this->Bridged = this->Outliers.FlagSteepBridgedPieces(
+      this->LT.GetTriangles().data(), count(), normals, scales, limit, drop.data());
+    this->LT.RemoveTrianglesOf(drop.data());
+    this->Apexes = this->Outliers.FlagSpikeApexes(
+      this->LT.GetTriangles().data(), count(), normals, scales, drop.data());
+    this->LT.RemoveTrianglesOf(drop.data());
+    for (std::size_t p = 0; p < drop.size(); ++p)
+    {
+      this->Outliers.GetMutableOutlierFlags()[p] |= drop[p];
+    }
+  }
+  solt::Index Bridged = 0, Apexes = 0;
 
   solt::Index Size() const { return static_cast<solt::Index>(this->XYZ.size() / 3); }
   static solt::LocalTriangulationOptions Options(double guard)
@@ -316,6 +343,65 @@ TEST(OutlierDetection, CleanSphereKeepsEveryTriangle)
   EXPECT_EQ(guarded.Outliers.GetNumberOfOutliers(), 0);
   EXPECT_EQ(guarded.LT.GetNumberOfRejectedTriangles(), 0);
   EXPECT_EQ(plain.LT.GetTriangles(), guarded.LT.GetTriangles());
+}
+
+//------------------------------------------------------------------------------
+// Strays about two spacings off a sphere (below the plane-residual limit, so the score
+// keeps them) are the apexes of spikes on the surface points under them, and ghost
+// patches one to two spacings off are bridged to the sphere by steep edges only: both
+// are flagged and lose their triangles, and no sphere point is flagged.
+TEST(OutlierDetection, SpikeApexesAndSteepBridgedPatchesAreFlagged)
+{
+  constexpr int sphere = 6000, strays = 30, patches = 4, patchSize = 25; // spacing 0.046
+  std::vector<double> xyz = solt_test::FibonacciSphere(sphere);
+  const solt::PointGrid grid(xyz.data(), sphere);
+  std::mt19937 rng(11);
+  std::vector<double> added;
+  for (int s = 0; s < strays; ++s)
+  {
+    const double* x = &xyz[3 * static_cast<std::size_t>(rng() % sphere)];
+    const double scale = 1.08 + 0.01 * (s % 3);
+    added.insert(added.end(), { scale * x[0], scale * x[1], scale * x[2] });
+  }
+  for (int g = 0; g < patches; ++g)
+  {
+    solt::Index ids[patchSize];
+    ids[0] = static_cast<solt::Index>(rng() % sphere);
+    grid.FindKNearest(ids[0], patchSize - 1, ids + 1);
+    const double scale = g % 2 ? 0.93 : 1.07;
+    for (solt::Index id : ids)
+    {
+      const double* x = &xyz[3 * static_cast<std::size_t>(id)];
+      added.insert(added.end(), { scale * x[0], scale * x[1], scale * x[2] });
+    }
+  }
+  xyz.insert(xyz.end(), added.begin(), added.end());
+  auto injectedInTriangles = [](const Pipeline& run) {
+    std::vector<std::uint8_t> seen(run.XYZ.size() / 3, 0);
+    int used = 0;
+    for (solt::Index v : run.LT.GetTriangles())
+    {
+      used += v >= sphere && !seen[v] ? 1 : 0;
+      seen[v] = 1;
+    }
+    return used;
+  };
+  Pipeline before(xyz, true, 3.0, true, false);
+  const int usedBefore = injectedInTriangles(before);
+  ASSERT_GT(usedBefore, strays) << "the score and the isolated pieces leave many in";
+  Pipeline run(xyz, true, 3.0);
+  EXPECT_GT(run.Bridged, 0);
+  EXPECT_GT(run.Apexes, 0);
+  EXPECT_LT(2 * injectedInTriangles(run), usedBefore) << "most of them lose their triangles";
+  const auto& flags = run.Outliers.GetOutlierFlags();
+  for (solt::Index p = 0; p < sphere; ++p)
+  {
+    EXPECT_EQ(flags[p], 0) << "sphere point " << p;
+  }
+  for (solt::Index v : run.LT.GetTriangles())
+  {
+    EXPECT_EQ(flags[v], 0) << "a flagged point is a triangle vertex";
+  }
 }
 
 //------------------------------------------------------------------------------
