@@ -37,12 +37,13 @@ R, RT = 1.0, 0.35
 TARGET = 4000
 # With outlier rejection on, per kind: point-to-surface mean and max (% of D), and the
 # share of output points farther than FAR (% of D) from the torus. Measured with the
-# defaults: box2 mean 0.025%, max 2.4%, 1.1% of the points farther than 0.6% of D;
-# ghosts mean 0.031%, max 3.8%, 1.35% farther (before the isolated-piece rule of the
-# outlier stage: box2 0.039% / 3.6% / 1.9%, ghosts 0.095% / 4.6% / 3.5%; see
-# docs/design/solt-surface.md). The bounds are about 1.5x those figures: regressions
-# fail; the goals (mean 0.005%, max 0.3%) are tracked by scripts/benchmark-scans.sh.
-BOUNDS = {"box2": (0.04, 3.7, 0.017), "ghosts": (0.05, 5.8, 0.02)}
+# defaults: box2 mean 0.0149%, max 2.24%, 0.45% of the points farther than 0.6% of D;
+# ghosts mean 0.0120%, max 2.01%, 0.20% farther (before the steep-bridged pieces and
+# spike apexes of the outlier stage: box2 0.0246% / 2.43% / 1.1%, ghosts 0.0307% / 3.84%
+# / 1.35%; see docs/design/solt-surface.md). The bounds are about 1.5x those figures:
+# regressions fail; the goals (mean 0.005%, max 0.3%) are tracked by
+# scripts/benchmark-scans.sh.
+BOUNDS = {"box2": (0.022, 3.4, 0.007), "ghosts": (0.018, 3.0, 0.003)}
 FAR = 0.6
 OFF_FACTOR, OFF_MIN_MEAN = 5.0, 0.05   # --outliers off: mean >= 5x the defaults', >= 0.05% D
 
