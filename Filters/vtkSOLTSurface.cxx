@@ -12,6 +12,7 @@
 #include "SOLTLargeArray.h"
 #include "SOLTNeighborQuery.h"
 #include "SOLTOutlierStage.h"
+#include "SOLTSmallPiecesSearch.h"
 #include "SOLTSurfaceContext.h"
 #include "SOLTSurfaceDenoising.h"
 
@@ -95,7 +96,11 @@ struct StageOptions
   // they are computed again from after it.
   SOLTFinitePoints* Finite = nullptr;
   vtkPoints* Input = nullptr;
+  // Optional: the points of Search's grid (none with a user's locator), for the isolated
+  // small pieces' scans (SOLTSmallPiecesSearch).
+  const solt::LargeVector<double>* GridPoints = nullptr;
 };
+
 
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
 // 0.95): the outlier stage and the sheet separation between the planes and the fans, the
@@ -144,11 +149,25 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
   }
   ok = ok && SOLTBatchedFor(self, n, 0.75, 0.8, PointStage{ lt, &LT::FillProposals });
   ok = ok && SOLTBatchedFor(self, n, 0.8, 0.85, PointStage{ lt, &LT::SortProposalBuckets });
+  // The triangles are emitted in ranges of buckets, each range's proposals given back
+  // once it is out: the proposals (about 35 bytes per point) and the triangles (25) are
+  // not held whole at once (the merge's peak).
   if (ok)
   {
-    lt.PrepareTriangles();
+    lt.PrepareTriangleOffsets();
   }
-  ok = ok && SOLTBatchedFor(self, n, 0.85, 0.9, PointStage{ lt, &LT::EmitTriangles });
+  constexpr int emissionRanges = 8;
+  for (int r = 0; ok && r < emissionRanges; ++r)
+  {
+    const auto b = static_cast<solt::Index>(static_cast<std::int64_t>(n) * r / emissionRanges);
+    const auto e =
+      static_cast<solt::Index>(static_cast<std::int64_t>(n) * (r + 1) / emissionRanges);
+    lt.AdvanceEmission(e);
+    ok = SOLTBatchedFor(self, e - b, 0.85 + 0.05 * r / emissionRanges,
+      0.85 + 0.05 * (r + 1) / emissionRanges, [&lt, b](vtkIdType i, vtkIdType j) {
+        lt.EmitTriangles(b + static_cast<solt::Index>(i), b + static_cast<solt::Index>(j));
+      });
+  }
   if (ok)
   {
     lt.ReleaseProposals();
@@ -165,8 +184,10 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
     ok = SOLTBatchedFor(self, n, 0.9, 0.9, PointStage{ lt, &LT::MarkMutualEdges });
     if (ok)
     {
-      stages.Query->Resume();
-      SOLTRemoveSmallComponents(lt, outliers, stages.Search, stages.CloudSize);
+      SOLTSmallPiecesSearch search(stages.Query, stages.GridPoints, stages.Search);
+      SOLTRemoveSmallComponents(lt, outliers,
+        [&search](solt::Index p, int count, solt::Index* ids) { return search(p, count, ids); },
+        stages.CloudSize);
       // Nothing past the small pieces queries the grid or reads the spacings: both freed
       // before the orientation (about 40 bytes per point).
       stages.Query->Suspend();
@@ -582,7 +603,8 @@ int vtkSOLTSurface::RunPipeline(vtkPointSet* input, vtkPolyData* output, vtkInfo
   std::vector<solt::Index> components(context && context->Components ? n : 0, -1);
   const StageOptions stages{ this->RemoveOutliers, this->OrientNormals, query.IsThreadSafe(),
     this->Denoise ? 0.32 : 0.3, search, &query, components.empty() ? nullptr : components.data(),
-    context ? context->CloudSize : 0, &finite, input->GetPoints() };
+    context ? context->CloudSize : 0, &finite, input->GetPoints(),
+    this->Locator ? nullptr : &finite.XYZ };
   bool ok = RunLocalTriangulation(this, solt, outliers, stages, times);
   if (ok && !components.empty())
   {

@@ -648,15 +648,39 @@ void LocalTriangulation::SortProposalBuckets(Index begin, Index end)
 
 void LocalTriangulation::PrepareTriangles()
 {
+  this->PrepareTriangleOffsets();
+  this->AdvanceEmission(this->N);
+}
+
+void LocalTriangulation::PrepareTriangleOffsets()
+{
   this->TriangleOffsets.assign(static_cast<std::size_t>(this->N) + 1, 0);
   for (Index p = 0; p < this->N; ++p)
   {
     this->TriangleOffsets[p + 1] =
       this->TriangleOffsets[p] + this->Counters[p].load(std::memory_order_relaxed);
   }
+  // Reserved, not yet written: the pages are taken as AdvanceEmission sizes the triangles.
   const std::int64_t t = this->TriangleOffsets[this->N];
-  this->Triangles.resize(3 * static_cast<std::size_t>(t));
-  this->Multiplicity.resize(static_cast<std::size_t>(t));
+  this->Triangles.clear();
+  this->Multiplicity.clear();
+  this->Triangles.reserve(3 * static_cast<std::size_t>(t));
+  this->Multiplicity.reserve(static_cast<std::size_t>(t));
+  this->EmittedBuckets = 0;
+}
+
+void LocalTriangulation::AdvanceEmission(Index end)
+{
+  // The buckets below the previous end are emitted: their proposals' pages go back.
+  if (this->EmittedBuckets > 0 && !this->Proposals.empty())
+  {
+    ReleasePages(this->Proposals.data(),
+      static_cast<std::size_t>(this->BucketOffsets[this->EmittedBuckets]) * sizeof(Proposal));
+  }
+  const auto t = static_cast<std::size_t>(this->TriangleOffsets[end]);
+  this->Triangles.resize(3 * t);
+  this->Multiplicity.resize(t);
+  this->EmittedBuckets = end;
 }
 
 void LocalTriangulation::EmitTriangles(Index begin, Index end)
@@ -712,6 +736,7 @@ void LocalTriangulation::ReleaseProposals()
   LargeVector<Proposal>().swap(this->Proposals);
   LargeVector<std::int64_t>().swap(this->BucketOffsets);
   LargeVector<std::int64_t>().swap(this->TriangleOffsets);
+  this->Counters.reset(); // the merge's last reader
 }
 
 //------------------------------------------------------------------------------

@@ -156,8 +156,16 @@ public:
   void FillProposals(Index begin, Index end);
   void SortProposalBuckets(Index begin, Index end);
   void PrepareTriangles(); // sequential
+  /// Instead of PrepareTriangles, for a caller that emits the buckets in increasing
+  /// ranges (sequential calls): PrepareTriangleOffsets, then AdvanceEmission(e) before
+  /// EmitTriangles over each range [b, e), b the previous range's e. The triangles are
+  /// sized up to bucket e only, and the pages of the proposals of the ranges emitted
+  /// before go back to the system, so that the merge does not hold all the proposals and
+  /// all the triangles at once.
+  void PrepareTriangleOffsets();
+  void AdvanceEmission(Index end);
   void EmitTriangles(Index begin, Index end);
-  void ReleaseProposals(); // sequential: frees the merge buffers once triangles are out
+  void ReleaseProposals(); // sequential: frees the merge's buffers and counters (one merge)
   /// Sequential, optional. components (optional, n): every point's component of the fan
   /// graph, named by its lowest id (-1 for a point without a plane).
   void OrientNormals(Index* components = nullptr);
@@ -261,6 +269,7 @@ private:
   LargeVector<Proposal> Proposals;
   std::int64_t NumberOfProposals = 0;
   LargeVector<std::int64_t> TriangleOffsets;
+  Index EmittedBuckets = 0; // AdvanceEmission's last end
 
   LargeVector<Index> Triangles;
   LargeVector<std::uint8_t> Multiplicity;

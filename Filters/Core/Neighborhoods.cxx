@@ -56,8 +56,11 @@ void Neighborhoods::CompactRows(const std::uint8_t* sizes)
     kept += m;
   }
   this->Offsets[n] = kept;
-  LargeVector<Index> ids(this->Ids.begin(), this->Ids.begin() + kept);
-  this->Ids.swap(ids);
+  // The tail's pages go back to the system in place: a copy to a buffer of the kept size
+  // would hold the full rows and the kept ones at once (the merge's transient peak).
+  const std::size_t full = this->Ids.size();
+  this->Ids.resize(static_cast<std::size_t>(kept));
+  ReleasePages(this->Ids.data() + kept, (full - static_cast<std::size_t>(kept)) * sizeof(Index));
 }
 
 //------------------------------------------------------------------------------

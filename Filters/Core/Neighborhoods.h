@@ -38,8 +38,8 @@ struct Neighborhoods
 
   /// Keeps only the first min(sizes[p], row length) ids of each row p (e.g. the fan
   /// rings LocalTriangulation writes at the start of the rows), in the same order; the
-  /// ids move down in place and Ids is then reallocated to the kept count (until then
-  /// the kept ids are held twice). Sequential, O(n + kept).
+  /// ids move down in place, Ids is resized to the kept count and the pages of its tail
+  /// go back to the system (ReleasePages; its capacity stays). Sequential, O(n + kept).
   void CompactRows(const std::uint8_t* sizes);
 
   /// Frees both arrays (no row left), for a caller whose last reader of the rows is done.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -25,6 +26,45 @@ using vector3::Sub;
 double Median(double* v, int m)
 {
   return SmallMedian(v, m);
+}
+
+// The value of rank `rank` (0-based, below v.size()) of v by std::less, the value
+// std::nth_element puts at v.begin() + rank, without a copy of v (the cloud's spacings:
+// 8 bytes per point): a radix selection on 64-bit keys that order the values as doubles
+// do (both zeros as +0), 16 bits per pass.
+double RankedValue(const LargeVector<double>& v, std::uint64_t rank)
+{
+  auto key = [](double x) {
+    std::uint64_t bits;
+    x = x == 0.0 ? 0.0 : x;
+    std::memcpy(&bits, &x, sizeof(bits));
+    return (bits >> 63) ? ~bits : bits | (std::uint64_t(1) << 63);
+  };
+  std::uint64_t prefix = 0;
+  std::vector<std::uint64_t> histogram(std::size_t(1) << 16);
+  for (int shift = 48; shift >= 0; shift -= 16)
+  {
+    std::fill(histogram.begin(), histogram.end(), 0);
+    const int high = shift + 16; // the bits above this pass's digit, fixed by the passes before
+    for (const double x : v)
+    {
+      const std::uint64_t k = key(x);
+      if (high == 64 || (k >> high) == (prefix >> high))
+      {
+        ++histogram[(k >> shift) & 0xffff];
+      }
+    }
+    std::uint64_t digit = 0;
+    while (rank >= histogram[digit])
+    {
+      rank -= histogram[digit++];
+    }
+    prefix |= digit << shift;
+  }
+  const std::uint64_t bits = (prefix >> 63) ? prefix & ~(std::uint64_t(1) << 63) : ~prefix;
+  double x;
+  std::memcpy(&x, &bits, sizeof(x));
+  return x;
 }
 
 double Sq(double x)
@@ -80,9 +120,9 @@ void OutlierDetection::PrepareScores()
   }
   else
   {
-    std::vector<double> spacings(this->Spacings.begin(), this->Spacings.end());
+    // Median's value (the upper median), without its copy of the spacings.
     this->MedianSpacing =
-      spacings.empty() ? 0.0 : Median(spacings.data(), static_cast<int>(spacings.size()));
+      this->Spacings.empty() ? 0.0 : RankedValue(this->Spacings, this->Spacings.size() / 2);
   }
   std::int64_t largest = 0;
   for (Index p = 0; p < this->N; ++p)
