@@ -680,6 +680,11 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   }
   const double s = std::sqrt(2.0 * area / (std::sqrt(3.0) * n));
   Refinement refinement(soup, samples, n, s, execution);
+  // The samples' positions and barycentric weights are read by nothing until Finish
+  // writes them all again (the refinement moves its own copy, X): their pages go back to
+  // the system meanwhile (48 bytes per sample off the refinement's peak).
+  ReleasePages(samples.Positions.data(), samples.Positions.size() * sizeof(double));
+  ReleasePages(samples.Barycentric.data(), samples.Barycentric.size() * sizeof(double));
   refinement.BuildLists(execution);
   for (int it = 0; it < iterations; ++it)
   {
@@ -689,6 +694,7 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
     execution.Report(p0 + (p1 - p0) * (it + 1) / iterations);
     if (execution.Aborted())
     {
+      refinement.Finish(execution); // the samples stay valid, as far as they moved
       return false;
     }
   }
@@ -699,6 +705,7 @@ bool RefineSpacing(const TriangleSoup& soup, double area, int iterations,
   }
   else if (!ReseatClosePairs(refinement, execution, &least))
   {
+    refinement.Finish(execution);
     return false;
   }
   if (smallest)
