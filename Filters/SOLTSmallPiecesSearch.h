@@ -81,17 +81,22 @@ struct SOLTNearestScan
 //------------------------------------------------------------------------------
 // The k nearest for the isolated small pieces (sequential), which query few points (tens
 // in a 10M-point cloud): each query scans the points (SOLTNearestScan: the grid's ids) while
-// the scans stay within 2^28 points visited (27 scans of 10M points); past it the grid, freed
-// since the neighbourhoods, is built again (about 40 bytes per point, which the small
-// pieces' step then holds on top of the merge's results) and answers the rest.
+// the scans stay within a budget of visited points (by default 2^28, 27 scans of 10M
+// points); past it `search` answers the rest, on the query's grid built again (freed since
+// the neighbourhoods: about 40 bytes per point, which the small pieces' step then holds on
+// top of the merge's results). points: the grid's points (null with a user's locator:
+// every query goes to `search`).
 class SOLTSmallPiecesSearch
 {
 public:
+  static constexpr std::int64_t DefaultScanBudget = std::int64_t(1) << 28;
+
   SOLTSmallPiecesSearch(SOLTNeighborQuery* query, const solt::LargeVector<double>* points,
-    const solt::CandidateSearch& search)
+    const solt::CandidateSearch& search, std::int64_t scanBudget = DefaultScanBudget)
     : Query(query)
     , Points(points)
     , Search(search)
+    , ScanBudget(scanBudget)
   {
   }
 
@@ -110,10 +115,10 @@ public:
   }
 
 private:
-  static constexpr std::int64_t ScanBudget = std::int64_t(1) << 28;
   SOLTNeighborQuery* Query;
   const solt::LargeVector<double>* Points;
   const solt::CandidateSearch& Search;
+  std::int64_t ScanBudget;
   std::int64_t Scanned = 0;
 };
 

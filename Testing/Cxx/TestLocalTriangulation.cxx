@@ -114,6 +114,49 @@ TEST(LocalTriangulation, EveryPointOfASphereIsUsedAndNormalsAreOutward)
   }
 }
 
+// The merge's emission in ranges of buckets (PrepareTriangleOffsets, AdvanceEmission before
+// each range; the proposals of the ranges emitted before give their pages back) writes the
+// same triangles and multiplicities as the emission in one go, also with the rows compacted
+// to the rings (Neighborhoods::CompactRows) and ranges of uneven sizes, one of them empty.
+TEST(LocalTriangulation, EmissionInRangesGivesTheSameTriangles)
+{
+  const int n = 4000;
+  const auto pts = solt_test::FibonacciSphere(n);
+  auto whole = BruteForceKNN(pts, 16);
+  solt::LocalTriangulation one(pts.data(), nullptr, n, whole, {});
+  one.Run(false);
+  ASSERT_GT(one.GetNumberOfTriangles(), n);
+
+  auto rows = BruteForceKNN(pts, 16);
+  solt::LocalTriangulation ranged(pts.data(), nullptr, n, rows, {});
+  ranged.ComputeTangentPlanes(0, n);
+  ranged.RefitTangentPlanes(0, n);
+  ranged.SeparateSheets(0, n);
+  ranged.BuildFans(0, n);
+  ranged.WidenOpenFans(0, ranged.CollectOpenFans());
+  ranged.ComputeGuardLengths(0, n);
+  ranged.GuardFans(0, n);
+  ranged.ApplySheetNormals(0, n);
+  ranged.ReleaseFanBuffers();
+  ranged.CompactNeighborRows();
+  ranged.CountProposals(0, n);
+  ranged.PrepareProposalBuckets();
+  ranged.FillProposals(0, n);
+  ranged.SortProposalBuckets(0, n);
+  ranged.PrepareTriangleOffsets();
+  const solt::Index ends[] = { 1, 1000, 1000, 2500, 3999, n };
+  solt::Index begin = 0;
+  for (const solt::Index end : ends)
+  {
+    ranged.AdvanceEmission(end);
+    ranged.EmitTriangles(begin, end);
+    begin = end;
+  }
+  ranged.ReleaseProposals();
+  EXPECT_TRUE(ranged.GetTriangles() == one.GetTriangles());
+  EXPECT_TRUE(ranged.GetMultiplicity() == one.GetMultiplicity());
+}
+
 // Consistency option: with M = 2 a clean closed sphere is (almost) a 2-manifold.
 TEST(LocalTriangulation, MinimumMultiplicityTwoClosesTheSphere)
 {

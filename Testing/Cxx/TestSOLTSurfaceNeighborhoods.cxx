@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of vtkSOLTSurface's neighbourhood choices: sheet separation on thin walls and
 // sector completion (AdaptiveNeighborhoods) on clouds of uneven density.
+#include "SOLTSmallPiecesSearch.h"
 #include "TestData.h"
 #include "vtkSOLTSurface.h"
 
@@ -130,6 +131,45 @@ int CountUncovered(vtkPolyData* surface,
 }
 
 //------------------------------------------------------------------------------
+// The isolated small pieces' k nearest (SOLTSmallPiecesSearch): the scans of the points
+// give the grid's ids in the grid's order, ties by id included (a cloud with duplicates),
+// with one and two threads; past the budget (0 here) the grid answers, built again.
+TEST(SOLTSurfaceNeighborhoods, SmallPiecesScansGiveTheGridsNearest)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const solt::Index n = 3000;
+  solt::LargeVector<double> xyz(3 * static_cast<std::size_t>(n));
+  for (auto& c : xyz)
+  {
+    c = u(rng);
+  }
+  std::copy_n(xyz.begin(), 300, xyz.begin() + 300); // 100 points twice
+  SOLTNeighborQuery query(xyz, n, nullptr);
+  const solt::CandidateSearch grid = [&query](solt::Index p, int count, solt::Index* ids) {
+    bool truncated;
+    return query.Find(p, count, -1.0, ids, &truncated);
+  };
+  for (int threads : { 1, 2 })
+  {
+    vtkSMPTools::Initialize(threads);
+    query.Suspend();
+    SOLTSmallPiecesSearch scans(&query, &xyz, grid);
+    SOLTSmallPiecesSearch pastBudget(&query, &xyz, grid, 0);
+    for (solt::Index p = 0; p < n; p += 37)
+    {
+      solt::Index a[64], b[64], c[64];
+      const int found = scans(p, 64, a);
+      ASSERT_EQ(found, 64);
+      ASSERT_EQ(pastBudget(p, 64, b), 64);
+      ASSERT_EQ(grid(p, 64, c), 64);
+      EXPECT_TRUE(std::equal(a, a + 64, c)) << "point " << p << ", " << threads << " threads";
+      EXPECT_TRUE(std::equal(b, b + 64, c)) << "point " << p;
+    }
+  }
+  vtkSMPTools::Initialize(0);
+}
+
 TEST(SOLTSurfaceSheets, TwoPlanesOneAndAHalfSpacingsApartAreNotBridged)
 {
   std::mt19937 rng(11);
