@@ -19,6 +19,7 @@ constexpr int Hypothesis = 8;       // planes through p and two of its 8 nearest
 constexpr double InlierBand = 0.15; // inlier distance, mean spacings
 constexpr double Extremal = 0.5;    // allowed lead beyond p along the outer bisector, spacings
 constexpr int MinCluster = 3;
+constexpr int MaxRanked = 64; // neighbour candidates selected by rank, at most
 
 struct Crease
 {
@@ -82,39 +83,39 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
 int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
 {
   constexpr int M = PlanePairScores::K + 1;
+  static_assert(M <= 32, "one agreement row per 32-bit mask");
   const double cosCluster = std::cos(20.0 / RadToDeg);
-  bool agree[M][M];
+  // agree[a] bit b: a and b agree (the table as bit rows: a seed's count of agreeing
+  // unclustered points is one popcount).
+  std::uint32_t agree[M] = {};
   for (int a = 0; a < count; ++a)
   {
     for (int b = a; b < count; ++b) // symmetric: a.b and b.a are the same products and sums
     {
-      agree[a][b] = agree[b][a] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
+      const std::uint32_t bit = std::abs(nrm[a].dot(nrm[b])) > cosCluster ? 1u : 0u;
+      agree[a] |= bit << b;
+      agree[b] |= bit << a;
     }
   }
-  int numClusters = 0;
   std::fill(cluster, cluster + count, -1);
-  for (int a = 0; a < count; ++a)
-  {
-    if (agree[0][a])
+  std::uint32_t free = (count < 32 ? (1u << count) : 0u) - 1u;
+  auto assign = [&](std::uint32_t members, int c) {
+    for (std::uint32_t m = members; m; m &= m - 1)
     {
-      cluster[a] = 0;
+      cluster[__builtin_ctz(m)] = c;
     }
-  }
-  numClusters = 1;
+    free &= ~members;
+  };
+  assign(agree[0] & free, 0);
+  int numClusters = 1;
   for (;;)
   {
+    // The first unclustered point (by index) agreeing with most of the unclustered ones.
     int seed = -1, seedCount = 0;
-    for (int a = 0; a < count; ++a)
+    for (std::uint32_t m = free; m; m &= m - 1)
     {
-      if (cluster[a] >= 0)
-      {
-        continue;
-      }
-      int c = 0;
-      for (int b = 0; b < count; ++b)
-      {
-        c += cluster[b] < 0 && agree[a][b];
-      }
+      const int a = __builtin_ctz(m);
+      const int c = __builtin_popcount(agree[a] & free);
       if (c > seedCount)
       {
         seed = a;
@@ -125,13 +126,7 @@ int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
     {
       break;
     }
-    for (int b = 0; b < count; ++b)
-    {
-      if (cluster[b] < 0 && agree[seed][b])
-      {
-        cluster[b] = numClusters;
-      }
-    }
+    assign(agree[seed] & free, numClusters);
     ++numClusters;
   }
   return numClusters;
@@ -389,6 +384,34 @@ double CandidateDistances(int m, const double* px, const double* py, const doubl
   }
   return std::numeric_limits<double>::infinity();
 }
+
+/// The k first of m candidates (distinct ids) in the order of (squared distance d, id),
+/// in that order into ids and d2; returns min(m, k). Each candidate's slot is its rank,
+/// the number of candidates before it (a total order: the same k in the same order as a
+/// sort or NearestSet). m^2 comparisons without branches: for the few candidates inside a
+/// query's radius. Built for AVX2 too where the processor has it.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+int SelectNearest(int m, const double* d, const double* id, int k, PlanePairScores::Index* ids,
+  double* d2)
+{
+  for (int j = 0; j < m; ++j)
+  {
+    const double dj = d[j], ij = id[j];
+    std::int64_t rank = 0; // 64-bit lanes like the doubles'
+    for (int t = 0; t < m; ++t)
+    {
+      rank += ((d[t] < dj) | ((d[t] == dj) & (id[t] < ij))) ? 1 : 0;
+    }
+    if (rank < k)
+    {
+      ids[rank] = static_cast<PlanePairScores::Index>(ij);
+      d2[rank] = dj;
+    }
+  }
+  return std::min(m, k);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -564,7 +587,7 @@ void PlanePairScores::FindNeighbours(Index begin, Index end)
   // shells of cells until it is. Each point writes its own slots: exact for any order.
   std::vector<double> cx, cy, cz, dist;
   std::vector<Index> cid;
-  std::vector<int> insideList;
+  std::vector<double> insideDist, insideIds; // ids as doubles: lanes like the distances'
   std::int32_t current = -1;
   int c[3] = { 0, 0, 0 };
   double previousWorst = -1.0;
@@ -606,31 +629,45 @@ void PlanePairScores::FindNeighbours(Index begin, Index end)
           }
         }
         dist.resize(cid.size());
-        insideList.resize(cid.size());
+        insideDist.resize(cid.size());
+        insideIds.resize(cid.size());
       }
-      int* inside = insideList.data();
+      double* insideD = insideDist.data();
+      double* insideId = insideIds.data();
       const int m = static_cast<int>(cid.size());
       double* dd = dist.data();
       const double limit =
         CandidateDistances(m, cx.data(), cy.data(), cz.data(), x, previousWorst, dd);
-      // The candidates inside (but the point itself), sorted by (distance, id).
+      // The candidates inside (but the point itself), the K first by (distance, id): by
+      // rank when they are few (nearly always), else through a NearestSet.
       int numInside = 0;
       for (int j = 0; j < m; ++j)
       {
-        inside[numInside] = j;
+        insideD[numInside] = dd[j];
+        insideId[numInside] = cid[j];
         numInside += dd[j] <= limit && cid[j] != i;
       }
-      NearestSet best(K);
-      for (int k = 0; k < numInside; ++k)
+      int numBest = 0;
+      if (numInside <= MaxRanked)
       {
-        best.Offer(dd[inside[k]], cid[inside[k]]);
+        numBest = SelectNearest(numInside, insideD, insideId, K, ids, d2);
+      }
+      else
+      {
+        NearestSet best(K);
+        for (int k = 0; k < numInside; ++k)
+        {
+          best.Offer(insideD[k], static_cast<Index>(insideId[k]));
+        }
+        numBest = best.Write(ids, d2);
       }
       bool covered;
       const double bound = this->OutsideBound(x, c, 1, &covered);
-      if (covered || (best.Full() && best.Worst() < bound * bound))
+      const bool full = numBest == K;
+      if (covered || (full && d2[K - 1] < bound * bound))
       {
-        found = best.Write(ids, d2);
-        previousWorst = best.Full() ? best.Worst() : previousWorst;
+        found = numBest;
+        previousWorst = full ? d2[K - 1] : previousWorst;
       }
       else
       {
