@@ -296,23 +296,31 @@ struct Hypotheses
     {
       norms[a] = q[a].norm();
     }
+    // The pairs (a, b), a < b, in order, as lanes: their unit cross products and whether
+    // they are kept, then the kept ones in order.
+    Pairs pairs;
     for (int a = 0; a < m; ++a)
     {
       for (int b = a + 1; b < m; ++b)
       {
-        Eigen::Vector3d h = q[a].cross(q[b]);
-        const double len = h.norm();
-        if (!(len > 0.3 * norms[a] * norms[b]))
-        {
-          continue;
-        }
-        h /= len;
-        this->X[this->Count] = h[0];
-        this->Y[this->Count] = h[1];
-        this->Z[this->Count] = h[2];
-        this->Score[this->Count] = 0.0;
-        ++this->Count;
+        const int l = pairs.Count++;
+        pairs.A[0][l] = q[a][0];
+        pairs.A[1][l] = q[a][1];
+        pairs.A[2][l] = q[a][2];
+        pairs.B[0][l] = q[b][0];
+        pairs.B[1][l] = q[b][1];
+        pairs.B[2][l] = q[b][2];
+        pairs.Least[l] = 0.3 * norms[a] * norms[b];
       }
+    }
+    UnitCrossProducts(pairs);
+    for (int l = 0; l < pairs.Count; ++l)
+    {
+      this->X[this->Count] = pairs.H[0][l];
+      this->Y[this->Count] = pairs.H[1][l];
+      this->Z[this->Count] = pairs.H[2][l];
+      this->Score[this->Count] = 0.0;
+      this->Count += pairs.Keep[l] ? 1 : 0;
     }
     double qs[3 * PlanePairScores::K];
     const double inv = 1.0 / band;
@@ -323,6 +331,48 @@ struct Hypotheses
       qs[3 * k + 2] = q[k][2] * inv;
     }
     ScoreHypotheses(this->Count, this->X, this->Y, this->Z, count, qs, this->Score);
+  }
+
+  /// Pairs of neighbours a, b as lanes; Least: 0.3 |a| |b|.
+  struct Pairs
+  {
+    int Count = 0;
+    double A[3][Max], B[3][Max], Least[Max], H[3][Max];
+    std::int64_t Keep[Max]; // 64-bit lanes like the doubles'
+  };
+
+  /// H = a x b / |a x b| for each pair, Keep = |a x b| > Least (a pair at less than 17
+  /// degrees, or degenerate, is not kept), in the operations of Eigen's cross(), norm()
+  /// and /= (the same values). Built for AVX2 too where the processor has it, without
+  /// FMA: the same values.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+  __attribute__((target_clones("avx2", "default")))
+#endif
+  static void
+  UnitCrossProducts(Pairs& p)
+  {
+    double len[Max];
+    for (int l = 0; l < p.Count; ++l)
+    {
+      const double x = p.A[1][l] * p.B[2][l] - p.A[2][l] * p.B[1][l];
+      const double y = p.A[2][l] * p.B[0][l] - p.A[0][l] * p.B[2][l];
+      const double z = p.A[0][l] * p.B[1][l] - p.A[1][l] * p.B[0][l];
+      p.H[0][l] = x;
+      p.H[1][l] = y;
+      p.H[2][l] = z;
+      len[l] = x * x + y * y + z * z;
+    }
+    for (int l = 0; l < p.Count; ++l)
+    {
+      len[l] = std::sqrt(len[l]); // its own loop: sqrt keeps errno, the others vectorise
+    }
+    for (int l = 0; l < p.Count; ++l)
+    {
+      p.Keep[l] = len[l] > p.Least[l] ? 1 : 0;
+      p.H[0][l] /= len[l];
+      p.H[1][l] /= len[l];
+      p.H[2][l] /= len[l];
+    }
   }
 
   /// Score[h] += max(0, 1 - (h . q)^2) for each scaled neighbour q, in neighbour order.
@@ -711,28 +761,26 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
       ++count;
     }
     const Hypotheses hyp(q, count, band);
+    // The first best hypothesis, and its inliers (without branches: both are unpredictable).
     double bestScore = -1.0;
-    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    int bestH = 0;
     for (int h = 0; h < hyp.Count; ++h)
     {
-      if (hyp.Score[h] > bestScore)
-      {
-        bestScore = hyp.Score[h];
-        best = Eigen::Vector3d(hyp.X[h], hyp.Y[h], hyp.Z[h]);
-      }
+      const bool better = hyp.Score[h] > bestScore;
+      bestScore = better ? hyp.Score[h] : bestScore;
+      bestH = better ? h : bestH;
     }
     Eigen::Vector3d c, n;
     bool ok = false;
     if (bestScore >= 0.0)
     {
+      const Eigen::Vector3d best(hyp.X[bestH], hyp.Y[bestH], hyp.Z[bestH]);
       int inliers[K + 1];
       int ni = 0;
       for (int k = 0; k < count; ++k)
       {
-        if (std::abs(best.dot(q[k])) < band)
-        {
-          inliers[ni++] = k;
-        }
+        inliers[ni] = k;
+        ni += std::abs(best.dot(q[k])) < band ? 1 : 0;
       }
       // p itself (q = 0) is an inlier too.
       const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
