@@ -6,6 +6,10 @@
 
 #include <Eigen/Dense>
 
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -435,6 +439,58 @@ double CandidateDistances(int m, const double* px, const double* py, const doubl
   return std::numeric_limits<double>::infinity();
 }
 
+/// Copies the candidates j with dd[j] <= limit and id[j] != self, in order, to outD and
+/// outId (room for m + 4); returns how many. Exact copies: with AVX2 four lanes at a time
+/// (a compare mask picks a permutation), else one by one.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SOLT_PLANE_PAIRS_AVX2_COMPACTION 1
+__attribute__((target("avx2"))) int CompactInside(int m, const double* dd, const double* id,
+  double limit, double self, double* outD, double* outId)
+{
+  // For each 4-bit mask, the 32-bit halves of the selected lanes, packed first.
+  alignas(32) static const std::int32_t Pack[16][8] = { { 0, 1, 2, 3, 4, 5, 6, 7 },
+    { 0, 1, 0, 1, 0, 1, 0, 1 }, { 2, 3, 2, 3, 2, 3, 2, 3 }, { 0, 1, 2, 3, 0, 1, 0, 1 },
+    { 4, 5, 4, 5, 4, 5, 4, 5 }, { 0, 1, 4, 5, 0, 1, 0, 1 }, { 2, 3, 4, 5, 2, 3, 2, 3 },
+    { 0, 1, 2, 3, 4, 5, 0, 1 }, { 6, 7, 6, 7, 6, 7, 6, 7 }, { 0, 1, 6, 7, 0, 1, 0, 1 },
+    { 2, 3, 6, 7, 2, 3, 2, 3 }, { 0, 1, 2, 3, 6, 7, 0, 1 }, { 4, 5, 6, 7, 4, 5, 4, 5 },
+    { 0, 1, 4, 5, 6, 7, 0, 1 }, { 2, 3, 4, 5, 6, 7, 2, 3 }, { 0, 1, 2, 3, 4, 5, 6, 7 } };
+  const __m256d limits = _mm256_set1_pd(limit), selves = _mm256_set1_pd(self);
+  int n = 0, j = 0;
+  for (; j + 4 <= m; j += 4)
+  {
+    const __m256d d = _mm256_loadu_pd(dd + j), i = _mm256_loadu_pd(id + j);
+    const int mask = _mm256_movemask_pd(
+      _mm256_and_pd(_mm256_cmp_pd(d, limits, _CMP_LE_OQ), _mm256_cmp_pd(i, selves, _CMP_NEQ_OQ)));
+    const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(Pack[mask]));
+    _mm256_storeu_pd(outD + n,
+      _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(d), perm)));
+    _mm256_storeu_pd(outId + n,
+      _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(i), perm)));
+    n += __builtin_popcount(static_cast<unsigned>(mask));
+  }
+  for (; j < m; ++j)
+  {
+    outD[n] = dd[j];
+    outId[n] = id[j];
+    n += dd[j] <= limit && id[j] != self ? 1 : 0;
+  }
+  return n;
+}
+__attribute__((target("default")))
+#endif
+int CompactInside(int m, const double* dd, const double* id, double limit, double self,
+  double* outD, double* outId)
+{
+  int n = 0;
+  for (int j = 0; j < m; ++j)
+  {
+    outD[n] = dd[j];
+    outId[n] = id[j];
+    n += dd[j] <= limit && id[j] != self ? 1 : 0;
+  }
+  return n;
+}
+
 /// The k first of m candidates (distinct ids) in the order of (squared distance d, id),
 /// in that order into ids and d2; returns min(m, k). Each candidate's slot is its rank,
 /// the number of candidates before it (a total order: the same k in the same order as a
@@ -636,8 +692,7 @@ void PlanePairScores::FindNeighbours(Index begin, Index end)
   // distance to the cells outside the block (nearly always); otherwise the query scans
   // shells of cells until it is. Each point writes its own slots: exact for any order.
   std::vector<double> cx, cy, cz, dist;
-  std::vector<Index> cid;
-  std::vector<double> insideDist, insideIds; // ids as doubles: lanes like the distances'
+  std::vector<double> cidD, insideDist, insideIds; // ids as doubles: lanes like the distances'
   std::int32_t current = -1;
   int c[3] = { 0, 0, 0 };
   double previousWorst = -1.0;
@@ -661,7 +716,7 @@ void PlanePairScores::FindNeighbours(Index begin, Index end)
         cx.clear();
         cy.clear();
         cz.clear();
-        cid.clear();
+        cidD.clear();
         const int x0 = std::max(0, c[0] - 1), x1 = std::min(this->Dims[0] - 1, c[0] + 1);
         for (int z = std::max(0, c[2] - 1); z <= std::min(this->Dims[2] - 1, c[2] + 1); ++z)
         {
@@ -674,29 +729,23 @@ void PlanePairScores::FindNeighbours(Index begin, Index end)
               cx.push_back(p[0]);
               cy.push_back(p[1]);
               cz.push_back(p[2]);
-              cid.push_back(this->SortedIds[t]);
+              cidD.push_back(this->SortedIds[t]);
             }
           }
         }
-        dist.resize(cid.size());
-        insideDist.resize(cid.size());
-        insideIds.resize(cid.size());
+        dist.resize(cidD.size());
+        insideDist.resize(cidD.size() + 4); // CompactInside writes up to 4 lanes past its count
+        insideIds.resize(cidD.size() + 4);
       }
       double* insideD = insideDist.data();
       double* insideId = insideIds.data();
-      const int m = static_cast<int>(cid.size());
+      const int m = static_cast<int>(cidD.size());
       double* dd = dist.data();
       const double limit =
         CandidateDistances(m, cx.data(), cy.data(), cz.data(), x, previousWorst, dd);
       // The candidates inside (but the point itself), the K first by (distance, id): by
       // rank when they are few (nearly always), else through a NearestSet.
-      int numInside = 0;
-      for (int j = 0; j < m; ++j)
-      {
-        insideD[numInside] = dd[j];
-        insideId[numInside] = cid[j];
-        numInside += dd[j] <= limit && cid[j] != i;
-      }
+      const int numInside = CompactInside(m, dd, cidD.data(), limit, i, insideD, insideId);
       int numBest = 0;
       if (numInside <= MaxRanked)
       {
