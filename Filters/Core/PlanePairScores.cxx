@@ -494,8 +494,9 @@ int CompactInside(int m, const double* dd, const double* id, double limit, doubl
 /// The k first of m candidates (distinct ids) in the order of (squared distance d, id),
 /// in that order into ids and d2; returns min(m, k). Each candidate's slot is its rank,
 /// the number of candidates before it (a total order: the same k in the same order as a
-/// sort or NearestSet). m^2 comparisons without branches: for the few candidates inside a
-/// query's radius. Built for AVX2 too where the processor has it.
+/// sort or NearestSet). m^2 distance comparisons without branches, the ids compared only
+/// for a distance that ties with another: for the few candidates inside a query's radius.
+/// Built for AVX2 too where the processor has it.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
@@ -505,10 +506,15 @@ int SelectNearest(int m, const double* d, const double* id, int k, PlanePairScor
   for (int j = 0; j < m; ++j)
   {
     const double dj = d[j], ij = id[j];
-    std::int64_t rank = 0; // 64-bit lanes like the doubles'
+    std::int64_t rank = 0, equal = 0; // 64-bit lanes like the doubles'
     for (int t = 0; t < m; ++t)
     {
-      rank += ((d[t] < dj) | ((d[t] == dj) & (id[t] < ij))) ? 1 : 0;
+      rank += d[t] < dj ? 1 : 0;
+      equal += d[t] == dj ? 1 : 0;
+    }
+    for (int t = 0; t < m && equal > 1; ++t) // ties (beyond j itself) go by id
+    {
+      rank += d[t] == dj && id[t] < ij ? 1 : 0;
     }
     if (rank < k)
     {
