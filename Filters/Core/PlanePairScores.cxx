@@ -80,6 +80,14 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
   return n.allFinite() && n.squaredNorm() > 0.5;
 }
 
+/// The number of set bits of x (SWAR: no library call without a popcount instruction).
+inline int BitCount(std::uint32_t x)
+{
+  x = x - ((x >> 1) & 0x55555555u);
+  x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
+  return static_cast<int>((((x + (x >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
+}
+
 /// Clusters of p (index 0) and its neighbours by normal (within 20 degrees, either
 /// sign): p's own, then greedily the best-agreeing point of the rest and its agreeing
 /// points, while such a seed agrees with at least MinCluster of the rest. cluster[a] = the
@@ -119,7 +127,7 @@ int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
     for (std::uint32_t m = free; m; m &= m - 1)
     {
       const int a = __builtin_ctz(m);
-      const int c = __builtin_popcount(agree[a] & free);
+      const int c = BitCount(agree[a] & free);
       if (c > seedCount)
       {
         seed = a;
@@ -466,7 +474,7 @@ __attribute__((target("avx2"))) int CompactInside(int m, const double* dd, const
       _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(d), perm)));
     _mm256_storeu_pd(outId + n,
       _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(i), perm)));
-    n += __builtin_popcount(static_cast<unsigned>(mask));
+    n += (0x4332322132212110u >> (4 * mask)) & 15u; // the bits set in the 4-bit mask
   }
   for (; j < m; ++j)
   {

@@ -47,7 +47,7 @@
  * **Neighbours.** The exact K nearest by (squared distance, id), as PointGrid's
  * FindKNearest gives them, from the class's own grid (about 2n cells): the points of a
  * cell share the candidates of the 3 x 3 x 3 cells around it; a query proven by the
- * distance to the cells outside that block (98% on a scan) sorts only the candidates
+ * distance to the cells outside that block (98% on a scan) ranks only the candidates
  * inside a radius holding K of them, the others scan shells of cells; badly unbalanced
  * cells go through a PointKdTree. The same neighbours, so the same scores.
  *
