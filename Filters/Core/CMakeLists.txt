@@ -55,6 +55,7 @@ add_library(SOLTCore STATIC
   Neighborhoods.cxx
   NormalOrientation.cxx
   PlanePairChaining.cxx
+  PlanePairNeighbours.cxx
   PlanePairScores.cxx
   PointGrid.cxx
   PointKdTree.cxx
