@@ -1,14 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PlanePairScores.h"
 
-#include "GridShells.h"
-#include "NearestSet.h"
-
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace solt
 {
@@ -75,6 +71,14 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
   return n.allFinite() && n.squaredNorm() > 0.5;
 }
 
+/// The number of set bits of x (SWAR: no library call without a popcount instruction).
+inline int BitCount(std::uint32_t x)
+{
+  x = x - ((x >> 1) & 0x55555555u);
+  x = (x & 0x33333333u) + ((x >> 2) & 0x33333333u);
+  return static_cast<int>((((x + (x >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
+}
+
 /// Clusters of p (index 0) and its neighbours by normal (within 20 degrees, either
 /// sign): p's own, then greedily the best-agreeing point of the rest and its agreeing
 /// points, while such a seed agrees with at least MinCluster of the rest. cluster[a] = the
@@ -82,39 +86,39 @@ bool FitPlane(int count, Get&& get, Eigen::Vector3d& c, Eigen::Vector3d& n)
 int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
 {
   constexpr int M = PlanePairScores::K + 1;
+  static_assert(M <= 32, "one agreement row per 32-bit mask");
   const double cosCluster = std::cos(20.0 / RadToDeg);
-  bool agree[M][M];
+  // agree[a] bit b: a and b agree (the table as bit rows: a seed's count of agreeing
+  // unclustered points is one popcount).
+  std::uint32_t agree[M] = {};
   for (int a = 0; a < count; ++a)
   {
     for (int b = a; b < count; ++b) // symmetric: a.b and b.a are the same products and sums
     {
-      agree[a][b] = agree[b][a] = std::abs(nrm[a].dot(nrm[b])) > cosCluster;
+      const std::uint32_t bit = std::abs(nrm[a].dot(nrm[b])) > cosCluster ? 1u : 0u;
+      agree[a] |= bit << b;
+      agree[b] |= bit << a;
     }
   }
-  int numClusters = 0;
   std::fill(cluster, cluster + count, -1);
-  for (int a = 0; a < count; ++a)
-  {
-    if (agree[0][a])
+  std::uint32_t free = (count < 32 ? (1u << count) : 0u) - 1u;
+  auto assign = [&](std::uint32_t members, int c) {
+    for (std::uint32_t m = members; m; m &= m - 1)
     {
-      cluster[a] = 0;
+      cluster[__builtin_ctz(m)] = c;
     }
-  }
-  numClusters = 1;
+    free &= ~members;
+  };
+  assign(agree[0] & free, 0);
+  int numClusters = 1;
   for (;;)
   {
+    // The first unclustered point (by index) agreeing with most of the unclustered ones.
     int seed = -1, seedCount = 0;
-    for (int a = 0; a < count; ++a)
+    for (std::uint32_t m = free; m; m &= m - 1)
     {
-      if (cluster[a] >= 0)
-      {
-        continue;
-      }
-      int c = 0;
-      for (int b = 0; b < count; ++b)
-      {
-        c += cluster[b] < 0 && agree[a][b];
-      }
+      const int a = __builtin_ctz(m);
+      const int c = BitCount(agree[a] & free);
       if (c > seedCount)
       {
         seed = a;
@@ -125,13 +129,7 @@ int ClusterByNormal(int count, const Eigen::Vector3d* nrm, int* cluster)
     {
       break;
     }
-    for (int b = 0; b < count; ++b)
-    {
-      if (cluster[b] < 0 && agree[seed][b])
-      {
-        cluster[b] = numClusters;
-      }
-    }
+    assign(agree[seed] & free, numClusters);
     ++numClusters;
   }
   return numClusters;
@@ -301,23 +299,31 @@ struct Hypotheses
     {
       norms[a] = q[a].norm();
     }
+    // The pairs (a, b), a < b, in order, as lanes: their unit cross products and whether
+    // they are kept, then the kept ones in order.
+    Pairs pairs;
     for (int a = 0; a < m; ++a)
     {
       for (int b = a + 1; b < m; ++b)
       {
-        Eigen::Vector3d h = q[a].cross(q[b]);
-        const double len = h.norm();
-        if (!(len > 0.3 * norms[a] * norms[b]))
-        {
-          continue;
-        }
-        h /= len;
-        this->X[this->Count] = h[0];
-        this->Y[this->Count] = h[1];
-        this->Z[this->Count] = h[2];
-        this->Score[this->Count] = 0.0;
-        ++this->Count;
+        const int l = pairs.Count++;
+        pairs.A[0][l] = q[a][0];
+        pairs.A[1][l] = q[a][1];
+        pairs.A[2][l] = q[a][2];
+        pairs.B[0][l] = q[b][0];
+        pairs.B[1][l] = q[b][1];
+        pairs.B[2][l] = q[b][2];
+        pairs.Least[l] = 0.3 * norms[a] * norms[b];
       }
+    }
+    UnitCrossProducts(pairs);
+    for (int l = 0; l < pairs.Count; ++l)
+    {
+      this->X[this->Count] = pairs.H[0][l];
+      this->Y[this->Count] = pairs.H[1][l];
+      this->Z[this->Count] = pairs.H[2][l];
+      this->Score[this->Count] = 0.0;
+      this->Count += pairs.Keep[l] ? 1 : 0;
     }
     double qs[3 * PlanePairScores::K];
     const double inv = 1.0 / band;
@@ -328,6 +334,48 @@ struct Hypotheses
       qs[3 * k + 2] = q[k][2] * inv;
     }
     ScoreHypotheses(this->Count, this->X, this->Y, this->Z, count, qs, this->Score);
+  }
+
+  /// Pairs of neighbours a, b as lanes; Least: 0.3 |a| |b|.
+  struct Pairs
+  {
+    int Count = 0;
+    double A[3][Max], B[3][Max], Least[Max], H[3][Max];
+    std::int64_t Keep[Max]; // 64-bit lanes like the doubles'
+  };
+
+  /// H = a x b / |a x b| for each pair, Keep = |a x b| > Least (a pair at less than 17
+  /// degrees, or degenerate, is not kept), in the operations of Eigen's cross(), norm()
+  /// and /= (the same values). Built for AVX2 too where the processor has it, without
+  /// FMA: the same values.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+  __attribute__((target_clones("avx2", "default")))
+#endif
+  static void
+  UnitCrossProducts(Pairs& p)
+  {
+    double len[Max];
+    for (int l = 0; l < p.Count; ++l)
+    {
+      const double x = p.A[1][l] * p.B[2][l] - p.A[2][l] * p.B[1][l];
+      const double y = p.A[2][l] * p.B[0][l] - p.A[0][l] * p.B[2][l];
+      const double z = p.A[0][l] * p.B[1][l] - p.A[1][l] * p.B[0][l];
+      p.H[0][l] = x;
+      p.H[1][l] = y;
+      p.H[2][l] = z;
+      len[l] = x * x + y * y + z * z;
+    }
+    for (int l = 0; l < p.Count; ++l)
+    {
+      len[l] = std::sqrt(len[l]); // its own loop: sqrt keeps errno, the others vectorise
+    }
+    for (int l = 0; l < p.Count; ++l)
+    {
+      p.Keep[l] = len[l] > p.Least[l] ? 1 : 0;
+      p.H[0][l] /= len[l];
+      p.H[1][l] /= len[l];
+      p.H[2][l] /= len[l];
+    }
   }
 
   /// Score[h] += max(0, 1 - (h . q)^2) for each scaled neighbour q, in neighbour order.
@@ -356,39 +404,6 @@ struct Hypotheses
     }
   }
 };
-
-/// Squared distances dd[j] from x to the candidates (px, py, pz)[j], in the operations of a point
-/// grid's query (the same values), and a squared radius holding more than K of them (x itself is
-/// one): a guess from the previous query's K-th squared distance `previous` (negative: none),
-/// infinity if no guess holds enough. Built for AVX2 too where the processor has it, without FMA:
-/// the same values.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-double CandidateDistances(int m, const double* px, const double* py, const double* pz,
-  const double* x, double previous, double* dd)
-{
-  const double qx = x[0], qy = x[1], qz = x[2];
-  for (int j = 0; j < m; ++j)
-  {
-    const double dx = px[j] - qx, dy = py[j] - qy, dz = pz[j] - qz;
-    dd[j] = dx * dx + dy * dy + dz * dz;
-  }
-  for (const double grow : { 1.1, 1.3, 1.69 })
-  {
-    const double guess = previous * grow;
-    std::int64_t count = 0; // 64-bit lanes like the doubles'
-    for (int j = 0; j < m; ++j)
-    {
-      count += dd[j] <= guess ? 1 : 0;
-    }
-    if (count > PlanePairScores::K)
-    {
-      return guess;
-    }
-  }
-  return std::numeric_limits<double>::infinity();
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -406,259 +421,6 @@ PlanePairScores::PlanePairScores(const double* points, Index n)
 PlanePairScores::~PlanePairScores() = default;
 
 //------------------------------------------------------------------------------
-void PlanePairScores::BuildGrid()
-{
-  const Index n = this->N;
-  const double* points = this->Points;
-  double lo[3] = { 0.0, 0.0, 0.0 }, hi[3] = { 0.0, 0.0, 0.0 };
-  for (Index i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double v = points[3 * static_cast<std::size_t>(i) + c];
-      lo[c] = i == 0 ? v : std::min(lo[c], v);
-      hi[c] = i == 0 ? v : std::max(hi[c], v);
-    }
-  }
-  double ext[3], maxExt = 0.0;
-  for (int c = 0; c < 3; ++c)
-  {
-    ext[c] = hi[c] - lo[c];
-    maxExt = std::max(maxExt, ext[c]);
-    this->Origin[c] = lo[c];
-  }
-  maxExt = maxExt > 0.0 ? maxExt : 1.0; // all points coincide: one cell
-  // About 2n cells over the box; extents below 1e-3 of the largest are flat.
-  const double target = 2.0 * std::max<Index>(n, 1);
-  double volume = 1.0;
-  int active = 0;
-  for (const double e : ext)
-  {
-    if (e > 1e-3 * maxExt)
-    {
-      volume *= e;
-      ++active;
-    }
-  }
-  double cell = std::pow(volume / target, 1.0 / std::max(1, active));
-  cell = cell > 0.0 && std::isfinite(cell) ? cell : maxExt;
-  std::int64_t cells = 0;
-  do
-  {
-    cells = 1;
-    for (int c = 0; c < 3; ++c)
-    {
-      this->Dims[c] = static_cast<int>(std::min(std::floor(ext[c] / cell) + 1.0, 1048576.0));
-      cells *= this->Dims[c];
-    }
-    cell *= cells > 8 * static_cast<std::int64_t>(target) + 64 ? 1.25 : 1.0;
-  } while (cells > 8 * static_cast<std::int64_t>(target) + 64);
-  this->CellSize = cell;
-
-  // Counting sort into the cells (by id within a cell).
-  this->CellStart.assign(static_cast<std::size_t>(cells) + 1, 0);
-  LargeVector<std::int32_t> cellOf(n);
-  for (Index i = 0; i < n; ++i)
-  {
-    const double* x = points + 3 * static_cast<std::size_t>(i);
-    int c[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      c[a] = ClampedCell((x[a] - this->Origin[a]) / cell, this->Dims[a]);
-    }
-    cellOf[i] = (c[2] * this->Dims[1] + c[1]) * this->Dims[0] + c[0];
-    ++this->CellStart[cellOf[i] + 1];
-  }
-  double load = 0.0; // the mean load of a point's own cell: a few tens on a surface
-  for (std::int64_t c = 0; c < cells; ++c)
-  {
-    const double count = this->CellStart[c + 1];
-    load += count * count;
-    this->CellStart[c + 1] += this->CellStart[c];
-  }
-  if (n > 0 && load / n > 2048.0) // as PointGrid::UnbalancedCellLoad
-  {
-    this->Tree.reset(new PointKdTree(points, n));
-  }
-  this->Sorted.resize(3 * static_cast<std::size_t>(n));
-  this->SortedIds.resize(n);
-  this->SortedCell.resize(n);
-  LargeVector<std::int32_t> cursor(this->CellStart.begin(), this->CellStart.end() - 1);
-  for (Index i = 0; i < n; ++i)
-  {
-    const std::int32_t slot = cursor[cellOf[i]]++;
-    this->SortedIds[slot] = i;
-    this->SortedCell[slot] = cellOf[i];
-    for (int c = 0; c < 3; ++c)
-    {
-      this->Sorted[3 * static_cast<std::size_t>(slot) + c] =
-        points[3 * static_cast<std::size_t>(i) + c];
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-void PlanePairScores::CellCoordinates(std::int32_t cell, int c[3]) const
-{
-  c[0] = cell % this->Dims[0];
-  c[1] = (cell / this->Dims[0]) % this->Dims[1];
-  c[2] = cell / (this->Dims[0] * this->Dims[1]);
-}
-
-//------------------------------------------------------------------------------
-double PlanePairScores::OutsideBound(const double* x, const int c[3], int r, bool* covered) const
-{
-  // A point's cell can differ from its box by the rounding of (x - Origin) / CellSize
-  // and of Origin + c CellSize: far less than this margin.
-  double scale = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    scale = std::max(
-      scale, std::fabs(this->Origin[a]) + this->Dims[a] * this->CellSize + std::fabs(x[a]));
-  }
-  const double bound = ShellBound(x, c, r, this->Dims, this->Origin, this->CellSize, covered);
-  return std::max(0.0, bound - 1e-10 * scale);
-}
-
-//------------------------------------------------------------------------------
-int PlanePairScores::ShellSearch(Index i, const int c[3], Index* ids, double* d2) const
-{
-  const double* x = this->Points + 3 * static_cast<std::size_t>(i);
-  NearestSet best(K);
-  auto scanCell = [&](int cx, int cy, int cz) {
-    const std::int32_t cell = (cz * this->Dims[1] + cy) * this->Dims[0] + cx;
-    for (std::int32_t s = this->CellStart[cell]; s < this->CellStart[cell + 1]; ++s)
-    {
-      const double* y = this->Sorted.data() + 3 * static_cast<std::size_t>(s);
-      const double dx = y[0] - x[0], dy = y[1] - x[1], dz = y[2] - x[2];
-      if (this->SortedIds[s] != i)
-      {
-        best.Offer(dx * dx + dy * dy + dz * dz, this->SortedIds[s]);
-      }
-    }
-  };
-  const int maxR = std::max(this->Dims[0], std::max(this->Dims[1], this->Dims[2]));
-  for (int r = 0; r <= maxR; ++r)
-  {
-    ForEachShellCell(c, r, this->Dims, scanCell);
-    bool covered;
-    const double bound = this->OutsideBound(x, c, r, &covered);
-    if (covered || (best.Full() && best.Worst() < bound * bound))
-    {
-      break;
-    }
-  }
-  return best.Write(ids, d2);
-}
-
-//------------------------------------------------------------------------------
-void PlanePairScores::FindNeighbours(Index begin, Index end)
-{
-  // Positions [begin, end) of the grid's cell order. The points of a cell share their
-  // candidates, the points of the 3 x 3 x 3 cells around it (SoA copies). The squared
-  // distances to all of them are computed at once, in the same operations as a point
-  // grid's query (the same values); a radius holding more than K of them (a guess from
-  // the previous query's K-th distance, else all) leaves a few to sort by (distance, id).
-  // The result is the K nearest of the whole cloud when the K-th distance is below the
-  // distance to the cells outside the block (nearly always); otherwise the query scans
-  // shells of cells until it is. Each point writes its own slots: exact for any order.
-  std::vector<double> cx, cy, cz, dist;
-  std::vector<Index> cid;
-  std::vector<int> insideList;
-  std::int32_t current = -1;
-  int c[3] = { 0, 0, 0 };
-  double previousWorst = -1.0;
-  double d2[K];
-  for (Index s = begin; s < end; ++s)
-  {
-    const Index i = this->SortedIds[s];
-    const double* x = this->Points + 3 * static_cast<std::size_t>(i);
-    Index* ids = &this->Neighbours[static_cast<std::size_t>(i) * K];
-    int found = 0;
-    if (this->Tree)
-    {
-      found = this->Tree->FindKNearest(x, i, K, ids, d2);
-    }
-    else
-    {
-      if (this->SortedCell[s] != current)
-      {
-        current = this->SortedCell[s];
-        this->CellCoordinates(current, c);
-        cx.clear();
-        cy.clear();
-        cz.clear();
-        cid.clear();
-        const int x0 = std::max(0, c[0] - 1), x1 = std::min(this->Dims[0] - 1, c[0] + 1);
-        for (int z = std::max(0, c[2] - 1); z <= std::min(this->Dims[2] - 1, c[2] + 1); ++z)
-        {
-          for (int y = std::max(0, c[1] - 1); y <= std::min(this->Dims[1] - 1, c[1] + 1); ++y)
-          {
-            const std::int32_t row = (z * this->Dims[1] + y) * this->Dims[0];
-            for (std::int32_t t = this->CellStart[row + x0]; t < this->CellStart[row + x1 + 1]; ++t)
-            {
-              const double* p = this->Sorted.data() + 3 * static_cast<std::size_t>(t);
-              cx.push_back(p[0]);
-              cy.push_back(p[1]);
-              cz.push_back(p[2]);
-              cid.push_back(this->SortedIds[t]);
-            }
-          }
-        }
-        dist.resize(cid.size());
-        insideList.resize(cid.size());
-      }
-      int* inside = insideList.data();
-      const int m = static_cast<int>(cid.size());
-      double* dd = dist.data();
-      const double limit =
-        CandidateDistances(m, cx.data(), cy.data(), cz.data(), x, previousWorst, dd);
-      // The candidates inside (but the point itself), sorted by (distance, id).
-      int numInside = 0;
-      for (int j = 0; j < m; ++j)
-      {
-        inside[numInside] = j;
-        numInside += dd[j] <= limit && cid[j] != i;
-      }
-      NearestSet best(K);
-      for (int k = 0; k < numInside; ++k)
-      {
-        best.Offer(dd[inside[k]], cid[inside[k]]);
-      }
-      bool covered;
-      const double bound = this->OutsideBound(x, c, 1, &covered);
-      if (covered || (best.Full() && best.Worst() < bound * bound))
-      {
-        found = best.Write(ids, d2);
-        previousWorst = best.Full() ? best.Worst() : previousWorst;
-      }
-      else
-      {
-        found = this->ShellSearch(i, c, ids, d2);
-      }
-    }
-    std::fill(ids + found, ids + K, -1);
-    this->NearestDistance[i] = found > 0 ? static_cast<float>(std::sqrt(d2[0])) : 0.0f;
-  }
-}
-
-//------------------------------------------------------------------------------
-void PlanePairScores::FinishNeighbours()
-{
-  double sum = 0.0;
-  std::int64_t count = 0;
-  for (Index i = 0; i < this->N; ++i)
-  {
-    if (this->NearestDistance[i] > 0.0f)
-    {
-      sum += this->NearestDistance[i];
-      ++count;
-    }
-  }
-  this->Spacing = count ? sum / static_cast<double>(count) : 0.0;
-}
-
-//------------------------------------------------------------------------------
 void PlanePairScores::ComputeNormals(Index begin, Index end)
 {
   const double band = InlierBand * this->Spacing;
@@ -674,28 +436,26 @@ void PlanePairScores::ComputeNormals(Index begin, Index end)
       ++count;
     }
     const Hypotheses hyp(q, count, band);
+    // The first best hypothesis, and its inliers (without branches: both are unpredictable).
     double bestScore = -1.0;
-    Eigen::Vector3d best = Eigen::Vector3d::Zero();
+    int bestH = 0;
     for (int h = 0; h < hyp.Count; ++h)
     {
-      if (hyp.Score[h] > bestScore)
-      {
-        bestScore = hyp.Score[h];
-        best = Eigen::Vector3d(hyp.X[h], hyp.Y[h], hyp.Z[h]);
-      }
+      const bool better = hyp.Score[h] > bestScore;
+      bestScore = better ? hyp.Score[h] : bestScore;
+      bestH = better ? h : bestH;
     }
     Eigen::Vector3d c, n;
     bool ok = false;
     if (bestScore >= 0.0)
     {
+      const Eigen::Vector3d best(hyp.X[bestH], hyp.Y[bestH], hyp.Z[bestH]);
       int inliers[K + 1];
       int ni = 0;
       for (int k = 0; k < count; ++k)
       {
-        if (std::abs(best.dot(q[k])) < band)
-        {
-          inliers[ni++] = k;
-        }
+        inliers[ni] = k;
+        ni += std::abs(best.dot(q[k])) < band ? 1 : 0;
       }
       // p itself (q = 0) is an inlier too.
       const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
