@@ -3,8 +3,10 @@
  * @file SOLTSurfaceDenoising.h
  * @brief (private) vtkSOLTSurface's optional denoising stage: runs solt::Denoising
  * (Core/Denoising.h) on the finite points and their neighbourhoods, then gives the output
- * its denoised points (a new vtkPoints in the input's precision) and the point array
- * `DenoiseDisplacement` (float, the length of each point's move).
+ * its denoised points (a new vtkPoints in the input's precision), the point array
+ * `DenoiseDisplacement` (float, the length of each point's move) and the field array
+ * `DenoiseNoiseScale` (double, the input's noise scale, Denoising::GetInputNoiseScale;
+ * vtkBlueNoiseResampler's projection of the samples reads it).
  */
 #ifndef SOLTSurfaceDenoising_h
 #define SOLTSurfaceDenoising_h
@@ -16,6 +18,8 @@
 #include "SOLTFinitePoints.h"
 #include "SOLTLargeArray.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -94,6 +98,10 @@ public:
         static_cast<float>(this->Core->GetDisplacement(static_cast<solt::Index>(i)));
     }
     output->SetPoints(points);
+    vtkNew<vtkDoubleArray> noise;
+    noise->SetName("DenoiseNoiseScale");
+    noise->InsertNextValue(this->Core->GetInputNoiseScale());
+    output->GetFieldData()->AddArray(noise);
   }
 
   /// Points fitted one-sidedly at a crease (0 when off).

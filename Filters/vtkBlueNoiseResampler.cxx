@@ -2,6 +2,7 @@
 #include "vtkBlueNoiseResampler.h"
 
 #include "Core/AttributePolicy.h"
+#include "Core/DenoisingProjection.h"
 #include "Core/Sampler.h"
 #include "Core/Stopwatch.h"
 #include "Core/SpacingRefinement.h"
@@ -419,6 +420,29 @@ bool vtkBlueNoiseResampler::Relax(const solt::TriangleSoup& soup, double area,
 }
 
 //------------------------------------------------------------------------------
+bool vtkBlueNoiseResampler::ProjectDenoised(vtkPolyData* input, const solt::TriangleSoup& soup,
+  const solt::Execution& execution, solt::SamplingResult& result)
+{
+  vtkDataArray* noise = input->GetFieldData()->GetArray("DenoiseNoiseScale");
+  if (!this->ProjectDenoisedSamples || this->SamplingMode == BLUE_NOISE_DISTANCE ||
+    !input->GetPointData()->GetArray("DenoiseDisplacement") || !noise ||
+    noise->GetNumberOfTuples() < 1)
+  {
+    return true;
+  }
+  solt::Stopwatch clock;
+  solt::SampleSet& samples = result.Samples;
+  solt::DenoisingProjectionOptions options;
+  options.NoiseScale = noise->GetTuple1(0);
+  solt::DenoisingProjection projection(soup.Points.data(), soup.GetNumberOfPoints(), options);
+  const bool ok = projection.Run(execution, samples.Positions.data(),
+    samples.Fixed.empty() ? nullptr : samples.Fixed.data(), samples.GetNumberOfSamples(), 0.98,
+    0.99);
+  this->ProjectionTime = clock.Seconds();
+  return ok;
+}
+
+//------------------------------------------------------------------------------
 void vtkBlueNoiseResampler::WriteOutput(vtkPolyData* input, const SOLTPolyDataSoup& gathered,
   const solt::SamplingResult& result, const std::vector<solt::AttributeKind>& kinds,
   vtkPolyData* output)
@@ -489,7 +513,7 @@ int vtkBlueNoiseResampler::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->CandidateTime = this->EliminationTime = this->RefinementTime = this->RelaxationTime =
-    this->AttributeTime = 0.0;
+    this->ProjectionTime = this->AttributeTime = 0.0;
   if (!input || !output)
   {
     vtkErrorMacro("Missing input or output.");
@@ -580,7 +604,8 @@ int vtkBlueNoiseResampler::RequestData(
   this->EliminationTime = result.EliminationSeconds;
   // The weighted area discounts the overlap of the fans: it estimates the true area.
   if (!this->Refine(soup, weightedArea, execution, result) ||
-    !this->Relax(soup, weightedArea, execution, result))
+    !this->Relax(soup, weightedArea, execution, result) ||
+    !this->ProjectDenoised(input, soup, execution, result))
   {
     return 1;
   }
@@ -634,5 +659,7 @@ void vtkBlueNoiseResampler::PrintSelf(ostream& os, vtkIndent indent)
      << (this->CategoricalArrays ? this->CategoricalArrays : "(none)") << "\n";
   os << indent << "ContinuousArrays: "
      << (this->ContinuousArrays ? this->ContinuousArrays : "(none)") << "\n";
+  os << indent << "ProjectDenoisedSamples: " << (this->ProjectDenoisedSamples ? "On" : "Off")
+     << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
 }

@@ -303,6 +303,17 @@ public:
   ///@}
 
   ///@{
+  /// With a denoised SOLT as input (it has the point array `DenoiseDisplacement`,
+  /// vtkSOLTSurface's Denoise), the samples are then moved onto moving-least-squares
+  /// quadrics of the nearest denoised points, except near creases and feature samples
+  /// (Filters/Core/DenoisingProjection.h; not in BLUE_NOISE_DISTANCE mode, whose distance it
+  /// could break, nor in a distributed run). Default on; no effect on other inputs.
+  vtkSetMacro(ProjectDenoisedSamples, bool);
+  vtkGetMacro(ProjectDenoisedSamples, bool);
+  vtkBooleanMacro(ProjectDenoisedSamples, bool);
+  ///@}
+
+  ///@{
   /// The controller of a distributed run (see the class description). Default: the
   /// global controller, vtkMultiProcessController::GetGlobalController(); null: one process.
   virtual void SetController(vtkMultiProcessController*);
@@ -316,11 +327,12 @@ public:
 
   ///@{
   /// Wall-clock seconds of the last execution: candidates, elimination (neighbours and
-  /// heap), spacing refinement, relaxation, attributes.
+  /// heap), spacing refinement, relaxation, projection of denoised samples, attributes.
   vtkGetMacro(CandidateTime, double);
   vtkGetMacro(EliminationTime, double);
   vtkGetMacro(RefinementTime, double);
   vtkGetMacro(RelaxationTime, double);
+  vtkGetMacro(ProjectionTime, double);
   vtkGetMacro(AttributeTime, double);
   ///@}
 
@@ -348,12 +360,14 @@ protected:
   int FeatureMinimumMultiplicity = 2;
   char* CategoricalArrays = nullptr;
   char* ContinuousArrays = nullptr;
+  bool ProjectDenoisedSamples = true;
   vtkMultiProcessController* Controller = nullptr;
 
   double CandidateTime = 0.0;
   double EliminationTime = 0.0;
   double RefinementTime = 0.0;
   double RelaxationTime = 0.0;
+  double ProjectionTime = 0.0;
   double AttributeTime = 0.0;
 
 private:
@@ -364,6 +378,8 @@ private:
     solt::SamplingResult& result);
   bool Relax(const solt::TriangleSoup& soup, double area, const solt::Execution& execution,
     solt::SamplingResult& result);
+  bool ProjectDenoised(vtkPolyData* input, const solt::TriangleSoup& soup,
+    const solt::Execution& execution, solt::SamplingResult& result);
   // The distributed run (vtkBlueNoiseResamplerDistributed.cxx).
   int RequestDistributed(vtkPolyData* input, vtkPolyData* output);
   bool SampleDistributed(solt::Communicator& comm, const SOLTPolyDataSoup& gathered,

@@ -37,6 +37,7 @@ add_library(SOLTCore STATIC
   DistributedFeatureSampler.cxx
   DistributedAdaptive.cxx
   Denoising.cxx
+  DenoisingProjection.cxx
   EliminationSamplers.cxx
   FarthestPointSampler.cxx
   FeatureAwareSampler.cxx

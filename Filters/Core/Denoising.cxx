@@ -523,6 +523,10 @@ void Denoising::EstimateNoise()
     std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
     this->NoiseScale = r[r.size() / 2];
   }
+  if (this->Iteration == 0)
+  {
+    this->InputNoiseScale = this->NoiseScale;
+  }
 }
 
 //------------------------------------------------------------------------------

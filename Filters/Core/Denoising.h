@@ -97,6 +97,9 @@ public:
   /// Points fitted one-sidedly at a crease in the last fit stage.
   Index GetNumberOfCreasePoints() const;
   const DenoisingOptions& GetOptions() const { return this->Options; }
+  /// The noise scale of the input points (EstimateNoise of the first iteration, data
+  /// units; 0 before it): what a fit of the denoised points may leave as residual.
+  double GetInputNoiseScale() const { return this->InputNoiseScale; }
 
 private:
   const double* Input;
@@ -112,6 +115,7 @@ private:
   LargeVector<std::uint8_t> Crease;
   LargeVector<double> Roughness; // sqrt(lambda_min) of p's PCA, -1 without a normal
   double NoiseScale = 0.0;
+  double InputNoiseScale = 0.0;
 };
 } // namespace solt
 

@@ -8,6 +8,7 @@ add_executable(SOLTCoreTests
   ${_solt_cxx}/TestAdaptiveElimination.cxx
   ${_solt_cxx}/TestAttributePolicy.cxx
   ${_solt_cxx}/TestDenoising.cxx
+  ${_solt_cxx}/TestDenoisingProjection.cxx
   ${_solt_cxx}/TestDistributedMetrics.cxx
   ${_solt_cxx}/TestDistributedPoints.cxx
   ${_solt_cxx}/TestDistributedSampling.cxx

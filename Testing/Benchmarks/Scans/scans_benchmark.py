@@ -20,6 +20,7 @@ Rows per data set and kind (every row starts from the same stress cloud, unorien
 - `solt`: the CLI with its defaults (`--target T --seed S --surface s.vtp`);
 - `solt-outliers-off`: the same with `--outliers off`, only when the CLI's --help lists
   `--outliers` (the row is reported as not applicable otherwise);
+- `solt-denoise-on`: the defaults with `--denoise on`, only when the CLI lists `--denoise`;
 - `vtk-sor+solt`: vtkStatisticalOutlierRemoval (SampleSize 25, StandardDeviationFactor
   1.0) upstream of the CLI with its defaults;
 - `open3d`: Open3D's remove_statistical_outlier(20, 2.0) + normals + orientation +
@@ -62,7 +63,8 @@ from solt_backend import finite_or_none, make_backend  # noqa: E402
 from stress_clouds import KINDS, referenced_vertices, write_stress_cloud  # noqa: E402
 
 SYSTEM_PYTHON = "/usr/bin/python3"  # Debian's: python3-open3d is built for it
-METHODS = ["solt", "solt-outliers-off", "vtk-sor+solt", "open3d"]
+METHODS = ["solt", "solt-outliers-off", "solt-denoise-on", "vtk-sor+solt", "open3d"]
+OWN_METHODS = 3  # the CLI's rows, run with --no-peers too
 METRICS = {"PointToSurfaceMeanPercent": "p2s_mean", "PointToSurfaceMaxPercent": "p2s_max",
            "HausdorffDistancePercent": "hausdorff", "CoveragePercent": "coverage",
            "Uniformity": "uniformity"}
@@ -269,9 +271,12 @@ def method_row(args, backend, method, cloud, info, reference, work, options):
     if method == "solt-outliers-off" and not options.get("--outliers"):
         row["status"] = "not applicable: the CLI has no --outliers"
         return row
-    if method in ("solt", "solt-outliers-off"):
-        row["options"] = (["--outliers", options["--outliers"]]
-                          if method == "solt-outliers-off" else [])
+    if method == "solt-denoise-on" and not options.get("--denoise"):
+        row["status"] = "not applicable: the CLI has no --denoise"
+        return row
+    if method in ("solt", "solt-outliers-off", "solt-denoise-on"):
+        row["options"] = {"solt": [], "solt-outliers-off": ["--outliers", options["--outliers"]],
+                          "solt-denoise-on": ["--denoise", "on"]}[method]
         row["status"], row["stages"], _ = run_cli(args, cloud, out, row["options"], surface)
         removed = surface_flags(surface, info["counts"]["total"]) if row["status"] == "ok" else None
     elif method == "vtk-sor+solt":
@@ -315,7 +320,7 @@ def run_dataset(args, backend, options, name, report):
     write_mesh_ply(reference, points, triangles, double=True)
     report["datasets"].append({"name": stem, "path": mesh, "vertices": len(points),
                                "triangles": len(triangles)})
-    methods = METHODS if not args.no_peers else METHODS[:2]
+    methods = METHODS if not args.no_peers else METHODS[:OWN_METHODS]
     for kind in args.kinds:
         cloud = os.path.join(work, kind + ".ply")
         info = write_stress_cloud(mesh, kind, cloud, args.seed)

@@ -13,6 +13,7 @@ import sys
 NOTES = {
     "solt": "solt-resample with its defaults (`--target T --seed S`), SOLT + blue noise.",
     "solt-outliers-off": "the same with `--outliers off` (only when the CLI has it).",
+    "solt-denoise-on": "the defaults with `--denoise on` (only when the CLI has it).",
     "vtk-sor+solt": "vtkStatisticalOutlierRemoval (SampleSize 25, StandardDeviationFactor "
                     "1.0) upstream of solt-resample with its defaults; its time is counted.",
     "open3d": "Open3D 0.16.1: remove_statistical_outlier(20, 2.0) + estimate_normals (kNN 16) "
