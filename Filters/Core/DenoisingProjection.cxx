@@ -15,19 +15,20 @@ namespace
 {
 constexpr int MaxNeighbors = 128;
 constexpr int MinNeighbors = 10; // fewer points than that: a quadric is not determined
+constexpr int SeedNeighbors = 16; // nearest points that measure the local spacing
 constexpr double MaxMoveRatio = 0.25; // largest accepted move, in units of r_K
 constexpr double MoveFactor = 3.0;    // largest accepted move, in noise scales
 constexpr int KernelLevels = 3;        // K, K / 2, K / 4 nearest
 constexpr double LevelKernelRatio = 2.0 / 3.0; // KernelFactor of each narrower level
 
 //------------------------------------------------------------------------------
-// The quadric MLS fit at x of the count points ids (squared distances d2, increasing):
-// *move gets the move onto the fit (data units), *misfit the weighted RMS residual, *radius
-// r_K. False when the fit is degenerate.
+// The quadric MLS fit at x of the count points ids (squared distances d2, all <= r2, the
+// kernel's squared radius): *move gets the move onto the fit (data units), *misfit the
+// weighted RMS residual, *radius sqrt(r2). False when the fit is degenerate.
 bool FitQuadric(const double* points, const double* x, const PointGrid::Index* ids,
-  const double* d2, int count, double kernel, double* move, double* misfit, double* radius)
+  const double* d2, int count, double r2, double kernel, double* move, double* misfit,
+  double* radius)
 {
-  const double r2 = d2[count - 1];
   if (!(r2 > 0.0) || !std::isfinite(r2))
   {
     return false;
@@ -64,18 +65,34 @@ bool FitQuadric(const double* points, const double* x, const PointGrid::Index* i
   const Eigen::Vector3d t1 = eig.eigenvectors().col(2);
   const Eigen::Vector3d t2 = eig.eigenvectors().col(1);
   using Vector6 = Eigen::Matrix<double, 6, 1>;
-  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-  Vector6 b = Vector6::Zero();
-  double hh = 0.0;
+  // The normal equations' upper triangle, accumulated by hand (21 products per point).
+  double up[21] = { 0.0 }, bb[6] = { 0.0 }, hh = 0.0;
   for (int i = 0; i < count; ++i)
   {
     const Eigen::Map<const Eigen::Vector3d> p(X[i]);
     const double u = p.dot(t1), v = p.dot(t2), h = p.dot(n);
-    Vector6 f;
-    f << 1.0, u, v, u * u, u * v, v * v;
-    A.selfadjointView<Eigen::Upper>().rankUpdate(f, w[i]);
-    b.noalias() += (w[i] * h) * f;
+    const double f[6] = { 1.0, u, v, u * u, u * v, v * v };
+    int e = 0;
+    for (int r = 0; r < 6; ++r)
+    {
+      const double wf = w[i] * f[r];
+      bb[r] += wf * h;
+      for (int c = r; c < 6; ++c)
+      {
+        up[e++] += wf * f[c];
+      }
+    }
     hh += w[i] * h * h;
+  }
+  Eigen::Matrix<double, 6, 6> A;
+  Vector6 b;
+  for (int r = 0, e = 0; r < 6; ++r)
+  {
+    b[r] = bb[r];
+    for (int c = r; c < 6; ++c, ++e)
+    {
+      A(r, c) = A(c, r) = up[e];
+    }
   }
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Upper> ldlt(A);
   const Vector6 d = ldlt.vectorD();
@@ -128,6 +145,36 @@ void DenoisingProjection::Reset(std::int64_t count)
 }
 
 //------------------------------------------------------------------------------
+int DenoisingProjection::Gather(const double* x, Index* ids, double* d2, double* r2,
+  std::vector<std::pair<double, Index>>& scratch) const
+{
+  // The SeedNeighbors nearest give the local spacing; the points within the radius that
+  // holds Neighbors of them at that density are collected (no top-K insertion) and, when
+  // more, the Neighbors nearest of those kept (by (squared distance, id): the same set for
+  // any thread count), in no particular order.
+  const int seed = this->Grid->FindKNearest(x, -1, SeedNeighbors, ids, d2);
+  if (seed < SeedNeighbors || !(d2[seed - 1] > 0.0))
+  {
+    return 0;
+  }
+  *r2 = d2[seed - 1] * this->Options.Neighbors / SeedNeighbors;
+  scratch.clear();
+  this->Grid->CollectWithinRadius(x, -1, std::sqrt(*r2), scratch);
+  const std::size_t k = std::min<std::size_t>(scratch.size(), this->Options.Neighbors);
+  if (k < scratch.size())
+  {
+    std::nth_element(scratch.begin(), scratch.begin() + (k - 1), scratch.end());
+    *r2 = scratch[k - 1].first;
+  }
+  for (std::size_t i = 0; i < k; ++i)
+  {
+    d2[i] = scratch[i].first;
+    ids[i] = scratch[i].second;
+  }
+  return static_cast<int>(k);
+}
+
+//------------------------------------------------------------------------------
 void DenoisingProjection::Fit(
   const double* samples, const std::uint8_t* fixed, std::int64_t begin, std::int64_t end)
 {
@@ -139,6 +186,7 @@ void DenoisingProjection::Fit(
   }
   Index ids[MaxNeighbors];
   double d2[MaxNeighbors];
+  std::vector<std::pair<double, Index>> scratch;
   for (std::int64_t s = begin; s < end; ++s)
   {
     const double* x = samples + 3 * static_cast<std::size_t>(s);
@@ -147,15 +195,15 @@ void DenoisingProjection::Fit(
     {
       continue;
     }
-    const int found = this->Grid->FindKNearest(x, -1, this->Options.Neighbors, ids, d2);
-    // The widest kernel whose fit explains its points to within the noise: a prefix of
-    // the sorted neighbours, so the narrower kernels need no second search.
-    int count = found;
+    double r2 = 0.0;
+    int count = this->Gather(x, ids, d2, &r2, scratch);
+    // The widest kernel whose fit explains its points to within the noise; the narrower
+    // ones keep the points within 1/sqrt(2) of the radius (about half of them).
     double kernel = this->Options.KernelFactor;
     for (int level = 0; level < KernelLevels && count >= MinNeighbors; ++level)
     {
       double misfit = 0.0, radius = 0.0;
-      if (FitQuadric(this->Points, x, ids, d2, count, kernel, move, &misfit, &radius) &&
+      if (FitQuadric(this->Points, x, ids, d2, count, r2, kernel, move, &misfit, &radius) &&
         misfit <= misfitLimit &&
         std::sqrt(move[0] * move[0] + move[1] * move[1] + move[2] * move[2]) <=
           std::min(moveLimit, MaxMoveRatio * radius))
@@ -164,7 +212,17 @@ void DenoisingProjection::Fit(
         break;
       }
       std::fill_n(move, 3, 0.0);
-      count /= 2;
+      r2 *= 0.5;
+      int kept = 0;
+      for (int i = 0; i < count; ++i)
+      {
+        if (d2[i] <= r2)
+        {
+          ids[kept] = ids[i];
+          d2[kept++] = d2[i];
+        }
+      }
+      count = kept;
       kernel *= LevelKernelRatio;
     }
   }

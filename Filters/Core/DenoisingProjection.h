@@ -9,8 +9,9 @@
  * facets between the points keep the points' residual noise. Each sample x is moved onto
  * a moving-least-squares quadric of its nearest points:
  *
- *  1. **Fit** (`Fit`): the K nearest points (K = `Neighbors`, default 128), relative to x
- *     and scaled by 1/r_K (r_K the distance to the K-th), weighted by the Gaussian
+ *  1. **Fit** (`Fit`): the K nearest points (K = `Neighbors`, default 128) among those
+ *     within the radius that holds K points at the density of x's 16 nearest, relative to
+ *     x and scaled by 1/r_K (r_K the distance to the farthest kept), weighted by the Gaussian
  *     w = exp(-`KernelFactor` d^2 / r_K^2) (default 6: the kernel's standard deviation is
  *     r_K / sqrt(12), about the radius of the 11 nearest points; the far points weigh
  *     little, so the kernel is smooth rather than truncated). The weighted PCA of the
@@ -19,8 +20,8 @@
  *     a0 n, its weighted RMS residual the fit's misfit. The fit is accepted when the misfit
  *     is at most `MisfitFactor` (default 0.7) x `NoiseScale` (the input cloud's noise
  *     scale, which a fit of the denoised points should not reach) and the move at most 3
- *     noise scales and r_K / 4. Else the K / 2 nearest are fitted with a kernel factor
- *     2/3 as large, then the K / 4 nearest; when none is accepted the sample stays. A
+ *     noise scales and r_K / 4. Else the points within r_K / sqrt(2) (about K / 2)
+ *     are fitted with a kernel factor 2/3 as large, then those within r_K / 2; when none is accepted the sample stays. A
  *     quadric across a crease, a thin part or detail finer than the kernel leaves a large
  *     misfit: those samples get a narrower kernel or keep their place on the triangles, so
  *     creases are not rounded. Samples flagged fixed (feature samples placed on a crease)
@@ -42,6 +43,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace solt
 {
@@ -87,6 +90,9 @@ public:
   const DenoisingProjectionOptions& GetOptions() const { return this->Options; }
 
 private:
+  int Gather(const double* x, Index* ids, double* d2, double* r2,
+    std::vector<std::pair<double, Index>>& scratch) const;
+
   const double* Points;
   Index N;
   DenoisingProjectionOptions Options;
