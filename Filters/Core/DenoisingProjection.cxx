@@ -127,7 +127,8 @@ DenoisingProjection::DenoisingProjection(
   this->Options.MisfitFactor = std::isfinite(options.MisfitFactor)
     ? std::clamp(options.MisfitFactor, 0.0, 10.0)
     : DenoisingProjectionOptions().MisfitFactor;
-  this->Options.NoiseScale = std::isfinite(options.NoiseScale) ? std::max(0.0, options.NoiseScale) : 0.0;
+  this->Options.NoiseScale =
+    std::isfinite(options.NoiseScale) ? std::max(0.0, options.NoiseScale) : 0.0;
   if (n > 0)
   {
     this->Grid.reset(new PointGrid(points, n));

@@ -20,9 +20,9 @@
  *     a0 n, its weighted RMS residual the fit's misfit. The fit is accepted when the misfit
  *     is at most `MisfitFactor` (default 0.7) x `NoiseScale` (the input cloud's noise
  *     scale, which a fit of the denoised points should not reach) and the move at most 3
- *     noise scales and r_K / 4. Else the points within r_K / sqrt(2) (about K / 2)
- *     are fitted with a kernel factor 2/3 as large, then those within r_K / 2; when none is accepted the sample stays. A
- *     quadric across a crease, a thin part or detail finer than the kernel leaves a large
+ *     noise scales and r_K / 4. Else the points within r_K / sqrt(2) (about K / 2) are
+ *     fitted with a kernel factor 2/3 as large, then those within r_K / 2; when none is
+ *     accepted the sample stays. A quadric across a crease, a thin part or detail finer than the kernel leaves a large
  *     misfit: those samples get a narrower kernel or keep their place on the triangles, so
  *     creases are not rounded. Samples flagged fixed (feature samples placed on a crease)
  *     never move.
@@ -32,7 +32,7 @@
  * the (unchanged) samples and points; ranges may run in parallel in any order. `Apply`
  * is sequential. The result is identical for any thread count and batching.
  *
- * Complexity: one K-nearest query and one to three 6 x 6 solves per sample; memory 4
+ * Complexity: a 16-nearest and a radius query and one to three 6 x 6 solves per sample; memory 4
  * doubles per sample and the grid over the points (PointGrid.h, 36 bytes per point).
  */
 #ifndef solt_DenoisingProjection_h

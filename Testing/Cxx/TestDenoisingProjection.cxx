@@ -73,7 +73,8 @@ std::vector<double> Project(const std::vector<double>& points, std::vector<doubl
 {
   solt::DenoisingProjectionOptions options;
   options.NoiseScale = noise;
-  solt::DenoisingProjection p(points.data(), static_cast<solt::DenoisingProjection::Index>(points.size() / 3), options);
+  const auto n = static_cast<solt::DenoisingProjection::Index>(points.size() / 3);
+  solt::DenoisingProjection p(points.data(), n, options);
   EXPECT_TRUE(p.Run(solt::Execution(), samples.data(), fixed ? fixed->data() : nullptr,
     static_cast<std::int64_t>(samples.size() / 3), 0.0, 1.0));
   return samples;
@@ -142,7 +143,8 @@ TEST(DenoisingProjection, SplitRangesGiveTheSameResult)
   const auto whole = Project(points, samples, 0.006);
   solt::DenoisingProjectionOptions options;
   options.NoiseScale = 0.006;
-  solt::DenoisingProjection p(points.data(), static_cast<solt::DenoisingProjection::Index>(points.size() / 3), options);
+  const auto np = static_cast<solt::DenoisingProjection::Index>(points.size() / 3);
+  solt::DenoisingProjection p(points.data(), np, options);
   const auto n = static_cast<std::int64_t>(samples.size() / 3);
   p.Reset(n);
   p.Fit(samples.data(), nullptr, n / 3, n);
