@@ -12,9 +12,9 @@
  *  1. **Fit** (`Fit`): the K nearest points (K = `Neighbors`, default 128) among those
  *     within the radius that holds K points at the density of x's 16 nearest, relative to
  *     x and scaled by 1/r_K (r_K the distance to the farthest kept), weighted by the Gaussian
- *     w = exp(-`KernelFactor` d^2 / r_K^2) (default 6: the kernel's standard deviation is
- *     r_K / sqrt(12), about the radius of the 11 nearest points; the far points weigh
- *     little, so the kernel is smooth rather than truncated). The weighted PCA of the
+ *     w = exp(-`KernelFactor` d^2 / r_K^2) (default 3: the kernel's standard deviation is
+ *     r_K / sqrt(6), about the radius of the 21 nearest points; the far points weigh
+ *     exp(-3), so the kernel is smooth rather than truncated). The weighted PCA of the
  *     points gives the frame (t1, t2, n); the weighted least-squares quadric height field
  *     h = a0 + a1 u + a2 v + a3 u^2 + a4 uv + a5 v^2 (a jet of order 2) gives the move
  *     a0 n, its weighted RMS residual the fit's misfit. The fit is accepted when the misfit
@@ -55,7 +55,7 @@ struct DenoisingProjectionOptions
   /// Nearest denoised points fitted per sample, 10..128.
   int Neighbors = 128;
   /// Gaussian weights exp(-KernelFactor d^2 / r_K^2), 0.5..20.
-  double KernelFactor = 6.0;
+  double KernelFactor = 3.0;
   /// The input's noise scale (data units, Denoising::GetInputNoiseScale); 0: no move.
   double NoiseScale = 0.0;
   /// A fit is accepted when its RMS residual is at most MisfitFactor x NoiseScale, 0..10.

@@ -83,9 +83,9 @@ std::vector<double> Project(const std::vector<double>& points, std::vector<doubl
 
 TEST(DenoisingProjection, SamplesInsideASphereMoveOntoIt)
 {
-  // A sphere of 1,000 points (spacing 0.11) with a residual noise of 0.002 per coordinate;
-  // samples 0.004 inside it (the depth of a facet between points 0.18 apart).
-  std::vector<double> points = solt_test::FibonacciSphere(1000);
+  // A sphere of 4,000 points (spacing 0.056) with a residual noise of 0.002 per coordinate;
+  // samples 0.004 inside it (deeper than a facet between such points: 0.0004).
+  std::vector<double> points = solt_test::FibonacciSphere(4000);
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0.0, 0.002);
   for (double& x : points)
@@ -96,7 +96,7 @@ TEST(DenoisingProjection, SamplesInsideASphereMoveOntoIt)
   const auto out = Project(points, samples, 0.006);
   const double before = Rms(samples, SphereResidual), after = Rms(out, SphereResidual);
   std::cout << "sphere: sample residual RMS " << before << " -> " << after << "\n";
-  EXPECT_LT(after, 0.5 * before); // measured 0.0040 -> 0.0016
+  EXPECT_LT(after, 0.25 * before); // measured 0.0040 -> 0.00044
 }
 
 TEST(DenoisingProjection, CubeEdgesAreNotRounded)
