@@ -244,6 +244,12 @@
         <BooleanDomain name="bool" />
         <Documentation>Weight triangles by the SOLT's Multiplicity / 3 so overlapping fans do not raise the density.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ProjectDenoisedSamples" label="Project Denoised Samples"
+        command="SetProjectDenoisedSamples" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>With a denoised SOLT Surface as input (its Denoise option), move the samples onto moving-least-squares quadrics of the nearest denoised points, except near creases and feature samples (not in Blue Noise (Minimum Distance) mode, nor in a distributed run). No effect on other inputs.</Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="FeatureAware" label="Feature Aware"
         command="SetFeatureAware" number_of_elements="1" default_values="0">
