@@ -10,6 +10,7 @@
 #include "SOLTExecution.h"
 #include "SOLTFinitePoints.h"
 #include "SOLTLargeArray.h"
+#include "SOLTMergeStage.h"
 #include "SOLTNeighborQuery.h"
 #include "SOLTOutlierStage.h"
 #include "SOLTSmallPiecesSearch.h"
@@ -101,7 +102,6 @@ struct StageOptions
   const solt::LargeVector<double>* GridPoints = nullptr;
 };
 
-
 // The core's steps 1-6 (LocalTriangulation.h) with their progress windows (Start to
 // 0.95): the outlier stage and the sheet separation between the planes and the fans, the
 // sector completion and the triangle guard after the fans. Returns false on abort; the
@@ -142,36 +142,7 @@ bool RunLocalTriangulation(vtkAlgorithm* self, solt::LocalTriangulation& lt,
       stages.Finite->ReleaseXYZ();
     }
   }
-  ok = ok && SOLTBatchedFor(self, n, 0.7, 0.75, PointStage{ lt, &LT::CountProposals });
-  if (ok)
-  {
-    lt.PrepareProposalBuckets();
-  }
-  ok = ok && SOLTBatchedFor(self, n, 0.75, 0.8, PointStage{ lt, &LT::FillProposals });
-  ok = ok && SOLTBatchedFor(self, n, 0.8, 0.85, PointStage{ lt, &LT::SortProposalBuckets });
-  // The triangles are emitted in ranges of buckets, each range's proposals given back
-  // once it is out: the proposals (about 35 bytes per point) and the triangles (25) are
-  // not held whole at once (the merge's peak).
-  if (ok)
-  {
-    lt.PrepareTriangleOffsets();
-  }
-  constexpr int emissionRanges = 8;
-  for (int r = 0; ok && r < emissionRanges; ++r)
-  {
-    const auto b = static_cast<solt::Index>(static_cast<std::int64_t>(n) * r / emissionRanges);
-    const auto e =
-      static_cast<solt::Index>(static_cast<std::int64_t>(n) * (r + 1) / emissionRanges);
-    lt.AdvanceEmission(e);
-    ok = SOLTBatchedFor(self, e - b, 0.85 + 0.05 * r / emissionRanges,
-      0.85 + 0.05 * (r + 1) / emissionRanges, [&lt, b](vtkIdType i, vtkIdType j) {
-        lt.EmitTriangles(b + static_cast<solt::Index>(i), b + static_cast<solt::Index>(j));
-      });
-  }
-  if (ok)
-  {
-    lt.ReleaseProposals();
-  }
+  ok = ok && SOLTRunMergeStage(self, lt, 0.7, 0.9);
   if (stages.Finite)
   {
     stages.Finite->RestoreXYZ(stages.Input);

@@ -755,25 +755,6 @@ void LocalTriangulation::OrientNormals(Index* components)
 }
 
 //------------------------------------------------------------------------------
-std::int64_t LocalTriangulation::RemoveTrianglesOf(const std::uint8_t* vertices)
-{
-  const std::size_t numTris = this->Triangles.size() / 3;
-  std::size_t out = 0;
-  for (std::size_t t = 0; t < numTris; ++t)
-  {
-    const Index* tri = this->Triangles.data() + 3 * t;
-    if (!vertices[tri[0]] && !vertices[tri[1]] && !vertices[tri[2]])
-    {
-      std::copy(tri, tri + 3, this->Triangles.data() + 3 * out);
-      this->Multiplicity[out++] = this->Multiplicity[t];
-    }
-  }
-  this->Triangles.resize(3 * out);
-  this->Multiplicity.resize(out);
-  return static_cast<std::int64_t>(numTris - out);
-}
-
-//------------------------------------------------------------------------------
 void LocalTriangulation::OrientTriangles(std::int64_t begin, std::int64_t end)
 {
   WindTrianglesLikeNormals(

@@ -192,8 +192,9 @@ public:
   std::int64_t RemoveSmallComponents(int maxVertices, const std::uint8_t* suspects,
     std::uint8_t* dropped, int maxTested = 0, const PieceTest& test = {});
   /// After EmitTriangles (sequential): removes every triangle with a vertex v with
-  /// vertices[v] != 0 (n flags), keeping the others' order; returns the number removed.
-  std::int64_t RemoveTrianglesOf(const std::uint8_t* vertices);
+  /// (vertices[v] & mask) != 0 (n flags), keeping the others' order; returns the number
+  /// removed.
+  std::int64_t RemoveTrianglesOf(const std::uint8_t* vertices, std::uint8_t mask = 0xff);
   /// Optional, after the fans and before RemoveSmallComponents with a test, to run in
   /// parallel: PrepareMutualEdges (sequential) allocates, MarkMutualEdges over point
   /// ranges records which ring edges are mutual (q in p's ring and p in q's);

@@ -186,23 +186,31 @@ std::int64_t LocalTriangulation::RemoveSmallComponents(int maxVertices,
       }
     }
   }
+  for (Index p = 0; dropped && p < this->N; ++p)
+  {
+    dropped[p] |= (flags[p] & Removed) ? 1 : 0;
+  }
+  LargeVector<std::uint64_t>().swap(this->MutualEdges);
+  return this->RemoveTrianglesOf(flags.data(), Removed);
+}
+
+//------------------------------------------------------------------------------
+std::int64_t LocalTriangulation::RemoveTrianglesOf(
+  const std::uint8_t* vertices, std::uint8_t mask)
+{
+  const std::size_t numTris = this->Triangles.size() / 3;
   std::size_t out = 0;
   for (std::size_t t = 0; t < numTris; ++t)
   {
     const Index* tri = this->Triangles.data() + 3 * t;
-    if (!(flags[tri[0]] & Removed) && !(flags[tri[1]] & Removed) && !(flags[tri[2]] & Removed))
+    if (!(vertices[tri[0]] & mask) && !(vertices[tri[1]] & mask) && !(vertices[tri[2]] & mask))
     {
       std::copy(tri, tri + 3, this->Triangles.data() + 3 * out);
       this->Multiplicity[out++] = this->Multiplicity[t];
     }
   }
-  for (Index p = 0; dropped && p < this->N; ++p)
-  {
-    dropped[p] |= (flags[p] & Removed) ? 1 : 0;
-  }
   this->Triangles.resize(3 * out);
   this->Multiplicity.resize(out);
-  LargeVector<std::uint64_t>().swap(this->MutualEdges);
   return static_cast<std::int64_t>(numTris - out);
 }
 
