@@ -12,8 +12,8 @@ set(classes
 
 vtk_module_add_module(SOLT::Filters
   CLASSES         ${classes}
-  SOURCES         SOLTControllerCommunicator.cxx SOLTDistributedOrientation.cxx SOLTNeighborQuery.cxx vtkSOLTSurfaceDistributed.cxx vtkBlueNoiseResamplerDistributed.cxx vtkResamplingMetricsDistributed.cxx vtkFeatureDistanceFieldDistributed.cxx
-  PRIVATE_HEADERS SOLTAttributeTransfer.h SOLTBatchedFor.h SOLTControllerCommunicator.h SOLTDistributedOrientation.h SOLTExecution.h SOLTFeatureScores.h SOLTGlobalKeys.h
+  SOURCES         SOLTControllerCommunicator.cxx SOLTDistributedOrientation.cxx SOLTNeighborQuery.cxx vtkSOLTSurfaceDistributed.cxx vtkSOLTSurfaceTiled.cxx vtkBlueNoiseResamplerDistributed.cxx vtkResamplingMetricsDistributed.cxx vtkFeatureDistanceFieldDistributed.cxx
+  PRIVATE_HEADERS SOLTAttributeTransfer.h SOLTBatchedFor.h SOLTControllerCommunicator.h SOLTDistributedOrientation.h SOLTExecution.h SOLTSurfaceParts.h SOLTFeatureScores.h SOLTGlobalKeys.h
     SOLTFinitePoints.h SOLTLargeArray.h SOLTLASArrays.h SOLTNeighborQuery.h SOLTOutlierStage.h
     SOLTPolyDataSoup.h SOLTSurfaceContext.h SOLTSurfaceDenoising.h)
 vtk_module_link(SOLT::Filters PRIVATE SOLT::Core)

@@ -100,40 +100,9 @@ struct CrossRankOrientation
     return true;
   }
 
-  // The joined components (the same on every rank): breadth first from the lowest node.
   void Join(const std::vector<std::tuple<std::int64_t, std::int64_t, double>>& votes)
   {
-    std::map<std::int64_t, std::vector<std::pair<std::int64_t, int>>> edges;
-    for (const auto& v : votes)
-    {
-      const int parity = std::get<2>(v) < 0.0 ? 1 : 0;
-      edges[std::get<0>(v)].emplace_back(std::get<1>(v), parity);
-      edges[std::get<1>(v)].emplace_back(std::get<0>(v), parity);
-    }
-    for (auto& e : edges)
-    {
-      std::sort(e.second.begin(), e.second.end());
-    }
-    for (const auto& e : edges)
-    {
-      if (this->Group.count(e.first))
-      {
-        continue;
-      }
-      std::vector<std::int64_t> queue{ e.first };
-      this->Group[e.first] = { e.first, 0 };
-      for (std::size_t at = 0; at < queue.size(); ++at)
-      {
-        const int parity = this->Group[queue[at]].second;
-        for (const auto& next : edges[queue[at]])
-        {
-          if (this->Group.emplace(next.first, std::make_pair(e.first, parity ^ next.second)).second)
-          {
-            queue.push_back(next.first);
-          }
-        }
-      }
-    }
+    SOLTJoinComponents(votes, this->Group);
   }
 
   // (root, parity) of a component here: alone when no vote joined it.
@@ -226,6 +195,43 @@ struct CrossRankOrientation
 };
 
 } // namespace
+
+//------------------------------------------------------------------------------
+void SOLTJoinComponents(const std::vector<std::tuple<std::int64_t, std::int64_t, double>>& votes,
+  std::map<std::int64_t, std::pair<std::int64_t, int>>& group)
+{
+  std::map<std::int64_t, std::vector<std::pair<std::int64_t, int>>> edges;
+  for (const auto& v : votes)
+  {
+    const int parity = std::get<2>(v) < 0.0 ? 1 : 0;
+    edges[std::get<0>(v)].emplace_back(std::get<1>(v), parity);
+    edges[std::get<1>(v)].emplace_back(std::get<0>(v), parity);
+  }
+  for (auto& e : edges)
+  {
+    std::sort(e.second.begin(), e.second.end());
+  }
+  for (const auto& e : edges)
+  {
+    if (group.count(e.first))
+    {
+      continue;
+    }
+    std::vector<std::int64_t> queue{ e.first };
+    group[e.first] = { e.first, 0 };
+    for (std::size_t at = 0; at < queue.size(); ++at)
+    {
+      const int parity = group[queue[at]].second;
+      for (const auto& next : edges[queue[at]])
+      {
+        if (group.emplace(next.first, std::make_pair(e.first, parity ^ next.second)).second)
+        {
+          queue.push_back(next.first);
+        }
+      }
+    }
+  }
+}
 
 //------------------------------------------------------------------------------
 bool SOLTOrientAcrossRanks(solt::Communicator& comm, const solt::HaloCloud& halo,

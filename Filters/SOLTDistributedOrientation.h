@@ -19,6 +19,9 @@
 #include "Core/DistributedPoints.h"
 
 #include <cstdint>
+#include <map>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 class vtkPolyData;
@@ -28,6 +31,13 @@ class vtkPolyData;
 /// part's Normals in place. Collective; false when the transport failed.
 bool SOLTOrientAcrossRanks(solt::Communicator& comm, const solt::HaloCloud& halo,
   const std::vector<std::int64_t>& components, vtkPolyData* part, const double* center);
+
+/// The components joined by the votes (component a, component b, sum of the dots of
+/// their normals at shared points): group[node] = (the lowest node of its joined
+/// component, its parity to it), breadth first from the lowest node. The votes' order
+/// does not matter.
+void SOLTJoinComponents(const std::vector<std::tuple<std::int64_t, std::int64_t, double>>& votes,
+  std::map<std::int64_t, std::pair<std::int64_t, int>>& group);
 
 /// Every triangle of part wound counter-clockwise about the sum of its vertices' normals.
 void SOLTWindLikeNormals(vtkPolyData* part);

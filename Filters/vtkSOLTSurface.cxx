@@ -478,6 +478,10 @@ int vtkSOLTSurface::RequestData(
   {
     return this->RequestDistributed(input, output, outInfo);
   }
+  if (this->NumberOfTiles > 1)
+  {
+    return this->RequestTiled(input, output, outInfo);
+  }
   return this->RunPipeline(input, output, outInfo, nullptr);
 }
 
@@ -714,6 +718,7 @@ void vtkSOLTSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DegeneracyTolerance: " << this->DegeneracyTolerance << "\n";
   os << indent << "MinimumMultiplicity: " << this->MinimumMultiplicity << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "NumberOfTiles: " << this->NumberOfTiles << "\n";
   os << indent << "OrientNormals: " << (this->OrientNormals ? "On" : "Off") << "\n";
   os << indent << "RemoveOutliers: " << (this->RemoveOutliers ? "On" : "Off") << "\n";
   os << indent << "OutlierThreshold: " << this->OutlierThreshold << "\n";

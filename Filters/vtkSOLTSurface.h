@@ -324,6 +324,30 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  ///@{
+  /// Tiles of a run in one process (default 1: the whole cloud at once). With N > 1 the
+  /// cloud's finite points are ranked in the global spatial order of a distributed run
+  /// (Core/DistributedPoints.h) and cut into N contiguous ranges of it; the one-process
+  /// pipeline then runs on one tile with its halo at a time, with the whole cloud's
+  /// figures (centre, automatic radius, outlier medians) fixed, each triangle taken from
+  /// the tile owning its vertex of lowest rank, and the orientation joined across the
+  /// tiles as across ranks (docs/design/distributed.md, "Tiles"). The peak memory is one
+  /// tile's pipeline plus the whole cloud's coordinates, neighbour grid and output
+  /// (Core/TilePlan.h plans N for a bound). The output is the one-process output: the
+  /// same points and ids, arrays and triangles (in another order), and normals. Ignored
+  /// in a distributed run.
+  vtkSetClampMacro(NumberOfTiles, int, 1, 1048576);
+  vtkGetMacro(NumberOfTiles, int);
+  ///@}
+
+  ///@{
+  /// The NumberOfTiles that keeps a run on numberOfPoints points within maximumBytes
+  /// (1 when the whole cloud fits; Core/TilePlan.h), or 0 when even the smallest tiles
+  /// do not fit; MinimumTiledMemory is then the least bound that does.
+  static int PlanNumberOfTiles(double numberOfPoints, double maximumBytes);
+  static double MinimumTiledMemory(double numberOfPoints);
+  ///@}
+
 protected:
   vtkSOLTSurface();
   ~vtkSOLTSurface() override;
@@ -362,6 +386,7 @@ protected:
   double PartitionTime = 0.0;
   double HaloTime = 0.0;
   vtkIdType NumberOfOwnedPoints = 0;
+  int NumberOfTiles = 1;
   vtkIdType NumberOfHaloPoints = 0;
   vtkIdType NumberOfOutliers = 0;
   vtkIdType NumberOfRejectedTriangles = 0;
@@ -396,6 +421,9 @@ private:
   int RequestDistributed(vtkPointSet* input, vtkPolyData* output, vtkInformation* outInfo);
   int RunDistributedPart(solt::Communicator& comm, const solt::DistributedCloud& cloud,
     const SOLTRecordLayout& layout, vtkPolyData* output, vtkInformation* outInfo);
+
+  // The tiled run (vtkSOLTSurfaceTiled.cxx): NumberOfTiles parts one after another.
+  int RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInformation* outInfo);
 
   // Zeroes the timers, counters and the outlier verdict of the previous run.
   void ResetResults();

@@ -16,6 +16,7 @@
 #include "SOLTFinitePoints.h"
 #include "SOLTNeighborQuery.h"
 #include "SOLTSurfaceContext.h"
+#include "SOLTSurfaceParts.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -187,6 +188,10 @@ void UnpackRecords(const std::vector<std::uint8_t>& records, const RecordLayout&
   }
 }
 
+} // namespace
+
+namespace SOLTPart
+{
 //------------------------------------------------------------------------------
 // The translation centre of the whole cloud, as SOLTFinitePoints chooses it for one
 // process: the box centre, or the median of a strided sample of the spatial order.
@@ -267,7 +272,12 @@ vtkSmartPointer<vtkPolyData> PartOf(const solt::HaloCloud& halo, const RecordLay
   UnpackRecords(halo.Records, layout, n, part->GetPointData());
   return part;
 }
-} // namespace
+
+vtkSmartPointer<vtkPolyData> PartOf(const solt::HaloCloud& halo)
+{
+  return PartOf(halo, RecordLayout());
+}
+} // namespace SOLTPart
 
 //------------------------------------------------------------------------------
 int vtkSOLTSurface::RequestDistributed(
@@ -338,7 +348,7 @@ int vtkSOLTSurface::RequestDistributed(
   return this->RunDistributedPart(comm, cloud, layout, output, outInfo);
 }
 
-namespace
+namespace SOLTPart
 {
 //------------------------------------------------------------------------------
 // A part's finite points translated and ordered as the pipeline will (global box, centre).
@@ -384,11 +394,11 @@ bool AutomaticRadius(vtkAlgorithm* self, solt::Communicator& comm,
   return true;
 }
 
-// The outlier stage's cloud-wide medians over all ranks: s_med over every owned point's
-// spacing, S_med over the owned points a stride of the global ranks selects.
-bool CloudOutlierStatistics(vtkAlgorithm* self, solt::Communicator& comm, vtkPolyData* part,
-  const solt::HaloCloud& halo, const solt::DistributedCloud& cloud, const double* center,
-  int k, double radius, double* spacing, double* spread)
+// The outlier stage's samples on a part: every owned point's spacing (for s_med), and
+// the spreads of the owned points a stride of the global ranks selects (for S_med).
+void OutlierSamples(vtkAlgorithm* self, vtkPolyData* part, const solt::HaloCloud& halo,
+  const solt::DistributedCloud& cloud, const double* center, int k, double radius,
+  OutlierSampleSet& samples)
 {
   SOLTFinitePoints finite;
   GatherPart(part, cloud, center, finite);
@@ -400,7 +410,9 @@ bool CloudOutlierStatistics(vtkAlgorithm* self, solt::Communicator& comm, vtkPol
     (radius > 0.0
         ? SOLTFindRadiusNeighborhoods(self, query, finite.XYZ.data(), n, radius, 0.0, nbrs, &effective)
         : SOLTFindKNearest(self, query, n, k, nbrs));
-  std::vector<double> spacings, narrow, wide;
+  std::vector<double>& spacings = samples.Spacings;
+  std::vector<double>& narrow = samples.Narrow;
+  std::vector<double>& wide = samples.Wide;
   if (found && n > 0)
   {
     solt::OutlierDetection detection(finite.XYZ.data(), nullptr, n, nbrs, {});
@@ -424,9 +436,15 @@ bool CloudOutlierStatistics(vtkAlgorithm* self, solt::Communicator& comm, vtkPol
       }
     }
   }
+}
+
+// The cloud-wide medians of the samples of all ranks.
+bool OutlierMedians(solt::Communicator& comm, const OutlierSampleSet& samples, double* spacing,
+  double* spread)
+{
   double m16, m64;
-  if (!solt::GlobalMedian(comm, spacings, spacing) || !solt::GlobalMedian(comm, narrow, &m16) ||
-    !solt::GlobalMedian(comm, wide, &m64))
+  if (!solt::GlobalMedian(comm, samples.Spacings, spacing) ||
+    !solt::GlobalMedian(comm, samples.Narrow, &m16) || !solt::GlobalMedian(comm, samples.Wide, &m64))
   {
     return false;
   }
@@ -529,7 +547,26 @@ void KeepOwned(vtkPolyData* partOut, const solt::HaloCloud& halo, vtkPolyData* o
     output->GetFieldData()->AddArray(fd->GetAbstractArray(a));
   }
 }
-} // namespace
+
+// The k of a part's neighbourhoods, as ValidateParameters clamps it for the whole cloud.
+int PartNeighbors(int requested, std::int64_t cloudSize)
+{
+  return std::min<int>(std::max(3, std::min(64, requested)),
+    static_cast<int>(std::min<std::int64_t>(cloudSize - 1, 64)));
+}
+
+// The stages' reach in neighbourhood hops (docs/design/distributed.md).
+solt::HaloOptions PartHaloOptions(int k, double radius, const StageReach& reach)
+{
+  solt::HaloOptions options;
+  options.Neighbors = reach.Adaptive ? solt::LocalTriangulation::MaxNeighbors : k;
+  options.Rings = 3 + (reach.Outliers ? 2 : 0) + (reach.Adaptive ? 1 : 0) +
+    (reach.Denoise ? 2 * std::max(0, reach.DenoiseIterations) : 0);
+  options.Radius = radius;
+  options.ReverseNeighbors = true; // their fans name owned points
+  return options;
+}
+} // namespace SOLTPart
 
 //------------------------------------------------------------------------------
 int vtkSOLTSurface::RunDistributedPart(solt::Communicator& comm,
@@ -545,9 +582,9 @@ int vtkSOLTSurface::RunDistributedPart(solt::Communicator& comm,
     }
     return 1;
   }
+  using namespace SOLTPart;
   double center[3];
-  const int k = std::min<int>(std::max(3, std::min(64, this->NumberOfNeighbors)),
-    static_cast<int>(std::min<std::int64_t>(cloud.GlobalCount - 1, 64)));
+  const int k = PartNeighbors(this->NumberOfNeighbors, cloud.GlobalCount);
   const bool radiusMode = this->NeighborhoodMode == RADIUS;
   double radius = radiusMode ? this->Radius : 0.0;
   if (!WholeCloudCentre(comm, cloud, center) ||
@@ -557,13 +594,8 @@ int vtkSOLTSurface::RunDistributedPart(solt::Communicator& comm,
     vtkErrorMacro("The ranks could not agree on the whole cloud's centre or radius.");
     return 1;
   }
-  // The stages' reach in neighbourhood hops (docs/design/distributed.md).
-  solt::HaloOptions options;
-  options.Neighbors = this->AdaptiveNeighborhoods ? solt::LocalTriangulation::MaxNeighbors : k;
-  options.Rings = 3 + (this->RemoveOutliers ? 2 : 0) + (this->AdaptiveNeighborhoods ? 1 : 0) +
-    (this->Denoise ? 2 * std::max(0, this->DenoiseIterations) : 0);
-  options.Radius = radiusMode ? radius : 0.0;
-  options.ReverseNeighbors = true; // their fans name owned points
+  const solt::HaloOptions options = PartHaloOptions(k, radiusMode ? radius : 0.0,
+    { this->RemoveOutliers, this->AdaptiveNeighborhoods, this->Denoise, this->DenoiseIterations });
   solt::HaloCloud halo;
   solt::Stopwatch clock;
   const bool gathered = solt::GatherHalo(comm, cloud, options, halo);
@@ -582,8 +614,9 @@ int vtkSOLTSurface::RunDistributedPart(solt::Communicator& comm,
   context.GlobalRanks = halo.GlobalRank.data();
   context.Radius = radius;
   context.CloudSize = cloud.GlobalCount;
-  if (!CloudOutlierStatistics(this, comm, part, halo, cloud, center, k, radiusMode ? radius : 0.0,
-        &context.CloudMedianSpacing, &context.CloudMedianSpread))
+  OutlierSampleSet samples;
+  OutlierSamples(this, part, halo, cloud, center, k, radiusMode ? radius : 0.0, samples);
+  if (!OutlierMedians(comm, samples, &context.CloudMedianSpacing, &context.CloudMedianSpread))
   {
     vtkErrorMacro("The ranks could not take the cloud-wide outlier statistics.");
     return 1;

@@ -81,6 +81,35 @@ double Real(const std::string& option, const std::string& text, double lo, doubl
   return v;
 }
 
+// A size in bytes: a number with an optional K, M, G or T suffix (powers of 1024, a
+// trailing B allowed: 2G, 512MB, 1.5g), from 1 MB to 1024 TB.
+double MemorySize(const std::string& option, const std::string& text)
+{
+  std::string number = text;
+  double unit = 1.0;
+  if (!number.empty() && (number.back() == 'B' || number.back() == 'b'))
+  {
+    number.pop_back();
+  }
+  const std::string suffixes = "KMGT";
+  const std::size_t at = number.empty() ? std::string::npos
+                                        : suffixes.find(static_cast<char>(std::toupper(
+                                            static_cast<unsigned char>(number.back()))));
+  if (at != std::string::npos)
+  {
+    unit = std::pow(1024.0, static_cast<double>(at + 1));
+    number.pop_back();
+  }
+  double v = 0.0;
+  const double lo = 1048576.0, hi = 1024.0 * 1099511627776.0;
+  if (!ParseNumber(number, v) || !std::isfinite(v) || !(v * unit >= lo) || !(v * unit <= hi))
+  {
+    Usage(option + " needs a size from 1M to 1024T (bytes, or with a K, M, G or T suffix: "
+                   "2G, 512M), got '" + text + "'");
+  }
+  return v * unit;
+}
+
 // A list of point array names separated by commas (or semicolons), blanks around each
 // name trimmed; an empty list or an empty name is an error. Returns the names.
 std::vector<std::string> ArrayNames(const std::string& option, const std::string& text)
@@ -262,6 +291,10 @@ SOLT surface (vtkSOLTSurface; with --surface-from solt, or a cloud input):
   --denoise-iterations N  fit passes of the denoising, 1..10 (default 2)
   --sheet-separation on|off  keep the far side of thin walls out of the fans (default off)
   --adaptive-neighborhoods on|off  widen open fans to cover every sector (default off)
+  --max-memory SIZE    bound the SOLT's memory (2G, 512M: K, M, G, T suffixes, 1M..1024T):
+                       a cloud too large for it is triangulated in spatial tiles, one
+                       after another, each with a halo of neighbours (the same surface
+                       as without; docs/design/cli.md); default: no bound
 
 Metrics (with --metrics):
   --reference FILE     the mesh the metrics measure against instead of the input (a
@@ -471,6 +504,8 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
       [&](const std::string& n, const std::string& v) {
         o.HistogramBins = static_cast<int>(Integer(n, v, 1, 100000));
       } },
+    { "--max-memory",
+      [&](const std::string& n, const std::string& v) { o.MaxMemory = MemorySize(n, v); } },
     { "--threads",
       [&](const std::string& n, const std::string& v) {
         o.Threads = static_cast<int>(Integer(n, v, 1, 1024));
@@ -623,7 +658,7 @@ ResampleOptions ParseResampleOptions(int argc, char* argv[])
          "--tangent-threshold", "--degeneracy-tolerance", "--min-multiplicity",
          "--orient-normals", "--outliers", "--outlier-threshold", "--triangle-guard",
          "--denoise", "--denoise-strength", "--denoise-iterations", "--sheet-separation",
-         "--adaptive-neighborhoods" })
+         "--adaptive-neighborhoods", "--max-memory" })
   {
     if (has(solt))
     {

@@ -74,6 +74,9 @@ struct ResampleOptions
   int DenoiseIterations = 2;
   bool SheetSeparation = false;
   bool AdaptiveNeighborhoods = false;
+  /// --max-memory SIZE: bytes the SOLT may hold (0: no bound); above it the SOLT runs
+  /// in spatial tiles (vtkSOLTSurface's NumberOfTiles, planned by Core/TilePlan.h).
+  double MaxMemory = 0.0;
 
   // vtkBlueNoiseResampler
   bool RandomMode = false;   // --mode random|blue-noise|farthest

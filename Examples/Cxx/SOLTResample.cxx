@@ -45,6 +45,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iomanip>
 #include <iostream>
 #include <malloc.h>
 #include <memory>
@@ -762,6 +763,31 @@ void BuildSurface(const solt_cli::ResampleOptions& o, RunResult& r, vtkCommand* 
   solt->SetDenoiseIterations(o.DenoiseIterations);
   solt->SetSheetSeparation(o.SheetSeparation);
   solt->SetAdaptiveNeighborhoods(o.AdaptiveNeighborhoods);
+  if (o.MaxMemory > 0.0)
+  {
+    const double n = static_cast<double>(cloud->GetNumberOfPoints());
+    const int tiles = vtkSOLTSurface::PlanNumberOfTiles(n, o.MaxMemory);
+    if (tiles == 0)
+    {
+      auto megabytes = [](double bytes, bool up) {
+        const double mb = bytes / 1048576.0;
+        std::ostringstream text;
+        text << std::fixed << std::setprecision(1) << (up ? std::ceil(10.0 * mb) / 10.0 : mb)
+             << " MB";
+        return text.str();
+      };
+      throw RuntimeFailure("--max-memory: " + megabytes(o.MaxMemory, false) +
+        " is too small for the SOLT of " + std::to_string(cloud->GetNumberOfPoints()) +
+        " points even in tiles (it needs at least " +
+        megabytes(vtkSOLTSurface::MinimumTiledMemory(n), true) + ")");
+    }
+    solt->SetNumberOfTiles(tiles);
+    if (!o.Quiet && tiles > 1)
+    {
+      std::cout << "solt-resample: SOLT surface in " << tiles << " tiles (--max-memory)"
+                << std::endl;
+    }
+  }
   solt->Update();
   CheckStage(capture, "SOLT surface");
   r.Surface = solt->GetOutput();

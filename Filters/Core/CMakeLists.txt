@@ -69,6 +69,8 @@ add_library(SOLTCore STATIC
   SurfaceRelaxation.cxx
   SpatialOrder.cxx
   SurfaceSampler.cxx
+  TileHalo.cxx
+  TilePlan.cxx
   TriangleGrid.cxx
   WindingNumberVolume.cxx)
 add_library(SOLT::Core ALIAS SOLTCore)

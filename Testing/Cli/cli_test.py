@@ -1180,13 +1180,93 @@ def help_lists_every_option(t):
                    "--degeneracy-tolerance", "--min-multiplicity", "--orient-normals",
                    "--outliers", "--outlier-threshold", "--triangle-guard",
                    "--denoise", "--denoise-strength", "--denoise-iterations",
-                   "--sheet-separation", "--adaptive-neighborhoods",
+                   "--sheet-separation", "--adaptive-neighborhoods", "--max-memory",
                    "--coverage-samples", "--histogram-bins", "--volume", "--volume-resolution",
                    "--volume-neighbors", "--feature-aware", "--feature-angle",
                    "--feature-density", "--feature-band", "--feature-method", "--threads",
                    "--categorical", "--continuous", "Exit codes"):
         check(option in proc.stdout, "--help does not mention %s" % option)
     check("(default" in proc.stdout, "--help states defaults")
+
+
+# Tiled SOLT (--max-memory) -------------------------------------------------------------
+KITTEN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data", "kitten.ply")
+
+
+def read_ply_surface(path):
+    """Vertex coordinates and normals, and the triangles, of a binary little-endian PLY."""
+    data = open(path, "rb").read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    types = {"double": "<f8", "float": "<f4", "uchar": "u1", "int": "<i4", "uint": "<u4"}
+    fields, counts, element = [], {}, None
+    for line in data[:end].decode().splitlines():
+        words = line.split()
+        if words[:1] == ["element"]:
+            element = words[1]
+            counts[element] = int(words[2])
+        elif words[:1] == ["property"] and element == "vertex":
+            fields.append((words[2], types[words[1]]))
+        elif words[:1] == ["property"] and element == "face":
+            check(words[1:4] == ["list", "uchar", "int"], "face lists of uchar counts, int ids")
+    rows = np.frombuffer(data, np.dtype(fields), counts["vertex"], end)
+    at = end + rows.nbytes
+    faces = np.frombuffer(data, np.dtype([("n", "u1"), ("v", "<i4", 3)]), counts.get("face", 0), at)
+    check(np.all(faces["n"] == 3), "the surface has triangles only")
+    xyz = np.column_stack([rows["x"], rows["y"], rows["z"]])
+    normals = np.column_stack([rows["nx"], rows["ny"], rows["nz"]])
+    return xyz, normals, faces["v"].astype(np.int64)
+
+
+def canonical_triangles(faces):
+    """Each triangle rotated to start at its lowest id (the winding kept), then sorted."""
+    f = np.asarray(faces)
+    shift = np.argmin(f, axis=1)
+    rolled = np.stack([np.roll(row, -s) for row, s in zip(f, shift)]) if len(f) else f
+    return rolled[np.lexsort(rolled.T[::-1])]
+
+
+def tiles_of(proc):
+    words = [l.split() for l in proc.stdout.splitlines() if "tiles (--max-memory)" in l]
+    check(len(words) == 1, "the run reports its tiles")
+    return int(words[0][words[0].index("tiles") - 1])
+
+
+@case
+def max_memory_tiles_give_the_in_memory_surface(t):
+    # kitten (5,210 points): 1.05 MB leaves room for tiles of about 340 points (TilePlan.h).
+    t.ok(KITTEN, "whole.xyz", "--target", 1000, "--surface", "whole.ply", "--threads", 2)
+    for threads in (1, 2):
+        proc = t.ok(KITTEN, "tiled%d.xyz" % threads, "--target", 1000, "--max-memory", "1.05M",
+                    "--surface", "tiled%d.ply" % threads, "--threads", threads)
+        check(tiles_of(proc) >= 3, "a bound this small cuts the kitten into 3 tiles or more")
+    xyz, normals, faces = read_ply_surface(t.path("whole.ply"))
+    check(len(faces) > 9000, "the in-memory SOLT has the kitten's triangles")
+    for threads in (1, 2):
+        txyz, tnormals, tfaces = read_ply_surface(t.path("tiled%d.ply" % threads))
+        check(np.array_equal(xyz, txyz), "the tiled surface has the input's points, in order")
+        flipped = int(np.sum(np.einsum("ij,ij->i", normals, tnormals) < 0.0))
+        check(flipped == 0, "%d normals of the tiled run point the other way" % flipped)
+        check(np.array_equal(normals, tnormals), "the tiled normals are the in-memory ones")
+        a, b = canonical_triangles(faces), canonical_triangles(tfaces)
+        check(a.shape == b.shape, "%d triangles tiled, %d in memory" % (len(b), len(a)))
+        check(np.array_equal(a, b), "the tiled triangles (wound alike) are the in-memory ones")
+        check(open(t.path("whole.xyz")).read() == open(t.path("tiled%d.xyz" % threads)).read(),
+              "the resampling of the same surface is the same")
+
+
+@case
+def max_memory_errors(t):
+    name = sphere_ply(t)
+    for bad in ("0", "-1", "2X", "abc", "1e400", "nan", "512", "2000T", ""):
+        line = t.fails(2, name, "out.xyz", "--max-memory", bad)
+        check("--max-memory" in line, "the message names the option")
+    p, n = sphere_cloud(8000)
+    write_ply(t.path("big.ply"), p, n)
+    line = t.fails(1, "big.ply", "out.xyz", "--max-memory", "1M")
+    check("too small" in line and "MB" in line, "a bound below one tile says what it needs")
+    proc = t.ok(name, "out.xyz", "--target", TARGET, "--max-memory", "2G")
+    check("tiles" not in proc.stdout, "a cloud that fits runs in one piece")
+    t.expect_count("out.xyz", TARGET)
 
 
 # Error paths --------------------------------------------------------------------
