@@ -28,6 +28,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTypeInt32Array.h"
 
 #include <algorithm>
 #include <array>
@@ -68,7 +69,7 @@ struct TiledOutput
   std::vector<std::int64_t> Node;   // global rank -> its component (tile << 40 | seed), -1
   vtkNew<vtkPointData> Arrays;      // the pipeline's point arrays over the input's points
   vtkNew<vtkCellData> CellArrays;   // and its triangles' arrays
-  vtkNew<vtkCellArray> Triangles;   // in input ids
+  std::vector<std::int32_t> Triangles; // 3 input ids per owned triangle
   vtkSmartPointer<vtkPoints> Points; // the input's, or moved by the denoising
   vtkSmartPointer<vtkFieldData> Fields;
   std::string NormalsName;
@@ -180,9 +181,10 @@ struct TiledOutput
       {
         continue;
       }
-      const vtkIdType tri[3] = { this->InputId[halo.GlobalRank[v[0]]],
-        this->InputId[halo.GlobalRank[v[1]]], this->InputId[halo.GlobalRank[v[2]]] };
-      this->Triangles->InsertNextCell(3, tri);
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Triangles.push_back(static_cast<std::int32_t>(this->InputId[halo.GlobalRank[v[c]]]));
+      }
       for (int a = 0; a < this->CellArrays->GetNumberOfArrays(); ++a)
       {
         vtkDataArray* target = this->CellArrays->GetArray(a);
@@ -193,6 +195,24 @@ struct TiledOutput
         }
       }
     }
+  }
+
+  // The triangles as cells in 32-bit storage (as one process stores them); the list is freed.
+  vtkSmartPointer<vtkCellArray> TakeCells()
+  {
+    const auto m = static_cast<vtkIdType>(this->Triangles.size() / 3);
+    vtkNew<vtkTypeInt32Array> offsets, connectivity;
+    offsets->SetNumberOfValues(m + 1);
+    for (vtkIdType t = 0; t <= m; ++t)
+    {
+      offsets->SetValue(t, static_cast<std::int32_t>(3 * t));
+    }
+    connectivity->SetNumberOfValues(3 * m);
+    std::copy(this->Triangles.begin(), this->Triangles.end(), connectivity->GetPointer(0));
+    std::vector<std::int32_t>().swap(this->Triangles);
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    cells->SetData(offsets, connectivity);
+    return cells;
   }
 
   // The components joined across the tiles (SOLTOrientAcrossRanks' votes, gathered here
@@ -308,7 +328,7 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
   const auto count = static_cast<std::int64_t>(ids.size());
   const int tiles = static_cast<int>(std::min<std::int64_t>(
     this->NumberOfTiles, count / std::max<std::int64_t>(1, solt::TilePlan::MinimumTilePoints)));
-  if (tiles < 2 || count >= (std::int64_t(1) << 31))
+  if (tiles < 2 || numPts >= (vtkIdType(1) << 31))
   {
     return this->RunPipeline(input, output, outInfo, nullptr); // too small to cut
   }
@@ -318,6 +338,15 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
     return 1; // aborted
   }
   std::vector<double>().swap(xyz);
+  TiledOutput result;
+  result.InputId.resize(static_cast<std::size_t>(count));
+  for (std::int64_t g = 0; g < count; ++g)
+  {
+    result.InputId[g] = ids[cloud.SourceIndex[g]];
+  }
+  std::vector<vtkIdType>().swap(ids);
+  std::vector<std::int64_t>().swap(cloud.SourceIndex);
+  std::vector<std::int32_t>().swap(cloud.SourceRank);
 
   // The cloud-wide figures.
   double center[3];
@@ -353,14 +382,9 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
   }
 
   // The tiles' parts through the pipeline.
-  TiledOutput result;
-  result.InputId.resize(static_cast<std::size_t>(count));
-  for (std::int64_t g = 0; g < count; ++g)
-  {
-    result.InputId[g] = ids[cloud.SourceIndex[g]];
-  }
-  std::vector<vtkIdType>().swap(ids);
   result.Node.assign(static_cast<std::size_t>(count), -1);
+  // About two triangles per point on a closed surface: reserved once, not doubled.
+  result.Triangles.reserve(static_cast<std::size_t>(6.2 * static_cast<double>(count)));
   result.Points = input->GetPoints();
   std::vector<std::int64_t> components;
   vtkIdType haloPoints = 0;
@@ -412,7 +436,7 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
   {
     output->GetPointData()->SetActiveNormals(result.NormalsName.c_str());
   }
-  output->SetPolys(result.Triangles);
+  output->SetPolys(result.TakeCells());
   output->GetCellData()->ShallowCopy(result.CellArrays);
   for (int a = 0; result.Fields && a < result.Fields->GetNumberOfArrays(); ++a)
   {

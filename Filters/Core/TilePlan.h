@@ -23,7 +23,7 @@ namespace solt
 struct TilePlan
 {
   /// Bytes per point held for the whole cloud while the tiles run.
-  static constexpr double WholeCloudBytesPerPoint = 190.0;
+  static constexpr double WholeCloudBytesPerPoint = 200.0;
   /// Bytes per point of one tile's SOLT (the one-process peak, docs/performance.md).
   static constexpr double TileBytesPerPoint = 217.0;
   /// Points of a tile's halo per point of the tile, at most (the planning margin).

@@ -163,6 +163,13 @@ class Bench:
                                 "peak_bytes": max(r["peak"] for r in runs),
                                 "stages_s": {k: median([r[k] for r in runs])
                                              for k in ("read", "SOLT", "resample", "write")}}
+        # The same run in tiles under a bound below its in-memory peak (one run: slow).
+        bound = "2G" if n >= 10000000 else "%dM" % max(1, n * 200 // 1048576 + 16)
+        out, wall, peak = timed([self.cli, cloud, os.path.join(self.a.work, "big-tiled.ply"),
+                                 "--target", str(n // 10), "--max-memory", bound])
+        tiles = re.search(r"SOLT surface in (\d+) tiles", out or "")
+        self.rows["cli_big_tiled"] = dict(cli_timings(out), wall_s=wall, peak_bytes=peak,
+                                          bound=bound, tiles=int(tiles.group(1)) if tiles else 1)
 
     def mode_rows(self):
         out = run([os.path.join(self.a.tools, "BenchmarkFeatures"), "--threads", "2",

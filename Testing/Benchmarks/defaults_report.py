@@ -58,6 +58,10 @@ def main_rows(r):
                                                            c["target"] // 1000),
         "%.1f s, %.2f GB" % (c["total_s"], c["peak_bytes"] / 1e9), "<= 25 s, <= 2 GB",
         c["total_s"] <= 25 and c["peak_bytes"] <= 2e9 if c["points"] >= 10000000 else None))
+    t = r.get("cli_big_tiled")
+    if t:
+        rows.append(("the same with --max-memory %s (%d SOLT tiles)" % (t["bound"], t["tiles"]),
+                     "%.1f s, %.2f GB" % (t["total"], t["peak_bytes"] / 1e9), "", None))
     q = r["mode_ratios"]
     for key, what, goal in (("feature_aware", "feature-aware / plain resampling (200k)", 1.3),
                             ("plane_pairs", "plane pairs / triangle normals detection", 2.0),

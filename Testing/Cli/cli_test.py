@@ -1233,7 +1233,7 @@ def tiles_of(proc):
 
 @case
 def max_memory_tiles_give_the_in_memory_surface(t):
-    # kitten (5,210 points): 1.05 MB leaves room for tiles of about 340 points (TilePlan.h).
+    # kitten (5,210 points): 1.05 MB leaves room for tiles of about 180 points (TilePlan.h).
     t.ok(KITTEN, "whole.xyz", "--target", 1000, "--surface", "whole.ply", "--threads", 2)
     for threads in (1, 2):
         proc = t.ok(KITTEN, "tiled%d.xyz" % threads, "--target", 1000, "--max-memory", "1.05M",

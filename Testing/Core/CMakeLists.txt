@@ -19,6 +19,7 @@ add_executable(SOLTCoreTests
   ${_solt_cxx}/TestRemesher.cxx
   ${_solt_cxx}/TestSamplers.cxx
   ${_solt_cxx}/TestSpatialOrder.cxx
+  ${_solt_cxx}/TestTileHalo.cxx
   ${_solt_cxx}/TestWindingNumberVolume.cxx
   ${_solt_cxx}/AnalyticShapes.cxx)
 target_include_directories(SOLTCoreTests PRIVATE "${_solt_cxx}")
