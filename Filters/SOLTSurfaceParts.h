@@ -38,7 +38,8 @@ struct OutlierSampleSet
 };
 
 /// The translation centre of the whole cloud, as one process chooses it. Collective.
-bool WholeCloudCentre(solt::Communicator& comm, const solt::DistributedCloud& cloud, double center[3]);
+bool WholeCloudCentre(
+  solt::Communicator& comm, const solt::DistributedCloud& cloud, double center[3]);
 
 /// A part's points (owned and ghosts, raw coordinates in global order) with its records
 /// (without a layout: none).

@@ -34,6 +34,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -361,7 +362,8 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
   }
   const solt::HaloOptions options = PartHaloOptions(k, radiusMode ? radius : 0.0,
     { this->RemoveOutliers, this->AdaptiveNeighborhoods, this->Denoise, this->DenoiseIterations });
-  const solt::TileHalo halos(cloud.XYZ.data(), count, options, execution);
+  auto halos = std::unique_ptr<solt::TileHalo>(
+    new solt::TileHalo(cloud.XYZ.data(), count, options, execution));
   const std::vector<std::int64_t> starts = solt::TileStarts(count, tiles);
   SOLTSurfaceContext context;
   context.Box = cloud.Box;
@@ -374,7 +376,7 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
     for (int t = 0; t < tiles && !this->GetAbortExecute(); ++t)
     {
       solt::HaloCloud halo;
-      halos.Gather(starts, t, halo);
+      halos->Gather(starts, t, halo);
       OutlierSamples(this, PartOf(halo), halo, cloud, center, k,
         radiusMode ? radius : 0.0, samples);
     }
@@ -391,7 +393,7 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
   for (int t = 0; t < tiles && !this->GetAbortExecute(); ++t)
   {
     solt::HaloCloud halo;
-    halos.Gather(starts, t, halo);
+    halos->Gather(starts, t, halo);
     haloPoints = std::max<vtkIdType>(haloPoints, halo.GetNumberOfPoints() - halo.NumberOfOwned);
     vtkSmartPointer<vtkPolyData> part = PartOf(halo);
     context.GlobalRanks = halo.GlobalRank.data();
@@ -417,6 +419,10 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
       this->Denoise);
     this->UpdateProgress(static_cast<double>(t + 1) / tiles);
   }
+  // The halos' grid and the ranked coordinates are not read again: freed before the
+  // orientation and the cells (the peak of the end).
+  halos.reset();
+  solt::LargeVector<double>().swap(cloud.XYZ);
   if (this->GetAbortExecute())
   {
     return 1;
