@@ -327,6 +327,12 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
     }
   }
   const auto count = static_cast<std::int64_t>(ids.size());
+  if (count < numPts && count >= solt::TilePlan::MinimumTilePoints * 2)
+  {
+    vtkWarningMacro(<< numPts - count << " of " << numPts
+                    << " points have NaN or Inf coordinates; they are skipped (no triangles, "
+                       "zero normal).");
+  }
   const int tiles = static_cast<int>(std::min<std::int64_t>(
     this->NumberOfTiles, count / std::max<std::int64_t>(1, solt::TilePlan::MinimumTilePoints)));
   if (tiles < 2 || numPts >= (vtkIdType(1) << 31))
