@@ -9,6 +9,7 @@
 #include "vtkSOLTSurface.h"
 
 #include "Core/DistributedPoints.h"
+#include "Core/SpatialOrder.h"
 #include "Core/TileHalo.h"
 #include "Core/TilePlan.h"
 
@@ -339,21 +340,29 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
   {
     return this->RunPipeline(input, output, outInfo, nullptr); // too small to cut
   }
+  // The order of PartitionInSpatialOrder on one rank (SpatialOrder on the cloud's box),
+  // without its copies of the input's ids and records.
   solt::DistributedCloud cloud;
-  if (!solt::PartitionInSpatialOrder(solo, xyz.data(), count, cloud, execution))
+  solt::BoundsOf(xyz.data(), count, cloud.Box);
+  cloud.GlobalCount = count;
+  TiledOutput result;
   {
-    return 1; // aborted
+    solt::LargeVector<std::int64_t> order;
+    solt::SpatialOrder(xyz.data(), count, order, execution, cloud.Box);
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
+    cloud.XYZ.resize(static_cast<std::size_t>(3 * count));
+    result.InputId.resize(static_cast<std::size_t>(count));
+    for (std::int64_t g = 0; g < count; ++g)
+    {
+      std::copy_n(xyz.data() + 3 * order[g], 3, cloud.XYZ.data() + 3 * g);
+      result.InputId[g] = ids[order[g]];
+    }
   }
   std::vector<double>().swap(xyz);
-  TiledOutput result;
-  result.InputId.resize(static_cast<std::size_t>(count));
-  for (std::int64_t g = 0; g < count; ++g)
-  {
-    result.InputId[g] = ids[cloud.SourceIndex[g]];
-  }
   std::vector<vtkIdType>().swap(ids);
-  std::vector<std::int64_t>().swap(cloud.SourceIndex);
-  std::vector<std::int32_t>().swap(cloud.SourceRank);
 
   // The cloud-wide figures.
   double center[3];
