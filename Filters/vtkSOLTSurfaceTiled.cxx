@@ -217,6 +217,27 @@ struct TiledOutput
     return cells;
   }
 
+  // output: the input's points and arrays, the tiles' arrays, cells and field data.
+  void AttachTo(vtkPointSet* input, vtkPolyData* output)
+  {
+    output->SetPoints(this->Points);
+    output->GetPointData()->PassData(input->GetPointData());
+    for (int a = 0; a < this->Arrays->GetNumberOfArrays(); ++a)
+    {
+      output->GetPointData()->AddArray(this->Arrays->GetArray(a));
+    }
+    if (!this->NormalsName.empty())
+    {
+      output->GetPointData()->SetActiveNormals(this->NormalsName.c_str());
+    }
+    output->SetPolys(this->TakeCells());
+    output->GetCellData()->ShallowCopy(this->CellArrays);
+    for (int a = 0; this->Fields && a < this->Fields->GetNumberOfArrays(); ++a)
+    {
+      output->GetFieldData()->AddArray(this->Fields->GetAbstractArray(a));
+    }
+  }
+
   // The components joined across the tiles (SOLTOrientAcrossRanks' votes, gathered here
   // from every tile), each given the sign of its flux over its points, as one process.
   void Orient(const double* center)
@@ -302,6 +323,35 @@ struct TiledOutput
     }
   }
 };
+//------------------------------------------------------------------------------
+// The finite points (xyz, ids: coordinates and input ids, both freed) ranked in the order
+// of PartitionInSpatialOrder on one rank (SpatialOrder on the cloud's box), without its
+// copies of the ids and records: the cloud, and the input id of every global rank.
+bool RankPoints(std::vector<double>& xyz, std::vector<vtkIdType>& ids,
+  const solt::Execution& execution, solt::DistributedCloud& cloud, std::vector<vtkIdType>& inputId)
+{
+  const auto count = static_cast<std::int64_t>(ids.size());
+  solt::BoundsOf(xyz.data(), count, cloud.Box);
+  cloud.GlobalCount = count;
+  {
+    solt::LargeVector<std::int64_t> order;
+    solt::SpatialOrder(xyz.data(), count, order, execution, cloud.Box);
+    if (execution.Aborted())
+    {
+      return false;
+    }
+    cloud.XYZ.resize(static_cast<std::size_t>(3 * count));
+    inputId.resize(static_cast<std::size_t>(count));
+    for (std::int64_t g = 0; g < count; ++g)
+    {
+      std::copy_n(xyz.data() + 3 * order[g], 3, cloud.XYZ.data() + 3 * g);
+      inputId[g] = ids[order[g]];
+    }
+  }
+  std::vector<double>().swap(xyz);
+  std::vector<vtkIdType>().swap(ids);
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -340,29 +390,12 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
   {
     return this->RunPipeline(input, output, outInfo, nullptr); // too small to cut
   }
-  // The order of PartitionInSpatialOrder on one rank (SpatialOrder on the cloud's box),
-  // without its copies of the input's ids and records.
   solt::DistributedCloud cloud;
-  solt::BoundsOf(xyz.data(), count, cloud.Box);
-  cloud.GlobalCount = count;
   TiledOutput result;
+  if (!RankPoints(xyz, ids, execution, cloud, result.InputId))
   {
-    solt::LargeVector<std::int64_t> order;
-    solt::SpatialOrder(xyz.data(), count, order, execution, cloud.Box);
-    if (this->GetAbortExecute())
-    {
-      return 1;
-    }
-    cloud.XYZ.resize(static_cast<std::size_t>(3 * count));
-    result.InputId.resize(static_cast<std::size_t>(count));
-    for (std::int64_t g = 0; g < count; ++g)
-    {
-      std::copy_n(xyz.data() + 3 * order[g], 3, cloud.XYZ.data() + 3 * g);
-      result.InputId[g] = ids[order[g]];
-    }
+    return 1; // aborted
   }
-  std::vector<double>().swap(xyz);
-  std::vector<vtkIdType>().swap(ids);
 
   // The cloud-wide figures.
   double center[3];
@@ -447,22 +480,7 @@ int vtkSOLTSurface::RequestTiled(vtkPointSet* input, vtkPolyData* output, vtkInf
     result.Orient(center);
   }
 
-  output->SetPoints(result.Points);
-  output->GetPointData()->PassData(input->GetPointData());
-  for (int a = 0; a < result.Arrays->GetNumberOfArrays(); ++a)
-  {
-    output->GetPointData()->AddArray(result.Arrays->GetArray(a));
-  }
-  if (!result.NormalsName.empty())
-  {
-    output->GetPointData()->SetActiveNormals(result.NormalsName.c_str());
-  }
-  output->SetPolys(result.TakeCells());
-  output->GetCellData()->ShallowCopy(result.CellArrays);
-  for (int a = 0; result.Fields && a < result.Fields->GetNumberOfArrays(); ++a)
-  {
-    output->GetFieldData()->AddArray(result.Fields->GetAbstractArray(a));
-  }
+  result.AttachTo(input, output);
   if (this->OrientNormals)
   {
     SOLTWindLikeNormals(output);
