@@ -151,8 +151,7 @@ int DenoisingProjection::Gather(const double* x, Index* ids, double* d2, double*
 {
   // The SeedNeighbors nearest give the local spacing; the points within the radius that
   // holds Neighbors of them at that density are collected (no top-K insertion) and, when
-  // more, the Neighbors nearest of those kept (by (squared distance, id): the same set for
-  // any thread count), in no particular order.
+  // more, the Neighbors nearest of those kept.
   const int seed = this->Grid->FindKNearest(x, -1, SeedNeighbors, ids, d2);
   if (seed < SeedNeighbors || !(d2[seed - 1] > 0.0))
   {
@@ -161,12 +160,25 @@ int DenoisingProjection::Gather(const double* x, Index* ids, double* d2, double*
   *r2 = d2[seed - 1] * this->Options.Neighbors / SeedNeighbors;
   scratch.clear();
   this->Grid->CollectWithinRadius(x, -1, std::sqrt(*r2), scratch);
+  // Ordered by (squared distance, coordinates), never by id or grid order, so that the fit
+  // sums in the same order for a permuted cloud.
+  const double* pts = this->Points;
+  const auto before = [pts](const std::pair<double, Index>& a, const std::pair<double, Index>& b) {
+    if (a.first != b.first)
+    {
+      return a.first < b.first;
+    }
+    const double* pa = pts + 3 * static_cast<std::size_t>(a.second);
+    const double* pb = pts + 3 * static_cast<std::size_t>(b.second);
+    return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
+  };
   const std::size_t k = std::min<std::size_t>(scratch.size(), this->Options.Neighbors);
   if (k < scratch.size())
   {
-    std::nth_element(scratch.begin(), scratch.begin() + (k - 1), scratch.end());
+    std::nth_element(scratch.begin(), scratch.begin() + (k - 1), scratch.end(), before);
     *r2 = scratch[k - 1].first;
   }
+  std::sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k), before);
   for (std::size_t i = 0; i < k; ++i)
   {
     d2[i] = scratch[i].first;
