@@ -336,8 +336,9 @@ public:
   /// tiles as across ranks (docs/design/distributed.md, "Tiles"). The peak memory is one
   /// tile's pipeline plus the whole cloud's coordinates, neighbour grid and output
   /// (Core/TilePlan.h plans N for a bound). The output is the one-process output: the
-  /// same points and ids, arrays and triangles (in another order), and normals. Ignored
-  /// in a distributed run.
+  /// same points and ids, arrays and triangles (in another order), and normals (with
+  /// Denoise on, the normals can differ, as in a distributed run). Ignored in a
+  /// distributed run.
   vtkSetClampMacro(NumberOfTiles, int, 1, 1048576);
   vtkGetMacro(NumberOfTiles, int);
   ///@}

@@ -87,6 +87,12 @@
         <BooleanDomain name="bool" />
         <Documentation>Orient the PCA normals consistently per connected component (outward on closed surfaces) and wind the triangles to match.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfTiles" label="Number Of Tiles"
+        command="SetNumberOfTiles" number_of_elements="1" default_values="1"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1024" />
+        <Documentation>Run the surface in this many spatial tiles, one after another, each with a halo of neighbouring points (default 1: the whole cloud at once). The triangles are those of the whole-cloud run; the normals too, except with Denoise on. Ignored in a distributed run.</Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="RemoveOutliers" label="Remove Outliers"
         command="SetRemoveOutliers" number_of_elements="1" default_values="1">
