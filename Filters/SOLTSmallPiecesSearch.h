@@ -17,6 +17,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cstdint>
 
 // One exact k-nearest query by a scan of every point: the k smallest (squared distance,
@@ -81,8 +82,10 @@ struct SOLTNearestScan
 //------------------------------------------------------------------------------
 // The k nearest for the isolated small pieces (sequential), which query few points (tens
 // in a 10M-point cloud): each query scans the points (SOLTNearestScan: the grid's ids) while
-// the scans stay within a budget of visited points (by default 2^28, 27 scans of 10M
-// points); past it `search` answers the rest, on the query's grid built again (freed since
+// the scans stay within a budget of visited points, the smaller of scanBudget (by default
+// 2^28, 27 scans of 10M points) and ScansPerRebuild scans (a scan costs about 1 ns per
+// point, building the grid again some 30: past that many scans the grid is the cheaper
+// way); past it `search` answers the rest, on the query's grid built again (freed since
 // the neighbourhoods: about 40 bytes per point, which the small pieces' step then holds on
 // top of the merge's results). points: the grid's points (null with a user's locator:
 // every query goes to `search`).
@@ -90,6 +93,7 @@ class SOLTSmallPiecesSearch
 {
 public:
   static constexpr std::int64_t DefaultScanBudget = std::int64_t(1) << 28;
+  static constexpr std::int64_t ScansPerRebuild = 24;
 
   SOLTSmallPiecesSearch(SOLTNeighborQuery* query, const solt::LargeVector<double>* points,
     const solt::CandidateSearch& search, std::int64_t scanBudget = DefaultScanBudget)
@@ -103,7 +107,8 @@ public:
   int operator()(solt::Index p, int count, solt::Index* ids)
   {
     const auto n = static_cast<std::int64_t>(this->Points ? this->Points->size() / 3 : 0);
-    if (!this->Points || this->Scanned + n > ScanBudget || count > solt::NearestSet::MaxK)
+    const std::int64_t budget = std::min(this->ScanBudget, ScansPerRebuild * n);
+    if (!this->Points || this->Scanned + n > budget || count > solt::NearestSet::MaxK)
     {
       this->Query->Resume();
       return this->Search(p, count, ids);

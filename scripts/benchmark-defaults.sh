@@ -13,7 +13,7 @@ cmake --build "$build" --target solt-resample BenchmarkSOLTSurface BenchmarkFeat
 tools=$(mktemp -d)
 trap 'rm -rf "$tools"' EXIT
 for t in solt-resample BenchmarkSOLTSurface BenchmarkFeatures; do
-  ln -s "$(find "$build" -name "$t" -type f -perm -u+x | head -1)" "$tools/$t"
+  ln -s "$(find "$build" -path "*/Testing/Temporary" -prune -o -name "$t" -type f -perm -u+x -print | head -1)" "$tools/$t"
 done
 [[ " $* " == *" --no-peers "* ]] || solt_ensure_open3d
 echo "== defaults and scale ($build), $(nproc) cores"
